@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.23)
+project(trackline VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Path-following control and simulation of underactuated USVs")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TRACKLINE_BUILD_TESTS "Build the test suite" ON)
+option(TRACKLINE_BUILD_APP "Build the trackline command-line tool" ON)
+option(TRACKLINE_BUILD_BENCH "Build the benchmarks" OFF)
+
+# Deterministic floating point: no contraction into FMA, no fast-math; portable x86-64.
+add_library(trackline_options INTERFACE)
+target_compile_options(trackline_options INTERFACE
+  -ffp-contract=off -fno-fast-math
+  $<$<CONFIG:Release>:-O2>)
+add_library(trackline_warnings INTERFACE)
+target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# ---- core library: the standard library only -------------------------------------------
+add_library(trackline
+  src/core/error.cpp
+  src/core/vessel_params.cpp
+  src/core/nomoto.cpp
+  src/core/disturbance.cpp
+  src/core/rudder.cpp
+  src/core/straight_line.cpp
+  src/control/control.cpp
+  src/sim/scenario.cpp
+  src/paper/qiu2018.cpp)
+add_library(trackline::trackline ALIAS trackline)
+target_include_directories(trackline PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(trackline PUBLIC cxx_std_20)
+target_link_libraries(trackline PUBLIC $<BUILD_INTERFACE:trackline_options> PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
+
+# ---- io: scenario files, CSV/JSON, plots (yaml-cpp, nlohmann-json) ---------------------
+if(TRACKLINE_BUILD_APP)
+  find_package(yaml-cpp REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  file(GLOB TRACKLINE_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
+  add_library(trackline_io ${TRACKLINE_IO_SOURCES})
+  add_library(trackline::io ALIAS trackline_io)
+  target_link_libraries(trackline_io PUBLIC trackline yaml-cpp nlohmann_json::nlohmann_json
+                        PRIVATE trackline_warnings)
+
+  file(GLOB TRACKLINE_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+  add_executable(trackline_cli ${TRACKLINE_APP_SOURCES})
+  set_target_properties(trackline_cli PROPERTIES OUTPUT_NAME trackline)
+  target_link_libraries(trackline_cli PRIVATE trackline_io CLI11::CLI11 trackline_warnings)
+  target_compile_definitions(trackline_cli PRIVATE TRACKLINE_VERSION="${PROJECT_VERSION}")
+  add_executable(trackline::cli ALIAS trackline_cli)
+endif()
+
+if(TRACKLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(TRACKLINE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---- install / export -----------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS trackline trackline_options EXPORT tracklineTargets)
+install(DIRECTORY include/trackline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT tracklineTargets NAMESPACE trackline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
+configure_package_config_file(cmake/tracklineConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tracklineConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tracklineConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tracklineConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tracklineConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
+if(TRACKLINE_BUILD_APP)
+  install(TARGETS trackline_cli)
+endif()

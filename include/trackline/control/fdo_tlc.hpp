@@ -1,0 +1,140 @@
+#pragma once
+/// @file
+/// Fuzzy disturbance observer with adaptive law, projection and robust term, and FDO-TLC
+/// (paper eq. 35-54, model.md M17-M19): U = Ū + Ũ - g0 eta_hat - g0 nu, g0 = 1/b.
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "trackline/control/fuzzy.hpp"
+#include "trackline/control/lyapunov.hpp"
+#include "trackline/control/sampled.hpp"
+#include "trackline/control/tlc.hpp"
+
+namespace trackline {
+
+/// FDO parameters.
+struct FdoParams {
+  /// Observer gain epsilon [1/s]; 1.6 is calibrated to Table 2 (see docs/reproduction.md);
+  /// the paper prints 4.
+  double epsilon = 1.6;
+  /// Learning rate beta [-] (paper section 5).
+  double beta = 1000.0;
+  /// Projection radius M_theta on ||theta|| [rad/s^2]; the paper gives no value. 10 never
+  /// acts in the paper's cases (see docs/reproduction.md).
+  double theta_bound = 10.0;
+  /// Weight Q = q I of the Lyapunov equation for P (paper section 5: Q = I).
+  double lyapunov_weight = 1.0;
+  FuzzyParams fuzzy;  ///< memberships (paper eq. 63)
+
+  /// Throws `ParameterError` unless epsilon, beta, theta_bound, lyapunov_weight are finite
+  /// and > 0 and the memberships are valid.
+  void validate(const char* where = "controller.fdo") const;
+};
+
+/// FDO-TLC parameters (TLC's shared parameters plus the FDO's).
+struct FdoTlcParams {
+  TlcParams tlc;
+  FdoParams fdo;
+  void validate(const char* where = "controller") const;
+};
+
+/// TLC plus the fuzzy disturbance observer. State: SOLD (s1, s2), observer xi (2), theta (49).
+class FdoTlc {
+ public:
+  using Params = FdoTlcParams;
+  static constexpr std::size_t rules = FuzzyBasis::rules;
+  static constexpr std::size_t theta_offset = 4;
+  static constexpr std::size_t state_size = theta_offset + rules;
+  using State = std::array<double, state_size>;
+  struct Evaluation {
+    ControlOutput output;
+    TlcTerms terms;
+    FuzzyBasis::Vector basis;  ///< vartheta(w_e, r) (M17)
+    double lyapunov_error;     ///< Xi = Theta^T P e [rad/s] (M19)
+  };
+
+  /// @throws ParameterError if `params` is invalid.
+  explicit FdoTlc(const FdoTlcParams& params);
+
+  /// xi(0) = X(0) = (w_e(0), r(0)), theta(0) = 0 (docs/reproduction.md).
+  [[nodiscard]] State initial_state(const Measurement& m) const noexcept {
+    State s{};
+    const auto sold = law_.initial_sold(m);
+    s[0] = sold[0];
+    s[1] = sold[1];
+    s[2] = sold[0];
+    s[3] = m.yaw_rate;
+    return s;
+  }
+
+  /// eta_hat = theta^T vartheta, nu = Xi / beta (M18-M19, paper eq. 48, 53).
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
+    Evaluation e;
+    e.terms = law_.evaluate(m, s[0], s[1]);
+    e.basis = basis_(e.terms.output_we, m.yaw_rate);
+    double estimate = 0.0;
+    for (std::size_t i = 0; i < rules; ++i) estimate += s[theta_offset + i] * e.basis[i];
+    e.lyapunov_error = p21_ * e.terms.error_we + p22_ * e.terms.error_rate;
+    const double robust = e.lyapunov_error * inv_beta_;
+    const double rudder = e.terms.nominal_control + e.terms.stabilising_control -
+                          (estimate + robust) * law_.inverse_rudder_effectiveness();
+    e.output = ControlOutput{rudder, e.terms.output_we, e.terms.nominal_we, estimate};
+    return e;
+  }
+
+  /// Observer (paper eq. 40): xi' = eps (X - xi) + f(X) + g1 delta + Theta eta_hat;
+  /// adaptive law (paper eq. 54): theta' = beta (chi_2 + Xi) vartheta, with the outward
+  /// radial component removed on ||theta|| >= M_theta (M18).
+  [[nodiscard]] State derivative(const Measurement& m, const State& s, const Evaluation& e,
+                                 double applied_rudder) const noexcept {
+    State d;
+    d[0] = s[1];
+    d[1] = e.terms.sold_acceleration;
+    const double r = m.yaw_rate;
+    const double chi2 = r - s[3];
+    d[2] = epsilon_ * (e.terms.output_we - s[2]) + r + e.terms.drift_we;
+    d[3] = epsilon_ * chi2 + law_.yaw_drift(r) + law_.rudder_effectiveness() * applied_rudder +
+           e.output.disturbance_estimate;
+    const double gain = beta_ * (chi2 + e.lyapunov_error);
+    double outward = 0.0;
+    double norm2 = 0.0;
+    for (std::size_t i = 0; i < rules; ++i) {
+      d[theta_offset + i] = gain * e.basis[i];
+      outward += s[theta_offset + i] * d[theta_offset + i];
+      norm2 += s[theta_offset + i] * s[theta_offset + i];
+    }
+    if (outward > 0.0 && norm2 >= theta_bound_squared_) {
+      const double c = outward / norm2;
+      for (std::size_t i = 0; i < rules; ++i) d[theta_offset + i] -= c * s[theta_offset + i];
+    }
+    return d;
+  }
+
+  /// Pulls theta back onto the ball ||theta|| <= M_theta after a finite step has overshot it.
+  void constrain(State& s) const noexcept {
+    double norm2 = 0.0;
+    for (std::size_t i = 0; i < rules; ++i) norm2 += s[theta_offset + i] * s[theta_offset + i];
+    if (norm2 > theta_bound_squared_) {
+      const double scale = theta_bound_ / std::sqrt(norm2);
+      for (std::size_t i = 0; i < rules; ++i) s[theta_offset + i] *= scale;
+    }
+  }
+
+  void reset() noexcept { sampled_.reset(); }
+  ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
+  [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
+  [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
+  /// P of the Lyapunov equation (M19), constant because A_cl is constant in z coordinates.
+  [[nodiscard]] const Matrix2& lyapunov_matrix() const noexcept { return lyapunov_; }
+
+ private:
+  TlcLaw law_;
+  FuzzyBasis basis_;
+  Matrix2 lyapunov_;
+  double epsilon_, beta_, inv_beta_, theta_bound_, theta_bound_squared_, p21_, p22_;
+  SampledState<State> sampled_;
+};
+
+}  // namespace trackline

@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// Nonlinear disturbance observer on the yaw channel (Chen et al. 2000 kind, paper section 5
+/// item 2, model.md M16) and NDO-TLC: U = Ū + Ũ - eta_hat / b.
+
+#include <array>
+
+#include "trackline/control/sampled.hpp"
+#include "trackline/control/tlc.hpp"
+
+namespace trackline {
+
+/// NDO parameters: p(r) = c (r + r^3/3), l(r) = dp/dr = c (1 + r^2) (paper section 5: c = 1).
+struct NdoParams {
+  double gain = 1.0;  ///< c [1/s]; the observer's bandwidth near r = 0 (paper section 5)
+  /// Throws `ParameterError` unless gain is finite and > 0.
+  void validate(const char* where = "controller.ndo") const;
+};
+
+/// NDO-TLC parameters. The natural frequency default is 3 rad/s (calibrated to Table 2, see
+/// docs/reproduction.md); the paper prints 2 rad/s.
+struct NdoTlcParams {
+  TlcParams tlc;
+  NdoParams ndo;
+  void validate(const char* where = "controller") const;
+};
+
+/// TLC plus the NDO. State: (s1, s2, z) with eta_hat = z + p(r) (model.md M16).
+class NdoTlc {
+ public:
+  using Params = NdoTlcParams;
+  static constexpr std::size_t state_size = 3;
+  using State = std::array<double, state_size>;
+  struct Evaluation {
+    ControlOutput output;
+    TlcTerms terms;
+  };
+
+  /// @throws ParameterError if `params` is invalid.
+  explicit NdoTlc(const NdoTlcParams& params);
+
+  /// z(0) = -p(r(0)), so eta_hat(0) = 0.
+  [[nodiscard]] State initial_state(const Measurement& m) const noexcept {
+    const auto sold = law_.initial_sold(m);
+    return {sold[0], sold[1], -observer_function(m.yaw_rate)};
+  }
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
+    const TlcTerms t = law_.evaluate(m, s[0], s[1]);
+    const double estimate = s[2] + observer_function(m.yaw_rate);
+    const double rudder = t.nominal_control + t.stabilising_control - estimate * law_.inverse_rudder_effectiveness();
+    return {ControlOutput{rudder, t.output_we, t.nominal_we, estimate}, t};
+  }
+  /// z' = -l (z + p) - l (f2(r) + b delta), with the rudder actually applied (M16).
+  [[nodiscard]] State derivative(const Measurement& m, const State& s, const Evaluation& e,
+                                 double applied_rudder) const noexcept {
+    const double r = m.yaw_rate;
+    const double l = gain_ * (1.0 + r * r);
+    const double model_rate = law_.yaw_drift(r) + law_.rudder_effectiveness() * applied_rudder;
+    return {s[1], e.terms.sold_acceleration, -l * (e.output.disturbance_estimate + model_rate)};
+  }
+  void constrain(State& /*s*/) const noexcept {}
+
+  void reset() noexcept { sampled_.reset(); }
+  ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
+  [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
+  [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
+
+ private:
+  /// p(r) = c (r + r^3/3) [rad/s^2 * s] (M16).
+  [[nodiscard]] double observer_function(double r) const noexcept { return gain_ * (r + r * r * r / 3.0); }
+
+  TlcLaw law_;
+  double gain_;
+  SampledState<State> sampled_;
+};
+
+}  // namespace trackline

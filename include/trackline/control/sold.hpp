@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Second-order linear differentiator (SOLD, paper eq. 25-26, model.md M9): produces the
+/// nominal output w̄_e and its derivative from the command w_e*.
+
+#include <array>
+
+namespace trackline {
+
+/// SOLD parameters. The paper reuses the letter T for this time constant; it is not the
+/// vessel's T.
+struct SoldParams {
+  /// T_s [s]; 2.3885 s is calibrated to Table 2 case 1 (3 atan(1.5) T_s^2 = 16.82), see
+  /// docs/reproduction.md; the paper does not print it.
+  double time_constant = 2.3885;
+  /// Throws `ParameterError` unless the time constant is finite and > 0.
+  void validate(const char* where = "SoldParams") const;
+};
+
+/// The SOLD as a pure law on its state s = (s1, s2) = (w̄_e, w̄_e'):
+/// s1' = s2, T_s^2 s2' = -(s1 - w_e*) - 2 T_s s2 (model.md M9).
+class Sold {
+ public:
+  explicit Sold(const SoldParams& params);
+
+  /// s2' [rad/s^2] for command w_e* [rad].
+  [[nodiscard]] double acceleration(double s1, double s2, double command) const noexcept {
+    return (command - s1 - 2.0 * time_constant_ * s2) * inv_time_constant_squared_;
+  }
+
+  [[nodiscard]] double time_constant() const noexcept { return time_constant_; }
+
+ private:
+  double time_constant_;
+  double inv_time_constant_squared_;
+};
+
+}  // namespace trackline

@@ -1,0 +1,142 @@
+#pragma once
+/// @file
+/// Trajectory linearisation control for the redefined output w_e (paper eq. 24-34,
+/// model.md M9-M15): nominal control by dynamic inversion along the SOLD's nominal
+/// trajectory plus an LTV stabiliser placed by PD-eigenvalues.
+
+#include <array>
+#include <cmath>
+
+#include "trackline/control/sampled.hpp"
+#include "trackline/control/sold.hpp"
+#include "trackline/core/output_redefinition.hpp"
+#include "trackline/core/signals.hpp"
+#include "trackline/core/vessel_params.hpp"
+
+namespace trackline {
+
+/// Parameters shared by TLC, NDO-TLC and FDO-TLC.
+struct TlcParams {
+  NomotoParams model;            ///< the controller's design model (K, T, alpha, U_n)
+  double guidance_gain = 0.005;  ///< k of w_e = psi + atan(k y) [1/m] (paper section 5)
+  double damping = 0.7;          ///< zeta of the PD-eigenvalues [-] (paper section 5)
+  double natural_frequency = 3.0;  ///< omega_n of the PD-eigenvalues [rad/s] (paper section 5)
+  SoldParams sold;               ///< the SOLD (time constant calibrated, see SoldParams)
+  double command_we = 0.0;       ///< w_e* [rad]; 0 is path following (paper section 3.2)
+
+  /// Throws `ParameterError` (naming `where`.field) unless the model is valid, k, zeta,
+  /// omega_n > 0, T_s > 0 and w_e* finite.
+  void validate(const char* where = "controller") const;
+};
+
+/// The TLC law at one instant: everything that the command and the observers' rates need.
+struct TlcTerms {
+  double output_we;            ///< w_e [rad] (M5)
+  double nominal_we;           ///< w̄_e = s1 [rad]
+  double nominal_rate;         ///< r̄ [rad/s] (M10)
+  double nominal_control;      ///< Ū [rad] (M11)
+  double stabilising_control;  ///< Ũ [rad] (M14)
+  double error_we;             ///< e1 = w_e - w̄_e [rad] (M12)
+  double error_rate;           ///< e2 = r - r̄ [rad/s] (M12)
+  double drift_we;             ///< h(w_e, y) at the measured state [rad/s] (M7)
+  double sold_acceleration;    ///< s2' [rad/s^2] (M9)
+};
+
+/// The TLC law without state: evaluated on a measurement and a SOLD state (s1, s2).
+class TlcLaw {
+ public:
+  /// @throws ParameterError if `params` is invalid.
+  explicit TlcLaw(const TlcParams& params);
+
+  /// Evaluates model.md M5-M14 (paper eq. 27-34) at measurement `m` and SOLD state.
+  [[nodiscard]] TlcTerms evaluate(const Measurement& m, double s1, double s2) const noexcept {
+    const double atan_ky = std::atan(redefinition_.gain * m.cross_track);
+    const double output_we = m.heading + atan_ky;
+    const double nominal_heading = s1 - atan_ky;
+    const OutputRedefinition::Drift nominal = redefinition_.drift_at_heading(nominal_heading, m.cross_track);
+    const OutputRedefinition::Drift measured = redefinition_.drift_at_heading(m.heading, m.cross_track);
+    const double sold_acceleration = sold_.acceleration(s1, s2, params_.command_we);
+
+    // Nominal trajectory by inverting the first row of (M6): r̄ = w̄_e' - h(w̄_e, y), with the
+    // measured y exogenous, its rate y' = U sin(psi) (M10).
+    const double cross_track_rate = params_.model.speed * std::sin(m.heading);
+    const double nominal_rate = s2 - nominal.h;
+    const double nominal_rate_dot = sold_acceleration - nominal.dh_dwe * s2 - nominal.dh_dy * cross_track_rate;
+    const double nominal_control = (nominal_rate_dot - yaw_drift(nominal_rate)) * inv_b_;  // M11
+
+    // LTV stabiliser in canonical coordinates z = (e1, a11 e1 + e2) (M12-M14).
+    const double a11 = nominal.dh_dwe;
+    const double a2 = -(1.0 + 3.0 * params_.model.alpha * nominal_rate * nominal_rate) * inv_T_;
+    const double a21 = -a11 * a2;
+    const double a22 = a11 + a2;
+    const double error_we = output_we - s1;
+    const double error_rate = m.yaw_rate - nominal_rate;
+    const double z2 = a11 * error_we + error_rate;
+    const double stabilising_control = (-(tau1_ + a21) * error_we - (tau2_ + a22) * z2) * inv_b_;
+
+    return TlcTerms{output_we,   s1,       nominal_rate, nominal_control, stabilising_control,
+                    error_we,    error_rate, measured.h, sold_acceleration};
+  }
+
+  /// f2(r) = -(r + alpha r^3)/T of the design model [rad/s^2] (M3).
+  [[nodiscard]] double yaw_drift(double r) const noexcept { return -(r + params_.model.alpha * r * r * r) * inv_T_; }
+  /// b = K/T of the design model [1/s^2].
+  [[nodiscard]] double rudder_effectiveness() const noexcept { return b_; }
+  /// 1/b [s^2].
+  [[nodiscard]] double inverse_rudder_effectiveness() const noexcept { return inv_b_; }
+  /// tau1 = omega_n^2 [1/s^2] and tau2 = 2 zeta omega_n [1/s] of A_cl (M13).
+  [[nodiscard]] double tau1() const noexcept { return tau1_; }
+  [[nodiscard]] double tau2() const noexcept { return tau2_; }
+  [[nodiscard]] const TlcParams& params() const noexcept { return params_; }
+  [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return redefinition_; }
+
+  /// SOLD state at the first measurement: s1 = w_e(0), s2 = 0 (docs/reproduction.md, gap 1).
+  [[nodiscard]] std::array<double, 2> initial_sold(const Measurement& m) const noexcept {
+    return {redefinition_.output(m.cross_track, m.heading), 0.0};
+  }
+
+ private:
+  TlcParams params_;
+  OutputRedefinition redefinition_;
+  Sold sold_;
+  double b_, inv_b_, inv_T_, tau1_, tau2_;
+};
+
+/// Plain TLC (paper eq. 34): U = Ū + Ũ. State: the SOLD (s1, s2).
+class Tlc {
+ public:
+  using Params = TlcParams;
+  static constexpr std::size_t state_size = 2;
+  using State = std::array<double, state_size>;
+  struct Evaluation {
+    ControlOutput output;
+    TlcTerms terms;
+  };
+
+  /// @throws ParameterError if `params` is invalid.
+  explicit Tlc(const TlcParams& params) : law_(params) {}
+
+  // Continuous-time interface: the simulator integrates State with the plant (RK4 stages).
+  [[nodiscard]] State initial_state(const Measurement& m) const noexcept { return law_.initial_sold(m); }
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
+    const TlcTerms t = law_.evaluate(m, s[0], s[1]);
+    return {ControlOutput{t.nominal_control + t.stabilising_control, t.output_we, t.nominal_we, 0.0}, t};
+  }
+  [[nodiscard]] State derivative(const Measurement& /*m*/, const State& s, const Evaluation& e,
+                                 double /*applied_rudder*/) const noexcept {
+    return {s[1], e.terms.sold_acceleration};
+  }
+  void constrain(State& /*s*/) const noexcept {}
+
+  // Sampled interface for a real-time loop (zero-order hold, model.md section "Modes").
+  void reset() noexcept { sampled_.reset(); }
+  ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
+  [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
+  [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
+
+ private:
+  TlcLaw law_;
+  SampledState<State> sampled_;
+};
+
+}  // namespace trackline

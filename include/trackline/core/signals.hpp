@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// What flows between the simulation (or a real vessel) and a controller.
+
+namespace trackline {
+
+/// What a path-following controller measures, relative to the path being followed.
+struct Measurement {
+  double cross_track = 0.0;  ///< signed cross-track error y [m], positive to port of the path
+  double heading = 0.0;      ///< heading relative to the path's course, psi [rad]
+  double yaw_rate = 0.0;     ///< r [rad/s]
+};
+
+/// What a controller returns each evaluation: the command and the signals worth logging.
+struct ControlOutput {
+  double rudder = 0.0;                ///< commanded rudder angle delta [rad]
+  double output_we = 0.0;             ///< measured redefined output w_e [rad] (model.md M5)
+  double nominal_we = 0.0;            ///< nominal output w̄_e from the SOLD [rad] (model.md M9)
+  double disturbance_estimate = 0.0;  ///< eta_hat [rad/s^2]; 0 for plain TLC
+};
+
+}  // namespace trackline

@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// Performance indices of a run (paper eq. 64, model.md M22-M24). The integrals are carried
+/// as extra states of the closed loop, so RK4 integrates them with the same order as the
+/// plant; the peak and variation terms are sampled once per step.
+
+#include <algorithm>
+#include <cmath>
+
+namespace trackline {
+
+/// The indices of one run. Angles in rad, distances in m, times in s.
+struct Metrics {
+  double itae_we = 0.0;      ///< ITAE of w_e: int_0^Tf t |w_e| dt [rad s^2] (paper eq. 64, M22)
+  double iae_y = 0.0;        ///< int_0^Tf |y| dt [m s] (M23)
+  double itae_y = 0.0;       ///< int_0^Tf t |y| dt [m s^2] (M23)
+  double final_abs_y = 0.0;  ///< |y(Tf)| [m]
+  double final_abs_we = 0.0;       ///< |w_e(Tf)| [rad]
+  double max_abs_rudder = 0.0;     ///< max |delta| over the samples [rad]
+  double total_rudder_variation = 0.0;  ///< sum |delta_{n+1} - delta_n| [rad] (M24)
+  double tail_max_abs_y = 0.0;     ///< max |y| over the last 10 % of the run [m]
+};
+
+/// Online accumulator of the sampled indices (the integrals are states, see ClosedLoop).
+class SampledMetrics {
+ public:
+  /// Records the rudder applied at a step boundary.
+  void add_rudder(double rudder) noexcept {
+    if (has_previous_) variation_ += std::abs(rudder - previous_);
+    max_abs_ = std::max(max_abs_, std::abs(rudder));
+    previous_ = rudder;
+    has_previous_ = true;
+  }
+  [[nodiscard]] double max_abs_rudder() const noexcept { return max_abs_; }
+  [[nodiscard]] double total_variation() const noexcept { return variation_; }
+
+ private:
+  double previous_ = 0.0;
+  double max_abs_ = 0.0;
+  double variation_ = 0.0;
+  bool has_previous_ = false;
+};
+
+}  // namespace trackline
