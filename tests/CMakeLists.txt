@@ -1,9 +1,27 @@
 find_package(GTest REQUIRED)
+# Eigen is a test-only dependency: eigenvalues of the linearised closed loop (the core itself
+# depends on the standard library only).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GoogleTest)
 file(GLOB TRACKLINE_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp property/*.cpp regression/*.cpp)
+# make_golden.cpp has its own main(): it is the program that wrote regression/golden_itae.csv.
+list(FILTER TRACKLINE_UNIT_TESTS EXCLUDE REGEX "regression/make_golden\\.cpp$")
+# Seed and size of the randomised property families. These are only the defaults: the
+# environment variables of the same names override them when the tests run, e.g.
+#   TRACKLINE_TEST_SEED=7 TRACKLINE_TEST_CASES=200 ctest --test-dir build -R Property
+set(TRACKLINE_TEST_SEED "20180601" CACHE STRING "Default seed of the randomised property tests")
+set(TRACKLINE_TEST_CASES "4" CACHE STRING "Default number of cases per randomised property test")
 add_executable(trackline_tests ${TRACKLINE_UNIT_TESTS})
-target_link_libraries(trackline_tests PRIVATE trackline GTest::gtest GTest::gtest_main)
+target_link_libraries(trackline_tests PRIVATE trackline Eigen3::Eigen GTest::gtest GTest::gtest_main trackline_warnings)
+target_compile_definitions(trackline_tests PRIVATE
+  TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRACKLINE_TEST_SEED_DEFAULT=${TRACKLINE_TEST_SEED}u
+  TRACKLINE_TEST_CASES_DEFAULT=${TRACKLINE_TEST_CASES})
 gtest_discover_tests(trackline_tests DISCOVERY_TIMEOUT 60)
+
+# Regenerates the golden Table 2 ITAE values (see regression/make_golden.cpp for the command).
+add_executable(trackline_make_golden regression/make_golden.cpp)
+target_link_libraries(trackline_make_golden PRIVATE trackline trackline_warnings)
 
 if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_IO_TESTS CONFIGURE_DEPENDS io/*.cpp)

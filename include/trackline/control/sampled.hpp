@@ -1,9 +1,10 @@
 #pragma once
 /// @file
-/// The sampled (real-time) mode shared by every controller: `update(measurement, dt)`
-/// evaluates the law on the latest measurement, then advances the controller's internal
-/// state over dt with that measurement and the issued rudder held (zero-order hold), by one
-/// RK4 step (model.md section 6).
+/// The sampled (real-time) mode shared by every controller (model.md section 6).
+/// `update(measurement, dt)` first advances the controller's internal states over the past
+/// interval of dt seconds — from the previous measurement to this one, linearly interpolated,
+/// with the rudder that was held over it — by one RK4 step, then evaluates the law on the
+/// new measurement and returns the rudder to hold until the next call.
 
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/signals.hpp"
@@ -17,23 +18,33 @@ class SampledState {
  public:
   void reset() noexcept { initialised_ = false; }
 
-  /// One sampled update of controller `law` (continuous-time interface) at measurement `m`,
-  /// holding it for `dt` [s]. Returns the output computed before the state is advanced.
+  /// One sampled update of controller `law` (its continuous-time interface) at measurement
+  /// `m`, taken `dt` [s] after the previous one (ignored on the first call after reset).
   template <class Law>
   ControlOutput update(const Law& law, const Measurement& m, double dt) noexcept {
     if (!initialised_) {
       state_ = law.initial_state(m);
       initialised_ = true;
+    } else {
+      // Integrating over the interval just past, against the measurements at both ends,
+      // keeps the observers second-order accurate in dt; integrating ahead against a
+      // frozen measurement would make their error first order (reproduction.md §5).
+      const Measurement from = previous_;
+      const double rudder = rudder_;
+      state_ = rk4_step(
+          [&](double fraction, const State& s) {
+            const Measurement at{from.cross_track + fraction * (m.cross_track - from.cross_track),
+                                 from.heading + fraction * (m.heading - from.heading),
+                                 from.yaw_rate + fraction * (m.yaw_rate - from.yaw_rate)};
+            return law.derivative(at, s, law.evaluate(at, s), rudder);
+          },
+          state_, dt);
+      law.constrain(state_);
     }
-    const auto now = law.evaluate(m, state_);
-    const double rudder = now.output.rudder;
-    state_ = rk4_step(
-        [&](double fraction, const State& s) {
-          return fraction == 0.0 ? law.derivative(m, s, now, rudder) : law.derivative(m, s, law.evaluate(m, s), rudder);
-        },
-        state_, dt);
-    law.constrain(state_);
-    return now.output;
+    const ControlOutput out = law.evaluate(m, state_).output;
+    previous_ = m;
+    rudder_ = out.rudder;
+    return out;
   }
 
   [[nodiscard]] const State& state() const noexcept { return state_; }
@@ -41,6 +52,8 @@ class SampledState {
 
  private:
   State state_{};
+  Measurement previous_{};
+  double rudder_ = 0.0;  ///< the rudder issued at the previous call, held since [rad]
   bool initialised_ = false;
 };
 

@@ -15,6 +15,12 @@
 
 namespace trackline {
 
+/// Where the SOLD starts (the paper is silent; docs/reproduction.md, gap 1).
+enum class SoldStart {
+  output,   ///< s1(0) = w_e(0), s2(0) = 0: the nominal starts on the measured output (default)
+  command,  ///< s1(0) = w_e*, s2(0) = 0: the nominal starts at the command
+};
+
 /// Parameters shared by TLC, NDO-TLC and FDO-TLC.
 struct TlcParams {
   NomotoParams model;            ///< the controller's design model (K, T, alpha, U_n)
@@ -23,6 +29,8 @@ struct TlcParams {
   double natural_frequency = 3.0;  ///< omega_n of the PD-eigenvalues [rad/s] (paper section 5)
   SoldParams sold;               ///< the SOLD (time constant calibrated, see SoldParams)
   double command_we = 0.0;       ///< w_e* [rad]; 0 is path following (paper section 3.2)
+  /// SOLD initial state; `output` reproduces Table 2 case 1 (docs/reproduction.md, gap 1).
+  SoldStart sold_start = SoldStart::output;
 
   /// Throws `ParameterError` (naming `where`.field) unless the model is valid, k, zeta,
   /// omega_n > 0, T_s > 0 and w_e* finite.
@@ -90,9 +98,11 @@ class TlcLaw {
   [[nodiscard]] const TlcParams& params() const noexcept { return params_; }
   [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return redefinition_; }
 
-  /// SOLD state at the first measurement: s1 = w_e(0), s2 = 0 (docs/reproduction.md, gap 1).
+  /// SOLD state at the first measurement: s1 = w_e(0) or w_e*, s2 = 0 (see SoldStart).
   [[nodiscard]] std::array<double, 2> initial_sold(const Measurement& m) const noexcept {
-    return {redefinition_.output(m.cross_track, m.heading), 0.0};
+    const double s1 = params_.sold_start == SoldStart::output ? redefinition_.output(m.cross_track, m.heading)
+                                                               : params_.command_we;
+    return {s1, 0.0};
   }
 
  private:
@@ -128,7 +138,7 @@ class Tlc {
   }
   void constrain(State& /*s*/) const noexcept {}
 
-  // Sampled interface for a real-time loop (zero-order hold, model.md section "Modes").
+  // Sampled interface for a real-time loop (zero-order hold, model.md section 6).
   void reset() noexcept { sampled_.reset(); }
   ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
   [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }

@@ -1,0 +1,29 @@
+# Thin wrapper over CMake. Each target installs missing Debian packages (as root, or with
+# sudo), configures a Release build in $(BUILD), builds it and runs.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
+                   libeigen3-dev libgtest-dev libgmock-dev gnuplot-nox
+
+.PHONY: deps configure build reproduce test clean
+
+deps:
+	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
+
+configure: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+## Reproduce Table 2 and Figures 4-6 of Qiu et al. (2018) into out/paper.
+reproduce: build
+	./$(BUILD)/trackline reproduce --out out/paper
+
+## Build and run the whole test suite.
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD)

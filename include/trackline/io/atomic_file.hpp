@@ -1,0 +1,72 @@
+#pragma once
+/// @file
+/// Whole-or-nothing output files. Every file of a batch is first written to a temporary
+/// name in its own directory (".name.tmp.<pid>", so the final rename never crosses a file
+/// system) and renamed over its final name only when the whole batch has been written; a
+/// batch that is abandoned removes its temporaries. A reader never sees a half-written file.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace trackline::io {
+
+/// An output that cannot be produced. The CLI maps `Kind::create` to exit code 73 and
+/// `Kind::write` to 74.
+class OutputError : public std::runtime_error {
+ public:
+  /// What failed: making the output directory, or writing/renaming a file inside it.
+  enum class Kind { create, write };
+  OutputError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  [[nodiscard]] Kind kind() const noexcept { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+/// Creates `dir` and any missing parents.
+/// @throws OutputError (create) if it cannot be created or exists and is not a directory.
+void ensure_directory(const std::filesystem::path& dir);
+
+/// The temporary name of `file`: ".<file name>.tmp.<pid>" in the same directory.
+[[nodiscard]] std::filesystem::path temporary_path(const std::filesystem::path& file);
+
+/// A set of output files that become visible together. Not copyable: it owns temporaries.
+class OutputBatch {
+ public:
+  OutputBatch() = default;
+  OutputBatch(const OutputBatch&) = delete;
+  OutputBatch& operator=(const OutputBatch&) = delete;
+  /// Removes every temporary that was not committed.
+  ~OutputBatch();
+
+  /// Writes `content` to the temporary of `file` and flushes it to disk.
+  /// @throws OutputError (write) if the temporary cannot be created or written (it is removed).
+  void write(const std::filesystem::path& file, std::string_view content);
+
+  /// Registers `file` as one that another program (gnuplot) writes, and returns the
+  /// temporary name that program must write to. Nothing is created yet.
+  [[nodiscard]] std::filesystem::path reserve(const std::filesystem::path& file);
+
+  /// Renames every temporary over its final name. Before renaming anything it checks that
+  /// every temporary exists and that no final name is taken by something other than a
+  /// regular file, so the usual failures leave no file of the batch behind.
+  /// @return the final names, in the order they were added.
+  /// @throws OutputError (write) on the first failure; the remaining temporaries are removed
+  /// when the batch is discarded or destroyed.
+  std::vector<std::filesystem::path> commit();
+
+  /// Removes every temporary not yet committed.
+  void discard() noexcept;
+
+ private:
+  struct Entry {
+    std::filesystem::path final_path;
+    std::filesystem::path temporary;
+  };
+  std::vector<Entry> pending_;
+};
+
+}  // namespace trackline::io

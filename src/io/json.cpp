@@ -1,0 +1,35 @@
+#include "trackline/io/json.hpp"
+
+namespace trackline::io {
+
+std::string json_text(const Json& value) {
+  // error_handler::replace: a stray invalid UTF-8 byte in a scenario name must not abort a
+  // finished run's output.
+  return value.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+Json summary_json(const Scenario& scenario, const RunResult& result) {
+  const Metrics& m = result.metrics;
+  Json j;
+  j["controller"] = std::string(to_string(scenario.controller.type));
+  j["scenario"] = scenario.name;
+  j["status"] = std::string(to_string(result.status));
+  j["itae_we"] = m.itae_we;
+  j["iae_y"] = m.iae_y;
+  j["itae_y"] = m.itae_y;
+  j["final_abs_y"] = m.final_abs_y;
+  j["final_abs_we"] = m.final_abs_we;
+  j["max_abs_rudder"] = m.max_abs_rudder;
+  j["total_rudder_variation"] = m.total_rudder_variation;
+  j["tail_max_abs_y"] = m.tail_max_abs_y;
+  j["steps"] = result.steps;
+  j["step"] = scenario.simulation.step;
+  j["duration"] = scenario.simulation.duration;
+  if (result.status == RunStatus::non_finite) {
+    j["failed_step"] = result.failed_step;
+    j["failed_time"] = result.failed_time;
+  }
+  return j;
+}
+
+}  // namespace trackline::io

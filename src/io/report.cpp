@@ -1,0 +1,115 @@
+#include "trackline/io/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+#include "trackline/core/error.hpp"
+#include "trackline/io/csv.hpp"
+
+namespace trackline::io {
+
+std::int64_t record_every(const Scenario& scenario) {
+  const double interval = scenario.output.interval;
+  const double step = scenario.simulation.step;
+  require_nonnegative(interval, "output.interval");
+  require_positive(step, "simulation.step");
+  if (interval == 0.0) return 1;
+  const double ratio = interval / step;
+  const double whole = std::round(ratio);
+  if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio)
+    throw_parameter_error("output.interval", interval,
+                          "must be 0 or a whole multiple of simulation.step = " + format_number(step) + " s");
+  return static_cast<std::int64_t>(whole);
+}
+
+RecordedRun simulate_recorded(const Scenario& scenario) {
+  scenario.validate();
+  const std::int64_t every = record_every(scenario);
+  TrajectoryRecorder recorder(scenario.simulation.steps(), every);
+  RecordedRun run;
+  run.result = simulate(scenario, recorder, every);
+  run.samples = recorder.take();
+  return run;
+}
+
+std::string format_short(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
+std::string summary_text(const Scenario& scenario, const RunResult& result) {
+  const Metrics& m = result.metrics;
+  constexpr double degrees = 180.0 / std::numbers::pi;
+  std::vector<std::pair<std::string, std::string>> lines{
+      {"scenario", scenario.name},
+      {"controller", std::string(display_name(scenario.controller.type))},
+      {"status", std::string(to_string(result.status))},
+      {"steps", std::to_string(result.steps) + " of " + format_short(scenario.simulation.step) + " s (" +
+                    format_short(static_cast<double>(result.steps) * scenario.simulation.step) + " s of " +
+                    format_short(scenario.simulation.duration) + " s)"},
+  };
+  if (result.status == RunStatus::non_finite)
+    lines.emplace_back("failed at", "step " + std::to_string(result.failed_step) + ", t = " +
+                                        format_short(result.failed_time) + " s (state became non-finite)");
+  lines.insert(lines.end(), {
+      {"ITAE w_e", format_short(m.itae_we) + " rad s^2"},
+      {"IAE y", format_short(m.iae_y) + " m s"},
+      {"ITAE y", format_short(m.itae_y) + " m s^2"},
+      {"final |y|", format_short(m.final_abs_y) + " m"},
+      {"final |w_e|", format_short(m.final_abs_we) + " rad"},
+      {"max |y|, last 10 %", format_short(m.tail_max_abs_y) + " m"},
+      {"max |rudder|", format_short(m.max_abs_rudder) + " rad (" + format_short(m.max_abs_rudder * degrees, 4) + " deg)"},
+      {"rudder variation", format_short(m.total_rudder_variation) + " rad"},
+  });
+  std::size_t width = 0;
+  for (const auto& [label, value] : lines) width = std::max(width, label.size());
+  std::string out;
+  for (const auto& [label, value] : lines) out += label + std::string(width + 2 - label.size(), ' ') + value + '\n';
+  return out;
+}
+
+namespace {
+
+/// Display width in terminal columns: counts UTF-8 code points, not bytes, so that "ω" or
+/// "ε" in a header does not skew the padding.
+std::size_t display_width(const std::string& s) {
+  return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+}  // namespace
+
+std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
+                           const std::vector<Align>& align) {
+  std::vector<std::size_t> width(header.size(), 3);  // markdown needs at least "---"
+  for (std::size_t c = 0; c < header.size(); ++c) width[c] = std::max(width[c], display_width(header[c]));
+  for (const auto& row : rows) {
+    if (row.size() != header.size())
+      throw std::invalid_argument("markdown_table: a row has " + std::to_string(row.size()) + " cells for " +
+                                  std::to_string(header.size()) + " columns");
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], display_width(row[c]));
+  }
+  auto alignment = [&](std::size_t c) { return c < align.size() ? align[c] : Align::left; };
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string out = "|";
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::string pad(width[c] - display_width(cells[c]), ' ');
+      out += ' ' + (alignment(c) == Align::right ? pad + cells[c] : cells[c] + pad) + " |";
+    }
+    return out + '\n';
+  };
+  std::string out = line(header);
+  out += '|';
+  for (std::size_t c = 0; c < header.size(); ++c)
+    out += (alignment(c) == Align::right ? ' ' + std::string(width[c] - 1, '-') + ':'
+                                         : ' ' + std::string(width[c], '-')) + " |";
+  out += '\n';
+  for (const auto& row : rows) out += line(row);
+  return out;
+}
+
+}  // namespace trackline::io
