@@ -16,7 +16,7 @@ void SoldParams::validate(const char* where) const { require_positive(time_const
 Sold::Sold(const SoldParams& params)
     : time_constant_(params.time_constant),
       inv_time_constant_squared_(1.0 / (params.time_constant * params.time_constant)) {
-  params.validate("SoldParams.time_constant");
+  params.validate();
 }
 
 void TlcParams::validate(const char* where) const {
@@ -124,11 +124,10 @@ std::optional<ControllerType> parse_controller_type(std::string_view name) noexc
 }
 
 void ControllerParams::validate(const char* where) const {
-  switch (type) {
-    case ControllerType::tlc: tlc.validate(where); break;
-    case ControllerType::ndo_tlc: NdoTlcParams{tlc, ndo}.validate(where); break;
-    case ControllerType::fdo_tlc: FdoTlcParams{tlc, fdo}.validate(where); break;
-  }
+  // All of them, not only those `type` uses: a scenario stays valid when only the type changes.
+  tlc.validate(where);
+  ndo.validate(field(where, "ndo").c_str());
+  fdo.validate(field(where, "fdo").c_str());
 }
 
 Controller make_controller(const ControllerParams& params) {

@@ -1,18 +1,29 @@
 #include "trackline/core/error.hpp"
 
+#include <array>
+#include <charconv>
 #include <cmath>
-#include <sstream>
 
 namespace trackline {
 
 ParameterError::ParameterError(std::string where, std::string message)
     : std::invalid_argument(std::move(message)), where_(std::move(where)) {}
 
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
 void throw_parameter_error(std::string_view where, double value, std::string_view rule) {
-  std::ostringstream message;
-  message.precision(17);
-  message << where << " = " << value << ' ' << rule;
-  throw ParameterError(std::string(where), message.str());
+  std::string message(where);
+  message += " = ";
+  message += format_number(value);
+  message += ' ';
+  message += rule;
+  throw ParameterError(std::string(where), std::move(message));
 }
 
 void require_positive(double value, std::string_view where) {

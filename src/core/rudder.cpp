@@ -1,6 +1,5 @@
 #include "trackline/plant/rudder.hpp"
 
-#include <cmath>
 #include <string>
 
 #include "trackline/core/error.hpp"
@@ -9,8 +8,9 @@ namespace trackline {
 
 void RudderLimits::validate(const char* where) const {
   const std::string prefix(where);
-  if (!(max_angle > 0.0) || std::isnan(max_angle)) throw_parameter_error(prefix + ".max_angle", max_angle, "must be > 0 (or inf for no limit)");
-  if (!(max_rate > 0.0) || std::isnan(max_rate)) throw_parameter_error(prefix + ".max_rate", max_rate, "must be > 0 (or inf for no limit)");
+  // NaN fails `> 0`; +inf passes and means "no limit".
+  if (!(max_angle > 0.0)) throw_parameter_error(prefix + ".max_angle", max_angle, "must be > 0 (or inf for no limit)");
+  if (!(max_rate > 0.0)) throw_parameter_error(prefix + ".max_rate", max_rate, "must be > 0 (or inf for no limit)");
 }
 
 }  // namespace trackline

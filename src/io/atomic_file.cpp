@@ -12,14 +12,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void throw_write_error(const std::string& what, const fs::path& path, int error) {
-  throw OutputError(OutputError::Kind::write, "cannot " + what + " " + path.string() + ": " + std::strerror(error));
+[[noreturn]] void throw_write_error(const fs::path& file, const std::string& what, const fs::path& temporary,
+                                    int error) {
+  throw OutputError(OutputError::Kind::write, "cannot write " + file.string() + ": " + what + " " +
+                                                  temporary.filename().string() + ": " + std::strerror(error));
 }
 
 void remove_quietly(const fs::path& path) noexcept {
   std::error_code ignored;
   fs::remove(path, ignored);
 }
+
+/// Removes a temporary on every path out of `write_whole` but success.
+struct RemoveUnlessKept {
+  const fs::path& path;
+  bool keep = false;
+  ~RemoveUnlessKept() {
+    if (!keep) remove_quietly(path);
+  }
+};
 
 /// Closes a descriptor on every path out of `write_whole`.
 struct Descriptor {
@@ -29,26 +40,29 @@ struct Descriptor {
   }
 };
 
-void write_whole(const fs::path& path, std::string_view content) {
+/// Writes `content` to `path`, the temporary of `final_path` (named in messages).
+void write_whole(const fs::path& final_path, const fs::path& path, std::string_view content) {
+  RemoveUnlessKept guard{path};
   Descriptor file{::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)};
-  if (file.fd < 0) throw_write_error("create", path, errno);
+  if (file.fd < 0) throw_write_error(final_path, "creating temporary", path, errno);
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {
     const ssize_t n = ::write(file.fd, data, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw_write_error("write", path, errno);
+      throw_write_error(final_path, "writing temporary", path, errno);
     }
     data += n;
     left -= static_cast<std::size_t>(n);
   }
   // Without fsync a crash after the rename can leave an empty file under the final name on
   // file systems that delay allocation; the rename must publish data that is on disk.
-  if (::fsync(file.fd) != 0 && errno != EINVAL) throw_write_error("flush", path, errno);
+  if (::fsync(file.fd) != 0 && errno != EINVAL) throw_write_error(final_path, "flushing temporary", path, errno);
   const int fd = file.fd;
   file.fd = -1;
-  if (::close(fd) != 0) throw_write_error("close", path, errno);
+  if (::close(fd) != 0) throw_write_error(final_path, "closing temporary", path, errno);
+  guard.keep = true;
 }
 
 }  // namespace
@@ -75,12 +89,7 @@ OutputBatch::~OutputBatch() { discard(); }
 
 void OutputBatch::write(const fs::path& file, std::string_view content) {
   Entry entry{file, temporary_path(file)};
-  try {
-    write_whole(entry.temporary, content);
-  } catch (...) {
-    remove_quietly(entry.temporary);
-    throw;
-  }
+  write_whole(entry.final_path, entry.temporary, content);
   pending_.push_back(std::move(entry));
 }
 

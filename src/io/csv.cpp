@@ -22,12 +22,6 @@ void append_number(std::string& out, double value) {
   out.append(buffer.data(), r.ptr);
 }
 
-std::string format_number(double value) {
-  std::string out;
-  append_number(out, value);
-  return out;
-}
-
 CsvTable::CsvTable(std::vector<std::string> columns) : columns_(columns.size()) {
   if (columns.empty()) throw std::invalid_argument("CsvTable needs at least one column");
   for (std::size_t i = 0; i < columns.size(); ++i) {

@@ -10,6 +10,10 @@ std::string json_text(const Json& value) {
 
 Json summary_json(const Scenario& scenario, const RunResult& result) {
   const Metrics& m = result.metrics;
+  // A run that stopped early never reached its final step or its last 10 %: those values
+  // do not exist, and 0 would read as perfect convergence.
+  const bool stopped = result.status == RunStatus::non_finite;
+  auto unless_stopped = [&](double v) { return stopped ? Json(nullptr) : Json(v); };
   Json j;
   j["controller"] = std::string(to_string(scenario.controller.type));
   j["scenario"] = scenario.name;
@@ -17,11 +21,11 @@ Json summary_json(const Scenario& scenario, const RunResult& result) {
   j["itae_we"] = m.itae_we;
   j["iae_y"] = m.iae_y;
   j["itae_y"] = m.itae_y;
-  j["final_abs_y"] = m.final_abs_y;
-  j["final_abs_we"] = m.final_abs_we;
+  j["final_abs_y"] = unless_stopped(m.final_abs_y);
+  j["final_abs_we"] = unless_stopped(m.final_abs_we);
   j["max_abs_rudder"] = m.max_abs_rudder;
   j["total_rudder_variation"] = m.total_rudder_variation;
-  j["tail_max_abs_y"] = m.tail_max_abs_y;
+  j["tail_max_abs_y"] = unless_stopped(m.tail_max_abs_y);
   j["steps"] = result.steps;
   j["step"] = scenario.simulation.step;
   j["duration"] = scenario.simulation.duration;

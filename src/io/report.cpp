@@ -7,28 +7,13 @@
 #include <stdexcept>
 #include <utility>
 
-#include "trackline/core/error.hpp"
 #include "trackline/io/csv.hpp"
 
 namespace trackline::io {
 
-std::int64_t record_every(const Scenario& scenario) {
-  const double interval = scenario.output.interval;
-  const double step = scenario.simulation.step;
-  require_nonnegative(interval, "output.interval");
-  require_positive(step, "simulation.step");
-  if (interval == 0.0) return 1;
-  const double ratio = interval / step;
-  const double whole = std::round(ratio);
-  if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio)
-    throw_parameter_error("output.interval", interval,
-                          "must be 0 or a whole multiple of simulation.step = " + format_number(step) + " s");
-  return static_cast<std::int64_t>(whole);
-}
-
 RecordedRun simulate_recorded(const Scenario& scenario) {
   scenario.validate();
-  const std::int64_t every = record_every(scenario);
+  const std::int64_t every = scenario.record_every();
   TrajectoryRecorder recorder(scenario.simulation.steps(), every);
   RecordedRun run;
   run.result = simulate(scenario, recorder, every);
@@ -49,20 +34,24 @@ std::string summary_text(const Scenario& scenario, const RunResult& result) {
       {"scenario", scenario.name},
       {"controller", std::string(display_name(scenario.controller.type))},
       {"status", std::string(to_string(result.status))},
-      {"steps", std::to_string(result.steps) + " of " + format_short(scenario.simulation.step) + " s (" +
+      {"steps", std::to_string(result.steps) + " of h = " + format_short(scenario.simulation.step) + " s (" +
                     format_short(static_cast<double>(result.steps) * scenario.simulation.step) + " s of " +
                     format_short(scenario.simulation.duration) + " s)"},
   };
-  if (result.status == RunStatus::non_finite)
+  const bool stopped = result.status == RunStatus::non_finite;
+  auto unless_stopped = [&](double v, const std::string& unit) {
+    return stopped ? std::string("- (the run stopped early)") : format_short(v) + unit;
+  };
+  if (stopped)
     lines.emplace_back("failed at", "step " + std::to_string(result.failed_step) + ", t = " +
                                         format_short(result.failed_time) + " s (state became non-finite)");
   lines.insert(lines.end(), {
       {"ITAE w_e", format_short(m.itae_we) + " rad s^2"},
       {"IAE y", format_short(m.iae_y) + " m s"},
       {"ITAE y", format_short(m.itae_y) + " m s^2"},
-      {"final |y|", format_short(m.final_abs_y) + " m"},
-      {"final |w_e|", format_short(m.final_abs_we) + " rad"},
-      {"max |y|, last 10 %", format_short(m.tail_max_abs_y) + " m"},
+      {"final |y|", unless_stopped(m.final_abs_y, " m")},
+      {"final |w_e|", unless_stopped(m.final_abs_we, " rad")},
+      {"max |y|, last 10 %", unless_stopped(m.tail_max_abs_y, " m")},
       {"max |rudder|", format_short(m.max_abs_rudder) + " rad (" + format_short(m.max_abs_rudder * degrees, 4) + " deg)"},
       {"rudder variation", format_short(m.total_rudder_variation) + " rad"},
   });

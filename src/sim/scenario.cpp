@@ -15,11 +15,11 @@ void SimulationParams::validate(const NomotoParams& vessel, const char* where) c
   const double bound = max_step(vessel);
   if (step > bound)
     throw_parameter_error(prefix + ".step", step,
-                          "must be <= " + std::to_string(bound) + " s (RK4 stability bound 2.785 T/4 for vessel.T = " +
-                              std::to_string(vessel.T) + " s)");
+                          "must be <= " + format_number(bound) + " s (RK4 stability bound 2.785 T/4 for vessel.T = " +
+                              format_number(vessel.T) + " s)");
   const double n = duration / step;
   if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
-    throw_parameter_error(prefix + ".duration", duration, "must be a whole number of simulation.step = " + std::to_string(step) + " s");
+    throw_parameter_error(prefix + ".duration", duration, "must be a whole number of simulation.step = " + format_number(step) + " s");
   if (n > 1e12) throw_parameter_error(prefix + ".duration", duration, "gives more than 1e12 steps");
   require_positive(converged_cross_track, prefix + ".converged_cross_track");
 }
@@ -36,6 +36,23 @@ void Scenario::validate() const {
   controller.validate("controller");
   simulation.validate(vessel, "simulation");
   require_nonnegative(output.interval, "output.interval");
+  if (output.interval > 0.0) {
+    const double n = output.interval / simulation.step;
+    if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
+      throw_parameter_error("output.interval", output.interval,
+                            "must be 0 or a whole multiple of simulation.step = " + format_number(simulation.step) + " s");
+  }
+  if (controller_model_from_vessel) resolved_controller().validate("controller");
+}
+
+ControllerParams Scenario::resolved_controller() const {
+  ControllerParams params = controller;
+  if (controller_model_from_vessel) params.tlc.model = vessel;
+  return params;
+}
+
+std::int64_t Scenario::record_every() const noexcept {
+  return output.interval > 0.0 ? std::llround(output.interval / simulation.step) : 1;
 }
 
 Plant make_plant(const Scenario& scenario) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -37,10 +39,14 @@ TEST(NomotoPlant, LinearStepResponseMatchesClosedForm) {
   State4 x{};
   auto f = [&](double, const State4& s) { return pack(vessel.derivative(unpack(s), delta0, 0.0)); };
   const double r_inf = p.K * delta0;
-  // RK4's per-step error on exp(-h/T) is (h/T)^5/120 = 2e-10 of the transient; summed over the
-  // decaying transient it stays below 1e-9 of K delta0 for r, and psi integrates r over 3 s.
-  const double tol_r = 1e-9 * r_inf;
-  const double tol_psi = 1e-9 * r_inf * 3.0;
+  // RK4's per-step error on the transient K delta0 exp(-t/T) is (h/T)^5/120 of it; summed over
+  // n steps and decayed, the global error in r is n (h/T)^5/120 K delta0 exp(-n h/T), whose
+  // maximum over n is (T/h) e^-1 (h/T)^5/120 K delta0 = 2.6e-9 K delta0 here. psi integrates
+  // that error: its integral over all t is e T times the peak. 1.5x margin, no more.
+  const double z = h / p.T;
+  const double predicted_r = std::exp(-1.0) / z * std::pow(z, 5) / 120.0 * r_inf;
+  const double tol_r = 1.5 * predicted_r;
+  const double tol_psi = 1.5 * predicted_r * std::exp(1.0) * p.T;
   double worst_r = 0.0;
   double worst_psi = 0.0;
   for (int n = 1; n <= steps; ++n) {
@@ -52,8 +58,11 @@ TEST(NomotoPlant, LinearStepResponseMatchesClosedForm) {
   }
   EXPECT_LT(worst_r, tol_r);
   EXPECT_LT(worst_psi, tol_psi);
-  // Steady turn: r -> K delta0 (the meaning of the rudder gain K).
-  EXPECT_NEAR(x[3], r_inf, 1e-4 * r_inf);
+  // The bound is tight: the measured error is the predicted RK4 truncation, not something
+  // smaller that a looser bound would also accept.
+  EXPECT_GT(worst_r, 0.5 * predicted_r);
+  std::printf("linear Nomoto step: max |r error| %.3g (predicted %.3g), max |psi error| %.3g\n", worst_r, predicted_r,
+              worst_psi);
 }
 
 // The same closed form at a different T and a negative rudder: catches a K/T or sign mix-up

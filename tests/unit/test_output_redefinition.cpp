@@ -16,7 +16,7 @@ using trackline::OutputRedefinition;
 using trackline::test::central_difference;
 using trackline::test::near_relative;
 
-// h(w_e, y) written out independently from the reconstruction (eq. 21-24):
+// h(w_e, y) written out independently from docs/model.md M7 (paper eq. 23-24):
 //   h = k U sin(w_e - atan(k y)) / (1 + (k y)^2).
 double h_reference(const OutputRedefinition& o, double we, double y) {
   const double ky = o.gain * y;
@@ -29,7 +29,10 @@ TEST(OutputRedefinition, AtanFormEqualsPaperArcsinForm) {
     for (double psi : {-1.0, 0.0, 0.4}) {
       const double ky = o.gain * y;
       const double paper = psi + std::asin(ky / std::sqrt(1.0 + ky * ky));  // paper eq. 18
-      EXPECT_NEAR(o.output(y, psi), paper, 1e-14) << "y = " << y << ", psi = " << psi;
+      // asin near +-1 amplifies the rounding of its argument by 1/sqrt(1 - x^2) = sqrt(1 + (ky)^2):
+      // the paper's form, not the library's atan, sets the tolerance at large |ky|.
+      const double tol = 4e-16 * (2.0 + std::sqrt(1.0 + ky * ky));
+      EXPECT_NEAR(o.output(y, psi), paper, tol) << "y = " << y << ", psi = " << psi;
       EXPECT_NEAR(o.heading(o.output(y, psi), y), psi, 1e-15);
     }
   }
@@ -38,8 +41,8 @@ TEST(OutputRedefinition, AtanFormEqualsPaperArcsinForm) {
 }
 
 // The analytic partials against central differences of the independent h, at fixed points
-// and at seeded random ones. Step 1e-5 in rad and in m: truncation O(step^2 h''') and
-// round-off O(eps h / step) are both below 1e-9 relative here, so 1e-7 is a real check.
+// and at seeded random ones. Step 1e-5 in rad and in m: the truncation error
+// step^2 h'''/6 is below 1e-10 relative, so 1e-7 is a real check of each formula.
 TEST(OutputRedefinition, DriftPartialsMatchCentralDifferences) {
   const double step = 1e-5;
   const double rel = 1e-7;
@@ -59,13 +62,15 @@ TEST(OutputRedefinition, DriftPartialsMatchCentralDifferences) {
       SCOPED_TRACE(::testing::Message() << "k = " << o.gain << ", w_e = " << p.we << ", y = " << p.y);
       const OutputRedefinition::Drift d = o.drift(p.we, p.y);
       const double kU = o.gain * o.speed;
-      EXPECT_TRUE(near_relative(d.h, h_reference(o, p.we, p.y), 1e-14, kU));
+      EXPECT_NEAR(d.h, h_reference(o, p.we, p.y), 1e-14 * kU);
       const double fd_we = central_difference([&](double we) { return h_reference(o, we, p.y); }, p.we, step);
       const double fd_y = central_difference([&](double y) { return h_reference(o, p.we, y); }, p.y, step);
-      // Floors at 1e-3 of each partial's scale (kU, k^2 U) keep the relative test meaningful
-      // where a partial crosses zero.
-      EXPECT_TRUE(near_relative(d.dh_dwe, fd_we, rel, 1e-3 * kU));
-      EXPECT_TRUE(near_relative(d.dh_dy, fd_y, rel, 1e-3 * kU * o.gain));
+      // Relative 1e-7 plus the differences' own round-off: |h| <= kU is known to a few ulps,
+      // so the quotient carries up to 8 eps kU / (2 step) absolute error where a partial
+      // crosses zero.
+      const double roundoff = 8.0 * 2.2e-16 * kU / (2.0 * step);
+      EXPECT_NEAR(d.dh_dwe, fd_we, rel * std::abs(fd_we) + roundoff);
+      EXPECT_NEAR(d.dh_dy, fd_y, rel * std::abs(fd_y) + roundoff);
       // drift() and drift_at_heading() agree (one shares the atan with the caller).
       const OutputRedefinition::Drift a = o.drift_at_heading(o.heading(p.we, p.y), p.y);
       EXPECT_EQ(a.h, d.h);
@@ -75,7 +80,7 @@ TEST(OutputRedefinition, DriftPartialsMatchCentralDifferences) {
   }
 }
 
-// Along the plant, w_e' = r + h(w_e, y) (reconstruction eq. 24, first row): the chain rule
+// Along the plant, w_e' = r + h(w_e, y) (model.md M7, first row): the chain rule
 // applied numerically to output(y, psi) with y' = U sin psi, psi' = r.
 TEST(OutputRedefinition, OutputRateIsYawRatePlusDrift) {
   const OutputRedefinition o;

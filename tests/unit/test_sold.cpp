@@ -97,7 +97,8 @@ TEST(Sold, StepResponseOfDerivativeChannel) {
   EXPECT_LT(worst2, 1e-11);
   // t e^{-t/T_s} / T_s^2 peaks at t = T_s with value 1/(e T_s): no overshoot in s1.
   EXPECT_NEAR(peak_time, kTs, h);
-  EXPECT_NEAR(peak, 1.0 / (std::exp(1.0) * kTs), 1e-9);
+  // The grid misses the peak by at most h/2, costing |s2''(T_s)| (h/2)^2 / 2 = h^2/(8 e T_s^3).
+  EXPECT_NEAR(peak, 1.0 / (std::exp(1.0) * kTs), h * h / (8.0 * std::exp(1.0) * kTs * kTs * kTs) + 1e-11);
 }
 
 // Frequency response at one frequency: s1/w_e* = 1/(1 + j w T_s)^2, amplitude

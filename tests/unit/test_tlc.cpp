@@ -52,7 +52,7 @@ std::vector<NominalPoint> nominal_points() {
   return pts;
 }
 
-// The design model f(X) = [x2 + h(x1, y), -(x2 + alpha x2^3)/T] (reconstruction eq. 24),
+// The design model f(X) = [x2 + h(x1, y), -(x2 + alpha x2^3)/T] (model.md M7),
 // written out independently of the library.
 struct DesignModel {
   TlcParams p;
@@ -84,7 +84,7 @@ TEST(TlcLinearisation, StabiliserPlacesPdEigenvaluesOnTheFiniteDifferenceJacobia
       const double a12 = (model.f1(t.nominal_we, t.nominal_rate + d, pt.y) - model.f1(t.nominal_we, t.nominal_rate - d, pt.y)) / (2 * d);
       const double a2 = (model.f2(t.nominal_rate + d) - model.f2(t.nominal_rate - d)) / (2 * d);
       EXPECT_NEAR(a12, 1.0, 1e-9);
-      // The analytic a2 of the reconstruction, as a check of the finite difference itself.
+      // The analytic a2 of model.md M12, as a check of the finite difference itself.
       EXPECT_TRUE(near_relative(a2, -(1.0 + 3.0 * p.model.alpha * t.nominal_rate * t.nominal_rate) / p.model.T, 1e-8));
       // Feedback gains dŨ/de1, dŨ/de2. Ũ is affine in w_e (through the heading, at fixed y
       // and SOLD state) and in r, so these differences are exact up to round-off.
@@ -132,7 +132,7 @@ TEST(TlcLaw, ZeroErrorGivesZeroStabilisingControl) {
 
 // The nominal control inverts the design model's yaw row along the nominal:
 // f2(r̄) + b Ū = dr̄/dt, where dr̄/dt is the central difference of r̄(s1, s2, y) along the
-// SOLD's rates and the measured y' = U sin psi (y exogenous, reconstruction eq. 27).
+// SOLD's rates and the measured y' = U sin psi (y exogenous, model.md M10-M11).
 TEST(TlcLaw, NominalControlProducesTheNominalYawAcceleration) {
   SCOPED_TRACE(trackline::test::seed_note());
   for (const TlcParams& p : designs()) {
@@ -155,22 +155,32 @@ TEST(TlcLaw, NominalControlProducesTheNominalYawAcceleration) {
       // The other terms: the SOLD rate and the drift at the measured state.
       EXPECT_DOUBLE_EQ(t.sold_acceleration, (p.command_we - pt.s1 - 2 * p.sold.time_constant * pt.s2) /
                                                 (p.sold.time_constant * p.sold.time_constant));
-      EXPECT_TRUE(near_relative(t.drift_we, model.f1(law.redefinition().output(pt.y, pt.heading), 0.0, pt.y), 1e-13, 1e-6));
-      EXPECT_TRUE(near_relative(t.nominal_rate, pt.s2 - (model.f1(pt.s1, 0.0, pt.y)), 1e-13, 1e-6));
+      // h is O(kU); the library and this file round psi = w_e - atan(k y) differently, which
+      // costs a few ulps of kU where h itself crosses zero.
+      const double kU = p.guidance_gain * p.model.speed;
+      EXPECT_NEAR(t.drift_we, model.f1(law.redefinition().output(pt.y, pt.heading), 0.0, pt.y), 1e-14 * kU);
+      EXPECT_NEAR(t.nominal_rate, pt.s2 - model.f1(pt.s1, 0.0, pt.y), 1e-15 + 1e-14 * kU);
     }
   }
 }
 
-TEST(TlcLaw, InitialSoldLatchesTheMeasuredOutput) {
+// SOLD start (docs/reproduction.md, gap 1): on the measured output by default, or at the command.
+TEST(TlcLaw, InitialSoldLatchesTheMeasuredOutputOrTheCommand) {
   const TlcLaw law{TlcParams{}};
   const auto s = law.initial_sold(Measurement{300.0, 0.0, 0.0});
   EXPECT_DOUBLE_EQ(s[0], std::atan(1.5));
   EXPECT_EQ(s[1], 0.0);
+  TlcParams p;
+  p.sold_start = trackline::SoldStart::command;
+  p.command_we = 0.1;
+  const auto c = TlcLaw(p).initial_sold(Measurement{300.0, 0.0, 0.0});
+  EXPECT_EQ(c[0], 0.1);
+  EXPECT_EQ(c[1], 0.0);
 }
 
 // With a perfect design model, no disturbance and e(0) = 0 (SOLD latched on w_e(0)), the
 // error manifold e = 0 is invariant: in paper case 1 the measured w_e follows w̄_e to
-// round-off plus RK4 truncation (reconstruction section 2, gap 1).
+// round-off plus RK4 truncation (docs/reproduction.md, gap 1).
 TEST(TlcClosedLoop, CaseOneTracksTheNominalExactly) {
   const trackline::Scenario sc = trackline::paper::case_scenario(1, trackline::ControllerType::tlc);
   const trackline::Plant plant = trackline::make_plant(sc);
@@ -188,7 +198,7 @@ TEST(TlcClosedLoop, CaseOneTracksTheNominalExactly) {
               result.metrics.final_abs_y, peak_rudder * 180 / std::numbers::pi);
   EXPECT_LT(worst, 1e-9);
   EXPECT_EQ(result.status, trackline::RunStatus::converged);
-  EXPECT_LT(result.metrics.final_abs_y, 0.01);  // about 1 mm (reconstruction section 2)
+  EXPECT_LT(result.metrics.final_abs_y, 0.01);  // 1.2 mm (docs/reproduction.md section 3)
   EXPECT_EQ(peak_rudder, result.metrics.max_abs_rudder);
 }
 

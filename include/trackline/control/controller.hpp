@@ -56,7 +56,7 @@ struct ControllerParams {
   TlcParams tlc;
   NdoParams ndo;
   FdoParams fdo;
-  /// Validates the parameters that `type` uses.
+  /// Validates every controller's parameters (not only those `type` uses).
   void validate(const char* where = "controller") const;
 };
 

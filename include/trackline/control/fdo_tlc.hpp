@@ -47,6 +47,8 @@ class FdoTlc {
   static constexpr std::size_t rules = FuzzyBasis::rules;
   static constexpr std::size_t theta_offset = 4;
   static constexpr std::size_t state_size = theta_offset + rules;
+  /// Relative band on ||theta||^2 inside which theta counts as on the projection boundary.
+  static constexpr double boundary_tolerance = 1e-12;
   using State = std::array<double, state_size>;
   struct Evaluation {
     ControlOutput output;
@@ -105,7 +107,8 @@ class FdoTlc {
       outward += s[theta_offset + i] * d[theta_offset + i];
       norm2 += s[theta_offset + i] * s[theta_offset + i];
     }
-    if (outward > 0.0 && norm2 >= theta_bound_squared_) {
+    // "On the boundary" allows for round-off: constrain() can leave ||theta||^2 an ulp below M^2.
+    if (outward > 0.0 && norm2 >= theta_bound_squared_ * (1.0 - boundary_tolerance)) {
       const double c = outward / norm2;
       for (std::size_t i = 0; i < rules; ++i) d[theta_offset + i] -= c * s[theta_offset + i];
     }

@@ -13,8 +13,9 @@ struct SoldParams {
   /// T_s [s]; 2.3885 s is calibrated to Table 2 case 1 (3 atan(1.5) T_s^2 = 16.82), see
   /// docs/reproduction.md; the paper does not print it.
   double time_constant = 2.3885;
-  /// Throws `ParameterError` unless the time constant is finite and > 0.
-  void validate(const char* where = "SoldParams") const;
+  /// Throws `ParameterError` unless the time constant is finite and > 0. `where` is the full
+  /// name of the one field (the scenario spells it `controller.sold_time_constant`).
+  void validate(const char* where = "SoldParams.time_constant") const;
 };
 
 /// The SOLD as a pure law on its state s = (s1, s2) = (w̄_e, w̄_e'):

@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
+#include <string_view>
 
 #include "trackline/control/sampled.hpp"
 #include "trackline/control/sold.hpp"
@@ -20,6 +22,18 @@ enum class SoldStart {
   output,   ///< s1(0) = w_e(0), s2(0) = 0: the nominal starts on the measured output (default)
   command,  ///< s1(0) = w_e*, s2(0) = 0: the nominal starts at the command
 };
+
+/// "output" or "command" (the scenario file's spelling).
+[[nodiscard]] constexpr std::string_view to_string(SoldStart start) noexcept {
+  return start == SoldStart::output ? "output" : "command";
+}
+
+/// Parses the scenario spelling; nullopt if unknown.
+[[nodiscard]] constexpr std::optional<SoldStart> parse_sold_start(std::string_view name) noexcept {
+  if (name == "output") return SoldStart::output;
+  if (name == "command") return SoldStart::command;
+  return std::nullopt;
+}
 
 /// Parameters shared by TLC, NDO-TLC and FDO-TLC.
 struct TlcParams {

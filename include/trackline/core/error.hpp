@@ -20,6 +20,9 @@ class ParameterError : public std::invalid_argument {
   std::string where_;
 };
 
+/// The shortest text that reads back as exactly `value` ("0.1", "1e-05", "inf", "nan").
+[[nodiscard]] std::string format_number(double value);
+
 /// Throws `ParameterError` with the message "`where` = `value` `rule`".
 [[noreturn]] void throw_parameter_error(std::string_view where, double value, std::string_view rule);
 

@@ -6,7 +6,9 @@ namespace trackline {
 
 /// What a path-following controller measures, relative to the path being followed.
 struct Measurement {
-  double cross_track = 0.0;  ///< signed cross-track error y [m], positive to port of the path
+  /// Signed cross-track error y [m], positive to starboard of the path's direction (east of a
+  /// northbound line, paper Figure 1).
+  double cross_track = 0.0;
   double heading = 0.0;      ///< heading relative to the path's course, psi [rad]
   double yaw_rate = 0.0;     ///< r [rad/s]
 };

@@ -13,12 +13,10 @@
 
 namespace trackline::io {
 
-/// Appends the shortest decimal text that reads back as exactly `value`
-/// (std::to_chars); non-finite values as "nan", "inf", "-inf".
+/// Appends the shortest decimal text that reads back as exactly `value` (std::to_chars);
+/// non-finite values as "nan", "inf", "-inf". The same text as trackline::format_number,
+/// without a string per number (a trajectory has about a million).
 void append_number(std::string& out, double value);
-
-/// `append_number` into a new string.
-[[nodiscard]] std::string format_number(double value);
 
 /// A table of numbers rendered as CSV text (comma-separated, "\n" line ends, no quoting:
 /// column names are plain identifiers).

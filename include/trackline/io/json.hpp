@@ -19,7 +19,8 @@ using Json = nlohmann::ordered_json;
 [[nodiscard]] std::string json_text(const Json& value);
 
 /// The summary of one run: controller, scenario, the metrics, steps, step, duration, status
-/// and, for a non_finite run, failed_step and failed_time (docs/cli.md, summary.json).
+/// and, for a non_finite run, failed_step and failed_time, with final_abs_y, final_abs_we
+/// and tail_max_abs_y null because the run never got there (docs/cli.md, summary.json).
 [[nodiscard]] Json summary_json(const Scenario& scenario, const RunResult& result);
 
 }  // namespace trackline::io

@@ -12,24 +12,19 @@
 
 namespace trackline::io {
 
-/// Steps between recorded samples: round(output.interval / simulation.step), and 1 (every
-/// step) for an interval of 0.
-/// @throws ParameterError naming output.interval unless it is a whole multiple of the step
-/// (to 1e-9 relative).
-[[nodiscard]] std::int64_t record_every(const Scenario& scenario);
-
 /// A run and the trajectory recorded at output.interval.
 struct RecordedRun {
   RunResult result;
   std::vector<Sample> samples;
 };
 
-/// Validates `scenario`, then simulates it recording every `record_every(scenario)` steps.
+/// Validates `scenario`, then simulates it recording every `scenario.record_every()` steps
+/// (each output.interval), into a recorder reserved up front.
 /// @throws ParameterError if the scenario is invalid.
 [[nodiscard]] RecordedRun simulate_recorded(const Scenario& scenario);
 
 /// `value` with `digits` significant digits (printf %g), for people; files use the
-/// round-trip forms of csv.hpp and json.hpp.
+/// round-trip forms (trackline::format_number, csv.hpp, json.hpp).
 [[nodiscard]] std::string format_short(double value, int digits = 6);
 
 /// The result of a run as aligned "label  value unit" lines, one per metric.

@@ -17,15 +17,21 @@
 namespace trackline::io {
 
 /// An invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value,
-/// bad --set. `what()` is one line: "file:line:col: key.path: problem[ (did you mean 'x'?)]".
+/// bad --set. `what()` is one line, "file:line:col: key.path: problem", e.g.
+/// "case.yaml:7:3: controller.omgea_n: unknown key (did you mean 'omega_n'?)". The position
+/// is left out when unknown and the key path when there is none (a YAML syntax error). For
+/// an override, `file()` is "--set key.path=value" and there is no position.
 /// The CLI maps it to exit code 65.
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, int line, int column, std::string key_path, std::string problem);
+  /// The file name given to the parser, or "--set key.path=value" for an override.
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   [[nodiscard]] int line() const noexcept { return line_; }      ///< 1-based, 0 if unknown
   [[nodiscard]] int column() const noexcept { return column_; }  ///< 1-based, 0 if unknown
+  /// The key path, e.g. "disturbance.sine[1].amplitude"; empty for a syntax error.
   [[nodiscard]] const std::string& key_path() const noexcept { return key_path_; }
+  /// The message without file, position and key path, e.g. "-1 must be finite and > 0".
   [[nodiscard]] const std::string& problem() const noexcept { return problem_; }
 
  private:
@@ -33,22 +39,32 @@ class ScenarioError : public std::runtime_error {
   int line_, column_;
 };
 
-/// A scenario file that does not exist or cannot be read. The CLI maps it to exit code 66.
+/// A scenario file that does not exist or cannot be read (a directory cannot):
+/// "cannot read scenario 'path': No such file or directory". The CLI maps it to exit code 66.
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-/// A parsed scenario and what the parser noticed on the way.
+/// A parsed, validated scenario and what the parser noticed on the way.
 struct LoadedScenario {
-  Scenario scenario;
-  std::vector<std::string> notes;     ///< e.g. "controller.model omitted: the design model equals the vessel"
-  std::vector<std::string> warnings;  ///< suspicious but valid, e.g. a value that looks like degrees
+  Scenario scenario;  ///< resolved: every key, the design model filled in
+  /// Facts worth showing, e.g. "controller.model omitted: the design model equals the vessel
+  /// (K=0.707, T=0.332, alpha=0.001, speed=5)".
+  std::vector<std::string> notes;
+  /// Suspicious but valid, one line each in the ScenarioError format, e.g.
+  /// "case.yaml:4:8: initial.psi: 90 looks like degrees; the unit is rad".
+  std::vector<std::string> warnings;
 };
 
-/// Parses scenario text. `file_name` is used in messages only. Each override is
-/// "key.path=value" with the value parsed as YAML and applied after the file (a list
-/// replaces the whole list). Keys absent from the text keep the library defaults.
+/// Parses scenario text (docs/scenario-format.md). `file_name` is used in messages only.
+/// Keys absent from the text keep the library defaults. Each override is "key.path=value",
+/// applied in order after the file, with the value parsed as YAML: a mapping merges into the
+/// section, a list replaces the whole list, and "list[i].key=value" changes one item.
+/// controller.model keys given by neither are then taken from the vessel (and
+/// `Scenario::controller_model_from_vessel` says whether all four were). Finally the
+/// scenario is validated: `Scenario::validate()`, and the observer parameters of every
+/// controller type, so the file stays valid under --set controller.type=...
 /// @throws ScenarioError on any invalid content or override.
 [[nodiscard]] LoadedScenario parse_scenario(std::string_view text, const std::string& file_name,
                                             const std::vector<std::string>& overrides = {});
@@ -58,11 +74,16 @@ struct LoadedScenario {
 [[nodiscard]] LoadedScenario load_scenario(const std::filesystem::path& file,
                                            const std::vector<std::string>& overrides = {});
 
-/// The scenario as YAML that parse_scenario reads back to an identical Scenario; with
-/// `comments`, each key carries its unit, meaning and source as a trailing comment.
+/// The scenario as YAML with every key, which parse_scenario reads back to an identical
+/// Scenario (doubles in their shortest round-trip form). With `comments`, each line carries
+/// "# [unit] meaning (source)", where the source is that of the default value, and a value
+/// that differs from the default names it. When `controller_model_from_vessel` is true the
+/// design model is omitted (with comments: shown commented out), so that it is still taken
+/// from the vessel on reading; it is assumed to equal the vessel then.
 [[nodiscard]] std::string to_yaml(const Scenario& scenario, bool comments = true);
 
-/// A complete, commented scenario with every default, for controller `type`.
+/// A complete, commented scenario with every default and controller.type = `type`; it parses
+/// back to `Scenario{}` with that type. Used by `trackline defaults`.
 [[nodiscard]] std::string defaults_yaml(ControllerType type);
 
 }  // namespace trackline::io

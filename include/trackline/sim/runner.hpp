@@ -124,7 +124,7 @@ template <class Recorder = NoRecorder>
 RunResult simulate(const Scenario& scenario, Recorder&& record = Recorder{}, std::int64_t record_every = 0) {
   scenario.validate();
   const Plant plant = make_plant(scenario);
-  const Controller controller = make_controller(scenario.controller);
+  const Controller controller = make_controller(scenario.resolved_controller());
   return std::visit(
       [&](const auto& c) { return simulate(plant, c, scenario.initial, scenario.simulation, record, record_every); },
       controller);

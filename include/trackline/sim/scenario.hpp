@@ -33,7 +33,7 @@ struct SimulationParams {
 
 /// Trajectory output settings (used by the io layer and the CLI).
 struct OutputParams {
-  double interval = 0.1;  ///< time between trajectory rows [s]; 0 writes every step
+  double interval = 0.1;  ///< time between trajectory rows [s]; 0 writes every step; a whole number of steps
 };
 
 /// One simulation case.
@@ -45,12 +45,22 @@ struct Scenario {
   StraightLinePath path;          ///< the track line (paper: the x axis)
   RudderLimits rudder;            ///< off by default (paper)
   ControllerParams controller;    ///< controller.tlc.model is the design model
-  bool controller_model_from_vessel = true;  ///< true when the scenario gave no controller.model
+  /// True when the scenario gave no controller.model: the design model is then the vessel,
+  /// whatever `controller.tlc.model` holds (see resolved_controller()).
+  bool controller_model_from_vessel = true;
   SimulationParams simulation;
   OutputParams output;
 
-  /// Validates every part; error messages name the scenario key path.
+  /// Validates every part; error messages name the scenario key path. output.interval must
+  /// be 0 or a whole number of steps.
   void validate() const;
+
+  /// The controller parameters to run: `controller`, with the design model set to the vessel
+  /// when controller_model_from_vessel.
+  [[nodiscard]] ControllerParams resolved_controller() const;
+
+  /// Steps between trajectory rows: output.interval / step, or 1 when the interval is 0.
+  [[nodiscard]] std::int64_t record_every() const noexcept;
 };
 
 }  // namespace trackline

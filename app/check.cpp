@@ -1,0 +1,29 @@
+/// @file
+/// `trackline check SCENARIO [--set ...]`: validate a scenario and print it resolved.
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+
+namespace trackline::cli {
+
+Command add_check(CLI::App& parent) {
+  struct Options {
+    std::string scenario;
+    std::vector<std::string> overrides;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* app = parent.add_subcommand(
+      "check", "Validate a scenario file and print it fully resolved (every default filled in, with comments). "
+               "Notes and warnings go to stderr; exit 0 if the scenario is valid.");
+  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  add_set_option(*app, options->overrides);
+  return {app, [options] {
+            const Scenario scenario = load_scenario_reporting(options->scenario, options->overrides);
+            std::cout << io::to_yaml(scenario, true);
+            return ExitCode::success;
+          }};
+}
+
+}  // namespace trackline::cli

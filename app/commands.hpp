@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// The subcommands of the trackline CLI (one file each) and the few helpers they share.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "exit_code.hpp"
+#include "trackline/io/scenario_file.hpp"
+
+namespace trackline::cli {
+
+/// A subcommand: its CLI11 app (to see whether it was chosen) and the action to run once
+/// the whole command line has parsed. Actions throw on error; only main catches.
+struct Command {
+  CLI::App* app;
+  std::function<ExitCode()> run;
+};
+
+/// `trackline reproduce`: the paper's Table 2 and Figures 4-6 (reproduce.cpp).
+[[nodiscard]] Command add_reproduce(CLI::App& parent);
+/// `trackline run SCENARIO`: simulate one scenario file (run.cpp).
+[[nodiscard]] Command add_run(CLI::App& parent);
+/// `trackline check SCENARIO`: validate and print the resolved scenario (check.cpp).
+[[nodiscard]] Command add_check(CLI::App& parent);
+/// `trackline defaults`: print a commented default scenario (defaults.cpp).
+[[nodiscard]] Command add_defaults(CLI::App& parent);
+
+/// Adds the repeatable `--set key.path=value` option.
+void add_set_option(CLI::App& command, std::vector<std::string>& overrides);
+
+/// Reads and validates a scenario with `--set` overrides, and prints the parser's notes
+/// and warnings to stderr.
+/// @throws io::InputError, io::ScenarioError, ParameterError.
+[[nodiscard]] Scenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides);
+
+/// Writes "trackline: <message>" to stderr: the one format of every diagnostic.
+void print_diagnostic(const std::string& message);
+
+}  // namespace trackline::cli

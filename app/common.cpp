@@ -1,0 +1,26 @@
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace trackline::cli {
+
+void add_set_option(CLI::App& command, std::vector<std::string>& overrides) {
+  // One value per --set, so that a following positional argument is never swallowed.
+  command
+      .add_option("--set", overrides,
+                  "Override one scenario key after the file is read; the value is YAML "
+                  "(e.g. --set vessel.T=0.4 --set disturbance.constant=0.01). Repeatable.")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+Scenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides) {
+  io::LoadedScenario loaded = io::load_scenario(file, overrides);
+  for (const std::string& note : loaded.notes) print_diagnostic("note: " + note);
+  for (const std::string& warning : loaded.warnings) print_diagnostic("warning: " + warning);
+  return std::move(loaded.scenario);
+}
+
+void print_diagnostic(const std::string& message) { std::cerr << "trackline: " << message << '\n'; }
+
+}  // namespace trackline::cli

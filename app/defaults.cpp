@@ -1,0 +1,29 @@
+/// @file
+/// `trackline defaults [--controller TYPE]`: print a complete, commented default scenario.
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+
+namespace trackline::cli {
+
+Command add_defaults(CLI::App& parent) {
+  auto name = std::make_shared<std::string>(to_string(ControllerParams{}.type));
+  CLI::App* app = parent.add_subcommand(
+      "defaults", "Print a complete scenario with every default and its unit, meaning and source, "
+                  "as a starting point: trackline defaults > my.yaml");
+  std::vector<std::string> names;
+  for (ControllerType t : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc})
+    names.emplace_back(to_string(t));
+  app->add_option("--controller", *name, "Controller of the scenario")
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
+  return {app, [name] {
+            // IsMember has admitted only names that parse.
+            std::cout << io::defaults_yaml(*parse_controller_type(*name));
+            return ExitCode::success;
+          }};
+}
+
+}  // namespace trackline::cli

@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// The exit codes of the trackline CLI (sysexits.h values where one fits), and their
+/// descriptions for --help; docs/cli.md lists the same table.
+
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace trackline::cli {
+
+/// What `trackline` returns to the shell.
+enum class ExitCode : int {
+  success = 0,            ///< done; also for a run that ends not_converged
+  run_failed = 1,         ///< the run became non-finite; summary.json says at which step
+  usage = 64,             ///< bad command line: unknown flag, missing argument (EX_USAGE)
+  invalid_scenario = 65,  ///< invalid scenario or --set override (EX_DATAERR)
+  no_input = 66,          ///< scenario file missing or unreadable (EX_NOINPUT)
+  internal = 70,          ///< a bug or out of memory (EX_SOFTWARE)
+  cannot_create = 73,     ///< output directory cannot be created (EX_CANTCREAT)
+  cannot_write = 74,      ///< an output file or stdout cannot be written (EX_IOERR)
+};
+
+/// The integer the process returns.
+[[nodiscard]] constexpr int to_int(ExitCode code) noexcept { return static_cast<int>(code); }
+
+/// One line of the exit-code table.
+struct ExitCodeDoc {
+  ExitCode code;
+  std::string_view meaning;
+};
+
+/// Every exit code with its meaning, in the order --help shows them.
+inline constexpr std::array<ExitCodeDoc, 8> exit_code_docs{{
+    {ExitCode::success, "success (a run that ends not_converged also succeeds)"},
+    {ExitCode::run_failed, "the run became non-finite; summary.json is written and names the step and time"},
+    {ExitCode::usage, "usage error: unknown flag, missing or malformed argument"},
+    {ExitCode::invalid_scenario, "invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value, bad --set"},
+    {ExitCode::no_input, "the scenario file is missing or unreadable"},
+    {ExitCode::internal, "internal error (a bug, or out of memory)"},
+    {ExitCode::cannot_create, "the output directory cannot be created (e.g. it is an existing regular file)"},
+    {ExitCode::cannot_write, "an output file (or stdout) cannot be written; nothing half-written is left"},
+}};
+
+/// The table as the --help epilog.
+[[nodiscard]] inline std::string exit_code_epilog() {
+  std::string out = "\nExit codes:\n";
+  for (const ExitCodeDoc& d : exit_code_docs) {
+    const std::string code = std::to_string(to_int(d.code));
+    out += "  " + std::string(4 - code.size(), ' ') + code + "  " + std::string(d.meaning) + "\n";
+  }
+  return out;
+}
+
+}  // namespace trackline::cli

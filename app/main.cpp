@@ -1,0 +1,77 @@
+/// @file
+/// The trackline CLI: parses the command line, runs one subcommand, and is the one place
+/// that catches exceptions and turns them into a message and an exit code.
+
+#include <algorithm>
+#include <array>
+#include <iostream>
+#include <new>
+
+#include "commands.hpp"
+#include "trackline/core/error.hpp"
+#include "trackline/io/atomic_file.hpp"
+
+#ifndef TRACKLINE_VERSION
+#define TRACKLINE_VERSION "unknown"
+#endif
+
+using trackline::cli::ExitCode;
+using trackline::cli::print_diagnostic;
+using trackline::cli::to_int;
+
+int main(int argc, char** argv) {
+  CLI::App app("trackline: path-following control of underactuated USVs, reproducing Qiu et al. 2018 "
+               "(TLC, NDO-TLC, FDO-TLC).",
+               "trackline");
+  app.set_version_flag("--version", std::string("trackline ") + TRACKLINE_VERSION);
+  // At most one; "none" is reported after parsing, so that an unknown word is named first.
+  app.require_subcommand(0, 1);
+  const std::array commands{trackline::cli::add_reproduce(app), trackline::cli::add_run(app),
+                            trackline::cli::add_check(app), trackline::cli::add_defaults(app)};
+  app.footer(trackline::cli::exit_code_epilog());
+  for (const auto& command : commands) command.app->footer(trackline::cli::exit_code_epilog());
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with exit code 0; CLI11 prints them.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    print_diagnostic(std::string(e.what()) + " (see trackline --help)");
+    return to_int(ExitCode::usage);
+  }
+
+  const auto chosen = std::find_if(commands.begin(), commands.end(), [](const auto& c) { return c.app->parsed(); });
+  if (chosen == commands.end()) {
+    print_diagnostic("a command is required: reproduce, run, check or defaults (see trackline --help)");
+    return to_int(ExitCode::usage);
+  }
+  try {
+    const ExitCode code = chosen->run();
+    // Results on stdout are output too: a full disk or closed pipe must not pass as success.
+    std::cout.flush();
+    if (!std::cout) {
+      print_diagnostic("cannot write standard output");
+      return to_int(ExitCode::cannot_write);
+    }
+    return to_int(code);
+  } catch (const trackline::io::ScenarioError& e) {
+    print_diagnostic(e.what());
+    return to_int(ExitCode::invalid_scenario);
+  } catch (const trackline::ParameterError& e) {
+    print_diagnostic(std::string("invalid scenario: ") + e.what());
+    return to_int(ExitCode::invalid_scenario);
+  } catch (const trackline::io::InputError& e) {
+    print_diagnostic(e.what());
+    return to_int(ExitCode::no_input);
+  } catch (const trackline::io::OutputError& e) {
+    print_diagnostic(e.what());
+    return to_int(e.kind() == trackline::io::OutputError::Kind::create ? ExitCode::cannot_create
+                                                                         : ExitCode::cannot_write);
+  } catch (const std::bad_alloc&) {
+    print_diagnostic("out of memory");
+    return to_int(ExitCode::internal);
+  } catch (const std::exception& e) {
+    print_diagnostic(std::string("internal error: ") + e.what());
+    return to_int(ExitCode::internal);
+  }
+}

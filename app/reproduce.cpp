@@ -1,0 +1,340 @@
+/// @file
+/// `trackline reproduce [--out DIR] [--step H]`: the paper's three cases with its three
+/// controllers, under the parameter set that reproduces Table 2 and under the values the
+/// paper prints; Table 2 beside the paper's, results.json, one CSV per run, Figures 4-6.
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <future>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "trackline/io/atomic_file.hpp"
+#include "trackline/io/csv.hpp"
+#include "trackline/io/json.hpp"
+#include "trackline/io/plot.hpp"
+#include "trackline/io/report.hpp"
+#include "trackline/paper/qiu2018.hpp"
+
+namespace trackline::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using paper::ParameterSet;
+
+constexpr std::array<ParameterSet, 2> parameter_sets{ParameterSet::reproduction, ParameterSet::printed};
+
+/// One cell of the 2 x 3 x 3 study.
+struct Cell {
+  ParameterSet set;
+  int paper_case;
+  ControllerType controller;
+  Scenario scenario;
+  std::size_t run = 0;  ///< index of the run that produces this cell
+  bool shared = false;  ///< a printed-set cell that reuses the default set's run
+  fs::path csv;         ///< the run's CSV, relative to DIR (printed set: printed/...)
+};
+
+/// What a worker thread produces for one run.
+struct RunOutput {
+  RunResult result;
+  std::string csv;
+};
+
+/// A parameter worth printing beside a result: its JSON key, symbol, unit and value.
+struct KeyParameter {
+  const char* key;
+  const char* symbol;
+  const char* unit;
+  double value;
+};
+
+/// The key parameters of a scenario's controller, plus T_f and h: the one list behind the
+/// "parameters" of results.json and the parameter lines of table2.md.
+std::vector<KeyParameter> key_parameters(const Scenario& s) {
+  const TlcParams& tlc = s.controller.tlc;
+  std::vector<KeyParameter> p{{"omega_n", "ω_n", "rad/s", tlc.natural_frequency},
+                              {"zeta", "ζ", "", tlc.damping},
+                              {"k", "k", "1/m", tlc.guidance_gain},
+                              {"sold_time_constant", "T_s", "s", tlc.sold.time_constant}};
+  if (s.controller.type == ControllerType::ndo_tlc) p.push_back({"ndo_gain", "c", "1/s", s.controller.ndo.gain});
+  if (s.controller.type == ControllerType::fdo_tlc) {
+    p.push_back({"epsilon", "ε", "1/s", s.controller.fdo.epsilon});
+    p.push_back({"beta", "β", "", s.controller.fdo.beta});
+  }
+  p.push_back({"duration", "T_f", "s", s.simulation.duration});
+  p.push_back({"step", "h", "s", s.simulation.step});
+  return p;
+}
+
+io::Json parameters_json(const Scenario& s) {
+  io::Json j = io::Json::object();
+  for (const KeyParameter& p : key_parameters(s)) j[p.key] = p.value;
+  return j;
+}
+
+std::string parameters_text(const Scenario& s) {
+  std::string out;
+  for (const KeyParameter& p : key_parameters(s)) {
+    if (!out.empty()) out += ", ";
+    out += std::string(p.symbol) + " = " + io::format_short(p.value, 6) + (*p.unit ? " " : "") + p.unit;
+  }
+  return out;
+}
+
+/// All cells. A printed-set cell whose key parameters equal the default's shares its run
+/// (TLC: the sets differ only in NDO-TLC's omega_n and FDO-TLC's epsilon).
+std::vector<Cell> make_cells(double step) {
+  std::vector<Cell> cells;
+  for (ParameterSet set : parameter_sets)
+    for (int k = 1; k <= paper::case_count; ++k)
+      for (ControllerType type : paper::table2_controllers) {
+        Scenario s = paper::case_scenario(k, type, set);
+        s.simulation.step = step;
+        cells.push_back(Cell{set, k, type, std::move(s), 0, false, {}});
+      }
+  std::size_t runs = 0;
+  for (Cell& c : cells) {
+    const fs::path name = "case" + std::to_string(c.paper_case) + "-" + std::string(to_string(c.controller)) + ".csv";
+    const auto twin = std::find_if(cells.begin(), cells.end(), [&](const Cell& d) {
+      return d.set == ParameterSet::reproduction && d.paper_case == c.paper_case && d.controller == c.controller;
+    });
+    c.shared = c.set == ParameterSet::printed && parameters_json(twin->scenario) == parameters_json(c.scenario);
+    if (c.shared) {
+      c.run = twin->run;
+      c.csv = twin->csv;
+    } else {
+      c.run = runs++;
+      c.csv = c.set == ParameterSet::printed ? "printed" / name : name;
+    }
+  }
+  return cells;
+}
+
+/// Runs every distinct scenario on `jobs` threads. Each run is independent and lands in its
+/// own slot, so the results do not depend on the thread count.
+std::vector<RunOutput> run_all(const std::vector<Cell>& cells, unsigned jobs) {
+  std::vector<const Scenario*> scenarios;
+  for (const Cell& c : cells)
+    if (!c.shared) scenarios.push_back(&c.scenario);
+  std::vector<RunOutput> outputs(scenarios.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < scenarios.size(); i = next++) {
+      io::RecordedRun run = io::simulate_recorded(*scenarios[i]);
+      outputs[i] = RunOutput{run.result, io::trajectory_csv(run.samples)};
+    }
+  };
+  std::vector<std::future<void>> workers;
+  for (unsigned t = 1; t < jobs; ++t) workers.push_back(std::async(std::launch::async, worker));
+  worker();
+  for (auto& w : workers) w.get();  // rethrows a worker's exception here, for main to report
+  return outputs;
+}
+
+std::string ratio_text(double ours, double theirs) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", ours / theirs);
+  return buffer;
+}
+
+/// Table 2 for one parameter set, with a heading and the parameters that set uses.
+std::string table2_text(const std::vector<Cell>& cells, const std::vector<RunOutput>& outputs, ParameterSet set) {
+  const bool printed = set == ParameterSet::printed;
+  std::string out = std::string("## Table 2, parameter set \"") + std::string(paper::to_string(set)) + "\": ITAE of w_e [rad s²]\n\n";
+  out += printed ? "The values the paper prints in section 5; where it prints none, the default set's readings.\n\n"
+                 : "The readings that reproduce the paper's Table 2 (see docs/reproduction.md).\n\n";
+  out += "Parameters:\n\n";
+  for (const Cell& c : cells)
+    if (c.set == set && c.paper_case == 1)
+      out += "- " + std::string(display_name(c.controller)) + ": " + parameters_text(c.scenario) + "\n";
+  out += "\n";
+  std::vector<std::string> header{"case"};
+  std::vector<io::Align> align{io::Align::left};
+  for (ControllerType t : paper::table2_controllers) {
+    header.insert(header.end(), {std::string(display_name(t)), "paper", "ratio"});
+    align.insert(align.end(), {io::Align::right, io::Align::right, io::Align::right});
+  }
+  bool any_shared = false;
+  std::vector<std::vector<std::string>> rows;
+  for (int k = 1; k <= paper::case_count; ++k) {
+    std::vector<std::string> row{std::to_string(k)};
+    for (ControllerType t : paper::table2_controllers) {
+      const auto cell = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) {
+        return c.set == set && c.paper_case == k && c.controller == t;
+      });
+      const double ours = outputs[cell->run].result.metrics.itae_we;
+      const double theirs = paper::table2_itae(t, k);
+      any_shared = any_shared || cell->shared;
+      row.insert(row.end(), {io::format_short(ours, 5) + (cell->shared ? " †" : ""), io::format_short(theirs, 5),
+                             ratio_text(ours, theirs)});
+    }
+    rows.push_back(std::move(row));
+  }
+  out += io::markdown_table(header, rows, align);
+  if (any_shared) out += "\n† the default set's run: no parameter of this controller differs between the sets.\n";
+  return out;
+}
+
+io::Json results_json(const std::vector<Cell>& cells, const std::vector<RunOutput>& outputs) {
+  io::Json records = io::Json::array();
+  for (const Cell& c : cells) {
+    const RunResult& result = outputs[c.run].result;
+    const double theirs = paper::table2_itae(c.controller, c.paper_case);
+    io::Json r;
+    r["controller"] = std::string(to_string(c.controller));
+    r["case"] = c.paper_case;
+    r["parameter_set"] = std::string(paper::to_string(c.set));
+    r["parameters"] = parameters_json(c.scenario);
+    r["itae_we"] = result.metrics.itae_we;
+    r["paper_itae_we"] = theirs;
+    r["ratio"] = result.metrics.itae_we / theirs;
+    const io::Json summary = io::summary_json(c.scenario, result);
+    for (const auto& [key, value] : summary.items())
+      if (!r.contains(key)) r[key] = value;
+    r["csv"] = c.csv.generic_string();
+    if (c.shared) r["same_run_as"] = std::string(paper::to_string(ParameterSet::reproduction));
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+/// Figures 4-6 of the paper from the default set's CSVs: Figure 4 = TLC in cases 1-3,
+/// Figures 5 and 6 = the three controllers in cases 2 and 3.
+std::vector<io::PaperFigure> paper_figures(const std::vector<Cell>& cells, const fs::path& dir) {
+  auto find = [&](int k, ControllerType t) -> const Cell& {
+    return *std::find_if(cells.begin(), cells.end(), [&](const Cell& c) {
+      return c.set == ParameterSet::reproduction && c.paper_case == k && c.controller == t;
+    });
+  };
+  const Scenario& first = cells.front().scenario;
+  const double duration = first.simulation.duration;
+  // About 2600 points a curve: finer than the pixels, and an SVG of a few hundred kB.
+  const double rows = duration / std::max(first.output.interval, first.simulation.step);
+  const int stride = std::max(1, static_cast<int>(std::ceil(rows / 2600.0)));
+  // Insets: the path once it has nearly reached the line (1/(k U) = 40 s time constant),
+  // and w_e after its transient, where the controllers' residual oscillations differ.
+  auto figure = [&](std::string name, std::string title) {
+    return io::PaperFigure{std::move(name), std::move(title), {}, duration, 300.0, 100.0, stride};
+  };
+  io::PaperFigure fig4 = figure("figure4", "Figure 4. Simulation results of the TLC method");
+  for (int k = 1; k <= paper::case_count; ++k)
+    fig4.curves.push_back({"Case " + std::to_string(k), dir / find(k, ControllerType::tlc).csv});
+  std::vector<io::PaperFigure> figures{fig4};
+  for (int k : {2, 3}) {
+    io::PaperFigure f = figure("figure" + std::to_string(k + 3),
+                               "Figure " + std::to_string(k + 3) + ". Simulation results under Case " + std::to_string(k));
+    for (ControllerType t : paper::table2_controllers)
+      f.curves.push_back({std::string(display_name(t)), dir / find(k, t).csv});
+    figures.push_back(std::move(f));
+  }
+  return figures;
+}
+
+/// --step is a finite number > 0; whether it divides the runs' spans is the scenarios' rule.
+CLI::Validator positive_step() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        double h = 0.0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), h);
+        if (error != std::errc() || end != text.data() + text.size()) return text + " is not a number";
+        if (!(std::isfinite(h) && h > 0.0)) return text + " must be finite and > 0";
+        return {};
+      },
+      "H > 0", "positive step");
+}
+
+/// The command line of `trackline reproduce`.
+struct ReproduceOptions {
+  std::string out = "out/paper";
+  double step = SimulationParams{}.step;
+  unsigned jobs = 2;
+  bool no_figures = false;
+};
+
+/// Runs the study, then writes every output as one batch.
+ExitCode reproduce(const ReproduceOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const fs::path dir(options.out);
+  const std::vector<Cell> cells = make_cells(options.step);
+  // A --step that does not divide the duration or the output interval fails here (65).
+  for (const Cell& c : cells) c.scenario.validate();
+  // Fail on an unusable output directory before computing anything.
+  io::ensure_directory(dir);
+  io::ensure_directory(dir / "printed");
+
+  const std::vector<RunOutput> outputs = run_all(cells, options.jobs);
+  const auto simulated = clock::now();
+
+  std::string tables;
+  for (ParameterSet set : parameter_sets) tables += (tables.empty() ? "" : "\n") + table2_text(cells, outputs, set);
+
+  // Everything is computed; now write it, all files of the batch or none.
+  io::OutputBatch batch;
+  batch.write(dir / "table2.md", "# Qiu et al. 2018, Table 2 reproduced by trackline\n\n" + tables);
+  batch.write(dir / "results.json", io::json_text(results_json(cells, outputs)));
+  for (const Cell& c : cells)
+    if (!c.shared) batch.write(dir / c.csv, outputs[c.run].csv);
+  const std::optional<fs::path> gnuplot = options.no_figures ? std::nullopt : io::find_program("gnuplot");
+  std::vector<io::GnuplotJob> jobs;
+  for (const io::PaperFigure& f : paper_figures(cells, dir)) {
+    const fs::path script = dir / (f.name + ".gp");
+    batch.write(script, io::gnuplot_script(f, dir));
+    if (!gnuplot) continue;
+    io::GnuplotJob job{io::temporary_path(script), script.string(), {}};
+    // Point gnuplot at the temporaries: the data is not under its final name yet.
+    for (std::size_t i = 0; i < f.curves.size(); ++i)
+      job.variables.emplace_back(io::curve_variable(i), io::temporary_path(f.curves[i].data).string());
+    job.variables.emplace_back("png", batch.reserve(dir / (f.name + ".png")).string());
+    job.variables.emplace_back("svg", batch.reserve(dir / (f.name + ".svg")).string());
+    jobs.push_back(std::move(job));
+  }
+  if (gnuplot) io::run_gnuplot(*gnuplot, jobs);
+  batch.commit();
+  const auto end = clock::now();
+
+  std::cout << tables << '\n';
+  const auto seconds = [](auto d) { return io::format_short(std::chrono::duration<double>(d).count(), 3); };
+  std::cout << "wall time: " << seconds(end - start) << " s (" << outputs.size() << " runs on "
+            << options.jobs << (options.jobs == 1 ? " thread: " : " threads: ") << seconds(simulated - start)
+            << " s; writing" << (gnuplot ? " and figures: " : ": ") << seconds(end - simulated) << " s)\n";
+  std::cout << "wrote " << dir.string() << "/{table2.md,results.json,case*.csv,printed/case*.csv,figure{4,5,6}.gp"
+            << (gnuplot ? ",figure{4,5,6}.png,figure{4,5,6}.svg}" : "}") << '\n';
+  if (!gnuplot && !options.no_figures)
+    print_diagnostic("gnuplot not found: figures not rendered; install gnuplot-nox and run: gnuplot " +
+                     (dir / "figure4.gp").string());
+  return ExitCode::success;
+}
+
+}  // namespace
+
+Command add_reproduce(CLI::App& parent) {
+  auto options = std::make_shared<ReproduceOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "reproduce",
+      "Reproduce the paper's section 5: 3 controllers x 3 cases, with the parameters that reproduce Table 2 "
+      "(\"default\") and with the values the paper prints (\"printed\", in DIR/printed/). Prints Table 2 beside "
+      "the paper's; writes DIR/table2.md, DIR/results.json, one CSV per run and Figures 4-6 (PNG and SVG, "
+      "drawn by gnuplot).");
+  app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
+  app->add_option("--step", options->step,
+                  "RK4 step [s]; it must divide the duration (520 s) and the output interval (0.1 s) into whole steps")
+      ->type_name("H")
+      ->check(positive_step())
+      ->capture_default_str();
+  app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
+      ->check(CLI::Range(1u, 64u))
+      ->capture_default_str();
+  app->add_flag("--no-figures", options->no_figures, "Write the figure data and gnuplot scripts but do not run gnuplot");
+
+  return {app, [options] { return reproduce(*options); }};
+}
+
+}  // namespace trackline::cli

@@ -1,0 +1,65 @@
+/// @file
+/// `trackline run SCENARIO [--out DIR] [--set ...]`: simulate one scenario and write its
+/// trajectory and summary.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "trackline/io/atomic_file.hpp"
+#include "trackline/io/csv.hpp"
+#include "trackline/io/json.hpp"
+#include "trackline/io/report.hpp"
+
+namespace trackline::cli {
+namespace {
+
+/// The command line of `trackline run`.
+struct RunOptions {
+  std::string scenario;
+  std::string out = "out/run";
+  std::vector<std::string> overrides;
+};
+
+/// Loads, simulates, writes DIR/trajectory.csv and DIR/summary.json together, prints the
+/// summary. A non-finite run is a whole, valid result (the summary names the step), but
+/// not a success: exit 1.
+ExitCode run(const RunOptions& options) {
+  const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides);
+  const std::filesystem::path dir(options.out);
+  // Fail on an unusable output directory before spending time on the run.
+  io::ensure_directory(dir);
+  const io::RecordedRun run = io::simulate_recorded(scenario);
+
+  io::OutputBatch batch;
+  batch.write(dir / "trajectory.csv", io::trajectory_csv(run.samples));
+  batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, run.result)));
+  batch.commit();
+
+  std::cout << io::summary_text(scenario, run.result);
+  std::cout << "wrote " << (dir / "trajectory.csv").string() << ", " << (dir / "summary.json").string() << '\n';
+  if (run.result.status == RunStatus::non_finite) {
+    print_diagnostic("the run became non-finite at step " + std::to_string(run.result.failed_step) + " (t = " +
+                     io::format_short(run.result.failed_time) + " s); see " + (dir / "summary.json").string());
+    return ExitCode::run_failed;
+  }
+  return ExitCode::success;
+}
+
+}  // namespace
+
+Command add_run(CLI::App& parent) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "run", "Simulate a scenario file; write DIR/trajectory.csv (one row per output.interval) and "
+             "DIR/summary.json, and print the summary. A run that ends not_converged exits 0; one that "
+             "becomes non-finite still writes both files and exits 1.");
+  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
+      ->required();
+  app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
+  add_set_option(*app, options->overrides);
+  return {app, [options] { return run(*options); }};
+}
+
+}  // namespace trackline::cli

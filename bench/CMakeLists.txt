@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(trackline_bench bench_controllers.cpp)
+target_link_libraries(trackline_bench PRIVATE trackline benchmark::benchmark trackline_warnings)

@@ -1,0 +1,108 @@
+// Google Benchmark: the cost of one controller update, of one closed-loop RK4 step, and of a
+// whole paper run, per controller. Run pinned to one core: `taskset -c 0 trackline_bench`.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "trackline/paper/qiu2018.hpp"
+#include "trackline/sim/runner.hpp"
+
+namespace {
+
+using namespace trackline;
+
+template <class C>
+C make(const Scenario& s) {
+  if constexpr (std::is_same_v<C, Tlc>) return Tlc(s.controller.tlc);
+  else if constexpr (std::is_same_v<C, NdoTlc>) return NdoTlc(NdoTlcParams{s.controller.tlc, s.controller.ndo});
+  else return FdoTlc(FdoTlcParams{s.controller.tlc, s.controller.fdo});
+}
+
+template <class C>
+ControllerType type_of() {
+  if constexpr (std::is_same_v<C, Tlc>) return ControllerType::tlc;
+  else if constexpr (std::is_same_v<C, NdoTlc>) return ControllerType::ndo_tlc;
+  else return ControllerType::fdo_tlc;
+}
+
+// One sampled update(m, dt) along a realistic measurement sequence (case 3 trajectory).
+// Reports the mean (the benchmark's time) and the worst single update as a counter.
+template <class C>
+void BM_Update(benchmark::State& state) {
+  const Scenario s = paper::case_scenario(3, type_of<C>());
+  std::vector<Measurement> trace;
+  simulate(s, [&](const Sample& x) { trace.push_back(x.measurement); }, 1);
+  C controller = make<C>(s);
+  std::size_t i = 0;
+  double worst_ns = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const ControlOutput out = controller.update(trace[i], s.simulation.step);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(out);
+    worst_ns = std::max(worst_ns, std::chrono::duration<double, std::nano>(t1 - t0).count());
+    if (++i == trace.size()) {
+      i = 0;
+      controller.reset();
+    }
+  }
+  state.counters["worst_ns"] = worst_ns;
+}
+
+// One closed-loop RK4 step (plant + controller in all four stages + metric integrals).
+template <class C>
+void BM_ClosedLoopStep(benchmark::State& state) {
+  Scenario s = paper::case_scenario(3, type_of<C>());
+  s.simulation.step = 0.001;
+  const Plant plant = make_plant(s);
+  const C controller = make<C>(s);
+  using Loop = ClosedLoop<C>;
+  const typename Loop::State x0 = Loop::initial(plant, controller, s.initial);
+  typename Loop::State x = x0;
+  const double h = s.simulation.step;
+  std::int64_t n = 0;
+  for (auto _ : state) {
+    const double t = static_cast<double>(n) * h;
+    x = rk4_step(
+        [&](double f, const typename Loop::State& z) {
+          typename Loop::State d;
+          Loop::evaluate(plant, controller, t + f * h, z, 0.0, f * h, d);
+          return d;
+        },
+        x, h);
+    benchmark::DoNotOptimize(x);
+    if (++n == 520000) {
+      n = 0;
+      x = x0;
+    }
+  }
+}
+
+// A whole 520 s paper run (case 3) at step h = range(0) microseconds.
+template <class C>
+void BM_PaperRun(benchmark::State& state) {
+  Scenario s = paper::case_scenario(3, type_of<C>());
+  s.simulation.step = static_cast<double>(state.range(0)) * 1e-6;
+  for (auto _ : state) benchmark::DoNotOptimize(simulate(s));
+  state.counters["steps"] = static_cast<double>(s.simulation.steps());
+  state.counters["ns_per_step"] =
+      benchmark::Counter(static_cast<double>(s.simulation.steps()), benchmark::Counter::kIsIterationInvariantRate |
+                                                                       benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_Update<Tlc>);
+BENCHMARK(BM_Update<NdoTlc>);
+BENCHMARK(BM_Update<FdoTlc>);
+BENCHMARK(BM_ClosedLoopStep<Tlc>);
+BENCHMARK(BM_ClosedLoopStep<NdoTlc>);
+BENCHMARK(BM_ClosedLoopStep<FdoTlc>);
+BENCHMARK(BM_PaperRun<Tlc>)->Arg(10000)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperRun<NdoTlc>)->Arg(10000)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperRun<FdoTlc>)->Arg(10000)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,246 @@
+#include "trackline/io/plot.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "trackline/core/error.hpp"
+#include "trackline/io/atomic_file.hpp"
+#include "trackline/io/csv.hpp"
+
+extern char** environ;
+
+namespace trackline::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A gnuplot single-quoted string literal; inside one, '' stands for a quote.
+std::string quote(std::string_view text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'') out += '\'';
+    out += c;
+  }
+  return out + "'";
+}
+
+/// A rectangle in screen coordinates (0..1 of the canvas).
+struct Box {
+  double left, right, bottom, top;
+};
+
+/// One panel: its box, title, axis labels, and the trajectory columns it plots; the y
+/// value is the column times `y_scale` (rad -> deg where the paper plots degrees).
+struct Panel {
+  Box box;
+  const char* title;
+  const char* x_label;
+  const char* y_label;
+  const char* x_column;
+  const char* y_column;
+  const char* y_scale;
+};
+
+// The 2x2 grid, placed by hand so that insets can be drawn inside panels and the four
+// plot areas align exactly. The top tenth holds the figure title and the one legend.
+constexpr std::array<Panel, 4> panels{{
+    {{0.075, 0.475, 0.55, 0.87}, "(a) Path following result", "x [m]", "y [m]", "x_m", "y_m", ""},
+    {{0.575, 0.975, 0.55, 0.87}, "(b) Course", "t [s]", "ψ [deg]", "t_s", "psi_rad", "*deg"},
+    {{0.075, 0.475, 0.08, 0.40}, "(c) Output-redefinition w_e", "t [s]", "w_e [rad]", "t_s", "we_rad", ""},
+    {{0.575, 0.975, 0.08, 0.40}, "(d) Rudder angle", "t [s]", "δ [deg]", "t_s", "rudder_rad", "*deg"},
+}};
+
+/// Where the legend sits: a row between the figure title and the top panels.
+constexpr Box legend_box{0.15, 0.85, 0.915, 0.955};
+
+/// Inset boxes of panels (a) and (c), in the empty space above the converged curves.
+constexpr Box path_inset{0.235, 0.46, 0.675, 0.835};
+constexpr Box output_inset{0.215, 0.46, 0.195, 0.365};
+
+/// 1-based column of `name` in the trajectory CSV (csv.hpp is the one list of columns).
+int column_of(const char* name) {
+  const std::vector<std::string>& columns = trajectory_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i) + 1;
+  throw std::logic_error(std::string("plot: no trajectory column ") + name);
+}
+
+std::string margins(const Box& b) {
+  return "  set lmargin at screen " + format_number(b.left) + "; set rmargin at screen " + format_number(b.right) +
+         "; set bmargin at screen " + format_number(b.bottom) + "; set tmargin at screen " + format_number(b.top) + "\n";
+}
+
+/// The `plot` command drawing every curve of `panel`; with `from` >= 0 only rows with
+/// t >= from (the others become NaN, which gnuplot skips).
+std::string plot_curves(const PaperFigure& figure, const Panel& panel, double from) {
+  const std::string x = "$" + std::to_string(column_of(panel.x_column));
+  const std::string y = "$" + std::to_string(column_of(panel.y_column)) + panel.y_scale;
+  const std::string t = "$" + std::to_string(column_of("t_s"));
+  const std::string using_x = from >= 0.0 ? "(" + t + " >= " + format_number(from) + " ? " + x + " : NaN)" : "(" + x + ")";
+  std::string s = "  plot";
+  for (std::size_t i = 0; i < figure.curves.size(); ++i) {
+    s += (i == 0 ? " " : ", \\\n       ") + curve_variable(i) + " every stride using " + using_x + ":(" + y +
+         ") with lines lt " + std::to_string(i + 1) + " notitle";
+  }
+  return s;
+}
+
+/// An inset over t >= from inside `box`: a white card hiding the panel beneath, small tics.
+std::string inset(const PaperFigure& figure, const Panel& panel, const Box& box, double from, bool track_line) {
+  std::string s = "  # inset: the end of the run magnified\n";
+  s += "  set object 1 rectangle from screen " + format_number(box.left - 0.05) + "," + format_number(box.bottom - 0.045) +
+       " to screen " + format_number(box.right + 0.008) + "," + format_number(box.top + 0.03) +
+       " fillcolor rgb 'white' fillstyle solid 1.0 border lc rgb '#999999' behind\n";
+  s += margins(box);
+  s += "  set title " + quote("zoom: t ≥ " + format_number(from) + " s") + " font ',10' offset 0,-0.7\n";
+  s += "  set xlabel " + quote(panel.x_label) + " font ',10' offset 0,0.9\n";
+  s += "  set ylabel " + quote(panel.y_label) + " font ',10' offset 2.2,0\n";
+  s += "  set tics font ',10'\n  set xtics offset 0,0.4\n  set ytics offset 0.6,0\n";
+  s += panel.x_column == std::string("t_s") ? "  set xrange [" + format_number(from) + ":duration]\n" : "  set xrange [*:*]\n";
+  s += plot_curves(figure, panel, from);
+  if (track_line) s += ", \\\n       0 with lines ls 100 notitle";
+  s += "\n  unset object 1\n  set tics font ''\n  set xtics offset 0,0\n  set ytics offset 0,0\n";
+  return s;
+}
+
+}  // namespace
+
+std::string curve_variable(std::size_t index) { return "data" + std::to_string(index + 1); }
+
+std::string gnuplot_script(const PaperFigure& figure, const fs::path& dir) {
+  if (figure.curves.empty() || figure.curves.size() > 4)
+    throw std::invalid_argument("gnuplot_script: a figure needs 1 to 4 curves, not " +
+                                std::to_string(figure.curves.size()));
+  // Absolute, so that `gnuplot DIR/figure4.gp` works from any working directory.
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::string s;
+  s += "# " + figure.title + "\n";
+  s += "# Written by trackline. Render again with: gnuplot " + (base / (figure.name + ".gp")).string() + "\n";
+  s += "# Every file name below is a variable; override one with gnuplot -e \"png='other.png'\".\n";
+  for (std::size_t i = 0; i < figure.curves.size(); ++i) {
+    const std::string v = curve_variable(i);
+    s += "if (!exists(\"" + v + "\")) " + v + " = " +
+         quote(fs::absolute(figure.curves[i].data).lexically_normal().string()) + "\n";
+  }
+  s += "if (!exists(\"png\")) png = " + quote((base / (figure.name + ".png")).string()) + "\n";
+  s += "if (!exists(\"svg\")) svg = " + quote((base / (figure.name + ".svg")).string()) + "\n";
+  s += "\n# Trajectory columns:";
+  const std::vector<std::string>& columns = trajectory_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
+  s += "\nduration = " + format_number(figure.duration) + "\n";
+  s += "stride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
+  s += R"(
+set encoding utf8
+set datafile separator comma
+set datafile columnheaders
+deg = 180.0 / pi
+# Okabe-Ito colours, told apart by dash pattern too (print and colour-blind readers).
+set linetype 1 lc rgb '#0072B2' lw 2.5 dt 1
+set linetype 2 lc rgb '#D55E00' lw 2.5 dt 2
+set linetype 3 lc rgb '#009E73' lw 2.5 dt 4
+set linetype 4 lc rgb '#CC79A7' lw 2.5 dt 5
+set style line 100 lc rgb '#000000' lw 1.5 dt 3
+set grid lc rgb '#d8d8d8' lw 1
+set border lw 1.2
+set tics nomirror out
+set samples 2
+
+do for [pass = 1:2] {
+  if (pass == 1) {
+    set terminal pngcairo size 1400,1000 enhanced font 'Sans,13' linewidth 1
+    set output png
+  } else {
+    set terminal svg size 1400,1000 dynamic enhanced font 'Sans,13' linewidth 1
+    set output svg
+  }
+)";
+  s += "  set multiplot title " + quote(figure.title) + " font ',16'\n";
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const Panel& panel = panels[p];
+    s += "  # " + std::string(panel.title) + "\n";
+    s += margins(panel.box);
+    s += "  set title " + quote(panel.title) + " font ',14' offset 0,0\n";
+    s += "  set xlabel " + quote(panel.x_label) + " font '' offset 0,0\n";
+    s += "  set ylabel " + quote(panel.y_label) + " font '' offset 0,0\n";
+    s += "  unset key\n";
+    s += p == 0 ? "  set xrange [0:*]; set autoscale xfixmax\n" : "  set autoscale xfix\n  set xrange [0:duration]\n";
+    s += plot_curves(figure, panel, -1.0);
+    // The track line y = 0 (paper Figure 1); two samples draw a straight line.
+    if (p == 0) s += ", \\\n       0 with lines ls 100 notitle";
+    s += "\n";
+    const double zoom = p == 0 ? figure.path_zoom_from : p == 2 ? figure.output_zoom_from : -1.0;
+    if (zoom >= 0.0 && zoom < figure.duration) s += inset(figure, panel, p == 0 ? path_inset : output_inset, zoom, p == 0);
+  }
+  // One legend for the whole figure, in a row under its title: a frameless plot of
+  // undefined curves whose only visible part is its key.
+  s += "  # the legend\n" + margins(legend_box);
+  s += "  unset border; unset tics; unset grid; unset title; unset xlabel; unset ylabel\n";
+  s += "  set xrange [0:1]; set yrange [0:1]\n";
+  s += "  set key center center horizontal maxrows 1 box samplen 5 spacing 1.2 width -2\n  plot";
+  for (std::size_t i = 0; i < figure.curves.size(); ++i)
+    s += (i == 0 ? " " : ", ") + std::string("NaN with lines lt ") + std::to_string(i + 1) + " title " + quote(figure.curves[i].title);
+  s += ", NaN with lines ls 100 title 'track line y = 0'\n";
+  s += R"(  unset multiplot
+  set border; set tics; set grid; set yrange [*:*]
+}
+set output
+)";
+  return s;
+}
+
+std::optional<fs::path> find_program(std::string_view name) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return std::nullopt;
+  std::string_view rest(path);
+  while (true) {
+    const std::size_t colon = rest.find(':');
+    const std::string_view entry = rest.substr(0, colon);
+    // An empty PATH entry means the current directory (POSIX).
+    const fs::path candidate = (entry.empty() ? fs::path(".") : fs::path(entry)) / name;
+    std::error_code error;
+    if (fs::is_regular_file(candidate, error) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+    if (colon == std::string_view::npos) return std::nullopt;
+    rest.remove_prefix(colon + 1);
+  }
+}
+
+void run_gnuplot(const fs::path& gnuplot, const std::vector<GnuplotJob>& jobs) {
+  std::vector<pid_t> children;
+  std::string failure;
+  for (const GnuplotJob& job : jobs) {
+    std::string assignments;
+    for (const auto& [name, value] : job.variables) assignments += name + " = " + quote(value) + "; ";
+    std::string program = gnuplot.string(), flag = "-e", script = job.script.string();
+    std::array<char*, 5> argv{program.data(), flag.data(), assignments.data(), script.data(), nullptr};
+    pid_t pid = 0;
+    const int error = ::posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ);
+    if (error != 0) {
+      failure = "cannot run " + program + " on " + job.label + ": " + std::strerror(error);
+      break;
+    }
+    children.push_back(pid);
+  }
+  // Reap every child started, even after a failure, so none outlives the batch it writes.
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    int status = 0;
+    while (::waitpid(children[i], &status, 0) < 0 && errno == EINTR) {
+    }
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!ok && failure.empty()) {
+      failure = "gnuplot failed on " + jobs[i].label +
+                (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")"
+                                   : std::string(" (killed by a signal)"));
+    }
+  }
+  if (!failure.empty()) throw OutputError(OutputError::Kind::write, failure);
+}
+
+}  // namespace trackline::io

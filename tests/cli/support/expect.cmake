@@ -1,0 +1,193 @@
+# (In support/, not cli/ itself: tests/CMakeLists.txt includes every cli/*.cmake at configure time.)
+# Runs the trackline CLI once and checks what it did: exit code, stdout/stderr substrings,
+# and the files it left. Invoked by the tests of cli_tests.cmake as
+#   cmake -DEXE=... -DWORK=... -DARGS=a|b|c -DCODE=65 [...] -P expect.cmake
+# List-valued parameters are separated by "|" (a ";" would be split by add_test).
+#
+#   EXE          the trackline executable
+#   WORK         scratch directory, emptied first; the command runs inside it
+#   ARGS         the command line after the executable; "@WORK@" stands for WORK
+#   CODE         the expected exit code
+#   STDOUT_HAS   substrings stdout must contain
+#   STDERR_HAS   substrings stderr must contain
+#   LOOSE_STDERR if set, stderr lines need not all start with "trackline: " (gnuplot's own)
+#   PREPARE      "file:REL" makes a regular file WORK/REL, "dir:REL" a directory
+#   PATH_ENV     the PATH the command runs with (e.g. one without gnuplot)
+#   STDOUT_TO    REL: save stdout there (for a later test)
+#   EXISTS       REL paths that must exist afterwards
+#   ABSENT       globs (relative to WORK) that must match nothing afterwards
+#   JSON         REL of a JSON file to check; JSON_KEYS keys its object (or its first
+#                element) must have, JSON_EQ "key=value" pairs, JSON_NULL keys that must
+#                be null, JSON_LENGTH the array size
+#   CSV          REL of a CSV file whose first line must be CSV_HEADER, followed by
+#                CSV_ROWS data rows if that is given
+
+cmake_minimum_required(VERSION 3.23)
+
+function(split out text)
+  if(text STREQUAL "")
+    set(${out} "" PARENT_SCOPE)
+  else()
+    string(REPLACE "|" ";" list "${text}")
+    set(${out} "${list}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+set(failures "")
+macro(fail message)
+  string(APPEND failures "  - ${message}\n")
+endmacro()
+
+foreach(required EXE WORK CODE)
+  if(NOT DEFINED ${required})
+    message(FATAL_ERROR "expect.cmake: ${required} is not set")
+  endif()
+endforeach()
+
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+split(prepare "${PREPARE}")
+foreach(item IN LISTS prepare)
+  string(REGEX MATCH "^(file|dir):(.+)$" matched "${item}")
+  if(NOT matched)
+    message(FATAL_ERROR "expect.cmake: bad PREPARE item '${item}'")
+  endif()
+  if(CMAKE_MATCH_1 STREQUAL "file")
+    get_filename_component(parent "${WORK}/${CMAKE_MATCH_2}" DIRECTORY)
+    file(MAKE_DIRECTORY "${parent}")
+    file(WRITE "${WORK}/${CMAKE_MATCH_2}" "not a directory\n")
+  else()
+    file(MAKE_DIRECTORY "${WORK}/${CMAKE_MATCH_2}")
+  endif()
+endforeach()
+
+string(REPLACE "@WORK@" "${WORK}" args_text "${ARGS}")
+split(args "${args_text}")
+if(DEFINED PATH_ENV)
+  set(ENV{PATH} "${PATH_ENV}")
+endif()
+execute_process(COMMAND "${EXE}" ${args}
+  WORKING_DIRECTORY "${WORK}"
+  RESULT_VARIABLE code
+  OUTPUT_VARIABLE out
+  ERROR_VARIABLE err)
+list(JOIN args " " shown)
+message(STATUS "trackline ${shown}\n-- exit code ${code}\n-- stdout:\n${out}\n-- stderr:\n${err}")
+
+if(NOT code STREQUAL CODE)
+  fail("exit code ${code}, expected ${CODE}")
+endif()
+split(wanted "${STDOUT_HAS}")
+foreach(text IN LISTS wanted)
+  string(FIND "${out}" "${text}" at)
+  if(at EQUAL -1)
+    fail("stdout lacks '${text}'")
+  endif()
+endforeach()
+split(wanted "${STDERR_HAS}")
+foreach(text IN LISTS wanted)
+  string(FIND "${err}" "${text}" at)
+  if(at EQUAL -1)
+    fail("stderr lacks '${text}'")
+  endif()
+endforeach()
+# Every diagnostic is one line "trackline: <message>".
+if(NOT LOOSE_STDERR AND NOT err STREQUAL "")
+  string(REGEX REPLACE "\n$" "" lines "${err}")
+  # A ";" in a message would split the list of lines.
+  string(REPLACE ";" "<semicolon>" lines "${lines}")
+  string(REPLACE "\n" ";" lines "${lines}")
+  foreach(line IN LISTS lines)
+    if(NOT line MATCHES "^trackline: ")
+      fail("stderr line does not start with 'trackline: ': '${line}'")
+    endif()
+  endforeach()
+endif()
+
+if(DEFINED STDOUT_TO)
+  file(WRITE "${WORK}/${STDOUT_TO}" "${out}")
+endif()
+
+split(paths "${EXISTS}")
+foreach(path IN LISTS paths)
+  if(NOT EXISTS "${WORK}/${path}")
+    fail("${path} does not exist")
+  endif()
+endforeach()
+split(globs "${ABSENT}")
+foreach(glob IN LISTS globs)
+  file(GLOB found LIST_DIRECTORIES true "${WORK}/${glob}")
+  if(found)
+    fail("${glob} matches ${found}")
+  endif()
+endforeach()
+
+if(DEFINED JSON)
+  if(NOT EXISTS "${WORK}/${JSON}")
+    fail("${JSON} does not exist")
+  else()
+    file(READ "${WORK}/${JSON}" json)
+    string(JSON type ERROR_VARIABLE error TYPE "${json}")
+    if(error)
+      fail("${JSON} is not JSON: ${error}")
+    else()
+      set(object "${json}")
+      if(type STREQUAL "ARRAY")
+        string(JSON length LENGTH "${json}")
+        if(DEFINED JSON_LENGTH AND NOT length EQUAL JSON_LENGTH)
+          fail("${JSON} has ${length} elements, expected ${JSON_LENGTH}")
+        endif()
+        string(JSON object GET "${json}" 0)
+      endif()
+      split(keys "${JSON_KEYS}")
+      foreach(key IN LISTS keys)
+        string(JSON value ERROR_VARIABLE error GET "${object}" "${key}")
+        if(error)
+          fail("${JSON} lacks key '${key}'")
+        endif()
+      endforeach()
+      split(keys "${JSON_NULL}")
+      foreach(key IN LISTS keys)
+        string(JSON value_type ERROR_VARIABLE error TYPE "${object}" "${key}")
+        if(error)
+          fail("${JSON} lacks key '${key}'")
+        elseif(NOT value_type STREQUAL "NULL")
+          fail("${JSON}: ${key} is ${value_type}, expected null")
+        endif()
+      endforeach()
+      split(pairs "${JSON_EQ}")
+      foreach(pair IN LISTS pairs)
+        string(REGEX MATCH "^([^=]+)=(.*)$" matched "${pair}")
+        set(key "${CMAKE_MATCH_1}")
+        set(expected "${CMAKE_MATCH_2}")
+        string(JSON value ERROR_VARIABLE error GET "${object}" "${key}")
+        if(error)
+          fail("${JSON} lacks key '${key}'")
+        elseif(NOT value STREQUAL expected)
+          fail("${JSON}: ${key} is '${value}', expected '${expected}'")
+        endif()
+      endforeach()
+    endif()
+  endif()
+endif()
+
+if(DEFINED CSV)
+  if(NOT EXISTS "${WORK}/${CSV}")
+    fail("${CSV} does not exist")
+  else()
+    file(STRINGS "${WORK}/${CSV}" lines)
+    list(GET lines 0 header)
+    if(NOT header STREQUAL CSV_HEADER)
+      fail("${CSV} header is '${header}', expected '${CSV_HEADER}'")
+    endif()
+    list(LENGTH lines count)
+    math(EXPR rows "${count} - 1")
+    if(DEFINED CSV_ROWS AND NOT rows EQUAL CSV_ROWS)
+      fail("${CSV} has ${rows} data rows, expected ${CSV_ROWS}")
+    endif()
+  endif()
+endif()
+
+if(NOT failures STREQUAL "")
+  message(FATAL_ERROR "trackline ${shown}: failed checks:\n${failures}")
+endif()

@@ -1,0 +1,675 @@
+// The strict scenario parser and the writers (docs/scenario-format.md): each strictness rule,
+// overrides, the design-model rule, round trips, the defaults and the shipped paper files.
+#include "trackline/io/scenario_file.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "trackline/paper/qiu2018.hpp"
+
+namespace trackline::io {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// ---- a field-by-field comparison, written independently of the parser's tables ----------
+
+/// The paths of every field where `a` and `b` differ; doubles must be bit-identical.
+std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool compare_name = true) {
+  std::vector<std::string> out;
+  const auto num = [&](const std::string& path, double x, double y) {
+    if (std::bit_cast<std::uint64_t>(x) != std::bit_cast<std::uint64_t>(y)) out.push_back(path);
+  };
+  const auto nomoto = [&](const std::string& p, const NomotoParams& x, const NomotoParams& y) {
+    num(p + ".K", x.K, y.K);
+    num(p + ".T", x.T, y.T);
+    num(p + ".alpha", x.alpha, y.alpha);
+    num(p + ".speed", x.speed, y.speed);
+  };
+  if (compare_name && a.name != b.name) out.push_back("name");
+  nomoto("vessel", a.vessel, b.vessel);
+  num("initial.x", a.initial.x, b.initial.x);
+  num("initial.y", a.initial.y, b.initial.y);
+  num("initial.psi", a.initial.psi, b.initial.psi);
+  num("initial.r", a.initial.r, b.initial.r);
+  num("disturbance.constant", a.disturbance.constant, b.disturbance.constant);
+  if (a.disturbance.sines.size() != b.disturbance.sines.size()) {
+    out.push_back("disturbance.sine.size");
+  } else {
+    for (std::size_t i = 0; i < a.disturbance.sines.size(); ++i) {
+      const std::string p = "disturbance.sine[" + std::to_string(i) + "]";
+      num(p + ".amplitude", a.disturbance.sines[i].amplitude, b.disturbance.sines[i].amplitude);
+      num(p + ".frequency", a.disturbance.sines[i].frequency, b.disturbance.sines[i].frequency);
+      num(p + ".phase", a.disturbance.sines[i].phase, b.disturbance.sines[i].phase);
+    }
+  }
+  num("path.x0", a.path.x0, b.path.x0);
+  num("path.y0", a.path.y0, b.path.y0);
+  num("path.course", a.path.course, b.path.course);
+  num("rudder.max_angle", a.rudder.max_angle, b.rudder.max_angle);
+  num("rudder.max_rate", a.rudder.max_rate, b.rudder.max_rate);
+  const ControllerParams& ca = a.controller;
+  const ControllerParams& cb = b.controller;
+  if (ca.type != cb.type) out.push_back("controller.type");
+  nomoto("controller.model", ca.tlc.model, cb.tlc.model);
+  num("controller.k", ca.tlc.guidance_gain, cb.tlc.guidance_gain);
+  num("controller.zeta", ca.tlc.damping, cb.tlc.damping);
+  num("controller.omega_n", ca.tlc.natural_frequency, cb.tlc.natural_frequency);
+  num("controller.sold_time_constant", ca.tlc.sold.time_constant, cb.tlc.sold.time_constant);
+  if (ca.tlc.sold_start != cb.tlc.sold_start) out.push_back("controller.sold_start");
+  num("controller.command_we", ca.tlc.command_we, cb.tlc.command_we);
+  num("controller.ndo.gain", ca.ndo.gain, cb.ndo.gain);
+  num("controller.fdo.epsilon", ca.fdo.epsilon, cb.fdo.epsilon);
+  num("controller.fdo.beta", ca.fdo.beta, cb.fdo.beta);
+  num("controller.fdo.theta_bound", ca.fdo.theta_bound, cb.fdo.theta_bound);
+  num("controller.fdo.lyapunov_weight", ca.fdo.lyapunov_weight, cb.fdo.lyapunov_weight);
+  num("controller.fdo.membership_width", ca.fdo.fuzzy.membership_width, cb.fdo.fuzzy.membership_width);
+  num("controller.fdo.membership_spacing", ca.fdo.fuzzy.membership_spacing, cb.fdo.fuzzy.membership_spacing);
+  if (a.controller_model_from_vessel != b.controller_model_from_vessel) out.push_back("controller_model_from_vessel");
+  num("simulation.duration", a.simulation.duration, b.simulation.duration);
+  num("simulation.step", a.simulation.step, b.simulation.step);
+  num("simulation.converged_cross_track", a.simulation.converged_cross_track, b.simulation.converged_cross_track);
+  num("output.interval", a.output.interval, b.output.interval);
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += x + ' ';
+  return s;
+}
+
+/// A valid scenario in which every field differs from the default, with awkward doubles.
+Scenario everything_changed() {
+  Scenario s;
+  s.name = "odd: \"name\" # not a comment \\ tab\tnewline\nend";
+  s.vessel = {-0.9, 0.4, 0.002, 6.5};
+  s.initial = {-12.25, 0.1 + 0.2, -1.0 / 3.0, 1e-300};
+  s.disturbance.constant = -0.05;
+  s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
+  s.path = {10.0, -20.5, 0.7853981633974483};
+  s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
+  s.controller.type = ControllerType::ndo_tlc;
+  s.controller.tlc.model = {0.65, 0.35, 0.0, 5.5};
+  s.controller.tlc.guidance_gain = 0.0071;
+  s.controller.tlc.damping = 0.9;
+  s.controller.tlc.natural_frequency = 2.0;
+  s.controller.tlc.sold.time_constant = 1.0 / 7.0;
+  s.controller.tlc.sold_start = SoldStart::command;
+  s.controller.tlc.command_we = 0.01;
+  s.controller.ndo.gain = 1.5;
+  s.controller.fdo = {4.0, 2500.0, 3.0, 2.0, {0.5, 0.2}};
+  s.controller_model_from_vessel = false;
+  s.simulation = {100.0, 0.02, 0.5};
+  s.output.interval = 0.0;
+  return s;
+}
+
+/// The ScenarioError that `text` (with `overrides`) raises; fails the test if none.
+ScenarioError error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    (void)parse_scenario(text, "s.yaml", overrides);
+  } catch (const ScenarioError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ScenarioError for:\n" << text;
+  return ScenarioError("", 0, 0, "", "");
+}
+
+Scenario parsed(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  return parse_scenario(text, "s.yaml", overrides).scenario;
+}
+
+std::filesystem::path source_dir() { return TRACKLINE_SOURCE_DIR; }
+
+/// The line of `yaml` that starts with `prefix` (the first one).
+std::string line_starting(const std::string& yaml, const std::string& prefix) {
+  const std::size_t at = yaml.find("\n" + prefix);
+  if (at == std::string::npos) return "(no line starts with '" + prefix + "')";
+  return yaml.substr(at + 1, yaml.find('\n', at + 1) - at - 1);
+}
+
+// ---- defaults, empty and top level --------------------------------------------------------
+
+TEST(ScenarioFile, OmittedKeysKeepTheLibraryDefaults) {
+  const LoadedScenario loaded = parse_scenario("name: only-a-name\n", "s.yaml");
+  EXPECT_EQ(loaded.scenario.name, "only-a-name");
+  EXPECT_EQ(joined(differences(loaded.scenario, Scenario{}, false)), "");
+  EXPECT_TRUE(loaded.warnings.empty());
+}
+
+TEST(ScenarioFile, EmptyFileIsAnError) {
+  for (const std::string text : {"", "\n\n", "# only a comment\n", "~\n", "---\n"}) {
+    const ScenarioError e = error_of(text);
+    EXPECT_EQ(e.problem(), "empty scenario") << text;
+    EXPECT_STREQ(e.what(), "s.yaml: empty scenario");
+  }
+}
+
+TEST(ScenarioFile, TopLevelMustBeAMapping) {
+  const ScenarioError list = error_of("- vessel\n- initial\n");
+  EXPECT_NE(std::string(list.what()).find("top level must be a mapping, got a list"), std::string::npos) << list.what();
+  EXPECT_EQ(list.line(), 1);
+  const ScenarioError scalar = error_of("just text\n");
+  EXPECT_NE(std::string(scalar.what()).find("top level must be a mapping"), std::string::npos) << scalar.what();
+}
+
+TEST(ScenarioFile, MoreThanOneDocumentIsAnError) {
+  const ScenarioError e = error_of("name: a\n---\nname: b\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(e.problem().find("more than one YAML document"), std::string::npos);
+}
+
+// ---- YAML syntax ------------------------------------------------------------------------------
+
+TEST(ScenarioFile, SyntaxErrorsCarryOneBasedPositions) {
+  // yaml-cpp reports the unterminated flow map at 0-based (2, 0): the start of line 3.
+  const ScenarioError e = error_of("name: x\nvessel: {K: 1\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 1);
+  EXPECT_EQ(e.key_path(), "");
+  EXPECT_STREQ(e.what(), "s.yaml:3:1: end of map flow not found");
+  // 0-based (0, 4) "illegal map value" -> 1:5.
+  const ScenarioError value = error_of("a: b: c\n");
+  EXPECT_EQ(value.line(), 1);
+  EXPECT_EQ(value.column(), 5);
+}
+
+// ---- unknown keys ---------------------------------------------------------------------------
+
+TEST(ScenarioFile, UnknownKeyWithHint) {
+  const ScenarioError e = error_of("controller:\n  omgea_n: 3\n");
+  EXPECT_STREQ(e.what(), "s.yaml:2:3: controller.omgea_n: unknown key (did you mean 'omega_n'?)");
+  EXPECT_EQ(e.file(), "s.yaml");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.column(), 3);
+  EXPECT_EQ(e.key_path(), "controller.omgea_n");
+}
+
+TEST(ScenarioFile, UnknownKeyHintsAtEveryLevel) {
+  struct Case {
+    const char* text;
+    const char* key_path;
+    const char* hint;
+  };
+  for (const Case& c : {Case{"vesel: {K: 1}\n", "vesel", "vessel"},
+                        Case{"vessel: {k: 1}\n", "vessel.k", "K"},  // case differs only
+                        Case{"controller: {fdo: {epsilom: 1}}\n", "controller.fdo.epsilom", "epsilon"},
+                        Case{"disturbance: {sine: [{amplitud: 1}]}\n", "disturbance.sine[0].amplitud", "amplitude"},
+                        Case{"simulation: {stpe: 0.01}\n", "simulation.stpe", "step"}}) {
+    const ScenarioError e = error_of(c.text);
+    EXPECT_EQ(e.key_path(), c.key_path) << c.text;
+    EXPECT_NE(e.problem().find(std::string("did you mean '") + c.hint + "'?"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioFile, UnknownKeyWithoutHintListsTheValidKeys) {
+  const ScenarioError e = error_of("vessel:\n  banana: 1\n");
+  EXPECT_EQ(e.problem(), "unknown key (valid keys here: K, T, alpha, speed)");
+  EXPECT_EQ(std::string(e.what()).find("did you mean"), std::string::npos);
+  // A one-letter key is not "close" to another one-letter key.
+  EXPECT_EQ(std::string(error_of("initial: {q: 1}\n").what()).find("did you mean"), std::string::npos);
+}
+
+TEST(ScenarioFile, KeysMustBeNames) {
+  const ScenarioError e = error_of("vessel:\n  ? [K, T]\n  : 1\n");
+  EXPECT_NE(e.problem().find("a key must be a plain name"), std::string::npos) << e.what();
+  EXPECT_EQ(e.key_path(), "vessel");
+}
+
+// ---- duplicates ------------------------------------------------------------------------------
+
+TEST(ScenarioFile, DuplicateKeyNamesTheSecondOccurrence) {
+  const ScenarioError e = error_of("vessel:\n  K: 1\n  T: 0.3\n  K: 2\n");
+  EXPECT_STREQ(e.what(), "s.yaml:4:3: vessel.K: duplicate key (first given at line 2, column 3)");
+  const ScenarioError top = error_of("vessel: {K: 1}\nname: a\nvessel: {T: 1}\n");
+  EXPECT_EQ(top.line(), 3);
+  EXPECT_EQ(top.column(), 1);
+  EXPECT_EQ(top.key_path(), "vessel");
+  const ScenarioError in_list = error_of("disturbance:\n  sine:\n    - {amplitude: 1, amplitude: 2}\n");
+  EXPECT_EQ(in_list.key_path(), "disturbance.sine[0].amplitude");
+  EXPECT_EQ(in_list.line(), 3);
+}
+
+// ---- types ------------------------------------------------------------------------------------
+
+TEST(ScenarioFile, WrongTypesNameTheExpectedType) {
+  struct Case {
+    const char* text;
+    const char* key_path;
+    const char* expected;
+    int line, column;
+  };
+  for (const Case& c : {
+           Case{"vessel:\n  K: fast\n", "vessel.K", "expected a number, got 'fast'", 2, 6},
+           Case{"vessel:\n  K: \"0.7\"\n", "vessel.K", "expected a number, got the quoted string \"0.7\"", 2, 6},
+           Case{"vessel:\n  K: [1]\n", "vessel.K", "expected a number, got a list", 2, 6},
+           Case{"vessel:\n  K: {a: 1}\n", "vessel.K", "expected a number, got a mapping", 2, 6},
+           Case{"vessel:\n  K:\n", "vessel.K", "expected a number, got null", 2, 3},  // reported at the key
+           Case{"vessel: !!str 5\n", "vessel", "expected a mapping, got '5'", 1, 9},
+           Case{"vessel: 5\n", "vessel", "expected a mapping, got '5'", 1, 9},
+           Case{"vessel:\n", "vessel", "expected a mapping, got null", 1, 1},
+           Case{"vessel: [1, 2]\n", "vessel", "expected a mapping, got a list", 1, 9},
+           Case{"name: {a: 1}\n", "name", "expected a string, got a mapping", 1, 7},
+           Case{"name: [a]\n", "name", "expected a string, got a list", 1, 7},
+           Case{"controller: {type: [tlc]}\n", "controller.type", "expected a string, got a list", 1, 20},
+           Case{"disturbance: {sine: 5}\n", "disturbance.sine", "expected a list, got '5'", 1, 21},
+           Case{"disturbance: {sine: {amplitude: 1}}\n", "disturbance.sine", "expected a list, got a mapping", 1, 21},
+           Case{"disturbance: {sine: [0.2]}\n", "disturbance.sine[0]", "expected a mapping, got '0.2'", 1, 22},
+           Case{"vessel: {K: !!str 1}\n", "vessel.K", "expected a number, got a value tagged", 1, 13},
+       }) {
+    const ScenarioError e = error_of(c.text);
+    EXPECT_EQ(e.key_path(), c.key_path) << c.text;
+    EXPECT_NE(e.problem().find(c.expected), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_EQ(e.column(), c.column) << e.what();
+  }
+}
+
+TEST(ScenarioFile, ExplicitNumberTagsAreNumbers) {
+  EXPECT_EQ(parsed("vessel: {K: !!float 0.5, T: !!int 1}\n").vessel.K, 0.5);
+}
+
+TEST(ScenarioFile, AnyScalarIsAName) {
+  EXPECT_EQ(parsed("name: 42\n").name, "42");
+  EXPECT_EQ(parsed("name: 'quoted: yes'\n").name, "quoted: yes");
+}
+
+// ---- numbers ---------------------------------------------------------------------------------
+
+TEST(ScenarioFile, YamlNumberSpellings) {
+  const Scenario s = parsed("initial: {x: +1.5, y: -2e2, psi: .5, r: 1E-3}\nrudder: {max_angle: .inf, max_rate: .Inf}\n");
+  EXPECT_EQ(s.initial.x, 1.5);
+  EXPECT_EQ(s.initial.y, -200.0);
+  EXPECT_EQ(s.initial.psi, 0.5);
+  EXPECT_EQ(s.initial.r, 1e-3);
+  EXPECT_EQ(s.rudder.max_angle, inf);
+  EXPECT_EQ(s.rudder.max_rate, inf);
+  // Correctly rounded: the same double as the C++ literal.
+  EXPECT_EQ(parsed("controller: {k: 0.30000000000000004}\n").controller.tlc.guidance_gain, 0.1 + 0.2);
+}
+
+TEST(ScenarioFile, NonYamlNumbersAreRefused) {
+  for (const char* bad : {"inf", "nan", "0x10", "1_000", "1e", "--1", "1.2.3", "+.nan"}) {
+    const ScenarioError e = error_of(std::string("vessel: {K: ") + bad + "}\n");
+    EXPECT_EQ(e.key_path(), "vessel.K") << bad;
+    EXPECT_NE(e.problem().find("expected a number"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(error_of("vessel: {K: inf}\n").problem().find("YAML writes infinity as .inf"), std::string::npos);
+  EXPECT_NE(error_of("vessel: {K: 1e400}\n").problem().find("out of range"), std::string::npos);
+}
+
+TEST(ScenarioFile, NonFiniteValuesParseAndAreThenRejectedWhereTheRuleSaysFinite) {
+  const ScenarioError nan = error_of("name: x\nvessel:\n  K: .nan\n");
+  EXPECT_EQ(nan.key_path(), "vessel.K");
+  EXPECT_EQ(nan.line(), 3);
+  EXPECT_EQ(nan.column(), 3);
+  EXPECT_NE(nan.problem().find("must be finite"), std::string::npos) << nan.what();
+  EXPECT_EQ(error_of("initial: {psi: -.inf}\n").key_path(), "initial.psi");
+  EXPECT_EQ(error_of("rudder: {max_angle: -.inf}\n").key_path(), "rudder.max_angle");
+  EXPECT_EQ(error_of("rudder: {max_rate: .nan}\n").key_path(), "rudder.max_rate");
+}
+
+// ---- validation ------------------------------------------------------------------------------
+
+TEST(ScenarioFile, OutOfRangeValuesNameTheKeyPositionValueAndRule) {
+  const ScenarioError e = error_of("controller:\n  fdo:\n    epsilon: -1\n");
+  EXPECT_STREQ(e.what(), "s.yaml:3:5: controller.fdo.epsilon: -1 must be finite and > 0");
+  EXPECT_EQ(e.key_path(), "controller.fdo.epsilon");
+
+  const ScenarioError sine = error_of(
+      "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n    - amplitude: .nan\n      frequency: 0.3\n");
+  EXPECT_EQ(sine.key_path(), "disturbance.sine[1].amplitude");
+  EXPECT_EQ(sine.line(), 4);
+  EXPECT_EQ(sine.column(), 7);
+
+  const ScenarioError step = error_of("simulation:\n  step: 0.5\n");
+  EXPECT_EQ(step.key_path(), "simulation.step");
+  EXPECT_EQ(step.line(), 2);
+  EXPECT_NE(step.problem().find("0.5 must be <= "), std::string::npos) << step.what();
+  EXPECT_NE(step.problem().find("RK4 stability bound"), std::string::npos) << step.what();
+}
+
+TEST(ScenarioFile, ValidationOfAKeyNotGivenPointsAtTheNearestGivenAncestor) {
+  // simulation.step keeps its default 0.01 s, which a fast vessel makes too large.
+  const ScenarioError e = error_of("vessel: {T: 0.01}\nsimulation:\n  duration: 10\n");
+  EXPECT_EQ(e.key_path(), "simulation.step");
+  EXPECT_EQ(e.line(), 2);  // the "simulation:" key
+  const ScenarioError nowhere = error_of("vessel: {T: 0.01}\n");
+  EXPECT_EQ(nowhere.line(), 0);
+  EXPECT_EQ(std::string(nowhere.what()).rfind("s.yaml: simulation.step: ", 0), 0u) << nowhere.what();
+}
+
+TEST(ScenarioFile, ObserversThatTheControllerTypeDoesNotUseAreValidatedToo) {
+  // Scenario::validate only checks the observer that controller.type uses; the file must
+  // stay valid under --set controller.type=...
+  EXPECT_EQ(error_of("controller: {type: tlc, fdo: {epsilon: -1}}\n").key_path(), "controller.fdo.epsilon");
+  EXPECT_EQ(error_of("controller: {type: fdo-tlc, ndo: {gain: 0}}\n").key_path(), "controller.ndo.gain");
+}
+
+// ---- controller type and SOLD start ---------------------------------------------------
+
+TEST(ScenarioFile, ControllerTypes) {
+  EXPECT_EQ(parsed("controller: {type: tlc}\n").controller.type, ControllerType::tlc);
+  EXPECT_EQ(parsed("controller: {type: ndo-tlc}\n").controller.type, ControllerType::ndo_tlc);
+  EXPECT_EQ(parsed("controller: {type: fdo-tlc}\n").controller.type, ControllerType::fdo_tlc);
+  const ScenarioError e = error_of("controller:\n  type: pid\n");
+  EXPECT_STREQ(e.what(), "s.yaml:2:9: controller.type: 'pid' is not one of tlc, ndo-tlc, fdo-tlc");
+  EXPECT_NE(error_of("controller: {type: FDO_TLC}\n").problem().find("did you mean 'fdo-tlc'?"), std::string::npos);
+}
+
+TEST(ScenarioFile, SoldStart) {
+  EXPECT_EQ(parsed("controller: {sold_start: command}\n").controller.tlc.sold_start, SoldStart::command);
+  EXPECT_EQ(parsed("controller: {sold_start: output}\n").controller.tlc.sold_start, SoldStart::output);
+  EXPECT_EQ(error_of("controller: {sold_start: zero}\n").problem(), "'zero' is not one of output, command");
+}
+
+// ---- warnings --------------------------------------------------------------------------------
+
+TEST(ScenarioFile, AnglesThatLookLikeDegreesWarn) {
+  const LoadedScenario loaded = parse_scenario(
+      "initial:\n  psi: 90\npath: {course: -45}\nrudder: {max_angle: 35}\n"
+      "disturbance: {sine: [{amplitude: 0.1, frequency: 0.1, phase: 180}]}\n",
+      "s.yaml");
+  ASSERT_EQ(loaded.warnings.size(), 4u) << joined(loaded.warnings);
+  EXPECT_EQ(loaded.scenario.initial.psi, 90.0);  // a warning, not a conversion
+  const std::string all = joined(loaded.warnings);
+  EXPECT_NE(all.find("s.yaml:2:3: initial.psi: 90 looks like degrees; the unit is rad"), std::string::npos) << all;
+  EXPECT_NE(all.find("path.course: -45 looks like degrees"), std::string::npos) << all;
+  EXPECT_NE(all.find("rudder.max_angle: 35 looks like degrees"), std::string::npos) << all;
+  EXPECT_NE(all.find("disturbance.sine[0].phase: 180 looks like degrees"), std::string::npos) << all;
+}
+
+TEST(ScenarioFile, NoDegreesWarningForRadiansInfinityOrNonAngles) {
+  EXPECT_TRUE(parse_scenario("initial: {psi: 6.28, y: 900}\nrudder: {max_angle: .inf, max_rate: 10}\n", "s.yaml")
+                  .warnings.empty());
+  // An override that corrects the angle removes the file's warning.
+  EXPECT_TRUE(parse_scenario("initial: {psi: 90}\n", "s.yaml", {"initial.psi=1.5"}).warnings.empty());
+  EXPECT_EQ(parse_scenario("initial: {psi: 1}\n", "s.yaml", {"initial.psi=90"}).warnings.at(0),
+            "--set initial.psi=90: initial.psi: 90 looks like degrees; the unit is rad");
+}
+
+// ---- overrides -------------------------------------------------------------------------------
+
+TEST(ScenarioFile, OverridesApplyAfterTheFile) {
+  const Scenario s = parsed("vessel: {K: 0.5}\ncontroller: {type: tlc}\n",
+                            {"vessel.K=0.8", "controller.type=ndo-tlc", "name=from the command line",
+                             "simulation={duration: 100}", " output.interval = 0.5"});
+  EXPECT_EQ(s.vessel.K, 0.8);
+  EXPECT_EQ(s.controller.type, ControllerType::ndo_tlc);
+  EXPECT_EQ(s.name, "from the command line");
+  EXPECT_EQ(s.simulation.duration, 100.0);
+  EXPECT_EQ(s.simulation.step, SimulationParams{}.step);  // a mapping value merges
+  EXPECT_EQ(s.output.interval, 0.5);
+}
+
+TEST(ScenarioFile, AListOverrideReplacesTheList) {
+  const Scenario s = parsed("disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n    - {amplitude: 0.3, frequency: 0.3}\n",
+                            {"disturbance.sine=[{amplitude: 0.4, frequency: 0.2, phase: 0}]"});
+  ASSERT_EQ(s.disturbance.sines.size(), 1u);
+  EXPECT_EQ(s.disturbance.sines[0].amplitude, 0.4);
+  EXPECT_EQ(s.disturbance.sines[0].frequency, 0.2);
+  EXPECT_TRUE(parsed("disturbance: {sine: [{amplitude: 1}]}\n", {"disturbance.sine=[]"}).disturbance.sines.empty());
+}
+
+TEST(ScenarioFile, AnIndexedOverrideChangesOneListItem) {
+  const std::string file = "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n    - {amplitude: 0.3, frequency: 0.3, phase: 1}\n";
+  const Scenario s = parsed(file, {"disturbance.sine[1].amplitude=0.5"});
+  ASSERT_EQ(s.disturbance.sines.size(), 2u);
+  EXPECT_EQ(s.disturbance.sines[0].amplitude, 0.2);
+  EXPECT_EQ(s.disturbance.sines[1].amplitude, 0.5);
+  EXPECT_EQ(s.disturbance.sines[1].frequency, 0.3);
+  EXPECT_EQ(s.disturbance.sines[1].phase, 1.0);
+  const Scenario whole = parsed(file, {"disturbance.sine[0]={amplitude: 0.9}"});
+  EXPECT_EQ(whole.disturbance.sines[0].amplitude, 0.9);
+  EXPECT_EQ(whole.disturbance.sines[0].frequency, 0.0);  // an item value replaces the item
+
+  EXPECT_STREQ(error_of(file, {"disturbance.sine[2].amplitude=1"}).what(),
+               "--set disturbance.sine[2].amplitude=1: disturbance.sine[2]: index out of range: the list has 2 item(s)");
+  EXPECT_EQ(error_of(file, {"disturbance.sine[0].amplitdue=1"}).problem(), "unknown key (did you mean 'amplitude'?)");
+  EXPECT_EQ(error_of(file, {"vessel[0].K=1"}).problem(), "is not a list, so it takes no [index]");
+  EXPECT_EQ(error_of(file, {"disturbanse.sine[0].amplitude=1"}).problem(), "unknown key (did you mean 'disturbance'?)");
+  EXPECT_NE(error_of(file, {"disturbance.sine[x].amplitude=1"}).problem().find("not key[index]"), std::string::npos);
+  EXPECT_EQ(error_of(file, {"disturbance.sine[1].frequency=-1"}).key_path(), "disturbance.sine[1].frequency");
+}
+
+TEST(ScenarioFile, OverrideErrorsAreAsPreciseAsFileErrors) {
+  const ScenarioError unknown = error_of("name: x\n", {"controller.omgea_n=3"});
+  EXPECT_STREQ(unknown.what(), "--set controller.omgea_n=3: controller.omgea_n: unknown key (did you mean 'omega_n'?)");
+  EXPECT_EQ(unknown.file(), "--set controller.omgea_n=3");
+  EXPECT_EQ(unknown.line(), 0);
+
+  EXPECT_STREQ(error_of("name: x\n", {"vessel.K"}).what(), "--set vessel.K: expected key.path=value");
+  EXPECT_STREQ(error_of("name: x\n", {"=3"}).what(), "--set =3: expected key.path=value, got no key path");
+  EXPECT_EQ(error_of("name: x\n", {"vessel..K=1"}).problem(), "empty key in the key path");
+  EXPECT_NE(error_of("name: x\n", {"vessel.K=[1,"}).problem().find("the value is not valid YAML"), std::string::npos);
+  EXPECT_STREQ(error_of("name: x\n", {"vessel.T=-1"}).what(), "--set vessel.T=-1: vessel.T: -1 must be finite and > 0");
+  EXPECT_EQ(error_of("name: x\n", {"vessel.K=abc"}).problem(), "expected a number, got 'abc'");
+  EXPECT_EQ(error_of("name: x\n", {"vessel.K="}).problem(), "expected a number, got null (an empty value)");
+  EXPECT_EQ(error_of("name: x\n", {"vessel=3"}).problem(), "expected a mapping, got '3'");
+  EXPECT_NE(error_of("name: x\n", {"controller.type=pid"}).problem().find("tlc, ndo-tlc, fdo-tlc"), std::string::npos);
+}
+
+TEST(ScenarioFile, AValueTheOverrideReplacedIsNoLongerBlamed) {
+  // The file's bad epsilon is replaced by a good one: no error.
+  EXPECT_EQ(parsed("controller: {fdo: {epsilon: -1}}\n", {"controller.fdo.epsilon=2"}).controller.fdo.epsilon, 2.0);
+  // The override's bad value is blamed on the override, not on the file's line.
+  EXPECT_EQ(error_of("controller: {fdo: {epsilon: 2}}\n", {"controller.fdo.epsilon=-1"}).file(),
+            "--set controller.fdo.epsilon=-1");
+}
+
+// ---- the design model ------------------------------------------------------------------------
+
+TEST(ScenarioFile, OmittedDesignModelEqualsTheVesselAfterOverrides) {
+  const LoadedScenario loaded = parse_scenario("vessel: {K: 0.5}\n", "s.yaml", {"vessel.K=0.8", "vessel.speed=4"});
+  const Scenario& s = loaded.scenario;
+  EXPECT_TRUE(s.controller_model_from_vessel);
+  EXPECT_EQ(s.controller.tlc.model.K, 0.8);
+  EXPECT_EQ(s.controller.tlc.model.speed, 4.0);
+  EXPECT_EQ(s.controller.tlc.model.T, s.vessel.T);
+  ASSERT_EQ(loaded.notes.size(), 1u);
+  EXPECT_EQ(loaded.notes[0],
+            "controller.model omitted: the design model equals the vessel (K=0.8, T=0.332, alpha=0.001, speed=4)");
+}
+
+TEST(ScenarioFile, PartlyGivenDesignModelTakesTheRestFromTheVessel) {
+  const LoadedScenario loaded =
+      parse_scenario("vessel: {K: 0.9, T: 0.4}\ncontroller:\n  model: {K: 0.65, speed: 4.5}\n", "s.yaml");
+  const NomotoParams& m = loaded.scenario.controller.tlc.model;
+  EXPECT_FALSE(loaded.scenario.controller_model_from_vessel);
+  EXPECT_EQ(m.K, 0.65);
+  EXPECT_EQ(m.T, 0.4);
+  EXPECT_EQ(m.alpha, 0.001);
+  EXPECT_EQ(m.speed, 4.5);
+  ASSERT_EQ(loaded.notes.size(), 1u);
+  EXPECT_EQ(loaded.notes[0], "controller.model.T, controller.model.alpha omitted: taken from the vessel (T=0.4, alpha=0.001)");
+}
+
+TEST(ScenarioFile, FullyGivenDesignModelIsKept) {
+  const LoadedScenario loaded = parse_scenario(
+      "controller:\n  model: {K: 0.65, T: 0.3, alpha: 0, speed: 5}\n", "s.yaml", {"vessel.K=0.8"});
+  EXPECT_FALSE(loaded.scenario.controller_model_from_vessel);
+  EXPECT_EQ(loaded.scenario.controller.tlc.model.K, 0.65);
+  EXPECT_EQ(loaded.scenario.controller.tlc.model.alpha, 0.0);
+  EXPECT_TRUE(loaded.notes.empty());
+  // An override can give the model, too.
+  EXPECT_FALSE(parsed("name: x\n", {"controller.model.K=0.6"}).controller_model_from_vessel);
+  // An invalid design model is reported at its own key.
+  EXPECT_EQ(error_of("controller:\n  model: {T: -1}\n").key_path(), "controller.model.T");
+}
+
+// ---- load_scenario --------------------------------------------------------------------------
+
+TEST(ScenarioFile, MissingOrUnreadableFiles) {
+  const std::filesystem::path missing = std::filesystem::temp_directory_path() / "trackline-no-such-scenario.yaml";
+  try {
+    (void)load_scenario(missing);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read scenario '" + missing.string() + "': No such file or directory");
+  }
+  const std::filesystem::path directory = std::filesystem::temp_directory_path();
+  try {
+    (void)load_scenario(directory);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read scenario '" + directory.string() + "': Is a directory");
+  }
+}
+
+TEST(ScenarioFile, LoadUsesThePathInMessages) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "trackline-test-bad-scenario.yaml";
+  {
+    std::ofstream out(file);
+    out << "name: x\nvessel:\n  K: 1\n  speed: -5\n";
+  }
+  try {
+    (void)load_scenario(file, {"vessel.K=2"});
+    FAIL() << "no ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() + ":4:3: vessel.speed: -5 must be finite and > 0");
+  }
+  std::filesystem::remove(file);
+}
+
+// ---- writers ----------------------------------------------------------------------------------
+
+TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
+  // Guards the round-trip tests below: every compared field is changed in everything_changed().
+  const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
+  EXPECT_EQ(changed.size(), 39u) << joined(changed);  // 38 fields + the sine list's length
+}
+
+TEST(ScenarioFile, ToYamlRoundTripsExactly) {
+  Scenario from_vessel = everything_changed();
+  from_vessel.controller.tlc.model = from_vessel.vessel;
+  from_vessel.controller_model_from_vessel = true;
+  for (const Scenario& original : {everything_changed(), from_vessel, Scenario{}, paper::case_scenario(3, ControllerType::tlc)}) {
+    for (const bool comments : {true, false}) {
+      const std::string yaml = to_yaml(original, comments);
+      const LoadedScenario back = parse_scenario(yaml, "resolved.yaml");
+      EXPECT_EQ(joined(differences(back.scenario, original)), "") << yaml;
+      EXPECT_EQ(to_yaml(back.scenario, comments), yaml);  // a fixed point
+    }
+  }
+}
+
+TEST(ScenarioFile, ToYamlCommentsEveryKey) {
+  const std::string yaml = to_yaml(everything_changed(), true);
+  std::istringstream lines(yaml);
+  int keys = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line.front() == '#') continue;
+    ++keys;
+    EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
+  }
+  EXPECT_EQ(keys, 58);  // the name, 8 sections, 3 subsections, the sine list and 45 values
+  // The design model is written out, and a changed value names its default.
+  EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
+  EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s^2] amplitude A");
+  EXPECT_EQ(line_starting(yaml, "  k: 0.0071").substr(36),
+            "# [1/m] guidance gain k of w_e = psi + atan(k y), model.md M5 (default 0.005: paper section 5)");
+}
+
+TEST(ScenarioFile, ToYamlWithoutCommentsHasNone) {
+  Scenario s;
+  s.name = "plain";
+  EXPECT_EQ(to_yaml(s, false).find('#'), std::string::npos);
+  EXPECT_EQ(to_yaml(s, false).rfind("name: \"plain\"\nvessel:\n  K: 0.707\n", 0), 0u) << to_yaml(s, false);
+}
+
+TEST(ScenarioFile, DefaultsParseBackToTheLibraryDefaults) {
+  for (const ControllerType type : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc}) {
+    const std::string yaml = defaults_yaml(type);
+    const LoadedScenario loaded = parse_scenario(yaml, "defaults.yaml");
+    Scenario expected;
+    expected.controller.type = type;
+    EXPECT_EQ(joined(differences(loaded.scenario, expected)), "") << yaml;
+    EXPECT_TRUE(loaded.warnings.empty());
+    EXPECT_NE(yaml.find("  type: " + std::string(to_string(type)) + " "), std::string::npos);
+  }
+}
+
+TEST(ScenarioFile, DefaultsCiteTheirSources) {
+  const std::string yaml = defaults_yaml(ControllerType::fdo_tlc);
+  const auto line_of = [&](const std::string& prefix) { return line_starting(yaml, prefix); };
+  EXPECT_NE(line_of("  K: 0.707").find("(paper section 5)"), std::string::npos);
+  EXPECT_NE(line_of("  speed: 5").find("(paper Table 1)"), std::string::npos);
+  EXPECT_NE(line_of("  y: 300").find("(paper Table 1)"), std::string::npos);
+  EXPECT_NE(line_of("  sold_time_constant: 2.3885").find("calibrated to Table 2, see docs/reproduction.md"), std::string::npos);
+  EXPECT_NE(line_of("  duration: 520").find("calibrated to Table 2, see docs/reproduction.md"), std::string::npos);
+  EXPECT_NE(line_of("  omega_n: 3").find("for ndo-tlc calibrated to Table 2"), std::string::npos);
+  EXPECT_NE(line_of("    epsilon: 1.6").find("calibrated to Table 2"), std::string::npos);
+  EXPECT_NE(line_of("    theta_bound: 10").find("not in the paper; never acts in the paper's cases"), std::string::npos);
+  EXPECT_NE(line_of("    beta: 1000").find("(paper section 5)"), std::string::npos);
+  // The design model is shown, commented out, because it is taken from the vessel.
+  EXPECT_NE(yaml.find("  # model:"), std::string::npos);
+  EXPECT_NE(yaml.find("  #   K: 0.707"), std::string::npos);
+  EXPECT_EQ(yaml.rfind("# trackline scenario", 0), 0u);
+}
+
+/// Every key path below `node`, list items as "[i]" (from their first item).
+void collect_key_paths(const YAML::Node& node, const std::string& path, std::vector<std::string>& out) {
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = path.empty() ? entry.first.Scalar() : path + "." + entry.first.Scalar();
+      out.push_back(key);
+      collect_key_paths(entry.second, key, out);
+    }
+  } else if (node.IsSequence() && node.size() > 0) {
+    collect_key_paths(node[0], path + "[i]", out);
+  }
+}
+
+TEST(ScenarioFile, EveryKeyIsDocumented) {
+  std::ifstream in(source_dir() / "docs" / "scenario-format.md");
+  ASSERT_TRUE(in) << "docs/scenario-format.md";
+  const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::vector<std::string> paths;
+  collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
+  EXPECT_EQ(paths.size(), 52u);  // the 58 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
+}
+
+// ---- the shipped paper scenarios --------------------------------------------------------------
+
+TEST(ScenarioFile, ShippedPaperCasesEqualTheLibraryCases) {
+  for (int paper_case = 1; paper_case <= paper::case_count; ++paper_case) {
+    const std::filesystem::path file = source_dir() / "scenarios" / ("paper-case" + std::to_string(paper_case) + ".yaml");
+    EXPECT_EQ(load_scenario(file).scenario.controller.type, ControllerType::fdo_tlc) << file;
+    for (const ControllerType type : paper::table2_controllers) {
+      const LoadedScenario loaded = load_scenario(file, {"controller.type=" + std::string(to_string(type))});
+      EXPECT_TRUE(loaded.warnings.empty()) << file;
+      EXPECT_EQ(loaded.scenario.name, "paper-case" + std::to_string(paper_case));
+      EXPECT_EQ(joined(differences(loaded.scenario, paper::case_scenario(paper_case, type), false)), "")
+          << file << " with " << to_string(type);
+    }
+  }
+}
+
+TEST(ScenarioFile, ShippedPrintedCase3EqualsTheLibraryPrintedCase) {
+  const std::filesystem::path file = source_dir() / "scenarios" / "paper-printed-case3.yaml";
+  for (const ControllerType type : paper::table2_controllers) {
+    std::vector<std::string> overrides{"controller.type=" + std::string(to_string(type))};
+    if (type == ControllerType::ndo_tlc) overrides.emplace_back("controller.omega_n=2");  // as the file says
+    const Scenario s = load_scenario(file, overrides).scenario;
+    EXPECT_EQ(s.controller.fdo.epsilon, 4.0);
+    EXPECT_EQ(joined(differences(s, paper::case_scenario(3, type, paper::ParameterSet::printed), false)), "")
+        << "with " << to_string(type);
+  }
+}
+
+}  // namespace
+}  // namespace trackline::io

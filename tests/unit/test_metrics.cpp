@@ -1,0 +1,119 @@
+// Performance indices (metrics/metrics.hpp, paper eq. 64): the ITAE integral carried as a
+// closed-loop state, and the sampled rudder indices.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "trackline/core/rk4.hpp"
+#include "trackline/metrics/metrics.hpp"
+#include "trackline/paper/qiu2018.hpp"
+#include "trackline/sim/runner.hpp"
+
+namespace {
+
+// ITAE of e0 exp(-t/tau): int_0^inf t |e0| exp(-t/tau) dt = |e0| tau^2. Over 40 tau the
+// neglected tail is |e0| tau^2 (1 + 40) e^-40 ~ 2e-16 of it.
+TEST(Itae, ExponentialDecayThroughRk4Integrand) {
+  for (double e0 : {0.98, -0.4}) {
+    const double tau = 3.0;
+    const double h = 0.01;
+    // (ITAE, t): the same integrand as ClosedLoop, t |w_e|, with w_e given in closed form.
+    std::array<double, 2> x{0.0, 0.0};
+    auto f = [&](double, const std::array<double, 2>& s) {
+      return std::array<double, 2>{s[1] * std::abs(e0 * std::exp(-s[1] / tau)), 1.0};
+    };
+    for (int n = 0; n < 12000; ++n) x = trackline::rk4_step(f, x, h);
+    EXPECT_NEAR(x[0], std::abs(e0) * tau * tau, 1e-10) << "e0 = " << e0;
+  }
+}
+
+// A stand-in controller that makes the real closed loop (ClosedLoop + simulate) produce
+// w_e(t) = e0 exp(-t/tau) exactly: with k = 0 in the scored output, w_e = psi, and the
+// rudder delta(r) = (T/K) (r (1/T - 1/tau) + alpha r^3/T) turns the plant's yaw row into
+// r' = -r/tau; from r(0) = -e0/tau, psi(0) = e0 that gives psi = e0 exp(-t/tau).
+struct ExponentialHeadingServo {
+  static constexpr std::size_t state_size = 1;
+  using State = std::array<double, 1>;
+  struct Evaluation {
+    trackline::ControlOutput output;
+  };
+  trackline::NomotoParams vessel;
+  double tau;
+  [[nodiscard]] State initial_state(const trackline::Measurement&) const noexcept { return {0.0}; }
+  [[nodiscard]] Evaluation evaluate(const trackline::Measurement& m, const State&) const noexcept {
+    const double r = m.yaw_rate;
+    const double rudder = vessel.T / vessel.K * (r * (1.0 / vessel.T - 1.0 / tau) + vessel.alpha * r * r * r / vessel.T);
+    return {trackline::ControlOutput{rudder, m.heading, 0.0, 0.0}};
+  }
+  [[nodiscard]] State derivative(const trackline::Measurement&, const State&, const Evaluation&, double) const noexcept {
+    return {0.0};
+  }
+  void constrain(State&) const noexcept {}
+};
+static_assert(trackline::ContinuousController<ExponentialHeadingServo>);
+
+TEST(Itae, ExponentialDecayThroughTheClosedLoop) {
+  const trackline::NomotoParams vessel;
+  const double tau = 4.0;
+  const double e0 = 0.6;
+  const trackline::Plant plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}),
+                               trackline::StraightLinePath{}, trackline::RudderLimits{},
+                               trackline::OutputRedefinition{0.0, vessel.speed}};
+  trackline::SimulationParams sim;
+  sim.duration = 160.0;  // 40 tau
+  sim.step = 0.01;
+  const ExponentialHeadingServo servo{vessel, tau};
+  const trackline::RunResult r = trackline::simulate(plant, servo, trackline::VesselState{0.0, 0.0, e0, -e0 / tau}, sim);
+  EXPECT_NEAR(r.metrics.itae_we, e0 * tau * tau, 1e-9);
+  EXPECT_NEAR(r.metrics.final_abs_we, e0 * std::exp(-sim.duration / tau), 1e-15);
+}
+
+// The sampled indices: max |delta| and the total variation sum |delta_{n+1} - delta_n|,
+// which starts at the first sample (no jump from an implicit 0).
+TEST(SampledMetrics, MaxAndVariationOfAKnownSequence) {
+  trackline::SampledMetrics m;
+  EXPECT_EQ(m.max_abs_rudder(), 0.0);
+  EXPECT_EQ(m.total_variation(), 0.0);
+  for (double d : {0.5, 0.4, -0.2, -0.2, 0.3, -0.6, 0.1}) m.add_rudder(d);
+  EXPECT_DOUBLE_EQ(m.max_abs_rudder(), 0.6);
+  EXPECT_NEAR(m.total_variation(), 0.1 + 0.6 + 0.0 + 0.5 + 0.9 + 0.7, 1e-15);
+  trackline::SampledMetrics one;
+  one.add_rudder(-0.25);
+  EXPECT_EQ(one.total_variation(), 0.0);
+  EXPECT_EQ(one.max_abs_rudder(), 0.25);
+}
+
+// The runner's metrics agree with the samples it records: peak and variation of the rudder
+// over every step boundary, final |y|, tail max |y|, and the integral of |y| against Simpson's
+// rule on the recorded samples (fourth order, so 1e-7 relative at h = 0.01 s).
+TEST(RunnerMetrics, ConsistentWithRecordedSamples) {
+  const trackline::Scenario sc = trackline::paper::case_scenario(3, trackline::ControllerType::ndo_tlc);
+  std::vector<trackline::Sample> samples;
+  samples.reserve(52001);
+  const trackline::RunResult r = trackline::simulate(sc, [&](const trackline::Sample& s) { samples.push_back(s); }, 1);
+  ASSERT_EQ(samples.size(), 52001u);
+  ASSERT_EQ(r.steps, 52000);
+  double peak = 0.0, variation = 0.0, tail = 0.0, simpson = 0.0;
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    peak = std::max(peak, std::abs(samples[n].rudder));
+    if (n > 0) variation += std::abs(samples[n].rudder - samples[n - 1].rudder);
+    if (n >= 52000 - 5200) tail = std::max(tail, std::abs(samples[n].measurement.cross_track));
+    EXPECT_EQ(samples[n].step, static_cast<std::int64_t>(n));
+    EXPECT_EQ(samples[n].time, static_cast<double>(n) * 0.01);  // n h, never a running sum
+  }
+  for (std::size_t n = 0; n + 2 < samples.size(); n += 2)
+    simpson += 0.01 / 3.0 * (std::abs(samples[n].measurement.cross_track) + 4.0 * std::abs(samples[n + 1].measurement.cross_track) +
+                             std::abs(samples[n + 2].measurement.cross_track));
+  EXPECT_EQ(r.metrics.max_abs_rudder, peak);
+  EXPECT_NEAR(r.metrics.total_rudder_variation, variation, 1e-12 * variation);
+  EXPECT_EQ(r.metrics.tail_max_abs_y, tail);
+  EXPECT_EQ(r.metrics.final_abs_y, std::abs(samples.back().measurement.cross_track));
+  EXPECT_NEAR(r.metrics.iae_y, simpson, 1e-7 * simpson);
+  std::printf("NDO-TLC case 3: peak rudder %.2f deg, iae_y %.6f m s\n", peak * 180 / 3.141592653589793, r.metrics.iae_y);
+}
+
+}  // namespace
