@@ -11,8 +11,7 @@ namespace trackline::cli {
 Command add_defaults(CLI::App& parent) {
   auto name = std::make_shared<std::string>(to_string(ControllerParams{}.type));
   CLI::App* app = parent.add_subcommand(
-      "defaults", "Print a complete scenario with every default and its unit, meaning and source, "
-                  "as a starting point: trackline defaults > my.yaml");
+      "defaults", "Print a complete, commented scenario with every default: trackline defaults > my.yaml");
   std::vector<std::string> names;
   for (ControllerType t : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc})
     names.emplace_back(to_string(t));

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   const std::array commands{trackline::cli::add_reproduce(app), trackline::cli::add_run(app),
                             trackline::cli::add_check(app), trackline::cli::add_defaults(app)};
   app.footer(trackline::cli::exit_code_epilog());
-  for (const auto& command : commands) command.app->footer(trackline::cli::exit_code_epilog());
+  for (const auto& command : commands)
+    command.app->footer(command.app->get_footer() + trackline::cli::exit_code_epilog());
 
   try {
     app.parse(argc, argv);

@@ -247,7 +247,7 @@ CLI::Validator positive_step() {
         if (!(std::isfinite(h) && h > 0.0)) return text + " must be finite and > 0";
         return {};
       },
-      "H > 0", "positive step");
+      "", "positive step");
 }
 
 /// The command line of `trackline reproduce`.
@@ -318,12 +318,13 @@ ExitCode reproduce(const ReproduceOptions& options) {
 Command add_reproduce(CLI::App& parent) {
   auto options = std::make_shared<ReproduceOptions>();
   CLI::App* app = parent.add_subcommand(
-      "reproduce",
-      "Reproduce the paper's section 5: 3 controllers x 3 cases, with the parameters that reproduce Table 2 "
-      "(\"default\") and with the values the paper prints (\"printed\", in DIR/printed/). Prints Table 2 beside "
-      "the paper's; writes DIR/table2.md, DIR/results.json, one CSV per run and Figures 4-6 (PNG and SVG, "
-      "drawn by gnuplot).");
-  app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
+      "reproduce", "Reproduce the paper's Table 2 and Figures 4-6 into DIR (3 controllers x 3 cases, two parameter sets)");
+  app->footer(
+      "\nRuns TLC, NDO-TLC and FDO-TLC in the paper's cases 1-3 with the parameters that reproduce Table 2 "
+      "(\"default\") and with the values the paper prints (\"printed\"; TLC has none that differ and shares the "
+      "default run). Prints both Table 2s beside the paper's and the wall time; writes DIR/table2.md, "
+      "DIR/results.json, DIR/case<k>-<controller>.csv, DIR/printed/case<k>-<controller>.csv, DIR/figure{4,5,6}.gp "
+      "and, with gnuplot on PATH, DIR/figure{4,5,6}.png and .svg. All files are written together or not at all.\n");  app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
   app->add_option("--step", options->step,
                   "RK4 step [s]; it must divide the duration (520 s) and the output interval (0.1 s) into whole steps")
       ->type_name("H")

@@ -52,10 +52,11 @@ ExitCode run(const RunOptions& options) {
 Command add_run(CLI::App& parent) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* app = parent.add_subcommand(
-      "run", "Simulate a scenario file; write DIR/trajectory.csv (one row per output.interval) and "
-             "DIR/summary.json, and print the summary. A run that ends not_converged exits 0; one that "
-             "becomes non-finite still writes both files and exits 1.");
-  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
+      "run", "Simulate a scenario; write DIR/trajectory.csv and DIR/summary.json and print the summary");
+  app->footer(
+      "\nThe trajectory has one row per output.interval; both files are written together or not at all. "
+      "A run that ends not_converged exits 0; one that becomes non-finite still writes both files "
+      "(summary.json names the step and time) and exits 1.\n");  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
       ->required();
   app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
   add_set_option(*app, options->overrides);

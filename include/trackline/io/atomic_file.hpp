@@ -19,7 +19,9 @@ class OutputError : public std::runtime_error {
  public:
   /// What failed: making the output directory, or writing/renaming a file inside it.
   enum class Kind { create, write };
+  /// `message` is one line naming the file and the system's reason.
   OutputError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  /// Which of the two failed.
   [[nodiscard]] Kind kind() const noexcept { return kind_; }
 
  private:

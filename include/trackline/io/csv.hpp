@@ -29,7 +29,9 @@ class CsvTable {
   /// Appends one row.
   /// @throws std::invalid_argument unless `values` has one value per column.
   void add_row(std::span<const double> values);
+  /// Number of columns.
   [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
+  /// The header and every row so far.
   [[nodiscard]] const std::string& text() const noexcept { return text_; }
 
  private:
@@ -43,8 +45,11 @@ class TrajectoryRecorder {
  public:
   /// Room for every sample `simulate` records for `steps` steps at `record_every`.
   TrajectoryRecorder(std::int64_t steps, std::int64_t record_every);
+  /// Records one sample; never reallocates within the reserved capacity.
   void operator()(const Sample& sample) noexcept { samples_.push_back(sample); }
+  /// The samples so far.
   [[nodiscard]] const std::vector<Sample>& samples() const noexcept { return samples_; }
+  /// Moves the samples out, leaving the recorder empty.
   [[nodiscard]] std::vector<Sample> take() noexcept { return std::move(samples_); }
 
  private:

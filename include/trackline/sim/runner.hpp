@@ -94,6 +94,12 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
     bool finite = true;
     for (double v : next) finite = finite && std::isfinite(v);
     if (!finite) {
+      // The run never reached its end: the end-of-run indices do not exist, and 0 would
+      // read as perfect convergence.
+      constexpr double missing = std::numeric_limits<double>::quiet_NaN();
+      result.metrics.final_abs_y = missing;
+      result.metrics.final_abs_we = missing;
+      result.metrics.tail_max_abs_y = missing;
       result.status = RunStatus::non_finite;
       result.failed_step = n + 1;
       result.failed_time = static_cast<double>(n + 1) * h;
