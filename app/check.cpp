@@ -16,7 +16,8 @@ Command add_check(CLI::App& parent) {
   auto options = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
       "check", "Validate a scenario and print it resolved: every key, with its unit, meaning and source");
-  app->footer("\nNotes and warnings go to stderr; exit 0 if the scenario is valid.\n");  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  app->footer("\nNotes and warnings go to stderr; exit 0 if the scenario is valid.\n");
+  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
   add_set_option(*app, options->overrides);
   return {app, [options] {
             const Scenario scenario = load_scenario_reporting(options->scenario, options->overrides);

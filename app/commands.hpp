@@ -2,11 +2,10 @@
 /// @file
 /// The subcommands of the trackline CLI (one file each) and the few helpers they share.
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "exit_code.hpp"
 #include "trackline/io/scenario_file.hpp"

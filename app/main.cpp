@@ -20,9 +20,10 @@ using trackline::cli::print_diagnostic;
 using trackline::cli::to_int;
 
 int main(int argc, char** argv) {
-  CLI::App app("trackline: path-following control of underactuated USVs, reproducing Qiu et al. 2018 "
-               "(TLC, NDO-TLC, FDO-TLC).",
-               "trackline");
+  CLI::App app(
+      "trackline: path-following control of underactuated USVs, reproducing Qiu et al. 2018 "
+      "(TLC, NDO-TLC, FDO-TLC).",
+      "trackline");
   app.set_version_flag("--version", std::string("trackline ") + TRACKLINE_VERSION);
   // At most one; "none" is reported after parsing, so that an unknown word is named first.
   app.require_subcommand(0, 1);
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
   } catch (const trackline::io::OutputError& e) {
     print_diagnostic(e.what());
     return to_int(e.kind() == trackline::io::OutputError::Kind::create ? ExitCode::cannot_create
-                                                                         : ExitCode::cannot_write);
+                                                                       : ExitCode::cannot_write);
   } catch (const std::bad_alloc&) {
     print_diagnostic("out of memory");
     return to_int(ExitCode::internal);

@@ -147,7 +147,8 @@ std::string ratio_text(double ours, double theirs) {
 /// Table 2 for one parameter set, with a heading and the parameters that set uses.
 std::string table2_text(const std::vector<Cell>& cells, const std::vector<RunOutput>& outputs, ParameterSet set) {
   const bool printed = set == ParameterSet::printed;
-  std::string out = std::string("## Table 2, parameter set \"") + std::string(paper::to_string(set)) + "\": ITAE of w_e [rad s²]\n\n";
+  std::string out =
+      std::string("## Table 2, parameter set \"") + std::string(paper::to_string(set)) + "\": ITAE of w_e [rad s²]\n\n";
   out += printed ? "The values the paper prints in section 5; where it prints none, the default set's readings.\n\n"
                  : "The readings that reproduce the paper's Table 2 (see docs/reproduction.md).\n\n";
   out += "Parameters:\n\n";
@@ -228,8 +229,9 @@ std::vector<io::PaperFigure> paper_figures(const std::vector<Cell>& cells, const
     fig4.curves.push_back({"Case " + std::to_string(k), dir / find(k, ControllerType::tlc).csv});
   std::vector<io::PaperFigure> figures{fig4};
   for (int k : {2, 3}) {
-    io::PaperFigure f = figure("figure" + std::to_string(k + 3),
-                               "Figure " + std::to_string(k + 3) + ". Simulation results under Case " + std::to_string(k));
+    io::PaperFigure f =
+        figure("figure" + std::to_string(k + 3),
+               "Figure " + std::to_string(k + 3) + ". Simulation results under Case " + std::to_string(k));
     for (ControllerType t : paper::table2_controllers)
       f.curves.push_back({std::string(display_name(t)), dir / find(k, t).csv});
     figures.push_back(std::move(f));
@@ -302,9 +304,9 @@ ExitCode reproduce(const ReproduceOptions& options) {
 
   std::cout << tables << '\n';
   const auto seconds = [](auto d) { return io::format_short(std::chrono::duration<double>(d).count(), 3); };
-  std::cout << "wall time: " << seconds(end - start) << " s (" << outputs.size() << " runs on "
-            << options.jobs << (options.jobs == 1 ? " thread: " : " threads: ") << seconds(simulated - start)
-            << " s; writing" << (gnuplot ? " and figures: " : ": ") << seconds(end - simulated) << " s)\n";
+  std::cout << "wall time: " << seconds(end - start) << " s (" << outputs.size() << " runs on " << options.jobs
+            << (options.jobs == 1 ? " thread: " : " threads: ") << seconds(simulated - start) << " s; writing"
+            << (gnuplot ? " and figures: " : ": ") << seconds(end - simulated) << " s)\n";
   std::cout << "wrote " << dir.string() << "/{table2.md,results.json,case*.csv,printed/case*.csv,figure{4,5,6}.gp"
             << (gnuplot ? ",figure{4,5,6}.png,figure{4,5,6}.svg}" : "}") << '\n';
   if (!gnuplot && !options.no_figures)
@@ -318,13 +320,17 @@ ExitCode reproduce(const ReproduceOptions& options) {
 Command add_reproduce(CLI::App& parent) {
   auto options = std::make_shared<ReproduceOptions>();
   CLI::App* app = parent.add_subcommand(
-      "reproduce", "Reproduce the paper's Table 2 and Figures 4-6 into DIR (3 controllers x 3 cases, two parameter sets)");
+      "reproduce",
+      "Reproduce the paper's Table 2 and Figures 4-6 into DIR (3 controllers x 3 cases, two parameter sets)");
   app->footer(
       "\nRuns TLC, NDO-TLC and FDO-TLC in the paper's cases 1-3 with the parameters that reproduce Table 2 "
       "(\"default\") and with the values the paper prints (\"printed\"; TLC has none that differ and shares the "
       "default run). Prints both Table 2s beside the paper's and the wall time; writes DIR/table2.md, "
       "DIR/results.json, DIR/case<k>-<controller>.csv, DIR/printed/case<k>-<controller>.csv, DIR/figure{4,5,6}.gp "
-      "and, with gnuplot on PATH, DIR/figure{4,5,6}.png and .svg. All files are written together or not at all.\n");  app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
+      "and, with gnuplot on PATH, DIR/figure{4,5,6}.png and .svg. All files are written together or not at all.\n");
+  app->add_option("--out", options->out, "Output directory, created if missing")
+      ->type_name("DIR")
+      ->capture_default_str();
   app->add_option("--step", options->step,
                   "RK4 step [s]; it must divide the duration (520 s) and the output interval (0.1 s) into whole steps")
       ->type_name("H")
@@ -333,7 +339,8 @@ Command add_reproduce(CLI::App& parent) {
   app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
-  app->add_flag("--no-figures", options->no_figures, "Write the figure data and gnuplot scripts but do not run gnuplot");
+  app->add_flag("--no-figures", options->no_figures,
+                "Write the figure data and gnuplot scripts but do not run gnuplot");
 
   return {app, [options] { return reproduce(*options); }};
 }

@@ -56,9 +56,12 @@ Command add_run(CLI::App& parent) {
   app->footer(
       "\nThe trajectory has one row per output.interval; both files are written together or not at all. "
       "A run that ends not_converged exits 0; one that becomes non-finite still writes both files "
-      "(summary.json names the step and time) and exits 1.\n");  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
+      "(summary.json names the step and time) and exits 1.\n");
+  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
       ->required();
-  app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
+  app->add_option("--out", options->out, "Output directory, created if missing")
+      ->type_name("DIR")
+      ->capture_default_str();
   add_set_option(*app, options->overrides);
   return {app, [options] { return run(*options); }};
 }
