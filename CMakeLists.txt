@@ -15,10 +15,13 @@ option(TRACKLINE_BUILD_APP "Build the trackline command-line tool" ON)
 option(TRACKLINE_BUILD_BENCH "Build the benchmarks" OFF)
 
 # Deterministic floating point: no contraction into FMA, no fast-math; portable x86-64.
+# -fno-math-errno only stops libm calls from setting errno (results are unchanged), which lets
+# the compiler treat sin, cos and exp as pure: it merges sin and cos of one angle into sincos.
+set(TRACKLINE_OPTIMIZE "-O3" CACHE STRING "Optimisation flag of Release builds")
 add_library(trackline_options INTERFACE)
 target_compile_options(trackline_options INTERFACE
-  -ffp-contract=off -fno-fast-math
-  $<$<CONFIG:Release>:-O2>)
+  -ffp-contract=off -fno-fast-math -fno-math-errno
+  $<$<CONFIG:Release>:${TRACKLINE_OPTIMIZE}>)
 add_library(trackline_warnings INTERFACE)
 target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -32,6 +35,7 @@ add_library(trackline
   src/core/straight_line.cpp
   src/control/control.cpp
   src/sim/scenario.cpp
+  src/metrics/statistics.cpp
   src/paper/qiu2018.cpp)
 add_library(trackline::trackline ALIAS trackline)
 target_include_directories(trackline PUBLIC

@@ -3,12 +3,14 @@
 /// The subcommands of the trackline CLI (one file each) and the few helpers they share.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "exit_code.hpp"
 #include "trackline/io/scenario_file.hpp"
+#include "trackline/io/sweep.hpp"
 
 namespace trackline::cli {
 
@@ -27,6 +29,16 @@ struct Command {
 [[nodiscard]] Command add_check(CLI::App& parent);
 /// `trackline defaults`: print a commented default scenario (defaults.cpp).
 [[nodiscard]] Command add_defaults(CLI::App& parent);
+/// `trackline sweep SPEC`: a batch study over a grid or Monte Carlo draws (sweep.cpp).
+[[nodiscard]] Command add_sweep(CLI::App& parent);
+/// `trackline merge DIR...`: join the shards of a sweep (merge.cpp).
+[[nodiscard]] Command add_merge(CLI::App& parent);
+
+/// Writes a sweep result into `dir` (io::write_sweep_outputs, gnuplot unless `no_figures`),
+/// prints its per-controller ITAE table and what was written, and says how many runs failed.
+/// @return run_failed if any run failed, else success. Shared by sweep and merge (sweep.cpp).
+[[nodiscard]] ExitCode report_sweep_result(const std::filesystem::path& dir, const io::SweepInfo& info,
+                                           const std::vector<io::CaseRow>& rows, bool no_figures);
 
 /// Adds the repeatable `--set key.path=value` option.
 void add_set_option(CLI::App& command, std::vector<std::string>& overrides);

@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(trackline_bench bench_controllers.cpp)
 target_link_libraries(trackline_bench PRIVATE trackline benchmark::benchmark trackline_warnings)
+add_executable(trackline_run_steps run_steps.cpp)
+target_link_libraries(trackline_run_steps PRIVATE trackline trackline_warnings)

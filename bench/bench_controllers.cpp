@@ -52,33 +52,20 @@ void BM_Update(benchmark::State& state) {
   state.counters["worst_ns"] = worst_ns;
 }
 
-// One closed-loop RK4 step (plant + controller in all four stages + metric integrals).
+// One closed-loop RK4 step (plant + controller in all four stages + metric integrals + the
+// runner's bookkeeping), at h = 0.001 s on paper case 3: runs of 1000 steps, setup outside.
 template <class C>
 void BM_ClosedLoopStep(benchmark::State& state) {
   Scenario s = paper::case_scenario(3, type_of<C>());
   s.simulation.step = 0.001;
+  s.simulation.duration = 1.0;
   const Plant plant = make_plant(s);
   const C controller = make<C>(s);
-  using Loop = ClosedLoop<C>;
-  const typename Loop::State x0 = Loop::initial(plant, controller, s.initial);
-  typename Loop::State x = x0;
-  const double h = s.simulation.step;
-  std::int64_t n = 0;
-  for (auto _ : state) {
-    const double t = static_cast<double>(n) * h;
-    x = rk4_step(
-        [&](double f, const typename Loop::State& z) {
-          typename Loop::State d;
-          Loop::evaluate(plant, controller, t + f * h, z, 0.0, f * h, d);
-          return d;
-        },
-        x, h);
-    benchmark::DoNotOptimize(x);
-    if (++n == 520000) {
-      n = 0;
-      x = x0;
-    }
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(simulate(plant, controller, s.initial, s.simulation));
+  state.SetItemsProcessed(state.iterations() * s.simulation.steps());
+  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(s.simulation.steps()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 
 // A whole 520 s paper run (case 3) at step h = range(0) microseconds.

@@ -5,7 +5,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GoogleTest)
 file(GLOB TRACKLINE_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp property/*.cpp regression/*.cpp)
 # make_golden.cpp has its own main(): it is the program that wrote regression/golden_itae.csv.
-list(FILTER TRACKLINE_UNIT_TESTS EXCLUDE REGEX "regression/make_golden\\.cpp$")
+list(FILTER TRACKLINE_UNIT_TESTS EXCLUDE REGEX "regression/make_(golden|reference_runs)\\.cpp$")
 # Seed and size of the randomised property families. These are only the defaults: the
 # environment variables of the same names override them when the tests run, e.g.
 #   TRACKLINE_TEST_SEED=7 TRACKLINE_TEST_CASES=200 ctest --test-dir build -R Property
@@ -36,3 +36,7 @@ if(TRACKLINE_BUILD_APP)
     include(${f})
   endforeach()
 endif()
+
+# Regenerates tests/regression/reference_runs.csv (see regression/make_reference_runs.cpp).
+add_executable(trackline_make_reference_runs regression/make_reference_runs.cpp)
+target_link_libraries(trackline_make_reference_runs PRIVATE trackline trackline_warnings)

@@ -53,7 +53,10 @@ void FuzzyParams::validate(const char* where) const {
 }
 
 FuzzyBasis::FuzzyBasis(const FuzzyParams& params)
-    : inv_width_((params.validate(), 1.0 / params.membership_width)), spacing_(params.membership_spacing) {}
+    : inv_width_((params.validate(), 1.0 / params.membership_width)),
+      spacing_(params.membership_spacing),
+      step_(params.membership_spacing / params.membership_width),
+      decay_(std::exp(-2.0 * step_ * step_)) {}
 
 void FdoParams::validate(const char* where) const {
   require_positive(epsilon, field(where, "epsilon"));

@@ -1,5 +1,6 @@
 #include "trackline/plant/disturbance.hpp"
 
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -18,6 +19,14 @@ void DisturbanceParams::validate(const char* where) const {
   }
 }
 
-Disturbance::Disturbance(DisturbanceParams params) : params_(std::move(params)) { params_.validate(); }
+Disturbance::Disturbance(DisturbanceParams params, double step) : params_(std::move(params)) {
+  params_.validate();
+  rotations_.reserve(params_.sines.size());
+  for (const SineComponent& sine : params_.sines) {
+    const double half = 0.5 * sine.frequency * step;
+    const double full = sine.frequency * step;
+    rotations_.push_back({std::cos(half), std::sin(half), std::cos(full), std::sin(full)});
+  }
+}
 
 }  // namespace trackline

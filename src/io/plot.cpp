@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -111,6 +112,22 @@ std::string inset(const PaperFigure& figure, const Panel& panel, const Box& box,
   return s;
 }
 
+/// The head of every script: title, how to render it again, and the file-name variables
+/// with their defaults (data1.. = `data`, png and svg = `base`/<name>.png, .svg).
+std::string preamble(const std::string& title, const std::string& name, const std::vector<fs::path>& data,
+                     const fs::path& base) {
+  std::string s = "# " + title + "\n";
+  s += "# Written by trackline. Render again with: gnuplot " + (base / (name + ".gp")).string() + "\n";
+  s += "# Every file name below is a variable; override one with gnuplot -e \"png='other.png'\".\n";
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const std::string v = curve_variable(i);
+    s += "if (!exists(\"" + v + "\")) " + v + " = " + quote(fs::absolute(data[i]).lexically_normal().string()) + "\n";
+  }
+  s += "if (!exists(\"png\")) png = " + quote((base / (name + ".png")).string()) + "\n";
+  s += "if (!exists(\"svg\")) svg = " + quote((base / (name + ".svg")).string()) + "\n";
+  return s;
+}
+
 }  // namespace
 
 std::string curve_variable(std::size_t index) { return "data" + std::to_string(index + 1); }
@@ -122,19 +139,13 @@ std::string gnuplot_script(const PaperFigure& figure, const fs::path& dir) {
   // Absolute, so that `gnuplot DIR/figure4.gp` works from any working directory.
   const fs::path base = fs::absolute(dir).lexically_normal();
   std::string s;
-  s += "# " + figure.title + "\n";
-  s += "# Written by trackline. Render again with: gnuplot " + (base / (figure.name + ".gp")).string() + "\n";
-  s += "# Every file name below is a variable; override one with gnuplot -e \"png='other.png'\".\n";
-  for (std::size_t i = 0; i < figure.curves.size(); ++i) {
-    const std::string v = curve_variable(i);
-    s += "if (!exists(\"" + v + "\")) " + v + " = " +
-         quote(fs::absolute(figure.curves[i].data).lexically_normal().string()) + "\n";
-  }
-  s += "if (!exists(\"png\")) png = " + quote((base / (figure.name + ".png")).string()) + "\n";
-  s += "if (!exists(\"svg\")) svg = " + quote((base / (figure.name + ".svg")).string()) + "\n";
+  std::vector<fs::path> data;
+  for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
+  s += preamble(figure.title, figure.name, data, base);
   s += "\n# Trajectory columns:";
   const std::vector<std::string>& columns = trajectory_columns();
-  for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
+  // Appended piecewise: `" " + std::to_string(...)` trips GCC 12's false -Wrestrict alarm.
+  for (std::size_t i = 0; i < columns.size(); ++i) s.append(" ").append(std::to_string(i + 1)).append("=").append(columns[i]);
   s += "\nduration = " + format_number(figure.duration) + "\n";
   s += "stride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
   s += R"(
@@ -193,6 +204,83 @@ do for [pass = 1:2] {
 }
 set output
 )";
+  return s;
+}
+
+std::string gnuplot_distribution_script(const DistributionFigure& figure, const fs::path& dir) {
+  if (figure.boxes.empty()) throw std::invalid_argument("gnuplot_distribution_script: a figure needs a box");
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
+  // The boxes as an inline table: x, q05, q25, q50, q75, q95. A group without values has
+  // no row, and then only its label shows.
+  // Comma-separated with a header, like every file under `set datafile` below.
+  s += "\n# The boxes: x, then the 5, 25, 50, 75 and 95 % quantiles (computed by trackline).\n"
+       "$boxes << EOD\nx,q05,q25,q50,q75,q95\n";
+  bool any = false;
+  for (std::size_t i = 0; i < figure.boxes.size(); ++i) {
+    const auto& q = figure.boxes[i].quantiles;
+    if (!std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); })) continue;
+    any = true;
+    s += std::to_string(i + 1);
+    for (double v : q) s.append(",").append(format_number(v));
+    s += "\n";
+  }
+  s += "EOD\n";
+  std::string groups, tics, accepted = " ";
+  for (std::size_t i = 0; i < figure.boxes.size(); ++i) {
+    groups += (i == 0 ? "" : " ") + figure.boxes[i].group;
+    tics += (i == 0 ? "" : ", ") + quote(figure.boxes[i].label) + " " + std::to_string(i + 1);
+  }
+  for (const std::string& a : figure.accepted) accepted += a + " ";
+  s += "groups = " + quote(groups) + "\n";
+  s += "accepted = " + quote(accepted) + "\n";
+  s += R"(
+set encoding utf8
+set datafile separator comma
+set datafile columnheaders
+# Sideways jitter of the points from the row number: the same picture on every rendering.
+jitter(n) = 0.32 * (n * 0.6180339887498949 - floor(n * 0.6180339887498949) - 0.5)
+)";
+  s += "drawn(group, filter) = strcol(" + quote(figure.group_column) + ") eq group && strstrt(accepted, ' ' . filter . ' ') > 0\n";
+  s += "set title " + quote(figure.title) + " font ',15'\n";
+  s += "set ylabel " + quote(figure.y_label) + "\n";
+  s += "set xtics (" + tics + ") nomirror\n";
+  s += "set xrange [0.4:" + format_number(static_cast<double>(figure.boxes.size()) + 0.6) + "]\n";
+  // The value axis spans the data (not widened to the next tic), plus a margin.
+  // Log axis: labelled tics at 1, 2 and 5 per decade, so that a range of one or two decades
+  // is readable (gnuplot labels only the decades).
+  if (figure.log_scale && any)
+    s += "set logscale y\nset ytics format '%g'\nset mytics 10\n"
+         "do for [e = -20:20] { set ytics add (10.0**e, 2 * 10.0**e, 5 * 10.0**e) }\n";
+  s += "set autoscale yfix\nset offsets 0, 0, graph 0.05, graph 0.05\n";
+  if (!any) s += "set yrange [0:1]\nset label 1 'no successful runs' at graph 0.5, 0.5 center\n";
+  s += R"(set grid ytics mytics lc rgb '#d8d8d8'
+set border 3 lw 1.2
+set tics out nomirror
+set key top right box opaque
+set style fill solid 0.25 border lc rgb '#000000'
+set boxwidth 0.5
+
+do for [pass = 1:2] {
+  if (pass == 1) {
+    set terminal pngcairo size 1000,700 enhanced font 'Sans,12'
+    set output png
+  } else {
+    set terminal svg size 1000,700 dynamic enhanced font 'Sans,12'
+    set output svg
+  }
+)";
+  const std::string value = "column(" + quote(figure.value_column) + ")";
+  const std::string filter = "strcol(" + quote(figure.filter_column) + ")";
+  // Points first, boxes over them; both read the same CSV through data1.
+  s += "  plot for [g = 1:words(groups)] data1 using (g + jitter($0)):(drawn(word(groups, g), " + filter +
+       ") ? " + value + " : NaN) with points pt 7 ps 0.8 lc rgb '#800072B2' title (g == 1 ? 'one case' : '')";
+  if (any) {
+    s += ", \\\n       $boxes using 1:3:2:6:5 with candlesticks whiskerbars 0.6 lw 1.5 lc rgb '#D55E00' "
+         "title 'box 25-75 %, whiskers 5-95 %', \\\n"
+         "       $boxes using 1:4:4:4:4 with candlesticks lw 3 lc rgb '#000000' title 'median'";
+  }
+  s += "\n}\nset output\n";
   return s;
 }
 

@@ -26,6 +26,7 @@
 #include <utility>
 
 #include "trackline/core/error.hpp"
+#include "yaml_support.hpp"
 
 namespace trackline::io {
 
@@ -184,6 +185,25 @@ NumberSyntax parse_yaml_number(std::string_view text, double& value) {
   return NumberSyntax::ok;
 }
 
+/// Why `value` is not a YAML number (plain, or tagged !!float / !!int); nullopt, with the
+/// number in `parsed`, if it is one.
+std::optional<std::string> number_problem(const YAML::Node& value, double& parsed) {
+  if (!value.IsScalar()) return "expected a number, got " + describe(value);
+  const std::string& tag = value.Tag();
+  if (tag == "!") return "expected a number, got " + describe(value) + " (write numbers without quotes)";
+  if (tag != "?" && tag != kFloatTag && tag != kIntTag) return "expected a number, got a value tagged '" + tag + "'";
+  switch (parse_yaml_number(value.Scalar(), parsed)) {
+    case NumberSyntax::ok: return std::nullopt;
+    case NumberSyntax::out_of_range: return "'" + value.Scalar() + "' is out of range for a double";
+    case NumberSyntax::not_a_number: break;
+  }
+  std::string lower = value.Scalar();
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  const bool c_special = lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos;
+  return "expected a number, got " + describe(value) +
+         (c_special ? " (YAML writes infinity as .inf or -.inf, not-a-number as .nan)" : "");
+}
+
 /// What the parser learns across the file and the overrides.
 struct ParseState {
   std::map<std::string, Origin> origins;        ///< key path -> where it was last given
@@ -270,23 +290,9 @@ class Reader {
 
   /// A YAML number (plain, or tagged !!float / !!int).
   [[nodiscard]] double number(const YAML::Node& value, const std::string& path) const {
-    const Origin where = at_value(value, path);
-    if (!value.IsScalar()) fail(where, path, "expected a number, got " + describe(value));
-    const std::string& tag = value.Tag();
-    if (tag == "!") fail(where, path, "expected a number, got " + describe(value) + " (write numbers without quotes)");
-    if (tag != "?" && tag != kFloatTag && tag != kIntTag)
-      fail(where, path, "expected a number, got a value tagged '" + tag + "'");
     double parsed = 0.0;
-    switch (parse_yaml_number(value.Scalar(), parsed)) {
-      case NumberSyntax::ok: return parsed;
-      case NumberSyntax::out_of_range: fail(where, path, "'" + value.Scalar() + "' is out of range for a double");
-      case NumberSyntax::not_a_number: break;
-    }
-    std::string lower = value.Scalar();
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-    const bool c_special = lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos;
-    fail(where, path, "expected a number, got " + describe(value) +
-                          (c_special ? " (YAML writes infinity as .inf or -.inf, not-a-number as .nan)" : ""));
+    if (std::optional<std::string> problem = number_problem(value, parsed)) fail(at_value(value, path), path, *problem);
+    return parsed;
   }
 
   /// Any scalar, as its text.
@@ -693,8 +699,8 @@ constexpr std::string_view kDesignModelPath = "controller.model";
 
 // ---- parsing ----------------------------------------------------------------------------
 
-/// The one YAML document of a scenario file, as a mapping.
-YAML::Node load_document(std::string_view text, const std::string& file) {
+/// The one YAML document of a file, as a mapping; `what` names the kind of file in messages.
+YAML::Node load_document(std::string_view text, const std::string& file, std::string_view what) {
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(text));
@@ -702,8 +708,9 @@ YAML::Node load_document(std::string_view text, const std::string& file) {
     fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
   }
   if (documents.size() > 1)
-    fail(file_origin(file, documents[1].Mark()), "", "more than one YAML document; a scenario is one mapping");
-  if (documents.empty() || documents.front().IsNull()) fail(Origin{file, 0, 0}, "", "empty scenario");
+    fail(file_origin(file, documents[1].Mark()), "",
+         "more than one YAML document; a " + std::string(what) + " is one mapping");
+  if (documents.empty() || documents.front().IsNull()) fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
   if (!documents.front().IsMap())
     fail(file_origin(file, documents.front().Mark()), "", "top level must be a mapping, got " + describe(documents.front()));
   return documents.front();
@@ -881,7 +888,7 @@ LoadedScenario parse_scenario(std::string_view text, const std::string& file_nam
                               const std::vector<std::string>& overrides) {
   LoadedScenario loaded;
   ParseState state;
-  Reader(state, file_name, true).mapping(load_document(text, file_name), "", std::span(kScenarioFields), loaded.scenario);
+  Reader(state, file_name, true).mapping(load_document(text, file_name, "scenario"), "", std::span(kScenarioFields), loaded.scenario);
   for (const std::string& override_text : overrides) apply_override(state, loaded.scenario, override_text);
   resolve_design_model(state, loaded.scenario, loaded.notes);
   validate(state, loaded.scenario, file_name);
@@ -890,18 +897,7 @@ LoadedScenario parse_scenario(std::string_view text, const std::string& file_nam
 }
 
 LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  const std::string name = file.string();
-  const auto cannot_read = [&](std::errc reason) {
-    throw InputError("cannot read scenario '" + name + "': " + std::make_error_code(reason).message());
-  };
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
-  errno = 0;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) cannot_read(std::errc::io_error);
-  return parse_scenario(text, name, overrides);
+  return parse_scenario(detail::read_text_file(file, "scenario"), file.string(), overrides);
 }
 
 std::string to_yaml(const Scenario& scenario, bool comments) {
@@ -925,5 +921,44 @@ std::string defaults_yaml(ControllerType type) {
          "# Comments: [unit] meaning (source of the default value).\n\n" +
          to_yaml_text(scenario, true, scenario.controller_model_from_vessel);
 }
+
+// ---- shared with the other strict readers (yaml_support.hpp) ---------------------------
+
+namespace detail {
+
+std::string unknown_key_problem(std::string_view key, std::span<const std::string_view> valid) {
+  return io::unknown_key_problem(key, valid);
+}
+
+std::optional<std::string> closest_name(std::string_view word, std::span<const std::string_view> candidates) {
+  return io::closest_name(word, candidates);
+}
+
+std::string describe(const YAML::Node& node) { return io::describe(node); }
+
+std::optional<std::string> number_problem(const YAML::Node& value, double& parsed) {
+  return io::number_problem(value, parsed);
+}
+
+YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what) {
+  return load_document(text, file, what);
+}
+
+std::string read_text_file(const std::filesystem::path& file, std::string_view what) {
+  const std::string name = file.string();
+  const auto cannot_read = [&](std::errc reason) {
+    throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
+  errno = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) cannot_read(std::errc::io_error);
+  return text;
+}
+
+}  // namespace detail
 
 }  // namespace trackline::io

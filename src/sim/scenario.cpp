@@ -56,8 +56,8 @@ std::int64_t Scenario::record_every() const noexcept {
 }
 
 Plant make_plant(const Scenario& scenario) {
-  return Plant{Nomoto(scenario.vessel), Disturbance(scenario.disturbance), scenario.path, scenario.rudder,
-               OutputRedefinition{scenario.controller.tlc.guidance_gain, scenario.vessel.speed}};
+  return Plant{Nomoto(scenario.vessel), Disturbance(scenario.disturbance, scenario.simulation.step),
+               StraightLine(scenario.path), scenario.rudder};
 }
 
 }  // namespace trackline

@@ -26,6 +26,7 @@ template <class C, class Each>
 SampledRun run_sampled(C& controller, const Plant& plant, const VesselState& initial, double dt, std::int64_t steps,
                        Each&& each) {
   using State5 = std::array<double, 5>;  // x, y, psi, r, ITAE of w_e
+  const OutputRedefinition& scored = controller.law().redefinition();  // the controller's w_e
   State5 x{initial.x, initial.y, initial.psi, initial.r, 0.0};
   controller.reset();
   SampledRun run;
@@ -40,7 +41,7 @@ SampledRun run_sampled(C& controller, const Plant& plant, const VesselState& ini
           const double ts = t + fraction * dt;
           const VesselState d = plant.vessel.derivative({s[0], s[1], s[2], s[3]}, rudder, plant.disturbance(ts));
           const Measurement ms = plant.path.errors(s[0], s[1], s[2], s[3]);
-          const double we = plant.metric_output.output(ms.cross_track, ms.heading);
+          const double we = scored.output(ms.cross_track, ms.heading);
           return State5{d.x, d.y, d.psi, d.r, ts * std::abs(we)};
         },
         x, dt);
@@ -50,7 +51,7 @@ SampledRun run_sampled(C& controller, const Plant& plant, const VesselState& ini
   run.final_state = {x[0], x[1], x[2], x[3]};
   run.itae_we = x[4];
   const Measurement m = plant.path.errors(x[0], x[1], x[2], x[3]);
-  run.final_abs_we = std::abs(plant.metric_output.output(m.cross_track, m.heading));
+  run.final_abs_we = std::abs(scored.output(m.cross_track, m.heading));
   return run;
 }
 

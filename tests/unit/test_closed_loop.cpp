@@ -39,8 +39,8 @@ Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::Plant
     typename Loop::State plus = x0, minus = x0, d_plus{}, d_minus{};
     plus[j] += step;
     minus[j] -= step;
-    Loop::evaluate(plant, controller, 0.0, plus, 0.0, unlimited, d_plus);
-    Loop::evaluate(plant, controller, 0.0, minus, 0.0, unlimited, d_minus);
+    d_plus = Loop::derivative(plant, controller, 0.0, plus, plant.disturbance(0.0), 0.0, unlimited);
+    d_minus = Loop::derivative(plant, controller, 0.0, minus, plant.disturbance(0.0), 0.0, unlimited);
     for (std::size_t i = 0; i < n; ++i)
       J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (d_plus[i] - d_minus[i]) / (2.0 * step);
   }

@@ -115,7 +115,10 @@ FdoTlc::State raw_rate(const FdoTlc& fdo, double beta, const BoundaryCase& c) {
   const auto e = fdo.evaluate(c.m, c.s);
   FdoTlc::State raw{};
   const double gain = beta * ((c.m.yaw_rate - c.s[3]) + e.lyapunov_error);
-  for (std::size_t i = 0; i < FdoTlc::rules; ++i) raw[kTheta + i] = gain * e.basis[i];
+  // (beta (chi2 + Xi) first_i) second_j: the association FdoTlc uses for the outer product.
+  constexpr std::size_t sets = trackline::FuzzyBasis::sets_per_input;
+  for (std::size_t i = 0; i < FdoTlc::rules; ++i)
+    raw[kTheta + i] = (gain * e.basis.first[i / sets]) * e.basis.second[i % sets];
   return raw;
 }
 
@@ -234,7 +237,7 @@ TEST(FdoTlc, ObserverRatesAtZeroObservationError) {
   EXPECT_NEAR(e.output.rudder,
               e.terms.nominal_control + e.terms.stabilising_control - e.lyapunov_error / 1000.0 / fdo.law().rudder_effectiveness(),
               1e-15);
-  for (std::size_t i = 0; i < FdoTlc::rules; ++i) EXPECT_NEAR(d[kTheta + i], 1000.0 * e.lyapunov_error * e.basis[i], 1e-15);
+  for (std::size_t i = 0; i < FdoTlc::rules; ++i) EXPECT_NEAR(d[kTheta + i], 1000.0 * e.lyapunov_error * e.basis(i), 1e-15);
 }
 
 struct FdoBadRow {

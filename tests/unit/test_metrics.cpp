@@ -60,9 +60,9 @@ TEST(Itae, ExponentialDecayThroughTheClosedLoop) {
   const trackline::NomotoParams vessel;
   const double tau = 4.0;
   const double e0 = 0.6;
+  // The scored output is the one the servo reports: w_e = psi.
   const trackline::Plant plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}),
-                               trackline::StraightLinePath{}, trackline::RudderLimits{},
-                               trackline::OutputRedefinition{0.0, vessel.speed}};
+                               trackline::StraightLine(trackline::StraightLinePath{}), trackline::RudderLimits{}};
   trackline::SimulationParams sim;
   sim.duration = 160.0;  // 40 tau
   sim.step = 0.01;

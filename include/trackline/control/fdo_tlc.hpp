@@ -11,6 +11,7 @@
 #include "trackline/control/lyapunov.hpp"
 #include "trackline/control/sampled.hpp"
 #include "trackline/control/tlc.hpp"
+#include "trackline/core/rk4.hpp"
 
 namespace trackline {
 
@@ -53,7 +54,7 @@ class FdoTlc {
   struct Evaluation {
     ControlOutput output;
     TlcTerms terms;
-    FuzzyBasis::Vector basis;  ///< vartheta(w_e, r) (M17)
+    FuzzyBasis::Factors basis;  ///< vartheta(w_e, r) as its two factors (M17); basis(rule)
     double lyapunov_error;     ///< Xi = Theta^T P e [rad/s] (M19)
   };
 
@@ -73,11 +74,19 @@ class FdoTlc {
 
   /// eta_hat = theta^T vartheta, nu = Xi / beta (M18-M19, paper eq. 48, 53).
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
+    return evaluate(m, std::sin(m.heading), s);
+  }
+  /// evaluate() with sin(m.heading) supplied (see TlcLaw::evaluate).
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, double sin_heading, const State& s) const noexcept {
     Evaluation e;
-    e.terms = law_.evaluate(m, s[0], s[1]);
-    e.basis = basis_(e.terms.output_we, m.yaw_rate);
+    e.terms = law_.evaluate(m, sin_heading, s[0], s[1]);
+    e.basis = basis_.factors(e.terms.output_we, m.yaw_rate);
+    // eta_hat = theta^T vartheta = sum_i first_i (sum_j theta_ij second_j).
     double estimate = 0.0;
-    for (std::size_t i = 0; i < rules; ++i) estimate += s[theta_offset + i] * e.basis[i];
+    for (std::size_t i = 0; i < FuzzyBasis::sets_per_input; ++i)
+      estimate += e.basis.first[i] *
+                  dot<FuzzyBasis::sets_per_input>(s.data() + theta_offset + i * FuzzyBasis::sets_per_input,
+                                                  e.basis.second.data());
     e.lyapunov_error = p21_ * e.terms.error_we + p22_ * e.terms.error_rate;
     const double robust = e.lyapunov_error * inv_beta_;
     const double rudder = e.terms.nominal_control + e.terms.stabilising_control -
@@ -100,25 +109,28 @@ class FdoTlc {
     d[3] = epsilon_ * chi2 + law_.yaw_drift(r) + law_.rudder_effectiveness() * applied_rudder +
            e.output.disturbance_estimate;
     const double gain = beta_ * (chi2 + e.lyapunov_error);
-    double outward = 0.0;
-    double norm2 = 0.0;
-    for (std::size_t i = 0; i < rules; ++i) {
-      d[theta_offset + i] = gain * e.basis[i];
-      outward += s[theta_offset + i] * d[theta_offset + i];
-      norm2 += s[theta_offset + i] * s[theta_offset + i];
+    for (std::size_t i = 0; i < FuzzyBasis::sets_per_input; ++i) {
+      const double row = gain * e.basis.first[i];
+      for (std::size_t j = 0; j < FuzzyBasis::sets_per_input; ++j)
+        d[theta_offset + i * FuzzyBasis::sets_per_input + j] = row * e.basis.second[j];
     }
-    // "On the boundary" allows for round-off: constrain() can leave ||theta||^2 an ulp below M^2.
-    if (outward > 0.0 && norm2 >= theta_bound_squared_ * (1.0 - boundary_tolerance)) {
-      const double c = outward / norm2;
-      for (std::size_t i = 0; i < rules; ++i) d[theta_offset + i] -= c * s[theta_offset + i];
+    // The radial rate theta^T theta' = gain theta^T vartheta = gain eta_hat costs nothing; the
+    // norm is needed only when it points outward.
+    const double outward = gain * e.output.disturbance_estimate;
+    if (outward > 0.0) {
+      const double norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);
+      // "On the boundary" allows for round-off: constrain() can leave ||theta||^2 an ulp below M^2.
+      if (norm2 >= theta_bound_squared_ * (1.0 - boundary_tolerance)) {
+        const double c = outward / norm2;
+        for (std::size_t i = 0; i < rules; ++i) d[theta_offset + i] -= c * s[theta_offset + i];
+      }
     }
     return d;
   }
 
   /// Pulls theta back onto the ball ||theta|| <= M_theta after a finite step has overshot it.
   void constrain(State& s) const noexcept {
-    double norm2 = 0.0;
-    for (std::size_t i = 0; i < rules; ++i) norm2 += s[theta_offset + i] * s[theta_offset + i];
+    const double norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);
     if (norm2 > theta_bound_squared_) {
       const double scale = theta_bound_ / std::sqrt(norm2);
       for (std::size_t i = 0; i < rules; ++i) s[theta_offset + i] *= scale;

@@ -29,24 +29,30 @@ class FuzzyBasis {
 
   explicit FuzzyBasis(const FuzzyParams& params);
 
-  /// The normalised basis at (x1, x2) = (w_e [rad], r [rad/s]); rule index 7 i + j pairs
-  /// set i of x1 with set j of x2. Sums to 1 (M17). The normaliser factorises:
-  /// sum_ij mu_i(x1) mu_j(x2) = (sum_i mu_i(x1)) (sum_j mu_j(x2)), so it is an outer product.
+  /// The basis as the outer product it is: the normaliser factorises,
+  /// sum_ij mu_i(x1) mu_j(x2) = (sum_i mu_i(x1)) (sum_j mu_j(x2)), so
+  /// vartheta_{7i+j} = first_i second_j with each factor normalised to sum 1 (M17).
+  /// Controllers work on the 14 factors instead of the 49 products.
+  struct Factors {
+    std::array<double, sets_per_input> first;   ///< mu_i(x1) / sum_i mu_i(x1)
+    std::array<double, sets_per_input> second;  ///< mu_j(x2) / sum_j mu_j(x2)
+    /// vartheta of rule 7 i + j.
+    [[nodiscard]] double operator()(std::size_t rule) const noexcept {
+      return first[rule / sets_per_input] * second[rule % sets_per_input];
+    }
+  };
+
+  /// The two normalised factors at (x1, x2) = (w_e [rad], r [rad/s]).
+  [[nodiscard]] Factors factors(double x1, double x2) const noexcept {
+    return Factors{normalised_memberships(x1), normalised_memberships(x2)};
+  }
+
+  /// The normalised basis at (x1, x2); rule index 7 i + j pairs set i of x1 with set j of
+  /// x2. Sums to 1 (M17).
   [[nodiscard]] Vector operator()(double x1, double x2) const noexcept {
-    const std::array<double, sets_per_input> m1 = scaled_memberships(x1);
-    const std::array<double, sets_per_input> m2 = scaled_memberships(x2);
-    double sum1 = 0.0;
-    double sum2 = 0.0;
-    for (std::size_t i = 0; i < sets_per_input; ++i) {
-      sum1 += m1[i];
-      sum2 += m2[i];
-    }
-    const double scale = 1.0 / (sum1 * sum2);
+    const Factors f = factors(x1, x2);
     Vector basis{};
-    for (std::size_t i = 0; i < sets_per_input; ++i) {
-      const double row = m1[i] * scale;
-      for (std::size_t j = 0; j < sets_per_input; ++j) basis[i * sets_per_input + j] = row * m2[j];
-    }
+    for (std::size_t rule = 0; rule < rules; ++rule) basis[rule] = f(rule);
     return basis;
   }
 
@@ -69,24 +75,43 @@ class FuzzyBasis {
     return u * u;
   }
 
-  /// The grades divided by the largest one. The common factor cancels in the normalised
-  /// basis; dividing it out keeps the largest grade at 1, so the basis stays finite far
-  /// outside the sets (beyond |x| of about 27 every raw grade underflows to 0 and the basis
-  /// would be 0/0).
+  /// The grades divided by the largest one, from one exponential and a recurrence (M17).
+  /// The common factor cancels in the normalised basis, and with the largest grade at 1 the
+  /// basis stays finite however far x is from the sets. With equally spaced centres,
+  /// u_i = (x - c_i)/w falls by d = spacing/w from set to set, so the ratio of neighbouring
+  /// grades mu_{i+1}/mu_i = exp(2 u_i d - d^2) itself changes by the constant factor
+  /// q = exp(-2 d^2) per set: starting from the nearest centre k (grade 1), one exponential
+  /// gives rho = mu_{k+1}/mu_k, and mu_{k-1}/mu_k = q / rho.
   [[nodiscard]] std::array<double, sets_per_input> scaled_memberships(double x) const noexcept {
-    std::array<double, sets_per_input> e{};
-    double smallest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < sets_per_input; ++i) {
-      e[i] = exponent(x, i);
-      smallest = std::min(smallest, e[i]);
-    }
+    const double position = x / spacing_ + 3.0;  // 0 .. 6 at the centres
+    std::size_t k = 0;  // nearest centre; a NaN x lands on 0 and yields a NaN basis
+    if (position >= 5.5) k = sets_per_input - 1;
+    else if (position >= 0.5) k = static_cast<std::size_t>(position + 0.5);
+    const double u = (x - centre(k)) * inv_width_;
+    const double up = std::exp(2.0 * u * step_ - step_ * step_);  // mu_{k+1} / mu_k
     std::array<double, sets_per_input> mu{};
-    for (std::size_t i = 0; i < sets_per_input; ++i) mu[i] = std::exp(smallest - e[i]);
+    mu[k] = 1.0;
+    double ratio = up;
+    for (std::size_t i = k + 1; i < sets_per_input; ++i, ratio *= decay_) mu[i] = mu[i - 1] * ratio;
+    ratio = decay_ / up;  // mu_{k-1} / mu_k
+    for (std::size_t i = k; i-- > 0; ratio *= decay_) mu[i] = mu[i + 1] * ratio;
+    return mu;
+  }
+
+  /// The grades of one input divided by their sum.
+  [[nodiscard]] std::array<double, sets_per_input> normalised_memberships(double x) const noexcept {
+    std::array<double, sets_per_input> mu = scaled_memberships(x);
+    double sum = 0.0;
+    for (double m : mu) sum += m;
+    const double inv_sum = 1.0 / sum;
+    for (double& m : mu) m *= inv_sum;
     return mu;
   }
 
   double inv_width_;
   double spacing_;
+  double step_;   ///< d = spacing / width
+  double decay_;  ///< q = exp(-2 d^2)
 };
 
 }  // namespace trackline

@@ -4,6 +4,7 @@
 /// item 2, model.md M16) and NDO-TLC: U = Ū + Ũ - eta_hat / b.
 
 #include <array>
+#include <cmath>
 
 #include "trackline/control/sampled.hpp"
 #include "trackline/control/tlc.hpp"
@@ -45,7 +46,11 @@ class NdoTlc {
     return {sold[0], sold[1], -observer_function(m.yaw_rate)};
   }
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    const TlcTerms t = law_.evaluate(m, s[0], s[1]);
+    return evaluate(m, std::sin(m.heading), s);
+  }
+  /// evaluate() with sin(m.heading) supplied (see TlcLaw::evaluate).
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, double sin_heading, const State& s) const noexcept {
+    const TlcTerms t = law_.evaluate(m, sin_heading, s[0], s[1]);
     const double estimate = s[2] + observer_function(m.yaw_rate);
     const double rudder = t.nominal_control + t.stabilising_control - estimate * law_.inverse_rudder_effectiveness();
     return {ControlOutput{rudder, t.output_we, t.nominal_we, estimate}, t};

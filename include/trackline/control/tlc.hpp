@@ -72,16 +72,22 @@ class TlcLaw {
 
   /// Evaluates model.md M5-M14 (paper eq. 27-34) at measurement `m` and SOLD state.
   [[nodiscard]] TlcTerms evaluate(const Measurement& m, double s1, double s2) const noexcept {
+    return evaluate(m, std::sin(m.heading), s1, s2);
+  }
+
+  /// The same with sin(m.heading) supplied by a caller that has it (the simulator shares the
+  /// plant's trigonometry, so each stage computes it once).
+  [[nodiscard]] TlcTerms evaluate(const Measurement& m, double sin_heading, double s1, double s2) const noexcept {
     const double atan_ky = std::atan(redefinition_.gain * m.cross_track);
     const double output_we = m.heading + atan_ky;
     const double nominal_heading = s1 - atan_ky;
     const OutputRedefinition::Drift nominal = redefinition_.drift_at_heading(nominal_heading, m.cross_track);
-    const OutputRedefinition::Drift measured = redefinition_.drift_at_heading(m.heading, m.cross_track);
     const double sold_acceleration = sold_.acceleration(s1, s2, params_.command_we);
 
-    // Nominal trajectory by inverting the first row of (M6): r̄ = w̄_e' - h(w̄_e, y), with the
+    // Nominal trajectory by inverting the first row of (M7): r̄ = w̄_e' - h(w̄_e, y), with the
     // measured y exogenous, its rate y' = U sin(psi) (M10).
-    const double cross_track_rate = params_.model.speed * std::sin(m.heading);
+    const double cross_track_rate = params_.model.speed * sin_heading;
+    const double measured_drift = redefinition_.drift_from_sine(sin_heading, m.cross_track);  // h at X (M7)
     const double nominal_rate = s2 - nominal.h;
     const double nominal_rate_dot = sold_acceleration - nominal.dh_dwe * s2 - nominal.dh_dy * cross_track_rate;
     const double nominal_control = (nominal_rate_dot - yaw_drift(nominal_rate)) * inv_b_;  // M11
@@ -97,7 +103,7 @@ class TlcLaw {
     const double stabilising_control = (-(tau1_ + a21) * error_we - (tau2_ + a22) * z2) * inv_b_;
 
     return TlcTerms{output_we,   s1,       nominal_rate, nominal_control, stabilising_control,
-                    error_we,    error_rate, measured.h, sold_acceleration};
+                    error_we,    error_rate, measured_drift, sold_acceleration};
   }
 
   /// f2(r) = -(r + alpha r^3)/T of the design model [rad/s^2] (M3).
@@ -143,7 +149,11 @@ class Tlc {
   // Continuous-time interface: the simulator integrates State with the plant (RK4 stages).
   [[nodiscard]] State initial_state(const Measurement& m) const noexcept { return law_.initial_sold(m); }
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    const TlcTerms t = law_.evaluate(m, s[0], s[1]);
+    return evaluate(m, std::sin(m.heading), s);
+  }
+  /// evaluate() with sin(m.heading) supplied (see TlcLaw::evaluate).
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, double sin_heading, const State& s) const noexcept {
+    const TlcTerms t = law_.evaluate(m, sin_heading, s[0], s[1]);
     return {ControlOutput{t.nominal_control + t.stabilising_control, t.output_we, t.nominal_we, 0.0}, t};
   }
   [[nodiscard]] State derivative(const Measurement& /*m*/, const State& s, const Evaluation& e,

@@ -42,6 +42,12 @@ struct OutputRedefinition {
     return Drift{kU_inv * s, kU_inv * c, -gain * kU_inv * inv * (c + 2.0 * ky * s)};
   }
 
+  /// h = k U sin(psi) / (1 + (k y)^2) alone, from sin psi [-] and y [m] (M7).
+  [[nodiscard]] double drift_from_sine(double sin_psi, double cross_track) const noexcept {
+    const double ky = gain * cross_track;
+    return gain * speed / (1.0 + ky * ky) * sin_psi;
+  }
+
   /// h and its partials at output w_e [rad] and cross-track error y [m].
   [[nodiscard]] Drift drift(double output_we, double cross_track) const noexcept {
     return drift_at_heading(heading(output_we, cross_track), cross_track);

@@ -6,6 +6,7 @@
 /// names (whole-or-nothing output) while the saved script renders the final names when a
 /// user runs `gnuplot DIR/figure4.gp`.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -42,6 +43,38 @@ struct PaperFigure {
 /// files, png = `dir`/<name>.png, svg = `dir`/<name>.svg; `gnuplot -e "png='x.png'"` overrides.
 /// @throws std::invalid_argument if the figure has no curves or more than 4.
 [[nodiscard]] std::string gnuplot_script(const PaperFigure& figure, const std::filesystem::path& dir);
+
+/// One group of a DistributionFigure: a box and the points of the rows of that group.
+struct DistributionBox {
+  std::string label;  ///< the axis label under the box, e.g. "FDO-TLC (n = 1000)"
+  std::string group;  ///< the value of the group column that selects its rows, e.g. "fdo-tlc"
+  /// The 5, 25, 50, 75 and 95 % quantiles drawn as whiskers, box and median line; all NaN
+  /// when the group has no values (no box is drawn).
+  std::array<double, 5> quantiles{};
+};
+
+/// Distributions side by side, one per group: a box from the 25 % to the 75 % quantile with a
+/// line at the median and whiskers from 5 % to 95 %, over every value as a point jittered
+/// sideways. The quantiles are given (computed by the caller's documented method, not
+/// gnuplot's); the points are read from a CSV with a header row.
+struct DistributionFigure {
+  std::string name;             ///< file stem, e.g. "itae"
+  std::string title;            ///< figure title
+  std::string y_label;          ///< label of the value axis
+  std::filesystem::path data;   ///< the CSV with the values
+  std::string group_column;     ///< its column naming each row's group
+  std::string value_column;     ///< its column of values
+  std::string filter_column;    ///< a row is drawn only if this column holds one of `accepted`
+  std::vector<std::string> accepted;
+  std::vector<DistributionBox> boxes;  ///< left to right
+  bool log_scale = false;       ///< a logarithmic value axis (every drawn value must be > 0)
+};
+
+/// The gnuplot script of `figure`, 1000 x 700. Variables and defaults as for gnuplot_script:
+/// data1 = the CSV, png = `dir`/<name>.png, svg = `dir`/<name>.svg.
+/// @throws std::invalid_argument if the figure has no boxes.
+[[nodiscard]] std::string gnuplot_distribution_script(const DistributionFigure& figure,
+                                                      const std::filesystem::path& dir);
 
 /// The first executable `name` on PATH, or nullopt.
 [[nodiscard]] std::optional<std::filesystem::path> find_program(std::string_view name);

@@ -28,7 +28,34 @@ struct DisturbanceParams {
 class Disturbance {
  public:
   /// @throws ParameterError on a non-finite value or a negative frequency.
-  explicit Disturbance(DisturbanceParams params);
+  /// `step` [s] > 0 prepares `over_step` for RK4 steps of that length.
+  explicit Disturbance(DisturbanceParams params, double step = 0.0);
+
+  /// eta at the three distinct times of an RK4 step [rad/s^2].
+  struct StepValues {
+    double start;   ///< eta(t)
+    double middle;  ///< eta(t + h/2), for stages 2 and 3
+    double end;     ///< eta(t + h)
+  };
+
+  /// eta at t, t + h/2 and t + h for the step h given at construction, with one sin/cos
+  /// per component: the phases at t + h/2 and t + h are those at t rotated by the
+  /// precomputed angles omega h/2 and omega h (angle addition; agrees with direct
+  /// evaluation to a few ulp, and each step starts again from the exact phase at t).
+  [[nodiscard]] StepValues over_step(double time) const noexcept {
+    StepValues v{params_.constant, params_.constant, params_.constant};
+    for (std::size_t i = 0; i < params_.sines.size(); ++i) {
+      const SineComponent& sine = params_.sines[i];
+      const Rotation& rot = rotations_[i];
+      const double phase = sine.frequency * time + sine.phase;
+      const double s = std::sin(phase);
+      const double c = std::cos(phase);
+      v.start += sine.amplitude * s;
+      v.middle += sine.amplitude * (s * rot.cos_half + c * rot.sin_half);
+      v.end += sine.amplitude * (s * rot.cos_full + c * rot.sin_full);
+    }
+    return v;
+  }
 
   /// eta(t) [rad/s^2] at time t [s] (model.md M4).
   [[nodiscard]] double operator()(double time) const noexcept {
@@ -40,7 +67,11 @@ class Disturbance {
   [[nodiscard]] const DisturbanceParams& params() const noexcept { return params_; }
 
  private:
+  struct Rotation {
+    double cos_half, sin_half, cos_full, sin_full;  ///< of omega h/2 and omega h
+  };
   DisturbanceParams params_;
+  std::vector<Rotation> rotations_;  ///< one per sine, made at construction
 };
 
 }  // namespace trackline

@@ -27,8 +27,13 @@ class Nomoto {
   /// Time derivative of the state for rudder delta [rad] and uncertainty eta [rad/s^2]
   /// (model.md M1-M4, paper eq. 4).
   [[nodiscard]] VesselState derivative(const VesselState& s, double rudder, double eta) const noexcept {
-    return VesselState{params_.speed * std::cos(s.psi), params_.speed * std::sin(s.psi), s.r,
-                       yaw_acceleration(s.r, rudder, eta)};
+    return derivative(s, std::sin(s.psi), std::cos(s.psi), rudder, eta);
+  }
+
+  /// The same with sin psi and cos psi supplied by a caller that needs them anyway.
+  [[nodiscard]] VesselState derivative(const VesselState& s, double sin_psi, double cos_psi, double rudder,
+                                       double eta) const noexcept {
+    return VesselState{params_.speed * cos_psi, params_.speed * sin_psi, s.r, yaw_acceleration(s.r, rudder, eta)};
   }
 
   /// r' = f2(r) + b delta + eta [rad/s^2] (model.md M3).

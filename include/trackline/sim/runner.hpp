@@ -61,16 +61,18 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
   // delta_n = rate/angle-limited command at t_n, limited relative to delta_{n-1} over one
   // step; within step n, stage c is limited relative to delta_n over c h (model.md M20).
   double rudder = 0.0;
-  typename Loop::State k{};  // stage-1 derivative, reused by the RK4 step
   auto sample_at = [&](std::int64_t n, const typename Loop::Stage& st) {
     return Sample{n, static_cast<double>(n) * h, st.vessel, st.measurement, st.control, st.applied_rudder, st.eta};
   };
   constexpr double unlimited = std::numeric_limits<double>::infinity();
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
+    // eta at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
+    const Disturbance::StepValues eta = plant.disturbance.over_step(t);
     // Stage 1 of this step doubles as the step-boundary sample.
-    const typename Loop::Stage boundary =
-        Loop::evaluate(plant, controller, t, x, rudder, n == 0 ? unlimited : h, k);
+    typename Loop::Stage boundary;
+    const typename Loop::State k1 =
+        Loop::derivative(plant, controller, t, x, eta.start, rudder, n == 0 ? unlimited : h, boundary);
     rudder = boundary.applied_rudder;
     sampled.add_rudder(rudder);
     const double abs_y = std::abs(boundary.measurement.cross_track);
@@ -79,21 +81,19 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
     if (n == 0 || last || (record_every > 0 && n % record_every == 0)) record(sample_at(n, boundary));
     if (last) {
       result.metrics.final_abs_y = abs_y;
-      result.metrics.final_abs_we = std::abs(plant.metric_output.output(boundary.measurement.cross_track, boundary.measurement.heading));
+      result.metrics.final_abs_we = std::abs(boundary.control.output_we);
       break;
     }
     const double start_rudder = rudder;
     typename Loop::State next = rk4_step(
         [&](double fraction, const typename Loop::State& xs) {
-          typename Loop::State dx;
-          if (fraction == 0.0) return k;  // stage 1 was evaluated above at (t, x)
-          Loop::evaluate(plant, controller, t + fraction * h, xs, start_rudder, fraction * h, dx);
-          return dx;
+          const bool middle = fraction < 1.0;
+          const double stage_time = middle ? t + 0.5 * h : static_cast<double>(n + 1) * h;
+          return Loop::derivative(plant, controller, stage_time, xs, middle ? eta.middle : eta.end, start_rudder,
+                                  fraction * h);
         },
-        x, h);
-    bool finite = true;
-    for (double v : next) finite = finite && std::isfinite(v);
-    if (!finite) {
+        x, k1, h);  // stage 1 is the boundary evaluation above
+    if (!next.finite()) {
       // The run never reached its end: the end-of-run indices do not exist, and 0 would
       // read as perfect convergence.
       constexpr double missing = std::numeric_limits<double>::quiet_NaN();
@@ -106,15 +106,13 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
       result.steps = n;
       break;
     }
-    typename C::State cs = Loop::controller(next);
-    controller.constrain(cs);
-    for (std::size_t i = 0; i < C::state_size; ++i) next[Loop::controller_offset + i] = cs[i];
+    controller.constrain(next.controller);
     x = next;
     result.steps = n + 1;
   }
-  result.metrics.itae_we = x[Loop::metric_offset + 0];
-  result.metrics.iae_y = x[Loop::metric_offset + 1];
-  result.metrics.itae_y = x[Loop::metric_offset + 2];
+  result.metrics.itae_we = x.metrics[0];
+  result.metrics.iae_y = x.metrics[1];
+  result.metrics.itae_y = x.metrics[2];
   result.metrics.max_abs_rudder = sampled.max_abs_rudder();
   result.metrics.total_rudder_variation = sampled.total_variation();
   if (result.status != RunStatus::non_finite) {

@@ -1,0 +1,49 @@
+/// @file
+/// `trackline merge DIR... [--out DIR]`: join the outputs of `trackline sweep --shard K/N`
+/// into the result of the unsharded sweep (docs/sweep.md).
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+
+namespace trackline::cli {
+namespace {
+
+/// The command line of `trackline merge`.
+struct MergeOptions {
+  std::vector<std::string> parts;
+  std::string out = "out/sweep";
+  bool no_figures = false;
+};
+
+ExitCode merge(const MergeOptions& options) {
+  std::vector<io::SweepPart> parts;
+  for (const std::string& dir : options.parts) parts.push_back(io::read_sweep_part(dir));
+  const io::SweepPart merged = io::merge_sweep_parts(parts);
+  std::cout << "merged " << parts.size() << (parts.size() == 1 ? " directory: " : " directories: ") << merged.info.cases
+            << " cases x " << merged.info.controllers.size() << " controllers (spec_hash " << merged.info.spec_hash
+            << ")\n";
+  return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures);
+}
+
+}  // namespace
+
+Command add_merge(CLI::App& parent) {
+  auto options = std::make_shared<MergeOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "merge", "Join the shards of a sweep (trackline sweep --shard K/N) into the result of the whole sweep");
+  app->footer(
+      "\nEach DIR holds the cases.csv and shard.json of one shard. The shards must come from the same spec (and "
+      "trackline version) and together hold every case once; otherwise nothing is written and the exit code is 65. "
+      "Writes DIR/cases.csv, DIR/summary.json, DIR/shard.json and the ITAE figure exactly as the unsharded sweep "
+      "would (cases.csv and summary.json byte for byte); exit 1 if a case failed.\n");
+  app->add_option("DIR", options->parts, "Shard directories, in any order")->required();
+  app->add_option("--out", options->out, "Output directory, created if missing")
+      ->type_name("DIR")
+      ->capture_default_str();
+  app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  return {app, [options] { return merge(*options); }};
+}
+
+}  // namespace trackline::cli

@@ -1,0 +1,177 @@
+/// @file
+/// `trackline sweep SPEC [--jobs N] [--out DIR] [--shard K/N]`: a batch study of one base
+/// scenario over a grid or Monte Carlo draws of any keys and several controllers
+/// (docs/sweep.md); and the result report that `trackline merge` shares.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "commands.hpp"
+#include "trackline/io/atomic_file.hpp"
+#include "trackline/io/plot.hpp"
+#include "trackline/io/report.hpp"
+
+#ifndef TRACKLINE_VERSION
+#define TRACKLINE_VERSION "unknown"
+#endif
+
+namespace trackline::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The command line of `trackline sweep`.
+struct SweepOptions {
+  std::string spec;
+  std::string out = "out/sweep";
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::string shard = "0/1";
+  bool no_figures = false;
+};
+
+/// "1:05" for 65 s; "-" before there is a rate to extrapolate.
+std::string clock_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0) return "-";
+  const auto s = static_cast<long long>(std::llround(seconds));
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%lld:%02lld", s / 60, s % 60);
+  return buffer;
+}
+
+/// One line redrawn in place: bar, cases done of all, rate, time left. The rate counts runs
+/// (a case is one run per controller), so it moves smoothly within a case.
+void draw_progress(const io::SweepProgress& p) {
+  const double seconds = std::chrono::duration<double>(p.elapsed).count();
+  const double fraction = p.runs == 0 ? 1.0 : static_cast<double>(p.runs_done) / static_cast<double>(p.runs);
+  const double cases_per_second = seconds > 0.0 ? fraction * static_cast<double>(p.cases) / seconds : 0.0;
+  const double left = fraction > 0.0 ? seconds * (1.0 - fraction) / fraction : -1.0;
+  constexpr int width = 30;
+  const int filled = static_cast<int>(fraction * width);
+  std::cerr << "\rtrackline: [" << std::string(static_cast<std::size_t>(filled), '#')
+            << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << p.cases_done << "/" << p.cases
+            << " cases, " << io::format_short(cases_per_second, 3) << " cases/s, ETA " << clock_text(left) << "\x1b[K"
+            << std::flush;
+}
+
+/// The spec's design in words, for the first line of the report.
+std::string design_text(const io::SweepSpec& spec) {
+  if (spec.design == io::SweepSpec::Design::monte_carlo)
+    return "Monte Carlo, seed " + std::to_string(spec.seed);
+  return "grid";
+}
+
+ExitCode sweep(const SweepOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const io::SweepSpec spec = io::load_sweep_spec(options.spec);
+  for (const std::string& note : spec.notes) print_diagnostic("note: " + note);
+  for (const std::string& warning : spec.warnings) print_diagnostic("warning: " + warning);
+  const io::Shard shard = *io::parse_shard(options.shard);  // the option's check admitted it
+  const fs::path dir(options.out);
+  // Fail on an unusable output directory before spending time on the runs.
+  io::ensure_directory(dir);
+
+  std::cout << "sweep " << options.spec << ": " << spec.case_count() << " cases x " << spec.controllers.size()
+            << " controllers (" << design_text(spec) << ")";
+  if (shard.count > 1) std::cout << ", shard " << options.shard;
+  std::cout << std::endl;
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  std::function<void(const io::SweepProgress&)> progress;
+  if (terminal) progress = draw_progress;
+  const std::vector<io::CaseRow> rows = io::run_sweep(spec, shard, options.jobs, progress);
+  if (terminal) std::cerr << '\n';
+  const double seconds = std::chrono::duration<double>(clock::now() - start).count();
+  std::cout << "simulated " << rows.size() << " runs on " << options.jobs << (options.jobs == 1 ? " thread" : " threads")
+            << " in " << io::format_short(seconds, 3) << " s (" << io::format_short(static_cast<double>(rows.size()) / seconds, 3)
+            << " runs/s)\n";
+  return report_sweep_result(dir, io::sweep_info(spec, shard, TRACKLINE_VERSION), rows, options.no_figures);
+}
+
+/// --shard is K/N with 0 <= K < N.
+CLI::Validator shard_syntax() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        if (io::parse_shard(text)) return {};
+        return "'" + text + "' is not K/N with whole numbers 0 <= K < N (K is 0-based, e.g. 0/4 ... 3/4)";
+      },
+      "K/N", "shard");
+}
+
+}  // namespace
+
+ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, const std::vector<io::CaseRow>& rows,
+                             bool no_figures) {
+  const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
+  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot);
+
+  const io::Json summary = io::sweep_summary(info, rows);
+  // A statistic of no values is NaN (null in the file).
+  const auto cell = [](const io::Json& v) {
+    return v.is_number() && std::isfinite(v.get<double>()) ? io::format_short(v.get<double>(), 5) : "-";
+  };
+  std::vector<std::vector<std::string>> table;
+  std::size_t failures = 0;
+  for (ControllerType c : info.controllers) {
+    const io::Json& s = summary["controllers"][std::string(to_string(c))];
+    const io::Json& itae = s["metrics"]["itae_we"];
+    failures += s["failed"].get<std::size_t>();
+    table.push_back({std::string(display_name(c)), std::to_string(s["runs"].get<std::size_t>()),
+                     std::to_string(s["failed"].get<std::size_t>()), cell(itae["q05"]), cell(itae["q50"]),
+                     cell(itae["q95"]), cell(itae["mean"])});
+  }
+  std::cout << '\n'
+            << io::markdown_table({"controller", "runs", "failed", "ITAE w_e q05", "median", "q95", "mean"}, table,
+                                  {io::Align::left, io::Align::right, io::Align::right, io::Align::right,
+                                   io::Align::right, io::Align::right, io::Align::right});
+  std::string names;
+  for (const fs::path& f : outputs.files) names += (names.empty() ? "" : ",") + f.filename().string();
+  std::cout << "\nwrote " << dir.string() << "/{" << names << "}\n";
+  if (!gnuplot && !no_figures)
+    print_diagnostic("gnuplot not found: figure not rendered; install gnuplot-nox and run: gnuplot " +
+                     outputs.script.string());
+  if (failures > 0) {
+    print_diagnostic(std::to_string(failures) + " of " + std::to_string(rows.size()) +
+                     " runs failed (status non_finite or invalid); their reasons are in " +
+                     (dir / "cases.csv").string());
+    return ExitCode::run_failed;
+  }
+  return ExitCode::success;
+}
+
+Command add_sweep(CLI::App& parent) {
+  auto options = std::make_shared<SweepOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "sweep", "Run a batch study: a base scenario over a grid or Monte Carlo draws of any keys, per controller");
+  app->footer(
+      "\nSPEC names a base scenario, the controllers and the cases (docs/sweep.md). Writes DIR/cases.csv (one row "
+      "per case and controller), DIR/summary.json (statistics per controller), DIR/shard.json and the ITAE figure "
+      "DIR/itae.gp (with gnuplot on PATH also DIR/itae.png and .svg), all together or not at all. The files are "
+      "byte-identical for any --jobs; shards joined by `trackline merge` equal the unsharded run. A case that fails "
+      "(non-finite, or a drawn value the scenario rules refuse) is recorded with its reason and the others go on; "
+      "the exit code is then 1, after every file is written. A progress bar is drawn on stderr when it is a "
+      "terminal.\n");
+  app->add_option("SPEC", options->spec, "Sweep spec (YAML)")->required();
+  app->add_option("--out", options->out, "Output directory, created if missing")
+      ->type_name("DIR")
+      ->capture_default_str();
+  app->add_option("--jobs", options->jobs, "Runs in parallel (the results do not depend on it)")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str();
+  app->add_option("--shard", options->shard,
+                  "Run only shard K of N: the cases whose index i has i mod N = K (K from 0 to N-1, as "
+                  "$SLURM_ARRAY_TASK_ID with --array=0-<N-1>)")
+      ->type_name("K/N")
+      ->check(shard_syntax())
+      ->capture_default_str();
+  app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  return {app, [options] { return sweep(*options); }};
+}
+
+}  // namespace trackline::cli

@@ -1,0 +1,318 @@
+#pragma once
+/// @file
+/// Batch studies: one base scenario run for many cases (a grid of values or Monte Carlo
+/// draws over any scenario key) and several controllers, on several threads or in shards on
+/// several machines, with results that are bit-identical however they are computed.
+/// Format and outputs: docs/sweep.md.
+///
+/// The pieces, in the order a sweep uses them: the portable random numbers; the spec
+/// (`load_sweep_spec`) and its expansion into cases; shards; running the cases
+/// (`run_sweep`) into rows; the rows as cases.csv and their statistics as summary.json;
+/// shard.json and `merge_sweep_parts`, which joins shards into the unsharded result; and
+/// `write_sweep_outputs`, which writes every file of a result as one batch.
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "trackline/control/controller.hpp"
+#include "trackline/io/json.hpp"
+
+namespace trackline::io {
+
+// ---- random numbers ----------------------------------------------------------------------
+// Hand-written so that every platform draws the same bits: the std:: distributions are not
+// specified exactly and differ between standard libraries, and std::log need not be
+// correctly rounded. Everything below uses integer arithmetic and IEEE 754 +, -, *, / and
+// sqrt, which are exact-rounded everywhere (the build forbids FMA contraction).
+
+/// The output function of splitmix64 (Steele, Lea & Flood 2014, as in Vigna's
+/// splitmix64.c): a bijective avalanche mix of 64 bits.
+[[nodiscard]] constexpr std::uint64_t splitmix64_mix(std::uint64_t z) noexcept {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// One step of the splitmix64 generator: advances `state` by the golden-ratio increment and
+/// returns its mix.
+[[nodiscard]] constexpr std::uint64_t splitmix64_next(std::uint64_t& state) noexcept {
+  state += 0x9e3779b97f4a7c15ULL;
+  return splitmix64_mix(state);
+}
+
+/// The seed of case `index` of a Monte Carlo sweep with seed `seed`:
+/// splitmix64_mix(seed ^ splitmix64_mix(index)). The index is mixed before the xor so that
+/// nearby seeds do not share cases (with seed ^ index, case 1 of seed 0 would be case 0 of
+/// seed 1). Each case has its own stream, so a case's values do not depend on which other
+/// cases run, on the thread that runs it or on the shard.
+[[nodiscard]] constexpr std::uint64_t case_seed(std::uint64_t seed, std::uint64_t index) noexcept {
+  return splitmix64_mix(seed ^ splitmix64_mix(index));
+}
+
+/// ln x from +, -, *, / only: x = m 2^e with m in [sqrt(1/2), sqrt(2)), and
+/// ln m = 2 atanh(s), s = (m - 1)/(m + 1), |s| < 0.172, by its odd series to s^41 (relative
+/// error below 1e-16). Within 2 ulp of the correctly rounded value; the same bits everywhere.
+/// @return NaN for x < 0 or NaN, -inf for 0, inf for inf.
+[[nodiscard]] double portable_log(double x) noexcept;
+
+/// xoshiro256** 1.0 (Blackman & Vigna 2018), its state filled by splitmix64 from one seed.
+/// Copyable; a copy continues the same stream independently.
+class Random {
+ public:
+  /// The state is four splitmix64_next outputs starting from `seed`, as the authors advise.
+  explicit Random(std::uint64_t seed) noexcept;
+  /// The next 64 random bits.
+  [[nodiscard]] std::uint64_t next() noexcept;
+  /// Uniform on [0, 1): the top 53 bits of next() times 2^-53, so every value is a multiple
+  /// of 2^-53 and each is equally likely.
+  [[nodiscard]] double uniform() noexcept;
+  /// Standard normal by Marsaglia's polar method: u, v = 2 uniform() - 1 until
+  /// 0 < s = u^2 + v^2 < 1, then u sqrt(-2 ln(s) / s) with portable_log (v's twin value is
+  /// discarded, so a draw depends on nothing but the stream).
+  [[nodiscard]] double normal() noexcept;
+
+ private:
+  std::array<std::uint64_t, 4> s_;
+};
+
+// ---- the spec ----------------------------------------------------------------------------
+
+/// A distribution of one drawn key, with the relative forms already resolved against the
+/// base value (docs/sweep.md).
+struct Distribution {
+  enum class Kind { uniform, normal };
+  Kind kind = Kind::uniform;
+  double a = 0.0;  ///< uniform: lower bound; normal: mean
+  double b = 0.0;  ///< uniform: upper bound; normal: standard deviation
+  /// uniform: a + (b - a) u with u = random.uniform(); normal: a + b random.normal().
+  [[nodiscard]] double sample(Random& random) const noexcept;
+};
+
+/// One value given to a key: a number, or the text of a YAML scalar (a string key such as
+/// controller.sold_start).
+using SweepValue = std::variant<double, std::string>;
+
+/// The value as the right-hand side of a --set override: numbers in the shortest text that
+/// reads back to the same double (trackline::format_number; .inf, -.inf, .nan in YAML's
+/// spelling), text as it was written.
+[[nodiscard]] std::string override_text(const SweepValue& value);
+
+/// The value as a cases.csv cell: numbers as io::append_number, text as it is.
+[[nodiscard]] std::string cell_text(const SweepValue& value);
+
+/// One key that the sweep varies.
+struct SweepParameter {
+  std::string key_path;            ///< as for --set, e.g. "disturbance.sine[0].amplitude"; its cases.csv column
+  std::vector<SweepValue> values;  ///< grid: its values, in the spec's order
+  Distribution distribution;       ///< Monte Carlo: how it is drawn
+};
+
+/// A parsed, checked sweep spec (docs/sweep.md).
+struct SweepSpec {
+  enum class Design { grid, monte_carlo };
+
+  std::string file;                        ///< the spec's file name, for messages
+  std::filesystem::path base_file;         ///< the base scenario, resolved against the spec's directory
+  std::string base_text;                   ///< its content, read once
+  std::vector<std::string> overrides;      ///< `set`: "key.path=value", applied first, in order
+  std::vector<ControllerType> controllers; ///< each case runs once per controller, in this order
+  Design design = Design::grid;
+  std::vector<SweepParameter> parameters;  ///< the varied keys, in the spec's order
+  std::uint64_t seed = 0;                  ///< Monte Carlo: the base seed
+  std::size_t monte_carlo_cases = 0;       ///< Monte Carlo: the number of cases
+  std::string hash;                        ///< spec_hash: 16 hex digits of FNV-1a 64 over the spec and base texts
+  std::vector<std::string> notes;          ///< facts worth telling, e.g. that the design model follows drawn vessel keys
+  std::vector<std::string> warnings;       ///< the base scenario parser's warnings
+
+  /// Grid: the product of the value counts (1 for an empty grid); Monte Carlo: `cases`.
+  [[nodiscard]] std::size_t case_count() const noexcept;
+
+  /// The value of every parameter in case `index` (0-based). Grid: the case's index read as
+  /// a mixed-radix number whose last digit is the last key's value index, i.e. nested loops
+  /// in the spec's order with the last key fastest. Monte Carlo: one Random(case_seed(seed,
+  /// index)) per case, drawing the keys in the spec's order.
+  /// @throws std::out_of_range if index >= case_count().
+  [[nodiscard]] std::vector<SweepValue> case_values(std::size_t index) const;
+
+  /// The overrides that make case `index` with `controller` out of the base scenario: `set`,
+  /// then "key.path=value" per parameter, then "controller.type=...".
+  [[nodiscard]] std::vector<std::string> case_overrides(std::size_t index, ControllerType controller) const;
+
+  /// The varied key paths, in order.
+  [[nodiscard]] std::vector<std::string> key_paths() const;
+};
+
+/// Parses sweep spec text. `file` names it in messages; `directory` is where its `base`
+/// path is resolved from (the spec file's directory). Strict like scenario files: unknown or
+/// duplicate keys, wrong types and invalid values are errors naming file:line:col and the
+/// key path. Every key path is checked against the base scenario (unknown keys get the
+/// scenario parser's "did you mean" hint); values that the scenario's rules refuse (a
+/// negative T) are not spec errors but make their cases fail as `invalid`.
+/// @throws ScenarioError on an invalid spec or base scenario; InputError if the base
+/// scenario cannot be read.
+[[nodiscard]] SweepSpec parse_sweep_spec(std::string_view text, const std::string& file,
+                                         const std::filesystem::path& directory);
+
+/// Reads and parses a sweep spec file.
+/// @throws InputError if it or its base scenario cannot be read; ScenarioError as parse_sweep_spec.
+[[nodiscard]] SweepSpec load_sweep_spec(const std::filesystem::path& file);
+
+// ---- shards ------------------------------------------------------------------------------
+
+/// Shard K of N (0-based K, 0 <= K < N): the cases whose index i has i mod N = K.
+struct Shard {
+  std::size_t index = 0;  ///< K
+  std::size_t count = 1;  ///< N; 0/1 is the whole sweep
+  [[nodiscard]] bool contains(std::size_t case_index) const noexcept { return case_index % count == index; }
+  friend bool operator==(const Shard&, const Shard&) = default;
+};
+
+/// Parses "K/N" (decimal, 0 <= K < N); nullopt if `text` is anything else.
+[[nodiscard]] std::optional<Shard> parse_shard(std::string_view text) noexcept;
+
+// ---- running -----------------------------------------------------------------------------
+
+/// How a case with one controller ended: a run's RunStatus, or `invalid` when its scenario
+/// was refused before it could run.
+enum class CaseStatus { converged, not_converged, non_finite, invalid };
+
+/// "converged", "not_converged", "non_finite", "invalid".
+[[nodiscard]] std::string_view to_string(CaseStatus status) noexcept;
+
+/// True for non_finite and invalid: those rows are counted as failed and left out of the
+/// statistics.
+[[nodiscard]] constexpr bool failed(CaseStatus status) noexcept {
+  return status == CaseStatus::non_finite || status == CaseStatus::invalid;
+}
+
+/// The metric columns of cases.csv and summary.json, in order: itae_we, iae_y, itae_y,
+/// final_abs_y, final_abs_we, tail_max_abs_y, max_abs_rudder, total_rudder_variation
+/// (trackline::Metrics; docs/cli.md explains each).
+inline constexpr std::array<std::string_view, 8> sweep_metric_names{
+    "itae_we", "iae_y", "itae_y", "final_abs_y", "final_abs_we", "tail_max_abs_y", "max_abs_rudder",
+    "total_rudder_variation"};
+
+/// One row of cases.csv: one case run with one controller.
+struct CaseRow {
+  std::size_t case_index = 0;
+  ControllerType controller = ControllerType::fdo_tlc;
+  std::vector<std::string> values;  ///< the varied values as cases.csv cells (cell_text)
+  CaseStatus status = CaseStatus::invalid;
+  /// In sweep_metric_names order; NaN where the run has none (an invalid case has none, a
+  /// non-finite run no final or tail values).
+  std::array<double, sweep_metric_names.size()> metrics{};
+  std::int64_t steps = 0;  ///< steps completed (0 if invalid)
+  std::string reason;      ///< why it failed; empty unless failed(status)
+  friend bool operator==(const CaseRow&, const CaseRow&) = default;
+};
+
+/// Builds case `index` with `controller` and runs it. A scenario the rules refuse gives an
+/// `invalid` row whose reason is the parser's "key.path: problem"; a non-finite run gives a
+/// `non_finite` row naming the step and time. Neither throws.
+[[nodiscard]] CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType controller);
+
+/// Where a running sweep is, for a progress display.
+struct SweepProgress {
+  std::size_t runs_done = 0;   ///< case-controller runs finished
+  std::size_t runs = 0;        ///< all runs of this shard
+  std::size_t cases_done = 0;  ///< cases with every controller finished
+  std::size_t cases = 0;       ///< cases of this shard
+  std::chrono::steady_clock::duration elapsed{};
+};
+
+/// Runs the cases of `shard` on `jobs` threads (a pool taking the next run from an atomic
+/// counter), each result stored in its own slot, so the rows do not depend on `jobs` or on
+/// scheduling. `progress`, if given, is called on the calling thread about four times a
+/// second and once at the end.
+/// @return the rows in case order, each case's controllers in the spec's order.
+/// @throws whatever a run throws other than a scenario refusal (a bug, out of memory), after
+/// the other threads have stopped.
+[[nodiscard]] std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsigned jobs,
+                                             const std::function<void(const SweepProgress&)>& progress = {});
+
+// ---- results -----------------------------------------------------------------------------
+
+/// What identifies a sweep result besides its rows; written as shard.json.
+struct SweepInfo {
+  std::string spec_hash;                    ///< SweepSpec::hash
+  std::string version;                      ///< the trackline version that computed the rows
+  std::size_t cases = 0;                    ///< cases of the whole sweep (all shards)
+  std::vector<ControllerType> controllers;  ///< in the spec's order
+  std::vector<std::string> parameters;      ///< the varied key paths, in the spec's order
+  Shard shard;                              ///< which cases the rows are; merged results are 0/1
+  friend bool operator==(const SweepInfo&, const SweepInfo&) = default;
+};
+
+/// The information of a sweep of `spec` over `shard`, computed by trackline `version`.
+[[nodiscard]] SweepInfo sweep_info(const SweepSpec& spec, const Shard& shard, std::string version);
+
+/// The columns of cases.csv: case, controller, the key paths, status, the metrics, steps, reason.
+[[nodiscard]] std::vector<std::string> sweep_columns(const std::vector<std::string>& parameters);
+
+/// The rows as cases.csv. Numbers in the shortest text that reads back to the same double,
+/// so statistics recomputed from the file are bit-identical; an invalid row's metrics and
+/// steps are empty; a cell with a comma, quote or line break is quoted (RFC 4180).
+[[nodiscard]] std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows);
+
+/// Reads cases.csv back. `file` names it in messages.
+/// @throws ScenarioError "file:line:col: column: problem" unless the header is
+/// sweep_columns(parameters) and every row is well formed.
+[[nodiscard]] std::vector<CaseRow> parse_cases_csv(std::string_view text, const std::string& file,
+                                                   const std::vector<std::string>& parameters);
+
+/// summary.json: spec_hash, cases, the quantile method and, per controller in order, the
+/// number of rows, of failed rows, of rows per status, and for each metric the Statistics
+/// (count, mean, std, min, max, q05, q25, q50, q75, q95) over the rows that did not fail.
+/// Depends only on `info.spec_hash` and the rows, so a merged result equals the unsharded one.
+[[nodiscard]] Json sweep_summary(const SweepInfo& info, const std::vector<CaseRow>& rows);
+
+/// shard.json: format, spec_hash, trackline version, cases, controllers, parameters, shard,
+/// shards and the number of rows written beside it.
+[[nodiscard]] Json shard_json(const SweepInfo& info, std::size_t rows);
+
+/// Reads shard.json back; also returns its row count.
+/// @throws ScenarioError naming the file and key on anything unexpected.
+[[nodiscard]] std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const std::string& file);
+
+/// One directory written by `trackline sweep` (or merge), as read back.
+struct SweepPart {
+  std::string directory;  ///< for messages
+  SweepInfo info;
+  std::vector<CaseRow> rows;
+};
+
+/// Reads DIR/shard.json and DIR/cases.csv.
+/// @throws InputError if either cannot be read; ScenarioError if either is malformed or they disagree.
+[[nodiscard]] SweepPart read_sweep_part(const std::filesystem::path& directory);
+
+/// Joins shards into the result of the unsharded sweep: the same spec hash, version,
+/// controllers, parameters and shard count, and together every case with every controller
+/// exactly once. The rows come out in case order, as run_sweep gives them.
+/// @throws ScenarioError naming the offending directory, or the missing shards and cases.
+[[nodiscard]] SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts);
+
+/// What write_sweep_outputs wrote.
+struct SweepOutputs {
+  std::vector<std::filesystem::path> files;  ///< every final name, in writing order
+  bool figure_rendered = false;              ///< gnuplot drew itae.png and itae.svg
+  std::filesystem::path script;              ///< the figure's gnuplot script
+};
+
+/// Writes DIR/cases.csv, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
+/// (DIR/itae.gp; with `gnuplot`, also DIR/itae.png and DIR/itae.svg, drawn from the
+/// temporaries), all as one batch: every file or none.
+/// @throws OutputError if a file cannot be written or gnuplot fails.
+SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
+                                 const std::vector<CaseRow>& rows,
+                                 const std::optional<std::filesystem::path>& gnuplot);
+
+}  // namespace trackline::io

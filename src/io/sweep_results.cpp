@@ -1,0 +1,492 @@
+// Sweep results (docs/sweep.md): cases.csv written and read back, summary.json, shard.json,
+// merging shards, and writing one result directory as a batch.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "trackline/core/error.hpp"
+#include "trackline/io/atomic_file.hpp"
+#include "trackline/io/csv.hpp"
+#include "trackline/io/plot.hpp"
+#include "trackline/io/scenario_file.hpp"
+#include "trackline/io/sweep.hpp"
+#include "trackline/metrics/statistics.hpp"
+#include "yaml_support.hpp"
+
+namespace trackline::io {
+namespace {
+
+constexpr std::string_view kShardFormat = "trackline-sweep-shard/1";
+constexpr std::array kStatuses{CaseStatus::converged, CaseStatus::not_converged, CaseStatus::non_finite,
+                               CaseStatus::invalid};
+
+/// RFC 4180: a cell with a comma, quote or line break is quoted, quotes doubled.
+void append_cell(std::string& out, std::string_view cell) {
+  if (cell.find_first_of(",\"\n\r") == std::string_view::npos) {
+    out += cell;
+    return;
+  }
+  out += '"';
+  for (const char c : cell) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
+/// One cell as read, with its place for messages.
+struct Cell {
+  std::string text;
+  int line = 0;
+  int column = 0;
+};
+
+/// Splits CSV text into records of cells (RFC 4180 quoting; "\n" or "\r\n" line ends).
+std::vector<std::vector<Cell>> split_csv(std::string_view text, const std::string& file) {
+  enum class State { start, plain, quoted, closed };  // closed: after a quoted cell's last quote
+  std::vector<std::vector<Cell>> records;
+  std::vector<Cell> record;
+  Cell cell{{}, 1, 1};
+  State state = State::start;
+  int line = 1, column = 1;
+  const auto end_cell = [&](int next_line, int next_column) {
+    record.push_back(std::move(cell));
+    cell = Cell{{}, next_line, next_column};
+    state = State::start;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+    const char c = text[i];
+    if (state == State::quoted) {
+      if (c != '"') {
+        cell.text += c;
+        if (c == '\n') {
+          ++line;
+          column = 0;
+        }
+      } else if (i + 1 < text.size() && text[i + 1] == '"') {
+        cell.text += '"';
+        ++i;
+        ++column;
+      } else {
+        state = State::closed;
+      }
+      continue;
+    }
+    if (c == ',') {
+      end_cell(line, column + 1);
+      continue;
+    }
+    if (c == '\n' || (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n')) {
+      if (c == '\r') ++i;
+      end_cell(line + 1, 1);
+      records.push_back(std::move(record));
+      record.clear();
+      ++line;
+      column = 0;
+      continue;
+    }
+    if (state == State::closed) throw ScenarioError(file, line, column, "", "text after a closing quote");
+    if (c == '"') {
+      if (state != State::start) throw ScenarioError(file, line, column, "", "a quote inside an unquoted cell");
+      state = State::quoted;
+      continue;
+    }
+    cell.text += c;
+    state = State::plain;
+  }
+  if (state == State::quoted) throw ScenarioError(file, cell.line, cell.column, "", "a quoted cell is not closed");
+  if (state != State::start || !record.empty())
+    throw ScenarioError(file, line, column, "", "the last line does not end in a line break");
+  return records;
+}
+
+[[noreturn]] void bad_cell(const std::string& file, const Cell& cell, const std::string& column,
+                           const std::string& problem) {
+  throw ScenarioError(file, cell.line, cell.column, column, problem);
+}
+
+/// The metric `name` of the non-failed rows of `controller` whose value is finite.
+std::vector<double> metric_values(const std::vector<CaseRow>& rows, ControllerType controller, std::size_t metric) {
+  std::vector<double> values;
+  for (const CaseRow& row : rows)
+    if (row.controller == controller && !failed(row.status) && std::isfinite(row.metrics[metric]))
+      values.push_back(row.metrics[metric]);
+  return values;
+}
+
+Json statistics_json(const Statistics& s) {
+  Json j;
+  j["count"] = s.count;
+  j["mean"] = s.mean;
+  j["std"] = s.standard_deviation;
+  j["min"] = s.min;
+  j["max"] = s.max;
+  static constexpr std::array<const char*, 5> names{"q05", "q25", "q50", "q75", "q95"};
+  static_assert(names.size() == summary_probabilities.size());
+  for (std::size_t k = 0; k < names.size(); ++k) j[names[k]] = s.quantiles[k];
+  return j;
+}
+
+std::string controller_list(const std::vector<ControllerType>& controllers) {
+  std::string out;
+  for (ControllerType c : controllers) out += (out.empty() ? "" : ", ") + std::string(to_string(c));
+  return out;
+}
+
+std::string shard_text(const Shard& shard) { return std::to_string(shard.index) + "/" + std::to_string(shard.count); }
+
+}  // namespace
+
+std::vector<std::string> sweep_columns(const std::vector<std::string>& parameters) {
+  std::vector<std::string> columns{"case", "controller"};
+  columns.insert(columns.end(), parameters.begin(), parameters.end());
+  columns.emplace_back("status");
+  for (std::string_view m : sweep_metric_names) columns.emplace_back(m);
+  columns.emplace_back("steps");
+  columns.emplace_back("reason");
+  return columns;
+}
+
+std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows) {
+  std::string out;
+  const std::vector<std::string> columns = sweep_columns(parameters);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i > 0) out += ',';
+    append_cell(out, columns[i]);
+  }
+  out += '\n';
+  for (const CaseRow& row : rows) {
+    out += std::to_string(row.case_index);
+    out += ',';
+    out += to_string(row.controller);
+    for (const std::string& v : row.values) {
+      out += ',';
+      append_cell(out, v);
+    }
+    out += ',';
+    out += to_string(row.status);
+    const bool ran = row.status != CaseStatus::invalid;
+    for (double m : row.metrics) {
+      out += ',';
+      if (ran) append_number(out, m);
+    }
+    out += ',';
+    if (ran) out += std::to_string(row.steps);
+    out += ',';
+    append_cell(out, row.reason);
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<CaseRow> parse_cases_csv(std::string_view text, const std::string& file,
+                                     const std::vector<std::string>& parameters) {
+  const std::vector<std::vector<Cell>> records = split_csv(text, file);
+  const std::vector<std::string> columns = sweep_columns(parameters);
+  if (records.empty()) throw ScenarioError(file, 0, 0, "", "empty file: expected the header of cases.csv");
+  std::vector<std::string> header;
+  for (const Cell& c : records.front()) header.push_back(c.text);
+  if (header != columns) {
+    std::string expected;
+    for (const std::string& c : columns) expected += (expected.empty() ? "" : ",") + c;
+    throw ScenarioError(file, 1, 1, "", "the header is not the one shard.json implies: " + expected);
+  }
+  std::vector<CaseRow> rows;
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    const std::vector<Cell>& cells = records[r];
+    if (cells.size() != columns.size())
+      throw ScenarioError(file, cells.front().line, 1, "",
+                          std::to_string(cells.size()) + " cells, expected " + std::to_string(columns.size()));
+    CaseRow row;
+    std::size_t c = 0;
+    const auto whole = [&](const Cell& cell, const std::string& name, auto& out) {
+      const auto [end, ec] = std::from_chars(cell.text.data(), cell.text.data() + cell.text.size(), out);
+      if (cell.text.empty() || ec != std::errc{} || end != cell.text.data() + cell.text.size())
+        bad_cell(file, cell, name, "'" + cell.text + "' is not a whole number");
+    };
+    whole(cells[c++], "case", row.case_index);
+    const Cell& controller = cells[c++];
+    const std::optional<ControllerType> type = parse_controller_type(controller.text);
+    if (!type) bad_cell(file, controller, "controller", "'" + controller.text + "' is not a controller");
+    row.controller = *type;
+    for (std::size_t k = 0; k < parameters.size(); ++k) row.values.push_back(cells[c++].text);
+    const Cell& status = cells[c++];
+    const auto known = std::find_if(kStatuses.begin(), kStatuses.end(), [&](CaseStatus s) { return to_string(s) == status.text; });
+    if (known == kStatuses.end()) bad_cell(file, status, "status", "'" + status.text + "' is not a status");
+    row.status = *known;
+    const bool ran = row.status != CaseStatus::invalid;
+    for (std::size_t m = 0; m < sweep_metric_names.size(); ++m) {
+      const Cell& cell = cells[c++];
+      const std::string name(sweep_metric_names[m]);
+      if (!ran) {
+        if (!cell.text.empty()) bad_cell(file, cell, name, "an invalid case has no metrics, got '" + cell.text + "'");
+        row.metrics[m] = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      // from_chars reads the shortest round-trip text back to the very same double, and
+      // "nan", "inf", "-inf" as append_number writes them.
+      const auto [end, ec] = std::from_chars(cell.text.data(), cell.text.data() + cell.text.size(), row.metrics[m]);
+      if (cell.text.empty() || ec != std::errc{} || end != cell.text.data() + cell.text.size())
+        bad_cell(file, cell, name, "'" + cell.text + "' is not a number");
+    }
+    const Cell& steps = cells[c++];
+    if (ran) {
+      whole(steps, "steps", row.steps);
+    } else if (!steps.text.empty()) {
+      bad_cell(file, steps, "steps", "an invalid case has no steps, got '" + steps.text + "'");
+    }
+    const Cell& reason = cells[c++];
+    row.reason = reason.text;
+    if (failed(row.status) == row.reason.empty())
+      bad_cell(file, reason, "reason", failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+Json sweep_summary(const SweepInfo& info, const std::vector<CaseRow>& rows) {
+  Json j;
+  j["spec_hash"] = info.spec_hash;
+  j["cases"] = info.controllers.empty() ? 0 : rows.size() / info.controllers.size();
+  j["statistics"] =
+      "over the rows that did not fail (status converged or not_converged) and whose value is finite; std is the "
+      "sample standard deviation (n - 1); quantiles q05..q95 by linear interpolation between order statistics "
+      "(Hyndman & Fan type 7, the default of R and NumPy)";
+  Json controllers = Json::object();
+  for (ControllerType controller : info.controllers) {
+    Json c;
+    Json status = Json::object();
+    std::size_t runs = 0, failures = 0;
+    for (CaseStatus s : kStatuses) {
+      const auto n = static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [&](const CaseRow& row) {
+        return row.controller == controller && row.status == s;
+      }));
+      status[std::string(to_string(s))] = n;
+      runs += n;
+      if (failed(s)) failures += n;
+    }
+    c["runs"] = runs;
+    c["failed"] = failures;
+    c["status"] = std::move(status);
+    Json metrics = Json::object();
+    for (std::size_t m = 0; m < sweep_metric_names.size(); ++m)
+      metrics[std::string(sweep_metric_names[m])] = statistics_json(describe(metric_values(rows, controller, m)));
+    c["metrics"] = std::move(metrics);
+    controllers[std::string(to_string(controller))] = std::move(c);
+  }
+  j["controllers"] = std::move(controllers);
+  return j;
+}
+
+Json shard_json(const SweepInfo& info, std::size_t rows) {
+  Json j;
+  j["format"] = std::string(kShardFormat);
+  j["spec_hash"] = info.spec_hash;
+  j["trackline_version"] = info.version;
+  j["cases"] = info.cases;
+  Json controllers = Json::array();
+  for (ControllerType c : info.controllers) controllers.push_back(std::string(to_string(c)));
+  j["controllers"] = std::move(controllers);
+  j["parameters"] = info.parameters;
+  j["shard"] = info.shard.index;
+  j["shards"] = info.shard.count;
+  j["rows"] = rows;
+  return j;
+}
+
+std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const std::string& file) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw ScenarioError(file, 0, 0, "", std::string("not JSON: ") + e.what());
+  }
+  const auto bad = [&](const std::string& key, const std::string& problem) -> ScenarioError {
+    return ScenarioError(file, 0, 0, key, problem);
+  };
+  if (!j.is_object()) throw bad("", "expected a JSON object");
+  static constexpr std::array<std::string_view, 9> keys{"format", "spec_hash", "trackline_version", "cases", "controllers",
+                                                        "parameters", "shard", "shards", "rows"};
+  for (const auto& [key, value] : j.items())
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) throw bad(key, "unknown key");
+  const auto get = [&](std::string_view key) -> const Json& {
+    const auto it = j.find(key);
+    if (it == j.end()) throw bad(std::string(key), "missing");
+    return *it;
+  };
+  const auto string = [&](std::string_view key) {
+    const Json& v = get(key);
+    if (!v.is_string()) throw bad(std::string(key), "expected a string");
+    return v.get<std::string>();
+  };
+  const auto count = [&](std::string_view key) {
+    const Json& v = get(key);
+    if (!v.is_number_unsigned()) throw bad(std::string(key), "expected a whole number >= 0");
+    return v.get<std::size_t>();
+  };
+  if (string("format") != kShardFormat) throw bad("format", "expected '" + std::string(kShardFormat) + "'");
+  SweepInfo info;
+  info.spec_hash = string("spec_hash");
+  info.version = string("trackline_version");
+  info.cases = count("cases");
+  const Json& controllers = get("controllers");
+  if (!controllers.is_array()) throw bad("controllers", "expected a list");
+  for (const Json& c : controllers) {
+    const std::optional<ControllerType> type = c.is_string() ? parse_controller_type(c.get<std::string>()) : std::nullopt;
+    if (!type) throw bad("controllers", "expected controller names, got " + c.dump());
+    info.controllers.push_back(*type);
+  }
+  const Json& parameters = get("parameters");
+  if (!parameters.is_array()) throw bad("parameters", "expected a list");
+  for (const Json& p : parameters) {
+    if (!p.is_string()) throw bad("parameters", "expected key paths, got " + p.dump());
+    info.parameters.push_back(p.get<std::string>());
+  }
+  info.shard = Shard{count("shard"), count("shards")};
+  if (info.shard.count == 0 || info.shard.index >= info.shard.count)
+    throw bad("shard", shard_text(info.shard) + " is not K/N with 0 <= K < N");
+  return {info, count("rows")};
+}
+
+SweepPart read_sweep_part(const std::filesystem::path& directory) {
+  const std::filesystem::path shard_file = directory / "shard.json";
+  const std::filesystem::path rows_file = directory / "cases.csv";
+  auto [info, rows] = parse_shard_json(detail::read_text_file(shard_file, "shard file"), shard_file.string());
+  SweepPart part{directory.string(), info, parse_cases_csv(detail::read_text_file(rows_file, "sweep rows"),
+                                                           rows_file.string(), info.parameters)};
+  const std::string file = rows_file.string();
+  if (part.rows.size() != rows)
+    throw ScenarioError(file, 0, 0, "", std::to_string(part.rows.size()) + " rows, but " + shard_file.string() +
+                                            " says " + std::to_string(rows));
+  for (std::size_t r = 0; r < part.rows.size(); ++r) {
+    const CaseRow& row = part.rows[r];
+    if (row.case_index >= info.cases || !info.shard.contains(row.case_index))
+      throw ScenarioError(file, static_cast<int>(r) + 2, 1, "case",
+                          std::to_string(row.case_index) + " is not a case of shard " + shard_text(info.shard) + " of " +
+                              std::to_string(info.cases) + " cases");
+    if (std::find(info.controllers.begin(), info.controllers.end(), row.controller) == info.controllers.end())
+      throw ScenarioError(file, static_cast<int>(r) + 2, 1, "controller",
+                          std::string(to_string(row.controller)) + " is not one of " + controller_list(info.controllers));
+  }
+  return part;
+}
+
+SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts) {
+  if (parts.empty()) throw std::invalid_argument("merge_sweep_parts: no parts");
+  const SweepPart& first = parts.front();
+  // Problems of the set as a whole are the merge's, so they name it as the place.
+  const auto fail = [](const std::string& problem) { return ScenarioError("merge", 0, 0, "", problem); };
+  for (const SweepPart& p : parts) {
+    if (p.info.spec_hash != first.info.spec_hash)
+      throw fail(p.directory + " belongs to another sweep: spec_hash " + p.info.spec_hash + ", but " +
+                 first.info.spec_hash + " in " + first.directory);
+    if (p.info.version != first.info.version)
+      throw fail(p.directory + " was computed by trackline " + p.info.version + " but " + first.directory + " by " +
+                 first.info.version + ": results may differ between versions");
+    if (p.info.cases != first.info.cases || p.info.controllers != first.info.controllers ||
+        p.info.parameters != first.info.parameters)
+      throw fail(p.directory + " and " + first.directory + " describe different cases, controllers or parameters");
+    if (p.info.shard.count != first.info.shard.count)
+      throw fail(p.directory + " is shard " + shard_text(p.info.shard) + " but " + first.directory + " is shard " +
+                 shard_text(first.info.shard) + ": the shard counts differ");
+  }
+  const std::size_t count = first.info.shard.count;
+  std::vector<const SweepPart*> by_index(count, nullptr);
+  for (const SweepPart& p : parts) {
+    const SweepPart*& slot = by_index[p.info.shard.index];
+    if (slot) throw fail(slot->directory + " and " + p.directory + " are both shard " + shard_text(p.info.shard));
+    slot = &p;
+  }
+  std::string missing;
+  std::size_t missing_count = 0;
+  for (std::size_t k = 0; k < count; ++k)
+    if (!by_index[k]) {
+      missing += (missing.empty() ? "" : ", ") + shard_text(Shard{k, count});
+      ++missing_count;
+    }
+  if (!missing.empty())
+    throw fail((missing_count == 1 ? "shard " + missing + " is" : "shards " + missing + " are") +
+               " missing: every case must be given exactly once");
+
+  // Every shard is there once; each row must still be there exactly once (shard.json and
+  // cases.csv can be edited apart).
+  const std::vector<ControllerType>& controllers = first.info.controllers;
+  const std::size_t per_case = controllers.size();
+  std::vector<std::optional<CaseRow>> slots(first.info.cases * per_case);
+  std::vector<const std::string*> source(slots.size(), nullptr);
+  for (const SweepPart& p : parts)
+    for (const CaseRow& row : p.rows) {
+      const auto c = static_cast<std::size_t>(std::find(controllers.begin(), controllers.end(), row.controller) -
+                                              controllers.begin());
+      const std::size_t i = row.case_index * per_case + c;
+      if (slots[i])
+        throw fail("case " + std::to_string(row.case_index) + " with " + std::string(to_string(row.controller)) +
+                   " is given twice, in " + *source[i] + " and " + p.directory);
+      slots[i] = row;
+      source[i] = &p.directory;
+    }
+  SweepPart merged{"merged", first.info, {}};
+  merged.info.shard = Shard{};
+  merged.rows.reserve(slots.size());
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!slots[i])
+      throw fail(by_index[(i / per_case) % count]->directory + " lacks case " + std::to_string(i / per_case) +
+                 " with " + std::string(to_string(controllers[i % per_case])));
+    merged.rows.push_back(std::move(*slots[i]));
+  }
+  return merged;
+}
+
+SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
+                                 const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot) {
+  ensure_directory(dir);
+  const std::filesystem::path cases = dir / "cases.csv";
+  OutputBatch batch;
+  batch.write(cases, cases_csv(info.parameters, rows));
+  batch.write(dir / "summary.json", json_text(sweep_summary(info, rows)));
+  batch.write(dir / "shard.json", json_text(shard_json(info, rows.size())));
+
+  // The ITAE of w_e per controller; logarithmic when every value drawn is > 0 and they span
+  // a decade or more (ITAE differs by orders of magnitude between TLC and FDO-TLC, paper
+  // Table 2), linear when the spread is narrower and a log axis would show no tic.
+  DistributionFigure figure{"itae",
+                            "ITAE of w_e per controller" +
+                                (info.shard.count > 1 ? " (shard " + shard_text(info.shard) + ")" : std::string()),
+                            "ITAE of w_e [rad s^2]",
+                            cases,
+                            "controller",
+                            "itae_we",
+                            "status",
+                            {std::string(to_string(CaseStatus::converged)), std::string(to_string(CaseStatus::not_converged))},
+                            {},
+                            false};
+  constexpr std::size_t itae = 0;
+  static_assert(sweep_metric_names[itae] == "itae_we");
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (ControllerType c : info.controllers) {
+    const Statistics s = describe(metric_values(rows, c, itae));
+    figure.boxes.push_back({std::string(display_name(c)) + " (n = " + std::to_string(s.count) + ")",
+                            std::string(to_string(c)), s.quantiles});
+    if (s.count == 0) continue;
+    low = std::min(low, s.min);
+    high = std::max(high, s.max);
+  }
+  figure.log_scale = low > 0.0 && high >= 10.0 * low;
+  SweepOutputs out;
+  out.script = dir / "itae.gp";
+  batch.write(out.script, gnuplot_distribution_script(figure, dir));
+  if (gnuplot) {
+    // Point gnuplot at the temporaries: nothing is under its final name yet.
+    GnuplotJob job{temporary_path(out.script), out.script.string(), {{curve_variable(0), temporary_path(cases).string()}}};
+    job.variables.emplace_back("png", batch.reserve(dir / "itae.png").string());
+    job.variables.emplace_back("svg", batch.reserve(dir / "itae.svg").string());
+    run_gnuplot(*gnuplot, {job});
+    out.figure_rendered = true;
+  }
+  out.files = batch.commit();
+  return out;
+}
+
+}  // namespace trackline::io

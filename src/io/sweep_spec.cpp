@@ -1,0 +1,522 @@
+// Sweep specs (docs/sweep.md): strict parsing, checking every key path against the base
+// scenario, and expanding the spec into cases.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "trackline/core/error.hpp"
+#include "trackline/io/csv.hpp"
+#include "trackline/io/scenario_file.hpp"
+#include "trackline/io/sweep.hpp"
+#include "yaml_support.hpp"
+
+namespace trackline::io {
+namespace {
+
+/// Cases beyond this are certainly a mistake (a grid whose product overflows, a typo in
+/// `cases`): at ~10 ms a run they would take months.
+constexpr std::size_t kMaxCases = 1'000'000'000;
+
+/// Reads the spec's own keys and reports problems at their file positions.
+class SpecReader {
+ public:
+  explicit SpecReader(std::string file) : file_(std::move(file)) {}
+
+  [[nodiscard]] const std::string& file() const noexcept { return file_; }
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path, const std::string& problem) const {
+    if (mark.is_null()) throw ScenarioError(file_, 0, 0, path, problem);
+    throw ScenarioError(file_, mark.line + 1, mark.column + 1, path, problem);
+  }
+
+  /// Where to report a bad value: the value, or its key when the value is empty (yaml-cpp
+  /// puts an empty value's mark at the start of the next line).
+  [[nodiscard]] static YAML::Mark value_mark(const YAML::Node& value, const YAML::Mark& key) {
+    return value.IsNull() || value.Mark().is_null() ? key : value.Mark();
+  }
+
+  /// One key of a mapping: its name, where it is, its value.
+  struct Entry {
+    std::string key;
+    YAML::Mark mark;
+    YAML::Node value;
+  };
+
+  /// The entries of the mapping `node` at `path`, in file order. Duplicate keys are errors,
+  /// and so are keys outside `allowed` unless `allowed` is empty (a mapping of key paths).
+  [[nodiscard]] std::vector<Entry> entries(const YAML::Node& node, const YAML::Mark& where, const std::string& path,
+                                           std::span<const std::string_view> allowed) const {
+    if (!node.IsMap()) fail(value_mark(node, where), path, "expected a mapping, got " + detail::describe(node));
+    std::vector<Entry> out;
+    for (const auto& item : node) {
+      const YAML::Node& key = item.first;
+      if (!key.IsScalar()) fail(key.Mark(), path, "a key must be a plain name, got " + detail::describe(key));
+      const std::string& name = key.Scalar();
+      const std::string key_path = path.empty() ? name : path + '.' + name;
+      for (const Entry& previous : out)
+        if (previous.key == name)
+          fail(key.Mark(), key_path,
+               "duplicate key (first given at line " + std::to_string(previous.mark.line + 1) + ", column " +
+                   std::to_string(previous.mark.column + 1) + ")");
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+        fail(key.Mark(), key_path, detail::unknown_key_problem(name, allowed));
+      out.push_back(Entry{name, key.Mark(), item.second});
+    }
+    return out;
+  }
+
+  [[nodiscard]] double number(const Entry& e, const std::string& path) const {
+    double value = 0.0;
+    if (const auto problem = detail::number_problem(e.value, value)) fail(value_mark(e.value, e.mark), path, *problem);
+    return value;
+  }
+
+  /// A finite number, else "<value> must be <rule>".
+  [[nodiscard]] double finite_number(const Entry& e, const std::string& path, bool nonnegative) const {
+    const double value = number(e, path);
+    if (!std::isfinite(value) || (nonnegative && value < 0.0))
+      fail(value_mark(e.value, e.mark), path,
+           format_number(value) + (nonnegative ? " must be finite and >= 0" : " must be finite"));
+    return value;
+  }
+
+  /// A whole number written as plain decimal digits, at most `max`.
+  [[nodiscard]] std::uint64_t whole(const Entry& e, const std::string& path, std::uint64_t min,
+                                    std::uint64_t max) const {
+    const YAML::Mark at = value_mark(e.value, e.mark);
+    const std::string expected = "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+    if (!e.value.IsScalar() || e.value.Tag() == "!") fail(at, path, expected + ", got " + detail::describe(e.value));
+    const std::string& text = e.value.Scalar();
+    std::uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc{} || end != text.data() + text.size() || value < min || value > max)
+      fail(at, path, expected + ", got " + detail::describe(e.value));
+    return value;
+  }
+
+  [[nodiscard]] std::string text(const Entry& e, const std::string& path) const {
+    if (!e.value.IsScalar()) fail(value_mark(e.value, e.mark), path, "expected a string, got " + detail::describe(e.value));
+    return e.value.Scalar();
+  }
+
+  [[nodiscard]] std::vector<Entry> list(const Entry& e, const std::string& path) const {
+    if (!e.value.IsSequence()) fail(value_mark(e.value, e.mark), path, "expected a list, got " + detail::describe(e.value));
+    std::vector<Entry> items;
+    for (std::size_t i = 0; i < e.value.size(); ++i)
+      items.push_back(Entry{path + '[' + std::to_string(i) + ']', e.value[i].Mark(), e.value[i]});
+    return items;
+  }
+
+ private:
+  std::string file_;
+};
+
+/// A YAML double-quoted string: reads back as exactly `text`, and as a string.
+std::string double_quoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      static constexpr char hex[] = "0123456789ABCDEF";
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out + '"';
+}
+
+/// `node` as flow YAML that reads back to the same nodes, with the same quoting: yaml-cpp's
+/// emitter drops the quotes of "0.7", which would turn a quoted string into a number and
+/// hide the mistake the scenario parser reports. A plain scalar is written as it was, or
+/// quoted if it holds a flow indicator (then it cannot be a number anyway).
+std::string flow_yaml(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      std::string out = "{";
+      for (const auto& item : node)
+        out += (out.size() > 1 ? ", " : "") + flow_yaml(item.first) + ": " + flow_yaml(item.second);
+      return out + "}";
+    }
+    case YAML::NodeType::Sequence: {
+      std::string out = "[";
+      for (const auto& item : node) out += (out.size() > 1 ? ", " : "") + flow_yaml(item);
+      return out + "]";
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& text = node.Scalar();
+      const std::string& tag = node.Tag();
+      const bool plain_safe = !text.empty() && text.find_first_of(",[]{}#:\"'\n") == std::string::npos &&
+                              text.front() != ' ' && text.back() != ' ';
+      if (tag == "!" || !plain_safe) return double_quoted(text);
+      if (tag != "?") return "!<" + tag + "> " + text;
+      return text;
+    }
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined: break;
+  }
+  return "~";
+}
+
+/// FNV-1a, 64 bits (Fowler, Noll, Vo): small, fixed, the same on every platform.
+std::uint64_t fnv1a(std::string_view text, std::uint64_t hash = 0xcbf29ce484222325ULL) {
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+std::string hex16(std::uint64_t value) {
+  static constexpr char digits[] = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, value >>= 4) out[static_cast<std::size_t>(i)] = digits[value & 0xf];
+  return out;
+}
+
+/// The node at a --set key path ("a.b[2].c") below `node`, if there is one. Recursive and
+/// without assignments: assigning a yaml-cpp Node writes through it instead of rebinding it.
+std::optional<YAML::Node> find_key(const YAML::Node& node, std::string_view path) {
+  const std::size_t dot = path.find('.');
+  std::string_view segment = path.substr(0, dot);
+  std::optional<std::size_t> index;
+  if (const std::size_t open = segment.find('['); open != std::string_view::npos && segment.back() == ']') {
+    const std::string_view digits = segment.substr(open + 1, segment.size() - open - 2);
+    std::size_t i = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), i);
+    if (digits.empty() || ec != std::errc{} || end != digits.data() + digits.size()) return std::nullopt;
+    index = i;
+    segment = segment.substr(0, open);
+  }
+  if (!node.IsMap()) return std::nullopt;
+  const YAML::Node child = node[std::string(segment)];
+  if (!child) return std::nullopt;
+  if (index && (!child.IsSequence() || *index >= child.size())) return std::nullopt;
+  const YAML::Node found = index ? child[*index] : child;
+  if (dot == std::string_view::npos) return found;
+  return find_key(found, path.substr(dot + 1));
+}
+
+/// The base scenario after `set`, and everything the checks of the key paths need.
+struct Base {
+  std::string file;
+  std::string text;
+  std::vector<std::string> overrides;  ///< `set`
+  std::vector<YAML::Mark> marks;       ///< where each override is in the spec
+  LoadedScenario loaded;
+  YAML::Node resolved;  ///< every key of the resolved scenario, design model included
+};
+
+/// Parses the base scenario with `overrides` (and `extra` after them). A problem with one of
+/// the spec's overrides is reported at its place in the spec, as `prefix.key.path`.
+LoadedScenario parse_base(const SpecReader& r, const Base& base, const std::string& prefix,
+                          const std::vector<std::pair<std::string, YAML::Mark>>& extra = {}) {
+  std::vector<std::string> all = base.overrides;
+  for (const auto& [text, mark] : extra) all.push_back(text);
+  try {
+    return parse_scenario(base.text, base.file, all);
+  } catch (const ScenarioError& e) {
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (e.file() != "--set " + all[i]) continue;
+      const bool from_set = i < base.overrides.size();
+      r.fail(from_set ? base.marks[i] : extra[i - base.overrides.size()].second,
+             (from_set ? std::string("set") : prefix) + (e.key_path().empty() ? "" : "." + e.key_path()), e.problem());
+    }
+    throw;
+  }
+}
+
+/// What kind of value the base scenario has at a varied key path.
+enum class KeyKind { number, text };
+
+/// Checks that `path` names one value of the base scenario and returns its kind and text.
+std::pair<KeyKind, std::string> check_key_path(const SpecReader& r, const Base& base, const std::string& prefix,
+                                               const std::string& path, const YAML::Mark& mark) {
+  const std::string where = prefix + "." + path;
+  if (path == "controller.type")
+    r.fail(mark, where, "the controllers are given by 'controllers', not varied as a key");
+  const std::optional<YAML::Node> found = find_key(base.resolved, path);
+  if (!found) {
+    // Not a key: let the scenario parser say why, with its "did you mean" hint.
+    (void)parse_base(r, base, prefix, {{path + "=0", mark}});
+    r.fail(mark, where, "not a key of the base scenario");
+  }
+  const YAML::Node& node = *found;
+  if (node.IsMap()) r.fail(mark, where, "is a section, not a value: vary one of its keys (e.g. " + path + "." +
+                                            node.begin()->first.Scalar() + ")");
+  if (node.IsSequence())
+    r.fail(mark, where, "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." +
+                            (node.size() > 0 && node[0].IsMap() ? node[0].begin()->first.Scalar() : "key") + ")");
+  double value = 0.0;
+  if (detail::number_problem(node, value)) return {KeyKind::text, node.Scalar()};
+  return {KeyKind::number, node.Scalar()};
+}
+
+/// The value of a distribution's key that names one number.
+Distribution read_distribution(const SpecReader& r, const SpecReader::Entry& e, const std::string& path,
+                               double base_value) {
+  static constexpr std::array<std::string_view, 4> kinds{"uniform", "normal", "uniform_relative", "normal_relative"};
+  const auto items = r.entries(e.value, e.mark, path, kinds);
+  if (items.size() != 1)
+    r.fail(SpecReader::value_mark(e.value, e.mark), path,
+           "expected exactly one of uniform, normal, uniform_relative, normal_relative, got " +
+               std::to_string(items.size()));
+  const SpecReader::Entry& d = items.front();
+  const std::string dpath = path + "." + d.key;
+  const double spread = std::abs(base_value);
+  if (d.key == "uniform") {
+    const auto bounds = r.list(d, dpath);
+    if (bounds.size() != 2) r.fail(SpecReader::value_mark(d.value, d.mark), dpath, "expected [low, high], got a list of " + std::to_string(bounds.size()));
+    const double low = r.finite_number(bounds[0], bounds[0].key, false);
+    const double high = r.finite_number(bounds[1], bounds[1].key, false);
+    if (!(low <= high)) r.fail(bounds[1].mark, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
+    return {Distribution::Kind::uniform, low, high};
+  }
+  if (d.key == "normal") {
+    static constexpr std::array<std::string_view, 2> keys{"mean", "std"};
+    const auto params = r.entries(d.value, d.mark, dpath, keys);
+    double mean = 0.0, deviation = 0.0;
+    bool has_mean = false, has_deviation = false;
+    for (const auto& p : params) {
+      if (p.key == "mean") {
+        mean = r.finite_number(p, dpath + ".mean", false);
+        has_mean = true;
+      } else {
+        deviation = r.finite_number(p, dpath + ".std", true);
+        has_deviation = true;
+      }
+    }
+    if (!has_mean || !has_deviation)
+      r.fail(SpecReader::value_mark(d.value, d.mark), dpath + (has_mean ? ".std" : ".mean"), "missing");
+    return {Distribution::Kind::normal, mean, deviation};
+  }
+  const double relative = r.finite_number(d, dpath, true);
+  if (d.key == "uniform_relative")
+    return {Distribution::Kind::uniform, base_value - relative * spread, base_value + relative * spread};
+  return {Distribution::Kind::normal, base_value, relative * spread};
+}
+
+}  // namespace
+
+std::string override_text(const SweepValue& value) {
+  // Quoted, so that a text that looks like something else in YAML ("null", "1e3", "a: b")
+  // stays the text it was; a text key accepts any string.
+  if (const auto* text = std::get_if<std::string>(&value)) return double_quoted(*text);
+  const double x = std::get<double>(value);
+  if (std::isnan(x)) return ".nan";
+  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+  return format_number(x);
+}
+
+std::string cell_text(const SweepValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return *text;
+  std::string out;
+  append_number(out, std::get<double>(value));
+  return out;
+}
+
+std::size_t SweepSpec::case_count() const noexcept {
+  if (design == Design::monte_carlo) return monte_carlo_cases;
+  std::size_t n = 1;
+  for (const SweepParameter& p : parameters) n *= p.values.size();
+  return n;
+}
+
+std::vector<SweepValue> SweepSpec::case_values(std::size_t index) const {
+  if (index >= case_count())
+    throw std::out_of_range("sweep case " + std::to_string(index) + " of " + std::to_string(case_count()));
+  std::vector<SweepValue> values(parameters.size());
+  if (design == Design::monte_carlo) {
+    Random random(case_seed(seed, index));
+    for (std::size_t k = 0; k < parameters.size(); ++k) values[k] = parameters[k].distribution.sample(random);
+    return values;
+  }
+  // Mixed radix, last key fastest: the digits come off the low end from the last key back.
+  for (std::size_t k = parameters.size(); k-- > 0;) {
+    const std::size_t radix = parameters[k].values.size();
+    values[k] = parameters[k].values[index % radix];
+    index /= radix;
+  }
+  return values;
+}
+
+std::vector<std::string> SweepSpec::case_overrides(std::size_t index, ControllerType controller) const {
+  std::vector<std::string> out = overrides;
+  const std::vector<SweepValue> values = case_values(index);
+  for (std::size_t k = 0; k < parameters.size(); ++k) out.push_back(parameters[k].key_path + "=" + override_text(values[k]));
+  out.push_back("controller.type=" + std::string(to_string(controller)));
+  return out;
+}
+
+std::vector<std::string> SweepSpec::key_paths() const {
+  std::vector<std::string> out;
+  for (const SweepParameter& p : parameters) out.push_back(p.key_path);
+  return out;
+}
+
+SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const std::filesystem::path& directory) {
+  const SpecReader r(file);
+  const YAML::Node root = detail::load_mapping_document(text, file, "sweep spec");
+  static constexpr std::array<std::string_view, 5> top{"base", "controllers", "set", "grid", "monte_carlo"};
+  const auto entries = r.entries(root, root.Mark(), "", top);
+  const auto find = [&](std::string_view key) -> const SpecReader::Entry* {
+    const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.key == key; });
+    return it == entries.end() ? nullptr : &*it;
+  };
+
+  SweepSpec spec;
+  spec.file = file;
+  const SpecReader::Entry* base_entry = find("base");
+  if (!base_entry) r.fail(root.Mark(), "base", "missing: the base scenario file, relative to the spec");
+  const std::filesystem::path base_path(r.text(*base_entry, "base"));
+  spec.base_file = (base_path.is_absolute() ? base_path : directory / base_path).lexically_normal();
+
+  Base base;
+  base.file = spec.base_file.string();
+  base.text = detail::read_text_file(spec.base_file, "scenario");
+  if (const SpecReader::Entry* set = find("set")) {
+    for (const auto& e : r.entries(set->value, set->mark, "set", {})) {
+      if (e.key == "controller.type")
+        r.fail(e.mark, "set.controller.type", "the controllers are given by 'controllers', not set");
+      base.overrides.push_back(e.key + "=" + flow_yaml(e.value));
+      base.marks.push_back(e.mark);
+    }
+  }
+  base.loaded = parse_base(r, base, "set");
+  Scenario with_model = base.loaded.scenario;
+  with_model.controller_model_from_vessel = false;  // so that to_yaml writes controller.model too
+  base.resolved = YAML::Load(to_yaml(with_model, false));
+  spec.base_text = base.text;
+  spec.overrides = base.overrides;
+  spec.warnings = base.loaded.warnings;
+
+  if (const SpecReader::Entry* c = find("controllers")) {
+    for (const auto& item : r.list(*c, "controllers")) {
+      const std::string name = r.text(item, item.key);
+      const std::optional<ControllerType> type = parse_controller_type(name);
+      if (!type) {
+        static constexpr std::array<std::string_view, 3> names{"tlc", "ndo-tlc", "fdo-tlc"};
+        const std::optional<std::string> hint = detail::closest_name(name, names);
+        r.fail(item.mark, item.key,
+               "'" + name + "' is not one of tlc, ndo-tlc, fdo-tlc" + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+      }
+      if (std::find(spec.controllers.begin(), spec.controllers.end(), *type) != spec.controllers.end())
+        r.fail(item.mark, item.key, "'" + name + "' is given twice");
+      spec.controllers.push_back(*type);
+    }
+    if (spec.controllers.empty()) r.fail(SpecReader::value_mark(c->value, c->mark), "controllers", "the list is empty");
+  } else {
+    spec.controllers.push_back(base.loaded.scenario.controller.type);
+  }
+
+  const SpecReader::Entry* grid = find("grid");
+  const SpecReader::Entry* monte_carlo = find("monte_carlo");
+  if (grid && monte_carlo) r.fail(monte_carlo->mark, "monte_carlo", "give either grid or monte_carlo, not both");
+  if (!grid && !monte_carlo) r.fail(root.Mark(), "", "missing: grid or monte_carlo, the cases to run");
+
+  // A key both set and varied would be varied silently over the set value.
+  const auto check_not_set = [&](const SpecReader::Entry& e, const std::string& where) {
+    for (std::size_t i = 0; i < base.overrides.size(); ++i)
+      if (base.overrides[i].starts_with(e.key + "="))
+        r.fail(e.mark, where, "is also given in set (line " + std::to_string(base.marks[i].line + 1) + ")");
+  };
+  std::size_t cases = 1;
+  if (grid) {
+    spec.design = SweepSpec::Design::grid;
+    for (const auto& e : r.entries(grid->value, grid->mark, "grid", {})) {
+      const std::string where = "grid." + e.key;
+      check_not_set(e, where);
+      const auto [kind, base_text] = check_key_path(r, base, "grid", e.key, e.mark);
+      SweepParameter p{e.key, {}, {}};
+      for (const auto& item : r.list(e, where)) {
+        const std::string item_path = "grid." + item.key;
+        if (kind == KeyKind::number) {
+          p.values.emplace_back(r.number(item, item_path));
+        } else {
+          const SweepValue value = r.text(item, item_path);
+          (void)parse_base(r, base, "grid", {{e.key + "=" + override_text(value), item.mark}});
+          p.values.push_back(value);
+        }
+      }
+      if (p.values.empty()) r.fail(SpecReader::value_mark(e.value, e.mark), where, "the list is empty");
+      if (cases > kMaxCases / p.values.size())
+        r.fail(e.mark, where, "the grid has more than " + std::to_string(kMaxCases) + " cases");
+      cases *= p.values.size();
+      spec.parameters.push_back(std::move(p));
+    }
+  } else {
+    spec.design = SweepSpec::Design::monte_carlo;
+    static constexpr std::array<std::string_view, 3> keys{"seed", "cases", "draws"};
+    const auto mc = r.entries(monte_carlo->value, monte_carlo->mark, "monte_carlo", keys);
+    bool has_seed = false, has_cases = false, has_draws = false;
+    for (const auto& e : mc) {
+      if (e.key == "seed") {
+        spec.seed = r.whole(e, "monte_carlo.seed", 0, std::numeric_limits<std::uint64_t>::max());
+        has_seed = true;
+      } else if (e.key == "cases") {
+        spec.monte_carlo_cases = r.whole(e, "monte_carlo.cases", 1, kMaxCases);
+        has_cases = true;
+      } else {
+        has_draws = true;
+        for (const auto& d : r.entries(e.value, e.mark, "monte_carlo.draws", {})) {
+          const std::string where = "monte_carlo.draws." + d.key;
+          check_not_set(d, where);
+          const auto [kind, base_text] = check_key_path(r, base, "monte_carlo.draws", d.key, d.mark);
+          if (kind != KeyKind::number)
+            r.fail(d.mark, where, "is not a number ('" + base_text + "'): draw numbers only; a grid can list other values");
+          double base_value = 0.0;
+          (void)detail::number_problem(*find_key(base.resolved, d.key), base_value);
+          spec.parameters.push_back(SweepParameter{d.key, {}, read_distribution(r, d, where, base_value)});
+        }
+      }
+    }
+    const std::array<std::pair<bool, std::string_view>, 3> required{
+        {{has_seed, "seed"}, {has_cases, "cases"}, {has_draws, "draws"}}};
+    for (const auto& [has, key] : required)
+      if (!has) r.fail(monte_carlo->mark, "monte_carlo." + std::string(key), "missing");
+  }
+
+  // The note the scenario parser gives for an omitted design model matters more here: a
+  // varied vessel key then moves the design model too, so the controller knows every vessel.
+  if (base.loaded.scenario.controller_model_from_vessel) {
+    const auto vessel = std::find_if(spec.parameters.begin(), spec.parameters.end(),
+                                     [](const SweepParameter& p) { return p.key_path.starts_with("vessel."); });
+    if (vessel != spec.parameters.end())
+      spec.notes.push_back(file + ": " + vessel->key_path +
+                           " is varied and the base scenario gives no controller.model: the design model follows "
+                           "the vessel in every case; set controller.model to hold it fixed");
+  }
+  spec.hash = hex16(fnv1a(base.text, fnv1a(std::string(text) + '\0', fnv1a("trackline sweep 1\n"))));
+  return spec;
+}
+
+SweepSpec load_sweep_spec(const std::filesystem::path& file) {
+  const std::string text = detail::read_text_file(file, "sweep spec");
+  return parse_sweep_spec(text, file.string(), file.parent_path());
+}
+
+std::optional<Shard> parse_shard(std::string_view text) noexcept {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string_view::npos) return std::nullopt;
+  const auto whole = [](std::string_view digits, std::size_t& out) {
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), out);
+    return !digits.empty() && ec == std::errc{} && end == digits.data() + digits.size();
+  };
+  Shard shard;
+  if (!whole(text.substr(0, slash), shard.index) || !whole(text.substr(slash + 1), shard.count)) return std::nullopt;
+  if (shard.count == 0 || shard.index >= shard.count) return std::nullopt;
+  return shard;
+}
+
+}  // namespace trackline::io
