@@ -23,7 +23,9 @@ target_compile_options(trackline_options INTERFACE
   -ffp-contract=off -fno-fast-math -fno-math-errno
   $<$<CONFIG:Release>:${TRACKLINE_OPTIMIZE}>)
 add_library(trackline_warnings INTERFACE)
-target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-restrict: GCC 12 at -O3 reports a false positive inside std::string (GCC bug 105651).
+target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # ---- core library: the standard library only -------------------------------------------
 add_library(trackline

@@ -6,7 +6,9 @@ CMAKE_FLAGS ?=
 DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
                    libeigen3-dev libgtest-dev libgmock-dev gnuplot-nox
 
-.PHONY: deps configure build reproduce test clean
+BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
+
+.PHONY: deps configure build reproduce test bench clean
 
 deps:
 	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
@@ -24,6 +26,13 @@ reproduce: build
 ## Build and run the whole test suite.
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+## Benchmarks (Release, pinned to core 0), callgrind instruction counts, reproduce end to end.
+bench: deps
+	@./scripts/install-deps.sh $(BENCH_PACKAGES)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DTRACKLINE_BUILD_BENCH=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS)
+	./bench/run.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD)

@@ -28,28 +28,37 @@ ControllerType type_of() {
   else return ControllerType::fdo_tlc;
 }
 
-// One sampled update(m, dt) along a realistic measurement sequence (case 3 trajectory).
-// Reports the mean (the benchmark's time) and the worst single update as a counter.
+// One sampled update(m, dt) along a realistic measurement sequence (case 3 trajectory at
+// 100 Hz). The benchmark's time is the mean; each call is also timed on its own (steady_clock,
+// whose own cost of about 20 ns is included) into a preallocated buffer, and the counters give
+// the median, the 99.9th percentile and the worst call. On a general-purpose OS the worst call
+// is set by interrupts and preemption, not by the controller; the 99.9th percentile is the
+// honest figure for a real-time budget.
 template <class C>
 void BM_Update(benchmark::State& state) {
   const Scenario s = paper::case_scenario(3, type_of<C>());
   std::vector<Measurement> trace;
   simulate(s, [&](const Sample& x) { trace.push_back(x.measurement); }, 1);
   C controller = make<C>(s);
+  std::vector<double> call_ns;
+  call_ns.reserve(1 << 22);
   std::size_t i = 0;
-  double worst_ns = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const ControlOutput out = controller.update(trace[i], s.simulation.step);
     const auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(out);
-    worst_ns = std::max(worst_ns, std::chrono::duration<double, std::nano>(t1 - t0).count());
+    if (call_ns.size() < call_ns.capacity()) call_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
     if (++i == trace.size()) {
       i = 0;
       controller.reset();
     }
   }
-  state.counters["worst_ns"] = worst_ns;
+  std::sort(call_ns.begin(), call_ns.end());
+  const auto at = [&](double q) { return call_ns[static_cast<std::size_t>(q * static_cast<double>(call_ns.size() - 1))]; };
+  state.counters["median_ns"] = at(0.5);
+  state.counters["p999_ns"] = at(0.999);
+  state.counters["worst_ns"] = call_ns.back();
 }
 
 // One closed-loop RK4 step (plant + controller in all four stages + metric integrals + the

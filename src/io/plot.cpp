@@ -144,8 +144,7 @@ std::string gnuplot_script(const PaperFigure& figure, const fs::path& dir) {
   s += preamble(figure.title, figure.name, data, base);
   s += "\n# Trajectory columns:";
   const std::vector<std::string>& columns = trajectory_columns();
-  // Appended piecewise: `" " + std::to_string(...)` trips GCC 12's false -Wrestrict alarm.
-  for (std::size_t i = 0; i < columns.size(); ++i) s.append(" ").append(std::to_string(i + 1)).append("=").append(columns[i]);
+  for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
   s += "\nduration = " + format_number(figure.duration) + "\n";
   s += "stride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
   s += R"(
@@ -211,9 +210,9 @@ std::string gnuplot_distribution_script(const DistributionFigure& figure, const 
   if (figure.boxes.empty()) throw std::invalid_argument("gnuplot_distribution_script: a figure needs a box");
   const fs::path base = fs::absolute(dir).lexically_normal();
   std::string s = preamble(figure.title, figure.name, {figure.data}, base);
-  // The boxes as an inline table: x, q05, q25, q50, q75, q95. A group without values has
-  // no row, and then only its label shows.
-  // Comma-separated with a header, like every file under `set datafile` below.
+  // The boxes as an inline table: x, q05, q25, q50, q75, q95, comma-separated with a header
+  // like every file under `set datafile` below. A group without values has no row; only its
+  // label shows.
   s += "\n# The boxes: x, then the 5, 25, 50, 75 and 95 % quantiles (computed by trackline).\n"
        "$boxes << EOD\nx,q05,q25,q50,q75,q95\n";
   bool any = false;
@@ -222,7 +221,7 @@ std::string gnuplot_distribution_script(const DistributionFigure& figure, const 
     if (!std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); })) continue;
     any = true;
     s += std::to_string(i + 1);
-    for (double v : q) s.append(",").append(format_number(v));
+    for (double v : q) s += "," + format_number(v);
     s += "\n";
   }
   s += "EOD\n";
@@ -246,12 +245,12 @@ jitter(n) = 0.32 * (n * 0.6180339887498949 - floor(n * 0.6180339887498949) - 0.5
   s += "set ylabel " + quote(figure.y_label) + "\n";
   s += "set xtics (" + tics + ") nomirror\n";
   s += "set xrange [0.4:" + format_number(static_cast<double>(figure.boxes.size()) + 0.6) + "]\n";
-  // The value axis spans the data (not widened to the next tic), plus a margin.
   // Log axis: labelled tics at 1, 2 and 5 per decade, so that a range of one or two decades
   // is readable (gnuplot labels only the decades).
   if (figure.log_scale && any)
     s += "set logscale y\nset ytics format '%g'\nset mytics 10\n"
          "do for [e = -20:20] { set ytics add (10.0**e, 2 * 10.0**e, 5 * 10.0**e) }\n";
+  // The value axis spans the data (not widened to the next tic), plus a margin.
   s += "set autoscale yfix\nset offsets 0, 0, graph 0.05, graph 0.05\n";
   if (!any) s += "set yrange [0:1]\nset label 1 'no successful runs' at graph 0.5, 0.5 center\n";
   s += R"(set grid ytics mytics lc rgb '#d8d8d8'
@@ -272,11 +271,15 @@ do for [pass = 1:2] {
 )";
   const std::string value = "column(" + quote(figure.value_column) + ")";
   const std::string filter = "strcol(" + quote(figure.filter_column) + ")";
-  // Points first, boxes over them; both read the same CSV through data1.
-  s += "  plot for [g = 1:words(groups)] data1 using (g + jitter($0)):(drawn(word(groups, g), " + filter +
-       ") ? " + value + " : NaN) with points pt 7 ps 0.8 lc rgb '#800072B2' title (g == 1 ? 'one case' : '')";
-  if (any) {
-    s += ", \\\n       $boxes using 1:3:2:6:5 with candlesticks whiskerbars 0.6 lw 1.5 lc rgb '#D55E00' "
+  if (!any) {
+    // Nothing to draw: the frame and its label (points from an empty table would only
+    // make gnuplot warn).
+    s += "  plot NaN notitle";
+  } else {
+    // The points from the CSV, then the boxes from $boxes over them.
+    s += "  plot for [g = 1:words(groups)] data1 using (g + jitter($0)):(drawn(word(groups, g), " + filter +
+         ") ? " + value + " : NaN) with points pt 7 ps 0.8 lc rgb '#800072B2' title (g == 1 ? 'one case' : ''), \\\n"
+         "       $boxes using 1:3:2:6:5 with candlesticks whiskerbars 0.6 lw 1.5 lc rgb '#D55E00' "
          "title 'box 25-75 %, whiskers 5-95 %', \\\n"
          "       $boxes using 1:4:4:4:4 with candlesticks lw 3 lc rgb '#000000' title 'median'";
   }

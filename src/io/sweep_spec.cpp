@@ -440,7 +440,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
       const auto [kind, base_text] = check_key_path(r, base, "grid", e.key, e.mark);
       SweepParameter p{e.key, {}, {}};
       for (const auto& item : r.list(e, where)) {
-        const std::string item_path = "grid." + item.key;
+        const std::string& item_path = item.key;
         if (kind == KeyKind::number) {
           p.values.emplace_back(r.number(item, item_path));
         } else {

@@ -51,7 +51,7 @@ TEST(Allocation, SimulationLoopAllocatesNothing) {
   ASSERT_EQ(g_allocations.load() - before, 1);
 
   trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
-  sc.simulation.duration = 20.0;
+  sc.simulation.duration = 520.0;  // a whole paper run
   EXPECT_EQ(allocations_in_simulate(sc, trackline::Tlc(sc.controller.tlc)), 0);
   EXPECT_EQ(allocations_in_simulate(sc, trackline::NdoTlc({sc.controller.tlc, sc.controller.ndo})), 0);
   EXPECT_EQ(allocations_in_simulate(sc, trackline::FdoTlc({sc.controller.tlc, sc.controller.fdo})), 0);
@@ -62,7 +62,7 @@ long allocations_in_updates(C controller) {
   controller.reset();
   const long before = g_allocations.load();
   double sink = 0.0;
-  for (int n = 0; n < 1000; ++n)
+  for (int n = 0; n < 100000; ++n)
     sink += controller.update(trackline::Measurement{300.0 - 0.1 * n, 0.01 * n, 0.001}, 0.01).rudder;
   const long after = g_allocations.load();
   EXPECT_TRUE(std::isfinite(sink));

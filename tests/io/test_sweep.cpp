@@ -1,0 +1,567 @@
+// Batch studies (sweep.hpp, docs/sweep.md): the portable random numbers, seeds, grid order,
+// statistics, spec parsing, cases.csv round trips, merging shards, and a small real sweep
+// whose rows do not depend on the thread count or the sharding.
+//
+// The reference values of the random numbers come from an independent Python implementation
+// of the same published algorithms (Python integers and IEEE doubles), kept here so that it
+// can be run again:
+//
+//   import math; M = (1 << 64) - 1
+//   def mix(z):
+//       z = ((z ^ (z >> 30)) * 0xbf58476d1ce4e5b9) & M
+//       z = ((z ^ (z >> 27)) * 0x94d049bb133111eb) & M
+//       return z ^ (z >> 31)
+//   def splitmix(seed, n):
+//       out = []
+//       for _ in range(n): seed = (seed + 0x9e3779b97f4a7c15) & M; out.append(mix(seed))
+//       return out
+//   rotl = lambda x, k: ((x << k) | (x >> (64 - k))) & M
+//   class Xoshiro:  # xoshiro256** 1.0
+//       def __init__(self, seed): self.s = splitmix(seed, 4)
+//       def next(self):
+//           s = self.s; r = (rotl((s[1] * 5) & M, 7) * 9) & M; t = (s[1] << 17) & M
+//           s[2] ^= s[0]; s[3] ^= s[1]; s[1] ^= s[2]; s[0] ^= s[3]; s[2] ^= t; s[3] = rotl(s[3], 45)
+//           return r
+//       def uniform(self): return (self.next() >> 11) * 2.0**-53
+//       def normal(self):
+//           while True:
+//               u = 2 * self.uniform() - 1; v = 2 * self.uniform() - 1; q = u * u + v * v
+//               if 0 < q < 1: return u * math.sqrt(-2 * plog(q) / q)
+//   def plog(x):  # portable_log
+//       m, e = math.frexp(x)
+//       if m < 0.70710678118654752440: m *= 2; e -= 1
+//       s = (m - 1) / (m + 1); s2 = s * s; series = 1 / 25
+//       for k in range(11, -1, -1): series = 1 / (2 * k + 1) + s2 * series
+//       return e * 6.93147180369123816490e-01 + (e * 1.90821492927058770002e-10 + 2 * s * series)
+//   case_seed = lambda seed, i: mix(seed ^ mix(i))
+//
+// The same Python gives xoshiro256** from the state {1, 2, 3, 4} as 11520, 0, 1509978240,
+// 1215971899390074240 (the published test vector) and splitmix64 from 1234567 as Vigna's
+// splitmix64.c does.
+#include "trackline/io/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "trackline/io/scenario_file.hpp"
+#include "trackline/metrics/statistics.hpp"
+
+namespace trackline::io {
+namespace {
+
+const std::filesystem::path kFixtures = std::filesystem::path(TRACKLINE_SOURCE_DIR) / "tests" / "cli" / "fixtures";
+
+/// A spec over the CLI tests' base scenario (20 s of the paper's case 3).
+SweepSpec spec_from(const std::string& body) {
+  return parse_sweep_spec("base: sweep_base.yaml\n" + body, "spec.yaml", kFixtures);
+}
+
+/// The message of the ScenarioError that parsing `body` throws ("" if none).
+std::string spec_error(const std::string& body) {
+  try {
+    (void)spec_from(body);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+// ---- random numbers -----------------------------------------------------------------------
+
+TEST(SweepRandom, Splitmix64MatchesTheReferenceSequence) {
+  std::uint64_t state = 1234567;
+  const std::uint64_t expected[] = {6457827717110365317ULL, 3203168211198807973ULL, 9817491932198370423ULL,
+                                    4593380528125082431ULL, 16408922859458223821ULL};
+  for (std::uint64_t e : expected) EXPECT_EQ(splitmix64_next(state), e);
+}
+
+TEST(SweepRandom, Xoshiro256StarStarSeededBySplitmixMatchesTheReference) {
+  Random random(42);
+  EXPECT_EQ(random.next(), 1546998764402558742ULL);
+  EXPECT_EQ(random.next(), 6990951692964543102ULL);
+  EXPECT_EQ(random.next(), 12544586762248559009ULL);
+}
+
+TEST(SweepRandom, UniformIsTheTop53BitsAndMatchesTheReference) {
+  Random random(42);
+  EXPECT_EQ(random.uniform(), 0.08386297105988216);
+  EXPECT_EQ(random.uniform(), 0.3789802506626686);
+  EXPECT_EQ(random.uniform(), 0.6800434110281394);
+  Random again(42);
+  for (int i = 0; i < 10000; ++i) {
+    const double u = again.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    ASSERT_EQ(std::ldexp(u, 53), std::floor(std::ldexp(u, 53)));  // a multiple of 2^-53
+  }
+}
+
+TEST(SweepRandom, NormalMatchesTheReferenceBitForBit) {
+  Random random(42);
+  EXPECT_EQ(bits(random.normal()), bits(-0.7262191382447857));
+  EXPECT_EQ(bits(random.normal()), bits(0.22162270150359337));
+  EXPECT_EQ(bits(random.normal()), bits(0.46417731016247366));
+}
+
+TEST(SweepRandom, NormalHasMeanZeroAndVarianceOne) {
+  Random random(20180601);
+  constexpr int n = 200000;
+  double sum = 0.0, squares = 0.0;
+  int beyond_two = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = random.normal();
+    sum += z;
+    squares += z * z;
+    beyond_two += std::abs(z) > 2.0;
+  }
+  // Standard errors: mean 1/sqrt(n) = 0.0022, variance sqrt(2/n) = 0.0032; 5 sigma.
+  EXPECT_NEAR(sum / n, 0.0, 0.011);
+  EXPECT_NEAR(squares / n, 1.0, 0.016);
+  EXPECT_NEAR(static_cast<double>(beyond_two) / n, 0.0455, 0.0025);  // P(|z| > 2)
+}
+
+TEST(SweepRandom, PortableLogIsWithinTwoUlpOfTheLibrary) {
+  const auto ulp_distance = [](double a, double b) {
+    const auto ia = static_cast<std::int64_t>(bits(a)), ib = static_cast<std::int64_t>(bits(b));
+    return ia > ib ? ia - ib : ib - ia;
+  };
+  Random random(1);
+  std::vector<double> xs{1.0, 2.0, 0.5, 10.0, 0.1, std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0),
+                         std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
+                         std::numeric_limits<double>::max(), 0.70710678118654752440, 1.4142135623730951};
+  for (int i = 0; i < 100000; ++i) xs.push_back(std::ldexp(random.uniform() + 0.5, static_cast<int>(random.next() % 200) - 100));
+  for (double x : xs) ASSERT_LE(ulp_distance(portable_log(x), std::log(x)), 2) << "x = " << x;
+  EXPECT_EQ(portable_log(1.0), 0.0);
+  EXPECT_TRUE(std::isnan(portable_log(-1.0)));
+  EXPECT_EQ(portable_log(0.0), -std::numeric_limits<double>::infinity());
+}
+
+TEST(SweepRandom, CaseSeedsMatchTheReferenceAndDifferBetweenNearbySeeds) {
+  EXPECT_EQ(case_seed(7, 0), 1346066267577507604ULL);
+  EXPECT_EQ(case_seed(7, 1), 16081153144031733784ULL);
+  EXPECT_EQ(case_seed(7, 2), 17499658949911634529ULL);
+  // With seed ^ index, case 1 of seed 0 would be case 0 of seed 1.
+  EXPECT_NE(case_seed(0, 1), case_seed(1, 0));
+}
+
+// ---- statistics ---------------------------------------------------------------------------
+
+TEST(SweepStatistics, QuantileIsType7) {
+  // NumPy's documented example: np.percentile([[10, 7, 4], [3, 2, 1]], 50) == 3.5.
+  const std::vector<double> numpy{1, 2, 3, 4, 7, 10};
+  EXPECT_EQ(quantile(numpy, 0.5), 3.5);
+  const std::vector<double> four{1, 2, 3, 4};
+  EXPECT_EQ(quantile(four, 0.0), 1.0);
+  EXPECT_EQ(quantile(four, 0.25), 1.75);  // h = 0.75
+  EXPECT_EQ(quantile(four, 0.75), 3.25);  // h = 2.25
+  EXPECT_EQ(quantile(four, 1.0), 4.0);
+  const std::vector<double> one{5};
+  EXPECT_EQ(quantile(one, 0.95), 5.0);
+  EXPECT_TRUE(std::isnan(quantile(std::vector<double>{}, 0.5)));
+  EXPECT_THROW((void)quantile(four, 1.5), std::invalid_argument);
+  EXPECT_THROW((void)quantile(four, std::nan("")), std::invalid_argument);
+}
+
+TEST(SweepStatistics, DescribeGivesMeanSampleStdAndQuantiles) {
+  const std::vector<double> x{9, 2, 4, 4, 5, 4, 7, 5};
+  const Statistics s = describe(x);
+  EXPECT_EQ(s.count, 8u);
+  EXPECT_EQ(s.mean, 5.0);
+  EXPECT_DOUBLE_EQ(s.standard_deviation, std::sqrt(32.0 / 7.0));
+  EXPECT_EQ(s.min, 2.0);
+  EXPECT_EQ(s.max, 9.0);
+  EXPECT_EQ(s.quantiles[2], 4.5);             // median of 2 4 4 4 5 5 7 9
+  EXPECT_DOUBLE_EQ(s.quantiles[0], 2.7);      // h = 0.35: 2 + 0.35 (4 - 2)
+  EXPECT_DOUBLE_EQ(s.quantiles[4], 8.3);      // h = 6.65: 7 + 0.65 (9 - 7)
+  const Statistics empty = describe(std::vector<double>{});
+  EXPECT_EQ(empty.count, 0u);
+  EXPECT_TRUE(std::isnan(empty.mean) && std::isnan(empty.quantiles[2]));
+  EXPECT_TRUE(std::isnan(describe(std::vector<double>{1.0}).standard_deviation));
+  EXPECT_THROW((void)describe(std::vector<double>{1.0, std::nan("")}), std::invalid_argument);
+}
+
+// ---- the spec -----------------------------------------------------------------------------
+
+TEST(SweepSpec, GridExpandsWithTheLastKeyFastest) {
+  const SweepSpec spec = spec_from(
+      "controllers: [tlc, fdo-tlc]\n"
+      "grid:\n"
+      "  vessel.K: [0.5, 0.7]\n"
+      "  controller.sold_start: [output, command]\n"
+      "  disturbance.sine[0].amplitude: [0, 0.1, 0.2]\n");
+  ASSERT_EQ(spec.case_count(), 12u);
+  EXPECT_EQ(spec.key_paths(), (std::vector<std::string>{"vessel.K", "controller.sold_start", "disturbance.sine[0].amplitude"}));
+  std::size_t i = 0;
+  for (double k : {0.5, 0.7})
+    for (const char* start : {"output", "command"})
+      for (double a : {0.0, 0.1, 0.2}) {
+        const std::vector<SweepValue> v = spec.case_values(i++);
+        EXPECT_EQ(std::get<double>(v[0]), k);
+        EXPECT_EQ(std::get<std::string>(v[1]), start);
+        EXPECT_EQ(std::get<double>(v[2]), a);
+      }
+  EXPECT_THROW((void)spec.case_values(12), std::out_of_range);
+  EXPECT_EQ(spec.case_overrides(5, ControllerType::tlc),
+            (std::vector<std::string>{"vessel.K=0.5", "controller.sold_start=\"command\"",
+                                      "disturbance.sine[0].amplitude=0.2", "controller.type=tlc"}));
+  EXPECT_EQ(spec_from("grid: {}\n").case_count(), 1u);
+}
+
+TEST(SweepSpec, MonteCarloResolvesRelativeFormsAndDrawsPerCase) {
+  const SweepSpec spec = spec_from(
+      "controllers: [tlc, ndo-tlc, fdo-tlc]\n"
+      "monte_carlo:\n"
+      "  seed: 7\n"
+      "  cases: 12\n"
+      "  draws:\n"
+      "    vessel.K: {uniform_relative: 0.3}\n"
+      "    vessel.T: {normal: {mean: 0.332, std: 0.03}}\n"
+      "    disturbance.sine[1].amplitude: {uniform: [0.1, 0.5]}\n"
+      "    initial.y: {normal_relative: 0.1}\n");
+  ASSERT_EQ(spec.case_count(), 12u);
+  ASSERT_EQ(spec.parameters.size(), 4u);
+  const Distribution& k = spec.parameters[0].distribution;
+  EXPECT_EQ(k.kind, Distribution::Kind::uniform);
+  EXPECT_EQ(k.a, 0.707 - 0.3 * 0.707);
+  EXPECT_EQ(k.b, 0.707 + 0.3 * 0.707);
+  const Distribution& y = spec.parameters[3].distribution;
+  EXPECT_EQ(y.kind, Distribution::Kind::normal);
+  EXPECT_EQ(y.a, 300.0);
+  EXPECT_EQ(y.b, 30.0);
+  // Case 0 from the Python reference: the values, and the override text of each.
+  const std::vector<SweepValue> v = spec.case_values(0);
+  EXPECT_EQ(bits(std::get<double>(v[0])), bits(0.6309966497680212));
+  EXPECT_EQ(bits(std::get<double>(v[1])), bits(0.3050790822665064));
+  EXPECT_EQ(bits(std::get<double>(v[2])), bits(0.15646153605566063));
+  EXPECT_EQ(spec.case_overrides(0, ControllerType::ndo_tlc)[0], "vessel.K=0.6309966497680212");
+  // A case's values do not depend on which cases were drawn before it.
+  EXPECT_EQ(spec.case_values(11), spec.case_values(11));
+  EXPECT_NE(spec.case_values(1), spec.case_values(2));
+  EXPECT_EQ(spec.hash.size(), 16u);
+  EXPECT_NE(spec.hash, spec_from("monte_carlo: {seed: 8, cases: 12, draws: {vessel.K: {uniform_relative: 0.3}}}\n").hash);
+}
+
+TEST(SweepSpec, SetOverridesComeFirstAndDefaultControllerIsTheBases) {
+  const SweepSpec spec = spec_from(
+      "set:\n"
+      "  simulation.duration: 5\n"
+      "  'disturbance.sine': [{amplitude: 0.4, frequency: 0.2}]\n"
+      "  name: \"run #2\"\n"
+      "monte_carlo: {seed: 1, cases: 2, draws: {'disturbance.sine[0].amplitude': {uniform_relative: 0.5}}}\n");
+  EXPECT_EQ(spec.controllers, std::vector<ControllerType>{ControllerType::fdo_tlc});
+  EXPECT_EQ(spec.overrides, (std::vector<std::string>{"simulation.duration=5",
+                                                      "disturbance.sine=[{amplitude: 0.4, frequency: 0.2}]",
+                                                      "name=\"run #2\""}));
+  // Relative to the value after `set`.
+  EXPECT_EQ(spec.parameters[0].distribution.a, 0.2);
+  EXPECT_EQ(spec.parameters[0].distribution.b, 0.4 + 0.5 * 0.4);
+  const LoadedScenario s = parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(1, ControllerType::tlc));
+  EXPECT_EQ(s.scenario.name, "run #2");
+  EXPECT_EQ(s.scenario.simulation.duration, 5.0);
+  EXPECT_EQ(s.scenario.controller.type, ControllerType::tlc);
+  EXPECT_EQ(s.scenario.disturbance.sines.size(), 1u);
+}
+
+TEST(SweepSpec, NotesThatAnOmittedDesignModelFollowsAVariedVessel) {
+  const SweepSpec spec = spec_from(
+      "set: {controller.model: {}}\n"  // still given by sweep_base.yaml, so no note
+      "grid: {vessel.K: [0.6]}\n");
+  EXPECT_TRUE(spec.notes.empty());
+  const SweepSpec follows =
+      parse_sweep_spec("base: short.yaml\ngrid: {vessel.T: [0.3]}\n", "spec.yaml", kFixtures);
+  ASSERT_EQ(follows.notes.size(), 1u);
+  EXPECT_NE(follows.notes[0].find("the design model follows the vessel"), std::string::npos);
+}
+
+TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
+  struct Case {
+    const char* body;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"controlers: [tlc]\ngrid: {}\n", "spec.yaml:2:1: controlers: unknown key (did you mean 'controllers'?)"},
+      {"grid: {vessel.Kx: [1]}\n", "spec.yaml:2:8: grid.vessel.Kx: unknown key (did you mean 'K'?)"},
+      {"grid: {vesel.K: [1]}\n", "spec.yaml:2:8: grid.vesel: unknown key (did you mean 'vessel'?)"},
+      {"grid: {'disturbance.sine[2].amplitude': [1]}\n",
+       "spec.yaml:2:8: grid.disturbance.sine[2]: index out of range: the list has 2 item(s)"},
+      {"grid: {vessel: [1]}\n", "spec.yaml:2:8: grid.vessel: is a section, not a value: vary one of its keys (e.g. vessel.K)"},
+      {"grid: {vessel.K: [\"0.7\"]}\n",
+       "spec.yaml:2:19: grid.vessel.K[0]: expected a number, got the quoted string \"0.7\" (write numbers without quotes)"},
+      {"grid: {vessel.K: []}\n", "spec.yaml:2:18: grid.vessel.K: the list is empty"},
+      {"grid: {vessel.K: 0.7}\n", "spec.yaml:2:18: grid.vessel.K: expected a list, got '0.7'"},
+      {"grid: {controller.sold_start: [outpt]}\n",
+       "spec.yaml:2:32: grid.controller.sold_start: 'outpt' is not one of output, command (did you mean 'output'?)"},
+      {"grid: {controller.type: [tlc]}\n",
+       "spec.yaml:2:8: grid.controller.type: the controllers are given by 'controllers', not varied as a key"},
+      {"controllers: [tlc, pid]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc"},
+      {"controllers: [tlc, tlc]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'tlc' is given twice"},
+      {"set: {vessel.T: fast}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: expected a number, got 'fast'"},
+      {"set: {vessel.T: -1}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0"},
+      {"set: {vessel.K: 0.6}\ngrid: {vessel.K: [0.7]}\n", "spec.yaml:3:8: grid.vessel.K: is also given in set (line 2)"},
+      {"set: {controller.type: tlc}\ngrid: {}\n",
+       "spec.yaml:2:7: set.controller.type: the controllers are given by 'controllers', not set"},
+      {"grid: {}\nmonte_carlo: {seed: 1, cases: 1, draws: {}}\n",
+       "spec.yaml:3:1: monte_carlo: give either grid or monte_carlo, not both"},
+      {"controllers: [tlc]\n", "spec.yaml:1:1: missing: grid or monte_carlo, the cases to run"},
+      {"monte_carlo: {seed: -1, cases: 1, draws: {}}\n",
+       "spec.yaml:2:21: monte_carlo.seed: expected a whole number from 0 to 18446744073709551615, got '-1'"},
+      {"monte_carlo: {seed: 1, cases: 0, draws: {}}\n",
+       "spec.yaml:2:31: monte_carlo.cases: expected a whole number from 1 to 1000000000, got '0'"},
+      {"monte_carlo: {seed: 1, draws: {}}\n", "spec.yaml:2:1: monte_carlo.cases: missing"},
+      {"monte_carlo: {seed: 1, cases: 2, draws: {name: {uniform: [0, 1]}}}\n",
+       "spec.yaml:2:42: monte_carlo.draws.name: is not a number ('cli-sweep-base'): draw numbers only; a grid can list "
+       "other values"},
+      {"monte_carlo: {seed: 1, cases: 2, draws: {vessel.K: {uniform: [1, 0]}}}\n",
+       "spec.yaml:2:66: monte_carlo.draws.vessel.K.uniform: high 0 must be >= low 1"},
+      {"monte_carlo: {seed: 1, cases: 2, draws: {vessel.K: {normal: {mean: 1, std: -1}}}}\n",
+       "spec.yaml:2:76: monte_carlo.draws.vessel.K.normal.std: -1 must be finite and >= 0"},
+      {"monte_carlo: {seed: 1, cases: 2, draws: {vessel.K: {normal: {mean: 1}}}}\n",
+       "spec.yaml:2:61: monte_carlo.draws.vessel.K.normal.std: missing"},
+      {"monte_carlo: {seed: 1, cases: 2, draws: {vessel.K: {uniform: [0, 1], normal: {mean: 0, std: 1}}}}\n",
+       "spec.yaml:2:52: monte_carlo.draws.vessel.K: expected exactly one of uniform, normal, uniform_relative, "
+       "normal_relative, got 2"},
+      {"monte_carlo: {seed: 1, cases: 2, draws: {vessel.K: {gauss: 1}}}\n",
+       "spec.yaml:2:53: monte_carlo.draws.vessel.K.gauss: unknown key (valid keys here: uniform, normal, "
+       "uniform_relative, normal_relative)"},
+      {"grid: {vessel.K: [1]}\ngrid: {vessel.T: [1]}\n", "spec.yaml:3:1: grid: duplicate key (first given at line 2, column 1)"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(spec_error(c.body), c.message) << c.body;
+  EXPECT_EQ([] {
+    try {
+      (void)parse_sweep_spec("", "empty.yaml", kFixtures);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }(), "empty.yaml: empty sweep spec");
+}
+
+TEST(SweepSpec, AMissingBaseOrSpecIsAnInputError) {
+  EXPECT_THROW((void)parse_sweep_spec("base: no_such_base.yaml\ngrid: {}\n", "spec.yaml", kFixtures), InputError);
+  EXPECT_THROW((void)load_sweep_spec(kFixtures / "no_such_spec.yaml"), InputError);
+}
+
+TEST(SweepSpec, ShardSyntaxIsZeroBasedKOverN) {
+  EXPECT_EQ(parse_shard("0/1"), (Shard{0, 1}));
+  EXPECT_EQ(parse_shard("3/4"), (Shard{3, 4}));
+  for (const char* bad : {"4/4", "1/0", "-1/3", "1", "a/2", "1/2/3", " 1/2", "1/2 ", "/2", "1/", "+1/2"})
+    EXPECT_FALSE(parse_shard(bad)) << bad;
+  const Shard s{1, 3};
+  EXPECT_TRUE(s.contains(1) && s.contains(4) && !s.contains(0) && !s.contains(5));
+}
+
+// ---- results ------------------------------------------------------------------------------
+
+/// Rows of `cases` cases with tlc and fdo-tlc, with awkward values and every status.
+std::vector<CaseRow> made_up_rows(std::size_t cases) {
+  std::vector<CaseRow> rows;
+  for (std::size_t i = 0; i < cases; ++i)
+    for (ControllerType c : {ControllerType::tlc, ControllerType::fdo_tlc}) {
+      CaseRow row;
+      row.case_index = i;
+      row.controller = c;
+      row.values = {std::to_string(0.1 * static_cast<double>(i)), "a, \"quoted\" text"};
+      row.status = i % 4 == 3 ? CaseStatus::invalid : i % 4 == 2 ? CaseStatus::non_finite : CaseStatus::converged;
+      for (std::size_t m = 0; m < row.metrics.size(); ++m)
+        row.metrics[m] = row.status == CaseStatus::invalid ? std::nan("") : 1.0 / 3.0 * static_cast<double>(i + m + 1);
+      if (row.status == CaseStatus::non_finite) row.metrics[3] = std::nan("");
+      if (i == 1) row.metrics[4] = -std::numeric_limits<double>::infinity();
+      row.steps = row.status == CaseStatus::invalid ? 0 : 2000;
+      if (failed(row.status)) row.reason = "vessel.T: -0.1 must be finite and > 0, \"really\"\nsecond line";
+      rows.push_back(row);
+    }
+  return rows;
+}
+
+/// Equal rows, with NaN equal to NaN.
+void expect_same_rows(const std::vector<CaseRow>& a, const std::vector<CaseRow>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    EXPECT_EQ(a[r].case_index, b[r].case_index);
+    EXPECT_EQ(a[r].controller, b[r].controller);
+    EXPECT_EQ(a[r].values, b[r].values);
+    EXPECT_EQ(a[r].status, b[r].status);
+    for (std::size_t m = 0; m < a[r].metrics.size(); ++m) EXPECT_EQ(bits(a[r].metrics[m]), bits(b[r].metrics[m]));
+    EXPECT_EQ(a[r].steps, b[r].steps);
+    EXPECT_EQ(a[r].reason, b[r].reason);
+  }
+}
+
+const std::vector<std::string> kParameters{"vessel.K", "name"};
+
+TEST(SweepResults, CasesCsvRoundTripsExactly) {
+  const std::vector<CaseRow> rows = made_up_rows(6);
+  const std::string text = cases_csv(kParameters, rows);
+  const std::vector<CaseRow> back = parse_cases_csv(text, "cases.csv", kParameters);
+  expect_same_rows(rows, back);
+  EXPECT_EQ(cases_csv(kParameters, back), text);
+  EXPECT_NE(text.find(",\"a, \"\"quoted\"\" text\","), std::string::npos);
+  EXPECT_NE(text.find("\n3,tlc,0.300000,\"a, \"\"quoted\"\" text\",invalid,,,,,,,,,,\"vessel.T"), std::string::npos);
+}
+
+TEST(SweepResults, CasesCsvErrorsNameLineAndColumn) {
+  const std::string header = cases_csv(kParameters, {});
+  const auto error = [&](const std::string& text) {
+    try {
+      (void)parse_cases_csv(text, "c.csv", kParameters);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(""), "c.csv: empty file: expected the header of cases.csv");
+  EXPECT_NE(error("case,controller\n").find("c.csv:1:1: the header is not the one shard.json implies"), std::string::npos);
+  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,\n"), "");
+  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,oops,4,5,6,7,8,10,\n"), "c.csv:2:25: itae_y: 'oops' is not a number");
+  EXPECT_EQ(error(header + "0,pid,1,x,converged,1,2,3,4,5,6,7,8,10,\n"), "c.csv:2:3: controller: 'pid' is not a controller");
+  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,why\n"),
+            "c.csv:2:40: reason: only a failed case has a reason");
+  EXPECT_EQ(error(header + "0,tlc,1,x,invalid,1,,,,,,,,,r\n"), "c.csv:2:19: itae_we: an invalid case has no metrics, got '1'");
+  EXPECT_EQ(error(header + "0,tlc,1\n"), "c.csv:2:1: 3 cells, expected 15");
+  EXPECT_EQ(error(header + "0,tlc,1,\"x,converged\n"), "c.csv:2:9: a quoted cell is not closed");
+  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,"), "c.csv:2:40: the last line does not end in a line break");
+}
+
+SweepInfo made_up_info(std::size_t cases, Shard shard = {}) {
+  return SweepInfo{"0123456789abcdef", "9.9.9", cases, {ControllerType::tlc, ControllerType::fdo_tlc}, kParameters, shard};
+}
+
+TEST(SweepResults, SummaryLeavesFailedRowsOut) {
+  const std::vector<CaseRow> rows = made_up_rows(8);
+  const Json s = sweep_summary(made_up_info(8), rows);
+  EXPECT_EQ(s["cases"], 8);
+  const Json& tlc = s["controllers"]["tlc"];
+  EXPECT_EQ(tlc["runs"], 8);
+  EXPECT_EQ(tlc["failed"], 4);
+  EXPECT_EQ(tlc["status"]["converged"], 4);
+  EXPECT_EQ(tlc["status"]["non_finite"], 2);
+  EXPECT_EQ(tlc["status"]["invalid"], 2);
+  // itae_we of the converged cases 0, 1, 4, 5: (i + 1)/3.
+  const Json& itae = tlc["metrics"]["itae_we"];
+  EXPECT_EQ(itae["count"], 4);
+  EXPECT_EQ(itae["min"].get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(itae["max"].get<double>(), 1.0 / 3.0 * 6.0);
+  // final_abs_we of case 1 is -inf: not finite, so left out of its statistics.
+  EXPECT_EQ(tlc["metrics"]["final_abs_we"]["count"], 3);
+}
+
+TEST(SweepResults, ShardJsonRoundTrips) {
+  const SweepInfo info = made_up_info(10, Shard{2, 3});
+  const auto [back, rows] = parse_shard_json(json_text(shard_json(info, 6)), "shard.json");
+  EXPECT_EQ(back, info);
+  EXPECT_EQ(rows, 6u);
+  const auto error = [](const std::string& text) {
+    try {
+      (void)parse_shard_json(text, "s.json");
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("[").find("s.json: not JSON"), std::string::npos);
+  Json j = shard_json(info, 6);
+  j["shard"] = 3;
+  EXPECT_EQ(error(j.dump()), "s.json: shard: 3/3 is not K/N with 0 <= K < N");
+  j = shard_json(info, 6);
+  j["extra"] = 1;
+  EXPECT_EQ(error(j.dump()), "s.json: extra: unknown key");
+  j = shard_json(info, 6);
+  j.erase("spec_hash");
+  EXPECT_EQ(error(j.dump()), "s.json: spec_hash: missing");
+}
+
+/// The rows of shard `shard` of `rows`.
+SweepPart shard_part(const std::vector<CaseRow>& rows, std::size_t cases, Shard shard, std::string name) {
+  SweepPart part{std::move(name), made_up_info(cases, shard), {}};
+  for (const CaseRow& r : rows)
+    if (shard.contains(r.case_index)) part.rows.push_back(r);
+  return part;
+}
+
+TEST(SweepResults, MergeRestoresTheUnshardedResult) {
+  const std::vector<CaseRow> rows = made_up_rows(7);
+  const SweepPart merged = merge_sweep_parts(
+      {shard_part(rows, 7, {2, 3}, "c"), shard_part(rows, 7, {0, 3}, "a"), shard_part(rows, 7, {1, 3}, "b")});
+  EXPECT_EQ(merged.info, made_up_info(7));
+  expect_same_rows(merged.rows, rows);
+  EXPECT_EQ(json_text(sweep_summary(merged.info, merged.rows)), json_text(sweep_summary(made_up_info(7), rows)));
+}
+
+TEST(SweepResults, MergeRefusesMismatchedOrIncompleteShards) {
+  const std::vector<CaseRow> rows = made_up_rows(7);
+  const auto error = [](const std::vector<SweepPart>& parts) {
+    try {
+      (void)merge_sweep_parts(parts);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const SweepPart a = shard_part(rows, 7, {0, 3}, "a"), b = shard_part(rows, 7, {1, 3}, "b"),
+                  c = shard_part(rows, 7, {2, 3}, "c");
+  EXPECT_EQ(error({a, b}), "merge: shard 2/3 is missing: every case must be given exactly once");
+  EXPECT_EQ(error({a}), "merge: shards 1/3, 2/3 are missing: every case must be given exactly once");
+  EXPECT_EQ(error({a, b, a}), "merge: a and a are both shard 0/3");
+  SweepPart other = c;
+  other.info.spec_hash = "ffffffffffffffff";
+  EXPECT_EQ(error({a, b, other}), "merge: c belongs to another sweep: spec_hash ffffffffffffffff, but 0123456789abcdef in a");
+  other = c;
+  other.info.version = "0.0.1";
+  EXPECT_EQ(error({a, b, other}),
+            "merge: c was computed by trackline 0.0.1 but a by 9.9.9: results may differ between versions");
+  EXPECT_EQ(error({a, shard_part(rows, 7, {1, 2}, "d")}),
+            "merge: d is shard 1/2 but a is shard 0/3: the shard counts differ");
+  other = c;
+  other.rows.pop_back();
+  EXPECT_EQ(error({a, b, other}), "merge: c lacks case 5 with fdo-tlc");
+  other = c;
+  other.rows.push_back(c.rows.front());
+  EXPECT_EQ(error({a, b, other}), "merge: case 2 with tlc is given twice, in c and c");
+}
+
+// ---- a real sweep -------------------------------------------------------------------------
+
+TEST(SweepRun, RowsDoNotDependOnThreadsOrShards) {
+  const SweepSpec spec = spec_from(
+      "controllers: [tlc, ndo-tlc, fdo-tlc]\n"
+      "set: {simulation.duration: 2}\n"
+      "monte_carlo:\n"
+      "  seed: 11\n"
+      "  cases: 7\n"
+      "  draws:\n"
+      "    vessel.T: {uniform: [-0.3, 0.5]}\n"  // cases 1 and 2 negative: invalid rows
+      "    disturbance.constant: {normal: {mean: 0, std: 0.05}}\n");
+  const std::vector<CaseRow> one = run_sweep(spec, {}, 1);
+  ASSERT_EQ(one.size(), 21u);
+  std::size_t progress_calls = 0;
+  const std::vector<CaseRow> three = run_sweep(spec, {}, 3, [&](const SweepProgress&) { ++progress_calls; });
+  EXPECT_GE(progress_calls, 1u);
+  expect_same_rows(one, three);
+  std::vector<SweepPart> parts;
+  for (std::size_t k = 0; k < 2; ++k)
+    parts.push_back({"part" + std::to_string(k), sweep_info(spec, {k, 2}, "test"), run_sweep(spec, {k, 2}, 2)});
+  const SweepPart merged = merge_sweep_parts(parts);
+  expect_same_rows(merged.rows, one);
+  EXPECT_EQ(cases_csv(spec.key_paths(), merged.rows), cases_csv(spec.key_paths(), one));
+  std::size_t invalid = 0;
+  for (const CaseRow& r : one) {
+    if (r.status != CaseStatus::invalid) continue;
+    ++invalid;
+    EXPECT_TRUE(r.reason.starts_with("vessel.T: -")) << r.reason;
+    EXPECT_NE(r.reason.find("must be finite and > 0"), std::string::npos) << r.reason;
+  }
+  EXPECT_GT(invalid, 0u);
+  EXPECT_LT(invalid, one.size());
+}
+
+}  // namespace
+}  // namespace trackline::io
