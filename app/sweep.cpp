@@ -62,8 +62,7 @@ void draw_progress(const io::SweepProgress& p) {
 
 /// The spec's design in words, for the first line of the report.
 std::string design_text(const io::SweepSpec& spec) {
-  if (spec.design == io::SweepSpec::Design::monte_carlo)
-    return "Monte Carlo, seed " + std::to_string(spec.seed);
+  if (spec.design == io::SweepSpec::Design::monte_carlo) return "Monte Carlo, seed " + std::to_string(spec.seed);
   return "grid";
 }
 
@@ -88,9 +87,9 @@ ExitCode sweep(const SweepOptions& options) {
   const std::vector<io::CaseRow> rows = io::run_sweep(spec, shard, options.jobs, progress);
   if (terminal) std::cerr << '\n';
   const double seconds = std::chrono::duration<double>(clock::now() - start).count();
-  std::cout << "simulated " << rows.size() << " runs on " << options.jobs << (options.jobs == 1 ? " thread" : " threads")
-            << " in " << io::format_short(seconds, 3) << " s (" << io::format_short(static_cast<double>(rows.size()) / seconds, 3)
-            << " runs/s)\n";
+  std::cout << "simulated " << rows.size() << " runs on " << options.jobs
+            << (options.jobs == 1 ? " thread" : " threads") << " in " << io::format_short(seconds, 3) << " s ("
+            << io::format_short(static_cast<double>(rows.size()) / seconds, 3) << " runs/s)\n";
   return report_sweep_result(dir, io::sweep_info(spec, shard, TRACKLINE_VERSION), rows, options.no_figures);
 }
 
@@ -101,7 +100,7 @@ CLI::Validator shard_syntax() {
         if (io::parse_shard(text)) return {};
         return "'" + text + "' is not K/N with whole numbers 0 <= K < N (K is 0-based, e.g. 0/4 ... 3/4)";
       },
-      "K/N", "shard");
+      "", "shard");
 }
 
 }  // namespace
@@ -111,7 +110,7 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
   const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot);
 
-  const io::Json summary = io::sweep_summary(info, rows);
+  const io::Json& summary = outputs.summary;
   // A statistic of no values is NaN (null in the file).
   const auto cell = [](const io::Json& v) {
     return v.is_number() && std::isfinite(v.get<double>()) ? io::format_short(v.get<double>(), 5) : "-";
@@ -119,12 +118,12 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   std::vector<std::vector<std::string>> table;
   std::size_t failures = 0;
   for (ControllerType c : info.controllers) {
-    const io::Json& s = summary["controllers"][std::string(to_string(c))];
-    const io::Json& itae = s["metrics"]["itae_we"];
-    failures += s["failed"].get<std::size_t>();
-    table.push_back({std::string(display_name(c)), std::to_string(s["runs"].get<std::size_t>()),
-                     std::to_string(s["failed"].get<std::size_t>()), cell(itae["q05"]), cell(itae["q50"]),
-                     cell(itae["q95"]), cell(itae["mean"])});
+    const io::Json& s = summary.at("controllers").at(std::string(to_string(c)));
+    const io::Json& itae = s.at("metrics").at("itae_we");
+    failures += s.at("failed").get<std::size_t>();
+    table.push_back({std::string(display_name(c)), std::to_string(s.at("runs").get<std::size_t>()),
+                     std::to_string(s.at("failed").get<std::size_t>()), cell(itae.at("q05")), cell(itae.at("q50")),
+                     cell(itae.at("q95")), cell(itae.at("mean"))});
   }
   std::cout << '\n'
             << io::markdown_table({"controller", "runs", "failed", "ITAE w_e q05", "median", "q95", "mean"}, table,

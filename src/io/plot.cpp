@@ -240,7 +240,8 @@ set datafile columnheaders
 # Sideways jitter of the points from the row number: the same picture on every rendering.
 jitter(n) = 0.32 * (n * 0.6180339887498949 - floor(n * 0.6180339887498949) - 0.5)
 )";
-  s += "drawn(group, filter) = strcol(" + quote(figure.group_column) + ") eq group && strstrt(accepted, ' ' . filter . ' ') > 0\n";
+  s += "drawn(group, filter) = strcol(" + quote(figure.group_column) +
+       ") eq group && strstrt(accepted, ' ' . filter . ' ') > 0\n";
   s += "set title " + quote(figure.title) + " font ',15'\n";
   s += "set ylabel " + quote(figure.y_label) + "\n";
   s += "set xtics (" + tics + ") nomirror\n";

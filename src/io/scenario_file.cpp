@@ -888,7 +888,8 @@ LoadedScenario parse_scenario(std::string_view text, const std::string& file_nam
                               const std::vector<std::string>& overrides) {
   LoadedScenario loaded;
   ParseState state;
-  Reader(state, file_name, true).mapping(load_document(text, file_name, "scenario"), "", std::span(kScenarioFields), loaded.scenario);
+  Reader(state, file_name, true)
+      .mapping(load_document(text, file_name, "scenario"), "", std::span(kScenarioFields), loaded.scenario);
   for (const std::string& override_text : overrides) apply_override(state, loaded.scenario, override_text);
   resolve_design_model(state, loaded.scenario, loaded.notes);
   validate(state, loaded.scenario, file_name);

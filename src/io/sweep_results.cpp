@@ -213,7 +213,8 @@ std::vector<CaseRow> parse_cases_csv(std::string_view text, const std::string& f
     row.controller = *type;
     for (std::size_t k = 0; k < parameters.size(); ++k) row.values.push_back(cells[c++].text);
     const Cell& status = cells[c++];
-    const auto known = std::find_if(kStatuses.begin(), kStatuses.end(), [&](CaseStatus s) { return to_string(s) == status.text; });
+    const auto known =
+        std::find_if(kStatuses.begin(), kStatuses.end(), [&](CaseStatus s) { return to_string(s) == status.text; });
     if (known == kStatuses.end()) bad_cell(file, status, "status", "'" + status.text + "' is not a status");
     row.status = *known;
     const bool ran = row.status != CaseStatus::invalid;
@@ -240,7 +241,8 @@ std::vector<CaseRow> parse_cases_csv(std::string_view text, const std::string& f
     const Cell& reason = cells[c++];
     row.reason = reason.text;
     if (failed(row.status) == row.reason.empty())
-      bad_cell(file, reason, "reason", failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
+      bad_cell(file, reason, "reason",
+               failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
     rows.push_back(std::move(row));
   }
   return rows;
@@ -307,8 +309,8 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
     return ScenarioError(file, 0, 0, key, problem);
   };
   if (!j.is_object()) throw bad("", "expected a JSON object");
-  static constexpr std::array<std::string_view, 9> keys{"format", "spec_hash", "trackline_version", "cases", "controllers",
-                                                        "parameters", "shard", "shards", "rows"};
+  static constexpr std::array<std::string_view, 9> keys{
+      "format", "spec_hash", "trackline_version", "cases", "controllers", "parameters", "shard", "shards", "rows"};
   for (const auto& [key, value] : j.items())
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) throw bad(key, "unknown key");
   const auto get = [&](std::string_view key) -> const Json& {
@@ -334,7 +336,8 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
   const Json& controllers = get("controllers");
   if (!controllers.is_array()) throw bad("controllers", "expected a list");
   for (const Json& c : controllers) {
-    const std::optional<ControllerType> type = c.is_string() ? parse_controller_type(c.get<std::string>()) : std::nullopt;
+    const std::optional<ControllerType> type =
+        c.is_string() ? parse_controller_type(c.get<std::string>()) : std::nullopt;
     if (!type) throw bad("controllers", "expected controller names, got " + c.dump());
     info.controllers.push_back(*type);
   }
@@ -354,21 +357,23 @@ SweepPart read_sweep_part(const std::filesystem::path& directory) {
   const std::filesystem::path shard_file = directory / "shard.json";
   const std::filesystem::path rows_file = directory / "cases.csv";
   auto [info, rows] = parse_shard_json(detail::read_text_file(shard_file, "shard file"), shard_file.string());
-  SweepPart part{directory.string(), info, parse_cases_csv(detail::read_text_file(rows_file, "sweep rows"),
-                                                           rows_file.string(), info.parameters)};
+  SweepPart part{directory.string(), info,
+                 parse_cases_csv(detail::read_text_file(rows_file, "sweep rows"), rows_file.string(), info.parameters)};
   const std::string file = rows_file.string();
   if (part.rows.size() != rows)
-    throw ScenarioError(file, 0, 0, "", std::to_string(part.rows.size()) + " rows, but " + shard_file.string() +
-                                            " says " + std::to_string(rows));
+    throw ScenarioError(
+        file, 0, 0, "",
+        std::to_string(part.rows.size()) + " rows, but " + shard_file.string() + " says " + std::to_string(rows));
   for (std::size_t r = 0; r < part.rows.size(); ++r) {
     const CaseRow& row = part.rows[r];
     if (row.case_index >= info.cases || !info.shard.contains(row.case_index))
       throw ScenarioError(file, static_cast<int>(r) + 2, 1, "case",
-                          std::to_string(row.case_index) + " is not a case of shard " + shard_text(info.shard) + " of " +
-                              std::to_string(info.cases) + " cases");
+                          std::to_string(row.case_index) + " is not a case of shard " + shard_text(info.shard) +
+                              " of " + std::to_string(info.cases) + " cases");
     if (std::find(info.controllers.begin(), info.controllers.end(), row.controller) == info.controllers.end())
-      throw ScenarioError(file, static_cast<int>(r) + 2, 1, "controller",
-                          std::string(to_string(row.controller)) + " is not one of " + controller_list(info.controllers));
+      throw ScenarioError(
+          file, static_cast<int>(r) + 2, 1, "controller",
+          std::string(to_string(row.controller)) + " is not one of " + controller_list(info.controllers));
   }
   return part;
 }
@@ -440,28 +445,31 @@ SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts) {
 }
 
 SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
-                                 const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot) {
+                                 const std::vector<CaseRow>& rows,
+                                 const std::optional<std::filesystem::path>& gnuplot) {
   ensure_directory(dir);
   const std::filesystem::path cases = dir / "cases.csv";
   OutputBatch batch;
   batch.write(cases, cases_csv(info.parameters, rows));
-  batch.write(dir / "summary.json", json_text(sweep_summary(info, rows)));
+  SweepOutputs out;
+  out.summary = sweep_summary(info, rows);
+  batch.write(dir / "summary.json", json_text(out.summary));
   batch.write(dir / "shard.json", json_text(shard_json(info, rows.size())));
 
   // The ITAE of w_e per controller; logarithmic when every value drawn is > 0 and they span
   // a decade or more (ITAE differs by orders of magnitude between TLC and FDO-TLC, paper
   // Table 2), linear when the spread is narrower and a log axis would show no tic.
-  DistributionFigure figure{"itae",
-                            "ITAE of w_e per controller" +
-                                (info.shard.count > 1 ? " (shard " + shard_text(info.shard) + ")" : std::string()),
-                            "ITAE of w_e [rad s^2]",
-                            cases,
-                            "controller",
-                            "itae_we",
-                            "status",
-                            {std::string(to_string(CaseStatus::converged)), std::string(to_string(CaseStatus::not_converged))},
-                            {},
-                            false};
+  DistributionFigure figure{
+      "itae",
+      "ITAE of w_e per controller" + (info.shard.count > 1 ? " (shard " + shard_text(info.shard) + ")" : std::string()),
+      "ITAE of w_e [rad s^2]",
+      cases,
+      "controller",
+      "itae_we",
+      "status",
+      {std::string(to_string(CaseStatus::converged)), std::string(to_string(CaseStatus::not_converged))},
+      {},
+      false};
   constexpr std::size_t itae = 0;
   static_assert(sweep_metric_names[itae] == "itae_we");
   double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -474,12 +482,12 @@ SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepIn
     high = std::max(high, s.max);
   }
   figure.log_scale = low > 0.0 && high >= 10.0 * low;
-  SweepOutputs out;
   out.script = dir / "itae.gp";
   batch.write(out.script, gnuplot_distribution_script(figure, dir));
   if (gnuplot) {
     // Point gnuplot at the temporaries: nothing is under its final name yet.
-    GnuplotJob job{temporary_path(out.script), out.script.string(), {{curve_variable(0), temporary_path(cases).string()}}};
+    GnuplotJob job{
+        temporary_path(out.script), out.script.string(), {{curve_variable(0), temporary_path(cases).string()}}};
     job.variables.emplace_back("png", batch.reserve(dir / "itae.png").string());
     job.variables.emplace_back("svg", batch.reserve(dir / "itae.svg").string());
     run_gnuplot(*gnuplot, {job});

@@ -16,10 +16,14 @@ namespace trackline::io {
 
 std::string_view to_string(CaseStatus status) noexcept {
   switch (status) {
-    case CaseStatus::converged: return "converged";
-    case CaseStatus::not_converged: return "not_converged";
-    case CaseStatus::non_finite: return "non_finite";
-    case CaseStatus::invalid: return "invalid";
+    case CaseStatus::converged:
+      return "converged";
+    case CaseStatus::not_converged:
+      return "not_converged";
+    case CaseStatus::non_finite:
+      return "non_finite";
+    case CaseStatus::invalid:
+      return "invalid";
   }
   return "unknown";
 }
@@ -32,7 +36,8 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
   row.metrics.fill(std::numeric_limits<double>::quiet_NaN());
   RunResult result;
   try {
-    const LoadedScenario loaded = parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(index, controller));
+    const LoadedScenario loaded =
+        parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(index, controller));
     result = simulate(loaded.scenario);
   } catch (const ScenarioError& e) {
     // The override that carried the value is in the message's file part; the key path and
@@ -44,16 +49,20 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
     return row;
   }
   const Metrics& m = result.metrics;
-  row.metrics = {m.itae_we,        m.iae_y,          m.itae_y,         m.final_abs_y,
-                 m.final_abs_we,   m.tail_max_abs_y, m.max_abs_rudder, m.total_rudder_variation};
+  row.metrics = {m.itae_we,      m.iae_y,          m.itae_y,         m.final_abs_y,
+                 m.final_abs_we, m.tail_max_abs_y, m.max_abs_rudder, m.total_rudder_variation};
   row.steps = result.steps;
   switch (result.status) {
-    case RunStatus::converged: row.status = CaseStatus::converged; break;
-    case RunStatus::not_converged: row.status = CaseStatus::not_converged; break;
+    case RunStatus::converged:
+      row.status = CaseStatus::converged;
+      break;
+    case RunStatus::not_converged:
+      row.status = CaseStatus::not_converged;
+      break;
     case RunStatus::non_finite:
       row.status = CaseStatus::non_finite;
-      row.reason = "the state became non-finite at step " + std::to_string(result.failed_step) + " (t = " +
-                   format_number(result.failed_time) + " s)";
+      row.reason = "the state became non-finite at step " + std::to_string(result.failed_step) +
+                   " (t = " + format_number(result.failed_time) + " s)";
       break;
   }
   return row;

@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -101,12 +100,14 @@ class SpecReader {
   }
 
   [[nodiscard]] std::string text(const Entry& e, const std::string& path) const {
-    if (!e.value.IsScalar()) fail(value_mark(e.value, e.mark), path, "expected a string, got " + detail::describe(e.value));
+    if (!e.value.IsScalar())
+      fail(value_mark(e.value, e.mark), path, "expected a string, got " + detail::describe(e.value));
     return e.value.Scalar();
   }
 
   [[nodiscard]] std::vector<Entry> list(const Entry& e, const std::string& path) const {
-    if (!e.value.IsSequence()) fail(value_mark(e.value, e.mark), path, "expected a list, got " + detail::describe(e.value));
+    if (!e.value.IsSequence())
+      fail(value_mark(e.value, e.mark), path, "expected a list, got " + detail::describe(e.value));
     std::vector<Entry> items;
     for (std::size_t i = 0; i < e.value.size(); ++i)
       items.push_back(Entry{path + '[' + std::to_string(i) + ']', e.value[i].Mark(), e.value[i]});
@@ -164,7 +165,8 @@ std::string flow_yaml(const YAML::Node& node) {
       return text;
     }
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Undefined:
+      break;
   }
   return "~";
 }
@@ -244,8 +246,7 @@ enum class KeyKind { number, text };
 std::pair<KeyKind, std::string> check_key_path(const SpecReader& r, const Base& base, const std::string& prefix,
                                                const std::string& path, const YAML::Mark& mark) {
   const std::string where = prefix + "." + path;
-  if (path == "controller.type")
-    r.fail(mark, where, "the controllers are given by 'controllers', not varied as a key");
+  if (path == "controller.type") r.fail(mark, where, "the controllers are given by 'controllers', not varied as a key");
   const std::optional<YAML::Node> found = find_key(base.resolved, path);
   if (!found) {
     // Not a key: let the scenario parser say why, with its "did you mean" hint.
@@ -253,11 +254,13 @@ std::pair<KeyKind, std::string> check_key_path(const SpecReader& r, const Base& 
     r.fail(mark, where, "not a key of the base scenario");
   }
   const YAML::Node& node = *found;
-  if (node.IsMap()) r.fail(mark, where, "is a section, not a value: vary one of its keys (e.g. " + path + "." +
-                                            node.begin()->first.Scalar() + ")");
+  if (node.IsMap())
+    r.fail(mark, where,
+           "is a section, not a value: vary one of its keys (e.g. " + path + "." + node.begin()->first.Scalar() + ")");
   if (node.IsSequence())
-    r.fail(mark, where, "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." +
-                            (node.size() > 0 && node[0].IsMap() ? node[0].begin()->first.Scalar() : "key") + ")");
+    r.fail(mark, where,
+           "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." +
+               (node.size() > 0 && node[0].IsMap() ? node[0].begin()->first.Scalar() : "key") + ")");
   double value = 0.0;
   if (detail::number_problem(node, value)) return {KeyKind::text, node.Scalar()};
   return {KeyKind::number, node.Scalar()};
@@ -277,10 +280,13 @@ Distribution read_distribution(const SpecReader& r, const SpecReader::Entry& e, 
   const double spread = std::abs(base_value);
   if (d.key == "uniform") {
     const auto bounds = r.list(d, dpath);
-    if (bounds.size() != 2) r.fail(SpecReader::value_mark(d.value, d.mark), dpath, "expected [low, high], got a list of " + std::to_string(bounds.size()));
+    if (bounds.size() != 2)
+      r.fail(SpecReader::value_mark(d.value, d.mark), dpath,
+             "expected [low, high], got a list of " + std::to_string(bounds.size()));
     const double low = r.finite_number(bounds[0], bounds[0].key, false);
     const double high = r.finite_number(bounds[1], bounds[1].key, false);
-    if (!(low <= high)) r.fail(bounds[1].mark, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
+    if (!(low <= high))
+      r.fail(bounds[1].mark, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
     return {Distribution::Kind::uniform, low, high};
   }
   if (d.key == "normal") {
@@ -354,7 +360,8 @@ std::vector<SweepValue> SweepSpec::case_values(std::size_t index) const {
 std::vector<std::string> SweepSpec::case_overrides(std::size_t index, ControllerType controller) const {
   std::vector<std::string> out = overrides;
   const std::vector<SweepValue> values = case_values(index);
-  for (std::size_t k = 0; k < parameters.size(); ++k) out.push_back(parameters[k].key_path + "=" + override_text(values[k]));
+  for (std::size_t k = 0; k < parameters.size(); ++k)
+    out.push_back(parameters[k].key_path + "=" + override_text(values[k]));
   out.push_back("controller.type=" + std::string(to_string(controller)));
   return out;
 }
@@ -474,7 +481,8 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
           check_not_set(d, where);
           const auto [kind, base_text] = check_key_path(r, base, "monte_carlo.draws", d.key, d.mark);
           if (kind != KeyKind::number)
-            r.fail(d.mark, where, "is not a number ('" + base_text + "'): draw numbers only; a grid can list other values");
+            r.fail(d.mark, where,
+                   "is not a number ('" + base_text + "'): draw numbers only; a grid can list other values");
           double base_value = 0.0;
           (void)detail::number_problem(*find_key(base.resolved, d.key), base_value);
           spec.parameters.push_back(SweepParameter{d.key, {}, read_distribution(r, d, where, base_value)});

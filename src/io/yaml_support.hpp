@@ -20,7 +20,8 @@ namespace trackline::io::detail {
 
 /// The candidate nearest to `word` if it is a plausible typo: at most two edits (ignoring
 /// case) and fewer edits than the longer word has letters.
-[[nodiscard]] std::optional<std::string> closest_name(std::string_view word, std::span<const std::string_view> candidates);
+[[nodiscard]] std::optional<std::string> closest_name(std::string_view word,
+                                                      std::span<const std::string_view> candidates);
 
 /// How a node looks to a user, for "expected X, got Y": "a mapping", "a list", "'abc'",
 /// "the quoted string \"0.7\"", "null (an empty value)".

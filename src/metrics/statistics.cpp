@@ -46,7 +46,8 @@ Statistics describe(std::span<const double> values) {
   std::sort(sorted.begin(), sorted.end());
   s.min = sorted.front();
   s.max = sorted.back();
-  for (std::size_t k = 0; k < summary_probabilities.size(); ++k) s.quantiles[k] = quantile(sorted, summary_probabilities[k]);
+  for (std::size_t k = 0; k < summary_probabilities.size(); ++k)
+    s.quantiles[k] = quantile(sorted, summary_probabilities[k]);
   return s;
 }
 

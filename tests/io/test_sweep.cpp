@@ -38,8 +38,6 @@
 // The same Python gives xoshiro256** from the state {1, 2, 3, 4} as 11520, 0, 1509978240,
 // 1215971899390074240 (the published test vector) and splitmix64 from 1234567 as Vigna's
 // splitmix64.c does.
-#include "trackline/io/sweep.hpp"
-
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -51,6 +49,7 @@
 #include <vector>
 
 #include "trackline/io/scenario_file.hpp"
+#include "trackline/io/sweep.hpp"
 #include "trackline/metrics/statistics.hpp"
 
 namespace trackline::io {
@@ -135,10 +134,20 @@ TEST(SweepRandom, PortableLogIsWithinTwoUlpOfTheLibrary) {
     return ia > ib ? ia - ib : ib - ia;
   };
   Random random(1);
-  std::vector<double> xs{1.0, 2.0, 0.5, 10.0, 0.1, std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0),
-                         std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
-                         std::numeric_limits<double>::max(), 0.70710678118654752440, 1.4142135623730951};
-  for (int i = 0; i < 100000; ++i) xs.push_back(std::ldexp(random.uniform() + 0.5, static_cast<int>(random.next() % 200) - 100));
+  std::vector<double> xs{1.0,
+                         2.0,
+                         0.5,
+                         10.0,
+                         0.1,
+                         std::nextafter(1.0, 2.0),
+                         std::nextafter(1.0, 0.0),
+                         std::numeric_limits<double>::min(),
+                         std::numeric_limits<double>::denorm_min(),
+                         std::numeric_limits<double>::max(),
+                         0.70710678118654752440,
+                         1.4142135623730951};
+  for (int i = 0; i < 100000; ++i)
+    xs.push_back(std::ldexp(random.uniform() + 0.5, static_cast<int>(random.next() % 200) - 100));
   for (double x : xs) ASSERT_LE(ulp_distance(portable_log(x), std::log(x)), 2) << "x = " << x;
   EXPECT_EQ(portable_log(1.0), 0.0);
   EXPECT_TRUE(std::isnan(portable_log(-1.0)));
@@ -179,9 +188,9 @@ TEST(SweepStatistics, DescribeGivesMeanSampleStdAndQuantiles) {
   EXPECT_DOUBLE_EQ(s.standard_deviation, std::sqrt(32.0 / 7.0));
   EXPECT_EQ(s.min, 2.0);
   EXPECT_EQ(s.max, 9.0);
-  EXPECT_EQ(s.quantiles[2], 4.5);             // median of 2 4 4 4 5 5 7 9
-  EXPECT_DOUBLE_EQ(s.quantiles[0], 2.7);      // h = 0.35: 2 + 0.35 (4 - 2)
-  EXPECT_DOUBLE_EQ(s.quantiles[4], 8.3);      // h = 6.65: 7 + 0.65 (9 - 7)
+  EXPECT_EQ(s.quantiles[2], 4.5);         // median of 2 4 4 4 5 5 7 9
+  EXPECT_DOUBLE_EQ(s.quantiles[0], 2.7);  // h = 0.35: 2 + 0.35 (4 - 2)
+  EXPECT_DOUBLE_EQ(s.quantiles[4], 8.3);  // h = 6.65: 7 + 0.65 (9 - 7)
   const Statistics empty = describe(std::vector<double>{});
   EXPECT_EQ(empty.count, 0u);
   EXPECT_TRUE(std::isnan(empty.mean) && std::isnan(empty.quantiles[2]));
@@ -199,7 +208,8 @@ TEST(SweepSpec, GridExpandsWithTheLastKeyFastest) {
       "  controller.sold_start: [output, command]\n"
       "  disturbance.sine[0].amplitude: [0, 0.1, 0.2]\n");
   ASSERT_EQ(spec.case_count(), 12u);
-  EXPECT_EQ(spec.key_paths(), (std::vector<std::string>{"vessel.K", "controller.sold_start", "disturbance.sine[0].amplitude"}));
+  EXPECT_EQ(spec.key_paths(),
+            (std::vector<std::string>{"vessel.K", "controller.sold_start", "disturbance.sine[0].amplitude"}));
   std::size_t i = 0;
   for (double k : {0.5, 0.7})
     for (const char* start : {"output", "command"})
@@ -247,7 +257,8 @@ TEST(SweepSpec, MonteCarloResolvesRelativeFormsAndDrawsPerCase) {
   EXPECT_EQ(spec.case_values(11), spec.case_values(11));
   EXPECT_NE(spec.case_values(1), spec.case_values(2));
   EXPECT_EQ(spec.hash.size(), 16u);
-  EXPECT_NE(spec.hash, spec_from("monte_carlo: {seed: 8, cases: 12, draws: {vessel.K: {uniform_relative: 0.3}}}\n").hash);
+  EXPECT_NE(spec.hash,
+            spec_from("monte_carlo: {seed: 8, cases: 12, draws: {vessel.K: {uniform_relative: 0.3}}}\n").hash);
 }
 
 TEST(SweepSpec, SetOverridesComeFirstAndDefaultControllerIsTheBases) {
@@ -258,13 +269,14 @@ TEST(SweepSpec, SetOverridesComeFirstAndDefaultControllerIsTheBases) {
       "  name: \"run #2\"\n"
       "monte_carlo: {seed: 1, cases: 2, draws: {'disturbance.sine[0].amplitude': {uniform_relative: 0.5}}}\n");
   EXPECT_EQ(spec.controllers, std::vector<ControllerType>{ControllerType::fdo_tlc});
-  EXPECT_EQ(spec.overrides, (std::vector<std::string>{"simulation.duration=5",
-                                                      "disturbance.sine=[{amplitude: 0.4, frequency: 0.2}]",
-                                                      "name=\"run #2\""}));
+  EXPECT_EQ(spec.overrides,
+            (std::vector<std::string>{"simulation.duration=5", "disturbance.sine=[{amplitude: 0.4, frequency: 0.2}]",
+                                      "name=\"run #2\""}));
   // Relative to the value after `set`.
   EXPECT_EQ(spec.parameters[0].distribution.a, 0.2);
   EXPECT_EQ(spec.parameters[0].distribution.b, 0.4 + 0.5 * 0.4);
-  const LoadedScenario s = parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(1, ControllerType::tlc));
+  const LoadedScenario s =
+      parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(1, ControllerType::tlc));
   EXPECT_EQ(s.scenario.name, "run #2");
   EXPECT_EQ(s.scenario.simulation.duration, 5.0);
   EXPECT_EQ(s.scenario.controller.type, ControllerType::tlc);
@@ -276,8 +288,7 @@ TEST(SweepSpec, NotesThatAnOmittedDesignModelFollowsAVariedVessel) {
       "set: {controller.model: {}}\n"  // still given by sweep_base.yaml, so no note
       "grid: {vessel.K: [0.6]}\n");
   EXPECT_TRUE(spec.notes.empty());
-  const SweepSpec follows =
-      parse_sweep_spec("base: short.yaml\ngrid: {vessel.T: [0.3]}\n", "spec.yaml", kFixtures);
+  const SweepSpec follows = parse_sweep_spec("base: short.yaml\ngrid: {vessel.T: [0.3]}\n", "spec.yaml", kFixtures);
   ASSERT_EQ(follows.notes.size(), 1u);
   EXPECT_NE(follows.notes[0].find("the design model follows the vessel"), std::string::npos);
 }
@@ -293,20 +304,24 @@ TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
       {"grid: {vesel.K: [1]}\n", "spec.yaml:2:8: grid.vesel: unknown key (did you mean 'vessel'?)"},
       {"grid: {'disturbance.sine[2].amplitude': [1]}\n",
        "spec.yaml:2:8: grid.disturbance.sine[2]: index out of range: the list has 2 item(s)"},
-      {"grid: {vessel: [1]}\n", "spec.yaml:2:8: grid.vessel: is a section, not a value: vary one of its keys (e.g. vessel.K)"},
+      {"grid: {vessel: [1]}\n",
+       "spec.yaml:2:8: grid.vessel: is a section, not a value: vary one of its keys (e.g. vessel.K)"},
       {"grid: {vessel.K: [\"0.7\"]}\n",
-       "spec.yaml:2:19: grid.vessel.K[0]: expected a number, got the quoted string \"0.7\" (write numbers without quotes)"},
+       "spec.yaml:2:19: grid.vessel.K[0]: expected a number, got the quoted string \"0.7\" (write numbers without "
+       "quotes)"},
       {"grid: {vessel.K: []}\n", "spec.yaml:2:18: grid.vessel.K: the list is empty"},
       {"grid: {vessel.K: 0.7}\n", "spec.yaml:2:18: grid.vessel.K: expected a list, got '0.7'"},
       {"grid: {controller.sold_start: [outpt]}\n",
        "spec.yaml:2:32: grid.controller.sold_start: 'outpt' is not one of output, command (did you mean 'output'?)"},
       {"grid: {controller.type: [tlc]}\n",
        "spec.yaml:2:8: grid.controller.type: the controllers are given by 'controllers', not varied as a key"},
-      {"controllers: [tlc, pid]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc"},
+      {"controllers: [tlc, pid]\ngrid: {}\n",
+       "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc"},
       {"controllers: [tlc, tlc]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'tlc' is given twice"},
       {"set: {vessel.T: fast}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: expected a number, got 'fast'"},
       {"set: {vessel.T: -1}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0"},
-      {"set: {vessel.K: 0.6}\ngrid: {vessel.K: [0.7]}\n", "spec.yaml:3:8: grid.vessel.K: is also given in set (line 2)"},
+      {"set: {vessel.K: 0.6}\ngrid: {vessel.K: [0.7]}\n",
+       "spec.yaml:3:8: grid.vessel.K: is also given in set (line 2)"},
       {"set: {controller.type: tlc}\ngrid: {}\n",
        "spec.yaml:2:7: set.controller.type: the controllers are given by 'controllers', not set"},
       {"grid: {}\nmonte_carlo: {seed: 1, cases: 1, draws: {}}\n",
@@ -332,17 +347,20 @@ TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
       {"monte_carlo: {seed: 1, cases: 2, draws: {vessel.K: {gauss: 1}}}\n",
        "spec.yaml:2:53: monte_carlo.draws.vessel.K.gauss: unknown key (valid keys here: uniform, normal, "
        "uniform_relative, normal_relative)"},
-      {"grid: {vessel.K: [1]}\ngrid: {vessel.T: [1]}\n", "spec.yaml:3:1: grid: duplicate key (first given at line 2, column 1)"},
+      {"grid: {vessel.K: [1]}\ngrid: {vessel.T: [1]}\n",
+       "spec.yaml:3:1: grid: duplicate key (first given at line 2, column 1)"},
   };
   for (const Case& c : cases) EXPECT_EQ(spec_error(c.body), c.message) << c.body;
-  EXPECT_EQ([] {
-    try {
-      (void)parse_sweep_spec("", "empty.yaml", kFixtures);
-    } catch (const ScenarioError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }(), "empty.yaml: empty sweep spec");
+  EXPECT_EQ(
+      [] {
+        try {
+          (void)parse_sweep_spec("", "empty.yaml", kFixtures);
+        } catch (const ScenarioError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      "empty.yaml: empty sweep spec");
 }
 
 TEST(SweepSpec, AMissingBaseOrSpecIsAnInputError) {
@@ -419,20 +437,26 @@ TEST(SweepResults, CasesCsvErrorsNameLineAndColumn) {
     return std::string();
   };
   EXPECT_EQ(error(""), "c.csv: empty file: expected the header of cases.csv");
-  EXPECT_NE(error("case,controller\n").find("c.csv:1:1: the header is not the one shard.json implies"), std::string::npos);
+  EXPECT_NE(error("case,controller\n").find("c.csv:1:1: the header is not the one shard.json implies"),
+            std::string::npos);
   EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,\n"), "");
-  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,oops,4,5,6,7,8,10,\n"), "c.csv:2:25: itae_y: 'oops' is not a number");
-  EXPECT_EQ(error(header + "0,pid,1,x,converged,1,2,3,4,5,6,7,8,10,\n"), "c.csv:2:3: controller: 'pid' is not a controller");
+  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,oops,4,5,6,7,8,10,\n"),
+            "c.csv:2:25: itae_y: 'oops' is not a number");
+  EXPECT_EQ(error(header + "0,pid,1,x,converged,1,2,3,4,5,6,7,8,10,\n"),
+            "c.csv:2:3: controller: 'pid' is not a controller");
   EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,why\n"),
             "c.csv:2:40: reason: only a failed case has a reason");
-  EXPECT_EQ(error(header + "0,tlc,1,x,invalid,1,,,,,,,,,r\n"), "c.csv:2:19: itae_we: an invalid case has no metrics, got '1'");
+  EXPECT_EQ(error(header + "0,tlc,1,x,invalid,1,,,,,,,,,r\n"),
+            "c.csv:2:19: itae_we: an invalid case has no metrics, got '1'");
   EXPECT_EQ(error(header + "0,tlc,1\n"), "c.csv:2:1: 3 cells, expected 15");
   EXPECT_EQ(error(header + "0,tlc,1,\"x,converged\n"), "c.csv:2:9: a quoted cell is not closed");
-  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,"), "c.csv:2:40: the last line does not end in a line break");
+  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,"),
+            "c.csv:2:40: the last line does not end in a line break");
 }
 
 SweepInfo made_up_info(std::size_t cases, Shard shard = {}) {
-  return SweepInfo{"0123456789abcdef", "9.9.9", cases, {ControllerType::tlc, ControllerType::fdo_tlc}, kParameters, shard};
+  return SweepInfo{"0123456789abcdef", "9.9.9", cases, {ControllerType::tlc, ControllerType::fdo_tlc},
+                   kParameters,        shard};
 }
 
 TEST(SweepResults, SummaryLeavesFailedRowsOut) {
@@ -513,7 +537,8 @@ TEST(SweepResults, MergeRefusesMismatchedOrIncompleteShards) {
   EXPECT_EQ(error({a, b, a}), "merge: a and a are both shard 0/3");
   SweepPart other = c;
   other.info.spec_hash = "ffffffffffffffff";
-  EXPECT_EQ(error({a, b, other}), "merge: c belongs to another sweep: spec_hash ffffffffffffffff, but 0123456789abcdef in a");
+  EXPECT_EQ(error({a, b, other}),
+            "merge: c belongs to another sweep: spec_hash ffffffffffffffff, but 0123456789abcdef in a");
   other = c;
   other.info.version = "0.0.1";
   EXPECT_EQ(error({a, b, other}),

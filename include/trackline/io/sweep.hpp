@@ -120,18 +120,18 @@ struct SweepParameter {
 struct SweepSpec {
   enum class Design { grid, monte_carlo };
 
-  std::string file;                        ///< the spec's file name, for messages
-  std::filesystem::path base_file;         ///< the base scenario, resolved against the spec's directory
-  std::string base_text;                   ///< its content, read once
-  std::vector<std::string> overrides;      ///< `set`: "key.path=value", applied first, in order
-  std::vector<ControllerType> controllers; ///< each case runs once per controller, in this order
+  std::string file;                         ///< the spec's file name, for messages
+  std::filesystem::path base_file;          ///< the base scenario, resolved against the spec's directory
+  std::string base_text;                    ///< its content, read once
+  std::vector<std::string> overrides;       ///< `set`: "key.path=value", applied first, in order
+  std::vector<ControllerType> controllers;  ///< each case runs once per controller, in this order
   Design design = Design::grid;
   std::vector<SweepParameter> parameters;  ///< the varied keys, in the spec's order
   std::uint64_t seed = 0;                  ///< Monte Carlo: the base seed
   std::size_t monte_carlo_cases = 0;       ///< Monte Carlo: the number of cases
   std::string hash;                        ///< spec_hash: 16 hex digits of FNV-1a 64 over the spec and base texts
-  std::vector<std::string> notes;          ///< facts worth telling, e.g. that the design model follows drawn vessel keys
-  std::vector<std::string> warnings;       ///< the base scenario parser's warnings
+  std::vector<std::string> notes;     ///< facts worth telling, e.g. that the design model follows drawn vessel keys
+  std::vector<std::string> warnings;  ///< the base scenario parser's warnings
 
   /// Grid: the product of the value counts (1 for an empty grid); Monte Carlo: `cases`.
   [[nodiscard]] std::size_t case_count() const noexcept;
@@ -198,8 +198,8 @@ enum class CaseStatus { converged, not_converged, non_finite, invalid };
 /// final_abs_y, final_abs_we, tail_max_abs_y, max_abs_rudder, total_rudder_variation
 /// (trackline::Metrics; docs/cli.md explains each).
 inline constexpr std::array<std::string_view, 8> sweep_metric_names{
-    "itae_we", "iae_y", "itae_y", "final_abs_y", "final_abs_we", "tail_max_abs_y", "max_abs_rudder",
-    "total_rudder_variation"};
+    "itae_we",      "iae_y",          "itae_y",         "final_abs_y",
+    "final_abs_we", "tail_max_abs_y", "max_abs_rudder", "total_rudder_variation"};
 
 /// One row of cases.csv: one case run with one controller.
 struct CaseRow {
@@ -305,6 +305,7 @@ struct SweepOutputs {
   std::vector<std::filesystem::path> files;  ///< every final name, in writing order
   bool figure_rendered = false;              ///< gnuplot drew itae.png and itae.svg
   std::filesystem::path script;              ///< the figure's gnuplot script
+  Json summary;                              ///< the content of summary.json
 };
 
 /// Writes DIR/cases.csv, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
@@ -312,7 +313,6 @@ struct SweepOutputs {
 /// temporaries), all as one batch: every file or none.
 /// @throws OutputError if a file cannot be written or gnuplot fails.
 SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
-                                 const std::vector<CaseRow>& rows,
-                                 const std::optional<std::filesystem::path>& gnuplot);
+                                 const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot);
 
 }  // namespace trackline::io

@@ -15,11 +15,11 @@ inline constexpr std::array<double, 5> summary_probabilities{0.05, 0.25, 0.50, 0
 
 /// Summary of a sample x_0..x_{n-1}. With n = 0 every value is NaN; `standard_deviation` is NaN for n < 2.
 struct Statistics {
-  std::size_t count = 0;   ///< n
-  double mean = 0.0;       ///< (sum of x_i, summed in the given order) / n
+  std::size_t count = 0;            ///< n
+  double mean = 0.0;                ///< (sum of x_i, summed in the given order) / n
   double standard_deviation = 0.0;  ///< sample standard deviation, sqrt(sum (x_i - mean)^2 / (n - 1))
-  double min = 0.0;        ///< smallest x_i
-  double max = 0.0;        ///< largest x_i
+  double min = 0.0;                 ///< smallest x_i
+  double max = 0.0;                 ///< largest x_i
   std::array<double, summary_probabilities.size()> quantiles{};  ///< `quantile` at each summary probability
 };
 
