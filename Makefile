@@ -8,7 +8,10 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohma
 
 BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 
-.PHONY: deps configure build reproduce test bench clean
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_FLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
+
+.PHONY: deps configure build reproduce test test-sanitize bench clean
 
 deps:
 	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
@@ -27,6 +30,14 @@ reproduce: build
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+## The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails it).
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" $(CMAKE_FLAGS)
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+
 ## Benchmarks (Release, pinned to core 0), callgrind instruction counts, reproduce end to end.
 bench: deps
 	@./scripts/install-deps.sh $(BENCH_PACKAGES)
@@ -35,4 +46,4 @@ bench: deps
 	./bench/run.sh $(BUILD)
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD)
