@@ -12,16 +12,31 @@
 namespace trackline {
 
 /// Internal state of a controller in sampled mode: starts unset, latched from the first
-/// measurement after `reset()`.
+/// valid measurement after `reset()`.
+///
+/// Faulty input: a measurement with a NaN or infinite field, or a dt that is not finite and
+/// > 0, is ignored. The call returns the last valid output (rudder 0 before the first one)
+/// with status `invalid_measurement` and leaves the internal state unchanged bit for bit.
+/// When valid data returns, the states advance over that call's dt from the last valid
+/// measurement: the nominal trajectory and the observers pause during an outage rather than
+/// integrate blind.
 template <class State>
 class SampledState {
  public:
-  void reset() noexcept { initialised_ = false; }
+  void reset() noexcept {
+    initialised_ = false;
+    last_ = ControlOutput{};
+  }
 
   /// One sampled update of controller `law` (its continuous-time interface) at measurement
   /// `m`, taken `dt` [s] after the previous one (ignored on the first call after reset).
   template <class Law>
   ControlOutput update(const Law& law, const Measurement& m, double dt) noexcept {
+    if (!is_finite(m) || !(dt > 0.0 && dt * 0.0 == 0.0)) {
+      ControlOutput held = last_;
+      held.status = UpdateStatus::invalid_measurement;
+      return held;
+    }
     if (!initialised_) {
       state_ = law.initial_state(m);
       initialised_ = true;
@@ -30,7 +45,7 @@ class SampledState {
       // keeps the observers second-order accurate in dt; integrating ahead against a
       // frozen measurement would make their error first order (reproduction.md §5).
       const Measurement from = previous_;
-      const double rudder = rudder_;
+      const double rudder = last_.rudder;
       state_ = rk4_step(
           [&](double fraction, const State& s) {
             const Measurement at{from.cross_track + fraction * (m.cross_track - from.cross_track),
@@ -43,7 +58,7 @@ class SampledState {
     }
     const ControlOutput out = law.evaluate(m, state_).output;
     previous_ = m;
-    rudder_ = out.rudder;
+    last_ = out;
     return out;
   }
 
@@ -53,7 +68,7 @@ class SampledState {
  private:
   State state_{};
   Measurement previous_{};
-  double rudder_ = 0.0;  ///< the rudder issued at the previous call, held since [rad]
+  ControlOutput last_{};  ///< the output of the last valid call; its rudder is held since [rad]
   bool initialised_ = false;
 };
 

@@ -1,0 +1,122 @@
+// Faulty measurements in the sampled mode (control/sampled.hpp): a NaN or infinite y, psi or
+// r — one sample, a burst, or from some time on — is ignored: update() says so in its
+// status, returns the last valid command, and leaves the internal state bit for bit as it
+// was; when valid data returns, the closed loop converges again.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "trackline/control/controller.hpp"
+#include "trackline/core/rk4.hpp"
+#include "trackline/paper/qiu2018.hpp"
+#include "trackline/sim/runner.hpp"
+
+namespace {
+
+using namespace trackline;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <class State>
+bool bitwise_equal(const State& a, const State& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(a)) == 0;
+}
+
+// Corrupts field `which` (0: y, 1: psi, 2: r) of m with `bad`.
+Measurement corrupt(Measurement m, int which, double bad) {
+  (which == 0 ? m.cross_track : which == 1 ? m.heading : m.yaw_rate) = bad;
+  return m;
+}
+
+// A closed loop in sampled mode at 100 Hz: the vessel of paper case 2, the rudder held
+// between samples; `faulty(n)` says whether sample n is replaced by a corrupted one.
+template <class C, class Faulty>
+double run(C controller, Faulty&& faulty, int which, double bad, double seconds) {
+  const Scenario s = paper::case_scenario(2, ControllerType::fdo_tlc);
+  const Plant plant = make_plant(s);
+  const double dt = 0.01;
+  std::array<double, 4> x{s.initial.x, s.initial.y, s.initial.psi, s.initial.r};
+  double last_valid_rudder = 0.0;
+  const long steps = std::lround(seconds / dt);
+  for (long n = 0; n < steps; ++n) {
+    const double t = static_cast<double>(n) * dt;
+    const Measurement good = plant.path.errors(x[0], x[1], x[2], x[3]);
+    const bool bad_sample = faulty(n);
+    const auto before = controller.state();
+    const ControlOutput out = controller.update(bad_sample ? corrupt(good, which, bad) : good, dt);
+    EXPECT_TRUE(std::isfinite(out.rudder));
+    if (bad_sample) {
+      EXPECT_EQ(out.status, UpdateStatus::invalid_measurement);
+      EXPECT_EQ(out.rudder, last_valid_rudder);  // the last valid command, held
+      EXPECT_TRUE(bitwise_equal(controller.state(), before)) << "n = " << n;
+    } else {
+      EXPECT_EQ(out.status, UpdateStatus::ok);
+      last_valid_rudder = out.rudder;
+    }
+    x = rk4_step(
+        [&](double f, const std::array<double, 4>& z) {
+          const VesselState d = plant.vessel.derivative({z[0], z[1], z[2], z[3]}, out.rudder, plant.disturbance(t + f * dt));
+          return std::array<double, 4>{d.x, d.y, d.psi, d.r};
+        },
+        x, dt);
+  }
+  return std::abs(x[1]);
+}
+
+template <class C>
+class FaultyMeasurements : public ::testing::Test {};
+using Controllers = ::testing::Types<Tlc, NdoTlc, FdoTlc>;
+TYPED_TEST_SUITE(FaultyMeasurements, Controllers);
+
+template <class C>
+C make_controller_of() {
+  const Scenario s = paper::case_scenario(2, ControllerType::fdo_tlc);
+  if constexpr (std::is_same_v<C, Tlc>) return Tlc(s.controller.tlc);
+  else if constexpr (std::is_same_v<C, NdoTlc>) return NdoTlc({s.controller.tlc, s.controller.ndo});
+  else return FdoTlc({s.controller.tlc, s.controller.fdo});
+}
+
+TYPED_TEST(FaultyMeasurements, OneSampleAndBurstsAreIgnoredAndTheLoopConverges) {
+  for (int which = 0; which < 3; ++which) {
+    for (double bad : {kNaN, kInf, -kInf}) {
+      // One bad sample at 5 s, a 2 s burst at 60 s; then 400 s of clean data.
+      const double final_y = run(make_controller_of<TypeParam>(),
+                                 [](long n) { return n == 500 || (n >= 6000 && n < 6200); }, which, bad, 520.0);
+      EXPECT_LT(final_y, 2.0) << "field " << which << " value " << bad;
+    }
+  }
+}
+
+TYPED_TEST(FaultyMeasurements, PermanentLossHoldsTheLastCommand) {
+  // From 30 s on every sample is bad: every call must return the held command, finite.
+  run(make_controller_of<TypeParam>(), [](long n) { return n >= 3000; }, 1, kNaN, 60.0);
+}
+
+TYPED_TEST(FaultyMeasurements, BadDtIsIgnoredToo) {
+  TypeParam c = make_controller_of<TypeParam>();
+  const Measurement m{300.0, 0.0, 0.0};
+  const ControlOutput first = c.update(m, 0.01);
+  const auto state = c.state();
+  for (double dt : {0.0, -0.01, kNaN, kInf}) {
+    const ControlOutput out = c.update(m, dt);
+    EXPECT_EQ(out.status, UpdateStatus::invalid_measurement) << dt;
+    EXPECT_EQ(out.rudder, first.rudder);
+    EXPECT_TRUE(bitwise_equal(c.state(), state));
+  }
+}
+
+TYPED_TEST(FaultyMeasurements, BeforeAnyValidMeasurementTheCommandIsZero) {
+  TypeParam c = make_controller_of<TypeParam>();
+  const ControlOutput out = c.update(Measurement{kNaN, 0.0, 0.0}, 0.01);
+  EXPECT_EQ(out.status, UpdateStatus::invalid_measurement);
+  EXPECT_EQ(out.rudder, 0.0);
+  // The first valid measurement then initialises the controller as after reset().
+  TypeParam fresh = make_controller_of<TypeParam>();
+  const Measurement m{300.0, 0.1, 0.0};
+  EXPECT_EQ(c.update(m, 0.01).rudder, fresh.update(m, 0.01).rudder);
+}
+
+}  // namespace
