@@ -14,20 +14,6 @@ namespace {
 
 using namespace trackline;
 
-template <class C>
-C make(const Scenario& s) {
-  if constexpr (std::is_same_v<C, Tlc>) return Tlc(s.controller.tlc);
-  else if constexpr (std::is_same_v<C, NdoTlc>) return NdoTlc(NdoTlcParams{s.controller.tlc, s.controller.ndo});
-  else return FdoTlc(FdoTlcParams{s.controller.tlc, s.controller.fdo});
-}
-
-template <class C>
-ControllerType type_of() {
-  if constexpr (std::is_same_v<C, Tlc>) return ControllerType::tlc;
-  else if constexpr (std::is_same_v<C, NdoTlc>) return ControllerType::ndo_tlc;
-  else return ControllerType::fdo_tlc;
-}
-
 // One sampled update(m, dt) along a realistic measurement sequence (case 3 trajectory at
 // 100 Hz). The benchmark's time is the mean; each call is also timed on its own (steady_clock,
 // whose own cost of about 20 ns is included) into a preallocated buffer, and the counters give
@@ -36,10 +22,10 @@ ControllerType type_of() {
 // honest figure for a real-time budget.
 template <class C>
 void BM_Update(benchmark::State& state) {
-  const Scenario s = paper::case_scenario(3, type_of<C>());
+  const Scenario s = paper::case_scenario(3, controller_type_of<C>);
   std::vector<Measurement> trace;
   simulate(s, [&](const Sample& x) { trace.push_back(x.measurement); }, 1);
-  C controller = make<C>(s);
+  C controller = make_controller_of<C>(s.controller);
   std::vector<double> call_ns;
   call_ns.reserve(1 << 22);
   std::size_t i = 0;
@@ -65,11 +51,11 @@ void BM_Update(benchmark::State& state) {
 // runner's bookkeeping), at h = 0.001 s on paper case 3: runs of 1000 steps, setup outside.
 template <class C>
 void BM_ClosedLoopStep(benchmark::State& state) {
-  Scenario s = paper::case_scenario(3, type_of<C>());
+  Scenario s = paper::case_scenario(3, controller_type_of<C>);
   s.simulation.step = 0.001;
   s.simulation.duration = 1.0;
   const Plant plant = make_plant(s);
-  const C controller = make<C>(s);
+  const C controller = make_controller_of<C>(s.controller);
   for (auto _ : state) benchmark::DoNotOptimize(simulate(plant, controller, s.initial, s.simulation));
   state.SetItemsProcessed(state.iterations() * s.simulation.steps());
   state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(s.simulation.steps()),
@@ -80,7 +66,7 @@ void BM_ClosedLoopStep(benchmark::State& state) {
 // A whole 520 s paper run (case 3) at step h = range(0) microseconds.
 template <class C>
 void BM_PaperRun(benchmark::State& state) {
-  Scenario s = paper::case_scenario(3, type_of<C>());
+  Scenario s = paper::case_scenario(3, controller_type_of<C>);
   s.simulation.step = static_cast<double>(state.range(0)) * 1e-6;
   for (auto _ : state) benchmark::DoNotOptimize(simulate(s));
   state.counters["steps"] = static_cast<double>(s.simulation.steps());

@@ -135,11 +135,11 @@ void ControllerParams::validate(const char* where) const {
 
 Controller make_controller(const ControllerParams& params) {
   switch (params.type) {
-    case ControllerType::tlc: return Tlc(params.tlc);
-    case ControllerType::ndo_tlc: return NdoTlc(NdoTlcParams{params.tlc, params.ndo});
-    case ControllerType::fdo_tlc: return FdoTlc(FdoTlcParams{params.tlc, params.fdo});
+    case ControllerType::tlc: return make_controller_of<Tlc>(params);
+    case ControllerType::ndo_tlc: return make_controller_of<NdoTlc>(params);
+    case ControllerType::fdo_tlc: return make_controller_of<FdoTlc>(params);
   }
-  return Tlc(params.tlc);
+  return make_controller_of<Tlc>(params);
 }
 
 }  // namespace trackline

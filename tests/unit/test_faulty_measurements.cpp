@@ -72,18 +72,15 @@ using Controllers = ::testing::Types<Tlc, NdoTlc, FdoTlc>;
 TYPED_TEST_SUITE(FaultyMeasurements, Controllers);
 
 template <class C>
-C make_controller_of() {
-  const Scenario s = paper::case_scenario(2, ControllerType::fdo_tlc);
-  if constexpr (std::is_same_v<C, Tlc>) return Tlc(s.controller.tlc);
-  else if constexpr (std::is_same_v<C, NdoTlc>) return NdoTlc({s.controller.tlc, s.controller.ndo});
-  else return FdoTlc({s.controller.tlc, s.controller.fdo});
+C paper_controller() {
+  return make_controller_of<C>(paper::case_scenario(2, controller_type_of<C>).controller);
 }
 
 TYPED_TEST(FaultyMeasurements, OneSampleAndBurstsAreIgnoredAndTheLoopConverges) {
   for (int which = 0; which < 3; ++which) {
     for (double bad : {kNaN, kInf, -kInf}) {
       // One bad sample at 5 s, a 2 s burst at 60 s; then 400 s of clean data.
-      const double final_y = run(make_controller_of<TypeParam>(),
+      const double final_y = run(paper_controller<TypeParam>(),
                                  [](long n) { return n == 500 || (n >= 6000 && n < 6200); }, which, bad, 520.0);
       EXPECT_LT(final_y, 2.0) << "field " << which << " value " << bad;
     }
@@ -92,11 +89,11 @@ TYPED_TEST(FaultyMeasurements, OneSampleAndBurstsAreIgnoredAndTheLoopConverges) 
 
 TYPED_TEST(FaultyMeasurements, PermanentLossHoldsTheLastCommand) {
   // From 30 s on every sample is bad: every call must return the held command, finite.
-  run(make_controller_of<TypeParam>(), [](long n) { return n >= 3000; }, 1, kNaN, 60.0);
+  run(paper_controller<TypeParam>(), [](long n) { return n >= 3000; }, 1, kNaN, 60.0);
 }
 
 TYPED_TEST(FaultyMeasurements, BadDtIsIgnoredToo) {
-  TypeParam c = make_controller_of<TypeParam>();
+  TypeParam c = paper_controller<TypeParam>();
   const Measurement m{300.0, 0.0, 0.0};
   const ControlOutput first = c.update(m, 0.01);
   const auto state = c.state();
@@ -109,12 +106,12 @@ TYPED_TEST(FaultyMeasurements, BadDtIsIgnoredToo) {
 }
 
 TYPED_TEST(FaultyMeasurements, BeforeAnyValidMeasurementTheCommandIsZero) {
-  TypeParam c = make_controller_of<TypeParam>();
+  TypeParam c = paper_controller<TypeParam>();
   const ControlOutput out = c.update(Measurement{kNaN, 0.0, 0.0}, 0.01);
   EXPECT_EQ(out.status, UpdateStatus::invalid_measurement);
   EXPECT_EQ(out.rudder, 0.0);
   // The first valid measurement then initialises the controller as after reset().
-  TypeParam fresh = make_controller_of<TypeParam>();
+  TypeParam fresh = paper_controller<TypeParam>();
   const Measurement m{300.0, 0.1, 0.0};
   EXPECT_EQ(c.update(m, 0.01).rudder, fresh.update(m, 0.01).rudder);
 }

@@ -5,6 +5,7 @@
 #include <concepts>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 
 #include "trackline/control/fdo_tlc.hpp"
@@ -61,6 +62,22 @@ struct ControllerParams {
 };
 
 using Controller = std::variant<Tlc, NdoTlc, FdoTlc>;
+
+/// The ControllerType of controller class C.
+template <class C>
+inline constexpr ControllerType controller_type_of = std::is_same_v<C, Tlc>      ? ControllerType::tlc
+                                                     : std::is_same_v<C, NdoTlc> ? ControllerType::ndo_tlc
+                                                                                 : ControllerType::fdo_tlc;
+
+/// A controller of class C from the parameters it uses (for code that picks C at compile
+/// time; make_controller picks at run time).
+/// @throws ParameterError if those parameters are invalid.
+template <class C>
+[[nodiscard]] C make_controller_of(const ControllerParams& params) {
+  if constexpr (std::is_same_v<C, Tlc>) return Tlc(params.tlc);
+  else if constexpr (std::is_same_v<C, NdoTlc>) return NdoTlc(NdoTlcParams{params.tlc, params.ndo});
+  else return FdoTlc(FdoTlcParams{params.tlc, params.fdo});
+}
 
 /// @throws ParameterError if the parameters for `params.type` are invalid.
 [[nodiscard]] Controller make_controller(const ControllerParams& params);
