@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "test_support.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/plant/disturbance.hpp"
@@ -73,13 +74,7 @@ TEST(DisturbanceValidation, RejectsNonFiniteAndNegativeFrequency) {
   };
   for (const BadRow& row : rows) {
     SCOPED_TRACE(row.key);
-    try {
-      row.params.validate("disturbance");
-      ADD_FAILURE() << "accepted";
-    } catch (const ParameterError& e) {
-      EXPECT_EQ(e.where(), row.key);
-      EXPECT_NE(std::string(e.what()).find(row.key), std::string::npos) << e.what();
-    }
+    trackline::test::expect_rejected([&] { row.params.validate("disturbance"); }, row.key, true);
     EXPECT_THROW(Disturbance{row.params}, ParameterError);
   }
   // Negative amplitude is a phase shift, not an error.

@@ -259,12 +259,7 @@ TEST(FdoParamsValidation, RejectsBadValuesNamingTheField) {
     FdoTlcParams p;
     row.spoil(p);
     SCOPED_TRACE(row.key);
-    try {
-      p.validate("controller");
-      ADD_FAILURE() << "accepted";
-    } catch (const trackline::ParameterError& e) {
-      EXPECT_EQ(e.where(), row.key);
-    }
+    trackline::test::expect_rejected([&] { p.validate("controller"); }, row.key, false);
     EXPECT_THROW(FdoTlc{p}, trackline::ParameterError);
   }
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "test_support.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
@@ -123,12 +124,7 @@ TEST(ScenarioValidation, NamesTheKeyPath) {
     trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
     row.spoil(sc);
     SCOPED_TRACE(row.key);
-    try {
-      sc.validate();
-      ADD_FAILURE() << "accepted";
-    } catch (const trackline::ParameterError& e) {
-      EXPECT_EQ(e.where(), row.key) << e.what();
-    }
+    trackline::test::expect_rejected([&] { sc.validate(); }, row.key, false);
     EXPECT_THROW((void)trackline::simulate(sc), trackline::ParameterError);
   }
   // Every controller's parameters are validated, not only those of `type`, so a scenario

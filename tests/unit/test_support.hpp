@@ -11,6 +11,8 @@
 #include <random>
 #include <string>
 
+#include "trackline/core/error.hpp"
+
 namespace trackline::test {
 
 namespace detail {
@@ -56,6 +58,21 @@ inline ::testing::AssertionResult near_relative(double a, double b, double rel, 
   if (std::abs(a - b) <= rel * scale) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << a << " vs " << b << ": relative difference " << std::abs(a - b) / scale
                                        << " > " << rel;
+}
+
+/// The validation-table check: `validate()` must throw trackline::ParameterError whose where()
+/// is `key` (and, with `message_names_key`, whose message names it too).
+template <class Validate>
+void expect_rejected(Validate&& validate, const std::string& key, bool message_names_key) {
+  try {
+    validate();
+    ADD_FAILURE() << "accepted";
+  } catch (const trackline::ParameterError& e) {
+    EXPECT_EQ(e.where(), key) << e.what();
+    if (message_names_key) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace trackline::test

@@ -223,13 +223,7 @@ TEST(TlcParamsValidation, RejectsBadValuesNamingTheField) {
     TlcParams p;
     row.spoil(p);
     SCOPED_TRACE(row.key);
-    try {
-      p.validate("controller");
-      ADD_FAILURE() << "accepted";
-    } catch (const trackline::ParameterError& e) {
-      EXPECT_EQ(e.where(), row.key);
-      EXPECT_NE(std::string(e.what()).find(row.key), std::string::npos) << e.what();
-    }
+    trackline::test::expect_rejected([&] { p.validate("controller"); }, row.key, true);
     EXPECT_THROW(TlcLaw{p}, trackline::ParameterError);
     EXPECT_THROW(trackline::Tlc{p}, trackline::ParameterError);
   }
