@@ -37,6 +37,7 @@ add_library(trackline
   src/core/straight_line.cpp
   src/control/control.cpp
   src/sim/scenario.cpp
+  src/sim/invariants.cpp
   src/metrics/statistics.cpp
   src/paper/qiu2018.cpp)
 add_library(trackline::trackline ALIAS trackline)
@@ -75,6 +76,7 @@ if(TRACKLINE_BUILD_TESTS)
     add_executable(example_${name} ${example})
     target_link_libraries(example_${name} PRIVATE trackline trackline_warnings)
     add_test(NAME example.${name} COMMAND example_${name})
+    set_tests_properties(example.${name} PROPERTIES ENVIRONMENT TRACKLINE_CHECK_INVARIANTS=1)
   endforeach()
 endif()
 

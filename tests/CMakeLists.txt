@@ -17,7 +17,10 @@ target_compile_definitions(trackline_tests PRIVATE
   TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRACKLINE_TEST_SEED_DEFAULT=${TRACKLINE_TEST_SEED}u
   TRACKLINE_TEST_CASES_DEFAULT=${TRACKLINE_TEST_CASES})
-gtest_discover_tests(trackline_tests DISCOVERY_TIMEOUT 60)
+# TRACKLINE_CHECK_INVARIANTS=1: every simulation the suite runs is checked at every step by
+# the invariant harness (include/trackline/sim/invariants.hpp); a violation aborts the test.
+set(TRACKLINE_TEST_ENVIRONMENT TRACKLINE_CHECK_INVARIANTS=1)
+gtest_discover_tests(trackline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT})
 
 # Regenerates the golden Table 2 ITAE values (see regression/make_golden.cpp for the command).
 add_executable(trackline_make_golden regression/make_golden.cpp)
@@ -29,7 +32,7 @@ if(TRACKLINE_BUILD_APP)
     add_executable(trackline_io_tests ${TRACKLINE_IO_TESTS})
     target_link_libraries(trackline_io_tests PRIVATE trackline_io GTest::gtest GTest::gtest_main)
     target_compile_definitions(trackline_io_tests PRIVATE TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT})
   endif()
   file(GLOB TRACKLINE_CLI_TESTS CONFIGURE_DEPENDS cli/*.cmake)
   foreach(f ${TRACKLINE_CLI_TESTS})

@@ -11,8 +11,10 @@ set(TRACKLINE_CLI_SUMMARY_KEYS controller scenario status itae_we iae_y itae_y f
 
 # trackline_cli_test(<name> CODE <exit code> ARGS <arg>... [check...]) adds test cli.<name>;
 # the checks are the parameters of expect.cmake. Lists are passed joined by "|".
+# The CLI runs with the invariant harness on (TRACKLINE_CHECK_INVARIANTS=1) unless the test
+# says NO_INVARIANT_CHECKS: only tests of a deliberately non-finite run do.
 function(trackline_cli_test name)
-  set(flags LOOSE_STDERR)
+  set(flags LOOSE_STDERR NO_INVARIANT_CHECKS)
   set(scalars CODE STDOUT_TO JSON JSON_LENGTH CSV CSV_HEADER CSV_ROWS PATH_ENV FIXTURES_SETUP FIXTURES_REQUIRED)
   set(lists ARGS STDOUT_HAS STDERR_HAS PREPARE EXISTS ABSENT JSON_KEYS JSON_EQ JSON_NULL CSV_CELLS SAME)
   cmake_parse_arguments(PARSE_ARGV 1 T "${flags}" "${scalars}" "${lists}")
@@ -36,6 +38,9 @@ function(trackline_cli_test name)
   endif()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/support/expect.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  if(NOT T_NO_INVARIANT_CHECKS)
+    set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT TRACKLINE_CHECK_INVARIANTS=1)
+  endif()
   if(T_FIXTURES_SETUP)
     set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_FIXTURES_SETUP})
   endif()
@@ -121,7 +126,7 @@ trackline_cli_test(check CODE 0 ARGS check ${F}/short.yaml --set vessel.T=0.4
   STDOUT_HAS "name: " "cli-short" "vessel:" "T: 0.4" "duration: 60")
 
 # A numerically failed run: exit 1, but summary.json is a whole result naming the step.
-trackline_cli_test(non_finite CODE 1 ARGS run ${F}/non_finite.yaml --out out
+trackline_cli_test(non_finite CODE 1 NO_INVARIANT_CHECKS ARGS run ${F}/non_finite.yaml --out out
   STDOUT_HAS "non_finite" "failed at" STDERR_HAS "non-finite at step 1" "out/summary.json"
   EXISTS out/trajectory.csv ABSENT "out/.*"
   JSON out/summary.json JSON_KEYS ${TRACKLINE_CLI_SUMMARY_KEYS} failed_time

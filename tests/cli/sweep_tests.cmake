@@ -80,7 +80,7 @@ trackline_cli_test(sweep_merge_no_dirs CODE 64 ARGS merge --out out STDERR_HAS "
 # ---- the grid order, and failures that do not stop the others ------------------------------
 # Last key fastest: case 1 is the first with disturbance.constant 1e300, case 2 the first
 # with sold_start command, case 4 the first with K 0.7.
-trackline_cli_test(sweep_grid CODE 1 ARGS sweep ${F}/sweep_grid.yaml --out out --no-figures
+trackline_cli_test(sweep_grid CODE 1 NO_INVARIANT_CHECKS ARGS sweep ${F}/sweep_grid.yaml --out out --no-figures
   STDOUT_HAS "8 cases x 1 controllers (grid)"
   STDERR_HAS "4 of 8 runs failed (status non_finite or invalid); their reasons are in out/cases.csv"
   EXISTS out/cases.csv out/summary.json out/shard.json out/itae.gp

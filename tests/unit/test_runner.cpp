@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "invariant_checks.hpp"
 #include "test_support.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
@@ -45,6 +46,7 @@ trackline::Plant paper_plant(int paper_case = 1) {
 }
 
 TEST(Runner, NonFiniteStopsWithStepAndTime) {
+  const trackline::test::InvariantChecksOff deliberately_non_finite;
   trackline::SimulationParams sim;
   sim.duration = 5.0;
   sim.step = 0.01;

@@ -143,6 +143,8 @@ class FdoTlc {
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
   /// P of the Lyapunov equation (M19), constant because A_cl is constant in z coordinates.
   [[nodiscard]] const Matrix2& lyapunov_matrix() const noexcept { return lyapunov_; }
+  /// M_theta: the radius of theta's ball (M18).
+  [[nodiscard]] double theta_bound() const noexcept { return theta_bound_; }
 
  private:
   TlcLaw law_;

@@ -12,6 +12,7 @@
 #include "trackline/core/status.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/sim/closed_loop.hpp"
+#include "trackline/sim/invariants.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline {
@@ -47,7 +48,9 @@ struct NoRecorder {
 /// Runs `controller` on `plant` from `initial` for `sim.steps()` steps of `sim.step`.
 /// `record(const Sample&)` is called at step 0 and then every `record_every` steps and at the
 /// last step (record_every = 0 records only the first and last). Stops at the first
-/// non-finite state with status non_finite.
+/// non-finite state with status non_finite. With the invariant harness on
+/// (invariant_checks_enabled()), every step boundary is checked (sim/invariants.hpp) and a
+/// violation, or a run ending non_finite, aborts.
 template <ContinuousController C, class Recorder = NoRecorder>
 RunResult simulate(const Plant& plant, const C& controller, const VesselState& initial, const SimulationParams& sim,
                    Recorder&& record = Recorder{}, std::int64_t record_every = 0) noexcept {
@@ -65,6 +68,8 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
     return Sample{n, static_cast<double>(n) * h, st.vessel, st.measurement, st.control, st.applied_rudder, st.eta};
   };
   constexpr double unlimited = std::numeric_limits<double>::infinity();
+  // Read once: one predictable branch per step when off.
+  const bool check = invariant_checks_enabled();
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
     // eta at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
@@ -73,6 +78,11 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
     typename Loop::Stage boundary;
     const typename Loop::State k1 =
         Loop::derivative(plant, controller, t, x, eta.start, rudder, n == 0 ? unlimited : h, boundary);
+    if (check) {
+      if (const auto violation = check_step(controller, x.controller, boundary.control, plant.rudder,
+                                            boundary.applied_rudder, rudder, n == 0 ? unlimited : h))
+        invariant_failure(*violation, n, t);
+    }
     rudder = boundary.applied_rudder;
     sampled.add_rudder(rudder);
     const double abs_y = std::abs(boundary.measurement.cross_track);
@@ -104,6 +114,7 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
       result.failed_step = n + 1;
       result.failed_time = static_cast<double>(n + 1) * h;
       result.steps = n;
+      if (check) invariant_failure({"run ends finite (status non_finite)", 0.0, 0.0}, n + 1, result.failed_time);
       break;
     }
     controller.constrain(next.controller);
