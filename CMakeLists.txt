@@ -13,6 +13,7 @@ endif()
 option(TRACKLINE_BUILD_TESTS "Build the test suite" ON)
 option(TRACKLINE_BUILD_APP "Build the trackline command-line tool" ON)
 option(TRACKLINE_BUILD_BENCH "Build the benchmarks" OFF)
+option(TRACKLINE_FUZZ "Build the libFuzzer targets in fuzz/ (clang++-14; see fuzz/README.md)" OFF)
 
 # Deterministic floating point: no contraction into FMA, no fast-math; portable x86-64.
 # -fno-math-errno only stops libm calls from setting errno (results are unchanged), which lets
@@ -69,6 +70,7 @@ endif()
 if(TRACKLINE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
   # Every example is built and run as a test.
   file(GLOB TRACKLINE_EXAMPLES CONFIGURE_DEPENDS examples/*.cpp)
   foreach(example ${TRACKLINE_EXAMPLES})

@@ -1,17 +1,24 @@
 // Example 1: embed FDO-TLC in a real-time loop.
 //
 // The controller is set up once (this is where validation and any allocation happen), then
-// `update(measurement, dt)` runs once per sample: noexcept, no allocation, constant time.
-// Here a stand-in "vessel" (the library's Nomoto plant, integrated by RK4 with the rudder
-// held between samples) plays the real ship; on a real USV the measurement comes from the
-// navigation system and the rudder goes to the steering machine.
+// `update(measurement, dt, applied_rudder)` runs once per sample: noexcept, no allocation,
+// constant time. Here a stand-in "vessel" (the library's Nomoto plant, integrated by RK4
+// with the rudder held between samples) plays the real ship, behind a 35 deg, 10 deg/s
+// steering machine; on a real USV the measurement comes from the navigation system, the
+// command goes to the steering machine and its rudder-angle feedback comes back to
+// update(), so the observers model the rudder the vessel felt (no wind-up under saturation).
+// A NaN from a sensor is not an error: update() says `invalid_measurement` and holds the
+// last valid command (docs/reliability.md).
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <numbers>
 
 #include "trackline/control/fdo_tlc.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/plant/nomoto.hpp"
+#include "trackline/plant/rudder.hpp"
 
 int main() {
   using namespace trackline;
@@ -25,24 +32,31 @@ int main() {
 
   constexpr double sample_period = 0.01;   // [s], 100 Hz
   constexpr long samples = 400 * 100;      // 400 s
+  constexpr double deg = std::numbers::pi / 180.0;
+  const RudderLimits steering_machine{35.0 * deg, 10.0 * deg};  // [rad], [rad/s]
   std::array<double, 4> x{0.0, 300.0, 0.0, 0.0};  // x [m], y [m], psi [rad], r [rad/s]
+  double rudder = 0.0;  // applied by the steering machine [rad]
+  long ignored = 0;
   for (long n = 0; n <= samples; ++n) {
     const double t = static_cast<double>(n) * sample_period;
-    const Measurement m = track.errors(x[0], x[1], x[2], x[3]);
-    const ControlOutput out = controller.update(m, sample_period);
+    Measurement m = track.errors(x[0], x[1], x[2], x[3]);
+    if (n >= 10000 && n < 10050) m.heading = std::numeric_limits<double>::quiet_NaN();  // a 0.5 s compass dropout
+    const ControlOutput out = controller.update(m, sample_period, rudder);
+    if (out.status != UpdateStatus::ok) ++ignored;
+    rudder = steering_machine.apply(out.rudder, rudder, sample_period);
     if (n % 4000 == 0)
       std::printf("t = %6.1f s   y = %9.4f m   psi = %8.4f rad   rudder = %8.4f rad   eta_hat = %7.4f\n", t,
-                  m.cross_track, m.heading, out.rudder, out.disturbance_estimate);
+                  m.cross_track, m.heading, rudder, out.disturbance_estimate);
     // The stand-in vessel, with the case-2 uncertainty eta = 0.2 sin(0.1 t) [rad/s^2].
     x = rk4_step(
         [&](double fraction, const std::array<double, 4>& s) {
           const double eta = 0.2 * std::sin(0.1 * (t + fraction * sample_period));
-          const VesselState d = vessel.derivative({s[0], s[1], s[2], s[3]}, out.rudder, eta);
+          const VesselState d = vessel.derivative({s[0], s[1], s[2], s[3]}, rudder, eta);
           return std::array<double, 4>{d.x, d.y, d.psi, d.r};
         },
         x, sample_period);
   }
   const double final_y = std::abs(x[1]);
-  std::printf("final |y| = %.4f m\n", final_y);
-  return final_y < 1.0 ? 0 : 1;  // the example doubles as a smoke test in CI
+  std::printf("final |y| = %.4f m; %ld samples ignored\n", final_y, ignored);
+  return final_y < 1.0 && ignored == 50 ? 0 : 1;  // the example doubles as a smoke test in CI
 }

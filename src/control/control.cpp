@@ -11,7 +11,13 @@ namespace {
 std::string field(const char* where, const char* name) { return std::string(where) + '.' + name; }
 }  // namespace
 
-void SoldParams::validate(const char* where) const { require_positive(time_constant, where); }
+void SoldParams::validate(const char* where) const {
+  require_positive(time_constant, where);
+  // The SOLD divides by T_s^2 (M9): it must neither overflow nor vanish.
+  const double inverse_squared = 1.0 / (time_constant * time_constant);
+  if (!(std::isfinite(inverse_squared) && inverse_squared > 0.0))
+    throw_parameter_error(where, time_constant, "must have a finite, nonzero 1/T_s^2 (about 1.5e-154 < T_s < 1.3e154)");
+}
 
 Sold::Sold(const SoldParams& params)
     : time_constant_(params.time_constant),
@@ -24,8 +30,21 @@ void TlcParams::validate(const char* where) const {
   require_positive(guidance_gain, field(where, "k"));
   require_positive(damping, field(where, "zeta"));
   require_positive(natural_frequency, field(where, "omega_n"));
+  // A_cl must be Hurwitz in floating point too (M13): tau1 = omega_n^2 and tau2 = 2 zeta
+  // omega_n finite and > 0, or the stabiliser's gains and FDO-TLC's P are not finite.
+  const double tau1 = natural_frequency * natural_frequency;
+  if (!(std::isfinite(tau1) && tau1 > 0.0))
+    throw_parameter_error(field(where, "omega_n"), natural_frequency,
+                          "must have a finite, nonzero tau1 = omega_n^2 (about 1.5e-154 < omega_n < 1.3e154)");
+  const double tau2 = 2.0 * damping * natural_frequency;
+  if (!(std::isfinite(tau2) && tau2 > 0.0))
+    throw_parameter_error(field(where, "zeta"), damping,
+                          "must have a finite, nonzero tau2 = 2 zeta omega_n (with controller.omega_n = " +
+                              format_number(natural_frequency) + ")");
   sold.validate(field(where, "sold_time_constant").c_str());
   require_finite(command_we, field(where, "command_we"));
+  if (sold_start != SoldStart::output && sold_start != SoldStart::command)
+    throw_parameter_error(field(where, "sold_start"), static_cast<double>(sold_start), "must be output or command");
 }
 
 TlcLaw::TlcLaw(const TlcParams& params)
@@ -50,6 +69,14 @@ NdoTlc::NdoTlc(const NdoTlcParams& params) : law_((params.validate(), params.tlc
 void FuzzyParams::validate(const char* where) const {
   require_positive(membership_width, field(where, "membership_width"));
   require_positive(membership_spacing, field(where, "membership_spacing"));
+  if (!std::isfinite(1.0 / membership_width))
+    throw_parameter_error(field(where, "membership_width"), membership_width, "must be large enough that 1/width is finite");
+  // The basis' recurrence divides neighbouring grades (M17); beyond d = spacing/width = 16,
+  // exp(-2 d^2) approaches underflow and 0/0 turns the basis NaN between centres.
+  if (!(membership_spacing <= max_spacing_ratio * membership_width))
+    throw_parameter_error(field(where, "membership_spacing"), membership_spacing,
+                          "must be <= 16 membership_width = " + format_number(max_spacing_ratio * membership_width) +
+                              " (wider gaps make the normalised basis NaN between the centres)");
 }
 
 FuzzyBasis::FuzzyBasis(const FuzzyParams& params)
@@ -61,14 +88,38 @@ FuzzyBasis::FuzzyBasis(const FuzzyParams& params)
 void FdoParams::validate(const char* where) const {
   require_positive(epsilon, field(where, "epsilon"));
   require_positive(beta, field(where, "beta"));
+  if (!std::isfinite(1.0 / beta))
+    throw_parameter_error(field(where, "beta"), beta, "must be large enough that 1/beta is finite");
   require_positive(theta_bound, field(where, "theta_bound"));
+  // The projection compares ||theta||^2 with M_theta^2 (M18).
+  const double bound_squared = theta_bound * theta_bound;
+  if (!(std::isfinite(bound_squared) && bound_squared > 0.0))
+    throw_parameter_error(field(where, "theta_bound"), theta_bound,
+                          "must have a finite, nonzero M_theta^2 (about 1.5e-154 < M_theta < 1.3e154)");
   require_positive(lyapunov_weight, field(where, "lyapunov_weight"));
   fuzzy.validate(where);
 }
 
+namespace {
+/// P of M19 is finite (the closed form of model.md section 4, scaled by q).
+void require_finite_lyapunov(const TlcParams& tlc, const FdoParams& fdo, const char* where) {
+  const double tau1 = tlc.natural_frequency * tlc.natural_frequency;
+  const double tau2 = 2.0 * tlc.damping * tlc.natural_frequency;
+  const double q = fdo.lyapunov_weight;
+  const double p11 = q * (tau2 / (2.0 * tau1) + (1.0 + tau1) / (2.0 * tau2));
+  const double p12 = q / (2.0 * tau1);
+  const double p22 = q * (1.0 + tau1) / (2.0 * tau1 * tau2);
+  if (!(std::isfinite(p11) && std::isfinite(p12) && std::isfinite(p22)))
+    throw_parameter_error(field(where, "fdo.lyapunov_weight"), q,
+                          "gives a non-finite Lyapunov matrix P (M19) with controller.omega_n = " +
+                              format_number(tlc.natural_frequency) + ", controller.zeta = " + format_number(tlc.damping));
+}
+}  // namespace
+
 void FdoTlcParams::validate(const char* where) const {
   tlc.validate(where);
   fdo.validate(field(where, "fdo").c_str());
+  require_finite_lyapunov(tlc, fdo, where);
 }
 
 FdoTlc::FdoTlc(const FdoTlcParams& params)
@@ -127,10 +178,13 @@ std::optional<ControllerType> parse_controller_type(std::string_view name) noexc
 }
 
 void ControllerParams::validate(const char* where) const {
+  if (type != ControllerType::tlc && type != ControllerType::ndo_tlc && type != ControllerType::fdo_tlc)
+    throw_parameter_error(field(where, "type"), static_cast<double>(type), "must be tlc, ndo-tlc or fdo-tlc");
   // All of them, not only those `type` uses: a scenario stays valid when only the type changes.
   tlc.validate(where);
   ndo.validate(field(where, "ndo").c_str());
   fdo.validate(field(where, "fdo").c_str());
+  require_finite_lyapunov(tlc, fdo, where);
 }
 
 Controller make_controller(const ControllerParams& params) {

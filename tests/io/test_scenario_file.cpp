@@ -344,10 +344,10 @@ TEST(ScenarioFile, OutOfRangeValuesNameTheKeyPositionValueAndRule) {
 
 TEST(ScenarioFile, ValidationOfAKeyNotGivenPointsAtTheNearestGivenAncestor) {
   // simulation.step keeps its default 0.01 s, which a fast vessel makes too large.
-  const ScenarioError e = error_of("vessel: {T: 0.01}\nsimulation:\n  duration: 10\n");
+  const ScenarioError e = error_of("vessel: {T: 0.003}\nsimulation:\n  duration: 10\n");
   EXPECT_EQ(e.key_path(), "simulation.step");
   EXPECT_EQ(e.line(), 2);  // the "simulation:" key
-  const ScenarioError nowhere = error_of("vessel: {T: 0.01}\n");
+  const ScenarioError nowhere = error_of("vessel: {T: 0.003}\n");
   EXPECT_EQ(nowhere.line(), 0);
   EXPECT_EQ(std::string(nowhere.what()).rfind("s.yaml: simulation.step: ", 0), 0u) << nowhere.what();
 }
@@ -455,7 +455,7 @@ TEST(ScenarioFile, OverrideErrorsAreAsPreciseAsFileErrors) {
   EXPECT_STREQ(error_of("name: x\n", {"=3"}).what(), "--set =3: expected key.path=value, got no key path");
   EXPECT_EQ(error_of("name: x\n", {"vessel..K=1"}).problem(), "empty key in the key path");
   EXPECT_NE(error_of("name: x\n", {"vessel.K=[1,"}).problem().find("the value is not valid YAML"), std::string::npos);
-  EXPECT_STREQ(error_of("name: x\n", {"vessel.T=-1"}).what(), "--set vessel.T=-1: vessel.T: -1 must be finite and > 0");
+  EXPECT_STREQ(error_of("name: x\n", {"vessel.T=-1"}).what(), "--set vessel.T=-1: vessel.T: -1 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)");
   EXPECT_EQ(error_of("name: x\n", {"vessel.K=abc"}).problem(), "expected a number, got 'abc'");
   EXPECT_EQ(error_of("name: x\n", {"vessel.K="}).problem(), "expected a number, got null (an empty value)");
   EXPECT_EQ(error_of("name: x\n", {"vessel=3"}).problem(), "expected a mapping, got '3'");

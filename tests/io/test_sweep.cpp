@@ -319,7 +319,7 @@ TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
        "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc"},
       {"controllers: [tlc, tlc]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'tlc' is given twice"},
       {"set: {vessel.T: fast}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: expected a number, got 'fast'"},
-      {"set: {vessel.T: -1}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0"},
+      {"set: {vessel.T: -1}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"},
       {"set: {vessel.K: 0.6}\ngrid: {vessel.K: [0.7]}\n",
        "spec.yaml:3:8: grid.vessel.K: is also given in set (line 2)"},
       {"set: {controller.type: tlc}\ngrid: {}\n",

@@ -1,16 +1,19 @@
 // Faulty measurements in the sampled mode (control/sampled.hpp): a NaN or infinite y, psi or
 // r — one sample, a burst, or from some time on — is ignored: update() says so in its
 // status, returns the last valid command, and leaves the internal state bit for bit as it
-// was; when valid data returns, the closed loop converges again.
+// was; when valid data returns, the closed loop converges again. The rudder reaches the
+// vessel through a rate- and angle-limited steering machine, within its limits throughout.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 
 #include "trackline/control/controller.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/paper/qiu2018.hpp"
+#include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace {
@@ -31,22 +34,28 @@ Measurement corrupt(Measurement m, int which, double bad) {
   return m;
 }
 
-// A closed loop in sampled mode at 100 Hz: the vessel of paper case 2, the rudder held
-// between samples; `faulty(n)` says whether sample n is replaced by a corrupted one.
+// A closed loop in sampled mode at 100 Hz: the vessel of paper case 2 with a 35 deg,
+// 10 deg/s steering machine that holds the rudder between samples; `faulty(n)` says whether
+// sample n is replaced by a corrupted one. The rudder applied, the held command passed
+// through the steering machine, is checked against the limits at every sample, and fed back
+// to the controller (update(m, dt, applied_rudder)) so its observers do not wind up.
 template <class C, class Faulty>
 double run(C controller, Faulty&& faulty, int which, double bad, double seconds) {
-  const Scenario s = paper::case_scenario(2, ControllerType::fdo_tlc);
+  Scenario s = paper::case_scenario(2, ControllerType::fdo_tlc);
+  s.rudder = RudderLimits{35.0 * std::numbers::pi / 180.0, 10.0 * std::numbers::pi / 180.0};
   const Plant plant = make_plant(s);
   const double dt = 0.01;
   std::array<double, 4> x{s.initial.x, s.initial.y, s.initial.psi, s.initial.r};
   double last_valid_rudder = 0.0;
+  double applied = 0.0;  // [rad]
   const long steps = std::lround(seconds / dt);
   for (long n = 0; n < steps; ++n) {
     const double t = static_cast<double>(n) * dt;
     const Measurement good = plant.path.errors(x[0], x[1], x[2], x[3]);
     const bool bad_sample = faulty(n);
     const auto before = controller.state();
-    const ControlOutput out = controller.update(bad_sample ? corrupt(good, which, bad) : good, dt);
+    // The steering machine's feedback: the rudder applied over the interval just past.
+    const ControlOutput out = controller.update(bad_sample ? corrupt(good, which, bad) : good, dt, applied);
     EXPECT_TRUE(std::isfinite(out.rudder));
     if (bad_sample) {
       EXPECT_EQ(out.status, UpdateStatus::invalid_measurement);
@@ -56,9 +65,12 @@ double run(C controller, Faulty&& faulty, int which, double bad, double seconds)
       EXPECT_EQ(out.status, UpdateStatus::ok);
       last_valid_rudder = out.rudder;
     }
+    const double previous = applied;
+    applied = plant.rudder.apply(out.rudder, previous, n == 0 ? kInf : dt);
+    EXPECT_FALSE(check_rudder(plant.rudder, applied, previous, n == 0 ? kInf : dt)) << "n = " << n;
     x = rk4_step(
         [&](double f, const std::array<double, 4>& z) {
-          const VesselState d = plant.vessel.derivative({z[0], z[1], z[2], z[3]}, out.rudder, plant.disturbance(t + f * dt));
+          const VesselState d = plant.vessel.derivative({z[0], z[1], z[2], z[3]}, applied, plant.disturbance(t + f * dt));
           return std::array<double, 4>{d.x, d.y, d.psi, d.r};
         },
         x, dt);

@@ -116,7 +116,7 @@ TEST(ScenarioValidation, NamesTheKeyPath) {
       {"controller.zeta", [](trackline::Scenario& s) { s.controller.tlc.damping = 0.0; }},
       {"controller.fdo.beta", [](trackline::Scenario& s) { s.controller.fdo.beta = 0.0; }},
       {"simulation.step", [](trackline::Scenario& s) { s.simulation.step = 0.0; }},
-      {"simulation.step", [](trackline::Scenario& s) { s.simulation.step = 0.25; }},  // above 2.785 T / 4 = 0.231 s
+      {"simulation.step", [](trackline::Scenario& s) { s.simulation.step = 0.25; }},  // above the closed-loop RK4 bound (model.md section 5.1)
       {"simulation.duration", [](trackline::Scenario& s) { s.simulation.duration = 520.005; }},
       {"simulation.duration", [](trackline::Scenario& s) { s.simulation.duration = -1.0; }},
       {"simulation.converged_cross_track", [](trackline::Scenario& s) { s.simulation.converged_cross_track = 0.0; }},

@@ -75,4 +75,31 @@ void expect_rejected(Validate&& validate, const std::string& key, bool message_n
   }
 }
 
+/// The full validation-table check: `validate()` must throw trackline::ParameterError whose
+/// where() is `key` and whose message is "`key` = `value` `rule...`" (the value as
+/// format_number prints it) and contains `rule`.
+template <class Validate>
+void expect_rejected_with(Validate&& validate, const std::string& key, double value, const std::string& rule) {
+  try {
+    validate();
+    ADD_FAILURE() << key << " = " << trackline::format_number(value) << " accepted";
+  } catch (const trackline::ParameterError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(e.where(), key) << message;
+    const std::string head = key + " = " + trackline::format_number(value) + ' ';
+    EXPECT_EQ(message.rfind(head, 0), 0u) << "expected to start with '" << head << "': " << message;
+    EXPECT_NE(message.find(rule), std::string::npos) << "expected the rule '" << rule << "': " << message;
+  }
+}
+
+/// Uniform on [low, high].
+inline double uniform(std::mt19937_64& rng, double low, double high) {
+  return std::uniform_real_distribution<double>(low, high)(rng);
+}
+
+/// Log-uniform on [low, high], 0 < low < high: for positive scale parameters.
+inline double log_uniform(std::mt19937_64& rng, double low, double high) {
+  return std::exp(uniform(rng, std::log(low), std::log(high)));
+}
+
 }  // namespace trackline::test

@@ -25,11 +25,13 @@ concept ContinuousController = requires(const C c, const Measurement m, typename
   { c.constrain(s) } noexcept;
 };
 
-/// What a real-time loop needs of a controller.
+/// What a real-time loop needs of a controller; `update(m, dt, applied_rudder)` takes the
+/// rudder the steering machine actually applied.
 template <class C>
 concept SampledController = requires(C c, const Measurement m, double dt) {
   { c.reset() } noexcept;
   { c.update(m, dt) } noexcept -> std::same_as<ControlOutput>;
+  { c.update(m, dt, dt) } noexcept -> std::same_as<ControlOutput>;
 };
 
 /// The controllers of the paper's comparison.

@@ -17,20 +17,22 @@ namespace trackline {
 
 /// FDO parameters.
 struct FdoParams {
-  /// Observer gain epsilon [1/s]; 1.6 is calibrated to Table 2 (see docs/reproduction.md);
-  /// the paper prints 4.
+  /// Observer gain epsilon [1/s]: finite and > 0; 1.6 is calibrated to Table 2 (see
+  /// docs/reproduction.md); the paper prints 4.
   double epsilon = 1.6;
-  /// Learning rate beta [-] (paper section 5).
+  /// Learning rate beta [-] (paper section 5): finite and > 0, 1/beta finite. sqrt(beta)
+  /// sets the adaptive loop's speed and so the RK4 step bound (model.md section 5.1).
   double beta = 1000.0;
-  /// Projection radius M_theta on ||theta|| [rad/s^2]; the paper gives no value. 10 never
-  /// acts in the paper's cases (see docs/reproduction.md).
+  /// Projection radius M_theta on ||theta|| [rad/s^2]: finite and > 0, M_theta^2 finite and
+  /// > 0; the paper gives no value. 10 never acts in the paper's cases (docs/reproduction.md).
   double theta_bound = 10.0;
-  /// Weight Q = q I of the Lyapunov equation for P (paper section 5: Q = I).
+  /// Weight Q = q I of the Lyapunov equation for P [-] (paper section 5: Q = I): finite and
+  /// > 0, with P (M19) finite.
   double lyapunov_weight = 1.0;
-  FuzzyParams fuzzy;  ///< memberships (paper eq. 63)
+  FuzzyParams fuzzy;  ///< memberships (paper eq. 63), FuzzyParams ranges
 
-  /// Throws `ParameterError` unless epsilon, beta, theta_bound, lyapunov_weight are finite
-  /// and > 0 and the memberships are valid.
+  /// Throws `ParameterError` naming `where`.field unless every field is in its range above
+  /// (P's finiteness is checked where omega_n and zeta are known: FdoTlcParams, ControllerParams).
   void validate(const char* where = "controller.fdo") const;
 };
 
@@ -38,6 +40,8 @@ struct FdoParams {
 struct FdoTlcParams {
   TlcParams tlc;
   FdoParams fdo;
+  /// Throws `ParameterError` naming `where`.field (`where`.fdo.field) unless both are valid
+  /// and P (M19) is finite.
   void validate(const char* where = "controller") const;
 };
 
@@ -139,6 +143,10 @@ class FdoTlc {
 
   void reset() noexcept { sampled_.reset(); }
   ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
+  /// update() with the rudder actually applied over the past interval [rad] (control/sampled.hpp).
+  ControlOutput update(const Measurement& m, double dt, double applied_rudder) noexcept {
+    return sampled_.update(*this, m, dt, applied_rudder);
+  }
   [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
   /// P of the Lyapunov equation (M19), constant because A_cl is constant in z coordinates.

@@ -14,9 +14,15 @@ namespace trackline {
 /// Membership shape: mu_i(x) = exp(-((x - c_i)/width)^2), c_i = spacing (i - 4), i = 1..7.
 /// The paper's eq. 63 is width 1, spacing 0.1.
 struct FuzzyParams {
-  double membership_width = 1.0;    ///< Gaussian width [unit of the input] (paper eq. 63)
-  double membership_spacing = 0.1;  ///< distance between centres [unit of the input] (paper eq. 63)
-  /// Throws `ParameterError` unless both are finite and > 0.
+  /// Largest spacing / width: beyond it exp(-2 (spacing/width)^2) nears underflow and the
+  /// basis' recurrence (FuzzyBasis::scaled_memberships) would divide 0 by 0.
+  static constexpr double max_spacing_ratio = 16.0;
+  /// Gaussian width [unit of the input] (paper eq. 63): finite, > 0, 1/width finite.
+  double membership_width = 1.0;
+  /// Distance between centres [unit of the input] (paper eq. 63): finite, > 0 and
+  /// <= max_spacing_ratio * membership_width.
+  double membership_spacing = 0.1;
+  /// Throws `ParameterError` naming `where`.field unless both are in their ranges above.
   void validate(const char* where = "controller.fdo") const;
 };
 

@@ -13,7 +13,9 @@ namespace trackline {
 
 /// NDO parameters: p(r) = c (r + r^3/3), l(r) = dp/dr = c (1 + r^2) (paper section 5: c = 1).
 struct NdoParams {
-  double gain = 1.0;  ///< c [1/s]; the observer's bandwidth near r = 0 (paper section 5)
+  /// c [1/s]: finite and > 0; the observer's bandwidth near r = 0 (paper section 5). Its pole
+  /// -c bounds the RK4 step (model.md section 5.1).
+  double gain = 1.0;
   /// Throws `ParameterError` unless gain is finite and > 0.
   void validate(const char* where = "controller.ndo") const;
 };
@@ -23,6 +25,7 @@ struct NdoParams {
 struct NdoTlcParams {
   TlcParams tlc;
   NdoParams ndo;
+  /// Throws `ParameterError` naming `where`.field (`where`.ndo.gain) unless both are valid.
   void validate(const char* where = "controller") const;
 };
 
@@ -67,6 +70,10 @@ class NdoTlc {
 
   void reset() noexcept { sampled_.reset(); }
   ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
+  /// update() with the rudder actually applied over the past interval [rad] (control/sampled.hpp).
+  ControlOutput update(const Measurement& m, double dt, double applied_rudder) noexcept {
+    return sampled_.update(*this, m, dt, applied_rudder);
+  }
   [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
 

@@ -10,10 +10,10 @@ namespace trackline {
 /// SOLD parameters. The paper reuses the letter T for this time constant; it is not the
 /// vessel's T.
 struct SoldParams {
-  /// T_s [s]; 2.3885 s is calibrated to Table 2 case 1 (3 atan(1.5) T_s^2 = 16.82), see
-  /// docs/reproduction.md; the paper does not print it.
+  /// T_s [s]: finite, > 0, with 1/T_s^2 finite and > 0. 2.3885 s is calibrated to Table 2
+  /// case 1 (3 atan(1.5) T_s^2 = 16.82), see docs/reproduction.md; the paper does not print it.
   double time_constant = 2.3885;
-  /// Throws `ParameterError` unless the time constant is finite and > 0. `where` is the full
+  /// Throws `ParameterError` unless the time constant is in its range. `where` is the full
   /// name of the one field (the scenario spells it `controller.sold_time_constant`).
   void validate(const char* where = "SoldParams.time_constant") const;
 };

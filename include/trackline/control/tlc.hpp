@@ -37,17 +37,24 @@ enum class SoldStart {
 
 /// Parameters shared by TLC, NDO-TLC and FDO-TLC.
 struct TlcParams {
-  NomotoParams model;            ///< the controller's design model (K, T, alpha, U_n)
-  double guidance_gain = 0.005;  ///< k of w_e = psi + atan(k y) [1/m] (paper section 5)
-  double damping = 0.7;          ///< zeta of the PD-eigenvalues [-] (paper section 5)
-  double natural_frequency = 3.0;  ///< omega_n of the PD-eigenvalues [rad/s] (paper section 5)
-  SoldParams sold;               ///< the SOLD (time constant calibrated, see SoldParams)
-  double command_we = 0.0;       ///< w_e* [rad]; 0 is path following (paper section 3.2)
-  /// SOLD initial state; `output` reproduces Table 2 case 1 (docs/reproduction.md, gap 1).
+  NomotoParams model;  ///< the controller's design model (K, T, alpha, U_n): NomotoParams ranges
+  /// k of w_e = psi + atan(k y) [1/m] (paper section 5): finite and > 0 (k <= 0 leaves y
+  /// out of w_e or drives it away from the line, Theorem 3.1).
+  double guidance_gain = 0.005;
+  /// zeta of the PD-eigenvalues [-] (paper section 5): finite and > 0 (A_cl Hurwitz, M13),
+  /// with 2 zeta omega_n finite and > 0.
+  double damping = 0.7;
+  /// omega_n of the PD-eigenvalues [rad/s] (paper section 5): finite and > 0, with omega_n^2
+  /// finite and > 0.
+  double natural_frequency = 3.0;
+  SoldParams sold;           ///< the SOLD (time constant calibrated, see SoldParams)
+  double command_we = 0.0;   ///< w_e* [rad], finite; 0 is path following (paper section 3.2)
+  /// SOLD initial state, `output` or `command`; `output` reproduces Table 2 case 1
+  /// (docs/reproduction.md, gap 1).
   SoldStart sold_start = SoldStart::output;
 
-  /// Throws `ParameterError` (naming `where`.field) unless the model is valid, k, zeta,
-  /// omega_n > 0, T_s > 0 and w_e* finite.
+  /// Throws `ParameterError` (naming `where`.field, the value and the rule) unless every
+  /// field is in its range above (model.md section 5.2).
   void validate(const char* where = "controller") const;
 };
 
@@ -165,6 +172,10 @@ class Tlc {
   // Sampled interface for a real-time loop (zero-order hold, model.md section 6).
   void reset() noexcept { sampled_.reset(); }
   ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
+  /// update() with the rudder actually applied over the past interval [rad] (control/sampled.hpp).
+  ControlOutput update(const Measurement& m, double dt, double applied_rudder) noexcept {
+    return sampled_.update(*this, m, dt, applied_rudder);
+  }
   [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
 

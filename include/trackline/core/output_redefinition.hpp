@@ -11,8 +11,8 @@ namespace trackline {
 /// w_e = psi + atan(k y) with its drift h(w_e, y) = k lambda / (1 + (k y)^2).
 /// arcsin(k y / sqrt(1 + (k y)^2)) of paper eq. 18 equals atan(k y) exactly (model.md M5).
 struct OutputRedefinition {
-  double gain = 0.005;  ///< k [1/m] (paper section 5)
-  double speed = 5.0;   ///< U_n [m/s] used in lambda = y'
+  double gain = 0.005;  ///< k [1/m] (paper section 5); TlcLaw gives it a validated TlcParams k > 0
+  double speed = 5.0;   ///< U_n [m/s] used in lambda = y'; from a validated design model, > 0
 
   /// w_e [rad] from cross-track error y [m] and heading psi [rad] (model.md M5).
   [[nodiscard]] double output(double cross_track, double heading) const noexcept {

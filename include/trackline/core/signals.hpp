@@ -17,6 +17,11 @@ struct Measurement {
 enum class UpdateStatus : unsigned char {
   ok,                   ///< the measurement was used
   invalid_measurement,  ///< a NaN or infinite field (or dt): ignored, last valid command held
+  /// The measurement and dt were finite, but the step would have made a state or the output
+  /// non-finite (overflow, e.g. r^3 of |r| = 1e200, or an explicit RK4 step far beyond the
+  /// controller's stability bound): the step is refused, the state is left unchanged bit for
+  /// bit and the last valid command held, as for invalid_measurement.
+  numerical_fault,
 };
 
 /// What a controller returns each evaluation: the command and the signals worth logging.

@@ -6,18 +6,25 @@
 namespace trackline {
 
 /// Parameters of r' = -r/T - (alpha/T) r^3 + (K/T) delta + eta (paper eq. 3-4, model.md M3).
-/// Defaults are the paper's "LanXin" USV (paper section 5, Table 1).
+/// Defaults are the paper's "LanXin" USV (paper section 5, Table 1). Valid ranges
+/// (model.md section 5.2) are given per field; `validate` enforces them.
 struct NomotoParams {
-  double K = 0.707;      ///< rudder gain [1/s] (paper section 5)
-  double T = 0.332;      ///< yaw time constant [s] (paper section 5)
-  double alpha = 0.001;  ///< cubic (Norrbin) coefficient [s^2] (paper section 5)
-  double speed = 5.0;    ///< resultant speed U_n [m/s] (paper Table 1)
+  /// Rudder gain [1/s]: finite and != 0 (K < 0 is a rudder acting the other way; the
+  /// controllers invert b = K/T, so its sign is theirs to handle), with K/T and T/K finite.
+  double K = 0.707;
+  /// Yaw time constant [s] (paper section 5): finite and > 0, 1/T finite. T < 0 (a
+  /// course-unstable vessel) is refused: its yaw mode grows whenever the rudder saturates.
+  double T = 0.332;
+  /// Cubic (Norrbin) coefficient [s^2] (paper section 5): finite and >= 0. alpha < 0 is
+  /// refused: r then escapes to infinity in finite time once r^2 > -1/alpha.
+  double alpha = 0.001;
+  double speed = 5.0;  ///< resultant speed U_n [m/s] (paper Table 1): finite and > 0
 
   /// Rudder effectiveness b = K/T [1/s^2] (paper eq. 24).
   [[nodiscard]] constexpr double rudder_effectiveness() const noexcept { return K / T; }
 
-  /// Throws `ParameterError` naming `where` + field unless K != 0 and T, speed > 0, alpha >= 0,
-  /// all finite. (T < 0 and alpha < 0, course-unstable vessels, are refused for now.)
+  /// Throws `ParameterError` naming `where`.field, the value and the rule (with the reason for
+  /// T < 0 and alpha < 0) unless every field is in its range above.
   void validate(const char* where = "NomotoParams") const;
 };
 

@@ -13,11 +13,11 @@ namespace trackline {
 /// Parameters of the line through (x0, y0) with course chi. The paper's line is
 /// x0 = y0 = chi = 0.
 struct StraightLinePath {
-  double x0 = 0.0;      ///< a point on the line, north [m]
-  double y0 = 0.0;      ///< a point on the line, east [m]
-  double course = 0.0;  ///< direction of travel along the line [rad]
+  double x0 = 0.0;      ///< a point on the line, north [m], finite
+  double y0 = 0.0;      ///< a point on the line, east [m], finite
+  double course = 0.0;  ///< direction of travel along the line [rad], finite (any angle)
 
-  /// Throws `ParameterError` unless all three values are finite.
+  /// Throws `ParameterError` naming `where`.field unless all three values are finite.
   void validate(const char* where = "path") const;
 
   /// Cross-track error and heading relative to the line (see StraightLine::errors).

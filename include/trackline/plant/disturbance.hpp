@@ -10,17 +10,18 @@ namespace trackline {
 
 /// One sinusoidal component of eta.
 struct SineComponent {
-  double amplitude = 0.0;  ///< A [rad/s^2]
-  double frequency = 0.0;  ///< omega [rad/s]
-  double phase = 0.0;      ///< phi [rad]
+  double amplitude = 0.0;  ///< A [rad/s^2], finite (any sign)
+  double frequency = 0.0;  ///< omega [rad/s], finite and >= 0 (a negative omega is -A, -phi)
+  double phase = 0.0;      ///< phi [rad], finite
 };
 
 /// Parameters of eta(t). Setup may allocate (the list); evaluation never does.
 struct DisturbanceParams {
-  double constant = 0.0;             ///< c [rad/s^2]
-  std::vector<SineComponent> sines;  ///< any number of components
+  double constant = 0.0;             ///< c [rad/s^2], finite (any sign)
+  std::vector<SineComponent> sines;  ///< any number of components, each in SineComponent's ranges
 
-  /// Throws `ParameterError` unless every value is finite and every frequency >= 0.
+  /// Throws `ParameterError` naming `where`.constant or `where`.sine[i].field unless every
+  /// value is finite and every frequency >= 0.
   void validate(const char* where = "disturbance") const;
 };
 

@@ -9,10 +9,11 @@ namespace trackline {
 
 /// Saturation of the steering machine. Infinity means "no limit".
 struct RudderLimits {
-  double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]
-  double max_rate = std::numeric_limits<double>::infinity();   ///< |delta'| bound [rad/s]
+  double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: > 0, +inf = none
+  double max_rate = std::numeric_limits<double>::infinity();   ///< |delta'| bound [rad/s]: > 0, +inf = none
 
-  /// Throws `ParameterError` unless both bounds are > 0 (infinity allowed).
+  /// Throws `ParameterError` naming `where`.field unless both bounds are > 0 (NaN refused,
+  /// +infinity allowed).
   void validate(const char* where = "rudder") const;
 
   /// The rudder actually applied `elapsed` [s] after the rudder was `previous` [rad], when

@@ -15,32 +15,75 @@
 
 namespace trackline {
 
+/// RK4's stability function R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24: a linear mode
+/// x' = lambda x stays bounded under steps h with |R(lambda h)| <= 1. This is the radius of
+/// that region along the ray z = rho e^{i angle} (the first rho where |R| exceeds 1), for
+/// `angle` [rad] in [pi/2, pi]: 2.7853 on the negative real axis (angle = pi), 2.8284 on the
+/// imaginary axis, 2.6156 at its smallest (angle 2.142 rad = 122.8 deg). model.md section 5.1.
+[[nodiscard]] double rk4_stability_radius(double angle) noexcept;
+
+/// The largest stable RK4 step of one closed-loop mode, and which mode it is.
+struct StepBound {
+  double max_step = 0.0;        ///< radius / |lambda| [s]
+  double pole_magnitude = 0.0;  ///< |lambda| [1/s]
+  double radius = 0.0;          ///< rk4_stability_radius along lambda's direction [-]
+  /// The mode, e.g. "the TLC stabiliser's PD-eigenvalues (controller.omega_n and controller.zeta)"
+  /// (a string literal).
+  const char* mode = "";
+};
+
 /// Fixed-step simulation settings. Time at step n is n * step, never a running sum.
 struct SimulationParams {
-  double duration = 520.0;  ///< T_f [s]; 520 s is calibrated to Table 2 (docs/reproduction.md)
-  double step = 0.01;       ///< RK4 step h [s]
-  double converged_cross_track = 1.0;  ///< convergence band on max |y| over the last 10 % [m]
+  /// T_f [s], finite, >= 0 and a whole number of steps (to 1e-9 relative), at most 1e12
+  /// steps; 520 s is calibrated to Table 2 (docs/reproduction.md).
+  double duration = 520.0;
+  /// RK4 step h [s], finite, > 0 and <= stability_bound(vessel, controller).max_step
+  /// (model.md section 5.1; 0.0854 s for the paper's FDO-TLC, 0.899 s for its TLC).
+  double step = 0.01;
+  /// Convergence band on max |y| over the last 10 % [m], finite, > 0.
+  double converged_cross_track = 1.0;
 
-  /// Throws `ParameterError` unless duration >= 0, step > 0, duration is a whole number of
-  /// steps (to 1e-9 relative), and step is below `max_step` of the vessel.
+  /// Throws `ParameterError` (naming `where`.field) unless every field is in its range above,
+  /// with the step bound of `vessel` under `controller` (the controller of `controller.type`).
+  void validate(const NomotoParams& vessel, const ControllerParams& controller,
+                const char* where = "simulation") const;
+  /// The same with the step bounded by the vessel's open-loop yaw pole alone (no controller).
   void validate(const NomotoParams& vessel, const char* where = "simulation") const;
   /// Number of steps, round(duration / step).
   [[nodiscard]] std::int64_t steps() const noexcept { return std::llround(duration / step); }
-  /// RK4's real-axis stability bound is h |lambda| < 2.785; with the fastest open-loop yaw
-  /// mode 1/T and the closed-loop poles near omega_n, we require h below this [s].
-  [[nodiscard]] static double max_step(const NomotoParams& vessel) noexcept { return 2.785 * vessel.T / 4.0; }
+
+  /// The smallest of the modes' step bounds (model.md section 5.1): every mode of the closed
+  /// loop linearised at rest (y = psi = r = 0) must satisfy |R(lambda h)| <= 1. The modes:
+  /// the vessel's open-loop yaw pole 1/T (it acts whenever the rudder saturates or the design
+  /// model differs from the vessel), the TLC stabiliser's PD-eigenvalues, the SOLD's double
+  /// pole 1/T_s, the path mode k U_n, and for `controller.type` = ndo-tlc the NDO pole c, for
+  /// fdo-tlc the observer pole epsilon and the adaptive loop s^2 + eps s + beta (1 + P22) at
+  /// the basis' worst case ||vartheta|| = 1. A bound, not a guarantee: gains that grow with the
+  /// state (the NDO's c (1 + r^2), the cubic term) can make a step just below it unstable in
+  /// a large transient. `vessel` must be valid; the controller's parameters too.
+  [[nodiscard]] static StepBound stability_bound(const NomotoParams& vessel, const ControllerParams& controller) noexcept;
+  /// The step bound of the vessel's open-loop yaw pole alone, 2.7853 T [s].
+  [[nodiscard]] static StepBound stability_bound(const NomotoParams& vessel) noexcept;
+  /// stability_bound(vessel, controller).max_step [s].
+  [[nodiscard]] static double max_step(const NomotoParams& vessel, const ControllerParams& controller) noexcept {
+    return stability_bound(vessel, controller).max_step;
+  }
+  /// stability_bound(vessel).max_step = 2.7853 T [s] (open-loop yaw pole only).
+  [[nodiscard]] static double max_step(const NomotoParams& vessel) noexcept { return stability_bound(vessel).max_step; }
 };
 
 /// Trajectory output settings (used by the io layer and the CLI).
 struct OutputParams {
-  double interval = 0.1;  ///< time between trajectory rows [s]; 0 writes every step; a whole number of steps
+  /// Time between trajectory rows [s], finite, >= 0; 0 writes every step, otherwise a whole
+  /// multiple of simulation.step (to 1e-9 relative).
+  double interval = 0.1;
 };
 
 /// One simulation case.
 struct Scenario {
   std::string name = "scenario";  ///< free text, used in reports
   NomotoParams vessel;            ///< the true vessel
-  VesselState initial{0.0, 300.0, 0.0, 0.0};  ///< paper Table 1
+  VesselState initial{0.0, 300.0, 0.0, 0.0};  ///< paper Table 1; x, y, psi, r each finite
   DisturbanceParams disturbance;  ///< eta(t)
   StraightLinePath path;          ///< the track line (paper: the x axis)
   RudderLimits rudder;            ///< off by default (paper)
@@ -51,8 +94,10 @@ struct Scenario {
   SimulationParams simulation;
   OutputParams output;
 
-  /// Validates every part; error messages name the scenario key path. output.interval must
-  /// be 0 or a whole number of steps.
+  /// Validates every part; error messages name the scenario key path (`vessel.T`,
+  /// `controller.fdo.theta_bound`, `disturbance.sine[1].frequency`, ...). Every controller's
+  /// parameters are validated, the step bound is that of `controller.type` with the resolved
+  /// design model. The ranges: model.md section 5.2.
   void validate() const;
 
   /// The controller parameters to run: `controller`, with the design model set to the vessel

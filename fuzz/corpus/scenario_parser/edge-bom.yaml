@@ -1,0 +1,2 @@
+﻿name: bom
+simulation: {duration: 1, step: 0.01}

@@ -1,0 +1,4 @@
+name: crlf
+simulation:
+  duration: 1
+  step: 0.01

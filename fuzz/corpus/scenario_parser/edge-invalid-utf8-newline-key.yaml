@@ -1,0 +1,2 @@
+name: "\xff\u00e9ÿþ"
+"k\ney": 1

@@ -1,0 +1,7 @@
+? [a, b]
+: 1
+? {c: d}
+: 2
+~: null
+controller: ~
+simulation: []

@@ -1,0 +1,10 @@
+# 12 Monte Carlo cases, all three controllers: the determinism and sharding tests.
+base: sweep_base.yaml
+controllers: [tlc, ndo-tlc, fdo-tlc]
+monte_carlo:
+  seed: 7
+  cases: 12
+  draws:
+    vessel.K: {uniform_relative: 0.3}
+    vessel.T: {normal: {mean: 0.332, std: 0.03}}
+    disturbance.sine[1].amplitude: {uniform: [0.1, 0.5]}

@@ -1,0 +1,3 @@
+# The base scenario does not exist.
+base: no_such_base.yaml
+grid: {}

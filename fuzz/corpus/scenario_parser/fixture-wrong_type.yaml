@@ -1,0 +1,2 @@
+vessel:
+  K: fast
