@@ -4,14 +4,14 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
-                   libeigen3-dev libgtest-dev libgmock-dev gnuplot-nox
+                   libeigen3-dev libgtest-dev libgmock-dev gnuplot-nox time
 
 BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: deps configure build reproduce test test-sanitize bench clean
+.PHONY: deps configure build reproduce test test-sanitize bench clean test-determinism test-tsan fuzz
 
 deps:
 	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
@@ -38,6 +38,29 @@ test-sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 
+## Byte-identical CSV/JSON across runs, Debug vs Release builds and thread counts: builds the
+## CLI in $(BUILD) (Release) and $(DEBUG_BUILD) (Debug) and compares (scripts/check-determinism.sh).
+DEBUG_BUILD ?= build-debug
+test-determinism: deps
+	JOBS=$(JOBS) ./scripts/check-determinism.sh $(BUILD) $(DEBUG_BUILD)
+
+## A multi-threaded sweep (40 cases x 3 controllers, --jobs 2 and 4) and reproduce --jobs 4
+## under ThreadSanitizer; any report fails it (exit 97), and the outputs must match byte for byte.
+TSAN_BUILD ?= build-tsan
+TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer
+TSAN_RUN := TSAN_OPTIONS=halt_on_error=1:exitcode=97:second_deadlock_stack=1 ./$(TSAN_BUILD)/trackline
+test-tsan: deps
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRACKLINE_BUILD_TESTS=OFF \
+	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" $(CMAKE_FLAGS)
+	cmake --build $(TSAN_BUILD) --target trackline_cli -j $(JOBS)
+	rm -rf $(TSAN_BUILD)/tsan-out
+	$(TSAN_RUN) sweep tests/cli/fixtures/sweep_tsan.yaml --jobs 2 --no-figures --out $(TSAN_BUILD)/tsan-out/sweep-jobs2
+	$(TSAN_RUN) sweep tests/cli/fixtures/sweep_tsan.yaml --jobs 4 --no-figures --out $(TSAN_BUILD)/tsan-out/sweep-jobs4
+	$(TSAN_RUN) reproduce --jobs 4 --no-figures --out $(TSAN_BUILD)/tsan-out/reproduce-jobs4
+	cmp $(TSAN_BUILD)/tsan-out/sweep-jobs2/cases.csv $(TSAN_BUILD)/tsan-out/sweep-jobs4/cases.csv
+	cmp $(TSAN_BUILD)/tsan-out/sweep-jobs2/summary.json $(TSAN_BUILD)/tsan-out/sweep-jobs4/summary.json
+	@echo "test-tsan: no ThreadSanitizer report; --jobs 2 and 4 outputs identical"
+
 ## Benchmarks (Release, pinned to core 0), callgrind instruction counts, reproduce end to end.
 bench: deps
 	@./scripts/install-deps.sh $(BENCH_PACKAGES)
@@ -45,5 +68,17 @@ bench: deps
 	cmake --build $(BUILD) -j $(JOBS)
 	./bench/run.sh $(BUILD)
 
+## libFuzzer (clang-14, ASan + UBSan): each target in fuzz/ for FUZZ_SECONDS on a working copy
+## of its committed corpus under $(FUZZ_BUILD)/fuzz-work (fuzz/README.md; fuzz/run.sh).
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 600
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
+fuzz: deps
+	@./scripts/install-deps.sh $(FUZZ_PACKAGES)
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DTRACKLINE_FUZZ=ON $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) --target trackline_fuzz_scenario_parser trackline_fuzz_controller_step -j $(JOBS)
+	./fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(DEBUG_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD)

@@ -9,12 +9,11 @@
 // Anything else — another exception, a crash, an ASan/UBSan report, a hang (-timeout) or
 // more than 2 GB (-rss_limit_mb) — is a finding.
 //
-// Known finding F1 (docs/reliability.md, fuzz/README.md): yaml-cpp 0.7.0's YAML::LoadAll
+// Finding F1 (docs/reliability.md, fuzz/README.md), fixed: yaml-cpp 0.7.0's YAML::LoadAll
 // never returns, allocating without bound, when a document starts with a ',' (yaml-cpp issue
-// 1040, fixed upstream by pull request 1319, not in Debian 12). Until src/io/scenario_file.cpp
-// stops calling LoadAll on such text, inputs that trigger it are skipped here (reproducer:
-// corpus/scenario_parser/finding-F1-leading-comma-loadall-hang.yaml); delete the skip when
-// it does, and the replay then checks the fix.
+// 1040). src/io/scenario_file.cpp no longer calls it; the reproducer
+// corpus/scenario_parser/finding-F1-leading-comma-loadall-hang.yaml is replayed on every
+// `make test`.
 
 #include <algorithm>
 #include <cmath>
@@ -24,11 +23,8 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
-#include <sstream>
 #include <string_view>
 
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
 
 #include "trackline/core/error.hpp"
 #include "trackline/io/scenario_file.hpp"
@@ -60,42 +56,10 @@ bool moderate(const trackline::Scenario& s) {
   return s.simulation.step <= 0.5 * bound;
 }
 
-/// Counts events only: enough to drive yaml-cpp's document loop.
-class DocumentCounter final : public YAML::EventHandler {
- public:
-  void OnDocumentStart(const YAML::Mark&) override {}
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
-/// Whether YAML::LoadAll would loop forever on `text` (finding F1): its loop,
-/// `while (parser.HandleNextDocument(...))`, run here with a cap. A scenario file has one
-/// document, so no real input comes near the cap.
-bool triggers_loadall_hang(std::string_view text) {
-  constexpr int kDocumentCap = 64;
-  std::istringstream stream{std::string(text)};
-  YAML::Parser parser(stream);
-  DocumentCounter counter;
-  try {
-    for (int documents = 0; parser.HandleNextDocument(counter);)
-      if (++documents >= kDocumentCap) return true;
-  } catch (const YAML::Exception&) {
-    // A syntax error ends LoadAll too (with an exception parse_scenario must translate).
-  }
-  return false;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  if (triggers_loadall_hang(text)) return 0;  // known finding F1, see the top of this file
   trackline::Scenario scenario;
   try {
     scenario = trackline::io::parse_scenario(text, kFileName).scenario;

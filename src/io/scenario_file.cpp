@@ -6,6 +6,8 @@
 // and the two enumerations are fields whose read/write functions recurse into another table.
 #include "trackline/io/scenario_file.hpp"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <optional>
 #include <span>
 #include <system_error>
@@ -35,15 +38,25 @@ namespace {
 // ---- messages ---------------------------------------------------------------------------
 
 /// "file:line:col: key.path: problem"; the position is left out when unknown (line 0) and
-/// the key path when empty (a syntax error belongs to no key).
+/// the key path when empty (a syntax error belongs to no key). Keys and values quoted from
+/// the input may hold control characters or bytes that are not UTF-8 (from an escape in a
+/// quoted scalar, an override or a file name): they are escaped, so the message stays one
+/// readable line.
 std::string compose_message(const std::string& file, int line, int column, const std::string& key_path,
                             const std::string& problem) {
   std::string message = file;
+  // An override is named by its whole text; one longer than a line (a generated list, a
+  // pasted mistake) is cut at a UTF-8 character boundary, with its length.
+  if (constexpr std::size_t kShown = 80; file.starts_with("--set ") && file.size() > kShown + 16) {
+    std::size_t cut = kShown;
+    while (cut > 0 && (static_cast<unsigned char>(file[cut]) & 0xC0) == 0x80) --cut;
+    message = file.substr(0, cut) + "... (" + std::to_string(file.size() - 6) + " bytes)";
+  }
   if (line > 0) message += ':' + std::to_string(line) + ':' + std::to_string(column);
   message += ": ";
   if (!key_path.empty()) message += key_path + ": ";
   message += problem;
-  return message;
+  return detail::printable_text(message);
 }
 
 }  // namespace
@@ -699,21 +712,55 @@ constexpr std::string_view kDesignModelPath = "controller.model";
 
 // ---- parsing ----------------------------------------------------------------------------
 
+/// Remembers where each YAML document starts and ignores everything else: enough to count
+/// a file's documents without building them.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 /// The one YAML document of a file, as a mapping; `what` names the kind of file in messages.
 YAML::Node load_document(std::string_view text, const std::string& file, std::string_view what) {
-  std::vector<YAML::Node> documents;
+  detail::check_yaml_text(text, file, what);  // size, encoding, nesting: before yaml-cpp
+  YAML::Node document;
+  DocumentStarts documents;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    // Not YAML::LoadAll: in yaml-cpp 0.7.0 it loops for ever, growing, on a stray ',' at the
+    // top level (yaml-cpp issue 1040; finding F1 of docs/reliability.md). Load builds the
+    // first document; the counting pass stops after two documents, progress or not.
+    document = YAML::Load(std::string(text));
+    std::istringstream stream{std::string(text)};
+    YAML::Parser parser(stream);
+    for (int n = 0; n < 2 && parser.HandleNextDocument(documents); ++n) {
+    }
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; check_yaml_text's is lower
+    fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", "nested too deeply for the YAML parser");
   } catch (const YAML::Exception& e) {  // yaml-cpp marks are 0-based
     fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
   }
-  if (documents.size() > 1)
-    fail(file_origin(file, documents[1].Mark()), "",
-         "more than one YAML document; a " + std::string(what) + " is one mapping");
-  if (documents.empty() || documents.front().IsNull()) fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
-  if (!documents.front().IsMap())
-    fail(file_origin(file, documents.front().Mark()), "", "top level must be a mapping, got " + describe(documents.front()));
-  return documents.front();
+  if (documents.starts.size() > 1) {
+    const YAML::Mark& second = documents.starts[1];
+    // A "document" that starts where the first did is yaml-cpp stuck on a token it cannot
+    // place (F1: a ',' outside any [...] or {...}), not a second document.
+    if (second.pos == documents.starts[0].pos && second.pos >= 0 && static_cast<std::size_t>(second.pos) < text.size())
+      fail(file_origin(file, second), "",
+           "unexpected '" + detail::printable_text(text.substr(static_cast<std::size_t>(second.pos), 1)) +
+               "' outside a [...] or {...} list; a " + std::string(what) + " is one mapping");
+    fail(file_origin(file, second), "", "more than one YAML document; a " + std::string(what) + " is one mapping");
+  }
+  if (document.IsNull()) fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
+  if (!document.IsMap())
+    fail(file_origin(file, document.Mark()), "", "top level must be a mapping, got " + describe(document));
+  return document;
 }
 
 /// `segments` as nested single-key mappings around `value`.
@@ -814,7 +861,10 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
 
   YAML::Node value;
   try {
-    value = YAML::Load(text.substr(equals + 1));
+    const std::string value_text = text.substr(equals + 1);
+    if (const auto problem = detail::find_text_problem(value_text, scenario_max_nesting))
+      fail(origin, path, "the value is not valid YAML: " + problem->problem);
+    value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
     fail(origin, path, "the value is not valid YAML: " + e.msg);
   }
@@ -846,6 +896,27 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
     notes.push_back(std::string(kDesignModelPath) + " omitted: the design model equals the vessel (" + values + ")");
   else if (!taken.empty())
     notes.push_back(comma_list(taken) + " omitted: taken from the vessel (" + values + ")");
+}
+
+/// A sine item that leaves out its amplitude or frequency is valid (the key is 0) but
+/// almost certainly a mistake: without an amplitude it adds nothing, without a frequency it
+/// is the constant A sin(phi). The item's position is the file's or the override's that
+/// gave it last. A left-out phase is the usual phi = 0 and draws no warning.
+void warn_about_incomplete_sines(ParseState& state, const Scenario& scenario) {
+  const std::string list_path = "disturbance.sine";
+  for (std::size_t i = 0; i < scenario.disturbance.sines.size(); ++i) {
+    const std::string item_path = list_path + '[' + std::to_string(i) + ']';
+    const auto item = state.origins.find(item_path);
+    if (item == state.origins.end()) continue;  // not from this parse
+    const Origin& o = item->second;
+    const auto warn_unless_given = [&](std::string_view key, std::string_view consequence) {
+      const std::string path = join(item_path, key);
+      if (!state.origins.contains(path))
+        state.warnings[path] = compose_message(o.file, o.line, o.column, path, "missing, so 0: " + std::string(consequence));
+    };
+    warn_unless_given("amplitude", "the item adds nothing");
+    warn_unless_given("frequency", "the item is the constant amplitude * sin(phase), not a sine wave");
+  }
 }
 
 /// The nearest key path (itself, else an ancestor) that was given, for positions.
@@ -893,12 +964,13 @@ LoadedScenario parse_scenario(std::string_view text, const std::string& file_nam
   for (const std::string& override_text : overrides) apply_override(state, loaded.scenario, override_text);
   resolve_design_model(state, loaded.scenario, loaded.notes);
   validate(state, loaded.scenario, file_name);
+  warn_about_incomplete_sines(state, loaded.scenario);
   for (auto& [path, warning] : state.warnings) loaded.warnings.push_back(std::move(warning));
   return loaded;
 }
 
 LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  return parse_scenario(detail::read_text_file(file, "scenario"), file.string(), overrides);
+  return parse_scenario(detail::read_text_file(file, "scenario", scenario_max_bytes), file.string(), overrides);
 }
 
 std::string to_yaml(const Scenario& scenario, bool comments) {
@@ -945,17 +1017,37 @@ YAML::Node load_mapping_document(std::string_view text, const std::string& file,
   return load_document(text, file, what);
 }
 
-std::string read_text_file(const std::filesystem::path& file, std::string_view what) {
+std::string read_text_file(const std::filesystem::path& file, std::string_view what,
+                           std::optional<std::uintmax_t> max_bytes) {
   const std::string name = file.string();
   const auto cannot_read = [&](std::errc reason) {
     throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());
   };
+  const auto too_large = [&](const std::string& size) {
+    throw ScenarioError(name, 0, 0, "",
+                        "file is " + size + " bytes; " + std::string(what) + " files are limited to " +
+                            std::to_string(*max_bytes) + " bytes");
+  };
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
+  // A regular file's size is known: one too large is refused without reading a byte.
+  if (max_bytes && std::filesystem::is_regular_file(file, ec)) {
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (!ec && size > *max_bytes) too_large(std::to_string(size));
+  }
   errno = 0;
   std::ifstream in(file, std::ios::binary);
   if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string text;
+  if (max_bytes) {
+    // A pipe, or a file that grew since: read one byte past the limit to tell.
+    text.resize(static_cast<std::size_t>(*max_bytes) + 1);
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > *max_bytes) too_large("more than " + std::to_string(*max_bytes));
+  } else {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   if (in.bad()) cannot_read(std::errc::io_error);
   return text;
 }

@@ -391,7 +391,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
 
   Base base;
   base.file = spec.base_file.string();
-  base.text = detail::read_text_file(spec.base_file, "scenario");
+  base.text = detail::read_text_file(spec.base_file, "scenario", scenario_max_bytes);
   if (const SpecReader::Entry* set = find("set")) {
     for (const auto& e : r.entries(set->value, set->mark, "set", {})) {
       if (e.key == "controller.type")
@@ -510,7 +510,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
 }
 
 SweepSpec load_sweep_spec(const std::filesystem::path& file) {
-  const std::string text = detail::read_text_file(file, "sweep spec");
+  const std::string text = detail::read_text_file(file, "sweep spec", scenario_max_bytes);
   return parse_sweep_spec(text, file.string(), file.parent_path());
 }
 

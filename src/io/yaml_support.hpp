@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -32,14 +33,45 @@ namespace trackline::io::detail {
 [[nodiscard]] std::optional<std::string> number_problem(const YAML::Node& value, double& parsed);
 
 /// The one YAML document of `text`, which must be a mapping. `what` names the kind of file in
-/// the messages, e.g. "empty sweep spec".
-/// @throws ScenarioError on a syntax error, several documents, an empty text or a top level
-/// that is not a mapping.
+/// the messages, e.g. "empty sweep spec". The text is first checked by check_yaml_text.
+/// @throws ScenarioError on a text check_yaml_text refuses, a syntax error, several
+/// documents, an empty text or a top level that is not a mapping.
 [[nodiscard]] YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what);
 
-/// The whole content of `file`.
+/// The first thing in `text` that is not YAML a person wrote (scenario_text.cpp).
+struct TextProblem {
+  enum class Kind { invalid_utf8, control_character, too_deep };
+  Kind kind;
+  std::size_t offset;   ///< of the offending byte in the text
+  std::string problem;  ///< e.g. "invalid UTF-8 (byte 0xe9)", "not a text file (control character 0x00)"
+};
+
+/// Malformed UTF-8 (overlong forms and surrogates included), a character YAML 1.2 does not
+/// allow (C0 and C1 controls other than tab, line feed, carriage return and NEL; DEL;
+/// U+FFFE, U+FFFF), a carriage return not followed by a line feed (yaml-cpp would not end
+/// the line there), or collections nested deeper than `max_nesting`, whichever comes first;
+/// nullopt if there is none. Linear in the text and without recursion.
+[[nodiscard]] std::optional<TextProblem> find_text_problem(std::string_view text, int max_nesting);
+
+/// Refuses, before yaml-cpp parses it, a text longer than scenario_max_bytes, in UTF-16 or
+/// UTF-32, or with a problem of find_text_problem (nesting limit scenario_max_nesting). A
+/// UTF-8 byte order mark is accepted, and line ends may be LF or CR LF. Positions are 1-based
+/// lines and byte columns, the byte order mark not counted, as yaml-cpp's are. `what` names
+/// the kind of file, e.g. "scenario".
+/// @throws ScenarioError
+void check_yaml_text(std::string_view text, const std::string& file, std::string_view what);
+
+/// `text` with what would garble a one-line message escaped: line breaks and tabs as \n,
+/// \r, \t, other control characters and bytes that are not UTF-8 as \xNN, C1 controls as
+/// \u00NN. Valid printable UTF-8 is kept.
+[[nodiscard]] std::string printable_text(std::string_view text);
+
+/// The whole content of `file`. With `max_bytes`, a larger file is refused before it is read
+/// (or, for a pipe, as soon as more than that has been read).
 /// @throws InputError "cannot read <what> '<file>': <reason>" if it is missing, a directory
-/// or unreadable.
-[[nodiscard]] std::string read_text_file(const std::filesystem::path& file, std::string_view what);
+/// or unreadable; ScenarioError "<file>: file is N bytes; <what> files are limited to M
+/// bytes" if it is larger than `max_bytes`.
+[[nodiscard]] std::string read_text_file(const std::filesystem::path& file, std::string_view what,
+                                         std::optional<std::uintmax_t> max_bytes = std::nullopt);
 
 }  // namespace trackline::io::detail

@@ -52,12 +52,8 @@ endfunction()
 set(F ${TRACKLINE_CLI_FIXTURES})
 
 # ---- invalid scenarios: exit 65, the message names the key -------------------------------
-trackline_cli_test(unknown_key CODE 65 ARGS run ${F}/unknown_key.yaml --out out
-  STDERR_HAS "unknown_key.yaml:4:" "vessel.Tt" "unknown key" "did you mean" ABSENT out)
-trackline_cli_test(duplicate_key CODE 65 ARGS run ${F}/duplicate_key.yaml --out out
-  STDERR_HAS "duplicate_key.yaml:3:" "vessel.K" "duplicate key" ABSENT out)
-trackline_cli_test(wrong_type CODE 65 ARGS run ${F}/wrong_type.yaml --out out
-  STDERR_HAS "vessel.K" "fast" ABSENT out)
+# Unknown key, duplicate key, wrong type and the other parser errors: parser_robustness.cmake,
+# which checks the exact message line.
 trackline_cli_test(out_of_range CODE 65 ARGS run ${F}/out_of_range.yaml --out out
   STDERR_HAS "vessel.T" "-1" "> 0" ABSENT out)
 trackline_cli_test(nan_value CODE 65 ARGS run ${F}/nan_value.yaml --out out

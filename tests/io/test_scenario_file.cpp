@@ -168,7 +168,7 @@ TEST(ScenarioFile, TopLevelMustBeAMapping) {
 
 TEST(ScenarioFile, MoreThanOneDocumentIsAnError) {
   const ScenarioError e = error_of("name: a\n---\nname: b\n");
-  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.line(), 2);  // the "---" that starts the second document
   EXPECT_NE(e.problem().find("more than one YAML document"), std::string::npos);
 }
 

@@ -5,6 +5,7 @@
 /// overrides, and writing a resolved or a commented default scenario.
 /// Format reference: docs/scenario-format.md.
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -16,11 +17,25 @@
 
 namespace trackline::io {
 
+/// The largest scenario file accepted, in bytes (1 MiB); a larger one is refused before it is
+/// read. A scenario is a few kB, and yaml-cpp needs about 240 bytes of memory per byte of a
+/// long flow list, so this bounds a parse at about 250 MB and 2.5 s (docs/scenario-format.md,
+/// "Errors and limits").
+inline constexpr std::uintmax_t scenario_max_bytes = 1u << 20;
+
+/// The deepest nesting of collections accepted, the top-level mapping counting as one
+/// (disturbance.sine[i] is the deepest a scenario needs: 4). Deeper input is refused before
+/// yaml-cpp, which recurses once per level, sees it.
+inline constexpr int scenario_max_nesting = 64;
+
 /// An invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value,
-/// bad --set. `what()` is one line, "file:line:col: key.path: problem", e.g.
+/// bad --set, a file too large, not UTF-8 text or nested too deeply. `what()` is one line,
+/// "file:line:col: key.path: problem" (control characters and bytes that are not UTF-8
+/// escaped, so it never carries raw bytes of the input), e.g.
 /// "case.yaml:7:3: controller.omgea_n: unknown key (did you mean 'omega_n'?)". The position
 /// is left out when unknown and the key path when there is none (a YAML syntax error). For
-/// an override, `file()` is "--set key.path=value" and there is no position.
+/// an override, `file()` is "--set key.path=value" and there is no position; `what()` cuts
+/// an override longer than 96 bytes to its first 80 and its length.
 /// The CLI maps it to exit code 65.
 class ScenarioError : public std::runtime_error {
  public:

@@ -25,6 +25,14 @@
 #                in the column named COLUMN (cells without quotes or commas only)
 #   SAME         "A=B" pairs of files (relative to WORK, or absolute) that must be
 #                byte-identical
+#   COPY         files copied into WORK under their own names before the run (so that
+#                messages name them as the user would, without the source path)
+#   SETUP_SCRIPT a CMake script include()d in WORK before the run, after PREPARE and COPY,
+#                to generate inputs; SETUP_ARGS is its list of arguments
+#   STDERR_LINES the exact lines stderr must consist of, in order. Since ";", "[" and "]"
+#                upset CMake lists, they are written <semicolon>, <lb> and <rb> here (the
+#                caller encodes them; see parser_robustness.cmake)
+#   REMOVE_AFTER REL paths deleted once the checks are done (large generated inputs)
 
 cmake_minimum_required(VERSION 3.23)
 
@@ -65,6 +73,15 @@ foreach(item IN LISTS prepare)
   endif()
 endforeach()
 
+split(copies "${COPY}")
+foreach(path IN LISTS copies)
+  file(COPY "${path}" DESTINATION "${WORK}")
+endforeach()
+if(DEFINED SETUP_SCRIPT)
+  split(SETUP_ARGS "${SETUP_ARGS}")
+  include("${SETUP_SCRIPT}")
+endif()
+
 string(REPLACE "@WORK@" "${WORK}" args_text "${ARGS}")
 split(args "${args_text}")
 if(DEFINED PATH_ENV)
@@ -104,6 +121,38 @@ if(NOT LOOSE_STDERR AND NOT err STREQUAL "")
   foreach(line IN LISTS lines)
     if(NOT line MATCHES "^trackline: ")
       fail("stderr line does not start with 'trackline: ': '${line}'")
+    endif()
+  endforeach()
+endif()
+
+if(DEFINED STDERR_LINES)
+  split(expected_lines "${STDERR_LINES}")
+  set(actual_lines "")
+  if(NOT err STREQUAL "")
+    string(REGEX REPLACE "\n$" "" text "${err}")
+    string(REPLACE ";" "<semicolon>" text "${text}")
+    string(REPLACE "[" "<lb>" text "${text}")
+    string(REPLACE "]" "<rb>" text "${text}")
+    string(REPLACE "\n" ";" actual_lines "${text}")
+  endif()
+  list(LENGTH expected_lines expected_count)
+  list(LENGTH actual_lines actual_count)
+  if(NOT expected_count EQUAL actual_count)
+    fail("stderr has ${actual_count} line(s), expected ${expected_count}")
+  endif()
+  foreach(index RANGE 0 ${expected_count})
+    if(index LESS expected_count AND index LESS actual_count)
+      list(GET expected_lines ${index} expected_line)
+      list(GET actual_lines ${index} actual_line)
+      if(NOT actual_line STREQUAL expected_line)
+        math(EXPR number "${index} + 1")
+        foreach(shown actual_line expected_line)  # as printed, not as encoded
+          string(REPLACE "<semicolon>" ";" ${shown} "${${shown}}")
+          string(REPLACE "<lb>" "[" ${shown} "${${shown}}")
+          string(REPLACE "<rb>" "]" ${shown} "${${shown}}")
+        endforeach()
+        fail("stderr line ${number} is\n      '${actual_line}'\n    expected\n      '${expected_line}'")
+      endif()
     endif()
   endforeach()
 endif()
@@ -246,6 +295,11 @@ foreach(pair IN LISTS pairs)
       fail("${a} and ${b} differ")
     endif()
   endif()
+endforeach()
+
+split(paths "${REMOVE_AFTER}")
+foreach(path IN LISTS paths)
+  file(REMOVE "${WORK}/${path}")
 endforeach()
 
 if(NOT failures STREQUAL "")
