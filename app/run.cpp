@@ -23,25 +23,28 @@ struct RunOptions {
 };
 
 /// Loads, simulates, writes DIR/trajectory.csv and DIR/summary.json together, prints the
-/// summary. A non-finite run is a whole, valid result (the summary names the step), but
-/// not a success: exit 1.
+/// summary. The trajectory is streamed to its temporary row by row as the run records it,
+/// so memory stays flat whatever the step and row counts; the summary follows the run, and
+/// both become visible together at the commit. A non-finite run is a whole, valid result
+/// (the summary names the step), but not a success: exit 1.
 ExitCode run(const RunOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides);
   const std::filesystem::path dir(options.out);
   // Fail on an unusable output directory before spending time on the run.
   io::ensure_directory(dir);
-  const io::RecordedRun run = io::simulate_recorded(scenario);
 
+  // Any exception from here to the commit destroys the batch, which removes the temporaries.
   io::OutputBatch batch;
-  batch.write(dir / "trajectory.csv", io::trajectory_csv(run.samples));
-  batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, run.result)));
-  batch.commit();
+  io::TrajectoryCsvWriter trajectory(batch.open(dir / "trajectory.csv"));
+  const RunResult result = simulate(scenario, trajectory, scenario.record_every());
+  batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, result)));
+  batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
 
-  std::cout << io::summary_text(scenario, run.result);
+  std::cout << io::summary_text(scenario, result);
   std::cout << "wrote " << (dir / "trajectory.csv").string() << ", " << (dir / "summary.json").string() << '\n';
-  if (run.result.status == RunStatus::non_finite) {
-    print_diagnostic("the run became non-finite at step " + std::to_string(run.result.failed_step) + " (t = " +
-                     io::format_short(run.result.failed_time) + " s); see " + (dir / "summary.json").string());
+  if (result.status == RunStatus::non_finite) {
+    print_diagnostic("the run became non-finite at step " + std::to_string(result.failed_step) + " (t = " +
+                     io::format_short(result.failed_time) + " s); see " + (dir / "summary.json").string());
     return ExitCode::run_failed;
   }
   return ExitCode::success;

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <streambuf>
 #include <system_error>
 
 namespace trackline::io {
@@ -67,6 +68,97 @@ void write_whole(const fs::path& final_path, const fs::path& path, std::string_v
 
 }  // namespace
 
+/// A std::streambuf over the descriptor of a temporary, with a fixed buffer: the stream
+/// `open()` returns. Its first write(2) error is kept (errno) for `finish()` to report; the
+/// failed overflow makes the ostream set badbit, so later writes cost one check each.
+/// Destroying it closes the descriptor without flushing: unfinished content is abandoned.
+class OutputBatch::StreamedFile final : public std::streambuf {
+ public:
+  /// Creates (truncates) `temporary`, the temporary of `final_path`.
+  /// @throws OutputError (write) if it cannot be created.
+  StreamedFile(const fs::path& final_path, const fs::path& temporary)
+      : final_path_(final_path),
+        temporary_(temporary),
+        buffer_(std::make_unique<char[]>(buffer_size)),
+        fd_(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)) {
+    if (fd_ < 0) throw_write_error(final_path_, "creating temporary", temporary_, errno);
+    setp(buffer_.get(), buffer_.get() + buffer_size);
+  }
+  StreamedFile(const StreamedFile&) = delete;
+  StreamedFile& operator=(const StreamedFile&) = delete;
+  ~StreamedFile() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+  std::ostream& stream() noexcept { return stream_; }
+
+  /// Writes what is buffered, then fsyncs and closes the temporary (the same guarantee as
+  /// `write_whole`: the rename must publish data that is on disk).
+  /// @throws OutputError (write) naming the final file if any write so far failed.
+  void finish() {
+    stream_.flush();
+    if (error_ != 0) throw_write_error(final_path_, "writing temporary", temporary_, error_);
+    // badbit without a write error: a caller's own misuse of the stream; still not whole.
+    if (!stream_) throw_write_error(final_path_, "writing temporary", temporary_, EIO);
+    if (::fsync(fd_) != 0 && errno != EINVAL) throw_write_error(final_path_, "flushing temporary", temporary_, errno);
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) throw_write_error(final_path_, "closing temporary", temporary_, errno);
+  }
+
+ protected:
+  int_type overflow(int_type ch) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(ch, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(ch);
+      pbump(1);
+    }
+    return traits_type::not_eof(ch);
+  }
+
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  /// 64 KiB: a few hundred trajectory rows per write(2).
+  static constexpr std::size_t buffer_size = std::size_t{1} << 16;
+
+  /// Writes the put area to the descriptor and empties it. False (and `error_` set) on the
+  /// first failure and on every call after it.
+  bool drain() noexcept {
+    if (error_ != 0 || fd_ < 0) {
+      if (error_ == 0) error_ = EBADF;
+      return false;
+    }
+    const char* data = pbase();
+    std::size_t left = static_cast<std::size_t>(pptr() - pbase());
+    while (left > 0) {
+      const ssize_t n = ::write(fd_, data, left);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        error_ = errno;
+        return false;
+      }
+      data += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    setp(buffer_.get(), buffer_.get() + buffer_size);
+    return true;
+  }
+
+  fs::path final_path_;
+  fs::path temporary_;
+  std::unique_ptr<char[]> buffer_;
+  int fd_;
+  int error_ = 0;  // errno of the first failed write(2), 0 while none has failed
+  std::ostream stream_{this};
+};
+
+OutputBatch::Entry::Entry(fs::path final_name, fs::path temporary_name, std::unique_ptr<StreamedFile> streamed) noexcept
+    : final_path(std::move(final_name)), temporary(std::move(temporary_name)), stream(std::move(streamed)) {}
+OutputBatch::Entry::Entry(Entry&&) noexcept = default;
+OutputBatch::Entry& OutputBatch::Entry::operator=(Entry&&) noexcept = default;
+OutputBatch::Entry::~Entry() = default;
+
 void ensure_directory(const fs::path& dir) {
   std::error_code error;
   fs::create_directories(dir, error);
@@ -85,6 +177,7 @@ fs::path temporary_path(const fs::path& file) {
   return file.parent_path() / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
 }
 
+OutputBatch::OutputBatch() = default;
 OutputBatch::~OutputBatch() { discard(); }
 
 void OutputBatch::write(const fs::path& file, std::string_view content) {
@@ -93,12 +186,29 @@ void OutputBatch::write(const fs::path& file, std::string_view content) {
   pending_.push_back(std::move(entry));
 }
 
+std::ostream& OutputBatch::open(const fs::path& file) {
+  // Room first, so that once the temporary exists, registering it cannot fail and leave
+  // it behind unregistered.
+  pending_.reserve(pending_.size() + 1);
+  fs::path temporary = temporary_path(file);
+  auto streamed = std::make_unique<StreamedFile>(file, temporary);
+  std::ostream& stream = streamed->stream();
+  pending_.emplace_back(file, std::move(temporary), std::move(streamed));
+  return stream;
+}
+
 fs::path OutputBatch::reserve(const fs::path& file) {
   pending_.push_back(Entry{file, temporary_path(file)});
   return pending_.back().temporary;
 }
 
 std::vector<fs::path> OutputBatch::commit() {
+  for (Entry& e : pending_) {
+    if (e.stream) {
+      e.stream->finish();
+      e.stream.reset();
+    }
+  }
   for (const Entry& e : pending_) {
     std::error_code error;
     if (!fs::is_regular_file(e.temporary, error)) {
@@ -130,7 +240,10 @@ std::vector<fs::path> OutputBatch::commit() {
 }
 
 void OutputBatch::discard() noexcept {
-  for (const Entry& e : pending_) remove_quietly(e.temporary);
+  for (Entry& e : pending_) {
+    e.stream.reset();  // closes the descriptor; the content is abandoned
+    remove_quietly(e.temporary);
+  }
   pending_.clear();
 }
 

@@ -1,25 +1,41 @@
 #include "trackline/io/csv.hpp"
 
 #include <array>
+#include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace trackline::io {
+namespace {
+
+/// The longest text `write_number` writes: the longest shortest-form double,
+/// "-2.2250738585072014e-308".
+constexpr std::size_t longest_number = 24;
+/// The room `write_number` is given, with margin over `longest_number`.
+constexpr std::size_t number_capacity = 32;
+
+/// Writes the CSV text of `value` at `first` (at least `number_capacity` characters of room)
+/// and returns one past its end: the shortest round-trip form (std::to_chars), or "nan",
+/// "inf", "-inf". The one definition of how a CSV number reads.
+char* write_number(char* first, double value) noexcept {
+  const auto copy = [first](std::string_view text) {
+    std::memcpy(first, text.data(), text.size());
+    return first + text.size();
+  };
+  if (std::isnan(value)) return copy("nan");
+  if (std::isinf(value)) return copy(value > 0 ? "inf" : "-inf");
+  const std::to_chars_result r = std::to_chars(first, first + number_capacity, value);
+  assert(r.ec == std::errc());
+  return r.ptr;
+}
+
+}  // namespace
 
 void append_number(std::string& out, double value) {
-  if (std::isnan(value)) {
-    out += "nan";
-    return;
-  }
-  if (std::isinf(value)) {
-    out += value > 0 ? "inf" : "-inf";
-    return;
-  }
-  // 24 characters hold the longest shortest-form double ("-2.2250738585072014e-308").
-  std::array<char, 32> buffer;
-  const std::to_chars_result r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  out.append(buffer.data(), r.ptr);
+  std::array<char, number_capacity> buffer;
+  out.append(buffer.data(), write_number(buffer.data(), value));
 }
 
 CsvTable::CsvTable(std::vector<std::string> columns) : columns_(columns.size()) {
@@ -89,15 +105,47 @@ const std::vector<std::string>& trajectory_columns() {
   return names;
 }
 
-std::string trajectory_csv(const std::vector<Sample>& samples) {
-  CsvTable table(trajectory_columns());
-  table.reserve_rows(samples.size());
-  std::array<double, columns.size()> row;
-  for (const Sample& s : samples) {
-    for (std::size_t i = 0; i < columns.size(); ++i) row[i] = columns[i].value(s);
-    table.add_row(row);
+std::string trajectory_header() {
+  // CsvTable checks the names and joins them; its text is the header alone.
+  return CsvTable(trajectory_columns()).text();
+}
+
+// Every number is given number_capacity characters of room; the last one starts after at
+// most 11 numbers of longest_number and their commas (11 x 25 + 32 = 307 <= 384), and the
+// longest row is 12 x 24 + 12 separators = 300.
+static_assert(trajectory_row_capacity >= (columns.size() - 1) * (longest_number + 1) + number_capacity);
+static_assert(trajectory_row_capacity >= columns.size() * (longest_number + 1));
+
+std::string_view format_trajectory_row(const Sample& sample, TrajectoryRowBuffer& buffer) noexcept {
+  char* end = buffer.data();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i > 0) *end++ = ',';
+    end = write_number(end, columns[i].value(sample));
   }
-  return table.text();
+  *end++ = '\n';
+  return {buffer.data(), static_cast<std::size_t>(end - buffer.data())};
+}
+
+std::string trajectory_csv(const std::vector<Sample>& samples) {
+  std::string text = trajectory_header();
+  // About 20 characters a number in the shortest round-trip form.
+  text.reserve(text.size() + samples.size() * columns.size() * 20);
+  TrajectoryRowBuffer buffer;
+  for (const Sample& s : samples) text += format_trajectory_row(s, buffer);
+  return text;
+}
+
+TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out) : out_(&out) {
+  if (out.exceptions() != std::ios::goodbit)
+    throw std::invalid_argument("TrajectoryCsvWriter needs a stream that does not throw (exception mask goodbit)");
+  const std::string header = trajectory_header();
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+}
+
+void TrajectoryCsvWriter::operator()(const Sample& sample) noexcept {
+  const std::string_view row = format_trajectory_row(sample, buffer_);
+  out_->write(row.data(), static_cast<std::streamsize>(row.size()));
+  ++rows_;
 }
 
 }  // namespace trackline::io

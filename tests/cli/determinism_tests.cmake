@@ -46,7 +46,9 @@ trackline_cli_test(determinism_reproduce_jobs3 CODE 0 ARGS reproduce --jobs 3 --
   FIXTURES_REQUIRED cli_determinism_reproduce SAME ${reproduce_same})
 
 # ---- a 10^7-step run: flat peak RSS, exact clock (support/long_run.cmake) ---------------------
-# About 3-15 s in Release. Under a sanitizer (ASan + UBSan make the loop 5-20x slower and
+# With STREAMED_ROWS the short span is run again with a row every step (10^6 rows, ~220 MB of
+# CSV, deleted afterwards) and must peak no higher: the trajectory is streamed to disk.
+# About 5-20 s in Release. Under a sanitizer (ASan + UBSan make the loop 5-20x slower and
 # its shadow memory blurs the RSS) the pair is 10^6 / 10^5 steps instead: still a factor of
 # 10 in steps at the same row count.
 find_program(TRACKLINE_GNU_TIME time)
@@ -61,6 +63,18 @@ else()
   add_test(NAME cli.long_run_flat_memory
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:trackline_cli> -DTIME=${TRACKLINE_GNU_TIME}
             -DSCENARIO=${F}/long_run.yaml -DWORK=${W}/long_run_flat_memory -DLONG_STEPS=${long_steps}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/support/long_run.cmake)
+            -DSTREAMED_ROWS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/support/long_run.cmake)
   set_tests_properties(cli.long_run_flat_memory PROPERTIES LABELS "cli;long" TIMEOUT 600)
+endif()
+
+# ---- a streamed trajectory whose write fails part way: exit 74, nothing replaced ----------
+# (support/streamed_write_error.sh: a file size limit stands in for a full disk; 11.5 MB of
+# CSV against a limit of at most 1 MB.)
+find_program(TRACKLINE_SH sh)
+if(TRACKLINE_SH)
+  add_test(NAME cli.run_streamed_write_error
+    COMMAND ${TRACKLINE_SH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/support/streamed_write_error.sh $<TARGET_FILE:trackline_cli>
+            ${PROJECT_SOURCE_DIR}/scenarios/paper-case1.yaml ${W}/run_streamed_write_error)
+  set_tests_properties(cli.run_streamed_write_error PROPERTIES LABELS cli TIMEOUT 60
+                       ENVIRONMENT TRACKLINE_CHECK_INVARIANTS=1)
 endif()

@@ -1,32 +1,14 @@
 // The per-step path allocates nothing after setup (STYLE.md "Validate once, then run without
-// checks"): a counting global operator new around trackline::simulate (with a plant built
-// beforehand) and around the sampled update() of every controller.
-//
-// The replacement forwards to malloc/free, so it is harmless for the rest of this binary.
+// checks"): the binary's allocation counter (allocation_counter.hpp) read around
+// trackline::simulate (with a plant built beforehand) and around the sampled update() of
+// every controller.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -35,20 +17,20 @@ using trackline::ControllerType;
 template <class C>
 long allocations_in_simulate(const trackline::Scenario& sc, const C& controller) {
   const trackline::Plant plant = trackline::make_plant(sc);  // setup: copies the sine list
-  const long before = g_allocations.load();
+  const long before = trackline::test::allocations();
   const trackline::RunResult r = trackline::simulate(plant, controller, sc.initial, sc.simulation);
-  const long after = g_allocations.load();
+  const long after = trackline::test::allocations();
   EXPECT_NE(r.status, trackline::RunStatus::non_finite);
   return after - before;
 }
 
 TEST(Allocation, SimulationLoopAllocatesNothing) {
   // The counter must see allocations at all, or a zero below proves nothing.
-  const long before = g_allocations.load();
+  const long before = trackline::test::allocations();
   // (An escaping pointer, so the compiler may not elide the new/delete pair.)
   int* volatile probe = new int(1);
   delete probe;
-  ASSERT_EQ(g_allocations.load() - before, 1);
+  ASSERT_EQ(trackline::test::allocations() - before, 1);
 
   trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
   sc.simulation.duration = 520.0;  // a whole paper run
@@ -60,11 +42,11 @@ TEST(Allocation, SimulationLoopAllocatesNothing) {
 template <class C>
 long allocations_in_updates(C controller) {
   controller.reset();
-  const long before = g_allocations.load();
+  const long before = trackline::test::allocations();
   double sink = 0.0;
   for (int n = 0; n < 100000; ++n)
     sink += controller.update(trackline::Measurement{300.0 - 0.1 * n, 0.01 * n, 0.001}, 0.01).rudder;
-  const long after = g_allocations.load();
+  const long after = trackline::test::allocations();
   EXPECT_TRUE(std::isfinite(sink));
   return after - before;
 }

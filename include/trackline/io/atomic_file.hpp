@@ -4,8 +4,13 @@
 /// name in its own directory (".name.tmp.<pid>", so the final rename never crosses a file
 /// system) and renamed over its final name only when the whole batch has been written; a
 /// batch that is abandoned removes its temporaries. A reader never sees a half-written file.
+/// Small files are handed over whole (`write`); a large one, such as a long run's
+/// trajectory, is streamed to its temporary as it is produced (`open`), so its size never
+/// has to fit in memory.
 
 #include <filesystem>
+#include <memory>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -38,7 +43,7 @@ void ensure_directory(const std::filesystem::path& dir);
 /// A set of output files that become visible together. Not copyable: it owns temporaries.
 class OutputBatch {
  public:
-  OutputBatch() = default;
+  OutputBatch();
   OutputBatch(const OutputBatch&) = delete;
   OutputBatch& operator=(const OutputBatch&) = delete;
   /// Removes every temporary that was not committed.
@@ -48,11 +53,22 @@ class OutputBatch {
   /// @throws OutputError (write) if the temporary cannot be created or written (it is removed).
   void write(const std::filesystem::path& file, std::string_view content);
 
+  /// Creates the temporary of `file` now and returns a buffered stream to it (64 KiB
+  /// buffer, written with write(2)), for content produced piece by piece. Writing to the
+  /// stream never throws and never allocates: a failed write(2) (disk full, file size
+  /// limit) sets the stream's badbit, later writes are dropped, and `commit()` reports it.
+  /// The stream stays valid until `commit()` or `discard()`; leave its exception mask at
+  /// goodbit, the default.
+  /// @throws OutputError (write) if the temporary cannot be created.
+  [[nodiscard]] std::ostream& open(const std::filesystem::path& file);
+
   /// Registers `file` as one that another program (gnuplot) writes, and returns the
   /// temporary name that program must write to. Nothing is created yet.
   [[nodiscard]] std::filesystem::path reserve(const std::filesystem::path& file);
 
-  /// Renames every temporary over its final name. Before renaming anything it checks that
+  /// Renames every temporary over its final name. First it flushes every stream from
+  /// `open()` to disk and closes it; a stream that failed fails the commit with the file's
+  /// name and the system's reason. Before renaming anything it checks that
   /// every temporary exists and that no final name is taken by something other than a
   /// regular file, so the usual failures leave no file of the batch behind.
   /// @return the final names, in the order they were added.
@@ -64,9 +80,18 @@ class OutputBatch {
   void discard() noexcept;
 
  private:
+  /// The stream and descriptor behind an `open()`ed file (atomic_file.cpp).
+  class StreamedFile;
   struct Entry {
     std::filesystem::path final_path;
     std::filesystem::path temporary;
+    /// Set for an `open()`ed file until `commit()` closes it.
+    std::unique_ptr<StreamedFile> stream;
+    Entry(std::filesystem::path final_name, std::filesystem::path temporary_name,
+          std::unique_ptr<StreamedFile> streamed = nullptr) noexcept;
+    Entry(Entry&&) noexcept;
+    Entry& operator=(Entry&&) noexcept;
+    ~Entry();
   };
   std::vector<Entry> pending_;
 };

@@ -1,9 +1,14 @@
 #pragma once
 /// @file
 /// CSV output: numbers in their shortest round-trip form, a header row whose names carry
-/// the units, and the trajectory of a run as one such table.
+/// the units, and the trajectory of a run as one such table, built whole in memory
+/// (`trajectory_csv`) or streamed row by row as the run records it (`TrajectoryCsvWriter`),
+/// with the same text from the same row formatter.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <ostream>
 #include <span>
 #include <string>
 #include <string_view>
@@ -61,7 +66,44 @@ class TrajectoryRecorder {
 /// eta_hat_rad_s2 (docs/cli.md).
 [[nodiscard]] const std::vector<std::string>& trajectory_columns();
 
+/// The header line of the trajectory CSV: `trajectory_columns()` joined by commas, "\n".
+[[nodiscard]] std::string trajectory_header();
+
+/// Room for one trajectory row: 12 numbers of at most 24 characters in the shortest
+/// round-trip form ("-2.2250738585072014e-308"), 11 commas and the "\n", with margin.
+inline constexpr std::size_t trajectory_row_capacity = 12 * 32;
+/// Caller-owned storage for `format_trajectory_row`, reused from row to row.
+using TrajectoryRowBuffer = std::array<char, trajectory_row_capacity>;
+
+/// Formats the trajectory CSV row of `sample` ("\n" included) into `buffer` and returns
+/// it; valid until `buffer` is reused. The one place the row format lives: `trajectory_csv`
+/// and `TrajectoryCsvWriter` both use it. Never allocates.
+[[nodiscard]] std::string_view format_trajectory_row(const Sample& sample, TrajectoryRowBuffer& buffer) noexcept;
+
 /// The samples as CSV text with the `trajectory_columns()` header.
 [[nodiscard]] std::string trajectory_csv(const std::vector<Sample>& samples);
+
+/// A recorder for `simulate` that writes each sample as a trajectory CSV row to a stream as
+/// it comes, so a run's memory does not grow with its row count. The text is exactly
+/// `trajectory_csv` of the same samples. Recording allocates nothing itself (the stream may:
+/// an ostringstream grows, OutputBatch::open's stream does not) and never throws: the
+/// stream reports write failures through its state (OutputBatch::open's stream to
+/// `commit()`).
+class TrajectoryCsvWriter {
+ public:
+  /// Writes the header to `out`, which must outlive the writer.
+  /// @throws std::invalid_argument if `out` has an exception mask set: a throwing write
+  /// inside the noexcept simulation loop would terminate the program.
+  explicit TrajectoryCsvWriter(std::ostream& out);
+  /// Writes the row of `sample`.
+  void operator()(const Sample& sample) noexcept;
+  /// Rows written so far (the header not counted).
+  [[nodiscard]] std::int64_t rows() const noexcept { return rows_; }
+
+ private:
+  std::ostream* out_;
+  TrajectoryRowBuffer buffer_{};
+  std::int64_t rows_ = 0;
+};
 
 }  // namespace trackline::io

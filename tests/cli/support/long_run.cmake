@@ -8,9 +8,11 @@
 # The scenario's step must be 1e-3 s.
 #
 # With -DSTREAMED_ROWS=1 it also runs the short span with a row every step (100x the rows)
-# and requires the same peak: that holds only once `trackline run` streams its CSV to the
-# file instead of holding every sample and the whole text in memory (today ~550 bytes of RSS
-# a row: 10^6 rows peak at ~550 MB), so determinism_tests.cmake does not pass it yet.
+# and requires the same peak: `trackline run` streams each row to the file as the run
+# records it (OutputBatch::open, TrajectoryCsvWriter) instead of holding every sample and
+# the whole text in memory. Before streaming, RSS grew by ~550 bytes a row (10^6 rows
+# peaked at ~550 MB); streamed, 10^6 rows peak at ~6 MB, like 10^4. That run's CSV
+# (~220 MB for 10^6 rows) is checked for size and first/last rows, then deleted.
 
 cmake_minimum_required(VERSION 3.23)
 foreach(required EXE TIME SCENARIO WORK LONG_STEPS)
@@ -88,6 +90,30 @@ if(STREAMED_ROWS)
     string(APPEND failures "  - peak RSS grew with the row count: ${every_step_rss} KiB for ${short_steps} rows, "
                            "${short_rss} KiB for ${rows} (limit ${limit} KiB): the CSV is not streamed\n")
   endif()
+  # The streamed file is whole: a row per step (each at least 12 numbers and 12
+  # separators, 24 bytes), its first row at t = 0 and its last at the end of the span. Read
+  # only its ends: the whole file would not fit comfortably in CMake's memory.
+  set(streamed "${WORK}/every_step/trajectory.csv")
+  file(SIZE "${streamed}" streamed_size)
+  math(EXPR streamed_minimum "(${short_steps} + 1) * 24")
+  if(streamed_size LESS streamed_minimum)
+    string(APPEND failures "  - every_step/trajectory.csv has ${streamed_size} bytes, fewer than the "
+                           "${streamed_minimum} of ${short_steps} + 1 rows\n")
+  endif()
+  file(READ "${streamed}" head LIMIT 4096)
+  string(REGEX MATCH "^t_s,[^\n]*\n0," first_row "${head}")
+  if(NOT first_row)
+    string(APPEND failures "  - every_step/trajectory.csv does not start with the header and a row at t = 0\n")
+  endif()
+  math(EXPR tail_offset "${streamed_size} - 1024")
+  file(READ "${streamed}" tail OFFSET ${tail_offset})
+  math(EXPR short_end_time "${short_steps} / 1000")
+  string(REGEX MATCH "\n([^,\n]*),[^\n]*\n$" last_row "${tail}")
+  if(NOT CMAKE_MATCH_1 STREQUAL "${short_end_time}")
+    string(APPEND failures "  - every_step/trajectory.csv's last row has t_s '${CMAKE_MATCH_1}', "
+                           "expected '${short_end_time}' (not whole?)\n")
+  endif()
+  file(REMOVE_RECURSE "${WORK}/every_step")
 endif()
 
 # The trajectory: header + 10^4 + 1 rows (step 0 and every interval), the last at exactly
