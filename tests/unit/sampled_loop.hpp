@@ -3,12 +3,16 @@
 // and the test integrates the true plant over each period with the rudder held (zero-order
 // hold), by RK4 with eta evaluated at each stage's time. The ITAE of w_e is integrated with
 // the plant, so it scores the continuous-time w_e that the sampled controller produces.
+// Every output and state is checked by the invariant harness's checks (sim/invariants.hpp).
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 
+#include <gtest/gtest.h>
+
 #include "trackline/core/rk4.hpp"
+#include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace trackline::test {
@@ -35,6 +39,14 @@ SampledRun run_sampled(C& controller, const Plant& plant, const VesselState& ini
     const Measurement m = plant.path.errors(x[0], x[1], x[2], x[3]);
     const ControlOutput out = controller.update(m, dt);
     each(n, m, out, controller);
+    // The invariant harness of the continuous runner, applied to the sampled mode too.
+    const auto violation = out.status == UpdateStatus::ok ? check_output(out) : std::nullopt;
+    const auto state_violation = check_controller_state(controller, controller.state());
+    if (violation || state_violation) {
+      ADD_FAILURE() << "invariant violated at sample " << n << ": " << (violation ? violation : state_violation)->rule;
+      run.finite = false;
+      break;
+    }
     const double rudder = plant.rudder.apply(out.rudder, out.rudder, dt);  // angle limit only
     x = rk4_step(
         [&](double fraction, const State5& s) {
