@@ -25,6 +25,7 @@
 #include <type_traits>
 
 #include "trackline/control/fdo_tlc.hpp"
+#include "trackline/core/rk4.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/plant/rudder.hpp"
 
@@ -79,8 +80,7 @@ template <class C>
   for (double v : s)
     if (!detail::finite(v)) return InvariantViolation{"controller state finite", v, nan};
   if constexpr (std::is_same_v<C, FdoTlc>) {
-    double norm2 = 0.0;
-    for (std::size_t i = 0; i < FdoTlc::rules; ++i) norm2 += s[FdoTlc::theta_offset + i] * s[FdoTlc::theta_offset + i];
+    const double norm2 = dot<FdoTlc::rules>(s.data() + FdoTlc::theta_offset, s.data() + FdoTlc::theta_offset);
     const double bound = c.theta_bound();
     if (norm2 > bound * bound * (1.0 + detail::invariant_slack))
       return InvariantViolation{"||theta|| <= controller.fdo.theta_bound", std::sqrt(norm2), bound};
