@@ -36,9 +36,11 @@ add_library(trackline
   src/core/disturbance.cpp
   src/core/rudder.cpp
   src/core/straight_line.cpp
+  src/core/step_bound.cpp
   src/control/control.cpp
   src/sim/scenario.cpp
   src/sim/invariants.cpp
+  src/metrics/metrics.cpp
   src/metrics/statistics.cpp
   src/paper/qiu2018.cpp)
 add_library(trackline::trackline ALIAS trackline)

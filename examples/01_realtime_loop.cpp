@@ -15,6 +15,7 @@
 #include <numbers>
 
 #include "trackline/control/fdo_tlc.hpp"
+#include "trackline/control/sampled.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/plant/nomoto.hpp"
@@ -24,22 +25,22 @@ int main() {
   using namespace trackline;
   const NomotoParams vessel_params;  // the paper's LanXin USV
   const Nomoto vessel(vessel_params);
-  const StraightLinePath track;      // the x axis
+  const StraightLine track(StraightLinePath{});  // the x axis
 
   FdoTlcParams params;               // paper defaults (docs/reproduction.md)
   params.tlc.model = vessel_params;  // design model = vessel
-  FdoTlc controller(params);
+  Sampled<FdoTlc> controller(params);  // the continuous-time law, run at a sample rate
 
   constexpr double sample_period = 0.01;   // [s], 100 Hz
   constexpr long samples = 400 * 100;      // 400 s
   constexpr double deg = std::numbers::pi / 180.0;
   const RudderLimits steering_machine{35.0 * deg, 10.0 * deg};  // [rad], [rad/s]
-  std::array<double, 4> x{0.0, 300.0, 0.0, 0.0};  // x [m], y [m], psi [rad], r [rad/s]
+  VesselState x{0.0, 300.0, 0.0, 0.0};  // x [m], y [m], psi [rad], r [rad/s]
   double rudder = 0.0;  // applied by the steering machine [rad]
   long ignored = 0;
   for (long n = 0; n <= samples; ++n) {
     const double t = static_cast<double>(n) * sample_period;
-    Measurement m = track.errors(x[0], x[1], x[2], x[3]);
+    Measurement m = measure(vessel.pose(x), track.frame(vessel.pose(x)));
     if (n >= 10000 && n < 10050) m.heading = std::numeric_limits<double>::quiet_NaN();  // a 0.5 s compass dropout
     const ControlOutput out = controller.update(m, sample_period, rudder);
     if (out.status != UpdateStatus::ok) ++ignored;
@@ -49,14 +50,13 @@ int main() {
                   m.cross_track, m.heading, rudder, out.disturbance_estimate);
     // The stand-in vessel, with the case-2 uncertainty eta = 0.2 sin(0.1 t) [rad/s^2].
     x = rk4_step(
-        [&](double fraction, const std::array<double, 4>& s) {
-          const double eta = 0.2 * std::sin(0.1 * (t + fraction * sample_period));
-          const VesselState d = vessel.derivative({s[0], s[1], s[2], s[3]}, rudder, eta);
-          return std::array<double, 4>{d.x, d.y, d.psi, d.r};
+        [&](double fraction, const VesselState& s) {
+          const double time = t + fraction * sample_period;
+          return vessel.derivative(s, rudder, EnvironmentSample{0.2 * std::sin(0.1 * time)}, time);
         },
         x, sample_period);
   }
-  const double final_y = std::abs(x[1]);
+  const double final_y = std::abs(x.y);
   std::printf("final |y| = %.4f m; %ld samples ignored\n", final_y, ignored);
   return final_y < 1.0 && ignored == 50 ? 0 : 1;  // the example doubles as a smoke test in CI
 }

@@ -110,7 +110,8 @@ bool same_bits(const ControlOutput& a, const ControlOutput& b) noexcept {
 }
 
 template <class C>
-void run(C controller, double stable_dt, Reader& in, const char* name) {
+void run(const C& law, double stable_dt, Reader& in, const char* name) {
+  Sampled<C> controller(law);
   const RudderLimits steering{0.6109, 0.1745};
   ControlOutput last_valid{};
   double applied = 0.0;  // the rudder the steering machine holds [rad]
@@ -124,7 +125,7 @@ void run(C controller, double stable_dt, Reader& in, const char* name) {
     m.yaw_rate = decode(in, (shape >> 4) & 3u, m.yaw_rate, Domain::yaw_rate, false);
     dt = decode(in, (shape >> 6) & 3u, dt, 0.0, true);
 
-    const bool valid_input = is_finite(m) && dt > 0.0 && std::isfinite(dt);
+    const bool valid_input = all_finite(m) && dt > 0.0 && std::isfinite(dt);
     in_domain = in_domain && valid_input && std::abs(m.cross_track) <= Domain::cross_track &&
                 std::abs(m.heading) <= Domain::heading && std::abs(m.yaw_rate) <= Domain::yaw_rate &&
                 dt >= Domain::min_dt && dt <= stable_dt;
@@ -143,9 +144,9 @@ void run(C controller, double stable_dt, Reader& in, const char* name) {
         finding(name, call, "no numerical_fault inside the stable domain", dt, stable_dt);
     } else if (out.status == UpdateStatus::ok) {
       if (const auto v = check_output(out)) finding(name, call, v->rule.data(), v->value, v->bound);
-      if (const auto v = check_controller_state(controller, controller.state()))
+      if (const auto v = check_controller_state(law, controller.state()))
         finding(name, call, v->rule.data(), v->value, v->bound);
-      if (const auto v = check_estimate(controller, out)) finding(name, call, v->rule.data(), v->value, v->bound);
+      if (const auto v = check_estimate(law, out)) finding(name, call, v->rule.data(), v->value, v->bound);
       last_valid = out;
     } else {
       finding(name, call, "status is a known UpdateStatus", static_cast<double>(out.status), 0.0);
@@ -164,10 +165,10 @@ void run(C controller, double stable_dt, Reader& in, const char* name) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Reader in(data, size);
-  const unsigned type = in.byte() % 3u;
+  const unsigned type = in.byte() % static_cast<unsigned>(Controllers::size);  // registry order
   const unsigned flags = in.byte();
   ControllerParams params;
-  params.type = type == 0 ? ControllerType::tlc : type == 1 ? ControllerType::ndo_tlc : ControllerType::fdo_tlc;
+  params.type = ControllerType{type};
   if (flags & 1u) {
     // Valid ranges (model.md section 5.2), log-spaced around the paper's values.
     params.tlc.guidance_gain = in.log_range(1e-4, 0.1);
@@ -181,10 +182,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Half the RK4 bound of the closed loop at rest, with the design model as vessel (the
   // NDO's gain c (1 + r^2) is at most 2c for |r| <= 1, hence the half).
   const double stable_dt = std::min(Domain::max_dt, 0.5 * SimulationParams::max_step(params.tlc.model, params));
-  switch (params.type) {
-    case ControllerType::tlc: run(make_controller_of<Tlc>(params), stable_dt, in, "tlc"); break;
-    case ControllerType::ndo_tlc: run(make_controller_of<NdoTlc>(params), stable_dt, in, "ndo-tlc"); break;
-    case ControllerType::fdo_tlc: run(make_controller_of<FdoTlc>(params), stable_dt, in, "fdo-tlc"); break;
-  }
+  visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) {
+    run(make_controller_of<C>(params), stable_dt, in, C::name.data());
+  });
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include "trackline/control/controller.hpp"
 #include "trackline/core/error.hpp"
+#include "trackline/core/finite.hpp"
 
 namespace trackline {
 
@@ -101,20 +102,29 @@ void FdoParams::validate(const char* where) const {
 }
 
 namespace {
-/// P of M19 is finite (the closed form of model.md section 4, scaled by q).
-void require_finite_lyapunov(const TlcParams& tlc, const FdoParams& fdo, const char* where) {
+/// P of P A + A^T P = -Q for a 2x2 A with det(M) != 0 (M19): the three distinct entries by
+/// Cramer's rule; NaN or inf entries when the system is singular or overflows.
+Matrix2 lyapunov_2x2(const Matrix2& A, const Matrix2& Q) noexcept;
+
+/// A_cl of the TLC stabiliser in canonical coordinates (M13) and Q = q I (M19).
+Matrix2 lyapunov_of(const TlcParams& tlc, const FdoParams& fdo) noexcept {
   const double tau1 = tlc.natural_frequency * tlc.natural_frequency;
   const double tau2 = 2.0 * tlc.damping * tlc.natural_frequency;
   const double q = fdo.lyapunov_weight;
-  const double p11 = q * (tau2 / (2.0 * tau1) + (1.0 + tau1) / (2.0 * tau2));
-  const double p12 = q / (2.0 * tau1);
-  const double p22 = q * (1.0 + tau1) / (2.0 * tau1 * tau2);
-  if (!(std::isfinite(p11) && std::isfinite(p12) && std::isfinite(p22)))
-    throw_parameter_error(field(where, "fdo.lyapunov_weight"), q,
+  return lyapunov_2x2({{{0.0, 1.0}, {-tau1, -tau2}}}, {{{q, 0.0}, {0.0, q}}});
+}
+
+/// P of M19 is finite.
+void require_finite_lyapunov(const TlcParams& tlc, const FdoParams& fdo, const char* where) {
+  const Matrix2 P = lyapunov_of(tlc, fdo);
+  if (!all_finite(P[0][0], P[0][1], P[1][1]))
+    throw_parameter_error(field(where, "fdo.lyapunov_weight"), fdo.lyapunov_weight,
                           "gives a non-finite Lyapunov matrix P (M19) with controller.omega_n = " +
                               format_number(tlc.natural_frequency) + ", controller.zeta = " + format_number(tlc.damping));
 }
 }  // namespace
+
+Matrix2 FdoTlcParams::lyapunov_matrix() const { return lyapunov_of(tlc, fdo); }
 
 void FdoTlcParams::validate(const char* where) const {
   tlc.validate(where);
@@ -125,8 +135,7 @@ void FdoTlcParams::validate(const char* where) const {
 FdoTlc::FdoTlc(const FdoTlcParams& params)
     : law_((params.validate(), params.tlc)),
       basis_(params.fdo.fuzzy),
-      lyapunov_(solve_lyapunov({{{0.0, 1.0}, {-law_.tau1(), -law_.tau2()}}},
-                               {{{params.fdo.lyapunov_weight, 0.0}, {0.0, params.fdo.lyapunov_weight}}})),
+      lyapunov_(params.lyapunov_matrix()),
       epsilon_(params.fdo.epsilon),
       beta_(params.fdo.beta),
       inv_beta_(1.0 / params.fdo.beta),
@@ -140,6 +149,11 @@ Matrix2 solve_lyapunov(const Matrix2& A, const Matrix2& Q) {
   const double trace = A[0][0] + A[1][1];
   const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
   if (!(trace < 0.0 && det > 0.0)) throw_parameter_error("solve_lyapunov: trace(A)", trace, "with det(A) > 0 required (A must be Hurwitz)");
+  return lyapunov_2x2(A, Q);
+}
+
+namespace {
+Matrix2 lyapunov_2x2(const Matrix2& A, const Matrix2& Q) noexcept {
   // Unknowns p = (p11, p12, p22); the three distinct entries of P A + A^T P = -Q:
   //   (1,1): 2 a11 p11 + 2 a21 p12                 = -q11
   //   (1,2): a12 p11 + (a11 + a22) p12 + a21 p22   = -q12
@@ -161,39 +175,62 @@ Matrix2 solve_lyapunov(const Matrix2& A, const Matrix2& Q) {
   }
   return {{{p[0], p[1]}, {p[1], p[2]}}};
 }
+}  // namespace
 
-std::string_view display_name(ControllerType type) noexcept {
-  switch (type) {
-    case ControllerType::tlc: return "TLC";
-    case ControllerType::ndo_tlc: return "NDO-TLC";
-    case ControllerType::fdo_tlc: return "FDO-TLC";
-  }
-  return "unknown";
+StepBound Tlc::step_bound(const TlcParams& tlc) noexcept {
+  StepBound bound = second_order_bound(tlc.natural_frequency, tlc.damping,
+                                       "the TLC stabiliser's PD-eigenvalues (controller.omega_n and controller.zeta)");
+  bound.tighten(real_pole_bound(1.0 / tlc.sold.time_constant, "the SOLD's double pole 1/T_s (controller.sold_time_constant)"));
+  bound.tighten(real_pole_bound(tlc.guidance_gain * tlc.model.speed, "the path mode k U_n (controller.k)"));
+  return bound;
 }
 
-std::optional<ControllerType> parse_controller_type(std::string_view name) noexcept {
-  for (ControllerType t : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc})
-    if (to_string(t) == name) return t;
-  return std::nullopt;
+StepBound NdoTlc::step_bound(const NdoTlcParams& params) noexcept {
+  StepBound bound = Tlc::step_bound(params.tlc);
+  bound.tighten(real_pole_bound(params.ndo.gain, "the NDO pole c (controller.ndo.gain)"));
+  return bound;
+}
+
+StepBound FdoTlc::step_bound(const FdoTlcParams& params) noexcept {
+  const FdoParams& fdo = params.fdo;
+  StepBound bound = Tlc::step_bound(params.tlc);
+  bound.tighten(real_pole_bound(fdo.epsilon, "the FDO observer pole epsilon (controller.fdo.epsilon)"));
+  // The adaptive loop: eta_hat' = beta |vartheta|^2 (chi2 + Xi) against chi2' = -eps chi2 -
+  // eta_hat and e2' = -eta_hat, with Xi ~ P22 e2, gives s^2 + eps s + beta |vartheta|^2
+  // (1 + P22); |vartheta|^2 <= 1 (model.md section 5.1).
+  const double p22 = lyapunov_of(params.tlc, fdo)[1][1];  // M19
+  const double omega = std::sqrt(fdo.beta * (1.0 + p22));
+  bound.tighten(second_order_bound(omega, fdo.epsilon / (2.0 * omega),
+                                   "the FDO adaptive loop sqrt(beta (1 + P22)) at |vartheta| = 1 "
+                                   "(controller.fdo.beta and controller.fdo.epsilon)"));
+  return bound;
 }
 
 void ControllerParams::validate(const char* where) const {
-  if (type != ControllerType::tlc && type != ControllerType::ndo_tlc && type != ControllerType::fdo_tlc)
-    throw_parameter_error(field(where, "type"), static_cast<double>(type), "must be tlc, ndo-tlc or fdo-tlc");
-  // All of them, not only those `type` uses: a scenario stays valid when only the type changes.
+  if (!(type.index() < Controllers::size)) {
+    std::string names;  // "tlc, ndo-tlc or fdo-tlc", from the registry
+    for (std::size_t i = 0; i < Controllers::size; ++i)
+      names += (i == 0 ? "" : i + 1 == Controllers::size ? " or " : ", ") + std::string(to_string(all_controller_types[i]));
+    throw_parameter_error(field(where, "type"), static_cast<double>(type.index()), "must be " + names);
+  }
+  // Every section, not only those `type` uses: a scenario stays valid when only the type changes.
   tlc.validate(where);
   ndo.validate(field(where, "ndo").c_str());
   fdo.validate(field(where, "fdo").c_str());
-  require_finite_lyapunov(tlc, fdo, where);
+  for_each_controller([&]<class C>(std::type_identity<C>) { params_for<C>(*this).validate(where); });
 }
 
 Controller make_controller(const ControllerParams& params) {
-  switch (params.type) {
-    case ControllerType::tlc: return make_controller_of<Tlc>(params);
-    case ControllerType::ndo_tlc: return make_controller_of<NdoTlc>(params);
-    case ControllerType::fdo_tlc: return make_controller_of<FdoTlc>(params);
-  }
-  return make_controller_of<Tlc>(params);
+  params.validate();
+  return visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) -> Controller {
+    return make_controller_of<C>(params);
+  });
+}
+
+StepBound controller_step_bound(const ControllerParams& params) noexcept {
+  return visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) {
+    return C::step_bound(params_for<C>(params));
+  });
 }
 
 }  // namespace trackline

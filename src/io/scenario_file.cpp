@@ -695,6 +695,11 @@ constexpr std::array kOutputFields{
                                                   kLibrary),
 };
 
+constexpr std::array kMetricsFields{
+    number<MetricsParams, &MetricsParams::k>("k", "1/m", "k_m of the scored w_e = psi_e + atan(k_m y), model.md M22",
+                                             "paper section 5: the paper's k"),
+};
+
 constexpr std::array kScenarioFields{
     text<Scenario, &Scenario::name>("name", "free text, used in reports"),
     section<Scenario, kNomotoFields, &Scenario::vessel>("vessel", "the true vessel, r' = -(r + alpha r^3)/T + K/T delta + eta"),
@@ -706,6 +711,8 @@ constexpr std::array kScenarioFields{
     section<Scenario, kControllerFields, &Scenario::controller>("controller", "path-following controller"),
     section<Scenario, kSimulationFields, &Scenario::simulation>("simulation", "fixed-step RK4 simulation (model.md M21)"),
     section<Scenario, kOutputFields, &Scenario::output>("output", "trajectory output"),
+    section<Scenario, kMetricsFields, &Scenario::metrics>(
+        "metrics", "how the run is scored, the same for every controller (model.md M22)"),
 };
 
 constexpr std::string_view kDesignModelPath = "controller.model";

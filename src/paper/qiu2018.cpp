@@ -22,12 +22,14 @@ Scenario case_scenario(int paper_case, ControllerType controller, ParameterSet s
 
 double table2_itae(ControllerType controller, int paper_case) {
   static constexpr double table[3][3] = {
-      {16.82, 1934.0, 3251.0},   // TLC
+      {16.82, 1934.0, 3251.0},   // TLC (rows in table2_controllers order)
       {16.82, 197.9, 845.0},     // NDO-TLC
       {16.82, 31.47, 86.02},     // FDO-TLC
   };
   if (paper_case < 1 || paper_case > case_count) throw_parameter_error("paper case", paper_case, "must be 1, 2 or 3");
-  return table[static_cast<int>(controller)][paper_case - 1];
+  for (std::size_t column = 0; column < table2_controllers.size(); ++column)
+    if (table2_controllers[column] == controller) return table[column][paper_case - 1];
+  throw_parameter_error("controller", static_cast<double>(controller.index()), "is not one of the paper's Table 2");
 }
 
 }  // namespace trackline::paper

@@ -82,6 +82,7 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("simulation.step", a.simulation.step, b.simulation.step);
   num("simulation.converged_cross_track", a.simulation.converged_cross_track, b.simulation.converged_cross_track);
   num("output.interval", a.output.interval, b.output.interval);
+  num("metrics.k", a.metrics.k, b.metrics.k);
   return out;
 }
 
@@ -114,6 +115,7 @@ Scenario everything_changed() {
   s.controller_model_from_vessel = false;
   s.simulation = {100.0, 0.02, 0.5};
   s.output.interval = 0.0;
+  s.metrics.k = 0.0125;
   return s;
 }
 
@@ -549,7 +551,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 39u) << joined(changed);  // 38 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 40u) << joined(changed);  // 39 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -575,7 +577,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 58);  // the name, 8 sections, 3 subsections, the sine list and 45 values
+  EXPECT_EQ(keys, 60);  // the name, 9 sections, 3 subsections, the sine list and 46 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s^2] amplitude A");
@@ -639,7 +641,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 52u);  // the 58 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 54u);  // the 60 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

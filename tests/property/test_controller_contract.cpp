@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../unit/registered_controllers.hpp"
 #include "../unit/sampled_loop.hpp"
 #include "../unit/test_support.hpp"
 #include "trackline/control/controller.hpp"
@@ -25,41 +26,21 @@ namespace {
 using trackline::ControlOutput;
 using trackline::Measurement;
 
-template <class C>
-struct Traits;
-template <>
-struct Traits<trackline::Tlc> {
-  static constexpr trackline::ControllerType type = trackline::ControllerType::tlc;
-  static trackline::Tlc make(const trackline::Scenario& s) { return trackline::Tlc(s.controller.tlc); }
-};
-template <>
-struct Traits<trackline::NdoTlc> {
-  static constexpr trackline::ControllerType type = trackline::ControllerType::ndo_tlc;
-  static trackline::NdoTlc make(const trackline::Scenario& s) {
-    return trackline::NdoTlc(trackline::NdoTlcParams{s.controller.tlc, s.controller.ndo});
-  }
-};
-template <>
-struct Traits<trackline::FdoTlc> {
-  static constexpr trackline::ControllerType type = trackline::ControllerType::fdo_tlc;
-  static trackline::FdoTlc make(const trackline::Scenario& s) {
-    return trackline::FdoTlc(trackline::FdoTlcParams{s.controller.tlc, s.controller.fdo});
-  }
-};
-
-// Compile-time part of the contract, for every controller of the variant.
+// Compile-time part of the contract, for every registered controller.
 template <class C>
 constexpr bool compile_time_contract() {
+  using Sampled = trackline::Sampled<C>;
   static_assert(trackline::ContinuousController<C>);
-  static_assert(trackline::SampledController<C>);
-  static_assert(noexcept(std::declval<C&>().update(std::declval<const Measurement&>(), 0.01)));
-  static_assert(noexcept(std::declval<C&>().reset()));
+  static_assert(trackline::RegisteredController<C>);
+  static_assert(trackline::SampledController<Sampled>);
+  static_assert(noexcept(std::declval<Sampled&>().update(std::declval<const Measurement&>(), 0.01)));
+  static_assert(noexcept(std::declval<Sampled&>().reset()));
+  static_assert(std::is_nothrow_copy_constructible_v<Sampled> && std::is_nothrow_copy_assignable_v<Sampled>);
   static_assert(std::is_nothrow_copy_constructible_v<C> && std::is_nothrow_copy_assignable_v<C>);
   return true;
 }
-static_assert(compile_time_contract<trackline::Tlc>());
-static_assert(compile_time_contract<trackline::NdoTlc>());
-static_assert(compile_time_contract<trackline::FdoTlc>());
+static_assert([]<class... C>(trackline::ControllerList<C...>*) { return (compile_time_contract<C>() && ...); }(
+    static_cast<trackline::Controllers*>(nullptr)));
 
 bool same_bits(const ControlOutput& a, const ControlOutput& b) {
   return a.rudder == b.rudder && a.output_we == b.output_we && a.nominal_we == b.nominal_we &&
@@ -74,30 +55,35 @@ bool finite(const ControlOutput& o) {
 template <class C>
 class ControllerContract : public ::testing::Test {
  protected:
-  static trackline::Scenario scenario(int paper_case) { return trackline::paper::case_scenario(paper_case, Traits<C>::type); }
-  static C make(int paper_case = 3) { return Traits<C>::make(scenario(paper_case)); }
+  static constexpr trackline::ControllerType type = trackline::controller_type_of<C>;
+  static trackline::Scenario scenario(int paper_case) { return trackline::paper::case_scenario(paper_case, type); }
+  /// The controller in its sampled (real-time) mode.
+  static trackline::Sampled<C> make(int paper_case = 3) {
+    return trackline::Sampled<C>(trackline::make_controller_of<C>(scenario(paper_case).controller));
+  }
 
   // A realistic measurement sequence: what the vessel measures in a sampled run of case 3.
   static std::vector<Measurement> measurements(std::int64_t steps) {
-    C c = make();
+    trackline::Sampled<C> c = make();
     std::vector<Measurement> seq;
     const trackline::Scenario sc = scenario(3);
     trackline::test::run_sampled(c, trackline::make_plant(sc), sc.initial, 0.01, steps,
-                                 [&](std::int64_t, const Measurement& m, const ControlOutput&, const C&) { seq.push_back(m); });
+                                 [&](std::int64_t, const Measurement& m, const ControlOutput&, const auto&) { seq.push_back(m); });
     return seq;
   }
 };
 
-using ControllerTypes = ::testing::Types<trackline::Tlc, trackline::NdoTlc, trackline::FdoTlc>;
+// Every registered controller (control/controller.hpp), so a new one joins the contract.
+using ControllerTypes = trackline::test::RegisteredControllers;
 TYPED_TEST_SUITE(ControllerContract, ControllerTypes);
 
 TYPED_TEST(ControllerContract, ResetReproducesOutputsBitForBit) {
   const std::vector<Measurement> seq = TestFixture::measurements(3000);
-  TypeParam c = TestFixture::make();
+  auto c = TestFixture::make();
   std::vector<ControlOutput> first;
   for (const Measurement& m : seq) first.push_back(c.update(m, 0.01));
   c.reset();
-  TypeParam fresh = TestFixture::make();
+  auto fresh = TestFixture::make();
   for (std::size_t i = 0; i < seq.size(); ++i) {
     const ControlOutput again = c.update(seq[i], 0.01);
     ASSERT_TRUE(same_bits(again, first[i])) << "after reset(), step " << i;
@@ -110,14 +96,14 @@ TYPED_TEST(ControllerContract, ResetReproducesOutputsBitForBit) {
 // reset() must not keep the latched start: after reset the first measurement is latched again
 // (s1 = w_e of that measurement, so e1 = 0 and nominal w̄_e = w_e at the first output).
 TYPED_TEST(ControllerContract, ResetRelatchesOnTheNextMeasurement) {
-  TypeParam c = TestFixture::make();
+  auto c = TestFixture::make();
   (void)c.update(Measurement{300.0, 0.0, 0.0}, 0.01);
   (void)c.update(Measurement{299.0, 0.01, 0.01}, 0.01);
   c.reset();
   const Measurement m{-120.0, 0.4, -0.05};
   const ControlOutput o = c.update(m, 0.01);
   EXPECT_EQ(o.nominal_we, o.output_we);
-  TypeParam fresh = TestFixture::make();
+  auto fresh = TestFixture::make();
   EXPECT_TRUE(same_bits(o, fresh.update(m, 0.01)));
 }
 
@@ -125,13 +111,13 @@ TYPED_TEST(ControllerContract, CopiesAreIndependent) {
   const std::vector<Measurement> seq = TestFixture::measurements(1500);
   const std::size_t split = 1000;
   // Reference: one controller through the whole sequence.
-  TypeParam reference = TestFixture::make();
+  auto reference = TestFixture::make();
   std::vector<ControlOutput> expected;
   for (const Measurement& m : seq) expected.push_back(reference.update(m, 0.01));
 
-  TypeParam original = TestFixture::make();
+  auto original = TestFixture::make();
   for (std::size_t i = 0; i < split; ++i) (void)original.update(seq[i], 0.01);
-  TypeParam copy = original;  // copy mid-run
+  auto copy = original;  // copy mid-run
   // Drive the copy somewhere else entirely, and reset it.
   for (int i = 0; i < 700; ++i) (void)copy.update(Measurement{-50.0 + i, 0.3, 0.02}, 0.02);
   copy.reset();
@@ -139,9 +125,9 @@ TYPED_TEST(ControllerContract, CopiesAreIndependent) {
   for (std::size_t i = split; i < seq.size(); ++i)
     ASSERT_TRUE(same_bits(original.update(seq[i], 0.01), expected[i])) << "the copy disturbed the original at step " << i;
   // And the other way: a copy continues exactly as the original would.
-  TypeParam twin = TestFixture::make();
+  auto twin = TestFixture::make();
   for (std::size_t i = 0; i < split; ++i) (void)twin.update(seq[i], 0.01);
-  TypeParam twin_copy = twin;
+  auto twin_copy = twin;
   for (std::size_t i = split; i < seq.size(); ++i) ASSERT_TRUE(same_bits(twin_copy.update(seq[i], 0.01), expected[i]));
 }
 
@@ -155,7 +141,7 @@ struct RunSummary {
 
 template <class C>
 RunSummary run_from(const trackline::Scenario& sc) {
-  const C c = Traits<C>::make(sc);
+  const C c = trackline::make_controller_of<C>(sc.controller);
   RunSummary out;
   const double tail_start = 0.9 * sc.simulation.duration;
   out.result = trackline::simulate(
@@ -185,16 +171,16 @@ RunSummary run_from(const trackline::Scenario& sc) {
 // observer-based controllers.
 TYPED_TEST(ControllerContract, ConvergesFromSeededRandomStarts) {
   SCOPED_TRACE(trackline::test::seed_note());
-  constexpr bool rejects_disturbance = Traits<TypeParam>::type != trackline::ControllerType::tlc;
+  constexpr bool rejects_disturbance = TypeParam::estimates_disturbance;
   const RunSummary forced = run_from<TypeParam>(TestFixture::scenario(3));
   std::printf("%s case 3 forced response: tail max |w_e| = %.3g rad, tail max |y| = %.3g m\n",
-              std::string(trackline::display_name(Traits<TypeParam>::type)).c_str(), forced.tail_max_we,
+              std::string(trackline::display_name(TestFixture::type)).c_str(), forced.tail_max_we,
               forced.result.metrics.tail_max_abs_y);
   if (rejects_disturbance) {
     EXPECT_EQ(forced.result.status, trackline::RunStatus::converged);
     EXPECT_LT(forced.tail_max_we, 0.02);
   }
-  auto rng = trackline::test::engine(100 + static_cast<std::uint64_t>(Traits<TypeParam>::type));
+  auto rng = trackline::test::engine(100 + static_cast<std::uint64_t>(TestFixture::type.index()));
   std::uniform_real_distribution<double> y0(-500.0, 500.0), psi0(-1.0, 1.0), r0(-0.2, 0.2);
   double worst_we_1 = 0.0, worst_y_1 = 0.0, worst_dwe_3 = 0.0, worst_dy_3 = 0.0;
   for (int n = 0; n < trackline::test::cases(); ++n) {
@@ -227,7 +213,7 @@ TYPED_TEST(ControllerContract, ConvergesFromSeededRandomStarts) {
   }
   std::printf("%s over %d starts: case 1 max |y(520)| = %.3g m, max |w_e(520)| = %.3g rad; case 3 max distance to the "
               "forced response: w_e %.3g rad, y %.3g m\n",
-              std::string(trackline::display_name(Traits<TypeParam>::type)).c_str(), trackline::test::cases(), worst_y_1,
+              std::string(trackline::display_name(TestFixture::type)).c_str(), trackline::test::cases(), worst_y_1,
               worst_we_1, worst_dwe_3, worst_dy_3);
 }
 

@@ -5,6 +5,8 @@
 // centred on 0, are all odd or even in the right way; docs/model.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <vector>
 
@@ -61,15 +63,11 @@ TEST_P(MirrorSymmetry, MirroredScenarioFlipsSignsAndKeepsItae) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllControllers, MirrorSymmetry,
-                         ::testing::Values(ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc),
+INSTANTIATE_TEST_SUITE_P(AllControllers, MirrorSymmetry, ::testing::ValuesIn(trackline::all_controller_types),
                          [](const ::testing::TestParamInfo<ControllerType>& param) {
-                           switch (param.param) {
-                             case ControllerType::tlc: return std::string("tlc");
-                             case ControllerType::ndo_tlc: return std::string("ndo_tlc");
-                             case ControllerType::fdo_tlc: return std::string("fdo_tlc");
-                           }
-                           return std::string("unknown");
+                           std::string name(trackline::to_string(param.param));
+                           std::replace(name.begin(), name.end(), '-', '_');  // gtest names: [A-Za-z0-9_]
+                           return name;
                          });
 
 }  // namespace

@@ -17,17 +17,8 @@ namespace {
 using trackline::ControllerType;
 
 template <class C>
-C make(const trackline::Scenario& s);
-template <>
-trackline::Tlc make(const trackline::Scenario& s) { return trackline::Tlc(s.controller.tlc); }
-template <>
-trackline::NdoTlc make(const trackline::Scenario& s) { return trackline::NdoTlc({s.controller.tlc, s.controller.ndo}); }
-template <>
-trackline::FdoTlc make(const trackline::Scenario& s) { return trackline::FdoTlc({s.controller.tlc, s.controller.fdo}); }
-
-template <class C>
 trackline::test::SampledRun sampled(const trackline::Scenario& sc, double dt) {
-  C c = make<C>(sc);
+  trackline::Sampled<C> c(trackline::make_controller_of<C>(sc.controller));
   return trackline::test::run_sampled(c, trackline::make_plant(sc), sc.initial, dt, std::llround(sc.simulation.duration / dt));
 }
 
@@ -85,11 +76,11 @@ template <class C>
 void expect_sampled_estimate_converges(ControllerType type) {
   trackline::Scenario sc = trackline::paper::case_scenario(1, type);
   sc.disturbance.constant = 0.1;
-  C c = make<C>(sc);
+  trackline::Sampled<C> c(trackline::make_controller_of<C>(sc.controller));
   double last = 0.0;
   const auto run = trackline::test::run_sampled(c, trackline::make_plant(sc), sc.initial, 0.01, 52000,
                                                 [&](std::int64_t, const trackline::Measurement&,
-                                                    const trackline::ControlOutput& o, const C&) { last = o.disturbance_estimate; });
+                                                    const trackline::ControlOutput& o, const auto&) { last = o.disturbance_estimate; });
   ASSERT_TRUE(run.finite);
   std::printf("%s sampled, eta = 0.1: eta_hat(520) - eta = %.3g\n", std::string(trackline::display_name(type)).c_str(), last - 0.1);
   EXPECT_NEAR(last, 0.1, 1e-7);
@@ -105,14 +96,14 @@ TEST(SampledMode, FdoEstimateConverges) { expect_sampled_estimate_converges<trac
 // not depend on the measurements, so after n calls it must equal n RK4 steps of M9.
 TEST(SampledMode, TlcAdvancesTheSoldOneStepPerUpdate) {
   const trackline::TlcParams p;
-  trackline::Tlc tlc(p);
+  trackline::Sampled<trackline::Tlc> tlc(p);
   const trackline::Sold sold(p.sold);
   const trackline::Measurement m0{300.0, 0.0, 0.0};
   const trackline::ControlOutput first = tlc.update(m0, 0.01);
-  const auto expected_first = tlc.evaluate(m0, tlc.law().initial_sold(m0)).output;
+  const auto expected_first = tlc.law().evaluate(m0, tlc.law().law().initial_sold(m0)).output;
   EXPECT_EQ(first.rudder, expected_first.rudder);
   EXPECT_EQ(first.nominal_we, first.output_we);
-  std::array<double, 2> s = tlc.law().initial_sold(m0);
+  std::array<double, 2> s = tlc.law().law().initial_sold(m0);
   for (int n = 1; n <= 500; ++n) {
     const double dt = n % 2 == 0 ? 0.01 : 0.02;  // uneven sampling is allowed
     (void)tlc.update(trackline::Measurement{300.0 - n, 0.001 * n, 0.0}, dt);

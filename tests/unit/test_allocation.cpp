@@ -16,7 +16,7 @@ using trackline::ControllerType;
 
 template <class C>
 long allocations_in_simulate(const trackline::Scenario& sc, const C& controller) {
-  const trackline::Plant plant = trackline::make_plant(sc);  // setup: copies the sine list
+  const trackline::Plant<> plant = trackline::make_plant(sc);  // setup: copies the sine list
   const long before = trackline::test::allocations();
   const trackline::RunResult r = trackline::simulate(plant, controller, sc.initial, sc.simulation);
   const long after = trackline::test::allocations();
@@ -34,13 +34,13 @@ TEST(Allocation, SimulationLoopAllocatesNothing) {
 
   trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
   sc.simulation.duration = 520.0;  // a whole paper run
-  EXPECT_EQ(allocations_in_simulate(sc, trackline::Tlc(sc.controller.tlc)), 0);
-  EXPECT_EQ(allocations_in_simulate(sc, trackline::NdoTlc({sc.controller.tlc, sc.controller.ndo})), 0);
-  EXPECT_EQ(allocations_in_simulate(sc, trackline::FdoTlc({sc.controller.tlc, sc.controller.fdo})), 0);
+  trackline::for_each_controller([&]<class C>(std::type_identity<C>) {
+    EXPECT_EQ(allocations_in_simulate(sc, trackline::make_controller_of<C>(sc.controller)), 0) << C::name;
+  });
 }
 
 template <class C>
-long allocations_in_updates(C controller) {
+long allocations_in_updates(trackline::Sampled<C> controller) {
   controller.reset();
   const long before = trackline::test::allocations();
   double sink = 0.0;
@@ -53,9 +53,10 @@ long allocations_in_updates(C controller) {
 
 TEST(Allocation, SampledUpdateAllocatesNothing) {
   const trackline::Scenario sc = trackline::paper::case_scenario(2, ControllerType::fdo_tlc);
-  EXPECT_EQ(allocations_in_updates(trackline::Tlc(sc.controller.tlc)), 0);
-  EXPECT_EQ(allocations_in_updates(trackline::NdoTlc({sc.controller.tlc, sc.controller.ndo})), 0);
-  EXPECT_EQ(allocations_in_updates(trackline::FdoTlc({sc.controller.tlc, sc.controller.fdo})), 0);
+  trackline::for_each_controller([&]<class C>(std::type_identity<C>) {
+    EXPECT_EQ(allocations_in_updates(trackline::Sampled<C>(trackline::make_controller_of<C>(sc.controller))), 0)
+        << C::name;
+  });
 }
 
 }  // namespace

@@ -28,9 +28,10 @@ constexpr double kGain = 0.005;  // k [1/m]
 // they are outputs, not feedback) by central differences of step 1e-6 about x = y = psi =
 // r = 0, the controller latched there (SOLD at 0), eta = 0, t = 0.
 template <class C>
-Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::Plant& plant) {
-  using Loop = ClosedLoop<C>;
-  const typename Loop::State x0 = Loop::initial(plant, controller, trackline::VesselState{});
+Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::Plant<>& plant) {
+  using Loop = ClosedLoop<trackline::Nomoto, trackline::StraightLine, C>;
+  const Loop loop = trackline::make_closed_loop(plant, plant.path, controller);
+  const typename Loop::State x0 = loop.initial(trackline::VesselState{});
   constexpr std::size_t n = Loop::metric_offset;
   const double step = 1e-6;
   Eigen::MatrixXd J(n, n);
@@ -39,8 +40,8 @@ Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::Plant
     typename Loop::State plus = x0, minus = x0, d_plus{}, d_minus{};
     plus[j] += step;
     minus[j] -= step;
-    d_plus = Loop::derivative(plant, controller, 0.0, plus, plant.disturbance(0.0), 0.0, unlimited);
-    d_minus = Loop::derivative(plant, controller, 0.0, minus, plant.disturbance(0.0), 0.0, unlimited);
+    d_plus = loop.derivative(0.0, plus, plant.environment(0.0), 0.0, unlimited);
+    d_minus = loop.derivative(0.0, minus, plant.environment(0.0), 0.0, unlimited);
     for (std::size_t i = 0; i < n; ++i)
       J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (d_plus[i] - d_minus[i]) / (2.0 * step);
   }

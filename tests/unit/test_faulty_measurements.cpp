@@ -15,6 +15,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
+#include "registered_controllers.hpp"
 
 namespace {
 
@@ -43,15 +44,15 @@ template <class C, class Faulty>
 double run(C controller, Faulty&& faulty, int which, double bad, double seconds) {
   Scenario s = paper::case_scenario(2, ControllerType::fdo_tlc);
   s.rudder = RudderLimits{35.0 * std::numbers::pi / 180.0, 10.0 * std::numbers::pi / 180.0};
-  const Plant plant = make_plant(s);
+  const Plant<> plant = make_plant(s);
   const double dt = 0.01;
-  std::array<double, 4> x{s.initial.x, s.initial.y, s.initial.psi, s.initial.r};
+  VesselState x = s.initial;
   double last_valid_rudder = 0.0;
   double applied = 0.0;  // [rad]
   const long steps = std::lround(seconds / dt);
   for (long n = 0; n < steps; ++n) {
     const double t = static_cast<double>(n) * dt;
-    const Measurement good = plant.path.errors(x[0], x[1], x[2], x[3]);
+    const Measurement good = plant.path.errors(x.x, x.y, x.psi, x.r);
     const bool bad_sample = faulty(n);
     const auto before = controller.state();
     // The steering machine's feedback: the rudder applied over the interval just past.
@@ -69,23 +70,21 @@ double run(C controller, Faulty&& faulty, int which, double bad, double seconds)
     applied = plant.rudder.apply(out.rudder, previous, n == 0 ? kInf : dt);
     EXPECT_FALSE(check_rudder(plant.rudder, applied, previous, n == 0 ? kInf : dt)) << "n = " << n;
     x = rk4_step(
-        [&](double f, const std::array<double, 4>& z) {
-          const VesselState d = plant.vessel.derivative({z[0], z[1], z[2], z[3]}, applied, plant.disturbance(t + f * dt));
-          return std::array<double, 4>{d.x, d.y, d.psi, d.r};
+        [&](double f, const VesselState& z) {
+          return plant.vessel.derivative(z, applied, plant.environment(t + f * dt), t + f * dt);
         },
         x, dt);
   }
-  return std::abs(x[1]);
+  return std::abs(x.y);
 }
 
 template <class C>
 class FaultyMeasurements : public ::testing::Test {};
-using Controllers = ::testing::Types<Tlc, NdoTlc, FdoTlc>;
-TYPED_TEST_SUITE(FaultyMeasurements, Controllers);
+TYPED_TEST_SUITE(FaultyMeasurements, test::RegisteredControllers);
 
 template <class C>
-C paper_controller() {
-  return make_controller_of<C>(paper::case_scenario(2, controller_type_of<C>).controller);
+Sampled<C> paper_controller() {
+  return Sampled<C>(make_controller_of<C>(paper::case_scenario(2, controller_type_of<C>).controller));
 }
 
 TYPED_TEST(FaultyMeasurements, OneSampleAndBurstsAreIgnoredAndTheLoopConverges) {
@@ -105,7 +104,7 @@ TYPED_TEST(FaultyMeasurements, PermanentLossHoldsTheLastCommand) {
 }
 
 TYPED_TEST(FaultyMeasurements, BadDtIsIgnoredToo) {
-  TypeParam c = paper_controller<TypeParam>();
+  auto c = paper_controller<TypeParam>();
   const Measurement m{300.0, 0.0, 0.0};
   const ControlOutput first = c.update(m, 0.01);
   const auto state = c.state();
@@ -118,12 +117,12 @@ TYPED_TEST(FaultyMeasurements, BadDtIsIgnoredToo) {
 }
 
 TYPED_TEST(FaultyMeasurements, BeforeAnyValidMeasurementTheCommandIsZero) {
-  TypeParam c = paper_controller<TypeParam>();
+  auto c = paper_controller<TypeParam>();
   const ControlOutput out = c.update(Measurement{kNaN, 0.0, 0.0}, 0.01);
   EXPECT_EQ(out.status, UpdateStatus::invalid_measurement);
   EXPECT_EQ(out.rudder, 0.0);
   // The first valid measurement then initialises the controller as after reset().
-  TypeParam fresh = paper_controller<TypeParam>();
+  auto fresh = paper_controller<TypeParam>();
   const Measurement m{300.0, 0.1, 0.0};
   EXPECT_EQ(c.update(m, 0.01).rudder, fresh.update(m, 0.01).rudder);
 }

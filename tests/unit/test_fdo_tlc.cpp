@@ -45,13 +45,13 @@ trackline::Scenario small_bound_case3(double bound) {
 TEST(FdoProjection, ThetaNeverLeavesTheBallInSampledMode) {
   const double bound = 0.05;
   const trackline::Scenario sc = small_bound_case3(bound);
-  FdoTlc fdo(FdoTlcParams{sc.controller.tlc, sc.controller.fdo});
-  const trackline::Plant plant = trackline::make_plant(sc);
+  trackline::Sampled<FdoTlc> fdo(FdoTlcParams{sc.controller.tlc, sc.controller.fdo});
+  const trackline::Plant<> plant = trackline::make_plant(sc);
   double worst = 0.0;
   std::int64_t at_bound = 0;
   const auto run = trackline::test::run_sampled(fdo, plant, sc.initial, 0.01, 52000, [&](std::int64_t, const Measurement&,
                                                                                           const trackline::ControlOutput&,
-                                                                                          const FdoTlc& c) {
+                                                                                          const auto& c) {
     const double norm = theta_norm(c.state());
     worst = std::max(worst, norm);
     if (norm > bound * (1.0 - 1e-9)) ++at_bound;

@@ -114,7 +114,7 @@ struct NanAfterHalfSecond {
 
 TEST(InvariantHarnessDeathTest, RunnerAbortsOnAViolation) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  const trackline::Plant plant =
+  const trackline::Plant<> plant =
       trackline::make_plant(trackline::paper::case_scenario(1, ControllerType::tlc));
   trackline::SimulationParams sim;
   sim.duration = 2.0;
@@ -127,7 +127,7 @@ TEST(InvariantHarnessDeathTest, RunnerAbortsOnAViolation) {
 
 TEST(InvariantHarness, OffTheSameRunEndsNonFinite) {
   const trackline::test::InvariantChecksOff off;
-  const trackline::Plant plant =
+  const trackline::Plant<> plant =
       trackline::make_plant(trackline::paper::case_scenario(1, ControllerType::tlc));
   trackline::SimulationParams sim;
   sim.duration = 2.0;

@@ -85,7 +85,7 @@ TEST(LongRun, TenMillionStepsExactClockNoDriftNoAllocation) {
   sc.simulation.duration = static_cast<double>(kSteps) * kStep;
   sc.validate();
   ASSERT_EQ(sc.simulation.steps(), kSteps);
-  const trackline::Plant plant = trackline::make_plant(sc);
+  const trackline::Plant<> plant = trackline::make_plant(sc);
   const trackline::Tlc controller(sc.resolved_controller().tlc);
 
   LongRunRecorder recorder{kStep};

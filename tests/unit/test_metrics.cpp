@@ -60,9 +60,12 @@ TEST(Itae, ExponentialDecayThroughTheClosedLoop) {
   const trackline::NomotoParams vessel;
   const double tau = 4.0;
   const double e0 = 0.6;
-  // The scored output is the one the servo reports: w_e = psi.
-  const trackline::Plant plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}),
-                               trackline::StraightLine(trackline::StraightLinePath{}), trackline::RudderLimits{}};
+  // The scored output is w_e = psi + atan(k_m y) from the vessel and the path; with
+  // k_m = 1e-18 1/m the atan term (y stays within a few hundred metres) adds under 1e-11 to
+  // the ITAE, so the score is that of psi = e0 exp(-t/tau) alone.
+  const trackline::Plant<> plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}),
+                                 trackline::StraightLine(trackline::StraightLinePath{}), trackline::RudderLimits{},
+                                 trackline::MetricsParams{1e-18}};
   trackline::SimulationParams sim;
   sim.duration = 160.0;  // 40 tau
   sim.step = 0.01;

@@ -41,7 +41,7 @@ struct FailingController {
 };
 static_assert(trackline::ContinuousController<FailingController>);
 
-trackline::Plant paper_plant(int paper_case = 1) {
+trackline::Plant<> paper_plant(int paper_case = 1) {
   return trackline::make_plant(trackline::paper::case_scenario(paper_case, ControllerType::tlc));
 }
 

@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "registered_controllers.hpp"
 #include "trackline/control/controller.hpp"
 #include "trackline/sim/invariants.hpp"
 
@@ -33,19 +34,19 @@ bool bitwise_equal_output(const ControlOutput& a, const ControlOutput& b) {
 template <class C>
 class SampledFaults : public ::testing::Test {
  protected:
-  C controller = make_controller_of<C>(ControllerParams{});
+  Sampled<C> controller{make_controller_of<C>(ControllerParams{})};
 };
-using Controllers = ::testing::Types<Tlc, NdoTlc, FdoTlc>;
-TYPED_TEST_SUITE(SampledFaults, Controllers);
+TYPED_TEST_SUITE(SampledFaults, test::RegisteredControllers);
 
 constexpr double kMax = std::numeric_limits<double>::max();
 
 // Finite yaw rates [rad/s] whose step overflows: r^3 of |r| = 1e200 in the NDO's p(r) and
-// the FDO observer's f2(r); plain TLC has no cubic in the measured r, so 1e200 gives it a
-// huge but finite command and only |r| near DBL_MAX overflows (its stabiliser gain > 1).
+// the FDO observer's f2(r); a controller without an observer (plain TLC) has no cubic in the
+// measured r, so 1e200 gives it a huge but finite command and only |r| near DBL_MAX
+// overflows (its stabiliser gain > 1).
 template <class C>
 std::vector<double> overflowing_yaw_rates() {
-  if constexpr (std::is_same_v<C, Tlc>) return {kMax, -kMax};
+  if constexpr (!C::estimates_disturbance) return {kMax, -kMax};
   else return {1e200, -1e200, kMax};
 }
 
@@ -66,7 +67,7 @@ TYPED_TEST(SampledFaults, OverflowingMeasurementIsRefusedAndTheStateKept) {
     EXPECT_TRUE(bitwise_equal(c.state(), before)) << r;
   }
   // Valid data again: used, finite, and the same as if the faulty samples never came.
-  TypeParam reference = make_controller_of<TypeParam>(ControllerParams{});
+  Sampled<TypeParam> reference{make_controller_of<TypeParam>(ControllerParams{})};
   for (int n = 0; n < 20; ++n) (void)reference.update(Measurement{300.0 - n, -0.1, 0.01}, 0.01);
   const ControlOutput resumed = c.update(Measurement{279.0, -0.1, 0.01}, 0.01);
   const ControlOutput expected = reference.update(Measurement{279.0, -0.1, 0.01}, 0.01);
@@ -85,7 +86,7 @@ TYPED_TEST(SampledFaults, FaultOnTheFirstCallLeavesTheControllerUnset) {
   EXPECT_EQ(out.status, UpdateStatus::numerical_fault);
   EXPECT_TRUE(bitwise_equal_output(out, ControlOutput{}));
   EXPECT_TRUE(bitwise_equal(c.state(), fresh_state));
-  TypeParam reference = make_controller_of<TypeParam>(ControllerParams{});
+  Sampled<TypeParam> reference{make_controller_of<TypeParam>(ControllerParams{})};
   const ControlOutput first = c.update(Measurement{300.0, 0.0, 0.0}, 0.01);
   const ControlOutput expected = reference.update(Measurement{300.0, 0.0, 0.0}, 0.01);
   EXPECT_EQ(first.status, UpdateStatus::ok);
@@ -104,7 +105,7 @@ TYPED_TEST(SampledFaults, HugeSamplingPeriodNeverYieldsNonFiniteOutput) {
     const double sign = n % 2 == 0 ? 1.0 : -1.0;
     const auto before = c.state();
     const ControlOutput out = c.update(Measurement{sign * 1e6, sign * 3.0, sign * 0.9}, 1e3);
-    ASSERT_FALSE(check_controller_state(c, c.state()).has_value()) << "n = " << n;
+    ASSERT_FALSE(check_controller_state(c.law(), c.state()).has_value()) << "n = " << n;
     if (out.status == UpdateStatus::numerical_fault) {
       ++faults;
       EXPECT_TRUE(bitwise_equal(c.state(), before));

@@ -17,9 +17,10 @@ using trackline::StraightLinePath;
 
 TEST(StraightLinePath, DefaultLineIsTheXAxis) {
   const StraightLinePath path;
+  const trackline::StraightLine line(path);
   for (double x : {-100.0, 0.0, 250.0}) {
     for (double y : {-300.0, 0.0, 12.5}) {
-      const trackline::Measurement m = path.errors(x, y, 0.3, -0.02);
+      const trackline::Measurement m = line.errors(x, y, 0.3, -0.02);
       EXPECT_EQ(m.cross_track, y);
       EXPECT_EQ(m.heading, 0.3);
       EXPECT_EQ(m.yaw_rate, -0.02);
@@ -29,22 +30,23 @@ TEST(StraightLinePath, DefaultLineIsTheXAxis) {
 
 TEST(StraightLinePath, RotatedOffsetLine) {
   const StraightLinePath path{10.0, -5.0, std::numbers::pi / 3};
+  const trackline::StraightLine line(path);
   const double c = std::cos(path.course);
   const double s = std::sin(path.course);
   // Points on the line have zero cross-track error, ahead of and behind the reference point.
   for (double d : {-500.0, -1.0, 0.0, 3.0, 1e4}) {
-    EXPECT_NEAR(path.errors(path.x0 + d * c, path.y0 + d * s, 0.0, 0.0).cross_track, 0.0, 1e-12 * std::max(1.0, std::abs(d)));
+    EXPECT_NEAR(line.errors(path.x0 + d * c, path.y0 + d * s, 0.0, 0.0).cross_track, 0.0, 1e-12 * std::max(1.0, std::abs(d)));
   }
   // Offset by n along the normal (-sin chi, cos chi), i.e. to the left of the direction of
   // travel when x is drawn to the right and y up: cross-track = +n; the other side is -n.
   for (double n : {-40.0, 2.0, 300.0}) {
     const double x = path.x0 + 77.0 * c - n * s;
     const double y = path.y0 + 77.0 * s + n * c;
-    EXPECT_NEAR(path.errors(x, y, 0.0, 0.0).cross_track, n, 1e-12 * 300.0);
+    EXPECT_NEAR(line.errors(x, y, 0.0, 0.0).cross_track, n, 1e-12 * 300.0);
   }
   // Heading is relative to the course and not wrapped, so w_e stays continuous.
-  EXPECT_DOUBLE_EQ(path.errors(0, 0, path.course + 0.25, 0).heading, 0.25);
-  EXPECT_DOUBLE_EQ(path.errors(0, 0, path.course + 2 * std::numbers::pi + 0.1, 0).heading, 2 * std::numbers::pi + 0.1);
+  EXPECT_DOUBLE_EQ(line.errors(0, 0, path.course + 0.25, 0).heading, 0.25);
+  EXPECT_DOUBLE_EQ(line.errors(0, 0, path.course + 2 * std::numbers::pi + 0.1, 0).heading, 2 * std::numbers::pi + 0.1);
 }
 
 // The sign convention that matters for control: the cross-track error grows at U sin(heading
@@ -52,17 +54,39 @@ TEST(StraightLinePath, RotatedOffsetLine) {
 // controller designed for the x axis works unchanged on any line.
 TEST(StraightLinePath, CrossTrackRateIsSpeedTimesSineOfRelativeHeading) {
   const StraightLinePath path{-20.0, 35.0, -2.0};
+  const trackline::StraightLine line(path);
   const trackline::Nomoto vessel{trackline::NomotoParams{}};
   for (double rel : {-1.0, -0.1, 0.0, 0.6}) {
     const trackline::VesselState v{5.0, 7.0, path.course + rel, 0.0};
     const trackline::VesselState d = vessel.derivative(v, 0.0, 0.0);
     const double dt = 1e-3;
     const double rate =
-        (path.errors(v.x + dt * d.x, v.y + dt * d.y, v.psi, 0).cross_track -
-         path.errors(v.x - dt * d.x, v.y - dt * d.y, v.psi, 0).cross_track) /
+        (line.errors(v.x + dt * d.x, v.y + dt * d.y, v.psi, 0).cross_track -
+         line.errors(v.x - dt * d.x, v.y - dt * d.y, v.psi, 0).cross_track) /
         (2 * dt);  // exact up to round-off: the error is affine in position
     EXPECT_NEAR(rate, vessel.params().speed * std::sin(rel), 1e-9) << "relative heading " << rel;
   }
+}
+
+// The path frame (model.md M0): along-track distance from (x0, y0) in the direction of travel,
+// the tangent and its direction cosines, zero curvature; the frame's (x_e, y_e) is the vessel's
+// position in the line's own axes, so it maps back to (x, y).
+TEST(StraightLinePath, FrameIsThePositionInTheLinesAxes) {
+  const StraightLinePath path{10.0, -5.0, 2.5};
+  const trackline::StraightLine line(path);
+  for (double along : {-300.0, 0.0, 42.0})
+    for (double cross : {-7.0, 0.0, 120.0}) {
+      trackline::Pose pose;
+      pose.x = path.x0 + along * std::cos(path.course) - cross * std::sin(path.course);
+      pose.y = path.y0 + along * std::sin(path.course) + cross * std::cos(path.course);
+      const trackline::PathFrame f = line.frame(pose);
+      EXPECT_NEAR(f.along_track, along, 1e-12 * 300.0);
+      EXPECT_NEAR(f.cross_track, cross, 1e-12 * 300.0);
+      EXPECT_EQ(f.tangent, path.course);
+      EXPECT_EQ(f.curvature, 0.0);
+      EXPECT_EQ(f.cos_tangent, std::cos(path.course));
+      EXPECT_EQ(f.sin_tangent, std::sin(path.course));
+    }
 }
 
 TEST(StraightLinePath, ValidationNamesTheField) {

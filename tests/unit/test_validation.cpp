@@ -419,7 +419,7 @@ template <class C>
 trackline::RunResult run_with_step(Scenario sc, double h, double duration) {
   sc.simulation.step = h;
   sc.simulation.duration = static_cast<double>(std::llround(duration / h)) * h;
-  const trackline::Plant plant = trackline::make_plant(sc);
+  const trackline::Plant<> plant = trackline::make_plant(sc);
   const C controller = trackline::make_controller_of<C>(sc.resolved_controller());
   return trackline::simulate(plant, controller, sc.initial, sc.simulation);
 }

@@ -1,16 +1,26 @@
 #pragma once
 /// @file
-/// The set of controllers: a concept for compile-time use and a variant for run-time choice.
+/// The one list of controllers (docs/architecture.md, "Adding a controller"): the concepts a
+/// controller models, the registry `Controllers`, and what follows from it: ControllerType,
+/// the names, the run-time variant, construction and the step bound. Nothing outside a
+/// controller's own header names a concrete controller except the registry line below.
 
+#include <array>
 #include <concepts>
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 #include "trackline/control/fdo_tlc.hpp"
 #include "trackline/control/ndo_tlc.hpp"
+#include "trackline/control/sampled.hpp"
 #include "trackline/control/tlc.hpp"
+#include "trackline/core/step_bound.hpp"
 
 namespace trackline {
 
@@ -18,15 +28,15 @@ namespace trackline {
 /// an evaluation on (measurement, state), rates given the rudder applied, and a projection.
 template <class C>
 concept ContinuousController = requires(const C c, const Measurement m, typename C::State s, double rudder) {
-  { C::state_size } -> std::convertible_to<std::size_t>;
   { c.initial_state(m) } noexcept -> std::same_as<typename C::State>;
   { c.evaluate(m, s) } noexcept -> std::same_as<typename C::Evaluation>;
   { c.derivative(m, s, c.evaluate(m, s), rudder) } noexcept -> std::same_as<typename C::State>;
   { c.constrain(s) } noexcept;
 };
 
-/// What a real-time loop needs of a controller; `update(m, dt, applied_rudder)` takes the
-/// rudder the steering machine actually applied.
+/// What a real-time loop needs of a controller (Sampled<C> of control/sampled.hpp for every
+/// registered C); `update(m, dt, applied_rudder)` takes the rudder the steering machine
+/// actually applied.
 template <class C>
 concept SampledController = requires(C c, const Measurement m, double dt) {
   { c.reset() } noexcept;
@@ -34,54 +44,144 @@ concept SampledController = requires(C c, const Measurement m, double dt) {
   { c.update(m, dt, dt) } noexcept -> std::same_as<ControlOutput>;
 };
 
-/// The controllers of the paper's comparison.
-enum class ControllerType { tlc, ndo_tlc, fdo_tlc };
-
-/// "tlc", "ndo-tlc", "fdo-tlc" (the scenario file's spelling).
-[[nodiscard]] constexpr std::string_view to_string(ControllerType type) noexcept {
-  switch (type) {
-    case ControllerType::tlc: return "tlc";
-    case ControllerType::ndo_tlc: return "ndo-tlc";
-    case ControllerType::fdo_tlc: return "fdo-tlc";
-  }
-  return "unknown";
-}
-
-/// Display name used in tables and plots: "TLC", "NDO-TLC", "FDO-TLC".
-[[nodiscard]] std::string_view display_name(ControllerType type) noexcept;
-
-/// Parses the scenario spelling; nullopt if unknown.
-[[nodiscard]] std::optional<ControllerType> parse_controller_type(std::string_view name) noexcept;
-
-/// All parameters of every controller; `type` picks which are used.
-struct ControllerParams {
-  ControllerType type = ControllerType::fdo_tlc;
-  TlcParams tlc;
-  NdoParams ndo;
-  FdoParams fdo;
-  /// Validates every controller's parameters (not only those `type` uses).
-  void validate(const char* where = "controller") const;
+/// What the registry needs of a controller class: both interfaces, its names, its Params and
+/// the RK4 step bound of its own modes (model.md section 5.1).
+template <class C>
+concept RegisteredController = ContinuousController<C> && SampledController<Sampled<C>> && requires(const typename C::Params p) {
+  { C::name } -> std::convertible_to<std::string_view>;          // scenario spelling, e.g. "ndo-tlc"
+  { C::display_name } -> std::convertible_to<std::string_view>;  // tables and plots, e.g. "NDO-TLC"
+  { C::step_bound(p) } noexcept -> std::same_as<StepBound>;
+  C(p);
 };
 
-using Controller = std::variant<Tlc, NdoTlc, FdoTlc>;
+/// A list of controller classes (the registry's type).
+template <RegisteredController... C>
+struct ControllerList {
+  static constexpr std::size_t size = sizeof...(C);
+  using Variant = std::variant<C...>;
+  template <std::size_t I>
+  using At = std::tuple_element_t<I, std::tuple<C...>>;
+  /// The position of D in the list (a compile error if D is not in it).
+  template <class D>
+  static constexpr std::size_t index_of() noexcept {
+    static_assert((std::is_same_v<C, D> || ...), "not a registered controller");
+    std::size_t i = 0;
+    (void)((std::is_same_v<C, D> ? true : (++i, false)) || ...);
+    return i;
+  }
+};
+
+// ---- the registry ----------------------------------------------------------------------
+/// Every controller trackline runs, in the order of the paper's Table 2. Adding a controller:
+/// its header (law, Params with their fields, name, display_name, step_bound), this line, and
+/// how its Params are assembled from the scenario's sections (params_for below).
+using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc>;
+
+/// Which registered controller: an index into `Controllers`. Scoped, never an int.
+class ControllerType {
+ public:
+  /// Controller `index` of the registry; validate() refuses an index past its end.
+  constexpr explicit ControllerType(std::size_t index = 0) noexcept : index_(static_cast<std::uint8_t>(index)) {}
+  [[nodiscard]] constexpr std::size_t index() const noexcept { return index_; }
+  friend constexpr bool operator==(ControllerType, ControllerType) noexcept = default;
+
+  // The paper's three, by name (derived from the registry, so they cannot disagree with it).
+  static const ControllerType tlc, ndo_tlc, fdo_tlc;
+
+ private:
+  std::uint8_t index_;
+};
 
 /// The ControllerType of controller class C.
 template <class C>
-inline constexpr ControllerType controller_type_of = std::is_same_v<C, Tlc>      ? ControllerType::tlc
-                                                     : std::is_same_v<C, NdoTlc> ? ControllerType::ndo_tlc
-                                                                                 : ControllerType::fdo_tlc;
+inline constexpr ControllerType controller_type_of{Controllers::index_of<C>()};
+
+inline constexpr ControllerType ControllerType::tlc = controller_type_of<Tlc>;
+inline constexpr ControllerType ControllerType::ndo_tlc = controller_type_of<NdoTlc>;
+inline constexpr ControllerType ControllerType::fdo_tlc = controller_type_of<FdoTlc>;
+
+/// Every registered type, in registry order.
+inline constexpr auto all_controller_types = []<std::size_t... I>(std::index_sequence<I...>) {
+  return std::array<ControllerType, sizeof...(I)>{ControllerType{I}...};
+}(std::make_index_sequence<Controllers::size>{});
+
+/// Calls `f(std::type_identity<C>{})` with the registered class C of `type` and returns what
+/// it returns (the same type for every C); `type` must be valid (index < Controllers::size,
+/// ControllerParams::validate), an index past the end lands on the last controller.
+template <std::size_t I = 0, class F>
+constexpr decltype(auto) visit_controller_type(ControllerType type, F&& f) {
+  if constexpr (I + 1 < Controllers::size) {
+    if (type.index() != I) return visit_controller_type<I + 1>(type, std::forward<F>(f));
+  }
+  return f(std::type_identity<Controllers::At<I>>{});
+}
+
+/// "tlc", "ndo-tlc", "fdo-tlc" (the scenario file's spelling); "unknown" past the registry.
+[[nodiscard]] constexpr std::string_view to_string(ControllerType type) noexcept {
+  if (type.index() >= Controllers::size) return "unknown";
+  return visit_controller_type(type, []<class C>(std::type_identity<C>) { return std::string_view(C::name); });
+}
+
+/// Display name used in tables and plots: "TLC", "NDO-TLC", "FDO-TLC".
+[[nodiscard]] constexpr std::string_view display_name(ControllerType type) noexcept {
+  if (type.index() >= Controllers::size) return "unknown";
+  return visit_controller_type(type, []<class C>(std::type_identity<C>) { return std::string_view(C::display_name); });
+}
+
+/// Parses the scenario spelling; nullopt if no registered controller has that name.
+[[nodiscard]] constexpr std::optional<ControllerType> parse_controller_type(std::string_view name) noexcept {
+  for (ControllerType t : all_controller_types)
+    if (to_string(t) == name) return t;
+  return std::nullopt;
+}
+
+/// The scenario's controller section: `type` picks the controller, the other members are the
+/// parameter sections the registered controllers are assembled from (params_for).
+struct ControllerParams {
+  ControllerType type = ControllerType::fdo_tlc;
+  TlcParams tlc;  ///< shared by the TLC family
+  NdoParams ndo;
+  FdoParams fdo;
+  /// Validates every section (not only those `type` uses: a scenario stays valid when only
+  /// the type changes) and each registered controller's assembled Params.
+  void validate(const char* where = "controller") const;
+};
+
+/// The Params of controller C assembled from the scenario's sections.
+template <class C>
+[[nodiscard]] typename C::Params params_for(const ControllerParams& p);
+template <>
+[[nodiscard]] inline TlcParams params_for<Tlc>(const ControllerParams& p) { return p.tlc; }
+template <>
+[[nodiscard]] inline NdoTlcParams params_for<NdoTlc>(const ControllerParams& p) { return {p.tlc, p.ndo}; }
+template <>
+[[nodiscard]] inline FdoTlcParams params_for<FdoTlc>(const ControllerParams& p) { return {p.tlc, p.fdo}; }
+
+/// One of the registered controllers, chosen at run time.
+using Controller = Controllers::Variant;
 
 /// A controller of class C from the parameters it uses (for code that picks C at compile
 /// time; make_controller picks at run time).
 /// @throws ParameterError if those parameters are invalid.
 template <class C>
 [[nodiscard]] C make_controller_of(const ControllerParams& params) {
-  if constexpr (std::is_same_v<C, Tlc>) return Tlc(params.tlc);
-  else if constexpr (std::is_same_v<C, NdoTlc>) return NdoTlc(NdoTlcParams{params.tlc, params.ndo});
-  else return FdoTlc(FdoTlcParams{params.tlc, params.fdo});
+  return C(params_for<C>(params));
 }
 
-/// @throws ParameterError if the parameters for `params.type` are invalid.
+/// @throws ParameterError if `params.type` is not registered or its parameters are invalid.
 [[nodiscard]] Controller make_controller(const ControllerParams& params);
+
+/// The RK4 step bound of the modes of controller `params.type` (its own step_bound), which
+/// must be valid.
+[[nodiscard]] StepBound controller_step_bound(const ControllerParams& params) noexcept;
+
+/// Calls `f(c)` for each registered controller class with a default-constructed tag
+/// std::type_identity<C>, in registry order (for tests, tools and bindings).
+template <class F>
+constexpr void for_each_controller(F&& f) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (f(std::type_identity<Controllers::At<I>>{}), ...);
+  }(std::make_index_sequence<Controllers::size>{});
+}
 
 }  // namespace trackline

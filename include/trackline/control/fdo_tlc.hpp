@@ -6,11 +6,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "trackline/control/fuzzy.hpp"
 #include "trackline/control/lyapunov.hpp"
-#include "trackline/control/sampled.hpp"
 #include "trackline/control/tlc.hpp"
+#include "trackline/core/invariant.hpp"
 #include "trackline/core/rk4.hpp"
 
 namespace trackline {
@@ -43,12 +44,20 @@ struct FdoTlcParams {
   /// Throws `ParameterError` naming `where`.field (`where`.fdo.field) unless both are valid
   /// and P (M19) is finite.
   void validate(const char* where = "controller") const;
+  /// P of the Lyapunov equation P A_cl + A_cl^T P = -q I (M19), solved numerically: the one
+  /// P that the observer's robust term, the validation and the step bound use. `tlc` and
+  /// `fdo` must be valid.
+  [[nodiscard]] Matrix2 lyapunov_matrix() const;
 };
 
 /// TLC plus the fuzzy disturbance observer. State: SOLD (s1, s2), observer xi (2), theta (49).
 class FdoTlc {
  public:
   using Params = FdoTlcParams;
+  static constexpr std::string_view name = "fdo-tlc";
+  static constexpr std::string_view display_name = "FDO-TLC";
+  /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
+  static constexpr bool estimates_disturbance = true;
   static constexpr std::size_t rules = FuzzyBasis::rules;
   static constexpr std::size_t theta_offset = 4;
   static constexpr std::size_t state_size = theta_offset + rules;
@@ -65,6 +74,11 @@ class FdoTlc {
   /// @throws ParameterError if `params` is invalid.
   explicit FdoTlc(const FdoTlcParams& params);
 
+  /// The TLC family's step bound (Tlc::step_bound) tightened by the observer pole epsilon and
+  /// the adaptive loop s^2 + eps s + beta (1 + P22) at |vartheta| = 1 (model.md section 5.1);
+  /// `params` must be valid.
+  [[nodiscard]] static StepBound step_bound(const FdoTlcParams& params) noexcept;
+
   /// xi(0) = X(0) = (w_e(0), r(0)), theta(0) = 0 (docs/reproduction.md).
   [[nodiscard]] State initial_state(const Measurement& m) const noexcept {
     State s{};
@@ -78,12 +92,12 @@ class FdoTlc {
 
   /// eta_hat = theta^T vartheta, nu = Xi / beta (M18-M19, paper eq. 48, 53).
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    return evaluate(m, std::sin(m.heading), s);
+    return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
   }
-  /// evaluate() with sin(m.heading) supplied (see TlcLaw::evaluate).
-  [[nodiscard]] Evaluation evaluate(const Measurement& m, double sin_heading, const State& s) const noexcept {
+  /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
     Evaluation e;
-    e.terms = law_.evaluate(m, sin_heading, s[0], s[1]);
+    e.terms = law_.evaluate(m, shared, s[0], s[1]);
     e.basis = basis_.factors(e.terms.output_we, m.yaw_rate);
     // eta_hat = theta^T vartheta = sum_i first_i (sum_j theta_ij second_j).
     double estimate = 0.0;
@@ -141,13 +155,22 @@ class FdoTlc {
     }
   }
 
-  void reset() noexcept { sampled_.reset(); }
-  ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
-  /// update() with the rudder actually applied over the past interval [rad] (control/sampled.hpp).
-  ControlOutput update(const Measurement& m, double dt, double applied_rudder) noexcept {
-    return sampled_.update(*this, m, dt, applied_rudder);
+  /// FDO-TLC's own invariant (docs/reliability.md): the adaptive weights stay in their ball
+  /// ||theta|| <= M_theta (M18). The finiteness of every state is checked by the harness.
+  [[nodiscard]] std::optional<InvariantViolation> state_violation(const State& s) const noexcept {
+    const double norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);
+    if (norm2 > theta_bound_squared_ * (1.0 + invariant_slack))
+      return InvariantViolation{"||theta|| <= controller.fdo.theta_bound", std::sqrt(norm2), theta_bound_};
+    return std::nullopt;
   }
-  [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
+
+  /// |eta_hat| <= M_theta (Cauchy-Schwarz with ||vartheta|| <= 1, M17-M18).
+  [[nodiscard]] std::optional<InvariantViolation> output_violation(const ControlOutput& out) const noexcept {
+    if (std::abs(out.disturbance_estimate) > theta_bound_ * (1.0 + invariant_slack))
+      return InvariantViolation{"|eta_hat| <= controller.fdo.theta_bound", out.disturbance_estimate, theta_bound_};
+    return std::nullopt;
+  }
+
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
   /// P of the Lyapunov equation (M19), constant because A_cl is constant in z coordinates.
   [[nodiscard]] const Matrix2& lyapunov_matrix() const noexcept { return lyapunov_; }
@@ -159,7 +182,6 @@ class FdoTlc {
   FuzzyBasis basis_;
   Matrix2 lyapunov_;
   double epsilon_, beta_, inv_beta_, theta_bound_, theta_bound_squared_, p21_, p22_;
-  SampledState<State> sampled_;
 };
 
 }  // namespace trackline

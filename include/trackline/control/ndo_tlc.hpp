@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 
-#include "trackline/control/sampled.hpp"
 #include "trackline/control/tlc.hpp"
 
 namespace trackline {
@@ -33,8 +32,11 @@ struct NdoTlcParams {
 class NdoTlc {
  public:
   using Params = NdoTlcParams;
-  static constexpr std::size_t state_size = 3;
-  using State = std::array<double, state_size>;
+  static constexpr std::string_view name = "ndo-tlc";
+  static constexpr std::string_view display_name = "NDO-TLC";
+  /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
+  static constexpr bool estimates_disturbance = true;
+  using State = std::array<double, 3>;
   struct Evaluation {
     ControlOutput output;
     TlcTerms terms;
@@ -43,17 +45,21 @@ class NdoTlc {
   /// @throws ParameterError if `params` is invalid.
   explicit NdoTlc(const NdoTlcParams& params);
 
+  /// The TLC family's step bound (Tlc::step_bound) tightened by the NDO pole c (model.md
+  /// section 5.1); `params` must be valid.
+  [[nodiscard]] static StepBound step_bound(const NdoTlcParams& params) noexcept;
+
   /// z(0) = -p(r(0)), so eta_hat(0) = 0.
   [[nodiscard]] State initial_state(const Measurement& m) const noexcept {
     const auto sold = law_.initial_sold(m);
     return {sold[0], sold[1], -observer_function(m.yaw_rate)};
   }
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    return evaluate(m, std::sin(m.heading), s);
+    return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
   }
-  /// evaluate() with sin(m.heading) supplied (see TlcLaw::evaluate).
-  [[nodiscard]] Evaluation evaluate(const Measurement& m, double sin_heading, const State& s) const noexcept {
-    const TlcTerms t = law_.evaluate(m, sin_heading, s[0], s[1]);
+  /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
+    const TlcTerms t = law_.evaluate(m, shared, s[0], s[1]);
     const double estimate = s[2] + observer_function(m.yaw_rate);
     const double rudder = t.nominal_control + t.stabilising_control - estimate * law_.inverse_rudder_effectiveness();
     return {ControlOutput{rudder, t.output_we, t.nominal_we, estimate}, t};
@@ -68,13 +74,6 @@ class NdoTlc {
   }
   void constrain(State& /*s*/) const noexcept {}
 
-  void reset() noexcept { sampled_.reset(); }
-  ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
-  /// update() with the rudder actually applied over the past interval [rad] (control/sampled.hpp).
-  ControlOutput update(const Measurement& m, double dt, double applied_rudder) noexcept {
-    return sampled_.update(*this, m, dt, applied_rudder);
-  }
-  [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
 
  private:
@@ -83,7 +82,6 @@ class NdoTlc {
 
   TlcLaw law_;
   double gain_;
-  SampledState<State> sampled_;
 };
 
 }  // namespace trackline

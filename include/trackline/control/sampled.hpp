@@ -6,13 +6,17 @@
 /// with the rudder that was held over it — by one RK4 step, then evaluates the law on the
 /// new measurement and returns the rudder to hold until the next call.
 
+#include <utility>
+
+#include "trackline/core/finite.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/signals.hpp"
 
 namespace trackline {
 
-/// Internal state of a controller in sampled mode: starts unset, latched from the first
-/// valid measurement after `reset()`.
+/// Controller C (its continuous-time law) run in sampled mode, as a real-time loop runs it:
+/// the one wrapper every controller shares. Its internal state starts unset and is latched
+/// from the first valid measurement after `reset()`.
 ///
 /// Faulty input: a measurement with a NaN or infinite field, or a dt that is not finite and
 /// > 0, is ignored. The call returns the last valid output (rudder 0 before the first one)
@@ -28,34 +32,36 @@ namespace trackline {
 /// — with status `numerical_fault`; the first call after reset() that faults leaves the
 /// controller unset, so the next good measurement initialises it. Hence every `ok` output
 /// and every state the controller keeps is finite (found by fuzz/controller_step.cpp).
-template <class State>
-class SampledState {
+template <class C>
+class Sampled {
  public:
+  using Law = C;
+  using State = typename C::State;
+
+  /// @throws ParameterError if `params` is invalid (C's constructor).
+  explicit Sampled(const typename C::Params& params) : law_(params) {}
+  explicit Sampled(C law) noexcept : law_(std::move(law)) {}
+
   void reset() noexcept {
     initialised_ = false;
     last_ = ControlOutput{};
   }
 
-  /// One sampled update of controller `law` (its continuous-time interface) at measurement
-  /// `m`, taken `dt` [s] after the previous one (ignored on the first call after reset),
-  /// assuming the last command was applied as given (no actuator saturation).
-  template <class Law>
-  ControlOutput update(const Law& law, const Measurement& m, double dt) noexcept {
-    return update(law, m, dt, last_.rudder);
-  }
+  /// One sampled update at measurement `m`, taken `dt` [s] after the previous one (ignored
+  /// on the first call after reset), assuming the last command was applied as given (no
+  /// actuator saturation).
+  ControlOutput update(const Measurement& m, double dt) noexcept { return update(m, dt, last_.rudder); }
 
   /// update() told the rudder actually applied over the past interval, `applied_rudder`
   /// [rad] (its mean; from the steering machine's feedback). With a saturating steering
   /// machine this is what keeps the observers from winding up: they model the rudder the
   /// vessel felt, as in the continuous mode (model.md M20), not the one that was asked for.
   /// A non-finite applied_rudder is a faulty measurement.
-  template <class Law>
-  ControlOutput update(const Law& law, const Measurement& m, double dt, double applied_rudder) noexcept {
-    if (!is_finite(m) || !(dt > 0.0 && dt * 0.0 == 0.0) || !(applied_rudder * 0.0 == 0.0))
-      return held(UpdateStatus::invalid_measurement);
+  ControlOutput update(const Measurement& m, double dt, double applied_rudder) noexcept {
+    if (!all_finite(m, dt, applied_rudder) || !(dt > 0.0)) return held(UpdateStatus::invalid_measurement);
     State next;
     if (!initialised_) {
-      next = law.initial_state(m);
+      next = law_.initial_state(m);
     } else {
       // Integrating over the interval just past, against the measurements at both ends,
       // keeps the observers second-order accurate in dt; integrating ahead against a
@@ -67,15 +73,15 @@ class SampledState {
             const Measurement at{from.cross_track + fraction * (m.cross_track - from.cross_track),
                                  from.heading + fraction * (m.heading - from.heading),
                                  from.yaw_rate + fraction * (m.yaw_rate - from.yaw_rate)};
-            return law.derivative(at, s, law.evaluate(at, s), rudder);
+            return law_.derivative(at, s, law_.evaluate(at, s), rudder);
           },
           state_, dt);
-      law.constrain(next);
+      law_.constrain(next);
     }
-    const ControlOutput out = law.evaluate(m, next).output;
+    const ControlOutput out = law_.evaluate(m, next).output;
     // Adopt nothing non-finite: a NaN state would never recover, and a NaN command is
     // worse than the last good one.
-    if (!all_finite(next) || !all_finite(out)) return held(UpdateStatus::numerical_fault);
+    if (!all_finite(next, out)) return held(UpdateStatus::numerical_fault);
     state_ = next;
     initialised_ = true;
     previous_ = m;
@@ -83,8 +89,10 @@ class SampledState {
     return out;
   }
 
+  /// The internal state (meaningful once a valid measurement has latched it).
   [[nodiscard]] const State& state() const noexcept { return state_; }
-  [[nodiscard]] bool initialised() const noexcept { return initialised_; }
+  /// The continuous-time law being run.
+  [[nodiscard]] const C& law() const noexcept { return law_; }
 
  private:
   /// The last valid output with `status`.
@@ -93,16 +101,8 @@ class SampledState {
     out.status = status;
     return out;
   }
-  // x * 0 is 0 for finite x and NaN otherwise (see is_finite(Measurement)).
-  [[nodiscard]] static bool all_finite(const State& s) noexcept {
-    double zero = 0.0;
-    for (double v : s) zero += v * 0.0;
-    return zero == 0.0;
-  }
-  [[nodiscard]] static bool all_finite(const ControlOutput& o) noexcept {
-    return o.rudder * 0.0 + o.output_we * 0.0 + o.nominal_we * 0.0 + o.disturbance_estimate * 0.0 == 0.0;
-  }
 
+  C law_;
   State state_{};
   Measurement previous_{};
   ControlOutput last_{};  ///< the output of the last valid call; its rudder is held since [rad]

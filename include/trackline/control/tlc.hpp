@@ -9,10 +9,10 @@
 #include <optional>
 #include <string_view>
 
-#include "trackline/control/sampled.hpp"
 #include "trackline/control/sold.hpp"
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/signals.hpp"
+#include "trackline/core/step_bound.hpp"
 #include "trackline/core/vessel_params.hpp"
 
 namespace trackline {
@@ -79,13 +79,14 @@ class TlcLaw {
 
   /// Evaluates model.md M5-M14 (paper eq. 27-34) at measurement `m` and SOLD state.
   [[nodiscard]] TlcTerms evaluate(const Measurement& m, double s1, double s2) const noexcept {
-    return evaluate(m, std::sin(m.heading), s1, s2);
+    return evaluate(m, SharedTerms::of(m, redefinition_.gain), s1, s2);
   }
 
-  /// The same with sin(m.heading) supplied by a caller that has it (the simulator shares the
-  /// plant's trigonometry, so each stage computes it once).
-  [[nodiscard]] TlcTerms evaluate(const Measurement& m, double sin_heading, double s1, double s2) const noexcept {
-    const double atan_ky = std::atan(redefinition_.gain * m.cross_track);
+  /// The same with sin(m.heading) and an atan supplied by the closed loop, which has them
+  /// (core/signals.hpp): each stage computes each libm call once.
+  [[nodiscard]] TlcTerms evaluate(const Measurement& m, const SharedTerms& shared, double s1, double s2) const noexcept {
+    const double sin_heading = shared.sin_heading;
+    const double atan_ky = shared.atan(redefinition_.gain * m.cross_track);
     const double output_we = m.heading + atan_ky;
     const double nominal_heading = s1 - atan_ky;
     const OutputRedefinition::Drift nominal = redefinition_.drift_at_heading(nominal_heading, m.cross_track);
@@ -139,12 +140,16 @@ class TlcLaw {
   double b_, inv_b_, inv_T_, tau1_, tau2_;
 };
 
-/// Plain TLC (paper eq. 34): U = Ū + Ũ. State: the SOLD (s1, s2).
+/// Plain TLC (paper eq. 34): U = Ū + Ũ. State: the SOLD (s1, s2). The continuous-time law;
+/// Sampled<Tlc> (control/sampled.hpp) runs it in a real-time loop.
 class Tlc {
  public:
   using Params = TlcParams;
-  static constexpr std::size_t state_size = 2;
-  using State = std::array<double, state_size>;
+  static constexpr std::string_view name = "tlc";
+  static constexpr std::string_view display_name = "TLC";
+  /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
+  static constexpr bool estimates_disturbance = false;
+  using State = std::array<double, 2>;
   struct Evaluation {
     ControlOutput output;
     TlcTerms terms;
@@ -153,14 +158,18 @@ class Tlc {
   /// @throws ParameterError if `params` is invalid.
   explicit Tlc(const TlcParams& params) : law_(params) {}
 
+  /// The RK4 step bound of the TLC family's modes: the PD-eigenvalues, the SOLD's double pole
+  /// and the path mode k U_n (model.md section 5.1); `params` must be valid.
+  [[nodiscard]] static StepBound step_bound(const TlcParams& params) noexcept;
+
   // Continuous-time interface: the simulator integrates State with the plant (RK4 stages).
   [[nodiscard]] State initial_state(const Measurement& m) const noexcept { return law_.initial_sold(m); }
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    return evaluate(m, std::sin(m.heading), s);
+    return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
   }
-  /// evaluate() with sin(m.heading) supplied (see TlcLaw::evaluate).
-  [[nodiscard]] Evaluation evaluate(const Measurement& m, double sin_heading, const State& s) const noexcept {
-    const TlcTerms t = law_.evaluate(m, sin_heading, s[0], s[1]);
+  /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
+  [[nodiscard]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
+    const TlcTerms t = law_.evaluate(m, shared, s[0], s[1]);
     return {ControlOutput{t.nominal_control + t.stabilising_control, t.output_we, t.nominal_we, 0.0}, t};
   }
   [[nodiscard]] State derivative(const Measurement& /*m*/, const State& s, const Evaluation& e,
@@ -169,19 +178,10 @@ class Tlc {
   }
   void constrain(State& /*s*/) const noexcept {}
 
-  // Sampled interface for a real-time loop (zero-order hold, model.md section 6).
-  void reset() noexcept { sampled_.reset(); }
-  ControlOutput update(const Measurement& m, double dt) noexcept { return sampled_.update(*this, m, dt); }
-  /// update() with the rudder actually applied over the past interval [rad] (control/sampled.hpp).
-  ControlOutput update(const Measurement& m, double dt, double applied_rudder) noexcept {
-    return sampled_.update(*this, m, dt, applied_rudder);
-  }
-  [[nodiscard]] const State& state() const noexcept { return sampled_.state(); }
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
 
  private:
   TlcLaw law_;
-  SampledState<State> sampled_;
 };
 
 }  // namespace trackline

@@ -2,6 +2,12 @@
 /// @file
 /// What flows between the simulation (or a real vessel) and a controller.
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "trackline/core/finite.hpp"
+
 namespace trackline {
 
 /// What a path-following controller measures, relative to the path being followed.
@@ -33,10 +39,37 @@ struct ControlOutput {
   UpdateStatus status = UpdateStatus::ok;  ///< sampled mode only; the continuous mode is always ok
 };
 
-/// True when every field of `m` is finite.
-[[nodiscard]] inline bool is_finite(const Measurement& m) noexcept {
-  // x * 0 is 0 for finite x and NaN otherwise, so the sum is 0 exactly when all are finite.
-  return m.cross_track * 0.0 + m.heading * 0.0 + m.yaw_rate * 0.0 == 0.0;
+/// Terms of one stage that the closed loop computes anyway and a controller may reuse rather
+/// than call libm again: the sine of the heading error (shared with the vessel's kinematics)
+/// and the atan that the metrics need for w_e = psi + atan(k_m y) (model.md M5, M22). Exact:
+/// `atan(a)` returns the stored value only when `a` is bitwise the stored argument, so a
+/// controller whose gain k equals the metrics' k_m gets std::atan(k y) bit for bit, and any
+/// other gain computes its own.
+struct SharedTerms {
+  double sin_heading = 0.0;    ///< sin(m.heading) [-]
+  double atan_argument = 0.0;  ///< a of `atan_value` [-]
+  double atan_value = 0.0;     ///< std::atan(atan_argument) [rad]
+
+  /// The terms of measurement `m` computed from scratch, with atan(gain * y) stored.
+  [[nodiscard]] static SharedTerms of(const Measurement& m, double gain) noexcept {
+    const double argument = gain * m.cross_track;
+    return SharedTerms{std::sin(m.heading), argument, std::atan(argument)};
+  }
+
+  /// std::atan(a) [rad], from the store when `a` is bitwise its argument.
+  [[nodiscard]] double atan(double a) const noexcept {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(atan_argument) ? atan_value : std::atan(a);
+  }
+};
+
+/// 0 when every field of `m` is finite, NaN otherwise (core/finite.hpp).
+[[nodiscard]] constexpr double finite_probe(const Measurement& m) noexcept {
+  return m.cross_track * 0.0 + m.heading * 0.0 + m.yaw_rate * 0.0;
+}
+
+/// 0 when every field of `o` is finite, NaN otherwise (core/finite.hpp).
+[[nodiscard]] constexpr double finite_probe(const ControlOutput& o) noexcept {
+  return o.rudder * 0.0 + o.output_we * 0.0 + o.nominal_we * 0.0 + o.disturbance_estimate * 0.0;
 }
 
 }  // namespace trackline

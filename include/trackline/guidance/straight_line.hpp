@@ -1,12 +1,13 @@
 #pragma once
 /// @file
-/// A straight track line and the errors a path-following controller sees relative to it
-/// (paper Figure 1: the track line is the x axis; model.md section 1). Later paths (curves,
-/// waypoints) provide the same `errors()` so controllers stay unchanged.
+/// A straight track line and the path frame of a vessel relative to it (paper Figure 1: the
+/// track line is the x axis; model.md M0). The first model of the Path concept
+/// (guidance/path.hpp).
 
 #include <cmath>
 
 #include "trackline/core/signals.hpp"
+#include "trackline/guidance/path.hpp"
 
 namespace trackline {
 
@@ -19,28 +20,35 @@ struct StraightLinePath {
 
   /// Throws `ParameterError` naming `where`.field unless all three values are finite.
   void validate(const char* where = "path") const;
-
-  /// Cross-track error and heading relative to the line (see StraightLine::errors).
-  [[nodiscard]] Measurement errors(double x, double y, double psi, double r) const noexcept;
 };
 
 /// The line with its direction's cosine and sine computed once, for the per-step path.
 class StraightLine {
  public:
+  using Params = StraightLinePath;
+
   explicit StraightLine(const StraightLinePath& path) noexcept
       : path_(path), cos_course_(std::cos(path.course)), sin_course_(std::sin(path.course)) {}
 
-  /// Cross-track error y_e = -(x - x0) sin chi + (y - y0) cos chi [m] (positive to starboard),
-  /// heading psi - chi [rad] and yaw rate r [rad/s] of a vessel at (x, y) with heading psi.
-  /// The heading is not wrapped: the output w_e of model.md M5 must stay continuous.
-  [[nodiscard]] Measurement errors(double x, double y, double psi, double r) const noexcept {
-    return Measurement{-(x - path_.x0) * sin_course_ + (y - path_.y0) * cos_course_, psi - path_.course, r};
+  /// The path frame of `pose` (model.md M0): cross-track error
+  /// y_e = -(x - x0) sin chi + (y - y0) cos chi [m] (positive to starboard), along-track
+  /// position x_e = (x - x0) cos chi + (y - y0) sin chi [m], tangent chi, curvature 0.
+  [[nodiscard]] PathFrame frame(const Pose& pose) const noexcept {
+    const double dx = pose.x - path_.x0;
+    const double dy = pose.y - path_.y0;
+    return PathFrame{-dx * sin_course_ + dy * cos_course_, dx * cos_course_ + dy * sin_course_, path_.course, 0.0,
+                     cos_course_, sin_course_};
   }
 
-  /// sin(psi - chi) from sin psi and cos psi, so that the plant's trigonometry serves the
-  /// controller too (exact when chi = 0).
-  [[nodiscard]] double relative_heading_sine(double sin_psi, double cos_psi) const noexcept {
-    return sin_psi * cos_course_ - cos_psi * sin_course_;
+  /// What a controller measures of a vessel at (x, y) [m] with heading psi [rad] and yaw rate
+  /// r [rad/s]: cross-track error, heading psi - chi (not wrapped) and r (model.md M0).
+  [[nodiscard]] Measurement errors(double x, double y, double psi, double r) const noexcept {
+    Pose pose;
+    pose.x = x;
+    pose.y = y;
+    pose.heading = psi;
+    pose.yaw_rate = r;
+    return measure(pose, frame(pose));
   }
 
   [[nodiscard]] const StraightLinePath& params() const noexcept { return path_; }
@@ -51,8 +59,6 @@ class StraightLine {
   double sin_course_;
 };
 
-inline Measurement StraightLinePath::errors(double x, double y, double psi, double r) const noexcept {
-  return StraightLine(*this).errors(x, y, psi, r);
-}
+static_assert(Path<StraightLine> && !SwitchingPath<StraightLine>);
 
 }  // namespace trackline

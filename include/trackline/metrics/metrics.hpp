@@ -9,13 +9,24 @@
 
 namespace trackline {
 
+/// How runs are scored, the same for every controller and tuning so that all are scored
+/// alike (model.md M22): the ITAE is of w_e = psi_e + atan(k_m y), computed from the vessel's
+/// pose and the path frame, never from what a controller reports.
+struct MetricsParams {
+  /// k_m of the scored output [1/m]: finite and > 0. The paper's k, 0.005 (paper section 5),
+  /// so that a controller with k = k_m is scored exactly as the paper scores it.
+  double k = 0.005;
+  /// Throws `ParameterError` naming `where`.k unless k is finite and > 0.
+  void validate(const char* where = "metrics") const;
+};
+
 /// The indices of one run. Angles in rad, distances in m, times in s.
 struct Metrics {
-  double itae_we = 0.0;      ///< ITAE of w_e: int_0^Tf t |w_e| dt [rad s^2] (paper eq. 64, M22)
+  double itae_we = 0.0;      ///< ITAE of w_e (scored with k_m): int_0^Tf t |w_e| dt [rad s^2] (paper eq. 64, M22)
   double iae_y = 0.0;        ///< int_0^Tf |y| dt [m s] (M23)
   double itae_y = 0.0;       ///< int_0^Tf t |y| dt [m s^2] (M23)
   double final_abs_y = 0.0;  ///< |y(Tf)| [m]
-  double final_abs_we = 0.0;       ///< |w_e(Tf)| [rad]
+  double final_abs_we = 0.0;       ///< |w_e(Tf)| [rad], w_e scored with k_m (MetricsParams)
   double max_abs_rudder = 0.0;     ///< max |delta| over the samples [rad]
   double total_rudder_variation = 0.0;  ///< sum |delta_{n+1} - delta_n| [rad] (M24)
   double tail_max_abs_y = 0.0;     ///< max |y| over the last 10 % of the run [m]

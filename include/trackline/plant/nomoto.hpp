@@ -2,38 +2,82 @@
 /// @file
 /// The true vessel: planar kinematics and the nonlinear Nomoto yaw model with the
 /// yaw-channel uncertainty eta (paper eq. 2-4, model.md M1-M4). Stateless: the simulator
-/// owns time and state.
+/// owns time and state. The first model of the Vessel concept (plant/vessel.hpp).
 
 #include <cmath>
+#include <cstddef>
 
+#include "trackline/core/finite.hpp"
 #include "trackline/core/vessel_params.hpp"
+#include "trackline/plant/vessel.hpp"
 
 namespace trackline {
 
-/// Vessel pose and yaw rate in the earth-fixed frame of paper Figure 1.
+/// The Nomoto vessel's state: pose and yaw rate in the earth-fixed frame of paper Figure 1.
 struct VesselState {
+  static constexpr std::size_t size = 4;
   double x = 0.0;    ///< along-track (north) position [m]
   double y = 0.0;    ///< across-track (east) position [m]
   double psi = 0.0;  ///< heading = course (drift angle neglected, paper eq. 2) [rad]
   double r = 0.0;    ///< yaw rate [rad/s]
+
+  /// Component i in the order x, y, psi, r (for tests and tools, not the loop).
+  [[nodiscard]] double& operator[](std::size_t i) noexcept { return i == 0 ? x : i == 1 ? y : i == 2 ? psi : r; }
+  [[nodiscard]] double operator[](std::size_t i) const noexcept { return const_cast<VesselState&>(*this)[i]; }
 };
+
+/// s + h d, field by field (the RK4 stage argument, model.md M21).
+[[nodiscard]] constexpr VesselState axpy(const VesselState& s, double h, const VesselState& d) noexcept {
+  return {s.x + h * d.x, s.y + h * d.y, s.psi + h * d.psi, s.r + h * d.r};
+}
+
+/// s + h/6 (k1 + 2 k2 + 2 k3 + k4), field by field, in core/rk4.hpp's order.
+[[nodiscard]] constexpr VesselState rk4_combine(const VesselState& s, double h, const VesselState& k1,
+                                                const VesselState& k2, const VesselState& k3,
+                                                const VesselState& k4) noexcept {
+  const double sixth = h / 6.0;
+  return {s.x + sixth * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x), s.y + sixth * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y),
+          s.psi + sixth * (k1.psi + 2.0 * k2.psi + 2.0 * k3.psi + k4.psi),
+          s.r + sixth * (k1.r + 2.0 * k2.r + 2.0 * k3.r + k4.r)};
+}
+
+/// 0 when every field is finite (core/finite.hpp).
+[[nodiscard]] constexpr double finite_probe(const VesselState& s) noexcept {
+  return s.x * 0.0 + s.y * 0.0 + s.psi * 0.0 + s.r * 0.0;
+}
 
 /// The nonlinear Nomoto plant. Construct once (validates), then call `derivative` freely.
 class Nomoto {
  public:
+  using Params = NomotoParams;
+  using State = VesselState;
+
   /// @throws ParameterError if `params` breaks NomotoParams::validate.
   explicit Nomoto(const NomotoParams& params);
 
-  /// Time derivative of the state for rudder delta [rad] and uncertainty eta [rad/s^2]
-  /// (model.md M1-M4, paper eq. 4).
-  [[nodiscard]] VesselState derivative(const VesselState& s, double rudder, double eta) const noexcept {
-    return derivative(s, std::sin(s.psi), std::cos(s.psi), rudder, eta);
+  /// The pose: no drift, so the course over ground is the heading and the speed U_n
+  /// (paper eq. 2).
+  [[nodiscard]] Pose pose(const State& s) const noexcept {
+    return Pose{s.x, s.y, s.psi, s.r, s.psi, params_.speed, std::cos(s.psi), std::sin(s.psi)};
   }
 
-  /// The same with sin psi and cos psi supplied by a caller that needs them anyway.
-  [[nodiscard]] VesselState derivative(const VesselState& s, double sin_psi, double cos_psi, double rudder,
-                                       double eta) const noexcept {
-    return VesselState{params_.speed * cos_psi, params_.speed * sin_psi, s.r, yaw_acceleration(s.r, rudder, eta)};
+  /// Time derivative of the state for rudder delta [rad] in `environment` at time t [s]
+  /// (model.md M1-M4, paper eq. 4).
+  [[nodiscard]] State derivative(const State& s, double rudder, const EnvironmentSample& environment,
+                                 double t) const noexcept {
+    return derivative(s, pose(s), rudder, environment, t);
+  }
+
+  /// The same with the pose of `s` already computed (its heading's cosine and sine).
+  [[nodiscard]] State derivative(const State& s, const Pose& pose, double rudder, const EnvironmentSample& environment,
+                                 double /*t*/) const noexcept {
+    return State{params_.speed * pose.cos_heading, params_.speed * pose.sin_heading, s.r,
+                 yaw_acceleration(s.r, rudder, environment.yaw_acceleration)};
+  }
+
+  /// derivative() with the uncertainty eta [rad/s^2] given directly.
+  [[nodiscard]] State derivative(const State& s, double rudder, double eta) const noexcept {
+    return derivative(s, rudder, EnvironmentSample{eta}, 0.0);
   }
 
   /// r' = f2(r) + b delta + eta [rad/s^2] (model.md M3).
@@ -46,5 +90,7 @@ class Nomoto {
  private:
   NomotoParams params_;
 };
+
+static_assert(Vessel<Nomoto> && VesselTakesPose<Nomoto>);
 
 }  // namespace trackline

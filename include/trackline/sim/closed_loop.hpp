@@ -1,145 +1,194 @@
 #pragma once
 /// @file
-/// The closed loop as one ODE: plant (x, y, psi, r), the controller's internal states and the
-/// metric integrals, integrated together by RK4 as the paper's continuous-time design
-/// implies (model.md M21). The controller is evaluated in every RK4 stage.
+/// The closed loop as one ODE over a vessel, a path and a controller (docs/architecture.md):
+/// the vessel's state, the controller's internal states and the metric integrals, integrated
+/// together by RK4 as the paper's continuous-time design implies (model.md M21). The
+/// controller is evaluated in every RK4 stage.
 
 #include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <type_traits>
 
 #include "trackline/control/controller.hpp"
+#include "trackline/core/finite.hpp"
+#include "trackline/guidance/path.hpp"
 #include "trackline/guidance/straight_line.hpp"
-#include "trackline/plant/disturbance.hpp"
+#include "trackline/metrics/metrics.hpp"
+#include "trackline/plant/environment.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
+#include "trackline/plant/vessel.hpp"
 
 namespace trackline {
 
-/// The environment a controller acts in: the true vessel, eta(t), the path and the rudder.
-/// The ITAE scores the output w_e that the controller reports (ControlOutput::output_we).
+/// Everything outside the controller, held fixed during a run: the true vessel, its
+/// environment, the path, the steering machine and how the run is scored.
+template <Vessel V = Nomoto, Path P = StraightLine>
 struct Plant {
-  Nomoto vessel;
-  Disturbance disturbance;
-  StraightLine path;
+  using VesselModel = V;
+  using PathModel = P;
+  V vessel;
+  Environment environment;
+  P path;
   RudderLimits rudder;
+  MetricsParams metrics;
 };
 
-/// Controllers that can take sin(heading) from the caller, so the plant's trigonometry
-/// serves both (each shared sub-expression computed once per stage).
+/// Controllers that reuse the loop's shared terms (core/signals.hpp) instead of calling
+/// libm again for them.
 template <class C>
-concept TakesHeadingSine = requires(const C c, const Measurement m, const typename C::State s) {
-  { c.evaluate(m, 0.0, s) } noexcept -> std::same_as<typename C::Evaluation>;
+concept TakesSharedTerms = requires(const C c, const Measurement m, const SharedTerms t, const typename C::State s) {
+  { c.evaluate(m, t, s) } noexcept -> std::same_as<typename C::Evaluation>;
 };
 
-/// The stacked state of a closed loop with controller C: plant, controller, metric integrals.
-/// A struct rather than one flat array, so the controller reads and writes its own part in
-/// place (no copies per stage); RK4 works on it member by member (axpy / rk4_combine below).
-template <class C>
+/// The number of doubles in a state: N for std::array<double, N>, else T::size.
+template <class T>
+inline constexpr std::size_t state_size_v = T::size;
+template <std::size_t N>
+inline constexpr std::size_t state_size_v<std::array<double, N>> = N;
+
+/// The stacked state of a closed loop: vessel, controller, metric integrals. A struct rather
+/// than one flat array, so that each part is read and written in place (no copies per
+/// stage); RK4 works on it member by member (axpy / rk4_combine below).
+template <class VesselStateT, class ControllerStateT>
 struct LoopState {
-  static constexpr std::size_t plant_size = 4;  ///< x, y, psi, r
-  static constexpr std::size_t metric_size = 3;  ///< ITAE w_e, IAE y, ITAE y
-  static constexpr std::size_t size = plant_size + C::state_size + metric_size;
+  static constexpr std::size_t vessel_size = state_size_v<VesselStateT>;
+  static constexpr std::size_t controller_size = state_size_v<ControllerStateT>;
+  static constexpr std::size_t metric_size = 3;  ///< ITAE w_e, IAE y, ITAE y (M22, M23)
+  static constexpr std::size_t size = vessel_size + controller_size + metric_size;
 
-  std::array<double, plant_size> vessel;
-  typename C::State controller;
+  VesselStateT vessel;
+  ControllerStateT controller;
   std::array<double, metric_size> metrics;
 
   /// Flat access in the order vessel, controller, metrics (for tests and tools, not the loop).
   [[nodiscard]] double& operator[](std::size_t i) noexcept {
-    if (i < plant_size) return vessel[i];
-    if (i < plant_size + C::state_size) return controller[i - plant_size];
-    return metrics[i - plant_size - C::state_size];
+    if (i < vessel_size) return vessel[i];
+    if (i < vessel_size + controller_size) return controller[i - vessel_size];
+    return metrics[i - vessel_size - controller_size];
   }
   [[nodiscard]] double operator[](std::size_t i) const noexcept { return const_cast<LoopState&>(*this)[i]; }
 
-  /// True when every component is finite: x * 0 is 0 for finite x and NaN for inf or NaN, so
-  /// the sum is 0 exactly when all are finite.
-  [[nodiscard]] bool finite() const noexcept {
-    double probe = 0.0;
-    for (double v : vessel) probe += v * 0.0;
-    for (double v : controller) probe += v * 0.0;
-    for (double v : metrics) probe += v * 0.0;
-    return probe == 0.0;
-  }
+  /// True when every component is finite (core/finite.hpp).
+  [[nodiscard]] bool finite() const noexcept { return all_finite(vessel, controller, metrics); }
 };
 
 /// x + h d, member by member (the RK4 stage argument, model.md M21).
-template <class C>
-[[nodiscard]] LoopState<C> axpy(const LoopState<C>& x, double h, const LoopState<C>& d) noexcept {
-  return LoopState<C>{axpy(x.vessel, h, d.vessel), axpy(x.controller, h, d.controller), axpy(x.metrics, h, d.metrics)};
+template <class VS, class CS>
+[[nodiscard]] LoopState<VS, CS> axpy(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& d) noexcept {
+  return LoopState<VS, CS>{axpy(x.vessel, h, d.vessel), axpy(x.controller, h, d.controller),
+                           axpy(x.metrics, h, d.metrics)};
 }
 
 /// x + h/6 (k1 + 2 k2 + 2 k3 + k4), member by member.
-template <class C>
-[[nodiscard]] LoopState<C> rk4_combine(const LoopState<C>& x, double h, const LoopState<C>& k1,
-                                       const LoopState<C>& k2, const LoopState<C>& k3,
-                                       const LoopState<C>& k4) noexcept {
-  return LoopState<C>{rk4_combine(x.vessel, h, k1.vessel, k2.vessel, k3.vessel, k4.vessel),
-                      rk4_combine(x.controller, h, k1.controller, k2.controller, k3.controller, k4.controller),
-                      rk4_combine(x.metrics, h, k1.metrics, k2.metrics, k3.metrics, k4.metrics)};
+template <class VS, class CS>
+[[nodiscard]] LoopState<VS, CS> rk4_combine(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& k1,
+                                            const LoopState<VS, CS>& k2, const LoopState<VS, CS>& k3,
+                                            const LoopState<VS, CS>& k4) noexcept {
+  return LoopState<VS, CS>{rk4_combine(x.vessel, h, k1.vessel, k2.vessel, k3.vessel, k4.vessel),
+                           rk4_combine(x.controller, h, k1.controller, k2.controller, k3.controller, k4.controller),
+                           rk4_combine(x.metrics, h, k1.metrics, k2.metrics, k3.metrics, k4.metrics)};
 }
 
-/// The closed loop's right-hand side for controller C.
-template <ContinuousController C>
-struct ClosedLoop {
-  using State = LoopState<C>;
-  static constexpr std::size_t plant_size = State::plant_size;
-  static constexpr std::size_t controller_offset = plant_size;
-  static constexpr std::size_t metric_offset = plant_size + C::state_size;
+/// The closed loop's right-hand side: vessel V on path P under controller C. A view: it
+/// refers to the parts it is built from, which must outlive it (the runner's path copy, so
+/// that a switching path's `advance` is seen at once).
+template <Vessel V, Path P, ContinuousController C>
+class ClosedLoop {
+ public:
+  using State = LoopState<typename V::State, typename C::State>;
+  static constexpr std::size_t metric_offset = State::vessel_size + State::controller_size;
   static constexpr std::size_t size = State::size;
 
-  /// Everything a stage computes that a recorder may want.
+  /// Everything a stage computes that a recorder or the invariant checks may want.
   struct Stage {
-    VesselState vessel;
+    Pose pose;
+    PathFrame frame;
     Measurement measurement;
     ControlOutput control;
     double applied_rudder;  ///< after the rudder limits [rad]
-    double eta;             ///< eta(t) [rad/s^2]
+    EnvironmentSample environment;
+    double scored_we;  ///< w_e = psi_e + atan(k_m y) with the metrics' own gain [rad] (M22)
   };
 
-  [[nodiscard]] static VesselState vessel(const State& x) noexcept {
-    return {x.vessel[0], x.vessel[1], x.vessel[2], x.vessel[3]};
+  ClosedLoop(const V& vessel, const P& path, const C& controller, const RudderLimits& rudder,
+             const MetricsParams& metrics) noexcept
+      : vessel_(vessel), path_(path), controller_(controller), rudder_(rudder), metric_gain_(metrics.k) {}
+
+  /// The measurement of vessel state `v` on the path (model.md M0).
+  [[nodiscard]] Measurement measurement(const typename V::State& v) const noexcept {
+    const Pose pose = vessel_.pose(v);
+    return measure(pose, path_.frame(pose));
   }
 
-  /// Stacks the initial state: plant, controller latched on the first measurement, zero
-  /// integrals.
-  [[nodiscard]] static State initial(const Plant& plant, const C& c, const VesselState& v0) noexcept {
-    return State{{v0.x, v0.y, v0.psi, v0.r}, c.initial_state(plant.path.errors(v0.x, v0.y, v0.psi, v0.r)), {}};
+  /// Stacks the initial state: the vessel's, the controller latched on the first
+  /// measurement, zero integrals.
+  [[nodiscard]] State initial(const typename V::State& v0) const noexcept {
+    return State{v0, controller_.initial_state(measurement(v0)), {}};
   }
 
-  /// Evaluates the loop at time t [s] and state x with uncertainty eta [rad/s^2] (the caller
-  /// evaluates eta, once per distinct stage time); `previous_rudder` [rad] is the rudder at
-  /// the start of the step and `elapsed` [s] the time since, for the rate limit. Returns the
-  /// stacked derivative (built in place, no copies) and writes the stage's signals to `stage`.
-  [[nodiscard]] static State derivative(const Plant& plant, const C& c, double t, const State& x, double eta,
-                                        double previous_rudder, double elapsed, Stage& stage) noexcept {
-    const VesselState v = vessel(x);
-    const Measurement m = plant.path.errors(v.x, v.y, v.psi, v.r);
-    const double sin_psi = std::sin(v.psi);
-    const double cos_psi = std::cos(v.psi);
+  /// The loop at time t [s] and state x in environment `environment` (the caller evaluates
+  /// it, once per distinct stage time); `previous_rudder` [rad] is the rudder at the start
+  /// of the step and `elapsed` [s] the time since, for the rate limit. Returns the stacked
+  /// derivative (built in place) and writes the stage's signals to `stage`.
+  [[nodiscard]] State derivative(double t, const State& x, const EnvironmentSample& environment,
+                                 double previous_rudder, double elapsed, Stage& stage) const noexcept {
+    const Pose pose = vessel_.pose(x.vessel);
+    const PathFrame frame = path_.frame(pose);
+    const Measurement m = measure(pose, frame);
+    // The metrics' atan(k_m y), computed once and offered to the controller (exact reuse).
+    const double metric_argument = metric_gain_ * m.cross_track;
+    const SharedTerms shared{relative_heading_sine(pose, frame), metric_argument, std::atan(metric_argument)};
     const typename C::Evaluation e = [&] {
-      if constexpr (TakesHeadingSine<C>)
-        return c.evaluate(m, plant.path.relative_heading_sine(sin_psi, cos_psi), x.controller);
+      if constexpr (TakesSharedTerms<C>)
+        return controller_.evaluate(m, shared, x.controller);
       else
-        return c.evaluate(m, x.controller);
+        return controller_.evaluate(m, x.controller);
     }();
-    const double applied = plant.rudder.apply(e.output.rudder, previous_rudder, elapsed);
-    const VesselState dv = plant.vessel.derivative(v, sin_psi, cos_psi, applied, eta);
+    const double applied = rudder_.apply(e.output.rudder, previous_rudder, elapsed);
+    const double scored_we = m.heading + shared.atan_value;  // M22
     const double abs_y = std::abs(m.cross_track);
-    stage = Stage{v, m, e.output, applied, eta};
-    return State{{dv.x, dv.y, dv.psi, dv.r},
-                 c.derivative(m, x.controller, e, applied),
-                 {t * std::abs(e.output.output_we), abs_y, t * abs_y}};  // M22, M23
+    stage = Stage{pose, frame, m, e.output, applied, environment, scored_we};
+    return State{vessel_derivative(x.vessel, pose, applied, environment, t),
+                 controller_.derivative(m, x.controller, e, applied),
+                 {t * std::abs(scored_we), abs_y, t * abs_y}};  // M22, M23
   }
 
   /// derivative() for callers that do not need the stage's signals.
-  [[nodiscard]] static State derivative(const Plant& plant, const C& c, double t, const State& x, double eta,
-                                        double previous_rudder, double elapsed) noexcept {
+  [[nodiscard]] State derivative(double t, const State& x, const EnvironmentSample& environment,
+                                 double previous_rudder, double elapsed) const noexcept {
     Stage unused;
-    return derivative(plant, c, t, x, eta, previous_rudder, elapsed, unused);
+    return derivative(t, x, environment, previous_rudder, elapsed, unused);
   }
+
+  [[nodiscard]] const V& vessel() const noexcept { return vessel_; }
+  [[nodiscard]] const P& path() const noexcept { return path_; }
+  [[nodiscard]] const C& controller() const noexcept { return controller_; }
+  [[nodiscard]] const RudderLimits& rudder() const noexcept { return rudder_; }
+
+ private:
+  [[nodiscard]] typename V::State vessel_derivative(const typename V::State& v, const Pose& pose, double rudder,
+                                                    const EnvironmentSample& environment, double t) const noexcept {
+    if constexpr (VesselTakesPose<V>)
+      return vessel_.derivative(v, pose, rudder, environment, t);
+    else
+      return vessel_.derivative(v, rudder, environment, t);
+  }
+
+  const V& vessel_;
+  const P& path_;
+  const C& controller_;
+  const RudderLimits& rudder_;
+  double metric_gain_;
 };
+
+/// The closed loop of `controller` on `plant`, following `path` (the plant's, or a copy the
+/// runner advances).
+template <Vessel V, Path P, ContinuousController C>
+[[nodiscard]] ClosedLoop<V, P, C> make_closed_loop(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
+  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics);
+}
 
 }  // namespace trackline

@@ -22,27 +22,32 @@
 #include <limits>
 #include <optional>
 #include <string_view>
-#include <type_traits>
+#include <concepts>
+#include <cstddef>
 
-#include "trackline/control/fdo_tlc.hpp"
-#include "trackline/core/rk4.hpp"
+#include "trackline/core/finite.hpp"
+#include "trackline/core/invariant.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/plant/rudder.hpp"
+#include "trackline/sim/closed_loop.hpp"
 
 namespace trackline {
 
-/// The first broken invariant: which rule, the offending value and the bound it broke.
-struct InvariantViolation {
-  std::string_view rule;  ///< e.g. "|rudder| <= rudder.max_angle" (a string literal)
-  double value;           ///< what was found
-  double bound;           ///< the limit (NaN for "must be finite")
+namespace detail {
+[[nodiscard]] inline bool finite(double v) noexcept { return is_finite(v); }
+}  // namespace detail
+
+/// Controllers with invariants of their own on their state (FDO-TLC's theta ball, say).
+template <class C>
+concept HasStateInvariants = requires(const C c, const typename C::State s) {
+  { c.state_violation(s) } noexcept -> std::same_as<std::optional<InvariantViolation>>;
 };
 
-namespace detail {
-/// Relative slack for bounds that round-off may touch (a clamp is exact; a sum of states is not).
-inline constexpr double invariant_slack = 1e-9;
-[[nodiscard]] inline bool finite(double v) noexcept { return v * 0.0 == 0.0; }
-}  // namespace detail
+/// Controllers with a-priori bounds on their output (FDO-TLC's |eta_hat| <= M_theta, say).
+template <class C>
+concept HasOutputInvariants = requires(const C c, const ControlOutput out) {
+  { c.output_violation(out) } noexcept -> std::same_as<std::optional<InvariantViolation>>;
+};
 
 /// The controller output must be finite.
 [[nodiscard]] inline std::optional<InvariantViolation> check_output(const ControlOutput& out) noexcept {
@@ -66,36 +71,28 @@ inline constexpr double invariant_slack = 1e-9;
   if (detail::finite(limits.max_rate) && detail::finite(elapsed)) {
     const double reach = limits.max_rate * elapsed;
     // apply() clamps to previous +- reach, so the change is reach up to one rounding of the sum.
-    if (std::abs(applied - previous) > reach * (1.0 + detail::invariant_slack) + 4e-16 * std::abs(previous))
+    if (std::abs(applied - previous) > reach * (1.0 + invariant_slack) + 4e-16 * std::abs(previous))
       return InvariantViolation{"|rudder change| <= rudder.max_rate * step", applied - previous, reach};
   }
   return std::nullopt;
 }
 
-/// Every state of controller `c` finite; FDO-TLC's theta within its ball (M18).
+/// Every state of controller `c` finite, and the controller's own state invariants.
 template <class C>
 [[nodiscard]] std::optional<InvariantViolation> check_controller_state(const C& c,
                                                                        const typename C::State& s) noexcept {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  for (double v : s)
-    if (!detail::finite(v)) return InvariantViolation{"controller state finite", v, nan};
-  if constexpr (std::is_same_v<C, FdoTlc>) {
-    const double norm2 = dot<FdoTlc::rules>(s.data() + FdoTlc::theta_offset, s.data() + FdoTlc::theta_offset);
-    const double bound = c.theta_bound();
-    if (norm2 > bound * bound * (1.0 + detail::invariant_slack))
-      return InvariantViolation{"||theta|| <= controller.fdo.theta_bound", std::sqrt(norm2), bound};
-  }
+  for (std::size_t i = 0; i < state_size_v<typename C::State>; ++i)
+    if (!detail::finite(s[i])) return InvariantViolation{"controller state finite", s[i], nan};
+  if constexpr (HasStateInvariants<C>) return c.state_violation(s);
+  (void)c;
   return std::nullopt;
 }
 
-/// FDO-TLC's estimate obeys |eta_hat| <= M_theta (Cauchy-Schwarz with ||vartheta|| <= 1);
-/// other controllers' estimates have no a-priori bound beyond being finite.
+/// The controller's own bounds on its output (none beyond finiteness for most).
 template <class C>
 [[nodiscard]] std::optional<InvariantViolation> check_estimate(const C& c, const ControlOutput& out) noexcept {
-  if constexpr (std::is_same_v<C, FdoTlc>) {
-    if (std::abs(out.disturbance_estimate) > c.theta_bound() * (1.0 + detail::invariant_slack))
-      return InvariantViolation{"|eta_hat| <= controller.fdo.theta_bound", out.disturbance_estimate, c.theta_bound()};
-  }
+  if constexpr (HasOutputInvariants<C>) return c.output_violation(out);
   (void)c;
   (void)out;
   return std::nullopt;

@@ -21,11 +21,13 @@ namespace trackline {
 struct Sample {
   std::int64_t step;       ///< n
   double time;             ///< n h [s]
-  VesselState vessel;      ///< true state
+  VesselState vessel;      ///< the vessel's pose and yaw rate (x, y, psi, r)
   Measurement measurement; ///< what the controller saw
   ControlOutput control;   ///< what it said
   double rudder;           ///< the rudder applied [rad]
   double eta;              ///< eta(t) [rad/s^2]
+  PathFrame frame;         ///< the path frame of the pose (model.md M0)
+  double scored_we;        ///< w_e scored with the metrics' k_m [rad] (M22)
 };
 
 /// The outcome of a run.
@@ -34,16 +36,21 @@ struct RunResult {
   std::int64_t steps = 0;          ///< steps completed
   std::int64_t failed_step = -1;   ///< first step whose state was non-finite, or -1
   double failed_time = 0.0;        ///< its time [s]
+  std::int64_t path_switches = 0;  ///< times a switching path advanced (0 for a line)
   Metrics metrics;
 };
 
 /// Builds the plant of a scenario (validates).
-[[nodiscard]] Plant make_plant(const Scenario& scenario);
+[[nodiscard]] Plant<> make_plant(const Scenario& scenario);
 
 /// Sink that records nothing.
 struct NoRecorder {
   void operator()(const Sample&) const noexcept {}
 };
+
+/// The most switches of a path inside one step; a path that asks for more (a switching
+/// function that stays >= 0 after advance) is advanced no further in that step.
+inline constexpr int max_path_switches_per_step = 16;
 
 /// Runs `controller` on `plant` from `initial` for `sim.steps()` steps of `sim.step`.
 /// `record(const Sample&)` is called at step 0 and then every `record_every` steps and at the
@@ -51,33 +58,56 @@ struct NoRecorder {
 /// non-finite state with status non_finite. With the invariant harness on
 /// (invariant_checks_enabled()), every step boundary is checked (sim/invariants.hpp) and a
 /// violation, or a run ending non_finite, aborts.
-template <ContinuousController C, class Recorder = NoRecorder>
-RunResult simulate(const Plant& plant, const C& controller, const VesselState& initial, const SimulationParams& sim,
-                   Recorder&& record = Recorder{}, std::int64_t record_every = 0) noexcept {
-  using Loop = ClosedLoop<C>;
-  typename Loop::State x = Loop::initial(plant, controller, initial);
+///
+/// A switching path (guidance/path.hpp) is followed on a copy: when its switching function
+/// crosses from < 0 to >= 0 over a step, the crossing is located by bisection on the step
+/// fraction (each trial an RK4 sub-step from the step's start, to 2^-40 of the step), the
+/// loop integrates to it, the path advances, and the rest of the step is integrated with the
+/// new path state. Time stays n h at every step boundary.
+template <Vessel V, Path P, ContinuousController C, class Recorder = NoRecorder>
+RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename V::State& initial,
+                   const SimulationParams& sim, Recorder&& record = Recorder{}, std::int64_t record_every = 0) noexcept {
+  using Loop = ClosedLoop<V, P, C>;
+  using State = typename Loop::State;
+  P path = plant.path;  // a switching path advances this copy
+  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics);
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
   const std::int64_t tail_start = n_steps - n_steps / 10;
   RunResult result;
   SampledMetrics sampled;
+  if constexpr (SwitchingPath<P>) {
+    // A vessel that starts past a switching point starts on the segment it is on.
+    for (int i = 0; i < max_path_switches_per_step && path.switching_function(plant.vessel.pose(initial)) >= 0.0; ++i) {
+      path.advance();
+      ++result.path_switches;
+    }
+  }
+  State x = loop.initial(initial);
   // delta_n = rate/angle-limited command at t_n, limited relative to delta_{n-1} over one
   // step; within step n, stage c is limited relative to delta_n over c h (model.md M20).
   double rudder = 0.0;
   auto sample_at = [&](std::int64_t n, const typename Loop::Stage& st) {
-    return Sample{n, static_cast<double>(n) * h, st.vessel, st.measurement, st.control, st.applied_rudder, st.eta};
+    return Sample{n,
+                  static_cast<double>(n) * h,
+                  VesselState{st.pose.x, st.pose.y, st.pose.heading, st.pose.yaw_rate},
+                  st.measurement,
+                  st.control,
+                  st.applied_rudder,
+                  st.environment.yaw_acceleration,
+                  st.frame,
+                  st.scored_we};
   };
   constexpr double unlimited = std::numeric_limits<double>::infinity();
   // Read once: one predictable branch per step when off.
   const bool check = invariant_checks_enabled();
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
-    // eta at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
-    const Disturbance::StepValues eta = plant.disturbance.over_step(t);
+    // The environment at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
+    const Environment::StepSamples environment = plant.environment.over_step(t);
     // Stage 1 of this step doubles as the step-boundary sample.
     typename Loop::Stage boundary;
-    const typename Loop::State k1 =
-        Loop::derivative(plant, controller, t, x, eta.start, rudder, n == 0 ? unlimited : h, boundary);
+    const State k1 = loop.derivative(t, x, environment.start, rudder, n == 0 ? unlimited : h, boundary);
     if (check) {
       if (const auto violation = check_step(controller, x.controller, boundary.control, plant.rudder,
                                             boundary.applied_rudder, rudder, n == 0 ? unlimited : h))
@@ -91,18 +121,50 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
     if (n == 0 || last || (record_every > 0 && n % record_every == 0)) record(sample_at(n, boundary));
     if (last) {
       result.metrics.final_abs_y = abs_y;
-      result.metrics.final_abs_we = std::abs(boundary.control.output_we);
+      result.metrics.final_abs_we = std::abs(boundary.scored_we);
       break;
     }
     const double start_rudder = rudder;
-    typename Loop::State next = rk4_step(
-        [&](double fraction, const typename Loop::State& xs) {
+    State next = rk4_step(
+        [&](double fraction, const State& xs) {
           const bool middle = fraction < 1.0;
           const double stage_time = middle ? t + 0.5 * h : static_cast<double>(n + 1) * h;
-          return Loop::derivative(plant, controller, stage_time, xs, middle ? eta.middle : eta.end, start_rudder,
-                                  fraction * h);
+          return loop.derivative(stage_time, xs, middle ? environment.middle : environment.end, start_rudder,
+                                 fraction * h);
         },
         x, k1, h);  // stage 1 is the boundary evaluation above
+    if constexpr (SwitchingPath<P>) {
+      // An RK4 sub-step over [t + from, t + from + length] from xs, the environment evaluated
+      // directly (the precomputed rotations are for whole steps).
+      const auto substep = [&](const State& xs, double from, double length) {
+        if (!(length > 0.0)) return xs;
+        return rk4_step(
+            [&](double fraction, const State& xf) {
+              const double offset = from + fraction * length;
+              return loop.derivative(t + offset, xf, plant.environment(t + offset), start_rudder, offset);
+            },
+            xs, length);
+      };
+      State from_state = x;
+      double from = 0.0;
+      for (int i = 0; i < max_path_switches_per_step; ++i) {
+        if (!(path.switching_function(plant.vessel.pose(next.vessel)) >= 0.0)) break;
+        double inside = from;  // the switching function is < 0 here ...
+        double outside = h;    // ... and >= 0 here
+        if (!(path.switching_function(plant.vessel.pose(from_state.vessel)) >= 0.0)) {
+          for (int k = 0; k < 40; ++k) {
+            const double middle = 0.5 * (inside + outside);
+            const State trial = substep(from_state, from, middle - from);
+            (path.switching_function(plant.vessel.pose(trial.vessel)) >= 0.0 ? outside : inside) = middle;
+          }
+          from_state = substep(from_state, from, outside - from);
+          from = outside;
+        }
+        path.advance();
+        ++result.path_switches;
+        next = substep(from_state, from, h - from);
+      }
+    }
     if (!next.finite()) {
       // The run never reached its end: the end-of-run indices do not exist, and 0 would
       // read as perfect convergence.
@@ -138,7 +200,7 @@ RunResult simulate(const Plant& plant, const C& controller, const VesselState& i
 template <class Recorder = NoRecorder>
 RunResult simulate(const Scenario& scenario, Recorder&& record = Recorder{}, std::int64_t record_every = 0) {
   scenario.validate();
-  const Plant plant = make_plant(scenario);
+  const Plant<> plant = make_plant(scenario);
   const Controller controller = make_controller(scenario.resolved_controller());
   return std::visit(
       [&](const auto& c) { return simulate(plant, c, scenario.initial, scenario.simulation, record, record_every); },

@@ -8,29 +8,14 @@
 #include <string>
 
 #include "trackline/control/controller.hpp"
+#include "trackline/core/step_bound.hpp"
+#include "trackline/metrics/metrics.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/plant/disturbance.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
 
 namespace trackline {
-
-/// RK4's stability function R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24: a linear mode
-/// x' = lambda x stays bounded under steps h with |R(lambda h)| <= 1. This is the radius of
-/// that region along the ray z = rho e^{i angle} (the first rho where |R| exceeds 1), for
-/// `angle` [rad] in [pi/2, pi]: 2.7853 on the negative real axis (angle = pi), 2.8284 on the
-/// imaginary axis, 2.6156 at its smallest (angle 2.142 rad = 122.8 deg). model.md section 5.1.
-[[nodiscard]] double rk4_stability_radius(double angle) noexcept;
-
-/// The largest stable RK4 step of one closed-loop mode, and which mode it is.
-struct StepBound {
-  double max_step = 0.0;        ///< radius / |lambda| [s]
-  double pole_magnitude = 0.0;  ///< |lambda| [1/s]
-  double radius = 0.0;          ///< rk4_stability_radius along lambda's direction [-]
-  /// The mode, e.g. "the TLC stabiliser's PD-eigenvalues (controller.omega_n and controller.zeta)"
-  /// (a string literal).
-  const char* mode = "";
-};
 
 /// Fixed-step simulation settings. Time at step n is n * step, never a running sum.
 struct SimulationParams {
@@ -87,6 +72,7 @@ struct Scenario {
   DisturbanceParams disturbance;  ///< eta(t)
   StraightLinePath path;          ///< the track line (paper: the x axis)
   RudderLimits rudder;            ///< off by default (paper)
+  MetricsParams metrics;          ///< how the run is scored (the same for every controller)
   ControllerParams controller;    ///< controller.tlc.model is the design model
   /// True when the scenario gave no controller.model: the design model is then the vessel,
   /// whatever `controller.tlc.model` holds (see resolved_controller()).

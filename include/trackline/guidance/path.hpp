@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// What the closed loop needs of a path (docs/architecture.md, "Concepts"): the path frame
+/// at a pose, and for paths with discrete state (waypoint legs) a switching function whose
+/// zero crossing the runner locates inside a step, and the `advance` it applies there. The
+/// straight line (guidance/straight_line.hpp) is the first model.
+
+#include <concepts>
+
+#include "trackline/core/signals.hpp"
+#include "trackline/core/pose.hpp"
+
+namespace trackline {
+
+/// A vessel's position relative to a path, at the path point nearest to it (model.md M0).
+struct PathFrame {
+  /// Signed cross-track error y_e [m], positive to starboard of the path's direction (east
+  /// of a northbound line, paper Figure 1).
+  double cross_track = 0.0;
+  double along_track = 0.0;  ///< x_e [m]: distance along the path from its origin
+  double tangent = 0.0;      ///< path tangent angle chi_p [rad], clockwise from north
+  double curvature = 0.0;    ///< kappa [1/m], positive turning to starboard; 0 on a line
+  /// cos chi_p and sin chi_p [-], which every path has at hand (a line stores them, an arc
+  /// has them from its radial unit vector), so the heading error's sine costs no libm call.
+  double cos_tangent = 1.0;
+  double sin_tangent = 0.0;
+};
+
+/// A path: `frame(pose)` gives the path frame of a pose (noexcept, allocation-free).
+template <class P>
+concept Path = requires(const P p, const Pose pose) {
+  { p.frame(pose) } noexcept -> std::same_as<PathFrame>;
+};
+
+/// A path with discrete state, e.g. the active leg of a route. `switching_function(pose)`
+/// is continuous along a trajectory; when it crosses from < 0 to >= 0 inside a step, the
+/// runner locates the crossing (bisection on the step fraction), integrates to it, calls
+/// `advance()` and integrates the rest of the step with the new state. A path that never
+/// switches does not model this concept.
+template <class P>
+concept SwitchingPath = Path<P> && requires(P p, const P cp, const Pose pose) {
+  { cp.switching_function(pose) } noexcept -> std::same_as<double>;
+  { p.advance() } noexcept;
+};
+
+/// What a path-following controller measures: the path frame's cross-track error and the
+/// heading relative to the path tangent, and the yaw rate (model.md M0).
+[[nodiscard]] constexpr Measurement measure(const Pose& pose, const PathFrame& frame) noexcept {
+  return Measurement{frame.cross_track, pose.heading - frame.tangent, pose.yaw_rate};
+}
+
+/// sin(psi - chi_p) from the pose's and the frame's direction cosines (exact when chi_p = 0).
+[[nodiscard]] constexpr double relative_heading_sine(const Pose& pose, const PathFrame& frame) noexcept {
+  return pose.sin_heading * frame.cos_tangent - pose.cos_heading * frame.sin_tangent;
+}
+
+}  // namespace trackline
