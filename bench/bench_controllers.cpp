@@ -25,7 +25,7 @@ void BM_Update(benchmark::State& state) {
   const Scenario s = paper::case_scenario(3, controller_type_of<C>);
   std::vector<Measurement> trace;
   simulate(s, [&](const Sample& x) { trace.push_back(x.measurement); }, 1);
-  C controller = make_controller_of<C>(s.controller);
+  Sampled<C> controller(make_controller_of<C>(s.controller));
   std::vector<double> call_ns;
   call_ns.reserve(1 << 22);
   std::size_t i = 0;
@@ -54,7 +54,7 @@ void BM_ClosedLoopStep(benchmark::State& state) {
   Scenario s = paper::case_scenario(3, controller_type_of<C>);
   s.simulation.step = 0.001;
   s.simulation.duration = 1.0;
-  const Plant plant = make_plant(s);
+  const Plant<> plant = make_plant(s);
   const C controller = make_controller_of<C>(s.controller);
   for (auto _ : state) benchmark::DoNotOptimize(simulate(plant, controller, s.initial, s.simulation));
   state.SetItemsProcessed(state.iterations() * s.simulation.steps());

@@ -132,8 +132,10 @@ class ClosedLoop {
   /// The loop at time t [s] and state x in environment `environment` (the caller evaluates
   /// it, once per distinct stage time); `previous_rudder` [rad] is the rudder at the start
   /// of the step and `elapsed` [s] the time since, for the rate limit. Returns the stacked
-  /// derivative (built in place) and writes the stage's signals to `stage`.
-  [[nodiscard]] State derivative(double t, const State& x, const EnvironmentSample& environment,
+  /// derivative (built in place) and writes the stage's signals to `stage`. Always inlined:
+  /// each of the runner's four stages then keeps only the signals it uses (the boundary
+  /// stage's are recorded, the others' discarded), which GCC does not see across a call.
+  [[nodiscard, gnu::always_inline]] State derivative(double t, const State& x, const EnvironmentSample& environment,
                                  double previous_rudder, double elapsed, Stage& stage) const noexcept {
     const Pose pose = vessel_.pose(x.vessel);
     const PathFrame frame = path_.frame(pose);
@@ -157,7 +159,7 @@ class ClosedLoop {
   }
 
   /// derivative() for callers that do not need the stage's signals.
-  [[nodiscard]] State derivative(double t, const State& x, const EnvironmentSample& environment,
+  [[nodiscard, gnu::always_inline]] State derivative(double t, const State& x, const EnvironmentSample& environment,
                                  double previous_rudder, double elapsed) const noexcept {
     Stage unused;
     return derivative(t, x, environment, previous_rudder, elapsed, unused);
