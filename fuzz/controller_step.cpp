@@ -109,6 +109,16 @@ bool same_bits(const ControlOutput& a, const ControlOutput& b) noexcept {
          std::memcmp(&a.disturbance_estimate, &b.disturbance_estimate, sizeof(double)) == 0;
 }
 
+/// The same bits in every component of two controller states.
+template <class State>
+bool same_state_bits(const State& a, const State& b) noexcept {
+  for (std::size_t i = 0; i < state_size_v<State>; ++i) {
+    const double x = a[i], y = b[i];
+    if (std::memcmp(&x, &y, sizeof(double)) != 0) return false;
+  }
+  return true;
+}
+
 template <class C>
 void run(const C& law, double stable_dt, Reader& in, const char* name) {
   Sampled<C> controller(law);
@@ -136,7 +146,7 @@ void run(const C& law, double stable_dt, Reader& in, const char* name) {
     if (!valid_input && out.status != UpdateStatus::invalid_measurement)
       finding(name, call, "invalid input reports invalid_measurement", static_cast<double>(out.status), 0.0);
     if (out.status == UpdateStatus::invalid_measurement || out.status == UpdateStatus::numerical_fault) {
-      if (std::memcmp(before.data(), controller.state().data(), sizeof before) != 0)
+      if (!same_state_bits(before, controller.state()))
         finding(name, call, "state unchanged bit for bit on a refused call", 0.0, 0.0);
       if (!same_bits(out, last_valid)) finding(name, call, "refused call holds the last valid output", out.rudder,
                                                last_valid.rudder);

@@ -26,7 +26,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 template <class State>
 bool bitwise_equal(const State& a, const State& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(a)) == 0;
+  return test::bitwise_equal_state(a, b);
 }
 
 // Corrupts field `which` (0: y, 1: psi, 2: r) of m with `bad`.

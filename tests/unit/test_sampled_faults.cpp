@@ -21,7 +21,7 @@ using namespace trackline;
 
 template <class State>
 bool bitwise_equal(const State& a, const State& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(a)) == 0;
+  return test::bitwise_equal_state(a, b);
 }
 
 bool bitwise_equal_output(const ControlOutput& a, const ControlOutput& b) {

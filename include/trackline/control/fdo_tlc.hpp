@@ -95,7 +95,7 @@ class FdoTlc {
     return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
   }
   /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
-  [[nodiscard]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
+  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
     Evaluation e;
     e.terms = law_.evaluate(m, shared, s[0], s[1]);
     e.basis = basis_.factors(e.terms.output_we, m.yaw_rate);

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The one finiteness test of trackline: v * 0 is 0 for a finite v and NaN for an infinite
-/// or NaN one, so a sum of such products is 0 exactly when every value is finite. One
-/// comparison for a whole state, no branch per element and no libm call.
+/// or NaN one, so a sum of such products is 0 exactly when every value is finite. One comparison for a whole state, no
+/// branch per element and no libm call.
 
 #include <array>
 #include <cstddef>
@@ -16,9 +16,11 @@ namespace trackline {
 /// `finite_probe` beside them (found by argument-dependent lookup).
 template <std::size_t N>
 [[nodiscard]] constexpr double finite_probe(const std::array<double, N>& values) noexcept {
-  double probe = 0.0;
-  for (double v : values) probe += v * 0.0;
-  return probe;
+  // Four independent sums rather than one chain of N dependent additions (the order does
+  // not matter: the result is 0 or NaN either way).
+  double lanes[4] = {0.0, 0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < N; ++i) lanes[i % 4] += values[i] * 0.0;
+  return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
 }
 
 /// True when `v` is finite.

@@ -80,15 +80,18 @@ class Nomoto {
     return derivative(s, rudder, EnvironmentSample{eta}, 0.0);
   }
 
-  /// r' = f2(r) + b delta + eta [rad/s^2] (model.md M3).
+  /// r' = f2(r) + b delta + eta [rad/s^2] (model.md M3), with 1/T and b = K/T computed
+  /// once: two divisions fewer per stage, which sit on the step's critical path.
   [[nodiscard]] double yaw_acceleration(double r, double rudder, double eta) const noexcept {
-    return -(r + params_.alpha * r * r * r) / params_.T + params_.K / params_.T * rudder + eta;
+    return -(r + params_.alpha * r * r * r) * inverse_T_ + rudder_effectiveness_ * rudder + eta;
   }
 
   [[nodiscard]] const NomotoParams& params() const noexcept { return params_; }
 
  private:
   NomotoParams params_;
+  double inverse_T_;             ///< 1/T [1/s]
+  double rudder_effectiveness_;  ///< b = K/T [1/s^2]
 };
 
 static_assert(Vessel<Nomoto> && VesselTakesPose<Nomoto>);

@@ -69,7 +69,11 @@ struct LoopState {
     if (i < vessel_size + controller_size) return controller[i - vessel_size];
     return metrics[i - vessel_size - controller_size];
   }
-  [[nodiscard]] double operator[](std::size_t i) const noexcept { return const_cast<LoopState&>(*this)[i]; }
+  [[nodiscard]] double operator[](std::size_t i) const noexcept {
+    if (i < vessel_size) return vessel[i];
+    if (i < vessel_size + controller_size) return controller[i - vessel_size];
+    return metrics[i - vessel_size - controller_size];
+  }
 
   /// True when every component is finite (core/finite.hpp).
   [[nodiscard]] bool finite() const noexcept { return all_finite(vessel, controller, metrics); }
@@ -77,14 +81,14 @@ struct LoopState {
 
 /// x + h d, member by member (the RK4 stage argument, model.md M21).
 template <class VS, class CS>
-[[nodiscard]] LoopState<VS, CS> axpy(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& d) noexcept {
+[[nodiscard, gnu::always_inline]] inline LoopState<VS, CS> axpy(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& d) noexcept {
   return LoopState<VS, CS>{axpy(x.vessel, h, d.vessel), axpy(x.controller, h, d.controller),
                            axpy(x.metrics, h, d.metrics)};
 }
 
 /// x + h/6 (k1 + 2 k2 + 2 k3 + k4), member by member.
 template <class VS, class CS>
-[[nodiscard]] LoopState<VS, CS> rk4_combine(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& k1,
+[[nodiscard, gnu::always_inline]] inline LoopState<VS, CS> rk4_combine(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& k1,
                                             const LoopState<VS, CS>& k2, const LoopState<VS, CS>& k3,
                                             const LoopState<VS, CS>& k4) noexcept {
   return LoopState<VS, CS>{rk4_combine(x.vessel, h, k1.vessel, k2.vessel, k3.vessel, k4.vessel),
