@@ -39,7 +39,6 @@ add_library(trackline
   src/control/control.cpp
   src/sim/scenario.cpp
   src/sim/invariants.cpp
-  src/metrics/statistics.cpp
   src/paper/qiu2018.cpp)
 add_library(trackline::trackline ALIAS trackline)
 target_include_directories(trackline PUBLIC
@@ -48,21 +47,38 @@ target_include_directories(trackline PUBLIC
 target_compile_features(trackline PUBLIC cxx_std_20)
 target_link_libraries(trackline PUBLIC $<BUILD_INTERFACE:trackline_options> PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
 
-# ---- io: scenario files, CSV/JSON, plots (yaml-cpp, nlohmann-json) ---------------------
+# ---- io: three libraries outside the core, one folder each ------------------------------
+# scenario: the strict YAML reader and the scenario files (yaml-cpp); output: atomic files,
+# CSV, JSON, gnuplot figures, reports (nlohmann-json); study: sweeps, the portable random
+# numbers, parallel_for, statistics, shards and merge. trackline::io links all three.
 if(TRACKLINE_BUILD_APP)
   find_package(yaml-cpp REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)
-  file(GLOB TRACKLINE_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
-  add_library(trackline_io ${TRACKLINE_IO_SOURCES})
+  file(GLOB TRACKLINE_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)
+  add_library(trackline_scenario ${TRACKLINE_SCENARIO_SOURCES})
+  add_library(trackline::scenario ALIAS trackline_scenario)
+  target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp PRIVATE trackline_warnings)
+
+  file(GLOB TRACKLINE_OUTPUT_SOURCES CONFIGURE_DEPENDS src/output/*.cpp)
+  add_library(trackline_output ${TRACKLINE_OUTPUT_SOURCES})
+  add_library(trackline::output ALIAS trackline_output)
+  target_link_libraries(trackline_output PUBLIC trackline nlohmann_json::nlohmann_json PRIVATE trackline_warnings)
+
+  file(GLOB TRACKLINE_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cpp)
+  add_library(trackline_study ${TRACKLINE_STUDY_SOURCES})
+  add_library(trackline::study ALIAS trackline_study)
+  target_link_libraries(trackline_study PUBLIC trackline_scenario trackline_output PRIVATE trackline_warnings)
+
+  add_library(trackline_io INTERFACE)
   add_library(trackline::io ALIAS trackline_io)
-  target_link_libraries(trackline_io PUBLIC trackline yaml-cpp nlohmann_json::nlohmann_json
-                        PRIVATE trackline_warnings)
+  target_link_libraries(trackline_io INTERFACE trackline_scenario trackline_output trackline_study)
 
   file(GLOB TRACKLINE_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
   add_executable(trackline_cli ${TRACKLINE_APP_SOURCES})
   set_target_properties(trackline_cli PROPERTIES OUTPUT_NAME trackline)
-  target_link_libraries(trackline_cli PRIVATE trackline_io CLI11::CLI11 trackline_warnings)
+  target_link_libraries(trackline_cli PRIVATE trackline_scenario trackline_output trackline_study CLI11::CLI11
+                        trackline_warnings)
   target_compile_definitions(trackline_cli PRIVATE TRACKLINE_VERSION="${PROJECT_VERSION}")
   add_executable(trackline::cli ALIAS trackline_cli)
 endif()

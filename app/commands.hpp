@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "exit_code.hpp"
-#include "trackline/io/scenario_file.hpp"
-#include "trackline/io/sweep.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/sweep.hpp"
 
 namespace trackline::cli {
 

@@ -9,7 +9,7 @@
 
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
-#include "trackline/io/atomic_file.hpp"
+#include "trackline/output/atomic_file.hpp"
 
 #ifndef TRACKLINE_VERSION
 #define TRACKLINE_VERSION "unknown"

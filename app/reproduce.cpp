@@ -15,11 +15,11 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "trackline/io/atomic_file.hpp"
-#include "trackline/io/csv.hpp"
-#include "trackline/io/json.hpp"
-#include "trackline/io/plot.hpp"
-#include "trackline/io/report.hpp"
+#include "trackline/output/atomic_file.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/output/json.hpp"
+#include "trackline/output/plot.hpp"
+#include "trackline/output/report.hpp"
 #include "trackline/paper/qiu2018.hpp"
 
 namespace trackline::cli {

@@ -7,10 +7,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "trackline/io/atomic_file.hpp"
-#include "trackline/io/csv.hpp"
-#include "trackline/io/json.hpp"
-#include "trackline/io/report.hpp"
+#include "trackline/output/atomic_file.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/output/json.hpp"
+#include "trackline/output/report.hpp"
 
 namespace trackline::cli {
 namespace {

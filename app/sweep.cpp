@@ -14,9 +14,9 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "trackline/io/atomic_file.hpp"
-#include "trackline/io/plot.hpp"
-#include "trackline/io/report.hpp"
+#include "trackline/output/atomic_file.hpp"
+#include "trackline/output/plot.hpp"
+#include "trackline/output/report.hpp"
 
 #ifndef TRACKLINE_VERSION
 #define TRACKLINE_VERSION "unknown"

@@ -4,7 +4,7 @@
 # - with TRACKLINE_FUZZ=ON and clang++-14 it is linked with libFuzzer instead
 #   (trackline_fuzz_<target>, run by `make fuzz`); the libraries are then instrumented too.
 set(TRACKLINE_FUZZ_TARGETS scenario_parser controller_step)
-set(trackline_fuzz_libs_scenario_parser trackline_io)
+set(trackline_fuzz_libs_scenario_parser trackline_scenario)
 set(trackline_fuzz_libs_controller_step trackline)
 
 if(TRACKLINE_FUZZ)
@@ -13,7 +13,7 @@ if(TRACKLINE_FUZZ)
   endif()
   # UBSan reports are fatal, as in `make test-sanitize`; float-cast-overflow is not in "undefined".
   set(TRACKLINE_FUZZ_SANITIZERS address,undefined,float-cast-overflow)
-  foreach(lib trackline trackline_io)
+  foreach(lib trackline trackline_scenario)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${TRACKLINE_FUZZ_SANITIZERS}
                            -fno-sanitize-recover=all -fno-omit-frame-pointer)
   endforeach()
@@ -27,7 +27,7 @@ if(TRACKLINE_FUZZ)
 else()
   foreach(target ${TRACKLINE_FUZZ_TARGETS})
     if(target STREQUAL "scenario_parser" AND NOT TRACKLINE_BUILD_APP)
-      continue()  # trackline_io is part of the app build
+      continue()  # trackline_scenario is part of the app build
     endif()
     add_executable(trackline_fuzz_replay_${target} ${target}.cpp replay_main.cpp)
     target_link_libraries(trackline_fuzz_replay_${target} PRIVATE ${trackline_fuzz_libs_${target}} trackline_warnings)

@@ -27,7 +27,7 @@
 
 
 #include "trackline/core/error.hpp"
-#include "trackline/io/scenario_file.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
 

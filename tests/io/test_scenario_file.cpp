@@ -1,6 +1,6 @@
 // The strict scenario parser and the writers (docs/scenario-format.md): each strictness rule,
 // overrides, the design-model rule, round trips, the defaults and the shipped paper files.
-#include "trackline/io/scenario_file.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

@@ -15,8 +15,8 @@
 #include <sstream>
 #include <string>
 
-#include "trackline/io/atomic_file.hpp"
-#include "trackline/io/csv.hpp"
+#include "trackline/output/atomic_file.hpp"
+#include "trackline/output/csv.hpp"
 #include "trackline/paper/qiu2018.hpp"
 
 namespace {

@@ -48,9 +48,9 @@
 #include <string>
 #include <vector>
 
-#include "trackline/io/scenario_file.hpp"
-#include "trackline/io/sweep.hpp"
-#include "trackline/metrics/statistics.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/sweep.hpp"
+#include "trackline/study/statistics.hpp"
 
 namespace trackline::io {
 namespace {

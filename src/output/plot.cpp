@@ -1,4 +1,4 @@
-#include "trackline/io/plot.hpp"
+#include "trackline/output/plot.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "trackline/core/error.hpp"
-#include "trackline/io/atomic_file.hpp"
-#include "trackline/io/csv.hpp"
+#include "trackline/output/atomic_file.hpp"
+#include "trackline/output/csv.hpp"
 
 extern char** environ;
 

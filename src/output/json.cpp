@@ -1,4 +1,4 @@
-#include "trackline/io/json.hpp"
+#include "trackline/output/json.hpp"
 
 namespace trackline::io {
 

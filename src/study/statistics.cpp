@@ -1,4 +1,4 @@
-#include "trackline/metrics/statistics.hpp"
+#include "trackline/study/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>

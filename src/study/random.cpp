@@ -1,9 +1,9 @@
-// The portable random numbers of Monte Carlo sweeps (sweep.hpp, docs/sweep.md).
+// The portable random numbers of Monte Carlo sweeps (random.hpp, docs/sweep.md).
 #include <bit>
 #include <cmath>
 #include <limits>
 
-#include "trackline/io/sweep.hpp"
+#include "trackline/study/random.hpp"
 
 namespace trackline::io {
 
@@ -60,11 +60,6 @@ double Random::normal() noexcept {
     const double s = u * u + v * v;
     if (s > 0.0 && s < 1.0) return u * std::sqrt(-2.0 * portable_log(s) / s);
   }
-}
-
-double Distribution::sample(Random& random) const noexcept {
-  if (kind == Kind::uniform) return a + (b - a) * random.uniform();
-  return a + b * random.normal();
 }
 
 }  // namespace trackline::io

@@ -4,7 +4,7 @@
 // drives the reader, the resolved writer and the commented defaults, so a key cannot be
 // known to one of them and missing from another. Leaves are numbers; sections, the sine list
 // and the two enumerations are fields whose read/write functions recurse into another table.
-#include "trackline/io/scenario_file.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
@@ -29,7 +29,7 @@
 #include <utility>
 
 #include "trackline/core/error.hpp"
-#include "yaml_support.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::io {
 
@@ -995,7 +995,7 @@ std::string defaults_yaml(ControllerType type) {
          to_yaml_text(scenario, true, scenario.controller_model_from_vessel);
 }
 
-// ---- shared with the other strict readers (yaml_support.hpp) ---------------------------
+// ---- shared with the other strict readers (yaml_reader.hpp) ---------------------------
 
 namespace detail {
 

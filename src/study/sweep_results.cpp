@@ -7,13 +7,13 @@
 #include <set>
 
 #include "trackline/core/error.hpp"
-#include "trackline/io/atomic_file.hpp"
-#include "trackline/io/csv.hpp"
-#include "trackline/io/plot.hpp"
-#include "trackline/io/scenario_file.hpp"
-#include "trackline/io/sweep.hpp"
-#include "trackline/metrics/statistics.hpp"
-#include "yaml_support.hpp"
+#include "trackline/output/atomic_file.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/output/plot.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/sweep.hpp"
+#include "trackline/study/statistics.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::io {
 namespace {

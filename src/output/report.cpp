@@ -1,4 +1,4 @@
-#include "trackline/io/report.hpp"
+#include "trackline/output/report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "trackline/io/csv.hpp"
+#include "trackline/output/csv.hpp"
 
 namespace trackline::io {
 

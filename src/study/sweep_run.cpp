@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "trackline/core/error.hpp"
-#include "trackline/io/scenario_file.hpp"
-#include "trackline/io/sweep.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/sweep.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace trackline::io {

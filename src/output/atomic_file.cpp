@@ -1,4 +1,4 @@
-#include "trackline/io/atomic_file.hpp"
+#include "trackline/output/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// The strict-YAML helpers of the scenario parser (scenario_file.cpp) that the other readers
-/// of trackline_io share, so that every file trackline reads reports its problems the same
-/// way. Private to the io library: not installed, not part of the public API.
+/// The strict-YAML helpers of the scenario parser (src/scenario/scenario_file.cpp) that the
+/// other readers (sweep specs, in trackline_study) share, so that every file trackline reads
+/// reports its problems the same way. In namespace `detail`: for trackline's own readers,
+/// not a stable API.
 
 #include <yaml-cpp/yaml.h>
 

@@ -10,10 +10,10 @@
 #include <utility>
 
 #include "trackline/core/error.hpp"
-#include "trackline/io/csv.hpp"
-#include "trackline/io/scenario_file.hpp"
-#include "trackline/io/sweep.hpp"
-#include "yaml_support.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/sweep.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::io {
 namespace {
@@ -330,6 +330,11 @@ std::string cell_text(const SweepValue& value) {
   std::string out;
   append_number(out, std::get<double>(value));
   return out;
+}
+
+double Distribution::sample(Random& random) const noexcept {
+  if (kind == Kind::uniform) return a + (b - a) * random.uniform();
+  return a + b * random.normal();
 }
 
 std::size_t SweepSpec::case_count() const noexcept {

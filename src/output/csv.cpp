@@ -1,4 +1,4 @@
-#include "trackline/io/csv.hpp"
+#include "trackline/output/csv.hpp"
 
 #include <array>
 #include <cassert>

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "trackline/io/scenario_file.hpp"
-#include "yaml_support.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::io::detail {
 
