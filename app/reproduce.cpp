@@ -4,15 +4,12 @@
 /// paper prints; Table 2 beside the paper's, results.json, one CSV per run, Figures 4-6.
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <future>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "commands.hpp"
 #include "trackline/output/atomic_file.hpp"
@@ -21,6 +18,7 @@
 #include "trackline/output/plot.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/paper/qiu2018.hpp"
+#include "trackline/study/parallel.hpp"
 
 namespace trackline::cli {
 namespace {
@@ -117,24 +115,18 @@ std::vector<Cell> make_cells(double step) {
   return cells;
 }
 
-/// Runs every distinct scenario on `jobs` threads. Each run is independent and lands in its
-/// own slot, so the results do not depend on the thread count.
+/// Runs every distinct scenario on `jobs` threads (io::parallel_for). Each run is
+/// independent and lands in its own slot, so the results do not depend on the thread count.
 std::vector<RunOutput> run_all(const std::vector<Cell>& cells, unsigned jobs) {
   std::vector<const Scenario*> scenarios;
   for (const Cell& c : cells)
     if (!c.shared) scenarios.push_back(&c.scenario);
   std::vector<RunOutput> outputs(scenarios.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < scenarios.size(); i = next++) {
-      io::RecordedRun run = io::simulate_recorded(*scenarios[i]);
-      outputs[i] = RunOutput{run.result, io::trajectory_csv(run.samples)};
-    }
-  };
-  std::vector<std::future<void>> workers;
-  for (unsigned t = 1; t < jobs; ++t) workers.push_back(std::async(std::launch::async, worker));
-  worker();
-  for (auto& w : workers) w.get();  // rethrows a worker's exception here, for main to report
+  // A worker's exception is rethrown here once the others have stopped, for main to report.
+  io::parallel_for(scenarios.size(), jobs, [&](std::size_t i) {
+    io::RecordedRun run = io::simulate_recorded(*scenarios[i]);
+    outputs[i] = RunOutput{run.result, io::trajectory_csv(run.samples)};
+  });
   return outputs;
 }
 

@@ -1,14 +1,10 @@
-// Running a sweep: one case with one controller, and the thread pool over all of them.
-#include <algorithm>
+// Running a sweep: one case with one controller, and all of them through parallel_for.
 #include <atomic>
-#include <condition_variable>
-#include <exception>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/parallel.hpp"
 #include "trackline/study/sweep.hpp"
 #include "trackline/sim/runner.hpp"
 
@@ -77,56 +73,20 @@ std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsign
   const std::size_t runs = cases.size() * per_case;
   std::vector<CaseRow> rows(runs);
 
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> runs_done{0};
   std::atomic<std::size_t> cases_done{0};
   std::vector<std::atomic<std::size_t>> left(cases.size());  // controllers still to run, per case
   for (auto& l : left) l.store(per_case, std::memory_order_relaxed);
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::size_t workers_running = 0;
-  std::exception_ptr error;
-
-  const auto worker = [&] {
-    try {
-      for (std::size_t i = next++; i < runs && !stop.load(std::memory_order_relaxed); i = next++) {
-        rows[i] = run_case(spec, cases[i / per_case], spec.controllers[i % per_case]);
-        runs_done.fetch_add(1, std::memory_order_relaxed);
-        if (left[i / per_case].fetch_sub(1, std::memory_order_relaxed) == 1)
-          cases_done.fetch_add(1, std::memory_order_relaxed);
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
-    const std::lock_guard lock(mutex);
-    --workers_running;
-    changed.notify_all();
+  const auto run = [&](std::size_t i) {
+    rows[i] = run_case(spec, cases[i / per_case], spec.controllers[i % per_case]);
+    if (left[i / per_case].fetch_sub(1, std::memory_order_relaxed) == 1)
+      cases_done.fetch_add(1, std::memory_order_relaxed);
   };
-
-  const std::size_t threads = std::max<std::size_t>(1, std::min<std::size_t>(jobs, runs));
-  std::vector<std::thread> pool;
-  pool.reserve(threads);
-  workers_running = threads;
-  for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-  const auto report = [&] {
-    if (progress)
-      progress(SweepProgress{runs_done.load(), runs, cases_done.load(), cases.size(),
-                             std::chrono::steady_clock::now() - start});
-  };
-  {
-    std::unique_lock lock(mutex);
-    while (!changed.wait_for(lock, std::chrono::milliseconds(250), [&] { return workers_running == 0; })) {
-      lock.unlock();
-      report();
-      lock.lock();
-    }
-  }
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  report();
+  std::function<void(std::size_t)> report;
+  if (progress)
+    report = [&](std::size_t runs_done) {
+      progress(SweepProgress{runs_done, runs, cases_done.load(), cases.size(), std::chrono::steady_clock::now() - start});
+    };
+  parallel_for(runs, jobs, run, report);
   return rows;
 }
 

@@ -174,9 +174,8 @@ struct SweepProgress {
   std::chrono::steady_clock::duration elapsed{};
 };
 
-/// Runs the cases of `shard` on `jobs` threads (a pool taking the next run from an atomic
-/// counter), each result stored in its own slot, so the rows do not depend on `jobs` or on
-/// scheduling. `progress`, if given, is called on the calling thread about four times a
+/// Runs the cases of `shard` on `jobs` threads (parallel_for over the runs), each result
+/// stored in its own slot, so the rows do not depend on `jobs` or on scheduling. `progress`, if given, is called on the calling thread about four times a
 /// second and once at the end.
 /// @return the rows in case order, each case's controllers in the spec's order.
 /// @throws whatever a run throws other than a scenario refusal (a bug, out of memory), after
