@@ -6,25 +6,19 @@
 // and the two enumerations are fields whose read/write functions recurse into another table.
 #include "trackline/scenario/scenario_file.hpp"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <limits>
 #include <map>
 #include <numbers>
-#include <sstream>
 #include <optional>
 #include <span>
-#include <system_error>
 #include <type_traits>
 #include <utility>
 
@@ -71,23 +65,20 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
 
 namespace {
 
-/// Where a key or a value came from: a 1-based file position, or a whole `--set` override
-/// (file "--set key=value", line 0).
-struct Origin {
-  std::string file;
-  int line = 0;
-  int column = 0;
-};
-
-/// A yaml-cpp mark (0-based, or null) as a 1-based position in `file`.
-Origin file_origin(const std::string& file, const YAML::Mark& mark) {
-  if (mark.is_null()) return Origin{file, 0, 0};
-  return Origin{file, mark.line + 1, mark.column + 1};
-}
+using detail::describe;
+using detail::Origin;
+using detail::YamlReader;
 
 /// The one way the parser reports an invalid scenario.
 [[noreturn, gnu::cold]] void fail(const Origin& at, std::string key_path, std::string problem) {
-  throw ScenarioError(at.file, at.line, at.column, std::move(key_path), std::move(problem));
+  YamlReader::fail(at, std::move(key_path), std::move(problem));
+}
+
+/// A list of names, for the messages.
+template <class Range>
+std::string comma_list(const Range& names) {
+  const std::vector<std::string_view> views(std::begin(names), std::end(names));
+  return detail::comma_list(views);
 }
 
 std::string join(const std::string& path, std::string_view key) {
@@ -101,120 +92,6 @@ std::string format_number(double value) {
   std::array<char, 32> buffer{};
   const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   return std::string(buffer.data(), end);
-}
-
-/// Levenshtein distance, ignoring case: a key that differs only in case ("k" for "K") is
-/// at distance 0 and so gets a hint.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-/// The candidate nearest to `word` if it is a plausible typo: at most 2 edits, and fewer
-/// edits than the longer word has letters (so "x" does not suggest "K").
-template <class Range>
-std::optional<std::string> closest_name(std::string_view word, const Range& candidates) {
-  std::optional<std::string> best;
-  std::size_t best_distance = 3;
-  for (const auto& candidate : candidates) {
-    const std::string_view name(candidate);
-    const std::size_t d = edit_distance(word, name);
-    if (d < best_distance && d < std::max(word.size(), name.size())) {
-      best = std::string(name);
-      best_distance = d;
-    }
-  }
-  return best;
-}
-
-template <class Range>
-std::string comma_list(const Range& names) {
-  std::string list;
-  for (const auto& name : names) list += (list.empty() ? "" : ", ") + std::string(std::string_view(name));
-  return list;
-}
-
-/// "unknown key (did you mean 'x'?)", or the valid keys when no key is close.
-template <class Range>
-std::string unknown_key_problem(std::string_view key, const Range& valid) {
-  if (const auto hint = closest_name(key, valid)) return "unknown key (did you mean '" + *hint + "'?)";
-  return "unknown key (valid keys here: " + comma_list(valid) + ")";
-}
-
-/// How a node looks to a user, for "expected X, got Y".
-std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null: return "null (an empty value)";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar:
-      return node.Tag() == "!" ? "the quoted string \"" + node.Scalar() + "\"" : "'" + node.Scalar() + "'";
-    case YAML::NodeType::Undefined: break;
-  }
-  return "nothing";
-}
-
-// YAML 1.2 core-schema tags that a plain number may carry explicitly.
-constexpr std::string_view kFloatTag = "tag:yaml.org,2002:float";
-constexpr std::string_view kIntTag = "tag:yaml.org,2002:int";
-
-enum class NumberSyntax { ok, not_a_number, out_of_range };
-
-/// YAML 1.2 floats: [-+] digits [. digits] [e [-+] digits], .inf, -.inf, .nan. Hex, octal
-/// and C spellings ("inf", "nan") are refused; they are not numbers in YAML's core schema.
-NumberSyntax parse_yaml_number(std::string_view text, double& value) {
-  bool negative = false;
-  const bool signed_text = !text.empty() && (text.front() == '+' || text.front() == '-');
-  if (signed_text) {
-    negative = text.front() == '-';
-    text.remove_prefix(1);
-  }
-  if (text == ".inf" || text == ".Inf" || text == ".INF") {
-    value = negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-    return NumberSyntax::ok;
-  }
-  if (!signed_text && (text == ".nan" || text == ".NaN" || text == ".NAN")) {
-    value = std::numeric_limits<double>::quiet_NaN();
-    return NumberSyntax::ok;
-  }
-  if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text.front())) || text.front() == '.'))
-    return NumberSyntax::not_a_number;
-  const char* end = text.data() + text.size();
-  const auto [stop, ec] = std::from_chars(text.data(), end, value);  // correctly rounded
-  if (ec == std::errc::result_out_of_range) return NumberSyntax::out_of_range;
-  if (ec != std::errc{} || stop != end) return NumberSyntax::not_a_number;
-  if (negative) value = -value;
-  return NumberSyntax::ok;
-}
-
-/// Why `value` is not a YAML number (plain, or tagged !!float / !!int); nullopt, with the
-/// number in `parsed`, if it is one.
-std::optional<std::string> number_problem(const YAML::Node& value, double& parsed) {
-  if (!value.IsScalar()) return "expected a number, got " + describe(value);
-  const std::string& tag = value.Tag();
-  if (tag == "!") return "expected a number, got " + describe(value) + " (write numbers without quotes)";
-  if (tag != "?" && tag != kFloatTag && tag != kIntTag) return "expected a number, got a value tagged '" + tag + "'";
-  switch (parse_yaml_number(value.Scalar(), parsed)) {
-    case NumberSyntax::ok: return std::nullopt;
-    case NumberSyntax::out_of_range: return "'" + value.Scalar() + "' is out of range for a double";
-    case NumberSyntax::not_a_number: break;
-  }
-  std::string lower = value.Scalar();
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  const bool c_special = lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos;
-  return "expected a number, got " + describe(value) +
-         (c_special ? " (YAML writes infinity as .inf or -.inf, not-a-number as .nan)" : "");
 }
 
 /// What the parser learns across the file and the overrides.
@@ -253,26 +130,21 @@ struct Choice {
 
 // ---- reader -----------------------------------------------------------------------------
 
-/// Converts one YAML document (the file, or one override) onto a Scenario. Every key it
-/// accepts is recorded with its origin, for the messages of later checks.
+/// Converts one YAML document (the file, or one override) onto a Scenario through the
+/// strict YamlReader. Every key it accepts is recorded with its origin, for the messages of
+/// later checks.
 class Reader {
  public:
   /// `positions`: false for an override, whose nodes are reported as the override as a whole.
   Reader(ParseState& state, std::string source, bool positions)
-      : state_(state), source_(std::move(source)), positions_(positions) {}
+      : state_(state), yaml_(std::move(source), positions) {}
 
-  [[nodiscard]] Origin at(const YAML::Mark& mark) const {
-    return positions_ ? file_origin(source_, mark) : Origin{source_, 0, 0};
-  }
+  [[nodiscard]] Origin at(const YAML::Mark& mark) const { return yaml_.at(mark); }
 
-  /// Where to report a bad value: the value itself, or its key when the value is empty
-  /// (yaml-cpp puts an empty value's mark at the start of the next line).
+  /// Where to report a bad value: the value itself, or its key when the value is empty.
   [[nodiscard]] Origin at_value(const YAML::Node& value, const std::string& path) const {
-    if (value.IsNull() || value.Mark().is_null()) {
-      const auto key = state_.origins.find(path);
-      if (key != state_.origins.end()) return key->second;
-    }
-    return at(value.Mark());
+    const auto key = state_.origins.find(path);
+    return yaml_.at_value(value, key != state_.origins.end() ? key->second : at(value.Mark()));
   }
 
   /// Reads `node` as a mapping of the keys in `fields` onto `target`; keys absent keep
@@ -280,38 +152,26 @@ class Reader {
   template <class S>
   void mapping(const YAML::Node& node, const std::string& path, std::span<const Field<std::type_identity_t<S>>> fields,
                S& target) {
-    if (!node.IsMap()) fail(at_value(node, path), path, "expected a mapping, got " + describe(node));
-    std::vector<std::pair<std::string, YAML::Mark>> seen;
-    for (const auto& entry : node) {
-      const YAML::Node& key = entry.first;
-      if (!key.IsScalar()) fail(at(key.Mark()), path, "a key must be a plain name, got " + describe(key));
-      const std::string& name = key.Scalar();
-      const std::string key_path = join(path, name);
-      for (const auto& [previous, mark] : seen)
-        if (previous == name) fail(at(key.Mark()), key_path, "duplicate key (first given at " + position(mark) + ")");
-      seen.emplace_back(name, key.Mark());
-      const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == name; });
-      if (field == fields.end()) {
-        std::vector<std::string_view> valid;
-        for (const Field<S>& f : fields) valid.push_back(f.key);
-        fail(at(key.Mark()), key_path, unknown_key_problem(name, valid));
-      }
-      state_.origins[key_path] = at(key.Mark());
-      field->read(*this, *field, entry.second, key_path, target);
-    }
+    std::vector<std::string_view> valid;
+    for (const Field<S>& f : fields) valid.push_back(f.key);
+    const auto key = state_.origins.find(path);
+    const Origin where = key != state_.origins.end() ? key->second : at(node.Mark());
+    yaml_.for_each_entry(node, where, path, valid, [&](const detail::YamlEntry& entry) {
+      const std::string key_path = join(path, entry.key);
+      const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == entry.key; });
+      state_.origins[key_path] = entry.origin;
+      field->read(*this, *field, entry.value, key_path, target);
+    });
   }
 
   /// A YAML number (plain, or tagged !!float / !!int).
   [[nodiscard]] double number(const YAML::Node& value, const std::string& path) const {
-    double parsed = 0.0;
-    if (std::optional<std::string> problem = number_problem(value, parsed)) fail(at_value(value, path), path, *problem);
-    return parsed;
+    return yaml_.number(value, at_value(value, path), path);
   }
 
   /// Any scalar, as its text.
   [[nodiscard]] std::string text(const YAML::Node& value, const std::string& path) const {
-    if (!value.IsScalar()) fail(at_value(value, path), path, "expected a string, got " + describe(value));
-    return value.Scalar();
+    return yaml_.text(value, at_value(value, path), path);
   }
 
   /// Records (or clears) the degrees warning for an angle at `path`.
@@ -338,14 +198,8 @@ class Reader {
   void remember(const std::string& path, const YAML::Mark& mark) { state_.origins[path] = at(mark); }
 
  private:
-  [[nodiscard]] std::string position(const YAML::Mark& mark) const {
-    if (!positions_ || mark.is_null()) return "the same override";
-    return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1);
-  }
-
   ParseState& state_;
-  std::string source_;
-  bool positions_;
+  YamlReader yaml_;
 };
 
 // ---- writer -----------------------------------------------------------------------------
@@ -531,7 +385,7 @@ constexpr Field<S> choice(std::string_view key, std::string_view doc, std::strin
       }
     std::vector<std::string_view> valid;
     for (const auto& c : Names) valid.push_back(c.name);
-    const auto hint = closest_name(name, valid);
+    const auto hint = detail::closest_name(name, valid);
     fail(r.at_value(value, path), path,
          "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
   };
@@ -712,57 +566,6 @@ constexpr std::string_view kDesignModelPath = "controller.model";
 
 // ---- parsing ----------------------------------------------------------------------------
 
-/// Remembers where each YAML document starts and ignores everything else: enough to count
-/// a file's documents without building them.
-class DocumentStarts final : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
-/// The one YAML document of a file, as a mapping; `what` names the kind of file in messages.
-YAML::Node load_document(std::string_view text, const std::string& file, std::string_view what) {
-  detail::check_yaml_text(text, file, what);  // size, encoding, nesting: before yaml-cpp
-  YAML::Node document;
-  DocumentStarts documents;
-  try {
-    // Not YAML::LoadAll: in yaml-cpp 0.7.0 it loops for ever, growing, on a stray ',' at the
-    // top level (yaml-cpp issue 1040; finding F1 of docs/reliability.md). Load builds the
-    // first document; the counting pass stops after two documents, progress or not.
-    document = YAML::Load(std::string(text));
-    std::istringstream stream{std::string(text)};
-    YAML::Parser parser(stream);
-    for (int n = 0; n < 2 && parser.HandleNextDocument(documents); ++n) {
-    }
-  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; check_yaml_text's is lower
-    fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", "nested too deeply for the YAML parser");
-  } catch (const YAML::Exception& e) {  // yaml-cpp marks are 0-based
-    fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
-  }
-  if (documents.starts.size() > 1) {
-    const YAML::Mark& second = documents.starts[1];
-    // A "document" that starts where the first did is yaml-cpp stuck on a token it cannot
-    // place (F1: a ',' outside any [...] or {...}), not a second document.
-    if (second.pos == documents.starts[0].pos && second.pos >= 0 && static_cast<std::size_t>(second.pos) < text.size())
-      fail(file_origin(file, second), "",
-           "unexpected '" + detail::printable_text(text.substr(static_cast<std::size_t>(second.pos), 1)) +
-               "' outside a [...] or {...} list; a " + std::string(what) + " is one mapping");
-    fail(file_origin(file, second), "", "more than one YAML document; a " + std::string(what) + " is one mapping");
-  }
-  if (document.IsNull()) fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
-  if (!document.IsMap())
-    fail(file_origin(file, document.Mark()), "", "top level must be a mapping, got " + describe(document));
-  return document;
-}
-
 /// `segments` as nested single-key mappings around `value`.
 YAML::Node nest(std::span<const std::string> segments, const YAML::Node& value) {
   if (segments.empty()) return value;
@@ -828,9 +631,10 @@ YAML::Node patched_list(const Scenario& current, const KeyPath& key, const YAML:
     if (!node.IsMap()) fail(origin, parent, "is not a mapping, so it has no key '" + name + "'");
     const YAML::Node child = std::as_const(node)[name];
     if (!child) {
-      std::vector<std::string> valid;
-      for (const auto& entry : node) valid.push_back(entry.first.Scalar());
-      fail(origin, path, unknown_key_problem(name, valid));
+      std::vector<std::string> keys;
+      for (const auto& entry : node) keys.push_back(entry.first.Scalar());
+      const std::vector<std::string_view> valid(keys.begin(), keys.end());
+      fail(origin, path, detail::unknown_key_problem(name, valid));
     }
     node.reset(child);
   }
@@ -960,7 +764,7 @@ LoadedScenario parse_scenario(std::string_view text, const std::string& file_nam
   LoadedScenario loaded;
   ParseState state;
   Reader(state, file_name, true)
-      .mapping(load_document(text, file_name, "scenario"), "", std::span(kScenarioFields), loaded.scenario);
+      .mapping(detail::load_mapping_document(text, file_name, "scenario"), "", std::span(kScenarioFields), loaded.scenario);
   for (const std::string& override_text : overrides) apply_override(state, loaded.scenario, override_text);
   resolve_design_model(state, loaded.scenario, loaded.notes);
   validate(state, loaded.scenario, file_name);
@@ -994,64 +798,5 @@ std::string defaults_yaml(ControllerType type) {
          "# Comments: [unit] meaning (source of the default value).\n\n" +
          to_yaml_text(scenario, true, scenario.controller_model_from_vessel);
 }
-
-// ---- shared with the other strict readers (yaml_reader.hpp) ---------------------------
-
-namespace detail {
-
-std::string unknown_key_problem(std::string_view key, std::span<const std::string_view> valid) {
-  return io::unknown_key_problem(key, valid);
-}
-
-std::optional<std::string> closest_name(std::string_view word, std::span<const std::string_view> candidates) {
-  return io::closest_name(word, candidates);
-}
-
-std::string describe(const YAML::Node& node) { return io::describe(node); }
-
-std::optional<std::string> number_problem(const YAML::Node& value, double& parsed) {
-  return io::number_problem(value, parsed);
-}
-
-YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what) {
-  return load_document(text, file, what);
-}
-
-std::string read_text_file(const std::filesystem::path& file, std::string_view what,
-                           std::optional<std::uintmax_t> max_bytes) {
-  const std::string name = file.string();
-  const auto cannot_read = [&](std::errc reason) {
-    throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());
-  };
-  const auto too_large = [&](const std::string& size) {
-    throw ScenarioError(name, 0, 0, "",
-                        "file is " + size + " bytes; " + std::string(what) + " files are limited to " +
-                            std::to_string(*max_bytes) + " bytes");
-  };
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
-  // A regular file's size is known: one too large is refused without reading a byte.
-  if (max_bytes && std::filesystem::is_regular_file(file, ec)) {
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (!ec && size > *max_bytes) too_large(std::to_string(size));
-  }
-  errno = 0;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
-  std::string text;
-  if (max_bytes) {
-    // A pipe, or a file that grew since: read one byte past the limit to tell.
-    text.resize(static_cast<std::size_t>(*max_bytes) + 1);
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.size() > *max_bytes) too_large("more than " + std::to_string(*max_bytes));
-  } else {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  if (in.bad()) cannot_read(std::errc::io_error);
-  return text;
-}
-
-}  // namespace detail
 
 }  // namespace trackline::io

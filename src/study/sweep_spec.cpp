@@ -22,101 +22,13 @@ namespace {
 /// `cases`): at ~10 ms a run they would take months.
 constexpr std::size_t kMaxCases = 1'000'000'000;
 
-/// Reads the spec's own keys and reports problems at their file positions.
-class SpecReader {
- public:
-  explicit SpecReader(std::string file) : file_(std::move(file)) {}
+using detail::Origin;
+using detail::YamlEntry;
+using detail::YamlReader;
 
-  [[nodiscard]] const std::string& file() const noexcept { return file_; }
-
-  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path, const std::string& problem) const {
-    if (mark.is_null()) throw ScenarioError(file_, 0, 0, path, problem);
-    throw ScenarioError(file_, mark.line + 1, mark.column + 1, path, problem);
-  }
-
-  /// Where to report a bad value: the value, or its key when the value is empty (yaml-cpp
-  /// puts an empty value's mark at the start of the next line).
-  [[nodiscard]] static YAML::Mark value_mark(const YAML::Node& value, const YAML::Mark& key) {
-    return value.IsNull() || value.Mark().is_null() ? key : value.Mark();
-  }
-
-  /// One key of a mapping: its name, where it is, its value.
-  struct Entry {
-    std::string key;
-    YAML::Mark mark;
-    YAML::Node value;
-  };
-
-  /// The entries of the mapping `node` at `path`, in file order. Duplicate keys are errors,
-  /// and so are keys outside `allowed` unless `allowed` is empty (a mapping of key paths).
-  [[nodiscard]] std::vector<Entry> entries(const YAML::Node& node, const YAML::Mark& where, const std::string& path,
-                                           std::span<const std::string_view> allowed) const {
-    if (!node.IsMap()) fail(value_mark(node, where), path, "expected a mapping, got " + detail::describe(node));
-    std::vector<Entry> out;
-    for (const auto& item : node) {
-      const YAML::Node& key = item.first;
-      if (!key.IsScalar()) fail(key.Mark(), path, "a key must be a plain name, got " + detail::describe(key));
-      const std::string& name = key.Scalar();
-      const std::string key_path = path.empty() ? name : path + '.' + name;
-      for (const Entry& previous : out)
-        if (previous.key == name)
-          fail(key.Mark(), key_path,
-               "duplicate key (first given at line " + std::to_string(previous.mark.line + 1) + ", column " +
-                   std::to_string(previous.mark.column + 1) + ")");
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-        fail(key.Mark(), key_path, detail::unknown_key_problem(name, allowed));
-      out.push_back(Entry{name, key.Mark(), item.second});
-    }
-    return out;
-  }
-
-  [[nodiscard]] double number(const Entry& e, const std::string& path) const {
-    double value = 0.0;
-    if (const auto problem = detail::number_problem(e.value, value)) fail(value_mark(e.value, e.mark), path, *problem);
-    return value;
-  }
-
-  /// A finite number, else "<value> must be <rule>".
-  [[nodiscard]] double finite_number(const Entry& e, const std::string& path, bool nonnegative) const {
-    const double value = number(e, path);
-    if (!std::isfinite(value) || (nonnegative && value < 0.0))
-      fail(value_mark(e.value, e.mark), path,
-           format_number(value) + (nonnegative ? " must be finite and >= 0" : " must be finite"));
-    return value;
-  }
-
-  /// A whole number written as plain decimal digits, at most `max`.
-  [[nodiscard]] std::uint64_t whole(const Entry& e, const std::string& path, std::uint64_t min,
-                                    std::uint64_t max) const {
-    const YAML::Mark at = value_mark(e.value, e.mark);
-    const std::string expected = "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
-    if (!e.value.IsScalar() || e.value.Tag() == "!") fail(at, path, expected + ", got " + detail::describe(e.value));
-    const std::string& text = e.value.Scalar();
-    std::uint64_t value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc{} || end != text.data() + text.size() || value < min || value > max)
-      fail(at, path, expected + ", got " + detail::describe(e.value));
-    return value;
-  }
-
-  [[nodiscard]] std::string text(const Entry& e, const std::string& path) const {
-    if (!e.value.IsScalar())
-      fail(value_mark(e.value, e.mark), path, "expected a string, got " + detail::describe(e.value));
-    return e.value.Scalar();
-  }
-
-  [[nodiscard]] std::vector<Entry> list(const Entry& e, const std::string& path) const {
-    if (!e.value.IsSequence())
-      fail(value_mark(e.value, e.mark), path, "expected a list, got " + detail::describe(e.value));
-    std::vector<Entry> items;
-    for (std::size_t i = 0; i < e.value.size(); ++i)
-      items.push_back(Entry{path + '[' + std::to_string(i) + ']', e.value[i].Mark(), e.value[i]});
-    return items;
-  }
-
- private:
-  std::string file_;
-};
+[[noreturn]] void fail(const Origin& at, const std::string& path, const std::string& problem) {
+  YamlReader::fail(at, path, problem);
+}
 
 /// A YAML double-quoted string: reads back as exactly `text`, and as a string.
 std::string double_quoted(std::string_view text) {
@@ -215,15 +127,15 @@ struct Base {
   std::string file;
   std::string text;
   std::vector<std::string> overrides;  ///< `set`
-  std::vector<YAML::Mark> marks;       ///< where each override is in the spec
+  std::vector<Origin> marks;           ///< where each override is in the spec
   LoadedScenario loaded;
   YAML::Node resolved;  ///< every key of the resolved scenario, design model included
 };
 
 /// Parses the base scenario with `overrides` (and `extra` after them). A problem with one of
 /// the spec's overrides is reported at its place in the spec, as `prefix.key.path`.
-LoadedScenario parse_base(const SpecReader& r, const Base& base, const std::string& prefix,
-                          const std::vector<std::pair<std::string, YAML::Mark>>& extra = {}) {
+LoadedScenario parse_base(const YamlReader& r, const Base& base, const std::string& prefix,
+                          const std::vector<std::pair<std::string, Origin>>& extra = {}) {
   std::vector<std::string> all = base.overrides;
   for (const auto& [text, mark] : extra) all.push_back(text);
   try {
@@ -232,7 +144,7 @@ LoadedScenario parse_base(const SpecReader& r, const Base& base, const std::stri
     for (std::size_t i = 0; i < all.size(); ++i) {
       if (e.file() != "--set " + all[i]) continue;
       const bool from_set = i < base.overrides.size();
-      r.fail(from_set ? base.marks[i] : extra[i - base.overrides.size()].second,
+      fail(from_set ? base.marks[i] : extra[i - base.overrides.size()].second,
              (from_set ? std::string("set") : prefix) + (e.key_path().empty() ? "" : "." + e.key_path()), e.problem());
     }
     throw;
@@ -243,22 +155,22 @@ LoadedScenario parse_base(const SpecReader& r, const Base& base, const std::stri
 enum class KeyKind { number, text };
 
 /// Checks that `path` names one value of the base scenario and returns its kind and text.
-std::pair<KeyKind, std::string> check_key_path(const SpecReader& r, const Base& base, const std::string& prefix,
-                                               const std::string& path, const YAML::Mark& mark) {
+std::pair<KeyKind, std::string> check_key_path(const YamlReader& r, const Base& base, const std::string& prefix,
+                                               const std::string& path, const Origin& mark) {
   const std::string where = prefix + "." + path;
-  if (path == "controller.type") r.fail(mark, where, "the controllers are given by 'controllers', not varied as a key");
+  if (path == "controller.type") fail(mark, where, "the controllers are given by 'controllers', not varied as a key");
   const std::optional<YAML::Node> found = find_key(base.resolved, path);
   if (!found) {
     // Not a key: let the scenario parser say why, with its "did you mean" hint.
     (void)parse_base(r, base, prefix, {{path + "=0", mark}});
-    r.fail(mark, where, "not a key of the base scenario");
+    fail(mark, where, "not a key of the base scenario");
   }
   const YAML::Node& node = *found;
   if (node.IsMap())
-    r.fail(mark, where,
+    fail(mark, where,
            "is a section, not a value: vary one of its keys (e.g. " + path + "." + node.begin()->first.Scalar() + ")");
   if (node.IsSequence())
-    r.fail(mark, where,
+    fail(mark, where,
            "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." +
                (node.size() > 0 && node[0].IsMap() ? node[0].begin()->first.Scalar() : "key") + ")");
   double value = 0.0;
@@ -267,47 +179,47 @@ std::pair<KeyKind, std::string> check_key_path(const SpecReader& r, const Base& 
 }
 
 /// The value of a distribution's key that names one number.
-Distribution read_distribution(const SpecReader& r, const SpecReader::Entry& e, const std::string& path,
+Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const std::string& path,
                                double base_value) {
   static constexpr std::array<std::string_view, 4> kinds{"uniform", "normal", "uniform_relative", "normal_relative"};
-  const auto items = r.entries(e.value, e.mark, path, kinds);
+  const auto items = r.entries(e.value, e.origin, path, kinds);
   if (items.size() != 1)
-    r.fail(SpecReader::value_mark(e.value, e.mark), path,
+    fail(r.at_value(e.value, e.origin), path,
            "expected exactly one of uniform, normal, uniform_relative, normal_relative, got " +
                std::to_string(items.size()));
-  const SpecReader::Entry& d = items.front();
+  const YamlEntry& d = items.front();
   const std::string dpath = path + "." + d.key;
   const double spread = std::abs(base_value);
   if (d.key == "uniform") {
-    const auto bounds = r.list(d, dpath);
+    const auto bounds = r.list(d.value, d.origin, dpath);
     if (bounds.size() != 2)
-      r.fail(SpecReader::value_mark(d.value, d.mark), dpath,
+      fail(r.at_value(d.value, d.origin), dpath,
              "expected [low, high], got a list of " + std::to_string(bounds.size()));
-    const double low = r.finite_number(bounds[0], bounds[0].key, false);
-    const double high = r.finite_number(bounds[1], bounds[1].key, false);
+    const double low = r.finite_number(bounds[0].value, bounds[0].origin, bounds[0].key, false);
+    const double high = r.finite_number(bounds[1].value, bounds[1].origin, bounds[1].key, false);
     if (!(low <= high))
-      r.fail(bounds[1].mark, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
+      fail(bounds[1].origin, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
     return {Distribution::Kind::uniform, low, high};
   }
   if (d.key == "normal") {
     static constexpr std::array<std::string_view, 2> keys{"mean", "std"};
-    const auto params = r.entries(d.value, d.mark, dpath, keys);
+    const auto params = r.entries(d.value, d.origin, dpath, keys);
     double mean = 0.0, deviation = 0.0;
     bool has_mean = false, has_deviation = false;
     for (const auto& p : params) {
       if (p.key == "mean") {
-        mean = r.finite_number(p, dpath + ".mean", false);
+        mean = r.finite_number(p.value, p.origin, dpath + ".mean", false);
         has_mean = true;
       } else {
-        deviation = r.finite_number(p, dpath + ".std", true);
+        deviation = r.finite_number(p.value, p.origin, dpath + ".std", true);
         has_deviation = true;
       }
     }
     if (!has_mean || !has_deviation)
-      r.fail(SpecReader::value_mark(d.value, d.mark), dpath + (has_mean ? ".std" : ".mean"), "missing");
+      fail(r.at_value(d.value, d.origin), dpath + (has_mean ? ".std" : ".mean"), "missing");
     return {Distribution::Kind::normal, mean, deviation};
   }
-  const double relative = r.finite_number(d, dpath, true);
+  const double relative = r.finite_number(d.value, d.origin, dpath, true);
   if (d.key == "uniform_relative")
     return {Distribution::Kind::uniform, base_value - relative * spread, base_value + relative * spread};
   return {Distribution::Kind::normal, base_value, relative * spread};
@@ -378,31 +290,31 @@ std::vector<std::string> SweepSpec::key_paths() const {
 }
 
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const std::filesystem::path& directory) {
-  const SpecReader r(file);
+  const YamlReader r(file, true);
   const YAML::Node root = detail::load_mapping_document(text, file, "sweep spec");
   static constexpr std::array<std::string_view, 5> top{"base", "controllers", "set", "grid", "monte_carlo"};
-  const auto entries = r.entries(root, root.Mark(), "", top);
-  const auto find = [&](std::string_view key) -> const SpecReader::Entry* {
+  const auto entries = r.entries(root, r.at(root.Mark()), "", top);
+  const auto find = [&](std::string_view key) -> const YamlEntry* {
     const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.key == key; });
     return it == entries.end() ? nullptr : &*it;
   };
 
   SweepSpec spec;
   spec.file = file;
-  const SpecReader::Entry* base_entry = find("base");
-  if (!base_entry) r.fail(root.Mark(), "base", "missing: the base scenario file, relative to the spec");
-  const std::filesystem::path base_path(r.text(*base_entry, "base"));
+  const YamlEntry* base_entry = find("base");
+  if (!base_entry) fail(r.at(root.Mark()), "base", "missing: the base scenario file, relative to the spec");
+  const std::filesystem::path base_path(r.text(base_entry->value, base_entry->origin, "base"));
   spec.base_file = (base_path.is_absolute() ? base_path : directory / base_path).lexically_normal();
 
   Base base;
   base.file = spec.base_file.string();
   base.text = detail::read_text_file(spec.base_file, "scenario", scenario_max_bytes);
-  if (const SpecReader::Entry* set = find("set")) {
-    for (const auto& e : r.entries(set->value, set->mark, "set", {})) {
+  if (const YamlEntry* set = find("set")) {
+    for (const auto& e : r.entries(set->value, set->origin, "set", {})) {
       if (e.key == "controller.type")
-        r.fail(e.mark, "set.controller.type", "the controllers are given by 'controllers', not set");
+        fail(e.origin, "set.controller.type", "the controllers are given by 'controllers', not set");
       base.overrides.push_back(e.key + "=" + flow_yaml(e.value));
-      base.marks.push_back(e.mark);
+      base.marks.push_back(e.origin);
     }
   }
   base.loaded = parse_base(r, base, "set");
@@ -413,80 +325,80 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
   spec.overrides = base.overrides;
   spec.warnings = base.loaded.warnings;
 
-  if (const SpecReader::Entry* c = find("controllers")) {
-    for (const auto& item : r.list(*c, "controllers")) {
-      const std::string name = r.text(item, item.key);
+  if (const YamlEntry* c = find("controllers")) {
+    for (const auto& item : r.list(c->value, c->origin, "controllers")) {
+      const std::string name = r.text(item.value, item.origin, item.key);
       const std::optional<ControllerType> type = parse_controller_type(name);
       if (!type) {
         static constexpr std::array<std::string_view, 3> names{"tlc", "ndo-tlc", "fdo-tlc"};
         const std::optional<std::string> hint = detail::closest_name(name, names);
-        r.fail(item.mark, item.key,
+        fail(item.origin, item.key,
                "'" + name + "' is not one of tlc, ndo-tlc, fdo-tlc" + (hint ? " (did you mean '" + *hint + "'?)" : ""));
       }
       if (std::find(spec.controllers.begin(), spec.controllers.end(), *type) != spec.controllers.end())
-        r.fail(item.mark, item.key, "'" + name + "' is given twice");
+        fail(item.origin, item.key, "'" + name + "' is given twice");
       spec.controllers.push_back(*type);
     }
-    if (spec.controllers.empty()) r.fail(SpecReader::value_mark(c->value, c->mark), "controllers", "the list is empty");
+    if (spec.controllers.empty()) fail(r.at_value(c->value, c->origin), "controllers", "the list is empty");
   } else {
     spec.controllers.push_back(base.loaded.scenario.controller.type);
   }
 
-  const SpecReader::Entry* grid = find("grid");
-  const SpecReader::Entry* monte_carlo = find("monte_carlo");
-  if (grid && monte_carlo) r.fail(monte_carlo->mark, "monte_carlo", "give either grid or monte_carlo, not both");
-  if (!grid && !monte_carlo) r.fail(root.Mark(), "", "missing: grid or monte_carlo, the cases to run");
+  const YamlEntry* grid = find("grid");
+  const YamlEntry* monte_carlo = find("monte_carlo");
+  if (grid && monte_carlo) fail(monte_carlo->origin, "monte_carlo", "give either grid or monte_carlo, not both");
+  if (!grid && !monte_carlo) fail(r.at(root.Mark()), "", "missing: grid or monte_carlo, the cases to run");
 
   // A key both set and varied would be varied silently over the set value.
-  const auto check_not_set = [&](const SpecReader::Entry& e, const std::string& where) {
+  const auto check_not_set = [&](const YamlEntry& e, const std::string& where) {
     for (std::size_t i = 0; i < base.overrides.size(); ++i)
       if (base.overrides[i].starts_with(e.key + "="))
-        r.fail(e.mark, where, "is also given in set (line " + std::to_string(base.marks[i].line + 1) + ")");
+        fail(e.origin, where, "is also given in set (line " + std::to_string(base.marks[i].line) + ")");
   };
   std::size_t cases = 1;
   if (grid) {
     spec.design = SweepSpec::Design::grid;
-    for (const auto& e : r.entries(grid->value, grid->mark, "grid", {})) {
+    for (const auto& e : r.entries(grid->value, grid->origin, "grid", {})) {
       const std::string where = "grid." + e.key;
       check_not_set(e, where);
-      const auto [kind, base_text] = check_key_path(r, base, "grid", e.key, e.mark);
+      const auto [kind, base_text] = check_key_path(r, base, "grid", e.key, e.origin);
       SweepParameter p{e.key, {}, {}};
-      for (const auto& item : r.list(e, where)) {
+      for (const auto& item : r.list(e.value, e.origin, where)) {
         const std::string& item_path = item.key;
         if (kind == KeyKind::number) {
-          p.values.emplace_back(r.number(item, item_path));
+          p.values.emplace_back(r.number(item.value, item.origin, item_path));
         } else {
-          const SweepValue value = r.text(item, item_path);
-          (void)parse_base(r, base, "grid", {{e.key + "=" + override_text(value), item.mark}});
+          const SweepValue value = r.text(item.value, item.origin, item_path);
+          (void)parse_base(r, base, "grid", {{e.key + "=" + override_text(value), item.origin}});
           p.values.push_back(value);
         }
       }
-      if (p.values.empty()) r.fail(SpecReader::value_mark(e.value, e.mark), where, "the list is empty");
+      if (p.values.empty()) fail(r.at_value(e.value, e.origin), where, "the list is empty");
       if (cases > kMaxCases / p.values.size())
-        r.fail(e.mark, where, "the grid has more than " + std::to_string(kMaxCases) + " cases");
+        fail(e.origin, where, "the grid has more than " + std::to_string(kMaxCases) + " cases");
       cases *= p.values.size();
       spec.parameters.push_back(std::move(p));
     }
   } else {
     spec.design = SweepSpec::Design::monte_carlo;
     static constexpr std::array<std::string_view, 3> keys{"seed", "cases", "draws"};
-    const auto mc = r.entries(monte_carlo->value, monte_carlo->mark, "monte_carlo", keys);
+    const auto mc = r.entries(monte_carlo->value, monte_carlo->origin, "monte_carlo", keys);
     bool has_seed = false, has_cases = false, has_draws = false;
     for (const auto& e : mc) {
       if (e.key == "seed") {
-        spec.seed = r.whole(e, "monte_carlo.seed", 0, std::numeric_limits<std::uint64_t>::max());
+        spec.seed = r.whole(e.value, e.origin, "monte_carlo.seed", 0, std::numeric_limits<std::uint64_t>::max());
         has_seed = true;
       } else if (e.key == "cases") {
-        spec.monte_carlo_cases = r.whole(e, "monte_carlo.cases", 1, kMaxCases);
+        spec.monte_carlo_cases = r.whole(e.value, e.origin, "monte_carlo.cases", 1, kMaxCases);
         has_cases = true;
       } else {
         has_draws = true;
-        for (const auto& d : r.entries(e.value, e.mark, "monte_carlo.draws", {})) {
+        for (const auto& d : r.entries(e.value, e.origin, "monte_carlo.draws", {})) {
           const std::string where = "monte_carlo.draws." + d.key;
           check_not_set(d, where);
-          const auto [kind, base_text] = check_key_path(r, base, "monte_carlo.draws", d.key, d.mark);
+          const auto [kind, base_text] = check_key_path(r, base, "monte_carlo.draws", d.key, d.origin);
           if (kind != KeyKind::number)
-            r.fail(d.mark, where,
+            fail(d.origin, where,
                    "is not a number ('" + base_text + "'): draw numbers only; a grid can list other values");
           double base_value = 0.0;
           (void)detail::number_problem(*find_key(base.resolved, d.key), base_value);
@@ -497,7 +409,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
     const std::array<std::pair<bool, std::string_view>, 3> required{
         {{has_seed, "seed"}, {has_cases, "cases"}, {has_draws, "draws"}}};
     for (const auto& [has, key] : required)
-      if (!has) r.fail(monte_carlo->mark, "monte_carlo." + std::string(key), "missing");
+      if (!has) fail(monte_carlo->origin, "monte_carlo." + std::string(key), "missing");
   }
 
   // The note the scenario parser gives for an omitted design model matters more here: a

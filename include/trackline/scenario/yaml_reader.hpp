@@ -9,10 +9,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace trackline::io::detail {
 
@@ -38,6 +41,80 @@ namespace trackline::io::detail {
 /// @throws ScenarioError on a text check_yaml_text refuses, a syntax error, several
 /// documents, an empty text or a top level that is not a mapping.
 [[nodiscard]] YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what);
+
+/// `names` joined by ", ".
+[[nodiscard]] std::string comma_list(std::span<const std::string_view> names);
+
+/// Where a key or a value came from: a 1-based line and byte column of `file` (0, 0 when
+/// unknown), or a whole override (file "--set key.path=value", line 0).
+struct Origin {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+/// One key of a mapping as read: its name, where the key is, and its value.
+struct YamlEntry {
+  std::string key;
+  Origin origin;
+  YAML::Node value;
+};
+
+/// The one strict reader of trackline's YAML inputs (scenario files, --set overrides and
+/// sweep specs): walks a loaded document and reports every problem as a ScenarioError
+/// "file:line:col: key.path: problem", in the same words for every kind of file.
+class YamlReader {
+ public:
+  /// `source` names the input in messages; `positions` false for an override, whose nodes
+  /// are all reported as the override as a whole (no line and column).
+  YamlReader(std::string source, bool positions) : source_(std::move(source)), positions_(positions) {}
+
+  [[nodiscard]] const std::string& source() const noexcept { return source_; }
+
+  /// The 1-based position of a yaml-cpp mark (0-based, or null) in this input.
+  [[nodiscard]] Origin at(const YAML::Mark& mark) const;
+
+  /// Where to report a bad value: the value itself, or its key's `key` when the value is
+  /// empty (yaml-cpp puts an empty value's mark at the start of the next line).
+  [[nodiscard]] Origin at_value(const YAML::Node& value, const Origin& key) const;
+
+  /// @throws ScenarioError at `origin`.
+  [[noreturn]] static void fail(const Origin& origin, std::string key_path, std::string problem);
+
+  /// Calls `visit` for every entry of the mapping `node` at `path`, in document order.
+  /// Before each: a key that is not a scalar, a duplicate key and, unless `allowed` is
+  /// empty (a mapping of key paths), a key outside `allowed` ("did you mean") are errors.
+  /// `where` is reported when `node` is not a mapping.
+  /// @throws ScenarioError
+  void for_each_entry(const YAML::Node& node, const Origin& where, const std::string& path,
+                      std::span<const std::string_view> allowed,
+                      const std::function<void(const YamlEntry&)>& visit) const;
+
+  /// All entries of a mapping, checked as by for_each_entry before any is returned.
+  [[nodiscard]] std::vector<YamlEntry> entries(const YAML::Node& node, const Origin& where, const std::string& path,
+                                               std::span<const std::string_view> allowed) const;
+
+  /// A YAML number (plain, or tagged !!float / !!int; .inf, -.inf, .nan).
+  [[nodiscard]] double number(const YAML::Node& value, const Origin& key, const std::string& path) const;
+
+  /// A finite number (>= 0 if `nonnegative`), else "<value> must be finite[ and >= 0]".
+  [[nodiscard]] double finite_number(const YAML::Node& value, const Origin& key, const std::string& path,
+                                     bool nonnegative) const;
+
+  /// A whole number from `min` to `max` written as plain decimal digits.
+  [[nodiscard]] std::uint64_t whole(const YAML::Node& value, const Origin& key, const std::string& path,
+                                    std::uint64_t min, std::uint64_t max) const;
+
+  /// Any scalar, as its text.
+  [[nodiscard]] std::string text(const YAML::Node& value, const Origin& key, const std::string& path) const;
+
+  /// The items of a list, each named "path[i]" in `key` and placed at its own position.
+  [[nodiscard]] std::vector<YamlEntry> list(const YAML::Node& value, const Origin& key, const std::string& path) const;
+
+ private:
+  std::string source_;
+  bool positions_;
+};
 
 /// The first thing in `text` that is not YAML a person wrote (scenario_text.cpp).
 struct TextProblem {

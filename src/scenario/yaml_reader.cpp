@@ -1,0 +1,323 @@
+// The one strict YAML reader of trackline's inputs (yaml_reader.hpp): did-you-mean hints,
+// YAML 1.2 numbers, the one-document check, file reading with a size limit, and YamlReader,
+// which walks mappings and lists for the scenario parser and the sweep spec parser alike.
+// The checks of the raw text before yaml-cpp sees it are in yaml_text.cpp.
+#include "trackline/scenario/yaml_reader.hpp"
+
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+#include "trackline/core/error.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+
+namespace trackline::io::detail {
+
+namespace {
+
+/// Levenshtein distance, ignoring case: a key that differs only in case ("k" for "K") is
+/// at distance 0 and so gets a hint.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The candidate nearest to `word` if it is a plausible typo: at most 2 edits, and fewer
+/// edits than the longer word has letters (so "x" does not suggest "K").
+}  // namespace
+
+std::optional<std::string> closest_name(std::string_view word, std::span<const std::string_view> candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = 3;
+  for (const auto& candidate : candidates) {
+    const std::string_view name(candidate);
+    const std::size_t d = edit_distance(word, name);
+    if (d < best_distance && d < std::max(word.size(), name.size())) {
+      best = std::string(name);
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+std::string comma_list(std::span<const std::string_view> names) {
+  std::string list;
+  for (const std::string_view name : names) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+/// "unknown key (did you mean 'x'?)", or the valid keys when no key is close.
+std::string unknown_key_problem(std::string_view key, std::span<const std::string_view> valid) {
+  if (const auto hint = closest_name(key, valid)) return "unknown key (did you mean '" + *hint + "'?)";
+  return "unknown key (valid keys here: " + comma_list(valid) + ")";
+}
+
+/// How a node looks to a user, for "expected X, got Y".
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "null (an empty value)";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar:
+      return node.Tag() == "!" ? "the quoted string \"" + node.Scalar() + "\"" : "'" + node.Scalar() + "'";
+    case YAML::NodeType::Undefined: break;
+  }
+  return "nothing";
+}
+
+namespace {
+
+// YAML 1.2 core-schema tags that a plain number may carry explicitly.
+constexpr std::string_view kFloatTag = "tag:yaml.org,2002:float";
+constexpr std::string_view kIntTag = "tag:yaml.org,2002:int";
+
+enum class NumberSyntax { ok, not_a_number, out_of_range };
+
+/// YAML 1.2 floats: [-+] digits [. digits] [e [-+] digits], .inf, -.inf, .nan. Hex, octal
+/// and C spellings ("inf", "nan") are refused; they are not numbers in YAML's core schema.
+NumberSyntax parse_yaml_number(std::string_view text, double& value) {
+  bool negative = false;
+  const bool signed_text = !text.empty() && (text.front() == '+' || text.front() == '-');
+  if (signed_text) {
+    negative = text.front() == '-';
+    text.remove_prefix(1);
+  }
+  if (text == ".inf" || text == ".Inf" || text == ".INF") {
+    value = negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    return NumberSyntax::ok;
+  }
+  if (!signed_text && (text == ".nan" || text == ".NaN" || text == ".NAN")) {
+    value = std::numeric_limits<double>::quiet_NaN();
+    return NumberSyntax::ok;
+  }
+  if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text.front())) || text.front() == '.'))
+    return NumberSyntax::not_a_number;
+  const char* end = text.data() + text.size();
+  const auto [stop, ec] = std::from_chars(text.data(), end, value);  // correctly rounded
+  if (ec == std::errc::result_out_of_range) return NumberSyntax::out_of_range;
+  if (ec != std::errc{} || stop != end) return NumberSyntax::not_a_number;
+  if (negative) value = -value;
+  return NumberSyntax::ok;
+}
+
+}  // namespace
+
+std::optional<std::string> number_problem(const YAML::Node& value, double& parsed) {
+  if (!value.IsScalar()) return "expected a number, got " + describe(value);
+  const std::string& tag = value.Tag();
+  if (tag == "!") return "expected a number, got " + describe(value) + " (write numbers without quotes)";
+  if (tag != "?" && tag != kFloatTag && tag != kIntTag) return "expected a number, got a value tagged '" + tag + "'";
+  switch (parse_yaml_number(value.Scalar(), parsed)) {
+    case NumberSyntax::ok: return std::nullopt;
+    case NumberSyntax::out_of_range: return "'" + value.Scalar() + "' is out of range for a double";
+    case NumberSyntax::not_a_number: break;
+  }
+  std::string lower = value.Scalar();
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  const bool c_special = lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos;
+  return "expected a number, got " + describe(value) +
+         (c_special ? " (YAML writes infinity as .inf or -.inf, not-a-number as .nan)" : "");
+}
+
+namespace {
+
+/// Remembers where each YAML document starts and ignores everything else: enough to count
+/// a file's documents without building them.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
+YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what) {
+  check_yaml_text(text, file, what);  // size, encoding, nesting: before yaml-cpp
+  YAML::Node document;
+  DocumentStarts documents;
+  try {
+    // Not YAML::LoadAll: in yaml-cpp 0.7.0 it loops for ever, growing, on a stray ',' at the
+    // top level (yaml-cpp issue 1040; finding F1 of docs/reliability.md). Load builds the
+    // first document; the counting pass stops after two documents, progress or not.
+    document = YAML::Load(std::string(text));
+    std::istringstream stream{std::string(text)};
+    YAML::Parser parser(stream);
+    for (int n = 0; n < 2 && parser.HandleNextDocument(documents); ++n) {
+    }
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; check_yaml_text's is lower
+    YamlReader::fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", "nested too deeply for the YAML parser");
+  } catch (const YAML::Exception& e) {  // yaml-cpp marks are 0-based
+    YamlReader::fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+  }
+  if (documents.starts.size() > 1) {
+    const YAML::Mark& second = documents.starts[1];
+    // A "document" that starts where the first did is yaml-cpp stuck on a token it cannot
+    // place (F1: a ',' outside any [...] or {...}), not a second document.
+    if (second.pos == documents.starts[0].pos && second.pos >= 0 && static_cast<std::size_t>(second.pos) < text.size())
+      YamlReader::fail(YamlReader(file, true).at(second), "",
+           "unexpected '" + printable_text(text.substr(static_cast<std::size_t>(second.pos), 1)) +
+               "' outside a [...] or {...} list; a " + std::string(what) + " is one mapping");
+    YamlReader::fail(YamlReader(file, true).at(second), "", "more than one YAML document; a " + std::string(what) + " is one mapping");
+  }
+  if (document.IsNull()) YamlReader::fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
+  if (!document.IsMap())
+    YamlReader::fail(YamlReader(file, true).at(document.Mark()), "", "top level must be a mapping, got " + describe(document));
+  return document;
+}
+
+
+// ---- YamlReader ---------------------------------------------------------------------------
+
+Origin YamlReader::at(const YAML::Mark& mark) const {
+  if (!positions_ || mark.is_null()) return Origin{source_, 0, 0};
+  return Origin{source_, mark.line + 1, mark.column + 1};
+}
+
+Origin YamlReader::at_value(const YAML::Node& value, const Origin& key) const {
+  if (value.IsNull() || value.Mark().is_null()) return key;
+  return at(value.Mark());
+}
+
+void YamlReader::fail(const Origin& origin, std::string key_path, std::string problem) {
+  throw ScenarioError(origin.file, origin.line, origin.column, std::move(key_path), std::move(problem));
+}
+
+void YamlReader::for_each_entry(const YAML::Node& node, const Origin& where, const std::string& path,
+                                std::span<const std::string_view> allowed,
+                                const std::function<void(const YamlEntry&)>& visit) const {
+  if (!node.IsMap()) fail(at_value(node, where), path, "expected a mapping, got " + describe(node));
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (const auto& item : node) {
+    const YAML::Node& key = item.first;
+    if (!key.IsScalar()) fail(at(key.Mark()), path, "a key must be a plain name, got " + describe(key));
+    const std::string& name = key.Scalar();
+    const std::string key_path = path.empty() ? name : path + '.' + name;
+    for (const auto& [previous, mark] : seen)
+      if (previous == name) {
+        const std::string first = !positions_ || mark.is_null() ? "the same override"
+                                                                : "line " + std::to_string(mark.line + 1) +
+                                                                      ", column " + std::to_string(mark.column + 1);
+        fail(at(key.Mark()), key_path, "duplicate key (first given at " + first + ")");
+      }
+    seen.emplace_back(name, key.Mark());
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+      fail(at(key.Mark()), key_path, unknown_key_problem(name, allowed));
+    visit(YamlEntry{name, at(key.Mark()), item.second});
+  }
+}
+
+std::vector<YamlEntry> YamlReader::entries(const YAML::Node& node, const Origin& where, const std::string& path,
+                                           std::span<const std::string_view> allowed) const {
+  std::vector<YamlEntry> out;
+  for_each_entry(node, where, path, allowed, [&](const YamlEntry& e) { out.push_back(e); });
+  return out;
+}
+
+double YamlReader::number(const YAML::Node& value, const Origin& key, const std::string& path) const {
+  double parsed = 0.0;
+  if (std::optional<std::string> problem = number_problem(value, parsed)) fail(at_value(value, key), path, *problem);
+  return parsed;
+}
+
+double YamlReader::finite_number(const YAML::Node& value, const Origin& key, const std::string& path,
+                                 bool nonnegative) const {
+  const double parsed = number(value, key, path);
+  if (!std::isfinite(parsed) || (nonnegative && parsed < 0.0))
+    fail(at_value(value, key), path,
+         format_number(parsed) + (nonnegative ? " must be finite and >= 0" : " must be finite"));
+  return parsed;
+}
+
+std::uint64_t YamlReader::whole(const YAML::Node& value, const Origin& key, const std::string& path,
+                                std::uint64_t min, std::uint64_t max) const {
+  const Origin where = at_value(value, key);
+  const std::string expected = "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+  if (!value.IsScalar() || value.Tag() == "!") fail(where, path, expected + ", got " + describe(value));
+  const std::string& digits = value.Scalar();
+  std::uint64_t parsed = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), parsed);
+  if (ec != std::errc{} || end != digits.data() + digits.size() || parsed < min || parsed > max)
+    fail(where, path, expected + ", got " + describe(value));
+  return parsed;
+}
+
+std::string YamlReader::text(const YAML::Node& value, const Origin& key, const std::string& path) const {
+  if (!value.IsScalar()) fail(at_value(value, key), path, "expected a string, got " + describe(value));
+  return value.Scalar();
+}
+
+std::vector<YamlEntry> YamlReader::list(const YAML::Node& value, const Origin& key, const std::string& path) const {
+  if (!value.IsSequence()) fail(at_value(value, key), path, "expected a list, got " + describe(value));
+  std::vector<YamlEntry> items;
+  for (std::size_t i = 0; i < value.size(); ++i)
+    items.push_back(YamlEntry{path + '[' + std::to_string(i) + ']', at(value[i].Mark()), value[i]});
+  return items;
+}
+
+// ---- reading files ------------------------------------------------------------------------
+
+std::string read_text_file(const std::filesystem::path& file, std::string_view what,
+                           std::optional<std::uintmax_t> max_bytes) {
+  const std::string name = file.string();
+  const auto cannot_read = [&](std::errc reason) {
+    throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());
+  };
+  const auto too_large = [&](const std::string& size) {
+    throw ScenarioError(name, 0, 0, "",
+                        "file is " + size + " bytes; " + std::string(what) + " files are limited to " +
+                            std::to_string(*max_bytes) + " bytes");
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
+  // A regular file's size is known: one too large is refused without reading a byte.
+  if (max_bytes && std::filesystem::is_regular_file(file, ec)) {
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (!ec && size > *max_bytes) too_large(std::to_string(size));
+  }
+  errno = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
+  std::string text;
+  if (max_bytes) {
+    // A pipe, or a file that grew since: read one byte past the limit to tell.
+    text.resize(static_cast<std::size_t>(*max_bytes) + 1);
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > *max_bytes) too_large("more than " + std::to_string(*max_bytes));
+  } else {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  if (in.bad()) cannot_read(std::errc::io_error);
+  return text;
+}
+
+}  // namespace trackline::io::detail
