@@ -15,12 +15,16 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <functional>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
@@ -85,20 +89,80 @@ std::string join(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + '.' + std::string(key);
 }
 
-/// Shortest text that reads back to the same double; YAML's spellings for the specials.
-std::string format_number(double value) {
-  if (std::isnan(value)) return ".nan";
-  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), end);
-}
-
 /// What the parser learns across the file and the overrides.
 struct ParseState {
   std::map<std::string, Origin> origins;        ///< key path -> where it was last given
   std::map<std::string, std::string> warnings;  ///< key path -> warning; a later value replaces it
 };
+
+
+/// Records (or clears) the degrees warning for an angle at `path`, given at origins[path].
+void check_angle(ParseState& state, const std::string& path, double value) {
+  if (std::isfinite(value) && std::abs(value) > 2.0 * std::numbers::pi) {
+    const Origin& o = state.origins[path];
+    state.warnings[path] =
+        compose_message(o.file, o.line, o.column, path, format_number(value) + " looks like degrees; the unit is rad");
+  } else {
+    state.warnings.erase(path);
+  }
+}
+
+/// "a.b[2].c" as segments; `index` of the one segment that carries "[n]", if any.
+struct KeyPath {
+  std::vector<std::string> segments;
+  std::optional<std::size_t> indexed_segment;
+  std::size_t index = 0;
+};
+
+KeyPath split_key_path(const std::string& path, const Origin& origin) {
+  KeyPath parsed;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    std::string segment = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (segment.empty()) fail(origin, path, "empty key in the key path");
+    if (const std::size_t open = segment.find('['); open != std::string::npos) {
+      const std::string digits = segment.substr(open + 1, segment.size() - open - 2);
+      std::size_t index = 0;
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (open == 0 || segment.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
+        fail(origin, path, "'" + segment + "' is not key[index] with a non-negative whole index");
+      if (parsed.indexed_segment) fail(origin, path, "only one [index] is allowed in a key path");
+      parsed.indexed_segment = parsed.segments.size();
+      parsed.index = index;
+      segment.resize(open);
+    }
+    parsed.segments.push_back(std::move(segment));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parsed;
+}
+
+/// What setting one value needs besides the value: where the setting was given (for
+/// messages) and the state it updates.
+struct SetContext {
+  ParseState& state;
+  const Origin& origin;
+  const std::string& path;
+};
+
+/// How to reach one value of a struct `S` found by its key path (ScenarioTemplate::key).
+template <class S>
+struct Access {
+  bool number = false;
+  std::function<void(S&, const ScenarioValue&, SetContext&)> set;
+  std::function<ScenarioValue(const S&)> get;
+};
+
+/// `inner` (an access within the member that `member`, callable on S& and const S&,
+/// selects) as an access of `S`.
+template <class S, class T, class Member>
+Access<S> within(Access<T> inner, Member member) {
+  return Access<S>{inner.number,
+                   [set = inner.set, member](S& s, const ScenarioValue& v, SetContext& c) { set(member(s), v, c); },
+                   [get = inner.get, member](const S& s) { return get(member(s)); }};
+}
 
 // ---- field tables -----------------------------------------------------------------------
 
@@ -119,7 +183,40 @@ struct Field {
   void (*read)(Reader&, const Field&, const YAML::Node& value, const std::string& path, S&) = nullptr;
   /// Writes `value`; `fallback` is the same part of the default Scenario, for the comments.
   void (*write)(Writer&, const Field&, const S& value, const S& fallback, int depth) = nullptr;
+  /// The access to the value that segments i... of `key` name below this field (at `path`);
+  /// `current` holds the lists whose lengths bound an index.
+  Access<S> (*locate)(const Field&, const KeyPath& key, std::size_t i, const std::string& path, const S& current,
+                      const Origin& origin) = nullptr;
 };
+
+/// The access to the value that segments i... of `key` name in the table `fields`.
+template <class S>
+Access<S> locate_in(std::span<const Field<std::type_identity_t<S>>> fields, const KeyPath& key, std::size_t i, const std::string& parent,
+                    const S& current, const Origin& origin) {
+  const std::string& name = key.segments[i];
+  const std::string path = join(parent, name);
+  const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == name; });
+  if (field == fields.end()) {
+    std::vector<std::string_view> valid;
+    for (const Field<S>& f : fields) valid.push_back(f.key);
+    fail(origin, path, detail::unknown_key_problem(name, valid));
+  }
+  return field->locate(*field, key, i, path, current, origin);
+}
+
+/// For a leaf at segment i: refuses an [index] on it and keys below it (as the override
+/// "path[0]=..." or "path.x=..." would be refused).
+void check_leaf(const KeyPath& key, std::size_t i, const std::string& path, const Origin& origin,
+                std::string_view expected) {
+  if (key.indexed_segment == i) fail(origin, path, "is not a list, so it takes no [index]");
+  if (i + 1 < key.segments.size()) fail(origin, path, "expected " + std::string(expected) + ", got a mapping");
+}
+
+/// A value as the text a string or enumeration key would read from YAML.
+std::string value_text(const ScenarioValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return *text;
+  return yaml_number(std::get<double>(value));
+}
 
 /// A name of an enumerator in the scenario file.
 template <class E>
@@ -175,15 +272,7 @@ class Reader {
   }
 
   /// Records (or clears) the degrees warning for an angle at `path`.
-  void check_angle(const std::string& path, double value) {
-    if (std::isfinite(value) && std::abs(value) > 2.0 * std::numbers::pi) {
-      const Origin& o = state_.origins[path];
-      state_.warnings[path] = compose_message(o.file, o.line, o.column, path,
-                                              format_number(value) + " looks like degrees; the unit is rad");
-    } else {
-      state_.warnings.erase(path);
-    }
-  }
+  void check_angle(const std::string& path, double value) { io::check_angle(state_, path, value); }
 
   /// A list replaces the whole list: forget what was known about its old items.
   void forget_items(const std::string& list_path) {
@@ -312,8 +401,26 @@ void read_number(Reader& r, const Field<S>& f, const YAML::Node& value, const st
 
 template <class S>
 void write_number(Writer& w, const Field<S>& f, const S& s, const S& fallback, int depth) {
-  const std::string value = format_number(f.get(s));
-  w.line(depth, f.key, value, value_comment(f, f.unit, value, format_number(f.get(fallback))));
+  const std::string value = yaml_number(f.get(s));
+  w.line(depth, f.key, value, value_comment(f, f.unit, value, yaml_number(f.get(fallback))));
+}
+
+template <class S>
+Access<S> locate_number(const Field<S>& f, const KeyPath& key, std::size_t i, const std::string& path, const S&,
+                        const Origin& origin) {
+  check_leaf(key, i, path, origin, "a number");
+  const Field<S>* field = &f;  // the tables are static: the pointer outlives every key
+  return Access<S>{true,
+                   [field](S& s, const ScenarioValue& v, SetContext& c) {
+                     const auto* x = std::get_if<double>(&v);
+                     if (!x)
+                       fail(c.origin, c.path,
+                            "expected a number, got the quoted string \"" + std::get<std::string>(v) +
+                                "\" (write numbers without quotes)");
+                     field->ref(s) = *x;
+                     if (field->angle) check_angle(c.state, c.path, *x);
+                   },
+                   [field](const S& s) { return ScenarioValue(field->get(s)); }};
 }
 
 /// A double reached from `S` through the member pointers `M...` (nested structs allowed).
@@ -325,6 +432,7 @@ constexpr Field<S> number(std::string_view key, std::string_view unit, std::stri
   f.get = [](const S& s) -> double { return (s .* ... .* M); };
   f.read = &read_number<S>;
   f.write = &write_number<S>;
+  f.locate = &locate_number<S>;
   return f;
 }
 
@@ -337,6 +445,15 @@ constexpr Field<S> section(std::string_view key, std::string_view doc) {
   };
   f.write = [](Writer& w, const Field<S>& self, const S& s, const S& fallback, int depth) {
     w.section(self, std::span(Table), (s .* ... .* M), (fallback .* ... .* M), depth);
+  };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S& current,
+                const Origin& origin) {
+    if (parts.indexed_segment == i) fail(origin, path, "is not a list, so it takes no [index]");
+    if (i + 1 == parts.segments.size())
+      fail(origin, path,
+           "is a section, not a value: vary one of its keys (e.g. " + path + "." + std::string(Table[0].key) + ")");
+    const auto member = [](auto& s) -> auto& { return (s .* ... .* M); };
+    return within<S>(locate_in(std::span(Table), parts, i + 1, path, member(current), origin), member);
   };
   return f;
 }
@@ -369,7 +486,45 @@ constexpr Field<S> list(std::string_view key, std::string_view doc, std::string_
       w.mapping(std::span(Table), item, no_default, depth + 2);
     }
   };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S& current,
+                const Origin& origin) {
+    const std::vector<Item>& items = (current .* ... .* M);
+    const std::string first_key = items.empty() ? "key" : std::string(Table[0].key);
+    if (parts.indexed_segment != i) {
+      if (i + 1 < parts.segments.size()) fail(origin, path, "expected a list, got a mapping");
+      fail(origin, path, "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." + first_key + ")");
+    }
+    const std::size_t index = parts.index;
+    const std::string item_path = path + '[' + std::to_string(index) + ']';
+    if (index >= items.size())
+      fail(origin, item_path, "index out of range: the list has " + std::to_string(items.size()) + " item(s)");
+    if (i + 1 == parts.segments.size())
+      fail(origin, item_path,
+           "is a section, not a value: vary one of its keys (e.g. " + item_path + "." + std::string(Table[0].key) + ")");
+    // Lists keep their length from the text on (set() changes values only), so the index
+    // stays valid in every copy.
+    const auto member = [index](auto& s) -> auto& { return (s .* ... .* M)[index]; };
+    return within<S>(locate_in(std::span(Table), parts, i + 1, item_path, member(current), origin), member);
+  };
   return f;
+}
+
+/// The name of `value` in `Names` ("?" if it has none).
+template <const auto& Names, class E>
+std::string_view name_of(E value) {
+  const auto c = std::find_if(Names.begin(), Names.end(), [&](const auto& n) { return n.value == value; });
+  return c == Names.end() ? std::string_view("?") : c->name;
+}
+
+/// The enumerator named `name` in `Names`, else "'name' is not one of ..." at `origin`.
+template <const auto& Names>
+auto choose(const std::string& name, const Origin& origin, const std::string& path) {
+  for (const auto& c : Names)
+    if (c.name == name) return c.value;
+  std::vector<std::string_view> valid;
+  for (const auto& c : Names) valid.push_back(c.name);
+  const auto hint = detail::closest_name(name, valid);
+  fail(origin, path, "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
 }
 
 /// An enumeration spelled by the names in `Names` (an array of Choice<E>).
@@ -377,27 +532,22 @@ template <class S, const auto& Names, auto... M>
 constexpr Field<S> choice(std::string_view key, std::string_view doc, std::string_view source) {
   Field<S> f{key, {}, doc, source};
   f.read = [](Reader& r, const Field<S>&, const YAML::Node& value, const std::string& path, S& s) {
-    const std::string name = r.text(value, path);
-    for (const auto& c : Names)
-      if (c.name == name) {
-        (s .* ... .* M) = c.value;
-        return;
-      }
-    std::vector<std::string_view> valid;
-    for (const auto& c : Names) valid.push_back(c.name);
-    const auto hint = detail::closest_name(name, valid);
-    fail(r.at_value(value, path), path,
-         "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+    (s .* ... .* M) = choose<Names>(r.text(value, path), r.at_value(value, path), path);
   };
   f.write = [](Writer& w, const Field<S>& self, const S& s, const S& fallback, int depth) {
-    const auto name_of = [](auto value) {
-      const auto c = std::find_if(Names.begin(), Names.end(), [&](const auto& n) { return n.value == value; });
-      return c == Names.end() ? std::string_view("?") : c->name;
-    };
     std::string options;
     for (const auto& c : Names) options += (options.empty() ? "" : " | ") + std::string(c.name);
-    const std::string_view value = name_of((s .* ... .* M));
-    w.line(depth, self.key, value, value_comment(self, options, value, name_of((fallback .* ... .* M))));
+    const std::string_view value = name_of<Names>((s .* ... .* M));
+    w.line(depth, self.key, value, value_comment(self, options, value, name_of<Names>((fallback .* ... .* M))));
+  };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S&,
+                const Origin& origin) {
+    check_leaf(parts, i, path, origin, "a string");
+    return Access<S>{false,
+                     [](S& s, const ScenarioValue& v, SetContext& c) {
+                       (s .* ... .* M) = choose<Names>(value_text(v), c.origin, c.path);
+                     },
+                     [](const S& s) { return ScenarioValue(std::string(name_of<Names>((s .* ... .* M)))); }};
   };
   return f;
 }
@@ -411,6 +561,12 @@ constexpr Field<S> text(std::string_view key, std::string_view doc) {
   };
   f.write = [](Writer& w, const Field<S>& self, const S& s, const S& /*fallback*/, int depth) {
     w.line(depth, self.key, quote((s .* ... .* M)), self.doc);
+  };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S&,
+                const Origin& origin) {
+    check_leaf(parts, i, path, origin, "a string");
+    return Access<S>{false, [](S& s, const ScenarioValue& v, SetContext&) { (s .* ... .* M) = value_text(v); },
+                     [](const S& s) { return ScenarioValue((s .* ... .* M)); }};
   };
   return f;
 }
@@ -586,38 +742,6 @@ void assign(YAML::Node node, std::span<const std::string> segments, const YAML::
 
 std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel);
 
-/// "a.b[2].c" as segments; `index` of the one segment that carries "[n]", if any.
-struct KeyPath {
-  std::vector<std::string> segments;
-  std::optional<std::size_t> indexed_segment;
-  std::size_t index = 0;
-};
-
-KeyPath split_key_path(const std::string& path, const Origin& origin) {
-  KeyPath parsed;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    std::string segment = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (segment.empty()) fail(origin, path, "empty key in the key path");
-    if (const std::size_t open = segment.find('['); open != std::string::npos) {
-      const std::string digits = segment.substr(open + 1, segment.size() - open - 2);
-      std::size_t index = 0;
-      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (open == 0 || segment.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
-        fail(origin, path, "'" + segment + "' is not key[index] with a non-negative whole index");
-      if (parsed.indexed_segment) fail(origin, path, "only one [index] is allowed in a key path");
-      parsed.indexed_segment = parsed.segments.size();
-      parsed.index = index;
-      segment.resize(open);
-    }
-    parsed.segments.push_back(std::move(segment));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  return parsed;
-}
-
 /// For "list[i].rest=value": the current list (written out and read back, so every key is
 /// present) with item i patched; the override then replaces the whole list.
 YAML::Node patched_list(const Scenario& current, const KeyPath& key, const YAML::Node& value, const Origin& origin) {
@@ -706,7 +830,8 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
 /// almost certainly a mistake: without an amplitude it adds nothing, without a frequency it
 /// is the constant A sin(phi). The item's position is the file's or the override's that
 /// gave it last. A left-out phase is the usual phi = 0 and draws no warning.
-void warn_about_incomplete_sines(ParseState& state, const Scenario& scenario) {
+void warn_about_incomplete_sines(const ParseState& state, std::map<std::string, std::string>& warnings,
+                                 const Scenario& scenario) {
   const std::string list_path = "disturbance.sine";
   for (std::size_t i = 0; i < scenario.disturbance.sines.size(); ++i) {
     const std::string item_path = list_path + '[' + std::to_string(i) + ']';
@@ -716,7 +841,7 @@ void warn_about_incomplete_sines(ParseState& state, const Scenario& scenario) {
     const auto warn_unless_given = [&](std::string_view key, std::string_view consequence) {
       const std::string path = join(item_path, key);
       if (!state.origins.contains(path))
-        state.warnings[path] = compose_message(o.file, o.line, o.column, path, "missing, so 0: " + std::string(consequence));
+        warnings[path] = compose_message(o.file, o.line, o.column, path, "missing, so 0: " + std::string(consequence));
     };
     warn_unless_given("amplitude", "the item adds nothing");
     warn_unless_given("frequency", "the item is the constant amplitude * sin(phase), not a sine wave");
@@ -759,18 +884,98 @@ std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_fro
 
 }  // namespace
 
+std::string yaml_number(double value) {
+  if (std::isnan(value)) return ".nan";
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  return format_number(value);
+}
+
+std::string yaml_scalar(const ScenarioValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return quote(*text);
+  return yaml_number(std::get<double>(value));
+}
+
+// ---- ScenarioTemplate ---------------------------------------------------------------------
+
+struct ScenarioTemplate::State {
+  std::string file;
+  Scenario scenario;  ///< as read: the design model not yet resolved, not validated
+  ParseState parse;
+};
+
+struct ScenarioTemplate::Key::Access {
+  io::Access<Scenario> access;
+};
+
+ScenarioValue ScenarioTemplate::Key::value_in(const Scenario& scenario) const {
+  if (!access_) throw std::invalid_argument("ScenarioTemplate::Key::value_in: an empty key");
+  return access_->access.get(scenario);
+}
+
+ScenarioTemplate::ScenarioTemplate() : state_(std::make_unique<State>()) {}
+
+ScenarioTemplate::ScenarioTemplate(std::string_view text, const std::string& file_name,
+                                   const std::vector<std::string>& overrides)
+    : state_(std::make_unique<State>()) {
+  state_->file = file_name;
+  Reader(state_->parse, file_name, true)
+      .mapping(detail::load_mapping_document(text, file_name, "scenario"), "", std::span(kScenarioFields),
+               state_->scenario);
+  for (const std::string& override_text : overrides) apply_override(state_->parse, state_->scenario, override_text);
+}
+
+ScenarioTemplate::ScenarioTemplate(const ScenarioTemplate& other) : state_(std::make_unique<State>(*other.state_)) {}
+
+ScenarioTemplate& ScenarioTemplate::operator=(const ScenarioTemplate& other) {
+  if (this != &other) state_ = std::make_unique<State>(*other.state_);
+  return *this;
+}
+
+ScenarioTemplate::ScenarioTemplate(ScenarioTemplate&&) noexcept = default;
+ScenarioTemplate& ScenarioTemplate::operator=(ScenarioTemplate&&) noexcept = default;
+ScenarioTemplate::~ScenarioTemplate() = default;
+
+ScenarioTemplate::Key ScenarioTemplate::key(const std::string& path) const {
+  const Origin origin{"--set " + path, 0, 0};
+  const KeyPath parsed = split_key_path(path, origin);
+  Access<Scenario> access = locate_in(std::span(kScenarioFields), parsed, 0, "", state_->scenario, origin);
+  Key key;
+  key.path_ = path;
+  key.number_ = access.number;
+  key.access_ = std::make_shared<const Key::Access>(Key::Access{std::move(access)});
+  return key;
+}
+
+ScenarioTemplate& ScenarioTemplate::set(const Key& key, const ScenarioValue& value) {
+  if (!key.access_) throw std::invalid_argument("ScenarioTemplate::set: an empty key");
+  // Given as the override "path=value" would be: messages name it so.
+  Origin& origin = state_->parse.origins[key.path_];
+  origin = Origin{"--set " + key.path_ + "=" + yaml_scalar(value), 0, 0};
+  SetContext context{state_->parse, origin, key.path_};
+  key.access_->access.set(state_->scenario, value, context);
+  return *this;
+}
+
+ScenarioTemplate& ScenarioTemplate::set_controller(ControllerType type) {
+  state_->scenario.controller.type = type;
+  state_->parse.origins["controller.type"] = Origin{"--set controller.type=" + std::string(to_string(type)), 0, 0};
+  return *this;
+}
+
+LoadedScenario ScenarioTemplate::resolve() const {
+  LoadedScenario loaded;
+  loaded.scenario = state_->scenario;
+  resolve_design_model(state_->parse, loaded.scenario, loaded.notes);
+  validate(state_->parse, loaded.scenario, state_->file);
+  std::map<std::string, std::string> warnings = state_->parse.warnings;
+  warn_about_incomplete_sines(state_->parse, warnings, loaded.scenario);
+  for (auto& [path, warning] : warnings) loaded.warnings.push_back(std::move(warning));
+  return loaded;
+}
+
 LoadedScenario parse_scenario(std::string_view text, const std::string& file_name,
                               const std::vector<std::string>& overrides) {
-  LoadedScenario loaded;
-  ParseState state;
-  Reader(state, file_name, true)
-      .mapping(detail::load_mapping_document(text, file_name, "scenario"), "", std::span(kScenarioFields), loaded.scenario);
-  for (const std::string& override_text : overrides) apply_override(state, loaded.scenario, override_text);
-  resolve_design_model(state, loaded.scenario, loaded.notes);
-  validate(state, loaded.scenario, file_name);
-  warn_about_incomplete_sines(state, loaded.scenario);
-  for (auto& [path, warning] : state.warnings) loaded.warnings.push_back(std::move(warning));
-  return loaded;
+  return ScenarioTemplate(text, file_name, overrides).resolve();
 }
 
 LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {

@@ -32,9 +32,7 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
   row.metrics.fill(std::numeric_limits<double>::quiet_NaN());
   RunResult result;
   try {
-    const LoadedScenario loaded =
-        parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(index, controller));
-    result = simulate(loaded.scenario);
+    result = simulate(spec.case_scenario(index, controller).scenario);
   } catch (const ScenarioError& e) {
     // The override that carried the value is in the message's file part; the key path and
     // the rule are what a reader of cases.csv needs.

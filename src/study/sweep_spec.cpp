@@ -30,26 +30,6 @@ using detail::YamlReader;
   YamlReader::fail(at, path, problem);
 }
 
-/// A YAML double-quoted string: reads back as exactly `text`, and as a string.
-std::string double_quoted(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (byte < 0x20 || byte == 0x7f) {
-      static constexpr char hex[] = "0123456789ABCDEF";
-      out += "\\x";
-      out += hex[byte >> 4];
-      out += hex[byte & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + '"';
-}
-
 /// `node` as flow YAML that reads back to the same nodes, with the same quoting: yaml-cpp's
 /// emitter drops the quotes of "0.7", which would turn a quoted string into a number and
 /// hide the mistake the scenario parser reports. A plain scalar is written as it was, or
@@ -72,7 +52,7 @@ std::string flow_yaml(const YAML::Node& node) {
       const std::string& tag = node.Tag();
       const bool plain_safe = !text.empty() && text.find_first_of(",[]{}#:\"'\n") == std::string::npos &&
                               text.front() != ' ' && text.back() != ' ';
-      if (tag == "!" || !plain_safe) return double_quoted(text);
+      if (tag == "!" || !plain_safe) return yaml_scalar(text);
       if (tag != "?") return "!<" + tag + "> " + text;
       return text;
     }
@@ -99,83 +79,42 @@ std::string hex16(std::uint64_t value) {
   return out;
 }
 
-/// The node at a --set key path ("a.b[2].c") below `node`, if there is one. Recursive and
-/// without assignments: assigning a yaml-cpp Node writes through it instead of rebinding it.
-std::optional<YAML::Node> find_key(const YAML::Node& node, std::string_view path) {
-  const std::size_t dot = path.find('.');
-  std::string_view segment = path.substr(0, dot);
-  std::optional<std::size_t> index;
-  if (const std::size_t open = segment.find('['); open != std::string_view::npos && segment.back() == ']') {
-    const std::string_view digits = segment.substr(open + 1, segment.size() - open - 2);
-    std::size_t i = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), i);
-    if (digits.empty() || ec != std::errc{} || end != digits.data() + digits.size()) return std::nullopt;
-    index = i;
-    segment = segment.substr(0, open);
-  }
-  if (!node.IsMap()) return std::nullopt;
-  const YAML::Node child = node[std::string(segment)];
-  if (!child) return std::nullopt;
-  if (index && (!child.IsSequence() || *index >= child.size())) return std::nullopt;
-  const YAML::Node found = index ? child[*index] : child;
-  if (dot == std::string_view::npos) return found;
-  return find_key(found, path.substr(dot + 1));
-}
-
-/// The base scenario after `set`, and everything the checks of the key paths need.
+/// The base scenario after `set`, and where each `set` entry is in the spec.
 struct Base {
   std::string file;
   std::string text;
   std::vector<std::string> overrides;  ///< `set`
   std::vector<Origin> marks;           ///< where each override is in the spec
-  LoadedScenario loaded;
-  YAML::Node resolved;  ///< every key of the resolved scenario, design model included
+  ScenarioTemplate scenario;           ///< read once, with `set`
+  LoadedScenario loaded;               ///< resolved and validated: the base values of the varied keys
 };
 
-/// Parses the base scenario with `overrides` (and `extra` after them). A problem with one of
-/// the spec's overrides is reported at its place in the spec, as `prefix.key.path`.
-LoadedScenario parse_base(const YamlReader& r, const Base& base, const std::string& prefix,
-                          const std::vector<std::pair<std::string, Origin>>& extra = {}) {
-  std::vector<std::string> all = base.overrides;
-  for (const auto& [text, mark] : extra) all.push_back(text);
+/// Reads the base scenario with `set` into base.scenario and resolves it. A problem with
+/// one of the `set` entries is reported at its place in the spec, as `set.key.path`.
+void read_base(Base& base) {
   try {
-    return parse_scenario(base.text, base.file, all);
+    base.scenario = ScenarioTemplate(base.text, base.file, base.overrides);
+    base.loaded = base.scenario.resolve();
   } catch (const ScenarioError& e) {
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      if (e.file() != "--set " + all[i]) continue;
-      const bool from_set = i < base.overrides.size();
-      fail(from_set ? base.marks[i] : extra[i - base.overrides.size()].second,
-             (from_set ? std::string("set") : prefix) + (e.key_path().empty() ? "" : "." + e.key_path()), e.problem());
-    }
+    for (std::size_t i = 0; i < base.overrides.size(); ++i)
+      if (e.file() == "--set " + base.overrides[i])
+        fail(base.marks[i], "set" + (e.key_path().empty() ? "" : "." + e.key_path()), e.problem());
     throw;
   }
 }
 
-/// What kind of value the base scenario has at a varied key path.
-enum class KeyKind { number, text };
-
-/// Checks that `path` names one value of the base scenario and returns its kind and text.
-std::pair<KeyKind, std::string> check_key_path(const YamlReader& r, const Base& base, const std::string& prefix,
-                                               const std::string& path, const Origin& mark) {
-  const std::string where = prefix + "." + path;
-  if (path == "controller.type") fail(mark, where, "the controllers are given by 'controllers', not varied as a key");
-  const std::optional<YAML::Node> found = find_key(base.resolved, path);
-  if (!found) {
-    // Not a key: let the scenario parser say why, with its "did you mean" hint.
-    (void)parse_base(r, base, prefix, {{path + "=0", mark}});
-    fail(mark, where, "not a key of the base scenario");
+/// The key of the base scenario at `path`, given at `mark` under `prefix` of the spec; the
+/// scenario's messages (unknown key with "did you mean", index out of range, a section or a
+/// list named) are reported there, as `prefix.key.path`.
+ScenarioTemplate::Key check_key_path(const Base& base, const std::string& prefix, const std::string& path,
+                                     const Origin& mark) {
+  if (path == "controller.type")
+    fail(mark, prefix + "." + path, "the controllers are given by 'controllers', not varied as a key");
+  try {
+    return base.scenario.key(path);
+  } catch (const ScenarioError& e) {
+    fail(mark, prefix + (e.key_path().empty() ? "" : "." + e.key_path()), e.problem());
   }
-  const YAML::Node& node = *found;
-  if (node.IsMap())
-    fail(mark, where,
-           "is a section, not a value: vary one of its keys (e.g. " + path + "." + node.begin()->first.Scalar() + ")");
-  if (node.IsSequence())
-    fail(mark, where,
-           "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." +
-               (node.size() > 0 && node[0].IsMap() ? node[0].begin()->first.Scalar() : "key") + ")");
-  double value = 0.0;
-  if (detail::number_problem(node, value)) return {KeyKind::text, node.Scalar()};
-  return {KeyKind::number, node.Scalar()};
 }
 
 /// The value of a distribution's key that names one number.
@@ -228,13 +167,9 @@ Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const st
 }  // namespace
 
 std::string override_text(const SweepValue& value) {
-  // Quoted, so that a text that looks like something else in YAML ("null", "1e3", "a: b")
-  // stays the text it was; a text key accepts any string.
-  if (const auto* text = std::get_if<std::string>(&value)) return double_quoted(*text);
-  const double x = std::get<double>(value);
-  if (std::isnan(x)) return ".nan";
-  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-  return format_number(x);
+  // Texts quoted, so that one that looks like something else in YAML ("null", "1e3",
+  // "a: b") stays the text it was; a text key accepts any string.
+  return yaml_scalar(value);
 }
 
 std::string cell_text(const SweepValue& value) {
@@ -283,6 +218,14 @@ std::vector<std::string> SweepSpec::case_overrides(std::size_t index, Controller
   return out;
 }
 
+LoadedScenario SweepSpec::case_scenario(std::size_t index, ControllerType controller) const {
+  const std::vector<SweepValue> values = case_values(index);
+  ScenarioTemplate scenario = base;
+  for (std::size_t k = 0; k < parameters.size(); ++k) scenario.set(parameters[k].key, values[k]);
+  scenario.set_controller(controller);
+  return scenario.resolve();
+}
+
 std::vector<std::string> SweepSpec::key_paths() const {
   std::vector<std::string> out;
   for (const SweepParameter& p : parameters) out.push_back(p.key_path);
@@ -317,10 +260,8 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
       base.marks.push_back(e.origin);
     }
   }
-  base.loaded = parse_base(r, base, "set");
-  Scenario with_model = base.loaded.scenario;
-  with_model.controller_model_from_vessel = false;  // so that to_yaml writes controller.model too
-  base.resolved = YAML::Load(to_yaml(with_model, false));
+  read_base(base);
+  spec.base = base.scenario;
   spec.base_text = base.text;
   spec.overrides = base.overrides;
   spec.warnings = base.loaded.warnings;
@@ -361,17 +302,21 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
     for (const auto& e : r.entries(grid->value, grid->origin, "grid", {})) {
       const std::string where = "grid." + e.key;
       check_not_set(e, where);
-      const auto [kind, base_text] = check_key_path(r, base, "grid", e.key, e.origin);
-      SweepParameter p{e.key, {}, {}};
+      SweepParameter p{e.key, check_key_path(base, "grid", e.key, e.origin), {}, {}};
       for (const auto& item : r.list(e.value, e.origin, where)) {
         const std::string& item_path = item.key;
-        if (kind == KeyKind::number) {
+        if (p.key.is_number()) {
           p.values.emplace_back(r.number(item.value, item.origin, item_path));
-        } else {
-          const SweepValue value = r.text(item.value, item.origin, item_path);
-          (void)parse_base(r, base, "grid", {{e.key + "=" + override_text(value), item.origin}});
-          p.values.push_back(value);
+          continue;
         }
+        // A text must also be one the key accepts (an enumeration's name), checked here once.
+        const SweepValue value = r.text(item.value, item.origin, item_path);
+        try {
+          ScenarioTemplate(base.scenario).set(p.key, value);
+        } catch (const ScenarioError& error) {
+          fail(item.origin, "grid." + error.key_path(), error.problem());
+        }
+        p.values.push_back(value);
       }
       if (p.values.empty()) fail(r.at_value(e.value, e.origin), where, "the list is empty");
       if (cases > kMaxCases / p.values.size())
@@ -396,13 +341,15 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
         for (const auto& d : r.entries(e.value, e.origin, "monte_carlo.draws", {})) {
           const std::string where = "monte_carlo.draws." + d.key;
           check_not_set(d, where);
-          const auto [kind, base_text] = check_key_path(r, base, "monte_carlo.draws", d.key, d.origin);
-          if (kind != KeyKind::number)
+          ScenarioTemplate::Key key = check_key_path(base, "monte_carlo.draws", d.key, d.origin);
+          // The base value is the resolved one: an omitted design model's is the vessel's.
+          const SweepValue base_value = key.value_in(base.loaded.scenario);
+          if (!key.is_number())
             fail(d.origin, where,
-                   "is not a number ('" + base_text + "'): draw numbers only; a grid can list other values");
-          double base_value = 0.0;
-          (void)detail::number_problem(*find_key(base.resolved, d.key), base_value);
-          spec.parameters.push_back(SweepParameter{d.key, {}, read_distribution(r, d, where, base_value)});
+                 "is not a number ('" + std::get<std::string>(base_value) +
+                     "'): draw numbers only; a grid can list other values");
+          const Distribution distribution = read_distribution(r, d, where, std::get<double>(base_value));
+          spec.parameters.push_back(SweepParameter{d.key, std::move(key), {}, distribution});
         }
       }
     }

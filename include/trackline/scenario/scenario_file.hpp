@@ -7,9 +7,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "trackline/control/controller.hpp"
@@ -88,6 +90,85 @@ struct LoadedScenario {
 /// @throws InputError if the file is missing or unreadable; ScenarioError as parse_scenario.
 [[nodiscard]] LoadedScenario load_scenario(const std::filesystem::path& file,
                                            const std::vector<std::string>& overrides = {});
+
+/// A value given to one key: a number, or the text of a string or enumeration key
+/// (controller.sold_start, name).
+using ScenarioValue = std::variant<double, std::string>;
+
+/// A scenario read once (text and overrides), from which variants are built by setting
+/// values at key paths through the field tables, without reading text again: the cases of a
+/// sweep. `resolve()` then does what parse_scenario does after the overrides, so
+/// `ScenarioTemplate(text, file, overrides).set(key, v).resolve()` equals
+/// `parse_scenario(text, file, overrides + {"key=v"})`, notes, messages and all (warnings
+/// are those of the text and the overrides: a value set later draws none). Copyable; a copy
+/// is independent.
+class ScenarioTemplate {
+ public:
+  /// One value of the scenario, named by a key path ("vessel.K", "disturbance.sine[0].phase")
+  /// and checked once by `key()`, to be set many times.
+  class Key {
+   public:
+    Key() = default;
+    [[nodiscard]] const std::string& path() const noexcept { return path_; }
+    /// True if the key takes a number, false for a text (a string or an enumeration).
+    [[nodiscard]] bool is_number() const noexcept { return number_; }
+    /// The key's value in `scenario`.
+    [[nodiscard]] ScenarioValue value_in(const Scenario& scenario) const;
+
+   private:
+    friend class ScenarioTemplate;
+    struct Access;
+    std::string path_;
+    bool number_ = false;
+    std::shared_ptr<const Access> access_;  ///< how to reach the value; immutable, shared by copies
+  };
+
+  /// The default scenario, as `parse_scenario("{}", "")` reads it.
+  ScenarioTemplate();
+  /// Reads `text` and applies `overrides` exactly as parse_scenario does, without resolving
+  /// the design model or validating yet.
+  /// @throws ScenarioError on invalid content or an invalid override (not on a rule that
+  /// only `resolve()` checks).
+  ScenarioTemplate(std::string_view text, const std::string& file_name, const std::vector<std::string>& overrides = {});
+  ScenarioTemplate(const ScenarioTemplate& other);
+  ScenarioTemplate& operator=(const ScenarioTemplate& other);
+  ScenarioTemplate(ScenarioTemplate&&) noexcept;
+  ScenarioTemplate& operator=(ScenarioTemplate&&) noexcept;
+  ~ScenarioTemplate();
+
+  /// The key at `path`, which must name one value (not a section or a list) of this
+  /// scenario; a list item's index must be within the list. The messages are those of
+  /// `--set path=...` (unknown key with "did you mean", index out of range), or "is a
+  /// section, not a value: ..." / "is a list, not a value: ...".
+  /// @throws ScenarioError whose file() is "--set path", key_path() the offending part.
+  [[nodiscard]] Key key(const std::string& path) const;
+
+  /// Sets `key` to `value`, as the override "path=value" would; an enumeration's text must
+  /// be one of its names and a number key needs a number.
+  /// @throws ScenarioError as the override would (key_path() is the key's path).
+  ScenarioTemplate& set(const Key& key, const ScenarioValue& value);
+
+  /// Sets controller.type, as the override "controller.type=..." would.
+  ScenarioTemplate& set_controller(ControllerType type);
+
+  /// Resolves the design model (the controller.model keys given by neither the text, the
+  /// overrides nor set() are the vessel's) and validates, as parse_scenario does.
+  /// @throws ScenarioError on a rule the scenario breaks.
+  [[nodiscard]] LoadedScenario resolve() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+/// `value` as YAML: the shortest text that reads back to the same double
+/// (trackline::format_number), with YAML's .inf, -.inf and .nan for the specials. The one
+/// place where a number is spelt for YAML: the scenario writer and the sweep overrides use it.
+[[nodiscard]] std::string yaml_number(double value);
+
+/// `value` as a YAML scalar that reads back as the same value: a number as yaml_number, a
+/// text double-quoted (so "null", "1e3" or "a: b" stay texts).
+[[nodiscard]] std::string yaml_scalar(const ScenarioValue& value);
 
 /// The scenario as YAML with every key, which parse_scenario reads back to an identical
 /// Scenario (doubles in their shortest round-trip form). With `comments`, each line carries

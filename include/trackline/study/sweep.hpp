@@ -25,6 +25,7 @@
 
 #include "trackline/control/controller.hpp"
 #include "trackline/output/json.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/random.hpp"
 
 namespace trackline::io {
@@ -44,11 +45,11 @@ struct Distribution {
 
 /// One value given to a key: a number, or the text of a YAML scalar (a string key such as
 /// controller.sold_start).
-using SweepValue = std::variant<double, std::string>;
+using SweepValue = ScenarioValue;
 
-/// The value as the right-hand side of a --set override: numbers in the shortest text that
-/// reads back to the same double (trackline::format_number; .inf, -.inf, .nan in YAML's
-/// spelling), text as it was written.
+/// The value as the right-hand side of a --set override (io::yaml_scalar): numbers in the
+/// shortest text that reads back to the same double (.inf, -.inf, .nan in YAML's spelling),
+/// texts double-quoted.
 [[nodiscard]] std::string override_text(const SweepValue& value);
 
 /// The value as a cases.csv cell: numbers as io::append_number, text as it is.
@@ -57,6 +58,7 @@ using SweepValue = std::variant<double, std::string>;
 /// One key that the sweep varies.
 struct SweepParameter {
   std::string key_path;            ///< as for --set, e.g. "disturbance.sine[0].amplitude"; its cases.csv column
+  ScenarioTemplate::Key key;       ///< the key path found in the base scenario
   std::vector<SweepValue> values;  ///< grid: its values, in the spec's order
   Distribution distribution;       ///< Monte Carlo: how it is drawn
 };
@@ -67,7 +69,8 @@ struct SweepSpec {
 
   std::string file;                         ///< the spec's file name, for messages
   std::filesystem::path base_file;          ///< the base scenario, resolved against the spec's directory
-  std::string base_text;                    ///< its content, read once
+  std::string base_text;                    ///< its content, read once (for the hash)
+  ScenarioTemplate base;                    ///< the base scenario read once, with `set`; each case is a copy of it
   std::vector<std::string> overrides;       ///< `set`: "key.path=value", applied first, in order
   std::vector<ControllerType> controllers;  ///< each case runs once per controller, in this order
   Design design = Design::grid;
@@ -89,8 +92,14 @@ struct SweepSpec {
   [[nodiscard]] std::vector<SweepValue> case_values(std::size_t index) const;
 
   /// The overrides that make case `index` with `controller` out of the base scenario: `set`,
-  /// then "key.path=value" per parameter, then "controller.type=...".
+  /// then "key.path=value" per parameter, then "controller.type=...". `case_scenario` builds
+  /// the same scenario without reading text.
   [[nodiscard]] std::vector<std::string> case_overrides(std::size_t index, ControllerType controller) const;
+
+  /// Case `index` with `controller`: a copy of `base` with each parameter's value set and
+  /// controller.type, resolved and validated as parse_scenario with case_overrides would.
+  /// @throws ScenarioError on a value the scenario rules refuse; std::out_of_range as case_values.
+  [[nodiscard]] LoadedScenario case_scenario(std::size_t index, ControllerType controller) const;
 
   /// The varied key paths, in order.
   [[nodiscard]] std::vector<std::string> key_paths() const;
@@ -160,8 +169,8 @@ struct CaseRow {
   friend bool operator==(const CaseRow&, const CaseRow&) = default;
 };
 
-/// Builds case `index` with `controller` and runs it. A scenario the rules refuse gives an
-/// `invalid` row whose reason is the parser's "key.path: problem"; a non-finite run gives a
+/// Builds case `index` with `controller` (SweepSpec::case_scenario) and runs it. A scenario
+/// the rules refuse gives an `invalid` row whose reason is the parser's "key.path: problem"; a non-finite run gives a
 /// `non_finite` row naming the step and time. Neither throws.
 [[nodiscard]] CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType controller);
 
