@@ -34,9 +34,9 @@ Command add_merge(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "merge", "Join the shards of a sweep (trackline sweep --shard K/N) into the result of the whole sweep");
   app->footer(
-      "\nEach DIR holds the cases.csv and shard.json of one shard. The shards must come from the same spec (and "
+      "\nEach DIR holds the rows.json and shard.json of one shard. The shards must come from the same spec (and "
       "trackline version) and together hold every case once; otherwise nothing is written and the exit code is 65. "
-      "Writes DIR/cases.csv, DIR/summary.json, DIR/shard.json and the ITAE figure exactly as the unsharded sweep "
+      "Writes DIR/cases.csv, DIR/rows.json, DIR/summary.json, DIR/shard.json and the ITAE figure exactly as the unsharded sweep "
       "would (cases.csv and summary.json byte for byte); exit 1 if a case failed.\n");
   app->add_option("DIR", options->parts, "Shard directories, in any order")->required();
   app->add_option("--out", options->out, "Output directory, created if missing")

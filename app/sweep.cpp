@@ -150,7 +150,8 @@ Command add_sweep(CLI::App& parent) {
       "sweep", "Run a batch study: a base scenario over a grid or Monte Carlo draws of any keys, per controller");
   app->footer(
       "\nSPEC names a base scenario, the controllers and the cases (docs/sweep.md). Writes DIR/cases.csv (one row "
-      "per case and controller), DIR/summary.json (statistics per controller), DIR/shard.json and the ITAE figure "
+      "per case and controller), DIR/rows.json (the same rows for merge), DIR/summary.json (statistics per "
+      "controller), DIR/shard.json and the ITAE figure "
       "DIR/itae.gp (with gnuplot on PATH also DIR/itae.png and .svg), all together or not at all. The files are "
       "byte-identical for any --jobs; shards joined by `trackline merge` equal the unsharded run. A case that fails "
       "(non-finite, or a drawn value the scenario rules refuse) is recorded with its reason and the others go on; "

@@ -1,7 +1,6 @@
-// Sweep results (docs/sweep.md): cases.csv written and read back, summary.json, shard.json,
+// Sweep results (docs/sweep.md): cases.csv, rows.json written and read back, summary.json, shard.json,
 // merging shards, and writing one result directory as a batch.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -34,77 +33,6 @@ void append_cell(std::string& out, std::string_view cell) {
     out += c;
   }
   out += '"';
-}
-
-/// One cell as read, with its place for messages.
-struct Cell {
-  std::string text;
-  int line = 0;
-  int column = 0;
-};
-
-/// Splits CSV text into records of cells (RFC 4180 quoting; "\n" or "\r\n" line ends).
-std::vector<std::vector<Cell>> split_csv(std::string_view text, const std::string& file) {
-  enum class State { start, plain, quoted, closed };  // closed: after a quoted cell's last quote
-  std::vector<std::vector<Cell>> records;
-  std::vector<Cell> record;
-  Cell cell{{}, 1, 1};
-  State state = State::start;
-  int line = 1, column = 1;
-  const auto end_cell = [&](int next_line, int next_column) {
-    record.push_back(std::move(cell));
-    cell = Cell{{}, next_line, next_column};
-    state = State::start;
-  };
-  for (std::size_t i = 0; i < text.size(); ++i, ++column) {
-    const char c = text[i];
-    if (state == State::quoted) {
-      if (c != '"') {
-        cell.text += c;
-        if (c == '\n') {
-          ++line;
-          column = 0;
-        }
-      } else if (i + 1 < text.size() && text[i + 1] == '"') {
-        cell.text += '"';
-        ++i;
-        ++column;
-      } else {
-        state = State::closed;
-      }
-      continue;
-    }
-    if (c == ',') {
-      end_cell(line, column + 1);
-      continue;
-    }
-    if (c == '\n' || (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n')) {
-      if (c == '\r') ++i;
-      end_cell(line + 1, 1);
-      records.push_back(std::move(record));
-      record.clear();
-      ++line;
-      column = 0;
-      continue;
-    }
-    if (state == State::closed) throw ScenarioError(file, line, column, "", "text after a closing quote");
-    if (c == '"') {
-      if (state != State::start) throw ScenarioError(file, line, column, "", "a quote inside an unquoted cell");
-      state = State::quoted;
-      continue;
-    }
-    cell.text += c;
-    state = State::plain;
-  }
-  if (state == State::quoted) throw ScenarioError(file, cell.line, cell.column, "", "a quoted cell is not closed");
-  if (state != State::start || !record.empty())
-    throw ScenarioError(file, line, column, "", "the last line does not end in a line break");
-  return records;
-}
-
-[[noreturn]] void bad_cell(const std::string& file, const Cell& cell, const std::string& column,
-                           const std::string& problem) {
-  throw ScenarioError(file, cell.line, cell.column, column, problem);
 }
 
 /// The metric `name` of the non-failed rows of `controller` whose value is finite.
@@ -181,68 +109,117 @@ std::string cases_csv(const std::vector<std::string>& parameters, const std::vec
   return out;
 }
 
-std::vector<CaseRow> parse_cases_csv(std::string_view text, const std::string& file,
-                                     const std::vector<std::string>& parameters) {
-  const std::vector<std::vector<Cell>> records = split_csv(text, file);
-  const std::vector<std::string> columns = sweep_columns(parameters);
-  if (records.empty()) throw ScenarioError(file, 0, 0, "", "empty file: expected the header of cases.csv");
-  std::vector<std::string> header;
-  for (const Cell& c : records.front()) header.push_back(c.text);
-  if (header != columns) {
-    std::string expected;
-    for (const std::string& c : columns) expected += (expected.empty() ? "" : ",") + c;
-    throw ScenarioError(file, 1, 1, "", "the header is not the one shard.json implies: " + expected);
+namespace {
+
+constexpr std::string_view kRowsFormat = "trackline-sweep-rows/1";
+
+/// A metric in rows.json: JSON has no NaN or infinity, so NaN is null and the infinities
+/// are the strings "inf" and "-inf"; finite doubles are written in a form that reads back
+/// to the same bits.
+Json metric_json(double value) {
+  if (std::isnan(value)) return nullptr;
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return value;
+}
+
+}  // namespace
+
+Json rows_json(const SweepInfo& info, const std::vector<CaseRow>& rows) {
+  Json list = Json::array();
+  for (const CaseRow& row : rows) {
+    Json r;
+    r["case"] = row.case_index;
+    r["controller"] = std::string(to_string(row.controller));
+    Json values = Json::object();
+    for (std::size_t k = 0; k < info.parameters.size() && k < row.values.size(); ++k)
+      values[info.parameters[k]] = row.values[k];
+    r["values"] = std::move(values);
+    r["status"] = std::string(to_string(row.status));
+    Json metrics = Json::object();
+    for (std::size_t m = 0; m < sweep_metric_names.size(); ++m)
+      metrics[std::string(sweep_metric_names[m])] = metric_json(row.metrics[m]);
+    r["metrics"] = std::move(metrics);
+    r["steps"] = row.steps;
+    r["reason"] = row.reason;
+    list.push_back(std::move(r));
   }
+  Json j;
+  j["format"] = std::string(kRowsFormat);
+  j["spec_hash"] = info.spec_hash;
+  j["rows"] = std::move(list);
+  return j;
+}
+
+std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& file, const SweepInfo& info) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw ScenarioError(file, 0, 0, "", std::string("not JSON: ") + e.what());
+  }
+  const auto bad = [&](const std::string& key, const std::string& problem) {
+    return ScenarioError(file, 0, 0, key, problem);
+  };
+  /// The members of object `o` at `path`, which must be exactly `keys`, in any order.
+  const auto members = [&](const Json& o, const std::string& path, const std::vector<std::string>& keys) {
+    if (!o.is_object()) throw bad(path, "expected a JSON object");
+    for (const auto& [key, value] : o.items())
+      if (std::find(keys.begin(), keys.end(), key) == keys.end())
+        throw bad(path.empty() ? key : path + "." + key, "unknown key");
+    for (const std::string& key : keys)
+      if (!o.contains(key)) throw bad(path.empty() ? key : path + "." + key, "missing");
+  };
+  members(j, "", {"format", "spec_hash", "rows"});
+  if (j["format"] != std::string(kRowsFormat)) throw bad("format", "expected '" + std::string(kRowsFormat) + "'");
+  if (j["spec_hash"] != info.spec_hash)
+    throw bad("spec_hash", "expected " + info.spec_hash + ", the spec_hash of its shard.json");
+  const Json& list = j["rows"];
+  if (!list.is_array()) throw bad("rows", "expected a list");
+  std::vector<std::string> metric_keys(sweep_metric_names.begin(), sweep_metric_names.end());
   std::vector<CaseRow> rows;
-  for (std::size_t r = 1; r < records.size(); ++r) {
-    const std::vector<Cell>& cells = records[r];
-    if (cells.size() != columns.size())
-      throw ScenarioError(file, cells.front().line, 1, "",
-                          std::to_string(cells.size()) + " cells, expected " + std::to_string(columns.size()));
+  for (std::size_t r = 0; r < list.size(); ++r) {
+    const Json& item = list[r];
+    const std::string at = "rows[" + std::to_string(r) + "]";
+    members(item, at, {"case", "controller", "values", "status", "metrics", "steps", "reason"});
     CaseRow row;
-    std::size_t c = 0;
-    const auto whole = [&](const Cell& cell, const std::string& name, auto& out) {
-      const auto [end, ec] = std::from_chars(cell.text.data(), cell.text.data() + cell.text.size(), out);
-      if (cell.text.empty() || ec != std::errc{} || end != cell.text.data() + cell.text.size())
-        bad_cell(file, cell, name, "'" + cell.text + "' is not a whole number");
-    };
-    whole(cells[c++], "case", row.case_index);
-    const Cell& controller = cells[c++];
-    const std::optional<ControllerType> type = parse_controller_type(controller.text);
-    if (!type) bad_cell(file, controller, "controller", "'" + controller.text + "' is not a controller");
+    if (!item["case"].is_number_unsigned()) throw bad(at + ".case", "expected a whole number >= 0");
+    row.case_index = item["case"].get<std::size_t>();
+    const Json& controller = item["controller"];
+    const std::optional<ControllerType> type =
+        controller.is_string() ? parse_controller_type(controller.get<std::string>()) : std::nullopt;
+    if (!type) throw bad(at + ".controller", controller.dump() + " is not a controller");
     row.controller = *type;
-    for (std::size_t k = 0; k < parameters.size(); ++k) row.values.push_back(cells[c++].text);
-    const Cell& status = cells[c++];
-    const auto known =
-        std::find_if(kStatuses.begin(), kStatuses.end(), [&](CaseStatus s) { return to_string(s) == status.text; });
-    if (known == kStatuses.end()) bad_cell(file, status, "status", "'" + status.text + "' is not a status");
+    members(item["values"], at + ".values", info.parameters);
+    for (const std::string& p : info.parameters) {
+      const Json& v = item["values"][p];
+      if (!v.is_string()) throw bad(at + ".values." + p, "expected the cases.csv cell as a string");
+      row.values.push_back(v.get<std::string>());
+    }
+    const Json& status = item["status"];
+    const auto known = std::find_if(kStatuses.begin(), kStatuses.end(), [&](CaseStatus s) {
+      return status.is_string() && to_string(s) == status.get<std::string>();
+    });
+    if (known == kStatuses.end()) throw bad(at + ".status", status.dump() + " is not a status");
     row.status = *known;
-    const bool ran = row.status != CaseStatus::invalid;
+    members(item["metrics"], at + ".metrics", metric_keys);
     for (std::size_t m = 0; m < sweep_metric_names.size(); ++m) {
-      const Cell& cell = cells[c++];
-      const std::string name(sweep_metric_names[m]);
-      if (!ran) {
-        if (!cell.text.empty()) bad_cell(file, cell, name, "an invalid case has no metrics, got '" + cell.text + "'");
+      const Json& v = item["metrics"][metric_keys[m]];
+      if (v.is_number()) {
+        row.metrics[m] = v.get<double>();
+      } else if (v.is_null()) {
         row.metrics[m] = std::numeric_limits<double>::quiet_NaN();
-        continue;
+      } else if (v == "inf" || v == "-inf") {
+        row.metrics[m] = v == "inf" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+      } else {
+        throw bad(at + ".metrics." + metric_keys[m], "expected a number, null, \"inf\" or \"-inf\", got " + v.dump());
       }
-      // from_chars reads the shortest round-trip text back to the very same double, and
-      // "nan", "inf", "-inf" as append_number writes them.
-      const auto [end, ec] = std::from_chars(cell.text.data(), cell.text.data() + cell.text.size(), row.metrics[m]);
-      if (cell.text.empty() || ec != std::errc{} || end != cell.text.data() + cell.text.size())
-        bad_cell(file, cell, name, "'" + cell.text + "' is not a number");
     }
-    const Cell& steps = cells[c++];
-    if (ran) {
-      whole(steps, "steps", row.steps);
-    } else if (!steps.text.empty()) {
-      bad_cell(file, steps, "steps", "an invalid case has no steps, got '" + steps.text + "'");
-    }
-    const Cell& reason = cells[c++];
-    row.reason = reason.text;
+    if (!item["steps"].is_number_integer()) throw bad(at + ".steps", "expected a whole number");
+    row.steps = item["steps"].get<std::int64_t>();
+    if (!item["reason"].is_string()) throw bad(at + ".reason", "expected a string");
+    row.reason = item["reason"].get<std::string>();
     if (failed(row.status) == row.reason.empty())
-      bad_cell(file, reason, "reason",
-               failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
+      throw bad(at + ".reason", failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
     rows.push_back(std::move(row));
   }
   return rows;
@@ -355,24 +332,24 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
 
 SweepPart read_sweep_part(const std::filesystem::path& directory) {
   const std::filesystem::path shard_file = directory / "shard.json";
-  const std::filesystem::path rows_file = directory / "cases.csv";
+  const std::filesystem::path rows_file = directory / "rows.json";
   auto [info, rows] = parse_shard_json(detail::read_text_file(shard_file, "shard file"), shard_file.string());
-  SweepPart part{directory.string(), info,
-                 parse_cases_csv(detail::read_text_file(rows_file, "sweep rows"), rows_file.string(), info.parameters)};
   const std::string file = rows_file.string();
+  SweepPart part{directory.string(), info, parse_rows_json(detail::read_text_file(rows_file, "sweep rows"), file, info)};
   if (part.rows.size() != rows)
     throw ScenarioError(
         file, 0, 0, "",
         std::to_string(part.rows.size()) + " rows, but " + shard_file.string() + " says " + std::to_string(rows));
   for (std::size_t r = 0; r < part.rows.size(); ++r) {
     const CaseRow& row = part.rows[r];
+    const std::string at = "rows[" + std::to_string(r) + "]";
     if (row.case_index >= info.cases || !info.shard.contains(row.case_index))
-      throw ScenarioError(file, static_cast<int>(r) + 2, 1, "case",
+      throw ScenarioError(file, 0, 0, at + ".case",
                           std::to_string(row.case_index) + " is not a case of shard " + shard_text(info.shard) +
                               " of " + std::to_string(info.cases) + " cases");
     if (std::find(info.controllers.begin(), info.controllers.end(), row.controller) == info.controllers.end())
       throw ScenarioError(
-          file, static_cast<int>(r) + 2, 1, "controller",
+          file, 0, 0, at + ".controller",
           std::string(to_string(row.controller)) + " is not one of " + controller_list(info.controllers));
   }
   return part;
@@ -453,6 +430,7 @@ SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepIn
   batch.write(cases, cases_csv(info.parameters, rows));
   SweepOutputs out;
   out.summary = sweep_summary(info, rows);
+  batch.write(dir / "rows.json", json_text(rows_json(info, rows)));
   batch.write(dir / "summary.json", json_text(out.summary));
   batch.write(dir / "shard.json", json_text(shard_json(info, rows.size())));
 

@@ -20,14 +20,14 @@ set(needs_runs FIXTURES_REQUIRED cli_sweep_runs)
 # independent reference): the draws are the same on every platform.
 trackline_cli_test(sweep_jobs1 CODE 0 ARGS sweep ${F}/sweep_mc.yaml --jobs 1 --out out --no-figures ${runs}
   STDOUT_HAS "12 cases x 3 controllers (Monte Carlo, seed 7)" "FDO-TLC" "ITAE w_e" "wrote out/"
-  EXISTS out/cases.csv out/summary.json out/shard.json out/itae.gp ABSENT out/itae.png "out/.*"
+  EXISTS out/cases.csv out/rows.json out/summary.json out/shard.json out/itae.gp ABSENT out/itae.png "out/.*"
   CSV out/cases.csv CSV_HEADER "${TRACKLINE_SWEEP_MC_HEADER}" CSV_ROWS 36
   CSV_CELLS "1,case=0" "1,controller=tlc" "1,vessel.K=0.6309966497680212" "1,vessel.T=0.3050790822665064"
             "2,controller=ndo-tlc" "3,controller=fdo-tlc" "36,case=11" "1,reason="
   JSON out/summary.json JSON_KEYS ${TRACKLINE_SWEEP_SUMMARY_KEYS} JSON_EQ cases=12)
 trackline_cli_test(sweep_jobs2 CODE 0 ARGS sweep ${F}/sweep_mc.yaml --jobs 2 --out out --no-figures ${needs_runs}
   SAME out/cases.csv=${W}/sweep_jobs1/out/cases.csv out/summary.json=${W}/sweep_jobs1/out/summary.json
-       out/shard.json=${W}/sweep_jobs1/out/shard.json
+       out/shard.json=${W}/sweep_jobs1/out/shard.json out/rows.json=${W}/sweep_jobs1/out/rows.json
   JSON out/shard.json JSON_EQ format=trackline-sweep-shard/1 cases=12 shard=0 shards=1 rows=36)
 trackline_cli_test(sweep_jobs_default CODE 0 ARGS sweep ${F}/sweep_mc.yaml --out out --no-figures ${needs_runs}
   SAME out/cases.csv=${W}/sweep_jobs1/out/cases.csv out/summary.json=${W}/sweep_jobs1/out/summary.json)
@@ -48,7 +48,7 @@ trackline_cli_test(sweep_merge2 CODE 0
   ARGS merge ${W}/sweep_shard_1of2/out ${W}/sweep_shard_0of2/out --out out --no-figures ${needs_runs}
   STDOUT_HAS "merged 2 directories: 12 cases x 3 controllers"
   SAME out/cases.csv=${W}/sweep_jobs1/out/cases.csv out/summary.json=${W}/sweep_jobs1/out/summary.json
-       out/shard.json=${W}/sweep_jobs1/out/shard.json)
+       out/shard.json=${W}/sweep_jobs1/out/shard.json out/rows.json=${W}/sweep_jobs1/out/rows.json)
 trackline_cli_test(sweep_merge3 CODE 0
   ARGS merge ${W}/sweep_shard_2of3/out ${W}/sweep_shard_0of3/out ${W}/sweep_shard_1of3/out --out out --no-figures
   ${needs_runs}

@@ -1,5 +1,5 @@
 // Batch studies (sweep.hpp, docs/sweep.md): the portable random numbers, seeds, grid order,
-// statistics, spec parsing, cases.csv round trips, merging shards, and a small real sweep
+// statistics, spec parsing, rows.json round trips, merging shards, and a small real sweep
 // whose rows do not depend on the thread count or the sharding.
 //
 // The reference values of the random numbers come from an independent Python implementation
@@ -416,47 +416,70 @@ void expect_same_rows(const std::vector<CaseRow>& a, const std::vector<CaseRow>&
 
 const std::vector<std::string> kParameters{"vessel.K", "name"};
 
-TEST(SweepResults, CasesCsvRoundTripsExactly) {
-  const std::vector<CaseRow> rows = made_up_rows(6);
-  const std::string text = cases_csv(kParameters, rows);
-  const std::vector<CaseRow> back = parse_cases_csv(text, "cases.csv", kParameters);
-  expect_same_rows(rows, back);
-  EXPECT_EQ(cases_csv(kParameters, back), text);
+SweepInfo made_up_info(std::size_t cases, Shard shard = {}) {
+  return SweepInfo{"0123456789abcdef", "9.9.9", cases, {ControllerType::tlc, ControllerType::fdo_tlc},
+                   kParameters,        shard};
+}
+
+TEST(SweepResults, CasesCsvQuotesCellsAndLeavesInvalidMetricsEmpty) {
+  const std::string text = cases_csv(kParameters, made_up_rows(6));
   EXPECT_NE(text.find(",\"a, \"\"quoted\"\" text\","), std::string::npos);
   EXPECT_NE(text.find("\n3,tlc,0.300000,\"a, \"\"quoted\"\" text\",invalid,,,,,,,,,,\"vessel.T"), std::string::npos);
 }
 
-TEST(SweepResults, CasesCsvErrorsNameLineAndColumn) {
-  const std::string header = cases_csv(kParameters, {});
-  const auto error = [&](const std::string& text) {
+TEST(SweepResults, RowsJsonRoundTripsExactly) {
+  const SweepInfo info = made_up_info(6);
+  const std::vector<CaseRow> rows = made_up_rows(6);
+  const std::string text = json_text(rows_json(info, rows));
+  const std::vector<CaseRow> back = parse_rows_json(text, "rows.json", info);
+  expect_same_rows(rows, back);
+  // What merge writes from the rows read back is the CSV of the rows computed, byte for byte.
+  EXPECT_EQ(cases_csv(kParameters, back), cases_csv(kParameters, rows));
+  EXPECT_EQ(json_text(rows_json(info, back)), text);
+  EXPECT_NE(text.find("\"final_abs_we\": \"-inf\""), std::string::npos);
+  EXPECT_NE(text.find("\"final_abs_y\": null"), std::string::npos);
+}
+
+TEST(SweepResults, RowsJsonErrorsNameTheRowAndKey) {
+  const SweepInfo info = made_up_info(2);
+  const auto error = [&](const Json& j) {
     try {
-      (void)parse_cases_csv(text, "c.csv", kParameters);
+      (void)parse_rows_json(j.dump(), "r.json", info);
     } catch (const ScenarioError& e) {
       return std::string(e.what());
     }
     return std::string();
   };
-  EXPECT_EQ(error(""), "c.csv: empty file: expected the header of cases.csv");
-  EXPECT_NE(error("case,controller\n").find("c.csv:1:1: the header is not the one shard.json implies"),
+  const Json good = rows_json(info, made_up_rows(2));
+  EXPECT_EQ(error(good), "");
+  EXPECT_NE(std::string([&] {
+              try {
+                (void)parse_rows_json("[", "r.json", info);
+              } catch (const ScenarioError& e) {
+                return std::string(e.what());
+              }
+              return std::string();
+            }())
+                .find("r.json: not JSON"),
             std::string::npos);
-  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,\n"), "");
-  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,oops,4,5,6,7,8,10,\n"),
-            "c.csv:2:25: itae_y: 'oops' is not a number");
-  EXPECT_EQ(error(header + "0,pid,1,x,converged,1,2,3,4,5,6,7,8,10,\n"),
-            "c.csv:2:3: controller: 'pid' is not a controller");
-  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,why\n"),
-            "c.csv:2:40: reason: only a failed case has a reason");
-  EXPECT_EQ(error(header + "0,tlc,1,x,invalid,1,,,,,,,,,r\n"),
-            "c.csv:2:19: itae_we: an invalid case has no metrics, got '1'");
-  EXPECT_EQ(error(header + "0,tlc,1\n"), "c.csv:2:1: 3 cells, expected 15");
-  EXPECT_EQ(error(header + "0,tlc,1,\"x,converged\n"), "c.csv:2:9: a quoted cell is not closed");
-  EXPECT_EQ(error(header + "0,tlc,1,x,converged,1,2,3,4,5,6,7,8,10,"),
-            "c.csv:2:40: the last line does not end in a line break");
-}
-
-SweepInfo made_up_info(std::size_t cases, Shard shard = {}) {
-  return SweepInfo{"0123456789abcdef", "9.9.9", cases, {ControllerType::tlc, ControllerType::fdo_tlc},
-                   kParameters,        shard};
+  Json j = good;
+  j["rows"][1]["metrics"]["itae_y"] = "oops";
+  EXPECT_EQ(error(j), "r.json: rows[1].metrics.itae_y: expected a number, null, \"inf\" or \"-inf\", got \"oops\"");
+  j = good;
+  j["rows"][0]["controller"] = "pid";
+  EXPECT_EQ(error(j), "r.json: rows[0].controller: \"pid\" is not a controller");
+  j = good;
+  j["rows"][0]["reason"] = "why";
+  EXPECT_EQ(error(j), "r.json: rows[0].reason: only a failed case has a reason");
+  j = good;
+  j["rows"][0]["values"].erase("name");
+  EXPECT_EQ(error(j), "r.json: rows[0].values.name: missing");
+  j = good;
+  j["rows"][0]["extra"] = 1;
+  EXPECT_EQ(error(j), "r.json: rows[0].extra: unknown key");
+  j = good;
+  j["spec_hash"] = "ffffffffffffffff";
+  EXPECT_EQ(error(j), "r.json: spec_hash: expected 0123456789abcdef, the spec_hash of its shard.json");
 }
 
 TEST(SweepResults, SummaryLeavesFailedRowsOut) {

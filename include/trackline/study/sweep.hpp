@@ -216,11 +216,19 @@ struct SweepInfo {
 /// steps are empty; a cell with a comma, quote or line break is quoted (RFC 4180).
 [[nodiscard]] std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows);
 
-/// Reads cases.csv back. `file` names it in messages.
-/// @throws ScenarioError "file:line:col: column: problem" unless the header is
-/// sweep_columns(parameters) and every row is well formed.
-[[nodiscard]] std::vector<CaseRow> parse_cases_csv(std::string_view text, const std::string& file,
-                                                   const std::vector<std::string>& parameters);
+/// rows.json: format ("trackline-sweep-rows/1"), spec_hash and the rows, each with case,
+/// controller, values (key path -> cases.csv cell), status, metrics (name -> value), steps and
+/// reason. What `trackline merge` reads back, so that no CSV has to be parsed: finite
+/// metrics are JSON numbers that read back to the same bits, NaN is null and the infinities
+/// are "inf" and "-inf" (JSON has neither).
+[[nodiscard]] Json rows_json(const SweepInfo& info, const std::vector<CaseRow>& rows);
+
+/// Reads rows.json back. `file` names it in messages; `info` is its shard.json's.
+/// @throws ScenarioError "file: rows[i].key: problem" on anything unexpected: another
+/// spec_hash, unknown or missing keys, a value of the wrong kind, the values not of
+/// `info.parameters`, a reason where none belongs or none where one does.
+[[nodiscard]] std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& file,
+                                                   const SweepInfo& info);
 
 /// summary.json: spec_hash, cases, the quantile method and, per controller in order, the
 /// number of rows, of failed rows, of rows per status, and for each metric the Statistics
@@ -243,7 +251,8 @@ struct SweepPart {
   std::vector<CaseRow> rows;
 };
 
-/// Reads DIR/shard.json and DIR/cases.csv.
+/// Reads DIR/shard.json and DIR/rows.json (cases.csv, written beside them, is for people and
+/// other programs; it is not read back).
 /// @throws InputError if either cannot be read; ScenarioError if either is malformed or they disagree.
 [[nodiscard]] SweepPart read_sweep_part(const std::filesystem::path& directory);
 
@@ -261,7 +270,7 @@ struct SweepOutputs {
   Json summary;                              ///< the content of summary.json
 };
 
-/// Writes DIR/cases.csv, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
+/// Writes DIR/cases.csv, DIR/rows.json, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
 /// (DIR/itae.gp; with `gnuplot`, also DIR/itae.png and DIR/itae.svg, drawn from the
 /// temporaries), all as one batch: every file or none.
 /// @throws OutputError if a file cannot be written or gnuplot fails.
