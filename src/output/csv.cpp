@@ -17,8 +17,10 @@ constexpr std::size_t longest_number = 24;
 constexpr std::size_t number_capacity = 32;
 
 /// Writes the CSV text of `value` at `first` (at least `number_capacity` characters of room)
-/// and returns one past its end: the shortest round-trip form (std::to_chars), or "nan",
-/// "inf", "-inf". The one definition of how a CSV number reads.
+/// and returns one past its end: trackline::format_number's text (the shortest round-trip
+/// form, or "nan", "inf", "-inf"; tests/io/test_csv.cpp checks that they agree), written
+/// into the caller's buffer because the trajectory row formatter runs inside the
+/// simulation loop, where nothing may allocate or throw.
 char* write_number(char* first, double value) noexcept {
   const auto copy = [first](std::string_view text) {
     std::memcpy(first, text.data(), text.size());
@@ -33,11 +35,6 @@ char* write_number(char* first, double value) noexcept {
 
 }  // namespace
 
-void append_number(std::string& out, double value) {
-  std::array<char, number_capacity> buffer;
-  out.append(buffer.data(), write_number(buffer.data(), value));
-}
-
 CsvTable::CsvTable(std::vector<std::string> columns) : columns_(columns.size()) {
   if (columns.empty()) throw std::invalid_argument("CsvTable needs at least one column");
   for (std::size_t i = 0; i < columns.size(); ++i) {
@@ -45,22 +42,6 @@ CsvTable::CsvTable(std::vector<std::string> columns) : columns_(columns.size()) 
       throw std::invalid_argument("CsvTable column name '" + columns[i] + "' would need quoting");
     if (i > 0) text_ += ',';
     text_ += columns[i];
-  }
-  text_ += '\n';
-}
-
-void CsvTable::reserve_rows(std::size_t rows) {
-  // About 20 characters per number in the shortest round-trip form.
-  text_.reserve(text_.size() + rows * columns_ * 20);
-}
-
-void CsvTable::add_row(std::span<const double> values) {
-  if (values.size() != columns_)
-    throw std::invalid_argument("CsvTable row has " + std::to_string(values.size()) + " values for " +
-                                std::to_string(columns_) + " columns");
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) text_ += ',';
-    append_number(text_, values[i]);
   }
   text_ += '\n';
 }

@@ -858,16 +858,12 @@ Origin origin_of(const ParseState& state, std::string path, const std::string& f
   return Origin{file, 0, 0};
 }
 
-/// Scenario::validate, plus the observers that `controller.type` does not use: their keys
-/// are part of the file, and the file must stay valid under --set controller.type=...
+/// Scenario::validate. It checks the parameters of every controller type, not only those
+/// `controller.type` uses (ControllerParams::validate), so the file stays valid under
+/// --set controller.type=...
 void validate(const ParseState& state, const Scenario& scenario, const std::string& file) {
   try {
     scenario.validate();
-    for (const auto& type : kControllerTypes) {
-      ControllerParams other = scenario.controller;
-      other.type = type.value;
-      other.validate("controller");
-    }
   } catch (const ParameterError& e) {
     // ParameterError says "where = value rule"; the key path is already in our prefix.
     std::string problem = e.what();

@@ -7,7 +7,6 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
-#include "trackline/output/csv.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
@@ -98,7 +97,7 @@ std::string cases_csv(const std::vector<std::string>& parameters, const std::vec
     const bool ran = row.status != CaseStatus::invalid;
     for (double m : row.metrics) {
       out += ',';
-      if (ran) append_number(out, m);
+      if (ran) out += format_number(m);
     }
     out += ',';
     if (ran) out += std::to_string(row.steps);

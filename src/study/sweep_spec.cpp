@@ -10,7 +10,6 @@
 #include <utility>
 
 #include "trackline/core/error.hpp"
-#include "trackline/output/csv.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
@@ -174,9 +173,7 @@ std::string override_text(const SweepValue& value) {
 
 std::string cell_text(const SweepValue& value) {
   if (const auto* text = std::get_if<std::string>(&value)) return *text;
-  std::string out;
-  append_number(out, std::get<double>(value));
-  return out;
+  return format_number(std::get<double>(value));
 }
 
 double Distribution::sample(Random& random) const noexcept {

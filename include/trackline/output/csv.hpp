@@ -9,7 +9,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <ostream>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,25 +17,15 @@
 
 namespace trackline::io {
 
-/// Appends the shortest decimal text that reads back as exactly `value` (std::to_chars);
-/// non-finite values as "nan", "inf", "-inf". The same text as trackline::format_number,
-/// without a string per number (a trajectory has about a million).
-void append_number(std::string& out, double value);
-
-/// A table of numbers rendered as CSV text (comma-separated, "\n" line ends, no quoting:
-/// column names are plain identifiers).
+/// The header of a CSV table of numbers (comma-separated, "\n" line ends, no quoting:
+/// column names are plain identifiers); the rows are written by format_trajectory_row.
 class CsvTable {
  public:
   /// @throws std::invalid_argument if `columns` is empty or a name needs quoting.
   explicit CsvTable(std::vector<std::string> columns);
-  /// Reserves room for `rows` rows (an estimate, to avoid regrowing the text).
-  void reserve_rows(std::size_t rows);
-  /// Appends one row.
-  /// @throws std::invalid_argument unless `values` has one value per column.
-  void add_row(std::span<const double> values);
   /// Number of columns.
   [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
-  /// The header and every row so far.
+  /// The header line.
   [[nodiscard]] const std::string& text() const noexcept { return text_; }
 
  private:

@@ -52,7 +52,7 @@ using SweepValue = ScenarioValue;
 /// texts double-quoted.
 [[nodiscard]] std::string override_text(const SweepValue& value);
 
-/// The value as a cases.csv cell: numbers as io::append_number, text as it is.
+/// The value as a cases.csv cell: numbers as trackline::format_number, text as it is.
 [[nodiscard]] std::string cell_text(const SweepValue& value);
 
 /// One key that the sweep varies.

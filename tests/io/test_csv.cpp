@@ -1,0 +1,64 @@
+// The trajectory CSV writes its numbers into a caller's buffer (it runs inside the
+// simulation loop, where nothing may allocate); its text must be trackline::format_number's,
+// the one number formatter of every other file.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "trackline/core/error.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/study/random.hpp"
+
+namespace trackline::io {
+namespace {
+
+/// The trajectory row of a sample whose twelve values are `v` (the column order of csv.hpp).
+std::string row_of(const std::array<double, 12>& v) {
+  Sample s{};
+  s.time = v[0];
+  s.vessel = {v[1], v[2], v[3], v[4]};
+  s.measurement.cross_track = v[5];
+  s.rudder = v[6];
+  s.control.rudder = v[7];
+  s.control.output_we = v[8];
+  s.control.nominal_we = v[9];
+  s.eta = v[10];
+  s.control.disturbance_estimate = v[11];
+  TrajectoryRowBuffer buffer;
+  return std::string(format_trajectory_row(s, buffer));
+}
+
+TEST(TrajectoryCsv, NumbersAreFormatNumbersText) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> values{0.0,
+                             -0.0,
+                             0.1,
+                             1e-5,
+                             -2.2250738585072014e-308,  // the longest shortest form
+                             std::numeric_limits<double>::denorm_min(),
+                             std::numeric_limits<double>::max(),
+                             -std::numeric_limits<double>::max(),
+                             inf,
+                             -inf,
+                             std::numeric_limits<double>::quiet_NaN(),
+                             300.0};
+  Random random(20180601);
+  for (int i = 0; i < 1200; ++i) values.push_back(std::bit_cast<double>(random.next()));  // any bits: NaNs too
+  for (std::size_t first = 0; first + 12 <= values.size(); first += 12) {
+    std::array<double, 12> v{};
+    std::string expected;
+    for (std::size_t k = 0; k < 12; ++k) {
+      v[k] = values[first + k];
+      expected += (k > 0 ? "," : "") + format_number(v[k]);
+    }
+    EXPECT_EQ(row_of(v), expected + "\n");
+  }
+}
+
+}  // namespace
+}  // namespace trackline::io
