@@ -9,9 +9,9 @@
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
-#include "trackline/study/sweep.hpp"
-#include "trackline/study/statistics.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/study/statistics.hpp"
+#include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
 namespace {

@@ -11,8 +11,8 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/scenario_file.hpp"
-#include "trackline/study/sweep.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
 namespace {

@@ -16,7 +16,7 @@ set(runs FIXTURES_SETUP cli_sweep_runs)
 set(needs_runs FIXTURES_REQUIRED cli_sweep_runs)
 
 # ---- the reference run, and the same result for any --jobs --------------------------------
-# Case 0's K is the first value of case_seed(7, 0)'s stream (tests/io/test_sweep.cpp has the
+# Case 0's K is the first value of case_seed(7, 0)'s stream (tests/io/test_random.cpp has the
 # independent reference): the draws are the same on every platform.
 trackline_cli_test(sweep_jobs1 CODE 0 ARGS sweep ${F}/sweep_mc.yaml --jobs 1 --out out --no-figures ${runs}
   STDOUT_HAS "12 cases x 3 controllers (Monte Carlo, seed 7)" "FDO-TLC" "ITAE w_e" "wrote out/"

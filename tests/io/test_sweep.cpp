@@ -1,43 +1,7 @@
-// Batch studies (sweep.hpp, docs/sweep.md): the portable random numbers, seeds, grid order,
-// statistics, spec parsing, rows.json round trips, merging shards, and a small real sweep
-// whose rows do not depend on the thread count or the sharding.
-//
-// The reference values of the random numbers come from an independent Python implementation
-// of the same published algorithms (Python integers and IEEE doubles), kept here so that it
-// can be run again:
-//
-//   import math; M = (1 << 64) - 1
-//   def mix(z):
-//       z = ((z ^ (z >> 30)) * 0xbf58476d1ce4e5b9) & M
-//       z = ((z ^ (z >> 27)) * 0x94d049bb133111eb) & M
-//       return z ^ (z >> 31)
-//   def splitmix(seed, n):
-//       out = []
-//       for _ in range(n): seed = (seed + 0x9e3779b97f4a7c15) & M; out.append(mix(seed))
-//       return out
-//   rotl = lambda x, k: ((x << k) | (x >> (64 - k))) & M
-//   class Xoshiro:  # xoshiro256** 1.0
-//       def __init__(self, seed): self.s = splitmix(seed, 4)
-//       def next(self):
-//           s = self.s; r = (rotl((s[1] * 5) & M, 7) * 9) & M; t = (s[1] << 17) & M
-//           s[2] ^= s[0]; s[3] ^= s[1]; s[1] ^= s[2]; s[0] ^= s[3]; s[2] ^= t; s[3] = rotl(s[3], 45)
-//           return r
-//       def uniform(self): return (self.next() >> 11) * 2.0**-53
-//       def normal(self):
-//           while True:
-//               u = 2 * self.uniform() - 1; v = 2 * self.uniform() - 1; q = u * u + v * v
-//               if 0 < q < 1: return u * math.sqrt(-2 * plog(q) / q)
-//   def plog(x):  # portable_log
-//       m, e = math.frexp(x)
-//       if m < 0.70710678118654752440: m *= 2; e -= 1
-//       s = (m - 1) / (m + 1); s2 = s * s; series = 1 / 25
-//       for k in range(11, -1, -1): series = 1 / (2 * k + 1) + s2 * series
-//       return e * 6.93147180369123816490e-01 + (e * 1.90821492927058770002e-10 + 2 * s * series)
-//   case_seed = lambda seed, i: mix(seed ^ mix(i))
-//
-// The same Python gives xoshiro256** from the state {1, 2, 3, 4} as 11520, 0, 1509978240,
-// 1215971899390074240 (the published test vector) and splitmix64 from 1234567 as Vigna's
-// splitmix64.c does.
+// Batch studies (study/sweep.hpp, docs/sweep.md): grid order, spec parsing, rows.json
+// round trips, merging shards, and a small real sweep whose rows do not depend on the thread
+// count or the sharding. The random numbers are tested in test_random.cpp, the statistics in
+// test_statistics.cpp.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -50,7 +14,6 @@
 
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
-#include "trackline/study/statistics.hpp"
 
 namespace trackline::io {
 namespace {
@@ -73,130 +36,6 @@ std::string spec_error(const std::string& body) {
 }
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-
-// ---- random numbers -----------------------------------------------------------------------
-
-TEST(SweepRandom, Splitmix64MatchesTheReferenceSequence) {
-  std::uint64_t state = 1234567;
-  const std::uint64_t expected[] = {6457827717110365317ULL, 3203168211198807973ULL, 9817491932198370423ULL,
-                                    4593380528125082431ULL, 16408922859458223821ULL};
-  for (std::uint64_t e : expected) EXPECT_EQ(splitmix64_next(state), e);
-}
-
-TEST(SweepRandom, Xoshiro256StarStarSeededBySplitmixMatchesTheReference) {
-  Random random(42);
-  EXPECT_EQ(random.next(), 1546998764402558742ULL);
-  EXPECT_EQ(random.next(), 6990951692964543102ULL);
-  EXPECT_EQ(random.next(), 12544586762248559009ULL);
-}
-
-TEST(SweepRandom, UniformIsTheTop53BitsAndMatchesTheReference) {
-  Random random(42);
-  EXPECT_EQ(random.uniform(), 0.08386297105988216);
-  EXPECT_EQ(random.uniform(), 0.3789802506626686);
-  EXPECT_EQ(random.uniform(), 0.6800434110281394);
-  Random again(42);
-  for (int i = 0; i < 10000; ++i) {
-    const double u = again.uniform();
-    ASSERT_GE(u, 0.0);
-    ASSERT_LT(u, 1.0);
-    ASSERT_EQ(std::ldexp(u, 53), std::floor(std::ldexp(u, 53)));  // a multiple of 2^-53
-  }
-}
-
-TEST(SweepRandom, NormalMatchesTheReferenceBitForBit) {
-  Random random(42);
-  EXPECT_EQ(bits(random.normal()), bits(-0.7262191382447857));
-  EXPECT_EQ(bits(random.normal()), bits(0.22162270150359337));
-  EXPECT_EQ(bits(random.normal()), bits(0.46417731016247366));
-}
-
-TEST(SweepRandom, NormalHasMeanZeroAndVarianceOne) {
-  Random random(20180601);
-  constexpr int n = 200000;
-  double sum = 0.0, squares = 0.0;
-  int beyond_two = 0;
-  for (int i = 0; i < n; ++i) {
-    const double z = random.normal();
-    sum += z;
-    squares += z * z;
-    beyond_two += std::abs(z) > 2.0;
-  }
-  // Standard errors: mean 1/sqrt(n) = 0.0022, variance sqrt(2/n) = 0.0032; 5 sigma.
-  EXPECT_NEAR(sum / n, 0.0, 0.011);
-  EXPECT_NEAR(squares / n, 1.0, 0.016);
-  EXPECT_NEAR(static_cast<double>(beyond_two) / n, 0.0455, 0.0025);  // P(|z| > 2)
-}
-
-TEST(SweepRandom, PortableLogIsWithinTwoUlpOfTheLibrary) {
-  const auto ulp_distance = [](double a, double b) {
-    const auto ia = static_cast<std::int64_t>(bits(a)), ib = static_cast<std::int64_t>(bits(b));
-    return ia > ib ? ia - ib : ib - ia;
-  };
-  Random random(1);
-  std::vector<double> xs{1.0,
-                         2.0,
-                         0.5,
-                         10.0,
-                         0.1,
-                         std::nextafter(1.0, 2.0),
-                         std::nextafter(1.0, 0.0),
-                         std::numeric_limits<double>::min(),
-                         std::numeric_limits<double>::denorm_min(),
-                         std::numeric_limits<double>::max(),
-                         0.70710678118654752440,
-                         1.4142135623730951};
-  for (int i = 0; i < 100000; ++i)
-    xs.push_back(std::ldexp(random.uniform() + 0.5, static_cast<int>(random.next() % 200) - 100));
-  for (double x : xs) ASSERT_LE(ulp_distance(portable_log(x), std::log(x)), 2) << "x = " << x;
-  EXPECT_EQ(portable_log(1.0), 0.0);
-  EXPECT_TRUE(std::isnan(portable_log(-1.0)));
-  EXPECT_EQ(portable_log(0.0), -std::numeric_limits<double>::infinity());
-}
-
-TEST(SweepRandom, CaseSeedsMatchTheReferenceAndDifferBetweenNearbySeeds) {
-  EXPECT_EQ(case_seed(7, 0), 1346066267577507604ULL);
-  EXPECT_EQ(case_seed(7, 1), 16081153144031733784ULL);
-  EXPECT_EQ(case_seed(7, 2), 17499658949911634529ULL);
-  // With seed ^ index, case 1 of seed 0 would be case 0 of seed 1.
-  EXPECT_NE(case_seed(0, 1), case_seed(1, 0));
-}
-
-// ---- statistics ---------------------------------------------------------------------------
-
-TEST(SweepStatistics, QuantileIsType7) {
-  // NumPy's documented example: np.percentile([[10, 7, 4], [3, 2, 1]], 50) == 3.5.
-  const std::vector<double> numpy{1, 2, 3, 4, 7, 10};
-  EXPECT_EQ(quantile(numpy, 0.5), 3.5);
-  const std::vector<double> four{1, 2, 3, 4};
-  EXPECT_EQ(quantile(four, 0.0), 1.0);
-  EXPECT_EQ(quantile(four, 0.25), 1.75);  // h = 0.75
-  EXPECT_EQ(quantile(four, 0.75), 3.25);  // h = 2.25
-  EXPECT_EQ(quantile(four, 1.0), 4.0);
-  const std::vector<double> one{5};
-  EXPECT_EQ(quantile(one, 0.95), 5.0);
-  EXPECT_TRUE(std::isnan(quantile(std::vector<double>{}, 0.5)));
-  EXPECT_THROW((void)quantile(four, 1.5), std::invalid_argument);
-  EXPECT_THROW((void)quantile(four, std::nan("")), std::invalid_argument);
-}
-
-TEST(SweepStatistics, DescribeGivesMeanSampleStdAndQuantiles) {
-  const std::vector<double> x{9, 2, 4, 4, 5, 4, 7, 5};
-  const Statistics s = describe(x);
-  EXPECT_EQ(s.count, 8u);
-  EXPECT_EQ(s.mean, 5.0);
-  EXPECT_DOUBLE_EQ(s.standard_deviation, std::sqrt(32.0 / 7.0));
-  EXPECT_EQ(s.min, 2.0);
-  EXPECT_EQ(s.max, 9.0);
-  EXPECT_EQ(s.quantiles[2], 4.5);         // median of 2 4 4 4 5 5 7 9
-  EXPECT_DOUBLE_EQ(s.quantiles[0], 2.7);  // h = 0.35: 2 + 0.35 (4 - 2)
-  EXPECT_DOUBLE_EQ(s.quantiles[4], 8.3);  // h = 6.65: 7 + 0.65 (9 - 7)
-  const Statistics empty = describe(std::vector<double>{});
-  EXPECT_EQ(empty.count, 0u);
-  EXPECT_TRUE(std::isnan(empty.mean) && std::isnan(empty.quantiles[2]));
-  EXPECT_TRUE(std::isnan(describe(std::vector<double>{1.0}).standard_deviation));
-  EXPECT_THROW((void)describe(std::vector<double>{1.0, std::nan("")}), std::invalid_argument);
-}
 
 // ---- the spec -----------------------------------------------------------------------------
 
