@@ -95,7 +95,6 @@ struct ParseState {
   std::map<std::string, std::string> warnings;  ///< key path -> warning; a later value replaces it
 };
 
-
 /// Records (or clears) the degrees warning for an angle at `path`, given at origins[path].
 void check_angle(ParseState& state, const std::string& path, double value) {
   if (std::isfinite(value) && std::abs(value) > 2.0 * std::numbers::pi) {
@@ -191,8 +190,8 @@ struct Field {
 
 /// The access to the value that segments i... of `key` name in the table `fields`.
 template <class S>
-Access<S> locate_in(std::span<const Field<std::type_identity_t<S>>> fields, const KeyPath& key, std::size_t i, const std::string& parent,
-                    const S& current, const Origin& origin) {
+Access<S> locate_in(std::span<const Field<std::type_identity_t<S>>> fields, const KeyPath& key, std::size_t i,
+                    const std::string& parent, const S& current, const Origin& origin) {
   const std::string& name = key.segments[i];
   const std::string path = join(parent, name);
   const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == name; });
@@ -255,7 +254,8 @@ class Reader {
     const Origin where = key != state_.origins.end() ? key->second : at(node.Mark());
     yaml_.for_each_entry(node, where, path, valid, [&](const detail::YamlEntry& entry) {
       const std::string key_path = join(path, entry.key);
-      const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == entry.key; });
+      const auto field =
+          std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == entry.key; });
       state_.origins[key_path] = entry.origin;
       field->read(*this, *field, entry.value, key_path, target);
     });
@@ -500,7 +500,8 @@ constexpr Field<S> list(std::string_view key, std::string_view doc, std::string_
       fail(origin, item_path, "index out of range: the list has " + std::to_string(items.size()) + " item(s)");
     if (i + 1 == parts.segments.size())
       fail(origin, item_path,
-           "is a section, not a value: vary one of its keys (e.g. " + item_path + "." + std::string(Table[0].key) + ")");
+           "is a section, not a value: vary one of its keys (e.g. " + item_path + "." + std::string(Table[0].key) +
+               ")");
     // Lists keep their length from the text on (set() changes values only), so the index
     // stays valid in every copy.
     const auto member = [index](auto& s) -> auto& { return (s .* ... .* M)[index]; };
@@ -524,7 +525,8 @@ auto choose(const std::string& name, const Origin& origin, const std::string& pa
   std::vector<std::string_view> valid;
   for (const auto& c : Names) valid.push_back(c.name);
   const auto hint = detail::closest_name(name, valid);
-  fail(origin, path, "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+  fail(origin, path,
+       "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
 }
 
 /// An enumeration spelled by the names in `Names` (an array of Choice<E>).

@@ -76,12 +76,16 @@ std::string unknown_key_problem(std::string_view key, std::span<const std::strin
 /// How a node looks to a user, for "expected X, got Y".
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "null (an empty value)";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null:
+      return "null (an empty value)";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
     case YAML::NodeType::Scalar:
       return node.Tag() == "!" ? "the quoted string \"" + node.Scalar() + "\"" : "'" + node.Scalar() + "'";
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Undefined:
+      break;
   }
   return "nothing";
 }
@@ -129,9 +133,12 @@ std::optional<std::string> number_problem(const YAML::Node& value, double& parse
   if (tag == "!") return "expected a number, got " + describe(value) + " (write numbers without quotes)";
   if (tag != "?" && tag != kFloatTag && tag != kIntTag) return "expected a number, got a value tagged '" + tag + "'";
   switch (parse_yaml_number(value.Scalar(), parsed)) {
-    case NumberSyntax::ok: return std::nullopt;
-    case NumberSyntax::out_of_range: return "'" + value.Scalar() + "' is out of range for a double";
-    case NumberSyntax::not_a_number: break;
+    case NumberSyntax::ok:
+      return std::nullopt;
+    case NumberSyntax::out_of_range:
+      return "'" + value.Scalar() + "' is out of range for a double";
+    case NumberSyntax::not_a_number:
+      break;
   }
   std::string lower = value.Scalar();
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -184,16 +191,17 @@ YAML::Node load_mapping_document(std::string_view text, const std::string& file,
     // place (F1: a ',' outside any [...] or {...}), not a second document.
     if (second.pos == documents.starts[0].pos && second.pos >= 0 && static_cast<std::size_t>(second.pos) < text.size())
       YamlReader::fail(YamlReader(file, true).at(second), "",
-           "unexpected '" + printable_text(text.substr(static_cast<std::size_t>(second.pos), 1)) +
-               "' outside a [...] or {...} list; a " + std::string(what) + " is one mapping");
-    YamlReader::fail(YamlReader(file, true).at(second), "", "more than one YAML document; a " + std::string(what) + " is one mapping");
+                       "unexpected '" + printable_text(text.substr(static_cast<std::size_t>(second.pos), 1)) +
+                           "' outside a [...] or {...} list; a " + std::string(what) + " is one mapping");
+    YamlReader::fail(YamlReader(file, true).at(second), "",
+                     "more than one YAML document; a " + std::string(what) + " is one mapping");
   }
   if (document.IsNull()) YamlReader::fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
   if (!document.IsMap())
-    YamlReader::fail(YamlReader(file, true).at(document.Mark()), "", "top level must be a mapping, got " + describe(document));
+    YamlReader::fail(YamlReader(file, true).at(document.Mark()), "",
+                     "top level must be a mapping, got " + describe(document));
   return document;
 }
-
 
 // ---- YamlReader ---------------------------------------------------------------------------
 
@@ -257,8 +265,8 @@ double YamlReader::finite_number(const YAML::Node& value, const Origin& key, con
   return parsed;
 }
 
-std::uint64_t YamlReader::whole(const YAML::Node& value, const Origin& key, const std::string& path,
-                                std::uint64_t min, std::uint64_t max) const {
+std::uint64_t YamlReader::whole(const YAML::Node& value, const Origin& key, const std::string& path, std::uint64_t min,
+                                std::uint64_t max) const {
   const Origin where = at_value(value, key);
   const std::string expected = "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
   if (!value.IsScalar() || value.Tag() == "!") fail(where, path, expected + ", got " + describe(value));

@@ -208,7 +208,8 @@ std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& f
       } else if (v.is_null()) {
         row.metrics[m] = std::numeric_limits<double>::quiet_NaN();
       } else if (v == "inf" || v == "-inf") {
-        row.metrics[m] = v == "inf" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+        row.metrics[m] =
+            v == "inf" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
       } else {
         throw bad(at + ".metrics." + metric_keys[m], "expected a number, null, \"inf\" or \"-inf\", got " + v.dump());
       }
@@ -218,7 +219,8 @@ std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& f
     if (!item["reason"].is_string()) throw bad(at + ".reason", "expected a string");
     row.reason = item["reason"].get<std::string>();
     if (failed(row.status) == row.reason.empty())
-      throw bad(at + ".reason", failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
+      throw bad(at + ".reason",
+                failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
     rows.push_back(std::move(row));
   }
   return rows;
@@ -334,7 +336,8 @@ SweepPart read_sweep_part(const std::filesystem::path& directory) {
   const std::filesystem::path rows_file = directory / "rows.json";
   auto [info, rows] = parse_shard_json(detail::read_text_file(shard_file, "shard file"), shard_file.string());
   const std::string file = rows_file.string();
-  SweepPart part{directory.string(), info, parse_rows_json(detail::read_text_file(rows_file, "sweep rows"), file, info)};
+  SweepPart part{directory.string(), info,
+                 parse_rows_json(detail::read_text_file(rows_file, "sweep rows"), file, info)};
   if (part.rows.size() != rows)
     throw ScenarioError(
         file, 0, 0, "",

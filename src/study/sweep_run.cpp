@@ -4,9 +4,9 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/scenario_file.hpp"
+#include "trackline/sim/runner.hpp"
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/sweep.hpp"
-#include "trackline/sim/runner.hpp"
 
 namespace trackline::io {
 
@@ -82,7 +82,8 @@ std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsign
   std::function<void(std::size_t)> report;
   if (progress)
     report = [&](std::size_t runs_done) {
-      progress(SweepProgress{runs_done, runs, cases_done.load(), cases.size(), std::chrono::steady_clock::now() - start});
+      progress(
+          SweepProgress{runs_done, runs, cases_done.load(), cases.size(), std::chrono::steady_clock::now() - start});
     };
   parallel_for(runs, jobs, run, report);
   return rows;

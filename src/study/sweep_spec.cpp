@@ -117,14 +117,13 @@ ScenarioTemplate::Key check_key_path(const Base& base, const std::string& prefix
 }
 
 /// The value of a distribution's key that names one number.
-Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const std::string& path,
-                               double base_value) {
+Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const std::string& path, double base_value) {
   static constexpr std::array<std::string_view, 4> kinds{"uniform", "normal", "uniform_relative", "normal_relative"};
   const auto items = r.entries(e.value, e.origin, path, kinds);
   if (items.size() != 1)
     fail(r.at_value(e.value, e.origin), path,
-           "expected exactly one of uniform, normal, uniform_relative, normal_relative, got " +
-               std::to_string(items.size()));
+         "expected exactly one of uniform, normal, uniform_relative, normal_relative, got " +
+             std::to_string(items.size()));
   const YamlEntry& d = items.front();
   const std::string dpath = path + "." + d.key;
   const double spread = std::abs(base_value);
@@ -132,7 +131,7 @@ Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const st
     const auto bounds = r.list(d.value, d.origin, dpath);
     if (bounds.size() != 2)
       fail(r.at_value(d.value, d.origin), dpath,
-             "expected [low, high], got a list of " + std::to_string(bounds.size()));
+           "expected [low, high], got a list of " + std::to_string(bounds.size()));
     const double low = r.finite_number(bounds[0].value, bounds[0].origin, bounds[0].key, false);
     const double high = r.finite_number(bounds[1].value, bounds[1].origin, bounds[1].key, false);
     if (!(low <= high))
@@ -271,7 +270,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
         static constexpr std::array<std::string_view, 3> names{"tlc", "ndo-tlc", "fdo-tlc"};
         const std::optional<std::string> hint = detail::closest_name(name, names);
         fail(item.origin, item.key,
-               "'" + name + "' is not one of tlc, ndo-tlc, fdo-tlc" + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+             "'" + name + "' is not one of tlc, ndo-tlc, fdo-tlc" + (hint ? " (did you mean '" + *hint + "'?)" : ""));
       }
       if (std::find(spec.controllers.begin(), spec.controllers.end(), *type) != spec.controllers.end())
         fail(item.origin, item.key, "'" + name + "' is given twice");

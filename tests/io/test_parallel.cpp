@@ -100,7 +100,8 @@ TEST(ParallelFor, AnExceptionPropagatesAfterTheWorkersStop) {
 TEST(ParallelFor, NothingToDoCallsNoBody) {
   int calls = 0;
   std::vector<std::size_t> reports;
-  parallel_for(0, 4, [&](std::size_t) { ++calls; }, [&](std::size_t done) { reports.push_back(done); });
+  parallel_for(
+      0, 4, [&](std::size_t) { ++calls; }, [&](std::size_t done) { reports.push_back(done); });
   EXPECT_EQ(calls, 0);
   EXPECT_EQ(reports, std::vector<std::size_t>{0});
 }

@@ -63,7 +63,9 @@ TEST(ScenarioTemplate, GridCasesEqualTheScenariosParsedWithTheirOverrides) {
   for (std::size_t i = 0; i < spec.case_count(); ++i)
     for (ControllerType c : spec.controllers) {
       SCOPED_TRACE("case " + std::to_string(i) + " " + std::string(to_string(c)));
-      const auto parse = [&] { return parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(i, c)); };
+      const auto parse = [&] {
+        return parse_scenario(spec.base_text, spec.base_file.string(), spec.case_overrides(i, c));
+      };
       const auto build = [&] { return spec.case_scenario(i, c); };
       const std::string parse_error = error_of(parse), build_error = error_of(build);
       EXPECT_EQ(build_error, parse_error);  // vessel.K = inf is refused by both, in the same words
@@ -113,13 +115,14 @@ TEST(ScenarioTemplate, DrawnVesselKeysMoveAnOmittedDesignModelAsTheOverridesDo) 
 }
 
 TEST(ScenarioTemplate, KeysAreCheckedOnceWithTheMessagesOfSet) {
-  const ScenarioTemplate base(
-      "disturbance: {sine: [{amplitude: 0.1, frequency: 0.2}]}\ncontroller: {type: tlc}\n", "t.yaml");
+  const ScenarioTemplate base("disturbance: {sine: [{amplitude: 0.1, frequency: 0.2}]}\ncontroller: {type: tlc}\n",
+                              "t.yaml");
   const auto key_error = [&](const std::string& path) { return error_of([&] { return base.key(path); }); };
   EXPECT_EQ(key_error("vessel.k"), "--set vessel.k: vessel.k: unknown key (did you mean 'K'?)");
   EXPECT_EQ(key_error("disturbance.sine[1].amplitude"),
             "--set disturbance.sine[1].amplitude: disturbance.sine[1]: index out of range: the list has 1 item(s)");
-  EXPECT_EQ(key_error("vessel"), "--set vessel: vessel: is a section, not a value: vary one of its keys (e.g. vessel.K)");
+  EXPECT_EQ(key_error("vessel"),
+            "--set vessel: vessel: is a section, not a value: vary one of its keys (e.g. vessel.K)");
   EXPECT_EQ(key_error("disturbance.sine"),
             "--set disturbance.sine: disturbance.sine: is a list, not a value: vary a key of one item (e.g. "
             "disturbance.sine[0].amplitude)");
@@ -135,8 +138,7 @@ TEST(ScenarioTemplate, KeysAreCheckedOnceWithTheMessagesOfSet) {
 
   // A refused value gives the words of the equivalent --set.
   ScenarioTemplate t = base;
-  EXPECT_EQ(error_of([&] { return t.set(start, std::string("outpt")); }),
-            error_of([] {
+  EXPECT_EQ(error_of([&] { return t.set(start, std::string("outpt")); }), error_of([] {
               return parse_scenario("controller: {type: tlc}\n", "t.yaml", {"controller.sold_start=\"outpt\""});
             }));
   t = base;
