@@ -5,7 +5,7 @@
 /// several machines, with results that are bit-identical however they are computed.
 /// Format and outputs: docs/sweep.md.
 ///
-/// The pieces, in the order a sweep uses them: the portable random numbers; the spec
+/// The pieces, in the order a sweep uses them: the spec
 /// (`load_sweep_spec`) and its expansion into cases; shards; running the cases
 /// (`run_sweep`) into rows; the rows as cases.csv and their statistics as summary.json;
 /// shard.json and `merge_sweep_parts`, which joins shards into the unsharded result; and
@@ -24,65 +24,11 @@
 #include <vector>
 
 #include "trackline/control/controller.hpp"
-#include "trackline/io/json.hpp"
+#include "trackline/output/json.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/random.hpp"
 
 namespace trackline::io {
-
-// ---- random numbers ----------------------------------------------------------------------
-// Hand-written so that every platform draws the same bits: the std:: distributions are not
-// specified exactly and differ between standard libraries, and std::log need not be
-// correctly rounded. Everything below uses integer arithmetic and IEEE 754 +, -, *, / and
-// sqrt, which are exact-rounded everywhere (the build forbids FMA contraction).
-
-/// The output function of splitmix64 (Steele, Lea & Flood 2014, as in Vigna's
-/// splitmix64.c): a bijective avalanche mix of 64 bits.
-[[nodiscard]] constexpr std::uint64_t splitmix64_mix(std::uint64_t z) noexcept {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-/// One step of the splitmix64 generator: advances `state` by the golden-ratio increment and
-/// returns its mix.
-[[nodiscard]] constexpr std::uint64_t splitmix64_next(std::uint64_t& state) noexcept {
-  state += 0x9e3779b97f4a7c15ULL;
-  return splitmix64_mix(state);
-}
-
-/// The seed of case `index` of a Monte Carlo sweep with seed `seed`:
-/// splitmix64_mix(seed ^ splitmix64_mix(index)). The index is mixed before the xor so that
-/// nearby seeds do not share cases (with seed ^ index, case 1 of seed 0 would be case 0 of
-/// seed 1). Each case has its own stream, so a case's values do not depend on which other
-/// cases run, on the thread that runs it or on the shard.
-[[nodiscard]] constexpr std::uint64_t case_seed(std::uint64_t seed, std::uint64_t index) noexcept {
-  return splitmix64_mix(seed ^ splitmix64_mix(index));
-}
-
-/// ln x from +, -, *, / only: x = m 2^e with m in [sqrt(1/2), sqrt(2)), and
-/// ln m = 2 atanh(s), s = (m - 1)/(m + 1), |s| < 0.172, by its odd series to s^41 (relative
-/// error below 1e-16). Within 2 ulp of the correctly rounded value; the same bits everywhere.
-/// @return NaN for x < 0 or NaN, -inf for 0, inf for inf.
-[[nodiscard]] double portable_log(double x) noexcept;
-
-/// xoshiro256** 1.0 (Blackman & Vigna 2018), its state filled by splitmix64 from one seed.
-/// Copyable; a copy continues the same stream independently.
-class Random {
- public:
-  /// The state is four splitmix64_next outputs starting from `seed`, as the authors advise.
-  explicit Random(std::uint64_t seed) noexcept;
-  /// The next 64 random bits.
-  [[nodiscard]] std::uint64_t next() noexcept;
-  /// Uniform on [0, 1): the top 53 bits of next() times 2^-53, so every value is a multiple
-  /// of 2^-53 and each is equally likely.
-  [[nodiscard]] double uniform() noexcept;
-  /// Standard normal by Marsaglia's polar method: u, v = 2 uniform() - 1 until
-  /// 0 < s = u^2 + v^2 < 1, then u sqrt(-2 ln(s) / s) with portable_log (v's twin value is
-  /// discarded, so a draw depends on nothing but the stream).
-  [[nodiscard]] double normal() noexcept;
-
- private:
-  std::array<std::uint64_t, 4> s_;
-};
 
 // ---- the spec ----------------------------------------------------------------------------
 
@@ -99,19 +45,20 @@ struct Distribution {
 
 /// One value given to a key: a number, or the text of a YAML scalar (a string key such as
 /// controller.sold_start).
-using SweepValue = std::variant<double, std::string>;
+using SweepValue = ScenarioValue;
 
-/// The value as the right-hand side of a --set override: numbers in the shortest text that
-/// reads back to the same double (trackline::format_number; .inf, -.inf, .nan in YAML's
-/// spelling), text as it was written.
+/// The value as the right-hand side of a --set override (io::yaml_scalar): numbers in the
+/// shortest text that reads back to the same double (.inf, -.inf, .nan in YAML's spelling),
+/// texts double-quoted.
 [[nodiscard]] std::string override_text(const SweepValue& value);
 
-/// The value as a cases.csv cell: numbers as io::append_number, text as it is.
+/// The value as a cases.csv cell: numbers as trackline::format_number, text as it is.
 [[nodiscard]] std::string cell_text(const SweepValue& value);
 
 /// One key that the sweep varies.
 struct SweepParameter {
   std::string key_path;            ///< as for --set, e.g. "disturbance.sine[0].amplitude"; its cases.csv column
+  ScenarioTemplate::Key key;       ///< the key path found in the base scenario
   std::vector<SweepValue> values;  ///< grid: its values, in the spec's order
   Distribution distribution;       ///< Monte Carlo: how it is drawn
 };
@@ -122,7 +69,8 @@ struct SweepSpec {
 
   std::string file;                         ///< the spec's file name, for messages
   std::filesystem::path base_file;          ///< the base scenario, resolved against the spec's directory
-  std::string base_text;                    ///< its content, read once
+  std::string base_text;                    ///< its content, read once (for the hash)
+  ScenarioTemplate base;                    ///< the base scenario read once, with `set`; each case is a copy of it
   std::vector<std::string> overrides;       ///< `set`: "key.path=value", applied first, in order
   std::vector<ControllerType> controllers;  ///< each case runs once per controller, in this order
   Design design = Design::grid;
@@ -144,8 +92,14 @@ struct SweepSpec {
   [[nodiscard]] std::vector<SweepValue> case_values(std::size_t index) const;
 
   /// The overrides that make case `index` with `controller` out of the base scenario: `set`,
-  /// then "key.path=value" per parameter, then "controller.type=...".
+  /// then "key.path=value" per parameter, then "controller.type=...". `case_scenario` builds
+  /// the same scenario without reading text.
   [[nodiscard]] std::vector<std::string> case_overrides(std::size_t index, ControllerType controller) const;
+
+  /// Case `index` with `controller`: a copy of `base` with each parameter's value set and
+  /// controller.type, resolved and validated as parse_scenario with case_overrides would.
+  /// @throws ScenarioError on a value the scenario rules refuse; std::out_of_range as case_values.
+  [[nodiscard]] LoadedScenario case_scenario(std::size_t index, ControllerType controller) const;
 
   /// The varied key paths, in order.
   [[nodiscard]] std::vector<std::string> key_paths() const;
@@ -215,8 +169,8 @@ struct CaseRow {
   friend bool operator==(const CaseRow&, const CaseRow&) = default;
 };
 
-/// Builds case `index` with `controller` and runs it. A scenario the rules refuse gives an
-/// `invalid` row whose reason is the parser's "key.path: problem"; a non-finite run gives a
+/// Builds case `index` with `controller` (SweepSpec::case_scenario) and runs it. A scenario
+/// the rules refuse gives an `invalid` row whose reason is the parser's "key.path: problem"; a non-finite run gives a
 /// `non_finite` row naming the step and time. Neither throws.
 [[nodiscard]] CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType controller);
 
@@ -229,9 +183,8 @@ struct SweepProgress {
   std::chrono::steady_clock::duration elapsed{};
 };
 
-/// Runs the cases of `shard` on `jobs` threads (a pool taking the next run from an atomic
-/// counter), each result stored in its own slot, so the rows do not depend on `jobs` or on
-/// scheduling. `progress`, if given, is called on the calling thread about four times a
+/// Runs the cases of `shard` on `jobs` threads (parallel_for over the runs), each result
+/// stored in its own slot, so the rows do not depend on `jobs` or on scheduling. `progress`, if given, is called on the calling thread about four times a
 /// second and once at the end.
 /// @return the rows in case order, each case's controllers in the spec's order.
 /// @throws whatever a run throws other than a scenario refusal (a bug, out of memory), after
@@ -263,11 +216,19 @@ struct SweepInfo {
 /// steps are empty; a cell with a comma, quote or line break is quoted (RFC 4180).
 [[nodiscard]] std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows);
 
-/// Reads cases.csv back. `file` names it in messages.
-/// @throws ScenarioError "file:line:col: column: problem" unless the header is
-/// sweep_columns(parameters) and every row is well formed.
-[[nodiscard]] std::vector<CaseRow> parse_cases_csv(std::string_view text, const std::string& file,
-                                                   const std::vector<std::string>& parameters);
+/// rows.json: format ("trackline-sweep-rows/1"), spec_hash and the rows, each with case,
+/// controller, values (key path -> cases.csv cell), status, metrics (name -> value), steps and
+/// reason. What `trackline merge` reads back, so that no CSV has to be parsed: finite
+/// metrics are JSON numbers that read back to the same bits, NaN is null and the infinities
+/// are "inf" and "-inf" (JSON has neither).
+[[nodiscard]] Json rows_json(const SweepInfo& info, const std::vector<CaseRow>& rows);
+
+/// Reads rows.json back. `file` names it in messages; `info` is its shard.json's.
+/// @throws ScenarioError "file: rows[i].key: problem" on anything unexpected: another
+/// spec_hash, unknown or missing keys, a value of the wrong kind, the values not of
+/// `info.parameters`, a reason where none belongs or none where one does.
+[[nodiscard]] std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& file,
+                                                   const SweepInfo& info);
 
 /// summary.json: spec_hash, cases, the quantile method and, per controller in order, the
 /// number of rows, of failed rows, of rows per status, and for each metric the Statistics
@@ -290,7 +251,8 @@ struct SweepPart {
   std::vector<CaseRow> rows;
 };
 
-/// Reads DIR/shard.json and DIR/cases.csv.
+/// Reads DIR/shard.json and DIR/rows.json (cases.csv, written beside them, is for people and
+/// other programs; it is not read back).
 /// @throws InputError if either cannot be read; ScenarioError if either is malformed or they disagree.
 [[nodiscard]] SweepPart read_sweep_part(const std::filesystem::path& directory);
 
@@ -308,7 +270,7 @@ struct SweepOutputs {
   Json summary;                              ///< the content of summary.json
 };
 
-/// Writes DIR/cases.csv, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
+/// Writes DIR/cases.csv, DIR/rows.json, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
 /// (DIR/itae.gp; with `gnuplot`, also DIR/itae.png and DIR/itae.svg, drawn from the
 /// temporaries), all as one batch: every file or none.
 /// @throws OutputError if a file cannot be written or gnuplot fails.

@@ -4,32 +4,30 @@
 // drives the reader, the resolved writer and the commented defaults, so a key cannot be
 // known to one of them and missing from another. Leaves are numbers; sections, the sine list
 // and the two enumerations are fields whose read/write functions recurse into another table.
-#include "trackline/io/scenario_file.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <limits>
+#include <functional>
 #include <map>
+#include <memory>
 #include <numbers>
-#include <sstream>
 #include <optional>
 #include <span>
-#include <system_error>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "trackline/core/error.hpp"
-#include "yaml_support.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::io {
 
@@ -71,150 +69,24 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
 
 namespace {
 
-/// Where a key or a value came from: a 1-based file position, or a whole `--set` override
-/// (file "--set key=value", line 0).
-struct Origin {
-  std::string file;
-  int line = 0;
-  int column = 0;
-};
-
-/// A yaml-cpp mark (0-based, or null) as a 1-based position in `file`.
-Origin file_origin(const std::string& file, const YAML::Mark& mark) {
-  if (mark.is_null()) return Origin{file, 0, 0};
-  return Origin{file, mark.line + 1, mark.column + 1};
-}
+using detail::describe;
+using detail::Origin;
+using detail::YamlReader;
 
 /// The one way the parser reports an invalid scenario.
 [[noreturn, gnu::cold]] void fail(const Origin& at, std::string key_path, std::string problem) {
-  throw ScenarioError(at.file, at.line, at.column, std::move(key_path), std::move(problem));
+  YamlReader::fail(at, std::move(key_path), std::move(problem));
+}
+
+/// A list of names, for the messages.
+template <class Range>
+std::string comma_list(const Range& names) {
+  const std::vector<std::string_view> views(std::begin(names), std::end(names));
+  return detail::comma_list(views);
 }
 
 std::string join(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + '.' + std::string(key);
-}
-
-/// Shortest text that reads back to the same double; YAML's spellings for the specials.
-std::string format_number(double value) {
-  if (std::isnan(value)) return ".nan";
-  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), end);
-}
-
-/// Levenshtein distance, ignoring case: a key that differs only in case ("k" for "K") is
-/// at distance 0 and so gets a hint.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-/// The candidate nearest to `word` if it is a plausible typo: at most 2 edits, and fewer
-/// edits than the longer word has letters (so "x" does not suggest "K").
-template <class Range>
-std::optional<std::string> closest_name(std::string_view word, const Range& candidates) {
-  std::optional<std::string> best;
-  std::size_t best_distance = 3;
-  for (const auto& candidate : candidates) {
-    const std::string_view name(candidate);
-    const std::size_t d = edit_distance(word, name);
-    if (d < best_distance && d < std::max(word.size(), name.size())) {
-      best = std::string(name);
-      best_distance = d;
-    }
-  }
-  return best;
-}
-
-template <class Range>
-std::string comma_list(const Range& names) {
-  std::string list;
-  for (const auto& name : names) list += (list.empty() ? "" : ", ") + std::string(std::string_view(name));
-  return list;
-}
-
-/// "unknown key (did you mean 'x'?)", or the valid keys when no key is close.
-template <class Range>
-std::string unknown_key_problem(std::string_view key, const Range& valid) {
-  if (const auto hint = closest_name(key, valid)) return "unknown key (did you mean '" + *hint + "'?)";
-  return "unknown key (valid keys here: " + comma_list(valid) + ")";
-}
-
-/// How a node looks to a user, for "expected X, got Y".
-std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null: return "null (an empty value)";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar:
-      return node.Tag() == "!" ? "the quoted string \"" + node.Scalar() + "\"" : "'" + node.Scalar() + "'";
-    case YAML::NodeType::Undefined: break;
-  }
-  return "nothing";
-}
-
-// YAML 1.2 core-schema tags that a plain number may carry explicitly.
-constexpr std::string_view kFloatTag = "tag:yaml.org,2002:float";
-constexpr std::string_view kIntTag = "tag:yaml.org,2002:int";
-
-enum class NumberSyntax { ok, not_a_number, out_of_range };
-
-/// YAML 1.2 floats: [-+] digits [. digits] [e [-+] digits], .inf, -.inf, .nan. Hex, octal
-/// and C spellings ("inf", "nan") are refused; they are not numbers in YAML's core schema.
-NumberSyntax parse_yaml_number(std::string_view text, double& value) {
-  bool negative = false;
-  const bool signed_text = !text.empty() && (text.front() == '+' || text.front() == '-');
-  if (signed_text) {
-    negative = text.front() == '-';
-    text.remove_prefix(1);
-  }
-  if (text == ".inf" || text == ".Inf" || text == ".INF") {
-    value = negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-    return NumberSyntax::ok;
-  }
-  if (!signed_text && (text == ".nan" || text == ".NaN" || text == ".NAN")) {
-    value = std::numeric_limits<double>::quiet_NaN();
-    return NumberSyntax::ok;
-  }
-  if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text.front())) || text.front() == '.'))
-    return NumberSyntax::not_a_number;
-  const char* end = text.data() + text.size();
-  const auto [stop, ec] = std::from_chars(text.data(), end, value);  // correctly rounded
-  if (ec == std::errc::result_out_of_range) return NumberSyntax::out_of_range;
-  if (ec != std::errc{} || stop != end) return NumberSyntax::not_a_number;
-  if (negative) value = -value;
-  return NumberSyntax::ok;
-}
-
-/// Why `value` is not a YAML number (plain, or tagged !!float / !!int); nullopt, with the
-/// number in `parsed`, if it is one.
-std::optional<std::string> number_problem(const YAML::Node& value, double& parsed) {
-  if (!value.IsScalar()) return "expected a number, got " + describe(value);
-  const std::string& tag = value.Tag();
-  if (tag == "!") return "expected a number, got " + describe(value) + " (write numbers without quotes)";
-  if (tag != "?" && tag != kFloatTag && tag != kIntTag) return "expected a number, got a value tagged '" + tag + "'";
-  switch (parse_yaml_number(value.Scalar(), parsed)) {
-    case NumberSyntax::ok: return std::nullopt;
-    case NumberSyntax::out_of_range: return "'" + value.Scalar() + "' is out of range for a double";
-    case NumberSyntax::not_a_number: break;
-  }
-  std::string lower = value.Scalar();
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  const bool c_special = lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos;
-  return "expected a number, got " + describe(value) +
-         (c_special ? " (YAML writes infinity as .inf or -.inf, not-a-number as .nan)" : "");
 }
 
 /// What the parser learns across the file and the overrides.
@@ -222,6 +94,74 @@ struct ParseState {
   std::map<std::string, Origin> origins;        ///< key path -> where it was last given
   std::map<std::string, std::string> warnings;  ///< key path -> warning; a later value replaces it
 };
+
+/// Records (or clears) the degrees warning for an angle at `path`, given at origins[path].
+void check_angle(ParseState& state, const std::string& path, double value) {
+  if (std::isfinite(value) && std::abs(value) > 2.0 * std::numbers::pi) {
+    const Origin& o = state.origins[path];
+    state.warnings[path] =
+        compose_message(o.file, o.line, o.column, path, format_number(value) + " looks like degrees; the unit is rad");
+  } else {
+    state.warnings.erase(path);
+  }
+}
+
+/// "a.b[2].c" as segments; `index` of the one segment that carries "[n]", if any.
+struct KeyPath {
+  std::vector<std::string> segments;
+  std::optional<std::size_t> indexed_segment;
+  std::size_t index = 0;
+};
+
+KeyPath split_key_path(const std::string& path, const Origin& origin) {
+  KeyPath parsed;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    std::string segment = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (segment.empty()) fail(origin, path, "empty key in the key path");
+    if (const std::size_t open = segment.find('['); open != std::string::npos) {
+      const std::string digits = segment.substr(open + 1, segment.size() - open - 2);
+      std::size_t index = 0;
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (open == 0 || segment.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
+        fail(origin, path, "'" + segment + "' is not key[index] with a non-negative whole index");
+      if (parsed.indexed_segment) fail(origin, path, "only one [index] is allowed in a key path");
+      parsed.indexed_segment = parsed.segments.size();
+      parsed.index = index;
+      segment.resize(open);
+    }
+    parsed.segments.push_back(std::move(segment));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parsed;
+}
+
+/// What setting one value needs besides the value: where the setting was given (for
+/// messages) and the state it updates.
+struct SetContext {
+  ParseState& state;
+  const Origin& origin;
+  const std::string& path;
+};
+
+/// How to reach one value of a struct `S` found by its key path (ScenarioTemplate::key).
+template <class S>
+struct Access {
+  bool number = false;
+  std::function<void(S&, const ScenarioValue&, SetContext&)> set;
+  std::function<ScenarioValue(const S&)> get;
+};
+
+/// `inner` (an access within the member that `member`, callable on S& and const S&,
+/// selects) as an access of `S`.
+template <class S, class T, class Member>
+Access<S> within(Access<T> inner, Member member) {
+  return Access<S>{inner.number,
+                   [set = inner.set, member](S& s, const ScenarioValue& v, SetContext& c) { set(member(s), v, c); },
+                   [get = inner.get, member](const S& s) { return get(member(s)); }};
+}
 
 // ---- field tables -----------------------------------------------------------------------
 
@@ -242,7 +182,40 @@ struct Field {
   void (*read)(Reader&, const Field&, const YAML::Node& value, const std::string& path, S&) = nullptr;
   /// Writes `value`; `fallback` is the same part of the default Scenario, for the comments.
   void (*write)(Writer&, const Field&, const S& value, const S& fallback, int depth) = nullptr;
+  /// The access to the value that segments i... of `key` name below this field (at `path`);
+  /// `current` holds the lists whose lengths bound an index.
+  Access<S> (*locate)(const Field&, const KeyPath& key, std::size_t i, const std::string& path, const S& current,
+                      const Origin& origin) = nullptr;
 };
+
+/// The access to the value that segments i... of `key` name in the table `fields`.
+template <class S>
+Access<S> locate_in(std::span<const Field<std::type_identity_t<S>>> fields, const KeyPath& key, std::size_t i,
+                    const std::string& parent, const S& current, const Origin& origin) {
+  const std::string& name = key.segments[i];
+  const std::string path = join(parent, name);
+  const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == name; });
+  if (field == fields.end()) {
+    std::vector<std::string_view> valid;
+    for (const Field<S>& f : fields) valid.push_back(f.key);
+    fail(origin, path, detail::unknown_key_problem(name, valid));
+  }
+  return field->locate(*field, key, i, path, current, origin);
+}
+
+/// For a leaf at segment i: refuses an [index] on it and keys below it (as the override
+/// "path[0]=..." or "path.x=..." would be refused).
+void check_leaf(const KeyPath& key, std::size_t i, const std::string& path, const Origin& origin,
+                std::string_view expected) {
+  if (key.indexed_segment == i) fail(origin, path, "is not a list, so it takes no [index]");
+  if (i + 1 < key.segments.size()) fail(origin, path, "expected " + std::string(expected) + ", got a mapping");
+}
+
+/// A value as the text a string or enumeration key would read from YAML.
+std::string value_text(const ScenarioValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return *text;
+  return yaml_number(std::get<double>(value));
+}
 
 /// A name of an enumerator in the scenario file.
 template <class E>
@@ -253,26 +226,21 @@ struct Choice {
 
 // ---- reader -----------------------------------------------------------------------------
 
-/// Converts one YAML document (the file, or one override) onto a Scenario. Every key it
-/// accepts is recorded with its origin, for the messages of later checks.
+/// Converts one YAML document (the file, or one override) onto a Scenario through the
+/// strict YamlReader. Every key it accepts is recorded with its origin, for the messages of
+/// later checks.
 class Reader {
  public:
   /// `positions`: false for an override, whose nodes are reported as the override as a whole.
   Reader(ParseState& state, std::string source, bool positions)
-      : state_(state), source_(std::move(source)), positions_(positions) {}
+      : state_(state), yaml_(std::move(source), positions) {}
 
-  [[nodiscard]] Origin at(const YAML::Mark& mark) const {
-    return positions_ ? file_origin(source_, mark) : Origin{source_, 0, 0};
-  }
+  [[nodiscard]] Origin at(const YAML::Mark& mark) const { return yaml_.at(mark); }
 
-  /// Where to report a bad value: the value itself, or its key when the value is empty
-  /// (yaml-cpp puts an empty value's mark at the start of the next line).
+  /// Where to report a bad value: the value itself, or its key when the value is empty.
   [[nodiscard]] Origin at_value(const YAML::Node& value, const std::string& path) const {
-    if (value.IsNull() || value.Mark().is_null()) {
-      const auto key = state_.origins.find(path);
-      if (key != state_.origins.end()) return key->second;
-    }
-    return at(value.Mark());
+    const auto key = state_.origins.find(path);
+    return yaml_.at_value(value, key != state_.origins.end() ? key->second : at(value.Mark()));
   }
 
   /// Reads `node` as a mapping of the keys in `fields` onto `target`; keys absent keep
@@ -280,50 +248,31 @@ class Reader {
   template <class S>
   void mapping(const YAML::Node& node, const std::string& path, std::span<const Field<std::type_identity_t<S>>> fields,
                S& target) {
-    if (!node.IsMap()) fail(at_value(node, path), path, "expected a mapping, got " + describe(node));
-    std::vector<std::pair<std::string, YAML::Mark>> seen;
-    for (const auto& entry : node) {
-      const YAML::Node& key = entry.first;
-      if (!key.IsScalar()) fail(at(key.Mark()), path, "a key must be a plain name, got " + describe(key));
-      const std::string& name = key.Scalar();
-      const std::string key_path = join(path, name);
-      for (const auto& [previous, mark] : seen)
-        if (previous == name) fail(at(key.Mark()), key_path, "duplicate key (first given at " + position(mark) + ")");
-      seen.emplace_back(name, key.Mark());
-      const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == name; });
-      if (field == fields.end()) {
-        std::vector<std::string_view> valid;
-        for (const Field<S>& f : fields) valid.push_back(f.key);
-        fail(at(key.Mark()), key_path, unknown_key_problem(name, valid));
-      }
-      state_.origins[key_path] = at(key.Mark());
-      field->read(*this, *field, entry.second, key_path, target);
-    }
+    std::vector<std::string_view> valid;
+    for (const Field<S>& f : fields) valid.push_back(f.key);
+    const auto key = state_.origins.find(path);
+    const Origin where = key != state_.origins.end() ? key->second : at(node.Mark());
+    yaml_.for_each_entry(node, where, path, valid, [&](const detail::YamlEntry& entry) {
+      const std::string key_path = join(path, entry.key);
+      const auto field =
+          std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == entry.key; });
+      state_.origins[key_path] = entry.origin;
+      field->read(*this, *field, entry.value, key_path, target);
+    });
   }
 
   /// A YAML number (plain, or tagged !!float / !!int).
   [[nodiscard]] double number(const YAML::Node& value, const std::string& path) const {
-    double parsed = 0.0;
-    if (std::optional<std::string> problem = number_problem(value, parsed)) fail(at_value(value, path), path, *problem);
-    return parsed;
+    return yaml_.number(value, at_value(value, path), path);
   }
 
   /// Any scalar, as its text.
   [[nodiscard]] std::string text(const YAML::Node& value, const std::string& path) const {
-    if (!value.IsScalar()) fail(at_value(value, path), path, "expected a string, got " + describe(value));
-    return value.Scalar();
+    return yaml_.text(value, at_value(value, path), path);
   }
 
   /// Records (or clears) the degrees warning for an angle at `path`.
-  void check_angle(const std::string& path, double value) {
-    if (std::isfinite(value) && std::abs(value) > 2.0 * std::numbers::pi) {
-      const Origin& o = state_.origins[path];
-      state_.warnings[path] = compose_message(o.file, o.line, o.column, path,
-                                              format_number(value) + " looks like degrees; the unit is rad");
-    } else {
-      state_.warnings.erase(path);
-    }
-  }
+  void check_angle(const std::string& path, double value) { io::check_angle(state_, path, value); }
 
   /// A list replaces the whole list: forget what was known about its old items.
   void forget_items(const std::string& list_path) {
@@ -338,14 +287,8 @@ class Reader {
   void remember(const std::string& path, const YAML::Mark& mark) { state_.origins[path] = at(mark); }
 
  private:
-  [[nodiscard]] std::string position(const YAML::Mark& mark) const {
-    if (!positions_ || mark.is_null()) return "the same override";
-    return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1);
-  }
-
   ParseState& state_;
-  std::string source_;
-  bool positions_;
+  YamlReader yaml_;
 };
 
 // ---- writer -----------------------------------------------------------------------------
@@ -458,8 +401,26 @@ void read_number(Reader& r, const Field<S>& f, const YAML::Node& value, const st
 
 template <class S>
 void write_number(Writer& w, const Field<S>& f, const S& s, const S& fallback, int depth) {
-  const std::string value = format_number(f.get(s));
-  w.line(depth, f.key, value, value_comment(f, f.unit, value, format_number(f.get(fallback))));
+  const std::string value = yaml_number(f.get(s));
+  w.line(depth, f.key, value, value_comment(f, f.unit, value, yaml_number(f.get(fallback))));
+}
+
+template <class S>
+Access<S> locate_number(const Field<S>& f, const KeyPath& key, std::size_t i, const std::string& path, const S&,
+                        const Origin& origin) {
+  check_leaf(key, i, path, origin, "a number");
+  const Field<S>* field = &f;  // the tables are static: the pointer outlives every key
+  return Access<S>{true,
+                   [field](S& s, const ScenarioValue& v, SetContext& c) {
+                     const auto* x = std::get_if<double>(&v);
+                     if (!x)
+                       fail(c.origin, c.path,
+                            "expected a number, got the quoted string \"" + std::get<std::string>(v) +
+                                "\" (write numbers without quotes)");
+                     field->ref(s) = *x;
+                     if (field->angle) check_angle(c.state, c.path, *x);
+                   },
+                   [field](const S& s) { return ScenarioValue(field->get(s)); }};
 }
 
 /// A double reached from `S` through the member pointers `M...` (nested structs allowed).
@@ -471,6 +432,7 @@ constexpr Field<S> number(std::string_view key, std::string_view unit, std::stri
   f.get = [](const S& s) -> double { return (s .* ... .* M); };
   f.read = &read_number<S>;
   f.write = &write_number<S>;
+  f.locate = &locate_number<S>;
   return f;
 }
 
@@ -483,6 +445,15 @@ constexpr Field<S> section(std::string_view key, std::string_view doc) {
   };
   f.write = [](Writer& w, const Field<S>& self, const S& s, const S& fallback, int depth) {
     w.section(self, std::span(Table), (s .* ... .* M), (fallback .* ... .* M), depth);
+  };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S& current,
+                const Origin& origin) {
+    if (parts.indexed_segment == i) fail(origin, path, "is not a list, so it takes no [index]");
+    if (i + 1 == parts.segments.size())
+      fail(origin, path,
+           "is a section, not a value: vary one of its keys (e.g. " + path + "." + std::string(Table[0].key) + ")");
+    const auto member = [](auto& s) -> auto& { return (s .* ... .* M); };
+    return within<S>(locate_in(std::span(Table), parts, i + 1, path, member(current), origin), member);
   };
   return f;
 }
@@ -515,7 +486,47 @@ constexpr Field<S> list(std::string_view key, std::string_view doc, std::string_
       w.mapping(std::span(Table), item, no_default, depth + 2);
     }
   };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S& current,
+                const Origin& origin) {
+    const std::vector<Item>& items = (current .* ... .* M);
+    const std::string first_key = items.empty() ? "key" : std::string(Table[0].key);
+    if (parts.indexed_segment != i) {
+      if (i + 1 < parts.segments.size()) fail(origin, path, "expected a list, got a mapping");
+      fail(origin, path, "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." + first_key + ")");
+    }
+    const std::size_t index = parts.index;
+    const std::string item_path = path + '[' + std::to_string(index) + ']';
+    if (index >= items.size())
+      fail(origin, item_path, "index out of range: the list has " + std::to_string(items.size()) + " item(s)");
+    if (i + 1 == parts.segments.size())
+      fail(origin, item_path,
+           "is a section, not a value: vary one of its keys (e.g. " + item_path + "." + std::string(Table[0].key) +
+               ")");
+    // Lists keep their length from the text on (set() changes values only), so the index
+    // stays valid in every copy.
+    const auto member = [index](auto& s) -> auto& { return (s .* ... .* M)[index]; };
+    return within<S>(locate_in(std::span(Table), parts, i + 1, item_path, member(current), origin), member);
+  };
   return f;
+}
+
+/// The name of `value` in `Names` ("?" if it has none).
+template <const auto& Names, class E>
+std::string_view name_of(E value) {
+  const auto c = std::find_if(Names.begin(), Names.end(), [&](const auto& n) { return n.value == value; });
+  return c == Names.end() ? std::string_view("?") : c->name;
+}
+
+/// The enumerator named `name` in `Names`, else "'name' is not one of ..." at `origin`.
+template <const auto& Names>
+auto choose(const std::string& name, const Origin& origin, const std::string& path) {
+  for (const auto& c : Names)
+    if (c.name == name) return c.value;
+  std::vector<std::string_view> valid;
+  for (const auto& c : Names) valid.push_back(c.name);
+  const auto hint = detail::closest_name(name, valid);
+  fail(origin, path,
+       "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
 }
 
 /// An enumeration spelled by the names in `Names` (an array of Choice<E>).
@@ -523,27 +534,22 @@ template <class S, const auto& Names, auto... M>
 constexpr Field<S> choice(std::string_view key, std::string_view doc, std::string_view source) {
   Field<S> f{key, {}, doc, source};
   f.read = [](Reader& r, const Field<S>&, const YAML::Node& value, const std::string& path, S& s) {
-    const std::string name = r.text(value, path);
-    for (const auto& c : Names)
-      if (c.name == name) {
-        (s .* ... .* M) = c.value;
-        return;
-      }
-    std::vector<std::string_view> valid;
-    for (const auto& c : Names) valid.push_back(c.name);
-    const auto hint = closest_name(name, valid);
-    fail(r.at_value(value, path), path,
-         "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+    (s .* ... .* M) = choose<Names>(r.text(value, path), r.at_value(value, path), path);
   };
   f.write = [](Writer& w, const Field<S>& self, const S& s, const S& fallback, int depth) {
-    const auto name_of = [](auto value) {
-      const auto c = std::find_if(Names.begin(), Names.end(), [&](const auto& n) { return n.value == value; });
-      return c == Names.end() ? std::string_view("?") : c->name;
-    };
     std::string options;
     for (const auto& c : Names) options += (options.empty() ? "" : " | ") + std::string(c.name);
-    const std::string_view value = name_of((s .* ... .* M));
-    w.line(depth, self.key, value, value_comment(self, options, value, name_of((fallback .* ... .* M))));
+    const std::string_view value = name_of<Names>((s .* ... .* M));
+    w.line(depth, self.key, value, value_comment(self, options, value, name_of<Names>((fallback .* ... .* M))));
+  };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S&,
+                const Origin& origin) {
+    check_leaf(parts, i, path, origin, "a string");
+    return Access<S>{false,
+                     [](S& s, const ScenarioValue& v, SetContext& c) {
+                       (s .* ... .* M) = choose<Names>(value_text(v), c.origin, c.path);
+                     },
+                     [](const S& s) { return ScenarioValue(std::string(name_of<Names>((s .* ... .* M)))); }};
   };
   return f;
 }
@@ -557,6 +563,12 @@ constexpr Field<S> text(std::string_view key, std::string_view doc) {
   };
   f.write = [](Writer& w, const Field<S>& self, const S& s, const S& /*fallback*/, int depth) {
     w.line(depth, self.key, quote((s .* ... .* M)), self.doc);
+  };
+  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S&,
+                const Origin& origin) {
+    check_leaf(parts, i, path, origin, "a string");
+    return Access<S>{false, [](S& s, const ScenarioValue& v, SetContext&) { (s .* ... .* M) = value_text(v); },
+                     [](const S& s) { return ScenarioValue((s .* ... .* M)); }};
   };
   return f;
 }
@@ -719,57 +731,6 @@ constexpr std::string_view kDesignModelPath = "controller.model";
 
 // ---- parsing ----------------------------------------------------------------------------
 
-/// Remembers where each YAML document starts and ignores everything else: enough to count
-/// a file's documents without building them.
-class DocumentStarts final : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
-/// The one YAML document of a file, as a mapping; `what` names the kind of file in messages.
-YAML::Node load_document(std::string_view text, const std::string& file, std::string_view what) {
-  detail::check_yaml_text(text, file, what);  // size, encoding, nesting: before yaml-cpp
-  YAML::Node document;
-  DocumentStarts documents;
-  try {
-    // Not YAML::LoadAll: in yaml-cpp 0.7.0 it loops for ever, growing, on a stray ',' at the
-    // top level (yaml-cpp issue 1040; finding F1 of docs/reliability.md). Load builds the
-    // first document; the counting pass stops after two documents, progress or not.
-    document = YAML::Load(std::string(text));
-    std::istringstream stream{std::string(text)};
-    YAML::Parser parser(stream);
-    for (int n = 0; n < 2 && parser.HandleNextDocument(documents); ++n) {
-    }
-  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; check_yaml_text's is lower
-    fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", "nested too deeply for the YAML parser");
-  } catch (const YAML::Exception& e) {  // yaml-cpp marks are 0-based
-    fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
-  }
-  if (documents.starts.size() > 1) {
-    const YAML::Mark& second = documents.starts[1];
-    // A "document" that starts where the first did is yaml-cpp stuck on a token it cannot
-    // place (F1: a ',' outside any [...] or {...}), not a second document.
-    if (second.pos == documents.starts[0].pos && second.pos >= 0 && static_cast<std::size_t>(second.pos) < text.size())
-      fail(file_origin(file, second), "",
-           "unexpected '" + detail::printable_text(text.substr(static_cast<std::size_t>(second.pos), 1)) +
-               "' outside a [...] or {...} list; a " + std::string(what) + " is one mapping");
-    fail(file_origin(file, second), "", "more than one YAML document; a " + std::string(what) + " is one mapping");
-  }
-  if (document.IsNull()) fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
-  if (!document.IsMap())
-    fail(file_origin(file, document.Mark()), "", "top level must be a mapping, got " + describe(document));
-  return document;
-}
-
 /// `segments` as nested single-key mappings around `value`.
 YAML::Node nest(std::span<const std::string> segments, const YAML::Node& value) {
   if (segments.empty()) return value;
@@ -790,38 +751,6 @@ void assign(YAML::Node node, std::span<const std::string> segments, const YAML::
 
 std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel);
 
-/// "a.b[2].c" as segments; `index` of the one segment that carries "[n]", if any.
-struct KeyPath {
-  std::vector<std::string> segments;
-  std::optional<std::size_t> indexed_segment;
-  std::size_t index = 0;
-};
-
-KeyPath split_key_path(const std::string& path, const Origin& origin) {
-  KeyPath parsed;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    std::string segment = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (segment.empty()) fail(origin, path, "empty key in the key path");
-    if (const std::size_t open = segment.find('['); open != std::string::npos) {
-      const std::string digits = segment.substr(open + 1, segment.size() - open - 2);
-      std::size_t index = 0;
-      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (open == 0 || segment.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
-        fail(origin, path, "'" + segment + "' is not key[index] with a non-negative whole index");
-      if (parsed.indexed_segment) fail(origin, path, "only one [index] is allowed in a key path");
-      parsed.indexed_segment = parsed.segments.size();
-      parsed.index = index;
-      segment.resize(open);
-    }
-    parsed.segments.push_back(std::move(segment));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  return parsed;
-}
-
 /// For "list[i].rest=value": the current list (written out and read back, so every key is
 /// present) with item i patched; the override then replaces the whole list.
 YAML::Node patched_list(const Scenario& current, const KeyPath& key, const YAML::Node& value, const Origin& origin) {
@@ -835,9 +764,10 @@ YAML::Node patched_list(const Scenario& current, const KeyPath& key, const YAML:
     if (!node.IsMap()) fail(origin, parent, "is not a mapping, so it has no key '" + name + "'");
     const YAML::Node child = std::as_const(node)[name];
     if (!child) {
-      std::vector<std::string> valid;
-      for (const auto& entry : node) valid.push_back(entry.first.Scalar());
-      fail(origin, path, unknown_key_problem(name, valid));
+      std::vector<std::string> keys;
+      for (const auto& entry : node) keys.push_back(entry.first.Scalar());
+      const std::vector<std::string_view> valid(keys.begin(), keys.end());
+      fail(origin, path, detail::unknown_key_problem(name, valid));
     }
     node.reset(child);
   }
@@ -909,7 +839,8 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
 /// almost certainly a mistake: without an amplitude it adds nothing, without a frequency it
 /// is the constant A sin(phi). The item's position is the file's or the override's that
 /// gave it last. A left-out phase is the usual phi = 0 and draws no warning.
-void warn_about_incomplete_sines(ParseState& state, const Scenario& scenario) {
+void warn_about_incomplete_sines(const ParseState& state, std::map<std::string, std::string>& warnings,
+                                 const Scenario& scenario) {
   const std::string list_path = "disturbance.sine";
   for (std::size_t i = 0; i < scenario.disturbance.sines.size(); ++i) {
     const std::string item_path = list_path + '[' + std::to_string(i) + ']';
@@ -919,7 +850,7 @@ void warn_about_incomplete_sines(ParseState& state, const Scenario& scenario) {
     const auto warn_unless_given = [&](std::string_view key, std::string_view consequence) {
       const std::string path = join(item_path, key);
       if (!state.origins.contains(path))
-        state.warnings[path] = compose_message(o.file, o.line, o.column, path, "missing, so 0: " + std::string(consequence));
+        warnings[path] = compose_message(o.file, o.line, o.column, path, "missing, so 0: " + std::string(consequence));
     };
     warn_unless_given("amplitude", "the item adds nothing");
     warn_unless_given("frequency", "the item is the constant amplitude * sin(phase), not a sine wave");
@@ -936,16 +867,12 @@ Origin origin_of(const ParseState& state, std::string path, const std::string& f
   return Origin{file, 0, 0};
 }
 
-/// Scenario::validate, plus the observers that `controller.type` does not use: their keys
-/// are part of the file, and the file must stay valid under --set controller.type=...
+/// Scenario::validate. It checks the parameters of every controller type, not only those
+/// `controller.type` uses (ControllerParams::validate), so the file stays valid under
+/// --set controller.type=...
 void validate(const ParseState& state, const Scenario& scenario, const std::string& file) {
   try {
     scenario.validate();
-    for (const auto& type : kControllerTypes) {
-      ControllerParams other = scenario.controller;
-      other.type = type.value;
-      other.validate("controller");
-    }
   } catch (const ParameterError& e) {
     // ParameterError says "where = value rule"; the key path is already in our prefix.
     std::string problem = e.what();
@@ -962,18 +889,98 @@ std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_fro
 
 }  // namespace
 
+std::string yaml_number(double value) {
+  if (std::isnan(value)) return ".nan";
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  return format_number(value);
+}
+
+std::string yaml_scalar(const ScenarioValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return quote(*text);
+  return yaml_number(std::get<double>(value));
+}
+
+// ---- ScenarioTemplate ---------------------------------------------------------------------
+
+struct ScenarioTemplate::State {
+  std::string file;
+  Scenario scenario;  ///< as read: the design model not yet resolved, not validated
+  ParseState parse;
+};
+
+struct ScenarioTemplate::Key::Access {
+  io::Access<Scenario> access;
+};
+
+ScenarioValue ScenarioTemplate::Key::value_in(const Scenario& scenario) const {
+  if (!access_) throw std::invalid_argument("ScenarioTemplate::Key::value_in: an empty key");
+  return access_->access.get(scenario);
+}
+
+ScenarioTemplate::ScenarioTemplate() : state_(std::make_unique<State>()) {}
+
+ScenarioTemplate::ScenarioTemplate(std::string_view text, const std::string& file_name,
+                                   const std::vector<std::string>& overrides)
+    : state_(std::make_unique<State>()) {
+  state_->file = file_name;
+  Reader(state_->parse, file_name, true)
+      .mapping(detail::load_mapping_document(text, file_name, "scenario"), "", std::span(kScenarioFields),
+               state_->scenario);
+  for (const std::string& override_text : overrides) apply_override(state_->parse, state_->scenario, override_text);
+}
+
+ScenarioTemplate::ScenarioTemplate(const ScenarioTemplate& other) : state_(std::make_unique<State>(*other.state_)) {}
+
+ScenarioTemplate& ScenarioTemplate::operator=(const ScenarioTemplate& other) {
+  if (this != &other) state_ = std::make_unique<State>(*other.state_);
+  return *this;
+}
+
+ScenarioTemplate::ScenarioTemplate(ScenarioTemplate&&) noexcept = default;
+ScenarioTemplate& ScenarioTemplate::operator=(ScenarioTemplate&&) noexcept = default;
+ScenarioTemplate::~ScenarioTemplate() = default;
+
+ScenarioTemplate::Key ScenarioTemplate::key(const std::string& path) const {
+  const Origin origin{"--set " + path, 0, 0};
+  const KeyPath parsed = split_key_path(path, origin);
+  Access<Scenario> access = locate_in(std::span(kScenarioFields), parsed, 0, "", state_->scenario, origin);
+  Key key;
+  key.path_ = path;
+  key.number_ = access.number;
+  key.access_ = std::make_shared<const Key::Access>(Key::Access{std::move(access)});
+  return key;
+}
+
+ScenarioTemplate& ScenarioTemplate::set(const Key& key, const ScenarioValue& value) {
+  if (!key.access_) throw std::invalid_argument("ScenarioTemplate::set: an empty key");
+  // Given as the override "path=value" would be: messages name it so.
+  Origin& origin = state_->parse.origins[key.path_];
+  origin = Origin{"--set " + key.path_ + "=" + yaml_scalar(value), 0, 0};
+  SetContext context{state_->parse, origin, key.path_};
+  key.access_->access.set(state_->scenario, value, context);
+  return *this;
+}
+
+ScenarioTemplate& ScenarioTemplate::set_controller(ControllerType type) {
+  state_->scenario.controller.type = type;
+  state_->parse.origins["controller.type"] = Origin{"--set controller.type=" + std::string(to_string(type)), 0, 0};
+  return *this;
+}
+
+LoadedScenario ScenarioTemplate::resolve() const {
+  LoadedScenario loaded;
+  loaded.scenario = state_->scenario;
+  resolve_design_model(state_->parse, loaded.scenario, loaded.notes);
+  validate(state_->parse, loaded.scenario, state_->file);
+  std::map<std::string, std::string> warnings = state_->parse.warnings;
+  warn_about_incomplete_sines(state_->parse, warnings, loaded.scenario);
+  for (auto& [path, warning] : warnings) loaded.warnings.push_back(std::move(warning));
+  return loaded;
+}
+
 LoadedScenario parse_scenario(std::string_view text, const std::string& file_name,
                               const std::vector<std::string>& overrides) {
-  LoadedScenario loaded;
-  ParseState state;
-  Reader(state, file_name, true)
-      .mapping(load_document(text, file_name, "scenario"), "", std::span(kScenarioFields), loaded.scenario);
-  for (const std::string& override_text : overrides) apply_override(state, loaded.scenario, override_text);
-  resolve_design_model(state, loaded.scenario, loaded.notes);
-  validate(state, loaded.scenario, file_name);
-  warn_about_incomplete_sines(state, loaded.scenario);
-  for (auto& [path, warning] : state.warnings) loaded.warnings.push_back(std::move(warning));
-  return loaded;
+  return ScenarioTemplate(text, file_name, overrides).resolve();
 }
 
 LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
@@ -1001,64 +1008,5 @@ std::string defaults_yaml(ControllerType type) {
          "# Comments: [unit] meaning (source of the default value).\n\n" +
          to_yaml_text(scenario, true, scenario.controller_model_from_vessel);
 }
-
-// ---- shared with the other strict readers (yaml_support.hpp) ---------------------------
-
-namespace detail {
-
-std::string unknown_key_problem(std::string_view key, std::span<const std::string_view> valid) {
-  return io::unknown_key_problem(key, valid);
-}
-
-std::optional<std::string> closest_name(std::string_view word, std::span<const std::string_view> candidates) {
-  return io::closest_name(word, candidates);
-}
-
-std::string describe(const YAML::Node& node) { return io::describe(node); }
-
-std::optional<std::string> number_problem(const YAML::Node& value, double& parsed) {
-  return io::number_problem(value, parsed);
-}
-
-YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what) {
-  return load_document(text, file, what);
-}
-
-std::string read_text_file(const std::filesystem::path& file, std::string_view what,
-                           std::optional<std::uintmax_t> max_bytes) {
-  const std::string name = file.string();
-  const auto cannot_read = [&](std::errc reason) {
-    throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());
-  };
-  const auto too_large = [&](const std::string& size) {
-    throw ScenarioError(name, 0, 0, "",
-                        "file is " + size + " bytes; " + std::string(what) + " files are limited to " +
-                            std::to_string(*max_bytes) + " bytes");
-  };
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
-  // A regular file's size is known: one too large is refused without reading a byte.
-  if (max_bytes && std::filesystem::is_regular_file(file, ec)) {
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (!ec && size > *max_bytes) too_large(std::to_string(size));
-  }
-  errno = 0;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
-  std::string text;
-  if (max_bytes) {
-    // A pipe, or a file that grew since: read one byte past the limit to tell.
-    text.resize(static_cast<std::size_t>(*max_bytes) + 1);
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.size() > *max_bytes) too_large("more than " + std::to_string(*max_bytes));
-  } else {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  if (in.bad()) cannot_read(std::errc::io_error);
-  return text;
-}
-
-}  // namespace detail
 
 }  // namespace trackline::io

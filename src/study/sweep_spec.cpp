@@ -1,0 +1,390 @@
+// Sweep specs (docs/sweep.md): strict parsing, checking every key path against the base
+// scenario, and expanding the spec into cases.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "trackline/core/error.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/study/sweep.hpp"
+
+namespace trackline::io {
+namespace {
+
+/// Cases beyond this are certainly a mistake (a grid whose product overflows, a typo in
+/// `cases`): at ~10 ms a run they would take months.
+constexpr std::size_t kMaxCases = 1'000'000'000;
+
+using detail::Origin;
+using detail::YamlEntry;
+using detail::YamlReader;
+
+[[noreturn]] void fail(const Origin& at, const std::string& path, const std::string& problem) {
+  YamlReader::fail(at, path, problem);
+}
+
+/// `node` as flow YAML that reads back to the same nodes, with the same quoting: yaml-cpp's
+/// emitter drops the quotes of "0.7", which would turn a quoted string into a number and
+/// hide the mistake the scenario parser reports. A plain scalar is written as it was, or
+/// quoted if it holds a flow indicator (then it cannot be a number anyway).
+std::string flow_yaml(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      std::string out = "{";
+      for (const auto& item : node)
+        out += (out.size() > 1 ? ", " : "") + flow_yaml(item.first) + ": " + flow_yaml(item.second);
+      return out + "}";
+    }
+    case YAML::NodeType::Sequence: {
+      std::string out = "[";
+      for (const auto& item : node) out += (out.size() > 1 ? ", " : "") + flow_yaml(item);
+      return out + "]";
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& text = node.Scalar();
+      const std::string& tag = node.Tag();
+      const bool plain_safe = !text.empty() && text.find_first_of(",[]{}#:\"'\n") == std::string::npos &&
+                              text.front() != ' ' && text.back() != ' ';
+      if (tag == "!" || !plain_safe) return yaml_scalar(text);
+      if (tag != "?") return "!<" + tag + "> " + text;
+      return text;
+    }
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "~";
+}
+
+/// FNV-1a, 64 bits (Fowler, Noll, Vo): small, fixed, the same on every platform.
+std::uint64_t fnv1a(std::string_view text, std::uint64_t hash = 0xcbf29ce484222325ULL) {
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+std::string hex16(std::uint64_t value) {
+  static constexpr char digits[] = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, value >>= 4) out[static_cast<std::size_t>(i)] = digits[value & 0xf];
+  return out;
+}
+
+/// The base scenario after `set`, and where each `set` entry is in the spec.
+struct Base {
+  std::string file;
+  std::string text;
+  std::vector<std::string> overrides;  ///< `set`
+  std::vector<Origin> marks;           ///< where each override is in the spec
+  ScenarioTemplate scenario;           ///< read once, with `set`
+  LoadedScenario loaded;               ///< resolved and validated: the base values of the varied keys
+};
+
+/// Reads the base scenario with `set` into base.scenario and resolves it. A problem with
+/// one of the `set` entries is reported at its place in the spec, as `set.key.path`.
+void read_base(Base& base) {
+  try {
+    base.scenario = ScenarioTemplate(base.text, base.file, base.overrides);
+    base.loaded = base.scenario.resolve();
+  } catch (const ScenarioError& e) {
+    for (std::size_t i = 0; i < base.overrides.size(); ++i)
+      if (e.file() == "--set " + base.overrides[i])
+        fail(base.marks[i], "set" + (e.key_path().empty() ? "" : "." + e.key_path()), e.problem());
+    throw;
+  }
+}
+
+/// The key of the base scenario at `path`, given at `mark` under `prefix` of the spec; the
+/// scenario's messages (unknown key with "did you mean", index out of range, a section or a
+/// list named) are reported there, as `prefix.key.path`.
+ScenarioTemplate::Key check_key_path(const Base& base, const std::string& prefix, const std::string& path,
+                                     const Origin& mark) {
+  if (path == "controller.type")
+    fail(mark, prefix + "." + path, "the controllers are given by 'controllers', not varied as a key");
+  try {
+    return base.scenario.key(path);
+  } catch (const ScenarioError& e) {
+    fail(mark, prefix + (e.key_path().empty() ? "" : "." + e.key_path()), e.problem());
+  }
+}
+
+/// The value of a distribution's key that names one number.
+Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const std::string& path, double base_value) {
+  static constexpr std::array<std::string_view, 4> kinds{"uniform", "normal", "uniform_relative", "normal_relative"};
+  const auto items = r.entries(e.value, e.origin, path, kinds);
+  if (items.size() != 1)
+    fail(r.at_value(e.value, e.origin), path,
+         "expected exactly one of uniform, normal, uniform_relative, normal_relative, got " +
+             std::to_string(items.size()));
+  const YamlEntry& d = items.front();
+  const std::string dpath = path + "." + d.key;
+  const double spread = std::abs(base_value);
+  if (d.key == "uniform") {
+    const auto bounds = r.list(d.value, d.origin, dpath);
+    if (bounds.size() != 2)
+      fail(r.at_value(d.value, d.origin), dpath,
+           "expected [low, high], got a list of " + std::to_string(bounds.size()));
+    const double low = r.finite_number(bounds[0].value, bounds[0].origin, bounds[0].key, false);
+    const double high = r.finite_number(bounds[1].value, bounds[1].origin, bounds[1].key, false);
+    if (!(low <= high))
+      fail(bounds[1].origin, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
+    return {Distribution::Kind::uniform, low, high};
+  }
+  if (d.key == "normal") {
+    static constexpr std::array<std::string_view, 2> keys{"mean", "std"};
+    const auto params = r.entries(d.value, d.origin, dpath, keys);
+    double mean = 0.0, deviation = 0.0;
+    bool has_mean = false, has_deviation = false;
+    for (const auto& p : params) {
+      if (p.key == "mean") {
+        mean = r.finite_number(p.value, p.origin, dpath + ".mean", false);
+        has_mean = true;
+      } else {
+        deviation = r.finite_number(p.value, p.origin, dpath + ".std", true);
+        has_deviation = true;
+      }
+    }
+    if (!has_mean || !has_deviation)
+      fail(r.at_value(d.value, d.origin), dpath + (has_mean ? ".std" : ".mean"), "missing");
+    return {Distribution::Kind::normal, mean, deviation};
+  }
+  const double relative = r.finite_number(d.value, d.origin, dpath, true);
+  if (d.key == "uniform_relative")
+    return {Distribution::Kind::uniform, base_value - relative * spread, base_value + relative * spread};
+  return {Distribution::Kind::normal, base_value, relative * spread};
+}
+
+}  // namespace
+
+std::string override_text(const SweepValue& value) {
+  // Texts quoted, so that one that looks like something else in YAML ("null", "1e3",
+  // "a: b") stays the text it was; a text key accepts any string.
+  return yaml_scalar(value);
+}
+
+std::string cell_text(const SweepValue& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return *text;
+  return format_number(std::get<double>(value));
+}
+
+double Distribution::sample(Random& random) const noexcept {
+  if (kind == Kind::uniform) return a + (b - a) * random.uniform();
+  return a + b * random.normal();
+}
+
+std::size_t SweepSpec::case_count() const noexcept {
+  if (design == Design::monte_carlo) return monte_carlo_cases;
+  std::size_t n = 1;
+  for (const SweepParameter& p : parameters) n *= p.values.size();
+  return n;
+}
+
+std::vector<SweepValue> SweepSpec::case_values(std::size_t index) const {
+  if (index >= case_count())
+    throw std::out_of_range("sweep case " + std::to_string(index) + " of " + std::to_string(case_count()));
+  std::vector<SweepValue> values(parameters.size());
+  if (design == Design::monte_carlo) {
+    Random random(case_seed(seed, index));
+    for (std::size_t k = 0; k < parameters.size(); ++k) values[k] = parameters[k].distribution.sample(random);
+    return values;
+  }
+  // Mixed radix, last key fastest: the digits come off the low end from the last key back.
+  for (std::size_t k = parameters.size(); k-- > 0;) {
+    const std::size_t radix = parameters[k].values.size();
+    values[k] = parameters[k].values[index % radix];
+    index /= radix;
+  }
+  return values;
+}
+
+std::vector<std::string> SweepSpec::case_overrides(std::size_t index, ControllerType controller) const {
+  std::vector<std::string> out = overrides;
+  const std::vector<SweepValue> values = case_values(index);
+  for (std::size_t k = 0; k < parameters.size(); ++k)
+    out.push_back(parameters[k].key_path + "=" + override_text(values[k]));
+  out.push_back("controller.type=" + std::string(to_string(controller)));
+  return out;
+}
+
+LoadedScenario SweepSpec::case_scenario(std::size_t index, ControllerType controller) const {
+  const std::vector<SweepValue> values = case_values(index);
+  ScenarioTemplate scenario = base;
+  for (std::size_t k = 0; k < parameters.size(); ++k) scenario.set(parameters[k].key, values[k]);
+  scenario.set_controller(controller);
+  return scenario.resolve();
+}
+
+std::vector<std::string> SweepSpec::key_paths() const {
+  std::vector<std::string> out;
+  for (const SweepParameter& p : parameters) out.push_back(p.key_path);
+  return out;
+}
+
+SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const std::filesystem::path& directory) {
+  const YamlReader r(file, true);
+  const YAML::Node root = detail::load_mapping_document(text, file, "sweep spec");
+  static constexpr std::array<std::string_view, 5> top{"base", "controllers", "set", "grid", "monte_carlo"};
+  const auto entries = r.entries(root, r.at(root.Mark()), "", top);
+  const auto find = [&](std::string_view key) -> const YamlEntry* {
+    const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.key == key; });
+    return it == entries.end() ? nullptr : &*it;
+  };
+
+  SweepSpec spec;
+  spec.file = file;
+  const YamlEntry* base_entry = find("base");
+  if (!base_entry) fail(r.at(root.Mark()), "base", "missing: the base scenario file, relative to the spec");
+  const std::filesystem::path base_path(r.text(base_entry->value, base_entry->origin, "base"));
+  spec.base_file = (base_path.is_absolute() ? base_path : directory / base_path).lexically_normal();
+
+  Base base;
+  base.file = spec.base_file.string();
+  base.text = detail::read_text_file(spec.base_file, "scenario", scenario_max_bytes);
+  if (const YamlEntry* set = find("set")) {
+    for (const auto& e : r.entries(set->value, set->origin, "set", {})) {
+      if (e.key == "controller.type")
+        fail(e.origin, "set.controller.type", "the controllers are given by 'controllers', not set");
+      base.overrides.push_back(e.key + "=" + flow_yaml(e.value));
+      base.marks.push_back(e.origin);
+    }
+  }
+  read_base(base);
+  spec.base = base.scenario;
+  spec.base_text = base.text;
+  spec.overrides = base.overrides;
+  spec.warnings = base.loaded.warnings;
+
+  if (const YamlEntry* c = find("controllers")) {
+    for (const auto& item : r.list(c->value, c->origin, "controllers")) {
+      const std::string name = r.text(item.value, item.origin, item.key);
+      const std::optional<ControllerType> type = parse_controller_type(name);
+      if (!type) {
+        static constexpr std::array<std::string_view, 3> names{"tlc", "ndo-tlc", "fdo-tlc"};
+        const std::optional<std::string> hint = detail::closest_name(name, names);
+        fail(item.origin, item.key,
+             "'" + name + "' is not one of tlc, ndo-tlc, fdo-tlc" + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+      }
+      if (std::find(spec.controllers.begin(), spec.controllers.end(), *type) != spec.controllers.end())
+        fail(item.origin, item.key, "'" + name + "' is given twice");
+      spec.controllers.push_back(*type);
+    }
+    if (spec.controllers.empty()) fail(r.at_value(c->value, c->origin), "controllers", "the list is empty");
+  } else {
+    spec.controllers.push_back(base.loaded.scenario.controller.type);
+  }
+
+  const YamlEntry* grid = find("grid");
+  const YamlEntry* monte_carlo = find("monte_carlo");
+  if (grid && monte_carlo) fail(monte_carlo->origin, "monte_carlo", "give either grid or monte_carlo, not both");
+  if (!grid && !monte_carlo) fail(r.at(root.Mark()), "", "missing: grid or monte_carlo, the cases to run");
+
+  // A key both set and varied would be varied silently over the set value.
+  const auto check_not_set = [&](const YamlEntry& e, const std::string& where) {
+    for (std::size_t i = 0; i < base.overrides.size(); ++i)
+      if (base.overrides[i].starts_with(e.key + "="))
+        fail(e.origin, where, "is also given in set (line " + std::to_string(base.marks[i].line) + ")");
+  };
+  std::size_t cases = 1;
+  if (grid) {
+    spec.design = SweepSpec::Design::grid;
+    for (const auto& e : r.entries(grid->value, grid->origin, "grid", {})) {
+      const std::string where = "grid." + e.key;
+      check_not_set(e, where);
+      SweepParameter p{e.key, check_key_path(base, "grid", e.key, e.origin), {}, {}};
+      for (const auto& item : r.list(e.value, e.origin, where)) {
+        const std::string& item_path = item.key;
+        if (p.key.is_number()) {
+          p.values.emplace_back(r.number(item.value, item.origin, item_path));
+          continue;
+        }
+        // A text must also be one the key accepts (an enumeration's name), checked here once.
+        const SweepValue value = r.text(item.value, item.origin, item_path);
+        try {
+          ScenarioTemplate(base.scenario).set(p.key, value);
+        } catch (const ScenarioError& error) {
+          fail(item.origin, "grid." + error.key_path(), error.problem());
+        }
+        p.values.push_back(value);
+      }
+      if (p.values.empty()) fail(r.at_value(e.value, e.origin), where, "the list is empty");
+      if (cases > kMaxCases / p.values.size())
+        fail(e.origin, where, "the grid has more than " + std::to_string(kMaxCases) + " cases");
+      cases *= p.values.size();
+      spec.parameters.push_back(std::move(p));
+    }
+  } else {
+    spec.design = SweepSpec::Design::monte_carlo;
+    static constexpr std::array<std::string_view, 3> keys{"seed", "cases", "draws"};
+    const auto mc = r.entries(monte_carlo->value, monte_carlo->origin, "monte_carlo", keys);
+    bool has_seed = false, has_cases = false, has_draws = false;
+    for (const auto& e : mc) {
+      if (e.key == "seed") {
+        spec.seed = r.whole(e.value, e.origin, "monte_carlo.seed", 0, std::numeric_limits<std::uint64_t>::max());
+        has_seed = true;
+      } else if (e.key == "cases") {
+        spec.monte_carlo_cases = r.whole(e.value, e.origin, "monte_carlo.cases", 1, kMaxCases);
+        has_cases = true;
+      } else {
+        has_draws = true;
+        for (const auto& d : r.entries(e.value, e.origin, "monte_carlo.draws", {})) {
+          const std::string where = "monte_carlo.draws." + d.key;
+          check_not_set(d, where);
+          ScenarioTemplate::Key key = check_key_path(base, "monte_carlo.draws", d.key, d.origin);
+          // The base value is the resolved one: an omitted design model's is the vessel's.
+          const SweepValue base_value = key.value_in(base.loaded.scenario);
+          if (!key.is_number())
+            fail(d.origin, where,
+                 "is not a number ('" + std::get<std::string>(base_value) +
+                     "'): draw numbers only; a grid can list other values");
+          const Distribution distribution = read_distribution(r, d, where, std::get<double>(base_value));
+          spec.parameters.push_back(SweepParameter{d.key, std::move(key), {}, distribution});
+        }
+      }
+    }
+    const std::array<std::pair<bool, std::string_view>, 3> required{
+        {{has_seed, "seed"}, {has_cases, "cases"}, {has_draws, "draws"}}};
+    for (const auto& [has, key] : required)
+      if (!has) fail(monte_carlo->origin, "monte_carlo." + std::string(key), "missing");
+  }
+
+  // The note the scenario parser gives for an omitted design model matters more here: a
+  // varied vessel key then moves the design model too, so the controller knows every vessel.
+  if (base.loaded.scenario.controller_model_from_vessel) {
+    const auto vessel = std::find_if(spec.parameters.begin(), spec.parameters.end(),
+                                     [](const SweepParameter& p) { return p.key_path.starts_with("vessel."); });
+    if (vessel != spec.parameters.end())
+      spec.notes.push_back(file + ": " + vessel->key_path +
+                           " is varied and the base scenario gives no controller.model: the design model follows "
+                           "the vessel in every case; set controller.model to hold it fixed");
+  }
+  spec.hash = hex16(fnv1a(base.text, fnv1a(std::string(text) + '\0', fnv1a("trackline sweep 1\n"))));
+  return spec;
+}
+
+SweepSpec load_sweep_spec(const std::filesystem::path& file) {
+  const std::string text = detail::read_text_file(file, "sweep spec", scenario_max_bytes);
+  return parse_sweep_spec(text, file.string(), file.parent_path());
+}
+
+std::optional<Shard> parse_shard(std::string_view text) noexcept {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string_view::npos) return std::nullopt;
+  const auto whole = [](std::string_view digits, std::size_t& out) {
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), out);
+    return !digits.empty() && ec == std::errc{} && end == digits.data() + digits.size();
+  };
+  Shard shard;
+  if (!whole(text.substr(0, slash), shard.index) || !whole(text.substr(slash + 1), shard.count)) return std::nullopt;
+  if (shard.count == 0 || shard.index >= shard.count) return std::nullopt;
+  return shard;
+}
+
+}  // namespace trackline::io
