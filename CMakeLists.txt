@@ -31,6 +31,7 @@ target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 # ---- core library: the standard library only -------------------------------------------
 add_library(trackline
   src/core/error.cpp
+  src/core/fields.cpp
   src/core/vessel_params.cpp
   src/core/nomoto.cpp
   src/core/disturbance.cpp

@@ -13,7 +13,7 @@ std::string field(const char* where, const char* name) { return std::string(wher
 }  // namespace
 
 void SoldParams::validate(const char* where) const {
-  require_positive(time_constant, where);
+  check_number(time_constant_info, time_constant, where);
   // The SOLD divides by T_s^2 (M9): it must neither overflow nor vanish.
   const double inverse_squared = 1.0 / (time_constant * time_constant);
   if (!(std::isfinite(inverse_squared) && inverse_squared > 0.0))
@@ -28,9 +28,7 @@ Sold::Sold(const SoldParams& params)
 
 void TlcParams::validate(const char* where) const {
   model.validate(field(where, "model").c_str());
-  require_positive(guidance_gain, field(where, "k"));
-  require_positive(damping, field(where, "zeta"));
-  require_positive(natural_frequency, field(where, "omega_n"));
+  check_fields(*this, where);  // k, zeta, omega_n, sold_time_constant, sold_start, command_we
   // A_cl must be Hurwitz in floating point too (M13): tau1 = omega_n^2 and tau2 = 2 zeta
   // omega_n finite and > 0, or the stabiliser's gains and FDO-TLC's P are not finite.
   const double tau1 = natural_frequency * natural_frequency;
@@ -42,10 +40,7 @@ void TlcParams::validate(const char* where) const {
     throw_parameter_error(field(where, "zeta"), damping,
                           "must have a finite, nonzero tau2 = 2 zeta omega_n (with controller.omega_n = " +
                               format_number(natural_frequency) + ")");
-  sold.validate(field(where, "sold_time_constant").c_str());
-  require_finite(command_we, field(where, "command_we"));
-  if (sold_start != SoldStart::output && sold_start != SoldStart::command)
-    throw_parameter_error(field(where, "sold_start"), static_cast<double>(sold_start), "must be output or command");
+  sold.validate(field(where, "sold_time_constant").c_str());  // 1/T_s^2 (M9)
 }
 
 TlcLaw::TlcLaw(const TlcParams& params)
@@ -58,7 +53,7 @@ TlcLaw::TlcLaw(const TlcParams& params)
       tau1_(params.natural_frequency * params.natural_frequency),
       tau2_(2.0 * params.damping * params.natural_frequency) {}
 
-void NdoParams::validate(const char* where) const { require_positive(gain, field(where, "gain")); }
+void NdoParams::validate(const char* where) const { check_fields(*this, where); }
 
 void NdoTlcParams::validate(const char* where) const {
   tlc.validate(where);
@@ -68,8 +63,7 @@ void NdoTlcParams::validate(const char* where) const {
 NdoTlc::NdoTlc(const NdoTlcParams& params) : law_((params.validate(), params.tlc)), gain_(params.ndo.gain) {}
 
 void FuzzyParams::validate(const char* where) const {
-  require_positive(membership_width, field(where, "membership_width"));
-  require_positive(membership_spacing, field(where, "membership_spacing"));
+  check_fields(*this, where);
   if (!std::isfinite(1.0 / membership_width))
     throw_parameter_error(field(where, "membership_width"), membership_width, "must be large enough that 1/width is finite");
   // The basis' recurrence divides neighbouring grades (M17); beyond d = spacing/width = 16,
@@ -87,17 +81,14 @@ FuzzyBasis::FuzzyBasis(const FuzzyParams& params)
       decay_(std::exp(-2.0 * step_ * step_)) {}
 
 void FdoParams::validate(const char* where) const {
-  require_positive(epsilon, field(where, "epsilon"));
-  require_positive(beta, field(where, "beta"));
+  check_fields(*this, where);  // epsilon, beta, theta_bound, lyapunov_weight (FuzzyParams below)
   if (!std::isfinite(1.0 / beta))
     throw_parameter_error(field(where, "beta"), beta, "must be large enough that 1/beta is finite");
-  require_positive(theta_bound, field(where, "theta_bound"));
   // The projection compares ||theta||^2 with M_theta^2 (M18).
   const double bound_squared = theta_bound * theta_bound;
   if (!(std::isfinite(bound_squared) && bound_squared > 0.0))
     throw_parameter_error(field(where, "theta_bound"), theta_bound,
                           "must have a finite, nonzero M_theta^2 (about 1.5e-154 < M_theta < 1.3e154)");
-  require_positive(lyapunov_weight, field(where, "lyapunov_weight"));
   fuzzy.validate(where);
 }
 
@@ -207,12 +198,7 @@ StepBound FdoTlc::step_bound(const FdoTlcParams& params) noexcept {
 }
 
 void ControllerParams::validate(const char* where) const {
-  if (!(type.index() < Controllers::size)) {
-    std::string names;  // "tlc, ndo-tlc or fdo-tlc", from the registry
-    for (std::size_t i = 0; i < Controllers::size; ++i)
-      names += (i == 0 ? "" : i + 1 == Controllers::size ? " or " : ", ") + std::string(to_string(all_controller_types[i]));
-    throw_parameter_error(field(where, "type"), static_cast<double>(type.index()), "must be " + names);
-  }
+  check_fields(*this, where);  // type: one of the registry's (the sections below validate themselves)
   // Every section, not only those `type` uses: a scenario stays valid when only the type changes.
   tlc.validate(where);
   ndo.validate(field(where, "ndo").c_str());

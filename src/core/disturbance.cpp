@@ -9,14 +9,9 @@
 namespace trackline {
 
 void DisturbanceParams::validate(const char* where) const {
+  check_fields(*this, where);
   const std::string prefix(where);
-  require_finite(constant, prefix + ".constant");
-  for (std::size_t i = 0; i < sines.size(); ++i) {
-    const std::string item = prefix + ".sine[" + std::to_string(i) + "].";
-    require_finite(sines[i].amplitude, item + "amplitude");
-    require_nonnegative(sines[i].frequency, item + "frequency");
-    require_finite(sines[i].phase, item + "phase");
-  }
+  for (std::size_t i = 0; i < sines.size(); ++i) check_fields(sines[i], prefix + ".sine[" + std::to_string(i) + ']');
 }
 
 Disturbance::Disturbance(DisturbanceParams params, double step) : params_(std::move(params)) {

@@ -8,24 +8,14 @@
 namespace trackline {
 
 void NomotoParams::validate(const char* where) const {
-  const std::string prefix = std::string(where) + '.';
-  require_nonzero(K, prefix + "K");
+  // The ranges, with the reasons for T < 0 and alpha < 0 (the table in vessel_params.hpp).
   // T < 0 is a course-unstable vessel. With an exact design model and an unbounded rudder the
   // TLC inversion cancels it, but with rudder limits (35 deg, 10 deg/s) the measured runs
   // never come back to the line (model.md section 5.2), and the observers' and the step
   // bound's analysis assume a stable yaw mode: refused, with the reason.
-  if (!(std::isfinite(T) && T > 0.0))
-    throw_parameter_error(prefix + "T", T,
-                          T < 0.0 ? "must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: "
-                                    "its yaw mode grows as exp(-t/T) whenever the rudder saturates)"
-                                  : "must be finite and > 0");
+  check_fields(*this, where);
+  const std::string prefix = std::string(where) + '.';
   if (!std::isfinite(1.0 / T)) throw_parameter_error(prefix + "T", T, "must be large enough that 1/T is finite");
-  if (!(std::isfinite(alpha) && alpha >= 0.0))
-    throw_parameter_error(prefix + "alpha", alpha,
-                          alpha < 0.0 ? "must be finite and >= 0 (alpha < 0 makes the cubic term destabilising: "
-                                        "r escapes to infinity in finite time once r^2 > -1/alpha)"
-                                      : "must be finite and >= 0");
-  require_positive(speed, prefix + "speed");
   // The controllers divide by b = K/T and by 1/b: both must be finite.
   const double b = K / T;
   if (!(std::isfinite(b) && std::isfinite(1.0 / b)))

@@ -1,11 +1,7 @@
 #include "trackline/metrics/metrics.hpp"
 
-#include <string>
-
-#include "trackline/core/error.hpp"
-
 namespace trackline {
 
-void MetricsParams::validate(const char* where) const { require_positive(k, std::string(where) + ".k"); }
+void MetricsParams::validate(const char* where) const { check_fields(*this, where); }
 
 }  // namespace trackline

@@ -43,8 +43,7 @@ StepBound SimulationParams::stability_bound(const NomotoParams& vessel, const Co
 namespace {
 
 void validate_simulation(const SimulationParams& sim, const StepBound& bound, const std::string& prefix) {
-  require_nonnegative(sim.duration, prefix + ".duration");
-  require_positive(sim.step, prefix + ".step");
+  check_fields(sim, prefix);  // duration, step, converged_cross_track
   if (!(sim.step <= bound.max_step))
     throw_parameter_error(prefix + ".step", sim.step,
                           "must be <= " + format_bound(bound.max_step) + " s (RK4 stability bound |lambda| h <= " +
@@ -55,7 +54,6 @@ void validate_simulation(const SimulationParams& sim, const StepBound& bound, co
     throw_parameter_error(prefix + ".duration", sim.duration,
                           "must be a whole number of simulation.step = " + format_number(sim.step) + " s");
   if (n > 1e12) throw_parameter_error(prefix + ".duration", sim.duration, "gives more than 1e12 steps");
-  require_positive(sim.converged_cross_track, prefix + ".converged_cross_track");
 }
 
 }  // namespace
@@ -71,10 +69,7 @@ void SimulationParams::validate(const NomotoParams& vessel, const char* where) c
 
 void Scenario::validate() const {
   vessel.validate("vessel");
-  require_finite(initial.x, "initial.x");
-  require_finite(initial.y, "initial.y");
-  require_finite(initial.psi, "initial.psi");
-  require_finite(initial.r, "initial.r");
+  check_fields(initial, "initial");
   disturbance.validate("disturbance");
   path.validate("path");
   rudder.validate("rudder");
@@ -84,7 +79,7 @@ void Scenario::validate() const {
   if (controller_model_from_vessel) resolved.validate("controller");
   // The bound needs valid parameters (it divides by T, T_s, ...), hence last.
   simulation.validate(vessel, resolved, "simulation");
-  require_nonnegative(output.interval, "output.interval");
+  check_fields(output, "output");
   if (output.interval > 0.0) {
     const double n = output.interval / simulation.step;
     if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))

@@ -147,6 +147,19 @@ struct ControllerParams {
   void validate(const char* where = "controller") const;
 };
 
+/// ControllerParams' fields (core/fields.hpp): the scenario's `controller` section. The
+/// type's names and their order come from the registry.
+[[nodiscard]] constexpr auto fields(std::type_identity<ControllerParams>) noexcept {
+  return std::tuple{
+      choice<all_controller_types, &ControllerParams::type>(
+          {.key = "type", .doc = "the controller", .source = "the paper's proposed one"}),
+      embed<&ControllerParams::tlc>(),
+      section<&ControllerParams::ndo>({.key = "ndo", .doc = "nonlinear disturbance observer (ndo-tlc)", .source = "model.md M16"}),
+      section<&ControllerParams::fdo>(
+          {.key = "fdo", .doc = "fuzzy disturbance observer (fdo-tlc)", .source = "model.md M17-M19"}),
+  };
+}
+
 /// The Params of controller C assembled from the scenario's sections.
 template <class C>
 [[nodiscard]] typename C::Params params_for(const ControllerParams& p);

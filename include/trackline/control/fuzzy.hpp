@@ -8,6 +8,10 @@
 #include <limits>
 #include <cmath>
 #include <cstddef>
+#include <tuple>
+#include <type_traits>
+
+#include "trackline/core/fields.hpp"
 
 namespace trackline {
 
@@ -25,6 +29,23 @@ struct FuzzyParams {
   /// Throws `ParameterError` naming `where`.field unless both are in their ranges above.
   void validate(const char* where = "controller.fdo") const;
 };
+
+/// FuzzyParams' fields (core/fields.hpp), keys of `controller.fdo` (FdoParams embeds them).
+[[nodiscard]] constexpr auto fields(std::type_identity<FuzzyParams>) noexcept {
+  return std::tuple{
+      number<&FuzzyParams::membership_width>({.key = "membership_width",
+                                              .unit = "rad, rad/s",
+                                              .range = Range::positive(),
+                                              .doc = "Gaussian membership width",
+                                              .source = "paper eq. 63"}),
+      number<&FuzzyParams::membership_spacing>({.key = "membership_spacing",
+                                                .unit = "rad, rad/s",
+                                                .range = Range::positive(),
+                                                .doc = "distance between membership centres",
+                                                .source = "paper eq. 63",
+                                                .extra_rule = ", ≤ 16 `membership_width`"}),
+  };
+}
 
 /// The normalised 49-rule basis vartheta(x1, x2) of eta_hat = theta^T vartheta.
 class FuzzyBasis {

@@ -19,6 +19,15 @@ struct NdoParams {
   void validate(const char* where = "controller.ndo") const;
 };
 
+/// NdoParams' fields (core/fields.hpp): `controller.ndo.gain`.
+[[nodiscard]] constexpr auto fields(std::type_identity<NdoParams>) noexcept {
+  return std::tuple{number<&NdoParams::gain>({.key = "gain",
+                                              .unit = "1/s",
+                                              .range = Range::positive(),
+                                              .doc = "NDO gain c of p(r) = c (r + r³/3), M16",
+                                              .source = "paper section 5"})};
+}
+
 /// NDO-TLC parameters. The natural frequency default is 3 rad/s (calibrated to Table 2, see
 /// docs/reproduction.md); the paper prints 2 rad/s.
 struct NdoTlcParams {

@@ -5,6 +5,8 @@
 
 #include <array>
 
+#include "trackline/core/fields.hpp"
+
 namespace trackline {
 
 /// SOLD parameters. The paper reuses the letter T for this time constant; it is not the
@@ -13,8 +15,16 @@ struct SoldParams {
   /// T_s [s]: finite, > 0, with 1/T_s^2 finite and > 0. 2.3885 s is calibrated to Table 2
   /// case 1 (3 atan(1.5) T_s^2 = 16.82), see docs/reproduction.md; the paper does not print it.
   double time_constant = 2.3885;
-  /// Throws `ParameterError` unless the time constant is in its range. `where` is the full
-  /// name of the one field (the scenario spells it `controller.sold_time_constant`).
+  /// The description of `time_constant` (core/fields.hpp). Its key is the scenario's: the
+  /// field is `controller.sold_time_constant` in TlcParams' table.
+  static constexpr NumberInfo time_constant_info{.key = "sold_time_constant",
+                                                 .unit = "s",
+                                                 .range = Range::positive(),
+                                                 .doc = "SOLD time constant T_s, M9",
+                                                 .source = "calibrated to Table 2: 3 atan(1.5) T_s² = 16.82"};
+  /// Throws `ParameterError` unless the time constant is in its range and 1/T_s^2 is finite
+  /// and > 0. `where` is the full name of the one field (the scenario spells it
+  /// `controller.sold_time_constant`).
   void validate(const char* where = "SoldParams.time_constant") const;
 };
 

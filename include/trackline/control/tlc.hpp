@@ -8,6 +8,8 @@
 #include <cmath>
 #include <optional>
 #include <string_view>
+#include <tuple>
+#include <type_traits>
 
 #include "trackline/control/sold.hpp"
 #include "trackline/core/output_redefinition.hpp"
@@ -27,6 +29,9 @@ enum class SoldStart {
 [[nodiscard]] constexpr std::string_view to_string(SoldStart start) noexcept {
   return start == SoldStart::output ? "output" : "command";
 }
+
+/// Every SoldStart, in the docs' order.
+inline constexpr std::array all_sold_starts{SoldStart::output, SoldStart::command};
 
 /// Parses the scenario spelling; nullopt if unknown.
 [[nodiscard]] constexpr std::optional<SoldStart> parse_sold_start(std::string_view name) noexcept {
@@ -57,6 +62,44 @@ struct TlcParams {
   /// field is in its range above (model.md section 5.2).
   void validate(const char* where = "controller") const;
 };
+
+/// TlcParams' fields (core/fields.hpp), in the order of the scenario's `controller` section,
+/// whose keys they are (ControllerParams embeds them).
+[[nodiscard]] constexpr auto fields(std::type_identity<TlcParams>) noexcept {
+  return std::tuple{
+      number<&TlcParams::guidance_gain>({.key = "k",
+                                         .unit = "1/m",
+                                         .range = Range::positive(),
+                                         .doc = "guidance gain k of w_e = ψ + atan(k y), M5",
+                                         .source = "paper section 5"}),
+      number<&TlcParams::damping>({.key = "zeta",
+                                   .unit = "–",
+                                   .range = Range::positive(),
+                                   .doc = "damping ζ of the PD-eigenvalues",
+                                   .source = "paper section 5"}),
+      number<&TlcParams::natural_frequency>(
+          {.key = "omega_n",
+           .unit = "rad/s",
+           .range = Range::positive(),
+           .doc = "natural frequency ω_n of the PD-eigenvalues",
+           .source = "paper section 5 for TLC and FDO-TLC; for NDO-TLC calibrated to Table 2, the paper prints 2"}),
+      number<&TlcParams::sold, &SoldParams::time_constant>(SoldParams::time_constant_info),
+      choice<all_sold_starts, &TlcParams::sold_start>(
+          {.key = "sold_start",
+           .doc = "SOLD initial state s1(0) = w_e(0) or w_e*, s2(0) = 0",
+           .source = "the reading that gives Table 2 case 1, reproduction.md gap 1"}),
+      number<&TlcParams::command_we>({.key = "command_we",
+                                      .unit = "rad",
+                                      .range = Range::finite(),
+                                      .doc = "command w_e*; 0 is path following",
+                                      .source = "paper section 3.2",
+                                      .angle = true,
+                                      .extra_rule = "; warning if |w_e*| > 2π"}),
+      section<&TlcParams::model>(
+          {.key = "model", .doc = "the controller's design model, keys `K`, `T`, `alpha`, `speed`"}, "the vessel",
+          "as `vessel`"),
+  };
+}
 
 /// The TLC law at one instant: everything that the command and the observers' rates need.
 struct TlcTerms {

@@ -3,6 +3,11 @@
 /// The nonlinear first-order Nomoto model's parameters, shared by the plant (the true vessel)
 /// and by every controller (its own design model). docs/model.md eq. (M3).
 
+#include <tuple>
+#include <type_traits>
+
+#include "trackline/core/fields.hpp"
+
 namespace trackline {
 
 /// Parameters of r' = -r/T - (alpha/T) r^3 + (K/T) delta + eta (paper eq. 3-4, model.md M3).
@@ -24,8 +29,34 @@ struct NomotoParams {
   [[nodiscard]] constexpr double rudder_effectiveness() const noexcept { return K / T; }
 
   /// Throws `ParameterError` naming `where`.field, the value and the rule (with the reason for
-  /// T < 0 and alpha < 0) unless every field is in its range above.
+  /// T < 0 and alpha < 0) unless every field is in its range (the table below), 1/T is finite
+  /// and K/T and T/K are finite.
   void validate(const char* where = "NomotoParams") const;
 };
+
+/// NomotoParams' fields (core/fields.hpp): `vessel.K`, ... and `controller.model.K`, ...
+[[nodiscard]] constexpr auto fields(std::type_identity<NomotoParams>) noexcept {
+  return std::tuple{
+      number<&NomotoParams::K>(
+          {.key = "K", .unit = "1/s", .range = Range::nonzero(), .doc = "rudder gain K", .source = "paper section 5"}),
+      number<&NomotoParams::T>({.key = "T",
+                                .unit = "s",
+                                .range = Range::positive("T < 0 is a course-unstable vessel and not supported: its yaw "
+                                                         "mode grows as exp(-t/T) whenever the rudder saturates"),
+                                .doc = "yaw time constant T",
+                                .source = "paper section 5"}),
+      number<&NomotoParams::alpha>({.key = "alpha",
+                                    .unit = "s²",
+                                    .range = Range::nonnegative("alpha < 0 makes the cubic term destabilising: r escapes "
+                                                                "to infinity in finite time once r^2 > -1/alpha"),
+                                    .doc = "cubic (Norrbin) coefficient α",
+                                    .source = "paper section 5"}),
+      number<&NomotoParams::speed>({.key = "speed",
+                                    .unit = "m/s",
+                                    .range = Range::positive(),
+                                    .doc = "resultant speed U_n",
+                                    .source = "paper Table 1"}),
+  };
+}
 
 }  // namespace trackline

@@ -5,7 +5,10 @@
 /// (guidance/path.hpp).
 
 #include <cmath>
+#include <tuple>
+#include <type_traits>
 
+#include "trackline/core/fields.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/guidance/path.hpp"
 
@@ -21,6 +24,29 @@ struct StraightLinePath {
   /// Throws `ParameterError` naming `where`.field unless all three values are finite.
   void validate(const char* where = "path") const;
 };
+
+/// StraightLinePath's fields (core/fields.hpp): the scenario's `path` section.
+[[nodiscard]] constexpr auto fields(std::type_identity<StraightLinePath>) noexcept {
+  return std::tuple{
+      number<&StraightLinePath::x0>({.key = "x0",
+                                     .unit = "m",
+                                     .range = Range::finite(),
+                                     .doc = "a point of the line, north",
+                                     .source = "paper Figure 1: the x axis"}),
+      number<&StraightLinePath::y0>({.key = "y0",
+                                     .unit = "m",
+                                     .range = Range::finite(),
+                                     .doc = "a point of the line, east",
+                                     .source = "paper Figure 1"}),
+      number<&StraightLinePath::course>({.key = "course",
+                                         .unit = "rad",
+                                         .range = Range::finite(),
+                                         .doc = "course χ of the line",
+                                         .source = "paper Figure 1",
+                                         .angle = true,
+                                         .extra_rule = "; warning if |χ| > 2π"}),
+  };
+}
 
 /// The line with its direction's cosine and sine computed once, for the per-step path.
 class StraightLine {

@@ -6,6 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <type_traits>
+
+#include "trackline/core/fields.hpp"
 
 namespace trackline {
 
@@ -19,6 +23,15 @@ struct MetricsParams {
   /// Throws `ParameterError` naming `where`.k unless k is finite and > 0.
   void validate(const char* where = "metrics") const;
 };
+
+/// MetricsParams' fields (core/fields.hpp): the scenario's `metrics` section.
+[[nodiscard]] constexpr auto fields(std::type_identity<MetricsParams>) noexcept {
+  return std::tuple{number<&MetricsParams::k>({.key = "k",
+                                               .unit = "1/m",
+                                               .range = Range::positive(),
+                                               .doc = "k_m of the scored output w_e = ψ_e + atan(k_m y)",
+                                               .source = "paper section 5: the paper's k"})};
+}
 
 /// The indices of one run. Angles in rad, distances in m, times in s.
 struct Metrics {

@@ -4,7 +4,11 @@
 /// (model.md M4; the paper's cases 1-3, eq. 65-66, are instances).
 
 #include <cmath>
+#include <tuple>
+#include <type_traits>
 #include <vector>
+
+#include "trackline/core/fields.hpp"
 
 namespace trackline {
 
@@ -15,6 +19,22 @@ struct SineComponent {
   double phase = 0.0;      ///< phi [rad], finite
 };
 
+/// SineComponent's fields (core/fields.hpp): the keys of an item of `disturbance.sine`.
+[[nodiscard]] constexpr auto fields(std::type_identity<SineComponent>) noexcept {
+  return std::tuple{
+      number<&SineComponent::amplitude>(
+          {.key = "amplitude", .unit = "rad/s²", .range = Range::finite(), .doc = "amplitude A"}),
+      number<&SineComponent::frequency>(
+          {.key = "frequency", .unit = "rad/s", .range = Range::nonnegative(), .doc = "angular frequency ω"}),
+      number<&SineComponent::phase>({.key = "phase",
+                                     .unit = "rad",
+                                     .range = Range::finite(),
+                                     .doc = "phase φ",
+                                     .angle = true,
+                                     .extra_rule = "; warning if |φ| > 2π"}),
+  };
+}
+
 /// Parameters of eta(t). Setup may allocate (the list); evaluation never does.
 struct DisturbanceParams {
   double constant = 0.0;             ///< c [rad/s^2], finite (any sign)
@@ -24,6 +44,19 @@ struct DisturbanceParams {
   /// value is finite and every frequency >= 0.
   void validate(const char* where = "disturbance") const;
 };
+
+/// DisturbanceParams' fields (core/fields.hpp): the scenario's `disturbance` section.
+[[nodiscard]] constexpr auto fields(std::type_identity<DisturbanceParams>) noexcept {
+  return std::tuple{
+      number<&DisturbanceParams::constant>({.key = "constant",
+                                            .unit = "rad/s²",
+                                            .range = Range::finite(),
+                                            .doc = "constant part c",
+                                            .source = "paper case 1: no disturbance"}),
+      list<&DisturbanceParams::sines>(
+          {.key = "sine", .doc = "the sine components; `[]` for none", .source = "paper case 1"}),
+  };
+}
 
 /// eta(t), validated once.
 class Disturbance {

@@ -6,7 +6,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <tuple>
+#include <type_traits>
 
+#include "trackline/core/fields.hpp"
 #include "trackline/core/finite.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/vessel.hpp"
@@ -25,6 +28,31 @@ struct VesselState {
   [[nodiscard]] double& operator[](std::size_t i) noexcept { return i == 0 ? x : i == 1 ? y : i == 2 ? psi : r; }
   [[nodiscard]] double operator[](std::size_t i) const noexcept { return const_cast<VesselState&>(*this)[i]; }
 };
+
+/// VesselState's fields (core/fields.hpp): the scenario's `initial` section, each finite.
+[[nodiscard]] constexpr auto fields(std::type_identity<VesselState>) noexcept {
+  return std::tuple{
+      number<&VesselState::x>({.key = "x",
+                               .unit = "m",
+                               .range = Range::finite(),
+                               .doc = "along-track (north) position",
+                               .source = "paper Table 1"}),
+      number<&VesselState::y>({.key = "y",
+                               .unit = "m",
+                               .range = Range::finite(),
+                               .doc = "across-track (east) position",
+                               .source = "paper Table 1"}),
+      number<&VesselState::psi>({.key = "psi",
+                                 .unit = "rad",
+                                 .range = Range::finite(),
+                                 .doc = "heading ψ",
+                                 .source = "paper Table 1",
+                                 .angle = true,
+                                 .extra_rule = "; warning if |ψ| > 2π"}),
+      number<&VesselState::r>(
+          {.key = "r", .unit = "rad/s", .range = Range::finite(), .doc = "yaw rate r", .source = "paper Table 1"}),
+  };
+}
 
 /// s + h d, field by field (the RK4 stage argument, model.md M21).
 [[nodiscard]] constexpr VesselState axpy(const VesselState& s, double h, const VesselState& d) noexcept {

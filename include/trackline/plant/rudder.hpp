@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <tuple>
+#include <type_traits>
+
+#include "trackline/core/fields.hpp"
 
 namespace trackline {
 
@@ -27,5 +31,23 @@ struct RudderLimits {
     return std::clamp(applied, -max_angle, max_angle);
   }
 };
+
+/// RudderLimits' fields (core/fields.hpp): the scenario's `rudder` section.
+[[nodiscard]] constexpr auto fields(std::type_identity<RudderLimits>) noexcept {
+  return std::tuple{
+      number<&RudderLimits::max_angle>({.key = "max_angle",
+                                        .unit = "rad",
+                                        .range = Range::positive_or_infinite(),
+                                        .doc = "bound on |δ|",
+                                        .source = "no limit, as in the paper",
+                                        .angle = true,
+                                        .extra_rule = "; warning if finite and > 2π"}),
+      number<&RudderLimits::max_rate>({.key = "max_rate",
+                                       .unit = "rad/s",
+                                       .range = Range::positive_or_infinite(),
+                                       .doc = "bound on |δ'|",
+                                       .source = "no limit, as in the paper"}),
+  };
+}
 
 }  // namespace trackline

@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <tuple>
+#include <type_traits>
 
 #include "trackline/control/controller.hpp"
+#include "trackline/core/fields.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/guidance/straight_line.hpp"
@@ -57,12 +60,50 @@ struct SimulationParams {
   [[nodiscard]] static double max_step(const NomotoParams& vessel) noexcept { return stability_bound(vessel).max_step; }
 };
 
+/// SimulationParams' fields (core/fields.hpp): the scenario's `simulation` section. The
+/// extra rules (whole number of steps, the step bound) are validate()'s.
+[[nodiscard]] constexpr auto fields(std::type_identity<SimulationParams>) noexcept {
+  return std::tuple{
+      number<&SimulationParams::duration>(
+          {.key = "duration",
+           .unit = "s",
+           .range = Range::nonnegative(),
+           .doc = "simulated time T_f",
+           .source = "calibrated to Table 2",
+           .extra_rule = ", a whole number of steps (to 1e-9 relative), at most 1e12 steps"}),
+      number<&SimulationParams::step>(
+          {.key = "step",
+           .unit = "s",
+           .range = Range::positive(),
+           .doc = "RK4 step h",
+           .source = "library; 0.001 s changes no printed digit",
+           .extra_rule = " and ≤ the RK4 bound M25 of the vessel and `controller.type` (model.md §5.1; 0.0854 s "
+                         "for the paper's FDO-TLC)"}),
+      number<&SimulationParams::converged_cross_track>(
+          {.key = "converged_cross_track",
+           .unit = "m",
+           .range = Range::positive(),
+           .doc = "convergence band on max |y| over the last 10 % of the run",
+           .source = "library"}),
+  };
+}
+
 /// Trajectory output settings (used by the io layer and the CLI).
 struct OutputParams {
   /// Time between trajectory rows [s], finite, >= 0; 0 writes every step, otherwise a whole
   /// multiple of simulation.step (to 1e-9 relative).
   double interval = 0.1;
 };
+
+/// OutputParams' fields (core/fields.hpp): the scenario's `output` section.
+[[nodiscard]] constexpr auto fields(std::type_identity<OutputParams>) noexcept {
+  return std::tuple{number<&OutputParams::interval>({.key = "interval",
+                                                     .unit = "s",
+                                                     .range = Range::nonnegative(),
+                                                     .doc = "time between trajectory rows; 0 writes every step",
+                                                     .source = "library",
+                                                     .extra_rule = ", 0 or a whole multiple of `simulation.step`"})};
+}
 
 /// One simulation case.
 struct Scenario {
@@ -93,5 +134,26 @@ struct Scenario {
   /// Steps between trajectory rows: output.interval / step, or 1 when the interval is 0.
   [[nodiscard]] std::int64_t record_every() const noexcept;
 };
+
+/// Scenario's fields (core/fields.hpp): the top level of a scenario file, in file order.
+/// `controller_model_from_vessel` is not a key: it records whether `controller.model` was given.
+[[nodiscard]] constexpr auto fields(std::type_identity<Scenario>) noexcept {
+  return std::tuple{
+      text<&Scenario::name>({.key = "name", .doc = "free text, used in reports"}),
+      section<&Scenario::vessel>({.key = "vessel", .doc = "the true vessel", .source = "model.md M3, paper eq. 3-4"}),
+      section<&Scenario::initial>({.key = "initial", .doc = "initial state", .source = "paper Table 1"}),
+      section<&Scenario::disturbance>(
+          {.key = "disturbance", .doc = "the yaw-channel uncertainty η(t)", .source = "model.md M4"}),
+      section<&Scenario::path>({.key = "path", .doc = "the straight track line", .source = "model.md §1"}),
+      section<&Scenario::rudder>({.key = "rudder", .doc = "steering machine limits", .source = "model.md M20"}),
+      section<&Scenario::controller>(
+          {.key = "controller", .doc = "the path-following controller", .source = "model.md §3-5"}),
+      section<&Scenario::simulation>(
+          {.key = "simulation", .doc = "fixed-step RK4 simulation", .source = "model.md M21"}),
+      section<&Scenario::output>({.key = "output", .doc = "trajectory output"}),
+      section<&Scenario::metrics>(
+          {.key = "metrics", .doc = "how every run is scored, the same for every controller", .source = "model.md M22"}),
+  };
+}
 
 }  // namespace trackline

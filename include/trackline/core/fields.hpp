@@ -1,0 +1,478 @@
+#pragma once
+/// @file
+/// Parameter field lists: each params struct describes its fields once, in file order, as a
+/// table found by argument-dependent lookup, `fields(std::type_identity<S>)` (declared beside
+/// the struct). A field carries its scenario key, unit, valid range, one-line doc and the
+/// source of its default; the default itself is the default-constructed struct's value. The
+/// tables drive validation (`check_fields`), the docs tables (core/fields_markdown.hpp, checked
+/// against docs/scenario-format.md by tests/unit/test_fields.cpp) and, through `for_each_field`
+/// and `with_field`, the scenario reader and writer. Standard library only; the tables are
+/// constexpr and nothing here allocates except on the throwing path.
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace trackline {
+
+// ---- the rule of a number -----------------------------------------------------------------
+
+/// The valid range of a number: finite with a sign condition, or > 0 with +inf meaning "no
+/// limit". `reason_if_negative`, if given, is appended to the rule in parentheses when a
+/// negative value is refused (e.g. why T < 0 is not supported).
+struct Range {
+  enum class Kind : std::uint8_t {
+    finite,                ///< finite, any sign
+    positive,              ///< finite and > 0
+    nonnegative,           ///< finite and >= 0
+    nonzero,               ///< finite and != 0
+    positive_or_infinite,  ///< > 0, +inf allowed (no limit); NaN refused
+  };
+  Kind kind = Kind::finite;
+  std::string_view reason_if_negative{};
+
+  [[nodiscard]] static constexpr Range finite() noexcept { return {Kind::finite}; }
+  [[nodiscard]] static constexpr Range positive(std::string_view reason_if_negative = {}) noexcept {
+    return {Kind::positive, reason_if_negative};
+  }
+  [[nodiscard]] static constexpr Range nonnegative(std::string_view reason_if_negative = {}) noexcept {
+    return {Kind::nonnegative, reason_if_negative};
+  }
+  [[nodiscard]] static constexpr Range nonzero() noexcept { return {Kind::nonzero}; }
+  [[nodiscard]] static constexpr Range positive_or_infinite() noexcept { return {Kind::positive_or_infinite}; }
+
+  /// True when `value` satisfies the rule (a constant expression also for NaN and inf).
+  [[nodiscard]] constexpr bool contains(double value) const noexcept {
+    constexpr double max = std::numeric_limits<double>::max();
+    const bool finite = -max <= value && value <= max;  // false for NaN
+    switch (kind) {
+      case Kind::finite: return finite;
+      case Kind::positive: return finite && value > 0.0;
+      case Kind::nonnegative: return finite && value >= 0.0;
+      case Kind::nonzero: return finite && value != 0.0;
+      case Kind::positive_or_infinite: return value > 0.0;
+    }
+    return false;
+  }
+
+  /// The rule as error messages state it: "must be finite and > 0".
+  [[nodiscard]] constexpr std::string_view rule() const noexcept {
+    switch (kind) {
+      case Kind::finite: return "must be finite";
+      case Kind::positive: return "must be finite and > 0";
+      case Kind::nonnegative: return "must be finite and >= 0";
+      case Kind::nonzero: return "must be finite and != 0";
+      case Kind::positive_or_infinite: return "must be > 0 (or inf for no limit)";
+    }
+    return {};
+  }
+
+  /// The rule as the docs tables state it: "finite, > 0" (UTF-8).
+  [[nodiscard]] constexpr std::string_view docs() const noexcept {
+    switch (kind) {
+      case Kind::finite: return "finite";
+      case Kind::positive: return "finite, > 0";
+      case Kind::nonnegative: return "finite, \u2265 0";
+      case Kind::nonzero: return "finite, \u2260 0";
+      case Kind::positive_or_infinite: return "> 0, `.inf` = no limit";
+    }
+    return {};
+  }
+
+  /// rule(), followed by " (reason_if_negative)" when `value` < 0 and a reason is given.
+  [[nodiscard]] std::string message(double value) const;
+};
+
+// ---- field kinds --------------------------------------------------------------------------
+
+/// Everything a table says about a number, apart from where it lives.
+struct NumberInfo {
+  std::string_view key{};     ///< scenario key, e.g. "K" (vessel.K)
+  std::string_view unit{};    ///< SI unit as the docs write it ("1/s", "rad/s\u00b2", "\u2013" for none)
+  Range range{};              ///< the valid values
+  std::string_view doc{};     ///< one line: what the value is
+  std::string_view source{};  ///< where the default comes from (paper equation, section, "library")
+  bool angle = false;         ///< an angle in rad: a magnitude above 2 pi draws a warning (io)
+  /// Rules beyond `range` (cross-field rules, the angle warning) as the docs table appends
+  /// them to range.docs(), e.g. "; warning if |\u03c8| > 2\u03c0". Text only: validate() enforces them.
+  std::string_view extra_rule{};
+};
+
+/// Key, doc and source of a field that is not a number.
+struct FieldDoc {
+  std::string_view key{};
+  std::string_view doc{};
+  std::string_view source{};
+};
+
+/// A double member of S, possibly nested (TlcParams.sold.time_constant is the key
+/// "sold_time_constant" of TlcParams).
+template <class S>
+struct NumberField : NumberInfo {
+  using Struct = S;
+  double& (*ref)(S&) noexcept;
+  double (*read)(const S&) noexcept;
+  [[nodiscard]] constexpr double get(const S& s) const noexcept { return read(s); }
+  constexpr void set(S& s, double value) const noexcept { ref(s) = value; }
+};
+
+/// An enumeration (or enumeration-like class) member of S spelled by names: `values` lists
+/// the valid ones in docs order, `name` spells each (the scenario file's spelling).
+template <class S, class E>
+struct ChoiceField : FieldDoc {
+  using Struct = S;
+  using Value = E;
+  std::span<const E> values;
+  std::string_view (*name)(E) noexcept;
+  E& (*ref)(S&) noexcept;
+  E (*read)(const S&) noexcept;
+  [[nodiscard]] constexpr E get(const S& s) const noexcept { return read(s); }
+  constexpr void set(S& s, E value) const noexcept { ref(s) = value; }
+  [[nodiscard]] constexpr bool contains(E value) const noexcept {
+    for (const E& v : values)
+      if (v == value) return true;
+    return false;
+  }
+};
+
+/// A nested struct T of S with its own table, under its own key (`controller.ndo`). When
+/// `summary_rule` is set, the docs show the section as one row (unit "mapping", default
+/// `summary_default`, rule `summary_rule`) instead of a row per field (controller.model).
+template <class S, class T>
+struct SectionField : FieldDoc {
+  using Struct = S;
+  using Value = T;
+  std::string_view summary_default{};
+  std::string_view summary_rule{};
+  T& (*ref)(S&) noexcept;
+  const T& (*read)(const S&) noexcept;
+  [[nodiscard]] constexpr const T& get(const S& s) const noexcept { return read(s); }
+};
+
+/// A nested struct T of S whose fields are keys of S itself (ControllerParams.tlc: `controller.k`).
+template <class S, class T>
+struct EmbeddedFields {
+  using Struct = S;
+  using Value = T;
+  T& (*ref)(S&) noexcept;
+  const T& (*read)(const S&) noexcept;
+  [[nodiscard]] constexpr const T& get(const S& s) const noexcept { return read(s); }
+};
+
+/// A std::vector<T> member of S, each item described by T's table (`disturbance.sine[i]`).
+template <class S, class T>
+struct ListField : FieldDoc {
+  using Struct = S;
+  using Item = T;
+  std::vector<T>& (*ref)(S&) noexcept;
+  const std::vector<T>& (*read)(const S&) noexcept;
+  [[nodiscard]] constexpr const std::vector<T>& get(const S& s) const noexcept { return read(s); }
+};
+
+/// A free-text std::string member of S (`name`).
+template <class S>
+struct TextField : FieldDoc {
+  using Struct = S;
+  std::string& (*ref)(S&) noexcept;
+  const std::string& (*read)(const S&) noexcept;
+  [[nodiscard]] constexpr const std::string& get(const S& s) const noexcept { return read(s); }
+};
+
+namespace detail {
+template <class M>
+struct member_pointer;
+template <class V, class C>
+struct member_pointer<V C::*> {
+  using owner = C;
+};
+template <auto... M>
+struct first_owner;
+template <auto First, auto... Rest>
+struct first_owner<First, Rest...> {
+  using type = typename member_pointer<decltype(First)>::owner;
+};
+/// The struct the first of the member pointers M... belongs to.
+template <auto... M>
+using owner_of = typename first_owner<M...>::type;
+/// The type reached from S through the member pointers M...
+template <class S, auto... M>
+using reached = std::remove_cvref_t<decltype((std::declval<S&>() .* ... .* M))>;
+}  // namespace detail
+
+/// The double reached through the member pointers M... (nested members allowed).
+template <auto... M, class S = detail::owner_of<M...>>
+[[nodiscard]] constexpr NumberField<S> number(NumberInfo info) noexcept {
+  static_assert(std::is_same_v<detail::reached<S, M...>, double>);
+  return {info, [](S& s) noexcept -> double& { return (s .* ... .* M); },
+          [](const S& s) noexcept -> double { return (s .* ... .* M); }};
+}
+
+/// The enumeration reached through M..., valid values and docs order from `Values` (an array),
+/// spelled by `to_string` (found by argument-dependent lookup).
+template <const auto& Values, auto... M, class S = detail::owner_of<M...>>
+[[nodiscard]] constexpr auto choice(FieldDoc doc) noexcept {
+  using E = detail::reached<S, M...>;
+  return ChoiceField<S, E>{doc, std::span<const E>(Values), [](E e) noexcept -> std::string_view { return to_string(e); },
+                           [](S& s) noexcept -> E& { return (s .* ... .* M); },
+                           [](const S& s) noexcept -> E { return (s .* ... .* M); }};
+}
+
+/// The nested struct reached through M..., under its own key.
+template <auto... M, class S = detail::owner_of<M...>>
+[[nodiscard]] constexpr auto section(FieldDoc doc, std::string_view summary_default = {},
+                                     std::string_view summary_rule = {}) noexcept {
+  using T = detail::reached<S, M...>;
+  return SectionField<S, T>{doc, summary_default, summary_rule, [](S& s) noexcept -> T& { return (s .* ... .* M); },
+                            [](const S& s) noexcept -> const T& { return (s .* ... .* M); }};
+}
+
+/// The nested struct reached through M..., its keys at this level.
+template <auto... M, class S = detail::owner_of<M...>>
+[[nodiscard]] constexpr auto embed() noexcept {
+  using T = detail::reached<S, M...>;
+  return EmbeddedFields<S, T>{[](S& s) noexcept -> T& { return (s .* ... .* M); },
+                              [](const S& s) noexcept -> const T& { return (s .* ... .* M); }};
+}
+
+/// The std::vector reached through M...
+template <auto... M, class S = detail::owner_of<M...>>
+[[nodiscard]] constexpr auto list(FieldDoc doc) noexcept {
+  using V = detail::reached<S, M...>;
+  using T = typename V::value_type;
+  return ListField<S, T>{doc, [](S& s) noexcept -> V& { return (s .* ... .* M); },
+                         [](const S& s) noexcept -> const V& { return (s .* ... .* M); }};
+}
+
+/// The std::string reached through M...
+template <auto... M, class S = detail::owner_of<M...>>
+[[nodiscard]] constexpr auto text(FieldDoc doc) noexcept {
+  return TextField<S>{doc, [](S& s) noexcept -> std::string& { return (s .* ... .* M); },
+                      [](const S& s) noexcept -> const std::string& { return (s .* ... .* M); }};
+}
+
+// ---- the tables -----------------------------------------------------------------------------
+
+/// A struct with a field table: `fields(std::type_identity<S>{})` returns a std::tuple of the
+/// field kinds above, in file order.
+template <class S>
+concept Described = requires { fields(std::type_identity<S>{}); };
+
+/// S's table (a std::tuple of fields, in file order).
+template <Described S>
+[[nodiscard]] constexpr auto fields_of() noexcept {
+  return fields(std::type_identity<S>{});
+}
+
+namespace detail {
+template <class F>
+inline constexpr bool is_embedded = false;
+template <class S, class T>
+inline constexpr bool is_embedded<EmbeddedFields<S, T>> = true;
+template <class F>
+inline constexpr bool is_number = false;
+template <class S>
+inline constexpr bool is_number<NumberField<S>> = true;
+template <class F>
+inline constexpr bool is_choice = false;
+template <class S, class E>
+inline constexpr bool is_choice<ChoiceField<S, E>> = true;
+
+/// The member `field` designates in `object`, const if `object` is.
+template <class F, class O>
+constexpr decltype(auto) member(const F& field, O& object) noexcept {
+  if constexpr (std::is_const_v<O>)
+    return field.get(object);
+  else
+    return field.ref(object);
+}
+}  // namespace detail
+
+/// Calls `f(field, owner)` for every keyed field of `object`'s table in file order, with the
+/// fields of embedded structs spliced in (so `owner` is `object` or the embedded member it
+/// belongs to, with `object`'s constness). The view of a scenario section's keys.
+template <class S, class F>
+  requires Described<std::remove_cvref_t<S>>
+constexpr void for_each_field(S&& object, F&& f) {
+  std::apply(
+      [&](const auto&... field) {
+        (
+            [&](const auto& one) {
+              if constexpr (detail::is_embedded<std::remove_cvref_t<decltype(one)>>) {
+                auto& inner = detail::member(one, object);
+                for_each_field(inner, f);
+              } else {
+                f(one, object);
+              }
+            }(field),
+            ...);
+      },
+      fields_of<std::remove_cvref_t<S>>());
+}
+
+/// Calls `f(field, owner)` for the field of `object` keyed `key` (as for_each_field); false
+/// if there is none.
+template <class S, class F>
+  requires Described<std::remove_cvref_t<S>>
+constexpr bool with_field(S&& object, std::string_view key, F&& f) {
+  bool found = false;
+  for_each_field(object, [&](const auto& field, auto& owner) {
+    if (!found && field.key == key) {
+      found = true;
+      f(field, owner);
+    }
+  });
+  return found;
+}
+
+namespace detail {
+template <class F>
+inline constexpr bool is_section = false;
+template <class S, class T>
+inline constexpr bool is_section<SectionField<S, T>> = true;
+template <class F>
+inline constexpr bool is_list = false;
+template <class S, class T>
+inline constexpr bool is_list<ListField<S, T>> = true;
+
+/// `head` split into a key and an optional "[i]" index (`index` is npos without one, and
+/// `ok` false for a malformed index).
+struct PathHead {
+  std::string_view key;
+  std::size_t index = std::string_view::npos;
+  bool ok = true;
+};
+constexpr PathHead split_head(std::string_view head) noexcept {
+  const std::size_t open = head.find('[');
+  if (open == std::string_view::npos) return {head};
+  PathHead result{head.substr(0, open)};
+  const std::string_view digits = head.substr(open + 1);
+  if (digits.size() < 2 || digits.back() != ']') return {head, std::string_view::npos, false};
+  std::size_t index = 0;
+  for (const char c : digits.substr(0, digits.size() - 1)) {
+    if (c < '0' || c > '9' || index > std::string_view::npos / 20) return {head, std::string_view::npos, false};
+    index = 10 * index + static_cast<std::size_t>(c - '0');
+  }
+  result.index = index;
+  return result;
+}
+}  // namespace detail
+
+/// Calls `f(field, owner)` for the number field at the key path `path` below `object`
+/// ("controller.fdo.beta", "disturbance.sine[1].amplitude": sections by key, list items by
+/// [i]); false if the path names no number (unknown key, index past the list's end, a path
+/// that stops at a section). Through `field.get(owner)` and `field.set(owner, v)` it reads
+/// and writes the double.
+template <class S, class F>
+  requires Described<std::remove_cvref_t<S>>
+constexpr bool with_number_at(S&& object, std::string_view path, F&& f) {
+  const std::size_t dot = path.find('.');
+  const detail::PathHead head = detail::split_head(path.substr(0, dot));
+  const std::string_view rest = dot == std::string_view::npos ? std::string_view{} : path.substr(dot + 1);
+  const bool indexed = head.index != std::string_view::npos;
+  if (!head.ok || (dot != std::string_view::npos && rest.empty())) return false;
+  bool found = false;
+  for_each_field(object, [&](const auto& field, auto& owner) {
+    using Field = std::remove_cvref_t<decltype(field)>;
+    if (found || field.key != head.key) return;
+    if constexpr (detail::is_number<Field>) {
+      if (rest.empty() && !indexed) {
+        found = true;
+        f(field, owner);
+      }
+    } else if constexpr (detail::is_section<Field>) {
+      if (!rest.empty() && !indexed) found = with_number_at(detail::member(field, owner), rest, f);
+    } else if constexpr (detail::is_list<Field>) {
+      auto& items = detail::member(field, owner);
+      if (!rest.empty() && indexed && head.index < items.size()) found = with_number_at(items[head.index], rest, f);
+    }
+  });
+  return found;
+}
+
+/// Calls `f(path, field, owner)` for every number below `object` in file order, `path` its
+/// key path from `object` prefixed by `prefix` ("vessel.K", "disturbance.sine[0].phase";
+/// list items as `object` holds them). Builds the paths, so it allocates: for tools and tests.
+template <class S, class F>
+  requires Described<std::remove_cvref_t<S>>
+void for_each_number(S&& object, F&& f, const std::string& prefix = {}) {
+  const auto path_of = [&](std::string_view key) {
+    std::string path = prefix;
+    if (!path.empty()) path += '.';
+    path += key;
+    return path;
+  };
+  for_each_field(object, [&](const auto& field, auto& owner) {
+    using Field = std::remove_cvref_t<decltype(field)>;
+    if constexpr (detail::is_number<Field>) {
+      f(path_of(field.key), field, owner);
+    } else if constexpr (detail::is_section<Field>) {
+      for_each_number(detail::member(field, owner), f, path_of(field.key));
+    } else if constexpr (detail::is_list<Field>) {
+      auto& items = detail::member(field, owner);
+      for (std::size_t i = 0; i < items.size(); ++i)
+        for_each_number(items[i], f, path_of(field.key) + '[' + std::to_string(i) + ']');
+    }
+  });
+}
+
+/// Throws `ParameterError` naming `where`.`key` (or `where` alone when `key` is empty), the
+/// value and `range.message(value)`. Cold.
+[[noreturn]] void throw_out_of_range(std::string_view where, std::string_view key, double value, const Range& range);
+
+/// Throws `ParameterError` naming `where`.`key`, `value` and "must be a, b or c". Cold.
+[[noreturn]] void throw_not_one_of(std::string_view where, std::string_view key, double value,
+                                   std::span<const std::string_view> names);
+
+/// The number a ChoiceField's error message shows for a value outside its list.
+template <class E>
+[[nodiscard]] constexpr double choice_number(E value) noexcept {
+  if constexpr (std::is_enum_v<E>)
+    return static_cast<double>(static_cast<std::underlying_type_t<E>>(value));
+  else
+    return static_cast<double>(value.index());
+}
+
+/// Checks the numbers and choices of S's own table against their ranges (not sections,
+/// embedded structs or lists: those validate themselves, with their cross-field rules).
+/// Throws `ParameterError` naming `where`.key on the first field, in file order, that is out
+/// of range. Allocation-free unless it throws.
+template <Described S>
+void check_fields(const S& object, std::string_view where) {
+  std::apply(
+      [&](const auto&... field) {
+        (
+            [&](const auto& one) {
+              using Field = std::remove_cvref_t<decltype(one)>;
+              if constexpr (detail::is_number<Field>) {
+                const double value = one.get(object);
+                if (!one.range.contains(value)) [[unlikely]]
+                  throw_out_of_range(where, one.key, value, one.range);
+              } else if constexpr (detail::is_choice<Field>) {
+                const auto value = one.get(object);
+                if (!one.contains(value)) [[unlikely]] {
+                  std::vector<std::string_view> names;
+                  for (const auto& v : one.values) names.push_back(one.name(v));
+                  throw_not_one_of(where, one.key, choice_number(value), names);
+                }
+              }
+            }(field),
+            ...);
+      },
+      fields_of<S>());
+}
+
+/// Checks one number against `info.range` under the full name `name` (a struct whose one
+/// field is keyed in its parent, SoldParams). Allocation-free unless it throws.
+inline void check_number(const NumberInfo& info, double value, std::string_view name) {
+  if (!info.range.contains(value)) [[unlikely]]
+    throw_out_of_range(name, {}, value, info.range);
+}
+
+}  // namespace trackline

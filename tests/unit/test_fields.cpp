@@ -1,0 +1,256 @@
+// The field tables of core/fields.hpp: every number of every params struct is refused by its
+// struct's validate() with NaN, infinities and the out-of-range values of its table's rule,
+// with the exact message `key.path = value rule` (the tests are generated from the tables,
+// so a field added to a table is tested without a new line here); the defaults are accepted;
+// and key paths find their fields.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "trackline/control/controller.hpp"
+#include "trackline/core/error.hpp"
+#include "trackline/core/fields.hpp"
+#include "trackline/sim/scenario.hpp"
+
+namespace {
+
+using namespace trackline;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The tables are constant expressions, and so are their accessors.
+static_assert(std::tuple_size_v<decltype(fields_of<NomotoParams>())> == 4);
+static_assert(std::get<0>(fields_of<NomotoParams>()).key == "K");
+static_assert(std::get<1>(fields_of<NomotoParams>()).get(NomotoParams{}) == 0.332);
+static_assert(std::get<3>(fields_of<TlcParams>()).get(TlcParams{}) == SoldParams{}.time_constant);
+static_assert(Range::positive().contains(1.0) && !Range::positive().contains(0.0) && !Range::positive().contains(kInf));
+static_assert(Range::positive_or_infinite().contains(kInf) && !Range::positive_or_infinite().contains(kNaN));
+static_assert(Range::nonnegative().contains(0.0) && !Range::nonnegative().contains(-1e-300));
+static_assert(Range::nonzero().contains(-1.0) && !Range::nonzero().contains(-0.0));
+static_assert(Range::finite().contains(-1e300) && !Range::finite().contains(-kInf));
+
+/// The values a rule refuses: NaN and the infinities it does not allow, and the boundary and
+/// beyond of its sign condition.
+std::vector<double> refused_by(const Range& range) {
+  switch (range.kind) {
+    case Range::Kind::finite: return {kNaN, kInf, -kInf};
+    case Range::Kind::positive: return {kNaN, kInf, -kInf, 0.0, -0.0, -1e-300, -1.0};
+    case Range::Kind::nonnegative: return {kNaN, kInf, -kInf, -1e-300, -1.0};
+    case Range::Kind::nonzero: return {kNaN, kInf, -kInf, 0.0, -0.0};
+    case Range::Kind::positive_or_infinite: return {kNaN, -kInf, 0.0, -0.0, -1.0};
+  }
+  return {};
+}
+
+/// `validate()` throws ParameterError with where() == key and exactly `message`.
+template <class Validate>
+void expect_refused(Validate&& validate, const std::string& key, const std::string& message) {
+  try {
+    validate();
+    ADD_FAILURE() << "accepted: " << message;
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.where(), key);
+    EXPECT_EQ(std::string(e.what()), message);
+  }
+}
+
+/// Every number below `valid` (its own, embedded, in sections and list items): each refused
+/// value of its table's rule, written into a copy of `valid`, makes `validate` throw naming
+/// `where`.path with the table's rule; `valid` itself and every default value are accepted.
+template <class S, class Validate>
+void expect_table_enforced(const S& valid, const std::string& where, Validate&& validate) {
+  EXPECT_NO_THROW(validate(valid));
+  int numbers = 0;
+  for_each_number(valid, [&](const std::string& path, const auto& field, const auto& owner) {
+    ++numbers;
+    EXPECT_TRUE(field.range.contains(field.get(owner))) << path << " = " << field.get(owner);
+    for (const double value : refused_by(field.range)) {
+      S spoiled = valid;
+      ASSERT_TRUE(with_number_at(spoiled, path, [&](const auto& f, auto& o) { f.set(o, value); })) << path;
+      const std::string key = where.empty() ? path : where + '.' + path;
+      SCOPED_TRACE(key + " = " + format_number(value));
+      expect_refused([&] { validate(spoiled); }, key,
+                     key + " = " + format_number(value) + ' ' + field.range.message(value));
+    }
+  });
+  EXPECT_GT(numbers, 0);
+}
+
+/// A value outside every choice list: an enumerator past the end, or a registry index.
+template <class E>
+E invalid_choice() {
+  if constexpr (std::is_enum_v<E>)
+    return static_cast<E>(7);
+  else
+    return E{9};
+}
+
+/// Every choice of `valid`'s table (embedded ones included) refuses a value outside its list
+/// with "must be a, b or c".
+template <class S, class Validate>
+void expect_choices_enforced(const S& valid, const std::string& where, Validate&& validate) {
+  for_each_field(valid, [&](const auto& field, const auto&) {
+    using Field = std::remove_cvref_t<decltype(field)>;
+    if constexpr (detail::is_choice<Field>) {
+      const auto bad = invalid_choice<typename Field::Value>();
+      S spoiled = valid;
+      ASSERT_TRUE(with_field(spoiled, field.key, [&](const auto& f, auto& o) {
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(f)>, Field>) f.set(o, bad);
+      }));
+      std::string names;
+      for (std::size_t i = 0; i < field.values.size(); ++i)
+        names += (i == 0 ? "" : i + 1 == field.values.size() ? " or " : ", ") + std::string(field.name(field.values[i]));
+      const std::string key = where + '.' + std::string(field.key);
+      expect_refused([&] { validate(spoiled); }, key, key + " = " + format_number(choice_number(bad)) + " must be " + names);
+    }
+  });
+}
+
+Scenario scenario_with_sines() {
+  Scenario s;
+  s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, 1.0}};
+  return s;
+}
+
+// ---- one table test per struct -----------------------------------------------------------
+
+TEST(FieldTables, NomotoParams) {
+  expect_table_enforced(NomotoParams{}, "vessel", [](const NomotoParams& p) { p.validate("vessel"); });
+  expect_table_enforced(NomotoParams{}, "NomotoParams", [](const NomotoParams& p) { p.validate(); });
+}
+
+TEST(FieldTables, SoldParams) {
+  // Its one field is keyed in TlcParams' table; alone it is named by `where`.
+  for (const double value : refused_by(SoldParams::time_constant_info.range)) {
+    SoldParams p;
+    p.time_constant = value;
+    const std::string key = "SoldParams.time_constant";
+    expect_refused([&] { p.validate(); }, key, key + " = " + format_number(value) + " must be finite and > 0");
+  }
+  EXPECT_NO_THROW(SoldParams{}.validate());
+}
+
+TEST(FieldTables, TlcParams) {
+  const auto validate = [](const TlcParams& p) { p.validate("controller"); };
+  expect_table_enforced(TlcParams{}, "controller", validate);
+  expect_choices_enforced(TlcParams{}, "controller", validate);
+}
+
+TEST(FieldTables, NdoParams) {
+  expect_table_enforced(NdoParams{}, "controller.ndo", [](const NdoParams& p) { p.validate(); });
+}
+
+TEST(FieldTables, FdoParamsAndFuzzyParams) {
+  expect_table_enforced(FdoParams{}, "controller.fdo", [](const FdoParams& p) { p.validate(); });
+  expect_table_enforced(FuzzyParams{}, "controller.fdo", [](const FuzzyParams& p) { p.validate(); });
+}
+
+TEST(FieldTables, ControllerParams) {
+  const auto validate = [](const ControllerParams& p) { p.validate("controller"); };
+  expect_table_enforced(ControllerParams{}, "controller", validate);
+  expect_choices_enforced(ControllerParams{}, "controller", validate);
+}
+
+TEST(FieldTables, DisturbanceParams) {
+  const DisturbanceParams valid = scenario_with_sines().disturbance;
+  expect_table_enforced(valid, "disturbance", [](const DisturbanceParams& p) { p.validate(); });
+}
+
+TEST(FieldTables, PlantPathAndMetrics) {
+  expect_table_enforced(RudderLimits{}, "rudder", [](const RudderLimits& p) { p.validate(); });
+  expect_table_enforced(RudderLimits{0.61, 0.17}, "rudder", [](const RudderLimits& p) { p.validate(); });
+  expect_table_enforced(StraightLinePath{}, "path", [](const StraightLinePath& p) { p.validate(); });
+  expect_table_enforced(MetricsParams{}, "metrics", [](const MetricsParams& p) { p.validate(); });
+}
+
+TEST(FieldTables, StructsWithoutTheirOwnValidate) {
+  // initial, output and a sine item are checked by their parents with check_fields.
+  expect_table_enforced(Scenario{}.initial, "initial", [](const VesselState& s) { check_fields(s, "initial"); });
+  expect_table_enforced(OutputParams{}, "output", [](const OutputParams& s) { check_fields(s, "output"); });
+  expect_table_enforced(SineComponent{0.2, 0.1, 0.0}, "disturbance.sine[0]",
+                        [](const SineComponent& s) { check_fields(s, "disturbance.sine[0]"); });
+}
+
+TEST(FieldTables, SimulationParams) {
+  const Scenario s;
+  const ControllerParams controller = s.resolved_controller();
+  expect_table_enforced(SimulationParams{}, "simulation",
+                        [&](const SimulationParams& p) { p.validate(s.vessel, controller); });
+}
+
+TEST(FieldTables, ScenarioNamesEveryKeyPath) {
+  // Every number of the whole scenario, through Scenario::validate.
+  expect_table_enforced(scenario_with_sines(), "", [](const Scenario& s) { s.validate(); });
+}
+
+// ---- the tables themselves ---------------------------------------------------------------
+
+TEST(FieldTables, EveryNumberIsDescribed) {
+  std::set<std::string> paths;
+  for_each_number(scenario_with_sines(), [&](const std::string& path, const auto& field, const auto&) {
+    EXPECT_TRUE(paths.insert(path).second) << "duplicate key path " << path;
+    EXPECT_FALSE(field.unit.empty()) << path;
+    EXPECT_FALSE(field.doc.empty()) << path;
+    // An angle (warned about above 2 pi) says so in its docs rule, and only an angle does.
+    EXPECT_EQ(field.angle, field.extra_rule.find("2π") != std::string_view::npos) << path;
+  });
+  // vessel 4, initial 4, disturbance 1 + 2 sines x 3, path 3, rudder 2, controller 5 + model 4
+  // + ndo 1 + fdo 6, simulation 3, output 1, metrics 1.
+  EXPECT_EQ(paths.size(), 41u);
+}
+
+TEST(FieldTables, KeysInFileOrder) {
+  std::vector<std::string_view> keys;
+  for_each_field(ControllerParams{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
+  EXPECT_EQ(keys, (std::vector<std::string_view>{"type", "k", "zeta", "omega_n", "sold_time_constant", "sold_start",
+                                                 "command_we", "model", "ndo", "fdo"}));
+  keys.clear();
+  for_each_field(Scenario{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
+  EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "path", "rudder",
+                                                 "controller", "simulation", "output", "metrics"}));
+}
+
+TEST(FieldTables, KeyPathsReadAndWriteTheirMember) {
+  Scenario s = scenario_with_sines();
+  const auto get = [&](std::string_view path) {
+    double value = kNaN;
+    EXPECT_TRUE(with_number_at(s, path, [&](const auto& f, const auto& owner) { value = f.get(owner); })) << path;
+    return value;
+  };
+  const auto set = [&](std::string_view path, double value) {
+    return with_number_at(s, path, [&](const auto& f, auto& owner) { f.set(owner, value); });
+  };
+  EXPECT_EQ(get("vessel.K"), 0.707);
+  EXPECT_EQ(get("initial.y"), 300.0);
+  EXPECT_EQ(get("controller.sold_time_constant"), 2.3885);
+  EXPECT_EQ(get("controller.fdo.membership_spacing"), 0.1);
+  EXPECT_EQ(get("disturbance.sine[1].frequency"), 0.3);
+  EXPECT_EQ(get("rudder.max_angle"), kInf);
+  EXPECT_TRUE(set("controller.model.T", 0.5));
+  EXPECT_EQ(s.controller.tlc.model.T, 0.5);
+  EXPECT_TRUE(set("controller.fdo.membership_width", 2.0));
+  EXPECT_EQ(s.controller.fdo.fuzzy.membership_width, 2.0);
+  EXPECT_TRUE(set("controller.sold_time_constant", 3.0));
+  EXPECT_EQ(s.controller.tlc.sold.time_constant, 3.0);
+  EXPECT_TRUE(set("disturbance.sine[0].phase", 0.25));
+  EXPECT_EQ(s.disturbance.sines[0].phase, 0.25);
+  // Paths that name no number.
+  for (std::string_view path : {"vessel", "vessel.", "vessel.k", "vessel.K.x", "controller.model", "controller.type",
+                                "controller.tlc.k", "disturbance.sine", "disturbance.sine[2].phase",
+                                "disturbance.sine[x].phase", "disturbance.sine[].phase", "disturbance.sine[0]",
+                                "name", "", "nope.K", "vessel[0].K"})
+    EXPECT_FALSE(set(path, 1.0)) << path;
+  // A const scenario is read through the same path.
+  const Scenario c;
+  double k = 0.0;
+  EXPECT_TRUE(with_number_at(c, "metrics.k", [&](const auto& f, const auto& owner) { k = f.get(owner); }));
+  EXPECT_EQ(k, 0.005);
+}
+
+}  // namespace
