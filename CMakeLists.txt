@@ -32,6 +32,7 @@ target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 add_library(trackline
   src/core/error.cpp
   src/core/fields.cpp
+  src/core/fields_markdown.cpp
   src/core/vessel_params.cpp
   src/core/nomoto.cpp
   src/core/disturbance.cpp

@@ -2,11 +2,13 @@
 // struct's validate() with NaN, infinities and the out-of-range values of its table's rule,
 // with the exact message `key.path = value rule` (the tests are generated from the tables,
 // so a field added to a table is tested without a new line here); the defaults are accepted;
-// and key paths find their fields.
+// key paths find their fields; and docs/scenario-format.md's key tables are exactly the
+// tables rendered by core/fields_markdown.hpp.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <limits>
 #include <set>
 #include <string>
@@ -15,6 +17,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/core/fields.hpp"
+#include "trackline/core/fields_markdown.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace {
@@ -251,6 +254,58 @@ TEST(FieldTables, KeyPathsReadAndWriteTheirMember) {
   double k = 0.0;
   EXPECT_TRUE(with_number_at(c, "metrics.k", [&](const auto& f, const auto& owner) { k = f.get(owner); }));
   EXPECT_EQ(k, 0.005);
+}
+
+// ---- docs/scenario-format.md -----------------------------------------------------------
+
+/// The table rows ("| `key` | ...") of the "## Keys" part of docs/scenario-format.md.
+std::vector<std::string> documented_rows() {
+  std::ifstream file(std::string(TRACKLINE_SOURCE_DIR) + "/docs/scenario-format.md");
+  EXPECT_TRUE(file) << "cannot read docs/scenario-format.md";
+  std::vector<std::string> rows;
+  bool in_keys = false;
+  for (std::string line; std::getline(file, line);) {
+    if (line.rfind("## ", 0) == 0) in_keys = line == "## Keys";
+    if (in_keys && line.rfind("| `", 0) == 0) rows.push_back(line);
+  }
+  return rows;
+}
+
+std::string key_of(const std::string& row) {
+  const std::size_t open = row.find('`');
+  return row.substr(open + 1, row.find('`', open + 1) - open - 1);
+}
+
+TEST(FieldTables, DocsKeyTablesAreTheTables) {
+  const std::vector<std::string> documented = documented_rows();
+  ASSERT_FALSE(documented.empty());
+  std::vector<std::string> generated = top_level_rows(Scenario{});
+  const std::vector<std::string> keys = key_rows(Scenario{});
+  generated.insert(generated.end(), keys.begin(), keys.end());
+  // Every table row is in the document, byte for byte ...
+  for (const std::string& row : generated) {
+    const bool present = std::find(documented.begin(), documented.end(), row) != documented.end();
+    std::string doc_row = "(none)";
+    for (const std::string& d : documented)
+      if (key_of(d) == key_of(row)) doc_row = d;
+    EXPECT_TRUE(present) << "the tables give\n  " << row << "\nthe document has\n  " << doc_row;
+  }
+  // ... and every documented key has a table row.
+  std::set<std::string> generated_keys;
+  for (const std::string& row : generated) generated_keys.insert(key_of(row));
+  for (const std::string& row : documented)
+    EXPECT_TRUE(generated_keys.count(key_of(row))) << "documented but in no table: " << row;
+  EXPECT_EQ(documented.size(), generated.size());
+}
+
+TEST(FieldTables, MarkdownRows) {
+  std::vector<std::string> rows;
+  append_key_rows(rows, NomotoParams{}, "vessel");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0], "| `vessel.K` | 1/s | 0.707 | finite, ≠ 0 | rudder gain K (paper section 5) |");
+  rows.clear();
+  append_key_rows(rows, RudderLimits{}, "rudder");
+  EXPECT_EQ(rows[1], "| `rudder.max_rate` | rad/s | `.inf` | > 0, `.inf` = no limit | bound on \\|δ'\\| (no limit, as in the paper) |");
 }
 
 }  // namespace
