@@ -3,24 +3,42 @@ find_package(GTest REQUIRED)
 # depends on the standard library only).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GoogleTest)
-file(GLOB TRACKLINE_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp property/*.cpp regression/*.cpp)
-# make_golden.cpp has its own main(): it is the program that wrote regression/golden_itae.csv.
-list(FILTER TRACKLINE_UNIT_TESTS EXCLUDE REGEX "regression/make_(golden|reference_runs)\\.cpp$")
 # Seed and size of the randomised property families. These are only the defaults: the
 # environment variables of the same names override them when the tests run, e.g.
-#   TRACKLINE_TEST_SEED=7 TRACKLINE_TEST_CASES=200 ctest --test-dir build -R Property
+#   TRACKLINE_TEST_SEED=7 TRACKLINE_TEST_CASES=200 ctest --test-dir build -L property
 set(TRACKLINE_TEST_SEED "20180601" CACHE STRING "Default seed of the randomised property tests")
 set(TRACKLINE_TEST_CASES "4" CACHE STRING "Default number of cases per randomised property test")
-add_executable(trackline_tests ${TRACKLINE_UNIT_TESTS})
-target_link_libraries(trackline_tests PRIVATE trackline Eigen3::Eigen GTest::gtest GTest::gtest_main trackline_warnings)
-target_compile_definitions(trackline_tests PRIVATE
-  TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  TRACKLINE_TEST_SEED_DEFAULT=${TRACKLINE_TEST_SEED}u
-  TRACKLINE_TEST_CASES_DEFAULT=${TRACKLINE_TEST_CASES})
 # TRACKLINE_CHECK_INVARIANTS=1: every simulation the suite runs is checked at every step by
 # the invariant harness (include/trackline/sim/invariants.hpp); a violation aborts the test.
 set(TRACKLINE_TEST_ENVIRONMENT TRACKLINE_CHECK_INVARIANTS=1)
-gtest_discover_tests(trackline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT})
+
+# Helpers shared by the test binaries (tests/support/): the seed and size of the randomised
+# families, the counting operator new, the registry as test types, the sampled-mode loop.
+add_library(trackline_test_support OBJECT support/allocation_counter.cpp)
+target_include_directories(trackline_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trackline_test_support PUBLIC trackline GTest::gtest PRIVATE trackline_warnings)
+target_compile_definitions(trackline_test_support PUBLIC
+  TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRACKLINE_TEST_SEED_DEFAULT=${TRACKLINE_TEST_SEED}u
+  TRACKLINE_TEST_CASES_DEFAULT=${TRACKLINE_TEST_CASES})
+
+# One binary per kind, so that `ctest -L unit` (a few seconds) is the inner loop:
+#   unit        tests/unit: one header at a time, validation tables, closed forms
+#   property    tests/property: contracts over every registered controller, seeded families
+#   regression  tests/regression: golden values and the paper's Table 2
+#   long        tests/long: ten million steps
+# (the io library's unit tests carry `unit` too; tests/cli/*.cmake label theirs `cli`.)
+function(trackline_test_binary kind)
+  file(GLOB sources CONFIGURE_DEPENDS ${kind}/test_*.cpp)
+  add_executable(trackline_${kind}_tests ${sources})
+  target_link_libraries(trackline_${kind}_tests PRIVATE trackline_test_support trackline Eigen3::Eigen
+                        GTest::gtest GTest::gtest_main trackline_warnings)
+  gtest_discover_tests(trackline_${kind}_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT} LABELS ${kind})
+endfunction()
+foreach(kind unit property regression long)
+  trackline_test_binary(${kind})
+endforeach()
 
 # Regenerates the golden Table 2 ITAE values (see regression/make_golden.cpp for the command).
 add_executable(trackline_make_golden regression/make_golden.cpp)
@@ -32,7 +50,8 @@ if(TRACKLINE_BUILD_APP)
     add_executable(trackline_io_tests ${TRACKLINE_IO_TESTS})
     target_link_libraries(trackline_io_tests PRIVATE trackline_io GTest::gtest GTest::gtest_main)
     target_compile_definitions(trackline_io_tests PRIVATE TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT})
+    gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT} LABELS "unit;io")
   endif()
   file(GLOB TRACKLINE_CLI_TESTS CONFIGURE_DEPENDS cli/*.cmake)
   foreach(f ${TRACKLINE_CLI_TESTS})

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "../unit/registered_controllers.hpp"
-#include "../unit/sampled_loop.hpp"
-#include "../unit/test_support.hpp"
+#include "support/registered_controllers.hpp"
+#include "support/sampled_loop.hpp"
+#include "support/test_support.hpp"
 #include "trackline/control/controller.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "../unit/sampled_loop.hpp"
+#include "support/sampled_loop.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
 

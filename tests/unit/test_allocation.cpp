@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
 

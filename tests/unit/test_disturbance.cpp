@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "test_support.hpp"
+#include "support/test_support.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/plant/disturbance.hpp"

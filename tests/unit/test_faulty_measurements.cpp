@@ -15,7 +15,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
-#include "registered_controllers.hpp"
+#include "support/registered_controllers.hpp"
 
 namespace {
 

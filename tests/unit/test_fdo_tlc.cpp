@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sampled_loop.hpp"
-#include "test_support.hpp"
+#include "support/sampled_loop.hpp"
+#include "support/test_support.hpp"
 #include "trackline/control/fdo_tlc.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"

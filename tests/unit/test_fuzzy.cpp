@@ -5,7 +5,7 @@
 #include <limits>
 #include <random>
 
-#include "test_support.hpp"
+#include "support/test_support.hpp"
 #include "trackline/control/fuzzy.hpp"
 #include "trackline/core/error.hpp"
 

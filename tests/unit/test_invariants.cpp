@@ -2,11 +2,13 @@
 // applies them at every step when enabled, and the suite runs with them on.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include "invariant_checks.hpp"
+#include "support/invariant_checks.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
@@ -17,12 +19,13 @@ using trackline::ControllerType;
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// Every simulation of this binary is checked, whether it runs under ctest (which also sets
-// TRACKLINE_CHECK_INVARIANTS=1) or by hand.
-const bool harness_on = (trackline::set_invariant_checks(true), true);
-
+// ctest runs every test of the suite with TRACKLINE_CHECK_INVARIANTS=1 (tests/CMakeLists.txt),
+// which turns the harness on from the start: every simulation is checked at every step. A
+// test that turns it off (InvariantChecksOff) must have restored it before the next.
 TEST(InvariantHarness, IsOnForTheWholeSuite) {
-  EXPECT_TRUE(harness_on);
+  const char* environment = std::getenv("TRACKLINE_CHECK_INVARIANTS");
+  if (environment == nullptr) GTEST_SKIP() << "run by hand, without ctest's TRACKLINE_CHECK_INVARIANTS=1";
+  EXPECT_STREQ(environment, "1");
   EXPECT_TRUE(trackline::invariant_checks_enabled());
 }
 
@@ -114,6 +117,7 @@ struct NanAfterHalfSecond {
 
 TEST(InvariantHarnessDeathTest, RunnerAbortsOnAViolation) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const trackline::test::InvariantChecksOn on;
   const trackline::Plant<> plant =
       trackline::make_plant(trackline::paper::case_scenario(1, ControllerType::tlc));
   trackline::SimulationParams sim;

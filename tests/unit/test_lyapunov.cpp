@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "test_support.hpp"
+#include "support/test_support.hpp"
 #include "trackline/control/fdo_tlc.hpp"
 #include "trackline/control/lyapunov.hpp"
 #include "trackline/core/error.hpp"

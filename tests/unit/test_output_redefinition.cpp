@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "test_support.hpp"
+#include "support/test_support.hpp"
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/plant/nomoto.hpp"
 

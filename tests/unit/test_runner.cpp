@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "invariant_checks.hpp"
-#include "test_support.hpp"
+#include "support/invariant_checks.hpp"
+#include "support/test_support.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"

@@ -11,7 +11,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "registered_controllers.hpp"
+#include "support/registered_controllers.hpp"
 #include "trackline/control/controller.hpp"
 #include "trackline/sim/invariants.hpp"
 

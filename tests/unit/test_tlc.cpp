@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "test_support.hpp"
+#include "support/test_support.hpp"
 #include "trackline/control/tlc.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"

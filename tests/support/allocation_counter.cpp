@@ -1,6 +1,6 @@
 // The replaced global allocation functions behind trackline::test::allocations(). Defined
 // in exactly one translation unit of trackline_tests: two definitions would not link.
-#include "allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 #include <atomic>
 #include <cstddef>

@@ -18,4 +18,16 @@ class InvariantChecksOff {
   bool was_;
 };
 
+/// Turns the harness on for its lifetime (a test of the harness itself), then restores it.
+class InvariantChecksOn {
+ public:
+  InvariantChecksOn() noexcept : was_(invariant_checks_enabled()) { set_invariant_checks(true); }
+  ~InvariantChecksOn() { set_invariant_checks(was_); }
+  InvariantChecksOn(const InvariantChecksOn&) = delete;
+  InvariantChecksOn& operator=(const InvariantChecksOn&) = delete;
+
+ private:
+  bool was_;
+};
+
 }  // namespace trackline::test

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <string>
 
-#include "allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
 
