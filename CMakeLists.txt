@@ -34,10 +34,10 @@ add_library(trackline
   src/core/fields.cpp
   src/core/fields_markdown.cpp
   src/core/vessel_params.cpp
-  src/core/nomoto.cpp
-  src/core/disturbance.cpp
-  src/core/rudder.cpp
-  src/core/straight_line.cpp
+  src/plant/nomoto.cpp
+  src/plant/disturbance.cpp
+  src/plant/rudder.cpp
+  src/guidance/straight_line.cpp
   src/core/step_bound.cpp
   src/control/control.cpp
   src/sim/scenario.cpp
