@@ -138,7 +138,8 @@ class TlcLaw {
     // Nominal trajectory by inverting the first row of (M7): r̄ = w̄_e' - h(w̄_e, y), with the
     // measured y exogenous, its rate y' = U sin(psi) (M10).
     const double cross_track_rate = params_.model.speed * sin_heading;
-    const double measured_drift = redefinition_.drift_from_sine(sin_heading, m.cross_track);  // h at X (M7)
+    // h at X (M7) from the nominal's k U / (1 + (k y)^2): the same y, so one division serves both.
+    const double measured_drift = nominal.scale * sin_heading;
     const double nominal_rate = s2 - nominal.h;
     const double nominal_rate_dot = sold_acceleration - nominal.dh_dwe * s2 - nominal.dh_dy * cross_track_rate;
     const double nominal_control = (nominal_rate_dot - yaw_drift(nominal_rate)) * inv_b_;  // M11

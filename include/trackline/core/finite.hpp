@@ -16,11 +16,16 @@ namespace trackline {
 /// `finite_probe` beside them (found by argument-dependent lookup).
 template <std::size_t N>
 [[nodiscard]] constexpr double finite_probe(const std::array<double, N>& values) noexcept {
-  // Four independent sums rather than one chain of N dependent additions (the order does
-  // not matter: the result is 0 or NaN either way).
-  double lanes[4] = {0.0, 0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i < N; ++i) lanes[i % 4] += values[i] * 0.0;
-  return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+  // Two interleaved sums, which the compiler keeps in one 2-wide vector, rather than one
+  // chain of N dependent additions (the order cannot matter: the result is 0 or NaN).
+  double even = 0.0, odd = 0.0;
+  std::size_t i = 0;
+  for (; i + 2 <= N; i += 2) {
+    even += values[i] * 0.0;
+    odd += values[i + 1] * 0.0;
+  }
+  if (i < N) even += values[i] * 0.0;
+  return even + odd;
 }
 
 /// True when `v` is finite.

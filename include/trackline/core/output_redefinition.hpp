@@ -27,6 +27,7 @@ struct OutputRedefinition {
   /// The drift term and its partial derivatives at (w_e, y), with psi = w_e - atan(k y).
   struct Drift {
     double h;         ///< h = k U sin(psi) / (1 + (k y)^2) [rad/s] (model.md M7)
+    double scale;     ///< k U / (1 + (k y)^2) [1/s]: h at any other heading is scale sin(psi)
     double dh_dwe;    ///< dh/dw_e = k U cos(psi) / (1 + (k y)^2) [1/s] (model.md M8)
     double dh_dy;     ///< dh/dy [1/(m s)] (model.md M8)
   };
@@ -39,7 +40,7 @@ struct OutputRedefinition {
     const double s = std::sin(heading_psi);
     const double c = std::cos(heading_psi);
     const double kU_inv = gain * speed * inv;
-    return Drift{kU_inv * s, kU_inv * c, -gain * kU_inv * inv * (c + 2.0 * ky * s)};
+    return Drift{kU_inv * s, kU_inv, kU_inv * c, -gain * kU_inv * inv * (c + 2.0 * ky * s)};
   }
 
   /// h = k U sin(psi) / (1 + (k y)^2) alone, from sin psi [-] and y [m] (M7).
