@@ -1,9 +1,11 @@
 // Strict YAML scenario files (docs/scenario-format.md).
 //
-// One field table per parameter struct (key, unit, meaning, source of the default, accessor)
-// drives the reader, the resolved writer and the commented defaults, so a key cannot be
-// known to one of them and missing from another. Leaves are numbers; sections, the sine list
-// and the two enumerations are fields whose read/write functions recurse into another table.
+// The core's field tables (core/fields.hpp: key, unit, doc, source and accessor of every
+// parameter, beside each params struct) are the only description of the keys: the reader,
+// the resolved writer, the commented defaults, the --set overrides and the sweep's key paths
+// (ScenarioTemplate::key) all walk them, so a key cannot be known to one of them and missing
+// from another. This file adds only the YAML: positions, did-you-mean, the sine list's
+// replace/patch semantics, the omitted design model and the degrees warnings.
 #include "trackline/scenario/scenario_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -163,44 +165,41 @@ Access<S> within(Access<T> inner, Member member) {
                    [get = inner.get, member](const S& s) { return get(member(s)); }};
 }
 
-// ---- field tables -----------------------------------------------------------------------
+// ---- walking the core's field tables -------------------------------------------------------
+//
+// The keys, units, docs and sources are the core's (core/fields.hpp, the tables beside each
+// params struct); io adds only the YAML: how each kind of field is read, written and reached
+// by a key path.
 
-class Reader;
-class Writer;
+namespace field_kinds = ::trackline::detail;  // is_number, is_embedded, member
 
-/// One key of a struct `S`. Numbers use `ref`/`get`; every kind has `read` and `write`.
+template <class F>
+using field_t = std::remove_cvref_t<F>;
+
+/// The keys of `object`'s table (embedded structs' keys spliced in), in file order.
 template <class S>
-struct Field {
-  using Struct = S;
-  std::string_view key;
-  std::string_view unit;    ///< "" for sections and lists
-  std::string_view doc;     ///< what it is
-  std::string_view source;  ///< where the default comes from; "" when not worth citing
-  bool angle = false;       ///< in rad, and plausibly given in degrees by mistake
-  double& (*ref)(S&) = nullptr;
-  double (*get)(const S&) = nullptr;
-  void (*read)(Reader&, const Field&, const YAML::Node& value, const std::string& path, S&) = nullptr;
-  /// Writes `value`; `fallback` is the same part of the default Scenario, for the comments.
-  void (*write)(Writer&, const Field&, const S& value, const S& fallback, int depth) = nullptr;
-  /// The access to the value that segments i... of `key` name below this field (at `path`);
-  /// `current` holds the lists whose lengths bound an index.
-  Access<S> (*locate)(const Field&, const KeyPath& key, std::size_t i, const std::string& path, const S& current,
-                      const Origin& origin) = nullptr;
-};
+std::vector<std::string_view> keys_of(const S& object) {
+  std::vector<std::string_view> keys;
+  for_each_field(object, [&](const auto& field, const auto&) { keys.push_back(field.key); });
+  return keys;
+}
 
-/// The access to the value that segments i... of `key` name in the table `fields`.
-template <class S>
-Access<S> locate_in(std::span<const Field<std::type_identity_t<S>>> fields, const KeyPath& key, std::size_t i,
-                    const std::string& parent, const S& current, const Origin& origin) {
-  const std::string& name = key.segments[i];
-  const std::string path = join(parent, name);
-  const auto field = std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == name; });
-  if (field == fields.end()) {
-    std::vector<std::string_view> valid;
-    for (const Field<S>& f : fields) valid.push_back(f.key);
-    fail(origin, path, detail::unknown_key_problem(name, valid));
-  }
-  return field->locate(*field, key, i, path, current, origin);
+/// Calls `f(field, value_owner, fallback_owner)` for every keyed field of S's table, walking
+/// `value` and `fallback` side by side (embedded structs spliced in, as for_each_field does).
+template <class S, class F>
+void for_each_field_of_both(const S& value, const S& fallback, F&& f) {
+  std::apply(
+      [&](const auto&... field) {
+        (
+            [&](const auto& one) {
+              if constexpr (field_kinds::is_embedded<field_t<decltype(one)>>)
+                for_each_field_of_both(one.get(value), one.get(fallback), f);
+              else
+                f(one, value, fallback);
+            }(field),
+            ...);
+      },
+      fields_of<S>());
 }
 
 /// For a leaf at segment i: refuses an [index] on it and keys below it (as the override
@@ -217,12 +216,24 @@ std::string value_text(const ScenarioValue& value) {
   return yaml_number(std::get<double>(value));
 }
 
-/// A name of an enumerator in the scenario file.
-template <class E>
-struct Choice {
-  std::string_view name;
-  E value;
-};
+/// The scenario spelling of a choice's value ("?" if it is not one of the field's values).
+template <class S, class E>
+std::string_view name_of(const ChoiceField<S, E>& field, E value) {
+  return field.contains(value) ? field.name(value) : std::string_view("?");
+}
+
+/// The value of `field` named `name`, else "'name' is not one of ..." at `origin`.
+template <class S, class E>
+E choose(const ChoiceField<S, E>& field, const std::string& name, const Origin& origin, const std::string& path) {
+  std::vector<std::string_view> valid;
+  for (const E& value : field.values) {
+    if (field.name(value) == name) return value;
+    valid.push_back(field.name(value));
+  }
+  const auto hint = detail::closest_name(name, valid);
+  fail(origin, path,
+       "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+}
 
 // ---- reader -----------------------------------------------------------------------------
 
@@ -235,6 +246,22 @@ class Reader {
   Reader(ParseState& state, std::string source, bool positions)
       : state_(state), yaml_(std::move(source), positions) {}
 
+  /// Reads `node` as a mapping of the keys of S's table onto `target`; keys absent keep
+  /// their current value. Unknown and duplicate keys are errors.
+  template <class S>
+  void mapping(const YAML::Node& node, const std::string& path, S& target) {
+    const std::vector<std::string_view> valid = keys_of(target);
+    const auto key = state_.origins.find(path);
+    const Origin where = key != state_.origins.end() ? key->second : at(node.Mark());
+    yaml_.for_each_entry(node, where, path, valid, [&](const detail::YamlEntry& entry) {
+      const std::string key_path = join(path, entry.key);
+      state_.origins[key_path] = entry.origin;
+      with_field(target, entry.key,
+                 [&](const auto& field, auto& owner) { read(field, entry.value, key_path, owner); });
+    });
+  }
+
+ private:
   [[nodiscard]] Origin at(const YAML::Mark& mark) const { return yaml_.at(mark); }
 
   /// Where to report a bad value: the value itself, or its key when the value is empty.
@@ -243,36 +270,46 @@ class Reader {
     return yaml_.at_value(value, key != state_.origins.end() ? key->second : at(value.Mark()));
   }
 
-  /// Reads `node` as a mapping of the keys in `fields` onto `target`; keys absent keep
-  /// their current value. Unknown and duplicate keys are errors.
-  template <class S>
-  void mapping(const YAML::Node& node, const std::string& path, std::span<const Field<std::type_identity_t<S>>> fields,
-               S& target) {
-    std::vector<std::string_view> valid;
-    for (const Field<S>& f : fields) valid.push_back(f.key);
-    const auto key = state_.origins.find(path);
-    const Origin where = key != state_.origins.end() ? key->second : at(node.Mark());
-    yaml_.for_each_entry(node, where, path, valid, [&](const detail::YamlEntry& entry) {
-      const std::string key_path = join(path, entry.key);
-      const auto field =
-          std::find_if(fields.begin(), fields.end(), [&](const Field<S>& f) { return f.key == entry.key; });
-      state_.origins[key_path] = entry.origin;
-      field->read(*this, *field, entry.value, key_path, target);
-    });
-  }
-
-  /// A YAML number (plain, or tagged !!float / !!int).
-  [[nodiscard]] double number(const YAML::Node& value, const std::string& path) const {
-    return yaml_.number(value, at_value(value, path), path);
-  }
-
   /// Any scalar, as its text.
   [[nodiscard]] std::string text(const YAML::Node& value, const std::string& path) const {
     return yaml_.text(value, at_value(value, path), path);
   }
 
-  /// Records (or clears) the degrees warning for an angle at `path`.
-  void check_angle(const std::string& path, double value) { io::check_angle(state_, path, value); }
+  template <class S>
+  void read(const NumberField<S>& field, const YAML::Node& value, const std::string& path, S& owner) {
+    const double parsed = yaml_.number(value, at_value(value, path), path);
+    field.set(owner, parsed);
+    if (field.angle) check_angle(state_, path, parsed);
+  }
+
+  template <class S, class E>
+  void read(const ChoiceField<S, E>& field, const YAML::Node& value, const std::string& path, S& owner) {
+    field.set(owner, choose(field, text(value, path), at_value(value, path), path));
+  }
+
+  template <class S>
+  void read(const TextField<S>& field, const YAML::Node& value, const std::string& path, S& owner) {
+    field.ref(owner) = text(value, path);
+  }
+
+  template <class S, class T>
+  void read(const SectionField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner) {
+    mapping(value, path, field.ref(owner));
+  }
+
+  /// A list in the file replaces the whole list.
+  template <class S, class T>
+  void read(const ListField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner) {
+    if (!value.IsSequence()) fail(at_value(value, path), path, "expected a list, got " + describe(value));
+    forget_items(path);
+    std::vector<T> items(value.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::string item_path = path + '[' + std::to_string(i) + ']';
+      state_.origins[item_path] = at(value[i].Mark());
+      mapping(value[i], item_path, items[i]);
+    }
+    field.ref(owner) = std::move(items);
+  }
 
   /// A list replaces the whole list: forget what was known about its old items.
   void forget_items(const std::string& list_path) {
@@ -284,87 +321,13 @@ class Reader {
     erase_prefixed(state_.warnings);
   }
 
-  void remember(const std::string& path, const YAML::Mark& mark) { state_.origins[path] = at(mark); }
-
- private:
   ParseState& state_;
   YamlReader yaml_;
 };
 
 // ---- writer -----------------------------------------------------------------------------
 
-/// Emits block YAML with optional trailing comments aligned in one column.
-class Writer {
- public:
-  Writer(bool comments, bool model_from_vessel) : comments_(comments), model_from_vessel_(model_from_vessel) {}
-
-  [[nodiscard]] bool comments() const noexcept { return comments_; }
-  [[nodiscard]] bool model_from_vessel() const noexcept { return model_from_vessel_; }
-
-  /// One "key: value" line at `depth`; `comment` is dropped unless comments are on.
-  void line(int depth, std::string_view key, std::string_view value, std::string_view comment) {
-    std::string text = indentation(depth);
-    if (item_pending_) {  // first key of a list item: "- " takes the last two columns
-      text.replace(text.size() - 2, 2, "- ");
-      item_pending_ = false;
-    }
-    if (commented_from_ >= 0) text.insert(static_cast<std::size_t>(2 * commented_from_), "# ");
-    text.append(key).append(":");
-    if (!value.empty()) text.append(" ").append(value);
-    if (comments_ && !comment.empty()) {
-      text.resize(std::max(text.size() + 1, kCommentColumn), ' ');
-      text.append("# ").append(comment);
-    }
-    out_ += text + '\n';
-  }
-
-  void raw(std::string_view text) { out_.append(text); }
-
-  /// Writes every field of `fields`; top-level sections are separated by a blank line.
-  template <class S>
-  void mapping(std::span<const Field<std::type_identity_t<S>>> fields, const S& value, const S& fallback, int depth) {
-    for (const Field<S>& field : fields) {
-      if (depth == 0 && comments_ && &field != &fields.front()) out_ += '\n';
-      field.write(*this, field, value, fallback, depth);
-    }
-  }
-
-  template <class T, class S>
-  void section(const Field<S>& field, std::span<const Field<std::type_identity_t<T>>> fields, const T& value,
-               const T& fallback, int depth) {
-    line(depth, field.key, "", field.doc);
-    mapping(fields, value, fallback, depth + 1);
-  }
-
-  /// The next line starts a list item.
-  void begin_item() noexcept { item_pending_ = true; }
-
-  /// Lines from now on are comments from `depth` on (-1 ends that).
-  void comment_out_from(int depth) noexcept { commented_from_ = depth; }
-
-  [[nodiscard]] std::string str() && { return std::move(out_); }
-
- private:
-  static constexpr std::size_t kCommentColumn = 36;
-  static std::string indentation(int depth) { return std::string(static_cast<std::size_t>(2 * depth), ' '); }
-
-  bool comments_;
-  bool model_from_vessel_;
-  bool item_pending_ = false;
-  int commented_from_ = -1;
-  std::string out_;
-};
-
-/// "[unit] meaning (source)"; for a value that is not the default, the default is named,
-/// since the source describes the default and not this value.
-template <class S>
-std::string value_comment(const Field<S>& field, std::string_view kind, std::string_view value,
-                          std::string_view fallback) {
-  std::string comment = "[" + std::string(kind) + "] " + std::string(field.doc);
-  if (field.source.empty()) return comment;
-  if (value == fallback) return comment + " (" + std::string(field.source) + ")";
-  return comment + " (default " + std::string(fallback) + ": " + std::string(field.source) + ")";
-}
+constexpr std::string_view kDesignModelPath = "controller.model";
 
 /// Double-quoted YAML string: every string reads back as itself.
 std::string quote(std::string_view text) {
@@ -390,26 +353,134 @@ std::string quote(std::string_view text) {
   return quoted + '"';
 }
 
-// ---- field kinds ------------------------------------------------------------------------
+/// "[kind] doc (source)"; for a value that is not the default, the default is named, since
+/// the source describes the default and not this value.
+std::string value_comment(std::string_view kind, std::string_view doc, std::string_view source,
+                          std::string_view value, std::string_view fallback) {
+  std::string comment = "[" + std::string(kind) + "] " + std::string(doc);
+  if (source.empty()) return comment;
+  if (value == fallback) return comment + " (" + std::string(source) + ")";
+  return comment + " (default " + std::string(fallback) + ": " + std::string(source) + ")";
+}
+
+/// Emits block YAML, the keys of the core's tables in their order, with optional trailing
+/// comments ("[unit] doc (source)", from the same tables) aligned in one column.
+class Writer {
+ public:
+  Writer(bool comments, bool model_from_vessel) : comments_(comments), model_from_vessel_(model_from_vessel) {}
+
+  /// Writes every field of S's table for `value` at `path`; `fallback` is the same part of the
+  /// default Scenario, for the comments. Top-level sections are separated by a blank line.
+  template <class S>
+  void mapping(const S& value, const S& fallback, int depth, const std::string& path) {
+    bool first = true;
+    for_each_field_of_both(value, fallback, [&](const auto& field, const auto& owner, const auto& fallback_owner) {
+      if (depth == 0 && comments_ && !first) out_ += '\n';
+      first = false;
+      write(field, owner, fallback_owner, depth, join(path, field.key));
+    });
+  }
+
+  [[nodiscard]] std::string str() && { return std::move(out_); }
+
+ private:
+  static constexpr std::size_t kCommentColumn = 36;
+  static std::string indentation(int depth) { return std::string(static_cast<std::size_t>(2 * depth), ' '); }
+
+  /// One "key: value" line at `depth`; `comment` is dropped unless comments are on.
+  void line(int depth, std::string_view key, std::string_view value, std::string_view comment) {
+    std::string text = indentation(depth);
+    if (item_pending_) {  // first key of a list item: "- " takes the last two columns
+      text.replace(text.size() - 2, 2, "- ");
+      item_pending_ = false;
+    }
+    if (commented_from_ >= 0) text.insert(static_cast<std::size_t>(2 * commented_from_), "# ");
+    text.append(key).append(":");
+    if (!value.empty()) text.append(" ").append(value);
+    if (comments_ && !comment.empty()) {
+      text.resize(std::max(text.size() + 1, kCommentColumn), ' ');
+      text.append("# ").append(comment);
+    }
+    out_ += text + '\n';
+  }
+
+  template <class S>
+  void write(const NumberField<S>& field, const S& value, const S& fallback, int depth, const std::string&) {
+    const std::string text = yaml_number(field.get(value));
+    std::string doc(field.doc);
+    if (field.range.kind == Range::Kind::positive_or_infinite) doc += "; .inf = no limit";  // YAML's spelling
+    line(depth, field.key, text, value_comment(field.unit, doc, field.source, text, yaml_number(field.get(fallback))));
+  }
+
+  template <class S, class E>
+  void write(const ChoiceField<S, E>& field, const S& value, const S& fallback, int depth, const std::string&) {
+    std::string options;
+    for (const E& v : field.values) options += (options.empty() ? "" : " | ") + std::string(field.name(v));
+    const std::string_view text = name_of(field, field.get(value));
+    line(depth, field.key, text,
+         value_comment(options, field.doc, field.source, text, name_of(field, field.get(fallback))));
+  }
+
+  template <class S>
+  void write(const TextField<S>& field, const S& value, const S&, int depth, const std::string&) {
+    line(depth, field.key, quote(field.get(value)), field.doc);
+  }
+
+  template <class S, class T>
+  void write(const SectionField<S, T>& field, const S& value, const S& fallback, int depth, const std::string& path) {
+    if (path == kDesignModelPath && model_from_vessel_) {
+      // Omitted, so taken from the vessel on reading: with comments shown commented out, so
+      // that parsing the output again still takes it from the vessel.
+      if (!comments_) return;
+      commented_from_ = depth;
+      line(depth, field.key, "", "omitted, so equal to the vessel; uncomment to fix the design model");
+      mapping(field.get(value), field.get(fallback), depth + 1, path);
+      commented_from_ = -1;
+      return;
+    }
+    std::string comment(field.doc);
+    if (!field.source.empty()) comment += " (" + std::string(field.source) + ")";
+    line(depth, field.key, "", comment);
+    mapping(field.get(value), field.get(fallback), depth + 1, path);
+  }
+
+  template <class S, class T>
+  void write(const ListField<S, T>& field, const S& value, const S& fallback, int depth, const std::string& path) {
+    const std::vector<T>& items = field.get(value);
+    const std::string text = items.empty() ? "[]" : "";
+    const std::string default_text = field.get(fallback).empty() ? "[]" : "a list";
+    line(depth, field.key, text,
+         value_comment("list", field.doc, field.source, text.empty() ? "a list" : text, default_text));
+    const T no_default{};  // an item has no default worth citing (its table has no sources)
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      item_pending_ = true;
+      mapping(items[i], no_default, depth + 2, path + '[' + std::to_string(i) + ']');
+    }
+  }
+
+  bool comments_;
+  bool model_from_vessel_;
+  bool item_pending_ = false;
+  int commented_from_ = -1;  ///< lines are comments from this depth on; -1 for none
+  std::string out_;
+};
+
+// ---- key paths (ScenarioTemplate::key) ---------------------------------------------------
 
 template <class S>
-void read_number(Reader& r, const Field<S>& f, const YAML::Node& value, const std::string& path, S& s) {
-  const double parsed = r.number(value, path);
-  f.ref(s) = parsed;
-  if (f.angle) r.check_angle(path, parsed);
+Access<S> locate_in(const S& current, const KeyPath& key, std::size_t i, const std::string& parent,
+                    const Origin& origin);
+
+/// `field`'s member of an S (const if the S is), for within().
+template <class Field>
+auto member_of(const Field& field) {
+  return [field](auto& s) -> auto& { return field_kinds::member(field, s); };
 }
 
 template <class S>
-void write_number(Writer& w, const Field<S>& f, const S& s, const S& fallback, int depth) {
-  const std::string value = yaml_number(f.get(s));
-  w.line(depth, f.key, value, value_comment(f, f.unit, value, yaml_number(f.get(fallback))));
-}
-
-template <class S>
-Access<S> locate_number(const Field<S>& f, const KeyPath& key, std::size_t i, const std::string& path, const S&,
-                        const Origin& origin) {
+Access<S> locate(const NumberField<S>& field, const KeyPath& key, std::size_t i, const std::string& path, const S&,
+                 const Origin& origin) {
   check_leaf(key, i, path, origin, "a number");
-  const Field<S>* field = &f;  // the tables are static: the pointer outlives every key
   return Access<S>{true,
                    [field](S& s, const ScenarioValue& v, SetContext& c) {
                      const auto* x = std::get_if<double>(&v);
@@ -417,317 +488,97 @@ Access<S> locate_number(const Field<S>& f, const KeyPath& key, std::size_t i, co
                        fail(c.origin, c.path,
                             "expected a number, got the quoted string \"" + std::get<std::string>(v) +
                                 "\" (write numbers without quotes)");
-                     field->ref(s) = *x;
-                     if (field->angle) check_angle(c.state, c.path, *x);
+                     field.set(s, *x);
+                     if (field.angle) check_angle(c.state, c.path, *x);
                    },
-                   [field](const S& s) { return ScenarioValue(field->get(s)); }};
+                   [field](const S& s) { return ScenarioValue(field.get(s)); }};
 }
 
-/// A double reached from `S` through the member pointers `M...` (nested structs allowed).
-template <class S, auto... M>
-constexpr Field<S> number(std::string_view key, std::string_view unit, std::string_view doc, std::string_view source,
-                          bool angle = false) {
-  Field<S> f{key, unit, doc, source, angle};
-  f.ref = [](S& s) -> double& { return (s .* ... .* M); };
-  f.get = [](const S& s) -> double { return (s .* ... .* M); };
-  f.read = &read_number<S>;
-  f.write = &write_number<S>;
-  f.locate = &locate_number<S>;
-  return f;
+template <class S, class E>
+Access<S> locate(const ChoiceField<S, E>& field, const KeyPath& key, std::size_t i, const std::string& path, const S&,
+                 const Origin& origin) {
+  check_leaf(key, i, path, origin, "a string");
+  return Access<S>{false,
+                   [field](S& s, const ScenarioValue& v, SetContext& c) {
+                     field.set(s, choose(field, value_text(v), c.origin, c.path));
+                   },
+                   [field](const S& s) { return ScenarioValue(std::string(name_of(field, field.get(s)))); }};
 }
 
-/// A nested struct read and written with its own table `Table`.
-template <class S, const auto& Table, auto... M>
-constexpr Field<S> section(std::string_view key, std::string_view doc) {
-  Field<S> f{key, {}, doc, {}};
-  f.read = [](Reader& r, const Field<S>&, const YAML::Node& value, const std::string& path, S& s) {
-    r.mapping(value, path, std::span(Table), (s .* ... .* M));
-  };
-  f.write = [](Writer& w, const Field<S>& self, const S& s, const S& fallback, int depth) {
-    w.section(self, std::span(Table), (s .* ... .* M), (fallback .* ... .* M), depth);
-  };
-  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S& current,
-                const Origin& origin) {
-    if (parts.indexed_segment == i) fail(origin, path, "is not a list, so it takes no [index]");
-    if (i + 1 == parts.segments.size())
-      fail(origin, path,
-           "is a section, not a value: vary one of its keys (e.g. " + path + "." + std::string(Table[0].key) + ")");
-    const auto member = [](auto& s) -> auto& { return (s .* ... .* M); };
-    return within<S>(locate_in(std::span(Table), parts, i + 1, path, member(current), origin), member);
-  };
-  return f;
+template <class S>
+Access<S> locate(const TextField<S>& field, const KeyPath& key, std::size_t i, const std::string& path, const S&,
+                 const Origin& origin) {
+  check_leaf(key, i, path, origin, "a string");
+  return Access<S>{false, [field](S& s, const ScenarioValue& v, SetContext&) { field.ref(s) = value_text(v); },
+                   [field](const S& s) { return ScenarioValue(field.get(s)); }};
 }
 
-/// A std::vector of structs, each item read and written with `Table`. A list in the file
-/// replaces the whole list.
-template <class S, const auto& Table, auto... M>
-constexpr Field<S> list(std::string_view key, std::string_view doc, std::string_view source) {
-  using Item = typename std::remove_cvref_t<decltype(Table[0])>::Struct;
-  Field<S> f{key, {}, doc, source};
-  f.read = [](Reader& r, const Field<S>&, const YAML::Node& value, const std::string& path, S& s) {
-    if (!value.IsSequence()) fail(r.at_value(value, path), path, "expected a list, got " + describe(value));
-    r.forget_items(path);
-    std::vector<Item> items(value.size());
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const std::string item_path = path + '[' + std::to_string(i) + ']';
-      r.remember(item_path, value[i].Mark());
-      r.mapping(value[i], item_path, std::span(Table), items[i]);
-    }
-    (s .* ... .* M) = std::move(items);
-  };
-  f.write = [](Writer& w, const Field<S>& self, const S& s, const S& fallback, int depth) {
-    const std::vector<Item>& items = (s .* ... .* M);
-    const std::string value = items.empty() ? "[]" : "";
-    const std::string default_value = (fallback .* ... .* M).empty() ? "[]" : "a list";
-    w.line(depth, self.key, value, value_comment(self, "list", value.empty() ? "a list" : value, default_value));
-    const Item no_default{};  // an item has no default worth citing (its table has no sources)
-    for (const Item& item : items) {
-      w.begin_item();
-      w.mapping(std::span(Table), item, no_default, depth + 2);
-    }
-  };
-  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S& current,
-                const Origin& origin) {
-    const std::vector<Item>& items = (current .* ... .* M);
-    const std::string first_key = items.empty() ? "key" : std::string(Table[0].key);
-    if (parts.indexed_segment != i) {
-      if (i + 1 < parts.segments.size()) fail(origin, path, "expected a list, got a mapping");
-      fail(origin, path, "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." + first_key + ")");
-    }
-    const std::size_t index = parts.index;
-    const std::string item_path = path + '[' + std::to_string(index) + ']';
-    if (index >= items.size())
-      fail(origin, item_path, "index out of range: the list has " + std::to_string(items.size()) + " item(s)");
-    if (i + 1 == parts.segments.size())
-      fail(origin, item_path,
-           "is a section, not a value: vary one of its keys (e.g. " + item_path + "." + std::string(Table[0].key) +
-               ")");
-    // Lists keep their length from the text on (set() changes values only), so the index
-    // stays valid in every copy.
-    const auto member = [index](auto& s) -> auto& { return (s .* ... .* M)[index]; };
-    return within<S>(locate_in(std::span(Table), parts, i + 1, item_path, member(current), origin), member);
-  };
-  return f;
+template <class S, class T>
+Access<S> locate(const SectionField<S, T>& field, const KeyPath& key, std::size_t i, const std::string& path,
+                 const S& current, const Origin& origin) {
+  if (key.indexed_segment == i) fail(origin, path, "is not a list, so it takes no [index]");
+  if (i + 1 == key.segments.size())
+    fail(origin, path,
+         "is a section, not a value: vary one of its keys (e.g. " + path + "." + std::string(keys_of(T{}).front()) +
+             ")");
+  return within<S>(locate_in(field.get(current), key, i + 1, path, origin), member_of(field));
 }
 
-/// The name of `value` in `Names` ("?" if it has none).
-template <const auto& Names, class E>
-std::string_view name_of(E value) {
-  const auto c = std::find_if(Names.begin(), Names.end(), [&](const auto& n) { return n.value == value; });
-  return c == Names.end() ? std::string_view("?") : c->name;
-}
-
-/// The enumerator named `name` in `Names`, else "'name' is not one of ..." at `origin`.
-template <const auto& Names>
-auto choose(const std::string& name, const Origin& origin, const std::string& path) {
-  for (const auto& c : Names)
-    if (c.name == name) return c.value;
-  std::vector<std::string_view> valid;
-  for (const auto& c : Names) valid.push_back(c.name);
-  const auto hint = detail::closest_name(name, valid);
-  fail(origin, path,
-       "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
-}
-
-/// An enumeration spelled by the names in `Names` (an array of Choice<E>).
-template <class S, const auto& Names, auto... M>
-constexpr Field<S> choice(std::string_view key, std::string_view doc, std::string_view source) {
-  Field<S> f{key, {}, doc, source};
-  f.read = [](Reader& r, const Field<S>&, const YAML::Node& value, const std::string& path, S& s) {
-    (s .* ... .* M) = choose<Names>(r.text(value, path), r.at_value(value, path), path);
-  };
-  f.write = [](Writer& w, const Field<S>& self, const S& s, const S& fallback, int depth) {
-    std::string options;
-    for (const auto& c : Names) options += (options.empty() ? "" : " | ") + std::string(c.name);
-    const std::string_view value = name_of<Names>((s .* ... .* M));
-    w.line(depth, self.key, value, value_comment(self, options, value, name_of<Names>((fallback .* ... .* M))));
-  };
-  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S&,
-                const Origin& origin) {
-    check_leaf(parts, i, path, origin, "a string");
-    return Access<S>{false,
-                     [](S& s, const ScenarioValue& v, SetContext& c) {
-                       (s .* ... .* M) = choose<Names>(value_text(v), c.origin, c.path);
-                     },
-                     [](const S& s) { return ScenarioValue(std::string(name_of<Names>((s .* ... .* M)))); }};
-  };
-  return f;
-}
-
-/// A free-text string.
-template <class S, auto... M>
-constexpr Field<S> text(std::string_view key, std::string_view doc) {
-  Field<S> f{key, {}, doc, {}};
-  f.read = [](Reader& r, const Field<S>&, const YAML::Node& value, const std::string& path, S& s) {
-    (s .* ... .* M) = r.text(value, path);
-  };
-  f.write = [](Writer& w, const Field<S>& self, const S& s, const S& /*fallback*/, int depth) {
-    w.line(depth, self.key, quote((s .* ... .* M)), self.doc);
-  };
-  f.locate = [](const Field<S>&, const KeyPath& parts, std::size_t i, const std::string& path, const S&,
-                const Origin& origin) {
-    check_leaf(parts, i, path, origin, "a string");
-    return Access<S>{false, [](S& s, const ScenarioValue& v, SetContext&) { (s .* ... .* M) = value_text(v); },
-                     [](const S& s) { return ScenarioValue((s .* ... .* M)); }};
-  };
-  return f;
-}
-
-// ---- the tables (units in brackets, sources as in the structs' /// docs) ---------------
-
-constexpr std::string_view kPaper5 = "paper section 5";
-constexpr std::string_view kTable1 = "paper Table 1";
-constexpr std::string_view kCalibrated = "calibrated to Table 2, see docs/reproduction.md";
-constexpr std::string_view kLibrary = "library default, not in the paper";
-
-constexpr std::array kNomotoFields{
-    number<NomotoParams, &NomotoParams::K>("K", "1/s", "rudder gain K", kPaper5),
-    number<NomotoParams, &NomotoParams::T>("T", "s", "yaw time constant T", kPaper5),
-    number<NomotoParams, &NomotoParams::alpha>("alpha", "s^2", "cubic (Norrbin) coefficient alpha", kPaper5),
-    number<NomotoParams, &NomotoParams::speed>("speed", "m/s", "resultant speed U_n", kTable1),
-};
-
-constexpr std::array kInitialFields{
-    number<VesselState, &VesselState::x>("x", "m", "along-track (north) position", kTable1),
-    number<VesselState, &VesselState::y>("y", "m", "across-track (east) position", kTable1),
-    number<VesselState, &VesselState::psi>("psi", "rad", "heading psi", kTable1, true),
-    number<VesselState, &VesselState::r>("r", "rad/s", "yaw rate r", kTable1),
-};
-
-constexpr std::array kSineFields{
-    number<SineComponent, &SineComponent::amplitude>("amplitude", "rad/s^2", "amplitude A", {}),
-    number<SineComponent, &SineComponent::frequency>("frequency", "rad/s", "angular frequency omega", {}),
-    number<SineComponent, &SineComponent::phase>("phase", "rad", "phase phi", {}, true),
-};
-
-constexpr std::array kDisturbanceFields{
-    number<DisturbanceParams, &DisturbanceParams::constant>("constant", "rad/s^2", "constant part c",
-                                                            "paper case 1: no disturbance"),
-    list<DisturbanceParams, kSineFields, &DisturbanceParams::sines>(
-        "sine", "components A sin(omega t + phi); [] for none", "paper case 1; cases 2, 3 are paper eq. 65, 66"),
-};
-
-constexpr std::array kPathFields{
-    number<StraightLinePath, &StraightLinePath::x0>("x0", "m", "a point of the line, north", "paper Figure 1: the x axis"),
-    number<StraightLinePath, &StraightLinePath::y0>("y0", "m", "a point of the line, east", "paper Figure 1: the x axis"),
-    number<StraightLinePath, &StraightLinePath::course>("course", "rad", "course chi of the line",
-                                                        "paper Figure 1: the x axis", true),
-};
-
-constexpr std::array kRudderFields{
-    number<RudderLimits, &RudderLimits::max_angle>("max_angle", "rad", "bound on |delta|; .inf = no limit",
-                                                   "no limit, as in the paper", true),
-    number<RudderLimits, &RudderLimits::max_rate>("max_rate", "rad/s", "bound on |delta'|; .inf = no limit",
-                                                  "no limit, as in the paper"),
-};
-
-constexpr std::array kNdoFields{
-    number<NdoParams, &NdoParams::gain>("gain", "1/s", "observer gain c of p(r) = c (r + r^3/3), model.md M16", kPaper5),
-};
-
-constexpr std::array kFdoFields{
-    number<FdoParams, &FdoParams::epsilon>("epsilon", "1/s", "observer gain epsilon, paper eq. 40",
-                                           "calibrated to Table 2, the paper prints 4; see docs/reproduction.md"),
-    number<FdoParams, &FdoParams::beta>("beta", "-", "learning rate beta of the adaptive law, paper eq. 54", kPaper5),
-    number<FdoParams, &FdoParams::theta_bound>("theta_bound", "rad/s^2", "projection radius M_theta on ||theta||",
-                                               "not in the paper; never acts in the paper's cases"),
-    number<FdoParams, &FdoParams::lyapunov_weight>("lyapunov_weight", "-", "q of Q = q I for P, model.md M19",
-                                                   "paper section 5: Q = I"),
-    number<FdoParams, &FdoParams::fuzzy, &FuzzyParams::membership_width>(
-        "membership_width", "rad, rad/s", "Gaussian membership width", "paper eq. 63"),
-    number<FdoParams, &FdoParams::fuzzy, &FuzzyParams::membership_spacing>(
-        "membership_spacing", "rad, rad/s", "distance between membership centres", "paper eq. 63"),
-};
-
-constexpr std::array kControllerTypes{
-    Choice<ControllerType>{to_string(ControllerType::tlc), ControllerType::tlc},
-    Choice<ControllerType>{to_string(ControllerType::ndo_tlc), ControllerType::ndo_tlc},
-    Choice<ControllerType>{to_string(ControllerType::fdo_tlc), ControllerType::fdo_tlc},
-};
-
-constexpr std::array kSoldStarts{
-    Choice<SoldStart>{"output", SoldStart::output},
-    Choice<SoldStart>{"command", SoldStart::command},
-};
-
-/// controller.model: written out when the scenario gave it, else (with comments) shown
-/// commented out, so that parsing the output again still takes it from the vessel.
-void write_design_model(Writer& w, const Field<ControllerParams>& f, const ControllerParams& c,
-                        const ControllerParams& fallback, int depth) {
-  if (!w.model_from_vessel()) {
-    w.section(f, std::span(kNomotoFields), c.tlc.model, fallback.tlc.model, depth);
-    return;
+template <class S, class T>
+Access<S> locate(const ListField<S, T>& field, const KeyPath& key, std::size_t i, const std::string& path,
+                 const S& current, const Origin& origin) {
+  const std::vector<T>& items = field.get(current);
+  const std::string first_key = items.empty() ? "key" : std::string(keys_of(T{}).front());
+  if (key.indexed_segment != i) {
+    if (i + 1 < key.segments.size()) fail(origin, path, "expected a list, got a mapping");
+    fail(origin, path, "is a list, not a value: vary a key of one item (e.g. " + path + "[0]." + first_key + ")");
   }
-  if (!w.comments()) return;
-  w.comment_out_from(depth);
-  w.line(depth, f.key, "", "omitted, so equal to the vessel; uncomment to fix the design model");
-  w.mapping(std::span(kNomotoFields), c.tlc.model, fallback.tlc.model, depth + 1);
-  w.comment_out_from(-1);
+  const std::size_t index = key.index;
+  const std::string item_path = path + '[' + std::to_string(index) + ']';
+  if (index >= items.size())
+    fail(origin, item_path, "index out of range: the list has " + std::to_string(items.size()) + " item(s)");
+  if (i + 1 == key.segments.size())
+    fail(origin, item_path, "is a section, not a value: vary one of its keys (e.g. " + item_path + "." + first_key + ")");
+  // Lists keep their length from the text on (set() changes values only), so the index
+  // stays valid in every copy.
+  const auto item = [field, index](auto& s) -> auto& { return field_kinds::member(field, s)[index]; };
+  return within<S>(locate_in(items[index], key, i + 1, item_path, origin), item);
 }
 
-constexpr Field<ControllerParams> design_model_field() {
-  auto f = section<ControllerParams, kNomotoFields, &ControllerParams::tlc, &TlcParams::model>(
-      "model", "design model of the controller; keys omitted are the vessel's");
-  f.write = &write_design_model;
-  return f;
+/// The access to the value that segments i... of `key` name below `current`, an S; nullopt
+/// if segment i is no key of S's table.
+template <class S>
+std::optional<Access<S>> try_locate(const S& current, const KeyPath& key, std::size_t i, const std::string& parent,
+                                    const Origin& origin) {
+  std::optional<Access<S>> found;
+  std::apply(
+      [&](const auto&... field) {
+        (
+            [&](const auto& one) {
+              if (found) return;
+              if constexpr (field_kinds::is_embedded<field_t<decltype(one)>>) {
+                if (auto inner = try_locate(one.get(current), key, i, parent, origin))
+                  found = within<S>(std::move(*inner), member_of(one));
+              } else if (one.key == key.segments[i]) {
+                found = locate(one, key, i, join(parent, one.key), current, origin);
+              }
+            }(field),
+            ...);
+      },
+      fields_of<S>());
+  return found;
 }
 
-constexpr std::array kControllerFields{
-    choice<ControllerParams, kControllerTypes, &ControllerParams::type>("type", "the controller",
-                                                                        "the paper's proposed controller"),
-    number<ControllerParams, &ControllerParams::tlc, &TlcParams::guidance_gain>(
-        "k", "1/m", "guidance gain k of w_e = psi + atan(k y), model.md M5", kPaper5),
-    number<ControllerParams, &ControllerParams::tlc, &TlcParams::damping>("zeta", "-",
-                                                                          "damping zeta of the PD-eigenvalues", kPaper5),
-    number<ControllerParams, &ControllerParams::tlc, &TlcParams::natural_frequency>(
-        "omega_n", "rad/s", "natural frequency omega_n of the PD-eigenvalues",
-        "paper section 5; for ndo-tlc calibrated to Table 2, the paper prints 2; see docs/reproduction.md"),
-    number<ControllerParams, &ControllerParams::tlc, &TlcParams::sold, &SoldParams::time_constant>(
-        "sold_time_constant", "s", "SOLD time constant T_s, model.md M9", kCalibrated),
-    choice<ControllerParams, kSoldStarts, &ControllerParams::tlc, &TlcParams::sold_start>(
-        "sold_start", "SOLD initial state: s1(0) = w_e(0) or w_e*, s2(0) = 0",
-        "the reading that gives Table 2 case 1, see docs/reproduction.md"),
-    number<ControllerParams, &ControllerParams::tlc, &TlcParams::command_we>(
-        "command_we", "rad", "command w_e*; 0 is path following", "paper section 3.2", true),
-    design_model_field(),
-    section<ControllerParams, kNdoFields, &ControllerParams::ndo>("ndo", "nonlinear disturbance observer (ndo-tlc)"),
-    section<ControllerParams, kFdoFields, &ControllerParams::fdo>("fdo", "fuzzy disturbance observer (fdo-tlc)"),
-};
+/// The access to the value that segments i... of `key` name below `current`; an unknown key
+/// is an error with "did you mean".
+template <class S>
+Access<S> locate_in(const S& current, const KeyPath& key, std::size_t i, const std::string& parent,
+                    const Origin& origin) {
+  if (std::optional<Access<S>> access = try_locate(current, key, i, parent, origin)) return std::move(*access);
+  const std::string& name = key.segments[i];
+  fail(origin, join(parent, name), detail::unknown_key_problem(name, keys_of(current)));
+}
 
-constexpr std::array kSimulationFields{
-    number<SimulationParams, &SimulationParams::duration>("duration", "s", "simulated time T_f", kCalibrated),
-    number<SimulationParams, &SimulationParams::step>("step", "s", "RK4 step h",
-                                                      "library default; 0.001 s changes no printed digit"),
-    number<SimulationParams, &SimulationParams::converged_cross_track>(
-        "converged_cross_track", "m", "convergence band on max |y| over the last 10 % of the run", kLibrary),
-};
-
-constexpr std::array kOutputFields{
-    number<OutputParams, &OutputParams::interval>("interval", "s", "time between trajectory rows; 0 = every step",
-                                                  kLibrary),
-};
-
-constexpr std::array kMetricsFields{
-    number<MetricsParams, &MetricsParams::k>("k", "1/m", "k_m of the scored w_e = psi_e + atan(k_m y), model.md M22",
-                                             "paper section 5: the paper's k"),
-};
-
-constexpr std::array kScenarioFields{
-    text<Scenario, &Scenario::name>("name", "free text, used in reports"),
-    section<Scenario, kNomotoFields, &Scenario::vessel>("vessel", "the true vessel, r' = -(r + alpha r^3)/T + K/T delta + eta"),
-    section<Scenario, kInitialFields, &Scenario::initial>("initial", "initial state"),
-    section<Scenario, kDisturbanceFields, &Scenario::disturbance>(
-        "disturbance", "yaw-channel uncertainty eta(t) = c + sum A sin(omega t + phi) [rad/s^2] (model.md M4)"),
-    section<Scenario, kPathFields, &Scenario::path>("path", "the straight track line"),
-    section<Scenario, kRudderFields, &Scenario::rudder>("rudder", "steering machine limits (model.md M20)"),
-    section<Scenario, kControllerFields, &Scenario::controller>("controller", "path-following controller"),
-    section<Scenario, kSimulationFields, &Scenario::simulation>("simulation", "fixed-step RK4 simulation (model.md M21)"),
-    section<Scenario, kOutputFields, &Scenario::output>("output", "trajectory output"),
-    section<Scenario, kMetricsFields, &Scenario::metrics>(
-        "metrics", "how the run is scored, the same for every controller (model.md M22)"),
-};
-
-constexpr std::string_view kDesignModelPath = "controller.model";
 
 // ---- parsing ----------------------------------------------------------------------------
 
@@ -813,7 +664,7 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
   } else {
     document = nest(key.segments, value);
   }
-  Reader(state, origin.file, false).mapping(document, "", std::span(kScenarioFields), scenario);
+  Reader(state, origin.file, false).mapping(document, "", scenario);
 }
 
 /// controller.model keys not given are the vessel's, after all overrides (so --set vessel.K
@@ -821,14 +672,18 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
 void resolve_design_model(const ParseState& state, Scenario& scenario, std::vector<std::string>& notes) {
   std::vector<std::string> taken;
   std::string values;
-  for (const auto& field : kNomotoFields) {
-    const std::string path = join(std::string(kDesignModelPath), field.key);
-    if (state.origins.contains(path)) continue;
-    field.ref(scenario.controller.tlc.model) = field.get(scenario.vessel);
-    taken.push_back(path);
-    values += (values.empty() ? "" : ", ") + std::string(field.key) + '=' + format_number(field.get(scenario.vessel));
-  }
-  scenario.controller_model_from_vessel = taken.size() == kNomotoFields.size();
+  std::size_t keys = 0;
+  for_each_field(scenario.controller.tlc.model, [&](const auto& field, NomotoParams& model) {
+    if constexpr (field_kinds::is_number<field_t<decltype(field)>>) {
+      ++keys;
+      const std::string path = join(std::string(kDesignModelPath), field.key);
+      if (state.origins.contains(path)) return;
+      field.set(model, field.get(scenario.vessel));
+      taken.push_back(path);
+      values += (values.empty() ? "" : ", ") + std::string(field.key) + '=' + format_number(field.get(scenario.vessel));
+    }
+  });
+  scenario.controller_model_from_vessel = taken.size() == keys;
   if (scenario.controller_model_from_vessel)
     notes.push_back(std::string(kDesignModelPath) + " omitted: the design model equals the vessel (" + values + ")");
   else if (!taken.empty())
@@ -883,7 +738,7 @@ void validate(const ParseState& state, const Scenario& scenario, const std::stri
 
 std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel) {
   Writer writer(comments, model_from_vessel);
-  writer.mapping(std::span(kScenarioFields), scenario, Scenario{}, 0);
+  writer.mapping(scenario, Scenario{}, 0, "");
   return std::move(writer).str();
 }
 
@@ -924,8 +779,7 @@ ScenarioTemplate::ScenarioTemplate(std::string_view text, const std::string& fil
     : state_(std::make_unique<State>()) {
   state_->file = file_name;
   Reader(state_->parse, file_name, true)
-      .mapping(detail::load_mapping_document(text, file_name, "scenario"), "", std::span(kScenarioFields),
-               state_->scenario);
+      .mapping(detail::load_mapping_document(text, file_name, "scenario"), "", state_->scenario);
   for (const std::string& override_text : overrides) apply_override(state_->parse, state_->scenario, override_text);
 }
 
@@ -943,7 +797,7 @@ ScenarioTemplate::~ScenarioTemplate() = default;
 ScenarioTemplate::Key ScenarioTemplate::key(const std::string& path) const {
   const Origin origin{"--set " + path, 0, 0};
   const KeyPath parsed = split_key_path(path, origin);
-  Access<Scenario> access = locate_in(std::span(kScenarioFields), parsed, 0, "", state_->scenario, origin);
+  Access<Scenario> access = locate_in(state_->scenario, parsed, 0, "", origin);
   Key key;
   key.path_ = path;
   key.number_ = access.number;

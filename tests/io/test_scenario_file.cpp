@@ -580,9 +580,9 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
   EXPECT_EQ(keys, 60);  // the name, 9 sections, 3 subsections, the sine list and 46 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
-  EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s^2] amplitude A");
+  EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
   EXPECT_EQ(line_starting(yaml, "  k: 0.0071").substr(36),
-            "# [1/m] guidance gain k of w_e = psi + atan(k y), model.md M5 (default 0.005: paper section 5)");
+            "# [1/m] guidance gain k of w_e = ψ + atan(k y), M5 (default 0.005: paper section 5)");
 }
 
 TEST(ScenarioFile, ToYamlWithoutCommentsHasNone) {
@@ -610,9 +610,9 @@ TEST(ScenarioFile, DefaultsCiteTheirSources) {
   EXPECT_NE(line_of("  K: 0.707").find("(paper section 5)"), std::string::npos);
   EXPECT_NE(line_of("  speed: 5").find("(paper Table 1)"), std::string::npos);
   EXPECT_NE(line_of("  y: 300").find("(paper Table 1)"), std::string::npos);
-  EXPECT_NE(line_of("  sold_time_constant: 2.3885").find("calibrated to Table 2, see docs/reproduction.md"), std::string::npos);
-  EXPECT_NE(line_of("  duration: 520").find("calibrated to Table 2, see docs/reproduction.md"), std::string::npos);
-  EXPECT_NE(line_of("  omega_n: 3").find("for ndo-tlc calibrated to Table 2"), std::string::npos);
+  EXPECT_NE(line_of("  sold_time_constant: 2.3885").find("(calibrated to Table 2: 3 atan(1.5) T_s² = 16.82)"), std::string::npos);
+  EXPECT_NE(line_of("  duration: 520").find("(calibrated to Table 2)"), std::string::npos);
+  EXPECT_NE(line_of("  omega_n: 3").find("for NDO-TLC calibrated to Table 2"), std::string::npos);
   EXPECT_NE(line_of("    epsilon: 1.6").find("calibrated to Table 2"), std::string::npos);
   EXPECT_NE(line_of("    theta_bound: 10").find("not in the paper; never acts in the paper's cases"), std::string::npos);
   EXPECT_NE(line_of("    beta: 1000").find("(paper section 5)"), std::string::npos);
