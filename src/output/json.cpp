@@ -18,14 +18,12 @@ Json summary_json(const Scenario& scenario, const RunResult& result) {
   j["controller"] = std::string(to_string(scenario.controller.type));
   j["scenario"] = scenario.name;
   j["status"] = std::string(to_string(result.status));
-  j["itae_we"] = m.itae_we;
-  j["iae_y"] = m.iae_y;
-  j["itae_y"] = m.itae_y;
-  j["final_abs_y"] = unless_stopped(m.final_abs_y);
-  j["final_abs_we"] = unless_stopped(m.final_abs_we);
-  j["max_abs_rudder"] = m.max_abs_rudder;
-  j["total_rudder_variation"] = m.total_rudder_variation;
-  j["tail_max_abs_y"] = unless_stopped(m.tail_max_abs_y);
+  // In metric_fields' order, except that summary.json, older than that list, gives the
+  // last-10 % index last; kept so that the file stays the same.
+  for (const bool last_tenth : {false, true})
+    for (const MetricField& field : metric_fields)
+      if ((field.span == MetricSpan::last_tenth) == last_tenth)
+        j[std::string(field.key)] = field.span == MetricSpan::whole_run ? Json(field.get(m)) : unless_stopped(field.get(m));
   j["steps"] = result.steps;
   j["step"] = scenario.simulation.step;
   j["duration"] = scenario.simulation.duration;

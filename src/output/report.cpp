@@ -45,16 +45,15 @@ std::string summary_text(const Scenario& scenario, const RunResult& result) {
   if (stopped)
     lines.emplace_back("failed at", "step " + std::to_string(result.failed_step) + ", t = " +
                                         format_short(result.failed_time) + " s (state became non-finite)");
-  lines.insert(lines.end(), {
-      {"ITAE w_e", format_short(m.itae_we) + " rad s^2"},
-      {"IAE y", format_short(m.iae_y) + " m s"},
-      {"ITAE y", format_short(m.itae_y) + " m s^2"},
-      {"final |y|", unless_stopped(m.final_abs_y, " m")},
-      {"final |w_e|", unless_stopped(m.final_abs_we, " rad")},
-      {"max |y|, last 10 %", unless_stopped(m.tail_max_abs_y, " m")},
-      {"max |rudder|", format_short(m.max_abs_rudder) + " rad (" + format_short(m.max_abs_rudder * degrees, 4) + " deg)"},
-      {"rudder variation", format_short(m.total_rudder_variation) + " rad"},
-  });
+  for (const MetricField& field : metric_fields) {
+    const double v = field.get(m);
+    const std::string unit = " " + std::string(field.unit);
+    std::string value = field.span == MetricSpan::whole_run ? format_short(v) + unit : unless_stopped(v, unit);
+    // The largest rudder angle is what a reader compares with a steering machine's limit,
+    // usually given in degrees.
+    if (field.member == &Metrics::max_abs_rudder) value += " (" + format_short(v * degrees, 4) + " deg)";
+    lines.emplace_back(field.label, std::move(value));
+  }
   std::size_t width = 0;
   for (const auto& [label, value] : lines) width = std::max(width, label.size());
   std::string out;

@@ -439,22 +439,22 @@ SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepIn
   // The ITAE of w_e per controller; logarithmic when every value drawn is > 0 and they span
   // a decade or more (ITAE differs by orders of magnitude between TLC and FDO-TLC, paper
   // Table 2), linear when the spread is narrower and a log axis would show no tic.
+  constexpr std::size_t kItae = 0;
+  static_assert(metric_fields[kItae].key == "itae_we");
   DistributionFigure figure{
       "itae",
       "ITAE of w_e per controller" + (info.shard.count > 1 ? " (shard " + shard_text(info.shard) + ")" : std::string()),
-      "ITAE of w_e [rad s^2]",
+      "ITAE of w_e [" + std::string(metric_fields[kItae].unit) + "]",
       cases,
       "controller",
-      "itae_we",
+      std::string(metric_fields[kItae].key),
       "status",
       {std::string(to_string(CaseStatus::converged)), std::string(to_string(CaseStatus::not_converged))},
       {},
       false};
-  constexpr std::size_t itae = 0;
-  static_assert(sweep_metric_names[itae] == "itae_we");
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (ControllerType c : info.controllers) {
-    const Statistics s = describe(metric_values(rows, c, itae));
+    const Statistics s = describe(metric_values(rows, c, kItae));
     figure.boxes.push_back({std::string(display_name(c)) + " (n = " + std::to_string(s.count) + ")",
                             std::string(to_string(c)), s.quantiles});
     if (s.count == 0) continue;

@@ -43,8 +43,7 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
     return row;
   }
   const Metrics& m = result.metrics;
-  row.metrics = {m.itae_we,      m.iae_y,          m.itae_y,         m.final_abs_y,
-                 m.final_abs_we, m.tail_max_abs_y, m.max_abs_rudder, m.total_rudder_variation};
+  for (std::size_t i = 0; i < metric_fields.size(); ++i) row.metrics[i] = metric_fields[i].get(m);
   row.steps = result.steps;
   switch (result.status) {
     case RunStatus::converged:

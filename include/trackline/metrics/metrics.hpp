@@ -5,7 +5,10 @@
 /// plant; the peak and variation terms are sampled once per step.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 
@@ -44,6 +47,45 @@ struct Metrics {
   double total_rudder_variation = 0.0;  ///< sum |delta_{n+1} - delta_n| [rad] (M24)
   double tail_max_abs_y = 0.0;     ///< max |y| over the last 10 % of the run [m]
 };
+
+/// What part of a run an index of Metrics covers: a run that stopped early (non-finite) has
+/// no final state and no last 10 %, so those indices do not exist for it.
+enum class MetricSpan : std::uint8_t {
+  whole_run,   ///< an integral or a sample over every step the run took
+  final_step,  ///< the state at T_f
+  last_tenth,  ///< the last 10 % of the run
+};
+
+/// One index of Metrics: its name, member, unit and doc, the one list of the indices. Every
+/// output derives its metrics from it: the run's summary.json and summary text, the sweep's
+/// cases.csv, rows.json and summary.json.
+struct MetricField {
+  std::string_view key;    ///< the name in every output, e.g. "itae_we"
+  double Metrics::*member;
+  std::string_view unit;   ///< as the outputs print it, e.g. "rad s^2"
+  std::string_view label;  ///< the run summary's label, e.g. "ITAE w_e"
+  std::string_view doc;    ///< one line: what the index is
+  MetricSpan span = MetricSpan::whole_run;
+  [[nodiscard]] constexpr double get(const Metrics& m) const noexcept { return m.*member; }
+};
+
+/// The indices of Metrics in the order of the outputs' columns (cases.csv, the run summary).
+inline constexpr std::array metric_fields{
+    MetricField{"itae_we", &Metrics::itae_we, "rad s^2", "ITAE w_e",
+                "int_0^Tf t |w_e| dt, w_e scored with k_m (paper eq. 64, M22)"},
+    MetricField{"iae_y", &Metrics::iae_y, "m s", "IAE y", "int_0^Tf |y| dt (M23)"},
+    MetricField{"itae_y", &Metrics::itae_y, "m s^2", "ITAE y", "int_0^Tf t |y| dt (M23)"},
+    MetricField{"final_abs_y", &Metrics::final_abs_y, "m", "final |y|", "|y(T_f)|", MetricSpan::final_step},
+    MetricField{"final_abs_we", &Metrics::final_abs_we, "rad", "final |w_e|", "|w_e(T_f)|, w_e scored with k_m",
+                MetricSpan::final_step},
+    MetricField{"tail_max_abs_y", &Metrics::tail_max_abs_y, "m", "max |y|, last 10 %",
+                "max |y| over the last 10 % of the run", MetricSpan::last_tenth},
+    MetricField{"max_abs_rudder", &Metrics::max_abs_rudder, "rad", "max |rudder|", "max |delta| over the samples"},
+    MetricField{"total_rudder_variation", &Metrics::total_rudder_variation, "rad", "rudder variation",
+                "sum |delta_{n+1} - delta_n| (M24)"},
+};
+
+static_assert(metric_fields.size() * sizeof(double) == sizeof(Metrics), "every member of Metrics is in metric_fields");
 
 /// Online accumulator of the sampled indices (the integrals are states, see ClosedLoop).
 class SampledMetrics {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "trackline/control/controller.hpp"
+#include "trackline/metrics/metrics.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/random.hpp"
@@ -148,12 +149,14 @@ enum class CaseStatus { converged, not_converged, non_finite, invalid };
   return status == CaseStatus::non_finite || status == CaseStatus::invalid;
 }
 
-/// The metric columns of cases.csv and summary.json, in order: itae_we, iae_y, itae_y,
-/// final_abs_y, final_abs_we, tail_max_abs_y, max_abs_rudder, total_rudder_variation
-/// (trackline::Metrics; docs/cli.md explains each).
-inline constexpr std::array<std::string_view, 8> sweep_metric_names{
-    "itae_we",      "iae_y",          "itae_y",         "final_abs_y",
-    "final_abs_we", "tail_max_abs_y", "max_abs_rudder", "total_rudder_variation"};
+/// The metric columns of cases.csv and summary.json, in order: the keys of
+/// trackline::metric_fields (itae_we, iae_y, itae_y, final_abs_y, final_abs_we,
+/// tail_max_abs_y, max_abs_rudder, total_rudder_variation; docs/cli.md explains each).
+inline constexpr auto sweep_metric_names = [] {
+  std::array<std::string_view, metric_fields.size()> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = metric_fields[i].key;
+  return names;
+}();
 
 /// One row of cases.csv: one case run with one controller.
 struct CaseRow {
