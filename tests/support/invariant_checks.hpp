@@ -6,28 +6,28 @@
 
 namespace trackline::test {
 
-/// Turns the harness off for its lifetime (a run meant to end non_finite), then restores it.
-class InvariantChecksOff {
+/// Sets the harness for its lifetime, then restores what it was.
+class ScopedInvariantChecks {
  public:
-  InvariantChecksOff() noexcept : was_(invariant_checks_enabled()) { set_invariant_checks(false); }
-  ~InvariantChecksOff() { set_invariant_checks(was_); }
-  InvariantChecksOff(const InvariantChecksOff&) = delete;
-  InvariantChecksOff& operator=(const InvariantChecksOff&) = delete;
+  explicit ScopedInvariantChecks(bool enabled) noexcept : was_(invariant_checks_enabled()) {
+    set_invariant_checks(enabled);
+  }
+  ~ScopedInvariantChecks() { set_invariant_checks(was_); }
+  ScopedInvariantChecks(const ScopedInvariantChecks&) = delete;
+  ScopedInvariantChecks& operator=(const ScopedInvariantChecks&) = delete;
 
  private:
   bool was_;
 };
 
-/// Turns the harness on for its lifetime (a test of the harness itself), then restores it.
-class InvariantChecksOn {
- public:
-  InvariantChecksOn() noexcept : was_(invariant_checks_enabled()) { set_invariant_checks(true); }
-  ~InvariantChecksOn() { set_invariant_checks(was_); }
-  InvariantChecksOn(const InvariantChecksOn&) = delete;
-  InvariantChecksOn& operator=(const InvariantChecksOn&) = delete;
+/// The harness off (a run meant to end non_finite).
+struct InvariantChecksOff : ScopedInvariantChecks {
+  InvariantChecksOff() noexcept : ScopedInvariantChecks(false) {}
+};
 
- private:
-  bool was_;
+/// The harness on (a test of the harness itself, also when run by hand without ctest).
+struct InvariantChecksOn : ScopedInvariantChecks {
+  InvariantChecksOn() noexcept : ScopedInvariantChecks(true) {}
 };
 
 }  // namespace trackline::test

@@ -29,12 +29,18 @@ TEST(InvariantHarness, IsOnForTheWholeSuite) {
   EXPECT_TRUE(trackline::invariant_checks_enabled());
 }
 
-TEST(InvariantHarness, OffGuardRestores) {
+TEST(InvariantHarness, GuardsRestore) {
+  const bool before = trackline::invariant_checks_enabled();
   {
-    const trackline::test::InvariantChecksOff off;
-    EXPECT_FALSE(trackline::invariant_checks_enabled());
+    const trackline::test::InvariantChecksOn on;
+    EXPECT_TRUE(trackline::invariant_checks_enabled());
+    {
+      const trackline::test::InvariantChecksOff off;
+      EXPECT_FALSE(trackline::invariant_checks_enabled());
+    }
+    EXPECT_TRUE(trackline::invariant_checks_enabled());
   }
-  EXPECT_TRUE(trackline::invariant_checks_enabled());
+  EXPECT_EQ(trackline::invariant_checks_enabled(), before);
 }
 
 TEST(InvariantChecks, OutputMustBeFinite) {
