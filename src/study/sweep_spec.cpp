@@ -267,10 +267,16 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
       const std::string name = r.text(item.value, item.origin, item.key);
       const std::optional<ControllerType> type = parse_controller_type(name);
       if (!type) {
-        static constexpr std::array<std::string_view, 3> names{"tlc", "ndo-tlc", "fdo-tlc"};
+        // The registered controllers' names (control/controller.hpp), in registry order.
+        std::array<std::string_view, Controllers::size> names;
+        std::string listed;
+        for (std::size_t i = 0; i < names.size(); ++i) {
+          names[i] = to_string(all_controller_types[i]);
+          listed += (i == 0 ? "" : ", ") + std::string(names[i]);
+        }
         const std::optional<std::string> hint = detail::closest_name(name, names);
         fail(item.origin, item.key,
-             "'" + name + "' is not one of tlc, ndo-tlc, fdo-tlc" + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+             "'" + name + "' is not one of " + listed + (hint ? " (did you mean '" + *hint + "'?)" : ""));
       }
       if (std::find(spec.controllers.begin(), spec.controllers.end(), *type) != spec.controllers.end())
         fail(item.origin, item.key, "'" + name + "' is given twice");
