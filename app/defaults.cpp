@@ -13,8 +13,7 @@ Command add_defaults(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "defaults", "Print a complete, commented scenario with every default: trackline defaults > my.yaml");
   std::vector<std::string> names;
-  for (ControllerType t : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc})
-    names.emplace_back(to_string(t));
+  for (ControllerType t : all_controller_types) names.emplace_back(to_string(t));  // the registry
   app->add_option("--controller", *name, "Controller of the scenario")
       ->check(CLI::IsMember(names))
       ->capture_default_str();
