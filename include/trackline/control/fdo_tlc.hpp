@@ -125,13 +125,12 @@ class FdoTlc {
   [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
     Evaluation e;
     e.terms = law_.evaluate(m, shared, s[0], s[1]);
-    e.basis = basis_.factors(e.terms.output_we, m.yaw_rate);
-    // eta_hat = theta^T vartheta = sum_i first_i (sum_j theta_ij second_j).
-    double estimate = 0.0;
-    for (std::size_t i = 0; i < FuzzyBasis::sets_per_input; ++i)
-      estimate += e.basis.first[i] *
-                  dot<FuzzyBasis::sets_per_input>(s.data() + theta_offset + i * FuzzyBasis::sets_per_input,
-                                                  e.basis.second.data());
+    const FuzzyBasis::Grades first = basis_.grades(e.terms.output_we);
+    const FuzzyBasis::Grades second = basis_.grades(m.yaw_rate);
+    e.basis = FuzzyBasis::Factors{first.normalised(), second.normalised()};
+    // eta_hat = theta^T vartheta, from the scaled grades and then normalised (one product).
+    const double estimate = weighted_sum(s.data() + theta_offset, first.scaled, second.scaled) *
+                            (first.inverse_sum * second.inverse_sum);
     e.lyapunov_error = p21_ * e.terms.error_we + p22_ * e.terms.error_rate;
     const double robust = e.lyapunov_error * inv_beta_;
     const double rudder = e.terms.nominal_control + e.terms.stabilising_control -
@@ -205,6 +204,23 @@ class FdoTlc {
   [[nodiscard]] double theta_bound() const noexcept { return theta_bound_; }
 
  private:
+  /// sum_ij a_i theta_ij b_j = sum_j b_j (sum_i a_i theta_ij) for the 7x7 theta (row i,
+  /// column j): the inner sums run across j in vectors, and both sums are pairwise trees,
+  /// which keeps the estimate, on every stage's critical path, a short chain.
+  using Grades7 = std::array<double, FuzzyBasis::sets_per_input>;
+  [[nodiscard, gnu::always_inline]] static double weighted_sum(const double* theta, const Grades7& a,
+                                                               const Grades7& b) noexcept {
+    constexpr std::size_t n = FuzzyBasis::sets_per_input;
+    double column[n];
+    for (std::size_t j = 0; j < n; ++j) {
+      const double* t = theta + j;
+      column[j] = ((a[0] * t[0] + a[1] * t[n]) + (a[2] * t[2 * n] + a[3] * t[3 * n])) +
+                  ((a[4] * t[4 * n] + a[5] * t[5 * n]) + a[6] * t[6 * n]);
+    }
+    return ((column[0] * b[0] + column[1] * b[1]) + (column[2] * b[2] + column[3] * b[3])) +
+           ((column[4] * b[4] + column[5] * b[5]) + column[6] * b[6]);
+  }
+
   TlcLaw law_;
   FuzzyBasis basis_;
   Matrix2 lyapunov_;

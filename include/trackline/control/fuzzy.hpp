@@ -19,7 +19,7 @@ namespace trackline {
 /// The paper's eq. 63 is width 1, spacing 0.1.
 struct FuzzyParams {
   /// Largest spacing / width: beyond it exp(-2 (spacing/width)^2) nears underflow and the
-  /// basis' recurrence (FuzzyBasis::scaled_memberships) would divide 0 by 0.
+  /// basis' recurrence (FuzzyBasis::grades) would divide 0 by 0.
   static constexpr double max_spacing_ratio = 16.0;
   /// Gaussian width [unit of the input] (paper eq. 63): finite, > 0, 1/width finite.
   double membership_width = 1.0;
@@ -69,9 +69,25 @@ class FuzzyBasis {
     }
   };
 
+  /// One input's 7 grades divided by the largest (which is 1), and the inverse of their
+  /// sum: the normalised grades are scaled_i * inverse_sum. Kept apart so that a sum over
+  /// the grades need not wait for the division (FdoTlc's estimate).
+  struct Grades {
+    std::array<double, sets_per_input> scaled;
+    double inverse_sum;
+    [[nodiscard]] std::array<double, sets_per_input> normalised() const noexcept {
+      std::array<double, sets_per_input> out;  // every element is written below
+      for (std::size_t i = 0; i < sets_per_input; ++i) out[i] = scaled[i] * inverse_sum;
+      return out;
+    }
+  };
+
+  /// The grades of input x [rad or rad/s] (M17): from one exponential and a recurrence.
+  [[nodiscard]] Grades grades(double x) const noexcept;
+
   /// The two normalised factors at (x1, x2) = (w_e [rad], r [rad/s]).
   [[nodiscard]] Factors factors(double x1, double x2) const noexcept {
-    return Factors{normalised_memberships(x1), normalised_memberships(x2)};
+    return Factors{grades(x1).normalised(), grades(x2).normalised()};
   }
 
   /// The normalised basis at (x1, x2); rule index 7 i + j pairs set i of x1 with set j of
@@ -102,37 +118,20 @@ class FuzzyBasis {
     return u * u;
   }
 
-  /// The grades divided by the largest one, from one exponential and a recurrence (M17).
-  /// The common factor cancels in the normalised basis, and with the largest grade at 1 the
-  /// basis stays finite however far x is from the sets. With equally spaced centres,
-  /// u_i = (x - c_i)/w falls by d = spacing/w from set to set, so the ratio of neighbouring
-  /// grades mu_{i+1}/mu_i = exp(2 u_i d - d^2) itself changes by the constant factor
-  /// q = exp(-2 d^2) per set: starting from the nearest centre k (grade 1), one exponential
-  /// gives rho = mu_{k+1}/mu_k, and mu_{k-1}/mu_k = q / rho.
-  [[nodiscard]] std::array<double, sets_per_input> scaled_memberships(double x) const noexcept {
-    const double position = x / spacing_ + 3.0;  // 0 .. 6 at the centres
-    std::size_t k = 0;  // nearest centre; a NaN x lands on 0 and yields a NaN basis
-    if (position >= 5.5) k = sets_per_input - 1;
-    else if (position >= 0.5) k = static_cast<std::size_t>(position + 0.5);
-    const double u = (x - centre(k)) * inv_width_;
-    const double up = std::exp(2.0 * u * step_ - step_ * step_);  // mu_{k+1} / mu_k
-    std::array<double, sets_per_input> mu{};
-    mu[k] = 1.0;
+  /// The recurrence of grades() from the nearest centre K (grade 1), with
+  /// up = mu_{K+1} / mu_K. A constant K keeps the grades in registers (a run-time start
+  /// index would store them one by one and make the sum wait on those stores).
+  template <std::size_t K>
+  [[nodiscard, gnu::always_inline]] Grades anchored(double up) const noexcept {
+    Grades g;
+    auto& mu = g.scaled;
+    mu[K] = 1.0;
     double ratio = up;
-    for (std::size_t i = k + 1; i < sets_per_input; ++i, ratio *= decay_) mu[i] = mu[i - 1] * ratio;
-    ratio = decay_ / up;  // mu_{k-1} / mu_k
-    for (std::size_t i = k; i-- > 0; ratio *= decay_) mu[i] = mu[i + 1] * ratio;
-    return mu;
-  }
-
-  /// The grades of one input divided by their sum.
-  [[nodiscard]] std::array<double, sets_per_input> normalised_memberships(double x) const noexcept {
-    std::array<double, sets_per_input> mu = scaled_memberships(x);
-    double sum = 0.0;
-    for (double m : mu) sum += m;
-    const double inv_sum = 1.0 / sum;
-    for (double& m : mu) m *= inv_sum;
-    return mu;
+    for (std::size_t i = K + 1; i < sets_per_input; ++i, ratio *= decay_) mu[i] = mu[i - 1] * ratio;
+    ratio = decay_ / up;  // mu_{K-1} / mu_K
+    for (std::size_t i = K; i-- > 0; ratio *= decay_) mu[i] = mu[i + 1] * ratio;
+    g.inverse_sum = 1.0 / (((mu[0] + mu[1]) + (mu[2] + mu[3])) + ((mu[4] + mu[5]) + mu[6]));
+    return g;
   }
 
   double inv_width_;
@@ -140,5 +139,29 @@ class FuzzyBasis {
   double step_;   ///< d = spacing / width
   double decay_;  ///< q = exp(-2 d^2)
 };
+
+/// The grades divided by the largest one (M17). The common factor cancels in the normalised
+/// basis, and with the largest grade at 1 the basis stays finite however far x is from the
+/// sets. With equally spaced centres, u_i = (x - c_i)/w falls by d = spacing/w from set to
+/// set, so the ratio of neighbouring grades mu_{i+1}/mu_i = exp(2 u_i d - d^2) itself changes
+/// by the constant factor q = exp(-2 d^2) per set: starting from the nearest centre k
+/// (grade 1), one exponential gives rho = mu_{k+1}/mu_k, and mu_{k-1}/mu_k = q / rho.
+[[gnu::always_inline]] inline FuzzyBasis::Grades FuzzyBasis::grades(double x) const noexcept {
+  const double position = x / spacing_ + 3.0;  // 0 .. 6 at the centres
+  std::size_t k = 0;  // nearest centre; a NaN x lands on 0 and yields a NaN basis
+  if (position >= 5.5) k = sets_per_input - 1;
+  else if (position >= 0.5) k = static_cast<std::size_t>(position + 0.5);
+  const double u = (x - centre(k)) * inv_width_;
+  const double up = std::exp(2.0 * u * step_ - step_ * step_);  // mu_{k+1} / mu_k
+  switch (k) {
+    case 0: return anchored<0>(up);
+    case 1: return anchored<1>(up);
+    case 2: return anchored<2>(up);
+    case 3: return anchored<3>(up);
+    case 4: return anchored<4>(up);
+    case 5: return anchored<5>(up);
+    default: return anchored<6>(up);
+  }
+}
 
 }  // namespace trackline

@@ -44,8 +44,10 @@ template <std::size_t N>
 }
 
 /// The same step when the caller has already evaluated the first stage k1 = f(0, x).
+/// Always inlined: the stage derivatives then stay in the caller's frame instead of being
+/// returned through memory (TLC's closed-loop step 12 % faster, docs/performance.md).
 template <class X, class F>
-[[nodiscard]] X rk4_step(F&& f, const X& x, const X& k1, double h) noexcept {
+[[nodiscard, gnu::always_inline]] inline X rk4_step(F&& f, const X& x, const X& k1, double h) noexcept {
   const X k2 = f(0.5, axpy(x, 0.5 * h, k1));
   const X k3 = f(0.5, axpy(x, 0.5 * h, k2));
   const X k4 = f(1.0, axpy(x, h, k3));
