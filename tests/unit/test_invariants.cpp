@@ -119,6 +119,7 @@ struct NanAfterHalfSecond {
     return {1.0};
   }
   void constrain(State&) const noexcept {}
+  void on_path_switch(State&, const trackline::Measurement&, const trackline::Measurement&) const noexcept {}
 };
 
 TEST(InvariantHarnessDeathTest, RunnerAbortsOnAViolation) {

@@ -53,6 +53,7 @@ struct ExponentialHeadingServo {
     return {0.0};
   }
   void constrain(State&) const noexcept {}
+  void on_path_switch(State&, const trackline::Measurement&, const trackline::Measurement&) const noexcept {}
 };
 static_assert(trackline::ContinuousController<ExponentialHeadingServo>);
 

@@ -95,6 +95,44 @@ TEST(OutputRedefinition, OutputRateIsYawRatePlusDrift) {
   }
 }
 
+// On a curved path (model.md M30), h written out independently:
+//   h = k U sin(psi_e) / (1 + (k y)^2) - kappa U cos(psi_e) / (1 - kappa y), psi_e = w_e - atan(k y).
+double h_curved_reference(const OutputRedefinition& o, double we, double y, double kappa) {
+  const double ky = o.gain * y;
+  const double psi_e = we - std::atan(ky);
+  return o.gain * o.speed * std::sin(psi_e) / (1.0 + ky * ky) - kappa * o.speed * std::cos(psi_e) / (1.0 - kappa * y);
+}
+
+TEST(OutputRedefinitionCurved, DriftAndPartialsMatchCentralDifferences) {
+  const double step = 1e-5;
+  const OutputRedefinition o;  // k = 0.005, U = 5
+  for (double kappa : {1.0 / 100.0, -1.0 / 250.0, 1.0 / 40.0}) {
+    for (const auto& [we, y] : std::vector<std::pair<double, double>>{{0.0, 0.0}, {0.3, 12.0}, {-0.8, -30.0}, {1.5, 25.0}}) {
+      SCOPED_TRACE(::testing::Message() << "kappa = " << kappa << ", w_e = " << we << ", y = " << y);
+      const OutputRedefinition::Drift d = o.drift(we, y, kappa);
+      EXPECT_NEAR(d.h, h_curved_reference(o, we, y, kappa), 1e-15);
+      EXPECT_NEAR(d.curvature_scale, kappa * o.speed / (1.0 - kappa * y), 1e-15);
+      const double fd_we = central_difference([&](double w) { return h_curved_reference(o, w, y, kappa); }, we, step);
+      const double fd_y = central_difference([&](double yy) { return h_curved_reference(o, we, yy, kappa); }, y, step);
+      EXPECT_NEAR(d.dh_dwe, fd_we, 1e-7 * std::abs(fd_we) + 1e-10);
+      EXPECT_NEAR(d.dh_dy, fd_y, 1e-7 * std::abs(fd_y) + 1e-10);
+    }
+  }
+}
+
+// kappa = 0 is the paper's h bit for bit (the curvature terms are skipped, not added as 0).
+TEST(OutputRedefinitionCurved, ZeroCurvatureIsThePapersDriftExactly) {
+  const OutputRedefinition o;
+  for (double y : {-300.0, 0.0, 17.0}) {
+    const OutputRedefinition::Drift a = o.drift(0.4, y);
+    const OutputRedefinition::Drift b = o.drift(0.4, y, 0.0);
+    EXPECT_EQ(a.h, b.h);
+    EXPECT_EQ(a.dh_dwe, b.dh_dwe);
+    EXPECT_EQ(a.dh_dy, b.dh_dy);
+    EXPECT_EQ(b.curvature_scale, 0.0);
+  }
+}
+
 // Theorem 3.1: with w_e held at 0 the heading is psi = -atan(k y) and the kinematics give
 // y' = U sin psi = -k U y / sqrt(1 + (k y)^2): the vessel converges to the line.
 TEST(OutputRedefinition, Theorem31ZeroOutputDrivesCrossTrackToZero) {

@@ -38,6 +38,7 @@ struct FailingController {
     return {1.0};
   }
   void constrain(State&) const noexcept {}
+  void on_path_switch(State&, const trackline::Measurement&, const trackline::Measurement&) const noexcept {}
 };
 static_assert(trackline::ContinuousController<FailingController>);
 

@@ -44,9 +44,12 @@ TEST(StraightLinePath, RotatedOffsetLine) {
     const double y = path.y0 + 77.0 * s + n * c;
     EXPECT_NEAR(line.errors(x, y, 0.0, 0.0).cross_track, n, 1e-12 * 300.0);
   }
-  // Heading is relative to the course and not wrapped, so w_e stays continuous.
+  // Heading is relative to the course, wrapped to [-pi, pi) (model.md M29): a vessel that has
+  // turned a full circle more has the same heading error.
   EXPECT_DOUBLE_EQ(line.errors(0, 0, path.course + 0.25, 0).heading, 0.25);
-  EXPECT_DOUBLE_EQ(line.errors(0, 0, path.course + 2 * std::numbers::pi + 0.1, 0).heading, 2 * std::numbers::pi + 0.1);
+  EXPECT_NEAR(line.errors(0, 0, path.course + 2 * std::numbers::pi + 0.1, 0).heading, 0.1, 1e-14);
+  EXPECT_NEAR(line.errors(0, 0, path.course - 3.0, 0).heading, -3.0, 1e-14);
+  EXPECT_NEAR(line.errors(0, 0, path.course + 3.5, 0).heading, 3.5 - 2 * std::numbers::pi, 1e-14);
 }
 
 // The sign convention that matters for control: the cross-track error grows at U sin(heading

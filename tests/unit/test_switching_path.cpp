@@ -103,3 +103,67 @@ TEST(SwitchingPath, StartPastTheSwitchAdvancesFirst) {
   EXPECT_EQ(r.result.path_switches, 1);
   EXPECT_NEAR(r.samples.front().measurement.cross_track, 5.0 - 40.0, 1e-12);
 }
+
+// At the switch the SOLD restarts on the vessel's output (model.md M31): the tracking error
+// e1 = w_e - w̄_e just after it is tiny, where the jump of w_e (the lines are 40 m apart,
+// atan(k 40) = 0.2 rad) would otherwise be the error the stabiliser corrects at once.
+TEST(SwitchingPath, SoldRestartsOnTheOutputAtTheSwitch) {
+  const double switch_x = 123.4567;
+  const SwitchRun r = run(switch_x, 0.0, 0.01);
+  ASSERT_EQ(r.result.path_switches, 1);
+  std::size_t after = 0;
+  while (r.samples[after].vessel.x < switch_x) ++after;
+  const trackline::Sample& before_switch = r.samples[after - 1];
+  const trackline::Sample& after_switch = r.samples[after];
+  const double jump = after_switch.control.output_we - before_switch.control.output_we;
+  EXPECT_GT(std::abs(jump), 0.15);
+  EXPECT_LT(std::abs(after_switch.control.output_we - after_switch.control.nominal_we), 1e-3 * std::abs(jump));
+}
+
+// Each controller's switch rule on its own state (M31).
+TEST(PathSwitchRule, RestartsTheSoldAndKeepsTheObserversContinuous) {
+  const trackline::Scenario sc = trackline::paper::case_scenario(3, trackline::ControllerType::fdo_tlc);
+  const trackline::ControllerParams p = sc.resolved_controller();
+  const trackline::Measurement before{12.0, 0.3, 0.02, 0.0};
+  const trackline::Measurement after{-28.0, 0.3 - 1.2, 0.02, 1.0 / 150.0};
+  const trackline::FdoTlc fdo(trackline::params_for<trackline::FdoTlc>(p));
+  auto s = fdo.initial_state(before);
+  for (std::size_t i = 0; i < s.size(); ++i) s[i] += 0.001 * static_cast<double>(i);  // some history
+  const auto old_state = s;
+  fdo.on_path_switch(s, before, after);
+  const trackline::OutputRedefinition& o = fdo.law().redefinition();
+  const double we_after = o.output(after.cross_track, after.heading);
+  const double we_before = o.output(before.cross_track, before.heading);
+  EXPECT_EQ(s[0], we_after);
+  EXPECT_NEAR(s[1], after.yaw_rate + o.drift_at_heading(after.heading, after.cross_track, after.curvature).h, 1e-15);
+  // chi1 = w_e - xi1 is continuous across the switch.
+  EXPECT_NEAR(we_after - s[2], we_before - old_state[2], 1e-15);
+  for (std::size_t i = 3; i < s.size(); ++i) EXPECT_EQ(s[i], old_state[i]) << "state " << i << " carries over";
+  // Just after the switch both TLC errors vanish.
+  const auto e = fdo.evaluate(after, s);
+  EXPECT_NEAR(e.terms.error_we, 0.0, 1e-15);
+  EXPECT_NEAR(e.terms.error_rate, 0.0, 1e-15);
+
+  const trackline::NdoTlc ndo(trackline::params_for<trackline::NdoTlc>(p));
+  auto n = ndo.initial_state(before);
+  n[2] = 0.7;
+  ndo.on_path_switch(n, before, after);
+  EXPECT_EQ(n[0], we_after);
+  EXPECT_EQ(n[2], 0.7);
+}
+
+// The sampled mode switches at its samples: path_switched() rebases the state and returns
+// the command for the new frame; the next update() integrates from the new frame's sample.
+TEST(PathSwitchRule, SampledModeSwitchesAtASample) {
+  const trackline::Scenario sc = trackline::paper::case_scenario(3, trackline::ControllerType::tlc);
+  trackline::Sampled<trackline::Tlc> c(sc.resolved_controller().tlc);
+  EXPECT_EQ(c.path_switched({1.0, 0.0, 0.0, 0.0}, {2.0, 0.0, 0.0, 0.0}).status,
+            trackline::UpdateStatus::invalid_measurement) << "nothing to rebase before the first update";
+  (void)c.update({30.0, -0.1, 0.01, 0.0}, 0.1);
+  const trackline::Measurement after{-10.0, 0.9, 0.01, 0.0};
+  const trackline::ControlOutput out = c.path_switched({30.0, -0.1, 0.01, 0.0}, after);
+  EXPECT_EQ(out.status, trackline::UpdateStatus::ok);
+  EXPECT_EQ(out.output_we, out.nominal_we) << "the SOLD restarts on the output";
+  EXPECT_EQ(c.state()[0], c.law().law().redefinition().output(after.cross_track, after.heading));
+  EXPECT_EQ(c.update({-9.5, 0.88, 0.012, 0.0}, 0.1).status, trackline::UpdateStatus::ok);
+}

@@ -32,6 +32,9 @@ concept ContinuousController = requires(const C c, const Measurement m, typename
   { c.evaluate(m, s) } noexcept -> std::same_as<typename C::Evaluation>;
   { c.derivative(m, s, c.evaluate(m, s), rudder) } noexcept -> std::same_as<typename C::State>;
   { c.constrain(s) } noexcept;
+  // Rebases the state when the path switches segment, measurement `before` -> `after` at the
+  // same vessel state (model.md M31).
+  { c.on_path_switch(s, m, m) } noexcept;
 };
 
 /// What a real-time loop needs of a controller (Sampled<C> of control/sampled.hpp for every

@@ -172,6 +172,17 @@ class FdoTlc {
     return d;
   }
 
+  /// At a path switch (M31) the SOLD restarts on the vessel's output, and the observer's xi1
+  /// moves by the jump of w_e, so that chi1 = w_e - xi1 is continuous; xi2 and theta carry
+  /// over (the estimate theta^T vartheta(w_e, r) then changes through the basis alone).
+  void on_path_switch(State& s, const Measurement& before, const Measurement& after) const noexcept {
+    const auto sold = law_.restarted_sold(after);
+    const OutputRedefinition& o = law_.redefinition();
+    s[2] += o.output(after.cross_track, after.heading) - o.output(before.cross_track, before.heading);
+    s[0] = sold[0];
+    s[1] = sold[1];
+  }
+
   /// Pulls theta back onto the ball ||theta|| <= M_theta after a finite step has overshot it.
   void constrain(State& s) const noexcept {
     const double norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);

@@ -82,6 +82,13 @@ class NdoTlc {
     return {s[1], e.terms.sold_acceleration, -l * (e.output.disturbance_estimate + model_rate)};
   }
   void constrain(State& /*s*/) const noexcept {}
+  /// At a path switch the SOLD restarts on the vessel's output (M31); the observer's z
+  /// carries over: eta_hat depends on r alone, which does not jump.
+  void on_path_switch(State& s, const Measurement& /*before*/, const Measurement& after) const noexcept {
+    const auto sold = law_.restarted_sold(after);
+    s[0] = sold[0];
+    s[1] = sold[1];
+  }
 
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
 

@@ -72,7 +72,8 @@ class Sampled {
           [&](double fraction, const State& s) {
             const Measurement at{from.cross_track + fraction * (m.cross_track - from.cross_track),
                                  from.heading + fraction * (m.heading - from.heading),
-                                 from.yaw_rate + fraction * (m.yaw_rate - from.yaw_rate)};
+                                 from.yaw_rate + fraction * (m.yaw_rate - from.yaw_rate),
+                                 m.curvature};  // piecewise constant: the segment's
             return law_.derivative(at, s, law_.evaluate(at, s), rudder);
           },
           state_, dt);
@@ -85,6 +86,25 @@ class Sampled {
     state_ = next;
     initialised_ = true;
     previous_ = m;
+    last_ = out;
+    return out;
+  }
+
+  /// The path switched segment at the sample just given to update(): `before` is that
+  /// sample's measurement in the old path's frame (the one update() was given), `after` the
+  /// same instant in the new frame. Applies the controller's switch rule (model.md M31),
+  /// makes `after` the interval start of the next update(), and returns the command for the
+  /// new frame, which replaces the one update() returned. A real-time loop switches at its
+  /// samples. Before the first valid update(), or with a non-finite `after`, nothing changes
+  /// and the last output is returned with status invalid_measurement.
+  ControlOutput path_switched(const Measurement& before, const Measurement& after) noexcept {
+    if (!initialised_ || !all_finite(before, after)) return held(UpdateStatus::invalid_measurement);
+    State next = state_;
+    law_.on_path_switch(next, before, after);
+    const ControlOutput out = law_.evaluate(after, next).output;
+    if (!all_finite(next, out)) return held(UpdateStatus::numerical_fault);
+    state_ = next;
+    previous_ = after;
     last_ = out;
     return out;
   }

@@ -132,14 +132,18 @@ class TlcLaw {
     const double atan_ky = shared.atan(redefinition_.gain * m.cross_track);
     const double output_we = m.heading + atan_ky;
     const double nominal_heading = s1 - atan_ky;
-    const OutputRedefinition::Drift nominal = redefinition_.drift_at_heading(nominal_heading, m.cross_track);
+    const OutputRedefinition::Drift nominal =
+        redefinition_.drift_at_heading(nominal_heading, m.cross_track, m.curvature);
     const double sold_acceleration = sold_.acceleration(s1, s2, params_.command_we);
 
     // Nominal trajectory by inverting the first row of (M7): r̄ = w̄_e' - h(w̄_e, y), with the
     // measured y exogenous, its rate y' = U sin(psi) (M10).
     const double cross_track_rate = params_.model.speed * sin_heading;
-    // h at X (M7) from the nominal's k U / (1 + (k y)^2): the same y, so one division serves both.
-    const double measured_drift = nominal.scale * sin_heading;
+    // h at X (M7, M30) from the nominal's k U / (1 + (k y)^2) and kappa U / (1 - kappa y): the
+    // same y, so one division serves both.
+    const double measured_drift =
+        m.curvature != 0.0 ? nominal.scale * sin_heading - nominal.curvature_scale * shared.cos_heading
+                           : nominal.scale * sin_heading;
     const double nominal_rate = s2 - nominal.h;
     const double nominal_rate_dot = sold_acceleration - nominal.dh_dwe * s2 - nominal.dh_dy * cross_track_rate;
     const double nominal_control = (nominal_rate_dot - yaw_drift(nominal_rate)) * inv_b_;  // M11
@@ -169,6 +173,16 @@ class TlcLaw {
   [[nodiscard]] double tau2() const noexcept { return tau2_; }
   [[nodiscard]] const TlcParams& params() const noexcept { return params_; }
   [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return redefinition_; }
+
+  /// SOLD state after a path switch (model.md M31): restarted on the vessel's output,
+  /// s1 = w_e and s2 = w_e' = r + h(w_e, y, kappa) in the new path's frame `after`, so that
+  /// both tracking errors e1 = w_e - s1 and e2 = r - r̄ are zero just after the switch and
+  /// the jump of w_e is not taken as an error to correct at once.
+  [[nodiscard]] std::array<double, 2> restarted_sold(const Measurement& after) const noexcept {
+    const double output_we = redefinition_.output(after.cross_track, after.heading);
+    const double rate = after.yaw_rate + redefinition_.drift_at_heading(after.heading, after.cross_track, after.curvature).h;
+    return {output_we, rate};
+  }
 
   /// SOLD state at the first measurement: s1 = w_e(0) or w_e*, s2 = 0 (see SoldStart).
   [[nodiscard]] std::array<double, 2> initial_sold(const Measurement& m) const noexcept {
@@ -221,6 +235,10 @@ class Tlc {
     return {s[1], e.terms.sold_acceleration};
   }
   void constrain(State& /*s*/) const noexcept {}
+  /// At a path switch the SOLD restarts on the vessel's output in the new frame (M31).
+  void on_path_switch(State& s, const Measurement& /*before*/, const Measurement& after) const noexcept {
+    s = law_.restarted_sold(after);
+  }
 
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
 

@@ -24,34 +24,42 @@ struct OutputRedefinition {
     return output_we - std::atan(gain * cross_track);
   }
 
-  /// The drift term and its partial derivatives at (w_e, y), with psi = w_e - atan(k y).
+  /// The drift term and its partial derivatives at (w_e, y), with psi_e = w_e - atan(k y)
+  /// the heading relative to the path tangent, on a path of curvature kappa [1/m]
+  /// (model.md M7, M8; M30 for kappa != 0):
+  ///   h = k U sin(psi_e) / (1 + (k y)^2) - kappa U cos(psi_e) / (1 - kappa y).
+  /// On a straight line (kappa = 0) the curvature terms are skipped, so h is the paper's.
   struct Drift {
-    double h;         ///< h = k U sin(psi) / (1 + (k y)^2) [rad/s] (model.md M7)
-    double scale;     ///< k U / (1 + (k y)^2) [1/s]: h at any other heading is scale sin(psi)
-    double dh_dwe;    ///< dh/dw_e = k U cos(psi) / (1 + (k y)^2) [1/s] (model.md M8)
-    double dh_dy;     ///< dh/dy [1/(m s)] (model.md M8)
+    double h;         ///< h [rad/s] (model.md M7, M30)
+    double scale;     ///< k U / (1 + (k y)^2) [1/s]: the first term at any heading is scale sin(psi_e)
+    double curvature_scale;  ///< kappa U / (1 - kappa y) [1/s]: the second is -curvature_scale cos(psi_e)
+    double dh_dwe;    ///< dh/dw_e [1/s] (model.md M8, M30)
+    double dh_dy;     ///< dh/dy [1/(m s)] (model.md M8, M30)
   };
-
-  /// Evaluates h and its partials at heading psi [rad] and cross-track error y [m]; the
-  /// caller passes psi so that one atan serves both w_e and psi (model.md M7-M8).
-  [[nodiscard]] Drift drift_at_heading(double heading_psi, double cross_track) const noexcept {
+  /// Evaluates h and its partials at relative heading psi_e [rad], cross-track error y [m]
+  /// and path curvature kappa [1/m]; the caller passes psi_e so that one atan serves both w_e
+  /// and psi_e (model.md M7-M8, M30). kappa y < 1 (the vessel inside the radius of curvature).
+  [[nodiscard]] Drift drift_at_heading(double heading_psi, double cross_track, double curvature = 0.0) const noexcept {
     const double ky = gain * cross_track;
     const double inv = 1.0 / (1.0 + ky * ky);
     const double s = std::sin(heading_psi);
     const double c = std::cos(heading_psi);
     const double kU_inv = gain * speed * inv;
-    return Drift{kU_inv * s, kU_inv, kU_inv * c, -gain * kU_inv * inv * (c + 2.0 * ky * s)};
+    Drift d{kU_inv * s, kU_inv, 0.0, kU_inv * c, -gain * kU_inv * inv * (c + 2.0 * ky * s)};
+    if (curvature != 0.0) {
+      // -kappa U cos(psi_e) / (1 - kappa y), with d psi_e / dy = -k / (1 + (k y)^2) (M30).
+      const double inv_gap = 1.0 / (1.0 - curvature * cross_track);
+      const double kappa_U = curvature * speed * inv_gap;
+      d.curvature_scale = kappa_U;
+      d.h -= kappa_U * c;
+      d.dh_dwe += kappa_U * s;
+      d.dh_dy -= kappa_U * (gain * inv * s + curvature * inv_gap * c);
+    }
+    return d;
   }
-
-  /// h = k U sin(psi) / (1 + (k y)^2) alone, from sin psi [-] and y [m] (M7).
-  [[nodiscard]] double drift_from_sine(double sin_psi, double cross_track) const noexcept {
-    const double ky = gain * cross_track;
-    return gain * speed / (1.0 + ky * ky) * sin_psi;
-  }
-
-  /// h and its partials at output w_e [rad] and cross-track error y [m].
-  [[nodiscard]] Drift drift(double output_we, double cross_track) const noexcept {
-    return drift_at_heading(heading(output_we, cross_track), cross_track);
+  /// h and its partials at output w_e [rad], cross-track error y [m] and curvature kappa [1/m].
+  [[nodiscard]] Drift drift(double output_we, double cross_track, double curvature = 0.0) const noexcept {
+    return drift_at_heading(heading(output_we, cross_track), cross_track, curvature);
   }
 };
 

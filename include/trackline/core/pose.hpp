@@ -10,7 +10,7 @@ namespace trackline {
 struct Pose {
   double x = 0.0;        ///< north position [m]
   double y = 0.0;        ///< east position [m]
-  double heading = 0.0;  ///< psi [rad], not wrapped (w_e of model.md M5 must stay continuous)
+  double heading = 0.0;  ///< psi [rad], not wrapped (the measurement wraps psi - chi_p, model.md M29)
   double yaw_rate = 0.0; ///< r [rad/s]
   double course = 0.0;   ///< course over ground chi [rad] (= psi for a vessel without drift)
   double speed = 0.0;    ///< speed over ground [m/s]

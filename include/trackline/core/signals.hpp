@@ -15,8 +15,13 @@ struct Measurement {
   /// Signed cross-track error y [m], positive to starboard of the path's direction (east of a
   /// northbound line, paper Figure 1).
   double cross_track = 0.0;
-  double heading = 0.0;      ///< heading relative to the path's course, psi [rad]
+  /// Heading relative to the path tangent, psi_e = ssa(psi - chi_p) [rad] (model.md M0, M29);
+  /// on the paper's line (chi_p = 0) the heading psi itself.
+  double heading = 0.0;
   double yaw_rate = 0.0;     ///< r [rad/s]
+  /// Curvature kappa of the path at the vessel's nearest point [1/m], positive turning to
+  /// starboard; 0 on a straight line and for a controller told nothing about the path.
+  double curvature = 0.0;
 };
 
 /// How a sampled `update()` treated its measurement.
@@ -47,13 +52,14 @@ struct ControlOutput {
 /// other gain computes its own.
 struct SharedTerms {
   double sin_heading = 0.0;    ///< sin(m.heading) [-]
+  double cos_heading = 1.0;    ///< cos(m.heading) [-] (the curvature term of h, M30)
   double atan_argument = 0.0;  ///< a of `atan_value` [-]
   double atan_value = 0.0;     ///< std::atan(atan_argument) [rad]
 
   /// The terms of measurement `m` computed from scratch, with atan(gain * y) stored.
   [[nodiscard]] static SharedTerms of(const Measurement& m, double gain) noexcept {
     const double argument = gain * m.cross_track;
-    return SharedTerms{std::sin(m.heading), argument, std::atan(argument)};
+    return SharedTerms{std::sin(m.heading), std::cos(m.heading), argument, std::atan(argument)};
   }
 
   /// std::atan(a) [rad], from the store when `a` is bitwise its argument.
@@ -64,7 +70,7 @@ struct SharedTerms {
 
 /// 0 when every field of `m` is finite, NaN otherwise (core/finite.hpp).
 [[nodiscard]] constexpr double finite_probe(const Measurement& m) noexcept {
-  return m.cross_track * 0.0 + m.heading * 0.0 + m.yaw_rate * 0.0;
+  return m.cross_track * 0.0 + m.heading * 0.0 + m.yaw_rate * 0.0 + m.curvature * 0.0;
 }
 
 /// 0 when every field of `o` is finite, NaN otherwise (core/finite.hpp).

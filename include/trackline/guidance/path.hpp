@@ -7,6 +7,7 @@
 
 #include <concepts>
 
+#include "trackline/core/angle.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/core/pose.hpp"
 
@@ -45,13 +46,20 @@ concept SwitchingPath = Path<P> && requires(P p, const P cp, const Pose pose) {
 
 /// What a path-following controller measures: the path frame's cross-track error and the
 /// heading relative to the path tangent, and the yaw rate (model.md M0).
-[[nodiscard]] constexpr Measurement measure(const Pose& pose, const PathFrame& frame) noexcept {
-  return Measurement{frame.cross_track, pose.heading - frame.tangent, pose.yaw_rate};
+/// The heading error is wrapped, psi_e = ssa(psi - chi_p) (model.md M29), so that it stays
+/// continuous however many turns a circle's tangent or the vessel's heading have made.
+[[nodiscard]] inline Measurement measure(const Pose& pose, const PathFrame& frame) noexcept {
+  return Measurement{frame.cross_track, ssa(pose.heading - frame.tangent), pose.yaw_rate, frame.curvature};
 }
 
 /// sin(psi - chi_p) from the pose's and the frame's direction cosines (exact when chi_p = 0).
 [[nodiscard]] constexpr double relative_heading_sine(const Pose& pose, const PathFrame& frame) noexcept {
   return pose.sin_heading * frame.cos_tangent - pose.cos_heading * frame.sin_tangent;
+}
+
+/// cos(psi - chi_p) from the same direction cosines (exact when chi_p = 0).
+[[nodiscard]] constexpr double relative_heading_cosine(const Pose& pose, const PathFrame& frame) noexcept {
+  return pose.cos_heading * frame.cos_tangent + pose.sin_heading * frame.sin_tangent;
 }
 
 }  // namespace trackline

@@ -67,7 +67,7 @@ class StraightLine {
   }
 
   /// What a controller measures of a vessel at (x, y) [m] with heading psi [rad] and yaw rate
-  /// r [rad/s]: cross-track error, heading psi - chi (not wrapped) and r (model.md M0).
+  /// r [rad/s]: cross-track error, heading ssa(psi - chi) and r (model.md M0, M29).
   [[nodiscard]] Measurement errors(double x, double y, double psi, double r) const noexcept {
     Pose pose;
     pose.x = x;

@@ -146,7 +146,8 @@ class ClosedLoop {
     const Measurement m = measure(pose, frame);
     // The metrics' atan(k_m y), computed once and offered to the controller (exact reuse).
     const double metric_argument = metric_gain_ * m.cross_track;
-    const SharedTerms shared{relative_heading_sine(pose, frame), metric_argument, std::atan(metric_argument)};
+    const SharedTerms shared{relative_heading_sine(pose, frame), relative_heading_cosine(pose, frame), metric_argument,
+                             std::atan(metric_argument)};
     const typename C::Evaluation e = [&] {
       if constexpr (TakesSharedTerms<C>)
         return controller_.evaluate(m, shared, x.controller);

@@ -160,8 +160,10 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
           from_state = substep(from_state, from, outside - from);
           from = outside;
         }
+        const Measurement before = loop.measurement(from_state.vessel);
         path.advance();
         ++result.path_switches;
+        controller.on_path_switch(from_state.controller, before, loop.measurement(from_state.vessel));
         next = substep(from_state, from, h - from);
       }
     }
