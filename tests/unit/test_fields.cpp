@@ -18,6 +18,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/core/fields.hpp"
 #include "trackline/core/fields_markdown.hpp"
+#include "trackline/guidance/circle_path.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace {
@@ -170,6 +171,12 @@ TEST(FieldTables, PlantPathAndMetrics) {
   expect_table_enforced(RudderLimits{0.61, 0.17}, "rudder", [](const RudderLimits& p) { p.validate(); });
   expect_table_enforced(StraightLinePath{}, "path", [](const StraightLinePath& p) { p.validate(); });
   expect_table_enforced(MetricsParams{}, "metrics", [](const MetricsParams& p) { p.validate(); });
+}
+
+TEST(FieldTables, CirclePathParams) {
+  const auto validate = [](const CirclePathParams& p) { p.validate(); };
+  expect_table_enforced(CirclePathParams{}, "path", validate);
+  expect_choices_enforced(CirclePathParams{}, "path", validate);
 }
 
 TEST(FieldTables, StructsWithoutTheirOwnValidate) {
