@@ -38,6 +38,7 @@ add_library(trackline
   src/plant/disturbance.cpp
   src/plant/rudder.cpp
   src/guidance/straight_line.cpp
+  src/guidance/waypoint_route.cpp
   src/guidance/circle_path.cpp
   src/core/step_bound.cpp
   src/control/control.cpp

@@ -19,6 +19,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/core/fields_markdown.hpp"
 #include "trackline/guidance/circle_path.hpp"
+#include "trackline/guidance/waypoint_route.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace {
@@ -177,6 +178,13 @@ TEST(FieldTables, CirclePathParams) {
   const auto validate = [](const CirclePathParams& p) { p.validate(); };
   expect_table_enforced(CirclePathParams{}, "path", validate);
   expect_choices_enforced(CirclePathParams{}, "path", validate);
+}
+
+TEST(FieldTables, WaypointRoutePath) {
+  // The points are checked by hand; the numbers by the table, with and without fillets.
+  const auto validate = [](const WaypointRoutePath& p) { p.validate(); };
+  expect_table_enforced(WaypointRoutePath{{{0.0, 0.0}, {100.0, 0.0}, {100.0, 50.0}}, 10.0, 0.0}, "path", validate);
+  expect_table_enforced(WaypointRoutePath{{{0.0, 0.0}, {100.0, 0.0}, {100.0, 50.0}}, 10.0, 5.0}, "path", validate);
 }
 
 TEST(FieldTables, StructsWithoutTheirOwnValidate) {

@@ -1,0 +1,205 @@
+#pragma once
+/// @file
+/// A route through waypoints: straight legs, switched near each waypoint or joined by circular
+/// fillets, and the path frame of a vessel relative to its active segment (model.md M24-M27
+/// (path frames)). A SwitchingPath (guidance/path.hpp): the runner advances it from segment to
+/// segment at the zero crossings of its switching function.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <numbers>
+#include <tuple>
+#include <type_traits>
+#include <vector>
+
+#include "trackline/core/fields.hpp"
+#include "trackline/guidance/path.hpp"
+
+namespace trackline {
+
+/// Parameters of a route through the waypoints p_0 ... p_{n-1}, legs k from p_k to p_{k+1}
+/// of length d_k [m]; the last leg goes on beyond p_{n-1} along its bearing.
+struct WaypointRoutePath {
+  /// The waypoints (north, east) [m]: at least 2, finite, no two equal in a row.
+  std::vector<std::array<double, 2>> points;
+  /// R_s [m], finite and >= 0: without fillets, leg k is left when the vessel is within R_s
+  /// of the normal through p_{k+1}, i.e. d_k - x_e <= R_s (0: on the normal itself). Must
+  /// be < d_k of every leg that is left (all but the last). Unused with fillets.
+  double switch_radius = 0.0;
+  /// rho [m], finite and >= 0: 0 = no fillets; > 0 joins the legs at each inner corner i by
+  /// a circular arc of radius rho tangent to both, with tangent length
+  /// t_i = rho tan(|delta_i| / 2) [m] (delta_i the turn at p_i). The tangent lengths at the
+  /// two ends of a leg (0 at p_0 and p_{n-1}) must sum to at most its length, and no corner
+  /// may turn by 180 degrees.
+  double turn_radius = 0.0;
+
+  /// Throws `ParameterError` naming `where`.points (fewer than 2), `where`.points[i] (not
+  /// finite, equal to point i-1, or a 180-degree turn with fillets), `where`.switch_radius
+  /// (not finite, < 0, or not shorter than a leg that is left; the message names the leg) or
+  /// `where`.turn_radius (not finite, < 0, or the fillets at the ends of a leg overlap; the
+  /// message names the corners).
+  void validate(const char* where = "path") const;
+};
+
+/// WaypointRoutePath's fields (core/fields.hpp); `points` is a list of pairs that validate()
+/// checks by hand.
+[[nodiscard]] constexpr auto fields(std::type_identity<WaypointRoutePath>) noexcept {
+  return std::tuple{
+      number<&WaypointRoutePath::switch_radius>({.key = "switch_radius",
+                                                 .unit = "m",
+                                                 .range = Range::nonnegative(),
+                                                 .doc = "switch legs within this distance of the waypoint's normal",
+                                                 .source = "library",
+                                                 .extra_rule = "; < every leg but the last, without fillets"}),
+      number<&WaypointRoutePath::turn_radius>({.key = "turn_radius",
+                                               .unit = "m",
+                                               .range = Range::nonnegative(),
+                                               .doc = "radius of the fillet arcs at the corners, 0 for none",
+                                               .source = "library",
+                                               .extra_rule = "; fillets of a leg must fit on it"}),
+  };
+}
+
+/// One segment of a route: a line or a circular arc, with what its frame needs.
+struct RouteSegment {
+  enum class Kind : std::uint8_t { line, arc };
+  Kind kind = Kind::line;
+  std::array<double, 2> start{};  ///< first point (north, east) [m]
+  /// Last point [m]: where the segment is left (for the last line, the last waypoint; the
+  /// line goes on beyond it).
+  std::array<double, 2> end{};
+  /// Line: its tangent angle chi_p = atan2(q_y - p_y, q_x - p_x) of the leg from p to q
+  /// [rad]. Arc: the tangent angle at its start (that of the leg before it) [rad].
+  double tangent = 0.0;
+  double cos_tangent = 1.0;  ///< std::cos(tangent) [-] (for an arc, of its start tangent)
+  double sin_tangent = 0.0;  ///< std::sin(tangent) [-] (for an arc, of its start tangent)
+  /// Line: (end - start) . (cos chi_p, sin chi_p) [m], its length. Arc: R * sweep [m].
+  double length = 0.0;
+  std::array<double, 2> center{};  ///< arc: centre c (north, east) [m]
+  double radius = 0.0;             ///< arc: R [m]
+  double direction = 0.0;          ///< arc: d = +1 turning to starboard, -1 to port
+  double curvature = 0.0;          ///< kappa [1/m]: arc d / R, line 0
+  double start_angle = 0.0;        ///< arc: phi_0 [rad], direction of the radial from c to start
+  double sweep = 0.0;              ///< arc: the angle it turns through, |delta| [rad], in (0, pi)
+  /// Where the segment is left: the value of x_e [m] (line) or of the swept angle [rad]
+  /// (arc) at which the switching function is 0.
+  double switch_at = 0.0;
+};
+
+/// A route through waypoints (WaypointRoutePath) as segments built at construction: line 0,
+/// [arc 1], line 1, [arc 2], ..., line n-2 (arcs only with fillets, and none at a corner
+/// with no turn). One segment is active; frame() is its path frame and along_track is
+/// measured along it from its start (model.md M24-M27 (path frames)):
+///
+/// Line from its start s with tangent chi_p:
+///   x_e = (x - s_x) cos chi_p + (y - s_y) sin chi_p [m],
+///   y_e = -(x - s_x) sin chi_p + (y - s_y) cos chi_p [m] (positive to starboard),
+///   tangent chi_p [rad], curvature 0.
+/// Arc with centre c, radius R, direction d, phi = atan2(y - c_y, x - c_x), rho = |(x, y) - c|:
+///   y_e = d (R - rho) [m], tangent chi_p = phi + d pi/2 [rad] (in (-pi, pi] + d pi/2: it may
+///   differ by 2 pi from the lines' atan2 angles), curvature kappa = d / R [1/m],
+///   cos chi_p = -d sin phi, sin chi_p = d cos phi (from the radial unit vector),
+///   x_e = R sigma [m] with the swept angle sigma = d (phi - phi_0) [rad] taken within pi of
+///   the arc's middle (continuous on and near the arc; it jumps only on the far side of
+///   the circle). At rho = 0 the frame takes phi = 0 and the radial unit vector (1, 0).
+///
+/// Switching function (continuous along a trajectory near the switch):
+///   no fillets, leg k but the last: x_e - (d_k - R_s) [m];
+///   fillets: line x_e - length [m], arc sigma - sweep [rad];
+///   last segment: -1 (never switches).
+/// frame(), switching_function(), end_function() and advance() are noexcept and
+/// allocation-free; construction allocates the segments.
+class WaypointRoute {
+ public:
+  using Params = WaypointRoutePath;
+
+  /// Throws `ParameterError` naming "path".field unless `path` is valid.
+  explicit WaypointRoute(const WaypointRoutePath& path);
+
+  /// The path frame of `pose` relative to the active segment (see the class comment).
+  [[nodiscard]] PathFrame frame(const Pose& pose) const noexcept { return frame(segments_[active_], pose); }
+
+  /// The path frame of `pose` relative to segment `i` (< segment_count()), active or not.
+  [[nodiscard]] PathFrame frame_of(std::size_t i, const Pose& pose) const noexcept { return frame(segments_[i], pose); }
+
+  /// >= 0 once the active segment is to be left (see the class comment); -1 on the last.
+  [[nodiscard]] double switching_function(const Pose& pose) const noexcept {
+    if (active_ + 1 >= segments_.size()) return -1.0;
+    const RouteSegment& s = segments_[active_];
+    if (s.kind == RouteSegment::Kind::line) return along_line(s, pose) - s.switch_at;
+    return swept_angle(s, pose) - s.switch_at;
+  }
+
+  /// Makes the next segment active (the last stays active).
+  void advance() noexcept {
+    if (active_ + 1 < segments_.size()) ++active_;
+  }
+
+  /// Makes the first segment active again.
+  void reset() noexcept { active_ = 0; }
+
+  /// x_e on the last line minus its length [m], whichever segment is active: >= 0 once the
+  /// vessel has passed the normal through the last waypoint.
+  [[nodiscard]] double end_function(const Pose& pose) const noexcept {
+    const RouteSegment& last = segments_.back();
+    return along_line(last, pose) - last.length;
+  }
+
+  [[nodiscard]] std::size_t active_segment() const noexcept { return active_; }
+  [[nodiscard]] std::size_t segment_count() const noexcept { return segments_.size(); }
+  /// Segment `i` (< segment_count()).
+  [[nodiscard]] const RouteSegment& segment(std::size_t i) const noexcept { return segments_[i]; }
+  /// True when segment `i` (< segment_count()) is a fillet arc.
+  [[nodiscard]] bool is_arc(std::size_t i) const noexcept { return segments_[i].kind == RouteSegment::Kind::arc; }
+  [[nodiscard]] const WaypointRoutePath& params() const noexcept { return path_; }
+
+ private:
+  [[nodiscard]] static double along_line(const RouteSegment& s, const Pose& pose) noexcept {
+    return (pose.x - s.start[0]) * s.cos_tangent + (pose.y - s.start[1]) * s.sin_tangent;
+  }
+
+  /// sigma = d (phi - phi_0) [rad], within pi of the arc's middle sweep / 2.
+  [[nodiscard]] static double swept_angle(const RouteSegment& s, const Pose& pose) noexcept {
+    const double dx = pose.x - s.center[0];
+    const double dy = pose.y - s.center[1];
+    const double phi = dx == 0.0 && dy == 0.0 ? 0.0 : std::atan2(dy, dx);
+    return swept_angle(s, phi);
+  }
+  [[nodiscard]] static double swept_angle(const RouteSegment& s, double phi) noexcept {
+    const double half = 0.5 * s.sweep;
+    return half + std::remainder(s.direction * (phi - s.start_angle) - half, 2.0 * std::numbers::pi);
+  }
+
+  [[nodiscard]] static PathFrame frame(const RouteSegment& s, const Pose& pose) noexcept {
+    if (s.kind == RouteSegment::Kind::line) {
+      const double dx = pose.x - s.start[0];
+      const double dy = pose.y - s.start[1];
+      return PathFrame{-dx * s.sin_tangent + dy * s.cos_tangent, dx * s.cos_tangent + dy * s.sin_tangent, s.tangent,
+                       0.0, s.cos_tangent, s.sin_tangent};
+    }
+    const double dx = pose.x - s.center[0];
+    const double dy = pose.y - s.center[1];
+    const double rho = std::sqrt(dx * dx + dy * dy);
+    double ux = 1.0;
+    double uy = 0.0;
+    double phi = 0.0;
+    if (rho > 0.0) {
+      ux = dx / rho;
+      uy = dy / rho;
+      phi = std::atan2(dy, dx);
+    }
+    const double d = s.direction;
+    return PathFrame{d * (s.radius - rho), s.radius * swept_angle(s, phi), phi + d * std::numbers::pi / 2,
+                     s.curvature,          -d * uy,                          d * ux};
+  }
+
+  WaypointRoutePath path_;
+  std::vector<RouteSegment> segments_;
+  std::size_t active_ = 0;
+};
+
+static_assert(SwitchingPath<WaypointRoute>);
+
+}  // namespace trackline

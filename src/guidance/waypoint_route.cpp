@@ -1,0 +1,171 @@
+#include "trackline/guidance/waypoint_route.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <string_view>
+
+#include "trackline/core/error.hpp"
+
+namespace trackline {
+
+namespace {
+
+using Point = std::array<double, 2>;
+
+/// A turn within this of pi [rad] is a reversal, which no fillet can round (its tangent
+/// length rho tan(|delta| / 2) is unbounded).
+constexpr double reversal_tolerance = 1e-9;
+/// A turn of at most this [rad] is no turn: the corner gets no arc.
+constexpr double collinear_tolerance = 1e-12;
+
+std::string point_name(std::string_view where, std::size_t i) {
+  return std::string(where) + ".points[" + std::to_string(i) + "]";
+}
+
+std::string point_text(const Point& p) { return "(" + format_number(p[0]) + ", " + format_number(p[1]) + ")"; }
+
+double leg_length(const Point& p, const Point& q) { return std::hypot(q[0] - p[0], q[1] - p[1]); }
+
+/// The turn delta_i [rad] at inner point i, in [-pi, pi], positive to starboard (the tangent
+/// angle increasing): the angle from leg i-1 to leg i.
+double turn_angle(const std::vector<Point>& p, std::size_t i) {
+  const double ax = p[i][0] - p[i - 1][0];
+  const double ay = p[i][1] - p[i - 1][1];
+  const double bx = p[i + 1][0] - p[i][0];
+  const double by = p[i + 1][1] - p[i][1];
+  return std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+}
+
+bool is_reversal(double delta) { return std::numbers::pi - std::abs(delta) <= reversal_tolerance; }
+
+/// t_i = rho tan(|delta_i| / 2) [m]; 0 for a corner with no turn.
+double tangent_length(double rho, double delta) {
+  return std::abs(delta) <= collinear_tolerance ? 0.0 : rho * std::tan(0.5 * std::abs(delta));
+}
+
+}  // namespace
+
+void WaypointRoutePath::validate(const char* where) const {
+  const std::string base(where);
+  const std::size_t n = points.size();
+  if (n < 2)
+    throw ParameterError(base + ".points",
+                         base + ".points has " + std::to_string(n) + " point" + (n == 1 ? "" : "s") +
+                             ": a route needs at least 2");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(points[i][0]) || !std::isfinite(points[i][1])) {
+      const std::string name = point_name(base, i);
+      throw ParameterError(name, name + " = " + point_text(points[i]) + " must be finite");
+    }
+    if (i > 0 && points[i] == points[i - 1]) {
+      const std::string name = point_name(base, i);
+      throw ParameterError(name, name + " = " + point_text(points[i]) + " repeats " + point_name(base, i - 1) +
+                                     ": a leg needs two distinct points");
+    }
+  }
+  check_fields(*this, where);
+  if (turn_radius == 0.0) {
+    for (std::size_t k = 0; k + 2 < n; ++k) {
+      const double length = leg_length(points[k], points[k + 1]);
+      if (!(switch_radius < length))
+        throw ParameterError(base + ".switch_radius",
+                             base + ".switch_radius = " + format_number(switch_radius) + " must be < the length " +
+                                 format_number(length) + " of leg " + std::to_string(k) + " (" + point_name(base, k) +
+                                 " to " + point_name(base, k + 1) + "), which the route leaves");
+    }
+    return;
+  }
+  double t_start = 0.0;  // tangent length at the start of leg k (0 at points[0])
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    double t_end = 0.0;  // ... and at its end (0 at the last point)
+    if (k + 2 < n) {
+      const double delta = turn_angle(points, k + 1);
+      if (is_reversal(delta)) {
+        const std::string name = point_name(base, k + 1);
+        throw ParameterError(name, name + " = " + point_text(points[k + 1]) +
+                                       " turns the route by 180 degrees, which no fillet of " + base +
+                                       ".turn_radius can round");
+      }
+      t_end = tangent_length(turn_radius, delta);
+    }
+    const double length = leg_length(points[k], points[k + 1]);
+    if (t_start + t_end > length)
+      throw ParameterError(base + ".turn_radius",
+                           base + ".turn_radius = " + format_number(turn_radius) + " needs tangent lengths " +
+                               format_number(t_start) + " at " + point_name(base, k) + " and " + format_number(t_end) +
+                               " at " + point_name(base, k + 1) + ", together more than the length " +
+                               format_number(length) + " of the leg between them");
+    t_start = t_end;
+  }
+}
+
+WaypointRoute::WaypointRoute(const WaypointRoutePath& path) : path_(path) {
+  path_.validate("path");
+  const std::vector<Point>& p = path_.points;
+  const std::size_t n = p.size();
+  const bool fillets = path_.turn_radius > 0.0;
+  const double rho = path_.turn_radius;
+
+  // The legs' tangents as StraightLine has them: std::cos and std::sin of the atan2 angle.
+  std::vector<double> tangent(n - 1);
+  std::vector<double> cos_t(n - 1);
+  std::vector<double> sin_t(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    tangent[k] = std::atan2(p[k + 1][1] - p[k][1], p[k + 1][0] - p[k][0]);
+    cos_t[k] = std::cos(tangent[k]);
+    sin_t[k] = std::sin(tangent[k]);
+  }
+  // Turns and tangent lengths at the inner corners (0 at the ends and without fillets).
+  std::vector<double> turn(n, 0.0);
+  std::vector<double> t(n, 0.0);
+  if (fillets)
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      turn[i] = turn_angle(p, i);
+      t[i] = tangent_length(rho, turn[i]);
+    }
+
+  segments_.reserve(2 * n - 3);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const Point start = t[k] > 0.0 ? Point{p[k][0] + t[k] * cos_t[k], p[k][1] + t[k] * sin_t[k]} : p[k];
+    const Point end =
+        t[k + 1] > 0.0 ? Point{p[k + 1][0] - t[k + 1] * cos_t[k], p[k + 1][1] - t[k + 1] * sin_t[k]} : p[k + 1];
+    if (t[k] > 0.0) {
+      // The fillet at corner k: tangent to leg k-1 at the end of its line, to leg k at start.
+      const RouteSegment& before = segments_.back();
+      const double d = turn[k] > 0.0 ? 1.0 : -1.0;
+      RouteSegment arc;
+      arc.kind = RouteSegment::Kind::arc;
+      arc.start = before.end;
+      arc.end = start;
+      arc.tangent = tangent[k - 1];
+      arc.cos_tangent = cos_t[k - 1];
+      arc.sin_tangent = sin_t[k - 1];
+      arc.radius = rho;
+      arc.direction = d;
+      arc.curvature = d / rho;
+      // The centre lies rho to the turn's side of the start: d times the starboard normal
+      // (-sin chi_p, cos chi_p) of leg k-1.
+      arc.center = {arc.start[0] - d * rho * sin_t[k - 1], arc.start[1] + d * rho * cos_t[k - 1]};
+      // The radial from the centre to the start, (d sin chi_p, -d cos chi_p): phi_0.
+      arc.start_angle = std::atan2(-d * cos_t[k - 1], d * sin_t[k - 1]);
+      arc.sweep = std::abs(turn[k]);
+      arc.length = rho * arc.sweep;
+      arc.switch_at = arc.sweep;
+      segments_.push_back(arc);
+    }
+    RouteSegment line;
+    line.kind = RouteSegment::Kind::line;
+    line.start = start;
+    line.end = end;
+    line.tangent = tangent[k];
+    line.cos_tangent = cos_t[k];
+    line.sin_tangent = sin_t[k];
+    // The length as frame() measures x_e, so that x_e at the end point is exactly the length.
+    line.length = (end[0] - start[0]) * cos_t[k] + (end[1] - start[1]) * sin_t[k];
+    line.switch_at = fillets ? line.length : line.length - path_.switch_radius;
+    segments_.push_back(line);
+  }
+}
+
+}  // namespace trackline
