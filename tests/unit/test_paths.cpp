@@ -18,6 +18,8 @@
 #include "trackline/guidance/circle_path.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/guidance/waypoint_route.hpp"
+#include "trackline/paper/qiu2018.hpp"
+#include "trackline/sim/runner.hpp"
 
 namespace {
 
@@ -497,6 +499,35 @@ TEST(WaypointRoute, ValidationNamesTheField) {
   expect_refused(with({reversal, 0.0, 1.0}), "path.points[1]", "180 degrees");
   EXPECT_NO_THROW(with({reversal, 10.0})());
   EXPECT_NO_THROW(WaypointRoutePath({{{0.0, 0.0}, {1.0, 0.0}}, 0.0}).validate());
+}
+
+}  // namespace
+
+// ---- with the runner ----------------------------------------------------------------------
+
+namespace {
+
+// The paper's vessel and TLC on a route north, then a 30-degree turn to starboard: the runner
+// advances the route at the crossings (one per segment boundary) and the loop stays finite.
+TEST(RouteSwitching, TheRunnerAdvancesARouteAtItsCrossings) {
+  for (double turn_radius : {0.0, 60.0}) {
+    trackline::Scenario sc = trackline::paper::case_scenario(1, trackline::ControllerType::tlc);
+    sc.simulation.duration = 150.0;
+    sc.initial = {0.0, 0.0, 0.0, 0.0};
+    const WaypointRoute route(WaypointRoutePath{
+        {{0.0, 0.0}, {250.0, 0.0}, {250.0 + 400.0 * std::cos(0.5), 400.0 * std::sin(0.5)}}, 20.0, turn_radius});
+    const trackline::Plant<trackline::Nomoto, WaypointRoute> plant{
+        trackline::Nomoto(sc.vessel), trackline::Disturbance(sc.disturbance, sc.simulation.step), route, sc.rudder,
+        sc.metrics};
+    const trackline::Tlc controller(sc.resolved_controller().tlc);
+    std::vector<trackline::Sample> samples;
+    const trackline::RunResult result = trackline::simulate(plant, controller, sc.initial, sc.simulation,
+                                                            [&](const trackline::Sample& s) { samples.push_back(s); }, 1);
+    EXPECT_EQ(result.path_switches, static_cast<std::int64_t>(route.segment_count()) - 1) << "turn radius " << turn_radius;
+    ASSERT_FALSE(samples.empty());
+    EXPECT_TRUE(std::isfinite(samples.back().vessel.x));
+    EXPECT_LT(std::abs(samples.back().measurement.cross_track), 20.0) << "turn radius " << turn_radius;
+  }
 }
 
 }  // namespace
