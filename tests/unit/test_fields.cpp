@@ -18,6 +18,8 @@
 #include "trackline/core/error.hpp"
 #include "trackline/core/fields.hpp"
 #include "trackline/core/fields_markdown.hpp"
+#include "trackline/guidance/circle_path.hpp"
+#include "trackline/guidance/waypoint_route.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace {
@@ -170,6 +172,19 @@ TEST(FieldTables, PlantPathAndMetrics) {
   expect_table_enforced(RudderLimits{0.61, 0.17}, "rudder", [](const RudderLimits& p) { p.validate(); });
   expect_table_enforced(StraightLinePath{}, "path", [](const StraightLinePath& p) { p.validate(); });
   expect_table_enforced(MetricsParams{}, "metrics", [](const MetricsParams& p) { p.validate(); });
+}
+
+TEST(FieldTables, CirclePathParams) {
+  const auto validate = [](const CirclePathParams& p) { p.validate(); };
+  expect_table_enforced(CirclePathParams{}, "path", validate);
+  expect_choices_enforced(CirclePathParams{}, "path", validate);
+}
+
+TEST(FieldTables, WaypointRoutePath) {
+  // The points are checked by hand; the numbers by the table, with and without fillets.
+  const auto validate = [](const WaypointRoutePath& p) { p.validate(); };
+  expect_table_enforced(WaypointRoutePath{{{0.0, 0.0}, {100.0, 0.0}, {100.0, 50.0}}, 10.0, 0.0}, "path", validate);
+  expect_table_enforced(WaypointRoutePath{{{0.0, 0.0}, {100.0, 0.0}, {100.0, 50.0}}, 10.0, 5.0}, "path", validate);
 }
 
 TEST(FieldTables, StructsWithoutTheirOwnValidate) {
