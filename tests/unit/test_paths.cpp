@@ -1,5 +1,5 @@
 // Waypoint routes and circles (guidance/waypoint_route.hpp, guidance/circle_path.hpp; model.md
-// M24-M27 (path frames)): the frames of lines and arcs at hand-computed points, the sign
+// M26-M28, path frames): the frames of lines and arcs at hand-computed points, the sign
 // convention, switching along a route, the fillet geometry, the Serret-Frenet relations by
 // finite differences, and validation.
 #include <gtest/gtest.h>
@@ -116,7 +116,7 @@ TEST(CirclePath, CentreHasAFiniteFrameAndIsTooClose) {
   }
 }
 
-// Serret-Frenet (model.md M24-M27 (path frames)): along a straight-line motion at speed U
+// Serret-Frenet (model.md M26-M28, path frames): along a straight-line motion at speed U
 // and heading psi, dy_e/dt = U sin(psi - chi_p) and dchi_p/dt = kappa U cos(psi - chi_p) /
 // (1 - kappa y_e), by central differences of the frame.
 template <class FrameAt>

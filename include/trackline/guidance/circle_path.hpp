@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A circle followed in one direction, and the path frame of a vessel relative to it (model.md
-/// M24-M27 (path frames)). A Path (guidance/path.hpp) without discrete state: it never
+/// M26-M28, path frames). A Path (guidance/path.hpp) without discrete state: it never
 /// switches.
 
 #include <array>
@@ -73,7 +73,7 @@ struct CirclePathParams {
 
 /// The circle with its direction d = +1 (ccw) or -1 (cw) and curvature d / R computed once.
 ///
-/// Path frame of a vessel at (x, y) (model.md M24-M27 (path frames)), with
+/// Path frame of a vessel at (x, y) (model.md M26-M28, path frames), with
 /// phi = atan2(y - c_y, x - c_x) [rad] in (-pi, pi] and rho = |(x, y) - c| [m]:
 ///   cross-track  y_e = d (R - rho) [m] (positive to starboard of the direction of travel:
 ///                inside a ccw circle, outside a cw one),

@@ -91,7 +91,7 @@ struct RouteSegment {
 /// A route through waypoints (WaypointRoutePath) as segments built at construction: line 0,
 /// [arc 1], line 1, [arc 2], ..., line n-2 (arcs only with fillets, and none at a corner
 /// with no turn). One segment is active; frame() is its path frame and along_track is
-/// measured along it from its start (model.md M24-M27 (path frames)):
+/// measured along it from its start (model.md M26-M28, path frames):
 ///
 /// Line from its start s with tangent chi_p:
 ///   x_e = (x - s_x) cos chi_p + (y - s_y) sin chi_p [m],
