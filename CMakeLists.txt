@@ -40,6 +40,7 @@ add_library(trackline
   src/guidance/straight_line.cpp
   src/guidance/waypoint_route.cpp
   src/guidance/circle_path.cpp
+  src/guidance/path_params.cpp
   src/core/step_bound.cpp
   src/control/control.cpp
   src/sim/scenario.cpp

@@ -32,6 +32,12 @@ void throw_out_of_range(std::string_view where, std::string_view key, double val
   throw_parameter_error(key_path(where, key), value, range.message(value));
 }
 
+void throw_not_finite_coordinate(std::string_view where, std::string_view key, std::size_t index, double value) {
+  std::string path = key_path(where, key);
+  if (index != std::string_view::npos) path += '[' + std::to_string(index) + ']';
+  throw_parameter_error(path, value, "must be finite (each coordinate)");
+}
+
 void throw_not_one_of(std::string_view where, std::string_view key, double value,
                       std::span<const std::string_view> names) {
   std::string rule = "must be ";

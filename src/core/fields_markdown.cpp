@@ -53,4 +53,18 @@ std::string one_of(std::span<const std::string_view> names) {
 
 std::string code(std::string_view key) { return "`" + std::string(key) + "`"; }
 
+namespace {
+std::string point_text(const std::array<double, 2>& point) {
+  return "[" + format_number(point[0]) + ", " + format_number(point[1]) + "]";
+}
+}  // namespace
+
+std::string coordinates(const std::array<double, 2>& point) { return code(point_text(point)); }
+
+std::string coordinates(const std::vector<std::array<double, 2>>& points) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < points.size(); ++i) text += (i > 0 ? ", " : "") + point_text(points[i]);
+  return code(text + "]");
+}
+
 }  // namespace trackline::markdown

@@ -297,6 +297,31 @@ class Reader {
     mapping(value, path, field.ref(owner));
   }
 
+  /// `[x, y]`: a sequence of two finite numbers.
+  std::array<double, 2> point(const YAML::Node& value, const std::string& path) {
+    if (!value.IsSequence() || value.size() != 2)
+      fail(at_value(value, path), path, "expected a point [x, y], got " + describe(value));
+    return {yaml_.finite_number(value[0], at(value[0].Mark()), path + "[0]", false),
+            yaml_.finite_number(value[1], at(value[1].Mark()), path + "[1]", false)};
+  }
+
+  /// A point `[x, y]`, or a list of them `[[x, y], ...]` that replaces the whole list.
+  template <class S, class T>
+  void read(const CoordinatesField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner) {
+    if constexpr (CoordinatesField<S, T>::is_list) {
+      if (!value.IsSequence()) fail(at_value(value, path), path, "expected a list of points [x, y], got " + describe(value));
+      T points(value.size());
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::string item_path = path + '[' + std::to_string(i) + ']';
+        state_.origins[item_path] = at(value[i].Mark());
+        points[i] = point(value[i], item_path);
+      }
+      field.ref(owner) = std::move(points);
+    } else {
+      field.ref(owner) = point(value, path);
+    }
+  }
+
   /// A list in the file replaces the whole list.
   template <class S, class T>
   void read(const ListField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner) {
@@ -445,6 +470,24 @@ class Writer {
   }
 
   template <class S, class T>
+  void write(const CoordinatesField<S, T>& field, const S& value, const S& fallback, int depth, const std::string&) {
+    const auto point_text = [](const std::array<double, 2>& p) {
+      return "[" + yaml_number(p[0]) + ", " + yaml_number(p[1]) + "]";
+    };
+    const auto text_of = [&](const T& v) {
+      if constexpr (CoordinatesField<S, T>::is_list) {
+        std::string text = "[";
+        for (std::size_t i = 0; i < v.size(); ++i) text += (i > 0 ? ", " : "") + point_text(v[i]);
+        return text + "]";
+      } else {
+        return point_text(v);
+      }
+    };
+    const std::string text = text_of(field.get(value));
+    line(depth, field.key, text, value_comment(field.unit, field.doc, field.source, text, text_of(field.get(fallback))));
+  }
+
+  template <class S, class T>
   void write(const ListField<S, T>& field, const S& value, const S& fallback, int depth, const std::string& path) {
     const std::vector<T>& items = field.get(value);
     const std::string text = items.empty() ? "[]" : "";
@@ -522,6 +565,12 @@ Access<S> locate(const SectionField<S, T>& field, const KeyPath& key, std::size_
          "is a section, not a value: vary one of its keys (e.g. " + path + "." + std::string(keys_of(T{}).front()) +
              ")");
   return within<S>(locate_in(field.get(current), key, i + 1, path, origin), member_of(field));
+}
+
+template <class S, class T>
+Access<S> locate(const CoordinatesField<S, T>&, const KeyPath&, std::size_t, const std::string& path, const S&,
+                 const Origin& origin) {
+  fail(origin, path, "is a point or a list of points, which --set and sweeps do not vary: edit the file");
 }
 
 template <class S, class T>

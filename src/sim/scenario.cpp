@@ -72,6 +72,11 @@ void Scenario::validate() const {
   check_fields(initial, "initial");
   disturbance.validate("disturbance");
   path.validate("path");
+  if (path.type == PathType::circle && CirclePath(path.circle).too_close_to_centre(initial.x, initial.y))
+    throw ParameterError("initial.x",
+                         "the start (" + format_number(initial.x) + ", " + format_number(initial.y) +
+                             ") is within 1 % of path.radius of the circle's centre, where the path frame is undefined "
+                             "(model.md M27)");
   rudder.validate("rudder");
   controller.validate("controller");
   metrics.validate("metrics");
@@ -99,8 +104,19 @@ std::int64_t Scenario::record_every() const noexcept {
 }
 
 Plant<> make_plant(const Scenario& scenario) {
-  return Plant<>{Nomoto(scenario.vessel), Disturbance(scenario.disturbance, scenario.simulation.step),
-                 StraightLine(scenario.path), scenario.rudder, scenario.metrics};
+  if (scenario.path.type != PathType::line)
+    throw ParameterError("path.type", "make_plant(scenario) builds a line's plant; this path is " +
+                                          std::string(to_string(scenario.path.type)) + " (use make_path)");
+  return make_plant(scenario, StraightLine(scenario.path.line));
+}
+
+AnyPath make_path(const PathParams& path) {
+  path.validate("path");
+  switch (path.type) {
+    case PathType::waypoints: return WaypointRoute(path.waypoints);
+    case PathType::circle: return CirclePath(path.circle);
+    default: return StraightLine(path.line);
+  }
 }
 
 }  // namespace trackline

@@ -55,9 +55,9 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
       num(p + ".phase", a.disturbance.sines[i].phase, b.disturbance.sines[i].phase);
     }
   }
-  num("path.x0", a.path.x0, b.path.x0);
-  num("path.y0", a.path.y0, b.path.y0);
-  num("path.course", a.path.course, b.path.course);
+  num("path.x0", a.path.line.x0, b.path.line.x0);
+  num("path.y0", a.path.line.y0, b.path.line.y0);
+  num("path.course", a.path.line.course, b.path.line.course);
   num("rudder.max_angle", a.rudder.max_angle, b.rudder.max_angle);
   num("rudder.max_rate", a.rudder.max_rate, b.rudder.max_rate);
   const ControllerParams& ca = a.controller;
@@ -100,7 +100,7 @@ Scenario everything_changed() {
   s.initial = {-12.25, 0.1 + 0.2, -1.0 / 3.0, 1e-300};
   s.disturbance.constant = -0.05;
   s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
-  s.path = {10.0, -20.5, 0.7853981633974483};
+  s.path.line = {10.0, -20.5, 0.7853981633974483};
   s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
   s.controller.type = ControllerType::ndo_tlc;
   s.controller.tlc.model = {0.65, 0.35, 0.0, 5.5};
@@ -577,7 +577,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 60);  // the name, 9 sections, 3 subsections, the sine list and 46 values
+  EXPECT_EQ(keys, 67);  // the name, 9 sections, 3 subsections, the sine list and 53 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -641,7 +641,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 54u);  // the 60 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 61u);  // the 67 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

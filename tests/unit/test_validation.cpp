@@ -481,9 +481,9 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("disturbance.sine[1].amplitude", [](Scenario& s, double v) { s.disturbance.sines[1].amplitude = v; }, kNaN, kFinite);
   add("disturbance.sine[1].frequency", [](Scenario& s, double v) { s.disturbance.sines[1].frequency = v; }, -0.3, kNonnegative);
   add("disturbance.sine[0].phase", [](Scenario& s, double v) { s.disturbance.sines[0].phase = v; }, -kInf, kFinite);
-  add("path.x0", [](Scenario& s, double v) { s.path.x0 = v; }, kNaN, kFinite);
-  add("path.y0", [](Scenario& s, double v) { s.path.y0 = v; }, kInf, kFinite);
-  add("path.course", [](Scenario& s, double v) { s.path.course = v; }, kNaN, kFinite);
+  add("path.x0", [](Scenario& s, double v) { s.path.line.x0 = v; }, kNaN, kFinite);
+  add("path.y0", [](Scenario& s, double v) { s.path.line.y0 = v; }, kInf, kFinite);
+  add("path.course", [](Scenario& s, double v) { s.path.line.course = v; }, kNaN, kFinite);
   add("rudder.max_angle", [](Scenario& s, double v) { s.rudder.max_angle = v; }, 0.0, "must be > 0");
   add("rudder.max_rate", [](Scenario& s, double v) { s.rudder.max_rate = v; }, kNaN, "must be > 0");
   add("controller.type", [](Scenario& s, double v) { s.controller.type = static_cast<ControllerType>(static_cast<int>(v)); }, 5.0,
@@ -547,7 +547,7 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   const int sines = std::uniform_int_distribution<int>(0, 4)(rng);
   for (int i = 0; i < sines; ++i)
     s.disturbance.sines.push_back({uniform(rng, -1e6, 1e6), coin() ? 0.0 : scale(), uniform(rng, -1e3, 1e3)});
-  s.path = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3)};
+  s.path.line = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3)};
   s.rudder = {coin() ? kInf : scale(), coin() ? kInf : scale()};
   const std::array<ControllerType, 3> types{ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc};
   s.controller.type = types[std::uniform_int_distribution<std::size_t>(0, 2)(rng)];

@@ -9,6 +9,8 @@
 /// and `with_field`, the scenario reader and writer. Standard library only; the tables are
 /// constexpr and nothing here allocates except on the throwing path.
 
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -176,6 +178,21 @@ struct ListField : FieldDoc {
   [[nodiscard]] constexpr const std::vector<T>& get(const S& s) const noexcept { return read(s); }
 };
 
+/// A point [x, y] (std::array<double, 2>) or a list of points (std::vector of them) of S,
+/// written as YAML flow sequences `[x, y]` and `[[x, y], ...]` (`path.center`,
+/// `path.points`). The table checks that every coordinate is finite; the owner's validate()
+/// the rest (how many points, their spacing).
+template <class S, class T>
+struct CoordinatesField : FieldDoc {
+  using Struct = S;
+  using Value = T;
+  static constexpr bool is_list = !std::is_same_v<T, std::array<double, 2>>;
+  std::string_view unit{};  ///< of each coordinate
+  T& (*ref)(S&) noexcept;
+  const T& (*read)(const S&) noexcept;
+  [[nodiscard]] constexpr const T& get(const S& s) const noexcept { return read(s); }
+};
+
 /// A free-text std::string member of S (`name`).
 template <class S>
 struct TextField : FieldDoc {
@@ -250,6 +267,15 @@ template <auto... M, class S = detail::owner_of<M...>>
                          [](const S& s) noexcept -> const V& { return (s .* ... .* M); }};
 }
 
+/// The point or list of points reached through M..., with the coordinates' unit.
+template <auto... M, class S = detail::owner_of<M...>>
+[[nodiscard]] constexpr auto coordinates(FieldDoc doc, std::string_view unit) noexcept {
+  using T = detail::reached<S, M...>;
+  static_assert(std::is_same_v<T, std::array<double, 2>> || std::is_same_v<T, std::vector<std::array<double, 2>>>);
+  return CoordinatesField<S, T>{doc, unit, [](S& s) noexcept -> T& { return (s .* ... .* M); },
+                                [](const S& s) noexcept -> const T& { return (s .* ... .* M); }};
+}
+
 /// The std::string reached through M...
 template <auto... M, class S = detail::owner_of<M...>>
 [[nodiscard]] constexpr auto text(FieldDoc doc) noexcept {
@@ -279,6 +305,10 @@ template <class F>
 inline constexpr bool is_number = false;
 template <class S>
 inline constexpr bool is_number<NumberField<S>> = true;
+template <class F>
+inline constexpr bool is_coordinates = false;
+template <class S, class T>
+inline constexpr bool is_coordinates<CoordinatesField<S, T>> = true;
 template <class F>
 inline constexpr bool is_choice = false;
 template <class S, class E>
@@ -426,6 +456,10 @@ void for_each_number(S&& object, F&& f, const std::string& prefix = {}) {
 /// value and `range.message(value)`. Cold.
 [[noreturn]] void throw_out_of_range(std::string_view where, std::string_view key, double value, const Range& range);
 
+/// Throws `ParameterError` naming `where`.`key`[`index`] (no index when `index` is npos)
+/// and the non-finite coordinate `value`. Cold.
+[[noreturn]] void throw_not_finite_coordinate(std::string_view where, std::string_view key, std::size_t index, double value);
+
 /// Throws `ParameterError` naming `where`.`key`, `value` and "must be a, b or c". Cold.
 [[noreturn]] void throw_not_one_of(std::string_view where, std::string_view key, double value,
                                    std::span<const std::string_view> names);
@@ -454,6 +488,18 @@ void check_fields(const S& object, std::string_view where) {
                 const double value = one.get(object);
                 if (!one.range.contains(value)) [[unlikely]]
                   throw_out_of_range(where, one.key, value, one.range);
+              } else if constexpr (detail::is_coordinates<Field>) {
+                const auto& value = one.get(object);
+                if constexpr (Field::is_list) {
+                  for (std::size_t i = 0; i < value.size(); ++i)
+                    for (double c : value[i])
+                      if (!std::isfinite(c)) [[unlikely]]
+                        throw_not_finite_coordinate(where, one.key, i, c);
+                } else {
+                  for (double c : value)
+                    if (!std::isfinite(c)) [[unlikely]]
+                      throw_not_finite_coordinate(where, one.key, std::string_view::npos, c);
+                }
               } else if constexpr (detail::is_choice<Field>) {
                 const auto value = one.get(object);
                 if (!one.contains(value)) [[unlikely]] {

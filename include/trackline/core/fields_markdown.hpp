@@ -27,6 +27,10 @@ namespace markdown {
 [[nodiscard]] std::string one_of(std::span<const std::string_view> names);
 /// "`key`".
 [[nodiscard]] std::string code(std::string_view key);
+/// A point as the docs write it, "`[0, 0]`".
+[[nodiscard]] std::string coordinates(const std::array<double, 2>& point);
+/// A list of points, "`[]`" or "`[[0, 0], [100, 0]]`".
+[[nodiscard]] std::string coordinates(const std::vector<std::array<double, 2>>& points);
 }  // namespace markdown
 
 /// Appends the docs rows `| key | unit | default | rule | meaning (source) |` of every field
@@ -63,6 +67,11 @@ void append_key_rows(std::vector<std::string>& rows, const S& defaults, const st
                                    "list of mappings", markdown::meaning(field.doc, field.source)};
       rows.push_back(markdown::row(cells));
       append_key_rows(rows, typename Field::Item{}, path + "[i]");
+    } else if constexpr (detail::is_coordinates<Field>) {
+      const std::string cells[] = {markdown::code(path), std::string(field.unit), markdown::coordinates(field.get(owner)),
+                                   Field::is_list ? "list of `[x, y]`, each finite" : "`[x, y]`, each finite",
+                                   markdown::meaning(field.doc, field.source)};
+      rows.push_back(markdown::row(cells));
     } else {  // text
       const std::string cells[] = {markdown::code(path), "string", markdown::code(field.get(owner)), "",
                                    markdown::meaning(field.doc, field.source)};
@@ -94,6 +103,7 @@ template <class S>
     if constexpr (detail::is_section<Field>) kind = "mapping";
     if constexpr (detail::is_list<Field>) kind = "list";
     if constexpr (detail::is_choice<Field>) kind = "string";
+    if constexpr (detail::is_coordinates<Field>) kind = "list";
     if constexpr (std::is_same_v<Field, TextField<S>>) {
       kind = "string";
       meaning += "; default " + markdown::code(field.get(owner));

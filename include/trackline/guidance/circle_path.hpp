@@ -59,6 +59,8 @@ struct CirclePathParams {
 /// validate() checks by hand.
 [[nodiscard]] constexpr auto fields(std::type_identity<CirclePathParams>) noexcept {
   return std::tuple{
+      coordinates<&CirclePathParams::center>(
+          {.key = "center", .doc = "the centre [north, east] of `type: circle`", .source = "model.md M27"}, "m"),
       number<&CirclePathParams::radius>({.key = "radius",
                                          .unit = "m",
                                          .range = Range::positive(),

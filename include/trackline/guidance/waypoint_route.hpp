@@ -47,6 +47,11 @@ struct WaypointRoutePath {
 /// checks by hand.
 [[nodiscard]] constexpr auto fields(std::type_identity<WaypointRoutePath>) noexcept {
   return std::tuple{
+      coordinates<&WaypointRoutePath::points>(
+          {.key = "points",
+           .doc = "the waypoints [north, east] of `type: waypoints`, at least 2, no two equal in a row",
+           .source = "model.md M26"},
+          "m"),
       number<&WaypointRoutePath::switch_radius>({.key = "switch_radius",
                                                  .unit = "m",
                                                  .range = Range::nonnegative(),

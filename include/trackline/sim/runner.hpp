@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <variant>
 
 #include "trackline/core/rk4.hpp"
@@ -13,6 +14,8 @@
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/invariants.hpp"
+#include "trackline/guidance/circle_path.hpp"
+#include "trackline/guidance/waypoint_route.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline {
@@ -40,8 +43,22 @@ struct RunResult {
   Metrics metrics;
 };
 
-/// Builds the plant of a scenario (validates).
+/// The plant of a scenario whose path is `path` (the scenario's own, from make_path).
+template <Path P>
+[[nodiscard]] Plant<Nomoto, P> make_plant(const Scenario& scenario, P path) {
+  return Plant<Nomoto, P>{Nomoto(scenario.vessel), Disturbance(scenario.disturbance, scenario.simulation.step),
+                          std::move(path), scenario.rudder, scenario.metrics};
+}
+
+/// The plant of a scenario on a line (validates). @throws ParameterError if `path.type` is
+/// not `line` (make_path and the overload above serve every path).
 [[nodiscard]] Plant<> make_plant(const Scenario& scenario);
+
+/// Every path type a scenario can name, as the runner dispatches on them (one per PathType).
+using AnyPath = std::variant<StraightLine, WaypointRoute, CirclePath>;
+
+/// The path of `path.type` (validates). @throws ParameterError if `path` is invalid.
+[[nodiscard]] AnyPath make_path(const PathParams& path);
 
 /// Sink that records nothing.
 struct NoRecorder {
@@ -202,11 +219,15 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
 template <class Recorder = NoRecorder>
 RunResult simulate(const Scenario& scenario, Recorder&& record = Recorder{}, std::int64_t record_every = 0) {
   scenario.validate();
-  const Plant<> plant = make_plant(scenario);
   const Controller controller = make_controller(scenario.resolved_controller());
   return std::visit(
-      [&](const auto& c) { return simulate(plant, c, scenario.initial, scenario.simulation, record, record_every); },
-      controller);
+      [&](auto path) {
+        const auto plant = make_plant(scenario, std::move(path));
+        return std::visit(
+            [&](const auto& c) { return simulate(plant, c, scenario.initial, scenario.simulation, record, record_every); },
+            controller);
+      },
+      make_path(scenario.path));
 }
 
 }  // namespace trackline

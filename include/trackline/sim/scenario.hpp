@@ -13,7 +13,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/metrics/metrics.hpp"
-#include "trackline/guidance/straight_line.hpp"
+#include "trackline/guidance/path_params.hpp"
 #include "trackline/plant/disturbance.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
@@ -111,7 +111,7 @@ struct Scenario {
   NomotoParams vessel;            ///< the true vessel
   VesselState initial{0.0, 300.0, 0.0, 0.0};  ///< paper Table 1; x, y, psi, r each finite
   DisturbanceParams disturbance;  ///< eta(t)
-  StraightLinePath path;          ///< the track line (paper: the x axis)
+  PathParams path;                ///< the path to follow (paper: the x axis)
   RudderLimits rudder;            ///< off by default (paper)
   MetricsParams metrics;          ///< how the run is scored (the same for every controller)
   ControllerParams controller;    ///< controller.tlc.model is the design model
@@ -144,7 +144,8 @@ struct Scenario {
       section<&Scenario::initial>({.key = "initial", .doc = "initial state", .source = "paper Table 1"}),
       section<&Scenario::disturbance>(
           {.key = "disturbance", .doc = "the yaw-channel uncertainty η(t)", .source = "model.md M4"}),
-      section<&Scenario::path>({.key = "path", .doc = "the straight track line", .source = "model.md §1"}),
+      section<&Scenario::path>(
+          {.key = "path", .doc = "the path: a line, a waypoint route or a circle", .source = "model.md §1, §1.1"}),
       section<&Scenario::rudder>({.key = "rudder", .doc = "steering machine limits", .source = "model.md M20"}),
       section<&Scenario::controller>(
           {.key = "controller", .doc = "the path-following controller", .source = "model.md §3-5"}),
