@@ -60,7 +60,7 @@ struct Column {
   double (*value)(const Sample&);
 };
 
-constexpr std::array<Column, 12> columns{{
+constexpr std::array<Column, 16> columns{{
     {"t_s", [](const Sample& s) { return s.time; }},
     {"x_m", [](const Sample& s) { return s.vessel.x; }},
     {"y_m", [](const Sample& s) { return s.vessel.y; }},
@@ -73,6 +73,10 @@ constexpr std::array<Column, 12> columns{{
     {"we_nominal_rad", [](const Sample& s) { return s.control.nominal_we; }},
     {"eta_rad_s2", [](const Sample& s) { return s.eta; }},
     {"eta_hat_rad_s2", [](const Sample& s) { return s.control.disturbance_estimate; }},
+    {"along_track_m", [](const Sample& s) { return s.frame.along_track; }},
+    {"path_tangent_rad", [](const Sample& s) { return s.frame.tangent; }},
+    {"curvature_1_m", [](const Sample& s) { return s.frame.curvature; }},
+    {"segment", [](const Sample& s) { return static_cast<double>(s.segment); }},
 }};
 
 }  // namespace
@@ -92,8 +96,8 @@ std::string trajectory_header() {
 }
 
 // Every number is given number_capacity characters of room; the last one starts after at
-// most 11 numbers of longest_number and their commas (11 x 25 + 32 = 307 <= 384), and the
-// longest row is 12 x 24 + 12 separators = 300.
+// most 15 numbers of longest_number and their commas (15 x 25 + 32 = 407 <= 512), and the
+// longest row is 16 x 24 + 16 separators = 400.
 static_assert(trajectory_row_capacity >= (columns.size() - 1) * (longest_number + 1) + number_capacity);
 static_assert(trajectory_row_capacity >= columns.size() * (longest_number + 1));
 

@@ -17,8 +17,9 @@
 namespace trackline::io {
 namespace {
 
-/// The trajectory row of a sample whose twelve values are `v` (the column order of csv.hpp).
-std::string row_of(const std::array<double, 12>& v) {
+/// The trajectory row of a sample whose fifteen numbers are `v` (the column order of csv.hpp)
+/// on route segment 7.
+std::string row_of(const std::array<double, 15>& v) {
   Sample s{};
   s.time = v[0];
   s.vessel = {v[1], v[2], v[3], v[4]};
@@ -29,6 +30,10 @@ std::string row_of(const std::array<double, 12>& v) {
   s.control.nominal_we = v[9];
   s.eta = v[10];
   s.control.disturbance_estimate = v[11];
+  s.frame.along_track = v[12];
+  s.frame.tangent = v[13];
+  s.frame.curvature = v[14];
+  s.segment = 7;
   TrajectoryRowBuffer buffer;
   return std::string(format_trajectory_row(s, buffer));
 }
@@ -46,17 +51,20 @@ TEST(TrajectoryCsv, NumbersAreFormatNumbersText) {
                              inf,
                              -inf,
                              std::numeric_limits<double>::quiet_NaN(),
-                             300.0};
+                             300.0,
+                             -1e-300,
+                             2.5,
+                             1.0 / 3.0};
   Random random(20180601);
   for (int i = 0; i < 1200; ++i) values.push_back(std::bit_cast<double>(random.next()));  // any bits: NaNs too
-  for (std::size_t first = 0; first + 12 <= values.size(); first += 12) {
-    std::array<double, 12> v{};
+  for (std::size_t first = 0; first + 15 <= values.size(); first += 15) {
+    std::array<double, 15> v{};
     std::string expected;
-    for (std::size_t k = 0; k < 12; ++k) {
+    for (std::size_t k = 0; k < 15; ++k) {
       v[k] = values[first + k];
       expected += (k > 0 ? "," : "") + format_number(v[k]);
     }
-    EXPECT_EQ(row_of(v), expected + "\n");
+    EXPECT_EQ(row_of(v), expected + ",7\n");
   }
 }
 

@@ -44,6 +44,15 @@ concept SwitchingPath = Path<P> && requires(P p, const P cp, const Pose pose) {
   { p.advance() } noexcept;
 };
 
+/// The active segment of a path with segments (a route's `active_segment()`), else 0.
+template <Path P>
+[[nodiscard]] constexpr std::size_t active_segment_of(const P& path) noexcept {
+  if constexpr (requires { { path.active_segment() } -> std::convertible_to<std::size_t>; })
+    return path.active_segment();
+  else
+    return 0;
+}
+
 /// What a path-following controller measures: the path frame's cross-track error and the
 /// heading relative to the path tangent, and the yaw rate (model.md M0).
 /// The heading error is wrapped, psi_e = ssa(psi - chi_p) (model.md M29), so that it stays

@@ -60,7 +60,7 @@ class TrajectoryRecorder {
 
 /// Room for one trajectory row: 12 numbers of at most 24 characters in the shortest
 /// round-trip form ("-2.2250738585072014e-308"), 11 commas and the "\n", with margin.
-inline constexpr std::size_t trajectory_row_capacity = 12 * 32;
+inline constexpr std::size_t trajectory_row_capacity = 16 * 32;
 /// Caller-owned storage for `format_trajectory_row`, reused from row to row.
 using TrajectoryRowBuffer = std::array<char, trajectory_row_capacity>;
 

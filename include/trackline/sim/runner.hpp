@@ -31,6 +31,7 @@ struct Sample {
   double eta;              ///< eta(t) [rad/s^2]
   PathFrame frame;         ///< the path frame of the pose (model.md M0)
   double scored_we;        ///< w_e scored with the metrics' k_m [rad] (M22)
+  std::int64_t segment;    ///< the path's active segment (0 for a path without segments)
 };
 
 /// The outcome of a run.
@@ -113,7 +114,8 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
                   st.applied_rudder,
                   st.environment.yaw_acceleration,
                   st.frame,
-                  st.scored_we};
+                  st.scored_we,
+                  static_cast<std::int64_t>(active_segment_of(path))};
   };
   constexpr double unlimited = std::numeric_limits<double>::infinity();
   // Read once: one predictable branch per step when off.
