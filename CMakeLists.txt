@@ -42,6 +42,7 @@ add_library(trackline
   src/guidance/circle_path.cpp
   src/core/step_bound.cpp
   src/control/control.cpp
+  src/control/los_pid.cpp
   src/sim/scenario.cpp
   src/sim/invariants.cpp
   src/metrics/metrics.cpp

@@ -203,6 +203,9 @@ void ControllerParams::validate(const char* where) const {
   tlc.validate(where);
   ndo.validate(field(where, "ndo").c_str());
   fdo.validate(field(where, "fdo").c_str());
+  los.validate(field(where, "los").c_str());
+  reference.validate(field(where, "reference").c_str());
+  pid.validate(field(where, "pid").c_str());
   for_each_controller([&]<class C>(std::type_identity<C>) { params_for<C>(*this).validate(where); });
 }
 

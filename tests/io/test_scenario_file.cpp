@@ -368,7 +368,7 @@ TEST(ScenarioFile, ControllerTypes) {
   EXPECT_EQ(parsed("controller: {type: ndo-tlc}\n").controller.type, ControllerType::ndo_tlc);
   EXPECT_EQ(parsed("controller: {type: fdo-tlc}\n").controller.type, ControllerType::fdo_tlc);
   const ScenarioError e = error_of("controller:\n  type: pid\n");
-  EXPECT_STREQ(e.what(), "s.yaml:2:9: controller.type: 'pid' is not one of tlc, ndo-tlc, fdo-tlc");
+  EXPECT_STREQ(e.what(), "s.yaml:2:9: controller.type: 'pid' is not one of tlc, ndo-tlc, fdo-tlc, los-pid");
   EXPECT_NE(error_of("controller: {type: FDO_TLC}\n").problem().find("did you mean 'fdo-tlc'?"), std::string::npos);
 }
 
@@ -577,7 +577,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 60);  // the name, 9 sections, 3 subsections, the sine list and 46 values
+  EXPECT_EQ(keys, 69);  // the name, 9 sections, 6 subsections, the sine list and 52 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -641,7 +641,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 54u);  // the 60 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 63u);  // the 69 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

@@ -155,7 +155,7 @@ TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
       {"grid: {controller.type: [tlc]}\n",
        "spec.yaml:2:8: grid.controller.type: the controllers are given by 'controllers', not varied as a key"},
       {"controllers: [tlc, pid]\ngrid: {}\n",
-       "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc"},
+       "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc, los-pid"},
       {"controllers: [tlc, tlc]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'tlc' is given twice"},
       {"set: {vessel.T: fast}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: expected a number, got 'fast'"},
       {"set: {vessel.T: -1}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"},

@@ -219,15 +219,15 @@ TEST(FieldTables, EveryNumberIsDescribed) {
     EXPECT_EQ(field.angle, field.extra_rule.find("2π") != std::string_view::npos) << path;
   });
   // vessel 4, initial 4, disturbance 1 + 2 sines x 3, path 3, rudder 2, controller 5 + model 4
-  // + ndo 1 + fdo 6, simulation 3, output 1, metrics 1.
-  EXPECT_EQ(paths.size(), 41u);
+  // + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3, output 1, metrics 1.
+  EXPECT_EQ(paths.size(), 47u);
 }
 
 TEST(FieldTables, KeysInFileOrder) {
   std::vector<std::string_view> keys;
   for_each_field(ControllerParams{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"type", "k", "zeta", "omega_n", "sold_time_constant", "sold_start",
-                                                 "command_we", "model", "ndo", "fdo"}));
+                                                 "command_we", "model", "ndo", "fdo", "los", "reference", "pid"}));
   keys.clear();
   for_each_field(Scenario{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "path", "rudder",

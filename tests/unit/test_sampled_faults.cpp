@@ -50,9 +50,23 @@ std::vector<double> overflowing_yaw_rates() {
   else return {1e200, -1e200, kMax};
 }
 
+// Whether r = +-DBL_MAX overflows C's first command at all. The LOS-PID baselines are linear
+// in r with the gain K_p T_d < 1 (0.56 at the defaults) and have no cubic, so no finite
+// measurement overflows them: the two tests below have nothing to refuse there.
+template <class C>
+bool overflows_at_max_yaw_rate() {
+  const C law = make_controller_of<C>(ControllerParams{});
+  for (const double r : {kMax, -kMax}) {
+    const Measurement m{0.0, 0.0, r};
+    if (!std::isfinite(law.evaluate(m, law.initial_state(m)).output.rudder)) return true;
+  }
+  return false;
+}
+
 // The fuzzer's reproducer (fuzz/corpus/controller_step/seed-*-absurd-finite): valid samples,
 // then a finite yaw rate whose cube overflows.
 TYPED_TEST(SampledFaults, OverflowingMeasurementIsRefusedAndTheStateKept) {
+  if (!overflows_at_max_yaw_rate<TypeParam>()) GTEST_SKIP() << "no finite yaw rate overflows this controller";
   auto& c = this->controller;
   ControlOutput last{};
   for (int n = 0; n < 20; ++n) {
@@ -80,6 +94,7 @@ TYPED_TEST(SampledFaults, OverflowingMeasurementIsRefusedAndTheStateKept) {
 // A fault on the first call after reset leaves the controller unset: rudder 0 held, and the
 // next valid sample initialises it exactly as on a fresh controller.
 TYPED_TEST(SampledFaults, FaultOnTheFirstCallLeavesTheControllerUnset) {
+  if (!overflows_at_max_yaw_rate<TypeParam>()) GTEST_SKIP() << "no finite yaw rate overflows this controller";
   auto& c = this->controller;
   const auto fresh_state = c.state();
   const ControlOutput out = c.update(Measurement{0.0, 0.0, kMax}, 0.01);

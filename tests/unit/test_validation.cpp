@@ -239,7 +239,7 @@ TEST(ValidationTable, FuzzyBasisRefusesWhatItsParamsRefuse) {
 TEST(ValidationTable, ControllerParamsTypeAndLyapunov) {
   ControllerParams p;
   p.type = static_cast<ControllerType>(9);
-  expect_rejected_with([&] { p.validate("controller"); }, "controller.type", 9.0, "must be tlc, ndo-tlc or fdo-tlc");
+  expect_rejected_with([&] { p.validate("controller"); }, "controller.type", 9.0, "must be tlc, ndo-tlc, fdo-tlc or los-pid");
   // P of M19 is checked under every type (the FDO part is validated whatever the type).
   ControllerParams q;
   q.type = ControllerType::tlc;
@@ -487,7 +487,7 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("rudder.max_angle", [](Scenario& s, double v) { s.rudder.max_angle = v; }, 0.0, "must be > 0");
   add("rudder.max_rate", [](Scenario& s, double v) { s.rudder.max_rate = v; }, kNaN, "must be > 0");
   add("controller.type", [](Scenario& s, double v) { s.controller.type = static_cast<ControllerType>(static_cast<int>(v)); }, 5.0,
-      "must be tlc, ndo-tlc or fdo-tlc");
+      "must be tlc, ndo-tlc, fdo-tlc or los-pid");
   // An explicit design model (controller_model_from_vessel = false) and the vessel's.
   add("controller.model.T", [](Scenario& s, double v) { s.controller_model_from_vessel = false; s.controller.tlc.model.T = v; },
       0.0, kPositive);
@@ -549,8 +549,8 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
     s.disturbance.sines.push_back({uniform(rng, -1e6, 1e6), coin() ? 0.0 : scale(), uniform(rng, -1e3, 1e3)});
   s.path = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3)};
   s.rudder = {coin() ? kInf : scale(), coin() ? kInf : scale()};
-  const std::array<ControllerType, 3> types{ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc};
-  s.controller.type = types[std::uniform_int_distribution<std::size_t>(0, 2)(rng)];
+  const auto& types = trackline::all_controller_types;  // every registered controller
+  s.controller.type = types[std::uniform_int_distribution<std::size_t>(0, types.size() - 1)(rng)];
   s.controller_model_from_vessel = coin();
   s.controller.tlc.model = nomoto();
   s.controller.tlc.guidance_gain = scale();
@@ -567,6 +567,14 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.controller.fdo.fuzzy.membership_width = scale();
   s.controller.fdo.fuzzy.membership_spacing =
       s.controller.fdo.fuzzy.membership_width * std::min(log_uniform(rng, 1e-6, 16.0), 16.0);
+  s.controller.los.lookahead = scale();
+  s.controller.los.integral_gain = scale();
+  s.controller.reference.omega = scale();
+  s.controller.reference.zeta = log_uniform(rng, 1e-3, 1e3);
+  s.controller.reference.max_rate = coin() ? 0.0 : scale();
+  // The PID loop must be Hurwitz: resolved T_i > 1/(2 zeta omega_n), T_i = 10/omega_n for 0.
+  const double routh = 1.0 / (2.0 * s.controller.tlc.damping * s.controller.tlc.natural_frequency);
+  s.controller.pid.integral_time = coin() && s.controller.tlc.damping > 0.05 ? 0.0 : routh * log_uniform(rng, 1.001, 1e6);
   // The step anywhere (log-uniformly) in (1e-6, 1] of its bound; a whole number of steps.
   const double bound = SimulationParams::max_step(s.vessel, s.resolved_controller());
   s.simulation.step = bound * std::min(log_uniform(rng, 1e-6, 1.0), 1.0);

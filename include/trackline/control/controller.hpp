@@ -17,6 +17,7 @@
 #include <variant>
 
 #include "trackline/control/fdo_tlc.hpp"
+#include "trackline/control/los_pid.hpp"
 #include "trackline/control/ndo_tlc.hpp"
 #include "trackline/control/sampled.hpp"
 #include "trackline/control/tlc.hpp"
@@ -75,10 +76,11 @@ struct ControllerList {
 };
 
 // ---- the registry ----------------------------------------------------------------------
-/// Every controller trackline runs, in the order of the paper's Table 2. Adding a controller:
+/// Every controller trackline runs: the paper's three in the order of its Table 2, then the
+/// baselines (control/los_pid.hpp). Adding a controller:
 /// its header (law, Params with their fields, name, display_name, step_bound), this line, and
 /// how its Params are assembled from the scenario's sections (params_for below).
-using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc>;
+using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc, LosPid>;
 
 /// Which registered controller: an index into `Controllers`. Scoped, never an int.
 class ControllerType {
@@ -90,6 +92,8 @@ class ControllerType {
 
   // The paper's three, by name (derived from the registry, so they cannot disagree with it).
   static const ControllerType tlc, ndo_tlc, fdo_tlc;
+  // The baselines.
+  static const ControllerType los_pid;
 
  private:
   std::uint8_t index_;
@@ -102,6 +106,7 @@ inline constexpr ControllerType controller_type_of{Controllers::index_of<C>()};
 inline constexpr ControllerType ControllerType::tlc = controller_type_of<Tlc>;
 inline constexpr ControllerType ControllerType::ndo_tlc = controller_type_of<NdoTlc>;
 inline constexpr ControllerType ControllerType::fdo_tlc = controller_type_of<FdoTlc>;
+inline constexpr ControllerType ControllerType::los_pid = controller_type_of<LosPid>;
 
 /// Every registered type, in registry order.
 inline constexpr auto all_controller_types = []<std::size_t... I>(std::index_sequence<I...>) {
@@ -119,13 +124,13 @@ constexpr decltype(auto) visit_controller_type(ControllerType type, F&& f) {
   return f(std::type_identity<Controllers::At<I>>{});
 }
 
-/// "tlc", "ndo-tlc", "fdo-tlc" (the scenario file's spelling); "unknown" past the registry.
+/// "tlc", "ndo-tlc", "fdo-tlc", "los-pid" (the scenario file's spelling); "unknown" past the registry.
 [[nodiscard]] constexpr std::string_view to_string(ControllerType type) noexcept {
   if (type.index() >= Controllers::size) return "unknown";
   return visit_controller_type(type, []<class C>(std::type_identity<C>) { return std::string_view(C::name); });
 }
 
-/// Display name used in tables and plots: "TLC", "NDO-TLC", "FDO-TLC".
+/// Display name used in tables and plots: "TLC", "NDO-TLC", "FDO-TLC", "LOS-PID".
 [[nodiscard]] constexpr std::string_view display_name(ControllerType type) noexcept {
   if (type.index() >= Controllers::size) return "unknown";
   return visit_controller_type(type, []<class C>(std::type_identity<C>) { return std::string_view(C::display_name); });
@@ -142,9 +147,12 @@ constexpr decltype(auto) visit_controller_type(ControllerType type, F&& f) {
 /// parameter sections the registered controllers are assembled from (params_for).
 struct ControllerParams {
   ControllerType type = ControllerType::fdo_tlc;
-  TlcParams tlc;  ///< shared by the TLC family
+  TlcParams tlc;  ///< shared by the TLC family; omega_n, zeta and model also by the PID
   NdoParams ndo;
   FdoParams fdo;
+  LosParams los;              ///< LOS and ILOS guidance (los-pid, ilos-pid)
+  ReferenceParams reference;  ///< the heading reference model (los-pid, ilos-pid)
+  PidParams pid;              ///< the PID heading autopilot (los-pid, ilos-pid)
   /// Validates every section (not only those `type` uses: a scenario stays valid when only
   /// the type changes) and each registered controller's assembled Params.
   void validate(const char* where = "controller") const;
@@ -160,6 +168,12 @@ struct ControllerParams {
       section<&ControllerParams::ndo>({.key = "ndo", .doc = "nonlinear disturbance observer (ndo-tlc)", .source = "model.md M16"}),
       section<&ControllerParams::fdo>(
           {.key = "fdo", .doc = "fuzzy disturbance observer (fdo-tlc)", .source = "model.md M17-M19"}),
+      section<&ControllerParams::los>(
+          {.key = "los", .doc = "line-of-sight guidance (los-pid, ilos-pid)", .source = "model.md M32-M33"}),
+      section<&ControllerParams::reference>(
+          {.key = "reference", .doc = "heading reference model (los-pid, ilos-pid)", .source = "model.md M34"}),
+      section<&ControllerParams::pid>(
+          {.key = "pid", .doc = "PID heading autopilot (los-pid, ilos-pid)", .source = "model.md M35-M36"}),
   };
 }
 
@@ -172,6 +186,14 @@ template <>
 [[nodiscard]] inline NdoTlcParams params_for<NdoTlc>(const ControllerParams& p) { return {p.tlc, p.ndo}; }
 template <>
 [[nodiscard]] inline FdoTlcParams params_for<FdoTlc>(const ControllerParams& p) { return {p.tlc, p.fdo}; }
+template <>
+[[nodiscard]] inline LosPidParams params_for<LosPid>(const ControllerParams& p) {
+  return {p.tlc, p.los, p.reference, p.pid};
+}
+template <>
+[[nodiscard]] inline LosPidParams params_for<IlosPid>(const ControllerParams& p) {
+  return {p.tlc, p.los, p.reference, p.pid};
+}
 
 /// One of the registered controllers, chosen at run time.
 using Controller = Controllers::Variant;
