@@ -53,8 +53,8 @@ Scenario lawn_mower(ControllerType type, double turn_radius, int paper_case = 1)
 }
 
 template <class F>
-void for_each_paper_controller(F&& f) {
-  for (ControllerType type : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc}) f(type);
+void for_each_controller_type(F&& f) {
+  for (ControllerType type : trackline::all_controller_types) f(type);
 }
 
 }  // namespace
@@ -62,7 +62,7 @@ void for_each_paper_controller(F&& f) {
 // On a circle the drift carries the curvature term (M30), so the nominal turns at U / R and
 // every TLC controller converges onto the circle from 20 m off, as on the line.
 TEST(Routes, EveryTlcControllerConvergesOntoACircle) {
-  for_each_paper_controller([](ControllerType type) {
+  for_each_controller_type([](ControllerType type) {
     const Scenario s = on_circle(type);
     std::vector<trackline::Sample> samples;
     const RunResult r = trackline::simulate(s, [&](const trackline::Sample& x) { samples.push_back(x); }, 100);
@@ -79,7 +79,7 @@ TEST(Routes, EveryTlcControllerConvergesOntoACircle) {
 // Every segment boundary of the route is crossed once, in order (5 legs: 4 switches; with
 // fillets 5 lines and 4 arcs: 8 transitions), and the vessel ends on the last leg.
 TEST(Routes, LawnMowerSwitchesEverySegmentOnce) {
-  for_each_paper_controller([](ControllerType type) {
+  for_each_controller_type([](ControllerType type) {
     for (double turn_radius : {0.0, 40.0}) {
       const Scenario s = lawn_mower(type, turn_radius);
       const RunResult r = trackline::simulate(s);
@@ -100,7 +100,7 @@ TEST(Routes, MovingTheWholeScenarioLeavesTheMetricsUnchanged) {
   const double angle = 0.7, dx = -1234.5, dy = 987.25;
   const double c = std::cos(angle), s = std::sin(angle);
   const auto move = [&](std::array<double, 2> p) { return std::array<double, 2>{dx + c * p[0] - s * p[1], dy + s * p[0] + c * p[1]}; };
-  for_each_paper_controller([&](ControllerType type) {
+  for_each_controller_type([&](ControllerType type) {
     const Scenario a = lawn_mower(type, 40.0, 3);
     Scenario b = a;
     for (auto& p : b.path.waypoints.points) p = move(p);
@@ -119,7 +119,7 @@ TEST(Routes, MovingTheWholeScenarioLeavesTheMetricsUnchanged) {
 
 // A route of two points is the line through them, bit for bit, until its end is passed.
 TEST(Routes, TwoPointRouteIsTheLineBitForBit) {
-  for_each_paper_controller([](ControllerType type) {
+  for_each_controller_type([](ControllerType type) {
     Scenario line = base(type, 3);
     line.path.line = {100.0, -50.0, std::atan2(3000.0, 4000.0)};
     line.initial = {100.0, 250.0, 0.0, 0.0};
@@ -139,7 +139,7 @@ TEST(Routes, TwoPointRouteIsTheLineBitForBit) {
 // The switches are located inside the step, so halving the step changes the metrics of a
 // route with sharp corners at RK4's order, not by the h U error of switching at a boundary.
 TEST(Routes, StepIndependentWithLocatedSwitches) {
-  for_each_paper_controller([](ControllerType type) {
+  for_each_controller_type([](ControllerType type) {
     Scenario coarse = lawn_mower(type, 0.0, 3);
     Scenario fine = coarse;
     coarse.simulation.step = 0.01;
