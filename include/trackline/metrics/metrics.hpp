@@ -46,6 +46,9 @@ struct Metrics {
   double max_abs_rudder = 0.0;     ///< max |delta| over the samples [rad]
   double total_rudder_variation = 0.0;  ///< sum |delta_{n+1} - delta_n| [rad] (M24)
   double tail_max_abs_y = 0.0;     ///< max |y| over the last 10 % of the run [m]
+  /// Segment transitions of the path during the run [-] (leg switches and fillet line/arc
+  /// transitions; 0 on a line or a circle). A count, held as a double like every index.
+  double switches = 0.0;
 };
 
 /// What part of a run an index of Metrics covers: a run that stopped early (non-finite) has
@@ -83,6 +86,8 @@ inline constexpr std::array metric_fields{
     MetricField{"max_abs_rudder", &Metrics::max_abs_rudder, "rad", "max |rudder|", "max |delta| over the samples"},
     MetricField{"total_rudder_variation", &Metrics::total_rudder_variation, "rad", "rudder variation",
                 "sum |delta_{n+1} - delta_n| (M24)"},
+    MetricField{"switches", &Metrics::switches, "-", "path switches",
+                "segment transitions of the path (leg switches, fillet line/arc transitions)"},
 };
 
 static_assert(metric_fields.size() * sizeof(double) == sizeof(Metrics), "every member of Metrics is in metric_fields");

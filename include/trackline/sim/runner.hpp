@@ -209,6 +209,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
   result.metrics.itae_y = x.metrics[2];
   result.metrics.max_abs_rudder = sampled.max_abs_rudder();
   result.metrics.total_rudder_variation = sampled.total_variation();
+  result.metrics.switches = static_cast<double>(result.path_switches);
   if (result.status != RunStatus::non_finite) {
     result.status = result.metrics.tail_max_abs_y <= sim.converged_cross_track ? RunStatus::converged
                                                                                 : RunStatus::not_converged;
