@@ -67,7 +67,7 @@ class NdoTlc {
     return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
   }
   /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
-  [[nodiscard]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
+  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
     const TlcTerms t = law_.evaluate(m, shared, s[0], s[1]);
     const double estimate = s[2] + observer_function(m.yaw_rate);
     const double rudder = t.nominal_control + t.stabilising_control - estimate * law_.inverse_rudder_effectiveness();

@@ -126,8 +126,10 @@ class TlcLaw {
   }
 
   /// The same with sin(m.heading) and an atan supplied by the closed loop, which has them
-  /// (core/signals.hpp): each stage computes each libm call once.
-  [[nodiscard]] TlcTerms evaluate(const Measurement& m, const SharedTerms& shared, double s1, double s2) const noexcept {
+  /// (core/signals.hpp): each stage computes each libm call once. Always inlined: it is
+  /// each stage's core, and a call would return its nine terms through memory.
+  [[nodiscard, gnu::always_inline]] TlcTerms evaluate(const Measurement& m, const SharedTerms& shared, double s1,
+                                                      double s2) const noexcept {
     const double sin_heading = shared.sin_heading;
     const double atan_ky = shared.atan(redefinition_.gain * m.cross_track);
     const double output_we = m.heading + atan_ky;
@@ -226,7 +228,7 @@ class Tlc {
     return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
   }
   /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
-  [[nodiscard]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
+  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
     const TlcTerms t = law_.evaluate(m, shared, s[0], s[1]);
     return {ControlOutput{t.nominal_control + t.stabilising_control, t.output_we, t.nominal_we, 0.0}, t};
   }

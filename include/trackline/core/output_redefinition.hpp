@@ -39,7 +39,8 @@ struct OutputRedefinition {
   /// Evaluates h and its partials at relative heading psi_e [rad], cross-track error y [m]
   /// and path curvature kappa [1/m]; the caller passes psi_e so that one atan serves both w_e
   /// and psi_e (model.md M7-M8, M30). kappa y < 1 (the vessel inside the radius of curvature).
-  [[nodiscard]] Drift drift_at_heading(double heading_psi, double cross_track, double curvature = 0.0) const noexcept {
+  [[nodiscard, gnu::always_inline]] Drift drift_at_heading(double heading_psi, double cross_track,
+                                                           double curvature = 0.0) const noexcept {
     const double ky = gain * cross_track;
     const double inv = 1.0 / (1.0 + ky * ky);
     const double s = std::sin(heading_psi);

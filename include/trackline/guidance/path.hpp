@@ -34,7 +34,8 @@ concept Path = requires(const P p, const Pose pose) {
 };
 
 /// A path with discrete state, e.g. the active leg of a route. `switching_function(pose)`
-/// is continuous along a trajectory; when it crosses from < 0 to >= 0 inside a step, the
+/// uses the pose's position and heading only (the runner may pass a pose without its
+/// direction cosines, Nomoto::position) and is continuous along a trajectory; when it crosses from < 0 to >= 0 inside a step, the
 /// runner locates the crossing (bisection on the step fraction), integrates to it, calls
 /// `advance()` and integrates the rest of the step with the new state. A path that never
 /// switches does not model this concept.

@@ -123,8 +123,11 @@ class WaypointRoute {
   /// Throws `ParameterError` naming "path".field unless `path` is valid.
   explicit WaypointRoute(const WaypointRoutePath& path);
 
-  /// The path frame of `pose` relative to the active segment (see the class comment).
-  [[nodiscard]] PathFrame frame(const Pose& pose) const noexcept { return frame(segments_[active_], pose); }
+  /// The path frame of `pose` relative to the active segment (see the class comment). Always
+  /// inlined: it runs in every RK4 stage, and a call returns the frame through memory.
+  [[nodiscard, gnu::always_inline]] PathFrame frame(const Pose& pose) const noexcept {
+    return frame(segments_[active_], pose);
+  }
 
   /// The path frame of `pose` relative to segment `i` (< segment_count()), active or not.
   [[nodiscard]] PathFrame frame_of(std::size_t i, const Pose& pose) const noexcept { return frame(segments_[i], pose); }
@@ -177,7 +180,7 @@ class WaypointRoute {
     return half + std::remainder(s.direction * (phi - s.start_angle) - half, 2.0 * std::numbers::pi);
   }
 
-  [[nodiscard]] static PathFrame frame(const RouteSegment& s, const Pose& pose) noexcept {
+  [[nodiscard, gnu::always_inline]] static PathFrame frame(const RouteSegment& s, const Pose& pose) noexcept {
     if (s.kind == RouteSegment::Kind::line) {
       const double dx = pose.x - s.start[0];
       const double dy = pose.y - s.start[1];

@@ -5,6 +5,7 @@
 /// owns time and state. The first model of the Vessel concept (plant/vessel.hpp).
 
 #include <cmath>
+#include <limits>
 #include <cstddef>
 #include <tuple>
 #include <type_traits>
@@ -87,6 +88,12 @@ class Nomoto {
   /// (paper eq. 2).
   [[nodiscard]] Pose pose(const State& s) const noexcept {
     return Pose{s.x, s.y, s.psi, s.r, s.psi, params_.speed, std::cos(s.psi), std::sin(s.psi)};
+  }
+  /// The pose without its direction cosines (NaN): what a switching function needs (position
+  /// and heading), without the sincos call of pose() (plant/vessel.hpp, SwitchingPath).
+  [[nodiscard]] Pose position(const State& s) const noexcept {
+    constexpr double unset = std::numeric_limits<double>::quiet_NaN();
+    return Pose{s.x, s.y, s.psi, s.r, s.psi, params_.speed, unset, unset};
   }
 
   /// Time derivative of the state for rudder delta [rad] in `environment` at time t [s]

@@ -148,12 +148,7 @@ class ClosedLoop {
     const double metric_argument = metric_gain_ * m.cross_track;
     const SharedTerms shared{relative_heading_sine(pose, frame), relative_heading_cosine(pose, frame), metric_argument,
                              std::atan(metric_argument)};
-    const typename C::Evaluation e = [&] {
-      if constexpr (TakesSharedTerms<C>)
-        return controller_.evaluate(m, shared, x.controller);
-      else
-        return controller_.evaluate(m, x.controller);
-    }();
+    const typename C::Evaluation e = evaluate_controller(m, shared, x.controller);
     const double applied = rudder_.apply(e.output.rudder, previous_rudder, elapsed);
     const double scored_we = m.heading + shared.atan_value;  // M22
     const double abs_y = std::abs(m.cross_track);
@@ -176,6 +171,16 @@ class ClosedLoop {
   [[nodiscard]] const RudderLimits& rudder() const noexcept { return rudder_; }
 
  private:
+  /// The controller's evaluation, with the shared terms when it takes them. Always inlined
+  /// like derivative() (a call would return the evaluation through memory).
+  [[nodiscard, gnu::always_inline]] typename C::Evaluation evaluate_controller(const Measurement& m, const SharedTerms& shared,
+                                                                         const typename C::State& s) const noexcept {
+    if constexpr (TakesSharedTerms<C>)
+      return controller_.evaluate(m, shared, s);
+    else
+      return controller_.evaluate(m, s);
+  }
+
   [[nodiscard]] typename V::State vessel_derivative(const typename V::State& v, const Pose& pose, double rudder,
                                                     const EnvironmentSample& environment, double t) const noexcept {
     if constexpr (VesselTakesPose<V>)

@@ -66,6 +66,16 @@ struct NoRecorder {
   void operator()(const Sample&) const noexcept {}
 };
 
+/// What a switching function is evaluated on: the vessel's position (Nomoto::position, no
+/// sincos) when it offers one, else its pose.
+template <Vessel V>
+[[nodiscard]] Pose switching_pose(const V& vessel, const typename V::State& state) noexcept {
+  if constexpr (requires { { vessel.position(state) } noexcept -> std::same_as<Pose>; })
+    return vessel.position(state);
+  else
+    return vessel.pose(state);
+}
+
 /// The most switches of a path inside one step; a path that asks for more (a switching
 /// function that stays >= 0 after advance) is advanced no further in that step.
 inline constexpr int max_path_switches_per_step = 16;
@@ -96,7 +106,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
   SampledMetrics sampled;
   if constexpr (SwitchingPath<P>) {
     // A vessel that starts past a switching point starts on the segment it is on.
-    for (int i = 0; i < max_path_switches_per_step && path.switching_function(plant.vessel.pose(initial)) >= 0.0; ++i) {
+    for (int i = 0; i < max_path_switches_per_step && path.switching_function(switching_pose(plant.vessel, initial)) >= 0.0; ++i) {
       path.advance();
       ++result.path_switches;
     }
@@ -145,7 +155,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
     }
     const double start_rudder = rudder;
     State next = rk4_step(
-        [&](double fraction, const State& xs) {
+        [&](double fraction, const State& xs) __attribute__((always_inline)) {
           const bool middle = fraction < 1.0;
           const double stage_time = middle ? t + 0.5 * h : static_cast<double>(n + 1) * h;
           return loop.derivative(stage_time, xs, middle ? environment.middle : environment.end, start_rudder,
@@ -167,14 +177,14 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
       State from_state = x;
       double from = 0.0;
       for (int i = 0; i < max_path_switches_per_step; ++i) {
-        if (!(path.switching_function(plant.vessel.pose(next.vessel)) >= 0.0)) break;
+        if (!(path.switching_function(switching_pose(plant.vessel, next.vessel)) >= 0.0)) break;
         double inside = from;  // the switching function is < 0 here ...
         double outside = h;    // ... and >= 0 here
-        if (!(path.switching_function(plant.vessel.pose(from_state.vessel)) >= 0.0)) {
+        if (!(path.switching_function(switching_pose(plant.vessel, from_state.vessel)) >= 0.0)) {
           for (int k = 0; k < 40; ++k) {
             const double middle = 0.5 * (inside + outside);
             const State trial = substep(from_state, from, middle - from);
-            (path.switching_function(plant.vessel.pose(trial.vessel)) >= 0.0 ? outside : inside) = middle;
+            (path.switching_function(switching_pose(plant.vessel, trial.vessel)) >= 0.0 ? outside : inside) = middle;
           }
           from_state = substep(from_state, from, outside - from);
           from = outside;
