@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "exit_code.hpp"
+#include "trackline/output/atomic_file.hpp"
+#include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
 
@@ -25,6 +27,8 @@ struct Command {
 [[nodiscard]] Command add_reproduce(CLI::App& parent);
 /// `trackline run SCENARIO`: simulate one scenario file (run.cpp).
 [[nodiscard]] Command add_run(CLI::App& parent);
+/// `trackline compare SCENARIO`: one scenario with several controllers (compare.cpp).
+[[nodiscard]] Command add_compare(CLI::App& parent);
 /// `trackline check SCENARIO`: validate and print the resolved scenario (check.cpp).
 [[nodiscard]] Command add_check(CLI::App& parent);
 /// `trackline defaults`: print a commented default scenario (defaults.cpp).
@@ -39,6 +43,20 @@ struct Command {
 /// @return run_failed if any run failed, else success. Shared by sweep and merge (sweep.cpp).
 [[nodiscard]] ExitCode report_sweep_result(const std::filesystem::path& dir, const io::SweepInfo& info,
                                            const std::vector<io::CaseRow>& rows, bool no_figures);
+
+/// Adds to `batch` the gnuplot scripts DIR/route.gp and DIR/signals.gp of the runs of
+/// `scenario` whose trajectory CSVs are `curves` (final names; their temporaries in `batch`
+/// must be complete on disk) and whose tracks span `extent`. Unless `no_figures` or gnuplot is
+/// not on PATH, runs gnuplot on them to write DIR/route.{png,svg} and DIR/signals.{png,svg}
+/// into the batch. Shared by run and compare (figures.cpp).
+/// @return whether the figures were rendered.
+/// @throws OutputError (write) if a script cannot be written or gnuplot fails.
+bool add_route_figures(io::OutputBatch& batch, const std::filesystem::path& dir, const Scenario& scenario,
+                       const std::vector<io::FigureCurve>& curves, const io::PlaneExtent& extent, bool no_figures);
+
+/// After the batch of add_route_figures is committed: if the figures were wanted but gnuplot
+/// was missing, says so on stderr with the command that renders them.
+void report_route_figures(const std::filesystem::path& dir, bool rendered, bool no_figures);
 
 /// Adds the repeatable `--set key.path=value` option.
 void add_set_option(CLI::App& command, std::vector<std::string>& overrides);

@@ -12,7 +12,7 @@ namespace trackline::cli {
 /// What `trackline` returns to the shell.
 enum class ExitCode : int {
   success = 0,            ///< done; also for a run that ends not_converged
-  run_failed = 1,         ///< run: the run became non-finite; sweep/merge: some case failed
+  run_failed = 1,         ///< run: the run became non-finite; compare: one of its runs did; sweep/merge: some case failed
   usage = 64,             ///< bad command line: unknown flag, missing argument (EX_USAGE)
   invalid_scenario = 65,  ///< invalid scenario or --set override (EX_DATAERR)
   no_input = 66,          ///< scenario file missing or unreadable (EX_NOINPUT)
@@ -35,7 +35,8 @@ inline constexpr std::array<ExitCodeDoc, 8> exit_code_docs{{
     {ExitCode::success, "success (a run that ends not_converged also succeeds)"},
     {ExitCode::run_failed,
      "run: the run became non-finite (summary.json is written and names the step and time); sweep, merge: at "
-     "least one case failed (all outputs are written, failures carry their reason)"},
+     "least one case failed (all outputs are written, failures carry their reason); compare: a controller's run "
+     "became non-finite"},
     {ExitCode::usage, "usage error: unknown flag, missing or malformed argument"},
     {ExitCode::invalid_scenario,
      "invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value, bad --set"},

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   // At most one; "none" is reported after parsing, so that an unknown word is named first.
   app.require_subcommand(0, 1);
   const std::array commands{trackline::cli::add_reproduce(app), trackline::cli::add_run(app),
-                            trackline::cli::add_check(app),     trackline::cli::add_defaults(app),
+                            trackline::cli::add_compare(app),   trackline::cli::add_check(app),     trackline::cli::add_defaults(app),
                             trackline::cli::add_sweep(app),     trackline::cli::add_merge(app)};
   app.footer(trackline::cli::exit_code_epilog());
   for (const auto& command : commands)
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
 
   const auto chosen = std::find_if(commands.begin(), commands.end(), [](const auto& c) { return c.app->parsed(); });
   if (chosen == commands.end()) {
-    print_diagnostic("a command is required: reproduce, run, check, defaults, sweep or merge (see trackline --help)");
+    print_diagnostic("a command is required: reproduce, run, compare, check, defaults, sweep or merge (see trackline --help)");
     return to_int(ExitCode::usage);
   }
   try {

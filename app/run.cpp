@@ -1,6 +1,6 @@
 /// @file
-/// `trackline run SCENARIO [--out DIR] [--set ...]`: simulate one scenario and write its
-/// trajectory and summary.
+/// `trackline run SCENARIO [--out DIR] [--set ...] [--no-figures]`: simulate one scenario and
+/// write its trajectory, summary and route and signals figures.
 
 #include <filesystem>
 #include <iostream>
@@ -20,10 +20,22 @@ struct RunOptions {
   std::string scenario;
   std::string out = "out/run";
   std::vector<std::string> overrides;
+  bool no_figures = false;
 };
 
-/// Loads, simulates, writes DIR/trajectory.csv and DIR/summary.json together, prints the
-/// summary. The trajectory is streamed to its temporary row by row as the run records it,
+/// Streams each sample to the trajectory CSV and keeps the extent of the track, which sizes
+/// a line path in the route figure. Allocation-free like the writer it wraps.
+struct TrackingCsvWriter {
+  io::TrajectoryCsvWriter* csv;
+  io::PlaneExtent* extent;
+  void operator()(const Sample& sample) noexcept {
+    (*csv)(sample);
+    extent->add(sample.vessel.x, sample.vessel.y);
+  }
+};
+
+/// Loads, simulates, writes DIR/trajectory.csv, DIR/summary.json and the figures
+/// (add_route_figures) together, prints the summary. The trajectory is streamed to its temporary row by row as the run records it,
 /// so memory stays flat whatever the step and row counts; the summary follows the run, and
 /// both become visible together at the commit. A non-finite run is a whole, valid result
 /// (the summary names the step), but not a success: exit 1.
@@ -35,13 +47,28 @@ ExitCode run(const RunOptions& options) {
 
   // Any exception from here to the commit destroys the batch, which removes the temporaries.
   io::OutputBatch batch;
-  io::TrajectoryCsvWriter trajectory(batch.open(dir / "trajectory.csv"));
-  const RunResult result = simulate(scenario, trajectory, scenario.record_every());
+  std::ostream& trajectory_stream = batch.open(dir / "trajectory.csv");
+  io::TrajectoryCsvWriter trajectory(trajectory_stream);
+  io::PlaneExtent extent;
+  const RunResult result = simulate(scenario, TrackingCsvWriter{&trajectory, &extent}, scenario.record_every());
   batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, result)));
+  // gnuplot reads the trajectory's temporary, so all of it must be on disk first; a failed
+  // write still surfaces at the commit.
+  trajectory_stream.flush();
+  // A non-finite run keeps its scripts but is not rendered: its curves end where it failed,
+  // often after a step or two, and gnuplot would only warn about empty ranges. Neither is a
+  // trajectory whose write failed: the commit reports that failure.
+  const bool failed = result.status == RunStatus::non_finite;
+  const bool rendered =
+      add_route_figures(batch, dir, scenario, {{std::string(display_name(scenario.controller.type)), dir / "trajectory.csv"}},
+                        extent, options.no_figures || failed || !trajectory_stream.good());
   batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
 
   std::cout << io::summary_text(scenario, result);
-  std::cout << "wrote " << (dir / "trajectory.csv").string() << ", " << (dir / "summary.json").string() << '\n';
+  std::cout << "wrote " << (dir / "trajectory.csv").string() << ", " << (dir / "summary.json").string() << ", "
+            << (dir / "{route,signals}.gp").string() << (rendered ? ", " + (dir / "{route,signals}.{png,svg}").string() : "")
+            << '\n';
+  report_route_figures(dir, rendered, options.no_figures || failed);
   if (result.status == RunStatus::non_finite) {
     print_diagnostic("the run became non-finite at step " + std::to_string(result.failed_step) + " (t = " +
                      io::format_short(result.failed_time) + " s); see " + (dir / "summary.json").string());
@@ -55,9 +82,12 @@ ExitCode run(const RunOptions& options) {
 Command add_run(CLI::App& parent) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* app = parent.add_subcommand(
-      "run", "Simulate a scenario; write DIR/trajectory.csv and DIR/summary.json and print the summary");
+      "run", "Simulate a scenario; write DIR/trajectory.csv, DIR/summary.json and the route and signals figures, and print "
+      "the summary");
   app->footer(
-      "\nThe trajectory has one row per output.interval; both files are written together or not at all. "
+      "\nThe trajectory has one row per output.interval. The figures: DIR/route.gp (the path, waypoints, switch "
+      "circles and the track in the plane) and DIR/signals.gp (w_e, cross-track error and rudder over time) and, with "
+      "gnuplot on PATH, their .png and .svg (not for a non-finite run). All files are written together or not at all. "
       "A run that ends not_converged exits 0; one that becomes non-finite still writes both files "
       "(summary.json names the step and time) and exits 1.\n");
   app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
@@ -66,6 +96,7 @@ Command add_run(CLI::App& parent) {
       ->type_name("DIR")
       ->capture_default_str();
   add_set_option(*app, options->overrides);
+  app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
   return {app, [options] { return run(*options); }};
 }
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <numbers>
 #include <stdexcept>
 
 #include "trackline/core/error.hpp"
@@ -203,6 +204,206 @@ do for [pass = 1:2] {
 }
 set output
 )";
+  return s;
+}
+
+namespace {
+
+/// The curve styles of the comparison figures: Okabe-Ito colours with distinct dash
+/// patterns, so that up to max_comparison_curves runs stay apart in print and for
+/// colour-blind readers; style 100 draws the path, 101 the switch circles.
+constexpr const char* comparison_styles = R"(set linetype 1 lc rgb '#0072B2' lw 2 dt 1
+set linetype 2 lc rgb '#D55E00' lw 2 dt 2
+set linetype 3 lc rgb '#009E73' lw 2 dt 4
+set linetype 4 lc rgb '#CC79A7' lw 2 dt 5
+set linetype 5 lc rgb '#E69F00' lw 2 dt 1
+set linetype 6 lc rgb '#56B4E9' lw 2 dt 2
+set linetype 7 lc rgb '#999933' lw 2 dt 4
+set linetype 8 lc rgb '#882255' lw 2 dt 5
+set style line 100 lc rgb '#000000' lw 1.5 dt 3
+set style line 101 lc rgb '#777777' lw 1 dt 1
+set grid lc rgb '#d8d8d8' lw 1
+set border lw 1.2
+set tics nomirror out
+)";
+
+void check_curve_count(const char* function, std::size_t count) {
+  if (count == 0 || count > max_comparison_curves)
+    throw std::invalid_argument(std::string(function) + ": a figure needs 1 to " +
+                                std::to_string(max_comparison_curves) + " curves, not " + std::to_string(count));
+}
+
+/// The two passes of a comparison script: PNG, then SVG, both `size`.
+std::string render_passes(const std::string& size, const std::string& font) {
+  return "do for [pass = 1:2] {\n"
+         "  if (pass == 1) {\n"
+         "    set terminal pngcairo size " + size + " enhanced font '" + font + "' linewidth 1\n"
+         "    set output png\n"
+         "  } else {\n"
+         "    set terminal svg size " + size + " dynamic enhanced font '" + font + "' linewidth 1\n"
+         "    set output svg\n"
+         "  }\n";
+}
+
+using Polyline = std::vector<std::array<double, 2>>;
+
+/// An inline gnuplot data block `$name` of (x, y) rows with a header; polylines are
+/// separated by a blank line, so that `with lines` does not join them.
+std::string data_block(const std::string& name, const std::vector<Polyline>& lines) {
+  std::string s = "$" + name + " << EOD\nx,y\n";
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) s += "\n";
+    for (const auto& [x, y] : lines[i]) s += format_number(x) + "," + format_number(y) + "\n";
+  }
+  return s + "EOD\n";
+}
+
+/// A circle as a closed polyline of 181 points.
+Polyline circle_points(std::array<double, 2> center, double radius) {
+  Polyline points;
+  for (int i = 0; i <= 180; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 180.0;
+    points.push_back({center[0] + radius * std::cos(a), center[1] + radius * std::sin(a)});
+  }
+  return points;
+}
+
+/// The segment of `line` that spans the projection of `extent` onto it, with a margin of 5 %
+/// (at least 10 m) each side; 0 to 100 m from (x0, y0) without tracks.
+Polyline line_segment(const StraightLinePath& line, const PlaneExtent& extent) {
+  const double c = std::cos(line.course), s = std::sin(line.course);
+  double lo = 0.0, hi = 100.0;
+  if (!extent.empty()) {
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    for (double x : {extent.min_x, extent.max_x})
+      for (double y : {extent.min_y, extent.max_y}) {
+        const double along = (x - line.x0) * c + (y - line.y0) * s;
+        lo = std::min(lo, along);
+        hi = std::max(hi, along);
+      }
+    const double margin = std::max(0.05 * (hi - lo), 10.0);
+    lo -= margin;
+    hi += margin;
+  }
+  return {{line.x0 + lo * c, line.y0 + lo * s}, {line.x0 + hi * c, line.y0 + hi * s}};
+}
+
+}  // namespace
+
+void PlaneExtent::add(double x, double y) noexcept {
+  if (!std::isfinite(x) || !std::isfinite(y)) return;
+  min_x = std::min(min_x, x);
+  max_x = std::max(max_x, x);
+  min_y = std::min(min_y, y);
+  max_y = std::max(max_y, y);
+}
+
+void PlaneExtent::add(const PlaneExtent& other) noexcept {
+  if (other.empty()) return;
+  add(other.min_x, other.min_y);
+  add(other.max_x, other.max_y);
+}
+
+std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir) {
+  check_curve_count("gnuplot_route_script", figure.curves.size());
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::vector<fs::path> data;
+  for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
+  std::string s = preamble(figure.title, figure.name, data, base);
+
+  // The path's geometry, computed here from the scenario's path section.
+  const PathParams& path = figure.path;
+  std::vector<Polyline> path_lines, switch_circles;
+  Polyline waypoints;
+  std::string path_title;
+  switch (path.type) {
+    case PathType::waypoints: {
+      const WaypointRoutePath& route = path.waypoints;
+      path_lines.push_back(route.points);
+      waypoints = route.points;
+      path_title = "waypoint route";
+      if (route.turn_radius > 0.0)
+        path_title += " (polyline; corners followed on fillets of turn radius " + format_number(route.turn_radius) + " m)";
+      if (route.switch_radius > 0.0)
+        for (std::size_t i = 1; i + 1 < route.points.size(); ++i)
+          switch_circles.push_back(circle_points(route.points[i], route.switch_radius));
+      break;
+    }
+    case PathType::circle:
+      path_lines.push_back(circle_points(path.circle.center, path.circle.radius));
+      path_title = "circle, R = " + format_number(path.circle.radius) + " m, " + std::string(to_string(path.circle.direction));
+      break;
+    default:
+      path_lines.push_back(line_segment(path.line, figure.extent));
+      path_title = "track line";
+      break;
+  }
+  s += "\n# The path (x north, y east [m]).\n" + data_block("path", path_lines);
+  if (!waypoints.empty()) s += data_block("waypoints", {waypoints});
+  if (!switch_circles.empty()) s += data_block("switch", switch_circles);
+  s += "\n# Trajectory columns: x_m = " + std::to_string(column_of("x_m")) + ", y_m = " + std::to_string(column_of("y_m"));
+  s += "\nstride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
+  s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\n";
+  s += comparison_styles;
+  // Equal scale on both axes, so that circles look round and distances compare.
+  s += "set size ratio -1\nset key outside below horizontal box spacing 1.2 samplen 4\n";
+  s += "set title " + quote(figure.title) + " font ',15'\n";
+  s += "set xlabel 'x, north [m]'\nset ylabel 'y, east [m]'\nset offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n\n";
+  s += render_passes("1200,900", "Sans,12");
+  s += "  plot $path using 1:2 with lines ls 100 title " + quote(path_title);
+  if (!switch_circles.empty())
+    s += ", \\\n       $switch using 1:2 with lines ls 101 title " +
+         quote("switch circles, R_s = " + format_number(path.waypoints.switch_radius) + " m");
+  if (!waypoints.empty()) s += ", \\\n       $waypoints using 1:2 with points pt 7 ps 1.3 lc rgb '#000000' title 'waypoints'";
+  const std::string x = std::to_string(column_of("x_m")), y = std::to_string(column_of("y_m"));
+  for (std::size_t i = 0; i < figure.curves.size(); ++i)
+    s += ", \\\n       " + curve_variable(i) + " every stride using " + x + ":" + y + " with lines lt " +
+         std::to_string(i + 1) + " title " + quote(figure.curves[i].title);
+  s += "\n}\nset output\n";
+  return s;
+}
+
+std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& dir) {
+  check_curve_count("gnuplot_signals_script", figure.curves.size());
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::vector<fs::path> data;
+  for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
+  std::string s = preamble(figure.title, figure.name, data, base);
+  s += "\nduration = " + format_number(figure.duration) + "\n";
+  s += "stride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
+  s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\ndeg = 180.0 / pi\n";
+  s += comparison_styles;
+  s += "set xrange [0:duration]\n\n";
+  s += render_passes("1200,1000", "Sans,12");
+  s += "  set multiplot layout 3,1 title " + quote(figure.title) +
+       " font ',15' margins 0.09, 0.97, 0.075, 0.92 spacing 0, 0.07\n";
+  struct SignalPanel {
+    const char* title;
+    const char* y_label;
+    const char* column;
+    const char* scale;
+  };
+  constexpr std::array<SignalPanel, 3> signal_panels{{
+      {"Output-redefinition w_e", "w_e [rad]", "we_rad", ""},
+      {"Cross-track error y_e", "y_e [m]", "cross_track_m", ""},
+      {"Rudder angle", "δ [deg]", "rudder_rad", "*deg"},
+  }};
+  const std::string t = "$" + std::to_string(column_of("t_s"));
+  for (std::size_t p = 0; p < signal_panels.size(); ++p) {
+    const SignalPanel& panel = signal_panels[p];
+    s += "  set title " + quote(panel.title) + "\n";
+    s += "  set ylabel " + quote(panel.y_label) + "\n";
+    s += std::string("  set xlabel ") + (p + 1 == signal_panels.size() ? "'t [s]'" : "''") + "\n";
+    s += p == 0 ? "  set key top right box opaque spacing 1.1 samplen 4 width 2\n" : "  unset key\n";
+    const std::string y = "$" + std::to_string(column_of(panel.column)) + panel.scale;
+    s += "  plot";
+    for (std::size_t i = 0; i < figure.curves.size(); ++i)
+      s += (i == 0 ? " " : ", \\\n       ") + curve_variable(i) + " every stride using (" + t + "):(" + y +
+           ") with lines lt " + std::to_string(i + 1) + " title " + quote(figure.curves[i].title);
+    s += "\n";
+  }
+  s += "  unset multiplot\n}\nset output\n";
   return s;
 }
 

@@ -8,11 +8,14 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "trackline/guidance/path_params.hpp"
 
 namespace trackline::io {
 
@@ -43,6 +46,55 @@ struct PaperFigure {
 /// files, png = `dir`/<name>.png, svg = `dir`/<name>.svg; `gnuplot -e "png='x.png'"` overrides.
 /// @throws std::invalid_argument if the figure has no curves or more than 4.
 [[nodiscard]] std::string gnuplot_script(const PaperFigure& figure, const std::filesystem::path& dir);
+
+/// The smallest box holding a set of points (north x, east y) [m]; empty until one is added.
+struct PlaneExtent {
+  double min_x = std::numeric_limits<double>::infinity();
+  double max_x = -std::numeric_limits<double>::infinity();
+  double min_y = std::numeric_limits<double>::infinity();
+  double max_y = -std::numeric_limits<double>::infinity();
+  /// Widens the box to hold (x, y); a non-finite coordinate is ignored.
+  void add(double x, double y) noexcept;
+  /// Widens the box to hold `other`.
+  void add(const PlaneExtent& other) noexcept;
+  /// True until a finite point has been added.
+  [[nodiscard]] bool empty() const noexcept { return !(min_x <= max_x && min_y <= max_y); }
+};
+
+/// Most curves a RouteFigure or SignalsFigure draws (one colour and dash pattern each).
+inline constexpr std::size_t max_comparison_curves = 8;
+
+/// The route in the plane, in the convention of the paper figure's panel (a): north x [m]
+/// to the right, east y [m] up, at equal scale. It draws the path of `path` (a waypoint
+/// route as the polyline through its points, noting a fillet turn radius; a circle; a line as
+/// the segment spanning the tracks' `extent`), the waypoints, the switch circles of radius
+/// switch_radius around the inner waypoints, and each curve's track (x_m, y_m).
+struct RouteFigure {
+  std::string name;                 ///< file stem, e.g. "route"
+  std::string title;                ///< figure title
+  std::vector<FigureCurve> curves;  ///< 1 to max_comparison_curves tracks
+  PathParams path;                  ///< the path the tracks followed (validated)
+  PlaneExtent extent;               ///< of every track (sizes a line path)
+  int stride = 1;                   ///< plot every stride-th row [-]
+};
+
+/// The gnuplot script of `figure`, 1200 x 900; variables and defaults as for gnuplot_script.
+/// @throws std::invalid_argument if the figure has no curves or more than max_comparison_curves.
+[[nodiscard]] std::string gnuplot_route_script(const RouteFigure& figure, const std::filesystem::path& dir);
+
+/// Three panels over time, one curve per run in each: the output w_e [rad] (we_rad), the
+/// cross-track error y_e [m] (cross_track_m) and the rudder applied δ [deg] (rudder_rad).
+struct SignalsFigure {
+  std::string name;                 ///< file stem, e.g. "signals"
+  std::string title;                ///< figure title
+  std::vector<FigureCurve> curves;  ///< 1 to max_comparison_curves runs
+  double duration = 0.0;            ///< end of the time axes [s]
+  int stride = 1;                   ///< plot every stride-th row [-]
+};
+
+/// The gnuplot script of `figure`, 1200 x 1000; variables and defaults as for gnuplot_script.
+/// @throws std::invalid_argument if the figure has no curves or more than max_comparison_curves.
+[[nodiscard]] std::string gnuplot_signals_script(const SignalsFigure& figure, const std::filesystem::path& dir);
 
 /// One group of a DistributionFigure: a box and the points of the rows of that group.
 struct DistributionBox {

@@ -18,11 +18,13 @@
 #   ABSENT       globs (relative to WORK) that must match nothing afterwards
 #   JSON         REL of a JSON file to check; JSON_KEYS keys its object (or its first
 #                element) must have, JSON_EQ "key=value" pairs, JSON_NULL keys that must
-#                be null, JSON_LENGTH the array size
+#                be null, JSON_LENGTH the array size; JSON_AT "a/b" checks the object at
+#                that path of keys instead (e.g. controllers/tlc)
 #   CSV          REL of a CSV file whose first line must be CSV_HEADER, followed by
 #                CSV_ROWS data rows if that is given
 #   CSV_CELLS    "ROW,COLUMN=VALUE" items: data row ROW (1-based) of the CSV file has VALUE
 #                in the column named COLUMN (cells without quotes or commas only)
+#   FILE_HAS     "REL=SUBSTRING" items: file REL contains SUBSTRING
 #   SAME         "A=B" pairs of files (relative to WORK, or absolute) that must be
 #                byte-identical
 #   COPY         files copied into WORK under their own names before the run (so that
@@ -175,6 +177,22 @@ foreach(glob IN LISTS globs)
   endif()
 endforeach()
 
+split(items "${FILE_HAS}")
+foreach(item IN LISTS items)
+  string(REGEX MATCH "^([^=]+)=(.*)$" matched "${item}")
+  if(NOT EXISTS "${WORK}/${CMAKE_MATCH_1}")
+    fail("${CMAKE_MATCH_1} does not exist")
+  else()
+    set(wanted "${CMAKE_MATCH_2}")
+    set(name "${CMAKE_MATCH_1}")
+    file(READ "${WORK}/${name}" content)
+    string(FIND "${content}" "${wanted}" at)
+    if(at EQUAL -1)
+      fail("${name} lacks '${wanted}'")
+    endif()
+  endif()
+endforeach()
+
 if(DEFINED JSON)
   if(NOT EXISTS "${WORK}/${JSON}")
     fail("${JSON} does not exist")
@@ -191,6 +209,14 @@ if(DEFINED JSON)
           fail("${JSON} has ${length} elements, expected ${JSON_LENGTH}")
         endif()
         string(JSON object GET "${json}" 0)
+      endif()
+      if(DEFINED JSON_AT)
+        string(REPLACE "/" ";" at "${JSON_AT}")
+        string(JSON object ERROR_VARIABLE error GET "${object}" ${at})
+        if(error)
+          fail("${JSON} lacks '${JSON_AT}'")
+          set(object "{}")
+        endif()
       endif()
       split(keys "${JSON_KEYS}")
       foreach(key IN LISTS keys)

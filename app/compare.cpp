@@ -1,0 +1,225 @@
+/// @file
+/// `trackline compare SCENARIO [--controllers a,b,...] [--out DIR] [--set ...] [--no-figures]
+/// [--jobs N]`: one scenario run with several controllers; a table of every metric, the
+/// results as JSON, one trajectory per controller and the route and signals figures.
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <variant>
+
+#include "commands.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/output/json.hpp"
+#include "trackline/output/report.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/study/parallel.hpp"
+
+namespace trackline::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The command line of `trackline compare`.
+struct CompareOptions {
+  std::string scenario;
+  std::string controllers;  ///< comma-separated registry names; empty = every registered one
+  std::string out;          ///< empty = out/compare-<scenario name>
+  std::vector<std::string> overrides;
+  bool no_figures = false;
+  unsigned jobs = 2;
+};
+
+/// The registry's names, in its order.
+std::vector<std::string_view> registry_names() {
+  std::vector<std::string_view> names;
+  for (ControllerType t : all_controller_types) names.push_back(to_string(t));
+  return names;
+}
+
+/// The controllers named in `list` ("tlc,fdo-tlc"), in its order; an empty list is every
+/// registered controller in registry order.
+/// @return the types, or the problem with the list (unknown, duplicate or empty name).
+std::variant<std::vector<ControllerType>, std::string> parse_controller_list(const std::string& list) {
+  if (list.empty()) return std::vector<ControllerType>(all_controller_types.begin(), all_controller_types.end());
+  const std::vector<std::string_view> valid = registry_names();
+  std::vector<ControllerType> types;
+  std::stringstream in(list);
+  std::string name;
+  // A trailing comma leaves an empty last name, which getline would not report.
+  if (list.back() == ',') return std::string("empty controller name in '" + list + "'");
+  while (std::getline(in, name, ',')) {
+    if (name.empty()) return "empty controller name in '" + list + "'";
+    const std::optional<ControllerType> type = parse_controller_type(name);
+    if (!type) {
+      const auto hint = io::detail::closest_name(name, valid);
+      return "'" + name + "' is not one of " + io::detail::comma_list(valid) +
+             (hint ? " (did you mean '" + *hint + "'?)" : "");
+    }
+    if (std::find(types.begin(), types.end(), *type) != types.end()) return "'" + name + "' is named twice";
+    types.push_back(*type);
+  }
+  return types;
+}
+
+/// A directory name from a scenario name: characters other than letters, digits, '.', '-'
+/// and '_' become '_' (a name is free text and may hold '/' or spaces).
+std::string directory_name(const std::string& name) {
+  std::string out = name;
+  for (char& c : out) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                       c == '-' || c == '_';
+    if (!plain) c = '_';
+  }
+  return out.empty() || out == "." || out == ".." ? "scenario" : out;
+}
+
+/// What one controller's run produces.
+struct ControllerRun {
+  ControllerType type;
+  Scenario scenario;
+  RunResult result;
+  std::string csv;
+  io::PlaneExtent extent;
+};
+
+/// A metric of summary.json as a table cell: "n/a" where the run never got there (null).
+std::string cell(const io::Json& value) {
+  return value.is_null() ? "n/a" : io::format_short(value.get<double>(), 6);
+}
+
+/// The markdown table: one row per controller, its status and every metric of metric_fields.
+std::string comparison_table(const std::vector<ControllerRun>& runs) {
+  std::vector<std::string> header{"controller", "status"};
+  std::vector<io::Align> align{io::Align::left, io::Align::left};
+  for (const MetricField& field : metric_fields) {
+    header.push_back(std::string(field.key) + (field.unit == "-" ? "" : " [" + std::string(field.unit) + "]"));
+    align.push_back(io::Align::right);
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const ControllerRun& run : runs) {
+    const io::Json summary = io::summary_json(run.scenario, run.result);
+    std::vector<std::string> row{std::string(display_name(run.type)), std::string(to_string(run.result.status))};
+    for (const MetricField& field : metric_fields) row.push_back(cell(summary[std::string(field.key)]));
+    rows.push_back(std::move(row));
+  }
+  return io::markdown_table(header, rows, align);
+}
+
+/// results.json: the scenario's name and, per controller (registry name, in the order run),
+/// its status, every metric keyed by metric_fields' names (null where the run never got
+/// there), steps, the failure for a non-finite run, and its CSV.
+io::Json results_json(const std::string& name, const std::vector<ControllerRun>& runs) {
+  io::Json controllers = io::Json::object();
+  for (const ControllerRun& run : runs) {
+    const io::Json summary = io::summary_json(run.scenario, run.result);
+    io::Json r;
+    r["display_name"] = std::string(display_name(run.type));
+    r["status"] = summary["status"];
+    for (const MetricField& field : metric_fields) r[std::string(field.key)] = summary[std::string(field.key)];
+    for (const char* key : {"steps", "failed_step", "failed_time"})
+      if (summary.contains(key)) r[key] = summary[key];
+    r["csv"] = std::string(to_string(run.type)) + ".csv";
+    controllers[std::string(to_string(run.type))] = std::move(r);
+  }
+  io::Json j;
+  j["scenario"] = name;
+  j["step"] = runs.front().scenario.simulation.step;
+  j["duration"] = runs.front().scenario.simulation.duration;
+  j["controllers"] = std::move(controllers);
+  return j;
+}
+
+ExitCode compare(const CompareOptions& options) {
+  // The list was checked when the command line was parsed.
+  const auto types = std::get<std::vector<ControllerType>>(parse_controller_list(options.controllers));
+  const Scenario base = load_scenario_reporting(options.scenario, options.overrides);
+  std::vector<ControllerRun> runs;
+  for (ControllerType type : types) {
+    Scenario s = base;
+    s.controller.type = type;
+    s.validate();  // e.g. a step too large for one controller's modes: exit 65, before any run
+    runs.push_back(ControllerRun{type, std::move(s), {}, {}, {}});
+  }
+  const fs::path dir = options.out.empty() ? fs::path("out") / ("compare-" + directory_name(base.name)) : fs::path(options.out);
+  // Fail on an unusable output directory before spending time on the runs.
+  io::ensure_directory(dir);
+
+  // Each run lands in its own slot: the results do not depend on --jobs.
+  io::parallel_for(runs.size(), options.jobs, [&](std::size_t i) {
+    io::RecordedRun recorded = io::simulate_recorded(runs[i].scenario);
+    runs[i].result = recorded.result;
+    for (const Sample& sample : recorded.samples) runs[i].extent.add(sample.vessel.x, sample.vessel.y);
+    runs[i].csv = io::trajectory_csv(recorded.samples);
+  });
+
+  const std::string table = comparison_table(runs);
+  // Everything is computed; now write it, all files of the batch or none.
+  io::OutputBatch batch;
+  batch.write(dir / "comparison.md", "# " + base.name + ": controllers compared\n\n" + table);
+  batch.write(dir / "results.json", io::json_text(results_json(base.name, runs)));
+  std::vector<io::FigureCurve> curves;
+  io::PlaneExtent extent;
+  for (const ControllerRun& run : runs) {
+    const fs::path csv = dir / (std::string(to_string(run.type)) + ".csv");
+    batch.write(csv, run.csv);
+    curves.push_back({std::string(display_name(run.type)), csv});
+    extent.add(run.extent);
+  }
+  const bool rendered = add_route_figures(batch, dir, base, curves, extent, options.no_figures);
+  batch.commit();
+
+  std::cout << table;
+  std::cout << "wrote " << dir.string() << "/{comparison.md,results.json,<controller>.csv,route.gp,signals.gp"
+            << (rendered ? ",route.{png,svg},signals.{png,svg}}" : "}") << '\n';
+  report_route_figures(dir, rendered, options.no_figures);
+  bool failed = false;
+  for (const ControllerRun& run : runs)
+    if (run.result.status == RunStatus::non_finite) {
+      failed = true;
+      print_diagnostic(std::string(display_name(run.type)) + ": the run became non-finite at step " +
+                       std::to_string(run.result.failed_step) + " (t = " + io::format_short(run.result.failed_time) +
+                       " s); see " + (dir / "results.json").string());
+    }
+  return failed ? ExitCode::run_failed : ExitCode::success;
+}
+
+}  // namespace
+
+Command add_compare(CLI::App& parent) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "compare", "Run one scenario with several controllers; write a table of every metric, results.json, their "
+                 "trajectories and the route and signals figures");
+  app->footer(
+      "\nEach controller runs the scenario (after --set) with only controller.type changed. Prints the table and "
+      "writes DIR/comparison.md, DIR/results.json, DIR/<controller>.csv (the trajectory format of run), "
+      "DIR/route.gp, DIR/signals.gp and, with gnuplot on PATH, DIR/route.{png,svg} and DIR/signals.{png,svg}. All "
+      "files are written together or not at all. A run that becomes non-finite is reported in the outputs and "
+      "makes the command exit 1.\n");
+  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
+      ->required();
+  std::string valid;
+  for (std::string_view name : registry_names()) valid += (valid.empty() ? "" : ",") + std::string(name);
+  app->add_option("--controllers", options->controllers,
+                  "Controllers to run, comma-separated, in this order (default: every registered one: " + valid + ")")
+      ->type_name("A,B,...")
+      ->check(CLI::Validator(
+          [](const std::string& list) -> std::string {
+            const auto parsed = parse_controller_list(list);
+            return std::holds_alternative<std::string>(parsed) ? std::get<std::string>(parsed) : std::string();
+          },
+          "", "controller list"));
+  app->add_option("--out", options->out, "Output directory, created if missing (default: out/compare-<scenario name>)")
+      ->type_name("DIR");
+  add_set_option(*app, options->overrides);
+  app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
+  app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
+      ->check(CLI::Range(1u, 64u))
+      ->capture_default_str();
+  return {app, [options] { return compare(*options); }};
+}
+
+}  // namespace trackline::cli
