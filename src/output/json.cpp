@@ -1,5 +1,7 @@
 #include "trackline/output/json.hpp"
 
+#include <cmath>
+
 namespace trackline::io {
 
 std::string json_text(const Json& value) {
@@ -23,7 +25,10 @@ Json summary_json(const Scenario& scenario, const RunResult& result) {
   for (const bool last_tenth : {false, true})
     for (const MetricField& field : metric_fields)
       if ((field.span == MetricSpan::last_tenth) == last_tenth)
-        j[std::string(field.key)] = field.span == MetricSpan::whole_run ? Json(field.get(m)) : unless_stopped(field.get(m));
+        j[std::string(field.key)] = field.span == MetricSpan::whole_run ? Json(field.get(m))
+                                    : field.span == MetricSpan::may_be_missing
+                                        ? (std::isnan(field.get(m)) ? Json(nullptr) : Json(field.get(m)))
+                                        : unless_stopped(field.get(m));
   j["steps"] = result.steps;
   j["step"] = scenario.simulation.step;
   j["duration"] = scenario.simulation.duration;

@@ -48,7 +48,10 @@ std::string summary_text(const Scenario& scenario, const RunResult& result) {
   for (const MetricField& field : metric_fields) {
     const double v = field.get(m);
     const std::string unit = " " + std::string(field.unit);
-    std::string value = field.span == MetricSpan::whole_run ? format_short(v) + unit : unless_stopped(v, unit);
+    std::string value = field.span == MetricSpan::whole_run ? format_short(v) + unit
+                        : field.span == MetricSpan::may_be_missing
+                            ? (std::isnan(v) ? std::string("- (not reached)") : format_short(v) + unit)
+                            : unless_stopped(v, unit);
     // The largest rudder angle is what a reader compares with a steering machine's limit,
     // usually given in degrees.
     if (field.member == &Metrics::max_abs_rudder) value += " (" + format_short(v * degrees, 4) + " deg)";

@@ -40,7 +40,7 @@ trackline_cli_test(compare_default_controllers CODE 0
 # Usage errors (64) are found before anything is read or written.
 trackline_cli_test(compare_unknown_controller CODE 64
   ARGS compare ${TRACKLINE_LAWN_MOWER} --controllers tlc,fdo-tcl
-  STDERR_HAS "--controllers" "'fdo-tcl' is not one of tlc, ndo-tlc, fdo-tlc, los-pid" "did you mean 'fdo-tlc'?"
+  STDERR_HAS "--controllers" "'fdo-tcl' is not one of tlc, ndo-tlc, fdo-tlc, los-pid, ilos-pid" "did you mean 'fdo-tlc'?"
   ABSENT out)
 trackline_cli_test(compare_unknown_controller_out CODE 64
   ARGS compare ${TRACKLINE_LAWN_MOWER} --controllers pid --out out

@@ -83,6 +83,7 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("simulation.converged_cross_track", a.simulation.converged_cross_track, b.simulation.converged_cross_track);
   num("output.interval", a.output.interval, b.output.interval);
   num("metrics.k", a.metrics.k, b.metrics.k);
+  num("metrics.settling_time", a.metrics.settling_time, b.metrics.settling_time);
   return out;
 }
 
@@ -116,6 +117,7 @@ Scenario everything_changed() {
   s.simulation = {100.0, 0.02, 0.5};
   s.output.interval = 0.0;
   s.metrics.k = 0.0125;
+  s.metrics.settling_time = 42.5;
   return s;
 }
 
@@ -368,7 +370,7 @@ TEST(ScenarioFile, ControllerTypes) {
   EXPECT_EQ(parsed("controller: {type: ndo-tlc}\n").controller.type, ControllerType::ndo_tlc);
   EXPECT_EQ(parsed("controller: {type: fdo-tlc}\n").controller.type, ControllerType::fdo_tlc);
   const ScenarioError e = error_of("controller:\n  type: pid\n");
-  EXPECT_STREQ(e.what(), "s.yaml:2:9: controller.type: 'pid' is not one of tlc, ndo-tlc, fdo-tlc, los-pid");
+  EXPECT_STREQ(e.what(), "s.yaml:2:9: controller.type: 'pid' is not one of tlc, ndo-tlc, fdo-tlc, los-pid, ilos-pid");
   EXPECT_NE(error_of("controller: {type: FDO_TLC}\n").problem().find("did you mean 'fdo-tlc'?"), std::string::npos);
 }
 
@@ -551,7 +553,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 40u) << joined(changed);  // 39 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 41u) << joined(changed);  // 40 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -577,7 +579,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 76);  // the name, 9 sections, 6 subsections, the sine list and 59 values
+  EXPECT_EQ(keys, 77);  // the name, 9 sections, 6 subsections, the sine list and 60 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -641,7 +643,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 70u);  // the 76 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 71u);  // the 77 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

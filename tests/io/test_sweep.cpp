@@ -155,10 +155,12 @@ TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
       {"grid: {controller.type: [tlc]}\n",
        "spec.yaml:2:8: grid.controller.type: the controllers are given by 'controllers', not varied as a key"},
       {"controllers: [tlc, pid]\ngrid: {}\n",
-       "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc, los-pid"},
+       "spec.yaml:2:20: controllers[1]: 'pid' is not one of tlc, ndo-tlc, fdo-tlc, los-pid, ilos-pid"},
       {"controllers: [tlc, tlc]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'tlc' is given twice"},
       {"set: {vessel.T: fast}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: expected a number, got 'fast'"},
-      {"set: {vessel.T: -1}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"},
+      {"set: {vessel.T: -1}\ngrid: {}\n",
+       "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: "
+       "its yaw mode grows as exp(-t/T) whenever the rudder saturates)"},
       {"set: {vessel.K: 0.6}\ngrid: {vessel.K: [0.7]}\n",
        "spec.yaml:3:8: grid.vessel.K: is also given in set (line 2)"},
       {"set: {controller.type: tlc}\ngrid: {}\n",
@@ -263,7 +265,7 @@ SweepInfo made_up_info(std::size_t cases, Shard shard = {}) {
 TEST(SweepResults, CasesCsvQuotesCellsAndLeavesInvalidMetricsEmpty) {
   const std::string text = cases_csv(kParameters, made_up_rows(6));
   EXPECT_NE(text.find(",\"a, \"\"quoted\"\" text\","), std::string::npos);
-  EXPECT_NE(text.find("\n3,tlc,0.300000,\"a, \"\"quoted\"\" text\",invalid,,,,,,,,,,,\"vessel.T"), std::string::npos);
+  EXPECT_NE(text.find("\n3,tlc,0.300000,\"a, \"\"quoted\"\" text\",invalid,,,,,,,,,,,,,\"vessel.T"), std::string::npos);
 }
 
 TEST(SweepResults, RowsJsonRoundTripsExactly) {

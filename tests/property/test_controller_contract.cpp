@@ -56,7 +56,13 @@ template <class C>
 class ControllerContract : public ::testing::Test {
  protected:
   static constexpr trackline::ControllerType type = trackline::controller_type_of<C>;
-  static trackline::Scenario scenario(int paper_case) { return trackline::paper::case_scenario(paper_case, type); }
+  /// The paper's case with this controller, run for T_c: the paper's 520 s, longer for a
+  /// controller whose slowest mode is slower than the path pole (convergence_duration).
+  static trackline::Scenario scenario(int paper_case) {
+    trackline::Scenario s = trackline::paper::case_scenario(paper_case, type);
+    s.simulation.duration = trackline::test::convergence_duration(type, s.controller, s.simulation.duration);
+    return s;
+  }
   /// The controller in its sampled (real-time) mode.
   static trackline::Sampled<C> make(int paper_case = 3) {
     return trackline::Sampled<C>(trackline::make_controller_of<C>(scenario(paper_case).controller));
@@ -133,8 +139,8 @@ TYPED_TEST(ControllerContract, CopiesAreIndependent) {
 
 struct RunSummary {
   trackline::RunResult result;
-  double end_we = 0.0;       ///< w_e(520 s) [rad], signed
-  double end_y = 0.0;        ///< y(520 s) [m], signed
+  double end_we = 0.0;       ///< w_e(T_c) [rad], signed, T_c the run's duration
+  double end_y = 0.0;        ///< y(T_c) [m], signed
   double tail_max_we = 0.0;  ///< max |w_e| over the last 10 % [rad]
   bool all_finite = true;
 };
@@ -157,15 +163,16 @@ RunSummary run_from(const trackline::Scenario& sc) {
 }
 
 // Seeded random starts, y0 in +-500 m, psi0 in +-1 rad, r0 in +-0.2 rad/s, full closed loop
-// through trackline::simulate over the paper's 520 s; every recorded output finite.
+// through trackline::simulate over T_c (the fixture's scenario: the paper's 520 s, longer for
+// a controller with a slower mode); every recorded output finite.
 //
-// Case 1 (no disturbance): converged, |y(520)| < 0.05 m and |w_e(520)| < 1e-6 rad. The slow
+// Case 1 (no disturbance): converged, |y(T_c)| < 0.05 m and |w_e(T_c)| < 1e-6 rad. The slow
 // mode is the path pole -k U: e^{-0.025 * 520} = 2.3e-6 of a 500 m offset is 1.1e-3 m.
 //
 // Case 3 (0.2 sin 0.1t + 0.3 sin 0.3t) never lets the state settle to 0: "converged" means
 // the run ends on the forced response, the same one whatever the start. Checked against a
-// run from the paper's start: w_e(520) within 1 % of the forced amplitude (tail max |w_e|),
-// y(520) within 0.05 m (the path mode again). TLC has no disturbance rejection and its forced
+// run from the paper's start: w_e(T_c) within 1 % of the forced amplitude (tail max |w_e|),
+// y(T_c) within 0.05 m (the path mode again). TLC has no disturbance rejection and its forced
 // |y| reaches about 1.6 m, outside the runner's 1 m band (its Table 2 ITAE is 3251 against
 // 86 for FDO-TLC), so the band and a 0.02 rad bound on the tail |w_e| are required only of the
 // observer-based controllers.
@@ -211,10 +218,11 @@ TYPED_TEST(ControllerContract, ConvergesFromSeededRandomStarts) {
     worst_dwe_3 = std::max(worst_dwe_3, std::abs(b.end_we - forced.end_we));
     worst_dy_3 = std::max(worst_dy_3, std::abs(b.end_y - forced.end_y));
   }
-  std::printf("%s over %d starts: case 1 max |y(520)| = %.3g m, max |w_e(520)| = %.3g rad; case 3 max distance to the "
-              "forced response: w_e %.3g rad, y %.3g m\n",
-              std::string(trackline::display_name(TestFixture::type)).c_str(), trackline::test::cases(), worst_y_1,
-              worst_we_1, worst_dwe_3, worst_dy_3);
+  std::printf(
+      "%s over %d starts: case 1 max |y(T_c)| = %.3g m, max |w_e(T_c)| = %.3g rad; case 3 max distance to the "
+      "forced response: w_e %.3g rad, y %.3g m\n",
+      std::string(trackline::display_name(TestFixture::type)).c_str(), trackline::test::cases(), worst_y_1, worst_we_1,
+      worst_dwe_3, worst_dy_3);
 }
 
 }  // namespace

@@ -60,10 +60,12 @@ void for_each_controller_type(F&& f) {
 }  // namespace
 
 // On a circle the drift carries the curvature term (M30), so the nominal turns at U / R and
-// every TLC controller converges onto the circle from 20 m off, as on the line.
-TEST(Routes, EveryTlcControllerConvergesOntoACircle) {
+// every TLC controller converges onto the circle from 20 m off, as on the line; so do the
+// baselines, ILOS-PID given the time its slower integral mode needs (convergence_duration).
+TEST(Routes, EveryControllerConvergesOntoACircle) {
   for_each_controller_type([](ControllerType type) {
-    const Scenario s = on_circle(type);
+    Scenario s = on_circle(type);
+    s.simulation.duration = trackline::test::convergence_duration(type, s.controller, s.simulation.duration);
     std::vector<trackline::Sample> samples;
     const RunResult r = trackline::simulate(s, [&](const trackline::Sample& x) { samples.push_back(x); }, 100);
     SCOPED_TRACE(std::string(trackline::to_string(type)));
@@ -77,11 +79,13 @@ TEST(Routes, EveryTlcControllerConvergesOntoACircle) {
 }
 
 // Every segment boundary of the route is crossed once, in order (5 legs: 4 switches; with
-// fillets 5 lines and 4 arcs: 8 transitions), and the vessel ends on the last leg.
+// fillets 5 lines and 4 arcs: 8 transitions), and the vessel ends on the last leg (given
+// ILOS-PID's slower integral mode its time, convergence_duration).
 TEST(Routes, LawnMowerSwitchesEverySegmentOnce) {
   for_each_controller_type([](ControllerType type) {
     for (double turn_radius : {0.0, 40.0}) {
-      const Scenario s = lawn_mower(type, turn_radius);
+      Scenario s = lawn_mower(type, turn_radius);
+      s.simulation.duration = trackline::test::convergence_duration(type, s.controller, s.simulation.duration);
       const RunResult r = trackline::simulate(s);
       SCOPED_TRACE(::testing::Message() << trackline::to_string(type) << ", turn radius " << turn_radius);
       EXPECT_EQ(r.path_switches, turn_radius > 0.0 ? 8 : 4);

@@ -61,7 +61,8 @@ TEST(ConstantDisturbance, TlcSettlesAtItsSteadyStateOffset) {
   for (double eta : {0.2, -0.3}) {
     const trackline::Scenario s = constant_disturbance(ControllerType::tlc, eta);
     std::vector<trackline::Sample> samples;
-    const trackline::RunResult r = trackline::simulate(s, [&](const trackline::Sample& x) { samples.push_back(x); }, 0);
+    (void)trackline::simulate(
+        s, [&](const trackline::Sample& x) { samples.push_back(x); }, 0);
     const double predicted = tlc_offset(s);
     const double simulated = samples.back().measurement.cross_track;
     std::printf("eta = %g: TLC offset simulated %.9f m, predicted %.9f m\n", eta, simulated, predicted);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -22,6 +24,28 @@ struct AsTestTypes<ControllerList<C...>> {
 
 /// ::testing::Types of every registered controller class, in registry order.
 using RegisteredControllers = AsTestTypes<Controllers>::type;
+
+/// How long a convergence test runs `type` [s]: `base` for a controller whose slowest mode
+/// is the path pole -k U of the paper's w_e (the TLC family; LOS's -U/Delta is the same pole
+/// with Delta = 1/k), and for a slower controller the time its slowest mode needs to decay as
+/// far as the path pole does in `base`, never less than `base`. Only ILOS-PID is slower: its
+/// linearised integral loop s^2 + (U/Delta) s + U sigma/Delta^2 (model.md M33) is critically
+/// damped at the defaults, a double pole at -U/(2 Delta) whose envelope is (1 + a t) e^{-a t}.
+/// For the paper's 520 s (decay e^{-13}) that is a t = 15.8, 1266 s (rounded up to a second).
+inline double convergence_duration(ControllerType type, const ControllerParams& params, double base) {
+  if (type != ControllerType::ilos_pid) return base;
+  const double speed = params.tlc.model.speed;
+  const double decay = params.tlc.guidance_gain * speed * base;  // the path pole over `base`
+  const double delta = params.los.lookahead, sigma = params.los.integral_gain;
+  const double b = speed / delta, c = speed * sigma / (delta * delta);
+  const double discriminant = b * b - 4.0 * c;
+  // The slower root's decay rate [1/s]; a (near) double root also has the factor (1 + a t).
+  const double rate = discriminant > 0.0 ? 0.5 * (b - std::sqrt(discriminant)) : 0.5 * b;
+  double at = decay;  // a t solving (1 + a t) e^{-a t} = e^{-decay}, by fixed point
+  if (std::abs(discriminant) <= 1e-9 * b * b)
+    for (int i = 0; i < 50; ++i) at = decay + std::log1p(at);
+  return std::max(base, std::ceil(at / rate));  // whole seconds: a whole number of any step
+}
 
 /// True when two controller states hold the same bits, component by component (whatever
 /// the state's type: a std::array, or FDO-TLC's state with its adaptive weights).

@@ -219,8 +219,8 @@ TEST(FieldTables, EveryNumberIsDescribed) {
     EXPECT_EQ(field.angle, field.extra_rule.find("2π") != std::string_view::npos) << path;
   });
   // vessel 4, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1, rudder 2, controller 5 + model 4
-  // + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3, output 1, metrics 1.
-  EXPECT_EQ(paths.size(), 50u);
+  // + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3, output 1, metrics 2.
+  EXPECT_EQ(paths.size(), 51u);
 }
 
 TEST(FieldTables, KeysInFileOrder) {

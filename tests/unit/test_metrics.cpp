@@ -1,11 +1,14 @@
 // Performance indices (metrics/metrics.hpp, paper eq. 64): the ITAE integral carried as a
-// closed-loop state, and the sampled rudder indices.
+// closed-loop state, the sampled rudder indices, and the route indices (M38, M39).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <numbers>
 #include <vector>
 
 #include "trackline/core/rk4.hpp"
@@ -121,3 +124,115 @@ TEST(RunnerMetrics, ConsistentWithRecordedSamples) {
 }
 
 }  // namespace
+
+// ---- route metrics (M38, M39) -------------------------------------------------------------
+
+namespace route_metrics {
+
+using trackline::CirclePath;
+using trackline::CirclePathParams;
+using trackline::Pose;
+using trackline::RouteEndClock;
+using trackline::WaypointRoute;
+using trackline::WaypointRoutePath;
+
+Pose pose_at(double x, double y) {
+  Pose p;
+  p.x = x;
+  p.y = y;
+  return p;
+}
+
+// A lawn-mower route whose last leg runs north to (100, 100): leg 0 reaches the same normal
+// x = 100 at its own end, which must not end the route.
+WaypointRoute lawn_mower() {
+  return WaypointRoute(
+      WaypointRoutePath{{{0.0, 0.0}, {100.0, 0.0}, {100.0, 50.0}, {0.0, 50.0}, {0.0, 100.0}, {100.0, 100.0}}, 0.0});
+}
+
+TEST(RouteEndTime, OnlyTheLastLegsNormalEndsAWaypointRoute) {
+  WaypointRoute route = lawn_mower();
+  RouteEndClock<WaypointRoute> clock;
+  // Along leg 0 past x = 100 (the last waypoint's normal), still on leg 0.
+  for (int n = 0; n <= 130; ++n) {
+    const Pose p = pose_at(static_cast<double>(n), 0.0);
+    clock.observe(route, p, route.frame(p), static_cast<double>(n));
+  }
+  EXPECT_TRUE(std::isnan(clock.end_time()));
+}
+
+TEST(RouteEndTime, InterpolatesTheCrossingOfTheLastNormal) {
+  WaypointRoute route = lawn_mower();
+  while (route.active_segment() + 1 < route.segment_count()) route.advance();
+  RouteEndClock<WaypointRoute> clock;
+  // North along the last leg at 3 m/s from x = 50, sampled every 0.7 s: x = 100 at 50/3 s.
+  // The end function is linear in t, so the interpolation is exact to round-off.
+  for (int n = 0; n <= 40; ++n) {
+    const double t = 0.7 * n;
+    const Pose p = pose_at(50.0 + 3.0 * t, 100.0);
+    clock.observe(route, p, route.frame(p), t);
+  }
+  EXPECT_NEAR(clock.end_time(), 50.0 / 3.0, 1e-12);
+}
+
+TEST(RouteEndTime, AStartPastTheNormalIsNotAnEnd) {
+  WaypointRoute route(WaypointRoutePath{{{0.0, 0.0}, {100.0, 0.0}}, 0.0});
+  RouteEndClock<WaypointRoute> clock;
+  for (int n = 0; n <= 10; ++n) {
+    const Pose p = pose_at(120.0 + n, 0.0);
+    clock.observe(route, p, route.frame(p), n);
+  }
+  EXPECT_TRUE(std::isnan(clock.end_time()));
+}
+
+TEST(RouteEndTime, OneLapOfACircleInEitherDirection) {
+  for (const auto direction : trackline::all_circle_directions) {
+    const CirclePath circle(CirclePathParams{{10.0, -20.0}, 50.0, direction});
+    const double d = circle.direction_sign();
+    RouteEndClock<CirclePath> clock;
+    // phi(t) = 0.4 + d omega t about the centre, sampled every 0.25 s, on and off the circle;
+    // the swept angle is linear in t: one lap at 2 pi / omega.
+    const double omega = 0.05;  // [rad/s]
+    for (int n = 0; n <= 600; ++n) {
+      const double t = 0.25 * n, phi = 0.4 + d * omega * t, rho = 50.0 + 5.0 * std::sin(t);
+      const Pose p = pose_at(10.0 + rho * std::cos(phi), -20.0 + rho * std::sin(phi));
+      clock.observe(circle, p, circle.frame(p), t);
+    }
+    EXPECT_NEAR(clock.end_time(), 2.0 * std::numbers::pi / omega, 1e-9) << to_string(direction);
+  }
+}
+
+TEST(RouteEndTime, ALineNeverEnds) {
+  const trackline::Scenario s = trackline::paper::case_scenario(1, trackline::ControllerType::tlc);
+  EXPECT_TRUE(std::isnan(trackline::simulate(s).metrics.route_end_time));
+}
+
+// M38 against the recorded samples: the maximum over the boundaries at t >= t_s, t_s = 100 s
+// a whole number of 0.01 s steps (step 10000 included), and missing when the run is shorter.
+TEST(SettledMaxCrossTrack, IsTheMaximumOverTheSamplesAfterTheSettlingTime) {
+  trackline::Scenario s = trackline::paper::case_scenario(3, trackline::ControllerType::fdo_tlc);
+  double expected = 0.0, before = 0.0;
+  const trackline::RunResult r = trackline::simulate(
+      s,
+      [&](const trackline::Sample& x) {
+        (x.step >= 10000 ? expected : before) =
+            std::max(x.step >= 10000 ? expected : before, std::abs(x.measurement.cross_track));
+      },
+      1);
+  EXPECT_GT(before, expected);  // the approach from 300 m is excluded
+  EXPECT_EQ(r.metrics.settled_max_abs_y, expected);
+  s.metrics.settling_time = 0.0;
+  EXPECT_EQ(trackline::simulate(s).metrics.settled_max_abs_y, before);
+  s.metrics.settling_time = s.simulation.duration + 0.005;
+  EXPECT_TRUE(std::isnan(trackline::simulate(s).metrics.settled_max_abs_y));
+}
+
+TEST(SettledMaxCrossTrack, FirstStepAtAWholeNumberOfSteps) {
+  EXPECT_EQ(trackline::first_step_at(100.0, 0.01), 10000);
+  EXPECT_EQ(trackline::first_step_at(0.3, 0.1), 3);  // 0.3 / 0.1 = 2.9999999999999996
+  EXPECT_EQ(trackline::first_step_at(0.35, 0.1), 4);
+  EXPECT_EQ(trackline::first_step_at(0.0, 0.01), 0);
+  EXPECT_EQ(trackline::first_step_at(1e300, 0.01), std::numeric_limits<std::int64_t>::max());
+}
+
+}  // namespace route_metrics

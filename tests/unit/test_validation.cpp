@@ -239,7 +239,8 @@ TEST(ValidationTable, FuzzyBasisRefusesWhatItsParamsRefuse) {
 TEST(ValidationTable, ControllerParamsTypeAndLyapunov) {
   ControllerParams p;
   p.type = static_cast<ControllerType>(9);
-  expect_rejected_with([&] { p.validate("controller"); }, "controller.type", 9.0, "must be tlc, ndo-tlc, fdo-tlc or los-pid");
+  expect_rejected_with([&] { p.validate("controller"); }, "controller.type", 9.0,
+                       "must be tlc, ndo-tlc, fdo-tlc, los-pid or ilos-pid");
   // P of M19 is checked under every type (the FDO part is validated whatever the type).
   ControllerParams q;
   q.type = ControllerType::tlc;
@@ -486,8 +487,10 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("path.course", [](Scenario& s, double v) { s.path.line.course = v; }, kNaN, kFinite);
   add("rudder.max_angle", [](Scenario& s, double v) { s.rudder.max_angle = v; }, 0.0, "must be > 0");
   add("rudder.max_rate", [](Scenario& s, double v) { s.rudder.max_rate = v; }, kNaN, "must be > 0");
-  add("controller.type", [](Scenario& s, double v) { s.controller.type = static_cast<ControllerType>(static_cast<int>(v)); }, 5.0,
-      "must be tlc, ndo-tlc, fdo-tlc or los-pid");
+  add(
+      "controller.type",
+      [](Scenario& s, double v) { s.controller.type = static_cast<ControllerType>(static_cast<int>(v)); }, 9.0,
+      "must be tlc, ndo-tlc, fdo-tlc, los-pid or ilos-pid");
   // An explicit design model (controller_model_from_vessel = false) and the vessel's.
   add("controller.model.T", [](Scenario& s, double v) { s.controller_model_from_vessel = false; s.controller.tlc.model.T = v; },
       0.0, kPositive);

@@ -80,7 +80,7 @@ struct ControllerList {
 /// baselines (control/los_pid.hpp). Adding a controller:
 /// its header (law, Params with their fields, name, display_name, step_bound), this line, and
 /// how its Params are assembled from the scenario's sections (params_for below).
-using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc, LosPid>;
+using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc, LosPid, IlosPid>;
 
 /// Which registered controller: an index into `Controllers`. Scoped, never an int.
 class ControllerType {
@@ -93,7 +93,7 @@ class ControllerType {
   // The paper's three, by name (derived from the registry, so they cannot disagree with it).
   static const ControllerType tlc, ndo_tlc, fdo_tlc;
   // The baselines.
-  static const ControllerType los_pid;
+  static const ControllerType los_pid, ilos_pid;
 
  private:
   std::uint8_t index_;
@@ -107,6 +107,7 @@ inline constexpr ControllerType ControllerType::tlc = controller_type_of<Tlc>;
 inline constexpr ControllerType ControllerType::ndo_tlc = controller_type_of<NdoTlc>;
 inline constexpr ControllerType ControllerType::fdo_tlc = controller_type_of<FdoTlc>;
 inline constexpr ControllerType ControllerType::los_pid = controller_type_of<LosPid>;
+inline constexpr ControllerType ControllerType::ilos_pid = controller_type_of<IlosPid>;
 
 /// Every registered type, in registry order.
 inline constexpr auto all_controller_types = []<std::size_t... I>(std::index_sequence<I...>) {
@@ -124,13 +125,13 @@ constexpr decltype(auto) visit_controller_type(ControllerType type, F&& f) {
   return f(std::type_identity<Controllers::At<I>>{});
 }
 
-/// "tlc", "ndo-tlc", "fdo-tlc", "los-pid" (the scenario file's spelling); "unknown" past the registry.
+/// "tlc", "ndo-tlc", "fdo-tlc", "los-pid", "ilos-pid" (the scenario file's spelling); "unknown" past the registry.
 [[nodiscard]] constexpr std::string_view to_string(ControllerType type) noexcept {
   if (type.index() >= Controllers::size) return "unknown";
   return visit_controller_type(type, []<class C>(std::type_identity<C>) { return std::string_view(C::name); });
 }
 
-/// Display name used in tables and plots: "TLC", "NDO-TLC", "FDO-TLC", "LOS-PID".
+/// Display name used in tables and plots: "TLC", "NDO-TLC", "FDO-TLC", "LOS-PID", "ILOS-PID".
 [[nodiscard]] constexpr std::string_view display_name(ControllerType type) noexcept {
   if (type.index() >= Controllers::size) return "unknown";
   return visit_controller_type(type, []<class C>(std::type_identity<C>) { return std::string_view(C::display_name); });

@@ -23,7 +23,12 @@ struct MetricsParams {
   /// k_m of the scored output [1/m]: finite and > 0. The paper's k, 0.005 (paper section 5),
   /// so that a controller with k = k_m is scored exactly as the paper scores it.
   double k = 0.005;
-  /// Throws `ParameterError` naming `where`.k unless k is finite and > 0.
+  /// t_s [s]: settled_max_abs_y is max |y_e| over t >= t_s (M38): finite and >= 0. Default
+  /// 100 s: the paper's case 3 closes its 300 m initial offset in about 100 s (Figure 4), so
+  /// what a route's turns and the sea do afterwards is scored apart from the approach.
+  double settling_time = 100.0;
+  /// Throws `ParameterError` naming `where`.k unless k is finite and > 0, `where`.settling_time
+  /// unless it is finite and >= 0.
   void validate(const char* where = "metrics") const;
 };
 
@@ -33,7 +38,13 @@ struct MetricsParams {
                                                .unit = "1/m",
                                                .range = Range::positive(),
                                                .doc = "k_m of the scored output w_e = ψ_e + atan(k_m y)",
-                                               .source = "paper section 5: the paper's k"})};
+                                               .source = "paper section 5: the paper's k"}),
+                    number<&MetricsParams::settling_time>(
+                        {.key = "settling_time",
+                         .unit = "s",
+                         .range = Range::nonnegative(),
+                         .doc = "t_s: settled_max_abs_y is max |y_e| over t >= t_s (M38)",
+                         .source = "library: paper case 3 settles from 300 m in about 100 s (Figure 4)"})};
 }
 
 /// The indices of one run. Angles in rad, distances in m, times in s.
@@ -49,6 +60,13 @@ struct Metrics {
   /// Segment transitions of the path during the run [-] (leg switches and fillet line/arc
   /// transitions; 0 on a line or a circle). A count, held as a double like every index.
   double switches = 0.0;
+  /// max |y_e| over the step boundaries at t >= settling_time [m] (M38); NaN when the run
+  /// ends before it.
+  double settled_max_abs_y = 0.0;
+  /// The instant the route ends [s] (M39): a waypoint route when the vessel, on the last
+  /// leg, passes the normal through the last waypoint; a circle after one lap about its
+  /// centre. NaN on a line (it never ends) and when the run ends first.
+  double route_end_time = 0.0;
 };
 
 /// What part of a run an index of Metrics covers: a run that stopped early (non-finite) has
@@ -57,6 +75,9 @@ enum class MetricSpan : std::uint8_t {
   whole_run,   ///< an integral or a sample over every step the run took
   final_step,  ///< the state at T_f
   last_tenth,  ///< the last 10 % of the run
+  /// An index that may not exist in a finished run either (NaN, null in JSON): a maximum
+  /// after a settling time the run never reached, an instant that never came.
+  may_be_missing,
 };
 
 /// One index of Metrics: its name, member, unit and doc, the one list of the indices. Every
@@ -88,6 +109,11 @@ inline constexpr std::array metric_fields{
                 "sum |delta_{n+1} - delta_n| (M24)"},
     MetricField{"switches", &Metrics::switches, "-", "path switches",
                 "segment transitions of the path (leg switches, fillet line/arc transitions)"},
+    MetricField{"settled_max_abs_y", &Metrics::settled_max_abs_y, "m", "max |y|, settled",
+                "max |y_e| over t >= metrics.settling_time (M38)", MetricSpan::may_be_missing},
+    MetricField{"route_end_time", &Metrics::route_end_time, "s", "route end time",
+                "when the route ends: past the last waypoint's normal, or one lap of a circle (M39)",
+                MetricSpan::may_be_missing},
 };
 
 static_assert(metric_fields.size() * sizeof(double) == sizeof(Metrics), "every member of Metrics is in metric_fields");

@@ -3,6 +3,7 @@
 /// Fixed-step RK4 simulation of a closed loop (model.md M21). Setup may allocate; the loop
 /// does not.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -11,11 +12,12 @@
 
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/status.hpp"
+#include "trackline/guidance/circle_path.hpp"
+#include "trackline/guidance/waypoint_route.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/invariants.hpp"
-#include "trackline/guidance/circle_path.hpp"
-#include "trackline/guidance/waypoint_route.hpp"
+#include "trackline/sim/route_end.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline {
@@ -76,6 +78,17 @@ template <Vessel V>
     return vessel.pose(state);
 }
 
+/// The first step n with n h >= `time` [s] (time >= 0, h > 0): a time that is a whole
+/// number of steps up to round-off (100 s at h = 0.01 s) starts at that step, not the next.
+[[nodiscard]] inline std::int64_t first_step_at(double time, double h) noexcept {
+  const double steps = time / h;
+  // Past any run's end (and past what an int64 holds).
+  if (!(steps < 0x1p62)) return std::numeric_limits<std::int64_t>::max();
+  const double nearest = std::round(steps);
+  return static_cast<std::int64_t>(std::abs(steps - nearest) <= 1e-9 * std::max(1.0, nearest) ? nearest
+                                                                                              : std::ceil(steps));
+}
+
 /// The most switches of a path inside one step; a path that asks for more (a switching
 /// function that stays >= 0 after advance) is advanced no further in that step.
 inline constexpr int max_path_switches_per_step = 16;
@@ -102,8 +115,11 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
   const std::int64_t tail_start = n_steps - n_steps / 10;
+  const std::int64_t settled_start = first_step_at(plant.metrics.settling_time, h);
   RunResult result;
   SampledMetrics sampled;
+  RouteEndClock<P> route_end;
+  result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
   if constexpr (SwitchingPath<P>) {
     // A vessel that starts past a switching point starts on the segment it is on.
     for (int i = 0; i < max_path_switches_per_step && path.switching_function(switching_pose(plant.vessel, initial)) >= 0.0; ++i) {
@@ -146,6 +162,9 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
     sampled.add_rudder(rudder);
     const double abs_y = std::abs(boundary.measurement.cross_track);
     if (n >= tail_start) result.metrics.tail_max_abs_y = std::max(result.metrics.tail_max_abs_y, abs_y);
+    // std::fmax: the first settled sample replaces the NaN that stands for "none yet".
+    if (n >= settled_start) result.metrics.settled_max_abs_y = std::fmax(result.metrics.settled_max_abs_y, abs_y);
+    route_end.observe(path, boundary.pose, boundary.frame, t);
     const bool last = n == n_steps;
     if (n == 0 || last || (record_every > 0 && n % record_every == 0)) record(sample_at(n, boundary));
     if (last) {
@@ -203,6 +222,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
       result.metrics.final_abs_y = missing;
       result.metrics.final_abs_we = missing;
       result.metrics.tail_max_abs_y = missing;
+      result.metrics.settled_max_abs_y = missing;
       result.status = RunStatus::non_finite;
       result.failed_step = n + 1;
       result.failed_time = static_cast<double>(n + 1) * h;
@@ -220,6 +240,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
   result.metrics.max_abs_rudder = sampled.max_abs_rudder();
   result.metrics.total_rudder_variation = sampled.total_variation();
   result.metrics.switches = static_cast<double>(result.path_switches);
+  result.metrics.route_end_time = route_end.end_time();
   if (result.status != RunStatus::non_finite) {
     result.status = result.metrics.tail_max_abs_y <= sim.converged_cross_track ? RunStatus::converged
                                                                                 : RunStatus::not_converged;
