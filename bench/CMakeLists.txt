@@ -1,5 +1,11 @@
 find_package(benchmark REQUIRED)
+# The route benchmarks read scenarios/route-lawn-mower.yaml through the scenario library, which
+# is built with the CLI.
+if(NOT TARGET trackline_scenario)
+  message(FATAL_ERROR "TRACKLINE_BUILD_BENCH needs TRACKLINE_BUILD_APP=ON (the route benchmarks read a scenario file)")
+endif()
 add_executable(trackline_bench bench_controllers.cpp)
-target_link_libraries(trackline_bench PRIVATE trackline benchmark::benchmark trackline_warnings)
+target_link_libraries(trackline_bench PRIVATE trackline trackline_scenario benchmark::benchmark trackline_warnings)
+target_compile_definitions(trackline_bench PRIVATE TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(trackline_run_steps run_steps.cpp)
 target_link_libraries(trackline_run_steps PRIVATE trackline trackline_warnings)

@@ -1,5 +1,6 @@
-// Google Benchmark: the cost of one controller update, of one closed-loop RK4 step, and of a
-// whole paper run, per controller. Run pinned to one core: `taskset -c 0 trackline_bench`.
+// Google Benchmark: the cost of one controller update, of one closed-loop RK4 step (on the
+// paper's line and on the shipped lawn-mower route), and of a whole paper run, per controller.
+// Run pinned to one core: `taskset -c 0 trackline_bench`.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "trackline/paper/qiu2018.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace {
@@ -63,6 +65,31 @@ void BM_ClosedLoopStep(benchmark::State& state) {
                                                          benchmark::Counter::kInvert);
 }
 
+// BM_ClosedLoopStep on the path of scenarios/route-lawn-mower.yaml (read from the source tree,
+// so the benchmark follows the shipped route) instead of the line, everything else paper
+// case 3. Its first leg is the paper's line and 1000 steps cover 5 m of it, so the difference
+// to BM_ClosedLoopStep is the per-step cost of following a route (the active segment's frame,
+// the switching function), not that of its switches (docs/performance.md, "Routes").
+template <class C>
+void BM_ClosedLoopStepRoute(benchmark::State& state) {
+  Scenario s = paper::case_scenario(3, controller_type_of<C>);
+  s.simulation.step = 0.001;
+  s.simulation.duration = 1.0;
+  s.path = io::load_scenario(TRACKLINE_SOURCE_DIR "/scenarios/route-lawn-mower.yaml").scenario.path;
+  s.validate();
+  const auto plant = make_plant(s, WaypointRoute(s.path.waypoints));
+  const C controller = make_controller_of<C>(s.controller);
+  if (simulate(plant, controller, s.initial, s.simulation).path_switches != 0) {
+    state.SkipWithError("the run leaves the route's first leg: it would time switches too");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(simulate(plant, controller, s.initial, s.simulation));
+  state.SetItemsProcessed(state.iterations() * s.simulation.steps());
+  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(s.simulation.steps()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
+}
+
 // A whole 520 s paper run (case 3) at step h = range(0) microseconds.
 template <class C>
 void BM_PaperRun(benchmark::State& state) {
@@ -81,6 +108,11 @@ BENCHMARK(BM_Update<FdoTlc>);
 BENCHMARK(BM_ClosedLoopStep<Tlc>);
 BENCHMARK(BM_ClosedLoopStep<NdoTlc>);
 BENCHMARK(BM_ClosedLoopStep<FdoTlc>);
+BENCHMARK(BM_ClosedLoopStep<LosPid>);
+BENCHMARK(BM_ClosedLoopStepRoute<Tlc>);
+BENCHMARK(BM_ClosedLoopStepRoute<NdoTlc>);
+BENCHMARK(BM_ClosedLoopStepRoute<FdoTlc>);
+BENCHMARK(BM_ClosedLoopStepRoute<LosPid>);
 BENCHMARK(BM_PaperRun<Tlc>)->Arg(10000)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperRun<NdoTlc>)->Arg(10000)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperRun<FdoTlc>)->Arg(10000)->Arg(1000)->Unit(benchmark::kMillisecond);

@@ -8,7 +8,7 @@ echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d
 echo "== Google Benchmark (taskset -c 0, median of 5)"
 taskset -c 0 "$build/bench/trackline_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_display_aggregates_only=true 2>&1 | grep -E "Benchmark|median|----"
-echo "== callgrind: instructions per closed-loop RK4 step (paper case 3, h = 0.001 s)"
+echo "== callgrind: instructions per closed-loop RK4 step (paper case 3, h = 0.001 s), line and route"
 "$(dirname "$0")/callgrind-steps.sh" "$build"
 echo "== trackline reproduce end to end (taskset -c 0, --jobs 1; and both cores)"
 out=$(mktemp -d)
