@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "trackline/core/error.hpp"
+#include "trackline/guidance/waypoint_route.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
 
@@ -268,6 +269,34 @@ Polyline circle_points(std::array<double, 2> center, double radius) {
   return points;
 }
 
+/// The largest angle [rad] between neighbouring points of a drawn fillet arc (2 degrees): a
+/// 90-degree corner becomes 45 chords, which look round at any size the figure is drawn.
+constexpr double arc_sample_angle = 2.0 * std::numbers::pi / 180.0;
+
+/// The path a waypoint route is followed on, as one polyline: the segments WaypointRoute
+/// builds (the library's geometry, so the figure shows what the runner followed), lines by
+/// their end points and each fillet arc sampled every arc_sample_angle or closer. Without
+/// fillets the segments' end points are the waypoints, so this is the polyline through them.
+Polyline route_polyline(const WaypointRoute& route) {
+  Polyline points{route.segment(0).start};
+  for (std::size_t i = 0; i < route.segment_count(); ++i) {
+    const RouteSegment& segment = route.segment(i);
+    if (segment.kind == RouteSegment::Kind::arc) {
+      // The radial's angle is phi_0 + d sigma at the swept angle sigma (M27); the end point
+      // is the segment's own, so that the arc meets the next line exactly. A sweep within
+      // round-off of a multiple of 2 degrees (a right-angle corner) gets no extra chord.
+      const int chords = std::max(1, static_cast<int>(std::ceil(segment.sweep / arc_sample_angle - 1e-9)));
+      for (int k = 1; k < chords; ++k) {
+        const double phi = segment.start_angle + segment.direction * segment.sweep * k / chords;
+        points.push_back({segment.center[0] + segment.radius * std::cos(phi),
+                          segment.center[1] + segment.radius * std::sin(phi)});
+      }
+    }
+    points.push_back(segment.end);
+  }
+  return points;
+}
+
 /// The segment of `line` that spans the projection of `extent` onto it, with a margin of 5 %
 /// (at least 10 m) each side; 0 to 100 m from (x0, y0) without tracks.
 Polyline line_segment(const StraightLinePath& line, const PlaneExtent& extent) {
@@ -312,22 +341,30 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
   std::string s = preamble(figure.title, figure.name, data, base);
 
-  // The path's geometry, computed here from the scenario's path section.
+  // The path's geometry: a waypoint route's from WaypointRoute's segments, the others from
+  // the scenario's path section.
   const PathParams& path = figure.path;
   std::vector<Polyline> path_lines, switch_circles;
   Polyline waypoints;
   std::string path_title;
   switch (path.type) {
     case PathType::waypoints: {
-      const WaypointRoutePath& route = path.waypoints;
-      path_lines.push_back(route.points);
-      waypoints = route.points;
+      const WaypointRoutePath& params = path.waypoints;
+      const WaypointRoute route(params);
+      path_lines.push_back(route_polyline(route));
+      waypoints = params.points;
       path_title = "waypoint route";
-      if (route.turn_radius > 0.0)
-        path_title += " (polyline; corners followed on fillets of turn radius " + format_number(route.turn_radius) + " m)";
-      if (route.switch_radius > 0.0)
-        for (std::size_t i = 1; i + 1 < route.points.size(); ++i)
-          switch_circles.push_back(circle_points(route.points[i], route.switch_radius));
+      if (params.turn_radius > 0.0) {
+        std::size_t arcs = 0;
+        for (std::size_t i = 0; i < route.segment_count(); ++i) arcs += route.is_arc(i) ? 1 : 0;
+        path_title += " with " + std::to_string(arcs) + " fillet arc" + (arcs == 1 ? "" : "s") + ", turn radius " +
+                      format_number(params.turn_radius) + " m";
+      } else if (params.switch_radius > 0.0) {
+        // The switch radius is unused with fillets (the arcs end where the legs are left), so
+        // its circles are drawn only without them.
+        for (std::size_t i = 1; i + 1 < params.points.size(); ++i)
+          switch_circles.push_back(circle_points(params.points[i], params.switch_radius));
+      }
       break;
     }
     case PathType::circle:

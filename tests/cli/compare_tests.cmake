@@ -26,6 +26,15 @@ trackline_cli_test(compare_two_results_fdo_tlc CODE 0 ARGS ${two_controllers}
   JSON out/results.json JSON_AT controllers/fdo-tlc JSON_KEYS ${TRACKLINE_COMPARE_RECORD_KEYS}
   JSON_EQ display_name=FDO-TLC csv=fdo-tlc.csv)
 
+# With fillets the route figure draws the path as the runner follows it: five straight pieces
+# and four 40 m arcs joining them, a point at least every 2 degrees (tests/io/test_route_figure.cpp
+# checks the geometry), not the polyline through the waypoints.
+trackline_cli_test(compare_route_fillets CODE 0
+  ARGS compare ${PROJECT_SOURCE_DIR}/scenarios/route-lawn-mower-fillets.yaml --controllers tlc --no-figures
+       --set simulation.duration=20 --out out
+  EXISTS out/route.gp ABSENT out/route.png
+  FILE_HAS "out/route.gp=waypoint route with 4 fillet arcs, turn radius 40 m" "out/route.gp=waypoints")
+
 # Without --controllers: every registered controller, in registry order; without --out:
 # out/compare-<scenario name>.
 trackline_cli_test(compare_default_controllers CODE 0

@@ -66,9 +66,11 @@ inline constexpr std::size_t max_comparison_curves = 8;
 
 /// The route in the plane, in the convention of the paper figure's panel (a): north x [m]
 /// to the right, east y [m] up, at equal scale. It draws the path of `path` (a waypoint
-/// route as the polyline through its points, noting a fillet turn radius; a circle; a line as
-/// the segment spanning the tracks' `extent`), the waypoints, the switch circles of radius
-/// switch_radius around the inner waypoints, and each curve's track (x_m, y_m).
+/// route as WaypointRoute follows it: the polyline through its points, or with a turn radius
+/// the C1 path of its lines and fillet arcs, each arc sampled at least every 2 degrees; a
+/// circle; a line as the segment spanning the tracks' `extent`), the waypoints as markers,
+/// the switch circles of radius switch_radius around the inner waypoints (only without
+/// fillets, where the switch radius is used), and each curve's track (x_m, y_m).
 struct RouteFigure {
   std::string name;                 ///< file stem, e.g. "route"
   std::string title;                ///< figure title

@@ -1,0 +1,136 @@
+// The route figure draws a waypoint route as the runner follows it: with fillets, the lines
+// and the circular arcs of WaypointRoute's segments, each arc sampled at least every 2
+// degrees; without them, the polyline through the waypoints. The switch circles are drawn
+// only where the switch radius is used (no fillets).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "trackline/guidance/waypoint_route.hpp"
+#include "trackline/output/plot.hpp"
+
+namespace trackline::io {
+namespace {
+
+using Point = std::array<double, 2>;
+
+/// The lawn-mower of scenarios/route-lawn-mower*.yaml.
+PathParams lawn_mower(double turn_radius, double switch_radius) {
+  PathParams path;
+  path.type = PathType::waypoints;
+  path.waypoints.points = {{0, 0}, {600, 0}, {600, 150}, {0, 150}, {0, 300}, {600, 300}};
+  path.waypoints.turn_radius = turn_radius;
+  path.waypoints.switch_radius = switch_radius;
+  return path;
+}
+
+std::string script_of(const PathParams& path) {
+  const RouteFigure figure{"route", "test", {{"TLC", "tlc.csv"}}, path, {}, 1};
+  return gnuplot_route_script(figure, "out");
+}
+
+/// The (x, y) rows of the inline data block `$name` of `script`, without the blank rows that
+/// separate its polylines; empty if it has none.
+std::vector<Point> block(const std::string& script, const std::string& name) {
+  const std::string head = "$" + name + " << EOD\nx,y\n";
+  const std::size_t at = script.find(head);
+  if (at == std::string::npos) return {};
+  std::istringstream rows(script.substr(at + head.size()));
+  std::vector<Point> points;
+  for (std::string row; std::getline(rows, row) && row != "EOD";) {
+    if (row.empty()) continue;
+    const std::size_t comma = row.find(',');
+    points.push_back({std::stod(row.substr(0, comma)), std::stod(row.substr(comma + 1))});
+  }
+  return points;
+}
+
+/// The swept angle sigma [rad] of `p` on arc `s`, wrapped to (-pi, pi] about the arc's start.
+double swept(const RouteSegment& s, const Point& p) {
+  return std::remainder(s.direction * (std::atan2(p[1] - s.center[1], p[0] - s.center[0]) - s.start_angle),
+                        2.0 * std::numbers::pi);
+}
+
+/// The distance [m] from `p` to segment `s` (a line piece or an arc, not beyond its ends).
+double distance_to(const RouteSegment& s, const Point& p) {
+  const auto distance = [](const Point& a, const Point& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); };
+  if (s.kind == RouteSegment::Kind::line) {
+    const double along =
+        std::clamp((p[0] - s.start[0]) * s.cos_tangent + (p[1] - s.start[1]) * s.sin_tangent, 0.0, s.length);
+    return distance(p, {s.start[0] + along * s.cos_tangent, s.start[1] + along * s.sin_tangent});
+  }
+  const double sigma = swept(s, p);
+  if (sigma >= -1e-12 && sigma <= s.sweep + 1e-12) return std::abs(distance(p, s.center) - s.radius);
+  return std::min(distance(p, s.start), distance(p, s.end));
+}
+
+TEST(RouteFigure, FilletsAreDrawnAsTheRouteFollowsThem) {
+  const PathParams path = lawn_mower(40.0, 0.0);
+  const WaypointRoute route(path.waypoints);
+  const std::string script = script_of(path);
+  const std::vector<Point> drawn = block(script, "path");
+  // The first start, then each segment's end: 5 lines, and 4 arcs of 90 degrees in 45 chords
+  // (44 points inside each).
+  ASSERT_EQ(drawn.size(), 1u + 5u + 4u * 45u);
+  EXPECT_EQ(drawn.front(), path.waypoints.points.front());
+  EXPECT_EQ(drawn.back(), path.waypoints.points.back());
+  EXPECT_NE(script.find("waypoint route with 4 fillet arcs, turn radius 40 m"), std::string::npos);
+  // Every point lies on the path followed, and no corner point is drawn: each inner
+  // waypoint is 40 (sqrt 2 - 1) m = 16.6 m off its fillet.
+  for (const Point& p : drawn) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < route.segment_count(); ++i) nearest = std::min(nearest, distance_to(route.segment(i), p));
+    EXPECT_LT(nearest, 1e-9) << "(" << p[0] << ", " << p[1] << ")";
+  }
+  for (std::size_t i = 1; i + 1 < path.waypoints.points.size(); ++i)
+    EXPECT_EQ(std::count(drawn.begin(), drawn.end(), path.waypoints.points[i]), 0) << "waypoint " << i;
+  // Neighbouring points on one arc are at most 2 degrees apart (seen from its centre).
+  std::size_t chords = 0;
+  for (std::size_t i = 0; i < route.segment_count(); ++i) {
+    if (!route.is_arc(i)) continue;
+    const RouteSegment& arc = route.segment(i);
+    std::vector<double> sigmas;
+    for (const Point& p : drawn)
+      if (distance_to(arc, p) < 1e-9) sigmas.push_back(swept(arc, p));
+    std::sort(sigmas.begin(), sigmas.end());
+    ASSERT_GE(sigmas.size(), 2u);
+    EXPECT_NEAR(sigmas.front(), 0.0, 1e-12);
+    EXPECT_NEAR(sigmas.back(), arc.sweep, 1e-12);
+    for (std::size_t k = 1; k < sigmas.size(); ++k) {
+      EXPECT_LE(sigmas[k] - sigmas[k - 1], 2.0 * std::numbers::pi / 180.0 + 1e-12);
+      ++chords;
+    }
+  }
+  EXPECT_EQ(chords, 4u * 45u);
+  // Waypoints stay markers.
+  EXPECT_EQ(block(script, "waypoints"), path.waypoints.points);
+}
+
+TEST(RouteFigure, WithoutFilletsThePathIsThePolylineThroughTheWaypoints) {
+  const PathParams path = lawn_mower(0.0, 30.0);
+  const std::string script = script_of(path);
+  EXPECT_EQ(block(script, "path"), path.waypoints.points);
+  EXPECT_EQ(block(script, "waypoints"), path.waypoints.points);
+  // A circle of 181 points about each of the 4 inner waypoints.
+  EXPECT_EQ(block(script, "switch").size(), 4u * 181u);
+  EXPECT_NE(script.find("switch circles, R_s = 30 m"), std::string::npos);
+}
+
+TEST(RouteFigure, SwitchCirclesOnlyWhereTheSwitchRadiusIsUsed) {
+  // With fillets the switch radius is unused (the arcs end where the legs are left).
+  const std::string script = script_of(lawn_mower(40.0, 30.0));
+  EXPECT_EQ(script.find("$switch"), std::string::npos);
+  EXPECT_EQ(script.find("switch circles"), std::string::npos);
+  EXPECT_EQ(script_of(lawn_mower(0.0, 0.0)).find("$switch"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trackline::io
