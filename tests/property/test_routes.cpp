@@ -1,9 +1,10 @@
 // The paper's controllers on routes and circles through Scenario (issue 9): convergence on
 // a circle, every segment of a route switched once in order, invariance under moving the
-// whole scenario, a two-point route equal to the line, and step independence with located
-// switches (model.md section 1.1).
+// whole scenario and under mirroring a circle, a two-point route equal to the line, and step
+// independence with located switches (model.md section 1.1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -11,6 +12,7 @@
 
 #include "support/registered_controllers.hpp"
 #include "trackline/core/error.hpp"
+#include "trackline/metrics/metrics.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
 
@@ -114,6 +116,38 @@ TEST(Routes, MovingTheWholeScenarioLeavesTheMetricsUnchanged) {
                         std::pair{ra.metrics.itae_y, rb.metrics.itae_y},
                         std::pair{ra.metrics.max_abs_rudder, rb.metrics.max_abs_rudder}})
       EXPECT_NEAR(y, x, 1e-9 * std::abs(x));
+  });
+}
+
+// Mirroring a circle scenario about the line along x (north) through the centre,
+// y -> 2 c_y - y, gives the same problem seen in a mirror: the circle is followed the other
+// way (ccw <-> cw), the heading and yaw rate change sign (psi -> -psi, r -> -r: in this
+// clockwise-from-north frame the direction (cos psi, sin psi) becomes (cos psi, -sin psi)),
+// and so must the disturbance (its constant and every sine amplitude). The closed loop is
+// then the original's negative (y_e, psi_e, w_e, r and the rudder flip; M27 with d -> -d),
+// so every metric is the same to round-off, for every controller (measured: within 4e-11
+// relative).
+TEST(Routes, MirroredCircleLeavesTheMetricsUnchanged) {
+  for_each_controller_type([](ControllerType type) {
+    SCOPED_TRACE(std::string(trackline::to_string(type)));
+    Scenario a = on_circle(type, 3);
+    ASSERT_EQ(a.path.circle.direction, trackline::CircleDirection::ccw);
+    a.disturbance.constant = 0.05;         // a constant part too, so both kinds flip
+    a.initial = {30.0, -20.0, 0.3, -0.02};  // off the tangent and turning: every state moves
+    Scenario b = a;
+    const double cy = a.path.circle.center[1];
+    b.path.circle.direction = trackline::CircleDirection::cw;
+    b.initial = {a.initial.x, 2.0 * cy - a.initial.y, -a.initial.psi, -a.initial.r};
+    b.disturbance.constant = -a.disturbance.constant;
+    for (trackline::SineComponent& sine : b.disturbance.sines) sine.amplitude = -sine.amplitude;
+    const RunResult ra = trackline::simulate(a);
+    const RunResult rb = trackline::simulate(b);
+    EXPECT_EQ(ra.status, rb.status);
+    EXPECT_EQ(ra.steps, rb.steps);
+    for (const trackline::MetricField& field : trackline::metric_fields) {
+      const double x = field.get(ra.metrics), y = field.get(rb.metrics);
+      EXPECT_NEAR(y, x, std::max(1e-9 * std::abs(x), 1e-9)) << field.key;
+    }
   });
 }
 
