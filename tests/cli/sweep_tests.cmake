@@ -142,3 +142,10 @@ trackline_cli_test(help_lists_sweep CODE 0 ARGS --help STDOUT_HAS "sweep" "merge
 foreach(command sweep merge)
   trackline_cli_test(help_${command} CODE 0 ARGS ${command} --help STDOUT_HAS "Usage" "trackline ${command}" "Exit codes")
 endforeach()
+
+# ---- a route: the path keys sweep like any other, the route metrics in every row -----------
+trackline_cli_test(sweep_route CODE 0 ARGS sweep ${F}/sweep_route.yaml --out out --no-figures
+  STDOUT_HAS "2 cases x 2 controllers (grid)" "FDO-TLC" "ILOS-PID"
+  CSV out/cases.csv CSV_HEADER "case,controller,path.turn_radius,${TRACKLINE_SWEEP_METRICS}" CSV_ROWS 4
+  CSV_CELLS "1,controller=fdo-tlc" "2,controller=ilos-pid" "1,path.turn_radius=20" "4,path.turn_radius=40"
+            "1,switches=2" "2,switches=2" "3,switches=2" "4,switches=2" "1,route_end_time=nan" "4,route_end_time=nan")
