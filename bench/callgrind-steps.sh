@@ -17,7 +17,7 @@ per_step() {  # controller path -> instructions per step
   echo "($i2 - $i1) / 10000" | bc -l
 }
 printf '%-10s %12s %12s %12s\n' controller 'line' 'route' 'route/line'
-for c in tlc ndo-tlc fdo-tlc los-pid; do
+for c in tlc ndo-tlc fdo-tlc los-pid ilos-pid; do
   line=$(per_step "$c" line)
   route=$(per_step "$c" route)
   printf '%-10s %12.1f %12.1f %12.3f\n' "$c" "$line" "$route" "$(echo "$route / $line" | bc -l)"
