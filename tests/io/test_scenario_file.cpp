@@ -69,6 +69,7 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("controller.omega_n", ca.tlc.natural_frequency, cb.tlc.natural_frequency);
   num("controller.sold_time_constant", ca.tlc.sold.time_constant, cb.tlc.sold.time_constant);
   if (ca.tlc.sold_start != cb.tlc.sold_start) out.push_back("controller.sold_start");
+  if (ca.tlc.sold_switch != cb.tlc.sold_switch) out.push_back("controller.sold_switch");
   num("controller.command_we", ca.tlc.command_we, cb.tlc.command_we);
   num("controller.ndo.gain", ca.ndo.gain, cb.ndo.gain);
   num("controller.fdo.epsilon", ca.fdo.epsilon, cb.fdo.epsilon);
@@ -110,6 +111,7 @@ Scenario everything_changed() {
   s.controller.tlc.natural_frequency = 2.0;
   s.controller.tlc.sold.time_constant = 1.0 / 7.0;
   s.controller.tlc.sold_start = SoldStart::command;
+  s.controller.tlc.sold_switch = trackline::SoldSwitch::restart;
   s.controller.tlc.command_we = 0.01;
   s.controller.ndo.gain = 1.5;
   s.controller.fdo = {4.0, 2500.0, 3.0, 2.0, {0.5, 0.2}};
@@ -553,7 +555,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 41u) << joined(changed);  // 40 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 42u) << joined(changed);  // 41 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -579,7 +581,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 77);  // the name, 9 sections, 6 subsections, the sine list and 60 values
+  EXPECT_EQ(keys, 78);  // the name, 9 sections, 6 subsections, the sine list and 61 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -643,7 +645,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 71u);  // the 77 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 72u);  // the 78 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

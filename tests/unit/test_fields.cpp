@@ -227,7 +227,7 @@ TEST(FieldTables, KeysInFileOrder) {
   std::vector<std::string_view> keys;
   for_each_field(ControllerParams{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"type", "k", "zeta", "omega_n", "sold_time_constant", "sold_start",
-                                                 "command_we", "model", "ndo", "fdo", "los", "reference", "pid"}));
+                                                 "sold_switch", "command_we", "model", "ndo", "fdo", "los", "reference", "pid"}));
   keys.clear();
   for_each_field(Scenario{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "path", "rudder",

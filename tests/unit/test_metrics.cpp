@@ -211,6 +211,7 @@ TEST(RouteEndTime, ALineNeverEnds) {
 // a whole number of 0.01 s steps (step 10000 included), and missing when the run is shorter.
 TEST(SettledMaxCrossTrack, IsTheMaximumOverTheSamplesAfterTheSettlingTime) {
   trackline::Scenario s = trackline::paper::case_scenario(3, trackline::ControllerType::fdo_tlc);
+  s.metrics.settling_time = 100.0;
   double expected = 0.0, before = 0.0;
   const trackline::RunResult r = trackline::simulate(
       s,

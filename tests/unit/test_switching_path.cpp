@@ -3,9 +3,11 @@
 // there, and the rest of the step is integrated with the new path state.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "trackline/paper/qiu2018.hpp"
@@ -150,6 +152,36 @@ TEST(PathSwitchRule, RestartsTheSoldAndKeepsTheObserversContinuous) {
   ndo.on_path_switch(n, before, after);
   EXPECT_EQ(n[0], we_after);
   EXPECT_EQ(n[2], 0.7);
+}
+
+// At a transition where the frame is continuous (a fillet's line/arc boundary: the same
+// heading error and cross-track, only the curvature changes) `smooth`, the default, carries the
+// SOLD over, so the nominal rate stays and r̄ = s2 - h takes the arc's turn rate; `restart`
+// restarts it on the output as at a corner (M31). A corner restarts under both.
+TEST(PathSwitchRule, SmoothCarriesTheSoldOverAContinuousFrame) {
+  trackline::Scenario sc = trackline::paper::case_scenario(3, trackline::ControllerType::tlc);
+  const trackline::Measurement on_line{1.5, -0.01, 0.003, 0.0};
+  const trackline::Measurement on_arc{1.5, -0.01, 0.003, 1.0 / 40.0};
+  const std::array<double, 2> history{-0.002, 0.0007};
+  for (const auto rule : trackline::all_sold_switches) {
+    sc.controller.tlc.sold_switch = rule;
+    const trackline::Tlc tlc(sc.resolved_controller().tlc);
+    const trackline::OutputRedefinition& o = tlc.law().redefinition();
+    auto s = history;
+    tlc.on_path_switch(s, on_line, on_arc);
+    SCOPED_TRACE(std::string(to_string(rule)));
+    if (rule == trackline::SoldSwitch::smooth) {
+      EXPECT_EQ(s, history);  // w_e is the same in both frames: shifted by exactly 0
+    } else {
+      EXPECT_EQ(s[0], o.output(on_arc.cross_track, on_arc.heading));
+      EXPECT_EQ(s[1], on_arc.yaw_rate + o.drift_at_heading(on_arc.heading, on_arc.cross_track, on_arc.curvature).h);
+    }
+    // A corner: the heading error jumps by the turn; both rules restart.
+    const trackline::Measurement after_corner{1.5, -0.01 - 1.2, 0.003, 0.0};
+    s = history;
+    tlc.on_path_switch(s, on_line, after_corner);
+    EXPECT_EQ(s[0], o.output(after_corner.cross_track, after_corner.heading));
+  }
 }
 
 // The sampled mode switches at its samples: path_switched() rebases the state and returns

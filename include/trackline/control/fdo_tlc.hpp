@@ -176,7 +176,7 @@ class FdoTlc {
   /// moves by the jump of w_e, so that chi1 = w_e - xi1 is continuous; xi2 and theta carry
   /// over (the estimate theta^T vartheta(w_e, r) then changes through the basis alone).
   void on_path_switch(State& s, const Measurement& before, const Measurement& after) const noexcept {
-    const auto sold = law_.restarted_sold(after);
+    const auto sold = law_.switched_sold({s[0], s[1]}, before, after);
     const OutputRedefinition& o = law_.redefinition();
     s[2] += o.output(after.cross_track, after.heading) - o.output(before.cross_track, before.heading);
     s[0] = sold[0];

@@ -84,8 +84,8 @@ class NdoTlc {
   void constrain(State& /*s*/) const noexcept {}
   /// At a path switch the SOLD restarts on the vessel's output (M31); the observer's z
   /// carries over: eta_hat depends on r alone, which does not jump.
-  void on_path_switch(State& s, const Measurement& /*before*/, const Measurement& after) const noexcept {
-    const auto sold = law_.restarted_sold(after);
+  void on_path_switch(State& s, const Measurement& before, const Measurement& after) const noexcept {
+    const auto sold = law_.switched_sold({s[0], s[1]}, before, after);
     s[0] = sold[0];
     s[1] = sold[1];
   }

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "trackline/control/sold.hpp"
+#include "trackline/core/angle.hpp"
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/core/step_bound.hpp"
@@ -40,6 +41,32 @@ inline constexpr std::array all_sold_starts{SoldStart::output, SoldStart::comman
   return std::nullopt;
 }
 
+/// What the SOLD does at a path switch (model.md M31; issue 9 gives the restart for a leg
+/// switch and is silent on the other transitions).
+enum class SoldSwitch {
+  /// Restart on the vessel's output (s1 = w_e, s2 = r + h) where w_e jumps (a corner);
+  /// carry the SOLD over where the frame is continuous (a fillet's line/arc boundary), so
+  /// that the nominal r̄ = s2 - h takes the new curvature's turn rate at once (default).
+  smooth,
+  /// Restart on the vessel's output at every transition, fillet boundaries included.
+  restart,
+};
+
+/// "smooth" or "restart" (the scenario file's spelling).
+[[nodiscard]] constexpr std::string_view to_string(SoldSwitch rule) noexcept {
+  return rule == SoldSwitch::smooth ? "smooth" : "restart";
+}
+
+/// Every SoldSwitch, in the docs' order.
+inline constexpr std::array all_sold_switches{SoldSwitch::smooth, SoldSwitch::restart};
+
+/// Parses the scenario spelling; nullopt if unknown.
+[[nodiscard]] constexpr std::optional<SoldSwitch> parse_sold_switch(std::string_view name) noexcept {
+  if (name == "smooth") return SoldSwitch::smooth;
+  if (name == "restart") return SoldSwitch::restart;
+  return std::nullopt;
+}
+
 /// Parameters shared by TLC, NDO-TLC and FDO-TLC.
 struct TlcParams {
   NomotoParams model;  ///< the controller's design model (K, T, alpha, U_n): NomotoParams ranges
@@ -57,6 +84,9 @@ struct TlcParams {
   /// SOLD initial state, `output` or `command`; `output` reproduces Table 2 case 1
   /// (docs/reproduction.md, gap 1).
   SoldStart sold_start = SoldStart::output;
+  /// The SOLD at a path switch, `smooth` or `restart` (M31): `smooth` keeps the curvature
+  /// feedforward at fillet boundaries (docs/routes.md, measured).
+  SoldSwitch sold_switch = SoldSwitch::smooth;
 
   /// Throws `ParameterError` (naming `where`.field, the value and the rule) unless every
   /// field is in its range above (model.md section 5.2).
@@ -88,6 +118,10 @@ struct TlcParams {
           {.key = "sold_start",
            .doc = "SOLD initial state s1(0) = w_e(0) or w_e*, s2(0) = 0",
            .source = "the reading that gives Table 2 case 1, reproduction.md gap 1"}),
+      choice<all_sold_switches, &TlcParams::sold_switch>(
+          {.key = "sold_switch",
+           .doc = "SOLD at a path switch: smooth restarts it on the output only where w_e jumps, restart everywhere",
+           .source = "library: M31; smooth measured better on fillets, docs/routes.md"}),
       number<&TlcParams::command_we>({.key = "command_we",
                                       .unit = "rad",
                                       .range = Range::finite(),
@@ -186,6 +220,22 @@ class TlcLaw {
     return {output_we, rate};
   }
 
+  /// The SOLD after a path switch from `before` to `after` (M31). With `sold_switch` smooth,
+  /// at a transition where the frame is continuous (heading error and cross-track equal to
+  /// round-off: a fillet's line/arc boundary, a collinear corner) it carries over, shifted by
+  /// the change of w_e (round-off), so the nominal rate s2 stays and r̄ = s2 - h takes the new
+  /// curvature at once; otherwise, and always with `restart`, restarted_sold(after).
+  [[nodiscard]] std::array<double, 2> switched_sold(const std::array<double, 2>& sold, const Measurement& before,
+                                                    const Measurement& after) const noexcept {
+    const bool continuous =
+        std::abs(ssa(after.heading - before.heading)) <= 1e-9 &&
+        std::abs(after.cross_track - before.cross_track) <= 1e-9 * (1.0 + std::abs(before.cross_track));
+    if (params_.sold_switch == SoldSwitch::restart || !continuous) return restarted_sold(after);
+    return {sold[0] + redefinition_.output(after.cross_track, after.heading) -
+                redefinition_.output(before.cross_track, before.heading),
+            sold[1]};
+  }
+
   /// SOLD state at the first measurement: s1 = w_e(0) or w_e*, s2 = 0 (see SoldStart).
   [[nodiscard]] std::array<double, 2> initial_sold(const Measurement& m) const noexcept {
     const double s1 = params_.sold_start == SoldStart::output ? redefinition_.output(m.cross_track, m.heading)
@@ -237,9 +287,10 @@ class Tlc {
     return {s[1], e.terms.sold_acceleration};
   }
   void constrain(State& /*s*/) const noexcept {}
-  /// At a path switch the SOLD restarts on the vessel's output in the new frame (M31).
-  void on_path_switch(State& s, const Measurement& /*before*/, const Measurement& after) const noexcept {
-    s = law_.restarted_sold(after);
+  /// At a path switch the SOLD restarts on the vessel's output in the new frame, or carries
+  /// over where the frame is continuous (TlcLaw::switched_sold, M31).
+  void on_path_switch(State& s, const Measurement& before, const Measurement& after) const noexcept {
+    s = law_.switched_sold(s, before, after);
   }
 
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }

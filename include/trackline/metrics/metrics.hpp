@@ -24,9 +24,10 @@ struct MetricsParams {
   /// so that a controller with k = k_m is scored exactly as the paper scores it.
   double k = 0.005;
   /// t_s [s]: settled_max_abs_y is max |y_e| over t >= t_s (M38): finite and >= 0. Default
-  /// 100 s: the paper's case 3 closes its 300 m initial offset in about 100 s (Figure 4), so
-  /// what a route's turns and the sea do afterwards is scored apart from the approach.
-  double settling_time = 100.0;
+  /// 160 s: four time constants of the path pole 1/(k U) = 40 s at the paper's k = 0.005 1/m
+  /// and U = 5 m/s (the 2 % settling time of that first-order mode), so that what a route's
+  /// turns and the sea do after an approach from tens of metres is scored apart from it.
+  double settling_time = 160.0;
   /// Throws `ParameterError` naming `where`.k unless k is finite and > 0, `where`.settling_time
   /// unless it is finite and >= 0.
   void validate(const char* where = "metrics") const;
@@ -44,7 +45,7 @@ struct MetricsParams {
                          .unit = "s",
                          .range = Range::nonnegative(),
                          .doc = "t_s: settled_max_abs_y is max |y_e| over t >= t_s (M38)",
-                         .source = "library: paper case 3 settles from 300 m in about 100 s (Figure 4)"})};
+                         .source = "library: 4 / (k U), the path pole's 2 % settling time at the paper's k and U"})};
 }
 
 /// The indices of one run. Angles in rad, distances in m, times in s.

@@ -211,7 +211,13 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
         const Measurement before = loop.measurement(from_state.vessel);
         path.advance();
         ++result.path_switches;
-        controller.on_path_switch(from_state.controller, before, loop.measurement(from_state.vessel));
+        const Measurement after = loop.measurement(from_state.vessel);
+        // y_e jumps at a corner's switch and falls after it: its largest value is at the
+        // located instant, which no step boundary samples (M38).
+        if (t + from >= plant.metrics.settling_time)
+          result.metrics.settled_max_abs_y = std::fmax(result.metrics.settled_max_abs_y,
+                                                       std::fmax(std::abs(before.cross_track), std::abs(after.cross_track)));
+        controller.on_path_switch(from_state.controller, before, after);
         next = substep(from_state, from, h - from);
       }
     }
