@@ -5,15 +5,14 @@
 /// switches.
 
 #include <array>
-#include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <optional>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
 
 namespace trackline {
@@ -84,7 +83,8 @@ struct CirclePathParams {
 ///                pointing south, phi = +-pi: harmless on a closed path),
 ///   tangent      chi_p = phi + d pi/2 [rad] (so it also jumps by 2 pi where phi wraps),
 ///   curvature    kappa = d / R [1/m],
-///   cos chi_p = -d sin phi, sin chi_p = d cos phi, from the radial unit vector (no libm call).
+///   cos chi_p = -d sin phi, sin chi_p = d cos phi, from the radial unit vector (no libm call;
+///   arc_frame, guidance/arc_frame.hpp, shared with a route's fillet arcs).
 /// At the exact centre (rho = 0) the frame is undefined; frame() then takes phi = 0
 /// (atan2(0, 0)), radial unit vector (1, 0), so the result is finite: y_e = d R, x_e = 0,
 /// chi_p = d pi/2. A scenario refuses starts that are too_close_to_centre().
@@ -97,19 +97,8 @@ class CirclePath {
 
   /// The path frame of `pose` (see the class comment). noexcept, allocation-free.
   [[nodiscard]] PathFrame frame(const Pose& pose) const noexcept {
-    const double dx = pose.x - params_.center[0];
-    const double dy = pose.y - params_.center[1];
-    const double rho = std::sqrt(dx * dx + dy * dy);
-    double ux = 1.0;
-    double uy = 0.0;
-    double phi = 0.0;
-    if (rho > 0.0) {
-      ux = dx / rho;
-      uy = dy / rho;
-      phi = std::atan2(dy, dx);
-    }
-    return PathFrame{d_ * (params_.radius - rho),  d_ * params_.radius * phi, phi + d_ * std::numbers::pi / 2,
-                     curvature_,                   -d_ * uy,                  d_ * ux};
+    return arc_frame(params_.center, params_.radius, d_, curvature_, pose,
+                     [this](double phi) noexcept { return d_ * params_.radius * phi; });
   }
 
   /// True when (x, y) [m] is closer to the centre than 1 % of the radius, where the frame's

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
 
 namespace trackline {
@@ -105,7 +106,8 @@ struct RouteSegment {
 /// Arc with centre c, radius R, direction d, phi = atan2(y - c_y, x - c_x), rho = |(x, y) - c|:
 ///   y_e = d (R - rho) [m], tangent chi_p = phi + d pi/2 [rad] (in (-pi, pi] + d pi/2: it may
 ///   differ by 2 pi from the lines' atan2 angles), curvature kappa = d / R [1/m],
-///   cos chi_p = -d sin phi, sin chi_p = d cos phi (from the radial unit vector),
+///   cos chi_p = -d sin phi, sin chi_p = d cos phi (from the radial unit vector; arc_frame,
+///   guidance/arc_frame.hpp, shared with CirclePath),
 ///   x_e = R sigma [m] with the swept angle sigma = d (phi - phi_0) [rad] taken within pi of
 ///   the arc's middle (continuous on and near the arc; it jumps only on the far side of
 ///   the circle). At rho = 0 the frame takes phi = 0 and the radial unit vector (1, 0).
@@ -187,20 +189,8 @@ class WaypointRoute {
       return PathFrame{-dx * s.sin_tangent + dy * s.cos_tangent, dx * s.cos_tangent + dy * s.sin_tangent, s.tangent,
                        0.0, s.cos_tangent, s.sin_tangent};
     }
-    const double dx = pose.x - s.center[0];
-    const double dy = pose.y - s.center[1];
-    const double rho = std::sqrt(dx * dx + dy * dy);
-    double ux = 1.0;
-    double uy = 0.0;
-    double phi = 0.0;
-    if (rho > 0.0) {
-      ux = dx / rho;
-      uy = dy / rho;
-      phi = std::atan2(dy, dx);
-    }
-    const double d = s.direction;
-    return PathFrame{d * (s.radius - rho), s.radius * swept_angle(s, phi), phi + d * std::numbers::pi / 2,
-                     s.curvature,          -d * uy,                          d * ux};
+    return arc_frame(s.center, s.radius, s.direction, s.curvature, pose,
+                     [&s](double phi) noexcept { return s.radius * swept_angle(s, phi); });
   }
 
   WaypointRoutePath path_;

@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// The path frame of a vessel relative to a circular arc (model.md M27): the one formula that
+/// CirclePath (guidance/circle_path.hpp) and a WaypointRoute's fillet arcs
+/// (guidance/waypoint_route.hpp) share. They differ only in where the along-track position
+/// is measured from, so each passes its own.
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <type_traits>
+
+#include "trackline/core/pose.hpp"
+#include "trackline/guidance/path.hpp"
+
+namespace trackline {
+
+/// The path frame of `pose` relative to the arc with centre c = `center` (north, east) [m],
+/// radius R = `radius` [m] > 0, direction d = `direction` (+1 turning to starboard, -1 to
+/// port) and curvature kappa = `curvature` (d / R, which the caller has computed once)
+/// [1/m]. With phi = atan2(y - c_y, x - c_x) [rad] in (-pi, pi] and rho = |(x, y) - c| [m]:
+///   cross-track  y_e = d (R - rho) [m] (positive to starboard of the direction of travel),
+///   along-track  x_e = along_track(phi) [m] (the circle's d R phi, a fillet's R times its
+///                swept angle),
+///   tangent      chi_p = phi + d pi/2 [rad],
+///   curvature    kappa [1/m],
+///   cos chi_p = -d sin phi, sin chi_p = d cos phi, from the radial unit vector (no libm call).
+/// At the exact centre (rho = 0) the frame is undefined; it then takes phi = 0 (atan2(0, 0))
+/// and the radial unit vector (1, 0), so the result is finite.
+/// Always inlined: both paths call it in every RK4 stage, and a call would return the frame
+/// through memory. The numbers are taken by reference so that, inlined, each is read from
+/// the path where it is used, after the atan2 call, instead of being held across it (no
+/// floating-point register survives a call, so it would go to the stack and back): passed
+/// by value, a fillet arc's step took up to 0.5 % more instructions (callgrind).
+template <class AlongTrack>
+  requires std::is_nothrow_invocable_r_v<double, AlongTrack, double>
+[[nodiscard, gnu::always_inline]] inline PathFrame arc_frame(const std::array<double, 2>& center, const double& radius,
+                                                             const double& direction, const double& curvature,
+                                                             const Pose& pose, AlongTrack along_track) noexcept {
+  const double dx = pose.x - center[0];
+  const double dy = pose.y - center[1];
+  const double rho = std::sqrt(dx * dx + dy * dy);
+  double ux = 1.0;
+  double uy = 0.0;
+  double phi = 0.0;
+  if (rho > 0.0) {
+    ux = dx / rho;
+    uy = dy / rho;
+    phi = std::atan2(dy, dx);
+  }
+  const double d = direction;
+  return PathFrame{d * (radius - rho), along_track(phi), phi + d * std::numbers::pi / 2, curvature, -d * uy, d * ux};
+}
+
+}  // namespace trackline
