@@ -69,4 +69,9 @@ void add_set_option(CLI::App& command, std::vector<std::string>& overrides);
 /// Writes "trackline: <message>" to stderr: the one format of every diagnostic.
 void print_diagnostic(const std::string& message);
 
+/// Says on stderr that `result`, a non_finite run, became non-finite, at which step and
+/// time, and that `details` (the file that records the failure) has more; `who` (e.g. the
+/// controller's display name) leads the message unless empty. Shared by run and compare.
+void report_non_finite(const RunResult& result, const std::filesystem::path& details, const std::string& who = "");
+
 }  // namespace trackline::cli

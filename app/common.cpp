@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "trackline/output/report.hpp"
 
 namespace trackline::cli {
 
@@ -22,5 +23,11 @@ Scenario load_scenario_reporting(const std::string& file, const std::vector<std:
 }
 
 void print_diagnostic(const std::string& message) { std::cerr << "trackline: " << message << '\n'; }
+
+void report_non_finite(const RunResult& result, const std::filesystem::path& details, const std::string& who) {
+  print_diagnostic((who.empty() ? "" : who + ": ") + "the run became non-finite at step " +
+                   std::to_string(result.failed_step) + " (t = " + io::format_short(result.failed_time) + " s); see " +
+                   details.string());
+}
 
 }  // namespace trackline::cli

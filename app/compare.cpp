@@ -179,9 +179,7 @@ ExitCode compare(const CompareOptions& options) {
   for (const ControllerRun& run : runs)
     if (run.result.status == RunStatus::non_finite) {
       failed = true;
-      print_diagnostic(std::string(display_name(run.type)) + ": the run became non-finite at step " +
-                       std::to_string(run.result.failed_step) + " (t = " + io::format_short(run.result.failed_time) +
-                       " s); see " + (dir / "results.json").string());
+      report_non_finite(run.result, dir / "results.json", std::string(display_name(run.type)));
     }
   return failed ? ExitCode::run_failed : ExitCode::success;
 }

@@ -69,9 +69,8 @@ ExitCode run(const RunOptions& options) {
             << (dir / "{route,signals}.gp").string() << (rendered ? ", " + (dir / "{route,signals}.{png,svg}").string() : "")
             << '\n';
   report_route_figures(dir, rendered, options.no_figures || failed);
-  if (result.status == RunStatus::non_finite) {
-    print_diagnostic("the run became non-finite at step " + std::to_string(result.failed_step) + " (t = " +
-                     io::format_short(result.failed_time) + " s); see " + (dir / "summary.json").string());
+  if (failed) {
+    report_non_finite(result, dir / "summary.json");
     return ExitCode::run_failed;
   }
   return ExitCode::success;

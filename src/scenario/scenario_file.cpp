@@ -171,7 +171,7 @@ Access<S> within(Access<T> inner, Member member) {
 // params struct); io adds only the YAML: how each kind of field is read, written and reached
 // by a key path.
 
-namespace field_kinds = ::trackline::detail;  // is_number, is_embedded, member
+namespace field_kinds = ::trackline::detail;  // is_a, member
 
 template <class F>
 using field_t = std::remove_cvref_t<F>;
@@ -192,7 +192,7 @@ void for_each_field_of_both(const S& value, const S& fallback, F&& f) {
       [&](const auto&... field) {
         (
             [&](const auto& one) {
-              if constexpr (field_kinds::is_embedded<field_t<decltype(one)>>)
+              if constexpr (field_kinds::is_a<field_t<decltype(one)>, EmbeddedFields>)
                 for_each_field_of_both(one.get(value), one.get(fallback), f);
               else
                 f(one, value, fallback);
@@ -605,7 +605,7 @@ std::optional<Access<S>> try_locate(const S& current, const KeyPath& key, std::s
         (
             [&](const auto& one) {
               if (found) return;
-              if constexpr (field_kinds::is_embedded<field_t<decltype(one)>>) {
+              if constexpr (field_kinds::is_a<field_t<decltype(one)>, EmbeddedFields>) {
                 if (auto inner = try_locate(one.get(current), key, i, parent, origin))
                   found = within<S>(std::move(*inner), member_of(one));
               } else if (one.key == key.segments[i]) {
@@ -723,7 +723,7 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
   std::string values;
   std::size_t keys = 0;
   for_each_field(scenario.controller.tlc.model, [&](const auto& field, NomotoParams& model) {
-    if constexpr (field_kinds::is_number<field_t<decltype(field)>>) {
+    if constexpr (field_kinds::is_a<field_t<decltype(field)>, NumberField>) {
       ++keys;
       const std::string path = join(std::string(kDesignModelPath), field.key);
       if (state.origins.contains(path)) return;

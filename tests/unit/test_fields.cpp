@@ -102,7 +102,7 @@ template <class S, class Validate>
 void expect_choices_enforced(const S& valid, const std::string& where, Validate&& validate) {
   for_each_field(valid, [&](const auto& field, const auto&) {
     using Field = std::remove_cvref_t<decltype(field)>;
-    if constexpr (detail::is_choice<Field>) {
+    if constexpr (detail::is_a<Field, ChoiceField>) {
       const auto bad = invalid_choice<typename Field::Value>();
       S spoiled = valid;
       ASSERT_TRUE(with_field(spoiled, field.key, [&](const auto& f, auto& o) {

@@ -297,22 +297,12 @@ template <Described S>
 }
 
 namespace detail {
-template <class F>
-inline constexpr bool is_embedded = false;
-template <class S, class T>
-inline constexpr bool is_embedded<EmbeddedFields<S, T>> = true;
-template <class F>
-inline constexpr bool is_number = false;
-template <class S>
-inline constexpr bool is_number<NumberField<S>> = true;
-template <class F>
-inline constexpr bool is_coordinates = false;
-template <class S, class T>
-inline constexpr bool is_coordinates<CoordinatesField<S, T>> = true;
-template <class F>
-inline constexpr bool is_choice = false;
-template <class S, class E>
-inline constexpr bool is_choice<ChoiceField<S, E>> = true;
+/// True when the field F is of the kind `Kind` (NumberField, SectionField, ...), i.e. a
+/// `Kind<...>`: what code that treats each kind of field apart dispatches on.
+template <class F, template <class...> class Kind>
+inline constexpr bool is_a = false;
+template <template <class...> class Kind, class... A>
+inline constexpr bool is_a<Kind<A...>, Kind> = true;
 
 /// The member `field` designates in `object`, const if `object` is.
 template <class F, class O>
@@ -334,7 +324,7 @@ constexpr void for_each_field(S&& object, F&& f) {
       [&](const auto&... field) {
         (
             [&](const auto& one) {
-              if constexpr (detail::is_embedded<std::remove_cvref_t<decltype(one)>>) {
+              if constexpr (detail::is_a<std::remove_cvref_t<decltype(one)>, EmbeddedFields>) {
                 auto& inner = detail::member(one, object);
                 for_each_field(inner, f);
               } else {
@@ -362,15 +352,6 @@ constexpr bool with_field(S&& object, std::string_view key, F&& f) {
 }
 
 namespace detail {
-template <class F>
-inline constexpr bool is_section = false;
-template <class S, class T>
-inline constexpr bool is_section<SectionField<S, T>> = true;
-template <class F>
-inline constexpr bool is_list = false;
-template <class S, class T>
-inline constexpr bool is_list<ListField<S, T>> = true;
-
 /// `head` split into a key and an optional "[i]" index (`index` is npos without one, and
 /// `ok` false for a malformed index).
 struct PathHead {
@@ -411,14 +392,14 @@ constexpr bool with_number_at(S&& object, std::string_view path, F&& f) {
   for_each_field(object, [&](const auto& field, auto& owner) {
     using Field = std::remove_cvref_t<decltype(field)>;
     if (found || field.key != head.key) return;
-    if constexpr (detail::is_number<Field>) {
+    if constexpr (detail::is_a<Field, NumberField>) {
       if (rest.empty() && !indexed) {
         found = true;
         f(field, owner);
       }
-    } else if constexpr (detail::is_section<Field>) {
+    } else if constexpr (detail::is_a<Field, SectionField>) {
       if (!rest.empty() && !indexed) found = with_number_at(detail::member(field, owner), rest, f);
-    } else if constexpr (detail::is_list<Field>) {
+    } else if constexpr (detail::is_a<Field, ListField>) {
       auto& items = detail::member(field, owner);
       if (!rest.empty() && indexed && head.index < items.size()) found = with_number_at(items[head.index], rest, f);
     }
@@ -440,11 +421,11 @@ void for_each_number(S&& object, F&& f, const std::string& prefix = {}) {
   };
   for_each_field(object, [&](const auto& field, auto& owner) {
     using Field = std::remove_cvref_t<decltype(field)>;
-    if constexpr (detail::is_number<Field>) {
+    if constexpr (detail::is_a<Field, NumberField>) {
       f(path_of(field.key), field, owner);
-    } else if constexpr (detail::is_section<Field>) {
+    } else if constexpr (detail::is_a<Field, SectionField>) {
       for_each_number(detail::member(field, owner), f, path_of(field.key));
-    } else if constexpr (detail::is_list<Field>) {
+    } else if constexpr (detail::is_a<Field, ListField>) {
       auto& items = detail::member(field, owner);
       for (std::size_t i = 0; i < items.size(); ++i)
         for_each_number(items[i], f, path_of(field.key) + '[' + std::to_string(i) + ']');
@@ -484,11 +465,11 @@ void check_fields(const S& object, std::string_view where) {
         (
             [&](const auto& one) {
               using Field = std::remove_cvref_t<decltype(one)>;
-              if constexpr (detail::is_number<Field>) {
+              if constexpr (detail::is_a<Field, NumberField>) {
                 const double value = one.get(object);
                 if (!one.range.contains(value)) [[unlikely]]
                   throw_out_of_range(where, one.key, value, one.range);
-              } else if constexpr (detail::is_coordinates<Field>) {
+              } else if constexpr (detail::is_a<Field, CoordinatesField>) {
                 const auto& value = one.get(object);
                 if constexpr (Field::is_list) {
                   for (std::size_t i = 0; i < value.size(); ++i)
@@ -500,7 +481,7 @@ void check_fields(const S& object, std::string_view where) {
                     if (!std::isfinite(c)) [[unlikely]]
                       throw_not_finite_coordinate(where, one.key, std::string_view::npos, c);
                 }
-              } else if constexpr (detail::is_choice<Field>) {
+              } else if constexpr (detail::is_a<Field, ChoiceField>) {
                 const auto value = one.get(object);
                 if (!one.contains(value)) [[unlikely]] {
                   std::vector<std::string_view> names;

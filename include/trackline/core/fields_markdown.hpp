@@ -43,18 +43,18 @@ void append_key_rows(std::vector<std::string>& rows, const S& defaults, const st
   for_each_field(defaults, [&](const auto& field, const auto& owner) {
     using Field = std::remove_cvref_t<decltype(field)>;
     const std::string path = path_of(field.key);
-    if constexpr (detail::is_number<Field>) {
+    if constexpr (detail::is_a<Field, NumberField>) {
       const std::string cells[] = {markdown::code(path), std::string(field.unit), markdown::number_default(field.get(owner)),
                                    std::string(field.range.docs()) + std::string(field.extra_rule),
                                    markdown::meaning(field.doc, field.source)};
       rows.push_back(markdown::row(cells));
-    } else if constexpr (detail::is_choice<Field>) {
+    } else if constexpr (detail::is_a<Field, ChoiceField>) {
       std::vector<std::string_view> names;
       for (const auto& v : field.values) names.push_back(field.name(v));
       const std::string cells[] = {markdown::code(path), "string", markdown::code(field.name(field.get(owner))),
                                    markdown::one_of(names), markdown::meaning(field.doc, field.source)};
       rows.push_back(markdown::row(cells));
-    } else if constexpr (detail::is_section<Field>) {
+    } else if constexpr (detail::is_a<Field, SectionField>) {
       if (field.summary_rule.empty()) {
         append_key_rows(rows, field.get(owner), path);
       } else {
@@ -62,12 +62,12 @@ void append_key_rows(std::vector<std::string>& rows, const S& defaults, const st
                                      std::string(field.summary_rule), markdown::meaning(field.doc, field.source)};
         rows.push_back(markdown::row(cells));
       }
-    } else if constexpr (detail::is_list<Field>) {
+    } else if constexpr (detail::is_a<Field, ListField>) {
       const std::string cells[] = {markdown::code(path), "list", field.get(owner).empty() ? "`[]`" : "a list",
                                    "list of mappings", markdown::meaning(field.doc, field.source)};
       rows.push_back(markdown::row(cells));
       append_key_rows(rows, typename Field::Item{}, path + "[i]");
-    } else if constexpr (detail::is_coordinates<Field>) {
+    } else if constexpr (detail::is_a<Field, CoordinatesField>) {
       const std::string cells[] = {markdown::code(path), std::string(field.unit), markdown::coordinates(field.get(owner)),
                                    Field::is_list ? "list of `[x, y]`, each finite" : "`[x, y]`, each finite",
                                    markdown::meaning(field.doc, field.source)};
@@ -85,7 +85,7 @@ template <class S>
 [[nodiscard]] std::vector<std::string> key_rows(const S& root) {
   std::vector<std::string> rows;
   for_each_field(root, [&](const auto& field, const auto& owner) {
-    if constexpr (detail::is_section<std::remove_cvref_t<decltype(field)>>)
+    if constexpr (detail::is_a<std::remove_cvref_t<decltype(field)>, SectionField>)
       append_key_rows(rows, field.get(owner), std::string(field.key));
   });
   return rows;
@@ -100,10 +100,10 @@ template <class S>
     using Field = std::remove_cvref_t<decltype(field)>;
     std::string kind = "number";
     std::string meaning(field.doc);
-    if constexpr (detail::is_section<Field>) kind = "mapping";
-    if constexpr (detail::is_list<Field>) kind = "list";
-    if constexpr (detail::is_choice<Field>) kind = "string";
-    if constexpr (detail::is_coordinates<Field>) kind = "list";
+    if constexpr (detail::is_a<Field, SectionField>) kind = "mapping";
+    if constexpr (detail::is_a<Field, ListField>) kind = "list";
+    if constexpr (detail::is_a<Field, ChoiceField>) kind = "string";
+    if constexpr (detail::is_a<Field, CoordinatesField>) kind = "list";
     if constexpr (std::is_same_v<Field, TextField<S>>) {
       kind = "string";
       meaning += "; default " + markdown::code(field.get(owner));
