@@ -52,7 +52,7 @@ struct Command {
 /// @return whether the figures were rendered.
 /// @throws OutputError (write) if a script cannot be written or gnuplot fails.
 bool add_route_figures(io::OutputBatch& batch, const std::filesystem::path& dir, const Scenario& scenario,
-                       const std::vector<io::FigureCurve>& curves, const io::PlaneExtent& extent, bool no_figures);
+                       const std::vector<io::FigureCurve>& curves, const io::TrackExtent& extent, bool no_figures);
 
 /// After the batch of add_route_figures is committed: if the figures were wanted but gnuplot
 /// was missing, says so on stderr with the command that renders them.

@@ -82,7 +82,7 @@ struct ControllerRun {
   Scenario scenario;
   RunResult result;
   std::string csv;
-  io::PlaneExtent extent;
+  io::TrackExtent extent;
 };
 
 /// A metric of summary.json as a table cell: "n/a" where the run never got there (null).
@@ -151,7 +151,7 @@ ExitCode compare(const CompareOptions& options) {
   io::parallel_for(runs.size(), options.jobs, [&](std::size_t i) {
     io::RecordedRun recorded = io::simulate_recorded(runs[i].scenario);
     runs[i].result = recorded.result;
-    for (const Sample& sample : recorded.samples) runs[i].extent.add(sample.vessel.x, sample.vessel.y);
+    for (const Sample& sample : recorded.samples) runs[i].extent.add(sample);
     runs[i].csv = io::trajectory_csv(recorded.samples);
   });
 
@@ -161,7 +161,7 @@ ExitCode compare(const CompareOptions& options) {
   batch.write(dir / "comparison.md", "# " + base.name + ": controllers compared\n\n" + table);
   batch.write(dir / "results.json", io::json_text(results_json(base.name, runs)));
   std::vector<io::FigureCurve> curves;
-  io::PlaneExtent extent;
+  io::TrackExtent extent;
   for (const ControllerRun& run : runs) {
     const fs::path csv = dir / (std::string(to_string(run.type)) + ".csv");
     batch.write(csv, run.csv);

@@ -11,7 +11,7 @@ namespace trackline::cli {
 namespace fs = std::filesystem;
 
 bool add_route_figures(io::OutputBatch& batch, const fs::path& dir, const Scenario& scenario,
-                       const std::vector<io::FigureCurve>& curves, const io::PlaneExtent& extent, bool no_figures) {
+                       const std::vector<io::FigureCurve>& curves, const io::TrackExtent& extent, bool no_figures) {
   // About 2600 points a curve, as reproduce's figures: finer than the pixels, SVGs stay small.
   const double rows = scenario.simulation.duration / std::max(scenario.output.interval, scenario.simulation.step);
   const int stride = std::max(1, static_cast<int>(std::ceil(rows / 2600.0)));

@@ -24,13 +24,14 @@ struct RunOptions {
 };
 
 /// Streams each sample to the trajectory CSV and keeps the extent of the track, which sizes
-/// a line path in the route figure. Allocation-free like the writer it wraps.
+/// a line path and continues a route's last leg in the route figure. Allocation-free like
+/// the writer it wraps.
 struct TrackingCsvWriter {
   io::TrajectoryCsvWriter* csv;
-  io::PlaneExtent* extent;
+  io::TrackExtent* extent;
   void operator()(const Sample& sample) noexcept {
     (*csv)(sample);
-    extent->add(sample.vessel.x, sample.vessel.y);
+    extent->add(sample);
   }
 };
 
@@ -49,7 +50,7 @@ ExitCode run(const RunOptions& options) {
   io::OutputBatch batch;
   std::ostream& trajectory_stream = batch.open(dir / "trajectory.csv");
   io::TrajectoryCsvWriter trajectory(trajectory_stream);
-  io::PlaneExtent extent;
+  io::TrackExtent extent;
   const RunResult result = simulate(scenario, TrackingCsvWriter{&trajectory, &extent}, scenario.record_every());
   batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, result)));
   // gnuplot reads the trajectory's temporary, so all of it must be on disk first; a failed

@@ -223,6 +223,7 @@ set linetype 7 lc rgb '#999933' lw 2 dt 4
 set linetype 8 lc rgb '#882255' lw 2 dt 5
 set style line 100 lc rgb '#000000' lw 1.5 dt 3
 set style line 101 lc rgb '#777777' lw 1 dt 1
+set style line 102 lc rgb '#777777' lw 1.5 dt (12, 8)
 set grid lc rgb '#d8d8d8' lw 1
 set border lw 1.2
 set tics nomirror out
@@ -297,25 +298,61 @@ Polyline route_polyline(const WaypointRoute& route) {
   return points;
 }
 
-/// The segment of `line` that spans the projection of `extent` onto it, with a margin of 5 %
-/// (at least 10 m) each side; 0 to 100 m from (x0, y0) without tracks.
+/// Where the tracks' `extent` lies along the line through `origin` with unit direction (c, s):
+/// the smallest and largest projection of its corners, from `origin` [m]; nullopt when empty.
+std::optional<std::array<double, 2>> projected_span(const std::array<double, 2>& origin, double c, double s,
+                                                    const PlaneExtent& extent) {
+  if (extent.empty()) return std::nullopt;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (double x : {extent.min_x, extent.max_x})
+    for (double y : {extent.min_y, extent.max_y}) {
+      const double along = (x - origin[0]) * c + (y - origin[1]) * s;
+      lo = std::min(lo, along);
+      hi = std::max(hi, along);
+    }
+  return std::array{lo, hi};
+}
+
+/// How far a drawn line goes beyond the tracks' projected span at each end [m]: 5 % of the
+/// span, at least 10 m, so that the tracks' ends do not sit on the line's ends.
+double span_margin(const std::array<double, 2>& span) { return std::max(0.05 * (span[1] - span[0]), 10.0); }
+
+/// The segment of `line` that spans the projection of `extent` onto it, with span_margin
+/// each side; 0 to 100 m from (x0, y0) without tracks.
 Polyline line_segment(const StraightLinePath& line, const PlaneExtent& extent) {
   const double c = std::cos(line.course), s = std::sin(line.course);
   double lo = 0.0, hi = 100.0;
-  if (!extent.empty()) {
-    lo = std::numeric_limits<double>::infinity();
-    hi = -lo;
-    for (double x : {extent.min_x, extent.max_x})
-      for (double y : {extent.min_y, extent.max_y}) {
-        const double along = (x - line.x0) * c + (y - line.y0) * s;
-        lo = std::min(lo, along);
-        hi = std::max(hi, along);
-      }
-    const double margin = std::max(0.05 * (hi - lo), 10.0);
-    lo -= margin;
-    hi += margin;
+  if (const auto span = projected_span({line.x0, line.y0}, c, s, extent)) {
+    const double margin = span_margin(*span);
+    lo = (*span)[0] - margin;
+    hi = (*span)[1] + margin;
   }
   return {{line.x0 + lo * c, line.y0 + lo * s}, {line.x0 + hi * c, line.y0 + hi * s}};
+}
+
+/// The route's last line beyond the last waypoint, where WaypointRoute goes on along its
+/// bearing and the vessel keeps following it: from the last waypoint to the farthest the
+/// tracks got along it (x_e on the last segment), with the span_margin of the tracks' box
+/// projected onto it, as line_segment draws a line. Empty unless a track passed the normal
+/// through the last waypoint.
+Polyline last_leg_continued(const WaypointRoute& route, const TrackExtent& extent) {
+  const std::size_t last_index = route.segment_count() - 1;
+  const RouteSegment& last = route.segment(last_index);
+  const auto span = projected_span(last.start, last.cos_tangent, last.sin_tangent, extent.plane);
+  if (!span || extent.last_segment != static_cast<std::int64_t>(last_index) || !(extent.last_along_track > last.length))
+    return {};
+  const double to = extent.last_along_track + span_margin(*span);
+  return {last.end, {last.start[0] + to * last.cos_tangent, last.start[1] + to * last.sin_tangent}};
+}
+
+/// Widens `extent`'s reach with x_e = `along_track` [m] on `segment`: a higher segment
+/// replaces it, the same one keeps the larger x_e, a lower one is behind it.
+void add_reach(TrackExtent& extent, std::int64_t segment, double along_track) noexcept {
+  if (segment < extent.last_segment) return;
+  extent.last_along_track =
+      segment > extent.last_segment ? along_track : std::max(extent.last_along_track, along_track);
+  extent.last_segment = segment;
 }
 
 }  // namespace
@@ -334,6 +371,16 @@ void PlaneExtent::add(const PlaneExtent& other) noexcept {
   add(other.max_x, other.max_y);
 }
 
+void TrackExtent::add(const Sample& sample) noexcept {
+  plane.add(sample.vessel.x, sample.vessel.y);
+  if (std::isfinite(sample.frame.along_track)) add_reach(*this, sample.segment, sample.frame.along_track);
+}
+
+void TrackExtent::add(const TrackExtent& other) noexcept {
+  plane.add(other.plane);
+  if (other.last_segment >= 0) add_reach(*this, other.last_segment, other.last_along_track);
+}
+
 std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir) {
   check_curve_count("gnuplot_route_script", figure.curves.size());
   const fs::path base = fs::absolute(dir).lexically_normal();
@@ -345,13 +392,14 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   // the scenario's path section.
   const PathParams& path = figure.path;
   std::vector<Polyline> path_lines, switch_circles;
-  Polyline waypoints;
+  Polyline waypoints, continued;
   std::string path_title;
   switch (path.type) {
     case PathType::waypoints: {
       const WaypointRoutePath& params = path.waypoints;
       const WaypointRoute route(params);
       path_lines.push_back(route_polyline(route));
+      continued = last_leg_continued(route, figure.extent);
       waypoints = params.points;
       path_title = "waypoint route";
       if (params.turn_radius > 0.0) {
@@ -372,11 +420,12 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
       path_title = "circle, R = " + format_number(path.circle.radius) + " m, " + std::string(to_string(path.circle.direction));
       break;
     default:
-      path_lines.push_back(line_segment(path.line, figure.extent));
+      path_lines.push_back(line_segment(path.line, figure.extent.plane));
       path_title = "track line";
       break;
   }
   s += "\n# The path (x north, y east [m]).\n" + data_block("path", path_lines);
+  if (!continued.empty()) s += data_block("continued", {continued});
   if (!waypoints.empty()) s += data_block("waypoints", {waypoints});
   if (!switch_circles.empty()) s += data_block("switch", switch_circles);
   s += "\n# Trajectory columns: x_m = " + std::to_string(column_of("x_m")) + ", y_m = " + std::to_string(column_of("y_m"));
@@ -389,6 +438,7 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   s += "set xlabel 'x, north [m]'\nset ylabel 'y, east [m]'\nset offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n\n";
   s += render_passes("1200,900", "Sans,12");
   s += "  plot $path using 1:2 with lines ls 100 title " + quote(path_title);
+  if (!continued.empty()) s += ", \\\n       $continued using 1:2 with lines ls 102 title 'last leg continued'";
   if (!switch_circles.empty())
     s += ", \\\n       $switch using 1:2 with lines ls 101 title " +
          quote("switch circles, R_s = " + format_number(path.waypoints.switch_radius) + " m");

@@ -35,6 +35,13 @@ trackline_cli_test(compare_route_fillets CODE 0
   EXISTS out/route.gp ABSENT out/route.png
   FILE_HAS "out/route.gp=waypoint route with 4 fillet arcs, turn radius 40 m" "out/route.gp=waypoints")
 
+# The whole 700 s run follows the last leg on about 1.45 km beyond the last waypoint (as
+# WaypointRoute does); the route figure draws the leg on as far as the track went.
+trackline_cli_test(compare_route_last_leg_continued CODE 0
+  ARGS compare ${TRACKLINE_LAWN_MOWER} --controllers fdo-tlc --no-figures --out out
+  EXISTS out/route.gp ABSENT out/route.png
+  FILE_HAS "out/route.gp=continued << EOD" "out/route.gp=title 'last leg continued'")
+
 # Without --controllers: every registered controller, in registry order; without --out:
 # out/compare-<scenario name>.
 trackline_cli_test(compare_default_controllers CODE 0

@@ -1,13 +1,15 @@
 // The route figure draws a waypoint route as the runner follows it: with fillets, the lines
 // and the circular arcs of WaypointRoute's segments, each arc sampled at least every 2
-// degrees; without them, the polyline through the waypoints. The switch circles are drawn
-// only where the switch radius is used (no fillets).
+// degrees; without them, the polyline through the waypoints; and the last leg on beyond the
+// last waypoint as far as the tracks went along it. The switch circles are drawn only where
+// the switch radius is used (no fillets).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -32,9 +34,22 @@ PathParams lawn_mower(double turn_radius, double switch_radius) {
   return path;
 }
 
-std::string script_of(const PathParams& path) {
-  const RouteFigure figure{"route", "test", {{"TLC", "tlc.csv"}}, path, {}, 1};
+std::string script_of(const PathParams& path, const TrackExtent& extent = {}) {
+  const RouteFigure figure{"route", "test", {{"TLC", "tlc.csv"}}, path, extent, 1};
   return gnuplot_route_script(figure, "out");
+}
+
+/// The extent of tracks of the lawn-mower that went on along its last leg (y = 300 m) to
+/// x = `reach_x` [m], as the 700 s run of scenarios/route-lawn-mower.yaml does (to 2050 m):
+/// the box from (0, -10) to (max(reach_x, 630), 330) and x_e on the last segment.
+TrackExtent lawn_mower_tracks(const WaypointRoute& route, double reach_x) {
+  const std::size_t last = route.segment_count() - 1;
+  TrackExtent extent;
+  extent.plane.add(0.0, -10.0);
+  extent.plane.add(std::max(reach_x, 630.0), 330.0);
+  extent.last_segment = static_cast<std::int64_t>(last);
+  extent.last_along_track = reach_x - route.segment(last).start[0];
+  return extent;
 }
 
 /// The (x, y) rows of the inline data block `$name` of `script`, without the blank rows that
@@ -130,6 +145,78 @@ TEST(RouteFigure, SwitchCirclesOnlyWhereTheSwitchRadiusIsUsed) {
   EXPECT_EQ(script.find("$switch"), std::string::npos);
   EXPECT_EQ(script.find("switch circles"), std::string::npos);
   EXPECT_EQ(script_of(lawn_mower(0.0, 0.0)).find("$switch"), std::string::npos);
+}
+
+TEST(RouteFigure, TheLastLegGoesOnAsFarAsTheTracksWent) {
+  // WaypointRoute follows the last leg on beyond the last waypoint, and so do the tracks.
+  for (const double turn_radius : {0.0, 40.0}) {
+    SCOPED_TRACE(turn_radius);
+    const PathParams path = lawn_mower(turn_radius, turn_radius > 0.0 ? 0.0 : 30.0);
+    const WaypointRoute route(path.waypoints);
+    const std::string script = script_of(path, lawn_mower_tracks(route, 2050.0));
+    const std::vector<Point> continued = block(script, "continued");
+    // From the last waypoint along y = 300 m past the tracks' farthest point by the figure's
+    // margin, as a line path is drawn: 5 % of the box's 2050 m along the leg.
+    ASSERT_EQ(continued.size(), 2u);
+    EXPECT_EQ(continued.front(), path.waypoints.points.back());
+    EXPECT_DOUBLE_EQ(continued.back()[0], 2050.0 + 0.05 * 2050.0);
+    EXPECT_EQ(continued.back()[1], 300.0);
+    EXPECT_NE(script.find("$continued using 1:2 with lines ls 102 title 'last leg continued'"), std::string::npos);
+    // The route itself still ends at the last waypoint.
+    EXPECT_EQ(block(script, "path").back(), path.waypoints.points.back());
+  }
+}
+
+TEST(RouteFigure, NoContinuationUnlessATrackPassedTheLastWaypoint) {
+  const PathParams path = lawn_mower(0.0, 30.0);
+  const WaypointRoute route(path.waypoints);
+  TrackExtent short_of_it = lawn_mower_tracks(route, 590.0);
+  // The box reaches past x = 600 m (the corners' overshoot), but no track on the last leg did.
+  TrackExtent on_an_earlier_leg = lawn_mower_tracks(route, 2050.0);
+  on_an_earlier_leg.last_segment -= 1;
+  for (const TrackExtent& extent : {TrackExtent{}, short_of_it, on_an_earlier_leg}) {
+    const std::string script = script_of(path, extent);
+    EXPECT_EQ(script.find("$continued"), std::string::npos);
+    EXPECT_EQ(script.find("last leg continued"), std::string::npos);
+  }
+}
+
+TEST(RouteFigure, TrackExtentKeepsTheFarthestPointOnTheHighestSegment) {
+  const auto sample = [](double x, double y, std::int64_t segment, double along_track) {
+    Sample s{};
+    s.vessel.x = x;
+    s.vessel.y = y;
+    s.segment = segment;
+    s.frame.along_track = along_track;
+    return s;
+  };
+  TrackExtent extent;
+  extent.add(sample(0.0, 40.0, 0, 0.0));
+  extent.add(sample(500.0, 150.0, 3, 100.0));
+  extent.add(sample(10.0, 300.0, 4, 10.0));
+  extent.add(sample(5.0, 301.0, 4, 5.0));
+  extent.add(sample(6.0, 302.0, 4, std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_EQ(extent.last_segment, 4);
+  EXPECT_EQ(extent.last_along_track, 10.0);
+  EXPECT_EQ(extent.plane.min_x, 0.0);
+  EXPECT_EQ(extent.plane.max_x, 500.0);
+  EXPECT_EQ(extent.plane.max_y, 302.0);
+  // Another run's tracks: farther on the same segment wins, a lower segment does not.
+  TrackExtent other;
+  other.add(sample(900.0, 300.0, 4, 900.0));
+  TrackExtent behind;
+  behind.add(sample(600.0, -20.0, 2, 1e4));
+  extent.add(other);
+  extent.add(behind);
+  EXPECT_EQ(extent.last_segment, 4);
+  EXPECT_EQ(extent.last_along_track, 900.0);
+  EXPECT_EQ(extent.plane.max_x, 900.0);
+  EXPECT_EQ(extent.plane.min_y, -20.0);
+  TrackExtent later;
+  later.add(sample(1.0, 1.0, 5, -3.0));
+  extent.add(later);
+  EXPECT_EQ(extent.last_segment, 5);
+  EXPECT_EQ(extent.last_along_track, -3.0);
 }
 
 }  // namespace

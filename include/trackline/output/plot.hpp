@@ -7,6 +7,7 @@
 /// user runs `gnuplot DIR/figure4.gp`.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "trackline/guidance/path_params.hpp"
+#include "trackline/sim/runner.hpp"
 
 namespace trackline::io {
 
@@ -61,13 +63,31 @@ struct PlaneExtent {
   [[nodiscard]] bool empty() const noexcept { return !(min_x <= max_x && min_y <= max_y); }
 };
 
+/// What a route figure needs of the tracks: the box they span, which sizes a line path, and
+/// how far along the path they got, to which a route's last leg is drawn on beyond the last
+/// waypoint (WaypointRoute follows it on along its bearing, and so does the vessel).
+struct TrackExtent {
+  PlaneExtent plane;  ///< of the positions (x, y)
+  /// The highest active segment of any sample [-]; -1 until one is added.
+  std::int64_t last_segment = -1;
+  /// The largest along-track position x_e of the samples on last_segment [m] (measured from
+  /// the segment's start, as in the path frame).
+  double last_along_track = -std::numeric_limits<double>::infinity();
+  /// Widens the box with the sample's position and the reach with its segment and x_e; a
+  /// non-finite coordinate is ignored.
+  void add(const Sample& sample) noexcept;
+  /// Widens both to hold `other` (tracks of the same path).
+  void add(const TrackExtent& other) noexcept;
+};
+
 /// Most curves a RouteFigure or SignalsFigure draws (one colour and dash pattern each).
 inline constexpr std::size_t max_comparison_curves = 8;
 
 /// The route in the plane, in the convention of the paper figure's panel (a): north x [m]
 /// to the right, east y [m] up, at equal scale. It draws the path of `path` (a waypoint
 /// route as WaypointRoute follows it: the polyline through its points, or with a turn radius
-/// the C1 path of its lines and fillet arcs, each arc sampled at least every 2 degrees; a
+/// the C1 path of its lines and fillet arcs, each arc sampled at least every 2 degrees, and
+/// its last leg continued beyond the last waypoint as far as the tracks went along it; a
 /// circle; a line as the segment spanning the tracks' `extent`), the waypoints as markers,
 /// the switch circles of radius switch_radius around the inner waypoints (only without
 /// fillets, where the switch radius is used), and each curve's track (x_m, y_m).
@@ -76,7 +96,7 @@ struct RouteFigure {
   std::string title;                ///< figure title
   std::vector<FigureCurve> curves;  ///< 1 to max_comparison_curves tracks
   PathParams path;                  ///< the path the tracks followed (validated)
-  PlaneExtent extent;               ///< of every track (sizes a line path)
+  TrackExtent extent;               ///< of every track (sizes a line path, continues a route)
   int stride = 1;                   ///< plot every stride-th row [-]
 };
 
