@@ -42,6 +42,7 @@ add_library(trackline
   src/plant/rudder.cpp
   src/plant/vessel_type.cpp
   src/plant/sea.cpp
+  src/plant/environment.cpp
   src/guidance/straight_line.cpp
   src/guidance/waypoint_route.cpp
   src/guidance/circle_path.cpp

@@ -28,7 +28,8 @@ void require_whole_steps(double time, double step, const std::string& key) {
 template <Vessel V>
 std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& vessel, const ManoeuvreParams& params) {
   const double h = scenario.simulation.step;
-  const Environment environment(Disturbance(scenario.disturbance, h));
+  const Environment environment = make_environment(scenario);
+  SeaProcess sea = environment.sea();
   const std::int64_t steps = std::llround(params.duration / h);
   const std::int64_t execute = std::llround(params.execute_time / h);
   std::vector<ManoeuvreSample> samples;
@@ -41,7 +42,7 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
   const double side = params.rudder > 0.0 ? 1.0 : -1.0;
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
-    const Environment::StepSamples env = environment.over_step(t);
+    const Environment::StepSamples env = environment.over_step(t, sea);
     const Pose pose = vessel.pose(state, env.start);
     if (n == 0) original_heading = pose.heading;
     if (n == execute) {
@@ -65,6 +66,7 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
                                    t + fraction * h);
         },
         state, h);
+    sea.advance();
   }
   return samples;
 }

@@ -90,6 +90,8 @@ void Scenario::validate(ScenarioUse use) const {
                              ": the controllers' design model is a Nomoto model (K, T, alpha, speed), which this vessel "
                              "does not have; fit one with `trackline identify SCENARIO` (docs/vessels.md)");
   disturbance.validate("disturbance");
+  environment.validate("environment");
+  sensors.validate("sensors");
   path.validate("path");
   if (path.type == PathType::circle && CirclePath(path.circle).too_close_to_centre(initial.x, initial.y))
     throw ParameterError("initial.x",

@@ -66,6 +66,28 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
       num(p + ".phase", a.disturbance.sines[i].phase, b.disturbance.sines[i].phase);
     }
   }
+  const CurrentParams& ea = a.environment.current;
+  const CurrentParams& eb = b.environment.current;
+  num("environment.current.speed", ea.speed, eb.speed);
+  num("environment.current.direction", ea.direction, eb.direction);
+  num("environment.current.speed_sigma", ea.speed_sigma, eb.speed_sigma);
+  num("environment.current.direction_sigma", ea.direction_sigma, eb.direction_sigma);
+  num("environment.current.time_constant", ea.time_constant, eb.time_constant);
+  num("environment.current.seed", ea.seed, eb.seed);
+  const WaveParams& wa = a.environment.waves;
+  const WaveParams& wb = b.environment.waves;
+  num("environment.waves.significant_height", wa.significant_height, wb.significant_height);
+  num("environment.waves.peak_frequency", wa.peak_frequency, wb.peak_frequency);
+  num("environment.waves.damping", wa.damping, wb.damping);
+  num("environment.waves.yaw_gain", wa.yaw_gain, wb.yaw_gain);
+  num("environment.waves.heading_gain", wa.heading_gain, wb.heading_gain);
+  num("environment.waves.seed", wa.seed, wb.seed);
+  const SensorNoiseParams& na = a.sensors.noise;
+  const SensorNoiseParams& nb = b.sensors.noise;
+  num("sensors.noise.position", na.position, nb.position);
+  num("sensors.noise.heading", na.heading, nb.heading);
+  num("sensors.noise.yaw_rate", na.yaw_rate, nb.yaw_rate);
+  num("sensors.noise.seed", na.seed, nb.seed);
   num("path.x0", a.path.line.x0, b.path.line.x0);
   num("path.y0", a.path.line.y0, b.path.line.y0);
   num("path.course", a.path.line.course, b.path.line.course);
@@ -115,6 +137,9 @@ Scenario everything_changed() {
   s.initial = {-12.25, 0.1 + 0.2, -1.0 / 3.0, 1e-300};
   s.disturbance.constant = -0.05;
   s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
+  s.environment.current = {0.5, -2.0 / 3.0, 0.05, 0.1, 120.0, 7.0};
+  s.environment.waves = {2.5, 0.8, 0.07, -0.5, 0.01 + 0.02, 9007199254740992.0};
+  s.sensors.noise = {0.3, 0.002, 1e-4, 11.0};
   s.path.line = {10.0, -20.5, 0.7853981633974483};
   s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
   s.controller.type = ControllerType::ndo_tlc;
@@ -568,7 +593,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 50u) << joined(changed);  // 49 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 66u) << joined(changed);  // 65 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -594,7 +619,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 89);  // the name, 9 sections, 8 subsections, the sine list and 70 values
+  EXPECT_EQ(keys, 110);  // the name, 11 sections, 11 subsections, the sine list and 86 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -658,7 +683,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 83u);  // the 89 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 104u);  // the 110 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

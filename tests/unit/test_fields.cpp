@@ -221,7 +221,7 @@ TEST(FieldTables, EveryNumberIsDescribed) {
   // vessel 4 + mariner 4 + container 4, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,
   // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3,
   // output 1, metrics 2.
-  EXPECT_EQ(paths.size(), 59u);
+  EXPECT_EQ(paths.size(), 75u);
 }
 
 TEST(FieldTables, KeysInFileOrder) {
@@ -231,8 +231,9 @@ TEST(FieldTables, KeysInFileOrder) {
                                                  "sold_switch", "command_we", "model", "ndo", "fdo", "los", "reference", "pid"}));
   keys.clear();
   for_each_field(Scenario{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
-  EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "path", "rudder",
-                                                 "controller", "simulation", "output", "metrics"}));
+  EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "environment",
+                                                 "sensors", "path", "rudder", "controller", "simulation",
+                                                 "output", "metrics"}));
 }
 
 TEST(FieldTables, KeyPathsReadAndWriteTheirMember) {

@@ -475,20 +475,6 @@ TEST(SeaParams, ValidationNamesTheKey) {
   EXPECT_THROW(SeaProcess(CurrentParams{.speed = -1.0}, WaveParams{}, SensorNoiseParams{}, 0.1), ParameterError);
 }
 
-// docs/sea-keys.md holds every row the tables render, as scenario-format.md will.
-TEST(SeaParams, DocsRowsAgreeWithTheTables) {
-  std::ifstream in(std::string(TRACKLINE_SOURCE_DIR) + "/docs/sea-keys.md");
-  ASSERT_TRUE(in) << "docs/sea-keys.md";
-  std::stringstream text;
-  text << in.rdbuf();
-  std::vector<std::string> rows;
-  trackline::append_key_rows(rows, CurrentParams{}, "current");
-  trackline::append_key_rows(rows, WaveParams{}, "waves");
-  trackline::append_key_rows(rows, SensorNoiseParams{}, "sensor_noise");
-  EXPECT_EQ(rows.size(), 16u);
-  for (const std::string& row : rows) EXPECT_NE(text.str().find(row + '\n'), std::string::npos) << "missing: " << row;
-}
-
 // ---- SeaProcess ----------------------------------------------------------------------------
 
 /// Every channel on.

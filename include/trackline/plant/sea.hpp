@@ -477,6 +477,11 @@ class SeaProcess {
   [[nodiscard]] double step() const noexcept { return step_; }
   /// True when every sample and every noise is +0 at all times (the default sea).
   [[nodiscard]] bool calm() const noexcept { return !current_on_ && !waves_on_ && !sensors_on_; }
+  /// True when the measurement differs from the truth: sensor noise, or a wave-frequency
+  /// heading (`waves.heading_gain` ≠ 0 with waves on).
+  [[nodiscard]] bool measurement_perturbed() const noexcept {
+    return sensors_on_ || (waves_on_ && wave_params_.heading_gain != 0.0);
+  }
 
   /// The generators, for tests and tools.
   [[nodiscard]] const GaussMarkov& current_speed_variation() const noexcept { return speed_; }

@@ -20,6 +20,17 @@ struct EnvironmentSample {
   double yaw_acceleration = 0.0;  ///< eta [rad/s^2] (model.md M3-M4), waves included
   double current_north = 0.0;     ///< the current's velocity, earth frame, north [m/s]
   double current_east = 0.0;      ///< the current's velocity, earth frame, east [m/s]
+  /// What the sensors add to the truth at this instant (model.md M48-M49): the vessel never
+  /// sees it, only the controller's measurement (sim/closed_loop.hpp).
+  struct MeasurementError {
+    double north = 0.0;     ///< position noise, north [m]
+    double east = 0.0;      ///< position noise, east [m]
+    double heading = 0.0;   ///< heading noise plus the wave-frequency heading [rad]
+    double yaw_rate = 0.0;  ///< yaw-rate noise [rad/s]
+  } measurement_error{};
+  /// False when measurement_error is +0 by construction (the default sea, exact sensors): the
+  /// loop then measures the truth itself, bit for bit and without a second path frame.
+  bool measurement_perturbed = false;
 
   /// True when there is a current (either component nonzero).
   [[nodiscard]] constexpr bool has_current() const noexcept { return current_north != 0.0 || current_east != 0.0; }

@@ -96,6 +96,19 @@ template <class VS, class CS>
                            rk4_combine(x.metrics, h, k1.metrics, k2.metrics, k3.metrics, k4.metrics)};
 }
 
+/// The pose the sensors report: the truth `pose` plus the measurement error `error` on the
+/// position, heading and yaw rate (model.md M48-M49). The course and speed over ground are
+/// the truth's (a satellite receiver's velocity, not derived from the noisy fixes).
+[[nodiscard]] inline Pose sensed(Pose pose, const EnvironmentSample::MeasurementError& error) noexcept {
+  pose.x += error.north;
+  pose.y += error.east;
+  pose.heading += error.heading;
+  pose.yaw_rate += error.yaw_rate;
+  pose.cos_heading = std::cos(pose.heading);
+  pose.sin_heading = std::sin(pose.heading);
+  return pose;
+}
+
 /// The closed loop's right-hand side: vessel V on path P under controller C. A view: it
 /// refers to the parts it is built from, which must outlive it (the runner's path copy, so
 /// that a switching path's `advance` is seen at once).
@@ -108,9 +121,10 @@ class ClosedLoop {
 
   /// Everything a stage computes that a recorder or the invariant checks may want.
   struct Stage {
-    Pose pose;
-    PathFrame frame;
-    Measurement measurement;
+    Pose pose;                ///< the truth
+    PathFrame frame;          ///< the path frame of the true pose
+    Measurement truth;        ///< the true path-frame errors (what the metrics score)
+    Measurement measurement;  ///< what the controller saw (= truth with exact sensors)
     ControlOutput control;
     double applied_rudder;  ///< after the rudder limits [rad]
     EnvironmentSample environment;
@@ -121,8 +135,16 @@ class ClosedLoop {
              const MetricsParams& metrics) noexcept
       : vessel_(vessel), path_(path), controller_(controller), rudder_(rudder), metric_gain_(metrics.k) {}
 
-  /// The measurement of vessel state `v` in `environment` on the path (model.md M0).
+  /// What the controller measures of vessel state `v` in `environment` on the path (model.md
+  /// M0, with the measurement error of M48-M49).
   [[nodiscard]] Measurement measurement(const typename V::State& v, const EnvironmentSample& environment) const noexcept {
+    Pose pose = vessel_.pose(v, environment);
+    if (environment.measurement_perturbed) pose = sensed(pose, environment.measurement_error);
+    return measure(pose, path_.frame(pose));
+  }
+
+  /// The true path-frame errors of vessel state `v` in `environment` (what the metrics score).
+  [[nodiscard]] Measurement truth(const typename V::State& v, const EnvironmentSample& environment) const noexcept {
     const Pose pose = vessel_.pose(v, environment);
     return measure(pose, path_.frame(pose));
   }
@@ -143,16 +165,28 @@ class ClosedLoop {
                                  double previous_rudder, double elapsed, Stage& stage) const noexcept {
     const Pose pose = vessel_.pose(x.vessel, environment);
     const PathFrame frame = path_.frame(pose);
-    const Measurement m = measure(pose, frame);
+    const Measurement truth = measure(pose, frame);
     // The metrics' atan(k_m y), computed once and offered to the controller (exact reuse).
-    const double metric_argument = metric_gain_ * m.cross_track;
-    const SharedTerms shared{relative_heading_sine(pose, frame), relative_heading_cosine(pose, frame), metric_argument,
-                             std::atan(metric_argument)};
+    const double metric_argument = metric_gain_ * truth.cross_track;
+    const double metric_atan = std::atan(metric_argument);
+    Measurement m = truth;
+    SharedTerms shared{relative_heading_sine(pose, frame), relative_heading_cosine(pose, frame), metric_argument,
+                       metric_atan};
+    if (environment.measurement_perturbed) [[unlikely]] {
+      // The controller sees the sensed pose, on the frame of the sensed position; the vessel
+      // and the metrics keep the truth (model.md M49).
+      const Pose seen = sensed(pose, environment.measurement_error);
+      const PathFrame seen_frame = path_.frame(seen);
+      m = measure(seen, seen_frame);
+      const double argument = metric_gain_ * m.cross_track;
+      shared = SharedTerms{relative_heading_sine(seen, seen_frame), relative_heading_cosine(seen, seen_frame), argument,
+                           std::atan(argument)};
+    }
     const typename C::Evaluation e = evaluate_controller(m, shared, x.controller);
     const double applied = rudder_.apply(e.output.rudder, previous_rudder, elapsed);
-    const double scored_we = m.heading + shared.atan_value;  // M22
-    const double abs_y = std::abs(m.cross_track);
-    stage = Stage{pose, frame, m, e.output, applied, environment, scored_we};
+    const double scored_we = truth.heading + metric_atan;  // M22
+    const double abs_y = std::abs(truth.cross_track);
+    stage = Stage{pose, frame, truth, m, e.output, applied, environment, scored_we};
     return State{vessel_derivative(x.vessel, pose, applied, environment, t),
                  controller_.derivative(m, x.controller, e, applied),
                  {t * std::abs(scored_we), abs_y, t * abs_y}};  // M22, M23

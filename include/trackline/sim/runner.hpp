@@ -29,7 +29,8 @@ struct Sample {
   std::int64_t step;       ///< n
   double time;             ///< n h [s]
   VesselState vessel;      ///< the vessel's pose and yaw rate (x, y, psi, r)
-  Measurement measurement; ///< what the controller saw
+  Measurement measurement; ///< the true path-frame errors (y_e, psi_e, r, kappa)
+  Measurement sensed;      ///< what the controller saw (= measurement with exact sensors, M49)
   ControlOutput control;   ///< what it said
   double rudder;           ///< the rudder applied [rad]
   double eta;              ///< eta(t) [rad/s^2]
@@ -137,7 +138,10 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
       ++result.path_switches;
     }
   }
-  State x = loop.initial(initial, plant.environment(0.0));
+  // The run's sea: a copy of the plant's, advanced once per step (its draws held over each
+  // step, model.md M40), so that the plant stays const and a rerun draws the same sea.
+  SeaProcess sea = plant.environment.sea();
+  State x = loop.initial(initial, plant.environment.at(0.0, sea, 0.0));
   // delta_n = rate/angle-limited command at t_n, limited relative to delta_{n-1} over one
   // step; within step n, stage c is limited relative to delta_n over c h (model.md M20).
   double rudder = 0.0;
@@ -145,6 +149,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
     return Sample{n,
                   static_cast<double>(n) * h,
                   VesselState{st.pose.x, st.pose.y, st.pose.heading, st.pose.yaw_rate},
+                  st.truth,
                   st.measurement,
                   st.control,
                   st.applied_rudder,
@@ -162,7 +167,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
     // The environment at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
-    const Environment::StepSamples environment = plant.environment.over_step(t);
+    const Environment::StepSamples environment = plant.environment.over_step(t, sea);
     // Stage 1 of this step doubles as the step-boundary sample.
     typename Loop::Stage boundary;
     const State k1 = loop.derivative(t, x, environment.start, rudder, n == 0 ? unlimited : h, boundary);
@@ -173,7 +178,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
     }
     rudder = boundary.applied_rudder;
     sampled.add_rudder(rudder);
-    const double abs_y = std::abs(boundary.measurement.cross_track);
+    const double abs_y = std::abs(boundary.truth.cross_track);
     if (n >= tail_start) result.metrics.tail_max_abs_y = std::max(result.metrics.tail_max_abs_y, abs_y);
     // std::fmax: the first settled sample replaces the NaN that stands for "none yet".
     if (n >= settled_start) result.metrics.settled_max_abs_y = std::fmax(result.metrics.settled_max_abs_y, abs_y);
@@ -202,7 +207,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
         return rk4_step(
             [&](double fraction, const State& xf) {
               const double offset = from + fraction * length;
-              return loop.derivative(t + offset, xf, plant.environment(t + offset), start_rudder, offset);
+              return loop.derivative(t + offset, xf, plant.environment.at(t + offset, sea, offset), start_rudder, offset);
             },
             xs, length);
       };
@@ -221,16 +226,20 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
           from_state = substep(from_state, from, outside - from);
           from = outside;
         }
-        const EnvironmentSample at_switch = plant.environment(t + from);
+        const EnvironmentSample at_switch = plant.environment.at(t + from, sea, from);
+        // The switch is decided on the true position (the path's bookkeeping, not a sensor's
+        // decision); the controller is told what it measures on either side.
         const Measurement before = loop.measurement(from_state.vessel, at_switch);
+        const double true_before = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
         path.advance();
         ++result.path_switches;
         const Measurement after = loop.measurement(from_state.vessel, at_switch);
+        const double true_after = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
         // y_e jumps at a corner's switch and falls after it: its largest value is at the
         // located instant, which no step boundary samples (M38).
         if (t + from >= plant.metrics.settling_time)
-          result.metrics.settled_max_abs_y = std::fmax(result.metrics.settled_max_abs_y,
-                                                       std::fmax(std::abs(before.cross_track), std::abs(after.cross_track)));
+          result.metrics.settled_max_abs_y =
+              std::fmax(result.metrics.settled_max_abs_y, std::fmax(true_before, true_after));
         controller.on_path_switch(from_state.controller, before, after);
         next = substep(from_state, from, h - from);
       }
@@ -253,6 +262,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
     controller.constrain(next.controller);
     x = next;
     result.steps = n + 1;
+    sea.advance();
   }
   result.metrics.itae_we = x.metrics[0];
   result.metrics.iae_y = x.metrics[1];
@@ -325,12 +335,18 @@ template <Vessel V>
   }
 }
 
+/// The environment of `scenario`: eta(t) and its sea, for steps of simulation.step.
+[[nodiscard]] inline Environment make_environment(const Scenario& scenario) {
+  const double h = scenario.simulation.step;
+  return Environment(Disturbance(scenario.disturbance, h),
+                     SeaProcess(scenario.environment.current, scenario.environment.waves, scenario.sensors.noise, h));
+}
+
 /// The plant of `scenario` with vessel model `vessel` and path `path`.
 template <Vessel V, Path P>
 [[nodiscard]] Plant<V, P> make_plant(const Scenario& scenario, V vessel, P path) {
   const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
-  return Plant<V, P>{std::move(vessel), Disturbance(scenario.disturbance, scenario.simulation.step), std::move(path),
-                     rudder, scenario.metrics};
+  return Plant<V, P>{std::move(vessel), make_environment(scenario), std::move(path), rudder, scenario.metrics};
 }
 
 /// The plant of a scenario with the Nomoto vessel of `vessel.K, ...` whose path is `path`

@@ -15,6 +15,7 @@
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/guidance/path_params.hpp"
 #include "trackline/plant/disturbance.hpp"
+#include "trackline/plant/environment.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
 #include "trackline/plant/vessel_type.hpp"
@@ -128,6 +129,8 @@ struct Scenario {
   VesselParams vessel;            ///< the true vessel: its model and parameters
   VesselState initial{0.0, 300.0, 0.0, 0.0};  ///< paper Table 1; x, y, psi, r each finite
   DisturbanceParams disturbance;  ///< eta(t)
+  EnvironmentParams environment;  ///< the sea: current and waves (model.md section 8)
+  SensorParams sensors;           ///< the measurement's noise (model.md M49)
   PathParams path;                ///< the path to follow (paper: the x axis)
   RudderLimits rudder;            ///< off by default (paper)
   MetricsParams metrics;          ///< how the run is scored (the same for every controller)
@@ -164,6 +167,9 @@ struct Scenario {
       section<&Scenario::initial>({.key = "initial", .doc = "initial state", .source = "paper Table 1"}),
       section<&Scenario::disturbance>(
           {.key = "disturbance", .doc = "the yaw-channel uncertainty η(t)", .source = "model.md M4"}),
+      section<&Scenario::environment>(
+          {.key = "environment", .doc = "the sea: current and waves", .source = "model.md section 8"}),
+      section<&Scenario::sensors>({.key = "sensors", .doc = "the measurement's noise", .source = "model.md M49"}),
       section<&Scenario::path>(
           {.key = "path", .doc = "the path: a line, a waypoint route or a circle", .source = "model.md §1, §1.1"}),
       section<&Scenario::rudder>({.key = "rudder", .doc = "steering machine limits", .source = "model.md M20"}),
