@@ -197,8 +197,18 @@ StepBound FdoTlc::step_bound(const FdoTlcParams& params) noexcept {
   return bound;
 }
 
+void ConnectionParams::validate(const char* where) const {
+  check_fields(*this, where);  // output, sample_time >= 0, delay >= 0
+  if (!(delay == std::floor(delay) && delay <= max_delay))
+    throw_parameter_error(field(where, "delay"), delay, "must be a whole number of samples <= 1000");
+  if (delay > 0.0 && !sampled())
+    throw_parameter_error(field(where, "delay"), delay,
+                          "needs controller.sample_time > 0: a continuous controller has no samples to delay");
+}
+
 void ControllerParams::validate(const char* where) const {
   check_fields(*this, where);  // type: one of the registry's (the sections below validate themselves)
+  connection.validate(where);
   // Every section, not only those `type` uses: a scenario stays valid when only the type changes.
   tlc.validate(where);
   ndo.validate(field(where, "ndo").c_str());

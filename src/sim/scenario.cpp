@@ -33,15 +33,17 @@ std::string format_short(double value) {
 
 StepBound SimulationParams::stability_bound(const NomotoParams& vessel) noexcept { return Nomoto::step_bound(vessel); }
 
+// A sampled controller integrates its own modes over its period (Sampled<C>, M69): the
+// controller's bound then holds for controller.sample_time, not for the simulation step.
 StepBound SimulationParams::stability_bound(const VesselParams& vessel, const ControllerParams& controller) noexcept {
   StepBound bound = vessel.step_bound();
-  bound.tighten(controller_step_bound(controller));
+  if (!controller.connection.sampled()) bound.tighten(controller_step_bound(controller));
   return bound;
 }
 
 StepBound SimulationParams::stability_bound(const NomotoParams& vessel, const ControllerParams& controller) noexcept {
   StepBound bound = stability_bound(vessel);
-  bound.tighten(controller_step_bound(controller));
+  if (!controller.connection.sampled()) bound.tighten(controller_step_bound(controller));
   return bound;
 }
 
@@ -108,6 +110,20 @@ void Scenario::validate(ScenarioUse use) const {
     simulation.validate(vessel, resolved, "simulation");
   else
     simulation.validate(vessel, "simulation");
+  if (use == ScenarioUse::closed_loop && resolved.connection.sampled()) {
+    const double sample_time = resolved.connection.sample_time;
+    const StepBound bound = controller_step_bound(resolved);
+    if (!(sample_time <= bound.max_step))
+      throw_parameter_error("controller.sample_time", sample_time,
+                            "must be <= " + format_bound(bound.max_step) +
+                                " s: the sampled controller integrates its own modes by one RK4 step per sample "
+                                "(stability bound |lambda| T_s <= " + format_short(bound.radius) + " for " + bound.mode +
+                                " with |lambda| = " + format_short(bound.pole_magnitude) + " 1/s)");
+    const double m = sample_time / simulation.step;
+    if (!(std::abs(m - std::round(m)) <= 1e-9 * std::max(1.0, m)) || std::round(m) < 1.0)
+      throw_parameter_error("controller.sample_time", sample_time,
+                            "must be a whole number (>= 1) of simulation.step = " + format_number(simulation.step) + " s");
+  }
   check_fields(output, "output");
   if (output.interval > 0.0) {
     const double n = output.interval / simulation.step;

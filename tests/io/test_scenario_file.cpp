@@ -104,6 +104,9 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   if (ca.tlc.sold_start != cb.tlc.sold_start) out.push_back("controller.sold_start");
   if (ca.tlc.sold_switch != cb.tlc.sold_switch) out.push_back("controller.sold_switch");
   num("controller.command_we", ca.tlc.command_we, cb.tlc.command_we);
+  if (ca.connection.output != cb.connection.output) out.push_back("controller.output");
+  num("controller.sample_time", ca.connection.sample_time, cb.connection.sample_time);
+  num("controller.delay", ca.connection.delay, cb.connection.delay);
   num("controller.ndo.gain", ca.ndo.gain, cb.ndo.gain);
   num("controller.fdo.epsilon", ca.fdo.epsilon, cb.fdo.epsilon);
   num("controller.fdo.beta", ca.fdo.beta, cb.fdo.beta);
@@ -151,6 +154,7 @@ Scenario everything_changed() {
   s.controller.tlc.sold_start = SoldStart::command;
   s.controller.tlc.sold_switch = trackline::SoldSwitch::restart;
   s.controller.tlc.command_we = 0.01;
+  s.controller.connection = {trackline::HeadingSource::course, 0.04, 2.0};
   s.controller.ndo.gain = 1.5;
   s.controller.fdo = {4.0, 2500.0, 3.0, 2.0, {0.5, 0.2}};
   s.controller_model_from_vessel = false;
@@ -593,7 +597,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 66u) << joined(changed);  // 65 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 69u) << joined(changed);  // 68 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -619,7 +623,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 110);  // the name, 11 sections, 11 subsections, the sine list and 86 values
+  EXPECT_EQ(keys, 113);  // the name, 11 sections, 11 subsections, the sine list and 89 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -683,7 +687,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 104u);  // the 110 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 107u);  // the 113 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

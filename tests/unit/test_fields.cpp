@@ -221,14 +221,15 @@ TEST(FieldTables, EveryNumberIsDescribed) {
   // vessel 4 + mariner 4 + container 4, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,
   // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3,
   // output 1, metrics 2.
-  EXPECT_EQ(paths.size(), 75u);
+  EXPECT_EQ(paths.size(), 77u);
 }
 
 TEST(FieldTables, KeysInFileOrder) {
   std::vector<std::string_view> keys;
   for_each_field(ControllerParams{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"type", "k", "zeta", "omega_n", "sold_time_constant", "sold_start",
-                                                 "sold_switch", "command_we", "model", "ndo", "fdo", "los", "reference", "pid"}));
+                                                 "sold_switch", "command_we", "model", "output", "sample_time", "delay", "ndo",
+                                                 "fdo", "los", "reference", "pid"}));
   keys.clear();
   for_each_field(Scenario{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "environment",

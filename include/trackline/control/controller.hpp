@@ -16,6 +16,7 @@
 #include <utility>
 #include <variant>
 
+#include "trackline/control/connection.hpp"
 #include "trackline/control/fdo_tlc.hpp"
 #include "trackline/control/los_pid.hpp"
 #include "trackline/control/ndo_tlc.hpp"
@@ -154,6 +155,8 @@ struct ControllerParams {
   LosParams los;              ///< LOS and ILOS guidance (los-pid, ilos-pid)
   ReferenceParams reference;  ///< the heading reference model (los-pid, ilos-pid)
   PidParams pid;              ///< the PID heading autopilot (los-pid, ilos-pid)
+  /// How every controller is connected: heading or course, continuous or sampled (M68-M70).
+  ConnectionParams connection;
   /// Validates every section (not only those `type` uses: a scenario stays valid when only
   /// the type changes) and each registered controller's assembled Params.
   void validate(const char* where = "controller") const;
@@ -166,6 +169,7 @@ struct ControllerParams {
       choice<all_controller_types, &ControllerParams::type>(
           {.key = "type", .doc = "the controller", .source = "the paper's proposed one"}),
       embed<&ControllerParams::tlc>(),
+      embed<&ControllerParams::connection>(),
       section<&ControllerParams::ndo>({.key = "ndo", .doc = "nonlinear disturbance observer (ndo-tlc)", .source = "model.md M16"}),
       section<&ControllerParams::fdo>(
           {.key = "fdo", .doc = "fuzzy disturbance observer (fdo-tlc)", .source = "model.md M17-M19"}),

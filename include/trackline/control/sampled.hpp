@@ -39,7 +39,9 @@ class Sampled {
   using State = typename C::State;
 
   /// @throws ParameterError if `params` is invalid (C's constructor).
-  explicit Sampled(const typename C::Params& params) : law_(params) {}
+  template <class Law = C>
+    requires requires { typename Law::Params; }
+  explicit Sampled(const typename Law::Params& params) : law_(params) {}
   explicit Sampled(C law) noexcept : law_(std::move(law)) {}
 
   void reset() noexcept {

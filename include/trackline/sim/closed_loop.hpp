@@ -34,6 +34,9 @@ struct Plant {
   P path;
   RudderLimits rudder;
   MetricsParams metrics;
+  /// How the controller is connected: the direction it is told as its heading, and its
+  /// sample period and delay (control/connection.hpp; the runner reads them).
+  ConnectionParams connection{};
 };
 
 /// Controllers that reuse the loop's shared terms (core/signals.hpp) instead of calling
@@ -132,15 +135,19 @@ class ClosedLoop {
   };
 
   ClosedLoop(const V& vessel, const P& path, const C& controller, const RudderLimits& rudder,
-             const MetricsParams& metrics) noexcept
-      : vessel_(vessel), path_(path), controller_(controller), rudder_(rudder), metric_gain_(metrics.k) {}
+             const MetricsParams& metrics, HeadingSource heading_source = HeadingSource::heading) noexcept
+      : vessel_(vessel),
+        path_(path),
+        controller_(controller),
+        rudder_(rudder),
+        metric_gain_(metrics.k),
+        heading_source_(heading_source) {}
 
   /// What the controller measures of vessel state `v` in `environment` on the path (model.md
-  /// M0, with the measurement error of M48-M49).
+  /// M0, with the measurement error of M48-M49 and the course of M68).
   [[nodiscard]] Measurement measurement(const typename V::State& v, const EnvironmentSample& environment) const noexcept {
-    Pose pose = vessel_.pose(v, environment);
-    if (environment.measurement_perturbed) pose = sensed(pose, environment.measurement_error);
-    return measure(pose, path_.frame(pose));
+    const Pose seen = controller_view(vessel_.pose(v, environment), environment);
+    return measure(seen, path_.frame(seen));
   }
 
   /// The true path-frame errors of vessel state `v` in `environment` (what the metrics score).
@@ -172,11 +179,11 @@ class ClosedLoop {
     Measurement m = truth;
     SharedTerms shared{relative_heading_sine(pose, frame), relative_heading_cosine(pose, frame), metric_argument,
                        metric_atan};
-    if (environment.measurement_perturbed) [[unlikely]] {
-      // The controller sees the sensed pose, on the frame of the sensed position; the vessel
-      // and the metrics keep the truth (model.md M49).
-      const Pose seen = sensed(pose, environment.measurement_error);
-      const PathFrame seen_frame = path_.frame(seen);
+    if (environment.measurement_perturbed || heading_source_ == HeadingSource::course) [[unlikely]] {
+      // The controller sees the sensed pose (on the frame of the sensed position) or its
+      // course; the vessel and the metrics keep the true heading (model.md M49, M68).
+      const Pose seen = controller_view(pose, environment);
+      const PathFrame seen_frame = environment.measurement_perturbed ? path_.frame(seen) : frame;
       m = measure(seen, seen_frame);
       const double argument = metric_gain_ * m.cross_track;
       shared = SharedTerms{relative_heading_sine(seen, seen_frame), relative_heading_cosine(seen, seen_frame), argument,
@@ -203,8 +210,32 @@ class ClosedLoop {
   [[nodiscard]] const P& path() const noexcept { return path_; }
   [[nodiscard]] const C& controller() const noexcept { return controller_; }
   [[nodiscard]] const RudderLimits& rudder() const noexcept { return rudder_; }
+  [[nodiscard]] HeadingSource heading_source() const noexcept { return heading_source_; }
 
  private:
+  /// The pose the controller is given: the sensed one (M49), and with `controller.output:
+  /// course` the course over ground in place of the heading (M68). Its direction cosines come
+  /// from the velocity over ground, which the pose already holds (no libm call).
+  [[nodiscard]] Pose controller_view(const Pose& truth, const EnvironmentSample& environment) const noexcept {
+    Pose seen = environment.measurement_perturbed ? sensed(truth, environment.measurement_error) : truth;
+    if (heading_source_ == HeadingSource::course) {
+      // The course comes from the receiver's velocity: the heading's noise does not reach it.
+      seen.heading = truth.course;
+      if (truth.course == truth.heading) {
+        // Without drift or current: the heading's cosines, bit for bit.
+        seen.cos_heading = truth.cos_heading;
+        seen.sin_heading = truth.sin_heading;
+      } else if (truth.speed > 0.0) {
+        seen.cos_heading = truth.velocity_north / truth.speed;
+        seen.sin_heading = truth.velocity_east / truth.speed;
+      } else {
+        seen.cos_heading = std::cos(truth.course);
+        seen.sin_heading = std::sin(truth.course);
+      }
+    }
+    return seen;
+  }
+
   /// The controller's evaluation, with the shared terms when it takes them. Always inlined
   /// like derivative() (a call would return the evaluation through memory).
   [[nodiscard, gnu::always_inline]] typename C::Evaluation evaluate_controller(const Measurement& m, const SharedTerms& shared,
@@ -228,13 +259,14 @@ class ClosedLoop {
   const C& controller_;
   const RudderLimits& rudder_;
   double metric_gain_;
+  HeadingSource heading_source_;
 };
 
 /// The closed loop of `controller` on `plant`, following `path` (the plant's, or a copy the
 /// runner advances).
 template <Vessel V, Path P, ContinuousController C>
 [[nodiscard]] ClosedLoop<V, P, C> make_closed_loop(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
-  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics);
+  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output);
 }
 
 }  // namespace trackline

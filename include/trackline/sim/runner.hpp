@@ -11,7 +11,9 @@
 #include <type_traits>
 #include <utility>
 #include <variant>
+#include <vector>
 
+#include "trackline/control/sampled.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/status.hpp"
 #include "trackline/guidance/circle_path.hpp"
@@ -116,13 +118,25 @@ inline constexpr int max_path_switches_per_step = 16;
 /// fraction (each trial an RK4 sub-step from the step's start, to 2^-40 of the step), the
 /// loop integrates to it, the path advances, and the rest of the step is integrated with the
 /// new path state. Time stays n h at every step boundary.
-template <Vessel V, Path P, ContinuousController C, class Recorder = NoRecorder>
-RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename V::State& initial,
-                   const SimulationParams& sim, Recorder&& record = Recorder{}, std::int64_t record_every = 0) noexcept {
+namespace detail {
+
+/// The continuous loop's hooks: none (the controller is integrated with the plant).
+struct ContinuousHooks {
+  template <class Measure>
+  void before_step(std::int64_t, Measure&&, double) noexcept {}
+  void path_switched(const Measurement&, const Measurement&) noexcept {}
+  static constexpr bool continuous = true;
+};
+
+/// The RK4 loop of simulate(), with `hooks` told of each step boundary (before its first
+/// stage) and of each path switch: what a digital controller needs (DigitalHooks below).
+template <Vessel V, Path P, ContinuousController C, class Recorder, class Hooks>
+RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename V::State& initial,
+                   const SimulationParams& sim, Recorder&& record, std::int64_t record_every, Hooks& hooks) noexcept {
   using Loop = ClosedLoop<V, P, C>;
   using State = typename Loop::State;
   P path = plant.path;  // a switching path advances this copy
-  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics);
+  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output);
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
   const std::int64_t tail_start = n_steps - n_steps / 10;
@@ -168,6 +182,8 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
     const double t = static_cast<double>(n) * h;
     // The environment at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
     const Environment::StepSamples environment = plant.environment.over_step(t, sea);
+    // A digital controller samples here and sets the command held over the step.
+    hooks.before_step(n, [&] { return loop.measurement(x.vessel, environment.start); }, rudder);
     // Stage 1 of this step doubles as the step-boundary sample.
     typename Loop::Stage boundary;
     const State k1 = loop.derivative(t, x, environment.start, rudder, n == 0 ? unlimited : h, boundary);
@@ -241,6 +257,7 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
           result.metrics.settled_max_abs_y =
               std::fmax(result.metrics.settled_max_abs_y, std::fmax(true_before, true_after));
         controller.on_path_switch(from_state.controller, before, after);
+        hooks.path_switched(before, after);
         next = substep(from_state, from, h - from);
       }
     }
@@ -276,6 +293,92 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
                                                                                 : RunStatus::not_converged;
   }
   return result;
+}
+
+/// The continuous-time face of a digital controller inside the RK4 loop: the output its last
+/// sample chose, held between samples (zero-order hold, model.md M69). It has no state: the
+/// law's states live in the Sampled<C> that DigitalHooks updates at each sample.
+class HeldCommand {
+ public:
+  using State = std::array<double, 0>;
+  struct Evaluation {
+    ControlOutput output;
+  };
+  explicit HeldCommand(const ControlOutput& held) noexcept : held_(&held) {}
+  [[nodiscard]] State initial_state(const Measurement&) const noexcept { return {}; }
+  [[nodiscard]] Evaluation evaluate(const Measurement&, const State&) const noexcept { return {*held_}; }
+  [[nodiscard]] State derivative(const Measurement&, const State&, const Evaluation&, double) const noexcept {
+    return {};
+  }
+  void constrain(State&) const noexcept {}
+  void on_path_switch(State&, const Measurement&, const Measurement&) const noexcept {}
+
+ private:
+  const ControlOutput* held_;
+};
+
+/// Runs Sampled<C> every `period` steps on the controller's measurement at that boundary, told
+/// the mean rudder applied over the period just past, and queues its output `delay` samples
+/// (M69-M70). The queue is allocated at setup; the loop does not allocate.
+template <ContinuousController C>
+class DigitalHooks {
+ public:
+  DigitalHooks(const C& law, std::int64_t period, std::int64_t delay, double sample_time)
+      : sampled_(law), period_(period), sample_time_(sample_time), queue_(static_cast<std::size_t>(delay) + 1) {}
+
+  template <class Measure>
+  void before_step(std::int64_t n, Measure&& measure, double applied_rudder) noexcept {
+    if (n > 0) rudder_sum_ += applied_rudder;  // the rudder held over step n - 1
+    if (n % period_ != 0) return;
+    const double mean_rudder = n == 0 ? 0.0 : rudder_sum_ / static_cast<double>(period_);
+    rudder_sum_ = 0.0;
+    const ControlOutput out = sampled_.update(measure(), sample_time_, mean_rudder);
+    // The queue holds the last delay + 1 outputs; the oldest is what the machine receives.
+    queue_[next_] = out;
+    next_ = (next_ + 1) % queue_.size();
+    ++samples_;
+    held_ = samples_ >= queue_.size() ? queue_[next_] : ControlOutput{};
+  }
+
+  /// A switch inside a step: the law's rule (M31) now, its command replacing the newest one.
+  void path_switched(const Measurement& before, const Measurement& after) noexcept {
+    const ControlOutput out = sampled_.path_switched(before, after);
+    const std::size_t newest = (next_ + queue_.size() - 1) % queue_.size();
+    queue_[newest] = out;
+    if (queue_.size() == 1) held_ = out;
+  }
+
+  [[nodiscard]] const ControlOutput& held() const noexcept { return held_; }
+  static constexpr bool continuous = false;
+
+ private:
+  Sampled<C> sampled_;
+  std::int64_t period_;
+  double sample_time_;
+  std::vector<ControlOutput> queue_;
+  std::size_t next_ = 0;
+  std::size_t samples_ = 0;
+  double rudder_sum_ = 0.0;
+  ControlOutput held_{};  ///< rudder 0 until the first (delayed) output arrives
+};
+
+}  // namespace detail
+
+template <Vessel V, Path P, ContinuousController C, class Recorder = NoRecorder>
+RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename V::State& initial,
+                   const SimulationParams& sim, Recorder&& record = Recorder{}, std::int64_t record_every = 0) noexcept {
+  if (!plant.connection.sampled()) {
+    detail::ContinuousHooks hooks;
+    return detail::run_loop(plant, controller, initial, sim, std::forward<Recorder>(record), record_every, hooks);
+  }
+  // Digital control (M69-M70): the plant integrated by RK4 at sim.step with the command held,
+  // the law stepped by Sampled<C> at its own period.
+  const ConnectionParams& connection = plant.connection;
+  const auto period = std::max<std::int64_t>(1, std::llround(connection.sample_time / sim.step));
+  detail::DigitalHooks<C> hooks(controller, period, std::llround(connection.delay),
+                                static_cast<double>(period) * sim.step);
+  const detail::HeldCommand held(hooks.held());
+  return detail::run_loop(plant, held, initial, sim, std::forward<Recorder>(record), record_every, hooks);
 }
 
 /// A non-owning reference to what records a scenario's samples: any callable taking
@@ -346,7 +449,8 @@ template <Vessel V>
 template <Vessel V, Path P>
 [[nodiscard]] Plant<V, P> make_plant(const Scenario& scenario, V vessel, P path) {
   const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
-  return Plant<V, P>{std::move(vessel), make_environment(scenario), std::move(path), rudder, scenario.metrics};
+  return Plant<V, P>{std::move(vessel), make_environment(scenario), std::move(path), rudder, scenario.metrics,
+                     scenario.controller.connection};
 }
 
 /// The plant of a scenario with the Nomoto vessel of `vessel.K, ...` whose path is `path`
