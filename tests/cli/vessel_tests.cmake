@@ -1,6 +1,7 @@
 # The ship models and the vessel-only commands end to end (docs/vessels.md): manoeuvre and
 # identify, and a ship scenario that lacks a design model.
 set(F ${TRACKLINE_CLI_FIXTURES})
+set(W ${TRACKLINE_CLI_WORK})
 
 trackline_cli_test(manoeuvre_turning_circle_mariner CODE 0
   ARGS manoeuvre turning-circle ${F}/short.yaml --set vessel.type=mariner --set disturbance.sine=[] --duration 300 --out out
@@ -33,3 +34,22 @@ trackline_cli_test(identify_no_valid_model CODE 1 LOOSE_STDERR
 trackline_cli_test(ship_needs_design_model CODE 65
   ARGS run ${F}/short.yaml --set vessel.type=mariner --out out
   STDERR_HAS "controller.model: is required when vessel.type is mariner" ABSENT out/summary.json)
+
+# ---- the practitioner's loop (scenarios/ship-mariner-sea.yaml, docs/vessels.md) -----------
+# Every controller follows the route on the Mariner in current, waves and noise at 10 Hz, and
+# the seeded sea gives the same bytes whatever the thread count (requirement 9).
+set(SHIP_SEA ${PROJECT_SOURCE_DIR}/scenarios/ship-mariner-sea.yaml)
+trackline_cli_test(ship_sea_compare_jobs1 CODE 0
+  ARGS compare ${SHIP_SEA} --jobs 1 --no-figures --out out FIXTURES_SETUP cli_ship_sea
+  STDOUT_HAS "TLC" "NDO-TLC" "FDO-TLC" "LOS-PID" "ILOS-PID" EXISTS out/results.json out/ilos-pid.csv)
+trackline_cli_test(ship_sea_compare_jobs2 CODE 0
+  ARGS compare ${SHIP_SEA} --jobs 2 --no-figures --out out FIXTURES_REQUIRED cli_ship_sea
+  SAME out/results.json=${W}/ship_sea_compare_jobs1/out/results.json
+       out/fdo-tlc.csv=${W}/ship_sea_compare_jobs1/out/fdo-tlc.csv)
+trackline_cli_test(ship_current_sweep_jobs1 CODE 0
+  ARGS sweep ${PROJECT_SOURCE_DIR}/scenarios/sweep-mariner-current.yaml --jobs 1 --no-figures --out out
+  FIXTURES_SETUP cli_ship_sweep STDOUT_HAS "64 cases x 5 controllers")
+trackline_cli_test(ship_current_sweep_jobs2 CODE 0
+  ARGS sweep ${PROJECT_SOURCE_DIR}/scenarios/sweep-mariner-current.yaml --jobs 2 --no-figures --out out
+  FIXTURES_REQUIRED cli_ship_sweep
+  SAME out/cases.csv=${W}/ship_current_sweep_jobs1/out/cases.csv out/summary.json=${W}/ship_current_sweep_jobs1/out/summary.json)
