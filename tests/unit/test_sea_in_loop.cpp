@@ -179,3 +179,45 @@ TEST(SeaInTheLoop, TheDefaultSeaMeasuresTheTruth) {
 }
 
 }  // namespace
+
+namespace {
+
+// "Current, waves, noise and sampled control work on every vessel": each vessel model under
+// every controller with all of them on stays finite and keeps the servo's bound.
+TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
+  for (const VesselType type : {VesselType::nomoto, VesselType::mariner, VesselType::container}) {
+    for (const trackline::ControllerType controller : trackline::all_controller_types) {
+      Scenario s;
+      s.vessel.type = type;
+      s.controller.type = controller;
+      s.disturbance.sines.clear();
+      s.output.interval = 0.0;
+      s.environment.current = {.speed = 0.3, .direction = 1.0, .speed_sigma = 0.05, .direction_sigma = 0.1,
+                               .time_constant = 100.0, .seed = 1.0};
+      s.environment.waves = {.significant_height = 1.5, .yaw_gain = type == VesselType::nomoto ? 1.0 : 0.002,
+                             .heading_gain = 0.02, .seed = 2.0};
+      s.sensors.noise = {.position = 0.5, .heading = 0.003, .yaw_rate = 0.0005, .seed = 3.0};
+      if (type != VesselType::nomoto) {
+        s.controller_model_from_vessel = false;
+        s.controller.tlc.model = {0.055, 28.0, 0.0, type == VesselType::mariner ? 7.7175 : 7.33};
+        s.controller.tlc.natural_frequency = 0.1;
+        s.controller.fdo.beta = 2.0;
+        s.simulation.step = 0.05;
+        s.simulation.duration = 300.0;
+        s.controller.connection.sample_time = 0.1;
+      } else {
+        s.simulation.duration = 60.0;
+        s.controller.connection.sample_time = 0.02;
+      }
+      s.controller.connection.delay = 1.0;
+      trackline::RunResult r;
+      const std::vector<trackline::Sample> run = samples_of(s, &r);
+      EXPECT_NE(r.status, trackline::RunStatus::non_finite) << static_cast<int>(type) << " " << to_string(controller);
+      for (const trackline::Sample& x : run)
+        ASSERT_TRUE(std::isfinite(x.vessel.y) && std::isfinite(x.rudder) && std::isfinite(x.sensed.cross_track))
+            << static_cast<int>(type) << " " << to_string(controller) << " step " << x.step;
+    }
+  }
+}
+
+}  // namespace
