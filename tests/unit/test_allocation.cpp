@@ -60,3 +60,28 @@ TEST(Allocation, SampledUpdateAllocatesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// The digital controller's delay line is allocated at setup inside simulate(), and the sea's
+// processes are copied there: the count is then the same for a short run and a long one, so
+// the steps themselves allocate nothing (with every sea element on).
+TEST(Allocation, DigitalControlInARoughSeaAllocatesOnlyAtSetup) {
+  trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
+  sc.controller.connection.sample_time = 0.05;
+  sc.controller.connection.delay = 2.0;
+  sc.environment.current = {.speed = 0.3, .direction = 1.0, .speed_sigma = 0.05, .direction_sigma = 0.1, .seed = 1.0};
+  sc.environment.waves = {.significant_height = 1.0, .heading_gain = 0.01, .seed = 2.0};
+  sc.sensors.noise = {.position = 0.2, .heading = 0.002, .yaw_rate = 0.001, .seed = 3.0};
+  trackline::for_each_controller([&]<class C>(std::type_identity<C>) {
+    const C controller = trackline::make_controller_of<C>(sc.controller);
+    sc.simulation.duration = 10.0;
+    const long short_run = allocations_in_simulate(sc, controller);
+    sc.simulation.duration = 520.0;
+    const long long_run = allocations_in_simulate(sc, controller);
+    EXPECT_EQ(long_run, short_run) << C::name;
+    EXPECT_LE(short_run, 1) << C::name;  // the delay line
+  });
+}
+
+}  // namespace
