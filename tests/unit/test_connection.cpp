@@ -10,6 +10,7 @@
 
 #include "support/registered_controllers.hpp"
 #include "trackline/core/error.hpp"
+#include "support/recorded_run.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace {
@@ -27,12 +28,7 @@ Scenario paper_line(ControllerType type) {
   return s;
 }
 
-std::vector<trackline::Sample> samples_of(const Scenario& s, trackline::RunResult* result = nullptr) {
-  std::vector<trackline::Sample> out;
-  const trackline::RunResult r = trackline::simulate(s, [&](const trackline::Sample& x) { out.push_back(x); }, 1);
-  if (result != nullptr) *result = r;
-  return out;
-}
+using trackline::test::recorded_run;
 
 std::string refusal(const Scenario& s) {
   try {
@@ -53,8 +49,8 @@ TEST(CourseGuidance, WithoutCurrentTheCourseIsTheHeading) {
     Scenario course = heading;
     course.controller.connection.output = HeadingSource::course;
     trackline::RunResult a, b;
-    const std::vector<trackline::Sample> x = samples_of(heading, &a);
-    const std::vector<trackline::Sample> y = samples_of(course, &b);
+    const std::vector<trackline::Sample> x = recorded_run(heading, &a);
+    const std::vector<trackline::Sample> y = recorded_run(course, &b);
     ASSERT_EQ(x.size(), y.size());
     for (std::size_t n = 0; n < x.size(); n += 97) {
       EXPECT_EQ(x[n].vessel.y, y[n].vessel.y) << to_string(type) << " step " << n;
@@ -77,8 +73,8 @@ TEST(CourseGuidance, CourseRemovesTheOffsetOfACrossCurrent) {
     Scenario course = heading;
     course.controller.connection.output = HeadingSource::course;
     trackline::RunResult a, b;
-    (void)samples_of(heading, &a);
-    (void)samples_of(course, &b);
+    (void)recorded_run(heading, &a);
+    (void)recorded_run(course, &b);
     if (type == ControllerType::ilos_pid) {
       EXPECT_LT(a.metrics.final_abs_y, 2.0);
       EXPECT_LT(b.metrics.final_abs_y, 2.0);
@@ -100,12 +96,12 @@ TEST(DigitalControl, SampledApproachesTheContinuousLoop) {
     Scenario continuous = paper_line(type);
     continuous.simulation.step = 0.001;
     continuous.simulation.duration = 30.0;
-    std::vector<trackline::Sample> reference = samples_of(continuous);
+    std::vector<trackline::Sample> reference = recorded_run(continuous);
     std::vector<double> errors;
     for (const double sample_time : {0.1, 0.01, 0.001}) {
       Scenario sampled = continuous;
       sampled.controller.connection.sample_time = sample_time;
-      const std::vector<trackline::Sample> run = samples_of(sampled);
+      const std::vector<trackline::Sample> run = recorded_run(sampled);
       ASSERT_EQ(run.size(), reference.size());
       double worst = 0.0;
       for (std::size_t n = 0; n < run.size(); ++n) worst = std::max(worst, std::abs(run[n].vessel.y - reference[n].vessel.y));
@@ -123,13 +119,13 @@ TEST(DigitalControl, CommandHeldBetweenSamplesAndDelayed) {
   Scenario s = paper_line(ControllerType::tlc);
   s.simulation.duration = 20.0;
   s.controller.connection.sample_time = 0.1;  // 10 steps of 0.01 s
-  const std::vector<trackline::Sample> undelayed = samples_of(s);
+  const std::vector<trackline::Sample> undelayed = recorded_run(s);
   for (std::size_t n = 0; n < undelayed.size(); ++n)
     EXPECT_EQ(undelayed[n].control.rudder, undelayed[n - n % 10].control.rudder) << "step " << n;
   EXPECT_NE(undelayed[0].control.rudder, 0.0);
   EXPECT_NE(undelayed[10].control.rudder, undelayed[0].control.rudder);
   s.controller.connection.delay = 3.0;
-  const std::vector<trackline::Sample> delayed = samples_of(s);
+  const std::vector<trackline::Sample> delayed = recorded_run(s);
   for (std::size_t n = 0; n < 30; ++n) EXPECT_EQ(delayed[n].control.rudder, 0.0) << "step " << n;
   // The first delayed command is the first sample's, computed on the same initial state.
   EXPECT_EQ(delayed[30].control.rudder, undelayed[0].control.rudder);

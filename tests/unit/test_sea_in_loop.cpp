@@ -11,6 +11,7 @@
 
 #include "trackline/plant/environment.hpp"
 #include "trackline/sim/manoeuvre.hpp"
+#include "support/recorded_run.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace {
@@ -27,12 +28,7 @@ Scenario line_scenario() {
   return s;
 }
 
-std::vector<trackline::Sample> samples_of(const Scenario& s, trackline::RunResult* result = nullptr) {
-  std::vector<trackline::Sample> out;
-  const trackline::RunResult r = trackline::simulate(s, [&](const trackline::Sample& x) { out.push_back(x); }, 1);
-  if (result != nullptr) *result = r;
-  return out;
-}
+using trackline::test::recorded_run;
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
@@ -78,8 +74,8 @@ TEST(SeaInTheLoop, CurrentDriftsAnUncontrolledVesselAtItsVelocity) {
 TEST(SeaInTheLoop, SensorNoiseReachesOnlyTheController) {
   Scenario noisy = line_scenario();
   noisy.sensors.noise = {.position = 0.5, .heading = 0.01, .yaw_rate = 0.002, .seed = 3.0};
-  const std::vector<trackline::Sample> exact = samples_of(line_scenario());
-  const std::vector<trackline::Sample> seen = samples_of(noisy);
+  const std::vector<trackline::Sample> exact = recorded_run(line_scenario());
+  const std::vector<trackline::Sample> seen = recorded_run(noisy);
   ASSERT_EQ(exact.size(), seen.size());
   double largest_error = 0.0;
   for (const trackline::Sample& s : seen) {
@@ -108,8 +104,8 @@ TEST(SeaInTheLoop, TheSeedReproducesTheRun) {
   for (const trackline::ControllerType type : {trackline::ControllerType::tlc, trackline::ControllerType::fdo_tlc}) {
     s.controller.type = type;
     trackline::RunResult first, again;
-    const std::vector<trackline::Sample> a = samples_of(s, &first);
-    const std::vector<trackline::Sample> b = samples_of(s, &again);
+    const std::vector<trackline::Sample> a = recorded_run(s, &first);
+    const std::vector<trackline::Sample> b = recorded_run(s, &again);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t n = 0; n < a.size(); ++n) {
       ASSERT_TRUE(same_bits(a[n].vessel.x, b[n].vessel.x) && same_bits(a[n].vessel.y, b[n].vessel.y) &&
@@ -125,7 +121,7 @@ TEST(SeaInTheLoop, TheSeedReproducesTheRun) {
     other_sensors.sensors.noise.seed = 6.0;
     for (const Scenario& other : {other_current, other_waves, other_sensors}) {
       trackline::RunResult r;
-      (void)samples_of(other, &r);
+      (void)recorded_run(other, &r);
       EXPECT_NE(r.metrics.itae_we, first.metrics.itae_we);
     }
   }
@@ -211,7 +207,7 @@ TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
       }
       s.controller.connection.delay = 1.0;
       trackline::RunResult r;
-      const std::vector<trackline::Sample> run = samples_of(s, &r);
+      const std::vector<trackline::Sample> run = recorded_run(s, &r);
       EXPECT_NE(r.status, trackline::RunStatus::non_finite) << static_cast<int>(type) << " " << to_string(controller);
       for (const trackline::Sample& x : run)
         ASSERT_TRUE(std::isfinite(x.vessel.y) && std::isfinite(x.rudder) && std::isfinite(x.sensed.cross_track))
