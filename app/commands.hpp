@@ -48,6 +48,34 @@ struct Command {
 [[nodiscard]] ExitCode report_sweep_result(const std::filesystem::path& dir, const io::SweepInfo& info,
                                            const std::vector<io::CaseRow>& rows, bool no_figures);
 
+/// One figure of a command: the file stem of its script and renderings, the script's text
+/// (an io::gnuplot_*_script), and the data files the script reads as data1, data2, ... (final
+/// names; their temporaries in the batch must be complete on disk before add_figures).
+struct Figure {
+  std::string name;
+  std::string script;
+  std::vector<std::filesystem::path> data;
+};
+
+/// Adds DIR/<name>.gp of every figure to `batch`. Unless `no_figures` or gnuplot is not on
+/// PATH, runs gnuplot on all of them at once, pointed at the temporaries of their data, to
+/// write DIR/<name>.png and DIR/<name>.svg into the batch, so that the figures appear with the
+/// data or not at all. The one way the CLI renders figures (figures.cpp).
+/// @return whether the figures were rendered.
+/// @throws OutputError (write) if a script cannot be written or gnuplot fails.
+bool add_figures(io::OutputBatch& batch, const std::filesystem::path& dir, const std::vector<Figure>& figures,
+                 bool no_figures);
+
+/// After the batch of add_figures is committed: if the figures `names` were wanted but gnuplot
+/// was missing, says so on stderr with the commands that render them.
+void report_figures(const std::filesystem::path& dir, const std::vector<std::string>& names, bool rendered,
+                    bool no_figures);
+
+/// The stride [rows] that plots about 2600 points of a curve recorded every
+/// max(`interval`, `step`) [s] over `duration` [s]: finer than the pixels, and an SVG of a few
+/// hundred kB.
+[[nodiscard]] int figure_stride(double duration, double interval, double step);
+
 /// Adds to `batch` the gnuplot scripts DIR/route.gp and DIR/signals.gp of the runs of
 /// `scenario` whose trajectory CSVs are `curves` (final names; their temporaries in `batch`
 /// must be complete on disk) and whose tracks span `extent`. Unless `no_figures` or gnuplot is

@@ -1,7 +1,7 @@
 /// @file
 /// `trackline manoeuvre turning-circle|zigzag SCENARIO [--rudder DEG] [--heading DEG] ...`:
 /// the standard manoeuvring trials (IMO MSC.137(76)) on the scenario's vessel; writes the
-/// trajectory and the indices and prints them as a table.
+/// trajectory, the indices and the trial's figures, and prints the indices as a table.
 
 #include <cmath>
 #include <filesystem>
@@ -32,6 +32,7 @@ struct ManoeuvreOptions {
   double heading_deg = std::nan("");
   double execute_time = 10.0;
   double duration = std::nan("");
+  bool no_figures = false;
 };
 
 /// The trial's parameters from the command line, with the documented defaults: 35° for the
@@ -45,22 +46,6 @@ ManoeuvreParams trial_params(const ManoeuvreOptions& o) {
   p.execute_time = o.execute_time;
   p.duration = std::isnan(o.duration) ? (zigzag ? 600.0 : 1200.0) : o.duration;
   return p;
-}
-
-/// The trajectory as CSV: one row per output.interval of the scenario (every step if 0).
-std::string trajectory_csv(const ManoeuvreResult& result, std::int64_t every) {
-  std::string text = io::CsvTable({"t_s", "x_m", "y_m", "psi_rad", "r_rad_s", "speed_m_s", "course_rad",
-                                   "rudder_command_rad", "rudder_angle_rad"})
-                         .text();
-  const auto& s = result.samples;
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    if (k % static_cast<std::size_t>(every) != 0 && k + 1 != s.size()) continue;
-    const double row[] = {s[k].time,  s[k].x,      s[k].y,           s[k].heading,     s[k].yaw_rate,
-                          s[k].speed, s[k].course, s[k].rudder_command, s[k].rudder_angle};
-    for (std::size_t i = 0; i < std::size(row); ++i) text += (i == 0 ? "" : ",") + format_number(row[i]);
-    text += '\n';
-  }
-  return text;
 }
 
 /// A number or JSON null for NaN (an index the trial never reached).
@@ -97,6 +82,35 @@ std::vector<Row> rows_of(const ManoeuvreResult& r) {
           {"second_overshoot_time_s", "time of the second overshoot", "s", z.second_overshoot_time}};
 }
 
+/// The trial's figures as a marine engineer reads them (plot.hpp): for the turning circle the
+/// track in the plane with advance, transfer and tactical diameter marked ("track") and the
+/// heading change, yaw rate, speed and rudder over time ("signals"); for the zig-zag the
+/// heading change and rudder over time with the overshoots marked ("zigzag").
+std::vector<Figure> trial_figures(const Scenario& scenario, const ManoeuvreResult& result,
+                                  const std::filesystem::path& dir, const std::filesystem::path& csv) {
+  const ManoeuvreParams& p = result.params;
+  const int stride = figure_stride(p.duration, scenario.output.interval, scenario.simulation.step);
+  const std::string rudder = format_number(std::abs(p.rudder) / degree) + "° to " + (p.rudder > 0.0 ? "starboard" : "port");
+  const std::string vessel = " of the " + std::string(to_string(scenario.vessel.type)) + " vessel";
+  if (p.type == ManoeuvreType::zigzag) {
+    const io::ZigzagFigure zigzag{"zigzag",
+                                  scenario.name + ": zig-zag " + format_number(std::abs(p.rudder) / degree) + "°/" +
+                                      format_number(p.heading_change / degree) + "°" + vessel + ", rudder first to " +
+                                      (p.rudder > 0.0 ? "starboard" : "port"),
+                                  csv, result.origin, p.heading_change, result.zigzag, p.duration, stride};
+    return {{zigzag.name, io::gnuplot_zigzag_script(zigzag, dir), {csv}}};
+  }
+  io::PlaneExtent extent;
+  for (const ManoeuvreSample& sample : result.samples) extent.add(sample.x, sample.y);
+  const io::TurningCircleFigure track{"track", scenario.name + ": turning circle" + vessel + ", rudder " + rudder, csv,
+                                      result.origin, result.turning_circle, extent, stride};
+  const io::TurningCircleSignalsFigure signals{
+      "signals", scenario.name + ": turning circle" + vessel + ", heading, yaw rate, speed and rudder", csv,
+      result.origin, result.turning_circle, p.duration, stride};
+  return {{track.name, io::gnuplot_turning_circle_script(track, dir), {csv}},
+          {signals.name, io::gnuplot_turning_circle_signals_script(signals, dir), {csv}}};
+}
+
 ExitCode run(const ManoeuvreOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only);
   const ManoeuvreParams params = trial_params(options);
@@ -118,9 +132,14 @@ ExitCode run(const ManoeuvreOptions& options) {
   json["definitions"] = "IMO MSC.137(76): distances from the position at the rudder execute along and across the heading at t = 0, heading changes from it; crossings interpolated (docs/vessels.md)";
   json["indices"] = indices;
 
+  // All files of the trial or none: gnuplot renders from the CSV's temporary, which
+  // batch.write has put on disk whole.
   io::OutputBatch batch;
-  batch.write(dir / "manoeuvre.csv", trajectory_csv(result, scenario.record_every()));
+  const std::filesystem::path csv = dir / "manoeuvre.csv";
+  batch.write(csv, io::manoeuvre_csv(result.samples, scenario.record_every()));
   batch.write(dir / "manoeuvre.json", io::json_text(json));
+  const std::vector<Figure> figures = trial_figures(scenario, result, dir, csv);
+  const bool rendered = add_figures(batch, dir, figures, options.no_figures);
   batch.commit();
 
   std::ostringstream table;
@@ -139,8 +158,13 @@ ExitCode run(const ManoeuvreOptions& options) {
     }
     table << ' ' << (std::isfinite(row.value) ? row.unit : "(not reached)") << '\n';
   }
-  std::cout << table.str() << "wrote " << (dir / "manoeuvre.csv").string() << ", " << (dir / "manoeuvre.json").string()
+  std::vector<std::string> names;
+  for (const Figure& figure : figures) names.push_back(figure.name);
+  const std::string stems = names.size() == 1 ? names.front() : "{" + names.front() + "," + names.back() + "}";
+  std::cout << table.str() << "wrote " << csv.string() << ", " << (dir / "manoeuvre.json").string() << ", "
+            << (dir / (stems + ".gp")).string() << (rendered ? ", " + (dir / (stems + ".{png,svg}")).string() : "")
             << '\n';
+  report_figures(dir, names, rendered, options.no_figures);
   return ExitCode::success;
 }
 
@@ -151,14 +175,18 @@ Command add_manoeuvre(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "manoeuvre",
       "Run a standard manoeuvring trial (IMO MSC.137(76)) on the scenario's vessel: the turning circle or the zig-zag; "
-      "write DIR/manoeuvre.csv and DIR/manoeuvre.json and print the indices");
+      "write DIR/manoeuvre.csv, DIR/manoeuvre.json and the trial's figures and print the indices");
   app->footer(
       "\nThe vessel starts at the scenario's initial pose at its nominal speed and runs straight with the rudder "
       "amidships until the execute time; then the rudder goes to starboard (positive DEG; negative for port). "
       "Turning circle: advance and transfer at 90° heading change, tactical diameter at 180°, steady turning radius "
       "U/|r| at the end. Zig-zag: the rudder is reversed at the first step past each heading change of ±HEADING; "
       "the first and second overshoot angles and their times. The scenario's path and controller are not used; its "
-      "disturbance, rudder limits and simulation.step are (docs/vessels.md, \"Manoeuvres\").\n");
+      "disturbance, rudder limits and simulation.step are (docs/vessels.md, \"Manoeuvres\"). Figures: for the turning "
+      "circle DIR/track.gp (the track, east to the right and north up at equal scale, with advance, transfer and "
+      "tactical diameter marked) and DIR/signals.gp (heading change, yaw rate, speed and rudder over time); for the "
+      "zig-zag DIR/zigzag.gp (heading change and rudder angle over time, the overshoots marked); with gnuplot on PATH "
+      "their .png and .svg. All files are written together or not at all.\n");
   app->add_option("TRIAL", options->trial, "turning-circle or zigzag")
       ->required()
       ->check(CLI::IsMember({"turning-circle", "zigzag"}));
@@ -174,6 +202,7 @@ Command add_manoeuvre(CLI::App& parent) {
       ->type_name("S");
   app->add_option("--out", options->out, "Output directory, created if missing (default out/TRIAL)")->type_name("DIR");
   add_set_option(*app, options->overrides);
+  app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
   return {app, [options] { return run(*options); }};
 }
 

@@ -208,9 +208,7 @@ std::vector<io::PaperFigure> paper_figures(const std::vector<Cell>& cells, const
   };
   const Scenario& first = cells.front().scenario;
   const double duration = first.simulation.duration;
-  // About 2600 points a curve: finer than the pixels, and an SVG of a few hundred kB.
-  const double rows = duration / std::max(first.output.interval, first.simulation.step);
-  const int stride = std::max(1, static_cast<int>(std::ceil(rows / 2600.0)));
+  const int stride = figure_stride(duration, first.output.interval, first.simulation.step);
   // Insets: the path once it has nearly reached the line (1/(k U) = 40 s time constant),
   // and w_e after its transient, where the controllers' residual oscillations differ.
   auto figure = [&](std::string name, std::string title) {
@@ -276,21 +274,15 @@ ExitCode reproduce(const ReproduceOptions& options) {
   batch.write(dir / "results.json", io::json_text(results_json(cells, outputs)));
   for (const Cell& c : cells)
     if (!c.shared) batch.write(dir / c.csv, outputs[c.run].csv);
-  const std::optional<fs::path> gnuplot = options.no_figures ? std::nullopt : io::find_program("gnuplot");
-  std::vector<io::GnuplotJob> jobs;
+  std::vector<Figure> figures;
+  std::vector<std::string> names;
   for (const io::PaperFigure& f : paper_figures(cells, dir)) {
-    const fs::path script = dir / (f.name + ".gp");
-    batch.write(script, io::gnuplot_script(f, dir));
-    if (!gnuplot) continue;
-    io::GnuplotJob job{io::temporary_path(script), script.string(), {}};
-    // Point gnuplot at the temporaries: the data is not under its final name yet.
-    for (std::size_t i = 0; i < f.curves.size(); ++i)
-      job.variables.emplace_back(io::curve_variable(i), io::temporary_path(f.curves[i].data).string());
-    job.variables.emplace_back("png", batch.reserve(dir / (f.name + ".png")).string());
-    job.variables.emplace_back("svg", batch.reserve(dir / (f.name + ".svg")).string());
-    jobs.push_back(std::move(job));
+    Figure figure{f.name, io::gnuplot_script(f, dir), {}};
+    for (const io::FigureCurve& curve : f.curves) figure.data.push_back(curve.data);
+    figures.push_back(std::move(figure));
+    names.push_back(f.name);
   }
-  if (gnuplot) io::run_gnuplot(*gnuplot, jobs);
+  const bool rendered = add_figures(batch, dir, figures, options.no_figures);
   batch.commit();
   const auto end = clock::now();
 
@@ -298,12 +290,10 @@ ExitCode reproduce(const ReproduceOptions& options) {
   const auto seconds = [](auto d) { return io::format_short(std::chrono::duration<double>(d).count(), 3); };
   std::cout << "wall time: " << seconds(end - start) << " s (" << outputs.size() << " runs on " << options.jobs
             << (options.jobs == 1 ? " thread: " : " threads: ") << seconds(simulated - start) << " s; writing"
-            << (gnuplot ? " and figures: " : ": ") << seconds(end - simulated) << " s)\n";
+            << (rendered ? " and figures: " : ": ") << seconds(end - simulated) << " s)\n";
   std::cout << "wrote " << dir.string() << "/{table2.md,results.json,case*.csv,printed/case*.csv,figure{4,5,6}.gp"
-            << (gnuplot ? ",figure{4,5,6}.png,figure{4,5,6}.svg}" : "}") << '\n';
-  if (!gnuplot && !options.no_figures)
-    print_diagnostic("gnuplot not found: figures not rendered; install gnuplot-nox and run: gnuplot " +
-                     (dir / "figure4.gp").string());
+            << (rendered ? ",figure{4,5,6}.png,figure{4,5,6}.svg}" : "}") << '\n';
+  report_figures(dir, names, rendered, options.no_figures);
   return ExitCode::success;
 }
 

@@ -1,5 +1,6 @@
 #include "trackline/output/csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <charconv>
@@ -134,6 +135,53 @@ void TrajectoryCsvWriter::operator()(const Sample& sample) noexcept {
   const std::string_view row = format_trajectory_row(sample, buffer_);
   out_->write(row.data(), static_cast<std::streamsize>(row.size()));
   ++rows_;
+}
+
+namespace {
+
+/// The one list of manoeuvre columns, as `columns` is for the trajectory.
+struct ManoeuvreColumn {
+  const char* name;
+  double (*value)(const ManoeuvreSample&);
+};
+
+constexpr std::array<ManoeuvreColumn, 9> manoeuvre_column_list{{
+    {"t_s", [](const ManoeuvreSample& s) { return s.time; }},
+    {"x_m", [](const ManoeuvreSample& s) { return s.x; }},
+    {"y_m", [](const ManoeuvreSample& s) { return s.y; }},
+    {"psi_rad", [](const ManoeuvreSample& s) { return s.heading; }},
+    {"r_rad_s", [](const ManoeuvreSample& s) { return s.yaw_rate; }},
+    {"speed_m_s", [](const ManoeuvreSample& s) { return s.speed; }},
+    {"course_rad", [](const ManoeuvreSample& s) { return s.course; }},
+    {"rudder_command_rad", [](const ManoeuvreSample& s) { return s.rudder_command; }},
+    {"rudder_angle_rad", [](const ManoeuvreSample& s) { return s.rudder_angle; }},
+}};
+
+}  // namespace
+
+const std::vector<std::string>& manoeuvre_columns() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const ManoeuvreColumn& c : manoeuvre_column_list) out.emplace_back(c.name);
+    return out;
+  }();
+  return names;
+}
+
+std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every) {
+  std::string text = CsvTable(manoeuvre_columns()).text();
+  const auto stride = static_cast<std::size_t>(std::max<std::int64_t>(every, 1));
+  std::array<char, number_capacity> number{};
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (k % stride != 0 && k + 1 != samples.size()) continue;
+    for (std::size_t i = 0; i < manoeuvre_column_list.size(); ++i) {
+      if (i > 0) text += ',';
+      const char* end = write_number(number.data(), manoeuvre_column_list[i].value(samples[k]));
+      text.append(number.data(), static_cast<std::size_t>(end - number.data()));
+    }
+    text += '\n';
+  }
+  return text;
 }
 
 }  // namespace trackline::io

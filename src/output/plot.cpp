@@ -8,6 +8,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
@@ -68,13 +69,15 @@ constexpr Box legend_box{0.15, 0.85, 0.915, 0.955};
 constexpr Box path_inset{0.235, 0.46, 0.675, 0.835};
 constexpr Box output_inset{0.215, 0.46, 0.195, 0.365};
 
-/// 1-based column of `name` in the trajectory CSV (csv.hpp is the one list of columns).
-int column_of(const char* name) {
-  const std::vector<std::string>& columns = trajectory_columns();
+/// 1-based column of `name` among `columns` (csv.hpp is the one list of each CSV's columns).
+int column_in(const std::vector<std::string>& columns, const char* name, const char* csv) {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return static_cast<int>(i) + 1;
-  throw std::logic_error(std::string("plot: no trajectory column ") + name);
+  throw std::logic_error(std::string("plot: no ") + csv + " column " + name);
 }
+
+/// 1-based column of `name` in the trajectory CSV.
+int column_of(const char* name) { return column_in(trajectory_columns(), name, "trajectory"); }
 
 std::string margins(const Box& b) {
   return "  set lmargin at screen " + format_number(b.left) + "; set rmargin at screen " + format_number(b.right) +
@@ -491,6 +494,217 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
     s += "\n";
   }
   s += "  unset multiplot\n}\nset output\n";
+  return s;
+}
+
+namespace {
+
+/// gnuplot's reference to column `name` of the manoeuvre CSV: "$<1-based index>".
+std::string manoeuvre_column(const char* name) {
+  return "$" + std::to_string(column_in(manoeuvre_columns(), name, "manoeuvre"));
+}
+
+/// `value` with `decimals` digits after the point, for the figures' labels ("566.3").
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+/// The head shared by the manoeuvre figures after the preamble: the column map, the stride
+/// and the original heading ψ0 [rad] the heading changes are taken from (shortest round-trip
+/// text, so that the plotted change is the one the indices were computed from).
+std::string manoeuvre_settings(const TrialOrigin& origin, int stride) {
+  std::string s = "\n# Manoeuvre columns:";
+  const std::vector<std::string>& columns = manoeuvre_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
+  s += "\nstride = " + std::to_string(std::max(stride, 1)) + "\n";
+  s += "psi0 = " + format_number(origin.original_heading) + "  # the original heading [rad]\n";
+  s += "execute = " + format_number(origin.time) + "  # the rudder execute [s]\n";
+  s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\ndeg = 180.0 / pi\n";
+  s += comparison_styles;
+  s += "set style textbox opaque noborder margins 2, 1\n";
+  return s;
+}
+
+}  // namespace
+
+std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, const fs::path& dir) {
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
+  s += manoeuvre_settings(figure.origin, figure.stride);
+
+  const TrialOrigin& o = figure.origin;
+  const TurningCircleIndices& m = figure.indices;
+  const double c = std::cos(o.original_heading), sn = std::sin(o.original_heading);
+  // The point `along` the original heading and `across` it to the turning side from the
+  // execute position, as the figure's axes take it: east, then north [m].
+  const auto point = [&](double along, double across) -> std::array<double, 2> {
+    return {o.y + along * sn + o.side * across * c, o.x + along * c - o.side * across * sn};
+  };
+  const PlaneExtent& e = figure.extent;
+  const double scale = e.empty() ? 100.0 : std::max({e.max_x - e.min_x, e.max_y - e.min_y, 1.0});
+
+  // The original course across the track's extent, as a line path is drawn in the route figure.
+  double lo = 0.0, hi = 100.0;
+  if (const auto span = projected_span({o.x, o.y}, c, sn, e)) {
+    lo = (*span)[0] - span_margin(*span);
+    hi = (*span)[1] + span_margin(*span);
+  }
+  s += "\n# The original course (the heading at t = 0) through the execute position (east, north [m]).\n";
+  s += data_block("course", {{point(lo, 0.0), point(hi, 0.0)}});
+  s += data_block("execute", {{point(0.0, 0.0)}});
+
+  // The IMO measures, as dimension arrows (x, y, dx, dy) with their labels at the middle.
+  std::string arrows, extensions, labels;
+  const auto arrow = [&](std::string& block, std::array<double, 2> from, std::array<double, 2> to) {
+    block += format_number(from[0]) + "," + format_number(from[1]) + "," + format_number(to[0] - from[0]) + "," +
+             format_number(to[1] - from[1]) + "\n";
+  };
+  const auto label = [&](std::array<double, 2> at, const std::string& text) {
+    labels += format_number(at[0]) + "," + format_number(at[1]) + "," + text + "\n";
+  };
+  const bool at_90 = std::isfinite(m.advance) && std::isfinite(m.transfer);
+  const bool at_180 = std::isfinite(m.advance_at_180) && std::isfinite(m.tactical_diameter);
+  if (at_90) {
+    // The advance beside the course, away from the turn, so that it does not hide the approach.
+    const double offset = -0.06 * scale;
+    arrow(arrows, point(0.0, offset), point(m.advance, offset));
+    arrow(extensions, point(0.0, 0.0), point(0.0, 1.3 * offset));
+    arrow(extensions, point(m.advance, 0.0), point(m.advance, 1.3 * offset));
+    label(point(0.5 * m.advance, offset), "advance " + fixed(m.advance, 1) + " m");
+    arrow(arrows, point(m.advance, 0.0), point(m.advance, m.transfer));
+    // The transfer's and the tactical diameter's labels beside their arrows, towards each other
+    // (the gap between the 90° and the 180° positions), so that a short arrow stays visible.
+    label(point(m.advance - 0.035 * scale, 0.5 * m.transfer), "transfer " + fixed(m.transfer, 1) + " m");
+    s += data_block("at90", {{point(m.advance, m.transfer)}});
+  }
+  if (at_180) {
+    arrow(arrows, point(m.advance_at_180, 0.0), point(m.advance_at_180, m.tactical_diameter));
+    label(point(m.advance_at_180 + 0.035 * scale, 0.5 * m.tactical_diameter),
+          "tactical diameter " + fixed(m.tactical_diameter, 1) + " m");
+    s += data_block("at180", {{point(m.advance_at_180, m.tactical_diameter)}});
+  }
+  if (!arrows.empty()) s += "$dimensions << EOD\nx,y,dx,dy\n" + arrows + "EOD\n";
+  if (!extensions.empty()) s += "$extensions << EOD\nx,y,dx,dy\n" + extensions + "EOD\n";
+  if (!labels.empty()) s += "$labels << EOD\nx,y,text\n" + labels + "EOD\n";
+
+  // Equal scale on both axes, so that the circle looks round and distances compare.
+  // `height 1`: gnuplot sizes the key's rows without the subscripts and the box would cover
+  // the axis label.
+  s += "\nset size ratio -1\nset key outside below horizontal box spacing 1.2 samplen 4 height 1\n";
+  s += "set title " + quote(figure.title) + " font ',15'\n";
+  s += "set xlabel 'y, east [m]'\nset ylabel 'x, north [m]'\nset offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\n\n";
+  s += render_passes("1000,1000", "Sans,12");
+  s += "  plot $course using 1:2 with lines ls 100 title 'original course'";
+  if (!extensions.empty()) s += ", \\\n       $extensions using 1:2:3:4 with vectors nohead ls 101 notitle";
+  if (!arrows.empty())
+    s += ", \\\n       $dimensions using 1:2:3:4 with vectors heads size screen 0.012, 20 filled lc rgb '#000000' "
+         "lw 1.2 dt solid notitle";
+  s += ", \\\n       data1 every stride using (" + manoeuvre_column("y_m") + "):(" + manoeuvre_column("x_m") +
+       ") with lines lt 1 title 'track'";
+  // The labels before the marks, so that no label box hides a mark.
+  if (!labels.empty()) s += ", \\\n       $labels using 1:2:3 with labels center boxed font ',11' notitle";
+  s += ", \\\n       $execute using 1:2 with points pt 7 ps 1.4 lc rgb '#000000' title 'rudder execute'";
+  if (at_90) s += ", \\\n       $at90 using 1:2 with points pt 5 ps 1.3 lc rgb '#D55E00' title '90° heading change'";
+  if (at_180) s += ", \\\n       $at180 using 1:2 with points pt 9 ps 1.6 lc rgb '#009E73' title '180° heading change'";
+  s += "\n}\nset output\n";
+  return s;
+}
+
+std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigure& figure, const fs::path& dir) {
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
+  s += manoeuvre_settings(figure.origin, figure.stride);
+  s += "duration = " + format_number(figure.duration) + "\n";
+  // The instants of 90° and 180° heading change (t [s], ψ − ψ0 [deg]), where the trial got there.
+  std::vector<std::array<double, 2>> crossings;
+  for (const auto& [time, degrees] : {std::pair{figure.indices.time_to_90, 90.0}, std::pair{figure.indices.time_to_180, 180.0}})
+    if (std::isfinite(time)) crossings.push_back({figure.origin.time + time, figure.origin.side * degrees});
+  if (!crossings.empty()) s += data_block("crossings", {crossings});
+  s += "set xrange [0:duration]\n";
+  s += "# The rudder execute, in every panel.\nset arrow 1 from first execute, graph 0 to first execute, graph 1 nohead ls 100 back\n\n";
+  s += render_passes("1200,1100", "Sans,12");
+  s += "  set multiplot layout 4,1 title " + quote(figure.title) +
+       " font ',15' margins 0.09, 0.97, 0.06, 0.93 spacing 0, 0.055\n";
+  const std::string t = "(" + manoeuvre_column("t_s") + ")";
+  const std::string curve = "  plot data1 every stride using " + t + ":";
+  // Time tic labels only under the last panel, where the t axis is labelled.
+  s += "  set format x ''\n";
+  s += "  set title 'Heading change ψ − ψ_0 from the original heading'\n  set ylabel 'ψ − ψ_0 [deg]'\n  set xlabel ''\n";
+  s += "  set key top left box opaque spacing 1.1 samplen 4\n";
+  s += curve + "((" + manoeuvre_column("psi_rad") + " - psi0) * deg) with lines lt 1 title 'heading change'";
+  if (!crossings.empty())
+    s += ", \\\n       $crossings using 1:2 with points pt 7 ps 1.3 lc rgb '#000000' title '90° and 180° reached'";
+  s += ", \\\n       NaN with lines ls 100 title 'rudder execute'\n";
+  s += "  unset key\n";
+  s += "  set title 'Yaw rate'\n  set ylabel 'r [deg/s]'\n";
+  s += curve + "(" + manoeuvre_column("r_rad_s") + " * deg) with lines lt 1 notitle\n";
+  // From 0, so that the speed lost in the turn reads as a fraction, and a constant speed (the
+  // Nomoto vessel's) is not an empty range.
+  s += "  set title 'Speed over ground'\n  set ylabel 'U [m/s]'\n  set yrange [0:*]\n";
+  s += curve + "(" + manoeuvre_column("speed_m_s") + ") with lines lt 1 notitle\n  set yrange [*:*]\n";
+  s += "  set title 'Rudder angle'\n  set ylabel 'δ [deg]'\n  set xlabel 't [s]'\n  set format x '% h'\n";
+  s += "  set key bottom right box opaque spacing 1.1 samplen 4\n";
+  s += curve + "(" + manoeuvre_column("rudder_angle_rad") + " * deg) with lines lt 1 title 'actual', \\\n"
+       "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") +
+       " * deg) with lines lt 2 title 'commanded'\n";
+  s += "  unset multiplot\n}\nset output\n";
+  return s;
+}
+
+std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& dir) {
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
+  s += manoeuvre_settings(figure.origin, figure.stride);
+  s += "duration = " + format_number(figure.duration) + "\n";
+  s += "reversal = " + format_number(figure.heading_change) + " * deg  # the heading change that reverses the rudder [deg]\n";
+  // Each overshoot: an arrow from the reversal line to the peak and the value beside it,
+  // above a peak to starboard (ψ increasing), below one to port.
+  const ZigzagIndices& z = figure.indices;
+  const TrialOrigin& o = figure.origin;
+  struct Overshoot {
+    const char* name;
+    double angle, time, sign;
+  };
+  const std::array<Overshoot, 2> overshoots{{{"1st overshoot", z.first_overshoot, z.first_overshoot_time, o.side},
+                                             {"2nd overshoot", z.second_overshoot, z.second_overshoot_time, -o.side}}};
+  constexpr double degrees = 180.0 / std::numbers::pi;
+  std::vector<std::array<double, 2>> peaks;
+  for (std::size_t i = 0; i < overshoots.size(); ++i) {
+    const Overshoot& v = overshoots[i];
+    if (!(std::isfinite(v.angle) && std::isfinite(v.time))) continue;
+    const double t = o.time + v.time;
+    const double from = v.sign * figure.heading_change * degrees;
+    const double peak = v.sign * (figure.heading_change + v.angle) * degrees;
+    peaks.push_back({t, peak});
+    const std::string n = std::to_string(i + 1);
+    s += "set arrow " + n + " from first " + format_number(t) + ", first " + format_number(from) + " to first " +
+         format_number(t) + ", first " + format_number(peak) + " heads size screen 0.008, 25 filled lc rgb '#000000' lw 1.2 front\n";
+    s += "set label " + n + " " + quote(std::string(v.name) + " " + fixed(v.angle * degrees, 2) + "°") + " at first " +
+         format_number(t) + ", first " + format_number(peak) + " center offset 0, " + (v.sign > 0 ? "1.3" : "-1.3") +
+         " boxed front font ',11'\n";
+  }
+  if (!peaks.empty()) s += data_block("peaks", {peaks});
+  s += "set xrange [0:duration]\nset xzeroaxis lt -1 lw 1\n";
+  // Room above and below the curves for the overshoot labels.
+  s += "set offsets 0, 0, graph 0.1, graph 0.1\n";
+  s += "set title " + quote(figure.title) + " font ',15'\n";
+  s += "set xlabel 't [s]'\nset ylabel 'ψ − ψ_0, δ [deg]'\n";
+  s += "set key outside below horizontal box spacing 1.2 samplen 4 height 1\n\n";
+  s += render_passes("1200,700", "Sans,12");
+  const std::string t = "(" + manoeuvre_column("t_s") + ")";
+  s += "  plot data1 every stride using " + t + ":((" + manoeuvre_column("psi_rad") +
+       " - psi0) * deg) with lines lt 1 title 'heading change ψ − ψ_0', \\\n";
+  s += "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_angle_rad") +
+       " * deg) with lines lt 2 title 'rudder angle δ', \\\n";
+  s += "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") +
+       " * deg) with lines ls 101 title 'rudder commanded', \\\n";
+  s += "       reversal with lines ls 102 title " +
+       quote("±" + fixed(figure.heading_change * degrees, 1) + "°: the rudder is reversed") + ", \\\n";
+  s += "       -reversal with lines ls 102 notitle";
+  if (!peaks.empty()) s += ", \\\n       $peaks using 1:2 with points pt 7 ps 1.1 lc rgb '#000000' title 'overshoot peaks'";
+  s += "\n}\nset output\n";
   return s;
 }
 

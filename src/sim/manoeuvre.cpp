@@ -89,7 +89,20 @@ Peak parabola_peak(double y_before, double y_middle, double y_after, double t_mi
   return {y_middle - 0.25 * (y_before - y_after) * offset, t_middle + offset * h};
 }
 
+/// The index of the execute sample: the first at or after `execute_time` [s], else the last.
+std::size_t execute_index(const std::vector<ManoeuvreSample>& samples, double execute_time) noexcept {
+  std::size_t k0 = 0;
+  while (k0 + 1 < samples.size() && samples[k0].time < execute_time) ++k0;
+  return k0;
+}
+
 }  // namespace
+
+TrialOrigin trial_origin(const std::vector<ManoeuvreSample>& samples, double execute_time) noexcept {
+  if (samples.empty()) return {};
+  const ManoeuvreSample& e = samples[execute_index(samples, execute_time)];
+  return {e.time, e.x, e.y, samples.front().heading, e.rudder_command >= 0.0 ? 1.0 : -1.0};
+}
 
 void ManoeuvreParams::validate(double step, const char* where) const {
   const std::string prefix(where);
@@ -108,14 +121,15 @@ void ManoeuvreParams::validate(double step, const char* where) const {
 
 TurningCircleIndices turning_circle_indices(const std::vector<ManoeuvreSample>& samples, double execute_time) noexcept {
   TurningCircleIndices out;
-  out.advance = out.transfer = out.tactical_diameter = out.time_to_90 = out.time_to_180 = missing;
-  std::size_t k0 = 0;
-  while (k0 + 1 < samples.size() && samples[k0].time < execute_time) ++k0;
+  out.advance = out.transfer = out.tactical_diameter = out.advance_at_180 = out.time_to_90 = out.time_to_180 =
+      missing;
+  const std::size_t k0 = execute_index(samples, execute_time);
   if (samples.size() < 2 || k0 + 1 >= samples.size()) return out;
   const ManoeuvreSample& e = samples[k0];
-  const double original_heading = samples.front().heading;
+  const TrialOrigin origin = trial_origin(samples, execute_time);
+  const double original_heading = origin.original_heading;
   // The side it turns to: the sign of the rudder commanded after the execute.
-  const double side = samples[k0].rudder_command >= 0.0 ? 1.0 : -1.0;
+  const double side = origin.side;
   const double c = std::cos(original_heading), s = std::sin(original_heading);
   const auto along = [&](const ManoeuvreSample& p) { return (p.x - e.x) * c + (p.y - e.y) * s; };
   const auto across = [&](const ManoeuvreSample& p) { return side * ((p.y - e.y) * c - (p.x - e.x) * s); };
@@ -136,6 +150,7 @@ TurningCircleIndices turning_circle_indices(const std::vector<ManoeuvreSample>& 
           out.time_to_90 = time;
         } else {
           out.tactical_diameter = across(a) + f * (across(b) - across(a));
+          out.advance_at_180 = along(a) + f * (along(b) - along(a));
           out.time_to_180 = time;
         }
       }
@@ -151,12 +166,12 @@ TurningCircleIndices turning_circle_indices(const std::vector<ManoeuvreSample>& 
 ZigzagIndices zigzag_indices(const std::vector<ManoeuvreSample>& samples, double execute_time,
                              double heading_change) noexcept {
   ZigzagIndices out{missing, missing, missing, missing, missing, missing, missing};
-  std::size_t k0 = 0;
-  while (k0 + 1 < samples.size() && samples[k0].time < execute_time) ++k0;
+  const std::size_t k0 = execute_index(samples, execute_time);
   if (samples.size() < 3 || k0 + 2 >= samples.size()) return out;
   const ManoeuvreSample& e = samples[k0];
-  const double side = e.rudder_command >= 0.0 ? 1.0 : -1.0;
-  const double original_heading = samples.front().heading;
+  const TrialOrigin origin = trial_origin(samples, execute_time);
+  const double side = origin.side;
+  const double original_heading = origin.original_heading;
   const auto change = [&](std::size_t k) { return side * (samples[k].heading - original_heading); };
   const double h = samples[1].time - samples[0].time;
   // The instants the heading change crosses +psi_s (rising) and -psi_s (falling), in turn.
@@ -204,9 +219,10 @@ ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& p
   scenario.rudder.validate("rudder");
   scenario.simulation.validate(scenario.vessel, "simulation");
   params.validate(scenario.simulation.step);
-  ManoeuvreResult result{params, {}, {}, {}};
+  ManoeuvreResult result{params, {}, {}, {}, {}};
   result.samples =
       std::visit([&](const auto& vessel) { return simulate_trial(scenario, vessel, params); }, make_vessel(scenario.vessel));
+  result.origin = trial_origin(result.samples, params.execute_time);
   if (params.type == ManoeuvreType::turning_circle)
     result.turning_circle = turning_circle_indices(result.samples, params.execute_time);
   else

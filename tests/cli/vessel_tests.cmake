@@ -3,20 +3,59 @@
 set(F ${TRACKLINE_CLI_FIXTURES})
 set(W ${TRACKLINE_CLI_WORK})
 
+# The turning circle writes the trajectory, the indices and the scripts of its two figures,
+# which read the trajectory and draw the indices (with --no-figures nothing is rendered).
 trackline_cli_test(manoeuvre_turning_circle_mariner CODE 0
-  ARGS manoeuvre turning-circle ${F}/short.yaml --set vessel.type=mariner --set disturbance.sine=[] --duration 300 --out out
-  STDOUT_HAS "turning-circle of the mariner vessel" "advance at 90°" "tactical diameter"
-  EXISTS out/manoeuvre.csv out/manoeuvre.json ABSENT "out/.*"
+  ARGS manoeuvre turning-circle ${F}/short.yaml --set vessel.type=mariner --set disturbance.sine=[] --duration 300
+       --no-figures --out out
+  STDOUT_HAS "turning-circle of the mariner vessel" "advance at 90°" "tactical diameter" "out/{track,signals}.gp"
+  EXISTS out/manoeuvre.csv out/manoeuvre.json out/track.gp out/signals.gp
+  ABSENT "out/.*" out/track.png out/track.svg out/signals.png out/signals.svg
+  FILE_HAS "out/track.gp=out/manoeuvre.csv'" "out/signals.gp=out/manoeuvre.csv'" "out/track.gp=set size ratio -1"
+           "out/track.gp=xlabel 'y, east [m]'" "out/track.gp=advance 566" "out/track.gp=transfer 420.2 m"
+           "out/track.gp=tactical diameter 1029.1 m" "out/signals.gp=Yaw rate" "out/signals.gp=Rudder angle"
   CSV out/manoeuvre.csv CSV_HEADER "t_s,x_m,y_m,psi_rad,r_rad_s,speed_m_s,course_rad,rudder_command_rad,rudder_angle_rad"
   CSV_ROWS 601
   JSON out/manoeuvre.json JSON_EQ vessel=mariner manoeuvre=turning-circle rudder_deg=35.0 execute_time_s=10.0)
+# The zig-zag's one figure: heading change and rudder over time, the overshoots marked.
 trackline_cli_test(manoeuvre_zigzag_container CODE 0
-  ARGS manoeuvre zigzag ${F}/short.yaml --set vessel.type=container --set disturbance.sine=[] --rudder 10 --duration 200 --out out
-  STDOUT_HAS "zigzag of the container vessel" "first overshoot angle" EXISTS out/manoeuvre.json)
-# 60 s of the Mariner's turn reaches no 90°: the indices are null, not 0.
+  ARGS manoeuvre zigzag ${F}/short.yaml --set vessel.type=container --set disturbance.sine=[] --rudder 10 --duration 200
+       --no-figures --out out
+  STDOUT_HAS "zigzag of the container vessel" "first overshoot angle" "out/zigzag.gp"
+  EXISTS out/manoeuvre.json out/zigzag.gp ABSENT "out/.*" out/zigzag.png out/zigzag.svg out/track.gp out/signals.gp
+  FILE_HAS "out/zigzag.gp=out/manoeuvre.csv'" "out/zigzag.gp=1st overshoot 3.4" "out/zigzag.gp=2nd overshoot"
+           "out/zigzag.gp=rudder angle δ")
+# 60 s of the Mariner's turn reaches no 90°: the indices are null, not 0, and the figures
+# draw the track without them (rendered when gnuplot is on PATH: every stderr line is
+# trackline's, so gnuplot warned of nothing).
 trackline_cli_test(manoeuvre_not_reached CODE 0
   ARGS manoeuvre turning-circle ${F}/short.yaml --set vessel.type=mariner --set disturbance.sine=[] --duration 60 --out out
-  STDOUT_HAS "(not reached)" JSON out/manoeuvre.json JSON_AT indices JSON_NULL advance_m tactical_diameter_m)
+  STDOUT_HAS "(not reached)" EXISTS out/track.gp ABSENT "out/.*"
+  JSON out/manoeuvre.json JSON_AT indices JSON_NULL advance_m tactical_diameter_m)
+# Without gnuplot the scripts are written and stderr says how to render them (exit 0).
+trackline_cli_test(manoeuvre_without_gnuplot CODE 0 PATH_ENV /nonexistent
+  ARGS manoeuvre zigzag ${F}/short.yaml --set disturbance.sine=[] --duration 60 --out out
+  STDERR_HAS "gnuplot not found: figures not rendered; install gnuplot-nox and run: gnuplot out/zigzag.gp"
+  EXISTS out/manoeuvre.csv out/manoeuvre.json out/zigzag.gp ABSENT out/zigzag.png out/zigzag.svg "out/.*")
+if(TRACKLINE_FALSE)
+  # A gnuplot that fails: exit 74, and no file of the trial appears.
+  trackline_cli_test(manoeuvre_gnuplot_fails CODE 74 PATH_ENV ${CMAKE_CURRENT_BINARY_DIR}/cli-failing-gnuplot
+    ARGS manoeuvre turning-circle ${F}/short.yaml --set disturbance.sine=[] --duration 60 --out out
+    STDERR_HAS "gnuplot failed on out/"
+    ABSENT out/manoeuvre.csv out/manoeuvre.json out/track.gp out/signals.gp out/track.png "out/.*")
+endif()
+if(TRACKLINE_GNUPLOT)
+  trackline_cli_test(manoeuvre_turning_circle_figures CODE 0
+    ARGS manoeuvre turning-circle ${F}/short.yaml --set vessel.type=mariner --set disturbance.sine=[] --duration 300 --out out
+    STDOUT_HAS "out/{track,signals}.{png,svg}"
+    EXISTS out/track.png out/track.svg out/signals.png out/signals.svg ABSENT "out/.*"
+    FILE_HAS "out/track.svg=tactical diameter 1029.1 m" "out/track.svg=original course" "out/signals.svg=Yaw rate")
+  trackline_cli_test(manoeuvre_zigzag_figures CODE 0
+    ARGS manoeuvre zigzag ${F}/short.yaml --set vessel.type=mariner --set disturbance.sine=[] --duration 200 --out out
+    EXISTS out/zigzag.png out/zigzag.svg ABSENT "out/.*" FILE_HAS "out/zigzag.svg=1st overshoot 4.90°")
+endif()
+trackline_cli_test(help_manoeuvre CODE 0 ARGS manoeuvre --help
+  STDOUT_HAS "Usage" "trackline manoeuvre" "--no-figures" "track.gp" "zigzag.gp" "Exit codes")
 trackline_cli_test(manoeuvre_bad_rudder CODE 65
   ARGS manoeuvre turning-circle ${F}/short.yaml --rudder 0 --out out
   STDERR_HAS "manoeuvre.rudder" ABSENT out/manoeuvre.json)

@@ -32,7 +32,8 @@ Scenario linear_vessel(double T, double step) {
 // psi(t) = r_ss (t - T + T e^{-t/T}). Once t >> T the ship moves on the circle of radius
 // R = U / r_ss that an instantaneous turn started U T further along the approach would give,
 // so: transfer at 90° = R, tactical diameter = 2 R, advance at 90° = R + U T (up to terms of
-// order U r_ss T^2, 2e-4 m here), steady radius R.
+// order U r_ss T^2, 2e-4 m here), the 180° position U T along (the circle's centre), steady
+// radius R.
 TEST(Manoeuvre, TurningCircleOfTheLinearNomotoModelIsItsClosedForm) {
   const double T = 0.01;
   const Scenario s = linear_vessel(T, 0.001);
@@ -48,6 +49,13 @@ TEST(Manoeuvre, TurningCircleOfTheLinearNomotoModelIsItsClosedForm) {
   EXPECT_NEAR(r.turning_circle.transfer, R, 1e-4 * R);
   EXPECT_NEAR(r.turning_circle.tactical_diameter, 2.0 * R, 1e-4 * R);
   EXPECT_NEAR(r.turning_circle.advance, R + 5.0 * T, 1e-4 * R);
+  EXPECT_NEAR(r.turning_circle.advance_at_180, 5.0 * T, 1e-4 * R);
+  // The origin the indices are measured from: the execute sample, the heading at t = 0, starboard.
+  EXPECT_EQ(r.origin.time, 2.0);
+  EXPECT_EQ(r.origin.x, r.samples[2000].x);
+  EXPECT_EQ(r.origin.y, r.samples[2000].y);
+  EXPECT_EQ(r.origin.original_heading, 0.0);
+  EXPECT_EQ(r.origin.side, 1.0);
   // 90° of heading change takes (pi/2)/r_ss + T.
   EXPECT_NEAR(r.turning_circle.time_to_90, 0.5 * std::numbers::pi / r_ss + T, 1e-5);
   EXPECT_NEAR(r.turning_circle.time_to_180, std::numbers::pi / r_ss + T, 1e-5);
@@ -60,7 +68,10 @@ TEST(Manoeuvre, PortRudderMirrorsTheTurningCircle) {
   p.duration = 60.0;
   const auto starboard = trackline::run_manoeuvre(s, p).turning_circle;
   p.rudder = -p.rudder;
-  const auto port = trackline::run_manoeuvre(s, p).turning_circle;
+  const trackline::ManoeuvreResult port_trial = trackline::run_manoeuvre(s, p);
+  const auto& port = port_trial.turning_circle;
+  EXPECT_EQ(port_trial.origin.side, -1.0);
+  EXPECT_DOUBLE_EQ(port.advance_at_180, starboard.advance_at_180);
   EXPECT_DOUBLE_EQ(port.advance, starboard.advance);
   EXPECT_DOUBLE_EQ(port.transfer, starboard.transfer);
   EXPECT_DOUBLE_EQ(port.tactical_diameter, starboard.tactical_diameter);

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace trackline::io {
@@ -94,5 +95,13 @@ class TrajectoryCsvWriter {
   TrajectoryRowBuffer buffer_{};
   std::int64_t rows_ = 0;
 };
+
+/// The columns of a manoeuvre trial's CSV, units in the names: t_s, x_m, y_m, psi_rad,
+/// r_rad_s, speed_m_s, course_rad, rudder_command_rad, rudder_angle_rad (docs/cli.md).
+[[nodiscard]] const std::vector<std::string>& manoeuvre_columns();
+
+/// A trial's samples as CSV text with the `manoeuvre_columns()` header: step 0, every
+/// `every`-th sample (>= 1) and the last, numbers in the trajectory CSV's form.
+[[nodiscard]] std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every);
 
 }  // namespace trackline::io

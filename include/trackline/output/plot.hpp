@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "trackline/guidance/path_params.hpp"
+#include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace trackline::io {
@@ -117,6 +118,66 @@ struct SignalsFigure {
 /// The gnuplot script of `figure`, 1200 x 1000; variables and defaults as for gnuplot_script.
 /// @throws std::invalid_argument if the figure has no curves or more than max_comparison_curves.
 [[nodiscard]] std::string gnuplot_signals_script(const SignalsFigure& figure, const std::filesystem::path& dir);
+
+/// The turning circle in the plane as a ship's track is drawn: east y [m] to the right, north
+/// x [m] up, at equal scale (a heading of 0 points up the page). It draws the track (y_m, x_m of
+/// the manoeuvre CSV, manoeuvre_columns()), the original course through the execute position
+/// across the track's extent, the execute position and the positions at 90° and 180° heading
+/// change, and the IMO MSC.137(76) measures as dimension arrows labelled with their values:
+/// the advance along the original course (drawn beside it, on the side away from the turn),
+/// the transfer across it to the 90° position and the tactical diameter across it to the 180°
+/// position. A measure the trial never reached (NaN) is not drawn.
+struct TurningCircleFigure {
+  std::string name;              ///< file stem, e.g. "track"
+  std::string title;             ///< figure title
+  std::filesystem::path data;    ///< the manoeuvre CSV
+  TrialOrigin origin;            ///< the execute position, original heading and side
+  TurningCircleIndices indices;  ///< advance, transfer, tactical diameter, advance_at_180 [m]
+  PlaneExtent extent;            ///< of the track (north x, east y) [m]
+  int stride = 1;                ///< plot every stride-th row [-]
+};
+
+/// The gnuplot script of `figure`, 1000 x 1000; variables and defaults as for gnuplot_script
+/// (data1 = the manoeuvre CSV).
+[[nodiscard]] std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure,
+                                                        const std::filesystem::path& dir);
+
+/// A trial's time histories, four panels over t [s]: the heading change ψ − ψ0 [deg] from the
+/// original heading, with the 90° and 180° crossings marked; the yaw rate r [deg/s]; the speed
+/// over ground U [m/s]; and the rudder angle δ [deg], the vessel's actual one (its servo's)
+/// and the one commanded. A dotted line marks the rudder execute in every panel.
+struct TurningCircleSignalsFigure {
+  std::string name;              ///< file stem, e.g. "signals"
+  std::string title;             ///< figure title
+  std::filesystem::path data;    ///< the manoeuvre CSV
+  TrialOrigin origin;            ///< the execute time, original heading and side
+  TurningCircleIndices indices;  ///< time_to_90, time_to_180 [s] (from the execute)
+  double duration = 0.0;         ///< end of the time axes [s]
+  int stride = 1;                ///< plot every stride-th row [-]
+};
+
+/// The gnuplot script of `figure`, 1200 x 1100; variables and defaults as for gnuplot_script.
+[[nodiscard]] std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigure& figure,
+                                                                const std::filesystem::path& dir);
+
+/// The zig-zag plot of IMO MSC.137(76): the heading change ψ − ψ0 [deg] and the rudder angle δ
+/// [deg] over t [s] on one axis (the commanded rudder thin beneath the actual one), the
+/// heading changes ±heading_change that reverse the rudder as dashed lines, and the first and
+/// second overshoots marked at their peaks with arrows from the reversal line and their values.
+/// An overshoot the trial never reached (NaN) is not marked.
+struct ZigzagFigure {
+  std::string name;         ///< file stem, e.g. "zigzag"
+  std::string title;        ///< figure title
+  std::filesystem::path data;  ///< the manoeuvre CSV
+  TrialOrigin origin;       ///< the execute time, original heading and side
+  double heading_change = 0.0;  ///< the heading change that reverses the rudder [rad], > 0
+  ZigzagIndices indices;    ///< overshoot angles [rad] and times from the execute [s]
+  double duration = 0.0;    ///< end of the time axis [s]
+  int stride = 1;           ///< plot every stride-th row [-]
+};
+
+/// The gnuplot script of `figure`, 1200 x 700; variables and defaults as for gnuplot_script.
+[[nodiscard]] std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const std::filesystem::path& dir);
 
 /// One group of a DistributionFigure: a box and the points of the rows of that group.
 struct DistributionBox {

@@ -58,6 +58,21 @@ struct ManoeuvreSample {
   double rudder_angle;   ///< the vessel's actual rudder [rad] (its servo's, or the applied one)
 };
 
+/// Where a trial's distances and heading changes are measured from (IMO MSC.137(76)): the
+/// position at the rudder execute, the original heading (the heading at t = 0, the approach
+/// course) and the side the rudder goes to first. The figures draw the indices from it.
+struct TrialOrigin {
+  double time = 0.0;              ///< of the execute sample: the first at or after the execute time [s]
+  double x = 0.0, y = 0.0;        ///< north, east position at the execute [m]
+  double original_heading = 0.0;  ///< ψ at t = 0 [rad]
+  double side = 1.0;              ///< +1 when the rudder goes to starboard first (ψ increasing), -1 to port
+};
+
+/// The origin of a trial from its samples and execute time [s]: the first sample at or after
+/// `execute_time` (the last one if none is), the first sample's heading, and the side of that
+/// sample's rudder command (+1 for a command >= 0). All 0 (side +1) without samples.
+[[nodiscard]] TrialOrigin trial_origin(const std::vector<ManoeuvreSample>& samples, double execute_time) noexcept;
+
 /// The turning circle's indices (IMO MSC.137(76) definitions: distances from the position at
 /// the rudder execute, along and across the original heading, the heading at t = 0 — the
 /// approach course; heading changes from it too, as MSS's turncircle.m and zigzag.m measure
@@ -68,6 +83,9 @@ struct TurningCircleIndices {
   double advance = 0.0;            ///< along the original heading, at 90° heading change [m]
   double transfer = 0.0;           ///< across it (to the turning side), at 90° [m]
   double tactical_diameter = 0.0;  ///< across it at 180° [m]
+  /// Along the original heading at 180° [m]: where the tactical diameter is measured (not an
+  /// IMO index; the track figure draws the tactical diameter there).
+  double advance_at_180 = 0.0;
   double time_to_90 = 0.0;         ///< from the execute [s]
   double time_to_180 = 0.0;        ///< from the execute [s]
   double steady_yaw_rate = 0.0;    ///< |r| at the end [rad/s]
@@ -94,6 +112,7 @@ struct ZigzagIndices {
 struct ManoeuvreResult {
   ManoeuvreParams params;
   std::vector<ManoeuvreSample> samples;  ///< every step, from 0 to the duration
+  TrialOrigin origin;                    ///< what the indices are measured from
   TurningCircleIndices turning_circle;
   ZigzagIndices zigzag;
 };
