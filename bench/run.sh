@@ -10,6 +10,8 @@ taskset -c 0 "$build/bench/trackline_bench" --benchmark_repetitions=5 --benchmar
   --benchmark_display_aggregates_only=true 2>&1 | grep -E "Benchmark|median|----"
 echo "== callgrind: instructions per closed-loop RK4 step (paper case 3, h = 0.001 s), line and route"
 "$(dirname "$0")/callgrind-steps.sh" "$build"
+echo "== callgrind: the ships' step against the Nomoto vessel's, same controller, on the line"
+"$(dirname "$0")/callgrind-steps.sh" "$build" nomoto mariner container
 echo "== trackline reproduce end to end (taskset -c 0, --jobs 1; and both cores)"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
