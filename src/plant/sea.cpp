@@ -230,6 +230,7 @@ SeaProcess::SeaProcess(const CurrentParams& current, const WaveParams& waves, co
   current_on_ = current.speed > 0.0 || current.speed_sigma > 0.0;
   waves_on_ = waves.active() && (waves.yaw_gain != 0.0 || waves.heading_gain != 0.0);
   sensors_on_ = sensors.position > 0.0 || sensors.heading > 0.0 || sensors.yaw_rate > 0.0;
+  calm_ = !current_on_ && !waves_on_ && !sensors_on_;
   cos_direction_ = std::cos(current.direction);
   sin_direction_ = std::sin(current.direction);
 
@@ -284,15 +285,20 @@ void SeaProcess::refresh() noexcept {
   noise_ = {position_north_.value(), position_east_.value(), heading_.value(), yaw_rate_.value()};
 }
 
-void SeaProcess::advance() noexcept {
-  speed_.advance();
-  direction_.advance();
-  waves_.advance();
-  position_north_.advance();
-  position_east_.advance();
-  heading_.advance();
-  yaw_rate_.advance();
-  ++interval_;
+void SeaProcess::advance_channels() noexcept {
+  // A channel that is off stays +0 and draws nothing: each has its own stream (M50), so
+  // skipping its draws changes no other channel's, and the calm sea costs one branch a step.
+  if (current_on_) {
+    speed_.advance();
+    direction_.advance();
+  }
+  if (waves_on_) waves_.advance();
+  if (sensors_on_) {
+    position_north_.advance();
+    position_east_.advance();
+    heading_.advance();
+    yaw_rate_.advance();
+  }
   refresh();
 }
 

@@ -141,7 +141,6 @@ TEST(SeaInTheLoop, EveryDrawIsHeldOverItsStep) {
     const double t = k * s.simulation.step;
     const trackline::Environment::StepSamples step = environment.over_step(t, sea);
     for (const trackline::EnvironmentSample* e : {&step.start, &step.middle, &step.end}) {
-      EXPECT_TRUE(e->measurement_perturbed);
       EXPECT_EQ(e->measurement_error.north, step.start.measurement_error.north);
       EXPECT_EQ(e->measurement_error.east, step.start.measurement_error.east);
       EXPECT_EQ(e->measurement_error.yaw_rate, step.start.measurement_error.yaw_rate);

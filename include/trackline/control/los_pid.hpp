@@ -71,7 +71,7 @@ class BasicLosPid {
     return s;
   }
 
-  [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
+  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
     const double reference = guidance(m, s);
     const double error = ssa(m.heading - s[psi_d]);
     const double rudder = pid_.command(error, m.yaw_rate, s[r_d], s[a_d], s[pid_integral]);

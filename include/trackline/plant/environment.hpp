@@ -64,12 +64,15 @@ class Environment {
   };
   [[nodiscard]] StepSamples over_step(double time, const SeaProcess& sea) const noexcept {
     const Disturbance::StepValues eta = yaw_.over_step(time);
+    // A calm sea adds +0 to nothing: eta alone, without reading the sea's samples.
+    if (sea.calm()) return {EnvironmentSample{eta.start}, EnvironmentSample{eta.middle}, EnvironmentSample{eta.end}};
     const SeaProcess::StepSamples& s = sea.over_step();
     return {combine(eta.start, s.start, sea), combine(eta.middle, s.middle, sea), combine(eta.end, s.end, sea)};
   }
 
   /// The environment at time t [s] = the start of `sea`'s interval + `offset` [s] (sub-steps).
   [[nodiscard]] EnvironmentSample at(double time, const SeaProcess& sea, double offset) const noexcept {
+    if (sea.calm()) return EnvironmentSample{yaw_(time)};
     return combine(yaw_(time), sea.at(offset), sea);
   }
 
@@ -91,8 +94,7 @@ class Environment {
     return EnvironmentSample{eta + sample.wave_yaw_acceleration,
                              sample.current_north,
                              sample.current_east,
-                             {noise.position_north, noise.position_east, noise.heading + sample.wave_heading, noise.yaw_rate},
-                             sea.measurement_perturbed()};
+                             {noise.position_north, noise.position_east, noise.heading + sample.wave_heading, noise.yaw_rate}};
   }
 
   Disturbance yaw_;

@@ -469,14 +469,18 @@ class SeaProcess {
   }
   /// The sensor noise of the current interval.
   [[nodiscard]] const SensorNoise& sensor_noise() const noexcept { return noise_; }
-  /// Moves to the next interval: every generator advances and draws its next sample.
-  void advance() noexcept;
+  /// Moves to the next interval: every generator that is on advances and draws its next
+  /// sample (a calm sea only counts the interval).
+  void advance() noexcept {
+    ++interval_;
+    if (!calm_) advance_channels();
+  }
 
   /// k, the index of the current interval (0 after construction).
   [[nodiscard]] std::uint64_t interval() const noexcept { return interval_; }
   [[nodiscard]] double step() const noexcept { return step_; }
   /// True when every sample and every noise is +0 at all times (the default sea).
-  [[nodiscard]] bool calm() const noexcept { return !current_on_ && !waves_on_ && !sensors_on_; }
+  [[nodiscard]] bool calm() const noexcept { return calm_; }
   /// True when the measurement differs from the truth: sensor noise, or a wave-frequency
   /// heading (`waves.heading_gain` ≠ 0 with waves on).
   [[nodiscard]] bool measurement_perturbed() const noexcept {
@@ -495,6 +499,7 @@ class SeaProcess {
   /// The sample from the generators' values (speed variation, direction variation, y).
   [[nodiscard]] Sample sample_of(double speed_variation, double direction_variation, double y) const noexcept;
   void refresh() noexcept;
+  void advance_channels() noexcept;
 
   CurrentParams current_;
   WaveParams wave_params_;
@@ -503,6 +508,7 @@ class SeaProcess {
   bool current_on_;
   bool waves_on_;
   bool sensors_on_;
+  bool calm_;  ///< no channel on: every sample and noise +0 at all times
   double cos_direction_;  ///< cos β̄, used while the direction does not vary
   double sin_direction_;
   GaussMarkov speed_;

@@ -28,9 +28,6 @@ struct EnvironmentSample {
     double heading = 0.0;   ///< heading noise plus the wave-frequency heading [rad]
     double yaw_rate = 0.0;  ///< yaw-rate noise [rad/s]
   } measurement_error{};
-  /// False when measurement_error is +0 by construction (the default sea, exact sensors): the
-  /// loop then measures the truth itself, bit for bit and without a second path frame.
-  bool measurement_perturbed = false;
 
   /// True when there is a current (either component nonzero).
   [[nodiscard]] constexpr bool has_current() const noexcept { return current_north != 0.0 || current_east != 0.0; }

@@ -134,19 +134,27 @@ class ClosedLoop {
     double scored_we;  ///< w_e = psi_e + atan(k_m y) with the metrics' own gain [rad] (M22)
   };
 
+  /// `heading_source`: what the controller is told as its heading (M68); `perturbed`: whether
+  /// the environment's measurement error can be nonzero (SeaProcess::measurement_perturbed),
+  /// read once per run so that an exact measurement costs one predictable branch per stage.
   ClosedLoop(const V& vessel, const P& path, const C& controller, const RudderLimits& rudder,
-             const MetricsParams& metrics, HeadingSource heading_source = HeadingSource::heading) noexcept
+             const MetricsParams& metrics, HeadingSource heading_source = HeadingSource::heading,
+             bool perturbed = false) noexcept
       : vessel_(vessel),
         path_(path),
         controller_(controller),
         rudder_(rudder),
         metric_gain_(metrics.k),
-        heading_source_(heading_source) {}
+        heading_source_(heading_source),
+        perturbed_(perturbed),
+        measures_truth_(!perturbed && heading_source == HeadingSource::heading) {}
 
   /// What the controller measures of vessel state `v` in `environment` on the path (model.md
   /// M0, with the measurement error of M48-M49 and the course of M68).
   [[nodiscard]] Measurement measurement(const typename V::State& v, const EnvironmentSample& environment) const noexcept {
-    const Pose seen = controller_view(vessel_.pose(v, environment), environment);
+    const Pose pose = vessel_.pose(v, environment);
+    if (measures_truth_) return measure(pose, path_.frame(pose));
+    const Pose seen = controller_view(pose, environment);
     return measure(seen, path_.frame(seen));
   }
 
@@ -176,19 +184,13 @@ class ClosedLoop {
     // The metrics' atan(k_m y), computed once and offered to the controller (exact reuse).
     const double metric_argument = metric_gain_ * truth.cross_track;
     const double metric_atan = std::atan(metric_argument);
-    Measurement m = truth;
-    SharedTerms shared{relative_heading_sine(pose, frame), relative_heading_cosine(pose, frame), metric_argument,
-                       metric_atan};
-    if (environment.measurement_perturbed || heading_source_ == HeadingSource::course) [[unlikely]] {
-      // The controller sees the sensed pose (on the frame of the sensed position) or its
-      // course; the vessel and the metrics keep the true heading (model.md M49, M68).
-      const Pose seen = controller_view(pose, environment);
-      const PathFrame seen_frame = environment.measurement_perturbed ? path_.frame(seen) : frame;
-      m = measure(seen, seen_frame);
-      const double argument = metric_gain_ * m.cross_track;
-      shared = SharedTerms{relative_heading_sine(seen, seen_frame), relative_heading_cosine(seen, seen_frame), argument,
-                           std::atan(argument)};
-    }
+    // What the controller is given: the truth's terms, or (cold, out of line) the sensed ones.
+    const SeenTerms seen = measures_truth_ ? SeenTerms{truth, SharedTerms{relative_heading_sine(pose, frame),
+                                                                          relative_heading_cosine(pose, frame),
+                                                                          metric_argument, metric_atan}}
+                                           : seen_by_controller(pose, frame, environment);
+    const Measurement& m = seen.measurement;
+    const SharedTerms& shared = seen.shared;
     const typename C::Evaluation e = evaluate_controller(m, shared, x.controller);
     const double applied = rudder_.apply(e.output.rudder, previous_rudder, elapsed);
     const double scored_we = truth.heading + metric_atan;  // M22
@@ -213,11 +215,29 @@ class ClosedLoop {
   [[nodiscard]] HeadingSource heading_source() const noexcept { return heading_source_; }
 
  private:
+  /// The measurement and shared terms the controller is given when they are not the truth's:
+  /// the sensed pose on the frame of the sensed position, or the course; the vessel and the
+  /// metrics keep the true heading (model.md M49, M68). Out of line and cold: inlined, it
+  /// would make derivative() too large for GCC to keep inlining the controller into it.
+  struct SeenTerms {
+    Measurement measurement;
+    SharedTerms shared;
+  };
+  [[gnu::noinline, gnu::cold]] SeenTerms seen_by_controller(const Pose& pose, const PathFrame& frame,
+                                                            const EnvironmentSample& environment) const noexcept {
+    const Pose seen = controller_view(pose, environment);
+    const PathFrame seen_frame = perturbed_ ? path_.frame(seen) : frame;
+    const Measurement m = measure(seen, seen_frame);
+    const double argument = metric_gain_ * m.cross_track;
+    return {m, SharedTerms{relative_heading_sine(seen, seen_frame), relative_heading_cosine(seen, seen_frame), argument,
+                           std::atan(argument)}};
+  }
+
   /// The pose the controller is given: the sensed one (M49), and with `controller.output:
   /// course` the course over ground in place of the heading (M68). Its direction cosines come
   /// from the velocity over ground, which the pose already holds (no libm call).
   [[nodiscard]] Pose controller_view(const Pose& truth, const EnvironmentSample& environment) const noexcept {
-    Pose seen = environment.measurement_perturbed ? sensed(truth, environment.measurement_error) : truth;
+    Pose seen = perturbed_ ? sensed(truth, environment.measurement_error) : truth;
     if (heading_source_ == HeadingSource::course) {
       // The course comes from the receiver's velocity: the heading's noise does not reach it.
       seen.heading = truth.course;
@@ -260,13 +280,16 @@ class ClosedLoop {
   const RudderLimits& rudder_;
   double metric_gain_;
   HeadingSource heading_source_;
+  bool perturbed_;       ///< the sea can perturb the measurement (noise, wave heading)
+  bool measures_truth_;  ///< the controller is given the truth: exact sensors, heading
 };
 
 /// The closed loop of `controller` on `plant`, following `path` (the plant's, or a copy the
 /// runner advances).
 template <Vessel V, Path P, ContinuousController C>
 [[nodiscard]] ClosedLoop<V, P, C> make_closed_loop(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
-  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output);
+  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
+                             plant.environment.sea().measurement_perturbed());
 }
 
 }  // namespace trackline

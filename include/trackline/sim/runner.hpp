@@ -136,7 +136,8 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   using Loop = ClosedLoop<V, P, C>;
   using State = typename Loop::State;
   P path = plant.path;  // a switching path advances this copy
-  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output);
+  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
+                  plant.environment.sea().measurement_perturbed());
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
   const std::int64_t tail_start = n_steps - n_steps / 10;
