@@ -79,7 +79,7 @@ class BasicLosPid {
   }
 
   /// M33-M36, the integral frozen by the anti-windup rule against the rudder applied.
-  [[nodiscard]] State derivative(const Measurement& m, const State& s, const Evaluation& e,
+  [[nodiscard, gnu::always_inline]] State derivative(const Measurement& m, const State& s, const Evaluation& e,
                                  double applied_rudder) const noexcept {
     State d{};
     d[psi_d] = s[r_d];
