@@ -132,6 +132,10 @@ void ContainerParams::validate(const char* where) const {
     throw_parameter_error(prefix + "shaft_speed", shaft_speed, "must be <= 160 rpm (the shaft's limit)");
   if (max_rudder > std::numbers::pi / 2.0)
     throw_parameter_error(prefix + "max_rudder", max_rudder, "must be <= pi/2 (90 deg)");
+  // The model's nondimensional forces divide by the speed: a crawl is outside its range.
+  if (start_speed != 0.0 && !(start_speed >= 1.0 && start_speed <= 15.0))
+    throw_parameter_error(prefix + "start_speed", start_speed,
+                          "must be 0 (the shaft's steady speed) or in [1, 15] m/s");
 }
 
 Container::Container(const ContainerParams& params, Unchecked) noexcept

@@ -51,6 +51,7 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("vessel.container.max_rudder_rate", a.vessel.container.max_rudder_rate, b.vessel.container.max_rudder_rate);
   num("vessel.container.rudder_time_constant", a.vessel.container.rudder_time_constant,
       b.vessel.container.rudder_time_constant);
+  num("vessel.container.start_speed", a.vessel.container.start_speed, b.vessel.container.start_speed);
   num("initial.x", a.initial.x, b.initial.x);
   num("initial.y", a.initial.y, b.initial.y);
   num("initial.psi", a.initial.psi, b.initial.psi);
@@ -136,7 +137,7 @@ Scenario everything_changed() {
   s.name = "odd: \"name\" # not a comment \\ tab\tnewline\nend";
   s.vessel.nomoto = {-0.9, 0.4, 0.002, 6.5};
   s.vessel.mariner = {7.0 + 1.0 / 3.0, 0.5, 0.1, 1.5};
-  s.vessel.container = {80.5, 0.2, 0.05, 2.0 / 3.0};
+  s.vessel.container = {80.5, 0.2, 0.05, 2.0 / 3.0, 6.5};
   s.initial = {-12.25, 0.1 + 0.2, -1.0 / 3.0, 1e-300};
   s.disturbance.constant = -0.05;
   s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
@@ -597,7 +598,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 69u) << joined(changed);  // 68 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 70u) << joined(changed);  // 69 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -623,7 +624,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 113);  // the name, 11 sections, 11 subsections, the sine list and 89 values
+  EXPECT_EQ(keys, 114);  // the name, 11 sections, 11 subsections, the sine list and 90 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -687,7 +688,7 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 107u);  // the 113 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
+  EXPECT_EQ(paths.size(), 108u);  // the 114 lines of ToYamlCommentsEveryKey less 2 of the 3 sine items
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

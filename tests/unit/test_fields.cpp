@@ -221,7 +221,7 @@ TEST(FieldTables, EveryNumberIsDescribed) {
   // vessel 4 + mariner 4 + container 4, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,
   // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3,
   // output 1, metrics 2.
-  EXPECT_EQ(paths.size(), 77u);
+  EXPECT_EQ(paths.size(), 78u);
 }
 
 TEST(FieldTables, KeysInFileOrder) {

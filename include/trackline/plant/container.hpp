@@ -40,9 +40,12 @@ struct ContainerParams {
   double max_rudder_rate = 5.0 * std::numbers::pi / 180.0;
   /// T_delta [s] of the first-order servo delta' = (delta_c - delta)/T_delta (1 s, MSS).
   double rudder_time_constant = 1.0;
+  /// Surge speed u at t = 0 [m/s]: 0 starts at the steady straight-running speed of
+  /// shaft_speed (7.33 m/s at 70 rpm); MSS's SIMcontainer.m starts at 7 m/s and accelerates.
+  double start_speed = 0.0;
 
   /// Throws `ParameterError` naming `where`.field unless every field is finite and > 0,
-  /// shaft_speed <= 160 rpm and max_rudder <= pi/2.
+  /// shaft_speed <= 160 rpm, max_rudder <= pi/2 and start_speed is 0 or in [1, 15] m/s.
   void validate(const char* where = "ContainerParams") const;
 };
 
@@ -71,6 +74,12 @@ struct ContainerParams {
                                                       .range = Range::positive(),
                                                       .doc = "time constant T_δ of the first-order rudder servo",
                                                       .source = "MSS container.m (δ' = δ_c − δ)"}),
+      number<&ContainerParams::start_speed>({.key = "start_speed",
+                                             .unit = "m/s",
+                                             .range = Range::nonnegative(),
+                                             .doc = "surge speed u at t = 0; 0 = the steady speed of `shaft_speed`",
+                                             .source = "library: steady; MSS SIMcontainer.m starts at 7",
+                                             .extra_rule = "; 0 or in [1, 15]"}),
   };
 }
 
@@ -213,7 +222,8 @@ class Container {
   /// Straight running at the commanded shaft speed from the start's position, heading and
   /// yaw rate: u = steady_speed(), v = p = phi = 0, rudder 0, n = shaft_speed.
   [[nodiscard]] State initial_state(const VesselState& start) const noexcept {
-    return State{steady_speed_, 0.0, start.r, start.x, start.y, start.psi, 0.0, 0.0, 0.0, params_.shaft_speed};
+    const double u = params_.start_speed > 0.0 ? params_.start_speed : steady_speed_;
+    return State{u, 0.0, start.r, start.x, start.y, start.psi, 0.0, 0.0, 0.0, params_.shaft_speed};
   }
 
   /// The surge speed [m/s] at which X = 0 in straight running at n = shaft_speed (found in
