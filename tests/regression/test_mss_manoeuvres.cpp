@@ -1,4 +1,4 @@
-// The Mariner's standard manoeuvres against Fossen's MSS toolbox (docs/vessels.md,
+// The Mariner's and the container ship's standard manoeuvres against Fossen's MSS toolbox (docs/vessels.md,
 // "Manoeuvres, checked against MSS"). The reference values: MSS revision 736a3d1, mariner.m
 // under GNU Octave 7.3 with MSS's own Euler loop (turncircle.m / zigzag.m) at h = 0.01 s, the
 // rudder on from t = 9.5 s (MSS's `round(time) < t_rudderexecute` with t_rudderexecute = 10),
@@ -59,6 +59,39 @@ TEST(MssManoeuvres, MarinerZigzag20) {
   EXPECT_NEAR(z.second_overshoot / degree, 6.315, 0.02);
   EXPECT_NEAR(z.initial_turning_time, 33.539, 0.05);
   EXPECT_NEAR(z.second_reversal_time, 134.988, 0.1);
+}
+
+// The container ship from MSS's start, u = 7 m/s (SIMcontainer.m, x0 = [7 0 ... 0 70]), at
+// n_c = 70 rpm, the rudder 10 deg (its limit), against container.m under the same loop.
+trackline::ManoeuvreResult container_trial(trackline::ManoeuvreType type, double duration) {
+  trackline::Scenario s;
+  s.vessel.type = trackline::VesselType::container;
+  s.vessel.container.start_speed = 7.0;
+  s.initial = {0.0, 0.0, 0.0, 0.0};
+  s.simulation.step = 0.01;
+  trackline::ManoeuvreParams p;
+  p.type = type;
+  p.rudder = 10.0 * degree;
+  p.heading_change = 10.0 * degree;
+  p.execute_time = 9.5;
+  p.duration = duration;
+  return trackline::run_manoeuvre(s, p);
+}
+
+TEST(MssManoeuvres, ContainerTurningCircle10) {
+  const auto t = container_trial(trackline::ManoeuvreType::turning_circle, 1200.0).turning_circle;
+  EXPECT_NEAR(t.advance, 986.54, 0.5);
+  EXPECT_NEAR(t.transfer, 669.49, 0.5);
+  EXPECT_NEAR(t.tactical_diameter, 1469.03, 0.5);
+  EXPECT_NEAR(t.time_to_90, 201.58, 0.1);
+  EXPECT_NEAR(t.steady_turning_radius, 712.95, 0.05);
+}
+
+TEST(MssManoeuvres, ContainerZigzag10) {
+  const auto z = container_trial(trackline::ManoeuvreType::zigzag, 600.0).zigzag;
+  EXPECT_NEAR(z.first_overshoot / degree, 3.384, 0.02);
+  EXPECT_NEAR(z.second_overshoot / degree, 4.597, 0.02);
+  EXPECT_NEAR(z.initial_turning_time, 37.88, 0.05);
 }
 
 }  // namespace
