@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.23)
 project(trackline VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Path-following control and simulation of underactuated USVs")
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,8 +29,21 @@ add_library(trackline_warnings INTERFACE)
 target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
+# ---- version: project() above is the one place it is set --------------------------------
+# trackline/version.hpp carries the version; trackline::build_revision() the git revision,
+# rewritten at every build by cmake/revision.cmake (only when it changed).
+set(TRACKLINE_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
+configure_file(cmake/version.hpp.in ${TRACKLINE_GENERATED_INCLUDE}/trackline/version.hpp @ONLY)
+set(TRACKLINE_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
+set(TRACKLINE_REVISION_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+    -DOUTPUT=${TRACKLINE_REVISION_SOURCE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/revision.cmake)
+execute_process(COMMAND ${TRACKLINE_REVISION_COMMAND})
+add_custom_target(trackline_revision COMMAND ${TRACKLINE_REVISION_COMMAND} BYPRODUCTS ${TRACKLINE_REVISION_SOURCE}
+                  COMMENT "trackline: git revision")
+
 # ---- core library: the standard library only -------------------------------------------
 add_library(trackline
+  ${TRACKLINE_REVISION_SOURCE}
   src/core/error.cpp
   src/plant/mariner.cpp
   src/plant/container.cpp
@@ -59,9 +73,11 @@ add_library(trackline
   src/metrics/metrics.cpp
   src/paper/qiu2018.cpp)
 add_library(trackline::trackline ALIAS trackline)
+add_dependencies(trackline trackline_revision)
 target_include_directories(trackline PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${TRACKLINE_GENERATED_INCLUDE}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(trackline PUBLIC cxx_std_20)
 target_link_libraries(trackline PUBLIC $<BUILD_INTERFACE:trackline_options> PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
 
@@ -76,12 +92,15 @@ if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)
   add_library(trackline_scenario ${TRACKLINE_SCENARIO_SOURCES})
   add_library(trackline::scenario ALIAS trackline_scenario)
-  target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp PRIVATE trackline_warnings)
+  target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
 
   file(GLOB TRACKLINE_OUTPUT_SOURCES CONFIGURE_DEPENDS src/output/*.cpp)
   add_library(trackline_output ${TRACKLINE_OUTPUT_SOURCES})
   add_library(trackline::output ALIAS trackline_output)
-  target_link_libraries(trackline_output PUBLIC trackline nlohmann_json::nlohmann_json PRIVATE trackline_warnings)
+  # OpenSSL's libcrypto: the SHA-256 of every file a manifest lists (output/manifest.hpp).
+  find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+  target_link_libraries(trackline_output PUBLIC trackline nlohmann_json::nlohmann_json
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto)
 
   file(GLOB TRACKLINE_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cpp)
   add_library(trackline_study ${TRACKLINE_STUDY_SOURCES})
@@ -89,8 +108,8 @@ if(TRACKLINE_BUILD_APP)
   # Eigen (header-only, Debian's 3.4): the least-squares solves of the Nomoto identification
   # (study/identification.hpp); private, no trackline header exposes it.
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  target_link_libraries(trackline_study PUBLIC trackline_scenario trackline_output PRIVATE trackline_warnings
-                        Eigen3::Eigen)
+  target_link_libraries(trackline_study PUBLIC trackline_scenario trackline_output
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> $<BUILD_INTERFACE:Eigen3::Eigen>)
 
   add_library(trackline_io INTERFACE)
   add_library(trackline::io ALIAS trackline_io)
@@ -101,7 +120,6 @@ if(TRACKLINE_BUILD_APP)
   set_target_properties(trackline_cli PROPERTIES OUTPUT_NAME trackline)
   target_link_libraries(trackline_cli PRIVATE trackline_scenario trackline_output trackline_study CLI11::CLI11
                         trackline_warnings)
-  target_compile_definitions(trackline_cli PRIVATE TRACKLINE_VERSION="${PROJECT_VERSION}")
   add_executable(trackline::cli ALIAS trackline_cli)
 endif()
 
@@ -125,18 +143,41 @@ if(TRACKLINE_BUILD_BENCH)
 endif()
 
 # ---- install / export -----------------------------------------------------------------
-include(GNUInstallDirs)
+# The CMake package (find_package(trackline CONFIG)) exports trackline::trackline, the core,
+# and with the io libraries trackline::scenario, trackline::output, trackline::study and
+# trackline::io (all three); pkg-config files trackline.pc and trackline-io.pc say the same.
+# tests/install/ builds a consumer project against the installed tree.
 include(CMakePackageConfigHelpers)
-install(TARGETS trackline trackline_options EXPORT tracklineTargets)
+set(TRACKLINE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
+set(TRACKLINE_EXPORTED trackline)
+if(TRACKLINE_BUILD_APP)
+  set_target_properties(trackline_scenario PROPERTIES EXPORT_NAME scenario)
+  set_target_properties(trackline_output PROPERTIES EXPORT_NAME output)
+  set_target_properties(trackline_study PROPERTIES EXPORT_NAME study)
+  set_target_properties(trackline_io PROPERTIES EXPORT_NAME io)
+  list(APPEND TRACKLINE_EXPORTED trackline_scenario trackline_output trackline_study trackline_io)
+  install(TARGETS trackline_cli)
+endif()
+install(TARGETS ${TRACKLINE_EXPORTED} EXPORT tracklineTargets)
 install(DIRECTORY include/trackline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT tracklineTargets NAMESPACE trackline:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
+install(FILES ${TRACKLINE_GENERATED_INCLUDE}/trackline/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/trackline)
+install(EXPORT tracklineTargets NAMESPACE trackline:: DESTINATION ${TRACKLINE_CMAKE_DIR})
+set(TRACKLINE_WITH_IO ${TRACKLINE_BUILD_APP})
 configure_package_config_file(cmake/tracklineConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/tracklineConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
+  INSTALL_DESTINATION ${TRACKLINE_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tracklineConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tracklineConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tracklineConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
+  DESTINATION ${TRACKLINE_CMAKE_DIR})
+# pkg-config: the prefix is found from the .pc file's own place (${pcfiledir}), so the files
+# stay right under `cmake --install --prefix DIR`.
+file(RELATIVE_PATH TRACKLINE_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+set(TRACKLINE_PC_FILES trackline)
 if(TRACKLINE_BUILD_APP)
-  install(TARGETS trackline_cli)
+  list(APPEND TRACKLINE_PC_FILES trackline-io)
 endif()
+foreach(pc ${TRACKLINE_PC_FILES})
+  configure_file(cmake/${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()

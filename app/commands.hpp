@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "exit_code.hpp"
 #include "trackline/output/atomic_file.hpp"
+#include "trackline/output/json.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
@@ -43,10 +45,12 @@ struct Command {
 [[nodiscard]] Command add_identify(CLI::App& parent);
 
 /// Writes a sweep result into `dir` (io::write_sweep_outputs, gnuplot unless `no_figures`),
-/// prints its per-controller ITAE table and what was written, and says how many runs failed.
+/// with `manifest` as DIR/manifest.json, prints its per-controller ITAE table and what was
+/// written, and says how many runs failed.
 /// @return run_failed if any run failed, else success. Shared by sweep and merge (sweep.cpp).
 [[nodiscard]] ExitCode report_sweep_result(const std::filesystem::path& dir, const io::SweepInfo& info,
-                                           const std::vector<io::CaseRow>& rows, bool no_figures);
+                                           const std::vector<io::CaseRow>& rows, bool no_figures,
+                                           io::Json manifest);
 
 /// One figure of a command: the file stem of its script and renderings, the script's text
 /// (an io::gnuplot_*_script), and the data files the script reads as data1, data2, ... (final
@@ -98,6 +102,54 @@ void add_set_option(CLI::App& command, std::vector<std::string>& overrides);
 /// @throws io::InputError, io::ScenarioError, ParameterError.
 [[nodiscard]] Scenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides,
                                                ScenarioUse use = ScenarioUse::closed_loop);
+
+// ---- provenance (provenance.cpp; docs/cli.md, "Provenance") -------------------------------
+
+/// Records the command line and the start time for the manifests: main, before parsing.
+void record_invocation(int argc, const char* const* argv);
+
+/// The opening of a DIR/manifest.json of `command`: format, trackline version and git
+/// revision, command name, command line, working directory and start time. The command adds
+/// its inputs and options; io::add_manifest the end time and the files.
+[[nodiscard]] io::Json manifest_for(std::string_view command);
+
+/// {"file": ..., "sha256": ...} of an input file, its bytes as read now.
+/// @throws io::InputError if it cannot be read.
+[[nodiscard]] io::Json input_record(const std::filesystem::path& file);
+
+/// Adds to `manifest` what replays a run of `scenario`: "overrides" (as given, for the record:
+/// the scenario already has them), "scenario" (the resolved scenario as YAML, every key) and
+/// "seeds" (every key named seed, by key path, with its value).
+void record_scenario(io::Json& manifest, const Scenario& scenario, const io::Json& overrides);
+
+/// Reads the manifest given to `--from` and checks that it is a trackline manifest of
+/// `command`.
+/// @throws io::InputError if it cannot be read; io::ScenarioError naming the file and key if
+/// it is not a manifest or one of another command.
+[[nodiscard]] io::Json read_manifest(const std::string& file, std::string_view command);
+
+/// The string, flag or object a --from manifest holds at `key_path` (its last component
+/// looked up in `object`; the whole path names it in messages).
+/// @throws io::ScenarioError "FILE: key_path: missing" or "... must be a string" etc.
+[[nodiscard]] std::string manifest_string(const io::Json& object, const std::string& file, const std::string& key_path);
+[[nodiscard]] bool manifest_flag(const io::Json& object, const std::string& file, const std::string& key_path);
+[[nodiscard]] const io::Json& manifest_object(const io::Json& object, const std::string& file,
+                                              const std::string& key_path);
+
+/// The scenario a manifest recorded, parsed and validated as a scenario file would be, with
+/// the parser's notes and warnings on stderr.
+/// @throws io::ScenarioError as manifest_string and parse_scenario.
+[[nodiscard]] Scenario replay_scenario(const io::Json& manifest, const std::string& file);
+
+/// The "inputs" of a replay's manifest: the manifest it replays (file and SHA-256) and that
+/// manifest's own inputs.
+[[nodiscard]] io::Json replay_inputs(const io::Json& manifest, const std::string& file);
+
+/// Adds `--from MANIFEST` to `command`: replay a manifest instead of reading `input` (the
+/// SCENARIO or SPEC argument). Either `input` or --from must be given; the options in
+/// `recorded` come from the manifest, so they cannot be given with --from.
+void add_from_option(CLI::App& command, std::string& from, CLI::Option* input,
+                     const std::vector<CLI::Option*>& recorded);
 
 /// Writes "trackline: <message>" to stderr: the one format of every diagnostic.
 void print_diagnostic(const std::string& message);

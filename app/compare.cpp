@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "commands.hpp"
+#include "trackline/output/manifest.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/report.hpp"
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 /// The command line of `trackline compare`.
 struct CompareOptions {
   std::string scenario;
+  std::string from;         ///< a manifest.json to replay instead of SCENARIO
   std::string controllers;  ///< comma-separated registry names; empty = every registered one
   std::string out;          ///< empty = out/compare-<scenario name>
   std::vector<std::string> overrides;
@@ -132,10 +134,46 @@ io::Json results_json(const std::string& name, const std::vector<ControllerRun>&
   return j;
 }
 
-ExitCode compare(const CompareOptions& options) {
-  // The list was checked when the command line was parsed.
-  const auto types = std::get<std::vector<ControllerType>>(parse_controller_list(options.controllers));
-  const Scenario base = load_scenario_reporting(options.scenario, options.overrides);
+/// The scenario, controllers and options of the comparison: SCENARIO with --set and the
+/// command line's, or those a manifest recorded (--from); with the manifest's opening.
+struct CompareSetup {
+  Scenario base;
+  std::vector<ControllerType> types;
+  CompareOptions options;
+  io::Json manifest;
+};
+
+CompareSetup set_up(const CompareOptions& given) {
+  CompareSetup setup{{}, {}, given, manifest_for("compare")};
+  io::Json overrides = given.overrides;
+  if (given.from.empty()) {
+    setup.base = load_scenario_reporting(given.scenario, given.overrides);
+    setup.manifest["inputs"] = {{"scenario", input_record(given.scenario)}};
+  } else {
+    const io::Json recorded = read_manifest(given.from, "compare");
+    const io::Json& options = manifest_object(recorded, given.from, "options");
+    setup.options.no_figures = manifest_flag(options, given.from, "options.no_figures");
+    setup.options.controllers = manifest_string(options, given.from, "options.controllers");
+    if (const auto parsed = parse_controller_list(setup.options.controllers); std::holds_alternative<std::string>(parsed))
+      throw io::ScenarioError(given.from, 0, 0, "options.controllers", std::get<std::string>(parsed));
+    setup.base = replay_scenario(recorded, given.from);
+    setup.manifest["inputs"] = replay_inputs(recorded, given.from);
+    overrides = recorded.value("overrides", io::Json::array());
+  }
+  // The list was checked when the command line (or the manifest) was read.
+  setup.types = std::get<std::vector<ControllerType>>(parse_controller_list(setup.options.controllers));
+  std::string names;
+  for (ControllerType type : setup.types) names += (names.empty() ? "" : ",") + std::string(to_string(type));
+  record_scenario(setup.manifest, setup.base, overrides);
+  setup.manifest["options"] = {{"controllers", names}, {"no_figures", setup.options.no_figures}};
+  return setup;
+}
+
+ExitCode compare(const CompareOptions& given) {
+  CompareSetup setup = set_up(given);
+  const CompareOptions& options = setup.options;
+  const std::vector<ControllerType>& types = setup.types;
+  const Scenario& base = setup.base;
   std::vector<ControllerRun> runs;
   for (ControllerType type : types) {
     Scenario s = base;
@@ -169,6 +207,7 @@ ExitCode compare(const CompareOptions& options) {
     extent.add(run.extent);
   }
   const bool rendered = add_route_figures(batch, dir, base, curves, extent, options.no_figures);
+  io::add_manifest(batch, dir, std::move(setup.manifest));
   batch.commit();
 
   std::cout << table;
@@ -196,12 +235,13 @@ Command add_compare(CLI::App& parent) {
       "writes DIR/comparison.md, DIR/results.json, DIR/<controller>.csv (the trajectory format of run), "
       "DIR/route.gp, DIR/signals.gp and, with gnuplot on PATH, DIR/route.{png,svg} and DIR/signals.{png,svg}. All "
       "files are written together or not at all. A run that becomes non-finite is reported in the outputs and "
-      "makes the command exit 1.\n");
-  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template")
-      ->required();
+      "makes the command exit 1. DIR/manifest.json records what made the outputs; --from DIR/manifest.json runs "
+      "it again, byte for byte.\n");
+  CLI::Option* scenario =
+      app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template");
   std::string valid;
   for (std::string_view name : registry_names()) valid += (valid.empty() ? "" : ",") + std::string(name);
-  app->add_option("--controllers", options->controllers,
+  CLI::Option* controllers = app->add_option("--controllers", options->controllers,
                   "Controllers to run, comma-separated, in this order (default: every registered one: " + valid + ")")
       ->type_name("A,B,...")
       ->check(CLI::Validator(
@@ -213,10 +253,12 @@ Command add_compare(CLI::App& parent) {
   app->add_option("--out", options->out, "Output directory, created if missing (default: out/compare-<scenario name>)")
       ->type_name("DIR");
   add_set_option(*app, options->overrides);
-  app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
+  CLI::Option* no_figures =
+      app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
   app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
+  add_from_option(*app, options->from, scenario, {controllers, app->get_option("--set"), no_figures});
   return {app, [options] { return compare(*options); }};
 }
 

@@ -39,8 +39,9 @@ inline constexpr std::array<ExitCodeDoc, 8> exit_code_docs{{
      "became non-finite"},
     {ExitCode::usage, "usage error: unknown flag, missing or malformed argument"},
     {ExitCode::invalid_scenario,
-     "invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value, bad --set"},
-    {ExitCode::no_input, "the scenario file is missing or unreadable"},
+     "invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value, bad --set; a --from "
+     "file that is not a manifest of this command"},
+    {ExitCode::no_input, "the scenario, spec or --from manifest is missing or unreadable"},
     {ExitCode::internal, "internal error (a bug, or out of memory)"},
     {ExitCode::cannot_create, "the output directory cannot be created (e.g. it is an existing regular file)"},
     {ExitCode::cannot_write, "an output file (or stdout) cannot be written; nothing half-written is left"},

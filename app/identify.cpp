@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "trackline/output/manifest.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/study/identification.hpp"
@@ -91,6 +92,11 @@ ExitCode run(const IdentifyOptions& options) {
   if (!yaml.empty()) {
     io::OutputBatch batch;
     batch.write(dir / "model.yaml", yaml);
+    io::Json manifest = manifest_for("identify");
+    manifest["inputs"] = {{"scenario", input_record(options.scenario)}};
+    record_scenario(manifest, scenario, options.overrides);
+    manifest["options"] = {{"manoeuvre", options.manoeuvre}, {"sample_time_s", sample_time}, {"duration_s", options.duration}};
+    io::add_manifest(batch, dir, std::move(manifest));
     batch.commit();
   }
 

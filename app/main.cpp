@@ -10,10 +10,7 @@
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
-
-#ifndef TRACKLINE_VERSION
-#define TRACKLINE_VERSION "unknown"
-#endif
+#include "trackline/version.hpp"
 
 using trackline::cli::ExitCode;
 using trackline::cli::print_diagnostic;
@@ -24,7 +21,10 @@ int main(int argc, char** argv) {
       "trackline: path-following control of underactuated USVs, reproducing Qiu et al. 2018 "
       "(TLC, NDO-TLC, FDO-TLC).",
       "trackline");
-  app.set_version_flag("--version", std::string("trackline ") + TRACKLINE_VERSION);
+  // "trackline 0.1.0 (git 0123456789ab)": the version from CMakeLists.txt's project() and the
+  // revision the build was made from.
+  app.set_version_flag("--version", "trackline " + std::string(trackline::version) + " (git " +
+                                        std::string(trackline::build_revision()) + ")");
   // At most one; "none" is reported after parsing, so that an unknown word is named first.
   app.require_subcommand(0, 1);
   const std::array commands{trackline::cli::add_reproduce(app), trackline::cli::add_run(app),
@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   for (const auto& command : commands)
     command.app->footer(command.app->get_footer() + trackline::cli::exit_code_epilog());
 
+  trackline::cli::record_invocation(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

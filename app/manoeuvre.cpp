@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "trackline/output/manifest.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
@@ -140,6 +141,14 @@ ExitCode run(const ManoeuvreOptions& options) {
   batch.write(dir / "manoeuvre.json", io::json_text(json));
   const std::vector<Figure> figures = trial_figures(scenario, result, dir, csv);
   const bool rendered = add_figures(batch, dir, figures, options.no_figures);
+  io::Json manifest = manifest_for("manoeuvre");
+  manifest["inputs"] = {{"scenario", input_record(options.scenario)}};
+  record_scenario(manifest, scenario, options.overrides);
+  manifest["options"] = json;
+  manifest["options"].erase("definitions");
+  manifest["options"].erase("indices");
+  manifest["options"]["no_figures"] = options.no_figures;
+  io::add_manifest(batch, dir, std::move(manifest));
   batch.commit();
 
   std::ostringstream table;

@@ -2,6 +2,7 @@
 /// `trackline merge DIR... [--out DIR]`: join the outputs of `trackline sweep --shard K/N`
 /// into the result of the unsharded sweep (docs/sweep.md).
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +10,8 @@
 
 namespace trackline::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 /// The command line of `trackline merge`.
 struct MergeOptions {
@@ -24,7 +27,18 @@ ExitCode merge(const MergeOptions& options) {
   std::cout << "merged " << parts.size() << (parts.size() == 1 ? " directory: " : " directories: ") << merged.info.cases
             << " cases x " << merged.info.controllers.size() << " controllers (spec_hash " << merged.info.spec_hash
             << ")\n";
-  return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures);
+  io::Json manifest = manifest_for("merge");
+  io::Json inputs = io::Json::array();
+  for (const std::string& dir : options.parts) {
+    // A shard's own manifest says how it was made; shard.json is what merge checked.
+    const fs::path shard_manifest = fs::path(dir) / "manifest.json";
+    io::Json part = {{"directory", dir}, {"shard", input_record(fs::path(dir) / "shard.json")}};
+    if (fs::exists(shard_manifest)) part["manifest"] = input_record(shard_manifest);
+    inputs.push_back(std::move(part));
+  }
+  manifest["inputs"] = {{"shards", std::move(inputs)}};
+  manifest["options"] = {{"no_figures", options.no_figures}};
+  return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures, std::move(manifest));
 }
 
 }  // namespace

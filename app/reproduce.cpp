@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "trackline/output/manifest.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
@@ -283,6 +284,11 @@ ExitCode reproduce(const ReproduceOptions& options) {
     names.push_back(f.name);
   }
   const bool rendered = add_figures(batch, dir, figures, options.no_figures);
+  // The paper's cases are built in (paper/qiu2018.hpp): the version, revision and options
+  // say everything that made them.
+  io::Json manifest = manifest_for("reproduce");
+  manifest["options"] = {{"step_s", options.step}, {"jobs", options.jobs}, {"no_figures", options.no_figures}};
+  io::add_manifest(batch, dir, std::move(manifest));
   batch.commit();
   const auto end = clock::now();
 

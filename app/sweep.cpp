@@ -17,10 +17,8 @@
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/output/report.hpp"
+#include "trackline/version.hpp"
 
-#ifndef TRACKLINE_VERSION
-#define TRACKLINE_VERSION "unknown"
-#endif
 
 namespace trackline::cli {
 namespace {
@@ -30,6 +28,7 @@ namespace fs = std::filesystem;
 /// The command line of `trackline sweep`.
 struct SweepOptions {
   std::string spec;
+  std::string from;  ///< a manifest.json to replay instead of SPEC
   std::string out = "out/sweep";
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string shard = "0/1";
@@ -66,10 +65,52 @@ std::string design_text(const io::SweepSpec& spec) {
   return "grid";
 }
 
-ExitCode sweep(const SweepOptions& options) {
+/// The spec and options of the sweep: SPEC and the command line's, or those a manifest
+/// recorded (--from: the spec's and the base scenario's texts, the shard and --no-figures;
+/// --jobs is the command line's, since the results do not depend on it); with the
+/// manifest's opening.
+struct SweepSetup {
+  io::SweepSpec spec;
+  SweepOptions options;
+  io::Json manifest;
+};
+
+SweepSetup set_up(const SweepOptions& given) {
+  SweepSetup setup{{}, given, manifest_for("sweep")};
+  if (given.from.empty()) {
+    setup.spec = io::load_sweep_spec(given.spec);
+    setup.manifest["inputs"] = {{"spec", input_record(given.spec)}, {"base", input_record(setup.spec.base_file)}};
+  } else {
+    const io::Json recorded = read_manifest(given.from, "sweep");
+    const io::Json& options = manifest_object(recorded, given.from, "options");
+    setup.options.no_figures = manifest_flag(options, given.from, "options.no_figures");
+    setup.options.shard = manifest_string(options, given.from, "options.shard");
+    if (!io::parse_shard(setup.options.shard))
+      throw io::ScenarioError(given.from, 0, 0, "options.shard", "'" + setup.options.shard + "' is not K/N with 0 <= K < N");
+    const io::Json& spec = manifest_object(recorded, given.from, "spec");
+    const std::string file = manifest_string(spec, given.from, "spec.file");
+    setup.options.spec = file;
+    setup.spec = io::parse_sweep_spec(manifest_string(spec, given.from, "spec.text"), file,
+                                      fs::path(file).parent_path(), manifest_string(spec, given.from, "spec.base_text"));
+    setup.manifest["inputs"] = replay_inputs(recorded, given.from);
+  }
+  const io::SweepSpec& spec = setup.spec;
+  setup.manifest["spec"] = {{"file", spec.file},       {"text", spec.text}, {"base_file", spec.base_file.string()},
+                            {"base_text", spec.base_text}, {"spec_hash", spec.hash}};
+  io::Json seeds = io::Json::object();
+  if (spec.design == io::SweepSpec::Design::monte_carlo) seeds["monte_carlo.seed"] = spec.seed;
+  setup.manifest["seeds"] = std::move(seeds);
+  setup.manifest["options"] = {{"shard", setup.options.shard}, {"no_figures", setup.options.no_figures},
+                               {"jobs", setup.options.jobs}};
+  return setup;
+}
+
+ExitCode sweep(const SweepOptions& given) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
-  const io::SweepSpec spec = io::load_sweep_spec(options.spec);
+  SweepSetup setup = set_up(given);
+  const io::SweepSpec& spec = setup.spec;
+  const SweepOptions& options = setup.options;
   for (const std::string& note : spec.notes) print_diagnostic("note: " + note);
   for (const std::string& warning : spec.warnings) print_diagnostic("warning: " + warning);
   const io::Shard shard = *io::parse_shard(options.shard);  // the option's check admitted it
@@ -90,7 +131,8 @@ ExitCode sweep(const SweepOptions& options) {
   std::cout << "simulated " << rows.size() << " runs on " << options.jobs
             << (options.jobs == 1 ? " thread" : " threads") << " in " << io::format_short(seconds, 3) << " s ("
             << io::format_short(static_cast<double>(rows.size()) / seconds, 3) << " runs/s)\n";
-  return report_sweep_result(dir, io::sweep_info(spec, shard, TRACKLINE_VERSION), rows, options.no_figures);
+  return report_sweep_result(dir, io::sweep_info(spec, shard, std::string(trackline::version)), rows, options.no_figures,
+                             std::move(setup.manifest));
 }
 
 /// --shard is K/N with 0 <= K < N.
@@ -106,9 +148,9 @@ CLI::Validator shard_syntax() {
 }  // namespace
 
 ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, const std::vector<io::CaseRow>& rows,
-                             bool no_figures) {
+                             bool no_figures, io::Json manifest) {
   const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
-  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot);
+  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot, std::move(manifest));
 
   const io::Json& summary = outputs.summary;
   // A statistic of no values is NaN (null in the file).
@@ -156,21 +198,24 @@ Command add_sweep(CLI::App& parent) {
       "byte-identical for any --jobs; shards joined by `trackline merge` equal the unsharded run. A case that fails "
       "(non-finite, or a drawn value the scenario rules refuse) is recorded with its reason and the others go on; "
       "the exit code is then 1, after every file is written. A progress bar is drawn on stderr when it is a "
-      "terminal.\n");
-  app->add_option("SPEC", options->spec, "Sweep spec (YAML)")->required();
+      "terminal. DIR/manifest.json records what made the outputs (both texts of the spec and base scenario); "
+      "--from DIR/manifest.json runs it again, byte for byte.\n");
+  CLI::Option* spec = app->add_option("SPEC", options->spec, "Sweep spec (YAML)");
   app->add_option("--out", options->out, "Output directory, created if missing")
       ->type_name("DIR")
       ->capture_default_str();
   app->add_option("--jobs", options->jobs, "Runs in parallel (the results do not depend on it)")
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();
-  app->add_option("--shard", options->shard,
+  CLI::Option* shard = app->add_option("--shard", options->shard,
                   "Run only shard K of N: the cases whose index i has i mod N = K (K from 0 to N-1, as "
                   "$SLURM_ARRAY_TASK_ID with --array=0-<N-1>)")
       ->type_name("K/N")
       ->check(shard_syntax())
       ->capture_default_str();
-  app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  CLI::Option* no_figures =
+      app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  add_from_option(*app, options->from, spec, {shard, no_figures});
   return {app, [options] { return sweep(*options); }};
 }
 

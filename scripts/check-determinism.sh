@@ -85,8 +85,10 @@ for build_name in release debug; do
   done
 done
 
+# manifest.json is left out: it records the command line and the times by design; the files
+# it lists are compared here, and with them the hashes it holds.
 compared_files() {  # the compared files of DIR, relative, sorted
-  (cd "$1" && find . -type f \( -name '*.csv' -o -name '*.json' -o -name '*.md' \) | LC_ALL=C sort)
+  (cd "$1" && find . -type f \( -name '*.csv' -o -name '*.json' -o -name '*.md' \) ! -name manifest.json | LC_ALL=C sort)
 }
 
 echo "== comparing"

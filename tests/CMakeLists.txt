@@ -53,6 +53,7 @@ if(TRACKLINE_BUILD_APP)
     gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT} LABELS "unit;io")
   endif()
+  include(install/install_tests.cmake)
   file(GLOB TRACKLINE_CLI_TESTS CONFIGURE_DEPENDS cli/*.cmake)
   foreach(f ${TRACKLINE_CLI_TESTS})
     include(${f})

@@ -202,13 +202,21 @@ fs::path OutputBatch::reserve(const fs::path& file) {
   return pending_.back().temporary;
 }
 
-std::vector<fs::path> OutputBatch::commit() {
+std::vector<OutputBatch::File> OutputBatch::finish_streams() {
+  std::vector<File> files;
+  files.reserve(pending_.size());
   for (Entry& e : pending_) {
     if (e.stream) {
       e.stream->finish();
       e.stream.reset();
     }
+    files.push_back({e.final_path, e.temporary});
   }
+  return files;
+}
+
+std::vector<fs::path> OutputBatch::commit() {
+  (void)finish_streams();
   for (const Entry& e : pending_) {
     std::error_code error;
     if (!fs::is_regular_file(e.temporary, error)) {

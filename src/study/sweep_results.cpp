@@ -7,11 +7,13 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
+#include "trackline/output/manifest.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/study/statistics.hpp"
 #include "trackline/study/sweep.hpp"
+#include "trackline/output/manifest.hpp"
 
 namespace trackline::io {
 namespace {
@@ -425,7 +427,7 @@ SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts) {
 
 SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
                                  const std::vector<CaseRow>& rows,
-                                 const std::optional<std::filesystem::path>& gnuplot) {
+                                 const std::optional<std::filesystem::path>& gnuplot, std::optional<Json> manifest) {
   ensure_directory(dir);
   const std::filesystem::path cases = dir / "cases.csv";
   OutputBatch batch;
@@ -473,6 +475,7 @@ SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepIn
     run_gnuplot(*gnuplot, {job});
     out.figure_rendered = true;
   }
+  if (manifest) add_manifest(batch, dir, std::move(*manifest));
   out.files = batch.commit();
   return out;
 }

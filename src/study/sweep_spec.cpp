@@ -228,7 +228,8 @@ std::vector<std::string> SweepSpec::key_paths() const {
   return out;
 }
 
-SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const std::filesystem::path& directory) {
+SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const std::filesystem::path& directory,
+                           std::optional<std::string_view> base_text) {
   const YamlReader r(file, true);
   const YAML::Node root = detail::load_mapping_document(text, file, "sweep spec");
   static constexpr std::array<std::string_view, 5> top{"base", "controllers", "set", "grid", "monte_carlo"};
@@ -240,6 +241,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
 
   SweepSpec spec;
   spec.file = file;
+  spec.text = std::string(text);
   const YamlEntry* base_entry = find("base");
   if (!base_entry) fail(r.at(root.Mark()), "base", "missing: the base scenario file, relative to the spec");
   const std::filesystem::path base_path(r.text(base_entry->value, base_entry->origin, "base"));
@@ -247,7 +249,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
 
   Base base;
   base.file = spec.base_file.string();
-  base.text = detail::read_text_file(spec.base_file, "scenario", scenario_max_bytes);
+  base.text = base_text ? std::string(*base_text) : detail::read_text_file(spec.base_file, "scenario", scenario_max_bytes);
   if (const YamlEntry* set = find("set")) {
     for (const auto& e : r.entries(set->value, set->origin, "set", {})) {
       if (e.key == "controller.type")

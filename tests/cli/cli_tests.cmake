@@ -16,7 +16,7 @@ set(TRACKLINE_CLI_SUMMARY_KEYS controller scenario status itae_we iae_y itae_y f
 function(trackline_cli_test name)
   set(flags LOOSE_STDERR NO_INVARIANT_CHECKS)
   set(scalars CODE STDOUT_TO JSON JSON_AT JSON_LENGTH CSV CSV_HEADER CSV_ROWS PATH_ENV FIXTURES_SETUP FIXTURES_REQUIRED)
-  set(lists ARGS STDOUT_HAS STDERR_HAS PREPARE EXISTS ABSENT FILE_HAS JSON_KEYS JSON_EQ JSON_NULL CSV_CELLS SAME)
+  set(lists ARGS STDOUT_HAS STDERR_HAS PREPARE EXISTS ABSENT FILE_HAS JSON_KEYS JSON_EQ JSON_NULL CSV_CELLS SAME COPY)
   cmake_parse_arguments(PARSE_ARGV 1 T "${flags}" "${scalars}" "${lists}")
   if(T_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "trackline_cli_test(${name}): unknown arguments ${T_UNPARSED_ARGUMENTS}")
@@ -45,7 +45,7 @@ function(trackline_cli_test name)
     set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_FIXTURES_SETUP})
   endif()
   if(T_FIXTURES_REQUIRED)
-    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED ${T_FIXTURES_REQUIRED})
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "${T_FIXTURES_REQUIRED}")
   endif()
 endfunction()
 
@@ -144,7 +144,7 @@ trackline_cli_test(help CODE 0 ARGS --help STDOUT_HAS "Usage" "reproduce" "run" 
 foreach(command reproduce run check defaults)
   trackline_cli_test(help_${command} CODE 0 ARGS ${command} --help STDOUT_HAS "Usage" "trackline ${command}" "Exit codes")
 endforeach()
-trackline_cli_test(version CODE 0 ARGS --version STDOUT_HAS "trackline ${PROJECT_VERSION}")
+trackline_cli_test(version CODE 0 ARGS --version STDOUT_HAS "trackline ${PROJECT_VERSION} (git ")
 
 # ---- reproduce ------------------------------------------------------------------------------
 set(TRACKLINE_CLI_RECORD_KEYS controller case parameter_set parameters itae_we paper_itae_we ratio status csv)

@@ -66,6 +66,20 @@ class OutputBatch {
   /// temporary name that program must write to. Nothing is created yet.
   [[nodiscard]] std::filesystem::path reserve(const std::filesystem::path& file);
 
+  /// A file of the batch: its final name and the temporary that holds its content until the
+  /// commit.
+  struct File {
+    std::filesystem::path final_path;
+    std::filesystem::path temporary;
+  };
+
+  /// Flushes every stream from `open()` to disk and closes it, as `commit()` does first, and
+  /// returns every file added so far, in order, so that their content can be read (a
+  /// manifest hashes it: output/manifest.hpp) before anything becomes visible. A
+  /// `reserve()`d file is listed whether or not its writer has written it yet.
+  /// @throws OutputError (write) if a stream failed, naming the file and the system's reason.
+  std::vector<File> finish_streams();
+
   /// Renames every temporary over its final name. First it flushes every stream from
   /// `open()` to disk and closes it; a stream that failed fails the commit with the file's
   /// name and the system's reason. Before renaming anything it checks that

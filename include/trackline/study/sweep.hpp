@@ -70,6 +70,7 @@ struct SweepSpec {
 
   std::string file;                         ///< the spec's file name, for messages
   std::filesystem::path base_file;          ///< the base scenario, resolved against the spec's directory
+  std::string text;                         ///< the spec's own content (for the hash and the manifest)
   std::string base_text;                    ///< its content, read once (for the hash)
   ScenarioTemplate base;                    ///< the base scenario read once, with `set`; each case is a copy of it
   std::vector<std::string> overrides;       ///< `set`: "key.path=value", applied first, in order
@@ -112,10 +113,13 @@ struct SweepSpec {
 /// key path. Every key path is checked against the base scenario (unknown keys get the
 /// scenario parser's "did you mean" hint); values that the scenario's rules refuse (a
 /// negative T) are not spec errors but make their cases fail as `invalid`.
+/// `base_text`, if given, is the base scenario's content, used in place of reading the file
+/// (a replay from a manifest, which records both texts).
 /// @throws ScenarioError on an invalid spec or base scenario; InputError if the base
 /// scenario cannot be read.
 [[nodiscard]] SweepSpec parse_sweep_spec(std::string_view text, const std::string& file,
-                                         const std::filesystem::path& directory);
+                                         const std::filesystem::path& directory,
+                                         std::optional<std::string_view> base_text = std::nullopt);
 
 /// Reads and parses a sweep spec file.
 /// @throws InputError if it or its base scenario cannot be read; ScenarioError as parse_sweep_spec.
@@ -275,9 +279,11 @@ struct SweepOutputs {
 
 /// Writes DIR/cases.csv, DIR/rows.json, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
 /// (DIR/itae.gp; with `gnuplot`, also DIR/itae.png and DIR/itae.svg, drawn from the
-/// temporaries), all as one batch: every file or none.
+/// temporaries), all as one batch: every file or none. With `manifest`, DIR/manifest.json
+/// is the batch's last file (io::add_manifest: `manifest` with the files' sizes and SHA-256).
 /// @throws OutputError if a file cannot be written or gnuplot fails.
 SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
-                                 const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot);
+                                 const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot,
+                                 std::optional<Json> manifest = std::nullopt);
 
 }  // namespace trackline::io

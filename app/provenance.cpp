@@ -1,0 +1,168 @@
+/// @file
+/// DIR/manifest.json of every command that writes a directory, and `--from` replays
+/// (docs/cli.md, "Provenance"). The writing half is io::add_manifest (output/manifest.hpp);
+/// this file fills in what the CLI knows: the command line, the inputs and the options.
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "trackline/output/manifest.hpp"
+#include "trackline/version.hpp"
+
+namespace trackline::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// What main recorded before parsing.
+struct Invocation {
+  std::vector<std::string> arguments;
+  std::chrono::system_clock::time_point started = std::chrono::system_clock::now();
+};
+
+Invocation& invocation() {
+  static Invocation recorded;
+  return recorded;
+}
+
+/// Every scalar keyed "seed" under `node`, by key path ("sensors.noise.seed"), as YAML text.
+void collect_seeds(const YAML::Node& node, const std::string& path, io::Json& seeds) {
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      const std::string child = path.empty() ? key : path + "." + key;
+      // A seed is an integer in [0, 2^53] (the scenario rules), so the double is exact.
+      if (key == "seed" && entry.second.IsScalar())
+        seeds[child] = static_cast<std::uint64_t>(std::stod(entry.second.as<std::string>()));
+      else
+        collect_seeds(entry.second, child, seeds);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) collect_seeds(node[i], path + "[" + std::to_string(i) + "]", seeds);
+  }
+}
+
+[[noreturn]] void bad_manifest(const std::string& file, const std::string& key, const std::string& problem) {
+  throw io::ScenarioError(file, 0, 0, key, problem);
+}
+
+}  // namespace
+
+void record_invocation(int argc, const char* const* argv) {
+  Invocation& recorded = invocation();
+  recorded.arguments.assign(argv, argv + argc);
+  recorded.started = std::chrono::system_clock::now();
+}
+
+io::Json manifest_for(std::string_view command) {
+  std::error_code error;
+  const fs::path cwd = fs::current_path(error);
+  io::Json manifest;
+  manifest["format"] = std::string(io::manifest_format);
+  manifest["trackline"] = {{"version", std::string(version)}, {"revision", std::string(build_revision())}};
+  manifest["command"] = std::string(command);
+  manifest["command_line"] = invocation().arguments;
+  manifest["working_directory"] = error ? std::string() : cwd.string();
+  manifest["started"] = io::utc_timestamp(invocation().started);
+  return manifest;
+}
+
+io::Json input_record(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  if (!in) throw io::InputError("cannot read '" + file.string() + "' to record it in the manifest");
+  return {{"file", file.string()}, {"sha256", io::sha256_hex(bytes.str())}};
+}
+
+void record_scenario(io::Json& manifest, const Scenario& scenario, const io::Json& overrides) {
+  const std::string resolved = io::to_yaml(scenario, false);
+  io::Json seeds = io::Json::object();
+  collect_seeds(YAML::Load(resolved), "", seeds);
+  manifest["overrides"] = overrides;
+  manifest["scenario"] = resolved;
+  manifest["seeds"] = std::move(seeds);
+}
+
+io::Json read_manifest(const std::string& file, std::string_view command) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in || fs::is_directory(file)) throw io::InputError("cannot read manifest '" + file + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  // The largest manifest a replay reads: a manifest is a few kB (a scenario and a spec of at
+  // most 1 MiB each, and the file list).
+  constexpr std::size_t max_bytes = std::size_t{4} << 20;
+  if (text.str().size() > max_bytes) bad_manifest(file, "", "larger than 4 MiB: not a trackline manifest");
+  io::Json manifest = io::Json::parse(text.str(), nullptr, false);
+  if (manifest.is_discarded() || !manifest.is_object()) bad_manifest(file, "", "not a JSON object: not a trackline manifest");
+  if (manifest_string(manifest, file, "format") != io::manifest_format)
+    bad_manifest(file, "format", "'" + manifest["format"].get<std::string>() + "' is not " +
+                                     std::string(io::manifest_format));
+  const std::string recorded = manifest_string(manifest, file, "command");
+  if (recorded != command)
+    bad_manifest(file, "command", "the manifest of a '" + recorded + "', not of a '" + std::string(command) +
+                                      "': replay it with trackline " + recorded + " --from");
+  return manifest;
+}
+
+std::string manifest_string(const io::Json& object, const std::string& file, const std::string& key) {
+  const auto dot = key.rfind('.');
+  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+  if (!object.contains(leaf)) bad_manifest(file, key, "missing");
+  if (!object.at(leaf).is_string()) bad_manifest(file, key, "must be a string");
+  return object.at(leaf).get<std::string>();
+}
+
+bool manifest_flag(const io::Json& object, const std::string& file, const std::string& key) {
+  const auto dot = key.rfind('.');
+  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+  if (!object.contains(leaf)) bad_manifest(file, key, "missing");
+  if (!object.at(leaf).is_boolean()) bad_manifest(file, key, "must be true or false");
+  return object.at(leaf).get<bool>();
+}
+
+const io::Json& manifest_object(const io::Json& object, const std::string& file, const std::string& key) {
+  const auto dot = key.rfind('.');
+  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+  if (!object.contains(leaf)) bad_manifest(file, key, "missing");
+  if (!object.at(leaf).is_object()) bad_manifest(file, key, "must be an object");
+  return object.at(leaf);
+}
+
+Scenario replay_scenario(const io::Json& manifest, const std::string& file) {
+  const std::string text = manifest_string(manifest, file, "scenario");
+  io::LoadedScenario loaded = io::parse_scenario(text, file + " (scenario)", {});
+  for (const std::string& note : loaded.notes) print_diagnostic("note: " + note);
+  for (const std::string& warning : loaded.warnings) print_diagnostic("warning: " + warning);
+  return std::move(loaded.scenario);
+}
+
+io::Json replay_inputs(const io::Json& manifest, const std::string& file) {
+  io::Json inputs = {{"manifest", input_record(file)}};
+  if (manifest.contains("inputs")) inputs["replayed_inputs"] = manifest.at("inputs");
+  return inputs;
+}
+
+void add_from_option(CLI::App& command, std::string& from, CLI::Option* input, const std::vector<CLI::Option*>& recorded) {
+  CLI::Option* option =
+      command
+          .add_option("--from", from,
+                      "Run again what DIR/manifest.json recorded (its resolved inputs and options), into --out; the "
+                      "outputs are byte-identical")
+          ->type_name("MANIFEST");
+  option->excludes(input);
+  for (CLI::Option* other : recorded) option->excludes(other);
+  const std::string input_name = input->get_name();
+  command.parse_complete_callback([option, input, input_name] {
+    if (option->count() == 0 && input->count() == 0)
+      throw CLI::RequiredError(input_name + " or --from");
+  });
+}
+
+}  // namespace trackline::cli
