@@ -10,10 +10,12 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohma
 
 BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 
+SLURM_PACKAGES := munge slurmctld slurmd slurm-client
+
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: deps configure build reproduce test test-sanitize bench clean test-determinism test-tsan fuzz
+.PHONY: deps configure build reproduce test test-sanitize bench clean test-determinism test-tsan fuzz test-slurm
 
 deps:
 	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
@@ -62,6 +64,13 @@ test-tsan: deps
 	cmp $(TSAN_BUILD)/tsan-out/sweep-jobs2/cases.csv $(TSAN_BUILD)/tsan-out/sweep-jobs4/cases.csv
 	cmp $(TSAN_BUILD)/tsan-out/sweep-jobs2/summary.json $(TSAN_BUILD)/tsan-out/sweep-jobs4/summary.json
 	@echo "test-tsan: no ThreadSanitizer report; --jobs 2 and 4 outputs identical"
+
+## A single-node Slurm cluster on this machine (as root): the examples/slurm job array of sweep
+## shards and its dependent merge, byte-identical to the unsharded sweep (scripts/test-slurm.sh).
+test-slurm: configure
+	@./scripts/install-deps.sh $(SLURM_PACKAGES)
+	cmake --build $(BUILD) --target trackline_cli -j $(JOBS)
+	./scripts/test-slurm.sh $(BUILD)
 
 ## Benchmarks (Release, pinned to core 0), callgrind instruction counts, reproduce end to end.
 bench: deps
