@@ -3,8 +3,9 @@
 # packages (munge, slurmctld, slurmd, slurm-client) with a private configuration under a
 # temporary directory, runs sweeps through examples/slurm/submit.sh (a job array of shards and
 # a dependent merge) and checks that each merged result is byte-identical to the unsharded
-# `trackline sweep`. Then reruns one shard with `submit.sh --only`, as docs/sweep.md tells a
-# user to after a failed task, and checks again. Every daemon it started is stopped on exit.
+# `trackline sweep`. Then makes one task fail, checks that Slurm cancels the merge, reruns that
+# shard alone with `submit.sh --only` as docs/sweep.md tells a user to, and checks again. Every
+# daemon it started is stopped on exit.
 #
 #   scripts/test-slurm.sh [BUILD]     BUILD holds the trackline executable (default build)
 #
@@ -147,27 +148,35 @@ declare -A whole_code=([mc]=0 [grid]=1)
 
 job_ids() { sed -n "s/^submit.sh: $1 job \([0-9][0-9]*\).*/\1/p" "$2"; }
 
-# Waits until the jobs named leave the queue, then requires each (every task of an array)
-# to have ended COMPLETED with exit code 0:0.
+# Waits until the jobs named (array or plain job ids) have left the queue.
 wait_for_jobs() {
-  local deadline=$((SECONDS + timeout_s)) id
+  local deadline=$((SECONDS + timeout_s))
   while [ -n "$(squeue -h -o %i --states=PENDING,CONFIGURING,RUNNING,COMPLETING,SUSPENDED --jobs="$(IFS=,; echo "$*")" 2>/dev/null)" ]; do
     [ $SECONDS -lt $deadline ] || { squeue >&2; fail "jobs $* still queued or running after $timeout_s s"; }
     sleep 0.5
   done
+}
+
+# "NAME STATE EXITCODE" per task of job ID (or for the job), e.g. "7_1 FAILED 73:0", from
+# `scontrol show job` (the records stay MinJobAge = 600 s after the end).
+job_states() {
+  local record line name
+  record=$(scontrol -o show job "$1") || fail "scontrol knows no job $1"
+  while read -r line; do
+    # "JobId=6 ArrayJobId=1 ArrayTaskId=1 ..." is task 1_1; a plain job is its JobId.
+    name=$(sed -n 's/.*ArrayJobId=\([0-9]*\) ArrayTaskId=\([0-9]*\).*/\1_\2/p' <<< "$line")
+    [ -n "$name" ] || name=$(sed 's/^JobId=\([0-9]*\).*/\1/' <<< "$line")
+    echo "$name $(grep -o 'JobState=[^ ]*' <<< "$line" | cut -d= -f2) $(grep -o ' ExitCode=[^ ]*' <<< "$line" | cut -d= -f2)"
+  done <<< "$record" | sort
+}
+
+# Every task of each job named ended COMPLETED with exit code 0:0.
+require_completed() {
+  local id name state code
   for id in "$@"; do
-    local record
-    record=$(scontrol -o show job "$id") || fail "scontrol knows no job $id"
-    while read -r line; do
-      local name state exit
-      # "JobId=6 ArrayJobId=1 ArrayTaskId=1 ..." names task 1_1; a plain job is its JobId.
-      name=$(sed -n 's/.*ArrayJobId=\([0-9]*\) ArrayTaskId=\([0-9]*\).*/\1_\2/p' <<< "$line")
-      [ -n "$name" ] || name=$(sed 's/^JobId=\([0-9]*\).*/\1/' <<< "$line")
-      state=$(grep -o 'JobState=[^ ]*' <<< "$line")
-      exit=$(grep -o ' ExitCode=[^ ]*' <<< "$line")
-      [ "$state" = JobState=COMPLETED ] && [ "$exit" = " ExitCode=0:0" ] ||
-        fail "job $name ended $state$exit (its log is in the study's logs/)"
-    done <<< "$record"
+    while read -r name state code; do
+      [ "$state $code" = "COMPLETED 0:0" ] || fail "job $name ended $state, exit code $code (its log is in the study's logs/)"
+    done < <(job_states "$id")
   done
 }
 
@@ -189,16 +198,23 @@ compare_with_whole() {
   say "$merged = unsharded, byte for byte: $compared"
 }
 
+# A third study, "fail", is mc again with its shard 1 made to fail: OUT/shards/1 is a file, so
+# that task's trackline cannot create its directory (exit 73), and Slurm must cancel the merge.
+mkdir -p "$tmp/out-fail/shards"
+echo "not a directory" > "$tmp/out-fail/shards/1"
+spec[fail]=${spec[mc]} shards[fail]=3
+
 start=$SECONDS
 ids=()
-for s in "${studies[@]}"; do
+for s in "${studies[@]}" fail; do
   TRACKLINE="$exe" "$root/examples/slurm/submit.sh" --no-figures "${spec[$s]}" "${shards[$s]}" "$tmp/out-$s" \
     | tee "$tmp/submit-$s.txt"
   ids+=($(job_ids "sweep array" "$tmp/submit-$s.txt") $(job_ids merge "$tmp/submit-$s.txt"))
 done
-[ ${#ids[@]} -eq $((2 * ${#studies[@]})) ] || fail "submit.sh did not print two job ids per study: ${ids[*]}"
+[ ${#ids[@]} -eq 6 ] || fail "submit.sh did not print two job ids per study: ${ids[*]}"
 wait_for_jobs "${ids[@]}"
-say "${#studies[@]} arrays and their merges completed in $((SECONDS - start)) s"
+say "3 arrays and their merges left the queue in $((SECONDS - start)) s"
+require_completed "${ids[@]:0:4}"
 
 for s in "${studies[@]}"; do
   for ((k = 0; k < ${shards[$s]}; ++k)); do
@@ -212,16 +228,25 @@ done
 grep -q "some of its runs failed" "$tmp"/out-grid/logs/sweep-*.out ||
   fail "no grid shard log says that some of its runs failed"
 
-# ---- a failed task, rerun alone ----------------------------------------------------------------
-# As after a task that died: shard 1 of mc and the merged result gone; submit.sh --only 1
-# runs that shard again, and its new merge must give the same bytes.
-rm -rf "$tmp/out-mc/shards/1" "$tmp/out-mc/merged"
-TRACKLINE="$exe" "$root/examples/slurm/submit.sh" --no-figures --only 1 "${spec[mc]}" "${shards[mc]}" "$tmp/out-mc" \
+# ---- a failed task, rerun alone (docs/sweep.md, "When a shard fails") --------------------------
+array=${ids[4]} merge=${ids[5]}
+expected="${array}_0 COMPLETED 0:0
+${array}_1 FAILED 73:0
+${array}_2 COMPLETED 0:0"
+[ "$(job_states "$array")" = "$expected" ] ||
+  fail "the failing array ended $(job_states "$array" | xargs), expected task 1 FAILED 73:0 and the others COMPLETED"
+[ "$(job_states "$merge" | cut -d' ' -f2)" = CANCELLED ] ||
+  fail "the merge after a failed task ended $(job_states "$merge"), expected CANCELLED"
+[ ! -e "$tmp/out-fail/merged" ] || fail "a merge was written although shard 1 failed"
+say "a failed task (exit 73): the merge was cancelled"
+rm "$tmp/out-fail/shards/1"
+TRACKLINE="$exe" "$root/examples/slurm/submit.sh" --no-figures --only 1 "${spec[fail]}" "${shards[fail]}" "$tmp/out-fail" \
   | tee "$tmp/submit-rerun.txt"
 rerun=($(job_ids "sweep array" "$tmp/submit-rerun.txt") $(job_ids merge "$tmp/submit-rerun.txt"))
 [ ${#rerun[@]} -eq 2 ] || fail "submit.sh --only did not print two job ids"
 wait_for_jobs "${rerun[@]}"
-[ "$(ls "$tmp/out-mc/logs" | grep -c "^sweep-${rerun[0]}_")" -eq 1 ] || fail "the rerun was not exactly one task"
-compare_with_whole "$tmp/out-mc/merged" "$tmp/whole-mc"
+require_completed "${rerun[@]}"
+[ "$(job_states "${rerun[0]}" | cut -d' ' -f1)" = "${rerun[0]}_1" ] || fail "the rerun was not task 1 alone: $(job_states "${rerun[0]}" | xargs)"
+compare_with_whole "$tmp/out-fail/merged" "$tmp/whole-mc"
 
-say "PASS in $SECONDS s: Slurm arrays of 3 and 2 shards, merges, and a rerun shard all equal the unsharded sweeps"
+say "PASS in $SECONDS s: Slurm arrays of 3 and 2 shards and their merges, and a failed shard rerun alone, all equal the unsharded sweeps"
