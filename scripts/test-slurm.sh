@@ -61,6 +61,8 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
+# A closed stdout (`| head`) then fails a write instead of killing the script before cleanup.
+trap '' PIPE
 
 # ---- munge: a fresh key and a private socket ---------------------------------------------------
 mkdir -p "$tmp/munge" "$tmp/log" "$tmp/state" "$tmp/spool"
