@@ -6,6 +6,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the static libraries are linked into the Python
+# extension module (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -122,6 +125,29 @@ endif()
 
 if(TRACKLINE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# ---- Python module `trackline` (pybind11 + numpy; python/, docs/python.md) ---------------
+# Default ON when pybind11 and the Python interpreter and headers are found.
+if(TRACKLINE_BUILD_APP)
+  # Debian's interpreter, whose python3-numpy and python3-pybind11 these are, rather than
+  # whatever python3 comes first on PATH (a pyenv shim has neither); -DPython3_EXECUTABLE=...
+  # picks another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(TRACKLINE_PYTHON_DEFAULT ON)
+else()
+  set(TRACKLINE_PYTHON_DEFAULT OFF)
+endif()
+option(TRACKLINE_BUILD_PYTHON "Build the Python module trackline (needs pybind11, Python 3 and numpy)"
+       ${TRACKLINE_PYTHON_DEFAULT})
+if(TRACKLINE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- install / export -----------------------------------------------------------------

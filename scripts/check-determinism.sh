@@ -31,7 +31,7 @@ build() {  # build DIR TYPE
 }
 build "$release_dir" Release
 # Tests are not needed for this check; the CLI alone configures and builds faster.
-cmake -S . -B "$debug_dir" -DCMAKE_BUILD_TYPE=Debug -DTRACKLINE_BUILD_TESTS=OFF >/dev/null || exit 2
+cmake -S . -B "$debug_dir" -DCMAKE_BUILD_TYPE=Debug -DTRACKLINE_BUILD_TESTS=OFF -DTRACKLINE_BUILD_PYTHON=OFF >/dev/null || exit 2
 build "$debug_dir" Debug
 
 rm -rf "$work"

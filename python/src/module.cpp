@@ -1,0 +1,636 @@
+/// @file
+/// trackline._trackline: the C++ side of the Python package `trackline` (docs/python.md).
+/// The parameter classes are generated here from the field tables (core/fields.hpp) at module
+/// init; scenarios are read by the C++ scenario reader, so every message is the CLI's; the
+/// runs reuse the library's and the io layer's functions (simulate_recorded, summary_json,
+/// run_sweep, the trajectory row formatter) with the GIL released. The Python layer
+/// (python/trackline/__init__.py) turns the raw results into numpy arrays and dicts.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <algorithm>
+#include <charconv>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "trackline/control/controller.hpp"
+#include "trackline/core/error.hpp"
+#include "trackline/core/fields.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/output/json.hpp"
+#include "trackline/output/report.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/sim/scenario.hpp"
+#include "trackline/study/parallel.hpp"
+#include "trackline/study/sweep.hpp"
+
+namespace py = pybind11;
+
+namespace trackline::python {
+namespace {
+
+// ---- names and docstrings ------------------------------------------------------------------
+
+/// The unqualified name of S ("TlcParams"), from the compiler's signature of this function.
+template <class S>
+std::string type_name() {
+  std::string_view f = __PRETTY_FUNCTION__;  // "... [with S = trackline::TlcParams; ...]"
+  const std::size_t start = f.find("S = ") + 4;
+  std::size_t end = f.find_first_of(";]", start);
+  std::string_view full = f.substr(start, end - start);
+  const std::size_t colon = full.rfind("::");
+  return std::string(colon == std::string_view::npos ? full : full.substr(colon + 2));
+}
+
+/// Storage for the docstrings handed to pybind11 (which keeps the pointers): they live as
+/// long as the module.
+const char* keep(std::string text) {
+  static std::deque<std::string> texts;
+  texts.push_back(std::move(text));
+  return texts.back().c_str();
+}
+
+// ---- exceptions ---------------------------------------------------------------------------
+
+PyObject* scenario_error = nullptr;
+PyObject* parameter_error = nullptr;
+PyObject* input_error = nullptr;
+
+/// Raises `type(message)` with the attributes `attributes` set on the instance.
+void raise(PyObject* type, const char* message, const std::vector<std::pair<const char*, py::object>>& attributes) {
+  py::object exception = py::reinterpret_borrow<py::object>(type)(py::str(message));
+  for (const auto& [name, value] : attributes) exception.attr(name) = value;
+  PyErr_SetObject(type, exception.ptr());
+}
+
+py::object position(int value) { return value > 0 ? py::object(py::int_(value)) : py::object(py::none()); }
+
+void translate_exceptions(std::exception_ptr p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const io::ScenarioError& e) {
+    raise(scenario_error, e.what(),
+          {{"file", py::str(e.file())},
+           {"line", position(e.line())},
+           {"column", position(e.column())},
+           {"key_path", py::str(e.key_path())},
+           {"problem", py::str(e.problem())}});
+  } catch (const ParameterError& e) {
+    raise(parameter_error, e.what(),
+          {{"file", py::none()},
+           {"line", py::none()},
+           {"column", py::none()},
+           {"key_path", py::str(e.where())},
+           {"problem", py::str(e.what())}});
+  } catch (const io::InputError& e) {
+    raise(input_error, e.what(), {});
+  }
+}
+
+// ---- parameter classes from the field tables ---------------------------------------------
+
+template <class S>
+void bind_struct(py::module_& m);
+
+/// What the stubs and the generic helpers of __init__.py need of a generated class: the keys
+/// in file order and each key's type as a stub annotation.
+struct ClassInfo {
+  std::vector<std::string> keys;
+  std::vector<std::pair<std::string, std::string>> types;
+  void add(std::string_view key, std::string type) {
+    keys.emplace_back(key);
+    types.emplace_back(std::string(key), std::move(type));
+  }
+};
+
+std::string number_doc(const NumberInfo& info) {
+  std::string doc = std::string(info.doc) + " [" + std::string(info.unit) + "]; " + std::string(info.range.docs()) +
+                    std::string(info.extra_rule);
+  if (!info.source.empty()) doc += ". Default: " + std::string(info.source);
+  return doc + ".";
+}
+
+std::string field_doc(const FieldDoc& info, std::string_view extra = {}) {
+  std::string doc(info.doc);
+  if (!extra.empty()) doc += " " + std::string(extra);
+  if (!info.source.empty()) doc += ". Default: " + std::string(info.source);
+  return doc + ".";
+}
+
+/// Adds to `cls` (the Python class of H) a property for every field of S's table, S reached
+/// from H by `access`; embedded structs' fields are spliced in, as in the scenario file.
+/// Sections are returned by reference (an edit of `p.fdo.beta` changes `p`) unless `readonly`,
+/// when every property is a read-only copy.
+template <class H, class S, class Access>
+void bind_fields(py::module_& m, py::class_<H>& cls, Access access, bool readonly, ClassInfo& info) {
+  std::apply(
+      [&](const auto&... field) {
+        (
+            [&](const auto& f) {
+              using Field = std::remove_cvref_t<decltype(f)>;
+              if constexpr (detail::is_a<Field, EmbeddedFields>) {
+                using T = typename Field::Value;
+                bind_fields<H, T>(
+                    m, cls, [access, f](H& h) -> T& { return f.ref(access(h)); }, readonly, info);
+              } else {
+                const char* key = keep(std::string(f.key));
+                if constexpr (detail::is_a<Field, NumberField>) {
+                  info.add(f.key, "float");
+                  auto get = [access, f](H& h) { return f.get(access(h)); };
+                  const char* doc = keep(number_doc(f));
+                  if (readonly)
+                    cls.def_property_readonly(key, get, doc);
+                  else
+                    cls.def_property(key, get, [access, f](H& h, double v) { f.set(access(h), v); }, doc);
+                } else if constexpr (detail::is_a<Field, ChoiceField>) {
+                  std::string names, literal;
+                  for (const auto& v : f.values) {
+                    names += (names.empty() ? "" : ", ") + std::string(f.name(v));
+                    literal += (literal.empty() ? "'" : ", '") + std::string(f.name(v)) + "'";
+                  }
+                  info.add(f.key, "Literal[" + literal + "]");
+                  const char* doc = keep(field_doc(f, "(one of: " + names + ")"));
+                  auto get = [access, f](H& h) { return std::string(f.name(f.get(access(h)))); };
+                  if (readonly) {
+                    cls.def_property_readonly(key, get, doc);
+                  } else {
+                    cls.def_property(
+                        key, get,
+                        [access, f, names](H& h, const std::string& name) {
+                          for (const auto& v : f.values)
+                            if (f.name(v) == name) {
+                              f.set(access(h), v);
+                              return;
+                            }
+                          throw py::value_error(std::string(f.key) + ": '" + name + "' is not one of " + names);
+                        },
+                        doc);
+                  }
+                } else if constexpr (detail::is_a<Field, SectionField>) {
+                  using T = typename Field::Value;
+                  bind_struct<T>(m);
+                  info.add(f.key, type_name<T>());
+                  const char* doc = keep(field_doc(f));
+                  if (readonly) {
+                    cls.def_property_readonly(key, [access, f](H& h) { return T(f.get(access(h))); }, doc);
+                  } else {
+                    cls.def_property(
+                        key, py::cpp_function([access, f](H& h) -> T& { return f.ref(access(h)); },
+                                              py::return_value_policy::reference_internal),
+                        py::cpp_function([access, f](H& h, const T& v) { f.ref(access(h)) = v; }), doc);
+                  }
+                } else if constexpr (detail::is_a<Field, ListField>) {
+                  using T = typename Field::Item;
+                  bind_struct<T>(m);
+                  info.add(f.key, "list[" + type_name<T>() + "]");
+                  const char* doc = keep(field_doc(f, "(a list: assign a whole list to change it)"));
+                  auto get = [access, f](H& h) { return std::vector<T>(f.get(access(h))); };
+                  if (readonly)
+                    cls.def_property_readonly(key, get, doc);
+                  else
+                    cls.def_property(key, get, [access, f](H& h, const std::vector<T>& v) { f.ref(access(h)) = v; },
+                                     doc);
+                } else if constexpr (detail::is_a<Field, CoordinatesField>) {
+                  using T = typename Field::Value;
+                  info.add(f.key, Field::is_list ? "list[list[float]]" : "list[float]");
+                  const char* doc = keep(field_doc(f, "[" + std::string(f.unit) + "]"));
+                  auto get = [access, f](H& h) { return T(f.get(access(h))); };
+                  if (readonly)
+                    cls.def_property_readonly(key, get, doc);
+                  else
+                    cls.def_property(key, get, [access, f](H& h, const T& v) { f.ref(access(h)) = v; }, doc);
+                } else if constexpr (detail::is_a<Field, TextField>) {
+                  info.add(f.key, "str");
+                  auto get = [access, f](H& h) { return std::string(f.get(access(h))); };
+                  const char* doc = keep(field_doc(f));
+                  if (readonly)
+                    cls.def_property_readonly(key, get, doc);
+                  else
+                    cls.def_property(key, get, [access, f](H& h, const std::string& v) { f.ref(access(h)) = v; },
+                                     doc);
+                }
+              }
+            }(field),
+            ...);
+      },
+      fields_of<S>());
+}
+
+/// Sets the class attributes `_fields` (keys in file order) and `_field_types` (key -> stub
+/// annotation) that __init__.py and the stub generator read.
+template <class H>
+void set_class_info(py::class_<H>& cls, const ClassInfo& info) {
+  py::tuple keys(info.keys.size());
+  for (std::size_t i = 0; i < info.keys.size(); ++i) keys[i] = py::str(info.keys[i]);
+  py::dict types;
+  for (const auto& [key, type] : info.types) types[py::str(key)] = py::str(type);
+  cls.attr("_fields") = keys;
+  cls.attr("_field_types") = types;
+}
+
+/// Registers S (once) as a Python class named as in C++, with a property per field of its
+/// table; the defaults are those of the default-constructed struct.
+template <class S>
+void bind_struct(py::module_& m) {
+  if (py::detail::get_type_info(typeid(S))) return;
+  const std::string name = type_name<S>();
+  py::class_<S> cls(m, keep(name),
+                    keep("Parameters " + name + ", generated from its field table (the scenario keys; "
+                         "docs/scenario-format.md). Constructed with the defaults; keyword arguments set fields."));
+  cls.def(py::init<>());
+  cls.def("__copy__", [](const S& s) { return S(s); });
+  cls.def("__deepcopy__", [](const S& s, const py::dict&) { return S(s); });
+  ClassInfo info;
+  bind_fields<S, S>(
+      m, cls, [](S& s) -> S& { return s; }, false, info);
+  set_class_info(cls, info);
+}
+
+// ---- scenarios ------------------------------------------------------------------------------
+
+/// A scenario as the CLI reads one: its text, the file name its messages give, the overrides
+/// applied in order, and the parse.
+struct PyScenario {
+  std::string text;
+  std::string file;
+  std::vector<std::string> overrides;
+  io::LoadedScenario loaded;
+
+  static PyScenario parse(std::string text, std::string file, std::vector<std::string> overrides) {
+    io::LoadedScenario loaded = io::parse_scenario(text, file, overrides);
+    return PyScenario{std::move(text), std::move(file), std::move(overrides), std::move(loaded)};
+  }
+};
+
+// ---- results --------------------------------------------------------------------------------
+
+/// The recorded samples as a (columns x rows) table whose row i is the trajectory CSV's
+/// column i: each CSV row is formatted by the one row formatter and read back (the shortest
+/// round-trip form reads back to the same bits), so the columns and their order are the
+/// CSV's by construction.
+std::vector<double> trajectory_table(const std::vector<Sample>& samples) {
+  const std::size_t columns = io::trajectory_columns().size();
+  std::vector<double> table(columns * samples.size());
+  io::TrajectoryRowBuffer buffer;
+  for (std::size_t row = 0; row < samples.size(); ++row) {
+    const std::string_view text = io::format_trajectory_row(samples[row], buffer);
+    const char* p = text.data();
+    const char* end = text.data() + text.size();
+    for (std::size_t c = 0; c < columns; ++c) {
+      double value = 0.0;
+      const std::from_chars_result r = std::from_chars(p, end, value);
+      if (r.ec != std::errc()) throw std::logic_error("trajectory row does not read back: " + std::string(text));
+      table[c * samples.size() + row] = value;
+      p = r.ptr + 1;  // past ',' or the final '\n'
+    }
+  }
+  return table;
+}
+
+py::array_t<double> to_array(const std::vector<double>& table, std::size_t rows) {
+  const std::size_t columns = io::trajectory_columns().size();
+  py::array_t<double> array({columns, rows});
+  std::copy(table.begin(), table.end(), array.mutable_data());
+  return array;
+}
+
+/// What one run gives Python: summary.json's text and the trajectory table.
+struct RawRun {
+  std::string summary;
+  std::vector<double> table;
+  std::size_t rows = 0;
+};
+
+/// Validates, simulates, and formats one scenario (no Python object touched: GIL-free).
+RawRun run_scenario(const Scenario& scenario) {
+  io::RecordedRun run = io::simulate_recorded(scenario);  // validates
+  RawRun raw;
+  raw.summary = io::json_text(io::summary_json(scenario, run.result));
+  raw.table = trajectory_table(run.samples);
+  raw.rows = run.samples.size();
+  return raw;
+}
+
+py::tuple to_python(const RawRun& raw) { return py::make_tuple(py::str(raw.summary), to_array(raw.table, raw.rows)); }
+
+/// The controllers named in `names` in that order, every registered one if empty; unknown or
+/// repeated names raise ValueError with the CLI's words (`trackline compare --controllers`).
+std::vector<ControllerType> controller_list(const std::vector<std::string>& names) {
+  if (names.empty()) return {all_controller_types.begin(), all_controller_types.end()};
+  std::vector<std::string_view> valid;
+  for (ControllerType t : all_controller_types) valid.push_back(to_string(t));
+  std::vector<ControllerType> types;
+  for (const std::string& name : names) {
+    const std::optional<ControllerType> type = parse_controller_type(name);
+    if (!type) {
+      const auto hint = io::detail::closest_name(name, valid);
+      throw py::value_error("'" + name + "' is not one of " + io::detail::comma_list(valid) +
+                            (hint ? " (did you mean '" + *hint + "'?)" : ""));
+    }
+    if (std::find(types.begin(), types.end(), *type) != types.end())
+      throw py::value_error("'" + name + "' is named twice");
+    types.push_back(*type);
+  }
+  return types;
+}
+
+unsigned job_count(std::optional<unsigned> jobs) {
+  return jobs && *jobs > 0 ? *jobs : std::max(1u, std::thread::hardware_concurrency());
+}
+
+// ---- sampled controllers ----------------------------------------------------------------------
+
+template <class List>
+struct SampledVariantOf;
+template <class... C>
+struct SampledVariantOf<ControllerList<C...>> {
+  using type = std::variant<Sampled<C>...>;
+};
+/// Sampled<C> of every registered controller C.
+using AnySampled = SampledVariantOf<Controllers>::type;
+
+/// A registered controller run by Sampled<C> (control/sampled.hpp), for a loop written in Python.
+struct PyController {
+  ControllerParams params;
+  AnySampled sampled;
+
+  explicit PyController(const ControllerParams& p) : params(p), sampled(make(p)) {}
+
+  static AnySampled make(const ControllerParams& p) {
+    p.validate();
+    return visit_controller_type(p.type, [&]<class C>(std::type_identity<C>) -> AnySampled {
+      return AnySampled(std::in_place_type<Sampled<C>>, params_for<C>(p));
+    });
+  }
+};
+
+}  // namespace
+}  // namespace trackline::python
+
+// ---- the module ---------------------------------------------------------------------------------
+
+PYBIND11_MODULE(_trackline, m) {
+  using namespace trackline;
+  using namespace trackline::python;
+  m.doc() = "The C++ core of the trackline package (see the package `trackline` and docs/python.md).";
+  m.attr("__version__") = TRACKLINE_VERSION;
+
+  scenario_error = PyErr_NewExceptionWithDoc(
+      "trackline.ScenarioError",
+      "An invalid scenario, override or sweep spec. str() is the CLI's one-line message "
+      "'file:line:col: key.path: problem'; the attributes file, line, column (None when unknown), "
+      "key_path and problem hold its parts.",
+      PyExc_ValueError, nullptr);
+  parameter_error = PyErr_NewExceptionWithDoc(
+      "trackline.ParameterError",
+      "A parameter object that breaks a documented rule (e.g. 'controller.fdo.beta = -1 must be finite and > 0'); "
+      "key_path names the field. A ScenarioError whose file and line are None.",
+      scenario_error, nullptr);
+  input_error = PyErr_NewExceptionWithDoc("trackline.InputError", "A scenario or sweep file that cannot be read.",
+                                          PyExc_OSError, nullptr);
+  m.attr("ScenarioError") = py::handle(scenario_error);
+  m.attr("ParameterError") = py::handle(parameter_error);
+  m.attr("InputError") = py::handle(input_error);
+  py::register_exception_translator(&translate_exceptions);
+
+  // The parameter classes, one per struct with a field table, reached from Scenario's table.
+  bind_struct<ControllerParams>(m);
+  {
+    py::class_<PyScenario> scenario(m, "Scenario",
+                                    "A validated scenario, read as the CLI reads one. Immutable: its sections "
+                                    "are copies; derive a changed scenario with with_overrides().");
+    scenario.def_static(
+        "from_file",
+        [](const std::filesystem::path& path) {
+          std::string text = io::detail::read_text_file(path, "scenario", io::scenario_max_bytes);
+          return PyScenario::parse(std::move(text), path.string(), {});
+        },
+        py::arg("path"), "Reads a scenario file (YAML, docs/scenario-format.md).");
+    scenario.def_static(
+        "from_text",
+        [](std::string text, std::string file) { return PyScenario::parse(std::move(text), std::move(file), {}); },
+        py::arg("text"), py::arg("file") = "<text>", "Parses scenario text; `file` names it in messages.");
+    scenario.def(
+        "_with_override_texts",
+        [](const PyScenario& s, const std::vector<std::string>& overrides) {
+          std::vector<std::string> all = s.overrides;
+          all.insert(all.end(), overrides.begin(), overrides.end());
+          return PyScenario::parse(s.text, s.file, std::move(all));
+        },
+        py::arg("overrides"));
+    scenario.def_property_readonly("text", [](const PyScenario& s) { return s.text; }, "The text read.");
+    scenario.def_property_readonly("file", [](const PyScenario& s) { return s.file; },
+                                   "The file name the messages give.");
+    scenario.def_property_readonly("overrides", [](const PyScenario& s) { return s.overrides; },
+                                   "The overrides applied, as the CLI's --set texts.");
+    scenario.def_property_readonly("notes", [](const PyScenario& s) { return s.loaded.notes; },
+                                   "Facts the parser noticed (the CLI's 'note:' lines).");
+    scenario.def_property_readonly("warnings", [](const PyScenario& s) { return s.loaded.warnings; },
+                                   "Suspicious but valid values (the CLI's 'warning:' lines).");
+    scenario.def_property_readonly(
+        "controller_model_from_vessel", [](const PyScenario& s) { return s.loaded.scenario.controller_model_from_vessel; },
+        "True when the scenario gave no controller.model: the design model is the vessel.");
+    scenario.def(
+        "resolved_controller", [](const PyScenario& s) { return s.loaded.scenario.resolved_controller(); },
+        "The controller parameters the run uses (the design model resolved), a ControllerParams.");
+    scenario.def(
+        "to_yaml", [](const PyScenario& s, bool comments) { return io::to_yaml(s.loaded.scenario, comments); },
+        py::arg("comments") = false, "The resolved scenario as YAML (as `trackline check` prints it).");
+    scenario.def(py::pickle(
+        [](const PyScenario& s) { return py::make_tuple(s.text, s.file, s.overrides); },
+        [](const py::tuple& t) {
+          return PyScenario::parse(t[0].cast<std::string>(), t[1].cast<std::string>(),
+                                   t[2].cast<std::vector<std::string>>());
+        }));
+    ClassInfo info;
+    bind_fields<PyScenario, Scenario>(
+        m, scenario, [](PyScenario& s) -> Scenario& { return s.loaded.scenario; }, true, info);
+    set_class_info(scenario, info);
+  }
+
+  m.def(
+      "_simulate",
+      [](const PyScenario& s) {
+        RawRun raw;
+        {
+          py::gil_scoped_release release;
+          raw = run_scenario(s.loaded.scenario);
+        }
+        return to_python(raw);
+      },
+      py::arg("scenario"));
+
+  m.def(
+      "_compare",
+      [](const PyScenario& s, const std::vector<std::string>& names, std::optional<unsigned> jobs) {
+        const std::vector<ControllerType> types = controller_list(names);
+        std::vector<Scenario> scenarios;
+        std::vector<RawRun> raws(types.size());
+        {
+          py::gil_scoped_release release;
+          for (ControllerType type : types) {
+            Scenario one = s.loaded.scenario;
+            one.controller.type = type;
+            one.validate();  // every controller's scenario is checked before any run
+            scenarios.push_back(std::move(one));
+          }
+          io::parallel_for(scenarios.size(), job_count(jobs), [&](std::size_t i) { raws[i] = run_scenario(scenarios[i]); });
+        }
+        py::list out;
+        for (std::size_t i = 0; i < types.size(); ++i)
+          out.append(py::make_tuple(std::string(to_string(types[i])), std::string(display_name(types[i])),
+                                    to_python(raws[i])));
+        return out;
+      },
+      py::arg("scenario"), py::arg("controllers"), py::arg("jobs") = py::none());
+
+  m.def(
+      "_sweep",
+      [](const std::optional<std::filesystem::path>& file, const std::string& text, const std::string& name,
+         const std::filesystem::path& directory, std::optional<unsigned> jobs) {
+        std::vector<io::CaseRow> rows;
+        std::string summary;
+        std::vector<std::string> keys;
+        std::vector<bool> numbers;
+        {
+          py::gil_scoped_release release;
+          const io::SweepSpec spec = file ? io::load_sweep_spec(*file) : io::parse_sweep_spec(text, name, directory);
+          rows = io::run_sweep(spec, io::Shard{}, job_count(jobs));
+          summary = io::json_text(io::sweep_summary(io::sweep_info(spec, io::Shard{}, TRACKLINE_VERSION), rows));
+          keys = spec.key_paths();
+          for (const io::SweepParameter& p : spec.parameters) numbers.push_back(p.key.is_number());
+        }
+        py::list out;
+        for (const io::CaseRow& row : rows) {
+          py::list values;
+          for (std::size_t i = 0; i < row.values.size(); ++i) {
+            if (numbers[i]) {
+              double v = 0.0;
+              const std::string& cell = row.values[i];
+              std::from_chars(cell.data(), cell.data() + cell.size(), v);
+              values.append(v);
+            } else {
+              values.append(row.values[i]);
+            }
+          }
+          py::list metrics;
+          for (double v : row.metrics) metrics.append(v);
+          out.append(py::make_tuple(row.case_index, std::string(to_string(row.controller)), values,
+                                    std::string(io::to_string(row.status)), metrics, row.steps, row.reason));
+        }
+        return py::make_tuple(io::sweep_columns(keys), keys, numbers, out, summary);
+      },
+      py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"), py::arg("jobs") = py::none());
+
+  m.def("trajectory_columns", &io::trajectory_columns, "The trajectory CSV's columns, in order (docs/cli.md).");
+  m.def("metric_names", [] { return std::vector<std::string>(io::sweep_metric_names.begin(), io::sweep_metric_names.end()); },
+        "The metrics' names, in order (summary.json and cases.csv).");
+  m.def(
+      "controller_names",
+      [] {
+        std::vector<std::string> names;
+        for (ControllerType t : all_controller_types) names.emplace_back(to_string(t));
+        return names;
+      },
+      "The registered controllers' names, in registry order.");
+  m.def(
+      "defaults_yaml",
+      [](const std::string& controller) { return io::defaults_yaml(controller_list({controller}).front()); },
+      py::arg("controller") = "fdo-tlc", "A complete, commented default scenario (`trackline defaults`).");
+
+  // ---- a real-time loop --------------------------------------------------------------------
+  py::enum_<UpdateStatus>(m, "UpdateStatus", "How a sampled update() treated its measurement.")
+      .value("ok", UpdateStatus::ok)
+      .value("invalid_measurement", UpdateStatus::invalid_measurement)
+      .value("numerical_fault", UpdateStatus::numerical_fault);
+
+  py::class_<Measurement>(m, "Measurement", "What a path-following controller measures, relative to the path.")
+      .def(py::init([](double cross_track, double heading, double yaw_rate, double curvature) {
+             return Measurement{cross_track, heading, yaw_rate, curvature};
+           }),
+           py::arg("cross_track") = 0.0, py::arg("heading") = 0.0, py::arg("yaw_rate") = 0.0,
+           py::arg("curvature") = 0.0)
+      .def_readwrite("cross_track", &Measurement::cross_track,
+                     "Signed cross-track error y [m], positive to starboard of the path's direction.")
+      .def_readwrite("heading", &Measurement::heading, "Heading relative to the path tangent psi_e [rad].")
+      .def_readwrite("yaw_rate", &Measurement::yaw_rate, "Yaw rate r [rad/s].")
+      .def_readwrite("curvature", &Measurement::curvature, "Path curvature at the nearest point [1/m].")
+      .def("__repr__", [](const Measurement& x) {
+        return "Measurement(cross_track=" + format_number(x.cross_track) + ", heading=" + format_number(x.heading) +
+               ", yaw_rate=" + format_number(x.yaw_rate) + ", curvature=" + format_number(x.curvature) + ")";
+      });
+
+  py::class_<ControlOutput>(m, "ControlOutput", "A controller's command and the signals worth logging.")
+      .def_readonly("rudder", &ControlOutput::rudder, "Commanded rudder angle delta [rad].")
+      .def_readonly("output_we", &ControlOutput::output_we, "Measured redefined output w_e [rad].")
+      .def_readonly("nominal_we", &ControlOutput::nominal_we, "Nominal output from the SOLD [rad].")
+      .def_readonly("disturbance_estimate", &ControlOutput::disturbance_estimate,
+                    "eta_hat [rad/s^2]; 0 for plain TLC.")
+      .def_readonly("status", &ControlOutput::status, "ok, invalid_measurement or numerical_fault.")
+      .def("__repr__", [](const ControlOutput& o) {
+        return "ControlOutput(rudder=" + format_number(o.rudder) + ", status=" +
+               (o.status == UpdateStatus::ok                    ? std::string("ok")
+                : o.status == UpdateStatus::invalid_measurement ? std::string("invalid_measurement")
+                                                                : std::string("numerical_fault")) +
+               ")";
+      });
+
+  py::class_<PyController>(m, "Controller",
+                           "A registered controller in sampled mode (C++ Sampled<C>): call update() once per "
+                           "sample of your loop. Copyable; reset() restarts it.")
+      .def(py::init([](const std::string& type, std::optional<ControllerParams> params) {
+             ControllerParams p = params ? *params : ControllerParams{};
+             p.type = controller_list({type}).front();
+             return PyController(p);
+           }),
+           py::arg("type"), py::arg("params") = py::none(),
+           "Controller `type` (a registered name, e.g. 'fdo-tlc') with `params` (a ControllerParams; "
+           "default: the library defaults). Raises ParameterError on invalid parameters.")
+      .def_static(
+          "from_params", [](const ControllerParams& p) { return PyController(p); }, py::arg("params"),
+          "The controller of params.type with those parameters.")
+      .def_static(
+          "from_scenario",
+          [](const PyScenario& s) { return PyController(s.loaded.scenario.resolved_controller()); },
+          py::arg("scenario"), "The scenario's controller, with its resolved design model.")
+      .def_property_readonly("type", [](const PyController& c) { return std::string(to_string(c.params.type)); })
+      .def_property_readonly("display_name",
+                             [](const PyController& c) { return std::string(display_name(c.params.type)); })
+      .def_property_readonly(
+          "params", [](const PyController& c) { return c.params; }, "A copy of the parameters.")
+      .def("reset", [](PyController& c) { std::visit([](auto& s) { s.reset(); }, c.sampled); },
+           "Forgets the state: the next valid measurement starts it again.")
+      .def(
+          "update",
+          [](PyController& c, const Measurement& measurement, double dt, std::optional<double> applied) {
+            return std::visit([&](auto& s) { return applied ? s.update(measurement, dt, *applied) : s.update(measurement, dt); },
+                              c.sampled);
+          },
+          py::arg("measurement"), py::arg("dt"), py::arg("applied") = py::none(),
+          "One sampled update at `measurement`, `dt` [s] after the previous one, with `applied` the rudder "
+          "[rad] the steering machine applied over that interval (default: the last command). Returns a "
+          "ControlOutput; a NaN/inf input is ignored (status invalid_measurement, last command held).")
+      .def(
+          "path_switched",
+          [](PyController& c, const Measurement& before, const Measurement& after) {
+            return std::visit([&](auto& s) { return s.path_switched(before, after); }, c.sampled);
+          },
+          py::arg("before"), py::arg("after"),
+          "The path switched segment at the last sample: the command for the new frame (model.md M31).")
+      .def("__copy__", [](const PyController& c) { return PyController(c); })
+      .def("__deepcopy__", [](const PyController& c, const py::dict&) { return PyController(c); });
+}

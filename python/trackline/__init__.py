@@ -1,0 +1,337 @@
+"""trackline: path-following control and simulation of underactuated USVs, from Python.
+
+The C++ library behind the ``trackline`` CLI (docs/python.md):
+
+    import trackline
+    scenario = trackline.Scenario.from_file("scenarios/paper-case3.yaml")
+    result = trackline.simulate(scenario.with_overrides({"controller.type": "ndo-tlc"}))
+    result.metrics["itae_we"]          # summary.json's keys
+    result.trajectory["y_m"]           # the trajectory CSV's columns, as numpy arrays
+
+Scenarios are read and validated by the CLI's reader, so an invalid one raises
+:class:`ScenarioError` (a ValueError) with the CLI's message ``file:line:col: key.path: problem``.
+The runs release the GIL: threads and process pools run them in parallel.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any, Optional, Union
+
+import numpy as np
+
+from . import _trackline
+from ._trackline import (  # noqa: F401  (re-exported)
+    ControlOutput,
+    Controller,
+    InputError,
+    Measurement,
+    ParameterError,
+    Scenario,
+    ScenarioError,
+    UpdateStatus,
+    controller_names,
+    defaults_yaml,
+    metric_names,
+    trajectory_columns,
+)
+
+__version__ = _trackline.__version__
+
+__all__ = [
+    "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep",
+    "Result", "Trajectory", "SweepResult", "Controller", "Measurement", "ControlOutput", "UpdateStatus",
+    "controller_names", "metric_names", "trajectory_columns", "defaults_yaml", "parameter_classes",
+    "to_yaml",
+]
+
+# ---- values as YAML --------------------------------------------------------------------------
+
+# Plain scalars YAML (or yaml-cpp) would read as something other than a string.
+_RESERVED = {"null", "Null", "NULL", "~", "true", "True", "TRUE", "false", "False", "FALSE",
+             "yes", "Yes", "YES", "no", "No", "NO", "on", "On", "ON", "off", "Off", "OFF", "y", "Y", "n", "N"}
+_PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_.\-]*\Z")
+
+
+def _scalar(value: Any) -> str:
+    """``value`` as a YAML scalar that reads back as the same value."""
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        if math.isnan(value):
+            return ".nan"
+        if math.isinf(value):
+            return ".inf" if value > 0 else "-.inf"
+        return repr(value)  # the shortest text that reads back to the same double
+    if value is None:
+        return "null"
+    if isinstance(value, str):
+        if _PLAIN.match(value) and value not in _RESERVED:
+            return value
+        return json.dumps(value)  # a YAML double-quoted scalar
+    raise TypeError(f"cannot write {type(value).__name__} {value!r} as a scenario value")
+
+
+def _flow(value: Any) -> str:
+    """``value`` in YAML flow style (one line)."""
+    if isinstance(value, Mapping):
+        return "{" + ", ".join(f"{_key(k)}: {_flow(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_flow(v) for v in value) + "]"
+    return _scalar(value)
+
+
+def _key(key: Any) -> str:
+    if not isinstance(key, str):
+        raise TypeError(f"scenario keys are strings, not {type(key).__name__} {key!r}")
+    return _scalar(key)
+
+
+def _block(mapping: Mapping, indent: str = "") -> str:
+    lines = []
+    for k, v in mapping.items():
+        if isinstance(v, Mapping) and v:
+            lines.append(f"{indent}{_key(k)}:\n" + _block(v, indent + "  "))
+        elif isinstance(v, (list, tuple)) and v and all(isinstance(item, Mapping) and item for item in v):
+            lines.append(f"{indent}{_key(k)}:")
+            for item in v:
+                body = _block(item, indent + "    ")
+                lines.append(indent + "  - " + body[len(indent) + 4:].rstrip("\n"))
+        else:
+            lines.append(f"{indent}{_key(k)}: {_flow(v)}")
+    return "".join(line + "\n" for line in lines)
+
+
+def to_yaml(mapping: Mapping) -> str:
+    """A dict (nested dicts, lists, numbers, strings) as the YAML text of a scenario file."""
+    if not isinstance(mapping, Mapping):
+        raise TypeError(f"a scenario is a mapping, not {type(mapping).__name__}")
+    return _block(mapping) or "{}\n"  # an empty mapping: every default
+
+
+def _override_texts(overrides: Union[Mapping[str, Any], Iterable[str]]) -> list[str]:
+    """``{"vessel.T": 0.4}`` as the CLI's ``--set`` texts ``["vessel.T=0.4"]``; a list of
+    ``"key=value"`` texts is taken as it is."""
+    if isinstance(overrides, Mapping):
+        for k in overrides:
+            if not isinstance(k, str):
+                raise TypeError(f"override keys are 'key.path' strs, not {type(k).__name__} {k!r}")
+        return [f"{k}={_flow(v)}" for k, v in overrides.items()]
+    if isinstance(overrides, str):
+        raise TypeError("overrides are a dict or a list of 'key.path=value' texts, not one string")
+    texts = list(overrides)
+    for text in texts:
+        if not isinstance(text, str):
+            raise TypeError(f"an override text is a 'key.path=value' str, not {type(text).__name__}")
+    return texts
+
+
+# ---- Scenario --------------------------------------------------------------------------------
+
+def _from_dict(d: Mapping, name: str = "<dict>") -> Scenario:
+    """A scenario from a dict shaped like the YAML file, written as YAML and read by the same
+    reader as a file (so the messages are the file's; ``name`` is the file name they give)."""
+    return Scenario.from_text(to_yaml(d), name)
+
+
+def _with_overrides(self: Scenario, overrides: Union[Mapping[str, Any], Iterable[str]]) -> Scenario:
+    """A new scenario: this one's text with its overrides and then ``overrides`` applied, as
+    the CLI's ``--set`` does. Keys are dotted key paths (``"controller.type"``,
+    ``"disturbance.sine[0].amplitude"``); values are Python values (a dict merges into a
+    section, a list replaces a list), or pass a list of ``"key.path=value"`` texts."""
+    return self._with_override_texts(_override_texts(overrides))
+
+
+def _scenario_repr(self: Scenario) -> str:
+    extra = f", overrides={self.overrides!r}" if self.overrides else ""
+    return f"<trackline.Scenario {self.name!r} from {self.file!r}{extra}>"
+
+
+Scenario.from_dict = staticmethod(_from_dict)
+Scenario.with_overrides = _with_overrides
+Scenario.__repr__ = _scenario_repr
+
+
+# ---- generated parameter classes -----------------------------------------------------------------
+
+def _is_params(cls: Any) -> bool:
+    return isinstance(cls, type) and "_fields" in cls.__dict__ and cls is not Scenario
+
+
+parameter_classes = {name: cls for name, cls in vars(_trackline).items() if _is_params(cls)}
+"""Every parameter class generated from the field tables, by name."""
+
+
+def _to_value(value: Any) -> Any:
+    if type(value) in parameter_classes.values():
+        return value.to_dict()
+    if isinstance(value, list):
+        return [_to_value(v) for v in value]
+    return value
+
+
+def _params_init(original):
+    def __init__(self, **fields):
+        original(self)
+        for key, value in fields.items():
+            if key not in type(self)._fields:
+                raise TypeError(f"{type(self).__name__} has no field {key!r} (fields: {', '.join(type(self)._fields)})")
+            setattr(self, key, value)
+    __init__.__doc__ = "Defaults, then each keyword argument set as a field."
+    return __init__
+
+
+def _to_dict(self) -> dict:
+    """The fields as a dict shaped like the scenario's YAML section."""
+    return {key: _to_value(getattr(self, key)) for key in type(self)._fields}
+
+
+def _params_repr(self) -> str:
+    return f"{type(self).__name__}(" + ", ".join(f"{k}={getattr(self, k)!r}" for k in type(self)._fields) + ")"
+
+
+def _params_eq(self, other) -> bool:
+    return type(self) is type(other) and self.to_dict() == other.to_dict()
+
+
+for _cls in parameter_classes.values():
+    _cls.__init__ = _params_init(_cls.__init__)
+    _cls.to_dict = _to_dict
+    _cls.__repr__ = _params_repr
+    _cls.__eq__ = _params_eq
+    _cls.__hash__ = None
+    _cls.__module__ = "trackline"
+Scenario.to_dict = _to_dict
+Scenario.__module__ = "trackline"
+globals().update(parameter_classes)
+__all__ += sorted(parameter_classes)
+
+
+# ---- results ---------------------------------------------------------------------------------
+
+class Trajectory(Mapping):
+    """A run's trajectory: one numpy array per column of the trajectory CSV (``t_s``, ``x_m``,
+    ``y_m``, ``psi_rad``, ...; docs/cli.md), by key or attribute, rows every output.interval."""
+
+    def __init__(self, table: np.ndarray):
+        self._columns = {name: table[i] for i, name in enumerate(trajectory_columns())}
+        for a in self._columns.values():
+            a.flags.writeable = False
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self._columns[name]
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        try:
+            return self.__dict__["_columns"][name]
+        except KeyError:
+            raise AttributeError(f"no trajectory column {name!r} (columns: {', '.join(trajectory_columns())})") from None
+
+    def __iter__(self):
+        return iter(self._columns)
+
+    def __len__(self) -> int:
+        return len(self._columns)
+
+    def __dir__(self):
+        return list(super().__dir__()) + list(self._columns)
+
+    @property
+    def rows(self) -> int:
+        return len(self._columns["t_s"])
+
+    def __repr__(self) -> str:
+        return f"<trackline.Trajectory {self.rows} rows x {len(self)} columns>"
+
+
+class Result:
+    """One run: ``metrics`` is summary.json as a dict (null is None), ``trajectory`` the
+    trajectory CSV's columns as numpy arrays."""
+
+    def __init__(self, summary: str, table: np.ndarray):
+        self.metrics: dict = json.loads(summary)
+        self.trajectory = Trajectory(table)
+
+    @property
+    def status(self) -> str:
+        """converged, not_converged or non_finite."""
+        return self.metrics["status"]
+
+    @property
+    def controller(self) -> str:
+        return self.metrics["controller"]
+
+    def __repr__(self) -> str:
+        return f"<trackline.Result {self.controller} {self.status} itae_we={self.metrics.get('itae_we')!r}>"
+
+
+def simulate(scenario: Scenario) -> Result:
+    """Runs ``scenario`` as ``trackline run`` does: the same validation (ParameterError), the
+    same numbers (``metrics`` equals run's summary.json, ``trajectory`` its trajectory.csv).
+    The GIL is released while it runs."""
+    if not isinstance(scenario, Scenario):
+        raise TypeError(f"simulate() takes a trackline.Scenario, not {type(scenario).__name__}")
+    return Result(*_trackline._simulate(scenario))
+
+
+def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = None, jobs: Optional[int] = None) -> dict[str, Result]:
+    """``scenario`` run with each of ``controllers`` (registered names; default every one), as
+    ``trackline compare`` does: every controller's scenario is validated before any runs, the
+    runs go on ``jobs`` threads (default: every core) with the GIL released. Returns
+    {name: Result} in the order given; each result's ``metrics`` also has ``display_name``."""
+    if isinstance(controllers, str):
+        controllers = [c for c in controllers.split(",")]
+    out = {}
+    for name, display, raw in _trackline._compare(scenario, list(controllers or []), jobs):
+        result = Result(*raw)
+        result.display_name = display
+        out[name] = result
+    return out
+
+
+class SweepResult:
+    """A sweep: ``cases`` is cases.csv as a numpy structured array (its columns, numbers as
+    float64, the case index and steps as int64, texts as str), ``summary`` summary.json as a
+    dict, ``parameters`` the varied key paths."""
+
+    def __init__(self, columns, parameters, numbers, rows, summary):
+        self.columns: list[str] = list(columns)
+        self.parameters: list[str] = list(parameters)
+        self.summary: dict = json.loads(summary)
+        metrics = metric_names()
+
+        def text_dtype(values):
+            return f"U{max([1] + [len(v) for v in values])}"
+
+        dtype = [("case", np.int64), ("controller", text_dtype([r[1] for r in rows]))]
+        for i, (key, number) in enumerate(zip(self.parameters, numbers)):
+            dtype.append((key, np.float64) if number else (key, text_dtype([r[2][i] for r in rows])))
+        dtype.append(("status", text_dtype([r[3] for r in rows])))
+        dtype += [(m, np.float64) for m in metrics]
+        dtype += [("steps", np.int64), ("reason", text_dtype([r[6] for r in rows]))]
+        if [name for name, _ in dtype] != self.columns:
+            raise AssertionError(f"the sweep's columns {self.columns} are not those built {[n for n, _ in dtype]}")
+        self.cases = np.array([(r[0], r[1], *r[2], r[3], *r[4], r[5], r[6]) for r in rows], dtype=dtype)
+
+    def __repr__(self) -> str:
+        return f"<trackline.SweepResult {len(self.cases)} rows, parameters {self.parameters}>"
+
+
+def sweep(spec: Union[str, os.PathLike, Mapping], jobs: Optional[int] = None, base_dir: Union[str, os.PathLike, None] = None) -> SweepResult:
+    """Runs a sweep as ``trackline sweep`` does (docs/sweep.md): every case with every
+    controller on ``jobs`` threads (default: every core), GIL released. ``spec`` is a spec file
+    or a dict shaped like one; a dict's ``base`` scenario path is resolved against
+    ``base_dir`` (default: the working directory). The rows do not depend on ``jobs``."""
+    if isinstance(spec, Mapping):
+        directory = os.fspath(base_dir) if base_dir is not None else os.getcwd()
+        raw = _trackline._sweep(None, to_yaml(spec), "<dict>", directory, jobs)
+    else:
+        raw = _trackline._sweep(os.fspath(spec), "", "", "", jobs)
+    return SweepResult(*raw)

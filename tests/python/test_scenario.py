@@ -1,0 +1,115 @@
+"""Scenarios from files, dicts and overrides; bad input raises ScenarioError with the CLI's message."""
+
+import math
+import pickle
+
+import pytest
+
+import trackline
+
+from conftest import SCENARIOS, cli_error
+
+
+def test_from_file_reads_every_section():
+    s = trackline.Scenario.from_file(SCENARIOS / "paper-case3.yaml")
+    assert s.vessel.K == 0.707 and s.controller.type == "fdo-tlc"
+    assert [w.amplitude for w in s.disturbance.sine] == [0.2, 0.3]
+    assert s.simulation.duration == 520.0 and s.simulation.step == 0.01
+    assert s.file.endswith("paper-case3.yaml") and s.overrides == []
+    assert set(s.to_dict()) == set(s._fields)
+
+
+def test_from_dict_equals_file_and_overrides():
+    d = {
+        "name": "from-dict",
+        "disturbance": {"sine": [{"amplitude": 0.2, "frequency": 0.1, "phase": 0}]},
+        "controller": {"type": "ndo-tlc"},
+        "simulation": {"duration": 30.0, "step": 0.01},
+    }
+    s = trackline.Scenario.from_dict(d)
+    assert s.name == "from-dict" and s.controller.type == "ndo-tlc"
+    t = trackline.Scenario.from_file(SCENARIOS / "paper-case2.yaml").with_overrides(
+        {"simulation.duration": 30, "controller.type": "ndo-tlc", "name": "from-dict"})
+    assert t.overrides == ["simulation.duration=30", "controller.type=ndo-tlc", "name=from-dict"]
+    assert trackline.simulate(s).metrics == trackline.simulate(t).metrics
+    # Overrides accumulate, and a list of --set texts is taken as it is.
+    u = t.with_overrides(["vessel.T=0.4"])
+    assert u.overrides[-1] == "vessel.T=0.4" and u.vessel.T == 0.4 and t.vessel.T == 0.332
+    # A mapping merges into its section; a list replaces the list; floats keep every bit.
+    v = t.with_overrides({"vessel": {"K": 0.1 + 0.2}, "disturbance.sine": [{"amplitude": 0.4, "frequency": 0.2, "phase": 0}]})
+    assert v.vessel.K == 0.1 + 0.2 and v.vessel.T == 0.332 and len(v.disturbance.sine) == 1
+    assert trackline.Scenario.from_dict({"rudder": {"max_angle": math.inf}}).rudder.max_angle == math.inf
+
+
+def test_scenario_is_a_value():
+    s = trackline.Scenario.from_file(SCENARIOS / "paper-case1.yaml")
+    vessel = s.vessel
+    vessel.K = 5.0  # a copy
+    assert s.vessel.K == 0.707
+    with pytest.raises(AttributeError):
+        s.vessel = vessel
+    back = pickle.loads(pickle.dumps(s.with_overrides({"vessel.K": 0.5})))
+    assert back.vessel.K == 0.5 and back.overrides == ["vessel.K=0.5"]
+
+
+def test_file_error_is_the_clis(cli, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("vessel:\n  K: 0.7\ncontroller:\n  type: fdo-tlc\n  omgea_n: 3\n")
+    with pytest.raises(trackline.ScenarioError) as caught:
+        trackline.Scenario.from_file(bad)
+    e = caught.value
+    assert isinstance(e, ValueError)
+    assert str(e) == cli_error(cli("check", bad))
+    assert e.file == str(bad) and e.line == 5 and e.column == 3
+    assert e.key_path == "controller.omgea_n" and "did you mean" in e.problem
+    assert str(e).startswith(f"{bad}:5:3: controller.omgea_n: unknown key")
+
+
+def test_out_of_range_and_type_errors(cli, tmp_path):
+    for text, key in [("vessel:\n  T: -1\n", "vessel.T"), ("simulation:\n  step: fast\n", "simulation.step"),
+                      ("disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: .nan, phase: 0}\n",
+                       "disturbance.sine[0].frequency")]:
+        f = tmp_path / "case.yaml"
+        f.write_text(text)
+        with pytest.raises(trackline.ScenarioError) as caught:
+            trackline.Scenario.from_file(f)
+        assert caught.value.key_path == key
+        assert str(caught.value) == cli_error(cli("check", f))
+
+
+def test_dict_error_names_key_and_line(cli, tmp_path):
+    d = {"vessel": {"K": 0.7, "T": -1.0}}
+    with pytest.raises(trackline.ScenarioError) as caught:
+        trackline.Scenario.from_dict(d)
+    e = caught.value
+    assert e.key_path == "vessel.T" and e.line == 3 and e.file == "<dict>"
+    # The same text through the CLI gives the same message, file name aside.
+    f = tmp_path / "d.yaml"
+    f.write_text(trackline.to_yaml(d))
+    assert str(e) == cli_error(cli("check", f)).replace(str(f), "<dict>", 1)
+    with pytest.raises(TypeError):
+        trackline.Scenario.from_dict({"vessel": {"K": object()}})
+
+
+def test_override_error_is_the_clis(cli):
+    s = trackline.Scenario.from_file(SCENARIOS / "paper-case1.yaml")
+    for overrides, args in [({"controller.omgea_n": 3}, ["--set", "controller.omgea_n=3"]),
+                            ({"controller.type": "ndo_tlc"}, ["--set", "controller.type=ndo_tlc"]),
+                            ({"disturbance.sine[3].amplitude": 1}, ["--set", "disturbance.sine[3].amplitude=1"])]:
+        with pytest.raises(trackline.ScenarioError) as caught:
+            s.with_overrides(overrides)
+        assert str(caught.value) == cli_error(cli("check", SCENARIOS / "paper-case1.yaml", *args))
+        assert caught.value.file.startswith("--set ") and caught.value.line is None
+
+
+def test_missing_file_is_input_error(tmp_path):
+    with pytest.raises(trackline.InputError, match="cannot read scenario"):
+        trackline.Scenario.from_file(tmp_path / "missing.yaml")
+    with pytest.raises(OSError):
+        trackline.Scenario.from_file(tmp_path)
+
+
+def test_notes_and_warnings():
+    s = trackline.Scenario.from_dict({"initial": {"psi": 90}})
+    assert any("looks like degrees" in w for w in s.warnings)
+    assert any("controller.model omitted" in n for n in trackline.Scenario.from_dict({}).notes)
