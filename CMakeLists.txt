@@ -82,6 +82,11 @@ if(TRACKLINE_BUILD_APP)
   add_library(trackline_output ${TRACKLINE_OUTPUT_SOURCES})
   add_library(trackline::output ALIAS trackline_output)
   target_link_libraries(trackline_output PUBLIC trackline nlohmann_json::nlohmann_json PRIVATE trackline_warnings)
+  # libmatio (Debian's libmatio-dev): the MAT files of --format mat (output/mat.hpp); private,
+  # no trackline header exposes it.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+  target_link_libraries(trackline_output PRIVATE PkgConfig::MATIO)
 
   file(GLOB TRACKLINE_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cpp)
   add_library(trackline_study ${TRACKLINE_STUDY_SOURCES})

@@ -10,6 +10,8 @@
 
 #include "exit_code.hpp"
 #include "trackline/output/atomic_file.hpp"
+#include "trackline/output/json.hpp"
+#include "trackline/output/mat.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
@@ -41,12 +43,16 @@ struct Command {
 [[nodiscard]] Command add_manoeuvre(CLI::App& parent);
 /// `trackline identify SCENARIO`: a Nomoto design model fitted to a zig-zag of the scenario's vessel (identify.cpp).
 [[nodiscard]] Command add_identify(CLI::App& parent);
+/// `trackline report DIR`: a run, compare or sweep directory as one HTML page (report.cpp).
+[[nodiscard]] Command add_report(CLI::App& parent);
 
-/// Writes a sweep result into `dir` (io::write_sweep_outputs, gnuplot unless `no_figures`),
-/// prints its per-controller ITAE table and what was written, and says how many runs failed.
+/// Writes a sweep result into `dir` (io::write_sweep_outputs in `formats`, gnuplot unless
+/// `no_figures`), prints its per-controller ITAE table and what was written, and says how many
+/// runs failed.
 /// @return run_failed if any run failed, else success. Shared by sweep and merge (sweep.cpp).
 [[nodiscard]] ExitCode report_sweep_result(const std::filesystem::path& dir, const io::SweepInfo& info,
-                                           const std::vector<io::CaseRow>& rows, bool no_figures);
+                                           const std::vector<io::CaseRow>& rows, bool no_figures,
+                                           io::DataFormats formats = {});
 
 /// One figure of a command: the file stem of its script and renderings, the script's text
 /// (an io::gnuplot_*_script), and the data files the script reads as data1, data2, ... (final
@@ -89,6 +95,19 @@ bool add_route_figures(io::OutputBatch& batch, const std::filesystem::path& dir,
 /// After the batch of add_route_figures is committed: if the figures were wanted but gnuplot
 /// was missing, says so on stderr with the command that renders them.
 void report_route_figures(const std::filesystem::path& dir, bool rendered, bool no_figures);
+
+/// Adds `--format csv|mat|both` (default csv) writing into `format` (formats.cpp).
+void add_format_option(CLI::App& command, std::string& format);
+
+/// The files `format`, a word add_format_option admitted, asks for.
+[[nodiscard]] io::DataFormats chosen_formats(const std::string& format);
+
+/// Adds to `batch` the MAT file `file` of a run: the struct `trajectory` (one column per
+/// trajectory CSV column, the same numbers) and the struct `summary` (summary.json's keys, null
+/// as NaN).
+/// @throws OutputError (write) if it cannot be written.
+void add_run_mat(io::OutputBatch& batch, const std::filesystem::path& file, const io::Json& summary,
+                 const std::vector<Sample>& samples);
 
 /// Adds the repeatable `--set key.path=value` option.
 void add_set_option(CLI::App& command, std::vector<std::string>& overrides);

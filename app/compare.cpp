@@ -30,6 +30,7 @@ struct CompareOptions {
   std::vector<std::string> overrides;
   bool no_figures = false;
   unsigned jobs = 2;
+  std::string format = "csv";
 };
 
 /// The registry's names, in its order.
@@ -81,7 +82,8 @@ struct ControllerRun {
   ControllerType type;
   Scenario scenario;
   RunResult result;
-  std::string csv;
+  std::string csv;               ///< the trajectory CSV's text (--format csv or both)
+  std::vector<Sample> samples;   ///< the trajectory, kept for the MAT file (--format mat or both)
   io::TrackExtent extent;
 };
 
@@ -110,8 +112,8 @@ std::string comparison_table(const std::vector<ControllerRun>& runs) {
 
 /// results.json: the scenario's name and, per controller (registry name, in the order run),
 /// its status, every metric keyed by metric_fields' names (null where the run never got
-/// there), steps, the failure for a non-finite run, and its CSV.
-io::Json results_json(const std::string& name, const std::vector<ControllerRun>& runs) {
+/// there), steps, the failure for a non-finite run, and its CSV if `csv` files are written.
+io::Json results_json(const std::string& name, const std::vector<ControllerRun>& runs, bool csv) {
   io::Json controllers = io::Json::object();
   for (const ControllerRun& run : runs) {
     const io::Json summary = io::summary_json(run.scenario, run.result);
@@ -121,7 +123,7 @@ io::Json results_json(const std::string& name, const std::vector<ControllerRun>&
     for (const MetricField& field : metric_fields) r[std::string(field.key)] = summary[std::string(field.key)];
     for (const char* key : {"steps", "failed_step", "failed_time"})
       if (summary.contains(key)) r[key] = summary[key];
-    r["csv"] = std::string(to_string(run.type)) + ".csv";
+    if (csv) r["csv"] = std::string(to_string(run.type)) + ".csv";
     controllers[std::string(to_string(run.type))] = std::move(r);
   }
   io::Json j;
@@ -130,6 +132,28 @@ io::Json results_json(const std::string& name, const std::vector<ControllerRun>&
   j["duration"] = runs.front().scenario.simulation.duration;
   j["controllers"] = std::move(controllers);
   return j;
+}
+
+/// results.mat: results.json's keys as top-level variables (`scenario`, `step`, `duration`)
+/// and `controllers`, a struct with one field per controller (its registry name with '-' as
+/// '_', in the order run) holding its record (without `csv`) and its `trajectory`
+/// (trajectory_mat). The same bytes for --format mat and both.
+void add_compare_mat(io::OutputBatch& batch, const fs::path& file, const io::Json& results,
+                     const std::vector<ControllerRun>& runs) {
+  std::vector<io::MatField> variables;
+  for (const auto& [key, value] : results.items())
+    if (key != "controllers") variables.push_back({key, io::mat_from_json(value)});
+  std::vector<io::MatField> controllers;
+  for (const ControllerRun& run : runs) {
+    const std::string name(to_string(run.type));
+    io::Json fields = results.at("controllers").at(name);
+    fields.erase("csv");  // the trajectory is in the record itself
+    io::MatValue record = io::mat_from_json(fields);
+    record.fields.push_back({"trajectory", io::trajectory_mat(run.samples)});
+    controllers.push_back({name, std::move(record)});
+  }
+  variables.push_back({"controllers", io::MatValue::record(std::move(controllers))});
+  io::add_mat_file(batch, file, variables);
 }
 
 ExitCode compare(const CompareOptions& options) {
@@ -141,40 +165,46 @@ ExitCode compare(const CompareOptions& options) {
     Scenario s = base;
     s.controller.type = type;
     s.validate();  // e.g. a step too large for one controller's modes: exit 65, before any run
-    runs.push_back(ControllerRun{type, std::move(s), {}, {}, {}});
+    runs.push_back(ControllerRun{type, std::move(s), {}, {}, {}, {}});
   }
   const fs::path dir = options.out.empty() ? fs::path("out") / ("compare-" + directory_name(base.name)) : fs::path(options.out);
   // Fail on an unusable output directory before spending time on the runs.
   io::ensure_directory(dir);
+  const io::DataFormats formats = chosen_formats(options.format);
 
   // Each run lands in its own slot: the results do not depend on --jobs.
   io::parallel_for(runs.size(), options.jobs, [&](std::size_t i) {
     io::RecordedRun recorded = io::simulate_recorded(runs[i].scenario);
     runs[i].result = recorded.result;
     for (const Sample& sample : recorded.samples) runs[i].extent.add(sample);
-    runs[i].csv = io::trajectory_csv(recorded.samples);
+    if (formats.csv) runs[i].csv = io::trajectory_csv(recorded.samples);
+    if (formats.mat) runs[i].samples = std::move(recorded.samples);
   });
 
   const std::string table = comparison_table(runs);
   // Everything is computed; now write it, all files of the batch or none.
   io::OutputBatch batch;
   batch.write(dir / "comparison.md", "# " + base.name + ": controllers compared\n\n" + table);
-  batch.write(dir / "results.json", io::json_text(results_json(base.name, runs)));
+  const io::Json results = results_json(base.name, runs, formats.csv);
+  batch.write(dir / "results.json", io::json_text(results));
+  if (formats.mat) add_compare_mat(batch, dir / "results.mat", results, runs);
   std::vector<io::FigureCurve> curves;
   io::TrackExtent extent;
   for (const ControllerRun& run : runs) {
     const fs::path csv = dir / (std::string(to_string(run.type)) + ".csv");
-    batch.write(csv, run.csv);
+    if (formats.csv) batch.write(csv, run.csv);
     curves.push_back({std::string(display_name(run.type)), csv});
     extent.add(run.extent);
   }
-  const bool rendered = add_route_figures(batch, dir, base, curves, extent, options.no_figures);
+  // The figures' scripts read the CSVs: none without them.
+  const bool rendered = formats.csv && add_route_figures(batch, dir, base, curves, extent, options.no_figures);
   batch.commit();
 
   std::cout << table;
-  std::cout << "wrote " << dir.string() << "/{comparison.md,results.json,<controller>.csv,route.gp,signals.gp"
+  std::cout << "wrote " << dir.string() << "/{comparison.md,results.json" << (formats.mat ? ",results.mat" : "")
+            << (formats.csv ? ",<controller>.csv,route.gp,signals.gp" : "")
             << (rendered ? ",route.{png,svg},signals.{png,svg}}" : "}") << '\n';
-  report_route_figures(dir, rendered, options.no_figures);
+  report_route_figures(dir, rendered, options.no_figures || !formats.csv);
   bool failed = false;
   for (const ControllerRun& run : runs)
     if (run.result.status == RunStatus::non_finite) {
@@ -217,6 +247,7 @@ Command add_compare(CLI::App& parent) {
   app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
+  add_format_option(*app, options->format);
   return {app, [options] { return compare(*options); }};
 }
 

@@ -15,6 +15,7 @@ struct MergeOptions {
   std::vector<std::string> parts;
   std::string out = "out/sweep";
   bool no_figures = false;
+  std::string format = "csv";
 };
 
 ExitCode merge(const MergeOptions& options) {
@@ -24,7 +25,7 @@ ExitCode merge(const MergeOptions& options) {
   std::cout << "merged " << parts.size() << (parts.size() == 1 ? " directory: " : " directories: ") << merged.info.cases
             << " cases x " << merged.info.controllers.size() << " controllers (spec_hash " << merged.info.spec_hash
             << ")\n";
-  return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures);
+  return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures, chosen_formats(options.format));
 }
 
 }  // namespace
@@ -43,6 +44,7 @@ Command add_merge(CLI::App& parent) {
       ->type_name("DIR")
       ->capture_default_str();
   app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  add_format_option(*app, options->format);
   return {app, [options] { return merge(*options); }};
 }
 

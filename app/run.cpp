@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "trackline/output/atomic_file.hpp"
@@ -21,16 +22,20 @@ struct RunOptions {
   std::string out = "out/run";
   std::vector<std::string> overrides;
   bool no_figures = false;
+  std::string format = "csv";
 };
 
-/// Streams each sample to the trajectory CSV and keeps the extent of the track, which sizes
-/// a line path and continues a route's last leg in the route figure. Allocation-free like
-/// the writer it wraps.
+/// Streams each sample to the trajectory CSV (unless null), records it for the MAT file
+/// (unless null) and keeps the extent of the track, which sizes a line path and continues a
+/// route's last leg in the route figure. Allocation-free like the writer and the reserved
+/// recorder it wraps.
 struct TrackingCsvWriter {
   io::TrajectoryCsvWriter* csv;
   io::TrackExtent* extent;
+  io::TrajectoryRecorder* recorder = nullptr;
   void operator()(const Sample& sample) noexcept {
-    (*csv)(sample);
+    if (csv != nullptr) (*csv)(sample);
+    if (recorder != nullptr) (*recorder)(sample);
     extent->add(sample);
   }
 };
@@ -48,11 +53,20 @@ ExitCode run(const RunOptions& options) {
 
   // Any exception from here to the commit destroys the batch, which removes the temporaries.
   io::OutputBatch batch;
-  std::ostream& trajectory_stream = batch.open(dir / "trajectory.csv");
+  const io::DataFormats formats = chosen_formats(options.format);
+  // --format mat: no CSV; the stream is then a null one that is never written.
+  std::ostream null_stream(nullptr);
+  std::ostream& trajectory_stream = formats.csv ? batch.open(dir / "trajectory.csv") : null_stream;
   io::TrajectoryCsvWriter trajectory(trajectory_stream);
   io::TrackExtent extent;
-  const RunResult result = simulate(scenario, TrackingCsvWriter{&trajectory, &extent}, scenario.record_every());
+  // The MAT file needs the whole trajectory: recorded in memory only when it is asked for.
+  std::optional<io::TrajectoryRecorder> recorder;
+  if (formats.mat) recorder.emplace(scenario.simulation.steps(), scenario.record_every());
+  const RunResult result =
+      simulate(scenario, TrackingCsvWriter{formats.csv ? &trajectory : nullptr, &extent, recorder ? &*recorder : nullptr},
+               scenario.record_every());
   batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, result)));
+  if (formats.mat) add_run_mat(batch, dir / "trajectory.mat", io::summary_json(scenario, result), recorder->samples());
   // gnuplot reads the trajectory's temporary, so all of it must be on disk first; a failed
   // write still surfaces at the commit.
   trajectory_stream.flush();
@@ -60,16 +74,20 @@ ExitCode run(const RunOptions& options) {
   // often after a step or two, and gnuplot would only warn about empty ranges. Neither is a
   // trajectory whose write failed: the commit reports that failure.
   const bool failed = result.status == RunStatus::non_finite;
+  // The figures' scripts read the CSV: none without it.
   const bool rendered =
+      formats.csv &&
       add_route_figures(batch, dir, scenario, {{std::string(display_name(scenario.controller.type)), dir / "trajectory.csv"}},
                         extent, options.no_figures || failed || !trajectory_stream.good());
   batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
 
   std::cout << io::summary_text(scenario, result);
-  std::cout << "wrote " << (dir / "trajectory.csv").string() << ", " << (dir / "summary.json").string() << ", "
-            << (dir / "{route,signals}.gp").string() << (rendered ? ", " + (dir / "{route,signals}.{png,svg}").string() : "")
-            << '\n';
-  report_route_figures(dir, rendered, options.no_figures || failed);
+  std::cout << "wrote " << (formats.csv ? (dir / "trajectory.csv").string() + ", " : "")
+            << (dir / "summary.json").string()
+            << (formats.mat ? ", " + (dir / "trajectory.mat").string() : "")
+            << (formats.csv ? ", " + (dir / "{route,signals}.gp").string() : "")
+            << (rendered ? ", " + (dir / "{route,signals}.{png,svg}").string() : "") << '\n';
+  report_route_figures(dir, rendered, options.no_figures || failed || !formats.csv);
   if (failed) {
     report_non_finite(result, dir / "summary.json");
     return ExitCode::run_failed;
@@ -97,6 +115,7 @@ Command add_run(CLI::App& parent) {
       ->capture_default_str();
   add_set_option(*app, options->overrides);
   app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
+  add_format_option(*app, options->format);
   return {app, [options] { return run(*options); }};
 }
 

@@ -34,6 +34,7 @@ struct SweepOptions {
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string shard = "0/1";
   bool no_figures = false;
+  std::string format = "csv";
 };
 
 /// "1:05" for 65 s; "-" before there is a rate to extrapolate.
@@ -90,7 +91,8 @@ ExitCode sweep(const SweepOptions& options) {
   std::cout << "simulated " << rows.size() << " runs on " << options.jobs
             << (options.jobs == 1 ? " thread" : " threads") << " in " << io::format_short(seconds, 3) << " s ("
             << io::format_short(static_cast<double>(rows.size()) / seconds, 3) << " runs/s)\n";
-  return report_sweep_result(dir, io::sweep_info(spec, shard, TRACKLINE_VERSION), rows, options.no_figures);
+  return report_sweep_result(dir, io::sweep_info(spec, shard, TRACKLINE_VERSION), rows, options.no_figures,
+                             chosen_formats(options.format));
 }
 
 /// --shard is K/N with 0 <= K < N.
@@ -106,9 +108,11 @@ CLI::Validator shard_syntax() {
 }  // namespace
 
 ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, const std::vector<io::CaseRow>& rows,
-                             bool no_figures) {
+                             bool no_figures, io::DataFormats formats) {
+  // Without the CSV there is no figure to draw (its script reads cases.csv).
+  no_figures = no_figures || !formats.csv;
   const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
-  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot);
+  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot, formats);
 
   const io::Json& summary = outputs.summary;
   // A statistic of no values is NaN (null in the file).
@@ -138,7 +142,7 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   if (failures > 0) {
     print_diagnostic(std::to_string(failures) + " of " + std::to_string(rows.size()) +
                      " runs failed (status non_finite or invalid); their reasons are in " +
-                     (dir / "cases.csv").string());
+                     (dir / (formats.csv ? "cases.csv" : "cases.mat")).string());
     return ExitCode::run_failed;
   }
   return ExitCode::success;
@@ -171,6 +175,7 @@ Command add_sweep(CLI::App& parent) {
       ->check(shard_syntax())
       ->capture_default_str();
   app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  add_format_option(*app, options->format);
   return {app, [options] { return sweep(*options); }};
 }
 

@@ -49,6 +49,8 @@ if(TRACKLINE_BUILD_APP)
   if(TRACKLINE_IO_TESTS)
     add_executable(trackline_io_tests ${TRACKLINE_IO_TESTS})
     target_link_libraries(trackline_io_tests PRIVATE trackline_io GTest::gtest GTest::gtest_main)
+    # test_mat.cpp reads the MAT files back through libmatio itself.
+    target_link_libraries(trackline_io_tests PRIVATE PkgConfig::MATIO)
     target_compile_definitions(trackline_io_tests PRIVATE TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT} LABELS "unit;io")

@@ -94,6 +94,11 @@ const std::vector<std::string>& trajectory_columns() {
   return names;
 }
 
+double trajectory_value(const Sample& sample, std::size_t column) noexcept {
+  assert(column < columns.size());
+  return columns[column].value(sample);
+}
+
 std::string trajectory_header() {
   // CsvTable checks the names and joins them; its text is the header alone.
   return CsvTable(trajectory_columns()).text();

@@ -1,6 +1,7 @@
 // Sweep results (docs/sweep.md): cases.csv, rows.json written and read back, summary.json, shard.json,
 // merging shards, and writing one result directory as a batch.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -106,6 +107,50 @@ std::string cases_csv(const std::vector<std::string>& parameters, const std::vec
     out += '\n';
   }
   return out;
+}
+
+MatValue cases_mat(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows) {
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  const auto numbers = [&](auto value) {
+    std::vector<double> column;
+    column.reserve(rows.size());
+    for (const CaseRow& row : rows) column.push_back(value(row));
+    return MatValue::column(std::move(column));
+  };
+  const auto texts = [&](auto value) {
+    std::vector<std::string> column;
+    column.reserve(rows.size());
+    for (const CaseRow& row : rows) column.emplace_back(value(row));
+    return MatValue::strings(std::move(column));
+  };
+  std::vector<MatField> fields;
+  fields.push_back({"case", numbers([](const CaseRow& r) { return static_cast<double>(r.case_index); })});
+  fields.push_back({"controller", texts([](const CaseRow& r) { return std::string(to_string(r.controller)); })});
+  for (std::size_t p = 0; p < parameters.size(); ++p) {
+    // A number when the whole cell reads as one, as a MATLAB user would want to plot it.
+    std::vector<double> parsed;
+    for (const CaseRow& row : rows) {
+      const std::string& cell = row.values.at(p);
+      double v = 0.0;
+      const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || error != std::errc() || end != cell.data() + cell.size()) break;
+      parsed.push_back(v);
+    }
+    if (parsed.size() == rows.size())
+      fields.push_back({parameters[p], MatValue::column(std::move(parsed))});
+    else
+      fields.push_back({parameters[p], texts([p](const CaseRow& r) { return r.values.at(p); })});
+  }
+  fields.push_back({"status", texts([](const CaseRow& r) { return std::string(to_string(r.status)); })});
+  for (std::size_t m = 0; m < sweep_metric_names.size(); ++m)
+    fields.push_back({std::string(sweep_metric_names[m]), numbers([m, none](const CaseRow& r) {
+                        return r.status == CaseStatus::invalid ? none : r.metrics[m];
+                      })});
+  fields.push_back({"steps", numbers([none](const CaseRow& r) {
+                      return r.status == CaseStatus::invalid ? none : static_cast<double>(r.steps);
+                    })});
+  fields.push_back({"reason", texts([](const CaseRow& r) { return r.reason; })});
+  return MatValue::record(std::move(fields));
 }
 
 namespace {
@@ -423,19 +468,14 @@ SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts) {
   return merged;
 }
 
-SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
-                                 const std::vector<CaseRow>& rows,
-                                 const std::optional<std::filesystem::path>& gnuplot) {
-  ensure_directory(dir);
-  const std::filesystem::path cases = dir / "cases.csv";
-  OutputBatch batch;
-  batch.write(cases, cases_csv(info.parameters, rows));
-  SweepOutputs out;
-  out.summary = sweep_summary(info, rows);
-  batch.write(dir / "rows.json", json_text(rows_json(info, rows)));
-  batch.write(dir / "summary.json", json_text(out.summary));
-  batch.write(dir / "shard.json", json_text(shard_json(info, rows.size())));
+namespace {
 
+/// Adds the ITAE distribution figure of the rows to `batch`: DIR/itae.gp and, with `gnuplot`,
+/// DIR/itae.png and DIR/itae.svg drawn from the temporary of DIR/cases.csv (already written).
+void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const SweepInfo& info,
+                     const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot,
+                     SweepOutputs& out) {
+  const std::filesystem::path cases = dir / "cases.csv";
   // The ITAE of w_e per controller; logarithmic when every value drawn is > 0 and they span
   // a decade or more (ITAE differs by orders of magnitude between TLC and FDO-TLC, paper
   // Table 2), linear when the spread is narrower and a log axis would show no tic.
@@ -473,6 +513,27 @@ SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepIn
     run_gnuplot(*gnuplot, {job});
     out.figure_rendered = true;
   }
+}
+
+}  // namespace
+
+SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
+                                 const std::vector<CaseRow>& rows,
+                                 const std::optional<std::filesystem::path>& gnuplot, DataFormats formats) {
+  ensure_directory(dir);
+  const std::filesystem::path cases = dir / "cases.csv";
+  OutputBatch batch;
+  if (formats.csv) batch.write(cases, cases_csv(info.parameters, rows));
+  SweepOutputs out;
+  out.summary = sweep_summary(info, rows);
+  batch.write(dir / "rows.json", json_text(rows_json(info, rows)));
+  batch.write(dir / "summary.json", json_text(out.summary));
+  batch.write(dir / "shard.json", json_text(shard_json(info, rows.size())));
+  if (formats.mat)
+    add_mat_file(batch, dir / "cases.mat",
+                 {{"cases", cases_mat(info.parameters, rows)}, {"summary", mat_from_json(out.summary)}});
+  // The figure's script reads cases.csv: none without it.
+  if (formats.csv) add_itae_figure(batch, dir, info, rows, gnuplot, out);
   out.files = batch.commit();
   return out;
 }

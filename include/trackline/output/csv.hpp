@@ -56,6 +56,11 @@ class TrajectoryRecorder {
 /// eta_hat_rad_s2 (docs/cli.md).
 [[nodiscard]] const std::vector<std::string>& trajectory_columns();
 
+/// The number in column `column` (an index into `trajectory_columns()`) of `sample`'s
+/// trajectory row: what the CSV writes as text and the MAT file (mat.hpp) as a double.
+/// @pre column < trajectory_columns().size()
+[[nodiscard]] double trajectory_value(const Sample& sample, std::size_t column) noexcept;
+
 /// The header line of the trajectory CSV: `trajectory_columns()` joined by commas, "\n".
 [[nodiscard]] std::string trajectory_header();
 

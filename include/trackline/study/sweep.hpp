@@ -26,6 +26,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/output/json.hpp"
+#include "trackline/output/mat.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/random.hpp"
 
@@ -219,6 +220,13 @@ struct SweepInfo {
 /// steps are empty; a cell with a comma, quote or line break is quoted (RFC 4180).
 [[nodiscard]] std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows);
 
+/// The rows as the struct `cases` of cases.mat: one n-by-1 field per cases.csv column, named
+/// through mat_name (a key path "vessel.T" is the field vessel_T, the keyword "case" is case_)
+/// and holding the same values: case, the metrics and steps as doubles (NaN where cases.csv has an empty cell), controller,
+/// status and reason as cell columns of text, and each varied key's column as doubles when
+/// every one of its cells is a number, else as text.
+[[nodiscard]] MatValue cases_mat(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows);
+
 /// rows.json: format ("trackline-sweep-rows/1"), spec_hash and the rows, each with case,
 /// controller, values (key path -> cases.csv cell), status, metrics (name -> value), steps and
 /// reason. What `trackline merge` reads back, so that no CSV has to be parsed: finite
@@ -269,15 +277,18 @@ struct SweepPart {
 struct SweepOutputs {
   std::vector<std::filesystem::path> files;  ///< every final name, in writing order
   bool figure_rendered = false;              ///< gnuplot drew itae.png and itae.svg
-  std::filesystem::path script;              ///< the figure's gnuplot script
+  std::filesystem::path script;              ///< the figure's gnuplot script; empty when none was written
   Json summary;                              ///< the content of summary.json
 };
 
 /// Writes DIR/cases.csv, DIR/rows.json, DIR/summary.json, DIR/shard.json and the ITAE distribution figure
 /// (DIR/itae.gp; with `gnuplot`, also DIR/itae.png and DIR/itae.svg, drawn from the
-/// temporaries), all as one batch: every file or none.
+/// temporaries), all as one batch: every file or none. With `formats.mat` also DIR/cases.mat,
+/// the structs `cases` (cases_mat) and `summary` (summary.json, null as NaN); without
+/// `formats.csv` neither cases.csv nor the figure, whose script reads it.
 /// @throws OutputError if a file cannot be written or gnuplot fails.
 SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
-                                 const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot);
+                                 const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot,
+                                 DataFormats formats = {});
 
 }  // namespace trackline::io
