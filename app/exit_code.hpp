@@ -14,8 +14,8 @@ enum class ExitCode : int {
   success = 0,            ///< done; also for a run that ends not_converged
   run_failed = 1,         ///< run: the run became non-finite; compare: one of its runs did; sweep/merge: some case failed
   usage = 64,             ///< bad command line: unknown flag, missing argument (EX_USAGE)
-  invalid_scenario = 65,  ///< invalid scenario or --set override (EX_DATAERR)
-  no_input = 66,          ///< scenario file missing or unreadable (EX_NOINPUT)
+  invalid_scenario = 65,  ///< invalid scenario or --set override; report: a malformed summary (EX_DATAERR)
+  no_input = 66,          ///< scenario file missing or unreadable; report: no output directory (EX_NOINPUT)
   internal = 70,          ///< a bug or out of memory (EX_SOFTWARE)
   cannot_create = 73,     ///< output directory cannot be created (EX_CANTCREAT)
   cannot_write = 74,      ///< an output file or stdout cannot be written (EX_IOERR)
@@ -39,8 +39,10 @@ inline constexpr std::array<ExitCodeDoc, 8> exit_code_docs{{
      "became non-finite"},
     {ExitCode::usage, "usage error: unknown flag, missing or malformed argument"},
     {ExitCode::invalid_scenario,
-     "invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value, bad --set"},
-    {ExitCode::no_input, "the scenario file is missing or unreadable"},
+     "invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value, bad --set; report: "
+     "DIR's summary.json or results.json is malformed"},
+    {ExitCode::no_input,
+     "the scenario file is missing or unreadable; report: DIR is missing or not a trackline output directory"},
     {ExitCode::internal, "internal error (a bug, or out of memory)"},
     {ExitCode::cannot_create, "the output directory cannot be created (e.g. it is an existing regular file)"},
     {ExitCode::cannot_write, "an output file (or stdout) cannot be written; nothing half-written is left"},

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Byte identity of trackline's outputs across runs, build types and thread counts (issue 4,
 # item 8). Builds the CLI in Debug (-O0) and Release (-O3), runs the same commands with each
-# binary twice, and compares every CSV, JSON and Markdown file with `cmp` against the first
-# Release run:
+# binary twice, and compares every CSV, JSON, Markdown and MAT file with `cmp` against the
+# first Release run (run and sweep write their MAT files too, --format both):
 #   - run: the three paper cases (scenarios/paper-case{1,2,3}.yaml), each controller;
 #   - sweep: tests/cli/fixtures/sweep_mc.yaml (12 cases x 3 controllers) with --jobs 1, 2, 3;
 #   - reproduce --no-figures with --jobs 1 and 4.
@@ -68,13 +68,13 @@ for build_name in release debug; do
     for k in 1 2 3; do
       for controller in tlc ndo-tlc fdo-tlc; do
         dir="$out/run-case$k-$controller"
-        tl "$exe" run "scenarios/paper-case$k.yaml" --set controller.type=$controller --out "$dir"
+        tl "$exe" run "scenarios/paper-case$k.yaml" --set controller.type=$controller --format both --out "$dir"
         add_member "run-case$k-$controller" "$dir"
       done
     done
     for sweep_jobs in 1 2 3; do
       dir="$out/sweep-jobs$sweep_jobs"
-      tl "$exe" sweep tests/cli/fixtures/sweep_mc.yaml --jobs $sweep_jobs --out "$dir" --no-figures
+      tl "$exe" sweep tests/cli/fixtures/sweep_mc.yaml --jobs $sweep_jobs --out "$dir" --no-figures --format both
       add_member sweep "$dir"
     done
     for reproduce_jobs in 1 4; do
@@ -86,7 +86,7 @@ for build_name in release debug; do
 done
 
 compared_files() {  # the compared files of DIR, relative, sorted
-  (cd "$1" && find . -type f \( -name '*.csv' -o -name '*.json' -o -name '*.md' \) | LC_ALL=C sort)
+  (cd "$1" && find . -type f \( -name '*.csv' -o -name '*.json' -o -name '*.md' -o -name '*.mat' \) | LC_ALL=C sort)
 }
 
 echo "== comparing"

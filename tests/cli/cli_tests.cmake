@@ -16,7 +16,7 @@ set(TRACKLINE_CLI_SUMMARY_KEYS controller scenario status itae_we iae_y itae_y f
 function(trackline_cli_test name)
   set(flags LOOSE_STDERR NO_INVARIANT_CHECKS)
   set(scalars CODE STDOUT_TO JSON JSON_AT JSON_LENGTH CSV CSV_HEADER CSV_ROWS PATH_ENV FIXTURES_SETUP FIXTURES_REQUIRED)
-  set(lists ARGS STDOUT_HAS STDERR_HAS PREPARE EXISTS ABSENT FILE_HAS JSON_KEYS JSON_EQ JSON_NULL CSV_CELLS SAME)
+  set(lists ARGS STDOUT_HAS STDERR_HAS PREPARE EXISTS ABSENT FILE_HAS JSON_KEYS JSON_EQ JSON_NULL CSV_CELLS SAME COPY)
   cmake_parse_arguments(PARSE_ARGV 1 T "${flags}" "${scalars}" "${lists}")
   if(T_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "trackline_cli_test(${name}): unknown arguments ${T_UNPARSED_ARGUMENTS}")

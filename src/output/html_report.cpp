@@ -1,0 +1,320 @@
+#include "trackline/output/html_report.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "trackline/metrics/metrics.hpp"
+#include "trackline/output/report.hpp"
+
+namespace trackline::io {
+
+std::string html_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+bool name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+         c == '.' || c == ':';
+}
+
+}  // namespace
+
+std::string inline_svg(std::string_view svg, std::string_view id_prefix) {
+  const std::size_t start = svg.find("<svg");
+  if (start == std::string_view::npos) return {};
+  const std::string_view body = svg.substr(start);
+  // The ids the figure defines: gnuplot writes id='name' or id="name".
+  std::set<std::string, std::less<>> ids;
+  for (std::size_t at = body.find("id="); at != std::string_view::npos; at = body.find("id=", at + 3)) {
+    const bool attribute = at > 0 && (body[at - 1] == ' ' || body[at - 1] == '\t' || body[at - 1] == '\n');
+    if (!attribute || at + 3 >= body.size() || (body[at + 3] != '\'' && body[at + 3] != '"')) continue;
+    const std::size_t end = body.find(body[at + 3], at + 4);
+    if (end == std::string_view::npos) break;
+    ids.emplace(body.substr(at + 4, end - at - 4));
+  }
+  std::string out;
+  out.reserve(body.size() + 64 * ids.size());
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    const char c = body[i];
+    out += c;
+    const bool id_value = (c == '\'' || c == '"') && i >= 3 && body.substr(i - 3, 3) == "id=" && i >= 4 &&
+                          (body[i - 4] == ' ' || body[i - 4] == '\t' || body[i - 4] == '\n');
+    const bool reference = c == '#' && i > 0 && (body[i - 1] == '\'' || body[i - 1] == '"' || body[i - 1] == '(');
+    if (!id_value && !reference) continue;
+    std::size_t end = i + 1;
+    while (end < body.size() && name_char(body[end])) ++end;
+    if (ids.count(body.substr(i + 1, end - i - 1)) != 0) out += id_prefix;
+  }
+  return out;
+}
+
+namespace {
+
+/// A number for people: 6 significant digits; "n/a" for null (a value the run never reached).
+std::string cell(const Json& value) {
+  if (value.is_null()) return "n/a";
+  if (value.is_number_integer() || value.is_number_unsigned()) return value.dump();
+  if (value.is_number()) {
+    const double v = value.get<double>();
+    return std::isfinite(v) ? format_short(v, 6) : std::string(std::isnan(v) ? "n/a" : v > 0 ? "inf" : "-inf");
+  }
+  if (value.is_string()) return value.get<std::string>();
+  return value.dump();
+}
+
+/// The metric of metric_fields called `key`, if it is one.
+const MetricField* metric(std::string_view key) {
+  for (const MetricField& f : metric_fields)
+    if (f.key == key) return &f;
+  return nullptr;
+}
+
+/// The unit of a summary key: a metric's, else the few others the outputs have.
+std::string unit_of(std::string_view key) {
+  if (const MetricField* f = metric(key)) return f->unit == "-" ? "" : std::string(f->unit);
+  if (key == "step" || key == "duration" || key == "failed_time") return "s";
+  return "";
+}
+
+/// The meaning of a summary key, for the table's last column.
+std::string doc_of(std::string_view key) {
+  if (const MetricField* f = metric(key)) return std::string(f->doc);
+  if (key == "steps") return "steps completed";
+  if (key == "step") return "RK4 step h";
+  if (key == "duration") return "simulated time T_f";
+  if (key == "failed_step") return "first step whose state was not finite";
+  if (key == "failed_time") return "time of that step";
+  return "";
+}
+
+std::string status_class(const Json& status) {
+  if (!status.is_string()) return "";
+  const std::string s = status.get<std::string>();
+  if (s == "converged") return " class=\"good\"";
+  if (s == "non_finite" || s == "invalid") return " class=\"bad\"";
+  return " class=\"meh\"";
+}
+
+const char* const kStyle = R"(
+body{font:15px/1.45 system-ui,-apple-system,"Segoe UI",Roboto,Helvetica,Arial,sans-serif;margin:0;color:#1d2430;background:#f4f6f9}
+main{max-width:1180px;margin:0 auto;padding:24px 28px 48px}
+h1{font-size:26px;margin:0 0 4px}h2{font-size:19px;margin:32px 0 10px;border-bottom:2px solid #d6dde8;padding-bottom:4px}
+h3{font-size:16px;margin:20px 0 8px}
+.sub{color:#5b6676;margin:0 0 18px}
+.cards{display:flex;flex-wrap:wrap;gap:12px;margin:14px 0}
+.card{background:#fff;border:1px solid #d6dde8;border-radius:8px;padding:10px 16px;min-width:150px}
+.card b{display:block;font-size:20px}.card span{color:#5b6676;font-size:13px}
+figure{background:#fff;border:1px solid #d6dde8;border-radius:8px;margin:14px 0;padding:10px}
+figure svg{display:block;width:100%;height:auto}
+figcaption{color:#5b6676;font-size:13px;margin-top:6px}
+.missing{background:#fff7e6;border-color:#f0c36d;padding:14px}
+table{border-collapse:collapse;background:#fff;margin:8px 0 16px;font-variant-numeric:tabular-nums}
+th,td{border:1px solid #d6dde8;padding:4px 10px;text-align:right;vertical-align:top;white-space:nowrap}
+th{background:#e9eef5}td.k,th.k{text-align:left}td.doc{text-align:left;color:#5b6676;font-size:13px;white-space:normal}
+.scroll{overflow-x:auto}
+.good{color:#17703a;font-weight:600}.meh{color:#8a6100;font-weight:600}.bad{color:#b3261e;font-weight:600}
+details{background:#fff;border:1px solid #d6dde8;border-radius:8px;padding:8px 14px;margin:10px 0}
+summary{cursor:pointer;font-weight:600}
+pre{white-space:pre-wrap;word-break:break-all;font-size:12.5px;margin:8px 0 0}
+footer{color:#8390a2;font-size:12px;margin-top:40px}
+)";
+
+/// The run's summary as cards (status, the ITAE of w_e, steps) and a table of every key.
+std::string run_tables(const Json& summary) {
+  std::string out = "<div class=\"cards\">";
+  const auto card = [&](const std::string& key, const std::string& label) {
+    if (!summary.is_object() || !summary.contains(key)) return;
+    const Json& v = summary.at(key);
+    const std::string u = unit_of(key);
+    out += "<div class=\"card\"><b" + (key == "status" ? status_class(v) : std::string()) + ">" +
+           html_escape(cell(v)) + (u.empty() ? "" : " <small>" + html_escape(u) + "</small>") + "</b><span>" +
+           html_escape(label) + "</span></div>";
+  };
+  card("status", "status");
+  card("itae_we", "ITAE of w_e");
+  card("tail_max_abs_y", "max |y| over the last 10 %");
+  card("max_abs_rudder", "max |rudder|");
+  out += "</div>\n<h2>Summary</h2>\n<table><tr><th class=\"k\">key</th><th>value</th><th class=\"k\">unit</th>"
+         "<th class=\"k\">meaning</th></tr>\n";
+  if (summary.is_object())
+    for (const auto& [key, value] : summary.items())
+      out += "<tr><td class=\"k\">" + html_escape(key) + "</td><td" + (key == "status" ? status_class(value) : "") +
+             ">" + html_escape(cell(value)) + "</td><td class=\"k\">" + html_escape(unit_of(key)) +
+             "</td><td class=\"doc\">" + html_escape(doc_of(key)) + "</td></tr>\n";
+  return out + "</table>\n";
+}
+
+/// compare: one column per controller, one row per key of the records (first seen order).
+std::string compare_tables(const Json& results) {
+  const Json& controllers = results.contains("controllers") ? results.at("controllers") : Json::object();
+  std::vector<std::string> keys;
+  std::set<std::string> seen{"display_name", "csv"};
+  for (const auto& [name, record] : controllers.items())
+    if (record.is_object())
+      for (const auto& [key, value] : record.items())
+        if (seen.insert(key).second) keys.push_back(key);
+  std::string out = "<h2>Controllers compared</h2>\n<div class=\"scroll\"><table><tr><th class=\"k\">metric</th>"
+                    "<th class=\"k\">unit</th>";
+  for (const auto& [name, record] : controllers.items()) {
+    const std::string shown =
+        record.is_object() && record.contains("display_name") ? cell(record.at("display_name")) : name;
+    out += "<th>" + html_escape(shown) + "</th>";
+  }
+  out += "</tr>\n";
+  for (const std::string& key : keys) {
+    out += "<tr><td class=\"k\" title=\"" + html_escape(doc_of(key)) + "\">" + html_escape(key) +
+           "</td><td class=\"k\">" + html_escape(unit_of(key)) + "</td>";
+    for (const auto& [name, record] : controllers.items()) {
+      const bool has = record.is_object() && record.contains(key);
+      out += "<td" + (has && key == "status" ? status_class(record.at(key)) : std::string()) + ">" +
+             (has ? html_escape(cell(record.at(key))) : "") + "</td>";
+    }
+    out += "</tr>\n";
+  }
+  return out + "</table></div>\n";
+}
+
+/// sweep: runs and failures per controller, each metric's statistics per controller.
+std::string sweep_tables(const ReportPage& page) {
+  const Json& summary = page.data;
+  const Json& controllers = summary.contains("controllers") ? summary.at("controllers") : Json::object();
+  std::string out = "<h2>Runs per controller</h2>\n<table><tr><th class=\"k\">controller</th><th>runs</th>"
+                    "<th>failed</th>";
+  std::vector<std::string> statuses;
+  for (const auto& [name, c] : controllers.items())
+    if (c.is_object() && c.contains("status") && c.at("status").is_object()) {
+      for (const auto& [s, n] : c.at("status").items()) statuses.push_back(s);
+      break;
+    }
+  for (const std::string& s : statuses) out += "<th>" + html_escape(s) + "</th>";
+  out += "</tr>\n";
+  const auto get = [](const Json& j, const std::string& key) { return j.is_object() && j.contains(key) ? j.at(key) : Json(); };
+  for (const auto& [name, c] : controllers.items()) {
+    out += "<tr><td class=\"k\">" + html_escape(name) + "</td><td>" + html_escape(cell(get(c, "runs"))) +
+           "</td><td" + (get(c, "failed").is_number() && get(c, "failed").get<double>() > 0 ? " class=\"bad\"" : "") +
+           ">" + html_escape(cell(get(c, "failed"))) + "</td>";
+    for (const std::string& s : statuses) out += "<td>" + html_escape(cell(get(get(c, "status"), s))) + "</td>";
+    out += "</tr>\n";
+  }
+  out += "</table>\n";
+  if (summary.contains("statistics") && summary.at("statistics").is_string())
+    out += "<p class=\"sub\">Statistics " + html_escape(summary.at("statistics").get<std::string>()) + ".</p>\n";
+  for (const auto& [name, c] : controllers.items()) {
+    const Json metrics = get(c, "metrics");
+    if (!metrics.is_object() || metrics.empty()) continue;
+    out += "<h3>" + html_escape(name) + "</h3>\n<div class=\"scroll\"><table><tr><th class=\"k\">metric</th>"
+           "<th class=\"k\">unit</th>";
+    std::vector<std::string> columns;
+    for (const auto& [metric_name, stats] : metrics.items())
+      if (stats.is_object()) {
+        for (const auto& [k, v] : stats.items()) columns.push_back(k);
+        break;
+      }
+    for (const std::string& k : columns) out += "<th>" + html_escape(k) + "</th>";
+    out += "</tr>\n";
+    for (const auto& [metric_name, stats] : metrics.items()) {
+      out += "<tr><td class=\"k\" title=\"" + html_escape(doc_of(metric_name)) + "\">" + html_escape(metric_name) +
+             "</td><td class=\"k\">" + html_escape(unit_of(metric_name)) + "</td>";
+      for (const std::string& k : columns) out += "<td>" + html_escape(cell(get(stats, k))) + "</td>";
+      out += "</tr>\n";
+    }
+    out += "</table></div>\n";
+  }
+  if (!page.cases.empty()) {
+    out += "<h2>Cases</h2>\n<p class=\"sub\">The first " + std::to_string(page.cases.size() - 1) + " of " +
+           std::to_string(page.case_rows) + " rows of cases.csv.</p>\n<div class=\"scroll\"><table>";
+    for (std::size_t r = 0; r < page.cases.size(); ++r) {
+      out += "<tr>";
+      for (const std::string& v : page.cases[r]) out += (r == 0 ? "<th>" : "<td>") + html_escape(v) + (r == 0 ? "</th>" : "</td>");
+      out += "</tr>\n";
+    }
+    out += "</table></div>\n";
+  }
+  return out;
+}
+
+std::string figure_caption(const std::string& name) {
+  if (name == "route") return "route.svg: the path, the waypoints and the track in the plane";
+  if (name == "signals") return "signals.svg: w_e, the cross-track error and the rudder over time";
+  if (name == "itae") return "itae.svg: the distribution of the ITAE of w_e per controller";
+  return name + ".svg";
+}
+
+}  // namespace
+
+std::string html_report(const ReportPage& page) {
+  const Json& d = page.data;
+  const auto text = [&](const char* key) {
+    return d.is_object() && d.contains(key) && d.at(key).is_string() ? d.at(key).get<std::string>() : std::string();
+  };
+  std::string title;
+  std::string subtitle;
+  switch (page.kind) {
+    case ReportKind::run:
+      title = "Run: " + text("scenario");
+      subtitle = "controller " + text("controller") + ", status " + text("status");
+      break;
+    case ReportKind::compare:
+      title = "Compare: " + text("scenario");
+      subtitle = std::to_string(d.is_object() && d.contains("controllers") ? d.at("controllers").size() : 0) +
+                 " controllers on one scenario";
+      break;
+    case ReportKind::sweep:
+      title = "Sweep " + text("spec_hash");
+      subtitle = (d.is_object() && d.contains("cases") ? cell(d.at("cases")) : std::string("?")) + " cases x " +
+                 std::to_string(d.is_object() && d.contains("controllers") ? d.at("controllers").size() : 0) +
+                 " controllers";
+      break;
+  }
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>trackline: " +
+      html_escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n<h1>" +
+      html_escape(title) + "</h1>\n<p class=\"sub\">" + html_escape(subtitle) + " &middot; <code>" +
+      html_escape(page.directory) + "</code></p>\n";
+  switch (page.kind) {
+    case ReportKind::run: out += run_tables(d); break;
+    case ReportKind::compare: out += compare_tables(d); break;
+    case ReportKind::sweep: break;
+  }
+  if (!page.figures.empty()) out += "<h2>Figures</h2>\n";
+  for (std::size_t i = 0; i < page.figures.size(); ++i) {
+    const ReportFigure& f = page.figures[i];
+    const std::string svg = f.svg.empty() ? std::string() : inline_svg(f.svg, "f" + std::to_string(i + 1) + "-");
+    if (svg.empty()) {
+      out += "<figure class=\"missing\"><b>" + html_escape(f.name) + ": no figure.</b> " + html_escape(f.note) +
+             "</figure>\n";
+      continue;
+    }
+    out += "<figure id=\"figure-" + html_escape(f.name) + "\">\n" + svg + "\n<figcaption>" +
+           html_escape(figure_caption(f.name)) + (f.note.empty() ? "" : " (" + html_escape(f.note) + ")") +
+           "</figcaption></figure>\n";
+  }
+  if (page.kind == ReportKind::sweep) out += sweep_tables(page);
+  if (page.manifest) {
+    std::string shown = *page.manifest;
+    const Json parsed = Json::parse(shown, nullptr, false);
+    if (!parsed.is_discarded()) shown = json_text(parsed);
+    out += "<h2>Provenance</h2>\n<details><summary>manifest.json</summary>\n<pre>" + html_escape(shown) +
+           "</pre>\n</details>\n";
+  }
+  out += "<footer>Written by trackline report. Self-contained: no script and no external resource.</footer>\n"
+         "</main>\n</body>\n</html>\n";
+  return out;
+}
+
+}  // namespace trackline::io

@@ -1,0 +1,125 @@
+// The page of `trackline report` (output/html_report.hpp): gnuplot's SVG made fit to inline
+// (prolog gone, ids prefixed per figure, colours untouched), text escaped, and the tables and
+// notes of each kind of directory. tests/cli/report_tests.cmake renders whole pages in Chromium.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "trackline/output/html_report.hpp"
+
+namespace {
+using namespace trackline;
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+TEST(HtmlReport, EscapesTheFiveCharacters) {
+  EXPECT_EQ(io::html_escape("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
+  EXPECT_EQ(io::html_escape("plain text"), "plain text");
+}
+
+TEST(HtmlReport, InlineSvgDropsThePrologAndPrefixesIdsAndTheirReferencesOnly) {
+  const std::string svg =
+      "<?xml version=\"1.0\" encoding=\"utf-8\"  standalone=\"no\"?>\n<svg \n viewBox=\"0 0 10 10\">\n"
+      "<g id=\"gnuplot_canvas\">\n<defs>\n\t<path id='gpPt1' d='M0,0'/>\n\t<path id='gpPt10' d='M1,1'/>\n"
+      "\t<use xlink:href='#gpPt1' id='gpPt2'/>\n</defs>\n<use xlink:href='#gpPt10' fill='#ffffff' "
+      "stroke=\"#gpPt1\" style=\"fill:url(#gpPt2)\"/><text>grid='#gpPt1'</text></g></svg>\n";
+  const std::string out = io::inline_svg(svg, "f3-");
+  EXPECT_EQ(out.rfind("<svg", 0), 0u) << out;
+  EXPECT_EQ(out.find("<?xml"), std::string::npos);
+  EXPECT_NE(out.find("id=\"f3-gnuplot_canvas\""), std::string::npos) << out;
+  EXPECT_NE(out.find("id='f3-gpPt1'"), std::string::npos);
+  EXPECT_NE(out.find("id='f3-gpPt10'"), std::string::npos);
+  EXPECT_NE(out.find("xlink:href='#f3-gpPt1' id='f3-gpPt2'"), std::string::npos) << out;
+  EXPECT_NE(out.find("xlink:href='#f3-gpPt10'"), std::string::npos) << "gpPt10 is not gpPt1 with a 0";
+  EXPECT_NE(out.find("url(#f3-gpPt2)"), std::string::npos);
+  EXPECT_NE(out.find("fill='#ffffff'"), std::string::npos) << "a colour is not an id";
+  EXPECT_EQ(count(out, "gpPt"), count(out, "f3-gpPt")) << out;
+  EXPECT_TRUE(io::inline_svg("<p>no figure</p>", "f1-").empty());
+}
+
+io::ReportPage run_page() {
+  io::ReportPage page;
+  page.kind = io::ReportKind::run;
+  page.directory = "out/<run>";
+  page.data = io::Json::parse(R"({"controller": "fdo-tlc", "scenario": "a <b> & c", "status": "converged",
+      "itae_we": 16.93936, "final_abs_y": null, "steps": 6000, "step": 0.01, "future_key": "kept"})");
+  return page;
+}
+
+TEST(HtmlReport, RunPageHasItsKeysUnitsAndNoScript) {
+  io::ReportPage page = run_page();
+  page.figures = {{"route", "<svg viewBox='0 0 1 1'><g id='a'></g></svg>", ""},
+                  {"signals", "", "gnuplot is not on PATH"}};
+  const std::string html = io::html_report(page);
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("Run: a &lt;b&gt; &amp; c"), std::string::npos);
+  EXPECT_EQ(html.find("a <b>"), std::string::npos) << "unescaped scenario name";
+  EXPECT_NE(html.find("<code>out/&lt;run&gt;</code>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"k\">itae_we</td><td>16.9394</td><td class=\"k\">rad s^2</td>"), std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<td>n/a</td>"), std::string::npos) << "null is n/a";
+  EXPECT_NE(html.find("<td>6000</td>"), std::string::npos);
+  EXPECT_NE(html.find("future_key"), std::string::npos) << "an unknown key is still shown";
+  EXPECT_EQ(count(html, "<svg"), 1u);
+  EXPECT_NE(html.find("id='f1-a'"), std::string::npos);
+  EXPECT_NE(html.find("signals: no figure.</b> gnuplot is not on PATH"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("http"), std::string::npos) << "nothing to load";
+  EXPECT_EQ(html.find("<details>"), std::string::npos) << "no manifest, no section";
+}
+
+TEST(HtmlReport, ManifestIsPrettyPrintedOrShownAsItIs) {
+  io::ReportPage page = run_page();
+  page.manifest = R"({"version":"0.1.0","files":[{"name":"<x>.csv"}]})";
+  std::string html = io::html_report(page);
+  EXPECT_NE(html.find("<details><summary>manifest.json</summary>"), std::string::npos);
+  EXPECT_NE(html.find("{\n  &quot;version&quot;: &quot;0.1.0&quot;,"), std::string::npos) << html;
+  EXPECT_NE(html.find("&lt;x&gt;.csv"), std::string::npos);
+  page.manifest = "not json <at all>";
+  html = io::html_report(page);
+  EXPECT_NE(html.find("<pre>not json &lt;at all&gt;</pre>"), std::string::npos);
+}
+
+TEST(HtmlReport, CompareHasOneColumnPerControllerInOrder) {
+  io::ReportPage page;
+  page.kind = io::ReportKind::compare;
+  page.data = io::Json::parse(R"({"scenario": "lawn", "controllers": {
+      "tlc": {"display_name": "TLC", "status": "not_converged", "itae_we": 47.2, "csv": "tlc.csv"},
+      "fdo-tlc": {"display_name": "FDO-TLC", "status": "converged", "itae_we": 4.1, "csv": "fdo-tlc.csv"}}})");
+  const std::string html = io::html_report(page);
+  const std::size_t tlc = html.find("<th>TLC</th>"), fdo = html.find("<th>FDO-TLC</th>");
+  ASSERT_NE(tlc, std::string::npos);
+  ASSERT_NE(fdo, std::string::npos);
+  EXPECT_LT(tlc, fdo);
+  EXPECT_NE(html.find("<td class=\"k\" title=\"int_0^Tf t |w_e| dt, w_e scored with k_m (paper eq. 64, M22)\">"
+                      "itae_we</td>"),
+            std::string::npos)
+      << "the metric row (its doc as the title)";
+  EXPECT_NE(html.find("<td>47.2</td><td>4.1</td>"), std::string::npos);
+  EXPECT_EQ(html.find("tlc.csv"), std::string::npos) << "file names are not metrics";
+}
+
+TEST(HtmlReport, SweepShowsStatisticsAndTheFirstCases) {
+  io::ReportPage page;
+  page.kind = io::ReportKind::sweep;
+  page.data = io::Json::parse(R"({"spec_hash": "abc", "cases": 12, "controllers": {
+      "tlc": {"runs": 12, "failed": 1, "status": {"converged": 11, "non_finite": 1},
+              "metrics": {"itae_we": {"count": 11, "mean": 19.68, "q50": null}}}}})");
+  page.cases = {{"case", "controller", "reason"}, {"0", "tlc", "a, \"b\""}};
+  page.case_rows = 12;
+  const std::string html = io::html_report(page);
+  EXPECT_NE(html.find("Sweep abc"), std::string::npos);
+  EXPECT_NE(html.find("12 cases x 1 controllers"), std::string::npos);
+  EXPECT_NE(html.find("<th>converged</th><th>non_finite</th>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"bad\">1</td>"), std::string::npos) << "failures stand out";
+  EXPECT_NE(html.find("<th>count</th><th>mean</th><th>q50</th>"), std::string::npos);
+  EXPECT_NE(html.find("<td>11</td><td>19.68</td><td>n/a</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("The first 1 of 12 rows of cases.csv"), std::string::npos);
+  EXPECT_NE(html.find("<td>a, &quot;b&quot;</td>"), std::string::npos);
+}
+
+}  // namespace
