@@ -79,7 +79,10 @@ std::string mat_name(std::string_view name) {
   return out;
 }
 
-std::string mat_header() { return "MATLAB 5.0 MAT-file, written by trackline (github.com/trackline), no date"; }
+std::string mat_header() {
+  // At most 116 bytes (the MAT 5 header's text field).
+  return "MATLAB 5.0 MAT-file, written by trackline (no creation date: the same values give the same bytes)";
+}
 
 MatValue mat_from_json(const Json& value) {
   if (value.is_object()) {

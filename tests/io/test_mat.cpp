@@ -220,6 +220,7 @@ TEST(MatFile, SameValuesGiveTheSameBytesAndTheFixedHeader) {
   const std::string a = read_whole(dir.path / "a.mat");
   ASSERT_GT(a.size(), 128u);
   EXPECT_EQ(a, read_whole(dir.path / "b.mat"));
+  ASSERT_LE(io::mat_header().size(), 116u) << "the header's text field";
   EXPECT_EQ(a.substr(0, io::mat_header().size()), io::mat_header());
   MatFile mat(Mat_Open((dir.path / "a.mat").c_str(), MAT_ACC_RDONLY));
   ASSERT_TRUE(mat);
