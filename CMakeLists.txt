@@ -102,8 +102,12 @@ if(TRACKLINE_BUILD_APP)
   add_library(trackline::output ALIAS trackline_output)
   # OpenSSL's libcrypto: the SHA-256 of every file a manifest lists (output/manifest.hpp).
   find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+  # libmatio (Debian's libmatio-dev): the MAT files of --format mat (output/mat.hpp); private,
+  # no trackline header exposes it.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
   target_link_libraries(trackline_output PUBLIC trackline nlohmann_json::nlohmann_json
-                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto)
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto PkgConfig::MATIO)
 
   file(GLOB TRACKLINE_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cpp)
   add_library(trackline_study ${TRACKLINE_STUDY_SOURCES})

@@ -18,6 +18,7 @@ struct MergeOptions {
   std::vector<std::string> parts;
   std::string out = "out/sweep";
   bool no_figures = false;
+  std::string format = "csv";
 };
 
 ExitCode merge(const MergeOptions& options) {
@@ -37,8 +38,9 @@ ExitCode merge(const MergeOptions& options) {
     inputs.push_back(std::move(part));
   }
   manifest["inputs"] = {{"shards", std::move(inputs)}};
-  manifest["options"] = {{"no_figures", options.no_figures}};
-  return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures, std::move(manifest));
+  manifest["options"] = output_options(options.no_figures, options.format);
+  return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures, std::move(manifest),
+                             chosen_formats(options.format));
 }
 
 }  // namespace
@@ -57,6 +59,7 @@ Command add_merge(CLI::App& parent) {
       ->type_name("DIR")
       ->capture_default_str();
   app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  add_format_option(*app, options->format);
   return {app, [options] { return merge(*options); }};
 }
 

@@ -149,6 +149,18 @@ io::Json replay_inputs(const io::Json& manifest, const std::string& file) {
   return inputs;
 }
 
+io::Json output_options(bool no_figures, const std::string& format) {
+  return {{"no_figures", no_figures}, {"format", format}};
+}
+
+void replay_output_options(const io::Json& manifest, const std::string& file, bool& no_figures, std::string& format) {
+  const io::Json& options = manifest_object(manifest, file, "options");
+  no_figures = manifest_flag(options, file, "options.no_figures");
+  format = manifest_string(options, file, "options.format");
+  if (!io::parse_data_formats(format))
+    throw io::ScenarioError(file, 0, 0, "options.format", "'" + format + "' is not csv, mat or both");
+}
+
 void add_from_option(CLI::App& command, std::string& from, CLI::Option* input, const std::vector<CLI::Option*>& recorded) {
   CLI::Option* option =
       command

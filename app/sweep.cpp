@@ -33,6 +33,7 @@ struct SweepOptions {
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string shard = "0/1";
   bool no_figures = false;
+  std::string format = "csv";
 };
 
 /// "1:05" for 65 s; "-" before there is a rate to extrapolate.
@@ -83,7 +84,7 @@ SweepSetup set_up(const SweepOptions& given) {
   } else {
     const io::Json recorded = read_manifest(given.from, "sweep");
     const io::Json& options = manifest_object(recorded, given.from, "options");
-    setup.options.no_figures = manifest_flag(options, given.from, "options.no_figures");
+    replay_output_options(recorded, given.from, setup.options.no_figures, setup.options.format);
     setup.options.shard = manifest_string(options, given.from, "options.shard");
     if (!io::parse_shard(setup.options.shard))
       throw io::ScenarioError(given.from, 0, 0, "options.shard", "'" + setup.options.shard + "' is not K/N with 0 <= K < N");
@@ -100,8 +101,9 @@ SweepSetup set_up(const SweepOptions& given) {
   io::Json seeds = io::Json::object();
   if (spec.design == io::SweepSpec::Design::monte_carlo) seeds["monte_carlo.seed"] = spec.seed;
   setup.manifest["seeds"] = std::move(seeds);
-  setup.manifest["options"] = {{"shard", setup.options.shard}, {"no_figures", setup.options.no_figures},
-                               {"jobs", setup.options.jobs}};
+  setup.manifest["options"] = output_options(setup.options.no_figures, setup.options.format);
+  setup.manifest["options"]["shard"] = setup.options.shard;
+  setup.manifest["options"]["jobs"] = setup.options.jobs;
   return setup;
 }
 
@@ -132,7 +134,7 @@ ExitCode sweep(const SweepOptions& given) {
             << (options.jobs == 1 ? " thread" : " threads") << " in " << io::format_short(seconds, 3) << " s ("
             << io::format_short(static_cast<double>(rows.size()) / seconds, 3) << " runs/s)\n";
   return report_sweep_result(dir, io::sweep_info(spec, shard, std::string(trackline::version)), rows, options.no_figures,
-                             std::move(setup.manifest));
+                             std::move(setup.manifest), chosen_formats(options.format));
 }
 
 /// --shard is K/N with 0 <= K < N.
@@ -148,9 +150,11 @@ CLI::Validator shard_syntax() {
 }  // namespace
 
 ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, const std::vector<io::CaseRow>& rows,
-                             bool no_figures, io::Json manifest) {
+                             bool no_figures, io::Json manifest, io::DataFormats formats) {
+  // Without the CSV there is no figure to draw (its script reads cases.csv).
+  no_figures = no_figures || !formats.csv;
   const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
-  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot, std::move(manifest));
+  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot, std::move(manifest), formats);
 
   const io::Json& summary = outputs.summary;
   // A statistic of no values is NaN (null in the file).
@@ -180,7 +184,7 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   if (failures > 0) {
     print_diagnostic(std::to_string(failures) + " of " + std::to_string(rows.size()) +
                      " runs failed (status non_finite or invalid); their reasons are in " +
-                     (dir / "cases.csv").string());
+                     (dir / (formats.csv ? "cases.csv" : "cases.mat")).string());
     return ExitCode::run_failed;
   }
   return ExitCode::success;
@@ -215,7 +219,8 @@ Command add_sweep(CLI::App& parent) {
       ->capture_default_str();
   CLI::Option* no_figures =
       app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
-  add_from_option(*app, options->from, spec, {shard, no_figures});
+  add_format_option(*app, options->format);
+  add_from_option(*app, options->from, spec, {shard, no_figures, app->get_option("--format")});
   return {app, [options] { return sweep(*options); }};
 }
 

@@ -192,11 +192,12 @@ compare_with_whole() {
     [ -s "$whole/$f" ] || fail "the unsharded run wrote no $f"
   done
   for f in $(cd "$whole" && ls); do
-    [ "$f" = itae.gp ] && continue
+    # itae.gp names its own directory; manifest.json records the command line and the times.
+    [ "$f" = itae.gp ] || [ "$f" = manifest.json ] && continue
     cmp "$merged/$f" "$whole/$f" || fail "$merged/$f differs from the unsharded sweep's"
   done
   local compared
-  compared=$(cd "$whole" && ls | grep -v '^itae\.gp$' | xargs)
+  compared=$(cd "$whole" && ls | grep -v -e '^itae\.gp$' -e '^manifest\.json$' | xargs)
   say "$merged = unsharded, byte for byte: $compared"
 }
 

@@ -35,7 +35,8 @@ done
   fail "merged holds $(ls "$work/merged" | xargs), the unsharded run $(ls "$work/whole" | xargs)"
 compared=()
 for f in $(cd "$work/whole" && ls); do
-  [ "$f" = itae.gp ] && continue
+  # itae.gp names its own directory; manifest.json records the command line and the times.
+  [ "$f" = itae.gp ] || [ "$f" = manifest.json ] && continue
   cmp "$work/merged/$f" "$work/whole/$f" || fail "merged $f differs from the unsharded sweep's"
   compared+=("$f")
 done
