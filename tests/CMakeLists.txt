@@ -52,6 +52,7 @@ if(TRACKLINE_BUILD_APP)
     # test_mat.cpp reads the MAT files back through libmatio itself.
     target_link_libraries(trackline_io_tests PRIVATE PkgConfig::MATIO)
     target_compile_definitions(trackline_io_tests PRIVATE TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_include_directories(trackline_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT} LABELS "unit;io")
   endif()

@@ -3,38 +3,22 @@
 // the size and hash of what the commit publishes, and appears with them or not at all.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
+#include "support/scratch_directory.hpp"
+
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "trackline/output/manifest.hpp"
 
 namespace {
+using trackline::test::read_whole;
+using trackline::test::ScratchDirectory;
 namespace fs = std::filesystem;
 using trackline::io::Json;
 using trackline::io::OutputBatch;
-
-struct ScratchDirectory {
-  fs::path path;
-  explicit ScratchDirectory(const std::string& name)
-      : path(fs::temp_directory_path() / ("trackline-manifest-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-std::string read_whole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 TEST(Sha256, MatchesTheStandardsExamples) {
   // FIPS 180-2, appendix B.1 and B.2, and the empty message.
@@ -45,7 +29,7 @@ TEST(Sha256, MatchesTheStandardsExamples) {
 }
 
 TEST(Sha256, OfAFileEqualsThatOfItsBytesAcrossReadBuffers) {
-  const ScratchDirectory dir("file");
+  const ScratchDirectory dir("manifest-file");
   // A million 'a' (FIPS 180-2 B.3), more than one 64 KiB read.
   const std::string million(1'000'000, 'a');
   std::ofstream(dir.path / "a.txt", std::ios::binary) << million;
@@ -65,7 +49,7 @@ TEST(UtcTimestamp, IsIso8601WithMilliseconds) {
 }
 
 TEST(AddManifest, ListsEveryFileOfTheBatchWithWhatTheCommitPublishes) {
-  const ScratchDirectory dir("batch");
+  const ScratchDirectory dir("manifest-batch");
   OutputBatch batch;
   batch.write(dir.path / "summary.json", "{\"itae\": 1}\n");
   std::ostream& streamed = batch.open(dir.path / "trajectory.csv");
@@ -97,7 +81,7 @@ TEST(AddManifest, ListsEveryFileOfTheBatchWithWhatTheCommitPublishes) {
 }
 
 TEST(AddManifest, AnAbandonedBatchLeavesNoManifest) {
-  const ScratchDirectory dir("abandoned");
+  const ScratchDirectory dir("manifest-abandoned");
   {
     OutputBatch batch;
     batch.write(dir.path / "summary.json", "{}\n");
@@ -107,7 +91,7 @@ TEST(AddManifest, AnAbandonedBatchLeavesNoManifest) {
 }
 
 TEST(AddManifest, AReservedFileThatWasNeverWrittenFailsNamingIt) {
-  const ScratchDirectory dir("reserved");
+  const ScratchDirectory dir("manifest-reserved");
   OutputBatch batch;
   (void)batch.reserve(dir.path / "figure.svg");  // gnuplot would write it
   try {

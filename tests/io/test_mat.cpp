@@ -3,6 +3,8 @@
 // names a MATLAB user can type, byte-identical from run to run, and through the batch
 // (whole or absent).
 #include <gtest/gtest.h>
+
+#include "support/scratch_directory.hpp"
 #include <matio.h>
 #include <unistd.h>
 
@@ -26,28 +28,12 @@
 #include "trackline/study/sweep.hpp"
 
 namespace {
+using trackline::test::read_whole;
+using trackline::test::ScratchDirectory;
 namespace fs = std::filesystem;
 using namespace trackline;
 using io::MatField;
 using io::MatValue;
-
-struct ScratchDirectory {
-  fs::path path;
-  explicit ScratchDirectory(const std::string& name)
-      : path(fs::temp_directory_path() / ("trackline-mat-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-std::string read_whole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 struct MatCloser {
   void operator()(mat_t* m) const noexcept { Mat_Close(m); }
@@ -161,7 +147,7 @@ ShortRun short_run() {
 
 TEST(MatFile, TrajectoryAndSummaryReadBackAsTheCsvAndJson) {
   const ShortRun r = short_run();
-  ScratchDirectory dir("trajectory");
+  ScratchDirectory dir("mat-trajectory");
   const fs::path file = dir.path / "trajectory.mat";
   {
     io::OutputBatch batch;
@@ -211,7 +197,7 @@ TEST(MatFile, TrajectoryAndSummaryReadBackAsTheCsvAndJson) {
 
 TEST(MatFile, SameValuesGiveTheSameBytesAndTheFixedHeader) {
   const ShortRun r = short_run();
-  ScratchDirectory dir("bytes");
+  ScratchDirectory dir("mat-bytes");
   const std::vector<MatField> vars{{"trajectory", io::trajectory_mat(r.run.samples)},
                                    {"summary", io::mat_from_json(r.summary)}};
   io::write_mat_file(dir.path / "a.mat", "a.mat", vars);
@@ -228,7 +214,7 @@ TEST(MatFile, SameValuesGiveTheSameBytesAndTheFixedHeader) {
 }
 
 TEST(MatFile, JsonKindsAndNamesMapAsDocumented) {
-  ScratchDirectory dir("json");
+  ScratchDirectory dir("mat-json");
   const io::Json j = io::Json::parse(
       R"({"a-b": 1.5, "none": null, "yes": true, "list": [1, null, 3], "names": ["x", ""], "empty": [],
           "nested": {"fdo-tlc": {"q50": 2}}, "a_b": 7})");
@@ -280,7 +266,7 @@ TEST(MatFile, SweepCasesHoldTheCsvCells) {
   rows[2].steps = 0;
   rows[2].reason = "vessel.T: -1 must be > 0";
   const std::vector<std::string> parameters{"vessel.T", "name"};
-  ScratchDirectory dir("cases");
+  ScratchDirectory dir("mat-cases");
   const fs::path file = dir.path / "cases.mat";
   io::write_mat_file(file, file, {{"cases", io::cases_mat(parameters, rows)}});
   const MatVar cases = read_var(file, "cases");
@@ -320,7 +306,7 @@ TEST(MatFile, SweepCasesHoldTheCsvCells) {
 }
 
 TEST(MatFile, AnUnwritableFileNamesTheFinalFile) {
-  ScratchDirectory dir("unwritable");
+  ScratchDirectory dir("mat-unwritable");
   try {
     io::write_mat_file(dir.path / "missing" / "x.mat", "out/x.mat", {{"a", MatValue::scalar(1.0)}});
     FAIL() << "no error";
@@ -331,7 +317,7 @@ TEST(MatFile, AnUnwritableFileNamesTheFinalFile) {
 }
 
 TEST(MatFile, AnAbandonedBatchLeavesNoFile) {
-  ScratchDirectory dir("abandoned");
+  ScratchDirectory dir("mat-abandoned");
   const fs::path file = dir.path / "results.mat";
   {
     io::OutputBatch batch;

@@ -4,6 +4,8 @@
 // the text trajectory_csv builds in memory.
 #include <gtest/gtest.h>
 
+#include "support/scratch_directory.hpp"
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -20,28 +22,11 @@
 #include "trackline/paper/qiu2018.hpp"
 
 namespace {
+using trackline::test::read_whole;
+using trackline::test::ScratchDirectory;
 namespace fs = std::filesystem;
 using trackline::io::OutputBatch;
 using trackline::io::OutputError;
-
-/// A fresh directory for one test, removed afterwards.
-struct ScratchDirectory {
-  fs::path path;
-  explicit ScratchDirectory(const std::string& name)
-      : path(fs::temp_directory_path() / ("trackline-stream-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-std::string read_whole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 /// `bytes` characters of a pattern that shifts every line, so a lost or repeated buffer
 /// shows in a comparison.
@@ -126,7 +111,7 @@ TEST(StreamedOutput, WriterRefusesAStreamThatThrows) {
 }
 
 TEST(StreamedOutput, OpenedFileAppearsWholeOnlyAtCommit) {
-  const ScratchDirectory dir("commit");
+  const ScratchDirectory dir("stream-commit");
   const fs::path file = dir.path / "big.csv";
   // 1 MiB + 3 bytes in pieces of varying size: many 64 KiB buffers and a partial last one.
   const std::string content = pattern((std::size_t{1} << 20) + 3);
@@ -157,7 +142,7 @@ TEST(StreamedOutput, OpenedFileAppearsWholeOnlyAtCommit) {
 }
 
 TEST(StreamedOutput, AbandonedStreamLeavesTheOldFileAndNoTemporary) {
-  const ScratchDirectory dir("abandon");
+  const ScratchDirectory dir("stream-abandon");
   const fs::path file = dir.path / "trajectory.csv";
   std::ofstream(file) << "old\n";
   {
@@ -178,7 +163,7 @@ TEST(StreamedOutput, AbandonedStreamLeavesTheOldFileAndNoTemporary) {
 }
 
 TEST(StreamedOutput, OpenInAMissingDirectoryIsAWriteError) {
-  const ScratchDirectory dir("missing");
+  const ScratchDirectory dir("stream-missing");
   OutputBatch batch;
   try {
     (void)batch.open(dir.path / "no-such-dir" / "trajectory.csv");
@@ -217,7 +202,7 @@ class FileSizeLimit {
 };
 
 TEST(StreamedOutput, FailedWriteFailsTheCommitAndPublishesNothing) {
-  const ScratchDirectory dir("full");
+  const ScratchDirectory dir("stream-full");
   const fs::path file = dir.path / "trajectory.csv";
   const fs::path summary = dir.path / "summary.json";
   std::ofstream(file) << "old\n";
