@@ -103,11 +103,20 @@ if(TRACKLINE_BUILD_APP)
   # OpenSSL's libcrypto: the SHA-256 of every file a manifest lists (output/manifest.hpp).
   find_package(OpenSSL REQUIRED COMPONENTS Crypto)
   # libmatio (Debian's libmatio-dev): the MAT files of --format mat (output/mat.hpp); private,
-  # no trackline header exposes it.
+  # no trackline header exposes it. Loaded by its soname at the first MAT file (dlopen), not
+  # linked: its HDF5, curl and GnuTLS dependencies would slow every start (src/output/mat.cpp).
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+  find_library(TRACKLINE_MATIO_LIBRARY NAMES matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${TRACKLINE_MATIO_LIBRARY} OUTPUT_VARIABLE matio_headers)
+  if(NOT matio_headers MATCHES "SONAME +([^ \n]+)")
+    message(FATAL_ERROR "cannot read the soname of ${TRACKLINE_MATIO_LIBRARY} (objdump -p)")
+  endif()
+  set(TRACKLINE_MATIO_SONAME ${CMAKE_MATCH_1})
   target_link_libraries(trackline_output PUBLIC trackline nlohmann_json::nlohmann_json
-                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto PkgConfig::MATIO)
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto ${CMAKE_DL_LIBS})
+  target_include_directories(trackline_output PRIVATE ${MATIO_INCLUDE_DIRS})
+  target_compile_definitions(trackline_output PRIVATE TRACKLINE_MATIO_SONAME="${TRACKLINE_MATIO_SONAME}")
 
   file(GLOB TRACKLINE_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cpp)
   add_library(trackline_study ${TRACKLINE_STUDY_SOURCES})

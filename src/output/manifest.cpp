@@ -78,7 +78,7 @@ std::string utc_timestamp(std::chrono::system_clock::time_point time) {
   const std::time_t t = static_cast<std::time_t>(seconds.count());
   std::tm utc{};
   gmtime_r(&t, &utc);
-  char text[40];
+  char text[96];  // room for any int the format could print, so the compiler sees no truncation
   std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900, utc.tm_mon + 1,
                 utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, static_cast<int>(milliseconds));
   return text;

@@ -1,5 +1,6 @@
 #include "trackline/output/mat.hpp"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <matio.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "trackline/output/csv.hpp"
@@ -125,9 +127,65 @@ MatValue trajectory_mat(const std::vector<Sample>& samples) {
 
 namespace {
 
+/// The matio functions trackline calls, from libmatio loaded at the first MAT file
+/// (dlopen of its soname, TRACKLINE_MATIO_SONAME from CMakeLists.txt). Linked directly,
+/// libmatio brings HDF5, curl, GnuTLS and Kerberos: about 35 more libraries, which took every
+/// start of the CLI from 11 to 36 ms (farm-bench, `trackline --version`), --format mat or not.
+struct Matio {
+  decltype(&::Mat_VarFree) VarFree = nullptr;
+  decltype(&::Mat_VarCreate) VarCreate = nullptr;
+  decltype(&::Mat_VarCreateStruct) VarCreateStruct = nullptr;
+  decltype(&::Mat_VarSetCell) VarSetCell = nullptr;
+  decltype(&::Mat_VarSetStructFieldByIndex) VarSetStructFieldByIndex = nullptr;
+  decltype(&::Mat_VarWrite) VarWrite = nullptr;
+  decltype(&::Mat_CreateVer) CreateVer = nullptr;
+  decltype(&::Mat_Close) Close = nullptr;
+  decltype(&::Mat_LogInitFunc) LogInitFunc = nullptr;
+};
+
+/// The loaded functions, or why they could not be loaded (empty when they were).
+struct LoadedMatio {
+  Matio api;
+  std::string problem;
+};
+
+LoadedMatio load_matio() {
+  LoadedMatio loaded;
+  // Never closed: the functions stay valid for the life of the process.
+  void* library = ::dlopen(TRACKLINE_MATIO_SONAME, RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) {
+    const char* why = ::dlerror();
+    loaded.problem = std::string("cannot load " TRACKLINE_MATIO_SONAME) + (why != nullptr ? ": " + std::string(why) : "") +
+                     " (install Debian's libmatio11, or write --format csv)";
+    return loaded;
+  }
+  const auto resolve = [&](auto& function, const char* name) {
+    function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(::dlsym(library, name));
+    if (function == nullptr && loaded.problem.empty())
+      loaded.problem = std::string(TRACKLINE_MATIO_SONAME " has no ") + name;
+  };
+  Matio& m = loaded.api;
+  resolve(m.VarFree, "Mat_VarFree");
+  resolve(m.VarCreate, "Mat_VarCreate");
+  resolve(m.VarCreateStruct, "Mat_VarCreateStruct");
+  resolve(m.VarSetCell, "Mat_VarSetCell");
+  resolve(m.VarSetStructFieldByIndex, "Mat_VarSetStructFieldByIndex");
+  resolve(m.VarWrite, "Mat_VarWrite");
+  resolve(m.CreateVer, "Mat_CreateVer");
+  resolve(m.Close, "Mat_Close");
+  resolve(m.LogInitFunc, "Mat_LogInitFunc");
+  return loaded;
+}
+
+/// Loaded once, on first use (thread-safe: a function-local static).
+const LoadedMatio& loaded_matio() {
+  static const LoadedMatio loaded = load_matio();
+  return loaded;
+}
+
 /// Frees a matvar_t (and everything it owns) unless it has been handed over.
 struct MatVarDeleter {
-  void operator()(matvar_t* v) const noexcept { Mat_VarFree(v); }
+  void operator()(matvar_t* v) const noexcept { loaded_matio().api.VarFree(v); }
 };
 using MatVarPtr = std::unique_ptr<matvar_t, MatVarDeleter>;
 
@@ -163,37 +221,38 @@ std::vector<std::string> unique_names(const std::vector<MatField>& fields) {
 
 /// The matio variable of `value`, named `name` (nullptr for a field or a cell).
 MatVarPtr make_var(const char* name, const MatValue& value, const fs::path& final_name) {
+  const Matio& matio = loaded_matio().api;
   matvar_t* made = nullptr;
   switch (value.kind) {
     case MatValue::Kind::numbers: {
       std::size_t dims[2] = {value.numbers.size(), 1};
       // matio copies the data; an empty column still needs a pointer.
       double none = 0.0;
-      made = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+      made = matio.VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
                            value.numbers.empty() ? &none : const_cast<double*>(value.numbers.data()), 0);
       break;
     }
     case MatValue::Kind::logical: {
       std::size_t dims[2] = {1, 1};
       unsigned char bit = value.numbers.at(0) != 0.0 ? 1 : 0;
-      made = Mat_VarCreate(name, MAT_C_UINT8, MAT_T_UINT8, 2, dims, &bit, MAT_F_LOGICAL);
+      made = matio.VarCreate(name, MAT_C_UINT8, MAT_T_UINT8, 2, dims, &bit, MAT_F_LOGICAL);
       break;
     }
     case MatValue::Kind::text: {
       std::size_t dims[2] = {1, value.text.size()};
       char none = '\0';
-      made = Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UTF8, 2, dims,
+      made = matio.VarCreate(name, MAT_C_CHAR, MAT_T_UTF8, 2, dims,
                            value.text.empty() ? &none : const_cast<char*>(value.text.data()), 0);
       break;
     }
     case MatValue::Kind::texts: {
       std::size_t dims[2] = {value.texts.size(), 1};
-      MatVarPtr cell(Mat_VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0));
+      MatVarPtr cell(matio.VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0));
       if (!cell) fail(final_name, "cannot create a cell array");
       for (std::size_t i = 0; i < value.texts.size(); ++i) {
         MatVarPtr item = make_var(nullptr, MatValue::string(value.texts[i]), final_name);
         // The cell owns the item from here (Mat_VarFree of the cell frees it).
-        Mat_VarSetCell(cell.get(), static_cast<int>(i), item.release());
+        matio.VarSetCell(cell.get(), static_cast<int>(i), item.release());
       }
       return cell;
     }
@@ -202,12 +261,12 @@ MatVarPtr make_var(const char* name, const MatValue& value, const fs::path& fina
       std::vector<const char*> pointers;
       for (const std::string& n : names) pointers.push_back(n.c_str());
       std::size_t dims[2] = {1, 1};
-      MatVarPtr record(Mat_VarCreateStruct(name, 2, dims, pointers.empty() ? nullptr : pointers.data(),
+      MatVarPtr record(matio.VarCreateStruct(name, 2, dims, pointers.empty() ? nullptr : pointers.data(),
                                            static_cast<unsigned>(pointers.size())));
       if (!record) fail(final_name, "cannot create a struct");
       for (std::size_t i = 0; i < names.size(); ++i) {
         MatVarPtr field = make_var(nullptr, value.fields[i].value, final_name);
-        Mat_VarSetStructFieldByIndex(record.get(), i, 0, field.release());
+        matio.VarSetStructFieldByIndex(record.get(), i, 0, field.release());
       }
       return record;
     }
@@ -218,7 +277,7 @@ MatVarPtr make_var(const char* name, const MatValue& value, const fs::path& fina
 
 /// Closes a mat_t on every way out.
 struct MatFileCloser {
-  void operator()(mat_t* m) const noexcept { Mat_Close(m); }
+  void operator()(mat_t* m) const noexcept { loaded_matio().api.Close(m); }
 };
 
 }  // namespace
@@ -226,18 +285,20 @@ struct MatFileCloser {
 void write_mat_file(const fs::path& file, const fs::path& final_name, const std::vector<MatField>& variables) {
   const std::lock_guard<std::mutex> lock(matio_mutex);
   matio_message.clear();
-  Mat_LogInitFunc("trackline", keep_matio_message);
+  if (!loaded_matio().problem.empty()) fail(final_name, loaded_matio().problem);
+  const Matio& matio = loaded_matio().api;
+  matio.LogInitFunc("trackline", keep_matio_message);
   const std::string header = mat_header();
-  std::unique_ptr<mat_t, MatFileCloser> mat(Mat_CreateVer(file.c_str(), header.c_str(), MAT_FT_MAT5));
+  std::unique_ptr<mat_t, MatFileCloser> mat(matio.CreateVer(file.c_str(), header.c_str(), MAT_FT_MAT5));
   if (!mat) fail(final_name, "cannot create " + file.filename().string());
   const std::vector<std::string> names = unique_names(variables);
   for (std::size_t i = 0; i < variables.size(); ++i) {
     const MatVarPtr var = make_var(names[i].c_str(), variables[i].value, final_name);
-    if (Mat_VarWrite(mat.get(), var.get(), MAT_COMPRESSION_NONE) != 0)
+    if (matio.VarWrite(mat.get(), var.get(), MAT_COMPRESSION_NONE) != 0)
       fail(final_name, "cannot write variable " + names[i] + " to " + file.filename().string());
   }
   // Mat_Close flushes the file: its result is the last write's.
-  if (Mat_Close(mat.release()) != 0) fail(final_name, "cannot close " + file.filename().string());
+  if (matio.Close(mat.release()) != 0) fail(final_name, "cannot close " + file.filename().string());
   // As for every file of a batch: the rename must publish data that is on disk.
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0 || (::fsync(fd) != 0 && errno != EINVAL)) {
