@@ -25,7 +25,6 @@ set_target_properties(trackline_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(trackline_python PRIVATE trackline_scenario trackline_output trackline_study trackline_warnings)
-target_compile_definitions(trackline_python PRIVATE TRACKLINE_VERSION="${PROJECT_VERSION}")
 
 # The pure-Python files, copied into the build tree's package (re-copied when they change).
 set(TRACKLINE_PYTHON_FILES __init__.py py.typed)

@@ -37,6 +37,7 @@
 #include "trackline/sim/scenario.hpp"
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/sweep.hpp"
+#include "trackline/version.hpp"
 
 namespace py = pybind11;
 
@@ -387,7 +388,8 @@ PYBIND11_MODULE(_trackline, m) {
   using namespace trackline;
   using namespace trackline::python;
   m.doc() = "The C++ core of the trackline package (see the package `trackline` and docs/python.md).";
-  m.attr("__version__") = TRACKLINE_VERSION;
+  m.attr("__version__") = std::string(trackline::version);
+  m.attr("__revision__") = std::string(trackline::build_revision());
 
   scenario_error = PyErr_NewExceptionWithDoc(
       "trackline.ScenarioError",
@@ -510,7 +512,7 @@ PYBIND11_MODULE(_trackline, m) {
           py::gil_scoped_release release;
           const io::SweepSpec spec = file ? io::load_sweep_spec(*file) : io::parse_sweep_spec(text, name, directory);
           rows = io::run_sweep(spec, io::Shard{}, job_count(jobs));
-          summary = io::json_text(io::sweep_summary(io::sweep_info(spec, io::Shard{}, TRACKLINE_VERSION), rows));
+          summary = io::json_text(io::sweep_summary(io::sweep_info(spec, io::Shard{}, std::string(trackline::version)), rows));
           keys = spec.key_paths();
           for (const io::SweepParameter& p : spec.parameters) numbers.push_back(p.key.is_number());
         }

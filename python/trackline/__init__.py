@@ -41,6 +41,7 @@ from ._trackline import (  # noqa: F401  (re-exported)
 )
 
 __version__ = _trackline.__version__
+__revision__ = _trackline.__revision__
 
 __all__ = [
     "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep",

@@ -5,6 +5,7 @@ from typing import Literal, Optional, Union
 import numpy
 
 __version__: str
+__revision__: str
 
 class ScenarioError(ValueError):
     """An invalid scenario, override or sweep spec: the CLI's message file:line:col: key.path: problem."""

@@ -113,3 +113,12 @@ def test_notes_and_warnings():
     s = trackline.Scenario.from_dict({"initial": {"psi": 90}})
     assert any("looks like degrees" in w for w in s.warnings)
     assert any("controller.model omitted" in n for n in trackline.Scenario.from_dict({}).notes)
+
+
+def test_version_and_revision_are_the_clis(cli):
+    """One version (CMakeLists.txt's project()) and one build revision for the CLI and the module."""
+    import trackline
+
+    done = cli("--version")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == f"trackline {trackline.__version__} (git {trackline.__revision__})"
