@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "commands.hpp"
 #include "trackline/output/manifest.hpp"
@@ -111,28 +110,30 @@ io::Json read_manifest(const std::string& file, std::string_view command) {
   return manifest;
 }
 
+namespace {
+/// The value a --from manifest holds at `key_path` (its last component looked up in
+/// `object`), checked with `is_kind`; `kind` says what it must be in the message.
+const io::Json& manifest_value(const io::Json& object, const std::string& file, const std::string& key_path,
+                               bool (io::Json::*is_kind)() const noexcept, const char* kind) {
+  const auto dot = key_path.rfind('.');
+  const std::string leaf = dot == std::string::npos ? key_path : key_path.substr(dot + 1);
+  if (!object.contains(leaf)) bad_manifest(file, key_path, "missing");
+  const io::Json& value = object.at(leaf);
+  if (!(value.*is_kind)()) bad_manifest(file, key_path, std::string("must be ") + kind);
+  return value;
+}
+}  // namespace
+
 std::string manifest_string(const io::Json& object, const std::string& file, const std::string& key) {
-  const auto dot = key.rfind('.');
-  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
-  if (!object.contains(leaf)) bad_manifest(file, key, "missing");
-  if (!object.at(leaf).is_string()) bad_manifest(file, key, "must be a string");
-  return object.at(leaf).get<std::string>();
+  return manifest_value(object, file, key, &io::Json::is_string, "a string").get<std::string>();
 }
 
 bool manifest_flag(const io::Json& object, const std::string& file, const std::string& key) {
-  const auto dot = key.rfind('.');
-  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
-  if (!object.contains(leaf)) bad_manifest(file, key, "missing");
-  if (!object.at(leaf).is_boolean()) bad_manifest(file, key, "must be true or false");
-  return object.at(leaf).get<bool>();
+  return manifest_value(object, file, key, &io::Json::is_boolean, "true or false").get<bool>();
 }
 
 const io::Json& manifest_object(const io::Json& object, const std::string& file, const std::string& key) {
-  const auto dot = key.rfind('.');
-  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
-  if (!object.contains(leaf)) bad_manifest(file, key, "missing");
-  if (!object.at(leaf).is_object()) bad_manifest(file, key, "must be an object");
-  return object.at(leaf);
+  return manifest_value(object, file, key, &io::Json::is_object, "an object");
 }
 
 Scenario replay_scenario(const io::Json& manifest, const std::string& file) {
