@@ -177,6 +177,9 @@ void add_from_option(CLI::App& command, std::string& from, CLI::Option* input,
 /// Writes "trackline: <message>" to stderr: the one format of every diagnostic.
 void print_diagnostic(const std::string& message);
 
+/// `path` as stdout shows it: io::terminal_text of its text (no raw control bytes).
+[[nodiscard]] std::string shown(const std::filesystem::path& path);
+
 /// Says on stderr that `result`, a non_finite run, became non-finite, at which step and
 /// time, and that `details` (the file that records the failure) has more; `who` (e.g. the
 /// controller's display name) leads the message unless empty. Shared by run and compare.

@@ -22,7 +22,12 @@ Scenario load_scenario_reporting(const std::string& file, const std::vector<std:
   return std::move(loaded.scenario);
 }
 
-void print_diagnostic(const std::string& message) { std::cerr << "trackline: " << message << '\n'; }
+// User text (a scenario name, a key, a path) reaches stderr only escaped: no terminal control.
+void print_diagnostic(const std::string& message) {
+  std::cerr << "trackline: " << io::terminal_text(message, true) << '\n';
+}
+
+std::string shown(const std::filesystem::path& path) { return io::terminal_text(path.string()); }
 
 void report_non_finite(const RunResult& result, const std::filesystem::path& details, const std::string& who) {
   print_diagnostic((who.empty() ? "" : who + ": ") + "the run became non-finite at step " +

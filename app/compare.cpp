@@ -223,7 +223,7 @@ ExitCode compare(const CompareOptions& given) {
   const std::string table = comparison_table(runs);
   // Everything is computed; now write it, all files of the batch or none.
   io::OutputBatch batch;
-  batch.write(dir / "comparison.md", "# " + base.name + ": controllers compared\n\n" + table);
+  batch.write(dir / "comparison.md", "# " + io::terminal_text(base.name) + ": controllers compared\n\n" + table);
   const io::Json results = results_json(base.name, runs, formats.csv);
   batch.write(dir / "results.json", io::json_text(results));
   if (formats.mat) add_compare_mat(batch, dir / "results.mat", results, runs);
@@ -241,7 +241,7 @@ ExitCode compare(const CompareOptions& given) {
   batch.commit();
 
   std::cout << table;
-  std::cout << "wrote " << dir.string() << "/{comparison.md,results.json" << (formats.mat ? ",results.mat" : "")
+  std::cout << "wrote " << shown(dir) << "/{comparison.md,results.json" << (formats.mat ? ",results.mat" : "")
             << (formats.csv ? ",<controller>.csv,route.gp,signals.gp" : "")
             << (rendered ? ",route.{png,svg},signals.{png,svg}}" : "}") << '\n';
   report_route_figures(dir, rendered, options.no_figures || !formats.csv);

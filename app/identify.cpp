@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "trackline/output/report.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/sim/manoeuvre.hpp"
@@ -100,7 +101,7 @@ ExitCode run(const IdentifyOptions& options) {
     batch.commit();
   }
 
-  std::cout << scenario.name << ": Nomoto model of the " << to_string(scenario.vessel.type) << " vessel from a "
+  std::cout << io::terminal_text(scenario.name) << ": Nomoto model of the " << to_string(scenario.vessel.type) << " vessel from a "
             << options.manoeuvre << " zig-zag (" << result.samples.size() - static_cast<std::size_t>(execute)
             << " steps after the execute, sampled every " << format_number(sample_time) << " s)\n"
             << "  " << fit.formulation << '\n'
@@ -111,7 +112,7 @@ ExitCode run(const IdentifyOptions& options) {
             << "  speed        " << format_number(speed) << " m/s (at the execute)\n";
   if (!fit.warning.empty()) print_diagnostic("warning: " + fit.warning);
   if (yaml.empty()) return ExitCode::run_failed;
-  std::cout << "wrote " << (dir / "model.yaml").string() << " (paste it into a scenario, or run with --set "
+  std::cout << "wrote " << shown(dir / "model.yaml") << " (paste it into a scenario, or run with --set "
             << "controller.model.K=" << format_number(fit.K.value) << " ...)\n";
   return fit.converged ? ExitCode::success : ExitCode::run_failed;
 }

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "trackline/output/manifest.hpp"
+#include "trackline/output/report.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
@@ -152,7 +153,7 @@ ExitCode run(const ManoeuvreOptions& options) {
   batch.commit();
 
   std::ostringstream table;
-  table << scenario.name << ": " << to_string(params.type) << " of the " << to_string(scenario.vessel.type)
+  table << io::terminal_text(scenario.name) << ": " << to_string(params.type) << " of the " << to_string(scenario.vessel.type)
         << " vessel, rudder " << format_number(params.rudder / degree) << "°";
   if (params.type == ManoeuvreType::zigzag) table << ", heading change " << format_number(params.heading_change / degree) << "°";
   table << ", executed at " << format_number(params.execute_time) << " s\n";
@@ -170,8 +171,8 @@ ExitCode run(const ManoeuvreOptions& options) {
   std::vector<std::string> names;
   for (const Figure& figure : figures) names.push_back(figure.name);
   const std::string stems = names.size() == 1 ? names.front() : "{" + names.front() + "," + names.back() + "}";
-  std::cout << table.str() << "wrote " << csv.string() << ", " << (dir / "manoeuvre.json").string() << ", "
-            << (dir / (stems + ".gp")).string() << (rendered ? ", " + (dir / (stems + ".{png,svg}")).string() : "")
+  std::cout << table.str() << "wrote " << shown(csv) << ", " << shown(dir / "manoeuvre.json") << ", "
+            << shown(dir / (stems + ".gp")) << (rendered ? ", " + shown(dir / (stems + ".{png,svg}")) : "")
             << '\n';
   report_figures(dir, names, rendered, options.no_figures);
   return ExitCode::success;

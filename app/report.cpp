@@ -244,7 +244,7 @@ ExitCode report(const ReportOptions& options) {
       print_diagnostic("note: " + f.name + ": no figure: " + f.note);
     }
   }
-  std::cout << "wrote " << (dir / "report.html").string() << " (" << shown << " of " << page.figures.size()
+  std::cout << "wrote " << cli::shown(dir / "report.html") << " (" << shown << " of " << page.figures.size()
             << (page.figures.size() == 1 ? " figure" : " figures") << (page.manifest ? ", the manifest" : "")
             << ")\n";
   return ExitCode::success;

@@ -297,7 +297,7 @@ ExitCode reproduce(const ReproduceOptions& options) {
   std::cout << "wall time: " << seconds(end - start) << " s (" << outputs.size() << " runs on " << options.jobs
             << (options.jobs == 1 ? " thread: " : " threads: ") << seconds(simulated - start) << " s; writing"
             << (rendered ? " and figures: " : ": ") << seconds(end - simulated) << " s)\n";
-  std::cout << "wrote " << dir.string() << "/{table2.md,results.json,case*.csv,printed/case*.csv,figure{4,5,6}.gp"
+  std::cout << "wrote " << shown(dir) << "/{table2.md,results.json,case*.csv,printed/case*.csv,figure{4,5,6}.gp"
             << (rendered ? ",figure{4,5,6}.png,figure{4,5,6}.svg}" : "}") << '\n';
   report_figures(dir, names, rendered, options.no_figures);
   return ExitCode::success;

@@ -114,11 +114,11 @@ ExitCode run(const RunOptions& given) {
   batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
 
   std::cout << io::summary_text(scenario, result);
-  std::cout << "wrote " << (formats.csv ? (dir / "trajectory.csv").string() + ", " : "")
-            << (dir / "summary.json").string()
-            << (formats.mat ? ", " + (dir / "trajectory.mat").string() : "")
-            << (formats.csv ? ", " + (dir / "{route,signals}.gp").string() : "")
-            << (rendered ? ", " + (dir / "{route,signals}.{png,svg}").string() : "") << '\n';
+  std::cout << "wrote " << (formats.csv ? shown(dir / "trajectory.csv") + ", " : "")
+            << shown(dir / "summary.json")
+            << (formats.mat ? ", " + shown(dir / "trajectory.mat") : "")
+            << (formats.csv ? ", " + shown(dir / "{route,signals}.gp") : "")
+            << (rendered ? ", " + shown(dir / "{route,signals}.{png,svg}") : "") << '\n';
   report_route_figures(dir, rendered, options.no_figures || failed || !formats.csv);
   if (failed) {
     report_non_finite(result, dir / "summary.json");

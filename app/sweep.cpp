@@ -87,7 +87,9 @@ SweepSetup set_up(const SweepOptions& given) {
     replay_output_options(recorded, given.from, setup.options.no_figures, setup.options.format);
     setup.options.shard = manifest_string(options, given.from, "options.shard");
     if (!io::parse_shard(setup.options.shard))
-      throw io::ScenarioError(given.from, 0, 0, "options.shard", "'" + setup.options.shard + "' is not K/N with 0 <= K < N");
+      throw io::ScenarioError(given.from, 0, 0, "options.shard",
+                              "'" + setup.options.shard + "' is not K/N with 0 <= K < N <= " +
+                                  std::to_string(io::max_sweep_shards));
     const io::Json& spec = manifest_object(recorded, given.from, "spec");
     const std::string file = manifest_string(spec, given.from, "spec.file");
     setup.options.spec = file;
@@ -120,7 +122,7 @@ ExitCode sweep(const SweepOptions& given) {
   // Fail on an unusable output directory before spending time on the runs.
   io::ensure_directory(dir);
 
-  std::cout << "sweep " << options.spec << ": " << spec.case_count() << " cases x " << spec.controllers.size()
+  std::cout << "sweep " << shown(options.spec) << ": " << spec.case_count() << " cases x " << spec.controllers.size()
             << " controllers (" << design_text(spec) << ")";
   if (shard.count > 1) std::cout << ", shard " << options.shard;
   std::cout << std::endl;
@@ -142,7 +144,8 @@ CLI::Validator shard_syntax() {
   return CLI::Validator(
       [](const std::string& text) -> std::string {
         if (io::parse_shard(text)) return {};
-        return "'" + text + "' is not K/N with whole numbers 0 <= K < N (K is 0-based, e.g. 0/4 ... 3/4)";
+        return "'" + text + "' is not K/N with whole numbers 0 <= K < N <= " + std::to_string(io::max_sweep_shards) +
+               " (K is 0-based, e.g. 0/4 ... 3/4)";
       },
       "", "shard");
 }
@@ -177,7 +180,7 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
                                    io::Align::right, io::Align::right, io::Align::right});
   std::string names;
   for (const fs::path& f : outputs.files) names += (names.empty() ? "" : ",") + f.filename().string();
-  std::cout << "\nwrote " << dir.string() << "/{" << names << "}\n";
+  std::cout << "\nwrote " << shown(dir) << "/{" << names << "}\n";
   if (!gnuplot && !no_figures)
     print_diagnostic("gnuplot not found: figure not rendered; install gnuplot-nox and run: gnuplot " +
                      outputs.script.string());

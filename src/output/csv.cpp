@@ -36,6 +36,28 @@ char* write_number(char* first, double value) noexcept {
 
 }  // namespace
 
+void append_csv_cell(std::string& out, std::string_view cell) {
+  std::string neutral;
+  if (!cell.empty() && std::string_view("=+-@\t\r").find(cell.front()) != std::string_view::npos) {
+    double number = 0.0;
+    const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), number);
+    if (ec != std::errc() || end != cell.data() + cell.size()) {
+      neutral = "'" + std::string(cell);
+      cell = neutral;
+    }
+  }
+  if (cell.find_first_of(",\"\n\r") == std::string_view::npos) {
+    out += cell;
+    return;
+  }
+  out += '"';
+  for (const char c : cell) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
 CsvTable::CsvTable(std::vector<std::string> columns) : columns_(columns.size()) {
   if (columns.empty()) throw std::invalid_argument("CsvTable needs at least one column");
   for (std::size_t i = 0; i < columns.size(); ++i) {

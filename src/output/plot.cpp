@@ -18,6 +18,7 @@
 #include "trackline/guidance/waypoint_route.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
+#include "trackline/output/report.hpp"
 
 extern char** environ;
 
@@ -26,14 +27,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A gnuplot single-quoted string literal; inside one, '' stands for a quote.
-std::string quote(std::string_view text) {
-  std::string out = "'";
-  for (char c : text) {
-    if (c == '\'') out += '\'';
-    out += c;
-  }
-  return out + "'";
+/// gnuplot_string (the one quoting of text in the scripts).
+std::string quote(std::string_view text) { return gnuplot_string(text); }
+
+/// One line of a script comment holding `text`: its control bytes escaped as on a terminal
+/// (a newline would end the comment and start a command), and never ending in a backslash,
+/// which would make gnuplot read the next line as part of the comment.
+std::string comment_line(std::string_view text) {
+  std::string s = "# " + terminal_text(text);
+  if (s.back() == '\\') s += ' ';
+  return s + "\n";
 }
 
 /// A rectangle in screen coordinates (0..1 of the canvas).
@@ -121,8 +124,8 @@ std::string inset(const PaperFigure& figure, const Panel& panel, const Box& box,
 /// with their defaults (data1.. = `data`, png and svg = `base`/<name>.png, .svg).
 std::string preamble(const std::string& title, const std::string& name, const std::vector<fs::path>& data,
                      const fs::path& base) {
-  std::string s = "# " + title + "\n";
-  s += "# Written by trackline. Render again with: gnuplot " + (base / (name + ".gp")).string() + "\n";
+  std::string s = comment_line(title);
+  s += comment_line("Written by trackline. Render again with: gnuplot " + shell_word((base / (name + ".gp")).string()));
   s += "# Every file name below is a variable; override one with gnuplot -e \"png='other.png'\".\n";
   for (std::size_t i = 0; i < data.size(); ++i) {
     const std::string v = curve_variable(i);
@@ -136,6 +139,50 @@ std::string preamble(const std::string& title, const std::string& name, const st
 }  // namespace
 
 std::string curve_variable(std::size_t index) { return "data" + std::to_string(index + 1); }
+
+std::string gnuplot_string(std::string_view text) {
+  // Single quotes: gnuplot expands nothing inside them (no `command`, no @macro, no
+  // backslash escape), unlike double quotes. A control byte cannot stand inside one (a
+  // newline would end the string and the line, and the rest would run as a command), so it
+  // is a double-quoted octal escape "\ooo" (digits only: nothing to expand) joined on with
+  // gnuplot's `.`; so is a quote, since gnuplot 5.4 reads a doubled quote at the start of
+  // a string as the empty string (a lone quote, four quotes, is a syntax error there). NUL,
+  // which would end gnuplot's C string, is the visible text \0.
+  std::string out;
+  bool open = false;  // inside a single-quoted run
+  const auto join = [&] {
+    if (!out.empty()) out += " . ";
+  };
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c != 0 && (c < 0x20 || c == 0x7f || c == '\'')) {
+      if (open) out += '\'';
+      open = false;
+      join();
+      static constexpr char octal[] = "01234567";
+      out += "\"\\";
+      out += octal[(c >> 6) & 7];
+      out += octal[(c >> 3) & 7];
+      out += octal[c & 7];
+      out += '"';
+      continue;
+    }
+    if (!open) {
+      join();
+      out += '\'';
+      open = true;
+    }
+    out += c == 0 ? std::string_view("\\0") : std::string_view(&ch, 1);
+  }
+  if (open) out += '\'';
+  return out.empty() ? "''" : out;
+}
+
+std::string shell_word(std::string_view text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
 
 std::string gnuplot_script(const PaperFigure& figure, const fs::path& dir) {
   if (figure.curves.empty() || figure.curves.size() > 4)

@@ -27,11 +27,78 @@ std::string format_short(double value, int digits) {
   return buffer;
 }
 
+namespace {
+
+/// The length of the valid UTF-8 sequence at the start of `text` (1 to 4), or 0 if it does
+/// not start with one (a stray continuation byte, an overlong form, a surrogate, > U+10FFFF,
+/// a truncated sequence).
+std::size_t utf8_sequence(std::string_view text) noexcept {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(0);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;   // overlong
+    if (lead == 0xED) high = 0x9F;  // surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;   // overlong
+    if (lead == 0xF4) high = 0x8F;  // > U+10FFFF
+  } else {
+    return 0;
+  }
+  if (text.size() < length || byte(1) < low || byte(1) > high) return 0;
+  for (std::size_t i = 2; i < length; ++i)
+    if (byte(i) < 0x80 || byte(i) > 0xBF) return 0;
+  return length;
+}
+
+void append_hex(std::string& out, const char* prefix, unsigned value) {
+  static constexpr char digits[] = "0123456789abcdef";
+  out += prefix;
+  out += digits[(value >> 4) & 0xf];
+  out += digits[value & 0xf];
+}
+
+}  // namespace
+
+std::string terminal_text(std::string_view text, bool keep_newlines) {
+  std::string out;
+  out.reserve(text.size());
+  while (!text.empty()) {
+    const auto c = static_cast<unsigned char>(text.front());
+    const std::size_t length = utf8_sequence(text);
+    if (length == 0) {
+      append_hex(out, "\\x", c);
+    } else if (length == 2 && c == 0xC2 && static_cast<unsigned char>(text[1]) < 0xA0) {
+      append_hex(out, "\\u00", static_cast<unsigned char>(text[1]));  // C1 control
+    } else if (length > 1) {
+      out.append(text.substr(0, length));
+    } else if (c == '\n') {
+      out += keep_newlines ? "\n" : "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      append_hex(out, "\\x", c);
+    } else {
+      out += static_cast<char>(c);
+    }
+    text.remove_prefix(length == 0 ? 1 : length);
+  }
+  return out;
+}
+
 std::string summary_text(const Scenario& scenario, const RunResult& result) {
   const Metrics& m = result.metrics;
   constexpr double degrees = 180.0 / std::numbers::pi;
   std::vector<std::pair<std::string, std::string>> lines{
-      {"scenario", scenario.name},
+      {"scenario", terminal_text(scenario.name)},
       {"controller", std::string(display_name(scenario.controller.type))},
       {"status", std::string(to_string(result.status))},
       {"steps", std::to_string(result.steps) + " of h = " + format_short(scenario.simulation.step) + " s (" +
@@ -74,8 +141,23 @@ std::size_t display_width(const std::string& s) {
 
 }  // namespace
 
-std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
-                           const std::vector<Align>& align) {
+std::string markdown_table(const std::vector<std::string>& given_header,
+                           const std::vector<std::vector<std::string>>& given_rows, const std::vector<Align>& align) {
+  // A cell is one cell on one line whatever it holds: control bytes escaped as on a
+  // terminal, a '|' as markdown's "\|".
+  const auto cell = [](const std::string& text) {
+    std::string out;
+    for (const char c : terminal_text(text)) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+  };
+  std::vector<std::string> header;
+  for (const std::string& h : given_header) header.push_back(cell(h));
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(given_rows.size());
+  for (const auto& given : given_rows) {
+    rows.emplace_back();
+    for (const std::string& c : given) rows.back().push_back(cell(c));
+  }
   std::vector<std::size_t> width(header.size(), 3);  // markdown needs at least "---"
   for (std::size_t c = 0; c < header.size(); ++c) width[c] = std::max(width[c], display_width(header[c]));
   for (const auto& row : rows) {

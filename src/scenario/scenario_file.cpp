@@ -115,29 +115,52 @@ struct KeyPath {
   std::size_t index = 0;
 };
 
+/// `text` without the spaces and tabs around it.
+std::string trimmed(std::string_view text) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  while (!text.empty() && blank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && blank(text.back())) text.remove_suffix(1);
+  return std::string(text);
+}
+
+/// Splits a key path into segments. Spaces around the dots and brackets and leading zeros of
+/// the index are not part of the key: "sine [00] . amplitude" is "sine[0].amplitude", so
+/// that every spelling of one key is one key (canonical_key_path).
 KeyPath split_key_path(const std::string& path, const Origin& origin) {
   KeyPath parsed;
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = path.find('.', start);
-    std::string segment = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    std::string segment = trimmed(std::string_view(path).substr(start, dot == std::string::npos ? std::string::npos : dot - start));
     if (segment.empty()) fail(origin, path, "empty key in the key path");
     if (const std::size_t open = segment.find('['); open != std::string::npos) {
-      const std::string digits = segment.substr(open + 1, segment.size() - open - 2);
+      const std::string digits =
+          segment.back() == ']' && segment.size() >= open + 2 ? trimmed(std::string_view(segment).substr(open + 1, segment.size() - open - 2)) : std::string();
       std::size_t index = 0;
       const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (open == 0 || segment.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
+      const std::string name = trimmed(std::string_view(segment).substr(0, open));
+      if (name.empty() || segment.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
         fail(origin, path, "'" + segment + "' is not key[index] with a non-negative whole index");
       if (parsed.indexed_segment) fail(origin, path, "only one [index] is allowed in a key path");
       parsed.indexed_segment = parsed.segments.size();
       parsed.index = index;
-      segment.resize(open);
+      segment = name;
     }
     parsed.segments.push_back(std::move(segment));
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
   return parsed;
+}
+
+/// The one spelling of a split key path: "a.b[2].c".
+std::string joined_key_path(const KeyPath& key) {
+  std::string out;
+  for (std::size_t i = 0; i < key.segments.size(); ++i) {
+    out = join(out, key.segments[i]);
+    if (key.indexed_segment == i) out += '[' + std::to_string(key.index) + ']';
+  }
+  return out;
 }
 
 /// What setting one value needs besides the value: where the setting was given (for
@@ -354,13 +377,26 @@ class Reader {
 
 constexpr std::string_view kDesignModelPath = "controller.model";
 
-/// Double-quoted YAML string: every string reads back as itself.
+/// Double-quoted YAML string: every string reads back as itself, and none holds a raw
+/// control character (check prints it on a terminal): C1 controls (U+0080..U+009F, among
+/// them NEL, which YAML takes as a line break) as \xHH and U+2028, U+2029 (YAML line breaks
+/// too) as \uHHHH.
 std::string quote(std::string_view text) {
   static constexpr char hex[] = "0123456789ABCDEF";
   std::string quoted = "\"";
-  for (const char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
+    const auto next = [&](std::size_t k) { return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0u; };
+    if (byte == 0xC2 && next(1) >= 0x80 && next(1) <= 0x9F) {
+      quoted += "\\x";
+      quoted += hex[next(1) >> 4];
+      quoted += hex[next(1) & 0xf];
+      ++i;
+    } else if (byte == 0xE2 && next(1) == 0x80 && (next(2) == 0xA8 || next(2) == 0xA9)) {
+      quoted += next(2) == 0xA8 ? "\\u2028" : "\\u2029";
+      i += 2;
+    } else if (c == '"' || c == '\\') {
       quoted += '\\';
       quoted += c;
     } else if (c == '\n') {
@@ -695,6 +731,7 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
   path.erase(path.begin(), std::find_if_not(path.begin(), path.end(), space));
   if (path.empty()) fail(origin, "", "expected key.path=value, got no key path");
   const KeyPath key = split_key_path(path, origin);
+  path = joined_key_path(key);  // messages name the key by its one spelling
 
   YAML::Node value;
   try {
@@ -861,7 +898,7 @@ ScenarioTemplate::Key ScenarioTemplate::key(const std::string& path) const {
   const KeyPath parsed = split_key_path(path, origin);
   Access<Scenario> access = locate_in(state_->scenario, parsed, 0, "", origin);
   Key key;
-  key.path_ = path;
+  key.path_ = joined_key_path(parsed);
   key.number_ = access.number;
   key.access_ = std::make_shared<const Key::Access>(Key::Access{std::move(access)});
   return key;
@@ -892,6 +929,10 @@ LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
   warn_about_incomplete_sines(state_->parse, warnings, loaded.scenario);
   for (auto& [path, warning] : warnings) loaded.warnings.push_back(std::move(warning));
   return loaded;
+}
+
+std::string canonical_key_path(const std::string& path) {
+  return joined_key_path(split_key_path(path, Origin{"--set " + path, 0, 0}));
 }
 
 LoadedScenario parse_scenario(std::string_view text, const std::string& file_name,

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "trackline/core/error.hpp"
+#include "trackline/output/report.hpp"
 
 namespace trackline {
 
@@ -607,7 +608,9 @@ std::string nomoto_model_yaml(const NomotoFit& fit, double speed_m_per_s, std::s
     std::size_t start = 0;
     while (start <= text.size()) {
       const std::size_t end = std::min(text.find('\n', start), text.size());
-      y << "# " << text.substr(start, end - start) << '\n';
+      // A carriage return or another control byte within a line is escaped: YAML would
+      // take a CR as a line break, and the rest of the line would be read as YAML.
+      y << "# " << io::terminal_text(text.substr(start, end - start)) << '\n';
       if (end == text.size()) break;
       start = end + 1;
     }

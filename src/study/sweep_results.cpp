@@ -8,6 +8,7 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
+#include "trackline/output/csv.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
@@ -23,19 +24,8 @@ constexpr std::string_view kShardFormat = "trackline-sweep-shard/1";
 constexpr std::array kStatuses{CaseStatus::converged, CaseStatus::not_converged, CaseStatus::non_finite,
                                CaseStatus::invalid};
 
-/// RFC 4180: a cell with a comma, quote or line break is quoted, quotes doubled.
-void append_cell(std::string& out, std::string_view cell) {
-  if (cell.find_first_of(",\"\n\r") == std::string_view::npos) {
-    out += cell;
-    return;
-  }
-  out += '"';
-  for (const char c : cell) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-}
+/// One text cell of cases.csv (csv.hpp's one writer of text cells).
+void append_cell(std::string& out, std::string_view cell) { append_csv_cell(out, cell); }
 
 /// The metric `name` of the non-failed rows of `controller` whose value is finite.
 std::vector<double> metric_values(const std::vector<CaseRow>& rows, ControllerType controller, std::size_t metric) {
@@ -375,6 +365,17 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
   info.shard = Shard{count("shard"), count("shards")};
   if (info.shard.count == 0 || info.shard.index >= info.shard.count)
     throw bad("shard", shard_text(info.shard) + " is not K/N with 0 <= K < N");
+  // The limits the sweep itself has (sweep.hpp): merge allocates per shard and per run.
+  if (info.shard.count > max_sweep_shards)
+    throw bad("shards", std::to_string(info.shard.count) + " is more than the limit of " +
+                            std::to_string(max_sweep_shards) + " shards");
+  std::size_t runs = 0;
+  if (info.cases > max_sweep_cases || __builtin_mul_overflow(info.cases, info.controllers.size(), &runs) ||
+      runs > max_sweep_runs(info.parameters.size()))
+    throw bad("cases", std::to_string(info.cases) + " cases x " + std::to_string(info.controllers.size()) +
+                           " controllers exceed the limit of " + std::to_string(max_sweep_runs(info.parameters.size())) +
+                           " runs for a sweep of " + std::to_string(info.parameters.size()) +
+                           (info.parameters.size() == 1 ? " key" : " keys"));
   return {info, count("rows")};
 }
 

@@ -1,6 +1,7 @@
 // Running a sweep: one case with one controller, and all of them through parallel_for.
 #include <atomic>
 #include <limits>
+#include <stdexcept>
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/scenario_file.hpp"
@@ -64,10 +65,23 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
 std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsigned jobs,
                                const std::function<void(const SweepProgress&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::size_t> cases;
-  for (std::size_t i = shard.index; i < spec.case_count(); i += shard.count) cases.push_back(i);
+  // The shard's size is checked before anything is allocated: a spec built past
+  // parse_sweep_spec's limits must not be expanded case by case until memory runs out.
+  const std::size_t count = spec.case_count();
+  const std::size_t in_shard =
+      shard.count == 0 || shard.index >= count ? 0 : (count - shard.index - 1) / shard.count + 1;
   const std::size_t per_case = spec.controllers.size();
-  const std::size_t runs = cases.size() * per_case;
+  std::size_t runs = 0;
+  if (__builtin_mul_overflow(in_shard, per_case, &runs) || runs > max_sweep_runs(spec.parameters.size()))
+    throw std::length_error("run_sweep: " + std::to_string(in_shard) + " cases x " + std::to_string(per_case) +
+                            " controllers exceed max_sweep_runs = " +
+                            std::to_string(max_sweep_runs(spec.parameters.size())));
+  std::vector<std::size_t> cases;
+  cases.reserve(in_shard);
+  // i += N must not wrap: a huge N (which parse_shard refuses) would otherwise come round
+  // below the case count and run cases of other shards, in reverse.
+  for (std::size_t i = shard.index; i < count; i = count - i > shard.count ? i + shard.count : count)
+    cases.push_back(i);
   std::vector<CaseRow> rows(runs);
 
   std::atomic<std::size_t> cases_done{0};

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -17,9 +18,6 @@
 namespace trackline::io {
 namespace {
 
-/// Cases beyond this are certainly a mistake (a grid whose product overflows, a typo in
-/// `cases`): at ~10 ms a run they would take months.
-constexpr std::size_t kMaxCases = 1'000'000'000;
 
 using detail::Origin;
 using detail::YamlEntry;
@@ -116,6 +114,76 @@ ScenarioTemplate::Key check_key_path(const Base& base, const std::string& prefix
   }
 }
 
+/// `e`'s key path under `section` in its one spelling (canonical_key_path); a malformed one
+/// is reported at its place in the spec.
+std::string canonical_in(const YamlEntry& e, const std::string& section) {
+  try {
+    return canonical_key_path(e.key);
+  } catch (const ScenarioError& error) {
+    fail(e.origin, section + "." + e.key, error.problem());
+  }
+}
+
+/// A key the spec names: its spelling there, its section and its place.
+struct KeyClaim {
+  std::string spelling;
+  std::string section;
+  Origin origin;
+};
+/// The spec's keys by their one spelling.
+using KeyClaims = std::map<std::string, KeyClaim, std::less<>>;
+
+/// `key` (spelt `spelling` in `section` at `at`) as a key of the spec: refused if the spec
+/// already names it (in any spelling) or a key within it, which this one, applied later,
+/// would silently replace.
+void claim(KeyClaims& claims, const std::string& key, const std::string& spelling, const std::string& section,
+           const Origin& at) {
+  const std::string where = section + "." + key;
+  const auto named = [](const KeyClaim& c) {
+    return c.section + "." + c.spelling + " (line " + std::to_string(c.origin.line) + ")";
+  };
+  if (const auto same = claims.find(key); same != claims.end()) {
+    if (same->second.spelling == spelling)
+      fail(at, where, "is also given in " + same->second.section + " (line " + std::to_string(same->second.origin.line) + ")");
+    fail(at, where,
+         "'" + spelling + "' and " + named(same->second) + " are two spellings of one key, " + key +
+             ": give it once");
+  }
+  // A key it lies within is no conflict: the keys apply in the spec's order (set, then the
+  // varied ones), so `set: {disturbance.sine: [...]}` and then a varied
+  // disturbance.sine[0].amplitude refine the list set first.
+  // A key within it: the claims that start with it and a '.' or a '[' (sorted, they follow it).
+  for (const char next : {'.', '['}) {
+    const std::string prefix = key + next;
+    if (const auto inner = claims.lower_bound(prefix); inner != claims.end() && inner->first.starts_with(prefix))
+      fail(at, where,
+           "contains " + named(inner->second) + ", which it would override (given later, the outer key replaces "
+           "it whole): give the outer key first, or one of them");
+  }
+  claims.emplace(key, KeyClaim{spelling, section, at});
+}
+
+/// Claims the leaves of a `set` entry: a mapping value sets only the keys it gives (so
+/// `set: {controller: {k: 1}}` claims controller.k), anything else (a number, a text, a list,
+/// which replaces the whole list) claims the key itself.
+void claim_leaves(KeyClaims& claims, const YAML::Node& value, const std::string& key, const std::string& spelling,
+                  const std::string& section, const Origin& at) {
+  if (!value.IsMap() || value.size() == 0) {
+    claim(claims, key, spelling, section, at);
+    return;
+  }
+  for (const auto& item : value) {
+    const std::string name = item.first.IsScalar() ? item.first.Scalar() : std::string("?");
+    std::string inner;
+    try {
+      inner = canonical_key_path(key + "." + name);
+    } catch (const ScenarioError& error) {
+      fail(at, section + "." + spelling, error.problem());
+    }
+    claim_leaves(claims, item.second, inner, spelling + "." + name, section, at);
+  }
+}
+
 /// The value of a distribution's key that names one number.
 Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const std::string& path, double base_value) {
   static constexpr std::array<std::string_view, 4> kinds{"uniform", "normal", "uniform_relative", "normal_relative"};
@@ -182,8 +250,11 @@ double Distribution::sample(Random& random) const noexcept {
 
 std::size_t SweepSpec::case_count() const noexcept {
   if (design == Design::monte_carlo) return monte_carlo_cases;
+  // parse_sweep_spec kept the product <= max_sweep_cases; a spec built otherwise whose
+  // product would wrap counts as the largest size_t rather than a small wrapped number.
   std::size_t n = 1;
-  for (const SweepParameter& p : parameters) n *= p.values.size();
+  for (const SweepParameter& p : parameters)
+    if (__builtin_mul_overflow(n, p.values.size(), &n)) return std::numeric_limits<std::size_t>::max();
   return n;
 }
 
@@ -250,11 +321,17 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
   Base base;
   base.file = spec.base_file.string();
   base.text = base_text ? std::string(*base_text) : detail::read_text_file(spec.base_file, "scenario", scenario_max_bytes);
+  // Every key the spec names (set's leaves, grid's and draws' keys) in its one spelling:
+  // two spellings of one key, or a key and a key within it, would let one silently
+  // override the other, and cases.csv would list values that never ran.
+  KeyClaims claims;
   if (const YamlEntry* set = find("set")) {
     for (const auto& e : r.entries(set->value, set->origin, "set", {})) {
-      if (e.key == "controller.type")
+      const std::string key = canonical_in(e, "set");
+      if (key == "controller.type")
         fail(e.origin, "set.controller.type", "the controllers are given by 'controllers', not set");
-      base.overrides.push_back(e.key + "=" + flow_yaml(e.value));
+      claim_leaves(claims, e.value, key, e.key, "set", e.origin);
+      base.overrides.push_back(key + "=" + flow_yaml(e.value));
       base.marks.push_back(e.origin);
     }
   }
@@ -294,19 +371,28 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
   if (grid && monte_carlo) fail(monte_carlo->origin, "monte_carlo", "give either grid or monte_carlo, not both");
   if (!grid && !monte_carlo) fail(r.at(root.Mark()), "", "missing: grid or monte_carlo, the cases to run");
 
-  // A key both set and varied would be varied silently over the set value.
-  const auto check_not_set = [&](const YamlEntry& e, const std::string& where) {
-    for (std::size_t i = 0; i < base.overrides.size(); ++i)
-      if (base.overrides[i].starts_with(e.key + "="))
-        fail(e.origin, where, "is also given in set (line " + std::to_string(base.marks[i].line) + ")");
+  // A key both set and varied (or varied twice) would be varied silently over the other.
+  const auto check_not_set = [&](const YamlEntry& e, const std::string& section, const std::string& key) {
+    claim(claims, key, e.key, section, e.origin);
+  };
+  // cases x controllers runs are held in memory as rows: at most max_sweep_runs(keys).
+  const auto check_runs = [&](const Origin& at, const std::string& where, std::size_t cases_so_far, std::size_t keys) {
+    std::size_t runs = 0;
+    if (__builtin_mul_overflow(cases_so_far, spec.controllers.size(), &runs) || runs > max_sweep_runs(keys))
+      fail(at, where,
+           std::to_string(cases_so_far) + " cases x " + std::to_string(spec.controllers.size()) +
+               " controllers exceed the limit of " + std::to_string(max_sweep_runs(keys)) + " runs for a sweep of " +
+               std::to_string(keys) + (keys == 1 ? " key" : " keys") + " (its rows must fit in " +
+               std::to_string(sweep_memory_bytes / 1'000'000'000) + " GB of memory, docs/sweep.md)");
   };
   std::size_t cases = 1;
   if (grid) {
     spec.design = SweepSpec::Design::grid;
     for (const auto& e : r.entries(grid->value, grid->origin, "grid", {})) {
-      const std::string where = "grid." + e.key;
-      check_not_set(e, where);
-      SweepParameter p{e.key, check_key_path(base, "grid", e.key, e.origin), {}, {}};
+      const std::string key_path = canonical_in(e, "grid");
+      const std::string where = "grid." + key_path;
+      check_not_set(e, "grid", key_path);
+      SweepParameter p{key_path, check_key_path(base, "grid", key_path, e.origin), {}, {}};
       for (const auto& item : r.list(e.value, e.origin, where)) {
         const std::string& item_path = item.key;
         if (p.key.is_number()) {
@@ -323,9 +409,12 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
         p.values.push_back(value);
       }
       if (p.values.empty()) fail(r.at_value(e.value, e.origin), where, "the list is empty");
-      if (cases > kMaxCases / p.values.size())
-        fail(e.origin, where, "the grid has more than " + std::to_string(kMaxCases) + " cases");
-      cases *= p.values.size();
+      if (__builtin_mul_overflow(cases, p.values.size(), &cases) || cases > max_sweep_cases)
+        fail(e.origin, where,
+             "the grid has more than " + std::to_string(max_sweep_cases) +
+                 " cases (the limit that keeps a sweep's rows within " +
+                 std::to_string(sweep_memory_bytes / 1'000'000'000) + " GB of memory, docs/sweep.md)");
+      check_runs(e.origin, where, cases, spec.parameters.size() + 1);
       spec.parameters.push_back(std::move(p));
     }
   } else {
@@ -333,19 +422,22 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
     static constexpr std::array<std::string_view, 3> keys{"seed", "cases", "draws"};
     const auto mc = r.entries(monte_carlo->value, monte_carlo->origin, "monte_carlo", keys);
     bool has_seed = false, has_cases = false, has_draws = false;
+    const YamlEntry* cases_entry = nullptr;
     for (const auto& e : mc) {
       if (e.key == "seed") {
         spec.seed = r.whole(e.value, e.origin, "monte_carlo.seed", 0, std::numeric_limits<std::uint64_t>::max());
         has_seed = true;
       } else if (e.key == "cases") {
-        spec.monte_carlo_cases = r.whole(e.value, e.origin, "monte_carlo.cases", 1, kMaxCases);
+        spec.monte_carlo_cases = r.whole(e.value, e.origin, "monte_carlo.cases", 1, max_sweep_cases);
+        cases_entry = &e;
         has_cases = true;
       } else {
         has_draws = true;
         for (const auto& d : r.entries(e.value, e.origin, "monte_carlo.draws", {})) {
-          const std::string where = "monte_carlo.draws." + d.key;
-          check_not_set(d, where);
-          ScenarioTemplate::Key key = check_key_path(base, "monte_carlo.draws", d.key, d.origin);
+          const std::string key_path = canonical_in(d, "monte_carlo.draws");
+          const std::string where = "monte_carlo.draws." + key_path;
+          check_not_set(d, "monte_carlo.draws", key_path);
+          ScenarioTemplate::Key key = check_key_path(base, "monte_carlo.draws", key_path, d.origin);
           // The base value is the resolved one: an omitted design model's is the vessel's.
           const SweepValue base_value = key.value_in(base.loaded.scenario);
           if (!key.is_number())
@@ -353,7 +445,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
                  "is not a number ('" + std::get<std::string>(base_value) +
                      "'): draw numbers only; a grid can list other values");
           const Distribution distribution = read_distribution(r, d, where, std::get<double>(base_value));
-          spec.parameters.push_back(SweepParameter{d.key, std::move(key), {}, distribution});
+          spec.parameters.push_back(SweepParameter{key_path, std::move(key), {}, distribution});
         }
       }
     }
@@ -361,6 +453,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
         {{has_seed, "seed"}, {has_cases, "cases"}, {has_draws, "draws"}}};
     for (const auto& [has, key] : required)
       if (!has) fail(monte_carlo->origin, "monte_carlo." + std::string(key), "missing");
+    check_runs(cases_entry->origin, "monte_carlo.cases", spec.monte_carlo_cases, spec.parameters.size());
   }
 
   // The note the scenario parser gives for an omitted design model matters more here: a
@@ -391,7 +484,7 @@ std::optional<Shard> parse_shard(std::string_view text) noexcept {
   };
   Shard shard;
   if (!whole(text.substr(0, slash), shard.index) || !whole(text.substr(slash + 1), shard.count)) return std::nullopt;
-  if (shard.count == 0 || shard.index >= shard.count) return std::nullopt;
+  if (shard.count == 0 || shard.index >= shard.count || shard.count > max_sweep_shards) return std::nullopt;
   return shard;
 }
 

@@ -111,7 +111,7 @@ trackline_cli_test(sweep_unknown_key_path CODE 65 ARGS sweep ${F}/sweep_bad_key_
   STDERR_HAS "sweep_bad_key_path.yaml:7:5: monte_carlo.draws.vessel.Kx: unknown key (did you mean 'K'?)"
   ABSENT out)
 trackline_cli_test(sweep_wrong_type CODE 65 ARGS sweep ${F}/sweep_bad_type.yaml --out out
-  STDERR_HAS "sweep_bad_type.yaml:5:10: monte_carlo.cases: expected a whole number from 1 to 1000000000, got 'twelve'"
+  STDERR_HAS "sweep_bad_type.yaml:5:10: monte_carlo.cases: expected a whole number from 1 to 500000, got 'twelve'"
   ABSENT out)
 trackline_cli_test(sweep_missing_base CODE 66 ARGS sweep ${F}/sweep_missing_base.yaml --out out
   STDERR_HAS "cannot read scenario" "no_such_base.yaml" "No such file or directory" ABSENT out)

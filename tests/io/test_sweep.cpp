@@ -171,7 +171,7 @@ TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
       {"monte_carlo: {seed: -1, cases: 1, draws: {}}\n",
        "spec.yaml:2:21: monte_carlo.seed: expected a whole number from 0 to 18446744073709551615, got '-1'"},
       {"monte_carlo: {seed: 1, cases: 0, draws: {}}\n",
-       "spec.yaml:2:31: monte_carlo.cases: expected a whole number from 1 to 1000000000, got '0'"},
+       "spec.yaml:2:31: monte_carlo.cases: expected a whole number from 1 to 500000, got '0'"},
       {"monte_carlo: {seed: 1, draws: {}}\n", "spec.yaml:2:1: monte_carlo.cases: missing"},
       {"monte_carlo: {seed: 1, cases: 2, draws: {name: {uniform: [0, 1]}}}\n",
        "spec.yaml:2:42: monte_carlo.draws.name: is not a number ('cli-sweep-base'): draw numbers only; a grid can list "

@@ -34,6 +34,13 @@ class CsvTable {
   std::string text_;
 };
 
+/// Appends `cell` to `out` as one CSV field that reads back as one field (RFC 4180: quoted,
+/// quotes doubled, if it holds a comma, a quote or a line break) and that no spreadsheet runs
+/// as a formula: a text starting with '=', '+', '-', '@', a tab or a carriage return gets a
+/// leading "'" (OWASP's CSV-injection rule), unless it is a number ("-1.5", "-inf" stay).
+/// The one writer of a text cell in trackline's CSV files (sweep cases.csv).
+void append_csv_cell(std::string& out, std::string_view cell);
+
 /// Collects the samples of a run. Its capacity is reserved up front from the number of
 /// steps, so recording inside the simulation loop never allocates.
 class TrajectoryRecorder {

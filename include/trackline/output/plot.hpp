@@ -42,6 +42,17 @@ struct PaperFigure {
   int stride = 1;                   ///< plot every stride-th row (keeps the SVG small) [-]
 };
 
+/// A gnuplot string expression whose value is `text`, byte for byte (a NUL excepted, which
+/// becomes the two characters \0): single-quoted runs, in which gnuplot expands nothing,
+/// and each control byte and each quote as a double-quoted octal escape, joined by `.`,
+/// e.g. 'a' . "\012" . 'b' . "\047" . 's'. The one way every script generator writes a string (paths, titles,
+/// labels, names), so that no text can end the string or the line and run as a command.
+[[nodiscard]] std::string gnuplot_string(std::string_view text);
+
+/// `text` as one POSIX shell word in single quotes ('\'' for a quote), for the commands the
+/// scripts' comments suggest.
+[[nodiscard]] std::string shell_word(std::string_view text);
+
 /// The gnuplot variable that holds the data file of curve `index` (0-based): "data1", ...
 [[nodiscard]] std::string curve_variable(std::size_t index);
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "trackline/sim/runner.hpp"
@@ -26,6 +27,14 @@ struct RecordedRun {
 /// `value` with `digits` significant digits (printf %g), for people; files use the
 /// round-trip forms (trackline::format_number, csv.hpp, json.hpp).
 [[nodiscard]] std::string format_short(double value, int digits = 6);
+
+/// `text` as it may be shown on a terminal: nothing in it can move the cursor, change
+/// colours or forge a line. Each control byte (C0, DEL) is written as \n, \r, \t or \xHH,
+/// a C1 control (U+0080..U+009F) as \u00HH and each byte of invalid UTF-8 as \xHH; with
+/// `keep_newlines` a "\n" stays a line break (for multi-line diagnostics). Printable text,
+/// valid UTF-8 included, is unchanged. The one escape of user text for stdout and stderr
+/// (summaries, tables, diagnostics, the paths of the "wrote" lines).
+[[nodiscard]] std::string terminal_text(std::string_view text, bool keep_newlines = false);
 
 /// The result of a run as aligned "label  value unit" lines, one per metric.
 [[nodiscard]] std::string summary_text(const Scenario& scenario, const RunResult& result);

@@ -163,6 +163,13 @@ class ScenarioTemplate {
   std::unique_ptr<State> state_;
 };
 
+/// The one spelling of the key path `path` (as --set, a sweep's set, grid and draws take
+/// it): spaces around dots and brackets dropped, the index without leading zeros, so
+/// "disturbance.sine [00] .amplitude" is "disturbance.sine[0].amplitude". The one function
+/// every reader of key paths uses, so that two spellings are one key.
+/// @throws ScenarioError (file "--set <path>") if `path` is not a key path.
+[[nodiscard]] std::string canonical_key_path(const std::string& path);
+
 /// `value` as YAML: the shortest text that reads back to the same double
 /// (trackline::format_number), with YAML's .inf, -.inf and .nan for the specials. The one
 /// place where a number is spelt for YAML: the scenario writer and the sweep overrides use it.

@@ -128,6 +128,38 @@ struct SweepSpec {
 
 // ---- shards ------------------------------------------------------------------------------
 
+/// The memory a sweep's rows may take [bytes]. Every row (one run: a case with one
+/// controller) is held until the files are written, and cases.csv, rows.json and
+/// summary.json are built whole (so that they are byte-identical for any --jobs and after a
+/// merge): a sweep, and a merge, of the largest size the limits admit stays within it. 2 GB
+/// keeps docs/sweep.md's 10^5-case, three-controller study (3·10^5 rows, 1.2 GB) in reach of
+/// one merge job while refusing what no machine holds (the 10^9-case grid that ran out of
+/// memory after 15 s).
+inline constexpr std::size_t sweep_memory_bytes = 2'000'000'000;
+/// What one row costs until the files are written [bytes], measured with margin
+/// (docs/sweep.md, "Limits": 4.5 kB a run with 4 varied keys, 7.1 kB with 14, peak RSS):
+/// a fixed part, and a part per varied key.
+inline constexpr std::size_t sweep_row_bytes = 4'000;
+inline constexpr std::size_t sweep_value_bytes = 250;
+
+/// The most runs (cases x controllers) a sweep varying `keys` keys may have:
+/// sweep_memory_bytes / (sweep_row_bytes + keys x sweep_value_bytes); 500,000 with no key,
+/// 400,000 with 4.
+[[nodiscard]] constexpr std::size_t max_sweep_runs(std::size_t keys) noexcept {
+  const std::size_t cost = keys > (sweep_memory_bytes - sweep_row_bytes) / sweep_value_bytes
+                               ? sweep_memory_bytes
+                               : sweep_row_bytes + keys * sweep_value_bytes;
+  return sweep_memory_bytes / cost;
+}
+
+/// The most cases one sweep may have (a grid's product of value counts, monte_carlo.cases):
+/// max_sweep_runs(0), one controller and no key.
+inline constexpr std::size_t max_sweep_cases = max_sweep_runs(0);
+
+/// The most shards N a sweep may be cut into (--shard K/N, shard.json's `shards`): one case
+/// per shard at the largest sweep; a larger N could only give empty shards.
+inline constexpr std::size_t max_sweep_shards = max_sweep_cases;
+
 /// Shard K of N (0-based K, 0 <= K < N): the cases whose index i has i mod N = K.
 struct Shard {
   std::size_t index = 0;  ///< K
@@ -136,7 +168,7 @@ struct Shard {
   friend bool operator==(const Shard&, const Shard&) = default;
 };
 
-/// Parses "K/N" (decimal, 0 <= K < N); nullopt if `text` is anything else.
+/// Parses "K/N" (decimal, 0 <= K < N <= max_sweep_shards); nullopt if `text` is anything else.
 [[nodiscard]] std::optional<Shard> parse_shard(std::string_view text) noexcept;
 
 // ---- running -----------------------------------------------------------------------------
