@@ -32,3 +32,12 @@ trackline_cli_test(inject_two_spellings CODE 65 ARGS sweep ${F}/sweep_two_spelli
   ABSENT out)
 trackline_cli_test(inject_set_overlap CODE 65 ARGS sweep ${F}/sweep_set_overlap.yaml --out out
   STDERR_HAS "sweep_set_overlap.yaml:8:3: grid.controller.k: is also given in set (line 5)" ABSENT out)
+
+# What a row costs in memory, the figure behind the size limits (two sweeps, ~20 s).
+if(TRACKLINE_GNU_TIME)
+  add_test(NAME cli.inject_sweep_row_memory
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:trackline_cli> -DTIME=${TRACKLINE_GNU_TIME}
+            -DBASE=${F}/sweep_base.yaml -DWORK=${TRACKLINE_CLI_WORK}/inject_sweep_row_memory
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/support/sweep_row_memory.cmake)
+  set_tests_properties(cli.inject_sweep_row_memory PROPERTIES LABELS "cli;long" TIMEOUT 300)
+endif()
