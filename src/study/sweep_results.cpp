@@ -452,6 +452,12 @@ SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts) {
     for (const CaseRow& row : p.rows) {
       const auto c = static_cast<std::size_t>(std::find(controllers.begin(), controllers.end(), row.controller) -
                                               controllers.begin());
+      // Guarded here too (read_sweep_part checks the files): the index must not spill into
+      // another case's slot or past the end.
+      if (row.case_index >= first.info.cases || c == per_case)
+        throw fail(p.directory + " has case " + std::to_string(row.case_index) + " with " +
+                   std::string(to_string(row.controller)) + ", which is not in the sweep of " +
+                   std::to_string(first.info.cases) + " cases");
       const std::size_t i = row.case_index * per_case + c;
       if (slots[i])
         throw fail("case " + std::to_string(row.case_index) + " with " + std::string(to_string(row.controller)) +

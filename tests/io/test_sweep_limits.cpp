@@ -113,6 +113,29 @@ TEST(SweepLimits, GridAndMonteCarloSizesBeyondTheLimitsAreRefused) {
             443'556u);
 }
 
+TEST(SweepLimits, MergeRefusesARowOutsideTheSweep) {
+  // merge_sweep_parts indexes its slots by case x controller: a row of a case past the end,
+  // or of a controller not in the sweep, must be refused, not written into another slot.
+  const SweepInfo info{"0123456789abcdef", "9.9.9", 2, {ControllerType::tlc}, {"vessel.K"}, Shard{0, 1}};
+  const auto error = [&](std::size_t case_index, ControllerType controller) {
+    CaseRow first, row;
+    first.case_index = 0;
+    first.controller = ControllerType::tlc;
+    row.case_index = case_index;
+    row.controller = controller;
+    try {
+      (void)merge_sweep_parts({SweepPart{"a", info, {first, row}}});
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(1, ControllerType::tlc), "");
+  EXPECT_EQ(error(2, ControllerType::tlc), "merge: a has case 2 with tlc, which is not in the sweep of 2 cases");
+  EXPECT_EQ(error(0, ControllerType::fdo_tlc),
+            "merge: a has case 0 with fdo-tlc, which is not in the sweep of 2 cases");
+}
+
 TEST(SweepLimits, MergeRefusesShardFilesBeyondTheLimits) {
   const auto error = [](const Json& j) {
     try {
