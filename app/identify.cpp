@@ -101,7 +101,8 @@ ExitCode run(const IdentifyOptions& options) {
     batch.commit();
   }
 
-  std::cout << io::terminal_text(scenario.name) << ": Nomoto model of the " << to_string(scenario.vessel.type) << " vessel from a "
+  std::cout << io::terminal_text(scenario.name) << ": Nomoto model of the " << to_string(scenario.vessel.type)
+            << " vessel from a "
             << options.manoeuvre << " zig-zag (" << result.samples.size() - static_cast<std::size_t>(execute)
             << " steps after the execute, sampled every " << format_number(sample_time) << " s)\n"
             << "  " << fit.formulation << '\n'

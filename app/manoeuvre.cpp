@@ -153,8 +153,8 @@ ExitCode run(const ManoeuvreOptions& options) {
   batch.commit();
 
   std::ostringstream table;
-  table << io::terminal_text(scenario.name) << ": " << to_string(params.type) << " of the " << to_string(scenario.vessel.type)
-        << " vessel, rudder " << format_number(params.rudder / degree) << "°";
+  table << io::terminal_text(scenario.name) << ": " << to_string(params.type) << " of the "
+        << to_string(scenario.vessel.type) << " vessel, rudder " << format_number(params.rudder / degree) << "°";
   if (params.type == ManoeuvreType::zigzag) table << ", heading change " << format_number(params.heading_change / degree) << "°";
   table << ", executed at " << format_number(params.execute_time) << " s\n";
   for (const Row& row : rows_of(result)) {

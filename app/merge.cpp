@@ -27,8 +27,8 @@ ExitCode merge(const MergeOptions& options) {
   for (const std::string& dir : options.parts) parts.push_back(io::read_sweep_part(dir));
   const io::SweepPart merged = io::merge_sweep_parts(parts);
   std::cout << "merged " << parts.size() << (parts.size() == 1 ? " directory: " : " directories: ") << merged.info.cases
-            << " cases x " << merged.info.controllers.size() << " controllers (spec_hash " << io::terminal_text(merged.info.spec_hash)
-            << ")\n";
+            << " cases x " << merged.info.controllers.size() << " controllers (spec_hash "
+            << io::terminal_text(merged.info.spec_hash) << ")\n";
   io::Json manifest = manifest_for("merge");
   io::Json inputs = io::Json::array();
   for (const std::string& dir : options.parts) {

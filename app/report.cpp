@@ -245,8 +245,7 @@ ExitCode report(const ReportOptions& options) {
     }
   }
   std::cout << "wrote " << cli::shown(dir / "report.html") << " (" << shown << " of " << page.figures.size()
-            << (page.figures.size() == 1 ? " figure" : " figures") << (page.manifest ? ", the manifest" : "")
-            << ")\n";
+            << (page.figures.size() == 1 ? " figure" : " figures") << (page.manifest ? ", the manifest" : "") << ")\n";
   return ExitCode::success;
 }
 

@@ -114,8 +114,7 @@ ExitCode run(const RunOptions& given) {
   batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
 
   std::cout << io::summary_text(scenario, result);
-  std::cout << "wrote " << (formats.csv ? shown(dir / "trajectory.csv") + ", " : "")
-            << shown(dir / "summary.json")
+  std::cout << "wrote " << (formats.csv ? shown(dir / "trajectory.csv") + ", " : "") << shown(dir / "summary.json")
             << (formats.mat ? ", " + shown(dir / "trajectory.mat") : "")
             << (formats.csv ? ", " + shown(dir / "{route,signals}.gp") : "")
             << (rendered ? ", " + shown(dir / "{route,signals}.{png,svg}") : "") << '\n';

@@ -87,9 +87,9 @@ SweepSetup set_up(const SweepOptions& given) {
     replay_output_options(recorded, given.from, setup.options.no_figures, setup.options.format);
     setup.options.shard = manifest_string(options, given.from, "options.shard");
     if (!io::parse_shard(setup.options.shard))
-      throw io::ScenarioError(given.from, 0, 0, "options.shard",
-                              "'" + setup.options.shard + "' is not K/N with 0 <= K < N <= " +
-                                  std::to_string(io::max_sweep_shards));
+      throw io::ScenarioError(
+          given.from, 0, 0, "options.shard",
+          "'" + setup.options.shard + "' is not K/N with 0 <= K < N <= " + std::to_string(io::max_sweep_shards));
     const io::Json& spec = manifest_object(recorded, given.from, "spec");
     const std::string file = manifest_string(spec, given.from, "spec.file");
     setup.options.spec = file;

@@ -131,15 +131,18 @@ KeyPath split_key_path(const std::string& path, const Origin& origin) {
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = path.find('.', start);
-    std::string segment = trimmed(std::string_view(path).substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    std::string segment =
+        trimmed(std::string_view(path).substr(start, dot == std::string::npos ? std::string::npos : dot - start));
     if (segment.empty()) fail(origin, path, "empty key in the key path");
     if (const std::size_t open = segment.find('['); open != std::string::npos) {
-      const std::string digits =
-          segment.back() == ']' && segment.size() >= open + 2 ? trimmed(std::string_view(segment).substr(open + 1, segment.size() - open - 2)) : std::string();
+      const std::string digits = segment.back() == ']' && segment.size() >= open + 2
+                                     ? trimmed(std::string_view(segment).substr(open + 1, segment.size() - open - 2))
+                                     : std::string();
       std::size_t index = 0;
       const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
       const std::string name = trimmed(std::string_view(segment).substr(0, open));
-      if (name.empty() || segment.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
+      if (name.empty() || segment.back() != ']' || digits.empty() || ec != std::errc{} ||
+          end != digits.data() + digits.size())
         fail(origin, path, "'" + segment + "' is not key[index] with a non-negative whole index");
       if (parsed.indexed_segment) fail(origin, path, "only one [index] is allowed in a key path");
       parsed.indexed_segment = parsed.segments.size();

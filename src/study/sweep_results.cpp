@@ -373,9 +373,9 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
   if (info.cases > max_sweep_cases || __builtin_mul_overflow(info.cases, info.controllers.size(), &runs) ||
       runs > max_sweep_runs(info.parameters.size()))
     throw bad("cases", std::to_string(info.cases) + " cases x " + std::to_string(info.controllers.size()) +
-                           " controllers exceed the limit of " + std::to_string(max_sweep_runs(info.parameters.size())) +
-                           " runs for a sweep of " + std::to_string(info.parameters.size()) +
-                           (info.parameters.size() == 1 ? " key" : " keys"));
+                           " controllers exceed the limit of " +
+                           std::to_string(max_sweep_runs(info.parameters.size())) + " runs for a sweep of " +
+                           std::to_string(info.parameters.size()) + (info.parameters.size() == 1 ? " key" : " keys"));
   return {info, count("rows")};
 }
 

@@ -73,15 +73,17 @@ std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsign
   const std::size_t per_case = spec.controllers.size();
   std::size_t runs = 0;
   if (__builtin_mul_overflow(in_shard, per_case, &runs) || runs > max_sweep_runs(spec.parameters.size()))
-    throw std::length_error("run_sweep: " + std::to_string(in_shard) + " cases x " + std::to_string(per_case) +
-                            " controllers exceed max_sweep_runs = " +
-                            std::to_string(max_sweep_runs(spec.parameters.size())));
+    throw std::length_error(
+        "run_sweep: " + std::to_string(in_shard) + " cases x " + std::to_string(per_case) +
+        " controllers exceed max_sweep_runs = " + std::to_string(max_sweep_runs(spec.parameters.size())));
   std::vector<std::size_t> cases;
   cases.reserve(in_shard);
   // i += N must not wrap: a huge N (which parse_shard refuses) would otherwise come round
   // below the case count and run cases of other shards, in reverse.
-  for (std::size_t i = shard.index; i < count; i = count - i > shard.count ? i + shard.count : count)
+  for (std::size_t i = shard.index; i < count;) {
     cases.push_back(i);
+    i = count - i > shard.count ? i + shard.count : count;
+  }
   std::vector<CaseRow> rows(runs);
 
   std::atomic<std::size_t> cases_done{0};

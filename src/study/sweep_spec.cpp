@@ -18,7 +18,6 @@
 namespace trackline::io {
 namespace {
 
-
 using detail::Origin;
 using detail::YamlEntry;
 using detail::YamlReader;
@@ -144,10 +143,10 @@ void claim(KeyClaims& claims, const std::string& key, const std::string& spellin
   };
   if (const auto same = claims.find(key); same != claims.end()) {
     if (same->second.spelling == spelling)
-      fail(at, where, "is also given in " + same->second.section + " (line " + std::to_string(same->second.origin.line) + ")");
+      fail(at, where,
+           "is also given in " + same->second.section + " (line " + std::to_string(same->second.origin.line) + ")");
     fail(at, where,
-         "'" + spelling + "' and " + named(same->second) + " are two spellings of one key, " + key +
-             ": give it once");
+         "'" + spelling + "' and " + named(same->second) + " are two spellings of one key, " + key + ": give it once");
   }
   // A key it lies within is no conflict: the keys apply in the spec's order (set, then the
   // varied ones), so `set: {disturbance.sine: [...]}` and then a varied
@@ -157,8 +156,9 @@ void claim(KeyClaims& claims, const std::string& key, const std::string& spellin
     const std::string prefix = key + next;
     if (const auto inner = claims.lower_bound(prefix); inner != claims.end() && inner->first.starts_with(prefix))
       fail(at, where,
-           "contains " + named(inner->second) + ", which it would override (given later, the outer key replaces "
-           "it whole): give the outer key first, or one of them");
+           "contains " + named(inner->second) +
+               ", which it would override (given later, the outer key replaces it whole): "
+               "give the outer key first, or one of them");
   }
   claims.emplace(key, KeyClaim{spelling, section, at});
 }

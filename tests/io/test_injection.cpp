@@ -3,7 +3,6 @@
 // generated gnuplot script, onto stdout or stderr, into a markdown table and into a CSV cell,
 // and check that the result means exactly the text and nothing else.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -83,7 +82,8 @@ std::string decoded(std::string_view expression) {
         value += expression[i];
       }
     } else if (expression.substr(i, 2) == "\"\\" && i + 6 <= expression.size() && expression[i + 5] == '"') {
-      value += static_cast<char>((expression[i + 2] - '0') * 64 + (expression[i + 3] - '0') * 8 + (expression[i + 4] - '0'));
+      value +=
+          static_cast<char>((expression[i + 2] - '0') * 64 + (expression[i + 3] - '0') * 8 + (expression[i + 4] - '0'));
       i += 6;
     } else {
       ADD_FAILURE() << "unexpected '" << expression[i] << "' at " << i << " in " << expression;
@@ -213,7 +213,8 @@ std::vector<std::string> scripts_with(const std::string& text) {
   const fs::path dir = fs::path("out") / text;
   const fs::path data = dir / (text + ".csv");
   std::vector<std::string> scripts;
-  scripts.push_back(gnuplot_script(PaperFigure{"figure4", text, {{text, data}, {"b", data}}, 100.0, 50.0, 50.0, 1}, dir));
+  scripts.push_back(
+      gnuplot_script(PaperFigure{"figure4", text, {{text, data}, {"b", data}}, 100.0, 50.0, 50.0, 1}, dir));
   PathParams path;
   path.type = PathType::waypoints;
   path.waypoints.points = {{0, 0}, {600, 0}, {600, 150}};
@@ -277,8 +278,11 @@ bool valid_utf8_without_c1(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
     const auto b = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
     const unsigned char lead = b(i);
-    std::size_t length = lead < 0x80 ? 1 : lead >= 0xC2 && lead <= 0xDF ? 2 : lead >= 0xE0 && lead <= 0xEF ? 3
-                                       : lead >= 0xF0 && lead <= 0xF4 ? 4 : 0;
+    std::size_t length = lead < 0x80                    ? 1
+                         : lead >= 0xC2 && lead <= 0xDF ? 2
+                         : lead >= 0xE0 && lead <= 0xEF ? 3
+                         : lead >= 0xF0 && lead <= 0xF4 ? 4
+                                                        : 0;
     if (length == 0 || i + length > text.size()) return false;
     std::uint32_t code = length == 1 ? lead : lead & (0x7F >> length);
     for (std::size_t k = 1; k < length; ++k) {
@@ -302,8 +306,10 @@ TEST(TerminalText, LeavesNoControlByteAndKeepsPrintableText) {
     for (const char c : lines) ASSERT_TRUE(c == '\n' || !is_control(static_cast<unsigned char>(c)));
   }
   EXPECT_EQ(terminal_text("a\x1b[2Jb\r\n\t\x7f"), "a\\x1b[2Jb\\r\\n\\t\\x7f");
-  EXPECT_EQ(terminal_text("\xc2\x9b" "31m"), "\\u009b31m");  // C1 CSI
-  EXPECT_EQ(terminal_text("\xff\xc3"), "\\xff\\xc3");         // invalid UTF-8, byte by byte
+  EXPECT_EQ(terminal_text("\xc2\x9b"
+                          "31m"),
+            "\\u009b31m");                             // C1 CSI
+  EXPECT_EQ(terminal_text("\xff\xc3"), "\\xff\\xc3");  // invalid UTF-8, byte by byte
   EXPECT_EQ(terminal_text("Kiel Förde ≥ 1 km, ship's \"name\""), "Kiel Förde ≥ 1 km, ship's \"name\"");
   EXPECT_EQ(terminal_text("one\ntwo", true), "one\ntwo");
 }
@@ -324,7 +330,10 @@ TEST(TerminalText, TheRunSummaryShowsAScenarioNameOnOneLine) {
 TEST(TerminalText, TheScenarioCheckPrintsReadsBackAsTheSameName) {
   // `trackline check` prints io::to_yaml: double-quoted, every control escaped (also the C1
   // NEL and U+2028/9, which YAML would read as line breaks), and read back the same.
-  std::vector<std::string> names{"a\xc2\x85" "b", "l\xe2\x80\xa8s\xe2\x80\xa9", "\x1b[2J\n\r\t", "Förde \"q\" \\"};
+  std::vector<std::string> names{
+      "a\xc2\x85"
+      "b",
+      "l\xe2\x80\xa8s\xe2\x80\xa9", "\x1b[2J\n\r\t", "Förde \"q\" \\"};
   std::mt19937_64 random(9);
   while (names.size() < 200) {
     std::string name(random() % 30, ' ');
@@ -347,8 +356,10 @@ TEST(TerminalText, TheScenarioCheckPrintsReadsBackAsTheSameName) {
 std::size_t cell_count(std::string_view line) {
   std::size_t bars = 0;
   for (std::size_t i = 0; i < line.size(); ++i) {
-    if (line[i] == '\\') ++i;
-    else if (line[i] == '|') ++bars;
+    if (line[i] == '\\')
+      ++i;
+    else if (line[i] == '|')
+      ++bars;
   }
   return bars - 1;
 }
@@ -356,8 +367,8 @@ std::size_t cell_count(std::string_view line) {
 TEST(MarkdownTable, KeepsEveryCellInItsRowAndColumn) {
   const std::vector<std::string> texts = random_texts(300, 7);
   for (std::size_t i = 0; i + 1 < texts.size(); i += 2) {
-    const std::string table = markdown_table({"name", texts[i]}, {{texts[i], "1"}, {"2", texts[i + 1]}},
-                                             {Align::left, Align::right});
+    const std::string table =
+        markdown_table({"name", texts[i]}, {{texts[i], "1"}, {"2", texts[i + 1]}}, {Align::left, Align::right});
     std::istringstream lines(table);
     std::size_t count = 0;
     for (std::string line; std::getline(lines, line); ++count) {

@@ -60,7 +60,8 @@ TEST(SweepLimits, ShardCountIsCappedSoNoIndexWraps) {
 }
 
 TEST(SweepLimits, RunSweepStepsThroughAShardWithoutWrapping) {
-  const SweepSpec spec = spec_from("controllers: [tlc]\nset: {simulation.duration: 0.5}\ngrid: {vessel.T: [0.3, 0.4, 0.5]}\n");
+  const SweepSpec spec =
+      spec_from("controllers: [tlc]\nset: {simulation.duration: 0.5}\ngrid: {vessel.T: [0.3, 0.4, 0.5]}\n");
   ASSERT_EQ(spec.case_count(), 3u);
   // parse_shard refuses such an N; run_sweep, given one, still runs only shard K's cases
   // (before, i += N wrapped round below the case count and ran cases 1 and 0 as well).
@@ -93,8 +94,8 @@ TEST(SweepLimits, GridAndMonteCarloSizesBeyondTheLimitsAreRefused) {
             "spec.yaml:4:3: grid.vessel.K: the grid has more than 500000 cases (the limit that keeps a sweep's rows "
             "within 2 GB of memory, docs/sweep.md)");
   // Within max_sweep_cases but not within the runs its controllers and keys may have.
-  EXPECT_EQ(spec_error("controllers: [tlc, fdo-tlc]\ngrid:\n  vessel.T: " + values(500) + "\n  vessel.K: " +
-                       values(500) + "\n"),
+  EXPECT_EQ(spec_error("controllers: [tlc, fdo-tlc]\ngrid:\n  vessel.T: " + values(500) +
+                       "\n  vessel.K: " + values(500) + "\n"),
             "spec.yaml:5:3: grid.vessel.K: 250000 cases x 2 controllers exceed the limit of 444444 runs for a sweep "
             "of 2 keys (its rows must fit in 2 GB of memory, docs/sweep.md)");
   EXPECT_EQ(spec_error("monte_carlo: {seed: 1, cases: 1e18, draws: {vessel.T: {uniform: [0.3, 0.4]}}}\n"),
@@ -145,8 +146,8 @@ TEST(SweepLimits, MergeRefusesShardFilesBeyondTheLimits) {
     }
     return std::string();
   };
-  const SweepInfo info{"0123456789abcdef", "9.9.9", 10, {ControllerType::tlc, ControllerType::fdo_tlc}, {"vessel.K"},
-                       Shard{0, 1}};
+  const SweepInfo info{"0123456789abcdef", "9.9.9",    10, {ControllerType::tlc, ControllerType::fdo_tlc},
+                       {"vessel.K"},       Shard{0, 1}};
   EXPECT_EQ(error(shard_json(info, 20)), "");
   Json j = shard_json(info, 20);
   j["shards"] = 18446744073709551615u;
@@ -176,7 +177,8 @@ TEST(KeyPaths, SetOverridesOfOneKeyInTwoSpellingsSetOneKey) {
   EXPECT_EQ(b.disturbance.sines[0].amplitude, 0.4);
   // Applied in order, as one key: the later spelling wins as the later same spelling would.
   const Scenario c =
-      parse_scenario(text, "s.yaml", {"disturbance.sine[0].amplitude=0.4", "disturbance.sine[000].amplitude=0.5"}).scenario;
+      parse_scenario(text, "s.yaml", {"disturbance.sine[0].amplitude=0.4", "disturbance.sine[000].amplitude=0.5"})
+          .scenario;
   EXPECT_EQ(c.disturbance.sines[0].amplitude, 0.5);
 }
 
