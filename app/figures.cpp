@@ -38,7 +38,7 @@ bool add_figures(io::OutputBatch& batch, const fs::path& dir, const std::vector<
 void report_figures(const fs::path& dir, const std::vector<std::string>& names, bool rendered, bool no_figures) {
   if (rendered || no_figures || names.empty()) return;
   std::string commands;
-  for (const std::string& name : names) commands += (commands.empty() ? "gnuplot " : " and gnuplot ") + (dir / (name + ".gp")).string();
+  for (const std::string& name : names) commands += (commands.empty() ? "gnuplot " : " and gnuplot ") + shown(dir / (name + ".gp"));
   print_diagnostic("gnuplot not found: figures not rendered; install gnuplot-nox and run: " + commands);
 }
 

@@ -183,7 +183,7 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   std::cout << "\nwrote " << shown(dir) << "/{" << names << "}\n";
   if (!gnuplot && !no_figures)
     print_diagnostic("gnuplot not found: figure not rendered; install gnuplot-nox and run: gnuplot " +
-                     outputs.script.string());
+                     shown(outputs.script));
   if (failures > 0) {
     print_diagnostic(std::to_string(failures) + " of " + std::to_string(rows.size()) +
                      " runs failed (status non_finite or invalid); their reasons are in " +
