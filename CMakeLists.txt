@@ -95,7 +95,9 @@ if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)
   add_library(trackline_scenario ${TRACKLINE_SCENARIO_SOURCES})
   add_library(trackline::scenario ALIAS trackline_scenario)
-  target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
+  # nlohmann: the strict JSON reader of every JSON input (scenario/json_reader.hpp).
+  target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp nlohmann_json::nlohmann_json
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
 
   file(GLOB TRACKLINE_OUTPUT_SOURCES CONFIGURE_DEPENDS src/output/*.cpp)
   add_library(trackline_output ${TRACKLINE_OUTPUT_SOURCES})

@@ -88,7 +88,8 @@ fuzz: deps
 	@./scripts/install-deps.sh $(FUZZ_PACKAGES)
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
 	  -DTRACKLINE_FUZZ=ON $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_BUILD) --target trackline_fuzz_scenario_parser trackline_fuzz_controller_step -j $(JOBS)
+	cmake --build $(FUZZ_BUILD) --target trackline_fuzz_scenario_parser trackline_fuzz_controller_step \
+	  trackline_fuzz_sweep_spec trackline_fuzz_merge_input trackline_fuzz_json_reader -j $(JOBS)
 	./fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 clean:

@@ -12,6 +12,8 @@
 
 #include "commands.hpp"
 #include "trackline/output/manifest.hpp"
+#include "trackline/scenario/json_reader.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/version.hpp"
 
 namespace trackline::cli {
@@ -73,11 +75,16 @@ io::Json manifest_for(std::string_view command) {
 }
 
 io::Json input_record(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  if (!in) throw io::InputError("cannot read '" + file.string() + "' to record it in the manifest");
-  return {{"file", file.string()}, {"sha256", io::sha256_hex(bytes.str())}};
+  // The inputs recorded are the scenario and spec files, already read within
+  // scenario_max_bytes; a file swapped since for a larger one (or /dev/zero) is refused, not
+  // read until memory runs out.
+  std::string bytes;
+  try {
+    bytes = io::detail::read_text_file(file, "input", io::scenario_max_bytes);
+  } catch (const io::ScenarioError& e) {
+    throw io::InputError("cannot read '" + file.string() + "' to record it in the manifest: " + e.problem());
+  }
+  return {{"file", file.string()}, {"sha256", io::sha256_hex(bytes)}};
 }
 
 void record_scenario(io::Json& manifest, const Scenario& scenario, const io::Json& overrides) {
@@ -90,16 +97,15 @@ void record_scenario(io::Json& manifest, const Scenario& scenario, const io::Jso
 }
 
 io::Json read_manifest(const std::string& file, std::string_view command) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in || fs::is_directory(file)) throw io::InputError("cannot read manifest '" + file + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  // The largest manifest a replay reads: a manifest is a few kB (a scenario and a spec of at
-  // most 1 MiB each, and the file list).
-  constexpr std::size_t max_bytes = std::size_t{4} << 20;
-  if (text.str().size() > max_bytes) bad_manifest(file, "", "larger than 4 MiB: not a trackline manifest");
-  io::Json manifest = io::Json::parse(text.str(), nullptr, false);
-  if (manifest.is_discarded() || !manifest.is_object()) bad_manifest(file, "", "not a JSON object: not a trackline manifest");
+  // The one bounded strict JSON reader (scenario/json_reader.hpp): size, nesting and
+  // duplicate keys are checked before a value is used.
+  io::Json manifest;
+  try {
+    manifest = io::detail::read_json_file(file, "manifest", io::detail::manifest_json_limits);
+  } catch (const io::ScenarioError& e) {
+    throw io::ScenarioError(e.file(), e.line(), e.column(), e.key_path(), e.problem() + ": not a trackline manifest");
+  }
+  if (!manifest.is_object()) bad_manifest(file, "", "not a JSON object: not a trackline manifest");
   if (manifest_string(manifest, file, "format") != io::manifest_format)
     bad_manifest(file, "format", "'" + manifest["format"].get<std::string>() + "' is not " +
                                      std::string(io::manifest_format));

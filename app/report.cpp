@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "trackline/output/html_report.hpp"
 #include "trackline/output/json.hpp"
+#include "trackline/scenario/json_reader.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::cli {
@@ -25,33 +26,17 @@ struct ReportOptions {
   bool no_figures = false;
 };
 
-/// Files larger than this are not a trackline summary (a sweep's summary is a few kB per
-/// controller; gnuplot's SVGs a few hundred kB).
-constexpr std::uintmax_t kMaxJson = std::uintmax_t{64} << 20;
-constexpr std::uintmax_t kMaxSvg = std::uintmax_t{256} << 20;
+/// Files larger than this are not trackline's: gnuplot's SVGs are a few hundred kB, and a
+/// cases.csv is shown by its first 20 cases (a million cases are ~150 MB). The JSON files
+/// have the limits of the strict JSON reader (scenario/json_reader.hpp).
+constexpr std::uintmax_t kMaxSvg = std::uintmax_t{32} << 20;
+constexpr std::uintmax_t kMaxCasesCsv = std::uintmax_t{256} << 20;
 
-/// `file`'s text parsed as JSON.
+/// `file`'s text parsed as JSON, by the one strict JSON reader.
 /// @throws InputError if it cannot be read; ScenarioError naming it, with the line and
-/// column, if it is not JSON.
+/// column, if it is not JSON, too large, too deep or has a key twice.
 io::Json read_json(const fs::path& file, std::string_view what) {
-  const std::string text = io::detail::read_text_file(file, what, kMaxJson);
-  try {
-    return io::Json::parse(text);
-  } catch (const io::Json::parse_error& e) {
-    // nlohmann counts bytes; people count lines and columns.
-    int line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    std::string reason = e.what();
-    if (const std::size_t colon = reason.rfind(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
-    throw io::ScenarioError(file.string(), line, column, "", "not valid JSON: " + reason);
-  }
+  return io::detail::read_json_file(file, what, io::detail::summary_json_limits);
 }
 
 bool is_object_with(const io::Json& j, const char* key) { return j.is_object() && j.contains(key); }
@@ -218,7 +203,7 @@ ExitCode report(const ReportOptions& options) {
       std::error_code error;
       if (fs::exists(dir / "cases.csv", error)) {
         // The header and the first 20 cases.
-        page.cases = csv_records(io::detail::read_text_file(dir / "cases.csv", "sweep cases", kMaxSvg), 21,
+        page.cases = csv_records(io::detail::read_text_file(dir / "cases.csv", "sweep cases", kMaxCasesCsv), 21,
                                  page.case_rows);
         if (page.case_rows > 0) --page.case_rows;
       }
@@ -228,8 +213,13 @@ ExitCode report(const ReportOptions& options) {
   page.data = std::move(data);
   page.figures = read_figures(dir, names, csvs, options.no_figures);
   std::error_code error;
-  if (fs::exists(dir / "manifest.json", error))
-    page.manifest = io::detail::read_text_file(dir / "manifest.json", "manifest", kMaxJson);
+  if (fs::exists(dir / "manifest.json", error)) {
+    // Checked by the strict reader before html_report parses and pretty-prints it: a
+    // manifest nested 50,000 deep would overflow the stack of nlohmann's recursive dump.
+    const fs::path manifest = dir / "manifest.json";
+    page.manifest = io::detail::read_text_file(manifest, "manifest", io::detail::manifest_json_limits.max_bytes);
+    (void)io::detail::parse_json_text(*page.manifest, manifest.string(), io::detail::manifest_json_limits);
+  }
 
   const std::string html = io::html_report(page);
   io::OutputBatch batch;

@@ -3,9 +3,14 @@
 #   fuzz/corpus/<target> (tests fuzz.replay.<target>, label "fuzz");
 # - with TRACKLINE_FUZZ=ON and clang++-14 it is linked with libFuzzer instead
 #   (trackline_fuzz_<target>, run by `make fuzz`); the libraries are then instrumented too.
-set(TRACKLINE_FUZZ_TARGETS scenario_parser controller_step)
+set(TRACKLINE_FUZZ_TARGETS scenario_parser controller_step sweep_spec merge_input json_reader)
 set(trackline_fuzz_libs_scenario_parser trackline_scenario)
 set(trackline_fuzz_libs_controller_step trackline)
+set(trackline_fuzz_libs_sweep_spec trackline_study)
+set(trackline_fuzz_libs_merge_input trackline_study)
+set(trackline_fuzz_libs_json_reader trackline_scenario)
+# The targets that need the app build's libraries (trackline_scenario and up).
+set(TRACKLINE_FUZZ_APP_TARGETS scenario_parser sweep_spec merge_input json_reader)
 
 if(TRACKLINE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -13,7 +18,7 @@ if(TRACKLINE_FUZZ)
   endif()
   # UBSan reports are fatal, as in `make test-sanitize`; float-cast-overflow is not in "undefined".
   set(TRACKLINE_FUZZ_SANITIZERS address,undefined,float-cast-overflow)
-  foreach(lib trackline trackline_scenario)
+  foreach(lib trackline trackline_scenario trackline_output trackline_study)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${TRACKLINE_FUZZ_SANITIZERS}
                            -fno-sanitize-recover=all -fno-omit-frame-pointer)
   endforeach()
@@ -26,8 +31,8 @@ if(TRACKLINE_FUZZ)
   endforeach()
 else()
   foreach(target ${TRACKLINE_FUZZ_TARGETS})
-    if(target STREQUAL "scenario_parser" AND NOT TRACKLINE_BUILD_APP)
-      continue()  # trackline_scenario is part of the app build
+    if(target IN_LIST TRACKLINE_FUZZ_APP_TARGETS AND NOT TRACKLINE_BUILD_APP)
+      continue()  # trackline_scenario and trackline_study are part of the app build
     endif()
     add_executable(trackline_fuzz_replay_${target} ${target}.cpp replay_main.cpp)
     target_link_libraries(trackline_fuzz_replay_${target} PRIVATE ${trackline_fuzz_libs_${target}} trackline_warnings)

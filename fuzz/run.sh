@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of BUILD_DIR for SECONDS on a working copy of its committed
 # corpus (BUILD_DIR/fuzz-work/<target>), so fuzz/corpus only grows deliberately; both
-# targets at once, pinned to CPUs 0 and 1 when taskset exists. Crash, timeout and OOM
+# targets at once (TARGETS="a b" for some), pinned to CPUs 0 and 1 when taskset exists. Crash, timeout and OOM
 # inputs land in BUILD_DIR/fuzz-work/artifacts/<target>/. Prints libFuzzer's final stats line.
 #   fuzz/run.sh BUILD_DIR SECONDS
 set -euo pipefail
@@ -9,7 +9,7 @@ build=${1:?usage: fuzz/run.sh BUILD_DIR SECONDS}
 seconds=${2:?usage: fuzz/run.sh BUILD_DIR SECONDS}
 here=$(cd "$(dirname "$0")" && pwd)
 work=$build/fuzz-work
-targets=(scenario_parser controller_step)
+targets=(${TARGETS:-scenario_parser controller_step sweep_spec merge_input json_reader})
 pids=()
 cpu=0
 for t in "${targets[@]}"; do

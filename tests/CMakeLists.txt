@@ -57,6 +57,8 @@ if(TRACKLINE_BUILD_APP)
                          PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT} LABELS "unit;io")
   endif()
   include(install/install_tests.cmake)
+  # Runs a command and checks its peak RSS (the readers' memory bound, reader_bounds_tests.cmake).
+  add_executable(trackline_peak_rss support/peak_rss.cpp)
   file(GLOB TRACKLINE_CLI_TESTS CONFIGURE_DEPENDS cli/*.cmake)
   foreach(f ${TRACKLINE_CLI_TESTS})
     include(${f})

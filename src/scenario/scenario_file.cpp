@@ -243,7 +243,7 @@ E choose(const ChoiceField<S, E>& field, const std::string& name, const Origin& 
 class Reader {
  public:
   /// `positions`: false for an override, whose nodes are reported as the override as a whole.
-  Reader(ParseState& state, std::string source, bool positions)
+  Reader(ParseState& state, detail::SourceName source, bool positions)
       : state_(state), yaml_(std::move(source), positions) {}
 
   /// Reads `node` as a mapping of the keys of S's table onto `target`; keys absent keep
@@ -696,15 +696,8 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
   if (path.empty()) fail(origin, "", "expected key.path=value, got no key path");
   const KeyPath key = split_key_path(path, origin);
 
-  YAML::Node value;
-  try {
-    const std::string value_text = text.substr(equals + 1);
-    if (const auto problem = detail::find_text_problem(value_text, scenario_max_nesting))
-      fail(origin, path, "the value is not valid YAML: " + problem->problem);
-    value = YAML::Load(value_text);
-  } catch (const YAML::Exception& e) {
-    fail(origin, path, "the value is not valid YAML: " + e.msg);
-  }
+  // The same checks and dialect as a file (yaml_reader.hpp), and one document only.
+  const YAML::Node value = detail::load_value_document(std::string_view(text).substr(equals + 1), origin, path);
 
   YAML::Node document;
   if (key.indexed_segment) {

@@ -8,6 +8,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -149,37 +150,109 @@ std::optional<std::string> number_problem(const YAML::Node& value, double& parse
 
 namespace {
 
-/// Remembers where each YAML document starts and ignores everything else: enough to count
-/// a file's documents without building them.
-class DocumentStarts final : public YAML::EventHandler {
+/// One pass over a text's events, without building nodes: where each YAML document starts,
+/// and the first thing in the first document outside the dialect trackline reads (the same
+/// for every YAML input: scenario files, --set values, sweep specs and their base scenarios).
+/// Tags, anchors and aliases, and merge keys are refused: yaml-cpp 0.7 would take a merge
+/// key as a key named "<<", an alias can repeat a subtree exponentially often, and a tag
+/// either means nothing to trackline (!!binary, !foo) or contradicts the value (!!int 0.707).
+class DialectCheck final : public YAML::EventHandler {
  public:
   std::vector<YAML::Mark> starts;
+  std::optional<std::pair<YAML::Mark, std::string>> problem;  ///< of the first document
+  std::size_t values = 0;                                     ///< of the first document
+  std::optional<YAML::Mark> too_many;                         ///< the value past the limit
+
   void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    check(mark, "?", anchor);
+    done();
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    check(mark, "?", YAML::NullAnchor);
+    note(mark, "anchors and aliases (&name, *name) are not supported; write the value out");
+    done();
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    check(mark, tag, anchor);
+    if (at_key() && tag == "?" && value == "<<") note(mark, "merge keys (<<) are not supported; write the keys out");
+    done();
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    check(mark, tag, anchor);
+    open.push_back(Open{false, false});
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    check(mark, tag, anchor);
+    open.push_back(Open{true, true});
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Open {
+    bool mapping;
+    bool key_next;  ///< mapping: the next node is a key
+  };
+  std::vector<Open> open;
+
+  void note(const YAML::Mark& mark, std::string text) {
+    if (!problem && starts.size() == 1) problem.emplace(mark, std::move(text));
+  }
+  [[nodiscard]] bool at_key() const { return !open.empty() && open.back().mapping && open.back().key_next; }
+  void done() {
+    if (!open.empty() && open.back().mapping) open.back().key_next = !open.back().key_next;
+  }
+  void close() {
+    if (!open.empty()) open.pop_back();
+    done();
+  }
+  void check(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor) {
+    if (starts.size() == 1 && ++values > scenario_max_values && !too_many) too_many = mark;
+    if (anchor != YAML::NullAnchor) note(mark, "anchors and aliases (&name, *name) are not supported; write the value out");
+    // "?": a plain scalar; "!": a quoted one (or the non-specific tag, which means the same).
+    if (!tag.empty() && tag != "?" && tag != "!") {
+      constexpr std::string_view core = "tag:yaml.org,2002:";
+      const std::string shown = tag.starts_with(core) ? "!!" + tag.substr(core.size()) : tag;
+      note(mark, "tags (" + printable_text(shown) + ") are not supported; write the value without one");
+    }
+  }
 };
+
+/// Runs DialectCheck over at most the first two documents of `text`, before any node is
+/// built (syntax errors are yaml-cpp's own, as YAML::Load would give them); yaml-cpp may
+/// stop making progress on a bad token, so the count of documents is capped.
+DialectCheck check_dialect(std::string_view text) {
+  DialectCheck check;
+  std::istringstream stream{std::string(text)};
+  YAML::Parser parser(stream);
+  for (int n = 0; n < 2 && parser.HandleNextDocument(check); ++n) {
+  }
+  return check;
+}
+
+std::string too_many_values(std::string_view what) {
+  return "more than " + std::to_string(scenario_max_values) + " values (scalars, lists and mappings); a " +
+         std::string(what) + " is limited to that many";
+}
 
 }  // namespace
 
 YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what) {
   check_yaml_text(text, file, what);  // size, encoding, nesting: before yaml-cpp
   YAML::Node document;
-  DocumentStarts documents;
+  DialectCheck documents;
   try {
     // Not YAML::LoadAll: in yaml-cpp 0.7.0 it loops for ever, growing, on a stray ',' at the
     // top level (yaml-cpp issue 1040; finding F1 of docs/reliability.md). Load builds the
     // first document; the counting pass stops after two documents, progress or not.
+    documents = check_dialect(text);
+    if (documents.too_many) YamlReader::fail(YamlReader(file, true).at(*documents.too_many), "", too_many_values(what));
     document = YAML::Load(std::string(text));
-    std::istringstream stream{std::string(text)};
-    YAML::Parser parser(stream);
-    for (int n = 0; n < 2 && parser.HandleNextDocument(documents); ++n) {
-    }
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; check_yaml_text's is lower
     YamlReader::fail(Origin{file, e.mark.line + 1, e.mark.column + 1}, "", "nested too deeply for the YAML parser");
   } catch (const YAML::Exception& e) {  // yaml-cpp marks are 0-based
@@ -196,11 +269,31 @@ YAML::Node load_mapping_document(std::string_view text, const std::string& file,
     YamlReader::fail(YamlReader(file, true).at(second), "",
                      "more than one YAML document; a " + std::string(what) + " is one mapping");
   }
+  if (documents.problem) YamlReader::fail(YamlReader(file, true).at(documents.problem->first), "", documents.problem->second);
   if (document.IsNull()) YamlReader::fail(Origin{file, 0, 0}, "", "empty " + std::string(what));
   if (!document.IsMap())
     YamlReader::fail(YamlReader(file, true).at(document.Mark()), "",
                      "top level must be a mapping, got " + describe(document));
   return document;
+}
+
+YAML::Node load_value_document(std::string_view text, const Origin& origin, const std::string& path) {
+  const auto invalid = [&](const std::string& problem) {
+    YamlReader::fail(origin, path, "the value is not valid YAML: " + problem);
+  };
+  if (const auto problem = find_text_problem(text, scenario_max_nesting)) invalid(problem->problem);
+  YAML::Node value;
+  DialectCheck documents;
+  try {
+    documents = check_dialect(text);
+    if (documents.too_many) YamlReader::fail(origin, path, too_many_values("--set value"));
+    value = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    invalid(e.msg);
+  }
+  if (documents.starts.size() > 1) invalid("more than one YAML document; a --set value is one value");
+  if (documents.problem) YamlReader::fail(origin, path, documents.problem->second);
+  return value;
 }
 
 // ---- YamlReader ---------------------------------------------------------------------------
@@ -294,7 +387,7 @@ std::vector<YamlEntry> YamlReader::list(const YAML::Node& value, const Origin& k
 // ---- reading files ------------------------------------------------------------------------
 
 std::string read_text_file(const std::filesystem::path& file, std::string_view what,
-                           std::optional<std::uintmax_t> max_bytes) {
+                           std::uintmax_t max_bytes) {
   const std::string name = file.string();
   const auto cannot_read = [&](std::errc reason) {
     throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());
@@ -302,27 +395,30 @@ std::string read_text_file(const std::filesystem::path& file, std::string_view w
   const auto too_large = [&](const std::string& size) {
     throw ScenarioError(name, 0, 0, "",
                         "file is " + size + " bytes; " + std::string(what) + " files are limited to " +
-                            std::to_string(*max_bytes) + " bytes");
+                            std::to_string(max_bytes) + " bytes");
   };
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
   // A regular file's size is known: one too large is refused without reading a byte.
-  if (max_bytes && std::filesystem::is_regular_file(file, ec)) {
+  std::uintmax_t known_size = 0;
+  if (std::filesystem::is_regular_file(file, ec)) {
     const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (!ec && size > *max_bytes) too_large(std::to_string(size));
+    if (!ec && size > max_bytes) too_large(std::to_string(size));
+    if (!ec) known_size = size;
   }
   errno = 0;
   std::ifstream in(file, std::ios::binary);
   if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
   std::string text;
-  if (max_bytes) {
-    // A pipe, or a file that grew since: read one byte past the limit to tell.
-    text.resize(static_cast<std::size_t>(*max_bytes) + 1);
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.size() > *max_bytes) too_large("more than " + std::to_string(*max_bytes));
-  } else {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  text.reserve(static_cast<std::size_t>(known_size));
+  // In pieces, so that memory follows what is read, not the limit (a 256 MiB buffer for
+  // every small rows.json); a pipe, /dev/zero or a file that grew since is stopped one piece
+  // past the limit.
+  std::array<char, 1 << 16> piece{};
+  while (in) {
+    in.read(piece.data(), static_cast<std::streamsize>(piece.size()));
+    text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes) too_large("more than " + std::to_string(max_bytes));
   }
   if (in.bad()) cannot_read(std::errc::io_error);
   return text;

@@ -10,6 +10,7 @@
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/output/plot.hpp"
+#include "trackline/scenario/json_reader.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/study/statistics.hpp"
@@ -197,12 +198,6 @@ Json rows_json(const SweepInfo& info, const std::vector<CaseRow>& rows) {
 }
 
 std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& file, const SweepInfo& info) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw ScenarioError(file, 0, 0, "", std::string("not JSON: ") + e.what());
-  }
   const auto bad = [&](const std::string& key, const std::string& problem) {
     return ScenarioError(file, 0, 0, key, problem);
   };
@@ -215,17 +210,16 @@ std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& f
     for (const std::string& key : keys)
       if (!o.contains(key)) throw bad(path.empty() ? key : path + "." + key, "missing");
   };
-  members(j, "", {"format", "spec_hash", "rows"});
-  if (j["format"] != std::string(kRowsFormat)) throw bad("format", "expected '" + std::string(kRowsFormat) + "'");
-  if (j["spec_hash"] != info.spec_hash)
-    throw bad("spec_hash", "expected " + info.spec_hash + ", the spec_hash of its shard.json");
-  const Json& list = j["rows"];
-  if (!list.is_array()) throw bad("rows", "expected a list");
   std::vector<std::string> metric_keys(sweep_metric_names.begin(), sweep_metric_names.end());
+  // The rows of shard.json bound the list before it is read: each row is checked and kept
+  // as it is parsed (the JSON reader's row sink), never as one DOM of the whole file.
+  const std::size_t max_rows = info.cases * std::max<std::size_t>(info.controllers.size(), 1);
   std::vector<CaseRow> rows;
-  for (std::size_t r = 0; r < list.size(); ++r) {
-    const Json& item = list[r];
+  const auto convert = [&](std::size_t r, const Json& item) {
     const std::string at = "rows[" + std::to_string(r) + "]";
+    if (r >= max_rows)
+      throw bad(at, "more rows than the " + std::to_string(info.cases) + " cases x " +
+                        std::to_string(info.controllers.size()) + " controllers of its shard.json");
     members(item, at, {"case", "controller", "values", "status", "metrics", "steps", "reason"});
     CaseRow row;
     if (!item["case"].is_number_unsigned()) throw bad(at + ".case", "expected a whole number >= 0");
@@ -269,7 +263,15 @@ std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& f
       throw bad(at + ".reason",
                 failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
     rows.push_back(std::move(row));
-  }
+  };
+  const Json j = detail::parse_json_text(text, file, detail::rows_json_limits, convert);
+  if (!j.is_object()) throw bad("", "expected a JSON object");
+  // The rows were taken out as they were read: "rows" is left as an empty list.
+  members(j, "", {"format", "spec_hash", "rows"});
+  if (j["format"] != std::string(kRowsFormat)) throw bad("format", "expected '" + std::string(kRowsFormat) + "'");
+  if (j["spec_hash"] != info.spec_hash)
+    throw bad("spec_hash", "expected " + info.spec_hash + ", the spec_hash of its shard.json");
+  if (!j["rows"].is_array()) throw bad("rows", "expected a list");
   return rows;
 }
 
@@ -324,12 +326,7 @@ Json shard_json(const SweepInfo& info, std::size_t rows) {
 }
 
 std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const std::string& file) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw ScenarioError(file, 0, 0, "", std::string("not JSON: ") + e.what());
-  }
+  const Json j = detail::parse_json_text(text, file, detail::shard_json_limits);
   const auto bad = [&](const std::string& key, const std::string& problem) -> ScenarioError {
     return ScenarioError(file, 0, 0, key, problem);
   };
@@ -348,22 +345,27 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
     if (!v.is_string()) throw bad(std::string(key), "expected a string");
     return v.get<std::string>();
   };
-  const auto count = [&](std::string_view key) {
+  // Every count is bounded before anything is sized by it: a sweep has at most
+  // sweep_max_cases cases, a shard count at most one shard a case.
+  const auto count = [&](std::string_view key, std::size_t max) {
     const Json& v = get(key);
-    if (!v.is_number_unsigned()) throw bad(std::string(key), "expected a whole number >= 0");
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max)
+      throw bad(std::string(key), "expected a whole number from 0 to " + std::to_string(max) + ", got " + v.dump());
     return v.get<std::size_t>();
   };
   if (string("format") != kShardFormat) throw bad("format", "expected '" + std::string(kShardFormat) + "'");
   SweepInfo info;
   info.spec_hash = string("spec_hash");
   info.version = string("trackline_version");
-  info.cases = count("cases");
+  info.cases = count("cases", sweep_max_cases);
   const Json& controllers = get("controllers");
   if (!controllers.is_array()) throw bad("controllers", "expected a list");
   for (const Json& c : controllers) {
     const std::optional<ControllerType> type =
         c.is_string() ? parse_controller_type(c.get<std::string>()) : std::nullopt;
     if (!type) throw bad("controllers", "expected controller names, got " + c.dump());
+    if (std::find(info.controllers.begin(), info.controllers.end(), *type) != info.controllers.end())
+      throw bad("controllers", c.dump() + " is given twice");
     info.controllers.push_back(*type);
   }
   const Json& parameters = get("parameters");
@@ -372,19 +374,21 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
     if (!p.is_string()) throw bad("parameters", "expected key paths, got " + p.dump());
     info.parameters.push_back(p.get<std::string>());
   }
-  info.shard = Shard{count("shard"), count("shards")};
+  info.shard = Shard{count("shard", sweep_max_cases), count("shards", std::max<std::size_t>(info.cases, 1))};
   if (info.shard.count == 0 || info.shard.index >= info.shard.count)
     throw bad("shard", shard_text(info.shard) + " is not K/N with 0 <= K < N");
-  return {info, count("rows")};
+  return {info, count("rows", info.cases * info.controllers.size())};
 }
 
 SweepPart read_sweep_part(const std::filesystem::path& directory) {
   const std::filesystem::path shard_file = directory / "shard.json";
   const std::filesystem::path rows_file = directory / "rows.json";
-  auto [info, rows] = parse_shard_json(detail::read_text_file(shard_file, "shard file"), shard_file.string());
+  auto [info, rows] = parse_shard_json(
+      detail::read_text_file(shard_file, "shard.json", detail::shard_json_limits.max_bytes), shard_file.string());
   const std::string file = rows_file.string();
   SweepPart part{directory.string(), info,
-                 parse_rows_json(detail::read_text_file(rows_file, "sweep rows"), file, info)};
+                 parse_rows_json(detail::read_text_file(rows_file, "rows.json", detail::rows_json_limits.max_bytes),
+                                 file, info)};
   if (part.rows.size() != rows)
     throw ScenarioError(
         file, 0, 0, "",
@@ -445,6 +449,25 @@ SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts) {
   // cases.csv can be edited apart).
   const std::vector<ControllerType>& controllers = first.info.controllers;
   const std::size_t per_case = controllers.size();
+  // Too few rows is found from the rows themselves, before anything is sized by shard.json's
+  // `cases` (up to sweep_max_cases): the slots below are never more than the rows given.
+  std::size_t given = 0;
+  for (const SweepPart& p : parts) given += p.rows.size();
+  if (given < first.info.cases * per_case) {
+    std::vector<std::size_t> present;
+    present.reserve(given);
+    for (const SweepPart& p : parts)
+      for (const CaseRow& row : p.rows)
+        present.push_back(row.case_index * per_case +
+                          static_cast<std::size_t>(std::find(controllers.begin(), controllers.end(), row.controller) -
+                                                   controllers.begin()));
+    std::sort(present.begin(), present.end());
+    present.erase(std::unique(present.begin(), present.end()), present.end());
+    std::size_t i = 0;
+    while (i < present.size() && present[i] == i) ++i;
+    throw fail(by_index[(i / per_case) % count]->directory + " lacks case " + std::to_string(i / per_case) + " with " +
+               std::string(to_string(controllers[i % per_case])));
+  }
   std::vector<std::optional<CaseRow>> slots(first.info.cases * per_case);
   std::vector<const std::string*> source(slots.size(), nullptr);
   for (const SweepPart& p : parts)

@@ -17,9 +17,7 @@
 namespace trackline::io {
 namespace {
 
-/// Cases beyond this are certainly a mistake (a grid whose product overflows, a typo in
-/// `cases`): at ~10 ms a run they would take months.
-constexpr std::size_t kMaxCases = 1'000'000'000;
+constexpr std::size_t kMaxCases = sweep_max_cases;  // study/sweep.hpp: also bounds shard.json
 
 using detail::Origin;
 using detail::YamlEntry;

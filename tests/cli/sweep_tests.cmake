@@ -74,7 +74,7 @@ trackline_cli_test(sweep_merge_mixed_counts CODE 65
   ARGS merge ${W}/sweep_shard_0of2/out ${W}/sweep_shard_1of3/out --out out ${needs_runs}
   STDERR_HAS "the shard counts differ" ABSENT out)
 trackline_cli_test(sweep_merge_missing_dir CODE 66 ARGS merge ${W}/sweep_no_such_dir --out out
-  STDERR_HAS "cannot read shard file" "sweep_no_such_dir/shard.json" ABSENT out)
+  STDERR_HAS "cannot read shard.json" "sweep_no_such_dir/shard.json" ABSENT out)
 trackline_cli_test(sweep_merge_no_dirs CODE 64 ARGS merge --out out STDERR_HAS "DIR" "required")
 
 # ---- the grid order, and failures that do not stop the others ------------------------------

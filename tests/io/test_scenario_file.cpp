@@ -307,7 +307,7 @@ TEST(ScenarioFile, WrongTypesNameTheExpectedType) {
            Case{"vessel:\n  K: [1]\n", "vessel.K", "expected a number, got a list", 2, 6},
            Case{"vessel:\n  K: {a: 1}\n", "vessel.K", "expected a number, got a mapping", 2, 6},
            Case{"vessel:\n  K:\n", "vessel.K", "expected a number, got null", 2, 3},  // reported at the key
-           Case{"vessel: !!str 5\n", "vessel", "expected a mapping, got '5'", 1, 9},
+           Case{"vessel: !!str 5\n", "", "tags (!!str) are not supported", 1, 9},
            Case{"vessel: 5\n", "vessel", "expected a mapping, got '5'", 1, 9},
            Case{"vessel:\n", "vessel", "expected a mapping, got null", 1, 1},
            Case{"vessel: [1, 2]\n", "vessel", "expected a mapping, got a list", 1, 9},
@@ -317,7 +317,7 @@ TEST(ScenarioFile, WrongTypesNameTheExpectedType) {
            Case{"disturbance: {sine: 5}\n", "disturbance.sine", "expected a list, got '5'", 1, 21},
            Case{"disturbance: {sine: {amplitude: 1}}\n", "disturbance.sine", "expected a list, got a mapping", 1, 21},
            Case{"disturbance: {sine: [0.2]}\n", "disturbance.sine[0]", "expected a mapping, got '0.2'", 1, 22},
-           Case{"vessel: {K: !!str 1}\n", "vessel.K", "expected a number, got a value tagged", 1, 13},
+           Case{"vessel: {K: !!str 1}\n", "", "tags (!!str) are not supported", 1, 13},
        }) {
     const ScenarioError e = error_of(c.text);
     EXPECT_EQ(e.key_path(), c.key_path) << c.text;
@@ -327,8 +327,14 @@ TEST(ScenarioFile, WrongTypesNameTheExpectedType) {
   }
 }
 
-TEST(ScenarioFile, ExplicitNumberTagsAreNumbers) {
-  EXPECT_EQ(parsed("vessel: {K: !!float 0.5, T: !!int 1}\n").vessel.nomoto.K, 0.5);
+// One dialect in every reader (docs/reliability.md, section 11): a tag is refused, even one
+// that agrees with the value, so that !!int 0.707 cannot mean 0.707 in one reader and an
+// error in another.
+TEST(ScenarioFile, ExplicitTagsAreRefused) {
+  const ScenarioError e = error_of("vessel: {K: !!float 0.5, T: !!int 1}\n");
+  EXPECT_EQ(e.problem(), "tags (!!float) are not supported; write the value without one");
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.column(), 13);
 }
 
 TEST(ScenarioFile, AnyScalarIsAName) {

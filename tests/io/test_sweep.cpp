@@ -301,7 +301,7 @@ TEST(SweepResults, RowsJsonErrorsNameTheRowAndKey) {
               }
               return std::string();
             }())
-                .find("r.json: not JSON"),
+                .find("r.json:1:2: not valid JSON"),
             std::string::npos);
   Json j = good;
   j["rows"][1]["metrics"]["itae_y"] = "oops";
@@ -355,7 +355,7 @@ TEST(SweepResults, ShardJsonRoundTrips) {
     }
     return std::string();
   };
-  EXPECT_NE(error("[").find("s.json: not JSON"), std::string::npos);
+  EXPECT_NE(error("[").find("s.json:1:2: not valid JSON"), std::string::npos);
   Json j = shard_json(info, 6);
   j["shard"] = 3;
   EXPECT_EQ(error(j.dump()), "s.json: shard: 3/3 is not K/N with 0 <= K < N");

@@ -30,6 +30,14 @@ inline constexpr std::uintmax_t scenario_max_bytes = 1u << 20;
 /// yaml-cpp, which recurses once per level, sees it.
 inline constexpr int scenario_max_nesting = 64;
 
+/// The most values (scalars, lists and mappings) one YAML input may hold: a scenario file, a
+/// sweep spec or one --set value. Counted by an event pass before yaml-cpp builds a node
+/// (some 500 bytes each), so that a 1 MiB flow list of `0,0,...` (500,000 values) cannot
+/// take 250 MB, or 640 MB as a sweep spec's `set` that is parsed a second time as an
+/// override. The shipped scenarios hold at most a few hundred; 100,000 is a route of 30,000
+/// waypoints (docs/scenario-format.md, "Errors and limits"; docs/reliability.md, section 11).
+inline constexpr std::size_t scenario_max_values = 100'000;
+
 /// An invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value,
 /// bad --set, a file too large, not UTF-8 text or nested too deeply. `what()` is one line,
 /// "file:line:col: key.path: problem" (control characters and bytes that are not UTF-8

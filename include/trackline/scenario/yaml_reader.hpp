@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -39,16 +40,33 @@ namespace trackline::io::detail {
 /// The one YAML document of `text`, which must be a mapping. `what` names the kind of file in
 /// the messages, e.g. "empty sweep spec". The text is first checked by check_yaml_text.
 /// @throws ScenarioError on a text check_yaml_text refuses, a syntax error, several
-/// documents, an empty text or a top level that is not a mapping.
+/// documents, a tag, an anchor or alias, a merge key (<<), an empty text or a top level that
+/// is not a mapping.
 [[nodiscard]] YAML::Node load_mapping_document(std::string_view text, const std::string& file, std::string_view what);
 
 /// `names` joined by ", ".
 [[nodiscard]] std::string comma_list(std::span<const std::string_view> names);
 
+/// The name of an input as messages give it, shared by every Origin of that input: an
+/// override's name is the whole "--set key.path=value" text (up to a file's size), and a
+/// copy per parsed key made a 140 KB `set` list take 3.4 GB (docs/reliability.md, section 11).
+/// Copying one copies a pointer.
+class SourceName {
+ public:
+  SourceName() : text_(std::make_shared<const std::string>()) {}
+  SourceName(std::string text) : text_(std::make_shared<const std::string>(std::move(text))) {}  // NOLINT: implicit
+  SourceName(const char* text) : SourceName(std::string(text)) {}                                // NOLINT: implicit
+  operator const std::string&() const noexcept { return *text_; }                              // NOLINT: implicit
+  [[nodiscard]] const std::string& str() const noexcept { return *text_; }
+
+ private:
+  std::shared_ptr<const std::string> text_;
+};
+
 /// Where a key or a value came from: a 1-based line and byte column of `file` (0, 0 when
 /// unknown), or a whole override (file "--set key.path=value", line 0).
 struct Origin {
-  std::string file;
+  SourceName file;
   int line = 0;
   int column = 0;
 };
@@ -60,6 +78,12 @@ struct YamlEntry {
   YAML::Node value;
 };
 
+/// The one YAML document of an override's value (`text`, after the '='), checked as a file
+/// is: text problems, syntax, one document only, and the dialect (no tags, anchors, aliases
+/// or merge keys), each reported at `origin` (the whole override) as `path`.
+/// @throws ScenarioError
+[[nodiscard]] YAML::Node load_value_document(std::string_view text, const Origin& origin, const std::string& path);
+
 /// The one strict reader of trackline's YAML inputs (scenario files, --set overrides and
 /// sweep specs): walks a loaded document and reports every problem as a ScenarioError
 /// "file:line:col: key.path: problem", in the same words for every kind of file.
@@ -67,9 +91,9 @@ class YamlReader {
  public:
   /// `source` names the input in messages; `positions` false for an override, whose nodes
   /// are all reported as the override as a whole (no line and column).
-  YamlReader(std::string source, bool positions) : source_(std::move(source)), positions_(positions) {}
+  YamlReader(SourceName source, bool positions) : source_(std::move(source)), positions_(positions) {}
 
-  [[nodiscard]] const std::string& source() const noexcept { return source_; }
+  [[nodiscard]] const std::string& source() const noexcept { return source_.str(); }
 
   /// The 1-based position of a yaml-cpp mark (0-based, or null) in this input.
   [[nodiscard]] Origin at(const YAML::Mark& mark) const;
@@ -112,7 +136,7 @@ class YamlReader {
   [[nodiscard]] std::vector<YamlEntry> list(const YAML::Node& value, const Origin& key, const std::string& path) const;
 
  private:
-  std::string source_;
+  SourceName source_;
   bool positions_;
 };
 
@@ -144,12 +168,15 @@ void check_yaml_text(std::string_view text, const std::string& file, std::string
 /// \u00NN. Valid printable UTF-8 is kept.
 [[nodiscard]] std::string printable_text(std::string_view text);
 
-/// The whole content of `file`. With `max_bytes`, a larger file is refused before it is read
-/// (or, for a pipe, as soon as more than that has been read).
+/// The whole content of `file`, which may be at most `max_bytes` long: every reader is
+/// bounded (each kind of file has its limit, defined once: scenario_max_bytes,
+/// json_reader.hpp's JsonLimits). A larger regular file is refused before it is read, a pipe
+/// or device (/dev/zero) as soon as more than that has been read; memory follows the bytes
+/// read, not the limit.
 /// @throws InputError "cannot read <what> '<file>': <reason>" if it is missing, a directory
 /// or unreadable; ScenarioError "<file>: file is N bytes; <what> files are limited to M
 /// bytes" if it is larger than `max_bytes`.
 [[nodiscard]] std::string read_text_file(const std::filesystem::path& file, std::string_view what,
-                                         std::optional<std::uintmax_t> max_bytes = std::nullopt);
+                                         std::uintmax_t max_bytes);
 
 }  // namespace trackline::io::detail

@@ -65,6 +65,11 @@ struct SweepParameter {
   Distribution distribution;       ///< Monte Carlo: how it is drawn
 };
 
+/// The most cases a sweep may have (grid product or monte_carlo.cases), and so the largest
+/// `cases` a shard.json may give: beyond it is certainly a mistake (a grid whose product
+/// overflows, a typo in `cases`); at ~10 ms a run they would take months.
+inline constexpr std::size_t sweep_max_cases = 1'000'000'000;
+
 /// A parsed, checked sweep spec (docs/sweep.md).
 struct SweepSpec {
   enum class Design { grid, monte_carlo };

@@ -1,0 +1,2 @@
+base: b.yaml
+grid: {vessel.K: [1, 2], vessel.K: [3]}

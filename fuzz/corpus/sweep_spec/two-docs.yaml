@@ -1,0 +1,4 @@
+base: b.yaml
+grid: {vessel.K: [1]}
+---
+base: c.yaml
