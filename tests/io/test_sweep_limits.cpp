@@ -151,7 +151,8 @@ TEST(SweepLimits, MergeRefusesShardFilesBeyondTheLimits) {
   EXPECT_EQ(error(shard_json(info, 20)), "");
   Json j = shard_json(info, 20);
   j["shards"] = 18446744073709551615u;
-  EXPECT_EQ(error(j), "s.json: shards: 18446744073709551615 is more than the limit of 500000 shards");
+  // At most one shard a case (and so at most max_sweep_shards): a wrapped N is refused.
+  EXPECT_EQ(error(j), "s.json: shards: expected a whole number from 0 to 10, got 18446744073709551615");
   j = shard_json(info, 20);
   j["cases"] = 300000;  // x 2 controllers
   EXPECT_EQ(error(j),
