@@ -51,9 +51,12 @@ struct Command {
 /// `no_figures`), with `manifest` as DIR/manifest.json, prints its per-controller ITAE table
 /// and what was written, and says how many runs failed.
 /// @return run_failed if any run failed, else success. Shared by sweep and merge (sweep.cpp).
+/// `heading` is printed first, once the files are committed (nothing on stdout claims
+/// success before they exist).
 [[nodiscard]] ExitCode report_sweep_result(const std::filesystem::path& dir, const io::SweepInfo& info,
                                            const std::vector<io::CaseRow>& rows, bool no_figures,
-                                           io::Json manifest, io::DataFormats formats = {});
+                                           io::Json manifest, io::DataFormats formats = {},
+                                           const std::string& heading = {});
 
 /// One figure of a command: the file stem of its script and renderings, the script's text
 /// (an io::gnuplot_*_script), and the data files the script reads as data1, data2, ... (final
@@ -72,6 +75,11 @@ struct Figure {
 /// @throws OutputError (write) if a script cannot be written or gnuplot fails.
 bool add_figures(io::OutputBatch& batch, const std::filesystem::path& dir, const std::vector<Figure>& figures,
                  bool no_figures);
+
+/// Adds `--figure-timeout SECONDS` (default io::default_figure_timeout_s): how long gnuplot may
+/// take on a command's figures before it is killed and the figures reported missing (exit 69).
+/// To every command that renders figures (figures.cpp).
+void add_figure_timeout_option(CLI::App& command);
 
 /// After the batch of add_figures is committed: if the figures `names` were wanted but gnuplot
 /// was missing, says so on stderr with the commands that render them.

@@ -208,7 +208,7 @@ ExitCode compare(const CompareOptions& given) {
   }
   const fs::path dir = options.out.empty() ? fs::path("out") / ("compare-" + directory_name(base.name)) : fs::path(options.out);
   // Fail on an unusable output directory before spending time on the runs.
-  io::ensure_directory(dir);
+  io::claim_output_directory(dir);
   const io::DataFormats formats = chosen_formats(options.format);
 
   // Each run lands in its own slot: the results do not depend on --jobs.
@@ -286,6 +286,7 @@ Command add_compare(CLI::App& parent) {
   add_set_option(*app, options->overrides);
   CLI::Option* no_figures =
       app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
+  add_figure_timeout_option(*app);
   app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();

@@ -16,9 +16,11 @@ enum class ExitCode : int {
   usage = 64,             ///< bad command line: unknown flag, missing argument (EX_USAGE)
   invalid_scenario = 65,  ///< invalid scenario or --set override; report: a malformed summary (EX_DATAERR)
   no_input = 66,          ///< scenario file missing or unreadable; report: no output directory (EX_NOINPUT)
+  figures_failed = 69,    ///< the data are written, but gnuplot failed or timed out on a figure (EX_UNAVAILABLE)
   internal = 70,          ///< a bug or out of memory (EX_SOFTWARE)
   cannot_create = 73,     ///< output directory cannot be created (EX_CANTCREAT)
   cannot_write = 74,      ///< an output file or stdout cannot be written (EX_IOERR)
+  in_use = 75,            ///< the output directory is in use by another trackline (EX_TEMPFAIL: try again)
 };
 
 /// The integer the process returns.
@@ -31,7 +33,7 @@ struct ExitCodeDoc {
 };
 
 /// Every exit code with its meaning, in the order --help shows them.
-inline constexpr std::array<ExitCodeDoc, 8> exit_code_docs{{
+inline constexpr std::array<ExitCodeDoc, 10> exit_code_docs{{
     {ExitCode::success, "success (a run that ends not_converged also succeeds)"},
     {ExitCode::run_failed,
      "run: the run became non-finite (summary.json is written and names the step and time); sweep, merge: at "
@@ -44,9 +46,18 @@ inline constexpr std::array<ExitCodeDoc, 8> exit_code_docs{{
     {ExitCode::no_input,
      "the scenario, spec or --from manifest is missing or unreadable; report: DIR is missing or not a trackline "
      "output directory"},
+    {ExitCode::figures_failed,
+     "the data files, scripts and manifest are written, but gnuplot failed on a figure or exceeded "
+     "--figure-timeout (the reason is on stderr); that figure's .png/.svg are absent"},
     {ExitCode::internal, "internal error (a bug, or out of memory)"},
-    {ExitCode::cannot_create, "the output directory cannot be created (e.g. it is an existing regular file)"},
-    {ExitCode::cannot_write, "an output file (or stdout) cannot be written; nothing half-written is left"},
+    {ExitCode::cannot_create,
+     "the output directory cannot be created or written (e.g. it is an existing regular file, or read-only); "
+     "checked before computing"},
+    {ExitCode::cannot_write,
+     "an output file (or stdout: a full device, a closed pipe) cannot be written; nothing half-written is left"},
+    {ExitCode::in_use,
+     "the output directory is in use by another trackline (its pid is named); nothing is written, try again "
+     "when it has finished"},
 }};
 
 /// The table as the --help epilog.

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "commands.hpp"
+#include "trackline/output/report.hpp"
 
 namespace trackline::cli {
 
@@ -31,12 +33,46 @@ bool add_figures(io::OutputBatch& batch, const fs::path& dir, const std::vector<
     job.variables.emplace_back("svg", batch.reserve(dir / (figure.name + ".svg")).string());
     jobs.push_back(std::move(job));
   }
-  if (gnuplot) io::run_gnuplot(*gnuplot, jobs);
-  return gnuplot.has_value();
+  if (!gnuplot) return false;
+  // A figure that fails or times out costs only its own renderings: the data and the scripts
+  // are committed, and main reports the reasons and exits 69.
+  const std::vector<std::string> failures = io::run_gnuplot(*gnuplot, jobs);
+  bool all = true;
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    if (failures[i].empty()) continue;
+    all = false;
+    batch.forget(dir / (figures[i].name + ".png"));
+    batch.forget(dir / (figures[i].name + ".svg"));
+  }
+  return all;
+}
+
+void add_figure_timeout_option(CLI::App& command) {
+  command
+      .add_option_function<double>(
+          "--figure-timeout", [](double seconds) { io::set_figure_timeout(seconds); },
+          "Seconds gnuplot may take on the figures before it is killed; the data are written regardless (default " +
+              io::format_short(io::default_figure_timeout_s, 3) + ")")
+      ->type_name("SECONDS")
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            double s = 0.0;
+            try {
+              std::size_t used = 0;
+              s = std::stod(text, &used);
+              if (used != text.size()) s = -1.0;
+            } catch (const std::exception&) {
+              s = -1.0;
+            }
+            if (std::isfinite(s) && s > 0.0 && s <= 86400.0) return {};
+            return "'" + text + "' is not a number of seconds in (0, 86400]";
+          },
+          "", "seconds"));
 }
 
 void report_figures(const fs::path& dir, const std::vector<std::string>& names, bool rendered, bool no_figures) {
-  if (rendered || no_figures || names.empty()) return;
+  // A gnuplot that ran and failed is reported by main, with its reason.
+  if (rendered || no_figures || names.empty() || !io::figure_failures().empty()) return;
   std::string commands;
   for (const std::string& name : names) commands += (commands.empty() ? "gnuplot " : " and gnuplot ") + (dir / (name + ".gp")).string();
   print_diagnostic("gnuplot not found: figures not rendered; install gnuplot-nox and run: " + commands);

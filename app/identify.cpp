@@ -70,7 +70,7 @@ ExitCode run(const IdentifyOptions& options) {
   trial.heading_change = trial.rudder;
   trial.duration = options.duration;
   const std::filesystem::path dir(options.out);
-  io::ensure_directory(dir);
+  io::claim_output_directory(dir);
   const ManoeuvreResult result = run_manoeuvre(scenario, trial);
   const std::int64_t execute = std::llround(trial.execute_time / h);
   const NomotoFit fit =

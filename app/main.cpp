@@ -2,6 +2,8 @@
 /// The trackline CLI: parses the command line, runs one subcommand, and is the one place
 /// that catches exceptions and turns them into a message and an exit code.
 
+#include <signal.h>
+
 #include <algorithm>
 #include <array>
 #include <iostream>
@@ -16,7 +18,25 @@ using trackline::cli::ExitCode;
 using trackline::cli::print_diagnostic;
 using trackline::cli::to_int;
 
+namespace {
+
+/// Results on stdout are output too: a full device or a closed pipe must not pass as success.
+/// False (after saying so) if what was written to stdout did not all reach it.
+bool stdout_written() {
+  std::cout.flush();
+  if (std::cout) return true;
+  print_diagnostic("cannot write standard output");
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // A closed pipe on stdout (`trackline defaults | head -1`) is a write error (EPIPE, exit 74)
+  // reported like any other, not a silent death by SIGPIPE (141).
+  ::signal(SIGPIPE, SIG_IGN);
+  // SIGINT, SIGTERM, SIGHUP: remove the temporaries, kill gnuplot, then die by the signal.
+  trackline::io::install_interrupt_cleanup();
   CLI::App app(
       "trackline: path-following control of underactuated USVs, reproducing Qiu et al. 2018 "
       "(TLC, NDO-TLC, FDO-TLC).",
@@ -41,7 +61,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" with exit code 0; CLI11 prints them.
-    if (e.get_exit_code() == 0) return app.exit(e);
+    if (e.get_exit_code() == 0) {
+      const int code = app.exit(e);
+      return stdout_written() ? code : to_int(ExitCode::cannot_write);
+    }
     print_diagnostic(std::string(e.what()) + " (see trackline --help)");
     return to_int(ExitCode::usage);
   }
@@ -52,13 +75,12 @@ int main(int argc, char** argv) {
     return to_int(ExitCode::usage);
   }
   try {
-    const ExitCode code = chosen->run();
-    // Results on stdout are output too: a full disk or closed pipe must not pass as success.
-    std::cout.flush();
-    if (!std::cout) {
-      print_diagnostic("cannot write standard output");
-      return to_int(ExitCode::cannot_write);
-    }
+    ExitCode code = chosen->run();
+    if (!stdout_written()) return to_int(ExitCode::cannot_write);
+    // Everything else is written and committed; a figure gnuplot could not render is missing.
+    const std::vector<std::string> failures = trackline::io::figure_failures();
+    for (const std::string& failure : failures) print_diagnostic("figure not rendered: " + failure);
+    if (!failures.empty() && code == ExitCode::success) code = ExitCode::figures_failed;
     return to_int(code);
   } catch (const trackline::io::ScenarioError& e) {
     print_diagnostic(e.what());
@@ -71,8 +93,19 @@ int main(int argc, char** argv) {
     return to_int(ExitCode::no_input);
   } catch (const trackline::io::OutputError& e) {
     print_diagnostic(e.what());
-    return to_int(e.kind() == trackline::io::OutputError::Kind::create ? ExitCode::cannot_create
-                                                                       : ExitCode::cannot_write);
+    switch (e.kind()) {
+      case trackline::io::OutputError::Kind::create:
+        return to_int(ExitCode::cannot_create);
+      case trackline::io::OutputError::Kind::in_use:
+        return to_int(ExitCode::in_use);
+      case trackline::io::OutputError::Kind::write:
+        break;
+    }
+    return to_int(ExitCode::cannot_write);
+  } catch (const CLI::Error& e) {
+    // A command line that only the command itself can judge (merge --out naming an input).
+    print_diagnostic(std::string(e.what()) + " (see trackline --help)");
+    return to_int(ExitCode::usage);
   } catch (const std::bad_alloc&) {
     print_diagnostic("out of memory");
     return to_int(ExitCode::internal);

@@ -116,7 +116,7 @@ ExitCode run(const ManoeuvreOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only);
   const ManoeuvreParams params = trial_params(options);
   const std::filesystem::path dir(options.out.empty() ? "out/" + options.trial : options.out);
-  io::ensure_directory(dir);
+  io::claim_output_directory(dir);
   const ManoeuvreResult result = run_manoeuvre(scenario, params);
 
   io::Json indices = io::Json::object();
@@ -212,6 +212,7 @@ Command add_manoeuvre(CLI::App& parent) {
   app->add_option("--out", options->out, "Output directory, created if missing (default out/TRIAL)")->type_name("DIR");
   add_set_option(*app, options->overrides);
   app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
+  add_figure_timeout_option(*app);
   return {app, [options] { return run(*options); }};
 }
 

@@ -2,7 +2,9 @@
 /// `trackline merge DIR... [--out DIR]`: join the outputs of `trackline sweep --shard K/N`
 /// into the result of the unsharded sweep (docs/sweep.md).
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <iostream>
 #include <memory>
 
@@ -21,13 +23,48 @@ struct MergeOptions {
   std::string format = "csv";
 };
 
+/// Whether `inner` is `outer` or lies inside it (both made absolute and normal, symlinks
+/// resolved as far as they exist).
+bool inside(const fs::path& inner, const fs::path& outer) {
+  const auto o = std::distance(outer.begin(), outer.end());
+  return std::distance(inner.begin(), inner.end()) >= o && std::equal(outer.begin(), outer.end(), inner.begin());
+}
+
+/// A normal absolute path, symlinks resolved as far as it exists, without a trailing "/".
+fs::path resolved(const std::string& dir) {
+  std::error_code error;
+  fs::path p = fs::weakly_canonical(fs::absolute(dir), error);
+  if (error) p = fs::absolute(dir).lexically_normal();
+  if (!p.has_filename() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
+  return p;
+}
+
+/// --out naming a shard, or a directory that holds one or lies inside one, would overwrite
+/// (or remove, as a stale file of the earlier run) the very input being merged: refused (64)
+/// before anything is read or written.
+void refuse_out_overlapping_inputs(const MergeOptions& options) {
+  const fs::path out = resolved(options.out);
+  for (const std::string& part : options.parts) {
+    const fs::path input = resolved(part);
+    if (inside(out, input) || inside(input, out)) {
+      throw CLI::ValidationError("--out", "--out " + options.out + (out == input ? " is" : inside(out, input) ? " is inside" : " contains") +
+                                              " the merge input " + part +
+                                              "; its files would be overwritten: choose another --out");
+    }
+  }
+}
+
 ExitCode merge(const MergeOptions& options) {
+  refuse_out_overlapping_inputs(options);
   std::vector<io::SweepPart> parts;
   for (const std::string& dir : options.parts) parts.push_back(io::read_sweep_part(dir));
   const io::SweepPart merged = io::merge_sweep_parts(parts);
-  std::cout << "merged " << parts.size() << (parts.size() == 1 ? " directory: " : " directories: ") << merged.info.cases
-            << " cases x " << merged.info.controllers.size() << " controllers (spec_hash " << merged.info.spec_hash
-            << ")\n";
+  // Printed after the commit (report_sweep_result): nothing claims success before the files exist.
+  const std::string heading = "merged " + std::to_string(parts.size()) +
+                              (parts.size() == 1 ? " directory: " : " directories: ") +
+                              std::to_string(merged.info.cases) + " cases x " +
+                              std::to_string(merged.info.controllers.size()) + " controllers (spec_hash " +
+                              merged.info.spec_hash + ")\n";
   io::Json manifest = manifest_for("merge");
   io::Json inputs = io::Json::array();
   for (const std::string& dir : options.parts) {
@@ -39,8 +76,9 @@ ExitCode merge(const MergeOptions& options) {
   }
   manifest["inputs"] = {{"shards", std::move(inputs)}};
   manifest["options"] = output_options(options.no_figures, options.format);
+  io::claim_output_directory(options.out);
   return report_sweep_result(options.out, merged.info, merged.rows, options.no_figures, std::move(manifest),
-                             chosen_formats(options.format));
+                             chosen_formats(options.format), heading);
 }
 
 }  // namespace
@@ -59,6 +97,7 @@ Command add_merge(CLI::App& parent) {
       ->type_name("DIR")
       ->capture_default_str();
   app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  add_figure_timeout_option(*app);
   add_format_option(*app, options->format);
   return {app, [options] { return merge(*options); }};
 }

@@ -144,12 +144,11 @@ std::vector<io::ReportFigure> read_figures(const fs::path& dir, const std::vecto
           job.variables.emplace_back(io::curve_variable(i), fs::absolute(data[i]).string());
         job.variables.emplace_back("png", (scratch->path / (name + ".png")).string());
         job.variables.emplace_back("svg", (scratch->path / (name + ".svg")).string());
-        try {
-          io::run_gnuplot(*gnuplot, {job});
+        if (const std::string failure = io::run_gnuplot(*gnuplot, {job}).front(); failure.empty()) {
           figure.svg = io::detail::read_text_file(scratch->path / (name + ".svg"), "figure", kMaxSvg);
           figure.note = "rendered by trackline report from " + name + ".gp";
-        } catch (const io::OutputError& e) {
-          figure.note = std::string("gnuplot could not render it: ") + e.what();
+        } else {
+          figure.note = "gnuplot could not render it: " + failure;
         }
       }
     }
@@ -201,6 +200,8 @@ std::vector<std::vector<std::string>> csv_records(const std::string& text, std::
 ExitCode report(const ReportOptions& options) {
   const fs::path dir(options.dir);
   auto [kind, data] = read_summary(dir);
+  // Not while a run writes into DIR (nor two reports at once): its files would not match.
+  io::claim_output_directory(dir);
   io::ReportPage page;
   page.kind = kind;
   page.directory = options.dir;
@@ -266,6 +267,7 @@ Command add_report(CLI::App& parent) {
   app->add_option("DIR", options->dir, "A directory written by trackline run, compare, sweep or merge")->required();
   app->add_flag("--no-figures", options->no_figures,
                 "Do not run gnuplot for figures whose .svg is missing (a note takes their place)");
+  add_figure_timeout_option(*app);
   return {app, [options] { return report(*options); }};
 }
 

@@ -260,7 +260,7 @@ ExitCode reproduce(const ReproduceOptions& options) {
   // A --step that does not divide the duration or the output interval fails here (65).
   for (const Cell& c : cells) c.scenario.validate();
   // Fail on an unusable output directory before computing anything.
-  io::ensure_directory(dir);
+  io::claim_output_directory(dir);
   io::ensure_directory(dir / "printed");
 
   const std::vector<RunOutput> outputs = run_all(cells, options.jobs);
@@ -329,6 +329,7 @@ Command add_reproduce(CLI::App& parent) {
       ->capture_default_str();
   app->add_flag("--no-figures", options->no_figures,
                 "Write the figure data and gnuplot scripts but do not run gnuplot");
+  add_figure_timeout_option(*app);
 
   return {app, [options] { return reproduce(*options); }};
 }

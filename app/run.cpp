@@ -80,7 +80,7 @@ ExitCode run(const RunOptions& given) {
   const RunOptions& options = setup.options;
   const std::filesystem::path dir(options.out);
   // Fail on an unusable output directory before spending time on the run.
-  io::ensure_directory(dir);
+  io::claim_output_directory(dir);
 
   // Any exception from here to the commit destroys the batch, which removes the temporaries.
   io::OutputBatch batch;
@@ -149,6 +149,7 @@ Command add_run(CLI::App& parent) {
   add_set_option(*app, options->overrides);
   CLI::Option* no_figures =
       app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
+  add_figure_timeout_option(*app);
   add_format_option(*app, options->format);
   add_from_option(*app, options->from, scenario, {app->get_option("--set"), no_figures, app->get_option("--format")});
   return {app, [options] { return run(*options); }};

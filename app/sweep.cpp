@@ -118,7 +118,7 @@ ExitCode sweep(const SweepOptions& given) {
   const io::Shard shard = *io::parse_shard(options.shard);  // the option's check admitted it
   const fs::path dir(options.out);
   // Fail on an unusable output directory before spending time on the runs.
-  io::ensure_directory(dir);
+  io::claim_output_directory(dir);
 
   std::cout << "sweep " << options.spec << ": " << spec.case_count() << " cases x " << spec.controllers.size()
             << " controllers (" << design_text(spec) << ")";
@@ -130,11 +130,12 @@ ExitCode sweep(const SweepOptions& given) {
   const std::vector<io::CaseRow> rows = io::run_sweep(spec, shard, options.jobs, progress);
   if (terminal) std::cerr << '\n';
   const double seconds = std::chrono::duration<double>(clock::now() - start).count();
-  std::cout << "simulated " << rows.size() << " runs on " << options.jobs
-            << (options.jobs == 1 ? " thread" : " threads") << " in " << io::format_short(seconds, 3) << " s ("
-            << io::format_short(static_cast<double>(rows.size()) / seconds, 3) << " runs/s)\n";
+  // Printed after the commit, with the table (report_sweep_result).
+  const std::string heading = "simulated " + std::to_string(rows.size()) + " runs on " + std::to_string(options.jobs) +
+                              (options.jobs == 1 ? " thread" : " threads") + " in " + io::format_short(seconds, 3) +
+                              " s (" + io::format_short(static_cast<double>(rows.size()) / seconds, 3) + " runs/s)\n";
   return report_sweep_result(dir, io::sweep_info(spec, shard, std::string(trackline::version)), rows, options.no_figures,
-                             std::move(setup.manifest), chosen_formats(options.format));
+                             std::move(setup.manifest), chosen_formats(options.format), heading);
 }
 
 /// --shard is K/N with 0 <= K < N.
@@ -150,12 +151,14 @@ CLI::Validator shard_syntax() {
 }  // namespace
 
 ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, const std::vector<io::CaseRow>& rows,
-                             bool no_figures, io::Json manifest, io::DataFormats formats) {
+                             bool no_figures, io::Json manifest, io::DataFormats formats,
+                             const std::string& heading) {
   // Without the CSV there is no figure to draw (its script reads cases.csv).
   no_figures = no_figures || !formats.csv;
   const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
   const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot, std::move(manifest), formats);
 
+  std::cout << heading;
   const io::Json& summary = outputs.summary;
   // A statistic of no values is NaN (null in the file).
   const auto cell = [](const io::Json& v) {
@@ -219,6 +222,7 @@ Command add_sweep(CLI::App& parent) {
       ->capture_default_str();
   CLI::Option* no_figures =
       app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
+  add_figure_timeout_option(*app);
   add_format_option(*app, options->format);
   add_from_option(*app, options->from, spec, {shard, no_figures, app->get_option("--format")});
   return {app, [options] { return sweep(*options); }};

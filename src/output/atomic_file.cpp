@@ -1,17 +1,121 @@
 #include "trackline/output/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <limits.h>
+#include <pthread.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <mutex>
+#include <new>
+#include <sstream>
 #include <streambuf>
 #include <system_error>
+#include <utility>
 
 namespace trackline::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+// ---- what the interrupt handler cleans up ----------------------------------------------------
+// Fixed arrays of atomics, so that the handler reads them without locks or allocation. A slot
+// of a temporary owns a PATH_MAX buffer, allocated at its first use and never freed, so a
+// handler that races an unregistration on another thread still reads a valid C string (at
+// worst the name of a temporary that is already gone).
+
+/// Temporaries of live batches: 1024 at once (reproduce has about 40).
+constexpr std::size_t kTemporarySlots = 1024;
+/// 0 free, 1 being filled, 2 live (the handler unlinks it).
+std::array<std::atomic<int>, kTemporarySlots> temporary_state{};
+std::array<char*, kTemporarySlots> temporary_name{};
+
+/// Process groups of running gnuplots; 0 is a free slot.
+constexpr std::size_t kChildSlots = 64;
+std::array<std::atomic<int>, kChildSlots> child_group{};
+
+/// The slot now holding `path`, or -1 if the path is too long or every slot is taken (the
+/// temporary is then still removed by the batch, only not by the interrupt handler).
+int register_temporary(const fs::path& path) noexcept {
+  const std::string& name = path.native();
+  if (name.size() >= PATH_MAX) return -1;
+  for (std::size_t i = 0; i < kTemporarySlots; ++i) {
+    int expected = 0;
+    if (!temporary_state[i].compare_exchange_strong(expected, 1)) continue;
+    if (temporary_name[i] == nullptr) {
+      temporary_name[i] = new (std::nothrow) char[PATH_MAX];
+      if (temporary_name[i] == nullptr) {
+        temporary_state[i] = 0;
+        return -1;
+      }
+    }
+    std::memcpy(temporary_name[i], name.c_str(), name.size() + 1);
+    temporary_state[i] = 2;
+    return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void unregister_temporary(int slot) noexcept {
+  if (slot >= 0) temporary_state[static_cast<std::size_t>(slot)] = 0;
+}
+
+/// The signals that end a command and are cleaned up after.
+constexpr std::array<int, 3> kInterrupts{SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void clean_up_and_reraise(int signal_number) {
+  const int saved_errno = errno;
+  // gnuplot first, so that it cannot recreate a temporary after it is unlinked.
+  for (std::atomic<int>& group : child_group) {
+    const int g = group.load();
+    if (g > 0) ::kill(-g, SIGKILL);
+  }
+  for (std::size_t i = 0; i < kTemporarySlots; ++i)
+    if (temporary_state[i].load() == 2) ::unlink(temporary_name[i]);
+  // The default action, taken when the handler returns and the signal is unblocked: the
+  // process ends "killed by signal", as the shell expects of an interrupted command.
+  ::signal(signal_number, SIG_DFL);
+  ::raise(signal_number);
+  errno = saved_errno;
+}
+
+/// Directories this process holds (claim_output_directory): their descriptors stay open to
+/// exit, which keeps the flock.
+struct HeldDirectory {
+  dev_t device;
+  ino_t inode;
+};
+std::mutex held_mutex;
+std::vector<HeldDirectory> held_directories;
+
+/// The pid holding a flock on (device, inode) per /proc/locks, or 0 if it cannot be told.
+long lock_holder(dev_t device, ino_t inode) {
+  std::ifstream locks("/proc/locks");
+  std::string line;
+  // "1: FLOCK  ADVISORY  WRITE 1234 08:01:5678 0 EOF"
+  while (std::getline(locks, line)) {
+    std::istringstream fields(line);
+    std::string number, type, advisory, mode, id;
+    long pid = 0;
+    if (!(fields >> number >> type)) continue;
+    if (type == "->") fields >> type;  // a blocked waiter
+    if (!(fields >> advisory >> mode >> pid >> id) || type != "FLOCK") continue;
+    unsigned major_number = 0, minor_number = 0;
+    unsigned long long inode_number = 0;
+    if (std::sscanf(id.c_str(), "%x:%x:%llu", &major_number, &minor_number, &inode_number) != 3) continue;
+    if (inode_number == inode && major_number == major(device) && minor_number == minor(device)) return pid;
+  }
+  return 0;
+}
 
 [[noreturn]] void throw_write_error(const fs::path& file, const std::string& what, const fs::path& temporary,
                                     int error) {
@@ -154,10 +258,110 @@ class OutputBatch::StreamedFile final : public std::streambuf {
 };
 
 OutputBatch::Entry::Entry(fs::path final_name, fs::path temporary_name, std::unique_ptr<StreamedFile> streamed) noexcept
-    : final_path(std::move(final_name)), temporary(std::move(temporary_name)), stream(std::move(streamed)) {}
-OutputBatch::Entry::Entry(Entry&&) noexcept = default;
-OutputBatch::Entry& OutputBatch::Entry::operator=(Entry&&) noexcept = default;
-OutputBatch::Entry::~Entry() = default;
+    : final_path(std::move(final_name)),
+      temporary(std::move(temporary_name)),
+      stream(std::move(streamed)),
+      slot(register_temporary(temporary)) {}
+OutputBatch::Entry::Entry(Entry&& other) noexcept
+    : final_path(std::move(other.final_path)),
+      temporary(std::move(other.temporary)),
+      stream(std::move(other.stream)),
+      slot(std::exchange(other.slot, -1)) {}
+OutputBatch::Entry& OutputBatch::Entry::operator=(Entry&& other) noexcept {
+  if (this != &other) {
+    unregister_temporary(slot);
+    final_path = std::move(other.final_path);
+    temporary = std::move(other.temporary);
+    stream = std::move(other.stream);
+    slot = std::exchange(other.slot, -1);
+  }
+  return *this;
+}
+OutputBatch::Entry::~Entry() { unregister_temporary(slot); }
+
+InterruptsBlocked::InterruptsBlocked() noexcept {
+  sigset_t blocked;
+  sigemptyset(&blocked);
+  for (int s : kInterrupts) sigaddset(&blocked, s);
+  pthread_sigmask(SIG_BLOCK, &blocked, &saved_);
+}
+InterruptsBlocked::~InterruptsBlocked() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+
+void install_interrupt_cleanup() {
+  struct sigaction action {};
+  action.sa_handler = clean_up_and_reraise;
+  sigemptyset(&action.sa_mask);
+  // While it runs, the other two wait: one cleanup, then the first signal's default action.
+  for (int s : kInterrupts) sigaddset(&action.sa_mask, s);
+  for (int s : kInterrupts) {
+    // A signal ignored when trackline started (nohup, a background job of a non-interactive
+    // shell) stays ignored, as the caller asked.
+    struct sigaction previous {};
+    if (::sigaction(s, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) continue;
+    ::sigaction(s, &action, nullptr);
+  }
+}
+
+bool register_child_group(int group) noexcept {
+  for (std::atomic<int>& slot : child_group) {
+    int expected = 0;
+    if (slot.compare_exchange_strong(expected, group)) return true;
+  }
+  return false;
+}
+
+void unregister_child_group(int group) noexcept {
+  for (std::atomic<int>& slot : child_group) {
+    int expected = group;
+    if (slot.compare_exchange_strong(expected, 0)) return;
+  }
+}
+
+void claim_output_directory(const fs::path& dir) {
+  ensure_directory(dir);
+  // access(2) asks with the real ids, as the kernel will when the temporaries are created;
+  // root passes, but root can also write (a read-only mount fails with EROFS for root too).
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw OutputError(OutputError::Kind::create,
+                      "cannot write into output directory " + dir.string() + ": " + std::strerror(errno));
+  }
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    throw OutputError(OutputError::Kind::create,
+                      "cannot open output directory " + dir.string() + ": " + std::strerror(errno));
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) {
+    const int error = errno;
+    ::close(fd);
+    throw OutputError(OutputError::Kind::create, "cannot open output directory " + dir.string() + ": " + std::strerror(error));
+  }
+  const std::lock_guard<std::mutex> guard(held_mutex);
+  for (const HeldDirectory& held : held_directories) {
+    // A second flock on a new descriptor would conflict with this process's own.
+    if (held.device == info.st_dev && held.inode == info.st_ino) {
+      ::close(fd);
+      return;
+    }
+  }
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd);
+    if (error == EWOULDBLOCK) {
+      const long pid = lock_holder(info.st_dev, info.st_ino);
+      throw OutputError(OutputError::Kind::in_use,
+                        dir.string() + " is in use by another trackline" +
+                            (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()) +
+                            "; wait for it to finish or choose another --out");
+    }
+    // A file system without flock (some network mounts): no lock, but no reason to refuse.
+    if (error != ENOLCK && error != EOPNOTSUPP && error != EINVAL)
+      throw OutputError(OutputError::Kind::create,
+                        "cannot lock output directory " + dir.string() + ": " + std::strerror(error));
+    return;
+  }
+  held_directories.push_back({info.st_dev, info.st_ino});  // fd stays open to exit: the lock
+}
 
 void ensure_directory(const fs::path& dir) {
   std::error_code error;
@@ -187,14 +391,16 @@ void OutputBatch::write(const fs::path& file, std::string_view content) {
 }
 
 std::ostream& OutputBatch::open(const fs::path& file) {
-  // Room first, so that once the temporary exists, registering it cannot fail and leave
-  // it behind unregistered.
-  pending_.reserve(pending_.size() + 1);
-  fs::path temporary = temporary_path(file);
-  auto streamed = std::make_unique<StreamedFile>(file, temporary);
-  std::ostream& stream = streamed->stream();
-  pending_.emplace_back(file, std::move(temporary), std::move(streamed));
-  return stream;
+  // Registered with the interrupt handler before the temporary is created, so that no
+  // signal finds it on disk and unknown to the handler.
+  Entry& entry = pending_.emplace_back(file, temporary_path(file));
+  try {
+    entry.stream = std::make_unique<StreamedFile>(entry.final_path, entry.temporary);
+  } catch (...) {
+    pending_.pop_back();
+    throw;
+  }
+  return entry.stream->stream();
 }
 
 fs::path OutputBatch::reserve(const fs::path& file) {
@@ -215,6 +421,18 @@ std::vector<OutputBatch::File> OutputBatch::finish_streams() {
   return files;
 }
 
+void OutputBatch::forget(const fs::path& file) noexcept {
+  for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+    if (it->final_path != file) continue;
+    it->stream.reset();
+    remove_quietly(it->temporary);
+    pending_.erase(it);
+    return;
+  }
+}
+
+void OutputBatch::remove_at_commit(const fs::path& file) { stale_.push_back(file); }
+
 std::vector<fs::path> OutputBatch::commit() {
   (void)finish_streams();
   for (const Entry& e : pending_) {
@@ -231,6 +449,9 @@ std::vector<fs::path> OutputBatch::commit() {
   }
   std::vector<fs::path> committed;
   committed.reserve(pending_.size());
+  // From the first rename to the last removal an interrupt waits: the directory holds either
+  // the previous run's files or this one's, never a mixture.
+  const InterruptsBlocked quiet;
   for (const Entry& e : pending_) {
     std::error_code error;
     fs::rename(e.temporary, e.final_path, error);
@@ -244,6 +465,8 @@ std::vector<fs::path> OutputBatch::commit() {
     committed.push_back(e.final_path);
   }
   pending_.clear();
+  for (const fs::path& file : stale_) remove_quietly(file);
+  stale_.clear();
   return committed;
 }
 
@@ -253,6 +476,7 @@ void OutputBatch::discard() noexcept {
     remove_quietly(e.temporary);
   }
   pending_.clear();
+  stale_.clear();
 }
 
 }  // namespace trackline::io

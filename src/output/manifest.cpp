@@ -2,7 +2,10 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <array>
+#include <iterator>
+#include <vector>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -50,6 +53,54 @@ std::string relative_name(const fs::path& file, const fs::path& dir) {
   return relative.generic_string();
 }
 
+/// The largest old manifest read for its file list [bytes]: far above any trackline writes
+/// (a reproduce's is about 10 kB), so that a stray huge or endless file is not read.
+constexpr std::uintmax_t kMaxOldManifest = std::uintmax_t{16} << 20;
+
+/// Whether `relative` (a path from an old manifest) names a regular file below `dir`, reached
+/// without "..", "." or a symlink on the way, of `bytes` bytes: one trackline wrote there.
+bool is_own_old_file(const fs::path& dir, const fs::path& relative, std::uintmax_t bytes) {
+  if (relative.empty() || relative.is_absolute() || relative.has_root_name()) return false;
+  fs::path at = dir;
+  std::error_code error;
+  std::size_t left = static_cast<std::size_t>(std::distance(relative.begin(), relative.end()));
+  for (const fs::path& part : relative) {
+    if (part == ".." || part == "." || part.empty()) return false;
+    at /= part;
+    const fs::file_status status = fs::symlink_status(at, error);
+    if (error) return false;
+    if (--left > 0 ? !fs::is_directory(status) : !fs::is_regular_file(status)) return false;
+  }
+  return fs::file_size(at, error) == bytes && !error;
+}
+
+/// Marks for removal the files of dir/manifest.json (the previous run's) that `written`, the
+/// relative names of the new batch, does not hold. A manifest that cannot be read or parsed
+/// removes nothing.
+void remove_previous_run_files(OutputBatch& batch, const fs::path& dir, const std::vector<std::string>& written) {
+  const fs::path old = dir / "manifest.json";
+  std::error_code error;
+  if (!fs::is_regular_file(fs::symlink_status(old, error)) || error) return;
+  const std::uintmax_t size = fs::file_size(old, error);
+  if (error || size > kMaxOldManifest) return;
+  std::ifstream in(old, std::ios::binary);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(size))) return;
+  const Json manifest = Json::parse(text, nullptr, false);
+  if (manifest.is_discarded() || !manifest.is_object()) return;
+  const auto files = manifest.find("files");
+  if (files == manifest.end() || !files->is_array()) return;
+  for (const Json& file : *files) {
+    if (!file.is_object()) continue;
+    const auto path = file.find("path");
+    const auto bytes = file.find("bytes");
+    if (path == file.end() || !path->is_string() || bytes == file.end() || !bytes->is_number_unsigned()) continue;
+    const std::string name = path->get<std::string>();
+    if (name == "manifest.json" || std::find(written.begin(), written.end(), name) != written.end()) continue;
+    if (is_own_old_file(dir, fs::path(name), bytes->get<std::uintmax_t>())) batch.remove_at_commit(dir / name);
+  }
+}
+
 }  // namespace
 
 std::string sha256_hex(std::string_view bytes) {
@@ -86,6 +137,7 @@ std::string utc_timestamp(std::chrono::system_clock::time_point time) {
 
 void add_manifest(OutputBatch& batch, const fs::path& dir, Json manifest) {
   Json files = Json::array();
+  std::vector<std::string> written;
   for (const OutputBatch::File& file : batch.finish_streams()) {
     std::error_code error;
     const std::uintmax_t bytes = fs::file_size(file.temporary, error);
@@ -93,10 +145,12 @@ void add_manifest(OutputBatch& batch, const fs::path& dir, Json manifest) {
       throw OutputError(OutputError::Kind::write, "cannot write " + file.final_path.string() + ": its temporary " +
                                                       file.temporary.string() + " was not written");
     }
-    files.push_back(Json{{"path", relative_name(file.final_path, dir)},
+    written.push_back(relative_name(file.final_path, dir));
+    files.push_back(Json{{"path", written.back()},
                          {"bytes", bytes},
                          {"sha256", sha256_file(file.temporary)}});
   }
+  remove_previous_run_files(batch, dir, written);
   manifest["finished"] = utc_timestamp(std::chrono::system_clock::now());
   manifest["files"] = std::move(files);
   batch.write(dir / "manifest.json", json_text(manifest));

@@ -512,8 +512,13 @@ void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const
         temporary_path(out.script), out.script.string(), {{curve_variable(0), temporary_path(cases).string()}}};
     job.variables.emplace_back("png", batch.reserve(dir / "itae.png").string());
     job.variables.emplace_back("svg", batch.reserve(dir / "itae.svg").string());
-    run_gnuplot(*gnuplot, {job});
-    out.figure_rendered = true;
+    // A failed figure costs only itself (the CLI reports it): the data are committed without it.
+    if (run_gnuplot(*gnuplot, {job}).front().empty()) {
+      out.figure_rendered = true;
+    } else {
+      batch.forget(dir / "itae.png");
+      batch.forget(dir / "itae.svg");
+    }
   }
 }
 

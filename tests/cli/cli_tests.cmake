@@ -159,15 +159,17 @@ trackline_cli_test(reproduce_without_gnuplot CODE 0 ARGS reproduce --out out PAT
   CSV out/case2-fdo-tlc.csv CSV_HEADER "${TRACKLINE_CLI_HEADER}" CSV_ROWS 5201
   JSON out/results.json JSON_LENGTH 18 JSON_KEYS ${TRACKLINE_CLI_RECORD_KEYS}
   JSON_EQ controller=tlc case=1 parameter_set=default paper_itae_we=16.82 status=converged)
-# A gnuplot that fails: reproduce exits 74 and, its outputs being one batch, writes nothing.
+# A gnuplot that fails costs only the figures (issue 12, item 3): reproduce writes its data,
+# scripts and manifest and exits 69 naming the figure; no rendering of it appears.
 find_program(TRACKLINE_FALSE false)
 if(TRACKLINE_FALSE)
   set(failing_bin ${CMAKE_CURRENT_BINARY_DIR}/cli-failing-gnuplot)
   file(MAKE_DIRECTORY ${failing_bin})
   file(CREATE_LINK ${TRACKLINE_FALSE} ${failing_bin}/gnuplot SYMBOLIC)
-  trackline_cli_test(reproduce_gnuplot_fails CODE 74 ARGS reproduce --out out PATH_ENV ${failing_bin}
-    STDERR_HAS "gnuplot failed on out/figure4.gp"
-    ABSENT out/table2.md out/results.json out/case1-tlc.csv out/figure4.gp out/figure4.png "out/.*" "out/printed/*")
+  trackline_cli_test(reproduce_gnuplot_fails CODE 69 ARGS reproduce --out out PATH_ENV ${failing_bin}
+    STDERR_HAS "figure not rendered: gnuplot failed on out/figure4.gp (exit status 1)"
+    EXISTS out/table2.md out/results.json out/case1-tlc.csv out/figure4.gp out/manifest.json
+    ABSENT out/figure4.png out/figure4.svg "out/.*" "out/printed/.*")
 endif()
 find_program(TRACKLINE_GNUPLOT gnuplot)
 if(TRACKLINE_GNUPLOT)

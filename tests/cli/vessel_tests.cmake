@@ -38,11 +38,13 @@ trackline_cli_test(manoeuvre_without_gnuplot CODE 0 PATH_ENV /nonexistent
   STDERR_HAS "gnuplot not found: figures not rendered; install gnuplot-nox and run: gnuplot out/zigzag.gp"
   EXISTS out/manoeuvre.csv out/manoeuvre.json out/zigzag.gp ABSENT out/zigzag.png out/zigzag.svg "out/.*")
 if(TRACKLINE_FALSE)
-  # A gnuplot that fails: exit 74, and no file of the trial appears.
-  trackline_cli_test(manoeuvre_gnuplot_fails CODE 74 PATH_ENV ${CMAKE_CURRENT_BINARY_DIR}/cli-failing-gnuplot
+  # A gnuplot that fails costs only the figures (issue 12, item 3): the trial's data and
+  # scripts are written, exit 69.
+  trackline_cli_test(manoeuvre_gnuplot_fails CODE 69 PATH_ENV ${CMAKE_CURRENT_BINARY_DIR}/cli-failing-gnuplot
     ARGS manoeuvre turning-circle ${F}/short.yaml --set disturbance.sine=[] --duration 60 --out out
-    STDERR_HAS "gnuplot failed on out/"
-    ABSENT out/manoeuvre.csv out/manoeuvre.json out/track.gp out/signals.gp out/track.png "out/.*")
+    STDERR_HAS "figure not rendered: gnuplot failed on out/"
+    EXISTS out/manoeuvre.csv out/manoeuvre.json out/track.gp out/signals.gp
+    ABSENT out/track.png out/track.svg "out/.*")
 endif()
 if(TRACKLINE_GNUPLOT)
   trackline_cli_test(manoeuvre_turning_circle_figures CODE 0

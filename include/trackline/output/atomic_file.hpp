@@ -8,6 +8,8 @@
 /// trajectory, is streamed to its temporary as it is produced (`open`), so its size never
 /// has to fit in memory.
 
+#include <signal.h>
+
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -18,12 +20,13 @@
 
 namespace trackline::io {
 
-/// An output that cannot be produced. The CLI maps `Kind::create` to exit code 73 and
-/// `Kind::write` to 74.
+/// An output that cannot be produced. The CLI maps `Kind::create` to exit code 73,
+/// `Kind::write` to 74 and `Kind::in_use` to 75.
 class OutputError : public std::runtime_error {
  public:
-  /// What failed: making the output directory, or writing/renaming a file inside it.
-  enum class Kind { create, write };
+  /// What failed: making the output directory (or it is not writable), writing/renaming a
+  /// file inside it, or the directory belongs to another running trackline.
+  enum class Kind { create, write, in_use };
   /// `message` is one line naming the file and the system's reason.
   OutputError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
   /// Which of the two failed.
@@ -36,6 +39,44 @@ class OutputError : public std::runtime_error {
 /// Creates `dir` and any missing parents.
 /// @throws OutputError (create) if it cannot be created or exists and is not a directory.
 void ensure_directory(const std::filesystem::path& dir);
+
+/// Makes `dir` the output directory of this process until it exits: ensure_directory, a
+/// check that files can be created in it (so that a long computation is not wasted on an
+/// unwritable directory), and an exclusive flock(2) on the directory itself, held by a
+/// descriptor that stays open to exit (no lock file is left in DIR). Claiming a directory
+/// this process already holds is a no-op. Two trackline processes therefore never write
+/// into one directory at once, so one run's files are never mixed with another's.
+/// @throws OutputError (create) if `dir` cannot be created or written; (in_use) "DIR is in
+/// use by another trackline (pid N)" if another process holds it.
+void claim_output_directory(const std::filesystem::path& dir);
+
+/// Installs the SIGINT, SIGTERM and SIGHUP handler that makes an interrupted command leave
+/// nothing behind: it kills the process group of every running gnuplot
+/// (register_child_group), unlinks every temporary of every live OutputBatch, restores the
+/// default disposition and re-raises the signal, so the shell sees 130/143/129. The handler
+/// is async-signal-safe: the temporaries' names are kept as preallocated C strings. Call once,
+/// from main, before any batch exists.
+void install_interrupt_cleanup();
+
+/// Registers the process group `group` of a child (gnuplot) for the interrupt handler to kill;
+/// false if the registry (64 slots) is full. Call with the signals blocked
+/// (InterruptsBlocked) between spawning and registering, so that no signal falls in between.
+bool register_child_group(int group) noexcept;
+/// Forgets `group` once the child has been reaped.
+void unregister_child_group(int group) noexcept;
+
+/// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread while it lives (a commit's rename
+/// loop, spawning a child); a signal that arrives meanwhile is delivered at the end.
+class InterruptsBlocked {
+ public:
+  InterruptsBlocked() noexcept;
+  ~InterruptsBlocked();
+  InterruptsBlocked(const InterruptsBlocked&) = delete;
+  InterruptsBlocked& operator=(const InterruptsBlocked&) = delete;
+
+ private:
+  sigset_t saved_;
+};
 
 /// The temporary name of `file`: ".<file name>.tmp.<pid>" in the same directory.
 [[nodiscard]] std::filesystem::path temporary_path(const std::filesystem::path& file);
@@ -66,6 +107,14 @@ class OutputBatch {
   /// temporary name that program must write to. Nothing is created yet.
   [[nodiscard]] std::filesystem::path reserve(const std::filesystem::path& file);
 
+  /// Drops `file` (added by write, open or reserve) from the batch and removes its temporary:
+  /// a figure gnuplot failed to render, so that the rest of the batch is committed without it.
+  void forget(const std::filesystem::path& file) noexcept;
+
+  /// Marks `file`, a file of an earlier run in the same directory that this batch does not
+  /// write, to be removed at the commit, after the renames (output/manifest.hpp decides which).
+  void remove_at_commit(const std::filesystem::path& file);
+
   /// A file of the batch: its final name and the temporary that holds its content until the
   /// commit.
   struct File {
@@ -84,7 +133,9 @@ class OutputBatch {
   /// `open()` to disk and closes it; a stream that failed fails the commit with the file's
   /// name and the system's reason. Before renaming anything it checks that
   /// every temporary exists and that no final name is taken by something other than a
-  /// regular file, so the usual failures leave no file of the batch behind.
+  /// regular file, so the usual failures leave no file of the batch behind. The renames and
+  /// the removals of `remove_at_commit` run with SIGINT, SIGTERM and SIGHUP blocked, so an
+  /// interrupt comes before the first rename (nothing changes) or after the last.
   /// @return the final names, in the order they were added.
   /// @throws OutputError (write) on the first failure; the remaining temporaries are removed
   /// when the batch is discarded or destroyed.
@@ -101,6 +152,9 @@ class OutputBatch {
     std::filesystem::path temporary;
     /// Set for an `open()`ed file until `commit()` closes it.
     std::unique_ptr<StreamedFile> stream;
+    /// Its slot in the interrupt handler's registry of temporaries, -1 if none was free.
+    int slot = -1;
+    /// Registers `temporary_name` with the interrupt handler.
     Entry(std::filesystem::path final_name, std::filesystem::path temporary_name,
           std::unique_ptr<StreamedFile> streamed = nullptr) noexcept;
     Entry(Entry&&) noexcept;
@@ -108,6 +162,7 @@ class OutputBatch {
     ~Entry();
   };
   std::vector<Entry> pending_;
+  std::vector<std::filesystem::path> stale_;
 };
 
 }  // namespace trackline::io

@@ -34,6 +34,12 @@ inline constexpr std::string_view manifest_format = "trackline-manifest/1";
 /// file of the batch, in the order added, `path` relative to `dir` (a file outside `dir` keeps
 /// its own path). Streams are finished first (OutputBatch::finish_streams) and every file is
 /// read from its temporary, so the hashes are those of the files the commit makes visible.
+/// It also marks the files of the previous run in `dir` for removal at the commit
+/// (OutputBatch::remove_at_commit): those the old DIR/manifest.json lists that this batch
+/// does not write (a rerun with --no-figures, or --format mat after csv), so that no file of
+/// an earlier run is left beside the new data. Only files trackline wrote are removed: each
+/// is listed by the old manifest, lies below `dir` (no "..", no symlink on the way) and is a
+/// regular file of the listed size; anything else, and every file of the user, stays.
 /// @throws OutputError (write) if a stream failed or a file cannot be read or written.
 void add_manifest(OutputBatch& batch, const std::filesystem::path& dir, Json manifest);
 
