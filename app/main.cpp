@@ -6,10 +6,13 @@
 #include <array>
 #include <iostream>
 #include <new>
+#include <string_view>
+#include <vector>
 
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/version.hpp"
 
 using trackline::cli::ExitCode;
@@ -37,6 +40,19 @@ int main(int argc, char** argv) {
     command.app->footer(command.app->get_footer() + trackline::cli::exit_code_epilog());
 
   trackline::cli::record_invocation(argc, argv);
+  // The first word names the command (the top level has only options): CLI11 would call an
+  // unknown one "not expected", as though a command had been given.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string_view word = argv[1];
+    std::vector<std::string_view> names;
+    for (const auto& command : commands) names.push_back(command.app->get_name());
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      const auto near = trackline::io::detail::closest_name(word, names);
+      print_diagnostic("unknown command '" + std::string(word) + "'" + (near ? " (did you mean " + *near + "?)" : "") +
+                       " (see trackline --help)");
+      return to_int(ExitCode::usage);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,10 @@
 /// `trackline run SCENARIO [--out DIR] [--set ...] [--no-figures]`: simulate one scenario and
 /// write its trajectory, summary and route and signals figures.
 
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,6 +16,7 @@
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/manifest.hpp"
+#include "trackline/core/error.hpp"
 #include "trackline/output/report.hpp"
 
 namespace trackline::cli {
@@ -24,6 +29,7 @@ struct RunOptions {
   std::string out = "out/run";
   std::vector<std::string> overrides;
   bool no_figures = false;
+  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost)
   std::string format = "csv";
 };
 
@@ -54,6 +60,52 @@ RunSetup set_up(const RunOptions& given) {
   return {std::move(scenario), std::move(options), std::move(manifest)};
 }
 
+/// What a run will cost, estimated before it starts, and the thresholds above which `run`
+/// refuses (docs/cli.md, `run`). The rates are measured (docs/reliability.md section 14,
+/// taskset -c 0, median of 5 runs of 10^6 steps, user time): a Nomoto vessel with FDO-TLC
+/// takes 760 ns per RK4 step (TLC 310 ns), and a trajectory.csv row is 310 bytes.
+constexpr double kNanosecondsPerStep = 760.0;
+constexpr double kBytesPerRow = 310.0;
+constexpr double kLongSeconds = 600.0;  ///< a run estimated above 10 min needs --allow-long
+constexpr double kLongBytes = 1e9;     ///< as does one whose trajectory.csv is estimated above 1 GB
+
+/// Refuses a run estimated above kLongSeconds or kLongBytes unless `allowed` (--allow-long),
+/// when it warns instead: a 1e9 s run started silently and would have run for days.
+void check_cost(const Scenario& scenario, bool csv, bool allowed) {
+  const double steps = static_cast<double>(scenario.simulation.steps());
+  const double rows = std::floor(steps / static_cast<double>(scenario.record_every())) + 2.0;
+  const double seconds = steps * kNanosecondsPerStep * 1e-9;
+  const double bytes = csv ? rows * kBytesPerRow : 0.0;
+  if (!(seconds > kLongSeconds || bytes > kLongBytes)) return;
+  const std::string estimate = io::format_short(steps, 3) + " steps of " + io::format_short(scenario.simulation.step, 4) +
+                               " s: estimated " + io::format_short(seconds / 60.0, 3) + " min and " +
+                               io::format_short(bytes / 1e9, 3) + " GB of trajectory.csv (output.interval = " +
+                               io::format_short(scenario.output.interval, 4) + " s)";
+  if (!allowed)
+    throw ParameterError("simulation.duration",
+                         "simulation.duration = " + io::format_short(scenario.simulation.duration, 4) + " s is " + estimate +
+                             ", above run's limits of 10 min and 1 GB; pass --allow-long to run it anyway");
+  print_diagnostic("warning: simulation.duration = " + io::format_short(scenario.simulation.duration, 4) + " s is " +
+                   estimate);
+}
+
+/// The progress line of a run on a terminal's stderr, as `sweep` draws its bar: redrawn at
+/// every whole percent of the simulated time (at recorded samples), cleared at the end.
+struct RunProgress {
+  double duration = 0.0;  ///< simulation.duration [s]
+  int shown = -1;         ///< the percentage drawn last
+  void operator()(double time) noexcept {
+    const int percent = duration > 0.0 ? static_cast<int>(std::floor(100.0 * time / duration)) : 100;
+    if (percent <= shown) return;
+    shown = percent;
+    constexpr int width = 30;
+    const int filled = std::min(width, percent * width / 100);
+    std::cerr << "\rtrackline: [" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << percent << " % of "
+              << io::format_short(duration, 4) << " s simulated\x1b[K" << std::flush;
+  }
+};
+
 /// Streams each sample to the trajectory CSV (unless null), records it for the MAT file
 /// (unless null) and keeps the extent of the track, which sizes a line path and continues a
 /// route's last leg in the route figure. Allocation-free like the writer and the reserved
@@ -62,10 +114,12 @@ struct TrackingCsvWriter {
   io::TrajectoryCsvWriter* csv;
   io::TrackExtent* extent;
   io::TrajectoryRecorder* recorder = nullptr;
+  RunProgress* progress = nullptr;
   void operator()(const Sample& sample) noexcept {
     if (csv != nullptr) (*csv)(sample);
     if (recorder != nullptr) (*recorder)(sample);
     extent->add(sample);
+    if (progress != nullptr) (*progress)(sample.time);
   }
 };
 
@@ -78,6 +132,7 @@ ExitCode run(const RunOptions& given) {
   RunSetup setup = set_up(given);
   const Scenario& scenario = setup.scenario;
   const RunOptions& options = setup.options;
+  check_cost(scenario, chosen_formats(options.format).csv, options.allow_long);
   const std::filesystem::path dir(options.out);
   // Fail on an unusable output directory before spending time on the run.
   io::ensure_directory(dir);
@@ -93,9 +148,14 @@ ExitCode run(const RunOptions& given) {
   // The MAT file needs the whole trajectory: recorded in memory only when it is asked for.
   std::optional<io::TrajectoryRecorder> recorder;
   if (formats.mat) recorder.emplace(scenario.simulation.steps(), scenario.record_every());
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  RunProgress progress{scenario.simulation.duration};
   const RunResult result =
-      simulate(scenario, TrackingCsvWriter{formats.csv ? &trajectory : nullptr, &extent, recorder ? &*recorder : nullptr},
+      simulate(scenario,
+               TrackingCsvWriter{formats.csv ? &trajectory : nullptr, &extent, recorder ? &*recorder : nullptr,
+                                 terminal ? &progress : nullptr},
                scenario.record_every());
+  if (terminal) std::cerr << "\r\x1b[K" << std::flush;
   batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, result)));
   if (formats.mat) add_run_mat(batch, dir / "trajectory.mat", io::summary_json(scenario, result), recorder->samples());
   // gnuplot reads the trajectory's temporary, so all of it must be on disk first; a failed
@@ -150,6 +210,8 @@ Command add_run(CLI::App& parent) {
   CLI::Option* no_figures =
       app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
   add_format_option(*app, options->format);
+  app->add_flag("--allow-long", options->allow_long,
+                "Run even when the run is estimated above 10 min or 1 GB of trajectory.csv (refused otherwise)");
   add_from_option(*app, options->from, scenario, {app->get_option("--set"), no_figures, app->get_option("--format")});
   return {app, [options] { return run(*options); }};
 }

@@ -82,8 +82,12 @@ FuzzyBasis::FuzzyBasis(const FuzzyParams& params)
 
 void FdoParams::validate(const char* where) const {
   check_fields(*this, where);  // epsilon, beta, theta_bound, lyapunov_weight (FuzzyParams below)
-  if (!std::isfinite(1.0 / beta))
-    throw_parameter_error(field(where, "beta"), beta, "must be large enough that 1/beta is finite");
+  // The robust term Xi/beta (paper eq. 53) is a gain 1/beta on the Lyapunov error: below
+  // min_fdo_beta it is a high-gain loop that no step resolves (1e-300 gave a 1e300 rudder).
+  if (!(beta >= min_fdo_beta))
+    throw_parameter_error(field(where, "beta"), beta,
+                          "must be >= 1e-3: the robust term Xi/beta is a gain 1/beta on the Lyapunov error, too "
+                          "high to resolve below that");
   // The projection compares ||theta||^2 with M_theta^2 (M18).
   const double bound_squared = theta_bound * theta_bound;
   if (!(std::isfinite(bound_squared) && bound_squared > 0.0))
@@ -172,7 +176,7 @@ StepBound Tlc::step_bound(const TlcParams& tlc) noexcept {
   StepBound bound = second_order_bound(tlc.natural_frequency, tlc.damping,
                                        "the TLC stabiliser's PD-eigenvalues (controller.omega_n and controller.zeta)");
   bound.tighten(real_pole_bound(1.0 / tlc.sold.time_constant, "the SOLD's double pole 1/T_s (controller.sold_time_constant)"));
-  bound.tighten(real_pole_bound(tlc.guidance_gain * tlc.model.speed, "the path mode k U_n (controller.k)"));
+  bound.tighten(real_pole_bound(tlc.guidance_gain * tlc.model.speed, "the path mode k U_n (controller.k and controller.model.speed)"));
   return bound;
 }
 
@@ -193,7 +197,8 @@ StepBound FdoTlc::step_bound(const FdoTlcParams& params) noexcept {
   const double omega = std::sqrt(fdo.beta * (1.0 + p22));
   bound.tighten(second_order_bound(omega, fdo.epsilon / (2.0 * omega),
                                    "the FDO adaptive loop sqrt(beta (1 + P22)) at |vartheta| = 1 "
-                                   "(controller.fdo.beta and controller.fdo.epsilon)"));
+                                   "(controller.fdo.beta and controller.fdo.epsilon; P22 of M19 from controller.omega_n, "
+                                   "controller.zeta and controller.fdo.lyapunov_weight)"));
   return bound;
 }
 

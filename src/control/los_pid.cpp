@@ -51,7 +51,7 @@ void LosPidParams::validate(const char* where) const {
 StepBound los_pid_step_bound(const LosPidParams& params, bool integral) noexcept {
   const ReferenceParams& ref = params.reference;
   StepBound bound = second_order_bound(ref.omega, ref.zeta,
-                                       "the reference model's pair (controller.reference.omega and .zeta)");
+                                       "the reference model's pair (controller.reference.omega and controller.reference.zeta)");
   bound.tighten(real_pole_bound(ref.omega, "the reference model's real pole omega_d (controller.reference.omega)"));
   // The PID loop: s^3 + a s^2 + b s + c (M35), Hurwitz by validation. Its real root p by
   // bisection on [-(1 + max coefficient), 0], then s^2 + (a + p) s + (b + p (a + p)).

@@ -22,6 +22,18 @@ void NomotoParams::validate(const char* where) const {
     throw_parameter_error(prefix + "K", K,
                           "gives a rudder effectiveness K/T = " + format_number(b) + " 1/s^2 (with T = " +
                               format_number(T) + " s) whose value or inverse is not finite");
+  // Inside the ranges but meaningless (issue 12): T = 1e300 "converged" with a 5.7e299 rad
+  // rudder, since the controllers command the rudder through 1/b.
+  if (!(T <= max_yaw_time_constant))
+    throw_parameter_error(prefix + "T", T,
+                          "must be <= 1e4 s: beyond any vessel's yaw time constant (large tankers: 10^2-10^3 s); the "
+                          "controllers' rudder grows as T/K");
+  if (!(std::abs(b) >= min_rudder_effectiveness && std::abs(b) <= max_rudder_effectiveness))
+    throw_parameter_error(prefix + "K", K,
+                          "gives a rudder effectiveness |K/T| = " + format_number(std::abs(b)) + " 1/s^2 (with T = " +
+                              format_number(T) +
+                              " s) outside [1e-6, 1e6]: the controllers command the rudder through T/K, so the rudder "
+                              "(or its response) is then meaningless");
 }
 
 }  // namespace trackline

@@ -69,6 +69,12 @@ void MarinerParams::validate(const char* where) const {
   // rudder terms (odd polynomials in delta) have no meaning at all.
   if (max_rudder > std::numbers::pi / 2.0)
     throw_parameter_error(std::string(where) + ".max_rudder", max_rudder, "must be <= pi/2 (90 deg)");
+  // The nondimensional forces divide by the speed, and the Taylor expansion is about U0 =
+  // 7.7 m/s: a crawl or a speed no ship reaches is meaningless (as the container's start).
+  if (!(speed >= 1.0 && speed <= 15.0))
+    throw_parameter_error(std::string(where) + ".speed", speed,
+                          "must be in [1, 15] m/s: the model's forces divide by the speed, and its expansion is "
+                          "about 7.7 m/s");
 }
 
 Mariner::Mariner(const MarinerParams& params)

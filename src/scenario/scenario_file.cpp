@@ -97,9 +97,16 @@ struct ParseState {
   std::map<std::string, std::string> warnings;  ///< key path -> warning; a later value replaces it
 };
 
-/// Records (or clears) the degrees warning for an angle at `path`, given at origins[path].
+/// The largest magnitude [deg] that the degrees warning reads as degrees: beyond a full
+/// turn a value is no more plausible in degrees than in radians, and the warning would
+/// mislead (1e6 is a mistake, not 1e6 degrees).
+constexpr double kMaxPlausibleDegrees = 360.0;
+
+/// Records (or clears) the degrees warning for an angle at `path`, given at origins[path]:
+/// only where degrees are plausible, 2 pi < |value| <= 360 (a radian reading above a full
+/// turn is implausible for every angle field, a degree reading above 360 too).
 void check_angle(ParseState& state, const std::string& path, double value) {
-  if (std::isfinite(value) && std::abs(value) > 2.0 * std::numbers::pi) {
+  if (std::isfinite(value) && std::abs(value) > 2.0 * std::numbers::pi && std::abs(value) <= kMaxPlausibleDegrees) {
     const Origin& o = state.origins[path];
     state.warnings[path] =
         compose_message(o.file, o.line, o.column, path, format_number(value) + " looks like degrees; the unit is rad");
@@ -392,7 +399,9 @@ std::string value_comment(std::string_view kind, std::string_view doc, std::stri
 /// comments ("[unit] doc (source)", from the same tables) aligned in one column.
 class Writer {
  public:
-  Writer(bool comments, bool model_from_vessel) : comments_(comments), model_from_vessel_(model_from_vessel) {}
+  /// `inherited`: Scenario::controller_model_inherited (used when not model_from_vessel).
+  Writer(bool comments, bool model_from_vessel, std::uint8_t inherited = 0)
+      : comments_(comments), model_from_vessel_(model_from_vessel), inherited_(inherited) {}
 
   /// Writes every field of S's table for `value` at `path`; `fallback` is the same part of the
   /// default Scenario, for the comments. Top-level sections are separated by a blank line.
@@ -434,6 +443,16 @@ class Writer {
     const std::string text = yaml_number(field.get(value));
     std::string doc(field.doc);
     if (field.range.kind == Range::Kind::positive_or_infinite) doc += "; .inf = no limit";  // YAML's spelling
+    if (design_model_index_ >= 0 && (inherited_ >> design_model_index_++ & 1u) != 0) {
+      // A design-model key taken from the vessel: written as a comment (or left out), so
+      // that reading the output back takes it from the vessel again (--set vessel.T moves it).
+      if (!comments_) return;
+      const int commented = commented_from_;
+      commented_from_ = depth;
+      line(depth, field.key, text, "inherited from vessel." + std::string(field.key) + "; uncomment to fix it");
+      commented_from_ = commented;
+      return;
+    }
     line(depth, field.key, text, value_comment(field.unit, doc, field.source, text, yaml_number(field.get(fallback))));
   }
 
@@ -466,7 +485,9 @@ class Writer {
     std::string comment(field.doc);
     if (!field.source.empty()) comment += " (" + std::string(field.source) + ")";
     line(depth, field.key, "", comment);
+    if (path == kDesignModelPath) design_model_index_ = 0;
     mapping(field.get(value), field.get(fallback), depth + 1, path);
+    if (path == kDesignModelPath) design_model_index_ = -1;
   }
 
   template <class S, class T>
@@ -503,6 +524,8 @@ class Writer {
 
   bool comments_;
   bool model_from_vessel_;
+  std::uint8_t inherited_;
+  int design_model_index_ = -1;  ///< the next design-model number's index in its table; -1 outside it
   bool item_pending_ = false;
   int commented_from_ = -1;  ///< lines are comments from this depth on; -1 for none
   std::string out_;
@@ -649,7 +672,7 @@ void assign(YAML::Node node, std::span<const std::string> segments, const YAML::
   assign(child, segments.subspan(1), value);
 }
 
-std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel);
+std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel, std::uint8_t inherited = 0);
 
 /// For "list[i].rest=value": the current list (written out and read back, so every key is
 /// present) with item i patched; the override then replaces the whole list.
@@ -725,12 +748,14 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
   std::string values;
   std::size_t keys = 0;
   const bool nomoto_vessel = scenario.vessel.type == VesselType::nomoto;
+  scenario.controller_model_inherited = 0;
   for_each_field(scenario.controller.tlc.model, [&](const auto& field, NomotoParams& model) {
     if constexpr (field_kinds::is_a<field_t<decltype(field)>, NumberField>) {
-      ++keys;
+      const std::size_t index = keys++;
       const std::string path = join(std::string(kDesignModelPath), field.key);
       if (state.origins.contains(path)) return;
       taken.push_back(path);
+      scenario.controller_model_inherited |= static_cast<std::uint8_t>(1u << index);
       if (!nomoto_vessel) return;
       field.set(model, field.get(scenario.vessel.nomoto));
       values += (values.empty() ? "" : ", ") + std::string(field.key) + '=' + format_number(field.get(scenario.vessel.nomoto));
@@ -752,26 +777,46 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
     notes.push_back(comma_list(taken) + " omitted: taken from the vessel (" + values + ")");
 }
 
-/// A sine item that leaves out its amplitude or frequency is valid (the key is 0) but
-/// almost certainly a mistake: without an amplitude it adds nothing, without a frequency it
-/// is the constant A sin(phi). The item's position is the file's or the override's that
-/// gave it last. A left-out phase is the usual phi = 0 and draws no warning.
-void warn_about_incomplete_sines(const ParseState& state, std::map<std::string, std::string>& warnings,
-                                 const Scenario& scenario) {
+/// A sine item that leaves out its amplitude or frequency is refused: without an amplitude
+/// it adds nothing, without a frequency it is the constant A sin(phi), so the item is a
+/// mistake either way (it was a warning, which a sweep's log buries). The item's position
+/// is the file's or the override's that gave it last. A left-out phase is the usual phi = 0.
+void require_complete_sines(const ParseState& state, const Scenario& scenario) {
   const std::string list_path = "disturbance.sine";
   for (std::size_t i = 0; i < scenario.disturbance.sines.size(); ++i) {
     const std::string item_path = list_path + '[' + std::to_string(i) + ']';
     const auto item = state.origins.find(item_path);
     if (item == state.origins.end()) continue;  // not from this parse
-    const Origin& o = item->second;
-    const auto warn_unless_given = [&](std::string_view key, std::string_view consequence) {
+    const auto require = [&](std::string_view key, std::string_view consequence) {
       const std::string path = join(item_path, key);
       if (!state.origins.contains(path))
-        warnings[path] = compose_message(o.file, o.line, o.column, path, "missing, so 0: " + std::string(consequence));
+        fail(item->second, path, "is missing: without it " + std::string(consequence) + " (give it, or remove the item)");
     };
-    warn_unless_given("amplitude", "the item adds nothing");
-    warn_unless_given("frequency", "the item is the constant amplitude * sin(phase), not a sine wave");
+    require("amplitude", "the item adds nothing");
+    require("frequency", "the item is the constant amplitude * sin(phase), not a sine wave");
   }
+}
+
+/// An initial heading beyond +-pi [rad] is wrapped into [-pi, pi] with a warning: the
+/// controllers regulate the heading error without wrapping it, so psi = 6 rad steered a full
+/// turn back to 6 - 2 pi's direction. +-pi themselves are kept: the same heading, and the
+/// sign the user chose picks the turn.
+void wrap_initial_heading(const ParseState& state, const std::string& file, Scenario& scenario,
+                          std::map<std::string, std::string>& warnings) {
+  double& psi = scenario.initial.psi;
+  if (!(std::isfinite(psi) && std::abs(psi) > std::numbers::pi)) return;
+  const double given = psi;
+  psi = std::remainder(given, 2.0 * std::numbers::pi);  // in [-pi, pi]
+  const std::string path = "initial.psi";
+  const auto given_at = state.origins.find(path);
+  const Origin o = given_at != state.origins.end() ? given_at->second : Origin{file, 0, 0};
+  const std::string wrapped = format_number(given) + " rad is outside [-pi, pi]: wrapped to " + format_number(psi) +
+                              " rad, the same heading (otherwise the vessel turns a full circle)";
+  const auto degrees = warnings.find(path);
+  if (degrees != warnings.end())
+    degrees->second += "; " + wrapped;
+  else
+    warnings[path] = compose_message(o.file, o.line, o.column, path, wrapped);
 }
 
 /// The nearest key path (itself, else an ancestor) that was given, for positions.
@@ -784,6 +829,58 @@ Origin origin_of(const ParseState& state, std::string path, const std::string& f
   return Origin{file, 0, 0};
 }
 
+/// How recently a key was given: 0 not at all (its default), 1 in the file, 2 by an override.
+int given_rank(const ParseState& state, const std::string& path) {
+  const auto it = state.origins.find(path);
+  if (it == state.origins.end()) return 0;
+  return it->second.file.starts_with("--set ") ? 2 : 1;
+}
+
+/// The key paths a step bound's mode names ("the path mode k U_n (controller.k and
+/// controller.model.speed)"): every word that starts with a section's name and a dot.
+std::vector<std::string> keys_named_in(std::string_view mode) {
+  std::vector<std::string> keys;
+  const auto key_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.'; };
+  for (std::size_t i = 0; i < mode.size();) {
+    if (!key_char(mode[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < mode.size() && key_char(mode[end])) ++end;
+    std::string word(mode.substr(i, end - i));
+    while (!word.empty() && word.back() == '.') word.pop_back();
+    for (std::string_view section : {"vessel.", "controller.", "rudder.", "simulation."})
+      if (word.starts_with(section) && word.size() > section.size()) keys.push_back(word);
+    i = end;
+  }
+  return keys;
+}
+
+/// The key a step bound's refusal blames: simulation.step, unless a key of the limiting mode
+/// was given more recently (an override of controller.zeta over a file's step, a file's
+/// controller.k over the default step). Then that key is what made the step too large.
+std::string step_bound_culprit(const ParseState& state, const Scenario& scenario, ScenarioUse use) {
+  const std::string step_path = "simulation.step";
+  const ControllerParams resolved = scenario.resolved_controller();
+  const StepBound bound = use == ScenarioUse::closed_loop
+                              ? SimulationParams::stability_bound(scenario.vessel, resolved)
+                              : scenario.vessel.step_bound();
+  std::string culprit = step_path;
+  int rank = given_rank(state, step_path);
+  for (const std::string& key : keys_named_in(bound.mode)) {
+    // A design-model key left out is the vessel's: vessel.speed moved controller.model.speed.
+    std::string given = key;
+    if (key.starts_with("controller.model.") && !state.origins.contains(key))
+      given = "vessel." + key.substr(std::string_view("controller.model.").size());
+    if (const int r = given_rank(state, given); r > rank) {
+      culprit = given;
+      rank = r;
+    }
+  }
+  return culprit;
+}
+
 /// Scenario::validate. It checks the parameters of every controller type, not only those
 /// `controller.type` uses (ControllerParams::validate), so the file stays valid under
 /// --set controller.type=...
@@ -794,12 +891,18 @@ void validate(const ParseState& state, const Scenario& scenario, const std::stri
     // ParameterError says "where = value rule"; the key path is already in our prefix.
     std::string problem = e.what();
     if (const std::string prefix = e.where() + " = "; problem.starts_with(prefix)) problem.erase(0, prefix.size());
+    if (e.where() == "simulation.step" && problem.find("RK4 stability bound") != std::string::npos) {
+      if (const std::string culprit = step_bound_culprit(state, scenario, use); culprit != e.where())
+        fail(origin_of(state, culprit, file), culprit,
+             "gives an RK4 step bound below simulation.step = " + format_number(scenario.simulation.step) +
+                 " s: the step " + problem + "; change this value or lower simulation.step");
+    }
     fail(origin_of(state, e.where(), file), e.where(), problem);
   }
 }
 
-std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel) {
-  Writer writer(comments, model_from_vessel);
+std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel, std::uint8_t inherited) {
+  Writer writer(comments, model_from_vessel, inherited);
   writer.mapping(scenario, Scenario{}, 0, "");
   return std::move(writer).str();
 }
@@ -887,9 +990,10 @@ LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
   LoadedScenario loaded;
   loaded.scenario = state_->scenario;
   resolve_design_model(state_->parse, loaded.scenario, loaded.notes);
-  validate(state_->parse, loaded.scenario, state_->file, use);
+  require_complete_sines(state_->parse, loaded.scenario);
   std::map<std::string, std::string> warnings = state_->parse.warnings;
-  warn_about_incomplete_sines(state_->parse, warnings, loaded.scenario);
+  wrap_initial_heading(state_->parse, state_->file, loaded.scenario, warnings);
+  validate(state_->parse, loaded.scenario, state_->file, use);
   for (auto& [path, warning] : warnings) loaded.warnings.push_back(std::move(warning));
   return loaded;
 }
@@ -909,7 +1013,8 @@ std::string to_yaml(const Scenario& scenario, bool comments) {
   if (comments)
     header = "# trackline scenario, every key resolved; format: docs/scenario-format.md\n"
              "# Comments: [unit] meaning (source of the default value).\n\n";
-  return header + to_yaml_text(scenario, comments, scenario.controller_model_from_vessel);
+  return header + to_yaml_text(scenario, comments, scenario.controller_model_from_vessel,
+                               scenario.controller_model_inherited);
 }
 
 std::string defaults_yaml(ControllerType type) {

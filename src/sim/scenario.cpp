@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "trackline/core/error.hpp"
@@ -127,10 +128,44 @@ void Scenario::validate(ScenarioUse use) const {
   check_fields(output, "output");
   if (output.interval > 0.0) {
     const double n = output.interval / simulation.step;
-    if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
+    // round(n) >= 1: an interval far below the step passed the relative test and gave a
+    // stride of 0 (only the first and last rows written).
+    if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || std::round(n) < 1.0)
       throw_parameter_error("output.interval", output.interval,
-                            "must be 0 or a whole multiple of simulation.step = " + format_number(simulation.step) + " s");
+                            "must be 0 or a whole multiple (>= 1) of simulation.step = " + format_number(simulation.step) +
+                                " s");
   }
+  validate_resolution();
+}
+
+void Scenario::validate_resolution() const {
+  // Every periodic input and every noise bandwidth must be resolved by the step: omega h < pi
+  // (the Nyquist limit), else it aliases (628 rad/s at h = 0.01 s read as no disturbance at
+  // all, 1e300 rad/s as "converged"). One rule, max_resolved_phase_per_step, for every input.
+  const double h = simulation.step;
+  const auto require_resolved = [h](const std::string& key, double omega, double value, const char* what) {
+    if (!(omega * h < max_resolved_phase_per_step))
+      throw_parameter_error(key, value,
+                            std::string("is not resolved by simulation.step = ") + format_number(h) + " s: " + what +
+                                " omega h = " + format_short(omega * h) + " must be < pi (Nyquist), else it aliases");
+  };
+  for (std::size_t i = 0; i < disturbance.sines.size(); ++i) {
+    const double w = disturbance.sines[i].frequency;
+    require_resolved("disturbance.sine[" + std::to_string(i) + "].frequency", w, w, "the sine's");
+  }
+  const WaveParams& waves = environment.waves;
+  if (waves.active()) {
+    const double w0 = waves.resolved_peak_frequency();
+    if (waves.peak_frequency > 0.0)
+      require_resolved("environment.waves.peak_frequency", w0, w0, "the wave spectrum's peak");
+    else
+      require_resolved("environment.waves.significant_height", w0, waves.significant_height,
+                       "the Pierson-Moskowitz peak frequency of this height,");
+  }
+  const CurrentParams& current = environment.current;
+  if (current.speed_sigma > 0.0 || current.direction_sigma > 0.0)
+    require_resolved("environment.current.time_constant", 1.0 / current.time_constant, current.time_constant,
+                     "the current variation's bandwidth 1/tau,");
 }
 
 ControllerParams Scenario::resolved_controller() const {
@@ -140,7 +175,11 @@ ControllerParams Scenario::resolved_controller() const {
 }
 
 std::int64_t Scenario::record_every() const noexcept {
-  return output.interval > 0.0 ? std::llround(output.interval / simulation.step) : 1;
+  if (!(output.interval > 0.0)) return 1;
+  // An interval longer than the run records its first and last rows; capped so that llround
+  // never sees a value beyond int64 (interval = 1e300 is valid).
+  const double n = std::min(output.interval / simulation.step, static_cast<double>(std::max<std::int64_t>(simulation.steps(), 1)));
+  return std::max<std::int64_t>(std::llround(n), 1);
 }
 
 Plant<> make_plant(const Scenario& scenario) {

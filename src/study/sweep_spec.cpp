@@ -136,6 +136,11 @@ Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const st
     const double high = r.finite_number(bounds[1].value, bounds[1].origin, bounds[1].key, false);
     if (!(low <= high))
       fail(bounds[1].origin, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
+    // low + (high - low) u: a width beyond the largest double drew inf for every case.
+    if (!std::isfinite(high - low))
+      fail(bounds[1].origin, dpath,
+           "the width high - low = " + format_number(high) + " - " + format_number(low) +
+               " overflows (every draw would be inf); keep it within 1.7e308");
     return {Distribution::Kind::uniform, low, high};
   }
   if (d.key == "normal") {
@@ -154,9 +159,19 @@ Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const st
     }
     if (!has_mean || !has_deviation)
       fail(r.at_value(d.value, d.origin), dpath + (has_mean ? ".std" : ".mean"), "missing");
+    // A draw is mean + std z; Random::normal's polar method gives |z| <= sqrt(-2 ln 2^-104) < 12.1.
+    if (!std::isfinite(std::abs(mean) + 13.0 * deviation))
+      fail(r.at_value(d.value, d.origin), dpath + ".std",
+           format_number(deviation) + " with mean " + format_number(mean) +
+               " overflows (draws would be inf); keep |mean| + 13 std within 1.7e308");
     return {Distribution::Kind::normal, mean, deviation};
   }
   const double relative = r.finite_number(d.value, d.origin, dpath, true);
+  // The bounds, and the width they span, must be finite too (as for uniform).
+  if (!std::isfinite(2.0 * relative * spread + std::abs(base_value)))
+    fail(r.at_value(d.value, d.origin), dpath,
+         format_number(relative) + " times |" + format_number(base_value) +
+             "| overflows (every draw would be inf); keep the spread within 1.7e308");
   if (d.key == "uniform_relative")
     return {Distribution::Kind::uniform, base_value - relative * spread, base_value + relative * spread};
   return {Distribution::Kind::normal, base_value, relative * spread};

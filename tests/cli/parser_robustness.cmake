@@ -184,20 +184,20 @@ trackline_parser_test(utf8_columns_are_bytes CODE 65 COPY utf8_columns.yaml ARGS
   STDERR_LINES "trackline: utf8_columns.yaml:1:17: vessl: unknown key (did you mean 'vessel'?)")
 
 # ---- warnings: valid, exit 0, one line each ------------------------------------------------------
-trackline_parser_test(degrees_warning CODE 0 COPY degrees.yaml ARGS check degrees.yaml STDOUT_HAS "psi: 90"
+trackline_parser_test(degrees_warning CODE 0 COPY degrees.yaml ARGS check degrees.yaml STDOUT_HAS "psi: 2.0354056994857928"
   STDERR_LINES "${note_default_vessel}"
-  "trackline: warning: degrees.yaml:3:3: initial.psi: 90 looks like degrees; the unit is rad")
+  "trackline: warning: degrees.yaml:3:3: initial.psi: 90 looks like degrees; the unit is rad; 90 rad is outside [-pi, pi]: wrapped to 2.0354056994857928 rad, the same heading (otherwise the vessel turns a full circle)")
 
 # ---- the sine list --------------------------------------------------------------------------------
-# A left-out amplitude or frequency is 0 (docs/scenario-format.md), which is valid but surely
-# a mistake: a warning at the item. A left-out phase is the usual 0 and draws none.
-trackline_parser_test(sine_missing_frequency CODE 0 COPY sine_missing_frequency.yaml ARGS check sine_missing_frequency.yaml
-  STDERR_LINES "${note_default_vessel}"
-  "trackline: warning: sine_missing_frequency.yaml:3:7: disturbance.sine[0].frequency: missing, so 0: the item is the constant amplitude * sin(phase), not a sine wave")
-trackline_parser_test(sine_missing_frequency_override CODE 0 COPY valid.yaml
+# A left-out amplitude or frequency is refused at the item (issue 12: it was a warning, and
+# the item was surely a mistake). A left-out phase is the usual 0 and draws nothing.
+trackline_parser_test(sine_missing_frequency CODE 65 COPY sine_missing_frequency.yaml ARGS check sine_missing_frequency.yaml
+  STDERR_LINES
+  "trackline: sine_missing_frequency.yaml:3:7: disturbance.sine[0].frequency: is missing: without it the item is the constant amplitude * sin(phase), not a sine wave (give it, or remove the item)")
+trackline_parser_test(sine_missing_frequency_override CODE 65 COPY valid.yaml
   ARGS check valid.yaml --set "disturbance.sine=[{frequency: 0.1}]"
-  STDERR_LINES "${note_vessel_k_0_8}"
-  "trackline: warning: --set disturbance.sine=[{frequency: 0.1}]: disturbance.sine[0].amplitude: missing, so 0: the item adds nothing")
+  STDERR_LINES
+  "trackline: --set disturbance.sine=[{frequency: 0.1}]: disturbance.sine[0].amplitude: is missing: without it the item adds nothing (give it, or remove the item)")
 trackline_parser_test(sine_missing_phase CODE 0 COPY sine_missing_phase.yaml ARGS check sine_missing_phase.yaml
   STDOUT_HAS "amplitude: 1" "frequency: 2" "phase: 0" STDERR_LINES "${note_default_vessel}")
 trackline_parser_test(sine_empty_value CODE 65 COPY sine_empty_value.yaml ARGS check sine_empty_value.yaml

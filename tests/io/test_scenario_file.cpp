@@ -392,13 +392,14 @@ TEST(ScenarioFile, OutOfRangeValuesNameTheKeyPositionValueAndRule) {
 }
 
 TEST(ScenarioFile, ValidationOfAKeyNotGivenPointsAtTheNearestGivenAncestor) {
-  // simulation.step keeps its default 0.01 s, which a fast vessel makes too large.
-  const ScenarioError e = error_of("vessel: {T: 0.003}\nsimulation:\n  duration: 10\n");
-  EXPECT_EQ(e.key_path(), "simulation.step");
-  EXPECT_EQ(e.line(), 2);  // the "simulation:" key
-  const ScenarioError nowhere = error_of("vessel: {T: 0.003}\n");
-  EXPECT_EQ(nowhere.line(), 0);
-  EXPECT_EQ(std::string(nowhere.what()).rfind("s.yaml: simulation.step: ", 0), 0u) << nowhere.what();
+  // simulation.step keeps its default 0.01 s, which a fast vessel makes too large: the
+  // vessel's T, given in the file, is blamed at its line, not the step's default
+  // (docs/reliability.md section 14; before, the "simulation:" key on line 2 was).
+  const ScenarioError step = error_of("vessel: {T: 0.003}\nsimulation:\n  duration: 10\n");
+  EXPECT_EQ(step.key_path(), "vessel.T");  // given in the file, over the default step
+  EXPECT_EQ(step.line(), 1);
+  const ScenarioError nowhere = error_of("name: x\n", {"output.interval=0.015"});
+  EXPECT_EQ(nowhere.key_path(), "output.interval");
 }
 
 TEST(ScenarioFile, ObserversThatTheControllerTypeDoesNotUseAreValidatedToo) {
@@ -433,7 +434,8 @@ TEST(ScenarioFile, AnglesThatLookLikeDegreesWarn) {
       "disturbance: {sine: [{amplitude: 0.1, frequency: 0.1, phase: 180}]}\n",
       "s.yaml");
   ASSERT_EQ(loaded.warnings.size(), 4u) << joined(loaded.warnings);
-  EXPECT_EQ(loaded.scenario.initial.psi, 90.0);  // a warning, not a conversion
+  // A warning, not a conversion; beyond pi the heading is wrapped (docs/reliability.md 14).
+  EXPECT_EQ(loaded.scenario.initial.psi, std::remainder(90.0, 2.0 * std::numbers::pi));
   const std::string all = joined(loaded.warnings);
   EXPECT_NE(all.find("s.yaml:2:3: initial.psi: 90 looks like degrees; the unit is rad"), std::string::npos) << all;
   EXPECT_NE(all.find("path.course: -45 looks like degrees"), std::string::npos) << all;
@@ -442,12 +444,13 @@ TEST(ScenarioFile, AnglesThatLookLikeDegreesWarn) {
 }
 
 TEST(ScenarioFile, NoDegreesWarningForRadiansInfinityOrNonAngles) {
-  EXPECT_TRUE(parse_scenario("initial: {psi: 6.28, y: 900}\nrudder: {max_angle: .inf, max_rate: 10}\n", "s.yaml")
+  EXPECT_TRUE(parse_scenario("initial: {psi: 3.14, y: 900}\nrudder: {max_angle: .inf, max_rate: 10}\n", "s.yaml")
                   .warnings.empty());
   // An override that corrects the angle removes the file's warning.
   EXPECT_TRUE(parse_scenario("initial: {psi: 90}\n", "s.yaml", {"initial.psi=1.5"}).warnings.empty());
   EXPECT_EQ(parse_scenario("initial: {psi: 1}\n", "s.yaml", {"initial.psi=90"}).warnings.at(0),
-            "--set initial.psi=90: initial.psi: 90 looks like degrees; the unit is rad");
+            "--set initial.psi=90: initial.psi: 90 looks like degrees; the unit is rad; 90 rad is outside [-pi, pi]: "
+            "wrapped to 2.0354056994857928 rad, the same heading (otherwise the vessel turns a full circle)");
 }
 
 // ---- overrides -------------------------------------------------------------------------------
@@ -481,9 +484,11 @@ TEST(ScenarioFile, AnIndexedOverrideChangesOneListItem) {
   EXPECT_EQ(s.disturbance.sines[1].amplitude, 0.5);
   EXPECT_EQ(s.disturbance.sines[1].frequency, 0.3);
   EXPECT_EQ(s.disturbance.sines[1].phase, 1.0);
-  const Scenario whole = parsed(file, {"disturbance.sine[0]={amplitude: 0.9}"});
+  const Scenario whole = parsed(file, {"disturbance.sine[0]={amplitude: 0.9, frequency: 0.4}"});
   EXPECT_EQ(whole.disturbance.sines[0].amplitude, 0.9);
-  EXPECT_EQ(whole.disturbance.sines[0].frequency, 0.0);  // an item value replaces the item
+  EXPECT_EQ(whole.disturbance.sines[0].phase, 0.0);  // an item value replaces the item
+  // ... so an item without its frequency is refused (docs/reliability.md section 14).
+  EXPECT_EQ(error_of(file, {"disturbance.sine[0]={amplitude: 0.9}"}).key_path(), "disturbance.sine[0].frequency");
 
   EXPECT_STREQ(error_of(file, {"disturbance.sine[2].amplitude=1"}).what(),
                "--set disturbance.sine[2].amplitude=1: disturbance.sine[2]: index out of range: the list has 2 item(s)");

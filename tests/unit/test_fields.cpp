@@ -320,7 +320,7 @@ TEST(FieldTables, MarkdownRows) {
   std::vector<std::string> rows;
   append_key_rows(rows, NomotoParams{}, "vessel");
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_EQ(rows[0], "| `vessel.K` | 1/s | 0.707 | finite, ≠ 0 | rudder gain K (paper section 5) |");
+  EXPECT_EQ(rows[0], "| `vessel.K` | 1/s | 0.707 | finite, ≠ 0; 1e-6 ≤ \\|K/T\\| ≤ 1e6 1/s² (the rudder is commanded through T/K) | rudder gain K (paper section 5) |");
   rows.clear();
   append_key_rows(rows, RudderLimits{}, "rudder");
   EXPECT_EQ(rows[1], "| `rudder.max_rate` | rad/s | `.inf` | > 0, `.inf` = no limit | bound on \\|δ'\\| (no limit, as in the paper) |");

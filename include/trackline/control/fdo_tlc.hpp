@@ -17,6 +17,10 @@
 namespace trackline {
 
 /// FDO parameters.
+/// The smallest supported learning rate beta [-] (FdoParams::validate): the robust term
+/// Xi/beta (paper eq. 53) is a gain 1/beta; beta = 1e-300 gave a 1e300 rudder at once.
+inline constexpr double min_fdo_beta = 1e-3;
+
 struct FdoParams {
   /// Observer gain epsilon [1/s]: finite and > 0; 1.6 is calibrated to Table 2 (see
   /// docs/reproduction.md); the paper prints 4.
@@ -49,7 +53,8 @@ struct FdoParams {
                                 .unit = "–",
                                 .range = Range::positive(),
                                 .doc = "learning rate β of the adaptive law, paper eq. 54",
-                                .source = "paper section 5"}),
+                                .source = "paper section 5",
+                                .extra_rule = "; ≥ 1e-3 (the robust term Ξ/β is a gain 1/β)"}),
       number<&FdoParams::theta_bound>({.key = "theta_bound",
                                        .unit = "rad/s²",
                                        .range = Range::positive(),

@@ -128,7 +128,7 @@ struct TlcParams {
                                       .doc = "command w_e*; 0 is path following",
                                       .source = "paper section 3.2",
                                       .angle = true,
-                                      .extra_rule = "; warning if |w_e*| > 2π"}),
+                                      .extra_rule = "; degrees warning if 2π < |w_e*| ≤ 360"}),
       section<&TlcParams::model>(
           {.key = "model", .doc = "the controller's design model, keys `K`, `T`, `alpha`, `speed`"}, "the vessel",
           "as `vessel`"),

@@ -34,23 +34,38 @@ struct NomotoParams {
   void validate(const char* where = "NomotoParams") const;
 };
 
+/// The largest supported yaw time constant T [s] (NomotoParams::validate): above any
+/// vessel's; T = 1e300 "converged" with a 5.7e299 rad rudder.
+inline constexpr double max_yaw_time_constant = 1e4;
+/// The supported rudder effectiveness |K/T| [1/s^2]: the controllers command the rudder
+/// through T/K, so outside this a run's rudder (or its response) is meaningless.
+inline constexpr double min_rudder_effectiveness = 1e-6;
+inline constexpr double max_rudder_effectiveness = 1e6;
+
 /// NomotoParams' fields (core/fields.hpp): `vessel.K`, ... and `controller.model.K`, ...
 [[nodiscard]] constexpr auto fields(std::type_identity<NomotoParams>) noexcept {
   return std::tuple{
       number<&NomotoParams::K>(
-          {.key = "K", .unit = "1/s", .range = Range::nonzero(), .doc = "rudder gain K", .source = "paper section 5"}),
+          {.key = "K",
+           .unit = "1/s",
+           .range = Range::nonzero(),
+           .doc = "rudder gain K",
+           .source = "paper section 5",
+           .extra_rule = "; 1e-6 ≤ |K/T| ≤ 1e6 1/s² (the rudder is commanded through T/K)"}),
       number<&NomotoParams::T>({.key = "T",
                                 .unit = "s",
                                 .range = Range::positive("T < 0 is a course-unstable vessel and not supported: its yaw "
                                                          "mode grows as exp(-t/T) whenever the rudder saturates"),
                                 .doc = "yaw time constant T",
-                                .source = "paper section 5"}),
+                                .source = "paper section 5",
+                                .extra_rule = "; ≤ 1e4 (above any vessel's)"}),
       number<&NomotoParams::alpha>({.key = "alpha",
                                     .unit = "s²",
                                     .range = Range::nonnegative("alpha < 0 makes the cubic term destabilising: r escapes "
                                                                 "to infinity in finite time once r^2 > -1/alpha"),
                                     .doc = "cubic (Norrbin) coefficient α",
-                                    .source = "paper section 5"}),
+                                    .source = "paper section 5",
+                                    .extra_rule = "; for the vessel, its local pole (1 + 3α)/T at 1 rad/s bounds `simulation.step`"}),
       number<&NomotoParams::speed>({.key = "speed",
                                     .unit = "m/s",
                                     .range = Range::positive(),

@@ -44,7 +44,7 @@ struct StraightLinePath {
                                          .doc = "course χ of the line",
                                          .source = "paper Figure 1",
                                          .angle = true,
-                                         .extra_rule = "; warning if |χ| > 2π"}),
+                                         .extra_rule = "; degrees warning if 2π < |χ| ≤ 360"}),
   };
 }
 

@@ -25,13 +25,17 @@ struct SineComponent {
       number<&SineComponent::amplitude>(
           {.key = "amplitude", .unit = "rad/s²", .range = Range::finite(), .doc = "amplitude A"}),
       number<&SineComponent::frequency>(
-          {.key = "frequency", .unit = "rad/s", .range = Range::nonnegative(), .doc = "angular frequency ω"}),
+          {.key = "frequency",
+           .unit = "rad/s",
+           .range = Range::nonnegative(),
+           .doc = "angular frequency ω",
+           .extra_rule = "; ω · `simulation.step` < π (resolved: it aliases otherwise)"}),
       number<&SineComponent::phase>({.key = "phase",
                                      .unit = "rad",
                                      .range = Range::finite(),
                                      .doc = "phase φ",
                                      .angle = true,
-                                     .extra_rule = "; warning if |φ| > 2π"}),
+                                     .extra_rule = "; degrees warning if 2π < |φ| ≤ 360"}),
   };
 }
 

@@ -40,8 +40,8 @@ struct MarinerParams {
   /// T_delta [s] of the first-order servo delta' = (delta_c - delta)/T_delta (1 s, MSS).
   double rudder_time_constant = 1.0;
 
-  /// Throws `ParameterError` naming `where`.field unless every field is finite and > 0, and
-  /// max_rudder <= pi/2.
+  /// Throws `ParameterError` naming `where`.field unless every field is finite and > 0,
+  /// max_rudder <= pi/2 and speed is in [1, 15] m/s.
   void validate(const char* where = "MarinerParams") const;
 };
 
@@ -52,7 +52,8 @@ struct MarinerParams {
                                      .unit = "m/s",
                                      .range = Range::positive(),
                                      .doc = "nominal speed U0 the derivatives are expanded about",
-                                     .source = "Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m"}),
+                                     .source = "Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m",
+                                     .extra_rule = "; in [1, 15]"}),
       number<&MarinerParams::max_rudder>({.key = "max_rudder",
                                           .unit = "rad",
                                           .range = Range::positive(),

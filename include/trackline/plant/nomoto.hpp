@@ -50,7 +50,7 @@ struct VesselState {
                                  .doc = "heading ψ",
                                  .source = "paper Table 1",
                                  .angle = true,
-                                 .extra_rule = "; warning if |ψ| > 2π"}),
+                                 .extra_rule = "; wrapped into [−π, π] with a warning if |ψ| > π; degrees warning if 2π < |ψ| ≤ 360"}),
       number<&VesselState::r>(
           {.key = "r", .unit = "rad/s", .range = Range::finite(), .doc = "yaw rate r", .source = "paper Table 1"}),
   };
@@ -132,7 +132,8 @@ class Nomoto {
 
   [[nodiscard]] const NomotoParams& params() const noexcept { return params_; }
 
-  /// The RK4 step bound of the open-loop yaw pole 1/T (model.md section 5.1): 2.7853 T [s].
+  /// The RK4 step bound of the open-loop yaw pole 1/T (model.md section 5.1): 2.7853 T [s],
+  /// tightened by the cubic term's local pole (1 + 3 alpha r^2)/T at |r| = 1 rad/s.
   /// It acts whenever the rudder saturates or the design model differs from the vessel.
   [[nodiscard]] static StepBound step_bound(const NomotoParams& params) noexcept;
 

@@ -41,7 +41,7 @@ struct RudderLimits {
                                         .doc = "bound on |δ|",
                                         .source = "no limit, as in the paper",
                                         .angle = true,
-                                        .extra_rule = "; warning if finite and > 2π"}),
+                                        .extra_rule = "; degrees warning if 2π < value ≤ 360"}),
       number<&RudderLimits::max_rate>({.key = "max_rate",
                                        .unit = "rad/s",
                                        .range = Range::positive_or_infinite(),

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -139,6 +140,11 @@ struct Scenario {
   /// vessel, whatever `controller.tlc.model` holds (see resolved_controller()); another
   /// vessel type needs a controller.model.
   bool controller_model_from_vessel = true;
+  /// Which design-model keys the scenario file left out, so that they were taken from the
+  /// Nomoto vessel: bit i for the i-th number of NomotoParams' table (K, T, alpha, speed).
+  /// The scenario writer comments them out (or omits them), so that its output read back
+  /// takes them from the vessel again. Meaningful when !controller_model_from_vessel.
+  std::uint8_t controller_model_inherited = 0;
   SimulationParams simulation;
   OutputParams output;
 
@@ -155,7 +161,16 @@ struct Scenario {
 
   /// Steps between trajectory rows: output.interval / step, or 1 when the interval is 0.
   [[nodiscard]] std::int64_t record_every() const noexcept;
+
+ private:
+  /// Refuses a periodic input or noise bandwidth omega with omega h >= pi (the sines, the
+  /// waves' peak, the current's 1/tau): it would alias at the step.
+  void validate_resolution() const;
 };
+
+/// The largest phase advance per simulation step [rad] of a periodic input: pi, the Nyquist
+/// limit (Scenario::validate refuses omega h >= this).
+inline constexpr double max_resolved_phase_per_step = std::numbers::pi;
 
 /// Scenario's fields (core/fields.hpp): the top level of a scenario file, in file order.
 /// `controller_model_from_vessel` is not a key: it records whether `controller.model` was given.
