@@ -79,7 +79,7 @@ trackline_cli_test(unknown_flag CODE 64 ARGS run ${F}/short.yaml --bogus STDERR_
 trackline_cli_test(missing_argument CODE 64 ARGS run STDERR_HAS "SCENARIO" "required")
 trackline_cli_test(missing_option_value CODE 64 ARGS run ${F}/short.yaml --out STDERR_HAS "--out")
 trackline_cli_test(no_subcommand CODE 64 ARGS STDERR_HAS "a command is required")
-trackline_cli_test(unknown_subcommand CODE 64 ARGS simulate STDERR_HAS "not expected" "simulate")
+trackline_cli_test(unknown_subcommand CODE 64 ARGS simulate STDERR_HAS "unknown command 'simulate'" "see trackline --help")
 trackline_cli_test(defaults_bad_controller CODE 64 ARGS defaults --controller pid STDERR_HAS "--controller" "pid")
 trackline_cli_test(reproduce_negative_step CODE 64 ARGS reproduce --step -0.01 --out out
   STDERR_HAS "--step" "-0.01" "> 0" ABSENT out)
