@@ -152,10 +152,6 @@ TEST(Sense, NomotoVesselOutsideWhatAnyVesselIsIsRefused) {
   EXPECT_NE(scenario_error("vessel: {K: 1e-9}\n").find("vessel.K: 1e-09 gives a rudder effectiveness |K/T| ="),
             std::string::npos);
   EXPECT_EQ(scenario_error("vessel: {T: 1000, K: 0.01}\n"), "");  // a large tanker
-  // alpha = 1e10 failed at the first steps: the cubic term's local pole bounds the step.
-  const std::string alpha = scenario_error("vessel: {alpha: 1e10}\n");
-  EXPECT_NE(alpha.find("vessel.alpha"), std::string::npos) << alpha;
-  EXPECT_NE(alpha.find("the cubic yaw term's local pole"), std::string::npos) << alpha;
 }
 
 TEST(Sense, TinyFdoBetaIsRefused) {

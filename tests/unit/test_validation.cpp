@@ -191,7 +191,7 @@ TEST(ValidationTable, FdoParamsEveryField) {
   for (double v : {0.0, -1.6}) rows.push_back({"controller.fdo.epsilon", epsilon, v, kPositive});
   add_non_finite<FdoTlcParams>(rows, "controller.fdo.beta", beta, kPositive);
   for (double v : {0.0, -1000.0}) rows.push_back({"controller.fdo.beta", beta, v, kPositive});
-  rows.push_back({"controller.fdo.beta", beta, 1e-310, "1/beta is finite"});
+  rows.push_back({"controller.fdo.beta", beta, 1e-310, "must be >= 1e-3"});
   add_non_finite<FdoTlcParams>(rows, "controller.fdo.theta_bound", bound, kPositive);  // M_theta <= 0 ...
   for (double v : {0.0, -10.0}) rows.push_back({"controller.fdo.theta_bound", bound, v, kPositive});
   for (double v : {1e200, 1e-200}) rows.push_back({"controller.fdo.theta_bound", bound, v, "M_theta^2"});
@@ -518,7 +518,7 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("simulation.converged_cross_track", [](Scenario& s, double v) { s.simulation.converged_cross_track = v; }, kNaN, kPositive);
   add("output.interval", [](Scenario& s, double v) { s.output.interval = v; }, -0.1, kNonnegative);
   add("output.interval", [](Scenario& s, double v) { s.output.interval = v; }, kInf, kNonnegative);
-  add("output.interval", [](Scenario& s, double v) { s.output.interval = v; }, 0.015, "whole multiple of simulation.step");
+  add("output.interval", [](Scenario& s, double v) { s.output.interval = v; }, 0.015, "whole multiple (>= 1) of simulation.step");
   run_table<Scenario>(
       rows, trackline::paper::case_scenario(3, ControllerType::fdo_tlc), [](const Scenario& s) { s.validate(); },
       [](const Scenario& s) { (void)trackline::simulate(s); });
@@ -536,8 +536,9 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   const auto scale = [&rng] { return trackline::test::log_uniform(rng, 1e-6, 1e6); };
   const auto nomoto = [&] {
     trackline::NomotoParams p;
-    p.K = (coin() ? 1.0 : -1.0) * scale();
-    p.T = scale();
+    // T <= 1e4 s and 1e-6 <= |K/T| <= 1e6 1/s^2 (NomotoParams::validate, issue 12).
+    p.T = trackline::test::log_uniform(rng, 1e-6, trackline::max_yaw_time_constant);
+    p.K = (coin() ? 1.0 : -1.0) * p.T * scale();
     p.alpha = coin() ? 0.0 : scale();
     p.speed = scale();
     return p;
@@ -564,7 +565,7 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.controller.tlc.sold_start = coin() ? trackline::SoldStart::output : trackline::SoldStart::command;
   s.controller.ndo.gain = scale();
   s.controller.fdo.epsilon = scale();
-  s.controller.fdo.beta = scale();
+  s.controller.fdo.beta = trackline::test::log_uniform(rng, trackline::min_fdo_beta, 1e6);  // beta >= 1e-3
   s.controller.fdo.theta_bound = scale();
   s.controller.fdo.lyapunov_weight = scale();
   s.controller.fdo.fuzzy.membership_width = scale();
@@ -584,6 +585,10 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.simulation.duration = static_cast<double>(std::uniform_int_distribution<int>(0, 1000000)(rng)) * s.simulation.step;
   s.simulation.converged_cross_track = scale();
   s.output.interval = static_cast<double>(std::uniform_int_distribution<int>(0, 100)(rng)) * s.simulation.step;
+  // A sine's omega h < pi (Scenario::validate_resolution): drawn in (0, 1) of that limit.
+  for (auto& sine : s.disturbance.sines)
+    if (!(sine.frequency * s.simulation.step < trackline::max_resolved_phase_per_step))
+      sine.frequency = trackline::max_resolved_phase_per_step / s.simulation.step * uniform(rng, 0.0, 0.999);
   return s;
 }
 

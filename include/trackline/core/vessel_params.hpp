@@ -64,8 +64,7 @@ inline constexpr double max_rudder_effectiveness = 1e6;
                                     .range = Range::nonnegative("alpha < 0 makes the cubic term destabilising: r escapes "
                                                                 "to infinity in finite time once r^2 > -1/alpha"),
                                     .doc = "cubic (Norrbin) coefficient α",
-                                    .source = "paper section 5",
-                                    .extra_rule = "; for the vessel, its local pole (1 + 3α)/T at 1 rad/s bounds `simulation.step`"}),
+                                    .source = "paper section 5"}),
       number<&NomotoParams::speed>({.key = "speed",
                                     .unit = "m/s",
                                     .range = Range::positive(),

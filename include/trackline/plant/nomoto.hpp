@@ -132,8 +132,7 @@ class Nomoto {
 
   [[nodiscard]] const NomotoParams& params() const noexcept { return params_; }
 
-  /// The RK4 step bound of the open-loop yaw pole 1/T (model.md section 5.1): 2.7853 T [s],
-  /// tightened by the cubic term's local pole (1 + 3 alpha r^2)/T at |r| = 1 rad/s.
+  /// The RK4 step bound of the open-loop yaw pole 1/T (model.md section 5.1): 2.7853 T [s].
   /// It acts whenever the rudder saturates or the design model differs from the vessel.
   [[nodiscard]] static StepBound step_bound(const NomotoParams& params) noexcept;
 
