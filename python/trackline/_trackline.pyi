@@ -175,8 +175,8 @@ class ControllerParams:
     def sold_switch(self, value: Literal['smooth', 'restart']) -> None: ...
     @property
     def command_we(self) -> float:
-        """command w_e*; 0 is path following [rad]; finite; warning if |w_e*| > 2π. Default: paper
-        section 3.2."""
+        """command w_e*; 0 is path following [rad]; finite; degrees warning if 2π < |w_e*| ≤ 360.
+        Default: paper section 3.2."""
         ...
     @command_we.setter
     def command_we(self, value: float) -> None: ...
@@ -255,8 +255,8 @@ class CurrentParams:
     def speed(self, value: float) -> None: ...
     @property
     def direction(self) -> float:
-        """direction β̄ the current flows towards, clockwise from north [rad]; finite; warning if
-        |β̄| > 2π. Default: library: towards north."""
+        """direction β̄ the current flows towards, clockwise from north [rad]; finite; degrees
+        warning if 2π < |β̄| ≤ 360. Default: library: towards north."""
         ...
     @direction.setter
     def direction(self, value: float) -> None: ...
@@ -269,15 +269,16 @@ class CurrentParams:
     def speed_sigma(self, value: float) -> None: ...
     @property
     def direction_sigma(self) -> float:
-        """standard deviation of the direction's Gauss–Markov variation [rad]; finite, ≥ 0; warning
-        if > 2π. Default: library: constant direction."""
+        """standard deviation of the direction's Gauss–Markov variation [rad]; finite, ≥ 0; degrees
+        warning if 2π < value ≤ 360. Default: library: constant direction."""
         ...
     @direction_sigma.setter
     def direction_sigma(self, value: float) -> None: ...
     @property
     def time_constant(self) -> float:
-        """time constant τ of both Gauss–Markov variations [s]; finite, > 0. Default: library:
-        minutes, slower than every loop mode; model.md M43."""
+        """time constant τ of both Gauss–Markov variations [s]; finite, > 0; with a variation,
+        `simulation.step`/τ < π (resolved). Default: library: minutes, slower than every loop
+        mode; model.md M43."""
         ...
     @time_constant.setter
     def time_constant(self, value: float) -> None: ...
@@ -346,8 +347,8 @@ class FdoParams:
     def epsilon(self, value: float) -> None: ...
     @property
     def beta(self) -> float:
-        """learning rate β of the adaptive law, paper eq. 54 [–]; finite, > 0. Default: paper
-        section 5."""
+        """learning rate β of the adaptive law, paper eq. 54 [–]; finite, > 0; ≥ 1e-3 (the robust
+        term Ξ/β is a gain 1/β). Default: paper section 5."""
         ...
     @beta.setter
     def beta(self, value: float) -> None: ...
@@ -410,8 +411,8 @@ class MarinerParams:
     def to_dict(self) -> dict: ...
     @property
     def speed(self) -> float:
-        """nominal speed U0 the derivatives are expanded about [m/s]; finite, > 0. Default:
-        Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m."""
+        """nominal speed U0 the derivatives are expanded about [m/s]; finite, > 0; in [1, 15].
+        Default: Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m."""
         ...
     @speed.setter
     def speed(self, value: float) -> None: ...
@@ -481,13 +482,15 @@ class NomotoParams:
     def to_dict(self) -> dict: ...
     @property
     def K(self) -> float:
-        """rudder gain K [1/s]; finite, ≠ 0. Default: paper section 5."""
+        """rudder gain K [1/s]; finite, ≠ 0; 1e-6 ≤ |K/T| ≤ 1e6 1/s² (the rudder is commanded
+        through T/K). Default: paper section 5."""
         ...
     @K.setter
     def K(self, value: float) -> None: ...
     @property
     def T(self) -> float:
-        """yaw time constant T [s]; finite, > 0. Default: paper section 5."""
+        """yaw time constant T [s]; finite, > 0; ≤ 1e4 (above any vessel's). Default: paper section
+        5."""
         ...
     @T.setter
     def T(self, value: float) -> None: ...
@@ -547,7 +550,8 @@ class PathParams:
     def y0(self, value: float) -> None: ...
     @property
     def course(self) -> float:
-        """course χ of the line [rad]; finite; warning if |χ| > 2π. Default: paper Figure 1."""
+        """course χ of the line [rad]; finite; degrees warning if 2π < |χ| ≤ 360. Default: paper
+        Figure 1."""
         ...
     @course.setter
     def course(self, value: float) -> None: ...
@@ -645,8 +649,8 @@ class RudderLimits:
     def to_dict(self) -> dict: ...
     @property
     def max_angle(self) -> float:
-        """bound on |δ| [rad]; > 0, `.inf` = no limit; warning if finite and > 2π. Default: no
-        limit, as in the paper."""
+        """bound on |δ| [rad]; > 0, `.inf` = no limit; degrees warning if 2π < value ≤ 360.
+        Default: no limit, as in the paper."""
         ...
     @max_angle.setter
     def max_angle(self, value: float) -> None: ...
@@ -673,8 +677,8 @@ class SensorNoiseParams:
     def position(self, value: float) -> None: ...
     @property
     def heading(self) -> float:
-        """standard deviation of the heading noise [rad]; finite, ≥ 0; warning if > 2π. Default:
-        library: exact measurement."""
+        """standard deviation of the heading noise [rad]; finite, ≥ 0; degrees warning if 2π <
+        value ≤ 360. Default: library: exact measurement."""
         ...
     @heading.setter
     def heading(self, value: float) -> None: ...
@@ -753,13 +757,14 @@ class SineComponent:
     def amplitude(self, value: float) -> None: ...
     @property
     def frequency(self) -> float:
-        """angular frequency ω [rad/s]; finite, ≥ 0."""
+        """angular frequency ω [rad/s]; finite, ≥ 0; ω · `simulation.step` < π (resolved: it
+        aliases otherwise)."""
         ...
     @frequency.setter
     def frequency(self, value: float) -> None: ...
     @property
     def phase(self) -> float:
-        """phase φ [rad]; finite; warning if |φ| > 2π."""
+        """phase φ [rad]; finite; degrees warning if 2π < |φ| ≤ 360."""
         ...
     @phase.setter
     def phase(self, value: float) -> None: ...
@@ -780,13 +785,15 @@ class VesselParams:
     def type(self, value: Literal['nomoto', 'mariner', 'container']) -> None: ...
     @property
     def K(self) -> float:
-        """rudder gain K [1/s]; finite, ≠ 0. Default: paper section 5."""
+        """rudder gain K [1/s]; finite, ≠ 0; 1e-6 ≤ |K/T| ≤ 1e6 1/s² (the rudder is commanded
+        through T/K). Default: paper section 5."""
         ...
     @K.setter
     def K(self, value: float) -> None: ...
     @property
     def T(self) -> float:
-        """yaw time constant T [s]; finite, > 0. Default: paper section 5."""
+        """yaw time constant T [s]; finite, > 0; ≤ 1e4 (above any vessel's). Default: paper section
+        5."""
         ...
     @T.setter
     def T(self, value: float) -> None: ...
@@ -838,7 +845,8 @@ class VesselState:
     def y(self, value: float) -> None: ...
     @property
     def psi(self) -> float:
-        """heading ψ [rad]; finite; warning if |ψ| > 2π. Default: paper Table 1."""
+        """heading ψ [rad]; finite; wrapped into [−π, π] with a warning if |ψ| > π; degrees warning
+        if 2π < |ψ| ≤ 360. Default: paper Table 1."""
         ...
     @psi.setter
     def psi(self, value: float) -> None: ...
@@ -864,8 +872,9 @@ class WaveParams:
     def significant_height(self, value: float) -> None: ...
     @property
     def peak_frequency(self) -> float:
-        """peak (modal) frequency of encounter ω₀; 0 = the PM peak 1.259/√H_s [rad/s]; finite, ≥ 0.
-        Default: PM spectrum at H_s = 0.21 V²/g, MSS waveSpectrum.m and hs2vw.m; model.md M44."""
+        """peak (modal) frequency of encounter ω₀; 0 = the PM peak 1.259/√H_s [rad/s]; finite, ≥ 0;
+        with waves, ω₀ · `simulation.step` < π (resolved). Default: PM spectrum at H_s = 0.21
+        V²/g, MSS waveSpectrum.m and hs2vw.m; model.md M44."""
         ...
     @peak_frequency.setter
     def peak_frequency(self, value: float) -> None: ...

@@ -50,7 +50,7 @@ struct VesselState {
                                  .doc = "heading ψ",
                                  .source = "paper Table 1",
                                  .angle = true,
-                                 .extra_rule = "; warning if |ψ| > 2π"}),
+                                 .extra_rule = "; wrapped into [−π, π] with a warning if |ψ| > π; degrees warning if 2π < |ψ| ≤ 360"}),
       number<&VesselState::r>(
           {.key = "r", .unit = "rad/s", .range = Range::finite(), .doc = "yaw rate r", .source = "paper Table 1"}),
   };
