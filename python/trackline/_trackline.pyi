@@ -496,7 +496,8 @@ class NomotoParams:
     def T(self, value: float) -> None: ...
     @property
     def alpha(self) -> float:
-        """cubic (Norrbin) coefficient α [s²]; finite, ≥ 0. Default: paper section 5."""
+        """cubic (Norrbin) coefficient α [s²]; finite, ≥ 0; ≤ 1e4 (beyond it the cubic term outruns
+        RK4). Default: paper section 5."""
         ...
     @alpha.setter
     def alpha(self, value: float) -> None: ...
@@ -799,7 +800,8 @@ class VesselParams:
     def T(self, value: float) -> None: ...
     @property
     def alpha(self) -> float:
-        """cubic (Norrbin) coefficient α [s²]; finite, ≥ 0. Default: paper section 5."""
+        """cubic (Norrbin) coefficient α [s²]; finite, ≥ 0; ≤ 1e4 (beyond it the cubic term outruns
+        RK4). Default: paper section 5."""
         ...
     @alpha.setter
     def alpha(self, value: float) -> None: ...

@@ -152,6 +152,14 @@ TEST(Sense, NomotoVesselOutsideWhatAnyVesselIsIsRefused) {
   EXPECT_NE(scenario_error("vessel: {K: 1e-9}\n").find("vessel.K: 1e-09 gives a rudder effectiveness |K/T| ="),
             std::string::npos);
   EXPECT_EQ(scenario_error("vessel: {T: 1000, K: 0.01}\n"), "");  // a large tanker
+  // alpha = 1e10 became non-finite at t = 4.4 s (h = 0.01 s); the design model's alpha too.
+  EXPECT_NE(scenario_error("vessel: {alpha: 1e10}\n").find("case.yaml:1:10: vessel.alpha: 1e+10 must be <= 1e4 s^2"),
+            std::string::npos)
+      << scenario_error("vessel: {alpha: 1e10}\n");
+  EXPECT_NE(scenario_error("controller: {model: {alpha: 1e5}}\n").find("case.yaml:1:22: controller.model.alpha: 1e+05 must be <= 1e4"),
+            std::string::npos)
+      << scenario_error("controller: {model: {alpha: 1e5}}\n");
+  EXPECT_EQ(scenario_error("vessel: {alpha: 1e4}\n"), "");
 }
 
 TEST(Sense, TinyFdoBetaIsRefused) {

@@ -536,10 +536,10 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   const auto scale = [&rng] { return trackline::test::log_uniform(rng, 1e-6, 1e6); };
   const auto nomoto = [&] {
     trackline::NomotoParams p;
-    // T <= 1e4 s and 1e-6 <= |K/T| <= 1e6 1/s^2 (NomotoParams::validate, issue 12).
+    // T <= 1e4 s, 1e-6 <= |K/T| <= 1e6 1/s^2 and alpha <= 1e4 s^2 (NomotoParams::validate, issue 12).
     p.T = trackline::test::log_uniform(rng, 1e-6, trackline::max_yaw_time_constant);
     p.K = (coin() ? 1.0 : -1.0) * p.T * scale();
-    p.alpha = coin() ? 0.0 : scale();
+    p.alpha = coin() ? 0.0 : trackline::test::log_uniform(rng, 1e-6, trackline::max_norrbin_coefficient);
     p.speed = scale();
     return p;
   };

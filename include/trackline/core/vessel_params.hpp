@@ -41,6 +41,12 @@ inline constexpr double max_yaw_time_constant = 1e4;
 /// through T/K, so outside this a run's rudder (or its response) is meaningless.
 inline constexpr double min_rudder_effectiveness = 1e-6;
 inline constexpr double max_rudder_effectiveness = 1e6;
+/// The largest supported cubic (Norrbin) coefficient alpha [s^2] (NomotoParams::validate):
+/// the cubic term's local yaw pole (1 + 3 alpha r^2)/T grows with alpha, and past it RK4
+/// fails at the usual steps (docs/reliability.md section 14: alpha = 1e10 became non-finite
+/// at t = 4.4 s with h = 0.01 s, LOS-PID from alpha = 1e5). alpha r^2 = 1 at a tanker's
+/// 0.01 rad/s is alpha = 1e4: the cubic term already dominates there.
+inline constexpr double max_norrbin_coefficient = 1e4;
 
 /// NomotoParams' fields (core/fields.hpp): `vessel.K`, ... and `controller.model.K`, ...
 [[nodiscard]] constexpr auto fields(std::type_identity<NomotoParams>) noexcept {
@@ -64,7 +70,8 @@ inline constexpr double max_rudder_effectiveness = 1e6;
                                     .range = Range::nonnegative("alpha < 0 makes the cubic term destabilising: r escapes "
                                                                 "to infinity in finite time once r^2 > -1/alpha"),
                                     .doc = "cubic (Norrbin) coefficient α",
-                                    .source = "paper section 5"}),
+                                    .source = "paper section 5",
+                                    .extra_rule = "; ≤ 1e4 (beyond it the cubic term outruns RK4)"}),
       number<&NomotoParams::speed>({.key = "speed",
                                     .unit = "m/s",
                                     .range = Range::positive(),
