@@ -12,28 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "support/sweep_specs.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
 namespace {
 
-const std::filesystem::path kFixtures = std::filesystem::path(TRACKLINE_SOURCE_DIR) / "tests" / "cli" / "fixtures";
-
-/// A spec over the CLI tests' base scenario (20 s of the paper's case 3).
-SweepSpec spec_from(const std::string& body) {
-  return parse_sweep_spec("base: sweep_base.yaml\n" + body, "spec.yaml", kFixtures);
-}
-
-/// The message of the ScenarioError that parsing `body` throws ("" if none).
-std::string spec_error(const std::string& body) {
-  try {
-    (void)spec_from(body);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+const std::filesystem::path kFixtures = test::cli_fixtures();
+using test::spec_error;
+using test::spec_from;
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/sweep_specs.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
@@ -17,21 +18,9 @@
 namespace trackline::io {
 namespace {
 
-const std::filesystem::path kFixtures = std::filesystem::path(TRACKLINE_SOURCE_DIR) / "tests" / "cli" / "fixtures";
-
-SweepSpec spec_from(const std::string& body) {
-  return parse_sweep_spec("base: sweep_base.yaml\n" + body, "spec.yaml", kFixtures);
-}
-
-/// The message of the ScenarioError that parsing `body` throws ("" if none).
-std::string spec_error(const std::string& body) {
-  try {
-    (void)spec_from(body);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+const std::filesystem::path kFixtures = test::cli_fixtures();
+using test::spec_error;
+using test::spec_from;
 
 /// A YAML flow list of `count` numbers 0.1, 0.1 + 1e-6, ...
 std::string values(std::size_t count) {
