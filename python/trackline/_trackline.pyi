@@ -248,8 +248,8 @@ class CurrentParams:
     def to_dict(self) -> dict: ...
     @property
     def speed(self) -> float:
-        """mean current speed V̄ over ground, earth frame [m/s]; finite, ≥ 0. Default: library: no
-        current."""
+        """mean current speed V̄ over ground, earth frame [m/s]; finite, ≥ 0; ≤ 10 (twice the
+        fastest tidal currents). Default: library: no current."""
         ...
     @speed.setter
     def speed(self, value: float) -> None: ...
@@ -262,8 +262,8 @@ class CurrentParams:
     def direction(self, value: float) -> None: ...
     @property
     def speed_sigma(self) -> float:
-        """standard deviation of the speed's Gauss–Markov variation [m/s]; finite, ≥ 0. Default:
-        library: constant speed."""
+        """standard deviation of the speed's Gauss–Markov variation [m/s]; finite, ≥ 0; ≤ 10 (as
+        `speed`). Default: library: constant speed."""
         ...
     @speed_sigma.setter
     def speed_sigma(self, value: float) -> None: ...
@@ -868,7 +868,8 @@ class WaveParams:
     def to_dict(self) -> dict: ...
     @property
     def significant_height(self) -> float:
-        """significant wave height H_s; 0 = no waves [m]; finite, ≥ 0. Default: library: calm sea."""
+        """significant wave height H_s; 0 = no waves [m]; finite, ≥ 0; ≤ 30 (above the largest
+        measured, 19 m). Default: library: calm sea."""
         ...
     @significant_height.setter
     def significant_height(self, value: float) -> None: ...

@@ -193,11 +193,22 @@ double wave_intensity(double significant_height, double peak_frequency) noexcept
 void CurrentParams::validate(const char* where) const {
   check_fields(*this, where);
   check_seed(seed, where);
+  // Inside the table's ranges but meaningless (issue 12): a 1e6 m/s current only drives the
+  // run to non-finite.
+  const std::string prefix = std::string(where) + '.';
+  if (!(speed <= max_current_speed))
+    throw_parameter_error(prefix + "speed", speed, "must be <= 10 m/s: twice the fastest tidal currents (about 5 m/s)");
+  if (!(speed_sigma <= max_current_speed))
+    throw_parameter_error(prefix + "speed_sigma", speed_sigma,
+                          "must be <= 10 m/s: twice the fastest tidal currents (about 5 m/s)");
 }
 
 void WaveParams::validate(const char* where) const {
   check_fields(*this, where);
   check_seed(seed, where);
+  if (!(significant_height <= max_significant_height))
+    throw_parameter_error(std::string(where) + ".significant_height", significant_height,
+                          "must be <= 30 m: above the largest significant wave height measured (19 m)");
 }
 
 double WaveParams::resolved_peak_frequency() const noexcept {

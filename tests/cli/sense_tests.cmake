@@ -46,6 +46,9 @@ trackline_cli_test(sense_vessel_T_huge CODE 65
 trackline_cli_test(sense_vessel_alpha_huge CODE 65
   ARGS run ${F}/short.yaml --set vessel.alpha=1e10 --out out
   STDERR_HAS "--set vessel.alpha=1e10: vessel.alpha: 1e+10 must be <= 1e4 s^2" ABSENT out)
+trackline_cli_test(sense_current_huge CODE 65
+  ARGS run ${F}/short.yaml --set environment.current.speed=1e6 --out out
+  STDERR_HAS "--set environment.current.speed=1e6: environment.current.speed: 1e+06 must be <= 10 m/s" ABSENT out)
 trackline_cli_test(sense_step_bound_blames_k CODE 65
   ARGS run ${F}/short.yaml --set controller.k=100 --out out
   STDERR_HAS "--set controller.k=100: controller.k: gives an RK4 step bound below simulation.step" ABSENT out)

@@ -162,6 +162,20 @@ TEST(Sense, NomotoVesselOutsideWhatAnyVesselIsIsRefused) {
   EXPECT_EQ(scenario_error("vessel: {alpha: 1e4}\n"), "");
 }
 
+TEST(Sense, SeaOutsideWhatAnySeaIsIsRefused) {
+  // A 1e6 m/s current "converged" (it swept the vessel along the line); H_s = 1e6 m became
+  // non-finite at the fifth step.
+  for (const char* key : {"speed", "speed_sigma"}) {
+    const std::string message = scenario_error(std::string("environment: {current: {") + key + ": 1e6}}\n");
+    EXPECT_NE(message.find(std::string("environment.current.") + key + ": 1e+06 must be <= 10 m/s"), std::string::npos)
+        << message;
+    EXPECT_EQ(scenario_error(std::string("environment: {current: {") + key + ": 10}}\n"), "") << key;
+  }
+  const std::string waves = scenario_error("environment: {waves: {significant_height: 1e6}}\n");
+  EXPECT_NE(waves.find("environment.waves.significant_height: 1e+06 must be <= 30 m"), std::string::npos) << waves;
+  EXPECT_EQ(scenario_error("environment: {waves: {significant_height: 19}}\n"), "");
+}
+
 TEST(Sense, TinyFdoBetaIsRefused) {
   // beta = 1e-300 ran to a 1e300 rudder at once: the robust term Xi/beta is a gain 1/beta.
   const std::string beta = scenario_error("controller: {type: fdo-tlc}\n", {"controller.fdo.beta=1e-300"});

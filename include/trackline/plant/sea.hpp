@@ -240,6 +240,14 @@ inline constexpr double wave_gravity = 9.81;
 
 // ---- the parameters -------------------------------------------------------------------------
 
+/// The largest supported current speed V̄ and speed variation σ_V [m/s] (CurrentParams::
+/// validate): twice the fastest tidal currents (about 5 m/s, Saltstraumen), beyond which a
+/// USV's path following is no question; larger values only push the run to non-finite.
+inline constexpr double max_current_speed = 10.0;
+/// The largest supported significant wave height H_s [m] (WaveParams::validate): above the
+/// largest measured (19 m, North Atlantic 2013, WMO).
+inline constexpr double max_significant_height = 30.0;
+
 /// An ocean current in the earth frame (x north, y east): speed V̄ flowing TOWARDS the
 /// direction β̄, measured clockwise from north (β̄ = 0: towards north, π/2: towards east),
 /// each with a Gauss–Markov variation (M43). The default is no current.
@@ -263,7 +271,8 @@ struct CurrentParams {
                                      .unit = "m/s",
                                      .range = Range::nonnegative(),
                                      .doc = "mean current speed V̄ over ground, earth frame",
-                                     .source = "library: no current"}),
+                                     .source = "library: no current",
+                                     .extra_rule = "; ≤ 10 (twice the fastest tidal currents)"}),
       number<&CurrentParams::direction>({.key = "direction",
                                          .unit = "rad",
                                          .range = Range::finite(),
@@ -275,7 +284,8 @@ struct CurrentParams {
                                            .unit = "m/s",
                                            .range = Range::nonnegative(),
                                            .doc = "standard deviation of the speed's Gauss–Markov variation",
-                                           .source = "library: constant speed"}),
+                                           .source = "library: constant speed",
+                                           .extra_rule = "; ≤ 10 (as `speed`)"}),
       number<&CurrentParams::direction_sigma>({.key = "direction_sigma",
                                                .unit = "rad",
                                                .range = Range::nonnegative(),
@@ -329,7 +339,8 @@ struct WaveParams {
                                                .unit = "m",
                                                .range = Range::nonnegative(),
                                                .doc = "significant wave height H_s; 0 = no waves",
-                                               .source = "library: calm sea"}),
+                                               .source = "library: calm sea",
+                                               .extra_rule = "; ≤ 30 (above the largest measured, 19 m)"}),
       number<&WaveParams::peak_frequency>(
           {.key = "peak_frequency",
            .unit = "rad/s",
