@@ -79,7 +79,7 @@ std::string terminal_text(std::string_view text, bool keep_newlines) {
     } else if (length > 1) {
       out.append(text.substr(0, length));
     } else if (c == '\n') {
-      out += keep_newlines ? "\n" : "\\n";
+      out += keep_newlines ? "\n  " : "\\n";  // a continuation line, indented: never a forged message
     } else if (c == '\r') {
       out += "\\r";
     } else if (c == '\t') {

@@ -304,6 +304,9 @@ TEST(TerminalText, LeavesNoControlByteAndKeepsPrintableText) {
     EXPECT_TRUE(valid_utf8_without_c1(shown)) << testing::PrintToString(shown);
     const std::string lines = terminal_text(text, true);
     for (const char c : lines) ASSERT_TRUE(c == '\n' || !is_control(static_cast<unsigned char>(c)));
+    // Every line after the first is indented: a newline in user text cannot forge a message.
+    for (std::size_t at = lines.find('\n'); at != std::string::npos; at = lines.find('\n', at + 1))
+      ASSERT_EQ(lines.compare(at + 1, 2, "  "), 0) << testing::PrintToString(lines);
   }
   EXPECT_EQ(terminal_text("a\x1b[2Jb\r\n\t\x7f"), "a\\x1b[2Jb\\r\\n\\t\\x7f");
   EXPECT_EQ(terminal_text("\xc2\x9b"
@@ -311,7 +314,7 @@ TEST(TerminalText, LeavesNoControlByteAndKeepsPrintableText) {
             "\\u009b31m");                             // C1 CSI
   EXPECT_EQ(terminal_text("\xff\xc3"), "\\xff\\xc3");  // invalid UTF-8, byte by byte
   EXPECT_EQ(terminal_text("Kiel Förde ≥ 1 km, ship's \"name\""), "Kiel Förde ≥ 1 km, ship's \"name\"");
-  EXPECT_EQ(terminal_text("one\ntwo", true), "one\ntwo");
+  EXPECT_EQ(terminal_text("one\ntwo", true), "one\n  two");
 }
 
 TEST(TerminalText, TheRunSummaryShowsAScenarioNameOnOneLine) {

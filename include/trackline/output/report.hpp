@@ -31,7 +31,9 @@ struct RecordedRun {
 /// `text` as it may be shown on a terminal: nothing in it can move the cursor, change
 /// colours or forge a line. Each control byte (C0, DEL) is written as \n, \r, \t or \xHH,
 /// a C1 control (U+0080..U+009F) as \u00HH and each byte of invalid UTF-8 as \xHH; with
-/// `keep_newlines` a "\n" stays a line break (for multi-line diagnostics). Printable text,
+/// `keep_newlines` a "\n" stays a line break followed by two spaces (for multi-line
+/// diagnostics: a continuation line is indented, so no text, a user's newline included, can
+/// start a line that reads as another "trackline: ..." message). Printable text,
 /// valid UTF-8 included, is unchanged. The one escape of user text for stdout and stderr
 /// (summaries, tables, diagnostics, the paths of the "wrote" lines).
 [[nodiscard]] std::string terminal_text(std::string_view text, bool keep_newlines = false);
