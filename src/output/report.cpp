@@ -144,10 +144,12 @@ std::size_t display_width(const std::string& s) {
 std::string markdown_table(const std::vector<std::string>& given_header,
                            const std::vector<std::vector<std::string>>& given_rows, const std::vector<Align>& align) {
   // A cell is one cell on one line whatever it holds: control bytes escaped as on a
-  // terminal, a '|' as markdown's "\|".
+  // terminal, a '|' as markdown's "\|" and a backslash as "\\" (else a text ending in a
+  // backslash would escape the escape: "\\|" splits the cell).
   const auto cell = [](const std::string& text) {
     std::string out;
-    for (const char c : terminal_text(text)) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    for (const char c : terminal_text(text))
+      out += c == '|' ? std::string("\\|") : c == '\\' ? std::string("\\\\") : std::string(1, c);
     return out;
   };
   std::vector<std::string> header;

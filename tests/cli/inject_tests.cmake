@@ -34,7 +34,8 @@ trackline_cli_test(inject_set_overlap CODE 65 ARGS sweep ${F}/sweep_set_overlap.
   STDERR_HAS "sweep_set_overlap.yaml:8:3: grid.controller.k: is also given in set (line 5)" ABSENT out)
 
 # What a row costs in memory, the figure behind the size limits (two sweeps, ~20 s).
-if(TRACKLINE_GNU_TIME)
+# Not under a sanitizer: ASan's shadow memory and quarantine are not the program's memory.
+if(TRACKLINE_GNU_TIME AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   add_test(NAME cli.inject_sweep_row_memory
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:trackline_cli> -DTIME=${TRACKLINE_GNU_TIME}
             -DBASE=${F}/sweep_base.yaml -DWORK=${TRACKLINE_CLI_WORK}/inject_sweep_row_memory

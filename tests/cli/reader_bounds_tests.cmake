@@ -128,6 +128,8 @@ reader_bounds_test(reader_yaml_set_second_document CODE 65 ARGS check ${F}/short
   STDERR_HAS "vessel.K: the value is not valid YAML: more than one YAML document")
 
 # ---- the memory bound: the largest admissible inputs under 200 MB peak RSS ------------------
+# Not under a sanitizer: ASan's shadow memory and quarantine are not the program's memory.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
 foreach(kind spec spec_zeros scenario scenario_zeros manifest shard)
   set(code 65)
   if(kind STREQUAL "spec" OR kind STREQUAL "scenario")
@@ -139,3 +141,4 @@ foreach(kind spec spec_zeros scenario scenario_zeros manifest shard)
                    -DLIMIT_MB=200 -P ${S}/reader_memory.cmake)
   set_tests_properties(cli.reader_memory_${kind} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+endif()

@@ -34,7 +34,8 @@ namespace fs = std::filesystem;
 /// ESC, NUL, '#', '`', '@', '$', ';', '|', '=', '+', '-', C1 and stray UTF-8 bytes), the
 /// rest from all 256.
 std::vector<std::string> random_texts(std::size_t count, std::uint64_t seed, bool allow_nul = true) {
-  static constexpr std::string_view special("'\"\\\n\r\x1b#`@$;|=+-\t\x7f\xc2\x85\x9b\xe2\x80\xff{}^_", 30);
+  // No NUL inside: the view's length is the literal's (a hand-counted length read past it).
+  static constexpr std::string_view special("'\"\\\n\r\x1b#`@$;|=+-\t\x7f\xc2\x85\x9b\xe2\x80\xff{}^_");
   std::mt19937_64 random(seed);
   std::vector<std::string> texts{"", "plain", "it's", "a\nsystem('touch pwned')", "\x1b[2J", "=cmd|' /C calc'!A0"};
   if (allow_nul) texts.push_back(std::string("nul\0byte", 8));
