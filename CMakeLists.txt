@@ -19,6 +19,14 @@ option(TRACKLINE_BUILD_APP "Build the trackline command-line tool" ON)
 option(TRACKLINE_BUILD_BENCH "Build the benchmarks" OFF)
 option(TRACKLINE_FUZZ "Build the libFuzzer targets in fuzz/ (clang++-14; see fuzz/README.md)" OFF)
 
+# A compiler cache when one is installed (Debian's ccache): rebuilds of the same sources with the
+# same flags (another build directory, a worktree, a rerun) cost a lookup. Not installed by the
+# Makefile: CI starts from an empty cache, where it would only add its bookkeeping.
+find_program(TRACKLINE_CCACHE ccache)
+if(TRACKLINE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${TRACKLINE_CCACHE})
+endif()
+
 # Deterministic floating point: no contraction into FMA, no fast-math; portable x86-64.
 # -fno-math-errno only stops libm calls from setting errno (results are unchanged), which lets
 # the compiler treat sin, cos and exp as pure: it merges sin and cos of one angle into sincos.
