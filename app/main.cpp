@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   ::signal(SIGPIPE, SIG_IGN);
   // SIGINT, SIGTERM, SIGHUP: remove the temporaries, kill gnuplot, then die by the signal.
   trackline::io::install_interrupt_cleanup();
+  // Every file a command reads is an input that no output of it may replace (exit 64).
+  trackline::io::detail::set_file_read_observer(&trackline::io::register_input);
   CLI::App app(
       "trackline: path-following control of underactuated USVs, reproducing Qiu et al. 2018 "
       "(TLC, NDO-TLC, FDO-TLC).",
@@ -94,6 +96,7 @@ int main(int argc, char** argv) {
     ExitCode code = chosen->run();
     if (!stdout_written()) return to_int(ExitCode::cannot_write);
     // Everything else is written and committed; a figure gnuplot could not render is missing.
+    for (const std::string& note : trackline::io::output_notes()) print_diagnostic("note: " + note);
     const std::vector<std::string> failures = trackline::io::figure_failures();
     for (const std::string& failure : failures) print_diagnostic("figure not rendered: " + failure);
     if (!failures.empty() && code == ExitCode::success) code = ExitCode::figures_failed;
@@ -114,6 +117,8 @@ int main(int argc, char** argv) {
         return to_int(ExitCode::cannot_create);
       case trackline::io::OutputError::Kind::in_use:
         return to_int(ExitCode::in_use);
+      case trackline::io::OutputError::Kind::input:
+        return to_int(ExitCode::usage);
       case trackline::io::OutputError::Kind::write:
         break;
     }

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <new>
 #include <sstream>
@@ -145,11 +146,67 @@ struct Descriptor {
   }
 };
 
+/// What is at `path` (lstat), for a message: "a symbolic link", "a directory", ...
+std::string what_is_at(const struct stat& info) {
+  if (S_ISLNK(info.st_mode)) return "a symbolic link";
+  if (S_ISDIR(info.st_mode)) return "a directory";
+  if (!S_ISREG(info.st_mode)) return "something other than a regular file";
+  if (info.st_uid != ::geteuid()) return "a file of another user";
+  return "a file with other hard links";
+}
+
+/// Creates `path`, the temporary of `final_path`, exclusively: O_CREAT | O_EXCL | O_NOFOLLOW,
+/// so that nothing planted at the predictable name (a symlink to a victim's file, a hard
+/// link, a FIFO) is ever followed or written through. A leftover of an earlier trackline
+/// with this pid (killed by SIGKILL: a regular file of this user with no other link) is
+/// removed and the name created afresh; anything else there is refused. Sets `device` and
+/// `inode` to the new file's.
+/// @return the descriptor, open for writing.
+/// @throws OutputError (write) naming the file and what is in the way.
+int create_temporary(const fs::path& final_path, const fs::path& path, unsigned long long& device,
+                     unsigned long long& inode) {
+  constexpr int flags = O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC;
+  int fd = ::open(path.c_str(), flags, 0666);
+  if (fd < 0 && errno == EEXIST) {
+    struct stat info {};
+    if (::lstat(path.c_str(), &info) == 0) {
+      if (!(S_ISREG(info.st_mode) && info.st_uid == ::geteuid() && info.st_nlink == 1)) {
+        throw OutputError(OutputError::Kind::write, "cannot write " + final_path.string() + ": its temporary name " +
+                                                        path.string() + " is taken by " + what_is_at(info) +
+                                                        ", which trackline does not follow or replace; remove it");
+      }
+      if (::unlink(path.c_str()) != 0 && errno != ENOENT)
+        throw_write_error(final_path, "removing old temporary", path, errno);
+    }
+    fd = ::open(path.c_str(), flags, 0666);
+  }
+  if (fd < 0) throw_write_error(final_path, "creating temporary", path, errno);
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) {
+    const int error = errno;
+    ::close(fd);
+    ::unlink(path.c_str());
+    throw_write_error(final_path, "creating temporary", path, error);
+  }
+  device = info.st_dev;
+  inode = info.st_ino;
+  return fd;
+}
+
+/// Refuses `file` if it is an input of the command (register_input).
+void check_not_input(const fs::path& file) {
+  const std::string input = input_named(file);
+  if (input.empty()) return;
+  throw OutputError(OutputError::Kind::input, "refusing to write " + file.string() + ": it is the command's input " +
+                                                  input + "; choose another --out (nothing was written)");
+}
+
 /// Writes `content` to `path`, the temporary of `final_path` (named in messages).
-void write_whole(const fs::path& final_path, const fs::path& path, std::string_view content) {
+void write_whole(const fs::path& final_path, const fs::path& path, std::string_view content, unsigned long long& device,
+                 unsigned long long& inode) {
+  Descriptor file{create_temporary(final_path, path, device, inode)};
+  // Only once it is trackline's own: a name that was taken is never removed here.
   RemoveUnlessKept guard{path};
-  Descriptor file{::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)};
-  if (file.fd < 0) throw_write_error(final_path, "creating temporary", path, errno);
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -178,14 +235,15 @@ void write_whole(const fs::path& final_path, const fs::path& path, std::string_v
 /// Destroying it closes the descriptor without flushing: unfinished content is abandoned.
 class OutputBatch::StreamedFile final : public std::streambuf {
  public:
-  /// Creates (truncates) `temporary`, the temporary of `final_path`.
+  /// Creates `temporary`, the temporary of `final_path` (create_temporary), and sets `device`
+  /// and `inode` to its.
   /// @throws OutputError (write) if it cannot be created.
-  StreamedFile(const fs::path& final_path, const fs::path& temporary)
+  StreamedFile(const fs::path& final_path, const fs::path& temporary, unsigned long long& device,
+               unsigned long long& inode)
       : final_path_(final_path),
         temporary_(temporary),
         buffer_(std::make_unique<char[]>(buffer_size)),
-        fd_(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)) {
-    if (fd_ < 0) throw_write_error(final_path_, "creating temporary", temporary_, errno);
+        fd_(create_temporary(final_path, temporary, device, inode)) {
     setp(buffer_.get(), buffer_.get() + buffer_size);
   }
   StreamedFile(const StreamedFile&) = delete;
@@ -266,7 +324,10 @@ OutputBatch::Entry::Entry(Entry&& other) noexcept
     : final_path(std::move(other.final_path)),
       temporary(std::move(other.temporary)),
       stream(std::move(other.stream)),
-      slot(std::exchange(other.slot, -1)) {}
+      slot(std::exchange(other.slot, -1)),
+      device(other.device),
+      inode(other.inode),
+      reserved(other.reserved) {}
 OutputBatch::Entry& OutputBatch::Entry::operator=(Entry&& other) noexcept {
   if (this != &other) {
     unregister_temporary(slot);
@@ -274,6 +335,9 @@ OutputBatch::Entry& OutputBatch::Entry::operator=(Entry&& other) noexcept {
     temporary = std::move(other.temporary);
     stream = std::move(other.stream);
     slot = std::exchange(other.slot, -1);
+    device = other.device;
+    inode = other.inode;
+    reserved = other.reserved;
   }
   return *this;
 }
@@ -377,6 +441,76 @@ void ensure_directory(const fs::path& dir) {
   }
 }
 
+namespace {
+
+/// The command's inputs (register_input) and the notes of output_notes().
+struct Input {
+  dev_t device;
+  ino_t inode;
+  std::string name;
+};
+std::mutex inputs_mutex;
+std::vector<Input> inputs;
+std::mutex notes_mutex;
+std::vector<std::string> notes;
+
+}  // namespace
+
+void register_input(const fs::path& file) noexcept {
+  struct stat info {};
+  if (::stat(file.c_str(), &info) != 0) return;
+  try {
+    const std::lock_guard<std::mutex> guard(inputs_mutex);
+    for (const Input& input : inputs)
+      if (input.device == info.st_dev && input.inode == info.st_ino) return;
+    inputs.push_back({info.st_dev, info.st_ino, file.string()});
+  } catch (...) {
+    // Out of memory: the input is not protected, but nothing else is at stake here.
+  }
+}
+
+std::string input_named(const fs::path& file) {
+  struct stat info {};
+  if (::stat(file.c_str(), &info) != 0) return {};
+  const std::lock_guard<std::mutex> guard(inputs_mutex);
+  for (const Input& input : inputs)
+    if (input.device == info.st_dev && input.inode == info.st_ino) return input.name;
+  return {};
+}
+
+std::vector<std::string> output_notes() {
+  const std::lock_guard<std::mutex> guard(notes_mutex);
+  return notes;
+}
+
+void add_output_note(std::string note) {
+  const std::lock_guard<std::mutex> guard(notes_mutex);
+  notes.push_back(std::move(note));
+}
+
+int open_parent_below(const fs::path& dir, const fs::path& relative) noexcept {
+  if (relative.empty() || relative.has_root_path()) return -1;
+  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return -1;
+  const fs::path leaf = relative.filename();
+  if (leaf.empty() || leaf == "." || leaf == "..") {
+    ::close(fd);
+    return -1;
+  }
+  for (auto part = relative.begin(); part != relative.end(); ++part) {
+    if (std::next(part) == relative.end()) break;  // the leaf: the caller's
+    if (part->empty() || *part == "." || *part == "..") {
+      ::close(fd);
+      return -1;
+    }
+    const int next = ::openat(fd, part->c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    ::close(fd);
+    if (next < 0) return -1;
+    fd = next;
+  }
+  return fd;
+}
+
 fs::path temporary_path(const fs::path& file) {
   return file.parent_path() / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
 }
@@ -385,17 +519,19 @@ OutputBatch::OutputBatch() = default;
 OutputBatch::~OutputBatch() { discard(); }
 
 void OutputBatch::write(const fs::path& file, std::string_view content) {
+  check_not_input(file);
   Entry entry{file, temporary_path(file)};
-  write_whole(entry.final_path, entry.temporary, content);
+  write_whole(entry.final_path, entry.temporary, content, entry.device, entry.inode);
   pending_.push_back(std::move(entry));
 }
 
 std::ostream& OutputBatch::open(const fs::path& file) {
+  check_not_input(file);
   // Registered with the interrupt handler before the temporary is created, so that no
   // signal finds it on disk and unknown to the handler.
   Entry& entry = pending_.emplace_back(file, temporary_path(file));
   try {
-    entry.stream = std::make_unique<StreamedFile>(entry.final_path, entry.temporary);
+    entry.stream = std::make_unique<StreamedFile>(entry.final_path, entry.temporary, entry.device, entry.inode);
   } catch (...) {
     pending_.pop_back();
     throw;
@@ -404,8 +540,16 @@ std::ostream& OutputBatch::open(const fs::path& file) {
 }
 
 fs::path OutputBatch::reserve(const fs::path& file) {
-  pending_.push_back(Entry{file, temporary_path(file)});
-  return pending_.back().temporary;
+  check_not_input(file);
+  Entry& entry = pending_.emplace_back(file, temporary_path(file));
+  try {
+    Descriptor created{create_temporary(entry.final_path, entry.temporary, entry.device, entry.inode)};
+  } catch (...) {
+    pending_.pop_back();
+    throw;
+  }
+  entry.reserved = true;
+  return entry.temporary;
 }
 
 std::vector<OutputBatch::File> OutputBatch::finish_streams() {
@@ -415,6 +559,17 @@ std::vector<OutputBatch::File> OutputBatch::finish_streams() {
     if (e.stream) {
       e.stream->finish();
       e.stream.reset();
+    }
+    // lstat: the temporary must still be the regular file trackline created, not a link or
+    // file put at its name since (whose content would be hashed and published).
+    struct stat info {};
+    const bool exists = ::lstat(e.temporary.c_str(), &info) == 0;
+    const bool same = exists && S_ISREG(info.st_mode) && static_cast<unsigned long long>(info.st_dev) == e.device &&
+                      static_cast<unsigned long long>(info.st_ino) == e.inode;
+    if (!same || (e.reserved && info.st_size == 0)) {
+      throw OutputError(OutputError::Kind::write, "cannot write " + e.final_path.string() + ": its temporary " +
+                                                      e.temporary.string() +
+                                                      (!exists || same ? " was not written" : " was replaced"));
     }
     files.push_back({e.final_path, e.temporary});
   }
@@ -431,16 +586,42 @@ void OutputBatch::forget(const fs::path& file) noexcept {
   }
 }
 
-void OutputBatch::remove_at_commit(const fs::path& file) { stale_.push_back(file); }
+void OutputBatch::remove_at_commit(StaleFile file) { stale_.push_back(std::move(file)); }
+
+namespace {
+
+/// Removes `file` if it is still the one verified (StaleFile) and no input; else a note.
+void remove_stale(const StaleFile& file) noexcept {
+  try {
+    const std::string shown = (file.dir / file.relative).string();
+    const Descriptor parent{open_parent_below(file.dir, file.relative)};
+    const std::string leaf = file.relative.filename().string();
+    struct stat info {};
+    if (parent.fd < 0 || ::fstatat(parent.fd, leaf.c_str(), &info, AT_SYMLINK_NOFOLLOW) != 0) return;  // gone
+    const long long modified = static_cast<long long>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
+    if (!S_ISREG(info.st_mode) || static_cast<unsigned long long>(info.st_dev) != file.device ||
+        static_cast<unsigned long long>(info.st_ino) != file.inode || info.st_size != file.bytes ||
+        modified != file.modified_ns) {
+      add_output_note("kept " + shown + " of the previous run: it changed after it was checked");
+      return;
+    }
+    if (!input_named(file.dir / file.relative).empty()) {
+      add_output_note("kept " + shown + " of the previous run: it is an input of this command");
+      return;
+    }
+    ::unlinkat(parent.fd, leaf.c_str(), 0);
+  } catch (...) {
+    // Out of memory for a note: the file is kept, which is always safe.
+  }
+}
+
+}  // namespace
 
 std::vector<fs::path> OutputBatch::commit() {
   (void)finish_streams();
   for (const Entry& e : pending_) {
+    check_not_input(e.final_path);
     std::error_code error;
-    if (!fs::is_regular_file(e.temporary, error)) {
-      throw OutputError(OutputError::Kind::write, "cannot write " + e.final_path.string() + ": its temporary " +
-                                                      e.temporary.string() + " was not written");
-    }
     const fs::file_status target = fs::symlink_status(e.final_path, error);
     if (fs::exists(target) && !fs::is_regular_file(target)) {
       throw OutputError(OutputError::Kind::write,
@@ -465,7 +646,7 @@ std::vector<fs::path> OutputBatch::commit() {
     committed.push_back(e.final_path);
   }
   pending_.clear();
-  for (const fs::path& file : stale_) remove_quietly(file);
+  for (const StaleFile& file : stale_) remove_stale(file);
   stale_.clear();
   return committed;
 }

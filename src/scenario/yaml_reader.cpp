@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -386,8 +387,15 @@ std::vector<YamlEntry> YamlReader::list(const YAML::Node& value, const Origin& k
 
 // ---- reading files ------------------------------------------------------------------------
 
+namespace {
+std::atomic<FileReadObserver> file_read_observer{nullptr};
+}  // namespace
+
+void set_file_read_observer(FileReadObserver observer) noexcept { file_read_observer = observer; }
+
 std::string read_text_file(const std::filesystem::path& file, std::string_view what,
                            std::uintmax_t max_bytes) {
+  if (const FileReadObserver observe = file_read_observer.load()) observe(file);
   const std::string name = file.string();
   const auto cannot_read = [&](std::errc reason) {
     throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());

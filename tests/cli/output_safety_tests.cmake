@@ -7,7 +7,8 @@ find_program(TRACKLINE_BASH bash)
 find_program(TRACKLINE_SETPRIV setpriv)
 if(TRACKLINE_BASH)
   set(cases lock stale merge_out_is_input merge_prints_after_commit gnuplot_fails reproduce_gnuplot_fails
-      gnuplot_hangs signal_run_TERM signal_run_INT signal_gnuplot full_device closed_pipe)
+      gnuplot_hangs signal_run_TERM signal_run_INT signal_gnuplot full_device closed_pipe
+      stale_foreign stale_changed input_is_output planted_temporary)
   if(TRACKLINE_SETPRIV)
     list(APPEND cases sweep_unwritable)
   else()

@@ -21,12 +21,13 @@
 namespace trackline::io {
 
 /// An output that cannot be produced. The CLI maps `Kind::create` to exit code 73,
-/// `Kind::write` to 74 and `Kind::in_use` to 75.
+/// `Kind::write` to 74, `Kind::in_use` to 75 and `Kind::input` to 64 (usage).
 class OutputError : public std::runtime_error {
  public:
   /// What failed: making the output directory (or it is not writable), writing/renaming a
-  /// file inside it, or the directory belongs to another running trackline.
-  enum class Kind { create, write, in_use };
+  /// file inside it, the directory belongs to another running trackline, or a file to be
+  /// written is one of the command's own inputs (register_input).
+  enum class Kind { create, write, in_use, input };
   /// `message` is one line naming the file and the system's reason.
   OutputError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
   /// Which of the two failed.
@@ -78,6 +79,43 @@ class InterruptsBlocked {
   sigset_t saved_;
 };
 
+/// Records `file`, which this process reads as input (a scenario, a sweep spec, a manifest
+/// given to --from, a shard), by its device and inode (stat(2), following symlinks), so that
+/// no OutputBatch ever writes over it, through any name (a symlink, a hard link, another
+/// spelling of the path), and no stale-file removal deletes it. A file that cannot be stat'ed
+/// is not recorded (it is not read either). Thread-safe.
+void register_input(const std::filesystem::path& file) noexcept;
+
+/// The input (as register_input was given it) that `file` is, following symlinks; empty if
+/// `file` does not exist or is no input.
+[[nodiscard]] std::string input_named(const std::filesystem::path& file);
+
+/// Notes for the user from the outputs of this process so far, in order (a file of an
+/// earlier run kept because it is no longer the one trackline wrote): the CLI prints each
+/// on stderr after the command.
+[[nodiscard]] std::vector<std::string> output_notes();
+/// Adds one to output_notes(). Thread-safe.
+void add_output_note(std::string note);
+
+/// A file of an earlier run to remove at a commit (OutputBatch::remove_at_commit): its
+/// name `relative` below `dir` and the identity of the file that was verified as
+/// trackline's (output/manifest.hpp), which it must still have when it is removed.
+struct StaleFile {
+  std::filesystem::path dir;
+  std::filesystem::path relative;
+  unsigned long long device = 0;
+  unsigned long long inode = 0;
+  long long bytes = 0;
+  long long modified_ns = 0;  ///< st_mtim in nanoseconds
+};
+
+/// A descriptor (O_DIRECTORY, close it) of the directory that holds `relative` below `dir`,
+/// opened component by component with O_NOFOLLOW, so that no symlink on the way is followed
+/// and nothing outside `dir` is reached; -1 if `relative` is empty, absolute, has a ".", ".."
+/// or empty component, or a directory on the way is missing or a symlink. `dir` itself is
+/// opened as named (the user chose it).
+[[nodiscard]] int open_parent_below(const std::filesystem::path& dir, const std::filesystem::path& relative) noexcept;
+
 /// The temporary name of `file`: ".<file name>.tmp.<pid>" in the same directory.
 [[nodiscard]] std::filesystem::path temporary_path(const std::filesystem::path& file);
 
@@ -103,8 +141,12 @@ class OutputBatch {
   /// @throws OutputError (write) if the temporary cannot be created.
   [[nodiscard]] std::ostream& open(const std::filesystem::path& file);
 
-  /// Registers `file` as one that another program (gnuplot) writes, and returns the
-  /// temporary name that program must write to. Nothing is created yet.
+  /// Registers `file` as one that another program (gnuplot, libmatio) writes, and returns
+  /// the temporary name that program must write to. The temporary is created now, empty and
+  /// exclusively (as every temporary: O_CREAT | O_EXCL | O_NOFOLLOW), so that the program
+  /// truncates trackline's own file and never follows a link planted at that name; it must
+  /// not be empty at the commit.
+  /// @throws OutputError (write) if the temporary cannot be created.
   [[nodiscard]] std::filesystem::path reserve(const std::filesystem::path& file);
 
   /// Drops `file` (added by write, open or reserve) from the batch and removes its temporary:
@@ -113,7 +155,10 @@ class OutputBatch {
 
   /// Marks `file`, a file of an earlier run in the same directory that this batch does not
   /// write, to be removed at the commit, after the renames (output/manifest.hpp decides which).
-  void remove_at_commit(const std::filesystem::path& file);
+  /// It is removed only if it is still the file verified then (same device, inode, size and
+  /// modification time, reached without following a symlink) and no input of the command;
+  /// otherwise it is kept and an output_notes() entry says why.
+  void remove_at_commit(StaleFile file);
 
   /// A file of the batch: its final name and the temporary that holds its content until the
   /// commit.
@@ -154,6 +199,12 @@ class OutputBatch {
     std::unique_ptr<StreamedFile> stream;
     /// Its slot in the interrupt handler's registry of temporaries, -1 if none was free.
     int slot = -1;
+    /// The temporary's device and inode once created, so that the commit renames only the
+    /// file trackline created (not one put at its name since).
+    unsigned long long device = 0;
+    unsigned long long inode = 0;
+    /// Written by another program (reserve): it must not be empty at the commit.
+    bool reserved = false;
     /// Registers `temporary_name` with the interrupt handler.
     Entry(std::filesystem::path final_name, std::filesystem::path temporary_name,
           std::unique_ptr<StreamedFile> streamed = nullptr) noexcept;
@@ -162,7 +213,7 @@ class OutputBatch {
     ~Entry();
   };
   std::vector<Entry> pending_;
-  std::vector<std::filesystem::path> stale_;
+  std::vector<StaleFile> stale_;
 };
 
 }  // namespace trackline::io

@@ -37,9 +37,13 @@ inline constexpr std::string_view manifest_format = "trackline-manifest/1";
 /// It also marks the files of the previous run in `dir` for removal at the commit
 /// (OutputBatch::remove_at_commit): those the old DIR/manifest.json lists that this batch
 /// does not write (a rerun with --no-figures, or --format mat after csv), so that no file of
-/// an earlier run is left beside the new data. Only files trackline wrote are removed: each
-/// is listed by the old manifest, lies below `dir` (no "..", no symlink on the way) and is a
-/// regular file of the listed size; anything else, and every file of the user, stays.
+/// an earlier run is left beside the new data. Only files trackline wrote, unchanged since,
+/// are removed: the old manifest is trackline's (its "format" is manifest_format and it
+/// records a "trackline" version), it lists the file, the file lies below `dir` (no absolute
+/// name, no "." or "..", no symlink on the way, opened with O_NOFOLLOW), is a regular file
+/// whose size and SHA-256 equal the recorded ones, and is no input of the command. Any other
+/// file it lists stays, with a note (output_notes) naming it and why; every file of the user
+/// stays.
 /// @throws OutputError (write) if a stream failed or a file cannot be read or written.
 void add_manifest(OutputBatch& batch, const std::filesystem::path& dir, Json manifest);
 

@@ -179,4 +179,11 @@ void check_yaml_text(std::string_view text, const std::string& file, std::string
 [[nodiscard]] std::string read_text_file(const std::filesystem::path& file, std::string_view what,
                                          std::uintmax_t max_bytes);
 
+/// Called with every file read_text_file opens, before it reads it: the CLI registers them
+/// as the command's inputs (output/atomic_file.hpp, register_input), so that no output is
+/// written over one. The scenario library does not depend on the output library, hence a
+/// hook; none by default. Set it once, before any file is read.
+using FileReadObserver = void (*)(const std::filesystem::path& file) noexcept;
+void set_file_read_observer(FileReadObserver observer) noexcept;
+
 }  // namespace trackline::io::detail

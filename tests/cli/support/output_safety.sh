@@ -113,6 +113,94 @@ stale)
   grep -q "edited by hand" out/trajectory.csv || fail "an edited trajectory.csv was removed"
   ;;
 
+# ---- issue 21 item 2: nothing removed that trackline did not write, or that changed since ----
+stale_foreign)
+  mkdir out
+  echo "four years of work" > out/thesis.txt
+  # Another tool's (or a hand-made) manifest, right size and all.
+  printf '{"files": [{"path": "thesis.txt", "bytes": 19}, {"path": "/etc/hostname", "bytes": 1}]}\n' > out/manifest.json
+  "$exe" run "$short" --no-figures --out out > stdout 2> stderr || fail "run: exit $?"
+  [ "$(cat out/thesis.txt)" = "four years of work" ] || fail "thesis.txt was removed"
+  grep -q "^trackline: note: kept out/thesis.txt although out/manifest.json lists it: that manifest is not trackline's" \
+    stderr || fail "no note naming thesis.txt"
+  check_manifest out
+  ;;
+
+stale_changed)
+  with_gnuplot ok "$exe" run "$short" --out out > stdout 2> stderr || fail "first run: exit $?"
+  # The user replaced a figure by other content of the same size; the others are unchanged.
+  [ "$(cat out/route.svg)" = "<svg/>" ] || fail "the fake gnuplot wrote no route.svg"
+  printf 'MINE!!' > out/route.svg
+  "$exe" run "$short" --no-figures --out out > stdout 2> stderr || fail "rerun: exit $?"
+  [ "$(cat out/route.svg)" = "MINE!!" ] || fail "the replaced route.svg was removed"
+  grep -q "^trackline: note: kept out/route.svg although out/manifest.json lists it: its SHA-256 differs" stderr ||
+    fail "no note naming route.svg"
+  for f in route.png signals.png signals.svg; do [ ! -e out/$f ] || fail "unchanged stale $f kept"; done
+  ;;
+
+# ---- issue 21 item 2: no output written over the command's input (exit 64) --------------------
+input_is_output)
+  refused() {  # refused NAME FILE CMD...: CMD exits 64 naming FILE, which stays as it was
+    local name=$1 file=$2
+    shift 2
+    cp "$file" before
+    "$@" > stdout 2> stderr
+    code=$?
+    [ $code -eq 64 ] || fail "$name: exit $code, expected 64"
+    grep -q "refusing to write .*: it is the command's input" stderr || fail "$name: no 'is the command's input' message"
+    cmp -s before "$file" || fail "$name: its input $file was overwritten"
+    no_temporaries .
+  }
+  cp "$short" model.yaml
+  refused identify model.yaml "$exe" identify model.yaml --set disturbance.sine=[] --out .
+  mkdir r && cp "$short" r/summary.json
+  refused run r/summary.json "$exe" run r/summary.json --no-figures --out r
+  mkdir c && cp "$short" c/results.json
+  refused compare c/results.json "$exe" compare c/results.json --jobs 1 --no-figures --out c
+  mkdir m && cp "$short" m/manoeuvre.json
+  refused manoeuvre m/manoeuvre.json "$exe" manoeuvre turning-circle m/manoeuvre.json --out m
+  # Through a symlink and a hard link to the input.
+  mkdir l && ln -s ../model.yaml l/model.yaml
+  refused identify-symlink model.yaml "$exe" identify model.yaml --set disturbance.sine=[] --out l
+  mkdir h && ln model.yaml h/model.yaml
+  refused identify-hardlink model.yaml "$exe" identify model.yaml --set disturbance.sine=[] --out h
+  mkdir s && cp "$fixtures/sweep_base.yaml" s/ && cp "$fixtures/sweep_mc.yaml" s/summary.json
+  refused sweep s/summary.json "$exe" sweep s/summary.json --jobs 1 --no-figures --out s
+  # A replay into the directory of the manifest it replays would replace that manifest.
+  "$exe" run "$short" --no-figures --out p > stdout 2> stderr || fail "run: exit $?"
+  refused run--from p/manifest.json "$exe" run --from p/manifest.json --out p
+  ln p/summary.json p/report.html
+  refused report p/summary.json "$exe" report p
+  for k in 0 1; do
+    "$exe" sweep "$fixtures/sweep_grid.yaml" --shard $k/2 --no-figures --out g$k > stdout 2> stderr
+    [ $? -le 1 ] || fail "sweep shard $k: exit $?"
+  done
+  mkdir mg && ln g0/rows.json mg/rows.json
+  refused merge g0/rows.json "$exe" merge g0 g1 --no-figures --out mg
+  ;;
+
+# ---- issue 21 item 2: a link planted at a temporary's name is never followed ------------------
+planted_temporary)
+  make_gnuplot ok "$work/gp-ok"
+  echo precious > victim
+  mkdir out
+  # The temporaries are .NAME.tmp.PID: sh plants the link with its own pid, then execs
+  # trackline, which keeps it. trajectory.csv is streamed (open), summary.json written whole
+  # (write), route.svg reserved for gnuplot (reserve).
+  for name in trajectory.csv summary.json route.svg trajectory.mat; do
+    format=csv
+    [ $name = trajectory.mat ] && format=mat
+    PATH="$work/gp-ok:$PATH" sh -c 'ln -s "$PWD/victim" "out/.$1.tmp.$$" && exec "$2" run "$3" --format "$4" --out out' \
+      sh $name "$exe" "$short" $format > stdout 2> stderr
+    code=$?
+    [ "$(cat victim)" = precious ] || fail "$name: the victim behind the planted link was written"
+    [ $code -eq 74 ] || fail "$name: exit $code, expected 74"
+    grep -q "its temporary name .*$name.tmp.* is taken by a symbolic link" stderr || fail "$name: no message"
+    rm -f out/.$name.tmp.*
+    [ -z "$(ls -A out)" ] || fail "$name: files were written: $(ls -A out)"
+  done
+  ;;
+
 merge_out_is_input)
   spec=$fixtures/sweep_grid.yaml
   for k in 0 1; do
@@ -246,9 +334,16 @@ signal_gnuplot)
 # A sweep into an existing directory it cannot write fails (73) before computing anything. Run
 # as the unprivileged user nobody (root writes anywhere).
 sweep_unwritable)
-  mkdir ro && chmod 555 ro && chmod 755 "$work"
-  setpriv --reuid=65534 --regid=65534 --clear-groups "$exe" sweep "$fixtures/sweep_mc.yaml" --no-figures --out ro \
-    > stdout 2> stderr
+  # The unprivileged user can reach nothing of the checkout or the build (a clone inside a
+  # 0700 directory or a home directory): what it runs and reads is copied into a directory of
+  # its own under /tmp (world-searchable by definition; $TMPDIR may be private), docs/
+  # reliability.md section 21.
+  open=$(mktemp -d /tmp/trackline-unwritable.XXXXXX) || fail "mktemp"
+  trap 'rm -rf "$open"' EXIT
+  cp "$exe" "$open/trackline" && cp "$fixtures/sweep_mc.yaml" "$fixtures/sweep_base.yaml" "$open/" || fail "copy"
+  mkdir "$open/ro" && chmod 555 "$open/ro" && chmod 755 "$open" "$open/trackline" && chmod 644 "$open"/*.yaml
+  (cd "$open" && setpriv --reuid=65534 --regid=65534 --clear-groups ./trackline sweep sweep_mc.yaml --no-figures \
+    --out ro) > stdout 2> stderr
   code=$?
   [ $code -eq 73 ] || fail "exit $code, expected 73"
   grep -qx "trackline: cannot write into output directory ro: Permission denied" stderr || fail "no 'cannot write into' message"
