@@ -45,7 +45,7 @@ inline constexpr std::array<ExitCodeDoc, 10> exit_code_docs{{
      "file that is not a manifest of this command; report: DIR's summary.json or results.json is malformed"},
     {ExitCode::no_input,
      "the scenario, spec or --from manifest is missing or unreadable; report: DIR is missing or not a trackline "
-     "output directory"},
+     "output directory, or a file it reads there is not a regular file"},
     {ExitCode::figures_failed,
      "the data files, scripts and manifest are written, but gnuplot failed on a figure or exceeded "
      "--figure-timeout (the reason is on stderr); that figure's .png/.svg are absent"},

@@ -1,17 +1,19 @@
 /// @file
 /// `trackline report DIR`: one self-contained HTML page, DIR/report.html, for a directory
-/// that `trackline run`, `compare` or `sweep` (or merge) wrote: its figures inline, its
-/// metrics as tables, its manifest. This file reads the directory; the page itself is
-/// io::html_report (output/html_report.hpp).
-
-#include <unistd.h>
+/// that `trackline run`, `compare` or `sweep` (or merge) wrote: its figures as images, its
+/// metrics as tables, its manifest. This file reads the directory, which is data and never
+/// code: nothing in it is run, only its regular files are read, and a figure is shown only
+/// when the manifest records its SHA-256. The page itself is io::html_report
+/// (output/html_report.hpp).
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "trackline/output/html_report.hpp"
 #include "trackline/output/json.hpp"
+#include "trackline/output/manifest.hpp"
 #include "trackline/scenario/json_reader.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 
@@ -36,7 +38,8 @@ constexpr std::uintmax_t kMaxCasesCsv = std::uintmax_t{256} << 20;
 /// @throws InputError if it cannot be read; ScenarioError naming it, with the line and
 /// column, if it is not JSON, too large, too deep or has a key twice.
 io::Json read_json(const fs::path& file, std::string_view what) {
-  return io::detail::read_json_file(file, what, io::detail::summary_json_limits);
+  return io::detail::read_json_file(file, what, io::detail::summary_json_limits, nullptr,
+                                    io::detail::FileKinds::regular_only);
 }
 
 bool is_object_with(const io::Json& j, const char* key) { return j.is_object() && j.contains(key); }
@@ -75,67 +78,53 @@ std::pair<io::ReportKind, io::Json> read_summary(const fs::path& dir) {
                           "neither a run's summary (controller, status) nor a sweep's (spec_hash, controllers)");
 }
 
-/// A scratch directory for gnuplot's renderings, removed with everything in it.
-struct ScratchDirectory {
-  fs::path path;
-  ScratchDirectory()
-      : path(fs::temp_directory_path() / ("trackline-report-" + std::to_string(::getpid()))) {
-    fs::create_directories(path);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
+/// Why DIR/`file` (its content `text`) is not shown, or empty if `manifest` vouches for it:
+/// a trackline manifest that lists the file with its size and SHA-256.
+std::string unverified(const std::optional<io::Json>& manifest, const std::string& file, const std::string& text) {
+  if (!manifest) return "the directory has no manifest.json to show that trackline wrote it";
+  const io::Json& m = *manifest;
+  if (!m.is_object() || !m.contains("format") || m.at("format") != io::manifest_format)
+    return "manifest.json is not a trackline manifest (format " + std::string(io::manifest_format) + ")";
+  if (m.contains("files") && m.at("files").is_array())
+    for (const io::Json& f : m.at("files"))
+      if (f.is_object() && f.contains("path") && f.at("path") == file) {
+        const bool same = f.contains("bytes") && f.at("bytes").is_number_unsigned() &&
+                          f.at("bytes").get<std::uintmax_t>() == text.size() && f.contains("sha256") &&
+                          f.at("sha256") == io::sha256_hex(text);
+        return same ? std::string()
+                    : "its size or SHA-256 is not the one manifest.json records: it changed since trackline wrote it";
+      }
+  return "manifest.json does not list it, so trackline did not write it";
+}
 
-/// The figures of the page: each DIR/<name>.svg, or else DIR/<name>.gp rendered by gnuplot
-/// (when it is on PATH and not `no_figures`) into a scratch directory from `data`, the CSVs
-/// the script reads; a note in place of any figure that cannot be had.
+/// The figures of the page: each DIR/<name>.svg that the manifest records with its SHA-256,
+/// unless `no_figures`; a note in place of any other. A DIR/<name>.gp is never run: a script
+/// in a directory someone sent is code, and gnuplot's system() would run it as the user.
 std::vector<io::ReportFigure> read_figures(const fs::path& dir, const std::vector<std::string>& names,
-                                           const std::vector<fs::path>& data, bool no_figures) {
+                                           const std::optional<io::Json>& manifest, bool no_figures) {
   std::vector<io::ReportFigure> figures;
-  std::optional<fs::path> gnuplot;
-  bool looked = false;
-  std::unique_ptr<ScratchDirectory> scratch;
   for (const std::string& name : names) {
     io::ReportFigure figure{name, {}, {}};
     const fs::path svg = dir / (name + ".svg");
-    const fs::path script = dir / (name + ".gp");
     std::error_code error;
-    if (fs::exists(svg, error)) {
-      figure.svg = io::detail::read_text_file(svg, "figure", kMaxSvg);
-    } else if (!fs::exists(script, error)) {
+    const bool has_svg = fs::exists(fs::symlink_status(svg, error));
+    if (no_figures) {
+      figure.note = "--no-figures was given";
+    } else if (has_svg) {
+      std::string text = io::detail::read_text_file(svg, "figure", kMaxSvg, io::detail::FileKinds::regular_only);
+      if (const std::string why = unverified(manifest, name + ".svg", text); why.empty()) {
+        figure.svg = std::move(text);
+      } else {
+        figure.note = name + ".svg is not shown: " + why;
+      }
+    } else if (fs::exists(fs::symlink_status(dir / (name + ".gp"), error))) {
+      // (The message says why, so that no one renders a stranger's script to see the figure.)
+      figure.note = name + ".svg is missing (written with --no-figures, or without gnuplot on PATH)";
+      figure.note += "; trackline report does not run " + name + ".gp, a script that could run any command as you";
+      figure.note += ": run the command again with gnuplot on PATH to have the figure";
+    } else {
       figure.note = "the directory has neither " + name + ".svg nor " + name +
                     ".gp (written with --format mat, whose tables have no CSV for gnuplot to read?)";
-    } else if (no_figures) {
-      figure.note = name + ".svg is missing and --no-figures was given; run gnuplot " + script.string();
-    } else {
-      if (!looked) gnuplot = io::find_program("gnuplot");
-      looked = true;
-      std::string missing;
-      for (const fs::path& d : data)
-        if (!fs::exists(d, error)) missing += (missing.empty() ? "" : ", ") + d.filename().string();
-      if (!gnuplot) {
-        figure.note = name + ".svg is missing and gnuplot is not on PATH to render " + name +
-                      ".gp; install gnuplot-nox and run trackline report again";
-      } else if (!missing.empty()) {
-        figure.note = name + ".svg is missing and " + name + ".gp cannot be rendered without " + missing;
-      } else {
-        if (!scratch) scratch = std::make_unique<ScratchDirectory>();
-        io::GnuplotJob job{script, script.string(), {}};
-        for (std::size_t i = 0; i < data.size(); ++i)
-          job.variables.emplace_back(io::curve_variable(i), fs::absolute(data[i]).string());
-        job.variables.emplace_back("png", (scratch->path / (name + ".png")).string());
-        job.variables.emplace_back("svg", (scratch->path / (name + ".svg")).string());
-        if (const std::string failure = io::run_gnuplot(*gnuplot, {job}).front(); failure.empty()) {
-          figure.svg = io::detail::read_text_file(scratch->path / (name + ".svg"), "figure", kMaxSvg);
-          figure.note = "rendered by trackline report from " + name + ".gp";
-        } else {
-          figure.note = "gnuplot could not render it: " + failure;
-        }
-      }
     }
     figures.push_back(std::move(figure));
   }
@@ -191,36 +180,29 @@ ExitCode report(const ReportOptions& options) {
   page.kind = kind;
   page.directory = options.dir;
   std::vector<std::string> names{"route", "signals"};
-  std::vector<fs::path> csvs;
-  switch (kind) {
-    case io::ReportKind::run: csvs.push_back(dir / "trajectory.csv"); break;
-    case io::ReportKind::compare:
-      // The scripts read the controllers' CSVs as data1, data2, ... in results.json's order.
-      for (const auto& [name, record] : data.at("controllers").items()) csvs.push_back(dir / (name + ".csv"));
-      break;
-    case io::ReportKind::sweep: {
-      names = {"itae"};
-      csvs.push_back(dir / "cases.csv");
-      std::error_code error;
-      if (fs::exists(dir / "cases.csv", error)) {
-        // The header and the first 20 cases.
-        page.cases = csv_records(io::detail::read_text_file(dir / "cases.csv", "sweep cases", kMaxCasesCsv), 21,
-                                 page.case_rows);
-        if (page.case_rows > 0) --page.case_rows;
-      }
-      break;
+  if (kind == io::ReportKind::sweep) {
+    names = {"itae"};
+    std::error_code error;
+    if (fs::exists(fs::symlink_status(dir / "cases.csv", error))) {
+      // The header and the first 20 cases.
+      page.cases = csv_records(io::detail::read_text_file(dir / "cases.csv", "sweep cases", kMaxCasesCsv,
+                                                          io::detail::FileKinds::regular_only),
+                               21, page.case_rows);
+      if (page.case_rows > 0) --page.case_rows;
     }
   }
   page.data = std::move(data);
-  page.figures = read_figures(dir, names, csvs, options.no_figures);
+  std::optional<io::Json> manifest;
   std::error_code error;
-  if (fs::exists(dir / "manifest.json", error)) {
+  if (fs::exists(fs::symlink_status(dir / "manifest.json", error))) {
     // Checked by the strict reader before html_report parses and pretty-prints it: a
     // manifest nested 50,000 deep would overflow the stack of nlohmann's recursive dump.
-    const fs::path manifest = dir / "manifest.json";
-    page.manifest = io::detail::read_text_file(manifest, "manifest", io::detail::manifest_json_limits.max_bytes);
-    (void)io::detail::parse_json_text(*page.manifest, manifest.string(), io::detail::manifest_json_limits);
+    const fs::path file = dir / "manifest.json";
+    page.manifest = io::detail::read_text_file(file, "manifest", io::detail::manifest_json_limits.max_bytes,
+                                               io::detail::FileKinds::regular_only);
+    manifest = io::detail::parse_json_text(*page.manifest, file.string(), io::detail::manifest_json_limits);
   }
+  page.figures = read_figures(dir, names, manifest, options.no_figures);
 
   const std::string html = io::html_report(page);
   io::OutputBatch batch;
@@ -247,16 +229,16 @@ Command add_report(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "report", "Turn a run, compare or sweep directory into one self-contained HTML page, DIR/report.html");
   app->footer(
-      "\nThe page holds the figures as inline SVG (DIR/*.svg; where one is missing, its DIR/*.gp rendered by "
-      "gnuplot when it is on PATH, else a note), the metrics of summary.json or results.json as tables (compare: "
-      "one column per controller; sweep: the statistics per controller and the first cases), and DIR/manifest.json "
-      "when there is one. No script and no external resource: the file can be mailed or archived alone. It is "
-      "written whole or not at all. DIR missing or not a trackline output directory: exit 66; its summary.json or "
-      "results.json malformed: exit 65.\n");
+      "\nThe page holds the figures (DIR/*.svg that DIR/manifest.json records with their SHA-256, as images that "
+      "can run no script and load nothing; a note in place of any other), the metrics of summary.json or "
+      "results.json as tables (compare: one column per controller; sweep: the statistics per controller and the "
+      "first cases), and DIR/manifest.json when there is one. It runs nothing from DIR (no gnuplot script), reads "
+      "only regular files there, and the page has no script and loads nothing (a Content-Security-Policy forbids "
+      "both): the file can be mailed or archived alone. It is written whole or not at all. DIR missing, not a "
+      "trackline output directory, or a file in it not a regular file: exit 66; its summary.json or results.json "
+      "malformed: exit 65.\n");
   app->add_option("DIR", options->dir, "A directory written by trackline run, compare, sweep or merge")->required();
-  app->add_flag("--no-figures", options->no_figures,
-                "Do not run gnuplot for figures whose .svg is missing (a note takes their place)");
-  add_figure_timeout_option(*app);
+  app->add_flag("--no-figures", options->no_figures, "Leave the figures out of the page (a note takes their place)");
   return {app, [options] { return report(*options); }};
 }
 

@@ -1,6 +1,7 @@
 #include "trackline/output/html_report.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 #include "trackline/metrics/metrics.hpp"
@@ -24,43 +25,32 @@ std::string html_escape(std::string_view text) {
   return out;
 }
 
-namespace {
-
-bool name_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
-         c == '.' || c == ':';
-}
-
-}  // namespace
-
-std::string inline_svg(std::string_view svg, std::string_view id_prefix) {
-  const std::size_t start = svg.find("<svg");
-  if (start == std::string_view::npos) return {};
-  const std::string_view body = svg.substr(start);
-  // The ids the figure defines: gnuplot writes id='name' or id="name".
-  std::set<std::string, std::less<>> ids;
-  for (std::size_t at = body.find("id="); at != std::string_view::npos; at = body.find("id=", at + 3)) {
-    const bool attribute = at > 0 && (body[at - 1] == ' ' || body[at - 1] == '\t' || body[at - 1] == '\n');
-    if (!attribute || at + 3 >= body.size() || (body[at + 3] != '\'' && body[at + 3] != '"')) continue;
-    const std::size_t end = body.find(body[at + 3], at + 4);
-    if (end == std::string_view::npos) break;
-    ids.emplace(body.substr(at + 4, end - at - 4));
-  }
+std::string base64(std::string_view bytes) {
+  static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
-  out.reserve(body.size() + 64 * ids.size());
-  for (std::size_t i = 0; i < body.size(); ++i) {
-    const char c = body[i];
-    out += c;
-    const bool id_value = (c == '\'' || c == '"') && i >= 3 && body.substr(i - 3, 3) == "id=" && i >= 4 &&
-                          (body[i - 4] == ' ' || body[i - 4] == '\t' || body[i - 4] == '\n');
-    const bool reference = c == '#' && i > 0 && (body[i - 1] == '\'' || body[i - 1] == '"' || body[i - 1] == '(');
-    if (!id_value && !reference) continue;
-    std::size_t end = i + 1;
-    while (end < body.size() && name_char(body[end])) ++end;
-    if (ids.count(body.substr(i + 1, end - i - 1)) != 0) out += id_prefix;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 3 <= bytes.size(); i += 3) {
+    const auto v = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << 16 |
+                   static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8 |
+                   static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 2]));
+    out += alphabet[v >> 18 & 63];
+    out += alphabet[v >> 12 & 63];
+    out += alphabet[v >> 6 & 63];
+    out += alphabet[v & 63];
+  }
+  if (const std::size_t left = bytes.size() - i; left > 0) {
+    auto v = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << 16;
+    if (left == 2) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    out += alphabet[v >> 18 & 63];
+    out += alphabet[v >> 12 & 63];
+    out += left == 2 ? alphabet[v >> 6 & 63] : '=';
+    out += '=';
   }
   return out;
 }
+
+std::string svg_data_uri(std::string_view svg) { return "data:image/svg+xml;base64," + base64(svg); }
 
 namespace {
 
@@ -119,7 +109,7 @@ h3{font-size:16px;margin:20px 0 8px}
 .card{background:#fff;border:1px solid #d6dde8;border-radius:8px;padding:10px 16px;min-width:150px}
 .card b{display:block;font-size:20px}.card span{color:#5b6676;font-size:13px}
 figure{background:#fff;border:1px solid #d6dde8;border-radius:8px;margin:14px 0;padding:10px}
-figure svg{display:block;width:100%;height:auto}
+figure img{display:block;width:100%;height:auto}
 figcaption{color:#5b6676;font-size:13px;margin-top:6px}
 .missing{background:#fff7e6;border-color:#f0c36d;padding:14px}
 table{border-collapse:collapse;background:#fff;margin:8px 0 16px;font-variant-numeric:tabular-nums}
@@ -282,6 +272,9 @@ std::string html_report(const ReportPage& page) {
   }
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta http-equiv=\"Content-Security-Policy\" content=\"" +
+      std::string(report_content_security_policy) +
+      "\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>trackline: " +
       html_escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n<h1>" +
       html_escape(title) + "</h1>\n<p class=\"sub\">" + html_escape(subtitle) + " &middot; <code>" +
@@ -294,15 +287,15 @@ std::string html_report(const ReportPage& page) {
   if (!page.figures.empty()) out += "<h2>Figures</h2>\n";
   for (std::size_t i = 0; i < page.figures.size(); ++i) {
     const ReportFigure& f = page.figures[i];
-    const std::string svg = f.svg.empty() ? std::string() : inline_svg(f.svg, "f" + std::to_string(i + 1) + "-");
-    if (svg.empty()) {
+    if (f.svg.empty()) {
       out += "<figure class=\"missing\"><b>" + html_escape(f.name) + ": no figure.</b> " + html_escape(f.note) +
              "</figure>\n";
       continue;
     }
-    out += "<figure id=\"figure-" + html_escape(f.name) + "\">\n" + svg + "\n<figcaption>" +
-           html_escape(figure_caption(f.name)) + (f.note.empty() ? "" : " (" + html_escape(f.note) + ")") +
-           "</figcaption></figure>\n";
+    // An image, not inline SVG: whatever the file holds, it can neither run nor load anything.
+    out += "<figure id=\"figure-" + html_escape(f.name) + "\">\n<img src=\"" + svg_data_uri(f.svg) + "\" alt=\"" +
+           html_escape(f.name) + " figure\">\n<figcaption>" + html_escape(figure_caption(f.name)) +
+           (f.note.empty() ? "" : " (" + html_escape(f.note) + ")") + "</figcaption></figure>\n";
   }
   if (page.kind == ReportKind::sweep) out += sweep_tables(page);
   if (page.manifest) {

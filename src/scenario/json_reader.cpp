@@ -187,7 +187,12 @@ Json parse_json_text(std::string_view text, const std::string& file, const JsonL
 
 Json read_json_file(const std::filesystem::path& file, std::string_view what, const JsonLimits& limits,
                     const JsonRowSink& rows) {
-  return parse_json_text(read_text_file(file, what, limits.max_bytes), file.string(), limits, rows);
+  return read_json_file(file, what, limits, rows, FileKinds::any);
+}
+
+Json read_json_file(const std::filesystem::path& file, std::string_view what, const JsonLimits& limits,
+                    const JsonRowSink& rows, FileKinds kinds) {
+  return parse_json_text(read_text_file(file, what, limits.max_bytes, kinds), file.string(), limits, rows);
 }
 
 }  // namespace trackline::io::detail

@@ -4,6 +4,9 @@
 // The checks of the raw text before yaml-cpp sees it are in yaml_text.cpp.
 #include "trackline/scenario/yaml_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
@@ -386,41 +389,84 @@ std::vector<YamlEntry> YamlReader::list(const YAML::Node& value, const Origin& k
 
 // ---- reading files ------------------------------------------------------------------------
 
-std::string read_text_file(const std::filesystem::path& file, std::string_view what,
-                           std::uintmax_t max_bytes) {
+namespace {
+
+/// What a file that is not a regular one is, for the message.
+std::string file_type_name(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISLNK(mode)) return "a symbolic link";
+  return "not a file";
+}
+
+/// Closes the descriptor when the read ends, by return or by throw.
+struct Descriptor {
+  int fd;
+  explicit Descriptor(int opened) : fd(opened) {}
+  Descriptor(const Descriptor&) = delete;
+  Descriptor& operator=(const Descriptor&) = delete;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string read_text_file(const std::filesystem::path& file, std::string_view what, std::uintmax_t max_bytes,
+                           FileKinds kinds) {
   const std::string name = file.string();
-  const auto cannot_read = [&](std::errc reason) {
-    throw InputError("cannot read " + std::string(what) + " '" + name + "': " + std::make_error_code(reason).message());
+  const auto fail = [&](const std::string& reason) {
+    throw InputError("cannot read " + std::string(what) + " '" + name + "': " + reason);
   };
+  const auto cannot_read = [&](int error) { fail(std::make_error_code(static_cast<std::errc>(error)).message()); };
   const auto too_large = [&](const std::string& size) {
     throw ScenarioError(name, 0, 0, "",
                         "file is " + size + " bytes; " + std::string(what) + " files are limited to " +
                             std::to_string(max_bytes) + " bytes");
   };
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) cannot_read(std::errc::is_a_directory);
-  // A regular file's size is known: one too large is refused without reading a byte.
-  std::uintmax_t known_size = 0;
-  if (std::filesystem::is_regular_file(file, ec)) {
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (!ec && size > max_bytes) too_large(std::to_string(size));
-    if (!ec) known_size = size;
+  const bool regular_only = kinds == FileKinds::regular_only;
+  // Non-blocking: opening a FIFO blocks until a writer comes, forever if none does.
+  const int flags = O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY | (regular_only ? O_NOFOLLOW : 0);
+  Descriptor in{::open(file.c_str(), flags)};
+  if (in.fd < 0) {
+    const int error = errno;
+    struct stat link {};
+    if (regular_only && error == ELOOP && ::lstat(file.c_str(), &link) == 0 && S_ISLNK(link.st_mode))
+      fail("a symbolic link, not a regular file");
+    cannot_read(error);
   }
-  errno = 0;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) cannot_read(errno != 0 ? static_cast<std::errc>(errno) : std::errc::no_such_file_or_directory);
+  struct stat status {};
+  if (::fstat(in.fd, &status) != 0) cannot_read(errno);
+  if (S_ISDIR(status.st_mode)) cannot_read(EISDIR);
+  std::uintmax_t known_size = 0;
+  if (S_ISREG(status.st_mode)) {
+    // A regular file's size is known: one too large is refused without reading a byte.
+    known_size = static_cast<std::uintmax_t>(status.st_size);
+    if (known_size > max_bytes) too_large(std::to_string(known_size));
+  } else if (regular_only) {
+    fail(file_type_name(status.st_mode) + ", not a regular file");
+  } else {
+    // A pipe or device the user named is read as it comes, blocking as a read does.
+    const int now = ::fcntl(in.fd, F_GETFL);
+    if (now < 0 || ::fcntl(in.fd, F_SETFL, now & ~O_NONBLOCK) != 0) cannot_read(errno);
+  }
   std::string text;
   text.reserve(static_cast<std::size_t>(known_size));
   // In pieces, so that memory follows what is read, not the limit (a 256 MiB buffer for
   // every small rows.json); a pipe, /dev/zero or a file that grew since is stopped one piece
   // past the limit.
   std::array<char, 1 << 16> piece{};
-  while (in) {
-    in.read(piece.data(), static_cast<std::streamsize>(piece.size()));
-    text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
+  for (;;) {
+    const ssize_t got = ::read(in.fd, piece.data(), piece.size());
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) cannot_read(errno == EAGAIN ? EIO : errno);
+    if (got == 0) break;
+    text.append(piece.data(), static_cast<std::size_t>(got));
     if (text.size() > max_bytes) too_large("more than " + std::to_string(max_bytes));
   }
-  if (in.bad()) cannot_read(std::errc::io_error);
   return text;
 }
 

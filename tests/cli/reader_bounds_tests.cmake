@@ -101,9 +101,10 @@ reader_bounds_test(reader_manifest_duplicate_key CODE 65 ARGS run --from m.json 
 reader_bounds_test(reader_report_duplicate_key CODE 65 ARGS report d
   SETUP_ARGS FILE d/summary.json CONTENT "{\\qa\\q: 1, \\qa\\q: 2}"
   STDERR_HAS "d/summary.json:1:10: a: duplicate key (first given at line 1, column 2)" ABSENT d/report.html)
-reader_bounds_test(reader_report_dev_zero CODE 65 ARGS report d
+# report reads only regular files of DIR, not through a link (issue 21): refused before a byte.
+reader_bounds_test(reader_report_dev_zero CODE 66 ARGS report d
   SETUP_ARGS FILE d/summary.json CONTENT @ZERO@
-  STDERR_HAS "d/summary.json: file is more than 4194304 bytes" ABSENT d/report.html)
+  STDERR_HAS "cannot read summary 'd/summary.json': a symbolic link, not a regular file" ABSENT d/report.html)
 
 # ---- one YAML dialect: the same refusal in the scenario, --set, the spec and its base ---------
 reader_bounds_test(reader_yaml_tag_scenario CODE 65 ARGS check s.yaml

@@ -1,9 +1,12 @@
-# End-to-end tests of `trackline report DIR` (docs/cli.md): a run, a compare (without its
-# SVGs, so report renders the gnuplot scripts itself) and a sweep directory become one HTML
-# page each, which headless Chromium then renders (cli/support/browser_check.cmake): a
-# 1280 x 2000 screenshot that is not blank, the figures as <svg> elements in its DOM, nothing
-# loaded from elsewhere and no console message. Two control pages show that the browser
-# check fails when it should. Bad input: exit 66 or 65 naming the directory or file.
+# End-to-end tests of `trackline report DIR` (docs/cli.md): a run, a compare and a sweep
+# directory become one HTML page each, which headless Chromium then renders
+# (cli/support/browser_check.cmake): a 1280 x 2000 screenshot that is not blank, the figures
+# as SVG images in its DOM, nothing loaded from elsewhere and no console message. Two control
+# pages show that the browser check fails when it should. Bad input: exit 66 or 65 naming the
+# directory or file. A results directory is data, never code (docs/reliability.md, section
+# 15): report runs no script of DIR (not with gnuplot on PATH), shows only the SVGs the
+# manifest records with their SHA-256, reads only regular files (a FIFO does not hang it),
+# and a crafted directory's SVG can run no script and load nothing in Chromium.
 
 set(F ${TRACKLINE_CLI_FIXTURES})
 set(W ${TRACKLINE_CLI_WORK})
@@ -14,6 +17,10 @@ set(needs_report_dirs FIXTURES_REQUIRED cli_report_dirs)
 trackline_cli_test(report_dir_run CODE 0 ARGS run ${F}/short.yaml --out out ${report_dirs}
   EXISTS out/route.svg out/signals.svg)
 trackline_cli_test(report_dir_compare CODE 0
+  ARGS compare ${PROJECT_SOURCE_DIR}/scenarios/route-lawn-mower.yaml --controllers tlc,fdo-tlc
+       --set simulation.duration=30 --out out ${report_dirs}
+  EXISTS out/route.svg out/signals.svg)
+trackline_cli_test(report_dir_compare_scripts CODE 0
   ARGS compare ${PROJECT_SOURCE_DIR}/scenarios/route-lawn-mower.yaml --controllers tlc,fdo-tlc --no-figures
        --set simulation.duration=30 --out out ${report_dirs}
   EXISTS out/route.gp ABSENT out/route.svg)
@@ -30,14 +37,13 @@ trackline_cli_test(report_run CODE 0 COPY ${W}/report_dir_run/out ARGS report ou
   EXISTS out/report.html ABSENT "out/.*"
   FILE_HAS "out/report.html=<!DOCTYPE html>" "out/report.html=Run: cli-short" "out/report.html=itae_we"
            "out/report.html=rad s^2" "out/report.html=id=\"figure-route\"" "out/report.html=id=\"figure-signals\""
-           "out/report.html=id='f1-gpPt0'" "out/report.html=id='f2-gpPt0'"
+           "out/report.html=<img src=" "out/report.html=data:image/svg+xml" "out/report.html=Content-Security-Policy"
            "out/report.html=trackline-manifest/1" "out/report.html=sensors.noise.seed")
 trackline_cli_test(report_compare CODE 0 LOOSE_STDERR COPY ${W}/report_dir_compare/out ARGS report out
   ${needs_report_dirs} ${report_pages}
   STDOUT_HAS "(2 of 2 figures, the manifest)"
-  EXISTS out/report.html ABSENT out/route.svg "out/.*"
-  FILE_HAS "out/report.html=Compare: route-lawn-mower" "out/report.html=FDO-TLC"
-           "out/report.html=rendered by trackline report from route.gp")
+  EXISTS out/report.html ABSENT "out/.*"
+  FILE_HAS "out/report.html=Compare: route-lawn-mower" "out/report.html=FDO-TLC")
 trackline_cli_test(report_sweep CODE 0 COPY ${W}/report_dir_sweep/out ARGS report out ${needs_report_dirs}
   ${report_pages}
   STDOUT_HAS "(1 of 1 figure, the manifest)"
@@ -48,10 +54,13 @@ trackline_cli_test(report_sweep CODE 0 COPY ${W}/report_dir_sweep/out ARGS repor
 trackline_cli_test(report_run_mat CODE 0 COPY ${W}/report_dir_run_mat/out ARGS report out ${needs_report_dirs}
   STDOUT_HAS "(0 of 2 figures, the manifest)" STDERR_HAS "note: route: no figure" "--format mat"
   FILE_HAS "out/report.html=route: no figure" "out/report.html=Run: cli-short")
-trackline_cli_test(report_compare_without_gnuplot CODE 0 PATH_ENV /nonexistent COPY ${W}/report_dir_compare/out
-  ARGS report out ${needs_report_dirs}
-  STDOUT_HAS "(0 of 2 figures, the manifest)" STDERR_HAS "gnuplot is not on PATH"
-  FILE_HAS "out/report.html=gnuplot is not on PATH to render route.gp")
+# Issue 21 item 1: the scripts of a directory are never run, not even with gnuplot on PATH
+# (here one that only leaves a mark): a .gp someone sent would run system() as the user.
+trackline_cli_test(report_runs_no_script CODE 0 PATH_ENV ${F}/fake-gnuplot:/usr/bin:/bin
+  COPY ${W}/report_dir_compare_scripts/out ARGS report out ${needs_report_dirs}
+  STDOUT_HAS "(0 of 2 figures, the manifest)"
+  STDERR_HAS "route.svg is missing" "trackline report does not run route.gp"
+  FILE_HAS "out/report.html=does not run signals.gp" ABSENT GNUPLOT_RAN out/route.svg)
 trackline_cli_test(report_compare_no_figures CODE 0 COPY ${W}/report_dir_compare/out
   ARGS report out --no-figures ${needs_report_dirs}
   STDOUT_HAS "(0 of 2 figures, the manifest)" FILE_HAS "out/report.html=--no-figures was given")
@@ -63,6 +72,102 @@ trackline_cli_test(report_manifest CODE 0 COPY ${W}/report_dir_run/out
   STDOUT_HAS "the manifest"
   FILE_HAS "out/report.html=<details><summary>manifest.json</summary>" "out/report.html=trackline-manifest/1"
            "out/report.html=&quot;sha256&quot;")
+
+# ---- crafted directories: figures only as trackline wrote them, regular files only ------
+# report_crafted_test(<name> FROM <dir> CODE <n> [STDOUT_HAS ...] [STDERR_HAS ...] [ABSENT ...]
+#                     [FIFO rel...] [LINK rel=target...] [APPEND rel=text...] [WRITE rel=text...]
+#                     [REMOVE rel...] [UPPER rel=word...]): copies <dir> to WORK/d, makes the
+#                     changes (UPPER: each `word` upper-cased, the size kept), runs report d.
+set(report_setup ${CMAKE_CURRENT_BINARY_DIR}/report_crafted_setup.cmake)
+file(WRITE ${report_setup} [=[
+cmake_parse_arguments(RC "" "FROM" "FIFO;LINK;APPEND;WRITE;REMOVE;UPPER" ${SETUP_ARGS})
+file(COPY ${RC_FROM}/ DESTINATION ${WORK}/d)
+foreach(rel IN LISTS RC_REMOVE)
+  file(REMOVE ${WORK}/d/${rel})
+endforeach()
+foreach(item IN LISTS RC_APPEND)
+  string(REGEX MATCH "^([^=]+)=(.*)$" matched "${item}")
+  file(APPEND ${WORK}/d/${CMAKE_MATCH_1} "${CMAKE_MATCH_2}")
+endforeach()
+foreach(item IN LISTS RC_WRITE)
+  string(REGEX MATCH "^([^=]+)=(.*)$" matched "${item}")
+  string(REPLACE "\\q" "\"" text "${CMAKE_MATCH_2}")
+  file(WRITE ${WORK}/d/${CMAKE_MATCH_1} "${text}")
+endforeach()
+foreach(item IN LISTS RC_UPPER)
+  # The same size, another content: only the hash tells.
+  string(REGEX MATCH "^([^=]+)=(.*)$" matched "${item}")
+  set(rel ${CMAKE_MATCH_1})
+  string(TOUPPER "${CMAKE_MATCH_2}" upper)
+  file(READ ${WORK}/d/${rel} text)
+  string(REPLACE "${CMAKE_MATCH_2}" "${upper}" text "${text}")
+  file(WRITE ${WORK}/d/${rel} "${text}")
+endforeach()
+foreach(rel IN LISTS RC_FIFO)
+  file(REMOVE ${WORK}/d/${rel})
+  execute_process(COMMAND mkfifo ${WORK}/d/${rel} RESULT_VARIABLE made)
+  if(NOT made EQUAL 0)
+    message(FATAL_ERROR "mkfifo ${WORK}/d/${rel} failed")
+  endif()
+endforeach()
+foreach(item IN LISTS RC_LINK)
+  string(REGEX MATCH "^([^=]+)=(.*)$" matched "${item}")
+  file(REMOVE ${WORK}/d/${CMAKE_MATCH_1})
+  file(CREATE_LINK ${CMAKE_MATCH_2} ${WORK}/d/${CMAKE_MATCH_1} SYMBOLIC)
+endforeach()
+]=])
+function(report_crafted_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "FROM;CODE" "STDOUT_HAS;STDERR_HAS;ABSENT;FILE_HAS;FIFO;LINK;APPEND;WRITE;REMOVE;UPPER")
+  set(defines -DEXE=$<TARGET_FILE:trackline_cli> -DWORK=${W}/${name} -DCODE=${T_CODE} "-DARGS=report|d"
+              -DSETUP_SCRIPT=${report_setup})
+  foreach(key STDOUT_HAS STDERR_HAS ABSENT FILE_HAS)
+    if(DEFINED T_${key})
+      list(JOIN T_${key} "|" joined)
+      list(APPEND defines "-D${key}=${joined}")
+    endif()
+  endforeach()
+  set(setup FROM ${T_FROM})
+  foreach(key FIFO LINK APPEND WRITE REMOVE UPPER)
+    if(DEFINED T_${key})
+      list(APPEND setup ${key} ${T_${key}})
+    endif()
+  endforeach()
+  list(JOIN setup "|" joined)
+  list(APPEND defines "-DSETUP_ARGS=${joined}")
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/support/expect.cmake)
+  # A FIFO that hung the reader would end here, not in the test's own check.
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli FIXTURES_REQUIRED cli_report_dirs TIMEOUT 120)
+endfunction()
+
+# A figure is shown only as trackline wrote it: listed by a trackline manifest with its
+# size and SHA-256 (a changed, unlisted or unvouched SVG gets a note in its place).
+report_crafted_test(report_svg_changed FROM ${W}/report_dir_run/out CODE 0 APPEND "route.svg=<!-- x -->"
+  STDOUT_HAS "(1 of 2 figures, the manifest)"
+  STDERR_HAS "route.svg is not shown: its size or SHA-256 is not the one manifest.json records"
+  FILE_HAS "d/report.html=id=\"figure-signals\"")
+report_crafted_test(report_svg_same_size_changed FROM ${W}/report_dir_run/out CODE 0 UPPER route.svg=gnuplot
+  STDOUT_HAS "(1 of 2 figures, the manifest)"
+  STDERR_HAS "route.svg is not shown: its size or SHA-256 is not the one manifest.json records")
+report_crafted_test(report_no_manifest FROM ${W}/report_dir_run/out CODE 0 REMOVE manifest.json
+  STDOUT_HAS "(0 of 2 figures)" STDERR_HAS "route.svg is not shown: the directory has no manifest.json")
+report_crafted_test(report_svg_foreign_manifest FROM ${W}/report_dir_run/out CODE 0
+  WRITE "manifest.json={\\qformat\\q: \\qother-tool/1\\q, \\qfiles\\q: []}"
+  STDOUT_HAS "(0 of 2 figures, the manifest)" STDERR_HAS "manifest.json is not a trackline manifest")
+report_crafted_test(report_svg_unlisted FROM ${W}/report_dir_run/out CODE 0
+  WRITE "manifest.json={\\qformat\\q: \\qtrackline-manifest/1\\q, \\qfiles\\q: []}"
+  STDOUT_HAS "(0 of 2 figures, the manifest)" STDERR_HAS "manifest.json does not list it")
+# Issue 21 item 2: only regular files are opened, without blocking: a FIFO (which no one
+# writes) in place of any file report reads is refused with exit 66, and so is a symlink.
+foreach(file manifest.json summary.json route.svg)
+  report_crafted_test(report_fifo_${file} FROM ${W}/report_dir_run/out CODE 66 FIFO ${file}
+    STDERR_HAS "'d/${file}': a FIFO, not a regular file" ABSENT d/report.html)
+endforeach()
+report_crafted_test(report_fifo_cases.csv FROM ${W}/report_dir_sweep/out CODE 66 FIFO cases.csv
+  STDERR_HAS "cannot read sweep cases 'd/cases.csv': a FIFO, not a regular file" ABSENT d/report.html)
+report_crafted_test(report_fifo_results.json FROM ${W}/report_dir_compare/out CODE 66 FIFO results.json
+  STDERR_HAS "cannot read compare results 'd/results.json': a FIFO, not a regular file" ABSENT d/report.html)
+report_crafted_test(report_link_svg FROM ${W}/report_dir_run/out CODE 66 LINK route.svg=signals.svg
+  STDERR_HAS "cannot read figure 'd/route.svg': a symbolic link, not a regular file" ABSENT d/report.html)
 
 # ---- bad input --------------------------------------------------------------------------
 trackline_cli_test(report_missing_dir CODE 66 ARGS report nowhere
@@ -107,6 +212,18 @@ if(TRACKLINE_CHROMIUM)
     DOM_HAS "Compare: route-lawn-mower|FDO-TLC|figure-route|figure-signals")
   trackline_browser_test(browser_report_sweep ${W}/report_sweep/out/report.html 1
     DOM_HAS "figure-itae|Runs per controller|ndo-tlc")
+  # Issue 21 item 1: a crafted directory (an SVG with <script>, on* handlers, javascript:
+  # links, <foreignObject> and remote images, style sheets and scripts; a .gp that calls
+  # system(); a <script> in the scenario name) runs no script, loads nothing from a local
+  # listener and runs no .gp (report_payload_check.py).
+  if(TRACKLINE_PYTHON3)
+    add_test(NAME cli.browser_report_crafted_directory
+             COMMAND ${TRACKLINE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/support/report_payload_check.py
+                     $<TARGET_FILE:trackline_cli> ${TRACKLINE_CHROMIUM} ${W}/report_dir_run/out
+                     ${W}/browser_report_crafted_directory)
+    set_tests_properties(cli.browser_report_crafted_directory PROPERTIES LABELS cli TIMEOUT 300
+                         RESOURCE_LOCK chromium FIXTURES_REQUIRED cli_report_dirs)
+  endif()
   # The controls: each must fail the check, for its own reason.
   trackline_browser_test(browser_control_console ${F}/report_console_error.html 2
     PASS_IF "console messages: [^\n]*control: boom")

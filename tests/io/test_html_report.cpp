@@ -1,6 +1,6 @@
-// The page of `trackline report` (output/html_report.hpp): gnuplot's SVG made fit to inline
-// (prolog gone, ids prefixed per figure, colours untouched), text escaped, and the tables and
-// notes of each kind of directory. tests/cli/report_tests.cmake renders whole pages in Chromium.
+// The page of `trackline report` (output/html_report.hpp): each SVG an image (base64 in a
+// data: URI, so none of its markup is in the page), a Content-Security-Policy, text escaped,
+// and the tables and notes of each kind of directory. tests/cli/report_tests.cmake renders whole pages in Chromium.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -21,24 +21,16 @@ TEST(HtmlReport, EscapesTheFiveCharacters) {
   EXPECT_EQ(io::html_escape("plain text"), "plain text");
 }
 
-TEST(HtmlReport, InlineSvgDropsThePrologAndPrefixesIdsAndTheirReferencesOnly) {
-  const std::string svg =
-      "<?xml version=\"1.0\" encoding=\"utf-8\"  standalone=\"no\"?>\n<svg \n viewBox=\"0 0 10 10\">\n"
-      "<g id=\"gnuplot_canvas\">\n<defs>\n\t<path id='gpPt1' d='M0,0'/>\n\t<path id='gpPt10' d='M1,1'/>\n"
-      "\t<use xlink:href='#gpPt1' id='gpPt2'/>\n</defs>\n<use xlink:href='#gpPt10' fill='#ffffff' "
-      "stroke=\"#gpPt1\" style=\"fill:url(#gpPt2)\"/><text>grid='#gpPt1'</text></g></svg>\n";
-  const std::string out = io::inline_svg(svg, "f3-");
-  EXPECT_EQ(out.rfind("<svg", 0), 0u) << out;
-  EXPECT_EQ(out.find("<?xml"), std::string::npos);
-  EXPECT_NE(out.find("id=\"f3-gnuplot_canvas\""), std::string::npos) << out;
-  EXPECT_NE(out.find("id='f3-gpPt1'"), std::string::npos);
-  EXPECT_NE(out.find("id='f3-gpPt10'"), std::string::npos);
-  EXPECT_NE(out.find("xlink:href='#f3-gpPt1' id='f3-gpPt2'"), std::string::npos) << out;
-  EXPECT_NE(out.find("xlink:href='#f3-gpPt10'"), std::string::npos) << "gpPt10 is not gpPt1 with a 0";
-  EXPECT_NE(out.find("url(#f3-gpPt2)"), std::string::npos);
-  EXPECT_NE(out.find("fill='#ffffff'"), std::string::npos) << "a colour is not an id";
-  EXPECT_EQ(count(out, "gpPt"), count(out, "f3-gpPt")) << out;
-  EXPECT_TRUE(io::inline_svg("<p>no figure</p>", "f1-").empty());
+TEST(HtmlReport, Base64IsRfc4648WithPadding) {
+  // RFC 4648, section 10.
+  EXPECT_EQ(io::base64(""), "");
+  EXPECT_EQ(io::base64("f"), "Zg==");
+  EXPECT_EQ(io::base64("fo"), "Zm8=");
+  EXPECT_EQ(io::base64("foo"), "Zm9v");
+  EXPECT_EQ(io::base64("foob"), "Zm9vYg==");
+  EXPECT_EQ(io::base64("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(io::base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(io::base64(std::string("\xff\xfe\x00", 3)), "//4A");
 }
 
 io::ReportPage run_page() {
@@ -48,6 +40,27 @@ io::ReportPage run_page() {
   page.data = io::Json::parse(R"({"controller": "fdo-tlc", "scenario": "a <b> & c", "status": "converged",
       "itae_we": 16.93936, "final_abs_y": null, "steps": 6000, "step": 0.01, "future_key": "kept"})");
   return page;
+}
+
+// Issue 21 item 1: a figure's SVG, whatever it holds, reaches the page only as base64 in an
+// <img>'s data: URI, where a browser runs no script and loads nothing; the page forbids both
+// again with its Content-Security-Policy.
+TEST(HtmlReport, AHostileSvgIsAnImageAndNoneOfItsMarkupIsInThePage) {
+  io::ReportPage page = run_page();
+  const std::string svg =
+      "<svg xmlns='http://www.w3.org/2000/svg' onload=\"document.title='x'\"><script>alert(1)</script>"
+      "<a href='javascript:alert(2)'><image href='http://127.0.0.1:9/x.png'/></a>"
+      "<foreignObject><iframe src='http://127.0.0.1:9/'></iframe></foreignObject></svg>\"><script>alert(3)</script>";
+  page.figures = {{"route", svg, ""}};
+  const std::string html = io::html_report(page);
+  EXPECT_NE(html.find("<img src=\"data:image/svg+xml;base64," + io::base64(svg) + "\" alt=\"route figure\">"),
+            std::string::npos);
+  for (const char* markup : {"<script", "onload", "javascript:", "<image", "foreignObject", "<iframe", "alert", "<svg"})
+    EXPECT_EQ(html.find(markup), std::string::npos) << markup;
+  EXPECT_NE(html.find("<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
+                      "style-src 'unsafe-inline'\">"),
+            std::string::npos);
+  EXPECT_LT(html.find("Content-Security-Policy"), html.find("<title>")) << "before anything else in the head";
 }
 
 TEST(HtmlReport, RunPageHasItsKeysUnitsAndNoScript) {
@@ -64,11 +77,14 @@ TEST(HtmlReport, RunPageHasItsKeysUnitsAndNoScript) {
   EXPECT_NE(html.find("<td>n/a</td>"), std::string::npos) << "null is n/a";
   EXPECT_NE(html.find("<td>6000</td>"), std::string::npos);
   EXPECT_NE(html.find("future_key"), std::string::npos) << "an unknown key is still shown";
-  EXPECT_EQ(count(html, "<svg"), 1u);
-  EXPECT_NE(html.find("id='f1-a'"), std::string::npos);
+  EXPECT_EQ(count(html, "<img src=\"data:image/svg+xml;base64,"), 1u);
+  EXPECT_EQ(html.find("<svg"), std::string::npos) << "not inline";
   EXPECT_NE(html.find("signals: no figure.</b> gnuplot is not on PATH"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_EQ(html.find("http"), std::string::npos) << "nothing to load";
+  // (The one "http" is the CSP's http-equiv: no URL.)
+  EXPECT_EQ(html.find("http:"), std::string::npos) << "nothing to load";
+  EXPECT_EQ(html.find("https:"), std::string::npos) << "nothing to load";
+  EXPECT_EQ(count(html, "http"), 1u);
   EXPECT_EQ(html.find("<details>"), std::string::npos) << "no manifest, no section";
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// `trackline report`'s page: one self-contained HTML file for a run, compare or sweep
-/// directory, with its figures as inline SVG, its metrics as tables and its manifest. No
-/// script, no external resource (fonts, styles, images are all in the page). Reading the
-/// directory is the CLI's part (app/report.cpp); this builds the text from what it read.
+/// directory, with its figures as SVG images (data: URIs), its metrics as tables and its
+/// manifest. No script, no external resource (fonts, styles, images are all in the page), and
+/// a Content-Security-Policy that forbids both. Reading the directory is the CLI's part
+/// (app/report.cpp); this builds the text from what it read.
 
 #include <cstddef>
 #include <optional>
@@ -21,7 +22,7 @@ enum class ReportKind { run, compare, sweep };
 /// One figure of the page.
 struct ReportFigure {
   std::string name;  ///< file stem: "route", "signals", "itae"
-  std::string svg;   ///< gnuplot's SVG text; empty when there is none
+  std::string svg;   ///< the SVG text, shown as an image (svg_data_uri); empty when there is none
   std::string note;  ///< why there is no SVG (shown in its place), or a remark under it
 };
 
@@ -40,12 +41,22 @@ struct ReportPage {
 /// `text` with &, <, >, " and ' as character references.
 [[nodiscard]] std::string html_escape(std::string_view text);
 
-/// gnuplot's SVG made fit to sit inside an HTML page: the XML prolog and doctype before
-/// `<svg` dropped, and every id (and each reference to one: '#id', "#id", url(#id)) prefixed
-/// with `id_prefix`, so that two figures' point markers (gnuplot names them alike) do not
-/// collide.
-/// @return empty if the text has no `<svg` element.
-[[nodiscard]] std::string inline_svg(std::string_view svg, std::string_view id_prefix);
+/// `bytes` in base64 (RFC 4648, with padding): the alphabet A-Z a-z 0-9 + / and =, none of
+/// which means anything to HTML inside an attribute value.
+[[nodiscard]] std::string base64(std::string_view bytes);
+
+/// An SVG as a `data:image/svg+xml;base64,...` URI for an <img>. A browser renders an SVG
+/// image in its secure mode: no script runs, no event handler fires, no link can be followed
+/// and nothing is loaded (no external image, font or style sheet), whatever the SVG holds;
+/// and base64 text cannot end the attribute or the element. So the SVG is embedded as it is,
+/// without a sanitiser to get right (docs/reliability.md, section 15).
+[[nodiscard]] std::string svg_data_uri(std::string_view svg);
+
+/// The Content-Security-Policy of the page, a second line of defence should an element ever
+/// slip in that would load or run something: nothing from anywhere but images from data:
+/// URIs and the page's own <style>.
+inline constexpr std::string_view report_content_security_policy =
+    "default-src 'none'; img-src data:; style-src 'unsafe-inline'";
 
 /// The page: a title and what was run, the figures, the tables (run: every summary key with
 /// its unit; compare: one column per controller; sweep: runs and failures per controller,

@@ -60,10 +60,16 @@ using JsonRowSink = std::function<void(std::size_t index, const Json& element)>;
 [[nodiscard]] Json parse_json_text(std::string_view text, const std::string& file, const JsonLimits& limits,
                                    const JsonRowSink& rows = nullptr);
 
+/// What read_text_file accepts besides a regular file (yaml_reader.hpp).
+enum class FileKinds;
+
 /// The file's text (read_text_file with limits.max_bytes) parsed by parse_json_text.
 /// @throws InputError if it cannot be read; ScenarioError as parse_json_text.
 [[nodiscard]] Json read_json_file(const std::filesystem::path& file, std::string_view what, const JsonLimits& limits,
                                   const JsonRowSink& rows = nullptr);
+/// The same, reading only the `kinds` of file (FileKinds::regular_only: not a FIFO, device or link).
+[[nodiscard]] Json read_json_file(const std::filesystem::path& file, std::string_view what, const JsonLimits& limits,
+                                  const JsonRowSink& rows, FileKinds kinds);
 
 }  // namespace detail
 }  // namespace trackline::io

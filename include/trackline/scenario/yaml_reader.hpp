@@ -168,15 +168,29 @@ void check_yaml_text(std::string_view text, const std::string& file, std::string
 /// \u00NN. Valid printable UTF-8 is kept.
 [[nodiscard]] std::string printable_text(std::string_view text);
 
+/// What read_text_file accepts besides a regular file.
+enum class FileKinds {
+  /// Also a pipe or device the user names (`trackline run <(sed ... s.yaml)`): read until its
+  /// end or the limit. A symlink is followed.
+  any,
+  /// Only a regular file, not through a symlink: for files in a directory someone else may
+  /// have made (`trackline report DIR`), where a FIFO would hang the reader and a link
+  /// would read whatever it points to.
+  regular_only,
+};
+
 /// The whole content of `file`, which may be at most `max_bytes` long: every reader is
 /// bounded (each kind of file has its limit, defined once: scenario_max_bytes,
 /// json_reader.hpp's JsonLimits). A larger regular file is refused before it is read, a pipe
 /// or device (/dev/zero) as soon as more than that has been read; memory follows the bytes
-/// read, not the limit.
-/// @throws InputError "cannot read <what> '<file>': <reason>" if it is missing, a directory
-/// or unreadable; ScenarioError "<file>: file is N bytes; <what> files are limited to M
-/// bytes" if it is larger than `max_bytes`.
+/// read, not the limit. The file is opened without blocking and its type taken from the open
+/// descriptor (fstat), so a FIFO with no writer cannot hang the open and nothing is swapped
+/// in between the check and the read.
+/// @throws InputError "cannot read <what> '<file>': <reason>" if it is missing, a directory,
+/// unreadable or (`regular_only`) not a regular file, naming what it is ("a FIFO, not a
+/// regular file", "a symbolic link, not a regular file"); ScenarioError "<file>: file is N
+/// bytes; <what> files are limited to M bytes" if it is larger than `max_bytes`.
 [[nodiscard]] std::string read_text_file(const std::filesystem::path& file, std::string_view what,
-                                         std::uintmax_t max_bytes);
+                                         std::uintmax_t max_bytes, FileKinds kinds = FileKinds::any);
 
 }  // namespace trackline::io::detail

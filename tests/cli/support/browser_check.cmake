@@ -4,7 +4,9 @@
 #   CHROMIUM  the browser
 #   PAGE      the HTML file
 #   WORK      scratch directory, emptied first: the browser's new profile and the screenshot
-#   MIN_SVG   the page's DOM, as Chromium built it, must hold at least this many <svg elements
+#   MIN_SVG   the page's DOM, as Chromium built it, must hold at least this many SVG figures:
+#             <img> elements whose src is a data:image/svg+xml URI, as trackline report embeds
+#             them (an SVG image runs no script and loads nothing)
 #   DOM_HAS   substrings the DOM must contain ("|"-separated)
 #   PYTHON    a Python 3 that checks the 1280 x 2000 screenshot is not blank
 #             (png_not_blank.py); without it, only that the PNG exists and is larger than a
@@ -69,11 +71,11 @@ endif()
 
 # 2. The DOM Chromium built: the figures are there and nothing is loaded from elsewhere.
 chromium(dom dom_err --dump-dom)
-string(REGEX MATCHALL "<svg[ >\n]" svgs "${dom}")
+string(REGEX MATCHALL "<img src=\"data:image/svg\\+xml;base64,[A-Za-z0-9+/=]+\"" svgs "${dom}")
 list(LENGTH svgs svg_count)
-message(STATUS "${svg_count} <svg> elements in the DOM of ${PAGE}")
+message(STATUS "${svg_count} SVG images in the DOM of ${PAGE}")
 if(svg_count LESS MIN_SVG)
-  fail("${svg_count} <svg> elements in the DOM, expected at least ${MIN_SVG}")
+  fail("${svg_count} SVG images (<img src=\"data:image/svg+xml;base64,...\">) in the DOM, expected at least ${MIN_SVG}")
 endif()
 foreach(forbidden "<script" "<link" "<iframe")
   string(FIND "${dom}" "${forbidden}" at)
