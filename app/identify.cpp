@@ -28,7 +28,8 @@ struct IdentifyOptions {
   std::string manoeuvre = "zigzag-10";
   std::string out = "out/identify";
   std::vector<std::string> overrides;
-  double sample_time = 0.0;  ///< 0: every step
+  double sample_time = 0.0;  ///< when given: [s]
+  bool sample_time_given = false;  ///< else every step
   double duration = 600.0;
 };
 
@@ -60,11 +61,15 @@ std::string parameter_line(const char* name, const FitParameter& p, const char* 
 ExitCode run(const IdentifyOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only);
   const double h = scenario.simulation.step;
-  const double sample_time = options.sample_time > 0.0 ? options.sample_time : h;
+  // A bad --sample-time is a usage error (exit 64) naming the option; NaN, 0 and negative
+  // values are refused, not taken for "every step".
+  const double sample_time = options.sample_time_given ? options.sample_time : h;
   const double ratio = sample_time / h;
   if (!(sample_time > 0.0 && std::isfinite(ratio) && ratio >= 1.0 &&
         std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio))
-    throw ParameterError("--sample-time", "must be a whole multiple of simulation.step = " + format_number(h) + " s");
+    throw CLI::ValidationError("--sample-time", format_number(sample_time) +
+                                                    " s must be a whole multiple >= 1 of simulation.step = " +
+                                                    format_number(h) + " s");
   ManoeuvreParams trial;
   trial.type = ManoeuvreType::zigzag;
   trial.rudder = (options.manoeuvre == "zigzag-20" ? 20.0 : 10.0) * degree;
@@ -136,7 +141,7 @@ Command add_identify(CLI::App& parent) {
   app->add_option("--manoeuvre", options->manoeuvre, "The zig-zag to fit: zigzag-10 (10/10) or zigzag-20 (20/20)")
       ->check(CLI::IsMember({"zigzag-10", "zigzag-20"}))
       ->capture_default_str();
-  app->add_option("--sample-time", options->sample_time,
+  CLI::Option* sample_time = app->add_option("--sample-time", options->sample_time,
                   "Time between the samples the fit sees [s], a whole multiple of simulation.step; default: every step "
                   "(the rudder then changes only at a sample, as the fit's zero-order hold assumes)")
       ->type_name("S");
@@ -145,7 +150,10 @@ Command add_identify(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
   add_set_option(*app, options->overrides);
-  return {app, [options] { return run(*options); }};
+  return {app, [options, sample_time] {
+            options->sample_time_given = sample_time->count() > 0;
+            return run(*options);
+          }};
 }
 
 }  // namespace trackline::cli

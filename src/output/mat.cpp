@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "trackline/output/csv.hpp"
+#include "trackline/output/report.hpp"
 
 namespace trackline::io {
 namespace fs = std::filesystem;
@@ -78,6 +79,29 @@ std::string mat_name(std::string_view name) {
       "global",     "if",     "otherwise",     "parfor",   "persistent", "return",   "spmd",         "switch",
       "try",        "until",  "unwind_protect", "while",   "methods",  "properties", "events",       "enumeration"};
   if (keywords.count(out) != 0) out += '_';
+  return out;
+}
+
+std::u16string mat_char_units(std::string_view text) {
+  std::u16string out;
+  out.reserve(text.size());
+  while (!text.empty()) {
+    const std::size_t length = utf8_sequence(text);
+    const auto byte = [&](std::size_t i) { return static_cast<char32_t>(static_cast<unsigned char>(text[i])); };
+    const auto tail = [&](std::size_t i) { return byte(i) & 0x3F; };
+    char32_t c = U'\uFFFD';
+    if (length == 1) c = byte(0);
+    if (length == 2) c = (byte(0) & 0x1F) << 6 | tail(1);
+    if (length == 3) c = (byte(0) & 0x0F) << 12 | tail(1) << 6 | tail(2);
+    if (length == 4) c = (byte(0) & 0x07) << 18 | tail(1) << 12 | tail(2) << 6 | tail(3);
+    if (c >= 0x10000) {
+      out += static_cast<char16_t>(0xD800 + ((c - 0x10000) >> 10));
+      out += static_cast<char16_t>(0xDC00 + ((c - 0x10000) & 0x3FF));
+    } else {
+      out += static_cast<char16_t>(c);
+    }
+    text.remove_prefix(length == 0 ? 1 : length);
+  }
   return out;
 }
 
@@ -239,10 +263,14 @@ MatVarPtr make_var(const char* name, const MatValue& value, const fs::path& fina
       break;
     }
     case MatValue::Kind::text: {
-      std::size_t dims[2] = {1, value.text.size()};
-      char none = '\0';
-      made = matio.VarCreate(name, MAT_C_CHAR, MAT_T_UTF8, 2, dims,
-                           value.text.empty() ? &none : const_cast<char*>(value.text.data()), 0);
+      // As MATLAB's char: UTF-16 code units, counted in the dimensions. Not MAT_T_UTF8, whose
+      // count no byte length gives: Mat_VarCreate walks `dims` UTF-8 sequences from the
+      // pointer (with the byte count it read past the string's end into the file), while
+      // Octave reads `dims` bytes (with the sequence count it cut the text short).
+      std::u16string units = mat_char_units(value.text);
+      std::size_t dims[2] = {1, units.size()};
+      char16_t none = 0;
+      made = matio.VarCreate(name, MAT_C_CHAR, MAT_T_UTF16, 2, dims, units.empty() ? &none : units.data(), 0);
       break;
     }
     case MatValue::Kind::texts: {

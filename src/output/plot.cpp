@@ -36,6 +36,11 @@ namespace {
 /// gnuplot_string (the one quoting of text in the scripts).
 std::string quote(std::string_view text) { return gnuplot_string(text); }
 
+/// A title or key entry that holds user text (a scenario name in a figure's title, a curve's
+/// name): drawn as written. In gnuplot's enhanced mode, which trackline's own labels use for
+/// ψ_0 and w_e, "my_route_v2" would be set as "my", subscript "r", "oute", subscript "v", "2".
+std::string user_text(std::string_view text) { return quote(text) + " noenhanced"; }
+
 /// One line of a script comment holding `text`: its control bytes escaped as on a terminal
 /// (a newline would end the comment and start a command), and never ending in a backslash,
 /// which would make gnuplot read the next line as part of the comment.
@@ -254,7 +259,7 @@ do for [pass = 1:2] {
   s += "  set xrange [0:1]; set yrange [0:1]\n";
   s += "  set key center center horizontal maxrows 1 box samplen 5 spacing 1.2 width -2\n  plot";
   for (std::size_t i = 0; i < figure.curves.size(); ++i)
-    s += (i == 0 ? " " : ", ") + std::string("NaN with lines lt ") + std::to_string(i + 1) + " title " + quote(figure.curves[i].title);
+    s += (i == 0 ? " " : ", ") + std::string("NaN with lines lt ") + std::to_string(i + 1) + " title " + user_text(figure.curves[i].title);
   s += ", NaN with lines ls 100 title 'track line y = 0'\n";
   s += R"(  unset multiplot
   set border; set tics; set grid; set yrange [*:*]
@@ -490,7 +495,7 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   s += comparison_styles;
   // Equal scale on both axes, so that circles look round and distances compare.
   s += "set size ratio -1\nset key outside below horizontal box spacing 1.2 samplen 4\n";
-  s += "set title " + quote(figure.title) + " font ',15'\n";
+  s += "set title " + user_text(figure.title) + " font ',15'\n";
   s += "set xlabel 'x, north [m]'\nset ylabel 'y, east [m]'\nset offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n\n";
   s += render_passes("1200,900", "Sans,12");
   s += "  plot $path using 1:2 with lines ls 100 title " + quote(path_title);
@@ -502,7 +507,7 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   const std::string x = std::to_string(column_of("x_m")), y = std::to_string(column_of("y_m"));
   for (std::size_t i = 0; i < figure.curves.size(); ++i)
     s += ", \\\n       " + curve_variable(i) + " every stride using " + x + ":" + y + " with lines lt " +
-         std::to_string(i + 1) + " title " + quote(figure.curves[i].title);
+         std::to_string(i + 1) + " title " + user_text(figure.curves[i].title);
   s += "\n}\nset output\n";
   return s;
 }
@@ -519,7 +524,7 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
   s += comparison_styles;
   s += "set xrange [0:duration]\n\n";
   s += render_passes("1200,1000", "Sans,12");
-  s += "  set multiplot layout 3,1 title " + quote(figure.title) +
+  s += "  set multiplot layout 3,1 title " + user_text(figure.title) +
        " font ',15' margins 0.09, 0.97, 0.075, 0.92 spacing 0, 0.07\n";
   struct SignalPanel {
     const char* title;
@@ -543,7 +548,7 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
     s += "  plot";
     for (std::size_t i = 0; i < figure.curves.size(); ++i)
       s += (i == 0 ? " " : ", \\\n       ") + curve_variable(i) + " every stride using (" + t + "):(" + y +
-           ") with lines lt " + std::to_string(i + 1) + " title " + quote(figure.curves[i].title);
+           ") with lines lt " + std::to_string(i + 1) + " title " + user_text(figure.curves[i].title);
     s += "\n";
   }
   s += "  unset multiplot\n}\nset output\n";
@@ -646,7 +651,7 @@ std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, con
   // `height 1`: gnuplot sizes the key's rows without the subscripts and the box would cover
   // the axis label.
   s += "\nset size ratio -1\nset key outside below horizontal box spacing 1.2 samplen 4 height 1\n";
-  s += "set title " + quote(figure.title) + " font ',15'\n";
+  s += "set title " + user_text(figure.title) + " font ',15'\n";
   s += "set xlabel 'y, east [m]'\nset ylabel 'x, north [m]'\nset offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\n\n";
   s += render_passes("1000,1000", "Sans,12");
   s += "  plot $course using 1:2 with lines ls 100 title 'original course'";
@@ -678,7 +683,7 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
   s += "set xrange [0:duration]\n";
   s += "# The rudder execute, in every panel.\nset arrow 1 from first execute, graph 0 to first execute, graph 1 nohead ls 100 back\n\n";
   s += render_passes("1200,1100", "Sans,12");
-  s += "  set multiplot layout 4,1 title " + quote(figure.title) +
+  s += "  set multiplot layout 4,1 title " + user_text(figure.title) +
        " font ',15' margins 0.09, 0.97, 0.06, 0.93 spacing 0, 0.055\n";
   const std::string t = "(" + manoeuvre_column("t_s") + ")";
   const std::string curve = "  plot data1 every stride using " + t + ":";
@@ -742,7 +747,7 @@ std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& di
   s += "set xrange [0:duration]\nset xzeroaxis lt -1 lw 1\n";
   // Room above and below the curves for the overshoot labels.
   s += "set offsets 0, 0, graph 0.1, graph 0.1\n";
-  s += "set title " + quote(figure.title) + " font ',15'\n";
+  s += "set title " + user_text(figure.title) + " font ',15'\n";
   s += "set xlabel 't [s]'\nset ylabel 'ψ − ψ_0, δ [deg]'\n";
   s += "set key outside below horizontal box spacing 1.2 samplen 4 height 1\n\n";
   s += render_passes("1200,700", "Sans,12");

@@ -27,11 +27,6 @@ std::string format_short(double value, int digits) {
   return buffer;
 }
 
-namespace {
-
-/// The length of the valid UTF-8 sequence at the start of `text` (1 to 4), or 0 if it does
-/// not start with one (a stray continuation byte, an overlong form, a surrogate, > U+10FFFF,
-/// a truncated sequence).
 std::size_t utf8_sequence(std::string_view text) noexcept {
   const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
   const unsigned char lead = byte(0);
@@ -57,11 +52,28 @@ std::size_t utf8_sequence(std::string_view text) noexcept {
   return length;
 }
 
+namespace {
+
 void append_hex(std::string& out, const char* prefix, unsigned value) {
   static constexpr char digits[] = "0123456789abcdef";
   out += prefix;
   out += digits[(value >> 4) & 0xf];
   out += digits[value & 0xf];
+}
+
+/// The code point of the 2- or 3-byte UTF-8 sequence at the start of `text` if it is a
+/// Unicode bidirectional formatting character, else 0: ALM U+061C, LRM and RLM U+200E-200F,
+/// the embeddings and overrides U+202A-202E, the isolates U+2066-2069. A terminal that
+/// honours them reorders the text after them (an RLO shows "gpj.exe" as "exe.jpg"), and a
+/// line of diagnostics can be made to read as something else.
+unsigned bidi_control(std::string_view text, std::size_t length) noexcept {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(text[i])); };
+  unsigned code = 0;
+  if (length == 2) code = (byte(0) & 0x1F) << 6 | (byte(1) & 0x3F);
+  if (length == 3) code = (byte(0) & 0x0F) << 12 | (byte(1) & 0x3F) << 6 | (byte(2) & 0x3F);
+  const bool bidi = code == 0x061C || code == 0x200E || code == 0x200F || (code >= 0x202A && code <= 0x202E) ||
+                    (code >= 0x2066 && code <= 0x2069);
+  return bidi ? code : 0;
 }
 
 }  // namespace
@@ -76,6 +88,9 @@ std::string terminal_text(std::string_view text, bool keep_newlines) {
       append_hex(out, "\\x", c);
     } else if (length == 2 && c == 0xC2 && static_cast<unsigned char>(text[1]) < 0xA0) {
       append_hex(out, "\\u00", static_cast<unsigned char>(text[1]));  // C1 control
+    } else if (const unsigned bidi = bidi_control(text, length); bidi != 0) {
+      append_hex(out, "\\u", bidi >> 8);
+      append_hex(out, "", bidi & 0xff);
     } else if (length > 1) {
       out.append(text.substr(0, length));
     } else if (c == '\n') {

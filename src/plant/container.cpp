@@ -169,9 +169,9 @@ Container::Container(const ContainerParams& params, Unchecked) noexcept
   steady_speed_ = std::fabs(surge_force(low)) <= std::fabs(surge_force(high)) ? low : high;
 }
 
-Container::Container(const ContainerParams& params) : Container((params.validate("vessel"), params), Unchecked{}) {
+Container::Container(const ContainerParams& params) : Container((params.validate("vessel.container"), params), Unchecked{}) {
   if (!std::isfinite(steady_speed_))
-    throw_parameter_error("vessel.shaft_speed", params.shaft_speed, "gives no straight-running speed");
+    throw_parameter_error("vessel.container.shaft_speed", params.shaft_speed, "gives no straight-running speed");
 }
 
 Container::Loads Container::loads(const State& s, double inverse_speed) const noexcept {
@@ -232,11 +232,11 @@ Container::State Container::derivative(const State& s, const Pose& pose, double 
 
 StepBound Container::step_bound(const Params& params) noexcept {
   StepBound bound = real_pole_bound(1.0 / params.rudder_time_constant,
-                                    "the container ship's rudder servo 1/T_delta (vessel.rudder_time_constant)");
+                                    "the container ship's rudder servo 1/T_delta (vessel.container.rudder_time_constant)");
   // The shaft n' = (n_c - n) n/339 [rpm/s] linearised at n = n_c: pole n_c/339 (above 18 rpm).
   const double revolutions = params.shaft_speed / 60.0;
   bound.tighten(real_pole_bound(revolutions > 0.3 ? revolutions / 5.65 : 1.0 / 18.83,
-                                "the container ship's shaft at vessel.shaft_speed"));
+                                "the container ship's shaft at vessel.container.shaft_speed"));
   // The hull linearised about straight running at the steady speed: surge decouples there
   // (X is even in v, r, phi), the rudder and shaft only drive the hull, so the hull's modes
   // are the surge pole and the four of (v, r, p, phi). Central differences of the model itself.

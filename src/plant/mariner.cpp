@@ -78,7 +78,7 @@ void MarinerParams::validate(const char* where) const {
 }
 
 Mariner::Mariner(const MarinerParams& params)
-    : params_((params.validate("vessel"), params)), inverse_rudder_time_constant_(1.0 / params.rudder_time_constant) {
+    : params_((params.validate("vessel.mariner"), params)), inverse_rudder_time_constant_(1.0 / params.rudder_time_constant) {
   const RateCoefficients c = rate_coefficients();
   surge_rate_ = c.surge;
   sway_rate_ = c.sway;
@@ -87,17 +87,17 @@ Mariner::Mariner(const MarinerParams& params)
 
 StepBound Mariner::step_bound(const Params& params) noexcept {
   StepBound bound = real_pole_bound(1.0 / params.rudder_time_constant,
-                                    "the Mariner's rudder servo 1/T_delta (vessel.rudder_time_constant)");
+                                    "the Mariner's rudder servo 1/T_delta (vessel.mariner.rudder_time_constant)");
   // Linearised about straight running at U = U0 (du = v = r = delta = 0; Y0 and N0 only
   // shift the operating point): every rate is U^2 sum c_k m_k with m_k = v/U, r L/U, ..., so
   // the Jacobian of (u, v, r) is U times the linear coefficients (L for the r columns).
   const RateCoefficients c = rate_coefficients();
   const double U = params.speed, L = Mariner::length;
-  bound.tighten(real_pole_bound(std::fabs(U * c.surge[0]), "the Mariner's surge mode at vessel.speed"));
+  bound.tighten(real_pole_bound(std::fabs(U * c.surge[0]), "the Mariner's surge mode at vessel.mariner.speed"));
   const double a11 = U * c.sway[0], a12 = U * L * c.sway[1], a21 = U * c.yaw[0], a22 = U * L * c.yaw[1];
   const double half_trace = 0.5 * (a11 + a22), determinant = a11 * a22 - a12 * a21;
   const double discriminant = half_trace * half_trace - determinant;
-  constexpr const char* lateral = "the Mariner's linearised sway-yaw modes at vessel.speed";
+  constexpr const char* lateral = "the Mariner's linearised sway-yaw modes at vessel.mariner.speed";
   if (discriminant >= 0.0) {
     // Two real eigenvalues half_trace +- sqrt(discriminant); the larger magnitude binds.
     bound.tighten(real_pole_bound(std::fabs(half_trace) + std::sqrt(discriminant), lateral));

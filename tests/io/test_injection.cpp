@@ -354,6 +354,30 @@ TEST(TerminalText, TheScenarioCheckPrintsReadsBackAsTheSameName) {
   }
 }
 
+TEST(TerminalText, BidiControlsAreEscapedAsControlsAre) {
+  // Issue 21 item 6: a right-to-left override in a scenario name reordered what the terminal
+  // showed after it. Each bidirectional formatting character is a \uHHHH escape, on the
+  // terminal and in `check`'s YAML (which reads it back as the same name).
+  const std::vector<std::pair<std::string, std::string>> bidi{
+      {"\u061C", "\\u061c"}, {"\u200E", "\\u200e"}, {"\u200F", "\\u200f"}, {"\u202A", "\\u202a"},
+      {"\u202B", "\\u202b"}, {"\u202C", "\\u202c"}, {"\u202D", "\\u202d"}, {"\u202E", "\\u202e"},
+      {"\u2066", "\\u2066"}, {"\u2067", "\\u2067"}, {"\u2068", "\\u2068"}, {"\u2069", "\\u2069"}};
+  Scenario scenario = parse_scenario("name: x\n", "s.yaml").scenario;
+  for (const auto& [character, escape] : bidi) {
+    const std::string name = "route " + character + "gpj.exe";
+    EXPECT_EQ(terminal_text(name), "route " + escape + "gpj.exe");
+    EXPECT_EQ(terminal_text(name, true), "route " + escape + "gpj.exe");
+    scenario.name = name;
+    EXPECT_EQ(summary_text(scenario, RunResult{}).find(character), std::string::npos);
+    const std::string yaml = to_yaml(scenario, true);
+    EXPECT_EQ(yaml.find(character), std::string::npos) << yaml;
+    EXPECT_EQ(parse_scenario(yaml, "printed.yaml").scenario.name, name) << yaml;
+  }
+  // Their neighbours are printable and stay as they are.
+  for (const std::string kept : {"\u200D", "\u2010", "\u2065", "\u206A", "\u061B", "\u202F"})
+    EXPECT_EQ(terminal_text(kept), kept);
+}
+
 // ---- markdown tables -------------------------------------------------------------------------
 
 /// The cells of one markdown table line: split at each '|' that no backslash escapes.

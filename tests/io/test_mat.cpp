@@ -6,23 +6,28 @@
 
 #include "support/scratch_directory.hpp"
 #include <matio.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/mat.hpp"
+#include "trackline/output/plot.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/study/sweep.hpp"
@@ -66,13 +71,53 @@ std::vector<double> doubles(const matvar_t* v) {
   return {data, data + v->dims[0]};
 }
 
-std::string text(const matvar_t* v) {
-  if (v == nullptr || v->class_type != MAT_C_CHAR || v->dims[0] != 1) {
-    ADD_FAILURE() << "not a char row";
+/// The UTF-16 code units of a char row as written (MAT_T_UTF16, the dimensions counting
+/// code units); empty (and a test failure) for anything else.
+std::u16string char_units(const matvar_t* v) {
+  if (v == nullptr || v->class_type != MAT_C_CHAR || v->rank != 2 || v->dims[0] != 1 ||
+      v->data_type != MAT_T_UTF16 || v->nbytes != 2 * v->dims[1]) {
+    ADD_FAILURE() << "not a UTF-16 char row";
     return {};
   }
-  return {static_cast<const char*>(v->data), v->dims[1]};
+  if (v->dims[1] == 0) return {};
+  const auto* data = static_cast<const char16_t*>(v->data);
+  return {data, data + v->dims[1]};
 }
+
+/// UTF-16 code units as UTF-8 (a lone surrogate as U+FFFD).
+std::string utf8(std::u16string_view units) {
+  std::string out;
+  const auto put = [&](char32_t c) {
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+    } else if (c < 0x800) {
+      out += static_cast<char>(0xC0 | (c >> 6));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    } else if (c < 0x10000) {
+      out += static_cast<char>(0xE0 | (c >> 12));
+      out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (c >> 18));
+      out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    }
+  };
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    const char32_t u = units[i];
+    if (u >= 0xD800 && u < 0xDC00 && i + 1 < units.size() && units[i + 1] >= 0xDC00 && units[i + 1] < 0xE000) {
+      put(0x10000 + ((u - 0xD800) << 10) + (units[i + 1] - 0xDC00));
+      ++i;
+    } else {
+      put(u >= 0xD800 && u < 0xE000 ? 0xFFFD : u);
+    }
+  }
+  return out;
+}
+
+/// The text of a char row, as UTF-8.
+std::string text(const matvar_t* v) { return utf8(char_units(v)); }
 
 /// Equal as doubles bit for bit, NaN equal to NaN.
 bool same(double a, double b) { return std::isnan(a) ? std::isnan(b) : std::memcmp(&a, &b, sizeof a) == 0; }
@@ -326,6 +371,118 @@ TEST(MatFile, AnAbandonedBatchLeavesNoFile) {
   }
   EXPECT_FALSE(fs::exists(file));
   EXPECT_FALSE(fs::exists(io::temporary_path(file)));
+}
+
+// ---- text that is not ASCII (issue 21, item 4) ------------------------------------------
+// Text was written as MAT_T_UTF8 with its byte count as the dimension, which libmatio reads
+// as a count of UTF-8 sequences: Mat_VarCreate read past the string's end (valgrind: invalid
+// read) and put heap bytes into the file. Now it is MATLAB's char, UTF-16 code units.
+
+// 2-, 3- and 4-byte UTF-8; the last is a surrogate pair in UTF-16 (18 code units, 24 bytes).
+const std::string non_ascii = "\u00C5lesund\u2013route \u03C8 \U0001F600";
+const std::u16string non_ascii_units = u"\u00C5lesund\u2013route \u03C8 \U0001F600";
+// Within the Basic Multilingual Plane: what scipy's loadmat reads (see ScipyReadsNonAsciiText).
+const std::string bmp_text = "\u00C5lesund\u2013route \u03C8";
+
+TEST(MatCharUnits, AreUtf16WithOneReplacementPerInvalidByte) {
+  EXPECT_EQ(io::mat_char_units("ship"), u"ship");
+  EXPECT_EQ(io::mat_char_units(""), u"");
+  EXPECT_EQ(io::mat_char_units(non_ascii), non_ascii_units);
+  EXPECT_EQ(io::mat_char_units(non_ascii).size(), 18u);
+  EXPECT_EQ(io::mat_char_units("\U0010FFFF"), (std::u16string{char16_t(0xDBFF), char16_t(0xDFFF)}));
+  EXPECT_EQ(io::mat_char_units(std::string("a\0b", 3)), (std::u16string{u'a', 0, u'b'}));
+  EXPECT_EQ(io::mat_char_units("\xFF"), u"\uFFFD");
+  EXPECT_EQ(io::mat_char_units("x\xE2\x80"), u"x\uFFFD\uFFFD") << "a truncated sequence, byte by byte";
+  EXPECT_EQ(io::mat_char_units("\xED\xA0\x80"), u"\uFFFD\uFFFD\uFFFD") << "an encoded surrogate";
+  EXPECT_EQ(io::mat_char_units("\xC0\xAF"), u"\uFFFD\uFFFD") << "an overlong form";
+}
+
+/// A file with the text as a variable, in a cell column and in a run's summary (its scenario).
+void write_text_file(const fs::path& file, const std::string& value) {
+  ShortRun r = short_run();
+  r.scenario.name = value;
+  const io::Json summary = io::summary_json(r.scenario, r.run.result);
+  io::write_mat_file(file, file,
+                     {{"name", MatValue::string(value)},
+                      {"names", MatValue::strings({value, "\u03C8", ""})},
+                      {"summary", io::mat_from_json(summary)}});
+}
+
+TEST(MatFile, NonAsciiTextReadsBackThroughMatioAsWritten) {
+  ScratchDirectory dir("mat-non-ascii");
+  const fs::path file = dir.path / "text.mat";
+  write_text_file(file, non_ascii);
+  const MatVar name = read_var(file, "name");
+  ASSERT_TRUE(name);
+  EXPECT_EQ(name->dims[1], 18u) << "MATLAB's length: UTF-16 code units";
+  EXPECT_EQ(char_units(name.get()), non_ascii_units);
+  EXPECT_EQ(text(name.get()), non_ascii);
+  const MatVar names = read_var(file, "names");
+  ASSERT_TRUE(names);
+  ASSERT_EQ(names->class_type, MAT_C_CELL);
+  EXPECT_EQ(text(Mat_VarGetCell(names.get(), 0)), non_ascii);
+  EXPECT_EQ(text(Mat_VarGetCell(names.get(), 1)), "\u03C8");
+  EXPECT_EQ(text(Mat_VarGetCell(names.get(), 2)), "");
+  const MatVar summary = read_var(file, "summary");
+  EXPECT_EQ(text(field(summary.get(), "scenario")), non_ascii);
+  // Nothing but the values in the file: the same text gives the same bytes, and an invalid
+  // byte is one U+FFFD, not what follows it in memory.
+  write_text_file(dir.path / "again.mat", non_ascii);
+  EXPECT_EQ(read_whole(file), read_whole(dir.path / "again.mat"));
+  io::write_mat_file(dir.path / "bad.mat", "bad.mat", {{"bad", MatValue::string("a\xF0\x9F")}});
+  EXPECT_EQ(char_units(read_var(dir.path / "bad.mat", "bad").get()), u"a\uFFFD\uFFFD");
+}
+
+/// `text` in an Octave single-quoted string.
+std::string octave_string(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+TEST(MatFile, OctaveReadsNonAsciiTextBack) {
+  const std::optional<fs::path> octave = io::find_program("octave-cli");
+  if (!octave) GTEST_SKIP() << "octave-cli is not on PATH (apt-get install octave)";
+  ScratchDirectory dir("mat-octave");
+  const fs::path file = dir.path / "text.mat";
+  write_text_file(file, non_ascii);
+  std::ofstream(dir.path / "expected.txt", std::ios::binary) << non_ascii;
+  // Octave's char holds UTF-8 bytes: it converts the UTF-16 on load.
+  const std::string script = "x = load(" + octave_string(file.string()) + "); e = fileread(" +
+                             octave_string((dir.path / "expected.txt").string()) +
+                             "); assert(strcmp(x.name, e)); assert(strcmp(x.names{1}, e)); "
+                             "assert(strcmp(x.names{2}, char([207 136]))); assert(isempty(x.names{3})); "
+                             "assert(strcmp(x.summary.scenario, e));";
+  const std::string command = io::shell_word(octave->string()) + " --no-gui --norc --quiet --eval " +
+                              io::shell_word(script) + " > " + io::shell_word((dir.path / "octave.log").string()) +
+                              " 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << read_whole(dir.path / "octave.log");
+}
+
+TEST(MatFile, ScipyReadsNonAsciiTextBack) {
+  const fs::path python = "/usr/bin/python3";
+  if (!fs::exists(python) || std::system((python.string() + " -c 'import scipy.io' 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "no scipy for /usr/bin/python3 (apt-get install python3-scipy)";
+  ScratchDirectory dir("mat-scipy");
+  const fs::path file = dir.path / "text.mat";
+  // scipy (1.10) reads a char beyond U+FFFF as one character but keeps MATLAB's length in
+  // code units, and refuses the array ("buffer is too small", scipy issue 4431): the text
+  // here stays within the Basic Multilingual Plane.
+  write_text_file(file, bmp_text);
+  std::ofstream(dir.path / "expected.txt", std::ios::binary) << bmp_text;
+  std::ofstream(dir.path / "read.py") << "import sys, scipy.io\n"
+                                         "d = scipy.io.loadmat(sys.argv[1])\n"
+                                         "e = open(sys.argv[2], encoding='utf-8').read()\n"
+                                         "assert d['name'][0] == e, repr(d['name'])\n"
+                                         "assert d['names'][0, 0][0] == e, repr(d['names'])\n"
+                                         "assert d['names'][1, 0][0] == '\\u03c8', repr(d['names'])\n"
+                                         "assert d['summary']['scenario'][0, 0][0] == e, repr(d['summary'])\n";
+  const std::string command = python.string() + " " + io::shell_word((dir.path / "read.py").string()) + " " +
+                              io::shell_word(file.string()) + " " + io::shell_word((dir.path / "expected.txt").string()) +
+                              " > " + io::shell_word((dir.path / "scipy.log").string()) + " 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << read_whole(dir.path / "scipy.log");
 }
 
 }  // namespace

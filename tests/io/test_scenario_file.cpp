@@ -731,5 +731,23 @@ TEST(ScenarioFile, ShippedPrintedCase3EqualsTheLibraryPrintedCase) {
   }
 }
 
+// ---- the route's size limit (docs/scenario-format.md, issue 21 item 6) -------------------------
+
+/// The smallest route file with `n` points: 7 values besides the 3 of each point.
+std::string route_of(std::size_t n) {
+  std::string text = "path:\n  type: waypoints\n  points: [";
+  for (std::size_t i = 0; i < n; ++i) text += (i == 0 ? "[" : ", [") + std::to_string(i) + ", 0]";
+  return text + "]\n";
+}
+
+TEST(ScenarioFile, ARouteHoldsAtMostTheDocumentedPoints) {
+  // floor((scenario_max_values - 7) / 3) = 33,331, as docs/scenario-format.md states.
+  constexpr std::size_t documented = 33'331;
+  static_assert((scenario_max_values - 7) / 3 == documented);
+  EXPECT_EQ(parse_scenario(route_of(documented), "route.yaml").scenario.path.waypoints.points.size(), documented);
+  const ScenarioError e = error_of(route_of(documented + 1));
+  EXPECT_NE(std::string(e.what()).find("more than 100000 values"), std::string::npos) << e.what();
+}
+
 }  // namespace
 }  // namespace trackline::io

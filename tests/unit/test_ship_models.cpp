@@ -597,29 +597,51 @@ TEST(ShipModels, StepBounds) {
 // ---- validation --------------------------------------------------------------------------
 
 TEST(ShipModels, ValidationNamesTheKey) {
+  // The key as a scenario spells it (issue 21 item 6: vessel.rudder_time_constant and
+  // vessel.shaft_speed, which do not exist, were named).
   const auto expect_error = [](auto construct, const std::string& key) {
     try {
       construct();
       ADD_FAILURE() << "no error for " << key;
     } catch (const ParameterError& e) {
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_EQ(e.where(), key) << e.what();
+      EXPECT_TRUE(std::string(e.what()).starts_with(key + " = ")) << e.what();
     }
   };
   MarinerParams m;
   m.speed = -1.0;
-  expect_error([&] { Mariner{m}; }, "vessel.speed");
+  expect_error([&] { Mariner{m}; }, "vessel.mariner.speed");
   m = {};
   m.max_rudder = 2.0;
-  expect_error([&] { Mariner{m}; }, "vessel.max_rudder");
+  expect_error([&] { Mariner{m}; }, "vessel.mariner.max_rudder");
   m = {};
   m.rudder_time_constant = std::nan("");
-  expect_error([&] { Mariner{m}; }, "vessel.rudder_time_constant");
+  expect_error([&] { Mariner{m}; }, "vessel.mariner.rudder_time_constant");
   ContainerParams c;
   c.shaft_speed = 200.0;
-  expect_error([&] { Container{c}; }, "vessel.shaft_speed");
+  expect_error([&] { Container{c}; }, "vessel.container.shaft_speed");
+  c = {};
+  c.shaft_speed = 0.001;
+  expect_error([&] { Container{c}; }, "vessel.container.shaft_speed");  // no straight-running speed
   c = {};
   c.max_rudder_rate = 0.0;
-  expect_error([&] { Container{c}; }, "vessel.max_rudder_rate");
+  expect_error([&] { Container{c}; }, "vessel.container.max_rudder_rate");
+}
+
+TEST(ShipModels, StepBoundsNameTheShipsKeys) {
+  // The mode text names the key whose value sets it: the scenario reader blames that key when
+  // it was given after simulation.step (a key that does not exist was never blamed).
+  MarinerParams m;
+  m.rudder_time_constant = 1e-3;
+  EXPECT_NE(std::string(Mariner::step_bound(m).mode).find("(vessel.mariner.rudder_time_constant)"), std::string::npos)
+      << Mariner::step_bound(m).mode;
+  ContainerParams c;
+  c.rudder_time_constant = 1e-3;
+  EXPECT_NE(std::string(Container::step_bound(c).mode).find("(vessel.container.rudder_time_constant)"),
+            std::string::npos)
+      << Container::step_bound(c).mode;
+  EXPECT_NE(std::string(Mariner::step_bound(MarinerParams{}).mode).find("vessel.mariner."), std::string::npos)
+      << Mariner::step_bound(MarinerParams{}).mode;
 }
 
 }  // namespace

@@ -56,7 +56,8 @@ struct MatValue {
   [[nodiscard]] static MatValue scalar(double value);
   /// An n-by-1 double column.
   [[nodiscard]] static MatValue column(std::vector<double> values);
-  /// A char row (UTF-8 text as written; ASCII reads back the same in MATLAB and Octave).
+  /// A char row: `value` is UTF-8 and the file holds it as MATLAB's char, UTF-16 code units
+  /// (`mat_char_units`), so any text reads back the same in MATLAB, Octave and libmatio.
   [[nodiscard]] static MatValue string(std::string value);
   /// An n-by-1 cell column of char rows.
   [[nodiscard]] static MatValue strings(std::vector<std::string> values);
@@ -79,6 +80,11 @@ struct MatField {
 /// front of a name that does not start with a letter, it is cut to 63 characters (MATLAB's
 /// namelengthmax), and a MATLAB or Octave keyword gets a trailing '_' ("case" -> "case_").
 [[nodiscard]] std::string mat_name(std::string_view name);
+
+/// The UTF-16 code units of UTF-8 `text`, as a MAT file's char row holds them (MATLAB's
+/// char is a UTF-16 code unit: "😀" is a 1-by-2 char of a surrogate pair). Each byte that is
+/// not part of valid UTF-8 becomes U+FFFD, the replacement character.
+[[nodiscard]] std::u16string mat_char_units(std::string_view text);
 
 /// The header text of every MAT file trackline writes: no date, so the bytes are
 /// reproducible (MATLAB shows it as the file's description).
