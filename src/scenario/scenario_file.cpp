@@ -640,7 +640,11 @@ Access<S> locate(const SectionField<S, T>& field, const KeyPath& key, std::size_
 template <class S, class T>
 Access<S> locate(const CoordinatesField<S, T>&, const KeyPath&, std::size_t, const std::string& path, const S&,
                  const Origin& origin) {
-  fail(origin, path, "is a point or a list of points, which --set and sweeps do not vary: edit the file");
+  // --set and a sweep's `set` replace the whole value (or one point, path.points[1]); only a
+  // grid or draws, which vary one number, cannot reach a coordinate.
+  fail(origin, path,
+       "is a point or a list of points, which a sweep's grid and draws do not vary: give it whole in the sweep's "
+       "set (or with --set)");
 }
 
 template <class S, class T>

@@ -51,3 +51,12 @@ if(TRACKLINE_TEXT_GNUPLOT)
     ARGS manoeuvre zigzag ${F}/short.yaml --set name=my_route_v2 --set disturbance.sine=[] --duration 60 --out out
     FILE_HAS "out/zigzag.svg=my_route_v2: zig-zag")
 endif()
+
+# ---- the docs' waypoints: set by --set and a sweep's set, not by a grid ---------------------
+trackline_cli_test(text_points_set_one_point CODE 0
+  ARGS check ${S}/route-lawn-mower.yaml --set "path.points[1]=[600, 0]"
+  STDOUT_HAS "points: [[0, 0], [600, 0], [600, 150]")
+trackline_cli_test(text_points_grid_refused CODE 65
+  ARGS sweep ${F}/sweep_points_grid.yaml --out out
+  STDERR_HAS "sweep_points_grid.yaml:6:3: grid.path.points: is a point or a list of points, which a sweep's grid and draws do not vary: give it whole in the sweep's set (or with --set)"
+  ABSENT out)
