@@ -477,7 +477,11 @@ TEST(MatFile, ScipyReadsNonAsciiTextBack) {
                                          "assert d['name'][0] == e, repr(d['name'])\n"
                                          "assert d['names'][0, 0][0] == e, repr(d['names'])\n"
                                          "assert d['names'][1, 0][0] == '\\u03c8', repr(d['names'])\n"
-                                         "assert d['summary']['scenario'][0, 0][0] == e, repr(d['summary'])\n";
+                                         "assert d['summary']['scenario'][0, 0][0] == e, repr(d['summary'])\n"
+                                         "# Character by character, as MATLAB holds it: no trailing NUL\n"
+                                         "# or other byte from beyond the text (strings drop those).\n"
+                                         "c = scipy.io.loadmat(sys.argv[1], chars_as_strings=False)['name']\n"
+                                         "assert c.shape == (1, len(e)) and ''.join(c[0]) == e, repr(c)\n";
   const std::string command = python.string() + " " + io::shell_word((dir.path / "read.py").string()) + " " +
                               io::shell_word(file.string()) + " " + io::shell_word((dir.path / "expected.txt").string()) +
                               " > " + io::shell_word((dir.path / "scipy.log").string()) + " 2>&1";
