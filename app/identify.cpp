@@ -28,7 +28,7 @@ struct IdentifyOptions {
   std::string manoeuvre = "zigzag-10";
   std::string out = "out/identify";
   std::vector<std::string> overrides;
-  double sample_time = 0.0;  ///< when given: [s]
+  double sample_time = 0.0;        ///< when given: [s]
   bool sample_time_given = false;  ///< else every step
   double duration = 600.0;
 };
@@ -67,9 +67,9 @@ ExitCode run(const IdentifyOptions& options) {
   const double ratio = sample_time / h;
   if (!(sample_time > 0.0 && std::isfinite(ratio) && ratio >= 1.0 &&
         std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio))
-    throw CLI::ValidationError("--sample-time", format_number(sample_time) +
-                                                    " s must be a whole multiple >= 1 of simulation.step = " +
-                                                    format_number(h) + " s");
+    throw CLI::ValidationError("--sample-time",
+                               format_number(sample_time) +
+                                   " s must be a whole multiple >= 1 of simulation.step = " + format_number(h) + " s");
   ManoeuvreParams trial;
   trial.type = ManoeuvreType::zigzag;
   trial.rudder = (options.manoeuvre == "zigzag-20" ? 20.0 : 10.0) * degree;
@@ -141,10 +141,12 @@ Command add_identify(CLI::App& parent) {
   app->add_option("--manoeuvre", options->manoeuvre, "The zig-zag to fit: zigzag-10 (10/10) or zigzag-20 (20/20)")
       ->check(CLI::IsMember({"zigzag-10", "zigzag-20"}))
       ->capture_default_str();
-  CLI::Option* sample_time = app->add_option("--sample-time", options->sample_time,
-                  "Time between the samples the fit sees [s], a whole multiple of simulation.step; default: every step "
-                  "(the rudder then changes only at a sample, as the fit's zero-order hold assumes)")
-      ->type_name("S");
+  CLI::Option* sample_time =
+      app->add_option(
+             "--sample-time", options->sample_time,
+             "Time between the samples the fit sees [s], a whole multiple of simulation.step; default: every step "
+             "(the rudder then changes only at a sample, as the fit's zero-order hold assumes)")
+          ->type_name("S");
   app->add_option("--duration", options->duration, "Simulated time of the zig-zag [s]")
       ->type_name("S")
       ->capture_default_str();

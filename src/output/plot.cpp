@@ -259,7 +259,8 @@ do for [pass = 1:2] {
   s += "  set xrange [0:1]; set yrange [0:1]\n";
   s += "  set key center center horizontal maxrows 1 box samplen 5 spacing 1.2 width -2\n  plot";
   for (std::size_t i = 0; i < figure.curves.size(); ++i)
-    s += (i == 0 ? " " : ", ") + std::string("NaN with lines lt ") + std::to_string(i + 1) + " title " + user_text(figure.curves[i].title);
+    s += (i == 0 ? " " : ", ") + std::string("NaN with lines lt ") + std::to_string(i + 1) + " title " +
+         user_text(figure.curves[i].title);
   s += ", NaN with lines ls 100 title 'track line y = 0'\n";
   s += R"(  unset multiplot
   set border; set tics; set grid; set yrange [*:*]

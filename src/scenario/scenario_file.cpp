@@ -406,8 +406,10 @@ std::string quote(std::string_view text) {
     } else if (byte == 0xE2 && next(1) == 0x80 && (next(2) == 0xA8 || next(2) == 0xA9)) {
       quoted += next(2) == 0xA8 ? "\\u2028" : "\\u2029";
       i += 2;
-    } else if ((byte == 0xE2 && next(1) == 0x80 && (next(2) == 0x8E || next(2) == 0x8F || (next(2) >= 0xAA && next(2) <= 0xAE))) ||
-               (byte == 0xE2 && next(1) == 0x81 && next(2) >= 0xA6 && next(2) <= 0xA9) || (byte == 0xD8 && next(1) == 0x9C)) {
+    } else if ((byte == 0xE2 && next(1) == 0x80 &&
+                (next(2) == 0x8E || next(2) == 0x8F || (next(2) >= 0xAA && next(2) <= 0xAE))) ||
+               (byte == 0xE2 && next(1) == 0x81 && next(2) >= 0xA6 && next(2) <= 0xA9) ||
+               (byte == 0xD8 && next(1) == 0x9C)) {
       // A bidirectional formatting character (U+200E-200F, U+202A-202E, U+2066-2069, U+061C):
       // a terminal showing `check` would reorder what follows it. YAML reads \uHHHH back.
       const unsigned code = byte == 0xD8 ? 0x061Cu : 0x2000u | (next(1) & 0x3Fu) << 6 | (next(2) & 0x3Fu);

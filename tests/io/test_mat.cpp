@@ -74,8 +74,8 @@ std::vector<double> doubles(const matvar_t* v) {
 /// The UTF-16 code units of a char row as written (MAT_T_UTF16, the dimensions counting
 /// code units); empty (and a test failure) for anything else.
 std::u16string char_units(const matvar_t* v) {
-  if (v == nullptr || v->class_type != MAT_C_CHAR || v->rank != 2 || v->dims[0] != 1 ||
-      v->data_type != MAT_T_UTF16 || v->nbytes != 2 * v->dims[1]) {
+  if (v == nullptr || v->class_type != MAT_C_CHAR || v->rank != 2 || v->dims[0] != 1 || v->data_type != MAT_T_UTF16 ||
+      v->nbytes != 2 * v->dims[1]) {
     ADD_FAILURE() << "not a UTF-16 char row";
     return {};
   }
@@ -483,8 +483,9 @@ TEST(MatFile, ScipyReadsNonAsciiTextBack) {
                                          "c = scipy.io.loadmat(sys.argv[1], chars_as_strings=False)['name']\n"
                                          "assert c.shape == (1, len(e)) and ''.join(c[0]) == e, repr(c)\n";
   const std::string command = python.string() + " " + io::shell_word((dir.path / "read.py").string()) + " " +
-                              io::shell_word(file.string()) + " " + io::shell_word((dir.path / "expected.txt").string()) +
-                              " > " + io::shell_word((dir.path / "scipy.log").string()) + " 2>&1";
+                              io::shell_word(file.string()) + " " +
+                              io::shell_word((dir.path / "expected.txt").string()) + " > " +
+                              io::shell_word((dir.path / "scipy.log").string()) + " 2>&1";
   const int status = std::system(command.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << read_whole(dir.path / "scipy.log");
 }
