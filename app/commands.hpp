@@ -121,6 +121,10 @@ void add_run_mat(io::OutputBatch& batch, const std::filesystem::path& file, cons
 /// Adds the repeatable `--set key.path=value` option.
 void add_set_option(CLI::App& command, std::vector<std::string>& overrides);
 
+/// A check for a numeric option: a finite number, so that `nan` or `inf` is a usage error
+/// (exit 64) rather than read as "not given" (`--rudder nan` ran the 35 degree default).
+[[nodiscard]] CLI::Validator finite_number();
+
 /// Reads and validates a scenario with `--set` overrides, and prints the parser's notes
 /// and warnings to stderr.
 /// @throws io::InputError, io::ScenarioError, ParameterError.
@@ -151,6 +155,13 @@ void record_scenario(io::Json& manifest, const Scenario& scenario, const io::Jso
 /// @throws io::InputError if it cannot be read; io::ScenarioError naming the file and key if
 /// it is not a manifest or one of another command.
 [[nodiscard]] io::Json read_manifest(const std::string& file, std::string_view command);
+
+/// After a replay's outputs are committed to `dir`: says on stderr whether each file is
+/// byte-identical to the one the --from manifest recorded (SHA-256 of the new outputs, read
+/// back from dir/manifest.json, against the recorded ones), naming those that differ or are
+/// new or missing. Does nothing when the command was not a replay. The recorded manifest is
+/// data: its paths are only compared as text, never opened.
+void report_replay(const std::filesystem::path& dir);
 
 /// The string, flag or object a --from manifest holds at `key_path` (its last component
 /// looked up in `object`; the whole path names it in messages).

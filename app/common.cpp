@@ -1,4 +1,7 @@
+#include <cmath>
 #include <iostream>
+#include <limits>
+#include <string>
 
 #include "commands.hpp"
 #include "trackline/output/report.hpp"
@@ -13,6 +16,21 @@ void add_set_option(CLI::App& command, std::vector<std::string>& overrides) {
                   "(e.g. --set vessel.T=0.4 --set disturbance.constant=0.01). Repeatable.")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        double value = std::numeric_limits<double>::quiet_NaN();
+        try {
+          std::size_t used = 0;
+          value = std::stod(text, &used);
+          if (used != text.size()) value = std::numeric_limits<double>::quiet_NaN();
+        } catch (const std::exception&) {
+        }
+        return std::isfinite(value) ? std::string() : "must be a finite number, not '" + text + "'";
+      },
+      "", "finite number");
 }
 
 Scenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides, ScenarioUse use) {

@@ -239,6 +239,7 @@ ExitCode compare(const CompareOptions& given) {
   const bool rendered = formats.csv && add_route_figures(batch, dir, base, curves, extent, options.no_figures);
   io::add_manifest(batch, dir, std::move(setup.manifest));
   batch.commit();
+  report_replay(dir);
 
   std::cout << table;
   std::cout << "wrote " << shown(dir) << "/{comparison.md,results.json" << (formats.mat ? ",results.mat" : "")

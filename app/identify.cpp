@@ -139,9 +139,11 @@ Command add_identify(CLI::App& parent) {
   app->add_option("--sample-time", options->sample_time,
                   "Time between the samples the fit sees [s], a whole multiple of simulation.step; default: every step "
                   "(the rudder then changes only at a sample, as the fit's zero-order hold assumes)")
-      ->type_name("S");
+      ->type_name("S")
+      ->check(finite_number());
   app->add_option("--duration", options->duration, "Simulated time of the zig-zag [s]")
       ->type_name("S")
+      ->check(finite_number())
       ->capture_default_str();
   app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
   add_set_option(*app, options->overrides);

@@ -3,7 +3,9 @@
 /// the standard manoeuvring trials (IMO MSC.137(76)) on the scenario's vessel; writes the
 /// trajectory, the indices and the trial's figures, and prints the indices as a table.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -48,6 +50,23 @@ ManoeuvreParams trial_params(const ManoeuvreOptions& o) {
   p.execute_time = o.execute_time;
   p.duration = std::isnan(o.duration) ? (zigzag ? 600.0 : 1200.0) : o.duration;
   return p;
+}
+
+/// The tightest bound on the rudder angle of a trial and the key that sets it.
+struct RudderClamp {
+  double limit = std::numeric_limits<double>::infinity();  ///< [rad]
+  std::string key;
+};
+
+RudderClamp rudder_clamp(const Scenario& scenario) {
+  RudderClamp clamp{scenario.rudder.max_angle, "rudder.max_angle"};
+  const auto tighten = [&](double limit, const char* key) {
+    if (limit < clamp.limit) clamp = {limit, key};
+  };
+  if (scenario.vessel.type == VesselType::mariner) tighten(scenario.vessel.mariner.max_rudder, "vessel.mariner.max_rudder");
+  if (scenario.vessel.type == VesselType::container)
+    tighten(scenario.vessel.container.max_rudder, "vessel.container.max_rudder");
+  return clamp;
 }
 
 /// A number or JSON null for NaN (an index the trial never reached).
@@ -127,6 +146,18 @@ ExitCode run(const ManoeuvreOptions& options) {
   json["vessel"] = std::string(to_string(scenario.vessel.type));
   json["manoeuvre"] = std::string(to_string(params.type));
   json["rudder_deg"] = params.rudder / degree;
+  // A command beyond the rudder's limit runs clamped (the servo's own or rudder.max_angle):
+  // the trial is then one at the angle reached, recorded and warned about.
+  const RudderClamp clamp = rudder_clamp(scenario);
+  if (std::abs(params.rudder) > clamp.limit) {
+    double reached = 0.0;
+    for (const ManoeuvreSample& sample : result.samples) reached = std::max(reached, std::abs(sample.rudder_angle));
+    json["rudder_reached_deg"] = std::copysign(reached, params.rudder) / degree;
+    print_diagnostic("warning: --rudder " + format_number(std::abs(params.rudder) / degree) +
+                     "° is beyond the rudder limit of " + format_number(clamp.limit / degree) + "° (" + clamp.key +
+                     "): the trial ran clamped and reached " + io::format_short(reached / degree, 4) +
+                     "° (manoeuvre.json: rudder_reached_deg)");
+  }
   if (params.type == ManoeuvreType::zigzag) json["heading_change_deg"] = params.heading_change / degree;
   json["execute_time_s"] = params.execute_time;
   json["duration_s"] = params.duration;
@@ -202,14 +233,18 @@ Command add_manoeuvre(CLI::App& parent) {
       ->check(CLI::IsMember({"turning-circle", "zigzag"}));
   app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
   app->add_option("--rudder", options->rudder_deg, "Rudder angle [deg]: 35 for the turning circle, 10 for the zig-zag")
-      ->type_name("DEG");
+      ->type_name("DEG")
+      ->check(finite_number());
   app->add_option("--heading", options->heading_deg, "Zig-zag heading change that reverses the rudder [deg] (= --rudder)")
-      ->type_name("DEG");
+      ->type_name("DEG")
+      ->check(finite_number());
   app->add_option("--execute-at", options->execute_time, "Time of the rudder execute [s]")
       ->type_name("S")
+      ->check(finite_number())
       ->capture_default_str();
   app->add_option("--duration", options->duration, "Simulated time [s]: 1200 for the turning circle, 600 for the zig-zag")
-      ->type_name("S");
+      ->type_name("S")
+      ->check(finite_number());
   app->add_option("--out", options->out, "Output directory, created if missing (default out/TRIAL)")->type_name("DIR");
   add_set_option(*app, options->overrides);
   app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");

@@ -5,9 +5,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -51,6 +54,64 @@ void collect_seeds(const YAML::Node& node, const std::string& path, io::Json& se
 
 [[noreturn]] void bad_manifest(const std::string& file, const std::string& key, const std::string& problem) {
   throw io::ScenarioError(file, 0, 0, key, problem);
+}
+
+/// What a --from manifest recorded of its outputs: path -> SHA-256, for report_replay. One
+/// command runs per process, so one replay.
+struct ReplayRecord {
+  bool active = false;
+  std::string file;                          ///< the manifest replayed, for messages
+  std::map<std::string, std::string> files;  ///< its "files": path -> sha256
+  std::string unusable;                      ///< why its file list cannot be compared, if it cannot
+};
+
+ReplayRecord& replay_record() {
+  static ReplayRecord record;
+  return record;
+}
+
+bool is_sha256_hex(const std::string& text) {
+  return text.size() == 64 && std::all_of(text.begin(), text.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+         });
+}
+
+/// The "files" list of a manifest (trackline's format: objects with a string path and a
+/// SHA-256 in hex) as path -> sha256; nullopt, with `why`, when it is anything else.
+std::optional<std::map<std::string, std::string>> recorded_files(const io::Json& manifest, std::string& why) {
+  const auto list = manifest.find("files");
+  if (list == manifest.end() || !list->is_array()) {
+    why = "it has no list of files";
+    return std::nullopt;
+  }
+  std::map<std::string, std::string> files;
+  for (const io::Json& entry : *list) {
+    if (!(entry.is_object() && entry.contains("path") && entry.at("path").is_string() && entry.contains("sha256") &&
+          entry.at("sha256").is_string() && is_sha256_hex(entry.at("sha256").get<std::string>()))) {
+      why = "an entry of its list of files is not {path, bytes, sha256}";
+      return std::nullopt;
+    }
+    if (!files.emplace(entry.at("path").get<std::string>(), entry.at("sha256").get<std::string>()).second) {
+      why = "its list of files names a path twice";
+      return std::nullopt;
+    }
+  }
+  return files;
+}
+
+/// Warns when the manifest was written by another trackline version or revision: a replay
+/// then need not give the same bytes.
+void check_recorded_version(const io::Json& manifest, const std::string& file) {
+  std::string recorded_version = "unknown", recorded_revision = "unknown";
+  if (const auto t = manifest.find("trackline"); t != manifest.end() && t->is_object()) {
+    if (t->contains("version") && t->at("version").is_string()) recorded_version = t->at("version").get<std::string>();
+    if (t->contains("revision") && t->at("revision").is_string())
+      recorded_revision = t->at("revision").get<std::string>();
+  }
+  if (recorded_version != version || recorded_revision != build_revision())
+    print_diagnostic("warning: " + file + " was written by trackline " + recorded_version + " (revision " +
+                     recorded_revision + "); this is trackline " + std::string(version) + " (revision " +
+                     std::string(build_revision()) + "): the replay's outputs may differ");
 }
 
 }  // namespace
@@ -113,7 +174,57 @@ io::Json read_manifest(const std::string& file, std::string_view command) {
   if (recorded != command)
     bad_manifest(file, "command", "the manifest of a '" + recorded + "', not of a '" + std::string(command) +
                                       "': replay it with trackline " + recorded + " --from");
+  check_recorded_version(manifest, file);
+  ReplayRecord& replay = replay_record();
+  replay.active = true;
+  replay.file = file;
+  if (auto files = recorded_files(manifest, replay.unusable)) replay.files = std::move(*files);
   return manifest;
+}
+
+void report_replay(const fs::path& dir) {
+  const ReplayRecord& replay = replay_record();
+  if (!replay.active) return;
+  if (!replay.unusable.empty()) {
+    print_diagnostic("warning: replay: cannot compare the outputs with " + replay.file + ": " + replay.unusable);
+    return;
+  }
+  // The manifest just committed is trackline's own, read back through the bounded reader.
+  std::string why;
+  std::optional<std::map<std::string, std::string>> written;
+  try {
+    written = recorded_files(io::detail::read_json_file(dir / "manifest.json", "manifest", io::detail::manifest_json_limits), why);
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  if (!written) {
+    print_diagnostic("warning: replay: cannot read back " + (dir / "manifest.json").string() + ": " + why);
+    return;
+  }
+  std::vector<std::string> differ;
+  for (const auto& [path, sha256] : *written) {
+    const auto it = replay.files.find(path);
+    if (it == replay.files.end())
+      differ.push_back(path + " (not recorded)");
+    else if (it->second != sha256)
+      differ.push_back(path);
+  }
+  std::size_t total = written->size();
+  for (const auto& [path, sha256] : replay.files)
+    if (!written->contains(path)) {
+      differ.push_back(path + " (recorded, not written)");
+      ++total;
+    }
+  if (differ.empty()) {
+    print_diagnostic("replay: all " + std::to_string(written->size()) + " files are identical to those " + replay.file +
+                     " recorded (SHA-256)");
+    return;
+  }
+  std::string list;
+  for (const std::string& name : differ) list += (list.empty() ? "" : ", ") + name;
+  print_diagnostic("warning: replay: " + std::to_string(differ.size()) + " of " + std::to_string(total) +
+                   " files differ from those " +
+                   replay.file + " recorded (SHA-256): " + list);
 }
 
 namespace {

@@ -172,6 +172,7 @@ ExitCode run(const RunOptions& given) {
                         extent, options.no_figures || failed || !trajectory_stream.good());
   io::add_manifest(batch, dir, std::move(setup.manifest));
   batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
+  report_replay(dir);
 
   std::cout << io::summary_text(scenario, result);
   std::cout << "wrote " << (formats.csv ? shown(dir / "trajectory.csv") + ", " : "") << shown(dir / "summary.json")

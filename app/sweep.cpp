@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -109,6 +110,31 @@ SweepSetup set_up(const SweepOptions& given) {
   return setup;
 }
 
+/// The scenario warnings the cases' values brought (`run` prints them for one scenario): once
+/// per key path, with the number of runs, the first case's text as the example, and where the
+/// cases are listed (summary.json, "warnings"). 200 draws that "look like degrees" were silent.
+void report_case_warnings(const io::SweepSpec& spec, const std::vector<io::CaseRow>& rows) {
+  std::map<std::string, std::pair<std::size_t, const io::CaseRow*>> warned;  // key -> runs, first row
+  for (const io::CaseRow& row : rows)
+    for (const std::string& key : row.warnings) {
+      auto& [runs, first] = warned[key];
+      if (runs++ == 0) first = &row;
+    }
+  for (const auto& [key, counted] : warned) {
+    const auto& [runs, first] = counted;
+    std::string example;
+    try {
+      const io::LoadedScenario loaded = spec.case_scenario(first->case_index, first->controller);
+      for (std::size_t w = 0; w < loaded.warning_keys.size(); ++w)
+        if (loaded.warning_keys[w] == key) example = loaded.warnings[w];
+    } catch (const std::exception&) {
+    }
+    print_diagnostic("warning: " + key + ": a scenario warning in " + std::to_string(runs) + " of " +
+                     std::to_string(rows.size()) + " runs (summary.json \"warnings\" lists the cases)" +
+                     (example.empty() ? "" : "; case " + std::to_string(first->case_index) + ": " + example));
+  }
+}
+
 ExitCode sweep(const SweepOptions& given) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -131,6 +157,7 @@ ExitCode sweep(const SweepOptions& given) {
   if (terminal) progress = draw_progress;
   const std::vector<io::CaseRow> rows = io::run_sweep(spec, shard, options.jobs, progress);
   if (terminal) std::cerr << '\n';
+  report_case_warnings(spec, rows);
   const double seconds = std::chrono::duration<double>(clock::now() - start).count();
   // Printed after the commit, with the table (report_sweep_result).
   const std::string heading = "simulated " + std::to_string(rows.size()) + " runs on " + std::to_string(options.jobs) +
@@ -160,6 +187,7 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   no_figures = no_figures || !formats.csv;
   const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
   const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot, std::move(manifest), formats);
+  report_replay(dir);
 
   std::cout << heading;
   const io::Json& summary = outputs.summary;

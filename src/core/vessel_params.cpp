@@ -32,6 +32,10 @@ void NomotoParams::validate(const char* where) const {
     throw_parameter_error(prefix + "alpha", alpha,
                           "must be <= 1e4 s^2: the cubic term's local yaw pole (1 + 3 alpha r^2)/T then outruns RK4 at "
                           "the usual steps (alpha = 1e10 became non-finite at t = 4.4 s with h = 0.01 s)");
+  if (!(speed >= min_vessel_speed))
+    throw_parameter_error(prefix + "speed", speed,
+                          "must be >= 1e-3 m/s (1 mm/s, below any vessel's steerage way): the path kinematics scale "
+                          "with the speed, so a slower vessel does not move and a run from the line reads as converged");
   if (!(std::abs(b) >= min_rudder_effectiveness && std::abs(b) <= max_rudder_effectiveness))
     throw_parameter_error(prefix + "K", K,
                           "gives a rudder effectiveness |K/T| = " + format_number(std::abs(b)) + " 1/s^2 (with T = " +

@@ -14,6 +14,9 @@ void CirclePathParams::validate(const char* where) const {
                                    ") must be finite");
   }
   check_fields(*this, where);
+  // A subnormal radius passes > 0 but its curvature 1/R is infinite (1e-310 failed at run time).
+  if (!std::isfinite(1.0 / radius))
+    throw_parameter_error(std::string(where) + ".radius", radius, "must be large enough that the curvature 1/R is finite");
 }
 
 CirclePath::CirclePath(const CirclePathParams& params)

@@ -66,16 +66,26 @@ void WaypointRoutePath::validate(const char* where) const {
   }
   check_fields(*this, where);
   if (turn_radius == 0.0) {
-    for (std::size_t k = 0; k + 2 < n; ++k) {
+    // Every leg, the last too when there is a switch before it: the vessel reaches the last
+    // leg up to R_s before its start, so an R_s not shorter than the last leg puts it past the
+    // end normal at once and the route "ended" short of the last waypoint.
+    for (std::size_t k = 0; k + 1 < n && n > 2; ++k) {
       const double length = leg_length(points[k], points[k + 1]);
       if (!(switch_radius < length))
         throw ParameterError(base + ".switch_radius",
                              base + ".switch_radius = " + format_number(switch_radius) + " must be < the length " +
                                  format_number(length) + " of leg " + std::to_string(k) + " (" + point_name(base, k) +
-                                 " to " + point_name(base, k + 1) + "), which the route leaves");
+                                 " to " + point_name(base, k + 1) + ")" +
+                                 (k + 2 < n ? ", which the route leaves"
+                                            : ", the last: the vessel reaches it up to switch_radius before its start, "
+                                              "and the route ends when it passes the normal through its end"));
     }
     return;
   }
+  // A subnormal radius fits every leg but its curvature 1/rho is infinite.
+  if (!std::isfinite(1.0 / turn_radius))
+    throw_parameter_error(base + ".turn_radius", turn_radius,
+                          "must be 0 or large enough that the fillets' curvature 1/rho is finite");
   double t_start = 0.0;  // tangent length at the start of leg k (0 at points[0])
   for (std::size_t k = 0; k + 1 < n; ++k) {
     double t_end = 0.0;  // ... and at its end (0 at the last point)

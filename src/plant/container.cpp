@@ -136,6 +136,10 @@ void ContainerParams::validate(const char* where) const {
   if (start_speed != 0.0 && !(start_speed >= 1.0 && start_speed <= 15.0))
     throw_parameter_error(prefix + "start_speed", start_speed,
                           "must be 0 (the shaft's steady speed) or in [1, 15] m/s");
+  // Here, not only in the constructor, so that `check` refuses what `run` does, at the key's
+  // place: a shaft too slow for the propeller model (0.001 rpm) has no straight-running speed.
+  if (!std::isfinite(Container::steady_speed_of(*this)))
+    throw_parameter_error(prefix + "shaft_speed", shaft_speed, "gives no straight-running speed");
 }
 
 Container::Container(const ContainerParams& params, Unchecked) noexcept

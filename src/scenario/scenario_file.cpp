@@ -1027,7 +1027,10 @@ LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
   std::map<std::string, std::string> warnings = state_->parse.warnings;
   wrap_initial_heading(state_->parse, state_->file, loaded.scenario, warnings);
   validate(state_->parse, loaded.scenario, state_->file, use);
-  for (auto& [path, warning] : warnings) loaded.warnings.push_back(std::move(warning));
+  for (auto& [path, warning] : warnings) {
+    loaded.warnings.push_back(std::move(warning));
+    loaded.warning_keys.push_back(path);
+  }
   return loaded;
 }
 

@@ -30,6 +30,59 @@ std::string format_short(double value) {
   return std::string(buffer, result.ptr);
 }
 
+/// The vessel's speed at the start [m/s]: the Nomoto model's U_n, the Mariner's speed, the
+/// container's start speed or the steady speed of its shaft.
+double start_speed(const VesselParams& vessel) {
+  switch (vessel.type) {
+    case VesselType::mariner: return vessel.mariner.speed;
+    case VesselType::container:
+      return vessel.container.start_speed > 0.0 ? vessel.container.start_speed
+                                                 : Container::steady_speed_of(vessel.container);
+    default: return vessel.nomoto.speed;
+  }
+}
+
+/// Far from the origin a step's increment U h falls below the coordinates' resolution
+/// |c| 2^-52: at 1e15 m the vessel never moved (and "converged" with ITAE 0), at 1e13 m the
+/// route's end was off by 1.5 %. The increment must be at least 2^20 units in the last place
+/// of the largest coordinate (U h >= |c| 2^-32), so that each step's rounding is below 1e-6
+/// of the step. The coordinates are those of the scenario: the start and the path's points.
+void validate_position_resolution(const Scenario& scenario) {
+  std::string key = "initial.x";
+  double largest = std::abs(scenario.initial.x);
+  const auto consider = [&](const std::string& name, double value) {
+    if (std::abs(value) > largest) {
+      largest = std::abs(value);
+      key = name;
+    }
+  };
+  consider("initial.y", scenario.initial.y);
+  const PathParams& path = scenario.path;
+  switch (path.type) {
+    case PathType::waypoints:
+      for (std::size_t i = 0; i < path.waypoints.points.size(); ++i)
+        for (const double c : path.waypoints.points[i]) consider("path.points[" + std::to_string(i) + "]", c);
+      break;
+    case PathType::circle:
+      for (const double c : path.circle.center) consider("path.center", std::abs(c) + path.circle.radius);
+      break;
+    default:
+      consider("path.x0", path.line.x0);
+      consider("path.y0", path.line.y0);
+      break;
+  }
+  const double increment = start_speed(scenario.vessel) * scenario.simulation.step;
+  const double resolution = std::ldexp(largest, -52);
+  if (!(increment >= std::ldexp(resolution, min_step_increment_ulps_log2)))
+    throw_parameter_error(key, largest,
+                          "is too far from the origin for the step: a step moves the vessel U h = " +
+                              format_short(increment) + " m, and a coordinate of this size resolves " +
+                              format_short(resolution) + " m (2^-52 of it); the step must be at least 2^20 times that, " +
+                              "so |coordinate| <= " + format_bound(std::ldexp(increment, 52 - min_step_increment_ulps_log2)) +
+                              " m here. Put the origin near the scenario (subtract a reference point from initial and "
+                              "path)");
+}
+
 }  // namespace
 
 StepBound SimulationParams::stability_bound(const NomotoParams& vessel) noexcept { return Nomoto::step_bound(vessel); }
@@ -136,6 +189,7 @@ void Scenario::validate(ScenarioUse use) const {
                                 " s");
   }
   validate_resolution();
+  validate_position_resolution(*this);
 }
 
 void Scenario::validate_resolution() const {

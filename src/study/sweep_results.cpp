@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "trackline/core/error.hpp"
@@ -178,6 +179,7 @@ Json rows_json(const SweepInfo& info, const std::vector<CaseRow>& rows) {
     r["metrics"] = std::move(metrics);
     r["steps"] = row.steps;
     r["reason"] = row.reason;
+    if (!row.warnings.empty()) r["warnings"] = row.warnings;  // absent when none: older rows stay byte for byte
     list.push_back(std::move(r));
   }
   Json j;
@@ -210,7 +212,18 @@ std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& f
     if (r >= max_rows)
       throw bad(at, "more rows than the " + std::to_string(info.cases) + " cases x " +
                         std::to_string(info.controllers.size()) + " controllers of its shard.json");
-    members(item, at, {"case", "controller", "values", "status", "metrics", "steps", "reason"});
+    std::vector<std::string> row_warnings;
+    if (item.is_object() && item.contains("warnings")) {
+      const Json& warnings = item["warnings"];
+      if (!warnings.is_array() || warnings.empty()) throw bad(at + ".warnings", "expected a non-empty list of key paths");
+      for (const Json& w : warnings) {
+        if (!w.is_string()) throw bad(at + ".warnings", "expected a list of key paths");
+        row_warnings.push_back(w.get<std::string>());
+      }
+      members(item, at, {"case", "controller", "values", "status", "metrics", "steps", "reason", "warnings"});
+    } else {
+      members(item, at, {"case", "controller", "values", "status", "metrics", "steps", "reason"});
+    }
     CaseRow row;
     if (!item["case"].is_number_unsigned()) throw bad(at + ".case", "expected a whole number >= 0");
     row.case_index = item["case"].get<std::size_t>();
@@ -249,6 +262,7 @@ std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& f
     row.steps = item["steps"].get<std::int64_t>();
     if (!item["reason"].is_string()) throw bad(at + ".reason", "expected a string");
     row.reason = item["reason"].get<std::string>();
+    row.warnings = std::move(row_warnings);
     if (failed(row.status) == row.reason.empty())
       throw bad(at + ".reason",
                 failed(row.status) ? "a failed case needs its reason" : "only a failed case has a reason");
@@ -296,6 +310,20 @@ Json sweep_summary(const SweepInfo& info, const std::vector<CaseRow>& rows) {
     controllers[std::string(to_string(controller))] = std::move(c);
   }
   j["controllers"] = std::move(controllers);
+  // The scenario warnings the cases' values brought, once per key path: how many runs had
+  // it and which cases (absent when none, so that a summary without warnings is unchanged).
+  std::map<std::string, std::pair<std::size_t, std::vector<std::size_t>>> warned;
+  for (const CaseRow& row : rows)
+    for (const std::string& key : row.warnings) {
+      auto& [runs, cases] = warned[key];
+      ++runs;
+      if (cases.empty() || cases.back() != row.case_index) cases.push_back(row.case_index);
+    }
+  if (!warned.empty()) {
+    Json warnings = Json::object();
+    for (auto& [key, counts] : warned) warnings[key] = {{"runs", counts.first}, {"cases", std::move(counts.second)}};
+    j["warnings"] = std::move(warnings);
+  }
   return j;
 }
 

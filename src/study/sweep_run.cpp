@@ -1,4 +1,5 @@
 // Running a sweep: one case with one controller, and all of them through parallel_for.
+#include <algorithm>
 #include <atomic>
 #include <limits>
 #include <stdexcept>
@@ -33,7 +34,12 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
   row.metrics.fill(std::numeric_limits<double>::quiet_NaN());
   RunResult result;
   try {
-    result = simulate(spec.case_scenario(index, controller).scenario);
+    const LoadedScenario loaded = spec.case_scenario(index, controller);
+    // The base's own warnings were printed once; a case's are those its values brought.
+    for (std::size_t w = 0; w < loaded.warnings.size(); ++w)
+      if (std::find(spec.warnings.begin(), spec.warnings.end(), loaded.warnings[w]) == spec.warnings.end())
+        row.warnings.push_back(loaded.warning_keys[w]);
+    result = simulate(loaded.scenario);
   } catch (const ScenarioError& e) {
     // The override that carried the value is in the message's file part; the key path and
     // the rule are what a reader of cases.csv needs.

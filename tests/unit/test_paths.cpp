@@ -158,6 +158,8 @@ TEST(CirclePath, ValidationNamesTheField) {
   expect_refused(with({{nan, 0.0}, 100.0, CircleDirection::ccw}), "path.center");
   expect_refused(with({{0.0, inf}, 100.0, CircleDirection::ccw}), "path.center");
   for (double r : {0.0, -1.0, inf, nan}) expect_refused(with({{0.0, 0.0}, r, CircleDirection::cw}), "path.radius");
+  // Subnormal: > 0, but the curvature 1/R is infinite (issue 21).
+  expect_refused(with({{0.0, 0.0}, 1e-310, CircleDirection::cw}), "path.radius", "1/R is finite");
   expect_refused(with({{0.0, 0.0}, 10.0, static_cast<CircleDirection>(7)}), "path.direction");
   expect_refused([] { CirclePath c(CirclePathParams{{0.0, 0.0}, -5.0, CircleDirection::ccw}); }, "path.radius");
   EXPECT_NO_THROW(CirclePathParams{}.validate());
@@ -475,13 +477,19 @@ TEST(WaypointRoute, ValidationNamesTheField) {
   expect_refused(with({{{inf, 0.0}, {1.0, 1.0}}, 0.0}), "path.points[0]");
   expect_refused(with({{{0.0, 0.0}, {1.0, 1.0}, {1.0, 1.0}}, 0.0}), "path.points[2]");
   expect_refused(route({{{0.0, 0.0}, {1.0, 1.0}, {1.0, 1.0}}, 0.0}), "path.points[2]");
-  // The switch radius: finite, >= 0, shorter than every leg that is left.
+  // The switch radius: finite, >= 0, shorter than every leg (the last too, with 3 points or more).
   const std::vector<Point> legs{{0.0, 0.0}, {100.0, 0.0}, {100.0, 40.0}, {130.0, 40.0}};  // 100, 40, 30 m
   for (double rs : {nan, -1.0, inf}) expect_refused(with({legs, rs}), "path.switch_radius");
   expect_refused(with({legs, 40.0}), "path.switch_radius", "path.points[1] to path.points[2]");
   expect_refused(route({legs, 45.0}), "path.switch_radius", "leg 1");
-  EXPECT_NO_THROW(with({legs, 39.9})());
-  EXPECT_NO_THROW(with({legs, 35.0})());  // longer than the last leg: that leg is never left
+  expect_refused(with({legs, 39.9}), "path.switch_radius", "leg 2");  // fits leg 1, not the last (30 m)
+  // Longer than the last leg: refused too (issue 21), the vessel would reach that leg
+  // already past the normal through its end and the route would "end" short of it.
+  expect_refused(with({legs, 35.0}), "path.switch_radius", "leg 2 (path.points[2] to path.points[3]), the last");
+  EXPECT_NO_THROW(with({legs, 29.9})());
+  EXPECT_NO_THROW(with({{{0.0, 0.0}, {10.0, 0.0}}, 50.0})());  // two points: no switch, unused
+  // A radius whose curvature 1/rho is infinite (1e-310 failed at run time).
+  expect_refused(with({legs, 0.0, 1e-310}), "path.turn_radius", "1/rho is finite");
   EXPECT_NO_THROW(with({legs, 0.0})());
   EXPECT_NO_THROW(with({legs, 500.0, 1.0})());  // unused with fillets
   // The turn radius: finite, >= 0; the fillets of a leg must fit on it.

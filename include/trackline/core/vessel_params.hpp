@@ -23,7 +23,7 @@ struct NomotoParams {
   /// Cubic (Norrbin) coefficient [s^2] (paper section 5): finite and >= 0. alpha < 0 is
   /// refused: r then escapes to infinity in finite time once r^2 > -1/alpha.
   double alpha = 0.001;
-  double speed = 5.0;  ///< resultant speed U_n [m/s] (paper Table 1): finite and > 0
+  double speed = 5.0;  ///< resultant speed U_n [m/s] (paper Table 1): finite and >= min_vessel_speed
 
   /// Rudder effectiveness b = K/T [1/s^2] (paper eq. 24).
   [[nodiscard]] constexpr double rudder_effectiveness() const noexcept { return K / T; }
@@ -47,6 +47,11 @@ inline constexpr double max_rudder_effectiveness = 1e6;
 /// at t = 4.4 s with h = 0.01 s, LOS-PID from alpha = 1e5). alpha r^2 = 1 at a tanker's
 /// 0.01 rad/s is alpha = 1e4: the cubic term already dominates there.
 inline constexpr double max_norrbin_coefficient = 1e4;
+/// The smallest supported speed U_n [m/s] (NomotoParams::validate), 1 mm/s: below any
+/// vessel's steerage way and any current. The path kinematics y_e' = U sin(psi_e) scale with U,
+/// so a vessel at 1e-300 m/s never moves: it "converged" with ITAE 0 from a start on the line,
+/// and the controllers' gains in k U_n vanish. Lower is a units mistake, not a vessel.
+inline constexpr double min_vessel_speed = 1e-3;
 
 /// NomotoParams' fields (core/fields.hpp): `vessel.K`, ... and `controller.model.K`, ...
 [[nodiscard]] constexpr auto fields(std::type_identity<NomotoParams>) noexcept {
@@ -76,7 +81,8 @@ inline constexpr double max_norrbin_coefficient = 1e4;
                                     .unit = "m/s",
                                     .range = Range::positive(),
                                     .doc = "resultant speed U_n",
-                                    .source = "paper Table 1"}),
+                                    .source = "paper Table 1",
+                                    .extra_rule = "; ≥ 1e-3 (1 mm/s: below it the vessel does not move)"}),
   };
 }
 

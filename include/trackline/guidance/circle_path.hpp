@@ -46,11 +46,11 @@ inline constexpr std::array all_circle_directions{CircleDirection::ccw, CircleDi
 /// Parameters of the circle with centre c and radius R, followed in `direction`.
 struct CirclePathParams {
   std::array<double, 2> center{0.0, 0.0};  ///< c = (north, east) [m], finite
-  double radius = 100.0;                   ///< R [m], finite and > 0
+  double radius = 100.0;                   ///< R [m], finite and > 0, 1/R finite
   CircleDirection direction = CircleDirection::ccw;  ///< d = +1 (ccw) or -1 (cw)
 
   /// Throws `ParameterError` naming `where`.center (either coordinate not finite),
-  /// `where`.radius (not finite or <= 0) or `where`.direction (not ccw or cw).
+  /// `where`.radius (not finite, <= 0, or 1/R not finite) or `where`.direction (not ccw or cw).
   void validate(const char* where = "path") const;
 };
 
@@ -64,7 +64,8 @@ struct CirclePathParams {
                                          .unit = "m",
                                          .range = Range::positive(),
                                          .doc = "radius R of the circle",
-                                         .source = "library"}),
+                                         .source = "library",
+                                         .extra_rule = "; 1/R finite"}),
       choice<all_circle_directions, &CirclePathParams::direction>(
           {.key = "direction",
            .doc = "ccw: tangent angle increasing (turning to starboard), cw: decreasing",

@@ -27,9 +27,11 @@ struct WaypointRoutePath {
   std::vector<std::array<double, 2>> points;
   /// R_s [m], finite and >= 0: without fillets, leg k is left when the vessel is within R_s
   /// of the normal through p_{k+1}, i.e. d_k - x_e <= R_s (0: on the normal itself). Must
-  /// be < d_k of every leg that is left (all but the last). Unused with fillets.
+  /// be < d_k of every leg when there are 3 points or more (the last leg too: the vessel
+  /// reaches it up to R_s before its start, and the route ends at its end's normal). Unused
+  /// with fillets.
   double switch_radius = 0.0;
-  /// rho [m], finite and >= 0: 0 = no fillets; > 0 joins the legs at each inner corner i by
+  /// rho [m], finite and >= 0 (and 1/rho finite): 0 = no fillets; > 0 joins the legs at each inner corner i by
   /// a circular arc of radius rho tangent to both, with tangent length
   /// t_i = rho tan(|delta_i| / 2) [m] (delta_i the turn at p_i). The tangent lengths at the
   /// two ends of a leg (0 at p_0 and p_{n-1}) must sum to at most its length, and no corner
@@ -38,9 +40,9 @@ struct WaypointRoutePath {
 
   /// Throws `ParameterError` naming `where`.points (fewer than 2), `where`.points[i] (not
   /// finite, equal to point i-1, or a 180-degree turn with fillets), `where`.switch_radius
-  /// (not finite, < 0, or not shorter than a leg that is left; the message names the leg) or
-  /// `where`.turn_radius (not finite, < 0, or the fillets at the ends of a leg overlap; the
-  /// message names the corners).
+  /// (not finite, < 0, or not shorter than a leg; the message names the leg) or
+  /// `where`.turn_radius (not finite, < 0, 1/rho not finite, or the fillets at the ends of a
+  /// leg overlap; the message names the corners).
   void validate(const char* where = "path") const;
 };
 
@@ -58,13 +60,13 @@ struct WaypointRoutePath {
                                                  .range = Range::nonnegative(),
                                                  .doc = "switch legs within this distance of the waypoint's normal",
                                                  .source = "library",
-                                                 .extra_rule = "; < every leg but the last, without fillets"}),
+                                                 .extra_rule = "; < every leg, without fillets"}),
       number<&WaypointRoutePath::turn_radius>({.key = "turn_radius",
                                                .unit = "m",
                                                .range = Range::nonnegative(),
                                                .doc = "radius of the fillet arcs at the corners, 0 for none",
                                                .source = "library",
-                                               .extra_rule = "; fillets of a leg must fit on it"}),
+                                               .extra_rule = "; fillets of a leg must fit on it, 1/ρ finite"}),
   };
 }
 

@@ -245,6 +245,12 @@ class Container {
 
   [[nodiscard]] const ContainerParams& params() const noexcept { return params_; }
 
+  /// The steady straight-running speed of `params`' shaft [m/s], NaN when it has none
+  /// (ContainerParams::validate refuses that); `params` need only be in their ranges.
+  [[nodiscard]] static double steady_speed_of(const Params& params) noexcept {
+    return Container(params, Unchecked{}).steady_speed();
+  }
+
   static constexpr std::size_t lateral_terms = 15;
 
  private:

@@ -80,6 +80,8 @@ struct LoadedScenario {
   /// Suspicious but valid, one line each in the ScenarioError format, e.g.
   /// "case.yaml:4:8: initial.psi: 90 looks like degrees; the unit is rad".
   std::vector<std::string> warnings;
+  /// The key path each warning is about, in the order of `warnings` (a sweep counts them by key).
+  std::vector<std::string> warning_keys;
 };
 
 /// Parses scenario text (docs/scenario-format.md). `file_name` is used in messages only.

@@ -102,9 +102,22 @@ template <Vessel V>
                                                                                               : std::ceil(steps));
 }
 
-/// The most switches of a path inside one step; a path that asks for more (a switching
-/// function that stays >= 0 after advance) is advanced no further in that step.
+/// The most switches inside one step of a switching path that does not say how many
+/// segments it has; a path that asks for more (a switching function that stays >= 0 after
+/// advance) is advanced no further in that step.
 inline constexpr int max_path_switches_per_step = 16;
+
+/// The most switches of `path` inside one step: as many as the switching rule asks, bounded
+/// by the segments it can still advance through (a route's segment_count() - 1), so that a
+/// step longer than many short legs leaves none of them behind (issue 21: a cap of 16 let
+/// 1 mm legs fall behind the vessel, which overshot the next corner by 65 m instead of 26 m).
+template <class P>
+[[nodiscard]] constexpr std::size_t max_switches_per_step(const P& path) noexcept {
+  if constexpr (requires { { path.segment_count() } -> std::convertible_to<std::size_t>; })
+    return path.segment_count() > 0 ? path.segment_count() - 1 : 0;
+  else
+    return static_cast<std::size_t>(max_path_switches_per_step);
+}
 
 /// Runs `controller` on `plant` from `initial` for `sim.steps()` steps of `sim.step`.
 /// `record(const Sample&)` is called at step 0 and then every `record_every` steps and at the
@@ -148,7 +161,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
   if constexpr (SwitchingPath<P>) {
     // A vessel that starts past a switching point starts on the segment it is on.
-    for (int i = 0; i < max_path_switches_per_step && path.switching_function(switching_pose(plant.vessel, initial)) >= 0.0; ++i) {
+    for (std::size_t i = 0; i < max_switches_per_step(path) && path.switching_function(switching_pose(plant.vessel, initial)) >= 0.0; ++i) {
       path.advance();
       ++result.path_switches;
     }
@@ -179,6 +192,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   constexpr double unlimited = std::numeric_limits<double>::infinity();
   // Read once: one predictable branch per step when off.
   const bool check = invariant_checks_enabled();
+  [[maybe_unused]] const std::size_t switch_bound = max_switches_per_step(path);
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
     // The environment at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
@@ -230,7 +244,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
       };
       State from_state = x;
       double from = 0.0;
-      for (int i = 0; i < max_path_switches_per_step; ++i) {
+      for (std::size_t i = 0; i < switch_bound; ++i) {
         if (!(path.switching_function(switching_pose(plant.vessel, next.vessel)) >= 0.0)) break;
         double inside = from;  // the switching function is < 0 here ...
         double outside = h;    // ... and >= 0 here

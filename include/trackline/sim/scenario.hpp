@@ -172,6 +172,11 @@ struct Scenario {
 /// limit (Scenario::validate refuses omega h >= this).
 inline constexpr double max_resolved_phase_per_step = std::numbers::pi;
 
+/// A step's increment U h must be at least 2^this units in the last place of the scenario's
+/// largest coordinate (|c| 2^-52), i.e. U h >= |c| 2^-32 (Scenario::validate): far from the
+/// origin the position no longer resolves the motion (docs/reliability.md section 19).
+inline constexpr int min_step_increment_ulps_log2 = 20;
+
 /// Scenario's fields (core/fields.hpp): the top level of a scenario file, in file order.
 /// `controller_model_from_vessel` is not a key: it records whether `controller.model` was given.
 [[nodiscard]] constexpr auto fields(std::type_identity<Scenario>) noexcept {
