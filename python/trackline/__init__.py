@@ -124,6 +124,7 @@ def _override_texts(overrides: Union[Mapping[str, Any], Iterable[str]]) -> list[
         for k in overrides:
             if not isinstance(k, str):
                 raise TypeError(f"override keys are 'key.path' strs, not {type(k).__name__} {k!r}")
+            _check_override_key(k)
         return [f"{k}={_flow(v)}" for k, v in overrides.items()]
     if isinstance(overrides, str):
         raise TypeError("overrides are a dict or a list of 'key.path=value' texts, not one string")
@@ -131,7 +132,23 @@ def _override_texts(overrides: Union[Mapping[str, Any], Iterable[str]]) -> list[
     for text in texts:
         if not isinstance(text, str):
             raise TypeError(f"an override text is a 'key.path=value' str, not {type(text).__name__}")
+        key, _, _ = text.partition("=")
+        _check_override_key(key)
+        if _LINE_BREAKS.search(text):
+            raise ValueError(f"the override {text!r} has a line break: an override is one 'key.path=value' line")
     return texts
+
+
+# A key is pasted into the text "key=value" that the CLI's --set reader splits at the first '=':
+# an '=' or '#' in it, or a line break, would make the rest of the key a value or a comment
+# ({"vessel.K=0.8 #": "x"} set K). YAML breaks lines at CR and LF, and NEL, LS and PS too.
+_KEY_BREAKERS = re.compile("[=#\r\n\x85\u2028\u2029]")
+_LINE_BREAKS = re.compile("[\r\n\x85\u2028\u2029]")
+
+
+def _check_override_key(key: str) -> None:
+    if _KEY_BREAKERS.search(key):
+        raise ValueError(f"the override key {key!r} has '=', '#' or a line break, which no key path has")
 
 
 # ---- Scenario --------------------------------------------------------------------------------

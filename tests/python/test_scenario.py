@@ -122,3 +122,22 @@ def test_version_and_revision_are_the_clis(cli):
     done = cli("--version")
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == f"trackline {trackline.__version__} (git {trackline.__revision__})"
+
+
+def test_override_keys_cannot_smuggle_a_value_or_comment():
+    # Issue 21 item 5: {"vessel.K=0.8 #": "x"} was pasted as "vessel.K=0.8 #=x" and set K.
+    s = trackline.Scenario.from_file(SCENARIOS / "paper-case1.yaml")
+    for key in ["vessel.K=0.8 #", "vessel.K#", "vessel.K\nvessel.T", "vessel.K\r", "vessel.K\u2028"]:
+        with pytest.raises(ValueError, match="override key") as caught:
+            s.with_overrides({key: "x"})
+        assert repr(key) in str(caught.value)
+        assert not isinstance(caught.value, trackline.ScenarioError)
+    for text in ["vessel.K=0.8\nvessel.T=0.4", "vessel.K=0.8\r", "vessel.K#x=0.8"]:
+        with pytest.raises(ValueError, match="override"):
+            s.with_overrides([text])
+    # A string value with a line break is quoted, so it stays one value (and is refused as a number).
+    with pytest.raises(trackline.ScenarioError, match="vessel.K"):
+        s.with_overrides({"vessel.K": "0.8\nvessel.T: 1"})
+    # What is legal still is.
+    assert s.with_overrides({"vessel.K": 0.5}).overrides[-1] == "vessel.K=0.5"
+    assert s.with_overrides(["vessel.K=0.5 # a comment"]).overrides[-1] == "vessel.K=0.5 # a comment"
