@@ -503,7 +503,8 @@ class NomotoParams:
     def alpha(self, value: float) -> None: ...
     @property
     def speed(self) -> float:
-        """resultant speed U_n [m/s]; finite, > 0. Default: paper Table 1."""
+        """resultant speed U_n [m/s]; finite, > 0; ≥ 1e-3 (1 mm/s: below it the vessel does not
+        move). Default: paper Table 1."""
         ...
     @speed.setter
     def speed(self, value: float) -> None: ...
@@ -565,15 +566,15 @@ class PathParams:
     def points(self, value: list[list[float]]) -> None: ...
     @property
     def switch_radius(self) -> float:
-        """switch legs within this distance of the waypoint's normal [m]; finite, ≥ 0; < every leg
-        but the last, without fillets. Default: library."""
+        """switch legs within this distance of the waypoint's normal [m]; finite, ≥ 0; < every leg,
+        without fillets. Default: library."""
         ...
     @switch_radius.setter
     def switch_radius(self, value: float) -> None: ...
     @property
     def turn_radius(self) -> float:
         """radius of the fillet arcs at the corners, 0 for none [m]; finite, ≥ 0; fillets of a leg
-        must fit on it. Default: library."""
+        must fit on it, 1/ρ finite. Default: library."""
         ...
     @turn_radius.setter
     def turn_radius(self, value: float) -> None: ...
@@ -585,7 +586,7 @@ class PathParams:
     def center(self, value: list[float]) -> None: ...
     @property
     def radius(self) -> float:
-        """radius R of the circle [m]; finite, > 0. Default: library."""
+        """radius R of the circle [m]; finite, > 0; 1/R finite. Default: library."""
         ...
     @radius.setter
     def radius(self, value: float) -> None: ...
@@ -807,7 +808,8 @@ class VesselParams:
     def alpha(self, value: float) -> None: ...
     @property
     def speed(self) -> float:
-        """resultant speed U_n [m/s]; finite, > 0. Default: paper Table 1."""
+        """resultant speed U_n [m/s]; finite, > 0; ≥ 1e-3 (1 mm/s: below it the vessel does not
+        move). Default: paper Table 1."""
         ...
     @speed.setter
     def speed(self, value: float) -> None: ...
