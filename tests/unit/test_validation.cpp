@@ -540,7 +540,7 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
     p.T = trackline::test::log_uniform(rng, 1e-6, trackline::max_yaw_time_constant);
     p.K = (coin() ? 1.0 : -1.0) * p.T * scale();
     p.alpha = coin() ? 0.0 : trackline::test::log_uniform(rng, 1e-6, trackline::max_norrbin_coefficient);
-    p.speed = scale();
+    p.speed = trackline::test::log_uniform(rng, trackline::min_vessel_speed, 1e6);  // >= 1 mm/s (issue 21)
     return p;
   };
   Scenario s;
@@ -585,6 +585,12 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.simulation.duration = static_cast<double>(std::uniform_int_distribution<int>(0, 1000000)(rng)) * s.simulation.step;
   s.simulation.converged_cross_track = scale();
   s.output.interval = static_cast<double>(std::uniform_int_distribution<int>(0, 100)(rng)) * s.simulation.step;
+  // The coordinates within U h 2^32 of the origin (Scenario::validate, issue 21): the drawn
+  // +-1e6 m scaled into that reach when the step's increment is smaller.
+  const double reach = s.vessel.nomoto.speed * s.simulation.step *
+                       std::ldexp(0.999, 52 - trackline::min_step_increment_ulps_log2);
+  if (reach < 1e6)
+    for (double* c : {&s.initial.x, &s.initial.y, &s.path.line.x0, &s.path.line.y0}) *c *= reach / 1e6;
   // A sine's omega h < pi (Scenario::validate_resolution): drawn in (0, 1) of that limit.
   for (auto& sine : s.disturbance.sines)
     if (!(sine.frequency * s.simulation.step < trackline::max_resolved_phase_per_step))
