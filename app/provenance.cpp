@@ -201,6 +201,27 @@ void report_replay(const fs::path& dir) {
     print_diagnostic("warning: replay: cannot read back " + (dir / "manifest.json").string() + ": " + why);
     return;
   }
+  // Figures are not compared: a gnuplot script names the directory it was written to (a
+  // replay into a new --out, the only kind item 2 of issue 21 allows, always differs there),
+  // and a rendered SVG/PNG is gnuplot's, not trackline's numbers (as in
+  // scripts/check-determinism.sh).
+  const auto is_figure = [](const std::string& path) {
+    const std::string extension = fs::path(path).extension().string();
+    return extension == ".gp" || extension == ".svg" || extension == ".png";
+  };
+  std::size_t figures = 0;
+  for (auto it = written->begin(); it != written->end();) {
+    if (is_figure(it->first)) {
+      ++figures;
+      it = written->erase(it);
+    } else {
+      ++it;
+    }
+  }
+  const std::string figures_note =
+      figures == 0 ? std::string()
+                   : " (" + std::to_string(figures) + (figures == 1 ? " figure file" : " figure files") +
+                         " not compared: scripts name their directory, renderings are gnuplot's)";
   std::vector<std::string> differ;
   for (const auto& [path, sha256] : *written) {
     const auto it = replay.files.find(path);
@@ -211,20 +232,20 @@ void report_replay(const fs::path& dir) {
   }
   std::size_t total = written->size();
   for (const auto& [path, sha256] : replay.files)
-    if (!written->contains(path)) {
+    if (!is_figure(path) && !written->contains(path)) {
       differ.push_back(path + " (recorded, not written)");
       ++total;
     }
   if (differ.empty()) {
-    print_diagnostic("replay: all " + std::to_string(written->size()) + " files are identical to those " + replay.file +
-                     " recorded (SHA-256)");
+    print_diagnostic("replay: all " + std::to_string(written->size()) + " data files are identical to those " +
+                     replay.file + " recorded (SHA-256)" + figures_note);
     return;
   }
   std::string list;
   for (const std::string& name : differ) list += (list.empty() ? "" : ", ") + name;
   print_diagnostic("warning: replay: " + std::to_string(differ.size()) + " of " + std::to_string(total) +
-                   " files differ from those " +
-                   replay.file + " recorded (SHA-256): " + list);
+                   " data files differ from those " + replay.file + " recorded (SHA-256): " + list +
+                   figures_note);
 }
 
 namespace {

@@ -79,21 +79,18 @@ trackline_cli_test(nonsense_sweep_case_warnings CODE 0
 trackline_cli_test(nonsense_replay_source CODE 0
   ARGS run ${F}/short.yaml --no-figures --out run
   FIXTURES_SETUP nonsense_replay_source)
-# Into the recorded directory: the gnuplot scripts name the directory they were written to,
-# so a replay elsewhere reports them as differing (and only them).
+# Into a new directory (into the recorded one is refused: its manifest.json is the input,
+# cli.output_safety.input_is_output). The gnuplot scripts name the directory they were written
+# to and are set aside, said so; the data files are compared.
 trackline_cli_test(nonsense_replay_identical CODE 0
-  ARGS run --from ${P}/nonsense_replay_source/run/manifest.json --out ${P}/nonsense_replay_source/run
-  STDERR_HAS "trackline: replay: all 4 files are identical to those" "recorded (SHA-256)"
-  FIXTURES_REQUIRED nonsense_replay_source FIXTURES_SETUP nonsense_replay_identical)
-trackline_cli_test(nonsense_replay_elsewhere CODE 0
   ARGS run --from ${P}/nonsense_replay_source/run/manifest.json --out run
-  STDERR_HAS "warning: replay: 2 of 4 files differ from those" "recorded (SHA-256): route.gp, signals.gp"
-  FIXTURES_REQUIRED "nonsense_replay_source;nonsense_replay_identical")
+  STDERR_HAS "trackline: replay: all 2 data files are identical to those" "recorded (SHA-256) (2 figure files not compared"
+  FIXTURES_REQUIRED nonsense_replay_source)
 # A manifest of another version whose hashes are not those of the replay (and that lists a
 # path outside the directory, which is compared as text and never opened).
 trackline_cli_test(nonsense_replay_differs CODE 0
   ARGS run --from ${F}/replay_foreign_version.json --out run
   STDERR_HAS "was written by trackline 0.0.1 (revision 000000000000)" "the replay's outputs may differ"
-             "warning: replay: 5 of 5 files differ from those"
-             "(SHA-256): route.gp (not recorded), signals.gp (not recorded), summary.json (not recorded), trajectory.csv, ../../elsewhere.txt (recorded, not written)"
+             "warning: replay: 3 of 3 data files differ from those"
+             "(SHA-256): summary.json (not recorded), trajectory.csv, ../../elsewhere.txt (recorded, not written) (2 figure files not compared"
   ABSENT elsewhere.txt ../elsewhere.txt)

@@ -31,10 +31,18 @@ trackline_cli_test(text_container_shaft_speed_key CODE 65
   STDERR_HAS "vessel.container.shaft_speed" "gives no straight-running speed")
 
 # ---- identify --sample-time: a usage error (64) that names the option ---------------------
-foreach(value 0.015 nan -1 0 inf)
+foreach(value 0.015 -1 0)
   trackline_cli_test(text_identify_sample_time_${value} CODE 64
     ARGS identify ${F}/short.yaml --sample-time ${value} --out out
     STDERR_HAS "--sample-time: " "must be a whole multiple >= 1 of simulation.step = 0.01 s"
+    ABSENT out)
+endforeach()
+# Not a number at all: refused by the option's own check (finite_number, as every numeric
+# option of manoeuvre and identify), before the scenario is read.
+foreach(value nan inf)
+  trackline_cli_test(text_identify_sample_time_${value} CODE 64
+    ARGS identify ${F}/short.yaml --sample-time ${value} --out out
+    STDERR_HAS "--sample-time: must be a finite number, not '${value}'"
     ABSENT out)
 endforeach()
 
