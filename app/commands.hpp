@@ -15,6 +15,7 @@
 #include "trackline/output/mat.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
+#include "trackline/output/cost.hpp"
 #include "trackline/study/sweep.hpp"
 
 namespace trackline::cli {
@@ -192,5 +193,12 @@ void print_diagnostic(const std::string& message);
 /// time, and that `details` (the file that records the failure) has more; `who` (e.g. the
 /// controller's display name) leads the message unless empty. Shared by run and compare.
 void report_non_finite(const RunResult& result, const std::filesystem::path& details, const std::string& who = "");
+
+/// The cost limits of every command that simulates (output/cost.hpp): refuses `cost` above them
+/// unless `allow_long` (--allow-long), exit 65 with the estimate; with it, warns on stderr.
+void check_cost(const io::RunCost& cost, std::string_view what, bool allow_long);
+
+/// Adds `--allow-long` to `command`: run past the cost limits (check_cost).
+void add_allow_long_option(CLI::App& command, bool& allow_long);
 
 }  // namespace trackline::cli

@@ -35,4 +35,15 @@ void report_non_finite(const RunResult& result, const std::filesystem::path& det
                    details.string());
 }
 
+void check_cost(const io::RunCost& cost, std::string_view what, bool allow_long) {
+  io::check_cost(cost, what, "pass --allow-long", allow_long,
+                        [](const std::string& estimate) { print_diagnostic("warning: " + estimate); });
+}
+
+void add_allow_long_option(CLI::App& command, bool& allow_long) {
+  command.add_flag("--allow-long", allow_long,
+                   "Run even when the job is estimated above 10 min of CPU time, 1 GB written or 1 GB held in "
+                   "memory (refused otherwise; docs/cli.md, \"Cost limits\")");
+}
+
 }  // namespace trackline::cli

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <variant>
 
@@ -33,6 +34,7 @@ struct CompareOptions {
   bool no_figures = false;
   unsigned jobs = 2;
   std::string format = "csv";
+  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
 };
 
 /// The registry's names, in its order.
@@ -79,14 +81,27 @@ std::string directory_name(const std::string& name) {
   return out.empty() || out == "." || out == ".." ? "scenario" : out;
 }
 
-/// What one controller's run produces.
+/// What one controller's run produces. Its trajectory CSV is streamed to the batch as the run
+/// records it (CompareSink), as `run` does: only the MAT file needs the samples kept.
 struct ControllerRun {
   ControllerType type;
   Scenario scenario;
   RunResult result;
-  std::string csv;               ///< the trajectory CSV's text (--format csv or both)
   std::vector<Sample> samples;   ///< the trajectory, kept for the MAT file (--format mat or both)
   io::TrackExtent extent;
+};
+
+/// Streams each sample to the controller's CSV (unless null), records it for the MAT file
+/// (unless null) and keeps the track's extent: allocation-free, as run's sink.
+struct CompareSink {
+  io::TrajectoryCsvWriter* csv;
+  io::TrajectoryRecorder* recorder;
+  io::TrackExtent* extent;
+  void operator()(const Sample& sample) noexcept {
+    if (csv != nullptr) (*csv)(sample);
+    if (recorder != nullptr) (*recorder)(sample);
+    extent->add(sample);
+  }
 };
 
 /// A metric of summary.json as a table cell: "n/a" where the run never got there (null).
@@ -204,25 +219,53 @@ ExitCode compare(const CompareOptions& given) {
     Scenario s = base;
     s.controller.type = type;
     s.validate();  // e.g. a step too large for one controller's modes: exit 65, before any run
-    runs.push_back(ControllerRun{type, std::move(s), {}, {}, {}, {}});
+    runs.push_back(ControllerRun{type, std::move(s), {}, {}, {}});
   }
+  const io::DataFormats formats = chosen_formats(options.format);
+  // The sum of the runs: each CSV streamed, each trajectory held for the MAT file, one route.gp.
+  io::RunCost cost;
+  for (const ControllerRun& run : runs)
+    cost += io::estimate_run(run.scenario, {formats.csv, formats.mat ? double(sizeof(Sample)) : 0.0, false});
+  cost.output_bytes += formats.csv ? static_cast<double>(io::route_figure_bytes(base.path)) : 0.0;
+  check_cost(cost, "compare of " + std::to_string(runs.size()) + (runs.size() == 1 ? " controller" : " controllers"),
+             options.allow_long);
   const fs::path dir = options.out.empty() ? fs::path("out") / ("compare-" + directory_name(base.name)) : fs::path(options.out);
   // Fail on an unusable output directory before spending time on the runs.
   io::claim_output_directory(dir);
-  const io::DataFormats formats = chosen_formats(options.format);
 
-  // Each run lands in its own slot: the results do not depend on --jobs.
+  // Any exception from here to the commit destroys the batch, which removes the temporaries.
+  // The CSVs are opened first and streamed to as the runs record, so memory stays flat
+  // whatever the row count (1e6 rows x 5 controllers held 1.6 GB).
+  io::OutputBatch batch;
+  std::ostream null_stream(nullptr);
+  std::vector<std::ostream*> streams;
+  std::vector<io::TrajectoryCsvWriter> writers;
+  writers.reserve(runs.size());
+  for (const ControllerRun& run : runs) {
+    streams.push_back(formats.csv ? &batch.open(dir / (std::string(to_string(run.type)) + ".csv")) : &null_stream);
+    writers.emplace_back(*streams.back());
+  }
+  // Each run lands in its own slot and its own stream: the results do not depend on --jobs.
   io::parallel_for(runs.size(), options.jobs, [&](std::size_t i) {
-    io::RecordedRun recorded = io::simulate_recorded(runs[i].scenario);
-    runs[i].result = recorded.result;
-    for (const Sample& sample : recorded.samples) runs[i].extent.add(sample);
-    if (formats.csv) runs[i].csv = io::trajectory_csv(recorded.samples);
-    if (formats.mat) runs[i].samples = std::move(recorded.samples);
+    const std::int64_t every = runs[i].scenario.record_every();
+    std::optional<io::TrajectoryRecorder> recorder;
+    if (formats.mat) recorder.emplace(runs[i].scenario.simulation.steps(), every);
+    runs[i].result = simulate(runs[i].scenario,
+                              CompareSink{formats.csv ? &writers[i] : nullptr, recorder ? &*recorder : nullptr,
+                                          &runs[i].extent},
+                              every);
+    if (recorder) runs[i].samples = recorder->take();
   });
+  // gnuplot reads the CSVs' temporaries: all of them must be on disk first; a failed write
+  // still surfaces at the commit.
+  bool written = true;
+  for (std::ostream* stream : streams) {
+    stream->flush();
+    written = written && (!formats.csv || stream->good());
+  }
 
   const std::string table = comparison_table(runs);
-  // Everything is computed; now write it, all files of the batch or none.
-  io::OutputBatch batch;
+  // Everything is computed; now write the rest, all files of the batch or none.
   batch.write(dir / "comparison.md", "# " + io::terminal_text(base.name) + ": controllers compared\n\n" + table);
   const io::Json results = results_json(base.name, runs, formats.csv);
   batch.write(dir / "results.json", io::json_text(results));
@@ -230,13 +273,11 @@ ExitCode compare(const CompareOptions& given) {
   std::vector<io::FigureCurve> curves;
   io::TrackExtent extent;
   for (const ControllerRun& run : runs) {
-    const fs::path csv = dir / (std::string(to_string(run.type)) + ".csv");
-    if (formats.csv) batch.write(csv, run.csv);
-    curves.push_back({std::string(display_name(run.type)), csv});
+    curves.push_back({std::string(display_name(run.type)), dir / (std::string(to_string(run.type)) + ".csv")});
     extent.add(run.extent);
   }
   // The figures' scripts read the CSVs: none without them.
-  const bool rendered = formats.csv && add_route_figures(batch, dir, base, curves, extent, options.no_figures);
+  const bool rendered = formats.csv && add_route_figures(batch, dir, base, curves, extent, options.no_figures || !written);
   io::add_manifest(batch, dir, std::move(setup.manifest));
   batch.commit();
 
@@ -291,6 +332,7 @@ Command add_compare(CLI::App& parent) {
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
   add_format_option(*app, options->format);
+  add_allow_long_option(*app, options->allow_long);
   add_from_option(*app, options->from, scenario,
                   {controllers, app->get_option("--set"), no_figures, app->get_option("--format")});
   return {app, [options] { return compare(*options); }};

@@ -3,6 +3,7 @@
 /// zig-zag on the scenario's vessel, fits the nonlinear Nomoto model to it (model.md §9) and
 /// writes the design model as a `controller.model` YAML fragment.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -30,6 +31,7 @@ struct IdentifyOptions {
   std::vector<std::string> overrides;
   double sample_time = 0.0;  ///< 0: every step
   double duration = 600.0;
+  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
 };
 
 /// The record the fit sees: the vessel's actual rudder (its servo's) and its yaw rate and
@@ -70,6 +72,12 @@ ExitCode run(const IdentifyOptions& options) {
   trial.rudder = (options.manoeuvre == "zigzag-20" ? 20.0 : 10.0) * degree;
   trial.heading_change = trial.rudder;
   trial.duration = options.duration;
+  // The zig-zag, every step's sample kept, and the fit over every --sample-time of them.
+  Scenario timed = scenario;
+  timed.simulation.duration = trial.duration;
+  io::RunCost cost = io::estimate_run(timed, {false, double(sizeof(ManoeuvreSample)), false, true}, true);
+  cost.seconds += std::max(0.0, trial.duration / sample_time) * io::identify_fit_ns_per_sample * 1e-9;
+  check_cost(cost, "identify", options.allow_long);
   const std::filesystem::path dir(options.out);
   io::claim_output_directory(dir);
   const ManoeuvreResult result = run_manoeuvre(scenario, trial);
@@ -145,6 +153,7 @@ Command add_identify(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
   add_set_option(*app, options->overrides);
+  add_allow_long_option(*app, options->allow_long);
   return {app, [options] { return run(*options); }};
 }
 

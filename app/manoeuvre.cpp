@@ -35,6 +35,7 @@ struct ManoeuvreOptions {
   double execute_time = 10.0;
   double duration = std::nan("");
   bool no_figures = false;
+  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
 };
 
 /// The trial's parameters from the command line, with the documented defaults: 35° for the
@@ -116,6 +117,11 @@ std::vector<Figure> trial_figures(const Scenario& scenario, const ManoeuvreResul
 ExitCode run(const ManoeuvreOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only);
   const ManoeuvreParams params = trial_params(options);
+  // The trial steers its own rudder for --duration and keeps every step's sample.
+  Scenario timed = scenario;
+  timed.simulation.duration = params.duration;
+  check_cost(io::estimate_run(timed, {true, double(sizeof(ManoeuvreSample)), false, true}, true), "manoeuvre",
+             options.allow_long);
   const std::filesystem::path dir(options.out.empty() ? "out/" + options.trial : options.out);
   io::claim_output_directory(dir);
   const ManoeuvreResult result = run_manoeuvre(scenario, params);
@@ -214,6 +220,7 @@ Command add_manoeuvre(CLI::App& parent) {
   add_set_option(*app, options->overrides);
   app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
   add_figure_timeout_option(*app);
+  add_allow_long_option(*app, options->allow_long);
   return {app, [options] { return run(*options); }};
 }
 

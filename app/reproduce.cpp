@@ -249,6 +249,7 @@ struct ReproduceOptions {
   double step = SimulationParams{}.step;
   unsigned jobs = 2;
   bool no_figures = false;
+  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
 };
 
 /// Runs the study, then writes every output as one batch.
@@ -259,6 +260,11 @@ ExitCode reproduce(const ReproduceOptions& options) {
   const std::vector<Cell> cells = make_cells(options.step);
   // A --step that does not divide the duration or the output interval fails here (65).
   for (const Cell& c : cells) c.scenario.validate();
+  // Each distinct run: its CSV written and, until the batch, held as text with its samples.
+  io::RunCost cost;
+  for (const Cell& c : cells)
+    if (!c.shared) cost += io::estimate_run(c.scenario, {true, sizeof(Sample) + io::trajectory_csv_row_bytes, false});
+  check_cost(cost, "reproduce", options.allow_long);
   // Fail on an unusable output directory before computing anything.
   io::claim_output_directory(dir);
   io::ensure_directory(dir / "printed");
@@ -330,6 +336,7 @@ Command add_reproduce(CLI::App& parent) {
   app->add_flag("--no-figures", options->no_figures,
                 "Write the figure data and gnuplot scripts but do not run gnuplot");
   add_figure_timeout_option(*app);
+  add_allow_long_option(*app, options->allow_long);
 
   return {app, [options] { return reproduce(*options); }};
 }

@@ -29,7 +29,7 @@ struct RunOptions {
   std::string out = "out/run";
   std::vector<std::string> overrides;
   bool no_figures = false;
-  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost)
+  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
   std::string format = "csv";
 };
 
@@ -58,35 +58,6 @@ RunSetup set_up(const RunOptions& given) {
   record_scenario(manifest, scenario, recorded.value("overrides", io::Json::array()));
   manifest["options"] = output_options(options.no_figures, options.format);
   return {std::move(scenario), std::move(options), std::move(manifest)};
-}
-
-/// What a run will cost, estimated before it starts, and the thresholds above which `run`
-/// refuses (docs/cli.md, `run`). The rates are measured (docs/reliability.md section 14,
-/// taskset -c 0, median of 5 runs of 10^6 steps, user time): a Nomoto vessel with FDO-TLC
-/// takes 760 ns per RK4 step (TLC 310 ns), and a trajectory.csv row is 310 bytes.
-constexpr double kNanosecondsPerStep = 760.0;
-constexpr double kBytesPerRow = 310.0;
-constexpr double kLongSeconds = 600.0;  ///< a run estimated above 10 min needs --allow-long
-constexpr double kLongBytes = 1e9;     ///< as does one whose trajectory.csv is estimated above 1 GB
-
-/// Refuses a run estimated above kLongSeconds or kLongBytes unless `allowed` (--allow-long),
-/// when it warns instead: a 1e9 s run started silently and would have run for days.
-void check_cost(const Scenario& scenario, bool csv, bool allowed) {
-  const double steps = static_cast<double>(scenario.simulation.steps());
-  const double rows = std::floor(steps / static_cast<double>(scenario.record_every())) + 2.0;
-  const double seconds = steps * kNanosecondsPerStep * 1e-9;
-  const double bytes = csv ? rows * kBytesPerRow : 0.0;
-  if (!(seconds > kLongSeconds || bytes > kLongBytes)) return;
-  const std::string estimate = io::format_short(steps, 3) + " steps of " + io::format_short(scenario.simulation.step, 4) +
-                               " s: estimated " + io::format_short(seconds / 60.0, 3) + " min and " +
-                               io::format_short(bytes / 1e9, 3) + " GB of trajectory.csv (output.interval = " +
-                               io::format_short(scenario.output.interval, 4) + " s)";
-  if (!allowed)
-    throw ParameterError("simulation.duration",
-                         "simulation.duration = " + io::format_short(scenario.simulation.duration, 4) + " s is " + estimate +
-                             ", above run's limits of 10 min and 1 GB; pass --allow-long to run it anyway");
-  print_diagnostic("warning: simulation.duration = " + io::format_short(scenario.simulation.duration, 4) + " s is " +
-                   estimate);
 }
 
 /// The progress line of a run on a terminal's stderr, as `sweep` draws its bar: redrawn at
@@ -132,7 +103,10 @@ ExitCode run(const RunOptions& given) {
   RunSetup setup = set_up(given);
   const Scenario& scenario = setup.scenario;
   const RunOptions& options = setup.options;
-  check_cost(scenario, chosen_formats(options.format).csv, options.allow_long);
+  const io::DataFormats chosen = chosen_formats(options.format);
+  // The trajectory streamed to its CSV, held in memory for the MAT file, and route.gp.
+  check_cost(io::estimate_run(scenario, {chosen.csv, chosen.mat ? double(sizeof(Sample)) : 0.0, chosen.csv}), "run",
+             options.allow_long);
   const std::filesystem::path dir(options.out);
   // Fail on an unusable output directory before spending time on the run.
   io::claim_output_directory(dir);
@@ -210,8 +184,7 @@ Command add_run(CLI::App& parent) {
       app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
   add_figure_timeout_option(*app);
   add_format_option(*app, options->format);
-  app->add_flag("--allow-long", options->allow_long,
-                "Run even when the run is estimated above 10 min or 1 GB of trajectory.csv (refused otherwise)");
+  add_allow_long_option(*app, options->allow_long);
   add_from_option(*app, options->from, scenario, {app->get_option("--set"), no_figures, app->get_option("--format")});
   return {app, [options] { return run(*options); }};
 }

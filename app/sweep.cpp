@@ -34,6 +34,7 @@ struct SweepOptions {
   std::string shard = "0/1";
   bool no_figures = false;
   std::string format = "csv";
+  bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
 };
 
 /// "1:05" for 65 s; "-" before there is a rate to extrapolate.
@@ -118,6 +119,7 @@ ExitCode sweep(const SweepOptions& given) {
   for (const std::string& note : spec.notes) print_diagnostic("note: " + note);
   for (const std::string& warning : spec.warnings) print_diagnostic("warning: " + warning);
   const io::Shard shard = *io::parse_shard(options.shard);  // the option's check admitted it
+  check_cost(io::estimate_sweep(spec, shard), "sweep", options.allow_long);
   const fs::path dir(options.out);
   // Fail on an unusable output directory before spending time on the runs.
   io::claim_output_directory(dir);
@@ -227,6 +229,7 @@ Command add_sweep(CLI::App& parent) {
       app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
   add_figure_timeout_option(*app);
   add_format_option(*app, options->format);
+  add_allow_long_option(*app, options->allow_long);
   add_from_option(*app, options->from, spec, {shard, no_figures, app->get_option("--format")});
   return {app, [options] { return sweep(*options); }};
 }

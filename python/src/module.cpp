@@ -12,6 +12,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <deque>
 #include <filesystem>
@@ -29,12 +30,14 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/core/fields.hpp"
+#include "trackline/output/cost.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/sim/scenario.hpp"
+#include "trackline/sim/stop.hpp"
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/sweep.hpp"
 #include "trackline/version.hpp"
@@ -309,6 +312,59 @@ py::array_t<double> to_array(const std::vector<double>& table, std::size_t rows)
   return array;
 }
 
+// ---- cost limits and Ctrl-C ------------------------------------------------------------------
+
+/// The thread that imported the module: the one on which PyErr_CheckSignals runs Python's
+/// signal handlers (CPython runs them only on its main thread).
+std::thread::id signal_thread;
+/// A handler raised during the current call: every run of it stops.
+std::atomic<bool> interrupted{false};
+
+/// The runner's stop check (sim/stop.hpp) while a call runs: on the signal thread, take the
+/// GIL and run the pending signal handlers; one that raises (Ctrl-C's KeyboardInterrupt) stops
+/// every run of the call, its exception left set for the call to raise. Other threads only read
+/// the flag. Polled every stop_poll_steps steps, so the GIL is taken a few times a second.
+bool python_stop() noexcept {
+  if (interrupted.load(std::memory_order_relaxed)) return true;
+  if (std::this_thread::get_id() != signal_thread) return false;
+  const PyGILState_STATE state = PyGILState_Ensure();
+  const bool raised = PyErr_CheckSignals() != 0;
+  PyGILState_Release(state);
+  if (raised) interrupted.store(true, std::memory_order_relaxed);
+  return raised;
+}
+
+/// Runs `body` (which releases the GIL itself) with python_stop installed; a run it stopped
+/// (RunStopped) raises what the signal handler raised, nothing kept of the call's results.
+template <class F>
+auto interruptible(F&& body) {
+  interrupted.store(false, std::memory_order_relaxed);
+  const StopCheck previous = set_stop_check(&python_stop);
+  struct Restore {
+    StopCheck previous;
+    ~Restore() { set_stop_check(previous); }
+  } restore{previous};
+  try {
+    return body();
+  } catch (const RunStopped&) {
+    if (PyErr_Occurred() == nullptr) PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+}
+
+/// The cost limits of the CLI (output/cost.hpp) for a Python call (GIL held): refused with
+/// ParameterError unless `allow_long`, else a RuntimeWarning with the estimate.
+void check_python_cost(const io::RunCost& cost, std::string_view what, bool allow_long) {
+  io::check_cost(cost, what, "pass allow_long=True", allow_long, [](const std::string& estimate) {
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, estimate.c_str(), 2) != 0) throw py::error_already_set();
+  });
+}
+
+/// Bytes Python holds per recorded row: the samples, the table of doubles and its array.
+double python_row_bytes() {
+  return static_cast<double>(sizeof(Sample) + 2 * sizeof(double) * io::trajectory_columns().size());
+}
+
 /// What one run gives Python: summary.json's text and the trajectory table.
 struct RawRun {
   std::string summary;
@@ -390,6 +446,7 @@ PYBIND11_MODULE(_trackline, m) {
   m.doc() = "The C++ core of the trackline package (see the package `trackline` and docs/python.md).";
   m.attr("__version__") = std::string(trackline::version);
   m.attr("__revision__") = std::string(trackline::build_revision());
+  signal_thread = std::this_thread::get_id();  // python_stop runs the signal handlers here
 
   scenario_error = PyErr_NewExceptionWithDoc(
       "trackline.ScenarioError",
@@ -466,19 +523,22 @@ PYBIND11_MODULE(_trackline, m) {
 
   m.def(
       "_simulate",
-      [](const PyScenario& s) {
+      [](const PyScenario& s, bool allow_long) {
+        s.loaded.scenario.validate();  // an invalid scenario's own error, before its estimate
+        check_python_cost(io::estimate_run(s.loaded.scenario, {false, python_row_bytes(), false}), "simulate",
+                          allow_long);
         RawRun raw;
-        {
+        interruptible([&] {
           py::gil_scoped_release release;
           raw = run_scenario(s.loaded.scenario);
-        }
+        });
         return to_python(raw);
       },
-      py::arg("scenario"));
+      py::arg("scenario"), py::arg("allow_long") = false);
 
   m.def(
       "_compare",
-      [](const PyScenario& s, const std::vector<std::string>& names, std::optional<unsigned> jobs) {
+      [](const PyScenario& s, const std::vector<std::string>& names, std::optional<unsigned> jobs, bool allow_long) {
         const std::vector<ControllerType> types = controller_list(names);
         std::vector<Scenario> scenarios;
         std::vector<RawRun> raws(types.size());
@@ -490,32 +550,50 @@ PYBIND11_MODULE(_trackline, m) {
             one.validate();  // every controller's scenario is checked before any run
             scenarios.push_back(std::move(one));
           }
-          io::parallel_for(scenarios.size(), job_count(jobs), [&](std::size_t i) { raws[i] = run_scenario(scenarios[i]); });
         }
+        io::RunCost cost;
+        for (const Scenario& one : scenarios) cost += io::estimate_run(one, {false, python_row_bytes(), false});
+        check_python_cost(cost, "compare of " + std::to_string(scenarios.size()) + " controllers", allow_long);
+        interruptible([&] {
+          py::gil_scoped_release release;
+          // The calling thread only waits: it polls for signals as the progress callback.
+          io::parallel_for(
+              scenarios.size(), job_count(jobs), [&](std::size_t i) { raws[i] = run_scenario(scenarios[i]); },
+              [](std::size_t) { python_stop(); });
+        });
         py::list out;
         for (std::size_t i = 0; i < types.size(); ++i)
           out.append(py::make_tuple(std::string(to_string(types[i])), std::string(display_name(types[i])),
                                     to_python(raws[i])));
         return out;
       },
-      py::arg("scenario"), py::arg("controllers"), py::arg("jobs") = py::none());
+      py::arg("scenario"), py::arg("controllers"), py::arg("jobs") = py::none(), py::arg("allow_long") = false);
 
   m.def(
       "_sweep",
       [](const std::optional<std::filesystem::path>& file, const std::string& text, const std::string& name,
-         const std::filesystem::path& directory, std::optional<unsigned> jobs) {
+         const std::filesystem::path& directory, std::optional<unsigned> jobs, bool allow_long) {
         std::vector<io::CaseRow> rows;
         std::string summary;
         std::vector<std::string> keys;
         std::vector<bool> numbers;
+        std::optional<io::SweepSpec> spec;
+        io::RunCost cost;
         {
           py::gil_scoped_release release;
-          const io::SweepSpec spec = file ? io::load_sweep_spec(*file) : io::parse_sweep_spec(text, name, directory);
-          rows = io::run_sweep(spec, io::Shard{}, job_count(jobs));
-          summary = io::json_text(io::sweep_summary(io::sweep_info(spec, io::Shard{}, std::string(trackline::version)), rows));
-          keys = spec.key_paths();
-          for (const io::SweepParameter& p : spec.parameters) numbers.push_back(p.key.is_number());
+          spec.emplace(file ? io::load_sweep_spec(*file) : io::parse_sweep_spec(text, name, directory));
+          cost = io::estimate_sweep(*spec, io::Shard{});
         }
+        check_python_cost(cost, "sweep", allow_long);
+        interruptible([&] {
+          py::gil_scoped_release release;
+          // The calling thread only waits: it polls for signals as the progress callback.
+          rows = io::run_sweep(*spec, io::Shard{}, job_count(jobs), [](const io::SweepProgress&) { python_stop(); });
+          summary =
+              io::json_text(io::sweep_summary(io::sweep_info(*spec, io::Shard{}, std::string(trackline::version)), rows));
+          keys = spec->key_paths();
+          for (const io::SweepParameter& p : spec->parameters) numbers.push_back(p.key.is_number());
+        });
         py::list out;
         for (const io::CaseRow& row : rows) {
           py::list values;
@@ -536,7 +614,8 @@ PYBIND11_MODULE(_trackline, m) {
         }
         return py::make_tuple(io::sweep_columns(keys), keys, numbers, out, summary);
       },
-      py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"), py::arg("jobs") = py::none());
+      py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"), py::arg("jobs") = py::none(),
+      py::arg("allow_long") = false);
 
   m.def("trajectory_columns", &io::trajectory_columns, "The trajectory CSV's columns, in order (docs/cli.md).");
   m.def("metric_names", [] { return std::vector<std::string>(io::sweep_metric_names.begin(), io::sweep_metric_names.end()); },

@@ -273,24 +273,28 @@ class Result:
         return f"<trackline.Result {self.controller} {self.status} itae_we={self.metrics.get('itae_we')!r}>"
 
 
-def simulate(scenario: Scenario) -> Result:
+def simulate(scenario: Scenario, allow_long: bool = False) -> Result:
     """Runs ``scenario`` as ``trackline run`` does: the same validation (ParameterError), the
     same numbers (``metrics`` equals run's summary.json, ``trajectory`` its trajectory.csv).
-    The GIL is released while it runs."""
+    The GIL is released while it runs; Ctrl-C stops it (KeyboardInterrupt). A run estimated
+    above 10 min of CPU time or 1 GB held in memory raises ParameterError with the estimate
+    unless ``allow_long=True`` (then a RuntimeWarning), as ``run --allow-long``."""
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate() takes a trackline.Scenario, not {type(scenario).__name__}")
-    return Result(*_trackline._simulate(scenario))
+    return Result(*_trackline._simulate(scenario, allow_long))
 
 
-def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = None, jobs: Optional[int] = None) -> dict[str, Result]:
+def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = None, jobs: Optional[int] = None,
+            allow_long: bool = False) -> dict[str, Result]:
     """``scenario`` run with each of ``controllers`` (registered names; default every one), as
     ``trackline compare`` does: every controller's scenario is validated before any runs, the
     runs go on ``jobs`` threads (default: every core) with the GIL released. Returns
-    {name: Result} in the order given; each result's ``metrics`` also has ``display_name``."""
+    {name: Result} in the order given; each result's ``metrics`` also has ``display_name``.
+    Ctrl-C and the cost limits (summed over the controllers) as for :func:`simulate`."""
     if isinstance(controllers, str):
         controllers = [c for c in controllers.split(",")]
     out = {}
-    for name, display, raw in _trackline._compare(scenario, list(controllers or []), jobs):
+    for name, display, raw in _trackline._compare(scenario, list(controllers or []), jobs, allow_long):
         result = Result(*raw)
         result.display_name = display
         out[name] = result
@@ -325,14 +329,16 @@ class SweepResult:
         return f"<trackline.SweepResult {len(self.cases)} rows, parameters {self.parameters}>"
 
 
-def sweep(spec: Union[str, os.PathLike, Mapping], jobs: Optional[int] = None, base_dir: Union[str, os.PathLike, None] = None) -> SweepResult:
+def sweep(spec: Union[str, os.PathLike, Mapping], jobs: Optional[int] = None, base_dir: Union[str, os.PathLike, None] = None,
+          allow_long: bool = False) -> SweepResult:
     """Runs a sweep as ``trackline sweep`` does (docs/sweep.md): every case with every
     controller on ``jobs`` threads (default: every core), GIL released. ``spec`` is a spec file
     or a dict shaped like one; a dict's ``base`` scenario path is resolved against
-    ``base_dir`` (default: the working directory). The rows do not depend on ``jobs``."""
+    ``base_dir`` (default: the working directory). The rows do not depend on ``jobs``.
+    Ctrl-C and the cost limits (over cases x controllers) as for :func:`simulate`."""
     if isinstance(spec, Mapping):
         directory = os.fspath(base_dir) if base_dir is not None else os.getcwd()
-        raw = _trackline._sweep(None, to_yaml(spec), "<dict>", directory, jobs)
+        raw = _trackline._sweep(None, to_yaml(spec), "<dict>", directory, jobs, allow_long)
     else:
-        raw = _trackline._sweep(os.fspath(spec), "", "", "", jobs)
+        raw = _trackline._sweep(os.fspath(spec), "", "", "", jobs, allow_long)
     return SweepResult(*raw)

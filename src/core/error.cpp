@@ -42,4 +42,11 @@ void require_nonzero(double value, std::string_view where) {
   if (!(std::isfinite(value) && value != 0.0)) throw_parameter_error(where, value, "must be finite and != 0");
 }
 
+void throw_too_large_for_memory(std::int64_t rows, std::size_t row_bytes) {
+  throw ParameterError("simulation.duration",
+                       "simulation.duration: the trajectory's " + std::to_string(rows) + " rows (" +
+                           format_number(std::round(static_cast<double>(rows) * static_cast<double>(row_bytes) / 1e6) / 1e3) +
+                           " GB) do not fit in memory: shorten simulation.duration or raise output.interval");
+}
+
 }  // namespace trackline

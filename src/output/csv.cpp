@@ -8,6 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "trackline/core/error.hpp"
+
 namespace trackline::io {
 namespace {
 
@@ -72,7 +74,8 @@ CsvTable::CsvTable(std::vector<std::string> columns) : columns_(columns.size()) 
 TrajectoryRecorder::TrajectoryRecorder(std::int64_t steps, std::int64_t record_every) {
   // simulate() records step 0, every record_every-th step and the last step.
   const std::int64_t rows = (record_every > 0 ? steps / record_every + 1 : 1) + 1;
-  samples_.reserve(static_cast<std::size_t>(rows));
+  // A reservation the machine refuses is the scenario's size, not a bug (core/error.hpp).
+  trackline::reserve_rows(samples_, rows);
 }
 
 namespace {

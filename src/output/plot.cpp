@@ -334,7 +334,17 @@ constexpr double arc_sample_angle = 2.0 * std::numbers::pi / 180.0;
 /// builds (the library's geometry, so the figure shows what the runner followed), lines by
 /// their end points and each fillet arc sampled every arc_sample_angle or closer. Without
 /// fillets the segments' end points are the waypoints, so this is the polyline through them.
+/// Above max_drawn_arc_points chords in all (thousands of fillets), the chord angle is
+/// widened so that the arcs share that budget: the figure's size stays bounded.
 Polyline route_polyline(const WaypointRoute& route) {
+  const auto chords_of = [](const RouteSegment& segment, double angle) {
+    return std::max(1, static_cast<int>(std::ceil(segment.sweep / angle - 1e-9)));
+  };
+  double angle = arc_sample_angle;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < route.segment_count(); ++i)
+    if (route.segment(i).kind == RouteSegment::Kind::arc) total += static_cast<std::size_t>(chords_of(route.segment(i), angle));
+  if (total > max_drawn_arc_points) angle *= static_cast<double>(total) / static_cast<double>(max_drawn_arc_points);
   Polyline points{route.segment(0).start};
   for (std::size_t i = 0; i < route.segment_count(); ++i) {
     const RouteSegment& segment = route.segment(i);
@@ -342,7 +352,7 @@ Polyline route_polyline(const WaypointRoute& route) {
       // The radial's angle is phi_0 + d sigma at the swept angle sigma (M27); the end point
       // is the segment's own, so that the arc meets the next line exactly. A sweep within
       // round-off of a multiple of 2 degrees (a right-angle corner) gets no extra chord.
-      const int chords = std::max(1, static_cast<int>(std::ceil(segment.sweep / arc_sample_angle - 1e-9)));
+      const int chords = chords_of(segment, angle);
       for (int k = 1; k < chords; ++k) {
         const double phi = segment.start_angle + segment.direction * segment.sweep * k / chords;
         points.push_back({segment.center[0] + segment.radius * std::cos(phi),
@@ -437,6 +447,23 @@ void TrackExtent::add(const TrackExtent& other) noexcept {
   if (other.last_segment >= 0) add_reach(*this, other.last_segment, other.last_along_track);
 }
 
+std::size_t route_figure_bytes(const PathParams& path) noexcept {
+  constexpr std::size_t point_bytes = 48;  // two shortest doubles, a comma and a newline, rounded up
+  constexpr std::size_t circle = 181;
+  constexpr std::size_t fixed = 16'384;    // the script around the data
+  std::size_t points = 2;
+  if (path.type == PathType::circle) points = circle;
+  if (path.type == PathType::waypoints) {
+    const std::size_t n = path.waypoints.points.size();
+    points = 2 * n;  // the waypoints, and the polyline's segment ends
+    if (path.waypoints.turn_radius > 0.0)
+      points += n + std::min(max_drawn_arc_points + n, n * circle);  // a line and an arc a corner
+    else if (path.waypoints.switch_radius > 0.0 && n <= max_drawn_switch_circles + 2)
+      points += n * circle;
+  }
+  return fixed + points * point_bytes;
+}
+
 std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir) {
   check_curve_count("gnuplot_route_script", figure.curves.size());
   const fs::path base = fs::absolute(dir).lexically_normal();
@@ -465,9 +492,15 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
                       format_number(params.turn_radius) + " m";
       } else if (params.switch_radius > 0.0) {
         // The switch radius is unused with fillets (the arcs end where the legs are left), so
-        // its circles are drawn only without them.
-        for (std::size_t i = 1; i + 1 < params.points.size(); ++i)
-          switch_circles.push_back(circle_points(params.points[i], params.switch_radius));
+        // its circles are drawn only without them, and only up to max_drawn_switch_circles:
+        // beyond, 181 points each would make the script hundreds of MB; the legend says so.
+        const std::size_t circles = params.points.size() - std::min<std::size_t>(params.points.size(), 2);
+        if (circles > max_drawn_switch_circles)
+          path_title += ", switch radius " + format_number(params.switch_radius) + " m (" + std::to_string(circles) +
+                        " switch circles not drawn: more than " + std::to_string(max_drawn_switch_circles) + ")";
+        else
+          for (std::size_t i = 1; i + 1 < params.points.size(); ++i)
+            switch_circles.push_back(circle_points(params.points[i], params.switch_radius));
       }
       break;
     }

@@ -33,7 +33,7 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
   const std::int64_t steps = std::llround(params.duration / h);
   const std::int64_t execute = std::llround(params.execute_time / h);
   std::vector<ManoeuvreSample> samples;
-  samples.reserve(static_cast<std::size_t>(steps) + 1);
+  reserve_rows(samples, steps + 1);  // refused: what was too large, not "out of memory"
   typename V::State state = initial_state_of(vessel, scenario.initial);
   const RudderLimits limits = rudder_limits_of(vessel, scenario.rudder);
   double command = 0.0;

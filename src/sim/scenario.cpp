@@ -200,7 +200,7 @@ AnyVessel make_vessel(const VesselParams& vessel) {
 
 RunResult simulate(const Scenario& scenario, SampleSink record, std::int64_t record_every) {
   scenario.validate();
-  return std::visit(
+  const RunResult result = std::visit(
       [&](const auto& vessel) -> RunResult {
         using V = std::remove_cvref_t<decltype(vessel)>;
         if constexpr (std::is_same_v<V, Nomoto>) return detail::simulate_nomoto(scenario, vessel, record, record_every);
@@ -209,6 +209,8 @@ RunResult simulate(const Scenario& scenario, SampleSink record, std::int64_t rec
           return detail::simulate_container(scenario, vessel, record, record_every);
       },
       make_vessel(scenario.vessel));
+  if (result.stopped) throw RunStopped();
+  return result;
 }
 
 AnyPath make_path(const PathParams& path) {

@@ -1,4 +1,5 @@
 // Running a sweep: one case with one controller, and all of them through parallel_for.
+#include <algorithm>
 #include <atomic>
 #include <limits>
 #include <stdexcept>
@@ -102,6 +103,36 @@ std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsign
     };
   parallel_for(runs, jobs, run, report);
   return rows;
+}
+
+RunCost estimate_sweep(const SweepSpec& spec, const Shard& shard) {
+  const std::size_t count = spec.case_count();
+  const std::size_t in_shard =
+      shard.count == 0 || shard.index >= count ? 0 : (count - shard.index - 1) / shard.count + 1;
+  const std::size_t sampled = std::min(in_shard, estimated_sweep_cases);
+  RunCost cost;
+  for (std::size_t k = 0; k < sampled; ++k) {
+    // The k-th of `sampled` evenly spread cases of the shard (no product wraps: k < 64).
+    const std::size_t nth = static_cast<std::size_t>(static_cast<double>(k) * static_cast<double>(in_shard) /
+                                                     static_cast<double>(sampled));
+    const std::size_t index = shard.index + std::min(nth, in_shard - 1) * shard.count;
+    for (ControllerType controller : spec.controllers) {
+      try {
+        const Scenario scenario = spec.case_scenario(index, controller).scenario;
+        scenario.validate();  // as simulate() does first
+        cost += estimate_run(scenario, {});
+      } catch (const ScenarioError&) {
+        // An invalid case is refused before its run: it costs nothing (run_case).
+      } catch (const ParameterError&) {
+      }
+    }
+  }
+  if (sampled > 0) {
+    const double scale = static_cast<double>(in_shard) / static_cast<double>(sampled);
+    cost.steps *= scale;
+    cost.seconds *= scale;
+  }
+  return cost;
 }
 
 SweepInfo sweep_info(const SweepSpec& spec, const Shard& shard, std::string version) {

@@ -2,6 +2,9 @@
 /// @file
 /// The one exception type for bad caller input, and the cold helpers that throw it.
 
+#include <cstddef>
+#include <cstdint>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -34,5 +37,23 @@ void require_nonnegative(double value, std::string_view where);
 void require_finite(double value, std::string_view where);
 /// Throws unless `value` is finite and `value != 0`.
 void require_nonzero(double value, std::string_view where);
+
+/// A reservation of `rows` rows of `row_bytes` bytes (a recorded trajectory) that the machine
+/// refused (std::bad_alloc, std::length_error): the scenario's size, not a bug, so a
+/// ParameterError at `simulation.duration` saying what was too large (exit 65, as the cost
+/// estimate's refusal), not "out of memory" (exit 70, for a bug).
+[[noreturn]] void throw_too_large_for_memory(std::int64_t rows, std::size_t row_bytes);
+
+/// `vector.reserve(rows)`, or throw_too_large_for_memory when it is refused.
+template <class Vector>
+void reserve_rows(Vector& vector, std::int64_t rows) {
+  try {
+    vector.reserve(static_cast<std::size_t>(rows));
+  } catch (const std::bad_alloc&) {
+    throw_too_large_for_memory(rows, sizeof(typename Vector::value_type));
+  } catch (const std::length_error&) {
+    throw_too_large_for_memory(rows, sizeof(typename Vector::value_type));
+  }
+}
 
 }  // namespace trackline

@@ -112,6 +112,17 @@ struct RouteFigure {
   int stride = 1;                   ///< plot every stride-th row [-]
 };
 
+/// The most switch circles a route figure draws: above it none are drawn and the legend says
+/// so (30,000 circles of 181 points made a 198 MB route.gp). Fillet arcs share a budget of
+/// max_drawn_arc_points points, drawn with fewer chords above it.
+inline constexpr std::size_t max_drawn_switch_circles = 200;
+inline constexpr std::size_t max_drawn_arc_points = 100'000;
+
+/// An upper bound of the bytes of a route script's path data for `path` (the waypoints, the
+/// route's polyline and the circles drawn; 48 bytes a point), without building it: the
+/// cost estimate's share of route.gp (sim/cost.hpp).
+[[nodiscard]] std::size_t route_figure_bytes(const PathParams& path) noexcept;
+
 /// The gnuplot script of `figure`, 1200 x 900; variables and defaults as for gnuplot_script.
 /// @throws std::invalid_argument if the figure has no curves or more than max_comparison_curves.
 [[nodiscard]] std::string gnuplot_route_script(const RouteFigure& figure, const std::filesystem::path& dir);

@@ -23,6 +23,7 @@
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/route_end.hpp"
 #include "trackline/sim/scenario.hpp"
+#include "trackline/sim/stop.hpp"
 
 namespace trackline {
 
@@ -53,6 +54,7 @@ struct RunResult {
   std::int64_t failed_step = -1;   ///< first step whose state was non-finite, or -1
   double failed_time = 0.0;        ///< its time [s]
   std::int64_t path_switches = 0;  ///< times a switching path advanced (0 for a line)
+  bool stopped = false;            ///< stop_requested() ended the run before its end (sim/stop.hpp)
   Metrics metrics;
 };
 
@@ -205,6 +207,12 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
     if (last) {
       result.metrics.final_abs_y = abs_y;
       result.metrics.final_abs_we = std::abs(boundary.scored_we);
+      break;
+    }
+    // A stop asked from outside (sim/stop.hpp), polled every stop_poll_steps steps: one
+    // counter test per step, no call.
+    if ((n & (stop_poll_steps - 1)) == 0 && n > 0 && stop_requested()) {
+      result.stopped = true;
       break;
     }
     const double start_rudder = rudder;
@@ -463,7 +471,7 @@ template <Path P>
 
 /// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then
 /// a static loop; src/sim/simulate*.cpp), recording through `record` as the template above.
-/// @throws ParameterError if the scenario is invalid.
+/// @throws ParameterError if the scenario is invalid; RunStopped if stop_requested() ended it.
 RunResult simulate(const Scenario& scenario, SampleSink record = {}, std::int64_t record_every = 0);
 
 }  // namespace trackline

@@ -25,6 +25,7 @@
 
 #include "trackline/control/controller.hpp"
 #include "trackline/metrics/metrics.hpp"
+#include "trackline/output/cost.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/mat.hpp"
 #include "trackline/scenario/scenario_file.hpp"
@@ -231,6 +232,12 @@ struct SweepProgress {
 /// the other threads have stopped.
 [[nodiscard]] std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsigned jobs,
                                              const std::function<void(const SweepProgress&)>& progress = {});
+
+/// The cost of run_sweep(spec, shard) (output/cost.hpp): each controller on up to
+/// estimated_sweep_cases cases spread evenly over the shard, scaled to its case count (a
+/// case the spec makes invalid costs nothing). The rows' memory has its own limits.
+[[nodiscard]] RunCost estimate_sweep(const SweepSpec& spec, const Shard& shard);
+inline constexpr std::size_t estimated_sweep_cases = 64;
 
 // ---- results -----------------------------------------------------------------------------
 
