@@ -63,6 +63,7 @@
 #include "trackline/sim/route_end.hpp"
 #include "trackline/sim/runner.hpp"
 #include "trackline/sim/scenario.hpp"
+#include "trackline/sim/stop.hpp"
 
 // metrics and the paper's cases
 #include "trackline/metrics/metrics.hpp"
