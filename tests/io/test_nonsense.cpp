@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "support/scenario_errors.hpp"
+#include "support/sweep_specs.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/scenario/scenario_file.hpp"
@@ -22,17 +24,8 @@
 namespace trackline::io {
 namespace {
 
-const std::filesystem::path kFixtures = std::filesystem::path(TRACKLINE_SOURCE_DIR) / "tests" / "cli" / "fixtures";
-
-/// The message of the ScenarioError that parsing `text` with `overrides` throws ("" if none).
-std::string scenario_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    (void)parse_scenario(text, "case.yaml", overrides);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+const std::filesystem::path kFixtures = test::cli_fixtures();
+using test::scenario_error;
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
