@@ -218,16 +218,19 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
     route_end.observe(path, boundary.pose, boundary.frame, t);
     const bool last = n == n_steps;
     if (n == 0 || last || (record_every > 0 && n % record_every == 0)) record(sample_at(n, boundary));
-    if (last) {
-      result.metrics.final_abs_y = abs_y;
-      result.metrics.final_abs_we = std::abs(boundary.scored_we);
-      break;
-    }
-    // A stop asked from outside (sim/stop.hpp), polled every stop_poll_steps steps: one
-    // counter test per step, no call.
-    if ((n & (stop_poll_steps - 1)) == 0 && n > 0 && stop_requested()) {
-      result.stopped = true;
-      break;
+    // The end, and a stop asked from outside (sim/stop.hpp), polled every stop_poll_steps
+    // steps: one branch per step between them. (A separate test for the poll cost 46 (TLC)
+    // to 124 (FDO-TLC) instructions a step, callgrind: docs/reliability.md section 17.)
+    if (last || (n & (stop_poll_steps - 1)) == 0) [[unlikely]] {
+      if (last) {
+        result.metrics.final_abs_y = abs_y;
+        result.metrics.final_abs_we = std::abs(boundary.scored_we);
+        break;
+      }
+      if (n > 0 && stop_requested()) {
+        result.stopped = true;
+        break;
+      }
     }
     const double start_rudder = rudder;
     State next = rk4_step(

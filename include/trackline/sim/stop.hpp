@@ -25,8 +25,10 @@ inline std::atomic<StopCheck> stop_check{nullptr};
 /// the one it replaces.
 inline StopCheck set_stop_check(StopCheck check) noexcept { return detail::stop_check.exchange(check); }
 
-/// Whether the installed check asks to stop (false without one).
-[[nodiscard]] inline bool stop_requested() noexcept {
+/// Whether the installed check asks to stop (false without one). Out of line and cold: the
+/// runner's loop calls it once in stop_poll_steps steps, so it has no business in the
+/// loop's code.
+[[nodiscard]] __attribute__((noinline, cold)) inline bool stop_requested() noexcept {
   const StopCheck check = detail::stop_check.load(std::memory_order_relaxed);
   return check != nullptr && check();
 }
