@@ -10,15 +10,23 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohma
 
 BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 
+# Only the tests need these: GNU Octave reads trackline's MAT files back (tests/io/test_mat.cpp,
+# tests/cli/mat_tests.cmake; issue 21 item 4). Installed without Debian's recommendations
+# (docs, fonts, a GUI), which are most of octave's 358 MB.
+TEST_PACKAGES := octave
+
 SLURM_PACKAGES := munge slurmctld slurmd slurm-client
 
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: deps configure build reproduce test test-sanitize bench clean test-determinism test-tsan fuzz test-slurm
+.PHONY: deps test-deps configure build reproduce test test-sanitize bench clean test-determinism test-tsan fuzz test-slurm
 
 deps:
 	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
+
+test-deps:
+	@NO_RECOMMENDS=1 ./scripts/install-deps.sh $(TEST_PACKAGES)
 
 configure: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -30,8 +38,8 @@ build: configure
 reproduce: build
 	./$(BUILD)/trackline reproduce --out out/paper
 
-## Build and run the whole test suite.
-test: build
+## Build and run the whole test suite (test-deps first: CMake looks for octave-cli when it configures).
+test: test-deps build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 ## The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails it).

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages named as arguments that are not installed yet.
 # Runs apt-get as root, or through sudo; does nothing when everything is present.
+# NO_RECOMMENDS=1 leaves out the packages Debian only recommends.
 set -euo pipefail
 missing=()
 for pkg in "$@"; do
@@ -20,4 +21,7 @@ else
 fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -qq
-"${sudo[@]}" apt-get install -y -qq "${missing[@]}"
+# NO_RECOMMENDS=1: only what the packages depend on (the Makefile's TEST_PACKAGES).
+recommends=()
+[ "${NO_RECOMMENDS:-0}" = 1 ] && recommends=(--no-install-recommends)
+"${sudo[@]}" apt-get install -y -qq "${recommends[@]}" "${missing[@]}"
