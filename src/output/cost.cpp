@@ -4,24 +4,37 @@
 #include <algorithm>
 #include <cmath>
 
+#include "trackline/control/controller.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/output/report.hpp"
+#include "trackline/plant/vessel_type.hpp"
 
 namespace trackline::io {
 namespace {
 
-/// ns per RK4 step, one row per vessel model, one column per controller in registry order
-/// (tlc, ndo-tlc, fdo-tlc, los-pid, ilos-pid) and a last for a manoeuvre trial (no controller):
-/// the measured rates of docs/reliability.md section 17 (the Nomoto vessel's on the slower of
-/// the line and a waypoint route, the ships' on a filleted route in a current, waves and
-/// sensor noise) times 1.25, rounded up to 50 ns, so that the estimate errs long.
-constexpr double rates[3][6] = {
+/// ns per RK4 step, one row per vessel model (all_vessel_types' order), one column per
+/// controller in registry order (tlc, ndo-tlc, fdo-tlc, los-pid, ilos-pid) and a last for a
+/// manoeuvre trial (no controller): the measured rates of docs/reliability.md section 17 (the
+/// Nomoto vessel's on the slower of the line and a waypoint route, the ships' on a filleted
+/// route in a current, waves and sensor noise) times 1.25, rounded up to 50 ns, so that the
+/// estimate errs long. Its size is the registries': a vessel or controller added without its
+/// measured rate does not compile (no guessed rate).
+constexpr double rates[all_vessel_types.size()][Controllers::size + 1] = {
     // tlc  ndo   fdo   los   ilos  none
     {550, 550, 1100, 300, 250, 250},        // nomoto
     {1400, 1450, 2100, 1300, 1050, 900},    // mariner
     {1650, 1650, 2050, 1200, 1200, 1150},   // container
 };
+// Rows or columns left out are zero-filled by the language: refuse them.
+static_assert(
+    [] {
+      for (const auto& row : rates)
+        for (const double rate : row)
+          if (!(rate > 0.0)) return false;
+      return true;
+    }(),
+    "every registered vessel and controller needs its measured ns per step (docs/reliability.md section 17)");
 
 }  // namespace
 
@@ -34,10 +47,10 @@ RunCost& RunCost::operator+=(const RunCost& other) noexcept {
 }
 
 double nanoseconds_per_step(VesselType vessel, std::optional<ControllerType> controller) noexcept {
-  // A model or controller registered after the table takes its slowest row or column.
-  const std::size_t row = std::min<std::size_t>(static_cast<std::size_t>(vessel), 2);
-  const std::size_t column = controller ? std::min<std::size_t>(controller->index(), 4) : 5;
-  return rates[row][controller && controller->index() > 4 ? 2 : column];
+  // Both are validated before an estimate is asked (VesselParams, ControllerParams).
+  const std::size_t row = static_cast<std::size_t>(vessel);
+  const std::size_t column = controller ? controller->index() : Controllers::size;
+  return rates[row][column];
 }
 
 RunCost estimate_run(const Scenario& scenario, const RunRecording& recording, bool steered) {
