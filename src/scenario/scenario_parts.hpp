@@ -1,0 +1,229 @@
+#pragma once
+/// @file
+/// What the parts of the scenario file code share (src/scenario/scenario_file.cpp and the
+/// files beside it, one job each: scenario_messages.cpp, scenario_reader.cpp,
+/// scenario_writer.cpp, key_paths.cpp, scenario_rules.cpp). Private to src/scenario: not
+/// installed, not an API. In namespace `scenario_parts`, so that these names (fail, join,
+/// Reader, ...) cannot meet another file's of the same name in trackline::io.
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
+
+namespace trackline::io::scenario_parts {
+
+using detail::describe;
+using detail::Origin;
+using detail::YamlReader;
+
+// ---- messages (scenario_messages.cpp) ------------------------------------------------------
+
+/// "file:line:col: key.path: problem"; the position is left out when unknown (line 0) and
+/// the key path when empty (a syntax error belongs to no key). Keys and values quoted from
+/// the input may hold control characters or bytes that are not UTF-8 (from an escape in a
+/// quoted scalar, an override or a file name): they are escaped, so the message stays one
+/// readable line.
+std::string compose_message(const std::string& file, int line, int column, const std::string& key_path,
+                            const std::string& problem);
+
+/// The one way the parser reports an invalid scenario.
+[[noreturn, gnu::cold]] inline void fail(const Origin& at, std::string key_path, std::string problem) {
+  YamlReader::fail(at, std::move(key_path), std::move(problem));
+}
+
+/// A list of names, for the messages.
+template <class Range>
+std::string comma_list(const Range& names) {
+  const std::vector<std::string_view> views(std::begin(names), std::end(names));
+  return detail::comma_list(views);
+}
+
+inline std::string join(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + '.' + std::string(key);
+}
+
+/// What the parser learns across the file and the overrides.
+struct ParseState {
+  std::map<std::string, Origin> origins;        ///< key path -> where it was last given
+  std::map<std::string, std::string> warnings;  ///< key path -> warning; a later value replaces it
+};
+
+/// Records (or clears) the degrees warning for an angle at `path`, given at origins[path]:
+/// only where degrees are plausible, 2 pi < |value| <= 360 (a radian reading above a full
+/// turn is implausible for every angle field, a degree reading above 360 too).
+void check_angle(ParseState& state, const std::string& path, double value);
+
+// ---- key paths (key_paths.cpp) -----------------------------------------------------------
+
+/// "a.b[2].c" as segments; `index` of the one segment that carries "[n]", if any.
+struct KeyPath {
+  std::vector<std::string> segments;
+  std::optional<std::size_t> indexed_segment;
+  std::size_t index = 0;
+};
+
+/// Splits a key path into segments. Spaces around the dots and brackets and leading zeros of
+/// the index are not part of the key: "sine [00] . amplitude" is "sine[0].amplitude", so
+/// that every spelling of one key is one key (canonical_key_path).
+KeyPath split_key_path(const std::string& path, const Origin& origin);
+
+/// The one spelling of a split key path: "a.b[2].c".
+std::string joined_key_path(const KeyPath& key);
+
+/// What setting one value needs besides the value: where the setting was given (for
+/// messages) and the state it updates.
+struct SetContext {
+  ParseState& state;
+  const Origin& origin;
+  const std::string& path;
+};
+
+/// How to reach one value of a struct `S` found by its key path (ScenarioTemplate::key).
+template <class S>
+struct Access {
+  bool number = false;
+  std::function<void(S&, const ScenarioValue&, SetContext&)> set;
+  std::function<ScenarioValue(const S&)> get;
+};
+
+/// `inner` (an access within the member that `member`, callable on S& and const S&,
+/// selects) as an access of `S`.
+template <class S, class T, class Member>
+Access<S> within(Access<T> inner, Member member) {
+  return Access<S>{inner.number,
+                   [set = inner.set, member](S& s, const ScenarioValue& v, SetContext& c) { set(member(s), v, c); },
+                   [get = inner.get, member](const S& s) { return get(member(s)); }};
+}
+
+// ---- walking the core's field tables -------------------------------------------------------
+//
+// The keys, units, docs and sources are the core's (core/fields.hpp, the tables beside each
+// params struct); io adds only the YAML: how each kind of field is read, written and reached
+// by a key path.
+
+namespace field_kinds = ::trackline::detail;  // is_a, member
+
+template <class F>
+using field_t = std::remove_cvref_t<F>;
+
+/// The keys of `object`'s table (embedded structs' keys spliced in), in file order.
+template <class S>
+std::vector<std::string_view> keys_of(const S& object) {
+  std::vector<std::string_view> keys;
+  for_each_field(object, [&](const auto& field, const auto&) { keys.push_back(field.key); });
+  return keys;
+}
+
+/// The scenario spelling of a choice's value ("?" if it is not one of the field's values).
+template <class S, class E>
+std::string_view name_of(const ChoiceField<S, E>& field, E value) {
+  return field.contains(value) ? field.name(value) : std::string_view("?");
+}
+
+/// The value of `field` named `name`, else "'name' is not one of ..." at `origin`.
+template <class S, class E>
+E choose(const ChoiceField<S, E>& field, const std::string& name, const Origin& origin, const std::string& path) {
+  std::vector<std::string_view> valid;
+  for (const E& value : field.values) {
+    if (field.name(value) == name) return value;
+    valid.push_back(field.name(value));
+  }
+  const auto hint = detail::closest_name(name, valid);
+  fail(origin, path,
+       "'" + name + "' is not one of " + comma_list(valid) + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+}
+
+/// The access to the value that segments i... of `key` name below `current`; an unknown key
+/// is an error with "did you mean". Instantiated for Scenario in key_paths.cpp.
+template <class S>
+Access<S> locate_in(const S& current, const KeyPath& key, std::size_t i, const std::string& parent,
+                    const Origin& origin);
+extern template Access<Scenario> locate_in<Scenario>(const Scenario& current, const KeyPath& key, std::size_t i,
+                                                     const std::string& parent, const Origin& origin);
+
+// ---- reader (scenario_reader.cpp) ---------------------------------------------------------
+
+/// Converts one YAML document (the file, or one override) onto a Scenario through the
+/// strict YamlReader. Every key it accepts is recorded with its origin, for the messages of
+/// later checks. The member templates are defined in scenario_reader.cpp, which instantiates
+/// mapping() for Scenario, the one target read from outside it.
+class Reader {
+ public:
+  /// `positions`: false for an override, whose nodes are reported as the override as a whole.
+  Reader(ParseState& state, detail::SourceName source, bool positions);
+
+  /// Reads `node` as a mapping of the keys of S's table onto `target`; keys absent keep
+  /// their current value. Unknown and duplicate keys are errors.
+  template <class S>
+  void mapping(const YAML::Node& node, const std::string& path, S& target);
+
+ private:
+  [[nodiscard]] Origin at(const YAML::Mark& mark) const;
+  [[nodiscard]] Origin at_value(const YAML::Node& value, const std::string& path) const;
+  [[nodiscard]] std::string text(const YAML::Node& value, const std::string& path) const;
+
+  template <class S>
+  void read(const NumberField<S>& field, const YAML::Node& value, const std::string& path, S& owner);
+  template <class S, class E>
+  void read(const ChoiceField<S, E>& field, const YAML::Node& value, const std::string& path, S& owner);
+  template <class S>
+  void read(const TextField<S>& field, const YAML::Node& value, const std::string& path, S& owner);
+  template <class S, class T>
+  void read(const SectionField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner);
+  template <class S, class T>
+  void read(const CoordinatesField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner);
+  template <class S, class T>
+  void read(const ListField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner);
+
+  std::array<double, 2> point(const YAML::Node& value, const std::string& path);
+  void forget_items(const std::string& list_path);
+
+  ParseState& state_;
+  YamlReader yaml_;
+};
+
+extern template void Reader::mapping<Scenario>(const YAML::Node& node, const std::string& path, Scenario& target);
+
+// ---- writer (scenario_writer.cpp) ---------------------------------------------------------
+
+constexpr std::string_view kDesignModelPath = "controller.model";
+
+/// Double-quoted YAML string that reads back as `text` (scenario_writer.cpp says how).
+std::string quote(std::string_view text);
+
+/// `scenario` as block YAML, every key of the core's tables in their order; with `comments`,
+/// "[unit] doc (source)" on each line. `model_from_vessel`: the design model is omitted
+/// (commented out with comments); `inherited`: Scenario::controller_model_inherited, the
+/// design-model keys taken from the vessel (written as comments, or left out).
+std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel, std::uint8_t inherited = 0);
+
+// ---- rules after reading (scenario_rules.cpp) -----------------------------------------------
+
+/// controller.model keys not given are the Nomoto vessel's, after all overrides.
+void resolve_design_model(const ParseState& state, Scenario& scenario, std::vector<std::string>& notes);
+
+/// A sine item that leaves out its amplitude or frequency is refused.
+void require_complete_sines(const ParseState& state, const Scenario& scenario);
+
+/// An initial heading beyond +-pi [rad] is wrapped into [-pi, pi] with a warning.
+void wrap_initial_heading(const ParseState& state, const std::string& file, Scenario& scenario,
+                          std::map<std::string, std::string>& warnings);
+
+/// Scenario::validate, its refusal as a ScenarioError at the key's position.
+void validate(const ParseState& state, const Scenario& scenario, const std::string& file, ScenarioUse use);
+
+}  // namespace trackline::io::scenario_parts
