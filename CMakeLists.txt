@@ -73,7 +73,14 @@ add_library(trackline
   src/guidance/circle_path.cpp
   src/guidance/path_params.cpp
   src/core/step_bound.cpp
-  src/control/control.cpp
+  src/control/controller.cpp
+  src/control/connection.cpp
+  src/control/sold.cpp
+  src/control/tlc.cpp
+  src/control/ndo_tlc.cpp
+  src/control/fuzzy.cpp
+  src/control/lyapunov.cpp
+  src/control/fdo_tlc.cpp
   src/control/los_pid.cpp
   src/sim/scenario.cpp
   src/sim/simulate_nomoto.cpp

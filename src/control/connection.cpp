@@ -1,0 +1,21 @@
+// Validation of the controller's connection to the vessel: output, sampling and delay.
+#include <cmath>
+
+#include "control_parts.hpp"
+#include "trackline/control/connection.hpp"
+#include "trackline/core/error.hpp"
+
+namespace trackline {
+
+using control_parts::field;
+
+void ConnectionParams::validate(const char* where) const {
+  check_fields(*this, where);  // output, sample_time >= 0, delay >= 0
+  if (!(delay == std::floor(delay) && delay <= max_delay))
+    throw_parameter_error(field(where, "delay"), delay, "must be a whole number of samples <= 1000");
+  if (delay > 0.0 && !sampled())
+    throw_parameter_error(field(where, "delay"), delay,
+                          "needs controller.sample_time > 0: a continuous controller has no samples to delay");
+}
+
+}  // namespace trackline

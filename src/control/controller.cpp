@@ -1,0 +1,36 @@
+// The controller registry's cold path: validating every controller section, making the
+// controller a scenario names, and its step bound.
+#include "control_parts.hpp"
+#include "trackline/control/controller.hpp"
+
+namespace trackline {
+
+using control_parts::field;
+
+void ControllerParams::validate(const char* where) const {
+  check_fields(*this, where);  // type: one of the registry's (the sections below validate themselves)
+  connection.validate(where);
+  // Every section, not only those `type` uses: a scenario stays valid when only the type changes.
+  tlc.validate(where);
+  ndo.validate(field(where, "ndo").c_str());
+  fdo.validate(field(where, "fdo").c_str());
+  los.validate(field(where, "los").c_str());
+  reference.validate(field(where, "reference").c_str());
+  pid.validate(field(where, "pid").c_str());
+  for_each_controller([&]<class C>(std::type_identity<C>) { params_for<C>(*this).validate(where); });
+}
+
+Controller make_controller(const ControllerParams& params) {
+  params.validate();
+  return visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) -> Controller {
+    return make_controller_of<C>(params);
+  });
+}
+
+StepBound controller_step_bound(const ControllerParams& params) noexcept {
+  return visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) {
+    return C::step_bound(params_for<C>(params));
+  });
+}
+
+}  // namespace trackline

@@ -1,0 +1,25 @@
+// Validation, construction and step bound of NDO-TLC: the TLC law with the nonlinear
+// disturbance observer.
+#include "control_parts.hpp"
+#include "trackline/control/ndo_tlc.hpp"
+
+namespace trackline {
+
+using control_parts::field;
+
+void NdoParams::validate(const char* where) const { check_fields(*this, where); }
+
+void NdoTlcParams::validate(const char* where) const {
+  tlc.validate(where);
+  ndo.validate(field(where, "ndo").c_str());
+}
+
+NdoTlc::NdoTlc(const NdoTlcParams& params) : law_((params.validate(), params.tlc)), gain_(params.ndo.gain) {}
+
+StepBound NdoTlc::step_bound(const NdoTlcParams& params) noexcept {
+  StepBound bound = Tlc::step_bound(params.tlc);
+  bound.tighten(real_pole_bound(params.ndo.gain, "the NDO pole c (controller.ndo.gain)"));
+  return bound;
+}
+
+}  // namespace trackline

@@ -1,0 +1,23 @@
+// Validation and construction of the second-order Levant differentiator (SOLD, M9).
+#include <cmath>
+
+#include "trackline/control/sold.hpp"
+#include "trackline/core/error.hpp"
+
+namespace trackline {
+
+void SoldParams::validate(const char* where) const {
+  check_number(time_constant_info, time_constant, where);
+  // The SOLD divides by T_s^2 (M9): it must neither overflow nor vanish.
+  const double inverse_squared = 1.0 / (time_constant * time_constant);
+  if (!(std::isfinite(inverse_squared) && inverse_squared > 0.0))
+    throw_parameter_error(where, time_constant, "must have a finite, nonzero 1/T_s^2 (about 1.5e-154 < T_s < 1.3e154)");
+}
+
+Sold::Sold(const SoldParams& params)
+    : time_constant_(params.time_constant),
+      inv_time_constant_squared_(1.0 / (params.time_constant * params.time_constant)) {
+  params.validate();
+}
+
+}  // namespace trackline

@@ -1,0 +1,49 @@
+// Validation, construction and step bound of the TLC law (M13), which NDO-TLC and FDO-TLC
+// build on.
+#include <cmath>
+#include <string>
+
+#include "control_parts.hpp"
+#include "trackline/control/tlc.hpp"
+#include "trackline/core/error.hpp"
+
+namespace trackline {
+
+using control_parts::field;
+
+void TlcParams::validate(const char* where) const {
+  model.validate(field(where, "model").c_str());
+  check_fields(*this, where);  // k, zeta, omega_n, sold_time_constant, sold_start, command_we
+  // A_cl must be Hurwitz in floating point too (M13): tau1 = omega_n^2 and tau2 = 2 zeta
+  // omega_n finite and > 0, or the stabiliser's gains and FDO-TLC's P are not finite.
+  const double tau1 = natural_frequency * natural_frequency;
+  if (!(std::isfinite(tau1) && tau1 > 0.0))
+    throw_parameter_error(field(where, "omega_n"), natural_frequency,
+                          "must have a finite, nonzero tau1 = omega_n^2 (about 1.5e-154 < omega_n < 1.3e154)");
+  const double tau2 = 2.0 * damping * natural_frequency;
+  if (!(std::isfinite(tau2) && tau2 > 0.0))
+    throw_parameter_error(field(where, "zeta"), damping,
+                          "must have a finite, nonzero tau2 = 2 zeta omega_n (with controller.omega_n = " +
+                              format_number(natural_frequency) + ")");
+  sold.validate(field(where, "sold_time_constant").c_str());  // 1/T_s^2 (M9)
+}
+
+TlcLaw::TlcLaw(const TlcParams& params)
+    : params_((params.validate(), params)),
+      redefinition_{params.guidance_gain, params.model.speed},
+      sold_(params.sold),
+      b_(params.model.rudder_effectiveness()),
+      inv_b_(1.0 / params.model.rudder_effectiveness()),
+      inv_T_(1.0 / params.model.T),
+      tau1_(params.natural_frequency * params.natural_frequency),
+      tau2_(2.0 * params.damping * params.natural_frequency) {}
+
+StepBound Tlc::step_bound(const TlcParams& tlc) noexcept {
+  StepBound bound = second_order_bound(tlc.natural_frequency, tlc.damping,
+                                       "the TLC stabiliser's PD-eigenvalues (controller.omega_n and controller.zeta)");
+  bound.tighten(real_pole_bound(1.0 / tlc.sold.time_constant, "the SOLD's double pole 1/T_s (controller.sold_time_constant)"));
+  bound.tighten(real_pole_bound(tlc.guidance_gain * tlc.model.speed, "the path mode k U_n (controller.k and controller.model.speed)"));
+  return bound;
+}
+
+}  // namespace trackline
