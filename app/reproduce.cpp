@@ -20,6 +20,7 @@
 #include "trackline/output/report.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/study/parallel.hpp"
+#include "trackline/study/recorded_run.hpp"
 
 namespace trackline::cli {
 namespace {

@@ -33,12 +33,12 @@
 #include "trackline/output/cost.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
-#include "trackline/output/report.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"
 #include "trackline/study/parallel.hpp"
+#include "trackline/study/recorded_run.hpp"
 #include "trackline/study/sweep.hpp"
 #include "trackline/version.hpp"
 

@@ -7,19 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "trackline/output/csv.hpp"
 
 namespace trackline::io {
-
-RecordedRun simulate_recorded(const Scenario& scenario) {
-  scenario.validate();
-  const std::int64_t every = scenario.record_every();
-  TrajectoryRecorder recorder(scenario.simulation.steps(), every);
-  RecordedRun run;
-  run.result = simulate(scenario, recorder, every);
-  run.samples = recorder.take();
-  return run;
-}
 
 std::string format_short(double value, int digits) {
   char buffer[64];

@@ -28,8 +28,8 @@
 #include "trackline/output/json.hpp"
 #include "trackline/output/mat.hpp"
 #include "trackline/output/plot.hpp"
-#include "trackline/output/report.hpp"
 #include "trackline/paper/qiu2018.hpp"
+#include "trackline/study/recorded_run.hpp"
 #include "trackline/study/sweep.hpp"
 
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Running a scenario with its trajectory recorded, and reporting the result to people:
-/// an aligned summary and markdown tables that also read well as plain text.
+/// Reporting results to people: an aligned summary and markdown tables that also read well as
+/// plain text. (Running a scenario with its trajectory recorded: study/recorded_run.hpp.)
 
 #include <cstdint>
 #include <string>
@@ -12,17 +12,6 @@
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline::io {
-
-/// A run and the trajectory recorded at output.interval.
-struct RecordedRun {
-  RunResult result;
-  std::vector<Sample> samples;
-};
-
-/// Validates `scenario`, then simulates it recording every `scenario.record_every()` steps
-/// (each output.interval), into a recorder reserved up front.
-/// @throws ParameterError if the scenario is invalid.
-[[nodiscard]] RecordedRun simulate_recorded(const Scenario& scenario);
 
 /// `value` with `digits` significant digits (printf %g), for people; files use the
 /// round-trip forms (trackline::format_number, csv.hpp, json.hpp).

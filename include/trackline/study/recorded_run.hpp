@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// Running a scenario with its trajectory recorded: the run that `trackline reproduce`, the
+/// Python module and the MAT tests write out. In study/, not sim/, because the recorder it
+/// fills (output/csv.hpp's TrajectoryRecorder) is the io layer's.
+
+#include <vector>
+
+#include "trackline/sim/runner.hpp"
+#include "trackline/sim/scenario.hpp"
+
+namespace trackline::io {
+
+/// A run and the trajectory recorded at output.interval.
+struct RecordedRun {
+  RunResult result;
+  std::vector<Sample> samples;
+};
+
+/// Validates `scenario`, then simulates it recording every `scenario.record_every()` steps
+/// (each output.interval), into a recorder reserved up front.
+/// @throws ParameterError if the scenario is invalid.
+[[nodiscard]] RecordedRun simulate_recorded(const Scenario& scenario);
+
+}  // namespace trackline::io
