@@ -82,6 +82,20 @@ bool add_figures(io::OutputBatch& batch, const std::filesystem::path& dir, const
 /// To every command that renders figures (figures.cpp).
 void add_figure_timeout_option(CLI::App& command);
 
+/// The --figure-timeout in force [s], for every io::run_gnuplot of this process (figures.cpp).
+[[nodiscard]] double figure_timeout() noexcept;
+
+/// Records why a figure was not rendered, for main to report before it exits 69. Thread-safe.
+void add_figure_failure(std::string reason);
+/// The reasons add_figure_failure recorded so far, in order (figures.cpp).
+[[nodiscard]] std::vector<std::string> figure_failures();
+
+/// Installs the SIGINT, SIGTERM and SIGHUP handler that makes an interrupted command leave
+/// nothing behind: io::clean_up_after_interrupt (kills every running gnuplot, unlinks every
+/// temporary of every live batch), then the default disposition and the signal re-raised, so
+/// the shell sees 130/143/129. Call once, from main, before any batch exists (interrupts.cpp).
+void install_interrupt_cleanup();
+
 /// After the batch of add_figures is committed: if the figures `names` were wanted but gnuplot
 /// was missing, says so on stderr with the commands that render them.
 void report_figures(const std::filesystem::path& dir, const std::vector<std::string>& names, bool rendered,

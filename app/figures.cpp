@@ -3,8 +3,11 @@
 /// and signals figures of `trackline run` and `trackline compare`.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 #include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "trackline/output/report.hpp"
@@ -12,6 +15,28 @@
 namespace trackline::cli {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The CLI's process-wide figure state: one --figure-timeout per command line, one list of
+// the figures that failed, reported by main at exit (the library only returns the reasons).
+std::atomic<double> figure_timeout_s{io::default_figure_timeout_s};
+std::mutex failures_mutex;
+std::vector<std::string> failures_so_far;
+
+}  // namespace
+
+double figure_timeout() noexcept { return figure_timeout_s; }
+
+void add_figure_failure(std::string reason) {
+  const std::lock_guard<std::mutex> guard(failures_mutex);
+  failures_so_far.push_back(std::move(reason));
+}
+
+std::vector<std::string> figure_failures() {
+  const std::lock_guard<std::mutex> guard(failures_mutex);
+  return failures_so_far;
+}
 
 int figure_stride(double duration, double interval, double step) {
   const double rows = duration / std::max(interval, step);
@@ -36,10 +61,11 @@ bool add_figures(io::OutputBatch& batch, const fs::path& dir, const std::vector<
   if (!gnuplot) return false;
   // A figure that fails or times out costs only its own renderings: the data and the scripts
   // are committed, and main reports the reasons and exits 69.
-  const std::vector<std::string> failures = io::run_gnuplot(*gnuplot, jobs);
+  const std::vector<std::string> failures = io::run_gnuplot(*gnuplot, jobs, figure_timeout());
   bool all = true;
   for (std::size_t i = 0; i < figures.size(); ++i) {
     if (failures[i].empty()) continue;
+    add_figure_failure(failures[i]);
     all = false;
     batch.forget(dir / (figures[i].name + ".png"));
     batch.forget(dir / (figures[i].name + ".svg"));
@@ -50,7 +76,7 @@ bool add_figures(io::OutputBatch& batch, const fs::path& dir, const std::vector<
 void add_figure_timeout_option(CLI::App& command) {
   command
       .add_option_function<double>(
-          "--figure-timeout", [](double seconds) { io::set_figure_timeout(seconds); },
+          "--figure-timeout", [](double seconds) { figure_timeout_s = seconds; },
           "Seconds gnuplot may take on the figures before it is killed; the data are written regardless (default " +
               io::format_short(io::default_figure_timeout_s, 3) + ")")
       ->type_name("SECONDS")
@@ -72,7 +98,7 @@ void add_figure_timeout_option(CLI::App& command) {
 
 void report_figures(const fs::path& dir, const std::vector<std::string>& names, bool rendered, bool no_figures) {
   // A gnuplot that ran and failed is reported by main, with its reason.
-  if (rendered || no_figures || names.empty() || !io::figure_failures().empty()) return;
+  if (rendered || no_figures || names.empty() || !figure_failures().empty()) return;
   std::string commands;
   for (const std::string& name : names) commands += (commands.empty() ? "gnuplot " : " and gnuplot ") + shown(dir / (name + ".gp"));
   print_diagnostic("gnuplot not found: figures not rendered; install gnuplot-nox and run: " + commands);

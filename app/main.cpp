@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   // reported like any other, not a silent death by SIGPIPE (141).
   ::signal(SIGPIPE, SIG_IGN);
   // SIGINT, SIGTERM, SIGHUP: remove the temporaries, kill gnuplot, then die by the signal.
-  trackline::io::install_interrupt_cleanup();
+  trackline::cli::install_interrupt_cleanup();
   // Every file a command reads is an input that no output of it may replace (exit 64).
   trackline::io::detail::set_file_read_observer(&trackline::io::register_input);
   CLI::App app(
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     if (!stdout_written()) return to_int(ExitCode::cannot_write);
     // Everything else is written and committed; a figure gnuplot could not render is missing.
     for (const std::string& note : trackline::io::output_notes()) print_diagnostic("note: " + note);
-    const std::vector<std::string> failures = trackline::io::figure_failures();
+    const std::vector<std::string> failures = trackline::cli::figure_failures();
     for (const std::string& failure : failures) print_diagnostic("figure not rendered: " + failure);
     if (!failures.empty() && code == ExitCode::success) code = ExitCode::figures_failed;
     return to_int(code);

@@ -188,7 +188,9 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   // Without the CSV there is no figure to draw (its script reads cases.csv).
   no_figures = no_figures || !formats.csv;
   const std::optional<fs::path> gnuplot = no_figures ? std::nullopt : io::find_program("gnuplot");
-  const io::SweepOutputs outputs = io::write_sweep_outputs(dir, info, rows, gnuplot, std::move(manifest), formats);
+  const io::SweepOutputs outputs =
+      io::write_sweep_outputs(dir, info, rows, gnuplot, std::move(manifest), formats, figure_timeout());
+  if (!outputs.figure_failure.empty()) add_figure_failure(outputs.figure_failure);
   report_replay(dir);
 
   std::cout << heading;

@@ -70,25 +70,6 @@ void unregister_temporary(int slot) noexcept {
   if (slot >= 0) temporary_state[static_cast<std::size_t>(slot)] = 0;
 }
 
-/// The signals that end a command and are cleaned up after.
-constexpr std::array<int, 3> kInterrupts{SIGINT, SIGTERM, SIGHUP};
-
-extern "C" void clean_up_and_reraise(int signal_number) {
-  const int saved_errno = errno;
-  // gnuplot first, so that it cannot recreate a temporary after it is unlinked.
-  for (std::atomic<int>& group : child_group) {
-    const int g = group.load();
-    if (g > 0) ::kill(-g, SIGKILL);
-  }
-  for (std::size_t i = 0; i < kTemporarySlots; ++i)
-    if (temporary_state[i].load() == 2) ::unlink(temporary_name[i]);
-  // The default action, taken when the handler returns and the signal is unblocked: the
-  // process ends "killed by signal", as the shell expects of an interrupted command.
-  ::signal(signal_number, SIG_DFL);
-  ::raise(signal_number);
-  errno = saved_errno;
-}
-
 /// Directories this process holds (claim_output_directory): their descriptors stay open to
 /// exit, which keeps the flock.
 struct HeldDirectory {
@@ -346,24 +327,21 @@ OutputBatch::Entry::~Entry() { unregister_temporary(slot); }
 InterruptsBlocked::InterruptsBlocked() noexcept {
   sigset_t blocked;
   sigemptyset(&blocked);
-  for (int s : kInterrupts) sigaddset(&blocked, s);
+  for (int s : interrupt_signals) sigaddset(&blocked, s);
   pthread_sigmask(SIG_BLOCK, &blocked, &saved_);
 }
 InterruptsBlocked::~InterruptsBlocked() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
 
-void install_interrupt_cleanup() {
-  struct sigaction action {};
-  action.sa_handler = clean_up_and_reraise;
-  sigemptyset(&action.sa_mask);
-  // While it runs, the other two wait: one cleanup, then the first signal's default action.
-  for (int s : kInterrupts) sigaddset(&action.sa_mask, s);
-  for (int s : kInterrupts) {
-    // A signal ignored when trackline started (nohup, a background job of a non-interactive
-    // shell) stays ignored, as the caller asked.
-    struct sigaction previous {};
-    if (::sigaction(s, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) continue;
-    ::sigaction(s, &action, nullptr);
+void clean_up_after_interrupt() noexcept {
+  const int saved_errno = errno;
+  // gnuplot first, so that it cannot recreate a temporary after it is unlinked.
+  for (std::atomic<int>& group : child_group) {
+    const int g = group.load();
+    if (g > 0) ::kill(-g, SIGKILL);
   }
+  for (std::size_t i = 0; i < kTemporarySlots; ++i)
+    if (temporary_state[i].load() == 2) ::unlink(temporary_name[i]);
+  errno = saved_errno;
 }
 
 bool register_child_group(int group) noexcept {

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cerrno>
 #include <cmath>
@@ -15,7 +14,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
-#include <mutex>
 #include <new>
 #include <stdexcept>
 #include <thread>
@@ -900,12 +898,6 @@ std::optional<fs::path> find_program(std::string_view name) {
 
 namespace {
 
-/// --figure-timeout [s], the limit of every run_gnuplot.
-std::atomic<double> figure_timeout_s{default_figure_timeout_s};
-
-std::mutex failures_mutex;
-std::vector<std::string> failures_so_far;
-
 /// "12" or "0.5": the timeout as messages show it.
 std::string seconds_text(double s) {
   char text[32];
@@ -941,17 +933,9 @@ class SpawnAttributes {
 
 }  // namespace
 
-void set_figure_timeout(double seconds) noexcept { figure_timeout_s = seconds; }
-double figure_timeout() noexcept { return figure_timeout_s; }
-
-std::vector<std::string> figure_failures() {
-  const std::lock_guard<std::mutex> guard(failures_mutex);
-  return failures_so_far;
-}
-
-std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const std::vector<GnuplotJob>& jobs) {
+std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const std::vector<GnuplotJob>& jobs, double timeout_s) {
   using clock = std::chrono::steady_clock;
-  const double timeout = figure_timeout_s;
+  const double timeout = timeout_s;
   std::vector<std::string> failures(jobs.size());
   std::vector<pid_t> children(jobs.size(), 0);
   const SpawnAttributes attributes;
@@ -1020,9 +1004,6 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const std::vector<
     // 10 ms: a figure takes 50 ms to seconds; polling costs nothing measurable.
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  const std::lock_guard<std::mutex> guard(failures_mutex);
-  for (const std::string& f : failures)
-    if (!f.empty()) failures_so_far.push_back(f);
   return failures;
 }
 

@@ -532,7 +532,7 @@ namespace {
 /// DIR/itae.png and DIR/itae.svg drawn from the temporary of DIR/cases.csv (already written).
 void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const SweepInfo& info,
                      const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot,
-                     SweepOutputs& out) {
+                     double figure_timeout_s, SweepOutputs& out) {
   const std::filesystem::path cases = dir / "cases.csv";
   // The ITAE of w_e per controller; logarithmic when every value drawn is > 0 and they span
   // a decade or more (ITAE differs by orders of magnitude between TLC and FDO-TLC, paper
@@ -569,7 +569,8 @@ void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const
     job.variables.emplace_back("png", batch.reserve(dir / "itae.png").string());
     job.variables.emplace_back("svg", batch.reserve(dir / "itae.svg").string());
     // A failed figure costs only itself (the CLI reports it): the data are committed without it.
-    if (run_gnuplot(*gnuplot, {job}).front().empty()) {
+    out.figure_failure = run_gnuplot(*gnuplot, {job}, figure_timeout_s).front();
+    if (out.figure_failure.empty()) {
       out.figure_rendered = true;
     } else {
       batch.forget(dir / "itae.png");
@@ -583,7 +584,7 @@ void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const
 SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
                                  const std::vector<CaseRow>& rows,
                                  const std::optional<std::filesystem::path>& gnuplot, std::optional<Json> manifest,
-                                 DataFormats formats) {
+                                 DataFormats formats, double figure_timeout_s) {
   ensure_directory(dir);
   const std::filesystem::path cases = dir / "cases.csv";
   OutputBatch batch;
@@ -597,7 +598,7 @@ SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepIn
     add_mat_file(batch, dir / "cases.mat",
                  {{"cases", cases_mat(info.parameters, rows)}, {"summary", mat_from_json(out.summary)}});
   // The figure's script reads cases.csv: none without it.
-  if (formats.csv) add_itae_figure(batch, dir, info, rows, gnuplot, out);
+  if (formats.csv) add_itae_figure(batch, dir, info, rows, gnuplot, figure_timeout_s, out);
   if (manifest) add_manifest(batch, dir, std::move(*manifest));
   out.files = batch.commit();
   return out;

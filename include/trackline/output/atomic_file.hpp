@@ -10,6 +10,7 @@
 
 #include <signal.h>
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -51,13 +52,18 @@ void ensure_directory(const std::filesystem::path& dir);
 /// use by another trackline (pid N)" if another process holds it.
 void claim_output_directory(const std::filesystem::path& dir);
 
-/// Installs the SIGINT, SIGTERM and SIGHUP handler that makes an interrupted command leave
-/// nothing behind: it kills the process group of every running gnuplot
-/// (register_child_group), unlinks every temporary of every live OutputBatch, restores the
-/// default disposition and re-raises the signal, so the shell sees 130/143/129. The handler
-/// is async-signal-safe: the temporaries' names are kept as preallocated C strings. Call once,
-/// from main, before any batch exists.
-void install_interrupt_cleanup();
+/// The signals that end a command and that an application cleans up after: SIGINT, SIGTERM,
+/// SIGHUP. InterruptsBlocked blocks them.
+inline constexpr std::array<int, 3> interrupt_signals{SIGINT, SIGTERM, SIGHUP};
+
+/// What an interrupted process must undo so that it leaves nothing behind: kills the process
+/// group of every running gnuplot (register_child_group), then unlinks every temporary of
+/// every live OutputBatch. Async-signal-safe (the temporaries' names are kept as preallocated
+/// C strings; no lock, no allocation), and errno is kept: for an application's handler of
+/// interrupt_signals, which then lets the signal end the process. The library installs no
+/// handler: the CLI's is app/interrupts.cpp; Python installs none (Ctrl-C stops a run
+/// through sim/stop.hpp instead).
+void clean_up_after_interrupt() noexcept;
 
 /// Registers the process group `group` of a child (gnuplot) for the interrupt handler to kill;
 /// false if the registry (64 slots) is full. Call with the signals blocked

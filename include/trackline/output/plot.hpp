@@ -244,24 +244,18 @@ struct GnuplotJob {
 };
 
 /// How long [s] the gnuplots of one run_gnuplot may take together before they are killed,
-/// unless --figure-timeout says otherwise.
+/// unless the caller says otherwise (the CLI's --figure-timeout).
 inline constexpr double default_figure_timeout_s = 60.0;
-/// Sets the limit of every later run_gnuplot [s] (--figure-timeout; finite and > 0).
-void set_figure_timeout(double seconds) noexcept;
-/// The limit in force [s].
-[[nodiscard]] double figure_timeout() noexcept;
 
 /// Runs `gnuplot` on every job concurrently, each in its own process group, and waits for
-/// all of them, at most figure_timeout() seconds: then the rest are killed (SIGKILL to the
-/// group). gnuplot's own messages go to this process's stderr. A figure that fails costs
-/// only itself: nothing throws, the caller drops that figure's files and keeps the rest.
+/// all of them, at most `timeout_s` seconds (finite and > 0): then the rest are killed
+/// (SIGKILL to the group). gnuplot's own messages go to this process's stderr. A figure that
+/// fails costs only itself: nothing throws, the caller drops that figure's files and keeps
+/// the rest, and reports the reasons as it sees fit (the CLI exits 69 after writing the data).
 /// @return one entry per job: empty if it rendered, else the reason (could not be started,
-/// its exit status or signal, or the timeout), which is also kept for figure_failures().
+/// its exit status or signal, or the timeout).
 [[nodiscard]] std::vector<std::string> run_gnuplot(const std::filesystem::path& gnuplot,
-                                                   const std::vector<GnuplotJob>& jobs);
-
-/// The reasons of every figure this process failed to render so far, in order: the CLI
-/// reports them and exits 69 (data written, figures failed).
-[[nodiscard]] std::vector<std::string> figure_failures();
+                                                   const std::vector<GnuplotJob>& jobs,
+                                                   double timeout_s = default_figure_timeout_s);
 
 }  // namespace trackline::io

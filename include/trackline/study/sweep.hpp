@@ -28,6 +28,7 @@
 #include "trackline/output/cost.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/mat.hpp"
+#include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/random.hpp"
 
@@ -324,6 +325,7 @@ struct SweepPart {
 struct SweepOutputs {
   std::vector<std::filesystem::path> files;  ///< every final name, in writing order
   bool figure_rendered = false;              ///< gnuplot drew itae.png and itae.svg
+  std::string figure_failure;                ///< why gnuplot did not draw them; empty if it did or did not run
   std::filesystem::path script;              ///< the figure's gnuplot script; empty when none was written
   Json summary;                              ///< the content of summary.json
 };
@@ -335,9 +337,12 @@ struct SweepOutputs {
 /// `formats.csv` neither cases.csv nor the figure, whose script reads it. With `manifest`,
 /// DIR/manifest.json is the batch's last file (io::add_manifest: `manifest` with the files'
 /// sizes and SHA-256).
-/// @throws OutputError if a file cannot be written or gnuplot fails.
+/// gnuplot gets `figure_timeout_s` (run_gnuplot); a figure it fails to draw costs only itself,
+/// its reason in SweepOutputs::figure_failure.
+/// @throws OutputError if a file cannot be written.
 SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepInfo& info,
                                  const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot,
-                                 std::optional<Json> manifest = std::nullopt, DataFormats formats = {});
+                                 std::optional<Json> manifest = std::nullopt, DataFormats formats = {},
+                                 double figure_timeout_s = default_figure_timeout_s);
 
 }  // namespace trackline::io
