@@ -22,6 +22,7 @@
 #include "trackline/core/signals.hpp"
 #include "trackline/core/status.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
 
 // plant: the vessels, the rudder and the sea

@@ -17,13 +17,23 @@ void ControllerParams::validate(const char* where) const {
   los.validate(field(where, "los").c_str());
   reference.validate(field(where, "reference").c_str());
   pid.validate(field(where, "pid").c_str());
-  for_each_controller([&]<class C>(std::type_identity<C>) { params_for<C>(*this).validate(where); });
+  // Each section is checked above, once; of a controller's assembled Params only the rules
+  // across sections are left (its validate() would check every section again).
+  for_each_controller([&]<class C>(std::type_identity<C>) {
+    const typename C::Params assembled = params_for<C>(*this);
+    if constexpr (requires { assembled.validate_across_sections(where); })
+      assembled.validate_across_sections(where);
+  });
 }
 
 Controller make_controller(const ControllerParams& params) {
-  params.validate();
+  const Validated<ControllerParams> checked(params);
   return visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) -> Controller {
-    return make_controller_of<C>(params);
+    // ControllerParams::validate covers every controller's assembled Params: made unchecked.
+    if constexpr (std::is_constructible_v<C, const Validated<typename C::Params>&>)
+      return C(part_of(checked, params_for<C>(params)));
+    else
+      return make_controller_of<C>(params);
   });
 }
 

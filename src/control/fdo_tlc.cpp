@@ -55,18 +55,20 @@ Matrix2 FdoTlcParams::lyapunov_matrix() const { return lyapunov_of(tlc, fdo); }
 void FdoTlcParams::validate(const char* where) const {
   tlc.validate(where);
   fdo.validate(field(where, "fdo").c_str());
-  require_finite_lyapunov(tlc, fdo, where);
+  validate_across_sections(where);
 }
 
-FdoTlc::FdoTlc(const FdoTlcParams& params)
-    : law_((params.validate(), params.tlc)),
-      basis_(params.fdo.fuzzy),
-      lyapunov_(params.lyapunov_matrix()),
-      epsilon_(params.fdo.epsilon),
-      beta_(params.fdo.beta),
-      inv_beta_(1.0 / params.fdo.beta),
-      theta_bound_(params.fdo.theta_bound),
-      theta_bound_squared_(params.fdo.theta_bound * params.fdo.theta_bound),
+void FdoTlcParams::validate_across_sections(const char* where) const { require_finite_lyapunov(tlc, fdo, where); }
+
+FdoTlc::FdoTlc(const Validated<FdoTlcParams>& params)
+    : law_(part_of(params, params->tlc)),
+      basis_(part_of(params, params->fdo.fuzzy)),  // FdoParams::validate checks the fuzzy basis
+      lyapunov_(params->lyapunov_matrix()),
+      epsilon_(params->fdo.epsilon),
+      beta_(params->fdo.beta),
+      inv_beta_(1.0 / params->fdo.beta),
+      theta_bound_(params->fdo.theta_bound),
+      theta_bound_squared_(params->fdo.theta_bound * params->fdo.theta_bound),
       p21_(lyapunov_[1][0]),
       p22_(lyapunov_[1][1]) {}
 

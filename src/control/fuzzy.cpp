@@ -21,10 +21,10 @@ void FuzzyParams::validate(const char* where) const {
                               " (wider gaps make the normalised basis NaN between the centres)");
 }
 
-FuzzyBasis::FuzzyBasis(const FuzzyParams& params)
-    : inv_width_((params.validate(), 1.0 / params.membership_width)),
-      spacing_(params.membership_spacing),
-      step_(params.membership_spacing / params.membership_width),
+FuzzyBasis::FuzzyBasis(const Validated<FuzzyParams>& params)
+    : inv_width_(1.0 / params->membership_width),
+      spacing_(params->membership_spacing),
+      step_(params->membership_spacing / params->membership_width),
       decay_(std::exp(-2.0 * step_ * step_)) {}
 
 }  // namespace trackline

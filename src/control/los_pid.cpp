@@ -34,6 +34,10 @@ void LosPidParams::validate(const char* where) const {
   los.validate(field(where, "los").c_str());
   reference.validate(field(where, "reference").c_str());
   pid.validate(field(where, "pid").c_str());
+  validate_across_sections(where);
+}
+
+void LosPidParams::validate_across_sections(const char* where) const {
   const PidGains g = gains();
   if (!all_finite(g.proportional, g.derivative_time, g.integral_time, g.proportional * g.derivative_time,
                   g.proportional / g.integral_time) ||

@@ -14,7 +14,7 @@ void NdoTlcParams::validate(const char* where) const {
   ndo.validate(field(where, "ndo").c_str());
 }
 
-NdoTlc::NdoTlc(const NdoTlcParams& params) : law_((params.validate(), params.tlc)), gain_(params.ndo.gain) {}
+NdoTlc::NdoTlc(const Validated<NdoTlcParams>& params) : law_(part_of(params, params->tlc)), gain_(params->ndo.gain) {}
 
 StepBound NdoTlc::step_bound(const NdoTlcParams& params) noexcept {
   StepBound bound = Tlc::step_bound(params.tlc);

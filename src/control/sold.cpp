@@ -14,10 +14,8 @@ void SoldParams::validate(const char* where) const {
     throw_parameter_error(where, time_constant, "must have a finite, nonzero 1/T_s^2 (about 1.5e-154 < T_s < 1.3e154)");
 }
 
-Sold::Sold(const SoldParams& params)
-    : time_constant_(params.time_constant),
-      inv_time_constant_squared_(1.0 / (params.time_constant * params.time_constant)) {
-  params.validate();
-}
+Sold::Sold(const Validated<SoldParams>& params) noexcept
+    : time_constant_(params->time_constant),
+      inv_time_constant_squared_(1.0 / (params->time_constant * params->time_constant)) {}
 
 }  // namespace trackline

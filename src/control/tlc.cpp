@@ -28,15 +28,15 @@ void TlcParams::validate(const char* where) const {
   sold.validate(field(where, "sold_time_constant").c_str());  // 1/T_s^2 (M9)
 }
 
-TlcLaw::TlcLaw(const TlcParams& params)
-    : params_((params.validate(), params)),
-      redefinition_{params.guidance_gain, params.model.speed},
-      sold_(params.sold),
-      b_(params.model.rudder_effectiveness()),
-      inv_b_(1.0 / params.model.rudder_effectiveness()),
-      inv_T_(1.0 / params.model.T),
-      tau1_(params.natural_frequency * params.natural_frequency),
-      tau2_(2.0 * params.damping * params.natural_frequency) {}
+TlcLaw::TlcLaw(const Validated<TlcParams>& checked)
+    : params_(checked.get()),
+      redefinition_{params_.guidance_gain, params_.model.speed},
+      sold_(part_of(checked, params_.sold)),  // TlcParams::validate checks the SOLD's T_s
+      b_(params_.model.rudder_effectiveness()),
+      inv_b_(1.0 / params_.model.rudder_effectiveness()),
+      inv_T_(1.0 / params_.model.T),
+      tau1_(params_.natural_frequency * params_.natural_frequency),
+      tau2_(2.0 * params_.damping * params_.natural_frequency) {}
 
 StepBound Tlc::step_bound(const TlcParams& tlc) noexcept {
   StepBound bound = second_order_bound(tlc.natural_frequency, tlc.damping,

@@ -76,6 +76,9 @@ struct FdoTlcParams {
   /// Throws `ParameterError` naming `where`.field (`where`.fdo.field) unless both are valid
   /// and P (M19) is finite.
   void validate(const char* where = "controller") const;
+  /// The rule across the two sections, for a caller that validated each already
+  /// (ControllerParams::validate): P (M19) is finite.
+  void validate_across_sections(const char* where = "controller") const;
   /// P of the Lyapunov equation P A_cl + A_cl^T P = -q I (M19), solved numerically: the one
   /// P that the observer's robust term, the validation and the step bound use. `tlc` and
   /// `fdo` must be valid.
@@ -104,7 +107,9 @@ class FdoTlc {
   };
 
   /// @throws ParameterError if `params` is invalid.
-  explicit FdoTlc(const FdoTlcParams& params);
+  explicit FdoTlc(const FdoTlcParams& params) : FdoTlc(Validated<FdoTlcParams>(params)) {}
+  /// From parameters already checked (make_controller): no second check.
+  explicit FdoTlc(const Validated<FdoTlcParams>& params);
 
   /// The TLC family's step bound (Tlc::step_bound) tightened by the observer pole epsilon and
   /// the adaptive loop s^2 + eps s + beta (1 + P22) at |vartheta| = 1 (model.md section 5.1);

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/validated.hpp"
 
 namespace trackline {
 
@@ -54,7 +55,10 @@ class FuzzyBasis {
   static constexpr std::size_t rules = sets_per_input * sets_per_input;
   using Vector = std::array<double, rules>;
 
-  explicit FuzzyBasis(const FuzzyParams& params);
+  /// @throws ParameterError if `params` is invalid.
+  explicit FuzzyBasis(const FuzzyParams& params) : FuzzyBasis(Validated<FuzzyParams>(params)) {}
+  /// From parameters already checked (FdoTlc's constructor): no second check.
+  explicit FuzzyBasis(const Validated<FuzzyParams>& params);
 
   /// The basis as the outer product it is: the normaliser factorises,
   /// sum_ij mu_i(x1) mu_j(x2) = (sum_i mu_i(x1)) (sum_j mu_j(x2)), so

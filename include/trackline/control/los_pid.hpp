@@ -16,6 +16,7 @@
 #include "trackline/core/angle.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 
 namespace trackline {
 
@@ -28,6 +29,9 @@ struct LosPidParams {
   /// Throws `ParameterError` naming `where`.key unless every section is valid, the gains of
   /// M35 are finite and the PID loop is Hurwitz (resolved T_i > 1/(2 zeta omega_n)).
   void validate(const char* where = "controller") const;
+  /// The rules across the sections, for a caller that validated each already
+  /// (ControllerParams::validate): the gains of M35 and the Hurwitz PID loop.
+  void validate_across_sections(const char* where = "controller") const;
   /// The gains of M35 on the design model (`tlc.model`).
   [[nodiscard]] PidGains gains() const noexcept {
     return PidGains::place(tlc.model.K, tlc.model.T, tlc.natural_frequency, tlc.damping, pid.integral_time);
@@ -55,8 +59,10 @@ class BasicLosPid {
   };
 
   /// @throws ParameterError if `params` is invalid.
-  explicit BasicLosPid(const LosPidParams& params)
-      : los_((params.validate(), params.los)), reference_(params.reference), pid_(params.gains()) {}
+  explicit BasicLosPid(const LosPidParams& params) : BasicLosPid(Validated<LosPidParams>(params)) {}
+  /// From parameters already checked (make_controller): no second check.
+  explicit BasicLosPid(const Validated<LosPidParams>& params)
+      : los_(params->los), reference_(params->reference), pid_(params->gains()) {}
 
   /// The RK4 step bound of the modes (model.md section 5.1): the reference model's poles,
   /// the PID loop's three and the (I)LOS path mode(s); `params` must be valid.

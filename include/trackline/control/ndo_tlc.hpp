@@ -52,7 +52,9 @@ class NdoTlc {
   };
 
   /// @throws ParameterError if `params` is invalid.
-  explicit NdoTlc(const NdoTlcParams& params);
+  explicit NdoTlc(const NdoTlcParams& params) : NdoTlc(Validated<NdoTlcParams>(params)) {}
+  /// From parameters already checked (make_controller): no second check.
+  explicit NdoTlc(const Validated<NdoTlcParams>& params);
 
   /// The TLC family's step bound (Tlc::step_bound) tightened by the NDO pole c (model.md
   /// section 5.1); `params` must be valid.

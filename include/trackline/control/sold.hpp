@@ -6,6 +6,7 @@
 #include <array>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/validated.hpp"
 
 namespace trackline {
 
@@ -32,7 +33,10 @@ struct SoldParams {
 /// s1' = s2, T_s^2 s2' = -(s1 - w_e*) - 2 T_s s2 (model.md M9).
 class Sold {
  public:
-  explicit Sold(const SoldParams& params);
+  /// @throws ParameterError if `params` is invalid.
+  explicit Sold(const SoldParams& params) : Sold(Validated<SoldParams>(params)) {}
+  /// From parameters already checked: no second check.
+  explicit Sold(const Validated<SoldParams>& params) noexcept;
 
   /// s2' [rad/s^2] for command w_e* [rad].
   [[nodiscard]] double acceleration(double s1, double s2, double command) const noexcept {

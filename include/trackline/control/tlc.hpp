@@ -16,6 +16,7 @@
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
 
 namespace trackline {
@@ -152,7 +153,10 @@ struct TlcTerms {
 class TlcLaw {
  public:
   /// @throws ParameterError if `params` is invalid.
-  explicit TlcLaw(const TlcParams& params);
+  explicit TlcLaw(const TlcParams& params) : TlcLaw(Validated<TlcParams>(params)) {}
+  /// From parameters already checked (make_controller, the observers' constructors): no
+  /// second check.
+  explicit TlcLaw(const Validated<TlcParams>& params);
 
   /// Evaluates model.md M5-M14 (paper eq. 27-34) at measurement `m` and SOLD state.
   [[nodiscard]] TlcTerms evaluate(const Measurement& m, double s1, double s2) const noexcept {
@@ -267,6 +271,8 @@ class Tlc {
 
   /// @throws ParameterError if `params` is invalid.
   explicit Tlc(const TlcParams& params) : law_(params) {}
+  /// From parameters already checked (make_controller): no second check.
+  explicit Tlc(const Validated<TlcParams>& params) : law_(params) {}
 
   /// The RK4 step bound of the TLC family's modes: the PD-eigenvalues, the SOLD's double pole
   /// and the path mode k U_n (model.md section 5.1); `params` must be valid.
