@@ -3,7 +3,11 @@
 /// The classical fourth-order Runge-Kutta step on a fixed-size state (model.md M21).
 
 #include <array>
+#include <concepts>
 #include <cstddef>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 
 namespace trackline {
 
@@ -20,27 +24,139 @@ template <std::size_t N>
   return (partial[0] + partial[1]) + (partial[2] + partial[3]);
 }
 
-/// x + h * d, element-wise, for fixed-size states.
+namespace detail {
+template <class X>
+inline constexpr bool is_double_array = false;
 template <std::size_t N>
-[[nodiscard]] constexpr std::array<double, N> axpy(const std::array<double, N>& x, double h,
-                                                   const std::array<double, N>& d) noexcept {
+inline constexpr bool is_double_array<std::array<double, N>> = true;
+}  // namespace detail
+
+/// A state RK4 can step (model.md M21): a double, a std::array<double, N>, or a struct that
+/// lists its parts, in declaration order, in `static constexpr ... components` (a std::array
+/// of `double S::*`, or a std::tuple of member pointers whose members are again such states).
+/// The vector algebra below is then written once for every vessel, controller and loop state.
+template <class X>
+concept Rk4State = std::same_as<X, double> || detail::is_double_array<X> || requires {
+  std::tuple_size<std::remove_cvref_t<decltype(X::components)>>::value;
+};
+
+namespace detail {
+
+/// The number of parts a struct state lists.
+template <class X>
+inline constexpr std::size_t part_count = std::tuple_size_v<std::remove_cvref_t<decltype(X::components)>>;
+
+/// True for a struct whose parts are all doubles (a std::array of `double X::*`).
+template <class X>
+concept FlatState = requires {
+  { X::components[0] } -> std::convertible_to<double X::*>;
+};
+
+// A state of doubles (a std::array, or a struct of doubles) is combined by plain constexpr
+// functions, as each state's hand-written ones were, which GCC inlines and vectorises as
+// before; only a state of parts (the loop's) is forced inline part by part (rk4_step's
+// comment). Forcing every level inline instead cost 266 instructions a step of case 3
+// (callgrind).
+
+template <class X, std::size_t... I>
+[[nodiscard]] constexpr X flat_axpy(const X& x, double h, const X& d, std::index_sequence<I...>) noexcept {
+  return X{(x.*X::components[I] + h * d.*X::components[I])...};
+}
+
+template <class X, std::size_t... I>
+[[nodiscard]] constexpr X flat_combine(const X& x, double h, const X& k1, const X& k2, const X& k3, const X& k4,
+                                       std::index_sequence<I...>) noexcept {
+  const double sixth = h / 6.0;
+  return X{(x.*X::components[I] + sixth * (k1.*X::components[I] + 2.0 * k2.*X::components[I] +
+                                           2.0 * k3.*X::components[I] + k4.*X::components[I]))...};
+}
+
+template <std::size_t N>
+[[nodiscard]] constexpr std::array<double, N> array_axpy(const std::array<double, N>& x, double h,
+                                                         const std::array<double, N>& d) noexcept {
   std::array<double, N> out;  // every element is written below
   for (std::size_t i = 0; i < N; ++i) out[i] = x[i] + h * d[i];
   return out;
 }
 
-/// x + h/6 (k1 + 2 k2 + 2 k3 + k4), element-wise, in this fixed order so that results are
-/// reproducible bit for bit.
 template <std::size_t N>
-[[nodiscard]] constexpr std::array<double, N> rk4_combine(const std::array<double, N>& x, double h,
-                                                          const std::array<double, N>& k1,
-                                                          const std::array<double, N>& k2,
-                                                          const std::array<double, N>& k3,
-                                                          const std::array<double, N>& k4) noexcept {
+[[nodiscard]] constexpr std::array<double, N> array_combine(const std::array<double, N>& x, double h,
+                                                            const std::array<double, N>& k1,
+                                                            const std::array<double, N>& k2,
+                                                            const std::array<double, N>& k3,
+                                                            const std::array<double, N>& k4) noexcept {
   std::array<double, N> out;  // every element is written below
   const double sixth = h / 6.0;
   for (std::size_t i = 0; i < N; ++i) out[i] = x[i] + sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   return out;
+}
+
+}  // namespace detail
+
+/// x + h * d, element by element (the RK4 stage argument).
+template <Rk4State X>
+[[nodiscard, gnu::always_inline]] constexpr X axpy(const X& x, double h, const X& d) noexcept;
+
+/// x + h/6 (k1 + 2 k2 + 2 k3 + k4), element by element, in this fixed order so that results
+/// are reproducible bit for bit.
+template <Rk4State X>
+[[nodiscard, gnu::always_inline]] constexpr X rk4_combine(const X& x, double h, const X& k1, const X& k2, const X& k3,
+                                                          const X& k4) noexcept;
+
+namespace detail {
+
+template <class X, std::size_t... I>
+[[nodiscard, gnu::always_inline]] constexpr X parts_axpy(const X& x, double h, const X& d,
+                                                         std::index_sequence<I...>) noexcept {
+  return X{axpy(x.*std::get<I>(X::components), h, d.*std::get<I>(X::components))...};
+}
+
+template <class X, std::size_t... I>
+[[nodiscard, gnu::always_inline]] constexpr X parts_combine(const X& x, double h, const X& k1, const X& k2,
+                                                            const X& k3, const X& k4,
+                                                            std::index_sequence<I...>) noexcept {
+  return X{rk4_combine(x.*std::get<I>(X::components), h, k1.*std::get<I>(X::components),
+                       k2.*std::get<I>(X::components), k3.*std::get<I>(X::components),
+                       k4.*std::get<I>(X::components))...};
+}
+
+}  // namespace detail
+
+template <Rk4State X>
+constexpr X axpy(const X& x, double h, const X& d) noexcept {
+  if constexpr (std::same_as<X, double>)
+    return x + h * d;
+  else if constexpr (detail::is_double_array<X>)
+    return detail::array_axpy(x, h, d);
+  else if constexpr (detail::FlatState<X>)
+    return detail::flat_axpy(x, h, d, std::make_index_sequence<detail::part_count<X>>{});
+  else
+    return detail::parts_axpy(x, h, d, std::make_index_sequence<detail::part_count<X>>{});
+}
+
+template <Rk4State X>
+constexpr X rk4_combine(const X& x, double h, const X& k1, const X& k2, const X& k3, const X& k4) noexcept {
+  if constexpr (std::same_as<X, double>)
+    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  else if constexpr (detail::is_double_array<X>)
+    return detail::array_combine(x, h, k1, k2, k3, k4);
+  else if constexpr (detail::FlatState<X>)
+    return detail::flat_combine(x, h, k1, k2, k3, k4, std::make_index_sequence<detail::part_count<X>>{});
+  else
+    return detail::parts_combine(x, h, k1, k2, k3, k4, std::make_index_sequence<detail::part_count<X>>{});
+}
+
+/// Component i of a struct state listed in `components` as doubles, in that order; an i past
+/// the end gives the last (for tests and tools: the loop never indexes).
+template <class S>
+[[nodiscard]] constexpr double& state_component(S& s, std::size_t i) noexcept {
+  constexpr std::size_t n = S::components.size();
+  return s.*S::components[i < n ? i : n - 1];
+}
+template <class S>
+[[nodiscard]] constexpr double state_component(const S& s, std::size_t i) noexcept {
+  constexpr std::size_t n = S::components.size();
+  return s.*S::components[i < n ? i : n - 1];
 }
 
 /// The same step when the caller has already evaluated the first stage k1 = f(0, x).
@@ -54,11 +170,10 @@ template <class X, class F>
   return rk4_combine(x, h, k1, k2, k3, k4);
 }
 
-
 /// One RK4 step of x' = f(c, x) from x over a step h, where c in {0, 1/2, 1/2, 1} is the
 /// stage's fraction of the step (so f can evaluate time-dependent inputs at t + c h).
-/// X is std::array<double, N> or any type with `axpy` and `rk4_combine` overloads found by
-/// argument-dependent lookup (the closed loop's LoopState).
+/// X is an Rk4State (above) or any type with `axpy` and `rk4_combine` overloads found by
+/// argument-dependent lookup.
 template <class X, class F>
 [[nodiscard]] X rk4_step(F&& f, const X& x, double h) noexcept {
   return rk4_step(f, x, f(0.0, x), h);

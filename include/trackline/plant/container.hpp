@@ -98,42 +98,15 @@ struct ContainerState {
   double delta = 0.0;  ///< actual rudder angle [rad], > 0 turns to starboard
   double n = 0.0;      ///< shaft speed [rpm], > 0 (the propeller model needs it)
 
+  /// The parts RK4 steps (core/rk4.hpp), in declaration order.
+  static constexpr std::array<double ContainerState::*, size> components{
+      &ContainerState::u,   &ContainerState::v, &ContainerState::r,   &ContainerState::x,     &ContainerState::y,
+      &ContainerState::psi, &ContainerState::p, &ContainerState::phi, &ContainerState::delta, &ContainerState::n};
+
   /// Component i in the order u, v, r, x, y, psi, p, phi, delta, n (tests and tools).
-  [[nodiscard]] double& operator[](std::size_t i) noexcept {
-    switch (i) {
-      case 0: return u;
-      case 1: return v;
-      case 2: return r;
-      case 3: return x;
-      case 4: return y;
-      case 5: return psi;
-      case 6: return p;
-      case 7: return phi;
-      case 8: return delta;
-      default: return n;
-    }
-  }
-  [[nodiscard]] double operator[](std::size_t i) const noexcept { return const_cast<ContainerState&>(*this)[i]; }
+  [[nodiscard]] double& operator[](std::size_t i) noexcept { return state_component(*this, i); }
+  [[nodiscard]] double operator[](std::size_t i) const noexcept { return state_component(*this, i); }
 };
-
-/// s + h d, field by field (the RK4 stage argument, model.md M21).
-[[nodiscard]] constexpr ContainerState axpy(const ContainerState& s, double h, const ContainerState& d) noexcept {
-  return {s.u + h * d.u, s.v + h * d.v,     s.r + h * d.r, s.x + h * d.x,         s.y + h * d.y,
-          s.psi + h * d.psi, s.p + h * d.p, s.phi + h * d.phi, s.delta + h * d.delta, s.n + h * d.n};
-}
-
-/// s + h/6 (k1 + 2 k2 + 2 k3 + k4), field by field, in core/rk4.hpp's order.
-[[nodiscard]] constexpr ContainerState rk4_combine(const ContainerState& s, double h, const ContainerState& k1,
-                                                   const ContainerState& k2, const ContainerState& k3,
-                                                   const ContainerState& k4) noexcept {
-  const double sixth = h / 6.0;
-  const auto combine = [&](double ContainerState::*m) {
-    return s.*m + sixth * (k1.*m + 2.0 * k2.*m + 2.0 * k3.*m + k4.*m);
-  };
-  using S = ContainerState;
-  return {combine(&S::u),   combine(&S::v), combine(&S::r),   combine(&S::x),     combine(&S::y),
-          combine(&S::psi), combine(&S::p), combine(&S::phi), combine(&S::delta), combine(&S::n)};
-}
 
 /// 0 when every field is finite (core/finite.hpp).
 [[nodiscard]] constexpr double finite_probe(const ContainerState& s) noexcept {

@@ -85,39 +85,15 @@ struct MarinerState {
   double psi = 0.0;    ///< heading [rad], clockwise from north, not wrapped
   double delta = 0.0;  ///< actual rudder angle [rad], trackline's sign (> 0 turns to starboard)
 
+  /// The parts RK4 steps (core/rk4.hpp), in declaration order.
+  static constexpr std::array<double MarinerState::*, size> components{
+      &MarinerState::u, &MarinerState::v,   &MarinerState::r,    &MarinerState::x,
+      &MarinerState::y, &MarinerState::psi, &MarinerState::delta};
+
   /// Component i in the order u, v, r, x, y, psi, delta (tests and tools, not the loop).
-  [[nodiscard]] double& operator[](std::size_t i) noexcept {
-    switch (i) {
-      case 0: return u;
-      case 1: return v;
-      case 2: return r;
-      case 3: return x;
-      case 4: return y;
-      case 5: return psi;
-      default: return delta;
-    }
-  }
-  [[nodiscard]] double operator[](std::size_t i) const noexcept { return const_cast<MarinerState&>(*this)[i]; }
+  [[nodiscard]] double& operator[](std::size_t i) noexcept { return state_component(*this, i); }
+  [[nodiscard]] double operator[](std::size_t i) const noexcept { return state_component(*this, i); }
 };
-
-/// s + h d, field by field (the RK4 stage argument, model.md M21).
-[[nodiscard]] constexpr MarinerState axpy(const MarinerState& s, double h, const MarinerState& d) noexcept {
-  return {s.u + h * d.u, s.v + h * d.v, s.r + h * d.r, s.x + h * d.x, s.y + h * d.y, s.psi + h * d.psi,
-          s.delta + h * d.delta};
-}
-
-/// s + h/6 (k1 + 2 k2 + 2 k3 + k4), field by field, in core/rk4.hpp's order.
-[[nodiscard]] constexpr MarinerState rk4_combine(const MarinerState& s, double h, const MarinerState& k1,
-                                                 const MarinerState& k2, const MarinerState& k3,
-                                                 const MarinerState& k4) noexcept {
-  const double sixth = h / 6.0;
-  const auto combine = [&](double MarinerState::*m) {
-    return s.*m + sixth * (k1.*m + 2.0 * k2.*m + 2.0 * k3.*m + k4.*m);
-  };
-  return {combine(&MarinerState::u), combine(&MarinerState::v),   combine(&MarinerState::r),
-          combine(&MarinerState::x), combine(&MarinerState::y),   combine(&MarinerState::psi),
-          combine(&MarinerState::delta)};
-}
 
 /// 0 when every field is finite (core/finite.hpp).
 [[nodiscard]] constexpr double finite_probe(const MarinerState& s) noexcept {

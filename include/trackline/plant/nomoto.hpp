@@ -4,14 +4,16 @@
 /// yaw-channel uncertainty eta (paper eq. 2-4, model.md M1-M4). Stateless: the simulator
 /// owns time and state. The first model of the Vessel concept (plant/vessel.hpp).
 
+#include <array>
 #include <cmath>
-#include <limits>
 #include <cstddef>
+#include <limits>
 #include <tuple>
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
 #include "trackline/core/finite.hpp"
+#include "trackline/core/rk4.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/vessel.hpp"
@@ -26,9 +28,13 @@ struct VesselState {
   double psi = 0.0;  ///< heading = course (drift angle neglected, paper eq. 2) [rad]
   double r = 0.0;    ///< yaw rate [rad/s]
 
+  /// The parts RK4 steps (core/rk4.hpp), in declaration order.
+  static constexpr std::array<double VesselState::*, size> components{&VesselState::x, &VesselState::y,
+                                                                      &VesselState::psi, &VesselState::r};
+
   /// Component i in the order x, y, psi, r (for tests and tools, not the loop).
-  [[nodiscard]] double& operator[](std::size_t i) noexcept { return i == 0 ? x : i == 1 ? y : i == 2 ? psi : r; }
-  [[nodiscard]] double operator[](std::size_t i) const noexcept { return const_cast<VesselState&>(*this)[i]; }
+  [[nodiscard]] double& operator[](std::size_t i) noexcept { return state_component(*this, i); }
+  [[nodiscard]] double operator[](std::size_t i) const noexcept { return state_component(*this, i); }
 };
 
 /// VesselState's fields (core/fields.hpp): the scenario's `initial` section, each finite.
@@ -54,21 +60,6 @@ struct VesselState {
       number<&VesselState::r>(
           {.key = "r", .unit = "rad/s", .range = Range::finite(), .doc = "yaw rate r", .source = "paper Table 1"}),
   };
-}
-
-/// s + h d, field by field (the RK4 stage argument, model.md M21).
-[[nodiscard]] constexpr VesselState axpy(const VesselState& s, double h, const VesselState& d) noexcept {
-  return {s.x + h * d.x, s.y + h * d.y, s.psi + h * d.psi, s.r + h * d.r};
-}
-
-/// s + h/6 (k1 + 2 k2 + 2 k3 + k4), field by field, in core/rk4.hpp's order.
-[[nodiscard]] constexpr VesselState rk4_combine(const VesselState& s, double h, const VesselState& k1,
-                                                const VesselState& k2, const VesselState& k3,
-                                                const VesselState& k4) noexcept {
-  const double sixth = h / 6.0;
-  return {s.x + sixth * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x), s.y + sixth * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y),
-          s.psi + sixth * (k1.psi + 2.0 * k2.psi + 2.0 * k3.psi + k4.psi),
-          s.r + sixth * (k1.r + 2.0 * k2.r + 2.0 * k3.r + k4.r)};
 }
 
 /// 0 when every field is finite (core/finite.hpp).

@@ -9,10 +9,12 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <tuple>
 #include <type_traits>
 
 #include "trackline/control/controller.hpp"
 #include "trackline/core/finite.hpp"
+#include "trackline/core/rk4.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/metrics/metrics.hpp"
@@ -54,7 +56,7 @@ inline constexpr std::size_t state_size_v<std::array<double, N>> = N;
 
 /// The stacked state of a closed loop: vessel, controller, metric integrals. A struct rather
 /// than one flat array, so that each part is read and written in place (no copies per
-/// stage); RK4 works on it member by member (axpy / rk4_combine below).
+/// stage); RK4 works on it member by member (`components`).
 template <class VesselStateT, class ControllerStateT>
 struct LoopState {
   static constexpr std::size_t vessel_size = state_size_v<VesselStateT>;
@@ -65,6 +67,9 @@ struct LoopState {
   VesselStateT vessel;
   ControllerStateT controller;
   std::array<double, metric_size> metrics;
+
+  /// The parts RK4 steps member by member (core/rk4.hpp's axpy and rk4_combine).
+  static constexpr std::tuple components{&LoopState::vessel, &LoopState::controller, &LoopState::metrics};
 
   /// Flat access in the order vessel, controller, metrics (for tests and tools, not the loop).
   [[nodiscard]] double& operator[](std::size_t i) noexcept {
@@ -81,23 +86,6 @@ struct LoopState {
   /// True when every component is finite (core/finite.hpp).
   [[nodiscard]] bool finite() const noexcept { return all_finite(vessel, controller, metrics); }
 };
-
-/// x + h d, member by member (the RK4 stage argument, model.md M21).
-template <class VS, class CS>
-[[nodiscard, gnu::always_inline]] inline LoopState<VS, CS> axpy(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& d) noexcept {
-  return LoopState<VS, CS>{axpy(x.vessel, h, d.vessel), axpy(x.controller, h, d.controller),
-                           axpy(x.metrics, h, d.metrics)};
-}
-
-/// x + h/6 (k1 + 2 k2 + 2 k3 + k4), member by member.
-template <class VS, class CS>
-[[nodiscard, gnu::always_inline]] inline LoopState<VS, CS> rk4_combine(const LoopState<VS, CS>& x, double h, const LoopState<VS, CS>& k1,
-                                            const LoopState<VS, CS>& k2, const LoopState<VS, CS>& k3,
-                                            const LoopState<VS, CS>& k4) noexcept {
-  return LoopState<VS, CS>{rk4_combine(x.vessel, h, k1.vessel, k2.vessel, k3.vessel, k4.vessel),
-                           rk4_combine(x.controller, h, k1.controller, k2.controller, k3.controller, k4.controller),
-                           rk4_combine(x.metrics, h, k1.metrics, k2.metrics, k3.metrics, k4.metrics)};
-}
 
 /// The pose the sensors report: the truth `pose` plus the measurement error `error` on the
 /// position, heading and yaw rate (model.md M48-M49). The course and speed over ground are
