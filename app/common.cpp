@@ -4,6 +4,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "trackline/core/error.hpp"
 #include "trackline/output/report.hpp"
 
 namespace trackline::cli {
@@ -49,7 +50,7 @@ std::string shown(const std::filesystem::path& path) { return io::terminal_text(
 
 void report_non_finite(const RunResult& result, const std::filesystem::path& details, const std::string& who) {
   print_diagnostic((who.empty() ? "" : who + ": ") + "the run became non-finite at step " +
-                   std::to_string(result.failed_step) + " (t = " + io::format_short(result.failed_time) + " s); see " +
+                   std::to_string(result.failed_step) + " (t = " + format_short(result.failed_time, 6) + " s); see " +
                    details.string());
 }
 

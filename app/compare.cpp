@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "commands.hpp"
+#include "trackline/core/error.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
@@ -106,7 +107,7 @@ struct CompareSink {
 
 /// A metric of summary.json as a table cell: "n/a" where the run never got there (null).
 std::string cell(const io::Json& value) {
-  return value.is_null() ? "n/a" : io::format_short(value.get<double>(), 6);
+  return value.is_null() ? "n/a" : format_short(value.get<double>(), 6);
 }
 
 /// The markdown table: one row per controller, its status and every metric of metric_fields.

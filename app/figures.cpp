@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "commands.hpp"
+#include "trackline/core/error.hpp"
 #include "trackline/output/report.hpp"
 
 namespace trackline::cli {
@@ -78,7 +79,7 @@ void add_figure_timeout_option(CLI::App& command) {
       .add_option_function<double>(
           "--figure-timeout", [](double seconds) { figure_timeout_s = seconds; },
           "Seconds gnuplot may take on the figures before it is killed; the data are written regardless (default " +
-              io::format_short(io::default_figure_timeout_s, 3) + ")")
+              format_short(io::default_figure_timeout_s, 3) + ")")
       ->type_name("SECONDS")
       ->check(CLI::Validator(
           [](const std::string& text) -> std::string {

@@ -161,7 +161,7 @@ ExitCode run(const ManoeuvreOptions& options) {
     json["rudder_reached_deg"] = std::copysign(reached, params.rudder) / degree;
     print_diagnostic("warning: --rudder " + format_number(std::abs(params.rudder) / degree) +
                      "° is beyond the rudder limit of " + format_number(clamp.limit / degree) + "° (" + clamp.key +
-                     "): the trial ran clamped and reached " + io::format_short(reached / degree, 4) +
+                     "): the trial ran clamped and reached " + format_short(reached / degree, 4) +
                      "° (manoeuvre.json: rudder_reached_deg)");
   }
   if (params.type == ManoeuvreType::zigzag) json["heading_change_deg"] = params.heading_change / degree;
@@ -197,9 +197,7 @@ ExitCode run(const ManoeuvreOptions& options) {
   for (const Row& row : rows_of(result)) {
     table << "  " << std::left << std::setw(48) << row.label << std::right << std::setw(12);
     if (std::isfinite(row.value)) {
-      std::ostringstream v;
-      v << std::fixed << std::setprecision(row.unit[0] == 'm' && row.unit[1] == '\0' ? 1 : 3) << row.value;
-      table << v.str();
+      table << format_fixed(row.value, row.unit[0] == 'm' && row.unit[1] == '\0' ? 1 : 3);
     } else {
       table << "-";
     }

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "trackline/core/error.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
@@ -83,7 +84,7 @@ std::string parameters_text(const Scenario& s) {
   std::string out;
   for (const KeyParameter& p : key_parameters(s)) {
     if (!out.empty()) out += ", ";
-    out += std::string(p.symbol) + " = " + io::format_short(p.value, 6) + (*p.unit ? " " : "") + p.unit;
+    out += std::string(p.symbol) + " = " + format_short(p.value, 6) + (*p.unit ? " " : "") + p.unit;
   }
   return out;
 }
@@ -132,11 +133,7 @@ std::vector<RunOutput> run_all(const std::vector<Cell>& cells, unsigned jobs) {
   return outputs;
 }
 
-std::string ratio_text(double ours, double theirs) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", ours / theirs);
-  return buffer;
-}
+std::string ratio_text(double ours, double theirs) { return format_fixed(ours / theirs, 3); }
 
 /// Table 2 for one parameter set, with a heading and the parameters that set uses.
 std::string table2_text(const std::vector<Cell>& cells, const std::vector<RunOutput>& outputs, ParameterSet set) {
@@ -167,7 +164,7 @@ std::string table2_text(const std::vector<Cell>& cells, const std::vector<RunOut
       const double ours = outputs[cell->run].result.metrics.itae_we;
       const double theirs = paper::table2_itae(t, k);
       any_shared = any_shared || cell->shared;
-      row.insert(row.end(), {io::format_short(ours, 5) + (cell->shared ? " †" : ""), io::format_short(theirs, 5),
+      row.insert(row.end(), {format_short(ours, 5) + (cell->shared ? " †" : ""), format_short(theirs, 5),
                              ratio_text(ours, theirs)});
     }
     rows.push_back(std::move(row));
@@ -300,7 +297,7 @@ ExitCode reproduce(const ReproduceOptions& options) {
   const auto end = clock::now();
 
   std::cout << tables << '\n';
-  const auto seconds = [](auto d) { return io::format_short(std::chrono::duration<double>(d).count(), 3); };
+  const auto seconds = [](auto d) { return format_short(std::chrono::duration<double>(d).count(), 3); };
   std::cout << "wall time: " << seconds(end - start) << " s (" << outputs.size() << " runs on " << options.jobs
             << (options.jobs == 1 ? " thread: " : " threads: ") << seconds(simulated - start) << " s; writing"
             << (rendered ? " and figures: " : ": ") << seconds(end - simulated) << " s)\n";

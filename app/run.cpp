@@ -73,7 +73,7 @@ struct RunProgress {
     const int filled = std::min(width, percent * width / 100);
     std::cerr << "\rtrackline: [" << std::string(static_cast<std::size_t>(filled), '#')
               << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << percent << " % of "
-              << io::format_short(duration, 4) << " s simulated\x1b[K" << std::flush;
+              << format_short(duration, 4) << " s simulated\x1b[K" << std::flush;
   }
 };
 

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/output/report.hpp"
@@ -58,7 +59,7 @@ void draw_progress(const io::SweepProgress& p) {
   const int filled = static_cast<int>(fraction * width);
   std::cerr << "\rtrackline: [" << std::string(static_cast<std::size_t>(filled), '#')
             << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << p.cases_done << "/" << p.cases
-            << " cases, " << io::format_short(cases_per_second, 3) << " cases/s, ETA " << clock_text(left) << "\x1b[K"
+            << " cases, " << format_short(cases_per_second, 3) << " cases/s, ETA " << clock_text(left) << "\x1b[K"
             << std::flush;
 }
 
@@ -163,8 +164,8 @@ ExitCode sweep(const SweepOptions& given) {
   const double seconds = std::chrono::duration<double>(clock::now() - start).count();
   // Printed after the commit, with the table (report_sweep_result).
   const std::string heading = "simulated " + std::to_string(rows.size()) + " runs on " + std::to_string(options.jobs) +
-                              (options.jobs == 1 ? " thread" : " threads") + " in " + io::format_short(seconds, 3) +
-                              " s (" + io::format_short(static_cast<double>(rows.size()) / seconds, 3) + " runs/s)\n";
+                              (options.jobs == 1 ? " thread" : " threads") + " in " + format_short(seconds, 3) +
+                              " s (" + format_short(static_cast<double>(rows.size()) / seconds, 3) + " runs/s)\n";
   return report_sweep_result(dir, io::sweep_info(spec, shard, std::string(trackline::version)), rows, options.no_figures,
                              std::move(setup.manifest), chosen_formats(options.format), heading);
 }
@@ -197,7 +198,7 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   const io::Json& summary = outputs.summary;
   // A statistic of no values is NaN (null in the file).
   const auto cell = [](const io::Json& v) {
-    return v.is_number() && std::isfinite(v.get<double>()) ? io::format_short(v.get<double>(), 5) : "-";
+    return v.is_number() && std::isfinite(v.get<double>()) ? format_short(v.get<double>(), 5) : "-";
   };
   std::vector<std::vector<std::string>> table;
   std::size_t failures = 0;

@@ -3,6 +3,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
+#include <string>
 
 namespace trackline {
 
@@ -15,6 +17,34 @@ std::string format_number(double value) {
   std::array<char, 32> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   return std::string(buffer.data(), result.ptr);
+}
+
+namespace {
+
+/// to_chars's text of `value` in `format` with `precision`: printf's, without its locale.
+std::string to_chars_text(double value, std::chars_format format, int precision) {
+  // Room for the longest: a sign, 309 digits before the point of 1.8e308, the point and
+  // `precision` digits after it (fixed), or fewer (general).
+  std::string text(std::size_t{320} + static_cast<std::size_t>(precision > 0 ? precision : 0), '\0');
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value, format, precision);
+  text.resize(static_cast<std::size_t>(result.ptr - text.data()));
+  return text;
+}
+
+}  // namespace
+
+std::string format_short(double value, int significant) {
+  return to_chars_text(value, std::chars_format::general, significant);
+}
+
+std::string format_bound_down(double value, int significant) {
+  if (!(std::isfinite(value) && value > 0.0)) return format_number(value);
+  const double scale = std::pow(10.0, std::floor(std::log10(value)) - static_cast<double>(significant - 1));
+  return format_short(std::floor(value / scale) * scale, significant);
+}
+
+std::string format_fixed(double value, int decimals) {
+  return to_chars_text(value, std::chars_format::fixed, decimals);
 }
 
 void throw_parameter_error(std::string_view where, double value, std::string_view rule) {

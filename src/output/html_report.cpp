@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <set>
 
+#include "trackline/core/error.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/output/report.hpp"
 

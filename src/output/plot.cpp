@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
@@ -594,13 +593,6 @@ std::string manoeuvre_column(const char* name) {
   return "$" + std::to_string(column_in(manoeuvre_columns(), name, "manoeuvre"));
 }
 
-/// `value` with `decimals` digits after the point, for the figures' labels ("566.3").
-std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 /// The head shared by the manoeuvre figures after the preamble: the column map, the stride
 /// and the original heading ψ0 [rad] the heading changes are taken from (shortest round-trip
 /// text, so that the plotted change is the one the indices were computed from).
@@ -662,17 +654,17 @@ std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, con
     arrow(arrows, point(0.0, offset), point(m.advance, offset));
     arrow(extensions, point(0.0, 0.0), point(0.0, 1.3 * offset));
     arrow(extensions, point(m.advance, 0.0), point(m.advance, 1.3 * offset));
-    label(point(0.5 * m.advance, offset), "advance " + fixed(m.advance, 1) + " m");
+    label(point(0.5 * m.advance, offset), "advance " + format_fixed(m.advance, 1) + " m");
     arrow(arrows, point(m.advance, 0.0), point(m.advance, m.transfer));
     // The transfer's and the tactical diameter's labels beside their arrows, towards each other
     // (the gap between the 90° and the 180° positions), so that a short arrow stays visible.
-    label(point(m.advance - 0.035 * scale, 0.5 * m.transfer), "transfer " + fixed(m.transfer, 1) + " m");
+    label(point(m.advance - 0.035 * scale, 0.5 * m.transfer), "transfer " + format_fixed(m.transfer, 1) + " m");
     s += data_block("at90", {{point(m.advance, m.transfer)}});
   }
   if (at_180) {
     arrow(arrows, point(m.advance_at_180, 0.0), point(m.advance_at_180, m.tactical_diameter));
     label(point(m.advance_at_180 + 0.035 * scale, 0.5 * m.tactical_diameter),
-          "tactical diameter " + fixed(m.tactical_diameter, 1) + " m");
+          "tactical diameter " + format_fixed(m.tactical_diameter, 1) + " m");
     s += data_block("at180", {{point(m.advance_at_180, m.tactical_diameter)}});
   }
   if (!arrows.empty()) s += "$dimensions << EOD\nx,y,dx,dy\n" + arrows + "EOD\n";
@@ -771,7 +763,7 @@ std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& di
     const std::string n = std::to_string(i + 1);
     s += "set arrow " + n + " from first " + format_number(t) + ", first " + format_number(from) + " to first " +
          format_number(t) + ", first " + format_number(peak) + " heads size screen 0.008, 25 filled lc rgb '#000000' lw 1.2 front\n";
-    s += "set label " + n + " " + quote(std::string(v.name) + " " + fixed(v.angle * degrees, 2) + "°") + " at first " +
+    s += "set label " + n + " " + quote(std::string(v.name) + " " + format_fixed(v.angle * degrees, 2) + "°") + " at first " +
          format_number(t) + ", first " + format_number(peak) + " center offset 0, " + (v.sign > 0 ? "1.3" : "-1.3") +
          " boxed front font ',11'\n";
   }
@@ -791,7 +783,7 @@ std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& di
   s += "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") +
        " * deg) with lines ls 101 title 'rudder commanded', \\\n";
   s += "       reversal with lines ls 102 title " +
-       quote("±" + fixed(figure.heading_change * degrees, 1) + "°: the rudder is reversed") + ", \\\n";
+       quote("±" + format_fixed(figure.heading_change * degrees, 1) + "°: the rudder is reversed") + ", \\\n";
   s += "       -reversal with lines ls 102 notitle";
   if (!peaks.empty()) s += ", \\\n       $peaks using 1:2 with points pt 7 ps 1.1 lc rgb '#000000' title 'overshoot peaks'";
   s += "\n}\nset output\n";
@@ -898,12 +890,6 @@ std::optional<fs::path> find_program(std::string_view name) {
 
 namespace {
 
-/// "12" or "0.5": the timeout as messages show it.
-std::string seconds_text(double s) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", s);
-  return text;
-}
 
 /// posix_spawn's attributes for gnuplot: its own process group (so that a timeout or an
 /// interrupt can kill it and anything it started), the signals trackline ignores or handles
@@ -996,7 +982,7 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const std::vector<
         }
         unregister_child_group(children[i]);
         children[i] = 0;
-        failures[i] = "gnuplot did not finish " + jobs[i].label + " within " + seconds_text(timeout) +
+        failures[i] = "gnuplot did not finish " + jobs[i].label + " within " + format_short(timeout, 6) +
                       " s (--figure-timeout); killed";
       }
       break;

@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
 
+#include "trackline/core/error.hpp"
 
 namespace trackline::io {
-
-std::string format_short(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-  return buffer;
-}
 
 std::size_t utf8_sequence(std::string_view text) noexcept {
   const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
@@ -105,23 +99,23 @@ std::string summary_text(const Scenario& scenario, const RunResult& result) {
       {"scenario", terminal_text(scenario.name)},
       {"controller", std::string(display_name(scenario.controller.type))},
       {"status", std::string(to_string(result.status))},
-      {"steps", std::to_string(result.steps) + " of h = " + format_short(scenario.simulation.step) + " s (" +
-                    format_short(static_cast<double>(result.steps) * scenario.simulation.step) + " s of " +
-                    format_short(scenario.simulation.duration) + " s)"},
+      {"steps", std::to_string(result.steps) + " of h = " + format_short(scenario.simulation.step, 6) + " s (" +
+                    format_short(static_cast<double>(result.steps) * scenario.simulation.step, 6) + " s of " +
+                    format_short(scenario.simulation.duration, 6) + " s)"},
   };
   const bool stopped = result.status == RunStatus::non_finite;
   auto unless_stopped = [&](double v, const std::string& unit) {
-    return stopped ? std::string("- (the run stopped early)") : format_short(v) + unit;
+    return stopped ? std::string("- (the run stopped early)") : format_short(v, 6) + unit;
   };
   if (stopped)
     lines.emplace_back("failed at", "step " + std::to_string(result.failed_step) + ", t = " +
-                                        format_short(result.failed_time) + " s (state became non-finite)");
+                                        format_short(result.failed_time, 6) + " s (state became non-finite)");
   for (const MetricField& field : metric_fields) {
     const double v = field.get(m);
     const std::string unit = " " + std::string(field.unit);
-    std::string value = field.span == MetricSpan::whole_run ? format_short(v) + unit
+    std::string value = field.span == MetricSpan::whole_run ? format_short(v, 6) + unit
                         : field.span == MetricSpan::may_be_missing
-                            ? (std::isnan(v) ? std::string("- (not reached)") : format_short(v) + unit)
+                            ? (std::isnan(v) ? std::string("- (not reached)") : format_short(v, 6) + unit)
                             : unless_stopped(v, unit);
     // The largest rudder angle is what a reader compares with a steering machine's limit,
     // usually given in degrees.

@@ -1,7 +1,6 @@
 #include "trackline/sim/scenario.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -13,22 +12,6 @@
 namespace trackline {
 
 namespace {
-
-/// `value` rounded down to 4 significant digits, so that the printed bound is itself accepted.
-std::string format_bound(double value) {
-  if (!(std::isfinite(value) && value > 0.0)) return format_number(value);
-  const double scale = std::pow(10.0, std::floor(std::log10(value)) - 3.0);
-  const double rounded = std::floor(value / scale) * scale;
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, rounded, std::chars_format::general, 4);
-  return std::string(buffer, result.ptr);
-}
-
-std::string format_short(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 4);
-  return std::string(buffer, result.ptr);
-}
 
 /// The vessel's speed at the start [m/s]: the Nomoto model's U_n, the Mariner's speed, the
 /// container's start speed or the steady speed of its shaft.
@@ -76,9 +59,9 @@ void validate_position_resolution(const Scenario& scenario) {
   if (!(increment >= std::ldexp(resolution, min_step_increment_ulps_log2)))
     throw_parameter_error(key, largest,
                           "is too far from the origin for the step: a step moves the vessel U h = " +
-                              format_short(increment) + " m, and a coordinate of this size resolves " +
-                              format_short(resolution) + " m (2^-52 of it); the step must be at least 2^20 times that, " +
-                              "so |coordinate| <= " + format_bound(std::ldexp(increment, 52 - min_step_increment_ulps_log2)) +
+                              format_short(increment, 4) + " m, and a coordinate of this size resolves " +
+                              format_short(resolution, 4) + " m (2^-52 of it); the step must be at least 2^20 times that, " +
+                              "so |coordinate| <= " + format_bound_down(std::ldexp(increment, 52 - min_step_increment_ulps_log2), 4) +
                               " m here. Put the origin near the scenario (subtract a reference point from initial and "
                               "path)");
 }
@@ -107,9 +90,9 @@ void validate_simulation(const SimulationParams& sim, const StepBound& bound, co
   check_fields(sim, prefix);  // duration, step, converged_cross_track
   if (!(sim.step <= bound.max_step))
     throw_parameter_error(prefix + ".step", sim.step,
-                          "must be <= " + format_bound(bound.max_step) + " s (RK4 stability bound |lambda| h <= " +
-                              format_short(bound.radius) + " for " + bound.mode + " with |lambda| = " +
-                              format_short(bound.pole_magnitude) + " 1/s)");
+                          "must be <= " + format_bound_down(bound.max_step, 4) + " s (RK4 stability bound |lambda| h <= " +
+                              format_short(bound.radius, 4) + " for " + bound.mode + " with |lambda| = " +
+                              format_short(bound.pole_magnitude, 4) + " 1/s)");
   const double n = sim.duration / sim.step;
   if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
     throw_parameter_error(prefix + ".duration", sim.duration,
@@ -169,10 +152,10 @@ void Scenario::validate(ScenarioUse use) const {
     const StepBound bound = controller_step_bound(resolved);
     if (!(sample_time <= bound.max_step))
       throw_parameter_error("controller.sample_time", sample_time,
-                            "must be <= " + format_bound(bound.max_step) +
+                            "must be <= " + format_bound_down(bound.max_step, 4) +
                                 " s: the sampled controller integrates its own modes by one RK4 step per sample "
-                                "(stability bound |lambda| T_s <= " + format_short(bound.radius) + " for " + bound.mode +
-                                " with |lambda| = " + format_short(bound.pole_magnitude) + " 1/s)");
+                                "(stability bound |lambda| T_s <= " + format_short(bound.radius, 4) + " for " + bound.mode +
+                                " with |lambda| = " + format_short(bound.pole_magnitude, 4) + " 1/s)");
     const double m = sample_time / simulation.step;
     if (!(std::abs(m - std::round(m)) <= 1e-9 * std::max(1.0, m)) || std::round(m) < 1.0)
       throw_parameter_error("controller.sample_time", sample_time,
@@ -201,7 +184,7 @@ void Scenario::validate_resolution() const {
     if (!(omega * h < max_resolved_phase_per_step))
       throw_parameter_error(key, value,
                             std::string("is not resolved by simulation.step = ") + format_number(h) + " s: " + what +
-                                " omega h = " + format_short(omega * h) + " must be < pi (Nyquist), else it aliases");
+                                " omega h = " + format_short(omega * h, 4) + " must be < pi (Nyquist), else it aliases");
   };
   for (std::size_t i = 0; i < disturbance.sines.size(); ++i) {
     const double w = disturbance.sines[i].frequency;

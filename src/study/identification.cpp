@@ -309,19 +309,7 @@ FitParameter make_parameter(double value, double variance, bool fitted, double t
   return out;
 }
 
-std::string percent(double fraction) {
-  std::ostringstream s;
-  s.precision(2);
-  s << fraction * 100.0 << " %";
-  return s.str();
-}
-
-std::string short_number(double value, int digits = 3) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << value;
-  return s.str();
-}
+std::string percent(double fraction) { return format_short(fraction * 100.0, 2) + " %"; }
 
 void append_warning(std::string& warning, const std::string& text) {
   if (!warning.empty()) warning += ' ';
@@ -536,7 +524,7 @@ NomotoFit fit_nomoto(const ManoeuvreRecord& record, const NomotoFitOptions& opti
     if (options.output_error)
       f << "output error: RK4 (" << substeps << " steps per sample, rudder held over each sample) through the "
         << "recorded rudder, yaw-rate residuals" << (use_heading ? " and heading residuals weighted " : "")
-        << (use_heading ? short_number(data.heading_weight) + " 1/s" : "")
+        << (use_heading ? format_short(data.heading_weight, 3) + " 1/s" : "")
         << ", Levenberg-Marquardt with forward sensitivities, started from the equation-error fit (model.md M60-M64)";
     else
       f << "equation error: trapezoidal integral over " << options.equation_error_window
@@ -568,13 +556,13 @@ NomotoFit fit_nomoto(const ManoeuvreRecord& record, const NomotoFitOptions& opti
     if (!excited) {
       std::string text = "alpha cannot be identified from this record: the manoeuvre cannot excite the cubic term. "
                          "At the largest recorded yaw rate, " +
-                         short_number(r_max) + " rad/s, alpha r^3 is only " + percent(id.cubic_contribution) +
+                         format_short(r_max, 3) + " rad/s, alpha r^3 is only " + percent(id.cubic_contribution) +
                          " of r (below " + percent(options.alpha_contribution_threshold) +
                          "), so the record cannot tell it from noise or from a small change of T.";
       text += what_would;
       if (std::isfinite(id.yaw_rate_needed))
-        text += " (with alpha = " + short_number(alpha) + " s^2 the yaw rate must reach about " +
-                short_number(id.yaw_rate_needed) + " rad/s)";
+        text += " (with alpha = " + format_short(alpha, 3) + " s^2 the yaw rate must reach about " +
+                format_short(id.yaw_rate_needed, 3) + " rad/s)";
       text += ", or fix alpha (fit_alpha = false).";
       append_warning(fit.warning, text);
     } else if (!determined) {
@@ -584,16 +572,16 @@ NomotoFit fit_nomoto(const ManoeuvreRecord& record, const NomotoFitOptions& opti
                                       ".");
     }
     if (alpha < 0.0)
-      append_warning(fit.warning, "The fitted alpha = " + short_number(alpha) +
+      append_warning(fit.warning, "The fitted alpha = " + format_short(alpha, 3) +
                                       " s^2 is negative, which M60 does not allow (r would escape in finite time); "
                                       "as_params and the YAML fragment use alpha = 0.");
   }
   if (std::abs(fit.residual_autocorrelation) > 0.5)
     append_warning(fit.warning,
                    "The yaw-rate residuals are correlated (lag-1 autocorrelation " +
-                       short_number(fit.residual_autocorrelation, 2) +
+                       format_short(fit.residual_autocorrelation, 2) +
                        "): the 95 % intervals assume white residuals and are too narrow, roughly by " +
-                       short_number(std::sqrt((1.0 + std::abs(fit.residual_autocorrelation)) /
+                       format_short(std::sqrt((1.0 + std::abs(fit.residual_autocorrelation)) /
                                               std::max(1e-12, 1.0 - std::abs(fit.residual_autocorrelation))),
                                     2) +
                        "x; unmodelled dynamics or coloured disturbances are likely.");

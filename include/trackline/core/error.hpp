@@ -26,6 +26,20 @@ class ParameterError : public std::invalid_argument {
 /// The shortest text that reads back as exactly `value` ("0.1", "1e-05", "inf", "nan").
 [[nodiscard]] std::string format_number(double value);
 
+/// `value` to `significant` significant digits, as printf's "%.*g" prints it ("0.1235",
+/// "1.235e+05", "inf", "nan") but in every locale: for people (messages, reports, progress);
+/// files use format_number's round-trip text.
+[[nodiscard]] std::string format_short(double value, int significant);
+
+/// `value` rounded down (towards -inf) to `significant` significant digits, then as
+/// format_short: an upper bound printed in a message that is itself accepted. A value that
+/// is not finite and > 0 is printed as format_number.
+[[nodiscard]] std::string format_bound_down(double value, int significant);
+
+/// `value` with `decimals` digits after the point, as printf's "%.*f" ("566.3"), in every
+/// locale: the figures' and tables' labels.
+[[nodiscard]] std::string format_fixed(double value, int decimals);
+
 /// Throws `ParameterError` with the message "`where` = `value` `rule`".
 [[noreturn]] void throw_parameter_error(std::string_view where, double value, std::string_view rule);
 

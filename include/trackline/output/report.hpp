@@ -13,9 +13,6 @@
 
 namespace trackline::io {
 
-/// `value` with `digits` significant digits (printf %g), for people; files use the
-/// round-trip forms (trackline::format_number, csv.hpp, json.hpp).
-[[nodiscard]] std::string format_short(double value, int digits = 6);
 
 /// The length of the valid UTF-8 sequence at the start of `text` (1 to 4), or 0 if it does
 /// not start with one (a stray continuation byte, an overlong form, a surrogate, > U+10FFFF,
