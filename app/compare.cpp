@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <sstream>
 #include <variant>
 
@@ -18,7 +17,7 @@
 #include "trackline/output/json.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
-#include "trackline/study/parallel.hpp"
+#include "trackline/study/compare.hpp"
 
 namespace trackline::cli {
 namespace {
@@ -49,25 +48,16 @@ std::vector<std::string_view> registry_names() {
 /// registered controller in registry order.
 /// @return the types, or the problem with the list (unknown, duplicate or empty name).
 std::variant<std::vector<ControllerType>, std::string> parse_controller_list(const std::string& list) {
-  if (list.empty()) return std::vector<ControllerType>(all_controller_types.begin(), all_controller_types.end());
-  const std::vector<std::string_view> valid = registry_names();
-  std::vector<ControllerType> types;
+  std::vector<std::string> names;
   std::stringstream in(list);
   std::string name;
   // A trailing comma leaves an empty last name, which getline would not report.
-  if (list.back() == ',') return std::string("empty controller name in '" + list + "'");
+  if (!list.empty() && list.back() == ',') return std::string("empty controller name in '" + list + "'");
   while (std::getline(in, name, ',')) {
     if (name.empty()) return "empty controller name in '" + list + "'";
-    const std::optional<ControllerType> type = parse_controller_type(name);
-    if (!type) {
-      const auto hint = io::detail::closest_name(name, valid);
-      return "'" + name + "' is not one of " + io::detail::comma_list(valid) +
-             (hint ? " (did you mean '" + *hint + "'?)" : "");
-    }
-    if (std::find(types.begin(), types.end(), *type) != types.end()) return "'" + name + "' is named twice";
-    types.push_back(*type);
+    names.push_back(name);
   }
-  return types;
+  return io::controller_types(names);
 }
 
 /// A directory name from a scenario name: characters other than letters, digits, '.', '-'
@@ -82,25 +72,14 @@ std::string directory_name(const std::string& name) {
   return out.empty() || out == "." || out == ".." ? "scenario" : out;
 }
 
-/// What one controller's run produces. Its trajectory CSV is streamed to the batch as the run
-/// records it (CompareSink), as `run` does: only the MAT file needs the samples kept.
-struct ControllerRun {
-  ControllerType type;
-  Scenario scenario;
-  RunResult result;
-  std::vector<Sample> samples;   ///< the trajectory, kept for the MAT file (--format mat or both)
-  io::TrackExtent extent;
-};
-
-/// Streams each sample to the controller's CSV (unless null), records it for the MAT file
-/// (unless null) and keeps the track's extent: allocation-free, as run's sink.
+/// Streams each sample to the controller's CSV (unless null) and keeps the track's extent:
+/// allocation-free, as run's sink. The trajectory is kept (for the MAT file) only with
+/// --format mat or both: CSV rows stream to the batch as the run records them, as `run` does.
 struct CompareSink {
   io::TrajectoryCsvWriter* csv;
-  io::TrajectoryRecorder* recorder;
   io::TrackExtent* extent;
   void operator()(const Sample& sample) noexcept {
     if (csv != nullptr) (*csv)(sample);
-    if (recorder != nullptr) (*recorder)(sample);
     extent->add(sample);
   }
 };
@@ -111,7 +90,7 @@ std::string cell(const io::Json& value) {
 }
 
 /// The markdown table: one row per controller, its status and every metric of metric_fields.
-std::string comparison_table(const std::vector<ControllerRun>& runs) {
+std::string comparison_table(const std::vector<io::ComparedRun>& runs) {
   std::vector<std::string> header{"controller", "status"};
   std::vector<io::Align> align{io::Align::left, io::Align::left};
   for (const MetricField& field : metric_fields) {
@@ -119,7 +98,7 @@ std::string comparison_table(const std::vector<ControllerRun>& runs) {
     align.push_back(io::Align::right);
   }
   std::vector<std::vector<std::string>> rows;
-  for (const ControllerRun& run : runs) {
+  for (const io::ComparedRun& run : runs) {
     const io::Json summary = io::summary_json(run.scenario, run.result);
     std::vector<std::string> row{std::string(display_name(run.type)), std::string(to_string(run.result.status))};
     for (const MetricField& field : metric_fields) row.push_back(cell(summary[std::string(field.key)]));
@@ -131,9 +110,9 @@ std::string comparison_table(const std::vector<ControllerRun>& runs) {
 /// results.json: the scenario's name and, per controller (registry name, in the order run),
 /// its status, every metric keyed by metric_fields' names (null where the run never got
 /// there), steps, the failure for a non-finite run, and its CSV if `csv` files are written.
-io::Json results_json(const std::string& name, const std::vector<ControllerRun>& runs, bool csv) {
+io::Json results_json(const std::string& name, const std::vector<io::ComparedRun>& runs, bool csv) {
   io::Json controllers = io::Json::object();
-  for (const ControllerRun& run : runs) {
+  for (const io::ComparedRun& run : runs) {
     const io::Json summary = io::summary_json(run.scenario, run.result);
     io::Json r;
     r["display_name"] = std::string(display_name(run.type));
@@ -157,12 +136,12 @@ io::Json results_json(const std::string& name, const std::vector<ControllerRun>&
 /// '_', in the order run) holding its record (without `csv`) and its `trajectory`
 /// (trajectory_mat). The same bytes for --format mat and both.
 void add_compare_mat(io::OutputBatch& batch, const fs::path& file, const io::Json& results,
-                     const std::vector<ControllerRun>& runs) {
+                     const std::vector<io::ComparedRun>& runs) {
   std::vector<io::MatField> variables;
   for (const auto& [key, value] : results.items())
     if (key != "controllers") variables.push_back({key, io::mat_from_json(value)});
   std::vector<io::MatField> controllers;
-  for (const ControllerRun& run : runs) {
+  for (const io::ComparedRun& run : runs) {
     const std::string name(to_string(run.type));
     io::Json fields = results.at("controllers").at(name);
     fields.erase("csv");  // the trajectory is in the record itself
@@ -215,17 +194,13 @@ ExitCode compare(const CompareOptions& given) {
   const CompareOptions& options = setup.options;
   const std::vector<ControllerType>& types = setup.types;
   const Scenario& base = setup.base;
-  std::vector<ControllerRun> runs;
-  for (ControllerType type : types) {
-    Scenario s = base;
-    s.controller.type = type;
-    s.validate();  // e.g. a step too large for one controller's modes: exit 65, before any run
-    runs.push_back(ControllerRun{type, std::move(s), {}, {}, {}});
-  }
+  // Each scenario validated first: e.g. a step too large for one controller's modes is exit
+  // 65, before any run.
+  std::vector<io::ComparedRun> runs = io::plan_comparison(base, types);
   const io::DataFormats formats = chosen_formats(options.format);
   // The sum of the runs: each CSV streamed, each trajectory held for the MAT file, one route.gp.
   io::RunCost cost;
-  for (const ControllerRun& run : runs)
+  for (const io::ComparedRun& run : runs)
     cost += io::estimate_run(run.scenario, {formats.csv, formats.mat ? double(sizeof(Sample)) : 0.0, false});
   cost.output_bytes += formats.csv ? static_cast<double>(io::route_figure_bytes(base.path)) : 0.0;
   check_cost(cost, "compare of " + std::to_string(runs.size()) + (runs.size() == 1 ? " controller" : " controllers"),
@@ -242,21 +217,18 @@ ExitCode compare(const CompareOptions& given) {
   std::vector<std::ostream*> streams;
   std::vector<io::TrajectoryCsvWriter> writers;
   writers.reserve(runs.size());
-  for (const ControllerRun& run : runs) {
+  for (const io::ComparedRun& run : runs) {
     streams.push_back(formats.csv ? &batch.open(dir / (std::string(to_string(run.type)) + ".csv")) : &null_stream);
     writers.emplace_back(*streams.back());
   }
   // Each run lands in its own slot and its own stream: the results do not depend on --jobs.
-  io::parallel_for(runs.size(), options.jobs, [&](std::size_t i) {
-    const std::int64_t every = runs[i].scenario.record_every();
-    std::optional<io::TrajectoryRecorder> recorder;
-    if (formats.mat) recorder.emplace(runs[i].scenario.simulation.steps(), every);
-    runs[i].result = simulate(runs[i].scenario,
-                              CompareSink{formats.csv ? &writers[i] : nullptr, recorder ? &*recorder : nullptr,
-                                          &runs[i].extent},
-                              every);
-    if (recorder) runs[i].samples = recorder->take();
-  });
+  std::vector<io::TrackExtent> extents(runs.size());
+  std::vector<CompareSink> sinks;
+  sinks.reserve(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) sinks.push_back({formats.csv ? &writers[i] : nullptr, &extents[i]});
+  io::ComparisonOptions how{options.jobs, formats.mat, {}, {}};
+  for (CompareSink& sink : sinks) how.sinks.emplace_back(sink);
+  io::run_comparison(runs, how);
   // gnuplot reads the CSVs' temporaries: all of them must be on disk first; a failed write
   // still surfaces at the commit.
   bool written = true;
@@ -273,9 +245,9 @@ ExitCode compare(const CompareOptions& given) {
   if (formats.mat) add_compare_mat(batch, dir / "results.mat", results, runs);
   std::vector<io::FigureCurve> curves;
   io::TrackExtent extent;
-  for (const ControllerRun& run : runs) {
-    curves.push_back({std::string(display_name(run.type)), dir / (std::string(to_string(run.type)) + ".csv")});
-    extent.add(run.extent);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    curves.push_back({std::string(display_name(runs[i].type)), dir / (std::string(to_string(runs[i].type)) + ".csv")});
+    extent.add(extents[i]);
   }
   // The figures' scripts read the CSVs: none without them.
   const bool rendered = formats.csv && add_route_figures(batch, dir, base, curves, extent, options.no_figures || !written);
@@ -289,7 +261,7 @@ ExitCode compare(const CompareOptions& given) {
             << (rendered ? ",route.{png,svg},signals.{png,svg}}" : "}") << '\n';
   report_route_figures(dir, rendered, options.no_figures || !formats.csv);
   bool failed = false;
-  for (const ControllerRun& run : runs)
+  for (const io::ComparedRun& run : runs)
     if (run.result.status == RunStatus::non_finite) {
       failed = true;
       report_non_finite(run.result, dir / "results.json", std::string(display_name(run.type)));

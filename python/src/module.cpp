@@ -37,6 +37,7 @@
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"
+#include "trackline/study/compare.hpp"
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/recorded_run.hpp"
 #include "trackline/study/sweep.hpp"
@@ -372,37 +373,29 @@ struct RawRun {
   std::size_t rows = 0;
 };
 
+/// A finished run of `scenario` formatted for Python (no Python object touched: GIL-free).
+RawRun raw_run(const Scenario& scenario, const RunResult& result, const std::vector<Sample>& samples) {
+  RawRun raw;
+  raw.summary = io::json_text(io::summary_json(scenario, result));
+  raw.table = trajectory_table(samples);
+  raw.rows = samples.size();
+  return raw;
+}
+
 /// Validates, simulates, and formats one scenario (no Python object touched: GIL-free).
 RawRun run_scenario(const Scenario& scenario) {
-  io::RecordedRun run = io::simulate_recorded(scenario);  // validates
-  RawRun raw;
-  raw.summary = io::json_text(io::summary_json(scenario, run.result));
-  raw.table = trajectory_table(run.samples);
-  raw.rows = run.samples.size();
-  return raw;
+  const io::RecordedRun run = io::simulate_recorded(scenario);  // validates
+  return raw_run(scenario, run.result, run.samples);
 }
 
 py::tuple to_python(const RawRun& raw) { return py::make_tuple(py::str(raw.summary), to_array(raw.table, raw.rows)); }
 
 /// The controllers named in `names` in that order, every registered one if empty; unknown or
-/// repeated names raise ValueError with the CLI's words (`trackline compare --controllers`).
+/// repeated names raise ValueError with the CLI's words (study/compare.hpp).
 std::vector<ControllerType> controller_list(const std::vector<std::string>& names) {
-  if (names.empty()) return {all_controller_types.begin(), all_controller_types.end()};
-  std::vector<std::string_view> valid;
-  for (ControllerType t : all_controller_types) valid.push_back(to_string(t));
-  std::vector<ControllerType> types;
-  for (const std::string& name : names) {
-    const std::optional<ControllerType> type = parse_controller_type(name);
-    if (!type) {
-      const auto hint = io::detail::closest_name(name, valid);
-      throw py::value_error("'" + name + "' is not one of " + io::detail::comma_list(valid) +
-                            (hint ? " (did you mean '" + *hint + "'?)" : ""));
-    }
-    if (std::find(types.begin(), types.end(), *type) != types.end())
-      throw py::value_error("'" + name + "' is named twice");
-    types.push_back(*type);
-  }
-  return types;
+  auto types = io::controller_types(names);
+  if (const std::string* problem = std::get_if<std::string>(&types)) throw py::value_error(*problem);
+  return std::get<std::vector<ControllerType>>(std::move(types));
 }
 
 unsigned job_count(std::optional<unsigned> jobs) {
@@ -540,26 +533,20 @@ PYBIND11_MODULE(_trackline, m) {
       "_compare",
       [](const PyScenario& s, const std::vector<std::string>& names, std::optional<unsigned> jobs, bool allow_long) {
         const std::vector<ControllerType> types = controller_list(names);
-        std::vector<Scenario> scenarios;
-        std::vector<RawRun> raws(types.size());
+        std::vector<io::ComparedRun> runs;
         {
           py::gil_scoped_release release;
-          for (ControllerType type : types) {
-            Scenario one = s.loaded.scenario;
-            one.controller.type = type;
-            one.validate();  // every controller's scenario is checked before any run
-            scenarios.push_back(std::move(one));
-          }
+          runs = io::plan_comparison(s.loaded.scenario, types);  // every scenario checked before any run
         }
         io::RunCost cost;
-        for (const Scenario& one : scenarios) cost += io::estimate_run(one, {false, python_row_bytes(), false});
-        check_python_cost(cost, "compare of " + std::to_string(scenarios.size()) + " controllers", allow_long);
+        for (const io::ComparedRun& run : runs) cost += io::estimate_run(run.scenario, {false, python_row_bytes(), false});
+        check_python_cost(cost, "compare of " + std::to_string(runs.size()) + " controllers", allow_long);
+        std::vector<RawRun> raws(runs.size());
         interruptible([&] {
           py::gil_scoped_release release;
           // The calling thread only waits: it polls for signals as the progress callback.
-          io::parallel_for(
-              scenarios.size(), job_count(jobs), [&](std::size_t i) { raws[i] = run_scenario(scenarios[i]); },
-              [](std::size_t) { python_stop(); });
+          io::run_comparison(runs, {job_count(jobs), true, {}, [](std::size_t) { python_stop(); }});
+          for (std::size_t i = 0; i < runs.size(); ++i) raws[i] = raw_run(runs[i].scenario, runs[i].result, runs[i].samples);
         });
         py::list out;
         for (std::size_t i = 0; i < types.size(); ++i)

@@ -1,0 +1,64 @@
+#include "trackline/study/compare.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <utility>
+
+#include "trackline/output/csv.hpp"
+#include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/study/parallel.hpp"
+
+namespace trackline::io {
+
+std::variant<std::vector<ControllerType>, std::string> controller_types(std::span<const std::string> names) {
+  if (names.empty()) return std::vector<ControllerType>(all_controller_types.begin(), all_controller_types.end());
+  std::vector<std::string_view> valid;
+  for (ControllerType t : all_controller_types) valid.push_back(to_string(t));
+  std::vector<ControllerType> types;
+  for (const std::string& name : names) {
+    const std::optional<ControllerType> type = parse_controller_type(name);
+    if (!type) {
+      const auto hint = detail::closest_name(name, valid);
+      return "'" + name + "' is not one of " + detail::comma_list(valid) +
+             (hint ? " (did you mean '" + *hint + "'?)" : "");
+    }
+    if (std::find(types.begin(), types.end(), *type) != types.end()) return "'" + name + "' is named twice";
+    types.push_back(*type);
+  }
+  return types;
+}
+
+std::vector<ComparedRun> plan_comparison(const Scenario& base, std::span<const ControllerType> types) {
+  std::vector<ComparedRun> runs;
+  runs.reserve(types.size());
+  for (ControllerType type : types) {
+    Scenario one = base;
+    one.controller.type = type;
+    one.validate();
+    runs.push_back(ComparedRun{type, std::move(one), {}, {}});
+  }
+  return runs;
+}
+
+void run_comparison(std::vector<ComparedRun>& runs, const ComparisonOptions& options) {
+  parallel_for(
+      runs.size(), options.jobs,
+      [&](std::size_t i) {
+        ComparedRun& run = runs[i];
+        const std::int64_t every = run.scenario.record_every();
+        std::optional<TrajectoryRecorder> recorder;
+        if (options.keep_samples) recorder.emplace(run.scenario.simulation.steps(), every);
+        const SampleSink also = options.sinks.empty() ? SampleSink{} : options.sinks[i];
+        const auto record = [&](const Sample& sample) {
+          also(sample);
+          if (recorder) (*recorder)(sample);
+        };
+        run.result = simulate(run.scenario, record, every);
+        if (recorder) run.samples = recorder->take();
+      },
+      options.progress);
+}
+
+}  // namespace trackline::io
