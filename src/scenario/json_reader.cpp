@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/scenario/reader_error.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::io::detail {

@@ -1,5 +1,5 @@
-// The messages of the scenario parser: "file:line:col: key.path: problem" (ScenarioError)
-// and the degrees warning, one line each (docs/scenario-format.md, "Errors and limits").
+// The degrees warning of the scenario parser (its messages' format is
+// scenario/reader_error.hpp's compose_message), one line each (docs/scenario-format.md, "Errors and limits").
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -9,35 +9,6 @@
 #include "trackline/core/error.hpp"
 
 namespace trackline::io {
-
-namespace scenario_parts {
-
-std::string compose_message(const std::string& file, int line, int column, const std::string& key_path,
-                            const std::string& problem) {
-  std::string message = file;
-  // An override is named by its whole text; one longer than a line (a generated list, a
-  // pasted mistake) is cut at a UTF-8 character boundary, with its length.
-  if (constexpr std::size_t kShown = 80; file.starts_with("--set ") && file.size() > kShown + 16) {
-    std::size_t cut = kShown;
-    while (cut > 0 && (static_cast<unsigned char>(file[cut]) & 0xC0) == 0x80) --cut;
-    message = file.substr(0, cut) + "... (" + std::to_string(file.size() - 6) + " bytes)";
-  }
-  if (line > 0) message += ':' + std::to_string(line) + ':' + std::to_string(column);
-  message += ": ";
-  if (!key_path.empty()) message += key_path + ": ";
-  message += problem;
-  return detail::printable_text(message);
-}
-
-}  // namespace scenario_parts
-
-ScenarioError::ScenarioError(std::string file, int line, int column, std::string key_path, std::string problem)
-    : std::runtime_error(scenario_parts::compose_message(file, line, column, key_path, problem)),
-      file_(std::move(file)),
-      key_path_(std::move(key_path)),
-      problem_(std::move(problem)),
-      line_(line),
-      column_(column) {}
 
 namespace scenario_parts {
 

@@ -32,13 +32,8 @@ using detail::YamlReader;
 
 // ---- messages (scenario_messages.cpp) ------------------------------------------------------
 
-/// "file:line:col: key.path: problem"; the position is left out when unknown (line 0) and
-/// the key path when empty (a syntax error belongs to no key). Keys and values quoted from
-/// the input may hold control characters or bytes that are not UTF-8 (from an escape in a
-/// quoted scalar, an override or a file name): they are escaped, so the message stays one
-/// readable line.
-std::string compose_message(const std::string& file, int line, int column, const std::string& key_path,
-                            const std::string& problem);
+/// "file:line:col: key.path: problem" (scenario/reader_error.hpp).
+using detail::compose_message;
 
 /// The one way the parser reports an invalid scenario.
 [[noreturn, gnu::cold]] inline void fail(const Origin& at, std::string key_path, std::string problem) {

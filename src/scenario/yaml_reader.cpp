@@ -24,7 +24,7 @@
 #include <system_error>
 
 #include "trackline/core/error.hpp"
-#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/scenario/reader_error.hpp"
 
 namespace trackline::io::detail {
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/scenario/reader_error.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 
 namespace trackline::io::detail {
