@@ -65,6 +65,7 @@ add_library(trackline
   src/plant/nomoto.cpp
   src/plant/disturbance.cpp
   src/plant/rudder.cpp
+  src/plant/rudder_servo.cpp
   src/plant/vessel_type.cpp
   src/plant/sea.cpp
   src/plant/environment.cpp

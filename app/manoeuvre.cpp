@@ -64,9 +64,9 @@ RudderClamp rudder_clamp(const Scenario& scenario) {
   const auto tighten = [&](double limit, const char* key) {
     if (limit < clamp.limit) clamp = {limit, key};
   };
-  if (scenario.vessel.type == VesselType::mariner) tighten(scenario.vessel.mariner.max_rudder, "vessel.mariner.max_rudder");
+  if (scenario.vessel.type == VesselType::mariner) tighten(scenario.vessel.mariner.servo.max_angle, "vessel.mariner.max_rudder");
   if (scenario.vessel.type == VesselType::container)
-    tighten(scenario.vessel.container.max_rudder, "vessel.container.max_rudder");
+    tighten(scenario.vessel.container.servo.max_angle, "vessel.container.max_rudder");
   return clamp;
 }
 

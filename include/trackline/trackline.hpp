@@ -31,6 +31,7 @@
 #include "trackline/plant/mariner.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
+#include "trackline/plant/rudder_servo.hpp"
 #include "trackline/plant/sea.hpp"
 #include "trackline/plant/vessel.hpp"
 #include "trackline/plant/vessel_type.hpp"

@@ -1,5 +1,7 @@
 // Construction and validation of the controllers: the cold path, run once per setup.
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 
 #include "trackline/control/controller.hpp"
@@ -10,6 +12,17 @@ namespace trackline {
 
 namespace {
 std::string field(const char* where, const char* name) { return std::string(where) + '.' + name; }
+
+/// The one derived rule of a value `symbol` whose square the law forms (`square`, e.g.
+/// "tau1 = omega_n^2"): the square must be a finite, nonzero double, which holds for about
+/// sqrt(DBL_MIN) < |value| < sqrt(DBL_MAX). Not a table range: the limits are the double's,
+/// not the model's, and the exact edge is where the square rounds to 0 or inf.
+std::string finite_square_rule(const char* square, const char* symbol) {
+  char limits[64];
+  std::snprintf(limits, sizeof limits, "%.2g < %s < %.2g", std::sqrt(std::numeric_limits<double>::min()), symbol,
+                std::sqrt(std::numeric_limits<double>::max()));
+  return std::string("must have a finite, nonzero ") + square + " (about " + limits + ")";
+}
 }  // namespace
 
 void SoldParams::validate(const char* where) const {
@@ -17,7 +30,7 @@ void SoldParams::validate(const char* where) const {
   // The SOLD divides by T_s^2 (M9): it must neither overflow nor vanish.
   const double inverse_squared = 1.0 / (time_constant * time_constant);
   if (!(std::isfinite(inverse_squared) && inverse_squared > 0.0))
-    throw_parameter_error(where, time_constant, "must have a finite, nonzero 1/T_s^2 (about 1.5e-154 < T_s < 1.3e154)");
+    throw_parameter_error(where, time_constant, finite_square_rule("1/T_s^2", "T_s"));
 }
 
 Sold::Sold(const SoldParams& params)
@@ -34,7 +47,7 @@ void TlcParams::validate(const char* where) const {
   const double tau1 = natural_frequency * natural_frequency;
   if (!(std::isfinite(tau1) && tau1 > 0.0))
     throw_parameter_error(field(where, "omega_n"), natural_frequency,
-                          "must have a finite, nonzero tau1 = omega_n^2 (about 1.5e-154 < omega_n < 1.3e154)");
+                          finite_square_rule("tau1 = omega_n^2", "omega_n"));
   const double tau2 = 2.0 * damping * natural_frequency;
   if (!(std::isfinite(tau2) && tau2 > 0.0))
     throw_parameter_error(field(where, "zeta"), damping,
@@ -70,7 +83,8 @@ void FuzzyParams::validate(const char* where) const {
   // exp(-2 d^2) approaches underflow and 0/0 turns the basis NaN between centres.
   if (!(membership_spacing <= max_spacing_ratio * membership_width))
     throw_parameter_error(field(where, "membership_spacing"), membership_spacing,
-                          "must be <= 16 membership_width = " + format_number(max_spacing_ratio * membership_width) +
+                          "must be <= " + format_number(max_spacing_ratio) +
+                              " membership_width = " + format_number(max_spacing_ratio * membership_width) +
                               " (wider gaps make the normalised basis NaN between the centres)");
 }
 
@@ -81,18 +95,14 @@ FuzzyBasis::FuzzyBasis(const FuzzyParams& params)
       decay_(std::exp(-2.0 * step_ * step_)) {}
 
 void FdoParams::validate(const char* where) const {
-  check_fields(*this, where);  // epsilon, beta, theta_bound, lyapunov_weight (FuzzyParams below)
-  // The robust term Xi/beta (paper eq. 53) is a gain 1/beta on the Lyapunov error: below
-  // min_fdo_beta it is a high-gain loop that no step resolves (1e-300 gave a 1e300 rudder).
-  if (!(beta >= min_fdo_beta))
-    throw_parameter_error(field(where, "beta"), beta,
-                          "must be >= 1e-3: the robust term Xi/beta is a gain 1/beta on the Lyapunov error, too "
-                          "high to resolve below that");
+  // epsilon, beta (>= min_fdo_beta: below it a high-gain loop that no step resolves),
+  // theta_bound, lyapunov_weight; FuzzyParams below.
+  check_fields(*this, where);
   // The projection compares ||theta||^2 with M_theta^2 (M18).
   const double bound_squared = theta_bound * theta_bound;
   if (!(std::isfinite(bound_squared) && bound_squared > 0.0))
     throw_parameter_error(field(where, "theta_bound"), theta_bound,
-                          "must have a finite, nonzero M_theta^2 (about 1.5e-154 < M_theta < 1.3e154)");
+                          finite_square_rule("M_theta^2", "M_theta"));
   fuzzy.validate(where);
 }
 
@@ -203,9 +213,7 @@ StepBound FdoTlc::step_bound(const FdoTlcParams& params) noexcept {
 }
 
 void ConnectionParams::validate(const char* where) const {
-  check_fields(*this, where);  // output, sample_time >= 0, delay >= 0
-  if (!(delay == std::floor(delay) && delay <= max_delay))
-    throw_parameter_error(field(where, "delay"), delay, "must be a whole number of samples <= 1000");
+  check_fields(*this, where);  // output, sample_time >= 0, delay a whole number in [0, max_delay]
   if (delay > 0.0 && !sampled())
     throw_parameter_error(field(where, "delay"), delay,
                           "needs controller.sample_time > 0: a continuous controller has no samples to delay");

@@ -7,11 +7,77 @@
 
 namespace trackline {
 
-std::string Range::message(double value) const {
-  std::string text(rule());
-  if (value < 0.0 && !reason_if_negative.empty()) {
+std::string bound_text(const Bound& bound) {
+  return bound.symbol.empty() ? format_number(bound.value) : std::string(bound.symbol);
+}
+
+namespace {
+
+/// The bounds of a finite range, empty without any. The messages compare (">= 1 and <= 15",
+/// "> 0"): a refusal is written into CSV cells and shell-quoted command lines, where the
+/// comma and the unbalanced bracket of an interval get in the way. The docs write the
+/// interval ("in [1, 15]", "≥ 0.001").
+std::string bounds_text(const Range& range, bool for_docs) {
+  const std::string lower = (range.lower.closed ? (for_docs ? "\u2265 " : ">= ") : "> ") + bound_text(range.lower);
+  const std::string upper = (range.upper.closed ? (for_docs ? "\u2264 " : "<= ") : "< ") + bound_text(range.upper);
+  if (range.has_lower && range.has_upper) {
+    if (!for_docs) return lower + " and " + upper;
+    return "in " + std::string(range.lower.closed ? "[" : "(") + bound_text(range.lower) + ", " +
+           bound_text(range.upper) + (range.upper.closed ? "]" : ")");
+  }
+  if (range.has_lower) return lower;
+  if (range.has_upper) return upper;
+  return {};
+}
+
+/// True when a bound prints a number other than 0, which then needs its unit.
+bool has_nonzero_bound(const Range& range) {
+  return (range.has_lower && range.lower.value != 0.0) || (range.has_upper && range.upper.value != 0.0);
+}
+
+}  // namespace
+
+std::string Range::rule() const {
+  switch (kind) {
+    case Kind::finite: break;
+    case Kind::nonzero: return "must be finite and != 0";
+    case Kind::positive_or_infinite: return "must be > 0 (or inf for no limit)";
+  }
+  const std::string bounds = bounds_text(*this, false);
+  if (zero_allowed) return "must be 0 or " + bounds;
+  if (whole) return bounds.empty() ? "must be a whole number" : "must be a whole number " + bounds;
+  return bounds.empty() ? "must be finite" : "must be finite and " + bounds;
+}
+
+std::string Range::docs() const {
+  switch (kind) {
+    case Kind::finite: break;
+    case Kind::nonzero: return "finite, \u2260 0";
+    case Kind::positive_or_infinite: return "> 0, `.inf` = no limit";
+  }
+  const std::string bounds = bounds_text(*this, true);
+  if (zero_allowed) return "0 or " + bounds;
+  const std::string what = whole ? "a whole number" : "finite";
+  if (bounds.empty()) return what;
+  return what + (whole && has_lower && has_upper ? " " : ", ") + bounds;
+}
+
+std::string Range::message(double value, std::string_view unit) const {
+  std::string text = rule();
+  if (!unit.empty() && unit != "\u2013" && has_nonzero_bound(*this)) {
+    text += ' ';
+    text += unit;
+  }
+  std::string_view reason;
+  if (value < 0.0 && !reason_if_negative.empty())
+    reason = reason_if_negative;
+  else if (below_lower(value))
+    reason = reason_if_below;
+  else if (above_upper(value))
+    reason = reason_if_above;
+  if (!reason.empty()) {
     text += " (";
-    text += reason_if_negative;
+    text += reason;
     text += ')';
   }
   return text;
@@ -28,8 +94,9 @@ std::string key_path(std::string_view where, std::string_view key) {
 }
 }  // namespace
 
-void throw_out_of_range(std::string_view where, std::string_view key, double value, const Range& range) {
-  throw_parameter_error(key_path(where, key), value, range.message(value));
+void throw_out_of_range(std::string_view where, std::string_view key, double value, const Range& range,
+                        std::string_view unit) {
+  throw_parameter_error(key_path(where, key), value, range.message(value, unit));
 }
 
 void throw_not_finite_coordinate(std::string_view where, std::string_view key, std::size_t index, double value) {

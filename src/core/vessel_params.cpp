@@ -22,25 +22,15 @@ void NomotoParams::validate(const char* where) const {
     throw_parameter_error(prefix + "K", K,
                           "gives a rudder effectiveness K/T = " + format_number(b) + " 1/s^2 (with T = " +
                               format_number(T) + " s) whose value or inverse is not finite");
-  // Inside the ranges but meaningless (issue 12): T = 1e300 "converged" with a 5.7e299 rad
-  // rudder, since the controllers command the rudder through 1/b; alpha = 1e10 failed at once.
-  if (!(T <= max_yaw_time_constant))
-    throw_parameter_error(prefix + "T", T,
-                          "must be <= 1e4 s: beyond any vessel's yaw time constant (large tankers: 10^2-10^3 s); the "
-                          "controllers' rudder grows as T/K");
-  if (!(alpha <= max_norrbin_coefficient))
-    throw_parameter_error(prefix + "alpha", alpha,
-                          "must be <= 1e4 s^2: the cubic term's local yaw pole (1 + 3 alpha r^2)/T then outruns RK4 at "
-                          "the usual steps (alpha = 1e10 became non-finite at t = 4.4 s with h = 0.01 s)");
-  if (!(speed >= min_vessel_speed))
-    throw_parameter_error(prefix + "speed", speed,
-                          "must be >= 1e-3 m/s (1 mm/s, below any vessel's steerage way): the path kinematics scale "
-                          "with the speed, so a slower vessel does not move and a run from the line reads as converged");
+  // The cross-field rule of K and T (issue 12): T = 1e300 "converged" with a 5.7e299 rad
+  // rudder, since the controllers command the rudder through 1/b. T's, alpha's and the
+  // speed's own bounds are their table's ranges.
   if (!(std::abs(b) >= min_rudder_effectiveness && std::abs(b) <= max_rudder_effectiveness))
     throw_parameter_error(prefix + "K", K,
                           "gives a rudder effectiveness |K/T| = " + format_number(std::abs(b)) + " 1/s^2 (with T = " +
                               format_number(T) +
-                              " s) outside [1e-6, 1e6]: the controllers command the rudder through T/K, so the rudder "
+                              " s) outside [" + format_number(min_rudder_effectiveness) + ", " +
+                              format_number(max_rudder_effectiveness) + "] 1/s^2: the controllers command the rudder through T/K, so the rudder "
                               "(or its response) is then meaningless");
 }
 

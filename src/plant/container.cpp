@@ -124,26 +124,16 @@ struct Container::Loads {
 };
 
 void ContainerParams::validate(const char* where) const {
-  check_fields(*this, where);
-  const std::string prefix = std::string(where) + '.';
-  // MSS saturates the command at the shaft's limit; a fixed command beyond it would be
-  // silently replaced, so it is refused here.
-  if (shaft_speed > Container::max_shaft_speed)
-    throw_parameter_error(prefix + "shaft_speed", shaft_speed, "must be <= 160 rpm (the shaft's limit)");
-  if (max_rudder > std::numbers::pi / 2.0)
-    throw_parameter_error(prefix + "max_rudder", max_rudder, "must be <= pi/2 (90 deg)");
-  // The model's nondimensional forces divide by the speed: a crawl is outside its range.
-  if (start_speed != 0.0 && !(start_speed >= 1.0 && start_speed <= 15.0))
-    throw_parameter_error(prefix + "start_speed", start_speed,
-                          "must be 0 (the shaft's steady speed) or in [1, 15] m/s");
+  check_fields(*this, where);  // shaft_speed, start_speed
+  servo.validate(where);       // its keys are this section's
   // Here, not only in the constructor, so that `check` refuses what `run` does, at the key's
   // place: a shaft too slow for the propeller model (0.001 rpm) has no straight-running speed.
   if (!std::isfinite(Container::steady_speed_of(*this)))
-    throw_parameter_error(prefix + "shaft_speed", shaft_speed, "gives no straight-running speed");
+    throw_parameter_error(std::string(where) + ".shaft_speed", shaft_speed, "gives no straight-running speed");
 }
 
 Container::Container(const ContainerParams& params, Unchecked) noexcept
-    : params_(params), inverse_rudder_time_constant_(1.0 / params.rudder_time_constant) {
+    : params_(params), servo_(params.servo) {
   for (std::size_t k = 0; k < lateral_terms; ++k) {
     const double Y = Y_coefficients[k], K = K_coefficients[k], N = N_coefficients[k];
     sway_rate_[k] = (m33 * m44 * Y - m32 * m44 * K - m42 * m33 * N) / (det_lateral * L);
@@ -235,8 +225,8 @@ Container::State Container::derivative(const State& s, const Pose& pose, double 
 }
 
 StepBound Container::step_bound(const Params& params) noexcept {
-  StepBound bound = real_pole_bound(1.0 / params.rudder_time_constant,
-                                    "the container ship's rudder servo 1/T_delta (vessel.container.rudder_time_constant)");
+  StepBound bound =
+      params.servo.step_bound("the container ship's rudder servo 1/T_delta (vessel.container.rudder_time_constant)");
   // The shaft n' = (n_c - n) n/339 [rpm/s] linearised at n = n_c: pole n_c/339 (above 18 rpm).
   const double revolutions = params.shaft_speed / 60.0;
   bound.tighten(real_pole_bound(revolutions > 0.3 ? revolutions / 5.65 : 1.0 / 18.83,

@@ -1,7 +1,6 @@
 #include "trackline/plant/mariner.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "trackline/core/error.hpp"
@@ -64,21 +63,12 @@ RateCoefficients rate_coefficients() noexcept {
 }  // namespace
 
 void MarinerParams::validate(const char* where) const {
-  check_fields(*this, where);
-  // The coefficients were identified for rudder angles within +-40 deg; beyond 90 deg the
-  // rudder terms (odd polynomials in delta) have no meaning at all.
-  if (max_rudder > std::numbers::pi / 2.0)
-    throw_parameter_error(std::string(where) + ".max_rudder", max_rudder, "must be <= pi/2 (90 deg)");
-  // The nondimensional forces divide by the speed, and the Taylor expansion is about U0 =
-  // 7.7 m/s: a crawl or a speed no ship reaches is meaningless (as the container's start).
-  if (!(speed >= 1.0 && speed <= 15.0))
-    throw_parameter_error(std::string(where) + ".speed", speed,
-                          "must be in [1, 15] m/s: the model's forces divide by the speed, and its expansion is "
-                          "about 7.7 m/s");
+  check_fields(*this, where);  // speed
+  servo.validate(where);       // its keys are this section's
 }
 
 Mariner::Mariner(const MarinerParams& params)
-    : params_((params.validate("vessel.mariner"), params)), inverse_rudder_time_constant_(1.0 / params.rudder_time_constant) {
+    : params_((params.validate("vessel.mariner"), params)), servo_(params.servo) {
   const RateCoefficients c = rate_coefficients();
   surge_rate_ = c.surge;
   sway_rate_ = c.sway;
@@ -86,8 +76,7 @@ Mariner::Mariner(const MarinerParams& params)
 }
 
 StepBound Mariner::step_bound(const Params& params) noexcept {
-  StepBound bound = real_pole_bound(1.0 / params.rudder_time_constant,
-                                    "the Mariner's rudder servo 1/T_delta (vessel.mariner.rudder_time_constant)");
+  StepBound bound = params.servo.step_bound("the Mariner's rudder servo 1/T_delta (vessel.mariner.rudder_time_constant)");
   // Linearised about straight running at U = U0 (du = v = r = delta = 0; Y0 and N0 only
   // shift the operating point): every rate is U^2 sum c_k m_k with m_k = v/U, r L/U, ..., so
   // the Jacobian of (u, v, r) is U times the linear coefficients (L for the r columns).

@@ -13,16 +13,6 @@ namespace trackline {
 
 namespace {
 
-/// 2^53: every integer up to it is a double exactly, so a seed read from a field table (a
-/// double) converts to std::uint64_t without loss.
-constexpr double largest_exact_seed = 9007199254740992.0;
-
-void check_seed(double seed, const char* where) {
-  // check_fields has refused NaN, inf and negative values already.
-  if (std::floor(seed) != seed || seed > largest_exact_seed) [[unlikely]]
-    throw_parameter_error(std::string(where) + ".seed", seed, "must be an integer in [0, 2^53]");
-}
-
 [[nodiscard]] std::uint64_t seed_of(double seed) noexcept { return static_cast<std::uint64_t>(seed); }
 
 }  // namespace
@@ -190,26 +180,11 @@ double wave_intensity(double significant_height, double peak_frequency) noexcept
 
 // ---- the parameters ------------------------------------------------------------------------
 
-void CurrentParams::validate(const char* where) const {
-  check_fields(*this, where);
-  check_seed(seed, where);
-  // Inside the table's ranges but meaningless (issue 12): a 1e6 m/s current only drives the
-  // run to non-finite.
-  const std::string prefix = std::string(where) + '.';
-  if (!(speed <= max_current_speed))
-    throw_parameter_error(prefix + "speed", speed, "must be <= 10 m/s: twice the fastest tidal currents (about 5 m/s)");
-  if (!(speed_sigma <= max_current_speed))
-    throw_parameter_error(prefix + "speed_sigma", speed_sigma,
-                          "must be <= 10 m/s: twice the fastest tidal currents (about 5 m/s)");
-}
+// Every bound of the sea's parameters (the seeds', the current speed's, issue 12) is
+// its table's range: the sections have no cross-field rule of their own.
+void CurrentParams::validate(const char* where) const { check_fields(*this, where); }
 
-void WaveParams::validate(const char* where) const {
-  check_fields(*this, where);
-  check_seed(seed, where);
-  if (!(significant_height <= max_significant_height))
-    throw_parameter_error(std::string(where) + ".significant_height", significant_height,
-                          "must be <= 30 m: above the largest significant wave height measured (19 m)");
-}
+void WaveParams::validate(const char* where) const { check_fields(*this, where); }
 
 double WaveParams::resolved_peak_frequency() const noexcept {
   if (!active()) return 0.0;
@@ -224,10 +199,7 @@ double WaveParams::response_gain() const noexcept {
   return 2.0 * damping * resolved_peak_frequency() * intensity();
 }
 
-void SensorNoiseParams::validate(const char* where) const {
-  check_fields(*this, where);
-  check_seed(seed, where);
-}
+void SensorNoiseParams::validate(const char* where) const { check_fields(*this, where); }
 
 // ---- SeaProcess ----------------------------------------------------------------------------
 

@@ -16,7 +16,7 @@ trackline_cli_test(nonsense_far_but_resolved CODE 0
   ARGS check ${F}/short.yaml --set initial.x=1e6 --set path.x0=1e6)
 trackline_cli_test(nonsense_speed_tiny CODE 65
   ARGS run ${F}/short.yaml --set vessel.speed=1e-300 --out out
-  STDERR_HAS "--set vessel.speed=1e-300: vessel.speed: 1e-300 must be >= 1e-3 m/s" ABSENT out)
+  STDERR_HAS "--set vessel.speed=1e-300: vessel.speed: 1e-300 must be finite and >= 0.001 m/s" ABSENT out)
 
 # ---- a switch radius that does not fit the last leg -------------------------------------------
 trackline_cli_test(nonsense_last_leg_shorter_than_switch_radius CODE 65

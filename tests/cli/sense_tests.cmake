@@ -39,16 +39,16 @@ trackline_cli_test(sense_step_bound_blames_zeta CODE 65
   STDERR_HAS "--set controller.zeta=100: controller.zeta: gives an RK4 step bound below simulation.step" ABSENT out)
 trackline_cli_test(sense_fdo_beta_tiny CODE 65
   ARGS run ${F}/short.yaml --set controller.fdo.beta=1e-300 --out out
-  STDERR_HAS "controller.fdo.beta: 1e-300 must be >= 1e-3" ABSENT out)
+  STDERR_HAS "controller.fdo.beta: 1e-300 must be finite and >= 0.001" ABSENT out)
 trackline_cli_test(sense_vessel_T_huge CODE 65
   ARGS run ${F}/short.yaml --set vessel.T=1e300 --out out
-  STDERR_HAS "vessel.T: 1e+300 must be <= 1e4 s" ABSENT out)
+  STDERR_HAS "vessel.T: 1e+300 must be finite and > 0 and <= 10000 s" ABSENT out)
 trackline_cli_test(sense_vessel_alpha_huge CODE 65
   ARGS run ${F}/short.yaml --set vessel.alpha=1e10 --out out
-  STDERR_HAS "--set vessel.alpha=1e10: vessel.alpha: 1e+10 must be <= 1e4 s^2" ABSENT out)
+  STDERR_HAS "--set vessel.alpha=1e10: vessel.alpha: 1e+10 must be finite and >= 0 and <= 10000 s²" ABSENT out)
 trackline_cli_test(sense_current_huge CODE 65
   ARGS run ${F}/short.yaml --set environment.current.speed=1e6 --out out
-  STDERR_HAS "--set environment.current.speed=1e6: environment.current.speed: 1e+06 must be <= 10 m/s" ABSENT out)
+  STDERR_HAS "--set environment.current.speed=1e6: environment.current.speed: 1e+06 must be finite and >= 0 and <= 10 m/s" ABSENT out)
 trackline_cli_test(sense_step_bound_blames_k CODE 65
   ARGS run ${F}/short.yaml --set controller.k=100 --out out
   STDERR_HAS "--set controller.k=100: controller.k: gives an RK4 step bound below simulation.step" ABSENT out)

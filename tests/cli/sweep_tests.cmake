@@ -100,7 +100,7 @@ trackline_cli_test(sweep_invalid CODE 1 ARGS sweep ${F}/sweep_invalid.yaml --out
   EXISTS out/cases.csv out/summary.json out/shard.json ABSENT "out/.*"
   CSV out/cases.csv CSV_HEADER "case,controller,vessel.T,${TRACKLINE_SWEEP_METRICS}" CSV_ROWS 16
   CSV_CELLS "1,vessel.T=-0.20849043116942817" "1,status=invalid" "1,itae_we=" "1,steps="
-            "1,reason=vessel.T: -0.20849043116942817 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"
+            "1,reason=vessel.T: -0.20849043116942817 must be finite and > 0 and <= 10000 s (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"
             "3,status=not_converged" "3,steps=500" "3,reason=" "5,status=invalid" "6,status=invalid"
   JSON out/summary.json JSON_EQ cases=8)
 

@@ -56,10 +56,10 @@ TEST(Nonsense, CoordinatesBeyondTheStepsResolutionAreRefused) {
 TEST(Nonsense, ASpeedBelowOneMillimetrePerSecondIsRefused) {
   for (const double speed : {1e-300, 1e-4, 0.00099}) {
     const std::string message = scenario_error("vessel: {speed: " + format_number(speed) + "}\n");
-    EXPECT_TRUE(has(message, "vessel.speed: " + format_number(speed) + " must be >= 1e-3 m/s")) << message;
+    EXPECT_TRUE(has(message, "vessel.speed: " + format_number(speed) + " must be finite and >= 0.001 m/s")) << message;
   }
   EXPECT_TRUE(has(scenario_error("controller: {model: {K: 0.707, T: 0.332, alpha: 0, speed: 1e-300}}\n"),
-                  "controller.model.speed: 1e-300 must be >= 1e-3"));
+                  "controller.model.speed: 1e-300 must be finite and >= 0.001"));
   EXPECT_EQ(scenario_error("vessel: {speed: 0.001}\ninitial: {y: 1}\nsimulation: {duration: 1}\n"), "");
 }
 

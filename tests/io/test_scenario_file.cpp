@@ -42,15 +42,15 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   if (a.vessel.type != b.vessel.type) out.push_back("vessel.type");
   nomoto("vessel", a.vessel.nomoto, b.vessel.nomoto);
   num("vessel.mariner.speed", a.vessel.mariner.speed, b.vessel.mariner.speed);
-  num("vessel.mariner.max_rudder", a.vessel.mariner.max_rudder, b.vessel.mariner.max_rudder);
-  num("vessel.mariner.max_rudder_rate", a.vessel.mariner.max_rudder_rate, b.vessel.mariner.max_rudder_rate);
-  num("vessel.mariner.rudder_time_constant", a.vessel.mariner.rudder_time_constant,
-      b.vessel.mariner.rudder_time_constant);
+  num("vessel.mariner.max_rudder", a.vessel.mariner.servo.max_angle, b.vessel.mariner.servo.max_angle);
+  num("vessel.mariner.max_rudder_rate", a.vessel.mariner.servo.max_rate, b.vessel.mariner.servo.max_rate);
+  num("vessel.mariner.rudder_time_constant", a.vessel.mariner.servo.time_constant,
+      b.vessel.mariner.servo.time_constant);
   num("vessel.container.shaft_speed", a.vessel.container.shaft_speed, b.vessel.container.shaft_speed);
-  num("vessel.container.max_rudder", a.vessel.container.max_rudder, b.vessel.container.max_rudder);
-  num("vessel.container.max_rudder_rate", a.vessel.container.max_rudder_rate, b.vessel.container.max_rudder_rate);
-  num("vessel.container.rudder_time_constant", a.vessel.container.rudder_time_constant,
-      b.vessel.container.rudder_time_constant);
+  num("vessel.container.max_rudder", a.vessel.container.servo.max_angle, b.vessel.container.servo.max_angle);
+  num("vessel.container.max_rudder_rate", a.vessel.container.servo.max_rate, b.vessel.container.servo.max_rate);
+  num("vessel.container.rudder_time_constant", a.vessel.container.servo.time_constant,
+      b.vessel.container.servo.time_constant);
   num("vessel.container.start_speed", a.vessel.container.start_speed, b.vessel.container.start_speed);
   num("initial.x", a.initial.x, b.initial.x);
   num("initial.y", a.initial.y, b.initial.y);
@@ -515,7 +515,7 @@ TEST(ScenarioFile, OverrideErrorsAreAsPreciseAsFileErrors) {
   EXPECT_STREQ(error_of("name: x\n", {"=3"}).what(), "--set =3: expected key.path=value, got no key path");
   EXPECT_EQ(error_of("name: x\n", {"vessel..K=1"}).problem(), "empty key in the key path");
   EXPECT_NE(error_of("name: x\n", {"vessel.K=[1,"}).problem().find("the value is not valid YAML"), std::string::npos);
-  EXPECT_STREQ(error_of("name: x\n", {"vessel.T=-1"}).what(), "--set vessel.T=-1: vessel.T: -1 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)");
+  EXPECT_STREQ(error_of("name: x\n", {"vessel.T=-1"}).what(), "--set vessel.T=-1: vessel.T: -1 must be finite and > 0 and <= 10000 s (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)");
   EXPECT_EQ(error_of("name: x\n", {"vessel.K=abc"}).problem(), "expected a number, got 'abc'");
   EXPECT_EQ(error_of("name: x\n", {"vessel.K="}).problem(), "expected a number, got null (an empty value)");
   EXPECT_EQ(error_of("name: x\n", {"vessel=3"}).problem(), "expected a mapping, got '3'");
@@ -599,7 +599,9 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
     (void)load_scenario(file, {"vessel.K=2"});
     FAIL() << "no ScenarioError";
   } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ":4:3: vessel.speed: -5 must be finite and > 0");
+    EXPECT_EQ(std::string(e.what()), file.string() + ":4:3: vessel.speed: -5 must be finite and >= 0.001 m/s (1 mm/s, below "
+                                     "any vessel's steerage way: the path kinematics scale with the speed, so a slower "
+                                     "vessel does not move and a run from the line reads as converged)");
   }
   std::filesystem::remove(file);
 }

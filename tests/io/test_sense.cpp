@@ -140,16 +140,16 @@ TEST(Sense, StepBoundNamesTheOverriddenControllerKey) {
 
 TEST(Sense, NomotoVesselOutsideWhatAnyVesselIsIsRefused) {
   // T = 1e300 "converged" with a 5.7e299 rad rudder.
-  EXPECT_NE(scenario_error("vessel: {T: 1e300}\n").find("case.yaml:1:10: vessel.T: 1e+300 must be <= 1e4 s"), std::string::npos)
+  EXPECT_NE(scenario_error("vessel: {T: 1e300}\n").find("case.yaml:1:10: vessel.T: 1e+300 must be finite and > 0 and <= 10000 s"), std::string::npos)
       << scenario_error("vessel: {T: 1e300}\n");
   EXPECT_NE(scenario_error("vessel: {K: 1e-9}\n").find("vessel.K: 1e-09 gives a rudder effectiveness |K/T| ="),
             std::string::npos);
   EXPECT_EQ(scenario_error("vessel: {T: 1000, K: 0.01}\n"), "");  // a large tanker
   // alpha = 1e10 became non-finite at t = 4.4 s (h = 0.01 s); the design model's alpha too.
-  EXPECT_NE(scenario_error("vessel: {alpha: 1e10}\n").find("case.yaml:1:10: vessel.alpha: 1e+10 must be <= 1e4 s^2"),
+  EXPECT_NE(scenario_error("vessel: {alpha: 1e10}\n").find("case.yaml:1:10: vessel.alpha: 1e+10 must be finite and >= 0 and <= 10000 s²"),
             std::string::npos)
       << scenario_error("vessel: {alpha: 1e10}\n");
-  EXPECT_NE(scenario_error("controller: {model: {alpha: 1e5}}\n").find("case.yaml:1:22: controller.model.alpha: 1e+05 must be <= 1e4"),
+  EXPECT_NE(scenario_error("controller: {model: {alpha: 1e5}}\n").find("case.yaml:1:22: controller.model.alpha: 1e+05 must be finite and >= 0 and <= 10000"),
             std::string::npos)
       << scenario_error("controller: {model: {alpha: 1e5}}\n");
   EXPECT_EQ(scenario_error("vessel: {alpha: 1e4}\n"), "");
@@ -160,19 +160,19 @@ TEST(Sense, SeaOutsideWhatAnySeaIsIsRefused) {
   // non-finite at the fifth step.
   for (const char* key : {"speed", "speed_sigma"}) {
     const std::string message = scenario_error(std::string("environment: {current: {") + key + ": 1e6}}\n");
-    EXPECT_NE(message.find(std::string("environment.current.") + key + ": 1e+06 must be <= 10 m/s"), std::string::npos)
+    EXPECT_NE(message.find(std::string("environment.current.") + key + ": 1e+06 must be finite and >= 0 and <= 10 m/s"), std::string::npos)
         << message;
     EXPECT_EQ(scenario_error(std::string("environment: {current: {") + key + ": 10}}\n"), "") << key;
   }
   const std::string waves = scenario_error("environment: {waves: {significant_height: 1e6}}\n");
-  EXPECT_NE(waves.find("environment.waves.significant_height: 1e+06 must be <= 30 m"), std::string::npos) << waves;
+  EXPECT_NE(waves.find("environment.waves.significant_height: 1e+06 must be finite and >= 0 and <= 30 m"), std::string::npos) << waves;
   EXPECT_EQ(scenario_error("environment: {waves: {significant_height: 19}}\n"), "");
 }
 
 TEST(Sense, TinyFdoBetaIsRefused) {
   // beta = 1e-300 ran to a 1e300 rudder at once: the robust term Xi/beta is a gain 1/beta.
   const std::string beta = scenario_error("controller: {type: fdo-tlc}\n", {"controller.fdo.beta=1e-300"});
-  EXPECT_NE(beta.find("--set controller.fdo.beta=1e-300: controller.fdo.beta: 1e-300 must be >= 1e-3"),
+  EXPECT_NE(beta.find("--set controller.fdo.beta=1e-300: controller.fdo.beta: 1e-300 must be finite and >= 0.001"),
             std::string::npos)
       << beta;
   EXPECT_EQ(scenario_error("controller: {type: fdo-tlc, fdo: {beta: 2}}\n"), "");
@@ -182,7 +182,7 @@ TEST(Sense, MarinerSpeedOutsideItsModelIsRefused) {
   for (const char* speed : {"1e-06", "0.5", "16", "1e+300"}) {
     const std::string message = scenario_error(std::string("vessel: {type: mariner, mariner: {speed: ") + speed +
                                                "}}\ncontroller: {model: {K: 0.05532, T: 28.38, alpha: 0, speed: 7.7}}\n");
-    EXPECT_NE(message.find(std::string("vessel.mariner.speed: ") + speed + " must be in [1, 15] m/s"), std::string::npos)
+    EXPECT_NE(message.find(std::string("vessel.mariner.speed: ") + speed + " must be finite and >= 1 and <= 15 m/s"), std::string::npos)
         << speed << ": " << message;
   }
   EXPECT_EQ(scenario_error("vessel: {type: mariner, mariner: {speed: 5}}\ncontroller: {model: {K: 0.05532, T: 28.38, alpha: 0, "

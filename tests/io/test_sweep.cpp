@@ -147,7 +147,7 @@ TEST(SweepSpec, ErrorsNameTheFilePositionAndKeyPath) {
       {"controllers: [tlc, tlc]\ngrid: {}\n", "spec.yaml:2:20: controllers[1]: 'tlc' is given twice"},
       {"set: {vessel.T: fast}\ngrid: {}\n", "spec.yaml:2:7: set.vessel.T: expected a number, got 'fast'"},
       {"set: {vessel.T: -1}\ngrid: {}\n",
-       "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0 (T < 0 is a course-unstable vessel and not supported: "
+       "spec.yaml:2:7: set.vessel.T: -1 must be finite and > 0 and <= 10000 s (T < 0 is a course-unstable vessel and not supported: "
        "its yaw mode grows as exp(-t/T) whenever the rudder saturates)"},
       {"set: {vessel.K: 0.6}\ngrid: {vessel.K: [0.7]}\n",
        "spec.yaml:3:8: grid.vessel.K: is also given in set (line 2)"},
@@ -434,7 +434,7 @@ TEST(SweepRun, RowsDoNotDependOnThreadsOrShards) {
     if (r.status != CaseStatus::invalid) continue;
     ++invalid;
     EXPECT_TRUE(r.reason.starts_with("vessel.T: -")) << r.reason;
-    EXPECT_NE(r.reason.find("must be finite and > 0"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("must be finite and > 0 and <= 10000 s (T < 0"), std::string::npos) << r.reason;
   }
   EXPECT_GT(invalid, 0u);
   EXPECT_LT(invalid, one.size());

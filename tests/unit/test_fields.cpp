@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -40,17 +41,35 @@ static_assert(Range::nonnegative().contains(0.0) && !Range::nonnegative().contai
 static_assert(Range::nonzero().contains(-1.0) && !Range::nonzero().contains(-0.0));
 static_assert(Range::finite().contains(-1e300) && !Range::finite().contains(-kInf));
 
-/// The values a rule refuses: NaN and the infinities it does not allow, and the boundary and
-/// beyond of its sign condition.
+static_assert(Range::nonnegative().at_most(10.0).contains(10.0) && !Range::nonnegative().at_most(10.0).contains(10.000000000000002));
+static_assert(Range::positive().below(1.0).contains(0.5) && !Range::positive().below(1.0).contains(1.0));
+static_assert(Range::between(1.0, 15.0).or_zero().contains(0.0) && !Range::between(1.0, 15.0).or_zero().contains(0.5));
+static_assert(Range::whole_between(0.0, 1000.0).contains(1000.0) && !Range::whole_between(0.0, 1000.0).contains(2.5));
+static_assert(!Range::at_least(1e-3).contains(kInf) && Range::at_least(1e-3).contains(1e300));
+
+/// The values a rule refuses: NaN and the infinities it does not allow, each bound's nearest
+/// refused value (the bound itself when open, the next double outwards when closed) and
+/// beyond, 0 unless allowed, and a fraction for a whole number.
 std::vector<double> refused_by(const Range& range) {
   switch (range.kind) {
-    case Range::Kind::finite: return {kNaN, kInf, -kInf};
-    case Range::Kind::positive: return {kNaN, kInf, -kInf, 0.0, -0.0, -1e-300, -1.0};
-    case Range::Kind::nonnegative: return {kNaN, kInf, -kInf, -1e-300, -1.0};
+    case Range::Kind::finite: break;
     case Range::Kind::nonzero: return {kNaN, kInf, -kInf, 0.0, -0.0};
     case Range::Kind::positive_or_infinite: return {kNaN, -kInf, 0.0, -0.0, -1.0};
   }
-  return {};
+  std::vector<double> values{kNaN, kInf, -kInf};
+  if (range.has_lower) {
+    const double edge = range.lower.closed ? std::nextafter(range.lower.value, -kInf) : range.lower.value;
+    for (const double v : {edge, edge - 1.0, -1e300})
+      if (!(range.zero_allowed && v == 0.0) && !range.contains(v) && v <= edge) values.push_back(v);
+    if (range.lower.value == 0.0 && !range.lower.closed) values.push_back(-0.0);
+  }
+  if (range.has_upper) {
+    const double edge = range.upper.closed ? std::nextafter(range.upper.value, kInf) : range.upper.value;
+    for (const double v : {edge, 2.0 * edge + 1.0, 1e300})
+      if (!range.contains(v) && v >= edge) values.push_back(v);
+  }
+  if (range.whole) values.push_back(range.lower.value + 0.5);
+  return values;
 }
 
 /// `validate()` throws ParameterError with where() == key and exactly `message`.
@@ -81,7 +100,7 @@ void expect_table_enforced(const S& valid, const std::string& where, Validate&& 
       const std::string key = where.empty() ? path : where + '.' + path;
       SCOPED_TRACE(key + " = " + format_number(value));
       expect_refused([&] { validate(spoiled); }, key,
-                     key + " = " + format_number(value) + ' ' + field.range.message(value));
+                     key + " = " + format_number(value) + ' ' + field.range.message(value, field.unit));
     }
   });
   EXPECT_GT(numbers, 0);

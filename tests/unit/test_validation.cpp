@@ -42,6 +42,11 @@ const std::string kPositive = "must be finite and > 0";
 const std::string kNonnegative = "must be finite and >= 0";
 const std::string kFinite = "must be finite";
 const std::string kNonzero = "must be finite and != 0";
+// The ranges with bounds of their own (the tables' `at_most`, `at_least`).
+const std::string kYawTimeConstant = "must be finite and > 0 and <= 10000 s";
+const std::string kNorrbin = "must be finite and >= 0 and <= 10000 s²";
+const std::string kVesselSpeed = "must be finite and >= 0.001 m/s";
+const std::string kFdoBeta = "must be finite and >= 0.001";
 
 /// One rejected value of one field of a params struct P: `set` writes it, `rule` is (part of)
 /// the rule the message must state.
@@ -87,19 +92,20 @@ TEST(ValidationTable, NomotoParamsEveryField) {
   const auto speed = [](NomotoParams& p, double v) { p.speed = v; };
   add_non_finite<NomotoParams>(rows, "vessel.K", K, kNonzero);
   rows.push_back({"vessel.K", K, 0.0, kNonzero});
-  add_non_finite<NomotoParams>(rows, "vessel.T", T, kPositive);
-  for (double v : {0.0, -0.0}) rows.push_back({"vessel.T", T, v, kPositive});
+  add_non_finite<NomotoParams>(rows, "vessel.T", T, kYawTimeConstant);
+  for (double v : {0.0, -0.0}) rows.push_back({"vessel.T", T, v, kYawTimeConstant});
   // T < 0 (course-unstable) is refused with the reason (model.md section 5.2).
-  for (double v : {-1.0, -0.332, -1e-300}) rows.push_back({"vessel.T", T, v, kPositive + " (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"});
+  for (double v : {-1.0, -0.332, -1e-300}) rows.push_back({"vessel.T", T, v, kYawTimeConstant + " (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"});
   // A T so small that 1/T overflows (subnormal): the controllers divide by it.
   rows.push_back({"vessel.T", T, 1e-310, "1/T is finite"});
-  add_non_finite<NomotoParams>(rows, "vessel.alpha", alpha, kNonnegative);
+  add_non_finite<NomotoParams>(rows, "vessel.alpha", alpha, kNorrbin);
   for (double v : {-0.1, -1e-12})
-    rows.push_back({"vessel.alpha", alpha, v, kNonnegative + " (alpha < 0 makes the cubic term destabilising: r escapes to infinity in finite time once r^2 > -1/alpha)"});
-  add_non_finite<NomotoParams>(rows, "vessel.speed", speed, kPositive);
-  for (double v : {0.0, -5.0}) rows.push_back({"vessel.speed", speed, v, kPositive});
+    rows.push_back({"vessel.alpha", alpha, v, kNorrbin + " (alpha < 0 makes the cubic term destabilising: r escapes to infinity in finite time once r^2 > -1/alpha)"});
+  add_non_finite<NomotoParams>(rows, "vessel.speed", speed, kVesselSpeed);
+  for (double v : {0.0, -5.0}) rows.push_back({"vessel.speed", speed, v, kVesselSpeed});
   // K/T or its inverse not finite: K tiny against T, or K huge against a small T.
-  rows.push_back({"vessel.K", [](NomotoParams& p, double v) { p.K = v; p.T = 1e10; }, 1e-300, "rudder effectiveness K/T"});
+  // (T at its upper bound: beyond it T itself is refused first.)
+  rows.push_back({"vessel.K", [](NomotoParams& p, double v) { p.K = v; p.T = 1e4; }, 1e-310, "rudder effectiveness K/T"});
   rows.push_back({"vessel.K", [](NomotoParams& p, double v) { p.K = v; p.T = 1e-10; }, 1e300, "rudder effectiveness K/T"});
   run_table<NomotoParams>(
       rows, NomotoParams{}, [](const NomotoParams& p) { p.validate("vessel"); },
@@ -119,9 +125,9 @@ TEST(ValidationTable, TlcParamsEveryField) {
   add_non_finite<TlcParams>(rows, "controller.model.K", [](TlcParams& p, double v) { p.model.K = v; }, kNonzero);
   rows.push_back({"controller.model.K", [](TlcParams& p, double v) { p.model.K = v; }, 0.0, kNonzero});
   rows.push_back({"controller.model.T", [](TlcParams& p, double v) { p.model.T = v; }, -0.332, "course-unstable"});
-  rows.push_back({"controller.model.T", [](TlcParams& p, double v) { p.model.T = v; }, 0.0, kPositive});
+  rows.push_back({"controller.model.T", [](TlcParams& p, double v) { p.model.T = v; }, 0.0, kYawTimeConstant});
   rows.push_back({"controller.model.alpha", [](TlcParams& p, double v) { p.model.alpha = v; }, -0.1, "finite time"});
-  rows.push_back({"controller.model.speed", [](TlcParams& p, double v) { p.model.speed = v; }, 0.0, kPositive});
+  rows.push_back({"controller.model.speed", [](TlcParams& p, double v) { p.model.speed = v; }, 0.0, kVesselSpeed});
   const auto k = [](TlcParams& p, double v) { p.guidance_gain = v; };
   const auto zeta = [](TlcParams& p, double v) { p.damping = v; };
   const auto omega = [](TlcParams& p, double v) { p.natural_frequency = v; };
@@ -189,9 +195,9 @@ TEST(ValidationTable, FdoParamsEveryField) {
   const auto spacing = [](FdoTlcParams& p, double v) { p.fdo.fuzzy.membership_spacing = v; };
   add_non_finite<FdoTlcParams>(rows, "controller.fdo.epsilon", epsilon, kPositive);
   for (double v : {0.0, -1.6}) rows.push_back({"controller.fdo.epsilon", epsilon, v, kPositive});
-  add_non_finite<FdoTlcParams>(rows, "controller.fdo.beta", beta, kPositive);
-  for (double v : {0.0, -1000.0}) rows.push_back({"controller.fdo.beta", beta, v, kPositive});
-  rows.push_back({"controller.fdo.beta", beta, 1e-310, "must be >= 1e-3"});
+  add_non_finite<FdoTlcParams>(rows, "controller.fdo.beta", beta, kFdoBeta);
+  for (double v : {0.0, -1000.0}) rows.push_back({"controller.fdo.beta", beta, v, kFdoBeta});
+  rows.push_back({"controller.fdo.beta", beta, 1e-310, kFdoBeta + " (the robust term"});
   add_non_finite<FdoTlcParams>(rows, "controller.fdo.theta_bound", bound, kPositive);  // M_theta <= 0 ...
   for (double v : {0.0, -10.0}) rows.push_back({"controller.fdo.theta_bound", bound, v, kPositive});
   for (double v : {1e200, 1e-200}) rows.push_back({"controller.fdo.theta_bound", bound, v, "M_theta^2"});
@@ -471,9 +477,9 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
                            const std::string& rule) { rows.push_back({key, std::move(set), value, rule}); };
   add("vessel.K", [](Scenario& s, double v) { s.vessel.nomoto.K = v; }, 0.0, kNonzero);
   add("vessel.T", [](Scenario& s, double v) { s.vessel.nomoto.T = v; }, -1.0, "course-unstable");
-  add("vessel.T", [](Scenario& s, double v) { s.vessel.nomoto.T = v; }, kNaN, kPositive);
+  add("vessel.T", [](Scenario& s, double v) { s.vessel.nomoto.T = v; }, kNaN, kYawTimeConstant);
   add("vessel.alpha", [](Scenario& s, double v) { s.vessel.nomoto.alpha = v; }, -0.1, "escapes to infinity in finite time");
-  add("vessel.speed", [](Scenario& s, double v) { s.vessel.nomoto.speed = v; }, -kInf, kPositive);
+  add("vessel.speed", [](Scenario& s, double v) { s.vessel.nomoto.speed = v; }, -kInf, kVesselSpeed);
   add("initial.x", [](Scenario& s, double v) { s.initial.x = v; }, kNaN, kFinite);
   add("initial.y", [](Scenario& s, double v) { s.initial.y = v; }, kInf, kFinite);
   add("initial.psi", [](Scenario& s, double v) { s.initial.psi = v; }, -kInf, kFinite);
@@ -493,7 +499,7 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
       "must be tlc, ndo-tlc, fdo-tlc, los-pid or ilos-pid");
   // An explicit design model (controller_model_from_vessel = false) and the vessel's.
   add("controller.model.T", [](Scenario& s, double v) { s.controller_model_from_vessel = false; s.controller.tlc.model.T = v; },
-      0.0, kPositive);
+      0.0, kYawTimeConstant);
   add("controller.k", [](Scenario& s, double v) { s.controller.tlc.guidance_gain = v; }, -0.005, kPositive);
   add("controller.zeta", [](Scenario& s, double v) { s.controller.tlc.damping = v; }, 0.0, kPositive);
   add("controller.omega_n", [](Scenario& s, double v) { s.controller.tlc.natural_frequency = v; }, kInf, kPositive);
@@ -501,7 +507,7 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("controller.command_we", [](Scenario& s, double v) { s.controller.tlc.command_we = v; }, kNaN, kFinite);
   add("controller.ndo.gain", [](Scenario& s, double v) { s.controller.ndo.gain = v; }, 0.0, kPositive);
   add("controller.fdo.epsilon", [](Scenario& s, double v) { s.controller.fdo.epsilon = v; }, -1.0, kPositive);
-  add("controller.fdo.beta", [](Scenario& s, double v) { s.controller.fdo.beta = v; }, kInf, kPositive);
+  add("controller.fdo.beta", [](Scenario& s, double v) { s.controller.fdo.beta = v; }, kInf, kFdoBeta);
   add("controller.fdo.theta_bound", [](Scenario& s, double v) { s.controller.fdo.theta_bound = v; }, 0.0, kPositive);
   add("controller.fdo.theta_bound", [](Scenario& s, double v) { s.controller.fdo.theta_bound = v; }, -kInf, kPositive);
   add("controller.fdo.lyapunov_weight", [](Scenario& s, double v) { s.controller.fdo.lyapunov_weight = v; }, kNaN, kPositive);

@@ -65,10 +65,10 @@ struct ConnectionParams {
            .extra_rule = "; a whole number of `simulation.step`"}),
       number<&ConnectionParams::delay>({.key = "delay",
                                         .unit = "samples",
-                                        .range = Range::nonnegative(),
+                                        .range = Range::whole_between(0.0, ConnectionParams::max_delay),
                                         .doc = "delay of the command in whole samples (M70)",
                                         .source = "library: none",
-                                        .extra_rule = "; an integer ≤ 1000, 0 unless `sample_time` > 0"}),
+                                        .extra_rule = "; 0 unless `sample_time` > 0"}),
   };
 }
 

@@ -17,8 +17,9 @@
 namespace trackline {
 
 /// FDO parameters.
-/// The smallest supported learning rate beta [-] (FdoParams::validate): the robust term
-/// Xi/beta (paper eq. 53) is a gain 1/beta; beta = 1e-300 gave a 1e300 rudder at once.
+/// The smallest supported learning rate beta [-] (the lower bound of `controller.fdo.beta`):
+/// the robust term Xi/beta (paper eq. 53) is a gain 1/beta; beta = 1e-300 gave a 1e300
+/// rudder at once.
 inline constexpr double min_fdo_beta = 1e-3;
 
 struct FdoParams {
@@ -51,10 +52,12 @@ struct FdoParams {
                                    .source = "calibrated to Table 2; the paper prints 4"}),
       number<&FdoParams::beta>({.key = "beta",
                                 .unit = "–",
-                                .range = Range::positive(),
+                                .range = Range::at_least(min_fdo_beta).because_below(
+                                    "the robust term Xi/beta is a gain 1/beta on the Lyapunov error, too high to "
+                                    "resolve below that"),
                                 .doc = "learning rate β of the adaptive law, paper eq. 54",
                                 .source = "paper section 5",
-                                .extra_rule = "; ≥ 1e-3 (the robust term Ξ/β is a gain 1/β)"}),
+                                .extra_rule = " (the robust term Ξ/β is a gain 1/β)"}),
       number<&FdoParams::theta_bound>({.key = "theta_bound",
                                        .unit = "rad/s²",
                                        .range = Range::positive(),

@@ -26,71 +26,184 @@ namespace trackline {
 
 // ---- the rule of a number -----------------------------------------------------------------
 
-/// The valid range of a number: finite with a sign condition, or > 0 with +inf meaning "no
-/// limit". `reason_if_negative`, if given, is appended to the rule in parentheses when a
-/// negative value is refused (e.g. why T < 0 is not supported).
+/// One end of a Range: the number, whether the number itself is allowed (closed, `[1` or
+/// `15]`) or not (open, `(0`), and, when a symbol reads better than digits ("π/2", "2^53"),
+/// the symbol the messages and docs print instead of the number. Stated once, in the table.
+struct Bound {
+  double value = 0.0;
+  bool closed = true;
+  std::string_view symbol{};
+};
+
+/// The valid range of a number, stated once in its field's table: what validation accepts
+/// (contains()), what a refusal says (rule(), message()) and what the docs and the Python
+/// docstrings print (docs()) all come from it, so that no bound is written twice.
+///
+/// A range is a kind (finite; finite and != 0; > 0 with +inf meaning "no limit") and, for
+/// the finite kind, an optional lower and an optional upper Bound, each open or closed:
+///
+///     Range::positive()                      (0, inf)    "must be finite and > 0"
+///     Range::nonnegative().at_most(10)       [0, 10]     "must be finite and >= 0 and <= 10"
+///     Range::positive().at_most(pi/2, "π/2") (0, π/2]    "must be finite and > 0 and <= π/2"
+///     Range::at_least(1e-3)                  [0.001, inf) "must be finite and >= 0.001"
+///     Range::between(1, 15)                  [1, 15]     docs: "finite, in [1, 15]"
+///     Range::whole_between(0, 1000)          0, 1, ..., 1000 "must be a whole number >= 0 and <= 1000"
+///     Range::between(1, 15).or_zero()        {0} u [1, 15] (0 a sentinel: "automatic")
+///
+/// The messages compare with each bound (no comma, no bracket: a refusal lands in CSV cells
+/// and shell command lines); the docs write the interval.
+///
+/// `reason_if_negative`, `reason_if_below` and `reason_if_above`, if given, say why a value
+/// below zero, below the lower bound or above the upper bound is refused; message() appends
+/// the first that applies in parentheses. Rules
+/// that involve another field (|K/T|, spacing <= 16 width) are not ranges: their owner's
+/// validate() states each once, as a named rule. contains() is constexpr, noexcept and cheap
+/// (the tables are checked at every construction); rule(), docs() and message() build strings
+/// and are for the throwing path and for tools.
 struct Range {
   enum class Kind : std::uint8_t {
-    finite,                ///< finite, any sign
-    positive,              ///< finite and > 0
-    nonnegative,           ///< finite and >= 0
-    nonzero,               ///< finite and != 0
-    positive_or_infinite,  ///< > 0, +inf allowed (no limit); NaN refused
+    finite,                ///< finite, within the bounds
+    nonzero,               ///< finite and != 0 (no bounds)
+    positive_or_infinite,  ///< > 0, +inf allowed (no limit); NaN refused (no bounds)
   };
   Kind kind = Kind::finite;
+  bool has_lower = false;
+  bool has_upper = false;
+  bool whole = false;         ///< an integer (every bound then closed)
+  bool zero_allowed = false;  ///< 0 accepted besides the bounds (a sentinel such as "automatic")
+  Bound lower{};
+  Bound upper{};
   std::string_view reason_if_negative{};
+  std::string_view reason_if_below{};
+  std::string_view reason_if_above{};
 
-  [[nodiscard]] static constexpr Range finite() noexcept { return {Kind::finite}; }
+  [[nodiscard]] static constexpr Range finite() noexcept { return {}; }
+  /// > 0.
   [[nodiscard]] static constexpr Range positive(std::string_view reason_if_negative = {}) noexcept {
-    return {Kind::positive, reason_if_negative};
+    Range r;
+    r.has_lower = true;
+    r.lower = {0.0, false};
+    r.reason_if_negative = reason_if_negative;
+    return r;
   }
+  /// >= 0.
   [[nodiscard]] static constexpr Range nonnegative(std::string_view reason_if_negative = {}) noexcept {
-    return {Kind::nonnegative, reason_if_negative};
+    Range r;
+    r.has_lower = true;
+    r.lower = {0.0, true};
+    r.reason_if_negative = reason_if_negative;
+    return r;
+  }
+  /// >= `value`.
+  [[nodiscard]] static constexpr Range at_least(double value, std::string_view symbol = {}) noexcept {
+    Range r;
+    r.has_lower = true;
+    r.lower = {value, true, symbol};
+    return r;
+  }
+  /// > `value`.
+  [[nodiscard]] static constexpr Range above(double value, std::string_view symbol = {}) noexcept {
+    Range r;
+    r.has_lower = true;
+    r.lower = {value, false, symbol};
+    return r;
+  }
+  /// In [low, high].
+  [[nodiscard]] static constexpr Range between(double low, double high) noexcept { return at_least(low).at_most(high); }
+  /// An integer in [low, high].
+  [[nodiscard]] static constexpr Range whole_between(double low, double high, std::string_view high_symbol = {}) noexcept {
+    Range r = at_least(low).at_most(high, high_symbol);
+    r.whole = true;
+    return r;
   }
   [[nodiscard]] static constexpr Range nonzero() noexcept { return {Kind::nonzero}; }
   [[nodiscard]] static constexpr Range positive_or_infinite() noexcept { return {Kind::positive_or_infinite}; }
+
+  /// This range, with the closed upper bound `value` (spelled `symbol` if given).
+  [[nodiscard]] constexpr Range at_most(double value, std::string_view symbol = {}) const noexcept {
+    Range r = *this;
+    r.has_upper = true;
+    r.upper = {value, true, symbol};
+    return r;
+  }
+  /// This range, with the open upper bound `value`.
+  [[nodiscard]] constexpr Range below(double value, std::string_view symbol = {}) const noexcept {
+    Range r = *this;
+    r.has_upper = true;
+    r.upper = {value, false, symbol};
+    return r;
+  }
+  /// This range, with 0 accepted too.
+  [[nodiscard]] constexpr Range or_zero() const noexcept {
+    Range r = *this;
+    r.zero_allowed = true;
+    return r;
+  }
+  /// This range, with the reason a value below the lower bound is refused.
+  [[nodiscard]] constexpr Range because_below(std::string_view reason) const noexcept {
+    Range r = *this;
+    r.reason_if_below = reason;
+    return r;
+  }
+  /// This range, with the reason a value outside either bound is refused.
+  [[nodiscard]] constexpr Range because_outside(std::string_view reason) const noexcept {
+    return because_below(reason).because_above(reason);
+  }
+  /// This range, with the reason a value above the upper bound is refused.
+  [[nodiscard]] constexpr Range because_above(std::string_view reason) const noexcept {
+    Range r = *this;
+    r.reason_if_above = reason;
+    return r;
+  }
+
+  /// True when `value` is below the lower bound (false without one; false for NaN).
+  [[nodiscard]] constexpr bool below_lower(double value) const noexcept {
+    return has_lower && (lower.closed ? value < lower.value : value <= lower.value);
+  }
+  /// True when `value` is above the upper bound (false without one; false for NaN).
+  [[nodiscard]] constexpr bool above_upper(double value) const noexcept {
+    return has_upper && (upper.closed ? value > upper.value : value >= upper.value);
+  }
 
   /// True when `value` satisfies the rule (a constant expression also for NaN and inf).
   [[nodiscard]] constexpr bool contains(double value) const noexcept {
     constexpr double max = std::numeric_limits<double>::max();
     const bool finite = -max <= value && value <= max;  // false for NaN
     switch (kind) {
-      case Kind::finite: return finite;
-      case Kind::positive: return finite && value > 0.0;
-      case Kind::nonnegative: return finite && value >= 0.0;
+      case Kind::finite: break;
       case Kind::nonzero: return finite && value != 0.0;
       case Kind::positive_or_infinite: return value > 0.0;
     }
-    return false;
+    if (!finite) return false;
+    if (zero_allowed && value == 0.0) return true;
+    if (below_lower(value) || above_upper(value)) return false;
+    return !whole || is_whole(value);
   }
 
-  /// The rule as error messages state it: "must be finite and > 0".
-  [[nodiscard]] constexpr std::string_view rule() const noexcept {
-    switch (kind) {
-      case Kind::finite: return "must be finite";
-      case Kind::positive: return "must be finite and > 0";
-      case Kind::nonnegative: return "must be finite and >= 0";
-      case Kind::nonzero: return "must be finite and != 0";
-      case Kind::positive_or_infinite: return "must be > 0 (or inf for no limit)";
-    }
-    return {};
-  }
+  /// The rule as error messages state it: "must be finite and > 0", "must be finite and >= 1
+  /// and <= 15", "must be a whole number >= 0 and <= 2^53".
+  [[nodiscard]] std::string rule() const;
 
-  /// The rule as the docs tables state it: "finite, > 0" (UTF-8).
-  [[nodiscard]] constexpr std::string_view docs() const noexcept {
-    switch (kind) {
-      case Kind::finite: return "finite";
-      case Kind::positive: return "finite, > 0";
-      case Kind::nonnegative: return "finite, \u2265 0";
-      case Kind::nonzero: return "finite, \u2260 0";
-      case Kind::positive_or_infinite: return "> 0, `.inf` = no limit";
-    }
-    return {};
-  }
+  /// The rule as the docs tables state it: "finite, > 0", "finite, in [1, 15]" (UTF-8).
+  [[nodiscard]] std::string docs() const;
 
-  /// rule(), followed by " (reason_if_negative)" when `value` < 0 and a reason is given.
-  [[nodiscard]] std::string message(double value) const;
+  /// rule(), then " `unit`" when a bound is a nonzero number and `unit` is one ("m/s", not
+  /// "–"), then " (reason)": reason_if_negative when `value` < 0, else reason_if_below when
+  /// it is below the lower bound, else reason_if_above when above the upper, if given.
+  [[nodiscard]] std::string message(double value, std::string_view unit = {}) const;
+
+ private:
+  /// An integer (|value| < 2^63; larger doubles are all integers).
+  [[nodiscard]] static constexpr bool is_whole(double value) noexcept {
+    constexpr double two_to_62 = 4611686018427387904.0;
+    if (!(value > -two_to_62 && value < two_to_62)) return true;
+    return static_cast<double>(static_cast<std::int64_t>(value)) == value;
+  }
 };
+
+/// The text of a bound as rule(), docs() and message() print it: its symbol, or the number
+/// as format_number writes it ("0.001", "10000"). What a test compares a refusal with.
+[[nodiscard]] std::string bound_text(const Bound& bound);
 
 // ---- field kinds --------------------------------------------------------------------------
 
@@ -434,8 +547,9 @@ void for_each_number(S&& object, F&& f, const std::string& prefix = {}) {
 }
 
 /// Throws `ParameterError` naming `where`.`key` (or `where` alone when `key` is empty), the
-/// value and `range.message(value)`. Cold.
-[[noreturn]] void throw_out_of_range(std::string_view where, std::string_view key, double value, const Range& range);
+/// value and `range.message(value, unit)`. Cold.
+[[noreturn]] void throw_out_of_range(std::string_view where, std::string_view key, double value, const Range& range,
+                                     std::string_view unit = {});
 
 /// Throws `ParameterError` naming `where`.`key`[`index`] (no index when `index` is npos)
 /// and the non-finite coordinate `value`. Cold.
@@ -468,7 +582,7 @@ void check_fields(const S& object, std::string_view where) {
               if constexpr (detail::is_a<Field, NumberField>) {
                 const double value = one.get(object);
                 if (!one.range.contains(value)) [[unlikely]]
-                  throw_out_of_range(where, one.key, value, one.range);
+                  throw_out_of_range(where, one.key, value, one.range, one.unit);
               } else if constexpr (detail::is_a<Field, CoordinatesField>) {
                 const auto& value = one.get(object);
                 if constexpr (Field::is_list) {
@@ -499,7 +613,7 @@ void check_fields(const S& object, std::string_view where) {
 /// field is keyed in its parent, SoldParams). Allocation-free unless it throws.
 inline void check_number(const NumberInfo& info, double value, std::string_view name) {
   if (!info.range.contains(value)) [[unlikely]]
-    throw_out_of_range(name, {}, value, info.range);
+    throw_out_of_range(name, {}, value, info.range, info.unit);
 }
 
 }  // namespace trackline

@@ -25,61 +25,53 @@
 #include "trackline/core/step_bound.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
+#include "trackline/plant/rudder_servo.hpp"
 #include "trackline/plant/vessel.hpp"
 
 namespace trackline {
 
+/// The shaft's limit [rpm] (MSS container.m): the upper bound of `shaft_speed`. MSS
+/// saturates the command there; a fixed command beyond it would be silently replaced, so it
+/// is refused.
+inline constexpr double container_max_shaft_speed = 160.0;
+
 /// The container ship's shaft command and its rudder servo.
 struct ContainerParams {
-  /// Commanded shaft speed n_c [rpm], held fixed (70 rpm as MSS's SIMcontainer.m): finite,
-  /// > 0 and <= 160 rpm (the shaft's limit). Sets the straight-running speed (7.33 m/s at 70).
+  /// Commanded shaft speed n_c [rpm], held fixed (70 rpm as MSS's SIMcontainer.m), in the
+  /// table's range. Sets the straight-running speed (7.33 m/s at 70).
   double shaft_speed = 70.0;
-  /// Bound on the actual rudder |delta| [rad] (10 deg, MSS container.m).
-  double max_rudder = 10.0 * std::numbers::pi / 180.0;
-  /// Bound on the servo's rate |delta'| [rad/s] (5 deg/s, MSS container.m).
-  double max_rudder_rate = 5.0 * std::numbers::pi / 180.0;
-  /// T_delta [s] of the first-order servo delta' = (delta_c - delta)/T_delta (1 s, MSS).
-  double rudder_time_constant = 1.0;
+  /// The rudder servo (MSS container.m): |delta| <= 10 deg, |delta'| <= 5 deg/s, T_delta = 1 s.
+  RudderServoParams servo{.max_angle = 10.0 * std::numbers::pi / 180.0,
+                          .max_rate = 5.0 * std::numbers::pi / 180.0,
+                          .time_constant = 1.0};
   /// Surge speed u at t = 0 [m/s]: 0 starts at the steady straight-running speed of
   /// shaft_speed (7.33 m/s at 70 rpm); MSS's SIMcontainer.m starts at 7 m/s and accelerates.
   double start_speed = 0.0;
 
-  /// Throws `ParameterError` naming `where`.field unless every field is finite and > 0,
-  /// shaft_speed <= 160 rpm, max_rudder <= pi/2 and start_speed is 0 or in [1, 15] m/s.
+  /// Throws `ParameterError` naming `where`.key unless every field is in its table's range
+  /// and the shaft speed gives a straight-running speed (the rule `steady_speed_of`).
   void validate(const char* where = "ContainerParams") const;
 };
 
-/// ContainerParams' fields (core/fields.hpp).
+/// ContainerParams' fields (core/fields.hpp): the shaft, the servo's keys at this level, the
+/// start.
 [[nodiscard]] constexpr auto fields(std::type_identity<ContainerParams>) noexcept {
   return std::tuple{
       number<&ContainerParams::shaft_speed>({.key = "shaft_speed",
                                              .unit = "rpm",
-                                             .range = Range::positive(),
+                                             .range = Range::positive().at_most(container_max_shaft_speed).because_above(
+                                                 "the shaft's limit"),
                                              .doc = "commanded shaft speed n_c, held fixed",
                                              .source = "MSS SIMcontainer.m (n_c = 70)",
-                                             .extra_rule = "; ≤ 160 (the shaft's limit)"}),
-      number<&ContainerParams::max_rudder>({.key = "max_rudder",
-                                            .unit = "rad",
-                                            .range = Range::positive(),
-                                            .doc = "bound on the actual rudder |δ| (10°)",
-                                            .source = "MSS container.m",
-                                            .extra_rule = "; ≤ π/2"}),
-      number<&ContainerParams::max_rudder_rate>({.key = "max_rudder_rate",
-                                                 .unit = "rad/s",
-                                                 .range = Range::positive(),
-                                                 .doc = "bound on the servo rate |δ'| (5°/s)",
-                                                 .source = "MSS container.m"}),
-      number<&ContainerParams::rudder_time_constant>({.key = "rudder_time_constant",
-                                                      .unit = "s",
-                                                      .range = Range::positive(),
-                                                      .doc = "time constant T_δ of the first-order rudder servo",
-                                                      .source = "MSS container.m (δ' = δ_c − δ)"}),
-      number<&ContainerParams::start_speed>({.key = "start_speed",
-                                             .unit = "m/s",
-                                             .range = Range::nonnegative(),
-                                             .doc = "surge speed u at t = 0; 0 = the steady speed of `shaft_speed`",
-                                             .source = "library: steady; MSS SIMcontainer.m starts at 7",
-                                             .extra_rule = "; 0 or in [1, 15]"}),
+                                             .extra_rule = " (the upper bound: the shaft's limit)"}),
+      embed<&ContainerParams::servo>(),
+      number<&ContainerParams::start_speed>(
+          {.key = "start_speed",
+           .unit = "m/s",
+           .range = Range::between(1.0, 15.0).or_zero().because_outside(
+               "0 is the shaft's steady speed; the model's forces divide by the speed, so a crawl is outside its range"),
+           .doc = "surge speed u at t = 0; 0 = the steady speed of `shaft_speed`",
+           .source = "library: steady; MSS SIMcontainer.m starts at 7"}),
   };
 }
 
@@ -152,7 +144,7 @@ class Container {
   using State = ContainerState;
 
   static constexpr double length = 175.0;           ///< L [m]
-  static constexpr double max_shaft_speed = 160.0;  ///< shaft limit [rpm] (MSS container.m)
+  static constexpr double max_shaft_speed = container_max_shaft_speed;  ///< shaft limit [rpm] (MSS container.m)
 
   /// @throws ParameterError if `params` breaks ContainerParams::validate, or (never for
   /// valid params) if no straight-running speed is found.
@@ -195,13 +187,10 @@ class Container {
     return derivative(s, pose(s, environment), rudder_command, environment, t);
   }
 
-  /// The servo (M52f): delta' = clamp((clamp(delta_c, ±max_rudder) - delta)/T_delta,
-  /// ±max_rudder_rate) [rad/s].
+  /// The servo (M52f, plant/rudder_servo.hpp): delta' = clamp((clamp(delta_c, ±max_rudder) -
+  /// delta)/T_delta, ±max_rudder_rate) [rad/s].
   [[nodiscard]] double rudder_rate(double rudder_command, double delta) const noexcept {
-    // std::clamp, not fmin/fmax: those are libm calls under -fno-fast-math (NaN rules).
-    const double target = std::clamp(rudder_command, -params_.max_rudder, params_.max_rudder);
-    const double rate = (target - delta) * inverse_rudder_time_constant_;
-    return std::clamp(rate, -params_.max_rudder_rate, params_.max_rudder_rate);
+    return servo_.rate(rudder_command, delta);
   }
 
   /// The shaft (M52e): n' = 60 (n_c - n)/T_m [rpm/s], T_m = 5.65/n [s] with n in rev/s above
@@ -230,10 +219,8 @@ class Container {
   /// the constructor by bisection on the model's own X).
   [[nodiscard]] double steady_speed() const noexcept { return steady_speed_; }
 
-  /// The steering machine's limits as the loop applies them to the command (plant/rudder.hpp):
-  /// the servo's angle and rate bounds, so that a controller told the applied rudder knows
-  /// when the servo saturates (its anti-windup and observers, model.md M20).
-  [[nodiscard]] RudderLimits rudder_limits() const noexcept { return {params_.max_rudder, params_.max_rudder_rate}; }
+  /// The servo's angle and rate bounds, as the loop applies them to the command (RudderServo::limits).
+  [[nodiscard]] RudderLimits rudder_limits() const noexcept { return servo_.limits(); }
 
   /// The actual rudder angle [rad].
   [[nodiscard]] double rudder_angle(const State& s) const noexcept { return s.delta; }
@@ -261,7 +248,7 @@ class Container {
   [[nodiscard]] Loads loads(const State& s, double inverse_speed) const noexcept;
 
   ContainerParams params_;
-  double inverse_rudder_time_constant_;  ///< 1/T_delta [1/s]
+  RudderServo servo_;
   /// The lateral monomials' coefficients with the rows of M^-1 and the scaling to
   /// dimensional rates folded in: sway [1/m], yaw and roll [1/m^2] (times U^2).
   std::array<double, lateral_terms> sway_rate_;

@@ -24,6 +24,7 @@
 #include "trackline/core/step_bound.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
+#include "trackline/plant/rudder_servo.hpp"
 #include "trackline/plant/vessel.hpp"
 
 namespace trackline {
@@ -31,45 +32,29 @@ namespace trackline {
 /// The Mariner's operating point and its rudder servo.
 struct MarinerParams {
   /// U0 [m/s], the speed the derivatives were measured about (15 knots): the surge
-  /// perturbation of the hydrodynamic model is u - U0. Finite and > 0.
+  /// perturbation of the hydrodynamic model is u - U0. In the table's range.
   double speed = 7.7175;
-  /// Bound on the actual rudder |delta| [rad] (40 deg, MSS: the IMO 35 deg rudder execute).
-  double max_rudder = 40.0 * std::numbers::pi / 180.0;
-  /// Bound on the servo's rate |delta'| [rad/s] (5 deg/s, MSS).
-  double max_rudder_rate = 5.0 * std::numbers::pi / 180.0;
-  /// T_delta [s] of the first-order servo delta' = (delta_c - delta)/T_delta (1 s, MSS).
-  double rudder_time_constant = 1.0;
+  /// The rudder servo (MSS mariner.m): |delta| <= 40 deg (the IMO 35 deg rudder execute),
+  /// |delta'| <= 5 deg/s, T_delta = 1 s.
+  RudderServoParams servo{.max_angle = 40.0 * std::numbers::pi / 180.0,
+                          .max_rate = 5.0 * std::numbers::pi / 180.0,
+                          .time_constant = 1.0};
 
-  /// Throws `ParameterError` naming `where`.field unless every field is finite and > 0,
-  /// max_rudder <= pi/2 and speed is in [1, 15] m/s.
+  /// Throws `ParameterError` naming `where`.key unless every field is in its table's range.
   void validate(const char* where = "MarinerParams") const;
 };
 
-/// MarinerParams' fields (core/fields.hpp).
+/// MarinerParams' fields (core/fields.hpp): the speed, then the servo's keys at this level.
 [[nodiscard]] constexpr auto fields(std::type_identity<MarinerParams>) noexcept {
   return std::tuple{
-      number<&MarinerParams::speed>({.key = "speed",
-                                     .unit = "m/s",
-                                     .range = Range::positive(),
-                                     .doc = "nominal speed U0 the derivatives are expanded about",
-                                     .source = "Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m",
-                                     .extra_rule = "; in [1, 15]"}),
-      number<&MarinerParams::max_rudder>({.key = "max_rudder",
-                                          .unit = "rad",
-                                          .range = Range::positive(),
-                                          .doc = "bound on the actual rudder |δ| (40°)",
-                                          .source = "MSS mariner.m (IMO 35° rudder execute)",
-                                          .extra_rule = "; ≤ π/2"}),
-      number<&MarinerParams::max_rudder_rate>({.key = "max_rudder_rate",
-                                               .unit = "rad/s",
-                                               .range = Range::positive(),
-                                               .doc = "bound on the servo rate |δ'| (5°/s)",
-                                               .source = "MSS mariner.m"}),
-      number<&MarinerParams::rudder_time_constant>({.key = "rudder_time_constant",
-                                                    .unit = "s",
-                                                    .range = Range::positive(),
-                                                    .doc = "time constant T_δ of the first-order rudder servo",
-                                                    .source = "MSS mariner.m (δ' = δ_c − δ)"}),
+      number<&MarinerParams::speed>(
+          {.key = "speed",
+           .unit = "m/s",
+           .range = Range::between(1.0, 15.0).because_outside(
+               "the model's forces divide by the speed, and its expansion is about 7.7 m/s"),
+           .doc = "nominal speed U0 the derivatives are expanded about",
+           .source = "Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m"}),
+      embed<&MarinerParams::servo>(),
   };
 }
 
@@ -199,13 +184,10 @@ class Mariner {
     return derivative(s, pose(s, environment), rudder_command, environment, t);
   }
 
-  /// The servo (M51d): delta' = clamp((clamp(delta_c, ±max_rudder) - delta)/T_delta,
-  /// ±max_rudder_rate) [rad/s].
+  /// The servo (M51d, plant/rudder_servo.hpp): delta' = clamp((clamp(delta_c, ±max_rudder) -
+  /// delta)/T_delta, ±max_rudder_rate) [rad/s].
   [[nodiscard]] double rudder_rate(double rudder_command, double delta) const noexcept {
-    // std::clamp, not fmin/fmax: those are libm calls under -fno-fast-math (NaN rules).
-    const double target = std::clamp(rudder_command, -params_.max_rudder, params_.max_rudder);
-    const double rate = (target - delta) * inverse_rudder_time_constant_;
-    return std::clamp(rate, -params_.max_rudder_rate, params_.max_rudder_rate);
+    return servo_.rate(rudder_command, delta);
   }
 
   /// Straight running at U0 from the start's position, heading and yaw rate: u = U0, v = 0,
@@ -214,10 +196,8 @@ class Mariner {
     return State{params_.speed, 0.0, start.r, start.x, start.y, start.psi, 0.0};
   }
 
-  /// The steering machine's limits as the loop applies them to the command (plant/rudder.hpp):
-  /// the servo's angle and rate bounds, so that a controller told the applied rudder knows
-  /// when the servo saturates (its anti-windup and observers, model.md M20).
-  [[nodiscard]] RudderLimits rudder_limits() const noexcept { return {params_.max_rudder, params_.max_rudder_rate}; }
+  /// The servo's angle and rate bounds, as the loop applies them to the command (RudderServo::limits).
+  [[nodiscard]] RudderLimits rudder_limits() const noexcept { return servo_.limits(); }
 
   /// The actual rudder angle [rad] (trackline's sign).
   [[nodiscard]] double rudder_angle(const State& s) const noexcept { return s.delta; }
@@ -233,7 +213,7 @@ class Mariner {
 
  private:
   MarinerParams params_;
-  double inverse_rudder_time_constant_;  ///< 1/T_delta [1/s]
+  RudderServo servo_;
   /// X'-coefficients times 1/(m11' L) [1/m]: u_rate = U^2 sum_k surge_rate_k monomial_k.
   std::array<double, surge_terms> surge_rate_;
   /// (m33' Y'_k - m23' N'_k)/(det' L) [1/m] and (-m32' Y'_k + m22' N'_k)/(det' L^2) [1/m^2]:

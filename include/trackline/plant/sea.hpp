@@ -240,13 +240,19 @@ inline constexpr double wave_gravity = 9.81;
 
 // ---- the parameters -------------------------------------------------------------------------
 
-/// The largest supported current speed V̄ and speed variation σ_V [m/s] (CurrentParams::
-/// validate): twice the fastest tidal currents (about 5 m/s, Saltstraumen), beyond which a
+/// The range of the current speed V̄ and its variation σ_V [m/s], their table's: the upper
+/// bound is twice the fastest tidal currents (about 5 m/s, Saltstraumen), beyond which a
 /// USV's path following is no question; larger values only push the run to non-finite.
-inline constexpr double max_current_speed = 10.0;
-/// The largest supported significant wave height H_s [m] (WaveParams::validate): above the
-/// largest measured (19 m, North Atlantic 2013, WMO).
-inline constexpr double max_significant_height = 30.0;
+inline constexpr Range current_speed_range =
+    Range::nonnegative().at_most(10.0).because_above("twice the fastest tidal currents, about 5 m/s");
+/// The range of the significant wave height H_s [m], its table's: the upper bound is above
+/// the largest measured (19 m, North Atlantic 2013, WMO).
+inline constexpr Range significant_height_range =
+    Range::nonnegative().at_most(30.0).because_above("above the largest significant wave height measured, 19 m");
+/// The range of every seed of the sea, its tables': an integer up to 2^53, since every such
+/// integer is a double exactly, so that a seed read from a table (a double) converts to
+/// std::uint64_t without loss.
+inline constexpr Range seed_range = Range::whole_between(0.0, 9007199254740992.0, "2^53");
 
 /// An ocean current in the earth frame (x north, y east): speed V̄ flowing TOWARDS the
 /// direction β̄, measured clockwise from north (β̄ = 0: towards north, π/2: towards east),
@@ -257,10 +263,10 @@ struct CurrentParams {
   double speed_sigma = 0.0;      ///< stationary standard deviation of V's variation [m/s], >= 0
   double direction_sigma = 0.0;  ///< stationary standard deviation of β's variation [rad], >= 0
   double time_constant = 300.0;  ///< τ of both variations [s], > 0
-  double seed = 0.0;             ///< seed of the variations' streams: an integer in [0, 2^53]
+  double seed = 0.0;             ///< seed of the variations' streams (seed_range)
 
   /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
-  /// table's), or a seed that is not an integer in [0, 2^53].
+  /// table's).
   void validate(const char* where = "current") const;
 };
 
@@ -269,10 +275,10 @@ struct CurrentParams {
   return std::tuple{
       number<&CurrentParams::speed>({.key = "speed",
                                      .unit = "m/s",
-                                     .range = Range::nonnegative(),
+                                     .range = current_speed_range,
                                      .doc = "mean current speed V̄ over ground, earth frame",
                                      .source = "library: no current",
-                                     .extra_rule = "; ≤ 10 (twice the fastest tidal currents)"}),
+                                     .extra_rule = " (twice the fastest tidal currents)"}),
       number<&CurrentParams::direction>({.key = "direction",
                                          .unit = "rad",
                                          .range = Range::finite(),
@@ -282,10 +288,10 @@ struct CurrentParams {
                                          .extra_rule = "; degrees warning if 2π < |β̄| ≤ 360"}),
       number<&CurrentParams::speed_sigma>({.key = "speed_sigma",
                                            .unit = "m/s",
-                                           .range = Range::nonnegative(),
+                                           .range = current_speed_range,
                                            .doc = "standard deviation of the speed's Gauss–Markov variation",
                                            .source = "library: constant speed",
-                                           .extra_rule = "; ≤ 10 (as `speed`)"}),
+                                           .extra_rule = " (as `speed`)"}),
       number<&CurrentParams::direction_sigma>({.key = "direction_sigma",
                                                .unit = "rad",
                                                .range = Range::nonnegative(),
@@ -301,10 +307,9 @@ struct CurrentParams {
                                              .extra_rule = "; with a variation, `simulation.step`/τ < π (resolved)"}),
       number<&CurrentParams::seed>({.key = "seed",
                                     .unit = "–",
-                                    .range = Range::nonnegative(),
+                                    .range = seed_range,
                                     .doc = "seed of the variations' random streams",
-                                    .source = "library",
-                                    .extra_rule = "; an integer ≤ 2^53"}),
+                                    .source = "library"}),
   };
 }
 
@@ -317,10 +322,10 @@ struct WaveParams {
   double damping = 0.1;             ///< λ, > 0 (Fossen 2021 §10.2.4: about 0.1)
   double yaw_gain = 1.0;            ///< k_r [rad/s² per m of y], finite (M48)
   double heading_gain = 0.0;        ///< k_ψ [rad per m of y] added to the measured heading, finite; 0 = off
-  double seed = 0.0;                ///< seed of the wave stream: an integer in [0, 2^53]
+  double seed = 0.0;                ///< seed of the wave stream (seed_range)
 
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range, or a
-  /// seed that is not an integer in [0, 2^53].
+  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
+  /// table's).
   void validate(const char* where = "waves") const;
   /// True when the sea has waves (H_s > 0).
   [[nodiscard]] bool active() const noexcept { return significant_height > 0.0; }
@@ -337,10 +342,10 @@ struct WaveParams {
   return std::tuple{
       number<&WaveParams::significant_height>({.key = "significant_height",
                                                .unit = "m",
-                                               .range = Range::nonnegative(),
+                                               .range = significant_height_range,
                                                .doc = "significant wave height H_s; 0 = no waves",
                                                .source = "library: calm sea",
-                                               .extra_rule = "; ≤ 30 (above the largest measured, 19 m)"}),
+                                               .extra_rule = " (above the largest measured, 19 m)"}),
       number<&WaveParams::peak_frequency>(
           {.key = "peak_frequency",
            .unit = "rad/s",
@@ -365,10 +370,9 @@ struct WaveParams {
                                          .source = "library: off"}),
       number<&WaveParams::seed>({.key = "seed",
                                  .unit = "–",
-                                 .range = Range::nonnegative(),
+                                 .range = seed_range,
                                  .doc = "seed of the wave's random stream",
-                                 .source = "library",
-                                 .extra_rule = "; an integer ≤ 2^53"}),
+                                 .source = "library"}),
   };
 }
 
@@ -377,10 +381,10 @@ struct SensorNoiseParams {
   double position = 0.0;  ///< standard deviation of the north and east position noise [m], >= 0
   double heading = 0.0;   ///< standard deviation of the heading noise [rad], >= 0
   double yaw_rate = 0.0;  ///< standard deviation of the yaw-rate noise [rad/s], >= 0
-  double seed = 0.0;      ///< seed of the sensors' streams: an integer in [0, 2^53]
+  double seed = 0.0;      ///< seed of the sensors' streams (seed_range)
 
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range, or a
-  /// seed that is not an integer in [0, 2^53].
+  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
+  /// table's).
   void validate(const char* where = "sensor_noise") const;
 };
 
@@ -406,10 +410,9 @@ struct SensorNoiseParams {
                                             .source = "library: exact measurement"}),
       number<&SensorNoiseParams::seed>({.key = "seed",
                                         .unit = "–",
-                                        .range = Range::nonnegative(),
+                                        .range = seed_range,
                                         .doc = "seed of the sensors' random streams",
-                                        .source = "library",
-                                        .extra_rule = "; an integer ≤ 2^53"}),
+                                        .source = "library"}),
   };
 }
 
