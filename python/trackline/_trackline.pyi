@@ -85,35 +85,36 @@ class ContainerParams:
     def to_dict(self) -> dict: ...
     @property
     def shaft_speed(self) -> float:
-        """commanded shaft speed n_c, held fixed [rpm]; finite, > 0; ≤ 160 (the shaft's limit).
-        Default: MSS SIMcontainer.m (n_c = 70)."""
+        """commanded shaft speed n_c, held fixed [rpm]; finite, in (0, 160] (the upper bound: the
+        shaft's limit). Default: MSS SIMcontainer.m (n_c = 70)."""
         ...
     @shaft_speed.setter
     def shaft_speed(self, value: float) -> None: ...
     @property
     def max_rudder(self) -> float:
-        """bound on the actual rudder |δ| (10°) [rad]; finite, > 0; ≤ π/2. Default: MSS
-        container.m."""
+        """bound on the actual rudder |δ| [rad]; finite, in (0, π/2]. Default: MSS: 40° in
+        mariner.m, the IMO 35° rudder execute; 10° in container.m."""
         ...
     @max_rudder.setter
     def max_rudder(self, value: float) -> None: ...
     @property
     def max_rudder_rate(self) -> float:
-        """bound on the servo rate |δ'| (5°/s) [rad/s]; finite, > 0. Default: MSS container.m."""
+        """bound on the servo rate |δ'| (5°/s) [rad/s]; finite, > 0. Default: MSS mariner.m and
+        container.m."""
         ...
     @max_rudder_rate.setter
     def max_rudder_rate(self, value: float) -> None: ...
     @property
     def rudder_time_constant(self) -> float:
         """time constant T_δ of the first-order rudder servo [s]; finite, > 0. Default: MSS
-        container.m (δ' = δ_c − δ)."""
+        mariner.m and container.m (δ' = δ_c − δ)."""
         ...
     @rudder_time_constant.setter
     def rudder_time_constant(self, value: float) -> None: ...
     @property
     def start_speed(self) -> float:
-        """surge speed u at t = 0; 0 = the steady speed of `shaft_speed` [m/s]; finite, ≥ 0; 0 or
-        in [1, 15]. Default: library: steady; MSS SIMcontainer.m starts at 7."""
+        """surge speed u at t = 0; 0 = the steady speed of `shaft_speed` [m/s]; 0 or in [1, 15].
+        Default: library: steady; MSS SIMcontainer.m starts at 7."""
         ...
     @start_speed.setter
     def start_speed(self, value: float) -> None: ...
@@ -203,7 +204,7 @@ class ControllerParams:
     def sample_time(self, value: float) -> None: ...
     @property
     def delay(self) -> float:
-        """delay of the command in whole samples (M70) [samples]; finite, ≥ 0; an integer ≤ 1000, 0
+        """delay of the command in whole samples (M70) [samples]; a whole number in [0, 1000]; 0
         unless `sample_time` > 0. Default: library: none."""
         ...
     @delay.setter
@@ -248,7 +249,7 @@ class CurrentParams:
     def to_dict(self) -> dict: ...
     @property
     def speed(self) -> float:
-        """mean current speed V̄ over ground, earth frame [m/s]; finite, ≥ 0; ≤ 10 (twice the
+        """mean current speed V̄ over ground, earth frame [m/s]; finite, in [0, 10] (twice the
         fastest tidal currents). Default: library: no current."""
         ...
     @speed.setter
@@ -262,7 +263,7 @@ class CurrentParams:
     def direction(self, value: float) -> None: ...
     @property
     def speed_sigma(self) -> float:
-        """standard deviation of the speed's Gauss–Markov variation [m/s]; finite, ≥ 0; ≤ 10 (as
+        """standard deviation of the speed's Gauss–Markov variation [m/s]; finite, in [0, 10] (as
         `speed`). Default: library: constant speed."""
         ...
     @speed_sigma.setter
@@ -284,7 +285,7 @@ class CurrentParams:
     def time_constant(self, value: float) -> None: ...
     @property
     def seed(self) -> float:
-        """seed of the variations' random streams [–]; finite, ≥ 0; an integer ≤ 2^53. Default:
+        """seed of the variations' random streams [–]; a whole number in [0, 2^53]. Default:
         library."""
         ...
     @seed.setter
@@ -347,8 +348,8 @@ class FdoParams:
     def epsilon(self, value: float) -> None: ...
     @property
     def beta(self) -> float:
-        """learning rate β of the adaptive law, paper eq. 54 [–]; finite, > 0; ≥ 1e-3 (the robust
-        term Ξ/β is a gain 1/β). Default: paper section 5."""
+        """learning rate β of the adaptive law, paper eq. 54 [–]; finite, ≥ 0.001 (the robust term
+        Ξ/β is a gain 1/β). Default: paper section 5."""
         ...
     @beta.setter
     def beta(self, value: float) -> None: ...
@@ -411,28 +412,29 @@ class MarinerParams:
     def to_dict(self) -> dict: ...
     @property
     def speed(self) -> float:
-        """nominal speed U0 the derivatives are expanded about [m/s]; finite, > 0; in [1, 15].
-        Default: Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m."""
+        """nominal speed U0 the derivatives are expanded about [m/s]; finite, in [1, 15]. Default:
+        Chislett & Strøm-Tejsen (1965); Fossen (2021); MSS mariner.m."""
         ...
     @speed.setter
     def speed(self, value: float) -> None: ...
     @property
     def max_rudder(self) -> float:
-        """bound on the actual rudder |δ| (40°) [rad]; finite, > 0; ≤ π/2. Default: MSS mariner.m
-        (IMO 35° rudder execute)."""
+        """bound on the actual rudder |δ| [rad]; finite, in (0, π/2]. Default: MSS: 40° in
+        mariner.m, the IMO 35° rudder execute; 10° in container.m."""
         ...
     @max_rudder.setter
     def max_rudder(self, value: float) -> None: ...
     @property
     def max_rudder_rate(self) -> float:
-        """bound on the servo rate |δ'| (5°/s) [rad/s]; finite, > 0. Default: MSS mariner.m."""
+        """bound on the servo rate |δ'| (5°/s) [rad/s]; finite, > 0. Default: MSS mariner.m and
+        container.m."""
         ...
     @max_rudder_rate.setter
     def max_rudder_rate(self, value: float) -> None: ...
     @property
     def rudder_time_constant(self) -> float:
         """time constant T_δ of the first-order rudder servo [s]; finite, > 0. Default: MSS
-        mariner.m (δ' = δ_c − δ)."""
+        mariner.m and container.m (δ' = δ_c − δ)."""
         ...
     @rudder_time_constant.setter
     def rudder_time_constant(self, value: float) -> None: ...
@@ -489,22 +491,22 @@ class NomotoParams:
     def K(self, value: float) -> None: ...
     @property
     def T(self) -> float:
-        """yaw time constant T [s]; finite, > 0; ≤ 1e4 (above any vessel's). Default: paper section
-        5."""
+        """yaw time constant T [s]; finite, in (0, 10000] (the upper bound: above any vessel's).
+        Default: paper section 5."""
         ...
     @T.setter
     def T(self, value: float) -> None: ...
     @property
     def alpha(self) -> float:
-        """cubic (Norrbin) coefficient α [s²]; finite, ≥ 0; ≤ 1e4 (beyond it the cubic term outruns
-        RK4). Default: paper section 5."""
+        """cubic (Norrbin) coefficient α [s²]; finite, in [0, 10000] (beyond the upper bound the
+        cubic term outruns RK4). Default: paper section 5."""
         ...
     @alpha.setter
     def alpha(self, value: float) -> None: ...
     @property
     def speed(self) -> float:
-        """resultant speed U_n [m/s]; finite, > 0; ≥ 1e-3 (1 mm/s: below it the vessel does not
-        move). Default: paper Table 1."""
+        """resultant speed U_n [m/s]; finite, ≥ 0.001 (1 mm/s: below it the vessel does not move).
+        Default: paper Table 1."""
         ...
     @speed.setter
     def speed(self, value: float) -> None: ...
@@ -693,8 +695,7 @@ class SensorNoiseParams:
     def yaw_rate(self, value: float) -> None: ...
     @property
     def seed(self) -> float:
-        """seed of the sensors' random streams [–]; finite, ≥ 0; an integer ≤ 2^53. Default:
-        library."""
+        """seed of the sensors' random streams [–]; a whole number in [0, 2^53]. Default: library."""
         ...
     @seed.setter
     def seed(self, value: float) -> None: ...
@@ -794,22 +795,22 @@ class VesselParams:
     def K(self, value: float) -> None: ...
     @property
     def T(self) -> float:
-        """yaw time constant T [s]; finite, > 0; ≤ 1e4 (above any vessel's). Default: paper section
-        5."""
+        """yaw time constant T [s]; finite, in (0, 10000] (the upper bound: above any vessel's).
+        Default: paper section 5."""
         ...
     @T.setter
     def T(self, value: float) -> None: ...
     @property
     def alpha(self) -> float:
-        """cubic (Norrbin) coefficient α [s²]; finite, ≥ 0; ≤ 1e4 (beyond it the cubic term outruns
-        RK4). Default: paper section 5."""
+        """cubic (Norrbin) coefficient α [s²]; finite, in [0, 10000] (beyond the upper bound the
+        cubic term outruns RK4). Default: paper section 5."""
         ...
     @alpha.setter
     def alpha(self, value: float) -> None: ...
     @property
     def speed(self) -> float:
-        """resultant speed U_n [m/s]; finite, > 0; ≥ 1e-3 (1 mm/s: below it the vessel does not
-        move). Default: paper Table 1."""
+        """resultant speed U_n [m/s]; finite, ≥ 0.001 (1 mm/s: below it the vessel does not move).
+        Default: paper Table 1."""
         ...
     @speed.setter
     def speed(self, value: float) -> None: ...
@@ -870,7 +871,7 @@ class WaveParams:
     def to_dict(self) -> dict: ...
     @property
     def significant_height(self) -> float:
-        """significant wave height H_s; 0 = no waves [m]; finite, ≥ 0; ≤ 30 (above the largest
+        """significant wave height H_s; 0 = no waves [m]; finite, in [0, 30] (above the largest
         measured, 19 m). Default: library: calm sea."""
         ...
     @significant_height.setter
@@ -906,7 +907,7 @@ class WaveParams:
     def heading_gain(self, value: float) -> None: ...
     @property
     def seed(self) -> float:
-        """seed of the wave's random stream [–]; finite, ≥ 0; an integer ≤ 2^53. Default: library."""
+        """seed of the wave's random stream [–]; a whole number in [0, 2^53]. Default: library."""
         ...
     @seed.setter
     def seed(self, value: float) -> None: ...

@@ -37,7 +37,7 @@ def test_every_class_comes_from_a_table():
 
 def test_docstrings_carry_unit_range_and_doc():
     doc = trackline.NomotoParams.T.__doc__
-    assert "[s]" in doc and "finite, > 0" in doc
+    assert "[s]" in doc and "finite, in (0, 10000]" in doc
     # Embedded structs' keys are at the YAML's level: controller.k is TlcParams' guidance gain.
     assert list(trackline.ControllerParams._fields[:4]) == ["type", "k", "zeta", "omega_n"]
     assert "[1/m]" in trackline.ControllerParams.k.__doc__ and "paper" in trackline.ControllerParams.k.__doc__
