@@ -14,18 +14,14 @@ using control_parts::field;
 using control_parts::lyapunov_2x2;
 
 void FdoParams::validate(const char* where) const {
-  check_fields(*this, where);  // epsilon, beta, theta_bound, lyapunov_weight (FuzzyParams below)
-  // The robust term Xi/beta (paper eq. 53) is a gain 1/beta on the Lyapunov error: below
-  // min_fdo_beta it is a high-gain loop that no step resolves (1e-300 gave a 1e300 rudder).
-  if (!(beta >= min_fdo_beta))
-    throw_parameter_error(field(where, "beta"), beta,
-                          "must be >= 1e-3: the robust term Xi/beta is a gain 1/beta on the Lyapunov error, too "
-                          "high to resolve below that");
+  // epsilon, beta (>= min_fdo_beta: below it a high-gain loop that no step resolves),
+  // theta_bound, lyapunov_weight; FuzzyParams below.
+  check_fields(*this, where);
   // The projection compares ||theta||^2 with M_theta^2 (M18).
   const double bound_squared = theta_bound * theta_bound;
   if (!(std::isfinite(bound_squared) && bound_squared > 0.0))
     throw_parameter_error(field(where, "theta_bound"), theta_bound,
-                          "must have a finite, nonzero M_theta^2 (about 1.5e-154 < M_theta < 1.3e154)");
+                          control_parts::finite_square_rule("M_theta^2", "M_theta"));
   fuzzy.validate(where);
 }
 

@@ -17,7 +17,8 @@ void FuzzyParams::validate(const char* where) const {
   // exp(-2 d^2) approaches underflow and 0/0 turns the basis NaN between centres.
   if (!(membership_spacing <= max_spacing_ratio * membership_width))
     throw_parameter_error(field(where, "membership_spacing"), membership_spacing,
-                          "must be <= 16 membership_width = " + format_number(max_spacing_ratio * membership_width) +
+                          "must be <= " + format_number(max_spacing_ratio) +
+                              " membership_width = " + format_number(max_spacing_ratio * membership_width) +
                               " (wider gaps make the normalised basis NaN between the centres)");
 }
 

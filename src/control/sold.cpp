@@ -11,7 +11,7 @@ void SoldParams::validate(const char* where) const {
   // The SOLD divides by T_s^2 (M9): it must neither overflow nor vanish.
   const double inverse_squared = 1.0 / (time_constant * time_constant);
   if (!(std::isfinite(inverse_squared) && inverse_squared > 0.0))
-    throw_parameter_error(where, time_constant, "must have a finite, nonzero 1/T_s^2 (about 1.5e-154 < T_s < 1.3e154)");
+    throw_parameter_error(where, time_constant, control_parts::finite_square_rule("1/T_s^2", "T_s"));
 }
 
 Sold::Sold(const Validated<SoldParams>& params) noexcept

@@ -19,7 +19,7 @@ void TlcParams::validate(const char* where) const {
   const double tau1 = natural_frequency * natural_frequency;
   if (!(std::isfinite(tau1) && tau1 > 0.0))
     throw_parameter_error(field(where, "omega_n"), natural_frequency,
-                          "must have a finite, nonzero tau1 = omega_n^2 (about 1.5e-154 < omega_n < 1.3e154)");
+                          control_parts::finite_square_rule("tau1 = omega_n^2", "omega_n"));
   const double tau2 = 2.0 * damping * natural_frequency;
   if (!(std::isfinite(tau2) && tau2 > 0.0))
     throw_parameter_error(field(where, "zeta"), damping,
