@@ -37,7 +37,10 @@ target_compile_options(trackline_options INTERFACE
   $<$<CONFIG:Release>:${TRACKLINE_OPTIMIZE}>)
 add_library(trackline_warnings INTERFACE)
 # -Wno-restrict: GCC 12 at -O3 reports a false positive inside std::string (GCC bug 105651).
+# -Werror=switch-enum: a switch over an enumeration lists every value, even with a default, so
+# that a value added and forgotten fails to compile instead of falling back (issue 22).
 target_compile_options(trackline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                       -Wswitch-enum -Werror=switch-enum -Werror=switch
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # ---- version: project() above is the one place it is set --------------------------------
@@ -53,7 +56,19 @@ add_custom_target(trackline_revision COMMAND ${TRACKLINE_REVISION_COMMAND} BYPRO
                   COMMENT "trackline: git revision")
 
 # ---- core library: the standard library only -------------------------------------------
-add_library(trackline
+# simulate(const Scenario&) is compiled once per registered vessel (src/sim/simulate_vessel.hpp),
+# each in a unit of its own so that they build in parallel: TRACKLINE_VESSEL_UNITS units, those
+# past the registry's end empty; a registry longer than this fails to compile (static_assert).
+set(TRACKLINE_VESSEL_UNITS 5)
+set(TRACKLINE_SIMULATE_UNITS)
+math(EXPR last_vessel_unit "${TRACKLINE_VESSEL_UNITS} - 1")
+foreach(TRACKLINE_VESSEL_INDEX RANGE ${last_vessel_unit})
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/generated/simulate_vessel_${TRACKLINE_VESSEL_INDEX}.cpp)
+  configure_file(src/sim/simulate_vessel.cpp.in ${unit} @ONLY)
+  list(APPEND TRACKLINE_SIMULATE_UNITS ${unit})
+endforeach()
+# The core sources, as a list: tests/parts builds them again with test-only parts registered.
+set(TRACKLINE_CORE_SOURCES
   ${TRACKLINE_REVISION_SOURCE}
   src/core/error.cpp
   src/plant/mariner.cpp
@@ -76,13 +91,13 @@ add_library(trackline
   src/control/control.cpp
   src/control/los_pid.cpp
   src/sim/scenario.cpp
-  src/sim/simulate_nomoto.cpp
-  src/sim/simulate_mariner.cpp
-  src/sim/simulate_container.cpp
+  src/guidance/path_sketch.cpp
+  ${TRACKLINE_SIMULATE_UNITS}
   src/sim/manoeuvre.cpp
   src/sim/invariants.cpp
   src/metrics/metrics.cpp
   src/paper/qiu2018.cpp)
+add_library(trackline ${TRACKLINE_CORE_SOURCES})
 add_library(trackline::trackline ALIAS trackline)
 add_dependencies(trackline trackline_revision)
 target_include_directories(trackline PUBLIC
@@ -90,6 +105,7 @@ target_include_directories(trackline PUBLIC
   $<BUILD_INTERFACE:${TRACKLINE_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(trackline PUBLIC cxx_std_20)
+target_include_directories(trackline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/sim)
 target_link_libraries(trackline PUBLIC $<BUILD_INTERFACE:trackline_options> PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
 
 # ---- io: three libraries outside the core, one folder each ------------------------------

@@ -64,9 +64,17 @@ RudderClamp rudder_clamp(const Scenario& scenario) {
   const auto tighten = [&](double limit, const char* key) {
     if (limit < clamp.limit) clamp = {limit, key};
   };
-  if (scenario.vessel.type == VesselType::mariner) tighten(scenario.vessel.mariner.max_rudder, "vessel.mariner.max_rudder");
-  if (scenario.vessel.type == VesselType::container)
-    tighten(scenario.vessel.container.max_rudder, "vessel.container.max_rudder");
+  // A vessel with a steering machine of its own (rudder_limits, plant/vessel.hpp) bounds the
+  // trial by its servo's angle bound, the key its max_rudder_key names.
+  std::visit(
+      [&]<class V>(const V& vessel) {
+        if constexpr (requires { V::max_rudder_key; }) {
+          const std::string key =
+              "vessel." + std::string(FieldDoc(V::section).key) + "." + std::string(V::max_rudder_key);
+          tighten(rudder_limits_of(vessel, RudderLimits{}).max_angle, key.c_str());
+        }
+      },
+      make_vessel(scenario.vessel));
   return clamp;
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/runner.hpp"
@@ -56,7 +57,7 @@ void BM_ClosedLoopStep(benchmark::State& state) {
   Scenario s = paper::case_scenario(3, controller_type_of<C>);
   s.simulation.step = 0.001;
   s.simulation.duration = 1.0;
-  const Plant<> plant = make_plant(s);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(s);
   const C controller = make_controller_of<C>(s.controller);
   for (auto _ : state) benchmark::DoNotOptimize(simulate(plant, controller, s.initial, s.simulation));
   state.SetItemsProcessed(state.iterations() * s.simulation.steps());
@@ -77,7 +78,7 @@ void BM_ClosedLoopStepRoute(benchmark::State& state) {
   s.simulation.duration = 1.0;
   s.path = io::load_scenario(TRACKLINE_SOURCE_DIR "/scenarios/route-lawn-mower.yaml").scenario.path;
   s.validate();
-  const auto plant = make_plant(s, WaypointRoute(s.path.waypoints));
+  const auto plant = make_plant(s, WaypointRoute(s.path.of<trackline::WaypointRoute>()));
   const C controller = make_controller_of<C>(s.controller);
   if (simulate(plant, controller, s.initial, s.simulation).path_switches != 0) {
     state.SkipWithError("the run leaves the route's first leg: it would time switches too");

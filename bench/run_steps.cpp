@@ -25,7 +25,7 @@ std::optional<trackline::VesselType> parse_vessel(std::string_view name) {
 /// to omega_n = 0.1 rad/s and an LOS lookahead of two ship lengths [m]. The sea (case 3's two
 /// sines), the initial state and the path stay the paper's, so that only the vessel differs.
 void use_ship(trackline::Scenario& s, trackline::VesselType type) {
-  const bool mariner = type == trackline::VesselType::mariner;
+  const bool mariner = type == trackline::vessel_type_of<trackline::Mariner>;
   s.vessel.type = type;
   s.controller_model_from_vessel = false;
   s.controller.tlc.model = {0.055, 28.0, 0.0, mariner ? 7.7175 : 7.33};
@@ -49,15 +49,15 @@ int main(int argc, char** argv) {
   if (path == "route") {
     // A lawn-mower route whose first leg is the paper's line: 1.5 km legs 300 m apart, 60 m
     // fillets (docs/performance.md, "Routes").
-    s.path.type = trackline::PathType::waypoints;
-    s.path.waypoints.points = {{0, 0}, {1500, 0}, {1500, 300}, {0, 300}, {0, 600}, {1500, 600}};
-    s.path.waypoints.turn_radius = 60.0;
+    s.path.type = trackline::path_type_of<trackline::WaypointRoute>;
+    s.path.of<trackline::WaypointRoute>().points = {{0, 0}, {1500, 0}, {1500, 300}, {0, 300}, {0, 600}, {1500, 600}};
+    s.path.of<trackline::WaypointRoute>().turn_radius = 60.0;
   } else if (path != "line") {
     return 64;
   }
   const auto vessel = parse_vessel(argc == 6 ? argv[5] : "nomoto");
   if (!vessel) return 64;
-  if (*vessel != trackline::VesselType::nomoto) use_ship(s, *vessel);
+  if (*vessel != trackline::vessel_type_of<trackline::Nomoto>) use_ship(s, *vessel);
   const trackline::RunResult r = trackline::simulate(s);
   std::printf("%s %s steps=%lld switches=%lld itae_we=%.17g\n", argv[1], trackline::to_string(*vessel).data(),
               static_cast<long long>(r.steps), static_cast<long long>(r.path_switches), r.metrics.itae_we);

@@ -18,6 +18,7 @@
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/pose.hpp"
 #include "trackline/core/random.hpp"
+#include "trackline/core/registry.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/core/status.hpp"
@@ -40,6 +41,7 @@
 #include "trackline/guidance/circle_path.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_params.hpp"
+#include "trackline/guidance/path_sketch.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/guidance/waypoint_route.hpp"
 
@@ -60,7 +62,6 @@
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/manoeuvre.hpp"
-#include "trackline/sim/route_end.hpp"
 #include "trackline/sim/runner.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"

@@ -1,5 +1,6 @@
 #include "trackline/guidance/waypoint_route.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -176,6 +177,108 @@ WaypointRoute::WaypointRoute(const WaypointRoutePath& path) : path_(path) {
     line.switch_at = fillets ? line.length : line.length - path_.switch_radius;
     segments_.push_back(line);
   }
+}
+
+FarthestCoordinate WaypointRoute::farthest_coordinate(const WaypointRoutePath& path) {
+  FarthestCoordinate farthest;
+  for (std::size_t i = 0; i < path.points.size(); ++i)
+    for (const double c : path.points[i]) farthest.consider("points[" + std::to_string(i) + "]", c);
+  return farthest;
+}
+
+namespace {
+
+/// The largest angle [rad] between neighbouring points of a drawn fillet arc (2 degrees): a
+/// 90-degree corner becomes 45 chords, which look round at any size the figure is drawn.
+constexpr double arc_sample_angle = 2.0 * std::numbers::pi / 180.0;
+
+/// The path a waypoint route is followed on, as one polyline: the segments WaypointRoute
+/// builds (the library's geometry, so the figure shows what the runner followed), lines by
+/// their end points and each fillet arc sampled every arc_sample_angle or closer. Without
+/// fillets the segments' end points are the waypoints, so this is the polyline through them.
+/// Above max_drawn_arc_points chords in all (thousands of fillets), the chord angle is
+/// widened so that the arcs share that budget: the figure's size stays bounded.
+Polyline route_polyline(const WaypointRoute& route) {
+  const auto chords_of = [](const RouteSegment& segment, double angle) {
+    return std::max(1, static_cast<int>(std::ceil(segment.sweep / angle - 1e-9)));
+  };
+  double angle = arc_sample_angle;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < route.segment_count(); ++i)
+    if (route.segment(i).kind == RouteSegment::Kind::arc) total += static_cast<std::size_t>(chords_of(route.segment(i), angle));
+  if (total > max_drawn_arc_points) angle *= static_cast<double>(total) / static_cast<double>(max_drawn_arc_points);
+  Polyline points{route.segment(0).start};
+  for (std::size_t i = 0; i < route.segment_count(); ++i) {
+    const RouteSegment& segment = route.segment(i);
+    if (segment.kind == RouteSegment::Kind::arc) {
+      // The radial's angle is phi_0 + d sigma at the swept angle sigma (M27); the end point
+      // is the segment's own, so that the arc meets the next line exactly. A sweep within
+      // round-off of a multiple of 2 degrees (a right-angle corner) gets no extra chord.
+      const int chords = chords_of(segment, angle);
+      for (int k = 1; k < chords; ++k) {
+        const double phi = segment.start_angle + segment.direction * segment.sweep * k / chords;
+        points.push_back({segment.center[0] + segment.radius * std::cos(phi),
+                          segment.center[1] + segment.radius * std::sin(phi)});
+      }
+    }
+    points.push_back(segment.end);
+  }
+  return points;
+}
+
+/// The route's last line beyond the last waypoint, where WaypointRoute goes on along its
+/// bearing and the vessel keeps following it: from the last waypoint to the farthest the
+/// tracks got along it (x_e on the last segment), with the span_margin of the tracks' box
+/// projected onto it, as a line's sketch spans its tracks. Empty unless a track passed the
+/// normal through the last waypoint.
+Polyline last_leg_continued(const WaypointRoute& route, const TrackReach& tracks) {
+  const std::size_t last_index = route.segment_count() - 1;
+  const RouteSegment& last = route.segment(last_index);
+  const auto span = projected_span(last.start, last.cos_tangent, last.sin_tangent, tracks.plane);
+  if (!span || tracks.last_segment != static_cast<std::int64_t>(last_index) || !(tracks.last_along_track > last.length))
+    return {};
+  const double to = tracks.last_along_track + span_margin(*span);
+  return {last.end, {last.start[0] + to * last.cos_tangent, last.start[1] + to * last.sin_tangent}};
+}
+
+}  // namespace
+
+PathSketch WaypointRoute::sketch(const WaypointRoutePath& params, const TrackReach& tracks) {
+  const WaypointRoute route(params);
+  PathSketch sketch;
+  sketch.lines.push_back(route_polyline(route));
+  sketch.continued = last_leg_continued(route, tracks);
+  sketch.waypoints = params.points;
+  sketch.title = "waypoint route";
+  if (params.turn_radius > 0.0) {
+    std::size_t arcs = 0;
+    for (std::size_t i = 0; i < route.segment_count(); ++i) arcs += route.is_arc(i) ? 1 : 0;
+    sketch.title += " with " + std::to_string(arcs) + " fillet arc" + (arcs == 1 ? "" : "s") + ", turn radius " +
+                    format_number(params.turn_radius) + " m";
+  } else if (params.switch_radius > 0.0) {
+    // The switch radius is unused with fillets (the arcs end where the legs are left), so its
+    // circles are drawn only without them, and only up to max_drawn_switch_circles: beyond,
+    // 181 points each would make the script hundreds of MB; the legend says so.
+    const std::size_t circles = params.points.size() - std::min<std::size_t>(params.points.size(), 2);
+    if (circles > max_drawn_switch_circles)
+      sketch.title += ", switch radius " + format_number(params.switch_radius) + " m (" + std::to_string(circles) +
+                      " switch circles not drawn: more than " + std::to_string(max_drawn_switch_circles) + ")";
+    else
+      for (std::size_t i = 1; i + 1 < params.points.size(); ++i)
+        sketch.circles.push_back(circle_points(params.points[i], params.switch_radius));
+    sketch.circles_title = "switch circles, R_s = " + format_number(params.switch_radius) + " m";
+  }
+  return sketch;
+}
+
+std::size_t WaypointRoute::sketch_points(const WaypointRoutePath& path) noexcept {
+  const std::size_t n = path.points.size();
+  std::size_t points = 2 * n;  // the waypoints, and the polyline's segment ends
+  if (path.turn_radius > 0.0)
+    points += n + std::min(max_drawn_arc_points + n, n * circle_sketch_points);  // a line and an arc a corner
+  else if (path.switch_radius > 0.0 && n <= max_drawn_switch_circles + 2)
+    points += n * circle_sketch_points;
+  return points;
 }
 
 }  // namespace trackline

@@ -11,32 +11,6 @@
 #include "trackline/plant/vessel_type.hpp"
 
 namespace trackline::io {
-namespace {
-
-/// ns per RK4 step, one row per vessel model (all_vessel_types' order), one column per
-/// controller in registry order (tlc, ndo-tlc, fdo-tlc, los-pid, ilos-pid) and a last for a
-/// manoeuvre trial (no controller): the measured rates of docs/reliability.md section 17 (the
-/// Nomoto vessel's on the slower of the line and a waypoint route, the ships' on a filleted
-/// route in a current, waves and sensor noise) times 1.25, rounded up to 50 ns, so that the
-/// estimate errs long. Its size is the registries': a vessel or controller added without its
-/// measured rate does not compile (no guessed rate).
-constexpr double rates[all_vessel_types.size()][Controllers::size + 1] = {
-    // tlc  ndo   fdo   los   ilos  none
-    {550, 550, 1100, 300, 250, 250},        // nomoto
-    {1400, 1450, 2100, 1300, 1050, 900},    // mariner
-    {1650, 1650, 2050, 1200, 1200, 1150},   // container
-};
-// Rows or columns left out are zero-filled by the language: refuse them.
-static_assert(
-    [] {
-      for (const auto& row : rates)
-        for (const double rate : row)
-          if (!(rate > 0.0)) return false;
-      return true;
-    }(),
-    "every registered vessel and controller needs its measured ns per step (docs/reliability.md section 17)");
-
-}  // namespace
 
 RunCost& RunCost::operator+=(const RunCost& other) noexcept {
   steps += other.steps;
@@ -47,10 +21,14 @@ RunCost& RunCost::operator+=(const RunCost& other) noexcept {
 }
 
 double nanoseconds_per_step(VesselType vessel, std::optional<ControllerType> controller) noexcept {
-  // Both are validated before an estimate is asked (VesselParams, ControllerParams).
-  const std::size_t row = static_cast<std::size_t>(vessel);
-  const std::size_t column = controller ? controller->index() : Controllers::size;
-  return rates[row][column];
+  // Each part states its own measured cost (RegisteredVessel, RegisteredController): the
+  // vessel's step without a controller plus what the controller adds. Both are validated
+  // before an estimate is asked (VesselParams, ControllerParams).
+  const double vessel_ns = Vessels::visit(vessel.index(), []<class V>(std::type_identity<V>) { return double(V::step_cost_ns); });
+  const double controller_ns =
+      controller ? visit_controller_type(*controller, []<class C>(std::type_identity<C>) { return double(C::step_cost_ns); })
+                 : 0.0;
+  return vessel_ns + controller_ns;
 }
 
 RunCost estimate_run(const Scenario& scenario, const RunRecording& recording, bool steered) {

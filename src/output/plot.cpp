@@ -309,7 +309,6 @@ std::string render_passes(const std::string& size, const std::string& font) {
          "  }\n";
 }
 
-using Polyline = std::vector<std::array<double, 2>>;
 
 /// An inline gnuplot data block `$name` of (x, y) rows with a header; polylines are
 /// separated by a blank line, so that `with lines` does not join them.
@@ -320,102 +319,6 @@ std::string data_block(const std::string& name, const std::vector<Polyline>& lin
     for (const auto& [x, y] : lines[i]) s += format_number(x) + "," + format_number(y) + "\n";
   }
   return s + "EOD\n";
-}
-
-/// A circle as a closed polyline of 181 points.
-Polyline circle_points(std::array<double, 2> center, double radius) {
-  Polyline points;
-  for (int i = 0; i <= 180; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 180.0;
-    points.push_back({center[0] + radius * std::cos(a), center[1] + radius * std::sin(a)});
-  }
-  return points;
-}
-
-/// The largest angle [rad] between neighbouring points of a drawn fillet arc (2 degrees): a
-/// 90-degree corner becomes 45 chords, which look round at any size the figure is drawn.
-constexpr double arc_sample_angle = 2.0 * std::numbers::pi / 180.0;
-
-/// The path a waypoint route is followed on, as one polyline: the segments WaypointRoute
-/// builds (the library's geometry, so the figure shows what the runner followed), lines by
-/// their end points and each fillet arc sampled every arc_sample_angle or closer. Without
-/// fillets the segments' end points are the waypoints, so this is the polyline through them.
-/// Above max_drawn_arc_points chords in all (thousands of fillets), the chord angle is
-/// widened so that the arcs share that budget: the figure's size stays bounded.
-Polyline route_polyline(const WaypointRoute& route) {
-  const auto chords_of = [](const RouteSegment& segment, double angle) {
-    return std::max(1, static_cast<int>(std::ceil(segment.sweep / angle - 1e-9)));
-  };
-  double angle = arc_sample_angle;
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < route.segment_count(); ++i)
-    if (route.segment(i).kind == RouteSegment::Kind::arc) total += static_cast<std::size_t>(chords_of(route.segment(i), angle));
-  if (total > max_drawn_arc_points) angle *= static_cast<double>(total) / static_cast<double>(max_drawn_arc_points);
-  Polyline points{route.segment(0).start};
-  for (std::size_t i = 0; i < route.segment_count(); ++i) {
-    const RouteSegment& segment = route.segment(i);
-    if (segment.kind == RouteSegment::Kind::arc) {
-      // The radial's angle is phi_0 + d sigma at the swept angle sigma (M27); the end point
-      // is the segment's own, so that the arc meets the next line exactly. A sweep within
-      // round-off of a multiple of 2 degrees (a right-angle corner) gets no extra chord.
-      const int chords = chords_of(segment, angle);
-      for (int k = 1; k < chords; ++k) {
-        const double phi = segment.start_angle + segment.direction * segment.sweep * k / chords;
-        points.push_back({segment.center[0] + segment.radius * std::cos(phi),
-                          segment.center[1] + segment.radius * std::sin(phi)});
-      }
-    }
-    points.push_back(segment.end);
-  }
-  return points;
-}
-
-/// Where the tracks' `extent` lies along the line through `origin` with unit direction (c, s):
-/// the smallest and largest projection of its corners, from `origin` [m]; nullopt when empty.
-std::optional<std::array<double, 2>> projected_span(const std::array<double, 2>& origin, double c, double s,
-                                                    const PlaneExtent& extent) {
-  if (extent.empty()) return std::nullopt;
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  for (double x : {extent.min_x, extent.max_x})
-    for (double y : {extent.min_y, extent.max_y}) {
-      const double along = (x - origin[0]) * c + (y - origin[1]) * s;
-      lo = std::min(lo, along);
-      hi = std::max(hi, along);
-    }
-  return std::array{lo, hi};
-}
-
-/// How far a drawn line goes beyond the tracks' projected span at each end [m]: 5 % of the
-/// span, at least 10 m, so that the tracks' ends do not sit on the line's ends.
-double span_margin(const std::array<double, 2>& span) { return std::max(0.05 * (span[1] - span[0]), 10.0); }
-
-/// The segment of `line` that spans the projection of `extent` onto it, with span_margin
-/// each side; 0 to 100 m from (x0, y0) without tracks.
-Polyline line_segment(const StraightLinePath& line, const PlaneExtent& extent) {
-  const double c = std::cos(line.course), s = std::sin(line.course);
-  double lo = 0.0, hi = 100.0;
-  if (const auto span = projected_span({line.x0, line.y0}, c, s, extent)) {
-    const double margin = span_margin(*span);
-    lo = (*span)[0] - margin;
-    hi = (*span)[1] + margin;
-  }
-  return {{line.x0 + lo * c, line.y0 + lo * s}, {line.x0 + hi * c, line.y0 + hi * s}};
-}
-
-/// The route's last line beyond the last waypoint, where WaypointRoute goes on along its
-/// bearing and the vessel keeps following it: from the last waypoint to the farthest the
-/// tracks got along it (x_e on the last segment), with the span_margin of the tracks' box
-/// projected onto it, as line_segment draws a line. Empty unless a track passed the normal
-/// through the last waypoint.
-Polyline last_leg_continued(const WaypointRoute& route, const TrackExtent& extent) {
-  const std::size_t last_index = route.segment_count() - 1;
-  const RouteSegment& last = route.segment(last_index);
-  const auto span = projected_span(last.start, last.cos_tangent, last.sin_tangent, extent.plane);
-  if (!span || extent.last_segment != static_cast<std::int64_t>(last_index) || !(extent.last_along_track > last.length))
-    return {};
-  const double to = extent.last_along_track + span_margin(*span);
-  return {last.end, {last.start[0] + to * last.cos_tangent, last.start[1] + to * last.sin_tangent}};
 }
 
 /// Widens `extent`'s reach with x_e = `along_track` [m] on `segment`: a higher segment
@@ -429,20 +332,6 @@ void add_reach(TrackExtent& extent, std::int64_t segment, double along_track) no
 
 }  // namespace
 
-void PlaneExtent::add(double x, double y) noexcept {
-  if (!std::isfinite(x) || !std::isfinite(y)) return;
-  min_x = std::min(min_x, x);
-  max_x = std::max(max_x, x);
-  min_y = std::min(min_y, y);
-  max_y = std::max(max_y, y);
-}
-
-void PlaneExtent::add(const PlaneExtent& other) noexcept {
-  if (other.empty()) return;
-  add(other.min_x, other.min_y);
-  add(other.max_x, other.max_y);
-}
-
 void TrackExtent::add(const Sample& sample) noexcept {
   plane.add(sample.vessel.x, sample.vessel.y);
   if (std::isfinite(sample.frame.along_track)) add_reach(*this, sample.segment, sample.frame.along_track);
@@ -455,18 +344,9 @@ void TrackExtent::add(const TrackExtent& other) noexcept {
 
 std::size_t route_figure_bytes(const PathParams& path) noexcept {
   constexpr std::size_t point_bytes = 48;  // two shortest doubles, a comma and a newline, rounded up
-  constexpr std::size_t circle = 181;
   constexpr std::size_t fixed = 16'384;    // the script around the data
-  std::size_t points = 2;
-  if (path.type == PathType::circle) points = circle;
-  if (path.type == PathType::waypoints) {
-    const std::size_t n = path.waypoints.points.size();
-    points = 2 * n;  // the waypoints, and the polyline's segment ends
-    if (path.waypoints.turn_radius > 0.0)
-      points += n + std::min(max_drawn_arc_points + n, n * circle);  // a line and an arc a corner
-    else if (path.waypoints.switch_radius > 0.0 && n <= max_drawn_switch_circles + 2)
-      points += n * circle;
-  }
+  const std::size_t points =
+      path.visit_type([&]<class P>(std::type_identity<P>) noexcept { return P::sketch_points(path.of<P>()); });
   return fixed + points * point_bytes;
 }
 
@@ -477,48 +357,15 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
   std::string s = preamble(figure.title, figure.name, data, base);
 
-  // The path's geometry: a waypoint route's from WaypointRoute's segments, the others from
-  // the scenario's path section.
+  // The path's geometry, as the path itself sketches it (guidance/path_sketch.hpp).
   const PathParams& path = figure.path;
-  std::vector<Polyline> path_lines, switch_circles;
-  Polyline waypoints, continued;
-  std::string path_title;
-  switch (path.type) {
-    case PathType::waypoints: {
-      const WaypointRoutePath& params = path.waypoints;
-      const WaypointRoute route(params);
-      path_lines.push_back(route_polyline(route));
-      continued = last_leg_continued(route, figure.extent);
-      waypoints = params.points;
-      path_title = "waypoint route";
-      if (params.turn_radius > 0.0) {
-        std::size_t arcs = 0;
-        for (std::size_t i = 0; i < route.segment_count(); ++i) arcs += route.is_arc(i) ? 1 : 0;
-        path_title += " with " + std::to_string(arcs) + " fillet arc" + (arcs == 1 ? "" : "s") + ", turn radius " +
-                      format_number(params.turn_radius) + " m";
-      } else if (params.switch_radius > 0.0) {
-        // The switch radius is unused with fillets (the arcs end where the legs are left), so
-        // its circles are drawn only without them, and only up to max_drawn_switch_circles:
-        // beyond, 181 points each would make the script hundreds of MB; the legend says so.
-        const std::size_t circles = params.points.size() - std::min<std::size_t>(params.points.size(), 2);
-        if (circles > max_drawn_switch_circles)
-          path_title += ", switch radius " + format_number(params.switch_radius) + " m (" + std::to_string(circles) +
-                        " switch circles not drawn: more than " + std::to_string(max_drawn_switch_circles) + ")";
-        else
-          for (std::size_t i = 1; i + 1 < params.points.size(); ++i)
-            switch_circles.push_back(circle_points(params.points[i], params.switch_radius));
-      }
-      break;
-    }
-    case PathType::circle:
-      path_lines.push_back(circle_points(path.circle.center, path.circle.radius));
-      path_title = "circle, R = " + format_number(path.circle.radius) + " m, " + std::string(to_string(path.circle.direction));
-      break;
-    default:
-      path_lines.push_back(line_segment(path.line, figure.extent.plane));
-      path_title = "track line";
-      break;
-  }
+  const PathSketch sketch =
+      path.visit_type([&]<class P>(std::type_identity<P>) { return P::sketch(path.of<P>(), figure.extent); });
+  const std::vector<Polyline>& path_lines = sketch.lines;
+  const std::vector<Polyline>& switch_circles = sketch.circles;
+  const Polyline& waypoints = sketch.waypoints;
+  const Polyline& continued = sketch.continued;
+  const std::string& path_title = sketch.title;
   s += "\n# The path (x north, y east [m]).\n" + data_block("path", path_lines);
   if (!continued.empty()) s += data_block("continued", {continued});
   if (!waypoints.empty()) s += data_block("waypoints", {waypoints});
@@ -536,7 +383,7 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   if (!continued.empty()) s += ", \\\n       $continued using 1:2 with lines ls 102 title 'last leg continued'";
   if (!switch_circles.empty())
     s += ", \\\n       $switch using 1:2 with lines ls 101 title " +
-         quote("switch circles, R_s = " + format_number(path.waypoints.switch_radius) + " m");
+         quote(sketch.circles_title);
   if (!waypoints.empty()) s += ", \\\n       $waypoints using 1:2 with points pt 7 ps 1.3 lc rgb '#000000' title 'waypoints'";
   const std::string x = std::to_string(column_of("x_m")), y = std::to_string(column_of("y_m"));
   for (std::size_t i = 0; i < figure.curves.size(); ++i)

@@ -2,24 +2,38 @@
 
 #include <string>
 
-#include "trackline/plant/nomoto.hpp"
-
 namespace trackline {
 
 void VesselParams::validate(const char* where) const {
   check_fields(*this, where);
-  nomoto.validate(where);
-  const std::string prefix(where);
-  mariner.validate((prefix + ".mariner").c_str());
-  container.validate((prefix + ".container").c_str());
+  Vessels::for_each([&]<class V>(std::type_identity<V>) {
+    const std::string key = FieldDoc(V::section).key.empty() ? std::string(where)
+                                                             : std::string(where) + "." + std::string(FieldDoc(V::section).key);
+    of<V>().validate(key.c_str());
+  });
 }
 
 StepBound VesselParams::step_bound() const noexcept {
-  switch (type) {
-    case VesselType::mariner: return Mariner::step_bound(mariner);
-    case VesselType::container: return Container::step_bound(container);
-    default: return Nomoto::step_bound(nomoto);
-  }
+  return visit_type([&]<class V>(std::type_identity<V>) { return V::step_bound(of<V>()); });
+}
+
+double VesselParams::start_speed() const {
+  return visit_type([&]<class V>(std::type_identity<V>) { return V::start_speed(of<V>()); });
+}
+
+std::optional<NomotoParams> VesselParams::design_model() const noexcept {
+  return visit_type([&]<class V>(std::type_identity<V>) -> std::optional<NomotoParams> {
+    if constexpr (VesselWithDesignModel<V>)
+      return V::design_model(of<V>());
+    else
+      return std::nullopt;
+  });
+}
+
+AnyVessel make_vessel(const VesselParams& vessel) {
+  vessel.validate("vessel");
+  return vessel.visit_type(
+      [&]<class V>(std::type_identity<V>) { return AnyVessel(std::in_place_type<V>, vessel.of<V>()); });
 }
 
 }  // namespace trackline

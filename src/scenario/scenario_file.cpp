@@ -794,7 +794,9 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
   std::vector<std::string> taken;
   std::string values;
   std::size_t keys = 0;
-  const bool nomoto_vessel = scenario.vessel.type == VesselType::nomoto;
+  // The vessel's own Nomoto parameters, for a model that is one (VesselWithDesignModel).
+  const std::optional<NomotoParams> own_model = scenario.vessel.design_model();
+  const bool nomoto_vessel = own_model.has_value();
   scenario.controller_model_inherited = 0;
   for_each_field(scenario.controller.tlc.model, [&](const auto& field, NomotoParams& model) {
     if constexpr (field_kinds::is_a<field_t<decltype(field)>, NumberField>) {
@@ -804,8 +806,8 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
       taken.push_back(path);
       scenario.controller_model_inherited |= static_cast<std::uint8_t>(1u << index);
       if (!nomoto_vessel) return;
-      field.set(model, field.get(scenario.vessel.nomoto));
-      values += (values.empty() ? "" : ", ") + std::string(field.key) + '=' + format_number(field.get(scenario.vessel.nomoto));
+      field.set(model, field.get(*own_model));
+      values += (values.empty() ? "" : ", ") + std::string(field.key) + '=' + format_number(field.get(*own_model));
     }
   });
   scenario.controller_model_from_vessel = taken.size() == keys;

@@ -62,8 +62,12 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
         [&](double fraction, const typename V::State& s) {
           const EnvironmentSample& e = fraction == 0.0 ? env.start : fraction < 1.0 ? env.middle : env.end;
           const double applied = limits.apply(command, start_rudder, fraction == 0.0 ? 0.0 : fraction * h);
-          return vessel.derivative(s, vessel.pose(s, e), fraction == 0.0 ? start_rudder : applied, e,
-                                   t + fraction * h);
+          const double delta = fraction == 0.0 ? start_rudder : applied;
+          // A model that takes the pose computes its trigonometry once (VesselTakesPose).
+          if constexpr (VesselTakesPose<V>)
+            return vessel.derivative(s, vessel.pose(s, e), delta, e, t + fraction * h);
+          else
+            return vessel.derivative(s, delta, e, t + fraction * h);
         },
         state, h);
     sea.advance();

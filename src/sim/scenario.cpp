@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "trackline/core/error.hpp"
@@ -30,48 +31,23 @@ std::string format_short(double value) {
   return std::string(buffer, result.ptr);
 }
 
-/// The vessel's speed at the start [m/s]: the Nomoto model's U_n, the Mariner's speed, the
-/// container's start speed or the steady speed of its shaft.
-double start_speed(const VesselParams& vessel) {
-  switch (vessel.type) {
-    case VesselType::mariner: return vessel.mariner.speed;
-    case VesselType::container:
-      return vessel.container.start_speed > 0.0 ? vessel.container.start_speed
-                                                 : Container::steady_speed_of(vessel.container);
-    default: return vessel.nomoto.speed;
-  }
-}
-
 /// Far from the origin a step's increment U h falls below the coordinates' resolution
 /// |c| 2^-52: at 1e15 m the vessel never moved (and "converged" with ITAE 0), at 1e13 m the
 /// route's end was off by 1.5 %. The increment must be at least 2^20 units in the last place
 /// of the largest coordinate (U h >= |c| 2^-32), so that each step's rounding is below 1e-6
 /// of the step. The coordinates are those of the scenario: the start and the path's points.
 void validate_position_resolution(const Scenario& scenario) {
-  std::string key = "initial.x";
-  double largest = std::abs(scenario.initial.x);
-  const auto consider = [&](const std::string& name, double value) {
-    if (std::abs(value) > largest) {
-      largest = std::abs(value);
-      key = name;
-    }
-  };
-  consider("initial.y", scenario.initial.y);
+  FarthestCoordinate farthest;
+  farthest.consider("initial.x", scenario.initial.x);
+  farthest.consider("initial.y", scenario.initial.y);
   const PathParams& path = scenario.path;
-  switch (path.type) {
-    case PathType::waypoints:
-      for (std::size_t i = 0; i < path.waypoints.points.size(); ++i)
-        for (const double c : path.waypoints.points[i]) consider("path.points[" + std::to_string(i) + "]", c);
-      break;
-    case PathType::circle:
-      for (const double c : path.circle.center) consider("path.center", std::abs(c) + path.circle.radius);
-      break;
-    default:
-      consider("path.x0", path.line.x0);
-      consider("path.y0", path.line.y0);
-      break;
-  }
-  const double increment = start_speed(scenario.vessel) * scenario.simulation.step;
+  path.visit_type([&]<class P>(std::type_identity<P>) {
+    const FarthestCoordinate of_path = P::farthest_coordinate(path.of<P>());
+    farthest.consider("path." + of_path.key, of_path.magnitude);
+  });
+  const std::string& key = farthest.key.empty() ? std::string("initial.x") : farthest.key;
+  const double largest = farthest.magnitude;
+  const double increment = scenario.vessel.start_speed() * scenario.simulation.step;
   const double resolution = std::ldexp(largest, -52);
   if (!(increment >= std::ldexp(resolution, min_step_increment_ulps_log2)))
     throw_parameter_error(key, largest,
@@ -140,7 +116,7 @@ void SimulationParams::validate(const NomotoParams& vessel, const char* where) c
 void Scenario::validate(ScenarioUse use) const {
   vessel.validate("vessel");
   check_fields(initial, "initial");
-  if (use == ScenarioUse::closed_loop && vessel.type != VesselType::nomoto && controller_model_from_vessel)
+  if (use == ScenarioUse::closed_loop && !vessel.design_model() && controller_model_from_vessel)
     throw ParameterError("controller.model",
                          "is required when vessel.type is " + std::string(to_string(vessel.type)) +
                              ": the controllers' design model is a Nomoto model (K, T, alpha, speed), which this vessel "
@@ -149,11 +125,10 @@ void Scenario::validate(ScenarioUse use) const {
   environment.validate("environment");
   sensors.validate("sensors");
   path.validate("path");
-  if (path.type == PathType::circle && CirclePath(path.circle).too_close_to_centre(initial.x, initial.y))
-    throw ParameterError("initial.x",
-                         "the start (" + format_number(initial.x) + ", " + format_number(initial.y) +
-                             ") is within 1 % of path.radius of the circle's centre, where the path frame is undefined "
-                             "(model.md M27)");
+  path.visit_type([&]<class P>(std::type_identity<P>) {
+    if constexpr (requires { P::validate_start(path.of<P>(), initial.x, initial.y, "initial.x"); })
+      P::validate_start(path.of<P>(), initial.x, initial.y, "initial.x");
+  });
   rudder.validate("rudder");
   controller.validate("controller");
   metrics.validate("metrics");
@@ -224,7 +199,8 @@ void Scenario::validate_resolution() const {
 
 ControllerParams Scenario::resolved_controller() const {
   ControllerParams params = controller;
-  if (controller_model_from_vessel) params.tlc.model = vessel.nomoto;
+  if (controller_model_from_vessel)
+    if (const std::optional<NomotoParams> own = vessel.design_model()) params.tlc.model = *own;
   return params;
 }
 
@@ -236,44 +212,14 @@ std::int64_t Scenario::record_every() const noexcept {
   return std::max<std::int64_t>(std::llround(n), 1);
 }
 
-Plant<> make_plant(const Scenario& scenario) {
-  if (scenario.path.type != PathType::line)
-    throw ParameterError("path.type", "make_plant(scenario) builds a line's plant; this path is " +
-                                          std::string(to_string(scenario.path.type)) + " (use make_path)");
-  return make_plant(scenario, StraightLine(scenario.path.line));
-}
-
-AnyVessel make_vessel(const VesselParams& vessel) {
-  vessel.validate("vessel");
-  switch (vessel.type) {
-    case VesselType::mariner: return Mariner(vessel.mariner);
-    case VesselType::container: return Container(vessel.container);
-    default: return Nomoto(vessel.nomoto);
-  }
-}
-
 RunResult simulate(const Scenario& scenario, SampleSink record, std::int64_t record_every) {
   scenario.validate();
-  const RunResult result = std::visit(
-      [&](const auto& vessel) -> RunResult {
-        using V = std::remove_cvref_t<decltype(vessel)>;
-        if constexpr (std::is_same_v<V, Nomoto>) return detail::simulate_nomoto(scenario, vessel, record, record_every);
-        if constexpr (std::is_same_v<V, Mariner>) return detail::simulate_mariner(scenario, vessel, record, record_every);
-        if constexpr (std::is_same_v<V, Container>)
-          return detail::simulate_container(scenario, vessel, record, record_every);
-      },
-      make_vessel(scenario.vessel));
+  // One compilation unit per registered vessel (src/sim/simulate_vessel.hpp).
+  const RunResult result = scenario.vessel.visit_type([&]<class V>(std::type_identity<V>) {
+    return detail::simulate_vessel<Vessels::index_of<V>()>(scenario, record, record_every);
+  });
   if (result.stopped) throw RunStopped();
   return result;
-}
-
-AnyPath make_path(const PathParams& path) {
-  path.validate("path");
-  switch (path.type) {
-    case PathType::waypoints: return WaypointRoute(path.waypoints);
-    case PathType::circle: return CirclePath(path.circle);
-    default: return StraightLine(path.line);
-  }
 }
 
 }  // namespace trackline

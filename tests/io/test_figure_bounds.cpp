@@ -14,10 +14,10 @@ namespace {
 /// A zig-zag of `n` waypoints 200 m apart.
 PathParams zigzag(std::size_t n, double switch_radius, double turn_radius) {
   PathParams path;
-  path.type = PathType::waypoints;
-  for (std::size_t i = 0; i < n; ++i) path.waypoints.points.push_back({200.0 * i, 200.0 * (i % 2)});
-  path.waypoints.switch_radius = switch_radius;
-  path.waypoints.turn_radius = turn_radius;
+  path.type = trackline::path_type_of<trackline::WaypointRoute>;
+  for (std::size_t i = 0; i < n; ++i) path.of<trackline::WaypointRoute>().points.push_back({200.0 * i, 200.0 * (i % 2)});
+  path.of<trackline::WaypointRoute>().switch_radius = switch_radius;
+  path.of<trackline::WaypointRoute>().turn_radius = turn_radius;
   return path;
 }
 
@@ -50,8 +50,8 @@ TEST(FigureBounds, TheEstimateBoundsEveryShapeOfPath) {
     EXPECT_LE(script_of(path).size(), route_figure_bytes(path));
   }
   PathParams circle;
-  circle.type = PathType::circle;
-  circle.circle.radius = 100.0;
+  circle.type = trackline::path_type_of<trackline::CirclePath>;
+  circle.of<trackline::CirclePath>().radius = 100.0;
   EXPECT_LE(script_of(circle).size(), route_figure_bytes(circle));
 }
 

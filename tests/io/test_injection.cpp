@@ -217,9 +217,9 @@ std::vector<std::string> scripts_with(const std::string& text) {
   scripts.push_back(
       gnuplot_script(PaperFigure{"figure4", text, {{text, data}, {"b", data}}, 100.0, 50.0, 50.0, 1}, dir));
   PathParams path;
-  path.type = PathType::waypoints;
-  path.waypoints.points = {{0, 0}, {600, 0}, {600, 150}};
-  path.waypoints.switch_radius = 20.0;
+  path.type = trackline::path_type_of<trackline::WaypointRoute>;
+  path.of<trackline::WaypointRoute>().points = {{0, 0}, {600, 0}, {600, 150}};
+  path.of<trackline::WaypointRoute>().switch_radius = 20.0;
   scripts.push_back(gnuplot_route_script(RouteFigure{"route", text, {{text, data}}, path, {}, 1}, dir));
   scripts.push_back(gnuplot_signals_script(SignalsFigure{"signals", text, {{text, data}}, 100.0, 1}, dir));
   TurningCircleFigure circle;

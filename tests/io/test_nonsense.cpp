@@ -82,12 +82,12 @@ TEST(Nonsense, ARouteAdvancesThroughEveryLegItsStepPasses) {
   sparse.simulation.step = 0.01;
   sparse.simulation.duration = 40.0;
   sparse.initial = {0.0, 0.0, 0.0, 0.0};
-  sparse.path.type = PathType::waypoints;
-  sparse.path.waypoints.points = {{0.0, 0.0}, {20.0, 0.0}, {20.0, 1000.0}};
+  sparse.path.type = trackline::path_type_of<trackline::WaypointRoute>;
+  sparse.path.of<trackline::WaypointRoute>().points = {{0.0, 0.0}, {20.0, 0.0}, {20.0, 1000.0}};
   Scenario dense = sparse;
-  dense.path.waypoints.points.clear();
-  for (int i = 0; i <= 20000; ++i) dense.path.waypoints.points.push_back({0.001 * i, 0.0});
-  dense.path.waypoints.points.push_back({20.0, 1000.0});
+  dense.path.of<trackline::WaypointRoute>().points.clear();
+  for (int i = 0; i <= 20000; ++i) dense.path.of<trackline::WaypointRoute>().points.push_back({0.001 * i, 0.0});
+  dense.path.of<trackline::WaypointRoute>().points.push_back({20.0, 1000.0});
   RunResult sparse_result, dense_result;
   const double sparse_overshoot = overshoot(sparse, 20.0, &sparse_result);
   const double dense_overshoot = overshoot(dense, 20.0, &dense_result);

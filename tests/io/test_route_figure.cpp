@@ -27,10 +27,10 @@ using Point = std::array<double, 2>;
 /// The lawn-mower of scenarios/route-lawn-mower*.yaml.
 PathParams lawn_mower(double turn_radius, double switch_radius) {
   PathParams path;
-  path.type = PathType::waypoints;
-  path.waypoints.points = {{0, 0}, {600, 0}, {600, 150}, {0, 150}, {0, 300}, {600, 300}};
-  path.waypoints.turn_radius = turn_radius;
-  path.waypoints.switch_radius = switch_radius;
+  path.type = trackline::path_type_of<trackline::WaypointRoute>;
+  path.of<trackline::WaypointRoute>().points = {{0, 0}, {600, 0}, {600, 150}, {0, 150}, {0, 300}, {600, 300}};
+  path.of<trackline::WaypointRoute>().turn_radius = turn_radius;
+  path.of<trackline::WaypointRoute>().switch_radius = switch_radius;
   return path;
 }
 
@@ -89,14 +89,14 @@ double distance_to(const RouteSegment& s, const Point& p) {
 
 TEST(RouteFigure, FilletsAreDrawnAsTheRouteFollowsThem) {
   const PathParams path = lawn_mower(40.0, 0.0);
-  const WaypointRoute route(path.waypoints);
+  const WaypointRoute route(path.of<trackline::WaypointRoute>());
   const std::string script = script_of(path);
   const std::vector<Point> drawn = block(script, "path");
   // The first start, then each segment's end: 5 lines, and 4 arcs of 90 degrees in 45 chords
   // (44 points inside each).
   ASSERT_EQ(drawn.size(), 1u + 5u + 4u * 45u);
-  EXPECT_EQ(drawn.front(), path.waypoints.points.front());
-  EXPECT_EQ(drawn.back(), path.waypoints.points.back());
+  EXPECT_EQ(drawn.front(), path.of<trackline::WaypointRoute>().points.front());
+  EXPECT_EQ(drawn.back(), path.of<trackline::WaypointRoute>().points.back());
   EXPECT_NE(script.find("waypoint route with 4 fillet arcs, turn radius 40 m"), std::string::npos);
   // Every point lies on the path followed, and no corner point is drawn: each inner
   // waypoint is 40 (sqrt 2 - 1) m = 16.6 m off its fillet.
@@ -105,8 +105,8 @@ TEST(RouteFigure, FilletsAreDrawnAsTheRouteFollowsThem) {
     for (std::size_t i = 0; i < route.segment_count(); ++i) nearest = std::min(nearest, distance_to(route.segment(i), p));
     EXPECT_LT(nearest, 1e-9) << "(" << p[0] << ", " << p[1] << ")";
   }
-  for (std::size_t i = 1; i + 1 < path.waypoints.points.size(); ++i)
-    EXPECT_EQ(std::count(drawn.begin(), drawn.end(), path.waypoints.points[i]), 0) << "waypoint " << i;
+  for (std::size_t i = 1; i + 1 < path.of<trackline::WaypointRoute>().points.size(); ++i)
+    EXPECT_EQ(std::count(drawn.begin(), drawn.end(), path.of<trackline::WaypointRoute>().points[i]), 0) << "waypoint " << i;
   // Neighbouring points on one arc are at most 2 degrees apart (seen from its centre).
   std::size_t chords = 0;
   for (std::size_t i = 0; i < route.segment_count(); ++i) {
@@ -126,14 +126,14 @@ TEST(RouteFigure, FilletsAreDrawnAsTheRouteFollowsThem) {
   }
   EXPECT_EQ(chords, 4u * 45u);
   // Waypoints stay markers.
-  EXPECT_EQ(block(script, "waypoints"), path.waypoints.points);
+  EXPECT_EQ(block(script, "waypoints"), path.of<trackline::WaypointRoute>().points);
 }
 
 TEST(RouteFigure, WithoutFilletsThePathIsThePolylineThroughTheWaypoints) {
   const PathParams path = lawn_mower(0.0, 30.0);
   const std::string script = script_of(path);
-  EXPECT_EQ(block(script, "path"), path.waypoints.points);
-  EXPECT_EQ(block(script, "waypoints"), path.waypoints.points);
+  EXPECT_EQ(block(script, "path"), path.of<trackline::WaypointRoute>().points);
+  EXPECT_EQ(block(script, "waypoints"), path.of<trackline::WaypointRoute>().points);
   // A circle of 181 points about each of the 4 inner waypoints.
   EXPECT_EQ(block(script, "switch").size(), 4u * 181u);
   EXPECT_NE(script.find("switch circles, R_s = 30 m"), std::string::npos);
@@ -152,24 +152,24 @@ TEST(RouteFigure, TheLastLegGoesOnAsFarAsTheTracksWent) {
   for (const double turn_radius : {0.0, 40.0}) {
     SCOPED_TRACE(turn_radius);
     const PathParams path = lawn_mower(turn_radius, turn_radius > 0.0 ? 0.0 : 30.0);
-    const WaypointRoute route(path.waypoints);
+    const WaypointRoute route(path.of<trackline::WaypointRoute>());
     const std::string script = script_of(path, lawn_mower_tracks(route, 2050.0));
     const std::vector<Point> continued = block(script, "continued");
     // From the last waypoint along y = 300 m past the tracks' farthest point by the figure's
     // margin, as a line path is drawn: 5 % of the box's 2050 m along the leg.
     ASSERT_EQ(continued.size(), 2u);
-    EXPECT_EQ(continued.front(), path.waypoints.points.back());
+    EXPECT_EQ(continued.front(), path.of<trackline::WaypointRoute>().points.back());
     EXPECT_DOUBLE_EQ(continued.back()[0], 2050.0 + 0.05 * 2050.0);
     EXPECT_EQ(continued.back()[1], 300.0);
     EXPECT_NE(script.find("$continued using 1:2 with lines ls 102 title 'last leg continued'"), std::string::npos);
     // The route itself still ends at the last waypoint.
-    EXPECT_EQ(block(script, "path").back(), path.waypoints.points.back());
+    EXPECT_EQ(block(script, "path").back(), path.of<trackline::WaypointRoute>().points.back());
   }
 }
 
 TEST(RouteFigure, NoContinuationUnlessATrackPassedTheLastWaypoint) {
   const PathParams path = lawn_mower(0.0, 30.0);
-  const WaypointRoute route(path.waypoints);
+  const WaypointRoute route(path.of<trackline::WaypointRoute>());
   TrackExtent short_of_it = lawn_mower_tracks(route, 590.0);
   // The box reaches past x = 600 m (the corners' overshoot), but no track on the last leg did.
   TrackExtent on_an_earlier_leg = lawn_mower_tracks(route, 2050.0);

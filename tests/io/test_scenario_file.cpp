@@ -40,18 +40,18 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   };
   if (compare_name && a.name != b.name) out.push_back("name");
   if (a.vessel.type != b.vessel.type) out.push_back("vessel.type");
-  nomoto("vessel", a.vessel.nomoto, b.vessel.nomoto);
-  num("vessel.mariner.speed", a.vessel.mariner.speed, b.vessel.mariner.speed);
-  num("vessel.mariner.max_rudder", a.vessel.mariner.max_rudder, b.vessel.mariner.max_rudder);
-  num("vessel.mariner.max_rudder_rate", a.vessel.mariner.max_rudder_rate, b.vessel.mariner.max_rudder_rate);
-  num("vessel.mariner.rudder_time_constant", a.vessel.mariner.rudder_time_constant,
-      b.vessel.mariner.rudder_time_constant);
-  num("vessel.container.shaft_speed", a.vessel.container.shaft_speed, b.vessel.container.shaft_speed);
-  num("vessel.container.max_rudder", a.vessel.container.max_rudder, b.vessel.container.max_rudder);
-  num("vessel.container.max_rudder_rate", a.vessel.container.max_rudder_rate, b.vessel.container.max_rudder_rate);
-  num("vessel.container.rudder_time_constant", a.vessel.container.rudder_time_constant,
-      b.vessel.container.rudder_time_constant);
-  num("vessel.container.start_speed", a.vessel.container.start_speed, b.vessel.container.start_speed);
+  nomoto("vessel", a.vessel.of<trackline::Nomoto>(), b.vessel.of<trackline::Nomoto>());
+  num("vessel.mariner.speed", a.vessel.of<trackline::Mariner>().speed, b.vessel.of<trackline::Mariner>().speed);
+  num("vessel.mariner.max_rudder", a.vessel.of<trackline::Mariner>().max_rudder, b.vessel.of<trackline::Mariner>().max_rudder);
+  num("vessel.mariner.max_rudder_rate", a.vessel.of<trackline::Mariner>().max_rudder_rate, b.vessel.of<trackline::Mariner>().max_rudder_rate);
+  num("vessel.mariner.rudder_time_constant", a.vessel.of<trackline::Mariner>().rudder_time_constant,
+      b.vessel.of<trackline::Mariner>().rudder_time_constant);
+  num("vessel.container.shaft_speed", a.vessel.of<trackline::Container>().shaft_speed, b.vessel.of<trackline::Container>().shaft_speed);
+  num("vessel.container.max_rudder", a.vessel.of<trackline::Container>().max_rudder, b.vessel.of<trackline::Container>().max_rudder);
+  num("vessel.container.max_rudder_rate", a.vessel.of<trackline::Container>().max_rudder_rate, b.vessel.of<trackline::Container>().max_rudder_rate);
+  num("vessel.container.rudder_time_constant", a.vessel.of<trackline::Container>().rudder_time_constant,
+      b.vessel.of<trackline::Container>().rudder_time_constant);
+  num("vessel.container.start_speed", a.vessel.of<trackline::Container>().start_speed, b.vessel.of<trackline::Container>().start_speed);
   num("initial.x", a.initial.x, b.initial.x);
   num("initial.y", a.initial.y, b.initial.y);
   num("initial.psi", a.initial.psi, b.initial.psi);
@@ -89,9 +89,9 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("sensors.noise.heading", na.heading, nb.heading);
   num("sensors.noise.yaw_rate", na.yaw_rate, nb.yaw_rate);
   num("sensors.noise.seed", na.seed, nb.seed);
-  num("path.x0", a.path.line.x0, b.path.line.x0);
-  num("path.y0", a.path.line.y0, b.path.line.y0);
-  num("path.course", a.path.line.course, b.path.line.course);
+  num("path.x0", a.path.of<trackline::StraightLine>().x0, b.path.of<trackline::StraightLine>().x0);
+  num("path.y0", a.path.of<trackline::StraightLine>().y0, b.path.of<trackline::StraightLine>().y0);
+  num("path.course", a.path.of<trackline::StraightLine>().course, b.path.of<trackline::StraightLine>().course);
   num("rudder.max_angle", a.rudder.max_angle, b.rudder.max_angle);
   num("rudder.max_rate", a.rudder.max_rate, b.rudder.max_rate);
   const ControllerParams& ca = a.controller;
@@ -135,16 +135,16 @@ std::string joined(const std::vector<std::string>& v) {
 Scenario everything_changed() {
   Scenario s;
   s.name = "odd: \"name\" # not a comment \\ tab\tnewline\nend";
-  s.vessel.nomoto = {-0.9, 0.4, 0.002, 6.5};
-  s.vessel.mariner = {7.0 + 1.0 / 3.0, 0.5, 0.1, 1.5};
-  s.vessel.container = {80.5, 0.2, 0.05, 2.0 / 3.0, 6.5};
+  s.vessel.of<trackline::Nomoto>() = {-0.9, 0.4, 0.002, 6.5};
+  s.vessel.of<trackline::Mariner>() = {7.0 + 1.0 / 3.0, 0.5, 0.1, 1.5};
+  s.vessel.of<trackline::Container>() = {80.5, 0.2, 0.05, 2.0 / 3.0, 6.5};
   s.initial = {-12.25, 0.1 + 0.2, -1.0 / 3.0, 1e-300};
   s.disturbance.constant = -0.05;
   s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
   s.environment.current = {0.5, -2.0 / 3.0, 0.05, 0.1, 120.0, 7.0};
   s.environment.waves = {2.5, 0.8, 0.07, -0.5, 0.01 + 0.02, 9007199254740992.0};
   s.sensors.noise = {0.3, 0.002, 1e-4, 11.0};
-  s.path.line = {10.0, -20.5, 0.7853981633974483};
+  s.path.of<trackline::StraightLine>() = {10.0, -20.5, 0.7853981633974483};
   s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
   s.controller.type = ControllerType::ndo_tlc;
   s.controller.tlc.model = {0.65, 0.35, 0.0, 5.5};
@@ -465,7 +465,7 @@ TEST(ScenarioFile, OverridesApplyAfterTheFile) {
   const Scenario s = parsed("vessel: {K: 0.5}\ncontroller: {type: tlc}\n",
                             {"vessel.K=0.8", "controller.type=ndo-tlc", "name=from the command line",
                              "simulation={duration: 100}", " output.interval = 0.5"});
-  EXPECT_EQ(s.vessel.nomoto.K, 0.8);
+  EXPECT_EQ(s.vessel.of<trackline::Nomoto>().K, 0.8);
   EXPECT_EQ(s.controller.type, ControllerType::ndo_tlc);
   EXPECT_EQ(s.name, "from the command line");
   EXPECT_EQ(s.simulation.duration, 100.0);
@@ -538,7 +538,7 @@ TEST(ScenarioFile, OmittedDesignModelEqualsTheVesselAfterOverrides) {
   EXPECT_TRUE(s.controller_model_from_vessel);
   EXPECT_EQ(s.controller.tlc.model.K, 0.8);
   EXPECT_EQ(s.controller.tlc.model.speed, 4.0);
-  EXPECT_EQ(s.controller.tlc.model.T, s.vessel.nomoto.T);
+  EXPECT_EQ(s.controller.tlc.model.T, s.vessel.of<trackline::Nomoto>().T);
   ASSERT_EQ(loaded.notes.size(), 1u);
   EXPECT_EQ(loaded.notes[0],
             "controller.model omitted: the design model equals the vessel (K=0.8, T=0.332, alpha=0.001, speed=4)");
@@ -614,7 +614,7 @@ TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
   Scenario from_vessel = everything_changed();
-  from_vessel.controller.tlc.model = from_vessel.vessel.nomoto;
+  from_vessel.controller.tlc.model = from_vessel.vessel.of<trackline::Nomoto>();
   from_vessel.controller_model_from_vessel = true;
   for (const Scenario& original : {everything_changed(), from_vessel, Scenario{}, paper::case_scenario(3, ControllerType::tlc)}) {
     for (const bool comments : {true, false}) {
@@ -744,7 +744,7 @@ TEST(ScenarioFile, ARouteHoldsAtMostTheDocumentedPoints) {
   // floor((scenario_max_values - 7) / 3) = 33,331, as docs/scenario-format.md states.
   constexpr std::size_t documented = 33'331;
   static_assert((scenario_max_values - 7) / 3 == documented);
-  EXPECT_EQ(parse_scenario(route_of(documented), "route.yaml").scenario.path.waypoints.points.size(), documented);
+  EXPECT_EQ(parse_scenario(route_of(documented), "route.yaml").scenario.path.of<trackline::WaypointRoute>().points.size(), documented);
   const ScenarioError e = error_of(route_of(documented + 1));
   EXPECT_NE(std::string(e.what()).find("more than 100000 values"), std::string::npos) << e.what();
 }

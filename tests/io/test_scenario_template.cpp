@@ -29,7 +29,7 @@ std::string every_field(Scenario s) {
 
 void expect_same(const LoadedScenario& built, const LoadedScenario& parsed) {
   EXPECT_EQ(every_field(built.scenario), every_field(parsed.scenario));
-  EXPECT_EQ(built.scenario.vessel.nomoto.K, parsed.scenario.vessel.nomoto.K);
+  EXPECT_EQ(built.scenario.vessel.of<trackline::Nomoto>().K, parsed.scenario.vessel.of<trackline::Nomoto>().K);
   EXPECT_EQ(built.scenario.controller.tlc.model.T, parsed.scenario.controller.tlc.model.T);
   EXPECT_EQ(built.scenario.controller.type, parsed.scenario.controller.type);
   EXPECT_EQ(built.notes, parsed.notes);
@@ -105,7 +105,7 @@ TEST(ScenarioTemplate, DrawnVesselKeysMoveAnOmittedDesignModelAsTheOverridesDo) 
     expect_same(built, parse());
     // controller.model.K drawn, T, alpha and speed still the vessel's.
     EXPECT_FALSE(built.scenario.controller_model_from_vessel);
-    EXPECT_EQ(built.scenario.controller.tlc.model.T, built.scenario.vessel.nomoto.T);
+    EXPECT_EQ(built.scenario.controller.tlc.model.T, built.scenario.vessel.of<trackline::Nomoto>().T);
     ASSERT_EQ(built.notes.size(), 1u);
     EXPECT_EQ(built.notes[0].rfind("controller.model.T, controller.model.alpha, controller.model.speed omitted", 0), 0u)
         << built.notes[0];
@@ -146,7 +146,7 @@ TEST(ScenarioTemplate, KeysAreCheckedOnceWithTheMessagesOfSet) {
   EXPECT_EQ(error_of([&] { return t.resolve(); }),
             error_of([] { return parse_scenario("controller: {type: tlc}\n", "t.yaml", {"vessel.K=-0.5"}); }));
   // A copy is independent of the template it came from.
-  EXPECT_EQ(base.resolve().scenario.vessel.nomoto.K, NomotoParams{}.K);
+  EXPECT_EQ(base.resolve().scenario.vessel.of<trackline::Nomoto>().K, NomotoParams{}.K);
   EXPECT_EQ(yaml_number(std::numeric_limits<double>::infinity()), ".inf");
   EXPECT_EQ(yaml_number(-std::numeric_limits<double>::infinity()), "-.inf");
   EXPECT_EQ(yaml_number(std::nan("")), ".nan");

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <string>
 
+#include "support/line_plant.hpp"
 #include "support/allocation_counter.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
@@ -85,7 +86,7 @@ TEST(LongRun, TenMillionStepsExactClockNoDriftNoAllocation) {
   sc.simulation.duration = static_cast<double>(kSteps) * kStep;
   sc.validate();
   ASSERT_EQ(sc.simulation.steps(), kSteps);
-  const trackline::Plant<> plant = trackline::make_plant(sc);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
   const trackline::Tlc controller(sc.resolved_controller().tlc);
 
   LongRunRecorder recorder{kStep};

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "support/registered_controllers.hpp"
 #include "support/sampled_loop.hpp"
 #include "support/test_support.hpp"
@@ -73,7 +74,7 @@ class ControllerContract : public ::testing::Test {
     trackline::Sampled<C> c = make();
     std::vector<Measurement> seq;
     const trackline::Scenario sc = scenario(3);
-    trackline::test::run_sampled(c, trackline::make_plant(sc), sc.initial, 0.01, steps,
+    trackline::test::run_sampled(c, trackline::test::line_plant(sc), sc.initial, 0.01, steps,
                                  [&](std::int64_t, const Measurement& m, const ControlOutput&, const auto&) { seq.push_back(m); });
     return seq;
   }
@@ -151,7 +152,7 @@ RunSummary run_from(const trackline::Scenario& sc) {
   RunSummary out;
   const double tail_start = 0.9 * sc.simulation.duration;
   out.result = trackline::simulate(
-      trackline::make_plant(sc), c, sc.initial, sc.simulation,
+      trackline::test::line_plant(sc), c, sc.initial, sc.simulation,
       [&](const trackline::Sample& s) {
         out.all_finite = out.all_finite && finite(s.control) && std::isfinite(s.rudder);
         if (s.time >= tail_start) out.tail_max_we = std::max(out.tail_max_we, std::abs(s.control.output_we));

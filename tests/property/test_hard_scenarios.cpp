@@ -80,7 +80,7 @@ TEST(HardScenario, HundredKilometreOffsetHeadsStraightForTheLine) {
     const Outcome o = run(s);
     SCOPED_TRACE(label(s));
     EXPECT_EQ(o.result.status, RunStatus::not_converged);
-    const double at_full_speed = s.vessel.nomoto.speed * s.simulation.duration;  // [m]
+    const double at_full_speed = s.vessel.of<trackline::Nomoto>().speed * s.simulation.duration;  // [m]
     EXPECT_LT(o.trace.final_y, 1e5 - 0.95 * at_full_speed);
     EXPECT_GT(o.trace.final_y, 1e5 - at_full_speed);
   }

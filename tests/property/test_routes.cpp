@@ -34,9 +34,9 @@ Scenario base(ControllerType type, int paper_case = 1) {
 // 20 m outside the circle's tangent point (y = -20), so it must converge onto the circle.
 Scenario on_circle(ControllerType type, int paper_case = 1) {
   Scenario s = base(type, paper_case);
-  s.path.type = PathType::circle;
-  s.path.circle.center = {0.0, 400.0};
-  s.path.circle.radius = 400.0;
+  s.path.type = trackline::path_type_of<trackline::CirclePath>;
+  s.path.of<trackline::CirclePath>().center = {0.0, 400.0};
+  s.path.of<trackline::CirclePath>().radius = 400.0;
   s.initial = {0.0, -20.0, 0.0, 0.0};
   s.simulation.duration = 600.0;
   return s;
@@ -45,10 +45,10 @@ Scenario on_circle(ControllerType type, int paper_case = 1) {
 // A lawn-mower survey: 600 m legs 150 m apart, joined by fillets when `turn_radius` > 0.
 Scenario lawn_mower(ControllerType type, double turn_radius, int paper_case = 1) {
   Scenario s = base(type, paper_case);
-  s.path.type = PathType::waypoints;
-  s.path.waypoints.points = {{0, 0}, {600, 0}, {600, 150}, {0, 150}, {0, 300}, {600, 300}};
-  s.path.waypoints.switch_radius = 30.0;
-  s.path.waypoints.turn_radius = turn_radius;
+  s.path.type = trackline::path_type_of<trackline::WaypointRoute>;
+  s.path.of<trackline::WaypointRoute>().points = {{0, 0}, {600, 0}, {600, 150}, {0, 150}, {0, 300}, {600, 300}};
+  s.path.of<trackline::WaypointRoute>().switch_radius = 30.0;
+  s.path.of<trackline::WaypointRoute>().turn_radius = turn_radius;
   s.initial = {0.0, 40.0, 0.0, 0.0};
   s.simulation.duration = 700.0;
   return s;
@@ -109,7 +109,7 @@ TEST(Routes, MovingTheWholeScenarioLeavesTheMetricsUnchanged) {
   for_each_controller_type([&](ControllerType type) {
     const Scenario a = lawn_mower(type, 40.0, 3);
     Scenario b = a;
-    for (auto& p : b.path.waypoints.points) p = move(p);
+    for (auto& p : b.path.of<trackline::WaypointRoute>().points) p = move(p);
     const auto start = move({a.initial.x, a.initial.y});
     b.initial = {start[0], start[1], a.initial.psi + angle, a.initial.r};
     const RunResult ra = trackline::simulate(a);
@@ -135,12 +135,12 @@ TEST(Routes, MirroredCircleLeavesTheMetricsUnchanged) {
   for_each_controller_type([](ControllerType type) {
     SCOPED_TRACE(std::string(trackline::to_string(type)));
     Scenario a = on_circle(type, 3);
-    ASSERT_EQ(a.path.circle.direction, trackline::CircleDirection::ccw);
+    ASSERT_EQ(a.path.of<trackline::CirclePath>().direction, trackline::CircleDirection::ccw);
     a.disturbance.constant = 0.05;         // a constant part too, so both kinds flip
     a.initial = {30.0, -20.0, 0.3, -0.02};  // off the tangent and turning: every state moves
     Scenario b = a;
-    const double cy = a.path.circle.center[1];
-    b.path.circle.direction = trackline::CircleDirection::cw;
+    const double cy = a.path.of<trackline::CirclePath>().center[1];
+    b.path.of<trackline::CirclePath>().direction = trackline::CircleDirection::cw;
     b.initial = {a.initial.x, 2.0 * cy - a.initial.y, -a.initial.psi, -a.initial.r};
     b.disturbance.constant = -a.disturbance.constant;
     for (trackline::SineComponent& sine : b.disturbance.sines) sine.amplitude = -sine.amplitude;
@@ -159,11 +159,11 @@ TEST(Routes, MirroredCircleLeavesTheMetricsUnchanged) {
 TEST(Routes, TwoPointRouteIsTheLineBitForBit) {
   for_each_controller_type([](ControllerType type) {
     Scenario line = base(type, 3);
-    line.path.line = {100.0, -50.0, std::atan2(3000.0, 4000.0)};
+    line.path.of<trackline::StraightLine>() = {100.0, -50.0, std::atan2(3000.0, 4000.0)};
     line.initial = {100.0, 250.0, 0.0, 0.0};
     Scenario route = line;
-    route.path.type = PathType::waypoints;
-    route.path.waypoints.points = {{100.0, -50.0}, {100.0 + 4000.0, -50.0 + 3000.0}};  // 5 km: never passed
+    route.path.type = trackline::path_type_of<trackline::WaypointRoute>;
+    route.path.of<trackline::WaypointRoute>().points = {{100.0, -50.0}, {100.0 + 4000.0, -50.0 + 3000.0}};  // 5 km: never passed
     const RunResult a = trackline::simulate(line);
     const RunResult b = trackline::simulate(route);
     SCOPED_TRACE(std::string(trackline::to_string(type)));

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "support/line_plant.hpp"
 #include "support/sampled_loop.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
@@ -19,7 +20,7 @@ using trackline::ControllerType;
 template <class C>
 trackline::test::SampledRun sampled(const trackline::Scenario& sc, double dt) {
   trackline::Sampled<C> c(trackline::make_controller_of<C>(sc.controller));
-  return trackline::test::run_sampled(c, trackline::make_plant(sc), sc.initial, dt, std::llround(sc.simulation.duration / dt));
+  return trackline::test::run_sampled(c, trackline::test::line_plant(sc), sc.initial, dt, std::llround(sc.simulation.duration / dt));
 }
 
 // Case 1 at dt = 0.01 s: the sampled loop converges (|y(520)| ~ 1 mm, w_e at round-off) and
@@ -78,7 +79,7 @@ void expect_sampled_estimate_converges(ControllerType type) {
   sc.disturbance.constant = 0.1;
   trackline::Sampled<C> c(trackline::make_controller_of<C>(sc.controller));
   double last = 0.0;
-  const auto run = trackline::test::run_sampled(c, trackline::make_plant(sc), sc.initial, 0.01, 52000,
+  const auto run = trackline::test::run_sampled(c, trackline::test::line_plant(sc), sc.initial, 0.01, 52000,
                                                 [&](std::int64_t, const trackline::Measurement&,
                                                     const trackline::ControlOutput& o, const auto&) { last = o.disturbance_estimate; });
   ASSERT_TRUE(run.finite);

@@ -19,7 +19,7 @@ constexpr double degree = std::numbers::pi / 180.0;
 
 trackline::ManoeuvreResult mariner_trial(trackline::ManoeuvreType type, double rudder_deg, double duration) {
   trackline::Scenario s;
-  s.vessel.type = trackline::VesselType::mariner;
+  s.vessel.type = trackline::vessel_type_of<trackline::Mariner>;
   s.initial = {0.0, 0.0, 0.0, 0.0};
   s.simulation.step = 0.01;
   trackline::ManoeuvreParams p;
@@ -65,8 +65,8 @@ TEST(MssManoeuvres, MarinerZigzag20) {
 // n_c = 70 rpm, the rudder 10 deg (its limit), against container.m under the same loop.
 trackline::ManoeuvreResult container_trial(trackline::ManoeuvreType type, double duration) {
   trackline::Scenario s;
-  s.vessel.type = trackline::VesselType::container;
-  s.vessel.container.start_speed = 7.0;
+  s.vessel.type = trackline::vessel_type_of<trackline::Container>;
+  s.vessel.of<trackline::Container>().start_speed = 7.0;
   s.initial = {0.0, 0.0, 0.0, 0.0};
   s.simulation.step = 0.01;
   trackline::ManoeuvreParams p;

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/line_plant.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
@@ -27,7 +28,7 @@ struct SampledRun {
 /// Runs `controller` (a Sampled<C>, reset first) in sampled mode for `steps` periods of `dt` on `plant`
 /// from `initial`. `each(n, measurement, output, controller)` is called after every update.
 template <class C, class Each>
-SampledRun run_sampled(C& controller, const Plant<>& plant, const VesselState& initial, double dt, std::int64_t steps,
+SampledRun run_sampled(C& controller, const trackline::test::LinePlant& plant, const VesselState& initial, double dt, std::int64_t steps,
                        Each&& each) {
   using State5 = std::array<double, 5>;  // x, y, psi, r, ITAE of w_e
   // w_e scored as the runner scores it: from the vessel and the path, with the metrics' k_m.
@@ -69,7 +70,7 @@ SampledRun run_sampled(C& controller, const Plant<>& plant, const VesselState& i
 }
 
 template <class C>
-SampledRun run_sampled(C& controller, const Plant<>& plant, const VesselState& initial, double dt, std::int64_t steps) {
+SampledRun run_sampled(C& controller, const trackline::test::LinePlant& plant, const VesselState& initial, double dt, std::int64_t steps) {
   return run_sampled(controller, plant, initial, dt, steps, [](auto&&...) {});
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "support/line_plant.hpp"
 #include "support/allocation_counter.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
@@ -16,7 +17,7 @@ using trackline::ControllerType;
 
 template <class C>
 long allocations_in_simulate(const trackline::Scenario& sc, const C& controller) {
-  const trackline::Plant<> plant = trackline::make_plant(sc);  // setup: copies the sine list
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);  // setup: copies the sine list
   const long before = trackline::test::allocations();
   const trackline::RunResult r = trackline::simulate(plant, controller, sc.initial, sc.simulation);
   const long after = trackline::test::allocations();

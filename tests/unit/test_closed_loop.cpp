@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/runner.hpp"
@@ -28,7 +29,7 @@ constexpr double kGain = 0.005;  // k [1/m]
 // they are outputs, not feedback) by central differences of step 1e-6 about x = y = psi =
 // r = 0, the controller latched there (SOLD at 0), eta = 0, t = 0.
 template <class C>
-Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::Plant<>& plant) {
+Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::test::LinePlant& plant) {
   using Loop = ClosedLoop<trackline::Nomoto, trackline::StraightLine, C>;
   const Loop loop = trackline::make_closed_loop(plant, plant.path, controller);
   const typename Loop::State x0 = loop.initial(trackline::VesselState{}, trackline::EnvironmentSample{});
@@ -93,7 +94,7 @@ const Complex kErrorPole(-0.7 * 3.0, 3.0 * std::sqrt(1.0 - 0.49));
 TEST(ClosedLoopEigenvalues, Tlc) {
   const trackline::Scenario sc = trackline::paper::case_scenario(1, ControllerType::tlc);
   const trackline::Tlc c(sc.controller.tlc);
-  std::vector<Complex> ev = eigenvalues(closed_loop_jacobian(c, trackline::make_plant(sc)));
+  std::vector<Complex> ev = eigenvalues(closed_loop_jacobian(c, trackline::test::line_plant(sc)));
   print_spectrum("TLC", ev);
   ASSERT_EQ(ev.size(), 6u);
   EXPECT_LT(take_nearest(ev, kErrorPole), 1e-7);
@@ -107,7 +108,7 @@ TEST(ClosedLoopEigenvalues, Tlc) {
 TEST(ClosedLoopEigenvalues, NdoTlcAddsTheObserverPole) {
   const trackline::Scenario sc = trackline::paper::case_scenario(1, ControllerType::ndo_tlc);
   const trackline::NdoTlc c(trackline::NdoTlcParams{sc.controller.tlc, sc.controller.ndo});
-  std::vector<Complex> ev = eigenvalues(closed_loop_jacobian(c, trackline::make_plant(sc)));
+  std::vector<Complex> ev = eigenvalues(closed_loop_jacobian(c, trackline::test::line_plant(sc)));
   print_spectrum("NDO-TLC", ev);
   ASSERT_EQ(ev.size(), 7u);
   EXPECT_LT(take_nearest(ev, kErrorPole), 1e-7);
@@ -131,7 +132,7 @@ TEST(ClosedLoopEigenvalues, NdoTlcAddsTheObserverPole) {
 TEST(ClosedLoopEigenvalues, FdoTlcMatchesTheReducedLinearModel) {
   const trackline::Scenario sc = trackline::paper::case_scenario(1, ControllerType::fdo_tlc);
   const trackline::FdoTlc c(trackline::FdoTlcParams{sc.controller.tlc, sc.controller.fdo});
-  std::vector<Complex> ev = eigenvalues(closed_loop_jacobian(c, trackline::make_plant(sc)));
+  std::vector<Complex> ev = eigenvalues(closed_loop_jacobian(c, trackline::test::line_plant(sc)));
   print_spectrum("FDO-TLC", ev);
   ASSERT_EQ(ev.size(), 57u);
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 
+#include "support/line_plant.hpp"
 #include "trackline/control/controller.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/paper/qiu2018.hpp"
@@ -44,7 +45,7 @@ template <class C, class Faulty>
 double run(C controller, Faulty&& faulty, int which, double bad, double seconds) {
   Scenario s = paper::case_scenario(2, ControllerType::fdo_tlc);
   s.rudder = RudderLimits{35.0 * std::numbers::pi / 180.0, 10.0 * std::numbers::pi / 180.0};
-  const Plant<> plant = make_plant(s);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(s);
   const double dt = 0.01;
   VesselState x = s.initial;
   double last_valid_rudder = 0.0;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "support/sampled_loop.hpp"
 #include "support/test_support.hpp"
 #include "trackline/control/fdo_tlc.hpp"
@@ -46,7 +47,7 @@ TEST(FdoProjection, ThetaNeverLeavesTheBallInSampledMode) {
   const double bound = 0.05;
   const trackline::Scenario sc = small_bound_case3(bound);
   trackline::Sampled<FdoTlc> fdo(FdoTlcParams{sc.controller.tlc, sc.controller.fdo});
-  const trackline::Plant<> plant = trackline::make_plant(sc);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
   double worst = 0.0;
   std::int64_t at_bound = 0;
   const auto run = trackline::test::run_sampled(fdo, plant, sc.initial, 0.01, 52000, [&](std::int64_t, const Measurement&,
@@ -73,7 +74,7 @@ TEST(FdoProjection, EstimateBoundedInContinuousMode) {
   const trackline::FuzzyBasis basis(sc.controller.fdo.fuzzy);
   double worst_ratio = 0.0;
   const auto result = trackline::simulate(
-      trackline::make_plant(sc), fdo, sc.initial, sc.simulation,
+      trackline::test::line_plant(sc), fdo, sc.initial, sc.simulation,
       [&](const trackline::Sample& s) {
         double n2 = 0.0;
         for (double e : basis(s.control.output_we, s.measurement.yaw_rate)) n2 += e * e;

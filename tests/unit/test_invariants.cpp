@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "support/line_plant.hpp"
 #include "support/invariant_checks.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/invariants.hpp"
@@ -125,8 +126,8 @@ struct NanAfterHalfSecond {
 TEST(InvariantHarnessDeathTest, RunnerAbortsOnAViolation) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   const trackline::test::InvariantChecksOn on;
-  const trackline::Plant<> plant =
-      trackline::make_plant(trackline::paper::case_scenario(1, ControllerType::tlc));
+  const trackline::test::LinePlant plant =
+      trackline::test::line_plant(trackline::paper::case_scenario(1, ControllerType::tlc));
   trackline::SimulationParams sim;
   sim.duration = 2.0;
   sim.step = 0.01;
@@ -138,8 +139,8 @@ TEST(InvariantHarnessDeathTest, RunnerAbortsOnAViolation) {
 
 TEST(InvariantHarness, OffTheSameRunEndsNonFinite) {
   const trackline::test::InvariantChecksOff off;
-  const trackline::Plant<> plant =
-      trackline::make_plant(trackline::paper::case_scenario(1, ControllerType::tlc));
+  const trackline::test::LinePlant plant =
+      trackline::test::line_plant(trackline::paper::case_scenario(1, ControllerType::tlc));
   trackline::SimulationParams sim;
   sim.duration = 2.0;
   sim.step = 0.01;

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "trackline/control/controller.hpp"
 #include "trackline/control/los_pid.hpp"
 #include "trackline/core/error.hpp"
@@ -254,7 +255,7 @@ RunResult constant_disturbance_run(double c) {
   s.disturbance.constant = c;
   s.simulation.duration = 600.0;
   s.validate();
-  return simulate(make_plant(s), make_controller_of<C>(s.resolved_controller()), s.initial, s.simulation);
+  return simulate(trackline::test::line_plant(s), make_controller_of<C>(s.resolved_controller()), s.initial, s.simulation);
 }
 
 TEST(LosPidClosedLoop, ConstantDisturbanceOnTheLine) {

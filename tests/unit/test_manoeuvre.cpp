@@ -21,7 +21,7 @@ constexpr double degree = std::numbers::pi / 180.0;
 /// transient terms e^{-t/T} of the closed forms below vanish to rounding.
 Scenario linear_vessel(double T, double step) {
   Scenario s;
-  s.vessel.nomoto = {0.707, T, 0.0, 5.0};
+  s.vessel.of<trackline::Nomoto>() = {0.707, T, 0.0, 5.0};
   s.initial = {0.0, 0.0, 0.0, 0.0};
   s.simulation.step = step;
   s.simulation.duration = 100.0;

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/paper/qiu2018.hpp"
@@ -67,7 +68,7 @@ TEST(Itae, ExponentialDecayThroughTheClosedLoop) {
   // The scored output is w_e = psi + atan(k_m y) from the vessel and the path; with
   // k_m = 1e-18 1/m the atan term (y stays within a few hundred metres) adds under 1e-11 to
   // the ITAE, so the score is that of psi = e0 exp(-t/tau) alone.
-  const trackline::Plant<> plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}),
+  const trackline::test::LinePlant plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}),
                                  trackline::StraightLine(trackline::StraightLinePath{}), trackline::RudderLimits{},
                                  trackline::MetricsParams{1e-18}};
   trackline::SimulationParams sim;
@@ -132,7 +133,6 @@ namespace route_metrics {
 using trackline::CirclePath;
 using trackline::CirclePathParams;
 using trackline::Pose;
-using trackline::RouteEndClock;
 using trackline::WaypointRoute;
 using trackline::WaypointRoutePath;
 
@@ -152,7 +152,7 @@ WaypointRoute lawn_mower() {
 
 TEST(RouteEndTime, OnlyTheLastLegsNormalEndsAWaypointRoute) {
   WaypointRoute route = lawn_mower();
-  RouteEndClock<WaypointRoute> clock;
+  WaypointRoute::EndClock clock;
   // Along leg 0 past x = 100 (the last waypoint's normal), still on leg 0.
   for (int n = 0; n <= 130; ++n) {
     const Pose p = pose_at(static_cast<double>(n), 0.0);
@@ -164,7 +164,7 @@ TEST(RouteEndTime, OnlyTheLastLegsNormalEndsAWaypointRoute) {
 TEST(RouteEndTime, InterpolatesTheCrossingOfTheLastNormal) {
   WaypointRoute route = lawn_mower();
   while (route.active_segment() + 1 < route.segment_count()) route.advance();
-  RouteEndClock<WaypointRoute> clock;
+  WaypointRoute::EndClock clock;
   // North along the last leg at 3 m/s from x = 50, sampled every 0.7 s: x = 100 at 50/3 s.
   // The end function is linear in t, so the interpolation is exact to round-off.
   for (int n = 0; n <= 40; ++n) {
@@ -177,7 +177,7 @@ TEST(RouteEndTime, InterpolatesTheCrossingOfTheLastNormal) {
 
 TEST(RouteEndTime, AStartPastTheNormalIsNotAnEnd) {
   WaypointRoute route(WaypointRoutePath{{{0.0, 0.0}, {100.0, 0.0}}, 0.0});
-  RouteEndClock<WaypointRoute> clock;
+  WaypointRoute::EndClock clock;
   for (int n = 0; n <= 10; ++n) {
     const Pose p = pose_at(120.0 + n, 0.0);
     clock.observe(route, p, route.frame(p), n);
@@ -189,7 +189,7 @@ TEST(RouteEndTime, OneLapOfACircleInEitherDirection) {
   for (const auto direction : trackline::all_circle_directions) {
     const CirclePath circle(CirclePathParams{{10.0, -20.0}, 50.0, direction});
     const double d = circle.direction_sign();
-    RouteEndClock<CirclePath> clock;
+    CirclePath::EndClock clock;
     // phi(t) = 0.4 + d omega t about the centre, sampled every 0.25 s, on and off the circle;
     // the swept angle is linear in t: one lap at 2 pi / omega.
     const double omega = 0.05;  // [rad/s]

@@ -525,7 +525,7 @@ TEST(RouteSwitching, TheRunnerAdvancesARouteAtItsCrossings) {
     const WaypointRoute route(WaypointRoutePath{
         {{0.0, 0.0}, {250.0, 0.0}, {250.0 + 400.0 * std::cos(0.5), 400.0 * std::sin(0.5)}}, 20.0, turn_radius});
     const trackline::Plant<trackline::Nomoto, WaypointRoute> plant{
-        trackline::Nomoto(sc.vessel.nomoto), trackline::Disturbance(sc.disturbance, sc.simulation.step), route, sc.rudder,
+        trackline::Nomoto(sc.vessel.of<trackline::Nomoto>()), trackline::Disturbance(sc.disturbance, sc.simulation.step), route, sc.rudder,
         sc.metrics};
     const trackline::Tlc controller(sc.resolved_controller().tlc);
     std::vector<trackline::Sample> samples;

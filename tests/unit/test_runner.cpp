@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "support/invariant_checks.hpp"
 #include "support/test_support.hpp"
 #include "trackline/core/error.hpp"
@@ -42,8 +43,8 @@ struct FailingController {
 };
 static_assert(trackline::ContinuousController<FailingController>);
 
-trackline::Plant<> paper_plant(int paper_case = 1) {
-  return trackline::make_plant(trackline::paper::case_scenario(paper_case, ControllerType::tlc));
+trackline::test::LinePlant paper_plant(int paper_case = 1) {
+  return trackline::test::line_plant(trackline::paper::case_scenario(paper_case, ControllerType::tlc));
 }
 
 TEST(Runner, NonFiniteStopsWithStepAndTime) {
@@ -108,10 +109,10 @@ struct ScenarioBadRow {
 
 TEST(ScenarioValidation, NamesTheKeyPath) {
   const std::vector<ScenarioBadRow> rows = {
-      {"vessel.T", [](trackline::Scenario& s) { s.vessel.nomoto.T = 0.0; }},
+      {"vessel.T", [](trackline::Scenario& s) { s.vessel.of<trackline::Nomoto>().T = 0.0; }},
       {"initial.y", [](trackline::Scenario& s) { s.initial.y = std::numeric_limits<double>::infinity(); }},
       {"disturbance.sine[0].frequency", [](trackline::Scenario& s) { s.disturbance.sines = {{0.1, -1.0, 0.0}}; }},
-      {"path.course", [](trackline::Scenario& s) { s.path.line.course = std::nan(""); }},
+      {"path.course", [](trackline::Scenario& s) { s.path.of<trackline::StraightLine>().course = std::nan(""); }},
       {"rudder.max_angle", [](trackline::Scenario& s) { s.rudder.max_angle = 0.0; }},
       {"rudder.max_rate", [](trackline::Scenario& s) { s.rudder.max_rate = -1.0; }},
       {"controller.zeta", [](trackline::Scenario& s) { s.controller.tlc.damping = 0.0; }},
@@ -155,8 +156,8 @@ TEST(ScenarioValidation, NamesTheKeyPath) {
 // study) the controller keeps its own.
 TEST(ScenarioValidation, ResolvedControllerUsesTheVesselUnlessGivenAModel) {
   trackline::Scenario sc = trackline::paper::case_scenario(2, ControllerType::ndo_tlc);
-  sc.vessel.nomoto.K = 0.5;
-  sc.vessel.nomoto.T = 0.4;
+  sc.vessel.of<trackline::Nomoto>().K = 0.5;
+  sc.vessel.of<trackline::Nomoto>().T = 0.4;
   ASSERT_TRUE(sc.controller_model_from_vessel);
   EXPECT_EQ(sc.resolved_controller().tlc.model.K, 0.5);
   EXPECT_EQ(sc.resolved_controller().tlc.model.T, 0.4);

@@ -38,7 +38,7 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
 // ground track is the calm-water track plus V_c t, heading and yaw rate unchanged: on each
 // vessel, in a turning circle (the rudder fixed, no controller).
 TEST(SeaInTheLoop, CurrentDriftsAnUncontrolledVesselAtItsVelocity) {
-  for (const VesselType type : {VesselType::nomoto, VesselType::mariner, VesselType::container}) {
+  for (const VesselType type : {trackline::vessel_type_of<trackline::Nomoto>, trackline::vessel_type_of<trackline::Mariner>, trackline::vessel_type_of<trackline::Container>}) {
     Scenario calm;
     calm.vessel.type = type;
     calm.disturbance.sines.clear();
@@ -60,11 +60,11 @@ TEST(SeaInTheLoop, CurrentDriftsAnUncontrolledVesselAtItsVelocity) {
       EXPECT_EQ(b.samples[n].heading, a.samples[n].heading) << "step " << n;
       EXPECT_EQ(b.samples[n].yaw_rate, a.samples[n].yaw_rate) << "step " << n;
     }
-    EXPECT_LT(worst, 1e-8) << "vessel " << static_cast<int>(type);
+    EXPECT_LT(worst, 1e-8) << "vessel " << to_string(type);
     // The course over ground differs from the heading once the current pushes sideways.
     const trackline::ManoeuvreSample& first = b.samples.front();
-    EXPECT_GT(std::abs(first.course - first.heading), 0.01) << "vessel " << static_cast<int>(type);
-    EXPECT_EQ(a.samples.front().course, a.samples.front().heading) << "vessel " << static_cast<int>(type);
+    EXPECT_GT(std::abs(first.course - first.heading), 0.01) << "vessel " << to_string(type);
+    EXPECT_EQ(a.samples.front().course, a.samples.front().heading) << "vessel " << to_string(type);
   }
 }
 
@@ -180,7 +180,7 @@ namespace {
 // "Current, waves, noise and sampled control work on every vessel": each vessel model under
 // every controller with all of them on stays finite and keeps the servo's bound.
 TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
-  for (const VesselType type : {VesselType::nomoto, VesselType::mariner, VesselType::container}) {
+  for (const VesselType type : {trackline::vessel_type_of<trackline::Nomoto>, trackline::vessel_type_of<trackline::Mariner>, trackline::vessel_type_of<trackline::Container>}) {
     for (const trackline::ControllerType controller : trackline::all_controller_types) {
       Scenario s;
       s.vessel.type = type;
@@ -189,12 +189,12 @@ TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
       s.output.interval = 0.0;
       s.environment.current = {.speed = 0.3, .direction = 1.0, .speed_sigma = 0.05, .direction_sigma = 0.1,
                                .time_constant = 100.0, .seed = 1.0};
-      s.environment.waves = {.significant_height = 1.5, .yaw_gain = type == VesselType::nomoto ? 1.0 : 0.002,
+      s.environment.waves = {.significant_height = 1.5, .yaw_gain = type == trackline::vessel_type_of<trackline::Nomoto> ? 1.0 : 0.002,
                              .heading_gain = 0.02, .seed = 2.0};
       s.sensors.noise = {.position = 0.5, .heading = 0.003, .yaw_rate = 0.0005, .seed = 3.0};
-      if (type != VesselType::nomoto) {
+      if (type != trackline::vessel_type_of<trackline::Nomoto>) {
         s.controller_model_from_vessel = false;
-        s.controller.tlc.model = {0.055, 28.0, 0.0, type == VesselType::mariner ? 7.7175 : 7.33};
+        s.controller.tlc.model = {0.055, 28.0, 0.0, type == trackline::vessel_type_of<trackline::Mariner> ? 7.7175 : 7.33};
         s.controller.tlc.natural_frequency = 0.1;
         s.controller.fdo.beta = 2.0;
         s.simulation.step = 0.05;
@@ -207,10 +207,10 @@ TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
       s.controller.connection.delay = 1.0;
       trackline::RunResult r;
       const std::vector<trackline::Sample> run = recorded_run(s, &r);
-      EXPECT_NE(r.status, trackline::RunStatus::non_finite) << static_cast<int>(type) << " " << to_string(controller);
+      EXPECT_NE(r.status, trackline::RunStatus::non_finite) << to_string(type) << " " << to_string(controller);
       for (const trackline::Sample& x : run)
         ASSERT_TRUE(std::isfinite(x.vessel.y) && std::isfinite(x.rudder) && std::isfinite(x.sensed.cross_track))
-            << static_cast<int>(type) << " " << to_string(controller) << " step " << x.step;
+            << to_string(type) << " " << to_string(controller) << " step " << x.step;
     }
   }
 }

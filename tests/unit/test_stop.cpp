@@ -5,6 +5,7 @@
 
 #include <atomic>
 
+#include "support/line_plant.hpp"
 #include "support/allocation_counter.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
@@ -54,7 +55,7 @@ TEST(Stop, AStopEndsTheRunAtThePollAndThrowsRunStopped) {
   {
     const InstalledCheck check(3);
     // The templated runner reports it; the scenario's simulate() throws.
-    const trackline::Plant<> plant = trackline::make_plant(sc);
+    const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
     const trackline::RunResult r = trackline::simulate(
         plant, trackline::make_controller_of<trackline::Tlc>(sc.controller), sc.initial, sc.simulation);
     EXPECT_TRUE(r.stopped);
@@ -66,7 +67,7 @@ TEST(Stop, AStopEndsTheRunAtThePollAndThrowsRunStopped) {
 
 TEST(Stop, PollingAllocatesNothing) {
   const trackline::Scenario sc = long_scenario();
-  const trackline::Plant<> plant = trackline::make_plant(sc);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
   const auto controller = trackline::make_controller_of<trackline::Tlc>(sc.controller);
   const InstalledCheck check(0);
   const long before = trackline::test::allocations();

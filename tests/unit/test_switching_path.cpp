@@ -47,7 +47,7 @@ SwitchRun run(double switch_x, double y0, double step) {
   sc.simulation.duration = 60.0;
   sc.initial = {0.0, y0, 0.0, 0.0};
   SwitchRun out;
-  const trackline::Plant<trackline::Nomoto, TwoLegs> plant{trackline::Nomoto(sc.vessel.nomoto),
+  const trackline::Plant<trackline::Nomoto, TwoLegs> plant{trackline::Nomoto(sc.vessel.of<trackline::Nomoto>()),
                                                           trackline::Disturbance(sc.disturbance, step),
                                                           TwoLegs{switch_x, 40.0, 0}, sc.rudder,
                                                           sc.metrics};

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "support/test_support.hpp"
 #include "trackline/control/tlc.hpp"
 #include "trackline/core/error.hpp"
@@ -183,7 +184,7 @@ TEST(TlcLaw, InitialSoldLatchesTheMeasuredOutputOrTheCommand) {
 // round-off plus RK4 truncation (docs/reproduction.md, gap 1).
 TEST(TlcClosedLoop, CaseOneTracksTheNominalExactly) {
   const trackline::Scenario sc = trackline::paper::case_scenario(1, trackline::ControllerType::tlc);
-  const trackline::Plant<> plant = trackline::make_plant(sc);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
   const trackline::Tlc tlc(sc.controller.tlc);
   double worst = 0.0;
   double peak_rudder = 0.0;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "support/line_plant.hpp"
 #include "support/invariant_checks.hpp"
 #include "support/test_support.hpp"
 #include "trackline/control/controller.hpp"
@@ -385,7 +386,7 @@ TEST(StepBound, NamesTheModeThatSetsIt) {
        real_axis / 100.0},
       // The paper's FDO-TLC: sqrt(beta (1 + P22)) = sqrt(1000 x 1.1323) = 33.65 1/s.
       {ControllerType::fdo_tlc, [](Scenario&) {}, "the FDO adaptive loop", 0.0853788},
-      {ControllerType::tlc, [](Scenario& s) { s.vessel.nomoto.T = 0.01; }, "the vessel's open-loop yaw pole", real_axis * 0.01},
+      {ControllerType::tlc, [](Scenario& s) { s.vessel.of<trackline::Nomoto>().T = 0.01; }, "the vessel's open-loop yaw pole", real_axis * 0.01},
   };
   for (const Row& row : rows) {
     Scenario sc = trackline::paper::case_scenario(1, row.type);
@@ -420,7 +421,7 @@ template <class C>
 trackline::RunResult run_with_step(Scenario sc, double h, double duration) {
   sc.simulation.step = h;
   sc.simulation.duration = static_cast<double>(std::llround(duration / h)) * h;
-  const trackline::Plant<> plant = trackline::make_plant(sc);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
   const C controller = trackline::make_controller_of<C>(sc.resolved_controller());
   return trackline::simulate(plant, controller, sc.initial, sc.simulation);
 }
@@ -469,11 +470,11 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   std::vector<BadValue<Scenario>> rows;
   const auto add = [&rows](const std::string& key, std::function<void(Scenario&, double)> set, double value,
                            const std::string& rule) { rows.push_back({key, std::move(set), value, rule}); };
-  add("vessel.K", [](Scenario& s, double v) { s.vessel.nomoto.K = v; }, 0.0, kNonzero);
-  add("vessel.T", [](Scenario& s, double v) { s.vessel.nomoto.T = v; }, -1.0, "course-unstable");
-  add("vessel.T", [](Scenario& s, double v) { s.vessel.nomoto.T = v; }, kNaN, kPositive);
-  add("vessel.alpha", [](Scenario& s, double v) { s.vessel.nomoto.alpha = v; }, -0.1, "escapes to infinity in finite time");
-  add("vessel.speed", [](Scenario& s, double v) { s.vessel.nomoto.speed = v; }, -kInf, kPositive);
+  add("vessel.K", [](Scenario& s, double v) { s.vessel.of<trackline::Nomoto>().K = v; }, 0.0, kNonzero);
+  add("vessel.T", [](Scenario& s, double v) { s.vessel.of<trackline::Nomoto>().T = v; }, -1.0, "course-unstable");
+  add("vessel.T", [](Scenario& s, double v) { s.vessel.of<trackline::Nomoto>().T = v; }, kNaN, kPositive);
+  add("vessel.alpha", [](Scenario& s, double v) { s.vessel.of<trackline::Nomoto>().alpha = v; }, -0.1, "escapes to infinity in finite time");
+  add("vessel.speed", [](Scenario& s, double v) { s.vessel.of<trackline::Nomoto>().speed = v; }, -kInf, kPositive);
   add("initial.x", [](Scenario& s, double v) { s.initial.x = v; }, kNaN, kFinite);
   add("initial.y", [](Scenario& s, double v) { s.initial.y = v; }, kInf, kFinite);
   add("initial.psi", [](Scenario& s, double v) { s.initial.psi = v; }, -kInf, kFinite);
@@ -482,9 +483,9 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("disturbance.sine[1].amplitude", [](Scenario& s, double v) { s.disturbance.sines[1].amplitude = v; }, kNaN, kFinite);
   add("disturbance.sine[1].frequency", [](Scenario& s, double v) { s.disturbance.sines[1].frequency = v; }, -0.3, kNonnegative);
   add("disturbance.sine[0].phase", [](Scenario& s, double v) { s.disturbance.sines[0].phase = v; }, -kInf, kFinite);
-  add("path.x0", [](Scenario& s, double v) { s.path.line.x0 = v; }, kNaN, kFinite);
-  add("path.y0", [](Scenario& s, double v) { s.path.line.y0 = v; }, kInf, kFinite);
-  add("path.course", [](Scenario& s, double v) { s.path.line.course = v; }, kNaN, kFinite);
+  add("path.x0", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().x0 = v; }, kNaN, kFinite);
+  add("path.y0", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().y0 = v; }, kInf, kFinite);
+  add("path.course", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().course = v; }, kNaN, kFinite);
   add("rudder.max_angle", [](Scenario& s, double v) { s.rudder.max_angle = v; }, 0.0, "must be > 0");
   add("rudder.max_rate", [](Scenario& s, double v) { s.rudder.max_rate = v; }, kNaN, "must be > 0");
   add(
@@ -513,7 +514,7 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("simulation.step", [](Scenario& s, double v) { s.simulation.step = v; s.simulation.duration = 0.0; }, 0.1,
       "RK4 stability bound");
   // A fast vessel tightens the bound below the default step.
-  add("simulation.step", [](Scenario& s, double v) { s.vessel.nomoto.T = 0.003; s.simulation.step = v; }, 0.01,
+  add("simulation.step", [](Scenario& s, double v) { s.vessel.of<trackline::Nomoto>().T = 0.003; s.simulation.step = v; }, 0.01,
       "the vessel's open-loop yaw pole 1/T (vessel.T)");
   add("simulation.converged_cross_track", [](Scenario& s, double v) { s.simulation.converged_cross_track = v; }, kNaN, kPositive);
   add("output.interval", [](Scenario& s, double v) { s.output.interval = v; }, -0.1, kNonnegative);
@@ -545,13 +546,13 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   };
   Scenario s;
   s.name = "random";
-  s.vessel.nomoto = nomoto();
+  s.vessel.of<trackline::Nomoto>() = nomoto();
   s.initial = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3), uniform(rng, -1e3, 1e3)};
   s.disturbance.constant = uniform(rng, -1e6, 1e6);
   const int sines = std::uniform_int_distribution<int>(0, 4)(rng);
   for (int i = 0; i < sines; ++i)
     s.disturbance.sines.push_back({uniform(rng, -1e6, 1e6), coin() ? 0.0 : scale(), uniform(rng, -1e3, 1e3)});
-  s.path.line = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3)};
+  s.path.of<trackline::StraightLine>() = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3)};
   s.rudder = {coin() ? kInf : scale(), coin() ? kInf : scale()};
   const auto& types = trackline::all_controller_types;  // every registered controller
   s.controller.type = types[std::uniform_int_distribution<std::size_t>(0, types.size() - 1)(rng)];
@@ -587,10 +588,10 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.output.interval = static_cast<double>(std::uniform_int_distribution<int>(0, 100)(rng)) * s.simulation.step;
   // The coordinates within U h 2^32 of the origin (Scenario::validate, issue 21): the drawn
   // +-1e6 m scaled into that reach when the step's increment is smaller.
-  const double reach = s.vessel.nomoto.speed * s.simulation.step *
+  const double reach = s.vessel.of<trackline::Nomoto>().speed * s.simulation.step *
                        std::ldexp(0.999, 52 - trackline::min_step_increment_ulps_log2);
   if (reach < 1e6)
-    for (double* c : {&s.initial.x, &s.initial.y, &s.path.line.x0, &s.path.line.y0}) *c *= reach / 1e6;
+    for (double* c : {&s.initial.x, &s.initial.y, &s.path.of<trackline::StraightLine>().x0, &s.path.of<trackline::StraightLine>().y0}) *c *= reach / 1e6;
   // A sine's omega h < pi (Scenario::validate_resolution): drawn in (0, 1) of that limit.
   for (auto& sine : s.disturbance.sines)
     if (!(sine.frequency * s.simulation.step < trackline::max_resolved_phase_per_step))
@@ -616,9 +617,9 @@ TEST(ValidationProperty, EveryValueInsideTheDocumentedRangesIsAccepted) {
     EXPECT_NO_THROW(s.vessel.validate("vessel"));
     EXPECT_NO_THROW(controller.validate("controller"));
     EXPECT_NO_THROW(s.simulation.validate(s.vessel, controller));
-    EXPECT_NO_THROW((void)trackline::Nomoto(s.vessel.nomoto));
+    EXPECT_NO_THROW((void)trackline::Nomoto(s.vessel.of<trackline::Nomoto>()));
     EXPECT_NO_THROW((void)trackline::Disturbance(s.disturbance, s.simulation.step));
-    EXPECT_NO_THROW((void)trackline::make_plant(s));
+    EXPECT_NO_THROW((void)trackline::test::line_plant(s));
     EXPECT_NO_THROW((void)trackline::Sold(controller.tlc.sold));
     EXPECT_NO_THROW((void)trackline::FuzzyBasis(controller.fdo.fuzzy));
     EXPECT_NO_THROW((void)trackline::Tlc(controller.tlc));

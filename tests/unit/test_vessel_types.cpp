@@ -20,10 +20,10 @@ Scenario ship(VesselType type) {
   Scenario s;
   s.vessel.type = type;
   s.controller_model_from_vessel = false;
-  s.controller.tlc.model = {0.055, 28.0, 0.0, type == VesselType::mariner ? 7.7175 : 7.33};
+  s.controller.tlc.model = {0.055, 28.0, 0.0, type == trackline::vessel_type_of<trackline::Mariner> ? 7.7175 : 7.33};
   s.controller.tlc.natural_frequency = 0.1;
   // LOS lookahead of two ship lengths (Fossen 2021 on LOS guidance: 1.5-2.5 L), not the USV's.
-  s.controller.los.lookahead = 2.0 * (type == VesselType::mariner ? trackline::Mariner::length : trackline::Container::length);
+  s.controller.los.lookahead = 2.0 * (type == trackline::vessel_type_of<trackline::Mariner> ? trackline::Mariner::length : trackline::Container::length);
   s.output.interval = 0.0;
   s.initial = {0.0, 100.0, 0.0, 0.0};
   s.disturbance.sines.clear();
@@ -33,7 +33,7 @@ Scenario ship(VesselType type) {
 }
 
 TEST(VesselTypes, AShipNeedsADesignModel) {
-  Scenario s = ship(VesselType::mariner);
+  Scenario s = ship(trackline::vessel_type_of<trackline::Mariner>);
   s.controller_model_from_vessel = true;
   try {
     s.validate();
@@ -47,9 +47,9 @@ TEST(VesselTypes, AShipNeedsADesignModel) {
 }
 
 TEST(VesselTypes, TheStepBoundIsTheShipsServo) {
-  const Scenario s = ship(VesselType::container);
+  const Scenario s = ship(trackline::vessel_type_of<trackline::Container>);
   EXPECT_NEAR(s.vessel.step_bound().max_step, 2.7853, 1e-4);
-  EXPECT_EQ(Scenario{}.vessel.step_bound().max_step, trackline::Nomoto::step_bound(Scenario{}.vessel.nomoto).max_step);
+  EXPECT_EQ(Scenario{}.vessel.step_bound().max_step, trackline::Nomoto::step_bound(Scenario{}.vessel.of<trackline::Nomoto>()).max_step);
 }
 
 class ShipsUnderEveryController : public ::testing::TestWithParam<std::tuple<VesselType, trackline::ControllerType>> {};
@@ -75,18 +75,18 @@ TEST_P(ShipsUnderEveryController, RunFiniteAndCloseTheTrack) {
         if (first) first_y = x.measurement.cross_track;
         first = false;
         last_y = x.measurement.cross_track;
-        EXPECT_LE(std::abs(x.rudder_angle), s.vessel.mariner.max_rudder + 1e-12);
+        EXPECT_LE(std::abs(x.rudder_angle), s.vessel.of<trackline::Mariner>().max_rudder + 1e-12);
         EXPECT_TRUE(std::isfinite(x.course) && std::isfinite(x.speed));
       },
       20);
   ASSERT_NE(r.status, trackline::RunStatus::non_finite);
-  const double limit = s.vessel.type == VesselType::mariner ? s.vessel.mariner.max_rudder : s.vessel.container.max_rudder;
+  const double limit = s.vessel.type == trackline::vessel_type_of<trackline::Mariner> ? s.vessel.of<trackline::Mariner>().max_rudder : s.vessel.of<trackline::Container>().max_rudder;
   EXPECT_LE(max_rudder, limit);
   EXPECT_LT(std::abs(last_y), 0.5 * std::abs(first_y)) << "from " << first_y << " m to " << last_y << " m";
 }
 
 INSTANTIATE_TEST_SUITE_P(Ships, ShipsUnderEveryController,
-                         ::testing::Combine(::testing::Values(VesselType::mariner, VesselType::container),
+                         ::testing::Combine(::testing::Values(trackline::vessel_type_of<trackline::Mariner>, trackline::vessel_type_of<trackline::Container>),
                                             ::testing::Values(trackline::ControllerType::tlc,
                                                               trackline::ControllerType::ndo_tlc,
                                                               trackline::ControllerType::fdo_tlc,

@@ -22,7 +22,13 @@
 #include "trackline/control/ndo_tlc.hpp"
 #include "trackline/control/sampled.hpp"
 #include "trackline/control/tlc.hpp"
+#include "trackline/core/registry.hpp"
 #include "trackline/core/step_bound.hpp"
+
+// A test build (tests/parts) appends test-only parts to the registry line below.
+#ifdef TRACKLINE_TEST_PARTS
+#include TRACKLINE_TEST_PARTS
+#endif
 
 namespace trackline {
 
@@ -56,32 +62,25 @@ concept RegisteredController = ContinuousController<C> && SampledController<Samp
   { C::name } -> std::convertible_to<std::string_view>;          // scenario spelling, e.g. "ndo-tlc"
   { C::display_name } -> std::convertible_to<std::string_view>;  // tables and plots, e.g. "NDO-TLC"
   { C::step_bound(p) } noexcept -> std::same_as<StepBound>;
+  { C::step_cost_ns } -> std::convertible_to<double>;  // ns a step adds to a vessel's (output/cost.hpp)
   C(p);
 };
 
 /// A list of controller classes (the registry's type).
 template <RegisteredController... C>
-struct ControllerList {
-  static constexpr std::size_t size = sizeof...(C);
-  using Variant = std::variant<C...>;
-  template <std::size_t I>
-  using At = std::tuple_element_t<I, std::tuple<C...>>;
-  /// The position of D in the list (a compile error if D is not in it).
-  template <class D>
-  static constexpr std::size_t index_of() noexcept {
-    static_assert((std::is_same_v<C, D> || ...), "not a registered controller");
-    std::size_t i = 0;
-    (void)((std::is_same_v<C, D> ? true : (++i, false)) || ...);
-    return i;
-  }
-};
+using ControllerList = PartList<C...>;
 
 // ---- the registry ----------------------------------------------------------------------
 /// Every controller trackline runs: the paper's three in the order of its Table 2, then the
 /// baselines (control/los_pid.hpp). Adding a controller:
 /// its header (law, Params with their fields, name, display_name, step_bound), this line, and
 /// how its Params are assembled from the scenario's sections (params_for below).
-using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc, LosPid, IlosPid>;
+// A test build (tests/parts) may append its test-only parts: TRACKLINE_TEST_PARTS names
+// their header, which defines TRACKLINE_TEST_CONTROLLERS as ", TestController".
+#ifndef TRACKLINE_TEST_CONTROLLERS
+#define TRACKLINE_TEST_CONTROLLERS
+#endif
+using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc, LosPid, IlosPid TRACKLINE_TEST_CONTROLLERS>;
 
 /// Which registered controller: an index into `Controllers`. Scoped, never an int.
 class ControllerType {
@@ -117,13 +116,10 @@ inline constexpr auto all_controller_types = []<std::size_t... I>(std::index_seq
 
 /// Calls `f(std::type_identity<C>{})` with the registered class C of `type` and returns what
 /// it returns (the same type for every C); `type` must be valid (index < Controllers::size,
-/// ControllerParams::validate), an index past the end lands on the last controller.
-template <std::size_t I = 0, class F>
+/// ControllerParams::validate): past the end the process aborts (core/registry.hpp).
+template <class F>
 constexpr decltype(auto) visit_controller_type(ControllerType type, F&& f) {
-  if constexpr (I + 1 < Controllers::size) {
-    if (type.index() != I) return visit_controller_type<I + 1>(type, std::forward<F>(f));
-  }
-  return f(std::type_identity<Controllers::At<I>>{});
+  return Controllers::visit(type.index(), std::forward<F>(f));
 }
 
 /// "tlc", "ndo-tlc", "fdo-tlc", "los-pid", "ilos-pid" (the scenario file's spelling); "unknown" past the registry.
@@ -182,9 +178,13 @@ struct ControllerParams {
   };
 }
 
-/// The Params of controller C assembled from the scenario's sections.
+/// The Params of controller C assembled from the scenario's sections: its own
+/// `C::params_from(sections)` (a controller added through the registry says in its header
+/// which sections it uses), or one of the specialisations below.
 template <class C>
-[[nodiscard]] typename C::Params params_for(const ControllerParams& p);
+[[nodiscard]] typename C::Params params_for(const ControllerParams& p) {
+  return C::params_from(p);
+}
 template <>
 [[nodiscard]] inline TlcParams params_for<Tlc>(const ControllerParams& p) { return p.tlc; }
 template <>

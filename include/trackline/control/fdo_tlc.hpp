@@ -88,6 +88,10 @@ class FdoTlc {
   using Params = FdoTlcParams;
   static constexpr std::string_view name = "fdo-tlc";
   static constexpr std::string_view display_name = "FDO-TLC";
+  /// ns per RK4 step this controller adds to a vessel's (output/cost.hpp): the largest
+  /// measured difference over the registered vessels (docs/reliability.md section 17) times
+  /// 1.25, rounded up to 50 ns, so that the estimate errs long.
+  static constexpr double step_cost_ns = 1200.0;
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = true;
   static constexpr std::size_t rules = FuzzyBasis::rules;

@@ -45,6 +45,10 @@ class BasicLosPid {
   using Params = LosPidParams;
   static constexpr std::string_view name = Integral ? "ilos-pid" : "los-pid";
   static constexpr std::string_view display_name = Integral ? "ILOS-PID" : "LOS-PID";
+  /// ns per RK4 step this controller adds to a vessel's (output/cost.hpp): the largest
+  /// measured difference over the registered vessels (docs/reliability.md section 17) times
+  /// 1.25, rounded up to 50 ns, so that the estimate errs long.
+  static constexpr double step_cost_ns = Integral ? 150.0 : 400.0;
   static constexpr bool estimates_disturbance = false;
   using State = std::array<double, Integral ? 5 : 4>;
   static constexpr std::size_t psi_d = 0, r_d = 1, a_d = 2, pid_integral = 3, los_integral = 4;

@@ -257,6 +257,10 @@ class Tlc {
   using Params = TlcParams;
   static constexpr std::string_view name = "tlc";
   static constexpr std::string_view display_name = "TLC";
+  /// ns per RK4 step this controller adds to a vessel's (output/cost.hpp): the largest
+  /// measured difference over the registered vessels (docs/reliability.md section 17) times
+  /// 1.25, rounded up to 50 ns, so that the estimate errs long.
+  static constexpr double step_cost_ns = 500.0;
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = false;
   using State = std::array<double, 2>;

@@ -5,7 +5,11 @@
 /// switches.
 
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <numbers>
 #include <optional>
 #include <string_view>
 #include <tuple>
@@ -14,6 +18,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
+#include "trackline/guidance/path_sketch.hpp"
 
 namespace trackline {
 
@@ -92,6 +97,9 @@ struct CirclePathParams {
 class CirclePath {
  public:
   using Params = CirclePathParams;
+  /// The scenario's `path.type` (the path registry, guidance/path_params.hpp).
+  static constexpr std::string_view name = "circle";
+  class EndClock;
 
   /// Throws `ParameterError` naming "path".field unless `params` is valid.
   explicit CirclePath(const CirclePathParams& params);
@@ -111,6 +119,15 @@ class CirclePath {
     return dx * dx + dy * dy < limit * limit;
   }
 
+  /// Refuses a start `start_x`, `start_y` [m] too_close_to_centre (Scenario::validate):
+  /// throws ParameterError naming `key`.
+  static void validate_start(const CirclePathParams& params, double start_x, double start_y, const char* key);
+  /// The centre's coordinates, each widened by the radius.
+  [[nodiscard]] static FarthestCoordinate farthest_coordinate(const CirclePathParams& params);
+  /// The circle, with its radius and direction in the legend.
+  [[nodiscard]] static PathSketch sketch(const CirclePathParams& params, const TrackReach& tracks);
+  [[nodiscard]] static std::size_t sketch_points(const CirclePathParams&) noexcept { return circle_sketch_points; }
+
   /// d [-]: +1 for ccw, -1 for cw.
   [[nodiscard]] double direction_sign() const noexcept { return d_; }
   [[nodiscard]] const CirclePathParams& params() const noexcept { return params_; }
@@ -119,6 +136,33 @@ class CirclePath {
   CirclePathParams params_;
   double d_;
   double curvature_;
+};
+
+/// A circle's route ends after one lap about its centre (M39): the swept angle about the
+/// centre in the direction of travel, from the tangent's change (chi_p = phi + d pi/2, M27),
+/// which ssa unwraps, exact while a step sweeps less than pi.
+class CirclePath::EndClock {
+ public:
+  void observe(const CirclePath& path, const Pose&, const PathFrame& frame, double time) noexcept {
+    if (!std::isnan(end_time_)) return;
+    if (observed_) {
+      const double swept = swept_ + path.direction_sign() * ssa(frame.tangent - previous_tangent_);
+      constexpr double lap = 2.0 * std::numbers::pi;
+      if (swept >= lap) end_time_ = interpolated_crossing(previous_time_, swept_ - lap, time, swept - lap);
+      swept_ = swept;
+    }
+    previous_tangent_ = frame.tangent;
+    previous_time_ = time;
+    observed_ = true;
+  }
+  [[nodiscard]] double end_time() const noexcept { return end_time_; }
+
+ private:
+  double previous_tangent_ = 0.0;  ///< the tangent at the last boundary [rad]
+  double previous_time_ = 0.0;     ///< that boundary's time [s]
+  double swept_ = 0.0;             ///< the swept angle so far [rad]
+  double end_time_ = std::numeric_limits<double>::quiet_NaN();
+  bool observed_ = false;
 };
 
 static_assert(Path<CirclePath> && !SwitchingPath<CirclePath>);

@@ -5,7 +5,10 @@
 /// zero crossing the runner locates inside a step, and the `advance` it applies there. The
 /// straight line (guidance/straight_line.hpp) is the first model.
 
+#include <cmath>
 #include <concepts>
+#include <limits>
+#include <string>
 
 #include "trackline/core/angle.hpp"
 #include "trackline/core/signals.hpp"
@@ -43,6 +46,58 @@ template <class P>
 concept SwitchingPath = Path<P> && requires(P p, const P cp, const Pose pose) {
   { cp.switching_function(pose) } noexcept -> std::same_as<double>;
   { p.advance() } noexcept;
+};
+
+/// The end of a path that never ends (a line): its route-end metric stays NaN (model.md M39).
+/// Every path part names its end clock `P::EndClock` (RegisteredPath): an object that
+/// observes the step boundaries of one run, `observe(path, pose, frame, time)` with the path
+/// in its state after that step's switches and frame = path.frame(pose), and tells the end
+/// instant `end_time()` [s], NaN until it has come. noexcept, allocation-free.
+template <class P>
+struct NeverEnds {
+  void observe(const P&, const Pose&, const PathFrame&, double) noexcept {}
+  [[nodiscard]] double end_time() const noexcept { return std::numeric_limits<double>::quiet_NaN(); }
+};
+
+namespace detail {
+template <class P>
+struct end_clock {
+  using type = NeverEnds<P>;
+};
+template <class P>
+  requires requires { typename P::EndClock; }
+struct end_clock<P> {
+  using type = typename P::EndClock;
+};
+}  // namespace detail
+
+/// The end clock of path P: its own `P::EndClock`, or NeverEnds for a path that names none (a
+/// path built for a test; every registered path names one).
+template <class P>
+using EndClockOf = typename detail::end_clock<P>::type;
+
+/// The zero of the line through (`before_time`, `before` < 0) and (`time`, `after` >= 0):
+/// where an end clock places an end inside a step (M39). Linear interpolation between step
+/// boundaries is second order in h; a metric, unlike a switch, does not change the
+/// trajectory, so locating it by bisection would buy nothing but cost.
+[[nodiscard]] constexpr double interpolated_crossing(double before_time, double before, double time,
+                                                     double after) noexcept {
+  return before_time + (time - before_time) * (before / (before - after));
+}
+
+/// The scenario coordinate of a path farthest from the origin: its key below the `path`
+/// section ("x0", "points[3]") and |coordinate| [m], for the rule that a step must still move
+/// the vessel at that distance (Scenario::validate, docs/reliability.md section 19).
+struct FarthestCoordinate {
+  std::string key;
+  double magnitude = 0.0;
+  /// Keeps the larger of the two (the first of equals).
+  void consider(const std::string& name, double value) {
+    if (std::abs(value) > magnitude) {
+      magnitude = std::abs(value);
+      key = name;
+    }
+  }
 };
 
 /// The active segment of a path with segments (a route's `active_segment()`), else 0.

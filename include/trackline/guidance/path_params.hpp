@@ -1,64 +1,126 @@
 #pragma once
 /// @file
-/// The scenario's `path` section: which path type, and the parameters of each (model.md
+/// The path registry `Paths` (docs/architecture.md, "Adding a path") and the scenario's
+/// `path` section that follows from it: which path type, and the parameters of each (model.md
 /// section 1.1). Every value is checked against its range whatever the type; the rules that
 /// need a whole path (at least two waypoints, fillets that fit, ...) only for `type`, whose
-/// parameters alone are used.
+/// parameters alone are used. Nothing outside a path's own files names a concrete path
+/// except the registry line below.
 
-#include <array>
-#include <cstdint>
-#include <optional>
+#include <concepts>
+#include <cstddef>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/registry.hpp"
 #include "trackline/guidance/circle_path.hpp"
+#include "trackline/guidance/path.hpp"
+#include "trackline/guidance/path_sketch.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/guidance/waypoint_route.hpp"
 
+// A test build (tests/parts) appends test-only parts to the registry line below.
+#ifdef TRACKLINE_TEST_PARTS
+#include TRACKLINE_TEST_PARTS
+#endif
+
 namespace trackline {
 
-/// The path types a scenario can follow.
-enum class PathType : std::uint8_t {
-  line,       ///< StraightLine: `x0`, `y0`, `course` (the paper's x axis by default)
-  waypoints,  ///< WaypointRoute: `points`, `switch_radius`, `turn_radius`
-  circle,     ///< CirclePath: `center`, `radius`, `direction`
-};
+/// What the registry needs of a path class P: the Path concept, its scenario name, its
+/// Params with their field table (keys at the `path` section's top level, so no two paths
+/// may share a key), and what the runner, the scenario's rules and the figures need of it:
+/// - `P::EndClock`: its route end (M39), guidance/path.hpp (NeverEnds for a path without one);
+/// - `P::farthest_coordinate(params)`: for the position-resolution rule (Scenario::validate);
+/// - `P::sketch(params, tracks)` and `P::sketch_points(params)`: what a route figure draws;
+/// and optionally `P::validate_start(params, x, y, key)`, a rule on the start (the circle's centre).
+template <class P>
+concept RegisteredPath =
+    Path<P> && Described<typename P::Params> &&
+    requires(const typename P::Params params, const char* where, const TrackReach tracks, typename P::EndClock clock,
+             const P path, const Pose pose, const PathFrame frame) {
+      { P::name } -> std::convertible_to<std::string_view>;
+      params.validate(where);
+      P(params);
+      { P::farthest_coordinate(params) } -> std::same_as<FarthestCoordinate>;
+      { P::sketch(params, tracks) } -> std::same_as<PathSketch>;
+      { P::sketch_points(params) } noexcept -> std::same_as<std::size_t>;
+      { clock.observe(path, pose, frame, 0.0) } noexcept;
+      { clock.end_time() } noexcept -> std::same_as<double>;
+    };
 
-/// The scenario spelling: "line", "waypoints" or "circle".
-[[nodiscard]] constexpr std::string_view to_string(PathType type) noexcept {
-  switch (type) {
-    case PathType::waypoints: return "waypoints";
-    case PathType::circle: return "circle";
-    default: return "line";
-  }
-}
+/// A list of path classes (the registry's type).
+template <RegisteredPath... P>
+using PathList = PartList<P...>;
 
-/// Every PathType, in the docs' order.
-inline constexpr std::array all_path_types{PathType::line, PathType::waypoints, PathType::circle};
+// ---- the registry ----------------------------------------------------------------------
+// A test build (tests/parts) may append its test-only parts: TRACKLINE_TEST_PARTS names
+// their header, which defines TRACKLINE_TEST_PATHS as ", TestPath".
+#ifndef TRACKLINE_TEST_PATHS
+#define TRACKLINE_TEST_PATHS
+#endif
+/// Every path a scenario can follow. Adding a path: its header and source (the class with
+/// its Params and fields, name, EndClock, farthest_coordinate, sketch), this line, and its
+/// rows in docs/scenario-format.md.
+using Paths = PathList<StraightLine, WaypointRoute, CirclePath TRACKLINE_TEST_PATHS>;
 
-/// The `path` section.
+/// Which registered path: `path.type`.
+using PathType = PartIndex<Paths>;
+
+/// The PathType of path class P.
+template <class P>
+inline constexpr PathType path_type_of = PathType::of<P>();
+
+/// Every PathType, in registry order.
+inline constexpr const auto& all_path_types = all_parts<Paths>;
+
+/// Every path a scenario can name, as the runner dispatches on them.
+using AnyPath = Paths::Variant;
+
+/// The `path` section: the type, and the parameters of every registered path.
 struct PathParams {
-  PathType type = PathType::line;
-  StraightLinePath line;
-  WaypointRoutePath waypoints;
-  CirclePathParams circle;
-  /// Throws `ParameterError` naming `where`.key unless `type` is known, every value is in
-  /// its range, and the parameters of `type` are valid (StraightLinePath,
-  /// WaypointRoutePath, CirclePathParams::validate).
+  PathType type = path_type_of<StraightLine>;
+  Paths::ParamsTuple parameters;  ///< P::Params of each registered P, in registry order
+
+  /// The parameters of path P.
+  template <class P>
+  [[nodiscard]] typename P::Params& of() noexcept {
+    return params_of<Paths, P>(parameters);
+  }
+  template <class P>
+  [[nodiscard]] const typename P::Params& of() const noexcept {
+    return params_of<Paths, P>(parameters);
+  }
+
+  /// Throws `ParameterError` naming `where`.key unless `type` is registered, every value of
+  /// every path is in its range, and the parameters of `type` are valid (their validate()).
   void validate(const char* where = "path") const;
+
+  /// Calls `f(std::type_identity<P>{})` for the path class P of `type`, which must be valid.
+  template <class F>
+  decltype(auto) visit_type(F&& f) const {
+    return Paths::visit(type.index(), std::forward<F>(f));
+  }
 };
 
-/// PathParams' fields (core/fields.hpp): `path.type` and the keys of every type, flat.
+/// PathParams' fields (core/fields.hpp): `path.type` and the keys of every path, flat.
 [[nodiscard]] constexpr auto fields(std::type_identity<PathParams>) noexcept {
-  return std::tuple{
-      choice<all_path_types, &PathParams::type>(
-          {.key = "type", .doc = "the path: a line, a waypoint route or a circle", .source = "paper Figure 1: a line"}),
-      embed<&PathParams::line>(),
-      embed<&PathParams::waypoints>(),
-      embed<&PathParams::circle>(),
-  };
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    return std::tuple{
+        choice<all_path_types, &PathParams::type>({.key = "type",
+                                                   .doc = "the path: a line, a waypoint route or a circle",
+                                                   .source = "paper Figure 1: a line"}),
+        EmbeddedFields<PathParams, typename Paths::At<I>::Params>{
+            [](PathParams& s) noexcept -> typename Paths::At<I>::Params& { return std::get<I>(s.parameters); },
+            [](const PathParams& s) noexcept -> const typename Paths::At<I>::Params& {
+              return std::get<I>(s.parameters);
+            }}...};
+  }(std::make_index_sequence<Paths::size>{});
 }
+
+/// The path of `path.type` (validates). @throws ParameterError if `path` is invalid.
+[[nodiscard]] AnyPath make_path(const PathParams& path);
 
 }  // namespace trackline

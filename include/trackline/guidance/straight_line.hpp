@@ -5,12 +5,15 @@
 /// (guidance/path.hpp).
 
 #include <cmath>
+#include <cstddef>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/guidance/path.hpp"
+#include "trackline/guidance/path_sketch.hpp"
 
 namespace trackline {
 
@@ -52,6 +55,10 @@ struct StraightLinePath {
 class StraightLine {
  public:
   using Params = StraightLinePath;
+  /// The scenario's `path.type` (the path registry, guidance/path_params.hpp).
+  static constexpr std::string_view name = "line";
+  /// A line never ends (M39).
+  using EndClock = NeverEnds<StraightLine>;
 
   explicit StraightLine(const StraightLinePath& path) noexcept
       : path_(path), cos_course_(std::cos(path.course)), sin_course_(std::sin(path.course)) {}
@@ -78,6 +85,14 @@ class StraightLine {
   }
 
   [[nodiscard]] const StraightLinePath& params() const noexcept { return path_; }
+
+  /// The point (x0, y0)'s larger coordinate.
+  [[nodiscard]] static FarthestCoordinate farthest_coordinate(const StraightLinePath& path);
+  /// The segment of the line that spans the projection of the tracks' box onto it, with
+  /// span_margin each side; 0 to 100 m from (x0, y0) without tracks.
+  [[nodiscard]] static PathSketch sketch(const StraightLinePath& path, const TrackReach& tracks);
+  /// The points sketch() draws: the segment's two ends.
+  [[nodiscard]] static std::size_t sketch_points(const StraightLinePath&) noexcept { return 2; }
 
  private:
   StraightLinePath path_;

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numbers>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
+#include "trackline/guidance/path_sketch.hpp"
 
 namespace trackline {
 
@@ -123,6 +126,9 @@ struct RouteSegment {
 class WaypointRoute {
  public:
   using Params = WaypointRoutePath;
+  /// The scenario's `path.type` (the path registry, guidance/path_params.hpp).
+  static constexpr std::string_view name = "waypoints";
+  class EndClock;
 
   /// Throws `ParameterError` naming "path".field unless `path` is valid.
   explicit WaypointRoute(const WaypointRoutePath& path);
@@ -167,6 +173,17 @@ class WaypointRoute {
   [[nodiscard]] bool is_arc(std::size_t i) const noexcept { return segments_[i].kind == RouteSegment::Kind::arc; }
   [[nodiscard]] const WaypointRoutePath& params() const noexcept { return path_; }
 
+  /// The waypoints' coordinates.
+  [[nodiscard]] static FarthestCoordinate farthest_coordinate(const WaypointRoutePath& path);
+  /// The route as the runner follows it (the polyline through the waypoints, or with a turn
+  /// radius its lines and fillet arcs, each arc sampled at least every 2 degrees), its last
+  /// leg continued beyond the last waypoint as far as the tracks went along it, the waypoints
+  /// as markers, and the switch circles of radius switch_radius around the inner waypoints
+  /// (only without fillets, where the switch radius is used; at most max_drawn_switch_circles).
+  [[nodiscard]] static PathSketch sketch(const WaypointRoutePath& path, const TrackReach& tracks);
+  /// An upper bound of the points sketch() draws, without building the route.
+  [[nodiscard]] static std::size_t sketch_points(const WaypointRoutePath& path) noexcept;
+
  private:
   [[nodiscard]] static double along_line(const RouteSegment& s, const Pose& pose) noexcept {
     return (pose.x - s.start[0]) * s.cos_tangent + (pose.y - s.start[1]) * s.sin_tangent;
@@ -198,6 +215,35 @@ class WaypointRoute {
   WaypointRoutePath path_;
   std::vector<RouteSegment> segments_;
   std::size_t active_ = 0;
+};
+
+/// A waypoint route ends when the vessel, on its last leg, passes the normal through the last
+/// waypoint (M39): a crossing of end_function from < 0 to >= 0 on the last segment.
+class WaypointRoute::EndClock {
+ public:
+  void observe(const WaypointRoute& route, const Pose& pose, const PathFrame&, double time) noexcept {
+    if (!std::isnan(end_time_)) return;
+    // The end condition exists only on the last segment: a lawn-mower route passes the last
+    // waypoint's normal at the end of every other leg.
+    const bool on_last = route.active_segment() + 1 == route.segment_count();
+    const double value = on_last ? route.end_function(pose) : nan;
+    // A crossing from < 0 to >= 0; a start already past the normal is none.
+    if (observed_ && value >= 0.0 && !(previous_ >= 0.0))
+      // NaN before: reached the last leg already past the normal (a switch radius longer than
+      // the distance left): the route ended within this step, at its end at the latest.
+      end_time_ = std::isnan(previous_) ? time : interpolated_crossing(previous_time_, previous_, time, value);
+    previous_ = value;
+    previous_time_ = time;
+    observed_ = true;
+  }
+  [[nodiscard]] double end_time() const noexcept { return end_time_; }
+
+ private:
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  double previous_ = nan;       ///< the end function at the last boundary [m]
+  double previous_time_ = 0.0;  ///< that boundary's time [s]
+  double end_time_ = nan;
+  bool observed_ = false;
 };
 
 static_assert(SwitchingPath<WaypointRoute>);

@@ -61,30 +61,13 @@ struct PaperFigure {
 /// @throws std::invalid_argument if the figure has no curves or more than 4.
 [[nodiscard]] std::string gnuplot_script(const PaperFigure& figure, const std::filesystem::path& dir);
 
-/// The smallest box holding a set of points (north x, east y) [m]; empty until one is added.
-struct PlaneExtent {
-  double min_x = std::numeric_limits<double>::infinity();
-  double max_x = -std::numeric_limits<double>::infinity();
-  double min_y = std::numeric_limits<double>::infinity();
-  double max_y = -std::numeric_limits<double>::infinity();
-  /// Widens the box to hold (x, y); a non-finite coordinate is ignored.
-  void add(double x, double y) noexcept;
-  /// Widens the box to hold `other`.
-  void add(const PlaneExtent& other) noexcept;
-  /// True until a finite point has been added.
-  [[nodiscard]] bool empty() const noexcept { return !(min_x <= max_x && min_y <= max_y); }
-};
+/// The box of the tracks' positions (guidance/path_sketch.hpp).
+using trackline::PlaneExtent;
 
 /// What a route figure needs of the tracks: the box they span, which sizes a line path, and
 /// how far along the path they got, to which a route's last leg is drawn on beyond the last
 /// waypoint (WaypointRoute follows it on along its bearing, and so does the vessel).
-struct TrackExtent {
-  PlaneExtent plane;  ///< of the positions (x, y)
-  /// The highest active segment of any sample [-]; -1 until one is added.
-  std::int64_t last_segment = -1;
-  /// The largest along-track position x_e of the samples on last_segment [m] (measured from
-  /// the segment's start, as in the path frame).
-  double last_along_track = -std::numeric_limits<double>::infinity();
+struct TrackExtent : TrackReach {
   /// Widens the box with the sample's position and the reach with its segment and x_e; a
   /// non-finite coordinate is ignored.
   void add(const Sample& sample) noexcept;
@@ -96,13 +79,10 @@ struct TrackExtent {
 inline constexpr std::size_t max_comparison_curves = 8;
 
 /// The route in the plane, in the convention of the paper figure's panel (a): north x [m]
-/// to the right, east y [m] up, at equal scale. It draws the path of `path` (a waypoint
-/// route as WaypointRoute follows it: the polyline through its points, or with a turn radius
-/// the C1 path of its lines and fillet arcs, each arc sampled at least every 2 degrees, and
-/// its last leg continued beyond the last waypoint as far as the tracks went along it; a
-/// circle; a line as the segment spanning the tracks' `extent`), the waypoints as markers,
-/// the switch circles of radius switch_radius around the inner waypoints (only without
-/// fillets, where the switch radius is used), and each curve's track (x_m, y_m).
+/// to the right, east y [m] up, at equal scale. It draws the path of `path` as the path's
+/// own sketch gives it (guidance/path_sketch.hpp: the path, a route's last leg continued,
+/// waypoints, switch circles, its legend), sized by the tracks' `extent`, and each curve's
+/// track (x_m, y_m).
 struct RouteFigure {
   std::string name;                 ///< file stem, e.g. "route"
   std::string title;                ///< figure title
@@ -111,12 +91,6 @@ struct RouteFigure {
   TrackExtent extent;               ///< of every track (sizes a line path, continues a route)
   int stride = 1;                   ///< plot every stride-th row [-]
 };
-
-/// The most switch circles a route figure draws: above it none are drawn and the legend says
-/// so (30,000 circles of 181 points made a 198 MB route.gp). Fillet arcs share a budget of
-/// max_drawn_arc_points points, drawn with fewer chords above it.
-inline constexpr std::size_t max_drawn_switch_circles = 200;
-inline constexpr std::size_t max_drawn_arc_points = 100'000;
 
 /// An upper bound of the bytes of a route script's path data for `path` (the waypoints, the
 /// route's polyline and the circles drawn; 48 bytes a point), without building it: the

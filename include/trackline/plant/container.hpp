@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <limits>
 #include <numbers>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 
@@ -149,6 +150,21 @@ struct ContainerState {
 class Container {
  public:
   using Params = ContainerParams;
+  /// The scenario's `vessel.type` (the vessel registry, plant/vessel_type.hpp).
+  static constexpr std::string_view name = "container";
+  /// Its keys: `vessel.container.*`.
+  static constexpr FieldDoc section{.key = "container",
+                                    .doc = "the container ship (vessel.type container)",
+                                    .source = "docs/vessels.md M52; Son and Nomoto (1981)"};
+  /// The key of its servo's angle bound in its Params (a manoeuvre trial is bounded by it).
+  static constexpr std::string_view max_rudder_key = "max_rudder";
+  /// ns per RK4 step of a run without a controller (output/cost.hpp; docs/reliability.md
+  /// section 17: the measured rate times 1.25, rounded up to 50 ns).
+  static constexpr double step_cost_ns = 1150.0;
+  /// The start speed, or the steady speed of the shaft when none is given [m/s].
+  [[nodiscard]] static double start_speed(const ContainerParams& params) {
+    return params.start_speed > 0.0 ? params.start_speed : steady_speed_of(params);
+  }
   using State = ContainerState;
 
   static constexpr double length = 175.0;           ///< L [m]

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <limits>
 #include <numbers>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 
@@ -131,6 +132,19 @@ class Mariner {
  public:
   using Params = MarinerParams;
   using State = MarinerState;
+  /// The scenario's `vessel.type` (the vessel registry, plant/vessel_type.hpp).
+  static constexpr std::string_view name = "mariner";
+  /// Its keys: `vessel.mariner.*`.
+  static constexpr FieldDoc section{.key = "mariner",
+                                    .doc = "the Mariner-class cargo ship (vessel.type mariner)",
+                                    .source = "docs/vessels.md M51; Chislett and Strøm-Tejsen (1965)"};
+  /// The key of its servo's angle bound in its Params (a manoeuvre trial is bounded by it).
+  static constexpr std::string_view max_rudder_key = "max_rudder";
+  /// ns per RK4 step of a run without a controller (output/cost.hpp; docs/reliability.md
+  /// section 17: the measured rate times 1.25, rounded up to 50 ns).
+  static constexpr double step_cost_ns = 900.0;
+  /// U0 [m/s]: a run starts at the nominal speed.
+  [[nodiscard]] static double start_speed(const MarinerParams& params) noexcept { return params.speed; }
 
   static constexpr double length = 160.93;  ///< L [m], length between perpendiculars
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string_view>
 #include <cstddef>
 #include <tuple>
 #include <type_traits>
@@ -80,6 +81,17 @@ struct VesselState {
 class Nomoto {
  public:
   using Params = NomotoParams;
+  /// The scenario's `vessel.type` (the vessel registry, plant/vessel_type.hpp).
+  static constexpr std::string_view name = "nomoto";
+  /// Its keys sit at the `vessel` section's top level (`vessel.K`).
+  static constexpr FieldDoc section{};
+  /// ns per RK4 step of a run without a controller (output/cost.hpp; docs/reliability.md
+  /// section 17: the measured rate times 1.25, rounded up to 50 ns).
+  static constexpr double step_cost_ns = 250.0;
+  /// U_n [m/s].
+  [[nodiscard]] static double start_speed(const NomotoParams& params) noexcept { return params.speed; }
+  /// The vessel is its own design model (plant/vessel.hpp, VesselWithDesignModel).
+  [[nodiscard]] static NomotoParams design_model(const NomotoParams& params) noexcept { return params; }
   using State = VesselState;
 
   /// @throws ParameterError if `params` breaks NomotoParams::validate.

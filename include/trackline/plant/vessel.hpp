@@ -4,13 +4,18 @@
 /// that RK4 can integrate, its time derivative under a rudder angle and an environment, and
 /// the pose it reports. The Nomoto vessel (plant/nomoto.hpp) is the first model.
 
+#include <algorithm>
 #include <cmath>
 #include <concepts>
 
 #include "trackline/core/pose.hpp"
 #include "trackline/core/rk4.hpp"
+#include "trackline/core/vessel_params.hpp"
+#include "trackline/plant/rudder.hpp"
 
 namespace trackline {
+
+struct VesselState;  // plant/nomoto.hpp: the pose and yaw rate a scenario starts from
 
 /// The environment's action on the vessel at one instant: the lumped yaw-channel
 /// acceleration (the paper's uncertainty eta(t) of model.md M4, plus the wave-induced yaw)
@@ -71,6 +76,67 @@ template <class V>
 concept VesselTakesPose = Vessel<V> && requires(const V v, const typename V::State s, const Pose p,
                                                 const EnvironmentSample env, double h) {
   { v.derivative(s, p, h, env, h) } noexcept -> std::same_as<typename V::State>;
+};
+
+// ---- a vessel's optional hooks ---------------------------------------------------------
+// What a vessel model may offer beyond the concept, and what the closed loop assumes of a
+// model that does not (each hook's default below). The registry's contract, RegisteredVessel
+// (plant/vessel_type.hpp), adds the static members every registered model declares.
+
+/// What a switching function is evaluated on: the vessel's `position(state)` (a pose without
+/// its direction cosines: the Nomoto model's, no sincos) when it offers one, else its pose.
+template <Vessel V>
+[[nodiscard]] Pose switching_pose(const V& vessel, const typename V::State& state) noexcept {
+  if constexpr (requires { { vessel.position(state) } noexcept -> std::same_as<Pose>; })
+    return vessel.position(state);
+  else
+    return vessel.pose(state, EnvironmentSample{});
+}
+
+/// The actual rudder angle of vessel state `state` [rad]: the model's rudder_angle(state)
+/// (a servo's state), or `applied` [rad] for a model that has none.
+template <Vessel V>
+[[nodiscard]] double rudder_angle_of(const V& vessel, const typename V::State& state, double applied) noexcept {
+  if constexpr (requires { { vessel.rudder_angle(state) } noexcept -> std::same_as<double>; })
+    return vessel.rudder_angle(state);
+  else
+    return applied;
+}
+
+/// The vessel state a run of `vessel` starts from, given the scenario's `initial` pose and
+/// yaw rate: the model's own initial_state(start) (a ship at its nominal speed, its rudder
+/// amidships), or `start` itself for a model whose state it is (Nomoto).
+template <Vessel V>
+[[nodiscard]] typename V::State initial_state_of(const V& vessel, const VesselState& start) noexcept {
+  if constexpr (requires { { vessel.initial_state(start) } noexcept -> std::same_as<typename V::State>; })
+    return vessel.initial_state(start);
+  else
+    return start;
+}
+
+/// The rudder limits of a run on `vessel`: the scenario's `rudder` and, for a model with a
+/// steering machine of its own (rudder_limits()), the tighter of the angle bounds, so that the
+/// applied rudder the controller is told never exceeds what the servo can reach: without it
+/// a controller's integrator or observer winds up against a saturated servo (model.md M20).
+/// The servo's rate bound stays the servo's (docs/vessels.md M51d): the command it receives is
+/// the controller's, as MSS's models receive theirs, and the lag it adds is a model error the
+/// controllers do not know of.
+template <Vessel V>
+[[nodiscard]] RudderLimits rudder_limits_of(const V& vessel, const RudderLimits& scenario) noexcept {
+  if constexpr (requires { { vessel.rudder_limits() } noexcept -> std::same_as<RudderLimits>; }) {
+    const RudderLimits own = vessel.rudder_limits();
+    return {std::min(own.max_angle, scenario.max_angle), scenario.max_rate};
+  } else {
+    return scenario;
+  }
+}
+
+/// A vessel model that is a Nomoto model itself: `V::design_model(params)` is the design
+/// model the controllers use when the scenario gives no controller.model. A model without it
+/// needs a controller.model (fitted with `trackline identify`, docs/vessels.md).
+template <class V>
+concept VesselWithDesignModel = requires(const typename V::Params params) {
+  { V::design_model(params) } noexcept -> std::same_as<NomotoParams>;
 };
 
 }  // namespace trackline

@@ -1,49 +1,97 @@
 #pragma once
 /// @file
-/// The scenario's `vessel` section: which vessel model is the true vessel, and the
-/// parameters of each (docs/vessels.md). The Nomoto model's keys sit at the section's top
-/// level (`vessel.K`, as since the paper's reproduction); each manoeuvring ship model has
-/// its own subsection (`vessel.mariner.speed`).
+/// The vessel registry `Vessels` (docs/architecture.md, "Adding a vessel") and the scenario's
+/// `vessel` section that follows from it: which vessel model is the true vessel, and the
+/// parameters of each (docs/vessels.md). A vessel whose `section` has no key has its keys at
+/// the section's top level (the Nomoto model's `vessel.K`, as since the paper's
+/// reproduction); the others have their own subsection (`vessel.mariner.speed`). Nothing
+/// outside a vessel's own files names a concrete vessel except the registry line below.
 
-#include <array>
-#include <cstdint>
+#include <concepts>
+#include <cstddef>
+#include <optional>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/registry.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/container.hpp"
 #include "trackline/plant/mariner.hpp"
+#include "trackline/plant/nomoto.hpp"
+#include "trackline/plant/vessel.hpp"
+
+// A test build (tests/parts) appends test-only parts to the registry line below.
+#ifdef TRACKLINE_TEST_PARTS
+#include TRACKLINE_TEST_PARTS
+#endif
 
 namespace trackline {
 
-/// The vessel models a scenario can simulate.
-enum class VesselType : std::uint8_t {
-  nomoto,     ///< the nonlinear first-order Nomoto model of the paper (model.md M1-M4): K, T, alpha, speed
-  mariner,    ///< the Mariner-class cargo ship, surge-sway-yaw (docs/vessels.md M51)
-  container,  ///< the container ship of Son and Nomoto, surge-sway-roll-yaw (docs/vessels.md M52)
-};
+/// What the registry needs of a vessel class V: the Vessel concept (plant/vessel.hpp), its
+/// scenario name, where its Params sit in the `vessel` section (`V::section`: key, doc and
+/// source; an empty key puts its keys at the top level), the Params with their field table,
+/// the RK4 step bound of its own modes (model.md section 5.1), its speed at the start [m/s]
+/// (for the position-resolution rule) and its measured cost of a step without a controller
+/// [ns] (the cost estimate, output/cost.hpp). Its optional hooks are plant/vessel.hpp's
+/// (initial_state, rudder_limits, rudder_angle, position, design_model).
+template <class V>
+concept RegisteredVessel = Vessel<V> && Described<typename V::Params> &&
+                           requires(const typename V::Params params, const char* where) {
+                             { V::name } -> std::convertible_to<std::string_view>;
+                             { V::section } -> std::convertible_to<FieldDoc>;
+                             { V::step_cost_ns } -> std::convertible_to<double>;
+                             { V::step_bound(params) } noexcept -> std::same_as<StepBound>;
+                             { V::start_speed(params) } -> std::same_as<double>;
+                             params.validate(where);
+                             V(params);
+                           };
 
-/// The scenario spelling: "nomoto", "mariner" or "container".
-[[nodiscard]] constexpr std::string_view to_string(VesselType type) noexcept {
-  switch (type) {
-    case VesselType::mariner: return "mariner";
-    case VesselType::container: return "container";
-    default: return "nomoto";
-  }
-}
+/// A list of vessel classes (the registry's type).
+template <RegisteredVessel... V>
+using VesselList = PartList<V...>;
 
-/// Every VesselType, in the docs' order.
-inline constexpr std::array all_vessel_types{VesselType::nomoto, VesselType::mariner, VesselType::container};
+// ---- the registry ----------------------------------------------------------------------
+// A test build (tests/parts) may append its test-only parts: TRACKLINE_TEST_PARTS names
+// their header, which defines TRACKLINE_TEST_VESSELS as ", TestVessel".
+#ifndef TRACKLINE_TEST_VESSELS
+#define TRACKLINE_TEST_VESSELS
+#endif
+/// Every vessel model a scenario can simulate. Adding a vessel: its header and source (the
+/// class with its Params and fields, name, section, step_bound, start_speed, step_cost_ns),
+/// this line, and its rows in docs/scenario-format.md and docs/vessels.md.
+using Vessels = VesselList<Nomoto, Mariner, Container TRACKLINE_TEST_VESSELS>;
 
-/// The `vessel` section.
+/// Which registered vessel model: `vessel.type`.
+using VesselType = PartIndex<Vessels>;
+
+/// The VesselType of vessel class V.
+template <class V>
+inline constexpr VesselType vessel_type_of = VesselType::of<V>();
+
+/// Every VesselType, in registry order.
+inline constexpr const auto& all_vessel_types = all_parts<Vessels>;
+
+/// Every vessel model a scenario can name, as the runner dispatches on them.
+using AnyVessel = Vessels::Variant;
+
+/// The `vessel` section: the type, and the parameters of every registered model.
 struct VesselParams {
-  VesselType type = VesselType::nomoto;
-  NomotoParams nomoto;        ///< `vessel.K`, `vessel.T`, `vessel.alpha`, `vessel.speed`
-  MarinerParams mariner;      ///< `vessel.mariner.speed`, ...
-  ContainerParams container;  ///< `vessel.container.shaft_speed`, ...
+  VesselType type = vessel_type_of<Nomoto>;
+  Vessels::ParamsTuple models;  ///< V::Params of each registered V, in registry order
+
+  /// The parameters of vessel model V.
+  template <class V>
+  [[nodiscard]] typename V::Params& of() noexcept {
+    return params_of<Vessels, V>(models);
+  }
+  template <class V>
+  [[nodiscard]] const typename V::Params& of() const noexcept {
+    return params_of<Vessels, V>(models);
+  }
 
   /// Throws `ParameterError` naming `where`.key unless `type` is known and every value of
   /// every model is valid (each model's ranges are checked whatever the type, so that a value
@@ -53,23 +101,51 @@ struct VesselParams {
   /// The RK4 step bound of the vessel model's own fastest mode (model.md section 5.1; each
   /// model's step_bound). The parameters must be valid.
   [[nodiscard]] StepBound step_bound() const noexcept;
+
+  /// The vessel's speed at the start [m/s] (its start_speed). The parameters must be valid.
+  [[nodiscard]] double start_speed() const;
+
+  /// The Nomoto model the controllers design with when the scenario gives no
+  /// controller.model: the vessel's own, for a model that is one (design_model); nullopt
+  /// for a model that has none, which then needs a controller.model.
+  [[nodiscard]] std::optional<NomotoParams> design_model() const noexcept;
+
+  /// Calls `f(std::type_identity<V>{})` for the vessel class V of `type`, which must be valid.
+  template <class F>
+  decltype(auto) visit_type(F&& f) const {
+    return Vessels::visit(type.index(), std::forward<F>(f));
+  }
 };
 
-/// VesselParams' fields (core/fields.hpp): `vessel.type`, the Nomoto keys flat.
-[[nodiscard]] constexpr auto fields(std::type_identity<VesselParams>) noexcept {
-  return std::tuple{
-      choice<all_vessel_types, &VesselParams::type>(
-          {.key = "type",
-           .doc = "the vessel model: the paper's Nomoto model or a manoeuvring ship model",
-           .source = "paper eq. 2-4: the Nomoto model"}),
-      embed<&VesselParams::nomoto>(),
-      section<&VesselParams::mariner>({.key = "mariner",
-                                       .doc = "the Mariner-class cargo ship (vessel.type mariner)",
-                                       .source = "docs/vessels.md M51; Chislett and Strøm-Tejsen (1965)"}),
-      section<&VesselParams::container>({.key = "container",
-                                         .doc = "the container ship (vessel.type container)",
-                                         .source = "docs/vessels.md M52; Son and Nomoto (1981)"}),
-  };
+namespace detail {
+/// The field of vessel model I's Params in VesselParams: embedded at the top level when its
+/// section has no key, else a section under that key.
+template <std::size_t I>
+[[nodiscard]] constexpr auto vessel_model_field() noexcept {
+  using V = Vessels::At<I>;
+  using P = typename V::Params;
+  constexpr auto ref = [](VesselParams& s) noexcept -> P& { return std::get<I>(s.models); };
+  constexpr auto read = [](const VesselParams& s) noexcept -> const P& { return std::get<I>(s.models); };
+  if constexpr (FieldDoc(V::section).key.empty())
+    return EmbeddedFields<VesselParams, P>{ref, read};
+  else
+    return SectionField<VesselParams, P>{FieldDoc(V::section), {}, {}, ref, read};
 }
+}  // namespace detail
+
+/// VesselParams' fields (core/fields.hpp): `vessel.type`, then each model's Params in
+/// registry order.
+[[nodiscard]] constexpr auto fields(std::type_identity<VesselParams>) noexcept {
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    return std::tuple{choice<all_vessel_types, &VesselParams::type>(
+                          {.key = "type",
+                           .doc = "the vessel model: the paper's Nomoto model or a manoeuvring ship model",
+                           .source = "paper eq. 2-4: the Nomoto model"}),
+                      detail::vessel_model_field<I>()...};
+  }(std::make_index_sequence<Vessels::size>{});
+}
+
+/// The vessel of `vessel.type` (validates). @throws ParameterError if `vessel` is invalid.
+[[nodiscard]] AnyVessel make_vessel(const VesselParams& vessel);
 
 }  // namespace trackline

@@ -25,7 +25,7 @@ namespace trackline {
 
 /// Everything outside the controller, held fixed during a run: the true vessel, its
 /// environment, the path, the steering machine and how the run is scored.
-template <Vessel V = Nomoto, Path P = StraightLine>
+template <Vessel V, Path P>
 struct Plant {
   using VesselModel = V;
   using PathModel = P;
@@ -283,13 +283,5 @@ class ClosedLoop {
   bool perturbed_;       ///< the sea can perturb the measurement (noise, wave heading)
   bool measures_truth_;  ///< the controller is given the truth: exact sensors, heading
 };
-
-/// The closed loop of `controller` on `plant`, following `path` (the plant's, or a copy the
-/// runner advances).
-template <Vessel V, Path P, ContinuousController C>
-[[nodiscard]] ClosedLoop<V, P, C> make_closed_loop(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
-  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
-                             plant.environment.sea().measurement_perturbed());
-}
 
 }  // namespace trackline

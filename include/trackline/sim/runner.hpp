@@ -16,12 +16,11 @@
 #include "trackline/control/sampled.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/status.hpp"
-#include "trackline/guidance/circle_path.hpp"
-#include "trackline/guidance/waypoint_route.hpp"
+#include "trackline/guidance/path_params.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/invariants.hpp"
-#include "trackline/sim/route_end.hpp"
+#include "trackline/plant/vessel_type.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"
 
@@ -58,40 +57,10 @@ struct RunResult {
   Metrics metrics;
 };
 
-/// The plant of a scenario on a line (validates). @throws ParameterError if `path.type` is
-/// not `line` (make_path and the make_plant overloads below serve every path).
-[[nodiscard]] Plant<> make_plant(const Scenario& scenario);
-
-/// Every path type a scenario can name, as the runner dispatches on them (one per PathType).
-using AnyPath = std::variant<StraightLine, WaypointRoute, CirclePath>;
-
-/// The path of `path.type` (validates). @throws ParameterError if `path` is invalid.
-[[nodiscard]] AnyPath make_path(const PathParams& path);
-
 /// Sink that records nothing.
 struct NoRecorder {
   void operator()(const Sample&) const noexcept {}
 };
-
-/// What a switching function is evaluated on: the vessel's position (Nomoto::position, no
-/// sincos) when it offers one, else its pose.
-template <Vessel V>
-[[nodiscard]] Pose switching_pose(const V& vessel, const typename V::State& state) noexcept {
-  if constexpr (requires { { vessel.position(state) } noexcept -> std::same_as<Pose>; })
-    return vessel.position(state);
-  else
-    return vessel.pose(state, EnvironmentSample{});
-}
-
-/// The actual rudder angle of vessel state `state` [rad]: the model's rudder_angle(state)
-/// (a servo's state), or `applied` [rad] for a model that has none.
-template <Vessel V>
-[[nodiscard]] double rudder_angle_of(const V& vessel, const typename V::State& state, double applied) noexcept {
-  if constexpr (requires { { vessel.rudder_angle(state) } noexcept -> std::same_as<double>; })
-    return vessel.rudder_angle(state);
-  else
-    return applied;
-}
 
 /// The first step n with n h >= `time` [s] (time >= 0, h > 0): a time that is a whole
 /// number of steps up to round-off (100 s at h = 0.01 s) starts at that step, not the next.
@@ -151,15 +120,14 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   using Loop = ClosedLoop<V, P, C>;
   using State = typename Loop::State;
   P path = plant.path;  // a switching path advances this copy
-  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
-                  plant.environment.sea().measurement_perturbed());
+  const Loop loop = make_closed_loop(plant, path, controller);
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
   const std::int64_t tail_start = n_steps - n_steps / 10;
   const std::int64_t settled_start = first_step_at(plant.metrics.settling_time, h);
   RunResult result;
   SampledMetrics sampled;
-  RouteEndClock<P> route_end;
+  EndClockOf<P> route_end;  // the path's end (M39), guidance/path.hpp
   result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
   if constexpr (SwitchingPath<P>) {
     // A vessel that starts past a switching point starts on the segment it is on.
@@ -430,40 +398,6 @@ class SampleSink {
   void (*call_)(void*, const Sample&) = nullptr;
 };
 
-/// Every vessel model a scenario can name, as the runner dispatches on them (one per VesselType).
-using AnyVessel = std::variant<Nomoto, Mariner, Container>;
-
-/// The vessel of `vessel.type` (validates). @throws ParameterError if `vessel` is invalid.
-[[nodiscard]] AnyVessel make_vessel(const VesselParams& vessel);
-
-/// The vessel state a run of `vessel` starts from, given the scenario's `initial` pose and
-/// yaw rate: the model's own initial_state(start) (a ship at its nominal speed, its rudder
-/// amidships), or `start` itself for a model whose state it is (Nomoto).
-template <Vessel V>
-[[nodiscard]] typename V::State initial_state_of(const V& vessel, const VesselState& start) noexcept {
-  if constexpr (requires { { vessel.initial_state(start) } noexcept -> std::same_as<typename V::State>; })
-    return vessel.initial_state(start);
-  else
-    return start;
-}
-
-/// The rudder limits of a run on `vessel`: the scenario's `rudder` and, for a model with a
-/// steering machine of its own (rudder_limits()), the tighter of the angle bounds, so that the
-/// applied rudder the controller is told never exceeds what the servo can reach: without it
-/// a controller's integrator or observer winds up against a saturated servo (model.md M20).
-/// The servo's rate bound stays the servo's (docs/vessels.md M51d): the command it receives is
-/// the controller's, as MSS's models receive theirs, and the lag it adds is a model error the
-/// controllers do not know of.
-template <Vessel V>
-[[nodiscard]] RudderLimits rudder_limits_of(const V& vessel, const RudderLimits& scenario) noexcept {
-  if constexpr (requires { { vessel.rudder_limits() } noexcept -> std::same_as<RudderLimits>; }) {
-    const RudderLimits own = vessel.rudder_limits();
-    return {std::min(own.max_angle, scenario.max_angle), scenario.max_rate};
-  } else {
-    return scenario;
-  }
-}
-
 /// The environment of `scenario`: eta(t) and its sea, for steps of simulation.step.
 [[nodiscard]] inline Environment make_environment(const Scenario& scenario) {
   const double h = scenario.simulation.step;
@@ -479,11 +413,12 @@ template <Vessel V, Path P>
                      scenario.controller.connection};
 }
 
-/// The plant of a scenario with the Nomoto vessel of `vessel.K, ...` whose path is `path`
-/// (the scenario's own, from make_path).
-template <Path P>
-[[nodiscard]] Plant<Nomoto, P> make_plant(const Scenario& scenario, P path) {
-  return make_plant(scenario, Nomoto(scenario.vessel.nomoto), std::move(path));
+/// The closed loop of `controller` on `plant`, following `path` (the plant's, or a copy the
+/// runner advances), as the runner builds it.
+template <Vessel V, Path P, ContinuousController C>
+[[nodiscard]] ClosedLoop<V, P, C> make_closed_loop(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
+  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
+                             plant.environment.sea().measurement_perturbed());
 }
 
 /// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then

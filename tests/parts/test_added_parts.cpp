@@ -1,0 +1,114 @@
+// The test-only parts of tests/parts/test_parts.hpp, registered by one line each, run end to
+// end: the scenario reader and writer (`defaults`), validation, the runner, the outputs and
+// the cost estimate know them through the registries alone (docs/architecture.md, "Adding a
+// part"; issue 22 requirement 3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "trackline/output/cost.hpp"
+#include "trackline/output/csv.hpp"
+#include "trackline/output/json.hpp"
+#include "trackline/output/plot.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/sim/runner.hpp"
+
+namespace {
+
+using trackline::Controllers;
+using trackline::Paths;
+using trackline::Vessels;
+
+// A scenario naming all three test parts: a test boat following an east line 40 m south of
+// its start, steered by the test PD law designed on the boat's own numbers.
+constexpr const char* kScenario = R"(name: added parts
+vessel:
+  type: test-boat
+  test_boat:
+    gain: 0.5
+    time_constant: 0.5
+    speed: 3
+initial: {x: 40, y: 0, psi: 1.5707963267948966, r: 0}
+path:
+  type: east-line
+  north_offset: 0
+controller:
+  type: test-steering
+  k: 0.05
+  omega_n: 1.0
+  zeta: 1.0
+  model: {K: 0.5, T: 0.5, alpha: 0, speed: 3}
+simulation: {duration: 120, step: 0.01}
+)";
+
+TEST(AddedParts, AreInTheRegistriesAfterTheShippedOnes) {
+  EXPECT_EQ(Vessels::names.back(), "test-boat");
+  EXPECT_EQ(Paths::names.back(), "east-line");
+  EXPECT_EQ(Controllers::names.back(), "test-steering");
+  EXPECT_EQ(to_string(trackline::vessel_type_of<trackline::TestBoat>), "test-boat");
+  EXPECT_EQ(trackline::parse_part<Paths>("east-line"), trackline::path_type_of<trackline::EastLine>);
+  EXPECT_EQ(trackline::parse_controller_type("test-steering"), trackline::controller_type_of<trackline::TestSteering>);
+}
+
+TEST(AddedParts, DefaultsListTheirKeysAndNames) {
+  const std::string text = trackline::io::defaults_yaml(trackline::ControllerType::tlc);
+  for (const char* expected : {"test_boat:", "gain:", "time_constant:", "north_offset:", "test-boat", "east-line",
+                               "test-steering"})
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+  // The defaults read back, and name the parts' keys under their sections.
+  const auto back = trackline::io::parse_scenario(text, "defaults.yaml");
+  EXPECT_EQ(back.scenario.vessel.of<trackline::TestBoat>().time_constant, trackline::TestBoatParams{}.time_constant);
+}
+
+TEST(AddedParts, RunEndToEndFromTheScenarioReader) {
+  const auto loaded = trackline::io::parse_scenario(kScenario, "parts.yaml");
+  const trackline::Scenario& s = loaded.scenario;
+  ASSERT_EQ(s.vessel.type, trackline::vessel_type_of<trackline::TestBoat>);
+  ASSERT_EQ(s.path.type, trackline::path_type_of<trackline::EastLine>);
+  ASSERT_EQ(s.controller.type, trackline::controller_type_of<trackline::TestSteering>);
+  EXPECT_EQ(s.vessel.of<trackline::TestBoat>().speed, 3.0);
+
+  std::vector<trackline::Sample> samples;
+  const auto record = [&](const trackline::Sample& sample) { samples.push_back(sample); };
+  const trackline::RunResult result = trackline::simulate(s, record, s.record_every());
+  // The boat starts 40 m north of the line (to its port side, y_e = -40 m), heading east,
+  // and the PD law brings it onto the line.
+  ASSERT_FALSE(samples.empty());
+  EXPECT_DOUBLE_EQ(samples.front().measurement.cross_track, -40.0);
+  EXPECT_EQ(result.status, trackline::RunStatus::converged);
+  EXPECT_LT(result.metrics.final_abs_y, 0.05);
+  EXPECT_GT(samples.back().vessel.y, 300.0);  // it went east, at about 3 m/s for 120 s
+  EXPECT_TRUE(std::isnan(result.metrics.route_end_time));  // NeverEnds
+
+  // The outputs: the trajectory CSV, the summary and the route figure's sketch of the path.
+  const std::string csv = trackline::io::trajectory_csv(samples);
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 1000);
+  const std::string summary = trackline::io::json_text(trackline::io::summary_json(s, result));
+  EXPECT_NE(summary.find("\"controller\": \"test-steering\""), std::string::npos) << summary;
+  trackline::io::RouteFigure figure{"route", "added parts", {{"TEST-PD", "trajectory.csv"}}, s.path, {}, 1};
+  for (const auto& sample : samples) figure.extent.add(sample);
+  const std::string script = trackline::io::gnuplot_route_script(figure, ".");
+  EXPECT_NE(script.find("east line at x = 0 m"), std::string::npos);
+}
+
+TEST(AddedParts, AreValidatedWithTheirKeys) {
+  try {
+    (void)trackline::io::parse_scenario(kScenario, "parts.yaml", {"vessel.test_boat.time_constant=-1"});
+    ADD_FAILURE() << "a negative time constant was accepted";
+  } catch (const trackline::io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("vessel.test_boat.time_constant"), std::string::npos) << e.what();
+  }
+  // The test boat is no Nomoto model: without controller.model the scenario is refused.
+  std::string without_model = kScenario;
+  without_model.erase(without_model.find("  model:"), without_model.find("simulation:") - without_model.find("  model:"));
+  EXPECT_THROW((void)trackline::io::parse_scenario(without_model, "parts.yaml"), trackline::io::ScenarioError);
+}
+
+TEST(AddedParts, CostAsTheirPartsDeclare) {
+  EXPECT_EQ(trackline::io::nanoseconds_per_step(trackline::vessel_type_of<trackline::TestBoat>,
+                                                trackline::controller_type_of<trackline::TestSteering>),
+            trackline::TestBoat::step_cost_ns + trackline::TestSteering::step_cost_ns);
+}
+
+}  // namespace

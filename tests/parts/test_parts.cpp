@@ -1,0 +1,34 @@
+// The test-only parts' out-of-line members (tests/parts/test_parts.hpp).
+#include "test_parts.hpp"
+
+#include "trackline/core/error.hpp"
+#include "trackline/plant/nomoto.hpp"
+
+namespace trackline {
+
+TestBoat::State TestBoat::initial_state(const VesselState& start) const noexcept {
+  return {start.x, start.y, start.psi, start.r};
+}
+
+PathSketch EastLine::sketch(const EastLineParams& params, const TrackReach& tracks) {
+  double west = 0.0, east = 100.0;
+  if (!tracks.plane.empty()) {
+    west = tracks.plane.min_y - 10.0;
+    east = tracks.plane.max_y + 10.0;
+  }
+  PathSketch sketch;
+  sketch.title = "east line at x = " + format_number(params.north_offset) + " m";
+  sketch.lines.push_back({{params.north_offset, west}, {params.north_offset, east}});
+  return sketch;
+}
+
+TestSteering::TestSteering(const TlcParams& params)
+    : guidance_gain_((params.validate(), params.guidance_gain)),
+      proportional_(params.natural_frequency * params.natural_frequency * params.model.T / params.model.K),
+      derivative_(2.0 * params.damping * params.natural_frequency * params.model.T / params.model.K) {}
+
+StepBound TestSteering::step_bound(const TlcParams& params) noexcept {
+  return real_pole_bound(2.0 * params.damping * params.natural_frequency, "the test steering's closed-loop pole");
+}
+
+}  // namespace trackline
