@@ -1,6 +1,7 @@
 // Validation and construction of the second-order Levant differentiator (SOLD, M9).
 #include <cmath>
 
+#include "control_parts.hpp"
 #include "trackline/control/sold.hpp"
 #include "trackline/core/error.hpp"
 

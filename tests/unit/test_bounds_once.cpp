@@ -42,10 +42,10 @@ std::vector<Scenario> bases() {
   Scenario line;
   line.disturbance.sines = {{0.1, 0.05, 0.0}};
   Scenario route = line;
-  route.path.type = PathType::waypoints;
-  route.path.waypoints.points = {{0.0, 0.0}, {1000.0, 0.0}, {1000.0, 1000.0}};
+  route.path.type = trackline::path_type_of<trackline::WaypointRoute>;
+  route.path.of<trackline::WaypointRoute>().points = {{0.0, 0.0}, {1000.0, 0.0}, {1000.0, 1000.0}};
   Scenario circle = line;
-  circle.path.type = PathType::circle;
+  circle.path.type = trackline::path_type_of<trackline::CirclePath>;
   return {line, route, circle};
 }
 
@@ -163,7 +163,7 @@ TEST(BoundsOnce, NoValidateRestatesASingleFieldBound) {
       R"re((<=|>=|<|>|≤|≥|at most|at least|more than|less than)\s*[-+]?([0-9]|π)|in [\[(]\s*[-+]?[0-9])re");
   // The remaining rules whose messages print numbers, each stated once, as `file: part of
   // the literal`. (The derived rules of a square or an inverse that must be a finite double
-  // print the double's limits, computed: finite_square_rule in src/control/control.cpp.)
+  // print the double's limits, computed: finite_square_rule in src/control/control_parts.hpp.)
   const std::set<std::string> named_rules = {
       // Cross-field rules: a value against another field.
       "src/sim/scenario.cpp: the step must be at least 2^",                   // coordinates vs U h
@@ -172,8 +172,8 @@ TEST(BoundsOnce, NoValidateRestatesASingleFieldBound) {
       "src/sim/scenario.cpp: must be 0 or a whole multiple (>= 1) of simulation.step",  // interval / step
       "src/sim/manoeuvre.cpp: gives more than 1e8 steps",                     // duration / step
       "src/control/los_pid.cpp: > 1/(2 zeta omega_n)",                        // Routh: T_i vs zeta, omega_n
-      "src/control/control.cpp: needs controller.sample_time > 0",            // delay vs sample_time
-      "src/control/control.cpp: with det(A) > 0 required",                    // a matrix, not a field
+      "src/control/connection.cpp: needs controller.sample_time > 0",            // delay vs sample_time
+      "src/control/lyapunov.cpp: with det(A) > 0 required",                    // a matrix, not a field
       // The generic checks of values that have no field table (core/error.hpp).
       "src/core/error.cpp: must be finite and > 0",
       "src/core/error.cpp: must be finite and >= 0",
