@@ -31,7 +31,8 @@ constexpr double kGain = 0.005;  // k [1/m]
 template <class C>
 Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::test::LinePlant& plant) {
   using Loop = ClosedLoop<trackline::Nomoto, trackline::StraightLine, C>;
-  const Loop loop = trackline::make_closed_loop(plant, plant.path, controller);
+  const Loop loop = Loop(plant.vessel, plant.path, controller, plant.rudder, plant.metrics, plant.connection.output,
+                         plant.environment.sea().measurement_perturbed());
   const typename Loop::State x0 = loop.initial(trackline::VesselState{}, trackline::EnvironmentSample{});
   constexpr std::size_t n = Loop::metric_offset;
   const double step = 1e-6;

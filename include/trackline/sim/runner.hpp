@@ -120,7 +120,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   using Loop = ClosedLoop<V, P, C>;
   using State = typename Loop::State;
   P path = plant.path;  // a switching path advances this copy
-  const Loop loop = make_closed_loop(plant, path, controller);
+  // Built here, not by a factory: constructed in place, the compiler keeps its members in
+  // registers (a factory call cost FDO-TLC 25 instructions a step, callgrind, issue 22).
+  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
+                  plant.environment.sea().measurement_perturbed());
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
   const std::int64_t tail_start = n_steps - n_steps / 10;
@@ -411,14 +414,6 @@ template <Vessel V, Path P>
   const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
   return Plant<V, P>{std::move(vessel), make_environment(scenario), std::move(path), rudder, scenario.metrics,
                      scenario.controller.connection};
-}
-
-/// The closed loop of `controller` on `plant`, following `path` (the plant's, or a copy the
-/// runner advances), as the runner builds it.
-template <Vessel V, Path P, ContinuousController C>
-[[nodiscard]] ClosedLoop<V, P, C> make_closed_loop(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
-  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
-                             plant.environment.sea().measurement_perturbed());
 }
 
 /// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then
