@@ -16,6 +16,7 @@
 #include "trackline/core/finite.hpp"
 #include "trackline/core/invariant.hpp"
 #include "trackline/core/output_redefinition.hpp"
+#include "trackline/core/part_section.hpp"
 #include "trackline/core/pose.hpp"
 #include "trackline/core/random.hpp"
 #include "trackline/core/registry.hpp"

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/part_section.hpp"
 #include "trackline/core/registry.hpp"
 #include "trackline/guidance/circle_path.hpp"
 #include "trackline/guidance/path.hpp"
@@ -79,45 +80,22 @@ inline constexpr const auto& all_path_types = all_parts<Paths>;
 /// Every path a scenario can name, as the runner dispatches on them.
 using AnyPath = Paths::Variant;
 
-/// The `path` section: the type, and the parameters of every registered path.
-struct PathParams {
+/// The `path` section: the type, and the parameters of every registered path
+/// (core/part_section.hpp: `of<P>()`, `visit_type`).
+struct PathParams : PartSection<PathParams, Paths> {
   PathType type = path_type_of<StraightLine>;
   Paths::ParamsTuple parameters;  ///< P::Params of each registered P, in registry order
-
-  /// The parameters of path P.
-  template <class P>
-  [[nodiscard]] typename P::Params& of() noexcept {
-    return params_of<Paths, P>(parameters);
-  }
-  template <class P>
-  [[nodiscard]] const typename P::Params& of() const noexcept {
-    return params_of<Paths, P>(parameters);
-  }
 
   /// Throws `ParameterError` naming `where`.key unless `type` is registered, every value of
   /// every path is in its range, and the parameters of `type` are valid (their validate()).
   void validate(const char* where = "path") const;
-
-  /// Calls `f(std::type_identity<P>{})` for the path class P of `type`, which must be valid.
-  template <class F>
-  decltype(auto) visit_type(F&& f) const {
-    return Paths::visit(type.index(), std::forward<F>(f));
-  }
 };
 
 /// PathParams' fields (core/fields.hpp): `path.type` and the keys of every path, flat.
 [[nodiscard]] constexpr auto fields(std::type_identity<PathParams>) noexcept {
-  return [&]<std::size_t... I>(std::index_sequence<I...>) {
-    return std::tuple{
-        choice<all_path_types, &PathParams::type>({.key = "type",
-                                                   .doc = "the path: a line, a waypoint route or a circle",
-                                                   .source = "paper Figure 1: a line"}),
-        EmbeddedFields<PathParams, typename Paths::At<I>::Params>{
-            [](PathParams& s) noexcept -> typename Paths::At<I>::Params& { return std::get<I>(s.parameters); },
-            [](const PathParams& s) noexcept -> const typename Paths::At<I>::Params& {
-              return std::get<I>(s.parameters);
-            }}...};
-  }(std::make_index_sequence<Paths::size>{});
+  return part_section_fields<PathParams>({.key = "type",
+                                          .doc = "the path: a line, a waypoint route or a circle",
+                                          .source = "paper Figure 1: a line"});
 }
 
 /// The path of `path.type` (validates). @throws ParameterError if `path` is invalid.

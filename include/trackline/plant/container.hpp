@@ -143,27 +143,12 @@ class Container {
   /// (M52c; the sway is seen through the roll). Course chi = psi + atan2(v cos phi, u) in
   /// still water.
   [[nodiscard]] Pose pose(const State& s, const EnvironmentSample& environment) const noexcept {
-    const double c = std::cos(s.psi);
-    const double sn = std::sin(s.psi);
-    const double sway = s.v * std::cos(s.phi);
-    const double water_north = c * s.u - sn * sway;
-    const double water_east = sn * s.u + c * sway;
-    Pose p{s.x, s.y, s.psi, s.r, 0.0, 0.0, c, sn, water_north, water_east};
-    if (environment.has_current()) {
-      set_ground_track(p, water_north, water_east, environment);
-    } else {
-      p.course = s.psi + std::atan2(sway, s.u);
-      p.speed = std::sqrt(s.u * s.u + sway * sway);
-    }
-    return p;
+    return pose_through_water(s.x, s.y, s.psi, s.r, s.u, s.v * std::cos(s.phi), environment);
   }
   /// The pose in still water.
   [[nodiscard]] Pose pose(const State& s) const noexcept { return pose(s, EnvironmentSample{}); }
   /// Position, heading and yaw rate only (the rest NaN), without trigonometry.
-  [[nodiscard]] Pose position(const State& s) const noexcept {
-    constexpr double unset = std::numeric_limits<double>::quiet_NaN();
-    return Pose{s.x, s.y, s.psi, s.r, unset, unset, unset, unset, unset, unset};
-  }
+  [[nodiscard]] Pose position(const State& s) const noexcept { return position_only(s.x, s.y, s.psi, s.r); }
 
   /// Time derivative of the state for the rudder command `rudder_command` [rad] (the servo
   /// limits it) in `environment` at time t [s], with `pose` = pose(s, environment) (M52).

@@ -115,28 +115,14 @@ class Mariner {
   /// The pose: heading, yaw rate, and the velocity over ground = R(psi) (u, v) + V_c (M51c).
   /// The course includes the drift angle (chi = psi + atan2(v, u) in still water).
   [[nodiscard]] Pose pose(const State& s, const EnvironmentSample& environment) const noexcept {
-    const double c = std::cos(s.psi);
-    const double sn = std::sin(s.psi);
-    const double water_north = c * s.u - sn * s.v;
-    const double water_east = sn * s.u + c * s.v;
-    Pose p{s.x, s.y, s.psi, s.r, 0.0, 0.0, c, sn, water_north, water_east};
-    if (environment.has_current()) {
-      set_ground_track(p, water_north, water_east, environment);
-    } else {
-      // The same sqrt as derivative()'s speed through the water, which then reuses it.
-      p.course = s.psi + std::atan2(s.v, s.u);
-      p.speed = std::sqrt(s.u * s.u + s.v * s.v);
-    }
-    return p;
+    // Its sqrt of the speed through the water is derivative()'s, which then reuses it.
+    return pose_through_water(s.x, s.y, s.psi, s.r, s.u, s.v, environment);
   }
   /// The pose in still water.
   [[nodiscard]] Pose pose(const State& s) const noexcept { return pose(s, EnvironmentSample{}); }
   /// Position, heading and yaw rate only (course, speed, direction cosines and velocities
   /// NaN): what a switching function needs, without trigonometry (like Nomoto::position).
-  [[nodiscard]] Pose position(const State& s) const noexcept {
-    constexpr double unset = std::numeric_limits<double>::quiet_NaN();
-    return Pose{s.x, s.y, s.psi, s.r, unset, unset, unset, unset, unset, unset};
-  }
+  [[nodiscard]] Pose position(const State& s) const noexcept { return position_only(s.x, s.y, s.psi, s.r); }
 
   /// Time derivative of the state for the rudder command `rudder_command` [rad] (the servo's
   /// input; the servo limits it) in `environment` at time t [s], with `pose` = pose(s,

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <concepts>
+#include <limits>
 
 #include "trackline/core/pose.hpp"
 #include "trackline/core/rk4.hpp"
@@ -51,6 +52,35 @@ inline void set_ground_track(Pose& pose, double water_north, double water_east,
   const double across = pose.cos_heading * pose.velocity_east - pose.sin_heading * pose.velocity_north;
   pose.course = pose.heading + std::atan2(across, along);
   pose.speed = std::hypot(pose.velocity_north, pose.velocity_east);
+}
+
+/// The pose of a vessel at (x, y) [m] with heading psi [rad] and yaw rate r [rad/s] that
+/// moves with surge `surge` and sway `sway` [m/s] through the water (body frame), in
+/// `environment`: velocity over ground R(psi) (surge, sway) + V_c (docs/vessels.md M51c,
+/// M52c). In still water the course is psi + atan2(sway, surge) and the speed
+/// sqrt(surge² + sway²). The surface ships' pose(); a model with roll passes its sway as
+/// seen in the horizontal plane.
+[[nodiscard]] inline Pose pose_through_water(double x, double y, double psi, double r, double surge, double sway,
+                                             const EnvironmentSample& environment) noexcept {
+  const double c = std::cos(psi);
+  const double sn = std::sin(psi);
+  const double water_north = c * surge - sn * sway;
+  const double water_east = sn * surge + c * sway;
+  Pose p{x, y, psi, r, 0.0, 0.0, c, sn, water_north, water_east};
+  if (environment.has_current()) {
+    set_ground_track(p, water_north, water_east, environment);
+  } else {
+    p.course = psi + std::atan2(sway, surge);
+    p.speed = std::sqrt(surge * surge + sway * sway);
+  }
+  return p;
+}
+
+/// Position (x, y) [m], heading psi [rad] and yaw rate r [rad/s] only, the rest NaN: what a
+/// switching function needs, without trigonometry (a vessel's position()).
+[[nodiscard]] inline Pose position_only(double x, double y, double psi, double r) noexcept {
+  constexpr double unset = std::numeric_limits<double>::quiet_NaN();
+  return Pose{x, y, psi, r, unset, unset, unset, unset, unset, unset};
 }
 
 /// A vessel model: stateless and const (the simulator owns time and state), with

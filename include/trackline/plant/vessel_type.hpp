@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/part_section.hpp"
 #include "trackline/core/registry.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/core/vessel_params.hpp"
@@ -78,20 +79,11 @@ inline constexpr const auto& all_vessel_types = all_parts<Vessels>;
 /// Every vessel model a scenario can name, as the runner dispatches on them.
 using AnyVessel = Vessels::Variant;
 
-/// The `vessel` section: the type, and the parameters of every registered model.
-struct VesselParams {
+/// The `vessel` section: the type, and the parameters of every registered model
+/// (core/part_section.hpp: `of<V>()`, `visit_type`).
+struct VesselParams : PartSection<VesselParams, Vessels> {
   VesselType type = vessel_type_of<Nomoto>;
-  Vessels::ParamsTuple models;  ///< V::Params of each registered V, in registry order
-
-  /// The parameters of vessel model V.
-  template <class V>
-  [[nodiscard]] typename V::Params& of() noexcept {
-    return params_of<Vessels, V>(models);
-  }
-  template <class V>
-  [[nodiscard]] const typename V::Params& of() const noexcept {
-    return params_of<Vessels, V>(models);
-  }
+  Vessels::ParamsTuple parameters;  ///< V::Params of each registered V, in registry order
 
   /// Throws `ParameterError` naming `where`.key unless `type` is known and every value of
   /// every model is valid (each model's ranges are checked whatever the type, so that a value
@@ -109,40 +101,14 @@ struct VesselParams {
   /// controller.model: the vessel's own, for a model that is one (design_model); nullopt
   /// for a model that has none, which then needs a controller.model.
   [[nodiscard]] std::optional<NomotoParams> design_model() const noexcept;
-
-  /// Calls `f(std::type_identity<V>{})` for the vessel class V of `type`, which must be valid.
-  template <class F>
-  decltype(auto) visit_type(F&& f) const {
-    return Vessels::visit(type.index(), std::forward<F>(f));
-  }
 };
 
-namespace detail {
-/// The field of vessel model I's Params in VesselParams: embedded at the top level when its
-/// section has no key, else a section under that key.
-template <std::size_t I>
-[[nodiscard]] constexpr auto vessel_model_field() noexcept {
-  using V = Vessels::At<I>;
-  using P = typename V::Params;
-  constexpr auto ref = [](VesselParams& s) noexcept -> P& { return std::get<I>(s.models); };
-  constexpr auto read = [](const VesselParams& s) noexcept -> const P& { return std::get<I>(s.models); };
-  if constexpr (FieldDoc(V::section).key.empty())
-    return EmbeddedFields<VesselParams, P>{ref, read};
-  else
-    return SectionField<VesselParams, P>{FieldDoc(V::section), {}, {}, ref, read};
-}
-}  // namespace detail
-
 /// VesselParams' fields (core/fields.hpp): `vessel.type`, then each model's Params in
-/// registry order.
+/// registry order (at the top level, or under the model's `section` key).
 [[nodiscard]] constexpr auto fields(std::type_identity<VesselParams>) noexcept {
-  return [&]<std::size_t... I>(std::index_sequence<I...>) {
-    return std::tuple{choice<all_vessel_types, &VesselParams::type>(
-                          {.key = "type",
-                           .doc = "the vessel model: the paper's Nomoto model or a manoeuvring ship model",
-                           .source = "paper eq. 2-4: the Nomoto model"}),
-                      detail::vessel_model_field<I>()...};
-  }(std::make_index_sequence<Vessels::size>{});
+  return part_section_fields<VesselParams>({.key = "type",
+                                            .doc = "the vessel model: the paper's Nomoto model or a manoeuvring ship model",
+                                            .source = "paper eq. 2-4: the Nomoto model"});
 }
 
 /// The vessel of `vessel.type` (validates). @throws ParameterError if `vessel` is invalid.
