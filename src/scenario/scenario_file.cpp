@@ -20,7 +20,6 @@
 #include <cctype>
 #include <map>
 #include <memory>
-#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -36,10 +35,10 @@ namespace {
 
 using scenario_parts::Access;
 using scenario_parts::fail;
-using scenario_parts::join;
 using scenario_parts::joined_key_path;
 using scenario_parts::KeyPath;
 using scenario_parts::locate_in;
+using scenario_parts::nest;
 using scenario_parts::Origin;
 using scenario_parts::ParseState;
 using scenario_parts::Reader;
@@ -47,62 +46,10 @@ using scenario_parts::require_complete_sines;
 using scenario_parts::resolve_design_model;
 using scenario_parts::SetContext;
 using scenario_parts::split_key_path;
-using scenario_parts::to_yaml_text;
 using scenario_parts::validate;
 using scenario_parts::wrap_initial_heading;
 
 // ---- parsing ----------------------------------------------------------------------------
-
-/// `segments` as nested single-key mappings around `value`.
-YAML::Node nest(std::span<const std::string> segments, const YAML::Node& value) {
-  if (segments.empty()) return value;
-  YAML::Node mapping(YAML::NodeType::Map);
-  mapping[segments.front()] = nest(segments.subspan(1), value);
-  return mapping;
-}
-
-/// Puts `value` at `segments` below `node`, keeping the siblings along the way.
-void assign(YAML::Node node, std::span<const std::string> segments, const YAML::Node& value) {
-  YAML::Node child = node[segments.front()];
-  if (segments.size() == 1 || !child.IsMap()) {
-    node[segments.front()] = nest(segments.subspan(1), value);
-    return;
-  }
-  assign(child, segments.subspan(1), value);
-}
-
-/// For "list[i].rest=value": the current list (written out and read back, so every key is
-/// present) with item i patched; the override then replaces the whole list.
-YAML::Node patched_list(const Scenario& current, const KeyPath& key, const YAML::Node& value, const Origin& origin) {
-  YAML::Node node = YAML::Load(to_yaml_text(current, false, false));
-  std::string path;
-  const std::size_t list_segment = *key.indexed_segment;
-  for (std::size_t i = 0; i <= list_segment; ++i) {
-    const std::string& name = key.segments[i];
-    const std::string parent = path;
-    path = join(path, name);
-    if (!node.IsMap()) fail(origin, parent, "is not a mapping, so it has no key '" + name + "'");
-    const YAML::Node child = std::as_const(node)[name];
-    if (!child) {
-      std::vector<std::string> keys;
-      for (const auto& entry : node) keys.push_back(entry.first.Scalar());
-      const std::vector<std::string_view> valid(keys.begin(), keys.end());
-      fail(origin, path, detail::unknown_key_problem(name, valid));
-    }
-    node.reset(child);
-  }
-  if (!node.IsSequence()) fail(origin, path, "is not a list, so it takes no [index]");
-  if (key.index >= node.size())
-    fail(origin, path + '[' + std::to_string(key.index) + ']',
-         "index out of range: the list has " + std::to_string(node.size()) + " item(s)");
-  YAML::Node items = YAML::Clone(node);
-  const std::span<const std::string> rest = std::span(key.segments).subspan(list_segment + 1);
-  if (rest.empty())
-    items[key.index] = value;
-  else
-    assign(items[key.index], rest, value);
-  return items;
-}
 
 /// Applies one "key.path=value" override, through the same Reader as the file.
 void apply_override(ParseState& state, Scenario& scenario, const std::string& text) {
@@ -120,14 +67,12 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
   // The same checks and dialect as a file (yaml_reader.hpp), and one document only.
   const YAML::Node value = detail::load_value_document(std::string_view(text).substr(equals + 1), origin, path);
 
-  YAML::Node document;
-  if (key.indexed_segment) {
-    const auto list_path = std::span(key.segments).first(*key.indexed_segment + 1);
-    document = nest(list_path, patched_list(scenario, key, value, origin));
-  } else {
-    document = nest(key.segments, value);
-  }
-  Reader(state, origin.file, false).mapping(document, "", scenario);
+  // "list[i]...": item i alone is read (Reader::indexed), the rest of the list untouched.
+  Reader reader(state, origin.file, false);
+  if (key.indexed_segment)
+    reader.indexed(key, 0, "", value, scenario);
+  else
+    reader.mapping(nest(key.segments, value), "", scenario);
 }
 
 }  // namespace

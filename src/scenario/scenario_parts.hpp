@@ -15,6 +15,7 @@
 #include <iterator>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -152,10 +153,13 @@ extern template Access<Scenario> locate_in<Scenario>(const Scenario& current, co
 
 // ---- reader (scenario_reader.cpp) ---------------------------------------------------------
 
+/// `segments` as nested single-key mappings around `value` (`value` itself for none).
+YAML::Node nest(std::span<const std::string> segments, const YAML::Node& value);
+
 /// Converts one YAML document (the file, or one override) onto a Scenario through the
 /// strict YamlReader. Every key it accepts is recorded with its origin, for the messages of
 /// later checks. The member templates are defined in scenario_reader.cpp, which instantiates
-/// mapping() for Scenario, the one target read from outside it.
+/// mapping() and indexed() for Scenario, the one target read from outside it.
 class Reader {
  public:
   /// `positions`: false for an override, whose nodes are reported as the override as a whole.
@@ -165,6 +169,12 @@ class Reader {
   /// their current value. Unknown and duplicate keys are errors.
   template <class S>
   void mapping(const YAML::Node& node, const std::string& path, S& target);
+
+  /// Reads the override "list[i].rest=value" (`key`, `value`) onto `target`: walks the
+  /// field tables (segments i... of `key`, below `parent`) to the list and reads `value`
+  /// onto its item alone, through the same reads as a file. Instantiated for Scenario.
+  template <class S>
+  void indexed(const KeyPath& key, std::size_t i, const std::string& parent, const YAML::Node& value, S& target);
 
  private:
   [[nodiscard]] Origin at(const YAML::Mark& mark) const;
@@ -184,14 +194,25 @@ class Reader {
   template <class S, class T>
   void read(const ListField<S, T>& field, const YAML::Node& value, const std::string& path, S& owner);
 
+  template <class S, class T>
+  void item(const ListField<S, T>& field, const KeyPath& key, const std::string& path, const YAML::Node& value,
+            S& owner);
+  template <class S, class T>
+  void item(const CoordinatesField<S, T>& field, const KeyPath& key, const std::string& path, const YAML::Node& value,
+            S& owner);
+  std::string item_path_of(const KeyPath& key, const std::string& list_path, std::size_t size, const YAML::Node& value);
+
   std::array<double, 2> point(const YAML::Node& value, const std::string& path);
   void forget_items(const std::string& list_path);
+  void forget_item(const std::string& item_path);
 
   ParseState& state_;
   YamlReader yaml_;
 };
 
 extern template void Reader::mapping<Scenario>(const YAML::Node& node, const std::string& path, Scenario& target);
+extern template void Reader::indexed<Scenario>(const KeyPath& key, std::size_t i, const std::string& parent,
+                                               const YAML::Node& value, Scenario& target);
 
 // ---- writer (scenario_writer.cpp) ---------------------------------------------------------
 

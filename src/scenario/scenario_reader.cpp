@@ -3,7 +3,9 @@
 // origin for the later rules' messages, the degrees warning noted on the way.
 #include <array>
 #include <cstddef>
+#include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -25,6 +27,78 @@ void Reader::mapping(const YAML::Node& node, const std::string& path, S& target)
     with_field(target, entry.key,
                [&](const auto& field, auto& owner) { read(field, entry.value, key_path, owner); });
   });
+}
+
+/// Segment i of `key` is a key of S's table: a section is walked into while the [index] is
+/// further on; the segment with the [index] must be a list (of items or of points) or a
+/// point. Each segment's origin is recorded as the nested mapping of a plain override would.
+template <class S>
+void Reader::indexed(const KeyPath& key, std::size_t i, const std::string& parent, const YAML::Node& value,
+                     S& target) {
+  const std::string& name = key.segments[i];
+  const std::string path = join(parent, name);
+  const Origin origin = at(value.Mark());
+  const bool found = with_field(target, name, [&](const auto& field, auto& owner) {
+    using Field = field_t<decltype(field)>;
+    state_.origins[path] = origin;
+    if (i < *key.indexed_segment) {
+      if constexpr (field_kinds::is_a<Field, SectionField>)
+        indexed(key, i + 1, path, value, field.ref(owner));
+      else
+        fail(origin, path, "is not a mapping, so it has no key '" + key.segments[i + 1] + "'");
+    } else if constexpr (field_kinds::is_a<Field, ListField> || field_kinds::is_a<Field, CoordinatesField>) {
+      item(field, key, path, value, owner);
+    } else {
+      fail(origin, path, "is not a list, so it takes no [index]");
+    }
+  });
+  if (!found) fail(origin, path, detail::unknown_key_problem(name, keys_of(target)));
+}
+
+/// The item path "list[i]" of `key`'s index, or the error that the list has no item i.
+std::string Reader::item_path_of(const KeyPath& key, const std::string& list_path, std::size_t size,
+                                 const YAML::Node& value) {
+  std::string item_path = list_path + '[' + std::to_string(key.index) + ']';
+  if (key.index >= size)
+    fail(at(value.Mark()), item_path, "index out of range: the list has " + std::to_string(size) + " item(s)");
+  return item_path;
+}
+
+/// Item key.index of a list of mappings: with keys after the index, the value is read below
+/// them as a mapping onto the item, which keeps its other keys (and their origins); with
+/// none, the value replaces the item as an item of a list in the file does: the keys it does
+/// not give are the defaults, and what was known of the old item is forgotten.
+template <class S, class T>
+void Reader::item(const ListField<S, T>& field, const KeyPath& key, const std::string& path, const YAML::Node& value,
+                  S& owner) {
+  std::vector<T>& items = field.ref(owner);
+  const std::string item_path = item_path_of(key, path, items.size(), value);
+  const std::span<const std::string> rest = std::span(key.segments).subspan(*key.indexed_segment + 1);
+  if (rest.empty()) {
+    forget_item(item_path);
+    state_.origins[item_path] = at(value.Mark());
+    items[key.index] = T{};
+    mapping(value, item_path, items[key.index]);
+  } else {
+    mapping(nest(rest, value), item_path, items[key.index]);
+  }
+}
+
+/// Point key.index of a list of points (the value is the point [x, y]), or coordinate
+/// key.index of one point (the value is the number, as a file's [x, y] reads it).
+template <class S, class T>
+void Reader::item(const CoordinatesField<S, T>& field, const KeyPath& key, const std::string& path,
+                  const YAML::Node& value, S& owner) {
+  const std::span<const std::string> rest = std::span(key.segments).subspan(*key.indexed_segment + 1);
+  // Keys after the index: a point has none, so the value read is the mapping they make.
+  const YAML::Node given = nest(rest, value);
+  T& points = field.ref(owner);
+  const std::string item_path = item_path_of(key, path, points.size(), value);
+  state_.origins[item_path] = at(value.Mark());
+  if constexpr (CoordinatesField<S, T>::is_list)
+    points[key.index] = point(given, item_path);
+  else
+    points[key.index] = yaml_.finite_number(given, at(given.Mark()), item_path, false);
 }
 
 Origin Reader::at(const YAML::Mark& mark) const { return yaml_.at(mark); }
@@ -111,6 +185,31 @@ void Reader::forget_items(const std::string& list_path) {
   erase_prefixed(state_.warnings);
 }
 
+/// A replaced list item: forget what was known of the old one (its keys' origins and
+/// warnings), not of its neighbours ("sine[1]" is not "sine[10]").
+void Reader::forget_item(const std::string& item_path) {
+  const auto erase_below = [&](auto& map) {
+    for (auto it = map.lower_bound(item_path); it != map.end() && it->first.starts_with(item_path);) {
+      const std::string_view tail = std::string_view(it->first).substr(item_path.size());
+      if (tail.empty() || tail.front() == '.' || tail.front() == '[')
+        it = map.erase(it);
+      else
+        ++it;
+    }
+  };
+  erase_below(state_.origins);
+  erase_below(state_.warnings);
+}
+
+YAML::Node nest(std::span<const std::string> segments, const YAML::Node& value) {
+  if (segments.empty()) return value;
+  YAML::Node mapping(YAML::NodeType::Map);
+  mapping[segments.front()] = nest(segments.subspan(1), value);
+  return mapping;
+}
+
 template void Reader::mapping<Scenario>(const YAML::Node& node, const std::string& path, Scenario& target);
+template void Reader::indexed<Scenario>(const KeyPath& key, std::size_t i, const std::string& parent,
+                                        const YAML::Node& value, Scenario& target);
 
 }  // namespace trackline::io::scenario_parts

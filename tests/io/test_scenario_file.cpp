@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -503,6 +504,87 @@ TEST(ScenarioFile, AnIndexedOverrideChangesOneListItem) {
   EXPECT_EQ(error_of(file, {"disturbanse.sine[0].amplitude=1"}).problem(), "unknown key (did you mean 'disturbance'?)");
   EXPECT_NE(error_of(file, {"disturbance.sine[x].amplitude=1"}).problem().find("not key[index]"), std::string::npos);
   EXPECT_EQ(error_of(file, {"disturbance.sine[1].frequency=-1"}).key_path(), "disturbance.sine[1].frequency");
+}
+
+// An indexed override reads the value onto item i alone (Reader::indexed), through the same
+// reads as a file: a key below the item keeps the item's other keys and what is known of them
+// (their positions, their warnings); the item given whole replaces it and forgets them.
+TEST(ScenarioFile, AnIndexedOverrideReadsOntoTheItemAlone) {
+  const std::string file =
+      "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1, phase: 200}\n"
+      "    - {amplitude: 0.3, frequency: 0.3}\n";
+  // A key of the item: the neighbour's degrees warning keeps the file's position.
+  const LoadedScenario key = parse_scenario(file, "s.yaml", {"disturbance.sine[1].phase=0.5"});
+  EXPECT_EQ(key.scenario.disturbance.sines[0].phase, 200.0);
+  EXPECT_EQ(key.scenario.disturbance.sines[1].phase, 0.5);
+  EXPECT_EQ(key.scenario.disturbance.sines[1].amplitude, 0.3);
+  ASSERT_EQ(key.warnings.size(), 1u) << joined(key.warnings);
+  EXPECT_EQ(key.warnings[0], "s.yaml:3:40: disturbance.sine[0].phase: 200 looks like degrees; the unit is rad");
+  // The whole item: its old phase (and the warning about it) is gone.
+  const LoadedScenario whole =
+      parse_scenario(file, "s.yaml", {"disturbance.sine[0]={amplitude: 0.5, frequency: 0.2}"});
+  EXPECT_EQ(whole.scenario.disturbance.sines[0].phase, 0.0);
+  EXPECT_EQ(whole.scenario.disturbance.sines[1].amplitude, 0.3);
+  EXPECT_TRUE(whole.warnings.empty()) << joined(whole.warnings);
+  // ... and what the replacing item leaves out is missing, blamed on the override.
+  EXPECT_STREQ(error_of(file, {"disturbance.sine[0]={amplitude: 0.5}"}).what(),
+               "--set disturbance.sine[0]={amplitude: 0.5}: disturbance.sine[0].frequency: is missing: without it "
+               "the item is the constant amplitude * sin(phase), not a sine wave (give it, or remove the item)");
+  // A key given to one item does not complete another that the file left incomplete.
+  const ScenarioError incomplete = error_of("disturbance: {sine: [{amplitude: 1}, {amplitude: 1, frequency: 1}]}\n",
+                                            {"disturbance.sine[1].amplitude=2"});
+  EXPECT_EQ(incomplete.key_path(), "disturbance.sine[0].frequency");
+  EXPECT_EQ(incomplete.file(), "s.yaml");
+  // Later overrides see the item as the earlier ones left it.
+  const Scenario patched =
+      parsed(file, {"disturbance.sine[0]={amplitude: 1, frequency: 2}", "disturbance.sine[0].phase=0.25"});
+  EXPECT_EQ(patched.disturbance.sines[0].amplitude, 1.0);
+  EXPECT_EQ(patched.disturbance.sines[0].frequency, 2.0);
+  EXPECT_EQ(patched.disturbance.sines[0].phase, 0.25);
+}
+
+TEST(ScenarioFile, AnIndexedOverrideSetsOnePointOrOneCoordinate) {
+  const std::string route = "path:\n  type: waypoints\n  points: [[0, 0], [400, 0], [400, 100]]\n";
+  const Scenario s = parsed(route, {"path.points[1]=[600, -5]"});
+  const std::vector<std::array<double, 2>> expected{{0.0, 0.0}, {600.0, -5.0}, {400.0, 100.0}};
+  EXPECT_EQ(s.path.of<trackline::WaypointRoute>().points, expected);
+  const std::string circle = "path: {type: circle, center: [0, 400], radius: 400}\n";
+  const std::array<double, 2> moved{0.0, -7.0};
+  EXPECT_EQ(parsed(circle, {"path.center[1]=-7"}).path.of<trackline::CirclePath>().center, moved);
+
+  EXPECT_STREQ(error_of(route, {"path.points[3]=[1, 2]"}).what(),
+               "--set path.points[3]=[1, 2]: path.points[3]: index out of range: the list has 3 item(s)");
+  EXPECT_STREQ(error_of(route, {"path.points[1]=600"}).what(),
+               "--set path.points[1]=600: path.points[1]: expected a point [x, y], got '600'");
+  EXPECT_STREQ(error_of(route, {"path.points[1]=[a, 0]"}).what(),
+               "--set path.points[1]=[a, 0]: path.points[1][0]: expected a number, got 'a'");
+  EXPECT_STREQ(error_of(route, {"path.points[1].x=3"}).what(),
+               "--set path.points[1].x=3: path.points[1]: expected a point [x, y], got a mapping");
+  EXPECT_STREQ(error_of(circle, {"path.center[2]=5"}).what(),
+               "--set path.center[2]=5: path.center[2]: index out of range: the list has 2 item(s)");
+  EXPECT_STREQ(error_of(circle, {"path.center[0]=.inf"}).what(),
+               "--set path.center[0]=.inf: path.center[0]: inf must be finite");
+}
+
+TEST(ScenarioFile, AnIndexedOverrideNamesTheKeyThatCannotTakeIt) {
+  const std::string file = "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n";
+  const auto what = [&](const std::string& override_text) { return std::string(error_of(file, {override_text}).what()); };
+  EXPECT_EQ(what("disturbance.sin[0].amplitude=1"),
+            "--set disturbance.sin[0].amplitude=1: disturbance.sin: unknown key (did you mean 'sine'?)");
+  EXPECT_EQ(what("controller.fdo.foo[0]=1"),
+            "--set controller.fdo.foo[0]=1: controller.fdo.foo: unknown key (valid keys here: epsilon, beta, "
+            "theta_bound, lyapunov_weight, membership_width, membership_spacing)");
+  EXPECT_EQ(what("vessel.K.x[0]=1"), "--set vessel.K.x[0]=1: vessel.K: is not a mapping, so it has no key 'x'");
+  EXPECT_EQ(what("disturbance.sine.amplitude[0]=1"),
+            "--set disturbance.sine.amplitude[0]=1: disturbance.sine: is not a mapping, so it has no key 'amplitude'");
+  EXPECT_EQ(what("controller.fdo.beta[0].x=1"),
+            "--set controller.fdo.beta[0].x=1: controller.fdo.beta: is not a list, so it takes no [index]");
+  EXPECT_EQ(what("disturbance[0]=1"), "--set disturbance[0]=1: disturbance: is not a list, so it takes no [index]");
+  EXPECT_EQ(what("disturbance.sine[0]=3"), "--set disturbance.sine[0]=3: disturbance.sine[0]: expected a mapping, got '3'");
+  EXPECT_EQ(what("disturbance.sine[0].amplitude.x=1"),
+            "--set disturbance.sine[0].amplitude.x=1: disturbance.sine[0].amplitude: expected a number, got a mapping");
+  EXPECT_EQ(std::string(error_of("name: x\n", {"disturbance.sine[0].amplitude=1"}).what()),
+            "--set disturbance.sine[0].amplitude=1: disturbance.sine[0]: index out of range: the list has 0 item(s)");
 }
 
 TEST(ScenarioFile, OverrideErrorsAreAsPreciseAsFileErrors) {
