@@ -3,8 +3,6 @@
 /// (docs/cli.md, "Provenance"). The writing half is io::add_manifest (output/manifest.hpp);
 /// this file fills in what the CLI knows: the command line, the inputs and the options.
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -14,6 +12,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "trackline/core/fields.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/scenario/json_reader.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
@@ -35,21 +34,16 @@ Invocation& invocation() {
   return recorded;
 }
 
-/// Every scalar keyed "seed" under `node`, by key path ("sensors.noise.seed"), as YAML text.
-void collect_seeds(const YAML::Node& node, const std::string& path, io::Json& seeds) {
-  if (node.IsMap()) {
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      const std::string child = path.empty() ? key : path + "." + key;
-      // A seed is an integer in [0, 2^53] (the scenario rules), so the double is exact.
-      if (key == "seed" && entry.second.IsScalar())
-        seeds[child] = static_cast<std::uint64_t>(std::stod(entry.second.as<std::string>()));
-      else
-        collect_seeds(entry.second, child, seeds);
-    }
-  } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) collect_seeds(node[i], path + "[" + std::to_string(i) + "]", seeds);
-  }
+/// Every number keyed "seed" in `scenario`'s field tables, by key path ("sea.current.seed"),
+/// in file order: read from the typed scenario itself, not from its YAML text loaded again
+/// past the strict reader.
+io::Json seeds_of(const Scenario& scenario) {
+  io::Json seeds = io::Json::object();
+  for_each_number(scenario, [&](const std::string& path, const auto& field, const auto& owner) {
+    // A seed is an integer in [0, 2^53] (the scenario rules), so the double is exact.
+    if (field.key == "seed") seeds[path] = static_cast<std::uint64_t>(field.get(owner));
+  });
+  return seeds;
 }
 
 [[noreturn]] void bad_manifest(const std::string& file, const std::string& key, const std::string& problem) {
@@ -149,12 +143,9 @@ io::Json input_record(const fs::path& file) {
 }
 
 void record_scenario(io::Json& manifest, const Scenario& scenario, const io::Json& overrides) {
-  const std::string resolved = io::to_yaml(scenario, false);
-  io::Json seeds = io::Json::object();
-  collect_seeds(YAML::Load(resolved), "", seeds);
   manifest["overrides"] = overrides;
-  manifest["scenario"] = resolved;
-  manifest["seeds"] = std::move(seeds);
+  manifest["scenario"] = io::to_yaml(scenario, false);
+  manifest["seeds"] = seeds_of(scenario);
 }
 
 io::Json read_manifest(const std::string& file, std::string_view command) {

@@ -243,6 +243,24 @@ TEST(FieldTables, EveryNumberIsDescribed) {
   EXPECT_EQ(paths.size(), 78u);
 }
 
+TEST(FieldTables, NumbersAreVisitedByKeyPathInFileOrder) {
+  // The manifest's seeds and the list items' numbers are named as the scenario file's keys
+  // ("list[i].key"), in the file's order (app/provenance.cpp, seeds_of).
+  std::vector<std::string> sines;
+  std::vector<std::string> seeds;
+  double second_phase = 0.0;
+  for_each_number(scenario_with_sines(), [&](const std::string& path, const auto& field, const auto& owner) {
+    if (path.starts_with("disturbance.sine")) sines.push_back(path);
+    if (field.key == "seed") seeds.push_back(path);
+    if (path == "disturbance.sine[1].phase") second_phase = field.get(owner);
+  });
+  EXPECT_EQ(sines, (std::vector<std::string>{"disturbance.sine[0].amplitude", "disturbance.sine[0].frequency",
+                                             "disturbance.sine[0].phase", "disturbance.sine[1].amplitude",
+                                             "disturbance.sine[1].frequency", "disturbance.sine[1].phase"}));
+  EXPECT_EQ(seeds, (std::vector<std::string>{"environment.current.seed", "environment.waves.seed", "sensors.noise.seed"}));
+  EXPECT_EQ(second_phase, 1.0);
+}
+
 TEST(FieldTables, KeysInFileOrder) {
   std::vector<std::string_view> keys;
   for_each_field(ControllerParams{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
