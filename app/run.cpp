@@ -18,6 +18,7 @@
 #include "trackline/output/manifest.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/report.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace trackline::cli {
 namespace {

@@ -29,7 +29,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/invariants.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

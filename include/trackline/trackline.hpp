@@ -61,6 +61,7 @@
 #include "trackline/control/tlc.hpp"
 
 // sim: the closed loop, the runner, scenarios and manoeuvres
+#include "trackline/sim/assembly.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/manoeuvre.hpp"

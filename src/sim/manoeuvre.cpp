@@ -9,7 +9,7 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/core/rk4.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace trackline {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "trackline/core/error.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 #include "simulate_vessel.hpp"
 
 namespace trackline {

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace trackline::detail {
 

@@ -6,7 +6,7 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/scenario_file.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/sweep.hpp"
 

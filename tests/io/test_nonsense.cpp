@@ -17,7 +17,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/scenario/scenario_file.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/study/sweep.hpp"
 

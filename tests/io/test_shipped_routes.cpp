@@ -8,7 +8,7 @@
 #include <string>
 
 #include "trackline/scenario/scenario_file.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

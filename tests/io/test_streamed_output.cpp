@@ -20,6 +20,7 @@
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/paper/qiu2018.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 using trackline::test::read_whole;

@@ -20,7 +20,7 @@
 #include "support/test_support.hpp"
 #include "trackline/control/controller.hpp"
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "support/line_plant.hpp"
 #include "support/sampled_loop.hpp"
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

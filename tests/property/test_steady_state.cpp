@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 int main() {
   std::printf("# ITAE of w_e [rad s^2], paper Table 2 cells, default parameter set, RK4 step 0.01 s, 520 s.\n");

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 int main() {
   using namespace trackline;

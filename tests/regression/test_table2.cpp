@@ -13,7 +13,7 @@
 #include <utility>
 
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

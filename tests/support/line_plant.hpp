@@ -3,7 +3,7 @@
 // simulate() directly on the paper's setting (the library builds a plant of any registered
 // vessel and path with make_plant(scenario, vessel, path)).
 
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace trackline::test {
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace trackline::test {
 

@@ -15,7 +15,7 @@
 #include "trackline/core/rk4.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "trackline/plant/environment.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 #include "support/recorded_run.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include "support/line_plant.hpp"
 #include "support/allocation_counter.hpp"
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

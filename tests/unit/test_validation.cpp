@@ -23,7 +23,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace {

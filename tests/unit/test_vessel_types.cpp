@@ -7,7 +7,7 @@
 
 #include "support/registered_controllers.hpp"
 #include "trackline/core/error.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 

@@ -1,26 +1,24 @@
 #pragma once
 /// @file
-/// Fixed-step RK4 simulation of a closed loop (model.md M21). Setup may allocate; the loop
-/// does not.
+/// Fixed-step RK4 simulation of a closed loop (model.md M21), generic over vessel, path and
+/// controller: the samples, the result and the loop. Setup may allocate; the loop does not.
+/// Building a run from a Scenario is sim/assembly.hpp's.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <memory>
-#include <type_traits>
 #include <utility>
-#include <variant>
 #include <vector>
 
 #include "trackline/control/sampled.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/status.hpp"
-#include "trackline/guidance/path_params.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/invariants.hpp"
-#include "trackline/plant/vessel_type.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"
 
@@ -377,48 +375,5 @@ RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename
   const detail::HeldCommand held(hooks.held());
   return detail::run_loop(plant, held, initial, sim, std::forward<Recorder>(record), record_every, hooks);
 }
-
-/// A non-owning reference to what records a scenario's samples: any callable taking
-/// `const Sample&` (a lambda, a writer object, std::ref of one). It refers to the callable it
-/// was made from, which must outlive it: pass it straight to simulate(). Default: records
-/// nothing. simulate(const Scenario&) takes this rather than a template parameter so that
-/// its many instantiations (vessel x path x controller) are compiled once, in the library.
-class SampleSink {
- public:
-  SampleSink() noexcept = default;
-  template <class F>
-    requires(!std::same_as<std::remove_cvref_t<F>, SampleSink> && std::invocable<std::remove_reference_t<F>&, const Sample&>)
-  SampleSink(F&& sink) noexcept  // NOLINT: implicit, any recorder is a sink
-      : object_(const_cast<void*>(static_cast<const void*>(std::addressof(sink)))),
-        call_([](void* object, const Sample& sample) { (*static_cast<std::remove_reference_t<F>*>(object))(sample); }) {}
-
-  void operator()(const Sample& sample) const {
-    if (call_ != nullptr) call_(object_, sample);
-  }
-
- private:
-  void* object_ = nullptr;
-  void (*call_)(void*, const Sample&) = nullptr;
-};
-
-/// The environment of `scenario`: eta(t) and its sea, for steps of simulation.step.
-[[nodiscard]] inline Environment make_environment(const Scenario& scenario) {
-  const double h = scenario.simulation.step;
-  return Environment(Disturbance(scenario.disturbance, h),
-                     SeaProcess(scenario.environment.current, scenario.environment.waves, scenario.sensors.noise, h));
-}
-
-/// The plant of `scenario` with vessel model `vessel` and path `path`.
-template <Vessel V, Path P>
-[[nodiscard]] Plant<V, P> make_plant(const Scenario& scenario, V vessel, P path) {
-  const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
-  return Plant<V, P>{std::move(vessel), make_environment(scenario), std::move(path), rudder, scenario.metrics,
-                     scenario.controller.connection};
-}
-
-/// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then
-/// a static loop; src/sim/simulate*.cpp), recording through `record` as the template above.
-/// @throws ParameterError if the scenario is invalid; RunStopped if stop_requested() ended it.
-RunResult simulate(const Scenario& scenario, SampleSink record = {}, std::int64_t record_every = 0);
 
 }  // namespace trackline

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "trackline/control/controller.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline::io {

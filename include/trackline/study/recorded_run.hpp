@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline::io {
