@@ -191,7 +191,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // Half the RK4 bound of the closed loop at rest, with the design model as vessel (the
   // NDO's gain c (1 + r^2) is at most 2c for |r| <= 1, hence the half).
-  const double stable_dt = std::min(Domain::max_dt, 0.5 * SimulationParams::max_step(params.tlc.model, params));
+  VesselParams design_vessel;  // a Nomoto vessel
+  design_vessel.of<Nomoto>() = params.tlc.model;
+  const double stable_dt = std::min(Domain::max_dt, 0.5 * SimulationParams::max_step(design_vessel, params));
   visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) {
     run(make_controller_of<C>(params), stable_dt, in, C::name.data());
   });

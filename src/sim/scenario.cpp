@@ -44,18 +44,10 @@ void validate_position_resolution(const Scenario& scenario) {
 
 }  // namespace
 
-StepBound SimulationParams::stability_bound(const NomotoParams& vessel) noexcept { return Nomoto::step_bound(vessel); }
-
 // A sampled controller integrates its own modes over its period (Sampled<C>, M69): the
 // controller's bound then holds for controller.sample_time, not for the simulation step.
 StepBound SimulationParams::stability_bound(const VesselParams& vessel, const ControllerParams& controller) noexcept {
   StepBound bound = vessel.step_bound();
-  if (!controller.connection.sampled()) bound.tighten(controller_step_bound(controller));
-  return bound;
-}
-
-StepBound SimulationParams::stability_bound(const NomotoParams& vessel, const ControllerParams& controller) noexcept {
-  StepBound bound = stability_bound(vessel);
   if (!controller.connection.sampled()) bound.tighten(controller_step_bound(controller));
   return bound;
 }
@@ -78,11 +70,6 @@ void validate_simulation(const SimulationParams& sim, const StepBound& bound, co
 
 }  // namespace
 
-void SimulationParams::validate(const NomotoParams& vessel, const ControllerParams& controller,
-                                const char* where) const {
-  validate_simulation(*this, stability_bound(vessel, controller), where);
-}
-
 void SimulationParams::validate(const VesselParams& vessel, const ControllerParams& controller,
                                 const char* where) const {
   validate_simulation(*this, stability_bound(vessel, controller), where);
@@ -90,10 +77,6 @@ void SimulationParams::validate(const VesselParams& vessel, const ControllerPara
 
 void SimulationParams::validate(const VesselParams& vessel, const char* where) const {
   validate_simulation(*this, vessel.step_bound(), where);
-}
-
-void SimulationParams::validate(const NomotoParams& vessel, const char* where) const {
-  validate_simulation(*this, stability_bound(vessel), where);
 }
 
 void Scenario::validate(ScenarioUse use) const {

@@ -419,7 +419,7 @@ TEST(StepBound, NamesTheModeThatSetsIt) {
         EXPECT_GT(SimulationParams::max_step(sc.vessel, sc.resolved_controller()), 8.0 * sc.simulation.step);
       }
   // The vessel-only bound is 2.785 T.
-  EXPECT_NEAR(SimulationParams::max_step(trackline::NomotoParams{}), real_axis * 0.332, 1e-15);
+  EXPECT_NEAR(trackline::VesselParams{}.step_bound().max_step, real_axis * 0.332, 1e-15);
 }
 
 /// Runs `sc` with step h (duration rounded to whole steps) without Scenario::validate.

@@ -35,43 +35,31 @@ struct SimulationParams {
   double converged_cross_track = 1.0;
 
   /// Throws `ParameterError` (naming `where`.field) unless every field is in its range above,
-  /// with the step bound of `vessel` under `controller` (the controller of `controller.type`).
-  void validate(const NomotoParams& vessel, const ControllerParams& controller,
-                const char* where = "simulation") const;
-  /// The same for the scenario's vessel model (VesselParams::step_bound) under `controller`.
+  /// with the step bound of the vessel model `vessel` (VesselParams::step_bound) under
+  /// `controller` (the controller of `controller.type`).
   void validate(const VesselParams& vessel, const ControllerParams& controller, const char* where = "simulation") const;
   /// The same with the step bounded by the vessel model's own modes alone (no controller:
   /// the open-loop manoeuvres).
   void validate(const VesselParams& vessel, const char* where) const;
-  /// The same with the step bounded by the vessel's open-loop yaw pole alone (no controller).
-  void validate(const NomotoParams& vessel, const char* where = "simulation") const;
   /// Number of steps, round(duration / step).
   [[nodiscard]] std::int64_t steps() const noexcept { return std::llround(duration / step); }
 
   /// The smallest of the modes' step bounds (model.md section 5.1): every mode of the closed
   /// loop linearised at rest (y = psi = r = 0) must satisfy |R(lambda h)| <= 1. The modes:
-  /// the vessel's open-loop yaw pole 1/T (it acts whenever the rudder saturates or the design
-  /// model differs from the vessel), the TLC stabiliser's PD-eigenvalues, the SOLD's double
-  /// pole 1/T_s, the path mode k U_n, and for `controller.type` = ndo-tlc the NDO pole c, for
-  /// fdo-tlc the observer pole epsilon and the adaptive loop s^2 + eps s + beta (1 + P22) at
-  /// the basis' worst case ||vartheta|| = 1. A bound, not a guarantee: gains that grow with the
-  /// state (the NDO's c (1 + r^2), the cubic term) can make a step just below it unstable in
-  /// a large transient. `vessel` must be valid; the controller's parameters too.
-  [[nodiscard]] static StepBound stability_bound(const NomotoParams& vessel, const ControllerParams& controller) noexcept;
-  /// The bound of the scenario's vessel model (its own fastest mode) and `controller`.
+  /// the vessel model's own (VesselParams::step_bound: for a Nomoto vessel its open-loop yaw
+  /// pole 1/T, which acts whenever the rudder saturates or the design model differs from the
+  /// vessel), the TLC stabiliser's PD-eigenvalues, the SOLD's double pole 1/T_s, the path
+  /// mode k U_n, and for `controller.type` = ndo-tlc the NDO pole c, for fdo-tlc the observer
+  /// pole epsilon and the adaptive loop s^2 + eps s + beta (1 + P22) at the basis' worst case
+  /// ||vartheta|| = 1. A sampled controller's own modes bound its sample time, not the step.
+  /// A bound, not a guarantee: gains that grow with the state (the NDO's c (1 + r^2), the
+  /// cubic term) can make a step just below it unstable in a large transient. `vessel` must
+  /// be valid; the controller's parameters too.
   [[nodiscard]] static StepBound stability_bound(const VesselParams& vessel, const ControllerParams& controller) noexcept;
   /// stability_bound(vessel, controller).max_step [s].
   [[nodiscard]] static double max_step(const VesselParams& vessel, const ControllerParams& controller) noexcept {
     return stability_bound(vessel, controller).max_step;
   }
-  /// The step bound of the vessel's open-loop yaw pole alone, 2.7853 T [s].
-  [[nodiscard]] static StepBound stability_bound(const NomotoParams& vessel) noexcept;
-  /// stability_bound(vessel, controller).max_step [s].
-  [[nodiscard]] static double max_step(const NomotoParams& vessel, const ControllerParams& controller) noexcept {
-    return stability_bound(vessel, controller).max_step;
-  }
-  /// stability_bound(vessel).max_step = 2.7853 T [s] (open-loop yaw pole only).
-  [[nodiscard]] static double max_step(const NomotoParams& vessel) noexcept { return stability_bound(vessel).max_step; }
 };
 
 /// SimulationParams' fields (core/fields.hpp): the scenario's `simulation` section. The
