@@ -14,7 +14,7 @@ void DisturbanceParams::validate(const char* where) const {
   for (std::size_t i = 0; i < sines.size(); ++i) check_fields(sines[i], prefix + ".sine[" + std::to_string(i) + ']');
 }
 
-Disturbance::Disturbance(DisturbanceParams params, double step) : params_(std::move(params)) {
+Disturbance::Disturbance(DisturbanceParams params, double step) : params_(std::move(params)), step_(step) {
   params_.validate();
   rotations_.reserve(params_.sines.size());
   for (const SineComponent& sine : params_.sines) {

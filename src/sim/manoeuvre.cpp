@@ -27,8 +27,8 @@ void require_whole_steps(double time, double step, const std::string& key) {
 /// limited per stage by the scenario's rudder limits (as the runner does, model.md M20).
 template <Vessel V>
 std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& vessel, const ManoeuvreParams& params) {
-  const double h = scenario.simulation.step;
   const Environment environment = make_environment(scenario);
+  const double h = environment.step();  // = simulation.step, the one the environment is built for
   SeaProcess sea = environment.sea();
   const std::int64_t steps = std::llround(params.duration / h);
   const std::int64_t execute = std::llround(params.execute_time / h);

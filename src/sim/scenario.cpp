@@ -178,6 +178,14 @@ std::int64_t Scenario::record_every() const noexcept {
   return std::max<std::int64_t>(std::llround(n), 1);
 }
 
+void require_environment_step(const Environment& environment, double step) {
+  // Equal bits: both come from one value (make_environment and the run's simulation.step).
+  if (environment.step() != step)
+    throw ParameterError("simulation.step", "is " + format_number(step) + " s, and the plant's environment is prepared for " +
+                                                format_number(environment.step()) +
+                                                " s: build the environment with the run's step (make_plant does)");
+}
+
 RunResult simulate(const Scenario& scenario, SampleSink record, std::int64_t record_every) {
   scenario.validate();
   // One compilation unit per registered vessel (src/sim/simulate_vessel.hpp).

@@ -68,7 +68,7 @@ TEST(Itae, ExponentialDecayThroughTheClosedLoop) {
   // The scored output is w_e = psi + atan(k_m y) from the vessel and the path; with
   // k_m = 1e-18 1/m the atan term (y stays within a few hundred metres) adds under 1e-11 to
   // the ITAE, so the score is that of psi = e0 exp(-t/tau) alone.
-  const trackline::test::LinePlant plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}),
+  const trackline::test::LinePlant plant{trackline::Nomoto(vessel), trackline::Disturbance(trackline::DisturbanceParams{}, 0.01),
                                  trackline::StraightLine(trackline::StraightLinePath{}), trackline::RudderLimits{},
                                  trackline::MetricsParams{1e-18}};
   trackline::SimulationParams sim;

@@ -76,6 +76,32 @@ TEST(Runner, RecordsFirstEveryNthAndLast) {
   EXPECT_EQ(steps, (std::vector<std::int64_t>{0, 105}));
 }
 
+// The step h is held once: make_plant prepares the environment (eta's rotations, the sea's
+// draws) for simulation.step, and a run at another step, or an environment whose parts were
+// prepared for different steps, is refused with an error naming simulation.step.
+TEST(Runner, TheEnvironmentIsPreparedForTheRunsStep) {
+  const trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::tlc);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
+  EXPECT_EQ(plant.environment.step(), sc.simulation.step);
+  EXPECT_EQ(plant.environment.yaw_disturbance().step(), sc.simulation.step);
+  trackline::SimulationParams other = sc.simulation;
+  other.step = 2.0 * sc.simulation.step;
+  other.duration = 1.0;
+  const trackline::Tlc tlc(sc.resolved_controller().tlc);
+  try {
+    (void)trackline::simulate(plant, tlc, sc.initial, other);
+    ADD_FAILURE() << "a run at another step than its environment's was accepted";
+  } catch (const trackline::ParameterError& e) {
+    EXPECT_EQ(e.where(), "simulation.step");
+    EXPECT_NE(std::string(e.what()).find("prepared for 0.01 s"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)trackline::Environment(trackline::Disturbance(sc.disturbance, 0.01), trackline::SeaProcess(0.02)),
+               trackline::ParameterError);
+  EXPECT_NO_THROW((void)trackline::Environment(trackline::Disturbance(sc.disturbance, 0.01), trackline::SeaProcess(0.01)));
+  // A disturbance prepared for no step makes no environment (its over_step would hold eta).
+  EXPECT_THROW((void)trackline::Environment(trackline::Disturbance(sc.disturbance)), trackline::ParameterError);
+}
+
 // With limits on, every applied rudder is within the angle bound and moves by at most
 // max_rate h between step boundaries (model.md M20).
 TEST(Runner, RudderLimitsAreApplied) {

@@ -66,7 +66,8 @@ struct DisturbanceParams {
 class Disturbance {
  public:
   /// @throws ParameterError on a non-finite value or a negative frequency.
-  /// `step` [s] > 0 prepares `over_step` for RK4 steps of that length.
+  /// `step` [s] > 0 prepares `over_step` for RK4 steps of that length; 0 prepares it for none
+  /// (eta(t) alone: such a disturbance is no run's environment, see Environment).
   explicit Disturbance(DisturbanceParams params, double step = 0.0);
 
   /// eta at the three distinct times of an RK4 step [rad/s^2].
@@ -103,12 +104,15 @@ class Disturbance {
   }
 
   [[nodiscard]] const DisturbanceParams& params() const noexcept { return params_; }
+  /// The step h [s] over_step is prepared for (0: none).
+  [[nodiscard]] double step() const noexcept { return step_; }
 
  private:
   struct Rotation {
     double cos_half, sin_half, cos_full, sin_full;  ///< of omega h/2 and omega h
   };
   DisturbanceParams params_;
+  double step_;
   std::vector<Rotation> rotations_;  ///< one per sine, made at construction
 };
 

@@ -46,16 +46,27 @@ struct SensorParams {
 }
 
 /// The environment at an instant without the sea's state: eta(t), and the sea's description.
+/// Both are prepared for one step h (step()), which the run that uses it must take: the
+/// runner refuses a plant whose environment's step is not the run's (sim/runner.hpp).
 class Environment {
  public:
-  /// No disturbance, a calm sea, exact sensors.
-  Environment() : Environment(Disturbance(DisturbanceParams{})) {}
-  /// The environment whose only action is the yaw disturbance `yaw` (paper eq. 4).
-  /// The sea is calm: its samples are +0 whatever its step, so any step serves.
+  /// The scenario's: eta of `disturbance` and the sea of `environment` and `sensors`, both
+  /// prepared for steps of `step` [s] (one value, so that they cannot disagree).
+  /// @throws ParameterError if a section is invalid or `step` is not finite and > 0.
+  Environment(const DisturbanceParams& disturbance, const EnvironmentParams& environment, const SensorParams& sensors,
+              double step)
+      : Environment(Disturbance(disturbance, step), SeaProcess(environment.current, environment.waves, sensors.noise, step)) {}
+  /// The environment whose only action is the yaw disturbance `yaw` (paper eq. 4), in a calm
+  /// sea, for the step `yaw` was prepared for.
+  /// @throws ParameterError unless yaw.step() is finite and > 0 (the calm sea's step).
   Environment(Disturbance yaw)  // NOLINT: implicit, a Disturbance is an environment
-      : yaw_(std::move(yaw)), sea_(1.0) {}
-  /// eta(t) and the sea `sea` (its step must be the disturbance's).
-  Environment(Disturbance yaw, SeaProcess sea) : yaw_(std::move(yaw)), sea_(std::move(sea)) {}
+      : Environment(yaw, SeaProcess(yaw.step())) {}
+  /// eta(t) and the sea `sea`.
+  /// @throws ParameterError unless both are prepared for the same step.
+  Environment(Disturbance yaw, SeaProcess sea);
+
+  /// The step h [s] the environment is prepared for (its disturbance's and its sea's).
+  [[nodiscard]] double step() const noexcept { return sea_.step(); }
 
   /// The environment at the three distinct times of an RK4 step from t [s], with `sea` the
   /// run's sea on the interval that starts at t: t, t + h/2 (stages 2 and 3) and t + h.

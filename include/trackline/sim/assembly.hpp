@@ -41,11 +41,10 @@ class SampleSink {
   void (*call_)(void*, const Sample&) = nullptr;
 };
 
-/// The environment of `scenario`: eta(t) and its sea, for steps of simulation.step.
+/// The environment of `scenario`: eta(t) and its sea, both for steps of simulation.step, the
+/// one place the run's step enters the plant (the runner takes the same value).
 [[nodiscard]] inline Environment make_environment(const Scenario& scenario) {
-  const double h = scenario.simulation.step;
-  return Environment(Disturbance(scenario.disturbance, h),
-                     SeaProcess(scenario.environment.current, scenario.environment.waves, scenario.sensors.noise, h));
+  return Environment(scenario.disturbance, scenario.environment, scenario.sensors, scenario.simulation.step);
 }
 
 /// The plant of `scenario` with vessel model `vessel` and path `path`.

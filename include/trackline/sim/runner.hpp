@@ -359,9 +359,17 @@ class DigitalHooks {
 
 }  // namespace detail
 
+/// Throws ParameterError naming simulation.step unless the environment of the plant was
+/// prepared for the run's step `step` [s] (its rotations and its sea's draws are per step).
+void require_environment_step(const Environment& environment, double step);
+
+/// The run of `controller` on `plant` (run_loop above). The environment of `plant` must be
+/// prepared for sim.step (make_plant builds it so).
+/// @throws ParameterError if it is not; the loop itself does not throw.
 template <Vessel V, Path P, ContinuousController C, class Recorder = NoRecorder>
 RunResult simulate(const Plant<V, P>& plant, const C& controller, const typename V::State& initial,
-                   const SimulationParams& sim, Recorder&& record = Recorder{}, std::int64_t record_every = 0) noexcept {
+                   const SimulationParams& sim, Recorder&& record = Recorder{}, std::int64_t record_every = 0) {
+  require_environment_step(plant.environment, sim.step);
   if (!plant.connection.sampled()) {
     detail::ContinuousHooks hooks;
     return detail::run_loop(plant, controller, initial, sim, std::forward<Recorder>(record), record_every, hooks);
