@@ -26,8 +26,10 @@ void ControllerParams::validate(const char* where) const {
   });
 }
 
-Controller make_controller(const ControllerParams& params) {
-  const Validated<ControllerParams> checked(params);
+Controller make_controller(const ControllerParams& params) { return make_controller(Validated<ControllerParams>(params)); }
+
+Controller make_controller(const Validated<ControllerParams>& checked) {
+  const ControllerParams& params = *checked;
   return visit_controller_type(params.type, [&]<class C>(std::type_identity<C>) -> Controller {
     // ControllerParams::validate covers every controller's assembled Params: made unchecked.
     if constexpr (std::is_constructible_v<C, const Validated<typename C::Params>&>)

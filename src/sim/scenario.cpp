@@ -187,9 +187,12 @@ void require_environment_step(const Environment& environment, double step) {
 }
 
 RunResult simulate(const Scenario& scenario, SampleSink record, std::int64_t record_every) {
-  scenario.validate();
+  return simulate(Validated<Scenario>(scenario), record, record_every);
+}
+
+RunResult simulate(const Validated<Scenario>& scenario, SampleSink record, std::int64_t record_every) {
   // One compilation unit per registered vessel (src/sim/simulate_vessel.hpp).
-  const RunResult result = scenario.vessel.visit_type([&]<class V>(std::type_identity<V>) {
+  const RunResult result = scenario->vessel.visit_type([&]<class V>(std::type_identity<V>) {
     return detail::simulate_vessel<Vessels::index_of<V>()>(scenario, record, record_every);
   });
   if (result.stopped) throw RunStopped();

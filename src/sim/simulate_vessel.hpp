@@ -11,18 +11,20 @@
 
 namespace trackline::detail {
 
-/// The scenario's run on vessel model `Vessels::At<I>`; the scenario is validated. Defined
-/// (explicitly instantiated) in the generated unit simulate_vessel_<I>.cpp only.
+/// The scenario's run on vessel model `Vessels::At<I>`, its parts built from the validated
+/// scenario. Defined (explicitly instantiated) in the generated unit simulate_vessel_<I>.cpp only.
 template <std::size_t I>
-RunResult simulate_vessel(const Scenario& scenario, SampleSink record, std::int64_t record_every);
+RunResult simulate_vessel(const Validated<Scenario>& checked, SampleSink record, std::int64_t record_every);
 
 #ifdef TRACKLINE_SIMULATE_VESSEL_UNIT
 template <std::size_t I>
-RunResult simulate_vessel(const Scenario& scenario, SampleSink record, std::int64_t record_every) {
+RunResult simulate_vessel(const Validated<Scenario>& checked, SampleSink record, std::int64_t record_every) {
+  const Scenario& scenario = *checked;
   if constexpr (I < Vessels::size) {
     using V = Vessels::At<I>;
     const V vessel(scenario.vessel.of<V>());
-    const Controller controller = make_controller(scenario.resolved_controller());
+    // Scenario::validate checked the resolved controller: built unchecked.
+    const Controller controller = make_controller(part_of(checked, scenario.resolved_controller()));
     const typename V::State start = initial_state_of(vessel, scenario.initial);
     return std::visit(
         [&](auto path) {

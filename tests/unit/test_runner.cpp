@@ -102,6 +102,22 @@ TEST(Runner, TheEnvironmentIsPreparedForTheRunsStep) {
   EXPECT_THROW((void)trackline::Environment(trackline::Disturbance(sc.disturbance)), trackline::ParameterError);
 }
 
+// simulate(const Scenario&) validates once into a Validated<Scenario> and runs that; a
+// scenario validated beforehand runs the same, bit for bit, without another check.
+TEST(Runner, AValidatedScenarioRunsAsTheScenario) {
+  trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
+  sc.simulation.duration = 20.0;
+  const trackline::Validated<trackline::Scenario> checked(sc);
+  const trackline::RunResult a = trackline::simulate(sc);
+  const trackline::RunResult b = trackline::simulate(checked);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.metrics.itae_we, b.metrics.itae_we);
+  EXPECT_EQ(a.metrics.final_abs_y, b.metrics.final_abs_y);
+  sc.controller.fdo.epsilon = -1.0;
+  EXPECT_THROW((void)trackline::Validated<trackline::Scenario>(sc), trackline::ParameterError);
+}
+
 // With limits on, every applied rudder is within the angle bound and moves by at most
 // max_rate h between step boundaries (model.md M20).
 TEST(Runner, RudderLimitsAreApplied) {

@@ -24,6 +24,7 @@
 #include "trackline/control/tlc.hpp"
 #include "trackline/core/registry.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 
 // A test build (tests/parts) appends test-only parts to the registry line below.
 #ifdef TRACKLINE_TEST_PARTS
@@ -213,6 +214,8 @@ template <class C>
 
 /// @throws ParameterError if `params.type` is not registered or its parameters are invalid.
 [[nodiscard]] Controller make_controller(const ControllerParams& params);
+/// The same from parameters already validated (a validated scenario's): no check.
+[[nodiscard]] Controller make_controller(const Validated<ControllerParams>& params);
 
 /// The RK4 step bound of the modes of controller `params.type` (its own step_bound), which
 /// must be valid.

@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "trackline/core/validated.hpp"
 #include "trackline/guidance/path_params.hpp"
 #include "trackline/plant/environment.hpp"
 #include "trackline/plant/vessel_type.hpp"
@@ -57,7 +58,11 @@ template <Vessel V, Path P>
 
 /// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then
 /// a static loop; src/sim/simulate*.cpp), recording through `record` as the template above.
+/// Validates the scenario once; the parts are then built from it unchecked.
 /// @throws ParameterError if the scenario is invalid; RunStopped if stop_requested() ended it.
 RunResult simulate(const Scenario& scenario, SampleSink record = {}, std::int64_t record_every = 0);
+/// The same for a scenario already validated (ScenarioUse::closed_loop): nothing is checked again.
+/// @throws RunStopped if stop_requested() ended it.
+RunResult simulate(const Validated<Scenario>& scenario, SampleSink record = {}, std::int64_t record_every = 0);
 
 }  // namespace trackline
