@@ -7,7 +7,7 @@
 #include <string>
 
 #include "trackline/core/error.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 #include "simulate_vessel.hpp"
 
 namespace trackline {
@@ -44,18 +44,10 @@ void validate_position_resolution(const Scenario& scenario) {
 
 }  // namespace
 
-StepBound SimulationParams::stability_bound(const NomotoParams& vessel) noexcept { return Nomoto::step_bound(vessel); }
-
 // A sampled controller integrates its own modes over its period (Sampled<C>, M69): the
 // controller's bound then holds for controller.sample_time, not for the simulation step.
 StepBound SimulationParams::stability_bound(const VesselParams& vessel, const ControllerParams& controller) noexcept {
   StepBound bound = vessel.step_bound();
-  if (!controller.connection.sampled()) bound.tighten(controller_step_bound(controller));
-  return bound;
-}
-
-StepBound SimulationParams::stability_bound(const NomotoParams& vessel, const ControllerParams& controller) noexcept {
-  StepBound bound = stability_bound(vessel);
   if (!controller.connection.sampled()) bound.tighten(controller_step_bound(controller));
   return bound;
 }
@@ -78,11 +70,6 @@ void validate_simulation(const SimulationParams& sim, const StepBound& bound, co
 
 }  // namespace
 
-void SimulationParams::validate(const NomotoParams& vessel, const ControllerParams& controller,
-                                const char* where) const {
-  validate_simulation(*this, stability_bound(vessel, controller), where);
-}
-
 void SimulationParams::validate(const VesselParams& vessel, const ControllerParams& controller,
                                 const char* where) const {
   validate_simulation(*this, stability_bound(vessel, controller), where);
@@ -90,10 +77,6 @@ void SimulationParams::validate(const VesselParams& vessel, const ControllerPara
 
 void SimulationParams::validate(const VesselParams& vessel, const char* where) const {
   validate_simulation(*this, vessel.step_bound(), where);
-}
-
-void SimulationParams::validate(const NomotoParams& vessel, const char* where) const {
-  validate_simulation(*this, stability_bound(vessel), where);
 }
 
 void Scenario::validate(ScenarioUse use) const {
@@ -195,10 +178,21 @@ std::int64_t Scenario::record_every() const noexcept {
   return std::max<std::int64_t>(std::llround(n), 1);
 }
 
+void require_environment_step(const Environment& environment, double step) {
+  // Equal bits: both come from one value (make_environment and the run's simulation.step).
+  if (environment.step() != step)
+    throw ParameterError("simulation.step", "is " + format_number(step) + " s, and the plant's environment is prepared for " +
+                                                format_number(environment.step()) +
+                                                " s: build the environment with the run's step (make_plant does)");
+}
+
 RunResult simulate(const Scenario& scenario, SampleSink record, std::int64_t record_every) {
-  scenario.validate();
+  return simulate(Validated<Scenario>(scenario), record, record_every);
+}
+
+RunResult simulate(const Validated<Scenario>& scenario, SampleSink record, std::int64_t record_every) {
   // One compilation unit per registered vessel (src/sim/simulate_vessel.hpp).
-  const RunResult result = scenario.vessel.visit_type([&]<class V>(std::type_identity<V>) {
+  const RunResult result = scenario->vessel.visit_type([&]<class V>(std::type_identity<V>) {
     return detail::simulate_vessel<Vessels::index_of<V>()>(scenario, record, record_every);
   });
   if (result.stopped) throw RunStopped();

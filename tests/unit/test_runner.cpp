@@ -14,7 +14,7 @@
 #include "support/test_support.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/paper/qiu2018.hpp"
-#include "trackline/sim/runner.hpp"
+#include "trackline/sim/assembly.hpp"
 
 namespace {
 
@@ -74,6 +74,48 @@ TEST(Runner, RecordsFirstEveryNthAndLast) {
   steps.clear();
   (void)trackline::simulate(paper_plant(), tlc, {0, 300, 0, 0}, sim, [&](const trackline::Sample& s) { steps.push_back(s.step); }, 0);
   EXPECT_EQ(steps, (std::vector<std::int64_t>{0, 105}));
+}
+
+// The step h is held once: make_plant prepares the environment (eta's rotations, the sea's
+// draws) for simulation.step, and a run at another step, or an environment whose parts were
+// prepared for different steps, is refused with an error naming simulation.step.
+TEST(Runner, TheEnvironmentIsPreparedForTheRunsStep) {
+  const trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::tlc);
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
+  EXPECT_EQ(plant.environment.step(), sc.simulation.step);
+  EXPECT_EQ(plant.environment.yaw_disturbance().step(), sc.simulation.step);
+  trackline::SimulationParams other = sc.simulation;
+  other.step = 2.0 * sc.simulation.step;
+  other.duration = 1.0;
+  const trackline::Tlc tlc(sc.resolved_controller().tlc);
+  try {
+    (void)trackline::simulate(plant, tlc, sc.initial, other);
+    ADD_FAILURE() << "a run at another step than its environment's was accepted";
+  } catch (const trackline::ParameterError& e) {
+    EXPECT_EQ(e.where(), "simulation.step");
+    EXPECT_NE(std::string(e.what()).find("prepared for 0.01 s"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)trackline::Environment(trackline::Disturbance(sc.disturbance, 0.01), trackline::SeaProcess(0.02)),
+               trackline::ParameterError);
+  EXPECT_NO_THROW((void)trackline::Environment(trackline::Disturbance(sc.disturbance, 0.01), trackline::SeaProcess(0.01)));
+  // A disturbance prepared for no step makes no environment (its over_step would hold eta).
+  EXPECT_THROW((void)trackline::Environment(trackline::Disturbance(sc.disturbance)), trackline::ParameterError);
+}
+
+// simulate(const Scenario&) validates once into a Validated<Scenario> and runs that; a
+// scenario validated beforehand runs the same, bit for bit, without another check.
+TEST(Runner, AValidatedScenarioRunsAsTheScenario) {
+  trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
+  sc.simulation.duration = 20.0;
+  const trackline::Validated<trackline::Scenario> checked(sc);
+  const trackline::RunResult a = trackline::simulate(sc);
+  const trackline::RunResult b = trackline::simulate(checked);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.metrics.itae_we, b.metrics.itae_we);
+  EXPECT_EQ(a.metrics.final_abs_y, b.metrics.final_abs_y);
+  sc.controller.fdo.epsilon = -1.0;
+  EXPECT_THROW((void)trackline::Validated<trackline::Scenario>(sc), trackline::ParameterError);
 }
 
 // With limits on, every applied rudder is within the angle bound and moves by at most
