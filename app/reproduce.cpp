@@ -60,9 +60,9 @@ struct KeyParameter {
 /// "parameters" of results.json and the parameter lines of table2.md.
 std::vector<KeyParameter> key_parameters(const Scenario& s) {
   const TlcParams& tlc = s.controller.tlc;
-  std::vector<KeyParameter> p{{"omega_n", "ω_n", "rad/s", tlc.natural_frequency},
-                              {"zeta", "ζ", "", tlc.damping},
-                              {"k", "k", "1/m", tlc.guidance_gain},
+  std::vector<KeyParameter> p{{"omega_n", "ω_n", "rad/s", tlc.omega_n},
+                              {"zeta", "ζ", "", tlc.zeta},
+                              {"k", "k", "1/m", tlc.k},
                               {"sold_time_constant", "T_s", "s", tlc.sold.time_constant}};
   if (s.controller.type == ControllerType::ndo_tlc) p.push_back({"ndo_gain", "c", "1/s", s.controller.ndo.gain});
   if (s.controller.type == ControllerType::fdo_tlc) {

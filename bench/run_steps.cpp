@@ -29,7 +29,7 @@ void use_ship(trackline::Scenario& s, trackline::VesselType type) {
   s.vessel.type = type;
   s.controller_model_from_vessel = false;
   s.controller.tlc.model = {0.055, 28.0, 0.0, mariner ? 7.7175 : 7.33};
-  s.controller.tlc.natural_frequency = 0.1;
+  s.controller.tlc.omega_n = 0.1;
   s.controller.los.lookahead = 2.0 * (mariner ? trackline::Mariner::length : trackline::Container::length);
 }
 

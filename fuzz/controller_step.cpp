@@ -181,9 +181,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   params.type = ControllerType{type};
   if (flags & 1u) {
     // Valid ranges (model.md section 5.2), log-spaced around the paper's values.
-    params.tlc.guidance_gain = in.log_range(1e-4, 0.1);
-    params.tlc.damping = in.log_range(0.3, 2.0);
-    params.tlc.natural_frequency = in.log_range(0.3, 10.0);
+    params.tlc.k = in.log_range(1e-4, 0.1);
+    params.tlc.zeta = in.log_range(0.3, 2.0);
+    params.tlc.omega_n = in.log_range(0.3, 10.0);
     params.ndo.gain = in.log_range(0.1, 10.0);
     params.fdo.epsilon = in.log_range(0.1, 10.0);
     params.fdo.beta = in.log_range(1.0, 5000.0);

@@ -29,8 +29,8 @@ namespace {
 
 /// A_cl of the TLC stabiliser in canonical coordinates (M13) and Q = q I (M19).
 Matrix2 lyapunov_of(const TlcParams& tlc, const FdoParams& fdo) noexcept {
-  const double tau1 = tlc.natural_frequency * tlc.natural_frequency;
-  const double tau2 = 2.0 * tlc.damping * tlc.natural_frequency;
+  const double tau1 = tlc.omega_n * tlc.omega_n;
+  const double tau2 = 2.0 * tlc.zeta * tlc.omega_n;
   const double q = fdo.lyapunov_weight;
   return lyapunov_2x2({{{0.0, 1.0}, {-tau1, -tau2}}}, {{{q, 0.0}, {0.0, q}}});
 }
@@ -41,7 +41,7 @@ void require_finite_lyapunov(const TlcParams& tlc, const FdoParams& fdo, const c
   if (!all_finite(P[0][0], P[0][1], P[1][1]))
     throw_parameter_error(field(where, "fdo.lyapunov_weight"), fdo.lyapunov_weight,
                           "gives a non-finite Lyapunov matrix P (M19) with controller.omega_n = " +
-                              format_number(tlc.natural_frequency) + ", controller.zeta = " + format_number(tlc.damping));
+                              format_number(tlc.omega_n) + ", controller.zeta = " + format_number(tlc.zeta));
 }
 }  // namespace
 

@@ -42,13 +42,13 @@ void LosPidParams::validate_across_sections(const char* where) const {
   if (!all_finite(g.proportional, g.derivative_time, g.integral_time, g.proportional * g.derivative_time,
                   g.proportional / g.integral_time) ||
       g.proportional == 0.0)
-    throw_parameter_error(field(where, "omega_n"), tlc.natural_frequency,
+    throw_parameter_error(field(where, "omega_n"), tlc.omega_n,
                           "must give finite, nonzero PID gains K_p = (T/K) omega_n^2, K_p T_d and K_p/T_i (M35)");
   // Routh on s^3 + 2 zeta omega_n s^2 + omega_n^2 s + omega_n^2/T_i: 2 zeta omega_n T_i > 1.
-  if (!(2.0 * tlc.damping * tlc.natural_frequency * g.integral_time > 1.0))
+  if (!(2.0 * tlc.zeta * tlc.omega_n * g.integral_time > 1.0))
     throw_parameter_error(field(where, "pid.integral_time"), pid.integral_time,
                           "must give T_i = " + format_number(g.integral_time) + " > 1/(2 zeta omega_n) = " +
-                              format_number(1.0 / (2.0 * tlc.damping * tlc.natural_frequency)) +
+                              format_number(1.0 / (2.0 * tlc.zeta * tlc.omega_n)) +
                               " (0 is 10/omega_n; Routh: the PID heading loop M35 is unstable otherwise)");
 }
 
@@ -59,8 +59,8 @@ StepBound los_pid_step_bound(const LosPidParams& params, bool integral) noexcept
   bound.tighten(real_pole_bound(ref.omega, "the reference model's real pole omega_d (controller.reference.omega)"));
   // The PID loop: s^3 + a s^2 + b s + c (M35), Hurwitz by validation. Its real root p by
   // bisection on [-(1 + max coefficient), 0], then s^2 + (a + p) s + (b + p (a + p)).
-  const double omega_n = params.tlc.natural_frequency;
-  const double a = 2.0 * params.tlc.damping * omega_n, b = omega_n * omega_n, c = b / params.gains().integral_time;
+  const double omega_n = params.tlc.omega_n;
+  const double a = 2.0 * params.tlc.zeta * omega_n, b = omega_n * omega_n, c = b / params.gains().integral_time;
   const auto cubic = [&](double s) { return ((s + a) * s + b) * s + c; };
   double low = -(1.0 + std::fmax(a, std::fmax(b, c))), high = 0.0;  // cubic(low) < 0 < cubic(0) = c
   for (int i = 0; i < 200 && low < high; ++i) {

@@ -98,9 +98,9 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   const ControllerParams& cb = b.controller;
   if (ca.type != cb.type) out.push_back("controller.type");
   nomoto("controller.model", ca.tlc.model, cb.tlc.model);
-  num("controller.k", ca.tlc.guidance_gain, cb.tlc.guidance_gain);
-  num("controller.zeta", ca.tlc.damping, cb.tlc.damping);
-  num("controller.omega_n", ca.tlc.natural_frequency, cb.tlc.natural_frequency);
+  num("controller.k", ca.tlc.k, cb.tlc.k);
+  num("controller.zeta", ca.tlc.zeta, cb.tlc.zeta);
+  num("controller.omega_n", ca.tlc.omega_n, cb.tlc.omega_n);
   num("controller.sold_time_constant", ca.tlc.sold.time_constant, cb.tlc.sold.time_constant);
   if (ca.tlc.sold_start != cb.tlc.sold_start) out.push_back("controller.sold_start");
   if (ca.tlc.sold_switch != cb.tlc.sold_switch) out.push_back("controller.sold_switch");
@@ -148,9 +148,9 @@ Scenario everything_changed() {
   s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
   s.controller.type = ControllerType::ndo_tlc;
   s.controller.tlc.model = {0.65, 0.35, 0.0, 5.5};
-  s.controller.tlc.guidance_gain = 0.0071;
-  s.controller.tlc.damping = 0.9;
-  s.controller.tlc.natural_frequency = 2.0;
+  s.controller.tlc.k = 0.0071;
+  s.controller.tlc.zeta = 0.9;
+  s.controller.tlc.omega_n = 2.0;
   s.controller.tlc.sold.time_constant = 1.0 / 7.0;
   s.controller.tlc.sold_start = SoldStart::command;
   s.controller.tlc.sold_switch = trackline::SoldSwitch::restart;
@@ -353,7 +353,7 @@ TEST(ScenarioFile, YamlNumberSpellings) {
   EXPECT_EQ(s.rudder.max_angle, inf);
   EXPECT_EQ(s.rudder.max_rate, inf);
   // Correctly rounded: the same double as the C++ literal.
-  EXPECT_EQ(parsed("controller: {k: 0.30000000000000004}\n").controller.tlc.guidance_gain, 0.1 + 0.2);
+  EXPECT_EQ(parsed("controller: {k: 0.30000000000000004}\n").controller.tlc.k, 0.1 + 0.2);
 }
 
 TEST(ScenarioFile, NonYamlNumbersAreRefused) {

@@ -23,12 +23,12 @@ PathSketch EastLine::sketch(const EastLineParams& params, const TrackReach& trac
 }
 
 TestSteering::TestSteering(const TlcParams& params)
-    : guidance_gain_((params.validate(), params.guidance_gain)),
-      proportional_(params.natural_frequency * params.natural_frequency * params.model.T / params.model.K),
-      derivative_(2.0 * params.damping * params.natural_frequency * params.model.T / params.model.K) {}
+    : guidance_gain_((params.validate(), params.k)),
+      proportional_(params.omega_n * params.omega_n * params.model.T / params.model.K),
+      derivative_(2.0 * params.zeta * params.omega_n * params.model.T / params.model.K) {}
 
 StepBound TestSteering::step_bound(const TlcParams& params) noexcept {
-  return real_pole_bound(2.0 * params.damping * params.natural_frequency, "the test steering's closed-loop pole");
+  return real_pole_bound(2.0 * params.zeta * params.omega_n, "the test steering's closed-loop pole");
 }
 
 }  // namespace trackline

@@ -31,9 +31,9 @@ trackline::Scenario constant_disturbance(ControllerType type, double eta) {
 // The offset is the y at which Ū + Ũ + eta / b = 0.
 double tlc_balance(const trackline::Scenario& s, double y) {
   const auto& p = s.resolved_controller().tlc;
-  const double K = p.model.K, T = p.model.T, alpha = p.model.alpha, U = p.model.speed, k = p.guidance_gain;
+  const double K = p.model.K, T = p.model.T, alpha = p.model.alpha, U = p.model.speed, k = p.k;
   const double b = K / T;
-  const double tau1 = p.natural_frequency * p.natural_frequency, tau2 = 2.0 * p.damping * p.natural_frequency;
+  const double tau1 = p.omega_n * p.omega_n, tau2 = 2.0 * p.zeta * p.omega_n;
   const double a = std::atan(k * y), c = 1.0 / (1.0 + k * y * k * y);
   const double r_bar = k * U * c * std::sin(a);
   const double a11 = k * U * c * std::cos(a);

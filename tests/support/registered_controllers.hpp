@@ -35,7 +35,7 @@ using RegisteredControllers = AsTestTypes<Controllers>::type;
 inline double convergence_duration(ControllerType type, const ControllerParams& params, double base) {
   if (type != ControllerType::ilos_pid) return base;
   const double speed = params.tlc.model.speed;
-  const double decay = params.tlc.guidance_gain * speed * base;  // the path pole over `base`
+  const double decay = params.tlc.k * speed * base;  // the path pole over `base`
   const double delta = params.los.lookahead, sigma = params.los.integral_gain;
   const double b = speed / delta, c = speed * sigma / (delta * delta);
   const double discriminant = b * b - 4.0 * c;

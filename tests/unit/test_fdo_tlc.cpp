@@ -254,7 +254,7 @@ TEST(FdoParamsValidation, RejectsBadValuesNamingTheField) {
       {"controller.fdo.theta_bound", [](FdoTlcParams& p) { p.fdo.theta_bound = std::numeric_limits<double>::infinity(); }},
       {"controller.fdo.lyapunov_weight", [](FdoTlcParams& p) { p.fdo.lyapunov_weight = std::nan(""); }},
       {"controller.fdo.membership_width", [](FdoTlcParams& p) { p.fdo.fuzzy.membership_width = 0.0; }},
-      {"controller.omega_n", [](FdoTlcParams& p) { p.tlc.natural_frequency = 0.0; }},
+      {"controller.omega_n", [](FdoTlcParams& p) { p.tlc.omega_n = 0.0; }},
   };
   for (const FdoBadRow& row : rows) {
     FdoTlcParams p;

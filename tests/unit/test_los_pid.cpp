@@ -54,7 +54,7 @@ LosPidParams paper_params() {
 
 TEST(HeadingPid, GainsAreThePolePlacementFormulas) {
   const LosPidParams p = paper_params();
-  const double K = p.tlc.model.K, T = p.tlc.model.T, w = p.tlc.natural_frequency, z = p.tlc.damping;
+  const double K = p.tlc.model.K, T = p.tlc.model.T, w = p.tlc.omega_n, z = p.tlc.zeta;
   const PidGains g = p.gains();
   EXPECT_DOUBLE_EQ(g.proportional, T / K * w * w);
   EXPECT_DOUBLE_EQ(g.derivative_time, T / (K * g.proportional) * (2.0 * z * w - 1.0 / T));
@@ -83,7 +83,7 @@ TEST(HeadingPid, ClosedLoopPolesOnTheLinearNomotoModel) {
   for (const double K : {0.707, -0.4}) {  // a rudder acting the other way too
     LosPidParams p = paper_params();
     p.tlc.model.K = K;
-    const double T = p.tlc.model.T, w = p.tlc.natural_frequency, z = p.tlc.damping;
+    const double T = p.tlc.model.T, w = p.tlc.omega_n, z = p.tlc.zeta;
     const PidGains g = p.gains();
     const Eigen::Matrix3d A = linear_loop(HeadingPid(g), K, T);
     // The characteristic polynomial s^3 + c2 s^2 + c1 s + c0 of A ...
@@ -232,7 +232,7 @@ TEST(LosPidValidation, RouthRuleOnTheIntegralTime) {
   cp.pid.integral_time = 0.3;
   EXPECT_NO_THROW(cp.validate());
   cp.pid.integral_time = 0.0;
-  cp.tlc.damping = 0.04;  // 10/omega_n = 3.33 s < 1/(2 zeta omega_n) = 4.17 s
+  cp.tlc.zeta = 0.04;  // 10/omega_n = 3.33 s < 1/(2 zeta omega_n) = 4.17 s
   EXPECT_THROW(cp.validate(), ParameterError);
 }
 

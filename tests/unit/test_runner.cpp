@@ -115,7 +115,7 @@ TEST(ScenarioValidation, NamesTheKeyPath) {
       {"path.course", [](trackline::Scenario& s) { s.path.of<trackline::StraightLine>().course = std::nan(""); }},
       {"rudder.max_angle", [](trackline::Scenario& s) { s.rudder.max_angle = 0.0; }},
       {"rudder.max_rate", [](trackline::Scenario& s) { s.rudder.max_rate = -1.0; }},
-      {"controller.zeta", [](trackline::Scenario& s) { s.controller.tlc.damping = 0.0; }},
+      {"controller.zeta", [](trackline::Scenario& s) { s.controller.tlc.zeta = 0.0; }},
       {"controller.fdo.beta", [](trackline::Scenario& s) { s.controller.fdo.beta = 0.0; }},
       {"simulation.step", [](trackline::Scenario& s) { s.simulation.step = 0.0; }},
       {"simulation.step", [](trackline::Scenario& s) { s.simulation.step = 0.25; }},  // above the closed-loop RK4 bound (model.md section 5.1)
@@ -174,10 +174,10 @@ TEST(ScenarioValidation, PaperCasesAreValidAndOthersRejected) {
   EXPECT_THROW((void)trackline::paper::case_scenario(4, ControllerType::tlc), trackline::ParameterError);
   // The printed parameter set differs only where documented.
   const auto printed = trackline::paper::case_scenario(2, ControllerType::ndo_tlc, trackline::paper::ParameterSet::printed);
-  EXPECT_EQ(printed.controller.tlc.natural_frequency, 2.0);
+  EXPECT_EQ(printed.controller.tlc.omega_n, 2.0);
   EXPECT_EQ(printed.controller.fdo.epsilon, 4.0);
   EXPECT_EQ(trackline::paper::case_scenario(2, ControllerType::tlc, trackline::paper::ParameterSet::printed)
-                .controller.tlc.natural_frequency,
+                .controller.tlc.omega_n,
             3.0);
 }
 

@@ -195,7 +195,7 @@ TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
       if (type != trackline::vessel_type_of<trackline::Nomoto>) {
         s.controller_model_from_vessel = false;
         s.controller.tlc.model = {0.055, 28.0, 0.0, type == trackline::vessel_type_of<trackline::Mariner> ? 7.7175 : 7.33};
-        s.controller.tlc.natural_frequency = 0.1;
+        s.controller.tlc.omega_n = 0.1;
         s.controller.fdo.beta = 2.0;
         s.simulation.step = 0.05;
         s.simulation.duration = 300.0;

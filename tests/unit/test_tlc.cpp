@@ -36,7 +36,7 @@ std::vector<TlcParams> designs() {
   cubic.model.alpha = 0.5;
   cubic.model.K = 1.3;
   cubic.model.T = 0.8;
-  cubic.guidance_gain = 0.02;
+  cubic.k = 0.02;
   return {paper, cubic};
 }
 
@@ -58,8 +58,8 @@ std::vector<NominalPoint> nominal_points() {
 struct DesignModel {
   TlcParams p;
   [[nodiscard]] double f1(double x1, double x2, double y) const {
-    const double ky = p.guidance_gain * y;
-    return x2 + p.guidance_gain * p.model.speed * std::sin(x1 - std::atan(ky)) / (1.0 + ky * ky);
+    const double ky = p.k * y;
+    return x2 + p.k * p.model.speed * std::sin(x1 - std::atan(ky)) / (1.0 + ky * ky);
   }
   [[nodiscard]] double f2(double x2) const { return -(x2 + p.model.alpha * x2 * x2 * x2) / p.model.T; }
 };
@@ -158,7 +158,7 @@ TEST(TlcLaw, NominalControlProducesTheNominalYawAcceleration) {
                                                 (p.sold.time_constant * p.sold.time_constant));
       // h is O(kU); the library and this file round psi = w_e - atan(k y) differently, which
       // costs a few ulps of kU where h itself crosses zero.
-      const double kU = p.guidance_gain * p.model.speed;
+      const double kU = p.k * p.model.speed;
       EXPECT_NEAR(t.drift_we, model.f1(law.redefinition().output(pt.y, pt.heading), 0.0, pt.y), 1e-14 * kU);
       EXPECT_NEAR(t.nominal_rate, pt.s2 - model.f1(pt.s1, 0.0, pt.y), 1e-15 + 1e-14 * kU);
     }
@@ -214,9 +214,9 @@ TEST(TlcParamsValidation, RejectsBadValuesNamingTheField) {
       {"controller.model.K", [](TlcParams& p) { p.model.K = 0.0; }},
       {"controller.model.speed", [](TlcParams& p) { p.model.speed = -1.0; }},
       {"controller.model.alpha", [](TlcParams& p) { p.model.alpha = -0.1; }},
-      {"controller.k", [](TlcParams& p) { p.guidance_gain = 0.0; }},
-      {"controller.zeta", [](TlcParams& p) { p.damping = -0.7; }},
-      {"controller.omega_n", [](TlcParams& p) { p.natural_frequency = std::numeric_limits<double>::quiet_NaN(); }},
+      {"controller.k", [](TlcParams& p) { p.k = 0.0; }},
+      {"controller.zeta", [](TlcParams& p) { p.zeta = -0.7; }},
+      {"controller.omega_n", [](TlcParams& p) { p.omega_n = std::numeric_limits<double>::quiet_NaN(); }},
       {"controller.sold_time_constant", [](TlcParams& p) { p.sold.time_constant = 0.0; }},
       {"controller.command_we", [](TlcParams& p) { p.command_we = std::numeric_limits<double>::infinity(); }},
   };

@@ -129,9 +129,9 @@ TEST(ValidationTable, TlcParamsEveryField) {
   rows.push_back({"controller.model.T", [](TlcParams& p, double v) { p.model.T = v; }, 0.0, kYawTimeConstant});
   rows.push_back({"controller.model.alpha", [](TlcParams& p, double v) { p.model.alpha = v; }, -0.1, "finite time"});
   rows.push_back({"controller.model.speed", [](TlcParams& p, double v) { p.model.speed = v; }, 0.0, kVesselSpeed});
-  const auto k = [](TlcParams& p, double v) { p.guidance_gain = v; };
-  const auto zeta = [](TlcParams& p, double v) { p.damping = v; };
-  const auto omega = [](TlcParams& p, double v) { p.natural_frequency = v; };
+  const auto k = [](TlcParams& p, double v) { p.k = v; };
+  const auto zeta = [](TlcParams& p, double v) { p.zeta = v; };
+  const auto omega = [](TlcParams& p, double v) { p.omega_n = v; };
   const auto sold = [](TlcParams& p, double v) { p.sold.time_constant = v; };
   const auto command = [](TlcParams& p, double v) { p.command_we = v; };
   add_non_finite<TlcParams>(rows, "controller.k", k, kPositive);
@@ -143,7 +143,7 @@ TEST(ValidationTable, TlcParamsEveryField) {
   // omega_n^2 overflows or vanishes: A_cl is not Hurwitz in floating point.
   for (double v : {1e200, 1e-200}) rows.push_back({"controller.omega_n", omega, v, "tau1 = omega_n^2"});
   // 2 zeta omega_n vanishes although both are > 0.
-  rows.push_back({"controller.zeta", [](TlcParams& p, double v) { p.damping = v; p.natural_frequency = 1e-150; }, 1e-200,
+  rows.push_back({"controller.zeta", [](TlcParams& p, double v) { p.zeta = v; p.omega_n = 1e-150; }, 1e-200,
                   "tau2 = 2 zeta omega_n"});
   add_non_finite<TlcParams>(rows, "controller.sold_time_constant", sold, kPositive);
   for (double v : {0.0, -2.3885}) rows.push_back({"controller.sold_time_constant", sold, v, kPositive});
@@ -177,7 +177,7 @@ TEST(ValidationTable, NdoParamsEveryField) {
   add_non_finite<NdoTlcParams>(rows, "controller.ndo.gain", gain, kPositive);
   for (double v : {0.0, -1.0}) rows.push_back({"controller.ndo.gain", gain, v, kPositive});
   // The shared TLC part is checked too.
-  rows.push_back({"controller.zeta", [](NdoTlcParams& p, double v) { p.tlc.damping = v; }, 0.0, kPositive});
+  rows.push_back({"controller.zeta", [](NdoTlcParams& p, double v) { p.tlc.zeta = v; }, 0.0, kPositive});
   run_table<NdoTlcParams>(
       rows, NdoTlcParams{}, [](const NdoTlcParams& p) { p.validate("controller"); },
       [](const NdoTlcParams& p) { (void)trackline::NdoTlc(p); });
@@ -374,19 +374,19 @@ TEST(StepBound, NamesTheModeThatSetsIt) {
       // not the vessel's 1/T (0.9247 s).
       {ControllerType::tlc, [](Scenario&) {}, "the TLC stabiliser's PD-eigenvalues", 0.89931920},
       // omega_n = 2 (the printed NDO-TLC): the vessel's own pole 1/T is then the fastest.
-      {ControllerType::ndo_tlc, [](Scenario& s) { s.controller.tlc.natural_frequency = 2.0; },
+      {ControllerType::ndo_tlc, [](Scenario& s) { s.controller.tlc.omega_n = 2.0; },
        "the vessel's open-loop yaw pole", real_axis * 0.332},
       {ControllerType::ndo_tlc, [](Scenario& s) { s.controller.ndo.gain = 50.0; }, "the NDO pole c", real_axis / 50.0},
       // zeta >= 1: the faster real root omega_n (zeta + sqrt(zeta^2 - 1)) = 20 rad/s.
       {ControllerType::tlc,
        [](Scenario& s) {
-         s.controller.tlc.damping = 1.25;
-         s.controller.tlc.natural_frequency = 10.0;
+         s.controller.tlc.zeta = 1.25;
+         s.controller.tlc.omega_n = 10.0;
        },
        "the TLC stabiliser's PD-eigenvalues", real_axis / 20.0},
       {ControllerType::tlc, [](Scenario& s) { s.controller.tlc.sold.time_constant = 0.01; }, "the SOLD's double pole",
        real_axis * 0.01},
-      {ControllerType::tlc, [](Scenario& s) { s.controller.tlc.guidance_gain = 10.0; }, "the path mode k U_n",
+      {ControllerType::tlc, [](Scenario& s) { s.controller.tlc.k = 10.0; }, "the path mode k U_n",
        real_axis / 50.0},
       {ControllerType::fdo_tlc, [](Scenario& s) { s.controller.fdo.epsilon = 100.0; }, "the FDO observer pole epsilon",
        real_axis / 100.0},
@@ -447,7 +447,7 @@ TEST(StepBound, IsWhereTheClosedLoopDiverges) {
   }
   {
     Scenario sc = trackline::paper::case_scenario(1, ControllerType::tlc);
-    sc.controller.tlc.natural_frequency = 30.0;  // bound 0.08993 s
+    sc.controller.tlc.omega_n = 30.0;  // bound 0.08993 s
     const double bound = SimulationParams::max_step(sc.vessel, sc.resolved_controller());
     EXPECT_NE(run_with_step<trackline::Tlc>(sc, 0.99 * bound, 200.0).status, trackline::RunStatus::non_finite);
     EXPECT_EQ(run_with_step<trackline::Tlc>(sc, 1.05 * bound, 200.0).status, trackline::RunStatus::non_finite);
@@ -501,9 +501,9 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   // An explicit design model (controller_model_from_vessel = false) and the vessel's.
   add("controller.model.T", [](Scenario& s, double v) { s.controller_model_from_vessel = false; s.controller.tlc.model.T = v; },
       0.0, kYawTimeConstant);
-  add("controller.k", [](Scenario& s, double v) { s.controller.tlc.guidance_gain = v; }, -0.005, kPositive);
-  add("controller.zeta", [](Scenario& s, double v) { s.controller.tlc.damping = v; }, 0.0, kPositive);
-  add("controller.omega_n", [](Scenario& s, double v) { s.controller.tlc.natural_frequency = v; }, kInf, kPositive);
+  add("controller.k", [](Scenario& s, double v) { s.controller.tlc.k = v; }, -0.005, kPositive);
+  add("controller.zeta", [](Scenario& s, double v) { s.controller.tlc.zeta = v; }, 0.0, kPositive);
+  add("controller.omega_n", [](Scenario& s, double v) { s.controller.tlc.omega_n = v; }, kInf, kPositive);
   add("controller.sold_time_constant", [](Scenario& s, double v) { s.controller.tlc.sold.time_constant = v; }, -1.0, kPositive);
   add("controller.command_we", [](Scenario& s, double v) { s.controller.tlc.command_we = v; }, kNaN, kFinite);
   add("controller.ndo.gain", [](Scenario& s, double v) { s.controller.ndo.gain = v; }, 0.0, kPositive);
@@ -564,9 +564,9 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.controller.type = types[std::uniform_int_distribution<std::size_t>(0, types.size() - 1)(rng)];
   s.controller_model_from_vessel = coin();
   s.controller.tlc.model = nomoto();
-  s.controller.tlc.guidance_gain = scale();
-  s.controller.tlc.damping = log_uniform(rng, 1e-3, 1e3);
-  s.controller.tlc.natural_frequency = scale();
+  s.controller.tlc.k = scale();
+  s.controller.tlc.zeta = log_uniform(rng, 1e-3, 1e3);
+  s.controller.tlc.omega_n = scale();
   s.controller.tlc.sold.time_constant = scale();
   s.controller.tlc.command_we = uniform(rng, -1e3, 1e3);
   s.controller.tlc.sold_start = coin() ? trackline::SoldStart::output : trackline::SoldStart::command;
@@ -584,8 +584,8 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.controller.reference.zeta = log_uniform(rng, 1e-3, 1e3);
   s.controller.reference.max_rate = coin() ? 0.0 : scale();
   // The PID loop must be Hurwitz: resolved T_i > 1/(2 zeta omega_n), T_i = 10/omega_n for 0.
-  const double routh = 1.0 / (2.0 * s.controller.tlc.damping * s.controller.tlc.natural_frequency);
-  s.controller.pid.integral_time = coin() && s.controller.tlc.damping > 0.05 ? 0.0 : routh * log_uniform(rng, 1.001, 1e6);
+  const double routh = 1.0 / (2.0 * s.controller.tlc.zeta * s.controller.tlc.omega_n);
+  s.controller.pid.integral_time = coin() && s.controller.tlc.zeta > 0.05 ? 0.0 : routh * log_uniform(rng, 1.001, 1e6);
   // The step anywhere (log-uniformly) in (1e-6, 1] of its bound; a whole number of steps.
   const double bound = SimulationParams::max_step(s.vessel, s.resolved_controller());
   s.simulation.step = bound * std::min(log_uniform(rng, 1e-6, 1.0), 1.0);

@@ -21,7 +21,7 @@ Scenario ship(VesselType type) {
   s.vessel.type = type;
   s.controller_model_from_vessel = false;
   s.controller.tlc.model = {0.055, 28.0, 0.0, type == trackline::vessel_type_of<trackline::Mariner> ? 7.7175 : 7.33};
-  s.controller.tlc.natural_frequency = 0.1;
+  s.controller.tlc.omega_n = 0.1;
   // LOS lookahead of two ship lengths (Fossen 2021 on LOS guidance: 1.5-2.5 L), not the USV's.
   s.controller.los.lookahead = 2.0 * (type == trackline::vessel_type_of<trackline::Mariner> ? trackline::Mariner::length : trackline::Container::length);
   s.output.interval = 0.0;

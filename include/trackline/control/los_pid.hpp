@@ -34,7 +34,7 @@ struct LosPidParams {
   void validate_across_sections(const char* where = "controller") const;
   /// The gains of M35 on the design model (`tlc.model`).
   [[nodiscard]] PidGains gains() const noexcept {
-    return PidGains::place(tlc.model.K, tlc.model.T, tlc.natural_frequency, tlc.damping, pid.integral_time);
+    return PidGains::place(tlc.model.K, tlc.model.T, tlc.omega_n, tlc.zeta, pid.integral_time);
   }
 };
 

@@ -73,13 +73,13 @@ struct TlcParams {
   NomotoParams model;  ///< the controller's design model (K, T, alpha, U_n): NomotoParams ranges
   /// k of w_e = psi + atan(k y) [1/m] (paper section 5): finite and > 0 (k <= 0 leaves y
   /// out of w_e or drives it away from the line, Theorem 3.1).
-  double guidance_gain = 0.005;
+  double k = 0.005;
   /// zeta of the PD-eigenvalues [-] (paper section 5): finite and > 0 (A_cl Hurwitz, M13),
   /// with 2 zeta omega_n finite and > 0.
-  double damping = 0.7;
+  double zeta = 0.7;
   /// omega_n of the PD-eigenvalues [rad/s] (paper section 5): finite and > 0, with omega_n^2
   /// finite and > 0.
-  double natural_frequency = 3.0;
+  double omega_n = 3.0;
   SoldParams sold;           ///< the SOLD (time constant calibrated, see SoldParams)
   double command_we = 0.0;   ///< w_e* [rad], finite; 0 is path following (paper section 3.2)
   /// SOLD initial state, `output` or `command`; `output` reproduces Table 2 case 1
@@ -98,17 +98,17 @@ struct TlcParams {
 /// whose keys they are (ControllerParams embeds them).
 [[nodiscard]] constexpr auto fields(std::type_identity<TlcParams>) noexcept {
   return std::tuple{
-      number<&TlcParams::guidance_gain>({.key = "k",
-                                         .unit = "1/m",
-                                         .range = Range::positive(),
-                                         .doc = "guidance gain k of w_e = ψ + atan(k y), M5",
-                                         .source = "paper section 5"}),
-      number<&TlcParams::damping>({.key = "zeta",
-                                   .unit = "–",
-                                   .range = Range::positive(),
-                                   .doc = "damping ζ of the PD-eigenvalues",
-                                   .source = "paper section 5"}),
-      number<&TlcParams::natural_frequency>(
+      number<&TlcParams::k>({.key = "k",
+                             .unit = "1/m",
+                             .range = Range::positive(),
+                             .doc = "guidance gain k of w_e = ψ + atan(k y), M5",
+                             .source = "paper section 5"}),
+      number<&TlcParams::zeta>({.key = "zeta",
+                                .unit = "–",
+                                .range = Range::positive(),
+                                .doc = "damping ζ of the PD-eigenvalues",
+                                .source = "paper section 5"}),
+      number<&TlcParams::omega_n>(
           {.key = "omega_n",
            .unit = "rad/s",
            .range = Range::positive(),
