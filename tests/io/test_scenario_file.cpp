@@ -42,15 +42,15 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   if (a.vessel.type != b.vessel.type) out.push_back("vessel.type");
   nomoto("vessel", a.vessel.of<trackline::Nomoto>(), b.vessel.of<trackline::Nomoto>());
   num("vessel.mariner.speed", a.vessel.of<trackline::Mariner>().speed, b.vessel.of<trackline::Mariner>().speed);
-  num("vessel.mariner.max_rudder", a.vessel.of<trackline::Mariner>().servo.max_angle, b.vessel.of<trackline::Mariner>().servo.max_angle);
-  num("vessel.mariner.max_rudder_rate", a.vessel.of<trackline::Mariner>().servo.max_rate, b.vessel.of<trackline::Mariner>().servo.max_rate);
-  num("vessel.mariner.rudder_time_constant", a.vessel.of<trackline::Mariner>().servo.time_constant,
-      b.vessel.of<trackline::Mariner>().servo.time_constant);
+  num("vessel.mariner.max_rudder", a.vessel.of<trackline::Mariner>().servo.max_rudder, b.vessel.of<trackline::Mariner>().servo.max_rudder);
+  num("vessel.mariner.max_rudder_rate", a.vessel.of<trackline::Mariner>().servo.max_rudder_rate, b.vessel.of<trackline::Mariner>().servo.max_rudder_rate);
+  num("vessel.mariner.rudder_time_constant", a.vessel.of<trackline::Mariner>().servo.rudder_time_constant,
+      b.vessel.of<trackline::Mariner>().servo.rudder_time_constant);
   num("vessel.container.shaft_speed", a.vessel.of<trackline::Container>().shaft_speed, b.vessel.of<trackline::Container>().shaft_speed);
-  num("vessel.container.max_rudder", a.vessel.of<trackline::Container>().servo.max_angle, b.vessel.of<trackline::Container>().servo.max_angle);
-  num("vessel.container.max_rudder_rate", a.vessel.of<trackline::Container>().servo.max_rate, b.vessel.of<trackline::Container>().servo.max_rate);
-  num("vessel.container.rudder_time_constant", a.vessel.of<trackline::Container>().servo.time_constant,
-      b.vessel.of<trackline::Container>().servo.time_constant);
+  num("vessel.container.max_rudder", a.vessel.of<trackline::Container>().servo.max_rudder, b.vessel.of<trackline::Container>().servo.max_rudder);
+  num("vessel.container.max_rudder_rate", a.vessel.of<trackline::Container>().servo.max_rudder_rate, b.vessel.of<trackline::Container>().servo.max_rudder_rate);
+  num("vessel.container.rudder_time_constant", a.vessel.of<trackline::Container>().servo.rudder_time_constant,
+      b.vessel.of<trackline::Container>().servo.rudder_time_constant);
   num("vessel.container.start_speed", a.vessel.of<trackline::Container>().start_speed, b.vessel.of<trackline::Container>().start_speed);
   num("initial.x", a.initial.x, b.initial.x);
   num("initial.y", a.initial.y, b.initial.y);

@@ -582,11 +582,11 @@ TEST(ShipModels, StepBounds) {
   EXPECT_NEAR(c_modes, container.max_step, 1e-6 * container.max_step);
   // A slower servo leaves the hull's fastest mode binding: check the models' own bounds.
   MarinerParams slow;
-  slow.servo.time_constant = 100.0;
+  slow.servo.rudder_time_constant = 100.0;
   const trackline::StepBound hull = Mariner::step_bound(slow);
   EXPECT_NEAR(hull.pole_magnitude, 0.12881605406989766, 1e-12);  // ship_models_reference.py
   ContainerParams slow_c;
-  slow_c.servo.time_constant = 100.0;
+  slow_c.servo.rudder_time_constant = 100.0;
   const trackline::StepBound hull_c = Container::step_bound(slow_c);
   const Container sc(slow_c);
   EXPECT_NEAR(hull_c.max_step, tightest_mode_step(sc, sc.initial_state({})), 1e-5 * hull_c.max_step);
@@ -612,10 +612,10 @@ TEST(ShipModels, ValidationNamesTheKey) {
   m.speed = -1.0;
   expect_error([&] { Mariner{m}; }, "vessel.mariner.speed");
   m = {};
-  m.servo.max_angle = 2.0;
+  m.servo.max_rudder = 2.0;
   expect_error([&] { Mariner{m}; }, "vessel.mariner.max_rudder");
   m = {};
-  m.servo.time_constant = std::nan("");
+  m.servo.rudder_time_constant = std::nan("");
   expect_error([&] { Mariner{m}; }, "vessel.mariner.rudder_time_constant");
   ContainerParams c;
   c.shaft_speed = 200.0;
@@ -624,7 +624,7 @@ TEST(ShipModels, ValidationNamesTheKey) {
   c.shaft_speed = 0.001;
   expect_error([&] { Container{c}; }, "vessel.container.shaft_speed");  // no straight-running speed
   c = {};
-  c.servo.max_rate = 0.0;
+  c.servo.max_rudder_rate = 0.0;
   expect_error([&] { Container{c}; }, "vessel.container.max_rudder_rate");
 }
 
@@ -632,11 +632,11 @@ TEST(ShipModels, StepBoundsNameTheShipsKeys) {
   // The mode text names the key whose value sets it: the scenario reader blames that key when
   // it was given after simulation.step (a key that does not exist was never blamed).
   MarinerParams m;
-  m.servo.time_constant = 1e-3;
+  m.servo.rudder_time_constant = 1e-3;
   EXPECT_NE(std::string(Mariner::step_bound(m).mode).find("(vessel.mariner.rudder_time_constant)"), std::string::npos)
       << Mariner::step_bound(m).mode;
   ContainerParams c;
-  c.servo.time_constant = 1e-3;
+  c.servo.rudder_time_constant = 1e-3;
   EXPECT_NE(std::string(Container::step_bound(c).mode).find("(vessel.container.rudder_time_constant)"),
             std::string::npos)
       << Container::step_bound(c).mode;

@@ -75,12 +75,12 @@ TEST_P(ShipsUnderEveryController, RunFiniteAndCloseTheTrack) {
         if (first) first_y = x.measurement.cross_track;
         first = false;
         last_y = x.measurement.cross_track;
-        EXPECT_LE(std::abs(x.rudder_angle), s.vessel.of<trackline::Mariner>().servo.max_angle + 1e-12);
+        EXPECT_LE(std::abs(x.rudder_angle), s.vessel.of<trackline::Mariner>().servo.max_rudder + 1e-12);
         EXPECT_TRUE(std::isfinite(x.course) && std::isfinite(x.speed));
       },
       20);
   ASSERT_NE(r.status, trackline::RunStatus::non_finite);
-  const double limit = s.vessel.type == trackline::vessel_type_of<trackline::Mariner> ? s.vessel.of<trackline::Mariner>().servo.max_angle : s.vessel.of<trackline::Container>().servo.max_angle;
+  const double limit = s.vessel.type == trackline::vessel_type_of<trackline::Mariner> ? s.vessel.of<trackline::Mariner>().servo.max_rudder : s.vessel.of<trackline::Container>().servo.max_rudder;
   EXPECT_LE(max_rudder, limit);
   EXPECT_LT(std::abs(last_y), 0.5 * std::abs(first_y)) << "from " << first_y << " m to " << last_y << " m";
 }

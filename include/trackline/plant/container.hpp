@@ -42,9 +42,9 @@ struct ContainerParams {
   /// table's range. Sets the straight-running speed (7.33 m/s at 70).
   double shaft_speed = 70.0;
   /// The rudder servo (MSS container.m): |delta| <= 10 deg, |delta'| <= 5 deg/s, T_delta = 1 s.
-  RudderServoParams servo{.max_angle = 10.0 * std::numbers::pi / 180.0,
-                          .max_rate = 5.0 * std::numbers::pi / 180.0,
-                          .time_constant = 1.0};
+  RudderServoParams servo{.max_rudder = 10.0 * std::numbers::pi / 180.0,
+                          .max_rudder_rate = 5.0 * std::numbers::pi / 180.0,
+                          .rudder_time_constant = 1.0};
   /// Surge speed u at t = 0 [m/s]: 0 starts at the steady straight-running speed of
   /// shaft_speed (7.33 m/s at 70 rpm); MSS's SIMcontainer.m starts at 7 m/s and accelerates.
   double start_speed = 0.0;

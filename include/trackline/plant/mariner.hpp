@@ -37,9 +37,9 @@ struct MarinerParams {
   double speed = 7.7175;
   /// The rudder servo (MSS mariner.m): |delta| <= 40 deg (the IMO 35 deg rudder execute),
   /// |delta'| <= 5 deg/s, T_delta = 1 s.
-  RudderServoParams servo{.max_angle = 40.0 * std::numbers::pi / 180.0,
-                          .max_rate = 5.0 * std::numbers::pi / 180.0,
-                          .time_constant = 1.0};
+  RudderServoParams servo{.max_rudder = 40.0 * std::numbers::pi / 180.0,
+                          .max_rudder_rate = 5.0 * std::numbers::pi / 180.0,
+                          .rudder_time_constant = 1.0};
 
   /// Throws `ParameterError` naming `where`.key unless every field is in its table's range.
   void validate(const char* where = "MarinerParams") const;

@@ -24,38 +24,41 @@ inline constexpr Range rudder_servo_angle_range =
     Range::positive().at_most(std::numbers::pi / 2.0, "π/2").because_above(
         "90°: the ship models' rudder terms have no meaning beyond it");
 
-/// A first-order rudder servo delta' = clamp((clamp(delta_c, ±max_angle) - delta)/T_delta,
-/// ±max_rate). The owner's defaults are MSS's (mariner.m, container.m).
+/// A first-order rudder servo delta' = clamp((clamp(delta_c, ±max_rudder) - delta)/T_delta,
+/// ±max_rudder_rate). The owner's defaults are MSS's (mariner.m, container.m).
 struct RudderServoParams {
-  double max_angle = 0.0;      ///< bound on the actual rudder |delta| [rad] (rudder_servo_angle_range)
-  double max_rate = 0.0;       ///< bound on the servo's rate |delta'| [rad/s], > 0
-  double time_constant = 1.0;  ///< T_delta [s] of delta' = (delta_c - delta)/T_delta, > 0
+  double max_rudder = 0.0;            ///< bound on the actual rudder |delta| [rad] (rudder_servo_angle_range)
+  double max_rudder_rate = 0.0;       ///< bound on the servo's rate |delta'| [rad/s], > 0
+  double rudder_time_constant = 1.0;  ///< T_delta [s] of delta' = (delta_c - delta)/T_delta, > 0
 
   /// Throws `ParameterError` naming `where`.key unless every field is in its table's range.
   void validate(const char* where = "RudderServoParams") const;
 
   /// The RK4 bound of the servo's pole 1/T_delta, described as `mode` (which names the key).
-  [[nodiscard]] StepBound step_bound(const char* mode) const noexcept { return real_pole_bound(1.0 / time_constant, mode); }
+  [[nodiscard]] StepBound step_bound(const char* mode) const noexcept {
+    return real_pole_bound(1.0 / rudder_time_constant, mode);
+  }
 };
 
 /// RudderServoParams' fields (core/fields.hpp), embedded in MarinerParams and ContainerParams.
 [[nodiscard]] constexpr auto fields(std::type_identity<RudderServoParams>) noexcept {
   return std::tuple{
-      number<&RudderServoParams::max_angle>({.key = "max_rudder",
-                                             .unit = "rad",
-                                             .range = rudder_servo_angle_range,
-                                             .doc = "bound on the actual rudder |δ|",
-                                             .source = "MSS: 40° in mariner.m, the IMO 35° rudder execute; 10° in container.m"}),
-      number<&RudderServoParams::max_rate>({.key = "max_rudder_rate",
-                                            .unit = "rad/s",
-                                            .range = Range::positive(),
-                                            .doc = "bound on the servo rate |δ'| (5°/s)",
-                                            .source = "MSS mariner.m and container.m"}),
-      number<&RudderServoParams::time_constant>({.key = "rudder_time_constant",
-                                                 .unit = "s",
-                                                 .range = Range::positive(),
-                                                 .doc = "time constant T_δ of the first-order rudder servo",
-                                                 .source = "MSS mariner.m and container.m (δ' = δ_c − δ)"}),
+      number<&RudderServoParams::max_rudder>(
+          {.key = "max_rudder",
+           .unit = "rad",
+           .range = rudder_servo_angle_range,
+           .doc = "bound on the actual rudder |δ|",
+           .source = "MSS: 40° in mariner.m, the IMO 35° rudder execute; 10° in container.m"}),
+      number<&RudderServoParams::max_rudder_rate>({.key = "max_rudder_rate",
+                                                   .unit = "rad/s",
+                                                   .range = Range::positive(),
+                                                   .doc = "bound on the servo rate |δ'| (5°/s)",
+                                                   .source = "MSS mariner.m and container.m"}),
+      number<&RudderServoParams::rudder_time_constant>({.key = "rudder_time_constant",
+                                                        .unit = "s",
+                                                        .range = Range::positive(),
+                                                        .doc = "time constant T_δ of the first-order rudder servo",
+                                                        .source = "MSS mariner.m and container.m (δ' = δ_c − δ)"}),
   };
 }
 
@@ -64,7 +67,9 @@ struct RudderServoParams {
 class RudderServo {
  public:
   explicit RudderServo(const RudderServoParams& params) noexcept
-      : max_angle_(params.max_angle), max_rate_(params.max_rate), inverse_time_constant_(1.0 / params.time_constant) {}
+      : max_angle_(params.max_rudder),
+        max_rate_(params.max_rudder_rate),
+        inverse_time_constant_(1.0 / params.rudder_time_constant) {}
 
   /// delta' [rad/s] for the command `rudder_command` [rad] at the actual rudder `delta` [rad].
   [[nodiscard]] double rate(double rudder_command, double delta) const noexcept {
