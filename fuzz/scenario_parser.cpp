@@ -50,7 +50,7 @@ bool moderate(const trackline::Scenario& s) {
   if (!s.controller_model_from_vessel) return false;
   if (std::abs(s.initial.y) > 1e5 || std::abs(s.initial.psi) > 4.0 || std::abs(s.initial.r) > 1.0) return false;
   double eta = std::abs(s.disturbance.constant);
-  for (const auto& sine : s.disturbance.sines) eta += std::abs(sine.amplitude);
+  for (const auto& sine : s.disturbance.sine) eta += std::abs(sine.amplitude);
   if (!(eta <= 1.0)) return false;
   const double bound = trackline::SimulationParams::max_step(s.vessel, s.resolved_controller());
   return s.simulation.step <= 0.5 * bound;

@@ -11,8 +11,8 @@ Scenario case_scenario(int paper_case, ControllerType controller, ParameterSet s
   Scenario s;  // defaults are the paper's vessel, initial state and the reproduction readings
   s.name = "paper-case" + std::to_string(paper_case) + "-" + std::string(to_string(controller));
   s.controller.type = controller;
-  if (paper_case >= 2) s.disturbance.sines.push_back({0.2, 0.1, 0.0});  // eq. 65
-  if (paper_case == 3) s.disturbance.sines.push_back({0.3, 0.3, 0.0});  // eq. 66
+  if (paper_case >= 2) s.disturbance.sine.push_back({0.2, 0.1, 0.0});  // eq. 65
+  if (paper_case == 3) s.disturbance.sine.push_back({0.3, 0.3, 0.0});  // eq. 66
   if (set == ParameterSet::printed) {
     if (controller == ControllerType::ndo_tlc) s.controller.tlc.omega_n = 2.0;
     s.controller.fdo.epsilon = 4.0;

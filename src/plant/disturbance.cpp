@@ -11,13 +11,13 @@ namespace trackline {
 void DisturbanceParams::validate(const char* where) const {
   check_fields(*this, where);
   const std::string prefix(where);
-  for (std::size_t i = 0; i < sines.size(); ++i) check_fields(sines[i], prefix + ".sine[" + std::to_string(i) + ']');
+  for (std::size_t i = 0; i < sine.size(); ++i) check_fields(sine[i], prefix + ".sine[" + std::to_string(i) + ']');
 }
 
 Disturbance::Disturbance(DisturbanceParams params, double step) : params_(std::move(params)) {
   params_.validate();
-  rotations_.reserve(params_.sines.size());
-  for (const SineComponent& sine : params_.sines) {
+  rotations_.reserve(params_.sine.size());
+  for (const SineComponent& sine : params_.sine) {
     const double half = 0.5 * sine.frequency * step;
     const double full = sine.frequency * step;
     rotations_.push_back({std::cos(half), std::sin(half), std::cos(full), std::sin(full)});

@@ -62,7 +62,7 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
 /// is the file's or the override's that gave it last. A left-out phase is the usual phi = 0.
 void require_complete_sines(const ParseState& state, const Scenario& scenario) {
   const std::string list_path = "disturbance.sine";
-  for (std::size_t i = 0; i < scenario.disturbance.sines.size(); ++i) {
+  for (std::size_t i = 0; i < scenario.disturbance.sine.size(); ++i) {
     const std::string item_path = list_path + '[' + std::to_string(i) + ']';
     const auto item = state.origins.find(item_path);
     if (item == state.origins.end()) continue;  // not from this parse

@@ -161,8 +161,8 @@ void Scenario::validate_resolution() const {
                             std::string("is not resolved by simulation.step = ") + format_number(h) + " s: " + what +
                                 " omega h = " + format_short(omega * h, 4) + " must be < pi (Nyquist), else it aliases");
   };
-  for (std::size_t i = 0; i < disturbance.sines.size(); ++i) {
-    const double w = disturbance.sines[i].frequency;
+  for (std::size_t i = 0; i < disturbance.sine.size(); ++i) {
+    const double w = disturbance.sine[i].frequency;
     require_resolved("disturbance.sine[" + std::to_string(i) + "].frequency", w, w, "the sine's");
   }
   const WaveParams& waves = environment.waves;

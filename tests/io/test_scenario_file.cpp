@@ -57,14 +57,14 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("initial.psi", a.initial.psi, b.initial.psi);
   num("initial.r", a.initial.r, b.initial.r);
   num("disturbance.constant", a.disturbance.constant, b.disturbance.constant);
-  if (a.disturbance.sines.size() != b.disturbance.sines.size()) {
+  if (a.disturbance.sine.size() != b.disturbance.sine.size()) {
     out.push_back("disturbance.sine.size");
   } else {
-    for (std::size_t i = 0; i < a.disturbance.sines.size(); ++i) {
+    for (std::size_t i = 0; i < a.disturbance.sine.size(); ++i) {
       const std::string p = "disturbance.sine[" + std::to_string(i) + "]";
-      num(p + ".amplitude", a.disturbance.sines[i].amplitude, b.disturbance.sines[i].amplitude);
-      num(p + ".frequency", a.disturbance.sines[i].frequency, b.disturbance.sines[i].frequency);
-      num(p + ".phase", a.disturbance.sines[i].phase, b.disturbance.sines[i].phase);
+      num(p + ".amplitude", a.disturbance.sine[i].amplitude, b.disturbance.sine[i].amplitude);
+      num(p + ".frequency", a.disturbance.sine[i].frequency, b.disturbance.sine[i].frequency);
+      num(p + ".phase", a.disturbance.sine[i].phase, b.disturbance.sine[i].phase);
     }
   }
   const CurrentParams& ea = a.environment.current;
@@ -140,7 +140,7 @@ Scenario everything_changed() {
   s.vessel.of<trackline::Container>() = {80.5, 0.2, 0.05, 2.0 / 3.0, 6.5};
   s.initial = {-12.25, 0.1 + 0.2, -1.0 / 3.0, 1e-300};
   s.disturbance.constant = -0.05;
-  s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
+  s.disturbance.sine = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
   s.environment.current = {0.5, -2.0 / 3.0, 0.05, 0.1, 120.0, 7.0};
   s.environment.waves = {2.5, 0.8, 0.07, -0.5, 0.01 + 0.02, 9007199254740992.0};
   s.sensors.noise = {0.3, 0.002, 1e-4, 11.0};
@@ -476,23 +476,23 @@ TEST(ScenarioFile, OverridesApplyAfterTheFile) {
 TEST(ScenarioFile, AListOverrideReplacesTheList) {
   const Scenario s = parsed("disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n    - {amplitude: 0.3, frequency: 0.3}\n",
                             {"disturbance.sine=[{amplitude: 0.4, frequency: 0.2, phase: 0}]"});
-  ASSERT_EQ(s.disturbance.sines.size(), 1u);
-  EXPECT_EQ(s.disturbance.sines[0].amplitude, 0.4);
-  EXPECT_EQ(s.disturbance.sines[0].frequency, 0.2);
-  EXPECT_TRUE(parsed("disturbance: {sine: [{amplitude: 1}]}\n", {"disturbance.sine=[]"}).disturbance.sines.empty());
+  ASSERT_EQ(s.disturbance.sine.size(), 1u);
+  EXPECT_EQ(s.disturbance.sine[0].amplitude, 0.4);
+  EXPECT_EQ(s.disturbance.sine[0].frequency, 0.2);
+  EXPECT_TRUE(parsed("disturbance: {sine: [{amplitude: 1}]}\n", {"disturbance.sine=[]"}).disturbance.sine.empty());
 }
 
 TEST(ScenarioFile, AnIndexedOverrideChangesOneListItem) {
   const std::string file = "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n    - {amplitude: 0.3, frequency: 0.3, phase: 1}\n";
   const Scenario s = parsed(file, {"disturbance.sine[1].amplitude=0.5"});
-  ASSERT_EQ(s.disturbance.sines.size(), 2u);
-  EXPECT_EQ(s.disturbance.sines[0].amplitude, 0.2);
-  EXPECT_EQ(s.disturbance.sines[1].amplitude, 0.5);
-  EXPECT_EQ(s.disturbance.sines[1].frequency, 0.3);
-  EXPECT_EQ(s.disturbance.sines[1].phase, 1.0);
+  ASSERT_EQ(s.disturbance.sine.size(), 2u);
+  EXPECT_EQ(s.disturbance.sine[0].amplitude, 0.2);
+  EXPECT_EQ(s.disturbance.sine[1].amplitude, 0.5);
+  EXPECT_EQ(s.disturbance.sine[1].frequency, 0.3);
+  EXPECT_EQ(s.disturbance.sine[1].phase, 1.0);
   const Scenario whole = parsed(file, {"disturbance.sine[0]={amplitude: 0.9, frequency: 0.4}"});
-  EXPECT_EQ(whole.disturbance.sines[0].amplitude, 0.9);
-  EXPECT_EQ(whole.disturbance.sines[0].phase, 0.0);  // an item value replaces the item
+  EXPECT_EQ(whole.disturbance.sine[0].amplitude, 0.9);
+  EXPECT_EQ(whole.disturbance.sine[0].phase, 0.0);  // an item value replaces the item
   // ... so an item without its frequency is refused (docs/reliability.md section 14).
   EXPECT_EQ(error_of(file, {"disturbance.sine[0]={amplitude: 0.9}"}).key_path(), "disturbance.sine[0].frequency");
 

@@ -107,7 +107,7 @@ TEST(SweepSpec, SetOverridesComeFirstAndDefaultControllerIsTheBases) {
   EXPECT_EQ(s.scenario.name, "run #2");
   EXPECT_EQ(s.scenario.simulation.duration, 5.0);
   EXPECT_EQ(s.scenario.controller.type, ControllerType::tlc);
-  EXPECT_EQ(s.scenario.disturbance.sines.size(), 1u);
+  EXPECT_EQ(s.scenario.disturbance.sine.size(), 1u);
 }
 
 TEST(SweepSpec, NotesThatAnOmittedDesignModelFollowsAVariedVessel) {

@@ -162,14 +162,14 @@ TEST(KeyPaths, SetOverridesOfOneKeyInTwoSpellingsSetOneKey) {
   const std::string text = "name: k\ndisturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1, phase: 0}\n";
   const Scenario a = parse_scenario(text, "s.yaml", {"disturbance.sine[00].amplitude=0.4"}).scenario;
   const Scenario b = parse_scenario(text, "s.yaml", {"disturbance . sine[0] .amplitude=0.4"}).scenario;
-  ASSERT_EQ(a.disturbance.sines.size(), 1u);
-  EXPECT_EQ(a.disturbance.sines[0].amplitude, 0.4);
-  EXPECT_EQ(b.disturbance.sines[0].amplitude, 0.4);
+  ASSERT_EQ(a.disturbance.sine.size(), 1u);
+  EXPECT_EQ(a.disturbance.sine[0].amplitude, 0.4);
+  EXPECT_EQ(b.disturbance.sine[0].amplitude, 0.4);
   // Applied in order, as one key: the later spelling wins as the later same spelling would.
   const Scenario c =
       parse_scenario(text, "s.yaml", {"disturbance.sine[0].amplitude=0.4", "disturbance.sine[000].amplitude=0.5"})
           .scenario;
-  EXPECT_EQ(c.disturbance.sines[0].amplitude, 0.5);
+  EXPECT_EQ(c.disturbance.sine[0].amplitude, 0.5);
 }
 
 TEST(KeyPaths, TheSweepNamesEachKeyByItsOneSpelling) {

@@ -136,7 +136,7 @@ TEST(HardScenario, DisturbanceFarBeyondDesignEndsCleanly) {
   for (ControllerType type : trackline::paper::table2_controllers) {
     Scenario s = paper(3, type);
     s.disturbance.constant = 20.0;
-    s.disturbance.sines.push_back({5.0, 2.0, 0.0});
+    s.disturbance.sine.push_back({5.0, 2.0, 0.0});
     const Outcome o = run(s);
     SCOPED_TRACE(label(s));
     EXPECT_NE(o.result.status, RunStatus::non_finite);

@@ -22,7 +22,7 @@ Scenario mirrored(Scenario s) {
   s.initial.psi = -s.initial.psi;
   s.initial.r = -s.initial.r;
   s.disturbance.constant = -s.disturbance.constant;
-  for (SineComponent& sine : s.disturbance.sines) sine.amplitude = -sine.amplitude;
+  for (SineComponent& sine : s.disturbance.sine) sine.amplitude = -sine.amplitude;
   return s;
 }
 

@@ -143,7 +143,7 @@ TEST(Routes, MirroredCircleLeavesTheMetricsUnchanged) {
     b.path.of<trackline::CirclePath>().direction = trackline::CircleDirection::cw;
     b.initial = {a.initial.x, 2.0 * cy - a.initial.y, -a.initial.psi, -a.initial.r};
     b.disturbance.constant = -a.disturbance.constant;
-    for (trackline::SineComponent& sine : b.disturbance.sines) sine.amplitude = -sine.amplitude;
+    for (trackline::SineComponent& sine : b.disturbance.sine) sine.amplitude = -sine.amplitude;
     const RunResult ra = trackline::simulate(a);
     const RunResult rb = trackline::simulate(b);
     EXPECT_EQ(ra.status, rb.status);

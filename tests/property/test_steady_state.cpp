@@ -16,7 +16,7 @@ using trackline::ControllerType;
 trackline::Scenario constant_disturbance(ControllerType type, double eta) {
   trackline::Scenario s = trackline::paper::case_scenario(1, type);
   s.disturbance.constant = eta;
-  s.disturbance.sines.clear();
+  s.disturbance.sine.clear();
   s.initial = {0.0, 0.0, 0.0, 0.0};
   s.simulation.duration = 600.0;
   s.simulation.step = 0.01;

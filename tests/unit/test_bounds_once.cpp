@@ -40,7 +40,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// keys are reached.
 std::vector<Scenario> bases() {
   Scenario line;
-  line.disturbance.sines = {{0.1, 0.05, 0.0}};
+  line.disturbance.sine = {{0.1, 0.05, 0.0}};
   Scenario route = line;
   route.path.type = trackline::path_type_of<trackline::WaypointRoute>;
   route.path.of<trackline::WaypointRoute>().points = {{0.0, 0.0}, {1000.0, 0.0}, {1000.0, 1000.0}};

@@ -22,7 +22,7 @@ using trackline::Scenario;
 Scenario paper_line(ControllerType type) {
   Scenario s;
   s.controller.type = type;
-  s.disturbance.sines.clear();
+  s.disturbance.sine.clear();
   s.simulation.duration = 100.0;
   s.output.interval = 0.0;
   return s;

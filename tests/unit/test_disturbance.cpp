@@ -21,7 +21,7 @@ using trackline::SineComponent;
 TEST(Disturbance, ConstantPlusSumOfSines) {
   DisturbanceParams p;
   p.constant = 0.05;
-  p.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, 0.5}, {-0.1, 2.0, -1.0}};
+  p.sine = {{0.2, 0.1, 0.0}, {0.3, 0.3, 0.5}, {-0.1, 2.0, -1.0}};
   const Disturbance eta(p);
   for (double t : {0.0, 0.7, 13.0, 519.99}) {
     const double expected = 0.05 + 0.2 * std::sin(0.1 * t) + 0.3 * std::sin(0.3 * t + 0.5) - 0.1 * std::sin(2.0 * t - 1.0);

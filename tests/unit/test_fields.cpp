@@ -138,7 +138,7 @@ void expect_choices_enforced(const S& valid, const std::string& where, Validate&
 
 Scenario scenario_with_sines() {
   Scenario s;
-  s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, 1.0}};
+  s.disturbance.sine = {{0.2, 0.1, 0.0}, {0.3, 0.3, 1.0}};
   return s;
 }
 
@@ -279,7 +279,7 @@ TEST(FieldTables, KeyPathsReadAndWriteTheirMember) {
   EXPECT_TRUE(set("controller.sold_time_constant", 3.0));
   EXPECT_EQ(s.controller.tlc.sold.time_constant, 3.0);
   EXPECT_TRUE(set("disturbance.sine[0].phase", 0.25));
-  EXPECT_EQ(s.disturbance.sines[0].phase, 0.25);
+  EXPECT_EQ(s.disturbance.sine[0].phase, 0.25);
   // Paths that name no number.
   for (std::string_view path : {"vessel", "vessel.", "vessel.k", "vessel.K.x", "controller.model", "controller.type",
                                 "controller.tlc.k", "disturbance.sine", "disturbance.sine[2].phase",

@@ -111,7 +111,7 @@ TEST(ScenarioValidation, NamesTheKeyPath) {
   const std::vector<ScenarioBadRow> rows = {
       {"vessel.T", [](trackline::Scenario& s) { s.vessel.of<trackline::Nomoto>().T = 0.0; }},
       {"initial.y", [](trackline::Scenario& s) { s.initial.y = std::numeric_limits<double>::infinity(); }},
-      {"disturbance.sine[0].frequency", [](trackline::Scenario& s) { s.disturbance.sines = {{0.1, -1.0, 0.0}}; }},
+      {"disturbance.sine[0].frequency", [](trackline::Scenario& s) { s.disturbance.sine = {{0.1, -1.0, 0.0}}; }},
       {"path.course", [](trackline::Scenario& s) { s.path.of<trackline::StraightLine>().course = std::nan(""); }},
       {"rudder.max_angle", [](trackline::Scenario& s) { s.rudder.max_angle = 0.0; }},
       {"rudder.max_rate", [](trackline::Scenario& s) { s.rudder.max_rate = -1.0; }},

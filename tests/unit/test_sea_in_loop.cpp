@@ -22,7 +22,7 @@ using trackline::VesselType;
 /// The paper's vessel on its line under TLC, recording every step.
 Scenario line_scenario() {
   Scenario s;
-  s.disturbance.sines.clear();
+  s.disturbance.sine.clear();
   s.simulation.duration = 60.0;
   s.output.interval = 0.0;
   return s;
@@ -41,7 +41,7 @@ TEST(SeaInTheLoop, CurrentDriftsAnUncontrolledVesselAtItsVelocity) {
   for (const VesselType type : {trackline::vessel_type_of<trackline::Nomoto>, trackline::vessel_type_of<trackline::Mariner>, trackline::vessel_type_of<trackline::Container>}) {
     Scenario calm;
     calm.vessel.type = type;
-    calm.disturbance.sines.clear();
+    calm.disturbance.sine.clear();
     calm.simulation.step = 0.05;
     trackline::ManoeuvreParams trial;
     trial.duration = 300.0;
@@ -185,7 +185,7 @@ TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
       Scenario s;
       s.vessel.type = type;
       s.controller.type = controller;
-      s.disturbance.sines.clear();
+      s.disturbance.sine.clear();
       s.output.interval = 0.0;
       s.environment.current = {.speed = 0.3, .direction = 1.0, .speed_sigma = 0.05, .direction_sigma = 0.1,
                                .time_constant = 100.0, .seed = 1.0};

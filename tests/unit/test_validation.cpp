@@ -261,17 +261,17 @@ TEST(ValidationTable, DisturbanceParamsEveryField) {
   using trackline::DisturbanceParams;
   DisturbanceParams valid;
   valid.constant = 0.05;
-  valid.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, 1.0}};
+  valid.sine = {{0.2, 0.1, 0.0}, {0.3, 0.3, 1.0}};
   std::vector<BadValue<DisturbanceParams>> rows;
   add_non_finite<DisturbanceParams>(rows, "disturbance.constant", [](DisturbanceParams& p, double v) { p.constant = v; }, kFinite);
   for (int i : {0, 1}) {
     const std::string item = "disturbance.sine[" + std::to_string(i) + "].";
     const auto at = static_cast<std::size_t>(i);
-    add_non_finite<DisturbanceParams>(rows, item + "amplitude", [at](DisturbanceParams& p, double v) { p.sines[at].amplitude = v; }, kFinite);
-    const auto frequency = [at](DisturbanceParams& p, double v) { p.sines[at].frequency = v; };
+    add_non_finite<DisturbanceParams>(rows, item + "amplitude", [at](DisturbanceParams& p, double v) { p.sine[at].amplitude = v; }, kFinite);
+    const auto frequency = [at](DisturbanceParams& p, double v) { p.sine[at].frequency = v; };
     add_non_finite<DisturbanceParams>(rows, item + "frequency", frequency, kNonnegative);
     for (double v : {-0.1, -1e-300}) rows.push_back({item + "frequency", frequency, v, kNonnegative});
-    add_non_finite<DisturbanceParams>(rows, item + "phase", [at](DisturbanceParams& p, double v) { p.sines[at].phase = v; }, kFinite);
+    add_non_finite<DisturbanceParams>(rows, item + "phase", [at](DisturbanceParams& p, double v) { p.sine[at].phase = v; }, kFinite);
   }
   run_table<DisturbanceParams>(
       rows, valid, [](const DisturbanceParams& p) { p.validate("disturbance"); },
@@ -486,9 +486,9 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("initial.psi", [](Scenario& s, double v) { s.initial.psi = v; }, -kInf, kFinite);
   add("initial.r", [](Scenario& s, double v) { s.initial.r = v; }, kNaN, kFinite);
   add("disturbance.constant", [](Scenario& s, double v) { s.disturbance.constant = v; }, kInf, kFinite);
-  add("disturbance.sine[1].amplitude", [](Scenario& s, double v) { s.disturbance.sines[1].amplitude = v; }, kNaN, kFinite);
-  add("disturbance.sine[1].frequency", [](Scenario& s, double v) { s.disturbance.sines[1].frequency = v; }, -0.3, kNonnegative);
-  add("disturbance.sine[0].phase", [](Scenario& s, double v) { s.disturbance.sines[0].phase = v; }, -kInf, kFinite);
+  add("disturbance.sine[1].amplitude", [](Scenario& s, double v) { s.disturbance.sine[1].amplitude = v; }, kNaN, kFinite);
+  add("disturbance.sine[1].frequency", [](Scenario& s, double v) { s.disturbance.sine[1].frequency = v; }, -0.3, kNonnegative);
+  add("disturbance.sine[0].phase", [](Scenario& s, double v) { s.disturbance.sine[0].phase = v; }, -kInf, kFinite);
   add("path.x0", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().x0 = v; }, kNaN, kFinite);
   add("path.y0", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().y0 = v; }, kInf, kFinite);
   add("path.course", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().course = v; }, kNaN, kFinite);
@@ -557,7 +557,7 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.disturbance.constant = uniform(rng, -1e6, 1e6);
   const int sines = std::uniform_int_distribution<int>(0, 4)(rng);
   for (int i = 0; i < sines; ++i)
-    s.disturbance.sines.push_back({uniform(rng, -1e6, 1e6), coin() ? 0.0 : scale(), uniform(rng, -1e3, 1e3)});
+    s.disturbance.sine.push_back({uniform(rng, -1e6, 1e6), coin() ? 0.0 : scale(), uniform(rng, -1e3, 1e3)});
   s.path.of<trackline::StraightLine>() = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3)};
   s.rudder = {coin() ? kInf : scale(), coin() ? kInf : scale()};
   const auto& types = trackline::all_controller_types;  // every registered controller
@@ -599,7 +599,7 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   if (reach < 1e6)
     for (double* c : {&s.initial.x, &s.initial.y, &s.path.of<trackline::StraightLine>().x0, &s.path.of<trackline::StraightLine>().y0}) *c *= reach / 1e6;
   // A sine's omega h < pi (Scenario::validate_resolution): drawn in (0, 1) of that limit.
-  for (auto& sine : s.disturbance.sines)
+  for (auto& sine : s.disturbance.sine)
     if (!(sine.frequency * s.simulation.step < trackline::max_resolved_phase_per_step))
       sine.frequency = trackline::max_resolved_phase_per_step / s.simulation.step * uniform(rng, 0.0, 0.999);
   return s;

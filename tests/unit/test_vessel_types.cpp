@@ -26,7 +26,7 @@ Scenario ship(VesselType type) {
   s.controller.los.lookahead = 2.0 * (type == trackline::vessel_type_of<trackline::Mariner> ? trackline::Mariner::length : trackline::Container::length);
   s.output.interval = 0.0;
   s.initial = {0.0, 100.0, 0.0, 0.0};
-  s.disturbance.sines.clear();
+  s.disturbance.sine.clear();
   s.simulation.duration = 600.0;
   s.simulation.step = 0.05;
   return s;

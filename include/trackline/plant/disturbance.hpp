@@ -41,8 +41,8 @@ struct SineComponent {
 
 /// Parameters of eta(t). Setup may allocate (the list); evaluation never does.
 struct DisturbanceParams {
-  double constant = 0.0;             ///< c [rad/s^2], finite (any sign)
-  std::vector<SineComponent> sines;  ///< any number of components, each in SineComponent's ranges
+  double constant = 0.0;            ///< c [rad/s^2], finite (any sign)
+  std::vector<SineComponent> sine;  ///< any number of components, each in SineComponent's ranges
 
   /// Throws `ParameterError` naming `where`.constant or `where`.sine[i].field unless every
   /// value is finite and every frequency >= 0.
@@ -57,7 +57,7 @@ struct DisturbanceParams {
                                             .range = Range::finite(),
                                             .doc = "constant part c",
                                             .source = "paper case 1: no disturbance"}),
-      list<&DisturbanceParams::sines>(
+      list<&DisturbanceParams::sine>(
           {.key = "sine", .doc = "the sine components; `[]` for none", .source = "paper case 1"}),
   };
 }
@@ -82,8 +82,8 @@ class Disturbance {
   /// evaluation to a few ulp, and each step starts again from the exact phase at t).
   [[nodiscard]] StepValues over_step(double time) const noexcept {
     StepValues v{params_.constant, params_.constant, params_.constant};
-    for (std::size_t i = 0; i < params_.sines.size(); ++i) {
-      const SineComponent& sine = params_.sines[i];
+    for (std::size_t i = 0; i < params_.sine.size(); ++i) {
+      const SineComponent& sine = params_.sine[i];
       const Rotation& rot = rotations_[i];
       const double phase = sine.frequency * time + sine.phase;
       const double s = std::sin(phase);
@@ -98,7 +98,7 @@ class Disturbance {
   /// eta(t) [rad/s^2] at time t [s] (model.md M4).
   [[nodiscard]] double operator()(double time) const noexcept {
     double eta = params_.constant;
-    for (const SineComponent& sine : params_.sines) eta += sine.amplitude * std::sin(sine.frequency * time + sine.phase);
+    for (const SineComponent& sine : params_.sine) eta += sine.amplitude * std::sin(sine.frequency * time + sine.phase);
     return eta;
   }
 
