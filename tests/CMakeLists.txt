@@ -40,6 +40,13 @@ foreach(kind unit property regression long)
   trackline_test_binary(${kind})
 endforeach()
 
+# Every field row's C++ member is spelled as its scenario key (the naming rule in
+# core/fields.hpp): tests/tools/check_field_names.py reads every table in include/, src/ and
+# tests/parts/ (standard library Python only) and fails on a mismatch or on a row it cannot read.
+add_test(NAME tools.field_names COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_field_names.py
+                                        ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools.field_names PROPERTIES LABELS unit)
+
 # Regenerates the golden Table 2 ITAE values (see regression/make_golden.cpp for the command).
 add_executable(trackline_make_golden regression/make_golden.cpp)
 target_link_libraries(trackline_make_golden PRIVATE trackline trackline_warnings)

@@ -35,6 +35,34 @@ def test_every_class_comes_from_a_table():
             assert key in cls._field_types
 
 
+def test_attributes_are_the_keys_and_so_the_cxx_members():
+    """The module names each property by its field's key (python/src/module.cpp, bind_fields:
+    `cls.def_property(key, ...)`, key = f.key), and the keys are the C++ members (the naming
+    rule of core/fields.hpp, checked by tests/tools/check_field_names.py, whose reading of the
+    tables this compares with): a Python attribute, a YAML key and a C++ member are one name."""
+    sys.path.insert(0, str(ROOT / "tests" / "tools"))
+    try:
+        import check_field_names
+    finally:
+        sys.path.pop(0)
+    tables = check_field_names.tables(ROOT)
+    assert check_field_names.problems(tables, {}) == []
+    classes = {name: cls for name, cls in trackline.parameter_classes.items()}
+    classes["Scenario"] = trackline.Scenario
+    assert len(classes) > 20
+    for name, cls in classes.items():
+        assert name in tables, f"{name}: a Python class without a field table"
+        expected = check_field_names.keys_of(tables, name)
+        if expected is None:  # a registry's section (vessel, path): its parts' keys follow its own
+            own = [row["key"] for row in tables[name] if row["key"] is not None]
+            assert list(cls._fields[: len(own)]) == own, name
+        else:
+            assert list(cls._fields) == expected, name
+    # The C++ spelling of an example from docs/scenario-format.md, through Python.
+    assert trackline.ControllerParams(omega_n=2.0, zeta=0.9, k=0.01, sold_time_constant=2.0).omega_n == 2.0
+    assert "max_rudder" in trackline.MarinerParams._fields and "sine" in trackline.DisturbanceParams._fields
+
+
 def test_docstrings_carry_unit_range_and_doc():
     doc = trackline.NomotoParams.T.__doc__
     assert "[s]" in doc and "finite, in (0, 10000]" in doc

@@ -617,3 +617,16 @@ inline void check_number(const NumberInfo& info, double value, std::string_view 
 }
 
 }  // namespace trackline
+
+// ---- the naming rule ------------------------------------------------------------------------
+//
+// A field's C++ member is spelled as its scenario key, so that the keys of
+// docs/scenario-format.md are the C++ names too (`controller.omega_n: 2` is
+// `TlcParams{.omega_n = 2.0}`) and the Python attributes (python/src/module.cpp names each
+// property by its key). The key of a row is its last member (`number<&TlcParams::omega_n>` is
+// `omega_n`) or, for a key flattened from a nested struct, the member path joined by '_'
+// (`number<&TlcParams::sold, &SoldParams::time_constant>` is `sold_time_constant`); an
+// embedded struct's keys are its own members' (`embed<&MarinerParams::servo>` gives
+// `max_rudder`, RudderServoParams::max_rudder). tests/tools/check_field_names.py (ctest
+// tools.field_names) checks every table against the rule. (Written after the code so that a
+// change of this text moves no line of the header.)
