@@ -43,29 +43,29 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   if (a.vessel.type != b.vessel.type) out.push_back("vessel.type");
   nomoto("vessel", a.vessel.of<trackline::Nomoto>(), b.vessel.of<trackline::Nomoto>());
   num("vessel.mariner.speed", a.vessel.of<trackline::Mariner>().speed, b.vessel.of<trackline::Mariner>().speed);
-  num("vessel.mariner.max_rudder", a.vessel.of<trackline::Mariner>().servo.max_angle, b.vessel.of<trackline::Mariner>().servo.max_angle);
-  num("vessel.mariner.max_rudder_rate", a.vessel.of<trackline::Mariner>().servo.max_rate, b.vessel.of<trackline::Mariner>().servo.max_rate);
-  num("vessel.mariner.rudder_time_constant", a.vessel.of<trackline::Mariner>().servo.time_constant,
-      b.vessel.of<trackline::Mariner>().servo.time_constant);
+  num("vessel.mariner.max_rudder", a.vessel.of<trackline::Mariner>().servo.max_rudder, b.vessel.of<trackline::Mariner>().servo.max_rudder);
+  num("vessel.mariner.max_rudder_rate", a.vessel.of<trackline::Mariner>().servo.max_rudder_rate, b.vessel.of<trackline::Mariner>().servo.max_rudder_rate);
+  num("vessel.mariner.rudder_time_constant", a.vessel.of<trackline::Mariner>().servo.rudder_time_constant,
+      b.vessel.of<trackline::Mariner>().servo.rudder_time_constant);
   num("vessel.container.shaft_speed", a.vessel.of<trackline::Container>().shaft_speed, b.vessel.of<trackline::Container>().shaft_speed);
-  num("vessel.container.max_rudder", a.vessel.of<trackline::Container>().servo.max_angle, b.vessel.of<trackline::Container>().servo.max_angle);
-  num("vessel.container.max_rudder_rate", a.vessel.of<trackline::Container>().servo.max_rate, b.vessel.of<trackline::Container>().servo.max_rate);
-  num("vessel.container.rudder_time_constant", a.vessel.of<trackline::Container>().servo.time_constant,
-      b.vessel.of<trackline::Container>().servo.time_constant);
+  num("vessel.container.max_rudder", a.vessel.of<trackline::Container>().servo.max_rudder, b.vessel.of<trackline::Container>().servo.max_rudder);
+  num("vessel.container.max_rudder_rate", a.vessel.of<trackline::Container>().servo.max_rudder_rate, b.vessel.of<trackline::Container>().servo.max_rudder_rate);
+  num("vessel.container.rudder_time_constant", a.vessel.of<trackline::Container>().servo.rudder_time_constant,
+      b.vessel.of<trackline::Container>().servo.rudder_time_constant);
   num("vessel.container.start_speed", a.vessel.of<trackline::Container>().start_speed, b.vessel.of<trackline::Container>().start_speed);
   num("initial.x", a.initial.x, b.initial.x);
   num("initial.y", a.initial.y, b.initial.y);
   num("initial.psi", a.initial.psi, b.initial.psi);
   num("initial.r", a.initial.r, b.initial.r);
   num("disturbance.constant", a.disturbance.constant, b.disturbance.constant);
-  if (a.disturbance.sines.size() != b.disturbance.sines.size()) {
+  if (a.disturbance.sine.size() != b.disturbance.sine.size()) {
     out.push_back("disturbance.sine.size");
   } else {
-    for (std::size_t i = 0; i < a.disturbance.sines.size(); ++i) {
+    for (std::size_t i = 0; i < a.disturbance.sine.size(); ++i) {
       const std::string p = "disturbance.sine[" + std::to_string(i) + "]";
-      num(p + ".amplitude", a.disturbance.sines[i].amplitude, b.disturbance.sines[i].amplitude);
-      num(p + ".frequency", a.disturbance.sines[i].frequency, b.disturbance.sines[i].frequency);
-      num(p + ".phase", a.disturbance.sines[i].phase, b.disturbance.sines[i].phase);
+      num(p + ".amplitude", a.disturbance.sine[i].amplitude, b.disturbance.sine[i].amplitude);
+      num(p + ".frequency", a.disturbance.sine[i].frequency, b.disturbance.sine[i].frequency);
+      num(p + ".phase", a.disturbance.sine[i].phase, b.disturbance.sine[i].phase);
     }
   }
   const CurrentParams& ea = a.environment.current;
@@ -99,9 +99,9 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   const ControllerParams& cb = b.controller;
   if (ca.type != cb.type) out.push_back("controller.type");
   nomoto("controller.model", ca.tlc.model, cb.tlc.model);
-  num("controller.k", ca.tlc.guidance_gain, cb.tlc.guidance_gain);
-  num("controller.zeta", ca.tlc.damping, cb.tlc.damping);
-  num("controller.omega_n", ca.tlc.natural_frequency, cb.tlc.natural_frequency);
+  num("controller.k", ca.tlc.k, cb.tlc.k);
+  num("controller.zeta", ca.tlc.zeta, cb.tlc.zeta);
+  num("controller.omega_n", ca.tlc.omega_n, cb.tlc.omega_n);
   num("controller.sold_time_constant", ca.tlc.sold.time_constant, cb.tlc.sold.time_constant);
   if (ca.tlc.sold_start != cb.tlc.sold_start) out.push_back("controller.sold_start");
   if (ca.tlc.sold_switch != cb.tlc.sold_switch) out.push_back("controller.sold_switch");
@@ -141,7 +141,7 @@ Scenario everything_changed() {
   s.vessel.of<trackline::Container>() = {80.5, 0.2, 0.05, 2.0 / 3.0, 6.5};
   s.initial = {-12.25, 0.1 + 0.2, -1.0 / 3.0, 1e-300};
   s.disturbance.constant = -0.05;
-  s.disturbance.sines = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
+  s.disturbance.sine = {{0.2, 0.1, 0.0}, {0.3, 0.3, -0.0}, {1e-7, 2.5, std::numbers::pi}};
   s.environment.current = {0.5, -2.0 / 3.0, 0.05, 0.1, 120.0, 7.0};
   s.environment.waves = {2.5, 0.8, 0.07, -0.5, 0.01 + 0.02, 9007199254740992.0};
   s.sensors.noise = {0.3, 0.002, 1e-4, 11.0};
@@ -149,9 +149,9 @@ Scenario everything_changed() {
   s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
   s.controller.type = ControllerType::ndo_tlc;
   s.controller.tlc.model = {0.65, 0.35, 0.0, 5.5};
-  s.controller.tlc.guidance_gain = 0.0071;
-  s.controller.tlc.damping = 0.9;
-  s.controller.tlc.natural_frequency = 2.0;
+  s.controller.tlc.k = 0.0071;
+  s.controller.tlc.zeta = 0.9;
+  s.controller.tlc.omega_n = 2.0;
   s.controller.tlc.sold.time_constant = 1.0 / 7.0;
   s.controller.tlc.sold_start = SoldStart::command;
   s.controller.tlc.sold_switch = trackline::SoldSwitch::restart;
@@ -354,7 +354,7 @@ TEST(ScenarioFile, YamlNumberSpellings) {
   EXPECT_EQ(s.rudder.max_angle, inf);
   EXPECT_EQ(s.rudder.max_rate, inf);
   // Correctly rounded: the same double as the C++ literal.
-  EXPECT_EQ(parsed("controller: {k: 0.30000000000000004}\n").controller.tlc.guidance_gain, 0.1 + 0.2);
+  EXPECT_EQ(parsed("controller: {k: 0.30000000000000004}\n").controller.tlc.k, 0.1 + 0.2);
 }
 
 TEST(ScenarioFile, NonYamlNumbersAreRefused) {
@@ -477,23 +477,23 @@ TEST(ScenarioFile, OverridesApplyAfterTheFile) {
 TEST(ScenarioFile, AListOverrideReplacesTheList) {
   const Scenario s = parsed("disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n    - {amplitude: 0.3, frequency: 0.3}\n",
                             {"disturbance.sine=[{amplitude: 0.4, frequency: 0.2, phase: 0}]"});
-  ASSERT_EQ(s.disturbance.sines.size(), 1u);
-  EXPECT_EQ(s.disturbance.sines[0].amplitude, 0.4);
-  EXPECT_EQ(s.disturbance.sines[0].frequency, 0.2);
-  EXPECT_TRUE(parsed("disturbance: {sine: [{amplitude: 1}]}\n", {"disturbance.sine=[]"}).disturbance.sines.empty());
+  ASSERT_EQ(s.disturbance.sine.size(), 1u);
+  EXPECT_EQ(s.disturbance.sine[0].amplitude, 0.4);
+  EXPECT_EQ(s.disturbance.sine[0].frequency, 0.2);
+  EXPECT_TRUE(parsed("disturbance: {sine: [{amplitude: 1}]}\n", {"disturbance.sine=[]"}).disturbance.sine.empty());
 }
 
 TEST(ScenarioFile, AnIndexedOverrideChangesOneListItem) {
   const std::string file = "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1}\n    - {amplitude: 0.3, frequency: 0.3, phase: 1}\n";
   const Scenario s = parsed(file, {"disturbance.sine[1].amplitude=0.5"});
-  ASSERT_EQ(s.disturbance.sines.size(), 2u);
-  EXPECT_EQ(s.disturbance.sines[0].amplitude, 0.2);
-  EXPECT_EQ(s.disturbance.sines[1].amplitude, 0.5);
-  EXPECT_EQ(s.disturbance.sines[1].frequency, 0.3);
-  EXPECT_EQ(s.disturbance.sines[1].phase, 1.0);
+  ASSERT_EQ(s.disturbance.sine.size(), 2u);
+  EXPECT_EQ(s.disturbance.sine[0].amplitude, 0.2);
+  EXPECT_EQ(s.disturbance.sine[1].amplitude, 0.5);
+  EXPECT_EQ(s.disturbance.sine[1].frequency, 0.3);
+  EXPECT_EQ(s.disturbance.sine[1].phase, 1.0);
   const Scenario whole = parsed(file, {"disturbance.sine[0]={amplitude: 0.9, frequency: 0.4}"});
-  EXPECT_EQ(whole.disturbance.sines[0].amplitude, 0.9);
-  EXPECT_EQ(whole.disturbance.sines[0].phase, 0.0);  // an item value replaces the item
+  EXPECT_EQ(whole.disturbance.sine[0].amplitude, 0.9);
+  EXPECT_EQ(whole.disturbance.sine[0].phase, 0.0);  // an item value replaces the item
   // ... so an item without its frequency is refused (docs/reliability.md section 14).
   EXPECT_EQ(error_of(file, {"disturbance.sine[0]={amplitude: 0.9}"}).key_path(), "disturbance.sine[0].frequency");
 

@@ -16,7 +16,7 @@ using trackline::ControllerType;
 trackline::Scenario constant_disturbance(ControllerType type, double eta) {
   trackline::Scenario s = trackline::paper::case_scenario(1, type);
   s.disturbance.constant = eta;
-  s.disturbance.sines.clear();
+  s.disturbance.sine.clear();
   s.initial = {0.0, 0.0, 0.0, 0.0};
   s.simulation.duration = 600.0;
   s.simulation.step = 0.01;
@@ -31,9 +31,9 @@ trackline::Scenario constant_disturbance(ControllerType type, double eta) {
 // The offset is the y at which Ū + Ũ + eta / b = 0.
 double tlc_balance(const trackline::Scenario& s, double y) {
   const auto& p = s.resolved_controller().tlc;
-  const double K = p.model.K, T = p.model.T, alpha = p.model.alpha, U = p.model.speed, k = p.guidance_gain;
+  const double K = p.model.K, T = p.model.T, alpha = p.model.alpha, U = p.model.speed, k = p.k;
   const double b = K / T;
-  const double tau1 = p.natural_frequency * p.natural_frequency, tau2 = 2.0 * p.damping * p.natural_frequency;
+  const double tau1 = p.omega_n * p.omega_n, tau2 = 2.0 * p.zeta * p.omega_n;
   const double a = std::atan(k * y), c = 1.0 / (1.0 + k * y * k * y);
   const double r_bar = k * U * c * std::sin(a);
   const double a11 = k * U * c * std::cos(a);

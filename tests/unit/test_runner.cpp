@@ -153,11 +153,11 @@ TEST(ScenarioValidation, NamesTheKeyPath) {
   const std::vector<ScenarioBadRow> rows = {
       {"vessel.T", [](trackline::Scenario& s) { s.vessel.of<trackline::Nomoto>().T = 0.0; }},
       {"initial.y", [](trackline::Scenario& s) { s.initial.y = std::numeric_limits<double>::infinity(); }},
-      {"disturbance.sine[0].frequency", [](trackline::Scenario& s) { s.disturbance.sines = {{0.1, -1.0, 0.0}}; }},
+      {"disturbance.sine[0].frequency", [](trackline::Scenario& s) { s.disturbance.sine = {{0.1, -1.0, 0.0}}; }},
       {"path.course", [](trackline::Scenario& s) { s.path.of<trackline::StraightLine>().course = std::nan(""); }},
       {"rudder.max_angle", [](trackline::Scenario& s) { s.rudder.max_angle = 0.0; }},
       {"rudder.max_rate", [](trackline::Scenario& s) { s.rudder.max_rate = -1.0; }},
-      {"controller.zeta", [](trackline::Scenario& s) { s.controller.tlc.damping = 0.0; }},
+      {"controller.zeta", [](trackline::Scenario& s) { s.controller.tlc.zeta = 0.0; }},
       {"controller.fdo.beta", [](trackline::Scenario& s) { s.controller.fdo.beta = 0.0; }},
       {"simulation.step", [](trackline::Scenario& s) { s.simulation.step = 0.0; }},
       {"simulation.step", [](trackline::Scenario& s) { s.simulation.step = 0.25; }},  // above the closed-loop RK4 bound (model.md section 5.1)
@@ -216,10 +216,10 @@ TEST(ScenarioValidation, PaperCasesAreValidAndOthersRejected) {
   EXPECT_THROW((void)trackline::paper::case_scenario(4, ControllerType::tlc), trackline::ParameterError);
   // The printed parameter set differs only where documented.
   const auto printed = trackline::paper::case_scenario(2, ControllerType::ndo_tlc, trackline::paper::ParameterSet::printed);
-  EXPECT_EQ(printed.controller.tlc.natural_frequency, 2.0);
+  EXPECT_EQ(printed.controller.tlc.omega_n, 2.0);
   EXPECT_EQ(printed.controller.fdo.epsilon, 4.0);
   EXPECT_EQ(trackline::paper::case_scenario(2, ControllerType::tlc, trackline::paper::ParameterSet::printed)
-                .controller.tlc.natural_frequency,
+                .controller.tlc.omega_n,
             3.0);
 }
 

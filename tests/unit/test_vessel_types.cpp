@@ -21,12 +21,12 @@ Scenario ship(VesselType type) {
   s.vessel.type = type;
   s.controller_model_from_vessel = false;
   s.controller.tlc.model = {0.055, 28.0, 0.0, type == trackline::vessel_type_of<trackline::Mariner> ? 7.7175 : 7.33};
-  s.controller.tlc.natural_frequency = 0.1;
+  s.controller.tlc.omega_n = 0.1;
   // LOS lookahead of two ship lengths (Fossen 2021 on LOS guidance: 1.5-2.5 L), not the USV's.
   s.controller.los.lookahead = 2.0 * (type == trackline::vessel_type_of<trackline::Mariner> ? trackline::Mariner::length : trackline::Container::length);
   s.output.interval = 0.0;
   s.initial = {0.0, 100.0, 0.0, 0.0};
-  s.disturbance.sines.clear();
+  s.disturbance.sine.clear();
   s.simulation.duration = 600.0;
   s.simulation.step = 0.05;
   return s;
@@ -75,12 +75,12 @@ TEST_P(ShipsUnderEveryController, RunFiniteAndCloseTheTrack) {
         if (first) first_y = x.measurement.cross_track;
         first = false;
         last_y = x.measurement.cross_track;
-        EXPECT_LE(std::abs(x.rudder_angle), s.vessel.of<trackline::Mariner>().servo.max_angle + 1e-12);
+        EXPECT_LE(std::abs(x.rudder_angle), s.vessel.of<trackline::Mariner>().servo.max_rudder + 1e-12);
         EXPECT_TRUE(std::isfinite(x.course) && std::isfinite(x.speed));
       },
       20);
   ASSERT_NE(r.status, trackline::RunStatus::non_finite);
-  const double limit = s.vessel.type == trackline::vessel_type_of<trackline::Mariner> ? s.vessel.of<trackline::Mariner>().servo.max_angle : s.vessel.of<trackline::Container>().servo.max_angle;
+  const double limit = s.vessel.type == trackline::vessel_type_of<trackline::Mariner> ? s.vessel.of<trackline::Mariner>().servo.max_rudder : s.vessel.of<trackline::Container>().servo.max_rudder;
   EXPECT_LE(max_rudder, limit);
   EXPECT_LT(std::abs(last_y), 0.5 * std::abs(first_y)) << "from " << first_y << " m to " << last_y << " m";
 }
