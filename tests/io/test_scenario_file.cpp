@@ -515,16 +515,16 @@ TEST(ScenarioFile, AnIndexedOverrideReadsOntoTheItemAlone) {
       "    - {amplitude: 0.3, frequency: 0.3}\n";
   // A key of the item: the neighbour's degrees warning keeps the file's position.
   const LoadedScenario key = parse_scenario(file, "s.yaml", {"disturbance.sine[1].phase=0.5"});
-  EXPECT_EQ(key.scenario.disturbance.sines[0].phase, 200.0);
-  EXPECT_EQ(key.scenario.disturbance.sines[1].phase, 0.5);
-  EXPECT_EQ(key.scenario.disturbance.sines[1].amplitude, 0.3);
+  EXPECT_EQ(key.scenario.disturbance.sine[0].phase, 200.0);
+  EXPECT_EQ(key.scenario.disturbance.sine[1].phase, 0.5);
+  EXPECT_EQ(key.scenario.disturbance.sine[1].amplitude, 0.3);
   ASSERT_EQ(key.warnings.size(), 1u) << joined(key.warnings);
   EXPECT_EQ(key.warnings[0], "s.yaml:3:40: disturbance.sine[0].phase: 200 looks like degrees; the unit is rad");
   // The whole item: its old phase (and the warning about it) is gone.
   const LoadedScenario whole =
       parse_scenario(file, "s.yaml", {"disturbance.sine[0]={amplitude: 0.5, frequency: 0.2}"});
-  EXPECT_EQ(whole.scenario.disturbance.sines[0].phase, 0.0);
-  EXPECT_EQ(whole.scenario.disturbance.sines[1].amplitude, 0.3);
+  EXPECT_EQ(whole.scenario.disturbance.sine[0].phase, 0.0);
+  EXPECT_EQ(whole.scenario.disturbance.sine[1].amplitude, 0.3);
   EXPECT_TRUE(whole.warnings.empty()) << joined(whole.warnings);
   // ... and what the replacing item leaves out is missing, blamed on the override.
   EXPECT_STREQ(error_of(file, {"disturbance.sine[0]={amplitude: 0.5}"}).what(),
@@ -538,9 +538,9 @@ TEST(ScenarioFile, AnIndexedOverrideReadsOntoTheItemAlone) {
   // Later overrides see the item as the earlier ones left it.
   const Scenario patched =
       parsed(file, {"disturbance.sine[0]={amplitude: 1, frequency: 2}", "disturbance.sine[0].phase=0.25"});
-  EXPECT_EQ(patched.disturbance.sines[0].amplitude, 1.0);
-  EXPECT_EQ(patched.disturbance.sines[0].frequency, 2.0);
-  EXPECT_EQ(patched.disturbance.sines[0].phase, 0.25);
+  EXPECT_EQ(patched.disturbance.sine[0].amplitude, 1.0);
+  EXPECT_EQ(patched.disturbance.sine[0].frequency, 2.0);
+  EXPECT_EQ(patched.disturbance.sine[0].phase, 0.25);
 }
 
 TEST(ScenarioFile, AnIndexedOverrideSetsOnePointOrOneCoordinate) {
