@@ -4,19 +4,19 @@
 /// gnuplot script next to the trajectory CSVs and runs gnuplot on it. Every file name in a
 /// script is a gnuplot variable with a default, so the CLI can point gnuplot at temporary
 /// names (whole-or-nothing output) while the saved script renders the final names when a
-/// user runs `gnuplot DIR/figure4.gp`.
+/// user runs `gnuplot DIR/figure4.gp`. This header builds the scripts' text only; running
+/// gnuplot on them is output/gnuplot.hpp.
 
 #include <array>
-#include <cstdint>
 #include <filesystem>
-#include <limits>
-#include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "trackline/guidance/path_params.hpp"
+#include "trackline/guidance/path_sketch.hpp"
+// Not used here: kept while the callers that also run the scripts get it from here.
+#include "trackline/output/gnuplot.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/runner.hpp"
 
@@ -64,9 +64,9 @@ struct PaperFigure {
 /// The box of the tracks' positions (guidance/path_sketch.hpp).
 using trackline::PlaneExtent;
 
-/// What a route figure needs of the tracks: the box they span, which sizes a line path, and
-/// how far along the path they got, to which a route's last leg is drawn on beyond the last
-/// waypoint (WaypointRoute follows it on along its bearing, and so does the vessel).
+/// What a route figure needs of the tracks: the box they span and how far along the path they
+/// got, which a path's sketch may use (guidance/path_sketch.hpp: a line sized to the box, a
+/// route's last leg drawn on as far as the tracks went beyond its last waypoint).
 struct TrackExtent : TrackReach {
   /// Widens the box with the sample's position and the reach with its segment and x_e; a
   /// non-finite coordinate is ignored.
@@ -206,30 +206,5 @@ struct DistributionFigure {
 /// @throws std::invalid_argument if the figure has no boxes.
 [[nodiscard]] std::string gnuplot_distribution_script(const DistributionFigure& figure,
                                                       const std::filesystem::path& dir);
-
-/// The first executable `name` on PATH, or nullopt.
-[[nodiscard]] std::optional<std::filesystem::path> find_program(std::string_view name);
-
-/// One gnuplot invocation: variables set before the script runs (name, string value).
-struct GnuplotJob {
-  std::filesystem::path script;
-  std::string label;  ///< how messages name the script (it may run from a temporary name)
-  std::vector<std::pair<std::string, std::string>> variables;
-};
-
-/// How long [s] the gnuplots of one run_gnuplot may take together before they are killed,
-/// unless the caller says otherwise (the CLI's --figure-timeout).
-inline constexpr double default_figure_timeout_s = 60.0;
-
-/// Runs `gnuplot` on every job concurrently, each in its own process group, and waits for
-/// all of them, at most `timeout_s` seconds (finite and > 0): then the rest are killed
-/// (SIGKILL to the group). gnuplot's own messages go to this process's stderr. A figure that
-/// fails costs only itself: nothing throws, the caller drops that figure's files and keeps
-/// the rest, and reports the reasons as it sees fit (the CLI exits 69 after writing the data).
-/// @return one entry per job: empty if it rendered, else the reason (could not be started,
-/// its exit status or signal, or the timeout).
-[[nodiscard]] std::vector<std::string> run_gnuplot(const std::filesystem::path& gnuplot,
-                                                   const std::vector<GnuplotJob>& jobs,
-                                                   double timeout_s = default_figure_timeout_s);
 
 }  // namespace trackline::io
