@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
+#include "trackline/output/gnuplot.hpp"
 #include "trackline/output/report.hpp"
 
 namespace trackline::cli {

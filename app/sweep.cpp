@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
+#include "trackline/output/gnuplot.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/version.hpp"

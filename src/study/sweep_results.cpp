@@ -10,6 +10,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
+#include "trackline/output/gnuplot.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/json_reader.hpp"

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "trackline/output/csv.hpp"
+#include "trackline/output/gnuplot.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/scenario/scenario_file.hpp"

@@ -25,6 +25,7 @@
 
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
+#include "trackline/output/gnuplot.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/mat.hpp"
 #include "trackline/output/plot.hpp"

@@ -15,8 +15,6 @@
 
 #include "trackline/guidance/path_params.hpp"
 #include "trackline/guidance/path_sketch.hpp"
-// Not used here: kept while the callers that also run the scripts get it from here.
-#include "trackline/output/gnuplot.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/runner.hpp"
 

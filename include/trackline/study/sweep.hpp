@@ -26,6 +26,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/output/cost.hpp"
+#include "trackline/output/gnuplot.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/mat.hpp"
 #include "trackline/output/plot.hpp"
