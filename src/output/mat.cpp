@@ -16,7 +16,7 @@
 #include <utility>
 
 #include "trackline/output/csv.hpp"
-#include "trackline/output/report.hpp"
+#include "trackline/output/terminal_text.hpp"
 
 namespace trackline::io {
 namespace fs = std::filesystem;

@@ -15,7 +15,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/guidance/path_sketch.hpp"
 #include "trackline/output/csv.hpp"
-#include "trackline/output/report.hpp"
+#include "trackline/output/terminal_text.hpp"
 
 namespace trackline::io {
 namespace fs = std::filesystem;
