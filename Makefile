@@ -19,6 +19,11 @@ SLURM_PACKAGES := munge slurmctld slurmd slurm-client
 
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
+# The sanitizer builds optimise at -O1 with line tables only (-g1): what ASan's and TSan's
+# documentation recommend for speed with usable reports (file:line in every stack frame), and
+# they compile much faster than RelWithDebInfo's -O2 -g, which is most of CI's time
+# (docs/reliability.md section 7).
+SANITIZER_OPT := -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 
 .PHONY: deps test-deps configure build reproduce test test-sanitize bench clean test-determinism test-tsan fuzz test-slurm
 
@@ -42,9 +47,12 @@ reproduce: build
 test: test-deps build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-## The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails it).
+## The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails it),
+## but for the test-only parts' second build of the core (tests/parts: the same library code,
+## run by the Release suite).
 test-sanitize: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRACKLINE_BUILD_PYTHON=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SANITIZER_OPT) -DTRACKLINE_BUILD_PYTHON=OFF \
+	  -DTRACKLINE_BUILD_TEST_PARTS=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -62,7 +70,7 @@ TSAN_BUILD ?= build-tsan
 TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer
 TSAN_RUN := TSAN_OPTIONS=halt_on_error=1:exitcode=97:second_deadlock_stack=1 ./$(TSAN_BUILD)/trackline
 test-tsan: deps
-	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRACKLINE_BUILD_TESTS=OFF -DTRACKLINE_BUILD_PYTHON=OFF \
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SANITIZER_OPT) -DTRACKLINE_BUILD_TESTS=OFF -DTRACKLINE_BUILD_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" $(CMAKE_FLAGS)
 	cmake --build $(TSAN_BUILD) --target trackline_cli -j $(JOBS)
 	rm -rf $(TSAN_BUILD)/tsan-out

@@ -31,7 +31,9 @@ build() {  # build DIR TYPE
 }
 build "$release_dir" Release
 # Tests are not needed for this check; the CLI alone configures and builds faster.
-cmake -S . -B "$debug_dir" -DCMAKE_BUILD_TYPE=Debug -DTRACKLINE_BUILD_TESTS=OFF -DTRACKLINE_BUILD_PYTHON=OFF >/dev/null || exit 2
+# -O0 without debug information: the check compares numbers, and -g only adds compile time.
+cmake -S . -B "$debug_dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DTRACKLINE_BUILD_TESTS=OFF \
+  -DTRACKLINE_BUILD_PYTHON=OFF >/dev/null || exit 2
 build "$debug_dir" Debug
 
 rm -rf "$work"

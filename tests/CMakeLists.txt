@@ -63,8 +63,12 @@ if(TRACKLINE_BUILD_APP)
     gtest_discover_tests(trackline_io_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT ${TRACKLINE_TEST_ENVIRONMENT} LABELS "unit;io")
   endif()
-  # The registries with a test-only vessel, path and controller (tests/parts/test_parts.hpp).
-  include(parts/parts.cmake)
+  # The registries with a test-only vessel, path and controller (tests/parts/test_parts.hpp):
+  # a second build of the core, which the sanitizer build leaves out (Makefile).
+  option(TRACKLINE_BUILD_TEST_PARTS "Build the test-only parts' second build of the core (tests/parts)" ON)
+  if(TRACKLINE_BUILD_TEST_PARTS)
+    include(parts/parts.cmake)
+  endif()
   include(install/install_tests.cmake)
   # Runs a command and checks its peak RSS (the readers' memory bound, reader_bounds_tests.cmake).
   add_executable(trackline_peak_rss support/peak_rss.cpp)
