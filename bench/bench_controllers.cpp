@@ -78,7 +78,8 @@ void BM_ClosedLoopStepRoute(benchmark::State& state) {
   s.simulation.duration = 1.0;
   s.path = io::load_scenario(TRACKLINE_SOURCE_DIR "/scenarios/route-lawn-mower.yaml").scenario.path;
   s.validate();
-  const auto plant = make_plant(s, WaypointRoute(s.path.of<trackline::WaypointRoute>()));
+  const auto plant =
+      make_plant(s, Nomoto(s.vessel.of<Nomoto>()), WaypointRoute(s.path.of<trackline::WaypointRoute>()));
   const C controller = make_controller_of<C>(s.controller);
   if (simulate(plant, controller, s.initial, s.simulation).path_switches != 0) {
     state.SkipWithError("the run leaves the route's first leg: it would time switches too");
