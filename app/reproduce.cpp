@@ -139,7 +139,7 @@ std::string ratio_text(double ours, double theirs) { return format_fixed(ours / 
 std::string table2_text(const std::vector<Cell>& cells, const std::vector<RunOutput>& outputs, ParameterSet set) {
   const bool printed = set == ParameterSet::printed;
   std::string out =
-      std::string("## Table 2, parameter set \"") + std::string(paper::to_string(set)) + "\": ITAE of w_e [rad s²]\n\n";
+      std::string("## Table 2, parameter set \"") + std::string(trackline::to_string(set)) + "\": ITAE of w_e [rad s²]\n\n";
   out += printed ? "The values the paper prints in section 5; where it prints none, the default set's readings.\n\n"
                  : "The readings that reproduce the paper's Table 2 (see docs/reproduction.md).\n\n";
   out += "Parameters:\n\n";
@@ -182,7 +182,7 @@ io::Json results_json(const std::vector<Cell>& cells, const std::vector<RunOutpu
     io::Json r;
     r["controller"] = std::string(to_string(c.controller));
     r["case"] = c.paper_case;
-    r["parameter_set"] = std::string(paper::to_string(c.set));
+    r["parameter_set"] = std::string(trackline::to_string(c.set));
     r["parameters"] = parameters_json(c.scenario);
     r["itae_we"] = result.metrics.itae_we;
     r["paper_itae_we"] = theirs;
@@ -191,7 +191,7 @@ io::Json results_json(const std::vector<Cell>& cells, const std::vector<RunOutpu
     for (const auto& [key, value] : summary.items())
       if (!r.contains(key)) r[key] = value;
     r["csv"] = c.csv.generic_string();
-    if (c.shared) r["same_run_as"] = std::string(paper::to_string(ParameterSet::reproduction));
+    if (c.shared) r["same_run_as"] = std::string(trackline::to_string(ParameterSet::reproduction));
     records.push_back(std::move(r));
   }
   return records;

@@ -22,6 +22,7 @@
 #include "trackline/core/registry.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/signals.hpp"
+#include "trackline/core/spelling.hpp"
 #include "trackline/core/status.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/core/validated.hpp"

@@ -31,7 +31,7 @@ int main() {
         const RunResult r = simulate(paper::case_scenario(k, c, set), [&](const Sample& s) { last = s; });
         if (r.status == RunStatus::non_finite) return 1;
         std::printf("%s,%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                    std::string(to_string(c)).c_str(), k, std::string(paper::to_string(set)).c_str(),
+                    std::string(to_string(c)).c_str(), k, std::string(trackline::to_string(set)).c_str(),
                     r.metrics.itae_we, r.metrics.iae_y, r.metrics.itae_y, r.metrics.final_abs_y,
                     r.metrics.max_abs_rudder, r.metrics.total_rudder_variation, last.vessel.x, last.vessel.y,
                     last.vessel.psi, last.vessel.r);

@@ -186,7 +186,7 @@ TEST(RouteEndTime, AStartPastTheNormalIsNotAnEnd) {
 }
 
 TEST(RouteEndTime, OneLapOfACircleInEitherDirection) {
-  for (const auto direction : trackline::all_circle_directions) {
+  for (const auto direction : trackline::all_values<trackline::CircleDirection>) {
     const CirclePath circle(CirclePathParams{{10.0, -20.0}, 50.0, direction});
     const double d = circle.direction_sign();
     CirclePath::EndClock clock;

@@ -163,9 +163,9 @@ TEST(CirclePath, ValidationNamesTheField) {
   expect_refused(with({{0.0, 0.0}, 10.0, static_cast<CircleDirection>(7)}), "path.direction");
   expect_refused([] { CirclePath c(CirclePathParams{{0.0, 0.0}, -5.0, CircleDirection::ccw}); }, "path.radius");
   EXPECT_NO_THROW(CirclePathParams{}.validate());
-  EXPECT_EQ(trackline::parse_circle_direction("cw"), CircleDirection::cw);
-  EXPECT_EQ(trackline::parse_circle_direction(to_string(CircleDirection::ccw)), CircleDirection::ccw);
-  EXPECT_FALSE(trackline::parse_circle_direction("clockwise").has_value());
+  EXPECT_EQ(trackline::parse_spelling<CircleDirection>("cw"), CircleDirection::cw);
+  EXPECT_EQ(trackline::parse_spelling<CircleDirection>(to_string(CircleDirection::ccw)), CircleDirection::ccw);
+  EXPECT_FALSE(trackline::parse_spelling<CircleDirection>("clockwise").has_value());
 }
 
 // ---- WaypointRoute: lines -----------------------------------------------------------------

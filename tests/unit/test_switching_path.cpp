@@ -163,7 +163,7 @@ TEST(PathSwitchRule, SmoothCarriesTheSoldOverAContinuousFrame) {
   const trackline::Measurement on_line{1.5, -0.01, 0.003, 0.0};
   const trackline::Measurement on_arc{1.5, -0.01, 0.003, 1.0 / 40.0};
   const std::array<double, 2> history{-0.002, 0.0007};
-  for (const auto rule : trackline::all_sold_switches) {
+  for (const auto rule : trackline::all_values<trackline::SoldSwitch>) {
     sc.controller.tlc.sold_switch = rule;
     const trackline::Tlc tlc(sc.resolved_controller().tlc);
     const trackline::OutputRedefinition& o = tlc.law().redefinition();

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/spelling.hpp"
 
 namespace trackline {
 
@@ -21,13 +22,10 @@ enum class HeadingSource : unsigned char {
   course,   ///< the course over ground χ in place of ψ: w_e = ssa(χ - χ_p) + atan(k y)
 };
 
-/// "heading" or "course" (the scenario file's spelling).
-[[nodiscard]] constexpr std::string_view to_string(HeadingSource source) noexcept {
-  return source == HeadingSource::course ? "course" : "heading";
+/// The scenario file's spellings, in the docs' order (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<HeadingSource>) noexcept {
+  return std::array{Spelling{HeadingSource::heading, "heading"}, Spelling{HeadingSource::course, "course"}};
 }
-
-/// Every HeadingSource, in the docs' order.
-inline constexpr std::array all_heading_sources{HeadingSource::heading, HeadingSource::course};
 
 /// The scenario's connection keys, embedded in `controller` (controller.output,
 /// controller.sample_time, controller.delay).
@@ -51,7 +49,7 @@ struct ConnectionParams {
 
 [[nodiscard]] constexpr auto fields(std::type_identity<ConnectionParams>) noexcept {
   return std::tuple{
-      choice<all_heading_sources, &ConnectionParams::output>(
+      choice<all_values<HeadingSource>, &ConnectionParams::output>(
           {.key = "output",
            .doc = "the direction in w_e (and in LOS's error): `heading` ψ or `course` over ground χ, which removes the "
                   "cross-track offset of current and drift (course rate taken as the yaw rate, M68)",

@@ -15,6 +15,7 @@
 #include "trackline/core/angle.hpp"
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/signals.hpp"
+#include "trackline/core/spelling.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
@@ -27,19 +28,9 @@ enum class SoldStart {
   command,  ///< s1(0) = w_e*, s2(0) = 0: the nominal starts at the command
 };
 
-/// "output" or "command" (the scenario file's spelling).
-[[nodiscard]] constexpr std::string_view to_string(SoldStart start) noexcept {
-  return start == SoldStart::output ? "output" : "command";
-}
-
-/// Every SoldStart, in the docs' order.
-inline constexpr std::array all_sold_starts{SoldStart::output, SoldStart::command};
-
-/// Parses the scenario spelling; nullopt if unknown.
-[[nodiscard]] constexpr std::optional<SoldStart> parse_sold_start(std::string_view name) noexcept {
-  if (name == "output") return SoldStart::output;
-  if (name == "command") return SoldStart::command;
-  return std::nullopt;
+/// The scenario file's spellings, in the docs' order (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<SoldStart>) noexcept {
+  return std::array{Spelling{SoldStart::output, "output"}, Spelling{SoldStart::command, "command"}};
 }
 
 /// What the SOLD does at a path switch (model.md M31; issue 9 gives the restart for a leg
@@ -53,19 +44,9 @@ enum class SoldSwitch {
   restart,
 };
 
-/// "smooth" or "restart" (the scenario file's spelling).
-[[nodiscard]] constexpr std::string_view to_string(SoldSwitch rule) noexcept {
-  return rule == SoldSwitch::smooth ? "smooth" : "restart";
-}
-
-/// Every SoldSwitch, in the docs' order.
-inline constexpr std::array all_sold_switches{SoldSwitch::smooth, SoldSwitch::restart};
-
-/// Parses the scenario spelling; nullopt if unknown.
-[[nodiscard]] constexpr std::optional<SoldSwitch> parse_sold_switch(std::string_view name) noexcept {
-  if (name == "smooth") return SoldSwitch::smooth;
-  if (name == "restart") return SoldSwitch::restart;
-  return std::nullopt;
+/// The scenario file's spellings, in the docs' order (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<SoldSwitch>) noexcept {
+  return std::array{Spelling{SoldSwitch::smooth, "smooth"}, Spelling{SoldSwitch::restart, "restart"}};
 }
 
 /// Parameters shared by TLC, NDO-TLC and FDO-TLC.
@@ -115,11 +96,11 @@ struct TlcParams {
            .doc = "natural frequency ω_n of the PD-eigenvalues",
            .source = "paper section 5 for TLC and FDO-TLC; for NDO-TLC calibrated to Table 2, the paper prints 2"}),
       number<&TlcParams::sold, &SoldParams::time_constant>(SoldParams::time_constant_info),
-      choice<all_sold_starts, &TlcParams::sold_start>(
+      choice<all_values<SoldStart>, &TlcParams::sold_start>(
           {.key = "sold_start",
            .doc = "SOLD initial state s1(0) = w_e(0) or w_e*, s2(0) = 0",
            .source = "the reading that gives Table 2 case 1, reproduction.md gap 1"}),
-      choice<all_sold_switches, &TlcParams::sold_switch>(
+      choice<all_values<SoldSwitch>, &TlcParams::sold_switch>(
           {.key = "sold_switch",
            .doc = "SOLD at a path switch: smooth restarts it on the output only where w_e jumps, restart everywhere",
            .source = "library: M31; smooth measured better on fillets, docs/routes.md"}),

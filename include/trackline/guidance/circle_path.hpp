@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/spelling.hpp"
 #include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
@@ -33,19 +34,9 @@ enum class CircleDirection : std::uint8_t {
   cw,
 };
 
-/// The scenario spelling of a CircleDirection: "ccw" or "cw".
-[[nodiscard]] constexpr std::string_view to_string(CircleDirection direction) noexcept {
-  return direction == CircleDirection::ccw ? "ccw" : "cw";
-}
-
-/// Every CircleDirection, in the docs' order.
-inline constexpr std::array all_circle_directions{CircleDirection::ccw, CircleDirection::cw};
-
-/// Parses the scenario spelling; nullopt if unknown.
-[[nodiscard]] constexpr std::optional<CircleDirection> parse_circle_direction(std::string_view name) noexcept {
-  if (name == "ccw") return CircleDirection::ccw;
-  if (name == "cw") return CircleDirection::cw;
-  return std::nullopt;
+/// The scenario file's spellings, in the docs' order (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<CircleDirection>) noexcept {
+  return std::array{Spelling{CircleDirection::ccw, "ccw"}, Spelling{CircleDirection::cw, "cw"}};
 }
 
 /// Parameters of the circle with centre c and radius R, followed in `direction`.
@@ -71,7 +62,7 @@ struct CirclePathParams {
                                          .doc = "radius R of the circle",
                                          .source = "library",
                                          .extra_rule = "; 1/R finite"}),
-      choice<all_circle_directions, &CirclePathParams::direction>(
+      choice<all_values<CircleDirection>, &CirclePathParams::direction>(
           {.key = "direction",
            .doc = "ccw: tangent angle increasing (turning to starboard), cw: decreasing",
            .source = "library"}),

@@ -5,6 +5,7 @@
 #include <array>
 #include <string_view>
 
+#include "trackline/core/spelling.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline::paper {
@@ -12,8 +13,9 @@ namespace trackline::paper {
 /// Which parameter set: the defaults that reproduce Table 2, or the values the paper prints.
 enum class ParameterSet { reproduction, printed };
 
-[[nodiscard]] constexpr std::string_view to_string(ParameterSet set) noexcept {
-  return set == ParameterSet::reproduction ? "default" : "printed";
+/// Their names in reproduce's outputs (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<ParameterSet>) noexcept {
+  return std::array{Spelling{ParameterSet::reproduction, "default"}, Spelling{ParameterSet::printed, "printed"}};
 }
 
 /// The paper's cases 1-3 (section 5, eq. 65-66).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/spelling.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline {
@@ -20,9 +21,9 @@ enum class ManoeuvreType : std::uint8_t {
   zigzag,          ///< rudder to ±`rudder`, reversed each time the heading change reaches ±`heading_change`
 };
 
-/// The command-line spelling: "turning-circle" or "zigzag".
-[[nodiscard]] constexpr std::string_view to_string(ManoeuvreType type) noexcept {
-  return type == ManoeuvreType::zigzag ? "zigzag" : "turning-circle";
+/// The command-line spellings (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<ManoeuvreType>) noexcept {
+  return std::array{Spelling{ManoeuvreType::turning_circle, "turning-circle"}, Spelling{ManoeuvreType::zigzag, "zigzag"}};
 }
 
 /// How a trial is run. The vessel, its environment and the step come from a scenario.
