@@ -110,6 +110,13 @@ struct ContinuousHooks {
   static constexpr bool continuous = true;
 };
 
+/// The closed loop of `controller` on `plant`, following `path` (the copy the runner advances).
+template <Vessel V, Path P, ContinuousController C>
+[[nodiscard]] ClosedLoop<V, P, C> closed_loop_of(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
+  return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
+                             plant.environment.sea().measurement_perturbed());
+}
+
 /// The RK4 loop of simulate(), with `hooks` told of each step boundary (before its first
 /// stage) and of each path switch: what a digital controller needs (DigitalHooks below).
 template <Vessel V, Path P, ContinuousController C, class Recorder, class Hooks>
@@ -118,10 +125,11 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   using Loop = ClosedLoop<V, P, C>;
   using State = typename Loop::State;
   P path = plant.path;  // a switching path advances this copy
-  // Built here, not by a factory: constructed in place, the compiler keeps its members in
-  // registers (a factory call cost FDO-TLC 25 instructions a step, callgrind, issue 22).
-  const Loop loop(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
-                  plant.environment.sea().measurement_perturbed());
+  // Returned by a function, not constructed in place: in place FDO-TLC ran 25 fewer
+  // instructions a step (callgrind) but took more time (paper case 3, h = 0.001 s, one core:
+  // perf stat -r 9 0.356 s against 0.346-0.349 s; paired medians of 21 runs 1.3 % slower);
+  // TLC the same either way (issue 22).
+  const Loop loop = closed_loop_of(plant, path, controller);
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
   const std::int64_t tail_start = n_steps - n_steps / 10;
