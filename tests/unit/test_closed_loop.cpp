@@ -14,6 +14,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/runner.hpp"
+#include "trackline/sim/runner.hpp"
 
 namespace {
 
@@ -31,8 +32,7 @@ constexpr double kGain = 0.005;  // k [1/m]
 template <class C>
 Eigen::MatrixXd closed_loop_jacobian(const C& controller, const trackline::test::LinePlant& plant) {
   using Loop = ClosedLoop<trackline::Nomoto, trackline::StraightLine, C>;
-  const Loop loop = Loop(plant.vessel, plant.path, controller, plant.rudder, plant.metrics, plant.connection.output,
-                         plant.environment.sea().measurement_perturbed());
+  const Loop loop = trackline::detail::closed_loop_of(plant, plant.path, controller);  // as the runner builds it
   const typename Loop::State x0 = loop.initial(trackline::VesselState{}, trackline::EnvironmentSample{});
   constexpr std::size_t n = Loop::metric_offset;
   const double step = 1e-6;
