@@ -67,6 +67,21 @@ concept RegisteredController = ContinuousController<C> && SampledController<Samp
   C(p);
 };
 
+/// Whether the runner inlines stages 2-4 of a controller's RK4 step into its loop
+/// (sim/runner.hpp). The default: inlined, the stage derivatives stay in registers (TLC 12 %
+/// faster, docs/performance.md). A controller whose stage code is large declares
+/// `static constexpr bool inline_rk4_stages = false;` and the loop calls one stage function
+/// three times instead: four inlined copies of FDO-TLC's stage made a 66 KB loop, twice the
+/// 32 KB level-1 instruction cache, whose time then rose and fell by 5 % with where the
+/// linker happened to place it (docs/performance.md, "Code placement").
+template <class C>
+inline constexpr bool inlines_rk4_stages = [] {
+  if constexpr (requires { C::inline_rk4_stages; })
+    return static_cast<bool>(C::inline_rk4_stages);
+  else
+    return true;
+}();
+
 /// A list of controller classes (the registry's type).
 template <RegisteredController... C>
 using ControllerList = PartList<C...>;

@@ -98,6 +98,9 @@ class FdoTlc {
   /// measured difference over the registered vessels (docs/reliability.md section 17) times
   /// 1.25, rounded up to 50 ns, so that the estimate errs long.
   static constexpr double step_cost_ns = 1200.0;
+  /// Its stage (the 49 weights' rates, the fuzzy basis) is about 14 KB of code: the runner
+  /// calls it rather than inlining four copies (inlines_rk4_stages, control/controller.hpp).
+  static constexpr bool inline_rk4_stages = false;
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = true;
   static constexpr std::size_t rules = FuzzyBasis::rules;

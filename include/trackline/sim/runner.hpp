@@ -126,9 +126,9 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   using State = typename Loop::State;
   P path = plant.path;  // a switching path advances this copy
   // Returned by a function, not constructed in place: in place FDO-TLC ran 25 fewer
-  // instructions a step (callgrind) but took more time (paper case 3, h = 0.001 s, one core:
-  // perf stat -r 9 0.356 s against 0.346-0.349 s; paired medians of 21 runs 1.3 % slower);
-  // TLC the same either way (issue 22).
+  // instructions a step (callgrind) but 1.3 % more time, measured while its loop was 66 KB
+  // and its time moved by 5 % with the loop's placement alone (docs/performance.md, "Code
+  // placement"); TLC the same either way (issue 22).
   const Loop loop = closed_loop_of(plant, path, controller);
   const double h = sim.step;
   const std::int64_t n_steps = sim.steps();
@@ -210,14 +210,22 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
       }
     }
     const double start_rudder = rudder;
-    State next = rk4_step(
-        [&](double fraction, const State& xs) __attribute__((always_inline)) {
-          const bool middle = fraction < 1.0;
-          const double stage_time = middle ? t + 0.5 * h : static_cast<double>(n + 1) * h;
-          return loop.derivative(stage_time, xs, middle ? environment.middle : environment.end, start_rudder,
-                                 fraction * h);
-        },
-        x, k1, h);  // stage 1 is the boundary evaluation above
+    const auto stage = [&](double fraction, const State& xs) __attribute__((always_inline)) {
+      const bool middle = fraction < 1.0;
+      const double stage_time = middle ? t + 0.5 * h : static_cast<double>(n + 1) * h;
+      return loop.derivative(stage_time, xs, middle ? environment.middle : environment.end, start_rudder,
+                             fraction * h);
+    };
+    // Stages 2-4 inlined into the loop, or one called stage function for a controller whose
+    // stage code is too large for that (inlines_rk4_stages, control/controller.hpp).
+    State next = [&]() __attribute__((always_inline)) {
+      if constexpr (inlines_rk4_stages<C>)
+        return rk4_step([&](double fraction, const State& xs) __attribute__((always_inline)) { return stage(fraction, xs); },
+                        x, k1, h);  // stage 1 is the boundary evaluation above
+      else
+        return rk4_step([&](double fraction, const State& xs) __attribute__((noinline)) { return stage(fraction, xs); },
+                        x, k1, h);
+    }();
     if constexpr (SwitchingPath<P>) {
       // An RK4 sub-step over [t + from, t + from + length] from xs, the environment evaluated
       // directly (the precomputed rotations are for whole steps).
