@@ -8,6 +8,11 @@ namespace trackline {
 using control_parts::field;
 
 void ControllerParams::validate(const char* where) const {
+  validate_sections(where);
+  validate_across_sections(where);
+}
+
+void ControllerParams::validate_sections(const char* where) const {
   check_fields(*this, where);  // type: one of the registry's (the sections below validate themselves)
   connection.validate(where);
   // Every section, not only those `type` uses: a scenario stays valid when only the type changes.
@@ -17,8 +22,11 @@ void ControllerParams::validate(const char* where) const {
   los.validate(field(where, "los").c_str());
   reference.validate(field(where, "reference").c_str());
   pid.validate(field(where, "pid").c_str());
-  // Each section is checked above, once; of a controller's assembled Params only the rules
-  // across sections are left (its validate() would check every section again).
+}
+
+void ControllerParams::validate_across_sections(const char* where) const {
+  // Each section is checked by validate_sections, once; of a controller's assembled Params
+  // only the rules across sections are left (its validate() would check every section again).
   for_each_controller([&]<class C>(std::type_identity<C>) {
     const typename C::Params assembled = params_for<C>(*this);
     if constexpr (requires { assembled.validate_across_sections(where); })

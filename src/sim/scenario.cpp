@@ -96,10 +96,15 @@ void Scenario::validate(ScenarioUse use) const {
       P::validate_start(path.of<P>(), initial.x, initial.y, "initial.x");
   });
   rudder.validate("rudder");
-  controller.validate("controller");
-  metrics.validate("metrics");
+  // Each controller rule once. Every section's own keys as given, the design model among
+  // them even when the vessel's replaces it (a scenario stays valid when it later gives one);
+  // then the model that runs, where it differs from the keys' (the vessel's own rules need
+  // not be a design model's), and the rules across sections with it.
+  controller.validate_sections("controller");
   const ControllerParams resolved = resolved_controller();
-  if (controller_model_from_vessel) resolved.validate("controller");
+  if (!(resolved.tlc.model == controller.tlc.model)) resolved.tlc.model.validate("controller.model");
+  resolved.validate_across_sections("controller");
+  metrics.validate("metrics");
   // The bound needs valid parameters (it divides by T, T_s, ...), hence last.
   if (use == ScenarioUse::closed_loop)
     simulation.validate(vessel, resolved, "simulation");

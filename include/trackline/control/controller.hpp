@@ -155,8 +155,15 @@ struct ControllerParams {
   /// How every controller is connected: heading or course, continuous or sampled (M68-M70).
   ConnectionParams connection;
   /// Validates every section (not only those `type` uses: a scenario stays valid when only
-  /// the type changes) and each registered controller's assembled Params.
+  /// the type changes) and each registered controller's assembled Params: validate_sections()
+  /// then validate_across_sections().
   void validate(const char* where = "controller") const;
+  /// Each section's own rules, the design model's (`tlc.model`) among them, each once.
+  void validate_sections(const char* where = "controller") const;
+  /// The rules across sections of each registered controller's assembled Params (e.g.
+  /// FDO-TLC's finite Lyapunov matrix, the PID gains from the design model): those of its
+  /// validate() that no section's own validate() states.
+  void validate_across_sections(const char* where = "controller") const;
 };
 
 /// ControllerParams' fields (core/fields.hpp): the scenario's `controller` section. The

@@ -33,6 +33,8 @@ struct NomotoParams {
   /// effectiveness |K/T| is finite, with a finite inverse, and in the supported band (the
   /// cross-field rule `rudder_effectiveness_supported`).
   void validate(const char* where = "NomotoParams") const;
+
+  friend constexpr bool operator==(const NomotoParams&, const NomotoParams&) noexcept = default;
 };
 
 /// The largest supported yaw time constant T [s] (the upper bound of `vessel.T`): above any
