@@ -20,7 +20,7 @@ Command add_check(CLI::App& parent) {
   app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
   add_set_option(*app, options->overrides);
   return {app, [options] {
-            const Scenario scenario = load_scenario_reporting(options->scenario, options->overrides);
+            const Scenario scenario = load_scenario_reporting(options->scenario, options->overrides).scenario;
             std::cout << io::to_yaml(scenario, true);
             return ExitCode::success;
           }};

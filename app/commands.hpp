@@ -141,9 +141,9 @@ void add_set_option(CLI::App& command, std::vector<std::string>& overrides);
 [[nodiscard]] CLI::Validator finite_number();
 
 /// Reads and validates a scenario with `--set` overrides, and prints the parser's notes
-/// and warnings to stderr.
+/// and warnings to stderr. A closed loop runs its `validated()`: checked once, here.
 /// @throws io::InputError, io::ScenarioError, ParameterError.
-[[nodiscard]] Scenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides,
+[[nodiscard]] io::LoadedScenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides,
                                                ScenarioUse use = ScenarioUse::closed_loop);
 
 // ---- provenance (provenance.cpp; docs/cli.md, "Provenance") -------------------------------
@@ -189,7 +189,7 @@ void report_replay(const std::filesystem::path& dir);
 /// The scenario a manifest recorded, parsed and validated as a scenario file would be, with
 /// the parser's notes and warnings on stderr.
 /// @throws io::ScenarioError as manifest_string and parse_scenario.
-[[nodiscard]] Scenario replay_scenario(const io::Json& manifest, const std::string& file);
+[[nodiscard]] Validated<Scenario> replay_scenario(const io::Json& manifest, const std::string& file);
 
 /// The "inputs" of a replay's manifest: the manifest it replays (file and SHA-256) and that
 /// manifest's own inputs.

@@ -34,11 +34,12 @@ CLI::Validator finite_number() {
       "", "finite number");
 }
 
-Scenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides, ScenarioUse use) {
+io::LoadedScenario load_scenario_reporting(const std::string& file, const std::vector<std::string>& overrides,
+                                           ScenarioUse use) {
   io::LoadedScenario loaded = io::load_scenario(file, overrides, use);
   for (const std::string& note : loaded.notes) print_diagnostic("note: " + note);
   for (const std::string& warning : loaded.warnings) print_diagnostic("warning: " + warning);
-  return std::move(loaded.scenario);
+  return loaded;
 }
 
 // User text (a scenario name, a key, a path) reaches stderr only escaped: no terminal control.

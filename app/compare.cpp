@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <variant>
 
@@ -99,7 +100,7 @@ std::string comparison_table(const std::vector<io::ComparedRun>& runs) {
   }
   std::vector<std::vector<std::string>> rows;
   for (const io::ComparedRun& run : runs) {
-    const io::Json summary = io::summary_json(run.scenario, run.result);
+    const io::Json summary = io::summary_json(*run.scenario, run.result);
     std::vector<std::string> row{std::string(display_name(run.type)), std::string(to_string(run.result.status))};
     for (const MetricField& field : metric_fields) row.push_back(cell(summary[std::string(field.key)]));
     rows.push_back(std::move(row));
@@ -113,7 +114,7 @@ std::string comparison_table(const std::vector<io::ComparedRun>& runs) {
 io::Json results_json(const std::string& name, const std::vector<io::ComparedRun>& runs, bool csv) {
   io::Json controllers = io::Json::object();
   for (const io::ComparedRun& run : runs) {
-    const io::Json summary = io::summary_json(run.scenario, run.result);
+    const io::Json summary = io::summary_json(*run.scenario, run.result);
     io::Json r;
     r["display_name"] = std::string(display_name(run.type));
     r["status"] = summary["status"];
@@ -125,8 +126,8 @@ io::Json results_json(const std::string& name, const std::vector<io::ComparedRun
   }
   io::Json j;
   j["scenario"] = name;
-  j["step"] = runs.front().scenario.simulation.step;
-  j["duration"] = runs.front().scenario.simulation.duration;
+  j["step"] = runs.front().scenario->simulation.step;
+  j["duration"] = runs.front().scenario->simulation.duration;
   j["controllers"] = std::move(controllers);
   return j;
 }
@@ -156,7 +157,7 @@ void add_compare_mat(io::OutputBatch& batch, const fs::path& file, const io::Jso
 /// The scenario, controllers and options of the comparison: SCENARIO with --set and the
 /// command line's, or those a manifest recorded (--from); with the manifest's opening.
 struct CompareSetup {
-  Scenario base;
+  std::optional<Validated<Scenario>> base;  ///< validated once, where it was read
   std::vector<ControllerType> types;
   CompareOptions options;
   io::Json manifest;
@@ -166,7 +167,7 @@ CompareSetup set_up(const CompareOptions& given) {
   CompareSetup setup{{}, {}, given, manifest_for("compare")};
   io::Json overrides = given.overrides;
   if (given.from.empty()) {
-    setup.base = load_scenario_reporting(given.scenario, given.overrides);
+    setup.base.emplace(load_scenario_reporting(given.scenario, given.overrides).validated());
     setup.manifest["inputs"] = {{"scenario", input_record(given.scenario)}};
   } else {
     const io::Json recorded = read_manifest(given.from, "compare");
@@ -175,7 +176,7 @@ CompareSetup set_up(const CompareOptions& given) {
     setup.options.controllers = manifest_string(options, given.from, "options.controllers");
     if (const auto parsed = parse_controller_list(setup.options.controllers); std::holds_alternative<std::string>(parsed))
       throw io::ScenarioError(given.from, 0, 0, "options.controllers", std::get<std::string>(parsed));
-    setup.base = replay_scenario(recorded, given.from);
+    setup.base.emplace(replay_scenario(recorded, given.from));
     setup.manifest["inputs"] = replay_inputs(recorded, given.from);
     overrides = recorded.value("overrides", io::Json::array());
   }
@@ -183,7 +184,7 @@ CompareSetup set_up(const CompareOptions& given) {
   setup.types = std::get<std::vector<ControllerType>>(parse_controller_list(setup.options.controllers));
   std::string names;
   for (ControllerType type : setup.types) names += (names.empty() ? "" : ",") + std::string(to_string(type));
-  record_scenario(setup.manifest, setup.base, overrides);
+  record_scenario(setup.manifest, **setup.base, overrides);
   setup.manifest["options"] = output_options(setup.options.no_figures, setup.options.format);
   setup.manifest["options"]["controllers"] = names;
   return setup;
@@ -193,15 +194,15 @@ ExitCode compare(const CompareOptions& given) {
   CompareSetup setup = set_up(given);
   const CompareOptions& options = setup.options;
   const std::vector<ControllerType>& types = setup.types;
-  const Scenario& base = setup.base;
+  const Scenario& base = **setup.base;
   // Each scenario validated first: e.g. a step too large for one controller's modes is exit
   // 65, before any run.
-  std::vector<io::ComparedRun> runs = io::plan_comparison(base, types);
+  std::vector<io::ComparedRun> runs = io::plan_comparison(*setup.base, types);
   const io::DataFormats formats = chosen_formats(options.format);
   // The sum of the runs: each CSV streamed, each trajectory held for the MAT file, one route.gp.
   io::RunCost cost;
   for (const io::ComparedRun& run : runs)
-    cost += io::estimate_run(run.scenario, {formats.csv, formats.mat ? double(sizeof(Sample)) : 0.0, false});
+    cost += io::estimate_run(*run.scenario, {formats.csv, formats.mat ? double(sizeof(Sample)) : 0.0, false});
   cost.output_bytes += formats.csv ? static_cast<double>(io::route_figure_bytes(base.path)) : 0.0;
   check_cost(cost, "compare of " + std::to_string(runs.size()) + (runs.size() == 1 ? " controller" : " controllers"),
              options.allow_long);

@@ -61,7 +61,7 @@ std::string parameter_line(const char* name, const FitParameter& p, const char* 
 }
 
 ExitCode run(const IdentifyOptions& options) {
-  const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only);
+  const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only).scenario;
   const double h = scenario.simulation.step;
   // A bad --sample-time is a usage error (exit 64) naming the option; NaN, 0 and negative
   // values are refused, not taken for "every step".

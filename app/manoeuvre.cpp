@@ -142,7 +142,7 @@ std::vector<Figure> trial_figures(const Scenario& scenario, const ManoeuvreResul
 }
 
 ExitCode run(const ManoeuvreOptions& options) {
-  const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only);
+  const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only).scenario;
   const ManoeuvreParams params = trial_params(options);
   // The trial steers its own rudder for --duration and keeps every step's sample.
   Scenario timed = scenario;

@@ -265,12 +265,12 @@ const io::Json& manifest_object(const io::Json& object, const std::string& file,
   return manifest_value(object, file, key, &io::Json::is_object, "an object");
 }
 
-Scenario replay_scenario(const io::Json& manifest, const std::string& file) {
+Validated<Scenario> replay_scenario(const io::Json& manifest, const std::string& file) {
   const std::string text = manifest_string(manifest, file, "scenario");
-  io::LoadedScenario loaded = io::parse_scenario(text, file + " (scenario)", {});
+  const io::LoadedScenario loaded = io::parse_scenario(text, file + " (scenario)", {});
   for (const std::string& note : loaded.notes) print_diagnostic("note: " + note);
   for (const std::string& warning : loaded.warnings) print_diagnostic("warning: " + warning);
-  return std::move(loaded.scenario);
+  return loaded.validated();
 }
 
 io::Json replay_inputs(const io::Json& manifest, const std::string& file) {

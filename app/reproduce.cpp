@@ -36,7 +36,7 @@ struct Cell {
   ParameterSet set;
   int paper_case;
   ControllerType controller;
-  Scenario scenario;
+  Validated<Scenario> scenario;  ///< validated once, as the cell is made
   std::size_t run = 0;  ///< index of the run that produces this cell
   bool shared = false;  ///< a printed-set cell that reuses the default set's run
   fs::path csv;         ///< the run's CSV, relative to DIR (printed set: printed/...)
@@ -98,7 +98,8 @@ std::vector<Cell> make_cells(double step) {
       for (ControllerType type : paper::table2_controllers) {
         Scenario s = paper::case_scenario(k, type, set);
         s.simulation.step = step;
-        cells.push_back(Cell{set, k, type, std::move(s), 0, false, {}});
+        // A --step that does not divide the duration or the output interval fails here (65).
+        cells.push_back(Cell{set, k, type, Validated<Scenario>(std::move(s)), 0, false, {}});
       }
   std::size_t runs = 0;
   for (Cell& c : cells) {
@@ -106,7 +107,7 @@ std::vector<Cell> make_cells(double step) {
     const auto twin = std::find_if(cells.begin(), cells.end(), [&](const Cell& d) {
       return d.set == ParameterSet::reproduction && d.paper_case == c.paper_case && d.controller == c.controller;
     });
-    c.shared = c.set == ParameterSet::printed && parameters_json(twin->scenario) == parameters_json(c.scenario);
+    c.shared = c.set == ParameterSet::printed && parameters_json(*twin->scenario) == parameters_json(*c.scenario);
     if (c.shared) {
       c.run = twin->run;
       c.csv = twin->csv;
@@ -121,7 +122,7 @@ std::vector<Cell> make_cells(double step) {
 /// Runs every distinct scenario on `jobs` threads (io::parallel_for). Each run is
 /// independent and lands in its own slot, so the results do not depend on the thread count.
 std::vector<RunOutput> run_all(const std::vector<Cell>& cells, unsigned jobs) {
-  std::vector<const Scenario*> scenarios;
+  std::vector<const Validated<Scenario>*> scenarios;
   for (const Cell& c : cells)
     if (!c.shared) scenarios.push_back(&c.scenario);
   std::vector<RunOutput> outputs(scenarios.size());
@@ -145,7 +146,7 @@ std::string table2_text(const std::vector<Cell>& cells, const std::vector<RunOut
   out += "Parameters:\n\n";
   for (const Cell& c : cells)
     if (c.set == set && c.paper_case == 1)
-      out += "- " + std::string(display_name(c.controller)) + ": " + parameters_text(c.scenario) + "\n";
+      out += "- " + std::string(display_name(c.controller)) + ": " + parameters_text(*c.scenario) + "\n";
   out += "\n";
   std::vector<std::string> header{"case"};
   std::vector<io::Align> align{io::Align::left};
@@ -183,11 +184,11 @@ io::Json results_json(const std::vector<Cell>& cells, const std::vector<RunOutpu
     r["controller"] = std::string(to_string(c.controller));
     r["case"] = c.paper_case;
     r["parameter_set"] = std::string(trackline::to_string(c.set));
-    r["parameters"] = parameters_json(c.scenario);
+    r["parameters"] = parameters_json(*c.scenario);
     r["itae_we"] = result.metrics.itae_we;
     r["paper_itae_we"] = theirs;
     r["ratio"] = result.metrics.itae_we / theirs;
-    const io::Json summary = io::summary_json(c.scenario, result);
+    const io::Json summary = io::summary_json(*c.scenario, result);
     for (const auto& [key, value] : summary.items())
       if (!r.contains(key)) r[key] = value;
     r["csv"] = c.csv.generic_string();
@@ -205,7 +206,7 @@ std::vector<io::PaperFigure> paper_figures(const std::vector<Cell>& cells, const
       return c.set == ParameterSet::reproduction && c.paper_case == k && c.controller == t;
     });
   };
-  const Scenario& first = cells.front().scenario;
+  const Scenario& first = *cells.front().scenario;
   const double duration = first.simulation.duration;
   const int stride = figure_stride(duration, first.output.interval, first.simulation.step);
   // Insets: the path once it has nearly reached the line (1/(k U) = 40 s time constant),
@@ -255,13 +256,11 @@ ExitCode reproduce(const ReproduceOptions& options) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const fs::path dir(options.out);
-  const std::vector<Cell> cells = make_cells(options.step);
-  // A --step that does not divide the duration or the output interval fails here (65).
-  for (const Cell& c : cells) c.scenario.validate();
+  const std::vector<Cell> cells = make_cells(options.step);  // each validated
   // Each distinct run: its CSV written and, until the batch, held as text with its samples.
   io::RunCost cost;
   for (const Cell& c : cells)
-    if (!c.shared) cost += io::estimate_run(c.scenario, {true, sizeof(Sample) + io::trajectory_csv_row_bytes, false});
+    if (!c.shared) cost += io::estimate_run(*c.scenario, {true, sizeof(Sample) + io::trajectory_csv_row_bytes, false});
   check_cost(cost, "reproduce", options.allow_long);
   // Fail on an unusable output directory before computing anything.
   io::claim_output_directory(dir);

@@ -37,7 +37,7 @@ struct RunOptions {
 /// The scenario and the options of the run: SCENARIO with --set, or those a manifest
 /// recorded (--from), with the manifest's opening for this run.
 struct RunSetup {
-  Scenario scenario;
+  Validated<Scenario> scenario;  ///< validated once, where it was read
   RunOptions options;
   io::Json manifest;
 };
@@ -45,18 +45,18 @@ struct RunSetup {
 RunSetup set_up(const RunOptions& given) {
   io::Json manifest = manifest_for("run");
   if (given.from.empty()) {
-    Scenario scenario = load_scenario_reporting(given.scenario, given.overrides);
+    Validated<Scenario> scenario = load_scenario_reporting(given.scenario, given.overrides).validated();
     manifest["inputs"] = {{"scenario", input_record(given.scenario)}};
-    record_scenario(manifest, scenario, given.overrides);
+    record_scenario(manifest, *scenario, given.overrides);
     manifest["options"] = output_options(given.no_figures, given.format);
     return {std::move(scenario), given, std::move(manifest)};
   }
   const io::Json recorded = read_manifest(given.from, "run");
   RunOptions options = given;
   replay_output_options(recorded, given.from, options.no_figures, options.format);
-  Scenario scenario = replay_scenario(recorded, given.from);
+  Validated<Scenario> scenario = replay_scenario(recorded, given.from);
   manifest["inputs"] = replay_inputs(recorded, given.from);
-  record_scenario(manifest, scenario, recorded.value("overrides", io::Json::array()));
+  record_scenario(manifest, *scenario, recorded.value("overrides", io::Json::array()));
   manifest["options"] = output_options(options.no_figures, options.format);
   return {std::move(scenario), std::move(options), std::move(manifest)};
 }
@@ -102,7 +102,7 @@ struct TrackingCsvWriter {
 /// (the summary names the step), but not a success: exit 1.
 ExitCode run(const RunOptions& given) {
   RunSetup setup = set_up(given);
-  const Scenario& scenario = setup.scenario;
+  const Scenario& scenario = *setup.scenario;
   const RunOptions& options = setup.options;
   const io::DataFormats chosen = chosen_formats(options.format);
   // The trajectory streamed to its CSV, held in memory for the MAT file, and route.gp.
@@ -126,7 +126,7 @@ ExitCode run(const RunOptions& given) {
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   RunProgress progress{scenario.simulation.duration};
   const RunResult result =
-      simulate(scenario,
+      simulate(setup.scenario,
                TrackingCsvWriter{formats.csv ? &trajectory : nullptr, &extent, recorder ? &*recorder : nullptr,
                                  terminal ? &progress : nullptr},
                scenario.record_every());

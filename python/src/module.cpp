@@ -382,10 +382,11 @@ RawRun raw_run(const Scenario& scenario, const RunResult& result, const std::vec
   return raw;
 }
 
-/// Validates, simulates, and formats one scenario (no Python object touched: GIL-free).
-RawRun run_scenario(const Scenario& scenario) {
-  const io::RecordedRun run = io::simulate_recorded(scenario);  // validates
-  return raw_run(scenario, run.result, run.samples);
+/// Simulates and formats one scenario, validated where it was read (no Python object
+/// touched: GIL-free).
+RawRun run_scenario(const Validated<Scenario>& scenario) {
+  const io::RecordedRun run = io::simulate_recorded(scenario);
+  return raw_run(*scenario, run.result, run.samples);
 }
 
 py::tuple to_python(const RawRun& raw) { return py::make_tuple(py::str(raw.summary), to_array(raw.table, raw.rows)); }
@@ -509,21 +510,23 @@ PYBIND11_MODULE(_trackline, m) {
                                    t[2].cast<std::vector<std::string>>());
         }));
     ClassInfo info;
+    // Bound read-only (no setter is registered), so nothing writes through the reference:
+    // the scenario stays the one validated when it was read.
     bind_fields<PyScenario, Scenario>(
-        m, scenario, [](PyScenario& s) -> Scenario& { return s.loaded.scenario; }, true, info);
+        m, scenario, [](PyScenario& s) -> Scenario& { return const_cast<Scenario&>(s.loaded.scenario); }, true, info);
     set_class_info(scenario, info);
   }
 
   m.def(
       "_simulate",
       [](const PyScenario& s, bool allow_long) {
-        s.loaded.scenario.validate();  // an invalid scenario's own error, before its estimate
-        check_python_cost(io::estimate_run(s.loaded.scenario, {false, python_row_bytes(), false}), "simulate",
-                          allow_long);
+        // Validated once, when it was read (a Scenario is immutable in Python).
+        const Validated<Scenario>& checked = s.loaded.validated();
+        check_python_cost(io::estimate_run(*checked, {false, python_row_bytes(), false}), "simulate", allow_long);
         RawRun raw;
         interruptible([&] {
           py::gil_scoped_release release;
-          raw = run_scenario(s.loaded.scenario);
+          raw = run_scenario(checked);
         });
         return to_python(raw);
       },
@@ -536,17 +539,17 @@ PYBIND11_MODULE(_trackline, m) {
         std::vector<io::ComparedRun> runs;
         {
           py::gil_scoped_release release;
-          runs = io::plan_comparison(s.loaded.scenario, types);  // every scenario checked before any run
+          runs = io::plan_comparison(s.loaded.validated(), types);  // every scenario checked before any run
         }
         io::RunCost cost;
-        for (const io::ComparedRun& run : runs) cost += io::estimate_run(run.scenario, {false, python_row_bytes(), false});
+        for (const io::ComparedRun& run : runs) cost += io::estimate_run(*run.scenario, {false, python_row_bytes(), false});
         check_python_cost(cost, "compare of " + std::to_string(runs.size()) + " controllers", allow_long);
         std::vector<RawRun> raws(runs.size());
         interruptible([&] {
           py::gil_scoped_release release;
           // The calling thread only waits: it polls for signals as the progress callback.
           io::run_comparison(runs, {job_count(jobs), true, {}, [](std::size_t) { python_stop(); }});
-          for (std::size_t i = 0; i < runs.size(); ++i) raws[i] = raw_run(runs[i].scenario, runs[i].result, runs[i].samples);
+          for (std::size_t i = 0; i < runs.size(); ++i) raws[i] = raw_run(*runs[i].scenario, runs[i].result, runs[i].samples);
         });
         py::list out;
         for (std::size_t i = 0; i < types.size(); ++i)

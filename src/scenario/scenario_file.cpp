@@ -77,6 +77,43 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
 
 }  // namespace
 
+// ---- LoadedScenario -----------------------------------------------------------------------
+
+namespace {
+const Scenario& scenario_of(const std::variant<Validated<Scenario>, Scenario>& checked) {
+  if (const auto* closed_loop = std::get_if<Validated<Scenario>>(&checked)) return **closed_loop;
+  return std::get<Scenario>(checked);
+}
+}  // namespace
+
+LoadedScenario::LoadedScenario(std::variant<Validated<Scenario>, Scenario> checked, std::vector<std::string> notes_,
+                               std::vector<std::string> warnings_, std::vector<std::string> warning_keys_)
+    : checked_(std::move(checked)),
+      scenario(scenario_of(checked_)),
+      notes(std::move(notes_)),
+      warnings(std::move(warnings_)),
+      warning_keys(std::move(warning_keys_)) {}
+
+LoadedScenario::LoadedScenario(const LoadedScenario& other)
+    : checked_(other.checked_),
+      scenario(scenario_of(checked_)),
+      notes(other.notes),
+      warnings(other.warnings),
+      warning_keys(other.warning_keys) {}
+
+LoadedScenario::LoadedScenario(LoadedScenario&& other)
+    : checked_(std::move(other.checked_)),
+      scenario(scenario_of(checked_)),
+      notes(std::move(other.notes)),
+      warnings(std::move(other.warnings)),
+      warning_keys(std::move(other.warning_keys)) {}
+
+const Validated<Scenario>& LoadedScenario::validated() const {
+  if (const auto* closed_loop = std::get_if<Validated<Scenario>>(&checked_)) return *closed_loop;
+  throw std::logic_error("LoadedScenario::validated: the scenario was read for ScenarioUse::vessel_only, not "
+                         "validated for a closed loop");
+}
+
 // ---- ScenarioTemplate ---------------------------------------------------------------------
 
 struct ScenarioTemplate::State {
@@ -144,18 +181,20 @@ ScenarioTemplate& ScenarioTemplate::set_controller(ControllerType type) {
 }
 
 LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
-  LoadedScenario loaded;
-  loaded.scenario = state_->scenario;
-  resolve_design_model(state_->parse, loaded.scenario, loaded.notes);
-  require_complete_sines(state_->parse, loaded.scenario);
+  Scenario scenario = state_->scenario;
+  std::vector<std::string> notes;
+  resolve_design_model(state_->parse, scenario, notes);
+  require_complete_sines(state_->parse, scenario);
   std::map<std::string, std::string> warnings = state_->parse.warnings;
-  wrap_initial_heading(state_->parse, state_->file, loaded.scenario, warnings);
-  validate(state_->parse, loaded.scenario, state_->file, use);
+  wrap_initial_heading(state_->parse, state_->file, scenario, warnings);
+  // The one check of the scenario (its refusal placed at the key), kept with it as its proof.
+  std::variant<Validated<Scenario>, Scenario> checked = validate(state_->parse, scenario, state_->file, use);
+  std::vector<std::string> warning_lines, warning_keys;
   for (auto& [path, warning] : warnings) {
-    loaded.warnings.push_back(std::move(warning));
-    loaded.warning_keys.push_back(path);
+    warning_lines.push_back(std::move(warning));
+    warning_keys.push_back(path);
   }
-  return loaded;
+  return LoadedScenario(std::move(checked), std::move(notes), std::move(warning_lines), std::move(warning_keys));
 }
 
 LoadedScenario parse_scenario(std::string_view text, const std::string& file_name,

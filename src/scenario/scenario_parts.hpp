@@ -20,6 +20,7 @@
 #include <string_view>
 #include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "trackline/scenario/scenario_file.hpp"
@@ -239,7 +240,10 @@ void require_complete_sines(const ParseState& state, const Scenario& scenario);
 void wrap_initial_heading(const ParseState& state, const std::string& file, Scenario& scenario,
                           std::map<std::string, std::string>& warnings);
 
-/// Scenario::validate, its refusal as a ScenarioError at the key's position.
-void validate(const ParseState& state, const Scenario& scenario, const std::string& file, ScenarioUse use);
+/// Scenario::validate, its refusal as a ScenarioError at the key's position: a
+/// Validated<Scenario> for ScenarioUse::closed_loop, the scenario as it is for vessel_only
+/// (whose check is not a closed loop's).
+std::variant<Validated<Scenario>, Scenario> validate(const ParseState& state, const Scenario& scenario,
+                                                     const std::string& file, ScenarioUse use);
 
 }  // namespace trackline::io::scenario_parts

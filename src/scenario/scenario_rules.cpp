@@ -167,9 +167,12 @@ std::string step_bound_culprit(const ParseState& state, const Scenario& scenario
 /// Scenario::validate. It checks the parameters of every controller type, not only those
 /// `controller.type` uses (ControllerParams::validate), so the file stays valid under
 /// --set controller.type=...
-void validate(const ParseState& state, const Scenario& scenario, const std::string& file, ScenarioUse use) {
+std::variant<Validated<Scenario>, Scenario> validate(const ParseState& state, const Scenario& scenario,
+                                                     const std::string& file, ScenarioUse use) {
   try {
+    if (use == ScenarioUse::closed_loop) return Validated<Scenario>(scenario);
     scenario.validate(use);
+    return scenario;
   } catch (const ParameterError& e) {
     // ParameterError says "where = value rule"; the key path is already in our prefix.
     std::string problem = e.what();

@@ -30,14 +30,19 @@ std::variant<std::vector<ControllerType>, std::string> controller_types(std::spa
   return types;
 }
 
-std::vector<ComparedRun> plan_comparison(const Scenario& base, std::span<const ControllerType> types) {
+std::vector<ComparedRun> plan_comparison(const Validated<Scenario>& base, std::span<const ControllerType> types) {
   std::vector<ComparedRun> runs;
   runs.reserve(types.size());
   for (ControllerType type : types) {
-    Scenario one = base;
+    if (type == base->controller.type) {
+      runs.push_back(ComparedRun{type, base, {}, {}});
+      continue;
+    }
+    // Another controller.type is another scenario: its step bound and sample time are that
+    // controller's, so it is checked, once.
+    Scenario one = *base;
     one.controller.type = type;
-    one.validate();
-    runs.push_back(ComparedRun{type, std::move(one), {}, {}});
+    runs.push_back(ComparedRun{type, Validated<Scenario>(std::move(one)), {}, {}});
   }
   return runs;
 }
@@ -47,9 +52,9 @@ void run_comparison(std::vector<ComparedRun>& runs, const ComparisonOptions& opt
       runs.size(), options.jobs,
       [&](std::size_t i) {
         ComparedRun& run = runs[i];
-        const std::int64_t every = run.scenario.record_every();
+        const std::int64_t every = run.scenario->record_every();
         std::optional<TrajectoryRecorder> recorder;
-        if (options.keep_samples) recorder.emplace(run.scenario.simulation.steps(), every);
+        if (options.keep_samples) recorder.emplace(run.scenario->simulation.steps(), every);
         const SampleSink also = options.sinks.empty() ? SampleSink{} : options.sinks[i];
         const auto record = [&](const Sample& sample) {
           also(sample);

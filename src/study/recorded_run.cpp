@@ -6,10 +6,9 @@
 
 namespace trackline::io {
 
-RecordedRun simulate_recorded(const Scenario& scenario) {
-  scenario.validate();
-  const std::int64_t every = scenario.record_every();
-  TrajectoryRecorder recorder(scenario.simulation.steps(), every);
+RecordedRun simulate_recorded(const Validated<Scenario>& scenario) {
+  const std::int64_t every = scenario->record_every();
+  TrajectoryRecorder recorder(scenario->simulation.steps(), every);
   RecordedRun run;
   run.result = simulate(scenario, recorder, every);
   run.samples = recorder.take();

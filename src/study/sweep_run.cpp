@@ -39,7 +39,7 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
     for (std::size_t w = 0; w < loaded.warnings.size(); ++w)
       if (std::find(spec.warnings.begin(), spec.warnings.end(), loaded.warnings[w]) == spec.warnings.end())
         row.warnings.push_back(loaded.warning_keys[w]);
-    result = simulate(loaded.scenario);
+    result = simulate(loaded.validated());
   } catch (const ScenarioError& e) {
     // The override that carried the value is in the message's file part; the key path and
     // the rule are what a reader of cases.csv needs.
@@ -123,9 +123,8 @@ RunCost estimate_sweep(const SweepSpec& spec, const Shard& shard) {
     const std::size_t index = shard.index + std::min(nth, in_shard - 1) * shard.count;
     for (ControllerType controller : spec.controllers) {
       try {
-        const Scenario scenario = spec.case_scenario(index, controller).scenario;
-        scenario.validate();  // as simulate() does first
-        cost += estimate_run(scenario, {});
+        // case_scenario validates, as the run's would: an invalid case throws here.
+        cost += estimate_run(spec.case_scenario(index, controller).scenario, {});
       } catch (const ScenarioError&) {
         // An invalid case is refused before its run: it costs nothing (run_case).
       } catch (const ParameterError&) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -82,7 +83,7 @@ struct Base {
   std::vector<std::string> overrides;  ///< `set`
   std::vector<Origin> marks;           ///< where each override is in the spec
   ScenarioTemplate scenario;           ///< read once, with `set`
-  LoadedScenario loaded;               ///< resolved and validated: the base values of the varied keys
+  std::optional<LoadedScenario> loaded;  ///< resolved and validated: the base values of the varied keys
 };
 
 /// Reads the base scenario with `set` into base.scenario and resolves it. A problem with
@@ -90,7 +91,7 @@ struct Base {
 void read_base(Base& base) {
   try {
     base.scenario = ScenarioTemplate(base.text, base.file, base.overrides);
-    base.loaded = base.scenario.resolve();
+    base.loaded.emplace(base.scenario.resolve());
   } catch (const ScenarioError& e) {
     for (std::size_t i = 0; i < base.overrides.size(); ++i)
       if (e.file() == "--set " + base.overrides[i])
@@ -354,7 +355,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
   spec.base = base.scenario;
   spec.base_text = base.text;
   spec.overrides = base.overrides;
-  spec.warnings = base.loaded.warnings;
+  spec.warnings = base.loaded->warnings;
 
   if (const YamlEntry* c = find("controllers")) {
     for (const auto& item : r.list(c->value, c->origin, "controllers")) {
@@ -378,7 +379,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
     }
     if (spec.controllers.empty()) fail(r.at_value(c->value, c->origin), "controllers", "the list is empty");
   } else {
-    spec.controllers.push_back(base.loaded.scenario.controller.type);
+    spec.controllers.push_back(base.loaded->scenario.controller.type);
   }
 
   const YamlEntry* grid = find("grid");
@@ -454,7 +455,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
           check_not_set(d, "monte_carlo.draws", key_path);
           ScenarioTemplate::Key key = check_key_path(base, "monte_carlo.draws", key_path, d.origin);
           // The base value is the resolved one: an omitted design model's is the vessel's.
-          const SweepValue base_value = key.value_in(base.loaded.scenario);
+          const SweepValue base_value = key.value_in(base.loaded->scenario);
           if (!key.is_number())
             fail(d.origin, where,
                  "is not a number ('" + std::get<std::string>(base_value) +
@@ -473,7 +474,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
 
   // The note the scenario parser gives for an omitted design model matters more here: a
   // varied vessel key then moves the design model too, so the controller knows every vessel.
-  if (base.loaded.scenario.controller_model_from_vessel) {
+  if (base.loaded->scenario.controller_model_from_vessel) {
     const auto vessel = std::find_if(spec.parameters.begin(), spec.parameters.end(),
                                      [](const SweepParameter& p) { return p.key_path.starts_with("vessel."); });
     if (vessel != spec.parameters.end())

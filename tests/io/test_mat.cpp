@@ -185,7 +185,7 @@ struct ShortRun {
 ShortRun short_run() {
   ShortRun r{paper::case_scenario(2, ControllerType::fdo_tlc), {}, {}, {}};
   r.scenario.simulation.duration = 20.0;
-  r.run = io::simulate_recorded(r.scenario);
+  r.run = io::simulate_recorded(Validated<Scenario>(r.scenario));
   r.summary = io::summary_json(r.scenario, r.run.result);
   r.csv = io::trajectory_csv(r.run.samples);
   return r;

@@ -15,14 +15,52 @@
 #include <vector>
 
 #include "trackline/control/controller.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/scenario/reader_error.hpp"  // ScenarioError, InputError and the input limits, for users
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline::io {
 
+class ScenarioTemplate;
+
 /// A parsed, validated scenario and what the parser noticed on the way.
+///
+/// The scenario is validated once, here at the boundary: parse_scenario, load_scenario,
+/// ScenarioTemplate::resolve and SweepSpec::case_scenario make it (Scenario::validate, the
+/// refusal placed at the key), and it keeps that check as a Validated<Scenario>. Pass
+/// `validated()` to simulate() and the study functions, which then check nothing again.
+/// `scenario` reads it and cannot change it: a changed copy is a new Scenario, to be
+/// validated again (Validated<Scenario>(changed)).
 struct LoadedScenario {
-  Scenario scenario;  ///< resolved: every key, the design model filled in
+  // `scenario` refers to this object's own scenario: a copy binds it anew, and nothing
+  // assigns one (a reference is not rebound; read another scenario into a new object).
+  LoadedScenario(const LoadedScenario& other);
+  LoadedScenario(LoadedScenario&& other);
+  LoadedScenario& operator=(const LoadedScenario&) = delete;
+  LoadedScenario& operator=(LoadedScenario&&) = delete;
+  ~LoadedScenario() = default;
+
+  /// The scenario validated for a closed loop: what simulate(), plan_comparison and
+  /// simulate_recorded take.
+  /// @throws std::logic_error if it was read for ScenarioUse::vessel_only, which does not
+  /// check the closed loop's rules.
+  [[nodiscard]] const Validated<Scenario>& validated() const;
+  /// What it was validated for (the `use` it was read with).
+  [[nodiscard]] ScenarioUse use() const noexcept {
+    return std::holds_alternative<Validated<Scenario>>(checked_) ? ScenarioUse::closed_loop : ScenarioUse::vessel_only;
+  }
+
+ private:
+  friend class ScenarioTemplate;  // the one maker: resolve() validates
+  /// A scenario validated for a closed loop, or one read for ScenarioUse::vessel_only (and
+  /// validated so by Scenario::validate(ScenarioUse::vessel_only)).
+  std::variant<Validated<Scenario>, Scenario> checked_;
+
+  LoadedScenario(std::variant<Validated<Scenario>, Scenario> checked, std::vector<std::string> notes,
+                 std::vector<std::string> warnings, std::vector<std::string> warning_keys);
+
+ public:
+  const Scenario& scenario;  ///< resolved: every key, the design model filled in; to read
   /// Facts worth showing, e.g. "controller.model omitted: the design model equals the vessel
   /// (K=0.707, T=0.332, alpha=0.001, speed=5)".
   std::vector<std::string> notes;

@@ -26,16 +26,18 @@ namespace trackline::io {
 /// One controller's run of a comparison.
 struct ComparedRun {
   ControllerType type{};
-  Scenario scenario;            ///< the base scenario with controller.type = type, validated
+  Validated<Scenario> scenario;  ///< the base scenario with controller.type = type, validated once
   RunResult result;             ///< filled by run_comparison
   std::vector<Sample> samples;  ///< the recorded trajectory, if run_comparison was asked to keep it
 };
 
-/// The runs of comparing `types` on `base`, in that order, not yet run. Each scenario is
-/// validated here, so that one a controller cannot run (e.g. a step too large for its modes)
-/// fails before any run.
+/// The runs of comparing `types` on `base`, in that order, not yet run. Each scenario with
+/// another controller.type than base's is validated here, once, so that one a controller
+/// cannot run (e.g. a step too large for its modes) fails before any run; the one with
+/// base's type is `base`, already validated.
 /// @throws ParameterError for the first scenario that is invalid.
-[[nodiscard]] std::vector<ComparedRun> plan_comparison(const Scenario& base, std::span<const ControllerType> types);
+[[nodiscard]] std::vector<ComparedRun> plan_comparison(const Validated<Scenario>& base,
+                                                       std::span<const ControllerType> types);
 
 /// How run_comparison runs.
 struct ComparisonOptions {

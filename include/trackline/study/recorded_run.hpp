@@ -17,9 +17,10 @@ struct RecordedRun {
   std::vector<Sample> samples;
 };
 
-/// Validates `scenario`, then simulates it recording every `scenario.record_every()` steps
-/// (each output.interval), into a recorder reserved up front.
-/// @throws ParameterError if the scenario is invalid.
-[[nodiscard]] RecordedRun simulate_recorded(const Scenario& scenario);
+/// Simulates `scenario` (validated once, where it was read or built: nothing is checked
+/// again) recording every `scenario->record_every()` steps (each output.interval), into a
+/// recorder reserved up front.
+/// @throws RunStopped if stop_requested() ended it.
+[[nodiscard]] RecordedRun simulate_recorded(const Validated<Scenario>& scenario);
 
 }  // namespace trackline::io
