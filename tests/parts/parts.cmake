@@ -1,4 +1,4 @@
-# A second build of the core, scenario and output libraries with the test-only parts of
+# A second build of the core, scenario, output and study libraries with the test-only parts of
 # tests/parts/test_parts.hpp appended to the three registries (TRACKLINE_TEST_PARTS), and the
 # test that runs each of them end to end (docs/architecture.md, "Adding a part"). Built at
 # -O1: these libraries run one short scenario, and the registry's instantiations (every
@@ -8,7 +8,7 @@ set(parts_definition TRACKLINE_TEST_PARTS="${parts_dir}/test_parts.hpp")
 set(parts_options -O1 -ffp-contract=off -fno-fast-math)
 list(TRANSFORM TRACKLINE_CORE_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ REGEX "^src/")
 add_library(trackline_with_test_parts STATIC ${TRACKLINE_CORE_SOURCES} ${TRACKLINE_SCENARIO_SOURCES}
-            ${TRACKLINE_OUTPUT_SOURCES} ${parts_dir}/test_parts.cpp)
+            ${TRACKLINE_OUTPUT_SOURCES} ${TRACKLINE_STUDY_SOURCES} ${parts_dir}/test_parts.cpp)
 add_dependencies(trackline_with_test_parts trackline_revision)
 target_compile_definitions(trackline_with_test_parts PUBLIC ${parts_definition}
                            PRIVATE TRACKLINE_MATIO_SONAME="${TRACKLINE_MATIO_SONAME}")
@@ -17,7 +17,7 @@ target_compile_features(trackline_with_test_parts PUBLIC cxx_std_20)
 target_include_directories(trackline_with_test_parts PUBLIC ${PROJECT_SOURCE_DIR}/include ${TRACKLINE_GENERATED_INCLUDE}
                            ${parts_dir} PRIVATE ${PROJECT_SOURCE_DIR}/src/sim ${MATIO_INCLUDE_DIRS})
 target_link_libraries(trackline_with_test_parts PUBLIC yaml-cpp nlohmann_json::nlohmann_json
-                      PRIVATE trackline_warnings OpenSSL::Crypto ${CMAKE_DL_LIBS})
+                      PRIVATE trackline_warnings OpenSSL::Crypto ${CMAKE_DL_LIBS} Eigen3::Eigen)
 add_executable(trackline_parts_tests ${parts_dir}/test_added_parts.cpp)
 target_link_libraries(trackline_parts_tests PRIVATE trackline_with_test_parts GTest::gtest GTest::gtest_main
                       trackline_warnings)

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "trackline/output/cost.hpp"
 #include "trackline/output/csv.hpp"
@@ -13,6 +16,9 @@
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/assembly.hpp"
+#include "trackline/study/compare.hpp"
+#include "trackline/study/recorded_run.hpp"
+#include "trackline/study/sweep.hpp"
 
 namespace {
 
@@ -71,7 +77,7 @@ TEST(AddedParts, RunEndToEndFromTheScenarioReader) {
 
   std::vector<trackline::Sample> samples;
   const auto record = [&](const trackline::Sample& sample) { samples.push_back(sample); };
-  const trackline::RunResult result = trackline::simulate(s, record, s.record_every());
+  const trackline::RunResult result = trackline::simulate(loaded.validated(), record, s.record_every());
   // The boat starts 40 m north of the line (to its port side, y_e = -40 m), heading east,
   // and the PD law brings it onto the line.
   ASSERT_FALSE(samples.empty());
@@ -109,6 +115,98 @@ TEST(AddedParts, CostAsTheirPartsDeclare) {
   EXPECT_EQ(trackline::io::nanoseconds_per_step(trackline::vessel_type_of<trackline::TestBoat>,
                                                 trackline::controller_type_of<trackline::TestSteering>),
             trackline::TestBoat::step_cost_ns + trackline::TestSteering::step_cost_ns);
+}
+
+// ---- validated once (issue 22 requirement 6) -----------------------------------------------
+// TestSteeringChecks counts the checks of a scenario's controller rules: Scenario::validate
+// runs ControllerParams::validate_sections (every section's own rules: controller.fdo.epsilon
+// among them) and ControllerParams::validate_across_sections (which calls the test steering's)
+// once each, whatever controller.type is, and nothing else in a run checks the sections
+// (make_controller builds from the Validated unchecked). So `scenario_rules` is also the
+// number of times controller.fdo.epsilon is checked, for an FDO-TLC scenario too.
+
+using Checks = trackline::TestSteeringChecks;
+
+void reset_checks() {
+  Checks::scenario_rules = 0;
+  Checks::whole = 0;
+}
+
+/// `text` written to a file of its own, for the reader that every command uses.
+std::filesystem::path scenario_file(const std::string& name, const std::string& text) {
+  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+// An FDO-TLC scenario on the Nomoto vessel with the design model taken from the vessel: the
+// case where Scenario::validate checked the controller twice (as given, then resolved).
+constexpr const char* kFdoTlcScenario = R"(name: fdo-tlc, model from the vessel
+controller: {type: fdo-tlc, fdo: {epsilon: 0.01}}
+simulation: {duration: 5, step: 0.01}
+)";
+
+TEST(ValidatedOnce, ALoadedScenarioRunsWithoutAnotherCheck) {
+  for (const char* text : {kScenario, kFdoTlcScenario}) {
+    reset_checks();
+    const auto loaded = trackline::io::load_scenario(scenario_file("once.yaml", text));
+    EXPECT_EQ(Checks::scenario_rules, 1) << "the reader: " << text;
+    const trackline::RunResult result = trackline::simulate(loaded.validated());
+    EXPECT_GT(result.steps, 0);
+    const trackline::io::RecordedRun recorded = trackline::io::simulate_recorded(loaded.validated());
+    EXPECT_FALSE(recorded.samples.empty());
+    EXPECT_EQ(Checks::scenario_rules, 1) << "the reader, then two runs: " << text;
+    EXPECT_EQ(Checks::whole, 0) << "the test steering's Params checked apart from the scenario";
+  }
+}
+
+TEST(ValidatedOnce, TheDesignModelFromTheVesselIsNoSecondCheck) {
+  // The test steering on the Nomoto vessel, its design model the vessel's.
+  reset_checks();
+  const auto loaded = trackline::io::parse_scenario(
+      "controller: {type: test-steering}\nsimulation: {duration: 5, step: 0.01}\n", "model-from-vessel.yaml");
+  ASSERT_TRUE(loaded.scenario.controller_model_from_vessel);
+  (void)trackline::simulate(loaded.validated());
+  EXPECT_EQ(Checks::scenario_rules, 1);
+  EXPECT_EQ(Checks::whole, 0);
+}
+
+TEST(ValidatedOnce, AScenarioBuiltByHandIsCheckedOnceBySimulate) {
+  trackline::Scenario s = trackline::io::parse_scenario(kFdoTlcScenario, "fdo.yaml").scenario;
+  s.vessel.of<trackline::Nomoto>().K = 0.6;  // changed: no longer the validated scenario
+  reset_checks();
+  (void)trackline::simulate(s);
+  EXPECT_EQ(Checks::scenario_rules, 1);
+  EXPECT_EQ(Checks::whole, 0);
+}
+
+TEST(ValidatedOnce, ACompareChecksEachOtherControllersScenarioOnce) {
+  const auto loaded = trackline::io::parse_scenario(kFdoTlcScenario, "fdo.yaml");
+  reset_checks();
+  const std::vector<trackline::ControllerType> types{trackline::ControllerType::fdo_tlc,
+                                                     trackline::controller_type_of<trackline::TestSteering>,
+                                                     trackline::ControllerType::tlc};
+  std::vector<trackline::io::ComparedRun> runs = trackline::io::plan_comparison(loaded.validated(), types);
+  // The base's own type is the loaded scenario; the other two are new scenarios, checked once.
+  EXPECT_EQ(Checks::scenario_rules, 2);
+  trackline::io::run_comparison(runs, {2, true, {}, {}});
+  EXPECT_EQ(Checks::scenario_rules, 2) << "the runs checked again";
+  EXPECT_EQ(Checks::whole, 0);
+  for (const auto& run : runs) EXPECT_FALSE(run.samples.empty());
+}
+
+TEST(ValidatedOnce, ASweepChecksEachCaseOnce) {
+  reset_checks();
+  const trackline::io::SweepSpec spec = trackline::io::parse_sweep_spec(
+      "base: fdo.yaml\ncontrollers: [fdo-tlc, test-steering]\ngrid: {controller.fdo.epsilon: [0.01, 0.02, 0.05]}\n",
+      "spec.yaml", testing::TempDir(), std::string_view(kFdoTlcScenario));
+  EXPECT_EQ(Checks::scenario_rules, 1) << "the base scenario";
+  reset_checks();
+  const std::vector<trackline::io::CaseRow> rows = trackline::io::run_sweep(spec, trackline::io::Shard{}, 2);
+  ASSERT_EQ(rows.size(), 6u);
+  for (const auto& row : rows) EXPECT_NE(row.status, trackline::io::CaseStatus::invalid) << row.reason;
+  EXPECT_EQ(Checks::scenario_rules, 6) << "one check per case and controller";
+  EXPECT_EQ(Checks::whole, 0);
 }
 
 }  // namespace

@@ -22,13 +22,13 @@ PathSketch EastLine::sketch(const EastLineParams& params, const TrackReach& trac
   return sketch;
 }
 
-TestSteering::TestSteering(const TlcParams& params)
-    : guidance_gain_((params.validate(), params.k)),
-      proportional_(params.omega_n * params.omega_n * params.model.T / params.model.K),
-      derivative_(2.0 * params.zeta * params.omega_n * params.model.T / params.model.K) {}
+TestSteering::TestSteering(const Validated<TestSteeringParams>& params)
+    : guidance_gain_(params->tlc.k),
+      proportional_(params->tlc.omega_n * params->tlc.omega_n * params->tlc.model.T / params->tlc.model.K),
+      derivative_(2.0 * params->tlc.zeta * params->tlc.omega_n * params->tlc.model.T / params->tlc.model.K) {}
 
-StepBound TestSteering::step_bound(const TlcParams& params) noexcept {
-  return real_pole_bound(2.0 * params.zeta * params.omega_n, "the test steering's closed-loop pole");
+StepBound TestSteering::step_bound(const TestSteeringParams& params) noexcept {
+  return real_pole_bound(2.0 * params.tlc.zeta * params.tlc.omega_n, "the test steering's closed-loop pole");
 }
 
 }  // namespace trackline

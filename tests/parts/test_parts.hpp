@@ -9,6 +9,7 @@
 // use the concepts' headers only, not the registries.
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
@@ -20,6 +21,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
 #include "trackline/plant/vessel.hpp"
@@ -124,11 +126,35 @@ class EastLine {
 
 // ---- a controller: a proportional-derivative steering law on the TLC's parameters ------------
 
+/// How often the test steering's parameters were checked, to count the checks a scenario
+/// gets from reading to run (tests/parts/test_added_parts.cpp, "ValidatedOnce"). Test code
+/// only: the library has no such counter. Atomic: a comparison or sweep checks on threads.
+struct TestSteeringChecks {
+  /// Calls of TestSteeringParams::validate_across_sections: one per check of a scenario's
+  /// controller rules (ControllerParams::validate_across_sections, which Scenario::validate
+  /// and ControllerParams::validate call for every registered controller, whatever the type).
+  inline static std::atomic<long> scenario_rules{0};
+  /// Calls of TestSteeringParams::validate: the test steering's own parameters checked whole
+  /// (its public constructor, Validated<TestSteeringParams>), not as a scenario's part.
+  inline static std::atomic<long> whole{0};
+};
+
+/// The test steering's parameters: the TLC's section.
+struct TestSteeringParams {
+  TlcParams tlc;
+  void validate(const char* where = "controller") const {
+    ++TestSteeringChecks::whole;
+    tlc.validate(where);
+  }
+  /// No rule across sections (it uses one); counts the calls.
+  void validate_across_sections(const char*) const { ++TestSteeringChecks::scenario_rules; }
+};
+
 /// delta = -k_p (psi_e + atan(k y_e)) - k_d r with k_p = omega_n^2 T / K and k_d = 2 zeta
 /// omega_n T / K from the design model (controller.model), stateless.
 class TestSteering {
  public:
-  using Params = TlcParams;
+  using Params = TestSteeringParams;
   using State = std::array<double, 0>;
   struct Evaluation {
     ControlOutput output;
@@ -139,12 +165,15 @@ class TestSteering {
 
   /// How its Params are assembled from the scenario's controller sections (params_for).
   template <class ControllerSections>
-  [[nodiscard]] static TlcParams params_from(const ControllerSections& sections) {
-    return sections.tlc;
+  [[nodiscard]] static TestSteeringParams params_from(const ControllerSections& sections) {
+    return {sections.tlc};
   }
 
-  explicit TestSteering(const TlcParams& params);
-  [[nodiscard]] static StepBound step_bound(const TlcParams& params) noexcept;
+  /// @throws ParameterError if `params` are invalid.
+  explicit TestSteering(const TestSteeringParams& params) : TestSteering(Validated<TestSteeringParams>(params)) {}
+  /// From parameters already checked (a validated scenario's, make_controller): no check.
+  explicit TestSteering(const Validated<TestSteeringParams>& params);
+  [[nodiscard]] static StepBound step_bound(const TestSteeringParams& params) noexcept;
 
   [[nodiscard]] State initial_state(const Measurement&) const noexcept { return {}; }
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State&) const noexcept {
