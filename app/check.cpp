@@ -13,11 +13,10 @@ Command add_check(CLI::App& parent) {
     std::string scenario;
     std::vector<std::string> overrides;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* app = parent.add_subcommand(
-      "check", "Validate a scenario and print it resolved: every key, with its unit, meaning and source");
-  app->footer("\nNotes and warnings go to stderr; exit 0 if the scenario is valid.\n");
-  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  const auto [app, options] = add_subcommand<Options>(
+      parent, "check", "Validate a scenario and print it resolved: every key, with its unit, meaning and source",
+      "\nNotes and warnings go to stderr; exit 0 if the scenario is valid.\n");
+  add_scenario_argument(*app, options->scenario);
   add_set_option(*app, options->overrides);
   return {app, [options] {
             const Scenario scenario = load_scenario_reporting(options->scenario, options->overrides);

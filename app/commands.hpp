@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,24 @@ struct Command {
   CLI::App* app;
   std::function<ExitCode()> run;
 };
+
+/// A subcommand being set up: its CLI11 app and the options its arguments write into, which
+/// its action reads once the whole command line has parsed (so both hold them).
+template <class Options>
+struct Subcommand {
+  CLI::App* app;
+  std::shared_ptr<Options> options;
+};
+
+/// Adds the subcommand `name` to `parent` with default-constructed Options: `description` is
+/// its line in the list of commands, `footer` what its --help prints below the options.
+template <class Options>
+[[nodiscard]] Subcommand<Options> add_subcommand(CLI::App& parent, const std::string& name,
+                                                 const std::string& description, const std::string& footer) {
+  CLI::App* app = parent.add_subcommand(name, description);
+  app->footer(footer);
+  return {app, std::make_shared<Options>()};
+}
 
 /// `trackline reproduce`: the paper's Table 2 and Figures 4-6 (reproduce.cpp).
 [[nodiscard]] Command add_reproduce(CLI::App& parent);
@@ -225,5 +244,26 @@ void check_cost(const io::RunCost& cost, std::string_view what, bool allow_long)
 
 /// Adds `--allow-long` to `command`: run past the cost limits (check_cost).
 void add_allow_long_option(CLI::App& command, bool& allow_long);
+
+/// Adds `--out DIR` to `command`, writing into `out`; `text` is its help.
+CLI::Option* add_out_option(CLI::App& command, std::string& out,
+                            const std::string& text = "Output directory, created if missing");
+
+/// Adds `--no-figures` (help `text`) writing into `no_figures`, then `--figure-timeout`: the
+/// two options of every command that renders figures with gnuplot.
+/// @return the --no-figures flag.
+CLI::Option* add_figure_options(CLI::App& command, bool& no_figures,
+                                const std::string& text = "Write the gnuplot scripts but do not run gnuplot");
+
+/// Adds `--jobs N` (1 to `most`, default `jobs`'s value) writing into `jobs`; `text` is its help.
+void add_jobs_option(CLI::App& command, unsigned& jobs, unsigned most = 64,
+                     const std::string& text = "Runs in parallel (results do not depend on it)");
+
+/// Adds the required positional SCENARIO (a scenario file), writing into `scenario`.
+void add_scenario_argument(CLI::App& command, std::string& scenario);
+
+/// Adds the positional SCENARIO of a command that `--from MANIFEST` can replay instead (so not
+/// required here: add_from_option requires one of the two), writing into `scenario`.
+CLI::Option* add_replayable_scenario_argument(CLI::App& command, std::string& scenario);
 
 }  // namespace trackline::cli

@@ -65,4 +65,26 @@ void add_allow_long_option(CLI::App& command, bool& allow_long) {
                    "memory (refused otherwise; docs/cli.md, \"Cost limits\")");
 }
 
+CLI::Option* add_out_option(CLI::App& command, std::string& out, const std::string& text) {
+  return command.add_option("--out", out, text)->type_name("DIR");
+}
+
+CLI::Option* add_figure_options(CLI::App& command, bool& no_figures, const std::string& text) {
+  CLI::Option* flag = command.add_flag("--no-figures", no_figures, text);
+  add_figure_timeout_option(command);
+  return flag;
+}
+
+void add_jobs_option(CLI::App& command, unsigned& jobs, unsigned most, const std::string& text) {
+  command.add_option("--jobs", jobs, text)->check(CLI::Range(1u, most))->capture_default_str();
+}
+
+void add_scenario_argument(CLI::App& command, std::string& scenario) {
+  command.add_option("SCENARIO", scenario, "Scenario file (YAML)")->required();
+}
+
+CLI::Option* add_replayable_scenario_argument(CLI::App& command, std::string& scenario) {
+  return command.add_option("SCENARIO", scenario, "Scenario file (YAML); trackline defaults prints a template");
+}
+
 }  // namespace trackline::cli

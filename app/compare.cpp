@@ -272,19 +272,16 @@ ExitCode compare(const CompareOptions& given) {
 }  // namespace
 
 Command add_compare(CLI::App& parent) {
-  auto options = std::make_shared<CompareOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "compare", "Run one scenario with several controllers; write a table of every metric, results.json, their "
-                 "trajectories and the route and signals figures");
-  app->footer(
+  const auto [app, options] = add_subcommand<CompareOptions>(
+      parent, "compare", "Run one scenario with several controllers; write a table of every metric, results.json, their "
+                 "trajectories and the route and signals figures",
       "\nEach controller runs the scenario (after --set) with only controller.type changed. Prints the table and "
       "writes DIR/comparison.md, DIR/results.json, DIR/<controller>.csv (the trajectory format of run), "
       "DIR/route.gp, DIR/signals.gp and, with gnuplot on PATH, DIR/route.{png,svg} and DIR/signals.{png,svg}. All "
       "files are written together or not at all. A run that becomes non-finite is reported in the outputs and "
       "makes the command exit 1. DIR/manifest.json records what made the outputs; --from DIR/manifest.json runs "
       "it again, byte for byte.\n");
-  CLI::Option* scenario =
-      app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template");
+  CLI::Option* scenario = add_replayable_scenario_argument(*app, options->scenario);
   std::string valid;
   for (std::string_view name : registry_names()) valid += (valid.empty() ? "" : ",") + std::string(name);
   CLI::Option* controllers = app->add_option("--controllers", options->controllers,
@@ -296,15 +293,10 @@ Command add_compare(CLI::App& parent) {
             return std::holds_alternative<std::string>(parsed) ? std::get<std::string>(parsed) : std::string();
           },
           "", "controller list"));
-  app->add_option("--out", options->out, "Output directory, created if missing (default: out/compare-<scenario name>)")
-      ->type_name("DIR");
+  add_out_option(*app, options->out, "Output directory, created if missing (default: out/compare-<scenario name>)");
   add_set_option(*app, options->overrides);
-  CLI::Option* no_figures =
-      app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
-  add_figure_timeout_option(*app);
-  app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
-      ->check(CLI::Range(1u, 64u))
-      ->capture_default_str();
+  CLI::Option* no_figures = add_figure_options(*app, options->no_figures);
+  add_jobs_option(*app, options->jobs);
   add_format_option(*app, options->format);
   add_allow_long_option(*app, options->allow_long);
   add_from_option(*app, options->from, scenario,

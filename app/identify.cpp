@@ -134,18 +134,16 @@ ExitCode run(const IdentifyOptions& options) {
 }  // namespace
 
 Command add_identify(CLI::App& parent) {
-  auto options = std::make_shared<IdentifyOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "identify",
+  const auto [app, options] = add_subcommand<IdentifyOptions>(
+      parent, "identify",
       "Fit the nonlinear Nomoto model (K, T, alpha) to a zig-zag of the scenario's vessel; print the fit and write "
-      "DIR/model.yaml, a controller.model fragment");
-  app->footer(
+      "DIR/model.yaml, a controller.model fragment",
       "\nThe zig-zag runs as `trackline manoeuvre zigzag` does (execute at 10 s). The fit (model.md section 9): "
       "equation error on the integrated yaw-rate equation for a start, then output error on r and psi by "
       "Levenberg-Marquardt, with 95 % confidence intervals from the residual variance. Exit 1 if it did not "
       "converge or gave no valid model (nothing is written then). Identify in calm water: the scenario's "
       "disturbance acts during the trial.\n");
-  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  add_scenario_argument(*app, options->scenario);
   app->add_option("--manoeuvre", options->manoeuvre, "The zig-zag to fit: zigzag-10 (10/10) or zigzag-20 (20/20)")
       ->check(CLI::IsMember({"zigzag-10", "zigzag-20"}))
       ->capture_default_str();
@@ -160,7 +158,7 @@ Command add_identify(CLI::App& parent) {
       ->type_name("S")
       ->check(finite_number())
       ->capture_default_str();
-  app->add_option("--out", options->out, "Output directory, created if missing")->type_name("DIR")->capture_default_str();
+  add_out_option(*app, options->out)->capture_default_str();
   add_set_option(*app, options->overrides);
   add_allow_long_option(*app, options->allow_long);
   return {app, [options, sample_time] {

@@ -224,12 +224,10 @@ ExitCode run(const ManoeuvreOptions& options) {
 }  // namespace
 
 Command add_manoeuvre(CLI::App& parent) {
-  auto options = std::make_shared<ManoeuvreOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "manoeuvre",
+  const auto [app, options] = add_subcommand<ManoeuvreOptions>(
+      parent, "manoeuvre",
       "Run a standard manoeuvring trial (IMO MSC.137(76)) on the scenario's vessel: the turning circle or the zig-zag; "
-      "write DIR/manoeuvre.csv, DIR/manoeuvre.json and the trial's figures and print the indices");
-  app->footer(
+      "write DIR/manoeuvre.csv, DIR/manoeuvre.json and the trial's figures and print the indices",
       "\nThe vessel starts at the scenario's initial pose at its nominal speed and runs straight with the rudder "
       "amidships until the execute time; then the rudder goes to starboard (positive DEG; negative for port). "
       "Turning circle: advance and transfer at 90° heading change, tactical diameter at 180°, steady turning radius "
@@ -243,7 +241,7 @@ Command add_manoeuvre(CLI::App& parent) {
   app->add_option("TRIAL", options->trial, "turning-circle or zigzag")
       ->required()
       ->check(CLI::IsMember({"turning-circle", "zigzag"}));
-  app->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  add_scenario_argument(*app, options->scenario);
   app->add_option("--rudder", options->rudder_deg, "Rudder angle [deg]: 35 for the turning circle, 10 for the zig-zag")
       ->type_name("DEG")
       ->check(finite_number());
@@ -257,10 +255,9 @@ Command add_manoeuvre(CLI::App& parent) {
   app->add_option("--duration", options->duration, "Simulated time [s]: 1200 for the turning circle, 600 for the zig-zag")
       ->type_name("S")
       ->check(finite_number());
-  app->add_option("--out", options->out, "Output directory, created if missing (default out/TRIAL)")->type_name("DIR");
+  add_out_option(*app, options->out, "Output directory, created if missing (default out/TRIAL)");
   add_set_option(*app, options->overrides);
-  app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
-  add_figure_timeout_option(*app);
+  add_figure_options(*app, options->no_figures);
   add_allow_long_option(*app, options->allow_long);
   return {app, [options] { return run(*options); }};
 }

@@ -85,20 +85,15 @@ ExitCode merge(const MergeOptions& options) {
 }  // namespace
 
 Command add_merge(CLI::App& parent) {
-  auto options = std::make_shared<MergeOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "merge", "Join the shards of a sweep (trackline sweep --shard K/N) into the result of the whole sweep");
-  app->footer(
+  const auto [app, options] = add_subcommand<MergeOptions>(
+      parent, "merge", "Join the shards of a sweep (trackline sweep --shard K/N) into the result of the whole sweep",
       "\nEach DIR holds the rows.json and shard.json of one shard. The shards must come from the same spec (and "
       "trackline version) and together hold every case once; otherwise nothing is written and the exit code is 65. "
       "Writes DIR/cases.csv, DIR/rows.json, DIR/summary.json, DIR/shard.json and the ITAE figure exactly as the unsharded sweep "
       "would (cases.csv and summary.json byte for byte); exit 1 if a case failed.\n");
   app->add_option("DIR", options->parts, "Shard directories, in any order")->required();
-  app->add_option("--out", options->out, "Output directory, created if missing")
-      ->type_name("DIR")
-      ->capture_default_str();
-  app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
-  add_figure_timeout_option(*app);
+  add_out_option(*app, options->out)->capture_default_str();
+  add_figure_options(*app, options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
   add_format_option(*app, options->format);
   return {app, [options] { return merge(*options); }};
 }

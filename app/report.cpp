@@ -225,10 +225,8 @@ ExitCode report(const ReportOptions& options) {
 }  // namespace
 
 Command add_report(CLI::App& parent) {
-  auto options = std::make_shared<ReportOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "report", "Turn a run, compare or sweep directory into one self-contained HTML page, DIR/report.html");
-  app->footer(
+  const auto [app, options] = add_subcommand<ReportOptions>(
+      parent, "report", "Turn a run, compare or sweep directory into one self-contained HTML page, DIR/report.html",
       "\nThe page holds the figures (DIR/*.svg that DIR/manifest.json records with their SHA-256, as images that "
       "can run no script and load nothing; a note in place of any other), the metrics of summary.json or "
       "results.json as tables (compare: one column per controller; sweep: the statistics per controller and the "

@@ -310,30 +310,22 @@ ExitCode reproduce(const ReproduceOptions& options) {
 }  // namespace
 
 Command add_reproduce(CLI::App& parent) {
-  auto options = std::make_shared<ReproduceOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "reproduce",
-      "Reproduce the paper's Table 2 and Figures 4-6 into DIR (3 controllers x 3 cases, two parameter sets)");
-  app->footer(
+  const auto [app, options] = add_subcommand<ReproduceOptions>(
+      parent, "reproduce",
+      "Reproduce the paper's Table 2 and Figures 4-6 into DIR (3 controllers x 3 cases, two parameter sets)",
       "\nRuns TLC, NDO-TLC and FDO-TLC in the paper's cases 1-3 with the parameters that reproduce Table 2 "
       "(\"default\") and with the values the paper prints (\"printed\"; TLC has none that differ and shares the "
       "default run). Prints both Table 2s beside the paper's and the wall time; writes DIR/table2.md, "
       "DIR/results.json, DIR/case<k>-<controller>.csv, DIR/printed/case<k>-<controller>.csv, DIR/figure{4,5,6}.gp "
       "and, with gnuplot on PATH, DIR/figure{4,5,6}.png and .svg. All files are written together or not at all.\n");
-  app->add_option("--out", options->out, "Output directory, created if missing")
-      ->type_name("DIR")
-      ->capture_default_str();
+  add_out_option(*app, options->out)->capture_default_str();
   app->add_option("--step", options->step,
                   "RK4 step [s]; it must divide the duration (520 s) and the output interval (0.1 s) into whole steps")
       ->type_name("H")
       ->check(positive_step())
       ->capture_default_str();
-  app->add_option("--jobs", options->jobs, "Runs in parallel (results do not depend on it)")
-      ->check(CLI::Range(1u, 64u))
-      ->capture_default_str();
-  app->add_flag("--no-figures", options->no_figures,
-                "Write the figure data and gnuplot scripts but do not run gnuplot");
-  add_figure_timeout_option(*app);
+  add_jobs_option(*app, options->jobs);
+  add_figure_options(*app, options->no_figures, "Write the figure data and gnuplot scripts but do not run gnuplot");
   add_allow_long_option(*app, options->allow_long);
 
   return {app, [options] { return reproduce(*options); }};

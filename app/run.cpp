@@ -165,26 +165,19 @@ ExitCode run(const RunOptions& given) {
 }  // namespace
 
 Command add_run(CLI::App& parent) {
-  auto options = std::make_shared<RunOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "run", "Simulate a scenario; write DIR/trajectory.csv, DIR/summary.json and the route and signals figures, and print "
-      "the summary");
-  app->footer(
+  const auto [app, options] = add_subcommand<RunOptions>(
+      parent, "run", "Simulate a scenario; write DIR/trajectory.csv, DIR/summary.json and the route and signals figures, and print "
+      "the summary",
       "\nThe trajectory has one row per output.interval. The figures: DIR/route.gp (the path, waypoints, switch "
       "circles and the track in the plane) and DIR/signals.gp (w_e, cross-track error and rudder over time) and, with "
       "gnuplot on PATH, their .png and .svg (not for a non-finite run). All files are written together or not at all. "
       "A run that ends not_converged exits 0; one that becomes non-finite still writes both files "
       "(summary.json names the step and time) and exits 1. DIR/manifest.json records what made the outputs; "
       "--from DIR/manifest.json runs it again, byte for byte.\n");
-  CLI::Option* scenario =
-      app->add_option("SCENARIO", options->scenario, "Scenario file (YAML); trackline defaults prints a template");
-  app->add_option("--out", options->out, "Output directory, created if missing")
-      ->type_name("DIR")
-      ->capture_default_str();
+  CLI::Option* scenario = add_replayable_scenario_argument(*app, options->scenario);
+  add_out_option(*app, options->out)->capture_default_str();
   add_set_option(*app, options->overrides);
-  CLI::Option* no_figures =
-      app->add_flag("--no-figures", options->no_figures, "Write the gnuplot scripts but do not run gnuplot");
-  add_figure_timeout_option(*app);
+  CLI::Option* no_figures = add_figure_options(*app, options->no_figures);
   add_format_option(*app, options->format);
   add_allow_long_option(*app, options->allow_long);
   add_from_option(*app, options->from, scenario, {app->get_option("--set"), no_figures, app->get_option("--format")});

@@ -231,10 +231,8 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
 }
 
 Command add_sweep(CLI::App& parent) {
-  auto options = std::make_shared<SweepOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "sweep", "Run a batch study: a base scenario over a grid or Monte Carlo draws of any keys, per controller");
-  app->footer(
+  const auto [app, options] = add_subcommand<SweepOptions>(
+      parent, "sweep", "Run a batch study: a base scenario over a grid or Monte Carlo draws of any keys, per controller",
       "\nSPEC names a base scenario, the controllers and the cases (docs/sweep.md). Writes DIR/cases.csv (one row "
       "per case and controller), DIR/rows.json (the same rows for merge), DIR/summary.json (statistics per "
       "controller), DIR/shard.json and the ITAE figure "
@@ -245,12 +243,8 @@ Command add_sweep(CLI::App& parent) {
       "terminal. DIR/manifest.json records what made the outputs (both texts of the spec and base scenario); "
       "--from DIR/manifest.json runs it again, byte for byte.\n");
   CLI::Option* spec = app->add_option("SPEC", options->spec, "Sweep spec (YAML)");
-  app->add_option("--out", options->out, "Output directory, created if missing")
-      ->type_name("DIR")
-      ->capture_default_str();
-  app->add_option("--jobs", options->jobs, "Runs in parallel (the results do not depend on it)")
-      ->check(CLI::Range(1u, 4096u))
-      ->capture_default_str();
+  add_out_option(*app, options->out)->capture_default_str();
+  add_jobs_option(*app, options->jobs, 4096, "Runs in parallel (the results do not depend on it)");
   CLI::Option* shard = app->add_option("--shard", options->shard,
                   "Run only shard K of N: the cases whose index i has i mod N = K (K from 0 to N-1, as "
                   "$SLURM_ARRAY_TASK_ID with --array=0-<N-1>)")
@@ -258,8 +252,7 @@ Command add_sweep(CLI::App& parent) {
       ->check(shard_syntax())
       ->capture_default_str();
   CLI::Option* no_figures =
-      app->add_flag("--no-figures", options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
-  add_figure_timeout_option(*app);
+      add_figure_options(*app, options->no_figures, "Write the figure's gnuplot script but do not run gnuplot");
   add_format_option(*app, options->format);
   add_allow_long_option(*app, options->allow_long);
   add_from_option(*app, options->from, spec, {shard, no_figures, app->get_option("--format")});
