@@ -25,6 +25,7 @@
 #include "trackline/core/spelling.hpp"
 #include "trackline/core/status.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/test_parts_hook.hpp"
 #include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
 

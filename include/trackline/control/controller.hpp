@@ -27,9 +27,7 @@
 #include "trackline/core/validated.hpp"
 
 // A test build (tests/parts) appends test-only parts to the registry line below.
-#ifdef TRACKLINE_TEST_PARTS
-#include TRACKLINE_TEST_PARTS
-#endif
+#include "trackline/core/test_parts_hook.hpp"
 
 namespace trackline {
 
@@ -76,11 +74,7 @@ using ControllerList = PartList<C...>;
 /// baselines (control/los_pid.hpp). Adding a controller:
 /// its header (law, Params with their fields, name, display_name, step_bound), this line, and
 /// how its Params are assembled from the scenario's sections (params_for below).
-// A test build (tests/parts) may append its test-only parts: TRACKLINE_TEST_PARTS names
-// their header, which defines TRACKLINE_TEST_CONTROLLERS as ", TestController".
-#ifndef TRACKLINE_TEST_CONTROLLERS
-#define TRACKLINE_TEST_CONTROLLERS
-#endif
+// A test build may append its test-only parts (core/test_parts_hook.hpp).
 using Controllers = ControllerList<Tlc, NdoTlc, FdoTlc, LosPid, IlosPid TRACKLINE_TEST_CONTROLLERS>;
 
 /// Which registered controller: an index into `Controllers`. Scoped, never an int.

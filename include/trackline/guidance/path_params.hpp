@@ -24,9 +24,7 @@
 #include "trackline/guidance/waypoint_route.hpp"
 
 // A test build (tests/parts) appends test-only parts to the registry line below.
-#ifdef TRACKLINE_TEST_PARTS
-#include TRACKLINE_TEST_PARTS
-#endif
+#include "trackline/core/test_parts_hook.hpp"
 
 namespace trackline {
 
@@ -57,11 +55,7 @@ template <RegisteredPath... P>
 using PathList = PartList<P...>;
 
 // ---- the registry ----------------------------------------------------------------------
-// A test build (tests/parts) may append its test-only parts: TRACKLINE_TEST_PARTS names
-// their header, which defines TRACKLINE_TEST_PATHS as ", TestPath".
-#ifndef TRACKLINE_TEST_PATHS
-#define TRACKLINE_TEST_PATHS
-#endif
+// A test build may append its test-only parts (core/test_parts_hook.hpp).
 /// Every path a scenario can follow. Adding a path: its header and source (the class with
 /// its Params and fields, name, EndClock, farthest_coordinate, sketch), this line, and its
 /// rows in docs/scenario-format.md.

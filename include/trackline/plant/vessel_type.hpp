@@ -26,9 +26,7 @@
 #include "trackline/plant/vessel.hpp"
 
 // A test build (tests/parts) appends test-only parts to the registry line below.
-#ifdef TRACKLINE_TEST_PARTS
-#include TRACKLINE_TEST_PARTS
-#endif
+#include "trackline/core/test_parts_hook.hpp"
 
 namespace trackline {
 
@@ -56,11 +54,7 @@ template <RegisteredVessel... V>
 using VesselList = PartList<V...>;
 
 // ---- the registry ----------------------------------------------------------------------
-// A test build (tests/parts) may append its test-only parts: TRACKLINE_TEST_PARTS names
-// their header, which defines TRACKLINE_TEST_VESSELS as ", TestVessel".
-#ifndef TRACKLINE_TEST_VESSELS
-#define TRACKLINE_TEST_VESSELS
-#endif
+// A test build may append its test-only parts (core/test_parts_hook.hpp).
 /// Every vessel model a scenario can simulate. Adding a vessel: its header and source (the
 /// class with its Params and fields, name, section, step_bound, start_speed, step_cost_ns),
 /// this line, and its rows in docs/scenario-format.md and docs/vessels.md.
