@@ -80,13 +80,23 @@ TrajectoryRecorder::TrajectoryRecorder(std::int64_t steps, std::int64_t record_e
 
 namespace {
 
-/// The one list of trajectory columns: name (with unit) and how to read it from a sample.
+/// A column of a CSV of samples S: its name (with unit) and how to read it from a sample.
+template <class S>
 struct Column {
   const char* name;
-  double (*value)(const Sample&);
+  double (*value)(const S&);
 };
 
-constexpr std::array<Column, 19> columns{{
+/// The names of `list`, in order: what a CSV's header and the tools read.
+template <class S, std::size_t N>
+std::vector<std::string> names_of(const std::array<Column<S>, N>& list) {
+  std::vector<std::string> out;
+  for (const Column<S>& c : list) out.emplace_back(c.name);
+  return out;
+}
+
+/// The one list of trajectory columns.
+constexpr std::array<Column<Sample>, 19> columns{{
     {"t_s", [](const Sample& s) { return s.time; }},
     {"x_m", [](const Sample& s) { return s.vessel.x; }},
     {"y_m", [](const Sample& s) { return s.vessel.y; }},
@@ -111,11 +121,7 @@ constexpr std::array<Column, 19> columns{{
 }  // namespace
 
 const std::vector<std::string>& trajectory_columns() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const Column& c : columns) out.emplace_back(c.name);
-    return out;
-  }();
+  static const std::vector<std::string> names = names_of(columns);
   return names;
 }
 
@@ -170,12 +176,7 @@ void TrajectoryCsvWriter::operator()(const Sample& sample) noexcept {
 namespace {
 
 /// The one list of manoeuvre columns, as `columns` is for the trajectory.
-struct ManoeuvreColumn {
-  const char* name;
-  double (*value)(const ManoeuvreSample&);
-};
-
-constexpr std::array<ManoeuvreColumn, 9> manoeuvre_column_list{{
+constexpr std::array<Column<ManoeuvreSample>, 9> manoeuvre_column_list{{
     {"t_s", [](const ManoeuvreSample& s) { return s.time; }},
     {"x_m", [](const ManoeuvreSample& s) { return s.x; }},
     {"y_m", [](const ManoeuvreSample& s) { return s.y; }},
@@ -190,11 +191,7 @@ constexpr std::array<ManoeuvreColumn, 9> manoeuvre_column_list{{
 }  // namespace
 
 const std::vector<std::string>& manoeuvre_columns() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const ManoeuvreColumn& c : manoeuvre_column_list) out.emplace_back(c.name);
-    return out;
-  }();
+  static const std::vector<std::string> names = names_of(manoeuvre_column_list);
   return names;
 }
 

@@ -120,11 +120,21 @@ std::string inset(const PaperFigure& figure, const Panel& panel, const Box& box,
   return s;
 }
 
-/// The head of every script: title, how to render it again, and the file-name variables
-/// with their defaults (data1.. = `data`, png and svg = `base`/<name>.png, .svg).
-std::string preamble(const std::string& title, const std::string& name, const std::vector<fs::path>& data,
-                     const fs::path& base) {
-  std::string s = comment_line(title);
+/// The head of every script of `figure`: its title, how to render it again, and the file-name
+/// variables with their defaults (data1.. = the data of its curves, or its one `data`; png
+/// and svg = DIR/<name>.png, .svg). DIR made absolute, so that `gnuplot DIR/figure4.gp` works
+/// from any working directory.
+template <class Figure>
+std::string preamble(const Figure& figure, const fs::path& dir) {
+  const fs::path base = fs::absolute(dir).lexically_normal();
+  std::vector<fs::path> data;
+  if constexpr (requires { figure.curves; }) {
+    for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
+  } else {
+    data.push_back(figure.data);
+  }
+  const std::string& name = figure.name;
+  std::string s = comment_line(figure.title);
   s += comment_line("Written by trackline. Render again with: gnuplot " + shell_word((base / (name + ".gp")).string()));
   s += "# Every file name below is a variable; override one with gnuplot -e \"png='other.png'\".\n";
   for (std::size_t i = 0; i < data.size(); ++i) {
@@ -188,12 +198,7 @@ std::string gnuplot_script(const PaperFigure& figure, const fs::path& dir) {
   if (figure.curves.empty() || figure.curves.size() > 4)
     throw std::invalid_argument("gnuplot_script: a figure needs 1 to 4 curves, not " +
                                 std::to_string(figure.curves.size()));
-  // Absolute, so that `gnuplot DIR/figure4.gp` works from any working directory.
-  const fs::path base = fs::absolute(dir).lexically_normal();
-  std::string s;
-  std::vector<fs::path> data;
-  for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
-  s += preamble(figure.title, figure.name, data, base);
+  std::string s = preamble(figure, dir);
   s += "\n# Trajectory columns:";
   const std::vector<std::string>& columns = trajectory_columns();
   for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
@@ -341,10 +346,7 @@ std::size_t route_figure_bytes(const PathParams& path) noexcept {
 
 std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir) {
   check_curve_count("gnuplot_route_script", figure.curves.size());
-  const fs::path base = fs::absolute(dir).lexically_normal();
-  std::vector<fs::path> data;
-  for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
-  std::string s = preamble(figure.title, figure.name, data, base);
+  std::string s = preamble(figure, dir);
 
   // The path's geometry, as the path itself sketches it (guidance/path_sketch.hpp).
   const PathParams& path = figure.path;
@@ -384,10 +386,7 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
 
 std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& dir) {
   check_curve_count("gnuplot_signals_script", figure.curves.size());
-  const fs::path base = fs::absolute(dir).lexically_normal();
-  std::vector<fs::path> data;
-  for (const FigureCurve& curve : figure.curves) data.push_back(curve.data);
-  std::string s = preamble(figure.title, figure.name, data, base);
+  std::string s = preamble(figure, dir);
   s += "\nduration = " + format_number(figure.duration) + "\n";
   s += "stride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
   s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\ndeg = 180.0 / pi\n";
@@ -432,11 +431,16 @@ std::string manoeuvre_column(const char* name) {
   return "$" + std::to_string(column_in(manoeuvre_columns(), name, "manoeuvre"));
 }
 
-/// The head shared by the manoeuvre figures after the preamble: the column map, the stride
-/// and the original heading ψ0 [rad] the heading changes are taken from (shortest round-trip
-/// text, so that the plotted change is the one the indices were computed from).
-std::string manoeuvre_settings(const TrialOrigin& origin, int stride) {
-  std::string s = "\n# Manoeuvre columns:";
+/// The head shared by the manoeuvre figures: the preamble (data1 = the manoeuvre CSV), the
+/// column map, the stride, the original heading ψ0 [rad] the heading changes are taken from
+/// (shortest round-trip text, so that the plotted change is the one the indices were computed
+/// from) and the execute time [s], then the duration [s] of a figure over time.
+template <class Figure>
+std::string manoeuvre_head(const Figure& figure, const fs::path& dir) {
+  const TrialOrigin& origin = figure.origin;
+  const int stride = figure.stride;
+  std::string s = preamble(figure, dir);
+  s += "\n# Manoeuvre columns:";
   const std::vector<std::string>& columns = manoeuvre_columns();
   for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
   s += "\nstride = " + std::to_string(std::max(stride, 1)) + "\n";
@@ -445,15 +449,14 @@ std::string manoeuvre_settings(const TrialOrigin& origin, int stride) {
   s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\ndeg = 180.0 / pi\n";
   s += comparison_styles;
   s += "set style textbox opaque noborder margins 2, 1\n";
+  if constexpr (requires { figure.duration; }) s += "duration = " + format_number(figure.duration) + "\n";
   return s;
 }
 
 }  // namespace
 
 std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, const fs::path& dir) {
-  const fs::path base = fs::absolute(dir).lexically_normal();
-  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
-  s += manoeuvre_settings(figure.origin, figure.stride);
+  std::string s = manoeuvre_head(figure, dir);
 
   const TrialOrigin& o = figure.origin;
   const TurningCircleIndices& m = figure.indices;
@@ -534,10 +537,7 @@ std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, con
 }
 
 std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigure& figure, const fs::path& dir) {
-  const fs::path base = fs::absolute(dir).lexically_normal();
-  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
-  s += manoeuvre_settings(figure.origin, figure.stride);
-  s += "duration = " + format_number(figure.duration) + "\n";
+  std::string s = manoeuvre_head(figure, dir);
   // The instants of 90° and 180° heading change (t [s], ψ − ψ0 [deg]), where the trial got there.
   std::vector<std::array<double, 2>> crossings;
   for (const auto& [time, degrees] : {std::pair{figure.indices.time_to_90, 90.0}, std::pair{figure.indices.time_to_180, 180.0}})
@@ -575,10 +575,7 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
 }
 
 std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& dir) {
-  const fs::path base = fs::absolute(dir).lexically_normal();
-  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
-  s += manoeuvre_settings(figure.origin, figure.stride);
-  s += "duration = " + format_number(figure.duration) + "\n";
+  std::string s = manoeuvre_head(figure, dir);
   s += "reversal = " + format_number(figure.heading_change) + " * deg  # the heading change that reverses the rudder [deg]\n";
   // Each overshoot: an arrow from the reversal line to the peak and the value beside it,
   // above a peak to starboard (ψ increasing), below one to port.
@@ -631,8 +628,7 @@ std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& di
 
 std::string gnuplot_distribution_script(const DistributionFigure& figure, const fs::path& dir) {
   if (figure.boxes.empty()) throw std::invalid_argument("gnuplot_distribution_script: a figure needs a box");
-  const fs::path base = fs::absolute(dir).lexically_normal();
-  std::string s = preamble(figure.title, figure.name, {figure.data}, base);
+  std::string s = preamble(figure, dir);
   // The boxes as an inline table: x, q05, q25, q50, q75, q95, comma-separated with a header
   // like every file under `set datafile` below. A group without values has no row; only its
   // label shows.
