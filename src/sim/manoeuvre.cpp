@@ -129,15 +129,12 @@ TurningCircleIndices turning_circle_indices(const std::vector<ManoeuvreSample>& 
       missing;
   const std::size_t k0 = execute_index(samples, execute_time);
   if (samples.size() < 2 || k0 + 1 >= samples.size()) return out;
-  const ManoeuvreSample& e = samples[k0];
-  const TrialOrigin origin = trial_origin(samples, execute_time);
-  const double original_heading = origin.original_heading;
-  // The side it turns to: the sign of the rudder commanded after the execute.
-  const double side = origin.side;
-  const double c = std::cos(original_heading), s = std::sin(original_heading);
-  const auto along = [&](const ManoeuvreSample& p) { return (p.x - e.x) * c + (p.y - e.y) * s; };
-  const auto across = [&](const ManoeuvreSample& p) { return side * ((p.y - e.y) * c - (p.x - e.x) * s); };
-  const auto change = [&](const ManoeuvreSample& p) { return side * (p.heading - original_heading); };
+  // The execute sample's time and position, the original heading and the side it turns to.
+  const TrialOrigin o = trial_origin(samples, execute_time);
+  const double c = std::cos(o.original_heading), s = std::sin(o.original_heading);
+  const auto along = [&](const ManoeuvreSample& p) { return (p.x - o.x) * c + (p.y - o.y) * s; };
+  const auto across = [&](const ManoeuvreSample& p) { return o.side * ((p.y - o.y) * c - (p.x - o.x) * s); };
+  const auto change = [&](const ManoeuvreSample& p) { return o.side * (p.heading - o.original_heading); };
   const double quarter = 0.5 * std::numbers::pi;
   for (std::size_t k = k0 + 1; k < samples.size(); ++k) {
     const ManoeuvreSample& a = samples[k - 1];
@@ -147,7 +144,7 @@ TurningCircleIndices turning_circle_indices(const std::vector<ManoeuvreSample>& 
     for (const double target : {quarter, 2.0 * quarter}) {
       if (change(a) < target && change(b) >= target) {
         const double f = (target - change(a)) / (change(b) - change(a));
-        const double time = lerp(a, b, f, [](const ManoeuvreSample& p) { return p.time; }) - e.time;
+        const double time = lerp(a, b, f, [](const ManoeuvreSample& p) { return p.time; }) - o.time;
         if (target == quarter) {
           out.advance = along(a) + f * (along(b) - along(a));
           out.transfer = across(a) + f * (across(b) - across(a));
@@ -172,11 +169,8 @@ ZigzagIndices zigzag_indices(const std::vector<ManoeuvreSample>& samples, double
   ZigzagIndices out{missing, missing, missing, missing, missing, missing, missing};
   const std::size_t k0 = execute_index(samples, execute_time);
   if (samples.size() < 3 || k0 + 2 >= samples.size()) return out;
-  const ManoeuvreSample& e = samples[k0];
-  const TrialOrigin origin = trial_origin(samples, execute_time);
-  const double side = origin.side;
-  const double original_heading = origin.original_heading;
-  const auto change = [&](std::size_t k) { return side * (samples[k].heading - original_heading); };
+  const TrialOrigin o = trial_origin(samples, execute_time);
+  const auto change = [&](std::size_t k) { return o.side * (samples[k].heading - o.original_heading); };
   const double h = samples[1].time - samples[0].time;
   // The instants the heading change crosses +psi_s (rising) and -psi_s (falling), in turn.
   const auto crossing = [&](std::size_t from, double target, bool rising, std::size_t& at) {
@@ -184,7 +178,7 @@ ZigzagIndices zigzag_indices(const std::vector<ManoeuvreSample>& samples, double
       const double a = change(k - 1), b = change(k);
       if (rising ? (a < target && b >= target) : (a > target && b <= target)) {
         at = k;
-        return samples[k - 1].time + (target - a) / (b - a) * h - e.time;
+        return samples[k - 1].time + (target - a) / (b - a) * h - o.time;
       }
     }
     at = samples.size();
@@ -205,7 +199,7 @@ ZigzagIndices zigzag_indices(const std::vector<ManoeuvreSample>& samples, double
     if (best == 0 || best + 1 >= samples.size() || best + 1 >= to) return {missing, missing};  // still rising at the end
     const Peak p = parabola_peak(sign * change(best - 1), sign * change(best), sign * change(best + 1),
                                  samples[best].time, h);
-    return {p.value, p.time - e.time};
+    return {p.value, p.time - o.time};
   };
   const Peak first_peak = extreme(first, second, 1.0);
   const Peak second_peak = extreme(second, third, -1.0);
