@@ -136,7 +136,7 @@ class FdoTlc {
 
   /// eta_hat = theta^T vartheta, nu = Xi / beta (M18-M19, paper eq. 48, 53).
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
+    return evaluate(m, law_.shared_terms(m), s);
   }
   /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
   [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {

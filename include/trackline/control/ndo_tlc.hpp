@@ -50,10 +50,7 @@ class NdoTlc {
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = true;
   using State = std::array<double, 3>;
-  struct Evaluation {
-    ControlOutput output;
-    TlcTerms terms;
-  };
+  using Evaluation = TlcEvaluation;
 
   /// @throws ParameterError if `params` is invalid.
   explicit NdoTlc(const NdoTlcParams& params) : NdoTlc(Validated<NdoTlcParams>(params)) {}
@@ -70,7 +67,7 @@ class NdoTlc {
     return {sold[0], sold[1], -observer_function(m.yaw_rate)};
   }
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
+    return evaluate(m, law_.shared_terms(m), s);
   }
   /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
   [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {

@@ -130,6 +130,12 @@ struct TlcTerms {
   double sold_acceleration;    ///< s2' [rad/s^2] (M9)
 };
 
+/// What a stage of Tlc or NdoTlc evaluates: the command and the TLC terms it was made of.
+struct TlcEvaluation {
+  ControlOutput output;
+  TlcTerms terms;
+};
+
 /// The TLC law without state: evaluated on a measurement and a SOLD state (s1, s2).
 class TlcLaw {
  public:
@@ -141,7 +147,11 @@ class TlcLaw {
 
   /// Evaluates model.md M5-M14 (paper eq. 27-34) at measurement `m` and SOLD state.
   [[nodiscard]] TlcTerms evaluate(const Measurement& m, double s1, double s2) const noexcept {
-    return evaluate(m, SharedTerms::of(m, redefinition_.gain), s1, s2);
+    return evaluate(m, shared_terms(m), s1, s2);
+  }
+  /// The closed loop's shared terms of `m` as this law takes them (the atan of k y).
+  [[nodiscard]] SharedTerms shared_terms(const Measurement& m) const noexcept {
+    return SharedTerms::of(m, redefinition_.gain);
   }
 
   /// The same with sin(m.heading) and an atan supplied by the closed loop, which has them
@@ -249,10 +259,7 @@ class Tlc {
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = false;
   using State = std::array<double, 2>;
-  struct Evaluation {
-    ControlOutput output;
-    TlcTerms terms;
-  };
+  using Evaluation = TlcEvaluation;
 
   /// @throws ParameterError if `params` is invalid.
   explicit Tlc(const TlcParams& params) : law_(params) {}
@@ -266,7 +273,7 @@ class Tlc {
   // Continuous-time interface: the simulator integrates State with the plant (RK4 stages).
   [[nodiscard]] State initial_state(const Measurement& m) const noexcept { return law_.initial_sold(m); }
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
-    return evaluate(m, SharedTerms::of(m, law_.redefinition().gain), s);
+    return evaluate(m, law_.shared_terms(m), s);
   }
   /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
   [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
