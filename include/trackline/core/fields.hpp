@@ -80,19 +80,11 @@ struct Range {
   [[nodiscard]] static constexpr Range finite() noexcept { return {}; }
   /// > 0.
   [[nodiscard]] static constexpr Range positive(std::string_view reason_if_negative = {}) noexcept {
-    Range r;
-    r.has_lower = true;
-    r.lower = {0.0, false};
-    r.reason_if_negative = reason_if_negative;
-    return r;
+    return above(0.0).because_negative(reason_if_negative);
   }
   /// >= 0.
   [[nodiscard]] static constexpr Range nonnegative(std::string_view reason_if_negative = {}) noexcept {
-    Range r;
-    r.has_lower = true;
-    r.lower = {0.0, true};
-    r.reason_if_negative = reason_if_negative;
-    return r;
+    return at_least(0.0).because_negative(reason_if_negative);
   }
   /// >= `value`.
   [[nodiscard]] static constexpr Range at_least(double value, std::string_view symbol = {}) noexcept {
@@ -137,6 +129,12 @@ struct Range {
   [[nodiscard]] constexpr Range or_zero() const noexcept {
     Range r = *this;
     r.zero_allowed = true;
+    return r;
+  }
+  /// This range, with the reason a value below zero is refused.
+  [[nodiscard]] constexpr Range because_negative(std::string_view reason) const noexcept {
+    Range r = *this;
+    r.reason_if_negative = reason;
     return r;
   }
   /// This range, with the reason a value below the lower bound is refused.
