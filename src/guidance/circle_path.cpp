@@ -19,12 +19,11 @@ void CirclePathParams::validate(const char* where) const {
     throw_parameter_error(std::string(where) + ".radius", radius, "must be large enough that the curvature 1/R is finite");
 }
 
-CirclePath::CirclePath(const CirclePathParams& params)
-    : params_((params.validate("path"), params)),
-      d_(params.direction == CircleDirection::ccw ? 1.0 : -1.0),
-      curvature_(d_ / params.radius) {}
+CirclePath::CirclePath(const Validated<CirclePathParams>& params) noexcept
+    : params_(*params), d_(params->direction == CircleDirection::ccw ? 1.0 : -1.0), curvature_(d_ / params->radius) {}
 
-void CirclePath::validate_start(const CirclePathParams& params, double start_x, double start_y, const char* key) {
+void CirclePath::validate_start(const Validated<CirclePathParams>& params, double start_x, double start_y,
+                                const char* key) {
   if (CirclePath(params).too_close_to_centre(start_x, start_y))
     throw ParameterError(key, "the start (" + format_number(start_x) + ", " + format_number(start_y) +
                                   ") is within 1 % of path.radius of the circle's centre, where the path frame is "

@@ -10,9 +10,13 @@ void PathParams::validate(const char* where) const {
   visit_type([&]<class P>(std::type_identity<P>) { of<P>().validate(where); });
 }
 
-AnyPath make_path(const PathParams& path) {
-  path.validate("path");
-  return path.visit_type([&]<class P>(std::type_identity<P>) { return AnyPath(std::in_place_type<P>, path.of<P>()); });
+AnyPath make_path(const PathParams& path) { return make_path(Validated<PathParams>(path, "path")); }
+
+AnyPath make_path(const Validated<PathParams>& path) {
+  // PathParams::validate checked the Params of `type` whole (the others' ranges only).
+  return path->visit_type([&]<class P>(std::type_identity<P>) {
+    return AnyPath(std::in_place_type<P>, part_of(path, path->of<P>()));
+  });
 }
 
 }  // namespace trackline

@@ -111,8 +111,7 @@ void WaypointRoutePath::validate(const char* where) const {
   }
 }
 
-WaypointRoute::WaypointRoute(const WaypointRoutePath& path) : path_(path) {
-  path_.validate("path");
+WaypointRoute::WaypointRoute(const Validated<WaypointRoutePath>& path) : path_(*path) {
   const std::vector<Point>& p = path_.points;
   const std::size_t n = p.size();
   const bool fillets = path_.turn_radius > 0.0;

@@ -163,10 +163,6 @@ Container::Container(const ContainerParams& params, Unchecked) noexcept
   steady_speed_ = std::fabs(surge_force(low)) <= std::fabs(surge_force(high)) ? low : high;
 }
 
-Container::Container(const ContainerParams& params) : Container((params.validate("vessel.container"), params), Unchecked{}) {
-  if (!std::isfinite(steady_speed_))
-    throw_parameter_error("vessel.container.shaft_speed", params.shaft_speed, "gives no straight-running speed");
-}
 
 Container::Loads Container::loads(const State& s, double inverse_speed) const noexcept {
   const double u = s.u * inverse_speed, v = s.v * inverse_speed;

@@ -14,8 +14,7 @@ void DisturbanceParams::validate(const char* where) const {
   for (std::size_t i = 0; i < sine.size(); ++i) check_fields(sine[i], prefix + ".sine[" + std::to_string(i) + ']');
 }
 
-Disturbance::Disturbance(DisturbanceParams params, double step) : params_(std::move(params)), step_(step) {
-  params_.validate();
+Disturbance::Disturbance(const Validated<DisturbanceParams>& params, double step) : params_(*params), step_(step) {
   rotations_.reserve(params_.sine.size());
   for (const SineComponent& sine : params_.sine) {
     const double half = 0.5 * sine.frequency * step;

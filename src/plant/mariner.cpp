@@ -67,8 +67,7 @@ void MarinerParams::validate(const char* where) const {
   servo.validate(where);       // its keys are this section's
 }
 
-Mariner::Mariner(const MarinerParams& params)
-    : params_((params.validate("vessel.mariner"), params)), servo_(params.servo) {
+Mariner::Mariner(const Validated<MarinerParams>& params) noexcept : params_(*params), servo_(params->servo) {
   const RateCoefficients c = rate_coefficients();
   surge_rate_ = c.surge;
   sway_rate_ = c.sway;

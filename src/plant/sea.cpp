@@ -203,12 +203,12 @@ void SensorNoiseParams::validate(const char* where) const { check_fields(*this, 
 
 // ---- SeaProcess ----------------------------------------------------------------------------
 
-SeaProcess::SeaProcess(const CurrentParams& current, const WaveParams& waves, const SensorNoiseParams& sensors,
-                       double step)
-    : current_(current), wave_params_(waves), step_(step), half_step_(0.5 * step) {
-  current.validate();
-  waves.validate();
-  sensors.validate();
+SeaProcess::SeaProcess(const Validated<CurrentParams>& checked_current, const Validated<WaveParams>& checked_waves,
+                       const Validated<SensorNoiseParams>& checked_sensors, double step)
+    : current_(*checked_current), wave_params_(*checked_waves), step_(step), half_step_(0.5 * step) {
+  const CurrentParams& current = *checked_current;
+  const WaveParams& waves = *checked_waves;
+  const SensorNoiseParams& sensors = *checked_sensors;
   require_positive(step, "SeaProcess.step");
   current_on_ = current.speed > 0.0 || current.speed_sigma > 0.0;
   waves_on_ = waves.active() && (waves.yaw_gain != 0.0 || waves.heading_gain != 0.0);

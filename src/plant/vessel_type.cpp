@@ -30,10 +30,12 @@ std::optional<NomotoParams> VesselParams::design_model() const noexcept {
   });
 }
 
-AnyVessel make_vessel(const VesselParams& vessel) {
-  vessel.validate("vessel");
-  return vessel.visit_type(
-      [&]<class V>(std::type_identity<V>) { return AnyVessel(std::in_place_type<V>, vessel.of<V>()); });
+AnyVessel make_vessel(const VesselParams& vessel) { return make_vessel(Validated<VesselParams>(vessel, "vessel")); }
+
+AnyVessel make_vessel(const Validated<VesselParams>& vessel) {
+  // VesselParams::validate checked every model's Params, so the chosen one's too.
+  return vessel->visit_type(
+      [&]<class V>(std::type_identity<V>) { return AnyVessel(std::in_place_type<V>, make_vessel_of<V>(vessel)); });
 }
 
 }  // namespace trackline

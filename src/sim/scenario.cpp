@@ -90,10 +90,11 @@ void Scenario::validate(ScenarioUse use) const {
   disturbance.validate("disturbance");
   environment.validate("environment");
   sensors.validate("sensors");
-  path.validate("path");
+  const Validated<PathParams> checked_path(path, "path");
   path.visit_type([&]<class P>(std::type_identity<P>) {
-    if constexpr (requires { P::validate_start(path.of<P>(), initial.x, initial.y, "initial.x"); })
-      P::validate_start(path.of<P>(), initial.x, initial.y, "initial.x");
+    // The path's rule on the start, on its parameters checked just above.
+    if constexpr (requires { P::validate_start(part_of(checked_path, path.of<P>()), initial.x, initial.y, "initial.x"); })
+      P::validate_start(part_of(checked_path, path.of<P>()), initial.x, initial.y, "initial.x");
   });
   rudder.validate("rudder");
   // Each controller rule once. Every section's own keys as given, the design model among

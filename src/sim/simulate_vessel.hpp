@@ -22,18 +22,19 @@ RunResult simulate_vessel(const Validated<Scenario>& checked, SampleSink record,
   const Scenario& scenario = *checked;
   if constexpr (I < Vessels::size) {
     using V = Vessels::At<I>;
-    const V vessel(scenario.vessel.of<V>());
-    // Scenario::validate checked the resolved controller: built unchecked.
+    // Scenario::validate checked every part: each is built from the Validated unchecked (the
+    // vessel and path by their Validated constructors, through the registries).
+    const V vessel = make_vessel_of<V>(part_of(checked, scenario.vessel));
     const Controller controller = make_controller(part_of(checked, scenario.resolved_controller()));
     const typename V::State start = initial_state_of(vessel, scenario.initial);
     return std::visit(
         [&](auto path) {
-          const auto plant = make_plant(scenario, vessel, std::move(path));
+          const auto plant = make_plant(checked, vessel, std::move(path));
           return std::visit(
               [&](const auto& c) { return simulate(plant, c, start, scenario.simulation, record, record_every); },
               controller);
         },
-        make_path(scenario.path));
+        make_path(part_of(checked, scenario.path)));
   } else {
     // A unit past the registry's end (the unit count runs ahead of it): never called.
     (void)scenario, (void)record, (void)record_every;

@@ -124,12 +124,25 @@ TEST(AddedParts, CostAsTheirPartsDeclare) {
 // once each, whatever controller.type is, and nothing else in a run checks the sections
 // (make_controller builds from the Validated unchecked). So `scenario_rules` is also the
 // number of times controller.fdo.epsilon is checked, for an FDO-TLC scenario too.
+// TestPartChecks counts the checks of the test vessel's and the test path's Params: once per
+// Scenario::validate (VesselParams::validate checks every model's, PathParams::validate the
+// chosen path's), and the run builds both from the Validated unchecked (make_vessel_of,
+// make_path), as it builds the disturbance, the sea and the ships.
 
 using Checks = trackline::TestSteeringChecks;
+using PartChecks = trackline::TestPartChecks;
 
 void reset_checks() {
   Checks::scenario_rules = 0;
   Checks::whole = 0;
+  PartChecks::boat = 0;
+  PartChecks::east_line = 0;
+}
+
+/// Expects `n` checks of the test vessel's and the test path's Params since reset_checks().
+void expect_part_checks(long n, const std::string& when) {
+  EXPECT_EQ(PartChecks::boat, n) << "the test vessel's Params, " << when;
+  EXPECT_EQ(PartChecks::east_line, n) << "the test path's Params, " << when;
 }
 
 /// `text` written to a file of its own, for the reader that every command uses.
@@ -140,8 +153,10 @@ std::filesystem::path scenario_file(const std::string& name, const std::string& 
 }
 
 // An FDO-TLC scenario on the Nomoto vessel with the design model taken from the vessel: the
-// case where Scenario::validate checked the controller twice (as given, then resolved).
+// case where Scenario::validate checked the controller twice (as given, then resolved). On the
+// test path, so that its checks are counted too.
 constexpr const char* kFdoTlcScenario = R"(name: fdo-tlc, model from the vessel
+path: {type: east-line, north_offset: 40}
 controller: {type: fdo-tlc, fdo: {epsilon: 0.01}}
 simulation: {duration: 5, step: 0.01}
 )";
@@ -151,12 +166,14 @@ TEST(ValidatedOnce, ALoadedScenarioRunsWithoutAnotherCheck) {
     reset_checks();
     const auto loaded = trackline::io::load_scenario(scenario_file("once.yaml", text));
     EXPECT_EQ(Checks::scenario_rules, 1) << "the reader: " << text;
+    expect_part_checks(1, "the reader");
     const trackline::RunResult result = trackline::simulate(loaded.validated());
     EXPECT_GT(result.steps, 0);
     const trackline::io::RecordedRun recorded = trackline::io::simulate_recorded(loaded.validated());
     EXPECT_FALSE(recorded.samples.empty());
     EXPECT_EQ(Checks::scenario_rules, 1) << "the reader, then two runs: " << text;
     EXPECT_EQ(Checks::whole, 0) << "the test steering's Params checked apart from the scenario";
+    expect_part_checks(1, std::string("the reader, then two runs: ") + text);
   }
 }
 
@@ -169,6 +186,7 @@ TEST(ValidatedOnce, TheDesignModelFromTheVesselIsNoSecondCheck) {
   (void)trackline::simulate(loaded.validated());
   EXPECT_EQ(Checks::scenario_rules, 1);
   EXPECT_EQ(Checks::whole, 0);
+  EXPECT_EQ(PartChecks::boat, 1) << "every vessel model's Params are checked, whatever vessel.type";
 }
 
 TEST(ValidatedOnce, AScenarioBuiltByHandIsCheckedOnceBySimulate) {
@@ -178,6 +196,7 @@ TEST(ValidatedOnce, AScenarioBuiltByHandIsCheckedOnceBySimulate) {
   (void)trackline::simulate(s);
   EXPECT_EQ(Checks::scenario_rules, 1);
   EXPECT_EQ(Checks::whole, 0);
+  expect_part_checks(1, "simulate(const Scenario&)");
 }
 
 TEST(ValidatedOnce, ACompareChecksEachOtherControllersScenarioOnce) {
@@ -189,9 +208,11 @@ TEST(ValidatedOnce, ACompareChecksEachOtherControllersScenarioOnce) {
   std::vector<trackline::io::ComparedRun> runs = trackline::io::plan_comparison(loaded.validated(), types);
   // The base's own type is the loaded scenario; the other two are new scenarios, checked once.
   EXPECT_EQ(Checks::scenario_rules, 2);
+  expect_part_checks(2, "the plan");
   trackline::io::run_comparison(runs, {2, true, {}, {}});
   EXPECT_EQ(Checks::scenario_rules, 2) << "the runs checked again";
   EXPECT_EQ(Checks::whole, 0);
+  expect_part_checks(2, "the plan, then the runs");
   for (const auto& run : runs) EXPECT_FALSE(run.samples.empty());
 }
 
@@ -201,12 +222,14 @@ TEST(ValidatedOnce, ASweepChecksEachCaseOnce) {
       "base: fdo.yaml\ncontrollers: [fdo-tlc, test-steering]\ngrid: {controller.fdo.epsilon: [0.01, 0.02, 0.05]}\n",
       "spec.yaml", testing::TempDir(), std::string_view(kFdoTlcScenario));
   EXPECT_EQ(Checks::scenario_rules, 1) << "the base scenario";
+  expect_part_checks(1, "the base scenario");
   reset_checks();
   const std::vector<trackline::io::CaseRow> rows = trackline::io::run_sweep(spec, trackline::io::Shard{}, 2);
   ASSERT_EQ(rows.size(), 6u);
   for (const auto& row : rows) EXPECT_NE(row.status, trackline::io::CaseStatus::invalid) << row.reason;
   EXPECT_EQ(Checks::scenario_rules, 6) << "one check per case and controller";
   EXPECT_EQ(Checks::whole, 0);
+  expect_part_checks(6, "one check per case and controller");
 }
 
 }  // namespace

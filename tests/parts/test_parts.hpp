@@ -28,6 +28,18 @@
 
 namespace trackline {
 
+/// How often the test vessel's and the test path's Params were checked, to count the checks
+/// a scenario gets from reading to run (tests/parts/test_added_parts.cpp, "ValidatedOnce").
+/// Test code only. Atomic: a comparison or sweep checks on threads.
+struct TestPartChecks {
+  /// Calls of TestBoatParams::validate: VesselParams::validate checks every model's Params,
+  /// whatever vessel.type is; a TestBoat built from a Validated checks nothing.
+  inline static std::atomic<long> boat{0};
+  /// Calls of EastLineParams::validate: PathParams::validate checks the Params of path.type
+  /// whole; an EastLine built from a Validated checks nothing.
+  inline static std::atomic<long> east_line{0};
+};
+
 // ---- a vessel: a linear first-order yaw model at constant speed ---------------------------
 
 /// Parameters of psi'' = (K delta - r)/T + eta at speed U (a linear Nomoto model by other
@@ -50,7 +62,10 @@ struct TestBoatParams {
   };
 }
 
-inline void TestBoatParams::validate(const char* where) const { check_fields(*this, where); }
+inline void TestBoatParams::validate(const char* where) const {
+  ++TestPartChecks::boat;
+  check_fields(*this, where);
+}
 
 class TestBoat {
  public:
@@ -60,7 +75,9 @@ class TestBoat {
   static constexpr FieldDoc section{.key = "test_boat", .doc = "a test-only vessel", .source = "tests/parts"};
   static constexpr double step_cost_ns = 300.0;
 
-  explicit TestBoat(const TestBoatParams& params) : params_((params.validate("vessel.test_boat"), params)) {}
+  explicit TestBoat(const TestBoatParams& params) : TestBoat(Validated<TestBoatParams>(params, "vessel.test_boat")) {}
+  /// From parameters already checked (a validated scenario's, the registry's make_vessel_of).
+  explicit TestBoat(const Validated<TestBoatParams>& params) noexcept : params_(*params) {}
 
   [[nodiscard]] static StepBound step_bound(const TestBoatParams& params) noexcept {
     return real_pole_bound(1.0 / params.time_constant, "the test boat's yaw pole 1/T");
@@ -98,7 +115,10 @@ struct EastLineParams {
       {.key = "north_offset", .unit = "m", .range = Range::finite(), .doc = "the line's north position", .source = "test"})};
 }
 
-inline void EastLineParams::validate(const char* where) const { check_fields(*this, where); }
+inline void EastLineParams::validate(const char* where) const {
+  ++TestPartChecks::east_line;
+  check_fields(*this, where);
+}
 
 class EastLine {
  public:
@@ -106,7 +126,9 @@ class EastLine {
   static constexpr std::string_view name = "east-line";
   using EndClock = NeverEnds<EastLine>;
 
-  explicit EastLine(const EastLineParams& params) : params_((params.validate("path"), params)) {}
+  explicit EastLine(const EastLineParams& params) : EastLine(Validated<EastLineParams>(params, "path")) {}
+  /// From parameters already checked (a validated scenario's, the registry's make_path).
+  explicit EastLine(const Validated<EastLineParams>& params) noexcept : params_(*params) {}
 
   /// Tangent pi/2 (east): y_e = -(x - x0) sin chi + (y - y0) cos chi = x0 - x.
   [[nodiscard]] PathFrame frame(const Pose& pose) const noexcept {

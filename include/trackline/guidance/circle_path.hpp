@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/core/spelling.hpp"
 #include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
@@ -93,7 +94,9 @@ class CirclePath {
   class EndClock;
 
   /// Throws `ParameterError` naming "path".field unless `params` is valid.
-  explicit CirclePath(const CirclePathParams& params);
+  explicit CirclePath(const CirclePathParams& params) : CirclePath(Validated<CirclePathParams>(params, "path")) {}
+  /// From parameters already checked (a validated scenario's `path`): no check.
+  explicit CirclePath(const Validated<CirclePathParams>& params) noexcept;
 
   /// The path frame of `pose` (see the class comment). noexcept, allocation-free.
   [[nodiscard]] PathFrame frame(const Pose& pose) const noexcept {
@@ -110,9 +113,9 @@ class CirclePath {
     return dx * dx + dy * dy < limit * limit;
   }
 
-  /// Refuses a start `start_x`, `start_y` [m] too_close_to_centre (Scenario::validate):
-  /// throws ParameterError naming `key`.
-  static void validate_start(const CirclePathParams& params, double start_x, double start_y, const char* key);
+  /// Refuses a start `start_x`, `start_y` [m] too_close_to_centre of the circle of `params`,
+  /// checked before (Scenario::validate): throws ParameterError naming `key`.
+  static void validate_start(const Validated<CirclePathParams>& params, double start_x, double start_y, const char* key);
   /// The centre's coordinates, each widened by the radius.
   [[nodiscard]] static FarthestCoordinate farthest_coordinate(const CirclePathParams& params);
   /// The circle, with its radius and direction in the legend.

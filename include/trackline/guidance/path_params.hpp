@@ -17,6 +17,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/core/part_section.hpp"
 #include "trackline/core/registry.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/guidance/circle_path.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
@@ -34,15 +35,19 @@ namespace trackline {
 /// - `P::EndClock`: its route end (M39), guidance/path.hpp (NeverEnds for a path without one);
 /// - `P::farthest_coordinate(params)`: for the position-resolution rule (Scenario::validate);
 /// - `P::sketch(params, tracks)` and `P::sketch_points(params)`: what a route figure draws;
-/// and optionally `P::validate_start(params, x, y, key)`, a rule on the start (the circle's centre).
+/// - `P(Validated<P::Params>)`: built from parameters checked once (a validated scenario's
+///   run), checking nothing; `P(params)` checks them (hand-built use);
+/// and optionally `P::validate_start(Validated<P::Params>, x, y, key)`, a rule on the start
+/// (the circle's centre).
 template <class P>
 concept RegisteredPath =
     Path<P> && Described<typename P::Params> &&
-    requires(const typename P::Params params, const char* where, const TrackReach tracks, typename P::EndClock clock,
-             const P path, const Pose pose, const PathFrame frame) {
+    requires(const typename P::Params params, const Validated<typename P::Params> checked, const char* where,
+             const TrackReach tracks, typename P::EndClock clock, const P path, const Pose pose, const PathFrame frame) {
       { P::name } -> std::convertible_to<std::string_view>;
       params.validate(where);
       P(params);
+      P(checked);
       { P::farthest_coordinate(params) } -> std::same_as<FarthestCoordinate>;
       { P::sketch(params, tracks) } -> std::same_as<PathSketch>;
       { P::sketch_points(params) } noexcept -> std::same_as<std::size_t>;
@@ -94,5 +99,7 @@ struct PathParams : PartSection<PathParams, Paths> {
 
 /// The path of `path.type` (validates). @throws ParameterError if `path` is invalid.
 [[nodiscard]] AnyPath make_path(const PathParams& path);
+/// The path of `path.type`, built unchecked (P(Validated<P::Params>)).
+[[nodiscard]] AnyPath make_path(const Validated<PathParams>& path);
 
 }  // namespace trackline

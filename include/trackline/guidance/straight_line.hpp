@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
@@ -60,8 +61,11 @@ class StraightLine {
   /// A line never ends (M39).
   using EndClock = NeverEnds<StraightLine>;
 
+  /// Any finite values make a line; the scenario checks them (StraightLinePath::validate).
   explicit StraightLine(const StraightLinePath& path) noexcept
       : path_(path), cos_course_(std::cos(path.course)), sin_course_(std::sin(path.course)) {}
+  /// From parameters already checked (a validated scenario's `path`), as the registry builds it.
+  explicit StraightLine(const Validated<StraightLinePath>& path) noexcept : StraightLine(*path) {}
 
   /// The path frame of `pose` (model.md M0): cross-track error
   /// y_e = -(x - x0) sin chi + (y - y0) cos chi [m] (positive to starboard), along-track

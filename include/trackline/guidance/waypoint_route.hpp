@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
@@ -131,7 +132,9 @@ class WaypointRoute {
   class EndClock;
 
   /// Throws `ParameterError` naming "path".field unless `path` is valid.
-  explicit WaypointRoute(const WaypointRoutePath& path);
+  explicit WaypointRoute(const WaypointRoutePath& path) : WaypointRoute(Validated<WaypointRoutePath>(path, "path")) {}
+  /// From parameters already checked (a validated scenario's `path`): no check.
+  explicit WaypointRoute(const Validated<WaypointRoutePath>& path);
 
   /// The path frame of `pose` relative to the active segment (see the class comment). Always
   /// inlined: it runs in every RK4 stage, and a call returns the frame through memory.

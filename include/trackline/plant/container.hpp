@@ -24,6 +24,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
 #include "trackline/plant/rudder_servo.hpp"
@@ -135,9 +136,12 @@ class Container {
   static constexpr double length = 175.0;           ///< L [m]
   static constexpr double max_shaft_speed = container_max_shaft_speed;  ///< shaft limit [rpm] (MSS container.m)
 
-  /// @throws ParameterError if `params` breaks ContainerParams::validate, or (never for
-  /// valid params) if no straight-running speed is found.
-  explicit Container(const ContainerParams& params);
+  /// @throws ParameterError if `params` breaks ContainerParams::validate (which refuses a
+  /// shaft speed without a straight-running speed).
+  explicit Container(const ContainerParams& params)
+      : Container(Validated<ContainerParams>(params, "vessel.container")) {}
+  /// From parameters already checked (a validated scenario's `vessel.container`): no check.
+  explicit Container(const Validated<ContainerParams>& params) noexcept : Container(*params, Unchecked{}) {}
 
   /// The pose: heading, yaw rate, and the velocity over ground R(psi) (u, v cos phi) + V_c
   /// (M52c; the sway is seen through the roll). Course chi = psi + atan2(v cos phi, u) in

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/validated.hpp"
 
 namespace trackline {
 
@@ -68,7 +70,10 @@ class Disturbance {
   /// @throws ParameterError on a non-finite value or a negative frequency.
   /// `step` [s] > 0 prepares `over_step` for RK4 steps of that length; 0 prepares it for none
   /// (eta(t) alone: such a disturbance is no run's environment, see Environment).
-  explicit Disturbance(DisturbanceParams params, double step = 0.0);
+  explicit Disturbance(DisturbanceParams params, double step = 0.0)
+      : Disturbance(Validated<DisturbanceParams>(std::move(params)), step) {}
+  /// The same from parameters already checked (a validated scenario's `disturbance`): no check.
+  explicit Disturbance(const Validated<DisturbanceParams>& params, double step = 0.0);
 
   /// eta at the three distinct times of an RK4 step [rad/s^2].
   struct StepValues {

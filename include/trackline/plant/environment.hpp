@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/plant/disturbance.hpp"
 #include "trackline/plant/sea.hpp"
 #include "trackline/plant/vessel.hpp"
@@ -56,6 +57,13 @@ class Environment {
   Environment(const DisturbanceParams& disturbance, const EnvironmentParams& environment, const SensorParams& sensors,
               double step)
       : Environment(Disturbance(disturbance, step), SeaProcess(environment.current, environment.waves, sensors.noise, step)) {}
+  /// The same from sections already checked (a validated scenario's): only `step` is checked.
+  /// @throws ParameterError unless `step` is finite and > 0.
+  Environment(const Validated<DisturbanceParams>& disturbance, const Validated<EnvironmentParams>& environment,
+              const Validated<SensorParams>& sensors, double step)
+      : Environment(Disturbance(disturbance, step),
+                    SeaProcess(part_of(environment, environment->current), part_of(environment, environment->waves),
+                               part_of(sensors, sensors->noise), step)) {}
   /// The environment whose only action is the yaw disturbance `yaw` (paper eq. 4), in a calm
   /// sea, for the step `yaw` was prepared for.
   /// @throws ParameterError unless yaw.step() is finite and > 0 (the calm sea's step).

@@ -23,6 +23,7 @@
 #include "trackline/core/fields.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
 #include "trackline/plant/rudder_servo.hpp"
@@ -110,7 +111,9 @@ class Mariner {
   static constexpr double length = 160.93;  ///< L [m], length between perpendiculars
 
   /// @throws ParameterError if `params` breaks MarinerParams::validate.
-  explicit Mariner(const MarinerParams& params);
+  explicit Mariner(const MarinerParams& params) : Mariner(Validated<MarinerParams>(params, "vessel.mariner")) {}
+  /// From parameters already checked (a validated scenario's `vessel.mariner`): no check.
+  explicit Mariner(const Validated<MarinerParams>& params) noexcept;
 
   /// The pose: heading, yaw rate, and the velocity over ground = R(psi) (u, v) + V_c (M51c).
   /// The course includes the drift angle (chi = psi + atan2(v, u) in still water).

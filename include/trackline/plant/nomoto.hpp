@@ -16,6 +16,7 @@
 #include "trackline/core/finite.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/vessel.hpp"
 
@@ -86,7 +87,9 @@ class Nomoto {
   using State = VesselState;
 
   /// @throws ParameterError if `params` breaks NomotoParams::validate.
-  explicit Nomoto(const NomotoParams& params);
+  explicit Nomoto(const NomotoParams& params) : Nomoto(Validated<NomotoParams>(params, "vessel")) {}
+  /// From parameters already checked (a validated scenario's `vessel`): no check.
+  explicit Nomoto(const Validated<NomotoParams>& params) noexcept;
 
   /// The pose: the hull moves through the water at U_n along its heading (no drift, paper
   /// eq. 2), and the current adds to that over ground (model.md M43; docs/vessels.md M51c). Without current the

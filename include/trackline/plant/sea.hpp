@@ -25,6 +25,7 @@
 
 #include "trackline/core/fields.hpp"
 #include "trackline/core/random.hpp"
+#include "trackline/core/validated.hpp"
 
 namespace trackline {
 
@@ -468,7 +469,14 @@ class SeaProcess {
   /// The sea of `current`, `waves` and `sensors` for steps of Δ = `step` [s]. The current's
   /// variations and the wave response start from their stationary distributions.
   /// @throws ParameterError if a section breaks its validate() or Δ is not finite and > 0.
-  SeaProcess(const CurrentParams& current, const WaveParams& waves, const SensorNoiseParams& sensors, double step);
+  SeaProcess(const CurrentParams& current, const WaveParams& waves, const SensorNoiseParams& sensors, double step)
+      // Braces: the sections are checked in this order (current, waves, sensors), then Δ.
+      : SeaProcess{Validated<CurrentParams>(current), Validated<WaveParams>(waves), Validated<SensorNoiseParams>(sensors),
+                   step} {}
+  /// The same from sections already checked (a validated scenario's): only Δ is checked.
+  /// @throws ParameterError unless Δ is finite and > 0.
+  SeaProcess(const Validated<CurrentParams>& current, const Validated<WaveParams>& waves,
+             const Validated<SensorNoiseParams>& sensors, double step);
 
   /// The samples at s = 0, Δ/2 and Δ of the current interval (computed by advance()).
   [[nodiscard]] const StepSamples& over_step() const noexcept { return samples_; }

@@ -19,6 +19,7 @@
 #include "trackline/core/part_section.hpp"
 #include "trackline/core/registry.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/container.hpp"
 #include "trackline/plant/mariner.hpp"
@@ -35,11 +36,14 @@ namespace trackline {
 /// source; an empty key puts its keys at the top level), the Params with their field table,
 /// the RK4 step bound of its own modes (model.md section 5.1), its speed at the start [m/s]
 /// (for the position-resolution rule) and its measured cost of a step without a controller
-/// [ns] (the cost estimate, output/cost.hpp). Its optional hooks are plant/vessel.hpp's
-/// (initial_state, rudder_limits, rudder_angle, position, design_model).
+/// [ns] (the cost estimate, output/cost.hpp). It is built from its Params checked once:
+/// `V(Validated<V::Params>)` checks nothing (a validated scenario's run), `V(params)` checks
+/// them (hand-built use). Its optional hooks are plant/vessel.hpp's (initial_state,
+/// rudder_limits, rudder_angle, position, design_model).
 template <class V>
 concept RegisteredVessel = Vessel<V> && Described<typename V::Params> &&
-                           requires(const typename V::Params params, const char* where) {
+                           requires(const typename V::Params params, const Validated<typename V::Params> checked,
+                                    const char* where) {
                              { V::name } -> std::convertible_to<std::string_view>;
                              { V::section } -> std::convertible_to<FieldDoc>;
                              { V::step_cost_ns } -> std::convertible_to<double>;
@@ -47,6 +51,7 @@ concept RegisteredVessel = Vessel<V> && Described<typename V::Params> &&
                              { V::start_speed(params) } -> std::same_as<double>;
                              params.validate(where);
                              V(params);
+                             V(checked);
                            };
 
 /// A list of vessel classes (the registry's type).
@@ -107,5 +112,13 @@ struct VesselParams : PartSection<VesselParams, Vessels> {
 
 /// The vessel of `vessel.type` (validates). @throws ParameterError if `vessel` is invalid.
 [[nodiscard]] AnyVessel make_vessel(const VesselParams& vessel);
+/// The vessel of `vessel.type`, built unchecked (V(Validated<V::Params>)).
+[[nodiscard]] AnyVessel make_vessel(const Validated<VesselParams>& vessel);
+
+/// Vessel model V of a validated `vessel` section (V's Validated constructor: no check).
+template <RegisteredVessel V>
+[[nodiscard]] V make_vessel_of(const Validated<VesselParams>& vessel) {
+  return V(part_of(vessel, vessel->template of<V>()));
+}
 
 }  // namespace trackline

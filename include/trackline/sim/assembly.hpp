@@ -48,11 +48,31 @@ class SampleSink {
   return Environment(scenario.disturbance, scenario.environment, scenario.sensors, scenario.simulation.step);
 }
 
-/// The plant of `scenario` with vessel model `vessel` and path `path`.
+/// The same for a validated scenario: its disturbance and sea built from their sections
+/// unchecked (Scenario::validate checked them), only the step's sign checked.
+[[nodiscard]] inline Environment make_environment(const Validated<Scenario>& checked) {
+  const Scenario& scenario = *checked;
+  return Environment(part_of(checked, scenario.disturbance), part_of(checked, scenario.environment),
+                     part_of(checked, scenario.sensors), scenario.simulation.step);
+}
+
+/// The plant of `scenario` with vessel model `vessel` and path `path`. The rudder limits and
+/// the metrics' parameters are held as given (no part checks them).
+/// @throws ParameterError if the scenario's disturbance, environment or sensors are invalid.
 template <Vessel V, Path P>
 [[nodiscard]] Plant<V, P> make_plant(const Scenario& scenario, V vessel, P path) {
   const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
   return Plant<V, P>{std::move(vessel), make_environment(scenario), std::move(path), rudder, scenario.metrics,
+                     scenario.controller.connection};
+}
+
+/// The same for a validated scenario: nothing is checked again (its vessel and path are
+/// built from it unchecked too: make_vessel_of, make_path).
+template <Vessel V, Path P>
+[[nodiscard]] Plant<V, P> make_plant(const Validated<Scenario>& checked, V vessel, P path) {
+  const Scenario& scenario = *checked;
+  const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
+  return Plant<V, P>{std::move(vessel), make_environment(checked), std::move(path), rudder, scenario.metrics,
                      scenario.controller.connection};
 }
 
