@@ -79,8 +79,6 @@ set(TRACKLINE_CORE_SOURCES
   src/core/random.cpp
   src/plant/nomoto.cpp
   src/plant/disturbance.cpp
-  src/plant/rudder.cpp
-  src/plant/rudder_servo.cpp
   src/plant/vessel_type.cpp
   src/plant/sea.cpp
   src/plant/environment.cpp
@@ -103,7 +101,6 @@ set(TRACKLINE_CORE_SOURCES
   ${TRACKLINE_SIMULATE_UNITS}
   src/sim/manoeuvre.cpp
   src/sim/invariants.cpp
-  src/metrics/metrics.cpp
   src/paper/qiu2018.cpp)
 add_library(trackline ${TRACKLINE_CORE_SOURCES})
 add_library(trackline::trackline ALIAS trackline)

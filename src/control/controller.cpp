@@ -14,14 +14,14 @@ void ControllerParams::validate(const char* where) const {
 
 void ControllerParams::validate_sections(const char* where) const {
   check_fields(*this, where);  // type: one of the registry's (the sections below validate themselves)
-  connection.validate(where);
+  validate_params(connection, where);
   // Every section, not only those `type` uses: a scenario stays valid when only the type changes.
-  tlc.validate(where);
-  ndo.validate(field(where, "ndo").c_str());
-  fdo.validate(field(where, "fdo").c_str());
-  los.validate(field(where, "los").c_str());
-  reference.validate(field(where, "reference").c_str());
-  pid.validate(field(where, "pid").c_str());
+  validate_params(tlc, where);
+  validate_params(ndo, field(where, "ndo").c_str());
+  validate_params(fdo, field(where, "fdo").c_str());
+  validate_params(los, field(where, "los").c_str());
+  validate_params(reference, field(where, "reference").c_str());
+  validate_params(pid, field(where, "pid").c_str());
 }
 
 void ControllerParams::validate_across_sections(const char* where) const {

@@ -27,13 +27,11 @@ void ReferenceParams::validate(const char* where) const {
                           "must have finite omega_d^3 and (2 zeta_d + 1) omega_d^2 (M34)");
 }
 
-void PidParams::validate(const char* where) const { check_fields(*this, where); }
-
 void LosPidParams::validate(const char* where) const {
-  tlc.validate(where);
-  los.validate(field(where, "los").c_str());
-  reference.validate(field(where, "reference").c_str());
-  pid.validate(field(where, "pid").c_str());
+  validate_params(tlc, where);
+  validate_params(los, field(where, "los").c_str());
+  validate_params(reference, field(where, "reference").c_str());
+  validate_params(pid, field(where, "pid").c_str());
   validate_across_sections(where);
 }
 

@@ -7,11 +7,9 @@ namespace trackline {
 
 using control_parts::field;
 
-void NdoParams::validate(const char* where) const { check_fields(*this, where); }
-
 void NdoTlcParams::validate(const char* where) const {
-  tlc.validate(where);
-  ndo.validate(field(where, "ndo").c_str());
+  validate_params(tlc, where);
+  validate_params(ndo, field(where, "ndo").c_str());
 }
 
 NdoTlc::NdoTlc(const Validated<NdoTlcParams>& params) : law_(part_of(params, params->tlc)), gain_(params->ndo.gain) {}

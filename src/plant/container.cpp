@@ -125,7 +125,7 @@ struct Container::Loads {
 
 void ContainerParams::validate(const char* where) const {
   check_fields(*this, where);  // shaft_speed, start_speed
-  servo.validate(where);       // its keys are this section's
+  validate_params(servo, where);  // its keys are this section's
   // Here, not only in the constructor, so that `check` refuses what `run` does, at the key's
   // place: a shaft too slow for the propeller model (0.001 rpm) has no straight-running speed.
   if (!std::isfinite(Container::steady_speed_of(*this)))

@@ -9,8 +9,8 @@ namespace trackline {
 
 void EnvironmentParams::validate(const char* where) const {
   const std::string prefix(where);
-  current.validate((prefix + ".current").c_str());
-  waves.validate((prefix + ".waves").c_str());
+  validate_params(current, (prefix + ".current").c_str());
+  validate_params(waves, (prefix + ".waves").c_str());
 }
 
 Environment::Environment(Disturbance yaw, SeaProcess sea) : yaw_(std::move(yaw)), sea_(std::move(sea)) {
@@ -22,6 +22,6 @@ Environment::Environment(Disturbance yaw, SeaProcess sea) : yaw_(std::move(yaw))
                                                 " s: an environment has one step (build both with the run's step)");
 }
 
-void SensorParams::validate(const char* where) const { noise.validate((std::string(where) + ".noise").c_str()); }
+void SensorParams::validate(const char* where) const { validate_params(noise, (std::string(where) + ".noise").c_str()); }
 
 }  // namespace trackline

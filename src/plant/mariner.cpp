@@ -64,7 +64,7 @@ RateCoefficients rate_coefficients() noexcept {
 
 void MarinerParams::validate(const char* where) const {
   check_fields(*this, where);  // speed
-  servo.validate(where);       // its keys are this section's
+  validate_params(servo, where);  // its keys are this section's
 }
 
 Mariner::Mariner(const MarinerParams& params)

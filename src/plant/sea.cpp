@@ -181,10 +181,8 @@ double wave_intensity(double significant_height, double peak_frequency) noexcept
 // ---- the parameters ------------------------------------------------------------------------
 
 // Every bound of the sea's parameters (the seeds', the current speed's, issue 12) is
-// its table's range: the sections have no cross-field rule of their own.
-void CurrentParams::validate(const char* where) const { check_fields(*this, where); }
-
-void WaveParams::validate(const char* where) const { check_fields(*this, where); }
+// its table's range: the sections have no cross-field rule of their own, so no validate()
+// (validate_params checks their tables).
 
 double WaveParams::resolved_peak_frequency() const noexcept {
   if (!active()) return 0.0;
@@ -199,16 +197,14 @@ double WaveParams::response_gain() const noexcept {
   return 2.0 * damping * resolved_peak_frequency() * intensity();
 }
 
-void SensorNoiseParams::validate(const char* where) const { check_fields(*this, where); }
-
 // ---- SeaProcess ----------------------------------------------------------------------------
 
 SeaProcess::SeaProcess(const CurrentParams& current, const WaveParams& waves, const SensorNoiseParams& sensors,
                        double step)
     : current_(current), wave_params_(waves), step_(step), half_step_(0.5 * step) {
-  current.validate();
-  waves.validate();
-  sensors.validate();
+  validate_params(current, "current");
+  validate_params(waves, "waves");
+  validate_params(sensors, "sensor_noise");
   require_positive(step, "SeaProcess.step");
   current_on_ = current.speed > 0.0 || current.speed_sigma > 0.0;
   waves_on_ = waves.active() && (waves.yaw_gain != 0.0 || waves.heading_gain != 0.0);

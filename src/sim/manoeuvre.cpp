@@ -211,10 +211,10 @@ ZigzagIndices zigzag_indices(const std::vector<ManoeuvreSample>& samples, double
 }
 
 ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& params) {
-  scenario.vessel.validate("vessel");
-  check_fields(scenario.initial, "initial");
-  scenario.disturbance.validate("disturbance");
-  scenario.rudder.validate("rudder");
+  validate_params(scenario.vessel, "vessel");
+  validate_params(scenario.initial, "initial");
+  validate_params(scenario.disturbance, "disturbance");
+  validate_params(scenario.rudder, "rudder");
   scenario.simulation.validate(scenario.vessel, "simulation");
   params.validate(scenario.simulation.step);
   ManoeuvreResult result{params, {}, {}, {}, {}};

@@ -80,22 +80,22 @@ void SimulationParams::validate(const VesselParams& vessel, const char* where) c
 }
 
 void Scenario::validate(ScenarioUse use) const {
-  vessel.validate("vessel");
-  check_fields(initial, "initial");
+  validate_params(vessel, "vessel");
+  validate_params(initial, "initial");
   if (use == ScenarioUse::closed_loop && !vessel.design_model() && controller_model_from_vessel)
     throw ParameterError("controller.model",
                          "is required when vessel.type is " + std::string(to_string(vessel.type)) +
                              ": the controllers' design model is a Nomoto model (K, T, alpha, speed), which this vessel "
                              "does not have; fit one with `trackline identify SCENARIO` (docs/vessels.md)");
-  disturbance.validate("disturbance");
-  environment.validate("environment");
-  sensors.validate("sensors");
-  path.validate("path");
+  validate_params(disturbance, "disturbance");
+  validate_params(environment, "environment");
+  validate_params(sensors, "sensors");
+  validate_params(path, "path");
   path.visit_type([&]<class P>(std::type_identity<P>) {
     if constexpr (requires { P::validate_start(path.of<P>(), initial.x, initial.y, "initial.x"); })
       P::validate_start(path.of<P>(), initial.x, initial.y, "initial.x");
   });
-  rudder.validate("rudder");
+  validate_params(rudder, "rudder");
   // Each controller rule once. Every section's own keys as given, the design model among
   // them even when the vessel's replaces it (a scenario stays valid when it later gives one);
   // then the model that runs, where it differs from the keys' (the vessel's own rules need
@@ -104,7 +104,7 @@ void Scenario::validate(ScenarioUse use) const {
   const ControllerParams resolved = resolved_controller();
   if (!(resolved.tlc.model == controller.tlc.model)) resolved.tlc.model.validate("controller.model");
   resolved.validate_across_sections("controller");
-  metrics.validate("metrics");
+  validate_params(metrics, "metrics");
   // The bound needs valid parameters (it divides by T, T_s, ...), hence last.
   if (use == ScenarioUse::closed_loop)
     simulation.validate(vessel, resolved, "simulation");
@@ -124,7 +124,7 @@ void Scenario::validate(ScenarioUse use) const {
       throw_parameter_error("controller.sample_time", sample_time,
                             "must be a whole number (>= 1) of simulation.step = " + format_number(simulation.step) + " s");
   }
-  check_fields(output, "output");
+  validate_params(output, "output");
   if (output.interval > 0.0) {
     const double n = output.interval / simulation.step;
     // round(n) >= 1: an interval far below the step passed the relative test and gave a

@@ -167,7 +167,7 @@ TEST(FieldTables, TlcParams) {
 }
 
 TEST(FieldTables, NdoParams) {
-  expect_table_enforced(NdoParams{}, "controller.ndo", [](const NdoParams& p) { p.validate(); });
+  expect_table_enforced(NdoParams{}, "controller.ndo", [](const NdoParams& p) { validate_params(p, "controller.ndo"); });
 }
 
 TEST(FieldTables, FdoParamsAndFuzzyParams) {
@@ -187,10 +187,11 @@ TEST(FieldTables, DisturbanceParams) {
 }
 
 TEST(FieldTables, PlantPathAndMetrics) {
-  expect_table_enforced(RudderLimits{}, "rudder", [](const RudderLimits& p) { p.validate(); });
-  expect_table_enforced(RudderLimits{0.61, 0.17}, "rudder", [](const RudderLimits& p) { p.validate(); });
+  const auto validate_rudder = [](const RudderLimits& p) { validate_params(p, "rudder"); };
+  expect_table_enforced(RudderLimits{}, "rudder", validate_rudder);
+  expect_table_enforced(RudderLimits{0.61, 0.17}, "rudder", validate_rudder);
   expect_table_enforced(StraightLinePath{}, "path", [](const StraightLinePath& p) { p.validate(); });
-  expect_table_enforced(MetricsParams{}, "metrics", [](const MetricsParams& p) { p.validate(); });
+  expect_table_enforced(MetricsParams{}, "metrics", [](const MetricsParams& p) { validate_params(p, "metrics"); });
 }
 
 TEST(FieldTables, CirclePathParams) {

@@ -32,17 +32,17 @@ TEST(RudderLimits, RateThenAngle) {
 TEST(RudderLimits, Validation) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (double bad : {0.0, -0.1, nan}) {
-    EXPECT_THROW((RudderLimits{bad, kInf}.validate()), trackline::ParameterError) << bad;
-    EXPECT_THROW((RudderLimits{kInf, bad}.validate()), trackline::ParameterError) << bad;
+    EXPECT_THROW(trackline::validate_params(RudderLimits{bad, kInf}, "rudder"), trackline::ParameterError) << bad;
+    EXPECT_THROW(trackline::validate_params(RudderLimits{kInf, bad}, "rudder"), trackline::ParameterError) << bad;
   }
   try {
-    RudderLimits{kInf, -1.0}.validate("rudder");
+    trackline::validate_params(RudderLimits{kInf, -1.0}, "rudder");
     FAIL();
   } catch (const trackline::ParameterError& e) {
     EXPECT_EQ(e.where(), "rudder.max_rate");
   }
-  EXPECT_NO_THROW((RudderLimits{kInf, kInf}.validate()));
-  EXPECT_NO_THROW((RudderLimits{0.61, 0.05}.validate()));
+  EXPECT_NO_THROW(trackline::validate_params(RudderLimits{kInf, kInf}, "rudder"));
+  EXPECT_NO_THROW(trackline::validate_params(RudderLimits{0.61, 0.05}, "rudder"));
 }
 
 }  // namespace

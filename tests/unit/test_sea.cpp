@@ -441,7 +441,7 @@ TEST(WaveSpectrum, DefaultYawGainGivesTheDocumentedRms) {
 template <class P>
 void expect_refused(P params, const char* where, const char* key) {
   try {
-    params.validate(where);
+    validate_params(params, where);
     ADD_FAILURE() << where << '.' << key << " accepted";
   } catch (const ParameterError& e) {
     EXPECT_EQ(e.where(), std::string(where) + '.' + key);
@@ -450,9 +450,9 @@ void expect_refused(P params, const char* where, const char* key) {
 
 TEST(SeaParams, ValidationNamesTheKey) {
   const double nan = std::nan(""), inf = INFINITY;
-  EXPECT_NO_THROW(CurrentParams{}.validate());
-  EXPECT_NO_THROW(WaveParams{}.validate());
-  EXPECT_NO_THROW(SensorNoiseParams{}.validate());
+  EXPECT_NO_THROW(validate_params(CurrentParams{}, "current"));
+  EXPECT_NO_THROW(validate_params(WaveParams{}, "waves"));
+  EXPECT_NO_THROW(validate_params(SensorNoiseParams{}, "sensor_noise"));
   expect_refused(CurrentParams{.speed = -1.0}, "current", "speed");
   expect_refused(CurrentParams{.direction = inf}, "current", "direction");
   expect_refused(CurrentParams{.speed_sigma = nan}, "current", "speed_sigma");
@@ -466,7 +466,7 @@ TEST(SeaParams, ValidationNamesTheKey) {
   expect_refused(WaveParams{.heading_gain = inf}, "waves", "heading_gain");
   expect_refused(WaveParams{.seed = -1.0}, "waves", "seed");
   expect_refused(WaveParams{.seed = 9007199254740994.0}, "waves", "seed");  // 2^53 + 2
-  EXPECT_NO_THROW((WaveParams{.seed = 9007199254740992.0}.validate()));
+  EXPECT_NO_THROW(validate_params(WaveParams{.seed = 9007199254740992.0}, "waves"));
   expect_refused(SensorNoiseParams{.position = -1.0}, "sensor_noise", "position");
   expect_refused(SensorNoiseParams{.heading = nan}, "sensor_noise", "heading");
   expect_refused(SensorNoiseParams{.yaw_rate = -1e-9}, "sensor_noise", "yaw_rate");

@@ -182,7 +182,7 @@ TEST(ValidationTable, NdoParamsEveryField) {
       rows, NdoTlcParams{}, [](const NdoTlcParams& p) { p.validate("controller"); },
       [](const NdoTlcParams& p) { (void)trackline::NdoTlc(p); });
   // NdoParams alone names its own default prefix.
-  expect_rejected_with([] { trackline::NdoParams{-1.0}.validate(); }, "controller.ndo.gain", -1.0, kPositive);
+  expect_rejected_with([] { trackline::validate_params(trackline::NdoParams{-1.0}, "controller.ndo"); }, "controller.ndo.gain", -1.0, kPositive);
 }
 
 TEST(ValidationTable, FdoParamsEveryField) {
@@ -288,9 +288,9 @@ TEST(ValidationTable, RudderLimitsEveryField) {
     rows.push_back({"rudder.max_rate", [](RudderLimits& p, double x) { p.max_rate = x; }, v, rule});
   }
   run_table<RudderLimits>(
-      rows, RudderLimits{0.61, 0.17}, [](const RudderLimits& p) { p.validate("rudder"); },
-      [](const RudderLimits& p) { p.validate(); });
-  EXPECT_NO_THROW((RudderLimits{kInf, kInf}.validate()));
+      rows, RudderLimits{0.61, 0.17}, [](const RudderLimits& p) { trackline::validate_params(p, "rudder"); },
+      [](const RudderLimits& p) { trackline::Validated<RudderLimits>(p, "rudder"); });
+  EXPECT_NO_THROW(trackline::validate_params(RudderLimits{kInf, kInf}, "rudder"));
 }
 
 TEST(ValidationTable, StraightLinePathEveryField) {

@@ -138,8 +138,6 @@ struct PidParams {
   /// T_i [s]: finite and >= 0; 0 means the rule T_i = 10/omega_n (Fossen 2021, section
   /// 15.3). The resolved T_i must exceed 1/(2 zeta omega_n) (Routh, M35).
   double integral_time = 0.0;
-  /// Throws `ParameterError` naming `where`.key unless integral_time is in range.
-  void validate(const char* where = "controller.pid") const;
 };
 
 /// PidParams' fields (core/fields.hpp): `controller.pid.*`.

@@ -15,8 +15,6 @@ struct NdoParams {
   /// c [1/s]: finite and > 0; the observer's bandwidth near r = 0 (paper section 5). Its pole
   /// -c bounds the RK4 step (model.md section 5.1).
   double gain = 1.0;
-  /// Throws `ParameterError` unless gain is finite and > 0.
-  void validate(const char* where = "controller.ndo") const;
 };
 
 /// NdoParams' fields (core/fields.hpp): `controller.ndo.gain`.

@@ -607,6 +607,24 @@ void check_fields(const S& object, std::string_view where) {
       fields_of<S>());
 }
 
+/// A parameter struct with rules beyond its table (a cross-field rule, a section or list that
+/// validates itself): it declares `void validate(const char* where) const`, which checks the
+/// table too. A struct whose every rule is in its table declares nothing.
+template <class P>
+concept ValidatesItself = requires(const P& params, const char* where) { params.validate(where); };
+
+/// The whole check of `params`, messages naming `where`.key: P::validate(where) when P
+/// declares one, else its table's (check_fields). What Validated<P> and the owners of
+/// sections call. Allocation-free unless it throws.
+template <class P>
+  requires ValidatesItself<P> || Described<P>
+void validate_params(const P& params, const char* where) {
+  if constexpr (ValidatesItself<P>)
+    params.validate(where);
+  else
+    check_fields(params, where);
+}
+
 /// Checks one number against `info.range` under the full name `name` (a struct whose one
 /// field is keyed in its parent, SoldParams). Allocation-free unless it throws.
 inline void check_number(const NumberInfo& info, double value, std::string_view name) {

@@ -7,6 +7,8 @@
 
 #include <utility>
 
+#include "trackline/core/fields.hpp"
+
 namespace trackline {
 
 template <class P>
@@ -27,9 +29,10 @@ class Validated {
   /// Checks `params` (P::validate() with its default key path).
   /// @throws ParameterError if they are invalid.
   explicit Validated(P params) : params_((params.validate(), std::move(params))) {}
-  /// Checks `params`, messages naming `where`.key.
+  /// Checks `params` (validate_params: P::validate(where), or its table when that is all of
+  /// its rules), messages naming `where`.key.
   /// @throws ParameterError if they are invalid.
-  Validated(P params, const char* where) : params_((params.validate(where), std::move(params))) {}
+  Validated(P params, const char* where) : params_((validate_params(params, where), std::move(params))) {}
   /// `params`, already checked as part of a validated whole: no check.
   Validated(detail::PartOfValidated, P params) noexcept(noexcept(P(std::move(params))))
       : params_(std::move(params)) {}

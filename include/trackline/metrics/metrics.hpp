@@ -28,9 +28,6 @@ struct MetricsParams {
   /// and U = 5 m/s (the 2 % settling time of that first-order mode), so that what a route's
   /// turns and the sea do after an approach from tens of metres is scored apart from it.
   double settling_time = 160.0;
-  /// Throws `ParameterError` naming `where`.k unless k is finite and > 0, `where`.settling_time
-  /// unless it is finite and >= 0.
-  void validate(const char* where = "metrics") const;
 };
 
 /// MetricsParams' fields (core/fields.hpp): the scenario's `metrics` section.

@@ -16,10 +16,6 @@ struct RudderLimits {
   double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: > 0, +inf = none
   double max_rate = std::numeric_limits<double>::infinity();   ///< |delta'| bound [rad/s]: > 0, +inf = none
 
-  /// Throws `ParameterError` naming `where`.field unless both bounds are > 0 (NaN refused,
-  /// +infinity allowed).
-  void validate(const char* where = "rudder") const;
-
   /// The rudder actually applied `elapsed` [s] after the rudder was `previous` [rad], when
   /// `command` [rad] is asked for: rate limit relative to `previous`, then angle limit.
   [[nodiscard]] double apply(double command, double previous, double elapsed) const noexcept {

@@ -31,9 +31,6 @@ struct RudderServoParams {
   double max_rudder_rate = 0.0;       ///< bound on the servo's rate |delta'| [rad/s], > 0
   double rudder_time_constant = 1.0;  ///< T_delta [s] of delta' = (delta_c - delta)/T_delta, > 0
 
-  /// Throws `ParameterError` naming `where`.key unless every field is in its table's range.
-  void validate(const char* where = "RudderServoParams") const;
-
   /// The RK4 bound of the servo's pole 1/T_delta, described as `mode` (which names the key).
   [[nodiscard]] StepBound step_bound(const char* mode) const noexcept {
     return real_pole_bound(1.0 / rudder_time_constant, mode);

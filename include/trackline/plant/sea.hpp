@@ -264,10 +264,6 @@ struct CurrentParams {
   double direction_sigma = 0.0;  ///< stationary standard deviation of β's variation [rad], >= 0
   double time_constant = 300.0;  ///< τ of both variations [s], > 0
   double seed = 0.0;             ///< seed of the variations' streams (seed_range)
-
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
-  /// table's).
-  void validate(const char* where = "current") const;
 };
 
 /// CurrentParams' fields (core/fields.hpp): the scenario's `current` section (to be wired).
@@ -323,10 +319,6 @@ struct WaveParams {
   double yaw_gain = 1.0;            ///< k_r [rad/s² per m of y], finite (M48)
   double heading_gain = 0.0;        ///< k_ψ [rad per m of y] added to the measured heading, finite; 0 = off
   double seed = 0.0;                ///< seed of the wave stream (seed_range)
-
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
-  /// table's).
-  void validate(const char* where = "waves") const;
   /// True when the sea has waves (H_s > 0).
   [[nodiscard]] bool active() const noexcept { return significant_height > 0.0; }
   /// ω₀ [rad/s]: `peak_frequency`, or pm_peak_frequency(H_s) when it is 0 (0 for a calm sea).
@@ -382,10 +374,6 @@ struct SensorNoiseParams {
   double heading = 0.0;   ///< standard deviation of the heading noise [rad], >= 0
   double yaw_rate = 0.0;  ///< standard deviation of the yaw-rate noise [rad/s], >= 0
   double seed = 0.0;      ///< seed of the sensors' streams (seed_range)
-
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
-  /// table's).
-  void validate(const char* where = "sensor_noise") const;
 };
 
 /// SensorNoiseParams' fields (core/fields.hpp): the scenario's `sensor_noise` section (to be wired).

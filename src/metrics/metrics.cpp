@@ -1,7 +1,0 @@
-#include "trackline/metrics/metrics.hpp"
-
-namespace trackline {
-
-void MetricsParams::validate(const char* where) const { check_fields(*this, where); }
-
-}  // namespace trackline
