@@ -123,8 +123,7 @@ struct ClassInfo {
 };
 
 std::string number_doc(const NumberInfo& info) {
-  std::string doc = std::string(info.doc) + " [" + std::string(info.unit) + "]; " + std::string(info.range.docs()) +
-                    std::string(info.extra_rule);
+  std::string doc = std::string(info.doc) + " [" + std::string(info.unit) + "]; " + info.docs_rule();
   if (!info.source.empty()) doc += ". Default: " + std::string(info.source);
   return doc + ".";
 }

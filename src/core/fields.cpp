@@ -83,6 +83,18 @@ std::string Range::message(double value, std::string_view unit) const {
   return text;
 }
 
+std::string NumberInfo::docs_rule() const {
+  std::string text = range.docs();
+  text += extra_rule;
+  if (angle) {
+    // What the scenario reader warns about (scenario_parts.hpp, check_angle), in the docs' words.
+    text += "; degrees warning if 2\u03c0 < ";
+    text += angle.symbol.empty() ? std::string("value") : "|" + std::string(angle.symbol) + "|";
+    text += " \u2264 360";
+  }
+  return text;
+}
+
 namespace {
 std::string key_path(std::string_view where, std::string_view key) {
   std::string path(where);

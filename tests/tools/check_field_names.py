@@ -37,6 +37,10 @@ ROW = re.compile(r"\b(" + "|".join(KINDS) + r")<")
 MEMBER = re.compile(r"^&(\w+)::(\w+)$")
 KEY = re.compile(r'^\{\s*\.key\s*=\s*"([^"]*)"')
 INFO_NAME = re.compile(r"^(\w+)::(\w+)$")
+# A function that builds a row's NumberInfo from its doc, its key a literal (sea.hpp's seed_info).
+INFO_HELPER = re.compile(r"constexpr\s+NumberInfo\s+(\w+)\(\s*std::string_view\s+\w+\s*\)\s*noexcept\s*\{\s*"
+                         r"return\s*\{\s*\.key\s*=\s*\"([^\"]*)\"")
+HELPER_CALL = re.compile(r"^(\w+)\(")
 # The rows the registries build (plant/vessel_type.hpp, guidance/path_params.hpp).
 VESSEL_MODELS = re.compile(r"detail::vessel_model_field<I>\(\)\s*\.\.\.")
 PATH_MODELS = re.compile(r"EmbeddedFields<PathParams,\s*typename\s+Paths::At<I>::Params>\s*\{")
@@ -151,9 +155,13 @@ def source_files(root):
 
 def number_infos(files):
     """Every `static constexpr NumberInfo name{.key = "..."` as {(struct, name): key}; the struct
-    is the innermost `struct X {` before it (good enough for the few there are)."""
+    is the innermost `struct X {` before it (good enough for the few there are). And every
+    `constexpr NumberInfo name(std::string_view doc) noexcept { return {.key = "..."` as
+    {("", name): key}: a helper whose rows all have that key."""
     infos = {}
     for path, text in files.items():
+        for m in INFO_HELPER.finditer(text):
+            infos[("", m.group(1))] = m.group(2)
         for m in re.finditer(r"static\s+constexpr\s+NumberInfo\s+(\w+)\s*\{\s*\.key\s*=\s*\"([^\"]*)\"", text):
             owners = re.findall(r"\bstruct\s+(\w+)\s*\{", text[: m.start()])
             if not owners:
@@ -202,8 +210,11 @@ def parse_row(kind, template_args, call_args, infos, where):
     m = INFO_NAME.match(first)
     if m and (m.group(1), m.group(2)) in infos:
         return members, infos[(m.group(1), m.group(2))]
+    m = HELPER_CALL.match(first)
+    if m and ("", m.group(1)) in infos and len(call) == 1:
+        return members, infos[("", m.group(1))]
     raise ScanError(f"{where}: cannot read the key of {kind}<> from {first[:60]!r} "
-                    "(a {.key = \"...\"} literal or a NumberInfo constant of a struct)")
+                    "(a {.key = \"...\"} literal, a NumberInfo constant of a struct or a NumberInfo helper)")
 
 
 def scan(root):
@@ -351,6 +362,7 @@ SELF_TEST = {
     "mismatch": ('number<&S::gain>({.key = "k", .unit = "1/m"})', "has the key 'k'"),
     "nested mismatch": ('number<&S::sold, &T::time_constant>({.key = "sold_tc"})', "has the key 'sold_tc'"),
     "key from a function": ("number<&S::k>(info_of_k())", "cannot read the key"),
+    "helper of another key": ('number<&S::k>(seed_info("doc"))', "has the key 'seed'"),
     "unknown NumberInfo": ("number<&S::k>(S::k_info)", "cannot read the key"),
     "row of another struct": ('number<&T::k>({.key = "k"})', "in the table of S"),
     "member not a pointer": ('number<k>({.key = "k"})', "cannot read the member pointer"),
@@ -369,6 +381,8 @@ def self_test():
             header = pathlib.Path(tmp) / "include" / "s.hpp"
             header.parent.mkdir()
             header.write_text("struct S { double k; };\n"
+                              "constexpr NumberInfo seed_info(std::string_view doc) noexcept {\n"
+                              "  return {.key = \"seed\", .doc = doc};\n}\n"
                               "[[nodiscard]] constexpr auto fields(std::type_identity<S>) noexcept {\n"
                               f"  return std::tuple{{{rows}}};\n}}\n", encoding="utf-8")
             try:

@@ -235,8 +235,10 @@ TEST(FieldTables, EveryNumberIsDescribed) {
     EXPECT_TRUE(paths.insert(path).second) << "duplicate key path " << path;
     EXPECT_FALSE(field.unit.empty()) << path;
     EXPECT_FALSE(field.doc.empty()) << path;
-    // An angle (warned about above 2 pi) says so in its docs rule, and only an angle does.
-    EXPECT_EQ(field.angle, field.extra_rule.find("2π") != std::string_view::npos) << path;
+    // An angle (warned about above 2 pi) says so in its docs rule, and only an angle does;
+    // the warning's words come from `.angle`, not from a row's own text.
+    EXPECT_EQ(static_cast<bool>(field.angle), field.docs_rule().find("2π") != std::string::npos) << path;
+    EXPECT_EQ(field.extra_rule.find("2π"), std::string_view::npos) << path;
   });
   // vessel 4 + mariner 4 + container 4, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,
   // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3,

@@ -109,8 +109,7 @@ struct TlcParams {
                                       .range = Range::finite(),
                                       .doc = "command w_e*; 0 is path following",
                                       .source = "paper section 3.2",
-                                      .angle = true,
-                                      .extra_rule = "; degrees warning if 2π < |w_e*| ≤ 360"}),
+                                      .angle = "w_e*"}),
       section<&TlcParams::model>(
           {.key = "model", .doc = "the controller's design model, keys `K`, `T`, `alpha`, `speed`"}, "the vessel",
           "as `vessel`"),

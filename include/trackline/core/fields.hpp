@@ -205,6 +205,21 @@ struct Range {
 
 // ---- field kinds --------------------------------------------------------------------------
 
+/// Whether a number is an angle in rad, whose magnitude in (2π, 360] draws the degrees warning
+/// (io), and the name its docs rule gives it: `.angle = true` says "value" (an angle >= 0, a
+/// standard deviation or a bound), `.angle = "χ"` says "|χ|" (a signed angle, named by its
+/// symbol). The warning's text is written once, by NumberInfo::docs_rule().
+struct Angle {
+  bool is_angle = false;
+  std::string_view symbol{};  ///< of a signed angle; empty for "value"
+
+  constexpr Angle() noexcept = default;
+  constexpr Angle(bool angle) noexcept : is_angle(angle) {}  // NOLINT(google-explicit-constructor): `.angle = true`
+  constexpr Angle(const char* signed_symbol) noexcept  // NOLINT(google-explicit-constructor): `.angle = "χ"`
+      : is_angle(true), symbol(signed_symbol) {}
+  [[nodiscard]] constexpr explicit operator bool() const noexcept { return is_angle; }
+};
+
 /// Everything a table says about a number, apart from where it lives.
 struct NumberInfo {
   std::string_view key{};     ///< scenario key, e.g. "K" (vessel.K)
@@ -212,10 +227,14 @@ struct NumberInfo {
   Range range{};              ///< the valid values
   std::string_view doc{};     ///< one line: what the value is
   std::string_view source{};  ///< where the default comes from (paper equation, section, "library")
-  bool angle = false;         ///< an angle in rad: a magnitude above 2 pi draws a warning (io)
-  /// Rules beyond `range` (cross-field rules, the angle warning) as the docs table appends
-  /// them to range.docs(), e.g. "; warning if |\u03c8| > 2\u03c0". Text only: validate() enforces them.
+  Angle angle{};              ///< an angle in rad: a magnitude above 2 pi draws a warning (io)
+  /// Rules beyond `range` (cross-field rules) as the docs table appends them to range.docs(),
+  /// e.g. "; 1/R finite". Text only: validate() enforces them.
   std::string_view extra_rule{};
+
+  /// The rule as the docs tables and the Python docstrings print it: range.docs(), then
+  /// `extra_rule`, then, for an angle, "; degrees warning if 2π < value ≤ 360" (UTF-8).
+  [[nodiscard]] std::string docs_rule() const;
 };
 
 /// Key, doc and source of a field that is not a number.

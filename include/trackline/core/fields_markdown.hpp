@@ -45,7 +45,7 @@ void append_key_rows(std::vector<std::string>& rows, const S& defaults, const st
     const std::string path = path_of(field.key);
     if constexpr (detail::is_a<Field, NumberField>) {
       const std::string cells[] = {markdown::code(path), std::string(field.unit), markdown::number_default(field.get(owner)),
-                                   std::string(field.range.docs()) + std::string(field.extra_rule),
+                                   field.docs_rule(),
                                    markdown::meaning(field.doc, field.source)};
       rows.push_back(markdown::row(cells));
     } else if constexpr (detail::is_a<Field, ChoiceField>) {

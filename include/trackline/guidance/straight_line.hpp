@@ -46,8 +46,7 @@ struct StraightLinePath {
                                          .range = Range::finite(),
                                          .doc = "course χ of the line",
                                          .source = "paper Figure 1",
-                                         .angle = true,
-                                         .extra_rule = "; degrees warning if 2π < |χ| ≤ 360"}),
+                                         .angle = "χ"}),
   };
 }
 

@@ -34,8 +34,7 @@ struct SineComponent {
                                      .unit = "rad",
                                      .range = Range::finite(),
                                      .doc = "phase φ",
-                                     .angle = true,
-                                     .extra_rule = "; degrees warning if 2π < |φ| ≤ 360"}),
+                                     .angle = "φ"}),
   };
 }
 

@@ -56,8 +56,8 @@ struct VesselState {
                                  .range = Range::finite(),
                                  .doc = "heading ψ",
                                  .source = "paper Table 1",
-                                 .angle = true,
-                                 .extra_rule = "; wrapped into [−π, π] with a warning if |ψ| > π; degrees warning if 2π < |ψ| ≤ 360"}),
+                                 .angle = "ψ",
+                                 .extra_rule = "; wrapped into [−π, π] with a warning if |ψ| > π"}),
       number<&VesselState::r>(
           {.key = "r", .unit = "rad/s", .range = Range::finite(), .doc = "yaw rate r", .source = "paper Table 1"}),
   };
