@@ -254,6 +254,12 @@ inline constexpr Range significant_height_range =
 /// std::uint64_t without loss.
 inline constexpr Range seed_range = Range::whole_between(0.0, 9007199254740992.0, "2^53");
 
+/// The row of a seed of the sea: key "seed", no unit, seed_range, a library default; `doc`
+/// says which stream it seeds.
+[[nodiscard]] constexpr NumberInfo seed_info(std::string_view doc) noexcept {
+  return {.key = "seed", .unit = "–", .range = seed_range, .doc = doc, .source = "library"};
+}
+
 /// An ocean current in the earth frame (x north, y east): speed V̄ flowing TOWARDS the
 /// direction β̄, measured clockwise from north (β̄ = 0: towards north, π/2: towards east),
 /// each with a Gauss–Markov variation (M43). The default is no current.
@@ -299,11 +305,7 @@ struct CurrentParams {
                                              .doc = "time constant τ of both Gauss–Markov variations",
                                              .source = "library: minutes, slower than every loop mode; model.md M43",
                                              .extra_rule = "; with a variation, `simulation.step`/τ < π (resolved)"}),
-      number<&CurrentParams::seed>({.key = "seed",
-                                    .unit = "–",
-                                    .range = seed_range,
-                                    .doc = "seed of the variations' random streams",
-                                    .source = "library"}),
+      number<&CurrentParams::seed>(seed_info("seed of the variations' random streams")),
   };
 }
 
@@ -358,11 +360,7 @@ struct WaveParams {
                                          .range = Range::finite(),
                                          .doc = "wave-frequency heading added to the measured heading per unit of y",
                                          .source = "library: off"}),
-      number<&WaveParams::seed>({.key = "seed",
-                                 .unit = "–",
-                                 .range = seed_range,
-                                 .doc = "seed of the wave's random stream",
-                                 .source = "library"}),
+      number<&WaveParams::seed>(seed_info("seed of the wave's random stream")),
   };
 }
 
@@ -393,11 +391,7 @@ struct SensorNoiseParams {
                                             .range = Range::nonnegative(),
                                             .doc = "standard deviation of the yaw-rate noise",
                                             .source = "library: exact measurement"}),
-      number<&SensorNoiseParams::seed>({.key = "seed",
-                                        .unit = "–",
-                                        .range = seed_range,
-                                        .doc = "seed of the sensors' random streams",
-                                        .source = "library"}),
+      number<&SensorNoiseParams::seed>(seed_info("seed of the sensors' random streams")),
   };
 }
 
