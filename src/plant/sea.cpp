@@ -181,10 +181,8 @@ double wave_intensity(double significant_height, double peak_frequency) noexcept
 // ---- the parameters ------------------------------------------------------------------------
 
 // Every bound of the sea's parameters (the seeds', the current speed's, issue 12) is
-// its table's range: the sections have no cross-field rule of their own.
-void CurrentParams::validate(const char* where) const { check_fields(*this, where); }
-
-void WaveParams::validate(const char* where) const { check_fields(*this, where); }
+// its table's range: the sections have no cross-field rule of their own, so no validate()
+// (validate_params checks their tables).
 
 double WaveParams::resolved_peak_frequency() const noexcept {
   if (!active()) return 0.0;
@@ -198,8 +196,6 @@ double WaveParams::intensity() const noexcept {
 double WaveParams::response_gain() const noexcept {
   return 2.0 * damping * resolved_peak_frequency() * intensity();
 }
-
-void SensorNoiseParams::validate(const char* where) const { check_fields(*this, where); }
 
 // ---- SeaProcess ----------------------------------------------------------------------------
 

@@ -167,7 +167,7 @@ TEST(FieldTables, TlcParams) {
 }
 
 TEST(FieldTables, NdoParams) {
-  expect_table_enforced(NdoParams{}, "controller.ndo", [](const NdoParams& p) { p.validate(); });
+  expect_table_enforced(NdoParams{}, "controller.ndo", [](const NdoParams& p) { validate_params(p, "controller.ndo"); });
 }
 
 TEST(FieldTables, FdoParamsAndFuzzyParams) {
@@ -187,10 +187,11 @@ TEST(FieldTables, DisturbanceParams) {
 }
 
 TEST(FieldTables, PlantPathAndMetrics) {
-  expect_table_enforced(RudderLimits{}, "rudder", [](const RudderLimits& p) { p.validate(); });
-  expect_table_enforced(RudderLimits{0.61, 0.17}, "rudder", [](const RudderLimits& p) { p.validate(); });
+  const auto validate_rudder = [](const RudderLimits& p) { validate_params(p, "rudder"); };
+  expect_table_enforced(RudderLimits{}, "rudder", validate_rudder);
+  expect_table_enforced(RudderLimits{0.61, 0.17}, "rudder", validate_rudder);
   expect_table_enforced(StraightLinePath{}, "path", [](const StraightLinePath& p) { p.validate(); });
-  expect_table_enforced(MetricsParams{}, "metrics", [](const MetricsParams& p) { p.validate(); });
+  expect_table_enforced(MetricsParams{}, "metrics", [](const MetricsParams& p) { validate_params(p, "metrics"); });
 }
 
 TEST(FieldTables, CirclePathParams) {
@@ -234,8 +235,10 @@ TEST(FieldTables, EveryNumberIsDescribed) {
     EXPECT_TRUE(paths.insert(path).second) << "duplicate key path " << path;
     EXPECT_FALSE(field.unit.empty()) << path;
     EXPECT_FALSE(field.doc.empty()) << path;
-    // An angle (warned about above 2 pi) says so in its docs rule, and only an angle does.
-    EXPECT_EQ(field.angle, field.extra_rule.find("2π") != std::string_view::npos) << path;
+    // An angle (warned about above 2 pi) says so in its docs rule, and only an angle does;
+    // the warning's words come from `.angle`, not from a row's own text.
+    EXPECT_EQ(static_cast<bool>(field.angle), field.docs_rule().find("2π") != std::string::npos) << path;
+    EXPECT_EQ(field.extra_rule.find("2π"), std::string_view::npos) << path;
   });
   // vessel 4 + mariner 4 + container 4, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,
   // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 2 + reference 3 + pid 1, simulation 3,

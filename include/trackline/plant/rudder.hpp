@@ -16,10 +16,6 @@ struct RudderLimits {
   double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: > 0, +inf = none
   double max_rate = std::numeric_limits<double>::infinity();   ///< |delta'| bound [rad/s]: > 0, +inf = none
 
-  /// Throws `ParameterError` naming `where`.field unless both bounds are > 0 (NaN refused,
-  /// +infinity allowed).
-  void validate(const char* where = "rudder") const;
-
   /// The rudder actually applied `elapsed` [s] after the rudder was `previous` [rad], when
   /// `command` [rad] is asked for: rate limit relative to `previous`, then angle limit.
   [[nodiscard]] double apply(double command, double previous, double elapsed) const noexcept {
@@ -40,8 +36,7 @@ struct RudderLimits {
                                         .range = Range::positive_or_infinite(),
                                         .doc = "bound on |δ|",
                                         .source = "no limit, as in the paper",
-                                        .angle = true,
-                                        .extra_rule = "; degrees warning if 2π < value ≤ 360"}),
+                                        .angle = true}),
       number<&RudderLimits::max_rate>({.key = "max_rate",
                                        .unit = "rad/s",
                                        .range = Range::positive_or_infinite(),

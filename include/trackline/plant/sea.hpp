@@ -255,6 +255,12 @@ inline constexpr Range significant_height_range =
 /// std::uint64_t without loss.
 inline constexpr Range seed_range = Range::whole_between(0.0, 9007199254740992.0, "2^53");
 
+/// The row of a seed of the sea: key "seed", no unit, seed_range, a library default; `doc`
+/// says which stream it seeds.
+[[nodiscard]] constexpr NumberInfo seed_info(std::string_view doc) noexcept {
+  return {.key = "seed", .unit = "–", .range = seed_range, .doc = doc, .source = "library"};
+}
+
 /// An ocean current in the earth frame (x north, y east): speed V̄ flowing TOWARDS the
 /// direction β̄, measured clockwise from north (β̄ = 0: towards north, π/2: towards east),
 /// each with a Gauss–Markov variation (M43). The default is no current.
@@ -265,10 +271,6 @@ struct CurrentParams {
   double direction_sigma = 0.0;  ///< stationary standard deviation of β's variation [rad], >= 0
   double time_constant = 300.0;  ///< τ of both variations [s], > 0
   double seed = 0.0;             ///< seed of the variations' streams (seed_range)
-
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
-  /// table's).
-  void validate(const char* where = "current") const;
 };
 
 /// CurrentParams' fields (core/fields.hpp): the scenario's `current` section (to be wired).
@@ -285,8 +287,7 @@ struct CurrentParams {
                                          .range = Range::finite(),
                                          .doc = "direction β̄ the current flows towards, clockwise from north",
                                          .source = "library: towards north",
-                                         .angle = true,
-                                         .extra_rule = "; degrees warning if 2π < |β̄| ≤ 360"}),
+                                         .angle = "β̄"}),
       number<&CurrentParams::speed_sigma>({.key = "speed_sigma",
                                            .unit = "m/s",
                                            .range = current_speed_range,
@@ -298,19 +299,14 @@ struct CurrentParams {
                                                .range = Range::nonnegative(),
                                                .doc = "standard deviation of the direction's Gauss–Markov variation",
                                                .source = "library: constant direction",
-                                               .angle = true,
-                                               .extra_rule = "; degrees warning if 2π < value ≤ 360"}),
+                                               .angle = true}),
       number<&CurrentParams::time_constant>({.key = "time_constant",
                                              .unit = "s",
                                              .range = Range::positive(),
                                              .doc = "time constant τ of both Gauss–Markov variations",
                                              .source = "library: minutes, slower than every loop mode; model.md M43",
                                              .extra_rule = "; with a variation, `simulation.step`/τ < π (resolved)"}),
-      number<&CurrentParams::seed>({.key = "seed",
-                                    .unit = "–",
-                                    .range = seed_range,
-                                    .doc = "seed of the variations' random streams",
-                                    .source = "library"}),
+      number<&CurrentParams::seed>(seed_info("seed of the variations' random streams")),
   };
 }
 
@@ -324,10 +320,6 @@ struct WaveParams {
   double yaw_gain = 1.0;            ///< k_r [rad/s² per m of y], finite (M48)
   double heading_gain = 0.0;        ///< k_ψ [rad per m of y] added to the measured heading, finite; 0 = off
   double seed = 0.0;                ///< seed of the wave stream (seed_range)
-
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
-  /// table's).
-  void validate(const char* where = "waves") const;
   /// True when the sea has waves (H_s > 0).
   [[nodiscard]] bool active() const noexcept { return significant_height > 0.0; }
   /// ω₀ [rad/s]: `peak_frequency`, or pm_peak_frequency(H_s) when it is 0 (0 for a calm sea).
@@ -369,11 +361,7 @@ struct WaveParams {
                                          .range = Range::finite(),
                                          .doc = "wave-frequency heading added to the measured heading per unit of y",
                                          .source = "library: off"}),
-      number<&WaveParams::seed>({.key = "seed",
-                                 .unit = "–",
-                                 .range = seed_range,
-                                 .doc = "seed of the wave's random stream",
-                                 .source = "library"}),
+      number<&WaveParams::seed>(seed_info("seed of the wave's random stream")),
   };
 }
 
@@ -383,10 +371,6 @@ struct SensorNoiseParams {
   double heading = 0.0;   ///< standard deviation of the heading noise [rad], >= 0
   double yaw_rate = 0.0;  ///< standard deviation of the yaw-rate noise [rad/s], >= 0
   double seed = 0.0;      ///< seed of the sensors' streams (seed_range)
-
-  /// Throws `ParameterError` naming `where`.key on the first value out of its range (the
-  /// table's).
-  void validate(const char* where = "sensor_noise") const;
 };
 
 /// SensorNoiseParams' fields (core/fields.hpp): the scenario's `sensor_noise` section (to be wired).
@@ -402,18 +386,13 @@ struct SensorNoiseParams {
                                            .range = Range::nonnegative(),
                                            .doc = "standard deviation of the heading noise",
                                            .source = "library: exact measurement",
-                                           .angle = true,
-                                           .extra_rule = "; degrees warning if 2π < value ≤ 360"}),
+                                           .angle = true}),
       number<&SensorNoiseParams::yaw_rate>({.key = "yaw_rate",
                                             .unit = "rad/s",
                                             .range = Range::nonnegative(),
                                             .doc = "standard deviation of the yaw-rate noise",
                                             .source = "library: exact measurement"}),
-      number<&SensorNoiseParams::seed>({.key = "seed",
-                                        .unit = "–",
-                                        .range = seed_range,
-                                        .doc = "seed of the sensors' random streams",
-                                        .source = "library"}),
+      number<&SensorNoiseParams::seed>(seed_info("seed of the sensors' random streams")),
   };
 }
 
@@ -471,8 +450,8 @@ class SeaProcess {
   /// @throws ParameterError if a section breaks its validate() or Δ is not finite and > 0.
   SeaProcess(const CurrentParams& current, const WaveParams& waves, const SensorNoiseParams& sensors, double step)
       // Braces: the sections are checked in this order (current, waves, sensors), then Δ.
-      : SeaProcess{Validated<CurrentParams>(current), Validated<WaveParams>(waves), Validated<SensorNoiseParams>(sensors),
-                   step} {}
+      : SeaProcess{Validated<CurrentParams>(current, "current"), Validated<WaveParams>(waves, "waves"),
+                   Validated<SensorNoiseParams>(sensors, "sensor_noise"), step} {}
   /// The same from sections already checked (a validated scenario's): only Δ is checked.
   /// @throws ParameterError unless Δ is finite and > 0.
   SeaProcess(const Validated<CurrentParams>& current, const Validated<WaveParams>& waves,
