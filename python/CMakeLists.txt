@@ -77,5 +77,7 @@ if(TRACKLINE_BUILD_TESTS)
                    -DSITE=${TRACKLINE_PYTHON_INSTALL_DIR} -DPYTHON=${Python3_EXECUTABLE}
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/paper-case1.yaml
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
-  set_tests_properties(python.install PROPERTIES LABELS python)
+  # Both this and install.consumer run `cmake --install` on the build tree, which writes its
+  # install_manifest.txt: never at the same time.
+  set_tests_properties(python.install PROPERTIES LABELS python RESOURCE_LOCK trackline_build_install)
 endif()

@@ -7,4 +7,5 @@ add_test(NAME install.consumer
                  -DCXX=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
                  "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" -DBUILD_TYPE=$<CONFIG>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
-set_tests_properties(install.consumer PROPERTIES LABELS install)
+# RESOURCE_LOCK: python.install also runs `cmake --install` on the build tree (one install_manifest.txt).
+set_tests_properties(install.consumer PROPERTIES LABELS install RESOURCE_LOCK trackline_build_install)
