@@ -7,5 +7,7 @@ endif()
 add_executable(trackline_bench bench_controllers.cpp)
 target_link_libraries(trackline_bench PRIVATE trackline trackline_scenario benchmark::benchmark trackline_warnings)
 target_compile_definitions(trackline_bench PRIVATE TRACKLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The benchmark builds its paper plant as the unit tests do (tests/support/line_plant.hpp).
+target_include_directories(trackline_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_executable(trackline_run_steps run_steps.cpp)
 target_link_libraries(trackline_run_steps PRIVATE trackline trackline_warnings)
