@@ -94,3 +94,14 @@ trackline_cli_test(ship_current_sweep_jobs2 CODE 0
   ARGS sweep ${PROJECT_SOURCE_DIR}/scenarios/sweep-mariner-current.yaml --jobs 2 --no-figures --out out
   FIXTURES_REQUIRED cli_ship_sweep
   SAME out/cases.csv=${W}/ship_current_sweep_jobs1/out/cases.csv out/summary.json=${W}/ship_current_sweep_jobs1/out/summary.json)
+
+# The Otter in a sweep (issue 23 requirement 9): payload x current, every controller, the same
+# bytes on one thread and two.
+set(OTTER_SWEEP ${PROJECT_SOURCE_DIR}/scenarios/sweep-otter-payload.yaml)
+trackline_cli_test(otter_payload_sweep_jobs1 CODE 0
+  ARGS sweep ${OTTER_SWEEP} --jobs 1 --no-figures --out out
+  FIXTURES_SETUP cli_otter_sweep STDOUT_HAS "6 cases x 6 controllers" EXISTS out/cases.csv)
+trackline_cli_test(otter_payload_sweep_jobs2 CODE 0
+  ARGS sweep ${OTTER_SWEEP} --jobs 2 --no-figures --out out
+  FIXTURES_REQUIRED cli_otter_sweep
+  SAME out/cases.csv=${W}/otter_payload_sweep_jobs1/out/cases.csv out/summary.json=${W}/otter_payload_sweep_jobs1/out/summary.json)
