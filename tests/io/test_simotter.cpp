@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "trackline/guidance/spline_path.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/recorded_run.hpp"
 
@@ -53,6 +54,32 @@ TEST(SimOtter, AlosSwitchesWithinHalfASecondOfMss) {
 TEST(SimOtter, IlosSwitchesWithinHalfASecondOfMss) {
   expect_switches_as_mss("otter-simotter-ilos.yaml",
                          {68.3, 139.05, 186.9, 235.55, 347.9, 460.2, 583.1, 705.55, 810.7, 916.9});
+}
+
+// Mode 4, ALOS on SIMotter's Hermite spline (scenarios/otter-simotter-spline.yaml): the times of
+// closest approach to the first four knots within 0.7 s of MSS's. From the 90-degree corner at
+// the fourth knot on, the runs part by design (docs/vessels.md, "SIMotter reproduced": beyond a
+// corner MSS's nearest sample is the corner's, with the incoming leg's direction).
+TEST(SimOtter, SplineKnotApproachesAsMssUpToTheFourthKnot) {
+  trackline::Scenario scenario =
+      trackline::io::load_scenario(fs::path(TRACKLINE_SOURCE_DIR) / "scenarios" / "otter-simotter-spline.yaml").scenario;
+  scenario.output.interval = scenario.simulation.step;
+  const trackline::io::RecordedRun run = trackline::io::simulate_recorded(trackline::Validated(scenario));
+  const std::vector<std::array<double, 2>>& knots = scenario.path.of<trackline::SplinePath>().spline_points;
+  const std::array<double, 4> mss = {71.95, 142.80, 196.10, 244.85};
+  std::size_t from = 0;
+  for (std::size_t k = 0; k < mss.size(); ++k) {
+    // The closest approach to knot k + 1 after the previous one's.
+    std::size_t best = from;
+    double closest = INFINITY;
+    for (std::size_t i = from; i < run.samples.size(); ++i) {
+      const double d = std::hypot(run.samples[i].vessel.x - knots[k + 1][0], run.samples[i].vessel.y - knots[k + 1][1]);
+      if (d < closest) closest = d, best = i;
+    }
+    EXPECT_NEAR(run.samples[best].time, mss[k], 0.7) << "knot " << k + 1;
+    std::printf("  knot %zu: trackline %.2f s (%.2f m), MSS %.2f s\n", k + 1, run.samples[best].time, closest, mss[k]);
+    from = best;
+  }
 }
 
 }  // namespace
