@@ -10,8 +10,8 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -62,7 +62,8 @@ TEST(SimOtter, IlosSwitchesWithinHalfASecondOfMss) {
 // corner MSS's nearest sample is the corner's, with the incoming leg's direction).
 TEST(SimOtter, SplineKnotApproachesAsMssUpToTheFourthKnot) {
   trackline::Scenario scenario =
-      trackline::io::load_scenario(fs::path(TRACKLINE_SOURCE_DIR) / "scenarios" / "otter-simotter-spline.yaml").scenario;
+      trackline::io::load_scenario(fs::path(TRACKLINE_SOURCE_DIR) / "scenarios" / "otter-simotter-spline.yaml")
+          .scenario;
   scenario.output.interval = scenario.simulation.step;
   const trackline::io::RecordedRun run = trackline::io::simulate_recorded(trackline::Validated(scenario));
   const std::vector<std::array<double, 2>>& knots = scenario.path.of<trackline::SplinePath>().spline_points;
