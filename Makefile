@@ -24,8 +24,9 @@ SANITIZE_FLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize
 # they compile much faster than RelWithDebInfo's -O2 -g, which is most of CI's time
 # (docs/reliability.md section 7).
 SANITIZER_OPT := -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: deps test-deps configure build reproduce test test-sanitize bench clean test-determinism test-tsan fuzz test-slurm
+.PHONY: deps test-deps configure build reproduce test configure-sanitize test-sanitize bench clean test-determinism test-tsan fuzz test-slurm
 
 deps:
 	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
@@ -47,22 +48,27 @@ reproduce: build
 test: test-deps build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-## The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails it),
-## but for the test-only parts' second build of the core (tests/parts: the same library code,
-## run by the Release suite).
-test-sanitize: deps
+## The ASan + UBSan build tree (configured, nothing built): the sanitizer suite's, and the second
+## build of the determinism check.
+configure-sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SANITIZER_OPT) -DTRACKLINE_BUILD_PYTHON=OFF \
 	  -DTRACKLINE_BUILD_TEST_PARTS=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" $(CMAKE_FLAGS)
-	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 
-## Byte-identical CSV/JSON across runs, Debug vs Release builds and thread counts: builds the
-## CLI in $(BUILD) (Release) and $(DEBUG_BUILD) (Debug) and compares (scripts/check-determinism.sh).
-DEBUG_BUILD ?= build-debug
-test-determinism: deps
-	JOBS=$(JOBS) ./scripts/check-determinism.sh $(BUILD) $(DEBUG_BUILD)
+## The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails it),
+## but for the test-only parts' second build of the core (tests/parts: the same library code,
+## run by the Release suite).
+test-sanitize: configure-sanitize
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+
+## Byte-identical CSV/JSON across runs, builds and thread counts: the CLI of the Release build
+## in $(BUILD) (-O3) against the CLI of the ASan + UBSan build in $(SANITIZE_BUILD) (-O1, other
+## code throughout; any sanitizer report fails the run), scripts/check-determinism.sh. CI runs it
+## before test-sanitize, which then builds only the rest of that tree.
+test-determinism: configure-sanitize
+	cmake --build $(SANITIZE_BUILD) --target trackline_cli -j $(JOBS)
+	JOBS=$(JOBS) $(SANITIZE_ENV) ./scripts/check-determinism.sh $(BUILD) $(SANITIZE_BUILD)
 
 ## A multi-threaded sweep (40 cases x 3 controllers, --jobs 2 and 4) and reproduce --jobs 4
 ## under ThreadSanitizer; any report fails it (exit 97), and the outputs must match byte for byte.
@@ -109,4 +115,4 @@ fuzz: deps
 	./fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD) $(DEBUG_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD)

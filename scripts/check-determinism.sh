@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Byte identity of trackline's outputs across runs, build types and thread counts (issue 4,
-# item 8). Builds the CLI in Debug (-O0) and Release (-O3), runs the same commands with each
-# binary twice, and compares every CSV, JSON, Markdown and MAT file with `cmp` against the
+# item 8). Builds the CLI in Release (-O3) and runs the same commands with it and with the CLI of
+# a second build of other flags (the Makefile gives the ASan + UBSan build at -O1, which CI then
+# runs the suite with: one build serves both checks), each binary twice, and compares every CSV, JSON, Markdown and MAT file with `cmp` against the
 # first Release run (run and sweep write their MAT files too, --format both):
 #   - run: the three paper cases (scenarios/paper-case{1,2,3}.yaml), each controller;
 #   - sweep: tests/cli/fixtures/sweep_mc.yaml (12 cases x 3 controllers) with --jobs 1, 2, 3;
@@ -9,7 +10,8 @@
 # Figures are left out: gnuplot's PNG/SVG are not trackline's numbers, and the .gp scripts
 # name their output directory.
 #
-# Usage: scripts/check-determinism.sh [RELEASE_DIR [DEBUG_DIR]]   (defaults: build, build-debug)
+# Usage: scripts/check-determinism.sh [RELEASE_DIR [SECOND_DIR]]   (defaults: build, build-sanitize;
+# SECOND_DIR/trackline must be built already, `make test-determinism` builds it)
 # Environment: JOBS (build parallelism, default nproc), WORK (scratch directory, default
 # RELEASE_DIR/determinism; emptied first).
 # Exit status: 0 when everything is identical; 1 with the differing files listed; 2 when a
@@ -18,7 +20,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 release_dir="${1:-build}"
-debug_dir="${2:-build-debug}"
+second_dir="${2:-build-sanitize}"
 jobs="${JOBS:-$(nproc)}"
 cd "$root"
 work="${WORK:-$release_dir/determinism}"
@@ -30,11 +32,12 @@ build() {  # build DIR TYPE
   cmake --build "$1" --target trackline_cli -j "$jobs" >/dev/null || exit 2
 }
 build "$release_dir" Release
-# Tests are not needed for this check; the CLI alone configures and builds faster.
-# -O0 without debug information: the check compares numbers, and -g only adds compile time.
-cmake -S . -B "$debug_dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DTRACKLINE_BUILD_TESTS=OFF \
-  -DTRACKLINE_BUILD_PYTHON=OFF >/dev/null || exit 2
-build "$debug_dir" Debug
+if [[ ! -x "$second_dir/trackline" ]]; then
+  echo "error: $second_dir/trackline is not built (make test-determinism builds it)" >&2
+  exit 2
+fi
+second_flags=$(sed -n 's/^CMAKE_CXX_FLAGS:STRING=//p' "$second_dir/CMakeCache.txt" 2>/dev/null || true)
+echo "== the second build: $second_dir (${second_flags:-default flags})"
 
 rm -rf "$work"
 mkdir -p "$work"
@@ -63,8 +66,8 @@ add_member() {  # add_member GROUP DIR
 }
 
 echo "== running"
-for build_name in release debug; do
-  if [[ $build_name == release ]]; then exe="$release_dir/trackline"; else exe="$debug_dir/trackline"; fi
+for build_name in release second; do
+  if [[ $build_name == release ]]; then exe="$release_dir/trackline"; else exe="$second_dir/trackline"; fi
   for repetition in 1 2; do
     out="$work/$build_name-$repetition"
     for k in 1 2 3; do
@@ -118,4 +121,4 @@ if [[ ${#differ[@]} -gt 0 ]]; then
   exit 1
 fi
 echo "determinism check passed: $compared files byte-identical to the first Release run" \
-     "(${#members[@]} output directories, Debug and Release, 2 repetitions, --jobs 1/2/3 and 1/4) in ${elapsed} s"
+     "(${#members[@]} output directories, Release and the second build, 2 repetitions, --jobs 1/2/3 and 1/4) in ${elapsed} s"
