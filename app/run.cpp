@@ -95,6 +95,34 @@ struct TrackingCsvWriter {
   }
 };
 
+/// summary.json with the speed controller's tracking (model.md M77-M79) when one ran: a
+/// "speed_tracking" object; every other run's summary stays as it was.
+io::Json run_summary_json(const Scenario& scenario, const RunResult& result) {
+  io::Json summary = io::summary_json(scenario, result);
+  const SpeedTracking& t = result.speed_tracking;
+  if (t.controlled) {
+    const auto value = [](double v) { return std::isnan(v) ? io::Json(nullptr) : io::Json(v); };
+    summary["speed_tracking"] = {{"desired", t.desired},
+                                 {"settling_time", t.settling_time},
+                                 {"samples", t.samples},
+                                 {"mean_abs_error", value(t.mean_abs_error)},
+                                 {"max_abs_error", value(t.max_abs_error)},
+                                 {"rms_error", value(t.rms_error)}};
+  }
+  return summary;
+}
+
+/// The summary text's lines of the speed controller's tracking, when one ran.
+std::string speed_tracking_text(const RunResult& result) {
+  const SpeedTracking& t = result.speed_tracking;
+  if (!t.controlled) return {};
+  const auto shown_value = [](double v) { return std::isnan(v) ? std::string("- (not reached)") : format_short(v, 6) + " m/s"; };
+  const std::string from = " (t >= " + format_short(t.settling_time, 6) + " s, u_d = " + format_short(t.desired, 6) + " m/s)";
+  return "speed: mean |u - u_d|  " + shown_value(t.mean_abs_error) + from + "\n" +
+         "speed: max |u - u_d|   " + shown_value(t.max_abs_error) + "\n" +
+         "speed: rms u - u_d     " + shown_value(t.rms_error) + "\n";
+}
+
 /// Loads, simulates, writes DIR/trajectory.csv, DIR/summary.json and the figures
 /// (add_route_figures) together, prints the summary. The trajectory is streamed to its temporary row by row as the run records it,
 /// so memory stays flat whatever the step and row counts; the summary follows the run, and
@@ -131,8 +159,8 @@ ExitCode run(const RunOptions& given) {
                                  terminal ? &progress : nullptr},
                scenario.record_every());
   if (terminal) std::cerr << "\r\x1b[K" << std::flush;
-  batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, result)));
-  if (formats.mat) add_run_mat(batch, dir / "trajectory.mat", io::summary_json(scenario, result), recorder->samples());
+  batch.write(dir / "summary.json", io::json_text(run_summary_json(scenario, result)));
+  if (formats.mat) add_run_mat(batch, dir / "trajectory.mat", run_summary_json(scenario, result), recorder->samples());
   // gnuplot reads the trajectory's temporary, so all of it must be on disk first; a failed
   // write still surfaces at the commit.
   trajectory_stream.flush();
@@ -149,7 +177,7 @@ ExitCode run(const RunOptions& given) {
   batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
   report_replay(dir);
 
-  std::cout << io::summary_text(scenario, result);
+  std::cout << io::summary_text(scenario, result) << speed_tracking_text(result);
   std::cout << "wrote " << (formats.csv ? shown(dir / "trajectory.csv") + ", " : "") << shown(dir / "summary.json")
             << (formats.mat ? ", " + shown(dir / "trajectory.mat") : "")
             << (formats.csv ? ", " + shown(dir / "{route,signals}.gp") : "")

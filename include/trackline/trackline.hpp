@@ -25,6 +25,7 @@
 #include "trackline/core/spelling.hpp"
 #include "trackline/core/status.hpp"
 #include "trackline/core/step_bound.hpp"
+#include "trackline/core/surge.hpp"
 #include "trackline/core/test_parts_hook.hpp"
 #include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
@@ -63,6 +64,7 @@
 #include "trackline/control/ndo_tlc.hpp"
 #include "trackline/control/sampled.hpp"
 #include "trackline/control/sold.hpp"
+#include "trackline/control/speed.hpp"
 #include "trackline/control/tlc.hpp"
 
 // sim: the closed loop, the runner, scenarios and manoeuvres

@@ -124,7 +124,7 @@ class ControllerParams:
     docs/scenario-format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, type: Literal['tlc', 'ndo-tlc', 'fdo-tlc', 'los-pid', 'ilos-pid', 'alos-pid'] = ..., k: float = ..., zeta: float = ..., omega_n: float = ..., sold_time_constant: float = ..., sold_start: Literal['output', 'command'] = ..., sold_switch: Literal['smooth', 'restart'] = ..., command_we: float = ..., model: NomotoParams = ..., output: Literal['heading', 'course'] = ..., sample_time: float = ..., delay: float = ..., ndo: NdoParams = ..., fdo: FdoParams = ..., los: LosParams = ..., reference: ReferenceParams = ..., pid: PidParams = ...) -> None: ...
+    def __init__(self, *, type: Literal['tlc', 'ndo-tlc', 'fdo-tlc', 'los-pid', 'ilos-pid', 'alos-pid'] = ..., k: float = ..., zeta: float = ..., omega_n: float = ..., sold_time_constant: float = ..., sold_start: Literal['output', 'command'] = ..., sold_switch: Literal['smooth', 'restart'] = ..., speed_source: Literal['design', 'measured'] = ..., command_we: float = ..., model: NomotoParams = ..., output: Literal['heading', 'course'] = ..., sample_time: float = ..., delay: float = ..., ndo: NdoParams = ..., fdo: FdoParams = ..., los: LosParams = ..., reference: ReferenceParams = ..., pid: PidParams = ..., speed: SpeedControlParams = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def type(self) -> Literal['tlc', 'ndo-tlc', 'fdo-tlc', 'los-pid', 'ilos-pid', 'alos-pid']:
@@ -174,6 +174,14 @@ class ControllerParams:
         ...
     @sold_switch.setter
     def sold_switch(self, value: Literal['smooth', 'restart']) -> None: ...
+    @property
+    def speed_source(self) -> Literal['design', 'measured']:
+        """the U of the TLC family's drift terms and cross-track rate: `design` U_n
+        (controller.model.speed) or `measured` U(t), the speed over ground (M75-M76) (one of:
+        design, measured). Default: the paper: design."""
+        ...
+    @speed_source.setter
+    def speed_source(self, value: Literal['design', 'measured']) -> None: ...
     @property
     def command_we(self) -> float:
         """command w_e*; 0 is path following [rad]; finite; degrees warning if 2π < |w_e*| ≤ 360.
@@ -239,6 +247,12 @@ class ControllerParams:
         ...
     @pid.setter
     def pid(self, value: PidParams) -> None: ...
+    @property
+    def speed(self) -> SpeedControlParams:
+        """speed controller of a vessel with a surge input (the Otter). Default: model.md M77-M79."""
+        ...
+    @speed.setter
+    def speed(self, value: SpeedControlParams) -> None: ...
 
 class CurrentParams:
     """Parameters CurrentParams, generated from its field table (the scenario keys; docs/scenario-
@@ -460,7 +474,7 @@ class MetricsParams:
     format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, k: float = ..., settling_time: float = ...) -> None: ...
+    def __init__(self, *, k: float = ..., settling_time: float = ..., speed_settling_time: float = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def k(self) -> float:
@@ -476,6 +490,14 @@ class MetricsParams:
         ...
     @settling_time.setter
     def settling_time(self, value: float) -> None: ...
+    @property
+    def speed_settling_time(self) -> float:
+        """t_u: the speed-tracking indices (with controller.speed.type pi) are over t >= t_u [s];
+        finite, ≥ 0. Default: library: the speed loop's 2 % settling time 5.8/ω_s at ω_s = 1
+        rad/s, rounded up."""
+        ...
+    @speed_settling_time.setter
+    def speed_settling_time(self, value: float) -> None: ...
 
 class NdoParams:
     """Parameters NdoParams, generated from its field table (the scenario keys; docs/scenario-
@@ -874,6 +896,36 @@ class SineComponent:
         ...
     @phase.setter
     def phase(self, value: float) -> None: ...
+
+class SpeedControlParams:
+    """Parameters SpeedControlParams, generated from its field table (the scenario keys;
+    docs/scenario-format.md). Constructed with the defaults; keyword arguments set fields."""
+    _fields: tuple[str, ...]
+    _field_types: dict[str, str]
+    def __init__(self, *, type: Literal['none', 'pi'] = ..., desired: float = ..., bandwidth: float = ...) -> None: ...
+    def to_dict(self) -> dict: ...
+    @property
+    def type(self) -> Literal['none', 'pi']:
+        """the surge command: `none` keeps the vessel's own (vessel.otter.surge_force), `pi` holds
+        `desired` by a PI with drag feed-forward (M77-M79); a vessel with a surge input only
+        (one of: none, pi). Default: library: none, every earlier result."""
+        ...
+    @type.setter
+    def type(self, value: Literal['none', 'pi']) -> None: ...
+    @property
+    def desired(self) -> float:
+        """desired surge speed over ground u_d (`type: pi`), M77 [m/s]; finite, > 0. Default:
+        library: about half the Otter's U_max = 3.09 m/s."""
+        ...
+    @desired.setter
+    def desired(self, value: float) -> None: ...
+    @property
+    def bandwidth(self) -> float:
+        """ω_s: the speed loop's critically damped double pole (`type: pi`), M78 [rad/s]; finite, >
+        0. Default: library: a decade below the Otter's propeller lag 1/T_n = 10 rad/s."""
+        ...
+    @bandwidth.setter
+    def bandwidth(self, value: float) -> None: ...
 
 class VesselParams:
     """Parameters VesselParams, generated from its field table (the scenario keys; docs/scenario-

@@ -22,6 +22,7 @@ void ControllerParams::validate_sections(const char* where) const {
   validate_params(los, field(where, "los").c_str());
   validate_params(reference, field(where, "reference").c_str());
   validate_params(pid, field(where, "pid").c_str());
+  validate_params(speed, field(where, "speed").c_str());
 }
 
 void ControllerParams::validate_across_sections(const char* where) const {

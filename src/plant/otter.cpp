@@ -339,8 +339,8 @@ Pose Otter::pose(const State& s, const EnvironmentSample& /*environment*/) const
   return p;
 }
 
-Otter::State Otter::derivative(const State& s, double yaw_moment_command, const EnvironmentSample& environment,
-                               double /*t*/) const noexcept {
+Otter::State Otter::derivative(const State& s, double yaw_moment_command, double surge_force,
+                               const EnvironmentSample& environment, double /*t*/) const noexcept {
   using I = Component;
   const OtterConstants& c = constants_;
   const double u = s[I::u], v = s[I::v], w = s[I::w], p = s[I::p], q = s[I::q], r = s[I::r];
@@ -451,7 +451,7 @@ Otter::State Otter::derivative(const State& s, double yaw_moment_command, const 
   d[I::psi] = (sphi / cth) * q + (cphi / cth) * r;
 
   // The shafts' lag towards the allocation of (surge_force, tau_N) (M53i, M53j).
-  const OtterShaftCommand command = allocate(params_.surge_force, yaw_moment_command);
+  const OtterShaftCommand command = allocate(surge_force, yaw_moment_command);
   d[I::n1] = (command.left - s[I::n1]) * inverse_time_constant_;
   d[I::n2] = (command.right - s[I::n2]) * inverse_time_constant_;
   return d;

@@ -49,6 +49,10 @@ void validate_position_resolution(const Scenario& scenario) {
 StepBound SimulationParams::stability_bound(const VesselParams& vessel, const ControllerParams& controller) noexcept {
   StepBound bound = vessel.step_bound();
   if (!controller.connection.sampled()) bound.tighten(controller_step_bound(controller));
+  // The speed PI runs inside the RK4 loop whatever the connection: its double pole (M78).
+  if (controller.speed.type == SpeedControlType::pi)
+    bound.tighten(second_order_bound(controller.speed.bandwidth, 1.0,
+                                     "the speed loop's double pole omega_s (controller.speed.bandwidth)"));
   return bound;
 }
 
@@ -102,6 +106,12 @@ void Scenario::validate(ScenarioUse use) const {
   // then the model that runs, where it differs from the keys' (the vessel's own rules need
   // not be a design model's), and the rules across sections with it.
   controller.validate_sections("controller");
+  if (controller.speed.type == SpeedControlType::pi &&
+      !vessel.visit_type([]<class V>(std::type_identity<V>) { return VesselTakesSurge<V>; }))
+    throw ParameterError("controller.speed.type",
+                         "is pi, but vessel.type " + std::string(to_string(vessel.type)) +
+                             " has no surge input a speed controller can command (only the otter has one; the ships "
+                             "keep their own propulsion, the Nomoto model a constant speed): use type none");
   const ControllerParams resolved = resolved_controller();
   if (!(resolved.tlc.model == controller.tlc.model)) resolved.tlc.model.validate("controller.model");
   resolved.validate_across_sections("controller");

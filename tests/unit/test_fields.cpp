@@ -248,7 +248,7 @@ TEST(FieldTables, EveryNumberIsDescribed) {
   // vessel 4 + mariner 4 + container 4 + otter 7, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,
   // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 4 + reference 4 + pid 1, simulation 3,
   // output 1, metrics 2.
-  EXPECT_EQ(paths.size(), 88u);
+  EXPECT_EQ(paths.size(), 91u);
 }
 
 TEST(FieldTables, NumbersAreVisitedByKeyPathInFileOrder) {
@@ -273,8 +273,8 @@ TEST(FieldTables, KeysInFileOrder) {
   std::vector<std::string_view> keys;
   for_each_field(ControllerParams{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"type", "k", "zeta", "omega_n", "sold_time_constant", "sold_start",
-                                                 "sold_switch", "command_we", "model", "output", "sample_time", "delay", "ndo",
-                                                 "fdo", "los", "reference", "pid"}));
+                                                 "sold_switch", "speed_source", "command_we", "model", "output", "sample_time",
+                                                 "delay", "ndo", "fdo", "los", "reference", "pid", "speed"}));
   keys.clear();
   for_each_field(Scenario{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "environment",

@@ -21,6 +21,7 @@
 #include "trackline/control/los_pid.hpp"
 #include "trackline/control/ndo_tlc.hpp"
 #include "trackline/control/sampled.hpp"
+#include "trackline/control/speed.hpp"
 #include "trackline/control/tlc.hpp"
 #include "trackline/core/registry.hpp"
 #include "trackline/core/step_bound.hpp"
@@ -163,6 +164,9 @@ struct ControllerParams {
   PidParams pid;              ///< the PID heading autopilot (los-pid, ilos-pid)
   /// How every controller is connected: heading or course, continuous or sampled (M68-M70).
   ConnectionParams connection;
+  /// The speed controller of a vessel with a surge input (control/speed.hpp, M77-M79): the
+  /// same for every path-following controller, which steers while it holds the speed.
+  SpeedControlParams speed;
   /// Validates every section (not only those `type` uses: a scenario stays valid when only
   /// the type changes) and each registered controller's assembled Params: validate_sections()
   /// then validate_across_sections().
@@ -191,6 +195,8 @@ struct ControllerParams {
           {.doc = "heading reference model (los-pid, ilos-pid)", .source = "model.md M34"}),
       section<&ControllerParams::pid>(
           {.doc = "PID heading autopilot (los-pid, ilos-pid)", .source = "model.md M35-M36"}),
+      section<&ControllerParams::speed>(
+          {.doc = "speed controller of a vessel with a surge input (the Otter)", .source = "model.md M77-M79"}),
   };
 }
 

@@ -49,6 +49,18 @@ enum class SoldSwitch {
   return std::array{Spelling{SoldSwitch::smooth, "smooth"}, Spelling{SoldSwitch::restart, "restart"}};
 }
 
+/// Which speed U the TLC family's drift terms and cross-track rate use (model.md M75-M76):
+/// `controller.speed_source`.
+enum class SpeedSource : unsigned char {
+  design,    ///< the design model's constant U_n, controller.model.speed: the paper's law (default)
+  measured,  ///< the measured speed over ground U(t) (Measurement::speed)
+};
+
+/// The scenario file's spellings, in the docs' order (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<SpeedSource>) noexcept {
+  return std::array{Spelling{SpeedSource::design, "design"}, Spelling{SpeedSource::measured, "measured"}};
+}
+
 /// Parameters shared by TLC, NDO-TLC and FDO-TLC.
 struct TlcParams {
   NomotoParams model;  ///< the controller's design model (K, T, alpha, U_n): NomotoParams ranges
@@ -69,6 +81,10 @@ struct TlcParams {
   /// The SOLD at a path switch, `smooth` or `restart` (M31): `smooth` keeps the curvature
   /// feedforward at fillet boundaries (docs/routes.md, measured).
   SoldSwitch sold_switch = SoldSwitch::smooth;
+  /// The U of h's drift terms and of y' = U sin(psi_e), `design` (the paper's constant U_n)
+  /// or `measured` (U(t), model.md M75-M76); with a constant true speed equal to U_n the two
+  /// are the same law bit for bit.
+  SpeedSource speed_source = SpeedSource::design;
 
   /// Throws `ParameterError` (naming `where`.field, the value and the rule) unless every
   /// field is in its range above (model.md section 5.2).
@@ -99,6 +115,10 @@ struct TlcParams {
       choice<all_values<SoldSwitch>, &TlcParams::sold_switch>(
           {.doc = "SOLD at a path switch: smooth restarts it on the output only where w_e jumps, restart everywhere",
            .source = "library: M31; smooth measured better on fillets, docs/routes.md"}),
+      choice<all_values<SpeedSource>, &TlcParams::speed_source>(
+          {.doc = "the U of the TLC family's drift terms and cross-track rate: `design` U_n (controller.model.speed) "
+                  "or `measured` U(t), the speed over ground (M75-M76)",
+           .source = "the paper: design"}),
       number<&TlcParams::command_we>(
           {.unit = "rad", .doc = "command w_e*; 0 is path following", .source = "paper section 3.2", .angle = "w_e*"}),
       section<&TlcParams::model>({.doc = "the controller's design model, keys `K`, `T`, `alpha`, `speed`"},
@@ -152,13 +172,15 @@ class TlcLaw {
     const double atan_ky = shared.atan(redefinition_.gain * m.cross_track);
     const double output_we = m.heading + atan_ky;
     const double nominal_heading = s1 - atan_ky;
+    // U of M75: the design's U_n (the paper) or the measured speed over ground.
+    const double speed = speed_of(m);
     const OutputRedefinition::Drift nominal =
-        redefinition_.drift_at_heading(nominal_heading, m.cross_track, m.curvature);
+        redefinition_.drift_at_heading(nominal_heading, m.cross_track, m.curvature, speed);
     const double sold_acceleration = sold_.acceleration(s1, s2, params_.command_we);
 
     // Nominal trajectory by inverting the first row of (M7): r̄ = w̄_e' - h(w̄_e, y), with the
     // measured y exogenous, its rate y' = U sin(psi) (M10).
-    const double cross_track_rate = params_.model.speed * sin_heading;
+    const double cross_track_rate = speed * sin_heading;  // M76
     // h at X (M7, M30) from the nominal's k U / (1 + (k y)^2) and kappa U / (1 - kappa y): the
     // same y, so one division serves both.
     const double measured_drift =
@@ -182,6 +204,12 @@ class TlcLaw {
                     error_we,    error_rate, measured_drift, sold_acceleration};
   }
 
+  /// The U [m/s] of the law at measurement `m` (M75): the design model's U_n, or with
+  /// `speed_source: measured` the measured speed over ground m.speed.
+  [[nodiscard]] double speed_of(const Measurement& m) const noexcept {
+    return params_.speed_source == SpeedSource::measured ? m.speed : redefinition_.speed;
+  }
+
   /// f2(r) = -(r + alpha r^3)/T of the design model [rad/s^2] (M3).
   [[nodiscard]] double yaw_drift(double r) const noexcept { return -(r + params_.model.alpha * r * r * r) * inv_T_; }
   /// b = K/T of the design model [1/s^2].
@@ -200,7 +228,9 @@ class TlcLaw {
   /// the jump of w_e is not taken as an error to correct at once.
   [[nodiscard]] std::array<double, 2> restarted_sold(const Measurement& after) const noexcept {
     const double output_we = redefinition_.output(after.cross_track, after.heading);
-    const double rate = after.yaw_rate + redefinition_.drift_at_heading(after.heading, after.cross_track, after.curvature).h;
+    const double rate =
+        after.yaw_rate +
+        redefinition_.drift_at_heading(after.heading, after.cross_track, after.curvature, speed_of(after)).h;
     return {output_we, rate};
   }
 

@@ -41,16 +41,23 @@ struct OutputRedefinition {
   /// and psi_e (model.md M7-M8, M30). kappa y < 1 (the vessel inside the radius of curvature).
   [[nodiscard, gnu::always_inline]] Drift drift_at_heading(double heading_psi, double cross_track,
                                                            double curvature = 0.0) const noexcept {
+    return drift_at_heading(heading_psi, cross_track, curvature, speed);
+  }
+  /// The same at the speed `at_speed` [m/s] in place of the design's U_n: the measured U(t)
+  /// of model.md M75 (`controller.speed_source: measured`); with at_speed = speed bit for bit
+  /// the drift above.
+  [[nodiscard, gnu::always_inline]] Drift drift_at_heading(double heading_psi, double cross_track, double curvature,
+                                                           double at_speed) const noexcept {
     const double ky = gain * cross_track;
     const double inv = 1.0 / (1.0 + ky * ky);
     const double s = std::sin(heading_psi);
     const double c = std::cos(heading_psi);
-    const double kU_inv = gain * speed * inv;
+    const double kU_inv = gain * at_speed * inv;  // U of M75
     Drift d{kU_inv * s, kU_inv, 0.0, kU_inv * c, -gain * kU_inv * inv * (c + 2.0 * ky * s)};
     if (curvature != 0.0) {
       // -kappa U cos(psi_e) / (1 - kappa y), with d psi_e / dy = -k / (1 + (k y)^2) (M30).
       const double inv_gap = 1.0 / (1.0 - curvature * cross_track);
-      const double kappa_U = curvature * speed * inv_gap;
+      const double kappa_U = curvature * at_speed * inv_gap;
       d.curvature_scale = kappa_U;
       d.h -= kappa_U * c;
       d.dh_dwe += kappa_U * s;

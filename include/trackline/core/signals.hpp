@@ -22,6 +22,12 @@ struct Measurement {
   /// Curvature kappa of the path at the vessel's nearest point [1/m], positive turning to
   /// starboard; 0 on a straight line and for a controller told nothing about the path.
   double curvature = 0.0;
+  /// Speed over ground U(t) [m/s], the satellite receiver's (model.md M75): what the TLC
+  /// family uses in place of the design model's constant U with `controller.speed_source:
+  /// measured`. 0 from a caller that does not set it (the default `design` never reads it).
+  /// Not in finite_probe: a law that reads it turns a NaN into a non-finite command, which
+  /// the sampled mode refuses (UpdateStatus::numerical_fault).
+  double speed = 0.0;
 };
 
 /// How a sampled `update()` treated its measurement.

@@ -143,11 +143,12 @@ template <Path P>
 }
 
 /// What a path-following controller measures: the path frame's cross-track error and the
-/// heading relative to the path tangent, and the yaw rate (model.md M0).
+/// heading relative to the path tangent, and the yaw rate (model.md M0); the speed over
+/// ground (M75).
 /// The heading error is wrapped, psi_e = ssa(psi - chi_p) (model.md M29), so that it stays
 /// continuous however many turns a circle's tangent or the vessel's heading have made.
 [[nodiscard]] inline Measurement measure(const Pose& pose, const PathFrame& frame) noexcept {
-  return Measurement{frame.cross_track, ssa(pose.heading - frame.tangent), pose.yaw_rate, frame.curvature};
+  return Measurement{frame.cross_track, ssa(pose.heading - frame.tangent), pose.yaw_rate, frame.curvature, pose.speed};
 }
 
 /// sin(psi - chi_p) from the pose's and the frame's direction cosines (exact when chi_p = 0).

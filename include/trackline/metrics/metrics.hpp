@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
@@ -28,6 +29,11 @@ struct MetricsParams {
   /// and U = 5 m/s (the 2 % settling time of that first-order mode), so that what a route's
   /// turns and the sea do after an approach from tens of metres is scored apart from it.
   double settling_time = 160.0;
+  /// t_u [s]: the speed-tracking indices (SpeedTracking) are over t >= t_u: finite and >= 0.
+  /// Default 10 s: the speed loop's critically damped double pole at the default omega_s =
+  /// 1 rad/s settles to 2 % of a step in 5.8 s, and the Otter accelerates from rest to its
+  /// 1.5 m/s in under 2 s at full thrust (docs/vessels.md, "Speed control").
+  double speed_settling_time = 10.0;
 };
 
 /// MetricsParams' fields (core/fields.hpp): the scenario's `metrics` section.
@@ -40,7 +46,12 @@ struct MetricsParams {
                         {.unit = "s",
                          .range = Range::nonnegative(),
                          .doc = "t_s: settled_max_abs_y is max |y_e| over t >= t_s (M38)",
-                         .source = "library: 4 / (k U), the path pole's 2 % settling time at the paper's k and U"})};
+                         .source = "library: 4 / (k U), the path pole's 2 % settling time at the paper's k and U"}),
+                    number<&MetricsParams::speed_settling_time>(
+                        {.unit = "s",
+                         .range = Range::nonnegative(),
+                         .doc = "t_u: the speed-tracking indices (with controller.speed.type pi) are over t >= t_u",
+                         .source = "library: the speed loop's 2 % settling time 5.8/ω_s at ω_s = 1 rad/s, rounded up"})};
 }
 
 /// The indices of one run. Angles in rad, distances in m, times in s.
@@ -63,6 +74,53 @@ struct Metrics {
   /// leg, passes the normal through the last waypoint; a circle after one lap about its
   /// centre. NaN on a line (it never ends) and when the run ends first.
   double route_end_time = 0.0;
+};
+
+/// How well a speed controller (controller.speed.type pi) held its desired speed u_d:
+/// |u - u_d| over the step boundaries at t >= metrics.speed_settling_time. Apart from
+/// Metrics (whose every index every output prints): only a run with a speed controller
+/// reports these (the run's summary), so that every other summary stays as it was.
+struct SpeedTracking {
+  bool controlled = false;  ///< a speed controller ran; the indices below are meaningful only then
+  double desired = 0.0;     ///< u_d [m/s]
+  double settling_time = 0.0;  ///< t_u [s] the indices start at
+  std::int64_t samples = 0;    ///< step boundaries at t >= t_u
+  double mean_abs_error = std::numeric_limits<double>::quiet_NaN();  ///< mean |u - u_d| [m/s]; NaN without samples
+  double max_abs_error = std::numeric_limits<double>::quiet_NaN();   ///< max |u - u_d| [m/s]
+  double rms_error = std::numeric_limits<double>::quiet_NaN();       ///< sqrt(mean (u - u_d)^2) [m/s]
+};
+
+/// Accumulates SpeedTracking over the step boundaries (the runner's, sim/runner.hpp).
+class SpeedTrackingAccumulator {
+ public:
+  void add(double error) noexcept {
+    const double magnitude = std::abs(error);
+    sum_abs_ += magnitude;
+    sum_squares_ += error * error;
+    max_abs_ = std::max(max_abs_, magnitude);
+    ++samples_;
+  }
+  /// The indices of what was added, for u_d `desired` from t_u `settling_time`.
+  [[nodiscard]] SpeedTracking result(double desired, double settling_time) const noexcept {
+    SpeedTracking t;
+    t.controlled = true;
+    t.desired = desired;
+    t.settling_time = settling_time;
+    t.samples = samples_;
+    if (samples_ > 0) {
+      const double n = static_cast<double>(samples_);
+      t.mean_abs_error = sum_abs_ / n;
+      t.max_abs_error = max_abs_;
+      t.rms_error = std::sqrt(sum_squares_ / n);
+    }
+    return t;
+  }
+
+ private:
+  double sum_abs_ = 0.0;
+  double sum_squares_ = 0.0;
+  double max_abs_ = 0.0;
+  std::int64_t samples_ = 0;
 };
 
 /// What part of a run an index of Metrics covers: a run that stopped early (non-finite) has

@@ -14,7 +14,7 @@
 ///
 /// Steering: the yaw input is a moment tau_N [N m], not a rudder angle. It arrives in the
 /// Vessel concept's `rudder` argument of derivative(); the surge force tau_X is the parameter
-/// `surge_force` (a speed controller comes later). The allocation (M53i) turns (tau_X, tau_N)
+/// `surge_force`, or a speed controller's command (control/speed.hpp). The allocation (M53i) turns (tau_X, tau_N)
 /// into the shaft-speed commands, and the shafts follow them through a first-order lag (M53j).
 
 #include <array>
@@ -222,7 +222,35 @@ class Otter {
   /// and the shafts' lag towards the allocation of (surge_force, tau_N) (M53i, M53j). The
   /// current enters as nu_c (M53b); environment.yaw_acceleration is added to r'.
   [[nodiscard]] State derivative(const State& s, double yaw_moment_command, const EnvironmentSample& environment,
-                                 double t) const noexcept;
+                                 double t) const noexcept {
+    return derivative(s, yaw_moment_command, params_.surge_force, environment, t);
+  }
+
+  /// The same under the surge-force command `surge_force` = tau_X [N] in place of the
+  /// parameter's: what a speed controller drives (plant/vessel.hpp, VesselTakesSurge;
+  /// control/speed.hpp). The allocation (M53i) turns (tau_X, tau_N) into the shaft commands.
+  [[nodiscard]] State derivative(const State& s, double yaw_moment_command, double surge_force,
+                                 const EnvironmentSample& environment, double t) const noexcept;
+
+  // ---- the surge input (plant/vessel.hpp, VesselTakesSurge; docs/vessels.md, "Speed control")
+  /// The constant surge command tau_X [N] without a speed controller: vessel.otter.surge_force.
+  [[nodiscard]] double surge_command() const noexcept { return params_.surge_force; }
+  /// The surge velocity u over ground [m/s] (the state's nu is over ground).
+  [[nodiscard]] double surge_speed(const State& s) const noexcept { return s[Component::u]; }
+  /// m' = M[0][0] = m + m_p - X_udot and d(u) = -X_u u (M53d, M53f; the cross-flow drag has
+  /// no surge part, the Coriolis terms vanish in straight running): model.md M77.
+  [[nodiscard]] SurgeModel surge_model() const noexcept { return {constants_.M[0][0], -constants_.Xu, 0.0}; }
+  /// Both propellers at n_min and at n_max: 2 k_neg n_min |n_min| and 2 k_pos n_max^2
+  /// (= otter_max_surge_force up to round-off), M53h.
+  [[nodiscard]] SurgeForceLimits surge_force_limits() const noexcept {
+    return {2.0 * thrust(constants_.n_min), 2.0 * thrust(constants_.n_max)};
+  }
+  /// The surge force [N] the allocation delivers of (`surge_force`, `yaw_moment`) once the
+  /// shafts reach their commands: T(n_c1) + T(n_c2) (M53h-M53i).
+  [[nodiscard]] double delivered_surge_force(double surge_force, double yaw_moment) const noexcept {
+    const OtterShaftCommand command = allocate(surge_force, yaw_moment);
+    return thrust(command.left) + thrust(command.right);
+  }
 
   /// The shaft-speed commands for (tau_X, tau_N) (M53i): u = B_prop^-1 [tau_X; tau_N],
   /// n_c = sign(u) sqrt|u|, each clamped to [n_min, n_max] (MSS's rule, SIMotter.m:183-185),
@@ -249,7 +277,11 @@ class Otter {
   /// their anti-windup and observers see the clip; the shaft lag is left to them as a model
   /// error, as a ship's servo lag is (docs/vessels.md M51d).
   [[nodiscard]] double delivered_yaw_input(double yaw_moment) const noexcept {
-    const OtterShaftCommand command = allocate(params_.surge_force, yaw_moment);
+    return delivered_yaw_input(yaw_moment, params_.surge_force);
+  }
+  /// The same at the surge-force command `surge_force` [N] (a speed controller's).
+  [[nodiscard]] double delivered_yaw_input(double yaw_moment, double surge_force) const noexcept {
+    const OtterShaftCommand command = allocate(surge_force, yaw_moment);
     return constants_.y_pont * (thrust(command.left) - thrust(command.right));
   }
 
@@ -292,5 +324,6 @@ class Otter {
 };
 
 static_assert(Vessel<Otter>);
+static_assert(VesselTakesSurge<Otter>);
 
 }  // namespace trackline

@@ -13,6 +13,7 @@
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/rudder.hpp"
+#include "trackline/core/surge.hpp"
 
 namespace trackline {
 
@@ -152,6 +153,28 @@ template <Vessel V>
   else
     return command;
 }
+
+/// A vessel with a surge input a speed controller can command (model.md section 12;
+/// docs/vessels.md, "Speed control"): its derivative under a surge force tau_X [N] beside
+/// the yaw input, `derivative(state, yaw_input, surge_force, environment, t)`; its own surge
+/// command when no speed controller runs (`surge_command()`, the Otter's
+/// vessel.otter.surge_force); the surge speed the controller holds (`surge_speed(state)`,
+/// over ground [m/s]); the surge model it designs with (`surge_model()`, M77-M78); the forces
+/// its propulsion can reach (`surge_force_limits()`); and the surge force its allocation
+/// delivers of a command beside a yaw moment (`delivered_surge_force(surge, yaw)`, M79).
+/// A vessel without these hooks has no surge command from the loop (the ships' own surge
+/// dynamics, the Nomoto model's constant speed).
+template <class V>
+concept VesselTakesSurge = Vessel<V> && requires(const V v, const typename V::State s, const EnvironmentSample env,
+                                                 double h) {
+  { v.derivative(s, h, h, env, h) } noexcept -> std::same_as<typename V::State>;
+  { v.surge_command() } noexcept -> std::same_as<double>;
+  { v.surge_speed(s) } noexcept -> std::same_as<double>;
+  { v.surge_model() } noexcept -> std::same_as<SurgeModel>;
+  { v.surge_force_limits() } noexcept -> std::same_as<SurgeForceLimits>;
+  { v.delivered_surge_force(h, h) } noexcept -> std::same_as<double>;
+  { v.delivered_yaw_input(h, h) } noexcept -> std::same_as<double>;
+};
 
 /// The vessel state a run of `vessel` starts from, given the scenario's `initial` pose and
 /// yaw rate: the model's own initial_state(start) (a ship at its nominal speed, its rudder

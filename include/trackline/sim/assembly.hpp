@@ -63,7 +63,7 @@ template <Vessel V, Path P>
 [[nodiscard]] Plant<V, P> make_plant(const Scenario& scenario, V vessel, P path) {
   const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
   return Plant<V, P>{std::move(vessel), make_environment(scenario), std::move(path), rudder, scenario.metrics,
-                     scenario.controller.connection};
+                     scenario.controller.connection, scenario.controller.speed};
 }
 
 /// The same for a validated scenario: nothing is checked again (its vessel and path are
@@ -73,7 +73,7 @@ template <Vessel V, Path P>
   const Scenario& scenario = *checked;
   const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
   return Plant<V, P>{std::move(vessel), make_environment(checked), std::move(path), rudder, scenario.metrics,
-                     scenario.controller.connection};
+                     scenario.controller.connection, scenario.controller.speed};
 }
 
 /// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then

@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "trackline/control/controller.hpp"
+#include "trackline/control/speed.hpp"
 #include "trackline/core/finite.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/guidance/path.hpp"
@@ -39,7 +40,26 @@ struct Plant {
   /// How the controller is connected: the direction it is told as its heading, and its
   /// sample period and delay (control/connection.hpp; the runner reads them).
   ConnectionParams connection{};
+  /// The speed controller of a vessel with a surge input (control/speed.hpp); ignored for a
+  /// vessel without one (Scenario::validate refuses `type: pi` there).
+  SpeedControlParams speed{};
 };
+
+/// The speed controller's state in the loop (model.md M77): its integral z [m] for a vessel
+/// with a surge input (plant/vessel.hpp, VesselTakesSurge), nothing for another, whose loop
+/// state and arithmetic stay what they were.
+template <class V>
+using SpeedStateOf = std::conditional_t<VesselTakesSurge<V>, std::array<double, 1>, std::array<double, 0>>;
+
+/// The speed controller of vessel `vessel` under `params`: the PI designed on its surge model
+/// (M78), or inactive for a vessel without a surge input.
+template <Vessel V>
+[[nodiscard]] SpeedController speed_controller_of(const V& vessel, const SpeedControlParams& params) noexcept {
+  if constexpr (VesselTakesSurge<V>)
+    return SpeedController(params, vessel.surge_model(), vessel.surge_force_limits());
+  else
+    return SpeedController();
+}
 
 /// Controllers that reuse the loop's shared terms (core/signals.hpp) instead of calling
 /// libm again for them.
@@ -57,34 +77,43 @@ inline constexpr std::size_t state_size_v<std::array<double, N>> = N;
 /// The stacked state of a closed loop: vessel, controller, metric integrals. A struct rather
 /// than one flat array, so that each part is read and written in place (no copies per
 /// stage); RK4 works on it member by member (`components`).
-template <class VesselStateT, class ControllerStateT>
+/// The speed controller's part (SpeedStateT, std::array<double, 0 or 1>) comes last, so that
+/// the flat indices of the others are what they were.
+template <class VesselStateT, class ControllerStateT, class SpeedStateT = std::array<double, 0>>
 struct LoopState {
   static constexpr std::size_t vessel_size = state_size_v<VesselStateT>;
   static constexpr std::size_t controller_size = state_size_v<ControllerStateT>;
   static constexpr std::size_t metric_size = 3;  ///< ITAE w_e, IAE y, ITAE y (M22, M23)
-  static constexpr std::size_t size = vessel_size + controller_size + metric_size;
+  static constexpr std::size_t speed_size = state_size_v<SpeedStateT>;  ///< the speed PI's z (M77)
+  static constexpr std::size_t size = vessel_size + controller_size + metric_size + speed_size;
 
   VesselStateT vessel;
   ControllerStateT controller;
   std::array<double, metric_size> metrics;
+  SpeedStateT speed{};
 
   /// The parts RK4 steps member by member (core/rk4.hpp's axpy and rk4_combine).
-  static constexpr std::tuple components{&LoopState::vessel, &LoopState::controller, &LoopState::metrics};
+  static constexpr std::tuple components{&LoopState::vessel, &LoopState::controller, &LoopState::metrics,
+                                         &LoopState::speed};
 
-  /// Flat access in the order vessel, controller, metrics (for tests and tools, not the loop).
+  /// Flat access in the order vessel, controller, metrics, speed (for tests and tools, not the loop).
   [[nodiscard]] double& operator[](std::size_t i) noexcept {
     if (i < vessel_size) return vessel[i];
     if (i < vessel_size + controller_size) return controller[i - vessel_size];
+    if constexpr (speed_size > 0)
+      if (i >= vessel_size + controller_size + metric_size) return speed[i - vessel_size - controller_size - metric_size];
     return metrics[i - vessel_size - controller_size];
   }
   [[nodiscard]] double operator[](std::size_t i) const noexcept {
     if (i < vessel_size) return vessel[i];
     if (i < vessel_size + controller_size) return controller[i - vessel_size];
+    if constexpr (speed_size > 0)
+      if (i >= vessel_size + controller_size + metric_size) return speed[i - vessel_size - controller_size - metric_size];
     return metrics[i - vessel_size - controller_size];
   }
 
   /// True when every component is finite (core/finite.hpp).
-  [[nodiscard]] bool finite() const noexcept { return all_finite(vessel, controller, metrics); }
+  [[nodiscard]] bool finite() const noexcept { return all_finite(vessel, controller, metrics, speed); }
 };
 
 /// The pose the sensors report: the truth `pose` plus the measurement error `error` on the
@@ -106,7 +135,7 @@ struct LoopState {
 template <Vessel V, Path P, ContinuousController C>
 class ClosedLoop {
  public:
-  using State = LoopState<typename V::State, typename C::State>;
+  using State = LoopState<typename V::State, typename C::State, SpeedStateOf<V>>;
   static constexpr std::size_t metric_offset = State::vessel_size + State::controller_size;
   static constexpr std::size_t size = State::size;
 
@@ -120,6 +149,10 @@ class ClosedLoop {
     double applied_rudder;  ///< after the rudder limits [rad]
     EnvironmentSample environment;
     double scored_we;  ///< w_e = psi_e + atan(k_m y) with the metrics' own gain [rad] (M22)
+    /// The surge force commanded tau_X [N] and the surge speed u [m/s] (a vessel with a surge
+    /// input; 0 for another).
+    double surge_force = 0.0;
+    double surge_speed = 0.0;
   };
 
   /// `heading_source`: what the controller is told as its heading (M68); `perturbed`: whether
@@ -127,11 +160,12 @@ class ClosedLoop {
   /// read once per run so that an exact measurement costs one predictable branch per stage.
   ClosedLoop(const V& vessel, const P& path, const C& controller, const RudderLimits& rudder,
              const MetricsParams& metrics, HeadingSource heading_source = HeadingSource::heading,
-             bool perturbed = false) noexcept
+             bool perturbed = false, const SpeedController& speed = SpeedController()) noexcept
       : vessel_(vessel),
         path_(path),
         controller_(controller),
         rudder_(rudder),
+        speed_(speed),
         metric_gain_(metrics.k),
         heading_source_(heading_source),
         perturbed_(perturbed),
@@ -184,11 +218,23 @@ class ClosedLoop {
     const double scored_we = truth.heading + metric_atan;  // M22
     const double abs_y = std::abs(truth.cross_track);
     stage = Stage{pose, frame, truth, m, e.output, applied, environment, scored_we};
-    // The vessel is given the command; the controller is told what the steering delivers of
-    // it (the same value for every vessel without an allocation that can fall short).
-    return State{vessel_derivative(x.vessel, pose, applied, environment, t),
-                 controller_.derivative(m, x.controller, e, delivered_yaw_input_of(vessel_, applied)),
-                 {t * std::abs(scored_we), abs_y, t * abs_y}};  // M22, M23
+    if constexpr (VesselTakesSurge<V>) {
+      // The surge command: the vessel's own, or the speed PI's (M77-M79), its integral held
+      // while the propulsion cannot deliver it. The yaw moment delivered depends on it.
+      const SurgeStage surge = surge_stage(x.vessel, x.speed[0], applied);
+      stage.surge_force = surge.force;
+      stage.surge_speed = vessel_.surge_speed(x.vessel);
+      return State{vessel_.derivative(x.vessel, applied, surge.force, environment, t),
+                   controller_.derivative(m, x.controller, e, vessel_.delivered_yaw_input(applied, surge.force)),
+                   {t * std::abs(scored_we), abs_y, t * abs_y},  // M22, M23
+                   {surge.integral_rate}};
+    } else {
+      // The vessel is given the command; the controller is told what the steering delivers of
+      // it (the same value for every vessel without an allocation that can fall short).
+      return State{vessel_derivative(x.vessel, pose, applied, environment, t),
+                   controller_.derivative(m, x.controller, e, delivered_yaw_input_of(vessel_, applied)),
+                   {t * std::abs(scored_we), abs_y, t * abs_y}};  // M22, M23
+    }
   }
 
   /// derivative() for callers that do not need the stage's signals.
@@ -203,8 +249,22 @@ class ClosedLoop {
   [[nodiscard]] const C& controller() const noexcept { return controller_; }
   [[nodiscard]] const RudderLimits& rudder() const noexcept { return rudder_; }
   [[nodiscard]] HeadingSource heading_source() const noexcept { return heading_source_; }
+  [[nodiscard]] const SpeedController& speed_controller() const noexcept { return speed_; }
 
  private:
+  /// A stage's surge command and the speed PI's integral rate (M77, M79).
+  struct SurgeStage {
+    double force;          ///< tau_X [N]
+    double integral_rate;  ///< z' [m/s]
+  };
+  [[nodiscard, gnu::always_inline]] SurgeStage surge_stage(const typename V::State& v, double integral,
+                                                           double yaw_input) const noexcept {
+    if (!speed_.active()) return {vessel_.surge_command(), 0.0};
+    const SpeedController::Command command = speed_.command(vessel_.surge_speed(v), integral);
+    return {command.force,
+            speed_.integral_rate(command, vessel_.delivered_surge_force(command.force, yaw_input))};
+  }
+
   /// The measurement and shared terms the controller is given when they are not the truth's:
   /// the sensed pose on the frame of the sensed position, or the course; the vessel and the
   /// metrics keep the true heading (model.md M49, M68). Out of line and cold: inlined, it
@@ -268,6 +328,7 @@ class ClosedLoop {
   const P& path_;
   const C& controller_;
   const RudderLimits& rudder_;
+  SpeedController speed_;
   double metric_gain_;
   HeadingSource heading_source_;
   bool perturbed_;       ///< the sea can perturb the measurement (noise, wave heading)

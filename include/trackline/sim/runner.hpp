@@ -42,6 +42,12 @@ struct Sample {
   /// The vessel's actual rudder angle [rad]: its servo's state for a ship model, the applied
   /// rudder for a model without a servo (Nomoto).
   double rudder_angle;
+  /// The surge force commanded tau_X [N], the surge speed u [m/s] and the speed PI's integral
+  /// z [m] (M77) of a vessel with a surge input (plant/vessel.hpp, VesselTakesSurge); 0 for
+  /// another.
+  double surge_force = 0.0;
+  double surge_speed = 0.0;
+  double speed_integral = 0.0;
 };
 
 /// The outcome of a run.
@@ -53,6 +59,8 @@ struct RunResult {
   std::int64_t path_switches = 0;  ///< times a switching path advanced (0 for a line)
   bool stopped = false;            ///< stop_requested() ended the run before its end (sim/stop.hpp)
   Metrics metrics;
+  /// The speed controller's tracking (controlled = false when none ran).
+  SpeedTracking speed_tracking;
 };
 
 /// Sink that records nothing.
@@ -102,6 +110,15 @@ template <class P>
 /// new path state. Time stays n h at every step boundary.
 namespace detail {
 
+/// The speed PI's integral z [m] of loop state `x` (M77), 0 without one.
+template <class X>
+[[nodiscard]] double speed_integral_of(const X& x) noexcept {
+  if constexpr (X::speed_size > 0)
+    return x.speed[0];
+  else
+    return 0.0;
+}
+
 /// The continuous loop's hooks: none (the controller is integrated with the plant).
 struct ContinuousHooks {
   template <class Measure>
@@ -114,7 +131,8 @@ struct ContinuousHooks {
 template <Vessel V, Path P, ContinuousController C>
 [[nodiscard]] ClosedLoop<V, P, C> closed_loop_of(const Plant<V, P>& plant, const P& path, const C& controller) noexcept {
   return ClosedLoop<V, P, C>(plant.vessel, path, controller, plant.rudder, plant.metrics, plant.connection.output,
-                             plant.environment.sea().measurement_perturbed());
+                             plant.environment.sea().measurement_perturbed(),
+                             speed_controller_of(plant.vessel, plant.speed));
 }
 
 /// The RK4 loop of simulate(), with `hooks` told of each step boundary (before its first
@@ -166,8 +184,15 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
                   static_cast<std::int64_t>(active_segment_of(path)),
                   st.pose.course,
                   st.pose.speed,
-                  yaw_input_of(plant.vessel, x.vessel, st.applied_rudder)};
+                  yaw_input_of(plant.vessel, x.vessel, st.applied_rudder),
+                  st.surge_force,
+                  st.surge_speed,
+                  speed_integral_of(x)};
   };
+  // The speed-tracking indices: a vessel with a surge input under a speed controller only.
+  [[maybe_unused]] SpeedTrackingAccumulator speed_tracking;
+  [[maybe_unused]] const std::int64_t speed_settled_start = first_step_at(plant.metrics.speed_settling_time, h);
+  [[maybe_unused]] const bool tracks_speed = loop.speed_controller().active();
   constexpr double unlimited = std::numeric_limits<double>::infinity();
   // Read once: one predictable branch per step when off.
   const bool check = invariant_checks_enabled();
@@ -193,6 +218,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
     // std::fmax: the first settled sample replaces the NaN that stands for "none yet".
     if (n >= settled_start) result.metrics.settled_max_abs_y = std::fmax(result.metrics.settled_max_abs_y, abs_y);
     route_end.observe(path, boundary.pose, boundary.frame, t);
+    if constexpr (VesselTakesSurge<V>) {
+      if (tracks_speed && n >= speed_settled_start)
+        speed_tracking.add(boundary.surge_speed - loop.speed_controller().desired());
+    }
     const bool last = n == n_steps;
     if (n == 0 || last || (record_every > 0 && n % record_every == 0)) record(sample_at(n, boundary));
     // The end, and a stop asked from outside (sim/stop.hpp), polled every stop_poll_steps
@@ -299,6 +328,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   result.metrics.total_rudder_variation = sampled.total_variation();
   result.metrics.switches = static_cast<double>(result.path_switches);
   result.metrics.route_end_time = route_end.end_time();
+  if constexpr (VesselTakesSurge<V>) {
+    if (tracks_speed)
+      result.speed_tracking = speed_tracking.result(loop.speed_controller().desired(), plant.metrics.speed_settling_time);
+  }
   if (result.status != RunStatus::non_finite) {
     result.status = result.metrics.tail_max_abs_y <= sim.converged_cross_track ? RunStatus::converged
                                                                                 : RunStatus::not_converged;
