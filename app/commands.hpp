@@ -146,11 +146,11 @@ void add_format_option(CLI::App& command, std::string& format);
 [[nodiscard]] io::DataFormats chosen_formats(const std::string& format);
 
 /// Adds to `batch` the MAT file `file` of a run: the struct `trajectory` (one column per
-/// trajectory CSV column, the same numbers) and the struct `summary` (summary.json's keys, null
-/// as NaN).
+/// trajectory CSV column, the same numbers, named for the vessel's yaw input `input`) and the
+/// struct `summary` (summary.json's keys, null as NaN).
 /// @throws OutputError (write) if it cannot be written.
 void add_run_mat(io::OutputBatch& batch, const std::filesystem::path& file, const io::Json& summary,
-                 const std::vector<Sample>& samples);
+                 const std::vector<Sample>& samples, const YawInput& input);
 
 /// Adds the repeatable `--set key.path=value` option.
 void add_set_option(CLI::App& command, std::vector<std::string>& overrides);

@@ -94,15 +94,19 @@ std::string cell(const io::Json& value) {
 std::string comparison_table(const std::vector<io::ComparedRun>& runs) {
   std::vector<std::string> header{"controller", "status"};
   std::vector<io::Align> align{io::Align::left, io::Align::left};
+  // Every run compares controllers on one vessel: its yaw input names the columns.
+  const YawInput& input = runs.front().scenario->vessel.yaw_input();
   for (const MetricField& field : metric_fields) {
-    header.push_back(std::string(field.key) + (field.unit == "-" ? "" : " [" + std::string(field.unit) + "]"));
+    const MetricName named = metric_name(field, input);
+    header.push_back(named.key + (named.unit == "-" ? "" : " [" + named.unit + "]"));
     align.push_back(io::Align::right);
   }
   std::vector<std::vector<std::string>> rows;
   for (const io::ComparedRun& run : runs) {
     const io::Json summary = io::summary_json(*run.scenario, run.result);
     std::vector<std::string> row{std::string(display_name(run.type)), std::string(to_string(run.result.status))};
-    for (const MetricField& field : metric_fields) row.push_back(cell(summary[std::string(field.key)]));
+    for (const MetricField& field : metric_fields)
+      row.push_back(cell(summary[metric_name(field, run.scenario->vessel.yaw_input()).key]));
     rows.push_back(std::move(row));
   }
   return io::markdown_table(header, rows, align);
@@ -118,7 +122,10 @@ io::Json results_json(const std::string& name, const std::vector<io::ComparedRun
     io::Json r;
     r["display_name"] = std::string(display_name(run.type));
     r["status"] = summary["status"];
-    for (const MetricField& field : metric_fields) r[std::string(field.key)] = summary[std::string(field.key)];
+    for (const MetricField& field : metric_fields) {
+      const std::string key = metric_name(field, run.scenario->vessel.yaw_input()).key;
+      r[key] = summary[key];
+    }
     for (const char* key : {"steps", "failed_step", "failed_time"})
       if (summary.contains(key)) r[key] = summary[key];
     if (csv) r["csv"] = std::string(to_string(run.type)) + ".csv";
@@ -147,7 +154,7 @@ void add_compare_mat(io::OutputBatch& batch, const fs::path& file, const io::Jso
     io::Json fields = results.at("controllers").at(name);
     fields.erase("csv");  // the trajectory is in the record itself
     io::MatValue record = io::mat_from_json(fields);
-    record.fields.push_back({"trajectory", io::trajectory_mat(run.samples)});
+    record.fields.push_back({"trajectory", io::trajectory_mat(run.samples, run.scenario->vessel.yaw_input())});
     controllers.push_back({name, std::move(record)});
   }
   variables.push_back({"controllers", io::MatValue::record(std::move(controllers))});
@@ -220,7 +227,7 @@ ExitCode compare(const CompareOptions& given) {
   writers.reserve(runs.size());
   for (const io::ComparedRun& run : runs) {
     streams.push_back(formats.csv ? &batch.open(dir / (std::string(to_string(run.type)) + ".csv")) : &null_stream);
-    writers.emplace_back(*streams.back());
+    writers.emplace_back(*streams.back(), run.scenario->vessel.yaw_input());
   }
   // Each run lands in its own slot and its own stream: the results do not depend on --jobs.
   std::vector<io::TrackExtent> extents(runs.size());

@@ -24,8 +24,9 @@ io::DataFormats chosen_formats(const std::string& format) {
 }
 
 void add_run_mat(io::OutputBatch& batch, const std::filesystem::path& file, const io::Json& summary,
-                 const std::vector<Sample>& samples) {
-  io::add_mat_file(batch, file, {{"trajectory", io::trajectory_mat(samples)}, {"summary", io::mat_from_json(summary)}});
+                 const std::vector<Sample>& samples, const YawInput& input) {
+  io::add_mat_file(batch, file,
+                   {{"trajectory", io::trajectory_mat(samples, input)}, {"summary", io::mat_from_json(summary)}});
 }
 
 }  // namespace trackline::cli

@@ -129,7 +129,7 @@ std::vector<RunOutput> run_all(const std::vector<Cell>& cells, unsigned jobs) {
   // A worker's exception is rethrown here once the others have stopped, for main to report.
   io::parallel_for(scenarios.size(), jobs, [&](std::size_t i) {
     io::RecordedRun run = io::simulate_recorded(*scenarios[i]);
-    outputs[i] = RunOutput{run.result, io::trajectory_csv(run.samples)};
+    outputs[i] = RunOutput{run.result, io::trajectory_csv(run.samples, (*scenarios[i])->vessel.yaw_input())};
   });
   return outputs;
 }

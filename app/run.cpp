@@ -118,7 +118,7 @@ ExitCode run(const RunOptions& given) {
   // --format mat: no CSV; the stream is then a null one that is never written.
   std::ostream null_stream(nullptr);
   std::ostream& trajectory_stream = formats.csv ? batch.open(dir / "trajectory.csv") : null_stream;
-  io::TrajectoryCsvWriter trajectory(trajectory_stream);
+  io::TrajectoryCsvWriter trajectory(trajectory_stream, scenario.vessel.yaw_input());
   io::TrackExtent extent;
   // The MAT file needs the whole trajectory: recorded in memory only when it is asked for.
   std::optional<io::TrajectoryRecorder> recorder;
@@ -132,7 +132,8 @@ ExitCode run(const RunOptions& given) {
                scenario.record_every());
   if (terminal) std::cerr << "\r\x1b[K" << std::flush;
   batch.write(dir / "summary.json", io::json_text(io::summary_json(scenario, result)));
-  if (formats.mat) add_run_mat(batch, dir / "trajectory.mat", io::summary_json(scenario, result), recorder->samples());
+  if (formats.mat) add_run_mat(batch, dir / "trajectory.mat", io::summary_json(scenario, result), recorder->samples(),
+                              scenario.vessel.yaw_input());
   // gnuplot reads the trajectory's temporary, so all of it must be on disk first; a failed
   // write still surfaces at the commit.
   trajectory_stream.flush();

@@ -28,6 +28,7 @@
 #include "trackline/core/test_parts_hook.hpp"
 #include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 // plant: the vessels, the rudder and the sea
 #include "trackline/plant/container.hpp"

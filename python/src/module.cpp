@@ -365,11 +365,13 @@ double python_row_bytes() {
   return static_cast<double>(sizeof(Sample) + 2 * sizeof(double) * io::trajectory_columns().size());
 }
 
-/// What one run gives Python: summary.json's text and the trajectory table.
+/// What one run gives Python: summary.json's text, the trajectory table and its column
+/// names (the vessel's yaw-input columns named for it: yaw_moment_n_m for the Otter).
 struct RawRun {
   std::string summary;
   std::vector<double> table;
   std::size_t rows = 0;
+  std::vector<std::string> columns;
 };
 
 /// A finished run of `scenario` formatted for Python (no Python object touched: GIL-free).
@@ -378,6 +380,7 @@ RawRun raw_run(const Scenario& scenario, const RunResult& result, const std::vec
   raw.summary = io::json_text(io::summary_json(scenario, result));
   raw.table = trajectory_table(samples);
   raw.rows = samples.size();
+  raw.columns = io::trajectory_columns(scenario.vessel.yaw_input());
   return raw;
 }
 
@@ -388,7 +391,9 @@ RawRun run_scenario(const Validated<Scenario>& scenario) {
   return raw_run(*scenario, run.result, run.samples);
 }
 
-py::tuple to_python(const RawRun& raw) { return py::make_tuple(py::str(raw.summary), to_array(raw.table, raw.rows)); }
+py::tuple to_python(const RawRun& raw) {
+  return py::make_tuple(py::str(raw.summary), to_array(raw.table, raw.rows), raw.columns);
+}
 
 /// The controllers named in `names` in that order, every registered one if empty; unknown or
 /// repeated names raise ValueError with the CLI's words (study/compare.hpp).
@@ -606,7 +611,18 @@ PYBIND11_MODULE(_trackline, m) {
       py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"), py::arg("jobs") = py::none(),
       py::arg("allow_long") = false);
 
-  m.def("trajectory_columns", &io::trajectory_columns, "The trajectory CSV's columns, in order (docs/cli.md).");
+  m.def(
+      "trajectory_columns",
+      [](const std::string& vessel) {
+        const std::optional<VesselType> type = parse_part<Vessels>(vessel);
+        if (!type) throw py::value_error("trajectory_columns: no vessel type '" + vessel + "'");
+        VesselParams params;
+        params.type = *type;
+        return io::trajectory_columns(params.yaw_input());
+      },
+      py::arg("vessel") = "nomoto",
+      "The trajectory CSV's columns, in order, for a run of `vessel` (a vessel.type; docs/cli.md): its yaw-input "
+      "columns carry its names (rudder_rad for the ships, yaw_moment_n_m for the Otter).");
   m.def("metric_names", [] { return std::vector<std::string>(io::sweep_metric_names.begin(), io::sweep_metric_names.end()); },
         "The metrics' names, in order (summary.json and cases.csv).");
   m.def(

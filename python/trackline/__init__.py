@@ -236,10 +236,13 @@ __all__ += sorted(parameter_classes)
 
 class Trajectory(Mapping):
     """A run's trajectory: one numpy array per column of the trajectory CSV (``t_s``, ``x_m``,
-    ``y_m``, ``psi_rad``, ...; docs/cli.md), by key or attribute, rows every output.interval."""
+    ``y_m``, ``psi_rad``, ...; docs/cli.md), by key or attribute, rows every output.interval.
+    The yaw-input columns are named for the vessel, as in its CSV: ``rudder_rad`` for the
+    ships, ``yaw_moment_n_m`` [N m] for the Otter."""
 
-    def __init__(self, table: np.ndarray):
-        self._columns = {name: table[i] for i, name in enumerate(trajectory_columns())}
+    def __init__(self, table: np.ndarray, columns: Optional[Sequence[str]] = None):
+        names = list(columns) if columns is not None else trajectory_columns()
+        self._columns = {name: table[i] for i, name in enumerate(names)}
         for a in self._columns.values():
             a.flags.writeable = False
 
@@ -250,7 +253,9 @@ class Trajectory(Mapping):
         try:
             return self.__dict__["_columns"][name]
         except KeyError:
-            raise AttributeError(f"no trajectory column {name!r} (columns: {', '.join(trajectory_columns())})") from None
+            # .get: unpickling looks attributes up before _columns is set.
+            columns = self.__dict__.get("_columns", {})
+            raise AttributeError(f"no trajectory column {name!r} (columns: {', '.join(columns)})") from None
 
     def __iter__(self):
         return iter(self._columns)
@@ -273,9 +278,9 @@ class Result:
     """One run: ``metrics`` is summary.json as a dict (null is None), ``trajectory`` the
     trajectory CSV's columns as numpy arrays."""
 
-    def __init__(self, summary: str, table: np.ndarray):
+    def __init__(self, summary: str, table: np.ndarray, columns: Optional[Sequence[str]] = None):
         self.metrics: dict = json.loads(summary)
-        self.trajectory = Trajectory(table)
+        self.trajectory = Trajectory(table, columns)
 
     @property
     def status(self) -> str:

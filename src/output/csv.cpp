@@ -80,18 +80,40 @@ TrajectoryRecorder::TrajectoryRecorder(std::int64_t steps, std::int64_t record_e
 
 namespace {
 
-/// A column of a CSV of samples S: its name (with unit) and how to read it from a sample.
+/// Which of the vessel's yaw input a column holds, if any: its name is then the input's
+/// (YawInput's applied_column, command_column, actual_column), else the column's own.
+enum class YawColumn : std::uint8_t { none, applied, command, actual };
+
+/// A column of a CSV of samples S: its name (with unit; a rudder-steered vessel's for a yaw
+/// input column) and how to read it from a sample.
 template <class S>
 struct Column {
   const char* name;
   double (*value)(const S&);
+  YawColumn yaw = YawColumn::none;
 };
 
-/// The names of `list`, in order: what a CSV's header and the tools read.
+/// The name of column `c` for a vessel steered by `input`.
+template <class S>
+std::string name_of(const Column<S>& c, const YawInput& input) {
+  switch (c.yaw) {
+    case YawColumn::none: return c.name;
+    case YawColumn::applied: return input.applied_column();
+    case YawColumn::command: return input.command_column();
+    case YawColumn::actual: return input.actual_column();
+  }
+  return c.name;
+}
+
+/// The names of `list`, in order, for a vessel steered by `input`: what a CSV's header and
+/// the tools read. A rudder-steered vessel's are the columns' own names.
 template <class S, std::size_t N>
-std::vector<std::string> names_of(const std::array<Column<S>, N>& list) {
+std::vector<std::string> names_of(const std::array<Column<S>, N>& list, const YawInput& input) {
   std::vector<std::string> out;
-  for (const Column<S>& c : list) out.emplace_back(c.name);
+  for (const Column<S>& c : list) {
+    out.push_back(name_of(c, input));
+    assert(c.yaw == YawColumn::none || input != rudder_angle_input || out.back() == c.name);
+  }
   return out;
 }
 
@@ -103,8 +125,8 @@ constexpr std::array<Column<Sample>, 19> columns{{
     {"psi_rad", [](const Sample& s) { return s.vessel.psi; }},
     {"r_rad_s", [](const Sample& s) { return s.vessel.r; }},
     {"cross_track_m", [](const Sample& s) { return s.measurement.cross_track; }},
-    {"rudder_rad", [](const Sample& s) { return s.rudder; }},
-    {"rudder_command_rad", [](const Sample& s) { return s.control.rudder; }},
+    {"rudder_rad", [](const Sample& s) { return s.rudder; }, YawColumn::applied},
+    {"rudder_command_rad", [](const Sample& s) { return s.control.rudder; }, YawColumn::command},
     {"we_rad", [](const Sample& s) { return s.control.output_we; }},
     {"we_nominal_rad", [](const Sample& s) { return s.control.nominal_we; }},
     {"eta_rad_s2", [](const Sample& s) { return s.eta; }},
@@ -115,24 +137,21 @@ constexpr std::array<Column<Sample>, 19> columns{{
     {"segment", [](const Sample& s) { return static_cast<double>(s.segment); }},
     {"course_rad", [](const Sample& s) { return s.course; }},
     {"speed_m_s", [](const Sample& s) { return s.speed; }},
-    {"rudder_angle_rad", [](const Sample& s) { return s.rudder_angle; }},
+    {"rudder_angle_rad", [](const Sample& s) { return s.rudder_angle; }, YawColumn::actual},
 }};
 
 }  // namespace
 
-const std::vector<std::string>& trajectory_columns() {
-  static const std::vector<std::string> names = names_of(columns);
-  return names;
-}
+std::vector<std::string> trajectory_columns(const YawInput& input) { return names_of(columns, input); }
 
 double trajectory_value(const Sample& sample, std::size_t column) noexcept {
   assert(column < columns.size());
   return columns[column].value(sample);
 }
 
-std::string trajectory_header() {
+std::string trajectory_header(const YawInput& input) {
   // CsvTable checks the names and joins them; its text is the header alone.
-  return CsvTable(trajectory_columns()).text();
+  return CsvTable(trajectory_columns(input)).text();
 }
 
 // Every number is given number_capacity characters of room; the last one starts after at
@@ -151,8 +170,8 @@ std::string_view format_trajectory_row(const Sample& sample, TrajectoryRowBuffer
   return {buffer.data(), static_cast<std::size_t>(end - buffer.data())};
 }
 
-std::string trajectory_csv(const std::vector<Sample>& samples) {
-  std::string text = trajectory_header();
+std::string trajectory_csv(const std::vector<Sample>& samples, const YawInput& input) {
+  std::string text = trajectory_header(input);
   // About 20 characters a number in the shortest round-trip form.
   text.reserve(text.size() + samples.size() * columns.size() * 20);
   TrajectoryRowBuffer buffer;
@@ -160,10 +179,10 @@ std::string trajectory_csv(const std::vector<Sample>& samples) {
   return text;
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out) : out_(&out) {
+TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, const YawInput& input) : out_(&out) {
   if (out.exceptions() != std::ios::goodbit)
     throw std::invalid_argument("TrajectoryCsvWriter needs a stream that does not throw (exception mask goodbit)");
-  const std::string header = trajectory_header();
+  const std::string header = trajectory_header(input);
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
 }
 
@@ -184,19 +203,16 @@ constexpr std::array<Column<ManoeuvreSample>, 9> manoeuvre_column_list{{
     {"r_rad_s", [](const ManoeuvreSample& s) { return s.yaw_rate; }},
     {"speed_m_s", [](const ManoeuvreSample& s) { return s.speed; }},
     {"course_rad", [](const ManoeuvreSample& s) { return s.course; }},
-    {"rudder_command_rad", [](const ManoeuvreSample& s) { return s.rudder_command; }},
-    {"rudder_angle_rad", [](const ManoeuvreSample& s) { return s.rudder_angle; }},
+    {"rudder_command_rad", [](const ManoeuvreSample& s) { return s.rudder_command; }, YawColumn::command},
+    {"rudder_angle_rad", [](const ManoeuvreSample& s) { return s.rudder_angle; }, YawColumn::actual},
 }};
 
 }  // namespace
 
-const std::vector<std::string>& manoeuvre_columns() {
-  static const std::vector<std::string> names = names_of(manoeuvre_column_list);
-  return names;
-}
+std::vector<std::string> manoeuvre_columns(const YawInput& input) { return names_of(manoeuvre_column_list, input); }
 
-std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every) {
-  std::string text = CsvTable(manoeuvre_columns()).text();
+std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every, const YawInput& input) {
+  std::string text = CsvTable(manoeuvre_columns(input)).text();
   const auto stride = static_cast<std::size_t>(std::max<std::int64_t>(every, 1));
   std::array<char, number_capacity> number{};
   for (std::size_t k = 0; k < samples.size(); ++k) {

@@ -22,10 +22,11 @@ Json summary_json(const Scenario& scenario, const RunResult& result) {
   j["status"] = std::string(to_string(result.status));
   // In metric_fields' order, except that summary.json, older than that list, gives the
   // last-10 % index last; kept so that the file stays the same.
+  const YawInput& input = scenario.vessel.yaw_input();
   for (const bool last_tenth : {false, true})
     for (const MetricField& field : metric_fields)
       if ((field.span == MetricSpan::last_tenth) == last_tenth)
-        j[std::string(field.key)] = field.span == MetricSpan::whole_run ? Json(field.get(m))
+        j[metric_name(field, input).key] = field.span == MetricSpan::whole_run ? Json(field.get(m))
                                     : field.span == MetricSpan::may_be_missing
                                         ? (std::isnan(field.get(m)) ? Json(nullptr) : Json(field.get(m)))
                                         : unless_stopped(field.get(m));

@@ -136,8 +136,8 @@ MatValue mat_from_json(const Json& value) {
   throw std::invalid_argument("mat_from_json: an array that mixes kinds or holds objects: " + value.dump());
 }
 
-MatValue trajectory_mat(const std::vector<Sample>& samples) {
-  const std::vector<std::string>& names = trajectory_columns();
+MatValue trajectory_mat(const std::vector<Sample>& samples, const YawInput& input) {
+  const std::vector<std::string> names = trajectory_columns(input);
   std::vector<MatField> fields;
   fields.reserve(names.size());
   for (std::size_t c = 0; c < names.size(); ++c) {

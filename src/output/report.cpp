@@ -30,17 +30,20 @@ std::string summary_text(const Scenario& scenario, const RunResult& result) {
   if (stopped)
     lines.emplace_back("failed at", "step " + std::to_string(result.failed_step) + ", t = " +
                                         format_short(result.failed_time, 6) + " s (state became non-finite)");
+  const YawInput& input = scenario.vessel.yaw_input();
   for (const MetricField& field : metric_fields) {
     const double v = field.get(m);
-    const std::string unit = " " + std::string(field.unit);
+    const MetricName named = metric_name(field, input);
+    const std::string unit = " " + named.unit;
     std::string value = field.span == MetricSpan::whole_run ? format_short(v, 6) + unit
                         : field.span == MetricSpan::may_be_missing
                             ? (std::isnan(v) ? std::string("- (not reached)") : format_short(v, 6) + unit)
                             : unless_stopped(v, unit);
     // The largest rudder angle is what a reader compares with a steering machine's limit,
-    // usually given in degrees.
-    if (field.member == &Metrics::max_abs_rudder) value += " (" + format_short(v * degrees, 4) + " deg)";
-    lines.emplace_back(field.label, std::move(value));
+    // usually given in degrees (a yaw moment has no second unit).
+    if (field.member == &Metrics::max_abs_rudder && input.is_angle)
+      value += " (" + format_short(v * degrees, 4) + " deg)";
+    lines.emplace_back(named.label, std::move(value));
   }
   std::size_t width = 0;
   for (const auto& [label, value] : lines) width = std::max(width, label.size());

@@ -39,6 +39,10 @@ std::string_view VesselParams::design_model_origin() const noexcept {
   });
 }
 
+const YawInput& VesselParams::yaw_input() const noexcept {
+  return visit_type([&]<class V>(std::type_identity<V>) -> const YawInput& { return V::steered_by; });
+}
+
 AnyVessel make_vessel(const VesselParams& vessel) { return make_vessel(Validated<VesselParams>(vessel, "vessel")); }
 
 AnyVessel make_vessel(const Validated<VesselParams>& vessel) {

@@ -25,6 +25,7 @@
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
 #include "trackline/plant/vessel.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -73,6 +74,7 @@ class TestBoat {
   static constexpr std::string_view name = "test-boat";
   static constexpr FieldDoc section{.key = "test_boat", .doc = "a test-only vessel", .source = "tests/parts"};
   static constexpr double step_cost_ns = 300.0;
+  static constexpr YawInput steered_by = rudder_angle_input;
 
   explicit TestBoat(const TestBoatParams& params) : TestBoat(Validated<TestBoatParams>(params, "vessel.test_boat")) {}
   /// From parameters already checked (a validated scenario's, the registry's make_vessel_of).

@@ -8,11 +8,13 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -86,8 +88,37 @@ struct MetricField {
   std::string_view label;  ///< the run summary's label, e.g. "ITAE w_e"
   std::string_view doc;    ///< one line: what the index is
   MetricSpan span = MetricSpan::whole_run;
+  /// An index of the yaw input (ControlOutput::rudder as applied): key, unit, label and doc
+  /// above are a rudder-steered vessel's, and metric_name gives every vessel's.
+  bool of_yaw_input = false;
   [[nodiscard]] constexpr double get(const Metrics& m) const noexcept { return m.*member; }
 };
+
+/// What an index is called for one vessel's yaw input (core/yaw_input.hpp): the field's own
+/// key, unit, label and doc, or, for an index of the yaw input, those with the rudder's
+/// names replaced by `input`'s (max_abs_rudder [rad] -> max_abs_yaw_moment [N m] for the
+/// Otter). A rudder-steered vessel's are the field's own, byte for byte.
+struct MetricName {
+  std::string key;
+  std::string unit;
+  std::string label;
+  std::string doc;
+};
+
+/// `field`'s names for a vessel steered by `input`.
+[[nodiscard]] inline MetricName metric_name(const MetricField& field, const YawInput& input) {
+  MetricName out{std::string(field.key), std::string(field.unit), std::string(field.label), std::string(field.doc)};
+  if (!field.of_yaw_input) return out;
+  const auto replace = [](std::string& text, std::string_view from, std::string_view to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  };
+  out.key = input.key(field.key);
+  out.unit = std::string(input.unit);
+  replace(out.label, "rudder", input.short_name);
+  replace(out.doc, "delta", input.plain_symbol);
+  return out;
+}
 
 /// The indices of Metrics in the order of the outputs' columns (cases.csv, the run summary).
 inline constexpr std::array metric_fields{
@@ -100,9 +131,10 @@ inline constexpr std::array metric_fields{
                 MetricSpan::final_step},
     MetricField{"tail_max_abs_y", &Metrics::tail_max_abs_y, "m", "max |y|, last 10 %",
                 "max |y| over the last 10 % of the run", MetricSpan::last_tenth},
-    MetricField{"max_abs_rudder", &Metrics::max_abs_rudder, "rad", "max |rudder|", "max |delta| over the samples"},
+    MetricField{"max_abs_rudder", &Metrics::max_abs_rudder, "rad", "max |rudder|", "max |delta| over the samples",
+                MetricSpan::whole_run, true},
     MetricField{"total_rudder_variation", &Metrics::total_rudder_variation, "rad", "rudder variation",
-                "sum |delta_{n+1} - delta_n| (M24)"},
+                "sum |delta_{n+1} - delta_n| (M24)", MetricSpan::whole_run, true},
     MetricField{"switches", &Metrics::switches, "-", "path switches",
                 "segment transitions of the path (leg switches, fillet line/arc transitions)"},
     MetricField{"settled_max_abs_y", &Metrics::settled_max_abs_y, "m", "max |y|, settled",

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "trackline/core/yaw_input.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/runner.hpp"
 
@@ -60,16 +61,18 @@ class TrajectoryRecorder {
 
 /// The trajectory columns, units in the names: t_s, x_m, y_m, psi_rad, r_rad_s,
 /// cross_track_m, rudder_rad, rudder_command_rad, we_rad, we_nominal_rad, eta_rad_s2,
-/// eta_hat_rad_s2 (docs/cli.md).
-[[nodiscard]] const std::vector<std::string>& trajectory_columns();
+/// eta_hat_rad_s2, ..., rudder_angle_rad (docs/cli.md), for a vessel steered by `input`:
+/// the three yaw-input columns carry its names and unit (yaw_moment_n_m,
+/// yaw_moment_command_n_m, yaw_moment_actual_n_m for the Otter; core/yaw_input.hpp).
+[[nodiscard]] std::vector<std::string> trajectory_columns(const YawInput& input = rudder_angle_input);
 
 /// The number in column `column` (an index into `trajectory_columns()`) of `sample`'s
 /// trajectory row: what the CSV writes as text and the MAT file (mat.hpp) as a double.
 /// @pre column < trajectory_columns().size()
 [[nodiscard]] double trajectory_value(const Sample& sample, std::size_t column) noexcept;
 
-/// The header line of the trajectory CSV: `trajectory_columns()` joined by commas, "\n".
-[[nodiscard]] std::string trajectory_header();
+/// The header line of the trajectory CSV: `trajectory_columns(input)` joined by commas, "\n".
+[[nodiscard]] std::string trajectory_header(const YawInput& input = rudder_angle_input);
 
 /// Room for one trajectory row: 12 numbers of at most 24 characters in the shortest
 /// round-trip form ("-2.2250738585072014e-308"), 11 commas and the "\n", with margin.
@@ -82,8 +85,8 @@ using TrajectoryRowBuffer = std::array<char, trajectory_row_capacity>;
 /// and `TrajectoryCsvWriter` both use it. Never allocates.
 [[nodiscard]] std::string_view format_trajectory_row(const Sample& sample, TrajectoryRowBuffer& buffer) noexcept;
 
-/// The samples as CSV text with the `trajectory_columns()` header.
-[[nodiscard]] std::string trajectory_csv(const std::vector<Sample>& samples);
+/// The samples as CSV text with the `trajectory_columns(input)` header.
+[[nodiscard]] std::string trajectory_csv(const std::vector<Sample>& samples, const YawInput& input = rudder_angle_input);
 
 /// A recorder for `simulate` that writes each sample as a trajectory CSV row to a stream as
 /// it comes, so a run's memory does not grow with its row count. The text is exactly
@@ -93,10 +96,10 @@ using TrajectoryRowBuffer = std::array<char, trajectory_row_capacity>;
 /// `commit()`).
 class TrajectoryCsvWriter {
  public:
-  /// Writes the header to `out`, which must outlive the writer.
+  /// Writes the header (`trajectory_header(input)`) to `out`, which must outlive the writer.
   /// @throws std::invalid_argument if `out` has an exception mask set: a throwing write
   /// inside the noexcept simulation loop would terminate the program.
-  explicit TrajectoryCsvWriter(std::ostream& out);
+  explicit TrajectoryCsvWriter(std::ostream& out, const YawInput& input = rudder_angle_input);
   /// Writes the row of `sample`.
   void operator()(const Sample& sample) noexcept;
   /// Rows written so far (the header not counted).
@@ -109,11 +112,13 @@ class TrajectoryCsvWriter {
 };
 
 /// The columns of a manoeuvre trial's CSV, units in the names: t_s, x_m, y_m, psi_rad,
-/// r_rad_s, speed_m_s, course_rad, rudder_command_rad, rudder_angle_rad (docs/cli.md).
-[[nodiscard]] const std::vector<std::string>& manoeuvre_columns();
+/// r_rad_s, speed_m_s, course_rad, rudder_command_rad, rudder_angle_rad (docs/cli.md), the
+/// last two named for `input` (yaw_moment_command_n_m, yaw_moment_actual_n_m for the Otter).
+[[nodiscard]] std::vector<std::string> manoeuvre_columns(const YawInput& input = rudder_angle_input);
 
-/// A trial's samples as CSV text with the `manoeuvre_columns()` header: step 0, every
+/// A trial's samples as CSV text with the `manoeuvre_columns(input)` header: step 0, every
 /// `every`-th sample (>= 1) and the last, numbers in the trajectory CSV's form.
-[[nodiscard]] std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every);
+[[nodiscard]] std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every,
+                                        const YawInput& input = rudder_angle_input);
 
 }  // namespace trackline::io

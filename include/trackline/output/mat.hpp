@@ -16,6 +16,7 @@
 
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/json.hpp"
+#include "trackline/core/yaw_input.hpp"
 #include "trackline/sim/runner.hpp"
 
 namespace trackline::io {
@@ -98,8 +99,8 @@ struct MatField {
 [[nodiscard]] MatValue mat_from_json(const Json& value);
 
 /// The trajectory of a run as a struct with one n-by-1 double field per trajectory CSV
-/// column, named and ordered as `trajectory_columns()`, holding the same numbers.
-[[nodiscard]] MatValue trajectory_mat(const std::vector<Sample>& samples);
+/// column, named and ordered as `trajectory_columns(input)`, holding the same numbers.
+[[nodiscard]] MatValue trajectory_mat(const std::vector<Sample>& samples, const YawInput& input = rudder_angle_input);
 
 /// Writes `variables` as the top-level variables of a MAT file (level 5, uncompressed, the
 /// header `mat_header()`) at `file`; `final_name` names it in messages. Variable names are

@@ -29,6 +29,7 @@
 #include "trackline/plant/rudder.hpp"
 #include "trackline/plant/rudder_servo.hpp"
 #include "trackline/plant/vessel.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -125,6 +126,8 @@ class Container {
   /// ns per RK4 step of a run without a controller (output/cost.hpp; docs/reliability.md
   /// section 17: the measured rate times 1.25, rounded up to 50 ns).
   static constexpr double step_cost_ns = 1150.0;
+  /// Its yaw input: the rudder angle delta [rad] (core/yaw_input.hpp).
+  static constexpr YawInput steered_by = rudder_angle_input;
   /// The start speed, or the steady speed of the shaft when none is given [m/s].
   [[nodiscard]] static double start_speed(const ContainerParams& params) {
     return params.start_speed > 0.0 ? params.start_speed : steady_speed_of(params);

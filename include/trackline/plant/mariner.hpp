@@ -28,6 +28,7 @@
 #include "trackline/plant/rudder.hpp"
 #include "trackline/plant/rudder_servo.hpp"
 #include "trackline/plant/vessel.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -103,6 +104,8 @@ class Mariner {
   /// ns per RK4 step of a run without a controller (output/cost.hpp; docs/reliability.md
   /// section 17: the measured rate times 1.25, rounded up to 50 ns).
   static constexpr double step_cost_ns = 900.0;
+  /// Its yaw input: the rudder angle delta [rad] (core/yaw_input.hpp).
+  static constexpr YawInput steered_by = rudder_angle_input;
   /// U0 [m/s]: a run starts at the nominal speed.
   [[nodiscard]] static double start_speed(const MarinerParams& params) noexcept { return params.speed; }
 

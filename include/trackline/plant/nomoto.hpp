@@ -19,6 +19,7 @@
 #include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/vessel.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -70,6 +71,8 @@ class Nomoto {
   /// ns per RK4 step of a run without a controller (output/cost.hpp; docs/reliability.md
   /// section 17: the measured rate times 1.25, rounded up to 50 ns).
   static constexpr double step_cost_ns = 250.0;
+  /// Its yaw input: the rudder angle delta [rad] (core/yaw_input.hpp).
+  static constexpr YawInput steered_by = rudder_angle_input;
   /// U_n [m/s].
   [[nodiscard]] static double start_speed(const NomotoParams& params) noexcept { return params.speed; }
   /// The vessel is its own design model (plant/vessel.hpp, VesselWithDesignModel).

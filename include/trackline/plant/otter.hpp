@@ -32,6 +32,7 @@
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/vessel.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -194,6 +195,9 @@ class Otter {
   /// vessel is not registered): the container's manoeuvre rate 889 ns plus the Otter's
   /// open-loop step's excess over the container's (~150 ns, a timing loop), docs/vessels.md.
   static constexpr double step_cost_ns = 1300.0;
+  /// Its yaw input: the yaw moment tau_N [N m] the allocation turns into shaft speeds (M53i),
+  /// which the controllers command and every output names (core/yaw_input.hpp).
+  static constexpr YawInput steered_by = yaw_moment_input;
 
   /// The speed at the start [m/s] (the position-resolution rule): initial_surge, or, when the
   /// vessel starts at rest, the straight-running speed surge_force/(-X_u) it accelerates to

@@ -7,6 +7,7 @@
 /// reproduction); the others have their own subsection (`vessel.mariner.speed`). Nothing
 /// outside a vessel's own files names a concrete vessel except the registry line below.
 
+#include <array>
 #include <concepts>
 #include <cstddef>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/otter.hpp"
 #include "trackline/plant/vessel.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 // A test build (tests/parts) appends test-only parts to the registry line below.
 #include "trackline/core/test_parts_hook.hpp"
@@ -37,7 +39,9 @@ namespace trackline {
 /// source; an empty key puts its keys at the top level), the Params with their field table,
 /// the RK4 step bound of its own modes (model.md section 5.1), its speed at the start [m/s]
 /// (for the position-resolution rule) and its measured cost of a step without a controller
-/// [ns] (the cost estimate, output/cost.hpp). It is built from its Params checked once:
+/// [ns] (the cost estimate, output/cost.hpp), and what its yaw input is (`V::steered_by`, a
+/// YawInput of core/yaw_input.hpp: the rudder angle or the yaw moment, whose names and units
+/// every output and the manoeuvre trials use). It is built from its Params checked once:
 /// `V(Validated<V::Params>)` checks nothing (a validated scenario's run), `V(params)` checks
 /// them (hand-built use). Its optional hooks are plant/vessel.hpp's (initial_state,
 /// rudder_limits, rudder_angle, position, design_model).
@@ -48,6 +52,7 @@ concept RegisteredVessel = Vessel<V> && Described<typename V::Params> &&
                              { V::name } -> std::convertible_to<std::string_view>;
                              { V::section } -> std::convertible_to<FieldDoc>;
                              { V::step_cost_ns } -> std::convertible_to<double>;
+                             { V::steered_by } -> std::convertible_to<YawInput>;
                              { V::step_bound(params) } noexcept -> std::same_as<StepBound>;
                              { V::start_speed(params) } -> std::same_as<double>;
                              params.validate(where);
@@ -62,7 +67,8 @@ using VesselList = PartList<V...>;
 // ---- the registry ----------------------------------------------------------------------
 // A test build may append its test-only parts (core/test_parts_hook.hpp).
 /// Every vessel model a scenario can simulate. Adding a vessel: its header and source (the
-/// class with its Params and fields, name, section, step_bound, start_speed, step_cost_ns),
+/// class with its Params and fields, name, section, step_bound, start_speed, step_cost_ns,
+/// steered_by),
 /// this line, and its rows in docs/scenario-format.md and docs/vessels.md.
 using Vessels = VesselList<Nomoto, Mariner, Container, Otter TRACKLINE_TEST_VESSELS>;
 
@@ -106,7 +112,20 @@ struct VesselParams : PartSection<VesselParams, Vessels> {
   /// model's `design_model_origin` where it declares one (the Otter's is SIMotter's), else
   /// "the design model equals the vessel" (a Nomoto vessel is its own design model).
   [[nodiscard]] std::string_view design_model_origin() const noexcept;
+
+  /// The yaw input of the vessel model (`V::steered_by`): the names and units its outputs
+  /// give the controllers' command and the manoeuvre trials' amplitude.
+  [[nodiscard]] const YawInput& yaw_input() const noexcept;
 };
+
+/// The yaw input of every registered vessel model, in registry order (readers that accept
+/// any vessel's column or key names).
+[[nodiscard]] constexpr std::array<YawInput, Vessels::size> registered_yaw_inputs() noexcept {
+  std::array<YawInput, Vessels::size> out{};
+  std::size_t i = 0;
+  Vessels::for_each([&]<class V>(std::type_identity<V>) { out[i++] = V::steered_by; });
+  return out;
+}
 
 /// VesselParams' fields (core/fields.hpp): `vessel.type`, then each model's Params in
 /// registry order (at the top level, or under the model's `section` key).
