@@ -110,8 +110,13 @@ bool add_route_figures(io::OutputBatch& batch, const fs::path& dir, const Scenar
                        const std::vector<io::FigureCurve>& curves, const io::TrackExtent& extent, bool no_figures) {
   const int stride = figure_stride(scenario.simulation.duration, scenario.output.interval, scenario.simulation.step);
   const io::RouteFigure route{"route", scenario.name + ": route and tracks", curves, scenario.path, extent, stride};
-  const io::SignalsFigure signals{"signals", scenario.name + ": w_e, cross-track error and rudder", curves,
-                                  scenario.simulation.duration, stride};
+  const YawInput& input = scenario.vessel.yaw_input();
+  const io::SignalsFigure signals{"signals",
+                                  scenario.name + ": w_e, cross-track error and " + std::string(input.short_name),
+                                  curves,
+                                  scenario.simulation.duration,
+                                  stride,
+                                  input};
   std::vector<fs::path> data;
   for (const io::FigureCurve& curve : curves) data.push_back(curve.data);
   return add_figures(batch, dir,

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <set>
 
 #include "trackline/core/error.hpp"
 #include "trackline/metrics/metrics.hpp"
 #include "trackline/output/report.hpp"
+#include "trackline/plant/vessel_type.hpp"
 
 namespace trackline::io {
 
@@ -67,23 +69,25 @@ std::string cell(const Json& value) {
   return value.dump();
 }
 
-/// The metric of metric_fields called `key`, if it is one.
-const MetricField* metric(std::string_view key) {
+/// The metric of metric_fields called `key` for some registered vessel's yaw input
+/// (max_abs_rudder, max_abs_yaw_moment), with its names for that input, if it is one.
+std::optional<MetricName> metric(std::string_view key) {
   for (const MetricField& f : metric_fields)
-    if (f.key == key) return &f;
-  return nullptr;
+    for (const YawInput& input : registered_yaw_inputs())
+      if (MetricName named = metric_name(f, input); named.key == key) return named;
+  return std::nullopt;
 }
 
 /// The unit of a summary key: a metric's, else the few others the outputs have.
 std::string unit_of(std::string_view key) {
-  if (const MetricField* f = metric(key)) return f->unit == "-" ? "" : std::string(f->unit);
+  if (const std::optional<MetricName> f = metric(key)) return f->unit == "-" ? "" : f->unit;
   if (key == "step" || key == "duration" || key == "failed_time") return "s";
   return "";
 }
 
 /// The meaning of a summary key, for the table's last column.
 std::string doc_of(std::string_view key) {
-  if (const MetricField* f = metric(key)) return std::string(f->doc);
+  if (const std::optional<MetricName> f = metric(key)) return f->doc;
   if (key == "steps") return "steps completed";
   if (key == "step") return "RK4 step h";
   if (key == "duration") return "simulated time T_f";
@@ -138,7 +142,12 @@ std::string run_tables(const Json& summary) {
   card("status", "status");
   card("itae_we", "ITAE of w_e");
   card("tail_max_abs_y", "max |y| over the last 10 %");
-  card("max_abs_rudder", "max |rudder|");
+  // The summary's key of the largest yaw input, whichever vessel's it is.
+  for (const YawInput& input : registered_yaw_inputs())
+    if (summary.is_object() && summary.contains(input.key("max_abs_rudder"))) {
+      card(input.key("max_abs_rudder"), "max |" + std::string(input.short_name) + "|");
+      break;
+    }
   out += "</div>\n<h2>Summary</h2>\n<table><tr><th class=\"k\">key</th><th>value</th><th class=\"k\">unit</th>"
          "<th class=\"k\">meaning</th></tr>\n";
   if (summary.is_object())

@@ -200,7 +200,7 @@ std::string gnuplot_script(const PaperFigure& figure, const fs::path& dir) {
                                 std::to_string(figure.curves.size()));
   std::string s = preamble(figure, dir);
   s += "\n# Trajectory columns:";
-  const std::vector<std::string>& columns = trajectory_columns();
+  const std::vector<std::string> columns = trajectory_columns(figure.input);
   for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
   s += "\nduration = " + format_number(figure.duration) + "\n";
   s += "stride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
@@ -230,8 +230,17 @@ do for [pass = 1:2] {
   }
 )";
   s += "  set multiplot title " + quote(figure.title) + " font ',16'\n";
+  // Panel (d) shows the vessel's yaw input in its display unit (the rudder in degrees).
+  const std::string input_title = "(d) " + std::string(figure.input.title);
+  const std::string input_label = figure.input.axis_label();
+  const std::string input_scale(figure.input.gnuplot_scale());
   for (std::size_t p = 0; p < panels.size(); ++p) {
-    const Panel& panel = panels[p];
+    Panel panel = panels[p];
+    if (panel.y_column == std::string_view("rudder_rad")) {
+      panel.title = input_title.c_str();
+      panel.y_label = input_label.c_str();
+      panel.y_scale = input_scale.c_str();
+    }
     s += "  # " + std::string(panel.title) + "\n";
     s += margins(panel.box);
     s += "  set title " + quote(panel.title) + " font ',14' offset 0,0\n";
@@ -401,10 +410,14 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
     const char* column;
     const char* scale;
   };
-  constexpr std::array<SignalPanel, 3> signal_panels{{
+  // The last panel is the vessel's yaw input in its display unit (the rudder in degrees).
+  const std::string input_title(figure.input.title);
+  const std::string input_label = figure.input.axis_label();
+  const std::string input_scale(figure.input.gnuplot_scale());
+  const std::array<SignalPanel, 3> signal_panels{{
       {"Output-redefinition w_e", "w_e [rad]", "we_rad", ""},
       {"Cross-track error y_e", "y_e [m]", "cross_track_m", ""},
-      {"Rudder angle", "δ [deg]", "rudder_rad", "*deg"},
+      {input_title.c_str(), input_label.c_str(), "rudder_rad", input_scale.c_str()},
   }};
   const std::string t = "$" + std::to_string(column_of("t_s"));
   for (std::size_t p = 0; p < signal_panels.size(); ++p) {
@@ -441,11 +454,11 @@ std::string manoeuvre_head(const Figure& figure, const fs::path& dir) {
   const int stride = figure.stride;
   std::string s = preamble(figure, dir);
   s += "\n# Manoeuvre columns:";
-  const std::vector<std::string>& columns = manoeuvre_columns();
+  const std::vector<std::string> columns = manoeuvre_columns(figure.input);
   for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
   s += "\nstride = " + std::to_string(std::max(stride, 1)) + "\n";
   s += "psi0 = " + format_number(origin.original_heading) + "  # the original heading [rad]\n";
-  s += "execute = " + format_number(origin.time) + "  # the rudder execute [s]\n";
+  s += "execute = " + format_number(origin.time) + "  # the " + std::string(figure.input.short_name) + " execute [s]\n";
   s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\ndeg = 180.0 / pi\n";
   s += comparison_styles;
   s += "set style textbox opaque noborder margins 2, 1\n";
@@ -529,7 +542,8 @@ std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, con
        ") with lines lt 1 title 'track'";
   // The labels before the marks, so that no label box hides a mark.
   if (!labels.empty()) s += ", \\\n       $labels using 1:2:3 with labels center boxed font ',11' notitle";
-  s += ", \\\n       $execute using 1:2 with points pt 7 ps 1.4 lc rgb '#000000' title 'rudder execute'";
+  s += ", \\\n       $execute using 1:2 with points pt 7 ps 1.4 lc rgb '#000000' title " +
+       quote(std::string(figure.input.short_name) + " execute");
   if (at_90) s += ", \\\n       $at90 using 1:2 with points pt 5 ps 1.3 lc rgb '#D55E00' title '90° heading change'";
   if (at_180) s += ", \\\n       $at180 using 1:2 with points pt 9 ps 1.6 lc rgb '#009E73' title '180° heading change'";
   s += "\n}\nset output\n";
@@ -544,7 +558,7 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
     if (std::isfinite(time)) crossings.push_back({figure.origin.time + time, figure.origin.side * degrees});
   if (!crossings.empty()) s += data_block("crossings", {crossings});
   s += "set xrange [0:duration]\n";
-  s += "# The rudder execute, in every panel.\nset arrow 1 from first execute, graph 0 to first execute, graph 1 nohead ls 100 back\n\n";
+  s += "# The " + std::string(figure.input.short_name) + " execute, in every panel.\nset arrow 1 from first execute, graph 0 to first execute, graph 1 nohead ls 100 back\n\n";
   s += render_passes("1200,1100", "Sans,12");
   s += "  set multiplot layout 4,1 title " + user_text(figure.title) +
        " font ',15' margins 0.09, 0.97, 0.06, 0.93 spacing 0, 0.055\n";
@@ -557,7 +571,7 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
   s += curve + "((" + manoeuvre_column("psi_rad") + " - psi0) * deg) with lines lt 1 title 'heading change'";
   if (!crossings.empty())
     s += ", \\\n       $crossings using 1:2 with points pt 7 ps 1.3 lc rgb '#000000' title '90° and 180° reached'";
-  s += ", \\\n       NaN with lines ls 100 title 'rudder execute'\n";
+  s += ", \\\n       NaN with lines ls 100 title " + quote(std::string(figure.input.short_name) + " execute") + "\n";
   s += "  unset key\n";
   s += "  set title 'Yaw rate'\n  set ylabel 'r [deg/s]'\n";
   s += curve + "(" + manoeuvre_column("r_rad_s") + " * deg) with lines lt 1 notitle\n";
@@ -565,18 +579,23 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
   // Nomoto vessel's) is not an empty range.
   s += "  set title 'Speed over ground'\n  set ylabel 'U [m/s]'\n  set yrange [0:*]\n";
   s += curve + "(" + manoeuvre_column("speed_m_s") + ") with lines lt 1 notitle\n  set yrange [*:*]\n";
-  s += "  set title 'Rudder angle'\n  set ylabel 'δ [deg]'\n  set xlabel 't [s]'\n  set format x '% h'\n";
+  const YawInput& input = figure.input;
+  const std::string scaled = input.is_angle ? " * deg" : "";
+  s += "  set title " + quote(input.title) + "\n  set ylabel " + quote(input.axis_label()) +
+       "\n  set xlabel 't [s]'\n  set format x '% h'\n";
   s += "  set key bottom right box opaque spacing 1.1 samplen 4\n";
-  s += curve + "(" + manoeuvre_column("rudder_angle_rad") + " * deg) with lines lt 1 title 'actual', \\\n"
+  s += curve + "(" + manoeuvre_column("rudder_angle_rad") + scaled + ") with lines lt 1 title 'actual', \\\n"
        "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") +
-       " * deg) with lines lt 2 title 'commanded'\n";
+       scaled + ") with lines lt 2 title 'commanded'\n";
   s += "  unset multiplot\n}\nset output\n";
   return s;
 }
 
 std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& dir) {
   std::string s = manoeuvre_head(figure, dir);
-  s += "reversal = " + format_number(figure.heading_change) + " * deg  # the heading change that reverses the rudder [deg]\n";
+  const YawInput& input = figure.input;
+  s += "reversal = " + format_number(figure.heading_change) + " * deg  # the heading change that reverses the " +
+       std::string(input.short_name) + " [deg]\n";
   // Each overshoot: an arrow from the reversal line to the peak and the value beside it,
   // above a peak to starboard (ψ increasing), below one to port.
   const ZigzagIndices& z = figure.indices;
@@ -608,18 +627,29 @@ std::string gnuplot_zigzag_script(const ZigzagFigure& figure, const fs::path& di
   // Room above and below the curves for the overshoot labels.
   s += "set offsets 0, 0, graph 0.1, graph 0.1\n";
   s += "set title " + user_text(figure.title) + " font ',15'\n";
-  s += "set xlabel 't [s]'\nset ylabel 'ψ − ψ_0, δ [deg]'\n";
+  // An angle shares the heading's axis; another input (a yaw moment) has its own on the right.
+  if (input.is_angle)
+    s += "set xlabel 't [s]'\nset ylabel 'ψ − ψ_0, " + std::string(input.symbol) + " [deg]'\n";
+  else
+    s += "set xlabel 't [s]'\nset ylabel 'ψ − ψ_0 [deg]'\nset y2label " + quote(input.axis_label()) +
+         "\nset y2tics\nset ytics nomirror\n" +
+         (figure.amplitude > 0.0 ? "set y2range [" + format_number(-1.25 * figure.amplitude) + ":" +
+                                       format_number(1.25 * figure.amplitude) + "]\n"
+                                 : std::string());
+  const std::string scaled = input.is_angle ? " * deg" : "";
+  const std::string axes = input.is_angle ? "" : " axes x1y2";
   s += "set key outside below horizontal box spacing 1.2 samplen 4 height 1\n\n";
   s += render_passes("1200,700", "Sans,12");
   const std::string t = "(" + manoeuvre_column("t_s") + ")";
   s += "  plot data1 every stride using " + t + ":((" + manoeuvre_column("psi_rad") +
        " - psi0) * deg) with lines lt 1 title 'heading change ψ − ψ_0', \\\n";
-  s += "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_angle_rad") +
-       " * deg) with lines lt 2 title 'rudder angle δ', \\\n";
-  s += "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") +
-       " * deg) with lines ls 101 title 'rudder commanded', \\\n";
+  s += "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_angle_rad") + scaled + ")" + axes +
+       " with lines lt 2 title " + quote(std::string(input.name) + " " + std::string(input.symbol)) + ", \\\n";
+  s += "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") + scaled + ")" + axes +
+       " with lines ls 101 title " + quote(std::string(input.short_name) + " commanded") + ", \\\n";
   s += "       reversal with lines ls 102 title " +
-       quote("±" + format_fixed(figure.heading_change * degrees, 1) + "°: the rudder is reversed") + ", \\\n";
+       quote("±" + format_fixed(figure.heading_change * degrees, 1) + "°: the " + std::string(input.short_name) +
+             " is reversed") + ", \\\n";
   s += "       -reversal with lines ls 102 notitle";
   if (!peaks.empty()) s += ", \\\n       $peaks using 1:2 with points pt 7 ps 1.1 lc rgb '#000000' title 'overshoot peaks'";
   s += "\n}\nset output\n";

@@ -38,6 +38,8 @@ struct PaperFigure {
   double path_zoom_from = -1.0;     ///< inset of (a) over t >= this [s]; none if < 0 or >= duration
   double output_zoom_from = -1.0;   ///< inset of (c) over t >= this [s]; none if < 0 or >= duration
   int stride = 1;                   ///< plot every stride-th row (keeps the SVG small) [-]
+  /// The vessel's yaw input, which panel (d) shows in its display unit (core/yaw_input.hpp).
+  YawInput input = rudder_angle_input;
 };
 
 /// A gnuplot string expression whose value is `text`, byte for byte (a NUL excepted, which
@@ -100,13 +102,15 @@ struct RouteFigure {
 [[nodiscard]] std::string gnuplot_route_script(const RouteFigure& figure, const std::filesystem::path& dir);
 
 /// Three panels over time, one curve per run in each: the output w_e [rad] (we_rad), the
-/// cross-track error y_e [m] (cross_track_m) and the rudder applied δ [deg] (rudder_rad).
+/// cross-track error y_e [m] (cross_track_m) and the rudder applied δ [deg] (rudder_rad), or
+/// the vessel's yaw input in its display unit (the Otter's yaw moment τ_N [N m], unscaled).
 struct SignalsFigure {
   std::string name;                 ///< file stem, e.g. "signals"
   std::string title;                ///< figure title
   std::vector<FigureCurve> curves;  ///< 1 to max_comparison_curves runs
   double duration = 0.0;            ///< end of the time axes [s]
   int stride = 1;                   ///< plot every stride-th row [-]
+  YawInput input = rudder_angle_input;  ///< the runs' vessel's yaw input (one vessel per figure)
 };
 
 /// The gnuplot script of `figure`, 1200 x 1000; variables and defaults as for gnuplot_script.
@@ -129,6 +133,7 @@ struct TurningCircleFigure {
   TurningCircleIndices indices;  ///< advance, transfer, tactical diameter, advance_at_180 [m]
   PlaneExtent extent;            ///< of the track (north x, east y) [m]
   int stride = 1;                ///< plot every stride-th row [-]
+  YawInput input = rudder_angle_input;  ///< the vessel's yaw input: the CSV's column names
 };
 
 /// The gnuplot script of `figure`, 1000 x 1000; variables and defaults as for gnuplot_script
@@ -139,7 +144,8 @@ struct TurningCircleFigure {
 /// A trial's time histories, four panels over t [s]: the heading change ψ − ψ0 [deg] from the
 /// original heading, with the 90° and 180° crossings marked; the yaw rate r [deg/s]; the speed
 /// over ground U [m/s]; and the rudder angle δ [deg], the vessel's actual one (its servo's)
-/// and the one commanded. A dotted line marks the rudder execute in every panel.
+/// and the one commanded (the yaw moment τ_N [N m] for a thrust-steered vessel). A dotted line
+/// marks the rudder execute in every panel.
 struct TurningCircleSignalsFigure {
   std::string name;              ///< file stem, e.g. "signals"
   std::string title;             ///< figure title
@@ -148,6 +154,7 @@ struct TurningCircleSignalsFigure {
   TurningCircleIndices indices;  ///< time_to_90, time_to_180 [s] (from the execute)
   double duration = 0.0;         ///< end of the time axes [s]
   int stride = 1;                ///< plot every stride-th row [-]
+  YawInput input = rudder_angle_input;  ///< the vessel's yaw input: its columns and unit
 };
 
 /// The gnuplot script of `figure`, 1200 x 1100; variables and defaults as for gnuplot_script.
@@ -158,7 +165,8 @@ struct TurningCircleSignalsFigure {
 /// [deg] over t [s] on one axis (the commanded rudder thin beneath the actual one), the
 /// heading changes ±heading_change that reverse the rudder as dashed lines, and the first and
 /// second overshoots marked at their peaks with arrows from the reversal line and their values.
-/// An overshoot the trial never reached (NaN) is not marked.
+/// An overshoot the trial never reached (NaN) is not marked. A yaw input that is no angle
+/// (the Otter's yaw moment τ_N [N m]) is drawn on a second axis on the right, unscaled.
 struct ZigzagFigure {
   std::string name;         ///< file stem, e.g. "zigzag"
   std::string title;        ///< figure title
@@ -168,6 +176,10 @@ struct ZigzagFigure {
   ZigzagIndices indices;    ///< overshoot angles [rad] and times from the execute [s]
   double duration = 0.0;    ///< end of the time axis [s]
   int stride = 1;           ///< plot every stride-th row [-]
+  YawInput input = rudder_angle_input;  ///< the vessel's yaw input: its columns and unit
+  /// |the trial's amplitude| in the input's unit: the second axis spans ±1.25 times it (a
+  /// yaw moment's, so that the square wave is not drawn on the frame); 0 = autoscaled.
+  double amplitude = 0.0;
 };
 
 /// The gnuplot script of `figure`, 1200 x 700; variables and defaults as for gnuplot_script.
