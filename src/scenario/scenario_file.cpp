@@ -187,6 +187,10 @@ LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
   require_complete_sines(state_->parse, scenario);
   std::map<std::string, std::string> warnings = state_->parse.warnings;
   wrap_initial_heading(state_->parse, state_->file, scenario, warnings);
+  // The degrees warning reads rudder.max_angle as an angle in rad: for a vessel whose yaw
+  // input is no angle the key is refused instead (Scenario::require_rudder_limits_fit_the_vessel),
+  // and "looks like degrees" would mislead.
+  if (!scenario.vessel.yaw_input().is_angle) warnings.erase("rudder.max_angle");
   // The one check of the scenario (its refusal placed at the key), kept with it as its proof.
   std::variant<Validated<Scenario>, Scenario> checked = validate(state_->parse, scenario, state_->file, use);
   std::vector<std::string> warning_lines, warning_keys;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -97,6 +98,7 @@ void Scenario::validate(ScenarioUse use) const {
       P::validate_start(part_of(checked_path, path.of<P>()), initial.x, initial.y, "initial.x");
   });
   validate_params(rudder, "rudder");
+  require_rudder_limits_fit_the_vessel();
   // Each controller rule once. Every section's own keys as given, the design model among
   // them even when the vessel's replaces it (a scenario stays valid when it later gives one);
   // then the model that runs, where it differs from the keys' (the vessel's own rules need
@@ -137,6 +139,27 @@ void Scenario::validate(ScenarioUse use) const {
   }
   validate_resolution();
   validate_position_resolution(*this);
+}
+
+void Scenario::require_rudder_limits_fit_the_vessel() const {
+  // The rudder section bounds an angle and its rate [rad, rad/s]. A vessel whose yaw input is
+  // no angle (the Otter's yaw moment tau_N [N m]) has its limit in its allocation: the shaft
+  // speeds' bounds clip the moment it delivers, which the controllers are told (docs/vessels.md
+  // M53i). A bound in rad on a moment in N m is a unit mistake, refused rather than read.
+  const YawInput& input = vessel.yaw_input();
+  if (input.is_angle) return;
+  const auto refuse = [&](const char* key, double value, const char* bound) {
+    if (value < std::numeric_limits<double>::infinity())
+      throw_parameter_error(key, value,
+                            std::string("is a bound on ") + bound + ", and vessel.type " +
+                                std::string(to_string(vessel.type)) + " has no rudder: it is steered by its " +
+                                std::string(input.name) + " " + std::string(input.plain_symbol) + " [" +
+                                std::string(input.unit) +
+                                "], bounded by its propeller allocation (the shaft-speed limits, docs/vessels.md "
+                                "M53i); leave the rudder section out");
+  };
+  refuse("rudder.max_angle", rudder.max_angle, "a rudder angle [rad]");
+  refuse("rudder.max_rate", rudder.max_rate, "a rudder rate [rad/s]");
 }
 
 void Scenario::validate_resolution() const {

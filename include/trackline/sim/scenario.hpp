@@ -146,6 +146,11 @@ struct Scenario {
   /// Steps between trajectory rows: output.interval / step, or 1 when the interval is 0.
   [[nodiscard]] std::int64_t record_every() const noexcept;
 
+  /// Throws ParameterError naming rudder.max_angle or rudder.max_rate when either is finite
+  /// and the vessel's yaw input is no angle (the Otter's yaw moment [N m]): its limit is its
+  /// allocation's (docs/scenario-format.md). Part of validate(); run_manoeuvre checks it too.
+  void require_rudder_limits_fit_the_vessel() const;
+
  private:
   /// Refuses a periodic input or noise bandwidth omega with omega h >= pi (the sines, the
   /// waves' peak, the current's 1/tau): it would alias at the step.
