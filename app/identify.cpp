@@ -74,8 +74,13 @@ ExitCode run(const IdentifyOptions& options) {
                                    " s must be a whole multiple >= 1 of simulation.step = " + format_number(h) + " s");
   ManoeuvreParams trial;
   trial.type = ManoeuvreType::zigzag;
-  trial.rudder = (options.manoeuvre == "zigzag-20" ? 20.0 : 10.0) * degree;
-  trial.heading_change = trial.rudder;
+  // zigzag-10 and zigzag-20 are IMO's 10/10 and 20/20 for a rudder. A vessel steered by a yaw
+  // moment (the Otter) runs the same heading changes at its zig-zag amplitude (20 N m), so its
+  // K comes out in (rad/s)/(N m), the units of its design model (docs/vessels.md).
+  const YawInput& input = scenario.vessel.yaw_input();
+  const double heading_change = (options.manoeuvre == "zigzag-20" ? 20.0 : 10.0) * degree;
+  trial.rudder = input.is_angle ? heading_change : input.zigzag_amplitude;
+  trial.heading_change = heading_change;
   trial.duration = options.duration;
   // The zig-zag, every step's sample kept, and the fit over every --sample-time of them.
   Scenario timed = scenario;
@@ -95,7 +100,7 @@ ExitCode run(const IdentifyOptions& options) {
                               std::string(to_string(scenario.vessel.type)) + " vessel, " + fit.formulation + ")";
   std::string yaml;
   try {
-    yaml = nomoto_model_yaml(fit, speed, comment);
+    yaml = nomoto_model_yaml(fit, speed, comment, input);
   } catch (const ParameterError& e) {
     // A fit can land outside the model's ranges (T < 0 for a record the model cannot
     // explain, e.g. a zig-zag driven by a strong disturbance): a result, not bad input.
@@ -114,13 +119,18 @@ ExitCode run(const IdentifyOptions& options) {
     batch.commit();
   }
 
+ // K per unit of the yaw input: 1/s per rad of rudder, (rad/s)/(N m) for a yaw moment.
+  const std::string k_unit = input.is_angle ? "1/s" : "rad/(s " + std::string(input.unit) + ")";
+  // "rudder offset" as before; "tau_N offset" for a moment (the label column is 14 wide).
+  const std::string offset_name = input.is_angle ? std::string("rudder offset") : std::string(input.plain_symbol) + " offset";
   std::cout << io::terminal_text(scenario.name) << ": Nomoto model of the " << to_string(scenario.vessel.type)
             << " vessel from a "
             << options.manoeuvre << " zig-zag (" << result.samples.size() - static_cast<std::size_t>(execute)
             << " steps after the execute, sampled every " << format_number(sample_time) << " s)\n"
             << "  " << fit.formulation << '\n'
-            << parameter_line("K", fit.K, "1/s") << parameter_line("T", fit.T, "s")
-            << parameter_line("alpha", fit.alpha, "s²") << parameter_line("rudder offset", fit.rudder_offset, "rad")
+            << parameter_line("K", fit.K, k_unit.c_str()) << parameter_line("T", fit.T, "s")
+            << parameter_line("alpha", fit.alpha, "s²")
+            << parameter_line(offset_name.c_str(), fit.rudder_offset, std::string(input.unit).c_str())
             << "  residual     " << format_number(fit.residual_rms) << " rad/s RMS (R² " << format_number(fit.r_squared)
             << "), " << (fit.converged ? "converged" : "NOT converged") << " in " << fit.iterations << " iterations\n"
             << "  speed        " << format_number(speed) << " m/s (at the execute)\n";

@@ -1,6 +1,7 @@
 /// @file
-/// `trackline manoeuvre turning-circle|zigzag SCENARIO [--rudder DEG] [--heading DEG] ...`:
-/// the standard manoeuvring trials (IMO MSC.137(76)) on the scenario's vessel; writes the
+/// `trackline manoeuvre turning-circle|zigzag SCENARIO [--rudder DEG | --yaw-moment NM]
+/// [--heading DEG] ...`: the standard manoeuvring trials (IMO MSC.137(76)) on the scenario's
+/// vessel, in its yaw input (a rudder angle, or the Otter's yaw moment); writes the
 /// trajectory, the indices and the trial's figures, and prints the indices as a table.
 
 #include <algorithm>
@@ -33,6 +34,7 @@ struct ManoeuvreOptions {
   std::string out;
   std::vector<std::string> overrides;
   double rudder_deg = std::nan("");
+  double yaw_moment = std::nan("");  ///< --yaw-moment [N m]: a thrust-steered vessel's amplitude
   double heading_deg = std::nan("");
   double execute_time = 10.0;
   double duration = std::nan("");
@@ -41,13 +43,31 @@ struct ManoeuvreOptions {
 };
 
 /// The trial's parameters from the command line, with the documented defaults: 35° for the
-/// turning circle, 10/10 for the zig-zag; 1200 s and 600 s.
-ManoeuvreParams trial_params(const ManoeuvreOptions& o) {
+/// turning circle, 10/10 for the zig-zag; 1200 s and 600 s. A vessel steered by a yaw moment
+/// (`input` no angle: the Otter) takes --yaw-moment [N m], default 20 N m (its turning circle
+/// of docs/vessels.md), and a zig-zag reversed at 10° unless --heading; --rudder is refused for
+/// it, as --yaw-moment is for a rudder-steered one (usage errors, exit 64).
+ManoeuvreParams trial_params(const ManoeuvreOptions& o, const YawInput& input, VesselType vessel) {
   ManoeuvreParams p;
   p.type = o.trial == "zigzag" ? ManoeuvreType::zigzag : ManoeuvreType::turning_circle;
   const bool zigzag = p.type == ManoeuvreType::zigzag;
-  p.rudder = (std::isnan(o.rudder_deg) ? (zigzag ? 10.0 : 35.0) : o.rudder_deg) * degree;
-  p.heading_change = (std::isnan(o.heading_deg) ? std::abs(p.rudder) / degree : o.heading_deg) * degree;
+  const std::string steered = "vessel.type " + std::string(to_string(vessel)) + " is steered by its " +
+                              std::string(input.name) + " [" + std::string(input.unit) + "]";
+  if (input.is_angle) {
+    if (!std::isnan(o.yaw_moment))
+      throw CLI::ValidationError("--yaw-moment", "is the amplitude of a thrust-steered vessel's yaw moment [N m]; " +
+                                                     steered + ": give --rudder DEG");
+    p.rudder = (std::isnan(o.rudder_deg) ? (zigzag ? 10.0 : 35.0) : o.rudder_deg) * degree;
+    p.heading_change = (std::isnan(o.heading_deg) ? std::abs(p.rudder) / degree : o.heading_deg) * degree;
+  } else {
+    if (!std::isnan(o.rudder_deg))
+      throw CLI::ValidationError("--rudder", "is a rudder angle [deg], and " + steered +
+                                                 ": give --yaw-moment NM (default " +
+                                                 format_number(zigzag ? input.zigzag_amplitude : input.turning_circle_amplitude) +
+                                                 " N m)");
+    p.rudder = std::isnan(o.yaw_moment) ? (zigzag ? input.zigzag_amplitude : input.turning_circle_amplitude) : o.yaw_moment;
+    p.heading_change = (std::isnan(o.heading_deg) ? 10.0 : o.heading_deg) * degree;
+  }
   p.execute_time = o.execute_time;
   p.duration = std::isnan(o.duration) ? (zigzag ? 600.0 : 1200.0) : o.duration;
   return p;
@@ -119,31 +139,43 @@ std::vector<Row> rows_of(const ManoeuvreResult& r) {
 std::vector<Figure> trial_figures(const Scenario& scenario, const ManoeuvreResult& result,
                                   const std::filesystem::path& dir, const std::filesystem::path& csv) {
   const ManoeuvreParams& p = result.params;
+  const YawInput& input = scenario.vessel.yaw_input();
   const int stride = figure_stride(p.duration, scenario.output.interval, scenario.simulation.step);
-  const std::string rudder = format_number(std::abs(p.rudder) / degree) + "° to " + (p.rudder > 0.0 ? "starboard" : "port");
+  const std::string amplitude = format_number(input.display_value(std::abs(p.rudder))) + input.display_suffix();
+  const std::string input_name(input.short_name);
+  const std::string rudder = amplitude + " to " + (p.rudder > 0.0 ? "starboard" : "port");
   const std::string vessel = " of the " + std::string(to_string(scenario.vessel.type)) + " vessel";
   if (p.type == ManoeuvreType::zigzag) {
     const io::ZigzagFigure zigzag{"zigzag",
-                                  scenario.name + ": zig-zag " + format_number(std::abs(p.rudder) / degree) + "°/" +
-                                      format_number(p.heading_change / degree) + "°" + vessel + ", rudder first to " +
-                                      (p.rudder > 0.0 ? "starboard" : "port"),
-                                  csv, result.origin, p.heading_change, result.zigzag, p.duration, stride};
+                                  scenario.name + ": zig-zag " + amplitude + "/" +
+                                      format_number(p.heading_change / degree) + "°" + vessel + ", " + input_name +
+                                      " first to " + (p.rudder > 0.0 ? "starboard" : "port"),
+                                  csv,
+                                  result.origin,
+                                  p.heading_change,
+                                  result.zigzag,
+                                  p.duration,
+                                  stride,
+                                  input,
+                                  std::abs(p.rudder)};
     return {{zigzag.name, io::gnuplot_zigzag_script(zigzag, dir), {csv}}};
   }
   io::PlaneExtent extent;
   for (const ManoeuvreSample& sample : result.samples) extent.add(sample.x, sample.y);
-  const io::TurningCircleFigure track{"track", scenario.name + ": turning circle" + vessel + ", rudder " + rudder, csv,
-                                      result.origin, result.turning_circle, extent, stride};
+  const io::TurningCircleFigure track{
+      "track", scenario.name + ": turning circle" + vessel + ", " + input_name + " " + rudder, csv, result.origin,
+      result.turning_circle, extent, stride, input};
   const io::TurningCircleSignalsFigure signals{
-      "signals", scenario.name + ": turning circle" + vessel + ", heading, yaw rate, speed and rudder", csv,
-      result.origin, result.turning_circle, p.duration, stride};
+      "signals", scenario.name + ": turning circle" + vessel + ", heading, yaw rate, speed and " + input_name, csv,
+      result.origin, result.turning_circle, p.duration, stride, input};
   return {{track.name, io::gnuplot_turning_circle_script(track, dir), {csv}},
           {signals.name, io::gnuplot_turning_circle_signals_script(signals, dir), {csv}}};
 }
 
 ExitCode run(const ManoeuvreOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only).scenario;
-  const ManoeuvreParams params = trial_params(options);
+  const YawInput& input = scenario.vessel.yaw_input();
+  const ManoeuvreParams params = trial_params(options, input, scenario.vessel.type);
   // The trial steers its own rudder for --duration and keeps every step's sample.
   Scenario timed = scenario;
   timed.simulation.duration = params.duration;
@@ -159,7 +191,11 @@ ExitCode run(const ManoeuvreOptions& options) {
   json["scenario"] = scenario.name;
   json["vessel"] = std::string(to_string(scenario.vessel.type));
   json["manoeuvre"] = std::string(to_string(params.type));
-  json["rudder_deg"] = params.rudder / degree;
+  // The amplitude in the display unit: rudder_deg, or yaw_moment_n_m for the Otter.
+  if (input.is_angle)
+    json["rudder_deg"] = params.rudder / degree;
+  else
+    json[input.applied_column()] = params.rudder;
   // A command beyond the rudder's limit runs clamped (the servo's own or rudder.max_angle):
   // the trial is then one at the angle reached, recorded and warned about.
   const RudderClamp clamp = rudder_clamp(scenario);
@@ -183,7 +219,7 @@ ExitCode run(const ManoeuvreOptions& options) {
   // batch.write has put on disk whole.
   io::OutputBatch batch;
   const std::filesystem::path csv = dir / "manoeuvre.csv";
-  batch.write(csv, io::manoeuvre_csv(result.samples, scenario.record_every()));
+  batch.write(csv, io::manoeuvre_csv(result.samples, scenario.record_every(), input));
   batch.write(dir / "manoeuvre.json", io::json_text(json));
   const std::vector<Figure> figures = trial_figures(scenario, result, dir, csv);
   const bool rendered = add_figures(batch, dir, figures, options.no_figures);
@@ -199,7 +235,8 @@ ExitCode run(const ManoeuvreOptions& options) {
 
   std::ostringstream table;
   table << io::terminal_text(scenario.name) << ": " << to_string(params.type) << " of the "
-        << to_string(scenario.vessel.type) << " vessel, rudder " << format_number(params.rudder / degree) << "°";
+        << to_string(scenario.vessel.type) << " vessel, " << input.short_name << " "
+        << format_number(input.display_value(params.rudder)) << input.display_suffix();
   if (params.type == ManoeuvreType::zigzag) table << ", heading change " << format_number(params.heading_change / degree) << "°";
   table << ", executed at " << format_number(params.execute_time) << " s\n";
   for (const Row& row : rows_of(result)) {
@@ -242,10 +279,17 @@ Command add_manoeuvre(CLI::App& parent) {
       ->required()
       ->check(CLI::IsMember({"turning-circle", "zigzag"}));
   add_scenario_argument(*app, options->scenario);
-  app->add_option("--rudder", options->rudder_deg, "Rudder angle [deg]: 35 for the turning circle, 10 for the zig-zag")
+  app->add_option("--rudder", options->rudder_deg,
+                  "Rudder angle [deg] of a rudder-steered vessel: 35 for the turning circle, 10 for the zig-zag")
       ->type_name("DEG")
       ->check(finite_number());
-  app->add_option("--heading", options->heading_deg, "Zig-zag heading change that reverses the rudder [deg] (= --rudder)")
+  app->add_option("--yaw-moment", options->yaw_moment,
+                  "Yaw moment tau_N [N m] of a thrust-steered vessel (vessel.type otter), by differential thrust: "
+                  "20 for both trials")
+      ->type_name("NM")
+      ->check(finite_number());
+  app->add_option("--heading", options->heading_deg,
+                  "Zig-zag heading change that reverses the rudder [deg] (= --rudder; 10 with --yaw-moment)")
       ->type_name("DEG")
       ->check(finite_number());
   app->add_option("--execute-at", options->execute_time, "Time of the rudder execute [s]")

@@ -108,10 +108,13 @@ TrialOrigin trial_origin(const std::vector<ManoeuvreSample>& samples, double exe
   return {e.time, e.x, e.y, samples.front().heading, e.rudder_command >= 0.0 ? 1.0 : -1.0};
 }
 
-void ManoeuvreParams::validate(double step, const char* where) const {
+void ManoeuvreParams::validate(double step, const char* where, const YawInput& input) const {
   const std::string prefix(where);
-  if (!(std::isfinite(rudder) && rudder != 0.0 && std::abs(rudder) <= 0.5 * std::numbers::pi))
+  if (input.is_angle && !(std::isfinite(rudder) && rudder != 0.0 && std::abs(rudder) <= 0.5 * std::numbers::pi))
     throw_parameter_error(prefix + ".rudder", rudder, "must be finite, nonzero and at most π/2 in magnitude");
+  if (!input.is_angle && !(std::isfinite(rudder) && rudder != 0.0))
+    throw_parameter_error(prefix + "." + std::string(input.stem), rudder,
+                          "must be finite and nonzero (a " + std::string(input.name) + " [" + std::string(input.unit) + "])");
   if (!(std::isfinite(heading_change) && heading_change > 0.0 && heading_change < std::numbers::pi))
     throw_parameter_error(prefix + ".heading_change", heading_change, "must be finite and in (0, π)");
   if (!(std::isfinite(execute_time) && execute_time >= 0.0))
@@ -215,8 +218,9 @@ ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& p
   validate_params(scenario.initial, "initial");
   validate_params(scenario.disturbance, "disturbance");
   validate_params(scenario.rudder, "rudder");
+  scenario.require_rudder_limits_fit_the_vessel();
   scenario.simulation.validate(scenario.vessel, "simulation");
-  params.validate(scenario.simulation.step);
+  params.validate(scenario.simulation.step, "manoeuvre", scenario.vessel.yaw_input());
   ManoeuvreResult result{params, {}, {}, {}, {}};
   result.samples =
       std::visit([&](const auto& vessel) { return simulate_trial(scenario, vessel, params); }, make_vessel(scenario.vessel));

@@ -588,7 +588,8 @@ NomotoFit fit_nomoto(const ManoeuvreRecord& record, const NomotoFitOptions& opti
   return fit;
 }
 
-std::string nomoto_model_yaml(const NomotoFit& fit, double speed_m_per_s, std::string_view comment) {
+std::string nomoto_model_yaml(const NomotoFit& fit, double speed_m_per_s, std::string_view comment,
+                              const YawInput& input) {
   const NomotoParams params = fit.as_params(speed_m_per_s);
   std::ostringstream y;
   auto comment_lines = [&](std::string_view text) {
@@ -614,11 +615,13 @@ std::string nomoto_model_yaml(const NomotoFit& fit, double speed_m_per_s, std::s
   y << "# yaw-rate residual RMS " << format_number(fit.residual_rms) << " rad/s, R^2 " << format_number(fit.r_squared)
     << ", " << fit.iterations << " iterations, " << (fit.converged ? "converged" : "NOT converged") << '\n';
   if (fit.rudder_offset.fitted)
-    y << "# rudder offset delta_0 = " << format_number(fit.rudder_offset.value) << " rad ("
-      << interval(fit.rudder_offset) << "); not part of controller.model\n";
+    y << "# " << input.short_name << " offset " << (input.is_angle ? "delta_0" : "tau_N0") << " = "
+      << format_number(fit.rudder_offset.value) << " " << input.unit << " (" << interval(fit.rudder_offset)
+      << "); not part of controller.model\n";
   if (!fit.warning.empty()) comment_lines("warning: " + fit.warning);
   y << "controller:\n  model:\n";
-  y << "    K: " << format_number(params.K) << "  # 1/s, " << interval(fit.K) << '\n';
+  y << "    K: " << format_number(params.K) << "  # " << (input.is_angle ? std::string("1/s") : "rad/(s " + std::string(input.unit) + ")")
+    << ", " << interval(fit.K) << '\n';
   y << "    T: " << format_number(params.T) << "  # s, " << interval(fit.T) << '\n';
   y << "    alpha: " << format_number(params.alpha) << "  # s^2, " << interval(fit.alpha)
     << (fit.alpha.value < 0.0 ? ", fitted " + format_number(fit.alpha.value) + " clipped to 0" : "") << '\n';

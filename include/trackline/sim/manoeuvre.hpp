@@ -29,9 +29,12 @@ enum class ManoeuvreType : std::uint8_t {
 /// How a trial is run. The vessel, its environment and the step come from a scenario.
 struct ManoeuvreParams {
   ManoeuvreType type = ManoeuvreType::turning_circle;
-  /// Rudder angle of the trial [rad], > 0 and finite: to starboard first (trackline's sign,
-  /// ψ increasing). IMO: 35° for the turning circle (or the maximum), 10° and 20° for the
-  /// zig-zags. A ship's servo limits it to its own maximum (the container: 10°).
+  /// Amplitude of the trial in the vessel's yaw input (core/yaw_input.hpp), nonzero and
+  /// finite: to starboard first (trackline's sign, ψ increasing). A rudder angle [rad], at most
+  /// π/2 in magnitude: IMO's 35° for the turning circle (or the maximum), 10° and 20° for the
+  /// zig-zags; a ship's servo limits it to its own maximum (the container: 10°). A yaw moment
+  /// tau_N [N m] for a thrust-steered vessel (the Otter: 20 N m by default, which its
+  /// allocation delivers by differential thrust, docs/vessels.md M53).
   double rudder = 0.6108652381980153;  // 35 degrees
   /// Heading change that reverses the zig-zag's rudder [rad], > 0 (10/10: 10°); unused by the
   /// turning circle.
@@ -43,8 +46,9 @@ struct ManoeuvreParams {
   double duration = 1200.0;
 
   /// Throws ParameterError naming `where`.field unless every field is in its range and the
-  /// times are whole numbers of `step` [s].
-  void validate(double step, const char* where = "manoeuvre") const;
+  /// times are whole numbers of `step` [s]; `rudder` in the units of `input` (the bound π/2
+  /// for an angle only).
+  void validate(double step, const char* where = "manoeuvre", const YawInput& input = rudder_angle_input) const;
 };
 
 /// One recorded instant of a trial, every step.
@@ -55,8 +59,8 @@ struct ManoeuvreSample {
   double yaw_rate;       ///< r [rad/s]
   double speed;          ///< speed over ground [m/s]
   double course;         ///< course over ground [rad]
-  double rudder_command; ///< the trial's command [rad]
-  double rudder_angle;   ///< the vessel's actual rudder [rad] (its servo's, or the applied one)
+  double rudder_command; ///< the trial's command in the vessel's yaw input [rad, or N m for the Otter]
+  double rudder_angle;   ///< the vessel's actual yaw input: its servo's rudder [rad], the applied one, or the propellers' moment [N m]
 };
 
 /// Where a trial's distances and heading changes are measured from (IMO MSC.137(76)): the

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "trackline/core/vessel_params.hpp"
+#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -140,7 +141,10 @@ struct NomotoFit {
 /// A `controller.model` YAML fragment of `fit` (K, T, alpha as in `as_params`, speed), each
 /// number by format_number (reads back exactly), the 95 % intervals, the rudder offset, the
 /// residual and the warning as comments; `comment` (any text, one or more lines) heads it.
+/// `input` is the yaw input the record was in: K's unit is 1/s per its unit ((rad/s)/(N m)
+/// for the Otter's yaw moment), the offset is in its unit.
 /// @throws ParameterError as `as_params`.
-[[nodiscard]] std::string nomoto_model_yaml(const NomotoFit& fit, double speed_m_per_s, std::string_view comment);
+[[nodiscard]] std::string nomoto_model_yaml(const NomotoFit& fit, double speed_m_per_s, std::string_view comment,
+                                            const YawInput& input = rudder_angle_input);
 
 }  // namespace trackline
