@@ -201,8 +201,11 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
     const double t = static_cast<double>(n) * h;
     // The environment at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
     const Environment::StepSamples environment = plant.environment.over_step(t, sea);
-    // A digital controller samples here and sets the command held over the step.
-    hooks.before_step(n, [&] { return loop.measurement(x.vessel, environment.start); }, rudder);
+    // A digital controller samples here and sets the command held over the step; it is told
+    // what the steering delivered of the command held (the allocation's yaw moment for a
+    // thrust-steered vessel), as the continuous loop tells its law in every stage.
+    hooks.before_step(n, [&] { return loop.measurement(x.vessel, environment.start); },
+                      delivered_yaw_input_of(plant.vessel, rudder));
     // Stage 1 of this step doubles as the step-boundary sample.
     typename Loop::Stage boundary;
     const State k1 = loop.derivative(t, x, environment.start, rudder, n == 0 ? unlimited : h, boundary);
