@@ -1,8 +1,9 @@
 /// @file
-/// `trackline manoeuvre turning-circle|zigzag SCENARIO [--rudder DEG | --yaw-moment NM]
-/// [--heading DEG] ...`: the standard manoeuvring trials (IMO MSC.137(76)) on the scenario's
-/// vessel, in its yaw input (a rudder angle, or the Otter's yaw moment); writes the
-/// trajectory, the indices and the trial's figures, and prints the indices as a table.
+/// `trackline manoeuvre turning-circle|zigzag|heading-steps SCENARIO [--rudder DEG |
+/// --yaw-moment NM] [--heading DEG] [--step T:DEG ...] ...`: the standard manoeuvring trials
+/// (IMO MSC.137(76)) on the scenario's vessel, in its yaw input (a rudder angle, or the
+/// Otter's yaw moment), and the PID heading autopilot's steps (SIMotter.m's mode 1); writes
+/// the trajectory, the indices and the trial's figures, and prints the indices as a table.
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,7 @@ struct ManoeuvreOptions {
   double rudder_deg = std::nan("");
   double yaw_moment = std::nan("");  ///< --yaw-moment [N m]: a thrust-steered vessel's amplitude
   double heading_deg = std::nan("");
+  std::vector<std::string> steps;  ///< --step T:DEG, the heading steps' commanded headings
   double execute_time = 10.0;
   double duration = std::nan("");
   bool no_figures = false;
@@ -47,7 +49,48 @@ struct ManoeuvreOptions {
 /// (`input` no angle: the Otter) takes --yaw-moment [N m], default 20 N m (its turning circle
 /// of docs/vessels.md), and a zig-zag reversed at 10° unless --heading; --rudder is refused for
 /// it, as --yaw-moment is for a rudder-steered one (usage errors, exit 64).
-ManoeuvreParams trial_params(const ManoeuvreOptions& o, const YawInput& input, VesselType vessel) {
+/// One --step T:DEG: from T [s] on, the commanded heading DEG [deg] (a usage error otherwise).
+HeadingStep parse_step(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  const auto number = [&](const std::string& part, double& value) {
+    std::size_t used = 0;
+    try {
+      value = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    return used == part.size() && used > 0 && std::isfinite(value);
+  };
+  double time = 0.0, heading = 0.0;
+  if (colon == std::string::npos || !number(text.substr(0, colon), time) || !number(text.substr(colon + 1), heading))
+    throw CLI::ValidationError("--step", "'" + text + "' is not T:DEG (a time [s] and a heading [deg], e.g. 100:0)");
+  return {time, heading * degree};
+}
+
+/// The heading steps from the command line: each --step in order, or without one a single step
+/// of --heading (10°) to starboard from the initial heading at --execute-at; 600 s unless
+/// --duration. --rudder and --yaw-moment are refused: the autopilot sets the command.
+ManoeuvreParams heading_steps_params(const ManoeuvreOptions& o, double initial_heading) {
+  ManoeuvreParams p;
+  p.type = ManoeuvreType::heading_steps;
+  if (!std::isnan(o.rudder_deg) || !std::isnan(o.yaw_moment))
+    throw CLI::ValidationError(!std::isnan(o.rudder_deg) ? "--rudder" : "--yaw-moment",
+                               "is an open-loop trial's amplitude; in heading-steps the autopilot sets the command: "
+                               "give --step T:DEG");
+  for (const std::string& step : o.steps) p.steps.push_back(parse_step(step));
+  if (p.steps.empty())
+    p.steps.push_back({o.execute_time, initial_heading + (std::isnan(o.heading_deg) ? 10.0 : o.heading_deg) * degree});
+  else if (!std::isnan(o.heading_deg))
+    throw CLI::ValidationError("--heading", "is the single step's size without --step; with --step give each heading");
+  p.execute_time = p.steps.front().time;
+  p.duration = std::isnan(o.duration) ? 600.0 : o.duration;
+  return p;
+}
+
+ManoeuvreParams trial_params(const ManoeuvreOptions& o, const YawInput& input, VesselType vessel,
+                             double initial_heading) {
+  if (o.trial == "heading-steps") return heading_steps_params(o, initial_heading);
+  if (!o.steps.empty()) throw CLI::ValidationError("--step", "is a heading-steps trial's; " + o.trial + " has none");
   ManoeuvreParams p;
   p.type = o.trial == "zigzag" ? ManoeuvreType::zigzag : ManoeuvreType::turning_circle;
   const bool zigzag = p.type == ManoeuvreType::zigzag;
@@ -109,7 +152,24 @@ struct Row {
   double value;
 };
 
+/// The rows of one heading step (its number `n` from 1 in the labels, not in the keys: the
+/// JSON lists the steps in order).
+std::vector<Row> step_rows(const HeadingStepIndices& s, const YawInput& input) {
+  return {
+      {"time_s", "step at", "s", s.time},
+      {"from_deg", "from heading", "°", s.from_heading / degree},
+      {"to_deg", "to heading ψ_ref", "°", s.to_heading / degree},
+      {"rise_time_s", "rise time, 10 % to 90 % of the change", "s", s.rise_time},
+      {"time_to_90_percent_s", "time to 90 % of the change", "s", s.time_to_90_percent},
+      {"overshoot_deg", "overshoot past ψ_ref", "°", s.overshoot / degree},
+      {"settling_time_s", "settling time (within ±1° of ψ_ref)", "s", s.settling_time},
+      {"max_tracking_error_deg", "max |ψ − ψ_d|", "°", s.max_tracking_error / degree},
+      {input.is_angle ? "max_rudder_deg" : "max_yaw_moment_n_m", input.is_angle ? "max |rudder|" : "max |yaw moment|",
+       input.is_angle ? "°" : "N m", input.display_value(s.max_yaw_input)}};
+}
+
 std::vector<Row> rows_of(const ManoeuvreResult& r) {
+  if (r.params.type == ManoeuvreType::heading_steps) return {};  // per step: step_rows
   if (r.params.type == ManoeuvreType::turning_circle) {
     const TurningCircleIndices& t = r.turning_circle;
     return {{"advance_m", "advance at 90°", "m", t.advance},
@@ -145,6 +205,14 @@ std::vector<Figure> trial_figures(const Scenario& scenario, const ManoeuvreResul
   const std::string input_name(input.short_name);
   const std::string rudder = amplitude + " to " + (p.rudder > 0.0 ? "starboard" : "port");
   const std::string vessel = " of the " + std::string(to_string(scenario.vessel.type)) + " vessel";
+  if (p.type == ManoeuvreType::heading_steps) {
+    const io::HeadingStepsFigure heading{
+        "heading", scenario.name + ": heading steps" + vessel + ", PID autopilot on the " + input_name,
+        csv,       result.origin,
+        p.steps,   p.duration,
+        stride,    input};
+    return {{heading.name, io::gnuplot_heading_steps_script(heading, dir), {csv}}};
+  }
   if (p.type == ManoeuvreType::zigzag) {
     const io::ZigzagFigure zigzag{"zigzag",
                                   scenario.name + ": zig-zag " + amplitude + "/" +
@@ -175,31 +243,54 @@ std::vector<Figure> trial_figures(const Scenario& scenario, const ManoeuvreResul
 ExitCode run(const ManoeuvreOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only).scenario;
   const YawInput& input = scenario.vessel.yaw_input();
-  const ManoeuvreParams params = trial_params(options, input, scenario.vessel.type);
+  const ManoeuvreParams params = trial_params(options, input, scenario.vessel.type, scenario.initial.psi);
   // The trial steers its own rudder for --duration and keeps every step's sample.
   Scenario timed = scenario;
   timed.simulation.duration = params.duration;
   check_cost(io::estimate_run(timed, {true, double(sizeof(ManoeuvreSample)), false, true}, true), "manoeuvre",
              options.allow_long);
+  validate_manoeuvre(scenario, params);  // refused before the directory is made
   const std::filesystem::path dir(options.out.empty() ? "out/" + options.trial : options.out);
   io::claim_output_directory(dir);
   const ManoeuvreResult result = run_manoeuvre(scenario, params);
 
+  const bool heading_steps = params.type == ManoeuvreType::heading_steps;
   io::Json indices = io::Json::object();
   for (const Row& row : rows_of(result)) indices[row.key] = number_or_null(row.value);
+  if (heading_steps) {
+    io::Json steps = io::Json::array();
+    for (const HeadingStepIndices& step : result.heading_steps) {
+      io::Json one = io::Json::object();
+      for (const Row& row : step_rows(step, input)) one[row.key] = number_or_null(row.value);
+      steps.push_back(one);
+    }
+    indices["steps"] = steps;
+    const ManoeuvreSample& last = result.samples.back();
+    indices["final_x_m"] = last.x;
+    indices["final_y_m"] = last.y;
+    indices["final_heading_deg"] = last.heading / degree;
+    indices["final_speed_m_s"] = last.speed;
+  }
   io::Json json = io::Json::object();
   json["scenario"] = scenario.name;
   json["vessel"] = std::string(to_string(scenario.vessel.type));
   json["manoeuvre"] = std::string(to_string(params.type));
-  // The amplitude in the display unit: rudder_deg, or yaw_moment_n_m for the Otter.
-  if (input.is_angle)
+  // The amplitude in the display unit: rudder_deg, or yaw_moment_n_m for the Otter; the heading
+  // steps' commanded headings instead.
+  if (heading_steps) {
+    io::Json steps = io::Json::array();
+    for (const HeadingStep& step : params.steps)
+      steps.push_back({{"time_s", step.time}, {"heading_deg", step.heading / degree}});
+    json["steps"] = steps;
+  } else if (input.is_angle) {
     json["rudder_deg"] = params.rudder / degree;
-  else
+  } else {
     json[input.applied_column()] = params.rudder;
+  }
   // A command beyond the rudder's limit runs clamped (the servo's own or rudder.max_angle):
   // the trial is then one at the angle reached, recorded and warned about.
   const RudderClamp clamp = rudder_clamp(scenario);
-  if (std::abs(params.rudder) > clamp.limit) {
+  if (!heading_steps && std::abs(params.rudder) > clamp.limit) {
     double reached = 0.0;
     for (const ManoeuvreSample& sample : result.samples) reached = std::max(reached, std::abs(sample.rudder_angle));
     json["rudder_reached_deg"] = std::copysign(reached, params.rudder) / degree;
@@ -209,17 +300,23 @@ ExitCode run(const ManoeuvreOptions& options) {
                      "° (manoeuvre.json: rudder_reached_deg)");
   }
   if (params.type == ManoeuvreType::zigzag) json["heading_change_deg"] = params.heading_change / degree;
-  json["execute_time_s"] = params.execute_time;
+  if (!heading_steps) json["execute_time_s"] = params.execute_time;
   json["duration_s"] = params.duration;
   json["step_s"] = scenario.simulation.step;
-  json["definitions"] = "IMO MSC.137(76): distances from the position at the rudder execute along and across the heading at t = 0, heading changes from it; crossings interpolated (docs/vessels.md)";
+  json["definitions"] =
+      heading_steps
+          ? "each step's change from the heading at the step to psi_ref; rise time 10 % to 90 % of it, crossings "
+            "interpolated; settling within 1 degree; the PID autopilot and its reference model at the step h "
+            "(docs/vessels.md, \"Heading steps\")"
+          : "IMO MSC.137(76): distances from the position at the rudder execute along and across the heading at t = "
+            "0, heading changes from it; crossings interpolated (docs/vessels.md)";
   json["indices"] = indices;
 
   // All files of the trial or none: gnuplot renders from the CSV's temporary, which
   // batch.write has put on disk whole.
   io::OutputBatch batch;
   const std::filesystem::path csv = dir / "manoeuvre.csv";
-  batch.write(csv, io::manoeuvre_csv(result.samples, scenario.record_every(), input));
+  batch.write(csv, io::manoeuvre_csv(result.samples, scenario.record_every(), input, params.type));
   batch.write(dir / "manoeuvre.json", io::json_text(json));
   const std::vector<Figure> figures = trial_figures(scenario, result, dir, csv);
   const bool rendered = add_figures(batch, dir, figures, options.no_figures);
@@ -235,18 +332,30 @@ ExitCode run(const ManoeuvreOptions& options) {
 
   std::ostringstream table;
   table << io::terminal_text(scenario.name) << ": " << to_string(params.type) << " of the "
-        << to_string(scenario.vessel.type) << " vessel, " << input.short_name << " "
-        << format_number(input.display_value(params.rudder)) << input.display_suffix();
-  if (params.type == ManoeuvreType::zigzag) table << ", heading change " << format_number(params.heading_change / degree) << "°";
-  table << ", executed at " << format_number(params.execute_time) << " s\n";
-  for (const Row& row : rows_of(result)) {
-    table << "  " << std::left << std::setw(48) << row.label << std::right << std::setw(12);
+        << to_string(scenario.vessel.type) << " vessel, ";
+  if (heading_steps) {
+    table << params.steps.size() << (params.steps.size() == 1 ? " step" : " steps") << " of the PID autopilot on the "
+          << input.short_name << "\n";
+  } else {
+    table << input.short_name << " " << format_number(input.display_value(params.rudder)) << input.display_suffix();
+    if (params.type == ManoeuvreType::zigzag)
+      table << ", heading change " << format_number(params.heading_change / degree) << "°";
+    table << ", executed at " << format_number(params.execute_time) << " s\n";
+  }
+  const auto print = [&](const Row& row, int indent) {
+    table << std::string(static_cast<std::size_t>(indent), ' ') << std::left << std::setw(50 - indent) << row.label
+          << std::right << std::setw(12);
     if (std::isfinite(row.value)) {
       table << format_fixed(row.value, row.unit[0] == 'm' && row.unit[1] == '\0' ? 1 : 3);
     } else {
       table << "-";
     }
     table << ' ' << (std::isfinite(row.value) ? row.unit : "(not reached)") << '\n';
+  };
+  for (const Row& row : rows_of(result)) print(row, 2);
+  for (std::size_t i = 0; i < result.heading_steps.size(); ++i) {
+    table << "  step " << i + 1 << '\n';
+    for (const Row& row : step_rows(result.heading_steps[i], input)) print(row, 4);
   }
   std::vector<std::string> names;
   for (const Figure& figure : figures) names.push_back(figure.name);
@@ -274,10 +383,14 @@ Command add_manoeuvre(CLI::App& parent) {
       "circle DIR/track.gp (the track, east to the right and north up at equal scale, with advance, transfer and "
       "tactical diameter marked) and DIR/signals.gp (heading change, yaw rate, speed and rudder over time); for the "
       "zig-zag DIR/zigzag.gp (heading change and rudder angle over time, the overshoots marked); with gnuplot on PATH "
-      "their .png and .svg. All files are written together or not at all.\n");
-  app->add_option("TRIAL", options->trial, "turning-circle or zigzag")
+      "their .png and .svg. Heading steps: the scenario's PID heading autopilot (controller.omega_n, zeta, pid and "
+      "the design model) and its reference model (controller.reference) steer, run at simulation.step as MSS's "
+      "SIMotter.m runs them, told the headings of each --step T:DEG in turn; per step the rise time (10 % to 90 %), "
+      "the overshoot, the settling time within ±1° and the largest |ψ − ψ_d|; DIR/heading.gp. All files are "
+      "written together or not at all.\n");
+  app->add_option("TRIAL", options->trial, "turning-circle, zigzag or heading-steps")
       ->required()
-      ->check(CLI::IsMember({"turning-circle", "zigzag"}));
+      ->check(CLI::IsMember({"turning-circle", "zigzag", "heading-steps"}));
   add_scenario_argument(*app, options->scenario);
   app->add_option("--rudder", options->rudder_deg,
                   "Rudder angle [deg] of a rudder-steered vessel: 35 for the turning circle, 10 for the zig-zag")
@@ -289,14 +402,21 @@ Command add_manoeuvre(CLI::App& parent) {
       ->type_name("NM")
       ->check(finite_number());
   app->add_option("--heading", options->heading_deg,
-                  "Zig-zag heading change that reverses the rudder [deg] (= --rudder; 10 with --yaw-moment)")
+                  "Zig-zag heading change that reverses the rudder [deg] (= --rudder; 10 with --yaw-moment); "
+                  "heading-steps without --step: the one step's size [deg], 10")
       ->type_name("DEG")
       ->check(finite_number());
+  app->add_option("--step", options->steps,
+                  "heading-steps: from T [s] on, the commanded heading DEG [deg], not wrapped (repeat for each step, "
+                  "in time order; default one step of --heading to starboard at --execute-at)")
+      ->type_name("T:DEG")
+      ->take_all();
   app->add_option("--execute-at", options->execute_time, "Time of the rudder execute [s]")
       ->type_name("S")
       ->check(finite_number())
       ->capture_default_str();
-  app->add_option("--duration", options->duration, "Simulated time [s]: 1200 for the turning circle, 600 for the zig-zag")
+  app->add_option("--duration", options->duration,
+                  "Simulated time [s]: 1200 for the turning circle, 600 for the zig-zag and the heading steps")
       ->type_name("S")
       ->check(finite_number());
   add_out_option(*app, options->out, "Output directory, created if missing (default out/TRIAL)");

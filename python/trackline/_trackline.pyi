@@ -730,7 +730,7 @@ class ReferenceParams:
     docs/scenario-format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, type: Literal['third-order', 'los-observer'] = ..., omega: float = ..., zeta: float = ..., max_rate: float = ..., observer_gain: float = ...) -> None: ...
+    def __init__(self, *, type: Literal['third-order', 'los-observer'] = ..., omega: float = ..., zeta: float = ..., max_rate: float = ..., at_max_rate: Literal['stop-acceleration', 'keep-acceleration'] = ..., observer_gain: float = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def type(self) -> Literal['third-order', 'los-observer']:
@@ -761,6 +761,15 @@ class ReferenceParams:
         ...
     @max_rate.setter
     def max_rate(self, value: float) -> None: ...
+    @property
+    def at_max_rate(self) -> Literal['stop-acceleration', 'keep-acceleration']:
+        """a_d while |r_d| is held at max_rate: set to 0 when it points further out, or kept to its
+        own equation as MSS's refModel.m does, M34 (one of: stop-acceleration, keep-
+        acceleration). Default: library: stop-acceleration, a consistent (r_d, a_d); MSS
+        refModel.m: keep-acceleration."""
+        ...
+    @at_max_rate.setter
+    def at_max_rate(self, value: Literal['stop-acceleration', 'keep-acceleration']) -> None: ...
     @property
     def observer_gain(self) -> float:
         """gain K_f of the LOS observer (`type: los-observer`), M73 [1/s]; finite, > 0. Default:

@@ -195,7 +195,8 @@ void TrajectoryCsvWriter::operator()(const Sample& sample) noexcept {
 namespace {
 
 /// The one list of manoeuvre columns, as `columns` is for the trajectory.
-constexpr std::array<Column<ManoeuvreSample>, 9> manoeuvre_column_list{{
+/// The last two are the heading-steps trial's only (the autopilot's references).
+constexpr std::array<Column<ManoeuvreSample>, 11> manoeuvre_column_list{{
     {"t_s", [](const ManoeuvreSample& s) { return s.time; }},
     {"x_m", [](const ManoeuvreSample& s) { return s.x; }},
     {"y_m", [](const ManoeuvreSample& s) { return s.y; }},
@@ -205,19 +206,39 @@ constexpr std::array<Column<ManoeuvreSample>, 9> manoeuvre_column_list{{
     {"course_rad", [](const ManoeuvreSample& s) { return s.course; }},
     {"rudder_command_rad", [](const ManoeuvreSample& s) { return s.rudder_command; }, YawColumn::command},
     {"rudder_angle_rad", [](const ManoeuvreSample& s) { return s.rudder_angle; }, YawColumn::actual},
+    {"psi_ref_rad", [](const ManoeuvreSample& s) { return s.heading_reference; }},
+    {"psi_d_rad", [](const ManoeuvreSample& s) { return s.desired_heading; }},
 }};
+
+/// How many of the list's columns trial `type` writes.
+std::size_t manoeuvre_column_count(ManoeuvreType type) noexcept {
+  switch (type) {
+    case ManoeuvreType::turning_circle:
+    case ManoeuvreType::zigzag:
+      return manoeuvre_column_list.size() - 2;
+    case ManoeuvreType::heading_steps:
+      return manoeuvre_column_list.size();
+  }
+  return manoeuvre_column_list.size();  // not reached: every value is listed
+}
 
 }  // namespace
 
-std::vector<std::string> manoeuvre_columns(const YawInput& input) { return names_of(manoeuvre_column_list, input); }
+std::vector<std::string> manoeuvre_columns(const YawInput& input, ManoeuvreType type) {
+  std::vector<std::string> names = names_of(manoeuvre_column_list, input);
+  names.resize(manoeuvre_column_count(type));
+  return names;
+}
 
-std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every, const YawInput& input) {
-  std::string text = CsvTable(manoeuvre_columns(input)).text();
+std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every, const YawInput& input,
+                          ManoeuvreType type) {
+  std::string text = CsvTable(manoeuvre_columns(input, type)).text();
+  const std::size_t count = manoeuvre_column_count(type);
   const auto stride = static_cast<std::size_t>(std::max<std::int64_t>(every, 1));
   std::array<char, number_capacity> number{};
   for (std::size_t k = 0; k < samples.size(); ++k) {
     if (k % stride != 0 && k + 1 != samples.size()) continue;
-    for (std::size_t i = 0; i < manoeuvre_column_list.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       if (i > 0) text += ',';
       const char* end = write_number(number.data(), manoeuvre_column_list[i].value(samples[k]));
       text.append(number.data(), static_cast<std::size_t>(end - number.data()));

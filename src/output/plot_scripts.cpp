@@ -439,9 +439,11 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
 
 namespace {
 
-/// gnuplot's reference to column `name` of the manoeuvre CSV: "$<1-based index>".
+/// gnuplot's reference to column `name` of the manoeuvre CSV: "$<1-based index>". The
+/// heading steps' list is the others' with two columns after them, so one index serves all.
 std::string manoeuvre_column(const char* name) {
-  return "$" + std::to_string(column_in(manoeuvre_columns(), name, "manoeuvre"));
+  return "$" + std::to_string(
+                   column_in(manoeuvre_columns(rudder_angle_input, ManoeuvreType::heading_steps), name, "manoeuvre"));
 }
 
 /// The head shared by the manoeuvre figures: the preamble (data1 = the manoeuvre CSV), the
@@ -454,7 +456,9 @@ std::string manoeuvre_head(const Figure& figure, const fs::path& dir) {
   const int stride = figure.stride;
   std::string s = preamble(figure, dir);
   s += "\n# Manoeuvre columns:";
-  const std::vector<std::string> columns = manoeuvre_columns(figure.input);
+  const ManoeuvreType type =
+      std::is_same_v<Figure, HeadingStepsFigure> ? ManoeuvreType::heading_steps : ManoeuvreType::turning_circle;
+  const std::vector<std::string> columns = manoeuvre_columns(figure.input, type);
   for (std::size_t i = 0; i < columns.size(); ++i) s += " " + std::to_string(i + 1) + "=" + columns[i];
   s += "\nstride = " + std::to_string(std::max(stride, 1)) + "\n";
   s += "psi0 = " + format_number(origin.original_heading) + "  # the original heading [rad]\n";
@@ -587,6 +591,38 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
   s += curve + "(" + manoeuvre_column("rudder_angle_rad") + scaled + ") with lines lt 1 title 'actual', \\\n"
        "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") +
        scaled + ") with lines lt 2 title 'commanded'\n";
+  s += "  unset multiplot\n}\nset output\n";
+  return s;
+}
+
+std::string gnuplot_heading_steps_script(const HeadingStepsFigure& figure, const fs::path& dir) {
+  std::string s = manoeuvre_head(figure, dir);
+  s += "set xrange [0:duration]\n# The heading steps, in both panels.\n";
+  for (std::size_t i = 0; i < figure.steps.size(); ++i)
+    s += "set arrow " + std::to_string(i + 1) + " from first " + format_number(figure.steps[i].time) +
+         ", graph 0 to first " + format_number(figure.steps[i].time) + ", graph 1 nohead ls 100 back\n";
+  s += "\n" + render_passes("1200,900", "Sans,12");
+  s += "  set multiplot layout 2,1 title " + user_text(figure.title) +
+       " font ',15' margins 0.09, 0.97, 0.08, 0.91 spacing 0, 0.08\n";
+  const std::string t = "(" + manoeuvre_column("t_s") + ")";
+  const std::string curve = "data1 every stride using " + t + ":";
+  s += "  set format x ''\n  set xlabel ''\n";
+  s += "  set title 'Heading, the reference model and the command'\n  set ylabel 'ψ [deg]'\n";
+  s += "  set key top right box opaque spacing 1.1 samplen 4\n";
+  s += "  plot " + curve + "(" + manoeuvre_column("psi_rad") + " * deg) with lines lt 1 title 'heading ψ', \\\n";
+  s += "       " + curve + "(" + manoeuvre_column("psi_d_rad") +
+       " * deg) with lines lt 2 title 'reference model ψ_d', \\\n";
+  s += "       " + curve + "(" + manoeuvre_column("psi_ref_rad") +
+       " * deg) with lines ls 101 title 'commanded ψ_{ref}', \\\n";
+  s += "       NaN with lines ls 100 title 'heading step'\n";
+  const YawInput& input = figure.input;
+  const std::string scaled = input.is_angle ? " * deg" : "";
+  s += "  set title " + quote(input.title) + "\n  set ylabel " + quote(input.axis_label()) +
+       "\n  set xlabel 't [s]'\n  set format x '% h'\n";
+  s += "  plot " + curve + "(" + manoeuvre_column("rudder_angle_rad") + scaled +
+       ") with lines lt 1 title 'actual', \\\n";
+  s += "       " + curve + "(" + manoeuvre_column("rudder_command_rad") + scaled +
+       ") with lines lt 2 title 'commanded'\n";
   s += "  unset multiplot\n}\nset output\n";
   return s;
 }

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <variant>
 
+#include "trackline/control/los_pid.hpp"
+#include "trackline/core/angle.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/sim/assembly.hpp"
@@ -23,8 +26,71 @@ void require_whole_steps(double time, double step, const std::string& key) {
     throw_parameter_error(key, time, "must be a whole number of simulation.step = " + format_number(step) + " s");
 }
 
+/// The heading-steps trial's digital autopilot (docs/vessels.md, "Heading steps"), run at the
+/// simulation step h as SIMotter.m:150-198 runs its own and as a real-time autopilot does: at
+/// each step boundary the reference filter (M34, or the LOS observer M73) takes one forward-
+/// Euler step towards that instant's ψ_ref and is constrained (its rate bound), the PID (M35)
+/// is evaluated on the new (ψ_d, r_d, a_d), and after the vessel's step its integral takes one
+/// Euler step, frozen by M36 when the steering could not deliver the command.
+class HeadingAutopilot {
+ public:
+  HeadingAutopilot(const LosPidParams& params, double initial_heading, double step) noexcept
+      : reference_(params.reference), pid_(params.gains()), step_(step), desired_(initial_heading) {}
+
+  /// The yaw command [rad, or N m] at heading ψ and yaw rate r [rad/s] with the commanded
+  /// heading ψ_ref [rad]; advances the reference filter to this instant first.
+  double command(double reference_heading, double heading, double yaw_rate) noexcept {
+    const std::array<double, 3> rates = reference_.rates(reference_heading, desired_, rate_, acceleration_);
+    desired_ += step_ * rates[0];
+    rate_ += step_ * rates[1];
+    acceleration_ += step_ * rates[2];
+    reference_.constrain(desired_, rate_, acceleration_);
+    error_ = ssa(heading - desired_);
+    return pid_.command(error_, yaw_rate, rate_, acceleration_, integral_);
+  }
+
+  /// The integral's step after the vessel's, told what the steering delivered of `commanded`.
+  void integrate(double commanded, double delivered) noexcept {
+    integral_ += step_ * pid_.integral_rate(error_, commanded, delivered);
+  }
+
+  /// ψ_d [rad], unwrapped onto `heading`'s turn so that the two can be drawn and subtracted.
+  [[nodiscard]] double desired_near(double heading) const noexcept { return heading + ssa(desired_ - heading); }
+
+ private:
+  ReferenceModel reference_;
+  HeadingPid pid_;
+  double step_;
+  double desired_, rate_ = 0.0, acceleration_ = 0.0;  // ψ_d [rad], r_d [rad/s], a_d [rad/s²]
+  double integral_ = 0.0;                             // z = ∫ e dt [rad s]
+  double error_ = 0.0;                                // e = ssa(ψ − ψ_d) at the last command [rad]
+};
+
+/// The heading-steps trial's PID and reference filter: the scenario's controller sections with
+/// the resolved design model. A vessel without a design model of its own needs controller.model.
+LosPidParams autopilot_params(const Scenario& scenario) {
+  if (scenario.controller_model_from_vessel && !scenario.vessel.design_model())
+    throw ParameterError("controller.model",
+                         "controller.model is required by the heading-steps trial when vessel.type is " +
+                             std::string(to_string(scenario.vessel.type)) +
+                             ": its PID is placed on a design model (`trackline identify` fits one)");
+  const ControllerParams controller = scenario.resolved_controller();
+  LosPidParams params{controller.tlc, controller.los, controller.reference, controller.pid};
+  params.validate("controller");
+  return params;
+}
+
+/// ψ_ref at step n: the last of `steps` that has begun, or the initial heading before the first.
+double reference_at(const std::vector<HeadingStep>& steps, std::int64_t n, double h, double initial_heading) noexcept {
+  double reference = initial_heading;
+  for (const HeadingStep& step : steps)
+    if (n >= std::llround(step.time / h)) reference = step.heading;
+  return reference;
+}
+
 /// The trial on vessel model V: RK4 on the vessel alone, the command held over each step and
-/// limited per stage by the scenario's rudder limits (as the runner does, model.md M20).
+/// limited per stage by the scenario's rudder limits (as the runner does, model.md M20); for
+/// heading steps the command is the HeadingAutopilot's at each step boundary.
 template <Vessel V>
 std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& vessel, const ManoeuvreParams& params) {
   const Environment environment = make_environment(scenario);
@@ -40,12 +106,20 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
   double rudder = 0.0;  // applied at the last step boundary [rad]
   double original_heading = 0.0;  // the approach course: the heading at t = 0 [rad]
   const double side = params.rudder > 0.0 ? 1.0 : -1.0;
+  const bool autopilot_steers = params.type == ManoeuvreType::heading_steps;
+  std::optional<HeadingAutopilot> autopilot;
+  if (autopilot_steers)
+    autopilot.emplace(autopilot_params(scenario), vessel.pose(state, EnvironmentSample{}).heading, h);
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
     const Environment::StepSamples env = environment.over_step(t, sea);
     const Pose pose = vessel.pose(state, env.start);
     if (n == 0) original_heading = pose.heading;
-    if (n == execute) {
+    double heading_reference = missing;
+    if (autopilot_steers) {
+      heading_reference = reference_at(params.steps, n, h, original_heading);
+      command = autopilot->command(heading_reference, pose.heading, pose.yaw_rate);
+    } else if (n == execute) {
       command = params.rudder;
     } else if (n > execute && params.type == ManoeuvreType::zigzag) {
       // Reverse at the first step boundary past each heading change (IMO MSC.137(76)).
@@ -55,7 +129,8 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
     }
     rudder = limits.apply(command, rudder, n == 0 ? std::numeric_limits<double>::infinity() : h);
     samples.push_back(ManoeuvreSample{t, pose.x, pose.y, pose.heading, pose.yaw_rate, pose.speed, pose.course, command,
-                                      yaw_input_of(vessel, state, rudder)});
+                                      yaw_input_of(vessel, state, rudder), heading_reference,
+                                      autopilot_steers ? autopilot->desired_near(pose.heading) : missing});
     if (n == steps) break;
     const double start_rudder = rudder;
     state = rk4_step(
@@ -70,6 +145,10 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
             return vessel.derivative(s, delta, e, t + fraction * h);
         },
         state, h);
+    // The PID is told what the steering delivered: the rudder after the limits, or the yaw
+    // moment the Otter's allocation achieves (M36, docs/vessels.md M53).
+    if (autopilot_steers)
+      autopilot->integrate(command, delivered_yaw_input_of(vessel, limits.apply(command, start_rudder, h)));
     sea.advance();
   }
   return samples;
@@ -110,12 +189,30 @@ TrialOrigin trial_origin(const std::vector<ManoeuvreSample>& samples, double exe
 
 void ManoeuvreParams::validate(double step, const char* where, const YawInput& input) const {
   const std::string prefix(where);
-  if (input.is_angle && !(std::isfinite(rudder) && rudder != 0.0 && std::abs(rudder) <= 0.5 * std::numbers::pi))
+  if (type == ManoeuvreType::heading_steps) {
+    if (steps.empty()) throw ParameterError(prefix + ".steps", prefix + ".steps must list at least one heading step");
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const std::string key = prefix + ".steps[" + std::to_string(i) + "]";
+      if (!std::isfinite(steps[i].heading)) throw_parameter_error(key + ".heading", steps[i].heading, "must be finite");
+      if (!(std::isfinite(steps[i].time) && steps[i].time >= 0.0))
+        throw_parameter_error(key + ".time", steps[i].time, "must be finite and >= 0");
+      if (i > 0 && !(steps[i].time > steps[i - 1].time))
+        throw_parameter_error(key + ".time", steps[i].time, "must be later than the step before it");
+      if (!(steps[i].time < duration))
+        throw_parameter_error(key + ".time", steps[i].time,
+                              "must be before " + prefix + ".duration = " + format_number(duration) + " s");
+      require_whole_steps(steps[i].time, step, key + ".time");
+    }
+  }
+  if (type == ManoeuvreType::heading_steps) {
+    // The amplitude and reversal are the open-loop trials'; the autopilot sets the command.
+  } else if (input.is_angle && !(std::isfinite(rudder) && rudder != 0.0 && std::abs(rudder) <= 0.5 * std::numbers::pi))
     throw_parameter_error(prefix + ".rudder", rudder, "must be finite, nonzero and at most π/2 in magnitude");
   if (!input.is_angle && !(std::isfinite(rudder) && rudder != 0.0))
     throw_parameter_error(prefix + "." + std::string(input.stem), rudder,
                           "must be finite and nonzero (a " + std::string(input.name) + " [" + std::string(input.unit) + "])");
-  if (!(std::isfinite(heading_change) && heading_change > 0.0 && heading_change < std::numbers::pi))
+  if (type != ManoeuvreType::heading_steps &&
+      !(std::isfinite(heading_change) && heading_change > 0.0 && heading_change < std::numbers::pi))
     throw_parameter_error(prefix + ".heading_change", heading_change, "must be finite and in (0, π)");
   if (!(std::isfinite(execute_time) && execute_time >= 0.0))
     throw_parameter_error(prefix + ".execute_time", execute_time, "must be finite and >= 0");
@@ -213,7 +310,60 @@ ZigzagIndices zigzag_indices(const std::vector<ManoeuvreSample>& samples, double
   return out;
 }
 
-ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& params) {
+std::vector<HeadingStepIndices> heading_step_indices(const std::vector<ManoeuvreSample>& samples,
+                                                     const std::vector<HeadingStep>& steps) {
+  std::vector<HeadingStepIndices> out;
+  if (samples.size() < 2) return out;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::size_t k0 = execute_index(samples, steps[i].time);
+    const double end_time = i + 1 < steps.size() ? steps[i + 1].time : samples.back().time;
+    std::size_t k1 = k0;
+    while (k1 + 1 < samples.size() && samples[k1 + 1].time < end_time) ++k1;  // the last sample of the interval
+    HeadingStepIndices r;
+    r.time = samples[k0].time;
+    r.from_heading = samples[k0].heading;
+    r.to_heading = steps[i].heading;
+    const double change = r.to_heading - r.from_heading;
+    const double sign = change >= 0.0 ? 1.0 : -1.0;
+    // The fraction of the change reached, interpolated to the crossings of 10 % and 90 %.
+    const auto fraction = [&](std::size_t k) {
+      return change != 0.0 ? (samples[k].heading - r.from_heading) / change : 1.0;
+    };
+    const auto crossing = [&](double level) {
+      for (std::size_t k = k0 + 1; k <= k1; ++k) {
+        const double a = fraction(k - 1), b = fraction(k);
+        if (a < level && b >= level)
+          return samples[k - 1].time + (level - a) / (b - a) * (samples[k].time - samples[k - 1].time);
+      }
+      return missing;
+    };
+    const double t10 = crossing(0.1), t90 = crossing(0.9);
+    r.time_to_90_percent = t90 - r.time;
+    r.rise_time = t90 - t10;
+    double past = 0.0, tracking = 0.0, input = 0.0;
+    std::size_t last_outside = k0;
+    bool outside = false;
+    for (std::size_t k = k0; k <= k1; ++k) {
+      const ManoeuvreSample& p = samples[k];
+      past = std::max(past, sign * (p.heading - r.to_heading));
+      tracking = std::max(tracking, std::abs(p.heading - p.desired_heading));
+      input = std::max(input, std::abs(p.rudder_angle));
+      if (std::abs(p.heading - r.to_heading) > heading_settling_band) {
+        last_outside = k;
+        outside = true;
+      }
+    }
+    r.overshoot = past;
+    // Settled once inside the band for good; NaN when the interval ends outside it.
+    r.settling_time = !outside ? 0.0 : last_outside < k1 ? samples[last_outside + 1].time - r.time : missing;
+    r.max_tracking_error = tracking;
+    r.max_yaw_input = input;
+    out.push_back(r);
+  }
+  return out;
+}
+
+void validate_manoeuvre(const Scenario& scenario, const ManoeuvreParams& params) {
   validate_params(scenario.vessel, "vessel");
   validate_params(scenario.initial, "initial");
   validate_params(scenario.disturbance, "disturbance");
@@ -221,14 +371,30 @@ ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& p
   scenario.require_rudder_limits_fit_the_vessel();
   scenario.simulation.validate(scenario.vessel, "simulation");
   params.validate(scenario.simulation.step, "manoeuvre", scenario.vessel.yaw_input());
-  ManoeuvreResult result{params, {}, {}, {}, {}};
+  if (params.type == ManoeuvreType::heading_steps) (void)autopilot_params(scenario);
+}
+
+ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& params) {
+  validate_manoeuvre(scenario, params);
+  ManoeuvreResult result{params, {}, {}, {}, {}, {}};
   result.samples =
       std::visit([&](const auto& vessel) { return simulate_trial(scenario, vessel, params); }, make_vessel(scenario.vessel));
-  result.origin = trial_origin(result.samples, params.execute_time);
-  if (params.type == ManoeuvreType::turning_circle)
-    result.turning_circle = turning_circle_indices(result.samples, params.execute_time);
-  else
-    result.zigzag = zigzag_indices(result.samples, params.execute_time, params.heading_change);
+  switch (params.type) {
+    case ManoeuvreType::turning_circle:
+      result.origin = trial_origin(result.samples, params.execute_time);
+      result.turning_circle = turning_circle_indices(result.samples, params.execute_time);
+      break;
+    case ManoeuvreType::zigzag:
+      result.origin = trial_origin(result.samples, params.execute_time);
+      result.zigzag = zigzag_indices(result.samples, params.execute_time, params.heading_change);
+      break;
+    case ManoeuvreType::heading_steps:
+      // Measured from the first step; its side is the first step's direction.
+      result.origin = trial_origin(result.samples, params.steps.front().time);
+      result.origin.side = params.steps.front().heading >= result.origin.original_heading ? 1.0 : -1.0;
+      result.heading_steps = heading_step_indices(result.samples, params.steps);
+      break;
+  }
   return result;
 }
 

@@ -60,7 +60,7 @@ trackline_cli_test(help_manoeuvre CODE 0 ARGS manoeuvre --help
   STDOUT_HAS "Usage" "trackline manoeuvre" "--no-figures" "track.gp" "zigzag.gp" "Exit codes")
 trackline_cli_test(manoeuvre_bad_rudder CODE 65
   ARGS manoeuvre turning-circle ${F}/short.yaml --rudder 0 --out out
-  STDERR_HAS "manoeuvre.rudder" ABSENT out/manoeuvre.json)
+  STDERR_HAS "manoeuvre.rudder" ABSENT out)
 trackline_cli_test(manoeuvre_unknown_trial CODE 64 ARGS manoeuvre spiral ${F}/short.yaml STDERR_HAS "spiral")
 # On the paper's Nomoto vessel a 10/10 zig-zag sampled every step gives back its K and T.
 trackline_cli_test(identify_nomoto CODE 0 LOOSE_STDERR
@@ -105,3 +105,40 @@ trackline_cli_test(otter_payload_sweep_jobs2 CODE 0
   ARGS sweep ${OTTER_SWEEP} --jobs 2 --no-figures --out out
   FIXTURES_REQUIRED cli_otter_sweep
   SAME out/cases.csv=${W}/otter_payload_sweep_jobs1/out/cases.csv out/summary.json=${W}/otter_payload_sweep_jobs1/out/summary.json)
+
+# The PID heading autopilot's steps (docs/vessels.md, "Heading steps"): SIMotter's mode 1 on
+# its shipped scenario, shortened; the references in the CSV, one object per step in the JSON.
+set(HEADING ${PROJECT_SOURCE_DIR}/scenarios/otter-simotter-heading.yaml)
+trackline_cli_test(manoeuvre_heading_steps_otter CODE 0
+  ARGS manoeuvre heading-steps ${HEADING} --step 10:0 --step 40:-90 --duration 70 --out out
+  STDOUT_HAS "heading-steps of the otter vessel, 2 steps of the PID autopilot on the yaw moment" "step 2"
+             "rise time, 10 % to 90 % of the change" "settling time (within ±1° of ψ_ref)"
+  EXISTS out/manoeuvre.csv out/manoeuvre.json out/heading.gp
+  CSV out/manoeuvre.csv CSV_HEADER "t_s,x_m,y_m,psi_rad,r_rad_s,speed_m_s,course_rad,yaw_moment_command_n_m,yaw_moment_actual_n_m,psi_ref_rad,psi_d_rad"
+  JSON out/manoeuvre.json JSON_EQ vessel=otter manoeuvre=heading-steps duration_s=70.0
+  FILE_HAS "out/heading.gp=reference model ψ_d" "out/heading.gp=set arrow 2 from first 40")
+trackline_cli_test(manoeuvre_heading_steps_json CODE 0
+  ARGS manoeuvre heading-steps ${HEADING} --step 10:0 --duration 40 --no-figures --out out
+  JSON out/manoeuvre.json JSON_AT indices/steps/0 JSON_EQ time_s=10.0 to_deg=0.0
+  JSON_KEYS from_deg rise_time_s time_to_90_percent_s overshoot_deg settling_time_s max_tracking_error_deg max_yaw_moment_n_m)
+# Without --step: one step of --heading from the initial heading at --execute-at; a ship needs
+# controller.model for the PID.
+trackline_cli_test(manoeuvre_heading_steps_default_step CODE 0
+  ARGS manoeuvre heading-steps ${HEADING} --heading 20 --execute-at 5 --duration 30 --no-figures --out out
+  STDOUT_HAS "1 step of the PID autopilot" "110.000 °"
+  JSON out/manoeuvre.json JSON_AT indices/steps/0 JSON_EQ time_s=5.0)
+trackline_cli_test(manoeuvre_heading_steps_ship_needs_model CODE 65
+  ARGS manoeuvre heading-steps ${F}/short.yaml --set vessel.type=mariner --set disturbance.sine=[] --out out
+  STDERR_HAS "controller.model" "is required by the heading-steps trial" ABSENT out)
+trackline_cli_test(manoeuvre_heading_steps_bad_step CODE 64
+  ARGS manoeuvre heading-steps ${HEADING} --step 10 --out out
+  STDERR_HAS "--step" "is not T:DEG" ABSENT out)
+trackline_cli_test(manoeuvre_heading_steps_unordered CODE 65
+  ARGS manoeuvre heading-steps ${HEADING} --step 20:0 --step 10:5 --out out
+  STDERR_HAS "manoeuvre.steps[1].time" "later than the step before it" ABSENT out)
+trackline_cli_test(manoeuvre_heading_steps_refuses_amplitude CODE 64
+  ARGS manoeuvre heading-steps ${HEADING} --yaw-moment 20 --out out
+  STDERR_HAS "--yaw-moment" "give --step T:DEG" ABSENT out)
+trackline_cli_test(manoeuvre_step_refused_in_open_loop_trials CODE 64
+  ARGS manoeuvre zigzag ${HEADING} --step 10:0 --out out
+  STDERR_HAS "--step" "heading-steps trial's" ABSENT out)

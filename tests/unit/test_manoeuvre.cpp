@@ -1,10 +1,13 @@
 // The standard manoeuvres (sim/manoeuvre.hpp, docs/vessels.md "Manoeuvres") against the closed
-// forms of the linear first-order Nomoto model, and their validation.
+// forms of the linear first-order Nomoto model, and their validation; the heading autopilot's
+// steps (docs/vessels.md, "Heading steps").
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "trackline/core/error.hpp"
 #include "trackline/sim/manoeuvre.hpp"
@@ -132,6 +135,145 @@ TEST(Manoeuvre, ParametersAreValidated) {
   refused([](ManoeuvreParams& p) { p.execute_time = 0.005; }, "manoeuvre.execute_time");
   refused([](ManoeuvreParams& p) { p.duration = 5.0; }, "manoeuvre.duration");
   refused([](ManoeuvreParams& p) { p.duration = 1e12; }, "manoeuvre.duration");
+}
+
+// ---- heading steps --------------------------------------------------------------------------
+
+ManoeuvreParams heading_steps(std::vector<trackline::HeadingStep> steps, double duration) {
+  ManoeuvreParams p;
+  p.type = ManoeuvreType::heading_steps;
+  p.steps = std::move(steps);
+  p.execute_time = p.steps.front().time;
+  p.duration = duration;
+  return p;
+}
+
+/// The largest |psi - psi_d| of a heading-steps trial [rad].
+double largest_tracking_error(const trackline::ManoeuvreResult& r) {
+  double e = 0.0;
+  for (const trackline::ManoeuvreSample& s : r.samples) e = std::max(e, std::abs(s.heading - s.desired_heading));
+  return e;
+}
+
+// On the linear Nomoto vessel that is its own design model the PID's feedforward (T/K) a_d +
+// (1/K) r_d makes psi follow psi_d exactly in continuous time (the error equation is homogeneous
+// from a zero error). The digital autopilot holds its command over each step, so what is left is
+// the hold's lag, first order in h: halving the step halves the error. The integral removes any
+// offset, and the reference model reaches each commanded heading.
+TEST(Manoeuvre, HeadingStepsOnTheMatchedNomotoModelFollowTheReferenceToFirstOrderInTheStep) {
+  const auto trial = [](double h) {
+    Scenario s = linear_vessel(2.0, h);
+    s.controller.tlc.omega_n = 1.0;
+    s.controller.tlc.zeta = 1.0;
+    s.controller.reference.omega = 0.5;
+    return trackline::run_manoeuvre(s, heading_steps({{5.0, 30.0 * degree}, {60.0, -20.0 * degree}}, 120.0));
+  };
+  const trackline::ManoeuvreResult coarse = trial(0.02);
+  const trackline::ManoeuvreResult fine = trial(0.01);
+  const double e_coarse = largest_tracking_error(coarse), e_fine = largest_tracking_error(fine);
+  EXPECT_GT(e_coarse, 0.0);
+  EXPECT_NEAR(e_fine / e_coarse, 0.5, 0.05) << e_coarse << " " << e_fine;
+  EXPECT_LT(e_coarse, 0.01 * degree * 30.0);  // a hundredth of the step
+  ASSERT_EQ(fine.heading_steps.size(), 2u);
+  EXPECT_EQ(fine.heading_steps[0].time, 5.0);
+  EXPECT_EQ(fine.heading_steps[1].time, 60.0);
+  EXPECT_NEAR(fine.samples.back().heading, -20.0 * degree, 1e-6);
+  // The references recorded: psi_ref the step's heading from its instant on, psi_d beside psi.
+  EXPECT_EQ(fine.samples[499].heading_reference, 0.0);
+  EXPECT_EQ(fine.samples[500].heading_reference, 30.0 * degree);
+  EXPECT_EQ(fine.samples[6000].heading_reference, -20.0 * degree);
+  // A critically damped third-order reference does not overshoot, and psi follows it closely.
+  for (const trackline::HeadingStepIndices& step : fine.heading_steps) {
+    EXPECT_LT(step.overshoot, 0.01 * degree);
+    EXPECT_TRUE(std::isfinite(step.settling_time));
+    EXPECT_TRUE(std::isfinite(step.rise_time));
+  }
+  EXPECT_EQ(fine.origin.side, 1.0);
+  EXPECT_EQ(fine.origin.time, 5.0);
+}
+
+// controller.reference.at_max_rate acts only at the rate bound: without one the trials are
+// bit-identical; with one, keeping a_d there (MSS's refModel.m) feeds the PID an acceleration
+// the clipped reference does not make, so the two differ.
+TEST(Manoeuvre, TheAccelerationRuleAtTheReferenceRateBoundActsOnlyAtTheBound) {
+  const auto trial = [](double max_rate, trackline::AtMaxRate rule) {
+    Scenario s = linear_vessel(2.0, 0.02);
+    s.controller.tlc.omega_n = 1.0;
+    s.controller.tlc.zeta = 1.0;
+    s.controller.reference.omega = 0.5;
+    s.controller.reference.max_rate = max_rate;
+    s.controller.reference.at_max_rate = rule;
+    return trackline::run_manoeuvre(s, heading_steps({{5.0, 90.0 * degree}}, 60.0)).samples;
+  };
+  using enum trackline::AtMaxRate;
+  const auto same = [](const std::vector<trackline::ManoeuvreSample>& a,
+                       const std::vector<trackline::ManoeuvreSample>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a[i].heading != b[i].heading || a[i].rudder_command != b[i].rudder_command) return false;
+    return true;
+  };
+  EXPECT_TRUE(same(trial(0.0, stop_acceleration), trial(0.0, keep_acceleration)));
+  const auto stop = trial(5.0 * degree, stop_acceleration), keep = trial(5.0 * degree, keep_acceleration);
+  EXPECT_FALSE(same(stop, keep));
+  // The reference's rate stays at the bound either way: psi_d moves at most 5 deg/s.
+  for (const auto* run : {&stop, &keep})
+    for (std::size_t i = 1; i < run->size(); ++i)
+      EXPECT_LE(std::abs((*run)[i].desired_heading - (*run)[i - 1].desired_heading), 5.0 * degree * 0.02 * (1 + 1e-12));
+}
+
+// The indices of a ramp of the heading from 0 to 1 rad over 10 s, from t = 5 s, sampled every
+// 0.1 s: 10 % to 90 % in 8 s, 90 % at 9 s, no overshoot, inside 1 degree of 1 rad from the
+// first sample past 5 + 10 (1 - 1 deg/1 rad) = 14.8255 s, which is 14.9 s.
+TEST(Manoeuvre, HeadingStepIndicesOfARampAreItsGeometry) {
+  std::vector<trackline::ManoeuvreSample> samples;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.1 * k;
+    const double psi = std::clamp((t - 5.0) / 10.0, 0.0, 1.0);
+    samples.push_back({t, 0.0, 0.0, psi, 0.0, 1.0, psi, 0.0, 0.0, 1.0, psi - 0.01 * (t > 5.0 && t < 15.0)});
+  }
+  const std::vector<trackline::HeadingStepIndices> r = trackline::heading_step_indices(samples, {{5.0, 1.0}});
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_NEAR(r[0].rise_time, 8.0, 1e-9);
+  EXPECT_NEAR(r[0].time_to_90_percent, 9.0, 1e-9);
+  EXPECT_EQ(r[0].overshoot, 0.0);
+  EXPECT_NEAR(r[0].settling_time, 9.9, 1e-9);
+  EXPECT_NEAR(r[0].max_tracking_error, 0.01, 1e-12);
+  EXPECT_EQ(r[0].from_heading, 0.0);
+  EXPECT_EQ(r[0].to_heading, 1.0);
+}
+
+TEST(Manoeuvre, HeadingStepsAreValidated) {
+  const Scenario s = linear_vessel(0.332, 0.01);
+  const auto refused = [&](std::vector<trackline::HeadingStep> steps, double duration, const char* key) {
+    ManoeuvreParams p;
+    p.type = ManoeuvreType::heading_steps;
+    p.steps = std::move(steps);
+    p.execute_time = 0.0;
+    p.duration = duration;
+    try {
+      (void)trackline::run_manoeuvre(s, p);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const trackline::ParameterError& e) {
+      EXPECT_EQ(e.where(), key);
+    }
+  };
+  refused({}, 10.0, "manoeuvre.steps");
+  refused({{1.0, 0.1}, {1.0, 0.2}}, 10.0, "manoeuvre.steps[1].time");
+  refused({{1.005, 0.1}}, 10.0, "manoeuvre.steps[0].time");
+  refused({{10.0, 0.1}}, 10.0, "manoeuvre.steps[0].time");
+  refused({{-1.0, 0.1}}, 10.0, "manoeuvre.steps[0].time");
+  refused({{1.0, std::nan("")}}, 10.0, "manoeuvre.steps[0].heading");
+  // A ship without a design model of its own needs controller.model for the autopilot's PID.
+  Scenario ship = s;
+  ship.vessel.type = trackline::vessel_type_of<trackline::Mariner>;
+  ship.simulation.step = 0.1;
+  try {
+    (void)trackline::run_manoeuvre(ship, heading_steps({{1.0, 0.1}}, 10.0));
+    ADD_FAILURE() << "the Mariner without controller.model accepted";
+  } catch (const trackline::ParameterError& e) {
+    EXPECT_EQ(e.where(), "controller.model");
+  }
 }
 
 }  // namespace

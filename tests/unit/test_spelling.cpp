@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "trackline/control/connection.hpp"
+#include "trackline/control/los.hpp"
 #include "trackline/control/tlc.hpp"
 #include "trackline/core/spelling.hpp"
 #include "trackline/guidance/circle_path.hpp"
@@ -40,7 +41,8 @@ TEST(Spelling, EveryEnumerationRoundTrips) {
   expect_round_trip<SoldSwitch>(2);
   expect_round_trip<HeadingSource>(2);
   expect_round_trip<CircleDirection>(2);
-  expect_round_trip<ManoeuvreType>(2);
+  expect_round_trip<ManoeuvreType>(3);
+  expect_round_trip<AtMaxRate>(2);
   expect_round_trip<paper::ParameterSet>(2);
 }
 
@@ -50,6 +52,8 @@ TEST(Spelling, TheScenarioSpellingsAreTheDocumentedOnes) {
   EXPECT_EQ(to_string(HeadingSource::course), "course");
   EXPECT_EQ(to_string(CircleDirection::cw), "cw");
   EXPECT_EQ(to_string(ManoeuvreType::turning_circle), "turning-circle");
+  EXPECT_EQ(to_string(ManoeuvreType::heading_steps), "heading-steps");
+  EXPECT_EQ(to_string(AtMaxRate::keep_acceleration), "keep-acceleration");
   EXPECT_EQ(to_string(paper::ParameterSet::reproduction), "default");
 }
 

@@ -125,6 +125,23 @@ enum class ReferenceFilter : unsigned char {
                     Spelling{ReferenceFilter::los_observer, "los-observer"}};
 }
 
+/// What the third-order reference model does with a_d while r_d is held at its bound
+/// (`controller.reference.at_max_rate`, M34).
+enum class AtMaxRate : unsigned char {
+  /// a_d set to 0 when it points further out (default): at the bound r_d is constant, so its
+  /// derivative a_d, which the PID's feedforward (T/K) a_d turns into a moment, is 0 too.
+  stop_acceleration,
+  /// a_d left to its own equation, as MSS's refModel.m clips r_d alone: the feedforward then
+  /// asks for an acceleration the reference no longer makes (SIMotter's mode 1 reproduced).
+  keep_acceleration,
+};
+
+/// The scenario file's spellings, in the docs' order (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<AtMaxRate>) noexcept {
+  return std::array{Spelling{AtMaxRate::stop_acceleration, "stop-acceleration"},
+                    Spelling{AtMaxRate::keep_acceleration, "keep-acceleration"}};
+}
+
 /// The heading reference filter, the scenario's `controller.reference`.
 struct ReferenceParams {
   /// The filter: `third-order` (M34, default) or `los-observer` (M73).
@@ -135,8 +152,10 @@ struct ReferenceParams {
   /// zeta_d [-]: finite and > 0. 1: critically damped, no overshoot of a step of psi_ref.
   double zeta = 1.0;
   /// Bound on |r_d| [rad/s], finite and >= 0; 0 is no bound. Applied at step boundaries
-  /// (constrain): r_d is clipped to +-max_rate and a_d zeroed if it pushes further out.
+  /// (constrain): r_d is clipped to +-max_rate, and a_d as `at_max_rate` says.
   double max_rate = 0.0;
+  /// a_d at the rate bound: zeroed when it pushes further out (default), or kept (MSS).
+  AtMaxRate at_max_rate = AtMaxRate::stop_acceleration;
   /// K_f of the LOS observer [1/s] (M73): finite and > 0. 0.3: MSS's SIMotter.m:82 (its
   /// LOSobserver.m: "typically 0.1-0.5").
   double observer_gain = 0.3;
@@ -164,6 +183,10 @@ struct ReferenceParams {
                                           .doc = "bound on the reference rate |r_d|, 0 = none, M34",
                                           .source = "library: no bound",
                                           .extra_rule = "; 0 with `type: los-observer`"}),
+      choice<all_values<AtMaxRate>, &ReferenceParams::at_max_rate>(
+          {.doc = "a_d while |r_d| is held at max_rate: set to 0 when it points further out, or kept to its own "
+                  "equation as MSS's refModel.m does, M34",
+           .source = "library: stop-acceleration, a consistent (r_d, a_d); MSS refModel.m: keep-acceleration"}),
       number<&ReferenceParams::observer_gain>({.unit = "1/s",
                                                .range = Range::positive(),
                                                .doc = "gain K_f of the LOS observer (`type: los-observer`), M73",
@@ -190,7 +213,8 @@ class ReferenceModel {
         max_rate_(p.max_rate),
         observer_gain_(p.observer_gain),
         inverse_time_constant_(1.0 / los_observer_time_constant(p.observer_gain)),
-        type_(p.type) {}
+        type_(p.type),
+        stop_acceleration_(p.at_max_rate == AtMaxRate::stop_acceleration) {}
 
   /// (psi_d', r_d', a_d') of the filter for reference psi_ref and state (psi_d, r_d, a_d).
   [[nodiscard, gnu::always_inline]] std::array<double, 3> rates(double psi_ref, double psi_d, double r_d,
@@ -211,18 +235,19 @@ class ReferenceModel {
   }
 
   /// The step-boundary projection: psi_d wrapped by ssa; with a rate bound, |r_d| clipped to
-  /// it and a_d zeroed when it points further out.
+  /// it and (AtMaxRate::stop_acceleration) a_d zeroed when it points further out.
   void constrain(double& psi_d, double& r_d, double& a_d) const noexcept {
     psi_d = ssa(psi_d);
     if (max_rate_ > 0.0 && std::abs(r_d) > max_rate_) {
       r_d = std::copysign(max_rate_, r_d);
-      if (a_d * r_d > 0.0) a_d = 0.0;
+      if (stop_acceleration_ && a_d * r_d > 0.0) a_d = 0.0;
     }
   }
 
  private:
   double omega3_, c2_, c1_, max_rate_, observer_gain_, inverse_time_constant_;
   ReferenceFilter type_;
+  bool stop_acceleration_;
 };
 
 // ---- PID heading autopilot (M35, M36) ----------------------------------------------------
@@ -280,10 +305,18 @@ class HeadingPid {
     return ff_a_ * a_d + ff_r_ * r_d - (kp_ * error + kp_td_ * (r - r_d) + kp_over_ti_ * integral);
   }
 
-  /// z' (M36): e, or 0 when the steering machine clipped the command (|applied| <
-  /// |commanded|) and integrating e would move the command further from what was applied.
+  /// How far below |commanded| the delivered |applied| must be for the steering to count as
+  /// clipped, relative to |commanded|: 1e-9. A rudder's limit clips by far more; the Otter's
+  /// allocation returns the commanded moment through a square root and a square (n =
+  /// sqrt(T/k), T = k n|n|), a few ulps (1e-16 relative) short or long at random, which must
+  /// not freeze the integral (it did, on every other step: docs/vessels.md, "Heading steps").
+  static constexpr double clipped_fraction = 1e-9;
+
+  /// z' (M36): e, or 0 when the steering clipped the command (|applied| short of |commanded|
+  /// by more than clipped_fraction) and integrating e would move the command further from
+  /// what was applied.
   [[nodiscard]] double integral_rate(double error, double commanded, double applied) const noexcept {
-    const bool clipped = std::abs(applied) < std::abs(commanded);
+    const bool clipped = std::abs(commanded) - std::abs(applied) > clipped_fraction * std::abs(commanded);
     const bool outward = -kp_over_ti_ * error * (commanded - applied) > 0.0;
     return clipped && outward ? 0.0 : error;
   }

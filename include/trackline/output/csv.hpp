@@ -113,12 +113,15 @@ class TrajectoryCsvWriter {
 
 /// The columns of a manoeuvre trial's CSV, units in the names: t_s, x_m, y_m, psi_rad,
 /// r_rad_s, speed_m_s, course_rad, rudder_command_rad, rudder_angle_rad (docs/cli.md), the
-/// last two named for `input` (yaw_moment_command_n_m, yaw_moment_actual_n_m for the Otter).
-[[nodiscard]] std::vector<std::string> manoeuvre_columns(const YawInput& input = rudder_angle_input);
+/// last two named for `input` (yaw_moment_command_n_m, yaw_moment_actual_n_m for the Otter);
+/// the heading steps add the autopilot's psi_ref_rad and psi_d_rad.
+[[nodiscard]] std::vector<std::string> manoeuvre_columns(const YawInput& input = rudder_angle_input,
+                                                         ManoeuvreType type = ManoeuvreType::turning_circle);
 
-/// A trial's samples as CSV text with the `manoeuvre_columns(input)` header: step 0, every
-/// `every`-th sample (>= 1) and the last, numbers in the trajectory CSV's form.
+/// A trial's samples as CSV text with the `manoeuvre_columns(input, type)` header: step 0,
+/// every `every`-th sample (>= 1) and the last, numbers in the trajectory CSV's form.
 [[nodiscard]] std::string manoeuvre_csv(const std::vector<ManoeuvreSample>& samples, std::int64_t every,
-                                        const YawInput& input = rudder_angle_input);
+                                        const YawInput& input = rudder_angle_input,
+                                        ManoeuvreType type = ManoeuvreType::turning_circle);
 
 }  // namespace trackline::io

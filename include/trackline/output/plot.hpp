@@ -161,6 +161,25 @@ struct TurningCircleSignalsFigure {
 [[nodiscard]] std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigure& figure,
                                                                 const std::filesystem::path& dir);
 
+/// The heading-steps trial's time histories, two panels over t [s]: the heading ψ, the
+/// reference model's ψ_d and the commanded ψ_ref [deg], each step's instant dotted; and the
+/// yaw input, the vessel's actual one and the autopilot's command (a rudder angle [deg], or
+/// the Otter's yaw moment τ_N [N m]).
+struct HeadingStepsFigure {
+  std::string name;                     ///< file stem, e.g. "heading"
+  std::string title;                    ///< figure title
+  std::filesystem::path data;           ///< the manoeuvre CSV (with psi_ref_rad, psi_d_rad)
+  TrialOrigin origin;                   ///< the first step's time and the original heading
+  std::vector<HeadingStep> steps;       ///< the steps' instants [s], dotted in both panels
+  double duration = 0.0;                ///< end of the time axes [s]
+  int stride = 1;                       ///< plot every stride-th row [-]
+  YawInput input = rudder_angle_input;  ///< the vessel's yaw input: its columns and unit
+};
+
+/// The gnuplot script of `figure`, 1200 x 900; variables and defaults as for gnuplot_script.
+[[nodiscard]] std::string gnuplot_heading_steps_script(const HeadingStepsFigure& figure,
+                                                       const std::filesystem::path& dir);
+
 /// The zig-zag plot of IMO MSC.137(76): the heading change ψ − ψ0 [deg] and the rudder angle δ
 /// [deg] over t [s] on one axis (the commanded rudder thin beneath the actual one), the
 /// heading changes ±heading_change that reverse the rudder as dashed lines, and the first and

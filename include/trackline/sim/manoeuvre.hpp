@@ -3,9 +3,12 @@
 /// The standard manoeuvring trials on any vessel model (IMO MSC.137(76); docs/vessels.md,
 /// "Manoeuvres"): the turning circle and the zig-zag, run open loop with fixed-step RK4 in the
 /// scenario's environment, and their indices computed from the recorded trajectory with the
-/// crossing instants interpolated. Setup and recording allocate; this is not real-time code.
+/// crossing instants interpolated; and the heading autopilot's step response (heading steps,
+/// MSS SIMotter.m's mode 1), closed on the heading alone. Setup and recording allocate; this
+/// is not real-time code.
 
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -15,16 +18,24 @@
 
 namespace trackline {
 
-/// The two standard trials.
+/// The two standard trials and the autopilot's heading steps.
 enum class ManoeuvreType : std::uint8_t {
   turning_circle,  ///< rudder to `rudder` at the execute time and held
   zigzag,          ///< rudder to ±`rudder`, reversed each time the heading change reaches ±`heading_change`
+  heading_steps,   ///< the PID heading autopilot (M34-M36) told the headings of `steps` in turn
 };
 
 /// The command-line spellings (core/spelling.hpp).
 [[nodiscard]] constexpr auto spellings(std::type_identity<ManoeuvreType>) noexcept {
-  return std::array{Spelling{ManoeuvreType::turning_circle, "turning-circle"}, Spelling{ManoeuvreType::zigzag, "zigzag"}};
+  return std::array{Spelling{ManoeuvreType::turning_circle, "turning-circle"},
+                    Spelling{ManoeuvreType::zigzag, "zigzag"}, Spelling{ManoeuvreType::heading_steps, "heading-steps"}};
 }
+
+/// One change of the autopilot's commanded heading in a heading-steps trial.
+struct HeadingStep {
+  double time;     ///< from this instant on [s], >= 0, a whole number of steps
+  double heading;  ///< the commanded heading ψ_ref [rad], finite, not wrapped
+};
 
 /// How a trial is run. The vessel, its environment and the step come from a scenario.
 struct ManoeuvreParams {
@@ -44,10 +55,14 @@ struct ManoeuvreParams {
   double execute_time = 10.0;
   /// Simulated time [s], > execute_time, a whole number of steps.
   double duration = 1200.0;
+  /// The heading-steps trial's commanded headings, in time order (strictly increasing times,
+  /// each before `duration`; at least one): before the first, the initial heading. The first
+  /// step's time is the trial's execute time. Unused by the other trials.
+  std::vector<HeadingStep> steps;
 
   /// Throws ParameterError naming `where`.field unless every field is in its range and the
   /// times are whole numbers of `step` [s]; `rudder` in the units of `input` (the bound π/2
-  /// for an angle only).
+  /// for an angle only); for heading steps `steps` instead of `rudder` and `heading_change`.
   void validate(double step, const char* where = "manoeuvre", const YawInput& input = rudder_angle_input) const;
 };
 
@@ -61,6 +76,10 @@ struct ManoeuvreSample {
   double course;         ///< course over ground [rad]
   double rudder_command; ///< the trial's command in the vessel's yaw input [rad, or N m for the Otter]
   double rudder_angle;   ///< the vessel's actual yaw input: its servo's rudder [rad], the applied one, or the propellers' moment [N m]
+  /// The heading-steps trial's commanded heading ψ_ref and the reference model's ψ_d [rad],
+  /// unwrapped; NaN in the open-loop trials.
+  double heading_reference = std::numeric_limits<double>::quiet_NaN();
+  double desired_heading = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Where a trial's distances and heading changes are measured from (IMO MSC.137(76)): the
@@ -113,20 +132,51 @@ struct ZigzagIndices {
   double second_reversal_time = 0.0;     ///< execute to the second reversal [s]
 };
 
-/// A trial's trajectory and its indices (those of its type; the others stay 0).
+/// The response to one heading step (docs/vessels.md, "Heading steps"): the change is from
+/// the heading at the step to its ψ_ref, the interval from the step to the next one (or the
+/// end). Times from the step [s]; NaN where the interval ended first.
+struct HeadingStepIndices {
+  double time = 0.0;                ///< of the step [s]
+  double from_heading = 0.0;        ///< ψ at the step [rad]
+  double to_heading = 0.0;          ///< ψ_ref [rad]
+  double rise_time = 0.0;           ///< from 10 % to 90 % of the change [s] (crossings interpolated)
+  double time_to_90_percent = 0.0;  ///< to 90 % of the change [s]
+  /// How far the heading went past ψ_ref in the step's direction [rad], >= 0 (0: it never did).
+  double overshoot = 0.0;
+  /// The last time the heading was outside ψ_ref ± settling_band [s]: it stays inside after.
+  double settling_time = 0.0;
+  double max_tracking_error = 0.0;  ///< max |ψ − ψ_d| over the interval [rad]
+  double max_yaw_input = 0.0;       ///< max |yaw input| over the interval [rad, or N m]
+};
+
+/// The band around ψ_ref of the heading steps' settling time [rad]: 1°, the resolution at
+/// which a helmsman or a compass card reads a heading.
+inline constexpr double heading_settling_band = 0.017453292519943295;
+
+/// A trial's trajectory and its indices (those of its type; the others stay 0 or empty).
 struct ManoeuvreResult {
   ManoeuvreParams params;
   std::vector<ManoeuvreSample> samples;  ///< every step, from 0 to the duration
   TrialOrigin origin;                    ///< what the indices are measured from
   TurningCircleIndices turning_circle;
   ZigzagIndices zigzag;
+  std::vector<HeadingStepIndices> heading_steps;  ///< one per step, in order
 };
 
 /// Runs the trial `params` on the scenario's vessel in its environment (the yaw disturbance
 /// and the sea), from `initial` at the vessel's nominal speed, with the scenario's step and
-/// rudder limits. The path and the controller are not used.
-/// @throws ParameterError if the scenario's vessel, environment or step, or `params`, are invalid.
+/// rudder limits. The path is not used; the controller only by the heading steps: its PID
+/// (controller.omega_n, zeta, pid, the design model) and its reference model
+/// (controller.reference), run as a digital autopilot at the step (docs/vessels.md).
+/// @throws ParameterError if the scenario's vessel, environment or step, or `params`, are
+/// invalid, or for heading steps the controller's design model is missing or its PID or
+/// reference model invalid.
 [[nodiscard]] ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& params);
+
+/// What run_manoeuvre checks before it runs, for a caller that must refuse a trial before it
+/// writes anything (the CLI, before it claims its output directory).
+/// @throws ParameterError as run_manoeuvre does.
+void validate_manoeuvre(const Scenario& scenario, const ManoeuvreParams& params);
 
 /// The indices of a turning circle from its samples (execute at `execute_time` [s]).
 [[nodiscard]] TurningCircleIndices turning_circle_indices(const std::vector<ManoeuvreSample>& samples,
@@ -134,5 +184,8 @@ struct ManoeuvreResult {
 /// The indices of a zig-zag from its samples and the heading change that reverses it [rad].
 [[nodiscard]] ZigzagIndices zigzag_indices(const std::vector<ManoeuvreSample>& samples, double execute_time,
                                            double heading_change) noexcept;
+/// The indices of each of `steps` from a heading-steps trial's samples.
+[[nodiscard]] std::vector<HeadingStepIndices> heading_step_indices(const std::vector<ManoeuvreSample>& samples,
+                                                                   const std::vector<HeadingStep>& steps);
 
 }  // namespace trackline
