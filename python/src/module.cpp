@@ -606,7 +606,7 @@ PYBIND11_MODULE(_trackline, m) {
           out.append(py::make_tuple(row.case_index, std::string(to_string(row.controller)), values,
                                     std::string(io::to_string(row.status)), metrics, row.steps, row.reason));
         }
-        return py::make_tuple(io::sweep_columns(keys), keys, numbers, out, summary);
+        return py::make_tuple(io::sweep_columns(keys, spec->yaw_input), keys, numbers, out, summary);
       },
       py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"), py::arg("jobs") = py::none(),
       py::arg("allow_long") = false);

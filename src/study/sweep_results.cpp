@@ -62,19 +62,20 @@ std::string shard_text(const Shard& shard) { return std::to_string(shard.index) 
 
 }  // namespace
 
-std::vector<std::string> sweep_columns(const std::vector<std::string>& parameters) {
+std::vector<std::string> sweep_columns(const std::vector<std::string>& parameters, const YawInput& input) {
   std::vector<std::string> columns{"case", "controller"};
   columns.insert(columns.end(), parameters.begin(), parameters.end());
   columns.emplace_back("status");
-  for (std::string_view m : sweep_metric_names) columns.emplace_back(m);
+  for (std::string_view m : sweep_metric_names) columns.push_back(input.key(m));
   columns.emplace_back("steps");
   columns.emplace_back("reason");
   return columns;
 }
 
-std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows) {
+std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows,
+                      const YawInput& input) {
   std::string out;
-  const std::vector<std::string> columns = sweep_columns(parameters);
+  const std::vector<std::string> columns = sweep_columns(parameters, input);
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i > 0) out += ',';
     append_cell(out, columns[i]);
@@ -104,7 +105,8 @@ std::string cases_csv(const std::vector<std::string>& parameters, const std::vec
   return out;
 }
 
-MatValue cases_mat(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows) {
+MatValue cases_mat(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows,
+                   const YawInput& input) {
   constexpr double none = std::numeric_limits<double>::quiet_NaN();
   const auto numbers = [&](auto value) {
     std::vector<double> column;
@@ -138,7 +140,7 @@ MatValue cases_mat(const std::vector<std::string>& parameters, const std::vector
   }
   fields.push_back({"status", texts([](const CaseRow& r) { return std::string(to_string(r.status)); })});
   for (std::size_t m = 0; m < sweep_metric_names.size(); ++m)
-    fields.push_back({std::string(sweep_metric_names[m]), numbers([m, none](const CaseRow& r) {
+    fields.push_back({input.key(sweep_metric_names[m]), numbers([m, none](const CaseRow& r) {
                         return r.status == CaseStatus::invalid ? none : r.metrics[m];
                       })});
   fields.push_back({"steps", numbers([none](const CaseRow& r) {
@@ -176,7 +178,7 @@ Json rows_json(const SweepInfo& info, const std::vector<CaseRow>& rows) {
     r["status"] = std::string(to_string(row.status));
     Json metrics = Json::object();
     for (std::size_t m = 0; m < sweep_metric_names.size(); ++m)
-      metrics[std::string(sweep_metric_names[m])] = metric_json(row.metrics[m]);
+      metrics[info.yaw_input.key(sweep_metric_names[m])] = metric_json(row.metrics[m]);
     r["metrics"] = std::move(metrics);
     r["steps"] = row.steps;
     r["reason"] = row.reason;
@@ -203,7 +205,8 @@ std::vector<CaseRow> parse_rows_json(std::string_view text, const std::string& f
     for (const std::string& key : keys)
       if (!o.contains(key)) throw bad(path.empty() ? key : path + "." + key, "missing");
   };
-  std::vector<std::string> metric_keys(sweep_metric_names.begin(), sweep_metric_names.end());
+  std::vector<std::string> metric_keys;
+  for (std::string_view m : sweep_metric_names) metric_keys.push_back(info.yaw_input.key(m));
   // The rows of shard.json bound the list before it is read: each row is checked and kept
   // as it is parsed (the JSON reader's row sink), never as one DOM of the whole file.
   const std::size_t max_rows = info.cases * std::max<std::size_t>(info.controllers.size(), 1);
@@ -306,7 +309,8 @@ Json sweep_summary(const SweepInfo& info, const std::vector<CaseRow>& rows) {
     c["status"] = std::move(status);
     Json metrics = Json::object();
     for (std::size_t m = 0; m < sweep_metric_names.size(); ++m)
-      metrics[std::string(sweep_metric_names[m])] = statistics_json(describe(metric_values(rows, controller, m)));
+      metrics[info.yaw_input.key(sweep_metric_names[m])] =
+          statistics_json(describe(metric_values(rows, controller, m)));
     c["metrics"] = std::move(metrics);
     controllers[std::string(to_string(controller))] = std::move(c);
   }
@@ -341,6 +345,7 @@ Json shard_json(const SweepInfo& info, std::size_t rows) {
   j["shard"] = info.shard.index;
   j["shards"] = info.shard.count;
   j["rows"] = rows;
+  if (info.yaw_input != rudder_angle_input) j["yaw_input"] = std::string(info.yaw_input.stem);
   return j;
 }
 
@@ -350,8 +355,9 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
     return ScenarioError(file, 0, 0, key, problem);
   };
   if (!j.is_object()) throw bad("", "expected a JSON object");
-  static constexpr std::array<std::string_view, 9> keys{
-      "format", "spec_hash", "trackline_version", "cases", "controllers", "parameters", "shard", "shards", "rows"};
+  static constexpr std::array<std::string_view, 10> keys{
+      "format", "spec_hash", "trackline_version", "cases", "controllers", "parameters", "shard",
+      "shards", "rows",      "yaw_input"};
   for (const auto& [key, value] : j.items())
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) throw bad(key, "unknown key");
   const auto get = [&](std::string_view key) -> const Json& {
@@ -392,6 +398,15 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
   for (const Json& p : parameters) {
     if (!p.is_string()) throw bad("parameters", "expected key paths, got " + p.dump());
     info.parameters.push_back(p.get<std::string>());
+  }
+  // The metrics' names: the rudder's unless shard.json names another input (SweepInfo).
+  if (j.contains("yaw_input")) {
+    const std::string stem = string("yaw_input");
+    if (stem == yaw_moment_input.stem)
+      info.yaw_input = yaw_moment_input;
+    else if (stem != rudder_angle_input.stem)
+      throw bad("yaw_input",
+                "expected '" + std::string(yaw_moment_input.stem) + "' (or none: the rudder), got '" + stem + "'");
   }
   info.shard = Shard{count("shard", max_sweep_cases), count("shards", std::max<std::size_t>(info.cases, 1))};
   if (info.shard.count == 0 || info.shard.index >= info.shard.count)
@@ -589,15 +604,16 @@ SweepOutputs write_sweep_outputs(const std::filesystem::path& dir, const SweepIn
   ensure_directory(dir);
   const std::filesystem::path cases = dir / "cases.csv";
   OutputBatch batch;
-  if (formats.csv) batch.write(cases, cases_csv(info.parameters, rows));
+  if (formats.csv) batch.write(cases, cases_csv(info.parameters, rows, info.yaw_input));
   SweepOutputs out;
   out.summary = sweep_summary(info, rows);
   batch.write(dir / "rows.json", json_text(rows_json(info, rows)));
   batch.write(dir / "summary.json", json_text(out.summary));
   batch.write(dir / "shard.json", json_text(shard_json(info, rows.size())));
   if (formats.mat)
-    add_mat_file(batch, dir / "cases.mat",
-                 {{"cases", cases_mat(info.parameters, rows)}, {"summary", mat_from_json(out.summary)}});
+    add_mat_file(
+        batch, dir / "cases.mat",
+        {{"cases", cases_mat(info.parameters, rows, info.yaw_input)}, {"summary", mat_from_json(out.summary)}});
   // The figure's script reads cases.csv: none without it.
   if (formats.csv) add_itae_figure(batch, dir, info, rows, gnuplot, figure_timeout_s, out);
   if (manifest) add_manifest(batch, dir, std::move(*manifest));

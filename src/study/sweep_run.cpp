@@ -39,6 +39,17 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
     for (std::size_t w = 0; w < loaded.warnings.size(); ++w)
       if (std::find(spec.warnings.begin(), spec.warnings.end(), loaded.warnings[w]) == spec.warnings.end())
         row.warnings.push_back(loaded.warning_keys[w]);
+    // One metric column holds one unit: a case on a vessel steered by another yaw input than
+    // the base scenario's is refused, naming the key that changed it.
+    const YawInput& input = loaded.scenario.vessel.yaw_input();
+    if (input != spec.yaw_input)
+      throw ScenarioError(spec.file, 0, 0, "vessel.type",
+                          "is " + std::string(to_string(loaded.scenario.vessel.type)) + ", steered by its " +
+                              std::string(input.name) + " [" + std::string(input.unit) + "], but the sweep's base " +
+                              "scenario's vessel by its " + std::string(spec.yaw_input.name) + " [" +
+                              std::string(spec.yaw_input.unit) +
+                              "]: one sweep's metric columns have one unit; "
+                              "sweep the two kinds of vessel apart");
     result = simulate(loaded.validated());
   } catch (const ScenarioError& e) {
     // The override that carried the value is in the message's file part; the key path and
@@ -140,7 +151,8 @@ RunCost estimate_sweep(const SweepSpec& spec, const Shard& shard) {
 }
 
 SweepInfo sweep_info(const SweepSpec& spec, const Shard& shard, std::string version) {
-  return SweepInfo{spec.hash, std::move(version), spec.case_count(), spec.controllers, spec.key_paths(), shard};
+  return SweepInfo{spec.hash, std::move(version), spec.case_count(), spec.controllers, spec.key_paths(),
+                   shard,     spec.yaw_input};
 }
 
 }  // namespace trackline::io

@@ -356,6 +356,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
   spec.base_text = base.text;
   spec.overrides = base.overrides;
   spec.warnings = base.loaded->warnings;
+  spec.yaw_input = base.loaded->scenario.vessel.yaw_input();
 
   if (const YamlEntry* c = find("controllers")) {
     for (const auto& item : r.list(c->value, c->origin, "controllers")) {

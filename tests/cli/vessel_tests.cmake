@@ -98,9 +98,12 @@ trackline_cli_test(ship_current_sweep_jobs2 CODE 0
 # The Otter in a sweep (issue 23 requirement 9): payload x current, every controller, the same
 # bytes on one thread and two.
 set(OTTER_SWEEP ${PROJECT_SOURCE_DIR}/scenarios/sweep-otter-payload.yaml)
+# Its yaw-input metrics are named for the yaw moment [N m], shard.json records it for merge.
 trackline_cli_test(otter_payload_sweep_jobs1 CODE 0
   ARGS sweep ${OTTER_SWEEP} --jobs 1 --no-figures --out out
-  FIXTURES_SETUP cli_otter_sweep STDOUT_HAS "6 cases x 6 controllers" EXISTS out/cases.csv)
+  FIXTURES_SETUP cli_otter_sweep STDOUT_HAS "6 cases x 6 controllers" EXISTS out/cases.csv
+  FILE_HAS "out/cases.csv=max_abs_yaw_moment,total_yaw_moment_variation"
+  JSON out/shard.json JSON_EQ yaw_input=yaw_moment)
 trackline_cli_test(otter_payload_sweep_jobs2 CODE 0
   ARGS sweep ${OTTER_SWEEP} --jobs 2 --no-figures --out out
   FIXTURES_REQUIRED cli_otter_sweep
@@ -142,3 +145,14 @@ trackline_cli_test(manoeuvre_heading_steps_refuses_amplitude CODE 64
 trackline_cli_test(manoeuvre_step_refused_in_open_loop_trials CODE 64
   ARGS manoeuvre zigzag ${HEADING} --step 10:0 --out out
   STDERR_HAS "--step" "heading-steps trial's" ABSENT out)
+
+# merge reads the yaw moment's names back from shard.json; a case on a rudder-steered vessel in
+# the Otter's sweep is invalid (one column, one unit), its reason naming vessel.type.
+trackline_cli_test(otter_sweep_merge_keeps_the_names CODE 0
+  ARGS merge ${W}/otter_payload_sweep_jobs1/out --out merged
+  FIXTURES_REQUIRED cli_otter_sweep
+  SAME merged/cases.csv=${W}/otter_payload_sweep_jobs1/out/cases.csv)
+trackline_cli_test(otter_sweep_refuses_a_rudder_case CODE 1
+  ARGS sweep ${F}/sweep_mixed_yaw_inputs.yaml --jobs 1 --no-figures --out out
+  FILE_HAS "out/cases.csv=vessel.type: is nomoto, steered by its rudder angle [rad]"
+           "out/cases.csv=max_abs_yaw_moment")

@@ -355,6 +355,30 @@ TEST(SweepResults, ShardJsonRoundTrips) {
   EXPECT_EQ(error(j.dump()), "s.json: spec_hash: missing");
 }
 
+// The yaw input that names the metrics: absent for the rudder (a ship's shard.json as before),
+// `yaw_moment` for the Otter, and rows.json's metric keys follow it both ways.
+TEST(SweepResults, ShardJsonRecordsTheYawInputThatNamesTheMetrics) {
+  SweepInfo info = made_up_info(6, Shard{0, 1});
+  EXPECT_FALSE(shard_json(info, 6).contains("yaw_input"));
+  info.yaw_input = trackline::yaw_moment_input;
+  const Json j = shard_json(info, 6);
+  EXPECT_EQ(j["yaw_input"], "yaw_moment");
+  const auto [back, rows] = parse_shard_json(json_text(j), "shard.json");
+  EXPECT_EQ(back, info);
+  const std::vector<CaseRow> made = made_up_rows(6);
+  const Json rows_text = rows_json(info, made);
+  EXPECT_TRUE(rows_text["rows"][0]["metrics"].contains("max_abs_yaw_moment"));
+  EXPECT_FALSE(rows_text["rows"][0]["metrics"].contains("max_abs_rudder"));
+  EXPECT_EQ(parse_rows_json(json_text(rows_text), "rows.json", info).size(), made.size());
+  // The rudder's rows.json does not read as the Otter's: its keys are unknown there.
+  EXPECT_THROW((void)parse_rows_json(json_text(rows_json(made_up_info(6, Shard{0, 1}), made)), "rows.json", info),
+               ScenarioError);
+  Json bad = j;
+  bad["yaw_input"] = "tiller";
+  EXPECT_THROW((void)parse_shard_json(bad.dump(), "s.json"), ScenarioError);
+  EXPECT_NE(cases_csv(kParameters, made, trackline::yaw_moment_input).find("max_abs_yaw_moment"), std::string::npos);
+}
+
 /// The rows of shard `shard` of `rows`.
 SweepPart shard_part(const std::vector<CaseRow>& rows, std::size_t cases, Shard shard, std::string name) {
   SweepPart part{std::move(name), made_up_info(cases, shard), {}};

@@ -86,6 +86,10 @@ struct SweepSpec {
   std::string hash;                        ///< spec_hash: 16 hex digits of FNV-1a 64 over the spec and base texts
   std::vector<std::string> notes;     ///< facts worth telling, e.g. that the design model follows drawn vessel keys
   std::vector<std::string> warnings;  ///< the base scenario parser's warnings
+  /// The base scenario's vessel's yaw input: the metric columns' names and units
+  /// (max_abs_rudder [rad], or max_abs_yaw_moment [N m] for the Otter). A case whose vessel is
+  /// steered by another input is invalid: one column holds one unit.
+  YawInput yaw_input = rudder_angle_input;
 
   /// Grid: the product of the value counts (1 for an empty grid); Monte Carlo: `cases`.
   [[nodiscard]] std::size_t case_count() const noexcept;
@@ -255,26 +259,33 @@ struct SweepInfo {
   std::vector<ControllerType> controllers;  ///< in the spec's order
   std::vector<std::string> parameters;      ///< the varied key paths, in the spec's order
   Shard shard;                              ///< which cases the rows are; merged results are 0/1
+  /// The metrics' names (SweepSpec::yaw_input); shard.json's `yaw_input`, written only when it
+  /// is not the rudder, so that a ship's sweep files are what they were.
+  YawInput yaw_input = rudder_angle_input;
   friend bool operator==(const SweepInfo&, const SweepInfo&) = default;
 };
 
 /// The information of a sweep of `spec` over `shard`, computed by trackline `version`.
 [[nodiscard]] SweepInfo sweep_info(const SweepSpec& spec, const Shard& shard, std::string version);
 
-/// The columns of cases.csv: case, controller, the key paths, status, the metrics, steps, reason.
-[[nodiscard]] std::vector<std::string> sweep_columns(const std::vector<std::string>& parameters);
+/// The columns of cases.csv: case, controller, the key paths, status, the metrics (named for
+/// `input`: max_abs_yaw_moment for the Otter), steps, reason.
+[[nodiscard]] std::vector<std::string> sweep_columns(const std::vector<std::string>& parameters,
+                                                     const YawInput& input = rudder_angle_input);
 
 /// The rows as cases.csv. Numbers in the shortest text that reads back to the same double,
 /// so statistics recomputed from the file are bit-identical; an invalid row's metrics and
 /// steps are empty; a cell with a comma, quote or line break is quoted (RFC 4180).
-[[nodiscard]] std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows);
+[[nodiscard]] std::string cases_csv(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows,
+                                    const YawInput& input = rudder_angle_input);
 
 /// The rows as the struct `cases` of cases.mat: one n-by-1 field per cases.csv column, named
 /// through mat_name (a key path "vessel.T" is the field vessel_T, the keyword "case" is case_)
 /// and holding the same values: case, the metrics and steps as doubles (NaN where cases.csv has an empty cell), controller,
 /// status and reason as cell columns of text, and each varied key's column as doubles when
 /// every one of its cells is a number, else as text.
-[[nodiscard]] MatValue cases_mat(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows);
+[[nodiscard]] MatValue cases_mat(const std::vector<std::string>& parameters, const std::vector<CaseRow>& rows,
+                                 const YawInput& input = rudder_angle_input);
 
 /// rows.json: format ("trackline-sweep-rows/1"), spec_hash and the rows, each with case,
 /// controller, values (key path -> cases.csv cell), status, metrics (name -> value), steps and
