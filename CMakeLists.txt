@@ -104,8 +104,29 @@ set(TRACKLINE_CORE_SOURCES
   src/sim/manoeuvre.cpp
   src/sim/invariants.cpp
   src/paper/qiu2018.cpp)
+# Unity builds of the libraries and the CLI: CMake compiles their sources in batches of 8
+# (UNITY_BUILD), so that the headers every source includes (the field tables, the registries,
+# yaml-cpp, nlohmann, CLI11) are parsed and instantiated once a batch, not once a file
+# (docs/reliability.md section 7 has the CPU seconds). Left out of the batches: the per-vessel
+# simulate units (one heavy instantiation each, built in parallel by design), and two sources
+# whose file-local helpers share a name with another's (container.cpp's hydrodynamic constants
+# and mariner.cpp's; los_pid.cpp's field() and the core's). The ThreadSanitizer build turns it
+# off (Makefile): it compiles every library and CLI source alone, so that a source missing an
+# include still fails in CI. -DTRACKLINE_UNITY_BUILD=OFF for editing one source at a time
+# (a change then recompiles that file, not its batch).
+option(TRACKLINE_UNITY_BUILD "Compile the libraries' and the CLI's sources in batches (CMake UNITY_BUILD)" ON)
+set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/control/los_pid.cpp)
+function(trackline_unity_build target)
+  if(TRACKLINE_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    set_source_files_properties(${TRACKLINE_UNITY_EXCLUDED} TARGET_DIRECTORY ${target}
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
+endfunction()
 add_library(trackline ${TRACKLINE_CORE_SOURCES})
 add_library(trackline::trackline ALIAS trackline)
+trackline_unity_build(trackline)
 add_dependencies(trackline trackline_revision)
 target_include_directories(trackline PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -126,6 +147,7 @@ if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)
   add_library(trackline_scenario ${TRACKLINE_SCENARIO_SOURCES})
   add_library(trackline::scenario ALIAS trackline_scenario)
+  trackline_unity_build(trackline_scenario)
   # nlohmann: the strict JSON reader of every JSON input (scenario/json_reader.hpp).
   target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp nlohmann_json::nlohmann_json
                         PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
@@ -133,6 +155,7 @@ if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_OUTPUT_SOURCES CONFIGURE_DEPENDS src/output/*.cpp)
   add_library(trackline_output ${TRACKLINE_OUTPUT_SOURCES})
   add_library(trackline::output ALIAS trackline_output)
+  trackline_unity_build(trackline_output)
   # OpenSSL's libcrypto: the SHA-256 of every file a manifest lists (output/manifest.hpp).
   find_package(OpenSSL REQUIRED COMPONENTS Crypto)
   # libmatio (Debian's libmatio-dev): the MAT files of --format mat (output/mat.hpp); private,
@@ -154,6 +177,7 @@ if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cpp)
   add_library(trackline_study ${TRACKLINE_STUDY_SOURCES})
   add_library(trackline::study ALIAS trackline_study)
+  trackline_unity_build(trackline_study)
   # Eigen (header-only, Debian's 3.4): the least-squares solves of the Nomoto identification
   # (study/identification.hpp); private, no trackline header exposes it.
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -166,6 +190,7 @@ if(TRACKLINE_BUILD_APP)
 
   file(GLOB TRACKLINE_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
   add_executable(trackline_cli ${TRACKLINE_APP_SOURCES})
+  trackline_unity_build(trackline_cli)
   set_target_properties(trackline_cli PROPERTIES OUTPUT_NAME trackline)
   target_link_libraries(trackline_cli PRIVATE trackline_scenario trackline_output trackline_study CLI11::CLI11
                         trackline_warnings)

@@ -72,11 +72,14 @@ test-determinism: configure-sanitize
 
 ## A multi-threaded sweep (40 cases x 3 controllers, --jobs 2 and 4) and reproduce --jobs 4
 ## under ThreadSanitizer; any report fails it (exit 97), and the outputs must match byte for byte.
+# Not a unity build (TRACKLINE_UNITY_BUILD=OFF, CMakeLists.txt): the one build of CI that compiles
+# each library and CLI source alone, so that a source missing an include fails here.
 TSAN_BUILD ?= build-tsan
 TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer
 TSAN_RUN := TSAN_OPTIONS=halt_on_error=1:exitcode=97:second_deadlock_stack=1 ./$(TSAN_BUILD)/trackline
 test-tsan: deps
 	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SANITIZER_OPT) -DTRACKLINE_BUILD_TESTS=OFF -DTRACKLINE_BUILD_PYTHON=OFF \
+	  -DTRACKLINE_UNITY_BUILD=OFF \
 	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" $(CMAKE_FLAGS)
 	cmake --build $(TSAN_BUILD) --target trackline_cli -j $(JOBS)
 	rm -rf $(TSAN_BUILD)/tsan-out

@@ -218,18 +218,19 @@ std::string sweep_tables(const ReportPage& page) {
     if (!metrics.is_object() || metrics.empty()) continue;
     out += "<h3>" + html_escape(name) + "</h3>\n<div class=\"scroll\"><table><tr><th class=\"k\">metric</th>"
            "<th class=\"k\">unit</th>";
-    std::vector<std::string> columns;
+    // Not `columns`: csv.cpp's file-local list of that name shares this unit in a unity build.
+    std::vector<std::string> statistic_columns;
     for (const auto& [metric_name, stats] : metrics.items())
       if (stats.is_object()) {
-        for (const auto& [k, v] : stats.items()) columns.push_back(k);
+        for (const auto& [k, v] : stats.items()) statistic_columns.push_back(k);
         break;
       }
-    for (const std::string& k : columns) out += "<th>" + html_escape(k) + "</th>";
+    for (const std::string& k : statistic_columns) out += "<th>" + html_escape(k) + "</th>";
     out += "</tr>\n";
     for (const auto& [metric_name, stats] : metrics.items()) {
       out += "<tr><td class=\"k\" title=\"" + html_escape(doc_of(metric_name)) + "\">" + html_escape(metric_name) +
              "</td><td class=\"k\">" + html_escape(unit_of(metric_name)) + "</td>";
-      for (const std::string& k : columns) out += "<td>" + html_escape(cell(get(stats, k))) + "</td>";
+      for (const std::string& k : statistic_columns) out += "<td>" + html_escape(cell(get(stats, k))) + "</td>";
       out += "</tr>\n";
     }
     out += "</table></div>\n";

@@ -10,6 +10,7 @@ list(TRANSFORM TRACKLINE_CORE_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ REGEX "^src
 add_library(trackline_with_test_parts STATIC ${TRACKLINE_CORE_SOURCES} ${TRACKLINE_SCENARIO_SOURCES}
             ${TRACKLINE_OUTPUT_SOURCES} ${TRACKLINE_STUDY_SOURCES} ${parts_dir}/test_parts.cpp)
 add_dependencies(trackline_with_test_parts trackline_revision)
+trackline_unity_build(trackline_with_test_parts)
 target_compile_definitions(trackline_with_test_parts PUBLIC ${parts_definition}
                            PRIVATE TRACKLINE_MATIO_SONAME="${TRACKLINE_MATIO_SONAME}")
 target_compile_options(trackline_with_test_parts PUBLIC ${parts_options})
