@@ -364,3 +364,10 @@ def sweep(spec: Union[str, os.PathLike, Mapping], jobs: Optional[int] = None, ba
     else:
         raw = _trackline._sweep(os.fspath(spec), "", "", "", jobs, allow_long)
     return SweepResult(*raw)
+
+
+def __dir__() -> list:
+    """What ``dir(trackline)`` lists (PEP 562): the public API of ``__all__`` and the version,
+    not the modules and typing names this file imports for itself (``np``, ``json``, ``os``,
+    ``re``, ...), which ``dir`` listed before."""
+    return sorted(set(__all__) | {"__version__", "__revision__"})

@@ -113,3 +113,14 @@ def test_stubs_are_up_to_date(tmp_path):
         for key in cls._fields:
             assert f"def {key}(self) -> {cls._field_types[key]}:" in committed
     compile(committed, "_trackline.pyi", "exec")
+
+
+def test_dir_lists_the_public_api_only():
+    """dir(trackline) is __all__ and the version: not the modules the package imports itself."""
+    listed = dir(trackline)
+    for private in ("np", "json", "os", "re", "math", "Any", "Mapping"):
+        assert private not in listed, private
+    assert set(trackline.__all__) <= set(listed)
+    for name in trackline.__all__:
+        assert hasattr(trackline, name), name
+    assert "__version__" in listed and "Scenario" in listed and "simulate" in listed
