@@ -203,17 +203,17 @@ void ManoeuvreParams::validate(double step, const char* where, const YawInput& i
                               "must be before " + prefix + ".duration = " + format_number(duration) + " s");
       require_whole_steps(steps[i].time, step, key + ".time");
     }
+  } else {
+    // The open-loop trials' amplitude and reversal; in heading steps the autopilot sets the command.
+    if (input.is_angle && !(std::isfinite(rudder) && rudder != 0.0 && std::abs(rudder) <= 0.5 * std::numbers::pi))
+      throw_parameter_error(prefix + ".rudder", rudder, "must be finite, nonzero and at most π/2 in magnitude");
+    if (!input.is_angle && !(std::isfinite(rudder) && rudder != 0.0))
+      throw_parameter_error(
+          prefix + "." + std::string(input.stem), rudder,
+          "must be finite and nonzero (a " + std::string(input.name) + " [" + std::string(input.unit) + "])");
+    if (!(std::isfinite(heading_change) && heading_change > 0.0 && heading_change < std::numbers::pi))
+      throw_parameter_error(prefix + ".heading_change", heading_change, "must be finite and in (0, π)");
   }
-  if (type == ManoeuvreType::heading_steps) {
-    // The amplitude and reversal are the open-loop trials'; the autopilot sets the command.
-  } else if (input.is_angle && !(std::isfinite(rudder) && rudder != 0.0 && std::abs(rudder) <= 0.5 * std::numbers::pi))
-    throw_parameter_error(prefix + ".rudder", rudder, "must be finite, nonzero and at most π/2 in magnitude");
-  if (!input.is_angle && !(std::isfinite(rudder) && rudder != 0.0))
-    throw_parameter_error(prefix + "." + std::string(input.stem), rudder,
-                          "must be finite and nonzero (a " + std::string(input.name) + " [" + std::string(input.unit) + "])");
-  if (type != ManoeuvreType::heading_steps &&
-      !(std::isfinite(heading_change) && heading_change > 0.0 && heading_change < std::numbers::pi))
-    throw_parameter_error(prefix + ".heading_change", heading_change, "must be finite and in (0, π)");
   if (!(std::isfinite(execute_time) && execute_time >= 0.0))
     throw_parameter_error(prefix + ".execute_time", execute_time, "must be finite and >= 0");
   if (!(std::isfinite(duration) && duration > execute_time))
