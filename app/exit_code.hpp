@@ -11,9 +11,9 @@ namespace trackline::cli {
 
 /// What `trackline` returns to the shell.
 enum class ExitCode : int {
-  success = 0,            ///< done; also for a run that ends not_converged
-  run_failed = 1,         ///< run: the run became non-finite; compare: one of its runs did; sweep/merge: some case failed
-  usage = 64,             ///< bad command line: unknown flag, missing argument (EX_USAGE)
+  success = 0,     ///< done; also for a run that ends not_converged or limit_cycle
+  run_failed = 1,  ///< run: the run became non-finite; compare: one of its runs did; sweep/merge: some case failed
+  usage = 64,      ///< bad command line: unknown flag, missing argument (EX_USAGE)
   invalid_scenario = 65,  ///< invalid scenario or --set override; report: a malformed summary (EX_DATAERR)
   no_input = 66,          ///< scenario file missing or unreadable; report: no output directory (EX_NOINPUT)
   figures_failed = 69,    ///< the data are written, but gnuplot failed or timed out on a figure (EX_UNAVAILABLE)
@@ -34,7 +34,7 @@ struct ExitCodeDoc {
 
 /// Every exit code with its meaning, in the order --help shows them.
 inline constexpr std::array<ExitCodeDoc, 10> exit_code_docs{{
-    {ExitCode::success, "success (a run that ends not_converged also succeeds)"},
+    {ExitCode::success, "success (a run that ends not_converged or limit_cycle also succeeds)"},
     {ExitCode::run_failed,
      "run: the run became non-finite (summary.json is written and names the step and time); sweep, merge: at "
      "least one case failed (all outputs are written, failures carry their reason); compare: a controller's run "

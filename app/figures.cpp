@@ -7,12 +7,14 @@
 #include <cmath>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/gnuplot.hpp"
 #include "trackline/output/report.hpp"
+#include "trackline/plant/vessel_type.hpp"
 
 namespace trackline::cli {
 
@@ -111,12 +113,16 @@ bool add_route_figures(io::OutputBatch& batch, const fs::path& dir, const Scenar
   const int stride = figure_stride(scenario.simulation.duration, scenario.output.interval, scenario.simulation.step);
   const io::RouteFigure route{"route", scenario.name + ": route and tracks", curves, scenario.path, extent, stride};
   const YawInput& input = scenario.vessel.yaw_input();
+  const bool lags =
+      scenario.vessel.visit_type([]<class V>(std::type_identity<V>) { return VesselWithActuatorState<V>; });
   const io::SignalsFigure signals{"signals",
-                                  scenario.name + ": w_e, cross-track error and " + std::string(input.short_name),
+                                  scenario.name + ": w_e, cross-track error and " + std::string(input.short_name) +
+                                      (lags ? " (actual; command dashed)" : ""),
                                   curves,
                                   scenario.simulation.duration,
                                   stride,
-                                  input};
+                                  input,
+                                  lags};
   std::vector<fs::path> data;
   for (const io::FigureCurve& curve : curves) data.push_back(curve.data);
   return add_figures(batch, dir,

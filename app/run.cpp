@@ -196,12 +196,13 @@ ExitCode run(const RunOptions& given) {
 
 Command add_run(CLI::App& parent) {
   const auto [app, options] = add_subcommand<RunOptions>(
-      parent, "run", "Simulate a scenario; write DIR/trajectory.csv, DIR/summary.json and the route and signals figures, and print "
+      parent, "run",
+      "Simulate a scenario; write DIR/trajectory.csv, DIR/summary.json and the route and signals figures, and print "
       "the summary",
       "\nThe trajectory has one row per output.interval. The figures: DIR/route.gp (the path, waypoints, switch "
       "circles and the track in the plane) and DIR/signals.gp (w_e, cross-track error and rudder over time) and, with "
       "gnuplot on PATH, their .png and .svg (not for a non-finite run). All files are written together or not at all. "
-      "A run that ends not_converged exits 0; one that becomes non-finite still writes both files "
+      "A run that ends not_converged or limit_cycle exits 0; one that becomes non-finite still writes both files "
       "(summary.json names the step and time) and exits 1. DIR/manifest.json records what made the outputs; "
       "--from DIR/manifest.json runs it again, byte for byte.\n");
   CLI::Option* scenario = add_replayable_scenario_argument(*app, options->scenario);

@@ -284,7 +284,7 @@ class Result:
 
     @property
     def status(self) -> str:
-        """converged, not_converged or non_finite."""
+        """converged, not_converged, limit_cycle or non_finite."""
         return self.metrics["status"]
 
     @property

@@ -474,7 +474,7 @@ class MetricsParams:
     format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, k: float = ..., settling_time: float = ..., speed_settling_time: float = ...) -> None: ...
+    def __init__(self, *, k: float = ..., settling_time: float = ..., speed_settling_time: float = ..., oscillation_window: float = ..., oscillation_band: float = ..., limit_cycle_reversals: float = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def k(self) -> float:
@@ -498,6 +498,28 @@ class MetricsParams:
         ...
     @speed_settling_time.setter
     def speed_settling_time(self, value: float) -> None: ...
+    @property
+    def oscillation_window(self) -> float:
+        """share of the run, at its end, the oscillation indices and the limit-cycle test cover
+        (M80) [-]; finite, in (0, 1]. Default: library: the last quarter, several periods of the
+        slowest cycle seen."""
+        ...
+    @oscillation_window.setter
+    def oscillation_window(self, value: float) -> None: ...
+    @property
+    def oscillation_band(self) -> float:
+        """reversal band b as a share of the yaw input's limit (M80) [-]; finite, in (0, 1].
+        Default: library: a swing across the middle half of the rudder's range."""
+        ...
+    @oscillation_band.setter
+    def oscillation_band(self, value: float) -> None: ...
+    @property
+    def limit_cycle_reversals(self) -> float:
+        """least rudder reversals inside the window that make a limit cycle (M81) [-]; finite, ≥ 2.
+        Default: library: two full periods."""
+        ...
+    @limit_cycle_reversals.setter
+    def limit_cycle_reversals(self, value: float) -> None: ...
 
 class NdoParams:
     """Parameters NdoParams, generated from its field table (the scenario keys; docs/scenario-

@@ -417,7 +417,7 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
   const std::array<SignalPanel, 3> signal_panels{{
       {"Output-redefinition w_e", "w_e [rad]", "we_rad", ""},
       {"Cross-track error y_e", "y_e [m]", "cross_track_m", ""},
-      {input_title.c_str(), input_label.c_str(), "rudder_rad", input_scale.c_str()},
+      {input_title.c_str(), input_label.c_str(), "rudder_angle_rad", input_scale.c_str()},
   }};
   const std::string t = "$" + std::to_string(column_of("t_s"));
   for (std::size_t p = 0; p < signal_panels.size(); ++p) {
@@ -431,6 +431,13 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
     for (std::size_t i = 0; i < figure.curves.size(); ++i)
       s += (i == 0 ? " " : ", \\\n       ") + curve_variable(i) + " every stride using (" + t + "):(" + y +
            ") with lines lt " + std::to_string(i + 1) + " title " + user_text(figure.curves[i].title);
+    // The actual input is drawn; the command applied, where it differs, dashed and thin.
+    if (p + 1 == signal_panels.size() && figure.command_dashed) {
+      const std::string command = "$" + std::to_string(column_of("rudder_rad")) + panel.scale;
+      for (std::size_t i = 0; i < figure.curves.size(); ++i)
+        s += ", \\\n       " + curve_variable(i) + " every stride using (" + t + "):(" + command + ") with lines lt " +
+             std::to_string(i + 1) + " dt 3 lw 1 notitle";
+    }
     s += "\n";
   }
   s += "  unset multiplot\n}\nset output\n";

@@ -24,8 +24,8 @@ namespace trackline::io {
 namespace {
 
 constexpr std::string_view kShardFormat = "trackline-sweep-shard/1";
-constexpr std::array kStatuses{CaseStatus::converged, CaseStatus::not_converged, CaseStatus::non_finite,
-                               CaseStatus::invalid};
+constexpr std::array kStatuses{CaseStatus::converged, CaseStatus::not_converged, CaseStatus::limit_cycle,
+                               CaseStatus::non_finite, CaseStatus::invalid};
 
 /// One text cell of cases.csv (csv.hpp's one writer of text cells).
 void append_cell(std::string& out, std::string_view cell) { append_csv_cell(out, cell); }
@@ -288,7 +288,8 @@ Json sweep_summary(const SweepInfo& info, const std::vector<CaseRow>& rows) {
   j["spec_hash"] = info.spec_hash;
   j["cases"] = info.controllers.empty() ? 0 : rows.size() / info.controllers.size();
   j["statistics"] =
-      "over the rows that did not fail (status converged or not_converged) and whose value is finite; std is the "
+      "over the rows that did not fail (status converged, not_converged or limit_cycle) and whose value is finite; std "
+      "is the "
       "sample standard deviation (n - 1); quantiles q05..q95 by linear interpolation between order statistics "
       "(Hyndman & Fan type 7, the default of R and NumPy)";
   Json controllers = Json::object();
@@ -563,7 +564,8 @@ void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const
       "controller",
       std::string(metric_fields[kItae].key),
       "status",
-      {std::string(to_string(CaseStatus::converged)), std::string(to_string(CaseStatus::not_converged))},
+      {std::string(to_string(CaseStatus::converged)), std::string(to_string(CaseStatus::not_converged)),
+       std::string(to_string(CaseStatus::limit_cycle))},
       {},
       false};
   double low = std::numeric_limits<double>::infinity(), high = -low;

@@ -18,6 +18,8 @@ std::string_view to_string(CaseStatus status) noexcept {
       return "converged";
     case CaseStatus::not_converged:
       return "not_converged";
+    case CaseStatus::limit_cycle:
+      return "limit_cycle";
     case CaseStatus::non_finite:
       return "non_finite";
     case CaseStatus::invalid:
@@ -69,6 +71,9 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
       break;
     case RunStatus::not_converged:
       row.status = CaseStatus::not_converged;
+      break;
+    case RunStatus::limit_cycle:
+      row.status = CaseStatus::limit_cycle;
       break;
     case RunStatus::non_finite:
       row.status = CaseStatus::non_finite;

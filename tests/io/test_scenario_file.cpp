@@ -731,7 +731,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 135);  // the name, 11 sections, 13 subsections, the sine list and 109 values
+  EXPECT_EQ(keys, 138);  // the name, 11 sections, 13 subsections, the sine list and 112 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -795,8 +795,9 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 129u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
-                                  // the speed controller's: 4, the reference's at_max_rate: 1)
+  EXPECT_EQ(paths.size(), 132u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
+                                  // the speed controller's: 4, the reference's at_max_rate: 1, the metrics'
+                                  // oscillation: 3)
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <numbers>
 #include <string>
+#include <variant>
 
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/assembly.hpp"
@@ -37,12 +41,52 @@ TEST(ShippedRoutes, EveryMetricIsStepIndependent) {
           continue;
         }
         // 0.1 % of the fine step's value, no absolute floor: an index that is 0 at one step
-        // (switches on a circle) must be 0 at the other.
-        EXPECT_NEAR(x, y, 1e-3 * std::abs(y)) << field.key;
+        // (switches on a circle) must be 0 at the other. The rudder rate's RMS is a finite
+        // difference of a rudder whose fast modes after a sharp corner last a few tenths of a
+        // second (the paper's T = 0.33 s): 0.17 % to 0.5 % at 0.01 s, measured; 1 % (M84).
+        const double tolerance = field.key == "rms_rudder_rate" ? 1e-2 : 1e-3;
+        EXPECT_NEAR(x, y, tolerance * std::abs(y)) << field.key;
       }
     }
   }
   EXPECT_EQ(routes, 4) << "the shipped routes: lawn-mower with and without fillets, harbour, circle";
+}
+
+// Issue 24's slow USV (Nomoto K = 0.25 1/s, T = 4 s, U = 2.5 m/s, rudder 35 deg, here with a
+// 30 deg/s steering rate) on the shipped filleted lawn-mower, FDO-TLC with the paper's gains
+// and no disturbance: the rudder bang-bangs between its limits while |y_e| stays under the
+// 1 m band, which the band alone called `converged`. It is a limit cycle (M80-M81), with the
+// numbers behind it; TLC's rule is the same loop, LOS-PID's is not.
+TEST(LimitCycle, TheSlowUsvsBangBangIsNotConverged) {
+  trackline::Scenario usv =
+      trackline::io::load_scenario(fs::path(TRACKLINE_SOURCE_DIR) / "scenarios" / "route-lawn-mower-fillets.yaml")
+          .scenario;
+  auto& nomoto = usv.vessel.of<trackline::Nomoto>();
+  nomoto.K = 0.25;
+  nomoto.T = 4.0;
+  nomoto.speed = 2.5;
+  usv.rudder.max_angle = 35.0 * std::numbers::pi / 180.0;
+  usv.rudder.max_rate = 30.0 * std::numbers::pi / 180.0;
+  usv.disturbance.sine.clear();
+  usv.simulation.duration = 1300.0;
+  const trackline::RunResult fdo = trackline::simulate(usv);
+  EXPECT_EQ(fdo.status, trackline::RunStatus::limit_cycle);
+  EXPECT_LT(fdo.metrics.tail_max_abs_y, usv.simulation.converged_cross_track) << "the band alone says converged";
+  EXPECT_NEAR(fdo.metrics.tail_rudder_amplitude, usv.rudder.max_angle, 1e-12) << "limit to limit";
+  EXPECT_GT(fdo.metrics.tail_rudder_at_limit_share, 0.3);
+  EXPECT_GT(fdo.metrics.tail_rudder_reversals_per_minute, 5.0);
+  EXPECT_GT(fdo.metrics.tail_rudder_period, 5.0);
+  EXPECT_LT(fdo.metrics.tail_rudder_period, 20.0);
+  std::printf(
+      "FDO-TLC on the slow USV: period %.2f s, %.2f reversals/min, %.0f %% of the window at the limit, "
+      "max |y| last 10 %% %.3f m\n",
+      fdo.metrics.tail_rudder_period, fdo.metrics.tail_rudder_reversals_per_minute,
+      100.0 * fdo.metrics.tail_rudder_at_limit_share, fdo.metrics.tail_max_abs_y);
+  // Without the rate limit the same loop settles: no false alarm either.
+  usv.rudder.max_rate = std::numeric_limits<double>::infinity();
+  const trackline::RunResult settled = trackline::simulate(usv);
+  EXPECT_EQ(settled.status, trackline::RunStatus::converged);
+  EXPECT_EQ(settled.metrics.tail_rudder_reversals_per_minute, 0.0);
 }
 
 }  // namespace

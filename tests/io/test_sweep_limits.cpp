@@ -36,7 +36,7 @@ TEST(SweepLimits, TheDocumentedNumbers) {
   EXPECT_EQ(max_sweep_cases, 500'000u);
   EXPECT_EQ(max_sweep_shards, 500'000u);
   EXPECT_EQ(max_sweep_runs(0), 500'000u);
-  EXPECT_EQ(max_sweep_runs(4), 400'000u);
+  EXPECT_EQ(max_sweep_runs(4), 428'571u);
   // A key count whose cost would overflow is capped, not wrapped, to one run.
   EXPECT_EQ(max_sweep_runs(std::numeric_limits<std::size_t>::max()), 1u);
 }
@@ -81,23 +81,23 @@ TEST(SweepLimits, GridAndMonteCarloSizesBeyondTheLimitsAreRefused) {
   EXPECT_EQ(spec_error("grid:\n  vessel.T: " + values(1000) + "\n  vessel.K: " + values(1000) +
                        "\n  controller.k: " + values(1000) + "\n"),
             "spec.yaml:4:3: grid.vessel.K: the grid has more than 500000 cases (the limit that keeps a sweep's rows "
-            "within 2 GB of memory, docs/sweep.md)");
+            "within 3 GB of memory, docs/sweep.md)");
   // Within max_sweep_cases but not within the runs its controllers and keys may have.
   EXPECT_EQ(spec_error("controllers: [tlc, fdo-tlc]\ngrid:\n  vessel.T: " + values(500) +
                        "\n  vessel.K: " + values(500) + "\n"),
-            "spec.yaml:5:3: grid.vessel.K: 250000 cases x 2 controllers exceed the limit of 444444 runs for a sweep "
-            "of 2 keys (its rows must fit in 2 GB of memory, docs/sweep.md)");
+            "spec.yaml:5:3: grid.vessel.K: 250000 cases x 2 controllers exceed the limit of 461538 runs for a sweep "
+            "of 2 keys (its rows must fit in 3 GB of memory, docs/sweep.md)");
   EXPECT_EQ(spec_error("monte_carlo: {seed: 1, cases: 1e18, draws: {vessel.T: {uniform: [0.3, 0.4]}}}\n"),
             "spec.yaml:2:31: monte_carlo.cases: expected a whole number from 1 to 500000, got '1e18'");
   EXPECT_EQ(spec_error("controllers: [tlc, fdo-tlc]\nmonte_carlo: {seed: 1, cases: 300000, draws: {vessel.T: {uniform: "
                        "[0.3, 0.4]}}}\n"),
-            "spec.yaml:3:24: monte_carlo.cases: 300000 cases x 2 controllers exceed the limit of 470588 runs for a "
-            "sweep of 1 key (its rows must fit in 2 GB of memory, docs/sweep.md)");
+            "spec.yaml:3:24: monte_carlo.cases: 300000 cases x 2 controllers exceed the limit of 480000 runs for a "
+            "sweep of 1 key (its rows must fit in 3 GB of memory, docs/sweep.md)");
   // The limits themselves are accepted.
-  EXPECT_EQ(spec_from("controllers: [tlc]\nmonte_carlo: {seed: 1, cases: 470588, draws: {vessel.T: {uniform: "
+  EXPECT_EQ(spec_from("controllers: [tlc]\nmonte_carlo: {seed: 1, cases: 480000, draws: {vessel.T: {uniform: "
                       "[0.3, 0.4]}}}\n")
                 .case_count(),
-            470'588u);
+            480'000u);
   EXPECT_EQ(spec_from("controllers: [tlc]\ngrid:\n  vessel.T: " + values(666) + "\n  vessel.K: " + values(666) + "\n")
                 .case_count(),
             443'556u);
@@ -145,7 +145,7 @@ TEST(SweepLimits, MergeRefusesShardFilesBeyondTheLimits) {
   j = shard_json(info, 20);
   j["cases"] = 300000;  // x 2 controllers
   EXPECT_EQ(error(j),
-            "s.json: cases: 300000 cases x 2 controllers exceed the limit of 470588 runs for a sweep of 1 key");
+            "s.json: cases: 300000 cases x 2 controllers exceed the limit of 480000 runs for a sweep of 1 key");
 }
 
 // ---- key paths ------------------------------------------------------------------------------

@@ -172,12 +172,19 @@ TEST(YawInputOutputs, TheSignalsFigureShowsTheYawMomentUnscaled) {
   const std::string otter = io::gnuplot_signals_script(figure, ".");
   EXPECT_NE(otter.find("set title 'Yaw moment'"), std::string::npos) << otter;
   EXPECT_NE(otter.find("set ylabel 'τ_N [N m]'"), std::string::npos) << otter;
-  EXPECT_NE(otter.find(":($7) with lines"), std::string::npos) << "the moment is not scaled:\n" << otter;
+  // The actual input (column 19, yaw_moment_actual_n_m) is drawn, not scaled.
+  EXPECT_NE(otter.find(":($19) with lines"), std::string::npos) << "the moment is not scaled:\n" << otter;
   EXPECT_EQ(otter.find("Rudder"), std::string::npos) << otter;
+  EXPECT_EQ(otter.find("dt 3 lw 1 notitle"), std::string::npos) << "no command curve unless asked:\n" << otter;
   figure.input = rudder_angle_input;
   const std::string ship = io::gnuplot_signals_script(figure, ".");
   EXPECT_NE(ship.find("set title 'Rudder angle'"), std::string::npos) << ship;
-  EXPECT_NE(ship.find(":($7*deg) with lines"), std::string::npos) << ship;
+  EXPECT_NE(ship.find(":($19*deg) with lines"), std::string::npos) << ship;
+  // A vessel whose actuator lags: the command applied (column 7, rudder_rad) beside it, dashed.
+  figure.command_dashed = true;
+  const std::string servo = io::gnuplot_signals_script(figure, ".");
+  EXPECT_NE(servo.find(":($19*deg) with lines lt 1 title"), std::string::npos) << servo;
+  EXPECT_NE(servo.find(":($7*deg) with lines lt 1 dt 3 lw 1 notitle"), std::string::npos) << servo;
 }
 
 TEST(YawInputOutputs, TheOttersRudderLimitsAreRefusedNamingTheKey) {

@@ -151,6 +151,10 @@ TEST(Routes, MirroredCircleLeavesTheMetricsUnchanged) {
     EXPECT_EQ(ra.steps, rb.steps);
     for (const trackline::MetricField& field : trackline::metric_fields) {
       const double x = field.get(ra.metrics), y = field.get(rb.metrics);
+      if (std::isnan(x)) {
+        EXPECT_TRUE(std::isnan(y)) << field.key << ": missing in one run only";  // never settled, in both
+        continue;
+      }
       EXPECT_NEAR(y, x, std::max(1e-9 * std::abs(x), 1e-9)) << field.key;
     }
   });

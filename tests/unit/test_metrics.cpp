@@ -82,17 +82,92 @@ TEST(Itae, ExponentialDecayThroughTheClosedLoop) {
 
 // The sampled indices: max |delta| and the total variation sum |delta_{n+1} - delta_n|,
 // which starts at the first sample (no jump from an implicit 0).
-TEST(SampledMetrics, MaxAndVariationOfAKnownSequence) {
-  trackline::SampledMetrics m;
-  EXPECT_EQ(m.max_abs_rudder(), 0.0);
-  EXPECT_EQ(m.total_variation(), 0.0);
-  for (double d : {0.5, 0.4, -0.2, -0.2, 0.3, -0.6, 0.1}) m.add_rudder(d);
-  EXPECT_DOUBLE_EQ(m.max_abs_rudder(), 0.6);
-  EXPECT_NEAR(m.total_variation(), 0.1 + 0.6 + 0.0 + 0.5 + 0.9 + 0.7, 1e-15);
-  trackline::SampledMetrics one;
-  one.add_rudder(-0.25);
-  EXPECT_EQ(one.total_variation(), 0.0);
-  EXPECT_EQ(one.max_abs_rudder(), 0.25);
+trackline::Metrics sampled_result(const trackline::SampledMetrics& m) {
+  trackline::Metrics out;
+  m.result(out);
+  return out;
+}
+
+// The boundary indices of a synthetic run of 7 samples (h = 0.5 s, limit 0.6 rad, band 1 m),
+// each against its value worked by hand (M24, M82-M84).
+TEST(SampledMetrics, IndicesOfAKnownSequence) {
+  const std::array<double, 7> rudder{0.5, 0.4, -0.2, -0.2, 0.3, -0.6, 0.1};
+  const std::array<double, 7> command{0.7, 0.4, -0.3, -0.2, 0.3, -0.8, 0.1};
+  const std::array<double, 7> y{3.0, -2.0, 1.5, 0.5, -1.0, 0.25, 0.0};
+  trackline::MetricsParams params;
+  params.oscillation_window = 1.0;  // every boundary after n = 0 ... (the window starts at N - floor(w N) = 0)
+  trackline::SampledMetrics m(0.5, 6, 0.6, 1.0, params);
+  for (std::size_t n = 0; n < 7; ++n) m.add(static_cast<std::int64_t>(n), y[n], rudder[n], command[n]);
+  const trackline::Metrics r = sampled_result(m);
+  EXPECT_DOUBLE_EQ(r.max_abs_rudder, 0.6);
+  EXPECT_NEAR(r.total_rudder_variation, 0.1 + 0.6 + 0.0 + 0.5 + 0.9 + 0.7, 1e-15);
+  EXPECT_DOUBLE_EQ(r.max_abs_rudder_command, 0.8);
+  EXPECT_NEAR(r.total_rudder_command_variation, 0.3 + 0.7 + 0.1 + 0.5 + 1.1 + 0.9, 1e-15);
+  // sum y^2 = 9 + 4 + 2.25 + 0.25 + 1 + 0.0625 = 16.5625 over 7 samples.
+  EXPECT_NEAR(r.rms_y, std::sqrt(16.5625 / 7.0), 1e-15);
+  // |y| > 1 last at n = 2 (|-1.0| is not outside the band): settled from t_3 = 1.5 s.
+  EXPECT_EQ(r.settling_time_y, 1.5);
+  // sum delta^2 = 0.25 + 0.16 + 0.04 + 0.04 + 0.09 + 0.36 + 0.01 = 0.95.
+  EXPECT_NEAR(r.rms_rudder, std::sqrt(0.95 / 7.0), 1e-15);
+  // sum of squared changes 0.01 + 0.36 + 0 + 0.25 + 0.81 + 0.49 = 1.92 over 6 intervals of 0.5 s.
+  EXPECT_NEAR(r.rms_rudder_rate, std::sqrt(1.92 / 6.0) / 0.5, 1e-14);
+  // Only |-0.6| is within 1 % of the limit.
+  EXPECT_NEAR(r.rudder_at_limit_share, 1.0 / 7.0, 1e-15);
+  // The window (every sample): band b = 0.5 * 0.6 = 0.3. Sides: 0.5 -> +1, 0.4 +1,
+  // -0.2 keeps +1, 0.3 keeps +1 (not > b), -0.6 -> -1 (a reversal at n = 5), 0.1 keeps -1.
+  EXPECT_EQ(m.reversals(), 1);
+  EXPECT_NEAR(r.tail_rudder_amplitude, 0.5 * (0.5 - -0.6), 1e-15);
+  EXPECT_NEAR(r.tail_rudder_at_limit_share, 1.0 / 7.0, 1e-15);
+  EXPECT_NEAR(r.tail_rudder_reversals_per_minute, 1.0 / (7.0 * 0.5 / 60.0), 1e-12);
+  EXPECT_TRUE(std::isnan(r.tail_rudder_period));  // one reversal has no period
+  EXPECT_TRUE(m.has_limit());
+  EXPECT_FALSE(trackline::is_limit_cycle(m, params));
+}
+
+// A square wave between the limits, period 10 s, in the last quarter of a 100 s run: its
+// reversals, period, amplitude and share at the limit, and the limit cycle they make (M80-M81).
+TEST(SampledMetrics, ASquareWaveInTheWindowIsALimitCycle) {
+  const double h = 0.1, limit = 0.5;
+  const std::int64_t steps = 1000;
+  trackline::MetricsParams params;  // window 0.25: n >= 750
+  trackline::SampledMetrics m(h, steps, limit, 1.0, params);
+  for (std::int64_t n = 0; n <= steps; ++n) {
+    // Quiet (0.1 rad) before t = 70 s, then +-limit, switching every 5 s from t = 70 s.
+    const double delta = n < 700 ? 0.1 : ((n - 700) / 50) % 2 == 0 ? limit : -limit;
+    m.add(n, 0.0, delta, delta);
+  }
+  const trackline::Metrics r = sampled_result(m);
+  // The window opens at n = 750 on -limit (its first side, no reversal: the window knows
+  // nothing before it); the switches at n = 800, 850, ..., 1000 are five reversals.
+  EXPECT_EQ(m.reversals(), 5);
+  EXPECT_NEAR(r.tail_rudder_period, 2.0 * (1000 - 800) * h / 4.0, 1e-12);  // 10 s
+  EXPECT_EQ(r.tail_rudder_amplitude, limit);
+  EXPECT_EQ(r.tail_rudder_at_limit_share, 1.0);
+  EXPECT_NEAR(r.tail_rudder_reversals_per_minute, 5.0 / (251 * h / 60.0), 1e-12);
+  EXPECT_TRUE(trackline::is_limit_cycle(m, params));
+  // The same swings with the rudder unlimited: reported, not judged a limit cycle.
+  trackline::SampledMetrics unlimited(h, steps, std::numeric_limits<double>::infinity(), 1.0, params);
+  for (std::int64_t n = 0; n <= steps; ++n) {
+    const double delta = n < 700 ? 0.1 : ((n - 700) / 50) % 2 == 0 ? limit : -limit;
+    unlimited.add(n, 0.0, delta, delta);
+  }
+  EXPECT_EQ(unlimited.reversals(), 5);  // b = 0.5 * max |delta| before the window = 0.25
+  EXPECT_FALSE(trackline::is_limit_cycle(unlimited, params));
+  EXPECT_EQ(sampled_result(unlimited).rudder_at_limit_share, 0.0);
+  // One reversal fewer than asked for: not a limit cycle.
+  params.limit_cycle_reversals = 6.0;
+  EXPECT_FALSE(trackline::is_limit_cycle(m, params));
+}
+
+// A run that ends outside the band never settled; one that never left it settled at 0.
+TEST(SampledMetrics, SettlingTimeAtTheEnds) {
+  const trackline::MetricsParams params;
+  trackline::SampledMetrics outside(1.0, 2, 1.0, 1.0, params);
+  for (std::int64_t n = 0; n <= 2; ++n) outside.add(n, n == 2 ? 1.5 : 0.0, 0.0, 0.0);
+  EXPECT_TRUE(std::isnan(sampled_result(outside).settling_time_y));
+  trackline::SampledMetrics inside(1.0, 2, 1.0, 1.0, params);
+  for (std::int64_t n = 0; n <= 2; ++n) inside.add(n, -1.0, 0.0, 0.0);
+  EXPECT_EQ(sampled_result(inside).settling_time_y, 0.0);
 }
 
 // The runner's metrics agree with the samples it records: peak and variation of the rudder
@@ -118,6 +193,25 @@ TEST(RunnerMetrics, ConsistentWithRecordedSamples) {
                              std::abs(samples[n + 2].measurement.cross_track));
   EXPECT_EQ(r.metrics.max_abs_rudder, peak);
   EXPECT_NEAR(r.metrics.total_rudder_variation, variation, 1e-12 * variation);
+  // The Nomoto model has no servo: its actual rudder is the command, index for index (M84).
+  EXPECT_EQ(r.metrics.max_abs_rudder_command, r.metrics.max_abs_rudder);
+  EXPECT_EQ(r.metrics.total_rudder_command_variation, r.metrics.total_rudder_variation);
+  double sum_y2 = 0.0, sum_rudder2 = 0.0, sum_rate2 = 0.0;
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    sum_y2 += samples[n].measurement.cross_track * samples[n].measurement.cross_track;
+    sum_rudder2 += samples[n].rudder_angle * samples[n].rudder_angle;
+    if (n > 0) {
+      const double rate = (samples[n].rudder_angle - samples[n - 1].rudder_angle) / 0.01;
+      sum_rate2 += rate * rate;
+    }
+  }
+  EXPECT_NEAR(r.metrics.rms_y, std::sqrt(sum_y2 / 52001.0), 1e-12 * r.metrics.rms_y);
+  EXPECT_NEAR(r.metrics.rms_rudder, std::sqrt(sum_rudder2 / 52001.0), 1e-12 * r.metrics.rms_rudder);
+  EXPECT_NEAR(r.metrics.rms_rudder_rate, std::sqrt(sum_rate2 / 52000.0), 1e-9 * r.metrics.rms_rudder_rate);
+  std::size_t last_outside = 0;
+  for (std::size_t n = 0; n < samples.size(); ++n)
+    if (std::abs(samples[n].measurement.cross_track) > sc.simulation.converged_cross_track) last_outside = n;
+  EXPECT_EQ(r.metrics.settling_time_y, static_cast<double>(last_outside + 1) * 0.01);
   EXPECT_EQ(r.metrics.tail_max_abs_y, tail);
   EXPECT_EQ(r.metrics.final_abs_y, std::abs(samples.back().measurement.cross_track));
   EXPECT_NEAR(r.metrics.iae_y, simpson, 1e-7 * simpson);

@@ -111,6 +111,11 @@ struct SignalsFigure {
   double duration = 0.0;            ///< end of the time axes [s]
   int stride = 1;                   ///< plot every stride-th row [-]
   YawInput input = rudder_angle_input;  ///< the runs' vessel's yaw input (one vessel per figure)
+  /// The last panel draws the actual yaw input (a servo's angle, the shafts' yaw moment); with
+  /// this set, the command applied beside it, dashed in the same colour: for a vessel whose
+  /// actuator lags its command (plant/vessel.hpp, VesselWithActuatorState). For the Nomoto
+  /// model the two are one curve.
+  bool command_dashed = false;
 };
 
 /// The gnuplot script of `figure`, 1200 x 1000; variables and defaults as for gnuplot_script.

@@ -124,15 +124,20 @@ template <Vessel V>
     return vessel.pose(state, EnvironmentSample{});
 }
 
+/// A vessel whose actuators have a state of their own (a rudder servo, propeller shafts), so
+/// that the yaw input it has, `yaw_input(state)`, lags the command applied.
+template <class V>
+concept VesselWithActuatorState = Vessel<V> && requires(const V v, const typename V::State s) {
+  { v.yaw_input(s) }
+  noexcept->std::same_as<double>;
+};
+
 /// The yaw input the vessel's actuators deliver at vessel state `state`: the model's
 /// yaw_input(state) (a rudder servo's angle [rad], the propellers' yaw moment [N m] at their
 /// shaft speeds), or `applied` for a model whose input acts at once (Nomoto).
 template <Vessel V>
 [[nodiscard]] double yaw_input_of(const V& vessel, const typename V::State& state, double applied) noexcept {
-  if constexpr (requires {
-                  { vessel.yaw_input(state) }
-                  noexcept->std::same_as<double>;
-                })
+  if constexpr (VesselWithActuatorState<V>)
     return vessel.yaw_input(state);
   else
     return applied;

@@ -153,7 +153,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   const std::int64_t tail_start = n_steps - n_steps / 10;
   const std::int64_t settled_start = first_step_at(plant.metrics.settling_time, h);
   RunResult result;
-  SampledMetrics sampled;
+  SampledMetrics sampled(h, n_steps, plant.rudder.max_angle, sim.converged_cross_track, plant.metrics);
   EndClockOf<P> route_end;  // the path's end (M39), guidance/path.hpp
   result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
   if constexpr (SwitchingPath<P>) {
@@ -196,6 +196,9 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   constexpr double unlimited = std::numeric_limits<double>::infinity();
   // Read once: one predictable branch per step when off.
   const bool check = invariant_checks_enabled();
+  // The switches counted before the step just ended: a step that switched is left out of the
+  // rudder rate's RMS (M84).
+  std::int64_t switches_before_step = result.path_switches;
   [[maybe_unused]] const std::size_t switch_bound = max_switches_per_step(path);
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
@@ -215,7 +218,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
         invariant_failure(*violation, n, t);
     }
     rudder = boundary.applied_rudder;
-    sampled.add_rudder(rudder);
+    // The actual rudder (a servo's angle, the shafts' yaw moment) beside the command (M84).
+    sampled.add(n, boundary.truth.cross_track, yaw_input_of(plant.vessel, x.vessel, rudder), rudder,
+                result.path_switches != switches_before_step);
+    switches_before_step = result.path_switches;
     const double abs_y = std::abs(boundary.truth.cross_track);
     if (n >= tail_start) result.metrics.tail_max_abs_y = std::max(result.metrics.tail_max_abs_y, abs_y);
     // std::fmax: the first settled sample replaces the NaN that stands for "none yet".
@@ -327,8 +333,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   result.metrics.itae_we = x.metrics[0];
   result.metrics.iae_y = x.metrics[1];
   result.metrics.itae_y = x.metrics[2];
-  result.metrics.max_abs_rudder = sampled.max_abs_rudder();
-  result.metrics.total_rudder_variation = sampled.total_variation();
+  sampled.result(result.metrics);
   result.metrics.switches = static_cast<double>(result.path_switches);
   result.metrics.route_end_time = route_end.end_time();
   if constexpr (VesselTakesSurge<V>) {
@@ -336,8 +341,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
       result.speed_tracking = speed_tracking.result(loop.speed_controller().desired(), plant.metrics.speed_settling_time);
   }
   if (result.status != RunStatus::non_finite) {
-    result.status = result.metrics.tail_max_abs_y <= sim.converged_cross_track ? RunStatus::converged
-                                                                                : RunStatus::not_converged;
+    // A limit cycle is not convergence, whatever |y_e| does (M81).
+    result.status = is_limit_cycle(sampled, plant.metrics)                       ? RunStatus::limit_cycle
+                    : result.metrics.tail_max_abs_y <= sim.converged_cross_track ? RunStatus::converged
+                                                                                 : RunStatus::not_converged;
   }
   return result;
 }

@@ -138,20 +138,20 @@ struct SweepSpec {
 /// The memory a sweep's rows may take [bytes]. Every row (one run: a case with one
 /// controller) is held until the files are written, and cases.csv, rows.json and
 /// summary.json are built whole (so that they are byte-identical for any --jobs and after a
-/// merge): a sweep, and a merge, of the largest size the limits admit stays within it. 2 GB
-/// keeps docs/sweep.md's 10^5-case, three-controller study (3·10^5 rows, 1.2 GB) in reach of
-/// one merge job while refusing what no machine holds (the 10^9-case grid that ran out of
-/// memory after 15 s).
-inline constexpr std::size_t sweep_memory_bytes = 2'000'000'000;
+/// merge): a sweep, and a merge, of the largest size the limits admit stays within it. 3 GB
+/// keeps docs/sweep.md's 10^5-case, three-controller study (3·10^5 rows, 1.8 GB since the
+/// 22 indices of issue 24) in reach of one merge job while refusing what no machine holds
+/// (the 10^9-case grid that ran out of memory after 15 s). It was 2 GB with 11 indices.
+inline constexpr std::size_t sweep_memory_bytes = 3'000'000'000;
 /// What one row costs until the files are written [bytes], measured with margin
-/// (docs/sweep.md, "Limits": 4.5 kB a run with 4 varied keys, 7.1 kB with 14, peak RSS):
-/// a fixed part, and a part per varied key.
-inline constexpr std::size_t sweep_row_bytes = 4'000;
+/// (docs/sweep.md, "Limits": 6.1 kB a run with 4 varied keys since issue 24's indices, peak
+/// RSS; 4.0 kB before): a fixed part, and a part per varied key.
+inline constexpr std::size_t sweep_row_bytes = 6'000;
 inline constexpr std::size_t sweep_value_bytes = 250;
 
 /// The most runs (cases x controllers) a sweep varying `keys` keys may have:
 /// sweep_memory_bytes / (sweep_row_bytes + keys x sweep_value_bytes); 500,000 with no key,
-/// 400,000 with 4.
+/// 428,571 with 4.
 [[nodiscard]] constexpr std::size_t max_sweep_runs(std::size_t keys) noexcept {
   const std::size_t cost = keys > (sweep_memory_bytes - sweep_row_bytes) / sweep_value_bytes
                                ? sweep_memory_bytes
@@ -182,9 +182,9 @@ struct Shard {
 
 /// How a case with one controller ended: a run's RunStatus, or `invalid` when its scenario
 /// was refused before it could run.
-enum class CaseStatus { converged, not_converged, non_finite, invalid };
+enum class CaseStatus { converged, not_converged, limit_cycle, non_finite, invalid };
 
-/// "converged", "not_converged", "non_finite", "invalid".
+/// "converged", "not_converged", "limit_cycle", "non_finite", "invalid".
 [[nodiscard]] std::string_view to_string(CaseStatus status) noexcept;
 
 /// True for non_finite and invalid: those rows are counted as failed and left out of the

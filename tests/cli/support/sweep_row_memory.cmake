@@ -3,7 +3,7 @@
 # 2-step runs with 4 drawn keys, 10,000 and 40,000 cases, run under GNU time; the growth of
 # the peak RSS per row must stay within sweep_row_bytes + 4 x sweep_value_bytes = 5,000 bytes
 # (include/trackline/study/sweep.hpp), so a sweep at the limit, 400,000 runs with 4 keys,
-# stays within its 2 GB. Parameters: EXE, TIME, BASE, WORK.
+# stays within its 3 GB. Parameters: EXE, TIME, BASE, WORK.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 file(COPY "${BASE}" DESTINATION "${WORK}")
@@ -37,7 +37,8 @@ endforeach()
 list(GET peaks 0 small)
 list(GET peaks 1 large)
 math(EXPR per_row "(${large} - ${small}) * 1024 / 30000")
-message(STATUS "${per_row} bytes a row (limit 5000)")
-if(per_row GREATER 5000)
-  message(FATAL_ERROR "a row costs ${per_row} bytes, more than the 5000 the limits assume")
+message(STATUS "${per_row} bytes a row (limit 7000)")
+# The limits assume 6 000 bytes a row and 250 a key (study/sweep.hpp): 7 000 with these 4 keys.
+if(per_row GREATER 7000)
+  message(FATAL_ERROR "a row costs ${per_row} bytes, more than the 7000 the limits assume")
 endif()
