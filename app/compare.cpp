@@ -104,7 +104,7 @@ std::string comparison_table(const std::vector<io::ComparedRun>& runs) {
   std::vector<std::vector<std::string>> rows;
   for (const io::ComparedRun& run : runs) {
     const io::Json summary = io::summary_json(*run.scenario, run.result);
-    std::vector<std::string> row{std::string(display_name(run.type)), std::string(to_string(run.result.status))};
+    std::vector<std::string> row{run.display_name(), std::string(to_string(run.result.status))};
     for (const MetricField& field : metric_fields)
       row.push_back(cell(summary[metric_name(field, run.scenario->vessel.yaw_input()).key]));
     rows.push_back(std::move(row));
@@ -120,7 +120,7 @@ io::Json results_json(const std::string& name, const std::vector<io::ComparedRun
   for (const io::ComparedRun& run : runs) {
     const io::Json summary = io::summary_json(*run.scenario, run.result);
     io::Json r;
-    r["display_name"] = std::string(display_name(run.type));
+    r["display_name"] = run.display_name();
     r["status"] = summary["status"];
     for (const MetricField& field : metric_fields) {
       const std::string key = metric_name(field, run.scenario->vessel.yaw_input()).key;
@@ -128,8 +128,8 @@ io::Json results_json(const std::string& name, const std::vector<io::ComparedRun
     }
     for (const char* key : {"steps", "failed_step", "failed_time"})
       if (summary.contains(key)) r[key] = summary[key];
-    if (csv) r["csv"] = std::string(to_string(run.type)) + ".csv";
-    controllers[std::string(to_string(run.type))] = std::move(r);
+    if (csv) r["csv"] = run.name() + ".csv";
+    controllers[run.name()] = std::move(r);
   }
   io::Json j;
   j["scenario"] = name;
@@ -150,7 +150,7 @@ void add_compare_mat(io::OutputBatch& batch, const fs::path& file, const io::Jso
     if (key != "controllers") variables.push_back({key, io::mat_from_json(value)});
   std::vector<io::MatField> controllers;
   for (const io::ComparedRun& run : runs) {
-    const std::string name(to_string(run.type));
+    const std::string name = run.name();
     io::Json fields = results.at("controllers").at(name);
     fields.erase("csv");  // the trajectory is in the record itself
     io::MatValue record = io::mat_from_json(fields);
@@ -226,7 +226,7 @@ ExitCode compare(const CompareOptions& given) {
   std::vector<io::TrajectoryCsvWriter> writers;
   writers.reserve(runs.size());
   for (const io::ComparedRun& run : runs) {
-    streams.push_back(formats.csv ? &batch.open(dir / (std::string(to_string(run.type)) + ".csv")) : &null_stream);
+    streams.push_back(formats.csv ? &batch.open(dir / (run.name() + ".csv")) : &null_stream);
     writers.emplace_back(*streams.back(), run.scenario->vessel.yaw_input());
   }
   // Each run lands in its own slot and its own stream: the results do not depend on --jobs.
@@ -254,7 +254,7 @@ ExitCode compare(const CompareOptions& given) {
   std::vector<io::FigureCurve> curves;
   io::TrackExtent extent;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    curves.push_back({std::string(display_name(runs[i].type)), dir / (std::string(to_string(runs[i].type)) + ".csv")});
+    curves.push_back({runs[i].display_name(), dir / (runs[i].name() + ".csv")});
     extent.add(extents[i]);
   }
   // The figures' scripts read the CSVs: none without them.
@@ -272,7 +272,7 @@ ExitCode compare(const CompareOptions& given) {
   for (const io::ComparedRun& run : runs)
     if (run.result.status == RunStatus::non_finite) {
       failed = true;
-      report_non_finite(run.result, dir / "results.json", std::string(display_name(run.type)));
+      report_non_finite(run.result, dir / "results.json", run.display_name());
     }
   return failed ? ExitCode::run_failed : ExitCode::success;
 }

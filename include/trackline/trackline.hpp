@@ -71,10 +71,12 @@
 // sim: the closed loop, the runner, scenarios and manoeuvres
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/closed_loop.hpp"
+#include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/runner.hpp"
 #include "trackline/sim/scenario.hpp"
+#include "trackline/sim/simulate_with.hpp"
 #include "trackline/sim/stop.hpp"
 
 // metrics and the paper's cases

@@ -7,9 +7,10 @@
 #include <optional>
 #include <string>
 
+#include "simulate_vessel.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/sim/assembly.hpp"
-#include "simulate_vessel.hpp"
+#include "trackline/sim/external_controller.hpp"
 
 namespace trackline {
 
@@ -233,6 +234,22 @@ RunResult simulate(const Validated<Scenario>& scenario, SampleSink record, std::
   // One compilation unit per registered vessel (src/sim/simulate_vessel.hpp).
   const RunResult result = scenario->vessel.visit_type([&]<class V>(std::type_identity<V>) {
     return detail::simulate_vessel<Vessels::index_of<V>()>(scenario, record, record_every);
+  });
+  if (result.stopped) throw RunStopped();
+  return result;
+}
+
+RunResult simulate(const Scenario& scenario, ExternalController& controller, SampleSink record,
+                   std::int64_t record_every) {
+  return simulate(Validated<Scenario>(scenario), controller, record, record_every);
+}
+
+RunResult simulate(const Validated<Scenario>& scenario, ExternalController& controller, SampleSink record,
+                   std::int64_t record_every) {
+  // Refused before the vessel is built: the message names the key to set.
+  require_sampled_for_external(scenario->controller.connection);
+  const RunResult result = scenario->vessel.visit_type([&]<class V>(std::type_identity<V>) {
+    return detail::simulate_vessel_external<Vessels::index_of<V>()>(scenario, controller, record, record_every);
   });
   if (result.stopped) throw RunStopped();
   return result;

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "trackline/sim/assembly.hpp"
+#include "trackline/sim/external_controller.hpp"
 
 namespace trackline::detail {
 
@@ -15,6 +16,12 @@ namespace trackline::detail {
 /// scenario. Defined (explicitly instantiated) in the generated unit simulate_vessel_<I>.cpp only.
 template <std::size_t I>
 RunResult simulate_vessel(const Validated<Scenario>& checked, SampleSink record, std::int64_t record_every);
+
+/// The same with `controller` in place of the scenario's (sim/external_controller.hpp): one
+/// loop per path for every external controller. Defined in the same generated unit.
+template <std::size_t I>
+RunResult simulate_vessel_external(const Validated<Scenario>& checked, ExternalController& controller,
+                                   SampleSink record, std::int64_t record_every);
 
 #ifdef TRACKLINE_SIMULATE_VESSEL_UNIT
 template <std::size_t I>
@@ -38,6 +45,26 @@ RunResult simulate_vessel(const Validated<Scenario>& checked, SampleSink record,
   } else {
     // A unit past the registry's end (the unit count runs ahead of it): never called.
     (void)scenario, (void)record, (void)record_every;
+    invalid_part_index();
+  }
+}
+
+template <std::size_t I>
+RunResult simulate_vessel_external(const Validated<Scenario>& checked, ExternalController& controller,
+                                   SampleSink record, std::int64_t record_every) {
+  const Scenario& scenario = *checked;
+  if constexpr (I < Vessels::size) {
+    using V = Vessels::At<I>;
+    const V vessel = make_vessel_of<V>(part_of(checked, scenario.vessel));
+    const typename V::State start = initial_state_of(vessel, scenario.initial);
+    return std::visit(
+        [&](auto path) {
+          const auto plant = make_plant(checked, vessel, std::move(path));
+          return simulate(plant, controller, start, scenario.simulation, record, record_every);
+        },
+        make_path(part_of(checked, scenario.path)));
+  } else {
+    (void)scenario, (void)controller, (void)record, (void)record_every;
     invalid_part_index();
   }
 }

@@ -1,11 +1,13 @@
 #include "trackline/study/compare.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 #include <utility>
 
+#include "trackline/core/error.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/study/parallel.hpp"
@@ -47,6 +49,37 @@ std::vector<ComparedRun> plan_comparison(const Validated<Scenario>& base, std::s
   return runs;
 }
 
+ExternalRun external_run(ExternalController& controller) {
+  return ExternalRun{controller.name(), controller.display_name(),
+                     [&controller](const Validated<Scenario>& s, SampleSink sink, std::int64_t every) {
+                       return simulate(s, controller, sink, every);
+                     },
+                     true};
+}
+
+std::vector<ComparedRun> plan_comparison(const Validated<Scenario>& base,
+                                         std::span<const ComparedController> controllers) {
+  std::vector<ControllerType> types;
+  for (const ComparedController& c : controllers)
+    if (!c.external) types.push_back(c.type);
+  std::vector<ComparedRun> registered = plan_comparison(base, types);
+  std::vector<ComparedRun> runs;
+  runs.reserve(controllers.size());
+  std::size_t next = 0;
+  for (const ComparedController& c : controllers) {
+    if (!c.external) {
+      runs.push_back(std::move(registered[next++]));
+    } else {
+      if (c.external->needs_sampled) require_sampled_for_external(base->controller.connection);
+      runs.push_back(ComparedRun{base->controller.type, base, {}, {}, c.external});
+    }
+    for (std::size_t i = 0; i + 1 < runs.size(); ++i)
+      if (runs[i].name() == runs.back().name())
+        throw ParameterError("controllers", "'" + runs.back().name() + "' is named twice");
+  }
+  return runs;
+}
+
 void run_comparison(std::vector<ComparedRun>& runs, const ComparisonOptions& options) {
   parallel_for(
       runs.size(), options.jobs,
@@ -60,7 +93,8 @@ void run_comparison(std::vector<ComparedRun>& runs, const ComparisonOptions& opt
           also(sample);
           if (recorder) (*recorder)(sample);
         };
-        run.result = simulate(run.scenario, record, every);
+        run.result =
+            run.external ? run.external->run(run.scenario, record, every) : simulate(run.scenario, record, every);
         if (recorder) run.samples = recorder->take();
       },
       options.progress);

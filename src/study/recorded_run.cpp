@@ -15,4 +15,14 @@ RecordedRun simulate_recorded(const Validated<Scenario>& scenario) {
   return run;
 }
 
+RecordedRun simulate_recorded(const Validated<Scenario>& scenario, ExternalController& controller) {
+  require_sampled_for_external(scenario->controller.connection);  // before the recorder is reserved
+  const std::int64_t every = scenario->record_every();
+  TrajectoryRecorder recorder(scenario->simulation.steps(), every);
+  RecordedRun run;
+  run.result = simulate(scenario, controller, recorder, every);
+  run.samples = recorder.take();
+  return run;
+}
+
 }  // namespace trackline::io

@@ -6,10 +6,11 @@
 
 #include <cmath>
 
-#include "support/line_plant.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/line_plant.hpp"
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
+#include "trackline/sim/external_controller.hpp"
 
 namespace {
 
@@ -83,6 +84,40 @@ TEST(Allocation, DigitalControlInARoughSeaAllocatesOnlyAtSetup) {
     EXPECT_EQ(long_run, short_run) << C::name;
     EXPECT_LE(short_run, 1) << C::name;  // the delay line
   });
+}
+
+}  // namespace
+
+namespace {
+
+/// A sampled PD law outside the registry (sim/external_controller.hpp).
+class ExternalPd final : public trackline::ExternalController {
+ public:
+  double update(const trackline::ControllerInput& m) override {
+    return -1.2 * (m.heading_error + std::atan(m.cross_track / 60.0)) - 0.9 * m.yaw_rate;
+  }
+};
+
+// An external controller runs through the same digital hook: its delay line allocated at
+// setup, nothing per step (the controller's own calls aside; this one allocates nothing).
+TEST(Allocation, ExternalControllerAllocatesOnlyAtSetup) {
+  trackline::Scenario sc = trackline::paper::case_scenario(3, ControllerType::fdo_tlc);
+  sc.controller.connection.sample_time = 0.05;
+  sc.controller.connection.delay = 2.0;
+  const trackline::test::LinePlant plant = trackline::test::line_plant(sc);
+  const auto count = [&](double duration) {
+    trackline::SimulationParams sim = sc.simulation;
+    sim.duration = duration;
+    ExternalPd pd;
+    const long before = trackline::test::allocations();
+    const trackline::RunResult r = trackline::simulate(plant, pd, sc.initial, sim);
+    const long after = trackline::test::allocations();
+    EXPECT_NE(r.status, trackline::RunStatus::non_finite);
+    return after - before;
+  };
+  const long short_run = count(10.0);
+  EXPECT_EQ(count(520.0), short_run);
+  EXPECT_LE(short_run, 1);  // the delay line
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <tuple>
 #include <type_traits>
 
@@ -129,6 +130,18 @@ struct LoopState {
   return pose;
 }
 
+/// What a controller outside the registry is given at a sample (sim/external_controller.hpp):
+/// the sensed pose, the path frame of its position and the errors the built-in controllers
+/// see (the same Measurement, noise and `controller.output` included), with the time and the
+/// path's active segment the runner adds.
+struct Observation {
+  double time = 0.0;         ///< t [s]
+  Pose pose;                 ///< the sensed pose (M49): position, heading and yaw rate with their noise
+  PathFrame frame;           ///< the path frame of the sensed position
+  Measurement measurement;   ///< what the built-in controllers are given
+  std::int64_t segment = 0;  ///< the path's active segment (0 for a path without segments)
+};
+
 /// The closed loop's right-hand side: vessel V on path P under controller C. A view: it
 /// refers to the parts it is built from, which must outlive it (the runner's path copy, so
 /// that a switching path's `advance` is seen at once).
@@ -178,6 +191,19 @@ class ClosedLoop {
     if (measures_truth_) return measure(pose, path_.frame(pose));
     const Pose seen = controller_view(pose, environment);
     return measure(seen, path_.frame(seen));
+  }
+
+  /// The observation of vessel state `v` in `environment` (Observation above; its time and
+  /// segment left 0 for the runner): measurement() with the pose and frame it came from.
+  [[nodiscard]] Observation observe(const typename V::State& v, const EnvironmentSample& environment) const noexcept {
+    const Pose truth = vessel_.pose(v, environment);
+    const Pose seen = controller_view(truth, environment);
+    const PathFrame frame = path_.frame(seen);
+    Observation o;
+    o.pose = perturbed_ ? sensed(truth, environment.measurement_error) : truth;
+    o.frame = frame;
+    o.measurement = measure(seen, frame);
+    return o;
   }
 
   /// The true path-frame errors of vessel state `v` in `environment` (what the metrics score).

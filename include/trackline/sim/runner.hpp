@@ -119,6 +119,23 @@ template <class X>
     return 0.0;
 }
 
+/// Hooks that are given the whole Observation at a sample (ExternalHooks,
+/// sim/external_controller.hpp), not only the Measurement (DigitalHooks).
+template <class Hooks>
+concept observes_pose = requires {
+  Hooks::observes_pose;
+};
+
+/// The observation of vessel state `v` at time `t` [s] on `path` (ClosedLoop::observe).
+template <class Loop, class P, class VS>
+[[nodiscard]] Observation observation_at(const Loop& loop, const P& path, const VS& v,
+                                         const EnvironmentSample& environment, double t) noexcept {
+  Observation o = loop.observe(v, environment);
+  o.time = t;
+  o.segment = static_cast<std::int64_t>(active_segment_of(path));
+  return o;
+}
+
 /// The continuous loop's hooks: none (the controller is integrated with the plant).
 struct ContinuousHooks {
   template <class Measure>
@@ -204,8 +221,21 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
     // A digital controller samples here and sets the command held over the step; it is told
     // what the steering delivered of the command held (the allocation's yaw moment for a
     // thrust-steered vessel), as the continuous loop tells its law in every stage.
-    hooks.before_step(n, [&] { return loop.measurement(x.vessel, environment.start); },
-                      delivered_yaw_input_of(plant.vessel, rudder));
+    if constexpr (observes_pose<Hooks>)
+      hooks.before_step(
+          n, [&] { return observation_at(loop, path, x.vessel, environment.start, t); },
+          delivered_yaw_input_of(plant.vessel, rudder));
+    else
+      hooks.before_step(
+          n, [&] { return loop.measurement(x.vessel, environment.start); },
+          delivered_yaw_input_of(plant.vessel, rudder));
+    // A controller outside the library can end the run (an exception in it: ExternalHooks).
+    if constexpr (requires { hooks.ended(); }) {
+      if (hooks.ended()) [[unlikely]] {
+        result.stopped = true;
+        break;
+      }
+    }
     // Stage 1 of this step doubles as the step-boundary sample.
     typename Loop::Stage boundary;
     const State k1 = loop.derivative(t, x, environment.start, rudder, n == 0 ? unlimited : h, boundary);
@@ -289,6 +319,9 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
         // The switch is decided on the true position (the path's bookkeeping, not a sensor's
         // decision); the controller is told what it measures on either side.
         const Measurement before = loop.measurement(from_state.vessel, at_switch);
+        [[maybe_unused]] Observation seen_before;
+        if constexpr (observes_pose<Hooks>)
+          seen_before = observation_at(loop, path, from_state.vessel, at_switch, t + from);
         const double true_before = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
         path.advance();
         ++result.path_switches;
@@ -300,7 +333,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
           result.metrics.settled_max_abs_y =
               std::fmax(result.metrics.settled_max_abs_y, std::fmax(true_before, true_after));
         controller.on_path_switch(from_state.controller, before, after);
-        hooks.path_switched(before, after);
+        if constexpr (observes_pose<Hooks>)
+          hooks.path_switched(seen_before, observation_at(loop, path, from_state.vessel, at_switch, t + from));
+        else
+          hooks.path_switched(before, after);
         next = substep(from_state, from, h - from);
       }
     }

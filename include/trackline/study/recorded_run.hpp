@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "trackline/sim/assembly.hpp"
+#include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/scenario.hpp"
 
 namespace trackline::io {
@@ -22,5 +23,8 @@ struct RecordedRun {
 /// recorder reserved up front.
 /// @throws RunStopped if stop_requested() ended it.
 [[nodiscard]] RecordedRun simulate_recorded(const Validated<Scenario>& scenario);
+/// The same with `controller` in place of the scenario's (sim/external_controller.hpp).
+/// @throws ParameterError for a continuous scenario; what the controller threw; RunStopped.
+[[nodiscard]] RecordedRun simulate_recorded(const Validated<Scenario>& scenario, ExternalController& controller);
 
 }  // namespace trackline::io
