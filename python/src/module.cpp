@@ -35,6 +35,7 @@
 #include "trackline/output/json.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"
 #include "trackline/study/compare.hpp"
@@ -375,9 +376,14 @@ struct RawRun {
 };
 
 /// A finished run of `scenario` formatted for Python (no Python object touched: GIL-free).
-RawRun raw_run(const Scenario& scenario, const RunResult& result, const std::vector<Sample>& samples) {
+/// `controller`, when given, names the controller in the summary in place of controller.type
+/// (a controller written in Python).
+RawRun raw_run(const Scenario& scenario, const RunResult& result, const std::vector<Sample>& samples,
+               const std::string& controller = {}) {
   RawRun raw;
-  raw.summary = io::json_text(io::summary_json(scenario, result));
+  io::Json summary = io::summary_json(scenario, result);
+  if (!controller.empty()) summary["controller"] = controller;
+  raw.summary = io::json_text(summary);
   raw.table = trajectory_table(samples);
   raw.rows = samples.size();
   raw.columns = io::trajectory_columns(scenario.vessel.yaw_input());
@@ -431,6 +437,80 @@ struct PyController {
       return AnySampled(std::in_place_type<Sampled<C>>, params_for<C>(p));
     });
   }
+};
+
+// ---- controllers written in Python ---------------------------------------------------------------
+
+/// The optional attribute `attribute` of `object` as text (called first if it is a method).
+std::optional<std::string> text_attribute(const py::object& object, const char* attribute) {
+  if (!py::hasattr(object, attribute)) return std::nullopt;
+  py::object value = object.attr(attribute);
+  if (PyCallable_Check(value.ptr())) value = value();
+  return py::str(value).cast<std::string>();
+}
+
+/// A controller written in Python (docs/python.md, "Your own controller") as the loop's
+/// ExternalController (sim/external_controller.hpp): `update(m) -> float` [rad], optional
+/// `reset()`, `on_path_switch(before, after) -> float | None` and `name`/`display_name`.
+/// Constructed and destroyed with the GIL held; the run releases it and each call takes it
+/// for itself. What a call raises is thrown as py::error_already_set (the Python exception
+/// and its traceback), which ends the run and which simulate() rethrows after it.
+class PyExternal final : public ExternalController {
+ public:
+  explicit PyExternal(py::object object) : object_(std::move(object)) {
+    const std::string type = py::str(py::type::handle_of(object_).attr("__name__")).cast<std::string>();
+    if (!py::hasattr(object_, "update") || !PyCallable_Check(object_.attr("update").ptr()))
+      throw py::type_error(
+          "a controller is a registered name (str) or an object with a method update(m) -> float "
+          "(the rudder command [rad]); " +
+          type + " has no update()");
+    update_ = object_.attr("update");
+    if (py::hasattr(object_, "reset")) reset_ = object_.attr("reset");
+    if (py::hasattr(object_, "on_path_switch")) switch_ = object_.attr("on_path_switch");
+    name_ = text_attribute(object_, "name").value_or(type);
+    display_name_ = text_attribute(object_, "display_name").value_or(name_);
+  }
+
+  double update(const ControllerInput& input) override {
+    py::gil_scoped_acquire gil;
+    return command(update_(input), "update()");
+  }
+  void reset() override {
+    py::gil_scoped_acquire gil;
+    if (reset_) reset_();
+  }
+  std::optional<double> on_path_switch(const ControllerInput& before, const ControllerInput& after) override {
+    py::gil_scoped_acquire gil;
+    if (!switch_) return std::nullopt;
+    const py::object result = switch_(before, after);
+    if (result.is_none()) return std::nullopt;
+    return command(result, "on_path_switch()");
+  }
+  [[nodiscard]] std::string name() const override { return name_; }
+  [[nodiscard]] std::string display_name() const override { return display_name_; }
+
+ private:
+  /// A returned value as the command [rad]: a float, or anything with __float__ (an int, a
+  /// numpy scalar); else TypeError naming the method (GIL held).
+  [[nodiscard]] double command(const py::object& value, const char* method) const {
+    const double v = PyFloat_AsDouble(value.ptr());
+    if (v == -1.0 && PyErr_Occurred() != nullptr) {
+      PyErr_Clear();
+      const std::string type = py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+      PyErr_SetString(
+          PyExc_TypeError,
+          (name_ + "." + method + " returned " + type + ", not a float (the rudder command [rad])").c_str());
+      throw py::error_already_set();
+    }
+    return v;
+  }
+
+  py::object object_;
+  py::object update_;
+  py::object reset_;
+  py::object switch_;
+  std::string name_;
+  std::string display_name_;
 };
 
 }  // namespace
@@ -523,42 +603,91 @@ PYBIND11_MODULE(_trackline, m) {
 
   m.def(
       "_simulate",
-      [](const PyScenario& s, bool allow_long) {
+      [](const PyScenario& s, bool allow_long, const py::object& controller) {
         // Validated once, when it was read (a Scenario is immutable in Python).
         const Validated<Scenario>& checked = s.loaded.validated();
+        std::optional<PyExternal> external;
+        if (!controller.is_none()) {
+          external.emplace(controller);
+          require_sampled_for_external(checked->controller.connection);
+        }
         check_python_cost(io::estimate_run(*checked, {false, python_row_bytes(), false}), "simulate", allow_long);
         RawRun raw;
         interruptible([&] {
           py::gil_scoped_release release;
-          raw = run_scenario(checked);
+          if (external) {
+            const io::RecordedRun run = io::simulate_recorded(checked, *external);
+            raw = raw_run(*checked, run.result, run.samples, external->name());
+          } else {
+            raw = run_scenario(checked);
+          }
         });
         return to_python(raw);
       },
-      py::arg("scenario"), py::arg("allow_long") = false);
+      py::arg("scenario"), py::arg("allow_long") = false, py::arg("controller") = py::none());
 
   m.def(
       "_compare",
-      [](const PyScenario& s, const std::vector<std::string>& names, std::optional<unsigned> jobs, bool allow_long) {
-        const std::vector<ControllerType> types = controller_list(names);
+      [](const PyScenario& s, const py::list& controllers, std::optional<unsigned> jobs, bool allow_long) {
+        // Registered names (str) and controllers written in Python, in the order given; the
+        // names checked with the CLI's words, then every name against every other.
+        std::vector<std::string> names;
+        for (const py::handle item : controllers)
+          if (py::isinstance<py::str>(item)) names.push_back(item.cast<std::string>());
+        const std::vector<ControllerType> types =
+            names.empty() && !controllers.empty() ? std::vector<ControllerType>{} : controller_list(names);
+        std::deque<PyExternal> externals;  // stable addresses for the runs that refer to them
+        std::vector<io::ComparedController> entries;
+        std::size_t next_type = 0;
+        if (controllers.empty()) {
+          for (ControllerType t : types) entries.push_back({t, std::nullopt});
+        } else {
+          for (const py::handle item : controllers) {
+            if (py::isinstance<py::str>(item)) {
+              entries.push_back({types[next_type++], std::nullopt});
+            } else {
+              externals.emplace_back(py::reinterpret_borrow<py::object>(item));
+              entries.push_back({ControllerType{}, io::external_run(externals.back())});
+            }
+          }
+        }
         std::vector<io::ComparedRun> runs;
         {
           py::gil_scoped_release release;
-          runs = io::plan_comparison(s.loaded.validated(), types);  // every scenario checked before any run
+          runs = io::plan_comparison(s.loaded.validated(), entries);  // every scenario checked before any run
         }
         io::RunCost cost;
-        for (const io::ComparedRun& run : runs) cost += io::estimate_run(*run.scenario, {false, python_row_bytes(), false});
+        for (const io::ComparedRun& run : runs)
+          cost += io::estimate_run(*run.scenario, {false, python_row_bytes(), false});
         check_python_cost(cost, "compare of " + std::to_string(runs.size()) + " controllers", allow_long);
         std::vector<RawRun> raws(runs.size());
         interruptible([&] {
           py::gil_scoped_release release;
-          // The calling thread only waits: it polls for signals as the progress callback.
-          io::run_comparison(runs, {job_count(jobs), true, {}, [](std::size_t) { python_stop(); }});
-          for (std::size_t i = 0; i < runs.size(); ++i) raws[i] = raw_run(*runs[i].scenario, runs[i].result, runs[i].samples);
+          // The registered controllers on `jobs` threads; the calling thread only waits, polling
+          // for signals as the progress callback.
+          std::vector<io::ComparedRun> registered;
+          for (io::ComparedRun& run : runs)
+            if (!run.external) registered.push_back(std::move(run));
+          io::run_comparison(registered, {job_count(jobs), true, {}, [](std::size_t) { python_stop(); }});
+          // Those written in Python here, one after another: their calls take the GIL in turn
+          // anyway, and this thread already has a Python thread state (a worker thread would
+          // make and drop one at every call).
+          std::size_t next_registered = 0, next_external = 0;
+          for (std::size_t i = 0; i < runs.size(); ++i) {
+            if (!runs[i].external) {
+              runs[i] = std::move(registered[next_registered++]);
+            } else {
+              io::RecordedRun run = io::simulate_recorded(runs[i].scenario, externals[next_external++]);
+              runs[i].result = run.result;
+              runs[i].samples = std::move(run.samples);
+            }
+            raws[i] = raw_run(*runs[i].scenario, runs[i].result, runs[i].samples,
+                              runs[i].external ? runs[i].name() : std::string());
+          }
         });
         py::list out;
-        for (std::size_t i = 0; i < types.size(); ++i)
-          out.append(py::make_tuple(std::string(to_string(types[i])), std::string(display_name(types[i])),
-                                    to_python(raws[i])));
+        for (std::size_t i = 0; i < runs.size(); ++i)
+          out.append(py::make_tuple(runs[i].name(), runs[i].display_name(), to_python(raws[i])));
         return out;
       },
       py::arg("scenario"), py::arg("controllers"), py::arg("jobs") = py::none(), py::arg("allow_long") = false);
@@ -658,6 +787,39 @@ PYBIND11_MODULE(_trackline, m) {
       .def("__repr__", [](const Measurement& x) {
         return "Measurement(cross_track=" + format_number(x.cross_track) + ", heading=" + format_number(x.heading) +
                ", yaw_rate=" + format_number(x.yaw_rate) + ", curvature=" + format_number(x.curvature) + ")";
+      });
+
+  py::class_<ControllerInput>(
+      m, "ControllerInput",
+      "What a controller written in Python is given at each sample (docs/python.md, \"Your own controller\"): the "
+      "errors the built-in controllers see, sensor noise and controller.output included, with the pose and path "
+      "frame they come from. Read-only.")
+      .def_readonly("time", &ControllerInput::time, "t [s] of the sample.")
+      .def_readonly("cross_track", &ControllerInput::cross_track,
+                    "Cross-track error y_e [m], positive to starboard of the path's direction.")
+      .def_readonly("heading_error", &ControllerInput::heading_error,
+                    "Heading error psi_e = ssa(psi - chi_p) [rad] (the course's with controller.output: course).")
+      .def_readonly("yaw_rate", &ControllerInput::yaw_rate, "Yaw rate r [rad/s], sensed.")
+      .def_readonly("along_track", &ControllerInput::along_track,
+                    "Along-track position s [m] (from the active segment's start on a route).")
+      .def_readonly("path_tangent", &ControllerInput::path_tangent, "Path tangent chi_p [rad], clockwise from north.")
+      .def_readonly("curvature", &ControllerInput::curvature, "Path curvature kappa [1/m], positive to starboard.")
+      .def_readonly("course", &ControllerInput::course, "Course over ground chi [rad].")
+      .def_readonly("speed", &ControllerInput::speed, "Speed over ground U [m/s].")
+      .def_readonly("x", &ControllerInput::x, "North position [m], sensed.")
+      .def_readonly("y", &ControllerInput::y, "East position [m], sensed.")
+      .def_readonly("heading", &ControllerInput::heading, "Heading psi [rad], sensed, not wrapped.")
+      .def_readonly("applied_rudder", &ControllerInput::applied_rudder,
+                    "The rudder applied over the sample period just past, its mean [rad] (after the limits; 0 at "
+                    "the first sample; the yaw moment [N m] for the Otter).")
+      .def_readonly("sample_time", &ControllerInput::sample_time, "T_s [s]: controller.sample_time.")
+      .def_readonly("segment", &ControllerInput::segment, "The path's active segment (0 for a line or a circle).")
+      .def_property_readonly("measurement", &ControllerInput::measurement,
+                             "The Measurement a registered controller is given (for Controller.update).")
+      .def("__repr__", [](const ControllerInput& in) {
+        return "ControllerInput(time=" + format_number(in.time) + ", cross_track=" + format_number(in.cross_track) +
+               ", heading_error=" + format_number(in.heading_error) + ", yaw_rate=" + format_number(in.yaw_rate) +
+               ", segment=" + std::to_string(in.segment) + ")";
       });
 
   py::class_<ControlOutput>(m, "ControlOutput", "A controller's command and the signals worth logging.")

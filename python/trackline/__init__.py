@@ -28,6 +28,7 @@ from . import _trackline
 from ._trackline import (  # noqa: F401  (re-exported)
     ControlOutput,
     Controller,
+    ControllerInput,
     InputError,
     Measurement,
     ParameterError,
@@ -45,7 +46,7 @@ __revision__ = _trackline.__revision__
 
 __all__ = [
     "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep",
-    "Result", "Trajectory", "SweepResult", "Controller", "Measurement", "ControlOutput", "UpdateStatus",
+    "Result", "Trajectory", "SweepResult", "Controller", "ControllerInput", "Measurement", "ControlOutput", "UpdateStatus",
     "controller_names", "metric_names", "trajectory_columns", "defaults_yaml", "parameter_classes",
     "to_yaml",
 ]
@@ -295,24 +296,40 @@ class Result:
         return f"<trackline.Result {self.controller} {self.status} itae_we={self.metrics.get('itae_we')!r}>"
 
 
-def simulate(scenario: Scenario, allow_long: bool = False) -> Result:
+def simulate(scenario: Scenario, allow_long: bool = False, controller: Any = None) -> Result:
     """Runs ``scenario`` as ``trackline run`` does: the same validation (ParameterError), the
     same numbers (``metrics`` equals run's summary.json, ``trajectory`` its trajectory.csv).
     The GIL is released while it runs; Ctrl-C stops it (KeyboardInterrupt). A run estimated
     above 10 min of CPU time or 1 GB held in memory raises ParameterError with the estimate
-    unless ``allow_long=True`` (then a RuntimeWarning), as ``run --allow-long``."""
+    unless ``allow_long=True`` (then a RuntimeWarning), as ``run --allow-long``.
+
+    ``controller``: a registered name (``"ilos-pid"``: the scenario with that controller.type),
+    or your own controller, an object with ``update(m) -> float`` (docs/python.md, "Your own
+    controller"): it replaces controller.type's law and is called once every
+    ``controller.sample_time`` (required: a continuous scenario raises ParameterError naming
+    it) with a :class:`ControllerInput`, the GIL taken for each call. The delay, the rudder
+    limits, the metrics and the outputs are a built-in controller's; ``metrics["controller"]``
+    is its ``name``. An exception it raises ends the run and is raised here, its traceback kept."""
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate() takes a trackline.Scenario, not {type(scenario).__name__}")
-    return Result(*_trackline._simulate(scenario, allow_long))
+    if isinstance(controller, str):
+        scenario = scenario.with_overrides({"controller.type": controller})
+        controller = None
+    return Result(*_trackline._simulate(scenario, allow_long, controller))
 
 
-def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = None, jobs: Optional[int] = None,
+def compare(scenario: Scenario, controllers: Optional[Sequence[Any]] = None, jobs: Optional[int] = None,
             allow_long: bool = False) -> dict[str, Result]:
     """``scenario`` run with each of ``controllers`` (registered names; default every one), as
     ``trackline compare`` does: every controller's scenario is validated before any runs, the
     runs go on ``jobs`` threads (default: every core) with the GIL released. Returns
     {name: Result} in the order given; each result's ``metrics`` also has ``display_name``.
-    Ctrl-C and the cost limits (summed over the controllers) as for :func:`simulate`."""
+    Ctrl-C and the cost limits (summed over the controllers) as for :func:`simulate`.
+
+    Your own controllers (objects with ``update(m) -> float``, as for :func:`simulate`) may
+    stand beside the names: ``["ilos-pid", "fdo-tlc", mine]``. Each runs the base scenario
+    itself (its controller.type left as it is), keyed by its ``name`` (default: its class
+    name), after the registered ones have run in parallel. Names must be distinct."""
     if isinstance(controllers, str):
         controllers = [c for c in controllers.split(",")]
     out = {}
