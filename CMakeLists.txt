@@ -98,7 +98,9 @@ set(TRACKLINE_CORE_SOURCES
   src/control/lyapunov.cpp
   src/control/fdo_tlc.cpp
   src/control/los_pid.cpp
+  src/control/design.cpp
   src/sim/scenario.cpp
+  src/sim/gain_design.cpp
   src/guidance/path_sketch.cpp
   ${TRACKLINE_SIMULATE_UNITS}
   src/sim/manoeuvre.cpp

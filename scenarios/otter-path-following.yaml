@@ -33,6 +33,7 @@ environment:
   current: {speed: 0.3, direction: 0.5235987755982988}   # V_c 0.3 m/s towards 30 deg (SIMotter.m:65-66)
 
 controller:
+  gains: given                  # the gains below (after SIMotter) as written; docs/tuning.md
   type: fdo-tlc
   k: 0.1                        # [1/m] 1/Delta, Delta = 10 m (SIMotter.m:76)
   output: course                # w_e and LOS's error on the course over ground (M68)

@@ -26,6 +26,7 @@ environment:
   current: {speed: 0.3, direction: 0.5235987755982988}   # V_c 0.3 m/s towards 30 deg (SIMotter.m:65-66)
 
 controller:
+  gains: given                  # SIMotter's gains as written (docs/tuning.md: `derived` would change the unset ones)
   type: alos-pid
   omega_n: 1.5                  # [rad/s] SIMotter.m:101
   zeta: 1                       # SIMotter.m:102

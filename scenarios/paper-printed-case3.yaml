@@ -26,6 +26,7 @@ disturbance:                 # case 3, paper eq. 66: eta(t) = 0.2 sin(0.1 t) + 0
     - {amplitude: 0.3, frequency: 0.3, phase: 0}
 
 controller:
+  gains: given                 # the printed values below with the defaults beside them, as printed (docs/tuning.md)
   type: fdo-tlc                # the paper's proposed controller
   k: 0.005                     # [1/m] guidance gain, paper section 5
   zeta: 0.7                    # [-] PD-eigenvalue damping, paper section 5

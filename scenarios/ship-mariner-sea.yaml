@@ -34,6 +34,7 @@ sensors:
   noise: {position: 1, heading: 0.0035, yaw_rate: 0.0005, seed: 3}
 
 controller:
+  gains: given                  # the hand-picked gains below as written (docs/tuning.md has the derived ones)
   type: fdo-tlc
   # `trackline identify` on this scenario (zigzag-10, every step): K = 0.05532 1/s,
   # T = 28.38 s, alpha fitted < 0 and clipped to 0; the speed is the ship's nominal one.

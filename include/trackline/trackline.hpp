@@ -57,8 +57,10 @@
 // control: the registered controllers and their pieces
 #include "trackline/control/connection.hpp"
 #include "trackline/control/controller.hpp"
+#include "trackline/control/design.hpp"
 #include "trackline/control/fdo_tlc.hpp"
 #include "trackline/control/fuzzy.hpp"
+#include "trackline/control/gain_source.hpp"
 #include "trackline/control/los.hpp"
 #include "trackline/control/los_pid.hpp"
 #include "trackline/control/lyapunov.hpp"
@@ -71,6 +73,7 @@
 // sim: the closed loop, the runner, scenarios and manoeuvres
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/closed_loop.hpp"
+#include "trackline/sim/gain_design.hpp"
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/runner.hpp"

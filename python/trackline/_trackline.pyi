@@ -124,7 +124,7 @@ class ControllerParams:
     docs/scenario-format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, type: Literal['tlc', 'ndo-tlc', 'fdo-tlc', 'los-pid', 'ilos-pid', 'alos-pid'] = ..., k: float = ..., zeta: float = ..., omega_n: float = ..., sold_time_constant: float = ..., sold_start: Literal['output', 'command'] = ..., sold_switch: Literal['smooth', 'restart'] = ..., speed_source: Literal['design', 'measured'] = ..., command_we: float = ..., model: NomotoParams = ..., output: Literal['heading', 'course'] = ..., sample_time: float = ..., delay: float = ..., ndo: NdoParams = ..., fdo: FdoParams = ..., los: LosParams = ..., reference: ReferenceParams = ..., pid: PidParams = ..., speed: SpeedControlParams = ...) -> None: ...
+    def __init__(self, *, type: Literal['tlc', 'ndo-tlc', 'fdo-tlc', 'los-pid', 'ilos-pid', 'alos-pid'] = ..., gains: Literal['derived', 'given'] = ..., k: float = ..., zeta: float = ..., omega_n: float = ..., sold_time_constant: float = ..., sold_start: Literal['output', 'command'] = ..., sold_switch: Literal['smooth', 'restart'] = ..., speed_source: Literal['design', 'measured'] = ..., command_we: float = ..., model: NomotoParams = ..., output: Literal['heading', 'course'] = ..., sample_time: float = ..., delay: float = ..., ndo: NdoParams = ..., fdo: FdoParams = ..., los: LosParams = ..., reference: ReferenceParams = ..., pid: PidParams = ..., speed: SpeedControlParams = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def type(self) -> Literal['tlc', 'ndo-tlc', 'fdo-tlc', 'los-pid', 'ilos-pid', 'alos-pid']:
@@ -133,6 +133,14 @@ class ControllerParams:
         ...
     @type.setter
     def type(self, value: Literal['tlc', 'ndo-tlc', 'fdo-tlc', 'los-pid', 'ilos-pid', 'alos-pid']) -> None: ...
+    @property
+    def gains(self) -> Literal['derived', 'given']:
+        """`derived`: each gain key not set is derived from the design model and the yaw input's
+        limits (docs/tuning.md D1-D17; the paper's gains on the paper's vessel); `given`: every
+        gain as written (one of: derived, given). Default: library: derived."""
+        ...
+    @gains.setter
+    def gains(self, value: Literal['derived', 'given']) -> None: ...
     @property
     def k(self) -> float:
         """guidance gain k of w_e = ψ + atan(k y), M5 [1/m]; finite, > 0. Default: paper section 5."""

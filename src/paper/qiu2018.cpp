@@ -16,6 +16,9 @@ Scenario case_scenario(int paper_case, ControllerType controller, ParameterSet s
   if (set == ParameterSet::printed) {
     if (controller == ControllerType::ndo_tlc) s.controller.tlc.omega_n = 2.0;
     s.controller.fdo.epsilon = 4.0;
+    // The printed values with the other gains at the defaults, as the paper prints them: none
+    // derived from the printed omega_n (docs/tuning.md).
+    s.controller.gains = GainSource::given;
   }
   return s;
 }

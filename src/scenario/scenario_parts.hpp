@@ -232,6 +232,10 @@ std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_fro
 
 /// controller.model keys not given are the Nomoto vessel's, after all overrides.
 void resolve_design_model(const ParseState& state, Scenario& scenario, std::vector<std::string>& notes);
+/// controller.gains: derived sets each gain key not given (file or override) by the design
+/// rule (sim/gain_design.hpp, docs/tuning.md), after the design model is resolved
+/// (`trackline design` lists them with their reasons).
+void resolve_gains(const ParseState& state, Scenario& scenario);
 
 /// A sine item that leaves out its amplitude or frequency is refused.
 void require_complete_sines(const ParseState& state, const Scenario& scenario);

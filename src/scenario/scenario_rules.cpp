@@ -13,6 +13,7 @@
 
 #include "scenario_parts.hpp"
 #include "trackline/core/error.hpp"
+#include "trackline/sim/gain_design.hpp"
 
 namespace trackline::io::scenario_parts {
 
@@ -54,6 +55,11 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
     notes.push_back(std::string(kDesignModelPath) + " omitted: " + std::string(scenario.vessel.design_model_origin()) + " (" + values + ")");
   else if (!taken.empty())
     notes.push_back(comma_list(taken) + " omitted: taken from the vessel (" + values + ")");
+}
+
+void resolve_gains(const ParseState& state, Scenario& scenario) {
+  (void)derive_scenario_gains(
+      scenario, [&](std::string_view key) { return state.origins.contains("controller." + std::string(key)); });
 }
 
 /// A sine item that leaves out its amplitude or frequency is refused: without an amplitude

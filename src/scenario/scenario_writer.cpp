@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scenario_parts.hpp"
+#include "trackline/control/design.hpp"
 #include "trackline/core/error.hpp"
 
 namespace trackline::io {
@@ -104,9 +105,13 @@ std::string value_comment(std::string_view kind, std::string_view doc, std::stri
 /// comments ("[unit] doc (source)", from the same tables) aligned in one column.
 class Writer {
  public:
-  /// `inherited`: Scenario::controller_model_inherited (used when not model_from_vessel).
-  Writer(bool comments, bool model_from_vessel, std::uint8_t inherited = 0)
-      : comments_(comments), model_from_vessel_(model_from_vessel), inherited_(inherited) {}
+  /// `inherited`: Scenario::controller_model_inherited (used when not model_from_vessel);
+  /// `derived_gains`: Scenario::controller_gains_derived.
+  Writer(bool comments, bool model_from_vessel, std::uint8_t inherited = 0, std::uint16_t derived_gains = 0)
+      : comments_(comments),
+        model_from_vessel_(model_from_vessel),
+        inherited_(inherited),
+        derived_gains_(derived_gains) {}
 
   /// Writes every field of S's table for `value` at `path`; `fallback` is the same part of the
   /// default Scenario, for the comments. Top-level sections are separated by a blank line.
@@ -143,9 +148,44 @@ class Writer {
     out_ += text + '\n';
   }
 
+  /// Whether `path` is a gain the design rule derived (control/design.hpp, gain_keys).
+  [[nodiscard]] bool derived_gain(const std::string& path) const noexcept {
+    constexpr std::string_view prefix = "controller.";
+    if (derived_gains_ == 0 || !path.starts_with(prefix)) return false;
+    const std::string_view key = std::string_view(path).substr(prefix.size());
+    for (std::size_t i = 0; i < gain_keys.size(); ++i)
+      if (gain_keys[i] == key) return ((derived_gains_ >> i) & 1u) != 0;
+    return false;
+  }
+
+  /// Whether every key of section `value` at `path` is a number the design rule derived.
+  template <class T>
+  [[nodiscard]] bool every_key_derived(const T& value, const std::string& path) const {
+    if (derived_gains_ == 0) return false;
+    bool all = true, any = false;
+    for_each_field(value, [&](const auto& f, const auto&) {
+      any = true;
+      if constexpr (field_kinds::is_a<field_t<decltype(f)>, NumberField>)
+        all = all && derived_gain(join(path, f.key));
+      else
+        all = false;
+    });
+    return any && all;
+  }
+
   template <class S>
-  void write(const NumberField<S>& field, const S& value, const S& fallback, int depth, const std::string&) {
+  void write(const NumberField<S>& field, const S& value, const S& fallback, int depth, const std::string& path) {
     const std::string text = yaml_number(field.get(value));
+    if (derived_gain(path)) {
+      // A gain the design rule derived (controller.gains: derived): written as a comment (or
+      // left out), so that reading the output back derives it again (--set vessel.T moves it).
+      if (!comments_) return;
+      const int commented = commented_from_;
+      commented_from_ = depth;
+      line(depth, field.key, text, "derived (docs/tuning.md, `trackline design`); uncomment to fix it");
+      commented_from_ = commented;
+      return;
+    }
     std::string doc(field.doc);
     if (field.range.kind == Range::Kind::positive_or_infinite) doc += "; .inf = no limit";  // YAML's spelling
     if (design_model_index_ >= 0 && (inherited_ >> design_model_index_++ & 1u) != 0) {
@@ -187,6 +227,16 @@ class Writer {
       commented_from_ = -1;
       return;
     }
+    if (comments_ && commented_from_ < 0 && every_key_derived(field.get(value), path)) {
+      // A section of derived gains alone (controller.ndo, controller.pid): commented out
+      // whole, so that reading the output back neither finds an empty section nor fixes them.
+      commented_from_ = depth;
+      line(depth, field.key, "", "every key derived (docs/tuning.md); uncomment to fix them");
+      mapping(field.get(value), field.get(fallback), depth + 1, path);
+      commented_from_ = -1;
+      return;
+    }
+    if (!comments_ && every_key_derived(field.get(value), path)) return;
     std::string comment(field.doc);
     if (!field.source.empty()) comment += " (" + std::string(field.source) + ")";
     line(depth, field.key, "", comment);
@@ -230,6 +280,7 @@ class Writer {
   bool comments_;
   bool model_from_vessel_;
   std::uint8_t inherited_;
+  std::uint16_t derived_gains_;
   int design_model_index_ = -1;  ///< the next design-model number's index in its table; -1 outside it
   bool item_pending_ = false;
   int commented_from_ = -1;  ///< lines are comments from this depth on; -1 for none
@@ -239,7 +290,7 @@ class Writer {
 }  // namespace
 
 std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel, std::uint8_t inherited) {
-  Writer writer(comments, model_from_vessel, inherited);
+  Writer writer(comments, model_from_vessel, inherited, scenario.controller_gains_derived);
   writer.mapping(scenario, Scenario{}, 0, "");
   return std::move(writer).str();
 }

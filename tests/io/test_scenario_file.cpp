@@ -98,6 +98,7 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   const ControllerParams& ca = a.controller;
   const ControllerParams& cb = b.controller;
   if (ca.type != cb.type) out.push_back("controller.type");
+  if (ca.gains != cb.gains) out.push_back("controller.gains");
   nomoto("controller.model", ca.tlc.model, cb.tlc.model);
   num("controller.k", ca.tlc.k, cb.tlc.k);
   num("controller.zeta", ca.tlc.zeta, cb.tlc.zeta);
@@ -148,6 +149,7 @@ Scenario everything_changed() {
   s.path.of<trackline::StraightLine>() = {10.0, -20.5, 0.7853981633974483};
   s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
   s.controller.type = ControllerType::ndo_tlc;
+  s.controller.gains = GainSource::given;
   s.controller.tlc.model = {0.65, 0.35, 0.0, 5.5};
   s.controller.tlc.k = 0.0071;
   s.controller.tlc.zeta = 0.9;
@@ -705,7 +707,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 70u) << joined(changed);  // 69 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 71u) << joined(changed);  // 70 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -731,7 +733,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 135);  // the name, 11 sections, 13 subsections, the sine list and 109 values
+  EXPECT_EQ(keys, 136);  // the name, 11 sections, 13 subsections, the sine list and 110 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -795,8 +797,8 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 129u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
-                                  // the speed controller's: 4, the reference's at_max_rate: 1)
+  EXPECT_EQ(paths.size(), 130u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
+                                  // the speed controller's: 4, the reference's at_max_rate: 1, controller.gains: 1)
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

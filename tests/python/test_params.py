@@ -67,7 +67,7 @@ def test_docstrings_carry_unit_range_and_doc():
     doc = trackline.NomotoParams.T.__doc__
     assert "[s]" in doc and "finite, in (0, 10000]" in doc
     # Embedded structs' keys are at the YAML's level: controller.k is TlcParams' guidance gain.
-    assert list(trackline.ControllerParams._fields[:4]) == ["type", "k", "zeta", "omega_n"]
+    assert list(trackline.ControllerParams._fields[:5]) == ["type", "gains", "k", "zeta", "omega_n"]
     assert "[1/m]" in trackline.ControllerParams.k.__doc__ and "paper" in trackline.ControllerParams.k.__doc__
     assert "one of: tlc, ndo-tlc, fdo-tlc, los-pid, ilos-pid" in trackline.ControllerParams.type.__doc__
     assert "Parameters NomotoParams" in trackline.NomotoParams.__doc__

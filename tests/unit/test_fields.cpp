@@ -272,9 +272,13 @@ TEST(FieldTables, NumbersAreVisitedByKeyPathInFileOrder) {
 TEST(FieldTables, KeysInFileOrder) {
   std::vector<std::string_view> keys;
   for_each_field(ControllerParams{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
-  EXPECT_EQ(keys, (std::vector<std::string_view>{"type", "k", "zeta", "omega_n", "sold_time_constant", "sold_start",
-                                                 "sold_switch", "speed_source", "command_we", "model", "output", "sample_time",
-                                                 "delay", "ndo", "fdo", "los", "reference", "pid", "speed"}));
+  EXPECT_EQ(keys, (std::vector<std::string_view>{"type",        "gains",       "k",
+                                                 "zeta",        "omega_n",     "sold_time_constant",
+                                                 "sold_start",  "sold_switch", "speed_source",
+                                                 "command_we",  "model",       "output",
+                                                 "sample_time", "delay",       "ndo",
+                                                 "fdo",         "los",         "reference",
+                                                 "pid",         "speed"}));
   keys.clear();
   for_each_field(Scenario{}, [&](const auto& field, const auto&) { keys.push_back(field.key); });
   EXPECT_EQ(keys, (std::vector<std::string_view>{"name", "vessel", "initial", "disturbance", "environment",

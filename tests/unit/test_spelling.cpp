@@ -43,6 +43,7 @@ TEST(Spelling, EveryEnumerationRoundTrips) {
   expect_round_trip<CircleDirection>(2);
   expect_round_trip<ManoeuvreType>(3);
   expect_round_trip<AtMaxRate>(2);
+  expect_round_trip<GainSource>(2);
   expect_round_trip<paper::ParameterSet>(2);
 }
 
@@ -54,6 +55,8 @@ TEST(Spelling, TheScenarioSpellingsAreTheDocumentedOnes) {
   EXPECT_EQ(to_string(ManoeuvreType::turning_circle), "turning-circle");
   EXPECT_EQ(to_string(ManoeuvreType::heading_steps), "heading-steps");
   EXPECT_EQ(to_string(AtMaxRate::keep_acceleration), "keep-acceleration");
+  EXPECT_EQ(to_string(GainSource::derived), "derived");
+  EXPECT_EQ(to_string(GainSource::given), "given");
   EXPECT_EQ(to_string(paper::ParameterSet::reproduction), "default");
 }
 

@@ -18,6 +18,7 @@
 
 #include "trackline/control/connection.hpp"
 #include "trackline/control/fdo_tlc.hpp"
+#include "trackline/control/gain_source.hpp"
 #include "trackline/control/los_pid.hpp"
 #include "trackline/control/ndo_tlc.hpp"
 #include "trackline/control/sampled.hpp"
@@ -156,6 +157,10 @@ constexpr decltype(auto) visit_controller_type(ControllerType type, F&& f) {
 /// parameter sections the registered controllers are assembled from (params_for).
 struct ControllerParams {
   ControllerType type = ControllerType::fdo_tlc;
+  /// Where the gains come from: the design rule (docs/tuning.md) for each gain key the
+  /// scenario does not set, or every gain as written (GainSource). Resolved when the scenario
+  /// is read (sim/gain_design.hpp): the sections below then hold the gains that run.
+  GainSource gains = GainSource::derived;
   TlcParams tlc;  ///< shared by the TLC family; omega_n, zeta and model also by the PID
   NdoParams ndo;
   FdoParams fdo;
@@ -185,6 +190,10 @@ struct ControllerParams {
   return std::tuple{
       choice<all_controller_types, &ControllerParams::type>(
           {.doc = "the controller", .source = "the paper's proposed one"}),
+      choice<all_values<GainSource>, &ControllerParams::gains>(
+          {.doc = "`derived`: each gain key not set is derived from the design model and the yaw input's limits "
+                  "(docs/tuning.md D1-D17; the paper's gains on the paper's vessel); `given`: every gain as written",
+           .source = "library: derived"}),
       embed<&ControllerParams::tlc>(),
       embed<&ControllerParams::connection>(),
       section<&ControllerParams::ndo>({.doc = "nonlinear disturbance observer (ndo-tlc)", .source = "model.md M16"}),

@@ -129,6 +129,9 @@ struct Scenario {
   /// The scenario writer comments them out (or omits them), so that its output read back
   /// takes them from the vessel again. Meaningful when !controller_model_from_vessel.
   std::uint8_t controller_model_inherited = 0;
+  /// Which gains the design rule derived when the scenario was read (controller.gains:
+  /// derived, sim/gain_design.hpp): bit i for gain_keys[i] of control/design.hpp. Not a key.
+  std::uint16_t controller_gains_derived = 0;
   SimulationParams simulation;
   OutputParams output;
 
