@@ -9,10 +9,12 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <variant>
 
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/assembly.hpp"
+#include "trackline/sim/gain_design.hpp"
 
 namespace {
 
@@ -82,7 +84,16 @@ TEST(LimitCycle, TheSlowUsvsBangBangIsNotConverged) {
       "max |y| last 10 %% %.3f m\n",
       fdo.metrics.tail_rudder_period, fdo.metrics.tail_rudder_reversals_per_minute,
       100.0 * fdo.metrics.tail_rudder_at_limit_share, fdo.metrics.tail_max_abs_y);
-  // Without the rate limit the same loop settles: no false alarm either.
+  // The gains the design rule derives for this vessel and rudder (docs/tuning.md) remove the
+  // cycle; the file's were derived for the paper's vessel it names, that is the paper's.
+  trackline::Scenario derived = usv;
+  ASSERT_TRUE(trackline::derive_scenario_gains(derived, [](std::string_view) { return false; }));
+  const trackline::RunResult designed = trackline::simulate(derived);
+  EXPECT_NE(designed.status, trackline::RunStatus::limit_cycle);
+  std::printf("... with derived gains: %s, max |y| last 10 %% %.3f m, %.2f reversals/min\n",
+              std::string(trackline::to_string(designed.status)).c_str(), designed.metrics.tail_max_abs_y,
+              designed.metrics.tail_rudder_reversals_per_minute);
+  // Without the rate limit the paper's gains settle: no false alarm either.
   usv.rudder.max_rate = std::numeric_limits<double>::infinity();
   const trackline::RunResult settled = trackline::simulate(usv);
   EXPECT_EQ(settled.status, trackline::RunStatus::converged);

@@ -188,6 +188,8 @@ TEST_P(DerivedGains, EveryControllerConvergesWithoutALimitCycle) {
         "battery %s: tail max |y| %.3g m (band %.3g), at the limit %.3f, %.2f sign changes/min (allowed %.2f)\n",
         what.c_str(), v.tail_max_y, band, v.limit_share, v.sign_changes, allowed_sign_changes(b.fastest_sea));
     EXPECT_NE(v.status, RunStatus::non_finite) << what;
+    // The runner's own limit-cycle test (model.md M80-M81) as well as this file's criterion.
+    EXPECT_NE(v.status, RunStatus::limit_cycle) << what;
     EXPECT_LE(v.tail_max_y, band) << what;
     EXPECT_LE(v.limit_share, 0.05) << what;
     EXPECT_LE(v.sign_changes, allowed_sign_changes(b.fastest_sea)) << what;
@@ -218,8 +220,10 @@ TEST(DerivedGains, TheChatterCriterionFlagsThePapersGainsOnASlowVessel) {
   b.scenario.controller.gains = GainSource::given;
   const Verdict given = run(b.scenario, vessels[1].max_angle);
   EXPECT_GT(given.limit_share, 0.5);
+  EXPECT_EQ(given.status, RunStatus::limit_cycle) << "the runner flags it too (M81)";
   const Verdict with_rule = run(derived, vessels[1].max_angle);
   EXPECT_LE(with_rule.limit_share, 0.05);
+  EXPECT_NE(with_rule.status, RunStatus::limit_cycle);
 }
 
 }  // namespace
