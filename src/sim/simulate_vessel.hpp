@@ -28,20 +28,14 @@ template <std::size_t I>
 RunResult simulate_vessel(const Validated<Scenario>& checked, SampleSink record, std::int64_t record_every) {
   const Scenario& scenario = *checked;
   if constexpr (I < Vessels::size) {
-    using V = Vessels::At<I>;
     // Scenario::validate checked every part: each is built from the Validated unchecked (the
     // vessel and path by their Validated constructors, through the registries).
-    const V vessel = make_vessel_of<V>(part_of(checked, scenario.vessel));
     const Controller controller = make_controller(part_of(checked, scenario.resolved_controller()));
-    const typename V::State start = initial_state_of(vessel, scenario.initial);
-    return std::visit(
-        [&](auto path) {
-          const auto plant = make_plant(checked, vessel, std::move(path));
-          return std::visit(
-              [&](const auto& c) { return simulate(plant, c, start, scenario.simulation, record, record_every); },
-              controller);
-        },
-        make_path(part_of(checked, scenario.path)));
+    return with_plant_of<Vessels::At<I>>(checked, [&](const auto& plant, const auto& start) {
+      return std::visit(
+          [&](const auto& c) { return simulate(plant, c, start, scenario.simulation, record, record_every); },
+          controller);
+    });
   } else {
     // A unit past the registry's end (the unit count runs ahead of it): never called.
     (void)scenario, (void)record, (void)record_every;
@@ -55,14 +49,9 @@ RunResult simulate_vessel_external(const Validated<Scenario>& checked, ExternalC
   const Scenario& scenario = *checked;
   if constexpr (I < Vessels::size) {
     using V = Vessels::At<I>;
-    const V vessel = make_vessel_of<V>(part_of(checked, scenario.vessel));
-    const typename V::State start = initial_state_of(vessel, scenario.initial);
-    return std::visit(
-        [&](auto path) {
-          const auto plant = make_plant(checked, vessel, std::move(path));
-          return simulate(plant, controller, start, scenario.simulation, record, record_every);
-        },
-        make_path(part_of(checked, scenario.path)));
+    return with_plant_of<V>(checked, [&](const auto& plant, const auto& start) {
+      return simulate(plant, controller, start, scenario.simulation, record, record_every);
+    });
   } else {
     (void)scenario, (void)controller, (void)record, (void)record_every;
     invalid_part_index();

@@ -9,6 +9,7 @@
 #include <memory>
 #include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "trackline/core/validated.hpp"
 #include "trackline/guidance/path_params.hpp"
@@ -74,6 +75,24 @@ template <Vessel V, Path P>
   const RudderLimits rudder = rudder_limits_of(vessel, scenario.rudder);
   return Plant<V, P>{std::move(vessel), make_environment(checked), std::move(path), rudder, scenario.metrics,
                      scenario.controller.connection, scenario.controller.speed};
+}
+
+/// Calls `run(plant, start)` with the plant of the validated scenario on vessel model V (its
+/// Params, path and sea built from the Validated unchecked: Scenario::validate checked every
+/// part) and the vessel state it starts from, and returns what `run` returns: the one place
+/// a run is assembled, whichever controller then runs on it (registered, external, or a
+/// caller's own class).
+template <Vessel V, class Run>
+decltype(auto) with_plant_of(const Validated<Scenario>& checked, Run&& run) {
+  const Scenario& scenario = *checked;
+  const V vessel = make_vessel_of<V>(part_of(checked, scenario.vessel));
+  const typename V::State start = initial_state_of(vessel, scenario.initial);
+  return std::visit(
+      [&](auto path) {
+        const auto plant = make_plant(checked, vessel, std::move(path));
+        return run(plant, start);
+      },
+      make_path(part_of(checked, scenario.path)));
 }
 
 /// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then

@@ -122,17 +122,12 @@ namespace detail {
 class ExternalHooks {
  public:
   ExternalHooks(ExternalController& controller, std::int64_t period, std::int64_t delay, double step)
-      : controller_(&controller),
-        period_(period),
-        sample_time_(static_cast<double>(period) * step),
-        queue_(static_cast<std::size_t>(delay) + 1) {}
+      : controller_(&controller), schedule_(period, delay), sample_time_(static_cast<double>(period) * step) {}
 
   template <class Observe>
   void before_step(std::int64_t n, Observe&& observe, double applied_rudder) noexcept {
-    if (n > 0) rudder_sum_ += applied_rudder;  // the rudder held over step n - 1
-    if (n % period_ != 0) return;
-    const double mean_rudder = n == 0 ? 0.0 : rudder_sum_ / static_cast<double>(period_);
-    rudder_sum_ = 0.0;
+    double mean_rudder = 0.0;
+    if (!schedule_.sample_due(n, applied_rudder, mean_rudder)) return;
     const ControllerInput input = input_of(observe(), mean_rudder);
     double command = 0.0;
     try {
@@ -141,10 +136,7 @@ class ExternalHooks {
       fail();
       return;
     }
-    queue_[next_] = output_of(command);
-    next_ = (next_ + 1) % queue_.size();
-    ++samples_;
-    held_ = samples_ >= queue_.size() ? queue_[next_] : ControlOutput{};
+    schedule_.push(output_of(command));
   }
 
   /// A switch inside a step: the controller's rule now, its command (if any) replacing the newest.
@@ -158,12 +150,10 @@ class ExternalHooks {
       return;
     }
     if (!command) return;
-    const std::size_t newest = (next_ + queue_.size() - 1) % queue_.size();
-    queue_[newest] = output_of(*command);
-    if (queue_.size() == 1) held_ = queue_[newest];
+    schedule_.replace_newest(output_of(*command));
   }
 
-  [[nodiscard]] const ControlOutput& held() const noexcept { return held_; }
+  [[nodiscard]] const ControlOutput& held() const noexcept { return schedule_.held(); }
   /// Whether the controller threw: the runner ends the run.
   [[nodiscard]] bool ended() const noexcept { return ended_; }
   /// What it threw (null when it did not).
@@ -212,15 +202,10 @@ class ExternalHooks {
   }
 
   ExternalController* controller_;
-  std::int64_t period_;
+  SampleSchedule schedule_;
   double sample_time_;
-  std::vector<ControlOutput> queue_;
-  std::size_t next_ = 0;
-  std::size_t samples_ = 0;
-  double rudder_sum_ = 0.0;
   double last_mean_rudder_ = 0.0;
   double last_command_ = 0.0;
-  ControlOutput held_{};  ///< rudder 0 until the first (delayed) command arrives
   bool ended_ = false;
   std::exception_ptr error_;
 };

@@ -407,49 +407,80 @@ class HeldCommand {
   const ControlOutput* held_;
 };
 
-/// Runs Sampled<C> every `period` steps on the controller's measurement at that boundary, told
-/// the mean rudder applied over the period just past, and queues its output `delay` samples
-/// (M69-M70). The queue is allocated at setup; the loop does not allocate.
-template <ContinuousController C>
-class DigitalHooks {
+/// A digital controller's connection to the loop (M69-M70), shared by every digital hook: a
+/// sample every `period` steps, told the mean rudder applied over the period just past, and
+/// its output delayed `delay` samples before the machine receives it, held between samples.
+/// The queue is allocated at setup; the loop does not allocate.
+class SampleSchedule {
  public:
-  DigitalHooks(const C& law, std::int64_t period, std::int64_t delay, double sample_time)
-      : sampled_(law), period_(period), sample_time_(sample_time), queue_(static_cast<std::size_t>(delay) + 1) {}
+  SampleSchedule(std::int64_t period, std::int64_t delay)
+      : period_(period), queue_(static_cast<std::size_t>(delay) + 1) {}
 
-  template <class Measure>
-  void before_step(std::int64_t n, Measure&& measure, double applied_rudder) noexcept {
-    if (n > 0) rudder_sum_ += applied_rudder;  // the rudder held over step n - 1
-    if (n % period_ != 0) return;
-    const double mean_rudder = n == 0 ? 0.0 : rudder_sum_ / static_cast<double>(period_);
+  /// Step boundary n, told the rudder held over step n - 1 (`applied_rudder`): whether a
+  /// sample falls here, and if so the mean rudder over the period just past into `mean_rudder`
+  /// (0 at the first sample).
+  [[nodiscard]] bool sample_due(std::int64_t n, double applied_rudder, double& mean_rudder) noexcept {
+    if (n > 0) rudder_sum_ += applied_rudder;
+    if (n % period_ != 0) return false;
+    mean_rudder = n == 0 ? 0.0 : rudder_sum_ / static_cast<double>(period_);
     rudder_sum_ = 0.0;
-    const ControlOutput out = sampled_.update(measure(), sample_time_, mean_rudder);
-    // The queue holds the last delay + 1 outputs; the oldest is what the machine receives.
+    return true;
+  }
+
+  /// A sample's output enters the queue, which holds the last delay + 1 of them; the oldest
+  /// is what the machine receives (rudder 0 until the first delayed one arrives).
+  void push(const ControlOutput& out) noexcept {
     queue_[next_] = out;
     next_ = (next_ + 1) % queue_.size();
     ++samples_;
     held_ = samples_ >= queue_.size() ? queue_[next_] : ControlOutput{};
   }
 
-  /// A switch inside a step: the law's rule (M31) now, its command replacing the newest one.
-  void path_switched(const Measurement& before, const Measurement& after) noexcept {
-    const ControlOutput out = sampled_.path_switched(before, after);
+  /// A switch inside a step: `out` replaces the newest output (at once without a delay).
+  void replace_newest(const ControlOutput& out) noexcept {
     const std::size_t newest = (next_ + queue_.size() - 1) % queue_.size();
     queue_[newest] = out;
     if (queue_.size() == 1) held_ = out;
   }
 
   [[nodiscard]] const ControlOutput& held() const noexcept { return held_; }
-  static constexpr bool continuous = false;
 
  private:
-  Sampled<C> sampled_;
   std::int64_t period_;
-  double sample_time_;
   std::vector<ControlOutput> queue_;
   std::size_t next_ = 0;
   std::size_t samples_ = 0;
   double rudder_sum_ = 0.0;
-  ControlOutput held_{};  ///< rudder 0 until the first (delayed) output arrives
+  ControlOutput held_{};
+};
+
+/// Runs Sampled<C> on the schedule above on the controller's measurement at each sample
+/// (M69-M70).
+template <ContinuousController C>
+class DigitalHooks {
+ public:
+  DigitalHooks(const C& law, std::int64_t period, std::int64_t delay, double sample_time)
+      : sampled_(law), schedule_(period, delay), sample_time_(sample_time) {}
+
+  template <class Measure>
+  void before_step(std::int64_t n, Measure&& measure, double applied_rudder) noexcept {
+    double mean_rudder = 0.0;
+    if (schedule_.sample_due(n, applied_rudder, mean_rudder))
+      schedule_.push(sampled_.update(measure(), sample_time_, mean_rudder));
+  }
+
+  /// A switch inside a step: the law's rule (M31) now, its command replacing the newest one.
+  void path_switched(const Measurement& before, const Measurement& after) noexcept {
+    schedule_.replace_newest(sampled_.path_switched(before, after));
+  }
+
+  [[nodiscard]] const ControlOutput& held() const noexcept { return schedule_.held(); }
+  static constexpr bool continuous = false;
+
+ private:
+  Sampled<C> sampled_;
+  SampleSchedule schedule_;
+  double sample_time_;
 };
 
 }  // namespace detail

@@ -33,14 +33,9 @@ RunResult simulate_with(const Validated<Scenario>& checked, const C& controller,
                         std::int64_t record_every = 0) {
   const Scenario& scenario = *checked;
   const RunResult result = scenario.vessel.visit_type([&]<class V>(std::type_identity<V>) {
-    const V vessel = make_vessel_of<V>(part_of(checked, scenario.vessel));
-    const typename V::State start = initial_state_of(vessel, scenario.initial);
-    return std::visit(
-        [&](auto path) {
-          const auto plant = make_plant(checked, vessel, std::move(path));
-          return simulate(plant, controller, start, scenario.simulation, record, record_every);
-        },
-        make_path(part_of(checked, scenario.path)));
+    return with_plant_of<V>(checked, [&](const auto& plant, const auto& start) {
+      return simulate(plant, controller, start, scenario.simulation, record, record_every);
+    });
   });
   if (result.stopped) throw RunStopped();
   return result;
