@@ -205,16 +205,19 @@ ExitCode report_sweep_result(const fs::path& dir, const io::SweepInfo& info, con
   std::size_t failures = 0;
   for (ControllerType c : info.controllers) {
     const io::Json& s = summary.at("controllers").at(std::string(to_string(c)));
-    const io::Json& itae = s.at("metrics").at("itae_we");
+    const io::Json& itae = s.at("metrics").at(summary.at("primary_metric").get<std::string>());
     failures += s.at("failed").get<std::size_t>();
     table.push_back({std::string(display_name(c)), std::to_string(s.at("runs").get<std::size_t>()),
                      std::to_string(s.at("failed").get<std::size_t>()), cell(itae.at("q05")), cell(itae.at("q50")),
                      cell(itae.at("q95")), cell(itae.at("mean"))});
   }
   std::cout << '\n'
-            << io::markdown_table({"controller", "runs", "failed", "ITAE w_e q05", "median", "q95", "mean"}, table,
-                                  {io::Align::left, io::Align::right, io::Align::right, io::Align::right,
-                                   io::Align::right, io::Align::right, io::Align::right});
+            << io::markdown_table(
+                   {"controller", "runs", "failed",
+                    metric_name(metric_fields[info.metric], info.yaw_input).label + " q05", "median", "q95", "mean"},
+                   table,
+                   {io::Align::left, io::Align::right, io::Align::right, io::Align::right, io::Align::right,
+                    io::Align::right, io::Align::right});
   std::string names;
   for (const fs::path& f : outputs.files) names += (names.empty() ? "" : ",") + f.filename().string();
   std::cout << "\nwrote " << shown(dir) << "/{" << names << "}\n";

@@ -287,6 +287,8 @@ Json sweep_summary(const SweepInfo& info, const std::vector<CaseRow>& rows) {
   Json j;
   j["spec_hash"] = info.spec_hash;
   j["cases"] = info.controllers.empty() ? 0 : rows.size() / info.controllers.size();
+  // The spec's `metric`: the index its figure and printed table show (docs/sweep.md).
+  j["primary_metric"] = info.yaw_input.key(metric_fields[info.metric].key);
   j["statistics"] =
       "over the rows that did not fail (status converged, not_converged or limit_cycle) and whose value is finite; std "
       "is the "
@@ -347,6 +349,8 @@ Json shard_json(const SweepInfo& info, std::size_t rows) {
   j["shards"] = info.shard.count;
   j["rows"] = rows;
   if (info.yaw_input != rudder_angle_input) j["yaw_input"] = std::string(info.yaw_input.stem);
+  // The primary index when it is not the paper's ITAE, so that other sweeps' files are as they were.
+  if (info.metric != 0) j["metric"] = std::string(metric_fields[info.metric].key);
   return j;
 }
 
@@ -356,9 +360,9 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
     return ScenarioError(file, 0, 0, key, problem);
   };
   if (!j.is_object()) throw bad("", "expected a JSON object");
-  static constexpr std::array<std::string_view, 10> keys{
+  static constexpr std::array<std::string_view, 11> keys{
       "format", "spec_hash", "trackline_version", "cases", "controllers", "parameters", "shard",
-      "shards", "rows",      "yaw_input"};
+      "shards", "rows",      "yaw_input",         "metric"};
   for (const auto& [key, value] : j.items())
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) throw bad(key, "unknown key");
   const auto get = [&](std::string_view key) -> const Json& {
@@ -408,6 +412,13 @@ std::pair<SweepInfo, std::size_t> parse_shard_json(std::string_view text, const 
     else if (stem != rudder_angle_input.stem)
       throw bad("yaw_input",
                 "expected '" + std::string(yaw_moment_input.stem) + "' (or none: the rudder), got '" + stem + "'");
+  }
+  if (j.contains("metric")) {
+    const std::string key = string("metric");
+    const auto it =
+        std::find_if(metric_fields.begin(), metric_fields.end(), [&](const MetricField& f) { return f.key == key; });
+    if (it == metric_fields.end()) throw bad("metric", "expected a metric key (metric_fields), got '" + key + "'");
+    info.metric = static_cast<std::size_t>(it - metric_fields.begin());
   }
   info.shard = Shard{count("shard", max_sweep_cases), count("shards", std::max<std::size_t>(info.cases, 1))};
   if (info.shard.count == 0 || info.shard.index >= info.shard.count)
@@ -545,24 +556,33 @@ SweepPart merge_sweep_parts(const std::vector<SweepPart>& parts) {
 
 namespace {
 
-/// Adds the ITAE distribution figure of the rows to `batch`: DIR/itae.gp and, with `gnuplot`,
-/// DIR/itae.png and DIR/itae.svg drawn from the temporary of DIR/cases.csv (already written).
+/// The stem of the distribution figure's files: "itae" for the paper's ITAE of w_e (the
+/// default), else the primary index's key (iae_y.gp, ...).
+std::string figure_stem(const SweepInfo& info) {
+  return info.metric == 0 ? std::string("itae") : info.yaw_input.key(metric_fields[info.metric].key);
+}
+
+/// Adds the distribution figure of the primary index (the spec's `metric`, the ITAE of w_e by
+/// default) to `batch`: DIR/STEM.gp and, with `gnuplot`, DIR/STEM.png and DIR/STEM.svg drawn
+/// from the temporary of DIR/cases.csv (already written).
 void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const SweepInfo& info,
                      const std::vector<CaseRow>& rows, const std::optional<std::filesystem::path>& gnuplot,
                      double figure_timeout_s, SweepOutputs& out) {
   const std::filesystem::path cases = dir / "cases.csv";
-  // The ITAE of w_e per controller; logarithmic when every value drawn is > 0 and they span
-  // a decade or more (ITAE differs by orders of magnitude between TLC and FDO-TLC, paper
-  // Table 2), linear when the spread is narrower and a log axis would show no tic.
-  constexpr std::size_t kItae = 0;
-  static_assert(metric_fields[kItae].key == "itae_we");
+  // Per controller; logarithmic when every value drawn is > 0 and they span a decade or more
+  // (ITAE differs by orders of magnitude between TLC and FDO-TLC, paper Table 2), linear when
+  // the spread is narrower and a log axis would show no tic.
+  const std::size_t metric = info.metric;
+  const MetricName named = metric_name(metric_fields[metric], info.yaw_input);
+  const std::string stem = figure_stem(info);
   DistributionFigure figure{
-      "itae",
-      "ITAE of w_e per controller" + (info.shard.count > 1 ? " (shard " + shard_text(info.shard) + ")" : std::string()),
-      "ITAE of w_e [" + std::string(metric_fields[kItae].unit) + "]",
+      stem,
+      named.label + " per controller" +
+          (info.shard.count > 1 ? " (shard " + shard_text(info.shard) + ")" : std::string()),
+      named.label + " [" + named.unit + "]",
       cases,
       "controller",
-      std::string(metric_fields[kItae].key),
+      named.key,
       "status",
       {std::string(to_string(CaseStatus::converged)), std::string(to_string(CaseStatus::not_converged)),
        std::string(to_string(CaseStatus::limit_cycle))},
@@ -570,7 +590,7 @@ void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const
       false};
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (ControllerType c : info.controllers) {
-    const Statistics s = describe(metric_values(rows, c, kItae));
+    const Statistics s = describe(metric_values(rows, c, metric));
     figure.boxes.push_back({std::string(display_name(c)) + " (n = " + std::to_string(s.count) + ")",
                             std::string(to_string(c)), s.quantiles});
     if (s.count == 0) continue;
@@ -578,21 +598,21 @@ void add_itae_figure(OutputBatch& batch, const std::filesystem::path& dir, const
     high = std::max(high, s.max);
   }
   figure.log_scale = low > 0.0 && high >= 10.0 * low;
-  out.script = dir / "itae.gp";
+  out.script = dir / (stem + ".gp");
   batch.write(out.script, gnuplot_distribution_script(figure, dir));
   if (gnuplot) {
     // Point gnuplot at the temporaries: nothing is under its final name yet.
     GnuplotJob job{
         temporary_path(out.script), out.script.string(), {{curve_variable(0), temporary_path(cases).string()}}};
-    job.variables.emplace_back("png", batch.reserve(dir / "itae.png").string());
-    job.variables.emplace_back("svg", batch.reserve(dir / "itae.svg").string());
+    job.variables.emplace_back("png", batch.reserve(dir / (stem + ".png")).string());
+    job.variables.emplace_back("svg", batch.reserve(dir / (stem + ".svg")).string());
     // A failed figure costs only itself (the CLI reports it): the data are committed without it.
     out.figure_failure = run_gnuplot(*gnuplot, {job}, figure_timeout_s).front();
     if (out.figure_failure.empty()) {
       out.figure_rendered = true;
     } else {
-      batch.forget(dir / "itae.png");
-      batch.forget(dir / "itae.svg");
+      batch.forget(dir / (stem + ".png"));
+      batch.forget(dir / (stem + ".svg"));
     }
   }
 }

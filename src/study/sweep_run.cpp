@@ -157,7 +157,7 @@ RunCost estimate_sweep(const SweepSpec& spec, const Shard& shard) {
 
 SweepInfo sweep_info(const SweepSpec& spec, const Shard& shard, std::string version) {
   return SweepInfo{spec.hash, std::move(version), spec.case_count(), spec.controllers, spec.key_paths(),
-                   shard,     spec.yaw_input};
+                   shard,     spec.yaw_input,     spec.metric};
 }
 
 }  // namespace trackline::io

@@ -319,7 +319,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
                            std::optional<std::string_view> base_text) {
   const YamlReader r(file, true);
   const YAML::Node root = detail::load_mapping_document(text, file, "sweep spec");
-  static constexpr std::array<std::string_view, 5> top{"base", "controllers", "set", "grid", "monte_carlo"};
+  static constexpr std::array<std::string_view, 6> top{"base", "controllers", "set", "grid", "monte_carlo", "metric"};
   const auto entries = r.entries(root, r.at(root.Mark()), "", top);
   const auto find = [&](std::string_view key) -> const YamlEntry* {
     const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.key == key; });
@@ -381,6 +381,30 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
     if (spec.controllers.empty()) fail(r.at_value(c->value, c->origin), "controllers", "the list is empty");
   } else {
     spec.controllers.push_back(base.loaded->scenario.controller.type);
+  }
+
+  // The primary index (SweepSpec::metric): a metric key as the outputs name it for the base
+  // vessel (max_abs_yaw_moment for the Otter) or in the rudder's spelling.
+  if (const YamlEntry* m = find("metric")) {
+    const std::string name = r.text(m->value, m->origin, "metric");
+    std::array<std::string, metric_fields.size()> keys;
+    std::array<std::string_view, metric_fields.size()> views;
+    std::string listed;
+    bool found = false;
+    for (std::size_t i = 0; i < metric_fields.size(); ++i) {
+      keys[i] = spec.yaw_input.key(metric_fields[i].key);
+      views[i] = keys[i];
+      listed += (i == 0 ? "" : ", ") + keys[i];
+      if (!found && (name == keys[i] || name == metric_fields[i].key)) {
+        spec.metric = i;
+        found = true;
+      }
+    }
+    if (!found) {
+      const std::optional<std::string> hint = detail::closest_name(name, views);
+      fail(r.at_value(m->value, m->origin), "metric",
+           "'" + name + "' is not one of " + listed + (hint ? " (did you mean '" + *hint + "'?)" : ""));
+    }
   }
 
   const YamlEntry* grid = find("grid");

@@ -467,3 +467,51 @@ TEST(SweepRun, RowsDoNotDependOnThreadsOrShards) {
 
 }  // namespace
 }  // namespace trackline::io
+
+// ---- the primary metric (issue 24, requirement 4: a crab-aware index) --------------------
+
+namespace primary_metric {
+
+using trackline::io::parse_shard_json;
+using trackline::io::shard_json;
+using trackline::io::sweep_summary;
+using trackline::io::SweepInfo;
+using trackline::test::spec_error;
+using trackline::test::spec_from;
+
+std::size_t index_of(std::string_view key) {
+  for (std::size_t i = 0; i < trackline::metric_fields.size(); ++i)
+    if (trackline::metric_fields[i].key == key) return i;
+  return trackline::metric_fields.size();
+}
+
+TEST(SweepSpec, MetricNamesThePrimaryIndexAndDefaultsToThePapersItae) {
+  EXPECT_EQ(spec_from("grid: {}\n").metric, 0u);
+  EXPECT_EQ(spec_from("metric: iae_y\ngrid: {}\n").metric, index_of("iae_y"));
+  EXPECT_EQ(spec_from("metric: itae_y\ngrid: {}\n").metric, index_of("itae_y"));
+  const std::string misspelt = spec_error("metric: rms_yy\ngrid: {}\n");
+  EXPECT_EQ(misspelt.rfind("spec.yaml:2:9: metric: 'rms_yy' is not one of itae_we, iae_y, ", 0), 0u) << misspelt;
+  EXPECT_NE(misspelt.find("(did you mean 'rms_y'?)"), std::string::npos) << misspelt;
+  // The key is part of the spec's text, and so of its hash: two sweeps that differ in it differ.
+  EXPECT_NE(spec_from("metric: iae_y\ngrid: {}\n").hash, spec_from("grid: {}\n").hash);
+}
+
+TEST(SweepResults, ThePrimaryMetricIsInTheSummaryAndSurvivesAShard) {
+  SweepInfo info{"0123456789abcdef", "9.9.9", 4, {trackline::ControllerType::tlc}, {"vessel.K"}, {}};
+  EXPECT_EQ(sweep_summary(info, {})["primary_metric"], "itae_we");
+  EXPECT_FALSE(shard_json(info, 0).contains("metric")) << "a default sweep's shard.json is as it was";
+  info.metric = index_of("itae_y");
+  EXPECT_EQ(sweep_summary(info, {})["primary_metric"], "itae_y");
+  const auto [back, rows] = parse_shard_json(shard_json(info, 0).dump(), "shard.json");
+  EXPECT_EQ(back.metric, info.metric);
+  trackline::io::Json bad = shard_json(info, 0);
+  bad["metric"] = "itae_wee";
+  try {
+    (void)parse_shard_json(bad.dump(), "s.json");
+    ADD_FAILURE() << "an unknown metric was accepted";
+  } catch (const trackline::io::ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "s.json: metric: expected a metric key (metric_fields), got 'itae_wee'");
+  }
+}
+
+}  // namespace primary_metric

@@ -90,6 +90,11 @@ struct SweepSpec {
   /// (max_abs_rudder [rad], or max_abs_yaw_moment [N m] for the Otter). A case whose vessel is
   /// steered by another input is invalid: one column holds one unit.
   YawInput yaw_input = rudder_angle_input;
+  /// `metric`: the primary index, an index into metric_fields (default 0, the paper's ITAE of
+  /// w_e): summary.json's `primary_metric` and the distribution figure's values. With a current
+  /// the crab angle a vessel holds keeps w_e off 0 on the line: report itae_y or iae_y there
+  /// (docs/sweep.md, "The primary metric").
+  std::size_t metric = 0;
 
   /// Grid: the product of the value counts (1 for an empty grid); Monte Carlo: `cases`.
   [[nodiscard]] std::size_t case_count() const noexcept;
@@ -262,6 +267,8 @@ struct SweepInfo {
   /// The metrics' names (SweepSpec::yaw_input); shard.json's `yaw_input`, written only when it
   /// is not the rudder, so that a ship's sweep files are what they were.
   YawInput yaw_input = rudder_angle_input;
+  /// SweepSpec::metric; shard.json's `metric`, written only when it is not itae_we.
+  std::size_t metric = 0;
   friend bool operator==(const SweepInfo&, const SweepInfo&) = default;
 };
 
