@@ -36,6 +36,7 @@
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/sim/external_controller.hpp"
+#include "trackline/sim/gain_design.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"
 #include "trackline/study/compare.hpp"
@@ -600,6 +601,26 @@ PYBIND11_MODULE(_trackline, m) {
         m, scenario, [](PyScenario& s) -> Scenario& { return const_cast<Scenario&>(s.loaded.scenario); }, true, info);
     set_class_info(scenario, info);
   }
+
+  m.def(
+      "_design",
+      [](const PyScenario& s) {
+        // The rule on the scenario as read (its gains already derived or given, as it runs).
+        const Scenario& scenario = s.loaded.scenario;
+        const GainDesign design = scenario_gain_design(scenario);
+        py::list rows;
+        for (const DesignedGain& gain : design.gains) {
+          py::dict row;
+          row["key"] = "controller." + std::string(gain.key);
+          row["used_by"] = std::string(gain.used_by);
+          row["value"] = gain.value;
+          row["reason"] = gain.reason;
+          row["derived"] = gain.derived;
+          rows.append(std::move(row));
+        }
+        return py::make_tuple(std::string(to_string(scenario.controller.type)), std::move(rows));
+      },
+      py::arg("scenario"));
 
   m.def(
       "_simulate",

@@ -45,7 +45,7 @@ __version__ = _trackline.__version__
 __revision__ = _trackline.__revision__
 
 __all__ = [
-    "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep",
+    "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep", "design",
     "Result", "Trajectory", "SweepResult", "Controller", "ControllerInput", "Measurement", "ControlOutput", "UpdateStatus",
     "controller_names", "metric_names", "trajectory_columns", "defaults_yaml", "parameter_classes",
     "to_yaml",
@@ -316,6 +316,19 @@ def simulate(scenario: Scenario, allow_long: bool = False, controller: Any = Non
         scenario = scenario.with_overrides({"controller.type": controller})
         controller = None
     return Result(*_trackline._simulate(scenario, allow_long, controller))
+
+
+def design(scenario: Scenario, all: bool = False) -> list[dict]:
+    """The gains ``scenario`` runs with and the reason for each, as ``trackline design`` prints
+    them (docs/tuning.md): one dict per gain with ``key`` (``controller.omega_n``, ...),
+    ``used_by`` ("all" or the controllers' names), ``value`` [SI, the key's unit], ``reason``
+    (the design rule with its numbers, or why it is given) and ``derived`` (False: the
+    scenario's own value, ``controller.gains: given`` or a key it sets). Only the gains of its
+    controller.type unless ``all``."""
+    controller, rows = _trackline._design(scenario)
+    if all:
+        return rows
+    return [row for row in rows if row["used_by"] == "all" or controller in row["used_by"].split()]
 
 
 def compare(scenario: Scenario, controllers: Optional[Sequence[Any]] = None, jobs: Optional[int] = None,
