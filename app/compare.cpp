@@ -129,6 +129,7 @@ io::Json results_json(const std::string& name, const std::vector<io::ComparedRun
     for (const char* key : {"steps", "failed_step", "failed_time"})
       if (summary.contains(key)) r[key] = summary[key];
     if (csv) r["csv"] = run.name() + ".csv";
+    if (!run.route.empty()) r["route"] = io::route_statistics_json(run.route);
     controllers[run.name()] = std::move(r);
   }
   io::Json j;
@@ -153,6 +154,7 @@ void add_compare_mat(io::OutputBatch& batch, const fs::path& file, const io::Jso
     const std::string name = run.name();
     io::Json fields = results.at("controllers").at(name);
     fields.erase("csv");  // the trajectory is in the record itself
+    if (!run.route.empty()) fields["route"] = io::route_statistics_columns(run.route);
     io::MatValue record = io::mat_from_json(fields);
     record.fields.push_back({"trajectory", io::trajectory_mat(run.samples, run.scenario->vessel.yaw_input())});
     controllers.push_back({name, std::move(record)});
@@ -246,8 +248,17 @@ ExitCode compare(const CompareOptions& given) {
   }
 
   const std::string table = comparison_table(runs);
+  // The route's pieces and corners (M86-M87): tables in comparison.md and CSVs.
+  std::vector<io::NamedRouteStatistics> routes;
+  for (const io::ComparedRun& run : runs) routes.push_back({run.name(), &run.route});
+  const std::string route_tables = io::route_statistics_markdown(routes);
   // Everything is computed; now write the rest, all files of the batch or none.
-  batch.write(dir / "comparison.md", "# " + io::terminal_text(base.name) + ": controllers compared\n\n" + table);
+  batch.write(dir / "comparison.md", "# " + io::terminal_text(base.name) + ": controllers compared\n\n" + table +
+                                         (route_tables.empty() ? "" : "\n" + route_tables));
+  if (!route_tables.empty()) {
+    batch.write(dir / "legs.csv", io::route_pieces_csv(routes));
+    if (!runs.front().route.corners.empty()) batch.write(dir / "corners.csv", io::route_corners_csv(routes));
+  }
   const io::Json results = results_json(base.name, runs, formats.csv);
   batch.write(dir / "results.json", io::json_text(results));
   if (formats.mat) add_compare_mat(batch, dir / "results.mat", results, runs);
@@ -265,6 +276,9 @@ ExitCode compare(const CompareOptions& given) {
 
   std::cout << table;
   std::cout << "wrote " << shown(dir) << "/{comparison.md,results.json" << (formats.mat ? ",results.mat" : "")
+            << (route_tables.empty()                 ? ""
+                : runs.front().route.corners.empty() ? ",legs.csv"
+                                                     : ",legs.csv,corners.csv")
             << (formats.csv ? ",<controller>.csv,route.gp,signals.gp" : "")
             << (rendered ? ",route.{png,svg},signals.{png,svg}}" : "}") << '\n';
   report_route_figures(dir, rendered, options.no_figures || !formats.csv);

@@ -12,13 +12,14 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/manifest.hpp"
-#include "trackline/core/error.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/sim/assembly.hpp"
+#include "trackline/study/route_statistics.hpp"
 
 namespace trackline::cli {
 namespace {
@@ -87,10 +88,13 @@ struct TrackingCsvWriter {
   io::TrackExtent* extent;
   io::TrajectoryRecorder* recorder = nullptr;
   RunProgress* progress = nullptr;
-  void operator()(const Sample& sample) noexcept {
+  /// The route's pieces and corners (M86-M87); it allocates only when a piece begins.
+  RouteStatisticsAccumulator* route = nullptr;
+  void operator()(const Sample& sample) {
     if (csv != nullptr) (*csv)(sample);
     if (recorder != nullptr) (*recorder)(sample);
     extent->add(sample);
+    if (route != nullptr) route->add(sample);
     if (progress != nullptr) (*progress)(sample.time);
   }
 };
@@ -153,16 +157,28 @@ ExitCode run(const RunOptions& given) {
   if (formats.mat) recorder.emplace(scenario.simulation.steps(), scenario.record_every());
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   RunProgress progress{scenario.simulation.duration};
+  RouteStatisticsAccumulator route_accumulator(scenario.path);
   const RunResult result =
       simulate(setup.scenario,
                TrackingCsvWriter{formats.csv ? &trajectory : nullptr, &extent, recorder ? &*recorder : nullptr,
-                                 terminal ? &progress : nullptr},
+                                 terminal ? &progress : nullptr, &route_accumulator},
                scenario.record_every());
   if (terminal) std::cerr << "\r\x1b[K" << std::flush;
-  batch.write(dir / "summary.json", io::json_text(run_summary_json(scenario, result)));
-  if (formats.mat)
-    add_run_mat(batch, dir / "trajectory.mat", run_summary_json(scenario, result), recorder->samples(),
-                scenario.vessel.yaw_input());
+  const RouteStatistics route = route_accumulator.result();
+  io::Json summary = run_summary_json(scenario, result);
+  if (!route.empty()) summary["route"] = io::route_statistics_json(route);
+  batch.write(dir / "summary.json", io::json_text(summary));
+  // The route's tables beside the trajectory (docs/metrics.md M86-M87).
+  if (!route.empty() && formats.csv) {
+    const io::NamedRouteStatistics named[] = {{std::string(to_string(scenario.controller.type)), &route}};
+    batch.write(dir / "legs.csv", io::route_pieces_csv(named));
+    if (!route.corners.empty()) batch.write(dir / "corners.csv", io::route_corners_csv(named));
+  }
+  if (formats.mat) {
+    io::Json mat_summary = run_summary_json(scenario, result);
+    if (!route.empty()) mat_summary["route"] = io::route_statistics_columns(route);
+    add_run_mat(batch, dir / "trajectory.mat", mat_summary, recorder->samples(), scenario.vessel.yaw_input());
+  }
   // gnuplot reads the trajectory's temporary, so all of it must be on disk first; a failed
   // write still surfaces at the commit.
   trajectory_stream.flush();
@@ -181,6 +197,9 @@ ExitCode run(const RunOptions& given) {
 
   std::cout << io::summary_text(scenario, result) << speed_tracking_text(result);
   std::cout << "wrote " << (formats.csv ? shown(dir / "trajectory.csv") + ", " : "") << shown(dir / "summary.json")
+            << (!route.empty() && formats.csv
+                    ? ", " + shown(dir / (route.corners.empty() ? "legs.csv" : "{legs,corners}.csv"))
+                    : "")
             << (formats.mat ? ", " + shown(dir / "trajectory.mat") : "")
             << (formats.csv ? ", " + shown(dir / "{route,signals}.gp") : "")
             << (rendered ? ", " + shown(dir / "{route,signals}.{png,svg}") : "") << '\n';
@@ -199,7 +218,9 @@ Command add_run(CLI::App& parent) {
       parent, "run",
       "Simulate a scenario; write DIR/trajectory.csv, DIR/summary.json and the route and signals figures, and print "
       "the summary",
-      "\nThe trajectory has one row per output.interval. The figures: DIR/route.gp (the path, waypoints, switch "
+      "\nThe trajectory has one row per output.interval. On a route or a circle, DIR/legs.csv (per leg, fillet turn or "
+      "lap: time, IAE, RMS and max |y_e|) and DIR/corners.csv (each corner's overshoot) too. The figures: DIR/route.gp "
+      "(the path, waypoints, switch "
       "circles and the track in the plane) and DIR/signals.gp (w_e, cross-track error and rudder over time) and, with "
       "gnuplot on PATH, their .png and .svg (not for a non-finite run). All files are written together or not at all. "
       "A run that ends not_converged or limit_cycle exits 0; one that becomes non-finite still writes both files "

@@ -380,10 +380,12 @@ struct RawRun {
 /// `controller`, when given, names the controller in the summary in place of controller.type
 /// (a controller written in Python).
 RawRun raw_run(const Scenario& scenario, const RunResult& result, const std::vector<Sample>& samples,
-               const std::string& controller = {}) {
+               const RouteStatistics& route, const std::string& controller = {}) {
   RawRun raw;
   io::Json summary = io::summary_json(scenario, result);
   if (!controller.empty()) summary["controller"] = controller;
+  // The route's pieces and corners as run's summary.json has them (M86-M87).
+  if (!route.empty()) summary["route"] = io::route_statistics_json(route);
   raw.summary = io::json_text(summary);
   raw.table = trajectory_table(samples);
   raw.rows = samples.size();
@@ -395,7 +397,7 @@ RawRun raw_run(const Scenario& scenario, const RunResult& result, const std::vec
 /// touched: GIL-free).
 RawRun run_scenario(const Validated<Scenario>& scenario) {
   const io::RecordedRun run = io::simulate_recorded(scenario);
-  return raw_run(*scenario, run.result, run.samples);
+  return raw_run(*scenario, run.result, run.samples, run.route);
 }
 
 py::tuple to_python(const RawRun& raw) {
@@ -638,7 +640,7 @@ PYBIND11_MODULE(_trackline, m) {
           py::gil_scoped_release release;
           if (external) {
             const io::RecordedRun run = io::simulate_recorded(checked, *external);
-            raw = raw_run(*checked, run.result, run.samples, external->name());
+            raw = raw_run(*checked, run.result, run.samples, run.route, external->name());
           } else {
             raw = run_scenario(checked);
           }
@@ -701,8 +703,9 @@ PYBIND11_MODULE(_trackline, m) {
               io::RecordedRun run = io::simulate_recorded(runs[i].scenario, externals[next_external++]);
               runs[i].result = run.result;
               runs[i].samples = std::move(run.samples);
+              runs[i].route = std::move(run.route);
             }
-            raws[i] = raw_run(*runs[i].scenario, runs[i].result, runs[i].samples,
+            raws[i] = raw_run(*runs[i].scenario, runs[i].result, runs[i].samples, runs[i].route,
                               runs[i].external ? runs[i].name() : std::string());
           }
         });

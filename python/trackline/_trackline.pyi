@@ -919,7 +919,7 @@ class SimulationParams:
     docs/scenario-format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, duration: float = ..., step: float = ..., converged_cross_track: float = ...) -> None: ...
+    def __init__(self, *, duration: float = ..., step: float = ..., converged_cross_track: float = ..., stop: Literal['duration', 'route_end'] = ..., stop_margin: float = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def duration(self) -> float:
@@ -943,6 +943,21 @@ class SimulationParams:
         ...
     @converged_cross_track.setter
     def converged_cross_track(self, value: float) -> None: ...
+    @property
+    def stop(self) -> Literal['duration', 'route_end']:
+        """what ends a run: `duration`, or `route_end` (the route's end plus `stop_margin`, at most
+        `duration`; M85) (one of: duration, route_end). Default: library: duration, as the
+        paper."""
+        ...
+    @stop.setter
+    def stop(self, value: Literal['duration', 'route_end']) -> None: ...
+    @property
+    def stop_margin(self) -> float:
+        """with stop route_end, the time a run goes on after the route's end [s]; finite, ≥ 0.
+        Default: library: 0, no overrun in the metrics."""
+        ...
+    @stop_margin.setter
+    def stop_margin(self, value: float) -> None: ...
 
 class SineComponent:
     """Parameters SineComponent, generated from its field table (the scenario keys; docs/scenario-

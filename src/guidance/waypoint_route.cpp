@@ -176,6 +176,19 @@ WaypointRoute::WaypointRoute(const Validated<WaypointRoutePath>& path) : path_(*
     line.switch_at = fillets ? line.length : line.length - path_.switch_radius;
     segments_.push_back(line);
   }
+  // The corners' spans (M87): the arc at corner i and line i after it have the side of turn i.
+  std::size_t leg = 0;
+  for (RouteSegment& s : segments_) {
+    if (s.kind == RouteSegment::Kind::arc) {
+      s.corner_side = s.direction;
+      continue;
+    }
+    if (leg > 0) {
+      const double delta = turn_angle(p, leg);
+      s.corner_side = delta > 0.0 ? 1.0 : delta < 0.0 ? -1.0 : 0.0;
+    }
+    ++leg;
+  }
 }
 
 FarthestCoordinate WaypointRoute::farthest_coordinate(const WaypointRoutePath& path) {

@@ -38,7 +38,9 @@ RunCost estimate_run(const Scenario& scenario, const RunRecording& recording, bo
   // validate() refuses elsewhere; the estimate must still be a number.
   cost.steps = h > 0.0 ? std::max(0.0, std::round(scenario.simulation.duration / h)) : 0.0;
   const std::optional<ControllerType> controller = steered ? std::nullopt : std::optional(scenario.controller.type);
-  cost.seconds = cost.steps * nanoseconds_per_step(scenario.vessel.type, controller) * 1e-9;
+  // simulation.stop route_end runs up to twice (M85): a first run to find the route's end.
+  const double runs = scenario.simulation.stop == RunEnd::route_end ? 2.0 : 1.0;
+  cost.seconds = runs * cost.steps * nanoseconds_per_step(scenario.vessel.type, controller) * 1e-9;
   const double every = static_cast<double>(std::max<std::int64_t>(1, scenario.record_every()));
   const double rows = std::floor(cost.steps / every) + 2.0;
   if (recording.csv) cost.output_bytes += rows * trajectory_csv_row_bytes;

@@ -1,9 +1,14 @@
 #include "trackline/output/html_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "trackline/core/error.hpp"
 #include "trackline/metrics/metrics.hpp"
@@ -128,6 +133,67 @@ pre{white-space:pre-wrap;word-break:break-all;font-size:12.5px;margin:8px 0 0}
 footer{color:#8390a2;font-size:12px;margin-top:40px}
 )";
 
+/// The route's pieces and corners (summary.json's or each controller's `route`, M86-M87) as
+/// two tables: a row per piece and run, and a row per corner with a column of overshoot per
+/// run. The files are data: anything not shaped as trackline writes it is shown as it is or
+/// left out, never trusted.
+std::string route_tables(const std::vector<std::pair<std::string, const Json*>>& runs) {
+  const auto member = [](const Json& object, const char* key) -> const Json* {
+    return object.is_object() && object.contains(key) ? &object.at(key) : nullptr;
+  };
+  std::string pieces;
+  std::size_t most = 0;
+  for (const auto& [name, route] : runs)
+    if (const Json* p = member(*route, "pieces"); p != nullptr && p->is_array()) most = std::max(most, p->size());
+  for (std::size_t i = 0; i < most; ++i)
+    for (const auto& [name, route] : runs) {
+      const Json* list = member(*route, "pieces");
+      if (list == nullptr || !list->is_array() || i >= list->size()) continue;
+      const Json& p = (*list)[i];
+      const auto field = [&](const char* key) {
+        const Json* v = member(p, key);
+        return v ? cell(*v) : std::string();
+      };
+      const std::string kind = field("kind");
+      const std::string label = kind == "leg"
+                                    ? "leg " + field("index") + " (WP" + field("from") + " → WP" + field("to") + ")"
+                                : kind == "turn" ? "turn at WP" + field("from")
+                                                 : kind + " " + field("index");
+      pieces += "<tr><td class=\"k\">" + html_escape(label) + "</td><td class=\"k\">" + html_escape(name) +
+                "</td><td>" + html_escape(field("duration")) + "</td><td>" + html_escape(field("iae_y")) + "</td><td>" +
+                html_escape(field("rms_y")) + "</td><td>" + html_escape(field("max_abs_y")) + "</td></tr>\n";
+    }
+  if (pieces.empty()) return {};
+  std::string out =
+      "<h2>Per piece of the route</h2>\n<div class=\"scroll\"><table><tr><th class=\"k\">piece</th>"
+      "<th class=\"k\">run</th><th>time [s]</th><th>IAE y [m s]</th><th>RMS y [m]</th><th>max |y| [m]</th>"
+      "</tr>\n" +
+      pieces + "</table></div>\n";
+  const Json* first = member(*runs.front().second, "corners");
+  if (first == nullptr || !first->is_array() || first->empty()) return out;
+  out +=
+      "<h2>Overshoot after each corner [m]</h2>\n<div class=\"scroll\"><table><tr><th class=\"k\">corner</th>"
+      "<th>turn [deg]</th>";
+  for (const auto& [name, route] : runs) out += "<th>" + html_escape(name) + "</th>";
+  out += "</tr>\n";
+  for (std::size_t i = 0; i < first->size(); ++i) {
+    const Json& c = (*first)[i];
+    const Json* turn = member(c, "turn");
+    const Json* waypoint = member(c, "waypoint");
+    out += "<tr><td class=\"k\">WP" + html_escape(waypoint ? cell(*waypoint) : std::string()) + "</td><td>" +
+           html_escape(turn && turn->is_number() ? format_short(turn->get<double>() * 180.0 / std::numbers::pi, 4)
+                                                 : std::string()) +
+           "</td>";
+    for (const auto& [name, route] : runs) {
+      const Json* list = member(*route, "corners");
+      const Json* overshoot = list && list->is_array() && i < list->size() ? member((*list)[i], "overshoot") : nullptr;
+      out += "<td>" + html_escape(overshoot ? cell(*overshoot) : std::string()) + "</td>";
+    }
+    out += "</tr>\n";
+  }
+  return out + "</table></div>\n";
+}
+
 /// The run's summary as cards (status, the ITAE of w_e, steps) and a table of every key.
 std::string run_tables(const Json& summary) {
   std::string out = "<div class=\"cards\">";
@@ -152,17 +218,20 @@ std::string run_tables(const Json& summary) {
          "<th class=\"k\">meaning</th></tr>\n";
   if (summary.is_object())
     for (const auto& [key, value] : summary.items())
-      out += "<tr><td class=\"k\">" + html_escape(key) + "</td><td" + (key == "status" ? status_class(value) : "") +
-             ">" + html_escape(cell(value)) + "</td><td class=\"k\">" + html_escape(unit_of(key)) +
-             "</td><td class=\"doc\">" + html_escape(doc_of(key)) + "</td></tr>\n";
-  return out + "</table>\n";
+      if (key != "route")  // its own tables, below
+        out += "<tr><td class=\"k\">" + html_escape(key) + "</td><td" + (key == "status" ? status_class(value) : "") +
+               ">" + html_escape(cell(value)) + "</td><td class=\"k\">" + html_escape(unit_of(key)) +
+               "</td><td class=\"doc\">" + html_escape(doc_of(key)) + "</td></tr>\n";
+  out += "</table>\n";
+  if (summary.is_object() && summary.contains("route")) out += route_tables({{"run", &summary.at("route")}});
+  return out;
 }
 
 /// compare: one column per controller, one row per key of the records (first seen order).
 std::string compare_tables(const Json& results) {
   const Json& controllers = results.contains("controllers") ? results.at("controllers") : Json::object();
   std::vector<std::string> keys;
-  std::set<std::string> seen{"display_name", "csv"};
+  std::set<std::string> seen{"display_name", "csv", "route"};
   for (const auto& [name, record] : controllers.items())
     if (record.is_object())
       for (const auto& [key, value] : record.items())
@@ -185,7 +254,12 @@ std::string compare_tables(const Json& results) {
     }
     out += "</tr>\n";
   }
-  return out + "</table></div>\n";
+  out += "</table></div>\n";
+  std::vector<std::pair<std::string, const Json*>> routes;
+  for (const auto& [name, record] : controllers.items())
+    if (record.is_object() && record.contains("route")) routes.emplace_back(name, &record.at("route"));
+  if (!routes.empty()) out += route_tables(routes);
+  return out;
 }
 
 /// sweep: runs and failures per controller, each metric's statistics per controller.

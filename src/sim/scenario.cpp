@@ -124,6 +124,15 @@ void Scenario::validate(ScenarioUse use) const {
     simulation.validate(vessel, resolved, "simulation");
   else
     simulation.validate(vessel, "simulation");
+  // A run told to end at the route's end needs a route that ends (M39, M85).
+  if (use == ScenarioUse::closed_loop && simulation.stop == RunEnd::route_end) {
+    path.visit_type([]<class P>(std::type_identity<P>) {
+      if constexpr (std::is_same_v<EndClockOf<P>, NeverEnds<P>>)
+        throw ParameterError("simulation.stop", "is route_end, and path.type " + std::string(P::name) +
+                                                    " never ends: use stop duration, or a route (waypoints, spline) "
+                                                    "or a circle, which ends after one lap");
+    });
+  }
   if (use == ScenarioUse::closed_loop && resolved.connection.sampled()) {
     const double sample_time = resolved.connection.sample_time;
     const StepBound bound = controller_step_bound(resolved);
@@ -231,10 +240,14 @@ RunResult simulate(const Scenario& scenario, SampleSink record, std::int64_t rec
 }
 
 RunResult simulate(const Validated<Scenario>& scenario, SampleSink record, std::int64_t record_every) {
-  // One compilation unit per registered vessel (src/sim/simulate_vessel.hpp).
-  const RunResult result = scenario->vessel.visit_type([&]<class V>(std::type_identity<V>) {
-    return detail::simulate_vessel<Vessels::index_of<V>()>(scenario, record, record_every);
-  });
+  const RunResult result =
+      run_until_stop(scenario, static_cast<bool>(record), [&](const Validated<Scenario>& checked, bool recorded) {
+        // One compilation unit per registered vessel (src/sim/simulate_vessel.hpp).
+        return checked->vessel.visit_type([&]<class V>(std::type_identity<V>) {
+          return detail::simulate_vessel<Vessels::index_of<V>()>(checked, recorded ? record : SampleSink{},
+                                                                 recorded ? record_every : 0);
+        });
+      });
   if (result.stopped) throw RunStopped();
   return result;
 }
@@ -248,9 +261,13 @@ RunResult simulate(const Validated<Scenario>& scenario, ExternalController& cont
                    std::int64_t record_every) {
   // Refused before the vessel is built: the message names the key to set.
   require_sampled_for_external(scenario->controller.connection);
-  const RunResult result = scenario->vessel.visit_type([&]<class V>(std::type_identity<V>) {
-    return detail::simulate_vessel_external<Vessels::index_of<V>()>(scenario, controller, record, record_every);
-  });
+  const RunResult result =
+      run_until_stop(scenario, static_cast<bool>(record), [&](const Validated<Scenario>& checked, bool recorded) {
+        return checked->vessel.visit_type([&]<class V>(std::type_identity<V>) {
+          return detail::simulate_vessel_external<Vessels::index_of<V>()>(
+              checked, controller, recorded ? record : SampleSink{}, recorded ? record_every : 0);
+        });
+      });
   if (result.stopped) throw RunStopped();
   return result;
 }

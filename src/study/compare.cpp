@@ -89,13 +89,16 @@ void run_comparison(std::vector<ComparedRun>& runs, const ComparisonOptions& opt
         std::optional<TrajectoryRecorder> recorder;
         if (options.keep_samples) recorder.emplace(run.scenario->simulation.steps(), every);
         const SampleSink also = options.sinks.empty() ? SampleSink{} : options.sinks[i];
+        RouteStatisticsAccumulator route(run.scenario->path);
         const auto record = [&](const Sample& sample) {
           also(sample);
           if (recorder) (*recorder)(sample);
+          route.add(sample);
         };
         run.result =
             run.external ? run.external->run(run.scenario, record, every) : simulate(run.scenario, record, every);
         if (recorder) run.samples = recorder->take();
+        run.route = route.result();
       },
       options.progress);
 }

@@ -12,6 +12,7 @@ RecordedRun simulate_recorded(const Validated<Scenario>& scenario) {
   RecordedRun run;
   run.result = simulate(scenario, recorder, every);
   run.samples = recorder.take();
+  run.route = route_statistics(scenario->path, run.samples);
   return run;
 }
 
@@ -22,6 +23,7 @@ RecordedRun simulate_recorded(const Validated<Scenario>& scenario, ExternalContr
   RecordedRun run;
   run.result = simulate(scenario, controller, recorder, every);
   run.samples = recorder.take();
+  run.route = route_statistics(scenario->path, run.samples);
   return run;
 }
 

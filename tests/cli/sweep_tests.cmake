@@ -8,7 +8,7 @@
 set(F ${TRACKLINE_CLI_FIXTURES})
 set(W ${TRACKLINE_CLI_WORK})
 set(TRACKLINE_SWEEP_METRICS
-    "status,itae_we,iae_y,itae_y,final_abs_y,final_abs_we,tail_max_abs_y,max_abs_rudder,total_rudder_variation,switches,settled_max_abs_y,route_end_time,rms_y,settling_time_y,rms_rudder,rms_rudder_rate,rudder_at_limit_share,max_abs_rudder_command,total_rudder_command_variation,tail_rudder_reversals_per_minute,tail_rudder_amplitude,tail_rudder_at_limit_share,tail_rudder_period,steps,reason")
+    "status,itae_we,iae_y,itae_y,final_abs_y,final_abs_we,tail_max_abs_y,max_abs_rudder,total_rudder_variation,switches,settled_max_abs_y,route_end_time,rms_y,settling_time_y,rms_rudder,rms_rudder_rate,rudder_at_limit_share,max_abs_rudder_command,total_rudder_command_variation,tail_rudder_reversals_per_minute,tail_rudder_amplitude,tail_rudder_at_limit_share,tail_rudder_period,max_corner_overshoot,steps,reason")
 set(TRACKLINE_SWEEP_MC_HEADER
     "case,controller,vessel.K,vessel.T,disturbance.sine[1].amplitude,${TRACKLINE_SWEEP_METRICS}")
 set(TRACKLINE_SWEEP_SUMMARY_KEYS spec_hash cases statistics controllers)

@@ -88,6 +88,31 @@ TEST(HtmlReport, RunPageHasItsKeysUnitsAndNoScript) {
   EXPECT_EQ(html.find("<details>"), std::string::npos) << "no manifest, no section";
 }
 
+// The route's pieces and corners (summary.json's `route`, M86-M87) as their own tables, not a
+// JSON blob in the summary's; a route not shaped as trackline writes it is data, shown or left out.
+TEST(HtmlReport, TheRoutesPiecesAndCornersAreTablesAndAMalformedOneIsData) {
+  io::ReportPage page = run_page();
+  page.data["route"] = io::Json::parse(R"({"pieces": [
+      {"kind": "leg", "index": 0, "from": 0, "to": 1, "duration": 112.4, "iae_y": 1690.94, "rms_y": 18.78, "max_abs_y": 40},
+      {"kind": "turn", "index": 1, "from": 1, "to": 1, "duration": 11.9, "iae_y": 27.4, "rms_y": 2.3, "max_abs_y": 2.75}],
+      "corners": [{"waypoint": 1, "turn": 1.5707963267948966, "reached": true, "overshoot": 0.5, "time": 120}],
+      "max_corner_overshoot": 0.5})");
+  std::string html = io::html_report(page);
+  EXPECT_NE(html.find("<h2>Per piece of the route</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"k\">leg 0 (WP0 → WP1)</td><td class=\"k\">run</td><td>112.4</td><td>1690.94</td>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<td class=\"k\">turn at WP1</td>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td class=\"k\">WP1</td><td>90</td><td>0.5</td></tr>"), std::string::npos) << html;
+  EXPECT_EQ(html.find("&quot;pieces&quot;"), std::string::npos) << "not dumped into the summary table";
+  for (const char* route : {R"(5)", R"({"pieces": "x", "corners": 3})", R"({"pieces": [7, {"kind": "<q>"}]})"}) {
+    page.data["route"] = io::Json::parse(route);
+    html = io::html_report(page);
+    EXPECT_EQ(html.find("<q>"), std::string::npos) << route;
+    EXPECT_EQ(html.find("Overshoot after each corner"), std::string::npos) << route;
+  }
+}
+
 TEST(HtmlReport, ManifestIsPrettyPrintedOrShownAsItIs) {
   io::ReportPage page = run_page();
   page.manifest = R"({"version":"0.1.0","files":[{"name":"<x>.csv"}]})";

@@ -121,6 +121,7 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("simulation.duration", a.simulation.duration, b.simulation.duration);
   num("simulation.step", a.simulation.step, b.simulation.step);
   num("simulation.converged_cross_track", a.simulation.converged_cross_track, b.simulation.converged_cross_track);
+  num("simulation.stop_margin", a.simulation.stop_margin, b.simulation.stop_margin);
   num("output.interval", a.output.interval, b.output.interval);
   num("metrics.k", a.metrics.k, b.metrics.k);
   num("metrics.settling_time", a.metrics.settling_time, b.metrics.settling_time);
@@ -163,6 +164,7 @@ Scenario everything_changed() {
   s.controller.fdo = {4.0, 2500.0, 3.0, 2.0, {0.5, 0.2}};
   s.controller_model_from_vessel = false;
   s.simulation = {100.0, 0.02, 0.5};
+  s.simulation.stop_margin = 12.5;  // stop stays duration: the scenario's path is a line, which never ends
   s.output.interval = 0.0;
   s.metrics.k = 0.0125;
   s.metrics.settling_time = 42.5;
@@ -707,7 +709,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 71u) << joined(changed);  // 70 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 72u) << joined(changed);  // 71 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -733,7 +735,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 139);  // the name, 11 sections, 13 subsections, the sine list and 113 values
+  EXPECT_EQ(keys, 141);  // the name, 11 sections, 13 subsections, the sine list and 115 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -797,9 +799,9 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 133u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
+  EXPECT_EQ(paths.size(), 135u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
                                   // the speed controller's: 4, the reference's at_max_rate: 1, the metrics'
-                                  // oscillation: 3, controller.gains: 1)
+                                  // oscillation: 3, controller.gains: 1, simulation.stop and stop_margin: 2)
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

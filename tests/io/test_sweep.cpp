@@ -253,7 +253,7 @@ SweepInfo made_up_info(std::size_t cases, Shard shard = {}) {
 TEST(SweepResults, CasesCsvQuotesCellsAndLeavesInvalidMetricsEmpty) {
   const std::string text = cases_csv(kParameters, made_up_rows(6));
   EXPECT_NE(text.find(",\"a, \"\"quoted\"\" text\","), std::string::npos);
-  EXPECT_NE(text.find("\n3,tlc,0.300000,\"a, \"\"quoted\"\" text\",invalid,,,,,,,,,,,,,,,,,,,,,,,,\"vessel.T"),
+  EXPECT_NE(text.find("\n3,tlc,0.300000,\"a, \"\"quoted\"\" text\",invalid,,,,,,,,,,,,,,,,,,,,,,,,,\"vessel.T"),
             std::string::npos);
 }
 

@@ -246,9 +246,9 @@ TEST(FieldTables, EveryNumberIsDescribed) {
     EXPECT_EQ(field.extra_rule.find("2π"), std::string_view::npos) << path;
   });
   // vessel 4 + mariner 4 + container 4 + otter 7, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,
-  // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 4 + reference 4 + pid 1, simulation 3,
-  // output 1, metrics 2 + the oscillation's 3.
-  EXPECT_EQ(paths.size(), 94u);
+  // rudder 2, controller 5 + model 4 + ndo 1 + fdo 6 + los 4 + reference 4 + pid 1, simulation 3 +
+  // stop_margin, output 1, metrics 2 + the oscillation's 3.
+  EXPECT_EQ(paths.size(), 95u);
 }
 
 TEST(FieldTables, NumbersAreVisitedByKeyPathInFileOrder) {

@@ -95,6 +95,10 @@ struct RouteSegment {
   /// Where the segment is left: the value of x_e [m] (line) or of the swept angle [rad]
   /// (arc) at which the switching function is 0.
   double switch_at = 0.0;
+  /// The side of the turn of the corner whose span the segment is in (M87: a corner's fillet
+  /// arc and the leg after it): +1 to starboard, -1 to port, 0 for none (the first leg, a
+  /// leg after a corner in line).
+  double corner_side = 0.0;
 };
 
 /// A route through waypoints (WaypointRoutePath) as segments built at construction: line 0,
@@ -167,6 +171,8 @@ class WaypointRoute {
   }
 
   [[nodiscard]] std::size_t active_segment() const noexcept { return active_; }
+  /// The active segment's corner_side (M87): the outside of its corner's turn is -corner_side.
+  [[nodiscard]] double corner_side() const noexcept { return segments_[active_].corner_side; }
   [[nodiscard]] std::size_t segment_count() const noexcept { return segments_.size(); }
   /// Segment `i` (< segment_count()).
   [[nodiscard]] const RouteSegment& segment(std::size_t i) const noexcept { return segments_[i]; }

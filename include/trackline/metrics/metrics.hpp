@@ -134,6 +134,10 @@ struct Metrics {
   /// The oscillation's period, 2 (t_last - t_first) / (reversals - 1) [s]; NaN with fewer than
   /// two reversals.
   double tail_rudder_period = 0.0;
+  /// The largest excursion to the outside of a corner's turn, max(0, -sign(delta_i) y_n), over
+  /// the step boundaries in the corners' spans (a waypoint route's fillet arc and the leg after
+  /// it) [m] (M87); NaN without a corner reached (a line, a circle, a spline, the first leg).
+  double max_corner_overshoot = 0.0;
 };
 
 /// How well a speed controller (controller.speed.type pi) held its desired speed u_d:
@@ -286,6 +290,9 @@ inline constexpr std::array metric_fields{
     MetricField{"tail_rudder_period", &Metrics::tail_rudder_period, "s", "rudder period, window",
                 "2 (t_last - t_first) / (reversals - 1) of the reversals in the last window (M80)",
                 MetricSpan::may_be_missing, true},
+    MetricField{"max_corner_overshoot", &Metrics::max_corner_overshoot, "m", "max corner overshoot",
+                "largest excursion to the outside of a corner's turn over its fillet and the leg after (M87)",
+                MetricSpan::may_be_missing},
 };
 
 static_assert(metric_fields.size() * sizeof(double) == sizeof(Metrics), "every member of Metrics is in metric_fields");

@@ -4,6 +4,8 @@
 /// dispatching once on the vessel, path and controller it names. The loop itself, generic
 /// over vessel, path and controller, is sim/runner.hpp's.
 
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <memory>
@@ -37,6 +39,8 @@ class SampleSink {
   void operator()(const Sample& sample) const {
     if (call_ != nullptr) call_(object_, sample);
   }
+  /// Whether it records anything (a default-constructed sink does not).
+  [[nodiscard]] explicit operator bool() const noexcept { return call_ != nullptr; }
 
  private:
   void* object_ = nullptr;
@@ -93,6 +97,37 @@ decltype(auto) with_plant_of(const Validated<Scenario>& checked, Run&& run) {
         return run(plant, start);
       },
       make_path(part_of(checked, scenario.path)));
+}
+
+/// The smallest step n with n h >= `time` [s], in the runner's own arithmetic (t_n = n h), so
+/// that the step at which a run observes an instant is never cut off by round-off.
+[[nodiscard]] inline std::int64_t step_reaching(double time, double h) noexcept {
+  auto n = static_cast<std::int64_t>(std::ceil(time / h));
+  while (static_cast<double>(n) * h < time) ++n;
+  return n;
+}
+
+/// A run of `scenario` ended as its simulation.stop says (M85), `run(checked, recorded)` the
+/// run of a validated scenario, recording (the caller's recorder) when `recorded`. With
+/// route_end, a first run without recording finds the route's end t_e over the whole
+/// duration; the run returned is the same scenario again over ceil((t_e + t_m) / h) steps (at
+/// most the duration's), the same trajectory cut there, so that every index, the last-10 %
+/// and oscillation windows among them, is of the run up to the end and its margin. A route
+/// that has not ended by the duration gives the whole run. Up to twice a run's cost: the end
+/// is known only once reached, and the windows are shares of the run's length. `records`:
+/// whether the caller records (without, a whole-duration probe is itself the run).
+template <class Run>
+RunResult run_until_stop(const Validated<Scenario>& scenario, bool records, Run&& run) {
+  const SimulationParams& sim = scenario->simulation;
+  if (sim.stop == RunEnd::duration) return run(scenario, true);
+  RunResult probe = run(scenario, false);
+  const double end = probe.metrics.route_end_time;
+  if (probe.stopped || !std::isfinite(end)) return records ? run(scenario, true) : probe;
+  const std::int64_t steps =
+      std::min(sim.steps(), std::max(step_reaching(end, sim.step), step_reaching(end + sim.stop_margin, sim.step)));
+  Scenario cut = *scenario;
+  cut.simulation.duration = static_cast<double>(steps) * sim.step;
+  return run(Validated<Scenario>(std::move(cut)), true);
 }
 
 /// Runs a whole scenario with the vessel, path and controller it names (dispatch once, then

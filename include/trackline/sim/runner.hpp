@@ -180,6 +180,21 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
       ++result.path_switches;
     }
   }
+  // The overshoot after the corners (M87): the largest -side y_n over the step boundaries on a
+  // corner's span, the side the active segment's; only a path with corners (a waypoint route).
+  constexpr bool has_corners = requires(const P& p) {
+    { p.corner_side() } -> std::convertible_to<double>;
+  };
+  [[maybe_unused]] double corner_side = 0.0;
+  [[maybe_unused]] double corner_excursion = 0.0;
+  [[maybe_unused]] bool corner_reached = false;
+  const auto enter_segment = [&]() noexcept {
+    if constexpr (has_corners) {
+      corner_side = path.corner_side();
+      corner_reached = corner_reached || corner_side != 0.0;
+    }
+  };
+  enter_segment();
   // The run's sea: a copy of the plant's, advanced once per step (its draws held over each
   // step, model.md M40), so that the plant stays const and a rerun draws the same sea.
   SeaProcess sea = plant.environment.sea();
@@ -253,6 +268,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
                 result.path_switches != switches_before_step);
     switches_before_step = result.path_switches;
     const double abs_y = std::abs(boundary.truth.cross_track);
+    if constexpr (has_corners) corner_excursion = std::max(corner_excursion, -corner_side * boundary.truth.cross_track);
     if (n >= tail_start) result.metrics.tail_max_abs_y = std::max(result.metrics.tail_max_abs_y, abs_y);
     // std::fmax: the first settled sample replaces the NaN that stands for "none yet".
     if (n >= settled_start) result.metrics.settled_max_abs_y = std::fmax(result.metrics.settled_max_abs_y, abs_y);
@@ -331,6 +347,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
         const double true_before = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
         path.advance();
         ++result.path_switches;
+        enter_segment();
         const Measurement after = loop.measurement(from_state.vessel, at_switch);
         const double true_after = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
         // y_e jumps at a corner's switch and falls after it: its largest value is at the
@@ -372,6 +389,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   sampled.result(result.metrics);
   result.metrics.switches = static_cast<double>(result.path_switches);
   result.metrics.route_end_time = route_end.end_time();
+  result.metrics.max_corner_overshoot = std::numeric_limits<double>::quiet_NaN();
+  if constexpr (has_corners) {
+    if (corner_reached) result.metrics.max_corner_overshoot = corner_excursion;
+  }
   if constexpr (VesselTakesSurge<V>) {
     if (tracks_speed)
       result.speed_tracking = speed_tracking.result(loop.speed_controller().desired(), plant.metrics.speed_settling_time);

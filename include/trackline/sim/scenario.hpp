@@ -3,6 +3,7 @@
 /// Everything one simulation needs, as plain validated values. The io layer reads it from
 /// YAML; the library never touches files.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -12,9 +13,10 @@
 
 #include "trackline/control/controller.hpp"
 #include "trackline/core/fields.hpp"
+#include "trackline/core/spelling.hpp"
 #include "trackline/core/step_bound.hpp"
-#include "trackline/metrics/metrics.hpp"
 #include "trackline/guidance/path_params.hpp"
+#include "trackline/metrics/metrics.hpp"
 #include "trackline/plant/disturbance.hpp"
 #include "trackline/plant/environment.hpp"
 #include "trackline/plant/nomoto.hpp"
@@ -22,6 +24,21 @@
 #include "trackline/plant/vessel_type.hpp"
 
 namespace trackline {
+
+/// `simulation.stop`: what ends a run (M85).
+enum class RunEnd : unsigned char {
+  /// At simulation.duration (default): every run of a scenario takes the same time.
+  duration,
+  /// At the route's end (M39) plus simulation.stop_margin, rounded up to a whole step, or at
+  /// simulation.duration if that comes first: the metrics leave out the overrun past the last
+  /// waypoint (or after a circle's lap). A path that never ends (a line) is refused.
+  route_end,
+};
+
+/// The scenario file's spellings, in the docs' order (core/spelling.hpp).
+[[nodiscard]] constexpr auto spellings(std::type_identity<RunEnd>) noexcept {
+  return std::array{Spelling{RunEnd::duration, "duration"}, Spelling{RunEnd::route_end, "route_end"}};
+}
 
 /// Fixed-step simulation settings. Time at step n is n * step, never a running sum.
 struct SimulationParams {
@@ -33,6 +50,13 @@ struct SimulationParams {
   double step = 0.01;
   /// Convergence band on max |y| over the last 10 % [m], finite, > 0.
   double converged_cross_track = 1.0;
+  /// What ends the run (M85): `duration`, or the route's end plus stop_margin with
+  /// `duration` as the longest a run may take.
+  RunEnd stop = RunEnd::duration;
+  /// t_m [s], finite and >= 0: with stop route_end, how long the run goes on after the
+  /// route's end. Default 0: the run ends at the end itself, so that no index counts an
+  /// overrun; a margin lets the final-state indices see the vessel settle after the last turn.
+  double stop_margin = 0.0;
 
   /// Throws `ParameterError` (naming `where`.field) unless every field is in its range above,
   /// with the step bound of the vessel model `vessel` (VesselParams::step_bound) under
@@ -84,6 +108,15 @@ struct SimulationParams {
            .range = Range::positive(),
            .doc = "convergence band on max |y| over the last 10 % of the run",
            .source = "library"}),
+      choice<all_values<RunEnd>, &SimulationParams::stop>(
+          {.doc = "what ends a run: `duration`, or `route_end` (the route's end plus `stop_margin`, at most "
+                  "`duration`; M85)",
+           .source = "library: duration, as the paper"}),
+      number<&SimulationParams::stop_margin>(
+          {.unit = "s",
+           .range = Range::nonnegative(),
+           .doc = "with stop route_end, the time a run goes on after the route's end",
+           .source = "library: 0, no overrun in the metrics"}),
   };
 }
 

@@ -27,16 +27,21 @@ namespace trackline {
 /// controller.sample_time, sampled by Sampled<C> through the loop's digital hook, as a
 /// registered controller runs. The scenario's step bound is that of its controller.type:
 /// the bound of `controller`'s own modes (model.md section 5.1) is the caller's to respect.
+/// simulation.stop route_end as simulate(const Scenario&) (M85).
 /// @throws RunStopped if stop_requested() ended it.
 template <ContinuousController C, class Recorder = NoRecorder>
 RunResult simulate_with(const Validated<Scenario>& checked, const C& controller, Recorder&& record = Recorder{},
                         std::int64_t record_every = 0) {
-  const Scenario& scenario = *checked;
-  const RunResult result = scenario.vessel.visit_type([&]<class V>(std::type_identity<V>) {
-    return with_plant_of<V>(checked, [&](const auto& plant, const auto& start) {
-      return simulate(plant, controller, start, scenario.simulation, record, record_every);
-    });
-  });
+  const RunResult result =
+      run_until_stop(checked, !std::is_same_v<std::remove_cvref_t<Recorder>, NoRecorder>,
+                     [&](const Validated<Scenario>& run, bool recorded) {
+                       return run->vessel.visit_type([&]<class V>(std::type_identity<V>) {
+                         return with_plant_of<V>(run, [&](const auto& plant, const auto& start) {
+                           return recorded ? simulate(plant, controller, start, run->simulation, record, record_every)
+                                           : simulate(plant, controller, start, run->simulation, NoRecorder{}, 0);
+                         });
+                       });
+                     });
   if (result.stopped) throw RunStopped();
   return result;
 }

@@ -19,6 +19,7 @@
 #include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/simulate_with.hpp"
+#include "trackline/study/route_statistics.hpp"
 
 namespace trackline::io {
 
@@ -70,6 +71,7 @@ struct ComparedRun {
   std::vector<Sample> samples;  ///< the recorded trajectory, if run_comparison was asked to keep it
   /// A controller outside the registry, run on the base scenario in place of `type`'s.
   std::optional<ExternalRun> external = std::nullopt;
+  RouteStatistics route{};  ///< per piece of the route and corner (M86-M87), filled by run_comparison
 
   /// The controller's name: to_string(type), or the external one's.
   [[nodiscard]] std::string name() const { return external ? external->name : std::string(to_string(type)); }

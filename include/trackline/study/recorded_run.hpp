@@ -9,6 +9,7 @@
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/scenario.hpp"
+#include "trackline/study/route_statistics.hpp"
 
 namespace trackline::io {
 
@@ -16,6 +17,7 @@ namespace trackline::io {
 struct RecordedRun {
   RunResult result;
   std::vector<Sample> samples;
+  RouteStatistics route;  ///< per piece of the route and corner, from `samples` (M86-M87)
 };
 
 /// Simulates `scenario` (validated once, where it was read or built: nothing is checked
