@@ -3,22 +3,25 @@
 /// [--jobs N]`: one scenario run with several controllers; a table of every metric, the
 /// results as JSON, one trajectory per controller and the route and signals figures.
 
+#include "trackline/study/compare.hpp"
+
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <variant>
 
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
-#include "trackline/output/manifest.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
+#include "trackline/output/manifest.hpp"
 #include "trackline/output/report.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
-#include "trackline/study/compare.hpp"
 
 namespace trackline::cli {
 namespace {
@@ -110,6 +113,51 @@ std::string comparison_table(const std::vector<io::ComparedRun>& runs) {
     rows.push_back(std::move(row));
   }
   return io::markdown_table(header, rows, align);
+}
+
+/// The console's table, within 100 columns: the key indices of each run (the paper's ITAE of
+/// w_e, the crab-aware ITAE and RMS of y_e, the actual rudder's RMS, the corner overshoot),
+/// angles in degrees as people read them, the units in a line below; comparison.md has every
+/// index (docs/cli.md).
+std::string console_table(const std::vector<io::ComparedRun>& runs, const std::filesystem::path& full) {
+  const YawInput& input = runs.front().scenario->vessel.yaw_input();
+  struct Column {
+    std::string_view key;
+    std::string_view label;
+  };
+  constexpr std::array columns{Column{"itae_we", "ITAE w_e"}, Column{"itae_y", "ITAE y"}, Column{"rms_y", "RMS y"},
+                               Column{"rms_rudder", "RMS rudder"}, Column{"max_corner_overshoot", "overshoot"}};
+  std::vector<std::string> header{"controller", "status"};
+  std::vector<io::Align> align{io::Align::left, io::Align::left};
+  std::string units = "units:";
+  std::vector<const MetricField*> fields;
+  for (const Column& c : columns) {
+    const auto field =
+        std::find_if(metric_fields.begin(), metric_fields.end(), [&](const MetricField& f) { return f.key == c.key; });
+    fields.push_back(&*field);
+    const MetricName named = metric_name(*field, input);
+    std::string label(c.label);
+    if (field->of_yaw_input) label = "RMS " + std::string(input.short_name);
+    header.push_back(label);
+    align.push_back(io::Align::right);
+    units += " " + label + " " + (named.unit == "rad" ? std::string("deg") : named.unit) + ",";
+  }
+  units.back() = ';';
+  std::vector<std::vector<std::string>> rows;
+  for (const io::ComparedRun& run : runs) {
+    const io::Json summary = io::summary_json(*run.scenario, run.result);
+    std::vector<std::string> row{run.display_name(), std::string(to_string(run.result.status))};
+    for (const MetricField* field : fields) {
+      const MetricName named = metric_name(*field, input);
+      const io::Json& value = summary[named.key];
+      row.push_back(
+          value.is_null()
+              ? "n/a"
+              : format_short(value.get<double>() * (named.unit == "rad" ? 180.0 / std::numbers::pi : 1.0), 5));
+    }
+    rows.push_back(std::move(row));
+  }
+  return io::markdown_table(header, rows, align) + units + " every index in " + shown(full) + "\n";
 }
 
 /// results.json: the scenario's name and, per controller (registry name, in the order run),
@@ -274,7 +322,7 @@ ExitCode compare(const CompareOptions& given) {
   batch.commit();
   report_replay(dir);
 
-  std::cout << table;
+  std::cout << console_table(runs, dir / "comparison.md");
   std::cout << "wrote " << shown(dir) << "/{comparison.md,results.json" << (formats.mat ? ",results.mat" : "")
             << (route_tables.empty()                 ? ""
                 : runs.front().route.corners.empty() ? ",legs.csv"

@@ -15,14 +15,15 @@ set(TRACKLINE_CLI_SUMMARY_KEYS controller scenario status itae_we iae_y itae_y f
 # says NO_INVARIANT_CHECKS: only tests of a deliberately non-finite run do.
 function(trackline_cli_test name)
   set(flags LOOSE_STDERR NO_INVARIANT_CHECKS)
-  set(scalars CODE STDOUT_TO JSON JSON_AT JSON_LENGTH CSV CSV_HEADER CSV_ROWS PATH_ENV FIXTURES_SETUP FIXTURES_REQUIRED)
+  set(scalars CODE STDOUT_TO STDOUT_TABLE_WIDTH JSON JSON_AT JSON_LENGTH CSV CSV_HEADER CSV_ROWS PATH_ENV FIXTURES_SETUP
+              FIXTURES_REQUIRED)
   set(lists ARGS STDOUT_HAS STDERR_HAS PREPARE EXISTS ABSENT FILE_HAS JSON_KEYS JSON_EQ JSON_NULL CSV_CELLS SAME COPY)
   cmake_parse_arguments(PARSE_ARGV 1 T "${flags}" "${scalars}" "${lists}")
   if(T_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "trackline_cli_test(${name}): unknown arguments ${T_UNPARSED_ARGUMENTS}")
   endif()
   set(defines -DEXE=$<TARGET_FILE:trackline_cli> -DWORK=${TRACKLINE_CLI_WORK}/${name})
-  foreach(key CODE STDOUT_TO JSON JSON_AT JSON_LENGTH CSV CSV_HEADER CSV_ROWS PATH_ENV)
+  foreach(key CODE STDOUT_TO STDOUT_TABLE_WIDTH JSON JSON_AT JSON_LENGTH CSV CSV_HEADER CSV_ROWS PATH_ENV)
     if(DEFINED T_${key})
       list(APPEND defines "-D${key}=${T_${key}}")
     endif()

@@ -7,13 +7,17 @@ set(TRACKLINE_COMPARE_RECORD_KEYS display_name status itae_we iae_y itae_y final
 set(two_controllers compare ${TRACKLINE_LAWN_MOWER} --controllers tlc,fdo-tlc --no-figures
     --set simulation.duration=60 --out out)
 
-# Two controllers: the table (printed and in comparison.md, a column per metric with its
-# unit), results.json, one trajectory CSV each, the gnuplot scripts but no rendered figure.
+# Two controllers: the key indices printed within 100 columns (units below, angles in
+# degrees), every index in comparison.md (a column per metric with its unit), results.json, one
+# trajectory CSV each, the gnuplot scripts but no rendered figure.
 trackline_cli_test(compare_two CODE 0 ARGS ${two_controllers}
-  STDOUT_HAS "TLC" "FDO-TLC" "not_converged" "itae_we" "rad s^2" "total_rudder_variation" "switches"
+  STDOUT_HAS "TLC" "FDO-TLC" "not_converged" "ITAE w_e" "ITAE w_e rad s^2" "RMS rudder deg" "overshoot m"
+             "every index in out/comparison.md"
+  STDOUT_TABLE_WIDTH 100
   EXISTS out/comparison.md out/results.json out/tlc.csv out/fdo-tlc.csv out/route.gp out/signals.gp
   ABSENT out/ndo-tlc.csv out/los-pid.csv out/route.png out/route.svg out/signals.png out/signals.svg "out/.*"
   FILE_HAS "out/comparison.md=route-lawn-mower" "out/comparison.md=FDO-TLC" "out/comparison.md=tail_max_abs_y"
+           "out/comparison.md=total_rudder_variation" "out/comparison.md=switches"
            "out/comparison.md=rad s^2" "out/route.gp=switch circles" "out/signals.gp=Cross-track error"
   CSV out/tlc.csv CSV_HEADER "${TRACKLINE_CLI_HEADER}" CSV_ROWS 601
   JSON out/results.json JSON_KEYS scenario step duration controllers

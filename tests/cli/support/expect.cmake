@@ -9,6 +9,7 @@
 #   ARGS         the command line after the executable; "@WORK@" stands for WORK
 #   CODE         the expected exit code
 #   STDOUT_HAS   substrings stdout must contain
+#   STDOUT_TABLE_WIDTH  the most bytes a table line of stdout (one starting with "|") may have
 #   STDERR_HAS   substrings stderr must contain
 #   LOOSE_STDERR if set, stderr lines need not all start with "trackline: " (gnuplot's own)
 #   PREPARE      "file:REL" makes a regular file WORK/REL, "dir:REL" a directory
@@ -107,6 +108,16 @@ foreach(text IN LISTS wanted)
     fail("stdout lacks '${text}'")
   endif()
 endforeach()
+if(DEFINED STDOUT_TABLE_WIDTH)
+  string(REPLACE ";" "<semicolon>" table_text "${out}")
+  string(REPLACE "\n" ";" table_lines "${table_text}")
+  foreach(line IN LISTS table_lines)
+    string(LENGTH "${line}" width)
+    if(line MATCHES "^\\|" AND width GREATER STDOUT_TABLE_WIDTH)
+      fail("stdout table line of ${width} bytes, more than ${STDOUT_TABLE_WIDTH}: '${line}'")
+    endif()
+  endforeach()
+endif()
 split(wanted "${STDERR_HAS}")
 foreach(text IN LISTS wanted)
   string(FIND "${err}" "${text}" at)
