@@ -183,8 +183,13 @@ if(TRACKLINE_BUILD_APP)
   # Eigen (header-only, Debian's 3.4): the least-squares solves of the Nomoto identification
   # (study/identification.hpp); private, no trackline header exposes it.
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  # NLopt (Debian's libnlopt-dev, its C interface): the derivative-free searches of `trackline
+  # tune` (study/tune.hpp); private, no trackline header exposes it. Linked by name, as the
+  # installed trackline-io.pc says (-lnlopt), so that the exported target needs no import of it.
+  pkg_check_modules(NLOPT REQUIRED nlopt)
+  target_include_directories(trackline_study PRIVATE ${NLOPT_INCLUDE_DIRS})
   target_link_libraries(trackline_study PUBLIC trackline_scenario trackline_output
-                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> $<BUILD_INTERFACE:Eigen3::Eigen>)
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> $<BUILD_INTERFACE:Eigen3::Eigen> nlopt)
 
   add_library(trackline_io INTERFACE)
   add_library(trackline::io ALIAS trackline_io)

@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
                    libeigen3-dev libgtest-dev libgmock-dev gnuplot-nox time \
-                   libssl-dev libmatio-dev pybind11-dev python3-dev python3-numpy python3-pytest \
+                   libssl-dev libmatio-dev libnlopt-dev pybind11-dev python3-dev python3-numpy python3-pytest \
                    python3-matplotlib chromium parallel
 
 BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine

@@ -56,6 +56,8 @@ template <class Options>
 [[nodiscard]] Command add_check(CLI::App& parent);
 /// `trackline design SCENARIO`: the gains of the scenario's controller and their reasons (design.cpp).
 [[nodiscard]] Command add_design(CLI::App& parent);
+/// `trackline tune SCENARIO|SPEC`: the controller's gains searched numerically with NLopt (tune.cpp).
+[[nodiscard]] Command add_tune(CLI::App& parent);
 /// `trackline defaults`: print a commented default scenario (defaults.cpp).
 [[nodiscard]] Command add_defaults(CLI::App& parent);
 /// `trackline sweep SPEC`: a batch study over a grid or Monte Carlo draws (sweep.cpp).

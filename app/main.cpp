@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
   // At most one; "none" is reported after parsing, so that an unknown word is named first.
   app.require_subcommand(0, 1);
   const std::array commands{
-      trackline::cli::add_reproduce(app), trackline::cli::add_run(app),    trackline::cli::add_compare(app),
-      trackline::cli::add_check(app),     trackline::cli::add_design(app), trackline::cli::add_defaults(app),
-      trackline::cli::add_sweep(app),     trackline::cli::add_merge(app),  trackline::cli::add_manoeuvre(app),
-      trackline::cli::add_identify(app),  trackline::cli::add_report(app)};
+      trackline::cli::add_reproduce(app), trackline::cli::add_run(app),      trackline::cli::add_compare(app),
+      trackline::cli::add_check(app),     trackline::cli::add_design(app),   trackline::cli::add_tune(app),
+      trackline::cli::add_defaults(app),  trackline::cli::add_sweep(app),    trackline::cli::add_merge(app),
+      trackline::cli::add_manoeuvre(app), trackline::cli::add_identify(app), trackline::cli::add_report(app)};
   app.footer(trackline::cli::exit_code_epilog());
   for (const auto& command : commands)
     command.app->footer(command.app->get_footer() + trackline::cli::exit_code_epilog());
@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
   const auto chosen = std::find_if(commands.begin(), commands.end(), [](const auto& c) { return c.app->parsed(); });
   if (chosen == commands.end()) {
     print_diagnostic(
-        "a command is required: reproduce, run, compare, check, design, defaults, sweep, merge, manoeuvre, identify or "
+        "a command is required: reproduce, run, compare, check, design, tune, defaults, sweep, merge, manoeuvre, "
+        "identify or "
         "report (see trackline --help)");
     return to_int(ExitCode::usage);
   }
