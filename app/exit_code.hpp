@@ -12,7 +12,8 @@ namespace trackline::cli {
 /// What `trackline` returns to the shell.
 enum class ExitCode : int {
   success = 0,     ///< done; also for a run that ends not_converged or limit_cycle
-  run_failed = 1,  ///< run: the run became non-finite; compare: one of its runs did; sweep/merge: some case failed
+  run_failed = 1,  ///< run: the run became non-finite; compare: one of its runs did; sweep/merge: some case failed;
+                   ///< tune: nothing feasible
   usage = 64,      ///< bad command line: unknown flag, missing argument (EX_USAGE)
   invalid_scenario = 65,  ///< invalid scenario or --set override; report: a malformed summary (EX_DATAERR)
   no_input = 66,          ///< scenario file missing or unreadable; report: no output directory (EX_NOINPUT)
@@ -38,7 +39,7 @@ inline constexpr std::array<ExitCodeDoc, 10> exit_code_docs{{
     {ExitCode::run_failed,
      "run: the run became non-finite (summary.json is written and names the step and time); sweep, merge: at "
      "least one case failed (all outputs are written, failures carry their reason); compare: a controller's run "
-     "became non-finite"},
+     "became non-finite; tune: no candidate was feasible"},
     {ExitCode::usage, "usage error: unknown flag, missing or malformed argument"},
     {ExitCode::invalid_scenario,
      "invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value, bad --set; a --from "

@@ -118,12 +118,7 @@ ExitCode tune(const TuneCommandOptions& given) {
   for (const std::string& note : problem->notes) print_diagnostic("note: " + note);
   const std::size_t cases = problem->case_keys.empty() ? 1 : problem->case_values.size();
 
-  // Every candidate costs a run of every case, each about as long as the start's.
-  io::RunCost cost;
-  const io::LoadedScenario start_scenario = io::tuned_scenario(*problem, problem->start);
-  const io::RunCost one = io::estimate_run(start_scenario.scenario, {});
-  cost.steps = one.steps * static_cast<double>(cases * options.max_evaluations);
-  cost.seconds = one.seconds * static_cast<double>(cases * options.max_evaluations);
+  const io::RunCost cost = io::estimate_tune(*problem, options);
   check_cost(cost, "tune", given.allow_long);
   const fs::path dir(given.out);
   io::claim_output_directory(dir);

@@ -43,6 +43,7 @@
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/recorded_run.hpp"
 #include "trackline/study/sweep.hpp"
+#include "trackline/study/tune.hpp"
 #include "trackline/version.hpp"
 
 namespace py = pybind11;
@@ -621,6 +622,77 @@ PYBIND11_MODULE(_trackline, m) {
         return py::make_tuple(std::string(to_string(scenario.controller.type)), std::move(rows));
       },
       py::arg("scenario"));
+
+  m.def(
+      "_tune",
+      [](const PyScenario* scenario, const std::optional<std::filesystem::path>& file, const std::string& text,
+         const std::string& name, const std::filesystem::path& directory, const std::optional<std::string>& controller,
+         const std::string& metric, const std::vector<std::string>& bounds, const std::vector<std::string>& constraints,
+         const std::string& aggregate, const std::string& algorithm, std::size_t max_evaluations, std::uint64_t seed,
+         std::optional<unsigned> jobs, bool allow_long) {
+        // The options as `trackline tune` reads them: the same messages for the same mistakes.
+        io::TuneOptions options;
+        if (controller) {
+          const std::optional<ControllerType> c = parse_controller_type(*controller);
+          if (!c) throw ParameterError("tune", "controller '" + *controller + "' is not a registered controller");
+          options.controller = *c;
+        }
+        const std::optional<io::TuneAggregate> a = parse_spelling<io::TuneAggregate>(aggregate);
+        if (!a) throw ParameterError("tune", "aggregate '" + aggregate + "' is not mean or max");
+        const std::optional<io::TuneAlgorithm> g = parse_spelling<io::TuneAlgorithm>(algorithm);
+        if (!g)
+          throw ParameterError("tune",
+                               "algorithm '" + algorithm +
+                                   "' is not LN_SBPLX, LN_BOBYQA, LN_NELDERMEAD, LN_COBYLA or GN_CRS2_LM+LN_SBPLX");
+        options.aggregate = *a;
+        options.algorithm = *g;
+        options.max_evaluations = max_evaluations;
+        options.seed = seed;
+        options.jobs = job_count(jobs);
+        for (const std::string& b : bounds) options.bounds.push_back(io::parse_tune_bound(b));
+        std::optional<io::TuneProblem> problem;
+        {
+          py::gil_scoped_release release;
+          if (scenario) {
+            const YawInput& input = scenario->loaded.scenario.vessel.yaw_input();
+            options.metric = io::tune_metric(metric, "metric", input);
+            for (const std::string& c : constraints) options.constraints.push_back(io::parse_tune_constraint(c, input));
+            problem.emplace(io::make_tune_problem(
+                io::ScenarioTemplate(scenario->text, scenario->file, scenario->overrides), scenario->file, options));
+          } else {
+            const io::SweepSpec spec = file ? io::load_sweep_spec(*file) : io::parse_sweep_spec(text, name, directory);
+            options.metric = io::tune_metric(metric, "metric", spec.yaw_input);
+            for (const std::string& c : constraints)
+              options.constraints.push_back(io::parse_tune_constraint(c, spec.yaw_input));
+            problem.emplace(io::make_tune_problem(spec, options));
+          }
+        }
+        check_python_cost(io::estimate_tune(*problem, options), "tune", allow_long);
+        std::optional<io::TuneResult> result;
+        interruptible([&] {
+          py::gil_scoped_release release;
+          result.emplace(io::run_tune(*problem, options));
+        });
+        py::list history;
+        for (const io::TuneEvaluation& e : result->history) {
+          py::dict gains;
+          for (std::size_t i = 0; i < problem->bounds.size(); ++i) gains[py::str(problem->bounds[i].key)] = e.values[i];
+          py::dict row;
+          row["index"] = e.index;
+          row["gains"] = gains;
+          row["value"] = e.objective;
+          row["constraints"] = e.constraint_values;
+          row["failed_cases"] = e.failed_cases;
+          row["feasible"] = e.feasible;
+          row["penalised"] = e.penalised;
+          history.append(std::move(row));
+        }
+        return py::make_tuple(io::json_text(io::tune_json(*problem, options, *result)), std::move(history),
+                              problem->notes);
+      },
+      py::arg("scenario"), py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"),
+      py::arg("controller"), py::arg("metric"), py::arg("bounds"), py::arg("constraints"), py::arg("aggregate"),
+      py::arg("algorithm"), py::arg("max_evaluations"), py::arg("seed"), py::arg("jobs"), py::arg("allow_long"));
 
   m.def(
       "_simulate",

@@ -45,7 +45,7 @@ __version__ = _trackline.__version__
 __revision__ = _trackline.__revision__
 
 __all__ = [
-    "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep", "design",
+    "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep", "design", "tune",
     "Result", "Trajectory", "SweepResult", "Controller", "ControllerInput", "Measurement", "ControlOutput", "UpdateStatus",
     "controller_names", "metric_names", "trajectory_columns", "defaults_yaml", "parameter_classes",
     "to_yaml",
@@ -329,6 +329,55 @@ def design(scenario: Scenario, all: bool = False) -> list[dict]:
     if all:
         return rows
     return [row for row in rows if row["used_by"] == "all" or controller in row["used_by"].split()]
+
+
+def tune(scenario: Union[Scenario, str, os.PathLike, Mapping], controller: Optional[str] = None, metric: str = "itae_y",
+         bounds: Optional[Mapping[str, Sequence[float]]] = None, max_evaluations: int = 60, seed: int = 1,
+         jobs: Optional[int] = None, constraints: Optional[Mapping[str, float]] = None, aggregate: str = "mean",
+         algorithm: str = "LN_SBPLX", base_dir: Union[str, os.PathLike, None] = None, allow_long: bool = False) -> dict:
+    """The controller's gains tuned as ``trackline tune`` does (docs/tuning.md, D18-D22): NLopt's
+    ``algorithm`` searches ln(gain) within ``bounds`` ({"controller.omega_n": (lo, hi), ...};
+    default: every gain of the design rule the controller uses, within a factor 4 of the lesser
+    and greater of its value and the rule's) for the least ``metric`` (any key of
+    :func:`metric_names`), the ``aggregate`` (mean or max) over the cases of ``scenario``: a
+    :class:`Scenario`, or a sweep spec (a file, or a dict shaped like one whose ``base`` is
+    resolved against ``base_dir``). A candidate with a run limit_cycle, non_finite or invalid,
+    or an index above ``constraints`` ({"rms_rudder_rate": 0.02, ...}, the largest over the
+    cases), is infeasible. ``max_evaluations`` candidates at most (the start is the first);
+    ``seed`` seeds the global algorithm; cases run on ``jobs`` threads (default: every core),
+    GIL released, with results that do not depend on it. Ctrl-C and the cost limits as for
+    :func:`simulate`.
+
+    Returns a dict: ``gains`` (the tuned gains, key -> value; None if nothing was feasible),
+    ``value`` (their metric), ``start_value`` (the scenario's own gains'), ``feasible``,
+    ``set`` (the --set overrides that replay the tuned gains), ``history`` (one dict per
+    candidate: index, gains, value, constraints, failed_cases, feasible, penalised),
+    ``summary`` (tune.json as a dict) and ``notes``."""
+    bound_texts = [f"{key}={_scalar(float(lo))}:{_scalar(float(hi))}" for key, (lo, hi) in (bounds or {}).items()]
+    constraint_texts = [f"{key}={_scalar(float(value))}" for key, value in (constraints or {}).items()]
+    options = dict(controller=controller, metric=metric, bounds=bound_texts, constraints=constraint_texts,
+                   aggregate=aggregate, algorithm=algorithm, max_evaluations=int(max_evaluations), seed=int(seed),
+                   jobs=jobs, allow_long=allow_long)
+    if isinstance(scenario, Scenario):
+        raw = _trackline._tune(scenario, None, "", "", "", **options)
+    elif isinstance(scenario, Mapping):
+        directory = os.fspath(base_dir) if base_dir is not None else os.getcwd()
+        raw = _trackline._tune(None, None, to_yaml(scenario), "<dict>", directory, **options)
+    else:
+        raw = _trackline._tune(None, os.fspath(scenario), "", "", "", **options)
+    summary_text, history, notes = raw
+    summary = json.loads(summary_text)
+    best = summary["best"]
+    return {
+        "gains": dict(best["gains"]) if best else None,
+        "value": best["value"] if best else None,
+        "start_value": summary["start"]["value"],
+        "feasible": summary["found_feasible"],
+        "set": summary["set"],
+        "history": list(history),
+        "summary": summary,
+        "notes": list(notes),
+    }
 
 
 def compare(scenario: Scenario, controllers: Optional[Sequence[Any]] = None, jobs: Optional[int] = None,

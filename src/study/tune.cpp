@@ -588,6 +588,30 @@ TuneResult run_tune(const TuneProblem& problem, const TuneOptions& options,
   return std::move(search.result);
 }
 
+RunCost estimate_tune(const TuneProblem& problem, const TuneOptions& options) {
+  const ScenarioTemplate candidate = candidate_template(problem, problem.start);
+  const std::size_t cases = problem.case_keys.empty() ? 1 : problem.case_values.size();
+  // Up to estimated_sweep_cases cases spread evenly, scaled to all (as estimate_sweep).
+  const std::size_t sampled = std::min(cases, estimated_sweep_cases);
+  RunCost cost;
+  for (std::size_t k = 0; k < sampled; ++k) {
+    ScenarioTemplate scenario = candidate;
+    const std::size_t index = k * cases / sampled;
+    for (std::size_t j = 0; j < problem.case_keys.size(); ++j)
+      scenario.set(problem.case_keys[j], problem.case_values[index][j]);
+    try {
+      cost += estimate_run(scenario.resolve().scenario, {});
+    } catch (const ScenarioError&) {
+      // A case the rules refuse costs nothing: it is not run (an invalid case).
+    }
+  }
+  const double scale = static_cast<double>(cases) / static_cast<double>(std::max<std::size_t>(sampled, 1)) *
+                       static_cast<double>(options.max_evaluations);
+  cost.steps *= scale;
+  cost.seconds *= scale;
+  return cost;
+}
+
 std::string tune_search_csv(const TuneProblem& problem, const TuneOptions& options, const TuneResult& result) {
   std::ostringstream out;
   out << "index";

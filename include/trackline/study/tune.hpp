@@ -20,6 +20,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/core/spelling.hpp"
 #include "trackline/core/yaw_input.hpp"
+#include "trackline/output/cost.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/sweep.hpp"
@@ -185,6 +186,11 @@ struct TuneResult {
 [[nodiscard]] TuneResult run_tune(
     const TuneProblem& problem, const TuneOptions& options,
     const std::function<void(const TuneEvaluation&, const TuneEvaluation&)>& progress = {});
+
+/// The cost of run_tune (output/cost.hpp): every case's run at the start's gains, times
+/// options.max_evaluations (each candidate runs every case once).
+/// @throws ScenarioError if a case at the start's gains is refused.
+[[nodiscard]] RunCost estimate_tune(const TuneProblem& problem, const TuneOptions& options);
 
 /// search.csv: index, the searched gains (by key), the index, each constraint's index, the
 /// failed cases, feasible, f; numbers in the shortest round-trip text.
