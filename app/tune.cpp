@@ -114,6 +114,7 @@ ExitCode tune(const TuneCommandOptions& given) {
     for (const std::string& c : given.constraints) options.constraints.push_back(io::parse_tune_constraint(c, input));
     problem.emplace(
         io::make_tune_problem(io::ScenarioTemplate(text, given.input, given.overrides), given.input, options));
+    problem->replay_overrides = given.overrides;
   }
   for (const std::string& note : problem->notes) print_diagnostic("note: " + note);
   const std::size_t cases = problem->case_keys.empty() ? 1 : problem->case_values.size();
@@ -199,8 +200,8 @@ ExitCode tune(const TuneCommandOptions& given) {
         shown(dir / "search.csv"));
     return ExitCode::run_failed;
   }
-  std::cout << "\nreplay: trackline run " << shown(given.input);
-  for (const std::string& o : given.overrides) std::cout << " --set " << o;
+  std::cout << "\nreplay: trackline run " << shown(problem->replay_file);
+  for (const std::string& o : problem->replay_overrides) std::cout << " --set " << o;
   for (const std::string& o : io::tune_overrides(*problem, best.values)) std::cout << " --set " << o;
   std::cout << "\n\nwrote " << shown(dir) << "/{" << names << "}\n";
   return ExitCode::success;

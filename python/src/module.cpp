@@ -659,6 +659,7 @@ PYBIND11_MODULE(_trackline, m) {
             for (const std::string& c : constraints) options.constraints.push_back(io::parse_tune_constraint(c, input));
             problem.emplace(io::make_tune_problem(
                 io::ScenarioTemplate(scenario->text, scenario->file, scenario->overrides), scenario->file, options));
+            problem->replay_overrides = scenario->overrides;
           } else {
             const io::SweepSpec spec = file ? io::load_sweep_spec(*file) : io::parse_sweep_spec(text, name, directory);
             options.metric = io::tune_metric(metric, "metric", spec.yaw_input);

@@ -463,15 +463,21 @@ TuneConstraint parse_tune_constraint(std::string_view text, const YawInput& inpu
 }
 
 TuneProblem make_tune_problem(const ScenarioTemplate& base, const std::string& file, const TuneOptions& options) {
-  TuneProblem problem{file, base, {}, {}, ControllerType::fdo_tlc, rudder_angle_input, {}, {}, {}, {}, {}, {}, {}};
+  TuneProblem problem;
+  problem.file = file;
+  problem.replay_file = file;
+  problem.base = base;
   problem.controller = options.controller ? *options.controller : base.resolve().scenario.controller.type;
   resolve_gains(problem, options);
   return problem;
 }
 
 TuneProblem make_tune_problem(const SweepSpec& spec, const TuneOptions& options) {
-  TuneProblem problem{spec.file, spec.base, {}, {}, ControllerType::fdo_tlc, rudder_angle_input, {}, {}, {},
-                      {},        {},        {}, {}};
+  TuneProblem problem;
+  problem.file = spec.file;
+  problem.replay_file = spec.base_file.string();
+  problem.replay_overrides = spec.overrides;
+  problem.base = spec.base;
   if (options.controller) {
     problem.controller = *options.controller;
   } else if (spec.controllers.size() == 1) {
@@ -679,13 +685,16 @@ Json tune_json(const TuneProblem& problem, const TuneOptions& options, const Tun
   if (result.found_feasible) {
     out["best"] = candidate(best);
     // Relative to the start's J: 0.25 is 25 % less.
-    out["improvement"] = json_number(
-        start.feasible || std::isfinite(start.objective) ? (start.objective - best.objective) / start.objective : nan);
+    out["improvement"] = json_number(std::isfinite(start.objective) && start.objective != 0.0
+                                         ? (start.objective - best.objective) / start.objective
+                                         : nan);
     out["set"] = tune_overrides(problem, best.values);
+    out["replay"] = {{"scenario", problem.replay_file}, {"overrides", problem.replay_overrides}};
   } else {
     out["best"] = nullptr;
     out["improvement"] = nullptr;
     out["set"] = nullptr;
+    out["replay"] = nullptr;
   }
   return out;
 }
@@ -729,6 +738,11 @@ std::string tune_report_markdown(const TuneProblem& problem, const TuneOptions& 
   out << "## Result\n\n";
   std::vector<std::vector<std::string>> rows;
   rows.push_back({"start", value(start.objective), start.feasible ? "yes" : "no (" + start.failure + ")"});
+  if (problem.rule_start != problem.start && result.history.size() > 1) {
+    const TuneEvaluation& rule = result.history[1];
+    rows.push_back({"the design rule's (candidate 1)", value(rule.objective),
+                    rule.feasible ? "yes" : "no (" + rule.failure + ")"});
+  }
   if (result.found_feasible)
     rows.push_back({"tuned (candidate " + std::to_string(best.index) + ")", value(best.objective), "yes"});
   out << markdown_table({"gains", metric.key, "feasible"}, rows, {Align::left, Align::right, Align::left}) << '\n';
@@ -743,10 +757,11 @@ std::string tune_report_markdown(const TuneProblem& problem, const TuneOptions& 
   for (std::size_t i = 0; i < problem.bounds.size(); ++i)
     gains.push_back({problem.bounds[i].key, format_number(problem.bounds[i].lower),
                      format_number(problem.bounds[i].upper), format_number(problem.start[i]),
-                     format_number(best.values[i])});
-  out << markdown_table({"gain", "lower", "upper", "start", "tuned"}, gains,
-                        {Align::left, Align::right, Align::right, Align::right, Align::right})
-      << "\nReplay:\n\n```\ntrackline run " << problem.file;
+                     format_number(problem.rule_start[i]), format_number(best.values[i])});
+  out << markdown_table({"gain", "lower", "upper", "start", "rule", "tuned"}, gains,
+                        {Align::left, Align::right, Align::right, Align::right, Align::right, Align::right})
+      << "\nReplay:\n\n```\ntrackline run " << problem.replay_file;
+  for (const std::string& o : problem.replay_overrides) out << " --set " << o;
   for (const std::string& o : tune_overrides(problem, best.values)) out << " --set " << o;
   out << "\n```\n\nsearch.csv has every candidate; tuned.yaml the fragment; tuned-scenario.yaml the whole scenario.\n";
   return out.str();

@@ -79,10 +79,19 @@ struct TuneConstraint {
 inline constexpr double tune_infeasible_penalty = 1e3;
 
 /// The search's parameters (`trackline tune`'s options; trackline.tune's arguments).
+/// The index of metric_fields minimised by default: itae_y (M23), the crab-aware ITAE that a
+/// run in a current needs (docs/sweep.md), found by key.
+inline constexpr std::size_t tune_default_metric = [] {
+  for (std::size_t i = 0; i < metric_fields.size(); ++i)
+    if (metric_fields[i].key == "itae_y") return i;
+  return metric_fields.size();
+}();
+static_assert(tune_default_metric < metric_fields.size(), "metric_fields has itae_y");
+
 struct TuneOptions {
   /// The controller whose gains are tuned; nullopt: the scenario's (a spec's one controller).
   std::optional<ControllerType> controller;
-  std::size_t metric = 2;  ///< into metric_fields: the index minimised (default itae_y, set by tune_metric)
+  std::size_t metric = tune_default_metric;  ///< into metric_fields: the index minimised (tune_metric)
   /// The searched gains; empty: every gain of the design rule the controller uses that is > 0,
   /// within a factor tune_default_bound_factor of its start value.
   std::vector<TuneBound> bounds;
@@ -112,10 +121,16 @@ struct TuneOptions {
 
 /// What is tuned: the base scenario, the cases (a spec's, or the scenario alone), the
 /// controller and the searched keys with their start values and ranges. Built once by
-/// make_tune_problem; every candidate is the base with `fixed_overrides`-like settings of
-/// the gains (tune_overrides), then a case's values.
+/// make_tune_problem; every candidate is the base with the gains' settings of
+/// tune_overrides, then a case's values.
 struct TuneProblem {
-  std::string file;                                  ///< the scenario or spec, for messages
+  std::string file;  ///< the scenario or spec, for messages
+  /// The scenario file and the --set overrides (a spec's base and its `set`) that, with
+  /// tune_overrides after them, give a candidate's base scenario: the replay's command line.
+  /// make_tune_problem sets them for a spec; for a scenario, `file` and no overrides, which the
+  /// caller completes with the overrides its template was read with.
+  std::string replay_file;
+  std::vector<std::string> replay_overrides;
   ScenarioTemplate base;                             ///< with --set and the spec's set applied
   std::vector<ScenarioTemplate::Key> case_keys;      ///< a spec's varied keys (none for a scenario)
   std::vector<std::vector<SweepValue>> case_values;  ///< one entry per case, in case order
