@@ -227,8 +227,9 @@ Command add_tune(CLI::App& parent) {
       parent, "tune",
       "Tune a controller's gains numerically (NLopt) for the least value of an index over a scenario or a sweep "
       "spec's cases, without limit cycles",
-      "\nThe gains (default: every gain of the design rule the controller uses, each within a factor 4 of its value "
-      "in the scenario) are searched as ln(gain) by NLopt's derivative-free --algorithm; each candidate runs every "
+      "\nThe gains (default: every gain of the design rule the controller uses, from a factor 4 below the lesser "
+      "of its value in the scenario and the design rule's to a factor 4 above the greater) are searched as ln(gain) by "
+      "NLopt's derivative-free --algorithm; each candidate runs every "
       "case (a SPEC's grid or draws; cases in parallel, --jobs), and its value is the --aggregate of --metric over "
       "them. A candidate with a case limit_cycle, non_finite or invalid, or above a --max, is infeasible (a penalty, "
       "docs/tuning.md D18-D22). The search is the same for any --jobs and, for a --seed, on every run. Writes "
@@ -250,10 +251,12 @@ Command add_tune(CLI::App& parent) {
                   "An upper limit on an index, the largest over the cases, e.g. rms_rudder_rate=0.02; repeatable")
       ->type_name("KEY=VALUE");
   app->add_option("--aggregate", options->aggregate, "The value of a candidate over the cases: mean or max")
+      ->type_name("mean|max")
       ->check(spelled_word<io::TuneAggregate>("an aggregate"))
       ->capture_default_str();
   app->add_option("--algorithm", options->algorithm,
                   "NLopt's algorithm: LN_SBPLX, LN_BOBYQA, LN_NELDERMEAD, LN_COBYLA or GN_CRS2_LM+LN_SBPLX")
+      ->type_name("NAME")
       ->check(spelled_word<io::TuneAlgorithm>("an algorithm"))
       ->capture_default_str();
   app->add_option("--max-evaluations", options->max_evaluations, "Candidates simulated, the start included")
