@@ -16,9 +16,10 @@ target_compile_definitions(trackline_with_test_parts PUBLIC ${parts_definition}
 target_compile_options(trackline_with_test_parts PUBLIC ${parts_options})
 target_compile_features(trackline_with_test_parts PUBLIC cxx_std_20)
 target_include_directories(trackline_with_test_parts PUBLIC ${PROJECT_SOURCE_DIR}/include ${TRACKLINE_GENERATED_INCLUDE}
-                           ${parts_dir} PRIVATE ${PROJECT_SOURCE_DIR}/src/sim ${MATIO_INCLUDE_DIRS})
+                           ${parts_dir} PRIVATE ${PROJECT_SOURCE_DIR}/src/sim ${MATIO_INCLUDE_DIRS} ${NLOPT_INCLUDE_DIRS})
+# nlopt: the study sources' tune.cpp (CMakeLists.txt, trackline_study).
 target_link_libraries(trackline_with_test_parts PUBLIC yaml-cpp nlohmann_json::nlohmann_json
-                      PRIVATE trackline_warnings OpenSSL::Crypto ${CMAKE_DL_LIBS} Eigen3::Eigen)
+                      PRIVATE trackline_warnings OpenSSL::Crypto ${CMAKE_DL_LIBS} Eigen3::Eigen nlopt)
 add_executable(trackline_parts_tests ${parts_dir}/test_added_parts.cpp)
 target_link_libraries(trackline_parts_tests PRIVATE trackline_with_test_parts GTest::gtest GTest::gtest_main
                       trackline_warnings)
