@@ -15,6 +15,18 @@ trackline_cli_test(tune_spec CODE 0 ARGS tune ${F}/sweep_route.yaml --controller
   --bound controller.omega_n=1:6 --out out LOOSE_STDERR
   STDOUT_HAS "2 cases, itae_y (max)" JSON out/tune.json JSON_EQ "aggregate=max")
 
+# The same search for any --jobs: a spec of 3 cases with the global algorithm (seeded) on 1 and
+# on 3 threads writes byte-identical search.csv, tune.json and tuned.yaml.
+set(W ${TRACKLINE_CLI_WORK})
+set(TRACKLINE_TUNE_JOBS_ARGS tune ${F}/tune_spec.yaml --algorithm GN_CRS2_LM+LN_SBPLX --seed 3
+    --max-evaluations 8 --bound controller.omega_n=1:6 --bound controller.zeta=0.3:2)
+trackline_cli_test(tune_jobs1 CODE 0 ARGS ${TRACKLINE_TUNE_JOBS_ARGS} --jobs 1 --out out LOOSE_STDERR
+  FIXTURES_SETUP cli_tune_jobs STDOUT_HAS "tlc, 2 gains, 3 cases" EXISTS out/search.csv)
+trackline_cli_test(tune_jobs3 CODE 0 ARGS ${TRACKLINE_TUNE_JOBS_ARGS} --jobs 3 --out out LOOSE_STDERR
+  FIXTURES_REQUIRED cli_tune_jobs
+  SAME out/search.csv=${W}/tune_jobs1/out/search.csv out/tune.json=${W}/tune_jobs1/out/tune.json
+       out/tuned.yaml=${W}/tune_jobs1/out/tuned.yaml)
+
 # The tuned gains replay with `run --set` to the reported value, bit for bit.
 add_test(NAME cli.tune_replay
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:trackline_cli> -DWORK=${TRACKLINE_CLI_WORK}/tune_replay
