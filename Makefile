@@ -57,10 +57,13 @@ configure-sanitize: deps
 
 ## The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails it),
 ## but for the test-only parts' second build of the core (tests/parts: the same library code,
-## run by the Release suite).
+## run by the Release suite) and the derived-gains battery (tests/property/test_derived_gains.cpp,
+## 36 tests, 216 runs of controller code that the other property tests run sanitized too:
+## half of the sanitized property tests' time, docs/reliability.md section 7; `make test` runs it).
+SANITIZE_SKIP := '^Battery/DerivedGains\.'
 test-sanitize: configure-sanitize
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) -E $(SANITIZE_SKIP)
 
 ## Byte-identical CSV/JSON across runs, builds and thread counts: the CLI of the Release build
 ## in $(BUILD) (-O3) against the CLI of the ASan + UBSan build in $(SANITIZE_BUILD) (-O1, other

@@ -30,12 +30,17 @@ if(TRACKLINE_FUZZ)
     target_link_options(trackline_fuzz_${target} PRIVATE -fsanitize=fuzzer,${TRACKLINE_FUZZ_SANITIZERS})
   endforeach()
 else()
+  # replay_main.cpp is the same object for every target: compiled once (docs/reliability.md
+  # section 7), not once per target.
+  add_library(trackline_fuzz_replay_main OBJECT replay_main.cpp)
+  target_link_libraries(trackline_fuzz_replay_main PRIVATE trackline_options trackline_warnings)
   foreach(target ${TRACKLINE_FUZZ_TARGETS})
     if(target IN_LIST TRACKLINE_FUZZ_APP_TARGETS AND NOT TRACKLINE_BUILD_APP)
       continue()  # trackline_scenario and trackline_study are part of the app build
     endif()
-    add_executable(trackline_fuzz_replay_${target} ${target}.cpp replay_main.cpp)
-    target_link_libraries(trackline_fuzz_replay_${target} PRIVATE ${trackline_fuzz_libs_${target}} trackline_warnings)
+    add_executable(trackline_fuzz_replay_${target} ${target}.cpp)
+    target_link_libraries(trackline_fuzz_replay_${target} PRIVATE ${trackline_fuzz_libs_${target}} trackline_warnings
+                          trackline_fuzz_replay_main)
     add_test(NAME fuzz.replay.${target}
              COMMAND trackline_fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
     set_tests_properties(fuzz.replay.${target} PROPERTIES LABELS fuzz TIMEOUT 120)

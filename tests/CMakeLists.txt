@@ -28,9 +28,30 @@ target_compile_definitions(trackline_test_support PUBLIC
 #   regression  tests/regression: golden values and the paper's Table 2
 #   long        tests/long: ten million steps
 # (the io library's unit tests carry `unit` too; tests/cli/*.cmake label theirs `cli`.)
+#
+# Unity builds (with TRACKLINE_UNITY_BUILD, CMakeLists.txt): each binary's test files compile in
+# batches of TRACKLINE_TEST_UNITY_BATCH (0: one at a time), so that GoogleTest and the library's
+# headers are parsed and instantiated once a batch, not once a file (docs/reliability.md section
+# 7 has the CPU seconds and why this size). Each test file keeps its helpers in a namespace named
+# after the file (test_rk4.cpp: `namespace test_rk4`), not in the anonymous namespace, which is
+# one namespace for the whole batch: two files' `pi` or `run()` would clash.
+set(TRACKLINE_TEST_UNITY_BATCH "8" CACHE STRING "Test files per unity batch (0: no unity build of the tests)")
+function(trackline_test_unity_build target)
+  if(TRACKLINE_UNITY_BUILD AND TRACKLINE_TEST_UNITY_BATCH GREATER 0)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${TRACKLINE_TEST_UNITY_BATCH})
+  endif()
+endfunction()
 function(trackline_test_binary kind)
   file(GLOB sources CONFIGURE_DEPENDS ${kind}/test_*.cpp)
   add_executable(trackline_${kind}_tests ${sources})
+  trackline_test_unity_build(trackline_${kind}_tests)
+  # Under ASan at -O1 (make test-sanitize), GCC 12 reports std::function members of std::regex's
+  # NFA states as maybe uninitialised (<regex>, test_bounds_once.cpp and test_layout.cpp): a false
+  # positive inside libstdc++, which the Release build's -O3 does not report. The test binaries
+  # only; the libraries and the CLI keep the warning under the sanitizers too.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+    target_compile_options(trackline_${kind}_tests PRIVATE -Wno-maybe-uninitialized)
+  endif()
   target_link_libraries(trackline_${kind}_tests PRIVATE trackline_test_support trackline Eigen3::Eigen
                         GTest::gtest GTest::gtest_main trackline_warnings)
   gtest_discover_tests(trackline_${kind}_tests DISCOVERY_TIMEOUT 60
@@ -55,6 +76,7 @@ if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_IO_TESTS CONFIGURE_DEPENDS io/*.cpp)
   if(TRACKLINE_IO_TESTS)
     add_executable(trackline_io_tests ${TRACKLINE_IO_TESTS})
+    trackline_test_unity_build(trackline_io_tests)
     target_link_libraries(trackline_io_tests PRIVATE trackline_io GTest::gtest GTest::gtest_main)
     # test_mat.cpp reads the MAT files back through libmatio itself.
     target_link_libraries(trackline_io_tests PRIVATE PkgConfig::MATIO)

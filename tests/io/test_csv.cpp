@@ -15,7 +15,7 @@
 #include "trackline/study/random.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_csv {
 
 /// The trajectory row of a sample whose eighteen numbers are `v` (the column order of csv.hpp,
 /// less the segment) on route segment 7.
@@ -71,5 +71,5 @@ TEST(TrajectoryCsv, NumbersAreFormatNumbersText) {
   }
 }
 
-}  // namespace
+}  // namespace test_csv
 }  // namespace trackline::io

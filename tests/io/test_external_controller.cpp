@@ -23,7 +23,7 @@
 #include "trackline/sim/simulate_with.hpp"
 #include "trackline/study/compare.hpp"
 
-namespace {
+namespace test_external_controller {
 
 namespace fs = std::filesystem;
 using namespace trackline;
@@ -215,4 +215,4 @@ TEST(ExternalController, CompareRunsThemBesideTheRegisteredOnes) {
   EXPECT_THROW((void)io::plan_comparison(Validated<Scenario>(s), one), ParameterError);
 }
 
-}  // namespace
+}  // namespace test_external_controller

@@ -9,7 +9,7 @@
 #include "trackline/output/plot.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_figure_bounds {
 
 /// A zig-zag of `n` waypoints 200 m apart.
 PathParams zigzag(std::size_t n, double switch_radius, double turn_radius) {
@@ -55,5 +55,5 @@ TEST(FigureBounds, TheEstimateBoundsEveryShapeOfPath) {
   EXPECT_LE(script_of(circle).size(), route_figure_bytes(circle));
 }
 
-}  // namespace
+}  // namespace test_figure_bounds
 }  // namespace trackline::io

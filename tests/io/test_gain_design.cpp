@@ -11,7 +11,7 @@
 #include "trackline/sim/gain_design.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_gain_design {
 
 const std::string slow_usv =
     "vessel: {K: 0.25, T: 4, alpha: 0, speed: 2.5}\n"
@@ -80,5 +80,5 @@ TEST(GainDesignReading, TheYawInputsLimitsAreEachVesselsOwn) {
   EXPECT_FALSE(std::isfinite(yaw_input_limits(parse_scenario("name: x\n", "x.yaml").scenario).max_input));
 }
 
-}  // namespace
+}  // namespace test_gain_design
 }  // namespace trackline::io

@@ -7,7 +7,7 @@
 
 #include "trackline/output/html_report.hpp"
 
-namespace {
+namespace test_html_report {
 using namespace trackline;
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -138,4 +138,4 @@ TEST(HtmlReport, SweepShowsStatisticsAndTheFirstCases) {
   EXPECT_NE(html.find("<td>a, &quot;b&quot;</td>"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace test_html_report

@@ -21,7 +21,7 @@
 #include "trackline/study/random.hpp"
 
 namespace trackline {
-namespace {
+namespace test_identification {
 
 constexpr double deg = std::numbers::pi / 180.0;
 
@@ -463,5 +463,5 @@ TEST(Identification, ReportsNoConvergence) {
   EXPECT_NE(nomoto_model_yaml(fit, 5.0, "").find("NOT converged"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace test_identification
 }  // namespace trackline

@@ -26,7 +26,7 @@
 #include "trackline/scenario/scenario_file.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_injection {
 
 namespace fs = std::filesystem;
 
@@ -461,5 +461,5 @@ TEST(CsvCell, ReadsBackAsOneFieldThatNoSpreadsheetRuns) {
   EXPECT_EQ(cell("a, b"), "\"a, b\"");
 }
 
-}  // namespace
+}  // namespace test_injection
 }  // namespace trackline::io

@@ -8,7 +8,7 @@
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 
-namespace {
+namespace test_json_reader {
 
 using trackline::io::Json;
 using trackline::io::ScenarioError;
@@ -148,4 +148,4 @@ TEST(YamlDialect, AnOverrideValueIsOneDocumentOfTheSameDialect) {
   EXPECT_EQ(error("[1, 2]"), "");
 }
 
-}  // namespace
+}  // namespace test_json_reader

@@ -13,7 +13,7 @@
 
 #include "trackline/output/manifest.hpp"
 
-namespace {
+namespace test_manifest {
 using trackline::test::read_whole;
 using trackline::test::ScratchDirectory;
 namespace fs = std::filesystem;
@@ -102,4 +102,4 @@ TEST(AddManifest, AReservedFileThatWasNeverWrittenFailsNamingIt) {
   }
 }
 
-}  // namespace
+}  // namespace test_manifest

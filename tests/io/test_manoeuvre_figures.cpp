@@ -17,7 +17,7 @@
 #include "trackline/output/plot.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_manoeuvre_figures {
 
 constexpr double degree = std::numbers::pi / 180.0;
 constexpr double missing = std::numeric_limits<double>::quiet_NaN();
@@ -170,5 +170,5 @@ TEST(ManoeuvreCsv, StepZeroEveryNthAndTheLast) {
             "2.5,5,-5,0.5,0.01,5,0.5,0.2,0.25\n");
 }
 
-}  // namespace
+}  // namespace test_manoeuvre_figures
 }  // namespace trackline::io

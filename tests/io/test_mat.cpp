@@ -33,7 +33,7 @@
 #include "trackline/study/recorded_run.hpp"
 #include "trackline/study/sweep.hpp"
 
-namespace {
+namespace test_mat {
 using trackline::test::read_whole;
 using trackline::test::ScratchDirectory;
 namespace fs = std::filesystem;
@@ -491,4 +491,4 @@ TEST(MatFile, ScipyReadsNonAsciiTextBack) {
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << read_whole(dir.path / "scipy.log");
 }
 
-}  // namespace
+}  // namespace test_mat

@@ -22,7 +22,7 @@
 #include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_nonsense {
 
 const std::filesystem::path kFixtures = test::cli_fixtures();
 using test::scenario_error;
@@ -159,5 +159,5 @@ TEST(Nonsense, ASweepCountsItsCasesWarningsByKey) {
   EXPECT_EQ(rows_json(info, quiet).dump().find("warnings"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace test_nonsense
 }  // namespace trackline::io

@@ -20,7 +20,7 @@
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_otter_paths {
 
 namespace fs = std::filesystem;
 using trackline::ControllerType;
@@ -95,4 +95,4 @@ TEST(OtterPaths, EveryControllerFollowsASplineInCurrent) {
   });
 }
 
-}  // namespace
+}  // namespace test_otter_paths

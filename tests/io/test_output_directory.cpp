@@ -14,7 +14,7 @@
 #include "support/scratch_directory.hpp"
 #include "trackline/output/manifest.hpp"
 
-namespace {
+namespace test_output_directory {
 using trackline::test::ScratchDirectory;
 namespace fs = std::filesystem;
 using trackline::io::Json;
@@ -301,4 +301,4 @@ TEST(OutputBatch, RefusesATemporaryReplacedBeforeTheCommit) {
   EXPECT_FALSE(fs::exists(fs::symlink_status(dir.path / "figure.svg")));
 }
 
-}  // namespace
+}  // namespace test_output_directory

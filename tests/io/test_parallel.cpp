@@ -14,7 +14,7 @@
 #include "trackline/study/random.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_parallel {
 
 /// A result that depends on its index only, and takes a little time that varies with it,
 /// so that the workers finish out of order.
@@ -106,5 +106,5 @@ TEST(ParallelFor, NothingToDoCallsNoBody) {
   EXPECT_EQ(reports, std::vector<std::size_t>{0});
 }
 
-}  // namespace
+}  // namespace test_parallel
 }  // namespace trackline::io

@@ -48,7 +48,7 @@
 #include "trackline/study/random.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_random {
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
@@ -138,5 +138,5 @@ TEST(SweepRandom, CaseSeedsMatchTheReferenceAndDifferBetweenNearbySeeds) {
   EXPECT_NE(case_seed(0, 1), case_seed(1, 0));
 }
 
-}  // namespace
+}  // namespace test_random
 }  // namespace trackline::io

@@ -13,7 +13,7 @@
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
 
-namespace {
+namespace test_read_text_file {
 using namespace trackline;
 using io::detail::FileKinds;
 using io::detail::read_text_file;
@@ -67,4 +67,4 @@ TEST(ReadTextFile, MissingAndDirectoryKeepTheirMessages) {
             "cannot read scenario '" + dir.path.string() + "': Is a directory");
 }
 
-}  // namespace
+}  // namespace test_read_text_file

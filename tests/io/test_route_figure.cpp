@@ -20,7 +20,7 @@
 #include "trackline/output/plot.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_route_figure {
 
 using Point = std::array<double, 2>;
 
@@ -219,5 +219,5 @@ TEST(RouteFigure, TrackExtentKeepsTheFarthestPointOnTheHighestSegment) {
   EXPECT_EQ(extent.last_along_track, -3.0);
 }
 
-}  // namespace
+}  // namespace test_route_figure
 }  // namespace trackline::io

@@ -21,7 +21,7 @@
 #include "trackline/paper/qiu2018.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_scenario_file {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -849,5 +849,5 @@ TEST(ScenarioFile, ARouteHoldsAtMostTheDocumentedPoints) {
   EXPECT_NE(std::string(e.what()).find("more than 100000 values"), std::string::npos) << e.what();
 }
 
-}  // namespace
+}  // namespace test_scenario_file
 }  // namespace trackline::io

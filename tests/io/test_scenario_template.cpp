@@ -14,7 +14,7 @@
 #include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_scenario_template {
 
 const std::filesystem::path kFixtures = std::filesystem::path(TRACKLINE_SOURCE_DIR) / "tests" / "cli" / "fixtures";
 
@@ -153,5 +153,5 @@ TEST(ScenarioTemplate, KeysAreCheckedOnceWithTheMessagesOfSet) {
   EXPECT_EQ(yaml_number(0.1), "0.1");
 }
 
-}  // namespace
+}  // namespace test_scenario_template
 }  // namespace trackline::io

@@ -18,7 +18,7 @@
 #include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_sense {
 
 const std::filesystem::path kFixtures = test::cli_fixtures();
 using test::scenario_error;
@@ -230,5 +230,5 @@ TEST(Sense, PartialDesignModelStaysInheritedOnReadBack) {
   EXPECT_EQ(bare.scenario.controller.tlc.model.T, 0.5);
 }
 
-}  // namespace
+}  // namespace test_sense
 }  // namespace trackline::io

@@ -16,7 +16,7 @@
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/gain_design.hpp"
 
-namespace {
+namespace test_shipped_routes {
 
 namespace fs = std::filesystem;
 
@@ -100,4 +100,4 @@ TEST(LimitCycle, TheSlowUsvsBangBangIsNotConverged) {
   EXPECT_EQ(settled.metrics.tail_rudder_reversals_per_minute, 0.0);
 }
 
-}  // namespace
+}  // namespace test_shipped_routes

@@ -23,7 +23,7 @@
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/study/recorded_run.hpp"
 
-namespace {
+namespace test_simotter {
 
 namespace fs = std::filesystem;
 
@@ -118,4 +118,4 @@ TEST(SimOtter, HeadingStepsRiseAsMss) {
   EXPECT_LT(std::hypot(last.x - 778.568, last.y + 353.288), 1.0) << last.x << ", " << last.y;
 }
 
-}  // namespace
+}  // namespace test_simotter

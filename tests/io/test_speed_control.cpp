@@ -20,7 +20,7 @@
 #include "trackline/study/recorded_run.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_speed_control {
 
 namespace fs = std::filesystem;
 
@@ -212,5 +212,5 @@ TEST(SpeedControl, RefusedOnAVesselWithoutASurgeInput) {
   }
 }
 
-}  // namespace
+}  // namespace test_speed_control
 }  // namespace trackline::io

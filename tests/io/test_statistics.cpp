@@ -11,7 +11,7 @@
 #include "trackline/study/statistics.hpp"
 
 namespace trackline {
-namespace {
+namespace test_statistics {
 
 TEST(SweepStatistics, QuantileIsType7) {
   // NumPy's documented example: np.percentile([[10, 7, 4], [3, 2, 1]], 50) == 3.5.
@@ -47,5 +47,5 @@ TEST(SweepStatistics, DescribeGivesMeanSampleStdAndQuantiles) {
   EXPECT_THROW((void)describe(std::vector<double>{1.0, std::nan("")}), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace test_statistics
 }  // namespace trackline

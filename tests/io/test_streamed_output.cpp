@@ -22,7 +22,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_streamed_output {
 using trackline::test::read_whole;
 using trackline::test::ScratchDirectory;
 namespace fs = std::filesystem;
@@ -233,4 +233,4 @@ TEST(StreamedOutput, FailedWriteFailsTheCommitAndPublishesNothing) {
   EXPECT_FALSE(fs::exists(trackline::io::temporary_path(summary)));
 }
 
-}  // namespace
+}  // namespace test_streamed_output

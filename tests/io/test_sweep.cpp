@@ -17,7 +17,7 @@
 #include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_sweep {
 
 const std::filesystem::path kFixtures = test::cli_fixtures();
 using test::spec_error;
@@ -465,7 +465,7 @@ TEST(SweepRun, RowsDoNotDependOnThreadsOrShards) {
   EXPECT_LT(invalid, one.size());
 }
 
-}  // namespace
+}  // namespace test_sweep
 }  // namespace trackline::io
 
 // ---- the primary metric (issue 24, requirement 4: a crab-aware index) --------------------

@@ -16,7 +16,7 @@
 #include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
-namespace {
+namespace test_sweep_limits {
 
 const std::filesystem::path kFixtures = test::cli_fixtures();
 using test::spec_error;
@@ -210,5 +210,5 @@ TEST(KeyPaths, TwoSpellingsOrOverlappingKeysAreRefused) {
             "");
 }
 
-}  // namespace
+}  // namespace test_sweep_limits
 }  // namespace trackline::io

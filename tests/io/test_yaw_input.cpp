@@ -27,7 +27,7 @@
 #include "trackline/sim/manoeuvre.hpp"
 #include "trackline/study/recorded_run.hpp"
 
-namespace {
+namespace test_yaw_input {
 
 namespace fs = std::filesystem;
 using namespace trackline;
@@ -266,4 +266,4 @@ TEST(YawInputOutputs, TheOttersZigzagOvershootsAreSane) {
   EXPECT_LT(result.zigzag.initial_turning_time, 3.0);
 }
 
-}  // namespace
+}  // namespace test_yaw_input

@@ -22,7 +22,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_controller_contract {
 
 using trackline::ControlOutput;
 using trackline::Measurement;
@@ -226,4 +226,4 @@ TYPED_TEST(ControllerContract, ConvergesFromSeededRandomStarts) {
       worst_dwe_3, worst_dy_3);
 }
 
-}  // namespace
+}  // namespace test_controller_contract

@@ -26,7 +26,7 @@
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/gain_design.hpp"
 
-namespace {
+namespace test_derived_gains {
 
 using namespace trackline;
 
@@ -226,4 +226,4 @@ TEST(DerivedGains, TheChatterCriterionFlagsThePapersGainsOnASlowVessel) {
   EXPECT_NE(with_rule.status, RunStatus::limit_cycle);
 }
 
-}  // namespace
+}  // namespace test_derived_gains

@@ -13,7 +13,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_hard_scenarios {
 
 using trackline::ControllerType;
 using trackline::RunStatus;
@@ -201,4 +201,4 @@ TEST(HardScenario, PaperCasesWithRudderLimitsConvergeWithoutWindUp) {
   }
 }
 
-}  // namespace
+}  // namespace test_hard_scenarios

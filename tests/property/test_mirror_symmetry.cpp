@@ -13,7 +13,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_mirror_symmetry {
 
 using namespace trackline;
 
@@ -70,4 +70,4 @@ INSTANTIATE_TEST_SUITE_P(AllControllers, MirrorSymmetry, ::testing::ValuesIn(tra
                            return name;
                          });
 
-}  // namespace
+}  // namespace test_mirror_symmetry

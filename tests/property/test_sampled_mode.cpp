@@ -13,7 +13,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_sampled_mode {
 
 using trackline::ControllerType;
 
@@ -116,4 +116,4 @@ TEST(SampledMode, TlcAdvancesTheSoldOneStepPerUpdate) {
   EXPECT_NEAR(tlc.state()[1], s[1], 1e-15);
 }
 
-}  // namespace
+}  // namespace test_sampled_mode

@@ -13,7 +13,7 @@
 
 #include "trackline/sim/manoeuvre.hpp"
 
-namespace {
+namespace test_mss_manoeuvres {
 
 constexpr double degree = std::numbers::pi / 180.0;
 
@@ -94,4 +94,4 @@ TEST(MssManoeuvres, ContainerZigzag10) {
   EXPECT_NEAR(z.initial_turning_time, 37.88, 0.05);
 }
 
-}  // namespace
+}  // namespace test_mss_manoeuvres

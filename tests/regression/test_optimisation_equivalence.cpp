@@ -14,7 +14,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_optimisation_equivalence {
 
 using namespace trackline;
 
@@ -79,4 +79,4 @@ TEST(OptimisationEquivalence, PaperRunsMatchThePlainImplementation) {
   }
 }
 
-}  // namespace
+}  // namespace test_optimisation_equivalence

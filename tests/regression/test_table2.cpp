@@ -15,7 +15,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_table2 {
 
 using trackline::ControllerType;
 namespace paper = trackline::paper;
@@ -167,4 +167,4 @@ TEST(Table2Shape, PeakRudderAndFinalCrossTrack) {
   }
 }
 
-}  // namespace
+}  // namespace test_table2

@@ -12,7 +12,7 @@
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/external_controller.hpp"
 
-namespace {
+namespace test_allocation {
 
 using trackline::ControllerType;
 
@@ -61,9 +61,9 @@ TEST(Allocation, SampledUpdateAllocatesNothing) {
   });
 }
 
-}  // namespace
+}  // namespace test_allocation
 
-namespace {
+namespace test_allocation {
 
 // The digital controller's delay line is allocated at setup inside simulate(), and the sea's
 // processes are copied there: the count is then the same for a short run and a long one, so
@@ -86,9 +86,9 @@ TEST(Allocation, DigitalControlInARoughSeaAllocatesOnlyAtSetup) {
   });
 }
 
-}  // namespace
+}  // namespace test_allocation
 
-namespace {
+namespace test_allocation {
 
 /// A sampled PD law outside the registry (sim/external_controller.hpp).
 class ExternalPd final : public trackline::ExternalController {
@@ -120,4 +120,4 @@ TEST(Allocation, ExternalControllerAllocatesOnlyAtSetup) {
   EXPECT_LE(short_run, 1);  // the delay line
 }
 
-}  // namespace
+}  // namespace test_allocation

@@ -20,7 +20,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_alos {
 
 using namespace trackline;
 constexpr double pi = std::numbers::pi;
@@ -289,4 +289,4 @@ TEST(AlosPidClosedLoop, CrabEstimateIsTheCrabAngle) {
   EXPECT_NEAR(last.measurement.cross_track, 0.0, 0.05);
 }
 
-}  // namespace
+}  // namespace test_alos

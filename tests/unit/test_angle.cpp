@@ -7,7 +7,7 @@
 
 #include "trackline/core/angle.hpp"
 
-namespace {
+namespace test_angle {
 
 using trackline::ssa;
 constexpr double pi = std::numbers::pi;
@@ -39,4 +39,4 @@ TEST(Ssa, NonFiniteGivesNaN) {
   EXPECT_TRUE(std::isnan(ssa(-std::numeric_limits<double>::infinity())));
 }
 
-}  // namespace
+}  // namespace test_angle

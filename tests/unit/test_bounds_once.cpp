@@ -29,7 +29,7 @@
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/sim/scenario.hpp"
 
-namespace {
+namespace test_bounds_once {
 
 using namespace trackline;
 
@@ -244,4 +244,4 @@ TEST(BoundsOnce, CrossFieldRulesPrintTheirNamedConstants) {
       << spacing.extra_rule;
 }
 
-}  // namespace
+}  // namespace test_bounds_once

@@ -16,7 +16,7 @@
 #include "trackline/sim/runner.hpp"
 #include "trackline/sim/runner.hpp"
 
-namespace {
+namespace test_closed_loop {
 
 using trackline::ClosedLoop;
 using trackline::ControllerType;
@@ -164,4 +164,4 @@ TEST(ClosedLoopEigenvalues, FdoTlcMatchesTheReducedLinearModel) {
   for (Complex e : ev) EXPECT_LT(std::abs(e), 1e-8);
 }
 
-}  // namespace
+}  // namespace test_closed_loop

@@ -13,7 +13,7 @@
 #include "support/recorded_run.hpp"
 #include "trackline/sim/runner.hpp"
 
-namespace {
+namespace test_connection {
 
 using trackline::ControllerType;
 using trackline::HeadingSource;
@@ -156,4 +156,4 @@ TEST(DigitalControl, TheKeysAreChecked) {
   EXPECT_EQ(refusal(s), "controller.sample_time");
 }
 
-}  // namespace
+}  // namespace test_connection

@@ -12,7 +12,7 @@
 
 #include "trackline/control/design.hpp"
 
-namespace {
+namespace test_design {
 
 using namespace trackline;
 
@@ -129,4 +129,4 @@ TEST(DesignRule, EveryGainKeyNamesWhoUsesIt) {
   EXPECT_EQ(gain_used_by("los.integral_gain"), "ilos-pid");
 }
 
-}  // namespace
+}  // namespace test_design

@@ -11,7 +11,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/plant/disturbance.hpp"
 
-namespace {
+namespace test_disturbance {
 
 using trackline::Disturbance;
 using trackline::DisturbanceParams;
@@ -81,4 +81,4 @@ TEST(DisturbanceValidation, RejectsNonFiniteAndNegativeFrequency) {
   EXPECT_NO_THROW(Disturbance(DisturbanceParams{-0.1, {{-0.2, 0.1, 0.0}}}));
 }
 
-}  // namespace
+}  // namespace test_disturbance

@@ -18,7 +18,7 @@
 #include "trackline/sim/runner.hpp"
 #include "support/registered_controllers.hpp"
 
-namespace {
+namespace test_faulty_measurements {
 
 using namespace trackline;
 
@@ -128,4 +128,4 @@ TYPED_TEST(FaultyMeasurements, BeforeAnyValidMeasurementTheCommandIsZero) {
   EXPECT_EQ(c.update(m, 0.01).rudder, fresh.update(m, 0.01).rudder);
 }
 
-}  // namespace
+}  // namespace test_faulty_measurements

@@ -19,7 +19,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_fdo_tlc {
 
 using trackline::FdoTlc;
 using trackline::FdoTlcParams;
@@ -265,4 +265,4 @@ TEST(FdoParamsValidation, RejectsBadValuesNamingTheField) {
   }
 }
 
-}  // namespace
+}  // namespace test_fdo_tlc

@@ -23,7 +23,7 @@
 #include "trackline/guidance/waypoint_route.hpp"
 #include "trackline/sim/scenario.hpp"
 
-namespace {
+namespace test_fields {
 
 using namespace trackline;
 
@@ -375,4 +375,4 @@ TEST(FieldTables, MarkdownRows) {
   EXPECT_EQ(rows[1], "| `rudder.max_rate` | rad/s | `.inf` | > 0, `.inf` = no limit | bound on \\|δ'\\| (no limit, as in the paper) |");
 }
 
-}  // namespace
+}  // namespace test_fields

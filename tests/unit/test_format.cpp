@@ -11,7 +11,7 @@
 
 #include "trackline/core/error.hpp"
 
-namespace {
+namespace test_format {
 
 std::string printf_text(const char* format, int precision, double value) {
   char buffer[512];
@@ -65,4 +65,4 @@ TEST(FormatBoundDown, RoundsDownSoThePrintedBoundIsAccepted) {
   EXPECT_EQ(trackline::format_bound_down(std::numeric_limits<double>::infinity(), 4), "inf");
 }
 
-}  // namespace
+}  // namespace test_format

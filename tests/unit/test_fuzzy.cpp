@@ -9,7 +9,7 @@
 #include "trackline/control/fuzzy.hpp"
 #include "trackline/core/error.hpp"
 
-namespace {
+namespace test_fuzzy {
 
 using trackline::FuzzyBasis;
 using trackline::FuzzyParams;
@@ -99,4 +99,4 @@ TEST(FuzzyParamsValidation, RejectsBadWidthAndSpacing) {
   }
 }
 
-}  // namespace
+}  // namespace test_fuzzy

@@ -14,7 +14,7 @@
 #include "trackline/sim/invariants.hpp"
 #include "trackline/sim/runner.hpp"
 
-namespace {
+namespace test_invariants {
 
 using trackline::ControllerType;
 constexpr double inf = std::numeric_limits<double>::infinity();
@@ -148,4 +148,4 @@ TEST(InvariantHarness, OffTheSameRunEndsNonFinite) {
             trackline::RunStatus::non_finite);
 }
 
-}  // namespace
+}  // namespace test_invariants

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace test_layout {
 
 namespace fs = std::filesystem;
 
@@ -57,4 +57,4 @@ TEST(Layout, TheCoreLibraryIncludesNoIo) {
   }
 }
 
-}  // namespace
+}  // namespace test_layout

@@ -22,7 +22,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
 
-namespace {
+namespace test_los_pid {
 
 using namespace trackline;
 constexpr double pi = std::numbers::pi;
@@ -274,4 +274,4 @@ TEST(LosPidClosedLoop, ConstantDisturbanceOnTheLine) {
   }
 }
 
-}  // namespace
+}  // namespace test_los_pid

@@ -11,7 +11,7 @@
 #include "trackline/control/lyapunov.hpp"
 #include "trackline/core/error.hpp"
 
-namespace {
+namespace test_lyapunov {
 
 using trackline::Matrix2;
 
@@ -87,4 +87,4 @@ TEST(Lyapunov, NonHurwitzThrows) {
   for (const Matrix2& A : bad) EXPECT_THROW((void)trackline::solve_lyapunov(A, Q), trackline::ParameterError);
 }
 
-}  // namespace
+}  // namespace test_lyapunov

@@ -12,7 +12,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 
-namespace {
+namespace test_manoeuvre {
 
 using trackline::ManoeuvreParams;
 using trackline::ManoeuvreType;
@@ -276,4 +276,4 @@ TEST(Manoeuvre, HeadingStepsAreValidated) {
   }
 }
 
-}  // namespace
+}  // namespace test_manoeuvre

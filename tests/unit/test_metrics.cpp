@@ -17,7 +17,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_metrics {
 
 // ITAE of e0 exp(-t/tau): int_0^inf t |e0| exp(-t/tau) dt = |e0| tau^2. Over 40 tau the
 // neglected tail is |e0| tau^2 (1 + 40) e^-40 ~ 2e-16 of it.
@@ -218,7 +218,7 @@ TEST(RunnerMetrics, ConsistentWithRecordedSamples) {
   std::printf("NDO-TLC case 3: peak rudder %.2f deg, iae_y %.6f m s\n", peak * 180 / 3.141592653589793, r.metrics.iae_y);
 }
 
-}  // namespace
+}  // namespace test_metrics
 
 // ---- route metrics (M38, M39) -------------------------------------------------------------
 

@@ -14,7 +14,7 @@
 #include "trackline/core/rk4.hpp"
 #include "trackline/plant/nomoto.hpp"
 
-namespace {
+namespace test_nomoto {
 
 using trackline::Nomoto;
 using trackline::NomotoParams;
@@ -202,4 +202,4 @@ TEST(NomotoParamsValidation, AcceptsBoundaryValues) {
   EXPECT_NO_THROW(p.validate());
 }
 
-}  // namespace
+}  // namespace test_nomoto

@@ -12,7 +12,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_observers {
 
 using trackline::ControllerType;
 
@@ -108,4 +108,4 @@ TEST(Observers, ReturnToZeroAfterATransientWithoutDisturbance) {
   }
 }
 
-}  // namespace
+}  // namespace test_observers

@@ -25,7 +25,7 @@
 #include "trackline/plant/otter.hpp"
 #include "trackline/plant/vessel_type.hpp"
 
-namespace {
+namespace test_otter {
 
 using trackline::Otter;
 using trackline::OtterParams;
@@ -652,4 +652,4 @@ TEST(Otter, StepCost) {
   std::printf("open-loop RK4 step: %.1f ns\n", ns);
 }
 
-}  // namespace
+}  // namespace test_otter

@@ -10,7 +10,7 @@
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/plant/nomoto.hpp"
 
-namespace {
+namespace test_output_redefinition {
 
 using trackline::OutputRedefinition;
 using trackline::test::central_difference;
@@ -153,4 +153,4 @@ TEST(OutputRedefinition, Theorem31ZeroOutputDrivesCrossTrackToZero) {
   EXPECT_TRUE(near_relative(vessel.derivative({0.0, y, o.heading(0.0, y), 0.0}, 0.0, 0.0).y / y, -o.gain * o.speed, 1e-9));
 }
 
-}  // namespace
+}  // namespace test_output_redefinition

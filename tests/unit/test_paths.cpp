@@ -21,7 +21,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/runner.hpp"
 
-namespace {
+namespace test_paths {
 
 using trackline::CircleDirection;
 using trackline::CirclePath;
@@ -509,11 +509,11 @@ TEST(WaypointRoute, ValidationNamesTheField) {
   EXPECT_NO_THROW(WaypointRoutePath({{{0.0, 0.0}, {1.0, 0.0}}, 0.0}).validate());
 }
 
-}  // namespace
+}  // namespace test_paths
 
 // ---- with the runner ----------------------------------------------------------------------
 
-namespace {
+namespace test_paths {
 
 // The paper's vessel and TLC on a route north, then a 30-degree turn to starboard: the runner
 // advances the route at the crossings (one per segment boundary) and the loop stays finite.
@@ -538,4 +538,4 @@ TEST(RouteSwitching, TheRunnerAdvancesARouteAtItsCrossings) {
   }
 }
 
-}  // namespace
+}  // namespace test_paths

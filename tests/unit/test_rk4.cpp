@@ -11,7 +11,7 @@
 
 #include "trackline/core/rk4.hpp"
 
-namespace {
+namespace test_rk4 {
 
 using State2 = std::array<double, 2>;
 
@@ -137,4 +137,4 @@ TEST(Rk4, AxpyAndBitReproducibility) {
   static_assert(noexcept(trackline::rk4_step(f, x0, 0.1)));
 }
 
-}  // namespace
+}  // namespace test_rk4

@@ -6,7 +6,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/plant/rudder.hpp"
 
-namespace {
+namespace test_rudder {
 
 using trackline::RudderLimits;
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -45,4 +45,4 @@ TEST(RudderLimits, Validation) {
   EXPECT_NO_THROW(trackline::validate_params(RudderLimits{0.61, 0.05}, "rudder"));
 }
 
-}  // namespace
+}  // namespace test_rudder

@@ -16,7 +16,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_runner {
 
 using trackline::ControllerType;
 
@@ -234,4 +234,4 @@ TEST(ControllerNames, RoundTrip) {
   EXPECT_EQ(trackline::to_string(trackline::RunStatus::non_finite), "non_finite");
 }
 
-}  // namespace
+}  // namespace test_runner

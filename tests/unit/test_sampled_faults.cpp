@@ -15,7 +15,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/sim/invariants.hpp"
 
-namespace {
+namespace test_sampled_faults {
 
 using namespace trackline;
 
@@ -134,4 +134,4 @@ TYPED_TEST(SampledFaults, HugeSamplingPeriodNeverYieldsNonFiniteOutput) {
   EXPECT_GT(faults, 0);
 }
 
-}  // namespace
+}  // namespace test_sampled_faults

@@ -30,7 +30,7 @@
 #include "trackline/core/fields_markdown.hpp"
 #include "trackline/plant/sea.hpp"
 
-namespace {
+namespace test_sea {
 
 using trackline::CurrentParams;
 using trackline::GaussMarkov;
@@ -639,4 +639,4 @@ TEST(SeaProcess, NothingAllocatesAfterConstruction) {
   static_assert(noexcept(sea.advance()) && noexcept(sea.at(0.1)) && noexcept(sea.over_step()));
 }
 
-}  // namespace
+}  // namespace test_sea

@@ -14,7 +14,7 @@
 #include "support/recorded_run.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_sea_in_loop {
 
 using trackline::Scenario;
 using trackline::VesselType;
@@ -173,9 +173,9 @@ TEST(SeaInTheLoop, TheDefaultSeaMeasuresTheTruth) {
   EXPECT_TRUE(trackline::make_environment(s).sea().measurement_perturbed());
 }
 
-}  // namespace
+}  // namespace test_sea_in_loop
 
-namespace {
+namespace test_sea_in_loop {
 
 // "Current, waves, noise and sampled control work on every vessel": each vessel model under
 // every controller with all of them on stays finite and keeps the servo's bound.
@@ -215,4 +215,4 @@ TEST(SeaInTheLoop, EverySeaElementOnEveryVesselAndController) {
   }
 }
 
-}  // namespace
+}  // namespace test_sea_in_loop

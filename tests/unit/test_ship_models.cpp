@@ -19,7 +19,7 @@
 #include "trackline/plant/container.hpp"
 #include "trackline/plant/mariner.hpp"
 
-namespace {
+namespace test_ship_models {
 
 using trackline::Container;
 using trackline::ContainerParams;
@@ -644,4 +644,4 @@ TEST(ShipModels, StepBoundsNameTheShipsKeys) {
       << Mariner::step_bound(MarinerParams{}).mode;
 }
 
-}  // namespace
+}  // namespace test_ship_models

@@ -11,7 +11,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/core/rk4.hpp"
 
-namespace {
+namespace test_sold {
 
 using trackline::Sold;
 using trackline::SoldParams;
@@ -126,4 +126,4 @@ TEST(SoldValidation, RejectsBadTimeConstant) {
   }
 }
 
-}  // namespace
+}  // namespace test_sold

@@ -11,7 +11,7 @@
 #include "trackline/sim/closed_loop.hpp"
 
 namespace trackline {
-namespace {
+namespace test_speed_control {
 
 TEST(SpeedPiGains, PolePlacementByHand) {
   // m' = 100 kg, d(u) = 50 u + 10 |u| u, u_d = 2 m/s, omega_s = 0.5 rad/s:
@@ -105,5 +105,5 @@ TEST(SpeedController, LoopStateHasASpeedPartOnlyForASurgeInput) {
   EXPECT_FALSE(x.finite());
 }
 
-}  // namespace
+}  // namespace test_speed_control
 }  // namespace trackline

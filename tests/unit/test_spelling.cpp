@@ -16,7 +16,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/manoeuvre.hpp"
 
-namespace {
+namespace test_spelling {
 
 using namespace trackline;
 
@@ -67,4 +67,4 @@ TEST(Spelling, AValueOutsideTheTableIsUnknownNotAnotherValue) {
   EXPECT_EQ(to_string(static_cast<CircleDirection>(5)), "unknown");
 }
 
-}  // namespace
+}  // namespace test_spelling

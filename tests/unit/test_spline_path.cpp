@@ -14,7 +14,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/guidance/spline_path.hpp"
 
-namespace {
+namespace test_spline_path {
 
 using trackline::PathFrame;
 using trackline::Pose;
@@ -286,4 +286,4 @@ TEST(SplinePath, RefusesTooFewRepeatedOrNonFinitePoints) {
   EXPECT_NO_THROW(spline_of({{0, 0}, {1, 1}}));
 }
 
-}  // namespace
+}  // namespace test_spline_path

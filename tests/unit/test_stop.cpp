@@ -10,7 +10,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_stop {
 
 using trackline::ControllerType;
 
@@ -77,4 +77,4 @@ TEST(Stop, PollingAllocatesNothing) {
   EXPECT_FALSE(r.stopped);
 }
 
-}  // namespace
+}  // namespace test_stop

@@ -11,7 +11,7 @@
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/plant/nomoto.hpp"
 
-namespace {
+namespace test_straight_line {
 
 using trackline::StraightLinePath;
 
@@ -110,4 +110,4 @@ TEST(StraightLinePath, ValidationNamesTheField) {
   EXPECT_NO_THROW(StraightLinePath{}.validate());
 }
 
-}  // namespace
+}  // namespace test_straight_line

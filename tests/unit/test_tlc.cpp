@@ -20,7 +20,7 @@
 #include "trackline/paper/qiu2018.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_tlc {
 
 using trackline::Measurement;
 using trackline::TlcLaw;
@@ -230,4 +230,4 @@ TEST(TlcParamsValidation, RejectsBadValuesNamingTheField) {
   }
 }
 
-}  // namespace
+}  // namespace test_tlc

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-namespace {
+namespace test_umbrella {
 
 namespace fs = std::filesystem;
 
@@ -54,4 +54,4 @@ TEST(Version, IsTheProjectsAndHasARevision) {
   }
 }
 
-}  // namespace
+}  // namespace test_umbrella

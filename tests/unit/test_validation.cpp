@@ -26,7 +26,7 @@
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/scenario.hpp"
 
-namespace {
+namespace test_validation {
 
 using trackline::ControllerParams;
 using trackline::ControllerType;
@@ -643,4 +643,4 @@ TEST(ValidationProperty, EveryValueInsideTheDocumentedRangesIsAccepted) {
   }
 }
 
-}  // namespace
+}  // namespace test_validation

@@ -9,7 +9,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/sim/assembly.hpp"
 
-namespace {
+namespace test_vessel_types {
 
 using trackline::Scenario;
 using trackline::VesselType;
@@ -93,4 +93,4 @@ INSTANTIATE_TEST_SUITE_P(Ships, ShipsUnderEveryController,
                                                               trackline::ControllerType::los_pid,
                                                               trackline::ControllerType::ilos_pid)));
 
-}  // namespace
+}  // namespace test_vessel_types
