@@ -13,16 +13,15 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "trackline/output/report.hpp"
-#include "trackline/output/manifest.hpp"
 #include "trackline/core/error.hpp"
+#include "trackline/output/manifest.hpp"
+#include "trackline/output/report.hpp"
 #include "trackline/sim/manoeuvre.hpp"
-#include "trackline/study/identification.hpp"
+#include "trackline/study/identify_run.hpp"
+#include "trackline/study/manoeuvre_summary.hpp"
 
 namespace trackline::cli {
 namespace {
-
-constexpr double degree = std::numbers::pi / 180.0;
 
 struct IdentifyOptions {
   std::string scenario;
@@ -34,19 +33,6 @@ struct IdentifyOptions {
   double duration = 600.0;
   bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
 };
-
-/// The record the fit sees: the vessel's actual rudder (its servo's) and its yaw rate and
-/// heading, every `every` steps from the execute on.
-ManoeuvreRecord record_of(const ManoeuvreResult& trial, std::int64_t execute, std::int64_t every, double sample_time) {
-  ManoeuvreRecord record;
-  record.sample_time = sample_time;
-  for (std::size_t k = static_cast<std::size_t>(execute); k < trial.samples.size(); k += static_cast<std::size_t>(every)) {
-    record.rudder.push_back(trial.samples[k].rudder_angle);
-    record.yaw_rate.push_back(trial.samples[k].yaw_rate);
-    record.heading.push_back(trial.samples[k].heading);
-  }
-  return record;
-}
 
 std::string parameter_line(const char* name, const FitParameter& p, const char* unit) {
   std::ostringstream out;
@@ -62,52 +48,28 @@ std::string parameter_line(const char* name, const FitParameter& p, const char* 
 
 ExitCode run(const IdentifyOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only).scenario;
-  const double h = scenario.simulation.step;
-  // A bad --sample-time is a usage error (exit 64) naming the option; NaN, 0 and negative
-  // values are refused, not taken for "every step".
-  const double sample_time = options.sample_time_given ? options.sample_time : h;
-  const double ratio = sample_time / h;
-  if (!(sample_time > 0.0 && std::isfinite(ratio) && ratio >= 1.0 &&
-        std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio))
-    throw CLI::ValidationError("--sample-time",
-                               format_number(sample_time) +
-                                   " s must be a whole multiple >= 1 of simulation.step = " + format_number(h) + " s");
-  ManoeuvreParams trial;
-  trial.type = ManoeuvreType::zigzag;
-  // zigzag-10 and zigzag-20 are IMO's 10/10 and 20/20 for a rudder. A vessel steered by a yaw
-  // moment (the Otter) runs the same heading changes at its zig-zag amplitude (20 N m), so its
-  // K comes out in (rad/s)/(N m), the units of its design model (docs/vessels.md).
+  io::IdentifyTrial trial;
+  try {
+    trial = io::identify_trial(scenario, options.manoeuvre,
+                               options.sample_time_given ? std::optional<double>(options.sample_time) : std::nullopt,
+                               options.duration);
+  } catch (const io::OptionError& e) {
+    // A usage error (exit 64) naming the option.
+    throw CLI::ValidationError(e.where(), e.what());
+  }
+  const double sample_time = trial.sample_time;
   const YawInput& input = scenario.vessel.yaw_input();
-  const double heading_change = (options.manoeuvre == "zigzag-20" ? 20.0 : 10.0) * degree;
-  trial.rudder = input.is_angle ? heading_change : input.zigzag_amplitude;
-  trial.heading_change = heading_change;
-  trial.duration = options.duration;
-  // The zig-zag, every step's sample kept, and the fit over every --sample-time of them.
-  Scenario timed = scenario;
-  timed.simulation.duration = trial.duration;
-  io::RunCost cost = io::estimate_run(timed, {false, double(sizeof(ManoeuvreSample)), false, true}, true);
-  cost.seconds += std::max(0.0, trial.duration / sample_time) * io::identify_fit_ns_per_sample * 1e-9;
-  check_cost(cost, "identify", options.allow_long);
+  check_cost(io::identify_cost(scenario, trial), "identify", options.allow_long);
   const std::filesystem::path dir(options.out);
   io::claim_output_directory(dir);
-  const ManoeuvreResult result = run_manoeuvre(scenario, trial);
-  const std::int64_t execute = std::llround(trial.execute_time / h);
-  const NomotoFit fit =
-      fit_nomoto(record_of(result, execute, std::llround(ratio), sample_time), NomotoFitOptions{});
-  // The design model's speed: the vessel's at the execute, after its straight approach.
-  const double speed = result.samples[static_cast<std::size_t>(execute)].speed;
-  const std::string comment = "trackline identify " + options.scenario + " --manoeuvre " + options.manoeuvre + " (" +
-                              std::string(to_string(scenario.vessel.type)) + " vessel, " + fit.formulation + ")";
-  std::string yaml;
-  try {
-    yaml = nomoto_model_yaml(fit, speed, comment, input);
-  } catch (const ParameterError& e) {
-    // A fit can land outside the model's ranges (T < 0 for a record the model cannot
-    // explain, e.g. a zig-zag driven by a strong disturbance): a result, not bad input.
-    yaml.clear();
-    print_diagnostic("the fitted model is no valid design model (" + std::string(e.what()) +
+  const io::Identification identified = io::identify_nomoto(scenario, trial, options.scenario);
+  const NomotoFit& fit = identified.fit;
+  const double speed = identified.speed;
+  const std::string& yaml = identified.yaml;
+  // A fit can land outside the model's ranges: a result, not bad input.
+  if (yaml.empty())
+    print_diagnostic("the fitted model is no valid design model (" + identified.invalid_model +
                      "); nothing written. Identify in calm water (no disturbance) or try the other zig-zag");
-  }
   if (!yaml.empty()) {
     io::OutputBatch batch;
     batch.write(dir / "model.yaml", yaml);
@@ -124,8 +86,7 @@ ExitCode run(const IdentifyOptions& options) {
   // "rudder offset" as before; "tau_N offset" for a moment (the label column is 14 wide).
   const std::string offset_name = input.is_angle ? std::string("rudder offset") : std::string(input.plain_symbol) + " offset";
   std::cout << io::terminal_text(scenario.name) << ": Nomoto model of the " << to_string(scenario.vessel.type)
-            << " vessel from a "
-            << options.manoeuvre << " zig-zag (" << result.samples.size() - static_cast<std::size_t>(execute)
+            << " vessel from a " << options.manoeuvre << " zig-zag (" << identified.steps_after_execute
             << " steps after the execute, sampled every " << format_number(sample_time) << " s)\n"
             << "  " << fit.formulation << '\n'
             << parameter_line("K", fit.K, k_unit.c_str()) << parameter_line("T", fit.T, "s")

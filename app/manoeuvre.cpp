@@ -5,24 +5,26 @@
 /// Otter's yaw moment), and the PID heading autopilot's steps (SIMotter.m's mode 1); writes
 /// the trajectory, the indices and the trial's figures, and prints the indices as a table.
 
+#include "trackline/sim/manoeuvre.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <sstream>
 
 #include "commands.hpp"
-#include "trackline/output/manifest.hpp"
-#include "trackline/output/report.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
-#include "trackline/sim/manoeuvre.hpp"
+#include "trackline/output/manifest.hpp"
+#include "trackline/output/report.hpp"
+#include "trackline/study/manoeuvre_summary.hpp"
 
 namespace trackline::cli {
 namespace {
@@ -43,154 +45,6 @@ struct ManoeuvreOptions {
   bool no_figures = false;
   bool allow_long = false;  ///< --allow-long: run past the cost limits (check_cost, output/cost.hpp)
 };
-
-/// The trial's parameters from the command line, with the documented defaults: 35° for the
-/// turning circle, 10/10 for the zig-zag; 1200 s and 600 s. A vessel steered by a yaw moment
-/// (`input` no angle: the Otter) takes --yaw-moment [N m], default 20 N m (its turning circle
-/// of docs/vessels.md), and a zig-zag reversed at 10° unless --heading; --rudder is refused for
-/// it, as --yaw-moment is for a rudder-steered one (usage errors, exit 64).
-/// One --step T:DEG: from T [s] on, the commanded heading DEG [deg] (a usage error otherwise).
-HeadingStep parse_step(const std::string& text) {
-  const std::size_t colon = text.find(':');
-  const auto number = [&](const std::string& part, double& value) {
-    std::size_t used = 0;
-    try {
-      value = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    return used == part.size() && used > 0 && std::isfinite(value);
-  };
-  double time = 0.0, heading = 0.0;
-  if (colon == std::string::npos || !number(text.substr(0, colon), time) || !number(text.substr(colon + 1), heading))
-    throw CLI::ValidationError("--step", "'" + text + "' is not T:DEG (a time [s] and a heading [deg], e.g. 100:0)");
-  return {time, heading * degree};
-}
-
-/// The heading steps from the command line: each --step in order, or without one a single step
-/// of --heading (10°) to starboard from the initial heading at --execute-at; 600 s unless
-/// --duration. --rudder and --yaw-moment are refused: the autopilot sets the command.
-ManoeuvreParams heading_steps_params(const ManoeuvreOptions& o, double initial_heading) {
-  ManoeuvreParams p;
-  p.type = ManoeuvreType::heading_steps;
-  if (!std::isnan(o.rudder_deg) || !std::isnan(o.yaw_moment))
-    throw CLI::ValidationError(!std::isnan(o.rudder_deg) ? "--rudder" : "--yaw-moment",
-                               "is an open-loop trial's amplitude; in heading-steps the autopilot sets the command: "
-                               "give --step T:DEG");
-  for (const std::string& step : o.steps) p.steps.push_back(parse_step(step));
-  if (p.steps.empty())
-    p.steps.push_back({o.execute_time, initial_heading + (std::isnan(o.heading_deg) ? 10.0 : o.heading_deg) * degree});
-  else if (!std::isnan(o.heading_deg))
-    throw CLI::ValidationError("--heading", "is the single step's size without --step; with --step give each heading");
-  p.execute_time = p.steps.front().time;
-  p.duration = std::isnan(o.duration) ? 600.0 : o.duration;
-  return p;
-}
-
-ManoeuvreParams trial_params(const ManoeuvreOptions& o, const YawInput& input, VesselType vessel,
-                             double initial_heading) {
-  if (o.trial == "heading-steps") return heading_steps_params(o, initial_heading);
-  if (!o.steps.empty()) throw CLI::ValidationError("--step", "is a heading-steps trial's; " + o.trial + " has none");
-  ManoeuvreParams p;
-  p.type = o.trial == "zigzag" ? ManoeuvreType::zigzag : ManoeuvreType::turning_circle;
-  const bool zigzag = p.type == ManoeuvreType::zigzag;
-  const std::string steered = "vessel.type " + std::string(to_string(vessel)) + " is steered by its " +
-                              std::string(input.name) + " [" + std::string(input.unit) + "]";
-  if (input.is_angle) {
-    if (!std::isnan(o.yaw_moment))
-      throw CLI::ValidationError("--yaw-moment", "is the amplitude of a thrust-steered vessel's yaw moment [N m]; " +
-                                                     steered + ": give --rudder DEG");
-    p.rudder = (std::isnan(o.rudder_deg) ? (zigzag ? 10.0 : 35.0) : o.rudder_deg) * degree;
-    p.heading_change = (std::isnan(o.heading_deg) ? std::abs(p.rudder) / degree : o.heading_deg) * degree;
-  } else {
-    if (!std::isnan(o.rudder_deg))
-      throw CLI::ValidationError("--rudder", "is a rudder angle [deg], and " + steered +
-                                                 ": give --yaw-moment NM (default " +
-                                                 format_number(zigzag ? input.zigzag_amplitude : input.turning_circle_amplitude) +
-                                                 " N m)");
-    p.rudder = std::isnan(o.yaw_moment) ? (zigzag ? input.zigzag_amplitude : input.turning_circle_amplitude) : o.yaw_moment;
-    p.heading_change = (std::isnan(o.heading_deg) ? 10.0 : o.heading_deg) * degree;
-  }
-  p.execute_time = o.execute_time;
-  p.duration = std::isnan(o.duration) ? (zigzag ? 600.0 : 1200.0) : o.duration;
-  return p;
-}
-
-/// The tightest bound on the rudder angle of a trial and the key that sets it.
-struct RudderClamp {
-  double limit = std::numeric_limits<double>::infinity();  ///< [rad]
-  std::string key;
-};
-
-RudderClamp rudder_clamp(const Scenario& scenario) {
-  RudderClamp clamp{scenario.rudder.max_angle, "rudder.max_angle"};
-  const auto tighten = [&](double limit, const char* key) {
-    if (limit < clamp.limit) clamp = {limit, key};
-  };
-  // A vessel with a steering machine of its own (rudder_limits, plant/vessel.hpp) bounds the
-  // trial by its servo's angle bound, the key its max_rudder_key names.
-  std::visit(
-      [&]<class V>(const V& vessel) {
-        if constexpr (requires { V::max_rudder_key; }) {
-          const std::string key =
-              "vessel." + std::string(FieldDoc(V::section).key) + "." + std::string(V::max_rudder_key);
-          tighten(rudder_limits_of(vessel, RudderLimits{}).max_angle, key.c_str());
-        }
-      },
-      make_vessel(scenario.vessel));
-  return clamp;
-}
-
-/// A number or JSON null for NaN (an index the trial never reached).
-io::Json number_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(nullptr); }
-
-/// The indices, in the units of the table: metres, seconds, degrees and degrees per second.
-struct Row {
-  const char* key;
-  const char* label;
-  const char* unit;
-  double value;
-};
-
-/// The rows of one heading step (its number `n` from 1 in the labels, not in the keys: the
-/// JSON lists the steps in order).
-std::vector<Row> step_rows(const HeadingStepIndices& s, const YawInput& input) {
-  return {
-      {"time_s", "step at", "s", s.time},
-      {"from_deg", "from heading", "°", s.from_heading / degree},
-      {"to_deg", "to heading ψ_ref", "°", s.to_heading / degree},
-      {"rise_time_s", "rise time, 10 % to 90 % of the change", "s", s.rise_time},
-      {"time_to_90_percent_s", "time to 90 % of the change", "s", s.time_to_90_percent},
-      {"overshoot_deg", "overshoot past ψ_ref", "°", s.overshoot / degree},
-      {"settling_time_s", "settling time (within ±1° of ψ_ref)", "s", s.settling_time},
-      {"max_tracking_error_deg", "max |ψ − ψ_d|", "°", s.max_tracking_error / degree},
-      {input.is_angle ? "max_rudder_deg" : "max_yaw_moment_n_m", input.is_angle ? "max |rudder|" : "max |yaw moment|",
-       input.is_angle ? "°" : "N m", input.display_value(s.max_yaw_input)}};
-}
-
-std::vector<Row> rows_of(const ManoeuvreResult& r) {
-  if (r.params.type == ManoeuvreType::heading_steps) return {};  // per step: step_rows
-  if (r.params.type == ManoeuvreType::turning_circle) {
-    const TurningCircleIndices& t = r.turning_circle;
-    return {{"advance_m", "advance at 90°", "m", t.advance},
-            {"transfer_m", "transfer at 90°", "m", t.transfer},
-            {"tactical_diameter_m", "tactical diameter (transfer at 180°)", "m", t.tactical_diameter},
-            {"steady_turning_radius_m", "steady turning radius U/|r|", "m", t.steady_turning_radius},
-            {"steady_yaw_rate_deg_s", "steady yaw rate |r|", "°/s", t.steady_yaw_rate / degree},
-            {"steady_speed_m_s", "steady speed", "m/s", t.steady_speed},
-            {"time_to_90_s", "time to 90°", "s", t.time_to_90},
-            {"time_to_180_s", "time to 180°", "s", t.time_to_180},
-            {"max_advance_m", "maximum advance", "m", t.max_advance},
-            {"max_transfer_m", "maximum transfer", "m", t.max_transfer}};
-  }
-  const ZigzagIndices& z = r.zigzag;
-  return {{"first_overshoot_deg", "first overshoot angle", "°", z.first_overshoot / degree},
-          {"second_overshoot_deg", "second overshoot angle", "°", z.second_overshoot / degree},
-          {"initial_turning_time_s", "initial turning time (to the first reversal)", "s", z.initial_turning_time},
-          {"first_overshoot_time_s", "time of the first overshoot", "s", z.first_overshoot_time},
-          {"second_reversal_time_s", "time of the second reversal", "s", z.second_reversal_time},
-          {"second_overshoot_time_s", "time of the second overshoot", "s", z.second_overshoot_time}};
-}
 
 /// The trial's figures as a marine engineer reads them (plot.hpp): for the turning circle the
 /// track in the plane with advance, transfer and tactical diameter marked ("track") and the
@@ -243,7 +97,20 @@ std::vector<Figure> trial_figures(const Scenario& scenario, const ManoeuvreResul
 ExitCode run(const ManoeuvreOptions& options) {
   const Scenario scenario = load_scenario_reporting(options.scenario, options.overrides, ScenarioUse::vessel_only).scenario;
   const YawInput& input = scenario.vessel.yaw_input();
-  const ManoeuvreParams params = trial_params(options, input, scenario.vessel.type, scenario.initial.psi);
+  ManoeuvreParams params;
+  try {
+    io::ManoeuvreOptions trial;
+    trial.type = *parse_spelling<ManoeuvreType>(options.trial);  // checked by CLI::IsMember
+    trial.rudder_deg = options.rudder_deg;
+    trial.yaw_moment = options.yaw_moment;
+    trial.heading_deg = options.heading_deg;
+    trial.steps = options.steps;
+    trial.execute_time = options.execute_time;
+    trial.duration = options.duration;
+    params = io::manoeuvre_params(trial, input, scenario.vessel.type, scenario.initial.psi);
+  } catch (const io::OptionError& e) {
+    throw CLI::ValidationError(e.where(), e.what());
+  }
   // The trial steers its own rudder for --duration and keeps every step's sample.
   Scenario timed = scenario;
   timed.simulation.duration = params.duration;
@@ -255,62 +122,15 @@ ExitCode run(const ManoeuvreOptions& options) {
   const ManoeuvreResult result = run_manoeuvre(scenario, params);
 
   const bool heading_steps = params.type == ManoeuvreType::heading_steps;
-  io::Json indices = io::Json::object();
-  for (const Row& row : rows_of(result)) indices[row.key] = number_or_null(row.value);
-  if (heading_steps) {
-    io::Json steps = io::Json::array();
-    for (const HeadingStepIndices& step : result.heading_steps) {
-      io::Json one = io::Json::object();
-      for (const Row& row : step_rows(step, input)) one[row.key] = number_or_null(row.value);
-      steps.push_back(one);
-    }
-    indices["steps"] = steps;
-    const ManoeuvreSample& last = result.samples.back();
-    indices["final_x_m"] = last.x;
-    indices["final_y_m"] = last.y;
-    indices["final_heading_deg"] = last.heading / degree;
-    indices["final_speed_m_s"] = last.speed;
-  }
-  io::Json json = io::Json::object();
-  json["scenario"] = scenario.name;
-  json["vessel"] = std::string(to_string(scenario.vessel.type));
-  json["manoeuvre"] = std::string(to_string(params.type));
-  // The amplitude in the display unit: rudder_deg, or yaw_moment_n_m for the Otter; the heading
-  // steps' commanded headings instead.
-  if (heading_steps) {
-    io::Json steps = io::Json::array();
-    for (const HeadingStep& step : params.steps)
-      steps.push_back({{"time_s", step.time}, {"heading_deg", step.heading / degree}});
-    json["steps"] = steps;
-  } else if (input.is_angle) {
-    json["rudder_deg"] = params.rudder / degree;
-  } else {
-    json[input.applied_column()] = params.rudder;
-  }
-  // A command beyond the rudder's limit runs clamped (the servo's own or rudder.max_angle):
-  // the trial is then one at the angle reached, recorded and warned about.
-  const RudderClamp clamp = rudder_clamp(scenario);
-  if (!heading_steps && std::abs(params.rudder) > clamp.limit) {
-    double reached = 0.0;
-    for (const ManoeuvreSample& sample : result.samples) reached = std::max(reached, std::abs(sample.rudder_angle));
-    json["rudder_reached_deg"] = std::copysign(reached, params.rudder) / degree;
+  const io::Json json = io::manoeuvre_summary(scenario, params, result);
+  if (json.contains("rudder_reached_deg")) {
+    const io::RudderClamp clamp = io::rudder_clamp(scenario);
     print_diagnostic("warning: --rudder " + format_number(std::abs(params.rudder) / degree) +
                      "° is beyond the rudder limit of " + format_number(clamp.limit / degree) + "° (" + clamp.key +
-                     "): the trial ran clamped and reached " + format_short(reached / degree, 4) +
+                     "): the trial ran clamped and reached " +
+                     format_short(std::abs(json.at("rudder_reached_deg").get<double>()), 4) +
                      "° (manoeuvre.json: rudder_reached_deg)");
   }
-  if (params.type == ManoeuvreType::zigzag) json["heading_change_deg"] = params.heading_change / degree;
-  if (!heading_steps) json["execute_time_s"] = params.execute_time;
-  json["duration_s"] = params.duration;
-  json["step_s"] = scenario.simulation.step;
-  json["definitions"] =
-      heading_steps
-          ? "each step's change from the heading at the step to psi_ref; rise time 10 % to 90 % of it, crossings "
-            "interpolated; settling within 1 degree; the PID autopilot and its reference model at the step h "
-            "(docs/vessels.md, \"Heading steps\")"
-          : "IMO MSC.137(76): distances from the position at the rudder execute along and across the heading at t = "
-            "0, heading changes from it; crossings interpolated (docs/vessels.md)";
-  json["indices"] = indices;
 
   // All files of the trial or none: gnuplot renders from the CSV's temporary, which
   // batch.write has put on disk whole.
@@ -342,7 +162,7 @@ ExitCode run(const ManoeuvreOptions& options) {
       table << ", heading change " << format_number(params.heading_change / degree) << "°";
     table << ", executed at " << format_number(params.execute_time) << " s\n";
   }
-  const auto print = [&](const Row& row, int indent) {
+  const auto print = [&](const io::ManoeuvreRow& row, int indent) {
     table << std::string(static_cast<std::size_t>(indent), ' ') << std::left << std::setw(50 - indent) << row.label
           << std::right << std::setw(12);
     if (std::isfinite(row.value)) {
@@ -352,10 +172,10 @@ ExitCode run(const ManoeuvreOptions& options) {
     }
     table << ' ' << (std::isfinite(row.value) ? row.unit : "(not reached)") << '\n';
   };
-  for (const Row& row : rows_of(result)) print(row, 2);
+  for (const io::ManoeuvreRow& row : io::manoeuvre_rows(result)) print(row, 2);
   for (std::size_t i = 0; i < result.heading_steps.size(); ++i) {
     table << "  step " << i + 1 << '\n';
-    for (const Row& row : step_rows(result.heading_steps[i], input)) print(row, 4);
+    for (const io::ManoeuvreRow& row : io::heading_step_rows(result.heading_steps[i], input)) print(row, 4);
   }
   std::vector<std::string> names;
   for (const Figure& figure : figures) names.push_back(figure.name);

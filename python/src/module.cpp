@@ -37,11 +37,15 @@
 #include "trackline/scenario/yaml_reader.hpp"
 #include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/gain_design.hpp"
+#include "trackline/sim/manoeuvre.hpp"
 #include "trackline/sim/scenario.hpp"
 #include "trackline/sim/stop.hpp"
 #include "trackline/study/compare.hpp"
+#include "trackline/study/identify_run.hpp"
+#include "trackline/study/manoeuvre_summary.hpp"
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/recorded_run.hpp"
+#include "trackline/study/report_page.hpp"
 #include "trackline/study/sweep.hpp"
 #include "trackline/version.hpp"
 
@@ -96,6 +100,15 @@ void translate_exceptions(std::exception_ptr p) {
            {"column", position(e.column())},
            {"key_path", py::str(e.key_path())},
            {"problem", py::str(e.problem())}});
+  } catch (const io::OptionError& e) {
+    // The CLI's message: "--rudder: is an open-loop trial's amplitude; ...".
+    const std::string message = e.where() + ": " + e.what();
+    raise(parameter_error, message.c_str(),
+          {{"file", py::none()},
+           {"line", py::none()},
+           {"column", py::none()},
+           {"key_path", py::str(e.where())},
+           {"problem", py::str(e.what())}});
   } catch (const ParameterError& e) {
     raise(parameter_error, e.what(),
           {{"file", py::none()},
@@ -281,6 +294,15 @@ struct PyScenario {
     return PyScenario{std::move(text), std::move(file), std::move(overrides), std::move(loaded)};
   }
 };
+
+/// A scenario as `trackline manoeuvre` and `identify` read one (ScenarioUse::vessel_only: no
+/// path or controller model needed): the file at `path` when given, else `text` named `file`,
+/// with `overrides` (the --set texts) in order.
+Scenario vessel_scenario(const std::optional<std::filesystem::path>& path, std::string text, const std::string& file,
+                         const std::vector<std::string>& overrides) {
+  if (path) text = io::detail::read_text_file(*path, "scenario", io::scenario_max_bytes);
+  return io::parse_scenario(text, path ? path->string() : file, overrides, ScenarioUse::vessel_only).scenario;
+}
 
 // ---- results --------------------------------------------------------------------------------
 
@@ -623,6 +645,96 @@ PYBIND11_MODULE(_trackline, m) {
         return py::make_tuple(std::string(to_string(scenario.controller.type)), std::move(rows));
       },
       py::arg("scenario"));
+
+  m.def(
+      "_manoeuvre",
+      [](const std::optional<std::filesystem::path>& path, const std::string& text, const std::string& file,
+         const std::vector<std::string>& overrides, const std::string& trial, double rudder, double yaw_moment,
+         double heading, const std::vector<std::string>& steps, double execute_at, double duration, bool allow_long) {
+        // The options and defaults of `trackline manoeuvre` (study/manoeuvre_summary.hpp);
+        // manoeuvre.json's summary and manoeuvre.csv's columns from the same code.
+        const Scenario scenario = vessel_scenario(path, text, file, overrides);
+        io::ManoeuvreOptions options;
+        const std::optional<ManoeuvreType> type = parse_spelling<ManoeuvreType>(trial);
+        if (!type)
+          throw ParameterError("trial", "'" + trial + "' is not a trial: turning-circle, zigzag or heading-steps");
+        options.type = *type;
+        options.rudder_deg = rudder;
+        options.yaw_moment = yaw_moment;
+        options.heading_deg = heading;
+        options.steps = steps;
+        options.execute_time = execute_at;
+        options.duration = duration;
+        const YawInput& input = scenario.vessel.yaw_input();
+        const ManoeuvreParams params = io::manoeuvre_params(options, input, scenario.vessel.type, scenario.initial.psi);
+        Scenario timed = scenario;
+        timed.simulation.duration = params.duration;
+        check_python_cost(io::estimate_run(timed, {true, double(sizeof(ManoeuvreSample)), false, true}, true),
+                          "manoeuvre", allow_long);
+        std::string summary, csv;
+        interruptible([&] {
+          py::gil_scoped_release release;
+          validate_manoeuvre(scenario, params);
+          const ManoeuvreResult result = run_manoeuvre(scenario, params);
+          summary = io::json_text(io::manoeuvre_summary(scenario, params, result));
+          csv = io::manoeuvre_csv(result.samples, scenario.record_every(), input, params.type);
+        });
+        // The CSV's numbers read back (its text round-trips them): the arrays are the file's.
+        const std::vector<std::string> columns = io::manoeuvre_columns(input, params.type);
+        const char* p = csv.data() + csv.find('\n') + 1;
+        const char* end = csv.data() + csv.size();
+        const auto rows = static_cast<std::size_t>(std::count(p, end, '\n'));
+        py::array_t<double> table({columns.size(), rows});
+        double* out = table.mutable_data();
+        for (std::size_t row = 0; row < rows; ++row)
+          for (std::size_t c = 0; c < columns.size(); ++c) {
+            const std::from_chars_result r = std::from_chars(p, end, out[c * rows + row]);
+            if (r.ec != std::errc()) throw std::logic_error("manoeuvre row does not read back");
+            p = r.ptr + 1;
+          }
+        return py::make_tuple(summary, table, columns);
+      },
+      py::arg("path"), py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("trial"), py::arg("rudder"),
+      py::arg("yaw_moment"), py::arg("heading"), py::arg("steps"), py::arg("execute_at"), py::arg("duration"),
+      py::arg("allow_long") = false);
+
+  m.def(
+      "_identify",
+      [](const std::optional<std::filesystem::path>& path, const std::string& text, const std::string& file,
+         const std::vector<std::string>& overrides, const std::string& manoeuvre, std::optional<double> sample_time,
+         double duration, bool allow_long) {
+        // The trial, the fit and the YAML of `trackline identify` (study/identify_run.hpp).
+        const Scenario scenario = vessel_scenario(path, text, file, overrides);
+        const io::IdentifyTrial trial = io::identify_trial(scenario, manoeuvre, sample_time, duration);
+        check_python_cost(io::identify_cost(scenario, trial), "identify", allow_long);
+        std::string summary, yaml;
+        interruptible([&] {
+          py::gil_scoped_release release;
+          const io::Identification identified = io::identify_nomoto(scenario, trial, path ? path->string() : file);
+          summary = io::json_text(io::identification_json(identified, trial));
+          yaml = identified.yaml;
+        });
+        return py::make_tuple(summary, yaml);
+      },
+      py::arg("path"), py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("manoeuvre"),
+      py::arg("sample_time"), py::arg("duration"), py::arg("allow_long") = false);
+
+  m.def(
+      "_report",
+      [](const std::filesystem::path& directory, const std::optional<std::filesystem::path>& out, bool no_figures) {
+        std::filesystem::path file;
+        std::vector<std::string> notes;
+        {
+          py::gil_scoped_release release;
+          const io::WrittenReport written =
+              io::write_report(directory, no_figures, out.value_or(std::filesystem::path{}));
+          file = written.file;
+          for (const io::ReportFigure& f : written.figures)
+            if (f.svg.empty()) notes.push_back(f.name + ": no figure: " + f.note);
+        }
+        return py::make_tuple(file, notes);
+      },
+      py::arg("directory"), py::arg("out") = py::none(), py::arg("no_figures") = false);
 
   m.def(
       "_simulate",

@@ -19,6 +19,7 @@ import json
 import math
 import os
 import re
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any, Optional, Union
 
@@ -46,7 +47,7 @@ __revision__ = _trackline.__revision__
 
 __all__ = [
     "Scenario", "ScenarioError", "ParameterError", "InputError", "simulate", "compare", "sweep", "design",
-    "Result", "Trajectory", "SweepResult", "Controller", "ControllerInput", "Measurement", "ControlOutput", "UpdateStatus",
+    "manoeuvre", "identify", "report", "Result", "ManoeuvreResult", "IdentifiedModel", "Trajectory", "SweepResult", "Controller", "ControllerInput", "Measurement", "ControlOutput", "UpdateStatus",
     "controller_names", "metric_names", "trajectory_columns", "defaults_yaml", "parameter_classes",
     "to_yaml",
 ]
@@ -394,6 +395,131 @@ def sweep(spec: Union[str, os.PathLike, Mapping], jobs: Optional[int] = None, ba
     else:
         raw = _trackline._sweep(os.fspath(spec), "", "", "", jobs, allow_long)
     return SweepResult(*raw)
+
+
+class ManoeuvreResult:
+    """A manoeuvring trial: ``summary`` is the CLI's manoeuvre.json as a dict (``indices``, in
+    its keys and units: ``advance_m``, ``tactical_diameter_m``, ``first_overshoot_deg``, ...;
+    null/None where the trial never reached an index), ``trajectory`` manoeuvre.csv's columns
+    as numpy arrays (``t_s``, ``x_m``, ...; rows every output.interval)."""
+
+    def __init__(self, summary: str, table: np.ndarray, columns: Sequence[str]):
+        self.summary: dict = json.loads(summary)
+        self.trajectory = Trajectory(table, columns)
+
+    @property
+    def indices(self) -> dict:
+        """The trial's indices: manoeuvre.json's ``indices``."""
+        return self.summary["indices"]
+
+    def __repr__(self) -> str:
+        return f"<trackline.ManoeuvreResult {self.summary['manoeuvre']} of the {self.summary['vessel']} vessel>"
+
+
+def _nan(value: Optional[float]) -> float:
+    return math.nan if value is None else float(value)
+
+
+def _vessel_scenario(scenario: Union[Scenario, str, os.PathLike], overrides: Any, function: str) -> tuple:
+    """The arguments that read ``scenario`` as the CLI's manoeuvre and identify read one (its
+    vessel, environment and step only: no path or controller model needed): a Scenario's text,
+    file name and overrides, or a scenario file's path; then ``overrides`` (as --set)."""
+    more = _override_texts(overrides) if overrides is not None else []
+    if isinstance(scenario, Scenario):
+        return None, scenario.text, scenario.file, list(scenario.overrides) + more
+    if isinstance(scenario, (str, os.PathLike)):
+        return os.fspath(scenario), "", "", more
+    raise TypeError(f"{function}() takes a trackline.Scenario or a scenario file's path, not {type(scenario).__name__}")
+
+
+def manoeuvre(scenario: Union[Scenario, str, os.PathLike], trial: str, rudder: Optional[float] = None, yaw_moment: Optional[float] = None,
+              heading: Optional[float] = None, steps: Optional[Sequence[Any]] = None, execute_at: float = 10.0,
+              duration: Optional[float] = None, overrides: Any = None, allow_long: bool = False) -> ManoeuvreResult:
+    """Runs a manoeuvring trial as ``trackline manoeuvre TRIAL SCENARIO`` does (docs/vessels.md,
+    "Manoeuvres"): ``trial`` is ``"turning-circle"``, ``"zigzag"`` or ``"heading-steps"``; the
+    options are the CLI's, with its defaults: ``rudder`` [deg] (--rudder), ``yaw_moment`` [N m]
+    (--yaw-moment), ``heading`` [deg] (--heading), ``steps`` (--step: ``"T:DEG"`` texts or
+    ``(t_s, heading_deg)`` pairs), ``execute_at`` [s] (--execute-at), ``duration`` [s]
+    (--duration). ``scenario`` is a Scenario or a scenario file's path, read as the CLI reads it
+    (its vessel, environment and step: a ship without a controller.model is fine), with
+    ``overrides`` ({key: value} or "key=value" texts, as --set). An option that does not fit the trial or the vessel raises ParameterError
+    with the CLI's message, its ``key_path`` the option (``"--rudder"``). Nothing is written.
+    GIL released while it runs; Ctrl-C and the cost limits as for :func:`simulate`."""
+    where = _vessel_scenario(scenario, overrides, "manoeuvre")
+    texts = []
+    for step in steps or []:
+        texts.append(step if isinstance(step, str) else f"{float(step[0])!r}:{float(step[1])!r}")
+    return ManoeuvreResult(*_trackline._manoeuvre(*where, trial, _nan(rudder), _nan(yaw_moment), _nan(heading),
+                                                  texts, float(execute_at), _nan(duration), allow_long))
+
+
+class IdentifiedModel:
+    """A Nomoto model fitted to a zig-zag (:func:`identify`): ``fit`` the fit as a dict (``K``,
+    ``T``, ``alpha``, ``rudder_offset``: each ``value``, ``standard_error``, ``ci95_low``,
+    ``ci95_high``, ``fitted``; ``speed_m_s``, ``residual_rms_rad_s``, ``r_squared``,
+    ``converged``, ``iterations``, ``formulation``, ``warning``, ``invalid_model``), ``yaml``
+    the controller.model fragment the CLI writes to DIR/model.yaml (empty when the fit is no
+    valid design model; ``invalid_model`` says why)."""
+
+    def __init__(self, fit: str, yaml: str):
+        self.fit: dict = json.loads(fit)
+        self.yaml: str = yaml
+
+    @property
+    def K(self) -> float:
+        """K [1/s per unit of the yaw input: per rad of rudder, (rad/s)/(N m) for a yaw moment]."""
+        return self.fit["K"]["value"]
+
+    @property
+    def T(self) -> float:
+        """T [s]."""
+        return self.fit["T"]["value"]
+
+    @property
+    def alpha(self) -> float:
+        """alpha [s²]."""
+        return self.fit["alpha"]["value"]
+
+    @property
+    def speed(self) -> float:
+        """The design model's speed: the vessel's at the execute [m/s]."""
+        return self.fit["speed_m_s"]
+
+    @property
+    def converged(self) -> bool:
+        return self.fit["converged"]
+
+    def __repr__(self) -> str:
+        return f"<trackline.IdentifiedModel K={self.K!r} T={self.T!r} alpha={self.alpha!r}>"
+
+
+def identify(scenario: Union[Scenario, str, os.PathLike], manoeuvre: str = "zigzag-10",
+             sample_time: Optional[float] = None, duration: float = 600.0, overrides: Any = None,
+             allow_long: bool = False) -> IdentifiedModel:
+    """Fits the nonlinear Nomoto model (K, T, alpha; model.md section 9) to a zig-zag of the
+    scenario's vessel, as ``trackline identify SCENARIO`` does: ``manoeuvre`` ``"zigzag-10"``
+    or ``"zigzag-20"`` (--manoeuvre), ``sample_time`` [s] (--sample-time; default every
+    step), ``duration`` [s] (--duration); ``scenario`` and ``overrides`` as for
+    :func:`manoeuvre`. The same numbers as the CLI's table and the same
+    model.yaml text (for a scenario read from the same path). A bad option raises
+    ParameterError with the CLI's message, ``key_path`` the option. Nothing is written; a fit
+    that did not converge is returned (``converged`` False) where the CLI exits 1.
+    GIL released while it runs; Ctrl-C and the cost limits as for :func:`simulate`."""
+    return IdentifiedModel(*_trackline._identify(*_vessel_scenario(scenario, overrides, "identify"), manoeuvre, None if sample_time is None else float(sample_time),
+                                                 float(duration), allow_long))
+
+
+def report(directory: Union[str, os.PathLike], out: Union[str, os.PathLike, None] = None,
+           no_figures: bool = False) -> str:
+    """Writes the HTML page of a run, compare or sweep directory as ``trackline report DIR``
+    does (the same page, the same checks: the directory is data, nothing in it is run, a figure
+    is shown only when its manifest records its SHA-256), to ``out`` (default
+    DIR/report.html), whole or not at all. Returns the page's path; a figure left out warns
+    (UserWarning) with the CLI's note. InputError or ScenarioError as the CLI's exit 66 and 65."""
+    file, notes = _trackline._report(os.fspath(directory), None if out is None else os.fspath(out), no_figures)
+    for note in notes:
+        warnings.warn(note, UserWarning, stacklevel=2)
+    return os.fspath(file)
 
 
 def __dir__() -> list:

@@ -13,6 +13,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/sim/assembly.hpp"
+#include "trackline/sim/stop.hpp"
 
 namespace trackline {
 
@@ -111,6 +112,8 @@ std::vector<ManoeuvreSample> simulate_trial(const Scenario& scenario, const V& v
   if (autopilot_steers)
     autopilot.emplace(autopilot_params(scenario), vessel.pose(state, EnvironmentSample{}).heading, h);
   for (std::int64_t n = 0;; ++n) {
+    // Ctrl-C and Python's signals stop a trial as they stop a run (sim/stop.hpp).
+    if (n % stop_poll_steps == 0 && n > 0 && stop_requested()) throw RunStopped();
     const double t = static_cast<double>(n) * h;
     const Environment::StepSamples env = environment.over_step(t, sea);
     const Pose pose = vessel.pose(state, env.start);

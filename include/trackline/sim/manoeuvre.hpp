@@ -170,7 +170,7 @@ struct ManoeuvreResult {
 /// (controller.reference), run as a digital autopilot at the step (docs/vessels.md).
 /// @throws ParameterError if the scenario's vessel, environment or step, or `params`, are
 /// invalid, or for heading steps the controller's design model is missing or its PID or
-/// reference model invalid.
+/// reference model invalid; RunStopped if stop_requested() ended it (sim/stop.hpp).
 [[nodiscard]] ManoeuvreResult run_manoeuvre(const Scenario& scenario, const ManoeuvreParams& params);
 
 /// What run_manoeuvre checks before it runs, for a caller that must refuse a trial before it
