@@ -3,7 +3,12 @@ and report commands from Python (issue 24 requirement 5). Each result is compare
 CLI's output for the same scenario, number for number; errors with the CLI's message."""
 
 import json
+import os
 import pathlib
+import signal
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
@@ -162,3 +167,36 @@ def test_report_errors_are_the_clis(cli, tmp_path):
 def test_the_functions_are_public():
     for name in ("manoeuvre", "identify", "report", "ManoeuvreResult", "IdentifiedModel"):
         assert name in trackline.__all__
+
+
+# A child in a trial of 3e6 steps (about 1.5 s, every step's sample kept: 260 MB): SIGINT must
+# end it with KeyboardInterrupt (exit 3) through run_manoeuvre's stop check, not after it.
+CHILD = """
+import signal, sys
+import trackline
+signal.signal(signal.SIGINT, signal.default_int_handler)
+print("started", flush=True)
+try:
+    trackline.manoeuvre(sys.argv[1], "turning-circle", duration=30000, overrides={"output.interval": 1000},
+                        allow_long=True)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+    sys.exit(3)
+print("returned", flush=True)
+"""
+
+
+def test_ctrl_c_interrupts_a_manoeuvre():
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(SHORT)], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    try:
+        assert child.stdout.readline().strip() == "started"
+        time.sleep(0.3)  # inside the trial
+        child.send_signal(signal.SIGINT)
+        out, err = child.communicate(timeout=60)
+    finally:
+        if child.poll() is None:
+            child.kill()
+            child.wait()
+    assert child.returncode == 3, (out, err)
+    assert out.strip() == "interrupted", (out, err)
