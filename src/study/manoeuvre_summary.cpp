@@ -18,12 +18,7 @@ constexpr double degree = std::numbers::pi / 180.0;
 /// A number or JSON null for NaN (an index the trial never reached).
 Json index_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-/// The trial's parameters from the command line, with the documented defaults: 35° for the
-/// turning circle, 10/10 for the zig-zag; 1200 s and 600 s. A vessel steered by a yaw moment
-/// (`input` no angle: the Otter) takes --yaw-moment [N m], default 20 N m (its turning circle
-/// of docs/vessels.md), and a zig-zag reversed at 10° unless --heading; --rudder is refused for
-/// it, as --yaw-moment is for a rudder-steered one (usage errors, exit 64).
-/// One --step T:DEG: from T [s] on, the commanded heading DEG [deg] (a usage error otherwise).
+/// One --step T:DEG: from T [s] on, the commanded heading DEG [deg] (an OptionError otherwise).
 HeadingStep parse_step(const std::string& text) {
   const std::size_t colon = text.find(':');
   const auto number = [&](const std::string& part, double& value) {
@@ -63,6 +58,10 @@ ManoeuvreParams heading_steps_params(const ManoeuvreOptions& o, double initial_h
 
 }  // namespace
 
+/// The defaults: 35° for the turning circle, 10/10 for the zig-zag; 1200 s and 600 s. A vessel
+/// steered by a yaw moment (`input` no angle: the Otter) takes --yaw-moment [N m], default
+/// 20 N m (its turning circle of docs/vessels.md), and a zig-zag reversed at 10° unless
+/// --heading; --rudder is refused for it, as --yaw-moment is for a rudder-steered one.
 ManoeuvreParams manoeuvre_params(const ManoeuvreOptions& o, const YawInput& input, VesselType vessel,
                                  double initial_heading) {
   if (o.type == ManoeuvreType::heading_steps) return heading_steps_params(o, initial_heading);
