@@ -13,7 +13,9 @@ BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 # Only the tests need these: GNU Octave reads trackline's MAT files back (tests/io/test_mat.cpp,
 # tests/cli/mat_tests.cmake; issue 21 item 4). Installed without Debian's recommendations
 # (docs, fonts, a GUI), which are most of octave's 358 MB.
-TEST_PACKAGES := octave
+# fonts-freefont-otf: Octave's figures (the MAT tests plot what they read) need its FreeSans,
+# which octave only recommends; without it `plot` fails ("ft_text_renderer: invalid bounding box").
+TEST_PACKAGES := octave fonts-freefont-otf
 
 SLURM_PACKAGES := munge slurmctld slurmd slurm-client
 

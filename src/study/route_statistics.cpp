@@ -149,6 +149,13 @@ RouteStatistics RouteStatisticsAccumulator::result() const {
     RoutePieceStatistics& last = out.pieces.back();
     last.rms_y = std::sqrt(sum_y2_ / static_cast<double>(last.samples));
     last.unfinished = true;
+    // A circle's run that stops at the route's end (M85) records its last row just past the
+    // lap: on the next lap, alone and for no time. That row closes the lap before, which is
+    // then whole; a lap of one instant says nothing. (A route's run ends on its last leg.)
+    if (laps_ && out.pieces.size() >= 2 && last.samples == 1 && last.duration == 0.0) {
+      out.pieces.pop_back();
+      out.pieces.back().unfinished = false;
+    }
   }
   return out;
 }

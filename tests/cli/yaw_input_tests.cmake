@@ -17,7 +17,8 @@ trackline_cli_test(yaw_input_otter_run CODE 0
            "out/signals.gp=:($7) with lines" "out/signals.gp=cross-track error and yaw moment")
 trackline_cli_test(yaw_input_otter_compare CODE 0
   ARGS compare ${OTTER} --controllers alos-pid,ilos-pid --set simulation.duration=20 --no-figures --out out
-  STDOUT_HAS "max_abs_yaw_moment [N m]" "total_yaw_moment_variation [N m]"
+  STDOUT_HAS "RMS yaw moment" "RMS yaw moment N m"
+  FILE_HAS "out/comparison.md=max_abs_yaw_moment [N m]" "out/comparison.md=total_yaw_moment_variation [N m]"
   CSV out/alos-pid.csv CSV_HEADER "${TRACKLINE_CLI_OTTER_HEADER}"
   JSON out/results.json JSON_AT controllers/alos-pid JSON_KEYS max_abs_yaw_moment total_yaw_moment_variation)
 # The rudder section bounds an angle: for the Otter it is refused, naming the key (exit 65 as

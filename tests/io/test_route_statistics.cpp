@@ -110,8 +110,8 @@ TEST(RouteStatistics, ACircleIsCutIntoLapsAndALineHasNoPieces) {
   PathParams circle;
   circle.type = path_type_of<CirclePath>;
   // Counter-clockwise (d = +1): the tangent turns by 2 rad a row; 8 rad is past one lap.
-  const std::vector<Sample> rows{row(0, 0, 1.0, 0.0), row(1, 0, 1.0, 2.0), row(2, 0, 1.0, 4.0), row(3, 0, 1.0, 6.0),
-                                 row(4, 0, 2.0, 8.0)};
+  const std::vector<Sample> rows{row(0, 0, 1.0, 0.0), row(1, 0, 1.0, 2.0), row(2, 0, 1.0, 4.0),
+                                 row(3, 0, 1.0, 6.0), row(4, 0, 2.0, 8.0), row(5, 0, 2.0, 10.0)};
   const RouteStatistics s = route_statistics(circle, rows);
   ASSERT_EQ(s.pieces.size(), 2u);
   EXPECT_EQ(s.pieces[0].kind, RoutePieceKind::lap);
@@ -121,6 +121,28 @@ TEST(RouteStatistics, ACircleIsCutIntoLapsAndALineHasNoPieces) {
   EXPECT_TRUE(s.corners.empty());
   EXPECT_TRUE(std::isnan(s.max_overshoot()));
   EXPECT_TRUE(route_statistics(PathParams{}, rows).empty());
+  // A run stopped at the lap's end (simulation.stop route_end) has its last row just past it,
+  // alone on the next lap: the lap is whole, and no piece of one instant follows.
+  const std::vector<Sample> to_the_end{row(0, 0, 1.0, 0.0), row(1, 0, 1.0, 2.0), row(2, 0, 1.0, 4.0),
+                                       row(3, 0, 1.0, 6.0), row(3.5, 0, 2.0, 6.4)};
+  const RouteStatistics one_lap = route_statistics(circle, to_the_end);
+  ASSERT_EQ(one_lap.pieces.size(), 1u);
+  EXPECT_FALSE(one_lap.pieces[0].unfinished);
+  EXPECT_DOUBLE_EQ(one_lap.pieces[0].duration, 3.5);
+  EXPECT_DOUBLE_EQ(one_lap.pieces[0].iae_y, 3.0 + 0.5 * 1.5);
+}
+
+TEST(RouteStatistics, ARunStoppedAtALapsEndEndsWithThatLapWhole) {
+  const io::LoadedScenario loaded = io::parse_scenario(
+      "path: {type: circle, center: [0, 400], radius: 400, direction: ccw}\ninitial: {x: 0, y: -20, psi: 0, r: 0}\n"
+      "controller: {type: tlc}\nsimulation: {duration: 1000, stop: route_end}\n",
+      "circle.yaml");
+  const io::RecordedRun run = io::simulate_recorded(Validated<Scenario>(loaded.scenario));
+  ASSERT_TRUE(std::isfinite(run.result.metrics.route_end_time));
+  ASSERT_EQ(run.route.pieces.size(), 1u);
+  EXPECT_EQ(run.route.pieces[0].kind, RoutePieceKind::lap);
+  EXPECT_FALSE(run.route.pieces[0].unfinished);
+  EXPECT_DOUBLE_EQ(run.route.pieces[0].start_time + run.route.pieces[0].duration, run.samples.back().time);
 }
 
 TEST(RouteStatistics, TheCsvAndJsonCarryEveryPiece) {
