@@ -19,18 +19,6 @@ namespace trackline::cli {
 
 namespace {
 
-/// Whether `controller` uses gain `key` (gain_used_by: "all" or a list of scenario names).
-bool uses(std::string_view used_by, std::string_view controller) {
-  if (used_by == "all") return true;
-  std::string_view rest = used_by;
-  while (!rest.empty()) {
-    const std::size_t space = rest.find(' ');
-    if (rest.substr(0, space) == controller) return true;
-    if (space == std::string_view::npos) break;
-    rest.remove_prefix(space + 1);
-  }
-  return false;
-}
 
 std::string limit_text(double value, std::string_view unit) {
   return std::isfinite(value) ? format_short(value, 4) + " " + std::string(unit) : std::string("none");
@@ -77,7 +65,7 @@ Command add_design(CLI::App& parent) {
                 << std::setw(28) << "used by"
                 << "reason\n";
             for (const DesignedGain& g : design.gains) {
-              if (!options->all && !uses(g.used_by, to_string(scenario.controller.type))) continue;
+              if (!options->all && !gain_used_by_includes(g.used_by, to_string(scenario.controller.type))) continue;
               out << std::left << std::setw(static_cast<int>(width) + 2) << g.key << std::setw(14)
                   << format_short(g.value, 6) << std::setw(28) << g.used_by
                   << (g.derived ? g.reason

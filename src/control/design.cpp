@@ -207,6 +207,18 @@ std::string_view gain_used_by(std::string_view key) noexcept {
   return "los-pid ilos-pid alos-pid";
 }
 
+bool gain_used_by_includes(std::string_view used_by, std::string_view controller) noexcept {
+  if (used_by == "all") return true;
+  std::string_view rest = used_by;
+  while (!rest.empty()) {
+    const std::size_t space = rest.find(' ');
+    if (rest.substr(0, space) == controller) return true;
+    if (space == std::string_view::npos) break;
+    rest.remove_prefix(space + 1);
+  }
+  return false;
+}
+
 GainDesign design_gains(const ControllerParams& base, const NomotoParams& model, const YawInputLimits& limits,
                         const std::function<bool(std::string_view key)>& given) {
   namespace r = design_rules;

@@ -27,18 +27,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-/// Whether `used_by` (gain_used_by: "all" or scenario names) lists `controller`.
-bool uses(std::string_view used_by, std::string_view controller) {
-  if (used_by == "all") return true;
-  std::string_view rest = used_by;
-  while (!rest.empty()) {
-    const std::size_t space = rest.find(' ');
-    if (rest.substr(0, space) == controller) return true;
-    if (space == std::string_view::npos) break;
-    rest.remove_prefix(space + 1);
-  }
-  return false;
-}
 
 /// A whole text as a double (from_chars: no locale, no leading space, nothing after).
 std::optional<double> number(std::string_view text) {
@@ -60,7 +48,7 @@ void resolve_gains(TuneProblem& problem, const TuneOptions& options) {
   problem.yaw_input = resolved.scenario.vessel.yaw_input();
   const std::string_view controller = to_string(problem.controller);
   for (const std::string_view key : gain_keys) {
-    if (!uses(gain_used_by(key), controller)) continue;
+    if (!gain_used_by_includes(gain_used_by(key), controller)) continue;
     const std::string path = std::string(gain_prefix) + std::string(key);
     problem.gain_keys.push_back(path);
     problem.gain_values.push_back(std::get<double>(base.key(path).value_in(resolved.scenario)));
@@ -109,7 +97,7 @@ void resolve_gains(TuneProblem& problem, const TuneOptions& options) {
       if (!key.is_number()) throw ScenarioError(what, 0, 0, bound.key, "is not a number key");
       const std::string_view rest = std::string_view(bound.key).substr(gain_prefix.size());
       if (std::find(gain_keys.begin(), gain_keys.end(), rest) != gain_keys.end() &&
-          !uses(gain_used_by(rest), controller))
+          !gain_used_by_includes(gain_used_by(rest), controller))
         throw ScenarioError(
             what, 0, 0, bound.key,
             std::string(controller) + " does not use it (it is a gain of " + std::string(gain_used_by(rest)) + ")");

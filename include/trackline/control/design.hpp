@@ -141,4 +141,8 @@ inline constexpr std::array<std::string_view, 15> gain_keys{"omega_n",
 /// The controllers that use gain `key` ("all", "tlc ndo-tlc fdo-tlc", ...).
 [[nodiscard]] std::string_view gain_used_by(std::string_view key) noexcept;
 
+/// Whether `used_by` (as gain_used_by returns: "all" or controllers' scenario names, spaced)
+/// names `controller`.
+[[nodiscard]] bool gain_used_by_includes(std::string_view used_by, std::string_view controller) noexcept;
+
 }  // namespace trackline
