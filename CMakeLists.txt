@@ -30,11 +30,18 @@ endif()
 # Deterministic floating point: no contraction into FMA, no fast-math; portable x86-64.
 # -fno-math-errno only stops libm calls from setting errno (results are unchanged), which lets
 # the compiler treat sin, cos and exp as pure: it merges sin and cos of one angle into sincos.
+# The glue (the scenario reader and writer, the CLI; target property TRACKLINE_GLUE) compiles at
+# TRACKLINE_GLUE_OPTIMIZE: it reads files of at most 100 kB and parses a command line, and -O1
+# compiles it about a third faster than -O3 (docs/reliability.md section 7, "CI's time"), which is
+# a sixth of a first `make reproduce`'s build. The simulation, the outputs and the studies keep
+# -O3. Floating point is the same at every level (no contraction, no fast-math: the determinism
+# check compares the -O3 build's outputs with the -O1 sanitizer build's, byte for byte).
 set(TRACKLINE_OPTIMIZE "-O3" CACHE STRING "Optimisation flag of Release builds")
+set(TRACKLINE_GLUE_OPTIMIZE "-O1" CACHE STRING "Optimisation flag of the Release build's scenario reader and CLI")
 add_library(trackline_options INTERFACE)
 target_compile_options(trackline_options INTERFACE
   -ffp-contract=off -fno-fast-math -fno-math-errno
-  $<$<CONFIG:Release>:${TRACKLINE_OPTIMIZE}>)
+  $<$<CONFIG:Release>:$<IF:$<BOOL:$<TARGET_PROPERTY:TRACKLINE_GLUE>>,${TRACKLINE_GLUE_OPTIMIZE},${TRACKLINE_OPTIMIZE}>>)
 add_library(trackline_warnings INTERFACE)
 # -Wno-restrict: GCC 12 at -O3 reports a false positive inside std::string (GCC bug 105651).
 # -Werror=switch-enum: a switch over an enumeration lists every value, even with a default, so
@@ -150,6 +157,7 @@ if(TRACKLINE_BUILD_APP)
   add_library(trackline_scenario ${TRACKLINE_SCENARIO_SOURCES})
   add_library(trackline::scenario ALIAS trackline_scenario)
   trackline_unity_build(trackline_scenario)
+  set_target_properties(trackline_scenario PROPERTIES TRACKLINE_GLUE ON)
   # nlohmann: the strict JSON reader of every JSON input (scenario/json_reader.hpp).
   target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp nlohmann_json::nlohmann_json
                         PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
@@ -198,7 +206,7 @@ if(TRACKLINE_BUILD_APP)
   file(GLOB TRACKLINE_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
   add_executable(trackline_cli ${TRACKLINE_APP_SOURCES})
   trackline_unity_build(trackline_cli)
-  set_target_properties(trackline_cli PROPERTIES OUTPUT_NAME trackline)
+  set_target_properties(trackline_cli PROPERTIES OUTPUT_NAME trackline TRACKLINE_GLUE ON)
   target_link_libraries(trackline_cli PRIVATE trackline_scenario trackline_output trackline_study CLI11::CLI11
                         trackline_warnings)
   add_executable(trackline::cli ALIAS trackline_cli)

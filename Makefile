@@ -3,10 +3,16 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# What the library and the CLI need to build and run `make reproduce` (figures: gnuplot). Nothing
+# more, so that a fresh machine's first command installs and builds only that (issue 25 item 4).
 DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
-                   libeigen3-dev libgtest-dev libgmock-dev gnuplot-nox time \
-                   libssl-dev libmatio-dev libnlopt-dev pybind11-dev python3-dev python3-numpy python3-pytest \
-                   python3-matplotlib chromium parallel
+                   libeigen3-dev gnuplot-nox libssl-dev libmatio-dev libnlopt-dev
+
+# What the test suite needs beyond that: GoogleTest, the Python module and its tests (pybind11,
+# numpy, pytest, matplotlib), headless Chromium (the HTML report's tests), GNU parallel and GNU
+# time (the cluster and memory-bound tests).
+TEST_PACKAGES := libgtest-dev libgmock-dev time pybind11-dev python3-dev python3-numpy python3-pytest \
+                 python3-matplotlib chromium parallel
 
 BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 
@@ -15,7 +21,7 @@ BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 # (docs, fonts, a GUI), which are most of octave's 358 MB.
 # fonts-freefont-otf: Octave's figures (the MAT tests plot what they read) need its FreeSans,
 # which octave only recommends; without it `plot` fails ("ft_text_renderer: invalid bounding box").
-TEST_PACKAGES := octave fonts-freefont-otf
+TEST_PACKAGES_NO_RECOMMENDS := octave fonts-freefont-otf
 
 SLURM_PACKAGES := munge slurmctld slurmd slurm-client
 
@@ -33,17 +39,25 @@ SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print
 deps:
 	@./scripts/install-deps.sh $(DEBIAN_PACKAGES)
 
-test-deps:
-	@NO_RECOMMENDS=1 ./scripts/install-deps.sh $(TEST_PACKAGES)
+test-deps: deps
+	@./scripts/install-deps.sh $(TEST_PACKAGES)
+	@NO_RECOMMENDS=1 ./scripts/install-deps.sh $(TEST_PACKAGES_NO_RECOMMENDS)
 
-configure: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+## The whole build: library, CLI, Python module, tests, examples (the options said explicitly, so
+## that a tree `make reproduce` configured without tests gains them).
+configure: test-deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DTRACKLINE_BUILD_TESTS=ON -DTRACKLINE_BUILD_PYTHON=ON $(CMAKE_FLAGS)
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-## Reproduce Table 2 and Figures 4-6 of Qiu et al. (2018) into out/paper.
-reproduce: build
+## Reproduce Table 2 and Figures 4-6 of Qiu et al. (2018) into out/paper. Only the library and
+## the CLI: a build tree that does not exist yet is configured without tests and Python (their
+## packages are not installed); one that exists (`make test` ran) is kept as it is.
+reproduce: deps
+	@[ -f $(BUILD)/CMakeCache.txt ] || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release \
+	  -DTRACKLINE_BUILD_TESTS=OFF -DTRACKLINE_BUILD_PYTHON=OFF $(CMAKE_FLAGS)
+	cmake --build $(BUILD) --target trackline_cli -j $(JOBS)
 	./$(BUILD)/trackline reproduce --out out/paper
 
 ## Build and run the whole test suite (test-deps first: CMake looks for octave-cli when it configures).
@@ -52,7 +66,7 @@ test: test-deps build
 
 ## The ASan + UBSan build tree (configured, nothing built): the sanitizer suite's, and the second
 ## build of the determinism check.
-configure-sanitize: deps
+configure-sanitize: test-deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SANITIZER_OPT) -DTRACKLINE_BUILD_PYTHON=OFF \
 	  -DTRACKLINE_BUILD_TEST_PARTS=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" $(CMAKE_FLAGS)
@@ -103,7 +117,7 @@ test-slurm: configure
 	./scripts/test-slurm.sh $(BUILD)
 
 ## Benchmarks (Release, pinned to core 0), callgrind instruction counts, reproduce end to end.
-bench: deps
+bench: test-deps
 	@./scripts/install-deps.sh $(BENCH_PACKAGES)
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DTRACKLINE_BUILD_BENCH=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
@@ -114,7 +128,7 @@ bench: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 600
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
-fuzz: deps
+fuzz: test-deps
 	@./scripts/install-deps.sh $(FUZZ_PACKAGES)
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
 	  -DTRACKLINE_FUZZ=ON $(CMAKE_FLAGS)
