@@ -115,14 +115,21 @@ bool add_route_figures(io::OutputBatch& batch, const fs::path& dir, const Scenar
   const YawInput& input = scenario.vessel.yaw_input();
   const bool lags =
       scenario.vessel.visit_type([]<class V>(std::type_identity<V>) { return VesselWithActuatorState<V>; });
+  // A vessel with a state beyond the pose (surge, sway: the ships, the Otter) changes its speed
+  // in a turn (the Mariner loses a fifth in a 35° turn); the Nomoto model's state is the pose
+  // alone (VesselState) and its speed a constant, so its speed panel would be a flat line.
+  const bool speed_varies = scenario.vessel.visit_type(
+      []<class V>(std::type_identity<V>) { return !std::is_same_v<typename V::State, VesselState>; });
   const io::SignalsFigure signals{"signals",
-                                  scenario.name + ": w_e, cross-track error and " + std::string(input.short_name) +
-                                      (lags ? " (actual; command dashed)" : ""),
+                                  scenario.name + ": w_e, cross-track error, heading and course" +
+                                      (speed_varies ? ", speed" : "") + " and " + std::string(input.short_name) +
+                                      (lags ? " (actual; command dotted)" : ""),
                                   curves,
                                   scenario.simulation.duration,
                                   stride,
                                   input,
-                                  lags};
+                                  lags,
+                                  speed_varies};
   std::vector<fs::path> data;
   for (const io::FigureCurve& curve : curves) data.push_back(curve.data);
   return add_figures(batch, dir,

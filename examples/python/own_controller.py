@@ -84,7 +84,7 @@ def main(argv=None):
         rudder.plot(t.t_s, [math.degrees(d) for d in t.rudder_rad], lw=0.8, label=result.display_name)
         print(f"{name}: {result.status}, itae_we = {result.metrics['itae_we']!r}, iae_y = {result.metrics['iae_y']!r}, "
               f"max |rudder| = {result.metrics['max_abs_rudder']!r} rad")
-    route.set(xlabel="east [m]", ylabel="north [m]", title=scenario.name, aspect="equal")
+    route.set(xlabel="y, east [m]", ylabel="x, north [m]", title=scenario.name, aspect="equal")
     route.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12))
     error.set(xlabel="t [s]", ylabel="cross-track error [m]", title="cross-track error")
     rudder.set(xlabel="t [s]", ylabel="rudder [deg]", title="rudder applied")

@@ -51,7 +51,7 @@ def main(argv=None):
         margin = 0.15 * max(max(north) - min(north), max(east) - min(east))
         route.set_xlim(min(east) - margin, max(east) + margin)
         route.set_ylim(min(north) - margin, max(north) + margin)
-    route.set(xlabel="east [m]", ylabel="north [m]", title=scenario.name, aspect="equal")
+    route.set(xlabel="y, east [m]", ylabel="x, north [m]", title=scenario.name, aspect="equal")
     route.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12))
     error.set(xlabel="t [s]", ylabel="cross-track error [m]", title="cross-track error")
     error.grid(True, lw=0.3)

@@ -323,8 +323,11 @@ std::string sweep_tables(const ReportPage& page) {
 }
 
 std::string figure_caption(const std::string& name) {
-  if (name == "route") return "route.svg: the path, the waypoints and the track in the plane";
-  if (name == "signals") return "signals.svg: w_e, the cross-track error and the rudder over time";
+  if (name == "route")
+    return "route.svg: the path, the waypoints and the track in the plane (east to the right, north up)";
+  if (name == "signals")
+    return "signals.svg: w_e, the cross-track error, heading and course, speed (a ship's) and the rudder over time "
+           "(angles in degrees)";
   if (name == "itae") return "itae.svg: the distribution of the ITAE of w_e per controller";
   return name + ".svg";
 }

@@ -59,9 +59,15 @@ struct Panel {
 // The 2x2 grid, placed by hand so that insets can be drawn inside panels and the four
 // plot areas align exactly. The top tenth holds the figure title and the one legend.
 constexpr std::array<Panel, 4> panels{{
-    {{0.075, 0.475, 0.55, 0.87}, "(a) Path following result", "x [m]", "y [m]", "x_m", "y_m", ""},
-    {{0.575, 0.975, 0.55, 0.87}, "(b) Course", "t [s]", "ψ [deg]", "t_s", "psi_rad", "*deg"},
-    {{0.075, 0.475, 0.08, 0.40}, "(c) Output-redefinition w_e", "t [s]", "w_e [rad]", "t_s", "we_rad", ""},
+    {{0.075, 0.475, 0.55, 0.87},
+     "(a) Path following result (paper's axes: north x right, east y up)",
+     "x, north [m]",
+     "y, east [m]",
+     "x_m",
+     "y_m",
+     ""},
+    {{0.575, 0.975, 0.55, 0.87}, "(b) Heading ψ", "t [s]", "ψ [deg]", "t_s", "psi_rad", "*deg"},
+    {{0.075, 0.475, 0.08, 0.40}, "(c) Output-redefinition w_e", "t [s]", "w_e [deg]", "t_s", "we_rad", "*deg"},
     {{0.575, 0.975, 0.08, 0.40}, "(d) Rudder angle", "t [s]", "δ [deg]", "t_s", "rudder_rad", "*deg"},
 }};
 
@@ -147,6 +153,43 @@ std::string preamble(const Figure& figure, const fs::path& dir) {
 }
 
 }  // namespace
+
+double text_width_bound(std::string_view text, double points) noexcept {
+  std::size_t glyphs = 0;
+  for (const char c : text) glyphs += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return static_cast<double>(glyphs) * glyph_width_em * points * pixels_per_point;
+}
+
+AxisTicks axis_ticks(double lo, double hi, double pixels, bool horizontal, double points) {
+  if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi && std::isfinite(pixels) && pixels > 0.0))
+    throw std::invalid_argument("axis_ticks: needs finite lo < hi and pixels > 0, not [" + format_number(lo) + ", " +
+                                format_number(hi) + "] over " + format_number(pixels) + " px");
+  const double em = points * pixels_per_point;
+  const double per_unit = pixels / (hi - lo);
+  // At least 5 em apart (about ten tics on an axis of a figure), and the labels clear.
+  const double least_apart = 5.0 * em;
+  const int first = static_cast<int>(std::floor(std::log10(hi - lo))) - 3;
+  for (int e = first;; ++e) {
+    for (const int m : {1, 2, 5}) {
+      const double step = m * std::pow(10.0, e);
+      if (step * per_unit < least_apart) continue;
+      AxisTicks ticks;
+      ticks.step = step;
+      const int decimals = std::max(0, -e);
+      double widest = 0.0;
+      for (double i = std::ceil(lo / step); i * step <= hi; ++i) {
+        const double at = i == 0.0 ? 0.0 : i * step;  // not -0
+        std::string label = format_fixed(at, decimals);
+        if (label.find_first_not_of("-0.") == std::string::npos) label = format_fixed(0.0, decimals);  // no "-0"
+        widest = std::max(widest, text_width_bound(label, points));
+        ticks.at.push_back(at);
+        ticks.labels.push_back(std::move(label));
+      }
+      const double needed = (horizontal ? widest : text_height_em * em) + tick_gap_em * em;
+      if (step * per_unit >= needed) return ticks;
+    }
+  }
+}
 
 std::string curve_variable(std::size_t index) { return "data" + std::to_string(index + 1); }
 
@@ -312,6 +355,135 @@ std::string render_passes(const std::string& size, const std::string& font) {
          "  }\n";
 }
 
+/// The canvas and the commands of a plan view (a route, a turning circle): east to the right,
+/// north up, at equal scale, the canvas's aspect the data's within 1:3 and 3:1 (the short
+/// axis padded to it), axis_ticks on both axes, and the legend outside the plot: below a
+/// wide view, right of a tall one, in as many columns as fit (docs/cli.md, "Figures").
+struct PlanLayout {
+  std::string size;      ///< the terminal size "W,H" [px]
+  std::string commands;  ///< margins, ranges, tics, labels and the key
+};
+
+/// `lo`..`hi` widened about its middle to at least `least` long.
+void widen(double& lo, double& hi, double least) {
+  if (hi - lo >= least) return;
+  const double middle = 0.5 * (lo + hi);
+  lo = middle - 0.5 * least;
+  hi = middle + 0.5 * least;
+}
+
+/// The gnuplot tic list of `ticks`: ("label" at, ...), the labels written by axis_ticks.
+std::string tic_list(const AxisTicks& ticks) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < ticks.at.size(); ++i)
+    s += (i == 0 ? "" : ", ") + quote(ticks.labels[i]) + " " + format_number(ticks.at[i]);
+  return s + ")";
+}
+
+/// The widest label of `ticks` [px] at the figures' font.
+double widest_label(const AxisTicks& ticks) {
+  double w = 0.0;
+  for (const std::string& l : ticks.labels) w = std::max(w, text_width_bound(l, tick_font_points));
+  return w;
+}
+
+/// The layout of a plan view of `data` (north x, east y [m]) whose legend lists `key_titles`
+/// under a title of `title` at `title_points` [pt].
+PlanLayout plan_layout(const PlaneExtent& data, const std::vector<std::string>& key_titles, std::string_view title,
+                       double title_points) {
+  // The plot area: about 720 x 720 px of data, at most 1300 wide and 1000 high.
+  constexpr double area = 720.0 * 720.0, most_wide = 1300.0, most_high = 1000.0;
+  constexpr double least_span = 20.0;  // [m] a point or a line along an axis still gets a box
+  double e0 = 0.0, e1 = 100.0, n0 = 0.0, n1 = 100.0;
+  if (!data.empty()) {
+    e0 = data.min_y, e1 = data.max_y, n0 = data.min_x, n1 = data.max_x;
+  }
+  widen(e0, e1, least_span);
+  widen(n0, n1, least_span);
+  // 4 % of the longer span around the data, so that no track runs along the frame.
+  const double pad = 0.04 * std::max(e1 - e0, n1 - n0);
+  e0 -= pad, e1 += pad, n0 -= pad, n1 += pad;
+  const double aspect = std::clamp((e1 - e0) / (n1 - n0), 1.0 / 3.0, 3.0);
+  double pw = std::sqrt(area * aspect), ph = std::sqrt(area / aspect);
+  const double shrink = std::min({1.0, most_wide / pw, most_high / ph});
+  pw = std::round(pw * shrink);
+  ph = std::round(ph * shrink);
+  // Equal scale: the short axis padded to the plot area's aspect (in whole pixels).
+  widen(e0, e1, (n1 - n0) * pw / ph);
+  widen(n0, n1, (e1 - e0) * ph / pw);
+  const AxisTicks east = axis_ticks(e0, e1, pw, true), north = axis_ticks(n0, n1, ph, false);
+
+  // Margins [px] from the text they hold (plot.hpp's bounds): the tic labels, the axis labels,
+  // the title.
+  const double em = tick_font_points * pixels_per_point, line = text_height_em * em;
+  double left = 1.0 * em + line + widest_label(north) + 1.5 * em;
+  double right = std::max(
+      1.5 * em, 0.5 * text_width_bound(east.labels.empty() ? "" : east.labels.back(), tick_font_points) + 0.5 * em);
+  const double top = 2.6 * text_height_em * title_points * pixels_per_point;
+  const double bottom = 1.0 * em + line + 0.6 * em + line + 1.0 * em;
+
+  // The legend: gnuplot's column is its longest title, the sample (samplen 4) and gaps.
+  double entry = 0.0;
+  for (const std::string& t : key_titles) entry = std::max(entry, text_width_bound(t, tick_font_points));
+  entry += 7.0 * em;
+  const double row = 1.25 * line;
+  const double n = static_cast<double>(std::max<std::size_t>(key_titles.size(), 1));
+  const double title_width = text_width_bound(title, title_points) + 2.0 * em;
+  const bool below = aspect >= 1.0;
+  double width = 0.0, height = 0.0, columns = 1.0, key_x = 0.0, key_y = 0.0;
+  if (below) {
+    // As many columns as the plot's width holds; more, widening the canvas up to 1500 px,
+    // while the legend would be over 4 rows (a quarter of a wide figure).
+    const double base = std::max(left + pw + right, 640.0);
+    const double free_columns = std::floor((base - 2.0 * em) / entry);
+    const double most_columns = std::floor((std::max(base, 1500.0) - 2.0 * em) / entry);
+    columns = std::clamp(std::max(free_columns, std::min(std::ceil(n / 4.0), most_columns)), 1.0, n);
+    const double rows = std::ceil(n / columns);
+    width = std::max({left + pw + right, columns * entry + 2.0 * em, title_width, 640.0});
+    const double extra = width - (left + pw + right);
+    left += 0.5 * extra;
+    right += 0.5 * extra;
+    height = top + ph + bottom + rows * row + 1.5 * em;
+    key_x = 0.5 * width;
+    key_y = height - (top + ph + bottom);
+  } else {
+    const double most_rows = std::max(1.0, std::floor(ph / row));
+    columns = std::ceil(n / most_rows);
+    width = left + pw + 1.5 * em + columns * entry + 1.0 * em;
+    if (width < title_width) {
+      right += title_width - width;
+      width = title_width;
+    }
+    height = top + std::max(ph, std::ceil(n / columns) * row) + bottom;
+    key_x = left + pw + 1.5 * em;
+    key_y = height - top;
+  }
+  width = std::ceil(width);
+  height = std::ceil(height);
+  const auto at_x = [&](double px) { return format_fixed(px / width, 5); };
+  const auto at_y = [&](double px) { return format_fixed(px / height, 5); };
+  PlanLayout layout;
+  layout.size = format_fixed(width, 0) + "," + format_fixed(height, 0);
+  std::string& s = layout.commands;
+  s += "# The plot area " + format_fixed(pw, 0) + " x " + format_fixed(ph, 0) +
+       " px at equal scale: east to the right, north up (axis_ticks, output/plot.hpp).\n";
+  s += "set size ratio -1\n";
+  s += "set lmargin at screen " + at_x(left) + "; set rmargin at screen " + at_x(left + pw) + "\n";
+  s += "set bmargin at screen " + at_y(height - top - ph) + "; set tmargin at screen " + at_y(height - top) + "\n";
+  s += "set xrange [" + format_number(e0) + ":" + format_number(e1) + "]\n";
+  s += "set yrange [" + format_number(n0) + ":" + format_number(n1) + "]\n";
+  s += "set xtics " + tic_list(east) + "\nset ytics " + tic_list(north) + "\n";
+  s += "set xlabel 'y, east [m]'\nset ylabel 'x, north [m]'\n";
+  // Filled column by column, maxrows a column: gnuplot would fit a horizontal key's columns
+  // into the plot's width, not the canvas's.
+  s += "set key at screen " + at_x(key_x) + ", " + at_y(key_y) + (below ? " center top" : " left top") +
+       " vertical maxrows " + format_fixed(std::ceil(n / columns), 0) +
+       " Left reverse box spacing 1.2 samplen 4 height 1\n";
+  // The title centred on the canvas, which is wider than it (a tall view's plot is not).
+  s += "set label 1000 " + user_text(title) + " at screen 0.5, " + at_y(height - 0.45 * top) + " center font '," +
+       format_fixed(title_points, 0) + "'\n";
+  return layout;
+}
 
 /// An inline gnuplot data block `$name` of (x, y) rows with a header; polylines are
 /// separated by a blank line, so that `with lines` does not join them.
@@ -366,7 +538,7 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   const Polyline& waypoints = sketch.waypoints;
   const Polyline& continued = sketch.continued;
   const std::string& path_title = sketch.title;
-  s += "\n# The path (x north, y east [m]).\n" + data_block("path", path_lines);
+  s += "\n# The path (x north, y east [m]; drawn east to the right, north up).\n" + data_block("path", path_lines);
   if (!continued.empty()) s += data_block("continued", {continued});
   if (!waypoints.empty()) s += data_block("waypoints", {waypoints});
   if (!switch_circles.empty()) s += data_block("switch", switch_circles);
@@ -374,24 +546,88 @@ std::string gnuplot_route_script(const RouteFigure& figure, const fs::path& dir)
   s += "\nstride = " + std::to_string(std::max(figure.stride, 1)) + "\n";
   s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\n";
   s += comparison_styles;
-  // Equal scale on both axes, so that circles look round and distances compare.
-  s += "set size ratio -1\nset key outside below horizontal box spacing 1.2 samplen 4\n";
-  s += "set title " + user_text(figure.title) + " font ',15'\n";
-  s += "set xlabel 'x, north [m]'\nset ylabel 'y, east [m]'\nset offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n\n";
-  s += render_passes("1200,900", "Sans,12");
-  s += "  plot $path using 1:2 with lines ls 100 title " + quote(path_title);
-  if (!continued.empty()) s += ", \\\n       $continued using 1:2 with lines ls 102 title 'last leg continued'";
+
+  // The box of everything drawn: the tracks and the path's sketch.
+  PlaneExtent box = figure.extent.plane;
+  for (const std::vector<Polyline>* lines : {&path_lines, &switch_circles})
+    for (const Polyline& line : *lines)
+      for (const auto& [x, y] : line) box.add(x, y);
+  for (const Polyline* line : {&continued, &waypoints})
+    for (const auto& [x, y] : *line) box.add(x, y);
+  std::vector<std::string> key{path_title};
+  if (!continued.empty()) key.emplace_back("last leg continued");
+  if (!switch_circles.empty()) key.push_back(sketch.circles_title);
+  if (!waypoints.empty()) key.emplace_back("waypoints");
+  for (const FigureCurve& curve : figure.curves) key.push_back(curve.title);
+  const PlanLayout layout = plan_layout(box, key, figure.title, 15.0);
+  s += layout.commands + "\n";
+  s += render_passes(layout.size, "Sans,12");
+  // The path's blocks are (north, east): column 2 across, column 1 up.
+  s += "  plot $path using 2:1 with lines ls 100 title " + quote(path_title);
+  if (!continued.empty()) s += ", \\\n       $continued using 2:1 with lines ls 102 title 'last leg continued'";
   if (!switch_circles.empty())
-    s += ", \\\n       $switch using 1:2 with lines ls 101 title " +
-         quote(sketch.circles_title);
-  if (!waypoints.empty()) s += ", \\\n       $waypoints using 1:2 with points pt 7 ps 1.3 lc rgb '#000000' title 'waypoints'";
+    s += ", \\\n       $switch using 2:1 with lines ls 101 title " + quote(sketch.circles_title);
+  if (!waypoints.empty())
+    s += ", \\\n       $waypoints using 2:1 with points pt 7 ps 1.3 lc rgb '#000000' title 'waypoints'";
   const std::string x = std::to_string(column_of("x_m")), y = std::to_string(column_of("y_m"));
   for (std::size_t i = 0; i < figure.curves.size(); ++i)
-    s += ", \\\n       " + curve_variable(i) + " every stride using " + x + ":" + y + " with lines lt " +
+    s += ", \\\n       " + curve_variable(i) + " every stride using " + y + ":" + x + " with lines lt " +
          std::to_string(i + 1) + " title " + user_text(figure.curves[i].title);
   s += "\n}\nset output\n";
   return s;
 }
+
+namespace {
+
+/// The gnuplot functions of fitted_panel: a 1-2-5 × 10^k step of at least `raw`, and the least
+/// distance [px] of two value tics, 2 em (a label's line of 1.2 em and the 0.5 em gap fit).
+std::string fitted_panel_functions() {
+  return "\n# The panels' value ranges from the data and tic steps least_px apart (axis_ticks' rule,\n"
+         "# output/plot.hpp, in gnuplot: the data are not known when the script is written).\n"
+         "nice_m(f) = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10\n"
+         "nice_of(raw) = nice_m(raw / 10.0**floor(log10(raw))) * 10.0**floor(log10(raw))\n"
+         "least_px = " +
+         format_fixed(2.0 * tick_font_points * pixels_per_point, 1) + "\n";
+}
+
+/// gnuplot commands that set lo<n>, hi<n> and step<n> of a panel `panel_px` [px] high from the
+/// values `y` (gnuplot expressions) of `sources` (gnuplot data sources, e.g. "data1 every
+/// stride"): the range of every value (from 0 if `from_zero`), 5 % wider, and the step
+/// nice_of(range × least_px / panel_px). A constant (or absent) signal gets ±1 about its value.
+std::string fitted_panel(const std::string& n, const std::vector<std::string>& sources,
+                         const std::vector<std::string>& y, bool from_zero, double panel_px) {
+  const std::string lo = "lo" + n, hi = "hi" + n;
+  std::string s = lo + " = " + (from_zero ? "0.0" : "NaN") + "; " + hi + " = NaN\n";
+  for (const std::string& value : y)
+    for (const std::string& source : sources) {
+      s += "stats " + source + " using (" + value + ") nooutput\n";
+      s += "if (STATS_records > 0) { " + lo + " = (" + lo + " == " + lo + " && " + lo + " < STATS_min) ? " + lo +
+           " : STATS_min; " + hi + " = (" + hi + " == " + hi + " && " + hi + " > STATS_max) ? " + hi +
+           " : STATS_max }\n";
+    }
+  s += "if (!(" + hi + " > " + lo + ")) { " + lo + " = (" + lo + " == " + lo + " ? " + lo + " : 0) - 1; " + hi + " = " +
+       lo + " + 2 }\n";
+  s += "pad" + n + " = 0.05 * (" + hi + " - " + lo + "); " + lo + " = " + lo + " - " + (from_zero ? "0" : "pad" + n) +
+       "; " + hi + " = " + hi + " + pad" + n + "\n";
+  s += "step" + n + " = nice_of((" + hi + " - " + lo + ") * least_px / " + format_fixed(panel_px, 1) + ")\n";
+  return s;
+}
+
+/// The commands that draw panel n in its fitted range and steps (fitted_panel).
+std::string fitted_axis(const std::string& n) {
+  return "  set yrange [lo" + n + ":hi" + n + "]\n  set ytics step" + n + "\n";
+}
+
+/// The time tics of a figure `pixels` [px] wide over [0, duration] (axis_ticks), as an
+/// increment, so that `set format x ''` can hide their labels above the last panel; and the
+/// printf format of the labels.
+std::pair<std::string, std::string> time_tics(double duration, double pixels) {
+  const AxisTicks time = axis_ticks(0.0, std::max(duration, 1e-9), pixels, true);
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(time.step) + 1e-9)));
+  return {"set xtics 0, " + format_number(time.step) + "\n", "'%." + std::to_string(decimals) + "f'"};
+}
+
+}  // namespace
 
 std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& dir) {
   check_curve_count("gnuplot_signals_script", figure.curves.size());
@@ -401,41 +637,69 @@ std::string gnuplot_signals_script(const SignalsFigure& figure, const fs::path& 
   s += "\nset encoding utf8\nset datafile separator comma\nset datafile columnheaders\ndeg = 180.0 / pi\n";
   s += comparison_styles;
   s += "set xrange [0:duration]\n\n";
-  s += render_passes("1200,1000", "Sans,12");
-  s += "  set multiplot layout 3,1 title " + user_text(figure.title) +
-       " font ',15' margins 0.09, 0.97, 0.075, 0.92 spacing 0, 0.07\n";
   struct SignalPanel {
     const char* title;
     const char* y_label;
     const char* column;
     const char* scale;
+    const char* second;  ///< a second column drawn dotted in the same colour, or null
   };
-  // The last panel is the vessel's yaw input in its display unit (the rudder in degrees).
+  // The yaw input's panel is in its display unit (the rudder in degrees); every angle in deg.
   const std::string input_title(figure.input.title);
   const std::string input_label = figure.input.axis_label();
   const std::string input_scale(figure.input.gnuplot_scale());
-  const std::array<SignalPanel, 3> signal_panels{{
-      {"Output-redefinition w_e", "w_e [rad]", "we_rad", ""},
-      {"Cross-track error y_e", "y_e [m]", "cross_track_m", ""},
-      {input_title.c_str(), input_label.c_str(), "rudder_angle_rad", input_scale.c_str()},
-  }};
+  std::vector<SignalPanel> signal_panels{
+      {"Output-redefinition w_e", "w_e [deg]", "we_rad", "*deg", nullptr},
+      {"Cross-track error y_e", "y_e [m]", "cross_track_m", "", nullptr},
+      {"Heading ψ (solid) and course over ground χ (dotted)", "ψ, χ [deg]", "psi_rad", "*deg", "course_rad"},
+  };
+  if (figure.speed) signal_panels.push_back({"Speed over ground U", "U [m/s]", "speed_m_s", "", nullptr});
+  signal_panels.push_back({input_title.c_str(), input_label.c_str(), "rudder_angle_rad", input_scale.c_str(),
+                           figure.command_dashed ? "rudder_rad" : nullptr});
+  const std::size_t count = signal_panels.size();
+  // 250 px a panel; the titles clear of the panel above: time tic labels under the last only.
+  constexpr double width = 1200.0, top = 90.0, bottom = 75.0, gap = 55.0;
+  const double height = 100.0 + 250.0 * static_cast<double>(count);
+  const double panel_px = (height - top - bottom - gap * static_cast<double>(count - 1)) / static_cast<double>(count);
   const std::string t = "$" + std::to_string(column_of("t_s"));
-  for (std::size_t p = 0; p < signal_panels.size(); ++p) {
+  // Each panel's value range from the data (gnuplot's stats, over every run) and its tic step.
+  s += fitted_panel_functions();
+  std::vector<std::string> sources;
+  for (std::size_t i = 0; i < figure.curves.size(); ++i) sources.push_back(curve_variable(i) + " every stride");
+  for (std::size_t p = 0; p < count; ++p) {
     const SignalPanel& panel = signal_panels[p];
+    std::vector<std::string> values;
+    for (const char* column : {panel.column, panel.second})
+      if (column != nullptr) values.push_back("$" + std::to_string(column_of(column)) + panel.scale);
+    s += fitted_panel(std::to_string(p + 1), sources, values, panel.column == std::string_view("speed_m_s"), panel_px);
+  }
+  // The time tics as axis_ticks spaces them; labelled under the last panel only.
+  const auto [time_increment, time_format] = time_tics(figure.duration, 0.88 * width);
+  s += time_increment;
+  s += "\n" + render_passes(format_fixed(width, 0) + "," + format_fixed(height, 0), "Sans,12");
+  s += "  set multiplot layout " + std::to_string(count) + ",1 title " + user_text(figure.title) +
+       " font ',15' margins 0.09, 0.97, " + format_fixed(bottom / height, 4) + ", " +
+       format_fixed(1.0 - top / height, 4) + " spacing 0, " + format_fixed(gap / height, 4) + "\n";
+  s += "  set format x ''\n  set xlabel ''\n";
+  for (std::size_t p = 0; p < count; ++p) {
+    const SignalPanel& panel = signal_panels[p];
+    const std::string n = std::to_string(p + 1);
     s += "  set title " + quote(panel.title) + "\n";
     s += "  set ylabel " + quote(panel.y_label) + "\n";
-    s += std::string("  set xlabel ") + (p + 1 == signal_panels.size() ? "'t [s]'" : "''") + "\n";
+    if (p + 1 == count) s += "  set xlabel 't [s]'\n  set format x " + time_format + "\n";
     s += p == 0 ? "  set key top right box opaque spacing 1.1 samplen 4 width 2\n" : "  unset key\n";
+    s += fitted_axis(n);
     const std::string y = "$" + std::to_string(column_of(panel.column)) + panel.scale;
     s += "  plot";
     for (std::size_t i = 0; i < figure.curves.size(); ++i)
       s += (i == 0 ? " " : ", \\\n       ") + curve_variable(i) + " every stride using (" + t + "):(" + y +
            ") with lines lt " + std::to_string(i + 1) + " title " + user_text(figure.curves[i].title);
-    // The actual input is drawn; the command applied, where it differs, dashed and thin.
-    if (p + 1 == signal_panels.size() && figure.command_dashed) {
-      const std::string command = "$" + std::to_string(column_of("rudder_rad")) + panel.scale;
+    // The course beside the heading; the command applied beside the actual input, where it
+    // differs: dotted and thin in the curve's colour.
+    if (panel.second != nullptr) {
+      const std::string second = "$" + std::to_string(column_of(panel.second)) + panel.scale;
       for (std::size_t i = 0; i < figure.curves.size(); ++i)
-        s += ", \\\n       " + curve_variable(i) + " every stride using (" + t + "):(" + command + ") with lines lt " +
+        s += ", \\\n       " + curve_variable(i) + " every stride using (" + t + "):(" + second + ") with lines lt " +
              std::to_string(i + 1) + " dt 3 lw 1 notitle";
     }
     s += "\n";
@@ -505,7 +769,10 @@ std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, con
 
   // The IMO measures, as dimension arrows (x, y, dx, dy) with their labels at the middle.
   std::string arrows, extensions, labels;
+  std::vector<std::array<double, 2>> drawn;  // the arrows' ends (east, north) [m]
   const auto arrow = [&](std::string& block, std::array<double, 2> from, std::array<double, 2> to) {
+    drawn.push_back(from);
+    drawn.push_back(to);
     block += format_number(from[0]) + "," + format_number(from[1]) + "," + format_number(to[0] - from[0]) + "," +
              format_number(to[1] - from[1]) + "\n";
   };
@@ -540,10 +807,16 @@ std::string gnuplot_turning_circle_script(const TurningCircleFigure& figure, con
   // Equal scale on both axes, so that the circle looks round and distances compare.
   // `height 1`: gnuplot sizes the key's rows without the subscripts and the box would cover
   // the axis label.
-  s += "\nset size ratio -1\nset key outside below horizontal box spacing 1.2 samplen 4 height 1\n";
-  s += "set title " + user_text(figure.title) + " font ',15'\n";
-  s += "set xlabel 'y, east [m]'\nset ylabel 'x, north [m]'\nset offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\n\n";
-  s += render_passes("1000,1000", "Sans,12");
+  // The plan view's box: the track, the course drawn and the measures' arrows (north, east).
+  PlaneExtent box = e;
+  for (const auto& [east, north] : {point(lo, 0.0), point(hi, 0.0)}) box.add(north, east);
+  for (const std::array<double, 2>& p : drawn) box.add(p[1], p[0]);
+  std::vector<std::string> key{"original course", "track", std::string(figure.input.short_name) + " execute"};
+  if (at_90) key.emplace_back("90° heading change");
+  if (at_180) key.emplace_back("180° heading change");
+  const PlanLayout layout = plan_layout(box, key, figure.title, 15.0);
+  s += "\n" + layout.commands + "\n";
+  s += render_passes(layout.size, "Sans,12");
   s += "  plot $course using 1:2 with lines ls 100 title 'original course'";
   if (!extensions.empty()) s += ", \\\n       $extensions using 1:2:3:4 with vectors nohead ls 101 notitle";
   if (!arrows.empty())
@@ -569,7 +842,23 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
     if (std::isfinite(time)) crossings.push_back({figure.origin.time + time, figure.origin.side * degrees});
   if (!crossings.empty()) s += data_block("crossings", {crossings});
   s += "set xrange [0:duration]\n";
-  s += "# The " + std::string(figure.input.short_name) + " execute, in every panel.\nset arrow 1 from first execute, graph 0 to first execute, graph 1 nohead ls 100 back\n\n";
+  s += "# The " + std::string(figure.input.short_name) +
+       " execute, in every panel.\nset arrow 1 from first execute, graph 0 to first execute, graph 1 nohead ls 100 "
+       "back\n";
+  // 1100 px high, margins 0.06 and 0.07, 3 gaps of 0.055: each panel 194 px high.
+  const double panel_px = (1100.0 * (0.93 - 0.06) - 3.0 * 0.055 * 1100.0) / 4.0;
+  const YawInput& input = figure.input;
+  const std::string scaled = input.is_angle ? " * deg" : "";
+  s += fitted_panel_functions();
+  s += fitted_panel("1", {"data1 every stride"}, {"(" + manoeuvre_column("psi_rad") + " - psi0) * deg"}, false,
+                    panel_px);
+  s += fitted_panel("2", {"data1 every stride"}, {manoeuvre_column("r_rad_s") + " * deg"}, false, panel_px);
+  s += fitted_panel("3", {"data1 every stride"}, {manoeuvre_column("speed_m_s")}, true, panel_px);
+  s += fitted_panel("4", {"data1 every stride"},
+                    {manoeuvre_column("rudder_angle_rad") + scaled, manoeuvre_column("rudder_command_rad") + scaled},
+                    false, panel_px);
+  const auto [time_increment, time_format] = time_tics(figure.duration, 0.88 * 1200.0);
+  s += time_increment + "\n";
   s += render_passes("1200,1100", "Sans,12");
   s += "  set multiplot layout 4,1 title " + user_text(figure.title) +
        " font ',15' margins 0.09, 0.97, 0.06, 0.93 spacing 0, 0.055\n";
@@ -578,23 +867,21 @@ std::string gnuplot_turning_circle_signals_script(const TurningCircleSignalsFigu
   // Time tic labels only under the last panel, where the t axis is labelled.
   s += "  set format x ''\n";
   s += "  set title 'Heading change ψ − ψ_0 from the original heading'\n  set ylabel 'ψ − ψ_0 [deg]'\n  set xlabel ''\n";
-  s += "  set key top left box opaque spacing 1.1 samplen 4\n";
+  s += "  set key top left box opaque spacing 1.1 samplen 4\n" + fitted_axis("1");
   s += curve + "((" + manoeuvre_column("psi_rad") + " - psi0) * deg) with lines lt 1 title 'heading change'";
   if (!crossings.empty())
     s += ", \\\n       $crossings using 1:2 with points pt 7 ps 1.3 lc rgb '#000000' title '90° and 180° reached'";
   s += ", \\\n       NaN with lines ls 100 title " + quote(std::string(figure.input.short_name) + " execute") + "\n";
   s += "  unset key\n";
-  s += "  set title 'Yaw rate'\n  set ylabel 'r [deg/s]'\n";
+  s += "  set title 'Yaw rate'\n  set ylabel 'r [deg/s]'\n" + fitted_axis("2");
   s += curve + "(" + manoeuvre_column("r_rad_s") + " * deg) with lines lt 1 notitle\n";
   // From 0, so that the speed lost in the turn reads as a fraction, and a constant speed (the
   // Nomoto vessel's) is not an empty range.
-  s += "  set title 'Speed over ground'\n  set ylabel 'U [m/s]'\n  set yrange [0:*]\n";
-  s += curve + "(" + manoeuvre_column("speed_m_s") + ") with lines lt 1 notitle\n  set yrange [*:*]\n";
-  const YawInput& input = figure.input;
-  const std::string scaled = input.is_angle ? " * deg" : "";
+  s += "  set title 'Speed over ground'\n  set ylabel 'U [m/s]'\n" + fitted_axis("3");
+  s += curve + "(" + manoeuvre_column("speed_m_s") + ") with lines lt 1 notitle\n";
   s += "  set title " + quote(input.title) + "\n  set ylabel " + quote(input.axis_label()) +
-       "\n  set xlabel 't [s]'\n  set format x '% h'\n";
-  s += "  set key bottom right box opaque spacing 1.1 samplen 4\n";
+       "\n  set xlabel 't [s]'\n  set format x " + time_format + "\n";
+  s += "  set key bottom right box opaque spacing 1.1 samplen 4\n" + fitted_axis("4");
   s += curve + "(" + manoeuvre_column("rudder_angle_rad") + scaled + ") with lines lt 1 title 'actual', \\\n"
        "       data1 every stride using " + t + ":(" + manoeuvre_column("rudder_command_rad") +
        scaled + ") with lines lt 2 title 'commanded'\n";
@@ -608,6 +895,20 @@ std::string gnuplot_heading_steps_script(const HeadingStepsFigure& figure, const
   for (std::size_t i = 0; i < figure.steps.size(); ++i)
     s += "set arrow " + std::to_string(i + 1) + " from first " + format_number(figure.steps[i].time) +
          ", graph 0 to first " + format_number(figure.steps[i].time) + ", graph 1 nohead ls 100 back\n";
+  const YawInput& input = figure.input;
+  const std::string scaled = input.is_angle ? " * deg" : "";
+  // 900 px high, margins 0.08 and 0.09, a gap of 0.08: each panel 337 px high.
+  const double panel_px = (900.0 * (0.91 - 0.08) - 0.08 * 900.0) / 2.0;
+  s += fitted_panel_functions();
+  s += fitted_panel("1", {"data1 every stride"},
+                    {manoeuvre_column("psi_rad") + " * deg", manoeuvre_column("psi_d_rad") + " * deg",
+                     manoeuvre_column("psi_ref_rad") + " * deg"},
+                    false, panel_px);
+  s += fitted_panel("2", {"data1 every stride"},
+                    {manoeuvre_column("rudder_angle_rad") + scaled, manoeuvre_column("rudder_command_rad") + scaled},
+                    false, panel_px);
+  const auto [time_increment, time_format] = time_tics(figure.duration, 0.88 * 1200.0);
+  s += time_increment;
   s += "\n" + render_passes("1200,900", "Sans,12");
   s += "  set multiplot layout 2,1 title " + user_text(figure.title) +
        " font ',15' margins 0.09, 0.97, 0.08, 0.91 spacing 0, 0.08\n";
@@ -615,17 +916,15 @@ std::string gnuplot_heading_steps_script(const HeadingStepsFigure& figure, const
   const std::string curve = "data1 every stride using " + t + ":";
   s += "  set format x ''\n  set xlabel ''\n";
   s += "  set title 'Heading, the reference model and the command'\n  set ylabel 'ψ [deg]'\n";
-  s += "  set key top right box opaque spacing 1.1 samplen 4\n";
+  s += "  set key top right box opaque spacing 1.1 samplen 4\n" + fitted_axis("1");
   s += "  plot " + curve + "(" + manoeuvre_column("psi_rad") + " * deg) with lines lt 1 title 'heading ψ', \\\n";
   s += "       " + curve + "(" + manoeuvre_column("psi_d_rad") +
        " * deg) with lines lt 2 title 'reference model ψ_d', \\\n";
   s += "       " + curve + "(" + manoeuvre_column("psi_ref_rad") +
        " * deg) with lines ls 101 title 'commanded ψ_{ref}', \\\n";
   s += "       NaN with lines ls 100 title 'heading step'\n";
-  const YawInput& input = figure.input;
-  const std::string scaled = input.is_angle ? " * deg" : "";
   s += "  set title " + quote(input.title) + "\n  set ylabel " + quote(input.axis_label()) +
-       "\n  set xlabel 't [s]'\n  set format x '% h'\n";
+       "\n  set xlabel 't [s]'\n  set format x " + time_format + "\n" + fitted_axis("2");
   s += "  plot " + curve + "(" + manoeuvre_column("rudder_angle_rad") + scaled +
        ") with lines lt 1 title 'actual', \\\n";
   s += "       " + curve + "(" + manoeuvre_column("rudder_command_rad") + scaled +

@@ -32,17 +32,17 @@ std::string summary_text(const Scenario& scenario, const RunResult& result) {
                                         format_short(result.failed_time, 6) + " s (state became non-finite)");
   const YawInput& input = scenario.vessel.yaw_input();
   for (const MetricField& field : metric_fields) {
-    const double v = field.get(m);
     const MetricName named = metric_name(field, input);
-    const std::string unit = " " + named.unit;
+    // An angle or an angular rate in degrees, as every figure and table for people has it
+    // (docs/cli.md, "Figures: orientation, units, layout"); an integral (ITAE w_e [rad s^2],
+    // the paper's Table 2 unit) keeps its SI unit, as the data files all do.
+    const bool angle = named.unit == "rad" || named.unit == "rad/s";
+    const double v = field.get(m) * (angle ? degrees : 1.0);
+    const std::string unit = " " + (angle ? "deg" + named.unit.substr(3) : named.unit);
     std::string value = field.span == MetricSpan::whole_run ? format_short(v, 6) + unit
                         : field.span == MetricSpan::may_be_missing
                             ? (std::isnan(v) ? std::string("- (not reached)") : format_short(v, 6) + unit)
                             : unless_stopped(v, unit);
-    // The largest rudder angle is what a reader compares with a steering machine's limit,
-    // usually given in degrees (a yaw moment has no second unit).
-    if (field.member == &Metrics::max_abs_rudder && input.is_angle)
-      value += " (" + format_short(v * degrees, 4) + " deg)";
     lines.emplace_back(named.label, std::move(value));
   }
   std::size_t width = 0;

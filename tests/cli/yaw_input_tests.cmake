@@ -14,7 +14,7 @@ trackline_cli_test(yaw_input_otter_run CODE 0
   CSV out/trajectory.csv CSV_HEADER "${TRACKLINE_CLI_OTTER_HEADER}"
   JSON out/summary.json JSON_KEYS max_abs_yaw_moment total_yaw_moment_variation
   FILE_HAS "out/signals.gp=set title 'Yaw moment'" "out/signals.gp=set ylabel 'τ_N [N m]'"
-           "out/signals.gp=:($7) with lines" "out/signals.gp=cross-track error and yaw moment")
+           "out/signals.gp=:($7) with lines" "out/signals.gp=speed and yaw moment")
 trackline_cli_test(yaw_input_otter_compare CODE 0
   ARGS compare ${OTTER} --controllers alos-pid,ilos-pid --set simulation.duration=20 --no-figures --out out
   STDOUT_HAS "RMS yaw moment" "RMS yaw moment N m"

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstdlib>
@@ -257,10 +258,36 @@ std::vector<std::string> scripts_with(const std::string& text) {
   return scripts;
 }
 
+/// `commands` with the numbers of the layout's lines (the canvas size, margins and the places
+/// of the key and the title) as N: a plan view's canvas fits its title's and legend's length
+/// (plan_layout, docs/cli.md "Figures"), which the text sets, not the commands.
+std::string layout_masked(const std::string& commands) {
+  std::istringstream lines(commands);
+  std::string out;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("at screen") != std::string::npos || line.find("set terminal") != std::string::npos) {
+      std::string masked;
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        const bool digit =
+            std::isdigit(static_cast<unsigned char>(line[i])) != 0 ||
+            (line[i] == '.' && i + 1 < line.size() && std::isdigit(static_cast<unsigned char>(line[i + 1])));
+        if (!digit) {
+          masked += line[i];
+        } else if (masked.empty() || masked.back() != 'N') {
+          masked += 'N';
+        }
+      }
+      line = masked;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 TEST(GnuplotScripts, RunTheSameCommandsWhateverTheTextAndPaths) {
   const std::vector<std::string> plain = scripts_with("plain");
   std::vector<std::string> expected;
-  for (const std::string& script : plain) expected.push_back(commands_of(script));
+  for (const std::string& script : plain) expected.push_back(layout_masked(commands_of(script)));
   for (const std::string& text : random_texts(400, 4)) {
     const std::vector<std::string> scripts = scripts_with(text);
     ASSERT_EQ(scripts.size(), expected.size());
@@ -268,7 +295,8 @@ TEST(GnuplotScripts, RunTheSameCommandsWhateverTheTextAndPaths) {
       // No byte that could end a line or a string early, other than the script's own newlines.
       for (const char c : scripts[s])
         ASSERT_TRUE(c == '\n' || !is_control(static_cast<unsigned char>(c))) << "script " << s;
-      EXPECT_EQ(commands_of(scripts[s]), expected[s]) << "script " << s << " with " << testing::PrintToString(text);
+      EXPECT_EQ(layout_masked(commands_of(scripts[s])), expected[s])
+          << "script " << s << " with " << testing::PrintToString(text);
     }
   }
 }

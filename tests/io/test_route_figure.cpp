@@ -13,7 +13,9 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "trackline/guidance/waypoint_route.hpp"
@@ -31,6 +33,14 @@ PathParams lawn_mower(double turn_radius, double switch_radius) {
   path.of<trackline::WaypointRoute>().points = {{0, 0}, {600, 0}, {600, 150}, {0, 150}, {0, 300}, {600, 300}};
   path.of<trackline::WaypointRoute>().turn_radius = turn_radius;
   path.of<trackline::WaypointRoute>().switch_radius = switch_radius;
+  return path;
+}
+
+/// A route 3 km east and 200 m north: a wide plan view.
+PathParams zigzag_wide() {
+  PathParams path;
+  path.type = trackline::path_type_of<trackline::WaypointRoute>;
+  path.of<trackline::WaypointRoute>().points = {{0, 0}, {200, 1000}, {0, 2000}, {200, 3000}};
   return path;
 }
 
@@ -161,7 +171,7 @@ TEST(RouteFigure, TheLastLegGoesOnAsFarAsTheTracksWent) {
     EXPECT_EQ(continued.front(), path.of<trackline::WaypointRoute>().points.back());
     EXPECT_DOUBLE_EQ(continued.back()[0], 2050.0 + 0.05 * 2050.0);
     EXPECT_EQ(continued.back()[1], 300.0);
-    EXPECT_NE(script.find("$continued using 1:2 with lines ls 102 title 'last leg continued'"), std::string::npos);
+    EXPECT_NE(script.find("$continued using 2:1 with lines ls 102 title 'last leg continued'"), std::string::npos);
     // The route itself still ends at the last waypoint.
     EXPECT_EQ(block(script, "path").back(), path.of<trackline::WaypointRoute>().points.back());
   }
@@ -217,6 +227,117 @@ TEST(RouteFigure, TrackExtentKeepsTheFarthestPointOnTheHighestSegment) {
   extent.add(later);
   EXPECT_EQ(extent.last_segment, 5);
   EXPECT_EQ(extent.last_along_track, -3.0);
+}
+
+/// The number after `key` in `script` (e.g. "set lmargin at screen ").
+double number_after(const std::string& script, const std::string& key) {
+  const std::size_t at = script.find(key);
+  if (at == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
+  return std::stod(script.substr(at + key.size()));
+}
+
+/// The plot area [px] and the ranges [m] of a route script: {width, height, east span, north span}.
+std::array<double, 4> plan_of(const std::string& script) {
+  const double w = number_after(script, "pngcairo size "),
+               h = number_after(script, "pngcairo size " + std::to_string(static_cast<int>(w)) + ",");
+  const double left = number_after(script, "set lmargin at screen "),
+               right = number_after(script, "set rmargin at screen ");
+  const double bottom = number_after(script, "set bmargin at screen "),
+               top = number_after(script, "set tmargin at screen ");
+  const double e0 = number_after(script, "set xrange ["), n0 = number_after(script, "set yrange [");
+  const std::size_t ex = script.find(':', script.find("set xrange [")),
+                    ny = script.find(':', script.find("set yrange ["));
+  return {(right - left) * w, (top - bottom) * h, std::stod(script.substr(ex + 1)) - e0,
+          std::stod(script.substr(ny + 1)) - n0};
+}
+
+TEST(RouteFigure, EastToTheRightNorthUpAtEqualScaleFittedToTheRoute) {
+  // Tall (the lawn-mower's 600 m north by 300 m east), very narrow and very wide routes.
+  const auto route = [](std::vector<std::array<double, 2>> points) {
+    PathParams path;
+    path.type = trackline::path_type_of<trackline::WaypointRoute>;
+    path.of<trackline::WaypointRoute>().points = std::move(points);
+    return path;
+  };
+  for (const PathParams& path : {lawn_mower(0.0, 0.0), route({{0, 0}, {20000, 10}}), route({{0, 0}, {10, 20000}})}) {
+    const std::string script = script_of(path);
+    // The path's blocks are (north, east): drawn column 2 across; the tracks y_m (column 3)
+    // across, x_m (column 2) up.
+    EXPECT_NE(script.find("$path using 2:1 with lines"), std::string::npos);
+    EXPECT_NE(script.find("$waypoints using 2:1 with points"), std::string::npos);
+    EXPECT_NE(script.find("every stride using 3:2 with lines lt 1"), std::string::npos);
+    EXPECT_NE(script.find("set xlabel 'y, east [m]'\nset ylabel 'x, north [m]'"), std::string::npos);
+    const auto [pw, ph, east, north] = plan_of(script);
+    // Equal scale to 1 %, and the canvas's aspect within 1:3 and 3:1.
+    EXPECT_NEAR((east / pw) / (north / ph), 1.0, 0.01) << script.substr(0, 2000);
+    EXPECT_GE(pw / ph, 1.0 / 3.0 - 0.01);
+    EXPECT_LE(pw / ph, 3.0 + 0.01);
+    // The route fills its long axis: 4 % padding a side of the longer span.
+    const auto& points = path.of<trackline::WaypointRoute>().points;
+    double longest = 0.0;
+    for (const int axis : {0, 1}) {
+      const auto [lo, hi] = std::minmax_element(points.begin(), points.end(),
+                                                [&](const auto& a, const auto& b) { return a[axis] < b[axis]; });
+      longest = std::max(longest, (*hi)[axis] - (*lo)[axis]);
+    }
+    EXPECT_NEAR(std::max(east, north), 1.08 * longest, 1e-6 * longest);
+  }
+}
+
+TEST(RouteFigure, AxisTicksAreOneTwoFiveStepsWhoseLabelsDoNotOverlap) {
+  for (const double pixels : {200.0, 333.0, 1000.0}) {
+    for (const auto& [lo, hi] :
+         {std::pair{-1000.0, 6000.0}, std::pair{-0.3, 0.7}, std::pair{-3333.0, 3343.0}, std::pair{0.0, 20000.0}}) {
+      SCOPED_TRACE(std::to_string(pixels) + " px over [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      for (const bool horizontal : {true, false}) {
+        const AxisTicks ticks = axis_ticks(lo, hi, pixels, horizontal);
+        const double mantissa = ticks.step / std::pow(10.0, std::floor(std::log10(ticks.step) + 1e-12));
+        EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
+            << ticks.step;
+        ASSERT_EQ(ticks.at.size(), ticks.labels.size());
+        const double em = tick_font_points * pixels_per_point;
+        const double apart = ticks.step * pixels / (hi - lo);
+        for (std::size_t i = 0; i < ticks.at.size(); ++i) {
+          EXPECT_GE(ticks.at[i], lo);
+          EXPECT_LE(ticks.at[i], hi);
+          EXPECT_EQ(ticks.labels[i].rfind("-0", 0) == 0 && std::stod(ticks.labels[i]) == 0.0, false) << "a -0 label";
+          const double needed =
+              (horizontal ? text_width_bound(ticks.labels[i], tick_font_points) : text_height_em * em) +
+              tick_gap_em * em;
+          EXPECT_GE(apart, needed) << ticks.labels[i];
+        }
+        // At least 5 em apart: about ten tics on a figure's axis, not forty.
+        EXPECT_GE(apart, 5.0 * em);
+      }
+    }
+  }
+  // The Mariner's east axis of 1 000 px from -1 000 to 11 000 m: every 1 000 m, "-1000" .. "11000".
+  const AxisTicks mariner = axis_ticks(-1000.0, 11000.0, 1000.0, true);
+  EXPECT_EQ(mariner.step, 1000.0);
+  EXPECT_EQ(mariner.labels.front(), "-1000");
+  EXPECT_EQ(mariner.labels.back(), "11000");
+  EXPECT_THROW((void)axis_ticks(1.0, 1.0, 100.0, true), std::invalid_argument);
+}
+
+TEST(RouteFigure, TheLegendListsEveryEntryOutsideThePlot) {
+  // Eight curves with long names: the key sits at the canvas's bottom, below the plot's
+  // bottom margin, or right of the plot (a tall route).
+  RouteFigure figure{"route", "test", {}, lawn_mower(0.0, 30.0), {}, 1};
+  for (int i = 0; i < 8; ++i) figure.curves.push_back({"controller number " + std::to_string(i), "c.csv"});
+  for (const PathParams& path : {lawn_mower(0.0, 30.0), zigzag_wide()}) {
+    figure.path = path;
+    const std::string script = gnuplot_route_script(figure, "out");
+    const double kx = number_after(script, "set key at screen ");
+    const std::size_t comma = script.find(',', script.find("set key at screen "));
+    const double ky = std::stod(script.substr(comma + 1));
+    const double right = number_after(script, "set rmargin at screen "),
+                 bottom = number_after(script, "set bmargin at screen ");
+    EXPECT_TRUE(kx >= right || ky <= bottom) << kx << ", " << ky;
+    EXPECT_GT(kx, 0.0);
+    EXPECT_LT(kx, 1.0);
+    EXPECT_GT(ky, 0.0);
+    EXPECT_LE(ky, 1.0);
+  }
 }
 
 }  // namespace test_route_figure

@@ -109,7 +109,8 @@ TEST(YawInputOutputs, AnOtterRunsOutputsNameTheYawMoment) {
   const std::string text = io::summary_text(scenario, run.result);
   EXPECT_NE(text.find("max |yaw moment|"), std::string::npos) << text;
   EXPECT_NE(text.find(" N m"), std::string::npos) << text;
-  EXPECT_EQ(text.find("deg)"), std::string::npos) << "a yaw moment has no degrees:\n" << text;
+  EXPECT_EQ(text.find("max |yaw moment|  0"), std::string::npos) << text;
+  EXPECT_NE(text.find("N m\n"), std::string::npos) << "a yaw moment has no degrees:\n" << text;
   EXPECT_EQ(text.find("rudder"), std::string::npos) << text;
 
   // The streamed CSV is the same text.
@@ -129,7 +130,18 @@ TEST(YawInputOutputs, AShipRunsOutputsKeepTheRudder) {
   EXPECT_FALSE(summary.contains("max_abs_yaw_moment"));
   const std::string text = io::summary_text(scenario, run.result);
   EXPECT_NE(text.find("max |rudder|"), std::string::npos) << text;
-  EXPECT_NE(text.find(" deg)"), std::string::npos) << text;
+  // Angles for people in degrees (docs/cli.md): the rudder's largest angle and RMS in deg, its
+  // rate in deg/s; ITAE w_e in the paper's rad s^2.
+  const auto line = [&](const std::string& label) {
+    const std::size_t at = text.find(label);
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+  };
+  EXPECT_TRUE(line("max |rudder| ").ends_with(" deg")) << text;
+  EXPECT_TRUE(line("RMS rudder rate").ends_with(" deg/s")) << text;
+  EXPECT_TRUE(line("ITAE w_e").ends_with(" rad s^2")) << text;
+  EXPECT_EQ(text.find(" rad\n"), std::string::npos) << text;
+  const double max_deg = std::stod(line("max |rudder| ").substr(std::string("max |rudder| ").size()));
+  EXPECT_NEAR(max_deg, run.result.metrics.max_abs_rudder * 180.0 / std::numbers::pi, 1e-3 * std::max(1.0, max_deg));
 }
 
 struct MatCloser {
@@ -175,7 +187,19 @@ TEST(YawInputOutputs, TheSignalsFigureShowsTheYawMomentUnscaled) {
   // The actual input (column 19, yaw_moment_actual_n_m) is drawn, not scaled.
   EXPECT_NE(otter.find(":($19) with lines"), std::string::npos) << "the moment is not scaled:\n" << otter;
   EXPECT_EQ(otter.find("Rudder"), std::string::npos) << otter;
-  EXPECT_EQ(otter.find("dt 3 lw 1 notitle"), std::string::npos) << "no command curve unless asked:\n" << otter;
+  EXPECT_EQ(otter.find(":($7) with lines"), std::string::npos) << "no command curve unless asked:\n" << otter;
+  // Heading ψ (column 4) with the course over ground χ (column 17) dotted beside it, in degrees;
+  // w_e (column 9) in degrees too; the speed over ground U (column 18) only when asked.
+  EXPECT_NE(otter.find(":($4*deg) with lines lt 1 title"), std::string::npos) << otter;
+  EXPECT_NE(otter.find(":($17*deg) with lines lt 1 dt 3 lw 1 notitle"), std::string::npos) << otter;
+  EXPECT_NE(otter.find(":($9*deg) with lines lt 1 title"), std::string::npos) << otter;
+  EXPECT_NE(otter.find("set ylabel 'w_e [deg]'"), std::string::npos) << otter;
+  EXPECT_EQ(otter.find("Speed over ground"), std::string::npos) << otter;
+  figure.speed = true;
+  const std::string moving = io::gnuplot_signals_script(figure, ".");
+  EXPECT_NE(moving.find("set title 'Speed over ground U'"), std::string::npos) << moving;
+  EXPECT_NE(moving.find(":($18) with lines lt 1 title"), std::string::npos) << moving;
+  figure.speed = false;
   figure.input = rudder_angle_input;
   const std::string ship = io::gnuplot_signals_script(figure, ".");
   EXPECT_NE(ship.find("set title 'Rudder angle'"), std::string::npos) << ship;

@@ -26,8 +26,10 @@ struct FigureCurve {
   std::filesystem::path data;
 };
 
-/// A 2x2 figure: (a) path y over x with the track line y = 0, (b) course psi [deg],
-/// (c) output w_e [rad], (d) rudder delta [deg], each over the whole run t [s], one legend.
+/// A 2x2 figure in the paper's layout: (a) the path y over x with the track line y = 0 (the
+/// paper's axes, north x to the right, east y up, which its title says), (b) the heading ψ
+/// [deg], (c) the output w_e [deg], (d) the rudder δ [deg], each over the whole run t [s], one
+/// legend. Every angle in degrees, as in every figure.
 /// Panels (a) and (c) can carry an inset that magnifies the end of the run, where the
 /// controllers differ by far less than the initial transient.
 struct PaperFigure {
@@ -64,6 +66,37 @@ struct PaperFigure {
 /// The box of the tracks' positions (guidance/path_sketch.hpp).
 using trackline::PlaneExtent;
 
+/// How much room a figure's text may take on the canvas, the bounds its layouts size tick
+/// labels and legends with (docs/cli.md, "Figures"; tests/cli/support/tick_labels.py checks
+/// the rendered SVGs with the same bounds). gnuplot's font "Sans" is DejaVu Sans (fontconfig),
+/// whose widest glyph of a number's label is a digit (0.636 em; '-', '.' and ' ' are
+/// narrower), and pngcairo draws a font of S points S × 4/3 px high on the canvas that the SVG
+/// shares (10 digits at 12 points measured 97 px of ink in the PNG). So a label of n glyphs at S
+/// points is at most n × 0.64 × 4/3 × S px wide and 1.2 × 4/3 × S px high (ascent and descent).
+inline constexpr double glyph_width_em = 0.64;         ///< widest glyph of a number's label [em]
+inline constexpr double text_height_em = 1.2;          ///< a line's ascent plus descent [em]
+inline constexpr double pixels_per_point = 4.0 / 3.0;  ///< pngcairo's px per point [px/pt]
+inline constexpr double tick_gap_em = 0.5;             ///< the least gap between two tick labels [em]
+inline constexpr double tick_font_points = 12.0;       ///< the comparison figures' font size [pt]
+
+/// An upper bound of the width [px] of `text` drawn at `points` [pt] (glyph_width_em a code
+/// point, a UTF-8 continuation byte not counted).
+[[nodiscard]] double text_width_bound(std::string_view text, double points) noexcept;
+
+/// An axis's tic marks: at[i] [m] labelled labels[i], `step` apart.
+struct AxisTicks {
+  double step = 0.0;
+  std::vector<double> at;
+  std::vector<std::string> labels;
+};
+
+/// The tics of an axis from `lo` to `hi` (finite, lo < hi) drawn `pixels` [px] long: the
+/// smallest step of the 1-2-5 × 10^k series whose labels (at `points` [pt], with as many
+/// decimals as the step needs) are at least tick_gap_em apart on a horizontal axis, and whose
+/// label lines leave that gap on a vertical one; the tics at every multiple of it in [lo, hi].
+[[nodiscard]] AxisTicks axis_ticks(double lo, double hi, double pixels, bool horizontal,
+                                   double points = tick_font_points);
+
 /// What a route figure needs of the tracks: the box they span and how far along the path they
 /// got, which a path's sketch may use (guidance/path_sketch.hpp: a line sized to the box, a
 /// route's last leg drawn on as far as the tracks went beyond its last waypoint).
@@ -78,11 +111,13 @@ struct TrackExtent : TrackReach {
 /// Most curves a RouteFigure or SignalsFigure draws (one colour and dash pattern each).
 inline constexpr std::size_t max_comparison_curves = 8;
 
-/// The route in the plane, in the convention of the paper figure's panel (a): north x [m]
-/// to the right, east y [m] up, at equal scale. It draws the path of `path` as the path's
+/// The route in the plane as a chart shows it: east y [m] to the right, north x [m] up, at
+/// equal scale (a port turn turns left on the page). It draws the path of `path` as the path's
 /// own sketch gives it (guidance/path_sketch.hpp: the path, a route's last leg continued,
 /// waypoints, switch circles, its legend), sized by the tracks' `extent`, and each curve's
-/// track (x_m, y_m).
+/// track (y_m, x_m). The canvas takes the data's aspect within 1:3 and 3:1 (the short axis
+/// padded to it), the tics are axis_ticks', the legend is outside the plot (below a wide
+/// route, right of a tall one).
 struct RouteFigure {
   std::string name;                 ///< file stem, e.g. "route"
   std::string title;                ///< figure title
@@ -97,13 +132,18 @@ struct RouteFigure {
 /// cost estimate's share of route.gp (sim/cost.hpp).
 [[nodiscard]] std::size_t route_figure_bytes(const PathParams& path) noexcept;
 
-/// The gnuplot script of `figure`, 1200 x 900; variables and defaults as for gnuplot_script.
+/// The gnuplot script of `figure`, its canvas sized to the route (at most about 1500 x 1200);
+/// variables and defaults as for gnuplot_script.
 /// @throws std::invalid_argument if the figure has no curves or more than max_comparison_curves.
 [[nodiscard]] std::string gnuplot_route_script(const RouteFigure& figure, const std::filesystem::path& dir);
 
-/// Three panels over time, one curve per run in each: the output w_e [rad] (we_rad), the
-/// cross-track error y_e [m] (cross_track_m) and the rudder applied δ [deg] (rudder_rad), or
-/// the vessel's yaw input in its display unit (the Otter's yaw moment τ_N [N m], unscaled).
+/// Panels over time, one curve per run in each, every angle in degrees: the output w_e [deg]
+/// (we_rad), the cross-track error y_e [m] (cross_track_m), the heading ψ [deg] with the
+/// course over ground χ [deg] dotted beside it (psi_rad, course_rad: they part by the drift
+/// angle and the current's set), for a vessel whose speed changes the speed over ground U
+/// [m/s] (speed_m_s), and the rudder applied δ [deg] (rudder_angle_rad), or the vessel's yaw
+/// input in its display unit (the Otter's yaw moment τ_N [N m], unscaled). Time tic labels
+/// under the last panel only, so that each title stands clear of the panel above.
 struct SignalsFigure {
   std::string name;                 ///< file stem, e.g. "signals"
   std::string title;                ///< figure title
@@ -116,9 +156,12 @@ struct SignalsFigure {
   /// actuator lags its command (plant/vessel.hpp, VesselWithActuatorState). For the Nomoto
   /// model the two are one curve.
   bool command_dashed = false;
+  /// The speed over ground panel: for a vessel whose surge is a state (the ships, the Otter),
+  /// not the Nomoto model's constant speed.
+  bool speed = false;
 };
 
-/// The gnuplot script of `figure`, 1200 x 1000; variables and defaults as for gnuplot_script.
+/// The gnuplot script of `figure`, 1200 x (100 + 250 a panel); variables and defaults as for gnuplot_script.
 /// @throws std::invalid_argument if the figure has no curves or more than max_comparison_curves.
 [[nodiscard]] std::string gnuplot_signals_script(const SignalsFigure& figure, const std::filesystem::path& dir);
 
