@@ -199,6 +199,12 @@ TEST(YawInputOutputs, TheSignalsFigureShowsTheYawMomentUnscaled) {
   const std::string moving = io::gnuplot_signals_script(figure, ".");
   EXPECT_NE(moving.find("set title 'Speed over ground U'"), std::string::npos) << moving;
   EXPECT_NE(moving.find(":($18) with lines lt 1 title"), std::string::npos) << moving;
+  // Each panel's title clear of the panel above: time tic labels only under the last panel.
+  const std::size_t labelled = moving.find("set format x '%");
+  ASSERT_NE(labelled, std::string::npos) << moving;
+  EXPECT_EQ(moving.find("set format x '%", labelled + 1), std::string::npos) << moving;
+  EXPECT_GT(labelled, moving.rfind("set title ")) << moving;
+  EXPECT_LT(moving.find("set format x ''"), moving.find("set title 'Output-redefinition w_e'")) << moving;
   figure.speed = false;
   figure.input = rudder_angle_input;
   const std::string ship = io::gnuplot_signals_script(figure, ".");
