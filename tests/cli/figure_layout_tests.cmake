@@ -24,14 +24,19 @@ foreach(scenario ${shipped})
   if(stem MATCHES "^sweep-")  # sweep specs, not scenarios
     continue()
   endif()
-  trackline_tick_label_test(${stem} "run;${scenario}" route)
+  # The ship's signals too (its five panels, the speed among them); the others' route only.
+  if(stem STREQUAL "ship-mariner-sea")
+    trackline_tick_label_test(${stem} "run;${scenario}" "route;signals")
+  else()
+    trackline_tick_label_test(${stem} "run;${scenario}" route)
+  endif()
 endforeach()
 # The Mariner as its scenario suggests running it, compared (three controllers of the six, to keep
 # it cheap), 1800 s: its route figure's x labels were 3.6 px too close (tick_labels_detects_overlap
 # below keeps that figure's axis); and its turning circle, heading steps and zig-zag.
 trackline_tick_label_test(mariner_compare
                           "compare;${PROJECT_SOURCE_DIR}/scenarios/ship-mariner-sea.yaml;--controllers;tlc,fdo-tlc,los-pid"
-                          "route;signals")
+                          route)
 trackline_tick_label_test(mariner_turning_circle
                           "manoeuvre;turning-circle;${PROJECT_SOURCE_DIR}/scenarios/ship-mariner-sea.yaml" "track;signals")
 trackline_tick_label_test(mariner_heading_steps
