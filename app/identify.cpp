@@ -73,6 +73,8 @@ ExitCode run(const IdentifyOptions& options) {
   if (!yaml.empty()) {
     io::OutputBatch batch;
     batch.write(dir / "model.yaml", yaml);
+    // The fit in full, for `trackline report DIR` and scripts: what the terminal shows.
+    batch.write(dir / "identification.json", io::json_text(io::identification_json(identified, trial)));
     io::Json manifest = manifest_for("identify");
     manifest["inputs"] = {{"scenario", input_record(options.scenario)}};
     record_scenario(manifest, scenario, options.overrides);
@@ -98,7 +100,8 @@ ExitCode run(const IdentifyOptions& options) {
   if (!fit.warning.empty()) print_diagnostic("warning: " + fit.warning);
   if (yaml.empty()) return ExitCode::run_failed;
   std::cout << "wrote " << shown(dir / "model.yaml") << " (paste it into a scenario, or run with --set "
-            << "controller.model.K=" << format_number(fit.K.value) << " ...)\n";
+            << "controller.model.K=" << format_number(fit.K.value) << " ...) and " << shown(dir / "identification.json")
+            << " (the fit)\n";
   return fit.converged ? ExitCode::success : ExitCode::run_failed;
 }
 
@@ -108,7 +111,7 @@ Command add_identify(CLI::App& parent) {
   const auto [app, options] = add_subcommand<IdentifyOptions>(
       parent, "identify",
       "Fit the nonlinear Nomoto model (K, T, alpha) to a zig-zag of the scenario's vessel; print the fit and write "
-      "DIR/model.yaml, a controller.model fragment",
+      "DIR/model.yaml, a controller.model fragment, and DIR/identification.json, the fit",
       "\nThe zig-zag runs as `trackline manoeuvre zigzag` does (execute at 10 s). The fit (model.md section 9): "
       "equation error on the integrated yaw-rate equation for a start, then output error on r and psi by "
       "Levenberg-Marquardt, with 95 % confidence intervals from the residual variance. Exit 1 if it did not "

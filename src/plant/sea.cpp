@@ -206,9 +206,9 @@ SeaProcess::SeaProcess(const Validated<CurrentParams>& checked_current, const Va
   const WaveParams& waves = *checked_waves;
   const SensorNoiseParams& sensors = *checked_sensors;
   require_positive(step, "SeaProcess.step");
-  current_on_ = current.speed > 0.0 || current.speed_sigma > 0.0;
-  waves_on_ = waves.active() && (waves.yaw_gain != 0.0 || waves.heading_gain != 0.0);
-  sensors_on_ = sensors.position > 0.0 || sensors.heading > 0.0 || sensors.yaw_rate > 0.0;
+  current_on_ = current.acts();
+  waves_on_ = waves.acts();
+  sensors_on_ = sensors.acts();
   calm_ = !current_on_ && !waves_on_ && !sensors_on_;
   cos_direction_ = std::cos(current.direction);
   sin_direction_ = std::sin(current.direction);

@@ -11,7 +11,9 @@
 #include "trackline/output/manifest.hpp"
 #include "trackline/scenario/json_reader.hpp"
 #include "trackline/scenario/reader_error.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/study/manoeuvre_summary.hpp"
 
 namespace trackline::io {
 namespace {
@@ -44,6 +46,30 @@ std::pair<ReportKind, Json> read_summary(const fs::path& dir) {
     throw InputError("cannot read output directory '" + dir.string() + "': not a directory");
   const fs::path results = dir / "results.json";
   const fs::path summary = dir / "summary.json";
+  const fs::path manoeuvre = dir / "manoeuvre.json";
+  const fs::path identification = dir / "identification.json";
+  if (!fs::exists(results, error) && !fs::exists(summary, error)) {
+    if (fs::exists(manoeuvre, error)) {
+      Json j = read_json(manoeuvre, "manoeuvre summary");
+      if (!is_object_with(j, "manoeuvre") || !is_object_with(j, "indices"))
+        throw ScenarioError(manoeuvre.string(), 0, 0, "",
+                            "no manoeuvre and indices: not the manoeuvre.json of "
+                            "trackline manoeuvre");
+      return {ReportKind::manoeuvre, std::move(j)};
+    }
+    if (fs::exists(identification, error)) {
+      Json j = read_json(identification, "identification");
+      if (!is_object_with(j, "K") || !is_object_with(j, "T"))
+        throw ScenarioError(identification.string(), 0, 0, "",
+                            "no K and T: not the identification.json of "
+                            "trackline identify");
+      return {ReportKind::identify, std::move(j)};
+    }
+    if (fs::exists(dir / "model.yaml", error))
+      throw InputError(dir.string() +
+                       " has a model.yaml but no identification.json: written by a trackline "
+                       "identify before the report read identify directories; run it again");
+  }
   if (fs::exists(results, error) && !fs::exists(summary, error)) {
     Json j = read_json(results, "compare results");
     if (j.is_array())
@@ -57,8 +83,8 @@ std::pair<ReportKind, Json> read_summary(const fs::path& dir) {
   }
   if (!fs::exists(summary, error))
     throw InputError(dir.string() +
-                     " is not a trackline output directory: it has neither summary.json (run, sweep) nor "
-                     "results.json (compare)");
+                     " is not a trackline output directory: it has none of summary.json (run, sweep), "
+                     "results.json (compare), manoeuvre.json (manoeuvre) and identification.json (identify)");
   Json j = read_json(summary, "summary");
   if (is_object_with(j, "controllers") && j.at("controllers").is_object() && is_object_with(j, "spec_hash"))
     return {ReportKind::sweep, std::move(j)};
@@ -160,6 +186,68 @@ std::vector<std::vector<std::string>> csv_records(const std::string& text, std::
   return records;
 }
 
+/// The resolved scenario that manifest.json's `scenario` key holds (app/provenance.cpp writes
+/// it), read by the strict scenario reader from that text: data, bounded by the scenario
+/// limit, and parse_scenario opens no file and runs nothing. Sets page.scenario, or
+/// page.scenario_note saying why there is none.
+void read_manifest_scenario(ReportPage& page, const std::optional<Json>& manifest, const fs::path& file) {
+  if (!manifest) {
+    page.scenario_note = "the directory has no manifest.json, which records the scenario";
+    return;
+  }
+  if (page.kind == ReportKind::sweep) {
+    page.scenario_note = "a sweep runs a scenario per case: its base file and spec are in manifest.json (spec)";
+    return;
+  }
+  const Json& m = *manifest;
+  if (!m.is_object() || !m.contains("scenario")) {
+    page.scenario_note = "manifest.json has no scenario key";
+    return;
+  }
+  if (!m.at("scenario").is_string()) {
+    page.scenario_note = "manifest.json's scenario is not a string of YAML";
+    return;
+  }
+  const std::string& text = m.at("scenario").get_ref<const std::string&>();
+  if (text.size() > scenario_max_bytes) {
+    page.scenario_note = "manifest.json's scenario is larger than a scenario file may be";
+    return;
+  }
+  try {
+    const LoadedScenario loaded = parse_scenario(text, file.string() + " (its scenario)", {}, page.scenario_use);
+    page.scenario = loaded.scenario;
+  } catch (const std::exception& e) {
+    // A scenario this build refuses (malformed, or a newer trackline's keys): the rest of the
+    // page is still written.
+    page.scenario_note = std::string("manifest.json's scenario could not be read: ") + e.what();
+  }
+}
+
+/// The label and unit of each index of a manoeuvre of type `name` (manoeuvre_rows and
+/// heading_step_rows: the rows the terminal prints).
+std::vector<ReportKeyLabel> manoeuvre_labels(const Json& summary, const std::optional<Scenario>& scenario) {
+  std::vector<ReportKeyLabel> out;
+  const Json& name = summary.at("manoeuvre");
+  ManoeuvreResult result;
+  for (const ManoeuvreType type : {ManoeuvreType::turning_circle, ManoeuvreType::zigzag, ManoeuvreType::heading_steps})
+    if (name.is_string() && to_string(type) == name.get<std::string>()) result.params.type = type;
+  for (const ManoeuvreRow& row : manoeuvre_rows(result)) out.push_back({row.key, row.label, row.unit});
+  const YawInput input = scenario ? scenario->vessel.yaw_input() : registered_yaw_inputs()[0];
+  for (const ManoeuvreRow& row : heading_step_rows(HeadingStepIndices{}, input))
+    out.push_back({row.key, row.label, row.unit});
+  return out;
+}
+
+/// The figures a manoeuvre directory has, by its trial (app/manoeuvre.cpp's trial_figures).
+std::vector<std::string> manoeuvre_figures(const Json& summary) {
+  const Json& name = summary.at("manoeuvre");
+  const std::string trial = name.is_string() ? name.get<std::string>() : std::string();
+  if (trial == to_string(ManoeuvreType::turning_circle)) return {"track", "signals"};
+  if (trial == to_string(ManoeuvreType::zigzag)) return {"zigzag"};
+  if (trial == to_string(ManoeuvreType::heading_steps)) return {"heading"};
+  return {};
+}
+
 }  // namespace
 
 WrittenReport write_report(const fs::path& dir, bool no_figures, const fs::path& out) {
@@ -192,6 +280,14 @@ WrittenReport write_report(const fs::path& dir, bool no_figures, const fs::path&
                                            detail::FileKinds::regular_only);
     manifest = detail::parse_json_text(*page.manifest, file.string(), detail::manifest_json_limits);
   }
+  page.scenario_use = kind == ReportKind::manoeuvre || kind == ReportKind::identify ? ScenarioUse::vessel_only
+                                                                                    : ScenarioUse::closed_loop;
+  read_manifest_scenario(page, manifest, dir / "manifest.json");
+  if (kind == ReportKind::manoeuvre) {
+    names = manoeuvre_figures(page.data);
+    page.key_labels = manoeuvre_labels(page.data, page.scenario);
+  }
+  if (kind == ReportKind::identify) names.clear();  // identify draws no figure
   page.figures = read_figures(dir, names, manifest, no_figures);
 
   WrittenReport written{out.empty() ? dir / "report.html" : out, {}, page.manifest.has_value()};

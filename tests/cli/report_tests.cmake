@@ -1,5 +1,5 @@
-# End-to-end tests of `trackline report DIR` (docs/cli.md): a run, a compare and a sweep
-# directory become one HTML page each, which headless Chromium then renders
+# End-to-end tests of `trackline report DIR` (docs/cli.md): a run, a compare, a sweep, a
+# manoeuvre and an identify directory become one HTML page each, which headless Chromium then renders
 # (cli/support/browser_check.cmake): a 1280 x 2000 screenshot that is not blank, the figures
 # as SVG images in its DOM, nothing loaded from elsewhere and no console message. Two control
 # pages show that the browser check fails when it should. Bad input: exit 66 or 65 naming the
@@ -28,6 +28,11 @@ trackline_cli_test(report_dir_sweep CODE 0 ARGS sweep ${F}/sweep_mc.yaml --jobs 
   EXISTS out/itae.svg out/cases.csv)
 trackline_cli_test(report_dir_run_mat CODE 0 ARGS run ${F}/short.yaml --format mat --out out ${report_dirs}
   ABSENT out/route.gp)
+# Issue 25: the manoeuvre and identify directories (short trials on the paper's vessel).
+trackline_cli_test(report_dir_manoeuvre CODE 0 ARGS manoeuvre zigzag ${F}/short.yaml --duration 60 --out out
+  ${report_dirs} EXISTS out/zigzag.svg out/manoeuvre.json)
+trackline_cli_test(report_dir_identify CODE 0 LOOSE_STDERR ARGS identify ${F}/short.yaml --duration 60 --set "disturbance.sine=[]" --out out
+  ${report_dirs} EXISTS out/model.yaml out/identification.json)
 
 # ---- the pages: each copies its directory, so the reports do not touch one another -------
 set(report_pages FIXTURES_SETUP cli_report_pages)
@@ -38,7 +43,14 @@ trackline_cli_test(report_run CODE 0 COPY ${W}/report_dir_run/out ARGS report ou
   FILE_HAS "out/report.html=<!DOCTYPE html>" "out/report.html=Run: cli-short" "out/report.html=itae_we"
            "out/report.html=rad s^2" "out/report.html=id=\"figure-route\"" "out/report.html=id=\"figure-signals\""
            "out/report.html=<img src=" "out/report.html=data:image/svg+xml" "out/report.html=Content-Security-Policy"
-           "out/report.html=trackline-manifest/1" "out/report.html=sensors.noise.seed")
+           "out/report.html=trackline-manifest/1" "out/report.html=sensors.noise.seed"
+           # Issue 25: the scenario in words and as a table, the status explained, the rest collapsed.
+           "out/report.html=The paper&#39;s nonlinear first-order Nomoto model (vessel.type nomoto)"
+           "out/report.html=FDO-TLC steers" "out/report.html=a yaw disturbance η(t) of 1 sine"
+           "out/report.html=run 60 s at h = 0.01 s" "out/report.html=<td class=\"k\">vessel: nomoto</td>"
+           "out/report.html=</b>: the run went to its end" "out/report.html=This run: max |y| over the last 10 %"
+           "out/report.html=The scenario in full"
+           "out/report.html=<details class=\"scenario\"><summary><code>vessel.mariner</code>")
 trackline_cli_test(report_compare CODE 0 LOOSE_STDERR COPY ${W}/report_dir_compare/out ARGS report out
   ${needs_report_dirs} ${report_pages}
   STDOUT_HAS "(2 of 2 figures, the manifest)"
@@ -50,6 +62,17 @@ trackline_cli_test(report_sweep CODE 0 COPY ${W}/report_dir_sweep/out ARGS repor
   EXISTS out/report.html ABSENT "out/.*"
   FILE_HAS "out/report.html=Runs per controller" "out/report.html=q95" "out/report.html=The first 20 of 36 rows"
            "out/report.html=id=\"figure-itae\"")
+trackline_cli_test(report_manoeuvre CODE 0 COPY ${W}/report_dir_manoeuvre/out ARGS report out ${needs_report_dirs}
+  ${report_pages}
+  STDOUT_HAS "wrote out/report.html (1 of 1 figure, the manifest)"
+  FILE_HAS "out/report.html=Manoeuvre: zigzag, cli-short" "out/report.html=first overshoot angle"
+           "out/report.html=id=\"figure-zigzag\"" "out/report.html=The paper&#39;s nonlinear first-order Nomoto model"
+           "out/report.html=<details class=\"scenario\"><summary><code>controller</code>")
+trackline_cli_test(report_identify CODE 0 COPY ${W}/report_dir_identify/out ARGS report out ${needs_report_dirs}
+  ${report_pages}
+  STDOUT_HAS "wrote out/report.html (0 of 0 figures, the manifest)"
+  FILE_HAS "out/report.html=Identify: cli-short" "out/report.html=The identified model"
+           "out/report.html=standard error" "out/report.html=r_squared" "out/report.html=converged</b>:")
 # Without figures to inline or render: a note in the page and on stderr, still exit 0.
 trackline_cli_test(report_run_mat CODE 0 COPY ${W}/report_dir_run_mat/out ARGS report out ${needs_report_dirs}
   STDOUT_HAS "(0 of 2 figures, the manifest)" STDERR_HAS "note: route: no figure" "--format mat"
@@ -169,6 +192,12 @@ report_crafted_test(report_fifo_results.json FROM ${W}/report_dir_compare/out CO
 report_crafted_test(report_link_svg FROM ${W}/report_dir_run/out CODE 66 LINK route.svg=signals.svg
   STDERR_HAS "cannot read figure 'd/route.svg': a symbolic link, not a regular file" ABSENT d/report.html)
 
+# A manifest whose scenario this build cannot read: a note, and the rest of the page.
+report_crafted_test(report_unreadable_scenario FROM ${W}/report_dir_run/out CODE 0
+  WRITE "manifest.json={\\qformat\\q: \\qtrackline-manifest/1\\q, \\qfiles\\q: [], \\qscenario\\q: \\qvessel: {type: boat}\\q}"
+  STDOUT_HAS "(0 of 2 figures, the manifest)"
+  FILE_HAS "d/report.html=<b>No scenario.</b> manifest.json&#39;s scenario could not be read" "d/report.html=itae_we")
+
 # ---- bad input --------------------------------------------------------------------------
 trackline_cli_test(report_missing_dir CODE 66 ARGS report nowhere
   STDERR_HAS "cannot read output directory 'nowhere': no such directory" ABSENT nowhere)
@@ -212,6 +241,10 @@ if(TRACKLINE_CHROMIUM)
     DOM_HAS "Compare: route-lawn-mower|FDO-TLC|figure-route|figure-signals")
   trackline_browser_test(browser_report_sweep ${W}/report_sweep/out/report.html 1
     DOM_HAS "figure-itae|Runs per controller|ndo-tlc")
+  trackline_browser_test(browser_report_manoeuvre ${W}/report_manoeuvre/out/report.html 1
+    DOM_HAS "figure-zigzag|first overshoot angle|The scenario in full")
+  trackline_browser_test(browser_report_identify ${W}/report_identify/out/report.html 0
+    DOM_HAS "The identified model|standard error")
   # Issue 21 item 1: a crafted directory (an SVG with <script>, on* handlers, javascript:
   # links, <foreignObject> and remote images, style sheets and scripts; a .gp that calls
   # system(); a <script> in the scenario name) runs no script, loads nothing from a local

@@ -3,9 +3,17 @@
 // and the tables and notes of each kind of directory. tests/cli/report_tests.cmake renders whole pages in Chromium.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <utility>
 
+#include "trackline/core/status.hpp"
 #include "trackline/output/html_report.hpp"
+#include "trackline/output/report_scenario.hpp"
+#include "trackline/scenario/scenario_file.hpp"
+#include "trackline/study/report_page.hpp"
 
 namespace test_html_report {
 using namespace trackline;
@@ -164,3 +172,143 @@ TEST(HtmlReport, SweepShowsStatisticsAndTheFirstCases) {
 }
 
 }  // namespace test_html_report
+
+// ---- issue 25, requirement 5: the scenario in words, the parts in use, the status explained
+
+namespace test_html_report_scenario {
+using namespace trackline;
+
+io::ReportPage mariner_page() {
+  io::ReportPage page = test_html_report::run_page();
+  const io::LoadedScenario loaded = io::load_scenario(TRACKLINE_SOURCE_DIR "/scenarios/ship-mariner-sea.yaml");
+  page.scenario = loaded.scenario;
+  return page;
+}
+
+// The text of the element `<details class="scenario"[ open]><summary><code>KEY</code>`.
+std::string details(const std::string& key, bool open) {
+  return std::string("<details class=\"scenario\"") + (open ? " open" : "") + "><summary><code>" + key + "</code>";
+}
+
+TEST(HtmlReportScenario, TheMarinerRunIsSummarisedInWordsAndATable) {
+  const std::string html = io::html_report(mariner_page());
+  for (const char* words :
+       {"The Mariner-class cargo ship (vessel.type mariner), starting at 7.72 m/s", "follows the waypoint route with",
+        "(path.type waypoints, 4 waypoints", "a current of 0.5 m/s towards 90°", "waves of H_s 2 m", "sensor noise",
+        "FDO-TLC steers, gains given (omega_n 0.1 rad/s, zeta 0.7, k 0.003 1/m", "fdo.beta 2",
+        "run 1800 s at h = 0.05 s"})
+    EXPECT_NE(html.find(words), std::string::npos) << words;
+  // The NDO's and the LOS guidance's gains are other controllers'.
+  EXPECT_EQ(html.find("ndo.gain 0.2"), std::string::npos);
+  EXPECT_EQ(html.find("los.lookahead 322"), std::string::npos);
+  // The table: the Mariner's own parameters (its rudder bound in degrees), not the Nomoto's.
+  EXPECT_NE(html.find("<td class=\"k\">vessel: mariner</td><td class=\"doc\">speed 7.718 m/s, max_rudder 40°"),
+            std::string::npos)
+      << html;
+  EXPECT_EQ(html.find("K 0.707"), std::string::npos) << "the Nomoto keys are not the vessel in use";
+  EXPECT_NE(html.find("<td class=\"k\">sea: waves</td>"), std::string::npos);
+  EXPECT_EQ(html.find("<td class=\"k\">sea: disturbance η</td>"), std::string::npos) << "none acts";
+}
+
+TEST(HtmlReportScenario, OnlyThePartsInUseAreOpen) {
+  const std::string html = io::html_report(mariner_page());
+  EXPECT_NE(html.find(details("vessel.mariner", true)), std::string::npos);
+  for (const char* other : {"vessel.container", "vessel.otter", "vessel (nomoto)", "path (line)", "path (circle)",
+                            "path (spline)", "controller.ndo", "controller.los", "controller.pid",
+                            "controller.reference", "controller.speed", "disturbance"}) {
+    EXPECT_EQ(html.find(details(other, true)), std::string::npos) << other << " is open";
+    EXPECT_NE(html.find(details(other, false)), std::string::npos) << other << " is not collapsed";
+  }
+  for (const char* used : {"path (waypoints)", "controller", "controller.fdo", "controller.model", "environment",
+                           "environment.current", "environment.waves", "sensors.noise", "simulation"})
+    EXPECT_NE(html.find(details(used, true)), std::string::npos) << used << " is not open";
+  // Every key is still there, collapsed: the resolved scenario in full.
+  EXPECT_NE(html.find("<code>vessel.container.shaft_speed</code>"), std::string::npos);
+  EXPECT_NE(html.find("<code>vessel.K</code>"), std::string::npos);
+}
+
+TEST(HtmlReportScenario, TheSectionsAControllerUsesComeFromItsParams) {
+  io::LoadedScenario loaded = io::load_scenario(TRACKLINE_SOURCE_DIR "/scenarios/ship-mariner-sea.yaml");
+  Scenario s = loaded.scenario;
+  const auto uses = [&](ControllerType type, const char* key) {
+    s.controller.type = type;
+    return io::controller_uses_section(s, key);
+  };
+  EXPECT_TRUE(uses(ControllerType::fdo_tlc, "fdo"));
+  EXPECT_FALSE(uses(ControllerType::fdo_tlc, "ndo"));
+  EXPECT_TRUE(uses(ControllerType::ndo_tlc, "ndo"));
+  EXPECT_FALSE(uses(ControllerType::tlc, "fdo"));
+  EXPECT_FALSE(uses(ControllerType::tlc, "los"));
+  for (const char* key : {"los", "reference", "pid"}) EXPECT_TRUE(uses(ControllerType::los_pid, key)) << key;
+  EXPECT_FALSE(uses(ControllerType::los_pid, "fdo"));
+  EXPECT_FALSE(uses(ControllerType::fdo_tlc, "speed")) << "speed.type none";
+  EXPECT_FALSE(uses(ControllerType::fdo_tlc, "no-such-section"));
+}
+
+TEST(HtmlReportScenario, EachStatusIsExplainedWithTheRunsOwnNumbers) {
+  io::ReportPage page = mariner_page();
+  page.data["status"] = "not_converged";
+  page.data["tail_max_abs_y"] = 97.0197;
+  page.data["final_abs_y"] = 77.27;
+  std::string html = io::html_report(page);
+  EXPECT_NE(html.find("<b class=\"meh\">not_converged</b>: " + std::string(status_meaning("not_converged"))),
+            std::string::npos);
+  EXPECT_NE(html.find("This run: max |y| over the last 10 % was 97.02 m, above the band "
+                      "simulation.converged_cross_track = 1 m; the final |y| was 77.27 m."),
+            std::string::npos)
+      << html;
+  page.data["status"] = "limit_cycle";
+  page.data["tail_rudder_period"] = 35.2;
+  page.data["tail_rudder_reversals_per_minute"] = 3.33;
+  page.data["tail_rudder_amplitude"] = 0.6911;  // rad: 39.5971°
+  page.data["tail_rudder_at_limit_share"] = 0.02;
+  html = io::html_report(page);
+  EXPECT_NE(html.find("the rudder reversed 3.33 times per minute"), std::string::npos) << html;
+  EXPECT_NE(html.find("with period 35.2 s and amplitude 39.5971°"), std::string::npos) << html;
+  EXPECT_NE(html.find("M81 calls a run with metrics.limit_cycle_reversals = 4 reversals in the window a limit cycle"),
+            std::string::npos);
+  // Every status a run or a case can end with has its one description.
+  for (const RunStatus status : all_run_statuses) EXPECT_FALSE(status_meaning(to_string(status)).empty());
+}
+
+TEST(HtmlReportScenario, AnglesInTheSummaryAreInDegrees) {
+  io::ReportPage page = test_html_report::run_page();
+  page.data["max_abs_rudder"] = 0.6981317007977318;
+  const std::string html = io::html_report(page);
+  EXPECT_NE(html.find("<td class=\"k\">max_abs_rudder</td><td>40</td><td class=\"k\">°</td>"), std::string::npos)
+      << html;
+}
+
+TEST(HtmlReportScenario, WithoutAScenarioThePageSaysWhyAndIsStillWritten) {
+  io::ReportPage page = test_html_report::run_page();
+  page.scenario_note = "manifest.json has no scenario key";
+  const std::string html = io::html_report(page);
+  EXPECT_NE(html.find("<b>No scenario.</b> manifest.json has no scenario key"), std::string::npos);
+  EXPECT_NE(html.find("itae_we"), std::string::npos) << "the rest of the page";
+  EXPECT_EQ(html.find("The scenario in full"), std::string::npos);
+}
+
+// write_report reads manifest.json's scenario with the strict reader: a malformed one is a
+// note on the page, which is written whole all the same.
+TEST(HtmlReportScenario, AMalformedManifestScenarioIsANote) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "trackline_report_bad_scenario";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const char* name, const std::string& text) { std::ofstream(dir / name) << text; };
+  write("summary.json", R"({"controller": "tlc", "scenario": "x", "status": "converged", "itae_we": 1.5})");
+  for (const auto& [scenario, note] :
+       {std::pair{R"("vessel: {type: no-such-vessel}")", "manifest.json's scenario could not be read"},
+        std::pair{R"("vessel: [1, 2")", "manifest.json's scenario could not be read"},
+        std::pair{R"(42)", "manifest.json's scenario is not a string of YAML"}}) {
+    write("manifest.json",
+          std::string(R"({"format": "trackline-manifest/1", "files": [], "scenario": )") + scenario + "}");
+    const io::WrittenReport written = io::write_report(dir, true);
+    std::ifstream in(written.file);
+    const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(html.find("<b>No scenario.</b> " + io::html_escape(note)), std::string::npos) << scenario << html;
+    EXPECT_NE(html.find("itae_we"), std::string::npos) << scenario;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace test_html_report_scenario

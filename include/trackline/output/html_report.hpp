@@ -13,11 +13,20 @@
 #include <vector>
 
 #include "trackline/output/json.hpp"
+#include "trackline/sim/scenario.hpp"
 
 namespace trackline::io {
 
 /// What wrote the directory.
-enum class ReportKind { run, compare, sweep };
+enum class ReportKind { run, compare, sweep, manoeuvre, identify };
+
+/// The label and unit of a key of the directory's summary that the page cannot derive from a
+/// field table (a manoeuvre's indices: study/manoeuvre_summary.hpp's rows).
+struct ReportKeyLabel {
+  std::string key;    ///< as the JSON spells it: "first_overshoot_deg"
+  std::string label;  ///< "first overshoot angle"
+  std::string unit;   ///< "°"
+};
 
 /// One figure of the page.
 struct ReportFigure {
@@ -36,6 +45,15 @@ struct ReportPage {
   std::vector<std::vector<std::string>> cases;
   std::size_t case_rows = 0;             ///< sweep: all data rows of cases.csv
   std::optional<std::string> manifest;   ///< manifest.json's text, when the directory has one
+  /// The resolved scenario that manifest.json's `scenario` holds, read by the strict scenario
+  /// reader from that text (nothing it names is opened); empty when there is none or it was
+  /// refused, and then `scenario_note` says why.
+  std::optional<Scenario> scenario;
+  /// What the scenario was read for: a closed loop (run, compare, sweep) or the vessel alone
+  /// (manoeuvre, identify: their path and controller are not used).
+  ScenarioUse scenario_use = ScenarioUse::closed_loop;
+  std::string scenario_note;               ///< why the page shows no scenario (empty when it shows one)
+  std::vector<ReportKeyLabel> key_labels;  ///< manoeuvre: its indices' labels and units
 };
 
 /// `text` with &, <, >, " and ' as character references.
@@ -58,7 +76,8 @@ struct ReportPage {
 inline constexpr std::string_view report_content_security_policy =
     "default-src 'none'; img-src data:; style-src 'unsafe-inline'";
 
-/// The page: a title and what was run, the figures, the tables (run: every summary key with
+/// The page: a title and what was run, the scenario in words, as a table of the parts in use
+/// and in full (output/report_scenario.hpp), the status explained, the figures, the tables (run: every summary key with
 /// its unit; compare: one column per controller; sweep: runs and failures per controller,
 /// then per controller a table of each metric's statistics, then the first cases), and the
 /// manifest pretty-printed in a <details> element when there is one. Keys the page does not

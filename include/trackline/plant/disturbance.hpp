@@ -38,6 +38,14 @@ struct DisturbanceParams {
   double constant = 0.0;            ///< c [rad/s^2], finite (any sign)
   std::vector<SineComponent> sine;  ///< any number of components, each in SineComponent's ranges
 
+  /// True when eta(t) is not identically zero: a constant part or a sine with an amplitude.
+  [[nodiscard]] bool acts() const noexcept {
+    if (constant != 0.0) return true;
+    for (const SineComponent& s : sine)
+      if (s.amplitude != 0.0) return true;
+    return false;
+  }
+
   /// Throws `ParameterError` naming `where`.constant or `where`.sine[i].field unless every
   /// value is finite and every frequency >= 0.
   void validate(const char* where = "disturbance") const;

@@ -67,7 +67,8 @@ class Nomoto {
   /// The scenario's `vessel.type` (the vessel registry, plant/vessel_type.hpp).
   static constexpr std::string_view name = "nomoto";
   /// Its keys sit at the `vessel` section's top level (`vessel.K`).
-  static constexpr FieldDoc section{};
+  static constexpr FieldDoc section{.doc = "the paper's nonlinear first-order Nomoto model (vessel.type nomoto)",
+                                    .source = "model.md M3, paper eq. 3-4"};
   /// ns per RK4 step of a run without a controller (output/cost.hpp; docs/reliability.md
   /// section 17: the measured rate times 1.25, rounded up to 50 ns).
   static constexpr double step_cost_ns = 250.0;

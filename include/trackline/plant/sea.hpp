@@ -271,6 +271,9 @@ struct CurrentParams {
   double direction_sigma = 0.0;  ///< stationary standard deviation of β's variation [rad], >= 0
   double time_constant = 300.0;  ///< τ of both variations [s], > 0
   double seed = 0.0;             ///< seed of the variations' streams (seed_range)
+  /// True when the current acts: a mean speed or a varying one (the direction alone moves
+  /// nothing). SeaProcess runs the current's channel exactly then.
+  [[nodiscard]] bool acts() const noexcept { return speed > 0.0 || speed_sigma > 0.0; }
 };
 
 /// CurrentParams' fields (core/fields.hpp): the scenario's `current` section (to be wired).
@@ -316,6 +319,9 @@ struct WaveParams {
   double seed = 0.0;                ///< seed of the wave stream (seed_range)
   /// True when the sea has waves (H_s > 0).
   [[nodiscard]] bool active() const noexcept { return significant_height > 0.0; }
+  /// True when the waves act on the run: H_s > 0 and a gain to the yaw or the heading.
+  /// SeaProcess runs the wave channel exactly then.
+  [[nodiscard]] bool acts() const noexcept { return active() && (yaw_gain != 0.0 || heading_gain != 0.0); }
   /// ω₀ [rad/s]: `peak_frequency`, or pm_peak_frequency(H_s) when it is 0 (0 for a calm sea).
   [[nodiscard]] double resolved_peak_frequency() const noexcept;
   /// σ_w = sqrt(S(ω₀)) [m s^1/2] of the modified PM spectrum (M44); 0 for a calm sea.
@@ -358,6 +364,8 @@ struct SensorNoiseParams {
   double heading = 0.0;   ///< standard deviation of the heading noise [rad], >= 0
   double yaw_rate = 0.0;  ///< standard deviation of the yaw-rate noise [rad/s], >= 0
   double seed = 0.0;      ///< seed of the sensors' streams (seed_range)
+  /// True when a channel is noisy. SeaProcess runs the noise exactly then.
+  [[nodiscard]] bool acts() const noexcept { return position > 0.0 || heading > 0.0 || yaw_rate > 0.0; }
 };
 
 /// SensorNoiseParams' fields (core/fields.hpp): the scenario's `sensor_noise` section (to be wired).
