@@ -318,8 +318,7 @@ struct HtmlWriter {
         using F = std::remove_cvref_t<decltype(field)>;
         const bool shown = open && in_use;
         const std::string note =
-            in_use ? std::string(key) + ".type " + std::string(P::name)
-                   : "not in use: " + std::string(key) + ".type is " + std::string(to_string(object.type));
+            in_use ? std::string("in use") : "not in use: " + key + ".type is " + std::string(to_string(object.type));
         if constexpr (detail::is_a<F, SectionField>) {
           const std::string part_key = key + "." + std::string(field.key);
           out += details_open(shown, part_key, std::string(field.doc), note);
@@ -437,8 +436,10 @@ std::vector<ScenarioRow> scenario_rows(const Scenario& s, ScenarioUse use) {
     rows.push_back({"controller: connection", settings_of(c.connection)});
     if (controller_uses_section(s, "speed")) rows.push_back({"controller: speed", settings_of(c.speed)});
   }
+  // A trial (vessel_only) runs for its own duration, at the scenario's step.
   rows.push_back({"simulation",
-                  (closed_loop ? simulation_words(s.simulation) + "; " : std::string()) + settings_of(s.simulation)});
+                  closed_loop ? simulation_words(s.simulation) + "; " + settings_of(s.simulation)
+                              : "step " + format_short(s.simulation.step, 6) + " s (the trial sets its own duration)"});
   return rows;
 }
 
