@@ -14,6 +14,7 @@
 #include "trackline/output/report_scenario.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/study/report_page.hpp"
+#include "trackline/study/sweep.hpp"
 
 namespace test_html_report {
 using namespace trackline;
@@ -269,6 +270,10 @@ TEST(HtmlReportScenario, EachStatusIsExplainedWithTheRunsOwnNumbers) {
             std::string::npos);
   // Every status a run or a case can end with has its one description.
   for (const RunStatus status : all_run_statuses) EXPECT_FALSE(status_meaning(to_string(status)).empty());
+  for (const io::CaseStatus status : {io::CaseStatus::converged, io::CaseStatus::not_converged,
+                                      io::CaseStatus::limit_cycle, io::CaseStatus::non_finite, io::CaseStatus::invalid})
+    EXPECT_FALSE(status_meaning(io::to_string(status)).empty()) << io::to_string(status);
+  EXPECT_TRUE(status_meaning("no_such_status").empty());
 }
 
 TEST(HtmlReportScenario, AnglesInTheSummaryAreInDegrees) {
