@@ -561,9 +561,10 @@ def identify(scenario: Union[Scenario, str, os.PathLike], manoeuvre: str = "zigz
 
 def report(directory: Union[str, os.PathLike], out: Union[str, os.PathLike, None] = None,
            no_figures: bool = False) -> str:
-    """Writes the HTML page of a run, compare or sweep directory as ``trackline report DIR``
-    does (the same page, the same checks: the directory is data, nothing in it is run, a figure
-    is shown only when its manifest records its SHA-256), to ``out`` (default
+    """Writes the HTML page of a run, compare, sweep, manoeuvre or identify directory as
+    ``trackline report DIR`` does (the same page, the same checks: the directory is data,
+    nothing in it is run, a figure is shown only when its manifest records its SHA-256; the
+    scenario in words, each status explained), to ``out`` (default
     DIR/report.html), whole or not at all. Returns the page's path; a figure left out warns
     (UserWarning) with the CLI's note. InputError or ScenarioError as the CLI's exit 66 and 65."""
     file, notes = _trackline._report(os.fspath(directory), None if out is None else os.fspath(out), no_figures)

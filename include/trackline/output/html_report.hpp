@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// `trackline report`'s page: one self-contained HTML file for a run, compare or sweep
-/// directory, with its figures as SVG images (data: URIs), its metrics as tables and its
-/// manifest. No script, no external resource (fonts, styles, images are all in the page), and
+/// `trackline report`'s page: one self-contained HTML file for a run, compare, sweep, manoeuvre
+/// or identify directory, with the scenario in words, its figures as SVG images (data: URIs),
+/// its metrics as tables and its manifest. No script, no external resource (fonts, styles, images are all in the page), and
 /// a Content-Security-Policy that forbids both. Reading the directory is the CLI's part
 /// (app/report.cpp); this builds the text from what it read.
 
