@@ -571,7 +571,17 @@ std::string sweep_tables(const ReportPage& page) {
   return out;
 }
 
-std::string figure_caption(const std::string& name) {
+std::string figure_caption(ReportKind kind, const std::string& name) {
+  // A trial's figures (app/manoeuvre.cpp): the track and the time series of that trial.
+  if (kind == ReportKind::manoeuvre) {
+    if (name == "track") return "track.svg: the vessel's track in the plane (east to the right, north up)";
+    if (name == "signals")
+      return "signals.svg: the heading change, the yaw rate, the speed and the yaw input over time (angles in "
+             "degrees)";
+    if (name == "zigzag") return "zigzag.svg: the heading change and the rudder angle (or yaw input) over time (degrees)";
+    if (name == "heading") return "heading.svg: the heading, the reference model and the command (degrees)";
+    return name + ".svg";
+  }
   if (name == "route")
     return "route.svg: the path, the waypoints and the track in the plane (east to the right, north up)";
   if (name == "signals")
@@ -655,7 +665,7 @@ std::string html_report(const ReportPage& page) {
     }
     // An image, not inline SVG: whatever the file holds, it can neither run nor load anything.
     out += "<figure id=\"figure-" + html_escape(f.name) + "\">\n<img src=\"" + svg_data_uri(f.svg) + "\" alt=\"" +
-           html_escape(f.name) + " figure\">\n<figcaption>" + html_escape(figure_caption(f.name)) +
+           html_escape(f.name) + " figure\">\n<figcaption>" + html_escape(figure_caption(page.kind, f.name)) +
            (f.note.empty() ? "" : " (" + html_escape(f.note) + ")") + "</figcaption></figure>\n";
   }
   if (page.kind == ReportKind::sweep) out += sweep_tables(page);
