@@ -88,6 +88,7 @@ set(TRACKLINE_CORE_SOURCES
   src/guidance/circle_path.cpp
   src/guidance/spline_path.cpp
   src/guidance/path_params.cpp
+  src/guidance/geo_reference.cpp
   src/core/step_bound.cpp
   src/control/controller.cpp
   src/control/connection.cpp
@@ -146,13 +147,28 @@ if(TRACKLINE_BUILD_APP)
   find_package(yaml-cpp REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)
+  # geo: WGS84 latitude/longitude and the local tangent plane (model.md M88) over GeographicLib
+  # (Debian's libgeographiclib-dev, a static library: linked by name, as trackline-io.pc
+  # says); the scenario reader's geodetic paths and route files (pugixml, Debian's
+  # libpugixml-dev, also by name) and the GeoJSON and GPX outputs use it.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(GEOGRAPHICLIB REQUIRED geographiclib)
+  find_path(TRACKLINE_PUGIXML_INCLUDE pugixml.hpp REQUIRED)
+  find_library(TRACKLINE_PUGIXML_LIBRARY NAMES pugixml REQUIRED)
+  file(GLOB TRACKLINE_GEO_SOURCES CONFIGURE_DEPENDS src/geo/*.cpp)
+  add_library(trackline_geo ${TRACKLINE_GEO_SOURCES})
+  add_library(trackline::geo ALIAS trackline_geo)
+  target_include_directories(trackline_geo PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIRS})
+  target_link_libraries(trackline_geo PUBLIC trackline PRIVATE $<BUILD_INTERFACE:trackline_warnings> GeographicLib)
+
   file(GLOB TRACKLINE_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)
   add_library(trackline_scenario ${TRACKLINE_SCENARIO_SOURCES})
   add_library(trackline::scenario ALIAS trackline_scenario)
   trackline_unity_build(trackline_scenario)
   # nlohmann: the strict JSON reader of every JSON input (scenario/json_reader.hpp).
-  target_link_libraries(trackline_scenario PUBLIC trackline yaml-cpp nlohmann_json::nlohmann_json
-                        PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
+  target_link_libraries(trackline_scenario PUBLIC trackline trackline_geo yaml-cpp nlohmann_json::nlohmann_json
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> pugixml)
+  target_include_directories(trackline_scenario PRIVATE ${TRACKLINE_PUGIXML_INCLUDE})
 
   file(GLOB TRACKLINE_OUTPUT_SOURCES CONFIGURE_DEPENDS src/output/*.cpp)
   add_library(trackline_output ${TRACKLINE_OUTPUT_SOURCES})
@@ -163,7 +179,6 @@ if(TRACKLINE_BUILD_APP)
   # libmatio (Debian's libmatio-dev): the MAT files of --format mat (output/mat.hpp); private,
   # no trackline header exposes it. Loaded by its soname at the first MAT file (dlopen), not
   # linked: its HDF5, curl and GnuTLS dependencies would slow every start (src/output/mat.cpp).
-  find_package(PkgConfig REQUIRED)
   pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
   find_library(TRACKLINE_MATIO_LIBRARY NAMES matio HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
   execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${TRACKLINE_MATIO_LIBRARY} OUTPUT_VARIABLE matio_headers)
@@ -171,7 +186,7 @@ if(TRACKLINE_BUILD_APP)
     message(FATAL_ERROR "cannot read the soname of ${TRACKLINE_MATIO_LIBRARY} (objdump -p)")
   endif()
   set(TRACKLINE_MATIO_SONAME ${CMAKE_MATCH_1})
-  target_link_libraries(trackline_output PUBLIC trackline nlohmann_json::nlohmann_json
+  target_link_libraries(trackline_output PUBLIC trackline trackline_geo nlohmann_json::nlohmann_json
                         PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto ${CMAKE_DL_LIBS})
   target_include_directories(trackline_output PRIVATE ${MATIO_INCLUDE_DIRS})
   target_compile_definitions(trackline_output PRIVATE TRACKLINE_MATIO_SONAME="${TRACKLINE_MATIO_SONAME}")
@@ -255,11 +270,12 @@ include(CMakePackageConfigHelpers)
 set(TRACKLINE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/trackline)
 set(TRACKLINE_EXPORTED trackline)
 if(TRACKLINE_BUILD_APP)
+  set_target_properties(trackline_geo PROPERTIES EXPORT_NAME geo)
   set_target_properties(trackline_scenario PROPERTIES EXPORT_NAME scenario)
   set_target_properties(trackline_output PROPERTIES EXPORT_NAME output)
   set_target_properties(trackline_study PROPERTIES EXPORT_NAME study)
   set_target_properties(trackline_io PROPERTIES EXPORT_NAME io)
-  list(APPEND TRACKLINE_EXPORTED trackline_scenario trackline_output trackline_study trackline_io)
+  list(APPEND TRACKLINE_EXPORTED trackline_geo trackline_scenario trackline_output trackline_study trackline_io)
   install(TARGETS trackline_cli)
 endif()
 install(TARGETS ${TRACKLINE_EXPORTED} EXPORT tracklineTargets)

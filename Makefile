@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
                    libeigen3-dev libgtest-dev libgmock-dev gnuplot-nox time \
                    libssl-dev libmatio-dev libnlopt-dev pybind11-dev python3-dev python3-numpy python3-pytest \
-                   python3-matplotlib chromium parallel
+                   python3-matplotlib chromium parallel libgeographiclib-dev libpugixml-dev
 
 BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 
@@ -15,7 +15,9 @@ BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 # (docs, fonts, a GUI), which are most of octave's 358 MB.
 # fonts-freefont-otf: Octave's figures (the MAT tests plot what they read) need its FreeSans,
 # which octave only recommends; without it `plot` fails ("ft_text_renderer: invalid bounding box").
-TEST_PACKAGES := octave fonts-freefont-otf
+# gpsbabel and gdal-bin (ogr2ogr, ogrinfo): the geographic route tests write routes with them
+# and read trackline's GeoJSON and GPX back (tests/cli/geo_tests.cmake).
+TEST_PACKAGES := octave fonts-freefont-otf gpsbabel gdal-bin
 
 SLURM_PACKAGES := munge slurmctld slurmd slurm-client
 

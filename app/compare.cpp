@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/csv.hpp"
+#include "trackline/output/geo_files.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/output/report.hpp"
@@ -82,9 +83,11 @@ std::string directory_name(const std::string& name) {
 struct CompareSink {
   io::TrajectoryCsvWriter* csv;
   io::TrackExtent* extent;
+  io::GeoTrack* geo = nullptr;  ///< for the GeoJSON and GPX files (a located path), reserved
   void operator()(const Sample& sample) noexcept {
     if (csv != nullptr) (*csv)(sample);
     extent->add(sample);
+    if (geo != nullptr) geo->add(sample);
   }
 };
 
@@ -283,7 +286,13 @@ ExitCode compare(const CompareOptions& given) {
   std::vector<io::TrackExtent> extents(runs.size());
   std::vector<CompareSink> sinks;
   sinks.reserve(runs.size());
-  for (std::size_t i = 0; i < runs.size(); ++i) sinks.push_back({formats.csv ? &writers[i] : nullptr, &extents[i]});
+  // The tracks on the Earth (docs/scenario-format.md, "Geographic routes"), one per run.
+  const bool located = base.path.geo.located();
+  std::vector<io::GeoTrack> geo_tracks;
+  geo_tracks.reserve(runs.size());
+  for (const io::ComparedRun& run : runs) geo_tracks.emplace_back(located ? io::geo_track_rows(*run.scenario) : 0);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    sinks.push_back({formats.csv ? &writers[i] : nullptr, &extents[i], located ? &geo_tracks[i] : nullptr});
   io::ComparisonOptions how{options.jobs, formats.mat, {}, {}};
   for (CompareSink& sink : sinks) how.sinks.emplace_back(sink);
   io::run_comparison(runs, how);
@@ -318,6 +327,9 @@ ExitCode compare(const CompareOptions& given) {
   }
   // The figures' scripts read the CSVs: none without them.
   const bool rendered = formats.csv && add_route_figures(batch, dir, base, curves, extent, options.no_figures || !written);
+  std::vector<io::NamedGeoTrack> named_tracks;
+  for (std::size_t i = 0; i < runs.size(); ++i) named_tracks.push_back({runs[i].name(), &geo_tracks[i]});
+  const bool geographic = io::add_geo_files(batch, dir, "tracks", base, named_tracks);
   io::add_manifest(batch, dir, std::move(setup.manifest));
   batch.commit();
   report_replay(dir);
@@ -328,6 +340,7 @@ ExitCode compare(const CompareOptions& given) {
                 : runs.front().route.corners.empty() ? ",legs.csv"
                                                      : ",legs.csv,corners.csv")
             << (formats.csv ? ",<controller>.csv,route.gp,signals.gp" : "")
+            << (geographic ? ",tracks.geojson,tracks.gpx" : "")
             << (rendered ? ",route.{png,svg},signals.{png,svg}}" : "}") << '\n';
   report_route_figures(dir, rendered, options.no_figures || !formats.csv);
   bool failed = false;

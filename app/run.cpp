@@ -15,6 +15,7 @@
 #include "trackline/core/error.hpp"
 #include "trackline/output/atomic_file.hpp"
 #include "trackline/output/csv.hpp"
+#include "trackline/output/geo_files.hpp"
 #include "trackline/output/json.hpp"
 #include "trackline/output/manifest.hpp"
 #include "trackline/output/report.hpp"
@@ -90,11 +91,14 @@ struct TrackingCsvWriter {
   RunProgress* progress = nullptr;
   /// The route's pieces and corners (M86-M87); it allocates only when a piece begins.
   RouteStatisticsAccumulator* route = nullptr;
+  /// The track for the GeoJSON and GPX files (a path with a place on the Earth), reserved.
+  io::GeoTrack* geo = nullptr;
   void operator()(const Sample& sample) {
     if (csv != nullptr) (*csv)(sample);
     if (recorder != nullptr) (*recorder)(sample);
     extent->add(sample);
     if (route != nullptr) route->add(sample);
+    if (geo != nullptr) geo->add(sample);
     if (progress != nullptr) (*progress)(sample.time);
   }
 };
@@ -158,10 +162,12 @@ ExitCode run(const RunOptions& given) {
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   RunProgress progress{scenario.simulation.duration};
   RouteStatisticsAccumulator route_accumulator(scenario.path);
+  const bool located = scenario.path.geo.located();
+  io::GeoTrack geo_track(located ? io::geo_track_rows(scenario) : 0);
   const RunResult result =
       simulate(setup.scenario,
                TrackingCsvWriter{formats.csv ? &trajectory : nullptr, &extent, recorder ? &*recorder : nullptr,
-                                 terminal ? &progress : nullptr, &route_accumulator},
+                                 terminal ? &progress : nullptr, &route_accumulator, located ? &geo_track : nullptr},
                scenario.record_every());
   if (terminal) std::cerr << "\r\x1b[K" << std::flush;
   const RouteStatistics route = route_accumulator.result();
@@ -191,6 +197,9 @@ ExitCode run(const RunOptions& given) {
       formats.csv &&
       add_route_figures(batch, dir, scenario, {{std::string(display_name(scenario.controller.type)), dir / "trajectory.csv"}},
                         extent, options.no_figures || failed || !trajectory_stream.good());
+  // The track and the route on the Earth (docs/scenario-format.md, "Geographic routes").
+  const io::NamedGeoTrack geo_tracks[] = {{std::string(to_string(scenario.controller.type)), &geo_track}};
+  const bool geographic = io::add_geo_files(batch, dir, "track", scenario, geo_tracks);
   io::add_manifest(batch, dir, std::move(setup.manifest));
   batch.commit();  // a failed trajectory write surfaces here: OutputError (write), exit 74
   report_replay(dir);
@@ -201,6 +210,7 @@ ExitCode run(const RunOptions& given) {
                     ? ", " + shown(dir / (route.corners.empty() ? "legs.csv" : "{legs,corners}.csv"))
                     : "")
             << (formats.mat ? ", " + shown(dir / "trajectory.mat") : "")
+            << (geographic ? ", " + shown(dir / "track.{geojson,gpx}") : "")
             << (formats.csv ? ", " + shown(dir / "{route,signals}.gp") : "")
             << (rendered ? ", " + shown(dir / "{route,signals}.{png,svg}") : "") << '\n';
   report_route_figures(dir, rendered, options.no_figures || failed || !formats.csv);

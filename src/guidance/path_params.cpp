@@ -8,6 +8,7 @@ void PathParams::validate(const char* where) const {
   check_fields(*this, where);
   std::apply([&](const auto&... each) { (check_fields(each, where), ...); }, parameters);
   visit_type([&]<class P>(std::type_identity<P>) { of<P>().validate(where); });
+  geo.validate(where);
 }
 
 AnyPath make_path(const PathParams& path) { return make_path(Validated<PathParams>(path, "path")); }

@@ -45,6 +45,7 @@ using scenario_parts::Reader;
 using scenario_parts::require_complete_sines;
 using scenario_parts::resolve_design_model;
 using scenario_parts::resolve_gains;
+using scenario_parts::resolve_geography;
 using scenario_parts::SetContext;
 using scenario_parts::split_key_path;
 using scenario_parts::validate;
@@ -184,6 +185,7 @@ ScenarioTemplate& ScenarioTemplate::set_controller(ControllerType type) {
 LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
   Scenario scenario = state_->scenario;
   std::vector<std::string> notes;
+  resolve_geography(state_->parse, state_->file, scenario, notes);
   resolve_design_model(state_->parse, scenario, notes);
   resolve_gains(state_->parse, scenario);
   require_complete_sines(state_->parse, scenario);

@@ -237,6 +237,11 @@ void resolve_design_model(const ParseState& state, Scenario& scenario, std::vect
 /// (`trackline design` lists them with their reasons).
 void resolve_gains(const ParseState& state, Scenario& scenario);
 
+/// A geographic path (path.frame geodetic, path.file) into metres at path.origin, frame
+/// `ned` (geography.cpp; docs/scenario-format.md, "Geographic routes"): before validation.
+void resolve_geography(const ParseState& state, const std::string& file, Scenario& scenario,
+                       std::vector<std::string>& notes);
+
 /// A sine item that leaves out its amplitude or frequency is refused.
 void require_complete_sines(const ParseState& state, const Scenario& scenario);
 

@@ -93,6 +93,10 @@ std::vector<std::string> differences(const Scenario& a, const Scenario& b, bool 
   num("path.x0", a.path.of<trackline::StraightLine>().x0, b.path.of<trackline::StraightLine>().x0);
   num("path.y0", a.path.of<trackline::StraightLine>().y0, b.path.of<trackline::StraightLine>().y0);
   num("path.course", a.path.of<trackline::StraightLine>().course, b.path.of<trackline::StraightLine>().course);
+  if (a.path.geo.frame != b.path.geo.frame) out.push_back("path.frame");
+  num("path.origin[0]", a.path.geo.origin[0], b.path.geo.origin[0]);
+  num("path.origin[1]", a.path.geo.origin[1], b.path.geo.origin[1]);
+  if (a.output.epoch != b.output.epoch) out.push_back("output.epoch");
   num("rudder.max_angle", a.rudder.max_angle, b.rudder.max_angle);
   num("rudder.max_rate", a.rudder.max_rate, b.rudder.max_rate);
   const ControllerParams& ca = a.controller;
@@ -148,6 +152,8 @@ Scenario everything_changed() {
   s.environment.waves = {2.5, 0.8, 0.07, -0.5, 0.01 + 0.02, 9007199254740992.0};
   s.sensors.noise = {0.3, 0.002, 1e-4, 11.0};
   s.path.of<trackline::StraightLine>() = {10.0, -20.5, 0.7853981633974483};
+  s.path.geo.frame = trackline::CoordinateFrame::ned;
+  s.path.geo.origin = {63.4480 + 1.0 / 3e4, -10.41};
   s.rudder = {0.6108652381980153, 0.17453292519943295};  // infinity: see the round-trip cases
   s.controller.type = ControllerType::ndo_tlc;
   s.controller.gains = GainSource::given;
@@ -166,6 +172,7 @@ Scenario everything_changed() {
   s.simulation = {100.0, 0.02, 0.5};
   s.simulation.stop_margin = 12.5;  // stop stays duration: the scenario's path is a line, which never ends
   s.output.interval = 0.0;
+  s.output.epoch = "2026-12-24T23:59:59Z";
   s.metrics.k = 0.0125;
   s.metrics.settling_time = 42.5;
   return s;
@@ -709,7 +716,7 @@ TEST(ScenarioFile, LoadUsesThePathInMessages) {
 TEST(ScenarioFile, TheComparisonHelperSeesEveryField) {
   // Guards the round-trip tests below: every compared field is changed in everything_changed().
   const std::vector<std::string> changed = differences(everything_changed(), Scenario{});
-  EXPECT_EQ(changed.size(), 72u) << joined(changed);  // 71 fields + the sine list's length
+  EXPECT_EQ(changed.size(), 76u) << joined(changed);  // 75 fields + the sine list's length
 }
 
 TEST(ScenarioFile, ToYamlRoundTripsExactly) {
@@ -735,7 +742,7 @@ TEST(ScenarioFile, ToYamlCommentsEveryKey) {
     ++keys;
     EXPECT_NE(line.find(" # "), std::string::npos) << "uncommented: " << line;
   }
-  EXPECT_EQ(keys, 141);  // the name, 11 sections, 13 subsections, the sine list and 115 values
+  EXPECT_EQ(keys, 145);  // the name, 11 sections, 13 subsections, the sine list and 119 values
   // The design model is written out, and a changed value names its default.
   EXPECT_EQ(line_starting(yaml, "    K: 0.65").substr(36), "# [1/s] rudder gain K (default 0.707: paper section 5)");
   EXPECT_EQ(line_starting(yaml, "    - amplitude: 0.2").substr(36), "# [rad/s²] amplitude A");
@@ -799,9 +806,10 @@ TEST(ScenarioFile, EveryKeyIsDocumented) {
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   std::vector<std::string> paths;
   collect_key_paths(YAML::Load(to_yaml(everything_changed(), false)), "", paths);
-  EXPECT_EQ(paths.size(), 135u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
+  EXPECT_EQ(paths.size(), 139u);  // every key path of the written file (the Otter's section: 9, the spline's points: 1,
                                   // the speed controller's: 4, the reference's at_max_rate: 1, the metrics'
-                                  // oscillation: 3, controller.gains: 1, simulation.stop and stop_margin: 2)
+                                  // oscillation: 3, controller.gains: 1, simulation.stop and stop_margin: 2,
+                                  // path.frame, origin and file: 3, output.epoch: 1)
   for (const std::string& path : paths) EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path;
 }
 

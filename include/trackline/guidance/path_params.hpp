@@ -19,6 +19,7 @@
 #include "trackline/core/registry.hpp"
 #include "trackline/core/validated.hpp"
 #include "trackline/guidance/circle_path.hpp"
+#include "trackline/guidance/geo_reference.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
 #include "trackline/guidance/spline_path.hpp"
@@ -85,17 +86,23 @@ using AnyPath = Paths::Variant;
 struct PathParams : PartSection<PathParams, Paths> {
   PathType type = path_type_of<StraightLine>;
   Paths::ParamsTuple parameters;  ///< P::Params of each registered P, in registry order
+  /// Where the path is on the Earth (`path.frame`, `path.origin`, `path.file`).
+  GeoReference geo;
 
   /// Throws `ParameterError` naming `where`.key unless `type` is registered, every value of
-  /// every path is in its range, and the parameters of `type` are valid (their validate()).
+  /// every path is in its range, the parameters of `type` are valid (their validate()) and
+  /// `geo` is (GeoReference::validate: metres, a valid origin).
   void validate(const char* where = "path") const;
 };
 
-/// PathParams' fields (core/fields.hpp): `path.type` and the keys of every path, flat.
+/// PathParams' fields (core/fields.hpp): `path.type`, the keys of every path, flat, and the
+/// geographic keys (`frame`, `origin`, `file`).
 [[nodiscard]] constexpr auto fields(std::type_identity<PathParams>) noexcept {
-  return part_section_fields<PathParams>({.key = "type",
-                                          .doc = "the path: a line, a waypoint route, a circle or a spline",
-                                          .source = "paper Figure 1: a line"});
+  return std::tuple_cat(
+      part_section_fields<PathParams>({.key = "type",
+                                       .doc = "the path: a line, a waypoint route, a circle or a spline",
+                                       .source = "paper Figure 1: a line"}),
+      std::tuple{embed<&PathParams::geo>()});
 }
 
 /// The path of `path.type` (validates). @throws ParameterError if `path` is invalid.

@@ -125,6 +125,9 @@ struct OutputParams {
   /// Time between trajectory rows [s], finite, >= 0; 0 writes every step, otherwise a whole
   /// multiple of simulation.step (to 1e-9 relative).
   double interval = 0.1;
+  /// The UTC time of t = 0, `YYYY-MM-DDTHH:MM:SSZ`: the GPX track's `<time>` stamps
+  /// (output/geo_files.hpp). Checked when the scenario is read (geo/utc_time.hpp).
+  std::string epoch = "2000-01-01T00:00:00Z";
 };
 
 /// OutputParams' fields (core/fields.hpp): the scenario's `output` section.
@@ -133,7 +136,10 @@ struct OutputParams {
                                                      .range = Range::nonnegative(),
                                                      .doc = "time between trajectory rows; 0 writes every step",
                                                      .source = "library",
-                                                     .extra_rule = ", 0 or a whole multiple of `simulation.step`"})};
+                                                     .extra_rule = ", 0 or a whole multiple of `simulation.step`"}),
+                    text<&OutputParams::epoch>(
+                        {.doc = "the UTC time of t = 0, `YYYY-MM-DDTHH:MM:SSZ`: the GPX track's `<time>` stamps",
+                         .source = "docs/scenario-format.md, Geographic routes"})};
 }
 
 /// What a scenario is validated for: a closed loop (run, compare, sweep: every part), or the
