@@ -688,7 +688,7 @@ class OutputParams:
     format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, interval: float = ...) -> None: ...
+    def __init__(self, *, interval: float = ..., epoch: str = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def interval(self) -> float:
@@ -697,13 +697,20 @@ class OutputParams:
         ...
     @interval.setter
     def interval(self, value: float) -> None: ...
+    @property
+    def epoch(self) -> str:
+        """the UTC time of t = 0, `YYYY-MM-DDTHH:MM:SSZ`: the GPX track's `<time>` stamps. Default:
+        docs/scenario-format.md, Geographic routes."""
+        ...
+    @epoch.setter
+    def epoch(self, value: str) -> None: ...
 
 class PathParams:
     """Parameters PathParams, generated from its field table (the scenario keys; docs/scenario-
     format.md). Constructed with the defaults; keyword arguments set fields."""
     _fields: tuple[str, ...]
     _field_types: dict[str, str]
-    def __init__(self, *, type: Literal['line', 'waypoints', 'circle', 'spline'] = ..., x0: float = ..., y0: float = ..., course: float = ..., points: list[list[float]] = ..., switch_radius: float = ..., turn_radius: float = ..., center: list[float] = ..., radius: float = ..., direction: Literal['ccw', 'cw'] = ..., spline_points: list[list[float]] = ...) -> None: ...
+    def __init__(self, *, type: Literal['line', 'waypoints', 'circle', 'spline'] = ..., x0: float = ..., y0: float = ..., course: float = ..., points: list[list[float]] = ..., switch_radius: float = ..., turn_radius: float = ..., center: list[float] = ..., radius: float = ..., direction: Literal['ccw', 'cw'] = ..., spline_points: list[list[float]] = ..., frame: Literal['local', 'geodetic', 'ned'] = ..., origin: list[float] = ..., file: str = ...) -> None: ...
     def to_dict(self) -> dict: ...
     @property
     def type(self) -> Literal['line', 'waypoints', 'circle', 'spline']:
@@ -778,6 +785,29 @@ class PathParams:
         ...
     @spline_points.setter
     def spline_points(self, value: list[list[float]]) -> None: ...
+    @property
+    def frame(self) -> Literal['local', 'geodetic', 'ned']:
+        """the frame of the coordinates: `local` metres, `geodetic` [latitude, longitude] in
+        degrees (WGS84), `ned` metres in the tangent plane at `origin` (one of: local, geodetic,
+        ned). Default: library: local; model.md M88."""
+        ...
+    @frame.setter
+    def frame(self, value: Literal['local', 'geodetic', 'ned']) -> None: ...
+    @property
+    def origin(self) -> list[float]:
+        """[latitude, longitude] of the tangent plane's origin (frame geodetic: default the first
+        point; ned: required; local: unused, [0, 0]) [deg]. Default: model.md M88."""
+        ...
+    @origin.setter
+    def origin(self, value: list[float]) -> None: ...
+    @property
+    def file(self) -> str:
+        """a GPX or RTZ route whose waypoints are the points (relative to the scenario's
+        directory); read once, into frame ned. Default: docs/scenario-format.md, Geographic
+        routes."""
+        ...
+    @file.setter
+    def file(self, value: str) -> None: ...
 
 class PidParams:
     """Parameters PidParams, generated from its field table (the scenario keys; docs/scenario-
