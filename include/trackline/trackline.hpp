@@ -47,6 +47,7 @@
 // guidance: paths and their frames
 #include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/circle_path.hpp"
+#include "trackline/guidance/geo_reference.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_params.hpp"
 #include "trackline/guidance/path_sketch.hpp"

@@ -57,6 +57,9 @@ WRAPPERS = (
     re.compile(r"return\s*\[&\]<std::size_t\.\.\.\s*I>\(std::index_sequence<I\.\.\.>\)\s*\{"),
     re.compile(r"\(std::make_index_sequence<\w+::size>\{\}\)"),
     re.compile(r"return\s+std::tuple\s*\{"),
+    # A table that appends rows to a helper's (PathParams: part_section_fields, then embed<>).
+    re.compile(r"\bstd::tuple_cat\b"),
+    re.compile(r"\bstd::tuple\s*\{"),
     re.compile(r"\breturn\b"),
 )
 
@@ -260,7 +263,8 @@ def scan(root):
                 members, key = parse_row(kind, template_args, body[t_end + 1 : c_end - 1], infos, where)
                 if members[0][0] != struct:
                     raise ScanError(f"{where}: a row of {members[0][0]} in the table of {struct}")
-                row = {"kind": kind, "members": [name for _, name in members], "key": key, "where": where}
+                row = {"kind": kind, "members": [name for _, name in members], "key": key, "where": where,
+                       "_at": m.start()}
                 if kind == "embed":
                     row["type"] = member_type(files, members[-1][0], members[-1][1], where)
                 rows.append(row)
@@ -273,7 +277,7 @@ def scan(root):
                             raise ScanError(f"{rel}: the paths' EmbeddedFields row without its '...'")
                         end += 3
                     rows.append({"kind": "registry", "members": [], "key": None,
-                                 "where": f"{rel}:{line_of(text, offset + m.start())}"})
+                                 "where": f"{rel}:{line_of(text, offset + m.start())}", "_at": m.start()})
                     spans.append((m.start(), end))
             for m in PART_SECTION.finditer(body):
                 where = f"{rel}:{line_of(text, offset + m.start())}"
@@ -288,9 +292,12 @@ def scan(root):
                 key = KEY.match(call[0]) if len(call) == 1 else None
                 if not key:
                     raise ScanError(f"{where}: cannot read the key of part_section_fields<>()")
-                rows.append({"kind": "choice", "members": ["type"], "key": key.group(1), "where": where})
-                rows.append({"kind": "registry", "members": [], "key": None, "where": where})
+                rows.append({"kind": "choice", "members": ["type"], "key": key.group(1), "where": where, "_at": m.start()})
+                rows.append({"kind": "registry", "members": [], "key": None, "where": where, "_at": m.start()})
                 spans.append((m.start(), c_end))
+            # Rows in the order the table gives them (tuple_cat appends an embed<> after the
+            # part section's rows, which the scans above find last).
+            rows.sort(key=lambda row: row.pop("_at"))
             residue = list(body)
             for start, end in spans:
                 for k in range(start, end):
