@@ -6,7 +6,8 @@ CMAKE_FLAGS ?=
 # What the library and the CLI need to build and run `make reproduce` (figures: gnuplot). Nothing
 # more, so that a fresh machine's first command installs and builds only that (issue 25 item 4).
 DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
-                   libeigen3-dev gnuplot-nox libssl-dev libmatio-dev libnlopt-dev
+                   libeigen3-dev gnuplot-nox libssl-dev libmatio-dev libnlopt-dev libgeographiclib-dev \
+                   libpugixml-dev
 
 # What the test suite needs beyond that: GoogleTest, the Python module and its tests (pybind11,
 # numpy, pytest, matplotlib), headless Chromium (the HTML report's tests), GNU parallel and GNU
@@ -21,7 +22,9 @@ BENCH_PACKAGES := libbenchmark-dev valgrind bc hyperfine
 # (docs, fonts, a GUI), which are most of octave's 358 MB.
 # fonts-freefont-otf: Octave's figures (the MAT tests plot what they read) need its FreeSans,
 # which octave only recommends; without it `plot` fails ("ft_text_renderer: invalid bounding box").
-TEST_PACKAGES_NO_RECOMMENDS := octave fonts-freefont-otf
+# gpsbabel and gdal-bin (ogr2ogr, ogrinfo): the geographic route tests write routes with them
+# and read trackline's GeoJSON and GPX back (tests/cli/geo_tests.cmake).
+TEST_PACKAGES_NO_RECOMMENDS := octave fonts-freefont-otf gpsbabel gdal-bin
 
 SLURM_PACKAGES := munge slurmctld slurmd slurm-client
 
