@@ -1,8 +1,10 @@
 # The Otter USV on a route in Trondheimsfjorden, off Trondheim harbour, given in latitude and
 # longitude (issue 25 requirement 2; docs/scenario-format.md, "Geographic routes"). The four
 # waypoints lie in the open fjord north of Brattøra and around Munkholmen, the islet at
-# 63°27'05" N 10°23'01" E (Wikipedia, "Munkholmen"; the positions read off the Norwegian
-# Mapping Authority's nautical chart on norgeskart.no, rounded: a sketch, NOT for navigation):
+# 63°27'05" N 10°23'01" E (Wikipedia, "Munkholmen"). The waypoints were placed from that
+# position and the fjord's outline, rounded; they were not checked against a nautical chart
+# (the Norwegian Mapping Authority's, norgeskart.no, is the one to check them on): a sketch,
+# NOT for navigation.
 #   WP0 63.4480 N 10.4100 E  1 km north of the Brattøra quays
 #   WP1 63.4560 N 10.4000 E  0.8 km east-north-east of Munkholmen
 #   WP2 63.4620 N 10.3700 E  1 km north-west of Munkholmen
