@@ -21,7 +21,8 @@ option(TRACKLINE_FUZZ "Build the libFuzzer targets in fuzz/ (clang++-14; see fuz
 
 # A compiler cache when one is installed (Debian's ccache): rebuilds of the same sources with the
 # same flags (another build directory, a worktree, a rerun) cost a lookup. Not installed by the
-# Makefile: CI starts from an empty cache, where it would only add its bookkeeping.
+# Makefile (a first build gains nothing from an empty cache); .ci/run installs it and keeps its
+# cache between runs (docs/reliability.md section 7).
 find_program(TRACKLINE_CCACHE ccache)
 if(TRACKLINE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${TRACKLINE_CCACHE})

@@ -92,13 +92,14 @@ void each_table_field(F&& f) {
 }
 
 /// A part section's (core/part_section.hpp) table is its `type` key, then each registered
-/// part's Params in registry order: field I >= 1 is part I - 1.
+/// part's Params in registry order: field I in [1, parts] is part I - 1. Fields after the parts
+/// (the path's geographic reference, shared by every path type) are not parts.
 template <class Section, class F>
 void each_part(const Section& section, F&& f) {
   using List = typename Section::Registry;
   each_table_field<Section>([&](auto index, const auto& field) {
     constexpr std::size_t I = decltype(index)::value;
-    if constexpr (I > 0) {
+    if constexpr (I > 0 && I <= List::size) {
       using P = typename List::template At<I - 1>;
       f(std::type_identity<P>{}, I - 1 == section.type.index(), field);
     }
@@ -332,6 +333,15 @@ struct HtmlWriter {
           fields(field.get(object), key);
         }
         out += "</details>\n";
+      });
+      // What the section holds beside its parts, for every part (the path's geographic
+      // reference): rows of the section itself.
+      each_table_field<T>([&](auto index, const auto& field) {
+        if constexpr (decltype(index)::value > T::Registry::size) {
+          using F = std::remove_cvref_t<decltype(field)>;
+          static_assert(detail::is_a<F, EmbeddedFields>, "a part section's table ends with its parts or embedded structs");
+          fields(field.get(object), key);
+        }
       });
       out += "</details>\n";
     } else {
