@@ -75,6 +75,7 @@ set(TRACKLINE_CORE_SOURCES
   src/plant/container.cpp
   src/plant/otter.cpp
   src/core/fields.cpp
+  src/core/quantity.cpp
   src/core/fields_markdown.cpp
   src/core/vessel_params.cpp
   src/core/random.cpp

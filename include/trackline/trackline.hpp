@@ -18,6 +18,7 @@
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/part_section.hpp"
 #include "trackline/core/pose.hpp"
+#include "trackline/core/quantity.hpp"
 #include "trackline/core/random.hpp"
 #include "trackline/core/registry.hpp"
 #include "trackline/core/rk4.hpp"

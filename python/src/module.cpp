@@ -30,6 +30,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/core/fields.hpp"
+#include "trackline/core/quantity.hpp"
 #include "trackline/output/cost.hpp"
 #include "trackline/output/csv.hpp"
 #include "trackline/output/json.hpp"
@@ -138,6 +139,19 @@ struct ClassInfo {
   }
 };
 
+/// A number property's value from Python: a float, or a str with a unit the field takes
+/// ("35 deg" for a field in rad, core/quantity.hpp), as a scenario file may give it.
+/// @throws ValueError for a str that is no number with such a unit.
+double number_from_python(const std::variant<double, std::string>& value, const NumberInfo& info) {
+  if (const auto* number = std::get_if<double>(&value)) return *number;
+  const std::string& text = std::get<std::string>(value);
+  const QuantityRead read = parse_quantity(text, info.unit);
+  if (read.quantity) return read.quantity->value;
+  throw py::value_error(
+      std::string(info.key) + ": " +
+      (!read.problem.empty() ? read.problem : "'" + text + "' is no number with a unit (e.g. '35 deg' for an angle)"));
+}
+
 std::string number_doc(const NumberInfo& info) {
   std::string doc = std::string(info.doc) + " [" + std::string(info.unit) + "]; " + info.docs_rule();
   if (!info.source.empty()) doc += ". Default: " + std::string(info.source);
@@ -175,7 +189,12 @@ void bind_fields(py::module_& m, py::class_<H>& cls, Access access, bool readonl
                   if (readonly)
                     cls.def_property_readonly(key, get, doc);
                   else
-                    cls.def_property(key, get, [access, f](H& h, double v) { f.set(access(h), v); }, doc);
+                    cls.def_property(
+                        key, get,
+                        [access, f](H& h, const std::variant<double, std::string>& v) {
+                          f.set(access(h), number_from_python(v, f));
+                        },
+                        doc);
                 } else if constexpr (detail::is_a<Field, ChoiceField>) {
                   std::string names, literal;
                   for (const auto& v : f.values) {

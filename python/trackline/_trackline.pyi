@@ -231,8 +231,8 @@ class ControllerParams:
     def speed_source(self, value: Literal['design', 'measured']) -> None: ...
     @property
     def command_we(self) -> float:
-        """command w_e*; 0 is path following [rad]; finite; degrees warning if 2π < |w_e*| ≤ 360.
-        Default: paper section 3.2."""
+        """command w_e*; 0 is path following [rad]; finite, in [-2π, 2π]. Default: paper section
+        3.2."""
         ...
     @command_we.setter
     def command_we(self, value: float) -> None: ...
@@ -317,8 +317,8 @@ class CurrentParams:
     def speed(self, value: float) -> None: ...
     @property
     def direction(self) -> float:
-        """direction β̄ the current flows towards, clockwise from north [rad]; finite; degrees
-        warning if 2π < |β̄| ≤ 360. Default: library: towards north."""
+        """direction β̄ the current flows towards, clockwise from north [rad]; finite, in [-2π,
+        2π]. Default: library: towards north."""
         ...
     @direction.setter
     def direction(self, value: float) -> None: ...
@@ -331,8 +331,8 @@ class CurrentParams:
     def speed_sigma(self, value: float) -> None: ...
     @property
     def direction_sigma(self) -> float:
-        """standard deviation of the direction's Gauss–Markov variation [rad]; finite, ≥ 0; degrees
-        warning if 2π < value ≤ 360. Default: library: constant direction."""
+        """standard deviation of the direction's Gauss–Markov variation [rad]; finite, in [0, 2π].
+        Default: library: constant direction."""
         ...
     @direction_sigma.setter
     def direction_sigma(self, value: float) -> None: ...
@@ -473,9 +473,9 @@ class LosParams:
     def adaptive_gain(self, value: float) -> None: ...
     @property
     def crab_angle_bound(self) -> float:
-        """projection bound β_max of ALOS: |β̂| ≤ β_max, M71 (alos-pid) [rad]; finite, in (0, π/2);
-        degrees warning if 2π < value ≤ 360. Default: library: π/4, a cross-current up to U/√2;
-        4x MSS's largest |β̂| (11.6°) in its ALOS demo."""
+        """projection bound β_max of ALOS: |β̂| ≤ β_max, M71 (alos-pid) [rad]; finite, in (0, π/2).
+        Default: library: π/4, a cross-current up to U/√2; 4x MSS's largest |β̂| (11.6°) in its
+        ALOS demo."""
         ...
     @crab_angle_bound.setter
     def crab_angle_bound(self, value: float) -> None: ...
@@ -726,8 +726,7 @@ class PathParams:
     def y0(self, value: float) -> None: ...
     @property
     def course(self) -> float:
-        """course χ of the line [rad]; finite; degrees warning if 2π < |χ| ≤ 360. Default: paper
-        Figure 1."""
+        """course χ of the line [rad]; finite, in [-2π, 2π]. Default: paper Figure 1."""
         ...
     @course.setter
     def course(self, value: float) -> None: ...
@@ -856,8 +855,8 @@ class RudderLimits:
     def to_dict(self) -> dict: ...
     @property
     def max_angle(self) -> float:
-        """bound on |δ| [rad]; > 0, `.inf` = no limit; degrees warning if 2π < value ≤ 360.
-        Default: no limit, as in the paper."""
+        """bound on |δ| [rad]; finite, in (0, π/2], or `.inf` = no limit. Default: no limit, as in
+        the paper."""
         ...
     @max_angle.setter
     def max_angle(self, value: float) -> None: ...
@@ -884,8 +883,8 @@ class SensorNoiseParams:
     def position(self, value: float) -> None: ...
     @property
     def heading(self) -> float:
-        """standard deviation of the heading noise [rad]; finite, ≥ 0; degrees warning if 2π <
-        value ≤ 360. Default: library: exact measurement."""
+        """standard deviation of the heading noise [rad]; finite, in [0, 2π]. Default: library:
+        exact measurement."""
         ...
     @heading.setter
     def heading(self, value: float) -> None: ...
@@ -985,7 +984,7 @@ class SineComponent:
     def frequency(self, value: float) -> None: ...
     @property
     def phase(self) -> float:
-        """phase φ [rad]; finite; degrees warning if 2π < |φ| ≤ 360."""
+        """phase φ [rad]; finite, in [-2π, 2π]."""
         ...
     @phase.setter
     def phase(self, value: float) -> None: ...
@@ -1105,8 +1104,8 @@ class VesselState:
     def y(self, value: float) -> None: ...
     @property
     def psi(self) -> float:
-        """heading ψ [rad]; finite; wrapped into [−π, π] with a warning if |ψ| > π; degrees warning
-        if 2π < |ψ| ≤ 360. Default: paper Table 1."""
+        """heading ψ [rad]; finite, in [-2π, 2π]; wrapped into [−π, π] with a warning if |ψ| > π.
+        Default: paper Table 1."""
         ...
     @psi.setter
     def psi(self, value: float) -> None: ...

@@ -37,6 +37,11 @@ bool has_nonzero_bound(const Range& range) {
 
 }  // namespace
 
+namespace {
+/// What rule() appends for a range with infinite_allowed; message() puts the unit before it.
+constexpr std::string_view kOrInfinite = " or inf for no limit";
+}  // namespace
+
 std::string Range::rule() const {
   switch (kind) {
     case Kind::finite: break;
@@ -45,6 +50,7 @@ std::string Range::rule() const {
   }
   const std::string bounds = bounds_text(*this, false);
   if (zero_allowed) return "must be 0 or " + bounds;
+  if (infinite_allowed) return "must be finite and " + bounds + std::string(kOrInfinite);
   if (whole) return bounds.empty() ? "must be a whole number" : "must be a whole number " + bounds;
   return bounds.empty() ? "must be finite" : "must be finite and " + bounds;
 }
@@ -57,6 +63,7 @@ std::string Range::docs() const {
   }
   const std::string bounds = bounds_text(*this, true);
   if (zero_allowed) return "0 or " + bounds;
+  if (infinite_allowed) return "finite, " + bounds + ", or `.inf` = no limit";
   const std::string what = whole ? "a whole number" : "finite";
   if (bounds.empty()) return what;
   return what + (whole && has_lower && has_upper ? " " : ", ") + bounds;
@@ -64,10 +71,13 @@ std::string Range::docs() const {
 
 std::string Range::message(double value, std::string_view unit) const {
   std::string text = rule();
+  const bool or_infinite = kind == Kind::finite && infinite_allowed && !zero_allowed;
+  if (or_infinite) text.resize(text.size() - kOrInfinite.size());
   if (!unit.empty() && unit != "\u2013" && has_nonzero_bound(*this)) {
     text += ' ';
     text += unit;
   }
+  if (or_infinite) text += kOrInfinite;
   std::string_view reason;
   if (value < 0.0 && !reason_if_negative.empty())
     reason = reason_if_negative;
@@ -86,12 +96,6 @@ std::string Range::message(double value, std::string_view unit) const {
 std::string NumberInfo::docs_rule() const {
   std::string text = range.docs();
   text += extra_rule;
-  if (angle) {
-    // What the scenario reader warns about (scenario_parts.hpp, check_angle), in the docs' words.
-    text += "; degrees warning if 2\u03c0 < ";
-    text += angle.symbol.empty() ? std::string("value") : "|" + std::string(angle.symbol) + "|";
-    text += " \u2264 360";
-  }
   return text;
 }
 

@@ -94,15 +94,23 @@ template <class S>
 Access<S> locate(const NumberField<S>& field, const KeyPath& key, std::size_t i, const std::string& path, const S&,
                  const Origin& origin) {
   check_leaf(key, i, path, origin, "a number");
-  return Access<S>{true,
+  return Access<S>{true, field.unit,
                    [field](S& s, const ScenarioValue& v, SetContext& c) {
-                     const auto* x = std::get_if<double>(&v);
-                     if (!x)
+                     if (const auto* x = std::get_if<double>(&v)) {
+                       field.set(s, *x);
+                       note_unit(c.state, c.path, Quantity{*x, {}, *x});
+                       return;
+                     }
+                     // A text is a number with a unit ("35 deg"), as a file may give it.
+                     const std::string& text = std::get<std::string>(v);
+                     QuantityRead read = parse_quantity(text, field.unit);
+                     if (!read.quantity)
                        fail(c.origin, c.path,
-                            "expected a number, got the quoted string \"" + std::get<std::string>(v) +
-                                "\" (write numbers without quotes)");
-                     field.set(s, *x);
-                     if (field.angle) check_angle(c.state, c.path, *x);
+                            !read.problem.empty() ? read.problem
+                                                  : "expected a number, got the quoted string \"" + text +
+                                                        "\" (write numbers without quotes)");
+                     field.set(s, read.quantity->value);
+                     note_unit(c.state, c.path, std::move(*read.quantity));
                    },
                    [field](const S& s) { return ScenarioValue(field.get(s)); }};
 }
@@ -112,6 +120,7 @@ Access<S> locate(const ChoiceField<S, E>& field, const KeyPath& key, std::size_t
                  const Origin& origin) {
   check_leaf(key, i, path, origin, "a string");
   return Access<S>{false,
+                   {},
                    [field](S& s, const ScenarioValue& v, SetContext& c) {
                      field.set(s, choose(field, value_text(v), c.origin, c.path));
                    },
@@ -122,7 +131,9 @@ template <class S>
 Access<S> locate(const TextField<S>& field, const KeyPath& key, std::size_t i, const std::string& path, const S&,
                  const Origin& origin) {
   check_leaf(key, i, path, origin, "a string");
-  return Access<S>{false, [field](S& s, const ScenarioValue& v, SetContext&) { field.ref(s) = value_text(v); },
+  return Access<S>{false,
+                   {},
+                   [field](S& s, const ScenarioValue& v, SetContext&) { field.ref(s) = value_text(v); },
                    [field](const S& s) { return ScenarioValue(field.get(s)); }};
 }
 

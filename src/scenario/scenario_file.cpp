@@ -5,13 +5,13 @@
 // the resolved writer, the commented defaults, the --set overrides and the sweep's key paths
 // (ScenarioTemplate::key) all walk them, so a key cannot be known to one of them and missing
 // from another. The scenario files add only the YAML: positions, did-you-mean, the sine
-// list's replace/patch semantics, the omitted design model and the degrees warnings.
+// list's replace/patch semantics, the omitted design model and the units numbers are given in.
 //
 // One job a file (scenario_parts.hpp, what they share): this file, the public entry points
 // (ScenarioTemplate, parse_scenario, load_scenario) and the --set overrides;
 // scenario_reader.cpp reads YAML onto a Scenario, scenario_writer.cpp writes one,
 // key_paths.cpp finds a value by its key path, scenario_rules.cpp checks the scenario once
-// read, scenario_messages.cpp composes the messages and warnings.
+// read, scenario_messages.cpp the units of numbers (kept, and suggested for a bare number).
 #include "trackline/scenario/scenario_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -161,6 +161,7 @@ ScenarioTemplate::Key ScenarioTemplate::key(const std::string& path) const {
   Key key;
   key.path_ = joined_key_path(parsed);
   key.number_ = access.number;
+  key.unit_ = access.unit;
   key.access_ = std::make_shared<const Key::Access>(Key::Access{std::move(access)});
   return key;
 }
@@ -189,10 +190,8 @@ LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
   require_complete_sines(state_->parse, scenario);
   std::map<std::string, std::string> warnings = state_->parse.warnings;
   wrap_initial_heading(state_->parse, state_->file, scenario, warnings);
-  // The degrees warning reads rudder.max_angle as an angle in rad: for a vessel whose yaw
-  // input is no angle the key is refused instead (Scenario::require_rudder_limits_fit_the_vessel),
-  // and "looks like degrees" would mislead.
-  if (!scenario.vessel.yaw_input().is_angle) warnings.erase("rudder.max_angle");
+  // The numbers given with a unit, for the writer to write back as given.
+  scenario.given_units = state_->parse.units;
   // The one check of the scenario (its refusal placed at the key), kept with it as its proof.
   std::variant<Validated<Scenario>, Scenario> checked = validate(state_->parse, scenario, state_->file, use);
   std::vector<std::string> warning_lines, warning_keys;

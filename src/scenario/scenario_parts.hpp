@@ -57,12 +57,23 @@ inline std::string join(const std::string& path, std::string_view key) {
 struct ParseState {
   std::map<std::string, Origin> origins;        ///< key path -> where it was last given
   std::map<std::string, std::string> warnings;  ///< key path -> warning; a later value replaces it
+  /// key path -> the number as given with a unit ("35 deg"); a bare value given later erases
+  /// it. Becomes Scenario::given_units, which the writer writes back.
+  std::map<std::string, Quantity> units;
 };
 
-/// Records (or clears) the degrees warning for an angle at `path`, given at origins[path]:
-/// only where degrees are plausible, 2 pi < |value| <= 360 (a radian reading above a full
-/// turn is implausible for every angle field, a degree reading above 360 too).
-void check_angle(ParseState& state, const std::string& path, double value);
+/// Records `quantity`, just set at `path`, as the spelling to write back (or forgets the
+/// path's spelling for a bare number).
+void note_unit(ParseState& state, const std::string& path, Quantity quantity);
+
+/// The refusal of a bare number that cannot be in the field's SI unit but fits it in
+/// degrees ("35 cannot be radians: it must be ...; write `35 deg` for degrees"), for the
+/// number at `path` of `scenario` that Scenario::validate refused with `problem` ("35 must
+/// be ..."); nullopt when `problem` is not the range's refusal (another rule about the key),
+/// the degrees would not fit either, the value was given with a unit, or the field takes no
+/// degrees.
+std::optional<std::string> degrees_hint(const ParseState& state, const Scenario& scenario, const std::string& path,
+                                        const std::string& problem);
 
 // ---- key paths (key_paths.cpp) -----------------------------------------------------------
 
@@ -93,6 +104,7 @@ struct SetContext {
 template <class S>
 struct Access {
   bool number = false;
+  std::string_view unit{};  ///< of a number: its SI unit (the units it may be given in, core/quantity.hpp)
   std::function<void(S&, const ScenarioValue&, SetContext&)> set;
   std::function<ScenarioValue(const S&)> get;
 };
@@ -101,7 +113,7 @@ struct Access {
 /// selects) as an access of `S`.
 template <class S, class T, class Member>
 Access<S> within(Access<T> inner, Member member) {
-  return Access<S>{inner.number,
+  return Access<S>{inner.number, inner.unit,
                    [set = inner.set, member](S& s, const ScenarioValue& v, SetContext& c) { set(member(s), v, c); },
                    [get = inner.get, member](const S& s) { return get(member(s)); }};
 }

@@ -1,6 +1,6 @@
 // Reading a scenario's YAML onto a Scenario: each kind of field of the core's tables read
 // from its node through the strict YamlReader (yaml_reader.hpp), every key recorded with its
-// origin for the later rules' messages, the degrees warning noted on the way.
+// origin for the later rules' messages, a number's unit noted on the way (core/quantity.hpp).
 #include <array>
 #include <cstddef>
 #include <span>
@@ -116,9 +116,9 @@ std::string Reader::text(const YAML::Node& value, const std::string& path) const
 
 template <class S>
 void Reader::read(const NumberField<S>& field, const YAML::Node& value, const std::string& path, S& owner) {
-  const double parsed = yaml_.number(value, at_value(value, path), path);
-  field.set(owner, parsed);
-  if (field.angle) check_angle(state_, path, parsed);
+  Quantity given = yaml_.quantity(value, at_value(value, path), path, field.unit);
+  field.set(owner, given.value);
+  note_unit(state_, path, std::move(given));
 }
 
 template <class S, class E>
@@ -183,10 +183,11 @@ void Reader::forget_items(const std::string& list_path) {
   };
   erase_prefixed(state_.origins);
   erase_prefixed(state_.warnings);
+  erase_prefixed(state_.units);
 }
 
-/// A replaced list item: forget what was known of the old one (its keys' origins and
-/// warnings), not of its neighbours ("sine[1]" is not "sine[10]").
+/// A replaced list item: forget what was known of the old one (its keys' origins, warnings
+/// and units), not of its neighbours ("sine[1]" is not "sine[10]").
 void Reader::forget_item(const std::string& item_path) {
   const auto erase_below = [&](auto& map) {
     for (auto it = map.lower_bound(item_path); it != map.end() && it->first.starts_with(item_path);) {
@@ -199,6 +200,7 @@ void Reader::forget_item(const std::string& item_path) {
   };
   erase_below(state_.origins);
   erase_below(state_.warnings);
+  erase_below(state_.units);
 }
 
 YAML::Node nest(std::span<const std::string> segments, const YAML::Node& value) {

@@ -85,11 +85,12 @@ void require_complete_sines(const ParseState& state, const Scenario& scenario) {
 /// An initial heading beyond +-pi [rad] is wrapped into [-pi, pi] with a warning: the
 /// controllers regulate the heading error without wrapping it, so psi = 6 rad steered a full
 /// turn back to 6 - 2 pi's direction. +-pi themselves are kept: the same heading, and the
-/// sign the user chose picks the turn.
+/// sign the user chose picks the turn. Beyond a full turn, |psi| > 2 pi, the value is no
+/// heading in rad (signed_angle_range): Scenario::validate refuses it, with the degrees.
 void wrap_initial_heading(const ParseState& state, const std::string& file, Scenario& scenario,
                           std::map<std::string, std::string>& warnings) {
   double& psi = scenario.initial.psi;
-  if (!(std::isfinite(psi) && std::abs(psi) > std::numbers::pi)) return;
+  if (!(std::abs(psi) > std::numbers::pi && signed_angle_range.contains(psi))) return;
   const double given = psi;
   psi = std::remainder(given, 2.0 * std::numbers::pi);  // in [-pi, pi]
   const std::string path = "initial.psi";
@@ -97,11 +98,7 @@ void wrap_initial_heading(const ParseState& state, const std::string& file, Scen
   const Origin o = given_at != state.origins.end() ? given_at->second : Origin{file, 0, 0};
   const std::string wrapped = format_number(given) + " rad is outside [-pi, pi]: wrapped to " + format_number(psi) +
                               " rad, the same heading (otherwise the vessel turns a full circle)";
-  const auto degrees = warnings.find(path);
-  if (degrees != warnings.end())
-    degrees->second += "; " + wrapped;
-  else
-    warnings[path] = compose_message(o.file, o.line, o.column, path, wrapped);
+  warnings[path] = compose_message(o.file, o.line, o.column, path, wrapped);
 }
 
 namespace {
@@ -189,6 +186,8 @@ std::variant<Validated<Scenario>, Scenario> validate(const ParseState& state, co
              "gives an RK4 step bound below simulation.step = " + format_number(scenario.simulation.step) +
                  " s: the step " + problem + "; change this value or lower simulation.step");
     }
+    if (std::optional<std::string> degrees = degrees_hint(state, scenario, e.where(), problem))
+      problem = std::move(*degrees);
     fail(origin_of(state, e.where(), file), e.where(), problem);
   }
 }

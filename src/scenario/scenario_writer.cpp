@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -107,11 +108,14 @@ class Writer {
  public:
   /// `inherited`: Scenario::controller_model_inherited (used when not model_from_vessel);
   /// `derived_gains`: Scenario::controller_gains_derived.
-  Writer(bool comments, bool model_from_vessel, std::uint8_t inherited = 0, std::uint16_t derived_gains = 0)
+  /// `given_units`: Scenario::given_units, the numbers to write with their unit (none if null).
+  Writer(bool comments, bool model_from_vessel, std::uint8_t inherited = 0, std::uint16_t derived_gains = 0,
+         const std::map<std::string, Quantity>* given_units = nullptr)
       : comments_(comments),
         model_from_vessel_(model_from_vessel),
         inherited_(inherited),
-        derived_gains_(derived_gains) {}
+        derived_gains_(derived_gains),
+        given_units_(given_units) {}
 
   /// Writes every field of S's table for `value` at `path`; `fallback` is the same part of the
   /// default Scenario, for the comments. Top-level sections are separated by a blank line.
@@ -148,6 +152,15 @@ class Writer {
     out_ += text + '\n';
   }
 
+  /// `value` at `path` as the text gave it, with its unit ("35 deg"), while it is the value
+  /// that unit converted to; else bare, in the SI unit.
+  [[nodiscard]] std::string number_text(double value, const std::string& path) const {
+    if (given_units_ != nullptr)
+      if (const auto given = given_units_->find(path); given != given_units_->end() && given->second.value == value)
+        return quantity_text(given->second.number, given->second.unit);
+    return yaml_number(value);
+  }
+
   /// Whether `path` is a gain the design rule derived (control/design.hpp, gain_keys).
   [[nodiscard]] bool derived_gain(const std::string& path) const noexcept {
     constexpr std::string_view prefix = "controller.";
@@ -175,7 +188,7 @@ class Writer {
 
   template <class S>
   void write(const NumberField<S>& field, const S& value, const S& fallback, int depth, const std::string& path) {
-    const std::string text = yaml_number(field.get(value));
+    const std::string text = number_text(field.get(value), path);
     if (derived_gain(path)) {
       // A gain the design rule derived (controller.gains: derived): written as a comment (or
       // left out), so that reading the output back derives it again (--set vessel.T moves it).
@@ -187,7 +200,7 @@ class Writer {
       return;
     }
     std::string doc(field.doc);
-    if (field.range.kind == Range::Kind::positive_or_infinite) doc += "; .inf = no limit";  // YAML's spelling
+    if (field.range.allows_infinity()) doc += "; .inf = no limit";  // YAML's spelling
     if (design_model_index_ >= 0 && (inherited_ >> design_model_index_++ & 1u) != 0) {
       // A design-model key taken from the vessel: written as a comment (or left out), so
       // that reading the output back takes it from the vessel again (--set vessel.T moves it).
@@ -281,6 +294,7 @@ class Writer {
   bool model_from_vessel_;
   std::uint8_t inherited_;
   std::uint16_t derived_gains_;
+  const std::map<std::string, Quantity>* given_units_;
   int design_model_index_ = -1;  ///< the next design-model number's index in its table; -1 outside it
   bool item_pending_ = false;
   int commented_from_ = -1;  ///< lines are comments from this depth on; -1 for none
@@ -290,7 +304,7 @@ class Writer {
 }  // namespace
 
 std::string to_yaml_text(const Scenario& scenario, bool comments, bool model_from_vessel, std::uint8_t inherited) {
-  Writer writer(comments, model_from_vessel, inherited, scenario.controller_gains_derived);
+  Writer writer(comments, model_from_vessel, inherited, scenario.controller_gains_derived, &scenario.given_units);
   writer.mapping(scenario, Scenario{}, 0, "");
   return std::move(writer).str();
 }
@@ -329,7 +343,8 @@ std::string defaults_yaml(ControllerType type) {
          "# 300 m off the track line, no disturbance) with the readings that reproduce Table 2 where\n"
          "# the paper prints no value or a value that does not reproduce it (docs/reproduction.md).\n"
          "# Every key is optional: delete a key to keep its default, or change it here or with\n"
-         "# --set key.path=value. Angles are in rad. Format: docs/scenario-format.md.\n"
+         "# --set key.path=value. Angles are in rad, or in degrees with the unit: 35 deg. Format:\n"
+         "# docs/scenario-format.md.\n"
          "# Comments: [unit] meaning (source of the default value).\n\n" +
          to_yaml_text(scenario, true, scenario.controller_model_from_vessel);
 }

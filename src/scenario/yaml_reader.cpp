@@ -353,9 +353,24 @@ double YamlReader::number(const YAML::Node& value, const Origin& key, const std:
   return parsed;
 }
 
-double YamlReader::finite_number(const YAML::Node& value, const Origin& key, const std::string& path,
-                                 bool nonnegative) const {
-  const double parsed = number(value, key, path);
+Quantity YamlReader::quantity(const YAML::Node& value, const Origin& key, const std::string& path,
+                              std::string_view unit) const {
+  double parsed = 0.0;
+  const std::optional<std::string> problem = number_problem(value, parsed);
+  if (!problem) return Quantity{parsed, {}, parsed};
+  // A plain or quoted scalar that is no YAML number may be one with a unit: quoted too, since
+  // a unit makes the text no number YAML could mean (and Python writes its strings quoted).
+  if (value.IsScalar() && (value.Tag() == "?" || value.Tag() == "!")) {
+    QuantityRead read = parse_quantity(value.Scalar(), unit);
+    if (read.quantity) return std::move(*read.quantity);
+    if (!read.problem.empty()) fail(at_value(value, key), path, read.problem);
+  }
+  fail(at_value(value, key), path, *problem);
+}
+
+double YamlReader::finite_number(const YAML::Node& value, const Origin& key, const std::string& path, bool nonnegative,
+                                 std::string_view unit) const {
+  const double parsed = unit.empty() ? number(value, key, path) : quantity(value, key, path, unit).value;
   if (!std::isfinite(parsed) || (nonnegative && parsed < 0.0))
     fail(at_value(value, key), path,
          format_number(parsed) + (nonnegative ? " must be finite and >= 0" : " must be finite"));

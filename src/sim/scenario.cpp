@@ -102,8 +102,10 @@ void Scenario::validate(ScenarioUse use) const {
     if constexpr (requires { P::validate_start(part_of(checked_path, path.of<P>()), initial.x, initial.y, "initial.x"); })
       P::validate_start(part_of(checked_path, path.of<P>()), initial.x, initial.y, "initial.x");
   });
-  validate_params(rudder, "rudder");
+  // The vessel's rule first: a rudder bound on a vessel without a rudder is a unit mistake,
+  // which "cannot be radians, write `20 deg`" would compound.
   require_rudder_limits_fit_the_vessel();
+  validate_params(rudder, "rudder");
   // Each controller rule once. Every section's own keys as given, the design model among
   // them even when the vessel's replaces it (a scenario stays valid when it later gives one);
   // then the model that runs, where it differs from the keys' (the vessel's own rules need

@@ -185,8 +185,10 @@ void claim_leaves(KeyClaims& claims, const YAML::Node& value, const std::string&
   }
 }
 
-/// The value of a distribution's key that names one number.
-Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const std::string& path, double base_value) {
+/// The value of a distribution's key that names one number, whose SI unit is `unit`: the
+/// bounds, mean and std may carry a unit it takes ("uniform: [-10 deg, 10 deg]").
+Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const std::string& path, double base_value,
+                               std::string_view unit) {
   static constexpr std::array<std::string_view, 4> kinds{"uniform", "normal", "uniform_relative", "normal_relative"};
   const auto items = r.entries(e.value, e.origin, path, kinds);
   if (items.size() != 1)
@@ -201,8 +203,8 @@ Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const st
     if (bounds.size() != 2)
       fail(r.at_value(d.value, d.origin), dpath,
            "expected [low, high], got a list of " + std::to_string(bounds.size()));
-    const double low = r.finite_number(bounds[0].value, bounds[0].origin, bounds[0].key, false);
-    const double high = r.finite_number(bounds[1].value, bounds[1].origin, bounds[1].key, false);
+    const double low = r.finite_number(bounds[0].value, bounds[0].origin, bounds[0].key, false, unit);
+    const double high = r.finite_number(bounds[1].value, bounds[1].origin, bounds[1].key, false, unit);
     if (!(low <= high))
       fail(bounds[1].origin, dpath, "high " + format_number(high) + " must be >= low " + format_number(low));
     // low + (high - low) u: a width beyond the largest double drew inf for every case.
@@ -219,10 +221,10 @@ Distribution read_distribution(const YamlReader& r, const YamlEntry& e, const st
     bool has_mean = false, has_deviation = false;
     for (const auto& p : params) {
       if (p.key == "mean") {
-        mean = r.finite_number(p.value, p.origin, dpath + ".mean", false);
+        mean = r.finite_number(p.value, p.origin, dpath + ".mean", false, unit);
         has_mean = true;
       } else {
-        deviation = r.finite_number(p.value, p.origin, dpath + ".std", true);
+        deviation = r.finite_number(p.value, p.origin, dpath + ".std", true, unit);
         has_deviation = true;
       }
     }
@@ -437,7 +439,8 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
       for (const auto& item : r.list(e.value, e.origin, where)) {
         const std::string& item_path = item.key;
         if (p.key.is_number()) {
-          p.values.emplace_back(r.number(item.value, item.origin, item_path));
+          // In the key's unit, or with one it takes ("10 deg"): the case runs the SI value.
+          p.values.emplace_back(r.quantity(item.value, item.origin, item_path, p.key.unit()).value);
           continue;
         }
         // A text must also be one the key accepts (an enumeration's name), checked here once.
@@ -485,7 +488,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& file, const
             fail(d.origin, where,
                  "is not a number ('" + std::get<std::string>(base_value) +
                      "'): draw numbers only; a grid can list other values");
-          const Distribution distribution = read_distribution(r, d, where, std::get<double>(base_value));
+          const Distribution distribution = read_distribution(r, d, where, std::get<double>(base_value), key.unit());
           spec.parameters.push_back(SweepParameter{key_path, std::move(key), {}, distribution});
         }
       }

@@ -69,11 +69,11 @@ trackline_cli_test(nonsense_manoeuvre_rudder_clamped CODE 0
 trackline_cli_test(nonsense_sweep_case_warnings CODE 0
   ARGS sweep sweep_degrees.yaml --jobs 2 --no-figures --out sweep
   COPY ${F}/sweep_degrees.yaml ${F}/sweep_degrees_base.yaml
-  STDERR_HAS "warning: path.course: a scenario warning in 200 of 200 runs (summary.json \"warnings\" lists the cases)"
-             "looks like degrees; the unit is rad"
-  FILE_HAS "sweep/summary.json=\"warnings\": {" "sweep/summary.json=\"path.course\": {"
+  STDERR_HAS "warning: initial.psi: a scenario warning in 200 of 200 runs (summary.json \"warnings\" lists the cases)"
+             "rad is outside [-pi, pi]: wrapped to"
+  FILE_HAS "sweep/summary.json=\"warnings\": {" "sweep/summary.json=\"initial.psi\": {"
            "sweep/summary.json=\"runs\": 200" "sweep/rows.json=\"warnings\":"
-  JSON sweep/summary.json JSON_AT warnings/path.course JSON_KEYS runs cases)
+  JSON sweep/summary.json JSON_AT warnings/initial.psi JSON_KEYS runs cases)
 
 # ---- --from says whether the replay is identical, and warns on another version --------------------
 trackline_cli_test(nonsense_replay_source CODE 0

@@ -183,10 +183,19 @@ trackline_parser_test(utf16 CODE 65 GENERATE utf16.yaml=template:${P}/utf16.yaml
 trackline_parser_test(utf8_columns_are_bytes CODE 65 COPY utf8_columns.yaml ARGS check utf8_columns.yaml
   STDERR_LINES "trackline: utf8_columns.yaml:1:17: vessl: unknown key (did you mean 'vessel'?)")
 
+# ---- degrees written where radians go: refused, the degrees suggested (exit 65) ----------------
+trackline_parser_test(degrees_refused CODE 65 COPY degrees.yaml ARGS check degrees.yaml
+  STDERR_LINES
+  "trackline: degrees.yaml:3:3: initial.psi: 90 cannot be radians: it must be finite and >= -2π and <= 2π rad (more than a full turn); write `90 deg` for degrees")
+# ... and with the unit, read as degrees and printed back as given.
+trackline_parser_test(degrees_with_unit CODE 0 COPY degrees.yaml ARGS check degrees.yaml --set "initial.psi=90 deg"
+  STDOUT_HAS "psi: 90 deg" STDERR_LINES "${note_default_vessel}")
+
 # ---- warnings: valid, exit 0, one line each ------------------------------------------------------
-trackline_parser_test(degrees_warning CODE 0 COPY degrees.yaml ARGS check degrees.yaml STDOUT_HAS "psi: 2.0354056994857928"
+trackline_parser_test(heading_wrap_warning CODE 0 COPY degrees.yaml ARGS check degrees.yaml --set initial.psi=4
+  STDOUT_HAS "psi: -2.2831853071795862"
   STDERR_LINES "${note_default_vessel}"
-  "trackline: warning: degrees.yaml:3:3: initial.psi: 90 looks like degrees; the unit is rad; 90 rad is outside [-pi, pi]: wrapped to 2.0354056994857928 rad, the same heading (otherwise the vessel turns a full circle)")
+  "trackline: warning: --set initial.psi=4: initial.psi: 4 rad is outside [-pi, pi]: wrapped to -2.2831853071795862 rad, the same heading (otherwise the vessel turns a full circle)")
 
 # ---- the sine list --------------------------------------------------------------------------------
 # A left-out amplitude or frequency is refused at the item (issue 12: it was a warning, and

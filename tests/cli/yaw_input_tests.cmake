@@ -22,7 +22,7 @@ trackline_cli_test(yaw_input_otter_compare CODE 0
   CSV out/alos-pid.csv CSV_HEADER "${TRACKLINE_CLI_OTTER_HEADER}"
   JSON out/results.json JSON_AT controllers/alos-pid JSON_KEYS max_abs_yaw_moment total_yaw_moment_variation)
 # The rudder section bounds an angle: for the Otter it is refused, naming the key (exit 65 as
-# every invalid scenario), and 20 draws no "looks like degrees" warning.
+# every invalid scenario), and 20 draws no "write `20 deg`" suggestion (the vessel's rule comes first).
 trackline_cli_test(yaw_input_otter_rudder_angle_refused CODE 65
   ARGS run ${OTTER} --set rudder.max_angle=20 --out out
   STDERR_HAS "rudder.max_angle: 20 is a bound on a rudder angle [rad]" "yaw moment tau_N [N m]"

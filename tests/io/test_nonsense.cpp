@@ -141,12 +141,12 @@ TEST(Nonsense, ASweepCountsItsCasesWarningsByKey) {
   EXPECT_TRUE(spec.warnings.empty());
   const std::vector<CaseRow> rows = run_sweep(spec, Shard{}, 2);
   ASSERT_EQ(rows.size(), 200U);
-  for (const CaseRow& row : rows) EXPECT_EQ(row.warnings, std::vector<std::string>{"path.course"});
+  for (const CaseRow& row : rows) EXPECT_EQ(row.warnings, std::vector<std::string>{"initial.psi"});
   const SweepInfo info = sweep_info(spec, Shard{}, "test");
   const Json summary = sweep_summary(info, rows);
   ASSERT_TRUE(summary.contains("warnings"));
-  EXPECT_EQ(summary["warnings"]["path.course"]["runs"], 200);
-  EXPECT_EQ(summary["warnings"]["path.course"]["cases"].size(), 200U);
+  EXPECT_EQ(summary["warnings"]["initial.psi"]["runs"], 200);
+  EXPECT_EQ(summary["warnings"]["initial.psi"]["cases"].size(), 200U);
   // rows.json carries them, so that a merge gives the same summary.
   const std::vector<CaseRow> back = parse_rows_json(rows_json(info, rows).dump(), "rows.json", info);
   ASSERT_EQ(back.size(), rows.size());

@@ -439,29 +439,136 @@ TEST(ScenarioFile, SoldStart) {
 
 // ---- warnings --------------------------------------------------------------------------------
 
-TEST(ScenarioFile, AnglesThatLookLikeDegreesWarn) {
-  const LoadedScenario loaded = parse_scenario(
-      "initial:\n  psi: 90\npath: {course: -45}\nrudder: {max_angle: 35}\n"
-      "disturbance: {sine: [{amplitude: 0.1, frequency: 0.1, phase: 180}]}\n",
-      "s.yaml");
-  ASSERT_EQ(loaded.warnings.size(), 4u) << joined(loaded.warnings);
-  // A warning, not a conversion; beyond pi the heading is wrapped (docs/reliability.md 14).
-  EXPECT_EQ(loaded.scenario.initial.psi, std::remainder(90.0, 2.0 * std::numbers::pi));
-  const std::string all = joined(loaded.warnings);
-  EXPECT_NE(all.find("s.yaml:2:3: initial.psi: 90 looks like degrees; the unit is rad"), std::string::npos) << all;
-  EXPECT_NE(all.find("path.course: -45 looks like degrees"), std::string::npos) << all;
-  EXPECT_NE(all.find("rudder.max_angle: 35 looks like degrees"), std::string::npos) << all;
-  EXPECT_NE(all.find("disturbance.sine[0].phase: 180 looks like degrees"), std::string::npos) << all;
+// ---- units (core/quantity.hpp, docs/scenario-format.md "Units") ------------------------------
+
+TEST(ScenarioFile, AnglesTakeDegreesInEverySpelling) {
+  const double expected = 35.0 * (std::numbers::pi / 180.0);
+  ASSERT_EQ(expected, 0.6108652381980153);  // math.radians(35): the spec's number, bit for bit
+  for (const std::string value : {"35 deg", "35deg", "35°", "35 °", "35  \t deg", "\"35 deg\"", "'35°'", "+35 deg",
+                                  "3.5e1 deg", "0.6108652381980153 rad", "0.6108652381980153rad"}) {
+    const Scenario s = parsed("rudder:\n  max_angle: " + value + "\n");
+    EXPECT_EQ(s.rudder.max_angle, expected) << value;
+  }
+  EXPECT_EQ(parsed("initial: {psi: -90 deg}\n").initial.psi, -std::numbers::pi / 2.0);
+  EXPECT_EQ(parsed("path: {course: -45°}\n").path.of<trackline::StraightLine>().course,
+            -45.0 * (std::numbers::pi / 180.0));
+  // An angle rate takes deg/s, and a bare number stays in rad/s.
+  EXPECT_EQ(parsed("rudder: {max_rate: 5 deg/s}\n").rudder.max_rate, 5.0 * (std::numbers::pi / 180.0));
+  EXPECT_EQ(parsed("rudder: {max_rate: 5 °/s}\n").rudder.max_rate, 5.0 * (std::numbers::pi / 180.0));
+  EXPECT_EQ(parsed("rudder: {max_rate: 0.1}\n").rudder.max_rate, 0.1);
+  // Through --set, the same reads as a file.
+  EXPECT_EQ(parsed("{}\n", {"rudder.max_angle=35 deg"}).rudder.max_angle, expected);
+  EXPECT_EQ(parsed("{}\n", {"disturbance.sine=[{amplitude: 0.1, frequency: 0.1, phase: 180 deg}]"})
+                .disturbance.sine.at(0)
+                .phase,
+            std::numbers::pi);
 }
 
-TEST(ScenarioFile, NoDegreesWarningForRadiansInfinityOrNonAngles) {
+TEST(ScenarioFile, ValuesThatCannotBeRadiansAreRefusedWithTheDegrees) {
+  const ScenarioError rudder = error_of("rudder:\n  max_angle: 35\n");
+  EXPECT_EQ(rudder.key_path(), "rudder.max_angle");
+  EXPECT_EQ(rudder.line(), 2);
+  EXPECT_EQ(rudder.problem(),
+            "35 cannot be radians: it must be finite and > 0 and <= π/2 rad or inf for no limit (a rudder turned "
+            "beyond 90° steers the other way); write `35 deg` for degrees");
+  // Each angle's bound is its table's range: a heading, a course, a phase within a full turn.
+  struct Case {
+    std::string text, key, suggestion;
+  };
+  for (const Case& c :
+       {Case{"initial:\n  psi: 90\n", "initial.psi", "write `90 deg` for degrees"},
+        Case{"path: {course: -45}\n", "path.course", "write `-45 deg` for degrees"},
+        Case{"disturbance: {sine: [{amplitude: 0.1, frequency: 0.1, phase: 180}]}\n", "disturbance.sine[0].phase",
+             "write `180 deg` for degrees"},
+        Case{"environment: {current: {direction: 270}}\n", "environment.current.direction",
+             "write `270 deg` for degrees"},
+        Case{"sensors: {noise: {heading: 10}}\n", "sensors.noise.heading", "write `10 deg` for degrees"}}) {
+    const ScenarioError e = error_of(c.text);
+    EXPECT_EQ(e.key_path(), c.key) << c.text;
+    EXPECT_NE(e.problem().find("cannot be radians: it must be finite"), std::string::npos) << e.what();
+    EXPECT_TRUE(e.problem().ends_with(c.suggestion)) << e.what();
+  }
+  // Beyond what degrees could mean too: the plain range refusal, no suggestion.
+  const ScenarioError huge = error_of("initial: {psi: 1e6}\n");
+  EXPECT_EQ(huge.problem(), "1e+06 must be finite and >= -2π and <= 2π rad (more than a full turn)");
+  // Given in degrees and still out of range: the range refusal, no second suggestion.
+  EXPECT_EQ(error_of("rudder: {max_angle: 100 deg}\n").problem().find("write `"), std::string::npos);
+  // From --set, placed at the override.
+  const ScenarioError set = error_of("{}\n", {"rudder.max_angle=35"});
+  EXPECT_EQ(set.file(), "--set rudder.max_angle=35");
+  EXPECT_NE(set.problem().find("write `35 deg` for degrees"), std::string::npos);
+  // An override that corrects the file's value is what counts.
+  EXPECT_EQ(parsed("rudder: {max_angle: 35}\n", {"rudder.max_angle=35 deg"}).rudder.max_angle, 0.6108652381980153);
+}
+
+TEST(ScenarioFile, AUnitThatDoesNotFitIsRefused) {
+  EXPECT_EQ(
+      error_of("rudder: {max_angle: 35 m}\n").problem(),
+      "'35 m': the unit m does not fit this key, whose unit is rad (write deg, ° or rad, or a bare number in rad)");
+  EXPECT_EQ(error_of("rudder: {max_rate: 5 deg}\n").problem(),
+            "'5 deg': the unit deg does not fit this key, whose unit is rad/s (write deg/s, °/s or rad/s, or a bare "
+            "number in rad/s)");
+  EXPECT_EQ(error_of("vessel: {speed: 3 deg}\n").problem(),
+            "'3 deg': the unit deg does not fit this key, whose unit is m/s (write a bare number in m/s)");
+  EXPECT_EQ(error_of("controller: {zeta: 1 deg}\n").problem(),
+            "'1 deg': the unit deg does not fit this key, which has no unit (write a bare number)");
+  const ScenarioError located = error_of("name: x\ninitial:\n  psi: 3 m\n");
+  EXPECT_EQ(located.line(), 3);
+  EXPECT_EQ(located.column(), 8);  // the value
+  EXPECT_EQ(error_of("initial: {psi: nan deg}\n").problem(), "'nan deg': a number with a unit must be finite");
+  EXPECT_EQ(error_of("initial: {psi: .inf deg}\n").problem(), "'.inf deg': a number with a unit must be finite");
+  EXPECT_EQ(error_of("initial: {psi: 1e999 deg}\n").problem(), "'1e999' is out of range for a double");
+  // A quoted bare number stays refused; a word is no number.
+  EXPECT_NE(error_of("initial: {psi: \"35\"}\n").problem().find("write numbers without quotes"), std::string::npos);
+  EXPECT_NE(error_of("initial: {psi: deg}\n").problem().find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of("initial: {psi: 35 deg deg}\n").problem().find("the unit deg deg does not fit"),
+            std::string::npos);
+}
+
+TEST(ScenarioFile, TheWriterKeepsTheUnitAsGiven) {
+  const std::string text =
+      "initial: {psi: 30 deg}\npath: {course: -0.5}\nrudder: {max_angle: 35°, max_rate: 2.5 deg/s}\n"
+      "disturbance: {sine: [{amplitude: 0.1, frequency: 0.1, phase: 0.1 deg}]}\n";
+  const LoadedScenario loaded = parse_scenario(text, "s.yaml");
+  for (const bool comments : {true, false}) {
+    const std::string yaml = to_yaml(loaded.scenario, comments);
+    EXPECT_NE(yaml.find("  psi: 30 deg"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("  course: -0.5"), std::string::npos) << yaml;  // bare stays bare
+    EXPECT_NE(yaml.find("  max_angle: 35°"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("  max_rate: 2.5 deg/s"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("phase: 0.1 deg"), std::string::npos) << yaml;
+    // Read back: the same doubles and the same spellings.
+    const LoadedScenario back = parse_scenario(yaml, "resolved.yaml");
+    EXPECT_EQ(joined(differences(back.scenario, loaded.scenario)), "") << yaml;
+    EXPECT_EQ(back.scenario.given_units, loaded.scenario.given_units);
+    EXPECT_EQ(to_yaml(back.scenario, comments), yaml);  // a fixed point
+  }
+  // A value changed after reading (or by a bare override) is written bare, in rad.
+  Scenario changed = loaded.scenario;
+  changed.rudder.max_angle = 0.5;
+  EXPECT_NE(to_yaml(changed, false).find("  max_angle: 0.5\n"), std::string::npos);
+  const LoadedScenario bare = parse_scenario(text, "s.yaml", {"initial.psi=0.25"});
+  EXPECT_NE(to_yaml(bare.scenario, false).find("  psi: 0.25\n"), std::string::npos);
+  EXPECT_FALSE(bare.scenario.given_units.contains("initial.psi"));
+  // A replaced list item forgets its old item's units.
+  const LoadedScenario item = parse_scenario(text, "s.yaml", {"disturbance.sine[0]={amplitude: 0.5, frequency: 0.2}"});
+  EXPECT_FALSE(item.scenario.given_units.contains("disturbance.sine[0].phase"));
+}
+
+TEST(ScenarioFile, TheInitialHeadingWrapsWithinAFullTurn) {
+  // |psi| in (pi, 2 pi]: the same heading, wrapped with a warning (docs/reliability.md 14).
+  const LoadedScenario wrapped = parse_scenario("initial: {psi: 4}\n", "s.yaml");
+  EXPECT_EQ(wrapped.scenario.initial.psi, std::remainder(4.0, 2.0 * std::numbers::pi));
+  ASSERT_EQ(wrapped.warnings.size(), 1u);
+  EXPECT_EQ(
+      wrapped.warnings[0],
+      "s.yaml:1:11: initial.psi: 4 rad is outside [-pi, pi]: wrapped to -2.2831853071795862 rad, the same heading "
+      "(otherwise the vessel turns a full circle)");
+  const LoadedScenario degrees = parse_scenario("initial: {psi: 270 deg}\n", "s.yaml");
+  EXPECT_EQ(degrees.scenario.initial.psi, std::remainder(270.0 * (std::numbers::pi / 180.0), 2.0 * std::numbers::pi));
+  EXPECT_EQ(degrees.warnings.size(), 1u);
   EXPECT_TRUE(parse_scenario("initial: {psi: 3.14, y: 900}\nrudder: {max_angle: .inf, max_rate: 10}\n", "s.yaml")
                   .warnings.empty());
-  // An override that corrects the angle removes the file's warning.
-  EXPECT_TRUE(parse_scenario("initial: {psi: 90}\n", "s.yaml", {"initial.psi=1.5"}).warnings.empty());
-  EXPECT_EQ(parse_scenario("initial: {psi: 1}\n", "s.yaml", {"initial.psi=90"}).warnings.at(0),
-            "--set initial.psi=90: initial.psi: 90 looks like degrees; the unit is rad; 90 rad is outside [-pi, pi]: "
-            "wrapped to 2.0354056994857928 rad, the same heading (otherwise the vessel turns a full circle)");
 }
 
 // ---- overrides -------------------------------------------------------------------------------
@@ -515,21 +622,20 @@ TEST(ScenarioFile, AnIndexedOverrideChangesOneListItem) {
 // (their positions, their warnings); the item given whole replaces it and forgets them.
 TEST(ScenarioFile, AnIndexedOverrideReadsOntoTheItemAlone) {
   const std::string file =
-      "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1, phase: 200}\n"
+      "disturbance:\n  sine:\n    - {amplitude: 0.2, frequency: 0.1, phase: 200 deg}\n"
       "    - {amplitude: 0.3, frequency: 0.3}\n";
-  // A key of the item: the neighbour's degrees warning keeps the file's position.
+  // A key of the item: the neighbour keeps its value and the unit it was given in.
   const LoadedScenario key = parse_scenario(file, "s.yaml", {"disturbance.sine[1].phase=0.5"});
-  EXPECT_EQ(key.scenario.disturbance.sine[0].phase, 200.0);
+  EXPECT_EQ(key.scenario.disturbance.sine[0].phase, 200.0 * (std::numbers::pi / 180.0));
   EXPECT_EQ(key.scenario.disturbance.sine[1].phase, 0.5);
   EXPECT_EQ(key.scenario.disturbance.sine[1].amplitude, 0.3);
-  ASSERT_EQ(key.warnings.size(), 1u) << joined(key.warnings);
-  EXPECT_EQ(key.warnings[0], "s.yaml:3:40: disturbance.sine[0].phase: 200 looks like degrees; the unit is rad");
-  // The whole item: its old phase (and the warning about it) is gone.
+  EXPECT_TRUE(key.scenario.given_units.contains("disturbance.sine[0].phase"));
+  // The whole item: its old phase (and its unit) is gone.
   const LoadedScenario whole =
       parse_scenario(file, "s.yaml", {"disturbance.sine[0]={amplitude: 0.5, frequency: 0.2}"});
   EXPECT_EQ(whole.scenario.disturbance.sine[0].phase, 0.0);
   EXPECT_EQ(whole.scenario.disturbance.sine[1].amplitude, 0.3);
-  EXPECT_TRUE(whole.warnings.empty()) << joined(whole.warnings);
+  EXPECT_TRUE(whole.scenario.given_units.empty());
   // ... and what the replacing item leaves out is missing, blamed on the override.
   EXPECT_STREQ(error_of(file, {"disturbance.sine[0]={amplitude: 0.5}"}).what(),
                "--set disturbance.sine[0]={amplitude: 0.5}: disturbance.sine[0].frequency: is missing: without it "

@@ -55,7 +55,7 @@ TEST(ScenarioTemplate, GridCasesEqualTheScenariosParsedWithTheirOverrides) {
       "  vessel.K: [0.5, .inf]\n"
       "  controller.sold_start: [output, command]\n"
       "  'disturbance.sine[0].amplitude': [0, 0.1]\n"
-      "  initial.psi: [0.1, 10]\n"  // 10 rad: the degrees warning is the text's only
+      "  initial.psi: [0.1, 200 deg]\n"  // in degrees: the case runs 3.49 rad, wrapped with a warning
       "  name: [\"run: a\", \"null\"]\n",
       "spec.yaml", kFixtures);
   ASSERT_EQ(spec.case_count(), 32u);

@@ -107,17 +107,24 @@ TEST(Sense, InitialHeadingBeyondPiIsWrappedWithAWarning) {
   }
 }
 
-// ---- degrees warnings only where degrees are plausible ------------------------------------------
+// ---- degrees suggested only where degrees fit ---------------------------------------------------
 
-TEST(Sense, DegreesWarningOnlyForPlausibleDegrees) {
-  const LoadedScenario degrees = parse_scenario("path: {course: 90}\n", "case.yaml");
-  EXPECT_NE(all_warnings(degrees).find("path.course: 90 looks like degrees"), std::string::npos);
-  // 1e6 is no more degrees than radians: no degrees warning.
-  const LoadedScenario huge = parse_scenario("path: {course: 1e6}\n", "case.yaml");
-  EXPECT_EQ(all_warnings(huge).find("looks like degrees"), std::string::npos) << all_warnings(huge);
-  // Gains are not angles: no warning for a large one.
+TEST(Sense, DegreesSuggestedOnlyWhereTheyFit) {
+  const auto problem = [](const std::string& text) {
+    try {
+      (void)parse_scenario(text, "case.yaml");
+    } catch (const ScenarioError& e) {
+      return e.problem();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(problem("path: {course: 90}\n").find("90 cannot be radians"), std::string::npos);
+  EXPECT_NE(problem("path: {course: 90}\n").find("write `90 deg` for degrees"), std::string::npos);
+  // 1e6 is no more degrees than radians: refused by the range alone.
+  EXPECT_EQ(problem("path: {course: 1e6}\n").find("deg"), std::string::npos) << problem("path: {course: 1e6}\n");
+  // Gains are no angles: a large one is neither refused nor warned about.
   const LoadedScenario gain = parse_scenario("controller: {omega_n: 30}\n", "case.yaml");
-  EXPECT_EQ(all_warnings(gain).find("looks like degrees"), std::string::npos) << all_warnings(gain);
+  EXPECT_EQ(all_warnings(gain).find("deg"), std::string::npos) << all_warnings(gain);
 }
 
 // ---- the step bound blames the key that moved it ------------------------------------------------

@@ -208,7 +208,7 @@ TEST(YawInputOutputs, TheOttersRudderLimitsAreRefusedNamingTheKey) {
   EXPECT_NO_THROW(ship.validate());
 }
 
-TEST(YawInputOutputs, TheOttersRudderKeyIsRefusedWithoutADegreesWarning) {
+TEST(YawInputOutputs, TheOttersRudderKeyIsRefusedWithoutADegreesSuggestion) {
   const std::string otter = "vessel: {type: otter}\ncontroller: {type: alos-pid}\nsimulation: {step: 0.05, duration: 10}\n"
                             "rudder: {max_angle: 20}\n";
   try {
@@ -221,10 +221,13 @@ TEST(YawInputOutputs, TheOttersRudderKeyIsRefusedWithoutADegreesWarning) {
     EXPECT_NE(message.find("yaw moment tau_N [N m]"), std::string::npos) << message;
     EXPECT_EQ(message.find("degrees"), std::string::npos) << message;
   }
-  // The ship's warning stays.
-  const io::LoadedScenario ship = io::parse_scenario("rudder: {max_angle: 20}\n", "ship.yaml");
-  ASSERT_EQ(ship.warnings.size(), 1u);
-  EXPECT_NE(ship.warnings.front().find("looks like degrees"), std::string::npos) << ship.warnings.front();
+  // A ship's rudder bound of 20 is refused with the degrees suggested.
+  try {
+    (void)io::parse_scenario("rudder: {max_angle: 20}\n", "ship.yaml");
+    ADD_FAILURE() << "rudder.max_angle = 20 rad was accepted";
+  } catch (const io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("write `20 deg` for degrees"), std::string::npos) << e.what();
+  }
 }
 
 TEST(YawInputOutputs, TheOttersTurningCircleAtTwentyNewtonMetres) {

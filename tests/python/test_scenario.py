@@ -110,9 +110,32 @@ def test_missing_file_is_input_error(tmp_path):
 
 
 def test_notes_and_warnings():
-    s = trackline.Scenario.from_dict({"initial": {"psi": 90}})
-    assert any("looks like degrees" in w for w in s.warnings)
+    s = trackline.Scenario.from_dict({"initial": {"psi": 4}})
+    assert any("wrapped to" in w for w in s.warnings)
     assert any("controller.model omitted" in n for n in trackline.Scenario.from_dict({}).notes)
+
+
+def test_angles_take_degrees():
+    """A str with a unit works where a float does, in a dict, an override and a property
+    (docs/python.md); a bare number stays rad, and one that cannot be rad is refused."""
+    s = trackline.Scenario.from_dict({"rudder": {"max_angle": "35 deg", "max_rate": "5 deg/s"}})
+    assert s.rudder.max_angle == math.radians(35) == 0.6108652381980153
+    assert s.rudder.max_rate == math.radians(5)
+    assert "  max_angle: 35 deg" in s.to_yaml()
+    t = trackline.Scenario.from_dict({}).with_overrides({"initial.psi": "-90°"})
+    assert t.initial.psi == -math.pi / 2
+    r = trackline.RudderLimits(max_angle="35 deg")
+    assert r.max_angle == math.radians(35)
+    r.max_angle = "0.5 rad"
+    assert r.max_angle == 0.5
+    r.max_angle = 0.25
+    assert r.max_angle == 0.25
+    with pytest.raises(ValueError, match="max_angle: '35 m': the unit m does not fit this key, whose unit is rad"):
+        r.max_angle = "35 m"
+    with pytest.raises(ValueError, match="no number with a unit"):
+        r.max_angle = "35"
+    with pytest.raises(trackline.ScenarioError, match="35 cannot be radians.*write `35 deg` for degrees"):
+        trackline.Scenario.from_dict({"rudder": {"max_angle": 35}})
 
 
 def test_version_and_revision_are_the_clis(cli):

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
@@ -51,6 +52,13 @@ static_assert(Range::positive().below(1.0).contains(0.5) && !Range::positive().b
 static_assert(Range::between(1.0, 15.0).or_zero().contains(0.0) && !Range::between(1.0, 15.0).or_zero().contains(0.5));
 static_assert(Range::whole_between(0.0, 1000.0).contains(1000.0) && !Range::whole_between(0.0, 1000.0).contains(2.5));
 static_assert(!Range::at_least(1e-3).contains(kInf) && Range::at_least(1e-3).contains(1e300));
+static_assert(Range::positive().at_most(1.5).or_infinite().contains(kInf) &&
+              !Range::positive().at_most(1.5).or_infinite().contains(2.0) &&
+              !Range::positive().at_most(1.5).or_infinite().contains(-kInf) &&
+              !Range::positive().at_most(1.5).or_infinite().contains(kNaN));
+static_assert(signed_angle_range.contains(-2.0 * std::numbers::pi) && !signed_angle_range.contains(7.0) &&
+              !signed_angle_range.contains(-90.0) && angle_spread_range.contains(0.0) &&
+              !angle_spread_range.contains(-0.1));
 
 /// The values a rule refuses: NaN and the infinities it does not allow, each bound's nearest
 /// refused value (the bound itself when open, the next double outwards when closed) and
@@ -61,7 +69,8 @@ std::vector<double> refused_by(const Range& range) {
     case Range::Kind::nonzero: return {kNaN, kInf, -kInf, 0.0, -0.0};
     case Range::Kind::positive_or_infinite: return {kNaN, -kInf, 0.0, -0.0, -1.0};
   }
-  std::vector<double> values{kNaN, kInf, -kInf};
+  std::vector<double> values{kNaN, -kInf};
+  if (!range.infinite_allowed) values.push_back(kInf);
   if (range.has_lower) {
     const double edge = range.lower.closed ? std::nextafter(range.lower.value, -kInf) : range.lower.value;
     for (const double v : {edge, edge - 1.0, -1e300})
@@ -240,9 +249,14 @@ TEST(FieldTables, EveryNumberIsDescribed) {
     EXPECT_TRUE(paths.insert(path).second) << "duplicate key path " << path;
     EXPECT_FALSE(field.unit.empty()) << path;
     EXPECT_FALSE(field.doc.empty()) << path;
-    // An angle (warned about above 2 pi) says so in its docs rule, and only an angle does;
-    // the warning's words come from `.angle`, not from a row's own text.
-    EXPECT_EQ(static_cast<bool>(field.angle), field.docs_rule().find("2π") != std::string::npos) << path;
+    // An angle in rad is bounded within a full turn by its table's range, so that degrees
+    // written bare (90) are refused, with the degrees suggested (core/quantity.hpp); the
+    // bound is the range's, not a row's own text.
+    if (field.unit == "rad") {
+      EXPECT_TRUE(field.range.has_upper && field.range.upper.value <= 2.0 * std::numbers::pi) << path;
+      EXPECT_FALSE(field.range.contains(90.0)) << path;
+      EXPECT_FALSE(field.range.contains(-90.0)) << path;
+    }
     EXPECT_EQ(field.extra_rule.find("2π"), std::string_view::npos) << path;
   });
   // vessel 4 + mariner 4 + container 4 + otter 7, initial 4, disturbance 1 + 2 sines x 3, path 3 + 2 + 1,

@@ -282,11 +282,15 @@ TEST(ValidationTable, RudderLimitsEveryField) {
   using trackline::RudderLimits;
   std::vector<BadValue<RudderLimits>> rows;
   const std::string rule = "must be > 0 (or inf for no limit)";
-  // +inf is "no limit": only NaN, -inf, 0 and negatives are refused.
+  // The angle is at most pi/2 (rudder_angle_range), or inf for no limit.
+  const std::string angle_rule = "must be finite and > 0 and <= π/2 rad or inf for no limit";
+  // +inf is "no limit": only NaN, -inf, 0 and negatives are refused (and an angle beyond pi/2).
   for (double v : {kNaN, -kInf, 0.0, -0.61}) {
-    rows.push_back({"rudder.max_angle", [](RudderLimits& p, double x) { p.max_angle = x; }, v, rule});
+    rows.push_back({"rudder.max_angle", [](RudderLimits& p, double x) { p.max_angle = x; }, v, angle_rule});
     rows.push_back({"rudder.max_rate", [](RudderLimits& p, double x) { p.max_rate = x; }, v, rule});
   }
+  for (double v : {std::nextafter(std::numbers::pi / 2.0, 4.0), 35.0, 1e300})
+    rows.push_back({"rudder.max_angle", [](RudderLimits& p, double x) { p.max_angle = x; }, v, angle_rule});
   run_table<RudderLimits>(
       rows, RudderLimits{0.61, 0.17}, [](const RudderLimits& p) { trackline::validate_params(p, "rudder"); },
       [](const RudderLimits& p) { trackline::Validated<RudderLimits>(p, "rudder"); });
@@ -492,7 +496,9 @@ TEST(ValidationTable, ScenarioNamesEveryKeyPath) {
   add("path.x0", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().x0 = v; }, kNaN, kFinite);
   add("path.y0", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().y0 = v; }, kInf, kFinite);
   add("path.course", [](Scenario& s, double v) { s.path.of<trackline::StraightLine>().course = v; }, kNaN, kFinite);
-  add("rudder.max_angle", [](Scenario& s, double v) { s.rudder.max_angle = v; }, 0.0, "must be > 0");
+  add(
+      "rudder.max_angle", [](Scenario& s, double v) { s.rudder.max_angle = v; }, 0.0,
+      "must be finite and > 0 and <= π/2");
   add("rudder.max_rate", [](Scenario& s, double v) { s.rudder.max_rate = v; }, kNaN, "must be > 0");
   add(
       "controller.type",
@@ -553,13 +559,15 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   Scenario s;
   s.name = "random";
   s.vessel.of<trackline::Nomoto>() = nomoto();
-  s.initial = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3), uniform(rng, -1e3, 1e3)};
+  // Angles within a full turn (signed_angle_range).
+  const double turn = 2.0 * std::numbers::pi;
+  s.initial = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -turn, turn), uniform(rng, -1e3, 1e3)};
   s.disturbance.constant = uniform(rng, -1e6, 1e6);
   const int sines = std::uniform_int_distribution<int>(0, 4)(rng);
   for (int i = 0; i < sines; ++i)
-    s.disturbance.sine.push_back({uniform(rng, -1e6, 1e6), coin() ? 0.0 : scale(), uniform(rng, -1e3, 1e3)});
-  s.path.of<trackline::StraightLine>() = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -1e3, 1e3)};
-  s.rudder = {coin() ? kInf : scale(), coin() ? kInf : scale()};
+    s.disturbance.sine.push_back({uniform(rng, -1e6, 1e6), coin() ? 0.0 : scale(), uniform(rng, -turn, turn)});
+  s.path.of<trackline::StraightLine>() = {uniform(rng, -1e6, 1e6), uniform(rng, -1e6, 1e6), uniform(rng, -turn, turn)};
+  s.rudder = {coin() ? kInf : std::min(scale(), std::numbers::pi / 2.0), coin() ? kInf : scale()};
   const auto& types = trackline::all_controller_types;  // every registered controller
   s.controller.type = types[std::uniform_int_distribution<std::size_t>(0, types.size() - 1)(rng)];
   s.controller_model_from_vessel = coin();
@@ -568,7 +576,7 @@ Scenario random_valid_scenario(std::mt19937_64& rng) {
   s.controller.tlc.zeta = log_uniform(rng, 1e-3, 1e3);
   s.controller.tlc.omega_n = scale();
   s.controller.tlc.sold.time_constant = scale();
-  s.controller.tlc.command_we = uniform(rng, -1e3, 1e3);
+  s.controller.tlc.command_we = uniform(rng, -turn, turn);
   s.controller.tlc.sold_start = coin() ? trackline::SoldStart::output : trackline::SoldStart::command;
   s.controller.ndo.gain = scale();
   s.controller.fdo.epsilon = scale();

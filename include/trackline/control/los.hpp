@@ -68,8 +68,7 @@ struct LosParams {
           {.unit = "rad",
            .range = Range::positive().below(std::numbers::pi / 2.0, "π/2"),
            .doc = "projection bound β_max of ALOS: |β̂| ≤ β_max, M71 (alos-pid)",
-           .source = "library: π/4, a cross-current up to U/√2; 4x MSS's largest |β̂| (11.6°) in its ALOS demo",
-           .angle = true}),
+           .source = "library: π/4, a cross-current up to U/√2; 4x MSS's largest |β̂| (11.6°) in its ALOS demo"}),
   };
 }
 

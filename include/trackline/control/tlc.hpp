@@ -119,8 +119,10 @@ struct TlcParams {
           {.doc = "the U of the TLC family's drift terms and cross-track rate: `design` U_n (controller.model.speed) "
                   "or `measured` U(t), the speed over ground (M75-M76)",
            .source = "the paper: design"}),
-      number<&TlcParams::command_we>(
-          {.unit = "rad", .doc = "command w_e*; 0 is path following", .source = "paper section 3.2", .angle = "w_e*"}),
+      number<&TlcParams::command_we>({.unit = "rad",
+                                      .range = signed_angle_range,
+                                      .doc = "command w_e*; 0 is path following",
+                                      .source = "paper section 3.2"}),
       section<&TlcParams::model>({.doc = "the controller's design model, keys `K`, `T`, `alpha`, `speed`"},
                                  "the vessel", "as `vessel`"),
   };

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <source_location>
 #include <span>
 #include <string>
@@ -50,6 +51,7 @@ struct Bound {
 ///     Range::between(1, 15)                  [1, 15]     docs: "finite, in [1, 15]"
 ///     Range::whole_between(0, 1000)          0, 1, ..., 1000 "must be a whole number >= 0 and <= 1000"
 ///     Range::between(1, 15).or_zero()        {0} u [1, 15] (0 a sentinel: "automatic")
+///     Range::positive().at_most(pi/2, "π/2").or_infinite()  (0, π/2] u {inf} (inf: "no limit")
 ///
 /// The messages compare with each bound (no comma, no bracket: a refusal lands in CSV cells
 /// and shell command lines); the docs write the interval.
@@ -72,6 +74,7 @@ struct Range {
   bool has_upper = false;
   bool whole = false;         ///< an integer (every bound then closed)
   bool zero_allowed = false;  ///< 0 accepted besides the bounds (a sentinel such as "automatic")
+  bool infinite_allowed = false;  ///< +inf accepted besides the bounds ("no limit")
   Bound lower{};
   Bound upper{};
   std::string_view reason_if_negative{};
@@ -132,6 +135,16 @@ struct Range {
     r.zero_allowed = true;
     return r;
   }
+  /// This range, with +inf accepted too ("no limit": a bound whose finite values are bounded).
+  [[nodiscard]] constexpr Range or_infinite() const noexcept {
+    Range r = *this;
+    r.infinite_allowed = true;
+    return r;
+  }
+  /// True when +inf is valid ("no limit"): positive_or_infinite() or or_infinite().
+  [[nodiscard]] constexpr bool allows_infinity() const noexcept {
+    return kind == Kind::positive_or_infinite || infinite_allowed;
+  }
   /// This range, with the reason a value below zero is refused.
   [[nodiscard]] constexpr Range because_negative(std::string_view reason) const noexcept {
     Range r = *this;
@@ -173,6 +186,7 @@ struct Range {
       case Kind::nonzero: return finite && value != 0.0;
       case Kind::positive_or_infinite: return value > 0.0;
     }
+    if (infinite_allowed && value > max) return true;
     if (!finite) return false;
     if (zero_allowed && value == 0.0) return true;
     if (below_lower(value) || above_upper(value)) return false;
@@ -200,26 +214,22 @@ struct Range {
   }
 };
 
+/// The range of a signed angle that names a direction, a heading or a phase [rad]: |value|
+/// <= 2π. A larger magnitude is no angle anyone means in radians (90 is degrees: `90 deg`,
+/// core/quantity.hpp), so the reader refuses it and suggests the degrees.
+inline constexpr Range signed_angle_range = Range::at_least(-2.0 * std::numbers::pi, "-2π")
+                                                .at_most(2.0 * std::numbers::pi, "2π")
+                                                .because_outside("more than a full turn");
+/// The range of an angle's spread (a standard deviation) [rad]: in [0, 2π], for the same
+/// reason as signed_angle_range.
+inline constexpr Range angle_spread_range =
+    Range::nonnegative().at_most(2.0 * std::numbers::pi, "2π").because_above("more than a full turn");
+
 /// The text of a bound as rule(), docs() and message() print it: its symbol, or the number
 /// as format_number writes it ("0.001", "10000"). What a test compares a refusal with.
 [[nodiscard]] std::string bound_text(const Bound& bound);
 
 // ---- field kinds --------------------------------------------------------------------------
-
-/// Whether a number is an angle in rad, whose magnitude in (2π, 360] draws the degrees warning
-/// (io), and the name its docs rule gives it: `.angle = true` says "value" (an angle >= 0, a
-/// standard deviation or a bound), `.angle = "χ"` says "|χ|" (a signed angle, named by its
-/// symbol). The warning's text is written once, by NumberInfo::docs_rule().
-struct Angle {
-  bool is_angle = false;
-  std::string_view symbol{};  ///< of a signed angle; empty for "value"
-
-  constexpr Angle() noexcept = default;
-  constexpr Angle(bool angle) noexcept : is_angle(angle) {}  // NOLINT(google-explicit-constructor): `.angle = true`
-  constexpr Angle(const char* signed_symbol) noexcept  // NOLINT(google-explicit-constructor): `.angle = "χ"`
-      : is_angle(true), symbol(signed_symbol) {}
-  [[nodiscard]] constexpr explicit operator bool() const noexcept { return is_angle; }
-};
 
 /// Everything a table says about a number, apart from where it lives.
 struct NumberInfo {
@@ -228,13 +238,13 @@ struct NumberInfo {
   Range range{};              ///< the valid values
   std::string_view doc{};     ///< one line: what the value is
   std::string_view source{};  ///< where the default comes from (paper equation, section, "library")
-  Angle angle{};              ///< an angle in rad: a magnitude above 2 pi draws a warning (io)
   /// Rules beyond `range` (cross-field rules) as the docs table appends them to range.docs(),
   /// e.g. "; 1/R finite". Text only: validate() enforces them.
   std::string_view extra_rule{};
 
   /// The rule as the docs tables and the Python docstrings print it: range.docs(), then
-  /// `extra_rule`, then, for an angle, "; degrees warning if 2π < value ≤ 360" (UTF-8).
+  /// `extra_rule` (UTF-8). Which units a value may carry follows from `unit`
+  /// (core/quantity.hpp), not from a rule.
   [[nodiscard]] std::string docs_rule() const;
 };
 

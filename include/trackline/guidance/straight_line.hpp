@@ -36,7 +36,7 @@ struct StraightLinePath {
           {.unit = "m", .doc = "a point of the line, north", .source = "paper Figure 1: the x axis"}),
       number<&StraightLinePath::y0>({.unit = "m", .doc = "a point of the line, east", .source = "paper Figure 1"}),
       number<&StraightLinePath::course>(
-          {.unit = "rad", .doc = "course χ of the line", .source = "paper Figure 1", .angle = "χ"}),
+          {.unit = "rad", .range = signed_angle_range, .doc = "course χ of the line", .source = "paper Figure 1"}),
   };
 }
 

@@ -29,7 +29,7 @@ struct SineComponent {
                                          .range = Range::nonnegative(),
                                          .doc = "angular frequency ω",
                                          .extra_rule = "; ω · `simulation.step` < π (resolved: it aliases otherwise)"}),
-      number<&SineComponent::phase>({.unit = "rad", .doc = "phase φ", .angle = "φ"}),
+      number<&SineComponent::phase>({.unit = "rad", .range = signed_angle_range, .doc = "phase φ"}),
   };
 }
 

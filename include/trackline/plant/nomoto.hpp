@@ -46,9 +46,9 @@ struct VesselState {
       number<&VesselState::x>({.unit = "m", .doc = "along-track (north) position", .source = "paper Table 1"}),
       number<&VesselState::y>({.unit = "m", .doc = "across-track (east) position", .source = "paper Table 1"}),
       number<&VesselState::psi>({.unit = "rad",
+                                 .range = signed_angle_range,
                                  .doc = "heading ψ",
                                  .source = "paper Table 1",
-                                 .angle = "ψ",
                                  .extra_rule = "; wrapped into [−π, π] with a warning if |ψ| > π"}),
       number<&VesselState::r>(
           {.unit = "rad/s", .range = Range::finite(), .doc = "yaw rate r", .source = "paper Table 1"}),

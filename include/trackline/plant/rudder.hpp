@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numbers>
 #include <tuple>
 #include <type_traits>
 
@@ -11,9 +12,16 @@
 
 namespace trackline {
 
+/// The range of rudder.max_angle [rad]: a bound on |delta| is at most a right angle (a rudder
+/// turned further steers the other way), or inf for no limit. As rudder_servo_angle_range.
+inline constexpr Range rudder_angle_range = Range::positive()
+                                                .at_most(std::numbers::pi / 2.0, "π/2")
+                                                .or_infinite()
+                                                .because_above("a rudder turned beyond 90° steers the other way");
+
 /// Saturation of the steering machine. Infinity means "no limit".
 struct RudderLimits {
-  double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: > 0, +inf = none
+  double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: in (0, pi/2], +inf = none
   double max_rate = std::numeric_limits<double>::infinity();   ///< |delta'| bound [rad/s]: > 0, +inf = none
 
   /// The rudder actually applied `elapsed` [s] after the rudder was `previous` [rad], when
@@ -31,11 +39,8 @@ struct RudderLimits {
 /// RudderLimits' fields (core/fields.hpp): the scenario's `rudder` section.
 [[nodiscard]] constexpr auto fields(std::type_identity<RudderLimits>) noexcept {
   return std::tuple{
-      number<&RudderLimits::max_angle>({.unit = "rad",
-                                        .range = Range::positive_or_infinite(),
-                                        .doc = "bound on |δ|",
-                                        .source = "no limit, as in the paper",
-                                        .angle = true}),
+      number<&RudderLimits::max_angle>(
+          {.unit = "rad", .range = rudder_angle_range, .doc = "bound on |δ|", .source = "no limit, as in the paper"}),
       number<&RudderLimits::max_rate>({.unit = "rad/s",
                                        .range = Range::positive_or_infinite(),
                                        .doc = "bound on |δ'|",

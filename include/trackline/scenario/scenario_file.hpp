@@ -65,7 +65,7 @@ struct LoadedScenario {
   /// (K=0.707, T=0.332, alpha=0.001, speed=5)".
   std::vector<std::string> notes;
   /// Suspicious but valid, one line each in the ScenarioError format, e.g.
-  /// "case.yaml:4:8: initial.psi: 90 looks like degrees; the unit is rad".
+  /// "case.yaml:4:8: initial.psi: 4 rad is outside [-pi, pi]: wrapped to ...".
   std::vector<std::string> warnings;
   /// The key path each warning is about, in the order of `warnings` (a sweep counts them by key).
   std::vector<std::string> warning_keys;
@@ -111,6 +111,9 @@ class ScenarioTemplate {
     [[nodiscard]] const std::string& path() const noexcept { return path_; }
     /// True if the key takes a number, false for a text (a string or an enumeration).
     [[nodiscard]] bool is_number() const noexcept { return number_; }
+    /// A number's SI unit ("rad", "m/s"; empty for a text): the units a value may be given
+    /// in follow from it (core/quantity.hpp: a key in rad takes `35 deg`).
+    [[nodiscard]] std::string_view unit() const noexcept { return unit_; }
     /// The key's value in `scenario`.
     [[nodiscard]] ScenarioValue value_in(const Scenario& scenario) const;
 
@@ -119,6 +122,7 @@ class ScenarioTemplate {
     struct Access;
     std::string path_;
     bool number_ = false;
+    std::string_view unit_{};               ///< from the core's tables (static storage)
     std::shared_ptr<const Access> access_;  ///< how to reach the value; immutable, shared by copies
   };
 
@@ -143,7 +147,8 @@ class ScenarioTemplate {
   [[nodiscard]] Key key(const std::string& path) const;
 
   /// Sets `key` to `value`, as the override "path=value" would; an enumeration's text must
-  /// be one of its names and a number key needs a number.
+  /// be one of its names and a number key needs a number, or a text that is a number with a
+  /// unit the key takes ("35 deg", core/quantity.hpp).
   /// @throws ScenarioError as the override would (key_path() is the key's path).
   ScenarioTemplate& set(const Key& key, const ScenarioValue& value);
 

@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "trackline/core/quantity.hpp"
+
 namespace trackline::io::detail {
 
 /// "unknown key (did you mean 'x'?)" when a key of `valid` is at most two edits from `key`
@@ -121,9 +123,17 @@ class YamlReader {
   /// A YAML number (plain, or tagged !!float / !!int; .inf, -.inf, .nan).
   [[nodiscard]] double number(const YAML::Node& value, const Origin& key, const std::string& path) const;
 
-  /// A finite number (>= 0 if `nonnegative`), else "<value> must be finite[ and >= 0]".
+  /// A number for a field whose SI unit is `unit`: bare (a YAML number, in `unit`; the
+  /// Quantity's unit is then empty), or plain or quoted with a unit that fits the field
+  /// ("35 deg" for one in rad, core/quantity.hpp). A unit that does not fit, and a quoted
+  /// bare number, are errors.
+  [[nodiscard]] Quantity quantity(const YAML::Node& value, const Origin& key, const std::string& path,
+                                  std::string_view unit) const;
+
+  /// A finite number (>= 0 if `nonnegative`), else "<value> must be finite[ and >= 0]";
+  /// with a `unit`, read as quantity() does (in that SI unit, or with a unit that fits it).
   [[nodiscard]] double finite_number(const YAML::Node& value, const Origin& key, const std::string& path,
-                                     bool nonnegative) const;
+                                     bool nonnegative, std::string_view unit = {}) const;
 
   /// A whole number from `min` to `max` written as plain decimal digits.
   [[nodiscard]] std::uint64_t whole(const YAML::Node& value, const Origin& key, const std::string& path,

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numbers>
 #include <string>
 #include <tuple>
@@ -13,6 +14,7 @@
 
 #include "trackline/control/controller.hpp"
 #include "trackline/core/fields.hpp"
+#include "trackline/core/quantity.hpp"
 #include "trackline/core/spelling.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/guidance/path_params.hpp"
@@ -165,6 +167,10 @@ struct Scenario {
   /// Which gains the design rule derived when the scenario was read (controller.gains:
   /// derived, sim/gain_design.hpp): bit i for gain_keys[i] of control/design.hpp. Not a key.
   std::uint16_t controller_gains_derived = 0;
+  /// The numbers the scenario text gave with a unit ("35 deg", core/quantity.hpp), by key
+  /// path: the scenario writer writes each back as given, while the value is still the one it
+  /// converted to (a value changed since is written bare, in its SI unit). Not a key.
+  std::map<std::string, Quantity> given_units;
   SimulationParams simulation;
   OutputParams output;
 
