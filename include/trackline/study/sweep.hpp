@@ -219,7 +219,7 @@ struct CaseRow {
   std::int64_t steps = 0;  ///< steps completed (0 if invalid)
   std::string reason;      ///< why it failed; empty unless failed(status)
   /// The key paths of the scenario warnings of this case that the base scenario does not
-  /// have (a value of the case "looks like degrees"), in key order; `run` prints them, a sweep
+  /// have (a drawn heading the reader wrapped), in key order; `run` prints them, a sweep
   /// counts them (summary.json's "warnings").
   std::vector<std::string> warnings;
   friend bool operator==(const CaseRow&, const CaseRow&) = default;
