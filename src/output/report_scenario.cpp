@@ -41,7 +41,7 @@ template <class Field, class Owner>
 std::string field_text(const Field& field, const Owner& owner) {
   using F = std::remove_cvref_t<Field>;
   if constexpr (detail::is_a<F, NumberField>) {
-    return with_unit(field.get(owner), field.unit, static_cast<bool>(field.angle));
+    return with_unit(field.get(owner), field.unit, field.unit == "rad");
   } else if constexpr (detail::is_a<F, ChoiceField>) {
     return std::string(field.name(field.get(owner)));
   } else if constexpr (detail::is_a<F, TextField>) {
@@ -276,7 +276,7 @@ struct HtmlWriter {
         ensure_table();
         const double v = field.get(owner);
         std::string value = format_number(v);
-        if ((field.angle || field.unit == "rad") && std::isfinite(v) && v != 0.0)
+        if (field.unit == "rad" && std::isfinite(v) && v != 0.0)
           value += " (" + shown_value(v, field.unit, true) + ")";
         row(key, value, field.unit, field.doc);
       } else if constexpr (detail::is_a<F, CoordinatesField>) {
