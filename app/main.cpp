@@ -8,6 +8,8 @@
 #include <array>
 #include <iostream>
 #include <new>
+#include <sstream>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -105,7 +107,9 @@ int main(int argc, char** argv) {
     if (!failures.empty() && code == ExitCode::success) code = ExitCode::figures_failed;
     return to_int(code);
   } catch (const trackline::io::ScenarioError& e) {
-    print_diagnostic(e.what());
+    // Every error the reader found, one a line, then their count (ScenarioError::report).
+    std::istringstream lines(e.report());
+    for (std::string line; std::getline(lines, line);) print_diagnostic(line);
     return to_int(ExitCode::invalid_scenario);
   } catch (const trackline::ParameterError& e) {
     print_diagnostic(std::string("invalid scenario: ") + e.what());

@@ -31,7 +31,8 @@ __version__: str
 __revision__: str
 
 class ScenarioError(ValueError):
-    """An invalid scenario, override or sweep spec: the CLI's message file:line:col: key.path: problem."""
+    """An invalid scenario, override or sweep spec: the CLI's message file:line:col: key.path: problem,
+    one line per error found (then their count); the attributes are the first error's."""
     file: Optional[str]
     line: Optional[int]
     column: Optional[int]

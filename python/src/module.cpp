@@ -96,7 +96,9 @@ void translate_exceptions(std::exception_ptr p) {
   try {
     if (p) std::rethrow_exception(p);
   } catch (const io::ScenarioError& e) {
-    raise(scenario_error, e.what(),
+    // The message holds every error the reader found, one a line (ScenarioError::report);
+    // the attributes are the first's.
+    raise(scenario_error, e.report().c_str(),
           {{"file", py::str(e.file())},
            {"line", position(e.line())},
            {"column", position(e.column())},
@@ -573,9 +575,10 @@ PYBIND11_MODULE(_trackline, m) {
 
   scenario_error = PyErr_NewExceptionWithDoc(
       "trackline.ScenarioError",
-      "An invalid scenario, override or sweep spec. str() is the CLI's one-line message "
-      "'file:line:col: key.path: problem'; the attributes file, line, column (None when unknown), "
-      "key_path and problem hold its parts.",
+      "An invalid scenario, override or sweep spec. str() is the CLI's message "
+      "'file:line:col: key.path: problem', one line per error when a file has several (at most 20, "
+      "then their count); the attributes file, line, column (None when unknown), key_path and problem "
+      "hold the first's parts.",
       PyExc_ValueError, nullptr);
   parameter_error = PyErr_NewExceptionWithDoc(
       "trackline.ParameterError",

@@ -9,7 +9,8 @@ The C++ library behind the ``trackline`` CLI (docs/python.md):
     result.trajectory["y_m"]           # the trajectory CSV's columns, as numpy arrays
 
 Scenarios are read and validated by the CLI's reader, so an invalid one raises
-:class:`ScenarioError` (a ValueError) with the CLI's message ``file:line:col: key.path: problem``.
+:class:`ScenarioError` (a ValueError) with the CLI's message ``file:line:col: key.path: problem``
+(one line per independent error of the file and its overrides, as ``trackline check`` prints them).
 The runs release the GIL: threads and process pools run them in parallel.
 """
 

@@ -1,8 +1,10 @@
 #include "trackline/scenario/reader_error.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "trackline/scenario/yaml_reader.hpp"
 
@@ -36,6 +38,28 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
       key_path_(std::move(key_path)),
       problem_(std::move(problem)),
       line_(line),
-      column_(column) {}
+      column_(column),
+      errors_{ScenarioProblem{file_, line_, column_, key_path_, problem_}},
+      found_(1) {}
+
+ScenarioError::ScenarioError(std::vector<ScenarioProblem> errors, std::size_t found)
+    : ScenarioError(errors.at(0).file, errors.at(0).line, errors.at(0).column, errors.at(0).key_path,
+                    errors.at(0).problem) {
+  if (errors.size() > scenario_max_errors) errors.resize(scenario_max_errors);
+  found_ = std::max(found, errors.size());
+  errors_ = std::move(errors);
+}
+
+std::string ScenarioError::report() const {
+  if (found_ <= 1) return what();
+  std::string out;
+  for (const ScenarioProblem& e : errors_)
+    out += detail::compose_message(e.file, e.line, e.column, e.key_path, e.problem) + '\n';
+  if (found_ > errors_.size())
+    out += "first " + std::to_string(errors_.size()) + " of " + std::to_string(found_) + " errors shown";
+  else
+    out += std::to_string(found_) + " errors";
+  return out;
+}
 
 }  // namespace trackline::io

@@ -20,6 +20,7 @@
 #include <cctype>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -54,7 +55,7 @@ using scenario_parts::wrap_initial_heading;
 // ---- parsing ----------------------------------------------------------------------------
 
 /// Applies one "key.path=value" override, through the same Reader as the file.
-void apply_override(ParseState& state, Scenario& scenario, const std::string& text) {
+void apply_override(ParseState& state, Scenario& scenario, const std::string& text, detail::ErrorCollector* errors) {
   const Origin origin{"--set " + text, 0, 0};
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos) fail(origin, "", "expected key.path=value");
@@ -70,7 +71,7 @@ void apply_override(ParseState& state, Scenario& scenario, const std::string& te
   const YAML::Node value = detail::load_value_document(std::string_view(text).substr(equals + 1), origin, path);
 
   // "list[i]...": item i alone is read (Reader::indexed), the rest of the list untouched.
-  Reader reader(state, origin.file, false);
+  Reader reader(state, origin.file, false, errors);
   if (key.indexed_segment)
     reader.indexed(key, 0, "", value, scenario);
   else
@@ -139,9 +140,23 @@ ScenarioTemplate::ScenarioTemplate(std::string_view text, const std::string& fil
                                    const std::vector<std::string>& overrides)
     : state_(std::make_unique<State>()) {
   state_->file = file_name;
-  Reader(state_->parse, file_name, true)
-      .mapping(detail::load_mapping_document(text, file_name, "scenario"), "", state_->scenario);
-  for (const std::string& override_text : overrides) apply_override(state_->parse, state_->scenario, override_text);
+  // A text, syntax or dialect problem is the one error: nothing after it is meaningful.
+  const YAML::Node document = detail::load_mapping_document(text, file_name, "scenario");
+  // Every independent error at once (reader_error.hpp, scenario_max_errors): each entry, each
+  // list item, each override on its own.
+  detail::ErrorCollector errors;
+  Reader(state_->parse, file_name, true, &errors).mapping(document, "", state_->scenario);
+  for (const std::string& override_text : overrides)
+    (void)errors.attempt([&] { apply_override(state_->parse, state_->scenario, override_text, &errors); });
+  if (errors.empty()) return;  // values out of range are resolve()'s, after ScenarioTemplate::set
+  // With them, the values out of range as the rules would refuse them (on the scenario as
+  // far as it was read: each value is its key's alone).
+  const Scenario& read = state_->scenario;
+  for (ScenarioProblem& e : range_errors(state_->parse, read, file_name, [&] {
+         (void)validate(state_->parse, read, file_name, ScenarioUse::vessel_only);
+       }))
+    errors.add(std::move(e));
+  errors.throw_if_any();
 }
 
 ScenarioTemplate::ScenarioTemplate(const ScenarioTemplate& other) : state_(std::make_unique<State>(*other.state_)) {}
@@ -184,6 +199,21 @@ ScenarioTemplate& ScenarioTemplate::set_controller(ControllerType type) {
 }
 
 LoadedScenario ScenarioTemplate::resolve(ScenarioUse use) const {
+  // Every value out of its key's range at once, before the rules across keys (which stop at
+  // the first): when the rules refuse the scenario, range_errors gives them all.
+  std::optional<LoadedScenario> accepted;
+  const std::vector<ScenarioProblem> out_of_range =
+      range_errors(state_->parse, state_->scenario, state_->file, [&] { accepted.emplace(resolve_checked(use)); });
+  if (!out_of_range.empty()) {
+    detail::ErrorCollector errors;
+    for (const ScenarioProblem& e : out_of_range) errors.add(e);
+    errors.throw_if_any();
+  }
+  if (accepted) return std::move(*accepted);
+  return resolve_checked(use);
+}
+
+LoadedScenario ScenarioTemplate::resolve_checked(ScenarioUse use) const {
   Scenario scenario = state_->scenario;
   std::vector<std::string> notes;
   resolve_geography(state_->parse, state_->file, scenario, notes);

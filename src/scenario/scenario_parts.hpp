@@ -176,7 +176,9 @@ YAML::Node nest(std::span<const std::string> segments, const YAML::Node& value);
 class Reader {
  public:
   /// `positions`: false for an override, whose nodes are reported as the override as a whole.
-  Reader(ParseState& state, detail::SourceName source, bool positions);
+  /// With `errors`, the independent parts (each mapping entry, each list item) are read on
+  /// their own, their errors recorded there (scenario_file.hpp, ScenarioTemplate).
+  Reader(ParseState& state, detail::SourceName source, bool positions, detail::ErrorCollector* errors = nullptr);
 
   /// Reads `node` as a mapping of the keys of S's table onto `target`; keys absent keep
   /// their current value. Unknown and duplicate keys are errors.
@@ -260,6 +262,17 @@ void require_complete_sines(const ParseState& state, const Scenario& scenario);
 /// An initial heading beyond +-pi [rad] is wrapped into [-pi, pi] with a warning.
 void wrap_initial_heading(const ParseState& state, const std::string& file, Scenario& scenario,
                           std::map<std::string, std::string>& warnings);
+
+/// The numbers given (file or override, as recorded in `state`) that are outside their
+/// field's range (core/fields.hpp), each as Scenario::validate words it (with the degrees
+/// hint of a bare angle), at the key: what the reader reports beside its own errors, since a
+/// value out of range is independent of every other key. Only when `check` (the rules,
+/// Scenario::validate among them) refuses the scenario too, so that no scenario it accepts is
+/// refused (a key of a part the section's type does not use is not checked); its refusal
+/// replaces the entry of the key it names, or the one entry, so that a single mistake reads
+/// exactly as the rules say it. None if `check` accepts.
+std::vector<ScenarioProblem> range_errors(const ParseState& state, const Scenario& scenario, const std::string& file,
+                                          const std::function<void()>& check);
 
 /// Scenario::validate, its refusal as a ScenarioError at the key's position: a
 /// Validated<Scenario> for ScenarioUse::closed_loop, the scenario as it is for vessel_only

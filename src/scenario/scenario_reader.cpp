@@ -1,6 +1,7 @@
 // Reading a scenario's YAML onto a Scenario: each kind of field of the core's tables read
 // from its node through the strict YamlReader (yaml_reader.hpp), every key recorded with its
 // origin for the later rules' messages, a number's unit noted on the way (core/quantity.hpp).
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <span>
@@ -13,14 +14,30 @@
 
 namespace trackline::io::scenario_parts {
 
-Reader::Reader(ParseState& state, detail::SourceName source, bool positions)
-    : state_(state), yaml_(std::move(source), positions) {}
+Reader::Reader(ParseState& state, detail::SourceName source, bool positions, detail::ErrorCollector* errors)
+    : state_(state), yaml_(std::move(source), positions, errors) {}
 
 template <class S>
 void Reader::mapping(const YAML::Node& node, const std::string& path, S& target) {
   const std::vector<std::string_view> valid = keys_of(target);
   const auto key = state_.origins.find(path);
   const Origin where = key != state_.origins.end() ? key->second : at(node.Mark());
+  // A section's `type` decides what its other keys mean (a part's keys, a part's ranges):
+  // reading on after a bad one would report their mistakes against the wrong part. So,
+  // when gathering every error, the type is read first, and a bad one is the section's only
+  // error. (Read again in order below: the same value, the duplicate check unchanged.)
+  if (yaml_.collecting() && node.IsMap() && std::find(valid.begin(), valid.end(), "type") != valid.end()) {
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar() || entry.first.Scalar() != "type") continue;
+      const std::string key_path = join(path, "type");
+      const bool read_type = yaml_.attempt([&] {
+        state_.origins[key_path] = at(entry.first.Mark());
+        with_field(target, "type", [&](const auto& field, auto& owner) { read(field, entry.second, key_path, owner); });
+      });
+      if (!read_type) return;
+      break;
+    }
+  }
   yaml_.for_each_entry(node, where, path, valid, [&](const detail::YamlEntry& entry) {
     const std::string key_path = join(path, entry.key);
     state_.origins[key_path] = entry.origin;
@@ -153,7 +170,7 @@ void Reader::read(const CoordinatesField<S, T>& field, const YAML::Node& value, 
     for (std::size_t i = 0; i < points.size(); ++i) {
       const std::string item_path = path + '[' + std::to_string(i) + ']';
       state_.origins[item_path] = at(value[i].Mark());
-      points[i] = point(value[i], item_path);
+      (void)yaml_.attempt([&] { points[i] = point(value[i], item_path); });  // each point on its own
     }
     field.ref(owner) = std::move(points);
   } else {
@@ -170,7 +187,7 @@ void Reader::read(const ListField<S, T>& field, const YAML::Node& value, const s
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string item_path = path + '[' + std::to_string(i) + ']';
     state_.origins[item_path] = at(value[i].Mark());
-    mapping(value[i], item_path, items[i]);
+    (void)yaml_.attempt([&] { mapping(value[i], item_path, items[i]); });  // each item on its own
   }
   field.ref(owner) = std::move(items);
 }

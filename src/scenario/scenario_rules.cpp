@@ -1,9 +1,11 @@
 // The rules a scenario is checked against once it is read, file and overrides: the design
 // model taken from the vessel, complete sine items, the initial heading wrapped, and
 // Scenario::validate with its refusal placed at the key that caused it.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -166,6 +168,36 @@ std::string step_bound_culprit(const ParseState& state, const Scenario& scenario
 }
 
 }  // namespace
+
+std::vector<ScenarioProblem> range_errors(const ParseState& state, const Scenario& scenario, const std::string& file,
+                                          const std::function<void()>& check) {
+  std::vector<ScenarioProblem> found;
+  for_each_number(scenario, [&](const std::string& path, const auto& field, const auto& owner) {
+    if (!state.origins.contains(path)) return;  // a default is in range
+    const double value = field.get(owner);
+    if (field.range.contains(value)) return;
+    // As validate() words the range's refusal (throw_out_of_range, "where = " cut off).
+    std::string problem = format_number(value) + " " + field.range.message(value, field.unit);
+    if (std::optional<std::string> degrees = degrees_hint(state, scenario, path, problem))
+      problem = std::move(*degrees);
+    const Origin at = origin_of(state, path, file);
+    found.push_back(ScenarioProblem{at.file, at.line, at.column, path, std::move(problem)});
+  });
+  if (found.empty()) return found;
+  try {
+    check();
+  } catch (const ScenarioError& refusal) {
+    const auto same = std::find_if(found.begin(), found.end(),
+                                   [&](const ScenarioProblem& e) { return e.key_path == refusal.key_path(); });
+    ScenarioProblem first{refusal.file(), refusal.line(), refusal.column(), refusal.key_path(), refusal.problem()};
+    if (same != found.end())
+      *same = std::move(first);
+    else if (found.size() == 1)
+      found.front() = std::move(first);
+    return found;
+  }
+  return {};
+}
 
 /// Scenario::validate. It checks the parameters of every controller type, not only those
 /// `controller.type` uses (ControllerParams::validate), so the file stays valid under

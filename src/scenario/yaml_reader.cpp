@@ -22,6 +22,7 @@
 #include <limits>
 #include <sstream>
 #include <system_error>
+#include <tuple>
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/reader_error.hpp"
@@ -300,6 +301,37 @@ YAML::Node load_value_document(std::string_view text, const Origin& origin, cons
   return value;
 }
 
+// ---- ErrorCollector -----------------------------------------------------------------------
+
+void ErrorCollector::add(const ScenarioError& error) {
+  for (const ScenarioProblem& problem : error.errors()) add(problem);
+  // An error cut to its first scenario_max_errors still counts all it found.
+  found_ += error.error_count() - error.errors().size();
+}
+
+void ErrorCollector::add(ScenarioProblem problem) {
+  errors_.push_back(std::move(problem));
+  ++found_;
+  if (errors_.size() > 2 * scenario_max_errors) sort_and_cut();
+}
+
+void ErrorCollector::sort_and_cut() {
+  // A file's errors top to bottom (a position-less one, line 0, first: it names the whole
+  // file), then the overrides', which have no position, in the order given (stable).
+  const auto rank = [](const ScenarioProblem& e) {
+    return std::tuple(e.file.starts_with("--set ") ? 1 : 0, e.line, e.column);
+  };
+  std::stable_sort(errors_.begin(), errors_.end(),
+                   [&](const ScenarioProblem& a, const ScenarioProblem& b) { return rank(a) < rank(b); });
+  if (errors_.size() > scenario_max_errors) errors_.resize(scenario_max_errors);
+}
+
+void ErrorCollector::throw_if_any() {
+  if (errors_.empty()) return;
+  sort_and_cut();
+  throw ScenarioError(std::move(errors_), found_);
+}
+
 // ---- YamlReader ---------------------------------------------------------------------------
 
 Origin YamlReader::at(const YAML::Mark& mark) const {
@@ -322,21 +354,24 @@ void YamlReader::for_each_entry(const YAML::Node& node, const Origin& where, con
   if (!node.IsMap()) fail(at_value(node, where), path, "expected a mapping, got " + describe(node));
   std::vector<std::pair<std::string, YAML::Mark>> seen;
   for (const auto& item : node) {
-    const YAML::Node& key = item.first;
-    if (!key.IsScalar()) fail(at(key.Mark()), path, "a key must be a plain name, got " + describe(key));
-    const std::string& name = key.Scalar();
-    const std::string key_path = path.empty() ? name : path + '.' + name;
-    for (const auto& [previous, mark] : seen)
-      if (previous == name) {
-        const std::string first = !positions_ || mark.is_null() ? "the same override"
-                                                                : "line " + std::to_string(mark.line + 1) +
-                                                                      ", column " + std::to_string(mark.column + 1);
-        fail(at(key.Mark()), key_path, "duplicate key (first given at " + first + ")");
-      }
-    seen.emplace_back(name, key.Mark());
-    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
-      fail(at(key.Mark()), key_path, unknown_key_problem(name, allowed));
-    visit(YamlEntry{name, at(key.Mark()), item.second});
+    // Each entry on its own (attempt): one's mistake says nothing about the next.
+    (void)attempt([&] {
+      const YAML::Node& key = item.first;
+      if (!key.IsScalar()) fail(at(key.Mark()), path, "a key must be a plain name, got " + describe(key));
+      const std::string& name = key.Scalar();
+      const std::string key_path = path.empty() ? name : path + '.' + name;
+      for (const auto& [previous, mark] : seen)
+        if (previous == name) {
+          const std::string first = !positions_ || mark.is_null() ? "the same override"
+                                                                  : "line " + std::to_string(mark.line + 1) +
+                                                                        ", column " + std::to_string(mark.column + 1);
+          fail(at(key.Mark()), key_path, "duplicate key (first given at " + first + ")");
+        }
+      seen.emplace_back(name, key.Mark());
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+        fail(at(key.Mark()), key_path, unknown_key_problem(name, allowed));
+      visit(YamlEntry{name, at(key.Mark()), item.second});
+    });
   }
 }
 

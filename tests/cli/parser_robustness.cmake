@@ -81,6 +81,22 @@ trackline_parser_test(quoted_number CODE 65 COPY quoted_number.yaml ARGS check q
   STDERR_LINES
   "trackline: quoted_number.yaml:2:6: vessel.K: expected a number, got the quoted string \"0.7\" (write numbers without quotes)")
 
+# ---- every independent error at once (docs/scenario-format.md, "Errors and limits") --------
+# Four mistakes in four sections: all four, in line order, then their count; `run` writes
+# nothing. (The lines are a list, so their ";" is written encoded.)
+set(four_errors
+    "trackline: four_errors.yaml:3:3: vessel.T: -1 must be finite and > 0 and <= 10000 s (T < 0 is a course-unstable vessel and not supported: its yaw mode grows as exp(-t/T) whenever the rudder saturates)"
+    "trackline: four_errors.yaml:5:3: controller.omgea_n: unknown key (did you mean 'omega_n'?)"
+    "trackline: four_errors.yaml:7:3: initial.psi: 35 cannot be radians: it must be finite and >= -2π and <= 2π rad (more than a full turn)<semicolon> write `35 deg` for degrees"
+    "trackline: four_errors.yaml:9:13: simulation.duration: expected a number, got a list")
+trackline_parser_test(four_errors_check CODE 65 COPY four_errors.yaml ARGS check four_errors.yaml
+  STDERR_LINES ${four_errors} "trackline: 4 errors")
+# An override's error follows the file's.
+trackline_parser_test(four_errors_run CODE 65 COPY four_errors.yaml
+  ARGS run four_errors.yaml --set controller.k=abc --out out ABSENT out
+  STDERR_LINES ${four_errors} "trackline: --set controller.k=abc: controller.k: expected a number, got 'abc'"
+  "trackline: 5 errors")
+
 # Fuzz finding F1: yaml-cpp 0.7.0's LoadAll looped for ever, growing, on a top-level ','.
 trackline_parser_test(stray_comma CODE 65 COPY stray_comma.yaml ARGS check stray_comma.yaml
   STDERR_LINES "trackline: stray_comma.yaml:2:1: unexpected ',' outside a [...] or {...} list; a scenario is one mapping")

@@ -1,10 +1,9 @@
 // The strict scenario parser and the writers (docs/scenario-format.md): each strictness rule,
 // overrides, the design-model rule, round trips, the defaults and the shipped paper files.
-#include "trackline/scenario/scenario_file.hpp"
-
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include <vector>
 
 #include "trackline/paper/qiu2018.hpp"
+#include "trackline/scenario/scenario_file.hpp"
 
 namespace trackline::io {
 namespace test_scenario_file {
@@ -963,6 +963,109 @@ TEST(ScenarioFile, ARouteHoldsAtMostTheDocumentedPoints) {
   EXPECT_EQ(parse_scenario(route_of(documented), "route.yaml").scenario.path.of<trackline::WaypointRoute>().points.size(), documented);
   const ScenarioError e = error_of(route_of(documented + 1));
   EXPECT_NE(std::string(e.what()).find("more than 100000 values"), std::string::npos) << e.what();
+}
+
+// ---- every independent error at once (reader_error.hpp, scenario_max_errors) ----------------
+
+/// "line:col key.path" of each error, for comparing a whole list at once.
+std::vector<std::string> positions_of(const ScenarioError& e) {
+  std::vector<std::string> out;
+  for (const ScenarioProblem& p : e.errors())
+    out.push_back(std::to_string(p.line) + ':' + std::to_string(p.column) + ' ' + p.key_path);
+  return out;
+}
+
+TEST(ScenarioErrors, IndependentMistakesInDifferentSectionsAreReportedTogether) {
+  // An out-of-range value, an unknown key with a typo, a bare angle out of range (degrees
+  // meant) and a wrong type: the out-of-range ones are found after the others (the range
+  // pass), yet listed in line order.
+  const ScenarioError e = error_of(
+      "vessel:\n  T: -1\n"
+      "controller:\n  omgea_n: 3\n"
+      "initial:\n  psi: 35\n"
+      "simulation:\n  duration: [1, 2]\n");
+  EXPECT_EQ(positions_of(e), (std::vector<std::string>{"2:3 vessel.T", "4:3 controller.omgea_n", "6:3 initial.psi",
+                                                       "8:13 simulation.duration"}));
+  EXPECT_EQ(e.error_count(), 4u);
+  ASSERT_EQ(e.errors().size(), 4u);
+  EXPECT_NE(e.errors()[0].problem.find("-1 must be finite and > 0"), std::string::npos) << e.errors()[0].problem;
+  EXPECT_EQ(e.errors()[1].problem, "unknown key (did you mean 'omega_n'?)");
+  EXPECT_NE(e.errors()[2].problem.find("write `35 deg` for degrees"), std::string::npos) << e.errors()[2].problem;
+  EXPECT_EQ(e.errors()[3].problem, "expected a number, got a list");
+  // The accessors and what() are the first error's; report() has every line and the count.
+  EXPECT_EQ(e.key_path(), "vessel.T");
+  EXPECT_EQ(e.line(), 2);
+  const std::string first = e.what();
+  EXPECT_TRUE(first.starts_with("s.yaml:2:3: vessel.T: -1 must be")) << first;
+  EXPECT_EQ(first.find('\n'), std::string::npos);
+  const std::string report = e.report();
+  EXPECT_TRUE(report.starts_with(first + "\ns.yaml:4:3: controller.omgea_n: unknown key")) << report;
+  EXPECT_TRUE(report.ends_with("\ns.yaml:8:13: simulation.duration: expected a number, got a list\n4 errors"))
+      << report;
+}
+
+TEST(ScenarioErrors, OnlyValuesOutOfRangeAreReportedTogetherBeforeTheRules) {
+  // No error of the reader itself: resolve() finds both, before any rule across keys.
+  const ScenarioError e = error_of("vessel:\n  T: -1\n  K: 0\nsimulation:\n  step: -0.1\n");
+  EXPECT_EQ(positions_of(e), (std::vector<std::string>{"2:3 vessel.T", "3:3 vessel.K", "5:3 simulation.step"}));
+  // One such value reads exactly as the rules word it (what() unchanged by the range pass).
+  const ScenarioError one = error_of("vessel:\n  T: -1\n");
+  EXPECT_EQ(one.errors().size(), 1u);
+  EXPECT_EQ(one.report(), std::string(one.what()));
+}
+
+TEST(ScenarioErrors, AValueOutOfRangeThatALaterSetReplacesIsNotAnError) {
+  // The range pass judges the values the rules would: a sweep's template may hold a value
+  // its cases replace.
+  ScenarioTemplate base("vessel:\n  T: -1\n", "s.yaml");
+  EXPECT_THROW((void)base.resolve(), ScenarioError);
+  EXPECT_EQ(base.set(base.key("vessel.T"), 0.4).resolve().scenario.vessel.of<trackline::Nomoto>().T, 0.4);
+}
+
+TEST(ScenarioErrors, TwentyFiveMistakesShowTheFirstTwentyAndTheCount) {
+  std::string text;
+  for (int i = 0; i < 25; ++i) text += "nmae" + std::to_string(i) + ": x\n";
+  const ScenarioError e = error_of(text);
+  EXPECT_EQ(e.error_count(), 25u);
+  ASSERT_EQ(e.errors().size(), scenario_max_errors);
+  for (std::size_t i = 0; i < e.errors().size(); ++i) {
+    EXPECT_EQ(e.errors()[i].line, static_cast<int>(i) + 1);
+    EXPECT_EQ(e.errors()[i].key_path, "nmae" + std::to_string(i));
+  }
+  const std::string report = e.report();
+  EXPECT_EQ(std::count(report.begin(), report.end(), '\n'), 20);
+  EXPECT_TRUE(report.ends_with("\nfirst 20 of 25 errors shown")) << report;
+}
+
+TEST(ScenarioErrors, ASyntaxErrorIsTheOneError) {
+  // The unknown key before it is not reported: nothing of a file that is not YAML is read.
+  const ScenarioError e = error_of("vessel:\n  Tt: 1\nname: x\nvessel: {K: 1\n");
+  EXPECT_EQ(e.errors().size(), 1u);
+  EXPECT_EQ(e.error_count(), 1u);
+  EXPECT_STREQ(e.what(), "s.yaml:5:1: end of map flow not found");
+}
+
+TEST(ScenarioErrors, ABadTypeIsItsSectionsOneError) {
+  // vessel.type decides what the section's other keys mean: they are not read after a bad
+  // one, so neither the range of K nor the unknown key below it is reported against the
+  // wrong part; other sections still are.
+  const ScenarioError e = error_of("vessel:\n  K: -1\n  type: nomotto\n  bogus: 2\ninitial:\n  psii: 0\n");
+  EXPECT_EQ(positions_of(e), (std::vector<std::string>{"3:9 vessel.type", "6:3 initial.psii"}));
+  EXPECT_EQ(e.errors()[0].problem,
+            "'nomotto' is not one of nomoto, mariner, container, otter (did you mean 'nomoto'?)");
+}
+
+TEST(ScenarioErrors, EachListItemAndEachOverrideIsReadOnItsOwn) {
+  const ScenarioError e = error_of(
+      "disturbance:\n  sine:\n    - {amplitude: 1, frequncy: 2}\n    - 3\n    - {amplitude: x, frequency: 1}\n",
+      {"vessel.Tx=1", "vessel", "controller.k=abc"});
+  EXPECT_EQ(positions_of(e), (std::vector<std::string>{"3:22 disturbance.sine[0].frequncy", "4:7 disturbance.sine[1]",
+                                                       "5:19 disturbance.sine[2].amplitude", "0:0 vessel.Tx", "0:0 ",
+                                                       "0:0 controller.k"}));
+  // The overrides after the file's errors, in the order given.
+  EXPECT_EQ(e.errors()[3].file, "--set vessel.Tx=1");
+  EXPECT_EQ(e.errors()[4].file, "--set vessel");
+  EXPECT_EQ(e.errors()[5].file, "--set controller.k=abc");
 }
 
 }  // namespace test_scenario_file

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace trackline::io {
 
@@ -30,6 +31,23 @@ inline constexpr int scenario_max_nesting = 64;
 /// waypoints (docs/scenario-format.md, "Errors and limits"; docs/reliability.md, section 11).
 inline constexpr std::size_t scenario_max_values = 100'000;
 
+/// The most errors one ScenarioError carries (and `check`/`run` print) from one scenario file
+/// and its overrides. 20 fills a terminal screen with the summary line and covers a file
+/// rewritten by hand or an old file against renamed keys (a dozen changes at most), while a
+/// file that is wrong throughout (the wrong kind of file, keys of another tool) still gives
+/// one screen, not 500 lines; the count of all that were found is kept
+/// (docs/scenario-format.md, "Errors and limits").
+inline constexpr std::size_t scenario_max_errors = 20;
+
+/// One problem of a scenario, as ScenarioError reports it ("file:line:col: key.path: problem").
+struct ScenarioProblem {
+  std::string file;      ///< the file name, or "--set key.path=value" for an override
+  int line = 0;          ///< 1-based, 0 if unknown
+  int column = 0;        ///< 1-based, 0 if unknown
+  std::string key_path;  ///< empty for a syntax error
+  std::string problem;   ///< without file, position and key path
+};
+
 /// An invalid scenario: bad YAML, unknown/duplicate key, wrong type, out-of-range value,
 /// bad --set, a file too large, not UTF-8 text or nested too deeply. `what()` is one line,
 /// "file:line:col: key.path: problem" (control characters and bytes that are not UTF-8
@@ -39,9 +57,19 @@ inline constexpr std::size_t scenario_max_values = 100'000;
 /// an override, `file()` is "--set key.path=value" and there is no position; `what()` cuts
 /// an override longer than 96 bytes to its first 80 and its length.
 /// The CLI maps it to exit code 65.
+///
+/// The scenario reader reports every independent error of a file and its overrides at once
+/// (each mapping entry, list item and override; scenario_file.hpp says which): errors()
+/// holds them in position order, at most scenario_max_errors, and error_count() how many
+/// were found. file(), line(), column(), key_path(), problem() and what() are the first's, so
+/// a caller that knows one error reads the first; report() gives all of them.
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, int line, int column, std::string key_path, std::string problem);
+  /// Several errors, shown in the order given (the first is what() and the accessors'): at
+  /// most scenario_max_errors of them are kept; `found` (at least errors.size()) is how many
+  /// there were. `errors` must not be empty.
+  ScenarioError(std::vector<ScenarioProblem> errors, std::size_t found);
   /// The file name given to the parser, or "--set key.path=value" for an override.
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   [[nodiscard]] int line() const noexcept { return line_; }      ///< 1-based, 0 if unknown
@@ -50,10 +78,21 @@ class ScenarioError : public std::runtime_error {
   [[nodiscard]] const std::string& key_path() const noexcept { return key_path_; }
   /// The message without file, position and key path, e.g. "-1 must be finite and > 0".
   [[nodiscard]] const std::string& problem() const noexcept { return problem_; }
+  /// Every error kept, the first being the accessors' above; one for most errors.
+  [[nodiscard]] const std::vector<ScenarioProblem>& errors() const noexcept { return errors_; }
+  /// How many errors were found: errors().size(), or more when they were cut to
+  /// scenario_max_errors.
+  [[nodiscard]] std::size_t error_count() const noexcept { return found_; }
+  /// what() for one error; for several, one line per error as what() gives it, then "N
+  /// errors", or "first 20 of N errors shown" when cut. What the CLI prints and the Python
+  /// ScenarioError's message.
+  [[nodiscard]] std::string report() const;
 
  private:
   std::string file_, key_path_, problem_;
   int line_, column_;
+  std::vector<ScenarioProblem> errors_;
+  std::size_t found_;
 };
 
 /// A scenario file that does not exist or cannot be read (a directory cannot):

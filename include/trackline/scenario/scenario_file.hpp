@@ -131,7 +131,12 @@ class ScenarioTemplate {
   /// Reads `text` and applies `overrides` exactly as parse_scenario does, without resolving
   /// the design model or validating yet.
   /// @throws ScenarioError on invalid content or an invalid override (not on a rule that
-  /// only `resolve()` checks).
+  /// only `resolve()` checks). It carries every independent error (ScenarioError::errors(),
+  /// at most scenario_max_errors, by position): each mapping entry (unknown or duplicate
+  /// key, wrong type, bad unit), list item and override is read on its own, a section whose
+  /// `type` is bad is skipped after that error, and, when there is any such error, the values
+  /// out of their key's range are added. A text, syntax or YAML dialect problem, or a file
+  /// too large, not UTF-8 or nested too deeply, is the one error.
   ScenarioTemplate(std::string_view text, const std::string& file_name, const std::vector<std::string>& overrides = {});
   ScenarioTemplate(const ScenarioTemplate& other);
   ScenarioTemplate& operator=(const ScenarioTemplate& other);
@@ -157,10 +162,13 @@ class ScenarioTemplate {
 
   /// Resolves the design model (the controller.model keys given by neither the text, the
   /// overrides nor set() are the vessel's) and validates, as parse_scenario does.
-  /// @throws ScenarioError on a rule the scenario breaks.
+  /// @throws ScenarioError on a rule the scenario breaks: every value out of its key's range
+  /// (core/fields.hpp's tables) at once; else the first rule across keys it breaks.
   [[nodiscard]] LoadedScenario resolve(ScenarioUse use = ScenarioUse::closed_loop) const;
 
  private:
+  /// resolve() after the range check: the rules, each first-error-only.
+  [[nodiscard]] LoadedScenario resolve_checked(ScenarioUse use) const;
   struct State;
   std::unique_ptr<State> state_;
 };

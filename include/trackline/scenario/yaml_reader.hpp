@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "trackline/core/quantity.hpp"
+#include "trackline/scenario/reader_error.hpp"
 
 namespace trackline::io::detail {
 
@@ -80,6 +81,37 @@ struct YamlEntry {
   YAML::Node value;
 };
 
+/// The independent errors of one input, gathered so that a reader reports them all at once
+/// (reader_error.hpp, ScenarioError::errors()). Memory is bounded: past twice
+/// scenario_max_errors the list is sorted and cut to scenario_max_errors, the count kept.
+class ErrorCollector {
+ public:
+  /// Runs `step`; a ScenarioError it throws is recorded (every error it carries) and false
+  /// returned, so that the caller skips what depended on the step and goes on.
+  template <class F>
+  bool attempt(F&& step) {
+    try {
+      std::forward<F>(step)();
+      return true;
+    } catch (const ScenarioError& e) {
+      add(e);
+      return false;
+    }
+  }
+  void add(const ScenarioError& error);
+  void add(ScenarioProblem problem);
+  [[nodiscard]] bool empty() const noexcept { return found_ == 0; }
+  [[nodiscard]] std::size_t found() const noexcept { return found_; }
+  /// @throws ScenarioError with every error recorded, in position order: a file's by line and
+  /// column, then the overrides' in the order given. Nothing if none was recorded.
+  void throw_if_any();
+
+ private:
+  void sort_and_cut();
+  std::vector<ScenarioProblem> errors_;
+  std::size_t found_ = 0;
+};
+
 /// The one YAML document of an override's value (`text`, after the '='), checked as a file
 /// is: text problems, syntax, one document only, and the dialect (no tags, anchors, aliases
 /// or merge keys), each reported at `origin` (the whole override) as `path`.
@@ -93,7 +125,22 @@ class YamlReader {
  public:
   /// `source` names the input in messages; `positions` false for an override, whose nodes
   /// are all reported as the override as a whole (no line and column).
-  YamlReader(SourceName source, bool positions) : source_(std::move(source)), positions_(positions) {}
+  /// With `errors`, each entry of a mapping (for_each_entry) is read on its own: its error is
+  /// recorded there and the next entry read; without, the first error is thrown.
+  YamlReader(SourceName source, bool positions, ErrorCollector* errors = nullptr)
+      : source_(std::move(source)), positions_(positions), errors_(errors) {}
+
+  /// Runs `step`: with an ErrorCollector, its ScenarioError is recorded and false returned;
+  /// without, the error propagates.
+  template <class F>
+  bool attempt(F&& step) const {
+    if (errors_ == nullptr) {
+      std::forward<F>(step)();
+      return true;
+    }
+    return errors_->attempt(std::forward<F>(step));
+  }
+  [[nodiscard]] bool collecting() const noexcept { return errors_ != nullptr; }
 
   [[nodiscard]] const std::string& source() const noexcept { return source_.str(); }
 
@@ -110,6 +157,8 @@ class YamlReader {
   /// Calls `visit` for every entry of the mapping `node` at `path`, in document order.
   /// Before each: a key that is not a scalar, a duplicate key and, unless `allowed` is
   /// empty (a mapping of key paths), a key outside `allowed` ("did you mean") are errors.
+  /// With an ErrorCollector, an entry's error (its key's or one `visit` throws) is recorded
+  /// and the next entry visited.
   /// `where` is reported when `node` is not a mapping.
   /// @throws ScenarioError
   void for_each_entry(const YAML::Node& node, const Origin& where, const std::string& path,
@@ -148,6 +197,7 @@ class YamlReader {
  private:
   SourceName source_;
   bool positions_;
+  ErrorCollector* errors_;
 };
 
 /// The first thing in `text` that is not YAML a person wrote (scenario_text.cpp).
