@@ -77,6 +77,22 @@ def test_out_of_range_and_type_errors(cli, tmp_path):
         assert str(caught.value) == cli_error(cli("check", f))
 
 
+def test_several_errors_are_the_clis_lines(cli, tmp_path):
+    # Two independent mistakes: the message holds both lines and the count, as `check` prints
+    # them; the attributes are the first's.
+    f = tmp_path / "two.yaml"
+    f.write_text("vessel:\n  T: -1\ncontroller:\n  omgea_n: 3\n")
+    with pytest.raises(trackline.ScenarioError) as caught:
+        trackline.Scenario.from_file(f)
+    e = caught.value
+    done = cli("check", f)
+    assert done.returncode == 65
+    assert str(e).splitlines() == [line[len("trackline: "):] for line in done.stderr.splitlines()]
+    assert str(e).splitlines()[1].startswith(f"{f}:4:3: controller.omgea_n: unknown key")
+    assert str(e).splitlines()[-1] == "2 errors"
+    assert e.key_path == "vessel.T" and e.line == 2 and e.column == 3
+
+
 def test_dict_error_names_key_and_line(cli, tmp_path):
     d = {"vessel": {"K": 0.7, "T": -1.0}}
     with pytest.raises(trackline.ScenarioError) as caught:
