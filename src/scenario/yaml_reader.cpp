@@ -23,6 +23,7 @@
 #include <sstream>
 #include <system_error>
 #include <tuple>
+#include <unordered_map>
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/reader_error.hpp"
@@ -352,7 +353,9 @@ void YamlReader::for_each_entry(const YAML::Node& node, const Origin& where, con
                                 std::span<const std::string_view> allowed,
                                 const std::function<void(const YamlEntry&)>& visit) const {
   if (!node.IsMap()) fail(at_value(node, where), path, "expected a mapping, got " + describe(node));
-  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  // By name: with every entry read (an ErrorCollector), a mapping of 50,000 unknown keys is
+  // read to its end, and a list of the keys seen made that quadratic (2.7 s instead of 0.4 s).
+  std::unordered_map<std::string, YAML::Mark> seen;
   for (const auto& item : node) {
     // Each entry on its own (attempt): one's mistake says nothing about the next.
     (void)attempt([&] {
@@ -360,14 +363,14 @@ void YamlReader::for_each_entry(const YAML::Node& node, const Origin& where, con
       if (!key.IsScalar()) fail(at(key.Mark()), path, "a key must be a plain name, got " + describe(key));
       const std::string& name = key.Scalar();
       const std::string key_path = path.empty() ? name : path + '.' + name;
-      for (const auto& [previous, mark] : seen)
-        if (previous == name) {
-          const std::string first = !positions_ || mark.is_null() ? "the same override"
-                                                                  : "line " + std::to_string(mark.line + 1) +
-                                                                        ", column " + std::to_string(mark.column + 1);
-          fail(at(key.Mark()), key_path, "duplicate key (first given at " + first + ")");
-        }
-      seen.emplace_back(name, key.Mark());
+      if (const auto previous = seen.find(name); previous != seen.end()) {
+        const YAML::Mark& mark = previous->second;
+        const std::string first = !positions_ || mark.is_null() ? "the same override"
+                                                                : "line " + std::to_string(mark.line + 1) +
+                                                                      ", column " + std::to_string(mark.column + 1);
+        fail(at(key.Mark()), key_path, "duplicate key (first given at " + first + ")");
+      }
+      seen.emplace(name, key.Mark());
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
         fail(at(key.Mark()), key_path, unknown_key_problem(name, allowed));
       visit(YamlEntry{name, at(key.Mark()), item.second});
