@@ -1053,6 +1053,11 @@ TEST(ScenarioErrors, ABadTypeIsItsSectionsOneError) {
   EXPECT_EQ(positions_of(e), (std::vector<std::string>{"3:9 vessel.type", "6:3 initial.psii"}));
   EXPECT_EQ(e.errors()[0].problem,
             "'nomotto' is not one of nomoto, mariner, container, otter (did you mean 'nomoto'?)");
+  // Alone, it is the one error, whatever its section holds besides.
+  const ScenarioError alone = error_of("path:\n  type: line2\n  heading: 400\n  bogus: 1\n  points: 3\n");
+  EXPECT_EQ(positions_of(alone), (std::vector<std::string>{"2:9 path.type"}));
+  EXPECT_EQ(alone.error_count(), 1u);
+  EXPECT_EQ(alone.report(), std::string(alone.what()));
 }
 
 TEST(ScenarioErrors, EachListItemAndEachOverrideIsReadOnItsOwn) {
