@@ -45,8 +45,8 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
 ScenarioError::ScenarioError(std::vector<ScenarioProblem> errors, std::size_t found)
     : ScenarioError(errors.at(0).file, errors.at(0).line, errors.at(0).column, errors.at(0).key_path,
                     errors.at(0).problem) {
-  if (errors.size() > scenario_max_errors) errors.resize(scenario_max_errors);
   found_ = std::max(found, errors.size());
+  if (errors.size() > scenario_max_errors) errors.resize(scenario_max_errors);
   errors_ = std::move(errors);
 }
 

@@ -1037,6 +1037,16 @@ TEST(ScenarioErrors, TwentyFiveMistakesShowTheFirstTwentyAndTheCount) {
   EXPECT_TRUE(report.ends_with("\nfirst 20 of 25 errors shown")) << report;
 }
 
+TEST(ScenarioErrors, AnErrorListIsCutToTheLimitAndCountsAll) {
+  std::vector<ScenarioProblem> problems;
+  for (int i = 1; i <= 25; ++i) problems.push_back({"f.yaml", i, 1, "k" + std::to_string(i), "bad"});
+  const ScenarioError e(problems, 0);  // `found` below the list's size: the list counts
+  EXPECT_EQ(e.errors().size(), scenario_max_errors);
+  EXPECT_EQ(e.error_count(), 25u);
+  EXPECT_STREQ(e.what(), "f.yaml:1:1: k1: bad");
+  EXPECT_TRUE(e.report().ends_with("f.yaml:20:1: k20: bad\nfirst 20 of 25 errors shown")) << e.report();
+}
+
 TEST(ScenarioErrors, ASyntaxErrorIsTheOneError) {
   // The unknown key before it is not reported: nothing of a file that is not YAML is read.
   const ScenarioError e = error_of("vessel:\n  Tt: 1\nname: x\nvessel: {K: 1\n");
