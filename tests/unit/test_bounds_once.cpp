@@ -75,28 +75,44 @@ TEST(BoundsOnce, EveryBoundOfEveryTableIsTheRefusalsBound) {
   std::set<std::string> keys_seen;
   for (const Scenario& base : bases()) {
     ASSERT_FALSE(validate(base).refused) << validate(base).message;
+    // The probes are listed in one walk of the tables and written in by path after it: a walk
+    // by path inside the walk over the fields would instantiate it once for each kind of field
+    // (test_fields.cpp, expect_table_enforced).
+    struct Probe {
+      std::string path;
+      double value;
+      std::string message;  ///< what the refusal must say
+      std::string bound;    ///< the bound's text, which the message must hold
+    };
+    std::vector<Probe> probes;
     for_each_number(base, [&](const std::string& path, const auto& field, const auto&) {
       const Range& range = field.range;
-      const auto check = [&](const Bound& bound, bool lower) {
+      for (const bool lower : {true, false}) {
+        if (!(lower ? range.has_lower : range.has_upper)) continue;
+        const Bound& bound = lower ? range.lower : range.upper;
         double value = just_outside(bound, lower);
         if (range.zero_allowed && value == 0.0) value = std::nextafter(0.0, lower ? -kInf : kInf);
-        if (range.contains(value)) return;  // e.g. the other side of a sentinel
-        Scenario spoiled = base;
-        ASSERT_TRUE(with_number_at(spoiled, path, [&](const auto& f, auto& o) { f.set(o, value); })) << path;
-        const Refusal r = validate(spoiled);
-        // A key of a path type that this base does not validate: another base covers it.
-        if (!r.refused && path.starts_with("path.")) return;
-        SCOPED_TRACE(path + " = " + format_number(value));
-        ASSERT_TRUE(r.refused) << "accepted outside its table's range";
-        EXPECT_EQ(r.where, path) << r.message;
-        EXPECT_EQ(r.message, path + " = " + format_number(value) + ' ' + range.message(value, field.unit));
-        EXPECT_NE(r.message.find(bound_text(bound)), std::string::npos) << r.message;
-        keys_seen.insert(path);
-        ++bounds;
-      };
-      if (range.has_lower) check(range.lower, true);
-      if (range.has_upper) check(range.upper, false);
+        if (range.contains(value)) continue;  // e.g. the other side of a sentinel
+        probes.push_back({path, value, path + " = " + format_number(value) + ' ' + range.message(value, field.unit),
+                          bound_text(bound)});
+      }
     });
+    const auto check = [&](const Probe& probe) {
+      Scenario spoiled = base;
+      ASSERT_TRUE(with_number_at(spoiled, probe.path, [&](const auto& f, auto& o) { f.set(o, probe.value); }))
+          << probe.path;
+      const Refusal r = validate(spoiled);
+      // A key of a path type that this base does not validate: another base covers it.
+      if (!r.refused && probe.path.starts_with("path.")) return;
+      SCOPED_TRACE(probe.path + " = " + format_number(probe.value));
+      ASSERT_TRUE(r.refused) << "accepted outside its table's range";
+      EXPECT_EQ(r.where, probe.path) << r.message;
+      EXPECT_EQ(r.message, probe.message);
+      EXPECT_NE(r.message.find(probe.bound), std::string::npos) << r.message;
+      keys_seen.insert(probe.path);
+      ++bounds;
+    };
+    for (const Probe& probe : probes) check(probe);
   }
   // Every table key with a bound was reached, the path types' included.
   for (const char* key : {"vessel.T", "vessel.alpha", "vessel.speed", "vessel.mariner.speed", "vessel.mariner.max_rudder",

@@ -101,23 +101,39 @@ void expect_refused(Validate&& validate, const std::string& key, const std::stri
 /// Every number below `valid` (its own, embedded, in sections and list items): each refused
 /// value of its table's rule, written into a copy of `valid`, makes `validate` throw naming
 /// `where`.path with the table's rule; `valid` itself and every default value are accepted.
+///
+/// Two walks of the table, one after the other: the first lists each number's path, the values
+/// its rule refuses and the message each must give; the second writes each value at its path.
+/// (A walk by path inside the walk over the fields instantiates the whole walk once for each
+/// kind of field: most of this file's compile time, and 2.6 GB under the sanitizers.)
 template <class S, class Validate>
 void expect_table_enforced(const S& valid, const std::string& where, Validate&& validate) {
   EXPECT_NO_THROW(validate(valid));
+  struct Refusal {
+    std::string key;  ///< `where`.path
+    std::string path;
+    double value;
+    std::string message;
+  };
+  std::vector<Refusal> refusals;
   int numbers = 0;
   for_each_number(valid, [&](const std::string& path, const auto& field, const auto& owner) {
     ++numbers;
     EXPECT_TRUE(field.range.contains(field.get(owner))) << path << " = " << field.get(owner);
-    for (const double value : refused_by(field.range)) {
-      S spoiled = valid;
-      ASSERT_TRUE(with_number_at(spoiled, path, [&](const auto& f, auto& o) { f.set(o, value); })) << path;
-      const std::string key = where.empty() ? path : where + '.' + path;
-      SCOPED_TRACE(key + " = " + format_number(value));
-      expect_refused([&] { validate(spoiled); }, key,
-                     key + " = " + format_number(value) + ' ' + field.range.message(value, field.unit));
-    }
+    const std::string key = where.empty() ? path : where + '.' + path;
+    for (const double value : refused_by(field.range))
+      refusals.push_back(
+          {key, path, value, key + " = " + format_number(value) + ' ' + field.range.message(value, field.unit)});
   });
   EXPECT_GT(numbers, 0);
+  const auto check = [&](const Refusal& refusal) {
+    S spoiled = valid;
+    ASSERT_TRUE(with_number_at(spoiled, refusal.path, [&](const auto& f, auto& o) { f.set(o, refusal.value); }))
+        << refusal.path;
+    SCOPED_TRACE(refusal.key + " = " + format_number(refusal.value));
+    expect_refused([&] { validate(spoiled); }, refusal.key, refusal.message);
+  };
+  for (const Refusal& refusal : refusals) check(refusal);
 }
 
 /// A value outside every choice list: an enumerator past the end, or a registry index.
@@ -130,24 +146,35 @@ E invalid_choice() {
 }
 
 /// Every choice of `valid`'s table (embedded ones included) refuses a value outside its list
-/// with "must be a, b or c".
+/// with "must be a, b or c". The k-th choice is spoiled in a walk of a copy (one walk a
+/// choice, not a walk by key inside the walk: see expect_table_enforced).
 template <class S, class Validate>
 void expect_choices_enforced(const S& valid, const std::string& where, Validate&& validate) {
-  for_each_field(valid, [&](const auto& field, const auto&) {
-    using Field = std::remove_cvref_t<decltype(field)>;
-    if constexpr (detail::is_a<Field, ChoiceField>) {
-      const auto bad = invalid_choice<typename Field::Value>();
-      S spoiled = valid;
-      ASSERT_TRUE(with_field(spoiled, field.key, [&](const auto& f, auto& o) {
-        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(f)>, Field>) f.set(o, bad);
-      }));
-      std::string names;
-      for (std::size_t i = 0; i < field.values.size(); ++i)
-        names += (i == 0 ? "" : i + 1 == field.values.size() ? " or " : ", ") + std::string(field.name(field.values[i]));
-      const std::string key = where + '.' + std::string(field.key);
-      expect_refused([&] { validate(spoiled); }, key, key + " = " + format_number(choice_number(bad)) + " must be " + names);
-    }
-  });
+  const auto is_choice = [](const auto& field) {
+    return detail::is_a<std::remove_cvref_t<decltype(field)>, ChoiceField>;
+  };
+  int choices = 0;
+  for_each_field(valid, [&](const auto& field, const auto&) { choices += is_choice(field) ? 1 : 0; });
+  EXPECT_GT(choices, 0);
+  for (int k = 0; k < choices; ++k) {
+    S spoiled = valid;
+    int seen = 0;
+    std::string key, message;
+    for_each_field(spoiled, [&](const auto& field, auto& owner) {
+      using Field = std::remove_cvref_t<decltype(field)>;
+      if constexpr (detail::is_a<Field, ChoiceField>) {
+        if (seen++ != k) return;
+        const auto bad = invalid_choice<typename Field::Value>();
+        field.set(owner, bad);
+        std::string names;
+        for (std::size_t i = 0; i < field.values.size(); ++i)
+          names += (i == 0 ? "" : i + 1 == field.values.size() ? " or " : ", ") + std::string(field.name(field.values[i]));
+        key = where + '.' + std::string(field.key);
+        message = key + " = " + format_number(choice_number(bad)) + " must be " + names;
+      }
+    });
+    expect_refused([&] { validate(spoiled); }, key, message);
+  }
 }
 
 Scenario scenario_with_sines() {
