@@ -122,10 +122,11 @@ set(TRACKLINE_CORE_SOURCES
 # (docs/reliability.md section 7 has the CPU seconds). Left out of the batches: the per-vessel
 # simulate units (one heavy instantiation each, built in parallel by design), and two sources
 # whose file-local helpers share a name with another's (container.cpp's hydrodynamic constants
-# and mariner.cpp's; los_pid.cpp's field() and the core's). The ThreadSanitizer build turns it
-# off (Makefile): it compiles every library and CLI source alone, so that a source missing an
-# include still fails in CI. -DTRACKLINE_UNITY_BUILD=OFF for editing one source at a time
-# (a change then recompiles that file, not its batch).
+# and mariner.cpp's; los_pid.cpp's field() and the core's). Every build CI makes uses the
+# batches (the ThreadSanitizer build did not until 2026-12-25: 454 CPU s source by source,
+# docs/reliability.md section 7). -DTRACKLINE_UNITY_BUILD=OFF compiles each source alone: for
+# editing one source at a time (a change then recompiles that file, not its batch), and the way
+# to find a source that misses an include and compiles only after another of its batch.
 option(TRACKLINE_UNITY_BUILD "Compile the libraries' and the CLI's sources in batches (CMake UNITY_BUILD)" ON)
 set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/control/los_pid.cpp)
@@ -147,6 +148,15 @@ target_include_directories(trackline PUBLIC
 target_compile_features(trackline PUBLIC cxx_std_20)
 target_include_directories(trackline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/sim)
 target_link_libraries(trackline PUBLIC $<BUILD_INTERFACE:trackline_options> PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
+# Under AddressSanitizer (make test-sanitize) the per-vessel simulate units are compiled without
+# its use-after-scope check, which took 31 of their 70 CPU s each (GCC 12, -O1; ASan alone 58,
+# UBSan alone 32, docs/reliability.md section 7): their code is the step's arithmetic on values
+# and references that live for the whole run. Every other source keeps the check (the readers,
+# writers and the CLI, where string views and references to temporaries are), and the same loop
+# templates keep it where a test instantiates them itself (simulate_with, the runner's tests).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,-]*address")
+  set_source_files_properties(${TRACKLINE_SIMULATE_UNITS} PROPERTIES COMPILE_OPTIONS -fno-sanitize-address-use-after-scope)
+endif()
 
 # ---- io: three libraries outside the core, one folder each ------------------------------
 # scenario: the strict YAML reader and the scenario files (yaml-cpp); output: atomic files,
@@ -197,7 +207,9 @@ if(TRACKLINE_BUILD_APP)
   endif()
   set(TRACKLINE_MATIO_SONAME ${CMAKE_MATCH_1})
   target_link_libraries(trackline_output PUBLIC trackline trackline_geo nlohmann_json::nlohmann_json
-                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto ${CMAKE_DL_LIBS})
+                        PRIVATE $<BUILD_INTERFACE:trackline_warnings> OpenSSL::Crypto ${CMAKE_DL_LIBS} pugixml)
+  # pugixml: the GPX tracks (output/geo_files.hpp) are written through it, as the routes are read.
+  target_include_directories(trackline_output PRIVATE ${TRACKLINE_PUGIXML_INCLUDE})
   target_include_directories(trackline_output PRIVATE ${MATIO_INCLUDE_DIRS})
   target_compile_definitions(trackline_output PRIVATE TRACKLINE_MATIO_SONAME="${TRACKLINE_MATIO_SONAME}")
 

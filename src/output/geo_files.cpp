@@ -1,15 +1,19 @@
-// GeoJSON and GPX of a run's track and route (geo_files.hpp).
+// GeoJSON and GPX of a run's track and route (geo_files.hpp): the GPX through pugixml, the
+// GeoJSON's strings through nlohmann (its coordinates are written here, 9 decimals each).
 #include "trackline/output/geo_files.hpp"
 
 #include <array>
 #include <charconv>
 #include <optional>
+#include <pugixml.hpp>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "trackline/core/error.hpp"
 #include "trackline/core/fields.hpp"
 #include "trackline/geo/utc_time.hpp"
+#include "trackline/output/json.hpp"
 
 namespace trackline::io {
 
@@ -23,49 +27,16 @@ std::string degrees(double value) {
   return std::string(text.data(), end);
 }
 
-/// `text` for XML character data and attribute values.
-std::string xml_escaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+/// `text` as a JSON string (nlohmann's escaping: the project's one JSON writer, output/json.hpp).
+std::string json_string(const std::string& text) {
+  return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
-/// `text` as a JSON string.
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (byte < 0x20) {
-      static constexpr char hex[] = "0123456789abcdef";
-      out += "\\u00";
-      out += hex[byte >> 4];
-      out += hex[byte & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + '"';
-}
+/// A pugixml writer that appends the document to a string.
+struct StringWriter final : pugi::xml_writer {
+  std::string text;
+  void write(const void* data, std::size_t size) override { text.append(static_cast<const char*>(data), size); }
+};
 
 /// "[lon, lat]" of north, east [m] (RFC 7946 section 3.1.1: longitude first).
 std::string position(const geo::LocalFrame& frame, double north, double east) {
@@ -73,10 +44,11 @@ std::string position(const geo::LocalFrame& frame, double north, double east) {
   return "[" + degrees(p.longitude_deg) + ", " + degrees(p.latitude_deg) + "]";
 }
 
-/// `lat="..." lon="..."` of north, east [m].
-std::string attributes(const geo::LocalFrame& frame, double north, double east) {
+/// The lat and lon attributes of north, east [m] on `node` (a <rtept> or <trkpt>).
+void locate(pugi::xml_node node, const geo::LocalFrame& frame, double north, double east) {
   const geo::Geodetic p = frame.to_geodetic(north, east);
-  return "lat=\"" + degrees(p.latitude_deg) + "\" lon=\"" + degrees(p.longitude_deg) + "\"";
+  node.append_attribute("lat") = degrees(p.latitude_deg).c_str();
+  node.append_attribute("lon") = degrees(p.longitude_deg).c_str();
 }
 
 }  // namespace
@@ -119,24 +91,37 @@ std::string geojson_text(const geo::LocalFrame& frame, const std::string& name,
 
 std::string gpx_text(const geo::LocalFrame& frame, const std::string& name, std::int64_t epoch_seconds,
                      std::span<const std::array<double, 2>> route, std::span<const NamedGeoTrack> tracks) {
-  std::string out =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<gpx version=\"1.1\" creator=\"trackline\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n"
-      "  <metadata><name>" +
-      xml_escaped(name) + "</name><time>" + geo::format_utc(epoch_seconds, 0.0) + "</time></metadata>\n";
+  // Built as a pugixml document, which escapes the names' markup characters, and saved
+  // indented by two spaces.
+  pugi::xml_document document;
+  pugi::xml_node declaration = document.append_child(pugi::node_declaration);
+  declaration.append_attribute("version") = "1.0";
+  declaration.append_attribute("encoding") = "UTF-8";
+  pugi::xml_node gpx = document.append_child("gpx");
+  gpx.append_attribute("version") = "1.1";
+  gpx.append_attribute("creator") = "trackline";
+  gpx.append_attribute("xmlns") = "http://www.topografix.com/GPX/1/1";
+  pugi::xml_node metadata = gpx.append_child("metadata");
+  metadata.append_child("name").text() = name.c_str();
+  metadata.append_child("time").text() = geo::format_utc(epoch_seconds, 0.0).c_str();
   if (!route.empty()) {
-    out += "  <rte>\n    <name>route</name>\n";
-    for (const auto& p : route) out += "    <rtept " + attributes(frame, p[0], p[1]) + "/>\n";
-    out += "  </rte>\n";
+    pugi::xml_node rte = gpx.append_child("rte");
+    rte.append_child("name").text() = "route";
+    for (const auto& p : route) locate(rte.append_child("rtept"), frame, p[0], p[1]);
   }
   for (const NamedGeoTrack& track : tracks) {
-    out += "  <trk>\n    <name>" + xml_escaped(track.name) + "</name>\n    <trkseg>\n";
-    for (const auto& p : track.track->points())
-      out += "      <trkpt " + attributes(frame, p[1], p[2]) + "><time>" + geo::format_utc(epoch_seconds, p[0]) +
-             "</time></trkpt>\n";
-    out += "    </trkseg>\n  </trk>\n";
+    pugi::xml_node trk = gpx.append_child("trk");
+    trk.append_child("name").text() = track.name.c_str();
+    pugi::xml_node segment = trk.append_child("trkseg");
+    for (const auto& p : track.track->points()) {
+      pugi::xml_node point = segment.append_child("trkpt");
+      locate(point, frame, p[1], p[2]);
+      point.append_child("time").text() = geo::format_utc(epoch_seconds, p[0]).c_str();
+    }
   }
-  return out + "</gpx>\n";
+  StringWriter out;
+  document.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
+  return std::move(out.text);
 }
 
 std::size_t geo_track_rows(const Scenario& scenario) noexcept {
