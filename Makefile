@@ -5,9 +5,14 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 # What the library and the CLI need to build and run `make reproduce` (figures: gnuplot). Nothing
 # more, so that a fresh machine's first command installs and builds only that (issue 25 item 4).
-DEBIAN_PACKAGES := cmake g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
+DEBIAN_PACKAGES := cmake ninja-build g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
                    libeigen3-dev gnuplot-nox libssl-dev libmatio-dev libnlopt-dev libgeographiclib-dev \
                    libpugixml-dev
+
+# New build trees use Ninja (an existing tree keeps the generator it was made with): it starts a
+# target's compiles before the libraries it links are linked, where Make's generator waits for
+# them, so the two cores are kept busy across the targets (docs/reliability.md section 7).
+export CMAKE_GENERATOR ?= Ninja
 
 # What the test suite needs beyond that: GoogleTest, the Python module and its tests (pybind11,
 # numpy, pytest, matplotlib), headless Chromium (the HTML report's tests), GNU parallel and GNU
@@ -78,8 +83,12 @@ configure-sanitize: test-deps
 ## but for the test-only parts' second build of the core (tests/parts: the same library code,
 ## run by the Release suite) and the derived-gains battery (tests/property/test_derived_gains.cpp,
 ## 36 tests, 216 runs of controller code that the other property tests run sanitized too:
-## half of the sanitized property tests' time, docs/reliability.md section 7; `make test` runs it).
-SANITIZE_SKIP := '^Battery/DerivedGains\.'
+## half of the sanitized property tests' time, docs/reliability.md section 7; `make test` runs it),
+## and two tests of numbers and meaning that run every shipped route or scenario again and again:
+## the metrics' step independence (0.01 s against 0.001 s, 29 s under the sanitizers) and
+## `check`'s printed scenario read back (every shipped scenario run four times, 65 s); the code
+## they run is run sanitized by the other tests, and `make test` runs them.
+SANITIZE_SKIP := '^Battery/DerivedGains\.|^ShippedRoutes\.EveryMetricIsStepIndependent$$|^cli\.sense_check_roundtrip$$'
 test-sanitize: configure-sanitize
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) -E $(SANITIZE_SKIP)
@@ -94,14 +103,14 @@ test-determinism: configure-sanitize
 
 ## A multi-threaded sweep (40 cases x 3 controllers, --jobs 2 and 4) and reproduce --jobs 4
 ## under ThreadSanitizer; any report fails it (exit 97), and the outputs must match byte for byte.
-# Not a unity build (TRACKLINE_UNITY_BUILD=OFF, CMakeLists.txt): the one build of CI that compiles
-# each library and CLI source alone, so that a source missing an include fails here.
+# In unity batches like the other builds (CMakeLists.txt): compiled source by source it took 454 CPU s
+# and 381 s of CI's wall time (docs/reliability.md section 7). A source missing an include is caught
+# by `cmake -DTRACKLINE_UNITY_BUILD=OFF` (each source alone), no longer by CI.
 TSAN_BUILD ?= build-tsan
 TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer
 TSAN_RUN := TSAN_OPTIONS=halt_on_error=1:exitcode=97:second_deadlock_stack=1 ./$(TSAN_BUILD)/trackline
 test-tsan: deps
 	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SANITIZER_OPT) -DTRACKLINE_BUILD_TESTS=OFF -DTRACKLINE_BUILD_PYTHON=OFF \
-	  -DTRACKLINE_UNITY_BUILD=OFF \
 	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" $(CMAKE_FLAGS)
 	cmake --build $(TSAN_BUILD) --target trackline_cli -j $(JOBS)
 	rm -rf $(TSAN_BUILD)/tsan-out
