@@ -168,7 +168,10 @@ void expect_choices_enforced(const S& valid, const std::string& where, Validate&
         field.set(owner, bad);
         std::string names;
         for (std::size_t i = 0; i < field.values.size(); ++i)
-          names += (i == 0 ? "" : i + 1 == field.values.size() ? " or " : ", ") + std::string(field.name(field.values[i]));
+          names += (i == 0                         ? ""
+                    : i + 1 == field.values.size() ? " or "
+                                                   : ", ") +
+                   std::string(field.name(field.values[i]));
         key = where + '.' + std::string(field.key);
         message = key + " = " + format_number(choice_number(bad)) + " must be " + names;
       }
