@@ -91,9 +91,9 @@ struct CompareSink {
   }
 };
 
-/// A metric of summary.json as a table cell: "n/a" where the run never got there (null).
-std::string cell(const io::Json& value) {
-  return value.is_null() ? "n/a" : format_short(value.get<double>(), 6);
+/// A metric of summary.json times `scale` as a table cell: "n/a" where the run never got there (null).
+std::string cell(const io::Json& value, double scale) {
+  return value.is_null() ? "n/a" : format_short(value.get<double>() * scale, 6);
 }
 
 /// The markdown table: one row per controller, its status and every metric of metric_fields.
@@ -102,17 +102,21 @@ std::string comparison_table(const std::vector<io::ComparedRun>& runs) {
   std::vector<io::Align> align{io::Align::left, io::Align::left};
   // Every run compares controllers on one vessel: its yaw input names the columns.
   const YawInput& input = runs.front().scenario->vessel.yaw_input();
+  // Angles and angular rates in degrees (io::shown_unit), the rest in results.json's units.
   for (const MetricField& field : metric_fields) {
     const MetricName named = metric_name(field, input);
-    header.push_back(named.key + (named.unit == "-" ? "" : " [" + named.unit + "]"));
+    const io::ShownUnit shown = io::shown_unit(named.unit);
+    header.push_back(named.key + (shown.unit == "-" ? "" : " [" + shown.unit + "]"));
     align.push_back(io::Align::right);
   }
   std::vector<std::vector<std::string>> rows;
   for (const io::ComparedRun& run : runs) {
     const io::Json summary = io::summary_json(*run.scenario, run.result);
     std::vector<std::string> row{run.display_name(), std::string(to_string(run.result.status))};
-    for (const MetricField& field : metric_fields)
-      row.push_back(cell(summary[metric_name(field, run.scenario->vessel.yaw_input()).key]));
+    for (const MetricField& field : metric_fields) {
+      const MetricName named = metric_name(field, run.scenario->vessel.yaw_input());
+      row.push_back(cell(summary[named.key], io::shown_unit(named.unit).scale));
+    }
     rows.push_back(std::move(row));
   }
   return io::markdown_table(header, rows, align);
@@ -143,7 +147,7 @@ std::string console_table(const std::vector<io::ComparedRun>& runs, const std::f
     if (field->of_yaw_input) label = "RMS " + std::string(input.short_name);
     header.push_back(label);
     align.push_back(io::Align::right);
-    units += " " + label + " " + (named.unit == "rad" ? std::string("deg") : named.unit) + ",";
+    units += " " + label + " " + io::shown_unit(named.unit).unit + ",";
   }
   units.back() = ';';
   std::vector<std::vector<std::string>> rows;
@@ -153,10 +157,7 @@ std::string console_table(const std::vector<io::ComparedRun>& runs, const std::f
     for (const MetricField* field : fields) {
       const MetricName named = metric_name(*field, input);
       const io::Json& value = summary[named.key];
-      row.push_back(
-          value.is_null()
-              ? "n/a"
-              : format_short(value.get<double>() * (named.unit == "rad" ? 180.0 / std::numbers::pi : 1.0), 5));
+      row.push_back(value.is_null() ? "n/a" : format_short(value.get<double>() * io::shown_unit(named.unit).scale, 5));
     }
     rows.push_back(std::move(row));
   }

@@ -115,15 +115,12 @@ std::string status_class(const Json& status) {
 /// files in SI): a key whose unit is rad or rad/s in ° or °/s, with that unit; the rest as
 /// it is, with unit_of's. Integrals of an angle (ITAE of w_e, rad s^2) keep the paper's SI.
 std::pair<std::string, std::string> human_value(std::string_view key, const Json& value) {
-  std::string unit = unit_of(key);
-  const bool angle = unit == "rad" || unit == "rad/s";
-  if (angle && value.is_number()) {
-    const double v = value.get<double>();
-    return {std::isfinite(v) ? format_short(v * 180.0 / std::numbers::pi, 6) : cell(value),
-            unit == "rad" ? "°" : "°/s"};
-  }
-  if (angle) return {cell(value), unit == "rad" ? "°" : "°/s"};
-  return {cell(value), unit};
+  const ShownUnit shown = shown_unit(unit_of(key));
+  if (!shown.angle) return {cell(value), shown.unit};
+  const std::string symbol = shown.unit == "deg" ? "°" : "°/s";
+  if (value.is_number() && std::isfinite(value.get<double>()))
+    return {format_short(value.get<double>() * shown.scale, 6), symbol};
+  return {cell(value), symbol};
 }
 
 /// A member of a JSON object, or null.

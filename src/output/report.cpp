@@ -12,9 +12,14 @@
 
 namespace trackline::io {
 
+ShownUnit shown_unit(std::string_view unit) {
+  if (unit == "rad") return {180.0 / std::numbers::pi, "deg", true};
+  if (unit == "rad/s") return {180.0 / std::numbers::pi, "deg/s", true};
+  return {1.0, std::string(unit), false};
+}
+
 std::string summary_text(const Scenario& scenario, const RunResult& result) {
   const Metrics& m = result.metrics;
-  constexpr double degrees = 180.0 / std::numbers::pi;
   std::vector<std::pair<std::string, std::string>> lines{
       {"scenario", terminal_text(scenario.name)},
       {"controller", std::string(display_name(scenario.controller.type))},
@@ -34,11 +39,10 @@ std::string summary_text(const Scenario& scenario, const RunResult& result) {
   for (const MetricField& field : metric_fields) {
     const MetricName named = metric_name(field, input);
     // An angle or an angular rate in degrees, as every figure and table for people has it
-    // (docs/cli.md, "Figures: orientation, units, layout"); an integral (ITAE w_e [rad s^2],
-    // the paper's Table 2 unit) keeps its SI unit, as the data files all do.
-    const bool angle = named.unit == "rad" || named.unit == "rad/s";
-    const double v = field.get(m) * (angle ? degrees : 1.0);
-    const std::string unit = " " + (angle ? "deg" + named.unit.substr(3) : named.unit);
+    // (docs/cli.md, "Figures: orientation, units, layout"; shown_unit).
+    const ShownUnit shown = shown_unit(named.unit);
+    const double v = field.get(m) * shown.scale;
+    const std::string unit = " " + shown.unit;
     std::string value = field.span == MetricSpan::whole_run ? format_short(v, 6) + unit
                         : field.span == MetricSpan::may_be_missing
                             ? (std::isnan(v) ? std::string("- (not reached)") : format_short(v, 6) + unit)

@@ -18,7 +18,8 @@ trackline_cli_test(compare_two CODE 0 ARGS ${two_controllers}
   ABSENT out/ndo-tlc.csv out/los-pid.csv out/route.png out/route.svg out/signals.png out/signals.svg "out/.*"
   FILE_HAS "out/comparison.md=route-lawn-mower" "out/comparison.md=FDO-TLC" "out/comparison.md=tail_max_abs_y"
            "out/comparison.md=total_rudder_variation" "out/comparison.md=switches"
-           "out/comparison.md=rad s^2" "out/route.gp=switch circles" "out/signals.gp=Cross-track error"
+           "out/comparison.md=rad s^2" "out/comparison.md=max_abs_rudder [deg]"
+           "out/comparison.md=rms_rudder_rate [deg/s]" "out/route.gp=switch circles" "out/signals.gp=Cross-track error"
   CSV out/tlc.csv CSV_HEADER "${TRACKLINE_CLI_HEADER}" CSV_ROWS 601
   JSON out/results.json JSON_KEYS scenario step duration controllers
   JSON_EQ scenario=route-lawn-mower duration=60.0)

@@ -15,6 +15,17 @@
 
 namespace trackline::io {
 
+/// How a value in `unit` is shown to people (issue 25: angles in degrees where people read
+/// them, SI in the data files): an angle (rad) or an angular rate (rad/s) in deg or deg/s,
+/// scaled by 180/pi; anything else as it is. An integral of an angle (ITAE of w_e, rad s^2,
+/// the paper's Table 2 unit) keeps its SI unit, so that it compares with the paper.
+struct ShownUnit {
+  double scale = 1.0;  ///< shown value = value * scale
+  std::string unit;    ///< "deg", "deg/s" or `unit` as given
+  bool angle = false;  ///< whether it was converted from rad or rad/s
+};
+[[nodiscard]] ShownUnit shown_unit(std::string_view unit);
+
 /// The result of a run as aligned "label  value unit" lines, one per metric.
 [[nodiscard]] std::string summary_text(const Scenario& scenario, const RunResult& result);
 
