@@ -34,12 +34,7 @@ std::string detail::compose_message(const std::string& file, int line, int colum
 
 ScenarioError::ScenarioError(std::string file, int line, int column, std::string key_path, std::string problem)
     : std::runtime_error(detail::compose_message(file, line, column, key_path, problem)),
-      file_(std::move(file)),
-      key_path_(std::move(key_path)),
-      problem_(std::move(problem)),
-      line_(line),
-      column_(column),
-      errors_{ScenarioProblem{file_, line_, column_, key_path_, problem_}},
+      errors_{ScenarioProblem{std::move(file), line, column, std::move(key_path), std::move(problem)}},
       found_(1) {}
 
 ScenarioError::ScenarioError(std::vector<ScenarioProblem> errors, std::size_t found)

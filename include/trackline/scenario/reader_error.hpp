@@ -71,13 +71,13 @@ class ScenarioError : public std::runtime_error {
   /// there were. `errors` must not be empty.
   ScenarioError(std::vector<ScenarioProblem> errors, std::size_t found);
   /// The file name given to the parser, or "--set key.path=value" for an override.
-  [[nodiscard]] const std::string& file() const noexcept { return file_; }
-  [[nodiscard]] int line() const noexcept { return line_; }      ///< 1-based, 0 if unknown
-  [[nodiscard]] int column() const noexcept { return column_; }  ///< 1-based, 0 if unknown
+  [[nodiscard]] const std::string& file() const noexcept { return errors_.front().file; }
+  [[nodiscard]] int line() const noexcept { return errors_.front().line; }      ///< 1-based, 0 if unknown
+  [[nodiscard]] int column() const noexcept { return errors_.front().column; }  ///< 1-based, 0 if unknown
   /// The key path, e.g. "disturbance.sine[1].amplitude"; empty for a syntax error.
-  [[nodiscard]] const std::string& key_path() const noexcept { return key_path_; }
+  [[nodiscard]] const std::string& key_path() const noexcept { return errors_.front().key_path; }
   /// The message without file, position and key path, e.g. "-1 must be finite and > 0".
-  [[nodiscard]] const std::string& problem() const noexcept { return problem_; }
+  [[nodiscard]] const std::string& problem() const noexcept { return errors_.front().problem; }
   /// Every error kept, the first being the accessors' above; one for most errors.
   [[nodiscard]] const std::vector<ScenarioProblem>& errors() const noexcept { return errors_; }
   /// How many errors were found: errors().size(), or more when they were cut to
@@ -89,9 +89,7 @@ class ScenarioError : public std::runtime_error {
   [[nodiscard]] std::string report() const;
 
  private:
-  std::string file_, key_path_, problem_;
-  int line_, column_;
-  std::vector<ScenarioProblem> errors_;
+  std::vector<ScenarioProblem> errors_;  ///< never empty: the first is what() and the accessors'
   std::size_t found_;
 };
 
