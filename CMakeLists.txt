@@ -76,6 +76,17 @@ foreach(TRACKLINE_VESSEL_INDEX RANGE ${last_vessel_unit})
   list(APPEND TRACKLINE_SIMULATE_UNITS ${unit})
 endforeach()
 # The core sources, as a list: tests/parts builds them again with test-only parts registered.
+# The lane math (core/lanes.hpp): the SSE2 kernels and the dispatch, and the AVX and AVX-512
+# kernels, each file compiled for its instruction set (no FMA) and called only on a machine
+# that has it. Compiled alone (outside the unity batches): their flags are their own.
+set(TRACKLINE_LANE_MATH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/core/lane_math.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/core/lane_math_avx.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/core/lane_math_avx512.cpp)
+# (A function: source properties belong to a directory, and tests/parts builds the core again.)
+function(trackline_lane_math_flags)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/lane_math_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/lane_math_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
+endfunction()
+trackline_lane_math_flags()
 set(TRACKLINE_CORE_SOURCES
   ${TRACKLINE_REVISION_SOURCE}
   src/core/error.cpp
@@ -87,6 +98,7 @@ set(TRACKLINE_CORE_SOURCES
   src/core/fields_markdown.cpp
   src/core/vessel_params.cpp
   src/core/random.cpp
+  ${TRACKLINE_LANE_MATH_SOURCES}
   src/plant/nomoto.cpp
   src/plant/disturbance.cpp
   src/plant/vessel_type.cpp
@@ -128,7 +140,7 @@ set(TRACKLINE_CORE_SOURCES
 # editing one source at a time (a change then recompiles that file, not its batch), and the way
 # to find a source that misses an include and compiles only after another of its batch.
 option(TRACKLINE_UNITY_BUILD "Compile the libraries' and the CLI's sources in batches (CMake UNITY_BUILD)" ON)
-set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
+set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${TRACKLINE_LANE_MATH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/control/los_pid.cpp)
 function(trackline_unity_build target)
   if(TRACKLINE_UNITY_BUILD)
@@ -148,6 +160,14 @@ target_include_directories(trackline PUBLIC
 target_compile_features(trackline PUBLIC cxx_std_20)
 target_include_directories(trackline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/sim)
 target_link_libraries(trackline PUBLIC $<BUILD_INTERFACE:trackline_options> PRIVATE $<BUILD_INTERFACE:trackline_warnings>)
+# SLEEF (Debian's libsleef-dev): the deterministic elementary functions of the per-step code
+# (core/math.hpp, docs/model.md M0a), called inline from the headers, so the core's users link
+# it too: as -lsleef (Debian ships no CMake package for it), which the installed package and
+# trackline.pc name the same way.
+find_path(TRACKLINE_SLEEF_INCLUDE_DIR sleef.h REQUIRED)
+find_library(TRACKLINE_SLEEF_LIBRARY NAMES sleef REQUIRED)
+target_include_directories(trackline SYSTEM PUBLIC $<BUILD_INTERFACE:${TRACKLINE_SLEEF_INCLUDE_DIR}>)
+target_link_libraries(trackline PUBLIC $<BUILD_INTERFACE:${TRACKLINE_SLEEF_LIBRARY}> $<INSTALL_INTERFACE:sleef>)
 # Under AddressSanitizer (make test-sanitize) the per-vessel simulate units are compiled without
 # its use-after-scope check, which took 31 of their 70 CPU s each (GCC 12, -O1; ASan alone 58,
 # UBSan alone 32, docs/reliability.md section 7): their code is the step's arithmetic on values

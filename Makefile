@@ -7,7 +7,7 @@ CMAKE_FLAGS ?=
 # more, so that a fresh machine's first command installs and builds only that (issue 25 item 4).
 DEBIAN_PACKAGES := cmake ninja-build g++ make pkg-config libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
                    libeigen3-dev gnuplot-nox libssl-dev libmatio-dev libnlopt-dev libgeographiclib-dev \
-                   libpugixml-dev
+                   libpugixml-dev libsleef-dev
 
 # New build trees use Ninja (an existing tree keeps the generator it was made with): it starts a
 # target's compiles before the libraries it links are linked, where Make's generator waits for

@@ -15,6 +15,8 @@
 #include "trackline/core/fields_markdown.hpp"
 #include "trackline/core/finite.hpp"
 #include "trackline/core/invariant.hpp"
+#include "trackline/core/lanes.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/part_section.hpp"
 #include "trackline/core/pose.hpp"

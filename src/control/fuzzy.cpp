@@ -1,9 +1,11 @@
 // Validation and construction of the fuzzy basis of FDO-TLC (M17).
+#include "trackline/control/fuzzy.hpp"
+
 #include <cmath>
 
 #include "control_parts.hpp"
-#include "trackline/control/fuzzy.hpp"
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -26,6 +28,6 @@ FuzzyBasis::FuzzyBasis(const Validated<FuzzyParams>& params)
     : inv_width_(1.0 / params->membership_width),
       spacing_(params->membership_spacing),
       step_(params->membership_spacing / params->membership_width),
-      decay_(std::exp(-2.0 * step_ * step_)) {}
+      decay_(math::exp(-2.0 * step_ * step_)) {}
 
 }  // namespace trackline

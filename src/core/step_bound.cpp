@@ -5,6 +5,8 @@
 #include <complex>
 #include <numbers>
 
+#include "trackline/core/math.hpp"
+
 namespace trackline {
 
 namespace {
@@ -45,7 +47,7 @@ StepBound real_pole_bound(double magnitude, const char* mode) noexcept {
 
 StepBound second_order_bound(double omega, double zeta, const char* mode) noexcept {
   if (zeta >= 1.0) return mode_bound(omega * (zeta + std::sqrt(zeta * zeta - 1.0)), std::numbers::pi, mode);
-  return mode_bound(omega, std::numbers::pi - std::acos(zeta), mode);
+  return mode_bound(omega, std::numbers::pi - math::acos(zeta), mode);
 }
 
 }  // namespace trackline

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "trackline/core/math.hpp"
+
 namespace trackline {
 
 void PlaneExtent::add(double x, double y) noexcept {
@@ -25,7 +27,7 @@ Polyline circle_points(std::array<double, 2> center, double radius) {
   constexpr int chords = static_cast<int>(circle_sketch_points) - 1;
   for (int i = 0; i <= chords; ++i) {
     const double a = 2.0 * std::numbers::pi * i / chords;
-    points.push_back({center[0] + radius * std::cos(a), center[1] + radius * std::sin(a)});
+    points.push_back({center[0] + radius * math::sincos(a).cos, center[1] + radius * math::sincos(a).sin});
   }
   return points;
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -41,7 +42,7 @@ Point unit_tangent(const SplineInterval& segment, double s) noexcept {
     d = {sign * d[0], sign * d[1]};
     if (d[0] == 0.0 && d[1] == 0.0) d = segment.c3;
   }
-  const double speed = std::hypot(d[0], d[1]);
+  const double speed = math::hypot(d[0], d[1]);
   return {d[0] / speed, d[1] / speed};
 }
 
@@ -92,7 +93,7 @@ double SplineInterval::arc_length(double s) const noexcept {
     const double mid = half * (part + 0.5);
     for (std::size_t k = 0; k < gauss_nodes.size(); ++k) {
       const Point d = first(mid + 0.5 * half * gauss_nodes[k]);
-      total += gauss_weights[k] * std::hypot(d[0], d[1]);
+      total += gauss_weights[k] * math::hypot(d[0], d[1]);
     }
   }
   return 0.5 * half * total;
@@ -190,7 +191,7 @@ PathFrame SplinePath::frame_of(std::size_t i, const Pose& pose) const noexcept {
   const double beyond = dx * t[0] + dy * t[1];
   const bool past_end = i + 1 == intervals_.size() && s == 1.0 && beyond > 0.0;
   const double kappa = past_end ? 0.0 : curvature_of(segment, s);
-  return PathFrame{-dx * t[1] + dy * t[0], segment.arc_length(s) + beyond, std::atan2(t[1], t[0]), kappa, t[0], t[1]};
+  return PathFrame{-dx * t[1] + dy * t[0], segment.arc_length(s) + beyond, math::atan2(t[1], t[0]), kappa, t[0], t[1]};
 }
 
 double SplinePath::switching_function(const Pose& pose) const noexcept {
@@ -225,7 +226,7 @@ double SplinePath::tangent(double w) const noexcept {
   double s = 0.0;
   const std::size_t i = interval_at(w, s);
   const Point d = unit_tangent(intervals_[i], s);
-  return std::atan2(d[1], d[0]);
+  return math::atan2(d[1], d[0]);
 }
 
 double SplinePath::curvature(double w) const noexcept {

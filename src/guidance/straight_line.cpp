@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "trackline/core/math.hpp"
+
 namespace trackline {
 
 void StraightLinePath::validate(const char* where) const { check_fields(*this, where); }
@@ -14,7 +16,7 @@ FarthestCoordinate StraightLine::farthest_coordinate(const StraightLinePath& pat
 }
 
 PathSketch StraightLine::sketch(const StraightLinePath& line, const TrackReach& tracks) {
-  const double c = std::cos(line.course), s = std::sin(line.course);
+  const auto [s, c] = math::sincos(line.course);
   double lo = 0.0, hi = 100.0;
   if (const auto span = projected_span({line.x0, line.y0}, c, s, tracks.plane)) {
     const double margin = span_margin(*span);

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -26,7 +27,7 @@ std::string point_name(std::string_view where, std::size_t i) {
 
 std::string point_text(const Point& p) { return "(" + format_number(p[0]) + ", " + format_number(p[1]) + ")"; }
 
-double leg_length(const Point& p, const Point& q) { return std::hypot(q[0] - p[0], q[1] - p[1]); }
+double leg_length(const Point& p, const Point& q) { return math::hypot(q[0] - p[0], q[1] - p[1]); }
 
 /// The turn delta_i [rad] at inner point i, in [-pi, pi], positive to starboard (the tangent
 /// angle increasing): the angle from leg i-1 to leg i.
@@ -35,14 +36,14 @@ double turn_angle(const std::vector<Point>& p, std::size_t i) {
   const double ay = p[i][1] - p[i - 1][1];
   const double bx = p[i + 1][0] - p[i][0];
   const double by = p[i + 1][1] - p[i][1];
-  return std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+  return math::atan2(ax * by - ay * bx, ax * bx + ay * by);
 }
 
 bool is_reversal(double delta) { return std::numbers::pi - std::abs(delta) <= reversal_tolerance; }
 
 /// t_i = rho tan(|delta_i| / 2) [m]; 0 for a corner with no turn.
 double tangent_length(double rho, double delta) {
-  return std::abs(delta) <= collinear_tolerance ? 0.0 : rho * std::tan(0.5 * std::abs(delta));
+  return std::abs(delta) <= collinear_tolerance ? 0.0 : rho * math::tan(0.5 * std::abs(delta));
 }
 
 }  // namespace
@@ -122,9 +123,10 @@ WaypointRoute::WaypointRoute(const Validated<WaypointRoutePath>& path) : path_(*
   std::vector<double> cos_t(n - 1);
   std::vector<double> sin_t(n - 1);
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    tangent[k] = std::atan2(p[k + 1][1] - p[k][1], p[k + 1][0] - p[k][0]);
-    cos_t[k] = std::cos(tangent[k]);
-    sin_t[k] = std::sin(tangent[k]);
+    tangent[k] = math::atan2(p[k + 1][1] - p[k][1], p[k + 1][0] - p[k][0]);
+    const math::SineCosine t = math::sincos(tangent[k]);
+    cos_t[k] = t.cos;
+    sin_t[k] = t.sin;
   }
   // Turns and tangent lengths at the inner corners (0 at the ends and without fillets).
   std::vector<double> turn(n, 0.0);
@@ -158,7 +160,7 @@ WaypointRoute::WaypointRoute(const Validated<WaypointRoutePath>& path) : path_(*
       // (-sin chi_p, cos chi_p) of leg k-1.
       arc.center = {arc.start[0] - d * rho * sin_t[k - 1], arc.start[1] + d * rho * cos_t[k - 1]};
       // The radial from the centre to the start, (d sin chi_p, -d cos chi_p): phi_0.
-      arc.start_angle = std::atan2(-d * cos_t[k - 1], d * sin_t[k - 1]);
+      arc.start_angle = math::atan2(-d * cos_t[k - 1], d * sin_t[k - 1]);
       arc.sweep = std::abs(turn[k]);
       arc.length = rho * arc.sweep;
       arc.switch_at = arc.sweep;
@@ -229,8 +231,8 @@ Polyline route_polyline(const WaypointRoute& route) {
       const int chords = chords_of(segment, angle);
       for (int k = 1; k < chords; ++k) {
         const double phi = segment.start_angle + segment.direction * segment.sweep * k / chords;
-        points.push_back({segment.center[0] + segment.radius * std::cos(phi),
-                          segment.center[1] + segment.radius * std::sin(phi)});
+        points.push_back({segment.center[0] + segment.radius * math::sincos(phi).cos,
+                          segment.center[1] + segment.radius * math::sincos(phi).sin});
       }
     }
     points.push_back(segment.end);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -71,7 +72,7 @@ constexpr double inflow_gain = 8.0 * k_k / std::numbers::pi;
 /// The RK4 bound of the eigenvalue `lambda` [1/s].
 StepBound eigenvalue_bound(std::complex<double> lambda, const char* mode) noexcept {
   const double magnitude = std::abs(lambda);
-  const double radius = rk4_stability_radius(std::atan2(std::abs(lambda.imag()), lambda.real()));
+  const double radius = rk4_stability_radius(math::atan2(std::abs(lambda.imag()), lambda.real()));
   return StepBound{radius / magnitude, magnitude, radius, mode};
 }
 
@@ -168,7 +169,7 @@ Container::Loads Container::loads(const State& s, double inverse_speed) const no
   const double u = s.u * inverse_speed, v = s.v * inverse_speed;
   const double r = s.r * (L * inverse_speed), p = s.p * (L * inverse_speed), phi = s.phi;
   const double revolutions = s.n * (1.0 / 60.0);  // [rev/s]
-  const double sin_delta = std::sin(s.delta), cos_delta = std::cos(s.delta);
+  const auto [sin_delta, cos_delta] = math::sincos(s.delta);
   const double r2 = r * r, v2 = v * v, phi2 = phi * phi;
 
   // Propeller: wake-reduced inflow u_P, advance ratio J = u_P U/(n D) = u_P/q, thrust
@@ -213,7 +214,7 @@ Container::State Container::derivative(const State& s, const Pose& pose, double 
                dot<lateral_terms>(yaw_rate_.data(), l.lateral.data()) * speed_squared + environment.yaw_acceleration,
                pose.velocity_north,
                pose.velocity_east,
-               std::cos(s.phi) * s.r,  // psi' = r cos(phi) (theta = 0)
+               math::cos(s.phi) * s.r,  // psi' = r cos(phi) (theta = 0)
                dot<lateral_terms>(roll_rate_.data(), l.lateral.data()) * speed_squared,
                s.p,
                rudder_rate(rudder_command, s.delta),

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -19,7 +20,8 @@ Disturbance::Disturbance(const Validated<DisturbanceParams>& params, double step
   for (const SineComponent& sine : params_.sine) {
     const double half = 0.5 * sine.frequency * step;
     const double full = sine.frequency * step;
-    rotations_.push_back({std::cos(half), std::sin(half), std::cos(full), std::sin(full)});
+    const math::SineCosine h = math::sincos(half), f = math::sincos(full);
+    rotations_.push_back({h.cos, h.sin, f.cos, f.sin});
   }
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -91,7 +92,7 @@ StepBound Mariner::step_bound(const Params& params) noexcept {
     bound.tighten(real_pole_bound(std::fabs(half_trace) + std::sqrt(discriminant), lateral));
   } else {
     const double magnitude = std::sqrt(determinant);
-    const double radius = rk4_stability_radius(std::atan2(std::sqrt(-discriminant), half_trace));
+    const double radius = rk4_stability_radius(math::atan2(std::sqrt(-discriminant), half_trace));
     bound.tighten(StepBound{radius / magnitude, magnitude, radius, lateral});
   }
   return bound;

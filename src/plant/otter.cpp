@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -162,7 +163,7 @@ OtterConstants otter_constants(const OtterParams& params) noexcept {
 
   // Added mass (M53d; otter.m:153-160, addedMassSurge.m): surge, sway and heave of the hull
   // mass m only, the rotations of the payload-including I_g.
-  c.Xudot = -2.7 * c.rho * std::pow(c.m / c.rho, 5.0 / 3.0) / (c.L * c.L);
+  c.Xudot = -2.7 * c.rho * math::pow(c.m / c.rho, 5.0 / 3.0) / (c.L * c.L);
   c.Yvdot = -1.5 * c.m;
   c.Zwdot = -1.0 * c.m;
   c.Kpdot = -0.2 * c.Ig[0][0];
@@ -176,9 +177,10 @@ OtterConstants otter_constants(const OtterParams& params) noexcept {
   // Hydrostatics of the two pontoons (M53e; otter.m:174-194).
   c.Aw_pont = c.Cw_pont * c.L * c.B_pont;
   const double Cw = c.Cw_pont;
-  c.I_T = 2.0 * (1.0 / 12.0) * c.L * std::pow(c.B_pont, 3) * (6.0 * std::pow(Cw, 3) / ((1.0 + Cw) * (1.0 + 2.0 * Cw))) +
-          2.0 * c.Aw_pont * c.y_pont * c.y_pont;
-  c.I_L = 0.8 * 2.0 * (1.0 / 12.0) * c.B_pont * std::pow(c.L, 3);
+  c.I_T =
+      2.0 * (1.0 / 12.0) * c.L * math::pow(c.B_pont, 3) * (6.0 * math::pow(Cw, 3) / ((1.0 + Cw) * (1.0 + 2.0 * Cw))) +
+      2.0 * c.Aw_pont * c.y_pont * c.y_pont;
+  c.I_L = 0.8 * 2.0 * (1.0 / 12.0) * c.B_pont * math::pow(c.L, 3);
   c.KB = (1.0 / 3.0) * (5.0 * c.T / 2.0 - 0.5 * c.nabla / (c.L * c.B_pont));
   c.BM_T = c.I_T / c.nabla;
   c.BM_L = c.I_L / c.nabla;
@@ -294,7 +296,8 @@ struct Trim {
 
 Trim trim_of(const OtterConstants& c, double payload_weight, double phi, double theta) noexcept {
   // f_p = R^T [0 0 m_p g] = m_p g (-sin theta, cos theta sin phi, cos theta cos phi): psi drops out.
-  const double st = std::sin(theta), ct = std::cos(theta), sp = std::sin(phi), cp = std::cos(phi);
+  const auto [st, ct] = math::sincos(theta);
+  const auto [sp, cp] = math::sincos(phi);
   const double f[3] = {-payload_weight * st, payload_weight * ct * sp, payload_weight * ct * cp};
   const OtterVector3& r = c.rp;
   // g_0(3:5) = (f_z, (r_p x f)_x, (r_p x f)_y).
@@ -320,7 +323,8 @@ struct Rotation {
 };
 
 Rotation rotation(double phi, double theta, double psi) noexcept {
-  return {std::cos(phi), std::sin(phi), std::cos(theta), std::sin(theta), std::cos(psi), std::sin(psi)};
+  const math::SineCosine roll = math::sincos(phi), pitch = math::sincos(theta), yaw = math::sincos(psi);
+  return {roll.cos, roll.sin, pitch.cos, pitch.sin, yaw.cos, yaw.sin};
 }
 
 }  // namespace
@@ -334,8 +338,8 @@ Pose Otter::pose(const State& s, const EnvironmentSample& /*environment*/) const
   p.velocity_east = R.east(s[I::u], s[I::v], s[I::w]);
   const double along = R.cpsi * p.velocity_north + R.spsi * p.velocity_east;
   const double across = R.cpsi * p.velocity_east - R.spsi * p.velocity_north;
-  p.course = p.heading + std::atan2(across, along);
-  p.speed = std::hypot(p.velocity_north, p.velocity_east);
+  p.course = p.heading + math::atan2(across, along);
+  p.speed = math::hypot(p.velocity_north, p.velocity_east);
   return p;
 }
 
@@ -349,7 +353,7 @@ Otter::State Otter::derivative(const State& s, double yaw_moment_command, double
   // The current (M53b): otter.m's (V_c, beta_c) is the earth-frame (V_N, V_E) =
   // V_c (cos beta_c, sin beta_c), so u_c = V_c cos(beta_c - psi) = V_N cos psi + V_E sin psi
   // and v_c = V_c sin(beta_c - psi) = V_E cos psi - V_N sin psi (no atan2 needed).
-  const double cpsi = std::cos(psi), spsi = std::sin(psi);
+  const auto [spsi, cpsi] = math::sincos(psi);
   const double u_c = environment.current_north * cpsi + environment.current_east * spsi;
   const double v_c = environment.current_east * cpsi - environment.current_north * spsi;
   const double ur = u - u_c, vr = v - v_c, wr = w;  // nu_r; the angular part is nu's
@@ -440,7 +444,8 @@ Otter::State Otter::derivative(const State& s, double yaw_moment_command, double
 
   // Kinematics J(eta_tilde) nu with the trim-shifted roll and pitch (M53a, as otter.m:255-258).
   const double phi_t = eta_tilde[1], theta_t = eta_tilde[2];
-  const double cphi = std::cos(phi_t), sphi = std::sin(phi_t), cth = std::cos(theta_t), sth = std::sin(theta_t);
+  const auto [sphi, cphi] = math::sincos(phi_t);
+  const auto [sth, cth] = math::sincos(theta_t);
   const Rotation R{cphi, sphi, cth, sth, cpsi, spsi};
   d[I::x] = R.north(u, v, w);
   d[I::y] = R.east(u, v, w);
@@ -606,7 +611,7 @@ StepBound Otter::step_bound(const Params& params) noexcept {
     for (const Complex lambda : otter.hull_eigenvalues(otter.straight_running(surge), 0.0)) {
       const double magnitude = std::abs(lambda);
       if (!(lambda.real() < 0.0) || magnitude < 1e-6) continue;
-      const double radius = rk4_stability_radius(std::atan2(std::fabs(lambda.imag()), lambda.real()));
+      const double radius = rk4_stability_radius(math::atan2(std::fabs(lambda.imag()), lambda.real()));
       bound.tighten(StepBound{radius / magnitude, magnitude, radius,
                               "the Otter's hull modes linearised at rest and in straight running (vessel.otter)"});
     }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -38,8 +39,8 @@ GaussMarkov::GaussMarkov(double standard_deviation, double time_constant, double
   require_nonnegative(standard_deviation, "GaussMarkov.standard_deviation");
   require_positive(time_constant, "GaussMarkov.time_constant");
   require_positive(step, "GaussMarkov.step");
-  decay_ = std::exp(-step / time_constant);
-  decay_half_ = std::exp(-half_step_ / time_constant);
+  decay_ = math::exp(-step / time_constant);
+  decay_half_ = math::exp(-half_step_ / time_constant);
   // τ (1 - e^{-s/τ}) by expm1: 1 - e^{-s/τ} loses digits when s << τ (a current's τ of
   // minutes against a step of milliseconds).
   gain_ = -time_constant * std::expm1(-step / time_constant);
@@ -65,11 +66,12 @@ LinearWaveResponse::Transition LinearWaveResponse::transition(double peak_freque
   double S = 0.0;
   if (damping < 1.0) {
     const double wd = w0 * std::sqrt((1.0 - damping) * (1.0 + damping));  // damped frequency [rad/s]
-    const double e = std::exp(-sigma * offset);
-    c = e * std::cos(wd * offset);
-    S = e * std::sin(wd * offset) / wd;
+    const double e = math::exp(-sigma * offset);
+    const math::SineCosine wave = math::sincos(wd * offset);
+    c = e * wave.cos;
+    S = e * wave.sin / wd;
   } else if (damping == 1.0) {
-    const double e = std::exp(-w0 * offset);
+    const double e = math::exp(-w0 * offset);
     c = e;
     S = e * offset;
   } else {
@@ -78,7 +80,7 @@ LinearWaveResponse::Transition LinearWaveResponse::transition(double peak_freque
     const double root = std::sqrt((damping - 1.0) * (damping + 1.0));
     const double wh = w0 * root;
     const double slow = w0 / (damping + root);
-    const double e = std::exp(-slow * offset);
+    const double e = math::exp(-slow * offset);
     const double m = std::expm1(-2.0 * wh * offset);
     c = e * (2.0 + m) * 0.5;
     S = -e * m / (2.0 * wh);
@@ -102,7 +104,7 @@ double LinearWaveResponse::amplitude_response(double frequency, double peak_freq
   const double w0 = peak_frequency;
   const double real = w0 * w0 - w * w;
   const double imaginary = 2.0 * damping * w0 * w;
-  return std::abs(gain) * std::abs(w) / std::hypot(real, imaginary);
+  return std::abs(gain) * std::abs(w) / math::hypot(real, imaginary);
 }
 
 double LinearWaveResponse::continuous_output_variance(double peak_frequency, double damping, double gain) noexcept {
@@ -163,7 +165,7 @@ double modified_pm_spectrum(double significant_height, double peak_frequency, do
   // (5/16) H_s² ω₀⁴ ω⁻⁵ exp(-(5/4)(ω₀/ω)⁴), with r⁴ = (ω₀/ω)⁴ so that no power overflows.
   const double r = peak_frequency / frequency;
   const double r4 = (r * r) * (r * r);
-  return 0.3125 * significant_height * significant_height * r4 / frequency * std::exp(-1.25 * r4);
+  return 0.3125 * significant_height * significant_height * r4 / frequency * math::exp(-1.25 * r4);
 }
 
 double pm_peak_frequency(double significant_height) noexcept {
@@ -210,8 +212,9 @@ SeaProcess::SeaProcess(const Validated<CurrentParams>& checked_current, const Va
   waves_on_ = waves.acts();
   sensors_on_ = sensors.acts();
   calm_ = !current_on_ && !waves_on_ && !sensors_on_;
-  cos_direction_ = std::cos(current.direction);
-  sin_direction_ = std::sin(current.direction);
+  const math::SineCosine direction = math::sincos(current.direction);
+  cos_direction_ = direction.cos;
+  sin_direction_ = direction.sin;
 
   const std::uint64_t current_seed = seed_of(current.seed);
   if (current_on_) {
@@ -238,8 +241,9 @@ SeaProcess::Sample SeaProcess::sample_of(double speed_variation, double directio
     const double speed = current_.speed + speed_variation;
     if (current_.direction_sigma > 0.0) {
       const double direction = current_.direction + direction_variation;
-      sample.current_north = speed * std::cos(direction);
-      sample.current_east = speed * std::sin(direction);
+      const math::SineCosine towards = math::sincos(direction);
+      sample.current_north = speed * towards.cos;
+      sample.current_east = speed * towards.sin;
     } else {
       sample.current_north = speed * cos_direction_;
       sample.current_east = speed * sin_direction_;

@@ -11,6 +11,7 @@
 #include "trackline/control/los_pid.hpp"
 #include "trackline/core/angle.hpp"
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/stop.hpp"
@@ -234,7 +235,7 @@ TurningCircleIndices turning_circle_indices(const std::vector<ManoeuvreSample>& 
   if (samples.size() < 2 || k0 + 1 >= samples.size()) return out;
   // The execute sample's time and position, the original heading and the side it turns to.
   const TrialOrigin o = trial_origin(samples, execute_time);
-  const double c = std::cos(o.original_heading), s = std::sin(o.original_heading);
+  const auto [s, c] = math::sincos(o.original_heading);
   const auto along = [&](const ManoeuvreSample& p) { return (p.x - o.x) * c + (p.y - o.y) * s; };
   const auto across = [&](const ManoeuvreSample& p) { return o.side * ((p.y - o.y) * c - (p.x - o.x) * s); };
   const auto change = [&](const ManoeuvreSample& p) { return o.side * (p.heading - o.original_heading); };

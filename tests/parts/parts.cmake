@@ -10,17 +10,18 @@ list(TRANSFORM TRACKLINE_CORE_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ REGEX "^src
 add_library(trackline_with_test_parts STATIC ${TRACKLINE_CORE_SOURCES} ${TRACKLINE_GEO_SOURCES} ${TRACKLINE_SCENARIO_SOURCES}
             ${TRACKLINE_OUTPUT_SOURCES} ${TRACKLINE_STUDY_SOURCES} ${parts_dir}/test_parts.cpp)
 add_dependencies(trackline_with_test_parts trackline_revision)
+trackline_lane_math_flags()
 trackline_unity_build(trackline_with_test_parts)
 target_compile_definitions(trackline_with_test_parts PUBLIC ${parts_definition}
                            PRIVATE TRACKLINE_MATIO_SONAME="${TRACKLINE_MATIO_SONAME}")
 target_compile_options(trackline_with_test_parts PUBLIC ${parts_options})
 target_compile_features(trackline_with_test_parts PUBLIC cxx_std_20)
-target_include_directories(trackline_with_test_parts PUBLIC ${PROJECT_SOURCE_DIR}/include ${TRACKLINE_GENERATED_INCLUDE}
+target_include_directories(trackline_with_test_parts PUBLIC ${PROJECT_SOURCE_DIR}/include ${TRACKLINE_GENERATED_INCLUDE} ${TRACKLINE_SLEEF_INCLUDE_DIR}
                            ${parts_dir} PRIVATE ${PROJECT_SOURCE_DIR}/src/sim ${MATIO_INCLUDE_DIRS} ${NLOPT_INCLUDE_DIRS}
                            ${GEOGRAPHICLIB_INCLUDE_DIRS} ${TRACKLINE_PUGIXML_INCLUDE})
 # nlopt: the study sources' tune.cpp (CMakeLists.txt, trackline_study); GeographicLib and pugixml:
 # the geo sources and the scenario reader's route files (CMakeLists.txt, trackline_geo).
-target_link_libraries(trackline_with_test_parts PUBLIC yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(trackline_with_test_parts PUBLIC yaml-cpp nlohmann_json::nlohmann_json ${TRACKLINE_SLEEF_LIBRARY}
                       PRIVATE trackline_warnings OpenSSL::Crypto ${CMAKE_DL_LIBS} Eigen3::Eigen nlopt GeographicLib
                       pugixml)
 add_executable(trackline_parts_tests ${parts_dir}/test_added_parts.cpp)

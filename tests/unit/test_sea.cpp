@@ -525,7 +525,9 @@ TEST(SeaProcess, StageSamplesAreTheGeneratorsValues) {
       const double speed = rough.current.speed + sea.current_speed_variation().value_at(s);
       const double direction = rough.current.direction + sea.current_direction_variation().value_at(s);
       const double y = sea.wave_response().value_at(s);
-      return SeaProcess::Sample{speed * std::cos(direction), speed * std::sin(direction), rough.waves.yaw_gain * y,
+      const trackline::math::SineCosine towards =
+          trackline::math::sincos(direction);  // the simulation's functions (M0a)
+      return SeaProcess::Sample{speed * towards.cos, speed * towards.sin, rough.waves.yaw_gain * y,
                                 rough.waves.heading_gain * y};
     };
     for (const auto& [s, got] : {std::pair{0.0, sea.start()}, std::pair{h / 2, sea.middle()}, std::pair{h, sea.end()},

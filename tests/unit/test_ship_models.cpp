@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +13,7 @@
 
 #include "trackline/core/error.hpp"
 #include "trackline/core/finite.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/plant/container.hpp"
@@ -460,8 +460,9 @@ TEST(ShipModels, CourseIsHeadingWithoutCurrentAndSway) {
     const Pose pm = mariner.pose(m, {});
     EXPECT_EQ(pm.course, psi);
     EXPECT_EQ(pm.speed, U0);
-    EXPECT_EQ(pm.velocity_north, U0 * std::cos(psi));
-    EXPECT_EQ(pm.velocity_east, U0 * std::sin(psi));
+    const trackline::math::SineCosine heading = trackline::math::sincos(psi);  // the simulation's functions (M0a)
+    EXPECT_EQ(pm.velocity_north, U0 * heading.cos);
+    EXPECT_EQ(pm.velocity_east, U0 * heading.sin);
     ContainerState c = container.initial_state({0.0, 0.0, psi, 0.0});
     c.phi = 0.1;  // roll alone does not make a drift angle
     const Pose pc = container.pose(c, {});

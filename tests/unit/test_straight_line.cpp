@@ -8,6 +8,7 @@
 #include <string>
 
 #include "trackline/core/error.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/guidance/straight_line.hpp"
 #include "trackline/plant/nomoto.hpp"
 
@@ -87,8 +88,9 @@ TEST(StraightLinePath, FrameIsThePositionInTheLinesAxes) {
       EXPECT_NEAR(f.cross_track, cross, 1e-12 * 300.0);
       EXPECT_EQ(f.tangent, path.course);
       EXPECT_EQ(f.curvature, 0.0);
-      EXPECT_EQ(f.cos_tangent, std::cos(path.course));
-      EXPECT_EQ(f.sin_tangent, std::sin(path.course));
+      const trackline::math::SineCosine tangent = trackline::math::sincos(path.course);  // M0a
+      EXPECT_EQ(f.cos_tangent, tangent.cos);
+      EXPECT_EQ(f.sin_tangent, tangent.sin);
     }
 }
 

@@ -5,13 +5,14 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <tuple>
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/validated.hpp"
 
 namespace trackline {
@@ -104,7 +105,7 @@ class FuzzyBasis {
   /// The 7 membership grades of one input (paper eq. 63).
   [[nodiscard]] std::array<double, sets_per_input> memberships(double x) const noexcept {
     std::array<double, sets_per_input> mu{};
-    for (std::size_t i = 0; i < sets_per_input; ++i) mu[i] = std::exp(-exponent(x, i));
+    for (std::size_t i = 0; i < sets_per_input; ++i) mu[i] = math::exp(-exponent(x, i));
     return mu;
   }
 
@@ -154,7 +155,7 @@ class FuzzyBasis {
   if (position >= 5.5) k = sets_per_input - 1;
   else if (position >= 0.5) k = static_cast<std::size_t>(position + 0.5);
   const double u = (x - centre(k)) * inv_width_;
-  const double up = std::exp(2.0 * u * step_ - step_ * step_);  // mu_{k+1} / mu_k
+  const double up = math::exp(2.0 * u * step_ - step_ * step_);  // mu_{k+1} / mu_k
   switch (k) {
     case 0: return anchored<0>(up);
     case 1: return anchored<1>(up);

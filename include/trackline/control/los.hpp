@@ -17,6 +17,7 @@
 
 #include "trackline/core/angle.hpp"
 #include "trackline/core/fields.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/spelling.hpp"
 
 namespace trackline {
@@ -74,12 +75,12 @@ struct LosParams {
 
 /// The LOS relative heading reference psi_ref = -atan(y/Delta) [rad] (M32), y [m], Delta [m].
 [[nodiscard]] inline double los_heading(double cross_track, double lookahead) noexcept {
-  return -std::atan(cross_track / lookahead);
+  return -math::atan(cross_track / lookahead);
 }
 
 /// ILOS: psi_ref = -atan((y + sigma y_int)/Delta) [rad] (M33).
 [[nodiscard]] inline double ilos_heading(double cross_track, double integral, const LosParams& p) noexcept {
-  return -std::atan((cross_track + p.integral_gain * integral) / p.lookahead);
+  return -math::atan((cross_track + p.integral_gain * integral) / p.lookahead);
 }
 
 /// ILOS: y_int' = Delta y / (Delta^2 + (y + sigma y_int)^2) [-] (M33).
@@ -91,7 +92,7 @@ struct LosParams {
 /// ALOS (Fossen 2023): psi_ref = -beta_hat - atan(y/Delta) [rad] (M71), y [m], beta_hat [rad],
 /// Delta [m]; relative to the path tangent pi_h, so the absolute reference is pi_h + psi_ref.
 [[nodiscard]] inline double alos_heading(double cross_track, double crab_estimate, double lookahead) noexcept {
-  return -crab_estimate - std::atan(cross_track / lookahead);
+  return -crab_estimate - math::atan(cross_track / lookahead);
 }
 
 /// ALOS: beta_hat' = gamma_h Delta y / sqrt(Delta^2 + y^2) [rad/s] (M71), cut to 0 by the

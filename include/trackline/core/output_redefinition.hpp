@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "trackline/core/math.hpp"
+
 namespace trackline {
 
 /// w_e = psi + atan(k y) with its drift h(w_e, y) = k lambda / (1 + (k y)^2).
@@ -16,12 +18,12 @@ struct OutputRedefinition {
 
   /// w_e [rad] from cross-track error y [m] and heading psi [rad] (model.md M5).
   [[nodiscard]] double output(double cross_track, double heading) const noexcept {
-    return heading + std::atan(gain * cross_track);
+    return heading + math::atan(gain * cross_track);
   }
 
   /// Heading psi [rad] that gives output w_e [rad] at cross-track error y [m] (model.md M6).
   [[nodiscard]] double heading(double output_we, double cross_track) const noexcept {
-    return output_we - std::atan(gain * cross_track);
+    return output_we - math::atan(gain * cross_track);
   }
 
   /// The drift term and its partial derivatives at (w_e, y), with psi_e = w_e - atan(k y)
@@ -50,8 +52,7 @@ struct OutputRedefinition {
                                                            double at_speed) const noexcept {
     const double ky = gain * cross_track;
     const double inv = 1.0 / (1.0 + ky * ky);
-    const double s = std::sin(heading_psi);
-    const double c = std::cos(heading_psi);
+    const auto [s, c] = math::sincos(heading_psi);
     const double kU_inv = gain * at_speed * inv;  // U of M75
     Drift d{kU_inv * s, kU_inv, 0.0, kU_inv * c, -gain * kU_inv * inv * (c + 2.0 * ky * s)};
     if (curvature != 0.0) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "trackline/core/finite.hpp"
+#include "trackline/core/math.hpp"
 
 namespace trackline {
 
@@ -54,23 +55,24 @@ struct ControlOutput {
 /// than call libm again: the sine of the heading error (shared with the vessel's kinematics)
 /// and the atan that the metrics need for w_e = psi + atan(k_m y) (model.md M5, M22). Exact:
 /// `atan(a)` returns the stored value only when `a` is bitwise the stored argument, so a
-/// controller whose gain k equals the metrics' k_m gets std::atan(k y) bit for bit, and any
+/// controller whose gain k equals the metrics' k_m gets math::atan(k y) bit for bit, and any
 /// other gain computes its own.
 struct SharedTerms {
   double sin_heading = 0.0;    ///< sin(m.heading) [-]
   double cos_heading = 1.0;    ///< cos(m.heading) [-] (the curvature term of h, M30)
   double atan_argument = 0.0;  ///< a of `atan_value` [-]
-  double atan_value = 0.0;     ///< std::atan(atan_argument) [rad]
+  double atan_value = 0.0;     ///< math::atan(atan_argument) [rad]
 
   /// The terms of measurement `m` computed from scratch, with atan(gain * y) stored.
   [[nodiscard]] static SharedTerms of(const Measurement& m, double gain) noexcept {
     const double argument = gain * m.cross_track;
-    return SharedTerms{std::sin(m.heading), std::cos(m.heading), argument, std::atan(argument)};
+    const math::SineCosine heading = math::sincos(m.heading);
+    return SharedTerms{heading.sin, heading.cos, argument, math::atan(argument)};
   }
 
-  /// std::atan(a) [rad], from the store when `a` is bitwise its argument.
+  /// math::atan(a) [rad], from the store when `a` is bitwise its argument.
   [[nodiscard]] double atan(double a) const noexcept {
-    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(atan_argument) ? atan_value : std::atan(a);
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(atan_argument) ? atan_value : math::atan(a);
   }
 };
 

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <type_traits>
 
+#include "trackline/core/math.hpp"
 #include "trackline/core/pose.hpp"
 #include "trackline/guidance/path.hpp"
 
@@ -46,7 +47,7 @@ template <class AlongTrack>
   if (rho > 0.0) {
     ux = dx / rho;
     uy = dy / rho;
-    phi = std::atan2(dy, dx);
+    phi = math::atan2(dy, dx);
   }
   const double d = direction;
   return PathFrame{d * (radius - rho), along_track(phi), phi + d * std::numbers::pi / 2, curvature, -d * uy, d * ux};

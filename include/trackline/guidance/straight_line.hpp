@@ -11,8 +11,9 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
-#include "trackline/core/validated.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/signals.hpp"
+#include "trackline/core/validated.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/path_sketch.hpp"
 
@@ -51,7 +52,7 @@ class StraightLine {
 
   /// Any finite values make a line; the scenario checks them (StraightLinePath::validate).
   explicit StraightLine(const StraightLinePath& path) noexcept
-      : path_(path), cos_course_(std::cos(path.course)), sin_course_(std::sin(path.course)) {}
+      : path_(path), cos_course_(math::sincos(path.course).cos), sin_course_(math::sincos(path.course).sin) {}
   /// From parameters already checked (a validated scenario's `path`), as the registry builds it.
   explicit StraightLine(const Validated<StraightLinePath>& path) noexcept : StraightLine(*path) {}
 

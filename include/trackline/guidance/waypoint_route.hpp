@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/validated.hpp"
 #include "trackline/guidance/arc_frame.hpp"
 #include "trackline/guidance/path.hpp"
@@ -82,8 +83,8 @@ struct RouteSegment {
   /// Line: its tangent angle chi_p = atan2(q_y - p_y, q_x - p_x) of the leg from p to q
   /// [rad]. Arc: the tangent angle at its start (that of the leg before it) [rad].
   double tangent = 0.0;
-  double cos_tangent = 1.0;  ///< std::cos(tangent) [-] (for an arc, of its start tangent)
-  double sin_tangent = 0.0;  ///< std::sin(tangent) [-] (for an arc, of its start tangent)
+  double cos_tangent = 1.0;  ///< cos(tangent), math::sincos [-] (for an arc, of its start tangent)
+  double sin_tangent = 0.0;  ///< sin(tangent), math::sincos [-] (for an arc, of its start tangent)
   /// Line: (end - start) . (cos chi_p, sin chi_p) [m], its length. Arc: R * sweep [m].
   double length = 0.0;
   std::array<double, 2> center{};  ///< arc: centre c (north, east) [m]
@@ -200,7 +201,7 @@ class WaypointRoute {
   [[nodiscard]] static double swept_angle(const RouteSegment& s, const Pose& pose) noexcept {
     const double dx = pose.x - s.center[0];
     const double dy = pose.y - s.center[1];
-    const double phi = dx == 0.0 && dy == 0.0 ? 0.0 : std::atan2(dy, dx);
+    const double phi = dx == 0.0 && dy == 0.0 ? 0.0 : math::atan2(dy, dx);
     return swept_angle(s, phi);
   }
   [[nodiscard]] static double swept_angle(const RouteSegment& s, double phi) noexcept {

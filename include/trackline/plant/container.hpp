@@ -22,14 +22,15 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/core/validated.hpp"
+#include "trackline/core/yaw_input.hpp"
 #include "trackline/plant/nomoto.hpp"
 #include "trackline/plant/rudder.hpp"
 #include "trackline/plant/rudder_servo.hpp"
 #include "trackline/plant/vessel.hpp"
-#include "trackline/core/yaw_input.hpp"
 
 namespace trackline {
 
@@ -148,7 +149,7 @@ class Container {
   /// (M52c; the sway is seen through the roll). Course chi = psi + atan2(v cos phi, u) in
   /// still water.
   [[nodiscard]] Pose pose(const State& s, const EnvironmentSample& environment) const noexcept {
-    return pose_through_water(s.x, s.y, s.psi, s.r, s.u, s.v * std::cos(s.phi), environment);
+    return pose_through_water(s.x, s.y, s.psi, s.r, s.u, s.v * math::cos(s.phi), environment);
   }
   /// The pose in still water.
   [[nodiscard]] Pose pose(const State& s) const noexcept { return pose(s, EnvironmentSample{}); }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/validated.hpp"
 
 namespace trackline {
@@ -88,8 +89,7 @@ class Disturbance {
       const SineComponent& sine = params_.sine[i];
       const Rotation& rot = rotations_[i];
       const double phase = sine.frequency * time + sine.phase;
-      const double s = std::sin(phase);
-      const double c = std::cos(phase);
+      const auto [s, c] = math::sincos(phase);
       v.start += sine.amplitude * s;
       v.middle += sine.amplitude * (s * rot.cos_half + c * rot.sin_half);
       v.end += sine.amplitude * (s * rot.cos_full + c * rot.sin_full);
@@ -100,7 +100,8 @@ class Disturbance {
   /// eta(t) [rad/s^2] at time t [s] (model.md M4).
   [[nodiscard]] double operator()(double time) const noexcept {
     double eta = params_.constant;
-    for (const SineComponent& sine : params_.sine) eta += sine.amplitude * std::sin(sine.frequency * time + sine.phase);
+    for (const SineComponent& sine : params_.sine)
+      eta += sine.amplitude * math::sincos(sine.frequency * time + sine.phase).sin;  // as over_step's
     return eta;
   }
 

@@ -6,20 +6,21 @@
 
 #include <array>
 #include <cmath>
-#include <string_view>
 #include <cstddef>
 #include <limits>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
 #include "trackline/core/finite.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/core/validated.hpp"
 #include "trackline/core/vessel_params.hpp"
-#include "trackline/plant/vessel.hpp"
 #include "trackline/core/yaw_input.hpp"
+#include "trackline/plant/vessel.hpp"
 
 namespace trackline {
 
@@ -89,8 +90,7 @@ class Nomoto {
   /// eq. 2), and the current adds to that over ground (model.md M43; docs/vessels.md M51c). Without current the
   /// course is the heading and the speed U_n exactly.
   [[nodiscard]] Pose pose(const State& s, const EnvironmentSample& environment) const noexcept {
-    const double c = std::cos(s.psi);
-    const double sn = std::sin(s.psi);
+    const auto [sn, c] = math::sincos(s.psi);
     Pose p{s.x, s.y, s.psi, s.r, s.psi, params_.speed, c, sn, params_.speed * c, params_.speed * sn};
     if (environment.has_current()) set_ground_track(p, p.velocity_north, p.velocity_east, environment);
     return p;

@@ -24,6 +24,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/random.hpp"
 #include "trackline/core/validated.hpp"
 
@@ -81,7 +82,8 @@ class GaussMarkov {
     if (offset == 0.0) return x_;
     if (offset == half_step_) return middle();
     if (offset == step_) return end();
-    return std::exp(-offset / time_constant_) * x_ - time_constant_ * std::expm1(-offset / time_constant_) * noise_.value();
+    return math::exp(-offset / time_constant_) * x_ -
+           time_constant_ * std::expm1(-offset / time_constant_) * noise_.value();
   }
   /// x_k, at the interval's start.
   [[nodiscard]] double start() const noexcept { return x_; }

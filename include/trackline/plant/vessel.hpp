@@ -9,11 +9,12 @@
 #include <concepts>
 #include <limits>
 
+#include "trackline/core/math.hpp"
 #include "trackline/core/pose.hpp"
 #include "trackline/core/rk4.hpp"
+#include "trackline/core/surge.hpp"
 #include "trackline/core/vessel_params.hpp"
 #include "trackline/plant/rudder.hpp"
-#include "trackline/core/surge.hpp"
 
 namespace trackline {
 
@@ -51,8 +52,8 @@ inline void set_ground_track(Pose& pose, double water_north, double water_east,
   pose.velocity_east = water_east + environment.current_east;
   const double along = pose.cos_heading * pose.velocity_north + pose.sin_heading * pose.velocity_east;
   const double across = pose.cos_heading * pose.velocity_east - pose.sin_heading * pose.velocity_north;
-  pose.course = pose.heading + std::atan2(across, along);
-  pose.speed = std::hypot(pose.velocity_north, pose.velocity_east);
+  pose.course = pose.heading + math::atan2(across, along);
+  pose.speed = math::hypot(pose.velocity_north, pose.velocity_east);
 }
 
 /// The pose of a vessel at (x, y) [m] with heading psi [rad] and yaw rate r [rad/s] that
@@ -63,15 +64,14 @@ inline void set_ground_track(Pose& pose, double water_north, double water_east,
 /// seen in the horizontal plane.
 [[nodiscard]] inline Pose pose_through_water(double x, double y, double psi, double r, double surge, double sway,
                                              const EnvironmentSample& environment) noexcept {
-  const double c = std::cos(psi);
-  const double sn = std::sin(psi);
+  const auto [sn, c] = math::sincos(psi);
   const double water_north = c * surge - sn * sway;
   const double water_east = sn * surge + c * sway;
   Pose p{x, y, psi, r, 0.0, 0.0, c, sn, water_north, water_east};
   if (environment.has_current()) {
     set_ground_track(p, water_north, water_east, environment);
   } else {
-    p.course = psi + std::atan2(sway, surge);
+    p.course = psi + math::atan2(sway, surge);
     p.speed = std::sqrt(surge * surge + sway * sway);
   }
   return p;

@@ -16,6 +16,7 @@
 #include "trackline/control/controller.hpp"
 #include "trackline/control/speed.hpp"
 #include "trackline/core/finite.hpp"
+#include "trackline/core/math.hpp"
 #include "trackline/core/rk4.hpp"
 #include "trackline/guidance/path.hpp"
 #include "trackline/guidance/straight_line.hpp"
@@ -125,8 +126,9 @@ struct LoopState {
   pose.y += error.east;
   pose.heading += error.heading;
   pose.yaw_rate += error.yaw_rate;
-  pose.cos_heading = std::cos(pose.heading);
-  pose.sin_heading = std::sin(pose.heading);
+  const math::SineCosine heading = math::sincos(pose.heading);
+  pose.cos_heading = heading.cos;
+  pose.sin_heading = heading.sin;
   return pose;
 }
 
@@ -231,7 +233,7 @@ class ClosedLoop {
     const Measurement truth = measure(pose, frame);
     // The metrics' atan(k_m y), computed once and offered to the controller (exact reuse).
     const double metric_argument = metric_gain_ * truth.cross_track;
-    const double metric_atan = std::atan(metric_argument);
+    const double metric_atan = math::atan(metric_argument);
     // What the controller is given: the truth's terms, or (cold, out of line) the sensed ones.
     const SeenTerms seen = measures_truth_ ? SeenTerms{truth, SharedTerms{relative_heading_sine(pose, frame),
                                                                           relative_heading_cosine(pose, frame),
@@ -306,7 +308,7 @@ class ClosedLoop {
     const Measurement m = measure(seen, seen_frame);
     const double argument = metric_gain_ * m.cross_track;
     return {m, SharedTerms{relative_heading_sine(seen, seen_frame), relative_heading_cosine(seen, seen_frame), argument,
-                           std::atan(argument)}};
+                           math::atan(argument)}};
   }
 
   /// The pose the controller is given: the sensed one (M49), and with `controller.output:
@@ -325,8 +327,9 @@ class ClosedLoop {
         seen.cos_heading = truth.velocity_north / truth.speed;
         seen.sin_heading = truth.velocity_east / truth.speed;
       } else {
-        seen.cos_heading = std::cos(truth.course);
-        seen.sin_heading = std::sin(truth.course);
+        const math::SineCosine course = math::sincos(truth.course);
+        seen.cos_heading = course.cos;
+        seen.sin_heading = course.sin;
       }
     }
     return seen;

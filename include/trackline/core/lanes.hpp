@@ -1,0 +1,238 @@
+#pragma once
+/// @file
+/// A value of N cases side by side, one per SIMD lane (issue 26): the scalar type the batch
+/// engine instantiates the per-step code with in place of `double` (sim/batch.hpp), the way
+/// Drake templates its systems on the scalar. Arithmetic is element by element and IEEE exact
+/// (+, −, ×, ÷, sqrt, min, max, comparisons), with no contraction into FMA (-ffp-contract=off
+/// and no fused operation here), so a lane computes bitwise what the same code computes on one
+/// double. The elementary functions are SLEEF's deterministic vector forms (core/math.hpp,
+/// docs/model.md M0a), bitwise the scalar ones at every width.
+///
+/// Why GCC's vector extensions and not Highway's or xsimd's vector types: both libraries'
+/// operations are only usable inside functions compiled for their instruction set (Highway's
+/// HWY_ATTR; xsimd's per-target translation units), which would force every vessel, path and
+/// controller into per-target headers. A vector-extension type has no instruction set of its
+/// own: the per-step templates compile once, for the portable baseline, and the batch engine's
+/// entry for AVX2 or AVX-512 (`[[gnu::target, gnu::flatten]]`, sim/batch.cpp) inlines them and
+/// is compiled for that set; every out-of-line copy stays baseline code, so no function of the
+/// wrong set can be picked by the linker. The instruction set is chosen at run time
+/// (lane_instruction_set()), and the math calls SLEEF's widest form the machine has.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "trackline/core/math.hpp"
+
+namespace trackline {
+
+/// The widest vector instructions the lanes' math may use on this machine.
+enum class LaneInstructionSet : std::uint8_t {
+  sse2,    ///< 2 doubles a register: every x86-64 machine
+  avx,     ///< 4 doubles (AVX; the batch engine's arithmetic uses AVX2's encoding)
+  avx512,  ///< 8 doubles (AVX-512F)
+};
+
+/// The name of an instruction set as docs and the CLI write it ("sse2", "avx2", "avx512").
+[[nodiscard]] const char* to_string(LaneInstructionSet set) noexcept;
+
+/// The widest set this machine supports (CPUID and the operating system's register saving),
+/// lowered by limit_lane_instruction_set().
+[[nodiscard]] LaneInstructionSet lane_instruction_set() noexcept;
+
+/// Uses at most `set` from now on (for tests comparing the widths, and `--lanes`); a set the
+/// machine lacks is not raised to. Not thread-safe against lanes running: call before.
+void limit_lane_instruction_set(LaneInstructionSet set) noexcept;
+
+/// The vector types of N doubles and of N 64-bit masks. Spelled out per width: GCC drops a
+/// vector_size attribute whose size depends on a template parameter.
+template <std::size_t N>
+struct LaneVectors;
+template <>
+struct LaneVectors<2> {
+  typedef double values __attribute__((vector_size(16)));
+  typedef std::int64_t masks __attribute__((vector_size(16)));
+};
+template <>
+struct LaneVectors<4> {
+  typedef double values __attribute__((vector_size(32)));
+  typedef std::int64_t masks __attribute__((vector_size(32)));
+};
+template <>
+struct LaneVectors<8> {
+  typedef double values __attribute__((vector_size(64)));
+  typedef std::int64_t masks __attribute__((vector_size(64)));
+};
+
+/// A mask of N lanes: each lane all ones (true) or zero (false).
+template <std::size_t N>
+struct LaneMask {
+  using Vector = typename LaneVectors<N>::masks;
+  Vector bits;
+
+  [[nodiscard]] bool operator[](std::size_t i) const noexcept { return bits[i] != 0; }
+  [[nodiscard]] friend LaneMask operator&&(LaneMask a, LaneMask b) noexcept { return {a.bits & b.bits}; }
+  [[nodiscard]] friend LaneMask operator||(LaneMask a, LaneMask b) noexcept { return {a.bits | b.bits}; }
+  [[nodiscard]] friend LaneMask operator!(LaneMask a) noexcept { return {~a.bits}; }
+};
+
+/// N doubles, one per lane. An aggregate: Lanes<4>{} is four zeros.
+template <std::size_t N>
+struct Lanes {
+  static_assert(N == 2 || N == 4 || N == 8, "the lane widths of SSE2, AVX and AVX-512");
+  using Vector = typename LaneVectors<N>::values;
+  static constexpr std::size_t size = N;
+  Vector v;
+
+  Lanes() noexcept = default;
+  /// Every lane x (so that scalar constants mix with lanes as they do with doubles).
+  constexpr Lanes(double x) noexcept : v(Vector{} + x) {}  // NOLINT: implicit like a double
+  constexpr explicit Lanes(Vector x) noexcept : v(x) {}
+
+  [[nodiscard]] static Lanes load(const double* p) noexcept {
+    Lanes r;
+    __builtin_memcpy(&r.v, p, sizeof(Vector));
+    return r;
+  }
+  void store(double* p) const noexcept { __builtin_memcpy(p, &v, sizeof(Vector)); }
+  [[nodiscard]] double operator[](std::size_t i) const noexcept { return v[i]; }
+  void set(std::size_t i, double x) noexcept { v[i] = x; }
+
+  [[nodiscard]] friend Lanes operator+(Lanes a, Lanes b) noexcept { return Lanes(a.v + b.v); }
+  [[nodiscard]] friend Lanes operator-(Lanes a, Lanes b) noexcept { return Lanes(a.v - b.v); }
+  [[nodiscard]] friend Lanes operator*(Lanes a, Lanes b) noexcept { return Lanes(a.v * b.v); }
+  [[nodiscard]] friend Lanes operator/(Lanes a, Lanes b) noexcept { return Lanes(a.v / b.v); }
+  [[nodiscard]] friend Lanes operator-(Lanes a) noexcept { return Lanes(-a.v); }
+  Lanes& operator+=(Lanes b) noexcept { return v += b.v, *this; }
+  Lanes& operator-=(Lanes b) noexcept { return v -= b.v, *this; }
+  Lanes& operator*=(Lanes b) noexcept { return v *= b.v, *this; }
+  Lanes& operator/=(Lanes b) noexcept { return v /= b.v, *this; }
+
+  [[nodiscard]] friend LaneMask<N> operator<(Lanes a, Lanes b) noexcept { return {a.v < b.v}; }
+  [[nodiscard]] friend LaneMask<N> operator<=(Lanes a, Lanes b) noexcept { return {a.v <= b.v}; }
+  [[nodiscard]] friend LaneMask<N> operator>(Lanes a, Lanes b) noexcept { return {a.v > b.v}; }
+  [[nodiscard]] friend LaneMask<N> operator>=(Lanes a, Lanes b) noexcept { return {a.v >= b.v}; }
+  [[nodiscard]] friend LaneMask<N> operator==(Lanes a, Lanes b) noexcept { return {a.v == b.v}; }
+  [[nodiscard]] friend LaneMask<N> operator!=(Lanes a, Lanes b) noexcept { return {a.v != b.v}; }
+};
+
+/// The mask type of a scalar type: bool for double.
+template <class T>
+struct MaskOfT {
+  using type = bool;
+};
+template <std::size_t N>
+struct MaskOfT<Lanes<N>> {
+  using type = LaneMask<N>;
+};
+template <class T>
+using MaskOf = typename MaskOfT<T>::type;
+
+/// Lane by lane: a where `mask`, else b (the branch of scalar code, taken per lane).
+template <std::size_t N>
+[[nodiscard]] Lanes<N> select(LaneMask<N> mask, Lanes<N> a, Lanes<N> b) noexcept {
+  return Lanes<N>(mask.bits ? a.v : b.v);
+}
+[[nodiscard]] constexpr double select(bool mask, double a, double b) noexcept { return mask ? a : b; }
+
+/// True when some lane / every lane of `mask` is set (a bool is its own).
+template <std::size_t N>
+[[nodiscard]] bool any(LaneMask<N> mask) noexcept {
+  std::int64_t r = 0;
+  for (std::size_t i = 0; i < N; ++i) r |= mask.bits[i];
+  return r != 0;
+}
+template <std::size_t N>
+[[nodiscard]] bool all(LaneMask<N> mask) noexcept {
+  std::int64_t r = -1;
+  for (std::size_t i = 0; i < N; ++i) r &= mask.bits[i];
+  return r != 0;
+}
+[[nodiscard]] constexpr bool any(bool mask) noexcept { return mask; }
+[[nodiscard]] constexpr bool all(bool mask) noexcept { return mask; }
+
+/// |x|, sqrt x, min and max lane by lane; each exactly what std's give on one double (min and
+/// max as std::min/std::max: (b < a) ? b : a and (a < b) ? b : a, NaN handling included).
+template <std::size_t N>
+[[nodiscard]] Lanes<N> abs(Lanes<N> x) noexcept {
+  Lanes<N> r;
+  for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_fabs(x.v[i]);
+  return r;
+}
+template <std::size_t N>
+[[nodiscard]] Lanes<N> sqrt(Lanes<N> x) noexcept {
+  Lanes<N> r;
+  for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_sqrt(x.v[i]);
+  return r;
+}
+template <std::size_t N>
+[[nodiscard]] Lanes<N> min(Lanes<N> a, Lanes<N> b) noexcept {
+  return select(b < a, b, a);
+}
+template <std::size_t N>
+[[nodiscard]] Lanes<N> max(Lanes<N> a, Lanes<N> b) noexcept {
+  return select(a < b, b, a);
+}
+
+namespace math {
+
+/// The lane forms of core/math.hpp's functions, on the widest vectors the machine has
+/// (src/core/lane_math*.cpp): `count` doubles (2, 4 or 8) from `x` (and `y`) into `out`.
+namespace lanes_detail {
+void sin(const double* x, double* out, std::size_t count) noexcept;
+void cos(const double* x, double* out, std::size_t count) noexcept;
+void sincos(const double* x, double* sin_out, double* cos_out, std::size_t count) noexcept;
+void tan(const double* x, double* out, std::size_t count) noexcept;
+void atan(const double* x, double* out, std::size_t count) noexcept;
+void atan2(const double* y, const double* x, double* out, std::size_t count) noexcept;
+void acos(const double* x, double* out, std::size_t count) noexcept;
+void exp(const double* x, double* out, std::size_t count) noexcept;
+void tanh(const double* x, double* out, std::size_t count) noexcept;
+void pow(const double* x, const double* y, double* out, std::size_t count) noexcept;
+void hypot(const double* x, const double* y, double* out, std::size_t count) noexcept;
+}  // namespace lanes_detail
+
+/// sin and cos of N angles.
+template <std::size_t N>
+struct LaneSineCosine {
+  Lanes<N> sin;
+  Lanes<N> cos;
+};
+
+#define TRACKLINE_LANE_UNARY(name)                                                                 \
+  template <std::size_t N>                                                                         \
+  [[nodiscard]] Lanes<N> name(Lanes<N> x) noexcept {                                               \
+    Lanes<N> r;                                                                                    \
+    lanes_detail::name(reinterpret_cast<const double*>(&x.v), reinterpret_cast<double*>(&r.v), N); \
+    return r;                                                                                      \
+  }
+#define TRACKLINE_LANE_BINARY(name)                                                                  \
+  template <std::size_t N>                                                                           \
+  [[nodiscard]] Lanes<N> name(Lanes<N> a, Lanes<N> b) noexcept {                                     \
+    Lanes<N> r;                                                                                      \
+    lanes_detail::name(reinterpret_cast<const double*>(&a.v), reinterpret_cast<const double*>(&b.v), \
+                       reinterpret_cast<double*>(&r.v), N);                                          \
+    return r;                                                                                        \
+  }
+TRACKLINE_LANE_UNARY(sin)
+TRACKLINE_LANE_UNARY(cos)
+TRACKLINE_LANE_UNARY(tan)
+TRACKLINE_LANE_UNARY(atan)
+TRACKLINE_LANE_UNARY(acos)
+TRACKLINE_LANE_UNARY(exp)
+TRACKLINE_LANE_UNARY(tanh)
+TRACKLINE_LANE_BINARY(atan2)
+TRACKLINE_LANE_BINARY(pow)
+TRACKLINE_LANE_BINARY(hypot)
+#undef TRACKLINE_LANE_UNARY
+#undef TRACKLINE_LANE_BINARY
+
+template <std::size_t N>
+[[nodiscard]] LaneSineCosine<N> sincos(Lanes<N> x) noexcept {
+  LaneSineCosine<N> r;
+  lanes_detail::sincos(reinterpret_cast<const double*>(&x.v), reinterpret_cast<double*>(&r.sin.v),
+                       reinterpret_cast<double*>(&r.cos.v), N);
+  return r;
+}
+
+}  // namespace math
+}  // namespace trackline
