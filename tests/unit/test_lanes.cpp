@@ -11,7 +11,10 @@
 #include <random>
 #include <vector>
 
+#include "trackline/core/angle.hpp"
 #include "trackline/core/lanes.hpp"
+#include "trackline/core/signals.hpp"
+#include "trackline/guidance/path.hpp"
 
 namespace test_lanes {
 
@@ -132,6 +135,66 @@ TEST(Lanes, TheInstructionSetCanBeLoweredNeverRaised) {
   const LaneInstructionSet widest = lane_instruction_set();
   EXPECT_EQ(sets_here().back(), widest);
   EXPECT_STRNE(to_string(widest), "?");
+}
+
+/// Lane k of four scalar values.
+Lanes<4> lanes_of(double a, double b, double c, double d) { return Lanes<4>(Lanes<4>::Vector{a, b, c, d}); }
+
+TEST(Lanes, AngleWrappingIsTheScalarOneInEveryLane) {
+  // Lanes in range and out of it side by side: the in-range lanes come back bit for bit.
+  const std::vector<double> angles = arguments(4000, 15);
+  for (std::size_t i = 0; i + 4 <= angles.size(); i += 4) {
+    const Lanes<4> a = lanes_of(angles[i], angles[i + 1] * 1e-3, angles[i + 2], 3.0);
+    const Lanes<4> wrapped = ssa(a);
+    for (std::size_t k = 0; k < 4; ++k) ASSERT_TRUE(same_bits(wrapped[k], ssa(a[k]))) << a[k];
+  }
+  const Lanes<4> inside = lanes_of(0.1, -0.2, 3.0, -3.1);
+  EXPECT_TRUE(all(same_bits(ssa(inside), inside)));
+}
+
+TEST(Lanes, TheSharedValueTypesAreTheScalarOnesInEveryLane) {
+  // Pose, path frame, measurement and shared terms over Lanes<4>: each lane is the double
+  // computation of that lane's values (what the batch engine relies on, issue 26).
+  const std::vector<double> x = arguments(400, 16), y = arguments(400, 17);
+  for (std::size_t i = 0; i + 4 <= x.size(); i += 4) {
+    BasicPose<Lanes<4>> pose;
+    BasicPathFrame<Lanes<4>> frame;
+    pose.heading = lanes_of(x[i], x[i + 1], x[i + 2], x[i + 3]) * 0.01;
+    pose.yaw_rate = lanes_of(y[i], y[i + 1], y[i + 2], y[i + 3]);
+    const auto heading = math::sincos(pose.heading);
+    pose.sin_heading = heading.sin;
+    pose.cos_heading = heading.cos;
+    frame.tangent = lanes_of(y[i + 3], y[i + 2], y[i + 1], y[i]) * 0.01;
+    const auto tangent = math::sincos(frame.tangent);
+    frame.sin_tangent = tangent.sin;
+    frame.cos_tangent = tangent.cos;
+    frame.cross_track = lanes_of(x[i + 2], y[i], x[i], y[i + 1]);
+    const BasicMeasurement<Lanes<4>> m = measure(pose, frame);
+    const Lanes<4> sine = relative_heading_sine(pose, frame), cosine = relative_heading_cosine(pose, frame);
+    const BasicSharedTerms<Lanes<4>> shared = BasicSharedTerms<Lanes<4>>::of(m, 0.005);
+    const Lanes<4> stored = shared.atan(0.005 * m.cross_track), other = shared.atan(0.007 * m.cross_track);
+    for (std::size_t k = 0; k < 4; ++k) {
+      Pose p;
+      PathFrame f;
+      p.heading = pose.heading[k];
+      p.yaw_rate = pose.yaw_rate[k];
+      p.sin_heading = math::sincos(p.heading).sin;
+      p.cos_heading = math::sincos(p.heading).cos;
+      f.tangent = frame.tangent[k];
+      f.sin_tangent = math::sincos(f.tangent).sin;
+      f.cos_tangent = math::sincos(f.tangent).cos;
+      f.cross_track = frame.cross_track[k];
+      const Measurement ms = measure(p, f);
+      ASSERT_TRUE(same_bits(m.heading[k], ms.heading) && same_bits(m.cross_track[k], ms.cross_track) &&
+                  same_bits(m.yaw_rate[k], ms.yaw_rate));
+      ASSERT_TRUE(same_bits(sine[k], relative_heading_sine(p, f)) &&
+                  same_bits(cosine[k], relative_heading_cosine(p, f)));
+      const SharedTerms ss = SharedTerms::of(ms, 0.005);
+      ASSERT_TRUE(same_bits(shared.sin_heading[k], ss.sin_heading) && same_bits(shared.atan_value[k], ss.atan_value));
+      ASSERT_TRUE(same_bits(stored[k], ss.atan(0.005 * ms.cross_track)));
+      ASSERT_TRUE(same_bits(other[k], ss.atan(0.007 * ms.cross_track)));
+    }
+  }
 }
 
 }  // namespace test_lanes

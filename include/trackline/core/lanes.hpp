@@ -150,6 +150,25 @@ template <std::size_t N>
 [[nodiscard]] constexpr bool any(bool mask) noexcept { return mask; }
 [[nodiscard]] constexpr bool all(bool mask) noexcept { return mask; }
 
+/// True where a and b have the same bits (a NaN equals itself, −0 differs from +0): the test
+/// of a stored value's argument (core/signals.hpp, SharedTerms::atan).
+[[nodiscard]] inline bool same_bits(double a, double b) noexcept {
+  return __builtin_bit_cast(std::uint64_t, a) == __builtin_bit_cast(std::uint64_t, b);
+}
+template <std::size_t N>
+[[nodiscard]] LaneMask<N> same_bits(Lanes<N> a, Lanes<N> b) noexcept {
+  using Bits = typename LaneVectors<N>::masks;
+  return {__builtin_bit_cast(Bits, a.v) == __builtin_bit_cast(Bits, b.v)};
+}
+
+/// floor x lane by lane (std::floor's result on each).
+template <std::size_t N>
+[[nodiscard]] Lanes<N> floor(Lanes<N> x) noexcept {
+  Lanes<N> r;
+  for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_floor(x.v[i]);
+  return r;
+}
+
 /// |x|, sqrt x, min and max lane by lane; each exactly what std's give on one double (min and
 /// max as std::min/std::max: (b < a) ? b : a and (a < b) ? b : a, NaN handling included).
 template <std::size_t N>

@@ -7,29 +7,32 @@
 #include <cstdint>
 
 #include "trackline/core/finite.hpp"
+#include "trackline/core/lanes.hpp"
 #include "trackline/core/math.hpp"
 
 namespace trackline {
 
 /// What a path-following controller measures, relative to the path being followed.
-struct Measurement {
+template <class T>
+struct BasicMeasurement {
   /// Signed cross-track error y [m], positive to starboard of the path's direction (east of a
   /// northbound line, paper Figure 1).
-  double cross_track = 0.0;
+  T cross_track = 0.0;
   /// Heading relative to the path tangent, psi_e = ssa(psi - chi_p) [rad] (model.md M0, M29);
   /// on the paper's line (chi_p = 0) the heading psi itself.
-  double heading = 0.0;
-  double yaw_rate = 0.0;     ///< r [rad/s]
+  T heading = 0.0;
+  T yaw_rate = 0.0;  ///< r [rad/s]
   /// Curvature kappa of the path at the vessel's nearest point [1/m], positive turning to
   /// starboard; 0 on a straight line and for a controller told nothing about the path.
-  double curvature = 0.0;
+  T curvature = 0.0;
   /// Speed over ground U(t) [m/s], the satellite receiver's (model.md M75): what the TLC
   /// family uses in place of the design model's constant U with `controller.speed_source:
   /// measured`. 0 from a caller that does not set it (the default `design` never reads it).
   /// Not in finite_probe: a law that reads it turns a NaN into a non-finite command, which
   /// the sampled mode refuses (UpdateStatus::numerical_fault).
-  double speed = 0.0;
+  T speed = 0.0;
 };
+using Measurement = BasicMeasurement<double>;
 
 /// How a sampled `update()` treated its measurement.
 enum class UpdateStatus : unsigned char {
@@ -43,13 +46,15 @@ enum class UpdateStatus : unsigned char {
 };
 
 /// What a controller returns each evaluation: the command and the signals worth logging.
-struct ControlOutput {
-  double rudder = 0.0;                ///< commanded rudder angle delta [rad]
-  double output_we = 0.0;             ///< measured redefined output w_e [rad] (model.md M5)
-  double nominal_we = 0.0;            ///< nominal output w̄_e from the SOLD [rad] (model.md M9)
-  double disturbance_estimate = 0.0;  ///< eta_hat [rad/s^2]; 0 for plain TLC
+template <class T>
+struct BasicControlOutput {
+  T rudder = 0.0;                          ///< commanded rudder angle delta [rad]
+  T output_we = 0.0;                       ///< measured redefined output w_e [rad] (model.md M5)
+  T nominal_we = 0.0;                      ///< nominal output w̄_e from the SOLD [rad] (model.md M9)
+  T disturbance_estimate = 0.0;            ///< eta_hat [rad/s^2]; 0 for plain TLC
   UpdateStatus status = UpdateStatus::ok;  ///< sampled mode only; the continuous mode is always ok
 };
+using ControlOutput = BasicControlOutput<double>;
 
 /// Terms of one stage that the closed loop computes anyway and a controller may reuse rather
 /// than call libm again: the sine of the heading error (shared with the vessel's kinematics)
@@ -57,32 +62,34 @@ struct ControlOutput {
 /// `atan(a)` returns the stored value only when `a` is bitwise the stored argument, so a
 /// controller whose gain k equals the metrics' k_m gets math::atan(k y) bit for bit, and any
 /// other gain computes its own.
-struct SharedTerms {
-  double sin_heading = 0.0;    ///< sin(m.heading) [-]
-  double cos_heading = 1.0;    ///< cos(m.heading) [-] (the curvature term of h, M30)
-  double atan_argument = 0.0;  ///< a of `atan_value` [-]
-  double atan_value = 0.0;     ///< math::atan(atan_argument) [rad]
+template <class T>
+struct BasicSharedTerms {
+  T sin_heading = 0.0;    ///< sin(m.heading) [-]
+  T cos_heading = 1.0;    ///< cos(m.heading) [-] (the curvature term of h, M30)
+  T atan_argument = 0.0;  ///< a of `atan_value` [-]
+  T atan_value = 0.0;     ///< math::atan(atan_argument) [rad]
 
   /// The terms of measurement `m` computed from scratch, with atan(gain * y) stored.
-  [[nodiscard]] static SharedTerms of(const Measurement& m, double gain) noexcept {
-    const double argument = gain * m.cross_track;
-    const math::SineCosine heading = math::sincos(m.heading);
-    return SharedTerms{heading.sin, heading.cos, argument, math::atan(argument)};
+  [[nodiscard]] static BasicSharedTerms of(const BasicMeasurement<T>& m, T gain) noexcept {
+    const T argument = gain * m.cross_track;
+    const auto heading = math::sincos(m.heading);
+    return BasicSharedTerms{heading.sin, heading.cos, argument, math::atan(argument)};
   }
 
-  /// math::atan(a) [rad], from the store when `a` is bitwise its argument.
-  [[nodiscard]] double atan(double a) const noexcept {
-    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(atan_argument) ? atan_value : math::atan(a);
-  }
+  /// math::atan(a) [rad], from the store when `a` is bitwise its argument (in every lane).
+  [[nodiscard]] T atan(T a) const noexcept { return all(same_bits(a, atan_argument)) ? atan_value : math::atan(a); }
 };
+using SharedTerms = BasicSharedTerms<double>;
 
 /// 0 when every field of `m` is finite, NaN otherwise (core/finite.hpp).
-[[nodiscard]] constexpr double finite_probe(const Measurement& m) noexcept {
+template <class T>
+[[nodiscard]] constexpr T finite_probe(const BasicMeasurement<T>& m) noexcept {
   return m.cross_track * 0.0 + m.heading * 0.0 + m.yaw_rate * 0.0 + m.curvature * 0.0;
 }
 
 /// 0 when every field of `o` is finite, NaN otherwise (core/finite.hpp).
-[[nodiscard]] constexpr double finite_probe(const ControlOutput& o) noexcept {
+template <class T>
+[[nodiscard]] constexpr T finite_probe(const BasicControlOutput<T>& o) noexcept {
   return o.rudder * 0.0 + o.output_we * 0.0 + o.nominal_we * 0.0 + o.disturbance_estimate * 0.0;
 }
 

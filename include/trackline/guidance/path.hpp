@@ -17,18 +17,20 @@
 namespace trackline {
 
 /// A vessel's position relative to a path, at the path point nearest to it (model.md M0).
-struct PathFrame {
+template <class T>
+struct BasicPathFrame {
   /// Signed cross-track error y_e [m], positive to starboard of the path's direction (east
   /// of a northbound line, paper Figure 1).
-  double cross_track = 0.0;
-  double along_track = 0.0;  ///< x_e [m]: distance along the path from its origin
-  double tangent = 0.0;      ///< path tangent angle chi_p [rad], clockwise from north
-  double curvature = 0.0;    ///< kappa [1/m], positive turning to starboard; 0 on a line
+  T cross_track = 0.0;
+  T along_track = 0.0;  ///< x_e [m]: distance along the path from its origin
+  T tangent = 0.0;      ///< path tangent angle chi_p [rad], clockwise from north
+  T curvature = 0.0;    ///< kappa [1/m], positive turning to starboard; 0 on a line
   /// cos chi_p and sin chi_p [-], which every path has at hand (a line stores them, an arc
   /// has them from its radial unit vector), so the heading error's sine costs no libm call.
-  double cos_tangent = 1.0;
-  double sin_tangent = 0.0;
+  T cos_tangent = 1.0;
+  T sin_tangent = 0.0;
 };
+using PathFrame = BasicPathFrame<double>;
 
 /// A path: `frame(pose)` gives the path frame of a pose (noexcept, allocation-free).
 template <class P>
@@ -147,17 +149,21 @@ template <Path P>
 /// ground (M75).
 /// The heading error is wrapped, psi_e = ssa(psi - chi_p) (model.md M29), so that it stays
 /// continuous however many turns a circle's tangent or the vessel's heading have made.
-[[nodiscard]] inline Measurement measure(const Pose& pose, const PathFrame& frame) noexcept {
-  return Measurement{frame.cross_track, ssa(pose.heading - frame.tangent), pose.yaw_rate, frame.curvature, pose.speed};
+template <class T>
+[[nodiscard]] inline BasicMeasurement<T> measure(const BasicPose<T>& pose, const BasicPathFrame<T>& frame) noexcept {
+  return BasicMeasurement<T>{frame.cross_track, ssa(pose.heading - frame.tangent), pose.yaw_rate, frame.curvature,
+                             pose.speed};
 }
 
 /// sin(psi - chi_p) from the pose's and the frame's direction cosines (exact when chi_p = 0).
-[[nodiscard]] constexpr double relative_heading_sine(const Pose& pose, const PathFrame& frame) noexcept {
+template <class T>
+[[nodiscard]] constexpr T relative_heading_sine(const BasicPose<T>& pose, const BasicPathFrame<T>& frame) noexcept {
   return pose.sin_heading * frame.cos_tangent - pose.cos_heading * frame.sin_tangent;
 }
 
 /// cos(psi - chi_p) from the same direction cosines (exact when chi_p = 0).
-[[nodiscard]] constexpr double relative_heading_cosine(const Pose& pose, const PathFrame& frame) noexcept {
+template <class T>
+[[nodiscard]] constexpr T relative_heading_cosine(const BasicPose<T>& pose, const BasicPathFrame<T>& frame) noexcept {
   return pose.cos_heading * frame.cos_tangent + pose.sin_heading * frame.sin_tangent;
 }
 
