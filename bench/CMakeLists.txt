@@ -11,3 +11,7 @@ target_compile_definitions(trackline_bench PRIVATE TRACKLINE_SOURCE_DIR="${PROJE
 target_include_directories(trackline_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_executable(trackline_run_steps run_steps.cpp)
 target_link_libraries(trackline_run_steps PRIVATE trackline trackline_warnings)
+# The hand-written floor of paper case 3's step (issue 26 requirement 4, bench/floor-ratio.sh):
+# no trackline code, trackline's floating-point flags (trackline_options).
+add_executable(trackline_floor_case3 floor_case3.cpp)
+target_link_libraries(trackline_floor_case3 PRIVATE trackline_options trackline_warnings)
