@@ -232,6 +232,9 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
   // rudder rate's RMS (M84).
   std::int64_t switches_before_step = result.path_switches;
   [[maybe_unused]] const std::size_t switch_bound = max_switches_per_step(path);
+  // The next step to record: counted forward rather than tested as n % record_every, a
+  // 64-bit division in every step.
+  std::int64_t next_record = 0;
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
     // The environment at t, t + h/2 (stages 2 and 3) and t + h, each evaluated once.
@@ -258,8 +261,10 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
     typename Loop::Stage boundary;
     const State k1 = loop.derivative(t, x, environment.start, rudder, n == 0 ? unlimited : h, boundary);
     if (check) {
-      if (const auto violation = check_step(controller, x.controller, boundary.control, plant.rudder,
-                                            boundary.applied_rudder, rudder, n == 0 ? unlimited : h))
+      // A copy: passed by reference, the stage record itself would have to live in memory.
+      const ControlOutput control = boundary.control;
+      if (const auto violation = check_step(controller, x.controller, control, plant.rudder, boundary.applied_rudder,
+                                            rudder, n == 0 ? unlimited : h))
         invariant_failure(*violation, n, t);
     }
     rudder = boundary.applied_rudder;
@@ -278,7 +283,11 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
         speed_tracking.add(boundary.surge_speed - loop.speed_controller().desired());
     }
     const bool last = n == n_steps;
-    if (n == 0 || last || (record_every > 0 && n % record_every == 0)) record(sample_at(n, boundary));
+    if (n == next_record || last) [[unlikely]] {
+      record(sample_at(n, boundary));
+      if (n == next_record)
+        next_record = record_every > 0 ? n + record_every : std::numeric_limits<std::int64_t>::max();
+    }
     // The end, and a stop asked from outside (sim/stop.hpp), polled every stop_poll_steps
     // steps: one branch per step between them. (A separate test for the poll cost 46 (TLC)
     // to 124 (FDO-TLC) instructions a step, callgrind: docs/reliability.md section 17.)
