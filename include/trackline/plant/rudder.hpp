@@ -26,7 +26,8 @@ struct RudderLimits {
 
   /// The rudder actually applied `elapsed` [s] after the rudder was `previous` [rad], when
   /// `command` [rad] is asked for: rate limit relative to `previous`, then angle limit.
-  [[nodiscard]] double apply(double command, double previous, double elapsed) const noexcept {
+  /// Always inlined: FDO-TLC's called stage function (sim/runner.hpp) called it otherwise.
+  [[nodiscard, gnu::always_inline]] double apply(double command, double previous, double elapsed) const noexcept {
     double applied = command;
     if (max_rate < std::numeric_limits<double>::infinity()) {
       const double reach = max_rate * elapsed;
