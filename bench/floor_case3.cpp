@@ -90,9 +90,11 @@ Law make_law(double h) {
   L.M2 = M_theta * M_theta;
   L.inv_width = 1.0 / width;
   L.step_d = spacing / width;
-  L.decay = std::exp(-2.0 * L.step_d * L.step_d);
-  L.ch1 = std::cos(0.5 * w1 * h), L.sh1 = std::sin(0.5 * w1 * h), L.cf1 = std::cos(w1 * h), L.sf1 = std::sin(w1 * h);
-  L.ch2 = std::cos(0.5 * w2 * h), L.sh2 = std::sin(0.5 * w2 * h), L.cf2 = std::cos(w2 * h), L.sf2 = std::sin(w2 * h);
+  L.decay = fm::exp(-2.0 * L.step_d * L.step_d);
+  const fm::SinCos h1 = fm::sincos(0.5 * w1 * h), f1 = fm::sincos(w1 * h);
+  const fm::SinCos h2 = fm::sincos(0.5 * w2 * h), f2 = fm::sincos(w2 * h);
+  L.ch1 = h1.cos, L.sh1 = h1.sin, L.cf1 = f1.cos, L.sf1 = f1.sin;
+  L.ch2 = h2.cos, L.sh2 = h2.sin, L.cf2 = f2.cos, L.sf2 = f2.sin;
   return L;
 }
 
