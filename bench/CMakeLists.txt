@@ -14,4 +14,4 @@ target_link_libraries(trackline_run_steps PRIVATE trackline trackline_warnings)
 # The hand-written floor of paper case 3's step (issue 26 requirement 4, bench/floor-ratio.sh):
 # no trackline code, trackline's floating-point flags (trackline_options).
 add_executable(trackline_floor_case3 floor_case3.cpp)
-target_link_libraries(trackline_floor_case3 PRIVATE trackline_options trackline_warnings)
+target_link_libraries(trackline_floor_case3 PRIVATE trackline trackline_warnings)

@@ -8,7 +8,8 @@
 // (bench/floor-ratio.sh, docs/performance.md "Issue 26 requirement 4").
 //
 // Usage: trackline_floor_case3 tlc|fdo-tlc STEP_S DURATION_S
-// Prints: controller, steps, ITAE w_e, IAE y, ITAE y and the final (x, y, psi, r), 17 digits each.
+// Prints: the math functions used, controller, steps, ITAE w_e, IAE y, ITAE y and the final (x, y, psi, r), 17 digits
+// each.
 //
 // The case (scenarios/paper-case3.yaml with trackline's defaults, docs/reproduction.md): the
 // Nomoto vessel K = 0.707 1/s, T = 0.332 s, alpha = 0.001 s^2, U = 5 m/s (model.md M1-M4) from
@@ -26,6 +27,20 @@
 namespace {
 
 // ---- the math functions: the loop's (one block, so that switching them is one change) ----
+// trackline::math (SLEEF's deterministic functions, core/math.hpp) where the library has it,
+// as its per-step code then calls nothing else; glibc's, as the library's, before it.
+#if __has_include("trackline/core/math.hpp")
+}  // namespace
+#include "trackline/core/math.hpp"
+namespace {
+namespace fm {
+using SinCos = trackline::math::SineCosine;
+using trackline::math::atan;
+using trackline::math::exp;
+using trackline::math::sincos;
+constexpr const char* name = "trackline::math";
+}  // namespace fm
+#else
 namespace fm {
 using std::atan;
 using std::exp;
@@ -33,7 +48,9 @@ struct SinCos {
   double sin, cos;
 };
 inline SinCos sincos(double x) noexcept { return {std::sin(x), std::cos(x)}; }
+constexpr const char* name = "libm";
 }  // namespace fm
+#endif
 
 // ---- the case ------------------------------------------------------------------------------
 constexpr double K = 0.707, T = 0.332, alpha = 0.001, U = 5.0;           // vessel = design model
@@ -345,7 +362,8 @@ int main(int argc, char** argv) {
   }
   const Result r = fdo ? run<kFdo>(h, duration) : run<kTlc>(h, duration);
   std::printf(
-      "controller %s\nsteps %lld\nitae_we %.17g\niae_y %.17g\nitae_y %.17g\nfinal_state %.17g %.17g %.17g %.17g\n",
-      argv[1], r.steps, r.itae_we, r.iae_y, r.itae_y, r.x, r.y, r.psi, r.r);
+      "math %s\ncontroller %s\nsteps %lld\nitae_we %.17g\niae_y %.17g\nitae_y %.17g\nfinal_state %.17g %.17g %.17g "
+      "%.17g\n",
+      fm::name, argv[1], r.steps, r.itae_we, r.iae_y, r.itae_y, r.x, r.y, r.psi, r.r);
   return 0;
 }

@@ -6,7 +6,7 @@
 # (bench/CMakeLists.txt); a build without it builds the floor here.
 if(NOT TARGET trackline_floor_case3 AND NOT TRACKLINE_BUILD_BENCH)
   add_executable(trackline_floor_case3 ${PROJECT_SOURCE_DIR}/bench/floor_case3.cpp)
-  target_link_libraries(trackline_floor_case3 PRIVATE trackline_options trackline_warnings)
+  target_link_libraries(trackline_floor_case3 PRIVATE trackline trackline_warnings)
 endif()
 foreach(controller tlc fdo-tlc)
   add_test(NAME cli.floor_agrees.${controller}
