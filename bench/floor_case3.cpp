@@ -23,16 +23,18 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+// trackline::math (SLEEF's deterministic functions) where the library has it: the loop's per-step
+// code then calls nothing else.
+#if __has_include("trackline/core/math.hpp")
+#include "trackline/core/math.hpp"
+#define TRACKLINE_FLOOR_MATH 1
+#endif
 
 namespace {
 
 // ---- the math functions: the loop's (one block, so that switching them is one change) ----
-// trackline::math (SLEEF's deterministic functions, core/math.hpp) where the library has it,
-// as its per-step code then calls nothing else; glibc's, as the library's, before it.
-#if __has_include("trackline/core/math.hpp")
-}  // namespace
-#include "trackline/core/math.hpp"
-namespace {
+// trackline::math where it exists (above); glibc's, as the library's, before it.
+#if defined(TRACKLINE_FLOOR_MATH)
 namespace fm {
 using SinCos = trackline::math::SineCosine;
 using trackline::math::atan;
