@@ -23,18 +23,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
-// trackline::math (SLEEF's deterministic functions) where the library has it: the loop's per-step
-// code then calls nothing else.
-#if __has_include("trackline/core/math.hpp")
+// The loop's math functions (SLEEF's deterministic family): its per-step code calls no other.
 #include "trackline/core/math.hpp"
-#define TRACKLINE_FLOOR_MATH 1
-#endif
 
 namespace {
 
 // ---- the math functions: the loop's (one block, so that switching them is one change) ----
-// trackline::math where it exists (above); glibc's, as the library's, before it.
-#if defined(TRACKLINE_FLOOR_MATH)
 namespace fm {
 using SinCos = trackline::math::SineCosine;
 using trackline::math::atan;
@@ -42,17 +36,6 @@ using trackline::math::exp;
 using trackline::math::sincos;
 constexpr const char* name = "trackline::math";
 }  // namespace fm
-#else
-namespace fm {
-using std::atan;
-using std::exp;
-struct SinCos {
-  double sin, cos;
-};
-inline SinCos sincos(double x) noexcept { return {std::sin(x), std::cos(x)}; }
-constexpr const char* name = "libm";
-}  // namespace fm
-#endif
 
 // ---- the case ------------------------------------------------------------------------------
 constexpr double K = 0.707, T = 0.332, alpha = 0.001, U = 5.0;           // vessel = design model
