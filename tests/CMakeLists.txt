@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 # Eigen is a test-only dependency: eigenvalues of the linearised closed loop (the core itself
-# depends on the standard library only).
+# depends on the standard library and SLEEF only).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GoogleTest)
 # Seed and size of the randomised property families. These are only the defaults: the

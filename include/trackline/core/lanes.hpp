@@ -161,14 +161,6 @@ template <std::size_t N>
   return {__builtin_bit_cast(Bits, a.v) == __builtin_bit_cast(Bits, b.v)};
 }
 
-/// floor x lane by lane (std::floor's result on each).
-template <std::size_t N>
-[[nodiscard]] Lanes<N> floor(Lanes<N> x) noexcept {
-  Lanes<N> r;
-  for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_floor(x.v[i]);
-  return r;
-}
-
 /// |x|, sqrt x, min and max lane by lane; each exactly what std's give on one double (min and
 /// max as std::min/std::max: (b < a) ? b : a and (a < b) ? b : a, NaN handling included).
 template <std::size_t N>
