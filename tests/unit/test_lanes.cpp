@@ -15,6 +15,8 @@
 #include "trackline/core/lanes.hpp"
 #include "trackline/core/signals.hpp"
 #include "trackline/guidance/path.hpp"
+#include "trackline/plant/rudder.hpp"
+#include "trackline/plant/vessel.hpp"
 
 namespace test_lanes {
 
@@ -195,6 +197,33 @@ TEST(Lanes, TheSharedValueTypesAreTheScalarOnesInEveryLane) {
       ASSERT_TRUE(same_bits(other[k], ss.atan(0.007 * ms.cross_track)));
     }
   }
+}
+
+TEST(Lanes, RudderLimitsPerLaneAreTheScalarOnes) {
+  // Lanes with and without a rate limit side by side, elapsed 0 included (a sub-step's start):
+  // each lane is RudderLimits::apply of its own limits.
+  const double inf = std::numeric_limits<double>::infinity();
+  const Lanes<4> max_angle = lanes_of(0.6, inf, 0.3, 0.61), max_rate = lanes_of(0.1, 0.2, inf, inf);
+  const std::vector<double> x = arguments(4000, 18);
+  for (std::size_t i = 0; i + 4 <= x.size(); i += 4) {
+    const Lanes<4> command = Lanes<4>::load(&x[i]) * 0.01, previous = lanes_of(0.2, -0.5, 0.0, 0.59);
+    for (double elapsed : {0.0, 0.005, 0.01, inf}) {
+      const Lanes<4> applied = limited_rudder(command, previous, Lanes<4>(elapsed), max_angle, max_rate);
+      for (std::size_t k = 0; k < 4; ++k) {
+        const RudderLimits limits{max_angle[k], max_rate[k]};
+        ASSERT_TRUE(same_bits(applied[k], limits.apply(command[k], previous[k], elapsed))) << k << ' ' << elapsed;
+      }
+    }
+  }
+}
+
+TEST(Lanes, TheEnvironmentSampleSaysWhichLanesHaveACurrent) {
+  BasicEnvironmentSample<Lanes<4>> environment;
+  environment.current_north = lanes_of(0.0, 0.5, 0.0, -0.0);
+  environment.current_east = lanes_of(0.0, 0.0, -0.2, 0.0);
+  const LaneMask<4> current = environment.has_current();
+  EXPECT_TRUE(!current[0] && current[1] && current[2] && !current[3]);
+  EXPECT_FALSE(EnvironmentSample{}.has_current());
 }
 
 }  // namespace test_lanes

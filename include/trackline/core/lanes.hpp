@@ -161,6 +161,13 @@ template <std::size_t N>
   return {__builtin_bit_cast(Bits, a.v) == __builtin_bit_cast(Bits, b.v)};
 }
 
+/// v limited to [lo, hi], std::clamp's comparisons in its order (v < lo ? lo : hi < v ? hi : v),
+/// for a double or lane by lane.
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T clamp(T v, T lo, T hi) noexcept {
+  return select(v < lo, lo, select(hi < v, hi, v));
+}
+
 /// |x|, sqrt x, min and max lane by lane; each exactly what std's give on one double (min and
 /// max as std::min/std::max: (b < a) ? b : a and (a < b) ? b : a, NaN handling included).
 template <std::size_t N>

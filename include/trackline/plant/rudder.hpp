@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/lanes.hpp"
 
 namespace trackline {
 
@@ -19,6 +20,23 @@ inline constexpr Range rudder_angle_range = Range::positive()
                                                 .or_infinite()
                                                 .because_above("a rudder turned beyond 90° steers the other way");
 
+/// The rudder applied `elapsed` [s] after it was `previous` [rad] when `command` [rad] is asked
+/// for, under the angle limit `max_angle` [rad] and the rate limit `max_rate` [rad/s] (+inf:
+/// none): rate limit relative to `previous`, then angle limit (model.md M20). Generic over the
+/// scalar (core/lanes.hpp): each lane's rudder, limits included, is the double's of that lane;
+/// clamp is std::clamp's comparison order, so a double gives what std::clamp gave.
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T limited_rudder(T command, T previous, T elapsed, T max_angle,
+                                                          T max_rate) noexcept {
+  const auto rate_limited = max_rate < std::numeric_limits<double>::infinity();
+  T applied = command;
+  if (any(rate_limited)) {
+    const T reach = max_rate * elapsed;
+    applied = select(rate_limited, clamp(command, previous - reach, previous + reach), command);
+  }
+  return clamp(applied, -max_angle, max_angle);
+}
+
 /// Saturation of the steering machine. Infinity means "no limit".
 struct RudderLimits {
   double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: in (0, pi/2], +inf = none
@@ -28,12 +46,7 @@ struct RudderLimits {
   /// `command` [rad] is asked for: rate limit relative to `previous`, then angle limit.
   /// Always inlined: FDO-TLC's called stage function (sim/runner.hpp) called it otherwise.
   [[nodiscard, gnu::always_inline]] double apply(double command, double previous, double elapsed) const noexcept {
-    double applied = command;
-    if (max_rate < std::numeric_limits<double>::infinity()) {
-      const double reach = max_rate * elapsed;
-      applied = std::clamp(applied, previous - reach, previous + reach);
-    }
-    return std::clamp(applied, -max_angle, max_angle);
+    return limited_rudder(command, previous, elapsed, max_angle, max_rate);
   }
 };
 

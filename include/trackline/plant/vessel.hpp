@@ -9,6 +9,7 @@
 #include <concepts>
 #include <limits>
 
+#include "trackline/core/lanes.hpp"
 #include "trackline/core/math.hpp"
 #include "trackline/core/pose.hpp"
 #include "trackline/core/rk4.hpp"
@@ -24,34 +25,37 @@ struct VesselState;  // plant/nomoto.hpp: the pose and yaw rate a scenario start
 /// acceleration (the paper's uncertainty eta(t) of model.md M4, plus the wave-induced yaw)
 /// and the sea current. Every vessel model takes it the same way: the yaw acceleration is
 /// added to r', and the current moves the water the hull moves through (model.md M43; docs/vessels.md M51c).
-struct EnvironmentSample {
-  double yaw_acceleration = 0.0;  ///< eta [rad/s^2] (model.md M3-M4), waves included
-  double current_north = 0.0;     ///< the current's velocity, earth frame, north [m/s]
-  double current_east = 0.0;      ///< the current's velocity, earth frame, east [m/s]
+template <class T>
+struct BasicEnvironmentSample {
+  T yaw_acceleration = 0.0;  ///< eta [rad/s^2] (model.md M3-M4), waves included
+  T current_north = 0.0;     ///< the current's velocity, earth frame, north [m/s]
+  T current_east = 0.0;      ///< the current's velocity, earth frame, east [m/s]
   /// What the sensors add to the truth at this instant (model.md M48-M49): the vessel never
   /// sees it, only the controller's measurement (sim/closed_loop.hpp).
   struct MeasurementError {
-    double north = 0.0;     ///< position noise, north [m]
-    double east = 0.0;      ///< position noise, east [m]
-    double heading = 0.0;   ///< heading noise plus the wave-frequency heading [rad]
-    double yaw_rate = 0.0;  ///< yaw-rate noise [rad/s]
+    T north = 0.0;     ///< position noise, north [m]
+    T east = 0.0;      ///< position noise, east [m]
+    T heading = 0.0;   ///< heading noise plus the wave-frequency heading [rad]
+    T yaw_rate = 0.0;  ///< yaw-rate noise [rad/s]
   } measurement_error{};
 
-  /// True when there is a current (either component nonzero).
-  [[nodiscard]] constexpr bool has_current() const noexcept { return current_north != 0.0 || current_east != 0.0; }
+  /// True when there is a current (either component nonzero); lane by lane for lanes.
+  [[nodiscard]] constexpr MaskOf<T> has_current() const noexcept { return current_north != 0.0 || current_east != 0.0; }
 };
+using EnvironmentSample = BasicEnvironmentSample<double>;
 
 /// Sets `pose`'s velocity, course and speed over ground from the velocity through the water
 /// in the earth frame, (`water_north`, `water_east`) [m/s], and the current of `environment`
 /// (model.md M43; docs/vessels.md M51c): v_ground = v_water + V_c, chi = psi + beta with the drift angle
 /// beta = atan2 of v_ground's components across and along the heading, so that chi is
 /// unwrapped like psi. Needs pose.heading, cos_heading and sin_heading.
-inline void set_ground_track(Pose& pose, double water_north, double water_east,
-                             const EnvironmentSample& environment) noexcept {
+template <class T>
+inline void set_ground_track(BasicPose<T>& pose, T water_north, T water_east,
+                             const BasicEnvironmentSample<T>& environment) noexcept {
   pose.velocity_north = water_north + environment.current_north;
   pose.velocity_east = water_east + environment.current_east;
-  const double along = pose.cos_heading * pose.velocity_north + pose.sin_heading * pose.velocity_east;
-  const double across = pose.cos_heading * pose.velocity_east - pose.sin_heading * pose.velocity_north;
+  const T along = pose.cos_heading * pose.velocity_north + pose.sin_heading * pose.velocity_east;
+  const T across = pose.cos_heading * pose.velocity_east - pose.sin_heading * pose.velocity_north;
   pose.course = pose.heading + math::atan2(across, along);
   pose.speed = math::hypot(pose.velocity_north, pose.velocity_east);
 }
