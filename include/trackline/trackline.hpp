@@ -76,6 +76,7 @@
 
 // sim: the closed loop, the runner, scenarios and manoeuvres
 #include "trackline/sim/assembly.hpp"
+#include "trackline/sim/batch.hpp"
 #include "trackline/sim/closed_loop.hpp"
 #include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/gain_design.hpp"

@@ -65,6 +65,15 @@ std::string type_name() {
   const std::size_t start = f.find("S = ") + 4;
   std::size_t end = f.find_first_of(";]", start);
   std::string_view full = f.substr(start, end - start);
+  // The double form of a type generic over the scalar, BasicX<double>, is X (`using X =
+  // BasicX<double>`, core/lanes.hpp): its name is the alias's.
+  constexpr std::string_view generic = "Basic", of_double = "<double>";
+  if (full.ends_with(of_double)) {
+    const std::size_t colon = full.substr(0, full.size() - of_double.size()).rfind("::");
+    const std::string_view name = colon == std::string_view::npos ? full : full.substr(colon + 2);
+    if (name.starts_with(generic))
+      return std::string(name.substr(generic.size(), name.size() - generic.size() - of_double.size()));
+  }
   const std::size_t colon = full.rfind("::");
   return std::string(colon == std::string_view::npos ? full : full.substr(colon + 2));
 }

@@ -57,16 +57,17 @@ void FdoTlcParams::validate(const char* where) const {
 void FdoTlcParams::validate_across_sections(const char* where) const { require_finite_lyapunov(tlc, fdo, where); }
 
 FdoTlc::FdoTlc(const Validated<FdoTlcParams>& params)
-    : law_(part_of(params, params->tlc)),
-      basis_(part_of(params, params->fdo.fuzzy)),  // FdoParams::validate checks the fuzzy basis
-      lyapunov_(params->lyapunov_matrix()),
-      epsilon_(params->fdo.epsilon),
-      beta_(params->fdo.beta),
-      inv_beta_(1.0 / params->fdo.beta),
-      theta_bound_(params->fdo.theta_bound),
-      theta_bound_squared_(params->fdo.theta_bound * params->fdo.theta_bound),
-      p21_(lyapunov_[1][0]),
-      p22_(lyapunov_[1][1]) {}
+    : FdoTlcKernel(TlcLaw(part_of(params, params->tlc)),
+                   FuzzyBasis(part_of(params, params->fdo.fuzzy))),  // FdoParams::validate checks the basis
+      lyapunov_(params->lyapunov_matrix()) {
+  epsilon_ = params->fdo.epsilon;
+  beta_ = params->fdo.beta;
+  inv_beta_ = 1.0 / params->fdo.beta;
+  theta_bound_ = params->fdo.theta_bound;
+  theta_bound_squared_ = params->fdo.theta_bound * params->fdo.theta_bound;
+  p21_ = lyapunov_[1][0];
+  p22_ = lyapunov_[1][1];
+}
 
 StepBound FdoTlc::step_bound(const FdoTlcParams& params) noexcept {
   const FdoParams& fdo = params.fdo;

@@ -24,10 +24,11 @@ void FuzzyParams::validate(const char* where) const {
                               " (wider gaps make the normalised basis NaN between the centres)");
 }
 
-FuzzyBasis::FuzzyBasis(const Validated<FuzzyParams>& params)
-    : inv_width_(1.0 / params->membership_width),
-      spacing_(params->membership_spacing),
-      step_(params->membership_spacing / params->membership_width),
-      decay_(math::exp(-2.0 * step_ * step_)) {}
+FuzzyBasis::FuzzyBasis(const Validated<FuzzyParams>& params) {
+  inv_width_ = 1.0 / params->membership_width;
+  spacing_ = params->membership_spacing;
+  step_ = params->membership_spacing / params->membership_width;
+  decay_ = math::exp(-2.0 * step_ * step_);
+}
 
 }  // namespace trackline

@@ -12,7 +12,8 @@ void NdoTlcParams::validate(const char* where) const {
   validate_params(ndo, field(where, "ndo").c_str());
 }
 
-NdoTlc::NdoTlc(const Validated<NdoTlcParams>& params) : law_(part_of(params, params->tlc)), gain_(params->ndo.gain) {}
+NdoTlc::NdoTlc(const Validated<NdoTlcParams>& params)
+    : NdoTlcKernel(TlcLaw(part_of(params, params->tlc)), params->ndo.gain) {}
 
 StepBound NdoTlc::step_bound(const NdoTlcParams& params) noexcept {
   StepBound bound = Tlc::step_bound(params.tlc);

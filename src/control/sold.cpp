@@ -15,8 +15,9 @@ void SoldParams::validate(const char* where) const {
     throw_parameter_error(where, time_constant, control_parts::finite_square_rule("1/T_s^2", "T_s"));
 }
 
-Sold::Sold(const Validated<SoldParams>& params) noexcept
-    : time_constant_(params->time_constant),
-      inv_time_constant_squared_(1.0 / (params->time_constant * params->time_constant)) {}
+Sold::Sold(const Validated<SoldParams>& params) noexcept {
+  time_constant_ = params->time_constant;
+  inv_time_constant_squared_ = 1.0 / (params->time_constant * params->time_constant);
+}
 
 }  // namespace trackline

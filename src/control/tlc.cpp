@@ -28,15 +28,18 @@ void TlcParams::validate(const char* where) const {
   sold.validate(field(where, "sold_time_constant").c_str());  // 1/T_s^2 (M9)
 }
 
-TlcLaw::TlcLaw(const Validated<TlcParams>& checked)
-    : params_(checked.get()),
-      redefinition_{params_.k, params_.model.speed},
-      sold_(part_of(checked, params_.sold)),  // TlcParams::validate checks the SOLD's T_s
-      b_(params_.model.rudder_effectiveness()),
-      inv_b_(1.0 / params_.model.rudder_effectiveness()),
-      inv_T_(1.0 / params_.model.T),
-      tau1_(params_.omega_n * params_.omega_n),
-      tau2_(2.0 * params_.zeta * params_.omega_n) {}
+TlcLaw::TlcLaw(const Validated<TlcParams>& checked) : params_(checked.get()) {
+  redefinition_ = OutputRedefinition{params_.k, params_.model.speed};
+  sold_ = Sold(part_of(checked, params_.sold));  // TlcParams::validate checks the SOLD's T_s
+  command_we_ = params_.command_we;
+  alpha_ = params_.model.alpha;
+  measured_speed_ = params_.speed_source == SpeedSource::measured ? 1.0 : 0.0;
+  b_ = params_.model.rudder_effectiveness();
+  inv_b_ = 1.0 / params_.model.rudder_effectiveness();
+  inv_T_ = 1.0 / params_.model.T;
+  tau1_ = params_.omega_n * params_.omega_n;
+  tau2_ = 2.0 * params_.zeta * params_.omega_n;
+}
 
 StepBound Tlc::step_bound(const TlcParams& tlc) noexcept {
   StepBound bound = second_order_bound(tlc.omega_n, tlc.zeta,

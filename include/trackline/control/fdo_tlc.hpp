@@ -85,9 +85,144 @@ struct FdoTlcParams {
   [[nodiscard]] Matrix2 lyapunov_matrix() const;
 };
 
-/// TLC plus the fuzzy disturbance observer. State: SOLD (s1, s2), observer xi (2), theta (49).
-class FdoTlc {
+/// The fuzzy basis as each FDO-TLC kernel holds it: FuzzyBasis in the double form, its
+/// per-stage part in the lane form.
+template <class T>
+using FuzzyBasisOf = std::conditional_t<std::is_same_v<T, double>, FuzzyBasis, FuzzyKernel<T>>;
+
+/// FDO-TLC's per-stage arithmetic (the observer, the adaptive law and the command, M17-M19
+/// on the TLC law), generic over the scalar: FdoTlc is its double form; the lane form is
+/// packed from N FdoTlc (core/lanes.hpp), each lane the double computation of its case.
+template <class T>
+class FdoTlcKernel {
  public:
+  static constexpr std::size_t rules = FuzzyKernel<T>::rules;
+  static constexpr std::size_t theta_offset = 4;
+  static constexpr std::size_t state_size = theta_offset + rules;
+  /// Relative band on ||theta||^2 inside which theta counts as on the projection boundary.
+  static constexpr double boundary_tolerance = 1e-12;
+  using State = std::array<T, state_size>;
+  struct Evaluation {
+    BasicControlOutput<T> output;
+    BasicTlcTerms<T> terms;
+    typename FuzzyKernel<T>::Factors basis;  ///< vartheta(w_e, r) as its two factors (M17); basis(rule)
+    T lyapunov_error;                        ///< Xi = Theta^T P e [rad/s] (M19)
+  };
+
+  /// The lane form, filled by pack_lane (core/lanes.hpp).
+  FdoTlcKernel() = default;
+  FdoTlcKernel(const TlcLawOf<T>& law, const FuzzyBasisOf<T>& basis) : law_(law), basis_(basis) {}
+
+  /// eta_hat = theta^T vartheta, nu = Xi / beta (M18-M19, paper eq. 48, 53), with the closed
+  /// loop's shared terms (see TlcLawKernel::evaluate).
+  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const BasicMeasurement<T>& m, const BasicSharedTerms<T>& shared,
+                                                        const State& s) const noexcept {
+    using Basis = FuzzyKernel<T>;
+    Evaluation e;
+    e.terms = law_.evaluate(m, shared, s[0], s[1]);
+    const typename Basis::Grades first = basis_.grades(e.terms.output_we);
+    const typename Basis::Grades second = basis_.grades(m.yaw_rate);
+    e.basis = typename Basis::Factors{first.normalised(), second.normalised()};
+    // eta_hat = theta^T vartheta, from the scaled grades and then normalised (one product).
+    const T estimate =
+        weighted_sum(s.data() + theta_offset, first.scaled, second.scaled) * (first.inverse_sum * second.inverse_sum);
+    e.lyapunov_error = p21_ * e.terms.error_we + p22_ * e.terms.error_rate;
+    const T robust = e.lyapunov_error * inv_beta_;
+    const T rudder = e.terms.nominal_control + e.terms.stabilising_control -
+                     (estimate + robust) * law_.inverse_rudder_effectiveness();
+    e.output = BasicControlOutput<T>{rudder, e.terms.output_we, e.terms.nominal_we, estimate};
+    return e;
+  }
+
+  /// Observer (paper eq. 40): xi' = eps (X - xi) + f(X) + g1 delta + Theta eta_hat;
+  /// adaptive law (paper eq. 54): theta' = beta (chi_2 + Xi) vartheta, with the outward
+  /// radial component removed on ||theta|| >= M_theta (M18).
+  [[nodiscard]] State derivative(const BasicMeasurement<T>& m, const State& s, const Evaluation& e,
+                                 T applied_rudder) const noexcept {
+    constexpr std::size_t sets = FuzzyKernel<T>::sets_per_input;
+    State d;
+    d[0] = s[1];
+    d[1] = e.terms.sold_acceleration;
+    const T r = m.yaw_rate;
+    const T chi2 = r - s[3];
+    d[2] = epsilon_ * (e.terms.output_we - s[2]) + r + e.terms.drift_we;
+    d[3] = epsilon_ * chi2 + law_.yaw_drift(r) + law_.rudder_effectiveness() * applied_rudder +
+           e.output.disturbance_estimate;
+    const T gain = beta_ * (chi2 + e.lyapunov_error);
+    for (std::size_t i = 0; i < sets; ++i) {
+      const T row = gain * e.basis.first[i];
+      for (std::size_t j = 0; j < sets; ++j) d[theta_offset + i * sets + j] = row * e.basis.second[j];
+    }
+    // The radial rate theta^T theta' = gain theta^T vartheta = gain eta_hat costs nothing; the
+    // norm is needed only when it points outward (lane by lane).
+    const T outward = gain * e.output.disturbance_estimate;
+    const auto outward_lanes = outward > 0.0;
+    if (any(outward_lanes)) {
+      const T norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);
+      // "On the boundary" allows for round-off: constrain() can leave ||theta||^2 an ulp below M^2.
+      const auto on_boundary = outward_lanes && norm2 >= theta_bound_squared_ * (1.0 - boundary_tolerance);
+      if (any(on_boundary)) {
+        const T c = outward / norm2;
+        for (std::size_t i = 0; i < rules; ++i)
+          d[theta_offset + i] = select(on_boundary, d[theta_offset + i] - c * s[theta_offset + i], d[theta_offset + i]);
+      }
+    }
+    return d;
+  }
+
+  /// Pulls theta back onto the ball ||theta|| <= M_theta after a finite step has overshot it.
+  void constrain(State& s) const noexcept {
+    const T norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);
+    const auto outside = norm2 > theta_bound_squared_;
+    if (any(outside)) {
+      using std::sqrt;  // and trackline's for lanes, by argument-dependent lookup
+      const T scale = theta_bound_ / sqrt(norm2);
+      for (std::size_t i = 0; i < rules; ++i)
+        s[theta_offset + i] = select(outside, s[theta_offset + i] * scale, s[theta_offset + i]);
+    }
+  }
+
+ protected:
+  using Grades7 = std::array<T, FuzzyKernel<T>::sets_per_input>;
+  /// sum_ij a_i theta_ij b_j = sum_j b_j (sum_i a_i theta_ij) for the 7x7 theta (row i,
+  /// column j): the inner sums run across j in vectors, and both sums are pairwise trees,
+  /// which keeps the estimate, on every stage's critical path, a short chain.
+  [[nodiscard, gnu::always_inline]] static T weighted_sum(const T* theta, const Grades7& a, const Grades7& b) noexcept {
+    constexpr std::size_t n = FuzzyKernel<T>::sets_per_input;
+    T column[n];
+    for (std::size_t j = 0; j < n; ++j) {
+      const T* t = theta + j;
+      column[j] = ((a[0] * t[0] + a[1] * t[n]) + (a[2] * t[2 * n] + a[3] * t[3 * n])) +
+                  ((a[4] * t[4 * n] + a[5] * t[5 * n]) + a[6] * t[6 * n]);
+    }
+    return ((column[0] * b[0] + column[1] * b[1]) + (column[2] * b[2] + column[3] * b[3])) +
+           ((column[4] * b[4] + column[5] * b[5]) + column[6] * b[6]);
+  }
+
+  TlcLawOf<T> law_;
+  FuzzyBasisOf<T> basis_;
+  T epsilon_ = 1.0, beta_ = 1.0, inv_beta_ = 1.0, theta_bound_ = 1.0, theta_bound_squared_ = 1.0, p21_ = 0.0,
+    p22_ = 0.0;
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&FdoTlcKernel::law_,
+                                         &FdoTlcKernel::basis_,
+                                         &FdoTlcKernel::epsilon_,
+                                         &FdoTlcKernel::beta_,
+                                         &FdoTlcKernel::inv_beta_,
+                                         &FdoTlcKernel::theta_bound_,
+                                         &FdoTlcKernel::theta_bound_squared_,
+                                         &FdoTlcKernel::p21_,
+                                         &FdoTlcKernel::p22_};
+};
+
+/// TLC plus the fuzzy disturbance observer. State: SOLD (s1, s2), observer xi (2), theta (49).
+class FdoTlc : public FdoTlcKernel<double> {
+ public:
+  /// Its per-stage part over another scalar: the batch engine's lanes (sim/batch.hpp).
+  template <class S>
+  using Kernel = FdoTlcKernel<S>;
   using Params = FdoTlcParams;
   static constexpr std::string_view name = "fdo-tlc";
   static constexpr std::string_view display_name = "FDO-TLC";
@@ -100,18 +235,6 @@ class FdoTlc {
   static constexpr bool inline_rk4_stages = false;
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = true;
-  static constexpr std::size_t rules = FuzzyBasis::rules;
-  static constexpr std::size_t theta_offset = 4;
-  static constexpr std::size_t state_size = theta_offset + rules;
-  /// Relative band on ||theta||^2 inside which theta counts as on the projection boundary.
-  static constexpr double boundary_tolerance = 1e-12;
-  using State = std::array<double, state_size>;
-  struct Evaluation {
-    ControlOutput output;
-    TlcTerms terms;
-    FuzzyBasis::Factors basis;  ///< vartheta(w_e, r) as its two factors (M17); basis(rule)
-    double lyapunov_error;     ///< Xi = Theta^T P e [rad/s] (M19)
-  };
 
   /// @throws ParameterError if `params` is invalid.
   explicit FdoTlc(const FdoTlcParams& params) : FdoTlc(Validated<FdoTlcParams>(params)) {}
@@ -134,59 +257,9 @@ class FdoTlc {
     return s;
   }
 
-  /// eta_hat = theta^T vartheta, nu = Xi / beta (M18-M19, paper eq. 48, 53).
+  using FdoTlcKernel::evaluate;
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
     return evaluate(m, law_.shared_terms(m), s);
-  }
-  /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
-  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
-    Evaluation e;
-    e.terms = law_.evaluate(m, shared, s[0], s[1]);
-    const FuzzyBasis::Grades first = basis_.grades(e.terms.output_we);
-    const FuzzyBasis::Grades second = basis_.grades(m.yaw_rate);
-    e.basis = FuzzyBasis::Factors{first.normalised(), second.normalised()};
-    // eta_hat = theta^T vartheta, from the scaled grades and then normalised (one product).
-    const double estimate = weighted_sum(s.data() + theta_offset, first.scaled, second.scaled) *
-                            (first.inverse_sum * second.inverse_sum);
-    e.lyapunov_error = p21_ * e.terms.error_we + p22_ * e.terms.error_rate;
-    const double robust = e.lyapunov_error * inv_beta_;
-    const double rudder = e.terms.nominal_control + e.terms.stabilising_control -
-                          (estimate + robust) * law_.inverse_rudder_effectiveness();
-    e.output = ControlOutput{rudder, e.terms.output_we, e.terms.nominal_we, estimate};
-    return e;
-  }
-
-  /// Observer (paper eq. 40): xi' = eps (X - xi) + f(X) + g1 delta + Theta eta_hat;
-  /// adaptive law (paper eq. 54): theta' = beta (chi_2 + Xi) vartheta, with the outward
-  /// radial component removed on ||theta|| >= M_theta (M18).
-  [[nodiscard]] State derivative(const Measurement& m, const State& s, const Evaluation& e,
-                                 double applied_rudder) const noexcept {
-    State d;
-    d[0] = s[1];
-    d[1] = e.terms.sold_acceleration;
-    const double r = m.yaw_rate;
-    const double chi2 = r - s[3];
-    d[2] = epsilon_ * (e.terms.output_we - s[2]) + r + e.terms.drift_we;
-    d[3] = epsilon_ * chi2 + law_.yaw_drift(r) + law_.rudder_effectiveness() * applied_rudder +
-           e.output.disturbance_estimate;
-    const double gain = beta_ * (chi2 + e.lyapunov_error);
-    for (std::size_t i = 0; i < FuzzyBasis::sets_per_input; ++i) {
-      const double row = gain * e.basis.first[i];
-      for (std::size_t j = 0; j < FuzzyBasis::sets_per_input; ++j)
-        d[theta_offset + i * FuzzyBasis::sets_per_input + j] = row * e.basis.second[j];
-    }
-    // The radial rate theta^T theta' = gain theta^T vartheta = gain eta_hat costs nothing; the
-    // norm is needed only when it points outward.
-    const double outward = gain * e.output.disturbance_estimate;
-    if (outward > 0.0) {
-      const double norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);
-      // "On the boundary" allows for round-off: constrain() can leave ||theta||^2 an ulp below M^2.
-      if (norm2 >= theta_bound_squared_ * (1.0 - boundary_tolerance)) {
-        const double c = outward / norm2;
-        for (std::size_t i = 0; i < rules; ++i) d[theta_offset + i] -= c * s[theta_offset + i];
-      }
-    }
-    return d;
   }
 
   /// At a path switch (M31) the SOLD restarts on the vessel's output, and the observer's xi1
@@ -198,15 +271,6 @@ class FdoTlc {
     s[2] += o.output(after.cross_track, after.heading) - o.output(before.cross_track, before.heading);
     s[0] = sold[0];
     s[1] = sold[1];
-  }
-
-  /// Pulls theta back onto the ball ||theta|| <= M_theta after a finite step has overshot it.
-  void constrain(State& s) const noexcept {
-    const double norm2 = dot<rules>(s.data() + theta_offset, s.data() + theta_offset);
-    if (norm2 > theta_bound_squared_) {
-      const double scale = theta_bound_ / std::sqrt(norm2);
-      for (std::size_t i = 0; i < rules; ++i) s[theta_offset + i] *= scale;
-    }
   }
 
   /// FDO-TLC's own invariant (docs/reliability.md): the adaptive weights stay in their ball
@@ -232,27 +296,7 @@ class FdoTlc {
   [[nodiscard]] double theta_bound() const noexcept { return theta_bound_; }
 
  private:
-  /// sum_ij a_i theta_ij b_j = sum_j b_j (sum_i a_i theta_ij) for the 7x7 theta (row i,
-  /// column j): the inner sums run across j in vectors, and both sums are pairwise trees,
-  /// which keeps the estimate, on every stage's critical path, a short chain.
-  using Grades7 = std::array<double, FuzzyBasis::sets_per_input>;
-  [[nodiscard, gnu::always_inline]] static double weighted_sum(const double* theta, const Grades7& a,
-                                                               const Grades7& b) noexcept {
-    constexpr std::size_t n = FuzzyBasis::sets_per_input;
-    double column[n];
-    for (std::size_t j = 0; j < n; ++j) {
-      const double* t = theta + j;
-      column[j] = ((a[0] * t[0] + a[1] * t[n]) + (a[2] * t[2 * n] + a[3] * t[3 * n])) +
-                  ((a[4] * t[4 * n] + a[5] * t[5 * n]) + a[6] * t[6 * n]);
-    }
-    return ((column[0] * b[0] + column[1] * b[1]) + (column[2] * b[2] + column[3] * b[3])) +
-           ((column[4] * b[4] + column[5] * b[5]) + column[6] * b[6]);
-  }
-
-  TlcLaw law_;
-  FuzzyBasis basis_;
   Matrix2 lyapunov_;
-  double epsilon_, beta_, inv_beta_, theta_bound_, theta_bound_squared_, p21_, p22_;
 };
 
 }  // namespace trackline

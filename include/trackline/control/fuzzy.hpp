@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/lanes.hpp"
 #include "trackline/core/math.hpp"
 #include "trackline/core/validated.hpp"
 
@@ -47,27 +48,24 @@ struct FuzzyParams {
   };
 }
 
-/// The normalised 49-rule basis vartheta(x1, x2) of eta_hat = theta^T vartheta.
-class FuzzyBasis {
+/// The fuzzy basis's per-stage arithmetic (M17): the grades of one input, generic over the
+/// scalar. FuzzyBasis is its double form; the lane form is packed from N bases
+/// (core/lanes.hpp), each lane the double computation of its case.
+template <class T>
+class FuzzyKernel {
  public:
   static constexpr std::size_t sets_per_input = 7;
   static constexpr std::size_t rules = sets_per_input * sets_per_input;
-  using Vector = std::array<double, rules>;
-
-  /// @throws ParameterError if `params` is invalid.
-  explicit FuzzyBasis(const FuzzyParams& params) : FuzzyBasis(Validated<FuzzyParams>(params)) {}
-  /// From parameters already checked (FdoTlc's constructor): no second check.
-  explicit FuzzyBasis(const Validated<FuzzyParams>& params);
 
   /// The basis as the outer product it is: the normaliser factorises,
   /// sum_ij mu_i(x1) mu_j(x2) = (sum_i mu_i(x1)) (sum_j mu_j(x2)), so
   /// vartheta_{7i+j} = first_i second_j with each factor normalised to sum 1 (M17).
   /// Controllers work on the 14 factors instead of the 49 products.
   struct Factors {
-    std::array<double, sets_per_input> first;   ///< mu_i(x1) / sum_i mu_i(x1)
-    std::array<double, sets_per_input> second;  ///< mu_j(x2) / sum_j mu_j(x2)
+    std::array<T, sets_per_input> first;   ///< mu_i(x1) / sum_i mu_i(x1)
+    std::array<T, sets_per_input> second;  ///< mu_j(x2) / sum_j mu_j(x2)
     /// vartheta of rule 7 i + j.
-    [[nodiscard]] double operator()(std::size_t rule) const noexcept {
+    [[nodiscard]] T operator()(std::size_t rule) const noexcept {
       return first[rule / sets_per_input] * second[rule % sets_per_input];
     }
   };
@@ -76,17 +74,128 @@ class FuzzyBasis {
   /// sum: the normalised grades are scaled_i * inverse_sum. Kept apart so that a sum over
   /// the grades need not wait for the division (FdoTlc's estimate).
   struct Grades {
-    std::array<double, sets_per_input> scaled;
-    double inverse_sum;
-    [[nodiscard]] std::array<double, sets_per_input> normalised() const noexcept {
-      std::array<double, sets_per_input> out;  // every element is written below
+    std::array<T, sets_per_input> scaled;
+    T inverse_sum;
+    [[nodiscard]] std::array<T, sets_per_input> normalised() const noexcept {
+      std::array<T, sets_per_input> out;  // every element is written below
       for (std::size_t i = 0; i < sets_per_input; ++i) out[i] = scaled[i] * inverse_sum;
       return out;
     }
   };
 
   /// The grades of input x [rad or rad/s] (M17): from one exponential and a recurrence.
-  [[nodiscard]] Grades grades(double x) const noexcept;
+  [[nodiscard]] Grades grades(T x) const noexcept;
+
+  /// Centre of set i (0-based; i = 3 is "ZE").
+  [[nodiscard]] T centre(std::size_t i) const noexcept { return spacing_ * (static_cast<double>(i) - 3.0); }
+
+ protected:
+  template <class>
+  friend class FuzzyKernel;
+
+  /// The nearest centre to `position` = x / spacing + 3 (0 .. 6 at the centres); a NaN
+  /// lands on 0 and yields a NaN basis.
+  [[nodiscard]] static std::size_t nearest_centre(double position) noexcept {
+    if (position >= 5.5) return sets_per_input - 1;
+    if (position >= 0.5) return static_cast<std::size_t>(position + 0.5);
+    return 0;
+  }
+
+  /// The recurrence of grades() from the nearest centre K (grade 1), with
+  /// up = mu_{K+1} / mu_K. A constant K keeps the grades in registers (a run-time start
+  /// index would store them one by one and make the sum wait on those stores).
+  template <std::size_t K>
+  [[nodiscard, gnu::always_inline]] Grades anchored(T up) const noexcept {
+    Grades g;
+    auto& mu = g.scaled;
+    mu[K] = 1.0;
+    T ratio = up;
+    for (std::size_t i = K + 1; i < sets_per_input; ++i, ratio *= decay_) mu[i] = mu[i - 1] * ratio;
+    ratio = decay_ / up;  // mu_{K-1} / mu_K
+    for (std::size_t i = K; i-- > 0; ratio *= decay_) mu[i] = mu[i + 1] * ratio;
+    g.inverse_sum = 1.0 / (((mu[0] + mu[1]) + (mu[2] + mu[3])) + ((mu[4] + mu[5]) + mu[6]));
+    return g;
+  }
+  /// anchored<k> for a k known at run time.
+  [[nodiscard, gnu::always_inline]] Grades anchored_at(std::size_t k, T up) const noexcept {
+    switch (k) {
+      case 0:
+        return anchored<0>(up);
+      case 1:
+        return anchored<1>(up);
+      case 2:
+        return anchored<2>(up);
+      case 3:
+        return anchored<3>(up);
+      case 4:
+        return anchored<4>(up);
+      case 5:
+        return anchored<5>(up);
+      default:
+        return anchored<6>(up);
+    }
+  }
+
+  T inv_width_ = 1.0;
+  T spacing_ = 1.0;
+  T step_ = 1.0;   ///< d = spacing / width
+  T decay_ = 1.0;  ///< q = exp(-2 d^2)
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&FuzzyKernel::inv_width_, &FuzzyKernel::spacing_, &FuzzyKernel::step_,
+                                         &FuzzyKernel::decay_};
+};
+
+/// The grades divided by the largest one (M17). The common factor cancels in the normalised
+/// basis, and with the largest grade at 1 the basis stays finite however far x is from the
+/// sets. With equally spaced centres, u_i = (x - c_i)/w falls by d = spacing/w from set to
+/// set, so the ratio of neighbouring grades mu_{i+1}/mu_i = exp(2 u_i d - d^2) itself changes
+/// by the constant factor q = exp(-2 d^2) per set: starting from the nearest centre k
+/// (grade 1), one exponential gives rho = mu_{k+1}/mu_k, and mu_{k-1}/mu_k = q / rho.
+/// Lanes whose nearest centres differ run the recurrence lane by lane (the double code).
+template <class T>
+[[gnu::always_inline]] inline typename FuzzyKernel<T>::Grades FuzzyKernel<T>::grades(T x) const noexcept {
+  const T position = x / spacing_ + 3.0;  // 0 .. 6 at the centres
+  if constexpr (!is_lanes<T>) {
+    const std::size_t k = nearest_centre(position);
+    const T u = (x - centre(k)) * inv_width_;
+    const T up = math::exp(2.0 * u * step_ - step_ * step_);  // mu_{k+1} / mu_k
+    return anchored_at(k, up);
+  } else {
+    constexpr std::size_t n = lane_count<T>;
+    std::array<std::size_t, n> k;
+    T centres;
+    bool one_centre = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      k[i] = nearest_centre(lane(position, i));
+      one_centre = one_centre && k[i] == k[0];
+      set_lane(centres, i, lane(spacing_, i) * (static_cast<double>(k[i]) - 3.0));
+    }
+    const T u = (x - centres) * inv_width_;
+    const T up = math::exp(2.0 * u * step_ - step_ * step_);
+    if (one_centre) return anchored_at(k[0], up);
+    Grades g;
+    for (std::size_t i = 0; i < n; ++i) {
+      FuzzyKernel<double> one;
+      unpack_lane(one, *this, i);
+      const typename FuzzyKernel<double>::Grades gi = one.anchored_at(k[i], lane(up, i));
+      pack_lane(g.scaled, i, gi.scaled);
+      set_lane(g.inverse_sum, i, gi.inverse_sum);
+    }
+    return g;
+  }
+}
+
+/// The normalised 49-rule basis vartheta(x1, x2) of eta_hat = theta^T vartheta.
+class FuzzyBasis : public FuzzyKernel<double> {
+ public:
+  using Vector = std::array<double, rules>;
+
+  /// @throws ParameterError if `params` is invalid.
+  explicit FuzzyBasis(const FuzzyParams& params) : FuzzyBasis(Validated<FuzzyParams>(params)) {}
+  /// From parameters already checked (FdoTlc's constructor): no second check.
+  explicit FuzzyBasis(const Validated<FuzzyParams>& params);
 
   /// The two normalised factors at (x1, x2) = (w_e [rad], r [rad/s]).
   [[nodiscard]] Factors factors(double x1, double x2) const noexcept {
@@ -109,62 +218,12 @@ class FuzzyBasis {
     return mu;
   }
 
-  /// Centre of set i (0-based; i = 3 is "ZE").
-  [[nodiscard]] double centre(std::size_t i) const noexcept {
-    return spacing_ * (static_cast<double>(i) - 3.0);
-  }
-
  private:
   /// ((x - c_i) / width)^2.
   [[nodiscard]] double exponent(double x, std::size_t i) const noexcept {
     const double u = (x - centre(i)) * inv_width_;
     return u * u;
   }
-
-  /// The recurrence of grades() from the nearest centre K (grade 1), with
-  /// up = mu_{K+1} / mu_K. A constant K keeps the grades in registers (a run-time start
-  /// index would store them one by one and make the sum wait on those stores).
-  template <std::size_t K>
-  [[nodiscard, gnu::always_inline]] Grades anchored(double up) const noexcept {
-    Grades g;
-    auto& mu = g.scaled;
-    mu[K] = 1.0;
-    double ratio = up;
-    for (std::size_t i = K + 1; i < sets_per_input; ++i, ratio *= decay_) mu[i] = mu[i - 1] * ratio;
-    ratio = decay_ / up;  // mu_{K-1} / mu_K
-    for (std::size_t i = K; i-- > 0; ratio *= decay_) mu[i] = mu[i + 1] * ratio;
-    g.inverse_sum = 1.0 / (((mu[0] + mu[1]) + (mu[2] + mu[3])) + ((mu[4] + mu[5]) + mu[6]));
-    return g;
-  }
-
-  double inv_width_;
-  double spacing_;
-  double step_;   ///< d = spacing / width
-  double decay_;  ///< q = exp(-2 d^2)
 };
-
-/// The grades divided by the largest one (M17). The common factor cancels in the normalised
-/// basis, and with the largest grade at 1 the basis stays finite however far x is from the
-/// sets. With equally spaced centres, u_i = (x - c_i)/w falls by d = spacing/w from set to
-/// set, so the ratio of neighbouring grades mu_{i+1}/mu_i = exp(2 u_i d - d^2) itself changes
-/// by the constant factor q = exp(-2 d^2) per set: starting from the nearest centre k
-/// (grade 1), one exponential gives rho = mu_{k+1}/mu_k, and mu_{k-1}/mu_k = q / rho.
-[[gnu::always_inline]] inline FuzzyBasis::Grades FuzzyBasis::grades(double x) const noexcept {
-  const double position = x / spacing_ + 3.0;  // 0 .. 6 at the centres
-  std::size_t k = 0;  // nearest centre; a NaN x lands on 0 and yields a NaN basis
-  if (position >= 5.5) k = sets_per_input - 1;
-  else if (position >= 0.5) k = static_cast<std::size_t>(position + 0.5);
-  const double u = (x - centre(k)) * inv_width_;
-  const double up = math::exp(2.0 * u * step_ - step_ * step_);  // mu_{k+1} / mu_k
-  switch (k) {
-    case 0: return anchored<0>(up);
-    case 1: return anchored<1>(up);
-    case 2: return anchored<2>(up);
-    case 3: return anchored<3>(up);
-    case 4: return anchored<4>(up);
-    case 5: return anchored<5>(up);
-    default: return anchored<6>(up);
-  }
-}
 
 }  // namespace trackline

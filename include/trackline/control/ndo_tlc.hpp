@@ -34,9 +34,54 @@ struct NdoTlcParams {
   void validate(const char* where = "controller") const;
 };
 
-/// TLC plus the NDO. State: (s1, s2, z) with eta_hat = z + p(r) (model.md M16).
-class NdoTlc {
+/// NDO-TLC's per-stage arithmetic (model.md M16 on the TLC law), generic over the scalar:
+/// NdoTlc is its double form; the lane form is packed from N NdoTlc (core/lanes.hpp).
+template <class T>
+class NdoTlcKernel {
  public:
+  using State = std::array<T, 3>;
+  using Evaluation = BasicTlcEvaluation<T>;
+
+  /// The lane form, filled by pack_lane (core/lanes.hpp).
+  NdoTlcKernel() = default;
+  NdoTlcKernel(const TlcLawOf<T>& law, T gain) : law_(law), gain_(gain) {}
+
+  /// evaluate() with the closed loop's shared terms (see TlcLawKernel::evaluate).
+  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const BasicMeasurement<T>& m, const BasicSharedTerms<T>& shared,
+                                                        const State& s) const noexcept {
+    const BasicTlcTerms<T> t = law_.evaluate(m, shared, s[0], s[1]);
+    const T estimate = s[2] + observer_function(m.yaw_rate);
+    const T rudder = t.nominal_control + t.stabilising_control - estimate * law_.inverse_rudder_effectiveness();
+    return {BasicControlOutput<T>{rudder, t.output_we, t.nominal_we, estimate}, t};
+  }
+  /// z' = -l (z + p) - l (f2(r) + b delta), with the rudder actually applied (M16).
+  [[nodiscard]] State derivative(const BasicMeasurement<T>& m, const State& s, const Evaluation& e,
+                                 T applied_rudder) const noexcept {
+    const T r = m.yaw_rate;
+    const T l = gain_ * (1.0 + r * r);
+    const T model_rate = law_.yaw_drift(r) + law_.rudder_effectiveness() * applied_rudder;
+    return {s[1], e.terms.sold_acceleration, -l * (e.output.disturbance_estimate + model_rate)};
+  }
+  void constrain(State& /*s*/) const noexcept {}
+
+ protected:
+  /// p(r) = c (r + r^3/3) [rad/s^2 * s] (M16).
+  [[nodiscard]] T observer_function(T r) const noexcept { return gain_ * (r + r * r * r / 3.0); }
+
+  TlcLawOf<T> law_;
+  T gain_ = 1.0;  ///< c [1/s]
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&NdoTlcKernel::law_, &NdoTlcKernel::gain_};
+};
+
+/// TLC plus the NDO. State: (s1, s2, z) with eta_hat = z + p(r) (model.md M16).
+class NdoTlc : public NdoTlcKernel<double> {
+ public:
+  /// Its per-stage part over another scalar: the batch engine's lanes (sim/batch.hpp).
+  template <class S>
+  using Kernel = NdoTlcKernel<S>;
   using Params = NdoTlcParams;
   static constexpr std::string_view name = "ndo-tlc";
   static constexpr std::string_view display_name = "NDO-TLC";
@@ -46,8 +91,6 @@ class NdoTlc {
   static constexpr double step_cost_ns = 550.0;
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = true;
-  using State = std::array<double, 3>;
-  using Evaluation = TlcEvaluation;
 
   /// @throws ParameterError if `params` is invalid.
   explicit NdoTlc(const NdoTlcParams& params) : NdoTlc(Validated<NdoTlcParams>(params)) {}
@@ -63,25 +106,10 @@ class NdoTlc {
     const auto sold = law_.initial_sold(m);
     return {sold[0], sold[1], -observer_function(m.yaw_rate)};
   }
+  using NdoTlcKernel::evaluate;
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
     return evaluate(m, law_.shared_terms(m), s);
   }
-  /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
-  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
-    const TlcTerms t = law_.evaluate(m, shared, s[0], s[1]);
-    const double estimate = s[2] + observer_function(m.yaw_rate);
-    const double rudder = t.nominal_control + t.stabilising_control - estimate * law_.inverse_rudder_effectiveness();
-    return {ControlOutput{rudder, t.output_we, t.nominal_we, estimate}, t};
-  }
-  /// z' = -l (z + p) - l (f2(r) + b delta), with the rudder actually applied (M16).
-  [[nodiscard]] State derivative(const Measurement& m, const State& s, const Evaluation& e,
-                                 double applied_rudder) const noexcept {
-    const double r = m.yaw_rate;
-    const double l = gain_ * (1.0 + r * r);
-    const double model_rate = law_.yaw_drift(r) + law_.rudder_effectiveness() * applied_rudder;
-    return {s[1], e.terms.sold_acceleration, -l * (e.output.disturbance_estimate + model_rate)};
-  }
-  void constrain(State& /*s*/) const noexcept {}
   /// At a path switch the SOLD restarts on the vessel's output (M31); the observer's z
   /// carries over: eta_hat depends on r alone, which does not jump.
   void on_path_switch(State& s, const Measurement& before, const Measurement& after) const noexcept {
@@ -91,13 +119,6 @@ class NdoTlc {
   }
 
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
-
- private:
-  /// p(r) = c (r + r^3/3) [rad/s^2 * s] (M16).
-  [[nodiscard]] double observer_function(double r) const noexcept { return gain_ * (r + r * r * r / 3.0); }
-
-  TlcLaw law_;
-  double gain_;
 };
 
 }  // namespace trackline

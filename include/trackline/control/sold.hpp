@@ -4,6 +4,7 @@
 /// nominal output w̄_e and its derivative from the command w_e*.
 
 #include <array>
+#include <tuple>
 
 #include "trackline/core/fields.hpp"
 #include "trackline/core/validated.hpp"
@@ -31,23 +32,32 @@ struct SoldParams {
 
 /// The SOLD as a pure law on its state s = (s1, s2) = (w̄_e, w̄_e'):
 /// s1' = s2, T_s^2 s2' = -(s1 - w_e*) - 2 T_s s2 (model.md M9).
-class Sold {
+/// Generic over the scalar (core/lanes.hpp); Sold is the double form built from SoldParams.
+template <class T>
+class BasicSold {
+ public:
+  /// s2' [rad/s^2] for command w_e* [rad].
+  [[nodiscard]] T acceleration(T s1, T s2, T command) const noexcept {
+    return (command - s1 - 2.0 * time_constant_ * s2) * inv_time_constant_squared_;
+  }
+
+  [[nodiscard]] T time_constant() const noexcept { return time_constant_; }
+
+ protected:
+  T time_constant_ = 1.0;              ///< T_s [s]
+  T inv_time_constant_squared_ = 1.0;  ///< 1/T_s^2 [1/s^2]
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&BasicSold::time_constant_, &BasicSold::inv_time_constant_squared_};
+};
+
+class Sold : public BasicSold<double> {
  public:
   /// @throws ParameterError if `params` is invalid.
   explicit Sold(const SoldParams& params) : Sold(Validated<SoldParams>(params)) {}
   /// From parameters already checked: no second check.
   explicit Sold(const Validated<SoldParams>& params) noexcept;
-
-  /// s2' [rad/s^2] for command w_e* [rad].
-  [[nodiscard]] double acceleration(double s1, double s2, double command) const noexcept {
-    return (command - s1 - 2.0 * time_constant_ * s2) * inv_time_constant_squared_;
-  }
-
-  [[nodiscard]] double time_constant() const noexcept { return time_constant_; }
-
- private:
-  double time_constant_;
-  double inv_time_constant_squared_;
 };
 
 }  // namespace trackline

@@ -129,26 +129,113 @@ struct TlcParams {
 }
 
 /// The TLC law at one instant: everything that the command and the observers' rates need.
-struct TlcTerms {
-  double output_we;            ///< w_e [rad] (M5)
-  double nominal_we;           ///< w̄_e = s1 [rad]
-  double nominal_rate;         ///< r̄ [rad/s] (M10)
-  double nominal_control;      ///< Ū [rad] (M11)
-  double stabilising_control;  ///< Ũ [rad] (M14)
-  double error_we;             ///< e1 = w_e - w̄_e [rad] (M12)
-  double error_rate;           ///< e2 = r - r̄ [rad/s] (M12)
-  double drift_we;             ///< h(w_e, y) at the measured state [rad/s] (M7)
-  double sold_acceleration;    ///< s2' [rad/s^2] (M9)
+/// Generic over the scalar (core/lanes.hpp); TlcTerms is the double form.
+template <class T>
+struct BasicTlcTerms {
+  T output_we;            ///< w_e [rad] (M5)
+  T nominal_we;           ///< w̄_e = s1 [rad]
+  T nominal_rate;         ///< r̄ [rad/s] (M10)
+  T nominal_control;      ///< Ū [rad] (M11)
+  T stabilising_control;  ///< Ũ [rad] (M14)
+  T error_we;             ///< e1 = w_e - w̄_e [rad] (M12)
+  T error_rate;           ///< e2 = r - r̄ [rad/s] (M12)
+  T drift_we;             ///< h(w_e, y) at the measured state [rad/s] (M7)
+  T sold_acceleration;    ///< s2' [rad/s^2] (M9)
 };
+using TlcTerms = BasicTlcTerms<double>;
 
 /// What a stage of Tlc or NdoTlc evaluates: the command and the TLC terms it was made of.
-struct TlcEvaluation {
-  ControlOutput output;
-  TlcTerms terms;
+template <class T>
+struct BasicTlcEvaluation {
+  BasicControlOutput<T> output;
+  BasicTlcTerms<T> terms;
+};
+using TlcEvaluation = BasicTlcEvaluation<double>;
+
+/// The TLC law's per-stage arithmetic (model.md M5-M14, paper eq. 27-34), generic over the
+/// scalar: TlcLaw is its double form (built from validated TlcParams); its lane form is
+/// packed from N laws (core/lanes.hpp), each lane the double computation of its case.
+template <class T>
+class TlcLawKernel {
+ public:
+  /// Evaluates model.md M5-M14 (paper eq. 27-34) at measurement `m` and SOLD state (s1, s2),
+  /// with sin(m.heading) and an atan supplied by the closed loop, which has them
+  /// (core/signals.hpp): each stage computes each libm call once. Always inlined: it is
+  /// each stage's core, and a call would return its nine terms through memory.
+  [[nodiscard, gnu::always_inline]] BasicTlcTerms<T> evaluate(const BasicMeasurement<T>& m,
+                                                              const BasicSharedTerms<T>& shared, T s1,
+                                                              T s2) const noexcept {
+    const T sin_heading = shared.sin_heading;
+    const T atan_ky = shared.atan(redefinition_.gain * m.cross_track);
+    const T output_we = m.heading + atan_ky;
+    const T nominal_heading = s1 - atan_ky;
+    // U of M75: the design's U_n (the paper) or the measured speed over ground.
+    const T speed = speed_of(m);
+    const typename BasicOutputRedefinition<T>::Drift nominal =
+        redefinition_.drift_at_heading(nominal_heading, m.cross_track, m.curvature, speed);
+    const T sold_acceleration = sold_.acceleration(s1, s2, command_we_);
+
+    // Nominal trajectory by inverting the first row of (M7): r̄ = w̄_e' - h(w̄_e, y), with the
+    // measured y exogenous, its rate y' = U sin(psi) (M10).
+    const T cross_track_rate = speed * sin_heading;  // M76
+    // h at X (M7, M30) from the nominal's k U / (1 + (k y)^2) and kappa U / (1 - kappa y): the
+    // same y, so one division serves both.
+    const T measured_drift =
+        select(m.curvature != 0.0, nominal.scale * sin_heading - nominal.curvature_scale * shared.cos_heading,
+               nominal.scale * sin_heading);
+    const T nominal_rate = s2 - nominal.h;
+    const T nominal_rate_dot = sold_acceleration - nominal.dh_dwe * s2 - nominal.dh_dy * cross_track_rate;
+    const T nominal_control = (nominal_rate_dot - yaw_drift(nominal_rate)) * inv_b_;  // M11
+
+    // LTV stabiliser in canonical coordinates z = (e1, a11 e1 + e2) (M12-M14).
+    const T a11 = nominal.dh_dwe;
+    const T a2 = -(1.0 + 3.0 * alpha_ * nominal_rate * nominal_rate) * inv_T_;
+    const T a21 = -a11 * a2;
+    const T a22 = a11 + a2;
+    const T error_we = output_we - s1;
+    const T error_rate = m.yaw_rate - nominal_rate;
+    const T z2 = a11 * error_we + error_rate;
+    const T stabilising_control = (-(tau1_ + a21) * error_we - (tau2_ + a22) * z2) * inv_b_;
+
+    return BasicTlcTerms<T>{output_we, s1,         nominal_rate,   nominal_control,  stabilising_control,
+                            error_we,  error_rate, measured_drift, sold_acceleration};
+  }
+
+  /// The U [m/s] of the law at measurement `m` (M75): the design model's U_n, or with
+  /// `speed_source: measured` the measured speed over ground m.speed.
+  [[nodiscard]] T speed_of(const BasicMeasurement<T>& m) const noexcept {
+    return select(measured_speed_ != 0.0, m.speed, redefinition_.speed);
+  }
+
+  /// f2(r) = -(r + alpha r^3)/T of the design model [rad/s^2] (M3).
+  [[nodiscard]] T yaw_drift(T r) const noexcept { return -(r + alpha_ * r * r * r) * inv_T_; }
+  /// b = K/T of the design model [1/s^2].
+  [[nodiscard]] T rudder_effectiveness() const noexcept { return b_; }
+  /// 1/b [s^2].
+  [[nodiscard]] T inverse_rudder_effectiveness() const noexcept { return inv_b_; }
+  /// tau1 = omega_n^2 [1/s^2] and tau2 = 2 zeta omega_n [1/s] of A_cl (M13).
+  [[nodiscard]] T tau1() const noexcept { return tau1_; }
+  [[nodiscard]] T tau2() const noexcept { return tau2_; }
+  [[nodiscard]] const BasicOutputRedefinition<T>& redefinition() const noexcept { return redefinition_; }
+
+ protected:
+  BasicOutputRedefinition<T> redefinition_;
+  BasicSold<T> sold_;
+  T command_we_ = 0.0;      ///< w_e* [rad]
+  T alpha_ = 0.0;           ///< the design model's alpha [s^2/rad^2]
+  T measured_speed_ = 0.0;  ///< 1 with speed_source measured, 0 with design (M75)
+  T b_ = 1.0, inv_b_ = 1.0, inv_T_ = 1.0, tau1_ = 1.0, tau2_ = 1.0;
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{
+      &TlcLawKernel::redefinition_,   &TlcLawKernel::sold_, &TlcLawKernel::command_we_, &TlcLawKernel::alpha_,
+      &TlcLawKernel::measured_speed_, &TlcLawKernel::b_,    &TlcLawKernel::inv_b_,      &TlcLawKernel::inv_T_,
+      &TlcLawKernel::tau1_,           &TlcLawKernel::tau2_};
 };
 
 /// The TLC law without state: evaluated on a measurement and a SOLD state (s1, s2).
-class TlcLaw {
+class TlcLaw : public TlcLawKernel<double> {
  public:
   /// @throws ParameterError if `params` is invalid.
   explicit TlcLaw(const TlcParams& params) : TlcLaw(Validated<TlcParams>(params)) {}
@@ -156,6 +243,7 @@ class TlcLaw {
   /// second check.
   explicit TlcLaw(const Validated<TlcParams>& params);
 
+  using TlcLawKernel::evaluate;
   /// Evaluates model.md M5-M14 (paper eq. 27-34) at measurement `m` and SOLD state.
   [[nodiscard]] TlcTerms evaluate(const Measurement& m, double s1, double s2) const noexcept {
     return evaluate(m, shared_terms(m), s1, s2);
@@ -165,64 +253,7 @@ class TlcLaw {
     return SharedTerms::of(m, redefinition_.gain);
   }
 
-  /// The same with sin(m.heading) and an atan supplied by the closed loop, which has them
-  /// (core/signals.hpp): each stage computes each libm call once. Always inlined: it is
-  /// each stage's core, and a call would return its nine terms through memory.
-  [[nodiscard, gnu::always_inline]] TlcTerms evaluate(const Measurement& m, const SharedTerms& shared, double s1,
-                                                      double s2) const noexcept {
-    const double sin_heading = shared.sin_heading;
-    const double atan_ky = shared.atan(redefinition_.gain * m.cross_track);
-    const double output_we = m.heading + atan_ky;
-    const double nominal_heading = s1 - atan_ky;
-    // U of M75: the design's U_n (the paper) or the measured speed over ground.
-    const double speed = speed_of(m);
-    const OutputRedefinition::Drift nominal =
-        redefinition_.drift_at_heading(nominal_heading, m.cross_track, m.curvature, speed);
-    const double sold_acceleration = sold_.acceleration(s1, s2, params_.command_we);
-
-    // Nominal trajectory by inverting the first row of (M7): r̄ = w̄_e' - h(w̄_e, y), with the
-    // measured y exogenous, its rate y' = U sin(psi) (M10).
-    const double cross_track_rate = speed * sin_heading;  // M76
-    // h at X (M7, M30) from the nominal's k U / (1 + (k y)^2) and kappa U / (1 - kappa y): the
-    // same y, so one division serves both.
-    const double measured_drift =
-        m.curvature != 0.0 ? nominal.scale * sin_heading - nominal.curvature_scale * shared.cos_heading
-                           : nominal.scale * sin_heading;
-    const double nominal_rate = s2 - nominal.h;
-    const double nominal_rate_dot = sold_acceleration - nominal.dh_dwe * s2 - nominal.dh_dy * cross_track_rate;
-    const double nominal_control = (nominal_rate_dot - yaw_drift(nominal_rate)) * inv_b_;  // M11
-
-    // LTV stabiliser in canonical coordinates z = (e1, a11 e1 + e2) (M12-M14).
-    const double a11 = nominal.dh_dwe;
-    const double a2 = -(1.0 + 3.0 * params_.model.alpha * nominal_rate * nominal_rate) * inv_T_;
-    const double a21 = -a11 * a2;
-    const double a22 = a11 + a2;
-    const double error_we = output_we - s1;
-    const double error_rate = m.yaw_rate - nominal_rate;
-    const double z2 = a11 * error_we + error_rate;
-    const double stabilising_control = (-(tau1_ + a21) * error_we - (tau2_ + a22) * z2) * inv_b_;
-
-    return TlcTerms{output_we,   s1,       nominal_rate, nominal_control, stabilising_control,
-                    error_we,    error_rate, measured_drift, sold_acceleration};
-  }
-
-  /// The U [m/s] of the law at measurement `m` (M75): the design model's U_n, or with
-  /// `speed_source: measured` the measured speed over ground m.speed.
-  [[nodiscard]] double speed_of(const Measurement& m) const noexcept {
-    return params_.speed_source == SpeedSource::measured ? m.speed : redefinition_.speed;
-  }
-
-  /// f2(r) = -(r + alpha r^3)/T of the design model [rad/s^2] (M3).
-  [[nodiscard]] double yaw_drift(double r) const noexcept { return -(r + params_.model.alpha * r * r * r) * inv_T_; }
-  /// b = K/T of the design model [1/s^2].
-  [[nodiscard]] double rudder_effectiveness() const noexcept { return b_; }
-  /// 1/b [s^2].
-  [[nodiscard]] double inverse_rudder_effectiveness() const noexcept { return inv_b_; }
-  /// tau1 = omega_n^2 [1/s^2] and tau2 = 2 zeta omega_n [1/s] of A_cl (M13).
-  [[nodiscard]] double tau1() const noexcept { return tau1_; }
-  [[nodiscard]] double tau2() const noexcept { return tau2_; }
   [[nodiscard]] const TlcParams& params() const noexcept { return params_; }
-  [[nodiscard]] const OutputRedefinition& redefinition() const noexcept { return redefinition_; }
 
   /// SOLD state after a path switch (model.md M31): restarted on the vessel's output,
   /// s1 = w_e and s2 = w_e' = r + h(w_e, y, kappa) in the new path's frame `after`, so that
@@ -261,15 +292,52 @@ class TlcLaw {
 
  private:
   TlcParams params_;
-  OutputRedefinition redefinition_;
-  Sold sold_;
-  double b_, inv_b_, inv_T_, tau1_, tau2_;
+};
+
+/// The TLC family's law as each controller's kernel holds it: TlcLaw (its parameters and
+/// switching rules) in the double form, its per-stage part in the lane form.
+template <class T>
+using TlcLawOf = std::conditional_t<std::is_same_v<T, double>, TlcLaw, TlcLawKernel<T>>;
+
+/// Plain TLC's per-stage arithmetic (paper eq. 34: U = Ū + Ũ), generic over the scalar: Tlc
+/// is its double form; the lane form is packed from N Tlc (core/lanes.hpp).
+template <class T>
+class TlcKernel {
+ public:
+  using State = std::array<T, 2>;
+  using Evaluation = BasicTlcEvaluation<T>;
+
+  /// The lane form, filled by pack_lane (core/lanes.hpp).
+  TlcKernel() = default;
+  explicit TlcKernel(const TlcLawOf<T>& law) : law_(law) {}
+
+  /// evaluate() with the closed loop's shared terms (see TlcLawKernel::evaluate).
+  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const BasicMeasurement<T>& m, const BasicSharedTerms<T>& shared,
+                                                        const State& s) const noexcept {
+    const BasicTlcTerms<T> t = law_.evaluate(m, shared, s[0], s[1]);
+    return {BasicControlOutput<T>{t.nominal_control + t.stabilising_control, t.output_we, t.nominal_we, 0.0}, t};
+  }
+  [[nodiscard]] State derivative(const BasicMeasurement<T>& /*m*/, const State& s, const Evaluation& e,
+                                 T /*applied_rudder*/) const noexcept {
+    return {s[1], e.terms.sold_acceleration};
+  }
+  void constrain(State& /*s*/) const noexcept {}
+
+ protected:
+  TlcLawOf<T> law_;
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&TlcKernel::law_};
 };
 
 /// Plain TLC (paper eq. 34): U = Ū + Ũ. State: the SOLD (s1, s2). The continuous-time law;
 /// Sampled<Tlc> (control/sampled.hpp) runs it in a real-time loop.
-class Tlc {
+class Tlc : public TlcKernel<double> {
  public:
+  /// Its per-stage part over another scalar: the batch engine's lanes (sim/batch.hpp).
+  template <class S>
+  using Kernel = TlcKernel<S>;
   using Params = TlcParams;
   static constexpr std::string_view name = "tlc";
   static constexpr std::string_view display_name = "TLC";
@@ -279,13 +347,11 @@ class Tlc {
   static constexpr double step_cost_ns = 500.0;
   /// Whether it estimates the disturbance (ControlOutput::disturbance_estimate is eta_hat).
   static constexpr bool estimates_disturbance = false;
-  using State = std::array<double, 2>;
-  using Evaluation = TlcEvaluation;
 
   /// @throws ParameterError if `params` is invalid.
-  explicit Tlc(const TlcParams& params) : law_(params) {}
+  explicit Tlc(const TlcParams& params) : Tlc(Validated<TlcParams>(params)) {}
   /// From parameters already checked (make_controller): no second check.
-  explicit Tlc(const Validated<TlcParams>& params) : law_(params) {}
+  explicit Tlc(const Validated<TlcParams>& params) : TlcKernel(TlcLaw(params)) {}
 
   /// The RK4 step bound of the TLC family's modes: the PD-eigenvalues, the SOLD's double pole
   /// and the path mode k U_n (model.md section 5.1); `params` must be valid.
@@ -293,19 +359,10 @@ class Tlc {
 
   // Continuous-time interface: the simulator integrates State with the plant (RK4 stages).
   [[nodiscard]] State initial_state(const Measurement& m) const noexcept { return law_.initial_sold(m); }
+  using TlcKernel::evaluate;
   [[nodiscard]] Evaluation evaluate(const Measurement& m, const State& s) const noexcept {
     return evaluate(m, law_.shared_terms(m), s);
   }
-  /// evaluate() with the closed loop's shared terms (see TlcLaw::evaluate).
-  [[nodiscard, gnu::always_inline]] Evaluation evaluate(const Measurement& m, const SharedTerms& shared, const State& s) const noexcept {
-    const TlcTerms t = law_.evaluate(m, shared, s[0], s[1]);
-    return {ControlOutput{t.nominal_control + t.stabilising_control, t.output_we, t.nominal_we, 0.0}, t};
-  }
-  [[nodiscard]] State derivative(const Measurement& /*m*/, const State& s, const Evaluation& e,
-                                 double /*applied_rudder*/) const noexcept {
-    return {s[1], e.terms.sold_acceleration};
-  }
-  void constrain(State& /*s*/) const noexcept {}
   /// At a path switch the SOLD restarts on the vessel's output in the new frame, or carries
   /// over where the frame is continuous (TlcLaw::switched_sold, M31).
   void on_path_switch(State& s, const Measurement& before, const Measurement& after) const noexcept {
@@ -313,9 +370,6 @@ class Tlc {
   }
 
   [[nodiscard]] const TlcLaw& law() const noexcept { return law_; }
-
- private:
-  TlcLaw law_;
 };
 
 }  // namespace trackline

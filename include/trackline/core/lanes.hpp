@@ -18,8 +18,12 @@
 /// wrong set can be picked by the linker. The instruction set is chosen at run time
 /// (lane_instruction_set()), and the math calls SLEEF's widest form the machine has.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "trackline/core/math.hpp"
 
@@ -189,6 +193,82 @@ template <std::size_t N>
 template <std::size_t N>
 [[nodiscard]] Lanes<N> max(Lanes<N> a, Lanes<N> b) noexcept {
   return select(a < b, b, a);
+}
+
+/// The cases a scalar carries: 1 for a double, N for Lanes<N>.
+template <class T>
+inline constexpr std::size_t lane_count = 1;
+template <std::size_t N>
+inline constexpr std::size_t lane_count<Lanes<N>> = N;
+template <class T>
+inline constexpr bool is_lanes = lane_count<T> > 1;
+
+/// Lane i of a scalar (a double is its own only lane), and setting it.
+[[nodiscard]] constexpr double lane(double x, std::size_t) noexcept { return x; }
+template <std::size_t N>
+[[nodiscard]] double lane(Lanes<N> x, std::size_t i) noexcept {
+  return x[i];
+}
+[[nodiscard]] constexpr bool lane(bool m, std::size_t) noexcept { return m; }
+template <std::size_t N>
+[[nodiscard]] bool lane(LaneMask<N> m, std::size_t i) noexcept {
+  return m[i];
+}
+constexpr void set_lane(double& x, std::size_t, double value) noexcept { x = value; }
+template <std::size_t N>
+void set_lane(Lanes<N>& x, std::size_t i, double value) noexcept {
+  x.set(i, value);
+}
+
+// ---- packing cases into lanes ------------------------------------------------------------
+// A model's per-stage part (a "kernel", docs/architecture.md) is a class template over the
+// scalar whose data members are scalars, std::arrays of scalars or other kernels, listed in
+// `static constexpr std::tuple components` (member pointers, like an RK4 state's, declared
+// after the members). Its lane form is filled from N validated double models, member by
+// member: lane k of each member is case k's. A model's options that choose code are not
+// members of a kernel; the batch engine groups cases by them (sim/batch.hpp).
+
+namespace lanes_detail {
+template <class A>
+inline constexpr bool is_array = false;
+template <class E, std::size_t M>
+inline constexpr bool is_array<std::array<E, M>> = true;
+template <class X>
+inline constexpr std::size_t component_count = std::tuple_size_v<std::remove_cvref_t<decltype(X::components)>>;
+}  // namespace lanes_detail
+
+/// Lane `k` of `out` set from `in`: a double scalar, array or kernel of the same shape.
+template <class Out, class In>
+void pack_lane(Out& out, std::size_t k, const In& in) noexcept {
+  if constexpr (std::is_arithmetic_v<In>) {
+    set_lane(out, k, static_cast<double>(in));
+  } else if constexpr (lanes_detail::is_array<In>) {
+    for (std::size_t i = 0; i < in.size(); ++i) pack_lane(out[i], k, in[i]);
+  } else {
+    static_assert(lanes_detail::component_count<Out> == lanes_detail::component_count<In>,
+                  "a kernel's lane form lists the members its double form lists");
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (pack_lane(out.*std::get<I>(Out::components), k, in.*std::get<I>(In::components)), ...);
+    }
+    (std::make_index_sequence<lanes_detail::component_count<In>>{});
+  }
+}
+
+/// `out` (a double scalar, array or kernel) set from lane `k` of `in`.
+template <class Out, class In>
+void unpack_lane(Out& out, const In& in, std::size_t k) noexcept {
+  if constexpr (std::is_arithmetic_v<Out>) {
+    out = lane(in, k);
+  } else if constexpr (lanes_detail::is_array<Out>) {
+    for (std::size_t i = 0; i < out.size(); ++i) unpack_lane(out[i], in[i], k);
+  } else {
+    static_assert(lanes_detail::component_count<Out> == lanes_detail::component_count<In>,
+                  "a kernel's lane form lists the members its double form lists");
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (unpack_lane(out.*std::get<I>(Out::components), in.*std::get<I>(In::components), k), ...);
+    }
+    (std::make_index_sequence<lanes_detail::component_count<Out>>{});
+  }
 }
 
 namespace math {

@@ -3,6 +3,8 @@
 /// The pose a vessel reports: the one type that vessels, paths, controllers and metrics share
 /// (core, so that plant/ and guidance/ need not include each other).
 
+#include "trackline/core/lanes.hpp"
+
 namespace trackline {
 
 /// Where a vessel is and how it moves, in the earth-fixed frame of paper Figure 1 (x north,
@@ -28,5 +30,21 @@ struct BasicPose {
 };
 
 using Pose = BasicPose<double>;
+
+/// a where `mask` holds, else b, field by field (a double's mask is a bool: one of the two
+/// poses whole; lanes choose lane by lane, core/lanes.hpp).
+template <class T, class Mask>
+[[nodiscard]] BasicPose<T> select_pose(Mask mask, const BasicPose<T>& a, const BasicPose<T>& b) noexcept {
+  return BasicPose<T>{select(mask, a.x, b.x),
+                      select(mask, a.y, b.y),
+                      select(mask, a.heading, b.heading),
+                      select(mask, a.yaw_rate, b.yaw_rate),
+                      select(mask, a.course, b.course),
+                      select(mask, a.speed, b.speed),
+                      select(mask, a.cos_heading, b.cos_heading),
+                      select(mask, a.sin_heading, b.sin_heading),
+                      select(mask, a.velocity_north, b.velocity_north),
+                      select(mask, a.velocity_east, b.velocity_east)};
+}
 
 }  // namespace trackline

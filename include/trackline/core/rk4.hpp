@@ -14,9 +14,9 @@ namespace trackline {
 /// sum_i a_i b_i in a fixed order with four interleaved partial sums: the same result on
 /// every build (no reassociation by the compiler), and four independent chains the CPU and
 /// the vectoriser can run side by side, where one running sum would serialise every add.
-template <std::size_t N>
-[[nodiscard]] constexpr double dot(const double* a, const double* b) noexcept {
-  double partial[4] = {0.0, 0.0, 0.0, 0.0};
+template <std::size_t N, class S = double>
+[[nodiscard]] constexpr S dot(const S* a, const S* b) noexcept {
+  S partial[4] = {0.0, 0.0, 0.0, 0.0};
   std::size_t i = 0;
   for (; i + 4 <= N; i += 4)
     for (std::size_t lane = 0; lane < 4; ++lane) partial[lane] += a[i + lane] * b[i + lane];
@@ -25,18 +25,26 @@ template <std::size_t N>
 }
 
 namespace detail {
+/// The scalars a state is made of: double, or a lane type of core/lanes.hpp (a class with a
+/// static `size` and the arithmetic of double), each lane a case of its own.
+template <class S>
+concept StateScalar = std::same_as<S, double> || requires(S a) {
+  { S::size } -> std::convertible_to<std::size_t>;
+  { a + a* a } -> std::same_as<S>;
+};
 template <class X>
-inline constexpr bool is_double_array = false;
-template <std::size_t N>
-inline constexpr bool is_double_array<std::array<double, N>> = true;
+inline constexpr bool is_scalar_array = false;
+template <StateScalar S, std::size_t N>
+inline constexpr bool is_scalar_array<std::array<S, N>> = true;
 }  // namespace detail
 
-/// A state RK4 can step (model.md M21): a double, a std::array<double, N>, or a struct that
-/// lists its parts, in declaration order, in `static constexpr ... components` (a std::array
-/// of `double S::*`, or a std::tuple of member pointers whose members are again such states).
-/// The vector algebra below is then written once for every vessel, controller and loop state.
+/// A state RK4 can step (model.md M21): a scalar (double or lanes), a std::array of scalars,
+/// or a struct that lists its parts, in declaration order, in `static constexpr ...
+/// components` (a std::array of `S X::*` for a scalar S, or a std::tuple of member pointers
+/// whose members are again such states). The vector algebra below is then written once for
+/// every vessel, controller and loop state, and for one case (double) or one per lane.
 template <class X>
-concept Rk4State = std::same_as<X, double> || detail::is_double_array<X> || requires {
+concept Rk4State = detail::StateScalar<X> || detail::is_scalar_array<X> || requires {
   std::tuple_size<std::remove_cvref_t<decltype(X::components)>>::value;
 };
 
@@ -46,11 +54,14 @@ namespace detail {
 template <class X>
 inline constexpr std::size_t part_count = std::tuple_size_v<std::remove_cvref_t<decltype(X::components)>>;
 
-/// True for a struct whose parts are all doubles (a std::array of `double X::*`).
+template <class A>
+inline constexpr bool is_std_array = false;
+template <class E, std::size_t N>
+inline constexpr bool is_std_array<std::array<E, N>> = true;
+
+/// True for a struct whose parts are all scalars (a std::array of `S X::*`).
 template <class X>
-concept FlatState = requires {
-  { X::components[0] } -> std::convertible_to<double X::*>;
-};
+concept FlatState = is_std_array<std::remove_cvref_t<decltype(X::components)>>;
 
 // A state of doubles (a std::array, or a struct of doubles) is combined by plain constexpr
 // functions, as each state's hand-written ones were, which GCC inlines and vectorises as
@@ -58,63 +69,61 @@ concept FlatState = requires {
 // comment). Forcing every level inline instead cost 266 instructions a step of case 3
 // (callgrind).
 
-template <class X, std::size_t... I>
-[[nodiscard]] constexpr X flat_axpy(const X& x, double h, const X& d, std::index_sequence<I...>) noexcept {
+template <class X, class H, std::size_t... I>
+[[nodiscard]] constexpr X flat_axpy(const X& x, H h, const X& d, std::index_sequence<I...>) noexcept {
   return X{(x.*X::components[I] + h * d.*X::components[I])...};
 }
 
-template <class X, std::size_t... I>
-[[nodiscard]] constexpr X flat_combine(const X& x, double h, const X& k1, const X& k2, const X& k3, const X& k4,
+template <class X, class H, std::size_t... I>
+[[nodiscard]] constexpr X flat_combine(const X& x, H h, const X& k1, const X& k2, const X& k3, const X& k4,
                                        std::index_sequence<I...>) noexcept {
-  const double sixth = h / 6.0;
+  const H sixth = h / 6.0;
   return X{(x.*X::components[I] + sixth * (k1.*X::components[I] + 2.0 * k2.*X::components[I] +
                                            2.0 * k3.*X::components[I] + k4.*X::components[I]))...};
 }
 
-template <std::size_t N>
-[[nodiscard]] constexpr std::array<double, N> array_axpy(const std::array<double, N>& x, double h,
-                                                         const std::array<double, N>& d) noexcept {
-  std::array<double, N> out;  // every element is written below
+template <class S, std::size_t N, class H>
+[[nodiscard]] constexpr std::array<S, N> array_axpy(const std::array<S, N>& x, H h,
+                                                    const std::array<S, N>& d) noexcept {
+  std::array<S, N> out;  // every element is written below
   for (std::size_t i = 0; i < N; ++i) out[i] = x[i] + h * d[i];
   return out;
 }
 
-template <std::size_t N>
-[[nodiscard]] constexpr std::array<double, N> array_combine(const std::array<double, N>& x, double h,
-                                                            const std::array<double, N>& k1,
-                                                            const std::array<double, N>& k2,
-                                                            const std::array<double, N>& k3,
-                                                            const std::array<double, N>& k4) noexcept {
-  std::array<double, N> out;  // every element is written below
-  const double sixth = h / 6.0;
+template <class S, std::size_t N, class H>
+[[nodiscard]] constexpr std::array<S, N> array_combine(const std::array<S, N>& x, H h, const std::array<S, N>& k1,
+                                                       const std::array<S, N>& k2, const std::array<S, N>& k3,
+                                                       const std::array<S, N>& k4) noexcept {
+  std::array<S, N> out;  // every element is written below
+  const H sixth = h / 6.0;
   for (std::size_t i = 0; i < N; ++i) out[i] = x[i] + sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   return out;
 }
 
 }  // namespace detail
 
-/// x + h * d, element by element (the RK4 stage argument).
-template <Rk4State X>
-[[nodiscard, gnu::always_inline]] constexpr X axpy(const X& x, double h, const X& d) noexcept;
+/// x + h * d, element by element (the RK4 stage argument). The step h is a double, or for a
+/// state of lanes one step per lane (H the lane type).
+template <Rk4State X, class H>
+[[nodiscard, gnu::always_inline]] constexpr X axpy(const X& x, H h, const X& d) noexcept;
 
 /// x + h/6 (k1 + 2 k2 + 2 k3 + k4), element by element, in this fixed order so that results
 /// are reproducible bit for bit.
-template <Rk4State X>
-[[nodiscard, gnu::always_inline]] constexpr X rk4_combine(const X& x, double h, const X& k1, const X& k2, const X& k3,
+template <Rk4State X, class H>
+[[nodiscard, gnu::always_inline]] constexpr X rk4_combine(const X& x, H h, const X& k1, const X& k2, const X& k3,
                                                           const X& k4) noexcept;
 
 namespace detail {
 
-template <class X, std::size_t... I>
-[[nodiscard, gnu::always_inline]] constexpr X parts_axpy(const X& x, double h, const X& d,
+template <class X, class H, std::size_t... I>
+[[nodiscard, gnu::always_inline]] constexpr X parts_axpy(const X& x, H h, const X& d,
                                                          std::index_sequence<I...>) noexcept {
   return X{axpy(x.*std::get<I>(X::components), h, d.*std::get<I>(X::components))...};
 }
 
-template <class X, std::size_t... I>
-[[nodiscard, gnu::always_inline]] constexpr X parts_combine(const X& x, double h, const X& k1, const X& k2,
-                                                            const X& k3, const X& k4,
-                                                            std::index_sequence<I...>) noexcept {
+template <class X, class H, std::size_t... I>
+[[nodiscard, gnu::always_inline]] constexpr X parts_combine(const X& x, H h, const X& k1, const X& k2, const X& k3,
+                                                            const X& k4, std::index_sequence<I...>) noexcept {
   return X{rk4_combine(x.*std::get<I>(X::components), h, k1.*std::get<I>(X::components),
                        k2.*std::get<I>(X::components), k3.*std::get<I>(X::components),
                        k4.*std::get<I>(X::components))...};
@@ -122,11 +131,11 @@ template <class X, std::size_t... I>
 
 }  // namespace detail
 
-template <Rk4State X>
-constexpr X axpy(const X& x, double h, const X& d) noexcept {
-  if constexpr (std::same_as<X, double>)
+template <Rk4State X, class H>
+constexpr X axpy(const X& x, H h, const X& d) noexcept {
+  if constexpr (detail::StateScalar<X>)
     return x + h * d;
-  else if constexpr (detail::is_double_array<X>)
+  else if constexpr (detail::is_scalar_array<X>)
     return detail::array_axpy(x, h, d);
   else if constexpr (detail::FlatState<X>)
     return detail::flat_axpy(x, h, d, std::make_index_sequence<detail::part_count<X>>{});
@@ -134,11 +143,11 @@ constexpr X axpy(const X& x, double h, const X& d) noexcept {
     return detail::parts_axpy(x, h, d, std::make_index_sequence<detail::part_count<X>>{});
 }
 
-template <Rk4State X>
-constexpr X rk4_combine(const X& x, double h, const X& k1, const X& k2, const X& k3, const X& k4) noexcept {
-  if constexpr (std::same_as<X, double>)
+template <Rk4State X, class H>
+constexpr X rk4_combine(const X& x, H h, const X& k1, const X& k2, const X& k3, const X& k4) noexcept {
+  if constexpr (detail::StateScalar<X>)
     return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  else if constexpr (detail::is_double_array<X>)
+  else if constexpr (detail::is_scalar_array<X>)
     return detail::array_combine(x, h, k1, k2, k3, k4);
   else if constexpr (detail::FlatState<X>)
     return detail::flat_combine(x, h, k1, k2, k3, k4, std::make_index_sequence<detail::part_count<X>>{});
@@ -162,8 +171,8 @@ template <class S>
 /// The same step when the caller has already evaluated the first stage k1 = f(0, x).
 /// Always inlined: the stage derivatives then stay in the caller's frame instead of being
 /// returned through memory (TLC's closed-loop step 12 % faster, docs/performance.md).
-template <class X, class F>
-[[nodiscard, gnu::always_inline]] inline X rk4_step(F&& f, const X& x, const X& k1, double h) noexcept {
+template <class X, class F, class H = double>
+[[nodiscard, gnu::always_inline]] inline X rk4_step(F&& f, const X& x, const X& k1, H h) noexcept {
   const X k2 = f(0.5, axpy(x, 0.5 * h, k1));
   const X k3 = f(0.5, axpy(x, 0.5 * h, k2));
   const X k4 = f(1.0, axpy(x, h, k3));

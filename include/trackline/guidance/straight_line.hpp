@@ -41,9 +41,45 @@ struct StraightLinePath {
   };
 }
 
-/// The line with its direction's cosine and sine computed once, for the per-step path.
-class StraightLine {
+/// The line's per-stage arithmetic (the path frame, model.md M0), generic over the scalar:
+/// StraightLine is its double form; its lane form is packed from N lines (core/lanes.hpp).
+template <class T>
+class StraightLineKernel {
  public:
+  /// The path frame of `pose` (model.md M0): cross-track error
+  /// y_e = -(x - x0) sin chi + (y - y0) cos chi [m] (positive to starboard), along-track
+  /// position x_e = (x - x0) cos chi + (y - y0) sin chi [m], tangent chi, curvature 0.
+  [[nodiscard]] BasicPathFrame<T> frame(const BasicPose<T>& pose) const noexcept {
+    const T dx = pose.x - x0_;
+    const T dy = pose.y - y0_;
+    return BasicPathFrame<T>{-dx * sin_course_ + dy * cos_course_,
+                             dx * cos_course_ + dy * sin_course_,
+                             course_,
+                             0.0,
+                             cos_course_,
+                             sin_course_};
+  }
+
+ protected:
+  T x0_ = 0.0;          ///< a point on the line, north [m]
+  T y0_ = 0.0;          ///< a point on the line, east [m]
+  T course_ = 0.0;      ///< chi [rad]
+  T cos_course_ = 1.0;  ///< cos chi, computed once
+  T sin_course_ = 0.0;  ///< sin chi
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&StraightLineKernel::x0_, &StraightLineKernel::y0_,
+                                         &StraightLineKernel::course_, &StraightLineKernel::cos_course_,
+                                         &StraightLineKernel::sin_course_};
+};
+
+/// The line with its direction's cosine and sine computed once, for the per-step path.
+class StraightLine : public StraightLineKernel<double> {
+ public:
+  /// Its per-stage part over another scalar: the batch engine's lanes (sim/batch.hpp).
+  template <class S>
+  using Kernel = StraightLineKernel<S>;
   using Params = StraightLinePath;
   /// The scenario's `path.type` (the path registry, guidance/path_params.hpp).
   static constexpr std::string_view name = "line";
@@ -51,20 +87,16 @@ class StraightLine {
   using EndClock = NeverEnds<StraightLine>;
 
   /// Any finite values make a line; the scenario checks them (StraightLinePath::validate).
-  explicit StraightLine(const StraightLinePath& path) noexcept
-      : path_(path), cos_course_(math::sincos(path.course).cos), sin_course_(math::sincos(path.course).sin) {}
+  explicit StraightLine(const StraightLinePath& path) noexcept : path_(path) {
+    const math::SineCosine direction = math::sincos(path.course);
+    x0_ = path.x0;
+    y0_ = path.y0;
+    course_ = path.course;
+    cos_course_ = direction.cos;
+    sin_course_ = direction.sin;
+  }
   /// From parameters already checked (a validated scenario's `path`), as the registry builds it.
   explicit StraightLine(const Validated<StraightLinePath>& path) noexcept : StraightLine(*path) {}
-
-  /// The path frame of `pose` (model.md M0): cross-track error
-  /// y_e = -(x - x0) sin chi + (y - y0) cos chi [m] (positive to starboard), along-track
-  /// position x_e = (x - x0) cos chi + (y - y0) sin chi [m], tangent chi, curvature 0.
-  [[nodiscard]] PathFrame frame(const Pose& pose) const noexcept {
-    const double dx = pose.x - path_.x0;
-    const double dy = pose.y - path_.y0;
-    return PathFrame{-dx * sin_course_ + dy * cos_course_, dx * cos_course_ + dy * sin_course_, path_.course, 0.0,
-                     cos_course_, sin_course_};
-  }
 
   /// What a controller measures of a vessel at (x, y) [m] with heading psi [rad] and yaw rate
   /// r [rad/s]: cross-track error, heading ssa(psi - chi) and r (model.md M0, M29).
@@ -89,8 +121,6 @@ class StraightLine {
 
  private:
   StraightLinePath path_;
-  double cos_course_;
-  double sin_course_;
 };
 
 static_assert(Path<StraightLine> && !SwitchingPath<StraightLine>);

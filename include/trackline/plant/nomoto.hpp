@@ -24,21 +24,23 @@
 
 namespace trackline {
 
-/// The Nomoto vessel's state: pose and yaw rate in the earth-fixed frame of paper Figure 1.
-struct VesselState {
+/// The Nomoto vessel's state: pose and yaw rate in the earth-fixed frame of paper Figure 1;
+/// generic over the scalar (core/lanes.hpp: one case per lane).
+template <class T>
+struct BasicVesselState {
   static constexpr std::size_t size = 4;
-  double x = 0.0;    ///< along-track (north) position [m]
-  double y = 0.0;    ///< across-track (east) position [m]
-  double psi = 0.0;  ///< heading = course (drift angle neglected, paper eq. 2) [rad]
-  double r = 0.0;    ///< yaw rate [rad/s]
+  T x = 0.0;    ///< along-track (north) position [m]
+  T y = 0.0;    ///< across-track (east) position [m]
+  T psi = 0.0;  ///< heading = course (drift angle neglected, paper eq. 2) [rad]
+  T r = 0.0;    ///< yaw rate [rad/s]
 
   /// The parts RK4 steps (core/rk4.hpp), in declaration order.
-  static constexpr std::array<double VesselState::*, size> components{&VesselState::x, &VesselState::y,
-                                                                      &VesselState::psi, &VesselState::r};
+  static constexpr std::array<T BasicVesselState::*, size> components{&BasicVesselState::x, &BasicVesselState::y,
+                                                                      &BasicVesselState::psi, &BasicVesselState::r};
 
   /// Component i in the order x, y, psi, r (for tests and tools, not the loop).
-  [[nodiscard]] double& operator[](std::size_t i) noexcept { return state_component(*this, i); }
-  [[nodiscard]] double operator[](std::size_t i) const noexcept { return state_component(*this, i); }
+  [[nodiscard]] T& operator[](std::size_t i) noexcept { return state_component(*this, i); }
+  [[nodiscard]] T operator[](std::size_t i) const noexcept { return state_component(*this, i); }
 };
 
 /// VesselState's fields (core/fields.hpp): the scenario's `initial` section, each finite.
@@ -61,9 +63,69 @@ struct VesselState {
   return s.x * 0.0 + s.y * 0.0 + s.psi * 0.0 + s.r * 0.0;
 }
 
-/// The nonlinear Nomoto plant. Construct once (validates), then call `derivative` freely.
-class Nomoto {
+/// The Nomoto vessel's per-stage arithmetic (pose and derivative, model.md M1-M4), generic
+/// over the scalar: Nomoto is its double form; its lane form is packed from N Nomotos
+/// (core/lanes.hpp, pack_lane), each lane the double computation of its case.
+template <class T>
+class NomotoKernel {
  public:
+  using State = BasicVesselState<T>;
+  using Scalar = T;
+
+  /// The pose: the hull moves through the water at U_n along its heading (no drift, paper
+  /// eq. 2), and the current adds to that over ground (model.md M43; docs/vessels.md M51c).
+  /// Without current the course is the heading and the speed U_n exactly.
+  [[nodiscard]] BasicPose<T> pose(const State& s, const BasicEnvironmentSample<T>& environment) const noexcept {
+    const auto [sn, c] = math::sincos(s.psi);
+    BasicPose<T> p{s.x, s.y, s.psi, s.r, s.psi, speed_, c, sn, speed_ * c, speed_ * sn};
+    const auto current = environment.has_current();
+    if (any(current)) {
+      BasicPose<T> drifted = p;
+      set_ground_track(drifted, p.velocity_north, p.velocity_east, environment);
+      p = select_pose(current, drifted, p);
+    }
+    return p;
+  }
+
+  /// The same with the pose of `s` in `environment` already computed (its velocity over
+  /// ground).
+  [[nodiscard]] State derivative(const State& s, const BasicPose<T>& pose, T rudder,
+                                 const BasicEnvironmentSample<T>& environment, T /*t*/) const noexcept {
+    return State{pose.velocity_north, pose.velocity_east, s.r,
+                 yaw_acceleration(s.r, rudder, environment.yaw_acceleration)};
+  }
+
+  /// Time derivative of the state for rudder delta [rad] in `environment` at time t [s]
+  /// (model.md M1-M4, paper eq. 4; the current drifts the kinematics, model.md M43).
+  [[nodiscard]] State derivative(const State& s, T rudder, const BasicEnvironmentSample<T>& environment,
+                                 T t) const noexcept {
+    return derivative(s, pose(s, environment), rudder, environment, t);
+  }
+
+  /// r' = f2(r) + b delta + eta [rad/s^2] (model.md M3), with 1/T and b = K/T computed
+  /// once: two divisions fewer per stage, which sit on the step's critical path.
+  [[nodiscard]] T yaw_acceleration(T r, T rudder, T eta) const noexcept {
+    return -(r + alpha_ * r * r * r) * inverse_T_ + rudder_effectiveness_ * rudder + eta;
+  }
+
+ protected:
+  T speed_ = 0.0;                 ///< U_n [m/s]
+  T alpha_ = 0.0;                 ///< alpha [s^2/rad^2]
+  T inverse_T_ = 0.0;             ///< 1/T [1/s]
+  T rudder_effectiveness_ = 0.0;  ///< b = K/T [1/s^2]
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&NomotoKernel::speed_, &NomotoKernel::alpha_, &NomotoKernel::inverse_T_,
+                                         &NomotoKernel::rudder_effectiveness_};
+};
+
+/// The nonlinear Nomoto plant. Construct once (validates), then call `derivative` freely.
+class Nomoto : public NomotoKernel<double> {
+ public:
+  /// Its per-stage part over another scalar: the batch engine's lanes (sim/batch.hpp).
+  template <class S>
+  using Kernel = NomotoKernel<S>;
   using Params = NomotoParams;
   /// The scenario's `vessel.type` (the vessel registry, plant/vessel_type.hpp).
   static constexpr std::string_view name = "nomoto";
@@ -86,15 +148,8 @@ class Nomoto {
   /// From parameters already checked (a validated scenario's `vessel`): no check.
   explicit Nomoto(const Validated<NomotoParams>& params) noexcept;
 
-  /// The pose: the hull moves through the water at U_n along its heading (no drift, paper
-  /// eq. 2), and the current adds to that over ground (model.md M43; docs/vessels.md M51c). Without current the
-  /// course is the heading and the speed U_n exactly.
-  [[nodiscard]] Pose pose(const State& s, const EnvironmentSample& environment) const noexcept {
-    const auto [sn, c] = math::sincos(s.psi);
-    Pose p{s.x, s.y, s.psi, s.r, s.psi, params_.speed, c, sn, params_.speed * c, params_.speed * sn};
-    if (environment.has_current()) set_ground_track(p, p.velocity_north, p.velocity_east, environment);
-    return p;
-  }
+  using NomotoKernel::derivative;
+  using NomotoKernel::pose;
   /// The pose in still water.
   [[nodiscard]] Pose pose(const State& s) const noexcept { return pose(s, EnvironmentSample{}); }
   /// The pose without its direction cosines (NaN): what a switching function needs (position
@@ -104,30 +159,9 @@ class Nomoto {
     return Pose{s.x, s.y, s.psi, s.r, s.psi, params_.speed, unset, unset, unset, unset};
   }
 
-  /// Time derivative of the state for rudder delta [rad] in `environment` at time t [s]
-  /// (model.md M1-M4, paper eq. 4; the current drifts the kinematics, model.md M43).
-  [[nodiscard]] State derivative(const State& s, double rudder, const EnvironmentSample& environment,
-                                 double t) const noexcept {
-    return derivative(s, pose(s, environment), rudder, environment, t);
-  }
-
-  /// The same with the pose of `s` in `environment` already computed (its velocity over
-  /// ground).
-  [[nodiscard]] State derivative(const State& s, const Pose& pose, double rudder, const EnvironmentSample& environment,
-                                 double /*t*/) const noexcept {
-    return State{pose.velocity_north, pose.velocity_east, s.r,
-                 yaw_acceleration(s.r, rudder, environment.yaw_acceleration)};
-  }
-
   /// derivative() with the uncertainty eta [rad/s^2] given directly.
   [[nodiscard]] State derivative(const State& s, double rudder, double eta) const noexcept {
     return derivative(s, rudder, EnvironmentSample{eta}, 0.0);
-  }
-
-  /// r' = f2(r) + b delta + eta [rad/s^2] (model.md M3), with 1/T and b = K/T computed
-  /// once: two divisions fewer per stage, which sit on the step's critical path.
-  [[nodiscard]] double yaw_acceleration(double r, double rudder, double eta) const noexcept {
-    return -(r + params_.alpha * r * r * r) * inverse_T_ + rudder_effectiveness_ * rudder + eta;
   }
 
   [[nodiscard]] const NomotoParams& params() const noexcept { return params_; }
@@ -138,8 +172,6 @@ class Nomoto {
 
  private:
   NomotoParams params_;
-  double inverse_T_;             ///< 1/T [1/s]
-  double rudder_effectiveness_;  ///< b = K/T [1/s^2]
 };
 
 static_assert(Vessel<Nomoto> && VesselTakesPose<Nomoto>);

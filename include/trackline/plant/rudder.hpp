@@ -37,18 +37,23 @@ template <class T>
   return clamp(applied, -max_angle, max_angle);
 }
 
-/// Saturation of the steering machine. Infinity means "no limit".
-struct RudderLimits {
-  double max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: in (0, pi/2], +inf = none
-  double max_rate = std::numeric_limits<double>::infinity();   ///< |delta'| bound [rad/s]: > 0, +inf = none
+/// Saturation of the steering machine. Infinity means "no limit". Generic over the scalar
+/// (per-lane limits, core/lanes.hpp); RudderLimits is the double form, the scenario's.
+template <class T>
+struct BasicRudderLimits {
+  T max_angle = std::numeric_limits<double>::infinity();  ///< |delta| bound [rad]: in (0, pi/2], +inf = none
+  T max_rate = std::numeric_limits<double>::infinity();   ///< |delta'| bound [rad/s]: > 0, +inf = none
 
   /// The rudder actually applied `elapsed` [s] after the rudder was `previous` [rad], when
   /// `command` [rad] is asked for: rate limit relative to `previous`, then angle limit.
   /// Always inlined: FDO-TLC's called stage function (sim/runner.hpp) called it otherwise.
-  [[nodiscard, gnu::always_inline]] double apply(double command, double previous, double elapsed) const noexcept {
+  [[nodiscard, gnu::always_inline]] T apply(T command, T previous, T elapsed) const noexcept {
     return limited_rudder(command, previous, elapsed, max_angle, max_rate);
   }
+
+  static constexpr std::tuple components{&BasicRudderLimits::max_angle, &BasicRudderLimits::max_rate};
 };
+using RudderLimits = BasicRudderLimits<double>;
 
 /// RudderLimits' fields (core/fields.hpp): the scenario's `rudder` section.
 [[nodiscard]] constexpr auto fields(std::type_identity<RudderLimits>) noexcept {

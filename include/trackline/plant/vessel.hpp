@@ -19,7 +19,9 @@
 
 namespace trackline {
 
-struct VesselState;  // plant/nomoto.hpp: the pose and yaw rate a scenario starts from
+template <class T>
+struct BasicVesselState;  // plant/nomoto.hpp: the pose and yaw rate a scenario starts from
+using VesselState = BasicVesselState<double>;
 
 /// The environment's action on the vessel at one instant: the lumped yaw-channel
 /// acceleration (the paper's uncertainty eta(t) of model.md M4, plus the wave-induced yaw)
@@ -152,11 +154,11 @@ template <Vessel V>
 /// vessel's allocation clips shaft speeds, so the yaw moment it achieves can fall short of the
 /// command (docs/vessels.md M53); that achieved value is what the controllers are told was
 /// applied (their anti-windup and observers), as a ship's rudder limits are (model.md M20).
-template <Vessel V>
-[[nodiscard]] double delivered_yaw_input_of(const V& vessel, double command) noexcept {
+template <class V, class T>
+[[nodiscard]] T delivered_yaw_input_of(const V& vessel, T command) noexcept {
   if constexpr (requires {
                   { vessel.delivered_yaw_input(command) }
-                  noexcept->std::same_as<double>;
+                  noexcept->std::same_as<T>;
                 })
     return vessel.delivered_yaw_input(command);
   else

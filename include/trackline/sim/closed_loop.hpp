@@ -47,12 +47,6 @@ struct Plant {
   SpeedControlParams speed{};
 };
 
-/// The speed controller's state in the loop (model.md M77): its integral z [m] for a vessel
-/// with a surge input (plant/vessel.hpp, VesselTakesSurge), nothing for another, whose loop
-/// state and arithmetic stay what they were.
-template <class V>
-using SpeedStateOf = std::conditional_t<VesselTakesSurge<V>, std::array<double, 1>, std::array<double, 0>>;
-
 /// The speed controller of vessel `vessel` under `params`: the PI designed on its surge model
 /// (M78), or inactive for a vessel without a surge input.
 template <Vessel V>
@@ -64,24 +58,45 @@ template <Vessel V>
 }
 
 /// Controllers that reuse the loop's shared terms (core/signals.hpp) instead of calling
-/// libm again for them.
-template <class C>
-concept TakesSharedTerms = requires(const C c, const Measurement m, const SharedTerms t, const typename C::State s) {
+/// libm again for them; T is the loop's scalar (double, or lanes: core/lanes.hpp).
+template <class C, class T = double>
+concept TakesSharedTerms = requires(const C c, const BasicMeasurement<T> m, const BasicSharedTerms<T> t,
+                                    const typename C::State s) {
   { c.evaluate(m, t, s) } noexcept -> std::same_as<typename C::Evaluation>;
 };
 
-/// The number of doubles in a state: N for std::array<double, N>, else T::size.
+/// The scalar of a loop's parts: a kernel's `Scalar` (core/lanes.hpp: lanes for the batch
+/// engine, double for a model that derives from its kernel), else double.
+template <class V>
+struct scalar_of {
+  using type = double;
+};
+template <class V>
+requires requires { typename V::Scalar; }
+struct scalar_of<V> {
+  using type = typename V::Scalar;
+};
+template <class V>
+using ScalarOf = typename scalar_of<V>::type;
+
+/// The speed controller's state in the loop (model.md M77): its integral z [m] for a vessel
+/// with a surge input (plant/vessel.hpp, VesselTakesSurge), nothing for another, whose loop
+/// state and arithmetic stay what they were.
+template <class V>
+using SpeedStateOf = std::conditional_t<VesselTakesSurge<V>, std::array<double, 1>, std::array<ScalarOf<V>, 0>>;
+
+/// The number of scalars in a state: N for std::array<S, N>, else T::size.
 template <class T>
 inline constexpr std::size_t state_size_v = T::size;
-template <std::size_t N>
-inline constexpr std::size_t state_size_v<std::array<double, N>> = N;
+template <class S, std::size_t N>
+inline constexpr std::size_t state_size_v<std::array<S, N>> = N;
 
 /// The stacked state of a closed loop: vessel, controller, metric integrals. A struct rather
 /// than one flat array, so that each part is read and written in place (no copies per
 /// stage); RK4 works on it member by member (`components`).
 /// The speed controller's part (SpeedStateT, std::array<double, 0 or 1>) comes last, so that
 /// the flat indices of the others are what they were.
-template <class VesselStateT, class ControllerStateT, class SpeedStateT = std::array<double, 0>>
+template <class VesselStateT, class ControllerStateT, class SpeedStateT = std::array<double, 0>, class T = double>
 struct LoopState {
   static constexpr std::size_t vessel_size = state_size_v<VesselStateT>;
   static constexpr std::size_t controller_size = state_size_v<ControllerStateT>;
@@ -91,7 +106,7 @@ struct LoopState {
 
   VesselStateT vessel;
   ControllerStateT controller;
-  std::array<double, metric_size> metrics;
+  std::array<T, metric_size> metrics;
   SpeedStateT speed{};
 
   /// The parts RK4 steps member by member (core/rk4.hpp's axpy and rk4_combine).
@@ -146,34 +161,37 @@ struct Observation {
 
 /// The closed loop's right-hand side: vessel V on path P under controller C. A view: it
 /// refers to the parts it is built from, which must outlive it (the runner's path copy, so
-/// that a switching path's `advance` is seen at once).
-template <Vessel V, Path P, ContinuousController C>
+/// that a switching path's `advance` is seen at once). Written once over the scalar T of
+/// its parts: double for the runner's models, lanes for the batch engine's kernels
+/// (sim/batch.hpp), each lane the double loop of its case.
+template <class V, class P, class C>
 class ClosedLoop {
  public:
-  using State = LoopState<typename V::State, typename C::State, SpeedStateOf<V>>;
+  using T = ScalarOf<V>;
+  using State = LoopState<typename V::State, typename C::State, SpeedStateOf<V>, T>;
   static constexpr std::size_t metric_offset = State::vessel_size + State::controller_size;
   static constexpr std::size_t size = State::size;
 
   /// Everything a stage computes that a recorder or the invariant checks may want.
   struct Stage {
-    Pose pose;                ///< the truth
-    PathFrame frame;          ///< the path frame of the true pose
-    Measurement truth;        ///< the true path-frame errors (what the metrics score)
-    Measurement measurement;  ///< what the controller saw (= truth with exact sensors)
-    ControlOutput control;
-    double applied_rudder;  ///< after the rudder limits [rad]
-    EnvironmentSample environment;
-    double scored_we;  ///< w_e = psi_e + atan(k_m y) with the metrics' own gain [rad] (M22)
+    BasicPose<T> pose;                ///< the truth
+    BasicPathFrame<T> frame;          ///< the path frame of the true pose
+    BasicMeasurement<T> truth;        ///< the true path-frame errors (what the metrics score)
+    BasicMeasurement<T> measurement;  ///< what the controller saw (= truth with exact sensors)
+    BasicControlOutput<T> control;
+    T applied_rudder;  ///< after the rudder limits [rad]
+    BasicEnvironmentSample<T> environment;
+    T scored_we;  ///< w_e = psi_e + atan(k_m y) with the metrics' own gain [rad] (M22)
     /// The surge force commanded tau_X [N] and the surge speed u [m/s] (a vessel with a surge
     /// input; 0 for another).
-    double surge_force = 0.0;
-    double surge_speed = 0.0;
+    T surge_force = 0.0;
+    T surge_speed = 0.0;
   };
 
   /// `heading_source`: what the controller is told as its heading (M68); `perturbed`: whether
   /// the environment's measurement error can be nonzero (SeaProcess::measurement_perturbed),
   /// read once per run so that an exact measurement costs one predictable branch per stage.
-  ClosedLoop(const V& vessel, const P& path, const C& controller, const RudderLimits& rudder,
+  ClosedLoop(const V& vessel, const P& path, const C& controller, const BasicRudderLimits<T>& rudder,
              const MetricsParams& metrics, HeadingSource heading_source = HeadingSource::heading,
              bool perturbed = false, const SpeedController& speed = SpeedController()) noexcept
       : vessel_(vessel),
@@ -185,6 +203,17 @@ class ClosedLoop {
         heading_source_(heading_source),
         perturbed_(perturbed),
         measures_truth_(!perturbed && heading_source == HeadingSource::heading) {}
+  /// The lane loop (sim/batch.hpp): exact sensors and the heading as the controller's
+  /// heading, which is what the batch engine runs in lanes; k_m per lane.
+  ClosedLoop(const V& vessel, const P& path, const C& controller, const BasicRudderLimits<T>& rudder,
+             T metric_gain) noexcept requires is_lanes<T> : vessel_(vessel),
+                                                            path_(path),
+                                                            controller_(controller),
+                                                            rudder_(rudder),
+                                                            metric_gain_(metric_gain),
+                                                            heading_source_(HeadingSource::heading),
+                                                            perturbed_(false),
+                                                            measures_truth_(true) {}
 
   /// What the controller measures of vessel state `v` in `environment` on the path (model.md
   /// M0, with the measurement error of M48-M49 and the course of M68).
@@ -226,25 +255,27 @@ class ClosedLoop {
   /// derivative (built in place) and writes the stage's signals to `stage`. Always inlined:
   /// each of the runner's four stages then keeps only the signals it uses (the boundary
   /// stage's are recorded, the others' discarded), which GCC does not see across a call.
-  [[nodiscard, gnu::always_inline]] State derivative(double t, const State& x, const EnvironmentSample& environment,
-                                 double previous_rudder, double elapsed, Stage& stage) const noexcept {
-    const Pose pose = vessel_.pose(x.vessel, environment);
-    const PathFrame frame = path_.frame(pose);
-    const Measurement truth = measure(pose, frame);
+  [[nodiscard, gnu::always_inline]] State derivative(T t, const State& x, const BasicEnvironmentSample<T>& environment,
+                                                     T previous_rudder, T elapsed, Stage& stage) const noexcept {
+    using std::abs;  // and trackline's for lanes, by argument-dependent lookup
+    const BasicPose<T> pose = vessel_.pose(x.vessel, environment);
+    const BasicPathFrame<T> frame = path_.frame(pose);
+    const BasicMeasurement<T> truth = measure(pose, frame);
     // The metrics' atan(k_m y), computed once and offered to the controller (exact reuse).
-    const double metric_argument = metric_gain_ * truth.cross_track;
-    const double metric_atan = math::atan(metric_argument);
+    const T metric_argument = metric_gain_ * truth.cross_track;
+    const T metric_atan = math::atan(metric_argument);
     // What the controller is given: the truth's terms, or (cold, out of line) the sensed ones.
-    const SeenTerms seen = measures_truth_ ? SeenTerms{truth, SharedTerms{relative_heading_sine(pose, frame),
-                                                                          relative_heading_cosine(pose, frame),
-                                                                          metric_argument, metric_atan}}
-                                           : seen_by_controller(pose, frame, environment);
-    const Measurement& m = seen.measurement;
-    const SharedTerms& shared = seen.shared;
+    const SeenTerms seen =
+        measures_truth_
+            ? SeenTerms{truth, BasicSharedTerms<T>{relative_heading_sine(pose, frame),
+                                                   relative_heading_cosine(pose, frame), metric_argument, metric_atan}}
+            : seen_by_controller(pose, frame, environment);
+    const BasicMeasurement<T>& m = seen.measurement;
+    const BasicSharedTerms<T>& shared = seen.shared;
     const typename C::Evaluation e = evaluate_controller(m, shared, x.controller);
-    const double applied = rudder_.apply(e.output.rudder, previous_rudder, elapsed);
-    const double scored_we = truth.heading + metric_atan;  // M22
-    const double abs_y = std::abs(truth.cross_track);
+    const T applied = rudder_.apply(e.output.rudder, previous_rudder, elapsed);
+    const T scored_we = truth.heading + metric_atan;  // M22
+    const T abs_y = abs(truth.cross_track);
     stage = Stage{pose, frame, truth, m, e.output, applied, environment, scored_we};
     if constexpr (VesselTakesSurge<V>) {
       // The surge command: the vessel's own, or the speed PI's (M77-M79), its integral held
@@ -254,20 +285,20 @@ class ClosedLoop {
       stage.surge_speed = vessel_.surge_speed(x.vessel);
       return State{vessel_.derivative(x.vessel, applied, surge.force, environment, t),
                    controller_.derivative(m, x.controller, e, vessel_.delivered_yaw_input(applied, surge.force)),
-                   {t * std::abs(scored_we), abs_y, t * abs_y},  // M22, M23
+                   {t * abs(scored_we), abs_y, t * abs_y},  // M22, M23
                    {surge.integral_rate}};
     } else {
       // The vessel is given the command; the controller is told what the steering delivers of
       // it (the same value for every vessel without an allocation that can fall short).
       return State{vessel_derivative(x.vessel, pose, applied, environment, t),
                    controller_.derivative(m, x.controller, e, delivered_yaw_input_of(vessel_, applied)),
-                   {t * std::abs(scored_we), abs_y, t * abs_y}};  // M22, M23
+                   {t * abs(scored_we), abs_y, t * abs_y}};  // M22, M23
     }
   }
 
   /// derivative() for callers that do not need the stage's signals.
-  [[nodiscard, gnu::always_inline]] State derivative(double t, const State& x, const EnvironmentSample& environment,
-                                 double previous_rudder, double elapsed) const noexcept {
+  [[nodiscard, gnu::always_inline]] State derivative(T t, const State& x, const BasicEnvironmentSample<T>& environment,
+                                                     T previous_rudder, T elapsed) const noexcept {
     Stage unused;
     return derivative(t, x, environment, previous_rudder, elapsed, unused);
   }
@@ -275,7 +306,7 @@ class ClosedLoop {
   [[nodiscard]] const V& vessel() const noexcept { return vessel_; }
   [[nodiscard]] const P& path() const noexcept { return path_; }
   [[nodiscard]] const C& controller() const noexcept { return controller_; }
-  [[nodiscard]] const RudderLimits& rudder() const noexcept { return rudder_; }
+  [[nodiscard]] const BasicRudderLimits<T>& rudder() const noexcept { return rudder_; }
   [[nodiscard]] HeadingSource heading_source() const noexcept { return heading_source_; }
   [[nodiscard]] const SpeedController& speed_controller() const noexcept { return speed_; }
 
@@ -298,17 +329,23 @@ class ClosedLoop {
   /// metrics keep the true heading (model.md M49, M68). Out of line and cold: inlined, it
   /// would make derivative() too large for GCC to keep inlining the controller into it.
   struct SeenTerms {
-    Measurement measurement;
-    SharedTerms shared;
+    BasicMeasurement<T> measurement;
+    BasicSharedTerms<T> shared;
   };
-  [[gnu::noinline, gnu::cold]] SeenTerms seen_by_controller(const Pose& pose, const PathFrame& frame,
-                                                            const EnvironmentSample& environment) const noexcept {
-    const Pose seen = controller_view(pose, environment);
-    const PathFrame seen_frame = perturbed_ ? path_.frame(seen) : frame;
-    const Measurement m = measure(seen, seen_frame);
-    const double argument = metric_gain_ * m.cross_track;
-    return {m, SharedTerms{relative_heading_sine(seen, seen_frame), relative_heading_cosine(seen, seen_frame), argument,
-                           math::atan(argument)}};
+  [[gnu::noinline, gnu::cold]] SeenTerms seen_by_controller(
+      const BasicPose<T>& pose, const BasicPathFrame<T>& frame,
+      const BasicEnvironmentSample<T>& environment) const noexcept {
+    if constexpr (is_lanes<T>) {
+      // The lane loop measures the truth (its constructor), so derivative() never comes here.
+      __builtin_trap();
+    } else {
+      const Pose seen = controller_view(pose, environment);
+      const PathFrame seen_frame = perturbed_ ? path_.frame(seen) : frame;
+      const Measurement m = measure(seen, seen_frame);
+      const double argument = metric_gain_ * m.cross_track;
+      return {m, SharedTerms{relative_heading_sine(seen, seen_frame), relative_heading_cosine(seen, seen_frame),
+                             argument, math::atan(argument)}};
+    }
   }
 
   /// The pose the controller is given: the sensed one (M49), and with `controller.output:
@@ -337,17 +374,17 @@ class ClosedLoop {
 
   /// The controller's evaluation, with the shared terms when it takes them. Always inlined
   /// like derivative() (a call would return the evaluation through memory).
-  [[nodiscard, gnu::always_inline]] typename C::Evaluation evaluate_controller(const Measurement& m, const SharedTerms& shared,
-                                                                         const typename C::State& s) const noexcept {
-    if constexpr (TakesSharedTerms<C>)
+  [[nodiscard, gnu::always_inline]] typename C::Evaluation evaluate_controller(
+      const BasicMeasurement<T>& m, const BasicSharedTerms<T>& shared, const typename C::State& s) const noexcept {
+    if constexpr (TakesSharedTerms<C, T>)
       return controller_.evaluate(m, shared, s);
     else
       return controller_.evaluate(m, s);
   }
 
-  [[nodiscard]] typename V::State vessel_derivative(const typename V::State& v, const Pose& pose, double rudder,
-                                                    const EnvironmentSample& environment, double t) const noexcept {
-    if constexpr (VesselTakesPose<V>)
+  [[nodiscard]] typename V::State vessel_derivative(const typename V::State& v, const BasicPose<T>& pose, T rudder,
+                                                    const BasicEnvironmentSample<T>& environment, T t) const noexcept {
+    if constexpr (requires { vessel_.derivative(v, pose, rudder, environment, t); })
       return vessel_.derivative(v, pose, rudder, environment, t);
     else
       return vessel_.derivative(v, rudder, environment, t);
@@ -356,9 +393,9 @@ class ClosedLoop {
   const V& vessel_;
   const P& path_;
   const C& controller_;
-  const RudderLimits& rudder_;
+  const BasicRudderLimits<T>& rudder_;
   SpeedController speed_;
-  double metric_gain_;
+  T metric_gain_;
   HeadingSource heading_source_;
   bool perturbed_;       ///< the sea can perturb the measurement (noise, wave heading)
   bool measures_truth_;  ///< the controller is given the truth: exact sensors, heading

@@ -152,6 +152,41 @@ template <Vessel V, Path P, ContinuousController C>
                              speed_controller_of(plant.vessel, plant.speed));
 }
 
+/// A run whose state after step n (of h [s]) is not finite: it never reached its end, so the
+/// end-of-run indices do not exist (0 would read as perfect convergence).
+inline void mark_non_finite(RunResult& result, std::int64_t n, double h) noexcept {
+  constexpr double missing = std::numeric_limits<double>::quiet_NaN();
+  result.metrics.final_abs_y = missing;
+  result.metrics.final_abs_we = missing;
+  result.metrics.tail_max_abs_y = missing;
+  result.metrics.settled_max_abs_y = missing;
+  result.status = RunStatus::non_finite;
+  result.failed_step = n + 1;
+  result.failed_time = static_cast<double>(n + 1) * h;
+  result.steps = n;
+}
+
+/// The end of a run (the scalar loop's and each lane's of the batch engine): the integrals
+/// of the last state (ITAE w_e, IAE y, ITAE y), the sampled indices, the route's end and the
+/// corners' overshoot [m] (NaN without a corner), and the status.
+inline void finish_run(RunResult& result, const std::array<double, 3>& integrals, const SampledMetrics& sampled,
+                       double route_end_time, double corner_overshoot, const MetricsParams& metrics,
+                       const SimulationParams& sim) noexcept {
+  result.metrics.itae_we = integrals[0];
+  result.metrics.iae_y = integrals[1];
+  result.metrics.itae_y = integrals[2];
+  sampled.result(result.metrics);
+  result.metrics.switches = static_cast<double>(result.path_switches);
+  result.metrics.route_end_time = route_end_time;
+  result.metrics.max_corner_overshoot = corner_overshoot;
+  if (result.status != RunStatus::non_finite) {
+    // A limit cycle is not convergence, whatever |y_e| does (M81).
+    result.status = is_limit_cycle(sampled, metrics)                             ? RunStatus::limit_cycle
+                    : result.metrics.tail_max_abs_y <= sim.converged_cross_track ? RunStatus::converged
+                                                                                 : RunStatus::not_converged;
+  }
+}
+
 /// The RK4 loop of simulate(), with `hooks` told of each step boundary (before its first
 /// stage) and of each path switch: what a digital controller needs (DigitalHooks below).
 template <Vessel V, Path P, ContinuousController C, class Recorder, class Hooks>
@@ -373,17 +408,7 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
       }
     }
     if (!next.finite()) {
-      // The run never reached its end: the end-of-run indices do not exist, and 0 would
-      // read as perfect convergence.
-      constexpr double missing = std::numeric_limits<double>::quiet_NaN();
-      result.metrics.final_abs_y = missing;
-      result.metrics.final_abs_we = missing;
-      result.metrics.tail_max_abs_y = missing;
-      result.metrics.settled_max_abs_y = missing;
-      result.status = RunStatus::non_finite;
-      result.failed_step = n + 1;
-      result.failed_time = static_cast<double>(n + 1) * h;
-      result.steps = n;
+      mark_non_finite(result, n, h);
       if (check) invariant_failure({"run ends finite (status non_finite)", 0.0, 0.0}, n + 1, result.failed_time);
       break;
     }
@@ -392,26 +417,15 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
     result.steps = n + 1;
     sea.advance();
   }
-  result.metrics.itae_we = x.metrics[0];
-  result.metrics.iae_y = x.metrics[1];
-  result.metrics.itae_y = x.metrics[2];
-  sampled.result(result.metrics);
-  result.metrics.switches = static_cast<double>(result.path_switches);
-  result.metrics.route_end_time = route_end.end_time();
-  result.metrics.max_corner_overshoot = std::numeric_limits<double>::quiet_NaN();
+  double corner_overshoot = std::numeric_limits<double>::quiet_NaN();
   if constexpr (has_corners) {
-    if (corner_reached) result.metrics.max_corner_overshoot = corner_excursion;
+    if (corner_reached) corner_overshoot = corner_excursion;
   }
   if constexpr (VesselTakesSurge<V>) {
     if (tracks_speed)
       result.speed_tracking = speed_tracking.result(loop.speed_controller().desired(), plant.metrics.speed_settling_time);
   }
-  if (result.status != RunStatus::non_finite) {
-    // A limit cycle is not convergence, whatever |y_e| does (M81).
-    result.status = is_limit_cycle(sampled, plant.metrics)                       ? RunStatus::limit_cycle
-                    : result.metrics.tail_max_abs_y <= sim.converged_cross_track ? RunStatus::converged
-                                                                                 : RunStatus::not_converged;
-  }
+  finish_run(result, x.metrics, sampled, route_end.end_time(), corner_overshoot, plant.metrics, sim);
   return result;
 }
 

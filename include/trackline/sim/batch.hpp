@@ -1,0 +1,427 @@
+#pragma once
+/// @file
+/// The batch engine (issue 26): cases of one structure (vessel, path and controller types)
+/// advance together through the same RK4 step, one case per SIMD lane (core/lanes.hpp).
+///
+/// The loop's right-hand side is the runner's ClosedLoop over the parts' kernels (each
+/// model's per-stage arithmetic written once over the scalar, its lane form packed from N
+/// validated double models), so every lane computes, operation for operation, what
+/// simulate() computes for its case: the same IEEE operations and the same SLEEF functions
+/// (core/math.hpp), hence the same bits (tests/unit/test_batch.cpp). What happens once per
+/// step boundary (the sampled indices, the end, a stop, a fault) is kept per lane in
+/// scalar, with the runner's functions; a lane whose case ends (its duration, a non-finite
+/// state, a stop) is refilled with the next case, each lane at its own step count n and
+/// step h (time n h per lane, as in the runner).
+///
+/// What runs in lanes today (runs_in_lanes): a vessel, path and controller that name their
+/// kernels (`Kernel`), a path without switches or end (a line), continuous control, exact
+/// sensors with the heading as the controller's heading, no surge input. Every other case
+/// runs through simulate() (simulate_batch below), with the same results. The invariant
+/// harness (sim/invariants.hpp) checks every lane's step boundaries as the runner's.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+#include "trackline/core/lanes.hpp"
+#include "trackline/core/rk4.hpp"
+#include "trackline/sim/closed_loop.hpp"
+#include "trackline/sim/invariants.hpp"
+#include "trackline/sim/runner.hpp"
+#include "trackline/sim/stop.hpp"
+
+namespace trackline {
+
+/// One case of a batch: what simulate() takes (the plant and controller must outlive the
+/// batch).
+template <Vessel V, Path P, ContinuousController C>
+struct BatchCase {
+  const Plant<V, P>* plant = nullptr;
+  const C* controller = nullptr;
+  typename V::State initial{};
+  SimulationParams sim{};
+};
+
+/// A part with a lane form: its kernel over Lanes<N> (core/lanes.hpp).
+template <class X>
+concept HasLaneKernel = requires {
+  typename X::template Kernel<Lanes<4>>;
+};
+
+/// Whether the structure (V, P, C) has lane forms the engine can run: kernels for all three,
+/// a path that never switches or ends, a vessel without a surge input.
+template <Vessel V, Path P, ContinuousController C>
+inline constexpr bool lane_structure = HasLaneKernel<V>&& HasLaneKernel<P>&& HasLaneKernel<C> && !SwitchingPath<P> &&
+                                       std::is_same_v<EndClockOf<P>, NeverEnds<P>> && !VesselTakesSurge<V>;
+
+/// Whether one case of a lane structure runs in lanes: continuous control and the truth
+/// measured (no sensor noise or wave heading, the heading as the controller's heading).
+template <Vessel V, Path P, ContinuousController C>
+[[nodiscard]] bool runs_in_lanes(const Plant<V, P>& plant) noexcept {
+  if constexpr (!lane_structure<V, P, C>) {
+    return false;
+  } else {
+    return !plant.connection.sampled() && plant.connection.output == HeadingSource::heading &&
+           !plant.environment.sea().measurement_perturbed();
+  }
+}
+
+namespace detail {
+
+/// 0 in the lanes whose every component of `x` is finite (core/finite.hpp's probe, lane by
+/// lane): a sum of x * 0.
+template <class S, class X>
+void add_finite_probe(S& probe, const X& x) noexcept {
+  if constexpr (std::is_same_v<X, S> || std::is_arithmetic_v<X>) {
+    probe = probe + x * 0.0;
+  } else if constexpr (lanes_detail::is_array<X>) {
+    for (const auto& e : x) add_finite_probe(probe, e);
+  } else {
+    [&]<std::size_t... I>(std::index_sequence<I...>) { (add_finite_probe(probe, x.*std::get<I>(X::components)), ...); }
+    (std::make_index_sequence<lanes_detail::component_count<X>>{});
+  }
+}
+
+/// The environment samples of one step of N lanes, packed from each lane's.
+template <std::size_t N>
+struct LaneStepSamples {
+  BasicEnvironmentSample<Lanes<N>> start, middle, end;
+};
+
+template <std::size_t N>
+void pack_environment(BasicEnvironmentSample<Lanes<N>>& out, std::size_t k, const EnvironmentSample& in) noexcept {
+  out.yaw_acceleration.set(k, in.yaw_acceleration);
+  out.current_north.set(k, in.current_north);
+  out.current_east.set(k, in.current_east);
+  out.measurement_error.north.set(k, in.measurement_error.north);
+  out.measurement_error.east.set(k, in.measurement_error.east);
+  out.measurement_error.heading.set(k, in.measurement_error.heading);
+  out.measurement_error.yaw_rate.set(k, in.measurement_error.yaw_rate);
+}
+
+/// The engine over N lanes. Setup allocates (the per-lane books); step() does not.
+template <std::size_t N, Vessel V, Path P, ContinuousController C>
+class LaneBatch {
+ public:
+  using L = Lanes<N>;
+  using VesselKernel = typename V::template Kernel<L>;
+  using PathKernel = typename P::template Kernel<L>;
+  using ControllerKernel = typename C::template Kernel<L>;
+  using Loop = ClosedLoop<VesselKernel, PathKernel, ControllerKernel>;
+  using State = typename Loop::State;
+  using ScalarLoop = ClosedLoop<V, P, C>;
+  using ScalarState = typename ScalarLoop::State;
+  using Case = BatchCase<V, P, C>;
+
+  LaneBatch() noexcept = default;
+
+  /// Runs `cases` (each runs_in_lanes), writing results[i] for cases[i]: the first N into
+  /// the lanes, each next one into the first lane that ends.
+  void run(std::span<const Case> cases, std::span<RunResult> results) noexcept {
+    check_ = invariant_checks_enabled();
+    std::size_t next_case = 0;
+    std::size_t running = 0;
+    for (std::size_t k = 0; k < N; ++k) {
+      if (next_case < cases.size()) {
+        start(k, next_case, cases[next_case]);
+        ++next_case;
+        ++running;
+      } else {
+        idle(k);
+      }
+    }
+    while (running > 0) {
+      step();
+      for (std::size_t k = 0; k < N; ++k) {
+        if (!books_[k].ended) continue;
+        results[books_[k].index] = books_[k].result;
+        --running;
+        if (next_case < cases.size()) {
+          start(k, next_case, cases[next_case]);
+          ++next_case;
+          ++running;
+        } else {
+          idle(k);
+        }
+      }
+    }
+  }
+
+ private:
+  /// One lane's run: what run_loop keeps in scalar.
+  struct Book {
+    std::size_t index = 0;  ///< the case
+    bool active = false;    ///< a case runs in this lane
+    bool ended = false;     ///< its run ended at the last step boundary
+    const Plant<V, P>* plant = nullptr;
+    const C* controller = nullptr;
+    const SimulationParams* sim = nullptr;
+    double h = 0.0;
+    std::int64_t n = 0;
+    std::int64_t n_steps = 0;
+    std::int64_t tail_start = 0;
+    std::int64_t settled_start = 0;
+    double rudder = 0.0;
+    RunResult result;
+    std::optional<SampledMetrics> sampled;
+    std::optional<SeaProcess> sea;
+    Environment::StepSamples environment;
+  };
+
+  /// Case `index` into lane k: its models packed, its initial loop state as run_loop makes it.
+  void start(std::size_t k, std::size_t index, const Case& c) noexcept {
+    const Plant<V, P>& plant = *c.plant;
+    Book& b = books_[k];
+    b.index = index;
+    b.active = true;
+    b.ended = false;
+    b.plant = &plant;
+    b.controller = c.controller;
+    b.sim = &c.sim;
+    b.h = c.sim.step;
+    b.n = 0;
+    b.n_steps = c.sim.steps();
+    b.tail_start = b.n_steps - b.n_steps / 10;
+    b.settled_start = first_step_at(plant.metrics.settling_time, b.h);
+    b.rudder = 0.0;
+    b.result = RunResult{};
+    b.result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
+    b.sampled.emplace(b.h, b.n_steps, plant.rudder.max_angle, c.sim.converged_cross_track, plant.metrics);
+    b.sea.emplace(plant.environment.sea());
+    pack_lane(vessel_, k, plant.vessel);
+    pack_lane(path_, k, plant.path);
+    pack_lane(controller_, k, *c.controller);
+    pack_lane(rudder_limits_, k, plant.rudder);
+    metric_gain_.set(k, plant.metrics.k);
+    const ScalarLoop scalar = closed_loop_of(plant, plant.path, *c.controller);
+    const ScalarState x0 = scalar.initial(c.initial, plant.environment.at(0.0, *b.sea, 0.0));
+    pack_lane(x_, k, x0);
+  }
+
+  /// Lane k without a case: it repeats lane 0's models and state (any finite values would
+  /// do) and its results are never read.
+  void idle(std::size_t k) noexcept {
+    Book& b = books_[k];
+    b.active = false;
+    b.ended = false;
+    if (k == 0) return;
+    copy_lane(vessel_, k);
+    copy_lane(path_, k);
+    copy_lane(controller_, k);
+    copy_lane(rudder_limits_, k);
+    metric_gain_.set(k, metric_gain_[0]);
+    copy_lane(x_, k);
+  }
+  template <class X>
+  static void copy_lane(X& x, std::size_t k) noexcept {
+    if constexpr (std::is_arithmetic_v<X>) {
+      // a part without lanes (an empty state's type)
+    } else if constexpr (std::is_same_v<X, L>) {
+      x.set(k, x[0]);
+    } else if constexpr (lanes_detail::is_array<X>) {
+      for (auto& e : x) copy_lane(e, k);
+    } else {
+      [&]<std::size_t... I>(std::index_sequence<I...>) { (copy_lane(x.*std::get<I>(X::components), k), ...); }
+      (std::make_index_sequence<lanes_detail::component_count<X>>{});
+    }
+  }
+
+  /// One RK4 step of every lane, with run_loop's step-boundary bookkeeping lane by lane.
+  void step() noexcept {
+    constexpr double unlimited = std::numeric_limits<double>::infinity();
+    L t, h, t_end, elapsed, rudder;
+    LaneStepSamples<N> environment;
+    for (std::size_t k = 0; k < N; ++k) {
+      Book& b = books_[k];
+      const Book& source = b.active ? b : books_[0];
+      const double tk = static_cast<double>(source.n) * source.h;
+      t.set(k, tk);
+      h.set(k, source.h);
+      t_end.set(k, static_cast<double>(source.n + 1) * source.h);
+      elapsed.set(k, source.n == 0 ? unlimited : source.h);
+      rudder.set(k, source.rudder);
+      if (b.active) b.environment = b.plant->environment.over_step(tk, *b.sea);
+      const Environment::StepSamples& e = source.environment;
+      pack_environment(environment.start, k, e.start);
+      pack_environment(environment.middle, k, e.middle);
+      pack_environment(environment.end, k, e.end);
+    }
+    // The loop over the lanes' parts as packed now (a view, as the runner's).
+    const Loop loop(vessel_, path_, controller_, rudder_limits_, metric_gain_);
+    // Stage 1 doubles as the step-boundary sample.
+    typename Loop::Stage boundary;
+    const State k1 = loop.derivative(t, x_, environment.start, rudder, elapsed, boundary);
+    bool integrate = false;
+    for (std::size_t k = 0; k < N; ++k) {
+      Book& b = books_[k];
+      if (!b.active) continue;
+      const std::int64_t n = b.n;
+      const double applied = lane(boundary.applied_rudder, k);
+      const double cross_track = lane(boundary.truth.cross_track, k);
+      if (check_) check_boundary(k, boundary);
+      b.rudder = applied;
+      // No actuator state and no switches (lane_structure): the actual rudder is the applied.
+      b.sampled->add(n, cross_track, applied, applied, false);
+      const double abs_y = std::abs(cross_track);
+      if (n >= b.tail_start) b.result.metrics.tail_max_abs_y = std::max(b.result.metrics.tail_max_abs_y, abs_y);
+      if (n >= b.settled_start)
+        b.result.metrics.settled_max_abs_y = std::fmax(b.result.metrics.settled_max_abs_y, abs_y);
+      if (n == b.n_steps) {
+        b.result.metrics.final_abs_y = abs_y;
+        b.result.metrics.final_abs_we = std::abs(lane(boundary.scored_we, k));
+        end(k);
+        continue;
+      }
+      if ((n & (stop_poll_steps - 1)) == 0 && n > 0 && stop_requested()) {
+        b.result.stopped = true;
+        end(k);
+        continue;
+      }
+      integrate = true;
+    }
+    if (!integrate) return;
+    // delta_n: the boundary's rudder, from which the stages are rate-limited (M20).
+    const L start_rudder = boundary.applied_rudder;
+    const L t_middle = t + 0.5 * h;
+    const auto stage = [&](double fraction, const State& xs) __attribute__((always_inline)) {
+      const bool middle = fraction < 1.0;
+      return loop.derivative(middle ? t_middle : t_end, xs, middle ? environment.middle : environment.end, start_rudder,
+                             fraction * h);
+    };
+    State next = rk4_step(
+        [&](double fraction, const State& xs) __attribute__((noinline)) { return stage(fraction, xs); }, x_, k1, h);
+    L probe = 0.0;
+    add_finite_probe(probe, next);
+    const auto finite = probe == 0.0;
+    controller_.constrain(next.controller);
+    for (std::size_t k = 0; k < N; ++k) {
+      Book& b = books_[k];
+      if (!b.active || b.ended) continue;
+      if (!lane(finite, k)) {
+        // The lane's state stays the last finite one, as run_loop's.
+        mark_non_finite(b.result, b.n, b.h);
+        if (check_) invariant_failure({"run ends finite (status non_finite)", 0.0, 0.0}, b.n + 1, b.result.failed_time);
+        end(k);
+        continue;
+      }
+      set_lane_state(k, next);
+      b.result.steps = b.n + 1;
+      b.sea->advance();
+      ++b.n;
+    }
+  }
+
+  /// The invariant harness's checks of lane k's step boundary (sim/invariants.hpp), on the
+  /// lane's values as doubles: what run_loop checks.
+  void check_boundary(std::size_t k, const typename Loop::Stage& boundary) const noexcept {
+    const Book& b = books_[k];
+    typename C::State state;
+    unpack_lane(state, x_.controller, k);
+    const ControlOutput control{lane(boundary.control.rudder, k), lane(boundary.control.output_we, k),
+                                lane(boundary.control.nominal_we, k), lane(boundary.control.disturbance_estimate, k)};
+    constexpr double unlimited = std::numeric_limits<double>::infinity();
+    if (const auto violation = check_step(*b.controller, state, control, b.plant->rudder,
+                                          lane(boundary.applied_rudder, k), b.rudder, b.n == 0 ? unlimited : b.h))
+      invariant_failure(*violation, b.n, static_cast<double>(b.n) * b.h);
+  }
+
+  /// Lane k's state from `from`'s lane k.
+  void set_lane_state(std::size_t k, const State& from) noexcept { merge_lane(x_, from, k); }
+  template <class X>
+  static void merge_lane(X& into, const X& from, std::size_t k) noexcept {
+    if constexpr (std::is_arithmetic_v<X>) {
+      into = from;  // a part without lanes (an empty state's type)
+    } else if constexpr (std::is_same_v<X, L>) {
+      into.set(k, from[k]);
+    } else if constexpr (lanes_detail::is_array<X>) {
+      for (std::size_t i = 0; i < into.size(); ++i) merge_lane(into[i], from[i], k);
+    } else {
+      [&]<std::size_t... I>(std::index_sequence<I...>) {
+        (merge_lane(into.*std::get<I>(X::components), from.*std::get<I>(X::components), k), ...);
+      }
+      (std::make_index_sequence<lanes_detail::component_count<X>>{});
+    }
+  }
+
+  /// Lane k's run ends at its current state (run_loop's end of the run).
+  void end(std::size_t k) noexcept {
+    Book& b = books_[k];
+    std::array<double, 3> integrals{};
+    for (std::size_t i = 0; i < 3; ++i) integrals[i] = lane(x_.metrics[i], k);
+    finish_run(b.result, integrals, *b.sampled, std::numeric_limits<double>::quiet_NaN(),
+               std::numeric_limits<double>::quiet_NaN(), b.plant->metrics, *b.sim);
+    b.active = false;
+    b.ended = true;
+  }
+
+  VesselKernel vessel_;
+  PathKernel path_;
+  ControllerKernel controller_;
+  BasicRudderLimits<L> rudder_limits_;
+  L metric_gain_ = 0.0;
+  State x_{};
+  std::array<Book, N> books_{};
+  bool check_ = false;  ///< the invariant harness is on (read once per run)
+};
+
+}  // namespace detail
+
+/// The lane width the batch engine uses on this machine: 8 with AVX-512, 4 with AVX, 2
+/// with SSE2 (core/lanes.hpp, lane_instruction_set()).
+[[nodiscard]] inline std::size_t batch_lane_width() noexcept {
+  switch (lane_instruction_set()) {
+    case LaneInstructionSet::sse2:
+      return 2;
+    case LaneInstructionSet::avx:
+      return 4;
+    case LaneInstructionSet::avx512:
+      return 8;
+  }
+  return 2;
+}
+
+/// Runs `cases` into `results` (the same size): the cases that runs_in_lanes in lanes of
+/// width `lanes` (2, 4 or 8; 0 for batch_lane_width()), the others through simulate(), each
+/// result the bytes simulate() gives for that case. Allocates the engine once (setup); the
+/// loop does not allocate.
+template <Vessel V, Path P, ContinuousController C>
+void simulate_batch(std::span<const BatchCase<V, P, C>> cases, std::span<RunResult> results, std::size_t lanes = 0) {
+  if (lanes == 0) lanes = batch_lane_width();
+  std::vector<BatchCase<V, P, C>> laned;
+  std::vector<std::size_t> laned_index;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const BatchCase<V, P, C>& c = cases[i];
+    if (runs_in_lanes<V, P, C>(*c.plant)) {
+      require_environment_step(c.plant->environment, c.sim.step);
+      laned.push_back(c);
+      laned_index.push_back(i);
+    } else {
+      results[i] = simulate(*c.plant, *c.controller, c.initial, c.sim);
+    }
+  }
+  if (laned.empty()) return;
+  if constexpr (lane_structure<V, P, C>) {
+    std::vector<RunResult> laned_results(laned.size());
+    const auto run = [&]<std::size_t N>() {
+      auto engine = std::make_unique<detail::LaneBatch<N, V, P, C>>();
+      engine->run(laned, laned_results);
+    };
+    if (lanes >= 8)
+      run.template operator()<8>();
+    else if (lanes >= 4)
+      run.template operator()<4>();
+    else
+      run.template operator()<2>();
+    for (std::size_t j = 0; j < laned.size(); ++j) results[laned_index[j]] = laned_results[j];
+  }
+}
+
+}  // namespace trackline

@@ -1,0 +1,174 @@
+// The batch engine (sim/batch.hpp, issue 26): every case run in lanes gives the bytes
+// simulate() gives it, at every lane width and on every instruction set this machine has,
+// with per-lane parameters, limits, steps and durations; a lane that faults ends alone; the
+// lanes' loop allocates nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "support/allocation_counter.hpp"
+#include "support/line_plant.hpp"
+#include "trackline/core/lanes.hpp"
+#include "trackline/paper/qiu2018.hpp"
+#include "trackline/sim/assembly.hpp"
+#include "trackline/sim/batch.hpp"
+
+namespace test_batch {
+
+using trackline::BatchCase;
+using trackline::ControllerType;
+using trackline::LaneInstructionSet;
+using trackline::Nomoto;
+using trackline::RunResult;
+using trackline::StraightLine;
+using trackline::test::LinePlant;
+
+/// The cases of one controller: the paper's three cases with the vessel, the gains, the
+/// rudder's limits, the start, the step and the duration varied from case to case, so that
+/// no two lanes share a parameter.
+template <class C>
+struct Cases {
+  std::vector<trackline::Scenario> scenarios;
+  std::vector<LinePlant> plants;
+  std::vector<C> controllers;
+  std::vector<BatchCase<Nomoto, StraightLine, C>> cases;
+};
+
+template <class C>
+Cases<C> cases_of(ControllerType type, int count) {
+  Cases<C> out;
+  for (int i = 0; i < count; ++i) {
+    trackline::Scenario sc = trackline::paper::case_scenario(1 + i % 3, type);
+    sc.simulation.duration = 40.0 + 7.0 * i;
+    sc.simulation.step = i % 4 == 3 ? 0.02 : 0.01;
+    sc.vessel.of<Nomoto>().K *= 1.0 + 0.03 * i;
+    sc.vessel.of<Nomoto>().T *= 1.0 - 0.02 * i;
+    sc.initial.y += 4.0 * i;
+    sc.initial.psi += 0.01 * i;
+    sc.controller.tlc.k *= 1.0 + 0.05 * i;
+    sc.controller.tlc.omega_n *= 1.0 + 0.02 * i;
+    if (i % 3 == 1) sc.rudder.max_angle = 0.5 + 0.01 * i;
+    if (i % 5 == 2) sc.rudder.max_rate = 0.1 + 0.01 * i;
+    out.scenarios.push_back(sc);
+  }
+  out.plants.reserve(out.scenarios.size());
+  out.controllers.reserve(out.scenarios.size());
+  for (const trackline::Scenario& sc : out.scenarios) {
+    out.plants.push_back(trackline::test::line_plant(sc));
+    out.controllers.push_back(trackline::make_controller_of<C>(sc.controller));
+  }
+  for (std::size_t i = 0; i < out.scenarios.size(); ++i)
+    out.cases.push_back({&out.plants[i], &out.controllers[i], out.scenarios[i].initial, out.scenarios[i].simulation});
+  return out;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/// Every field of two results, bit for bit.
+void expect_same(const RunResult& lanes, const RunResult& scalar, const std::string& what) {
+  EXPECT_EQ(lanes.status, scalar.status) << what;
+  EXPECT_EQ(lanes.steps, scalar.steps) << what;
+  EXPECT_EQ(lanes.failed_step, scalar.failed_step) << what;
+  EXPECT_TRUE(same_bits(lanes.failed_time, scalar.failed_time)) << what;
+  EXPECT_EQ(lanes.path_switches, scalar.path_switches) << what;
+  EXPECT_EQ(lanes.stopped, scalar.stopped) << what;
+  for (const trackline::MetricField& f : trackline::metric_fields)
+    EXPECT_TRUE(same_bits(f.get(lanes.metrics), f.get(scalar.metrics)))
+        << what << " " << f.key << ": lanes " << f.get(lanes.metrics) << " scalar " << f.get(scalar.metrics);
+}
+
+/// The instruction sets this machine can run, narrowest first.
+std::vector<LaneInstructionSet> instruction_sets() {
+  std::vector<LaneInstructionSet> sets{LaneInstructionSet::sse2};
+  const LaneInstructionSet best = trackline::lane_instruction_set();
+  if (best != LaneInstructionSet::sse2) sets.push_back(LaneInstructionSet::avx);
+  if (best == LaneInstructionSet::avx512) sets.push_back(LaneInstructionSet::avx512);
+  return sets;
+}
+
+template <class C>
+void expect_lanes_are_scalar(ControllerType type) {
+  // 11 cases: more than any width, and not a multiple of one, so lanes are refilled and idle.
+  const Cases<C> c = cases_of<C>(type, 11);
+  std::vector<RunResult> scalar;
+  for (const auto& one : c.cases) {
+    ASSERT_TRUE((trackline::runs_in_lanes<Nomoto, StraightLine, C>(*one.plant))) << C::name;
+    scalar.push_back(trackline::simulate(*one.plant, *one.controller, one.initial, one.sim));
+    ASSERT_NE(scalar.back().status, trackline::RunStatus::non_finite);
+  }
+  const LaneInstructionSet best = trackline::lane_instruction_set();
+  for (const LaneInstructionSet set : instruction_sets()) {
+    trackline::limit_lane_instruction_set(set);
+    for (const std::size_t width : {2, 4, 8}) {
+      std::vector<RunResult> lanes(c.cases.size());
+      trackline::simulate_batch<Nomoto, StraightLine, C>(c.cases, lanes, width);
+      for (std::size_t i = 0; i < c.cases.size(); ++i)
+        expect_same(lanes[i], scalar[i],
+                    std::string(C::name) + " case " + std::to_string(i) + " width " + std::to_string(width) + " on " +
+                        trackline::to_string(set));
+    }
+  }
+  trackline::limit_lane_instruction_set(best);
+}
+
+TEST(Batch, TlcInLanesIsTheScalarRunBitForBit) { expect_lanes_are_scalar<trackline::Tlc>(ControllerType::tlc); }
+TEST(Batch, NdoTlcInLanesIsTheScalarRunBitForBit) {
+  expect_lanes_are_scalar<trackline::NdoTlc>(ControllerType::ndo_tlc);
+}
+TEST(Batch, FdoTlcInLanesIsTheScalarRunBitForBit) {
+  expect_lanes_are_scalar<trackline::FdoTlc>(ControllerType::fdo_tlc);
+}
+
+// A lane whose state turns non-finite ends there, with the scalar run's status, step and
+// indices, and the lanes beside it finish as they would alone. (With the invariant harness off:
+// it aborts a run that ends non-finite, the scalar one too.)
+TEST(Batch, ALaneThatFaultsEndsAloneAsTheScalarRun) {
+  const bool checks = trackline::invariant_checks_enabled();
+  trackline::set_invariant_checks(false);
+  Cases<trackline::FdoTlc> c = cases_of<trackline::FdoTlc>(ControllerType::fdo_tlc, 6);
+  c.cases[1].initial.psi = std::numeric_limits<double>::quiet_NaN();
+  c.cases[4].initial.r = std::numeric_limits<double>::infinity();
+  std::vector<RunResult> lanes(c.cases.size());
+  trackline::simulate_batch<Nomoto, StraightLine, trackline::FdoTlc>(c.cases, lanes, 4);
+  for (std::size_t i = 0; i < c.cases.size(); ++i) {
+    const auto& one = c.cases[i];
+    const RunResult scalar = trackline::simulate(*one.plant, *one.controller, one.initial, one.sim);
+    expect_same(lanes[i], scalar, "case " + std::to_string(i));
+    const bool faulty = i == 1 || i == 4;
+    EXPECT_EQ(scalar.status == trackline::RunStatus::non_finite, faulty) << i;
+  }
+  trackline::set_invariant_checks(checks);
+}
+
+// A case outside the lanes' reach (here: sampled control) runs through simulate(), beside
+// the cases in lanes, with its own bytes.
+TEST(Batch, ACaseOutsideTheLanesRunsScalarBesideThem) {
+  Cases<trackline::Tlc> c = cases_of<trackline::Tlc>(ControllerType::tlc, 5);
+  c.plants[2].connection.sample_time = 0.1;
+  ASSERT_FALSE((trackline::runs_in_lanes<Nomoto, StraightLine, trackline::Tlc>(c.plants[2])));
+  std::vector<RunResult> lanes(c.cases.size());
+  trackline::simulate_batch<Nomoto, StraightLine, trackline::Tlc>(c.cases, lanes, 4);
+  for (std::size_t i = 0; i < c.cases.size(); ++i) {
+    const auto& one = c.cases[i];
+    expect_same(lanes[i], trackline::simulate(*one.plant, *one.controller, one.initial, one.sim),
+                "case " + std::to_string(i));
+  }
+}
+
+// The engine's loop (its run, after setup) allocates nothing.
+TEST(Batch, TheLanesLoopAllocatesNothing) {
+  const Cases<trackline::FdoTlc> c = cases_of<trackline::FdoTlc>(ControllerType::fdo_tlc, 9);
+  std::vector<RunResult> results(c.cases.size());
+  auto engine = std::make_unique<trackline::detail::LaneBatch<4, Nomoto, StraightLine, trackline::FdoTlc>>();
+  const long before = trackline::test::allocations();
+  engine->run(c.cases, results);
+  const long after = trackline::test::allocations();
+  EXPECT_EQ(after - before, 0);
+  for (const RunResult& r : results) EXPECT_NE(r.status, trackline::RunStatus::non_finite);
+}
+
+}  // namespace test_batch
