@@ -125,6 +125,7 @@ set(TRACKLINE_CORE_SOURCES
   src/sim/gain_design.cpp
   src/guidance/path_sketch.cpp
   ${TRACKLINE_SIMULATE_UNITS}
+  src/sim/batch.cpp
   src/sim/manoeuvre.cpp
   src/sim/invariants.cpp
   src/paper/qiu2018.cpp)
@@ -140,7 +141,7 @@ set(TRACKLINE_CORE_SOURCES
 # editing one source at a time (a change then recompiles that file, not its batch), and the way
 # to find a source that misses an include and compiles only after another of its batch.
 option(TRACKLINE_UNITY_BUILD "Compile the libraries' and the CLI's sources in batches (CMake UNITY_BUILD)" ON)
-set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${TRACKLINE_LANE_MATH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
+set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${TRACKLINE_LANE_MATH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/batch.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/control/los_pid.cpp)
 function(trackline_unity_build target)
   if(TRACKLINE_UNITY_BUILD)

@@ -260,6 +260,10 @@ CLI::Option* add_figure_options(CLI::App& command, bool& no_figures,
                                 const std::string& text = "Write the gnuplot scripts but do not run gnuplot");
 
 /// Adds `--jobs N` (1 to `most`, default `jobs`'s value) writing into `jobs`; `text` is its help.
+/// --lanes auto|off|2|4|8 into `lanes` (0 for auto: the machine's widest; 1 for off: one
+/// case at a time): how many cases of one structure run together in SIMD lanes
+/// (sim/batch.hpp). The results do not depend on it.
+void add_lanes_option(CLI::App& command, std::size_t& lanes);
 void add_jobs_option(CLI::App& command, unsigned& jobs, unsigned most = 64,
                      const std::string& text = "Runs in parallel (results do not depend on it)");
 

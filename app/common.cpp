@@ -1,6 +1,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "commands.hpp"
@@ -74,6 +75,16 @@ CLI::Option* add_figure_options(CLI::App& command, bool& no_figures, const std::
   CLI::Option* flag = command.add_flag("--no-figures", no_figures, text);
   add_figure_timeout_option(command);
   return flag;
+}
+
+void add_lanes_option(CLI::App& command, std::size_t& lanes) {
+  command
+      .add_option("--lanes", lanes,
+                  "Cases of one structure run together in SIMD lanes: auto (the machine's widest: 8 with AVX-512, 4 "
+                  "with AVX2, 2 with SSE2), 2, 4, 8, or off (one case at a time); the results do not depend on it")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, std::size_t>{{"auto", 0}, {"off", 1}, {"2", 2}, {"4", 4}, {"8", 8}}))
+      ->default_str("auto");
 }
 
 void add_jobs_option(CLI::App& command, unsigned& jobs, unsigned most, const std::string& text) {

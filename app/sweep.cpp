@@ -34,6 +34,7 @@ struct SweepOptions {
   std::string from;  ///< a manifest.json to replay instead of SPEC
   std::string out = "out/sweep";
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::size_t lanes = 0;  ///< --lanes: 0 the machine's widest, 1 off
   std::string shard = "0/1";
   bool no_figures = false;
   std::string format = "csv";
@@ -159,7 +160,7 @@ ExitCode sweep(const SweepOptions& given) {
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   std::function<void(const io::SweepProgress&)> progress;
   if (terminal) progress = draw_progress;
-  const std::vector<io::CaseRow> rows = io::run_sweep(spec, shard, options.jobs, progress);
+  const std::vector<io::CaseRow> rows = io::run_sweep(spec, shard, options.jobs, progress, options.lanes);
   if (terminal) std::cerr << '\n';
   report_case_warnings(spec, rows);
   const double seconds = std::chrono::duration<double>(clock::now() - start).count();
@@ -248,6 +249,7 @@ Command add_sweep(CLI::App& parent) {
   CLI::Option* spec = app->add_option("SPEC", options->spec, "Sweep spec (YAML)");
   add_out_option(*app, options->out)->capture_default_str();
   add_jobs_option(*app, options->jobs, 4096, "Runs in parallel (the results do not depend on it)");
+  add_lanes_option(*app, options->lanes);
   CLI::Option* shard = app->add_option("--shard", options->shard,
                   "Run only shard K of N: the cases whose index i has i mod N = K (K from 0 to N-1, as "
                   "$SLURM_ARRAY_TASK_ID with --array=0-<N-1>)")

@@ -57,7 +57,8 @@ LaneInstructionSet detected() noexcept {
   __builtin_cpu_init();
   // GCC's checks read CPUID and whether the operating system saves the wider registers.
   if (__builtin_cpu_supports("avx512f")) return LaneInstructionSet::avx512;
-  if (__builtin_cpu_supports("avx")) return LaneInstructionSet::avx;
+  // AVX2 (the batch engine's integer masks; the math kernels need AVX, which it implies).
+  if (__builtin_cpu_supports("avx2")) return LaneInstructionSet::avx2;
   return LaneInstructionSet::sse2;
 }
 
@@ -74,7 +75,7 @@ const char* to_string(LaneInstructionSet set) noexcept {
   switch (set) {
     case LaneInstructionSet::sse2:
       return "sse2";
-    case LaneInstructionSet::avx:
+    case LaneInstructionSet::avx2:
       return "avx2";
     case LaneInstructionSet::avx512:
       return "avx512";

@@ -2,11 +2,13 @@
 #include <algorithm>
 #include <atomic>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "trackline/core/error.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/sim/assembly.hpp"
+#include "trackline/sim/batch.hpp"
 #include "trackline/study/parallel.hpp"
 #include "trackline/study/sweep.hpp"
 
@@ -28,15 +30,18 @@ std::string_view to_string(CaseStatus status) noexcept {
   return "unknown";
 }
 
-CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType controller) {
-  CaseRow row;
+namespace {
+
+/// Case `index` with `controller` loaded for its run into `row` (its values, its warnings), or
+/// nothing with the row's reason when the rules refuse it.
+std::optional<LoadedScenario> load_case(const SweepSpec& spec, std::size_t index, ControllerType controller,
+                                        CaseRow& row) {
   row.case_index = index;
   row.controller = controller;
   for (const SweepValue& v : spec.case_values(index)) row.values.push_back(cell_text(v));
   row.metrics.fill(std::numeric_limits<double>::quiet_NaN());
-  RunResult result;
   try {
-    const LoadedScenario loaded = spec.case_scenario(index, controller);
+    LoadedScenario loaded = spec.case_scenario(index, controller);
     // The base's own warnings were printed once; a case's are those its values brought.
     for (std::size_t w = 0; w < loaded.warnings.size(); ++w)
       if (std::find(spec.warnings.begin(), spec.warnings.end(), loaded.warnings[w]) == spec.warnings.end())
@@ -52,16 +57,19 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
                               std::string(spec.yaw_input.unit) +
                               "]: one sweep's metric columns have one unit; "
                               "sweep the two kinds of vessel apart");
-    result = simulate(loaded.validated());
+    return loaded;
   } catch (const ScenarioError& e) {
     // The override that carried the value is in the message's file part; the key path and
     // the rule are what a reader of cases.csv needs.
     row.reason = e.key_path().empty() ? e.problem() : e.key_path() + ": " + e.problem();
-    return row;
   } catch (const ParameterError& e) {
     row.reason = e.what();
-    return row;
   }
+  return std::nullopt;
+}
+
+/// The row of a case from its run.
+void fill_row(CaseRow& row, const RunResult& result) {
   const Metrics& m = result.metrics;
   for (std::size_t i = 0; i < metric_fields.size(); ++i) row.metrics[i] = metric_fields[i].get(m);
   row.steps = result.steps;
@@ -81,11 +89,67 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
                    " (t = " + format_number(result.failed_time) + " s)";
       break;
   }
+}
+
+/// Runs `first` .. `last` - 1 of a sweep's runs (run i: case cases[i / per_case] with
+/// controller i % per_case) into their rows, together: the cases of one structure in SIMD
+/// lanes (simulate_batch), `lanes` wide.
+void run_chunk(const SweepSpec& spec, const std::vector<std::size_t>& cases, std::size_t first, std::size_t last,
+               std::vector<CaseRow>& rows, std::size_t lanes) {
+  const std::size_t per_case = spec.controllers.size();
+  std::vector<std::optional<LoadedScenario>> loaded;
+  loaded.reserve(last - first);
+  std::vector<const Validated<Scenario>*> batch;
+  std::vector<std::size_t> batch_run;
+  for (std::size_t i = first; i < last; ++i) {
+    CaseRow& row = rows[i];
+    row = CaseRow{};
+    loaded.push_back(load_case(spec, cases[i / per_case], spec.controllers[i % per_case], row));
+    if (loaded.back()) {
+      batch.push_back(&loaded.back()->validated());
+      batch_run.push_back(i);
+    }
+  }
+  try {
+    const std::vector<RunResult> results = simulate_batch(batch, lanes);
+    for (std::size_t j = 0; j < batch.size(); ++j) fill_row(rows[batch_run[j]], results[j]);
+  } catch (const ParameterError&) {
+    // A part refused at its construction: run the chunk's cases one by one, so that the
+    // refusal is that case's row alone.
+    for (std::size_t j = 0; j < batch.size(); ++j) {
+      try {
+        fill_row(rows[batch_run[j]], simulate(*batch[j]));
+      } catch (const ParameterError& e) {
+        rows[batch_run[j]].reason = e.what();
+      }
+    }
+  }
+}
+
+}  // namespace
+
+CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType controller) {
+  CaseRow row;
+  const std::optional<LoadedScenario> loaded = load_case(spec, index, controller, row);
+  if (!loaded) return row;
+  try {
+    fill_row(row, simulate(loaded->validated()));
+  } catch (const ParameterError& e) {
+    row.reason = e.what();
+  }
   return row;
 }
 
+std::size_t sweep_chunk_runs(std::size_t runs, unsigned jobs, std::size_t lanes) noexcept {
+  if (lanes == 1) return 1;
+  const std::size_t width = lanes == 0 ? batch_lane_width() : lanes;
+  const std::size_t per_thread =
+      (runs + 4 * std::size_t{std::max(jobs, 1u)} - 1) / (4 * std::size_t{std::max(jobs, 1u)});
+  return std::max(width, std::min(max_sweep_chunk_runs, per_thread));
+}
+
 std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsigned jobs,
-                               const std::function<void(const SweepProgress&)>& progress) {
+                               const std::function<void(const SweepProgress&)>& progress, std::size_t lanes) {
   const auto start = std::chrono::steady_clock::now();
   // The shard's size is checked before anything is allocated: a spec built past
   // parse_sweep_spec's limits must not be expanded case by case until memory runs out.
@@ -111,18 +175,25 @@ std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsign
   std::atomic<std::size_t> cases_done{0};
   std::vector<std::atomic<std::size_t>> left(cases.size());  // controllers still to run, per case
   for (auto& l : left) l.store(per_case, std::memory_order_relaxed);
-  const auto run = [&](std::size_t i) {
-    rows[i] = run_case(spec, cases[i / per_case], spec.controllers[i % per_case]);
-    if (left[i / per_case].fetch_sub(1, std::memory_order_relaxed) == 1)
-      cases_done.fetch_add(1, std::memory_order_relaxed);
+  // The runs go in chunks, each run together (run_chunk: a structure's cases in SIMD lanes):
+  // a few chunks per thread, so that the threads share the work, each at least a lane group.
+  const std::size_t chunk = sweep_chunk_runs(runs, jobs, lanes);
+  const std::size_t chunks = (runs + chunk - 1) / chunk;
+  const auto run = [&](std::size_t c) {
+    const std::size_t first = c * chunk;
+    const std::size_t last = std::min(runs, first + chunk);
+    run_chunk(spec, cases, first, last, rows, lanes);
+    for (std::size_t i = first; i < last; ++i)
+      if (left[i / per_case].fetch_sub(1, std::memory_order_relaxed) == 1)
+        cases_done.fetch_add(1, std::memory_order_relaxed);
   };
   std::function<void(std::size_t)> report;
   if (progress)
-    report = [&](std::size_t runs_done) {
-      progress(
-          SweepProgress{runs_done, runs, cases_done.load(), cases.size(), std::chrono::steady_clock::now() - start});
+    report = [&](std::size_t chunks_done) {
+      progress(SweepProgress{std::min(runs, chunks_done * chunk), runs, cases_done.load(), cases.size(),
+                             std::chrono::steady_clock::now() - start});
     };
-  parallel_for(runs, jobs, run, report);
+  parallel_for(chunks, jobs, run, report);
   return rows;
 }
 

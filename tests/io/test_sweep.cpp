@@ -465,6 +465,27 @@ TEST(SweepRun, RowsDoNotDependOnThreadsOrShards) {
   EXPECT_LT(invalid, one.size());
 }
 
+// The rows of the cases run together in SIMD lanes (simulate_batch, sim/batch.hpp) are those of
+// the cases run one at a time, at every lane width; invalid cases among them stay invalid
+// rows, and a structure the lanes do not run (here: sensor noise) runs scalar beside them.
+TEST(SweepRun, RowsDoNotDependOnTheLanes) {
+  const SweepSpec spec = spec_from(
+      "controllers: [tlc, ndo-tlc, fdo-tlc]\n"
+      "set: {simulation.duration: 3}\n"
+      "grid:\n"
+      "  vessel.T: [-0.2, 0.3, 0.35]\n"
+      "  initial.y: [-200, 100, 300]\n"
+      "  rudder.max_angle: [0.3, 0.6]\n"
+      "  sensors.noise.heading: [0, 0.01]\n");
+  const std::vector<CaseRow> scalar = run_sweep(spec, {}, 1, {}, 1);
+  ASSERT_EQ(scalar.size(), 108u);
+  for (const std::size_t lanes : {0, 2, 4, 8}) expect_same_rows(run_sweep(spec, {}, 2, {}, lanes), scalar);
+  EXPECT_EQ(sweep_chunk_runs(108, 2, 1), 1u);
+  EXPECT_EQ(sweep_chunk_runs(108, 2, 4), 14u);
+  EXPECT_EQ(sweep_chunk_runs(10, 2, 4), 4u);
+  EXPECT_EQ(sweep_chunk_runs(100000, 2, 8), max_sweep_chunk_runs);
+}
+
 }  // namespace test_sweep
 }  // namespace trackline::io
 

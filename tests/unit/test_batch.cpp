@@ -85,7 +85,7 @@ void expect_same(const RunResult& lanes, const RunResult& scalar, const std::str
 std::vector<LaneInstructionSet> instruction_sets() {
   std::vector<LaneInstructionSet> sets{LaneInstructionSet::sse2};
   const LaneInstructionSet best = trackline::lane_instruction_set();
-  if (best != LaneInstructionSet::sse2) sets.push_back(LaneInstructionSet::avx);
+  if (best != LaneInstructionSet::sse2) sets.push_back(LaneInstructionSet::avx2);
   if (best == LaneInstructionSet::avx512) sets.push_back(LaneInstructionSet::avx512);
   return sets;
 }

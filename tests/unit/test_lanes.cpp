@@ -52,7 +52,7 @@ std::vector<LaneInstructionSet> sets_here() {
   limit_lane_instruction_set(LaneInstructionSet::avx512);
   const LaneInstructionSet widest = lane_instruction_set();
   std::vector<LaneInstructionSet> sets{LaneInstructionSet::sse2};
-  if (widest != LaneInstructionSet::sse2) sets.push_back(LaneInstructionSet::avx);
+  if (widest != LaneInstructionSet::sse2) sets.push_back(LaneInstructionSet::avx2);
   if (widest == LaneInstructionSet::avx512) sets.push_back(LaneInstructionSet::avx512);
   return sets;
 }

@@ -175,14 +175,21 @@ template <class T>
     const T u = (x - centres) * inv_width_;
     const T up = math::exp(2.0 * u * step_ - step_ * step_);
     if (one_centre) return anchored_at(k[0], up);
+    // The grades at every distance d from an anchor, chain[6 + d] (d = -6 .. 6): what
+    // anchored<K> computes for mu[K + d], the same products in the same order whatever K;
+    // each lane then takes the seven of its own anchor.
+    std::array<T, 2 * sets_per_input - 1> chain;
+    constexpr std::size_t at = sets_per_input - 1;
+    chain[at] = 1.0;
+    T ratio = up;
+    for (std::size_t d = 1; d < sets_per_input; ++d, ratio *= decay_) chain[at + d] = chain[at + d - 1] * ratio;
+    ratio = decay_ / up;
+    for (std::size_t d = 1; d < sets_per_input; ++d, ratio *= decay_) chain[at - d] = chain[at - d + 1] * ratio;
     Grades g;
-    for (std::size_t i = 0; i < n; ++i) {
-      FuzzyKernel<double> one;
-      unpack_lane(one, *this, i);
-      const typename FuzzyKernel<double>::Grades gi = one.anchored_at(k[i], lane(up, i));
-      pack_lane(g.scaled, i, gi.scaled);
-      set_lane(g.inverse_sum, i, gi.inverse_sum);
-    }
+    auto& mu = g.scaled;
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t i = 0; i < sets_per_input; ++i) set_lane(mu[i], j, lane(chain[at + i - k[j]], j));
+    g.inverse_sum = 1.0 / (((mu[0] + mu[1]) + (mu[2] + mu[3])) + ((mu[4] + mu[5]) + mu[6]));
     return g;
   }
 }

@@ -32,7 +32,7 @@ namespace trackline {
 /// The widest vector instructions the lanes' math may use on this machine.
 enum class LaneInstructionSet : std::uint8_t {
   sse2,    ///< 2 doubles a register: every x86-64 machine
-  avx,     ///< 4 doubles (AVX; the batch engine's arithmetic uses AVX2's encoding)
+  avx2,    ///< 4 doubles (AVX2: the batch engine's integer masks; its math needs AVX alone)
   avx512,  ///< 8 doubles (AVX-512F)
 };
 

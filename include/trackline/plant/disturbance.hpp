@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/lanes.hpp"
 #include "trackline/core/math.hpp"
 #include "trackline/core/validated.hpp"
 
@@ -61,6 +62,22 @@ struct DisturbanceParams {
   };
 }
 
+/// One sine component's part of eta at t, t + h/2 and t + h (Disturbance::over_step): its
+/// phase at t, `frequency` t + `phase`, with one sin/cos, rotated to t + h/2 and t + h by the
+/// precomputed cos and sin of omega h/2 and omega h. Generic over the scalar (core/lanes.hpp):
+/// the batch engine's lanes add the same terms.
+template <class T>
+struct SineStepTerms {
+  T start, middle, end;  ///< amplitude sin(phase) at t, t + h/2 and t + h [rad/s^2]
+};
+template <class T>
+[[nodiscard, gnu::always_inline]] inline SineStepTerms<T> sine_step_terms(T amplitude, T frequency, T phase, T cos_half,
+                                                                          T sin_half, T cos_full, T sin_full,
+                                                                          T time) noexcept {
+  const auto [s, c] = math::sincos(frequency * time + phase);
+  return {amplitude * s, amplitude * (s * cos_half + c * sin_half), amplitude * (s * cos_full + c * sin_full)};
+}
+
 /// eta(t), validated once.
 class Disturbance {
  public:
@@ -88,11 +105,11 @@ class Disturbance {
     for (std::size_t i = 0; i < params_.sine.size(); ++i) {
       const SineComponent& sine = params_.sine[i];
       const Rotation& rot = rotations_[i];
-      const double phase = sine.frequency * time + sine.phase;
-      const auto [s, c] = math::sincos(phase);
-      v.start += sine.amplitude * s;
-      v.middle += sine.amplitude * (s * rot.cos_half + c * rot.sin_half);
-      v.end += sine.amplitude * (s * rot.cos_full + c * rot.sin_full);
+      const SineStepTerms<double> terms = sine_step_terms(sine.amplitude, sine.frequency, sine.phase, rot.cos_half,
+                                                          rot.sin_half, rot.cos_full, rot.sin_full, time);
+      v.start += terms.start;
+      v.middle += terms.middle;
+      v.end += terms.end;
     }
     return v;
   }
@@ -106,13 +123,15 @@ class Disturbance {
   }
 
   [[nodiscard]] const DisturbanceParams& params() const noexcept { return params_; }
+  /// cos and sin of omega h/2 and omega h of each sine (over_step's rotations).
+  struct Rotation {
+    double cos_half, sin_half, cos_full, sin_full;  ///< of omega h/2 and omega h
+  };
+  [[nodiscard]] const std::vector<Rotation>& rotations() const noexcept { return rotations_; }
   /// The step h [s] over_step is prepared for (0: none).
   [[nodiscard]] double step() const noexcept { return step_; }
 
  private:
-  struct Rotation {
-    double cos_half, sin_half, cos_full, sin_full;  ///< of omega h/2 and omega h
-  };
   DisturbanceParams params_;
   double step_;
   std::vector<Rotation> rotations_;  ///< one per sine, made at construction

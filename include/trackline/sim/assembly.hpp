@@ -9,9 +9,11 @@
 #include <concepts>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <type_traits>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "trackline/core/validated.hpp"
 #include "trackline/guidance/path_params.hpp"
@@ -138,5 +140,13 @@ RunResult simulate(const Scenario& scenario, SampleSink record = {}, std::int64_
 /// The same for a scenario already validated (ScenarioUse::closed_loop): nothing is checked again.
 /// @throws RunStopped if stop_requested() ended it.
 RunResult simulate(const Validated<Scenario>& scenario, SampleSink record = {}, std::int64_t record_every = 0);
+
+/// Runs each scenario (validated, ScenarioUse::closed_loop) as simulate(scenario) does:
+/// results[i] is scenarios[i]'s, with the same bytes. Those of one structure (vessel, path
+/// and controller types) that the batch engine runs (sim/batch.hpp, runs_in_lanes) run
+/// together, one per SIMD lane, `lanes` wide (2, 4 or 8; 0: the machine's widest,
+/// batch_lane_width(); 1: every case through simulate()). src/sim/batch.cpp.
+/// @throws RunStopped if stop_requested() ended a run.
+std::vector<RunResult> simulate_batch(std::span<const Validated<Scenario>* const> scenarios, std::size_t lanes = 0);
 
 }  // namespace trackline

@@ -76,18 +76,32 @@ template <Vessel V, Path P, ContinuousController C>
 
 namespace detail {
 
-/// 0 in the lanes whose every component of `x` is finite (core/finite.hpp's probe, lane by
-/// lane): a sum of x * 0.
-template <class S, class X>
-void add_finite_probe(S& probe, const X& x) noexcept {
-  if constexpr (std::is_same_v<X, S> || std::is_arithmetic_v<X>) {
-    probe = probe + x * 0.0;
+/// Adds x * 0 for every scalar of the lane state `x` (its parts by `components`) into four
+/// independent partial sums, `i` counting the scalars: core/finite.hpp's probe, lane by lane,
+/// without one chain through the 60 scalars of FDO-TLC's state (which took a seventh of a
+/// step). An empty part (a std::array of no lanes) adds nothing.
+template <class L, class X>
+[[gnu::always_inline]] inline void add_finite_probe(L (&partial)[4], std::size_t& i, const X& x) noexcept {
+  if constexpr (std::is_same_v<X, L>) {
+    partial[i % 4] += x * 0.0;
+    ++i;
   } else if constexpr (lanes_detail::is_array<X>) {
-    for (const auto& e : x) add_finite_probe(probe, e);
+    for (const auto& e : x) add_finite_probe(partial, i, e);
   } else {
-    [&]<std::size_t... I>(std::index_sequence<I...>) { (add_finite_probe(probe, x.*std::get<I>(X::components)), ...); }
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (add_finite_probe(partial, i, x.*std::get<I>(X::components)), ...);
+    }
     (std::make_index_sequence<lanes_detail::component_count<X>>{});
   }
+}
+
+/// 0 in the lanes whose every scalar of `x` is finite, NaN in the others.
+template <class L, class X>
+[[nodiscard, gnu::always_inline]] inline L finite_probe_lanes(const X& x) noexcept {
+  L partial[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = 0;
+  add_finite_probe(partial, i, x);
+  return (partial[0] + partial[1]) + (partial[2] + partial[3]);
 }
 
 /// The environment samples of one step of N lanes, packed from each lane's.
@@ -174,6 +188,7 @@ class LaneBatch {
     std::optional<SampledMetrics> sampled;
     std::optional<SeaProcess> sea;
     Environment::StepSamples environment;
+    bool eta_in_lanes = false;  ///< eta(t) from the lanes' sines (a calm sea), not over_step
   };
 
   /// Case `index` into lane k: its models packed, its initial loop state as run_loop makes it.
@@ -196,6 +211,25 @@ class LaneBatch {
     b.result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
     b.sampled.emplace(b.h, b.n_steps, plant.rudder.max_angle, c.sim.converged_cross_track, plant.metrics);
     b.sea.emplace(plant.environment.sea());
+    // eta(t) in lanes when the sea is calm (the environment is eta alone) and the sines fit.
+    const Disturbance& eta = plant.environment.yaw_disturbance();
+    const std::size_t sines = eta.params().sine.size();
+    b.eta_in_lanes = b.sea->calm() && sines <= max_lane_sines;
+    eta_constant_.set(k, eta.params().constant);
+    eta_sines_.set(k, static_cast<double>(b.eta_in_lanes ? sines : 0));
+    for (std::size_t i = 0; i < max_lane_sines; ++i) {
+      const bool given = b.eta_in_lanes && i < sines;
+      const SineComponent none{};
+      const SineComponent& sine = given ? eta.params().sine[i] : none;
+      const Disturbance::Rotation rotation = given ? eta.rotations()[i] : Disturbance::Rotation{1.0, 0.0, 1.0, 0.0};
+      eta_[i].amplitude.set(k, sine.amplitude);
+      eta_[i].frequency.set(k, sine.frequency);
+      eta_[i].phase.set(k, sine.phase);
+      eta_[i].cos_half.set(k, rotation.cos_half);
+      eta_[i].sin_half.set(k, rotation.sin_half);
+      eta_[i].cos_full.set(k, rotation.cos_full);
+      eta_[i].sin_full.set(k, rotation.sin_full);
+    }
     pack_lane(vessel_, k, plant.vessel);
     pack_lane(path_, k, plant.path);
     pack_lane(controller_, k, *c.controller);
@@ -218,6 +252,8 @@ class LaneBatch {
     copy_lane(controller_, k);
     copy_lane(rudder_limits_, k);
     metric_gain_.set(k, metric_gain_[0]);
+    eta_constant_.set(k, eta_constant_[0]);
+    eta_sines_.set(k, 0.0);
     copy_lane(x_, k);
   }
   template <class X>
@@ -248,11 +284,36 @@ class LaneBatch {
       t_end.set(k, static_cast<double>(source.n + 1) * source.h);
       elapsed.set(k, source.n == 0 ? unlimited : source.h);
       rudder.set(k, source.rudder);
-      if (b.active) b.environment = b.plant->environment.over_step(tk, *b.sea);
-      const Environment::StepSamples& e = source.environment;
-      pack_environment(environment.start, k, e.start);
-      pack_environment(environment.middle, k, e.middle);
-      pack_environment(environment.end, k, e.end);
+      if (b.active && !b.eta_in_lanes) {
+        b.environment = b.plant->environment.over_step(tk, *b.sea);
+        pack_environment(environment.start, k, b.environment.start);
+        pack_environment(environment.middle, k, b.environment.middle);
+        pack_environment(environment.end, k, b.environment.end);
+      }
+    }
+    // eta(t) of the lanes with a calm sea (Environment::over_step's, term by term: the rest of
+    // their environment is +0), the others' kept.
+    {
+      L start = eta_constant_, middle = eta_constant_, end = eta_constant_;
+      for (std::size_t i = 0; i < max_lane_sines; ++i) {
+        const auto present = eta_sines_ > static_cast<double>(i);
+        if (!any(present)) break;
+        const SineStepTerms<L> terms =
+            sine_step_terms(eta_[i].amplitude, eta_[i].frequency, eta_[i].phase, eta_[i].cos_half, eta_[i].sin_half,
+                            eta_[i].cos_full, eta_[i].sin_full, t);
+        start = select(present, start + terms.start, start);
+        middle = select(present, middle + terms.middle, middle);
+        end = select(present, end + terms.end, end);
+      }
+      for (std::size_t k = 0; k < N; ++k) {
+        const Book& b = books_[k];
+        if (b.active && !b.eta_in_lanes) continue;
+        for (BasicEnvironmentSample<L>* sample : {&environment.start, &environment.middle, &environment.end})
+          pack_environment(*sample, k, EnvironmentSample{});
+        environment.start.yaw_acceleration.set(k, start[k]);
+        environment.middle.yaw_acceleration.set(k, middle[k]);
+        environment.end.yaw_acceleration.set(k, end[k]);
+      }
     }
     // The loop over the lanes' parts as packed now (a view, as the runner's).
     const Loop loop(vessel_, path_, controller_, rudder_limits_, metric_gain_);
@@ -296,11 +357,10 @@ class LaneBatch {
       return loop.derivative(middle ? t_middle : t_end, xs, middle ? environment.middle : environment.end, start_rudder,
                              fraction * h);
     };
-    State next = rk4_step(
-        [&](double fraction, const State& xs) __attribute__((noinline)) { return stage(fraction, xs); }, x_, k1, h);
-    L probe = 0.0;
-    add_finite_probe(probe, next);
-    const auto finite = probe == 0.0;
+    // Stages 2-4 inlined: the instruction-set entries below compile the whole step for their
+    // set (a called stage would be an out-of-line copy of the baseline's).
+    State next = rk4_step(stage, x_, k1, h);
+    const auto finite = finite_probe_lanes<L>(next) == 0.0;
     controller_.constrain(next.controller);
     for (std::size_t k = 0; k < N; ++k) {
       Book& b = books_[k];
@@ -369,18 +429,51 @@ class LaneBatch {
   L metric_gain_ = 0.0;
   State x_{};
   std::array<Book, N> books_{};
+  /// eta(t)'s sines in lanes (Disturbance::over_step): at most max_lane_sines a case (the
+  /// paper's case 3 has two; a case with more is evaluated alone).
+  static constexpr std::size_t max_lane_sines = 4;
+  struct LaneSine {
+    L amplitude = 0.0, frequency = 0.0, phase = 0.0, cos_half = 1.0, sin_half = 0.0, cos_full = 1.0, sin_full = 0.0;
+  };
+  std::array<LaneSine, max_lane_sines> eta_{};
+  L eta_constant_ = 0.0;
+  L eta_sines_ = 0.0;   ///< the sines of each lane's case (0 for a lane evaluated alone)
   bool check_ = false;  ///< the invariant harness is on (read once per run)
 };
 
+/// The engine's run of N lanes compiled for the baseline (SSE2), and for AVX2 and AVX-512F:
+/// `flatten` inlines the whole engine (the loop, the kernels, the lane arithmetic) into the
+/// entry, compiled for its set, while every out-of-line copy of those functions stays
+/// baseline code, so that the linker can pick no copy of the wrong set (core/lanes.hpp). The
+/// lane math is called out of line and dispatched on the machine's set. No FMA in any: the
+/// arithmetic is the scalar's, operation for operation.
+template <std::size_t N, Vessel V, Path P, ContinuousController C>
+void run_lanes_baseline(std::span<const BatchCase<V, P, C>> cases, std::span<RunResult> results) noexcept {
+  auto engine = std::make_unique<LaneBatch<N, V, P, C>>();
+  engine->run(cases, results);
+}
+template <std::size_t N, Vessel V, Path P, ContinuousController C>
+[[gnu::target("avx2"), gnu::flatten]] void run_lanes_avx2(std::span<const BatchCase<V, P, C>> cases,
+                                                          std::span<RunResult> results) noexcept {
+  LaneBatch<N, V, P, C> engine;
+  engine.run(cases, results);
+}
+template <std::size_t N, Vessel V, Path P, ContinuousController C>
+[[gnu::target("avx512f"), gnu::flatten]] void run_lanes_avx512(std::span<const BatchCase<V, P, C>> cases,
+                                                               std::span<RunResult> results) noexcept {
+  LaneBatch<N, V, P, C> engine;
+  engine.run(cases, results);
+}
+
 }  // namespace detail
 
-/// The lane width the batch engine uses on this machine: 8 with AVX-512, 4 with AVX, 2
+/// The lane width the batch engine uses on this machine: 8 with AVX-512, 4 with AVX2, 2
 /// with SSE2 (core/lanes.hpp, lane_instruction_set()).
 [[nodiscard]] inline std::size_t batch_lane_width() noexcept {
   switch (lane_instruction_set()) {
     case LaneInstructionSet::sse2:
       return 2;
-    case LaneInstructionSet::avx:
+    case LaneInstructionSet::avx2:
       return 4;
     case LaneInstructionSet::avx512:
       return 8;
@@ -389,7 +482,8 @@ class LaneBatch {
 }
 
 /// Runs `cases` into `results` (the same size): the cases that runs_in_lanes in lanes of
-/// width `lanes` (2, 4 or 8; 0 for batch_lane_width()), the others through simulate(), each
+/// width `lanes` at most (2, 4 or 8, as the machine's instruction set allows; 0 for
+/// batch_lane_width()), the others through simulate(), each
 /// result the bytes simulate() gives for that case. Allocates the engine once (setup); the
 /// loop does not allocate.
 template <Vessel V, Path P, ContinuousController C>
@@ -410,16 +504,17 @@ void simulate_batch(std::span<const BatchCase<V, P, C>> cases, std::span<RunResu
   if (laned.empty()) return;
   if constexpr (lane_structure<V, P, C>) {
     std::vector<RunResult> laned_results(laned.size());
-    const auto run = [&]<std::size_t N>() {
-      auto engine = std::make_unique<detail::LaneBatch<N, V, P, C>>();
-      engine->run(laned, laned_results);
-    };
-    if (lanes >= 8)
-      run.template operator()<8>();
-    else if (lanes >= 4)
-      run.template operator()<4>();
+    // One entry per instruction set at its register width: 8 lanes on AVX2 (two registers a
+    // value) measured slower than 4 (FDO-TLC 0.52 against 0.36 s for 100 cases,
+    // docs/performance.md), and wider lanes than the registers gain nothing on SSE2; every
+    // width gives the same bytes.
+    const LaneInstructionSet set = lane_instruction_set();
+    if (lanes >= 8 && set == LaneInstructionSet::avx512)
+      detail::run_lanes_avx512<8, V, P, C>(laned, laned_results);
+    else if (lanes >= 4 && set != LaneInstructionSet::sse2)
+      detail::run_lanes_avx2<4, V, P, C>(laned, laned_results);
     else
-      run.template operator()<2>();
+      detail::run_lanes_baseline<2, V, P, C>(laned, laned_results);
     for (std::size_t j = 0; j < laned.size(); ++j) results[laned_index[j]] = laned_results[j];
   }
 }

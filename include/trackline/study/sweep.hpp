@@ -240,13 +240,23 @@ struct SweepProgress {
 };
 
 /// Runs the cases of `shard` on `jobs` threads (parallel_for over the runs), each result
-/// stored in its own slot, so the rows do not depend on `jobs` or on scheduling. `progress`, if given, is called on the calling thread about four times a
-/// second and once at the end.
+/// stored in its own slot, so the rows do not depend on `jobs` or on scheduling. `progress`, if given, is called on the
+/// calling thread about four times a second and once at the end.
 /// @return the rows in case order, each case's controllers in the spec's order.
 /// @throws whatever a run throws other than a scenario refusal (a bug, out of memory), after
 /// the other threads have stopped.
+/// The runs go in chunks (sweep_chunk_runs), the cases of one structure in each run together in
+/// SIMD lanes `lanes` wide (simulate_batch, sim/assembly.hpp: 0 the machine's widest, 1 one
+/// case at a time); the rows do not depend on `lanes` either.
 [[nodiscard]] std::vector<CaseRow> run_sweep(const SweepSpec& spec, const Shard& shard, unsigned jobs,
-                                             const std::function<void(const SweepProgress&)>& progress = {});
+                                             const std::function<void(const SweepProgress&)>& progress = {},
+                                             std::size_t lanes = 0);
+
+/// The runs of one chunk of a sweep of `runs` runs on `jobs` threads with lanes `lanes`
+/// wide: about four chunks per thread, at least a lane width, at most max_sweep_chunk_runs
+/// (1 with lanes = 1: each run alone, as before the batch engine).
+[[nodiscard]] std::size_t sweep_chunk_runs(std::size_t runs, unsigned jobs, std::size_t lanes) noexcept;
+inline constexpr std::size_t max_sweep_chunk_runs = 64;
 
 /// The cost of run_sweep(spec, shard) (output/cost.hpp): each controller on up to
 /// estimated_sweep_cases cases spread evenly over the shard, scaled to its case count (a
