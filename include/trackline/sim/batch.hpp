@@ -143,7 +143,8 @@ class LaneBatch {
     check_ = invariant_checks_enabled();
     std::size_t next_case = 0;
     std::size_t running = 0;
-    for (std::size_t k = 0; k < N; ++k) {
+    // Lane k takes the next case, or idles when none is left.
+    const auto fill = [&](std::size_t k) noexcept {
       if (next_case < cases.size()) {
         start(k, next_case, cases[next_case]);
         ++next_case;
@@ -151,20 +152,15 @@ class LaneBatch {
       } else {
         idle(k);
       }
-    }
+    };
+    for (std::size_t k = 0; k < N; ++k) fill(k);
     while (running > 0) {
       step();
       for (std::size_t k = 0; k < N; ++k) {
         if (!books_[k].ended) continue;
         results[books_[k].index] = books_[k].result;
         --running;
-        if (next_case < cases.size()) {
-          start(k, next_case, cases[next_case]);
-          ++next_case;
-          ++running;
-        } else {
-          idle(k);
-        }
+        fill(k);
       }
     }
   }
