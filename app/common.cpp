@@ -1,7 +1,6 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <string>
 
 #include "commands.hpp"
@@ -79,11 +78,15 @@ CLI::Option* add_figure_options(CLI::App& command, bool& no_figures, const std::
 
 void add_lanes_option(CLI::App& command, std::size_t& lanes) {
   command
-      .add_option("--lanes", lanes,
-                  "Cases of one structure run together in SIMD lanes: auto (the machine's widest: 8 with AVX-512, 4 "
-                  "with AVX2, 2 with SSE2), 2, 4, 8, or off (one case at a time); the results do not depend on it")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, std::size_t>{{"auto", 0}, {"off", 1}, {"2", 2}, {"4", 4}, {"8", 8}}))
+      .add_option_function<std::string>(
+          "--lanes",
+          [&lanes](const std::string& value) {
+            lanes = value == "auto" ? 0 : value == "off" ? 1 : static_cast<std::size_t>(std::stoul(value));
+          },
+          "Cases of one structure run together in SIMD lanes: auto (the machine's widest: 8 with AVX-512, 4 "
+          "with AVX2, 2 with SSE2), 2, 4, 8, or off (one case at a time); the results do not depend on it")
+      ->check(CLI::IsMember({"auto", "off", "2", "4", "8"}))
+      ->type_name("auto|off|2|4|8")
       ->default_str("auto");
 }
 

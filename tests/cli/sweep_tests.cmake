@@ -31,6 +31,15 @@ trackline_cli_test(sweep_jobs2 CODE 0 ARGS sweep ${F}/sweep_mc.yaml --jobs 2 --o
   JSON out/shard.json JSON_EQ format=trackline-sweep-shard/1 cases=12 shard=0 shards=1 rows=36)
 trackline_cli_test(sweep_jobs_default CODE 0 ARGS sweep ${F}/sweep_mc.yaml --out out --no-figures ${needs_runs}
   SAME out/cases.csv=${W}/sweep_jobs1/out/cases.csv out/summary.json=${W}/sweep_jobs1/out/summary.json)
+# The same bytes one case at a time and in SIMD lanes of each width (sim/batch.hpp); the
+# reference run above used the default, the machine's widest.
+foreach(lanes off 2 4 8)
+  trackline_cli_test(sweep_lanes_${lanes} CODE 0 ARGS sweep ${F}/sweep_mc.yaml --jobs 1 --lanes ${lanes} --out out --no-figures
+    ${needs_runs}
+    SAME out/cases.csv=${W}/sweep_jobs1/out/cases.csv out/summary.json=${W}/sweep_jobs1/out/summary.json
+         out/shard.json=${W}/sweep_jobs1/out/shard.json out/rows.json=${W}/sweep_jobs1/out/rows.json)
+endforeach()
+trackline_cli_test(sweep_bad_lanes CODE 64 ARGS sweep ${F}/sweep_mc.yaml --lanes 3 --out out STDERR_HAS "--lanes" ABSENT out)
 
 # ---- shards, merged back into the unsharded result byte for byte ---------------------------
 foreach(n 2 3)
