@@ -40,6 +40,7 @@ struct TuneCommandOptions {
   std::size_t max_evaluations = 60;
   std::uint64_t seed = 1;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::size_t lanes = 0;  ///< --lanes: 0 the machine's widest, 1 off
   std::string out = "out/tune";
   bool allow_long = false;
 };
@@ -90,6 +91,7 @@ ExitCode tune(const TuneCommandOptions& given) {
   options.max_evaluations = given.max_evaluations;
   options.seed = given.seed;
   options.jobs = given.jobs;
+  options.lanes = given.lanes;
   for (const std::string& b : given.bounds) options.bounds.push_back(io::parse_tune_bound(b));
 
   const std::string text = io::detail::read_text_file(given.input, "scenario", io::scenario_max_bytes);
@@ -265,6 +267,7 @@ Command add_tune(CLI::App& parent) {
   app->add_option("--seed", options->seed, "The seed of the global algorithm's draws (nlopt_srand)")
       ->capture_default_str();
   add_jobs_option(*app, options->jobs, 4096, "Cases run in parallel (the results do not depend on it)");
+  add_lanes_option(*app, options->lanes);
   add_out_option(*app, options->out)->capture_default_str();
   add_allow_long_option(*app, options->allow_long);
   return {app, [options] { return tune(*options); }};

@@ -10,6 +10,7 @@
 #include <exception>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -20,6 +21,7 @@
 #include "trackline/sim/assembly.hpp"
 #include "trackline/sim/gain_design.hpp"
 #include "trackline/study/parallel.hpp"
+#include "trackline/study/sweep.hpp"
 
 namespace trackline::io {
 
@@ -151,23 +153,17 @@ struct CaseOutcome {
   double input_limit = 1.0;  ///< the yaw input's limit A (finite whenever a limit cycle can be flagged, M81)
 };
 
-CaseOutcome run_candidate_case(const TuneProblem& problem, const ScenarioTemplate& candidate, std::size_t index) {
-  CaseOutcome out;
+/// Case `index` of a candidate, resolved; nullopt, with `out` saying why, when it is invalid.
+std::optional<LoadedScenario> load_candidate_case(const TuneProblem& problem, const ScenarioTemplate& candidate,
+                                                  std::size_t index, CaseOutcome& out) {
   try {
     ScenarioTemplate scenario = candidate;
     if (!problem.case_keys.empty())
       for (std::size_t k = 0; k < problem.case_keys.size(); ++k)
         scenario.set(problem.case_keys[k], problem.case_values[index][k]);
-    const LoadedScenario loaded = scenario.resolve();
-    const RunResult result = simulate(loaded.validated());
+    LoadedScenario loaded = scenario.resolve();
     out.input_limit = yaw_input_limits(loaded.scenario).max_input;
-    out.status = result.status;
-    out.metrics = result.metrics;
-    if (result.status == RunStatus::non_finite)
-      out.reason = "non_finite at step " + std::to_string(result.failed_step) +
-                   " (t = " + format_number(result.failed_time) + " s)";
-    else if (result.status == RunStatus::limit_cycle)
-      out.reason = "limit_cycle";
+    return loaded;
   } catch (const ScenarioError& e) {
     out.invalid = true;
     out.reason = "invalid: " + (e.key_path().empty() ? e.problem() : e.key_path() + ": " + e.problem());
@@ -175,7 +171,50 @@ CaseOutcome run_candidate_case(const TuneProblem& problem, const ScenarioTemplat
     out.invalid = true;
     out.reason = std::string("invalid: ") + e.what();
   }
-  return out;
+  return std::nullopt;
+}
+
+/// The outcome of a case from its run.
+void record_run(CaseOutcome& out, const RunResult& result) {
+  out.status = result.status;
+  out.metrics = result.metrics;
+  if (result.status == RunStatus::non_finite)
+    out.reason = "non_finite at step " + std::to_string(result.failed_step) +
+                 " (t = " + format_number(result.failed_time) + " s)";
+  else if (result.status == RunStatus::limit_cycle)
+    out.reason = "limit_cycle";
+}
+
+/// Cases `first` .. `last` - 1 of a candidate, run together: the cases of one structure in
+/// SIMD lanes `lanes` wide (simulate_batch), each outcome what its run alone gives.
+void run_candidate_cases(const TuneProblem& problem, const ScenarioTemplate& candidate, std::size_t first,
+                         std::size_t last, std::vector<CaseOutcome>& outcomes, std::size_t lanes) {
+  std::vector<std::optional<LoadedScenario>> loaded;
+  loaded.reserve(last - first);
+  std::vector<const Validated<Scenario>*> batch;
+  std::vector<std::size_t> batch_case;
+  for (std::size_t i = first; i < last; ++i) {
+    loaded.push_back(load_candidate_case(problem, candidate, i, outcomes[i]));
+    if (loaded.back()) {
+      batch.push_back(&loaded.back()->validated());
+      batch_case.push_back(i);
+    }
+  }
+  try {
+    const std::vector<RunResult> results = simulate_batch(batch, lanes);
+    for (std::size_t j = 0; j < batch.size(); ++j) record_run(outcomes[batch_case[j]], results[j]);
+  } catch (const ParameterError&) {
+    // A part refused at its construction: the cases one by one, the refusal that case's alone.
+    for (std::size_t j = 0; j < batch.size(); ++j) {
+      CaseOutcome& out = outcomes[batch_case[j]];
+      try {
+        record_run(out, simulate(*batch[j]));
+      } catch (const ParameterError& e) {
+        out.invalid = true;
+        out.reason = std::string("invalid: ") + e.what();
+      }
+    }
+  }
 }
 
 std::vector<double> log_values(const std::vector<double>& values) {
@@ -204,7 +243,11 @@ struct Search {
     const ScenarioTemplate candidate = candidate_template(problem, values);
     const std::size_t n = case_count();
     std::vector<CaseOutcome> outcomes(n);
-    parallel_for(n, options.jobs, [&](std::size_t i) { outcomes[i] = run_candidate_case(problem, candidate, i); });
+    // In chunks, each run together (a structure's cases in SIMD lanes), a few per thread.
+    const std::size_t chunk = sweep_chunk_runs(n, options.jobs, options.lanes);
+    parallel_for((n + chunk - 1) / chunk, options.jobs, [&](std::size_t c) {
+      run_candidate_cases(problem, candidate, c * chunk, std::min(n, (c + 1) * chunk), outcomes, options.lanes);
+    });
 
     TuneEvaluation e;
     e.index = result.history.size();

@@ -158,7 +158,7 @@ TEST(Tune, AConstraintMakesCandidatesInfeasible) {
   EXPECT_EQ(cost.steps, estimate_run(tuned_scenario(p, p.start).scenario, {}).steps * 4.0);
 }
 
-TEST(Tune, OverASpecTheObjectiveIsTheMeanOrMaxOfTheCasesAndTheSameForAnyJobs) {
+TEST(Tune, OverASpecTheObjectiveIsTheMeanOrMaxOfTheCasesAndTheSameForAnyJobsAndLanes) {
   const SweepSpec spec = parse_sweep_spec(
       "base: sweep_base.yaml\ncontrollers: [tlc]\nset: {simulation.duration: 5}\n"
       "grid:\n  vessel.K: [0.5, 0.7, 0.9]\n",
@@ -172,12 +172,20 @@ TEST(Tune, OverASpecTheObjectiveIsTheMeanOrMaxOfTheCasesAndTheSameForAnyJobs) {
   const TuneResult one = run_tune(p, o);
   o.jobs = 2;
   const TuneResult two = run_tune(p, o);
-  ASSERT_EQ(one.history.size(), two.history.size());
-  for (std::size_t i = 0; i < one.history.size(); ++i) {
-    EXPECT_EQ(one.history[i].values, two.history[i].values) << i;
-    EXPECT_EQ(one.history[i].objective, two.history[i].objective) << i;
+  // The cases one at a time (--lanes off) and two to a lane group: the same search.
+  o.lanes = 1;
+  const TuneResult scalar = run_tune(p, o);
+  o.lanes = 2;
+  const TuneResult paired = run_tune(p, o);
+  o.lanes = 0;
+  for (const TuneResult* other : {&two, &scalar, &paired}) {
+    ASSERT_EQ(one.history.size(), other->history.size());
+    for (std::size_t i = 0; i < one.history.size(); ++i) {
+      EXPECT_EQ(one.history[i].values, other->history[i].values) << i;
+      EXPECT_EQ(one.history[i].objective, other->history[i].objective) << i;
+    }
+    EXPECT_EQ(one.best, other->best);
   }
-  EXPECT_EQ(one.best, two.best);
   // J at the start: the mean of the three cases' runs, each as the sweep would run it.
   double sum = 0.0, largest = 0.0;
   for (std::size_t c = 0; c < 3; ++c) {

@@ -118,20 +118,20 @@ class FdoTlcKernel {
   [[nodiscard, gnu::always_inline]] Evaluation evaluate(const BasicMeasurement<T>& m, const BasicSharedTerms<T>& shared,
                                                         const State& s) const noexcept {
     using Basis = FuzzyKernel<T>;
-    Evaluation e;
-    e.terms = law_.evaluate(m, shared, s[0], s[1]);
-    const typename Basis::Grades first = basis_.grades(e.terms.output_we);
+    const BasicTlcTerms<T> t = law_.evaluate(m, shared, s[0], s[1]);
+    const typename Basis::Grades first = basis_.grades(t.output_we);
     const typename Basis::Grades second = basis_.grades(m.yaw_rate);
-    e.basis = typename Basis::Factors{first.normalised(), second.normalised()};
     // eta_hat = theta^T vartheta, from the scaled grades and then normalised (one product).
     const T estimate =
         weighted_sum(s.data() + theta_offset, first.scaled, second.scaled) * (first.inverse_sum * second.inverse_sum);
-    e.lyapunov_error = p21_ * e.terms.error_we + p22_ * e.terms.error_rate;
-    const T robust = e.lyapunov_error * inv_beta_;
-    const T rudder = e.terms.nominal_control + e.terms.stabilising_control -
-                     (estimate + robust) * law_.inverse_rudder_effectiveness();
-    e.output = BasicControlOutput<T>{rudder, e.terms.output_we, e.terms.nominal_we, estimate};
-    return e;
+    const T lyapunov_error = p21_ * t.error_we + p22_ * t.error_rate;
+    const T robust = lyapunov_error * inv_beta_;
+    const T rudder =
+        t.nominal_control + t.stabilising_control - (estimate + robust) * law_.inverse_rudder_effectiveness();
+    // Built whole, in place (a default-built Evaluation is zeroed first: ControlOutput's
+    // members have initialisers).
+    return Evaluation{BasicControlOutput<T>{rudder, t.output_we, t.nominal_we, estimate}, t,
+                      typename Basis::Factors{first.normalised(), second.normalised()}, lyapunov_error};
   }
 
   /// Observer (paper eq. 40): xi' = eps (X - xi) + f(X) + g1 delta + Theta eta_hat;

@@ -271,6 +271,25 @@ void unpack_lane(Out& out, const In& in, std::size_t k) noexcept {
   }
 }
 
+/// Calls f(into_value, from_value) on each pair of Lanes<N> of two values of one lane form
+/// (a Lanes, a std::array of them or a kernel listing `components`), member by member: the
+/// lane-to-lane copies and selects of the batch engine (sim/batch.hpp).
+template <class X, class F>
+void for_each_lane_value(X& into, const X& from, F&& f) noexcept {
+  if constexpr (std::is_arithmetic_v<X>) {
+    // the element type of an empty part (std::array<double, 0>): nothing to visit
+  } else if constexpr (is_lanes<X>) {
+    f(into, from);
+  } else if constexpr (lanes_detail::is_array<X>) {
+    for (std::size_t i = 0; i < into.size(); ++i) for_each_lane_value(into[i], from[i], f);
+  } else {
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (for_each_lane_value(into.*std::get<I>(X::components), from.*std::get<I>(X::components), f), ...);
+    }
+    (std::make_index_sequence<lanes_detail::component_count<X>>{});
+  }
+}
+
 namespace math {
 
 /// The lane forms of core/math.hpp's functions, on the widest vectors the machine has

@@ -203,6 +203,9 @@ class LaneBatch {
     b.tail_start = b.n_steps - b.n_steps / 10;
     b.settled_start = first_step_at(plant.metrics.settling_time, b.h);
     b.rudder = 0.0;
+    steps_done_.set(k, 0.0);
+    step_.set(k, b.h);
+    rudder_.set(k, 0.0);
     b.result = RunResult{};
     b.result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
     b.sampled.emplace(b.h, b.n_steps, plant.rudder.max_angle, c.sim.converged_cross_track, plant.metrics);
@@ -251,64 +254,58 @@ class LaneBatch {
     eta_constant_.set(k, eta_constant_[0]);
     eta_sines_.set(k, 0.0);
     copy_lane(x_, k);
+    steps_done_.set(k, steps_done_[0]);
+    step_.set(k, step_[0]);
+    rudder_.set(k, rudder_[0]);
   }
+  /// Lane k of `x` set from its lane 0.
   template <class X>
   static void copy_lane(X& x, std::size_t k) noexcept {
-    if constexpr (std::is_arithmetic_v<X>) {
-      // a part without lanes (an empty state's type)
-    } else if constexpr (std::is_same_v<X, L>) {
-      x.set(k, x[0]);
-    } else if constexpr (lanes_detail::is_array<X>) {
-      for (auto& e : x) copy_lane(e, k);
-    } else {
-      [&]<std::size_t... I>(std::index_sequence<I...>) { (copy_lane(x.*std::get<I>(X::components), k), ...); }
-      (std::make_index_sequence<lanes_detail::component_count<X>>{});
-    }
+    for_each_lane_value(x, x, [k](L& into, const L& from) noexcept { into.set(k, from[0]); });
   }
 
   /// One RK4 step of every lane, with run_loop's step-boundary bookkeeping lane by lane.
   void step() noexcept {
     constexpr double unlimited = std::numeric_limits<double>::infinity();
-    L t, h, t_end, elapsed, rudder;
-    LaneStepSamples<N> environment;
+    // Time n h as the runner's: n < 2^53 converts exactly, so each lane's t is the double
+    // product the scalar run forms. Kept in lanes (set lane by lane, each vector read back
+    // would wait on its four stores).
+    const L h = step_;
+    const L t = steps_done_ * h;
+    const L t_end = (steps_done_ + 1.0) * h;
+    const L elapsed = select(steps_done_ == 0.0, L(unlimited), h);
+    const L rudder = rudder_;
+    bool evaluated_alone = false;  // some lane's environment is evaluated alone (not eta in lanes)
     for (std::size_t k = 0; k < N; ++k) {
       Book& b = books_[k];
-      const Book& source = b.active ? b : books_[0];
-      const double tk = static_cast<double>(source.n) * source.h;
-      t.set(k, tk);
-      h.set(k, source.h);
-      t_end.set(k, static_cast<double>(source.n + 1) * source.h);
-      elapsed.set(k, source.n == 0 ? unlimited : source.h);
-      rudder.set(k, source.rudder);
       if (b.active && !b.eta_in_lanes) {
-        b.environment = b.plant->environment.over_step(tk, *b.sea);
-        pack_environment(environment.start, k, b.environment.start);
-        pack_environment(environment.middle, k, b.environment.middle);
-        pack_environment(environment.end, k, b.environment.end);
+        evaluated_alone = true;
+        b.environment = b.plant->environment.over_step(lane(t, k), *b.sea);
       }
     }
     // eta(t) of the lanes with a calm sea (Environment::over_step's, term by term: the rest of
-    // their environment is +0), the others' kept.
-    {
-      L start = eta_constant_, middle = eta_constant_, end = eta_constant_;
-      for (std::size_t i = 0; i < max_lane_sines; ++i) {
-        const auto present = eta_sines_ > static_cast<double>(i);
-        if (!any(present)) break;
-        const SineStepTerms<L> terms =
-            sine_step_terms(eta_[i].amplitude, eta_[i].frequency, eta_[i].phase, eta_[i].cos_half, eta_[i].sin_half,
-                            eta_[i].cos_full, eta_[i].sin_full, t);
-        start = select(present, start + terms.start, start);
-        middle = select(present, middle + terms.middle, middle);
-        end = select(present, end + terms.end, end);
-      }
+    // their environment is +0).
+    L eta_start = eta_constant_, eta_middle = eta_constant_, eta_end = eta_constant_;
+    for (std::size_t i = 0; i < max_lane_sines; ++i) {
+      const auto present = eta_sines_ > static_cast<double>(i);
+      if (!any(present)) break;
+      const SineStepTerms<L> terms =
+          sine_step_terms(eta_[i].amplitude, eta_[i].frequency, eta_[i].phase, eta_[i].cos_half, eta_[i].sin_half,
+                          eta_[i].cos_full, eta_[i].sin_full, t);
+      eta_start = select(present, eta_start + terms.start, eta_start);
+      eta_middle = select(present, eta_middle + terms.middle, eta_middle);
+      eta_end = select(present, eta_end + terms.end, eta_end);
+    }
+    // Built whole when every lane's environment is eta alone (a default-built sample set and
+    // then written lane by lane was a 700-byte clear and 84 stores a step).
+    LaneStepSamples<N> environment{{eta_start}, {eta_middle}, {eta_end}};
+    if (evaluated_alone) {
       for (std::size_t k = 0; k < N; ++k) {
         const Book& b = books_[k];
-        if (b.active && !b.eta_in_lanes) continue;
-        for (BasicEnvironmentSample<L>* sample : {&environment.start, &environment.middle, &environment.end})
-          pack_environment(*sample, k, EnvironmentSample{});
-        environment.start.yaw_acceleration.set(k, start[k]);
-        environment.middle.yaw_acceleration.set(k, middle[k]);
-        environment.end.yaw_acceleration.set(k, end[k]);
+        if (!b.active || b.eta_in_lanes) continue;
+        pack_environment(environment.start, k, b.environment.start);
+        pack_environment(environment.middle, k, b.environment.middle);
+        pack_environment(environment.end, k, b.environment.end);
       }
     }
     // The loop over the lanes' parts as packed now (a view, as the runner's).
@@ -344,6 +341,7 @@ class LaneBatch {
       }
       integrate = true;
     }
+    rudder_ = select(active_lanes(), boundary.applied_rudder, rudder_);
     if (!integrate) return;
     // delta_n: the boundary's rudder, from which the stages are rate-limited (M20).
     const L start_rudder = boundary.applied_rudder;
@@ -368,11 +366,22 @@ class LaneBatch {
         end(k);
         continue;
       }
-      set_lane_state(k, next);
       b.result.steps = b.n + 1;
       b.sea->advance();
       ++b.n;
     }
+    // The lanes that stepped take the new state (whole vectors: lane by lane, each vector read
+    // back would wait on its stores).
+    const LaneMask<N> stepped = active_lanes();
+    for_each_lane_value(x_, next, [stepped](L& into, const L& from) noexcept { into = select(stepped, from, into); });
+    steps_done_ = select(stepped, steps_done_ + 1.0, steps_done_);
+  }
+
+  /// The lanes running a case that has not ended.
+  [[nodiscard]] LaneMask<N> active_lanes() const noexcept {
+    L running = 0.0;
+    for (std::size_t k = 0; k < N; ++k) running.set(k, books_[k].active ? 1.0 : 0.0);
+    return running != 0.0;
   }
 
   /// The invariant harness's checks of lane k's step boundary (sim/invariants.hpp), on the
@@ -387,24 +396,6 @@ class LaneBatch {
     if (const auto violation = check_step(*b.controller, state, control, b.plant->rudder,
                                           lane(boundary.applied_rudder, k), b.rudder, b.n == 0 ? unlimited : b.h))
       invariant_failure(*violation, b.n, static_cast<double>(b.n) * b.h);
-  }
-
-  /// Lane k's state from `from`'s lane k.
-  void set_lane_state(std::size_t k, const State& from) noexcept { merge_lane(x_, from, k); }
-  template <class X>
-  static void merge_lane(X& into, const X& from, std::size_t k) noexcept {
-    if constexpr (std::is_arithmetic_v<X>) {
-      into = from;  // a part without lanes (an empty state's type)
-    } else if constexpr (std::is_same_v<X, L>) {
-      into.set(k, from[k]);
-    } else if constexpr (lanes_detail::is_array<X>) {
-      for (std::size_t i = 0; i < into.size(); ++i) merge_lane(into[i], from[i], k);
-    } else {
-      [&]<std::size_t... I>(std::index_sequence<I...>) {
-        (merge_lane(into.*std::get<I>(X::components), from.*std::get<I>(X::components), k), ...);
-      }
-      (std::make_index_sequence<lanes_detail::component_count<X>>{});
-    }
   }
 
   /// Lane k's run ends at its current state (run_loop's end of the run).
@@ -424,6 +415,9 @@ class LaneBatch {
   BasicRudderLimits<L> rudder_limits_;
   L metric_gain_ = 0.0;
   State x_{};
+  L steps_done_ = 0.0;  ///< each lane's step count n (exact: n < 2^53)
+  L step_ = 0.0;        ///< each lane's step h [s]
+  L rudder_ = 0.0;      ///< each lane's rudder at its last step boundary [rad]
   std::array<Book, N> books_{};
   /// eta(t)'s sines in lanes (Disturbance::over_step): at most max_lane_sines a case (the
   /// paper's case 3 has two; a case with more is evaluated alone).

@@ -257,6 +257,30 @@ class ClosedLoop {
   /// stage's are recorded, the others' discarded), which GCC does not see across a call.
   [[nodiscard, gnu::always_inline]] State derivative(T t, const State& x, const BasicEnvironmentSample<T>& environment,
                                                      T previous_rudder, T elapsed, Stage& stage) const noexcept {
+    return derivative_into(t, x, environment, previous_rudder, elapsed, &stage);
+  }
+
+  /// derivative() for callers that do not need the stage's signals: no Stage is built (a
+  /// discarded one was zeroed and copied, about 700 bytes a stage in four lanes, and GCC
+  /// kept both).
+  [[nodiscard, gnu::always_inline]] State derivative(T t, const State& x, const BasicEnvironmentSample<T>& environment,
+                                                     T previous_rudder, T elapsed) const noexcept {
+    return derivative_into(t, x, environment, previous_rudder, elapsed, nullptr);
+  }
+
+  [[nodiscard]] const V& vessel() const noexcept { return vessel_; }
+  [[nodiscard]] const P& path() const noexcept { return path_; }
+  [[nodiscard]] const C& controller() const noexcept { return controller_; }
+  [[nodiscard]] const BasicRudderLimits<T>& rudder() const noexcept { return rudder_; }
+  [[nodiscard]] HeadingSource heading_source() const noexcept { return heading_source_; }
+  [[nodiscard]] const SpeedController& speed_controller() const noexcept { return speed_; }
+
+ private:
+  /// derivative(), writing the stage's signals to `*stage` unless it is null (a constant in
+  /// each always-inlined caller, so the branch folds away).
+  [[nodiscard, gnu::always_inline]] State derivative_into(T t, const State& x,
+                                                          const BasicEnvironmentSample<T>& environment,
+                                                          T previous_rudder, T elapsed, Stage* stage) const noexcept {
     using std::abs;  // and trackline's for lanes, by argument-dependent lookup
     const BasicPose<T> pose = vessel_.pose(x.vessel, environment);
     const BasicPathFrame<T> frame = path_.frame(pose);
@@ -276,13 +300,15 @@ class ClosedLoop {
     const T applied = rudder_.apply(e.output.rudder, previous_rudder, elapsed);
     const T scored_we = truth.heading + metric_atan;  // M22
     const T abs_y = abs(truth.cross_track);
-    stage = Stage{pose, frame, truth, m, e.output, applied, environment, scored_we};
+    if (stage != nullptr) *stage = Stage{pose, frame, truth, m, e.output, applied, environment, scored_we};
     if constexpr (VesselTakesSurge<V>) {
       // The surge command: the vessel's own, or the speed PI's (M77-M79), its integral held
       // while the propulsion cannot deliver it. The yaw moment delivered depends on it.
       const SurgeStage surge = surge_stage(x.vessel, x.speed[0], applied);
-      stage.surge_force = surge.force;
-      stage.surge_speed = vessel_.surge_speed(x.vessel);
+      if (stage != nullptr) {
+        stage->surge_force = surge.force;
+        stage->surge_speed = vessel_.surge_speed(x.vessel);
+      }
       return State{vessel_.derivative(x.vessel, applied, surge.force, environment, t),
                    controller_.derivative(m, x.controller, e, vessel_.delivered_yaw_input(applied, surge.force)),
                    {t * abs(scored_we), abs_y, t * abs_y},  // M22, M23
@@ -296,21 +322,6 @@ class ClosedLoop {
     }
   }
 
-  /// derivative() for callers that do not need the stage's signals.
-  [[nodiscard, gnu::always_inline]] State derivative(T t, const State& x, const BasicEnvironmentSample<T>& environment,
-                                                     T previous_rudder, T elapsed) const noexcept {
-    Stage unused;
-    return derivative(t, x, environment, previous_rudder, elapsed, unused);
-  }
-
-  [[nodiscard]] const V& vessel() const noexcept { return vessel_; }
-  [[nodiscard]] const P& path() const noexcept { return path_; }
-  [[nodiscard]] const C& controller() const noexcept { return controller_; }
-  [[nodiscard]] const BasicRudderLimits<T>& rudder() const noexcept { return rudder_; }
-  [[nodiscard]] HeadingSource heading_source() const noexcept { return heading_source_; }
-  [[nodiscard]] const SpeedController& speed_controller() const noexcept { return speed_; }
-
- private:
   /// A stage's surge command and the speed PI's integral rate (M77, M79).
   struct SurgeStage {
     double force;          ///< tau_X [N]

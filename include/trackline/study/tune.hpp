@@ -101,6 +101,9 @@ struct TuneOptions {
   std::size_t max_evaluations = 100;  ///< candidates simulated (the start included), >= 2
   std::uint64_t seed = 1;             ///< nlopt_srand's seed: the global algorithm's draws
   unsigned jobs = 1;                  ///< cases run in parallel for each candidate
+  /// The cases of one structure run together in SIMD lanes this wide (sim/batch.hpp): 0 the
+  /// machine's widest, 1 one case at a time; the results do not depend on it.
+  std::size_t lanes = 0;
   /// The search stops when a step changes every ln(gain) by less than this [-] (D22).
   double log_tolerance = 1e-3;
 };
