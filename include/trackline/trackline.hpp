@@ -17,6 +17,7 @@
 #include "trackline/core/invariant.hpp"
 #include "trackline/core/lanes.hpp"
 #include "trackline/core/math.hpp"
+#include "trackline/core/math_functions.hpp"
 #include "trackline/core/output_redefinition.hpp"
 #include "trackline/core/part_section.hpp"
 #include "trackline/core/pose.hpp"

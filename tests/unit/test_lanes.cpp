@@ -57,29 +57,70 @@ std::vector<LaneInstructionSet> sets_here() {
   return sets;
 }
 
-template <std::size_t N>
-void expect_functions_match_scalar(const std::vector<double>& x, const std::vector<double>& y) {
+/// The results of every function of Lanes<N, M> on x[i..i+N) (and y), function by function:
+/// out[f * N + k] is function f of lane k, in the order of scalar_functions.
+constexpr std::size_t function_count = 12;
+template <std::size_t N, LaneMath M>
+[[gnu::always_inline]] inline void lane_functions(const double* x, const double* y, double* out) noexcept {
+  using L = Lanes<N, M>;
+  L a, b;
+  for (std::size_t k = 0; k < N; ++k) a.set(k, x[k]), b.set(k, y[k]);
+  const math::LaneSineCosine<N, M> sc = math::sincos(a);
+  const L results[function_count] = {math::sin(a),
+                                     math::cos(a),
+                                     math::tan(a),
+                                     math::atan(a),
+                                     math::tanh(a),
+                                     math::exp(a / 8.0),
+                                     math::acos(a / 1024.0),
+                                     math::atan2(a, b),
+                                     math::hypot(a, b),
+                                     math::pow(abs(a), b / 64.0),
+                                     sc.sin,
+                                     sc.cos};
+  for (std::size_t f = 0; f < function_count; ++f)
+    for (std::size_t k = 0; k < N; ++k) out[f * N + k] = results[f][k];
+}
+const char* const function_names[function_count] = {"sin",  "cos",   "tan",   "atan", "tanh",       "exp",
+                                                    "acos", "atan2", "hypot", "pow",  "sincos.sin", "sincos.cos"};
+void scalar_functions(double u, double w, double* out) {
+  const double results[function_count] = {math::sin(u),           math::cos(u),
+                                          math::tan(u),           math::atan(u),
+                                          math::tanh(u),          math::exp(u / 8.0),
+                                          math::acos(u / 1024.0), math::atan2(u, w),
+                                          math::hypot(u, w),      math::pow(std::abs(u), w / 64.0),
+                                          math::sincos(u).sin,    math::sincos(u).cos};
+  std::copy(std::begin(results), std::end(results), out);
+}
+
+/// Every value of x (and y) through `lanes` (lane_functions of one lane type, N at a time)
+/// against the scalar functions, bit for bit.
+template <std::size_t N, class F>
+void expect_functions_match_scalar(const std::vector<double>& x, const std::vector<double>& y, F lanes) {
   for (std::size_t i = 0; i + N <= x.size(); i += N) {
-    const Lanes<N> a = Lanes<N>::load(&x[i]), b = Lanes<N>::load(&y[i]);
-    const Lanes<N> s = math::sin(a), c = math::cos(a), t = math::tan(a), at = math::atan(a), th = math::tanh(a);
-    const Lanes<N> e = math::exp(a / 8.0), ac = math::acos(a / 1024.0);
-    const Lanes<N> a2 = math::atan2(a, b), hy = math::hypot(a, b), pw = math::pow(abs(a), b / 64.0);
-    const math::LaneSineCosine<N> sc = math::sincos(a);
+    double out[function_count * N];
+    lanes(&x[i], &y[i], out);
     for (std::size_t k = 0; k < N; ++k) {
-      const double u = x[i + k], w = y[i + k];
-      ASSERT_TRUE(same_bits(s[k], math::sin(u))) << "sin " << u;
-      ASSERT_TRUE(same_bits(c[k], math::cos(u))) << "cos " << u;
-      ASSERT_TRUE(same_bits(t[k], math::tan(u))) << "tan " << u;
-      ASSERT_TRUE(same_bits(at[k], math::atan(u))) << "atan " << u;
-      ASSERT_TRUE(same_bits(th[k], math::tanh(u))) << "tanh " << u;
-      ASSERT_TRUE(same_bits(e[k], math::exp(u / 8.0))) << "exp " << u;
-      ASSERT_TRUE(same_bits(ac[k], math::acos(u / 1024.0))) << "acos " << u;
-      ASSERT_TRUE(same_bits(a2[k], math::atan2(u, w))) << "atan2 " << u << ' ' << w;
-      ASSERT_TRUE(same_bits(hy[k], math::hypot(u, w))) << "hypot " << u << ' ' << w;
-      ASSERT_TRUE(same_bits(pw[k], math::pow(std::abs(u), w / 64.0))) << "pow " << u << ' ' << w;
-      ASSERT_TRUE(same_bits(sc.sin[k], math::sincos(u).sin) && same_bits(sc.cos[k], math::sincos(u).cos)) << u;
+      double expected[function_count];
+      scalar_functions(x[i + k], y[i + k], expected);
+      for (std::size_t f = 0; f < function_count; ++f)
+        ASSERT_TRUE(same_bits(out[f * N + k], expected[f]))
+            << function_names[f] << ' ' << x[i + k] << ' ' << y[i + k] << " lane " << k;
     }
   }
+}
+template <std::size_t N>
+void expect_functions_match_scalar(const std::vector<double>& x, const std::vector<double>& y) {
+  expect_functions_match_scalar<N>(x, y, lane_functions<N, LaneMath::dispatched>);
+}
+
+// The in-place forms of AVX and AVX-512F, compiled for their sets as the batch engine's entries
+// are (sim/batch.hpp), and called only where the machine has them.
+[[gnu::target("avx2"), gnu::flatten]] void avx_functions(const double* x, const double* y, double* out) {
+  lane_functions<4, LaneMath::avx>(x, y, out);
+}
+[[gnu::target("avx512f"), gnu::flatten]] void avx512_functions(const double* x, const double* y, double* out) {
+  lane_functions<8, LaneMath::avx512f>(x, y, out);
 }
 
 TEST(Lanes, EveryFunctionIsTheScalarOneBitForBitAtEveryWidthAndInstructionSet) {
@@ -93,6 +134,16 @@ TEST(Lanes, EveryFunctionIsTheScalarOneBitForBitAtEveryWidthAndInstructionSet) {
     expect_functions_match_scalar<4>(x, y);
     expect_functions_match_scalar<8>(x, y);
   }
+}
+
+TEST(Lanes, TheInPlaceFormsOfEachSetAreTheScalarFunctionsBitForBit) {
+  const SetGuard guard;
+  const std::vector<double> x = arguments(40000, 13), y = arguments(40000, 14);
+  expect_functions_match_scalar<2>(x, y, lane_functions<2, LaneMath::sse2>);
+  const std::vector<LaneInstructionSet> sets = sets_here();
+  if (sets.size() >= 2) expect_functions_match_scalar<4>(x, y, avx_functions);
+  if (sets.size() >= 3) expect_functions_match_scalar<8>(x, y, avx512_functions);
+  if (sets.size() < 3) GTEST_SKIP() << "this machine lacks " << (sets.size() < 2 ? "AVX2 and AVX-512F" : "AVX-512F");
 }
 
 TEST(Lanes, ArithmeticIsTheScalarArithmeticBitForBit) {

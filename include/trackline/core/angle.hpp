@@ -21,9 +21,9 @@ namespace detail {
   return wrapped;
 }
 /// The same lane by lane: each lane the double's wrap.
-template <std::size_t N>
-[[nodiscard]] Lanes<N> ssa_wrap(Lanes<N> angle) noexcept {
-  Lanes<N> wrapped;
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> ssa_wrap(Lanes<N, M> angle) noexcept {
+  Lanes<N, M> wrapped;
   for (std::size_t i = 0; i < N; ++i) wrapped.set(i, ssa_wrap(angle[i]));
   return wrapped;
 }

@@ -26,6 +26,45 @@
 #include <utility>
 
 #include "trackline/core/math.hpp"
+#include "trackline/core/math_functions.hpp"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+// SLEEF's AVX and AVX-512F forms, which sleef.h declares only where __AVX__ / __AVX512F__ is
+// defined (a translation unit compiled for that set), declared with sleef.h's types for the
+// lane types that call them in place (below).
+#ifndef Sleef___m256d_2_DEFINED
+typedef struct {
+  __m256d x, y;
+} Sleef___m256d_2;
+#define Sleef___m256d_2_DEFINED
+#endif
+#ifndef Sleef___m512d_2_DEFINED
+typedef struct {
+  __m512d x, y;
+} Sleef___m512d_2;
+#define Sleef___m512d_2_DEFINED
+#endif
+#define TRACKLINE_DECLARE_SLEEF_UNARY(name, accuracy)              \
+  __m256d Sleef_cinz_##name##d4_##accuracy##avx(__m256d) noexcept; \
+  __m512d Sleef_cinz_##name##d8_##accuracy##avx512fnofma(__m512d) noexcept;
+#define TRACKLINE_DECLARE_SLEEF_BINARY(name, accuracy)                      \
+  __m256d Sleef_cinz_##name##d4_##accuracy##avx(__m256d, __m256d) noexcept; \
+  __m512d Sleef_cinz_##name##d8_##accuracy##avx512fnofma(__m512d, __m512d) noexcept;
+#define TRACKLINE_DECLARE_SLEEF_SINCOS_(accuracy)                        \
+  Sleef___m256d_2 Sleef_cinz_sincosd4_##accuracy##avx(__m256d) noexcept; \
+  Sleef___m512d_2 Sleef_cinz_sincosd8_##accuracy##avx512fnofma(__m512d) noexcept;
+#define TRACKLINE_DECLARE_SLEEF_SINCOS(accuracy) TRACKLINE_DECLARE_SLEEF_SINCOS_(accuracy)
+extern "C" {
+TRACKLINE_MATH_UNARY_FUNCTIONS(TRACKLINE_DECLARE_SLEEF_UNARY)
+TRACKLINE_MATH_BINARY_FUNCTIONS(TRACKLINE_DECLARE_SLEEF_BINARY)
+TRACKLINE_DECLARE_SLEEF_SINCOS(TRACKLINE_MATH_SINCOS_ACCURACY)
+}
+#undef TRACKLINE_DECLARE_SLEEF_UNARY
+#undef TRACKLINE_DECLARE_SLEEF_BINARY
+#undef TRACKLINE_DECLARE_SLEEF_SINCOS
+#undef TRACKLINE_DECLARE_SLEEF_SINCOS_
+#endif  // __x86_64__
 
 namespace trackline {
 
@@ -79,8 +118,22 @@ struct LaneMask {
   [[nodiscard]] friend LaneMask operator!(LaneMask a) noexcept { return {~a.bits}; }
 };
 
-/// N doubles, one per lane. An aggregate: Lanes<4>{} is four zeros.
-template <std::size_t N>
+/// How a lane type calls its elementary functions (core/math.hpp's, SLEEF's deterministic
+/// forms: the same bits in every one).
+enum class LaneMath : std::uint8_t {
+  /// Through lanes_detail, on the machine's widest set (lane_instruction_set()): usable from
+  /// any code, at the price of a call and a trip through memory per function.
+  dispatched,
+  sse2,     ///< SLEEF's 2-lane SSE2 forms, called in place (any x86-64 code)
+  avx,      ///< SLEEF's 4-lane AVX forms, called in place: only inside code compiled for AVX2
+  avx512f,  ///< SLEEF's 8-lane AVX-512F forms, called in place: only inside code for AVX-512F
+};
+
+/// N doubles, one per lane. An aggregate: Lanes<4>{} is four zeros. `M` says how its math is
+/// called: the batch engine's entry for an instruction set (sim/batch.hpp) runs on the lane
+/// type of that set, whose functions call SLEEF's form for the set in place (a twelfth of
+/// FDO-TLC's step on AVX2 went to the dispatch); every other user has the dispatched form.
+template <std::size_t N, LaneMath M = LaneMath::dispatched>
 struct Lanes {
   static_assert(N == 2 || N == 4 || N == 8, "the lane widths of SSE2, AVX and AVX-512");
   using Vector = typename LaneVectors<N>::values;
@@ -124,17 +177,17 @@ template <class T>
 struct MaskOfT {
   using type = bool;
 };
-template <std::size_t N>
-struct MaskOfT<Lanes<N>> {
+template <std::size_t N, LaneMath M>
+struct MaskOfT<Lanes<N, M>> {
   using type = LaneMask<N>;
 };
 template <class T>
 using MaskOf = typename MaskOfT<T>::type;
 
 /// Lane by lane: a where `mask`, else b (the branch of scalar code, taken per lane).
-template <std::size_t N>
-[[nodiscard]] Lanes<N> select(LaneMask<N> mask, Lanes<N> a, Lanes<N> b) noexcept {
-  return Lanes<N>(mask.bits ? a.v : b.v);
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> select(LaneMask<N> mask, Lanes<N, M> a, Lanes<N, M> b) noexcept {
+  return Lanes<N, M>(mask.bits ? a.v : b.v);
 }
 [[nodiscard]] constexpr double select(bool mask, double a, double b) noexcept { return mask ? a : b; }
 
@@ -159,8 +212,8 @@ template <std::size_t N>
 [[nodiscard]] inline bool same_bits(double a, double b) noexcept {
   return __builtin_bit_cast(std::uint64_t, a) == __builtin_bit_cast(std::uint64_t, b);
 }
-template <std::size_t N>
-[[nodiscard]] LaneMask<N> same_bits(Lanes<N> a, Lanes<N> b) noexcept {
+template <std::size_t N, LaneMath M>
+[[nodiscard]] LaneMask<N> same_bits(Lanes<N, M> a, Lanes<N, M> b) noexcept {
   using Bits = typename LaneVectors<N>::masks;
   return {__builtin_bit_cast(Bits, a.v) == __builtin_bit_cast(Bits, b.v)};
 }
@@ -174,39 +227,39 @@ template <class T>
 
 /// |x|, sqrt x, min and max lane by lane; each exactly what std's give on one double (min and
 /// max as std::min/std::max: (b < a) ? b : a and (a < b) ? b : a, NaN handling included).
-template <std::size_t N>
-[[nodiscard]] Lanes<N> abs(Lanes<N> x) noexcept {
-  Lanes<N> r;
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> abs(Lanes<N, M> x) noexcept {
+  Lanes<N, M> r;
   for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_fabs(x.v[i]);
   return r;
 }
-template <std::size_t N>
-[[nodiscard]] Lanes<N> sqrt(Lanes<N> x) noexcept {
-  Lanes<N> r;
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> sqrt(Lanes<N, M> x) noexcept {
+  Lanes<N, M> r;
   for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_sqrt(x.v[i]);
   return r;
 }
-template <std::size_t N>
-[[nodiscard]] Lanes<N> min(Lanes<N> a, Lanes<N> b) noexcept {
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> min(Lanes<N, M> a, Lanes<N, M> b) noexcept {
   return select(b < a, b, a);
 }
-template <std::size_t N>
-[[nodiscard]] Lanes<N> max(Lanes<N> a, Lanes<N> b) noexcept {
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> max(Lanes<N, M> a, Lanes<N, M> b) noexcept {
   return select(a < b, b, a);
 }
 
 /// The cases a scalar carries: 1 for a double, N for Lanes<N>.
 template <class T>
 inline constexpr std::size_t lane_count = 1;
-template <std::size_t N>
-inline constexpr std::size_t lane_count<Lanes<N>> = N;
+template <std::size_t N, LaneMath M>
+inline constexpr std::size_t lane_count<Lanes<N, M>> = N;
 template <class T>
 inline constexpr bool is_lanes = lane_count<T> > 1;
 
 /// Lane i of a scalar (a double is its own only lane), and setting it.
 [[nodiscard]] constexpr double lane(double x, std::size_t) noexcept { return x; }
-template <std::size_t N>
-[[nodiscard]] double lane(Lanes<N> x, std::size_t i) noexcept {
+template <std::size_t N, LaneMath M>
+[[nodiscard]] double lane(Lanes<N, M> x, std::size_t i) noexcept {
   return x[i];
 }
 [[nodiscard]] constexpr bool lane(bool m, std::size_t) noexcept { return m; }
@@ -215,8 +268,8 @@ template <std::size_t N>
   return m[i];
 }
 constexpr void set_lane(double& x, std::size_t, double value) noexcept { x = value; }
-template <std::size_t N>
-void set_lane(Lanes<N>& x, std::size_t i, double value) noexcept {
+template <std::size_t N, LaneMath M>
+void set_lane(Lanes<N, M>& x, std::size_t i, double value) noexcept {
   x.set(i, value);
 }
 
@@ -309,10 +362,10 @@ void hypot(const double* x, const double* y, double* out, std::size_t count) noe
 }  // namespace lanes_detail
 
 /// sin and cos of N angles.
-template <std::size_t N>
+template <std::size_t N, LaneMath M = LaneMath::dispatched>
 struct LaneSineCosine {
-  Lanes<N> sin;
-  Lanes<N> cos;
+  Lanes<N, M> sin;
+  Lanes<N, M> cos;
 };
 
 #define TRACKLINE_LANE_UNARY(name)                                                                 \
@@ -350,6 +403,63 @@ template <std::size_t N>
                        reinterpret_cast<double*>(&r.cos.v), N);
   return r;
 }
+
+#if defined(__x86_64__)
+// ---- the lane types whose math is called in place -----------------------------------------
+// Each calls SLEEF's form for its set directly, its vector in registers. The AVX and AVX-512F
+// forms take 256- and 512-bit registers: they are called only from the batch engine's entry
+// for that set, which inlines everything it runs (`flatten`, sim/batch.hpp) and is compiled
+// for the set; an out-of-line copy of such a function (baseline code) is never called.
+#define TRACKLINE_LANE_IN_PLACE_UNARY_(name, accuracy, width, math, set, type)                                         \
+  [[nodiscard]] inline Lanes<width, LaneMath::math> name(Lanes<width, LaneMath::math> x) noexcept {                    \
+    return Lanes<width, LaneMath::math>(__builtin_bit_cast(                                                            \
+        typename Lanes<width>::Vector, Sleef_cinz_##name##d##width##_##accuracy##set(__builtin_bit_cast(type, x.v)))); \
+  }
+#define TRACKLINE_LANE_IN_PLACE_BINARY_(name, accuracy, width, math, set, type)                                        \
+  [[nodiscard]] inline Lanes<width, LaneMath::math> name(Lanes<width, LaneMath::math> a,                               \
+                                                         Lanes<width, LaneMath::math> b) noexcept {                    \
+    return Lanes<width, LaneMath::math>(__builtin_bit_cast(                                                            \
+        typename Lanes<width>::Vector,                                                                                 \
+        Sleef_cinz_##name##d##width##_##accuracy##set(__builtin_bit_cast(type, a.v), __builtin_bit_cast(type, b.v)))); \
+  }
+#define TRACKLINE_LANE_IN_PLACE_SINCOS_(accuracy, width, math, set, type)                                      \
+  [[nodiscard]] inline LaneSineCosine<width, LaneMath::math> sincos(Lanes<width, LaneMath::math> x) noexcept { \
+    using V = typename Lanes<width>::Vector;                                                                   \
+    const auto r = Sleef_cinz_sincosd##width##_##accuracy##set(__builtin_bit_cast(type, x.v));                 \
+    return {Lanes<width, LaneMath::math>(__builtin_bit_cast(V, r.x)),                                          \
+            Lanes<width, LaneMath::math>(__builtin_bit_cast(V, r.y))};                                         \
+  }
+#define TRACKLINE_LANE_IN_PLACE_SINCOS(accuracy, width, math, set, type) \
+  TRACKLINE_LANE_IN_PLACE_SINCOS_(accuracy, width, math, set, type)
+#define TRACKLINE_LANE_SSE2_UNARY(name, accuracy) TRACKLINE_LANE_IN_PLACE_UNARY_(name, accuracy, 2, sse2, sse2, __m128d)
+#define TRACKLINE_LANE_AVX_UNARY(name, accuracy) TRACKLINE_LANE_IN_PLACE_UNARY_(name, accuracy, 4, avx, avx, __m256d)
+#define TRACKLINE_LANE_AVX512_UNARY(name, accuracy) \
+  TRACKLINE_LANE_IN_PLACE_UNARY_(name, accuracy, 8, avx512f, avx512fnofma, __m512d)
+#define TRACKLINE_LANE_SSE2_BINARY(name, accuracy) \
+  TRACKLINE_LANE_IN_PLACE_BINARY_(name, accuracy, 2, sse2, sse2, __m128d)
+#define TRACKLINE_LANE_AVX_BINARY(name, accuracy) TRACKLINE_LANE_IN_PLACE_BINARY_(name, accuracy, 4, avx, avx, __m256d)
+#define TRACKLINE_LANE_AVX512_BINARY(name, accuracy) \
+  TRACKLINE_LANE_IN_PLACE_BINARY_(name, accuracy, 8, avx512f, avx512fnofma, __m512d)
+TRACKLINE_MATH_UNARY_FUNCTIONS(TRACKLINE_LANE_SSE2_UNARY)
+TRACKLINE_MATH_UNARY_FUNCTIONS(TRACKLINE_LANE_AVX_UNARY)
+TRACKLINE_MATH_UNARY_FUNCTIONS(TRACKLINE_LANE_AVX512_UNARY)
+TRACKLINE_MATH_BINARY_FUNCTIONS(TRACKLINE_LANE_SSE2_BINARY)
+TRACKLINE_MATH_BINARY_FUNCTIONS(TRACKLINE_LANE_AVX_BINARY)
+TRACKLINE_MATH_BINARY_FUNCTIONS(TRACKLINE_LANE_AVX512_BINARY)
+TRACKLINE_LANE_IN_PLACE_SINCOS(TRACKLINE_MATH_SINCOS_ACCURACY, 2, sse2, sse2, __m128d)
+TRACKLINE_LANE_IN_PLACE_SINCOS(TRACKLINE_MATH_SINCOS_ACCURACY, 4, avx, avx, __m256d)
+TRACKLINE_LANE_IN_PLACE_SINCOS(TRACKLINE_MATH_SINCOS_ACCURACY, 8, avx512f, avx512fnofma, __m512d)
+#undef TRACKLINE_LANE_SSE2_UNARY
+#undef TRACKLINE_LANE_AVX_UNARY
+#undef TRACKLINE_LANE_AVX512_UNARY
+#undef TRACKLINE_LANE_SSE2_BINARY
+#undef TRACKLINE_LANE_AVX_BINARY
+#undef TRACKLINE_LANE_AVX512_BINARY
+#undef TRACKLINE_LANE_IN_PLACE_SINCOS
+#undef TRACKLINE_LANE_IN_PLACE_SINCOS_
+#undef TRACKLINE_LANE_IN_PLACE_UNARY_
+#undef TRACKLINE_LANE_IN_PLACE_BINARY_
+#endif  // __x86_64__
 
 }  // namespace math
 }  // namespace trackline

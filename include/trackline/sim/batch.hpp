@@ -104,14 +104,14 @@ template <class L, class X>
   return (partial[0] + partial[1]) + (partial[2] + partial[3]);
 }
 
-/// The environment samples of one step of N lanes, packed from each lane's.
-template <std::size_t N>
+/// The environment samples of one step of the lanes L, packed from each lane's.
+template <class L>
 struct LaneStepSamples {
-  BasicEnvironmentSample<Lanes<N>> start, middle, end;
+  BasicEnvironmentSample<L> start, middle, end;
 };
 
-template <std::size_t N>
-void pack_environment(BasicEnvironmentSample<Lanes<N>>& out, std::size_t k, const EnvironmentSample& in) noexcept {
+template <class L>
+void pack_environment(BasicEnvironmentSample<L>& out, std::size_t k, const EnvironmentSample& in) noexcept {
   out.yaw_acceleration.set(k, in.yaw_acceleration);
   out.current_north.set(k, in.current_north);
   out.current_east.set(k, in.current_east);
@@ -121,11 +121,13 @@ void pack_environment(BasicEnvironmentSample<Lanes<N>>& out, std::size_t k, cons
   out.measurement_error.yaw_rate.set(k, in.measurement_error.yaw_rate);
 }
 
-/// The engine over N lanes. Setup allocates (the per-lane books); step() does not.
-template <std::size_t N, Vessel V, Path P, ContinuousController C>
+/// The engine over N lanes whose math is called as M says (core/lanes.hpp: in place in an
+/// instruction set's entry below, dispatched elsewhere). Setup allocates (the per-lane
+/// books); step() does not.
+template <std::size_t N, Vessel V, Path P, ContinuousController C, LaneMath M = LaneMath::dispatched>
 class LaneBatch {
  public:
-  using L = Lanes<N>;
+  using L = Lanes<N, M>;
   using VesselKernel = typename V::template Kernel<L>;
   using PathKernel = typename P::template Kernel<L>;
   using ControllerKernel = typename C::template Kernel<L>;
@@ -298,7 +300,7 @@ class LaneBatch {
     }
     // Built whole when every lane's environment is eta alone (a default-built sample set and
     // then written lane by lane was a 700-byte clear and 84 stores a step).
-    LaneStepSamples<N> environment{{eta_start}, {eta_middle}, {eta_end}};
+    LaneStepSamples<L> environment{{eta_start}, {eta_middle}, {eta_end}};
     if (evaluated_alone) {
       for (std::size_t k = 0; k < N; ++k) {
         const Book& b = books_[k];
@@ -435,23 +437,23 @@ class LaneBatch {
 /// `flatten` inlines the whole engine (the loop, the kernels, the lane arithmetic) into the
 /// entry, compiled for its set, while every out-of-line copy of those functions stays
 /// baseline code, so that the linker can pick no copy of the wrong set (core/lanes.hpp). The
-/// lane math is called out of line and dispatched on the machine's set. No FMA in any: the
-/// arithmetic is the scalar's, operation for operation.
-template <std::size_t N, Vessel V, Path P, ContinuousController C>
+/// lane math is SLEEF's form for the set, called in place (the lane types LaneMath::sse2, avx
+/// and avx512f). No FMA in any: the arithmetic is the scalar's, operation for operation.
+template <Vessel V, Path P, ContinuousController C>
 void run_lanes_baseline(std::span<const BatchCase<V, P, C>> cases, std::span<RunResult> results) noexcept {
-  auto engine = std::make_unique<LaneBatch<N, V, P, C>>();
+  auto engine = std::make_unique<LaneBatch<2, V, P, C, LaneMath::sse2>>();
   engine->run(cases, results);
 }
-template <std::size_t N, Vessel V, Path P, ContinuousController C>
+template <Vessel V, Path P, ContinuousController C>
 [[gnu::target("avx2"), gnu::flatten]] void run_lanes_avx2(std::span<const BatchCase<V, P, C>> cases,
                                                           std::span<RunResult> results) noexcept {
-  LaneBatch<N, V, P, C> engine;
+  LaneBatch<4, V, P, C, LaneMath::avx> engine;
   engine.run(cases, results);
 }
-template <std::size_t N, Vessel V, Path P, ContinuousController C>
+template <Vessel V, Path P, ContinuousController C>
 [[gnu::target("avx512f"), gnu::flatten]] void run_lanes_avx512(std::span<const BatchCase<V, P, C>> cases,
                                                                std::span<RunResult> results) noexcept {
-  LaneBatch<N, V, P, C> engine;
+  LaneBatch<8, V, P, C, LaneMath::avx512f> engine;
   engine.run(cases, results);
 }
 
@@ -500,11 +502,11 @@ void simulate_batch(std::span<const BatchCase<V, P, C>> cases, std::span<RunResu
     // width gives the same bytes.
     const LaneInstructionSet set = lane_instruction_set();
     if (lanes >= 8 && set == LaneInstructionSet::avx512)
-      detail::run_lanes_avx512<8, V, P, C>(laned, laned_results);
+      detail::run_lanes_avx512<V, P, C>(laned, laned_results);
     else if (lanes >= 4 && set != LaneInstructionSet::sse2)
-      detail::run_lanes_avx2<4, V, P, C>(laned, laned_results);
+      detail::run_lanes_avx2<V, P, C>(laned, laned_results);
     else
-      detail::run_lanes_baseline<2, V, P, C>(laned, laned_results);
+      detail::run_lanes_baseline<V, P, C>(laned, laned_results);
     for (std::size_t j = 0; j < laned.size(); ++j) results[laned_index[j]] = laned_results[j];
   }
 }
