@@ -69,11 +69,16 @@ add_custom_target(trackline_revision COMMAND ${TRACKLINE_REVISION_COMMAND} BYPRO
 # past the registry's end empty; a registry longer than this fails to compile (static_assert).
 set(TRACKLINE_VESSEL_UNITS 5)
 set(TRACKLINE_SIMULATE_UNITS)
+set(TRACKLINE_BATCH_UNITS)
 math(EXPR last_vessel_unit "${TRACKLINE_VESSEL_UNITS} - 1")
 foreach(TRACKLINE_VESSEL_INDEX RANGE ${last_vessel_unit})
   set(unit ${CMAKE_CURRENT_BINARY_DIR}/generated/simulate_vessel_${TRACKLINE_VESSEL_INDEX}.cpp)
   configure_file(src/sim/simulate_vessel.cpp.in ${unit} @ONLY)
   list(APPEND TRACKLINE_SIMULATE_UNITS ${unit})
+  # simulate_batch(scenarios)'s groups on the same model (src/sim/batch_vessel.hpp).
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/generated/batch_vessel_${TRACKLINE_VESSEL_INDEX}.cpp)
+  configure_file(src/sim/batch_vessel.cpp.in ${unit} @ONLY)
+  list(APPEND TRACKLINE_BATCH_UNITS ${unit})
 endforeach()
 # The core sources, as a list: tests/parts builds them again with test-only parts registered.
 # The lane math (core/lanes.hpp): the SSE2 kernels and the dispatch, and the AVX and AVX-512
@@ -126,6 +131,7 @@ set(TRACKLINE_CORE_SOURCES
   src/guidance/path_sketch.cpp
   ${TRACKLINE_SIMULATE_UNITS}
   src/sim/batch.cpp
+  ${TRACKLINE_BATCH_UNITS}
   src/sim/manoeuvre.cpp
   src/sim/invariants.cpp
   src/paper/qiu2018.cpp)
@@ -141,7 +147,7 @@ set(TRACKLINE_CORE_SOURCES
 # editing one source at a time (a change then recompiles that file, not its batch), and the way
 # to find a source that misses an include and compiles only after another of its batch.
 option(TRACKLINE_UNITY_BUILD "Compile the libraries' and the CLI's sources in batches (CMake UNITY_BUILD)" ON)
-set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${TRACKLINE_LANE_MATH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/batch.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
+set(TRACKLINE_UNITY_EXCLUDED ${TRACKLINE_SIMULATE_UNITS} ${TRACKLINE_BATCH_UNITS} ${TRACKLINE_LANE_MATH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/batch.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/plant/container.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/control/los_pid.cpp)
 function(trackline_unity_build target)
   if(TRACKLINE_UNITY_BUILD)

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "trackline/core/error.hpp"
 #include "trackline/output/report.hpp"
+#include "trackline/sim/batch.hpp"
 
 namespace trackline::cli {
 
@@ -79,10 +80,7 @@ CLI::Option* add_figure_options(CLI::App& command, bool& no_figures, const std::
 void add_lanes_option(CLI::App& command, std::size_t& lanes) {
   command
       .add_option_function<std::string>(
-          "--lanes",
-          [&lanes](const std::string& value) {
-            lanes = value == "auto" ? 0 : value == "off" ? 1 : static_cast<std::size_t>(std::stoul(value));
-          },
+          "--lanes", [&lanes](const std::string& value) { lanes = parse_lanes(value).value_or(0); },  // checked below
           "Cases of one structure run together in SIMD lanes: auto (the machine's widest: 8 with AVX-512, 4 "
           "with AVX2, 2 with SSE2), 2, 4, 8, or off (one case at a time); the results do not depend on it")
       ->check(CLI::IsMember({"auto", "off", "2", "4", "8"}))

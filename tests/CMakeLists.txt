@@ -68,6 +68,13 @@ add_test(NAME tools.field_names COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
                                         ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.field_names PROPERTIES LABELS unit)
 
+# The batch engine's AVX2 and AVX-512F entries leave no function of their lane types out of
+# line (tests/tools/check_lane_inlining.py says why that matters).
+add_test(NAME tools.lane_inlining
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_lane_inlining.py $<TARGET_OBJECTS:trackline>
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(tools.lane_inlining PROPERTIES LABELS unit)
+
 # Regenerates the golden Table 2 ITAE values (see regression/make_golden.cpp for the command).
 add_executable(trackline_make_golden regression/make_golden.cpp)
 target_link_libraries(trackline_make_golden PRIVATE trackline trackline_warnings)

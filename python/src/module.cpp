@@ -36,6 +36,7 @@
 #include "trackline/output/json.hpp"
 #include "trackline/scenario/scenario_file.hpp"
 #include "trackline/scenario/yaml_reader.hpp"
+#include "trackline/sim/batch.hpp"
 #include "trackline/sim/external_controller.hpp"
 #include "trackline/sim/gain_design.hpp"
 #include "trackline/sim/manoeuvre.hpp"
@@ -465,6 +466,13 @@ std::vector<ControllerType> controller_list(const std::vector<std::string>& name
   return std::get<std::vector<ControllerType>>(std::move(types));
 }
 
+/// `lanes=` as `--lanes` reads it (parse_lanes): "auto", "off", "2", "4" or "8" (Python passes
+/// an int as its text). @throws ParameterError naming `what`'s lanes otherwise.
+std::size_t lanes_option(const std::string& lanes, const char* what) {
+  if (const std::optional<std::size_t> n = parse_lanes(lanes)) return *n;
+  throw ParameterError(std::string(what) + ".lanes", "'" + lanes + "' is not auto, off, 2, 4 or 8");
+}
+
 unsigned job_count(std::optional<unsigned> jobs) {
   return jobs && *jobs > 0 ? *jobs : std::max(1u, std::thread::hardware_concurrency());
 }
@@ -684,7 +692,7 @@ PYBIND11_MODULE(_trackline, m) {
          const std::string& name, const std::filesystem::path& directory, const std::optional<std::string>& controller,
          const std::string& metric, const std::vector<std::string>& bounds, const std::vector<std::string>& constraints,
          const std::string& aggregate, const std::string& algorithm, std::size_t max_evaluations, std::uint64_t seed,
-         std::optional<unsigned> jobs, bool allow_long) {
+         std::optional<unsigned> jobs, const std::string& lanes, bool allow_long) {
         // The options as `trackline tune` reads them: the same messages for the same mistakes.
         io::TuneOptions options;
         if (controller) {
@@ -704,6 +712,7 @@ PYBIND11_MODULE(_trackline, m) {
         options.max_evaluations = max_evaluations;
         options.seed = seed;
         options.jobs = job_count(jobs);
+        options.lanes = lanes_option(lanes, "tune");
         for (const std::string& b : bounds) options.bounds.push_back(io::parse_tune_bound(b));
         std::optional<io::TuneProblem> problem;
         {
@@ -748,7 +757,8 @@ PYBIND11_MODULE(_trackline, m) {
       },
       py::arg("scenario"), py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"),
       py::arg("controller"), py::arg("metric"), py::arg("bounds"), py::arg("constraints"), py::arg("aggregate"),
-      py::arg("algorithm"), py::arg("max_evaluations"), py::arg("seed"), py::arg("jobs"), py::arg("allow_long"));
+      py::arg("algorithm"), py::arg("max_evaluations"), py::arg("seed"), py::arg("jobs"), py::arg("lanes"),
+      py::arg("allow_long"));
 
   m.def(
       "_manoeuvre",
@@ -935,7 +945,9 @@ PYBIND11_MODULE(_trackline, m) {
   m.def(
       "_sweep",
       [](const std::optional<std::filesystem::path>& file, const std::string& text, const std::string& name,
-         const std::filesystem::path& directory, std::optional<unsigned> jobs, bool allow_long) {
+         const std::filesystem::path& directory, std::optional<unsigned> jobs, const std::string& lanes,
+         bool allow_long) {
+        const std::size_t lane_width = lanes_option(lanes, "sweep");
         std::vector<io::CaseRow> rows;
         std::string summary;
         std::vector<std::string> keys;
@@ -951,7 +963,8 @@ PYBIND11_MODULE(_trackline, m) {
         interruptible([&] {
           py::gil_scoped_release release;
           // The calling thread only waits: it polls for signals as the progress callback.
-          rows = io::run_sweep(*spec, io::Shard{}, job_count(jobs), [](const io::SweepProgress&) { python_stop(); });
+          rows = io::run_sweep(
+              *spec, io::Shard{}, job_count(jobs), [](const io::SweepProgress&) { python_stop(); }, lane_width);
           summary =
               io::json_text(io::sweep_summary(io::sweep_info(*spec, io::Shard{}, std::string(trackline::version)), rows));
           keys = spec->key_paths();
@@ -978,7 +991,7 @@ PYBIND11_MODULE(_trackline, m) {
         return py::make_tuple(io::sweep_columns(keys, spec->yaw_input), keys, numbers, out, summary);
       },
       py::arg("file"), py::arg("text"), py::arg("name"), py::arg("directory"), py::arg("jobs") = py::none(),
-      py::arg("allow_long") = false);
+      py::arg("lanes") = "auto", py::arg("allow_long") = false);
 
   m.def(
       "trajectory_columns",

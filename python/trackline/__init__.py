@@ -337,7 +337,8 @@ def design(scenario: Scenario, all: bool = False) -> list[dict]:
 def tune(scenario: Union[Scenario, str, os.PathLike, Mapping], controller: Optional[str] = None, metric: str = "itae_y",
          bounds: Optional[Mapping[str, Sequence[float]]] = None, max_evaluations: int = 60, seed: int = 1,
          jobs: Optional[int] = None, constraints: Optional[Mapping[str, float]] = None, aggregate: str = "mean",
-         algorithm: str = "LN_SBPLX", base_dir: Union[str, os.PathLike, None] = None, allow_long: bool = False) -> dict:
+         algorithm: str = "LN_SBPLX", base_dir: Union[str, os.PathLike, None] = None, allow_long: bool = False,
+         lanes: Union[str, int] = "auto") -> dict:
     """The controller's gains tuned as ``trackline tune`` does (docs/tuning.md, D18-D22): NLopt's
     ``algorithm`` searches ln(gain) within ``bounds`` ({"controller.omega_n": (lo, hi), ...};
     default: every gain of the design rule the controller uses, within a factor 4 of the lesser
@@ -348,7 +349,8 @@ def tune(scenario: Union[Scenario, str, os.PathLike, Mapping], controller: Optio
     or an index above ``constraints`` ({"rms_rudder_rate": 0.02, ...}, the largest over the
     cases), is infeasible. ``max_evaluations`` candidates at most (the start is the first);
     ``seed`` seeds the global algorithm; cases run on ``jobs`` threads (default: every core),
-    GIL released, with results that do not depend on it. Ctrl-C and the cost limits as for
+    GIL released, and those of one structure together in SIMD lanes (``lanes``: "auto", "off", 2, 4
+    or 8, as ``--lanes``), with results that depend on neither. Ctrl-C and the cost limits as for
     :func:`simulate`.
 
     Returns a dict: ``gains`` (the tuned gains, key -> value; None if nothing was feasible),
@@ -360,7 +362,7 @@ def tune(scenario: Union[Scenario, str, os.PathLike, Mapping], controller: Optio
     constraint_texts = [f"{key}={_scalar(float(value))}" for key, value in (constraints or {}).items()]
     options = dict(controller=controller, metric=metric, bounds=bound_texts, constraints=constraint_texts,
                    aggregate=aggregate, algorithm=algorithm, max_evaluations=int(max_evaluations), seed=int(seed),
-                   jobs=jobs, allow_long=allow_long)
+                   jobs=jobs, lanes=str(lanes), allow_long=allow_long)
     if isinstance(scenario, Scenario):
         raw = _trackline._tune(scenario, None, "", "", "", **options)
     elif isinstance(scenario, Mapping):
@@ -434,17 +436,19 @@ class SweepResult:
 
 
 def sweep(spec: Union[str, os.PathLike, Mapping], jobs: Optional[int] = None, base_dir: Union[str, os.PathLike, None] = None,
-          allow_long: bool = False) -> SweepResult:
+          allow_long: bool = False, lanes: Union[str, int] = "auto") -> SweepResult:
     """Runs a sweep as ``trackline sweep`` does (docs/sweep.md): every case with every
     controller on ``jobs`` threads (default: every core), GIL released. ``spec`` is a spec file
     or a dict shaped like one; a dict's ``base`` scenario path is resolved against
-    ``base_dir`` (default: the working directory). The rows do not depend on ``jobs``.
-    Ctrl-C and the cost limits (over cases x controllers) as for :func:`simulate`."""
+    ``base_dir`` (default: the working directory). ``lanes`` ("auto", "off", 2, 4 or 8) is
+    ``--lanes``: the cases of one structure run together in SIMD lanes (docs/sweep.md). The rows
+    do not depend on ``jobs`` or ``lanes``. Ctrl-C and the cost limits (over cases x
+    controllers) as for :func:`simulate`."""
     if isinstance(spec, Mapping):
         directory = os.fspath(base_dir) if base_dir is not None else os.getcwd()
-        raw = _trackline._sweep(None, to_yaml(spec), "<dict>", directory, jobs, allow_long)
+        raw = _trackline._sweep(None, to_yaml(spec), "<dict>", directory, jobs, str(lanes), allow_long)
     else:
-        raw = _trackline._sweep(os.fspath(spec), "", "", "", jobs, allow_long)
+        raw = _trackline._sweep(os.fspath(spec), "", "", "", jobs, str(lanes), allow_long)
     return SweepResult(*raw)
 
 

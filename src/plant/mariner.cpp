@@ -68,7 +68,9 @@ void MarinerParams::validate(const char* where) const {
   validate_params(servo, where);  // its keys are this section's
 }
 
-Mariner::Mariner(const Validated<MarinerParams>& params) noexcept : params_(*params), servo_(params->servo) {
+Mariner::Mariner(const Validated<MarinerParams>& params) noexcept : params_(*params) {
+  speed_ = params->speed;
+  servo_ = RudderServo(params->servo);
   const RateCoefficients c = rate_coefficients();
   surge_rate_ = c.surge;
   sway_rate_ = c.sway;

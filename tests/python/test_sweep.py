@@ -43,6 +43,13 @@ def test_sweep_dict_and_jobs_independent():
     two = trackline.sweep(spec, jobs=2, base_dir=FIXTURES)
     assert len(one.cases) == 6 and list(one.cases["controller"][:2]) == ["tlc", "fdo-tlc"]
     assert one.cases.tobytes() == two.cases.tobytes() and one.summary == two.summary
+    # One case at a time and two to a lane group: the same bytes (the batch engine, docs/sweep.md).
+    for lanes in ("off", 2):
+        other = trackline.sweep(spec, jobs=1, base_dir=FIXTURES, lanes=lanes)
+        assert one.cases.tobytes() == other.cases.tobytes() and one.summary == other.summary
+    with pytest.raises(trackline.ParameterError) as caught:
+        trackline.sweep(spec, base_dir=FIXTURES, lanes=3)
+    assert caught.value.key_path == "sweep.lanes" and str(caught.value) == "'3' is not auto, off, 2, 4 or 8"
 
 
 def test_bad_spec_raises_with_key_path():

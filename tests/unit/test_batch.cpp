@@ -123,6 +123,74 @@ TEST(Batch, FdoTlcInLanesIsTheScalarRunBitForBit) {
   expect_lanes_are_scalar<trackline::FdoTlc>(ControllerType::fdo_tlc);
 }
 
+/// Mariner scenarios on the paper's line (the design model given, as a ship needs: docs/vessels.md),
+/// varied case by case; every third in a steady current, so that the lanes mix poses with and
+/// without one (the select of pose_through_water and of the Mariner's speed through the water).
+std::vector<trackline::Validated<trackline::Scenario>> mariner_scenarios(ControllerType type, int count) {
+  std::vector<trackline::Validated<trackline::Scenario>> out;
+  for (int i = 0; i < count; ++i) {
+    trackline::Scenario s;
+    s.vessel.type = trackline::vessel_type_of<trackline::Mariner>;
+    s.controller.type = type;
+    s.controller_model_from_vessel = false;
+    s.controller.tlc.model = {0.055 * (1.0 + 0.02 * i), 28.0 * (1.0 - 0.01 * i), 0.0, 7.7175};
+    s.controller.tlc.omega_n = 0.1 * (1.0 + 0.05 * i);
+    s.controller.tlc.k *= 1.0 - 0.04 * i;
+    // ship-mariner-sea.yaml's observer and adaptive-law gains, which the ship's step allows.
+    s.controller.ndo.gain = 0.2;
+    s.controller.fdo.beta = 2.0;
+    s.controller.fdo.epsilon = 0.05 * (1.0 + 0.03 * i);
+    s.vessel.of<trackline::Mariner>().servo.max_rudder_rate *= 1.0 + 0.05 * i;
+    s.initial = {0.0, 100.0 + 20.0 * i, 0.01 * i, 0.0};
+    s.disturbance.sine.clear();
+    s.simulation.duration = 200.0 + 15.0 * i;
+    s.simulation.step = 0.05;
+    if (i % 3 == 1) {
+      s.environment.current.speed = 0.2 + 0.05 * i;
+      s.environment.current.direction = 1.0 + 0.3 * i;
+    }
+    out.emplace_back(s);
+  }
+  return out;
+}
+
+// The Mariner (a rudder servo in its state: the actual rudder lags the command) on a line under
+// each TLC controller, through simulate_batch(scenarios): every result the bytes simulate()
+// gives its scenario, at every width and instruction set.
+TEST(Batch, TheMarinerInLanesIsTheScalarRunBitForBit) {
+  const LaneInstructionSet best = trackline::lane_instruction_set();
+  for (const ControllerType type : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc}) {
+    const auto scenarios = mariner_scenarios(type, 7);
+    std::vector<const trackline::Validated<trackline::Scenario>*> batch;
+    std::vector<RunResult> scalar;
+    for (const auto& s : scenarios) {
+      batch.push_back(&s);
+      scalar.push_back(trackline::simulate(s));
+      ASSERT_NE(scalar.back().status, trackline::RunStatus::non_finite) << to_string(type);
+    }
+    for (const LaneInstructionSet set : instruction_sets()) {
+      trackline::limit_lane_instruction_set(set);
+      for (const std::size_t width : {2, 4, 8}) {
+        const std::vector<RunResult> lanes = trackline::simulate_batch(batch, width);
+        for (std::size_t i = 0; i < batch.size(); ++i)
+          expect_same(lanes[i], scalar[i],
+                      std::string(to_string(type)) + " case " + std::to_string(i) + " width " + std::to_string(width) +
+                          " on " + trackline::to_string(set));
+      }
+    }
+  }
+  trackline::limit_lane_instruction_set(best);
+  // They ran in lanes, not through simulate() beside them: the structure has lane forms, and a
+  // case in a current is one the engine takes.
+  const auto scenarios = mariner_scenarios(ControllerType::fdo_tlc, 2);
+  const trackline::Validated<trackline::Scenario>& checked = scenarios[1];
+  const trackline::Mariner vessel =
+      trackline::make_vessel_of<trackline::Mariner>(trackline::part_of(checked, checked->vessel));
+  const auto plant = trackline::make_plant(
+      checked, vessel, std::get<StraightLine>(trackline::make_path(trackline::part_of(checked, checked->path))));
+  EXPECT_TRUE((trackline::runs_in_lanes<trackline::Mariner, StraightLine, trackline::FdoTlc>(plant)));
+}
+
 // A lane whose state turns non-finite ends there, with the scalar run's status, step and
 // indices, and the lanes beside it finish as they would alone. (With the invariant harness off:
 // it aborts a run that ends non-finite, the scalar one too.)

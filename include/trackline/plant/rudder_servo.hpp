@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "trackline/core/fields.hpp"
+#include "trackline/core/lanes.hpp"
 #include "trackline/core/step_bound.hpp"
 #include "trackline/plant/rudder.hpp"
 
@@ -56,32 +57,45 @@ struct RudderServoParams {
   };
 }
 
-/// The servo's law, built once from valid parameters (the ship's constructor validates them):
-/// noexcept, allocation-free, O(1).
-class RudderServo {
+/// The servo's law (M51d), generic over the scalar: RudderServo is its double form, built
+/// from valid parameters; the lane form is packed from N servos (core/lanes.hpp), each lane
+/// the double computation of its ship.
+template <class T>
+class RudderServoKernel {
  public:
-  explicit RudderServo(const RudderServoParams& params) noexcept
-      : max_angle_(params.max_rudder),
-        max_rate_(params.max_rudder_rate),
-        inverse_time_constant_(1.0 / params.rudder_time_constant) {}
-
   /// delta' [rad/s] for the command `rudder_command` [rad] at the actual rudder `delta` [rad].
-  [[nodiscard]] double rate(double rudder_command, double delta) const noexcept {
-    // std::clamp, not fmin/fmax: those are libm calls under -fno-fast-math (NaN rules).
-    const double target = std::clamp(rudder_command, -max_angle_, max_angle_);
-    const double rate = (target - delta) * inverse_time_constant_;
-    return std::clamp(rate, -max_rate_, max_rate_);
+  [[nodiscard, gnu::always_inline]] T rate(T rudder_command, T delta) const noexcept {
+    // std::clamp's comparisons (core/lanes.hpp's clamp), not fmin/fmax: those are libm calls
+    // under -fno-fast-math (NaN rules).
+    const T target = clamp(rudder_command, -max_angle_, max_angle_);
+    const T rate = (target - delta) * inverse_time_constant_;
+    return clamp(rate, -max_rate_, max_rate_);
   }
-
   /// The steering machine's limits as the loop applies them to the command (plant/rudder.hpp):
   /// the servo's angle and rate bounds, so that a controller told the applied rudder knows
   /// when the servo saturates (its anti-windup and observers, model.md M20).
-  [[nodiscard]] RudderLimits limits() const noexcept { return {max_angle_, max_rate_}; }
+  [[nodiscard]] BasicRudderLimits<T> limits() const noexcept { return {max_angle_, max_rate_}; }
 
- private:
-  double max_angle_;              ///< [rad]
-  double max_rate_;               ///< [rad/s]
-  double inverse_time_constant_;  ///< 1/T_delta [1/s]
+ protected:
+  T max_angle_ = 0.0;              ///< [rad]
+  T max_rate_ = 0.0;               ///< [rad/s]
+  T inverse_time_constant_ = 1.0;  ///< 1/T_delta [1/s]
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&RudderServoKernel::max_angle_, &RudderServoKernel::max_rate_,
+                                         &RudderServoKernel::inverse_time_constant_};
+};
+
+/// The servo's law, built once from valid parameters (the ship's constructor validates them):
+/// noexcept, allocation-free, O(1).
+class RudderServo : public RudderServoKernel<double> {
+ public:
+  explicit RudderServo(const RudderServoParams& params) noexcept {
+    max_angle_ = params.max_rudder;
+    max_rate_ = params.max_rudder_rate;
+    inverse_time_constant_ = 1.0 / params.rudder_time_constant;
+  }
 };
 
 }  // namespace trackline

@@ -68,19 +68,26 @@ inline void set_ground_track(BasicPose<T>& pose, T water_north, T water_east,
 /// M52c). In still water the course is psi + atan2(sway, surge) and the speed
 /// sqrt(surge² + sway²). The surface ships' pose(); a model with roll passes its sway as
 /// seen in the horizontal plane.
-[[nodiscard]] inline Pose pose_through_water(double x, double y, double psi, double r, double surge, double sway,
-                                             const EnvironmentSample& environment) noexcept {
+/// Generic over the scalar: lanes with and without a current each get the double's pose.
+template <class T>
+[[nodiscard, gnu::always_inline]] inline BasicPose<T> pose_through_water(
+    T x, T y, T psi, T r, T surge, T sway, const BasicEnvironmentSample<T>& environment) noexcept {
   const auto [sn, c] = math::sincos(psi);
-  const double water_north = c * surge - sn * sway;
-  const double water_east = sn * surge + c * sway;
-  Pose p{x, y, psi, r, 0.0, 0.0, c, sn, water_north, water_east};
-  if (environment.has_current()) {
+  const T water_north = c * surge - sn * sway;
+  const T water_east = sn * surge + c * sway;
+  BasicPose<T> p{x, y, psi, r, 0.0, 0.0, c, sn, water_north, water_east};
+  const auto current = environment.has_current();
+  if (all(current)) {
     set_ground_track(p, water_north, water_east, environment);
-  } else {
-    p.course = psi + math::atan2(sway, surge);
-    p.speed = std::sqrt(surge * surge + sway * sway);
+    return p;
   }
-  return p;
+  using std::sqrt;  // and trackline's for lanes, by argument-dependent lookup
+  BasicPose<T> still = p;
+  still.course = psi + math::atan2(sway, surge);
+  still.speed = sqrt(surge * surge + sway * sway);
+  if (!any(current)) return still;
+  set_ground_track(p, water_north, water_east, environment);
+  return select_pose(current, p, still);
 }
 
 /// Position (x, y) [m], heading psi [rad] and yaw rate r [rad/s] only, the rest NaN: what a
@@ -141,9 +148,12 @@ concept VesselWithActuatorState = Vessel<V> && requires(const V v, const typenam
 /// The yaw input the vessel's actuators deliver at vessel state `state`: the model's
 /// yaw_input(state) (a rudder servo's angle [rad], the propellers' yaw moment [N m] at their
 /// shaft speeds), or `applied` for a model whose input acts at once (Nomoto).
-template <Vessel V>
-[[nodiscard]] double yaw_input_of(const V& vessel, const typename V::State& state, double applied) noexcept {
-  if constexpr (VesselWithActuatorState<V>)
+template <class V, class T>
+[[nodiscard]] T yaw_input_of(const V& vessel, const typename V::State& state, T applied) noexcept {
+  if constexpr (requires {
+                  { vessel.yaw_input(state) }
+                  noexcept->std::same_as<T>;
+                })
     return vessel.yaw_input(state);
   else
     return applied;

@@ -28,6 +28,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -316,6 +317,8 @@ class LaneBatch {
     typename Loop::Stage boundary;
     const State k1 = loop.derivative(t, x_, environment.start, rudder, elapsed, boundary);
     bool integrate = false;
+    // The actual rudder (a servo's angle) beside the command (M84), as the runner's.
+    const L actual_rudder = yaw_input_of(vessel_, x_.vessel, boundary.applied_rudder);
     for (std::size_t k = 0; k < N; ++k) {
       Book& b = books_[k];
       if (!b.active) continue;
@@ -324,8 +327,8 @@ class LaneBatch {
       const double cross_track = lane(boundary.truth.cross_track, k);
       if (check_) check_boundary(k, boundary);
       b.rudder = applied;
-      // No actuator state and no switches (lane_structure): the actual rudder is the applied.
-      b.sampled->add(n, cross_track, applied, applied, false);
+      // No switches (lane_structure): no step is left out of the rudder rate's RMS.
+      b.sampled->add(n, cross_track, lane(actual_rudder, k), applied, false);
       const double abs_y = std::abs(cross_track);
       if (n >= b.tail_start) b.result.metrics.tail_max_abs_y = std::max(b.result.metrics.tail_max_abs_y, abs_y);
       if (n >= b.settled_start)
@@ -471,6 +474,18 @@ template <Vessel V, Path P, ContinuousController C>
       return 8;
   }
   return 2;
+}
+
+/// The lane count a user writes, "auto" (0: batch_lane_width()), "off" (1: one case at a time),
+/// "2", "4" or "8"; nullopt for anything else. The one reading of `--lanes` and of Python's
+/// `lanes=`.
+[[nodiscard]] inline std::optional<std::size_t> parse_lanes(std::string_view text) noexcept {
+  if (text == "auto") return 0;
+  if (text == "off") return 1;
+  if (text == "2") return 2;
+  if (text == "4") return 4;
+  if (text == "8") return 8;
+  return std::nullopt;
 }
 
 /// Runs `cases` into `results` (the same size): the cases that runs_in_lanes in lanes of

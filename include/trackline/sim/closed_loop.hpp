@@ -393,8 +393,12 @@ class ClosedLoop {
       return controller_.evaluate(m, s);
   }
 
-  [[nodiscard]] typename V::State vessel_derivative(const typename V::State& v, const BasicPose<T>& pose, T rudder,
-                                                    const BasicEnvironmentSample<T>& environment, T t) const noexcept {
+  /// Always inlined: a lane form's call left out of line in an instruction-set entry of the
+  /// batch engine would pass its vectors in baseline code's registers (sim/batch.hpp).
+  [[nodiscard, gnu::always_inline]] typename V::State vessel_derivative(const typename V::State& v,
+                                                                        const BasicPose<T>& pose, T rudder,
+                                                                        const BasicEnvironmentSample<T>& environment,
+                                                                        T t) const noexcept {
     if constexpr (requires { vessel_.derivative(v, pose, rudder, environment, t); })
       return vessel_.derivative(v, pose, rudder, environment, t);
     else
