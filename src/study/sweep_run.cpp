@@ -110,19 +110,12 @@ void run_chunk(const SweepSpec& spec, const std::vector<std::size_t>& cases, std
       batch_run.push_back(i);
     }
   }
-  try {
-    const std::vector<RunResult> results = simulate_batch(batch, lanes);
-    for (std::size_t j = 0; j < batch.size(); ++j) fill_row(rows[batch_run[j]], results[j]);
-  } catch (const ParameterError&) {
-    // A part refused at its construction: run the chunk's cases one by one, so that the
-    // refusal is that case's row alone.
-    for (std::size_t j = 0; j < batch.size(); ++j) {
-      try {
-        fill_row(rows[batch_run[j]], simulate(*batch[j]));
-      } catch (const ParameterError& e) {
-        rows[batch_run[j]].reason = e.what();
-      }
-    }
+  const std::vector<GuardedRun> runs = simulate_batch_guarded(batch, lanes);
+  for (std::size_t j = 0; j < batch.size(); ++j) {
+    if (runs[j].result)
+      fill_row(rows[batch_run[j]], *runs[j].result);
+    else
+      rows[batch_run[j]].reason = runs[j].refusal;
   }
 }
 
@@ -138,6 +131,23 @@ CaseRow run_case(const SweepSpec& spec, std::size_t index, ControllerType contro
     row.reason = e.what();
   }
   return row;
+}
+
+std::vector<GuardedRun> simulate_batch_guarded(std::span<const Validated<Scenario>* const> batch, std::size_t lanes) {
+  std::vector<GuardedRun> out(batch.size());
+  try {
+    std::vector<RunResult> results = simulate_batch(batch, lanes);
+    for (std::size_t j = 0; j < batch.size(); ++j) out[j].result = results[j];
+  } catch (const ParameterError&) {
+    for (std::size_t j = 0; j < batch.size(); ++j) {
+      try {
+        out[j].result = simulate(*batch[j]);
+      } catch (const ParameterError& e) {
+        out[j].refusal = e.what();
+      }
+    }
+  }
+  return out;
 }
 
 std::size_t sweep_chunk_runs(std::size_t runs, unsigned jobs, std::size_t lanes) noexcept {

@@ -200,19 +200,14 @@ void run_candidate_cases(const TuneProblem& problem, const ScenarioTemplate& can
       batch_case.push_back(i);
     }
   }
-  try {
-    const std::vector<RunResult> results = simulate_batch(batch, lanes);
-    for (std::size_t j = 0; j < batch.size(); ++j) record_run(outcomes[batch_case[j]], results[j]);
-  } catch (const ParameterError&) {
-    // A part refused at its construction: the cases one by one, the refusal that case's alone.
-    for (std::size_t j = 0; j < batch.size(); ++j) {
-      CaseOutcome& out = outcomes[batch_case[j]];
-      try {
-        record_run(out, simulate(*batch[j]));
-      } catch (const ParameterError& e) {
-        out.invalid = true;
-        out.reason = std::string("invalid: ") + e.what();
-      }
+  const std::vector<GuardedRun> runs = simulate_batch_guarded(batch, lanes);
+  for (std::size_t j = 0; j < batch.size(); ++j) {
+    CaseOutcome& out = outcomes[batch_case[j]];
+    if (runs[j].result) {
+      record_run(out, *runs[j].result);
+    } else {
+      out.invalid = true;
+      out.reason = "invalid: " + runs[j].refusal;
     }
   }
 }

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -31,6 +32,8 @@
 #include "trackline/output/mat.hpp"
 #include "trackline/output/plot.hpp"
 #include "trackline/scenario/scenario_file.hpp"
+#include "trackline/sim/runner.hpp"
+#include "trackline/sim/scenario.hpp"
 #include "trackline/study/random.hpp"
 
 namespace trackline::io {
@@ -257,6 +260,19 @@ struct SweepProgress {
 /// (1 with lanes = 1: each run alone, as before the batch engine).
 [[nodiscard]] std::size_t sweep_chunk_runs(std::size_t runs, unsigned jobs, std::size_t lanes) noexcept;
 inline constexpr std::size_t max_sweep_chunk_runs = 64;
+
+/// One scenario's run of simulate_batch_guarded: its result, or the message of the
+/// ParameterError that refused one of its parts at their construction.
+struct GuardedRun {
+  std::optional<RunResult> result;
+  std::string refusal;
+};
+
+/// simulate_batch(batch, lanes) (sim/assembly.hpp); when a part is refused at its construction
+/// (a ParameterError), the scenarios one by one instead, so that a refusal is that scenario's
+/// alone. What a sweep's chunk and a tuning candidate's cases run through.
+[[nodiscard]] std::vector<GuardedRun> simulate_batch_guarded(std::span<const Validated<Scenario>* const> batch,
+                                                             std::size_t lanes);
 
 /// The cost of run_sweep(spec, shard) (output/cost.hpp): each controller on up to
 /// estimated_sweep_cases cases spread evenly over the shard, scaled to its case count (a
