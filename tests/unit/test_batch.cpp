@@ -53,6 +53,21 @@ Cases<C> cases_of(ControllerType type, int count) {
     sc.controller.tlc.omega_n *= 1.0 + 0.02 * i;
     if (i % 3 == 1) sc.rudder.max_angle = 0.5 + 0.01 * i;
     if (i % 5 == 2) sc.rudder.max_rate = 0.1 + 0.01 * i;
+    // The LOS family's own keys: the lanes mix the reference filters (the third-order model
+    // with and without its rate bound, each a_d rule, and the LOS observer), so that every
+    // select of theirs takes both sides.
+    sc.controller.los.lookahead *= 1.0 - 0.03 * i;
+    sc.controller.los.integral_gain *= 1.0 + 0.1 * i;
+    sc.controller.los.adaptive_gain *= 1.0 + 0.2 * i;
+    sc.controller.los.crab_angle_bound = 0.02 + 0.01 * i;
+    sc.controller.reference.omega *= 1.0 + 0.04 * i;
+    if (i % 4 == 1) {
+      sc.controller.reference.type = trackline::ReferenceFilter::los_observer;
+      sc.controller.reference.observer_gain = 0.2 + 0.02 * i;
+    } else if (i % 4 != 3) {
+      sc.controller.reference.max_rate = 0.005 + 0.001 * i;
+      if (i % 8 == 2) sc.controller.reference.at_max_rate = trackline::AtMaxRate::keep_acceleration;
+    }
     out.scenarios.push_back(sc);
   }
   out.plants.reserve(out.scenarios.size());
@@ -122,6 +137,15 @@ TEST(Batch, NdoTlcInLanesIsTheScalarRunBitForBit) {
 TEST(Batch, FdoTlcInLanesIsTheScalarRunBitForBit) {
   expect_lanes_are_scalar<trackline::FdoTlc>(ControllerType::fdo_tlc);
 }
+TEST(Batch, LosPidInLanesIsTheScalarRunBitForBit) {
+  expect_lanes_are_scalar<trackline::LosPid>(ControllerType::los_pid);
+}
+TEST(Batch, IlosPidInLanesIsTheScalarRunBitForBit) {
+  expect_lanes_are_scalar<trackline::IlosPid>(ControllerType::ilos_pid);
+}
+TEST(Batch, AlosPidInLanesIsTheScalarRunBitForBit) {
+  expect_lanes_are_scalar<trackline::AlosPid>(trackline::controller_type_of<trackline::AlosPid>);
+}
 
 /// Mariner scenarios on the paper's line (the design model given, as a ship needs: docs/vessels.md),
 /// varied case by case; every third in a steady current, so that the lanes mix poses with and
@@ -155,11 +179,12 @@ std::vector<trackline::Validated<trackline::Scenario>> mariner_scenarios(Control
 }
 
 // The Mariner (a rudder servo in its state: the actual rudder lags the command) on a line under
-// each TLC controller, through simulate_batch(scenarios): every result the bytes simulate()
-// gives its scenario, at every width and instruction set.
+// each TLC controller and ILOS-PID and ALOS-PID (their anti-windup against the servo's angle), through
+// simulate_batch(scenarios): every result the bytes simulate() gives its scenario, at every width and instruction set.
 TEST(Batch, TheMarinerInLanesIsTheScalarRunBitForBit) {
   const LaneInstructionSet best = trackline::lane_instruction_set();
-  for (const ControllerType type : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc}) {
+  for (const ControllerType type : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc,
+                                    ControllerType::ilos_pid, trackline::controller_type_of<trackline::AlosPid>}) {
     const auto scenarios = mariner_scenarios(type, 7);
     std::vector<const trackline::Validated<trackline::Scenario>*> batch;
     std::vector<RunResult> scalar;

@@ -73,42 +73,82 @@ struct LosParams {
   };
 }
 
+/// The gains of the guidance laws (LosParams' numbers), generic over the scalar (core/lanes.hpp):
+/// LosGains is the double form; the batch engine's lane form is packed from N of them.
+template <class T>
+struct BasicLosGains {
+  T lookahead = 200.0;                          ///< Delta [m]
+  T integral_gain = 1.25;                       ///< sigma of ILOS [m/s]
+  T adaptive_gain = 3.125e-5;                   ///< gamma_h of ALOS [1/(m s)]
+  T crab_angle_bound = std::numbers::pi / 4.0;  ///< beta_max of ALOS [rad]
+  /// The members pack_lane fills lane by lane (core/lanes.hpp).
+  static constexpr std::tuple components{&BasicLosGains::lookahead, &BasicLosGains::integral_gain,
+                                         &BasicLosGains::adaptive_gain, &BasicLosGains::crab_angle_bound};
+};
+using LosGains = BasicLosGains<double>;
+
+/// The gains of `p` (valid).
+[[nodiscard]] inline LosGains los_gains(const LosParams& p) noexcept {
+  return {p.lookahead, p.integral_gain, p.adaptive_gain, p.crab_angle_bound};
+}
+
 /// The LOS relative heading reference psi_ref = -atan(y/Delta) [rad] (M32), y [m], Delta [m].
-[[nodiscard]] inline double los_heading(double cross_track, double lookahead) noexcept {
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T los_heading(T cross_track, T lookahead) noexcept {
   return -math::atan(cross_track / lookahead);
 }
 
 /// ILOS: psi_ref = -atan((y + sigma y_int)/Delta) [rad] (M33).
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T ilos_heading(T cross_track, T integral, const BasicLosGains<T>& g) noexcept {
+  return -math::atan((cross_track + g.integral_gain * integral) / g.lookahead);
+}
 [[nodiscard]] inline double ilos_heading(double cross_track, double integral, const LosParams& p) noexcept {
-  return -math::atan((cross_track + p.integral_gain * integral) / p.lookahead);
+  return ilos_heading(cross_track, integral, los_gains(p));
 }
 
 /// ILOS: y_int' = Delta y / (Delta^2 + (y + sigma y_int)^2) [-] (M33).
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T ilos_integral_rate(T cross_track, T integral,
+                                                              const BasicLosGains<T>& g) noexcept {
+  const T e = cross_track + g.integral_gain * integral;
+  return g.lookahead * cross_track / (g.lookahead * g.lookahead + e * e);
+}
 [[nodiscard]] inline double ilos_integral_rate(double cross_track, double integral, const LosParams& p) noexcept {
-  const double e = cross_track + p.integral_gain * integral;
-  return p.lookahead * cross_track / (p.lookahead * p.lookahead + e * e);
+  return ilos_integral_rate(cross_track, integral, los_gains(p));
 }
 
 /// ALOS (Fossen 2023): psi_ref = -beta_hat - atan(y/Delta) [rad] (M71), y [m], beta_hat [rad],
 /// Delta [m]; relative to the path tangent pi_h, so the absolute reference is pi_h + psi_ref.
-[[nodiscard]] inline double alos_heading(double cross_track, double crab_estimate, double lookahead) noexcept {
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T alos_heading(T cross_track, T crab_estimate, T lookahead) noexcept {
   return -crab_estimate - math::atan(cross_track / lookahead);
 }
 
 /// ALOS: beta_hat' = gamma_h Delta y / sqrt(Delta^2 + y^2) [rad/s] (M71), cut to 0 by the
 /// projection when |beta_hat| >= beta_max and the rate points further out.
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T alos_crab_rate(T cross_track, T crab_estimate,
+                                                          const BasicLosGains<T>& g) noexcept {
+  using std::abs, std::sqrt;  // and trackline's for lanes, by argument-dependent lookup
+  const T rate =
+      g.adaptive_gain * g.lookahead * cross_track / sqrt(g.lookahead * g.lookahead + cross_track * cross_track);
+  const auto outward = crab_estimate * rate > 0.0;
+  return select(abs(crab_estimate) >= g.crab_angle_bound && outward, T(0.0), rate);
+}
 [[nodiscard]] inline double alos_crab_rate(double cross_track, double crab_estimate, const LosParams& p) noexcept {
-  const double rate =
-      p.adaptive_gain * p.lookahead * cross_track / std::sqrt(p.lookahead * p.lookahead + cross_track * cross_track);
-  const bool outward = crab_estimate * rate > 0.0;
-  return std::abs(crab_estimate) >= p.crab_angle_bound && outward ? 0.0 : rate;
+  return alos_crab_rate(cross_track, crab_estimate, los_gains(p));
 }
 
 /// The projection at step boundaries (constrain): beta_hat clipped to [-beta_max, beta_max]
 /// (within a step RK4's stages may carry it a little past the bound before the rate is cut).
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T alos_project(T crab_estimate, const BasicLosGains<T>& g) noexcept {
+  using std::abs, std::copysign;  // and trackline's for lanes
+  return select(abs(crab_estimate) > g.crab_angle_bound, copysign(g.crab_angle_bound, crab_estimate), crab_estimate);
+}
 [[nodiscard]] inline double alos_project(double crab_estimate, const LosParams& p) noexcept {
-  return std::abs(crab_estimate) > p.crab_angle_bound ? std::copysign(p.crab_angle_bound, crab_estimate)
-                                                      : crab_estimate;
+  return alos_project(crab_estimate, los_gains(p));
 }
 
 // ---- reference filters (M34, M73) ---------------------------------------------------------
@@ -204,50 +244,72 @@ struct ReferenceParams {
 ///   third-order (M34): psi_d''' = omega^3 ssa(psi_ref - psi_d) - (2 zeta + 1) omega^2 r_d
 ///     - (2 zeta + 1) omega a_d [rad/s^3], the filter (s + omega)(s^2 + 2 zeta omega s + omega^2);
 ///   LOS observer (M73): psi_d' = r_d + K_f ssa(psi_ref - psi_d), r_d' = psi_d' - r_d/T_f, a_d = 0.
-class ReferenceModel {
+/// Generic over the scalar (core/lanes.hpp): ReferenceModel is the double form, built from
+/// ReferenceParams; the lane form is packed from N of them, the filter type a lane's own (a
+/// lane mask: each lane computes its own filter's rates, the other's only where lanes differ).
+template <class T>
+class ReferenceModelKernel {
  public:
-  explicit ReferenceModel(const ReferenceParams& p) noexcept
-      : omega3_(p.omega * p.omega * p.omega),
-        c2_((2.0 * p.zeta + 1.0) * p.omega * p.omega),
-        c1_((2.0 * p.zeta + 1.0) * p.omega),
-        max_rate_(p.max_rate),
-        observer_gain_(p.observer_gain),
-        inverse_time_constant_(1.0 / los_observer_time_constant(p.observer_gain)),
-        type_(p.type),
-        stop_acceleration_(p.at_max_rate == AtMaxRate::stop_acceleration) {}
-
   /// (psi_d', r_d', a_d') of the filter for reference psi_ref and state (psi_d, r_d, a_d).
-  [[nodiscard, gnu::always_inline]] std::array<double, 3> rates(double psi_ref, double psi_d, double r_d,
-                                                                double a_d) const noexcept {
-    switch (type_) {
-      case ReferenceFilter::third_order: return {r_d, a_d, jerk(psi_ref, psi_d, r_d, a_d)};
-      case ReferenceFilter::los_observer: {
-        const double psi_d_rate = r_d + observer_gain_ * ssa(psi_ref - psi_d);
-        return {psi_d_rate, psi_d_rate - inverse_time_constant_ * r_d, 0.0};
-      }
-    }
-    return {r_d, a_d, jerk(psi_ref, psi_d, r_d, a_d)};  // not reached: every value is listed
+  [[nodiscard, gnu::always_inline]] std::array<T, 3> rates(T psi_ref, T psi_d, T r_d, T a_d) const noexcept {
+    const auto observer = observer_ != 0.0;
+    if (!any(observer)) return {r_d, a_d, jerk(psi_ref, psi_d, r_d, a_d)};
+    const T psi_d_rate = r_d + observer_gain_ * ssa(psi_ref - psi_d);
+    const T r_d_rate = psi_d_rate - inverse_time_constant_ * r_d;
+    if (all(observer)) return {psi_d_rate, r_d_rate, T(0.0)};
+    return {select(observer, psi_d_rate, r_d), select(observer, r_d_rate, a_d),
+            select(observer, T(0.0), jerk(psi_ref, psi_d, r_d, a_d))};
   }
 
   /// a_d' of M34 for reference psi_ref and state (psi_d, r_d, a_d).
-  [[nodiscard]] double jerk(double psi_ref, double psi_d, double r_d, double a_d) const noexcept {
+  [[nodiscard, gnu::always_inline]] T jerk(T psi_ref, T psi_d, T r_d, T a_d) const noexcept {
     return omega3_ * ssa(psi_ref - psi_d) - c2_ * r_d - c1_ * a_d;
   }
 
   /// The step-boundary projection: psi_d wrapped by ssa; with a rate bound, |r_d| clipped to
   /// it and (AtMaxRate::stop_acceleration) a_d zeroed when it points further out.
-  void constrain(double& psi_d, double& r_d, double& a_d) const noexcept {
+  [[gnu::always_inline]] void constrain(T& psi_d, T& r_d, T& a_d) const noexcept {
+    using std::abs, std::copysign;  // and trackline's for lanes
     psi_d = ssa(psi_d);
-    if (max_rate_ > 0.0 && std::abs(r_d) > max_rate_) {
-      r_d = std::copysign(max_rate_, r_d);
-      if (stop_acceleration_ && a_d * r_d > 0.0) a_d = 0.0;
-    }
+    const auto clip = max_rate_ > 0.0 && abs(r_d) > max_rate_;
+    if (!any(clip)) return;
+    r_d = select(clip, copysign(max_rate_, r_d), r_d);
+    a_d = select(clip && stop_acceleration_ != 0.0 && a_d * r_d > 0.0, T(0.0), a_d);
   }
 
- private:
-  double omega3_, c2_, c1_, max_rate_, observer_gain_, inverse_time_constant_;
-  ReferenceFilter type_;
-  bool stop_acceleration_;
+ protected:
+  T omega3_ = 0.0, c2_ = 0.0, c1_ = 0.0;  ///< omega^3 [1/s^3], (2 zeta + 1) omega^2 [1/s^2], (2 zeta + 1) omega [1/s]
+  T max_rate_ = 0.0;                      ///< [rad/s], 0 = none
+  T observer_gain_ = 0.0;                 ///< K_f [1/s]
+  T inverse_time_constant_ = 0.0;         ///< 1/T_f [1/s]
+  T observer_ = 0.0;                      ///< 1: the LOS observer (M73), 0: the third-order model (M34)
+  T stop_acceleration_ = 1.0;             ///< 1: AtMaxRate::stop_acceleration, 0: keep_acceleration
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&ReferenceModelKernel::omega3_,
+                                         &ReferenceModelKernel::c2_,
+                                         &ReferenceModelKernel::c1_,
+                                         &ReferenceModelKernel::max_rate_,
+                                         &ReferenceModelKernel::observer_gain_,
+                                         &ReferenceModelKernel::inverse_time_constant_,
+                                         &ReferenceModelKernel::observer_,
+                                         &ReferenceModelKernel::stop_acceleration_};
+};
+
+/// The heading reference filter built from ReferenceParams (see ReferenceModelKernel).
+class ReferenceModel : public ReferenceModelKernel<double> {
+ public:
+  explicit ReferenceModel(const ReferenceParams& p) noexcept {
+    omega3_ = p.omega * p.omega * p.omega;
+    c2_ = (2.0 * p.zeta + 1.0) * p.omega * p.omega;
+    c1_ = (2.0 * p.zeta + 1.0) * p.omega;
+    max_rate_ = p.max_rate;
+    observer_gain_ = p.observer_gain;
+    inverse_time_constant_ = 1.0 / los_observer_time_constant(p.observer_gain);
+    observer_ = p.type == ReferenceFilter::los_observer ? 1.0 : 0.0;
+    stop_acceleration_ = p.at_max_rate == AtMaxRate::stop_acceleration ? 1.0 : 0.0;
+  }
 };
 
 // ---- PID heading autopilot (M35, M36) ----------------------------------------------------
@@ -289,19 +351,14 @@ struct PidGains {
 
 /// delta = (T/K) a_d + (1/K) r_d - K_p (e + T_d (r - r_d) + z/T_i), e = ssa(psi_e - psi_d),
 /// z = int e dt (M35), with the integral frozen while the rudder is clipped and e pushes
-/// further into the clip (M36).
-class HeadingPid {
+/// further into the clip (M36). Generic over the scalar (core/lanes.hpp): HeadingPid is the
+/// double form, built from PidGains; the lane form is packed from N of them.
+template <class T>
+class HeadingPidKernel {
  public:
-  explicit HeadingPid(const PidGains& g) noexcept
-      : kp_(g.proportional),
-        kp_td_(g.proportional * g.derivative_time),
-        kp_over_ti_(g.proportional / g.integral_time),
-        ff_a_(g.feedforward_acceleration),
-        ff_r_(g.feedforward_rate) {}
-
   /// The rudder command [rad] at heading error e [rad], yaw rate r, reference (r_d, a_d) and
   /// integral z [rad s].
-  [[nodiscard]] double command(double error, double r, double r_d, double a_d, double integral) const noexcept {
+  [[nodiscard, gnu::always_inline]] T command(T error, T r, T r_d, T a_d, T integral) const noexcept {
     return ff_a_ * a_d + ff_r_ * r_d - (kp_ * error + kp_td_ * (r - r_d) + kp_over_ti_ * integral);
   }
 
@@ -315,14 +372,37 @@ class HeadingPid {
   /// z' (M36): e, or 0 when the steering clipped the command (|applied| short of |commanded|
   /// by more than clipped_fraction) and integrating e would move the command further from
   /// what was applied.
-  [[nodiscard]] double integral_rate(double error, double commanded, double applied) const noexcept {
-    const bool clipped = std::abs(commanded) - std::abs(applied) > clipped_fraction * std::abs(commanded);
-    const bool outward = -kp_over_ti_ * error * (commanded - applied) > 0.0;
-    return clipped && outward ? 0.0 : error;
+  [[nodiscard, gnu::always_inline]] T integral_rate(T error, T commanded, T applied) const noexcept {
+    using std::abs;  // and trackline's for lanes
+    const auto clipped = abs(commanded) - abs(applied) > clipped_fraction * abs(commanded);
+    const auto outward = -kp_over_ti_ * error * (commanded - applied) > 0.0;
+    return select(clipped && outward, T(0.0), error);
   }
 
- private:
-  double kp_, kp_td_, kp_over_ti_, ff_a_, ff_r_;
+ protected:
+  T kp_ = 0.0;          ///< K_p [-]
+  T kp_td_ = 0.0;       ///< K_p T_d [s]
+  T kp_over_ti_ = 0.0;  ///< K_p / T_i [1/s]
+  T ff_a_ = 0.0;        ///< T/K [s^2]
+  T ff_r_ = 0.0;        ///< 1/K [s]
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{&HeadingPidKernel::kp_, &HeadingPidKernel::kp_td_,
+                                         &HeadingPidKernel::kp_over_ti_, &HeadingPidKernel::ff_a_,
+                                         &HeadingPidKernel::ff_r_};
+};
+
+/// The PID heading autopilot built from PidGains (see HeadingPidKernel).
+class HeadingPid : public HeadingPidKernel<double> {
+ public:
+  explicit HeadingPid(const PidGains& g) noexcept {
+    kp_ = g.proportional;
+    kp_td_ = g.proportional * g.derivative_time;
+    kp_over_ti_ = g.proportional / g.integral_time;
+    ff_a_ = g.feedforward_acceleration;
+    ff_r_ = g.feedforward_rate;
+  }
 };
 
 }  // namespace trackline

@@ -225,7 +225,7 @@ template <class T>
   return select(v < lo, lo, select(hi < v, hi, v));
 }
 
-/// |x|, sqrt x, min and max lane by lane; each exactly what std's give on one double (min and
+/// |x|, sqrt x, copysign, min and max lane by lane; each exactly what std's give on one double (min and
 /// max as std::min/std::max: (b < a) ? b : a and (a < b) ? b : a, NaN handling included).
 template <std::size_t N, LaneMath M>
 [[nodiscard]] Lanes<N, M> abs(Lanes<N, M> x) noexcept {
@@ -237,6 +237,22 @@ template <std::size_t N, LaneMath M>
 [[nodiscard]] Lanes<N, M> sqrt(Lanes<N, M> x) noexcept {
   Lanes<N, M> r;
   for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_sqrt(x.v[i]);
+  return r;
+}
+/// The IEEE remainder x - n y (n the integer nearest x/y, ties to even), lane by lane: exact,
+/// std::remainder's call for each lane (no vector form; a fillet arc's swept angle, the only
+/// user in lanes, calls it once a stage).
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> remainder(Lanes<N, M> x, Lanes<N, M> y) noexcept {
+  Lanes<N, M> r;
+  for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_remainder(x.v[i], y.v[i]);
+  return r;
+}
+/// |magnitude| with the sign bit of `sign`, lane by lane: std::copysign's bits.
+template <std::size_t N, LaneMath M>
+[[nodiscard]] Lanes<N, M> copysign(Lanes<N, M> magnitude, Lanes<N, M> sign) noexcept {
+  Lanes<N, M> r;
+  for (std::size_t i = 0; i < N; ++i) r.v[i] = __builtin_copysign(magnitude.v[i], sign.v[i]);
   return r;
 }
 template <std::size_t N, LaneMath M>
