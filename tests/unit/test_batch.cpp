@@ -216,6 +216,88 @@ TEST(Batch, TheMarinerInLanesIsTheScalarRunBitForBit) {
   EXPECT_TRUE((trackline::runs_in_lanes<trackline::Mariner, StraightLine, trackline::FdoTlc>(plant)));
 }
 
+/// The Mariner on ship-mariner-sea.yaml's filleted route (three legs joined by 800 m arcs) in
+/// its current (0.5 m/s across the first leg, Gauss-Markov variations: the sea is not calm, so
+/// each lane's environment is evaluated alone), continuous control and no sensor noise, each
+/// case started elsewhere, with its own design model, lookahead and duration; every fourth on
+/// the route without fillets (switched within a radius of each waypoint), so that the lanes
+/// switch at different steps, on lines and arcs, and some reach the route's end.
+std::vector<trackline::Validated<trackline::Scenario>> mariner_route_scenarios(ControllerType type, int count) {
+  std::vector<trackline::Validated<trackline::Scenario>> out;
+  for (int i = 0; i < count; ++i) {
+    trackline::Scenario s;
+    s.vessel.type = trackline::vessel_type_of<trackline::Mariner>;
+    s.path.type = trackline::path_type_of<trackline::WaypointRoute>;
+    auto& route = s.path.of<trackline::WaypointRoute>();
+    route.points = {{0.0, 0.0}, {3000.0, 0.0}, {5000.0, 2000.0}, {5000.0, 5000.0}};
+    if (i % 4 == 3)
+      route.switch_radius = 300.0 + 20.0 * i;
+    else
+      route.turn_radius = 800.0 - 30.0 * i;
+    s.controller.type = type;
+    s.controller_model_from_vessel = false;
+    s.controller.tlc.model = {0.05532 * (1.0 + 0.02 * i), 28.38 * (1.0 - 0.01 * i), 0.0, 7.7175};
+    s.controller.tlc.omega_n = 0.1 * (1.0 + 0.05 * i);
+    s.controller.tlc.k = 0.003 * (1.0 - 0.04 * i);
+    s.controller.ndo.gain = 0.2;
+    s.controller.fdo.beta = 2.0;
+    s.controller.fdo.epsilon = 0.05;
+    s.controller.los.lookahead = 322.0 * (1.0 + 0.05 * i);
+    s.controller.los.integral_gain = 1.9 * (1.0 - 0.05 * i);
+    s.initial = {100.0 * i, -200.0 + 30.0 * i, 0.02 * i, 0.0};
+    s.disturbance.sine.clear();
+    s.environment.current = {0.5 + 0.02 * i, 1.5708 - 0.1 * i, 0.05, 0.1, 600.0, 1.0 + i};
+    s.simulation.duration = 400.0 + 250.0 * i;
+    s.simulation.step = i % 5 == 2 ? 0.1 : 0.05;
+    out.emplace_back(s);
+  }
+  return out;
+}
+
+// A switching path in lanes: the Mariner on the filleted route in a varying current under
+// ILOS-PID (the requirement's case) and the TLC family (whose SOLD restarts or carries over at
+// a switch, M31), through simulate_batch(scenarios): every result, the switches, the route's
+// end and the overshoot after the corners among them, the bytes simulate() gives, at every
+// width and instruction set.
+TEST(Batch, TheMarinerOnTheFilletedRouteInLanesIsTheScalarRunBitForBit) {
+  const LaneInstructionSet best = trackline::lane_instruction_set();
+  for (const ControllerType type : {ControllerType::ilos_pid, ControllerType::tlc, ControllerType::fdo_tlc}) {
+    const auto scenarios = mariner_route_scenarios(type, 9);
+    std::vector<const trackline::Validated<trackline::Scenario>*> batch;
+    std::vector<RunResult> scalar;
+    bool ended = false;
+    for (const auto& s : scenarios) {
+      batch.push_back(&s);
+      scalar.push_back(trackline::simulate(s));
+      ASSERT_NE(scalar.back().status, trackline::RunStatus::non_finite) << to_string(type);
+      ended = ended || !std::isnan(scalar.back().metrics.route_end_time);
+    }
+    // The cases switch: on every leg some, at the last some reach the end.
+    EXPECT_GT(scalar.back().path_switches, 2) << to_string(type);
+    EXPECT_TRUE(ended) << to_string(type);
+    for (const LaneInstructionSet set : instruction_sets()) {
+      trackline::limit_lane_instruction_set(set);
+      for (const std::size_t width : {2, 4, 8}) {
+        const std::vector<RunResult> lanes = trackline::simulate_batch(batch, width);
+        for (std::size_t i = 0; i < batch.size(); ++i)
+          expect_same(lanes[i], scalar[i],
+                      std::string(to_string(type)) + " case " + std::to_string(i) + " width " + std::to_string(width) +
+                          " on " + trackline::to_string(set));
+      }
+    }
+  }
+  trackline::limit_lane_instruction_set(best);
+  // They ran in lanes: the structure has lane forms and the cases are ones the engine takes.
+  const auto scenarios = mariner_route_scenarios(ControllerType::ilos_pid, 1);
+  const trackline::Validated<trackline::Scenario>& checked = scenarios[0];
+  const trackline::Mariner vessel =
+      trackline::make_vessel_of<trackline::Mariner>(trackline::part_of(checked, checked->vessel));
+  const auto plant = trackline::make_plant(
+      checked, vessel,
+      std::get<trackline::WaypointRoute>(trackline::make_path(trackline::part_of(checked, checked->path))));
+  EXPECT_TRUE((trackline::runs_in_lanes<trackline::Mariner, trackline::WaypointRoute, trackline::IlosPid>(plant)));
+}
+
 // A lane whose state turns non-finite ends there, with the scalar run's status, step and
 // indices, and the lanes beside it finish as they would alone. (With the invariant harness off:
 // it aborts a run that ends non-finite, the scalar one too.)

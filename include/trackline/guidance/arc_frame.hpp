@@ -33,24 +33,30 @@ namespace trackline {
 /// the path where it is used, after the atan2 call, instead of being held across it (no
 /// floating-point register survives a call, so it would go to the stack and back): passed
 /// by value, a fillet arc's step took up to 0.5 % more instructions (callgrind).
-template <class AlongTrack>
-  requires std::is_nothrow_invocable_r_v<double, AlongTrack, double>
-[[nodiscard, gnu::always_inline]] inline PathFrame arc_frame(const std::array<double, 2>& center, const double& radius,
-                                                             const double& direction, const double& curvature,
-                                                             const Pose& pose, AlongTrack along_track) noexcept {
-  const double dx = pose.x - center[0];
-  const double dy = pose.y - center[1];
-  const double rho = std::sqrt(dx * dx + dy * dy);
-  double ux = 1.0;
-  double uy = 0.0;
-  double phi = 0.0;
-  if (rho > 0.0) {
-    ux = dx / rho;
-    uy = dy / rho;
-    phi = math::atan2(dy, dx);
+/// Generic over the scalar (core/lanes.hpp): each lane is the double's frame, the centre's
+/// case taken per lane.
+template <class T, class AlongTrack>
+requires std::is_nothrow_invocable_r_v<T, AlongTrack, T>
+[[nodiscard, gnu::always_inline]] inline BasicPathFrame<T> arc_frame(const std::array<T, 2>& center, const T& radius,
+                                                                     const T& direction, const T& curvature,
+                                                                     const BasicPose<T>& pose,
+                                                                     AlongTrack along_track) noexcept {
+  using std::sqrt;  // and trackline's for lanes, by argument-dependent lookup
+  const T dx = pose.x - center[0];
+  const T dy = pose.y - center[1];
+  const T rho = sqrt(dx * dx + dy * dy);
+  T ux = 1.0;
+  T uy = 0.0;
+  T phi = 0.0;
+  const auto off_centre = rho > 0.0;
+  if (any(off_centre)) {
+    ux = select(off_centre, dx / rho, ux);
+    uy = select(off_centre, dy / rho, uy);
+    phi = select(off_centre, math::atan2(dy, dx), phi);
   }
-  const double d = direction;
-  return PathFrame{d * (radius - rho), along_track(phi), phi + d * std::numbers::pi / 2, curvature, -d * uy, d * ux};
+  const T d = direction;
+  return BasicPathFrame<T>{d * (radius - rho), along_track(phi), phi + d * std::numbers::pi / 2.0,
+                           curvature,          -d * uy,          d * ux};
 }
 
 }  // namespace trackline

@@ -102,6 +102,93 @@ struct RouteSegment {
   double corner_side = 0.0;
 };
 
+/// The path frame of a line from `start` (north, east) [m] with tangent angle chi_p [rad]
+/// (its cosine and sine given) (M26): generic over the scalar (core/lanes.hpp).
+template <class T>
+[[nodiscard, gnu::always_inline]] inline BasicPathFrame<T> line_segment_frame(const std::array<T, 2>& start,
+                                                                              const T& tangent, const T& cos_tangent,
+                                                                              const T& sin_tangent,
+                                                                              const BasicPose<T>& pose) noexcept {
+  const T dx = pose.x - start[0];
+  const T dy = pose.y - start[1];
+  return BasicPathFrame<T>{-dx * sin_tangent + dy * cos_tangent,
+                           dx * cos_tangent + dy * sin_tangent,
+                           tangent,
+                           0.0,
+                           cos_tangent,
+                           sin_tangent};
+}
+
+/// A fillet arc's swept angle sigma = d (phi - phi_0) [rad] at radial angle phi [rad], taken
+/// within pi of the arc's middle sweep / 2 (M27): generic over the scalar.
+template <class T>
+[[nodiscard, gnu::always_inline]] inline T swept_angle_of(const T& direction, const T& start_angle, const T& sweep,
+                                                          T phi) noexcept {
+  using std::remainder;  // and trackline's for lanes, by argument-dependent lookup
+  const T half = 0.5 * sweep;
+  return half + remainder(direction * (phi - start_angle) - half, T(2.0 * std::numbers::pi));
+}
+
+/// The active segment of a WaypointRoute as the batch engine's lanes hold it (core/lanes.hpp,
+/// sim/batch.hpp): its per-stage numbers, each lane its case's active segment (a lane's switch
+/// is taken in double and the lane repacked). A lane on a line computes line_segment_frame, a
+/// lane on an arc arc_frame: both, and a select, only where the lanes differ.
+template <class T>
+class WaypointRouteKernel {
+ public:
+  /// The lane form, filled by pack_lane (core/lanes.hpp).
+  WaypointRouteKernel() = default;
+  /// The double form of segment `s`.
+  explicit WaypointRouteKernel(const RouteSegment& s) noexcept requires std::is_same_v<T, double>
+      : arc_(s.kind == RouteSegment::Kind::arc ? 1.0 : 0.0),
+        start_(s.start),
+        tangent_(s.tangent),
+        cos_tangent_(s.cos_tangent),
+        sin_tangent_(s.sin_tangent),
+        center_(s.center),
+        radius_(s.radius),
+        direction_(s.direction),
+        curvature_(s.curvature),
+        start_angle_(s.start_angle),
+        sweep_(s.sweep) {}
+
+  /// The path frame of `pose` relative to the segment (WaypointRoute's class comment).
+  [[nodiscard, gnu::always_inline]] BasicPathFrame<T> frame(const BasicPose<T>& pose) const noexcept {
+    const auto on_arc = arc_ != 0.0;
+    if (!any(on_arc)) return line_segment_frame(start_, tangent_, cos_tangent_, sin_tangent_, pose);
+    const BasicPathFrame<T> arc = arc_frame(center_, radius_, direction_, curvature_, pose, [this](T phi) noexcept {
+      return radius_ * swept_angle_of(direction_, start_angle_, sweep_, phi);
+    });
+    if (all(on_arc)) return arc;
+    const BasicPathFrame<T> line = line_segment_frame(start_, tangent_, cos_tangent_, sin_tangent_, pose);
+    return BasicPathFrame<T>{
+        select(on_arc, arc.cross_track, line.cross_track), select(on_arc, arc.along_track, line.along_track),
+        select(on_arc, arc.tangent, line.tangent),         select(on_arc, arc.curvature, line.curvature),
+        select(on_arc, arc.cos_tangent, line.cos_tangent), select(on_arc, arc.sin_tangent, line.sin_tangent)};
+  }
+
+ protected:
+  T arc_ = 0.0;                ///< 1 on a fillet arc, 0 on a line
+  std::array<T, 2> start_{};   ///< RouteSegment::start [m]
+  T tangent_ = 0.0;            ///< RouteSegment::tangent [rad]
+  T cos_tangent_ = 1.0;        ///< [-]
+  T sin_tangent_ = 0.0;        ///< [-]
+  std::array<T, 2> center_{};  ///< arc: RouteSegment::center [m]
+  T radius_ = 0.0;             ///< arc: R [m]
+  T direction_ = 0.0;          ///< arc: d [-]
+  T curvature_ = 0.0;          ///< kappa [1/m]
+  T start_angle_ = 0.0;        ///< arc: phi_0 [rad]
+  T sweep_ = 0.0;              ///< arc: |delta| [rad]
+
+ public:
+  /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
+  static constexpr std::tuple components{
+      &WaypointRouteKernel::arc_,         &WaypointRouteKernel::start_,       &WaypointRouteKernel::tangent_,
+      &WaypointRouteKernel::cos_tangent_, &WaypointRouteKernel::sin_tangent_, &WaypointRouteKernel::center_,
+      &WaypointRouteKernel::radius_,      &WaypointRouteKernel::direction_,   &WaypointRouteKernel::curvature_,
+      &WaypointRouteKernel::start_angle_, &WaypointRouteKernel::sweep_};
+};
+
 /// A route through waypoints (WaypointRoutePath) as segments built at construction: line 0,
 /// [arc 1], line 1, [arc 2], ..., line n-2 (arcs only with fillets, and none at a corner
 /// with no turn). One segment is active; frame() is its path frame and along_track is
@@ -133,6 +220,10 @@ class WaypointRoute {
   static constexpr std::string_view name = "waypoints";
   /// Its end (M39): past the normal through the last waypoint, on the last segment (guidance/path.hpp).
   using EndClock = LastSegmentEndClock<WaypointRoute>;
+  /// Its active segment's per-stage part over another scalar: the batch engine's lanes
+  /// (sim/batch.hpp), packed from active_kernel().
+  template <class S>
+  using Kernel = WaypointRouteKernel<S>;
 
   /// Throws `ParameterError` naming "path".field unless `path` is valid.
   explicit WaypointRoute(const WaypointRoutePath& path) : WaypointRoute(Validated<WaypointRoutePath>(path, "path")) {}
@@ -172,6 +263,10 @@ class WaypointRoute {
   }
 
   [[nodiscard]] std::size_t active_segment() const noexcept { return active_; }
+  /// The active segment as the lanes take it (WaypointRouteKernel).
+  [[nodiscard]] WaypointRouteKernel<double> active_kernel() const noexcept {
+    return WaypointRouteKernel<double>(segments_[active_]);
+  }
   /// The active segment's corner_side (M87): the outside of its corner's turn is -corner_side.
   [[nodiscard]] double corner_side() const noexcept { return segments_[active_].corner_side; }
   [[nodiscard]] std::size_t segment_count() const noexcept { return segments_.size(); }
@@ -205,17 +300,12 @@ class WaypointRoute {
     return swept_angle(s, phi);
   }
   [[nodiscard]] static double swept_angle(const RouteSegment& s, double phi) noexcept {
-    const double half = 0.5 * s.sweep;
-    return half + std::remainder(s.direction * (phi - s.start_angle) - half, 2.0 * std::numbers::pi);
+    return swept_angle_of(s.direction, s.start_angle, s.sweep, phi);
   }
 
   [[nodiscard, gnu::always_inline]] static PathFrame frame(const RouteSegment& s, const Pose& pose) noexcept {
-    if (s.kind == RouteSegment::Kind::line) {
-      const double dx = pose.x - s.start[0];
-      const double dy = pose.y - s.start[1];
-      return PathFrame{-dx * s.sin_tangent + dy * s.cos_tangent, dx * s.cos_tangent + dy * s.sin_tangent, s.tangent,
-                       0.0, s.cos_tangent, s.sin_tangent};
-    }
+    if (s.kind == RouteSegment::Kind::line)
+      return line_segment_frame(s.start, s.tangent, s.cos_tangent, s.sin_tangent, pose);
     return arc_frame(s.center, s.radius, s.direction, s.curvature, pose,
                      [&s](double phi) noexcept { return s.radius * swept_angle(s, phi); });
   }

@@ -13,11 +13,19 @@
 /// state, a stop) is refilled with the next case, each lane at its own step count n and
 /// step h (time n h per lane, as in the runner).
 ///
+/// A switching path (a waypoint route) is followed per lane: each lane's case has its own
+/// copy of the path, its active segment packed into the lanes; a lane whose step crosses its
+/// switching function is taken on in double from its RK4 step (the same bits) by run_loop's
+/// take_path_switches (sim/runner.hpp: the crossing located by bisection, the rest of the step
+/// on the new segment) and packed back, while the other lanes go on. The route's end and the
+/// overshoot after the corners are kept per lane with the runner's functions.
+///
 /// What runs in lanes today (runs_in_lanes): a vessel, path and controller that name their
-/// kernels (`Kernel`), a path without switches or end (a line), continuous control, exact
-/// sensors with the heading as the controller's heading, no surge input. Every other case
-/// runs through simulate() (simulate_batch below), with the same results. The invariant
-/// harness (sim/invariants.hpp) checks every lane's step boundaries as the runner's.
+/// kernels (`Kernel`: the Nomoto and Mariner models, the line and the waypoint route, the TLC
+/// and LOS families), continuous control, exact sensors with the heading as the controller's
+/// heading, no surge input. Every other case runs through simulate() (simulate_batch below),
+/// with the same results. The invariant harness (sim/invariants.hpp) checks every lane's step
+/// boundaries as the runner's.
 
 #include <algorithm>
 #include <array>
@@ -57,11 +65,10 @@ concept HasLaneKernel = requires {
   typename X::template Kernel<Lanes<4>>;
 };
 
-/// Whether the structure (V, P, C) has lane forms the engine can run: kernels for all three,
-/// a path that never switches or ends, a vessel without a surge input.
+/// Whether the structure (V, P, C) has lane forms the engine can run: kernels for all three
+/// (a switching path's, of its active segment), a vessel without a surge input.
 template <Vessel V, Path P, ContinuousController C>
-inline constexpr bool lane_structure = HasLaneKernel<V>&& HasLaneKernel<P>&& HasLaneKernel<C> && !SwitchingPath<P> &&
-                                       std::is_same_v<EndClockOf<P>, NeverEnds<P>> && !VesselTakesSurge<V>;
+inline constexpr bool lane_structure = HasLaneKernel<V>&& HasLaneKernel<P>&& HasLaneKernel<C> && !VesselTakesSurge<V>;
 
 /// Whether one case of a lane structure runs in lanes: continuous control and the truth
 /// measured (no sensor noise or wave heading, the heading as the controller's heading).
@@ -111,6 +118,36 @@ struct LaneStepSamples {
   BasicEnvironmentSample<L> start, middle, end;
 };
 
+/// What a path's lane form is packed from: a switching path's active segment (its
+/// `active_kernel()`), else the path itself.
+template <Path P>
+[[nodiscard]] decltype(auto) path_lane_source(const P& path) noexcept {
+  if constexpr (requires { path.active_kernel(); })
+    return path.active_kernel();
+  else
+    return (path);
+}
+
+/// Lane k of a lane pose or frame as a double one.
+template <class L>
+[[nodiscard]] Pose pose_of_lane(const BasicPose<L>& p, std::size_t k) noexcept {
+  return Pose{lane(p.x, k),
+              lane(p.y, k),
+              lane(p.heading, k),
+              lane(p.yaw_rate, k),
+              lane(p.course, k),
+              lane(p.speed, k),
+              lane(p.cos_heading, k),
+              lane(p.sin_heading, k),
+              lane(p.velocity_north, k),
+              lane(p.velocity_east, k)};
+}
+template <class L>
+[[nodiscard]] PathFrame frame_of_lane(const BasicPathFrame<L>& f, std::size_t k) noexcept {
+  return PathFrame{lane(f.cross_track, k), lane(f.along_track, k), lane(f.tangent, k),
+                   lane(f.curvature, k),   lane(f.cos_tangent, k), lane(f.sin_tangent, k)};
+}
+
 template <class L>
 void pack_environment(BasicEnvironmentSample<L>& out, std::size_t k, const EnvironmentSample& in) noexcept {
   out.yaw_acceleration.set(k, in.yaw_acceleration);
@@ -141,8 +178,11 @@ class LaneBatch {
   LaneBatch() noexcept = default;
 
   /// Runs `cases` (each runs_in_lanes), writing results[i] for cases[i]: the first N into
-  /// the lanes, each next one into the first lane that ends.
-  void run(std::span<const Case> cases, std::span<RunResult> results) noexcept {
+  /// the lanes, each next one into the first lane that ends. A switching path's lane follows
+  /// paths[i], a copy of case i's path (made in setup: the loop allocates nothing), which it
+  /// advances as run_loop advances its own; `paths` is unused for a path without switches.
+  void run(std::span<const Case> cases, std::span<RunResult> results, std::span<P> paths = {}) noexcept {
+    paths_ = paths;
     check_ = invariant_checks_enabled();
     std::size_t next_case = 0;
     std::size_t running = 0;
@@ -188,7 +228,33 @@ class LaneBatch {
     std::optional<SeaProcess> sea;
     Environment::StepSamples environment;
     bool eta_in_lanes = false;  ///< eta(t) from the lanes' sines (a calm sea), not over_step
+    /// A switching path: the case's copy, advanced as run_loop advances its own.
+    P* path = nullptr;
+    EndClockOf<P> route_end;                ///< the path's end (M39)
+    std::int64_t switches_before_step = 0;  ///< the switches before the step just ended (M84)
+    double corner_side = 0.0;               ///< the active segment's (M87)
+    double corner_excursion = 0.0;          ///< the largest -side y_n so far [m] (M87)
+    bool corner_reached = false;
   };
+
+  /// The path's corners (M87): a waypoint route's.
+  static constexpr bool has_corners = requires(const P& p) {
+    { p.corner_side() } -> std::convertible_to<double>;
+  };
+  /// A lane's path enters its active segment (run_loop's enter_segment).
+  static void enter_segment(Book& b) noexcept {
+    if constexpr (has_corners) {
+      b.corner_side = b.path->corner_side();
+      b.corner_reached = b.corner_reached || b.corner_side != 0.0;
+    }
+  }
+  /// The path lane k follows: its copy for a switching path, else the plant's.
+  [[nodiscard]] const P& path_of(const Book& b) const noexcept {
+    if constexpr (SwitchingPath<P>)
+      return *b.path;
+    else
+      return b.plant->path;
+  }
 
   /// Case `index` into lane k: its models packed, its initial loop state as run_loop makes it.
   void start(std::size_t k, std::size_t index, const Case& c) noexcept {
@@ -213,6 +279,22 @@ class LaneBatch {
     b.result.metrics.settled_max_abs_y = std::numeric_limits<double>::quiet_NaN();
     b.sampled.emplace(b.h, b.n_steps, plant.rudder.max_angle, c.sim.converged_cross_track, plant.metrics);
     b.sea.emplace(plant.environment.sea());
+    b.route_end = EndClockOf<P>{};
+    b.corner_side = 0.0;
+    b.corner_excursion = 0.0;
+    b.corner_reached = false;
+    if constexpr (SwitchingPath<P>) {
+      b.path = &paths_[index];
+      // A vessel that starts past a switching point starts on the segment it is on (run_loop).
+      for (std::size_t i = 0; i < max_switches_per_step(*b.path) &&
+                              b.path->switching_function(switching_pose(plant.vessel, c.initial)) >= 0.0;
+           ++i) {
+        b.path->advance();
+        ++b.result.path_switches;
+      }
+    }
+    enter_segment(b);
+    b.switches_before_step = b.result.path_switches;
     // eta(t) in lanes when the sea is calm (the environment is eta alone) and the sines fit.
     const Disturbance& eta = plant.environment.yaw_disturbance();
     const std::size_t sines = eta.params().sine.size();
@@ -233,11 +315,11 @@ class LaneBatch {
       eta_[i].sin_full.set(k, rotation.sin_full);
     }
     pack_lane(vessel_, k, plant.vessel);
-    pack_lane(path_, k, plant.path);
+    pack_lane(path_, k, path_lane_source(path_of(b)));
     pack_lane(controller_, k, *c.controller);
     pack_lane(rudder_limits_, k, plant.rudder);
     metric_gain_.set(k, plant.metrics.k);
-    const ScalarLoop scalar = closed_loop_of(plant, plant.path, *c.controller);
+    const ScalarLoop scalar = closed_loop_of(plant, path_of(b), *c.controller);
     const ScalarState x0 = scalar.initial(c.initial, plant.environment.at(0.0, *b.sea, 0.0));
     pack_lane(x_, k, x0);
   }
@@ -327,12 +409,16 @@ class LaneBatch {
       const double cross_track = lane(boundary.truth.cross_track, k);
       if (check_) check_boundary(k, boundary);
       b.rudder = applied;
-      // No switches (lane_structure): no step is left out of the rudder rate's RMS.
-      b.sampled->add(n, cross_track, lane(actual_rudder, k), applied, false);
+      // A step that switched is left out of the rudder rate's RMS (M84).
+      b.sampled->add(n, cross_track, lane(actual_rudder, k), applied, b.result.path_switches != b.switches_before_step);
+      b.switches_before_step = b.result.path_switches;
       const double abs_y = std::abs(cross_track);
+      if constexpr (has_corners) b.corner_excursion = std::max(b.corner_excursion, -b.corner_side * cross_track);
       if (n >= b.tail_start) b.result.metrics.tail_max_abs_y = std::max(b.result.metrics.tail_max_abs_y, abs_y);
       if (n >= b.settled_start)
         b.result.metrics.settled_max_abs_y = std::fmax(b.result.metrics.settled_max_abs_y, abs_y);
+      if constexpr (!std::is_same_v<EndClockOf<P>, NeverEnds<P>>)
+        b.route_end.observe(path_of(b), pose_of_lane(boundary.pose, k), frame_of_lane(boundary.frame, k), lane(t, k));
       if (n == b.n_steps) {
         b.result.metrics.final_abs_y = abs_y;
         b.result.metrics.final_abs_we = std::abs(lane(boundary.scored_we, k));
@@ -359,6 +445,7 @@ class LaneBatch {
     // Stages 2-4 inlined: the instruction-set entries below compile the whole step for their
     // set (a called stage would be an out-of-line copy of the baseline's).
     State next = rk4_step(stage, x_, k1, h);
+    if constexpr (SwitchingPath<P>) take_switches(next, t, start_rudder);
     const auto finite = finite_probe_lanes<L>(next) == 0.0;
     controller_.constrain(next.controller);
     for (std::size_t k = 0; k < N; ++k) {
@@ -380,6 +467,30 @@ class LaneBatch {
     const LaneMask<N> stepped = active_lanes();
     for_each_lane_value(x_, next, [stepped](L& into, const L& from) noexcept { into = select(stepped, from, into); });
     steps_done_ = select(stepped, steps_done_ + 1.0, steps_done_);
+  }
+
+  /// The lanes whose step crosses a switch of their path: each lane's step redone in double
+  /// from its RK4 step (the bits the scalar step has) by run_loop's take_path_switches, its
+  /// new state and active segment packed back.
+  void take_switches(State& next, const L& t, const L& start_rudder) noexcept {
+    for (std::size_t k = 0; k < N; ++k) {
+      Book& b = books_[k];
+      if (!b.active) continue;
+      typename V::State vessel_next;
+      unpack_lane(vessel_next, next.vessel, k);
+      if (!(b.path->switching_function(switching_pose(b.plant->vessel, vessel_next)) >= 0.0)) continue;
+      ScalarState x;
+      ScalarState scalar_next;
+      unpack_lane(x, x_, k);
+      unpack_lane(scalar_next, next, k);
+      const ScalarLoop loop = closed_loop_of(*b.plant, *b.path, *b.controller);
+      ContinuousHooks hooks;
+      take_path_switches(loop, *b.path, *b.plant, *b.controller, *b.sea, lane(t, k), b.h, lane(start_rudder, k), x,
+                         scalar_next, max_switches_per_step(*b.path), b.result, hooks,
+                         [&b]() noexcept { enter_segment(b); });
+      pack_lane(next, k, scalar_next);
+      pack_lane(path_, k, path_lane_source(*b.path));
+    }
   }
 
   /// The lanes running a case that has not ended.
@@ -408,8 +519,8 @@ class LaneBatch {
     Book& b = books_[k];
     std::array<double, 3> integrals{};
     for (std::size_t i = 0; i < 3; ++i) integrals[i] = lane(x_.metrics[i], k);
-    finish_run(b.result, integrals, *b.sampled, std::numeric_limits<double>::quiet_NaN(),
-               std::numeric_limits<double>::quiet_NaN(), b.plant->metrics, *b.sim);
+    const double corner_overshoot = b.corner_reached ? b.corner_excursion : std::numeric_limits<double>::quiet_NaN();
+    finish_run(b.result, integrals, *b.sampled, b.route_end.end_time(), corner_overshoot, b.plant->metrics, *b.sim);
     b.active = false;
     b.ended = true;
   }
@@ -424,6 +535,7 @@ class LaneBatch {
   L step_ = 0.0;        ///< each lane's step h [s]
   L rudder_ = 0.0;      ///< each lane's rudder at its last step boundary [rad]
   std::array<Book, N> books_{};
+  std::span<P> paths_;  ///< a switching path's copy per case (run)
   /// eta(t)'s sines in lanes (Disturbance::over_step): at most max_lane_sines a case (the
   /// paper's case 3 has two; a case with more is evaluated alone).
   static constexpr std::size_t max_lane_sines = 4;
@@ -443,21 +555,23 @@ class LaneBatch {
 /// lane math is SLEEF's form for the set, called in place (the lane types LaneMath::sse2, avx
 /// and avx512f). No FMA in any: the arithmetic is the scalar's, operation for operation.
 template <Vessel V, Path P, ContinuousController C>
-void run_lanes_baseline(std::span<const BatchCase<V, P, C>> cases, std::span<RunResult> results) noexcept {
+void run_lanes_baseline(std::span<const BatchCase<V, P, C>> cases, std::span<RunResult> results,
+                        std::span<P> paths) noexcept {
   auto engine = std::make_unique<LaneBatch<2, V, P, C, LaneMath::sse2>>();
-  engine->run(cases, results);
+  engine->run(cases, results, paths);
 }
 template <Vessel V, Path P, ContinuousController C>
 [[gnu::target("avx2"), gnu::flatten]] void run_lanes_avx2(std::span<const BatchCase<V, P, C>> cases,
-                                                          std::span<RunResult> results) noexcept {
+                                                          std::span<RunResult> results, std::span<P> paths) noexcept {
   LaneBatch<4, V, P, C, LaneMath::avx> engine;
-  engine.run(cases, results);
+  engine.run(cases, results, paths);
 }
 template <Vessel V, Path P, ContinuousController C>
 [[gnu::target("avx512f"), gnu::flatten]] void run_lanes_avx512(std::span<const BatchCase<V, P, C>> cases,
-                                                               std::span<RunResult> results) noexcept {
+                                                               std::span<RunResult> results,
+                                                               std::span<P> paths) noexcept {
   LaneBatch<8, V, P, C, LaneMath::avx512f> engine;
-  engine.run(cases, results);
+  engine.run(cases, results, paths);
 }
 
 }  // namespace detail
@@ -511,17 +625,23 @@ void simulate_batch(std::span<const BatchCase<V, P, C>> cases, std::span<RunResu
   if (laned.empty()) return;
   if constexpr (lane_structure<V, P, C>) {
     std::vector<RunResult> laned_results(laned.size());
+    // A switching path's copy per case, which its lane advances (the loop allocates nothing).
+    std::vector<P> paths;
+    if constexpr (SwitchingPath<P>) {
+      paths.reserve(laned.size());
+      for (const BatchCase<V, P, C>& c : laned) paths.push_back(c.plant->path);
+    }
     // One entry per instruction set at its register width: 8 lanes on AVX2 (two registers a
     // value) measured slower than 4 (FDO-TLC 0.52 against 0.36 s for 100 cases,
     // docs/performance.md), and wider lanes than the registers gain nothing on SSE2; every
     // width gives the same bytes.
     const LaneInstructionSet set = lane_instruction_set();
     if (lanes >= 8 && set == LaneInstructionSet::avx512)
-      detail::run_lanes_avx512<V, P, C>(laned, laned_results);
+      detail::run_lanes_avx512<V, P, C>(laned, laned_results, paths);
     else if (lanes >= 4 && set != LaneInstructionSet::sse2)
-      detail::run_lanes_avx2<V, P, C>(laned, laned_results);
+      detail::run_lanes_avx2<V, P, C>(laned, laned_results, paths);
     else
-      detail::run_lanes_baseline<V, P, C>(laned, laned_results);
+      detail::run_lanes_baseline<V, P, C>(laned, laned_results, paths);
     for (std::size_t j = 0; j < laned.size(); ++j) results[laned_index[j]] = laned_results[j];
   }
 }

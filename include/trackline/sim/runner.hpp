@@ -187,6 +187,74 @@ inline void finish_run(RunResult& result, const std::array<double, 3>& integrals
   }
 }
 
+/// The switches of a switching path inside step [t, t + h] (of h [s]) from state `x`, whose
+/// RK4 step gave `next`: each crossing of the switching function from < 0 to >= 0 located by
+/// bisection on the step fraction, integrated to, the path advanced (`enter_segment` told),
+/// the controller told (on_path_switch, `hooks`), and the rest of the step integrated with
+/// the new segment into `next` (model.md M38). Counts the switches and the located |y_e| in
+/// `result`. run_loop's, and the batch engine's for a lane whose step switches (sim/batch.hpp),
+/// so that both take the same steps.
+template <class Loop, Vessel V, SwitchingPath P, ContinuousController C, class Hooks, class EnterSegment>
+[[gnu::always_inline]] inline void take_path_switches(const Loop& loop, P& path, const Plant<V, P>& plant,
+                                                      const C& controller, const SeaProcess& sea, double t, double h,
+                                                      double start_rudder, const typename Loop::State& x,
+                                                      typename Loop::State& next, std::size_t switch_bound,
+                                                      RunResult& result, Hooks& hooks,
+                                                      EnterSegment&& enter_segment) noexcept {
+  using State = typename Loop::State;
+  // An RK4 sub-step over [t + from, t + from + length] from xs, the environment evaluated
+  // directly (the precomputed rotations are for whole steps).
+  const auto substep = [&](const State& xs, double from, double length) {
+    if (!(length > 0.0)) return xs;
+    return rk4_step(
+        [&](double fraction, const State& xf) {
+          const double offset = from + fraction * length;
+          return loop.derivative(t + offset, xf, plant.environment.at(t + offset, sea, offset), start_rudder, offset);
+        },
+        xs, length);
+  };
+  State from_state = x;
+  double from = 0.0;
+  for (std::size_t i = 0; i < switch_bound; ++i) {
+    if (!(path.switching_function(switching_pose(plant.vessel, next.vessel)) >= 0.0)) break;
+    double inside = from;  // the switching function is < 0 here ...
+    double outside = h;    // ... and >= 0 here
+    if (!(path.switching_function(switching_pose(plant.vessel, from_state.vessel)) >= 0.0)) {
+      for (int k = 0; k < 40; ++k) {
+        const double middle = 0.5 * (inside + outside);
+        const State trial = substep(from_state, from, middle - from);
+        (path.switching_function(switching_pose(plant.vessel, trial.vessel)) >= 0.0 ? outside : inside) = middle;
+      }
+      from_state = substep(from_state, from, outside - from);
+      from = outside;
+    }
+    const EnvironmentSample at_switch = plant.environment.at(t + from, sea, from);
+    // The switch is decided on the true position (the path's bookkeeping, not a sensor's
+    // decision); the controller is told what it measures on either side.
+    const Measurement before = loop.measurement(from_state.vessel, at_switch);
+    [[maybe_unused]] Observation seen_before;
+    if constexpr (observes_pose<Hooks>)
+      seen_before = observation_at(loop, path, from_state.vessel, at_switch, t + from);
+    const double true_before = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
+    path.advance();
+    ++result.path_switches;
+    enter_segment();
+    const Measurement after = loop.measurement(from_state.vessel, at_switch);
+    const double true_after = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
+    // y_e jumps at a corner's switch and falls after it: its largest value is at the
+    // located instant, which no step boundary samples (M38).
+    if (t + from >= plant.metrics.settling_time)
+      result.metrics.settled_max_abs_y =
+          std::fmax(result.metrics.settled_max_abs_y, std::fmax(true_before, true_after));
+    controller.on_path_switch(from_state.controller, before, after);
+    if constexpr (observes_pose<Hooks>)
+      hooks.path_switched(seen_before, observation_at(loop, path, from_state.vessel, at_switch, t + from));
+    else
+      hooks.path_switched(before, after);
+    next = substep(from_state, from, h - from);
+  }
+}
+
 /// The RK4 loop of simulate(), with `hooks` told of each step boundary (before its first
 /// stage) and of each path switch: what a digital controller needs (DigitalHooks below).
 template <Vessel V, Path P, ContinuousController C, class Recorder, class Hooks>
@@ -354,59 +422,9 @@ RunResult run_loop(const Plant<V, P>& plant, const C& controller, const typename
         return rk4_step([&](double fraction, const State& xs) __attribute__((noinline)) { return stage(fraction, xs); },
                         x, k1, h);
     }();
-    if constexpr (SwitchingPath<P>) {
-      // An RK4 sub-step over [t + from, t + from + length] from xs, the environment evaluated
-      // directly (the precomputed rotations are for whole steps).
-      const auto substep = [&](const State& xs, double from, double length) {
-        if (!(length > 0.0)) return xs;
-        return rk4_step(
-            [&](double fraction, const State& xf) {
-              const double offset = from + fraction * length;
-              return loop.derivative(t + offset, xf, plant.environment.at(t + offset, sea, offset), start_rudder, offset);
-            },
-            xs, length);
-      };
-      State from_state = x;
-      double from = 0.0;
-      for (std::size_t i = 0; i < switch_bound; ++i) {
-        if (!(path.switching_function(switching_pose(plant.vessel, next.vessel)) >= 0.0)) break;
-        double inside = from;  // the switching function is < 0 here ...
-        double outside = h;    // ... and >= 0 here
-        if (!(path.switching_function(switching_pose(plant.vessel, from_state.vessel)) >= 0.0)) {
-          for (int k = 0; k < 40; ++k) {
-            const double middle = 0.5 * (inside + outside);
-            const State trial = substep(from_state, from, middle - from);
-            (path.switching_function(switching_pose(plant.vessel, trial.vessel)) >= 0.0 ? outside : inside) = middle;
-          }
-          from_state = substep(from_state, from, outside - from);
-          from = outside;
-        }
-        const EnvironmentSample at_switch = plant.environment.at(t + from, sea, from);
-        // The switch is decided on the true position (the path's bookkeeping, not a sensor's
-        // decision); the controller is told what it measures on either side.
-        const Measurement before = loop.measurement(from_state.vessel, at_switch);
-        [[maybe_unused]] Observation seen_before;
-        if constexpr (observes_pose<Hooks>)
-          seen_before = observation_at(loop, path, from_state.vessel, at_switch, t + from);
-        const double true_before = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
-        path.advance();
-        ++result.path_switches;
-        enter_segment();
-        const Measurement after = loop.measurement(from_state.vessel, at_switch);
-        const double true_after = std::abs(loop.truth(from_state.vessel, at_switch).cross_track);
-        // y_e jumps at a corner's switch and falls after it: its largest value is at the
-        // located instant, which no step boundary samples (M38).
-        if (t + from >= plant.metrics.settling_time)
-          result.metrics.settled_max_abs_y =
-              std::fmax(result.metrics.settled_max_abs_y, std::fmax(true_before, true_after));
-        controller.on_path_switch(from_state.controller, before, after);
-        if constexpr (observes_pose<Hooks>)
-          hooks.path_switched(seen_before, observation_at(loop, path, from_state.vessel, at_switch, t + from));
-        else
-          hooks.path_switched(before, after);
-        next = substep(from_state, from, h - from);
-      }
-    }
+    if constexpr (SwitchingPath<P>)
+      take_path_switches(loop, path, plant, controller, sea, t, h, start_rudder, x, next, switch_bound, result, hooks,
+                         enter_segment);
     if (!next.finite()) {
       mark_non_finite(result, n, h);
       if (check) invariant_failure({"run ends finite (status non_finite)", 0.0, 0.0}, n + 1, result.failed_time);
