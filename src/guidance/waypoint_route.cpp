@@ -191,6 +191,7 @@ WaypointRoute::WaypointRoute(const Validated<WaypointRoutePath>& path) : path_(*
     }
     ++leg;
   }
+  active_kernel_ = kernel_of(0);
 }
 
 FarthestCoordinate WaypointRoute::farthest_coordinate(const WaypointRoutePath& path) {

@@ -217,11 +217,11 @@ TEST(Batch, TheMarinerInLanesIsTheScalarRunBitForBit) {
 }
 
 /// The Mariner on ship-mariner-sea.yaml's filleted route (three legs joined by 800 m arcs) in
-/// its current (0.5 m/s across the first leg, Gauss-Markov variations: the sea is not calm, so
-/// each lane's environment is evaluated alone), continuous control and no sensor noise, each
-/// case started elsewhere, with its own design model, lookahead and duration; every fourth on
-/// the route without fillets (switched within a radius of each waypoint), so that the lanes
-/// switch at different steps, on lines and arcs, and some reach the route's end.
+/// its current (0.5 m/s across the first leg, Gauss-Markov variations: each lane's environment
+/// is evaluated alone; every third without them, a steady sea whose samples are lane constants), continuous control and
+/// no sensor noise, each case started elsewhere, with its own design model, lookahead and duration; every fourth on the
+/// route without fillets (switched within a radius of each waypoint), so that the lanes switch at different steps, on
+/// lines and arcs, and some reach the route's end.
 std::vector<trackline::Validated<trackline::Scenario>> mariner_route_scenarios(ControllerType type, int count) {
   std::vector<trackline::Validated<trackline::Scenario>> out;
   for (int i = 0; i < count; ++i) {
@@ -246,7 +246,9 @@ std::vector<trackline::Validated<trackline::Scenario>> mariner_route_scenarios(C
     s.controller.los.integral_gain = 1.9 * (1.0 - 0.05 * i);
     s.initial = {100.0 * i, -200.0 + 30.0 * i, 0.02 * i, 0.0};
     s.disturbance.sine.clear();
-    s.environment.current = {0.5 + 0.02 * i, 1.5708 - 0.1 * i, 0.05, 0.1, 600.0, 1.0 + i};
+    // Every third current steady (no variations: the sea's samples in lanes as constants).
+    const bool steady = i % 3 == 0;
+    s.environment.current = {0.5 + 0.02 * i, 1.5708 - 0.1 * i, steady ? 0.0 : 0.05, steady ? 0.0 : 0.1, 600.0, 1.0 + i};
     s.simulation.duration = 400.0 + 250.0 * i;
     s.simulation.step = i % 5 == 2 ? 0.1 : 0.05;
     out.emplace_back(s);

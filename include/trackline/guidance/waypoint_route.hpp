@@ -138,8 +138,8 @@ class WaypointRouteKernel {
  public:
   /// The lane form, filled by pack_lane (core/lanes.hpp).
   WaypointRouteKernel() = default;
-  /// The double form of segment `s`.
-  explicit WaypointRouteKernel(const RouteSegment& s) noexcept requires std::is_same_v<T, double>
+  /// The double form of segment `s`, the route's last when `last` (it never switches).
+  WaypointRouteKernel(const RouteSegment& s, bool last) noexcept requires std::is_same_v<T, double>
       : arc_(s.kind == RouteSegment::Kind::arc ? 1.0 : 0.0),
         start_(s.start),
         tangent_(s.tangent),
@@ -150,7 +150,9 @@ class WaypointRouteKernel {
         direction_(s.direction),
         curvature_(s.curvature),
         start_angle_(s.start_angle),
-        sweep_(s.sweep) {}
+        sweep_(s.sweep),
+        switch_at_(s.switch_at),
+        last_(last ? 1.0 : 0.0) {}
 
   /// The path frame of `pose` relative to the segment (WaypointRoute's class comment).
   [[nodiscard, gnu::always_inline]] BasicPathFrame<T> frame(const BasicPose<T>& pose) const noexcept {
@@ -167,6 +169,21 @@ class WaypointRouteKernel {
         select(on_arc, arc.cos_tangent, line.cos_tangent), select(on_arc, arc.sin_tangent, line.sin_tangent)};
   }
 
+  /// >= 0 once the segment is to be left (WaypointRoute's class comment): x_e - switch_at on a
+  /// line, sigma - switch_at on an arc, -1 on the last segment.
+  [[nodiscard, gnu::always_inline]] T switching_function(const BasicPose<T>& pose) const noexcept {
+    T value = (pose.x - start_[0]) * cos_tangent_ + (pose.y - start_[1]) * sin_tangent_ - switch_at_;
+    const auto on_arc = arc_ != 0.0;
+    if (any(on_arc)) {
+      const T dx = pose.x - center_[0];
+      const T dy = pose.y - center_[1];
+      // At the exact centre phi = 0, as the frame takes it.
+      const T phi = select(dx == 0.0 && dy == 0.0, T(0.0), math::atan2(dy, dx));
+      value = select(on_arc, swept_angle_of(direction_, start_angle_, sweep_, phi) - switch_at_, value);
+    }
+    return select(last_ != 0.0, T(-1.0), value);
+  }
+
  protected:
   T arc_ = 0.0;                ///< 1 on a fillet arc, 0 on a line
   std::array<T, 2> start_{};   ///< RouteSegment::start [m]
@@ -179,6 +196,8 @@ class WaypointRouteKernel {
   T curvature_ = 0.0;          ///< kappa [1/m]
   T start_angle_ = 0.0;        ///< arc: phi_0 [rad]
   T sweep_ = 0.0;              ///< arc: |delta| [rad]
+  T switch_at_ = 0.0;          ///< RouteSegment::switch_at [m or rad]
+  T last_ = 1.0;               ///< 1 on the route's last segment (it never switches), else 0
 
  public:
   /// The members pack_lane fills lane by lane (core/lanes.hpp), after their declarations.
@@ -186,7 +205,8 @@ class WaypointRouteKernel {
       &WaypointRouteKernel::arc_,         &WaypointRouteKernel::start_,       &WaypointRouteKernel::tangent_,
       &WaypointRouteKernel::cos_tangent_, &WaypointRouteKernel::sin_tangent_, &WaypointRouteKernel::center_,
       &WaypointRouteKernel::radius_,      &WaypointRouteKernel::direction_,   &WaypointRouteKernel::curvature_,
-      &WaypointRouteKernel::start_angle_, &WaypointRouteKernel::sweep_};
+      &WaypointRouteKernel::start_angle_, &WaypointRouteKernel::sweep_,       &WaypointRouteKernel::switch_at_,
+      &WaypointRouteKernel::last_};
 };
 
 /// A route through waypoints (WaypointRoutePath) as segments built at construction: line 0,
@@ -233,27 +253,28 @@ class WaypointRoute {
   /// The path frame of `pose` relative to the active segment (see the class comment). Always
   /// inlined: it runs in every RK4 stage, and a call returns the frame through memory.
   [[nodiscard, gnu::always_inline]] PathFrame frame(const Pose& pose) const noexcept {
-    return frame(segments_[active_], pose);
+    return active_kernel_.frame(pose);
   }
 
   /// The path frame of `pose` relative to segment `i` (< segment_count()), active or not.
-  [[nodiscard]] PathFrame frame_of(std::size_t i, const Pose& pose) const noexcept { return frame(segments_[i], pose); }
+  [[nodiscard]] PathFrame frame_of(std::size_t i, const Pose& pose) const noexcept { return kernel_of(i).frame(pose); }
 
   /// >= 0 once the active segment is to be left (see the class comment); -1 on the last.
   [[nodiscard]] double switching_function(const Pose& pose) const noexcept {
-    if (active_ + 1 >= segments_.size()) return -1.0;
-    const RouteSegment& s = segments_[active_];
-    if (s.kind == RouteSegment::Kind::line) return along_line(s, pose) - s.switch_at;
-    return swept_angle(s, pose) - s.switch_at;
+    return active_kernel_.switching_function(pose);
   }
 
   /// Makes the next segment active (the last stays active).
   void advance() noexcept {
     if (active_ + 1 < segments_.size()) ++active_;
+    active_kernel_ = kernel_of(active_);
   }
 
   /// Makes the first segment active again.
-  void reset() noexcept { active_ = 0; }
+  void reset() noexcept {
+    active_ = 0;
+    active_kernel_ = kernel_of(0);
+  }
 
   /// x_e on the last line minus its length [m], whichever segment is active: >= 0 once the
   /// vessel has passed the normal through the last waypoint.
@@ -263,10 +284,9 @@ class WaypointRoute {
   }
 
   [[nodiscard]] std::size_t active_segment() const noexcept { return active_; }
-  /// The active segment as the lanes take it (WaypointRouteKernel).
-  [[nodiscard]] WaypointRouteKernel<double> active_kernel() const noexcept {
-    return WaypointRouteKernel<double>(segments_[active_]);
-  }
+  /// The active segment's per-stage part, which frame() and switching_function() evaluate
+  /// and the lanes are packed from (WaypointRouteKernel).
+  [[nodiscard]] const WaypointRouteKernel<double>& active_kernel() const noexcept { return active_kernel_; }
   /// The active segment's corner_side (M87): the outside of its corner's turn is -corner_side.
   [[nodiscard]] double corner_side() const noexcept { return segments_[active_].corner_side; }
   [[nodiscard]] std::size_t segment_count() const noexcept { return segments_.size(); }
@@ -292,27 +312,15 @@ class WaypointRoute {
     return (pose.x - s.start[0]) * s.cos_tangent + (pose.y - s.start[1]) * s.sin_tangent;
   }
 
-  /// sigma = d (phi - phi_0) [rad], within pi of the arc's middle sweep / 2.
-  [[nodiscard]] static double swept_angle(const RouteSegment& s, const Pose& pose) noexcept {
-    const double dx = pose.x - s.center[0];
-    const double dy = pose.y - s.center[1];
-    const double phi = dx == 0.0 && dy == 0.0 ? 0.0 : math::atan2(dy, dx);
-    return swept_angle(s, phi);
-  }
-  [[nodiscard]] static double swept_angle(const RouteSegment& s, double phi) noexcept {
-    return swept_angle_of(s.direction, s.start_angle, s.sweep, phi);
-  }
-
-  [[nodiscard, gnu::always_inline]] static PathFrame frame(const RouteSegment& s, const Pose& pose) noexcept {
-    if (s.kind == RouteSegment::Kind::line)
-      return line_segment_frame(s.start, s.tangent, s.cos_tangent, s.sin_tangent, pose);
-    return arc_frame(s.center, s.radius, s.direction, s.curvature, pose,
-                     [&s](double phi) noexcept { return s.radius * swept_angle(s, phi); });
+  /// Segment i's kernel (the last segment's never switches).
+  [[nodiscard]] WaypointRouteKernel<double> kernel_of(std::size_t i) const noexcept {
+    return WaypointRouteKernel<double>(segments_[i], i + 1 >= segments_.size());
   }
 
   WaypointRoutePath path_;
   std::vector<RouteSegment> segments_;
   std::size_t active_ = 0;
+  WaypointRouteKernel<double> active_kernel_;  ///< segments_[active_]'s
 };
 
 static_assert(SwitchingPath<WaypointRoute>);

@@ -476,6 +476,13 @@ class SeaProcess {
   [[nodiscard]] double step() const noexcept { return step_; }
   /// True when every sample and every noise is +0 at all times (the default sea).
   [[nodiscard]] bool calm() const noexcept { return calm_; }
+  /// True when every sample and noise is the same at all times: no waves, no sensor noise and
+  /// a current without variations (or none). The batch engine takes such a sea's first
+  /// samples as its constants (sim/batch.hpp).
+  [[nodiscard]] bool steady() const noexcept {
+    return !waves_on_ && !sensors_on_ &&
+           !(current_on_ && (current_.speed_sigma > 0.0 || current_.direction_sigma > 0.0));
+  }
   /// True when the measurement differs from the truth: sensor noise, or a wave-frequency
   /// heading (`waves.heading_gain` ≠ 0 with waves on).
   [[nodiscard]] bool measurement_perturbed() const noexcept {

@@ -227,7 +227,9 @@ class LaneBatch {
     std::optional<SampledMetrics> sampled;
     std::optional<SeaProcess> sea;
     Environment::StepSamples environment;
-    bool eta_in_lanes = false;  ///< eta(t) from the lanes' sines (a calm sea), not over_step
+    /// The environment in lanes: eta(t) from the lanes' sines plus the steady sea's constants
+    /// (a calm sea, or a steady current alone), not over_step.
+    bool eta_in_lanes = false;
     /// A switching path: the case's copy, advanced as run_loop advances its own.
     P* path = nullptr;
     EndClockOf<P> route_end;                ///< the path's end (M39)
@@ -295,10 +297,25 @@ class LaneBatch {
     }
     enter_segment(b);
     b.switches_before_step = b.result.path_switches;
-    // eta(t) in lanes when the sea is calm (the environment is eta alone) and the sines fit.
+    // The environment in lanes when the sea is steady (its samples the same at all times: calm,
+    // or a current without variations) and eta's sines fit: eta(t) in lanes plus the sea's
+    // first sample, added as Environment's combine adds it.
     const Disturbance& eta = plant.environment.yaw_disturbance();
     const std::size_t sines = eta.params().sine.size();
-    b.eta_in_lanes = b.sea->calm() && sines <= max_lane_sines;
+    b.eta_in_lanes = b.sea->steady() && sines <= max_lane_sines;
+    {
+      const EnvironmentSample first =
+          b.eta_in_lanes ? plant.environment.over_step(0.0, *b.sea).start : EnvironmentSample{};
+      // A calm sea's sample is eta alone (over_step adds nothing): eta + -0 is eta bit for bit,
+      // -0 included; any other sea adds its wave yaw, +0 without waves (steady).
+      sea_yaw_.set(k, b.sea->calm() || !b.eta_in_lanes ? -0.0 : b.sea->over_step().start.wave_yaw_acceleration);
+      current_north_.set(k, first.current_north);
+      current_east_.set(k, first.current_east);
+      error_north_.set(k, first.measurement_error.north);
+      error_east_.set(k, first.measurement_error.east);
+      error_heading_.set(k, first.measurement_error.heading);
+      error_yaw_rate_.set(k, first.measurement_error.yaw_rate);
+    }
     eta_constant_.set(k, eta.params().constant);
     eta_sines_.set(k, static_cast<double>(b.eta_in_lanes ? sines : 0));
     for (std::size_t i = 0; i < max_lane_sines; ++i) {
@@ -338,6 +355,9 @@ class LaneBatch {
     metric_gain_.set(k, metric_gain_[0]);
     eta_constant_.set(k, eta_constant_[0]);
     eta_sines_.set(k, 0.0);
+    for (L* constant :
+         {&sea_yaw_, &current_north_, &current_east_, &error_north_, &error_east_, &error_heading_, &error_yaw_rate_})
+      constant->set(k, (*constant)[0]);
     copy_lane(x_, k);
     steps_done_.set(k, steps_done_[0]);
     step_.set(k, step_[0]);
@@ -368,8 +388,8 @@ class LaneBatch {
         b.environment = b.plant->environment.over_step(lane(t, k), *b.sea);
       }
     }
-    // eta(t) of the lanes with a calm sea (Environment::over_step's, term by term: the rest of
-    // their environment is +0).
+    // eta(t) of the lanes with a steady sea (Environment::over_step's, term by term; the rest of
+    // their environment is the sea's constants).
     L eta_start = eta_constant_, eta_middle = eta_constant_, eta_end = eta_constant_;
     for (std::size_t i = 0; i < max_lane_sines; ++i) {
       const auto present = eta_sines_ > static_cast<double>(i);
@@ -381,9 +401,13 @@ class LaneBatch {
       eta_middle = select(present, eta_middle + terms.middle, eta_middle);
       eta_end = select(present, eta_end + terms.end, eta_end);
     }
-    // Built whole when every lane's environment is eta alone (a default-built sample set and
+    // Built whole when every lane's environment is in lanes (a default-built sample set and
     // then written lane by lane was a 700-byte clear and 84 stores a step).
-    LaneStepSamples<L> environment{{eta_start}, {eta_middle}, {eta_end}};
+    const typename BasicEnvironmentSample<L>::MeasurementError error{error_north_, error_east_, error_heading_,
+                                                                     error_yaw_rate_};
+    LaneStepSamples<L> environment{{eta_start + sea_yaw_, current_north_, current_east_, error},
+                                   {eta_middle + sea_yaw_, current_north_, current_east_, error},
+                                   {eta_end + sea_yaw_, current_north_, current_east_, error}};
     if (evaluated_alone) {
       for (std::size_t k = 0; k < N; ++k) {
         const Book& b = books_[k];
@@ -459,7 +483,8 @@ class LaneBatch {
         continue;
       }
       b.result.steps = b.n + 1;
-      b.sea->advance();
+      // A steady sea's samples stay its first (its channels off or without variation).
+      if (!b.eta_in_lanes) b.sea->advance();
       ++b.n;
     }
     // The lanes that stepped take the new state (whole vectors: lane by lane, each vector read
@@ -473,6 +498,18 @@ class LaneBatch {
   /// from its RK4 step (the bits the scalar step has) by run_loop's take_path_switches, its
   /// new state and active segment packed back.
   void take_switches(State& next, const L& t, const L& start_rudder) noexcept {
+    // First in lanes, on the position (what a switching function reads of the pose): most
+    // steps switch in no lane, and then no lane's state is unpacked.
+    if constexpr (requires {
+                    path_.switching_function(BasicPose<L>{});
+                    next.vessel.x;
+                    next.vessel.y;
+                  }) {
+      BasicPose<L> position;
+      position.x = next.vessel.x;
+      position.y = next.vessel.y;
+      if (!any(path_.switching_function(position) >= 0.0)) return;
+    }
     for (std::size_t k = 0; k < N; ++k) {
       Book& b = books_[k];
       if (!b.active) continue;
@@ -545,6 +582,11 @@ class LaneBatch {
   std::array<LaneSine, max_lane_sines> eta_{};
   L eta_constant_ = 0.0;
   L eta_sines_ = 0.0;   ///< the sines of each lane's case (0 for a lane evaluated alone)
+  /// A steady sea's constants (Environment's combine of its first sample): the wave yaw added
+  /// to eta (-0 for a calm sea, which adds nothing), the current [m/s] and the measurement's
+  /// error (+0: a steady sea has no noise or wave heading).
+  L sea_yaw_ = -0.0, current_north_ = 0.0, current_east_ = 0.0;
+  L error_north_ = 0.0, error_east_ = 0.0, error_heading_ = 0.0, error_yaw_rate_ = 0.0;
   bool check_ = false;  ///< the invariant harness is on (read once per run)
 };
 
