@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "support/allocation_counter.hpp"
@@ -147,6 +148,24 @@ TEST(Batch, AlosPidInLanesIsTheScalarRunBitForBit) {
   expect_lanes_are_scalar<trackline::AlosPid>(trackline::controller_type_of<trackline::AlosPid>);
 }
 
+/// simulate_batch(batch) at every width on every instruction set this machine has: each
+/// result `scalar`'s bit for bit (`what` names the group in a failure).
+void expect_batch_is_scalar(const std::vector<const trackline::Validated<trackline::Scenario>*>& batch,
+                            const std::vector<RunResult>& scalar, std::string_view what) {
+  const LaneInstructionSet best = trackline::lane_instruction_set();
+  for (const LaneInstructionSet set : instruction_sets()) {
+    trackline::limit_lane_instruction_set(set);
+    for (const std::size_t width : {2, 4, 8}) {
+      const std::vector<RunResult> lanes = trackline::simulate_batch(batch, width);
+      for (std::size_t i = 0; i < batch.size(); ++i)
+        expect_same(lanes[i], scalar[i],
+                    std::string(what) + " case " + std::to_string(i) + " width " + std::to_string(width) + " on " +
+                        trackline::to_string(set));
+    }
+  }
+  trackline::limit_lane_instruction_set(best);
+}
+
 /// Mariner scenarios on the paper's line (the design model given, as a ship needs: docs/vessels.md),
 /// varied case by case; every third in a steady current, so that the lanes mix poses with and
 /// without one (the select of pose_through_water and of the Mariner's speed through the water).
@@ -182,7 +201,6 @@ std::vector<trackline::Validated<trackline::Scenario>> mariner_scenarios(Control
 // each TLC controller and ILOS-PID and ALOS-PID (their anti-windup against the servo's angle), through
 // simulate_batch(scenarios): every result the bytes simulate() gives its scenario, at every width and instruction set.
 TEST(Batch, TheMarinerInLanesIsTheScalarRunBitForBit) {
-  const LaneInstructionSet best = trackline::lane_instruction_set();
   for (const ControllerType type : {ControllerType::tlc, ControllerType::ndo_tlc, ControllerType::fdo_tlc,
                                     ControllerType::ilos_pid, trackline::controller_type_of<trackline::AlosPid>}) {
     const auto scenarios = mariner_scenarios(type, 7);
@@ -193,18 +211,8 @@ TEST(Batch, TheMarinerInLanesIsTheScalarRunBitForBit) {
       scalar.push_back(trackline::simulate(s));
       ASSERT_NE(scalar.back().status, trackline::RunStatus::non_finite) << to_string(type);
     }
-    for (const LaneInstructionSet set : instruction_sets()) {
-      trackline::limit_lane_instruction_set(set);
-      for (const std::size_t width : {2, 4, 8}) {
-        const std::vector<RunResult> lanes = trackline::simulate_batch(batch, width);
-        for (std::size_t i = 0; i < batch.size(); ++i)
-          expect_same(lanes[i], scalar[i],
-                      std::string(to_string(type)) + " case " + std::to_string(i) + " width " + std::to_string(width) +
-                          " on " + trackline::to_string(set));
-      }
-    }
+    expect_batch_is_scalar(batch, scalar, to_string(type));
   }
-  trackline::limit_lane_instruction_set(best);
   // They ran in lanes, not through simulate() beside them: the structure has lane forms, and a
   // case in a current is one the engine takes.
   const auto scenarios = mariner_scenarios(ControllerType::fdo_tlc, 2);
@@ -262,7 +270,6 @@ std::vector<trackline::Validated<trackline::Scenario>> mariner_route_scenarios(C
 // end and the overshoot after the corners among them, the bytes simulate() gives, at every
 // width and instruction set.
 TEST(Batch, TheMarinerOnTheFilletedRouteInLanesIsTheScalarRunBitForBit) {
-  const LaneInstructionSet best = trackline::lane_instruction_set();
   for (const ControllerType type : {ControllerType::ilos_pid, ControllerType::tlc, ControllerType::fdo_tlc}) {
     const auto scenarios = mariner_route_scenarios(type, 9);
     std::vector<const trackline::Validated<trackline::Scenario>*> batch;
@@ -277,18 +284,8 @@ TEST(Batch, TheMarinerOnTheFilletedRouteInLanesIsTheScalarRunBitForBit) {
     // The cases switch: on every leg some, at the last some reach the end.
     EXPECT_GT(scalar.back().path_switches, 2) << to_string(type);
     EXPECT_TRUE(ended) << to_string(type);
-    for (const LaneInstructionSet set : instruction_sets()) {
-      trackline::limit_lane_instruction_set(set);
-      for (const std::size_t width : {2, 4, 8}) {
-        const std::vector<RunResult> lanes = trackline::simulate_batch(batch, width);
-        for (std::size_t i = 0; i < batch.size(); ++i)
-          expect_same(lanes[i], scalar[i],
-                      std::string(to_string(type)) + " case " + std::to_string(i) + " width " + std::to_string(width) +
-                          " on " + trackline::to_string(set));
-      }
-    }
+    expect_batch_is_scalar(batch, scalar, to_string(type));
   }
-  trackline::limit_lane_instruction_set(best);
   // They ran in lanes: the structure has lane forms and the cases are ones the engine takes.
   const auto scenarios = mariner_route_scenarios(ControllerType::ilos_pid, 1);
   const trackline::Validated<trackline::Scenario>& checked = scenarios[0];
